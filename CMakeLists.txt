@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(pkmfem VERSION 0.1.0 LANGUAGES C CXX)
+
+# pkmfem: finite-element verification of parallel-mechanism leg stiffness.
+# One library target per folder (pkm::geometry, pkm::analytic, pkm::fem, ...);
+# every third-party dependency is linked PRIVATE to the one folder that owns it.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PKM_WERROR "Treat compiler warnings as errors" OFF)
+option(PKM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PKM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PKM_BUILD_BENCH "Build the benchmarks" ON)
+
+include(PkmCompileOptions)
+
+# ---- dependencies, each found for real -------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK)
+find_package(OpenBLAS REQUIRED)
+find_package(Gmsh 4.8 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+add_subdirectory(geometry)
+add_subdirectory(analytic)
+add_subdirectory(fem)
+add_subdirectory(mesh)
+add_subdirectory(cases)
+add_subdirectory(postproc)
+add_subdirectory(apps)
+
+if(PKM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(PKM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+message(STATUS "pkmfem: Eigen ${Eigen3_VERSION}, SuiteSparse ${SuiteSparse_VERSION}, "
+               "Gmsh ${Gmsh_VERSION}, CGAL ${CGAL_VERSION}, VTK ${VTK_VERSION}, "
+               "OpenBLAS ${OpenBLAS_LIBRARY}")

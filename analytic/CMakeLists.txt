@@ -1,0 +1,1 @@
+# pkm::analytic — placeholder until the analytic issue lands

@@ -1,0 +1,40 @@
+// pkmfem: the command line. Thin over the libraries: parse, load the case, call, print.
+// Exit codes: 0 success, 1 bad input (case file, pose, limits), 2 usage, 3 internal error.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <iostream>
+
+#include "apps/command_line.hpp"
+#include "cases/case_error.hpp"
+#include "geometry/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pkmfem " PKMFEM_VERSION
+               ": finite-element verification of the stiffness of parallel-mechanism legs "
+               "(Tian et al. 2019, 2-PrRS+PR(P)S)"};
+  app.set_version_flag("--version", "pkmfem " PKMFEM_VERSION);
+  app.require_subcommand(1);
+  pkm::apps::register_pose_command(app);
+  pkm::apps::register_workspace_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const pkm::cases::CaseError& e) {
+    std::cerr << "pkmfem: case error: " << e.what() << '\n';
+    return 1;
+  } catch (const pkm::geometry::PoseError& e) {
+    std::cerr << "pkmfem: pose error: " << e.what() << '\n';
+    return 1;
+  } catch (const pkm::geometry::ParameterError& e) {
+    std::cerr << "pkmfem: parameter error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "pkmfem: invalid argument: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "pkmfem: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 0;
+}

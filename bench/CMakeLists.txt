@@ -1,0 +1,6 @@
+# Benchmarks (Google Benchmark). Each prints the figure its issue asks for.
+foreach(dir geometry analytic fem mesh cases)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

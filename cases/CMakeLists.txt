@@ -1,0 +1,5 @@
+# pkm::cases — case files (TOML, only here), their validation, and later the batch runner.
+pkm_add_library(cases SOURCES
+  table_reader.cpp
+  case_file.cpp)
+target_link_libraries(pkm_cases PUBLIC pkm::geometry PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

@@ -1,0 +1,26 @@
+# Warning and sanitizer flags shared by every pkmfem target (not by third-party code).
+add_library(pkm_compile_options INTERFACE)
+add_library(pkm::compile_options ALIAS pkm_compile_options)
+target_compile_options(pkm_compile_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wnull-dereference
+  -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(PKM_WERROR)
+  target_compile_options(pkm_compile_options INTERFACE -Werror)
+endif()
+if(PKM_SANITIZE)
+  target_compile_options(pkm_compile_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(pkm_compile_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# A library of this project: pkm_add_library(geometry SOURCES a.cpp b.cpp) makes
+# target pkm_geometry with alias pkm::geometry and the repository root as include root
+# (headers are included as "geometry/pose.hpp").
+function(pkm_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  add_library(pkm_${name} STATIC ${ARG_SOURCES})
+  add_library(pkm::${name} ALIAS pkm_${name})
+  target_include_directories(pkm_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(pkm_${name} PRIVATE pkm::compile_options)
+endfunction()

@@ -1,0 +1,1 @@
+# pkm::fem — see DESIGN notes in docs/architecture.md

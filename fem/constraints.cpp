@@ -1,0 +1,302 @@
+#include "fem/constraints.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <string>
+
+#include "fem/error.hpp"
+
+namespace pkm::fem {
+namespace {
+
+struct Term {
+  std::int64_t dof;
+  double coef;
+};
+
+struct Definition {
+  std::vector<Term> terms;
+  double constant = 0.0;
+  std::string origin;
+};
+
+enum class State : std::uint8_t { Independent, Defined, Resolving, Resolved };
+
+class Builder {
+ public:
+  Builder(const Model& m, const DofMap& d) : model_(m), dofs_(d) {
+    const auto n = static_cast<std::size_t>(d.size());
+    defs_.resize(n);
+    state_.assign(n, State::Independent);
+  }
+
+  std::string dof_label(std::int64_t dof) const {
+    const auto [node, c] = dofs_.node_of(dof);
+    return fmt::format("{} of node {}", dof_name(c), node);
+  }
+
+  void define(std::int64_t slave, Definition def) {
+    auto& st = state_[static_cast<std::size_t>(slave)];
+    if (st != State::Independent) {
+      throw ConstraintError(fmt::format("DOF {} is constrained twice: by {} and by {}",
+                                        dof_label(slave), defs_[static_cast<std::size_t>(slave)].origin,
+                                        def.origin));
+    }
+    st = State::Defined;
+    defs_[static_cast<std::size_t>(slave)] = std::move(def);
+  }
+
+  void supports() {
+    for (const Support& s : model_.supports()) {
+      for (int c = 0; c < 6; ++c) {
+        if ((s.mask >> c) & 1u) {
+          define(dofs_.dof(s.node, c),
+                 {{}, s.values[c], fmt::format("a support on node {}", s.node)});
+        }
+      }
+    }
+  }
+
+  // Slave follows master rigidly: u_s = u_m - skew(r) theta_m, theta_s = theta_m.
+  void rigid(NodeId master, NodeId slave, const std::string& origin) {
+    const Node& m = model_.node(master);
+    const Node& s = model_.node(slave);
+    const Vec3 r = s.position - m.position;
+    if (m.num_dofs == 3 && (r.norm() > 0.0 || s.num_dofs == 6)) {
+      throw ConstraintError(fmt::format(
+          "{}: master node {} has 3 DOFs but the link needs its rotations (arm {} m, slave DOFs {})",
+          origin, master, r.norm(), s.num_dofs));
+    }
+    const Mat3 sk = skew(r);
+    for (int k = 0; k < 3; ++k) {
+      Definition d{{{dofs_.dof(master, k), 1.0}}, 0.0, origin};
+      if (m.num_dofs == 6) {
+        for (int j = 0; j < 3; ++j) {
+          if (sk(k, j) != 0.0) d.terms.push_back({dofs_.dof(master, 3 + j), -sk(k, j)});
+        }
+      }
+      define(dofs_.dof(slave, k), std::move(d));
+    }
+    if (s.num_dofs == 6) {
+      for (int k = 0; k < 3; ++k)
+        define(dofs_.dof(slave, 3 + k), {{{dofs_.dof(master, 3 + k), 1.0}}, 0.0, origin});
+    }
+  }
+
+  // Coupled local components (rows e_k^T of the frame) of a 3-vector block at `base`.
+  void joint_block(NodeId master, NodeId slave, const Mat3& frame, unsigned bits, int base,
+                   const std::string& origin) {
+    std::vector<int> ks;
+    for (int k = 0; k < 3; ++k)
+      if ((bits >> k) & 1u) ks.push_back(k);
+    const int m = static_cast<int>(ks.size());
+    if (m == 0) return;
+    Eigen::MatrixXd e(m, 3);
+    for (int i = 0; i < m; ++i) e.row(i) = frame.col(ks[static_cast<std::size_t>(i)]).transpose();
+    // Choose the m global components of the slave with the best-conditioned block.
+    std::vector<int> best;
+    double best_det = -1.0;
+    for (int mask = 1; mask < 8; ++mask) {
+      if (__builtin_popcount(static_cast<unsigned>(mask)) != m) continue;
+      std::vector<int> sel;
+      for (int j = 0; j < 3; ++j)
+        if ((mask >> j) & 1) sel.push_back(j);
+      Eigen::MatrixXd es(m, m);
+      for (int j = 0; j < m; ++j) es.col(j) = e.col(sel[static_cast<std::size_t>(j)]);
+      const double det = std::abs(es.determinant());
+      if (det > best_det + 1e-12) {
+        best_det = det;
+        best = sel;
+      }
+    }
+    std::vector<int> free;
+    for (int j = 0; j < 3; ++j)
+      if (std::find(best.begin(), best.end(), j) == best.end()) free.push_back(j);
+    Eigen::MatrixXd es(m, m);
+    for (int j = 0; j < m; ++j) es.col(j) = e.col(best[static_cast<std::size_t>(j)]);
+    const Eigen::MatrixXd inv = es.inverse();
+    const Eigen::MatrixXd on_master = inv * e;  // m x 3
+    for (int p = 0; p < m; ++p) {
+      Definition d{{}, 0.0, origin};
+      for (int j = 0; j < 3; ++j) {
+        if (std::abs(on_master(p, j)) > 1e-15) d.terms.push_back({dofs_.dof(master, base + j), on_master(p, j)});
+      }
+      for (int f : free) {
+        Eigen::VectorXd ef = e.col(f);
+        const double c = -(inv.row(p) * ef)(0);
+        if (std::abs(c) > 1e-15) d.terms.push_back({dofs_.dof(slave, base + f), c});
+      }
+      define(dofs_.dof(slave, base + best[static_cast<std::size_t>(p)]), std::move(d));
+    }
+  }
+
+  void couplings() {
+    int index = 0;
+    for (const Coupling& c : model_.couplings()) {
+      if (c.kind == Coupling::Kind::RigidLink) {
+        rigid(c.master, c.slave, fmt::format("rigid link {} ({} -> {})", index, c.master, c.slave));
+      } else {
+        const std::string origin = fmt::format("joint {} ({} -> {})", index, c.master, c.slave);
+        joint_block(c.master, c.slave, c.frame, c.coupled & 7u, 0, origin);
+        joint_block(c.master, c.slave, c.frame, (c.coupled >> 3) & 7u, 3, origin);
+      }
+      ++index;
+    }
+    index = 0;
+    for (const NodeSetCoupling& c : model_.node_set_couplings()) {
+      if (c.kind == NodeSetCoupling::Kind::Rigid) {
+        const std::string origin = fmt::format("rigid coupling {} (reference {})", index, c.reference);
+        for (NodeId n : c.nodes) rigid(c.reference, n, origin);
+      } else {
+        distributing(c, fmt::format("distributing coupling {} (reference {})", index, c.reference));
+      }
+      ++index;
+    }
+  }
+
+  // RBE3-like: u_ref = ubar + theta x (x_ref - xbar), theta = J^-1 sum w_i r_i x u_i.
+  void distributing(const NodeSetCoupling& c, const std::string& origin) {
+    const std::size_t n = c.nodes.size();
+    std::vector<double> w(n, 1.0);
+    if (!c.weights.empty()) w = c.weights;
+    double wsum = 0.0;
+    Vec3 xbar = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      wsum += w[i];
+      xbar += w[i] * model_.node(c.nodes[i]).position;
+    }
+    xbar /= wsum;
+    Mat3 jm = Mat3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 r = model_.node(c.nodes[i]).position - xbar;
+      jm += w[i] * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    }
+    Eigen::FullPivLU<Mat3> lu(jm);
+    if (lu.rank() < 3 || lu.rcond() < 1e-12) {
+      throw ConstraintError(fmt::format("{}: the {} nodes are collinear (rotation undefined)", origin, n));
+    }
+    const Mat3 jinv = lu.inverse();
+    const Mat3 skd = skew(model_.node(c.reference).position - xbar);
+    std::array<Definition, 6> defs;
+    for (auto& d : defs) d.origin = origin;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 r = model_.node(c.nodes[i]).position - xbar;
+      const Mat3 a_theta = jinv * (w[i] * skew(r));
+      const Mat3 a_u = (w[i] / wsum) * Mat3::Identity() - skd * a_theta;
+      for (int k = 0; k < 3; ++k) {
+        for (int j = 0; j < 3; ++j) {
+          const std::int64_t dof = dofs_.dof(c.nodes[i], j);
+          if (a_u(k, j) != 0.0) defs[static_cast<std::size_t>(k)].terms.push_back({dof, a_u(k, j)});
+          if (a_theta(k, j) != 0.0) defs[static_cast<std::size_t>(3 + k)].terms.push_back({dof, a_theta(k, j)});
+        }
+      }
+    }
+    for (int k = 0; k < 6; ++k) define(dofs_.dof(c.reference, k), std::move(defs[static_cast<std::size_t>(k)]));
+  }
+
+  // Substitutes chains: afterwards defs_[i] of every slave refers to independent DOFs only.
+  void resolve(std::int64_t i) {
+    auto& st = state_[static_cast<std::size_t>(i)];
+    if (st == State::Resolved || st == State::Independent) return;
+    if (st == State::Resolving) {
+      throw ConstraintError(fmt::format("constraint cycle through DOF {} ({})", dof_label(i),
+                                        defs_[static_cast<std::size_t>(i)].origin));
+    }
+    st = State::Resolving;
+    Definition& d = defs_[static_cast<std::size_t>(i)];
+    std::vector<Term> out;
+    double constant = d.constant;
+    const std::vector<Term> terms = d.terms;
+    for (const Term& t : terms) {
+      const auto tj = static_cast<std::size_t>(t.dof);
+      if (state_[tj] == State::Independent) {
+        out.push_back(t);
+        continue;
+      }
+      resolve(t.dof);
+      const Definition& sub = defs_[tj];
+      constant += t.coef * sub.constant;
+      for (const Term& s : sub.terms) out.push_back({s.dof, t.coef * s.coef});
+    }
+    std::sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return a.dof < b.dof; });
+    std::vector<Term> merged;
+    for (const Term& t : out) {
+      if (!merged.empty() && merged.back().dof == t.dof) {
+        merged.back().coef += t.coef;
+      } else {
+        merged.push_back(t);
+      }
+    }
+    std::erase_if(merged, [](const Term& t) { return t.coef == 0.0; });
+    d.terms = std::move(merged);
+    d.constant = constant;
+    st = State::Resolved;
+  }
+
+  const Model& model_;
+  const DofMap& dofs_;
+  std::vector<Definition> defs_;
+  std::vector<State> state_;
+};
+
+}  // namespace
+
+ConstraintTransformation::ConstraintTransformation(const Model& model, const DofMap& dofs) {
+  Builder b(model, dofs);
+  b.supports();
+  b.couplings();
+  const std::int64_t n = dofs.size();
+  for (std::int64_t i = 0; i < n; ++i) b.resolve(i);
+
+  std::vector<std::int32_t> reduced_of(static_cast<std::size_t>(n), -1);
+  independent_.assign(static_cast<std::size_t>(n), 0);
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (b.state_[static_cast<std::size_t>(i)] == State::Independent) {
+      reduced_of[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(full_of_reduced_.size());
+      full_of_reduced_.push_back(i);
+      independent_[static_cast<std::size_t>(i)] = 1;
+    }
+  }
+  row_ptr_.assign(static_cast<std::size_t>(n + 1), 0);
+  offset_.assign(static_cast<std::size_t>(n), 0.0);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    if (independent_[si]) {
+      col_.push_back(reduced_of[si]);
+      val_.push_back(1.0);
+    } else {
+      const Definition& d = b.defs_[si];
+      for (const Term& t : d.terms) {
+        col_.push_back(reduced_of[static_cast<std::size_t>(t.dof)]);
+        val_.push_back(t.coef);
+      }
+      offset_[si] = d.constant;
+      if (d.constant != 0.0) has_offset_ = true;
+    }
+    row_ptr_[si + 1] = static_cast<std::int64_t>(col_.size());
+  }
+}
+
+Eigen::MatrixXd ConstraintTransformation::expand(const Eigen::MatrixXd& reduced, bool with_offset) const {
+  const std::int64_t n = num_full();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, reduced.cols());
+  for (std::int64_t i = 0; i < n; ++i) {
+    for (std::int64_t p = row_ptr_[i]; p < row_ptr_[i + 1]; ++p)
+      out.row(i) += val_[static_cast<std::size_t>(p)] * reduced.row(col_[static_cast<std::size_t>(p)]);
+    if (with_offset) out.row(i).array() += offset_[static_cast<std::size_t>(i)];
+  }
+  return out;
+}
+
+Eigen::MatrixXd ConstraintTransformation::restrict(const Eigen::MatrixXd& full) const {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(num_reduced(), full.cols());
+  for (std::int64_t i = 0; i < num_full(); ++i) {
+    for (std::int64_t p = row_ptr_[i]; p < row_ptr_[i + 1]; ++p)
+      out.row(col_[static_cast<std::size_t>(p)]) += val_[static_cast<std::size_t>(p)] * full.row(i);
+  }
+  return out;
+}
+
+}  // namespace pkm::fem

@@ -1,0 +1,93 @@
+#pragma once
+// Iteration over all elements of a Model with their full DOF lists and global stiffness
+// matrices (fixed-size, one instantiation per element family). Internal to the library's
+// assembly and post-processing; usable by callers that need element-level data.
+#include <array>
+#include <cstdint>
+
+#include "fem/beam3d.hpp"
+#include "fem/model.hpp"
+#include "fem/solid_kernel.hpp"
+#include "fem/spring6.hpp"
+
+namespace pkm::fem {
+
+/// Coordinates (3 x N) of a solid element's nodes.
+template <class E>
+SolidCoords<E::num_nodes> solid_coordinates(const Model& m, const SolidElement& e) {
+  SolidCoords<E::num_nodes> x;
+  for (int a = 0; a < E::num_nodes; ++a) x.col(a) = m.nodes()[static_cast<std::size_t>(e.nodes[a])].position;
+  return x;
+}
+
+/// Calls f(dofs, k) for every element: dofs = std::array<int64, n> of full DOFs,
+/// k = n x n fixed-size global stiffness. With kWithMatrix = false, k is not computed and
+/// f receives a null pointer (for sparsity-pattern passes).
+template <bool kWithMatrix, class F>
+void for_each_element(const Model& m, const DofMap& d, F&& f) {
+  for (const BeamElement& b : m.beams()) {
+    std::array<std::int64_t, 12> dofs{};
+    for (int c = 0; c < 6; ++c) {
+      dofs[static_cast<std::size_t>(c)] = d.dof(b.a, c);
+      dofs[static_cast<std::size_t>(6 + c)] = d.dof(b.b, c);
+    }
+    if constexpr (kWithMatrix) {
+      const Mat12 k = beam_global_stiffness(m.node(b.a).position, m.node(b.b).position, b.orientation,
+                                            b.material, b.section, b.theory);
+      f(dofs, &k);
+    } else {
+      f(dofs, static_cast<const Mat12*>(nullptr));
+    }
+  }
+  for (const SpringElement& s : m.springs()) {
+    if (s.b == SpringElement::kGround) {
+      std::array<std::int64_t, 6> dofs{};
+      for (int c = 0; c < 6; ++c) dofs[static_cast<std::size_t>(c)] = d.dof(s.a, c);
+      if constexpr (kWithMatrix) {
+        const Mat6 k = spring_ground_stiffness(s.local_stiffness, s.frame);
+        f(dofs, &k);
+      } else {
+        f(dofs, static_cast<const Mat6*>(nullptr));
+      }
+    } else {
+      std::array<std::int64_t, 12> dofs{};
+      for (int c = 0; c < 6; ++c) {
+        dofs[static_cast<std::size_t>(c)] = d.dof(s.a, c);
+        dofs[static_cast<std::size_t>(6 + c)] = d.dof(s.b, c);
+      }
+      if constexpr (kWithMatrix) {
+        const Mat12 k = spring_pair_stiffness(s.local_stiffness, s.frame);
+        f(dofs, &k);
+      } else {
+        f(dofs, static_cast<const Mat12*>(nullptr));
+      }
+    }
+  }
+  auto solid = [&]<class E>(const SolidElement& e) {
+    constexpr int n = E::num_nodes;
+    std::array<std::int64_t, 3 * n> dofs{};
+    for (int a = 0; a < n; ++a)
+      for (int c = 0; c < 3; ++c) dofs[static_cast<std::size_t>(3 * a + c)] = d.dof(e.nodes[a], c);
+    if constexpr (kWithMatrix) {
+      const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
+      const double nu = mat.poisson_ratio;
+      const double lambda = mat.youngs_modulus_pa * nu / ((1 + nu) * (1 - 2 * nu));
+      const double mu = mat.shear_modulus_pa();
+      SolidMatrix<n> k;
+      solid_stiffness<E>(solid_coordinates<E>(m, e), lambda, mu, k);
+      f(dofs, &k);
+    } else {
+      f(dofs, static_cast<const SolidMatrix<n>*>(nullptr));
+    }
+  };
+  for (const SolidElement& e : m.solids()) {
+    switch (e.type) {
+      case SolidType::Tet4: solid.template operator()<Tet4>(e); break;
+      case SolidType::Tet10: solid.template operator()<Tet10>(e); break;
+      case SolidType::Hex8: solid.template operator()<Hex8>(e); break;
+      case SolidType::Hex20: solid.template operator()<Hex20>(e); break;
+    }
+  }
+}
+
+}  // namespace pkm::fem

@@ -1,0 +1,45 @@
+#include "fem/linear_solver.hpp"
+
+#include <fmt/format.h>
+
+#include "fem/error.hpp"
+
+namespace pkm::fem {
+
+std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options, bool supernodal);
+std::unique_ptr<LinearSolver> make_umfpack_solver(const SolverOptions& options);
+
+const char* backend_name(SolverBackend b) {
+  switch (b) {
+    case SolverBackend::CholmodSupernodal: return "cholmod-supernodal";
+    case SolverBackend::CholmodSimplicial: return "cholmod-simplicial";
+    case SolverBackend::Umfpack: return "umfpack";
+  }
+  return "?";
+}
+
+void validate(const SolverOptions& o) {
+  if (!(o.min_rcond >= 0.0 && o.min_rcond < 1.0)) {
+    throw InputError(fmt::format("SolverOptions: min_rcond must be in [0, 1), got {}", o.min_rcond));
+  }
+  if (o.backend != SolverBackend::CholmodSupernodal && o.backend != SolverBackend::CholmodSimplicial &&
+      o.backend != SolverBackend::Umfpack) {
+    throw InputError("SolverOptions: unknown backend");
+  }
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& o) {
+  validate(o);
+  switch (o.backend) {
+    case SolverBackend::CholmodSupernodal: return make_cholmod_solver(o, true);
+    case SolverBackend::CholmodSimplicial: return make_cholmod_solver(o, false);
+    case SolverBackend::Umfpack: return make_umfpack_solver(o);
+  }
+  return nullptr;
+}
+
+Eigen::MatrixXd symmetric_multiply(const SparseMatrix& upper, const Eigen::MatrixXd& x) {
+  return upper.selfadjointView<Eigen::Upper>() * x;
+}
+
+}  // namespace pkm::fem

@@ -1,0 +1,61 @@
+#pragma once
+// Sparse symmetric linear solvers behind one small interface.
+//
+// Back-ends: CHOLMOD supernodal Cholesky (default; BLAS-3 on supernodes, OpenBLAS),
+// CHOLMOD simplicial Cholesky (LL^T, for small systems and as a cross-check), UMFPACK LU
+// (for symmetric matrices that are not positive definite). One factorize(), then any
+// number of solve() calls with many right-hand sides.
+// Failures become SolverError: not positive definite (with the failing column of the
+// input matrix from CHOLMOD's L->minor mapped through the fill-reducing permutation),
+// singular or ill-conditioned (reciprocal condition estimate below min_rcond, naming the
+// column with the smallest pivot), out of memory.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "fem/assembly.hpp"
+
+namespace pkm::fem {
+
+enum class SolverBackend : std::uint8_t { CholmodSupernodal, CholmodSimplicial, Umfpack };
+const char* backend_name(SolverBackend backend);
+
+struct SolverOptions {
+  SolverBackend backend = SolverBackend::CholmodSupernodal;
+  /// Factorizations with a reciprocal condition estimate below this are rejected as
+  /// singular. CHOLMOD's estimate is (min diag L / max diag L)^2, UMFPACK's min|U_ii|/max|U_ii|.
+  double min_rcond = 1e-14;
+};
+/// Throws InputError unless 0 <= min_rcond < 1.
+void validate(const SolverOptions& options);
+
+struct SolverStats {
+  std::int64_t n = 0;
+  std::int64_t matrix_nonzeros = 0;   ///< stored (upper triangle for Cholesky input)
+  double factor_nonzeros = 0.0;       ///< nnz(L) (Cholesky) or nnz(L)+nnz(U) (LU)
+  double factor_flops = 0.0;          ///< floating-point operations of the numeric factorization
+  double analyze_seconds = 0.0;       ///< ordering + symbolic
+  double factor_seconds = 0.0;        ///< numeric factorization
+  double rcond = 0.0;
+  double peak_memory_bytes = 0.0;     ///< back-end's own peak allocation
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  /// Factorizes the symmetric matrix given by its upper triangle. A second call with the
+  /// same pattern reuses the ordering and symbolic analysis.
+  virtual void factorize(const SparseMatrix& upper) = 0;
+  /// Solves A X = B for all columns of B (non-const: the back-end's workspace is used).
+  virtual Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) = 0;
+  [[nodiscard]] virtual const SolverStats& stats() const = 0;
+};
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);
+
+/// y = A x for A given by its upper triangle.
+Eigen::MatrixXd symmetric_multiply(const SparseMatrix& upper, const Eigen::MatrixXd& x);
+
+}  // namespace pkm::fem

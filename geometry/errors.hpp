@@ -1,0 +1,26 @@
+#pragma once
+// Typed errors of the geometry library: bad input (an unreachable pose, a violated limit,
+// inconsistent parameters). Messages say what, where (limb, joint) and the values involved.
+#include <stdexcept>
+#include <string>
+
+namespace pkm::geometry {
+
+/// A pose the mechanism cannot take: no real inverse-kinematics solution, or a limit of
+/// Eqs. 12-14 violated. `limb` is 1-based (0 when no single limb is concerned).
+class PoseError : public std::runtime_error {
+ public:
+  PoseError(const std::string& message, int limb) : std::runtime_error(message), limb_(limb) {}
+  [[nodiscard]] int limb() const noexcept { return limb_; }
+
+ private:
+  int limb_;
+};
+
+/// Mechanism parameters that cannot describe a mechanism (negative lengths, empty ranges).
+class ParameterError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+}  // namespace pkm::geometry

@@ -1,0 +1,1 @@
+# pkm::mesh — see DESIGN notes in docs/architecture.md

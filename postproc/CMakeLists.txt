@@ -1,0 +1,10 @@
+# pkm::postproc — reports (text, JSON) and VTK output. VTK lives here only.
+pkm_add_library(postproc SOURCES
+  atomic_file.cpp
+  pose_report.cpp
+  workspace_output.cpp
+  point_cloud_vtk.cpp)
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(pkm_postproc
+  PUBLIC pkm::geometry nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

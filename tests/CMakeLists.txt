@@ -1,0 +1,24 @@
+# GoogleTest suites, mirroring the source folders. Labels: "fast" tests run in the
+# ASan+UBSan CI build too; "slow" ones (large meshes, external codes) only in Release.
+include(GoogleTest)
+
+# pkm_add_test(NAME name SOURCES ... LIBS ... [LABELS fast|slow])
+function(pkm_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main
+                        pkm::compile_options)
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    PKM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PKM_PAPER_DIR="${PROJECT_SOURCE_DIR}/../shared/paper")
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS fast)
+  endif()
+  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(dir geometry analytic fem mesh cases postproc apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
