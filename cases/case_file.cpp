@@ -198,7 +198,7 @@ CaseFile load_case(const std::string& path, const std::vector<std::string>& over
 geometry::PoseCoordinates resolve_pose(const CaseFile& c) {
   const auto home = geometry::home_pose(c.mechanism, c.pose.configuration);
   if (c.pose.kind == PoseSpec::Kind::strokes) {
-    return geometry::forward_kinematics(c.mechanism, c.pose.configuration, c.pose.strokes_m, home).state.coordinates;
+    return geometry::forward_kinematics_from_home(c.mechanism, c.pose.configuration, c.pose.strokes_m).state.coordinates;
   }
   geometry::PoseCoordinates q = home;
   for (std::size_t i = 0; i < 3; ++i) {
