@@ -1,1 +1,19 @@
-# pkm::fem — see DESIGN notes in docs/architecture.md
+# pkm::fem: a small, generic linear-static FE library (no mechanism, Gmsh or VTK here).
+# SuiteSparse is linked PRIVATE: it lives only behind linear_solver.hpp.
+pkm_add_library(fem SOURCES
+  material.cpp
+  section.cpp
+  beam3d.cpp
+  spring6.cpp
+  solid_shapes.cpp
+  model.cpp
+  constraints.cpp
+  assembly.cpp
+  linear_solver.cpp
+  cholmod_solver.cpp
+  umfpack_solver.cpp
+  static_analysis.cpp
+  element_results.cpp)
+target_link_libraries(pkm_fem
+  PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS)

@@ -52,7 +52,7 @@ class CholmodSolver final : public LinearSolver {
       const auto k = static_cast<std::int64_t>(factor_->minor);
       const auto* perm = static_cast<const int*>(factor_->Perm);
       const std::int64_t col = (perm != nullptr && k < a.rows()) ? perm[k] : k;
-      throw SolverError(fmt::format("{}: matrix is not positive definite (pivot {} of {}, input column {})",
+      throw SolverError(fmt::format("{}: matrix is not positive definite, i.e. singular or indefinite (pivot {} of {}, input column {})",
                                     backend_name(backend()), k, a.rows(), col),
                         col);
     }

@@ -102,7 +102,7 @@ std::int32_t Model::add_solid_material(const IsotropicMaterial& m) {
 }
 
 std::int32_t Model::add_solid(SolidType type, std::int32_t material, std::span<const NodeId> ns) {
-  const int n = num_nodes(type);
+  const int n = pkm::fem::num_nodes(type);
   if (static_cast<int>(ns.size()) != n) {
     throw InputError(fmt::format("add_solid: {} needs {} nodes, got {}", solid_type_name(type), n,
                                  ns.size()));

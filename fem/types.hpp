@@ -1,6 +1,7 @@
 #pragma once
 // Fixed-size Eigen aliases used across the fem library.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 
 namespace pkm::fem {
