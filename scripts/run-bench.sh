@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The benchmarks that the issues' performance figures come from (Release build).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+for b in build/bench/*/*_bench; do
+  echo "== $b"
+  "$b"
+done

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The tests, on a fresh Debian 12 machine as root: install, build with warnings as errors,
+# run every test (ctest); then build again with AddressSanitizer + UndefinedBehaviorSanitizer
+# and run the fast tests there. .ci/run calls exactly this script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc)
+
+echo "== Release build, warnings as errors"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPKM_WERROR=ON
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== ASan + UBSan build, fast tests"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPKM_SANITIZE=ON -DPKM_WERROR=ON \
+      -DPKM_BUILD_BENCH=OFF
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan -L fast --output-on-failure -j"$jobs"
