@@ -10,5 +10,7 @@ pkm_add_library(analytic SOURCES
   stiffness_model.cpp
   indices.cpp
   printed_matrix.cpp
-  fit.cpp)
+  fit.cpp
+  sign_slip.cpp
+  subworkspace.cpp)
 target_link_libraries(pkm_analytic PUBLIC pkm::geometry Eigen3::Eigen PRIVATE fmt::fmt)

@@ -15,10 +15,11 @@ class OptionsError : public std::invalid_argument {
 
 /// A stiffness that cannot be formed or used: a non-positive series compliance, a
 /// singular matrix where an inverse is needed, an actuator row with k.s1 = 0.
-/// `limb` is 1-based (0 when no single limb is concerned).
-class StiffnessError : public std::runtime_error {
+/// `limb` is 1-based (0 when no single limb is concerned). Bad input (a pose or parameters
+/// that cannot be evaluated), hence derived from std::invalid_argument: the CLI exits 1.
+class StiffnessError : public std::invalid_argument {
  public:
-  StiffnessError(const std::string& message, int limb) : std::runtime_error(message), limb_(limb) {}
+  StiffnessError(const std::string& message, int limb) : std::invalid_argument(message), limb_(limb) {}
   [[nodiscard]] int limb() const noexcept { return limb_; }
 
  private:

@@ -22,5 +22,6 @@ void add_case_options(CLI::App& sub, CaseOptions& o);
 
 void register_pose_command(CLI::App& app);
 void register_workspace_command(CLI::App& app);
+void register_analytic_command(CLI::App& app);
 
 }  // namespace pkm::apps

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   pkm::apps::register_pose_command(app);
   pkm::apps::register_workspace_command(app);
+  pkm::apps::register_analytic_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,8 @@
 # pkm::cases — case files (TOML, only here), their validation, and later the batch runner.
 pkm_add_library(cases SOURCES
   table_reader.cpp
-  case_file.cpp)
+  case_file.cpp
+  physical_section.cpp
+  printed_values.cpp)
 target_link_libraries(pkm_cases PUBLIC pkm::geometry PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(pkm_cases PUBLIC pkm::analytic)

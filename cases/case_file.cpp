@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cases/case_error.hpp"
+#include "cases/physical_section.hpp"
 #include "cases/table_reader.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/forward_kinematics.hpp"
@@ -183,6 +184,8 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (!pose) throw CaseError(fmt::format("{}: missing required table [pose]", origin));
   c.pose = parse_pose(*pose);
   if (auto ws = r.table("workspace")) c.workspace = parse_workspace(*ws, c.pose.configuration);
+  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph);
+  if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   r.finish();
   return c;
 }

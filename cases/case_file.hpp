@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "analytic/model_options.hpp"
+#include "analytic/physical_parameters.hpp"
 #include "geometry/leg_parameters.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/workspace.hpp"
@@ -36,6 +38,8 @@ struct CaseFile {
   geometry::LegParameters mechanism;
   PoseSpec pose;
   WorkspaceSpec workspace;
+  analytic::PhysicalParameters physical;  ///< [physical] (Table 2); Table 2 when absent
+  analytic::ModelOptions analytic;        ///< [analytic]; analytic::default_options() when absent
 };
 
 /// Parses and validates a case file, after applying `overrides` ("section.key=value", the

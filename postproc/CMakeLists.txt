@@ -3,8 +3,10 @@ pkm_add_library(postproc SOURCES
   atomic_file.cpp
   pose_report.cpp
   workspace_output.cpp
-  point_cloud_vtk.cpp)
+  point_cloud_vtk.cpp
+  stiffness_report.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
   PUBLIC pkm::geometry nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_link_libraries(pkm_postproc PUBLIC pkm::analytic)

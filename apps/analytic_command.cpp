@@ -1,0 +1,222 @@
+// `pkmfem analytic CASE`: the analytic stiffness at the case's pose; `analytic fit` and
+// `analytic sweep` (docs/analytic.md).
+#include <cstdlib>
+#include <fmt/core.h>
+#include <iostream>
+#include <sstream>
+
+#include "analytic/errors.hpp"
+#include "analytic/fit.hpp"
+#include "analytic/indices.hpp"
+#include "analytic/sign_slip.hpp"
+#include "analytic/stiffness_model.hpp"
+#include "analytic/subworkspace.hpp"
+#include "apps/command_line.hpp"
+#include "cases/case_error.hpp"
+#include "cases/case_file.hpp"
+#include "cases/printed_values.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "postproc/stiffness_report.hpp"
+
+namespace pkm::apps {
+
+namespace {
+
+struct AnalyticOptions {
+  CaseOptions cases;
+  std::string model;  // empty: the case's [analytic] model
+};
+
+struct FitCliOptions {
+  CaseOptions cases;
+  std::string model;
+  std::string target = "K10";
+  std::string printed;
+  std::string vary = "pose";
+  std::vector<std::string> exclude;
+  bool sign_slip = false;
+};
+
+struct SweepCliOptions {
+  CaseOptions cases;
+  std::string model;
+  std::string out;
+  std::string grid = "37x73";
+};
+
+// Options of the case with --model applied, validated.
+analytic::ModelOptions model_options(const cases::CaseFile& c, const std::string& model) {
+  analytic::ModelOptions o = c.analytic;
+  if (!model.empty()) o.model = analytic::parse_model_kind(model);
+  analytic::validate(o);
+  return o;
+}
+
+// "16" -> entries (1, 6) and (6, 1), 1-based.
+void exclude_entry(std::array<bool, 36>& mask, const std::string& text) {
+  if (text.size() != 2 || text[0] < '1' || text[0] > '6' || text[1] < '1' || text[1] > '6') {
+    throw analytic::OptionsError(fmt::format("--exclude \"{}\": expected two digits 1-6, e.g. 16 for K16 and K61", text));
+  }
+  const int i = text[0] - '1', j = text[1] - '1';
+  mask[static_cast<std::size_t>(i + 6 * j)] = true;
+  mask[static_cast<std::size_t>(j + 6 * i)] = true;
+}
+
+std::string default_printed_path() {
+  if (const char* env = std::getenv("PKM_PAPER_DIR")) return std::string(env) + "/printed-values.toml";
+  return "../shared/paper/printed-values.toml";
+}
+
+}  // namespace
+
+void register_analytic_command(CLI::App& app) {
+  auto opts = std::make_shared<AnalyticOptions>();
+  auto* sub = app.add_subcommand("analytic", "the analytic (virtual-work) stiffness at the case's pose; subcommands fit, sweep");
+  sub->add_option("case", opts->cases.case_path, "case file (TOML)")->check(CLI::ExistingFile);
+  sub->add_option("--set", opts->cases.overrides, "override a key of the case file, TOML syntax, repeatable")->take_all();
+  sub->add_flag("--json", opts->cases.json, "print a machine-readable JSON result on stdout");
+  sub->add_option("--model", opts->model, "paper | consistent (default: the case's [analytic] model)")
+      ->check(CLI::IsMember({"paper", "consistent"}));
+  sub->require_subcommand(0, 1);
+
+  auto fopts = std::make_shared<FitCliOptions>();
+  auto* fit = sub->add_subcommand("fit", "the pose (or zero-stroke offset D0) that best reproduces a printed stiffness");
+  add_case_options(*fit, fopts->cases);
+  fit->add_option("--model", fopts->model, "paper | consistent")->check(CLI::IsMember({"paper", "consistent"}));
+  fit->add_option("--target", fopts->target, "table of the printed-values file: K10 or K30 (default K10)");
+  fit->add_option("--printed", fopts->printed,
+                  "printed-values TOML (default $PKM_PAPER_DIR/printed-values.toml or ../shared/paper/printed-values.toml)");
+  fit->add_option("--vary", fopts->vary, "pose | height | d0 (default pose)")->check(CLI::IsMember({"pose", "height", "d0"}));
+  fit->add_option("--exclude", fopts->exclude, "leave entry ij (and ji) out of the cost, e.g. --exclude 16 34")->take_all();
+  fit->add_flag("--sign-slip-test", fopts->sign_slip,
+                "also compare the printed matrix with K of the fitted pose with limbs 1, 2 mirrored across y = 0 "
+                "(the K30 sign-slip hypothesis; not a rigid platform)");
+
+  auto sopts = std::make_shared<SweepCliOptions>();
+  auto* sweep = sub->add_subcommand("sweep", "the sub-workspace of Eq. 44 (I) or 45 (III): diagonal stiffnesses as CSV, "
+                                             "and the claims of Section 4.2 for both models");
+  add_case_options(*sweep, sopts->cases);
+  sweep->add_option("--model", sopts->model, "model written to the CSV: paper | consistent")
+      ->check(CLI::IsMember({"paper", "consistent"}));
+  sweep->add_option("--out", sopts->out, "CSV file to write (atomically)")->required();
+  sweep->add_option("--grid", sopts->grid, "N1xN2 grid of (alpha, beta) or (alpha', gamma) (default 37x73)");
+
+  fit->callback([fopts]() {
+    const auto c = cases::load_case(fopts->cases.case_path, fopts->cases.overrides);
+    const auto options = model_options(c, fopts->model);
+    const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
+    const auto target = cases::read_printed_matrix(fopts->printed.empty() ? default_printed_path() : fopts->printed,
+                                                   fopts->target);
+    analytic::FitOptions fo;
+    fo.variables = analytic::parse_fit_variables(fopts->vary);
+    for (const auto& e : fopts->exclude) exclude_entry(fo.excluded, e);
+    const auto stated_pose = cases::resolve_pose(c);
+    const auto stated_state = geometry::inverse_kinematics(c.mechanism, stated_pose);
+    const auto stated = analytic::compare_with_printed(analytic::stiffness_matrix(constants, stated_state), target);
+    const auto f = analytic::fit_to_printed(c.mechanism, constants, target, stated_pose, fo);
+    std::optional<analytic::PrintedComparison> slip;
+    if (fopts->sign_slip) {
+      const auto st = geometry::inverse_kinematics(f.mechanism, f.pose);
+      slip = analytic::compare_with_printed(analytic::stiffness_matrix(constants, analytic::mirror_prrs_limbs_across_xz(st)),
+                                            target);
+    }
+    if (fopts->cases.json) {
+      auto j = json_envelope("analytic fit", fopts->cases);
+      j["result"] = postproc::fit_json(f, target, stated, stated_pose);
+      j["result"]["model_options"] = analytic::to_string(options.model);
+      if (slip) {
+        j["result"]["sign_slip_test"] = {{"entries_within", slip->entries_within},
+                                         {"max_abs_normalised", slip->max_abs_normalised},
+                                         {"normalised_residual", postproc::matrix_json(slip->normalised)}};
+      }
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << fmt::format("case {} ({}), model {}, varying {}\n", c.name, c.path, analytic::to_string(options.model),
+                               fopts->vary)
+                << postproc::fit_text(f, target, stated, stated_pose);
+      if (slip) {
+        std::cout << fmt::format("sign-slip test (limbs 1, 2 mirrored across y = 0 at the fitted pose): {} of 36 within "
+                                 "(max {:.3f})\n",
+                                 slip->entries_within, slip->max_abs_normalised);
+        for (int i = 0; i < 6; ++i) {
+          for (int jj = 0; jj < 6; ++jj) std::cout << fmt::format("{:>9.2f}", slip->normalised(i, jj));
+          std::cout << '\n';
+        }
+      }
+    }
+  });
+
+  sweep->callback([sopts]() {
+    const auto c = cases::load_case(sopts->cases.case_path, sopts->cases.overrides);
+    const auto options = model_options(c, sopts->model);
+    analytic::SubworkspaceGrid grid;
+    char x = 0;
+    std::istringstream gs(sopts->grid);
+    if (!(gs >> grid.n1 >> x >> grid.n2) || x != 'x' || !gs.eof()) {
+      throw analytic::OptionsError(fmt::format("--grid \"{}\": expected N1xN2, e.g. 37x73", sopts->grid));
+    }
+    const auto conf = c.pose.configuration;
+    nlohmann::json claims = nlohmann::json::object();
+    std::string text;
+    std::size_t feasible = 0, total = 0;
+    for (auto kind : {analytic::ModelKind::paper, analytic::ModelKind::consistent}) {
+      analytic::ModelOptions o = options;
+      if (kind != options.model) {  // the other model, in the same output convention
+        o = analytic::default_options(kind);
+        o.reference_point = options.reference_point;
+        o.homogenisation = options.homogenisation;
+        o.characteristic_length_m = options.characteristic_length_m;
+        o.section = options.section;
+        o.units = options.units;
+      }
+      const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
+      const auto points = analytic::sweep_subworkspace(c.mechanism, constants, conf, grid);
+      if (kind == options.model) {
+        postproc::write_sweep_csv(sopts->out, conf, o, points);
+        total = points.size();
+        for (const auto& p : points) feasible += p.feasible ? 1 : 0;
+      }
+      const auto checks = analytic::check_section42_claims(conf, points, grid);
+      claims[analytic::to_string(kind)] = postproc::claims_json(checks);
+      text += fmt::format("claims of Section 4.2, model {}:\n", analytic::to_string(kind)) + postproc::claims_text(checks);
+    }
+    if (sopts->cases.json) {
+      auto j = json_envelope("analytic sweep", sopts->cases);
+      j["result"] = {{"csv", sopts->out}, {"grid", {grid.n1, grid.n2}}, {"feasible", feasible}, {"points", total},
+                     {"claims", claims}};
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << fmt::format("case {}: configuration {} sub-workspace, {}x{} grid, {} of {} poses feasible; "
+                               "model {} written to {}\n",
+                               c.name, geometry::to_string(conf), grid.n1, grid.n2, feasible, total,
+                               analytic::to_string(options.model), sopts->out)
+                << text;
+    }
+  });
+
+  sub->callback([opts, sub]() {
+    if (!sub->get_subcommands().empty()) return;
+    if (opts->cases.case_path.empty()) throw CLI::RequiredError("analytic: the case file");
+    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
+    const auto options = model_options(c, opts->model);
+    const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
+    const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+    const auto r = analytic::evaluate_stiffness(constants, state);
+    const auto ix = analytic::stiffness_indices(r.stiffness.k);
+    if (opts->cases.json) {
+      auto j = json_envelope("analytic", opts->cases);
+      j["result"] = postproc::stiffness_json(r, ix, options);
+      j["result"]["pose_q"] = state.coordinates.q;
+      j["result"]["coordinate_names"] = geometry::coordinate_names(state.coordinates.configuration);
+      std::cout << j.dump(2) << '\n';
+    } else {
+      const auto names = geometry::coordinate_names(state.coordinates.configuration);
+      std::cout << fmt::format("case {} ({}), configuration {}, pose {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", c.name, c.path,
+                               geometry::to_string(state.coordinates.configuration), names[0], state.coordinates.q[0],
+                               names[1], state.coordinates.q[1], names[2], state.coordinates.q[2])
+                << postproc::stiffness_text(r, ix, options);
+    }
+  });
+}
+
+}  // namespace pkm::apps
