@@ -1,0 +1,78 @@
+#pragma once
+// The FE model of the whole leg at a pose, links as 3D beams meshed by Gmsh.
+//
+// Per limb i (all in frame O, from the geometry's joint frames):
+//   ground node G_i at B_i, fixed;
+//   slider node P_i at B_i: a prismatic joint to G_i along the actuator axis s1_i (all
+//     rotations and the two transverse translations coupled) and an axial spring to ground
+//     of the drive stiffness k_d = 1/C_i (Eqs. 38-39: C_i = mu_c ds p / (2 Ksm));
+//   R joint at B_i between P_i and the link's first node: three translations and the two
+//     rotations normal to s2_i coupled, rotation about s2_i free;
+//   link B_i -> S_i: Gmsh line elements (transfinite, `elements_per_link`), each a
+//     two-node beam (Euler-Bernoulli or Timoshenko) with the 10/7 mm tube section;
+//   S joint at S_i between the link's last node and the platform node: three
+//     translations coupled, rotations free;
+//   joint compliance: the coupling along the link direction k_i is replaced by a spring
+//     (Ksp at S, Krp at R); option all_coupled replaces every coupled translation by a
+//     spring of that stiffness (rotational couplings stay rigid: the paper gives no
+//     rotational joint stiffness).
+// Platform and end link rigid (the paper's assumptions 3 and 5): the three platform S
+// nodes are rigid links of the reference node, which sits at `reference_point_m`.
+// Physical groups name every part: limb<i>_link (curves), limb<i>_r_joint,
+// limb<i>_s_joint (points), platform (points S1..S3 and the reference point).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "fem/model.hpp"
+#include "geometry/pose.hpp"
+
+namespace pkm::mesh {
+
+/// Material and stiffness data of the leg FE models, SI units.
+struct LegFeProperties {
+  double youngs_modulus_pa = 2.03e11;
+  double poisson_ratio = 0.3;            ///< not in the paper; steel
+  double tube_outer_diameter_m = 0.010;  ///< Table 2's A and Iz are this 10/7 mm tube
+  double tube_inner_diameter_m = 0.007;
+  double s_joint_stiffness_n_per_m = 2.5e8;  ///< Ksp
+  double r_joint_stiffness_n_per_m = 0.8e8;  ///< Krp
+  double drive_stiffness_n_per_m = 1.16e11;  ///< along the actuator axis, 1/C_i
+};
+void validate(const LegFeProperties& p);
+
+enum class JointSpringDirections { along_link, all_coupled };
+[[nodiscard]] const char* to_string(JointSpringDirections d) noexcept;
+
+struct LegBeamOptions {
+  fem::BeamTheory theory = fem::BeamTheory::EulerBernoulli;
+  int elements_per_link = 8;
+  JointSpringDirections joint_springs = JointSpringDirections::along_link;
+  fem::Vec3 reference_point_m = fem::Vec3::Zero();  ///< where the wrench is applied (frame O)
+};
+/// Throws fem::InputError naming the option unless elements_per_link is in [1, 10000].
+void validate(const LegBeamOptions& o);
+
+/// What each element of the model is, for post-processing.
+struct LegFeModel {
+  fem::Model model;
+  fem::NodeId reference_node = -1;
+  std::vector<std::string> part_names;   ///< part id -> name (the Gmsh physical group names)
+  std::vector<int> beam_part;            ///< part id of each beam element
+  std::vector<int> spring_part;          ///< part id of each spring element
+  struct Limb {
+    fem::NodeId ground, slider, link_first, link_last, platform;
+    std::vector<fem::NodeId> link_nodes;  ///< B_i to S_i, in order
+  };
+  std::array<Limb, 3> limbs{};
+  /// Rigid-body segments to draw (reference node to each platform S node), with their part.
+  std::vector<std::array<fem::NodeId, 2>> rigid_segments;
+  int rigid_part = -1;
+};
+
+/// Builds the beam model of the leg at `state`. Opens its own Gmsh session (none may be
+/// active). Throws mesh::GmshError or fem::InputError naming the part and the values.
+[[nodiscard]] LegFeModel build_leg_beam_model(const geometry::LegState& state, const LegFeProperties& properties,
+                                              const LegBeamOptions& options);
+
+}  // namespace pkm::mesh

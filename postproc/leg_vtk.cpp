@@ -1,0 +1,166 @@
+// VTK lives in postproc/ only.
+#include "postproc/leg_vtk.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <stdexcept>
+
+#include "fem/element_results.hpp"
+#include "postproc/atomic_file.hpp"
+
+namespace pkm::postproc {
+
+namespace {
+
+vtkNew<vtkDoubleArray> scalar_array(const std::string& name, vtkIdType n) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name.c_str());
+  a->SetNumberOfTuples(n);
+  a->Fill(0.0);
+  return a;
+}
+
+void write_grid(const std::string& path, vtkUnstructuredGrid* grid) {
+  const std::filesystem::path target(path);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  const std::string tmp = temporary_path_for(path);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp);
+  commit_temporary(tmp, path);
+}
+
+}  // namespace
+
+void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
+                   const fem::StaticSolution& solution, const std::vector<std::string>& case_names,
+                   const std::string& convention) {
+  const fem::Model& m = leg.model;
+  if (static_cast<Eigen::Index>(case_names.size()) != solution.displacements.cols()) {
+    throw std::invalid_argument(fmt::format("write_leg_vtu: {} case names for {} load cases", case_names.size(),
+                                            solution.displacements.cols()));
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(m.num_nodes()));
+  for (std::size_t n = 0; n < m.num_nodes(); ++n) {
+    const auto& p = m.nodes()[n].position;
+    points->SetPoint(static_cast<vtkIdType>(n), p.x(), p.y(), p.z());
+  }
+  grid->SetPoints(points);
+
+  vtkNew<vtkIntArray> part, kind;
+  part->SetName("part_id");
+  kind->SetName("element_kind");
+  for (std::size_t b = 0; b < m.beams().size(); ++b) {
+    const vtkIdType ids[2] = {m.beams()[b].a, m.beams()[b].b};
+    grid->InsertNextCell(VTK_LINE, 2, ids);
+    part->InsertNextValue(leg.beam_part[b]);
+    kind->InsertNextValue(0);
+  }
+  for (std::size_t s = 0; s < m.springs().size(); ++s) {
+    const auto& sp = m.springs()[s];
+    if (sp.b == fem::SpringElement::kGround) {
+      const vtkIdType id = sp.a;
+      grid->InsertNextCell(VTK_VERTEX, 1, &id);
+    } else {
+      const vtkIdType ids[2] = {sp.a, sp.b};
+      grid->InsertNextCell(VTK_LINE, 2, ids);
+    }
+    part->InsertNextValue(leg.spring_part[s]);
+    kind->InsertNextValue(1);
+  }
+  for (const auto& seg : leg.rigid_segments) {
+    const vtkIdType ids[2] = {seg[0], seg[1]};
+    grid->InsertNextCell(VTK_LINE, 2, ids);
+    part->InsertNextValue(leg.rigid_part);
+    kind->InsertNextValue(2);
+  }
+  grid->GetCellData()->AddArray(part);
+  grid->GetCellData()->AddArray(kind);
+
+  const vtkIdType num_cells = grid->GetNumberOfCells();
+  const auto num_beams = static_cast<vtkIdType>(m.beams().size());
+  for (Eigen::Index c = 0; c < solution.displacements.cols(); ++c) {
+    const std::string& name = case_names[static_cast<std::size_t>(c)];
+    const Eigen::VectorXd u = solution.displacements.col(c);
+    vtkNew<vtkDoubleArray> disp, rot;
+    disp->SetName(("displacement_m_" + name).c_str());
+    rot->SetName(("rotation_rad_" + name).c_str());
+    disp->SetNumberOfComponents(3);
+    rot->SetNumberOfComponents(3);
+    disp->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
+    rot->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
+    for (std::size_t n = 0; n < m.num_nodes(); ++n) {
+      const fem::Vec6 un = analysis.displacement(solution, static_cast<fem::NodeId>(n), c);
+      disp->SetTuple3(static_cast<vtkIdType>(n), un[0], un[1], un[2]);
+      rot->SetTuple3(static_cast<vtkIdType>(n), un[3], un[4], un[5]);
+    }
+    grid->GetPointData()->AddArray(disp);
+    grid->GetPointData()->AddArray(rot);
+
+    auto axial = scalar_array("axial_force_N_" + name, num_cells);
+    auto shear = scalar_array("shear_force_N_" + name, num_cells);
+    auto torsion = scalar_array("torsion_N_m_" + name, num_cells);
+    auto bending = scalar_array("bending_moment_N_m_" + name, num_cells);
+    auto spring = scalar_array("spring_force_N_" + name, num_cells);
+    for (vtkIdType b = 0; b < num_beams; ++b) {
+      const auto f = fem::beam_end_forces(m, analysis.dofs(), static_cast<std::int32_t>(b), u);
+      // Forces the nodes exert on the element: node b's axial force is the tension.
+      axial->SetValue(b, f[6]);
+      shear->SetValue(b, std::max(std::hypot(f[1], f[2]), std::hypot(f[7], f[8])));
+      torsion->SetValue(b, f[9]);
+      bending->SetValue(b, std::max(std::hypot(f[4], f[5]), std::hypot(f[10], f[11])));
+    }
+    for (std::size_t s = 0; s < m.springs().size(); ++s) {
+      const fem::Vec6 f = fem::spring_force(m, analysis.dofs(), static_cast<std::int32_t>(s), u);
+      spring->SetValue(num_beams + static_cast<vtkIdType>(s), f.head<3>().norm());
+    }
+    for (auto* a : {axial.Get(), shear.Get(), torsion.Get(), bending.Get(), spring.Get()}) {
+      grid->GetCellData()->AddArray(a);
+    }
+  }
+
+  vtkNew<vtkStringArray> parts, cases, conv;
+  parts->SetName("part_names");
+  for (const auto& p : leg.part_names) parts->InsertNextValue(p);
+  cases->SetName("load_case_names");
+  for (const auto& c : case_names) cases->InsertNextValue(c);
+  conv->SetName("convention");
+  conv->InsertNextValue(convention);
+  grid->GetFieldData()->AddArray(parts);
+  grid->GetFieldData()->AddArray(cases);
+  grid->GetFieldData()->AddArray(conv);
+  write_grid(path, grid);
+}
+
+void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+    for (const auto& e : entries) {
+      fmt::print(out, "    <DataSet timestep=\"{:.17g}\" part=\"0\" name=\"{}\" file=\"{}\"/>\n", e.timestep, e.name,
+                 e.file);
+    }
+    out << "  </Collection>\n</VTKFile>\n";
+  });
+}
+
+}  // namespace pkm::postproc

@@ -1,0 +1,60 @@
+#pragma once
+// Entry-by-entry comparison of two 6x6 stiffnesses expressed in the same convention (same
+// reference point, frame, homogenisation): an FE condensation and an analytic model.
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+namespace pkm::postproc {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+struct ComparisonOptions {
+  /// An entry agrees when |fe - analytic| <= relative_tolerance * |analytic|.
+  double relative_tolerance = 1e-6;
+  /// Entries with |analytic| and |fe| below significance * max|analytic| are "near zero":
+  /// they agree when |fe - analytic| <= relative_tolerance * max|analytic|.
+  double significance = 1e-6;
+};
+/// Throws std::invalid_argument naming the option unless both lie in (0, 1).
+void validate(const ComparisonOptions& o);
+
+struct EntryComparison {
+  double fe = 0.0, analytic = 0.0;
+  double absolute_difference = 0.0;  ///< fe - analytic
+  double relative_difference = 0.0;  ///< (fe - analytic)/|analytic|, 0 for near-zero entries
+  bool near_zero = false;
+  bool agrees = false;
+};
+
+/// Eigen-decomposition side by side. Eigenvalues ascending; FE eigenvector j is paired with
+/// the analytic one it is most parallel to; alignment = |v_fe . v_analytic| (1 = same direction).
+struct EigenComparison {
+  Vector6d fe_values, analytic_values;
+  Matrix6d fe_vectors, analytic_vectors;  ///< columns, unit
+  std::array<int, 6> paired{};            ///< analytic index paired with FE index j
+  Vector6d alignment;
+};
+
+struct StiffnessComparison {
+  ComparisonOptions options;
+  Matrix6d fe, analytic;
+  std::array<std::array<EntryComparison, 6>, 6> entries{};
+  int significant_entries = 0;
+  int disagreeing_entries = 0;
+  double max_relative_difference = 0.0;  ///< over significant entries
+  EigenComparison eigen;
+  double fe_symmetry_error = 0.0;        ///< ||K - K^T||_F / ||K||_F
+  double fe_min_eigenvalue = 0.0;        ///< positive-definite iff > 0
+  [[nodiscard]] bool all_agree() const noexcept { return disagreeing_entries == 0; }
+};
+
+/// Compares `fe` with `analytic` (both symmetric 6x6 in one convention).
+[[nodiscard]] StiffnessComparison compare_stiffness(const Matrix6d& fe, const Matrix6d& analytic,
+                                                    const ComparisonOptions& options = {});
+
+/// Axis names of the 6 entries, in order (x, y, z, u, v, w).
+inline constexpr std::array<const char*, 6> kAxisNames{"x", "y", "z", "u", "v", "w"};
+
+}  // namespace pkm::postproc
