@@ -1,0 +1,60 @@
+// The change of reference point (adjoint map) against a direct evaluation of the model
+// about the other point, and the invariance of the energy of a rigid displacement.
+#include <gtest/gtest.h>
+
+#include "analytic/stiffness_model.hpp"
+#include "random_poses.hpp"
+
+namespace pkm::analytic {
+namespace {
+
+ModelConstants constants(ModelKind kind, ReferencePoint rp, Homogenisation h) {
+  ModelOptions o = default_options(kind);
+  o.reference_point = rp;
+  o.homogenisation = h;
+  return resolve_constants(PhysicalParameters{}, o, 0.28);
+}
+
+TEST(ReferencePoint, AdjointMapEqualsDirectEvaluation) {
+  for (auto c : {geometry::Configuration::I, geometry::Configuration::III}) {
+    for (const auto& st : testing::random_states(c, 100, 3)) {
+      for (auto kind : {ModelKind::paper, ModelKind::consistent}) {
+        for (auto h : {Homogenisation::none, Homogenisation::divide}) {
+          const StiffnessResult at_o = evaluate_stiffness(constants(kind, ReferencePoint::origin, h), st);
+          for (auto rp : {ReferencePoint::platform_centre, ReferencePoint::end_link_tip}) {
+            const StiffnessResult direct = evaluate_stiffness(constants(kind, rp, h), st);
+            const StiffnessMatrix moved = moved_to(at_o.stiffness, rp, direct.stiffness.reference_point_m);
+            const double scale = direct.stiffness.k.cwiseAbs().maxCoeff();
+            EXPECT_LE((moved.k - direct.stiffness.k).cwiseAbs().maxCoeff(), 1e-12 * scale);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(ReferencePoint, EnergyOfARigidDisplacementIsInvariant) {
+  const auto st = testing::random_states(geometry::Configuration::I, 1, 9).front();
+  const Matrix6d ko = stiffness_matrix(constants(ModelKind::consistent, ReferencePoint::origin, Homogenisation::none), st);
+  const Eigen::Vector3d q(0.1, -0.2, 0.3);
+  const Matrix6d kq = change_reference_point(ko, Eigen::Vector3d::Zero(), q);
+  Vector6d to;
+  to << 1e-4, -2e-4, 3e-4, 1e-3, 2e-3, -1e-3;
+  Vector6d tq = to;
+  tq.head<3>() += to.tail<3>().cross(q);  // velocity of the platform point at q
+  EXPECT_NEAR(to.dot(ko * to), tq.dot(kq * tq), 1e-12 * to.dot(ko * to));
+}
+
+TEST(ReferencePoint, HomogenisationRoundTrips) {
+  Matrix6d k = Matrix6d::Random();
+  for (auto h : {Homogenisation::none, Homogenisation::divide, Homogenisation::multiply}) {
+    EXPECT_LE((dehomogenise(homogenise(k, h, 0.28), h, 0.28) - k).cwiseAbs().maxCoeff(), 1e-14);
+  }
+  const Matrix6d d = homogenise(k, Homogenisation::divide, 0.5);
+  EXPECT_DOUBLE_EQ(d(0, 0), k(0, 0));
+  EXPECT_DOUBLE_EQ(d(0, 3), k(0, 3) * 2.0);
+  EXPECT_DOUBLE_EQ(d(4, 5), k(4, 5) * 4.0);
+}
+
+}  // namespace
+}  // namespace pkm::analytic
