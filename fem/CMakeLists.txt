@@ -13,7 +13,8 @@ pkm_add_library(fem SOURCES
   cholmod_solver.cpp
   umfpack_solver.cpp
   static_analysis.cpp
-  element_results.cpp)
+  element_results.cpp
+  convergence_table.cpp)
 target_link_libraries(pkm_fem
   PUBLIC Eigen3::Eigen fmt::fmt
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 
 #include "fem/error.hpp"
 
@@ -10,9 +11,9 @@ namespace pkm::fem {
 
 void validate(const AnalysisOptions& o) {
   validate(o.solver);
-  if (!(o.max_relative_residual > 0.0)) {
-    throw InputError(fmt::format("AnalysisOptions: max_relative_residual must be > 0, got {}",
-                                 o.max_relative_residual));
+  if (!(o.max_backward_error > 0.0)) {
+    throw InputError(fmt::format("AnalysisOptions: max_backward_error must be > 0, got {}",
+                                 o.max_backward_error));
   }
   if (!(o.max_element_asymmetry > 0.0)) {
     throw InputError(fmt::format("AnalysisOptions: max_element_asymmetry must be > 0, got {}",
@@ -66,6 +67,15 @@ void StaticAnalysis::assemble_and_factorize() {
                         j);
     }
   }
+  // ||K_r||_inf of the symmetric matrix from its upper triangle.
+  std::vector<double> row_sums(static_cast<std::size_t>(k_.rows()), 0.0);
+  for (Eigen::Index j = 0; j < k_.cols(); ++j) {
+    for (SparseMatrix::InnerIterator it(k_, j); it; ++it) {
+      row_sums[static_cast<std::size_t>(it.row())] += std::abs(it.value());
+      if (it.row() != j) row_sums[static_cast<std::size_t>(j)] += std::abs(it.value());
+    }
+  }
+  k_norm_inf_ = *std::max_element(row_sums.begin(), row_sums.end());
   try {
     solver_->factorize(k_);
   } catch (const SolverError& e) {
@@ -110,14 +120,22 @@ StaticSolution StaticAnalysis::solve(std::span<const LoadCase> cases) {
   for (Eigen::Index c = 0; c < nc; ++c) {
     const double fn = fr.col(c).norm();
     const double rel = fn > 0.0 ? res.col(c).norm() / fn : res.col(c).norm();
+    const double eta = backward_error(res.col(c), ur.col(c), fr.col(c));
     s.relative_residual.push_back(rel);
+    s.backward_error.push_back(eta);
     s.strain_energy.push_back(0.5 * s.displacements.col(c).dot(fint.col(c)));
-    if (!(rel <= options_.max_relative_residual)) {
-      throw SolverError(fmt::format("load case {} ('{}'): relative residual {:.3e} exceeds {:.1e}", c,
-                                    cases[static_cast<std::size_t>(c)].name, rel, options_.max_relative_residual));
+    if (!(eta <= options_.max_backward_error)) {
+      throw SolverError(fmt::format("load case {} ('{}'): backward error {:.3e} exceeds {:.1e} (relative residual {:.3e})",
+                                    c, cases[static_cast<std::size_t>(c)].name, eta, options_.max_backward_error, rel));
     }
   }
   return s;
+}
+
+double StaticAnalysis::backward_error(const Eigen::VectorXd& r, const Eigen::VectorXd& u,
+                                      const Eigen::VectorXd& f) const {
+  const double den = k_norm_inf_ * u.lpNorm<Eigen::Infinity>() + f.lpNorm<Eigen::Infinity>();
+  return den > 0.0 ? r.lpNorm<Eigen::Infinity>() / den : 0.0;
 }
 
 Vec6 StaticAnalysis::displacement(const StaticSolution& s, NodeId node, Eigen::Index c) const {
@@ -159,6 +177,7 @@ Condensation StaticAnalysis::condense(NodeId ref) {
                                    dof_name(i), ref));
     }
     out.max_relative_residual = std::max(out.max_relative_residual, res.col(i).norm() / fn);
+    out.max_backward_error = std::max(out.max_backward_error, backward_error(res.col(i), ur.col(i), fr.col(i)));
     for (int j = 0; j < 6; ++j) {
       const std::int64_t d = dofs_.dof(ref, j);
       const auto cols = t_->columns(d);
@@ -168,9 +187,9 @@ Condensation StaticAnalysis::condense(NodeId ref) {
       out.compliance(j, i) = u;
     }
   }
-  if (!(out.max_relative_residual <= options_.max_relative_residual)) {
-    throw SolverError(fmt::format("condense: relative residual {:.3e} exceeds {:.1e}",
-                                  out.max_relative_residual, options_.max_relative_residual));
+  if (!(out.max_backward_error <= options_.max_backward_error)) {
+    throw SolverError(fmt::format("condense: backward error {:.3e} exceeds {:.1e}", out.max_backward_error,
+                                  options_.max_backward_error));
   }
   out.symmetry_error = (out.compliance - out.compliance.transpose()).norm() / out.compliance.norm();
   Eigen::FullPivLU<Mat6> lu(out.compliance);

@@ -1,7 +1,8 @@
 #pragma once
 // Linear static analysis: constraint elimination, assembly, one factorization, many load
-// cases, condensation onto a reference node, with equilibrium and symmetry checked and
-// reported on every solve.
+// cases, condensation onto a reference node, with equilibrium (residual and backward
+// error) and symmetry (element matrices; condensed compliance) checked and reported on
+// every solve.
 //
 //   Model m = ...;                         // nodes, elements, supports, couplings
 //   StaticAnalysis analysis(m);            // T, pattern, K_r = T^T K T, factorization
@@ -35,8 +36,11 @@ struct LoadCase {
 
 struct AnalysisOptions {
   SolverOptions solver;
-  /// A solve whose relative residual ||K_r u_r - f_r|| / ||f_r|| exceeds this throws.
-  double max_relative_residual = 1e-8;
+  /// A solve whose normwise backward error ||K_r u_r - f_r||_inf /
+  /// (||K_r||_inf ||u_r||_inf + ||f_r||_inf) exceeds this throws. (The relative residual
+  /// ||r|| / ||f|| is reported too; it is up to cond(K) times larger and is not a
+  /// meaningful pass/fail criterion for stiff solids.)
+  double max_backward_error = 1e-12;
   /// An element matrix with ||K_e - K_e^T||_max / ||K_e||_max above this throws.
   double max_element_asymmetry = 1e-10;
 };
@@ -46,7 +50,8 @@ struct StaticSolution {
   Eigen::MatrixXd displacements;         ///< full DOFs x cases (u = T u_r + g)
   Eigen::MatrixXd reactions;             ///< full DOFs x cases: K u - f (constraint forces)
   std::vector<double> strain_energy;     ///< 1/2 u^T K u per case [J]
-  std::vector<double> relative_residual; ///< ||K_r u_r - f_r|| / ||f_r|| per case
+  std::vector<double> relative_residual; ///< ||K_r u_r - f_r||_2 / ||f_r||_2 per case
+  std::vector<double> backward_error;    ///< ||r||_inf / (||K_r||_inf ||u_r||_inf + ||f_r||_inf)
 };
 
 /// 6x6 stiffness of the structure seen at a 6-DOF reference node, from the six unit load
@@ -57,7 +62,8 @@ struct Condensation {
   Mat6 compliance;
   Mat6 stiffness;
   double symmetry_error = 0.0;          ///< ||C - C^T||_F / ||C||_F
-  double max_relative_residual = 0.0;   ///< over the six solves
+  double max_relative_residual = 0.0;   ///< ||r||_2/||f||_2, max over the six solves
+  double max_backward_error = 0.0;      ///< as in StaticSolution, max over the six solves
 };
 
 class StaticAnalysis {
@@ -94,6 +100,8 @@ class StaticAnalysis {
 
  private:
   void assemble_and_factorize();
+  [[nodiscard]] double backward_error(const Eigen::VectorXd& r, const Eigen::VectorXd& u,
+                                      const Eigen::VectorXd& f) const;
 
   const Model& model_;
   AnalysisOptions options_;
@@ -103,6 +111,7 @@ class StaticAnalysis {
   SparseMatrix k_;
   std::unique_ptr<LinearSolver> solver_;
   AssemblyReport assembly_;
+  double k_norm_inf_ = 0.0;
 };
 
 }  // namespace pkm::fem

@@ -84,7 +84,8 @@ TEST(StaticAnalysis, CondensedTipStiffnessIsTheInverseClosedFormCompliance) {
   EXPECT_LT((k.compliance - cf).norm(), 1e-10 * cf.norm());
   EXPECT_LT((k.stiffness * cf - Mat6::Identity()).norm(), 1e-8);
   EXPECT_LT(k.symmetry_error, 1e-12);
-  EXPECT_LT(k.max_relative_residual, 1e-10);  // backward error ~ eps * cond(K)
+  EXPECT_LT(k.max_relative_residual, 1e-10);  // ~ eps * cond(K)
+  EXPECT_LT(k.max_backward_error, 1e-15);
   // A supported reference node has no finite stiffness.
   EXPECT_THROW((void)an.condense(c.root), InputError);
 }

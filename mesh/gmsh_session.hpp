@@ -1,0 +1,44 @@
+#pragma once
+// RAII around the Gmsh SDK's global state (gmsh::initialize / gmsh::finalize), and the
+// conversion of Gmsh's exceptions (Gmsh 4.8 throws std::string or int, not
+// std::exception) into a typed GmshError. Gmsh is used in mesh/ only.
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace pkm::mesh {
+
+/// An error raised inside Gmsh (or by the mesh adapters around it).
+class GmshError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One Gmsh session: initializes Gmsh on construction and finalizes it on destruction.
+/// Gmsh has process-global state, so only one session may be alive at a time (a second
+/// one throws GmshError). Not thread-safe. `verbose` = false silences Gmsh's terminal.
+class GmshSession {
+ public:
+  explicit GmshSession(bool verbose = false);
+  ~GmshSession();
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+/// Rethrows whatever Gmsh threw as GmshError("<what>: <Gmsh message>"). Call inside a
+/// catch (...) block.
+[[noreturn]] void rethrow_gmsh_error(const std::string& what);
+
+/// Runs f() and converts Gmsh's exceptions: gmsh_call("meshing the tube", [&] { ... }).
+template <class F>
+decltype(auto) gmsh_call(const std::string& what, F&& f) {
+  try {
+    return std::forward<F>(f)();
+  } catch (const GmshError&) {
+    throw;
+  } catch (...) {
+    rethrow_gmsh_error(what);
+  }
+}
+
+}  // namespace pkm::mesh
