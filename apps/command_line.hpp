@@ -22,6 +22,7 @@ void add_case_options(CLI::App& sub, CaseOptions& o);
 
 void register_pose_command(CLI::App& app);
 void register_workspace_command(CLI::App& app);
+void register_compare_command(CLI::App& app);
 void register_analytic_command(CLI::App& app);
 
 }  // namespace pkm::apps

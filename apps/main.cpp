@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   pkm::apps::register_pose_command(app);
   pkm::apps::register_workspace_command(app);
   pkm::apps::register_analytic_command(app);
+  pkm::apps::register_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

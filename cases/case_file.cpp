@@ -186,6 +186,7 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (auto ws = r.table("workspace")) c.workspace = parse_workspace(*ws, c.pose.configuration);
   if (auto ph = r.table("physical")) c.physical = parse_physical(*ph);
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
+  if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
   r.finish();
   return c;
 }

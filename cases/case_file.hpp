@@ -9,6 +9,7 @@
 
 #include "analytic/model_options.hpp"
 #include "analytic/physical_parameters.hpp"
+#include "cases/fe_section.hpp"
 #include "geometry/leg_parameters.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/workspace.hpp"
@@ -40,6 +41,7 @@ struct CaseFile {
   WorkspaceSpec workspace;
   analytic::PhysicalParameters physical;  ///< [physical] (Table 2); Table 2 when absent
   analytic::ModelOptions analytic;        ///< [analytic]; analytic::default_options() when absent
+  FeSpec fe;                              ///< [fe]; FeSpec{} defaults when absent
 };
 
 /// Parses and validates a case file, after applying `overrides` ("section.key=value", the

@@ -4,9 +4,13 @@ pkm_add_library(postproc SOURCES
   pose_report.cpp
   workspace_output.cpp
   point_cloud_vtk.cpp
-  stiffness_report.cpp)
+  stiffness_report.cpp
+  stiffness_comparison.cpp
+  comparison_report.cpp
+  leg_vtk.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
   PUBLIC pkm::geometry nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_link_libraries(pkm_postproc PUBLIC pkm::analytic)
+target_link_libraries(pkm_postproc PUBLIC pkm::mesh pkm::fem)

@@ -46,16 +46,12 @@ void write_grid(const std::string& path, vtkUnstructuredGrid* grid) {
   commit_temporary(tmp, path);
 }
 
-}  // namespace
-
-void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
-                   const fem::StaticSolution& solution, const std::vector<std::string>& case_names,
-                   const std::string& convention) {
+// Writes the grid with the load cases `columns`; array names get "_<case name>" appended
+// unless `plain_names`.
+void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
+                    const fem::StaticSolution& solution, const std::vector<Eigen::Index>& columns,
+                    const std::vector<std::string>& case_names, bool plain_names, const std::string& convention) {
   const fem::Model& m = leg.model;
-  if (static_cast<Eigen::Index>(case_names.size()) != solution.displacements.cols()) {
-    throw std::invalid_argument(fmt::format("write_leg_vtu: {} case names for {} load cases", case_names.size(),
-                                            solution.displacements.cols()));
-  }
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -98,12 +94,13 @@ void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const f
 
   const vtkIdType num_cells = grid->GetNumberOfCells();
   const auto num_beams = static_cast<vtkIdType>(m.beams().size());
-  for (Eigen::Index c = 0; c < solution.displacements.cols(); ++c) {
-    const std::string& name = case_names[static_cast<std::size_t>(c)];
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const Eigen::Index c = columns[k];
+    const std::string name = plain_names ? std::string() : "_" + case_names[k];
     const Eigen::VectorXd u = solution.displacements.col(c);
     vtkNew<vtkDoubleArray> disp, rot;
-    disp->SetName(("displacement_m_" + name).c_str());
-    rot->SetName(("rotation_rad_" + name).c_str());
+    disp->SetName(("displacement_m" + name).c_str());
+    rot->SetName(("rotation_rad" + name).c_str());
     disp->SetNumberOfComponents(3);
     rot->SetNumberOfComponents(3);
     disp->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
@@ -116,11 +113,11 @@ void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const f
     grid->GetPointData()->AddArray(disp);
     grid->GetPointData()->AddArray(rot);
 
-    auto axial = scalar_array("axial_force_N_" + name, num_cells);
-    auto shear = scalar_array("shear_force_N_" + name, num_cells);
-    auto torsion = scalar_array("torsion_N_m_" + name, num_cells);
-    auto bending = scalar_array("bending_moment_N_m_" + name, num_cells);
-    auto spring = scalar_array("spring_force_N_" + name, num_cells);
+    auto axial = scalar_array("axial_force_N" + name, num_cells);
+    auto shear = scalar_array("shear_force_N" + name, num_cells);
+    auto torsion = scalar_array("torsion_N_m" + name, num_cells);
+    auto bending = scalar_array("bending_moment_N_m" + name, num_cells);
+    auto spring = scalar_array("spring_force_N" + name, num_cells);
     for (vtkIdType b = 0; b < num_beams; ++b) {
       const auto f = fem::beam_end_forces(m, analysis.dofs(), static_cast<std::int32_t>(b), u);
       // Forces the nodes exert on the element: node b's axial force is the tension.
@@ -149,6 +146,30 @@ void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const f
   grid->GetFieldData()->AddArray(cases);
   grid->GetFieldData()->AddArray(conv);
   write_grid(path, grid);
+}
+
+}  // namespace
+
+void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
+                   const fem::StaticSolution& solution, const std::vector<std::string>& case_names,
+                   const std::string& convention) {
+  if (static_cast<Eigen::Index>(case_names.size()) != solution.displacements.cols()) {
+    throw std::invalid_argument(fmt::format("write_leg_vtu: {} case names for {} load cases", case_names.size(),
+                                            solution.displacements.cols()));
+  }
+  std::vector<Eigen::Index> columns;
+  for (Eigen::Index c = 0; c < solution.displacements.cols(); ++c) columns.push_back(c);
+  write_leg_grid(path, leg, analysis, solution, columns, case_names, false, convention);
+}
+
+void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& leg,
+                               const fem::StaticAnalysis& analysis, const fem::StaticSolution& solution,
+                               Eigen::Index load_case, const std::string& case_name, const std::string& convention) {
+  if (load_case < 0 || load_case >= solution.displacements.cols()) {
+    throw std::invalid_argument(fmt::format("write_leg_vtu_single_case: load case {} of {}", load_case,
+                                            solution.displacements.cols()));
+  }
+  write_leg_grid(path, leg, analysis, solution, {load_case}, {case_name}, true, convention);
 }
 
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {

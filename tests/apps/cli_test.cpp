@@ -32,7 +32,7 @@ Run run(const std::string& args, bool merge_stderr = false) {
 std::string shipped(const std::string& name) { return std::string(PKM_SOURCE_DIR) + "/cases/" + name; }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "pose", "workspace"}) {
+  for (const char* sub : {"", "pose", "workspace", "analytic", "compare"}) {
     const auto r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;
@@ -88,6 +88,33 @@ TEST(Cli, WorkspaceWritesCsvAndVtpAndReportsEveryLimit) {
   EXPECT_TRUE(std::filesystem::exists(dir / "workspace_configI.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "workspace_configI.vtp"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, CompareWritesTheReportAndVtkAndTheConsistentModelAgrees) {
+  const auto dir = std::filesystem::temp_directory_path() / "pkmfem_cli_compare";
+  std::filesystem::remove_all(dir);
+  const auto r = run("compare " + shipped("config1_home.toml") +
+                     " --model consistent --theory euler_bernoulli --json --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["result"]["summary"]["all_agree"].get<bool>());
+  EXPECT_LT(j["result"]["summary"]["max_relative_difference"].get<double>(), 1e-6);
+  EXPECT_TRUE(j["result"]["fe"]["positive_definite"].get<bool>());
+  EXPECT_EQ(j["result"]["assumption_chain"].size(), 6U);
+  for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "leg_Fx.vtu", "leg_Mz.vtu", "comparison.md",
+                        "comparison.html", "comparison.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, CompareRejectsWhatItCannotDo) {
+  const auto solid = run("compare " + shipped("config1_home.toml") + " --fe solid", true);
+  EXPECT_EQ(solid.exit_code, 1);
+  EXPECT_NE(solid.out.find("not implemented"), std::string::npos) << solid.out;
+  const auto limit = run("compare " + shipped("config1_home.toml") + " --set pose.zc_mm=150", true);
+  EXPECT_EQ(limit.exit_code, 1);
+  EXPECT_NE(limit.out.find("limb 1"), std::string::npos) << limit.out;
 }
 
 }  // namespace

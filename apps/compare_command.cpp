@@ -1,0 +1,159 @@
+// `pkmfem compare CASE`: the leg's 6x6 stiffness from FE and from the analytic model at the
+// same reference point and convention, entry by entry, with the assumption chain that says
+// where and why they differ; --out writes the report (md, html, json) and VTK for ParaView.
+#include <filesystem>
+#include <fmt/core.h>
+#include <iostream>
+
+#include "analytic/stiffness_model.hpp"
+#include "apps/command_line.hpp"
+#include "cases/assumption_chain.hpp"
+#include "cases/case_error.hpp"
+#include "cases/case_file.hpp"
+#include "cases/leg_evaluation.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/joint_limits.hpp"
+#include "postproc/atomic_file.hpp"
+#include "postproc/comparison_report.hpp"
+#include "postproc/leg_vtk.hpp"
+
+namespace pkm::apps {
+
+namespace {
+
+struct CompareCliOptions {
+  CaseOptions cases;
+  std::string fe;       // beam | solid; empty: the case's [fe]
+  std::string theory;   // euler_bernoulli | timoshenko; empty: the case's [fe]
+  std::string model;    // paper | consistent; empty: the case's [analytic]
+  double tolerance = 1e-6;
+  std::string out;
+  bool no_chain = false;
+};
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+std::string pose_description(const geometry::LegState& st) {
+  const auto& q = st.coordinates.q;
+  if (st.coordinates.configuration == geometry::Configuration::I) {
+    return fmt::format("configuration I, alpha = {:.6g} deg, beta = {:.6g} deg, zc = {:.6g} mm", q[0] * kDeg,
+                       q[1] * kDeg, q[2] * 1e3);
+  }
+  return fmt::format("configuration III, alpha' = {:.6g} deg, gamma = {:.6g} deg, yc = {:.6g} mm", q[0] * kDeg,
+                     q[1] * kDeg, q[2] * 1e3);
+}
+
+std::string convention_description(const analytic::StiffnessMatrix& k) {
+  const auto& p = k.reference_point_m;
+  std::string h = k.homogenisation == analytic::Homogenisation::none
+                      ? "not homogenised (physical units)"
+                      : fmt::format("homogenised ({} the rotational part by a = {:.6g} m, Eq. 37)",
+                                    analytic::to_string(k.homogenisation), k.characteristic_length_m);
+  return fmt::format("wrench [F; M] and twist [dp; dtheta] about the {} ({:.6g}, {:.6g}, {:.6g}) mm, frame O, {}",
+                     analytic::to_string(k.reference), p.x() * 1e3, p.y() * 1e3, p.z() * 1e3, h);
+}
+
+std::string units_description(const analytic::StiffnessMatrix& k) {
+  if (k.homogenisation == analytic::Homogenisation::divide) return "N/m in every entry (homogenised)";
+  if (k.homogenisation == analytic::Homogenisation::none) return "N/m | N/rad ; N | N m/rad (physical)";
+  return "N/m scaled by a and a^2 (homogenised by multiplication)";
+}
+
+}  // namespace
+
+void register_compare_command(CLI::App& app) {
+  auto opts = std::make_shared<CompareCliOptions>();
+  auto* sub = app.add_subcommand("compare", "the 6x6 stiffness from FE and from the analytic model, entry by entry, "
+                                            "with where and why they differ");
+  add_case_options(*sub, opts->cases);
+  sub->add_option("--fe", opts->fe, "FE discretisation (default: the case's [fe])")
+      ->check(CLI::IsMember({"beam", "solid"}));
+  sub->add_option("--theory", opts->theory, "beam theory (default: the case's [fe])")
+      ->check(CLI::IsMember({"euler_bernoulli", "timoshenko"}));
+  sub->add_option("--model", opts->model, "analytic model (default: the case's [analytic])")
+      ->check(CLI::IsMember({"paper", "consistent"}));
+  sub->add_option("--tolerance", opts->tolerance, "relative tolerance of the per-entry verdict (default 1e-6)")
+      ->check(CLI::Range(1e-15, 0.999));
+  sub->add_option("--out", opts->out, "write comparison.{md,html,json}, leg.vtu and leg_load_cases.pvd here");
+  sub->add_flag("--no-chain", opts->no_chain, "skip the assumption chain (faster)");
+  sub->callback([opts]() {
+    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
+    const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+    geometry::require_within_limits(c.mechanism, state);
+
+    analytic::ModelOptions options = c.analytic;
+    if (!opts->model.empty()) options.model = analytic::parse_model_kind(opts->model);
+    analytic::validate(options);
+    if (options.units != analytic::UnitReading::si) {
+      throw cases::CaseError(c.path + ": [analytic] units = \"" + analytic::to_string(options.units) +
+                             "\" is not SI; the FE model can only be compared in SI");
+    }
+    const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
+    const auto an = analytic::evaluate_stiffness(constants, state);
+
+    cases::FeSpec fe = c.fe;
+    if (!opts->fe.empty()) fe.discretisation = cases::parse_discretisation(opts->fe);
+    if (!opts->theory.empty()) fe.beam_theory = cases::parse_beam_theory(opts->theory);
+    const auto fe_eval = cases::evaluate_fe(c, fe, state, an.stiffness.reference_point_m);
+    const postproc::Matrix6d fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
+                                                         an.stiffness.characteristic_length_m);
+    postproc::ComparisonOptions co;
+    co.relative_tolerance = opts->tolerance;
+    const auto cmp = postproc::compare_stiffness(fe_k, an.stiffness.k, co);
+
+    postproc::ComparisonContext ctx;
+    ctx.case_name = c.name;
+    ctx.case_path = c.path;
+    ctx.pose = pose_description(state);
+    ctx.fe_model = fmt::format("{}, {}, {} elements per link, joint springs {}, Poisson ratio {}",
+                               cases::to_string(fe.discretisation), cases::to_string(fe.beam_theory),
+                               fe.elements_per_link, mesh::to_string(fe.joint_springs), fe.poisson_ratio);
+    ctx.analytic_model = fmt::format("{} (section {})", analytic::to_string(options.model),
+                                     analytic::to_string(options.section));
+    ctx.convention = convention_description(an.stiffness);
+    ctx.units = units_description(an.stiffness);
+    ctx.fe_dofs = fe_eval->analysis->dofs().size();
+    ctx.fe_seconds = fe_eval->seconds;
+    ctx.fe_symmetry_error = fe_eval->condensation.symmetry_error;
+    ctx.fe_equilibrium_residual = fe_eval->condensation.max_relative_residual;
+    if (!opts->no_chain) {
+      for (auto& s : cases::assumption_chain(c, state)) ctx.chain.push_back({s.label, s.assumption, s.stiffness});
+    }
+
+    if (!opts->out.empty()) {
+      namespace fs = std::filesystem;
+      const fs::path dir(opts->out);
+      fs::create_directories(dir);
+      std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
+      const std::string conv = ctx.convention + "; unit loads of 1 N and 1 N m at the reference node";
+      postproc::write_leg_vtu((dir / "leg.vtu").string(), fe_eval->leg, *fe_eval->analysis, fe_eval->unit_loads, names,
+                              conv);
+      std::vector<postproc::PvdEntry> entries;
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        const std::string file = "leg_" + names[k] + ".vtu";
+        postproc::write_leg_vtu_single_case((dir / file).string(), fe_eval->leg, *fe_eval->analysis,
+                                            fe_eval->unit_loads, static_cast<Eigen::Index>(k), names[k], conv);
+        entries.push_back({static_cast<double>(k), file, names[k]});
+      }
+      postproc::write_pvd((dir / "leg_load_cases.pvd").string(), entries);
+      for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "comparison.md", "comparison.html", "comparison.json"}) {
+        ctx.files.push_back((dir / f).string());
+      }
+      postproc::write_file_atomically((dir / "comparison.md").string(),
+                                      [&](std::ostream& o) { o << postproc::comparison_markdown(ctx, cmp); });
+      postproc::write_file_atomically((dir / "comparison.html").string(),
+                                      [&](std::ostream& o) { o << postproc::comparison_html(ctx, cmp); });
+      postproc::write_file_atomically((dir / "comparison.json").string(),
+                                      [&](std::ostream& o) { o << postproc::comparison_json(ctx, cmp).dump(2) << '\n'; });
+    }
+    if (opts->cases.json) {
+      auto j = json_envelope("compare", opts->cases);
+      j["result"] = postproc::comparison_json(ctx, cmp);
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << postproc::comparison_text(ctx, cmp);
+    }
+  });
+}
+
+}  // namespace pkm::apps

@@ -1,0 +1,46 @@
+#include "cases/fe_section.hpp"
+
+#include <fmt/format.h>
+
+#include "cases/case_error.hpp"
+
+namespace pkm::cases {
+
+const char* to_string(FeDiscretisation d) noexcept { return d == FeDiscretisation::beam ? "beam" : "solid"; }
+const char* to_string(fem::BeamTheory t) noexcept {
+  return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
+}
+
+fem::BeamTheory parse_beam_theory(const std::string& s) {
+  if (s == "euler_bernoulli") return fem::BeamTheory::EulerBernoulli;
+  if (s == "timoshenko") return fem::BeamTheory::Timoshenko;
+  throw CaseError(fmt::format("beam theory \"{}\" is not one of: euler_bernoulli, timoshenko", s));
+}
+FeDiscretisation parse_discretisation(const std::string& s) {
+  if (s == "beam") return FeDiscretisation::beam;
+  if (s == "solid") return FeDiscretisation::solid;
+  throw CaseError(fmt::format("FE discretisation \"{}\" is not one of: beam, solid", s));
+}
+mesh::JointSpringDirections parse_joint_springs(const std::string& s) {
+  if (s == "along_link") return mesh::JointSpringDirections::along_link;
+  if (s == "all_coupled") return mesh::JointSpringDirections::all_coupled;
+  throw CaseError(fmt::format("joint springs \"{}\" is not one of: along_link, all_coupled", s));
+}
+
+FeSpec parse_fe(TableReader r) {
+  FeSpec f;
+  if (auto d = r.optional_string("discretisation", {"beam", "solid"})) f.discretisation = parse_discretisation(*d);
+  if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"})) f.beam_theory = parse_beam_theory(*t);
+  if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);
+  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled"})) f.joint_springs = parse_joint_springs(*j);
+  if (auto nu = r.optional_number("poisson_ratio")) {
+    if (!(*nu > -1.0 && *nu < 0.5)) {
+      throw CaseError(fmt::format("{}: value {} out of range (-1, 0.5)", r.where("poisson_ratio"), *nu));
+    }
+    f.poisson_ratio = *nu;
+  }
+  r.finish();
+  return f;
+}
+
+}  // namespace pkm::cases

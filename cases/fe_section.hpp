@@ -1,0 +1,36 @@
+#pragma once
+// The [fe] section of a case file: how the leg's finite-element model is built.
+#include <string>
+
+#include "cases/table_reader.hpp"
+#include "fem/beam3d.hpp"
+#include "mesh/leg_beam_model.hpp"
+
+namespace pkm::cases {
+
+enum class FeDiscretisation { beam, solid };
+[[nodiscard]] const char* to_string(FeDiscretisation d) noexcept;
+[[nodiscard]] const char* to_string(fem::BeamTheory t) noexcept;
+
+/// The FE model of a case. Every key of [fe] is optional:
+///   discretisation = "beam" | "solid"                      (beam)
+///   beam_theory = "euler_bernoulli" | "timoshenko"         (timoshenko)
+///   elements_per_link = 1..10000                           (8)
+///   joint_springs = "along_link" | "all_coupled"           (along_link, the paper's assumption)
+///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
+struct FeSpec {
+  FeDiscretisation discretisation = FeDiscretisation::beam;
+  fem::BeamTheory beam_theory = fem::BeamTheory::Timoshenko;
+  int elements_per_link = 8;
+  mesh::JointSpringDirections joint_springs = mesh::JointSpringDirections::along_link;
+  double poisson_ratio = 0.3;
+};
+
+/// Parses [fe]; throws CaseError naming file:line, key and value.
+[[nodiscard]] FeSpec parse_fe(TableReader r);
+
+[[nodiscard]] fem::BeamTheory parse_beam_theory(const std::string& s);
+[[nodiscard]] FeDiscretisation parse_discretisation(const std::string& s);
+[[nodiscard]] mesh::JointSpringDirections parse_joint_springs(const std::string& s);
+
+}  // namespace pkm::cases

@@ -1,0 +1,48 @@
+#pragma once
+// The FE-vs-analytic comparison report: text for the terminal, Markdown and HTML for
+// reading, JSON for machines. Every convention is named in every output.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "postproc/stiffness_comparison.hpp"
+
+namespace pkm::postproc {
+
+/// One model of the assumption chain (see cases/assumption_chain.hpp).
+struct ChainEntry {
+  std::string label;
+  std::string assumption;
+  Matrix6d stiffness;
+};
+
+struct ComparisonContext {
+  std::string case_name, case_path;
+  std::string pose;              ///< e.g. "configuration I, alpha = 0 deg, beta = 0 deg, zc = 247.992 mm"
+  std::string fe_model;          ///< e.g. "beam, Timoshenko, 8 elements per link, joint springs along_link"
+  std::string analytic_model;    ///< e.g. "paper" or "consistent"
+  std::string convention;        ///< reference point, frame, homogenisation, units
+  std::string units;             ///< unit of the entries, e.g. "N/m (homogenised by a = 0.28 m)"
+  long long fe_dofs = 0;
+  double fe_seconds = 0.0;
+  double fe_symmetry_error = 0.0;
+  double fe_equilibrium_residual = 0.0;
+  std::vector<ChainEntry> chain;
+  std::vector<std::string> files;  ///< VTK and report files written
+};
+
+[[nodiscard]] nlohmann::json comparison_json(const ComparisonContext& ctx, const StiffnessComparison& c);
+[[nodiscard]] std::string comparison_text(const ComparisonContext& ctx, const StiffnessComparison& c);
+[[nodiscard]] std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessComparison& c);
+[[nodiscard]] std::string comparison_html(const ComparisonContext& ctx, const StiffnessComparison& c);
+
+/// What each step of the chain changes: the entries whose value moves by more than
+/// `threshold` relative to the previous step (over entries above 1e-6 of the largest).
+struct StepEffect {
+  std::string label, assumption;
+  double max_relative_change = 0.0;
+  std::vector<std::string> moved;  ///< "K33 -95.2%" for the largest changes, largest first
+};
+[[nodiscard]] std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold = 1e-3);
+
+}  // namespace pkm::postproc
