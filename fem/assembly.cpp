@@ -80,6 +80,29 @@ ReducedPattern::ReducedPattern(const Model& model, const DofMap& dofs,
     col_ptr_[j + 1] = static_cast<int>(rows_.size());
   }
   rows_.shrink_to_fit();
+  elem_ptr_ = std::move(eptr);
+  elem_dofs_ = std::move(edofs);
+  std::int64_t entries = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const std::int64_t m = elem_ptr_[e + 1] - elem_ptr_[e];
+    entries += m * (m + 1) / 2;
+  }
+  if (entries <= kMaxScatterEntries) {
+    scatter_ptr_.assign(ne + 1, 0);
+    scatter_.reserve(static_cast<std::size_t>(entries));
+    for (std::size_t e = 0; e < ne; ++e) {
+      const int* d = elem_dofs_.data() + elem_ptr_[e];
+      const std::int64_t m = elem_ptr_[e + 1] - elem_ptr_[e];
+      for (std::int64_t b = 0; b < m; ++b) {
+        const int* first = rows_.data() + col_ptr_[static_cast<std::size_t>(d[b])];
+        const int* last = rows_.data() + col_ptr_[static_cast<std::size_t>(d[b]) + 1];
+        for (std::int64_t a = 0; a <= b; ++a) {
+          scatter_.push_back(static_cast<int>(std::lower_bound(first, last, d[a]) - rows_.data()));
+        }
+      }
+      scatter_ptr_[e + 1] = static_cast<std::int64_t>(scatter_.size());
+    }
+  }
 }
 
 SparseMatrix ReducedPattern::make_matrix() const {
@@ -107,7 +130,8 @@ AssemblyReport assemble(const Model& model, const DofMap& dofs, const Constraint
     val[p - rw] += v;
   };
   AssemblyReport report;
-  std::vector<int> red;
+  const bool tabled = !pattern.scatter_ptr_.empty();
+  std::size_t e = 0;
   for_each_element<true>(model, dofs, [&](const auto& d, const auto* kp) {
     const auto& ke = *kp;
     ++report.num_elements;
@@ -117,36 +141,44 @@ AssemblyReport assemble(const Model& model, const DofMap& dofs, const Constraint
           report.max_element_asymmetry, (ke - ke.transpose()).cwiseAbs().maxCoeff() / scale);
     }
     constexpr int n = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(d)>>);
+    const int* red = pattern.elem_dofs_.data() + pattern.elem_ptr_[e];
+    const auto nr = static_cast<int>(pattern.elem_ptr_[e + 1] - pattern.elem_ptr_[e]);
+    const int* pos = tabled ? pattern.scatter_.data() + pattern.scatter_ptr_[e] : nullptr;
+    ++e;
+    // Upper pair (a <= b) of the element's reduced list -> value position.
+    auto put = [&](int a, int b, double v) {
+      if (pos != nullptr) {
+        val[pos[b * (b + 1) / 2 + a]] += v;
+      } else {
+        add(red[a], red[b], v);
+      }
+    };
+    auto local = [&](int col) { return static_cast<int>(std::lower_bound(red, red + nr, col) - red); };
     if (all_identity(t, d)) {
       std::array<int, n> r{};
       for (int a = 0; a < n; ++a) {
         const auto cols = t.columns(d[static_cast<std::size_t>(a)]);
-        r[static_cast<std::size_t>(a)] = cols.empty() ? -1 : cols[0];
+        r[static_cast<std::size_t>(a)] = cols.empty() ? -1 : local(cols[0]);
       }
       for (int b = 0; b < n; ++b) {
         const int rb = r[static_cast<std::size_t>(b)];
         if (rb < 0) continue;
         for (int a = 0; a < n; ++a) {
           const int ra = r[static_cast<std::size_t>(a)];
-          if (ra >= 0 && ra <= rb) add(ra, rb, ke(a, b));
+          if (ra >= 0 && ra <= rb) put(ra, rb, ke(a, b));
         }
       }
       return;
     }
-    element_reduced(t, d, red);
-    const auto nr = static_cast<Eigen::Index>(red.size());
     Eigen::MatrixXd te = Eigen::MatrixXd::Zero(n, nr);
     for (int a = 0; a < n; ++a) {
       const auto cols = t.columns(d[static_cast<std::size_t>(a)]);
       const auto coefs = t.coefficients(d[static_cast<std::size_t>(a)]);
-      for (std::size_t p = 0; p < cols.size(); ++p) {
-        const auto pos = std::lower_bound(red.begin(), red.end(), cols[p]) - red.begin();
-        te(a, pos) += coefs[p];
-      }
+      for (std::size_t p = 0; p < cols.size(); ++p) te(a, local(cols[p])) += coefs[p];
     }
     const Eigen::MatrixXd kr = te.transpose() * ke * te;
-    for (Eigen::Index b = 0; b < nr; ++b)
-      for (Eigen::Index a = 0; a <= b; ++a) add(red[static_cast<std::size_t>(a)], red[static_cast<std::size_t>(b)], kr(a, b));
+    for (int b = 0; b < nr; ++b)
+      for (int a = 0; a <= b; ++a) put(a, b, kr(a, b));
   });
   return report;
 }

@@ -27,6 +27,7 @@ struct AssemblyReport {
 
 class ReducedPattern {
  public:
+  static constexpr std::int64_t kMaxScatterEntries = 8'000'000;
   ReducedPattern(const Model& model, const DofMap& dofs, const ConstraintTransformation& t);
   /// A zero-valued matrix with the pattern.
   [[nodiscard]] SparseMatrix make_matrix() const;
@@ -39,6 +40,13 @@ class ReducedPattern {
   std::int64_t n_ = 0;
   std::vector<int> col_ptr_;
   std::vector<int> rows_;
+  // Per element: its sorted reduced DOFs (CSR) and, when the table is small enough
+  // (<= kMaxScatterEntries), the value-array position of every upper pair of them, so
+  // that reassembly is a pure scatter; otherwise positions are found by binary search.
+  std::vector<std::int64_t> elem_ptr_;
+  std::vector<int> elem_dofs_;
+  std::vector<std::int64_t> scatter_ptr_;
+  std::vector<int> scatter_;
 };
 
 /// Fills k (made by pattern.make_matrix()) with T^T K T; the model's topology and the

@@ -77,9 +77,16 @@ Mat12 beam_global_stiffness(const Vec3& a, const Vec3& b, const Vec3& orientatio
                             BeamTheory theory) {
   const Mat3 r = beam_rotation(a, b, orientation);
   const Mat12 kl = beam_local_stiffness((b - a).norm(), material, section, theory);
-  Mat12 t = Mat12::Zero();
-  for (int i = 0; i < 4; ++i) t.block<3, 3>(3 * i, 3 * i) = r;
-  return t.transpose() * kl * t;
+  // T^T K T block by block (T = diag(R, R, R, R)): 3x3 products instead of a 12x12 GEMM.
+  Mat12 kg;
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      const Mat3 blk = r.transpose() * kl.block<3, 3>(3 * i, 3 * j) * r;
+      kg.block<3, 3>(3 * i, 3 * j) = blk;
+      if (i != j) kg.block<3, 3>(3 * j, 3 * i) = blk.transpose();
+    }
+  }
+  return kg;
 }
 
 }  // namespace pkm::fem

@@ -16,10 +16,17 @@ struct Term {
   double coef;
 };
 
+// `origin` indexes Builder::origins_ (formatted lazily, only for error messages).
 struct Definition {
   std::vector<Term> terms;
   double constant = 0.0;
-  std::string origin;
+  int origin = -1;
+};
+
+struct Origin {
+  enum class Kind : std::uint8_t { Support, RigidLink, Joint, RigidCoupling, DistributingCoupling } kind;
+  int index;
+  NodeId a, b;
 };
 
 enum class State : std::uint8_t { Independent, Defined, Resolving, Resolved };
@@ -32,6 +39,24 @@ class Builder {
     state_.assign(n, State::Independent);
   }
 
+  int add_origin(Origin::Kind kind, int index, NodeId a, NodeId b) {
+    origins_.push_back({kind, index, a, b});
+    return static_cast<int>(origins_.size() - 1);
+  }
+  std::string describe(int origin) const {
+    if (origin < 0) return "?";
+    const Origin& o = origins_[static_cast<std::size_t>(origin)];
+    switch (o.kind) {
+      case Origin::Kind::Support: return fmt::format("a support on node {}", o.a);
+      case Origin::Kind::RigidLink: return fmt::format("rigid link {} ({} -> {})", o.index, o.a, o.b);
+      case Origin::Kind::Joint: return fmt::format("joint {} ({} -> {})", o.index, o.a, o.b);
+      case Origin::Kind::RigidCoupling: return fmt::format("rigid coupling {} (reference {})", o.index, o.a);
+      case Origin::Kind::DistributingCoupling:
+        return fmt::format("distributing coupling {} (reference {})", o.index, o.a);
+    }
+    return "?";
+  }
+
   std::string dof_label(std::int64_t dof) const {
     const auto [node, c] = dofs_.node_of(dof);
     return fmt::format("{} of node {}", dof_name(c), node);
@@ -41,33 +66,32 @@ class Builder {
     auto& st = state_[static_cast<std::size_t>(slave)];
     if (st != State::Independent) {
       throw ConstraintError(fmt::format("DOF {} is constrained twice: by {} and by {}",
-                                        dof_label(slave), defs_[static_cast<std::size_t>(slave)].origin,
-                                        def.origin));
+                                        dof_label(slave), describe(defs_[static_cast<std::size_t>(slave)].origin),
+                                        describe(def.origin)));
     }
     st = State::Defined;
     defs_[static_cast<std::size_t>(slave)] = std::move(def);
   }
 
   void supports() {
+    int index = 0;
     for (const Support& s : model_.supports()) {
+      const int origin = add_origin(Origin::Kind::Support, index++, s.node, s.node);
       for (int c = 0; c < 6; ++c) {
-        if ((s.mask >> c) & 1u) {
-          define(dofs_.dof(s.node, c),
-                 {{}, s.values[c], fmt::format("a support on node {}", s.node)});
-        }
+        if ((s.mask >> c) & 1u) define(dofs_.dof(s.node, c), {{}, s.values[c], origin});
       }
     }
   }
 
   // Slave follows master rigidly: u_s = u_m - skew(r) theta_m, theta_s = theta_m.
-  void rigid(NodeId master, NodeId slave, const std::string& origin) {
+  void rigid(NodeId master, NodeId slave, int origin) {
     const Node& m = model_.node(master);
     const Node& s = model_.node(slave);
     const Vec3 r = s.position - m.position;
     if (m.num_dofs == 3 && (r.norm() > 0.0 || s.num_dofs == 6)) {
       throw ConstraintError(fmt::format(
           "{}: master node {} has 3 DOFs but the link needs its rotations (arm {} m, slave DOFs {})",
-          origin, master, r.norm(), s.num_dofs));
+          describe(origin), master, r.norm(), s.num_dofs));
     }
     const Mat3 sk = skew(r);
     for (int k = 0; k < 3; ++k) {
@@ -87,7 +111,7 @@ class Builder {
 
   // Coupled local components (rows e_k^T of the frame) of a 3-vector block at `base`.
   void joint_block(NodeId master, NodeId slave, const Mat3& frame, unsigned bits, int base,
-                   const std::string& origin) {
+                   int origin) {
     std::vector<int> ks;
     for (int k = 0; k < 3; ++k)
       if ((bits >> k) & 1u) ks.push_back(k);
@@ -136,9 +160,9 @@ class Builder {
     int index = 0;
     for (const Coupling& c : model_.couplings()) {
       if (c.kind == Coupling::Kind::RigidLink) {
-        rigid(c.master, c.slave, fmt::format("rigid link {} ({} -> {})", index, c.master, c.slave));
+        rigid(c.master, c.slave, add_origin(Origin::Kind::RigidLink, index, c.master, c.slave));
       } else {
-        const std::string origin = fmt::format("joint {} ({} -> {})", index, c.master, c.slave);
+        const int origin = add_origin(Origin::Kind::Joint, index, c.master, c.slave);
         joint_block(c.master, c.slave, c.frame, c.coupled & 7u, 0, origin);
         joint_block(c.master, c.slave, c.frame, (c.coupled >> 3) & 7u, 3, origin);
       }
@@ -147,17 +171,17 @@ class Builder {
     index = 0;
     for (const NodeSetCoupling& c : model_.node_set_couplings()) {
       if (c.kind == NodeSetCoupling::Kind::Rigid) {
-        const std::string origin = fmt::format("rigid coupling {} (reference {})", index, c.reference);
+        const int origin = add_origin(Origin::Kind::RigidCoupling, index, c.reference, c.reference);
         for (NodeId n : c.nodes) rigid(c.reference, n, origin);
       } else {
-        distributing(c, fmt::format("distributing coupling {} (reference {})", index, c.reference));
+        distributing(c, add_origin(Origin::Kind::DistributingCoupling, index, c.reference, c.reference));
       }
       ++index;
     }
   }
 
   // RBE3-like: u_ref = ubar + theta x (x_ref - xbar), theta = J^-1 sum w_i r_i x u_i.
-  void distributing(const NodeSetCoupling& c, const std::string& origin) {
+  void distributing(const NodeSetCoupling& c, int origin) {
     const std::size_t n = c.nodes.size();
     std::vector<double> w(n, 1.0);
     if (!c.weights.empty()) w = c.weights;
@@ -175,7 +199,7 @@ class Builder {
     }
     Eigen::FullPivLU<Mat3> lu(jm);
     if (lu.rank() < 3 || lu.rcond() < 1e-12) {
-      throw ConstraintError(fmt::format("{}: the {} nodes are collinear (rotation undefined)", origin, n));
+      throw ConstraintError(fmt::format("{}: the {} nodes are collinear (rotation undefined)", describe(origin), n));
     }
     const Mat3 jinv = lu.inverse();
     const Mat3 skd = skew(model_.node(c.reference).position - xbar);
@@ -202,7 +226,7 @@ class Builder {
     if (st == State::Resolved || st == State::Independent) return;
     if (st == State::Resolving) {
       throw ConstraintError(fmt::format("constraint cycle through DOF {} ({})", dof_label(i),
-                                        defs_[static_cast<std::size_t>(i)].origin));
+                                        describe(defs_[static_cast<std::size_t>(i)].origin)));
     }
     st = State::Resolving;
     Definition& d = defs_[static_cast<std::size_t>(i)];
@@ -239,6 +263,7 @@ class Builder {
   const DofMap& dofs_;
   std::vector<Definition> defs_;
   std::vector<State> state_;
+  std::vector<Origin> origins_;
 };
 
 }  // namespace
