@@ -37,7 +37,11 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const CaseFile& c, const FeSpec& fe, c
   o.joint_springs = fe.joint_springs;
   o.reference_point_m = reference_point_m;
   r->leg = mesh::build_leg_beam_model(state, props, o);
-  r->analysis = std::make_unique<fem::StaticAnalysis>(r->leg.model);
+  // A beam leg has a few hundred DOFs: the simplicial factorization avoids the supernodal
+  // one's BLAS calls and thread start-up, which dominate at this size.
+  fem::AnalysisOptions analysis_options;
+  analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
+  r->analysis = std::make_unique<fem::StaticAnalysis>(r->leg.model, analysis_options);
   std::vector<fem::LoadCase> cases(6);
   const std::array<const char*, 6> names{"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   for (int j = 0; j < 6; ++j) {
