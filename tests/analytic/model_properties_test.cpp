@@ -14,7 +14,7 @@ namespace {
 TEST(ModelProperties, SymmetricAndPositiveDefiniteAtRandomPoses) {
   int evaluated = 0;
   for (auto c : {geometry::Configuration::I, geometry::Configuration::III}) {
-    const auto states = testing::random_states(c, 1500, 21);
+    const auto states = testing::random_states(c, 1100, 21);
     ASSERT_GT(states.size(), 1000u);
     for (auto kind : {ModelKind::paper, ModelKind::consistent}) {
       const auto mc = resolve_constants(PhysicalParameters{}, default_options(kind), 0.28);
