@@ -2,7 +2,9 @@
 #include <cholmod.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include "fem/error.hpp"
 #include "fem/linear_solver.hpp"
@@ -14,6 +16,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// From this size on, Ordering::Default with column groups uses grouped METIS.
+constexpr Eigen::Index kGroupedMetisMinColumns = 20000;
+
 class CholmodSolver final : public LinearSolver {
  public:
   CholmodSolver(const SolverOptions& o, bool supernodal) : options_(o), supernodal_(supernodal) {
@@ -22,6 +27,11 @@ class CholmodSolver final : public LinearSolver {
     common_.error_handler = nullptr;
     common_.supernodal = supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
     common_.final_ll = 1;  // LL^T also for simplicial: a negative pivot is reported
+    if (o.ordering != Ordering::Default) {
+      common_.nmethods = 1;
+      common_.method[0].ordering = o.ordering == Ordering::Amd ? CHOLMOD_AMD : CHOLMOD_METIS;
+      common_.postorder = 1;
+    }
   }
   ~CholmodSolver() override {
     if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
@@ -36,7 +46,18 @@ class CholmodSolver final : public LinearSolver {
     const auto t0 = std::chrono::steady_clock::now();
     if (factor_ == nullptr || factor_->n != static_cast<std::size_t>(a.rows())) {
       if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
-      factor_ = cholmod_analyze(&m, &common_);
+      std::vector<int> perm = grouped_metis_permutation(a);
+      if (perm.empty()) {
+        factor_ = cholmod_analyze(&m, &common_);
+      } else {
+        const int nmethods = common_.nmethods;
+        const int ordering = common_.method[0].ordering;
+        common_.nmethods = 1;
+        common_.method[0].ordering = CHOLMOD_GIVEN;
+        factor_ = cholmod_analyze_p(&m, perm.data(), nullptr, 0, &common_);
+        common_.nmethods = nmethods;
+        common_.method[0].ordering = ordering;
+      }
       check_status("analyze");
       stats_.factor_flops = common_.fl;
       stats_.factor_nonzeros = common_.lnz;
@@ -80,7 +101,66 @@ class CholmodSolver final : public LinearSolver {
 
   const SolverStats& stats() const override { return stats_; }
 
+  void set_column_groups(std::vector<int> groups) override { groups_ = std::move(groups); }
+
  private:
+  // METIS on the graph of column groups, expanded to columns (empty: not applicable).
+  std::vector<int> grouped_metis_permutation(const SparseMatrix& a) {
+    const bool metis = options_.ordering == Ordering::Metis ||
+                       (options_.ordering == Ordering::Default && a.rows() >= kGroupedMetisMinColumns);
+    if (!metis || groups_.size() != static_cast<std::size_t>(a.rows())) return {};
+    const int ng = 1 + *std::max_element(groups_.begin(), groups_.end());
+    // Upper pattern of the group graph: entry (min, max) for every matrix entry.
+    std::vector<std::vector<int>> cols(static_cast<std::size_t>(ng));
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p) {
+        int gi = groups_[static_cast<std::size_t>(a.innerIndexPtr()[p])];
+        int gj = groups_[static_cast<std::size_t>(j)];
+        if (gi > gj) std::swap(gi, gj);
+        cols[static_cast<std::size_t>(gj)].push_back(gi);
+      }
+    }
+    std::vector<int> bp(static_cast<std::size_t>(ng) + 1, 0);
+    std::vector<int> bi;
+    for (int g = 0; g < ng; ++g) {
+      auto& c = cols[static_cast<std::size_t>(g)];
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+      bi.insert(bi.end(), c.begin(), c.end());
+      bp[static_cast<std::size_t>(g) + 1] = static_cast<int>(bi.size());
+      std::vector<int>().swap(c);
+    }
+    cholmod_sparse b{};
+    b.nrow = b.ncol = static_cast<std::size_t>(ng);
+    b.nzmax = bi.size();
+    b.p = bp.data();
+    b.i = bi.data();
+    b.stype = 1;
+    b.itype = CHOLMOD_INT;
+    b.xtype = CHOLMOD_PATTERN;
+    b.dtype = CHOLMOD_DOUBLE;
+    b.sorted = 1;
+    b.packed = 1;
+    std::vector<int> gperm(static_cast<std::size_t>(ng));
+    if (!cholmod_metis(&b, nullptr, 0, 1, gperm.data(), &common_)) return {};
+    // Expand: the columns of each group, groups in METIS order.
+    std::vector<int> start(static_cast<std::size_t>(ng) + 1, 0);
+    for (int g : groups_) ++start[static_cast<std::size_t>(g) + 1];
+    for (int g = 0; g < ng; ++g) start[static_cast<std::size_t>(g) + 1] += start[static_cast<std::size_t>(g)];
+    std::vector<int> members(groups_.size());
+    {
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (std::size_t c = 0; c < groups_.size(); ++c)
+        members[static_cast<std::size_t>(fill[static_cast<std::size_t>(groups_[c])]++)] = static_cast<int>(c);
+    }
+    std::vector<int> perm;
+    perm.reserve(groups_.size());
+    for (int g : gperm)
+      for (int q = start[static_cast<std::size_t>(g)]; q < start[static_cast<std::size_t>(g) + 1]; ++q)
+        perm.push_back(members[static_cast<std::size_t>(q)]);
+    return perm;
+  }
+
   SolverBackend backend() const {
     return supernodal_ ? SolverBackend::CholmodSupernodal : SolverBackend::CholmodSimplicial;
   }
@@ -162,6 +242,7 @@ class CholmodSolver final : public LinearSolver {
   }
 
   SolverOptions options_;
+  std::vector<int> groups_;
   bool supernodal_;
   bool valid_ = false;
   cholmod_common common_{};

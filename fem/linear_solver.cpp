@@ -26,6 +26,9 @@ void validate(const SolverOptions& o) {
       o.backend != SolverBackend::Umfpack) {
     throw InputError("SolverOptions: unknown backend");
   }
+  if (o.ordering != Ordering::Default && o.ordering != Ordering::Amd && o.ordering != Ordering::Metis) {
+    throw InputError("SolverOptions: unknown ordering");
+  }
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& o) {

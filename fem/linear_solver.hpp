@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -22,8 +23,16 @@ namespace pkm::fem {
 enum class SolverBackend : std::uint8_t { CholmodSupernodal, CholmodSimplicial, Umfpack };
 const char* backend_name(SolverBackend backend);
 
+/// Fill-reducing ordering. Default = METIS on the column-group graph (see
+/// set_column_groups) for systems of >= 20000 columns with groups, else CHOLMOD's own
+/// strategy (AMD, then METIS if AMD's fill is high, keeping the better);
+/// Metis = METIS nested dissection only (best for large 3D solids); Amd = AMD only (fastest
+/// to compute, best for small or beam models). UMFPACK uses its own default.
+enum class Ordering : std::uint8_t { Default, Amd, Metis };
+
 struct SolverOptions {
   SolverBackend backend = SolverBackend::CholmodSupernodal;
+  Ordering ordering = Ordering::Default;
   /// Factorizations with a reciprocal condition estimate below this are rejected as
   /// singular. CHOLMOD's estimate is (min diag L / max diag L)^2, UMFPACK's min|U_ii|/max|U_ii|.
   double min_rcond = 1e-14;
@@ -48,6 +57,12 @@ class LinearSolver {
   /// Factorizes the symmetric matrix given by its upper triangle. A second call with the
   /// same pattern reuses the ordering and symbolic analysis.
   virtual void factorize(const SparseMatrix& upper) = 0;
+  /// Optional hint before the first factorize(): columns with the same group id (e.g.
+  /// the DOFs of one node) are ordered together. With Ordering::Metis CHOLMOD then runs
+  /// METIS on the much smaller group graph and expands it (same fill, a fraction of the
+  /// ordering time). Used by CHOLMOD with Ordering::Metis, or Default on large systems;
+  /// ignored otherwise.
+  virtual void set_column_groups(std::vector<int> group_of_column) { (void)group_of_column; }
   /// Solves A X = B for all columns of B (non-const: the back-end's workspace is used).
   virtual Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) = 0;
   [[nodiscard]] virtual const SolverStats& stats() const = 0;

@@ -28,7 +28,15 @@ StaticAnalysis::StaticAnalysis(const Model& model, const AnalysisOptions& option
   pattern_ = std::make_unique<ReducedPattern>(model_, dofs_, *t_);
   k_ = pattern_->make_matrix();
   solver_ = make_linear_solver(options_.solver);
+  set_groups();
   assemble_and_factorize();
+}
+
+void StaticAnalysis::set_groups() {
+  std::vector<int> groups(static_cast<std::size_t>(t_->num_reduced()));
+  for (std::int64_t r = 0; r < t_->num_reduced(); ++r)
+    groups[static_cast<std::size_t>(r)] = dofs_.node_of(t_->full_of_reduced(r)).first;
+  solver_->set_column_groups(std::move(groups));
 }
 
 void StaticAnalysis::update() {
@@ -37,8 +45,11 @@ void StaticAnalysis::update() {
     pattern_ = std::make_unique<ReducedPattern>(model_, dofs_, *t);
     k_ = pattern_->make_matrix();
     solver_ = make_linear_solver(options_.solver);
+    t_ = std::move(t);
+    set_groups();
+  } else {
+    t_ = std::move(t);
   }
-  t_ = std::move(t);
   assemble_and_factorize();
 }
 

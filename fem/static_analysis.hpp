@@ -100,6 +100,7 @@ class StaticAnalysis {
 
  private:
   void assemble_and_factorize();
+  void set_groups();
   [[nodiscard]] double backward_error(const Eigen::VectorXd& r, const Eigen::VectorXd& u,
                                       const Eigen::VectorXd& f) const;
 

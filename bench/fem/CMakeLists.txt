@@ -6,3 +6,7 @@ target_link_libraries(fem_beam_model_bench PRIVATE pkm::fem benchmark::benchmark
 add_executable(fem_tube_tool tube_tool.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/ccx_deck.cpp)
 target_include_directories(fem_tube_tool PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fem_tube_tool PRIVATE pkm::mesh pkm::fem OpenBLAS::OpenBLAS fmt::fmt pkm::compile_options)
+
+add_executable(fem_tube_factor_bench tube_factor_bench.cpp)
+target_link_libraries(fem_tube_factor_bench PRIVATE pkm::mesh pkm::fem OpenBLAS::OpenBLAS benchmark::benchmark
+                      pkm::compile_options)

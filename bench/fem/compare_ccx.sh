@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # pkmfem vs CalculiX 2.20 on the same tet10 mesh of the 10/7 x 280 mm tube, in the same run.
-# Usage: bench/fem/compare_ccx.sh [build_dir] [element_size_m]   (default 0.8e-3 -> ~700k DOFs)
+# Usage: bench/fem/compare_ccx.sh [build_dir] [element_size_m] [ordering]
+#        (defaults: build-fem, 0.8e-3 m -> ~700k DOFs, metis; ordering default|metis|amd)
 # Both codes get the same mesh and load (100 N transverse, spread over the tip nodes) and
 # the same 2 cores; each runs in its own process under /usr/bin/time for wall time and
 # peak RSS. pkmfem's time is model build + assembly + ordering + factorization + solve
@@ -9,6 +10,7 @@
 set -euo pipefail
 BUILD=${1:-build-fem}
 H=${2:-0.8e-3}
+ORDERING=${3:-metis}
 TOOL="$BUILD/bench/fem/fem_tube_tool"
 DIR=$(mktemp -d /tmp/pkm_compare_ccx.XXXXXX)
 export OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2
@@ -17,7 +19,7 @@ echo "== mesh (h = $H m) into $DIR"
 echo "== machine dense GEMM"
 "$TOOL" gemm 3000 | tee "$DIR/gemm.txt"
 echo "== pkmfem"
-/usr/bin/time -f "PKM_WALL %e\nPKM_RSS_KB %M" "$TOOL" solve "$DIR" 2>&1 | tee "$DIR/pkm.txt"
+/usr/bin/time -f "PKM_WALL %e\nPKM_RSS_KB %M" "$TOOL" solve "$DIR" cholmod-supernodal "$ORDERING" 2>&1 | tee "$DIR/pkm.txt"
 echo "== ccx $(ccx -v 2>&1 | grep -o 'Version [0-9.]*' | head -1)"
 ( cd "$DIR" && /usr/bin/time -f "CCX_WALL %e\nCCX_RSS_KB %M" ccx -i tube > ccx.log 2> ccx.time ) || true
 cat "$DIR/ccx.time"

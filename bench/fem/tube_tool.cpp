@@ -2,7 +2,7 @@
 // compare_ccx.sh; each phase runs in its own process so that peak memory is its own).
 //   tube_tool prepare <element_size_m> <dir>   mesh with Gmsh, write <dir>/mesh.bin and
 //                                              the C3D10 deck <dir>/tube.inp (one load case)
-//   tube_tool solve <dir> [backend]            read mesh.bin, then time model build +
+//   tube_tool solve <dir> [backend] [ordering] read mesh.bin, then time model build +
 //                                              assembly + ordering + factorization + solve
 //   tube_tool gemm [n]                         OpenBLAS dgemm rate (the machine's dense peak)
 #include <sys/resource.h>
@@ -79,7 +79,7 @@ int prepare(double h, const std::string& dir) {
   return 0;
 }
 
-int solve(const std::string& dir, const std::string& backend) {
+int solve(const std::string& dir, const std::string& backend, const std::string& ordering) {
   std::ifstream in(dir + "/mesh.bin", std::ios::binary);
   const auto xyz = get<double>(in);
   const auto conn = get<std::int32_t>(in);
@@ -89,6 +89,8 @@ int solve(const std::string& dir, const std::string& backend) {
   fem::AnalysisOptions opt;
   if (backend == "cholmod-simplicial") opt.solver.backend = fem::SolverBackend::CholmodSimplicial;
   if (backend == "umfpack") opt.solver.backend = fem::SolverBackend::Umfpack;
+  if (ordering == "metis") opt.solver.ordering = fem::Ordering::Metis;
+  if (ordering == "amd") opt.solver.ordering = fem::Ordering::Amd;
 
   const auto t0 = Clock::now();
   fem::Model m;
@@ -115,7 +117,7 @@ int solve(const std::string& dir, const std::string& backend) {
   for (std::int32_t n : fn) mean_uy += an.displacement(s, n, 0)[1];
   mean_uy /= static_cast<double>(fn.size());
   const auto& st = an.solver_stats();
-  std::printf("pkmfem %s: dofs %lld, nnz(K upper) %lld, nnz(L) %.4g\n", fem::backend_name(opt.solver.backend),
+  std::printf("pkmfem %s (ordering %s): dofs %lld, nnz(K upper) %lld, nnz(L) %.4g\n", fem::backend_name(opt.solver.backend), ordering.c_str(),
               static_cast<long long>(st.n), static_cast<long long>(st.matrix_nonzeros), st.factor_nonzeros);
   std::printf("pkmfem time: model %.3f s, T+pattern+assembly+ordering+factorization %.3f s (ordering+symbolic %.3f, "
               "numeric factorization %.3f), solve %.3f s, total %.3f s\n",
@@ -147,9 +149,11 @@ int main(int argc, char** argv) {
   try {
     const std::string cmd = argc > 1 ? argv[1] : "";
     if (cmd == "prepare" && argc == 4) return prepare(std::stod(argv[2]), argv[3]);
-    if (cmd == "solve" && argc >= 3) return solve(argv[2], argc > 3 ? argv[3] : "cholmod-supernodal");
+    if (cmd == "solve" && argc >= 3) {
+      return solve(argv[2], argc > 3 ? argv[3] : "cholmod-supernodal", argc > 4 ? argv[4] : "default");
+    }
     if (cmd == "gemm") return gemm(argc > 2 ? std::stoi(argv[2]) : 3000);
-    std::fprintf(stderr, "usage: tube_tool prepare <h_m> <dir> | solve <dir> [backend] | gemm [n]\n");
+    std::fprintf(stderr, "usage: tube_tool prepare <h_m> <dir> | solve <dir> [backend] [default|metis|amd] | gemm [n]\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tube_tool: %s\n", e.what());
