@@ -40,7 +40,7 @@ TEST_P(BackendTest, MatchesDenseSolveOnRandomSpd) {
   for (unsigned seed : {1u, 2u, 3u}) {
     Eigen::MatrixXd dense;
     const SparseMatrix a = random_symmetric(60, 0.05, 0.5, seed, dense);
-    auto solver = make_linear_solver({GetParam(), 1e-14});
+    auto solver = make_linear_solver({.backend = GetParam(), .min_rcond = 1e-14});
     solver->factorize(a);
     std::mt19937 gen(seed + 10);
     std::normal_distribution<double> nd;
@@ -69,7 +69,7 @@ TEST_P(BackendTest, SingularMatrixIsATypedError) {
     dense(i + 1, i) -= 1;
   }
   const SparseMatrix a = upper_of(dense);
-  auto solver = make_linear_solver({GetParam(), 1e-14});
+  auto solver = make_linear_solver({.backend = GetParam(), .min_rcond = 1e-14});
   EXPECT_THROW(solver->factorize(a), SolverError);
 }
 
@@ -88,7 +88,7 @@ TEST(LinearSolver, CholeskyRejectsIndefiniteAndNamesTheColumn) {
   a.coeffRef(17, 17) = -5.0;  // diagonal entry made negative: indefinite
   dense(17, 17) = -5.0;
   for (SolverBackend b : {SolverBackend::CholmodSupernodal, SolverBackend::CholmodSimplicial}) {
-    auto solver = make_linear_solver({b, 1e-14});
+    auto solver = make_linear_solver({.backend = b, .min_rcond = 1e-14});
     try {
       solver->factorize(a);
       FAIL() << "expected SolverError";
@@ -98,7 +98,7 @@ TEST(LinearSolver, CholeskyRejectsIndefiniteAndNamesTheColumn) {
     }
   }
   // UMFPACK solves the symmetric indefinite (but regular) system.
-  auto lu = make_linear_solver({SolverBackend::Umfpack, 1e-14});
+  auto lu = make_linear_solver({.backend = SolverBackend::Umfpack, .min_rcond = 1e-14});
   lu->factorize(a);
   const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(40, 1.0, 2.0);
   const Eigen::VectorXd ref = dense.fullPivLu().solve(rhs);
@@ -106,8 +106,33 @@ TEST(LinearSolver, CholeskyRejectsIndefiniteAndNamesTheColumn) {
 }
 
 TEST(LinearSolver, OptionsAreValidated) {
-  EXPECT_THROW(make_linear_solver({SolverBackend::CholmodSupernodal, -1.0}), InputError);
+  EXPECT_THROW(make_linear_solver({.backend = SolverBackend::CholmodSupernodal, .min_rcond = -1.0}), InputError);
 }
 
+}  // namespace
+}  // namespace pkm::fem
+
+namespace pkm::fem {
+namespace {
+// Every ordering (and METIS on column groups of three, as for 3-DOF nodes) gives the
+// dense solution.
+TEST(LinearSolver, AllOrderingsMatchDenseSolve) {
+  Eigen::MatrixXd dense;
+  const SparseMatrix a = random_symmetric(90, 0.04, 0.5, 11, dense);
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(90, 3);
+  const Eigen::MatrixXd ref = dense.llt().solve(rhs);
+  for (Ordering o : {Ordering::Default, Ordering::Amd, Ordering::Metis}) {
+    for (bool grouped : {false, true}) {
+      auto solver = make_linear_solver({.backend = SolverBackend::CholmodSupernodal, .ordering = o});
+      if (grouped) {
+        std::vector<int> g(90);
+        for (int i = 0; i < 90; ++i) g[static_cast<std::size_t>(i)] = i / 3;
+        solver->set_column_groups(g);
+      }
+      solver->factorize(a);
+      EXPECT_LT((solver->solve(rhs) - ref).norm(), 1e-10 * ref.norm());
+    }
+  }
+}
 }  // namespace
 }  // namespace pkm::fem
