@@ -11,6 +11,7 @@
 #include "cases/case_error.hpp"
 #include "cases/case_file.hpp"
 #include "cases/leg_evaluation.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/joint_limits.hpp"
 #include "postproc/atomic_file.hpp"
@@ -29,6 +30,7 @@ struct CompareCliOptions {
   double tolerance = 1e-6;
   std::string out;
   bool no_chain = false;
+  bool allow_limit_violations = false;
 };
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
@@ -76,10 +78,21 @@ void register_compare_command(CLI::App& app) {
       ->check(CLI::Range(1e-15, 0.999));
   sub->add_option("--out", opts->out, "write comparison.{md,html,json}, leg.vtu and leg_load_cases.pvd here");
   sub->add_flag("--no-chain", opts->no_chain, "skip the assumption chain (faster)");
+  sub->add_flag("--allow-limit-violations", opts->allow_limit_violations,
+                "compare at a pose that violates a limit of Eqs. 12-14 (the report names the limit)");
   sub->callback([opts]() {
     const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
-    geometry::require_within_limits(c.mechanism, state);
+    std::string limit_note;
+    try {
+      geometry::require_within_limits(c.mechanism, state);
+    } catch (const geometry::PoseError& e) {
+      if (!opts->allow_limit_violations) {
+        throw geometry::PoseError(std::string(e.what()) + " (pass --allow-limit-violations to compare anyway)",
+                                  e.limb());
+      }
+      limit_note = std::string(" — OUTSIDE THE LIMITS: ") + e.what();
+    }
 
     analytic::ModelOptions options = c.analytic;
     if (!opts->model.empty()) options.model = analytic::parse_model_kind(opts->model);
@@ -104,7 +117,7 @@ void register_compare_command(CLI::App& app) {
     postproc::ComparisonContext ctx;
     ctx.case_name = c.name;
     ctx.case_path = c.path;
-    ctx.pose = pose_description(state);
+    ctx.pose = pose_description(state) + limit_note;
     ctx.fe_model = fmt::format("{}, {}, {} elements per link, joint springs {}, Poisson ratio {}",
                                cases::to_string(fe.discretisation), cases::to_string(fe.beam_theory),
                                fe.elements_per_link, mesh::to_string(fe.joint_springs), fe.poisson_ratio);

@@ -39,6 +39,27 @@ FeSpec parse_fe(TableReader r) {
     }
     f.poisson_ratio = *nu;
   }
+  if (auto e = r.optional_string("solid_element", {"tet10", "hex20"})) {
+    f.solid.element = *e == "tet10" ? fem::SolidType::Tet10 : fem::SolidType::Hex20;
+  }
+  if (auto h = r.optional_number("element_size_mm")) {
+    r.require_range("element_size_mm", *h, 0.05, 50.0, "mm");
+    f.solid.element_size_m = *h * 1e-3;
+  }
+  if (auto n = r.optional_integer("hex_radial_divisions", 1, 64)) f.solid.radial_divisions = static_cast<int>(*n);
+  if (auto n = r.optional_integer("hex_circumferential_divisions", 4, 1024)) {
+    if (*n % 4 != 0) {
+      throw CaseError(fmt::format("{}: value {} must be a multiple of 4", r.where("hex_circumferential_divisions"), *n));
+    }
+    f.solid.circumferential_divisions = static_cast<int>(*n);
+  }
+  if (auto h = r.optional_number("hex_axial_element_length_mm")) {
+    r.require_range("hex_axial_element_length_mm", *h, 0.05, 100.0, "mm");
+    f.solid.axial_element_length_m = *h * 1e-3;
+  }
+  if (auto c = r.optional_string("face_coupling", {"rigid", "distributing"})) {
+    f.solid.coupling = *c == "rigid" ? mesh::FaceCoupling::rigid : mesh::FaceCoupling::distributing;
+  }
   r.finish();
   return f;
 }

@@ -5,6 +5,7 @@
 #include "cases/table_reader.hpp"
 #include "fem/beam3d.hpp"
 #include "mesh/leg_beam_model.hpp"
+#include "mesh/leg_solid_model.hpp"
 
 namespace pkm::cases {
 
@@ -18,12 +19,19 @@ enum class FeDiscretisation { beam, solid };
 ///   elements_per_link = 1..10000                           (8)
 ///   joint_springs = "along_link" | "all_coupled"           (along_link, the paper's assumption)
 ///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
+/// and, for discretisation = "solid":
+///   solid_element = "tet10" | "hex20"                      (tet10)
+///   element_size_mm = (0.05, 50]                           (1.5; tet10 target edge length)
+///   hex_radial_divisions, hex_circumferential_divisions    (2, 16; hex20 sweep)
+///   hex_axial_element_length_mm                            (2.0; hex20 axial layer length)
+///   face_coupling = "rigid" | "distributing"               (rigid; tube end faces to joint nodes)
 struct FeSpec {
   FeDiscretisation discretisation = FeDiscretisation::beam;
   fem::BeamTheory beam_theory = fem::BeamTheory::Timoshenko;
   int elements_per_link = 8;
   mesh::JointSpringDirections joint_springs = mesh::JointSpringDirections::along_link;
   double poisson_ratio = 0.3;
+  mesh::LegSolidOptions solid;  ///< reference point and joint springs are set per evaluation
 };
 
 /// Parses [fe]; throws CaseError naming file:line, key and value.

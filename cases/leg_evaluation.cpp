@@ -24,23 +24,27 @@ mesh::LegFeProperties fe_properties(const CaseFile& c) {
 
 std::unique_ptr<FeEvaluation> evaluate_fe(const CaseFile& c, const FeSpec& fe, const geometry::LegState& state,
                                           const Eigen::Vector3d& reference_point_m) {
-  if (fe.discretisation == FeDiscretisation::solid) {
-    throw CaseError(c.path + ": [fe] discretisation = \"solid\": the solid leg model is not implemented yet; use \"beam\"");
-  }
   const auto t0 = std::chrono::steady_clock::now();
   auto r = std::make_unique<FeEvaluation>();
   mesh::LegFeProperties props = fe_properties(c);
   props.poisson_ratio = fe.poisson_ratio;
-  mesh::LegBeamOptions o;
-  o.theory = fe.beam_theory;
-  o.elements_per_link = fe.elements_per_link;
-  o.joint_springs = fe.joint_springs;
-  o.reference_point_m = reference_point_m;
-  r->leg = mesh::build_leg_beam_model(state, props, o);
-  // A beam leg has a few hundred DOFs: the simplicial factorization avoids the supernodal
-  // one's BLAS calls and thread start-up, which dominate at this size.
   fem::AnalysisOptions analysis_options;
-  analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
+  if (fe.discretisation == FeDiscretisation::beam) {
+    mesh::LegBeamOptions o;
+    o.theory = fe.beam_theory;
+    o.elements_per_link = fe.elements_per_link;
+    o.joint_springs = fe.joint_springs;
+    o.reference_point_m = reference_point_m;
+    r->leg = mesh::build_leg_beam_model(state, props, o);
+    // A beam leg has a few hundred DOFs: the simplicial factorization avoids the supernodal
+    // one's BLAS calls and thread start-up, which dominate at this size.
+    analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
+  } else {
+    mesh::LegSolidOptions o = fe.solid;
+    o.joint_springs = fe.joint_springs;
+    o.reference_point_m = reference_point_m;
+    r->leg = mesh::build_leg_solid_model(state, props, o);
+  }
   r->analysis = std::make_unique<fem::StaticAnalysis>(r->leg.model, analysis_options);
   std::vector<fem::LoadCase> cases(6);
   const std::array<const char*, 6> names{"Fx", "Fy", "Fz", "Mx", "My", "Mz"};

@@ -32,14 +32,16 @@ struct LegParameters {
   double r_joint_min_rad = 15.0 * 3.14159265358979323846 / 180.0;   ///< delta_min
   double r_joint_max_rad = 165.0 * 3.14159265358979323846 / 180.0;  ///< delta_max
   double link_diameter_m = 0.010;              ///< d of Eq. 14 (10/7 mm tube of Table 2)
-  /// Distance D0 from O to the slider end (the R-joint centre Bi) at zero stroke.
-  /// Table 1 does not pin it. Reading: D0 = Sd0 + dc/2 for every limb. For the PrRS limbs
-  /// Eq. 45 writes the slider position as Sd0 + Sd1 + Sd2 + dc/2 + Sd3/2; for the PR(P)S
-  /// limb the same offset puts configuration III's stated home (PrRS strokes Sd1 + Sd2,
-  /// PR(P)S stroke Sd) at alpha' = 30.0 deg, the centre pi/6 of Eq. 45's sub-workspace
-  /// (Sd0 + dc would put it at 24 deg). Both are case-file keys (docs/theory.md).
-  double zero_stroke_position_prrs_m = 0.270;
-  double zero_stroke_position_prps_m = 0.270;
+  /// Distance D0 from O to the slider end (the R-joint centre Bi) at zero stroke. Table 1
+  /// does not pin it; the defaults are the readings that reproduce the printed K10 (the
+  /// configuration-I home, `pkmfem analytic fit --target K10 --vary d0`): D0 = 265 mm for the
+  /// PrRS limbs (both strokes zero with a parallel platform then puts zc at 250.549 mm), and
+  /// 310 mm for the PR(P)S limb (the K30 fit puts its slider at 460 mm, stated to be the
+  /// maximal stroke Sd = 150 mm). The K30 fit lands on PrRS sliders at 390 mm = 270 + Sd1 + Sd2,
+  /// so cases/config3_home.toml sets the PrRS value to 270 mm: the two printed matrices are
+  /// 5 mm apart on this reading (docs/theory.md, "The zero-stroke offset D0").
+  double zero_stroke_position_prrs_m = 0.265;
+  double zero_stroke_position_prps_m = 0.310;
 };
 
 /// Table 1 of the paper with the default readings above.

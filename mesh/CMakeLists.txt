@@ -5,5 +5,5 @@ pkm_add_library(mesh SOURCES
 target_link_libraries(pkm_mesh PUBLIC pkm::fem PRIVATE Gmsh::Gmsh)
 
 # The leg at a pose (lead): beam model from the geometry's joint frames.
-target_sources(pkm_mesh PRIVATE leg_beam_model.cpp)
+target_sources(pkm_mesh PRIVATE leg_beam_model.cpp leg_solid_model.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::geometry PRIVATE fmt::fmt)

@@ -119,6 +119,53 @@ std::array<GmshLink, 3> mesh_links(const geometry::LegState& st, const fem::Vec3
 
 }  // namespace
 
+int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb, const LegFeProperties& props,
+                         JointSpringDirections joint_springs, fem::NodeId link_first, fem::NodeId link_last) {
+  fem::Model& m = leg.model;
+  const bool along_link = joint_springs == JointSpringDirections::along_link;
+  const double ksp = props.s_joint_stiffness_n_per_m, krp = props.r_joint_stiffness_n_per_m;
+  auto part = [&leg](const std::string& name) {
+    leg.part_names.push_back(name);
+    return static_cast<int>(leg.part_names.size()) - 1;
+  };
+  const int drive_part = part(fmt::format("limb{}_drive", limb + 1));
+  const int r_part = part(fmt::format("limb{}_r_joint", limb + 1));
+  const int link_part = part(fmt::format("limb{}_link", limb + 1));
+  const int s_part = part(fmt::format("limb{}_s_joint", limb + 1));
+  auto& L = leg.limbs[static_cast<std::size_t>(limb)];
+  L.link_first = link_first;
+  L.link_last = link_last;
+
+  // Actuator: ground, slider on a prismatic joint, drive spring along s1.
+  L.ground = m.add_node(f.r_joint_centre);
+  m.add_support(L.ground, fem::kAllDofs);
+  L.slider = m.add_node(f.r_joint_centre);
+  const fem::Mat3 actuator_frame = frame_from(f.actuator_axis, f.r_joint_axis);
+  m.add_joint(L.ground, L.slider, actuator_frame, fem::JointKind::Prismatic);
+  m.add_spring(L.slider, fem::SpringElement::kGround, translational_spring(props.drive_stiffness_n_per_m, 0, 0),
+               actuator_frame);
+  leg.spring_part.push_back(drive_part);
+
+  // R joint at B: frame (s2, k, s2 x k); rotation about s2 free.
+  const fem::Mat3 r_frame = frame_from(f.r_joint_axis, f.link_axis);
+  const fem::DofMask r_rot = bit(4) | bit(5);
+  m.add_joint(L.slider, link_first, r_frame, along_link ? fem::DofMask(bit(0) | bit(2) | r_rot) : r_rot);
+  m.add_spring(L.slider, link_first, along_link ? translational_spring(0, krp, 0) : translational_spring(krp, krp, krp),
+               r_frame);
+  leg.spring_part.push_back(r_part);
+
+  // Platform node at S, a rigid link of the reference node; S joint to the link end.
+  L.platform = m.add_node(f.s_joint_centre);
+  m.add_rigid_link(leg.reference_node, L.platform);
+  leg.rigid_segments.push_back({leg.reference_node, L.platform});
+  const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);
+  if (along_link) m.add_joint(L.platform, link_last, s_frame, fem::DofMask(bit(1) | bit(2)));
+  m.add_spring(L.platform, link_last, along_link ? translational_spring(ksp, 0, 0) : translational_spring(ksp, ksp, ksp),
+               s_frame);
+  leg.spring_part.push_back(s_part);
+  return link_part;
+}
+
 LegFeModel build_leg_beam_model(const geometry::LegState& st, const LegFeProperties& props,
                                 const LegBeamOptions& options) {
   validate(props);
@@ -134,59 +181,19 @@ LegFeModel build_leg_beam_model(const geometry::LegState& st, const LegFePropert
   const fem::IsotropicMaterial material{props.youngs_modulus_pa, props.poisson_ratio};
   const fem::BeamSection section =
       fem::BeamSection::circular_tube(props.tube_outer_diameter_m, props.tube_inner_diameter_m, props.poisson_ratio);
-  const bool along_link = options.joint_springs == JointSpringDirections::along_link;
-  const double ksp = props.s_joint_stiffness_n_per_m, krp = props.r_joint_stiffness_n_per_m;
-
   leg.reference_node = m.add_node(options.reference_point_m);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& f = st.limbs[i];
-    const int limb = static_cast<int>(i) + 1;
-    auto part = [&leg](const std::string& name) {
-      leg.part_names.push_back(name);
-      return static_cast<int>(leg.part_names.size()) - 1;
-    };
-    const int drive_part = part(fmt::format("limb{}_drive", limb));
-    const int r_part = part(fmt::format("limb{}_r_joint", limb));
-    const int link_part = part(fmt::format("limb{}_link", limb));
-    const int s_part = part(fmt::format("limb{}_s_joint", limb));
-    auto& L = leg.limbs[i];
-
-    // Actuator: ground, slider on a prismatic joint, drive spring along s1.
-    L.ground = m.add_node(f.r_joint_centre);
-    m.add_support(L.ground, fem::kAllDofs);
-    L.slider = m.add_node(f.r_joint_centre);
-    const fem::Mat3 actuator_frame = frame_from(f.actuator_axis, f.r_joint_axis);
-    m.add_joint(L.ground, L.slider, actuator_frame, fem::JointKind::Prismatic);
-    m.add_spring(L.slider, fem::SpringElement::kGround, translational_spring(props.drive_stiffness_n_per_m, 0, 0),
-                 actuator_frame);
-    leg.spring_part.push_back(drive_part);
-
     // Link nodes from Gmsh, beams between consecutive ones.
-    for (const auto& p : links[i].nodes) L.link_nodes.push_back(m.add_node(p));
-    L.link_first = L.link_nodes.front();
-    L.link_last = L.link_nodes.back();
-    for (std::size_t e = 0; e + 1 < L.link_nodes.size(); ++e) {
-      m.add_beam(L.link_nodes[e], L.link_nodes[e + 1], section, material, f.r_joint_axis, options.theory);
+    std::vector<fem::NodeId> nodes;
+    for (const auto& p : links[i].nodes) nodes.push_back(m.add_node(p));
+    const int link_part =
+        add_limb_around_link(leg, f, static_cast<int>(i), props, options.joint_springs, nodes.front(), nodes.back());
+    leg.limbs[i].link_nodes = nodes;
+    for (std::size_t e = 0; e + 1 < nodes.size(); ++e) {
+      m.add_beam(nodes[e], nodes[e + 1], section, material, f.r_joint_axis, options.theory);
       leg.beam_part.push_back(link_part);
     }
-
-    // R joint at B: frame (s2, k, s2 x k); rotation about s2 free.
-    const fem::Mat3 r_frame = frame_from(f.r_joint_axis, f.link_axis);
-    const fem::DofMask r_rot = bit(4) | bit(5);
-    m.add_joint(L.slider, L.link_first, r_frame, along_link ? fem::DofMask(bit(0) | bit(2) | r_rot) : r_rot);
-    m.add_spring(L.slider, L.link_first, along_link ? translational_spring(0, krp, 0) : translational_spring(krp, krp, krp),
-                 r_frame);
-    leg.spring_part.push_back(r_part);
-
-    // Platform node at S, a rigid link of the reference node; S joint to the link end.
-    L.platform = m.add_node(f.s_joint_centre);
-    m.add_rigid_link(leg.reference_node, L.platform);
-    leg.rigid_segments.push_back({leg.reference_node, L.platform});
-    const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);
-    if (along_link) m.add_joint(L.platform, L.link_last, s_frame, fem::DofMask(bit(1) | bit(2)));
-    m.add_spring(L.platform, L.link_last, along_link ? translational_spring(ksp, 0, 0) : translational_spring(ksp, ksp, ksp),
-                 s_frame);
-    leg.spring_part.push_back(s_part);
   }
   leg.part_names.emplace_back("platform");
   leg.rigid_part = static_cast<int>(leg.part_names.size()) - 1;

@@ -60,6 +60,7 @@ struct LegFeModel {
   std::vector<std::string> part_names;   ///< part id -> name (the Gmsh physical group names)
   std::vector<int> beam_part;            ///< part id of each beam element
   std::vector<int> spring_part;          ///< part id of each spring element
+  std::vector<int> solid_part;           ///< part id of each solid element (solid links only)
   struct Limb {
     fem::NodeId ground, slider, link_first, link_last, platform;
     std::vector<fem::NodeId> link_nodes;  ///< B_i to S_i, in order
@@ -69,6 +70,13 @@ struct LegFeModel {
   std::vector<std::array<fem::NodeId, 2>> rigid_segments;
   int rigid_part = -1;
 };
+
+/// The actuator, joints and platform of limb `limb` (0-based) around the link's end nodes
+/// `link_first` (6 DOFs, at B) and `link_last` (6 DOFs, at S), as described above; shared by
+/// the beam and the solid models. Records the limb's nodes, parts and rigid segment in `leg`
+/// (the reference node must exist). Returns the link's part id.
+int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb, const LegFeProperties& props,
+                         JointSpringDirections joint_springs, fem::NodeId link_first, fem::NodeId link_last);
 
 /// Builds the beam model of the leg at `state`. Opens its own Gmsh session (none may be
 /// active). Throws mesh::GmshError or fem::InputError naming the part and the values.

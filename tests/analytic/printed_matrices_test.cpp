@@ -24,6 +24,15 @@ ModelConstants paper_constants(const geometry::LegParameters& p, ModelOptions o 
   return resolve_constants(ph, o, p.platform_side_m);
 }
 
+// The reading D0 = Sd0 + dc/2 = 270 mm for every limb (Eq. 45's slider offset), from
+// which the fits start; the library's defaults are the fitted values (265 / 310 mm).
+geometry::LegParameters stated_reading() {
+  geometry::LegParameters p = geometry::tian2019_parameters();
+  p.zero_stroke_position_prrs_m = 0.270;
+  p.zero_stroke_position_prps_m = 0.270;
+  return p;
+}
+
 // Configuration I home with both PrRS sliders at D = 265 mm (alpha = beta = 0).
 geometry::LegState config1_home_265() {
   geometry::LegParameters p = geometry::tian2019_parameters();
@@ -33,7 +42,7 @@ geometry::LegState config1_home_265() {
 
 // Configuration III home: PrRS sliders at 390 mm, PR(P)S slider at 460 mm (forward kinematics).
 geometry::LegState config3_home_fitted() {
-  const geometry::LegParameters p = geometry::tian2019_parameters();  // D0 = 270 mm
+  const geometry::LegParameters p = stated_reading();  // D0 = 270 mm
   const auto guess = geometry::home_pose(p, geometry::Configuration::III);
   return geometry::forward_kinematics(p, geometry::Configuration::III, {0.120, 0.120, 0.190}, guess).state;
 }
@@ -76,7 +85,7 @@ TEST(PaperModel, K10AllEntriesWithinHalfAPrintedUnit) {
 }
 
 TEST(PaperModel, K10FitFromTheStatedHomeReachesAll36Entries) {
-  const geometry::LegParameters p = geometry::tian2019_parameters();
+  const geometry::LegParameters p = stated_reading();
   const auto c = paper_constants(p);
   FitOptions fo;
   fo.variables = FitVariables::d0;
@@ -137,7 +146,7 @@ TEST(PaperModel, K30SignSlipHypothesisReproducesAll36Entries) {
 }
 
 TEST(PaperModel, K30PoseFitReachesTheStatedPrrsStrokes) {
-  const geometry::LegParameters p = geometry::tian2019_parameters();
+  const geometry::LegParameters p = stated_reading();
   FitOptions fo;
   fo.excluded[0 + 6 * 5] = fo.excluded[5 + 6 * 0] = fo.excluded[2 + 6 * 3] = fo.excluded[3 + 6 * 2] = true;
   const auto f = fit_to_printed(p, paper_constants(p), printed("K30"), geometry::home_pose(p, geometry::Configuration::III), fo);

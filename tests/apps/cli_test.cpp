@@ -47,9 +47,9 @@ TEST(Cli, PoseJsonCarriesUnitsAndTheStateOfEveryLimb) {
   EXPECT_EQ(j["command"], "pose");
   EXPECT_EQ(j["result"]["configuration"], "I");
   ASSERT_EQ(j["result"]["limbs"].size(), 3U);
-  // Home: both PrRS strokes zero, zc = sqrt(280^2 - 130^2) mm.
+  // Home: both PrRS strokes zero, zc = sqrt(280^2 - 125^2) mm (D0 = 265 mm).
   EXPECT_NEAR(j["result"]["limbs"][0]["stroke_m"].get<double>(), 0.0, 1e-12);
-  EXPECT_NEAR(j["result"]["coordinates"]["zc_m"].get<double>(), std::sqrt(0.0784 - 0.0169), 1e-12);
+  EXPECT_NEAR(j["result"]["coordinates"]["zc_m"].get<double>(), std::sqrt(0.0784 - 0.015625), 1e-12);
   EXPECT_TRUE(j["result"]["within_limits"].get<bool>());
 }
 

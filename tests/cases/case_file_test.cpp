@@ -61,7 +61,7 @@ TEST(CaseFile, ShippedCasesLoadWithTable1InSI) {
   EXPECT_EQ(c1.pose.configuration, geometry::Configuration::I);
   EXPECT_FALSE(c1.pose.q[2].has_value());  // zc = "home"
   const auto q = resolve_pose(c1);
-  EXPECT_NEAR(q.q[2], std::sqrt(0.280 * 0.280 - 0.130 * 0.130), 1e-15);
+  EXPECT_NEAR(q.q[2], std::sqrt(0.280 * 0.280 - 0.125 * 0.125), 1e-15);  // D0 = 265 mm
   const auto c3 = load_case(shipped("config3_home.toml"));
   EXPECT_EQ(c3.pose.kind, PoseSpec::Kind::strokes);
   EXPECT_DOUBLE_EQ(c3.pose.strokes_m[2], 0.150);

@@ -28,7 +28,7 @@ TEST(JointLimits, StrokeBeyondTheInitialSegmentIsRejectedNamingLimbAndValue) {
   // Lowering the platform pushes both PrRS sliders out: D1 = a/2 + sqrt(l1^2 - zc^2).
   const double zc = 0.150;
   const auto st = inverse_kinematics(p, PoseCoordinates{Configuration::I, {0.0, 0.0, zc}});
-  const double expected_stroke_mm = (0.140 + std::sqrt(0.280 * 0.280 - zc * zc) - 0.270) * 1e3;
+  const double expected_stroke_mm = (0.140 + std::sqrt(0.280 * 0.280 - zc * zc) - 0.265) * 1e3;
   ASSERT_GT(expected_stroke_mm, 100.0);
   const auto v = first_violation(p, st);
   EXPECT_EQ(v.limit, Limit::stroke_high);
@@ -51,9 +51,9 @@ TEST(JointLimits, SJointAngleIsTheAngleBetweenLinkAndPlatformNormal) {
   auto p = tian2019_parameters();
   const auto st = inverse_kinematics(p, home_pose(p, Configuration::I));
   const auto ja = joint_angles(st);
-  // Limb 1 at home: link from (270, 0, 0) to (140, 0, zc) mm; normal z1 = Z.
+  // Limb 1 at home: link from (265, 0, 0) to (140, 0, zc) mm; normal z1 = Z.
   const double zc = st.coordinates.q[2];
-  EXPECT_NEAR(ja.s_joint_rad[0], std::atan2(0.130, zc), 1e-13);
+  EXPECT_NEAR(ja.s_joint_rad[0], std::atan2(0.125, zc), 1e-13);
   // Narrow the allowed range so that home violates it, and check the report.
   p.s_joint_min_rad = 30.0 * kDeg;
   const auto v = first_violation(p, st);
@@ -68,7 +68,7 @@ TEST(JointLimits, RJointAngleIsTheAngleBetweenLinkAndActuatorAxis) {
   const auto st = inverse_kinematics(p, home_pose(p, Configuration::I));
   const auto ja = joint_angles(st);
   const double zc = st.coordinates.q[2];
-  EXPECT_NEAR(ja.r_joint_rad[0], 3.14159265358979323846 / 2 + std::atan2(0.130, zc), 1e-13);
+  EXPECT_NEAR(ja.r_joint_rad[0], 3.14159265358979323846 / 2 + std::atan2(0.125, zc), 1e-13);
   p.r_joint_max_rad = 100.0 * kDeg;
   const auto v = first_violation(p, st);
   EXPECT_EQ(v.limit, Limit::r_joint_angle);
@@ -89,13 +89,28 @@ TEST(JointLimits, InterferenceUsesTheLinkDiameter) {
   EXPECT_NE(m.find("300 mm"), std::string::npos) << m;
 }
 
-TEST(JointLimits, HomePosesSitOnTheirStrokeBoundsAndPass) {
+TEST(JointLimits, ConfigurationIHomeSitsOnItsStrokeBoundsAndPasses) {
   const auto p = tian2019_parameters();
-  for (auto c : {Configuration::I, Configuration::III}) {
-    const auto st = inverse_kinematics(p, home_pose(p, c));
-    EXPECT_EQ(first_violation(p, st).limit, Limit::none) << to_string(c);
-    EXPECT_NO_THROW(require_within_limits(p, st));
-  }
+  const auto st = inverse_kinematics(p, home_pose(p, Configuration::I));
+  EXPECT_EQ(first_violation(p, st).limit, Limit::none);
+  EXPECT_NO_THROW(require_within_limits(p, st));
+}
+
+TEST(JointLimits, ThePrintedK30HomeViolatesTheRJointRangeOfLimb3) {
+  // The pose that reproduces K30 (PrRS sliders at 390 mm, PR(P)S slider at 460 mm) lays link
+  // 3 almost along -Y: its angle to the actuator axis +Y is about 174.6 deg, beyond Table 1's
+  // delta_max = 165 deg. A finding about the paper, reported by `pkmfem pose` and `compare`.
+  auto p = tian2019_parameters();
+  p.zero_stroke_position_prrs_m = 0.270;
+  const auto st = inverse_kinematics(p, home_pose(p, Configuration::III));
+  const auto& k3 = st.limbs[2].link_axis;
+  const double delta3 = std::acos(k3.dot(Eigen::Vector3d::UnitY()));
+  EXPECT_GT(delta3, p.r_joint_max_rad);
+  const auto v = first_violation(p, st);
+  EXPECT_EQ(v.limit, Limit::r_joint_angle);
+  EXPECT_EQ(v.index, 2);
+  EXPECT_NEAR(v.value, delta3, 1e-12);
+  EXPECT_THROW(require_within_limits(p, st), PoseError);
 }
 
 TEST(LegParameters, InconsistentParametersAreRejectedByName) {
