@@ -109,12 +109,13 @@ TEST(Cli, CompareWritesTheReportAndVtkAndTheConsistentModelAgrees) {
 }
 
 TEST(Cli, CompareRejectsWhatItCannotDo) {
-  const auto solid = run("compare " + shipped("config1_home.toml") + " --fe solid", true);
-  EXPECT_EQ(solid.exit_code, 1);
-  EXPECT_NE(solid.out.find("not implemented"), std::string::npos) << solid.out;
+  const auto size = run("compare " + shipped("config1_home.toml") + " --fe solid --set fe.element_size_mm=0", true);
+  EXPECT_EQ(size.exit_code, 1);
+  EXPECT_NE(size.out.find("[fe] element_size_mm: value 0 mm out of range"), std::string::npos) << size.out;
   const auto limit = run("compare " + shipped("config1_home.toml") + " --set pose.zc_mm=150", true);
   EXPECT_EQ(limit.exit_code, 1);
   EXPECT_NE(limit.out.find("limb 1"), std::string::npos) << limit.out;
+  EXPECT_NE(limit.out.find("--allow-limit-violations"), std::string::npos) << limit.out;
 }
 
 }  // namespace
