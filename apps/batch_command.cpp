@@ -1,0 +1,76 @@
+// `pkmfem batch CASE --out DIR`: every pose of the case's [study] through the models it names,
+// into a resumable results store (docs/batch.md). Under mpirun the poses are spread over the
+// ranks (cases/mpi_runner.hpp); otherwise over --jobs local threads.
+#include <fmt/core.h>
+
+#include <iostream>
+#include <optional>
+
+#include "apps/command_line.hpp"
+#include "cases/batch_runner.hpp"
+#include "cases/case_file.hpp"
+#include "cases/mpi_runner.hpp"
+
+namespace pkm::apps {
+
+namespace {
+
+struct BatchCliOptions {
+  CaseOptions cases;
+  std::string out;
+  unsigned jobs = 1;
+  std::size_t max_new_poses = 0;
+  std::string progress = "auto";
+  bool quiet = false;
+};
+
+}  // namespace
+
+void register_batch_command(CLI::App& app) {
+  auto opts = std::make_shared<BatchCliOptions>();
+  auto* sub = app.add_subcommand("batch", "run every pose of the case's [study] (FE and analytic), resumably, into a "
+                                          "results store; under mpirun across the ranks");
+  add_case_options(*sub, opts->cases);
+  sub->add_option("--out", opts->out, "results folder (created; a rerun skips the poses it holds)")->required();
+  sub->add_option("--jobs", opts->jobs, "worker threads in this process (0: all cores; default 1)")
+      ->check(CLI::Range(0U, 1024U));
+  sub->add_option("--max-poses", opts->max_new_poses,
+                  "stop after this many newly evaluated poses, as if interrupted (0: no limit)");
+  sub->add_option("--progress", opts->progress, "auto (a redrawn line on a terminal, plain lines otherwise), line, "
+                                                "plain")
+      ->check(CLI::IsMember({"auto", "line", "plain"}));
+  sub->add_flag("--quiet", opts->quiet, "no progress or summary on stderr");
+  sub->callback([opts]() {
+    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
+    cases::BatchOptions o;
+    o.jobs = opts->jobs;
+    o.max_new_poses = opts->max_new_poses;
+    o.progress = opts->progress == "auto" ? -1 : opts->progress == "line" ? 1 : 0;
+    o.log = opts->quiet ? nullptr : &std::cerr;
+    std::optional<cases::BatchSummary> summary;
+    try {
+      if (cases::launched_by_mpi()) {
+        summary = cases::run_batch_mpi(c, opts->out, o);
+        if (!summary) return;  // ranks >= 1 print nothing
+      } else {
+        summary = cases::run_batch(c, opts->out, o);
+      }
+    } catch (const cases::StoreError& e) {  // bad input (exit 1), not an internal error
+      throw std::invalid_argument(std::string("results store: ") + e.what());
+    }
+    if (opts->cases.json) {
+      auto j = json_envelope("batch", opts->cases);
+      j["result"] = summary->to_json();
+      j["result"]["out"] = opts->out;
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << fmt::format("{}: {} poses ({} distinct): {} ok, {} partial, {} failed, {} remaining; {} evaluated, {} "
+                               "skipped\n",
+                               opts->out, summary->poses, summary->distinct, summary->ok, summary->partial,
+                               summary->failed, summary->remaining, summary->evaluated, summary->skipped);
+    }
+    if (summary->remaining > 0) throw CLI::RuntimeError(4);  // interrupted: rerun to finish
+  });
+}
+
+}  // namespace pkm::apps

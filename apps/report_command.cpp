@@ -1,0 +1,65 @@
+// `pkmfem report DIR`: a results store (pkmfem batch) as a self-contained HTML report with
+// the same figures as PNG and SVG files (docs/batch.md, "Report").
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "apps/command_line.hpp"
+#include "cases/result_store.hpp"
+#include "postproc/report_builder.hpp"
+
+namespace pkm::apps {
+
+namespace {
+
+struct ReportCliOptions {
+  std::string dir;
+  std::string out;
+  bool no_figures = false;
+  bool json = false;
+};
+
+}  // namespace
+
+void register_report_command(CLI::App& app) {
+  auto opts = std::make_shared<ReportCliOptions>();
+  auto* sub = app.add_subcommand("report", "turn a results store into an HTML report with figures (PNG, SVG)");
+  sub->add_option("dir", opts->dir, "results folder written by pkmfem batch")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--out", opts->out, "report folder (default DIR/report)");
+  sub->add_flag("--no-figures", opts->no_figures, "tables only: do not run the plotting script");
+  sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
+  sub->callback([opts]() {
+    postproc::ReportInput in;
+    try {
+      const auto store = cases::ResultStore::open_existing(opts->dir);
+      in.study = store.read_study();
+      in.manifest_case_hash = store.identity().case_hash;
+      for (const auto& p : in.study.at("poses")) {
+        const std::string key = p.at("key").get<std::string>();
+        if (in.records.count(key) == 0 && store.has(key)) in.records.emplace(key, store.read_record(key));
+      }
+    } catch (const cases::StoreError& e) {
+      throw std::invalid_argument(std::string("results store: ") + e.what());
+    }
+    postproc::ReportOptions o;
+    o.out_dir = opts->out.empty() ? (std::filesystem::path(opts->dir) / "report").string() : opts->out;
+    o.figures = !opts->no_figures;
+    o.store_dir = opts->dir;
+    o.program_version = PKMFEM_VERSION;
+#ifdef PKM_SOURCE_DIR
+    o.source_dir = PKM_SOURCE_DIR;
+#endif
+    const auto result = postproc::write_report(in, o);
+    if (opts->json) {
+      nlohmann::json j = {{"program", "pkmfem"}, {"version", PKMFEM_VERSION}, {"command", "report"}, {"dir", opts->dir}};
+      j["result"] = result.to_json();
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << fmt::format("{}: report {} ({} figures{})\n", opts->dir, result.html_path, result.figures.size(),
+                               result.figure_note.empty() ? "" : "; " + result.figure_note);
+    }
+  });
+}
+
+}  // namespace pkm::apps

@@ -1,0 +1,178 @@
+#include "cases/mpi_runner.hpp"
+
+#include <mpi.h>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+#include <thread>
+
+namespace pkm::cases {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr int kTagRequest = 1;  // worker -> 0: give me work (empty)
+constexpr int kTagTask = 2;     // 0 -> worker: pose indices (uint64); none = stop
+constexpr int kTagResult = 3;   // worker -> 0: one record, JSON text
+
+class MpiEnvironment {
+ public:
+  MpiEnvironment() {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  }
+  ~MpiEnvironment() { MPI_Finalize(); }
+  MpiEnvironment(const MpiEnvironment&) = delete;
+  MpiEnvironment& operator=(const MpiEnvironment&) = delete;
+  [[nodiscard]] int rank() const { return rank_; }
+  [[nodiscard]] int size() const { return size_; }
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+std::string vtk_path_for(const CaseFile& c, const std::string& dir, const StudyPose& p) {
+  if (!c.study->outputs.vtk) return {};
+  return dir + "/vtk/" + p.key + ".vtu";
+}
+
+void worker(const CaseFile& c, const std::string& dir) {
+  const auto poses = study_poses(c);
+  const StudyEvaluator evaluator(c);
+  std::size_t exit_after = 0;
+  if (const char* e = std::getenv("PKMFEM_TEST_RANK_EXIT_AFTER")) exit_after = std::strtoull(e, nullptr, 10);
+  std::size_t sent = 0;
+  for (;;) {
+    MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD);
+    MPI_Status st;
+    MPI_Probe(0, kTagTask, MPI_COMM_WORLD, &st);
+    int n = 0;
+    MPI_Get_count(&st, MPI_UINT64_T, &n);
+    std::vector<std::uint64_t> task(static_cast<std::size_t>(n));
+    MPI_Recv(task.data(), n, MPI_UINT64_T, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (n == 0) return;
+    for (const auto idx : task) {
+      if (idx >= poses.size()) {
+        std::cerr << fmt::format("pkmfem batch: rank 0 sent pose {} of a study of {}\n", idx, poses.size());
+        MPI_Abort(MPI_COMM_WORLD, 3);
+      }
+      const auto& p = poses[idx];
+      const std::string text = evaluator.evaluate(p, vtk_path_for(c, dir, p)).dump();
+      MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
+      if (exit_after != 0 && ++sent >= exit_after) std::_Exit(17);
+    }
+  }
+}
+
+BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const BatchOptions& o) {
+  const unsigned threads = o.jobs == 0 ? std::max(1U, std::thread::hardware_concurrency()) : o.jobs;
+  const auto& todo = session.todo();
+  WorkQueue queue(todo.size(), o.max_new_poses);
+  std::set<std::string> expected;
+  for (const auto i : todo) expected.insert(session.poses()[i].key);
+  const std::size_t workers = static_cast<std::size_t>(env.size() - 1) + threads;
+  bool interrupted = false;
+  {
+    StopOnSignal guard(queue);
+    std::exception_ptr local_error;
+    std::thread local([&] {
+      try {
+        run_local_workers(session, queue, threads);
+      } catch (...) {
+        local_error = std::current_exception();
+      }
+    });
+    int active = env.size() - 1;
+    std::string buffer;
+    try {
+      while (active > 0) {
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+        if (flag == 0) {
+          std::this_thread::sleep_for(std::chrono::microseconds(200));  // leave the core to the workers
+          continue;
+        }
+        if (st.MPI_TAG == kTagRequest) {
+          MPI_Recv(nullptr, 0, MPI_BYTE, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          // Guided chunks: a quarter of the remaining work per worker, 1..16 poses.
+          const std::size_t chunk = std::clamp<std::size_t>(queue.remaining() / (4 * workers), 1, 16);
+          const auto [first, last] = queue.take(chunk);
+          std::vector<std::uint64_t> task;
+          for (std::size_t k = first; k < last; ++k) task.push_back(todo[k]);
+          MPI_Send(task.data(), static_cast<int>(task.size()), MPI_UINT64_T, st.MPI_SOURCE, kTagTask, MPI_COMM_WORLD);
+          if (task.empty()) --active;
+        } else if (st.MPI_TAG == kTagResult) {
+          int n = 0;
+          MPI_Get_count(&st, MPI_CHAR, &n);
+          buffer.resize(static_cast<std::size_t>(n));
+          MPI_Recv(buffer.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          const json r = json::parse(buffer);
+          if (expected.count(r.value("key", "")) == 0) {
+            throw std::runtime_error(fmt::format(
+                "rank {} returned pose key {} that is not one rank 0 handed out: the ranks computed different pose "
+                "lists (a different case file or pkmfem build on that machine?)",
+                st.MPI_SOURCE, r.value("key", "")));
+          }
+          session.record(r);
+        } else {
+          throw std::runtime_error(fmt::format("unexpected MPI message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
+        }
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "pkmfem batch: rank 0: " << e.what() << '\n';
+      MPI_Abort(MPI_COMM_WORLD, 3);
+    }
+    local.join();
+    if (local_error) {
+      try {
+        std::rethrow_exception(local_error);
+      } catch (const std::exception& e) {
+        std::cerr << "pkmfem batch: rank 0: " << e.what() << '\n';
+        MPI_Abort(MPI_COMM_WORLD, 3);
+      }
+    }
+    interrupted = guard.signalled();
+  }
+  return session.finish(interrupted, static_cast<unsigned>(workers));
+}
+
+}  // namespace
+
+bool launched_by_mpi() noexcept {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr ||
+         std::getenv("PMI_RANK") != nullptr;
+}
+
+std::optional<BatchSummary> run_batch_mpi(const CaseFile& c, const std::string& dir, const BatchOptions& o) {
+  validate(o);
+  MpiEnvironment env;
+  if (env.rank() != 0) {
+    int ready = 0;
+    MPI_Bcast(&ready, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (ready != 0) worker(c, dir);
+    return std::nullopt;
+  }
+  std::unique_ptr<BatchSession> session;
+  std::exception_ptr error;
+  try {
+    session = std::make_unique<BatchSession>(c, dir, o);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  int ready = session ? 1 : 0;
+  MPI_Bcast(&ready, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (error) std::rethrow_exception(error);
+  if (o.log != nullptr) *o.log << fmt::format("batch: {} MPI ranks, {} thread(s) on rank 0\n", env.size(), o.jobs);
+  return coordinator(*session, env, o);
+}
+
+}  // namespace pkm::cases

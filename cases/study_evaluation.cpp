@@ -1,0 +1,237 @@
+#include "cases/study_evaluation.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <mutex>
+
+#include "analytic/errors.hpp"
+#include "analytic/indices.hpp"
+#include "analytic/stiffness_model.hpp"
+#include "cases/case_error.hpp"
+#include "cases/leg_evaluation.hpp"
+#include "fem/error.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/joint_limits.hpp"
+#include "mesh/gmsh_session.hpp"
+#include "postproc/leg_vtk.hpp"
+#include "postproc/stiffness_comparison.hpp"
+
+namespace pkm::cases {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+// Gmsh has process-global state: one FE model build at a time in this process.
+std::mutex& fe_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+json matrix_json(const postproc::Matrix6d& k) {
+  json rows = json::array();
+  for (int i = 0; i < 6; ++i) {
+    json row = json::array();
+    for (int j = 0; j < 6; ++j) row.push_back(k(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+json indices_json(const postproc::Matrix6d& k) {
+  const auto ix = analytic::stiffness_indices(k);
+  return {{"diagonal", ix.diagonal},   {"eigenvalues", ix.eigenvalues}, {"determinant", ix.determinant},
+          {"compliance_trace", ix.compliance_trace}, {"ksi", ix.ksi}, {"symmetry_error", ix.symmetry_error},
+          {"positive_definite", ix.positive_definite}};
+}
+
+// The type and message of the exception being handled (call inside catch (...)).
+json current_error(const std::string& model) {
+  std::string type = "unknown";
+  std::string message = "non-standard exception";
+  try {
+    throw;
+  } catch (const geometry::PoseError& e) {
+    type = "PoseError", message = e.what();
+  } catch (const geometry::ParameterError& e) {
+    type = "ParameterError", message = e.what();
+  } catch (const analytic::StiffnessError& e) {
+    type = "StiffnessError", message = e.what();
+  } catch (const analytic::OptionsError& e) {
+    type = "OptionsError", message = e.what();
+  } catch (const CaseError& e) {
+    type = "CaseError", message = e.what();
+  } catch (const fem::SolverError& e) {
+    type = "SolverError", message = e.what();
+  } catch (const fem::FemError& e) {
+    type = "FemError", message = e.what();
+  } catch (const mesh::GmshError& e) {
+    type = "GmshError", message = e.what();
+  } catch (const std::exception& e) {
+    type = "std::exception", message = e.what();
+  } catch (...) {
+  }
+  return {{"model", model}, {"type", type}, {"message", message}};
+}
+
+analytic::ModelOptions consistent_options(analytic::ModelOptions o) {
+  const analytic::ModelOptions d = analytic::default_options(analytic::ModelKind::consistent);
+  o.model = analytic::ModelKind::consistent;
+  o.actuation_combination = d.actuation_combination;
+  o.drive_compliance_sign = d.drive_compliance_sign;
+  o.actuation_row_scaling = d.actuation_row_scaling;
+  return o;
+}
+
+}  // namespace
+
+const char* configuration_name(geometry::Configuration c) noexcept {
+  return c == geometry::Configuration::I ? "I" : "III";
+}
+
+json without_timings(json record) {
+  record.erase("timings");
+  return record;
+}
+
+StudyEvaluator::StudyEvaluator(const CaseFile& c) : case_(c) {
+  if (!c.study) throw CaseError(fmt::format("{}: no [study] section: a batch needs one (docs/batch.md)", c.path));
+  analytic::ModelOptions po = c.analytic;
+  po.model = analytic::ModelKind::paper;
+  analytic::validate(po);
+  const auto co = consistent_options(c.analytic);
+  analytic::validate(co);
+  paper_ = analytic::resolve_constants(c.physical, po, c.mechanism.platform_side_m);
+  consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);
+  for (const auto m : c.study->models) {
+    if (is_fe(m) && c.analytic.units != analytic::UnitReading::si) {
+      throw CaseError(fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model ({}) can only be compared in SI",
+                                  c.path, analytic::to_string(c.analytic.units), to_string(m)));
+    }
+  }
+}
+
+json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
+  const auto t0 = Clock::now();
+  json r;
+  r["format"] = kRecordFormat;
+  r["format_version"] = kRecordFormatVersion;
+  r["key"] = pose.key;
+  r["case_hash"] = hex64(case_.study->content_hash);
+  r["configuration"] = configuration_name(pose.pose.configuration);
+  r["q"] = pose.pose.q;
+  const auto names = geometry::coordinate_names(pose.pose.configuration);
+  r["coordinate_names"] = {names[0], names[1], names[2]};
+  r["errors"] = json::array();
+  r["models"] = json::object();
+  r["comparisons"] = json::object();
+  json timings = json::object();
+
+  geometry::LegState state;
+  try {
+    state = geometry::inverse_kinematics(case_.mechanism, pose.pose);
+    geometry::require_within_limits(case_.mechanism, state);
+  } catch (...) {
+    r["errors"].push_back(current_error("pose"));
+    r["status"] = "failed";
+    timings["total"] = seconds_since(t0);
+    r["timings"] = timings;
+    return r;
+  }
+
+  // The convention of every matrix of the record: the case's [analytic] one.
+  // (The consistent model has no actuation singularity; it gives the same convention.)
+  analytic::StiffnessMatrix convention;
+  try {
+    convention = analytic::evaluate_stiffness(paper_, state).stiffness;
+  } catch (const analytic::StiffnessError&) {
+    convention = analytic::evaluate_stiffness(consistent_, state).stiffness;
+  }
+  r["convention"] = {{"reference", analytic::to_string(convention.reference)},
+                     {"reference_point_m", {convention.reference_point_m.x(), convention.reference_point_m.y(),
+                                            convention.reference_point_m.z()}},
+                     {"homogenisation", analytic::to_string(convention.homogenisation)},
+                     {"characteristic_length_m", convention.characteristic_length_m},
+                     {"frame", "O"},
+                     {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
+
+  std::vector<std::pair<std::string, postproc::Matrix6d>> analytic_results;
+  std::vector<std::pair<std::string, postproc::Matrix6d>> fe_results;
+  std::size_t attempted = 0, failed = 0;
+  for (const auto model : case_.study->models) {
+    const std::string name = to_string(model);
+    ++attempted;
+    const auto tm = Clock::now();
+    try {
+      json m;
+      if (!is_fe(model)) {
+        const auto& constants = model == StudyModel::analytic_paper ? paper_ : consistent_;
+        const postproc::Matrix6d k = analytic::evaluate_stiffness(constants, state).stiffness.k;
+        m["k"] = matrix_json(k);
+        m["indices"] = indices_json(k);
+        analytic_results.emplace_back(name, k);
+      } else {
+        if (model == StudyModel::fe_solid) throw CaseError("solid leg model not implemented");
+        FeSpec fe = case_.fe;
+        fe.discretisation = FeDiscretisation::beam;
+        postproc::Matrix6d k;
+        {
+          std::lock_guard<std::mutex> lock(fe_mutex());
+          const auto ev = evaluate_fe(case_, fe, state, convention.reference_point_m);
+          k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
+                                   convention.characteristic_length_m);
+          m["dofs"] = ev->analysis->dofs().size();
+          m["symmetry_error"] = ev->condensation.symmetry_error;
+          m["equilibrium_residual"] = ev->condensation.max_relative_residual;
+          m["beam_theory"] = to_string(fe.beam_theory);
+          m["elements_per_link"] = fe.elements_per_link;
+          m["joint_springs"] = mesh::to_string(fe.joint_springs);
+          if (!vtk_path.empty()) {
+            const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
+            postproc::write_leg_vtu(vtk_path, ev->leg, *ev->analysis, ev->unit_loads, cases,
+                                    "unit loads of 1 N and 1 N m at the reference node, frame O");
+          }
+        }
+        m["k"] = matrix_json(k);
+        m["indices"] = indices_json(k);
+        fe_results.emplace_back(name, k);
+      }
+      r["models"][name] = m;
+    } catch (...) {
+      ++failed;
+      r["errors"].push_back(current_error(name));
+    }
+    timings[name] = seconds_since(tm);
+  }
+
+  postproc::ComparisonOptions co;
+  co.relative_tolerance = case_.study->compare_tolerance;
+  for (const auto& [fe_name, fe_k] : fe_results) {
+    for (const auto& [an_name, an_k] : analytic_results) {
+      const auto cmp = postproc::compare_stiffness(fe_k, an_k, co);
+      postproc::Matrix6d rel;
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
+      }
+      r["comparisons"][fe_name + ":" + an_name] = {{"fe", fe_name},
+                                                  {"analytic", an_name},
+                                                  {"relative_tolerance", co.relative_tolerance},
+                                                  {"relative_difference", matrix_json(rel)},
+                                                  {"significant_entries", cmp.significant_entries},
+                                                  {"disagreeing_entries", cmp.disagreeing_entries},
+                                                  {"max_relative_difference", cmp.max_relative_difference},
+                                                  {"all_agree", cmp.all_agree()}};
+    }
+  }
+  r["status"] = failed == 0 ? "ok" : failed == attempted ? "failed" : "partial";
+  timings["total"] = seconds_since(t0);
+  r["timings"] = timings;
+  return r;
+}
+
+}  // namespace pkm::cases

@@ -1,0 +1,48 @@
+#pragma once
+// One pose of a study through every model it asks for: the record that the results store
+// keeps for that pose (format in docs/batch.md, "Records").
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "analytic/component_stiffness.hpp"
+#include "cases/case_file.hpp"
+#include "cases/study_poses.hpp"
+
+namespace pkm::cases {
+
+/// The format name and version written into every record and checked on load.
+inline constexpr const char* kRecordFormat = "pkmfem-batch-record";
+inline constexpr int kRecordFormatVersion = 1;
+
+/// Evaluates study poses of one case. Construction resolves the analytic constants once and
+/// validates the combination (throws CaseError: no [study], or an FE model with [analytic]
+/// units other than SI). evaluate() is safe to call from several threads at once: the FE
+/// step (Gmsh, which has process-global state and is not thread-safe) and the VTK output
+/// are serialised by one process-wide mutex; everything else runs concurrently.
+class StudyEvaluator {
+ public:
+  explicit StudyEvaluator(const CaseFile& c);
+
+  /// The record of `pose`. Never throws for a bad pose or a failing model: an unreachable
+  /// pose or a violated limit gives status "failed" with the error; a model that throws
+  /// (singular stiffness, solver or mesh failure, fe_solid) is recorded in "errors" against
+  /// that model and the others still run (status "partial"). `vtk_path` non-empty: the FE
+  /// beam result is also written there as a leg .vtu (all six unit load cases).
+  [[nodiscard]] nlohmann::json evaluate(const StudyPose& pose, const std::string& vtk_path = {}) const;
+
+  [[nodiscard]] const CaseFile& case_file() const noexcept { return case_; }
+
+ private:
+  CaseFile case_;
+  analytic::ModelConstants paper_;
+  analytic::ModelConstants consistent_;
+};
+
+/// "I" or "III".
+[[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;
+
+/// The record with every timing removed (the "timings" object): what two runs of the same
+/// case must agree on exactly.
+[[nodiscard]] nlohmann::json without_timings(nlohmann::json record);
+
+}  // namespace pkm::cases

@@ -1,0 +1,165 @@
+#include "cases/study_poses.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "analytic/subworkspace.hpp"
+#include "cases/case_error.hpp"
+#include "geometry/forward_kinematics.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/joint_limits.hpp"
+#include "geometry/workspace.hpp"
+
+namespace pkm::cases {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool feasible(const geometry::LegParameters& p, const geometry::PoseCoordinates& q) {
+  const auto st = geometry::try_inverse_kinematics(p, q);
+  return st && geometry::first_violation(p, *st).limit == geometry::Limit::none;
+}
+
+void add_random(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out, std::size_t set) {
+  geometry::WorkspaceOptions o;
+  o.configuration = s.configuration;
+  o.seed = s.seed;
+  o.box = s.box.value_or(geometry::default_workspace_box(c.mechanism, s.configuration));
+  o.keep_points = true;
+  for (std::size_t draws = std::max<std::size_t>(1000, 4 * s.count);; draws *= 4) {
+    o.samples = draws;
+    const auto ws = geometry::sample_workspace(c.mechanism, o);
+    if (ws.points.size() >= s.count) {
+      for (std::size_t i = 0; i < s.count; ++i) {
+        StudyPose sp;
+        sp.set = set;
+        sp.index = i;
+        sp.pose = {s.configuration, ws.points[i].q};
+        out.push_back(sp);
+      }
+      return;
+    }
+    if (draws > 100'000'000) {
+      throw CaseError(fmt::format("{}: [study] pose set \"{}\": only {} feasible poses in {} draws, {} asked for", c.path,
+                                  s.name, ws.points.size(), draws, s.count));
+    }
+  }
+}
+
+void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out, std::size_t set) {
+  const auto home = geometry::home_pose(c.mechanism, s.configuration);
+  if (!feasible(c.mechanism, home)) {
+    throw CaseError(fmt::format("{}: [study] pose set \"{}\": the home pose is infeasible; no boundary around it",
+                                c.path, s.name));
+  }
+  const auto box = s.box.value_or(geometry::default_workspace_box(c.mechanism, s.configuration));
+  for (std::size_t k = 0; k < s.count; ++k) {
+    const double theta = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(s.count);
+    const double d1 = std::cos(theta), d2 = std::sin(theta);
+    // Largest t keeping home + t d inside the box's (q1, q2) rectangle.
+    double t_max = 1e300;
+    const std::array<double, 2> d{d1, d2};
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (std::abs(d[i]) < 1e-15) continue;
+      const double bound = d[i] > 0 ? box[i][1] : box[i][0];
+      t_max = std::min(t_max, std::max(0.0, (bound - home.q[i]) / d[i]));
+    }
+    auto at = [&](double t) {
+      geometry::PoseCoordinates q = home;
+      q.q[0] += t * d1;
+      q.q[1] += t * d2;
+      return q;
+    };
+    double lo = 0.0, hi = -1.0;
+    constexpr int kScan = 256;
+    for (int j = 1; j <= kScan; ++j) {
+      const double t = t_max * j / kScan;
+      if (!feasible(c.mechanism, at(t))) {
+        hi = t;
+        break;
+      }
+      lo = t;
+    }
+    if (hi > 0.0) {
+      while (hi - lo > 1e-9) {
+        const double mid = 0.5 * (lo + hi);
+        (feasible(c.mechanism, at(mid)) ? lo : hi) = mid;
+      }
+    }
+    StudyPose sp;
+    sp.set = set;
+    sp.index = k;
+    sp.pose = at(lo);
+    out.push_back(sp);
+  }
+}
+
+}  // namespace
+
+std::string hex64(std::uint64_t h) { return fmt::format("{:016x}", h); }
+
+std::string pose_key(std::uint64_t content_hash, const geometry::PoseCoordinates& pose) {
+  std::string bytes = hex64(content_hash);
+  bytes += pose.configuration == geometry::Configuration::I ? "|I|" : "|III|";
+  for (const double v : pose.q) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    bytes += hex64(bits);
+  }
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char ch : bytes) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ULL;
+  }
+  return hex64(h);
+}
+
+std::vector<StudyPose> study_poses(const CaseFile& c) {
+  if (!c.study) throw CaseError(fmt::format("{}: no [study] section: a batch needs one (docs/batch.md)", c.path));
+  std::vector<StudyPose> out;
+  for (std::size_t si = 0; si < c.study->pose_sets.size(); ++si) {
+    const PoseSet& s = c.study->pose_sets[si];
+    switch (s.kind) {
+      case PoseSet::Kind::subworkspace: {
+        std::size_t index = 0;
+        for (int i = 0; i < s.grid[0]; ++i) {
+          for (int j = 0; j < s.grid[1]; ++j) {
+            StudyPose sp;
+            sp.set = si;
+            sp.index = index++;
+            sp.i1 = i;
+            sp.i2 = j;
+            sp.pose = analytic::subworkspace_pose(c.mechanism, s.configuration, static_cast<double>(i) / (s.grid[0] - 1),
+                                                  static_cast<double>(j) / (s.grid[1] - 1));
+            out.push_back(sp);
+          }
+        }
+        break;
+      }
+      case PoseSet::Kind::list: {
+        const auto home = geometry::home_pose(c.mechanism, s.configuration);
+        for (std::size_t i = 0; i < s.coordinates.size(); ++i) {
+          StudyPose sp;
+          sp.set = si;
+          sp.index = i;
+          sp.pose = home;
+          for (std::size_t k = 0; k < 3; ++k) {
+            if (s.coordinates[i][k]) sp.pose.q[k] = *s.coordinates[i][k];
+          }
+          out.push_back(sp);
+        }
+        break;
+      }
+      case PoseSet::Kind::random: add_random(c, s, out, si); break;
+      case PoseSet::Kind::boundary: add_boundary(c, s, out, si); break;
+    }
+  }
+  for (auto& p : out) p.key = pose_key(c.study->content_hash, p.pose);
+  return out;
+}
+
+}  // namespace pkm::cases

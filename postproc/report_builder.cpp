@@ -1,0 +1,281 @@
+#include "postproc/report_builder.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "postproc/atomic_file.hpp"
+
+namespace pkm::postproc {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool is_fe_name(const std::string& m) { return m.rfind("fe_", 0) == 0; }
+
+std::vector<std::string> comparisons_of(const std::vector<std::string>& models) {
+  std::vector<std::string> out;
+  for (const auto& f : models) {
+    if (!is_fe_name(f)) continue;
+    for (const auto& a : models) {
+      if (!is_fe_name(a)) out.push_back(f + ":" + a);
+    }
+  }
+  return out;
+}
+
+// q of a record in display units: degrees, degrees, mm.
+json display_q(const json& r) {
+  const auto& q = r.at("q");
+  return {q[0].get<double>() * 180.0 / kPi, q[1].get<double>() * 180.0 / kPi, q[2].get<double>() * 1e3};
+}
+
+json chosen_pose(const json& set, const json& pose, const json& r, const std::string& why,
+                 const std::vector<std::string>& models, const std::vector<std::string>& comps) {
+  json c = {{"set", set.at("name")}, {"index", pose.at("index")}, {"key", pose.at("key")}, {"why", why},
+            {"configuration", r.at("configuration")}, {"coordinate_names", r.at("coordinate_names")},
+            {"q_display", display_q(r)}, {"status", r.at("status")}, {"errors", r.at("errors")}};
+  c["models"] = json::object();
+  for (const auto& m : models) {
+    if (r["models"].contains(m)) c["models"][m] = r["models"][m]["k"];
+  }
+  c["comparisons"] = json::object();
+  for (const auto& k : comps) {
+    if (r["comparisons"].contains(k)) {
+      c["comparisons"][k] = {{"relative_difference", r["comparisons"][k]["relative_difference"]},
+                             {"max_relative_difference", r["comparisons"][k]["max_relative_difference"]},
+                             {"disagreeing_entries", r["comparisons"][k]["disagreeing_entries"]},
+                             {"significant_entries", r["comparisons"][k]["significant_entries"]}};
+    }
+  }
+  if (r.contains("convention")) c["convention"] = r["convention"];
+  return c;
+}
+
+}  // namespace
+
+json ReportResult::to_json() const {
+  return {{"html", html_path}, {"data", data_path}, {"figures", figures}, {"figure_note", figure_note}};
+}
+
+json report_data(const ReportInput& in) {
+  const json& study = in.study;
+  const auto models = study.at("models").get<std::vector<std::string>>();
+  const auto comps = comparisons_of(models);
+  json data;
+  data["case_name"] = study.value("case_name", "");
+  data["case_path"] = study.value("case_path", "");
+  data["case_hash"] = study.value("case_hash", "");
+  data["description"] = study.value("description", "");
+  data["models"] = models;
+  data["comparisons"] = comps;
+  data["compare_tolerance"] = study.value("compare_tolerance", 0.0);
+  data["analytic_options"] = study.value("analytic_options", json::object());
+  data["fe_options"] = study.value("fe_options", json::object());
+  data["batch_version"] = study.value("version", "");
+  data["sets"] = json::array();
+  data["chosen"] = json::array();
+  std::size_t ok = 0, partial = 0, failed = 0, missing = 0;
+  json errors = json::array();
+  std::set<std::string> counted;
+  json convention = nullptr;
+  double fe_seconds = 0.0, an_seconds = 0.0;
+  std::size_t fe_n = 0, an_n = 0;
+
+  const auto& sets = study.at("sets");
+  for (std::size_t si = 0; si < sets.size(); ++si) {
+    const json& set = sets[si];
+    std::vector<json> poses;
+    for (const auto& p : study.at("poses")) {
+      if (p.at("set").get<std::size_t>() == si) poses.push_back(p);
+    }
+    json s = {{"name", set.at("name")}, {"kind", set.at("kind")}, {"configuration", set.at("configuration")},
+              {"coordinate_names", set.at("coordinate_names")}, {"poses", poses.size()}};
+    const bool grid = set.contains("grid");
+    int n1 = 0, n2 = 0;
+    if (grid) {
+      n1 = set["grid"][0].get<int>();
+      n2 = set["grid"][1].get<int>();
+      s["grid"] = {n1, n2};
+    }
+    // Per model: diagonal[d] as a flat array over the poses (grids: row-major n1 x n2).
+    json diag = json::object(), rel = json::object(), stats = json::object();
+    for (const auto& m : models) diag[m] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
+    for (const auto& c : comps) rel[c] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
+    json q1 = json::array(), q2 = json::array(), q3 = json::array(), status = json::array();
+    std::size_t set_ok = 0, set_failed = 0, set_partial = 0, set_missing = 0;
+    const json* worst = nullptr;
+    const json* worst_pose = nullptr;
+    double worst_value = -1.0;
+    for (const auto& p : poses) {
+      const std::string key = p.at("key").get<std::string>();
+      const auto it = in.records.find(key);
+      if (it == in.records.end()) {
+        ++set_missing;
+        if (counted.insert(key).second) ++missing;
+        q1.push_back(nullptr), q2.push_back(nullptr), q3.push_back(nullptr), status.push_back("missing");
+        for (const auto& m : models) for (int d = 0; d < 6; ++d) diag[m][d].push_back(nullptr);
+        for (const auto& c : comps) for (int d = 0; d < 6; ++d) rel[c][d].push_back(nullptr);
+        continue;
+      }
+      const json& r = it->second;
+      const std::string st = r.at("status").get<std::string>();
+      if (st == "ok") ++set_ok;
+      if (st == "partial") ++set_partial;
+      if (st == "failed") ++set_failed;
+      if (counted.insert(key).second) {
+        if (st == "ok") ++ok;
+        if (st == "partial") ++partial;
+        if (st == "failed") ++failed;
+        for (const auto& e : r.at("errors")) {
+          if (errors.size() < 50) errors.push_back({{"set", set.at("name")}, {"index", p.at("index")}, {"key", key}, {"error", e}});
+        }
+        if (r.contains("timings")) {
+          for (const auto& m : models) {
+            if (!r["timings"].contains(m) || !r["models"].contains(m)) continue;
+            (is_fe_name(m) ? fe_seconds : an_seconds) += r["timings"][m].get<double>();
+            ++(is_fe_name(m) ? fe_n : an_n);
+          }
+        }
+      }
+      if (convention.is_null() && r.contains("convention")) convention = r["convention"];
+      const json q = display_q(r);
+      q1.push_back(q[0]), q2.push_back(q[1]), q3.push_back(q[2]), status.push_back(st);
+      for (const auto& m : models) {
+        for (int d = 0; d < 6; ++d) {
+          diag[m][d].push_back(r["models"].contains(m) ? r["models"][m]["k"][d][d] : json(nullptr));
+        }
+      }
+      for (const auto& c : comps) {
+        const bool has = r["comparisons"].contains(c);
+        for (int d = 0; d < 6; ++d) rel[c][d].push_back(has ? r["comparisons"][c]["relative_difference"][d][d] : json(nullptr));
+        if (has && c == comps.front()) {
+          const double v = r["comparisons"][c]["max_relative_difference"].get<double>();
+          if (v > worst_value) worst_value = v, worst = &r, worst_pose = &p;
+        }
+      }
+    }
+    for (const auto& c : comps) {
+      json per = json::array();
+      double overall = 0.0;
+      std::size_t n_overall = 0, disagreeing = 0;
+      for (int d = 0; d < 6; ++d) {
+        double lo = INFINITY, hi = -INFINITY, sum = 0.0, max_abs = 0.0;
+        std::size_t n = 0;
+        for (const auto& v : rel[c][d]) {
+          if (v.is_null()) continue;
+          const double x = v.get<double>();
+          lo = std::min(lo, x), hi = std::max(hi, x), sum += x, max_abs = std::max(max_abs, std::abs(x));
+          ++n;
+        }
+        per.push_back(n == 0 ? json{{"n", 0}} : json{{"n", n}, {"min", lo}, {"max", hi}, {"mean", sum / static_cast<double>(n)}, {"max_abs", max_abs}});
+      }
+      for (const auto& p : poses) {
+        const auto it = in.records.find(p.at("key").get<std::string>());
+        if (it == in.records.end() || !it->second["comparisons"].contains(c)) continue;
+        overall = std::max(overall, it->second["comparisons"][c]["max_relative_difference"].get<double>());
+        if (it->second["comparisons"][c]["disagreeing_entries"].get<int>() > 0) ++disagreeing;
+        ++n_overall;
+      }
+      stats[c] = {{"diagonal", per}, {"poses", n_overall}, {"max_relative_difference", overall},
+                  {"poses_with_disagreeing_entries", disagreeing}};
+    }
+    if (grid) {
+      json a1 = json::array(), a2 = json::array();
+      for (int i = 0; i < n1; ++i) a1.push_back(q1[static_cast<std::size_t>(i * n2)]);
+      for (int j = 0; j < n2; ++j) a2.push_back(q2[static_cast<std::size_t>(j)]);
+      s["axis1_deg"] = a1;
+      s["axis2_deg"] = a2;
+    }
+    s["q_display"] = {q1, q2, q3};
+    s["status"] = status;
+    s["diagonal"] = diag;
+    s["relative_difference"] = rel;
+    s["statistics"] = stats;
+    s["counts"] = {{"ok", set_ok}, {"partial", set_partial}, {"failed", set_failed}, {"missing", set_missing}};
+    data["sets"].push_back(s);
+
+    // Chosen poses: the centre (or first stored) pose, and the worst of the first comparison.
+    const json* centre_pose = nullptr;
+    if (!poses.empty()) {
+      std::size_t c_index = grid ? static_cast<std::size_t>((n1 / 2) * n2 + n2 / 2) : 0;
+      for (std::size_t k = 0; k < poses.size() && centre_pose == nullptr; ++k) {
+        const json& p = poses[(c_index + k) % poses.size()];
+        const auto it = in.records.find(p.at("key").get<std::string>());
+        if (it != in.records.end() && it->second.at("status") != "failed") centre_pose = &p;
+      }
+    }
+    if (centre_pose != nullptr) {
+      const auto& r = in.records.at(centre_pose->at("key").get<std::string>());
+      data["chosen"].push_back(chosen_pose(set, *centre_pose, r, grid ? "grid centre" : "first evaluated pose", models, comps));
+    }
+    if (worst != nullptr && (centre_pose == nullptr || worst_pose->at("key") != centre_pose->at("key"))) {
+      data["chosen"].push_back(chosen_pose(set, *worst_pose, *worst, "largest FE-analytic difference (" + comps.front() + ")", models, comps));
+    }
+  }
+  data["counts"] = {{"ok", ok}, {"partial", partial}, {"failed", failed}, {"missing", missing}};
+  data["errors"] = errors;
+  data["convention"] = convention;
+  data["mean_seconds"] = {{"fe", fe_n ? fe_seconds / static_cast<double>(fe_n) : 0.0},
+                          {"analytic", an_n ? an_seconds / static_cast<double>(an_n) : 0.0}};
+  // The store holds no mesh-convergence or joint-extraction data (a batch does not run them).
+  data["mesh_convergence"] = nullptr;
+  data["joint_extraction"] = nullptr;
+  return data;
+}
+
+ReportResult write_report(const ReportInput& in, const ReportOptions& o) {
+  ReportResult result;
+  const fs::path out(o.out_dir);
+  fs::create_directories(out / "figures");
+  const json data = report_data(in);
+  result.data_path = (out / "report_data.json").string();
+  write_file_atomically(result.data_path, [&](std::ostream& s) { s << data.dump(1) << '\n'; });
+
+  if (o.figures) {
+    std::string script = (fs::path(o.source_dir) / "postproc" / "report_plots.py").string();
+    if (const char* e = std::getenv("PKMFEM_REPORT_SCRIPT")) script = e;
+    std::string python = o.python;
+    if (const char* e = std::getenv("PKMFEM_PYTHON")) python = e;
+    const std::string log = (out / "figures.log").string();
+    if (!fs::exists(script)) {
+      result.figure_note = "plotting script " + script + " not found (set PKMFEM_REPORT_SCRIPT)";
+    } else if (!fs::exists(python)) {
+      result.figure_note = python + " not found (install python3-matplotlib, scripts/install-deps.sh)";
+    } else {
+      auto quote = [](const std::string& s) {
+        std::string q = "'";
+        for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+        return q + "'";
+      };
+      const std::string cmd = "MPLBACKEND=Agg " + quote(python) + " " + quote(script) + " " + quote(result.data_path) +
+                              " " + quote((out / "figures").string()) + " > " + quote(log) + " 2>&1";
+      const int rc = std::system(cmd.c_str());
+      if (rc != 0) result.figure_note = fmt::format("the plotting script failed (exit status {}); see {}", rc, log);
+    }
+    if (fs::exists(out / "figures")) {
+      for (const auto& e : fs::directory_iterator(out / "figures")) {
+        const auto ext = e.path().extension();
+        if (ext == ".png" || ext == ".svg") result.figures.push_back(e.path().string());
+      }
+      std::sort(result.figures.begin(), result.figures.end());
+    }
+  } else {
+    result.figure_note = "figures not made (--no-figures)";
+  }
+  result.html_path = (out / "report.html").string();
+  const std::string html = report_html(data, result.figures, result.figure_note, o);
+  write_file_atomically(result.html_path, [&](std::ostream& s) { s << html; });
+  return result;
+}
+
+}  // namespace pkm::postproc

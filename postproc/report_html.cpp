@@ -1,0 +1,242 @@
+// The HTML of `pkmfem report` (postproc/report_builder.hpp).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "postproc/report_builder.hpp"
+
+namespace pkm::postproc {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr std::array<const char*, 6> kEntry{"kx", "ky", "kz", "ku", "kv", "kw"};
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (const char c : s) {
+    switch (c) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string base64(const std::string& in) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    out += t[(v >> 18) & 63], out += t[(v >> 12) & 63], out += t[(v >> 6) & 63], out += t[v & 63];
+  }
+  if (i + 1 == in.size()) {
+    const unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    out += t[(v >> 18) & 63], out += t[(v >> 12) & 63], out += "==";
+  } else if (i + 2 == in.size()) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
+    out += t[(v >> 18) & 63], out += t[(v >> 12) & 63], out += t[(v >> 6) & 63], out += '=';
+  }
+  return out;
+}
+
+// A table cell with the exact value in data-value and a short rendering.
+std::string cell(const json& v, const char* fmt_short = "{:.4g}") {
+  if (!v.is_number()) return "<td>&ndash;</td>";
+  const double x = v.get<double>();
+  return fmt::format("<td data-value=\"{:.17g}\">{}</td>", x, fmt::format(fmt::runtime(fmt_short), x));
+}
+
+std::string percent(double x) { return fmt::format("{:.3g} %", 100.0 * x); }
+
+std::string figure(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  const std::string name = fs::path(path).filename().string();
+  return fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0} (also .svg in "
+                     "figures/)</figcaption></figure>\n",
+                     esc(name), base64(b.str()));
+}
+
+// Plain words for one comparison over one set, from the per-entry statistics.
+std::string verdict(const std::string& comp, const json& st, double tolerance) {
+  const auto colon = comp.find(':');
+  const std::string fe = comp.substr(0, colon), an = comp.substr(colon + 1);
+  std::string words;
+  std::vector<std::string> holds, rough, fails;
+  for (std::size_t d = 0; d < 6; ++d) {
+    const json& e = st["diagonal"][d];
+    if (e.value("n", 0) == 0) continue;
+    const double m = e["max_abs"].get<double>();
+    const std::string item = fmt::format("{} (max |difference| {})", kEntry[d], percent(m));
+    if (m <= 0.05) {
+      holds.push_back(item);
+    } else if (m <= 0.20) {
+      rough.push_back(item);
+    } else {
+      fails.push_back(item);
+    }
+  }
+  if (st.value("poses", 0) == 0) return "<p>No pose of this set has both models; nothing to compare.</p>";
+  words += fmt::format("<p><b>{}</b> against <b>{}</b> over {} poses: ", esc(an), esc(fe), st["poses"].get<int>());
+  if (st["max_relative_difference"].get<double>() <= tolerance) {
+    words += fmt::format("every significant entry of the 6&times;6 agrees within the tolerance {:.3g} at every pose "
+                         "(the two models rest on the same assumptions here). ",
+                         tolerance);
+  }
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+    return s;
+  };
+  if (!holds.empty()) words += "The analytic model holds (within 5 %) for " + list(holds) + ". ";
+  if (!rough.empty()) words += "It holds only roughly (5&ndash;20 %) for " + list(rough) + ". ";
+  if (!fails.empty()) words += "It does not hold (more than 20 % off) for " + list(fails) + ". ";
+  words += fmt::format("Over all significant entries, off-diagonal ones included, the largest relative difference is "
+                       "{}; {} of {} poses have entries outside the tolerance {:.3g}.</p>\n",
+                       percent(st["max_relative_difference"].get<double>()),
+                       st["poses_with_disagreeing_entries"].get<int>(), st["poses"].get<int>(), tolerance);
+  return words;
+}
+
+std::string matrix_table(const std::string& title, const json& k, const char* short_fmt) {
+  std::string h = fmt::format("<table class=\"m\"><caption>{}</caption><tr><th></th>", esc(title));
+  for (const char* a : {"x", "y", "z", "u", "v", "w"}) h += fmt::format("<th>{}</th>", a);
+  h += "</tr>\n";
+  for (std::size_t i = 0; i < 6; ++i) {
+    h += fmt::format("<tr><th>{}</th>", std::string("xyzuvw").substr(i, 1));
+    for (std::size_t j = 0; j < 6; ++j) h += cell(k[i][j], short_fmt);
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+}  // namespace
+
+std::string report_html(const json& data, const std::vector<std::string>& figures, const std::string& figure_note,
+                        const ReportOptions& o) {
+  std::string h;
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pkmfem batch report: " +
+       esc(data.value("case_name", "")) + "</title>\n<style>body{font-family:sans-serif;max-width:1300px;margin:auto;"
+       "padding:1em}table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
+       "text-align:right}caption{font-weight:bold;text-align:left}img{max-width:100%}figure{margin:1em 0}"
+       "code{background:#f3f3f3}</style></head><body>\n";
+  h += "<h1>pkmfem batch report: " + esc(data.value("case_name", "")) + "</h1>\n";
+  h += "<p>" + esc(data.value("description", "")) + "</p>\n";
+  const auto& counts = data["counts"];
+  h += "<h2>Store</h2><table id=\"summary\">";
+  h += fmt::format("<tr><th>results folder</th><td>{}</td></tr>", esc(o.store_dir));
+  h += fmt::format("<tr><th>case</th><td>{} (hash {})</td></tr>", esc(data.value("case_path", "")),
+                   esc(data.value("case_hash", "")));
+  for (const char* k : {"ok", "partial", "failed", "missing"}) {
+    h += fmt::format("<tr><th>poses {}</th><td data-value=\"{}\">{}</td></tr>", k, counts[k].get<int>(),
+                     counts[k].get<int>());
+  }
+  h += fmt::format("<tr><th>models</th><td>{}</td></tr>", esc(data["models"].dump()));
+  h += fmt::format("<tr><th>mean time per pose</th><td>FE {:.3g} ms, analytic {:.3g} ms</td></tr>",
+                   1e3 * data["mean_seconds"]["fe"].get<double>(), 1e3 * data["mean_seconds"]["analytic"].get<double>());
+  h += "</table>\n";
+
+  h += "<h2>Conventions and versions</h2><ul>";
+  if (data["convention"].is_object()) {
+    const auto& c = data["convention"];
+    h += fmt::format("<li>Every 6&times;6: wrench [F; M] = K [dp; d&theta;] about the {} at ({}) m, frame {}, order {}; "
+                     "homogenisation {} with a = {} m (divide: every entry in N/m, Eq. 37).</li>",
+                     esc(c.value("reference", "")), esc(c["reference_point_m"].dump()), esc(c.value("frame", "")),
+                     esc(c.value("order", "")), esc(c.value("homogenisation", "")),
+                     c.value("characteristic_length_m", 0.0));
+  }
+  h += "<li>Relative difference of an entry: (FE &minus; analytic) / |analytic|; entries below 1e-6 of the largest are "
+       "near zero and reported as 0.</li>";
+  h += "<li>Analytic options: " + esc(data["analytic_options"].dump()) + "</li>";
+  h += "<li>FE beam options: " + esc(data["fe_options"].dump()) + "</li>";
+  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; figures by matplotlib (postproc/report_plots.py)."
+                   "</li></ul>\n",
+                   esc(data.value("batch_version", "?")), esc(o.program_version));
+
+  const double tol = data.value("compare_tolerance", 1e-6);
+  h += "<h2>Where the paper's model holds</h2>\n";
+  for (const auto& s : data["sets"]) {
+    h += fmt::format("<h3>{} ({}, configuration {}, {} poses)</h3>\n", esc(s["name"].get<std::string>()),
+                     esc(s["kind"].get<std::string>()), esc(s["configuration"].get<std::string>()),
+                     s["poses"].get<int>());
+    for (const auto& [comp, st] : s["statistics"].items()) {
+      h += verdict(comp, st, tol);
+      h += fmt::format("<table class=\"stats\" data-set=\"{}\" data-comparison=\"{}\"><caption>relative difference "
+                       "(FE &minus; analytic)/|analytic| of the diagonal, {}</caption><tr><th></th><th>min</th>"
+                       "<th>max</th><th>mean</th><th>max |.|</th></tr>\n",
+                       esc(s["name"].get<std::string>()), esc(comp), esc(comp));
+      for (std::size_t d = 0; d < 6; ++d) {
+        const auto& e = st["diagonal"][d];
+        h += fmt::format("<tr><th>{}</th>{}{}{}{}</tr>\n", kEntry[d], cell(e.value("min", json()), "{:.3e}"),
+                         cell(e.value("max", json()), "{:.3e}"), cell(e.value("mean", json()), "{:.3e}"),
+                         cell(e.value("max_abs", json()), "{:.3e}"));
+      }
+      h += "</table>\n";
+    }
+    const std::string prefix = s["name"].get<std::string>() + "_";
+    for (const auto& f : figures) {
+      const std::string name = fs::path(f).filename().string();
+      if (name.rfind(prefix, 0) == 0 && fs::path(f).extension() == ".png") h += figure(f);
+    }
+  }
+  if (!figure_note.empty()) h += "<p><b>Figures:</b> " + esc(figure_note) + "</p>\n";
+
+  h += "<h2>The 6&times;6 at chosen poses</h2>\n";
+  for (const auto& c : data["chosen"]) {
+    const auto& q = c["q_display"];
+    const auto& n = c["coordinate_names"];
+    h += fmt::format("<h3 id=\"pose-{}-{}\">{} pose {} ({}): {} = {:.6g}&deg;, {} = {:.6g}&deg;, {} = {:.6g} mm</h3>\n",
+                     esc(c["set"].get<std::string>()), c["index"].get<int>(), esc(c["set"].get<std::string>()),
+                     c["index"].get<int>(), esc(c["why"].get<std::string>()), esc(n[0].get<std::string>()),
+                     q[0].get<double>(), esc(n[1].get<std::string>()), q[1].get<double>(), esc(n[2].get<std::string>()),
+                     q[2].get<double>());
+    h += fmt::format("<div class=\"pose\" data-key=\"{}\">\n", esc(c["key"].get<std::string>()));
+    for (const auto& [m, k] : c["models"].items()) {
+      h += "<div data-model=\"" + esc(m) + "\">" + matrix_table(m + " (N/m when homogenised)", k, "{:.4e}") + "</div>";
+    }
+    for (const auto& [comp, cr] : c["comparisons"].items()) {
+      h += "<div data-comparison=\"" + esc(comp) + "\">" +
+           matrix_table("relative difference " + comp, cr["relative_difference"], "{:.2e}") + "</div>";
+    }
+    h += "</div>\n";
+    const std::string fname = fmt::format("pose_{}_{}.png", c["set"].get<std::string>(), c["index"].get<int>());
+    for (const auto& f : figures) {
+      if (fs::path(f).filename().string() == fname) h += figure(f);
+    }
+  }
+
+  h += "<h2>Failures</h2>\n";
+  if (data["errors"].empty()) {
+    h += "<p>No pose and no model failed.</p>\n";
+  } else {
+    h += "<table id=\"errors\"><tr><th>set</th><th>index</th><th>model</th><th>error</th></tr>\n";
+    for (const auto& e : data["errors"]) {
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td style=\"text-align:left\">{}: {}</td></tr>\n",
+                       esc(e["set"].get<std::string>()), e["index"].get<int>(),
+                       esc(e["error"]["model"].get<std::string>()), esc(e["error"]["type"].get<std::string>()),
+                       esc(e["error"]["message"].get<std::string>()));
+    }
+    h += "</table><p>(at most 50 listed; results.csv has every one)</p>\n";
+  }
+  h += "<h2>Mesh convergence and joint extraction</h2>\n<p>This store holds no mesh-convergence study and no "
+       "joint-stiffness extraction (a batch runs neither), so the report shows neither.</p>\n";
+  h += "<h2>ParaView</h2>\n<p>With <code>[study.outputs] vtk = true</code> the batch writes <code>vtk/&lt;set&gt;.pvd"
+       "</code> over the poses of each set; <code>pvpython postproc/paraview/open_results.py " +
+       esc(o.store_dir) + "</code> opens them warped by the displacement of a unit load case.</p>\n";
+  h += "</body></html>\n";
+  return h;
+}
+
+}  // namespace pkm::postproc
