@@ -57,6 +57,7 @@ json make_study_json(const CaseFile& c, const std::vector<StudyPose>& poses) {
           {"description", c.description},
           {"models", models},
           {"compare_tolerance", c.study->compare_tolerance},
+          {"check_limits", c.study->check_limits},
           {"vtk", c.study->outputs.vtk},
           {"analytic_options",
            {{"reference_point", analytic::to_string(c.analytic.reference_point)},

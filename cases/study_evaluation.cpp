@@ -135,7 +135,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   geometry::LegState state;
   try {
     state = geometry::inverse_kinematics(case_.mechanism, pose.pose);
-    geometry::require_within_limits(case_.mechanism, state);
+    if (case_.study->check_limits) geometry::require_within_limits(case_.mechanism, state);
   } catch (...) {
     r["errors"].push_back(current_error("pose"));
     r["status"] = "failed";
@@ -176,9 +176,8 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         m["indices"] = indices_json(k);
         analytic_results.emplace_back(name, k);
       } else {
-        if (model == StudyModel::fe_solid) throw CaseError("solid leg model not implemented");
         FeSpec fe = case_.fe;
-        fe.discretisation = FeDiscretisation::beam;
+        fe.discretisation = model == StudyModel::fe_solid ? FeDiscretisation::solid : FeDiscretisation::beam;
         postproc::Matrix6d k;
         {
           std::lock_guard<std::mutex> lock(fe_mutex());
@@ -191,7 +190,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           m["beam_theory"] = to_string(fe.beam_theory);
           m["elements_per_link"] = fe.elements_per_link;
           m["joint_springs"] = mesh::to_string(fe.joint_springs);
-          if (!vtk_path.empty()) {
+          if (!vtk_path.empty() && model == StudyModel::fe_beam) {
             const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
             postproc::write_leg_vtu(vtk_path, ev->leg, *ev->analysis, ev->unit_loads, cases,
                                     "unit loads of 1 N and 1 N m at the reference node, frame O");

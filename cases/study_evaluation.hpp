@@ -24,10 +24,10 @@ class StudyEvaluator {
   explicit StudyEvaluator(const CaseFile& c);
 
   /// The record of `pose`. Never throws for a bad pose or a failing model: an unreachable
-  /// pose or a violated limit gives status "failed" with the error; a model that throws
+  /// pose or (with [study] check_limits) a violated limit gives status "failed" with the error; a model that throws
   /// (singular stiffness, solver or mesh failure, fe_solid) is recorded in "errors" against
   /// that model and the others still run (status "partial"). `vtk_path` non-empty: the FE
-  /// beam result is also written there as a leg .vtu (all six unit load cases).
+  /// beam result (fe_beam only) is also written there as a leg .vtu (all six unit load cases).
   [[nodiscard]] nlohmann::json evaluate(const StudyPose& pose, const std::string& vtk_path = {}) const;
 
   [[nodiscard]] const CaseFile& case_file() const noexcept { return case_; }

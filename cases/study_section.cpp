@@ -175,9 +175,10 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
   if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
   StudySpec s;
   for (const auto& [key, value] : *st) {
-    static const std::set<std::string, std::less<>> allowed{"models", "compare_tolerance", "poses", "outputs"};
+    static const std::set<std::string, std::less<>> allowed{"models", "compare_tolerance", "check_limits", "poses",
+                                                                    "outputs"};
     if (allowed.find(key.str()) == allowed.end()) {
-      throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, poses, outputs)",
+      throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, poses, outputs)",
                                   where(file, value, key.str())));
     }
   }
@@ -204,6 +205,11 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
                                   describe(*tol)));
     }
     s.compare_tolerance = *v;
+  }
+  if (const toml::node* cl = st->get("check_limits")) {
+    const auto v = cl->value<bool>();
+    if (!v) throw CaseError(fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
+    s.check_limits = *v;
   }
   const toml::node* poses = st->get("poses");
   const toml::array* pa = poses != nullptr ? poses->as_array() : nullptr;

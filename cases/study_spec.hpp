@@ -17,7 +17,8 @@ namespace pkm::cases {
 ///    case's [analytic] convention (the paper-only readings are reset to their defaults for
 ///    the consistent model, which rejects them);
 ///  fe_beam: the beam FE leg of cases::evaluate_fe with the case's [fe] settings;
-///  fe_solid: accepted by the schema; every pose records "solid leg model not implemented".
+///  fe_solid: the solid (tube) FE leg of cases::evaluate_fe with the case's [fe] solid settings;
+///    when evaluate_fe cannot build it, the error is recorded against the model at each pose.
 enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid };
 [[nodiscard]] const char* to_string(StudyModel m) noexcept;
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
@@ -58,6 +59,10 @@ struct StudySpec {
   std::vector<StudyModel> models;       ///< in the order given, no duplicates
   std::vector<PoseSet> pose_sets;       ///< at least one
   double compare_tolerance = 1e-6;      ///< relative tolerance of the per-entry verdict
+  /// Impose the joint-angle, stroke and interference limits of Section 2.2 (a violating pose
+  /// fails with the violation). false evaluates every pose inverse kinematics solves, as the
+  /// paper's Figs. 8/9 do over the whole rectangle of Eqs. 44/45.
+  bool check_limits = true;
   StudyOutputs outputs;
   std::uint64_t content_hash = 0;
 };

@@ -1,0 +1,115 @@
+// pkmfem batch through the binary: two MPI ranks equal the serial run, a rank that dies
+// costs only unfinished poses (the rerun completes the same store), --jobs 2 equals --jobs 1,
+// and pkmfem report makes its figures. Slow: starts mpirun.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "batch_test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace pkm;
+
+const std::string kStudy = R"(
+[study]
+models = ["analytic_paper", "analytic_consistent", "fe_beam"]
+check_limits = false
+
+[[study.poses]]
+name = "grid"
+kind = "subworkspace"
+configuration = "I"
+grid = [5, 9]
+
+[[study.poses]]
+name = "edge"
+kind = "boundary"
+configuration = "I"
+count = 6
+
+[study.outputs]
+vtk = true
+)";
+
+int run(const std::string& cmd) {
+  const int rc = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string case_file() {
+  static const std::string path = [] {
+    const std::string dir = test::fresh_dir("cli_case");
+    fs::create_directories(dir);
+    const std::string p = dir + "/study.toml";
+    test::write_text(p, test::config1_with_study(kStudy));
+    return p;
+  }();
+  return path;
+}
+
+std::string mpirun(int np) {
+  return std::string(PKM_MPIRUN) + " --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " ";
+}
+
+void expect_same_store(const std::string& a, const std::string& b) {
+  const auto ra = test::read_records(a), rb = test::read_records(b);
+  ASSERT_EQ(ra.size(), rb.size());
+  for (const auto& [key, r] : ra) {
+    ASSERT_TRUE(rb.count(key)) << key;
+    EXPECT_EQ(r, rb.at(key)) << key;
+  }
+  EXPECT_EQ(test::csv_without_timings(a), test::csv_without_timings(b));
+}
+
+TEST(BatchCli, TwoMpiRanksEqualTheSerialRun) {
+  const std::string serial = test::fresh_dir("serial"), mpi = test::fresh_dir("mpi");
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + serial), 0);
+  ASSERT_EQ(run(mpirun(2) + PKMFEM_BINARY + " batch " + case_file() + " --out " + mpi), 0);
+  expect_same_store(serial, mpi);
+  EXPECT_EQ(test::read_records(serial).size(), 45U + 6U);
+  // One .pvd per pose set over its poses, beside the .vtu files.
+  EXPECT_TRUE(fs::exists(mpi + "/vtk/grid.pvd"));
+  EXPECT_TRUE(fs::exists(mpi + "/vtk/edge.pvd"));
+}
+
+TEST(BatchCli, ThreadsEqualTheSerialRun) {
+  const std::string one = test::fresh_dir("one"), two = test::fresh_dir("two");
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + one + " --jobs 1"), 0);
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + two + " --jobs 2"), 0);
+  expect_same_store(one, two);
+}
+
+TEST(BatchCli, DeadRankCostsOnlyItsUnfinishedPoses) {
+  const std::string serial = test::fresh_dir("serial_d"), mpi = test::fresh_dir("mpi_d");
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + serial), 0);
+  // Rank 1 exits after sending 3 records: OpenMPI ends the job.
+  EXPECT_NE(run("PKMFEM_TEST_RANK_EXIT_AFTER=3 " + mpirun(2) + PKMFEM_BINARY + " batch " + case_file() + " --out " + mpi),
+            0);
+  const auto partial = test::read_records(mpi);
+  EXPECT_GE(partial.size(), 3U);  // what rank 0 received is on disk
+  const auto full = test::read_records(serial);
+  for (const auto& [key, r] : partial) EXPECT_EQ(r, full.at(key)) << key;  // and complete
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + mpi), 0);
+  expect_same_store(serial, mpi);
+}
+
+TEST(BatchCli, ReportMakesFiguresAndRefusesAForeignFolder) {
+  const std::string dir = test::fresh_dir("rep");
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + dir + " --jobs 2"), 0);
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " report " + dir), 0);
+  EXPECT_TRUE(fs::exists(dir + "/report/report.html"));
+  EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_stiffness.png"));
+  EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_stiffness.svg"));
+  EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_reldiff_fe_beam_vs_analytic_paper.png"));
+  const std::string foreign = test::fresh_dir("rep_foreign");
+  fs::create_directories(foreign);
+  test::write_text(foreign + "/x.txt", "x");
+  EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + foreign), 1);
+  EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " report " + foreign), 1);
+}
+
+}  // namespace

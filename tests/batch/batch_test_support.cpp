@@ -1,0 +1,81 @@
+#include "batch_test_support.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+#include <vector>
+
+namespace pkm::test {
+
+namespace fs = std::filesystem;
+
+std::string config1_with_study(const std::string& study) {
+  std::ifstream in(std::string(PKM_SOURCE_DIR) + "/cases/config1_subworkspace.toml");
+  std::stringstream b;
+  b << in.rdbuf();
+  const std::string text = b.str();
+  const auto at = text.find("\n[study]");
+  if (at == std::string::npos) throw std::runtime_error("config1_subworkspace.toml has no [study]");
+  return text.substr(0, at + 1) + study;
+}
+
+std::string fresh_dir(const std::string& tag) {
+  static std::atomic<int> n{0};
+  const fs::path p = fs::temp_directory_path() / ("pkm_batch_" + tag + "_" + std::to_string(::getpid()) + "_" +
+                                                  std::to_string(n++));
+  fs::remove_all(p);
+  return p.string();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream o(path);
+  o << text;
+}
+
+std::map<std::string, nlohmann::json> read_records(const std::string& dir) {
+  std::map<std::string, nlohmann::json> out;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "records")) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    auto j = nlohmann::json::parse(in);
+    j.erase("timings");
+    out.emplace(e.path().stem().string(), j);
+  }
+  return out;
+}
+
+std::vector<std::string> csv_without_timings(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "results.csv");
+  std::vector<std::string> lines;
+  std::vector<bool> keep;
+  for (std::string line; std::getline(in, line);) {
+    // Split on commas outside quotes.
+    std::vector<std::string> cells;
+    std::string cur;
+    bool quoted = false;
+    for (const char c : line) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) {
+        cells.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    cells.push_back(cur);
+    if (keep.empty()) {
+      for (const auto& h : cells) keep.push_back(h.size() < 8 || h.substr(h.size() - 8) != "_seconds");
+    }
+    std::string kept;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i < keep.size() && keep[i]) kept += cells[i] + ",";
+    }
+    lines.push_back(kept);
+  }
+  return lines;
+}
+
+}  // namespace pkm::test

@@ -1,0 +1,24 @@
+#pragma once
+// Shared helpers of the batch tests: a small study case, temporary folders, store reading.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace pkm::test {
+
+/// cases/config1_subworkspace.toml with its [study] replaced by `study` (TOML text).
+[[nodiscard]] std::string config1_with_study(const std::string& study);
+
+/// A fresh empty folder under the system temp dir, unique per call.
+[[nodiscard]] std::string fresh_dir(const std::string& tag);
+
+/// Writes `text` to `path`.
+void write_text(const std::string& path, const std::string& text);
+
+/// Every record of DIR/records by key, timings removed, parsed independently of ResultStore.
+[[nodiscard]] std::map<std::string, nlohmann::json> read_records(const std::string& dir);
+
+/// The lines of DIR/results.csv with the timing columns (*_seconds) dropped.
+[[nodiscard]] std::vector<std::string> csv_without_timings(const std::string& dir);
+
+}  // namespace pkm::test
