@@ -24,5 +24,7 @@ void register_pose_command(CLI::App& app);
 void register_workspace_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
 void register_analytic_command(CLI::App& app);
+void register_batch_command(CLI::App& app);
+void register_report_command(CLI::App& app);
 
 }  // namespace pkm::apps

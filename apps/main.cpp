@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   pkm::apps::register_workspace_command(app);
   pkm::apps::register_analytic_command(app);
   pkm::apps::register_compare_command(app);
+  pkm::apps::register_batch_command(app);
+  pkm::apps::register_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

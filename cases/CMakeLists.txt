@@ -10,3 +10,15 @@ pkm_add_library(cases SOURCES
 target_link_libraries(pkm_cases PUBLIC pkm::geometry PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
 target_link_libraries(pkm_cases PUBLIC pkm::analytic)
 target_link_libraries(pkm_cases PUBLIC pkm::mesh pkm::fem)
+# The batch (issue 7): [study] section, pose sets, per-pose evaluation, results store,
+# local threads and MPI ranks. MPI is used in mpi_runner.cpp only.
+target_sources(pkm_cases PRIVATE
+  study_section.cpp
+  study_poses.cpp
+  study_evaluation.cpp
+  result_store.cpp
+  batch_progress.cpp
+  batch_runner.cpp
+  mpi_runner.cpp)
+target_link_libraries(pkm_cases PUBLIC pkm::postproc PRIVATE MPI::MPI_CXX)
+target_compile_definitions(pkm_cases PRIVATE PKMFEM_VERSION="${PROJECT_VERSION}")

@@ -6,6 +6,7 @@
 
 #include "cases/case_error.hpp"
 #include "cases/physical_section.hpp"
+#include "cases/study_section.hpp"
 #include "cases/table_reader.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/forward_kinematics.hpp"
@@ -187,6 +188,7 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (auto ph = r.table("physical")) c.physical = parse_physical(*ph);
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
+  if (r.table("study")) c.study = parse_study(root, origin);
   r.finish();
   return c;
 }

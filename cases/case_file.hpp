@@ -10,6 +10,7 @@
 #include "analytic/model_options.hpp"
 #include "analytic/physical_parameters.hpp"
 #include "cases/fe_section.hpp"
+#include "cases/study_spec.hpp"
 #include "geometry/leg_parameters.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/workspace.hpp"
@@ -42,6 +43,7 @@ struct CaseFile {
   analytic::PhysicalParameters physical;  ///< [physical] (Table 2); Table 2 when absent
   analytic::ModelOptions analytic;        ///< [analytic]; analytic::default_options() when absent
   FeSpec fe;                              ///< [fe]; FeSpec{} defaults when absent
+  std::optional<StudySpec> study;         ///< [study] (cases/study_spec.hpp); only batch runs need it
 };
 
 /// Parses and validates a case file, after applying `overrides` ("section.key=value", the

@@ -14,3 +14,5 @@ target_link_libraries(pkm_postproc
   PRIVATE fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_link_libraries(pkm_postproc PUBLIC pkm::analytic)
 target_link_libraries(pkm_postproc PUBLIC pkm::mesh pkm::fem)
+# issue 7: the report of a batch's results store (pkmfem report)
+target_sources(pkm_postproc PRIVATE report_builder.cpp report_html.cpp)
