@@ -39,10 +39,12 @@ json display_q(const json& r) {
   return {q[0].get<double>() * 180.0 / kPi, q[1].get<double>() * 180.0 / kPi, q[2].get<double>() * 1e3};
 }
 
+json display_names(const json& names);
+
 json chosen_pose(const json& set, const json& pose, const json& r, const std::string& why,
                  const std::vector<std::string>& models, const std::vector<std::string>& comps) {
   json c = {{"set", set.at("name")}, {"index", pose.at("index")}, {"key", pose.at("key")}, {"why", why},
-            {"configuration", r.at("configuration")}, {"coordinate_names", r.at("coordinate_names")},
+            {"configuration", r.at("configuration")}, {"coordinate_names", display_names(r.at("coordinate_names"))},
             {"q_display", display_q(r)}, {"status", r.at("status")}, {"errors", r.at("errors")}};
   c["models"] = json::object();
   for (const auto& m : models) {
@@ -59,6 +61,22 @@ json chosen_pose(const json& set, const json& pose, const json& r, const std::st
   }
   if (r.contains("convention")) c["convention"] = r["convention"];
   return c;
+}
+
+// "alpha_rad" -> "alpha", "zc_m" -> "zc": the report shows degrees and millimetres.
+json display_names(const json& names) {
+  json out = json::array();
+  for (const auto& n : names) {
+    std::string s = n.get<std::string>();
+    for (const std::string suffix : {"_rad", "_m"}) {
+      if (s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        s.resize(s.size() - suffix.size());
+        break;
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
 }
 
 }  // namespace
@@ -99,7 +117,7 @@ json report_data(const ReportInput& in) {
       if (p.at("set").get<std::size_t>() == si) poses.push_back(p);
     }
     json s = {{"name", set.at("name")}, {"kind", set.at("kind")}, {"configuration", set.at("configuration")},
-              {"coordinate_names", set.at("coordinate_names")}, {"poses", poses.size()}};
+              {"coordinate_names", display_names(set.at("coordinate_names"))}, {"poses", poses.size()}};
     const bool grid = set.contains("grid");
     int n1 = 0, n2 = 0;
     if (grid) {

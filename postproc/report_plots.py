@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""Figures of `pkmfem report` (postproc/report_builder.hpp), with matplotlib.
+
+Usage: report_plots.py REPORT_DATA_JSON FIGURE_DIR
+
+Reads the report data that pkmfem writes (report_data.json) and writes, as PNG and SVG:
+  <set>_stiffness        kx..kw over the two pose angles for every model side by side
+                         (grid sets; the paper's Figs. 8 and 9 show the same surfaces)
+  <set>_reldiff_<fe>_vs_<an>  the relative difference (fe - an)/|an| of each diagonal entry
+  <set>_diagonal         kx..kw against the pose index (list, random and boundary sets)
+  pose_<set>_<index>     heat maps of the 6x6 of each model and of the relative difference
+Missing values (failed poses) are left blank. Uses Debian's python3-matplotlib.
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ENTRIES = ["kx", "ky", "kz", "ku", "kv", "kw"]
+AXES = ["x", "y", "z", "u", "v", "w"]
+
+
+def arr(values, shape=None):
+    a = np.array([math.nan if v is None else float(v) for v in values])
+    return a.reshape(shape) if shape else a
+
+
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def grid_figures(s, models, comps, out):
+    n1, n2 = s["grid"]
+    names = s["coordinate_names"]
+    a1, a2 = np.array(s["axis1_deg"], float), np.array(s["axis2_deg"], float)
+    shown = [m for m in models if any(v is not None for v in s["diagonal"][m][0])]
+    if shown:
+        fig, axs = plt.subplots(6, len(shown), figsize=(4.6 * len(shown), 17), squeeze=False, layout="constrained")
+        for d in range(6):
+            vals = [arr(s["diagonal"][m][d], (n1, n2)) for m in shown]
+            lo = np.nanmin([np.nanmin(v) for v in vals]) if vals else 0
+            hi = np.nanmax([np.nanmax(v) for v in vals]) if vals else 1
+            for c, m in enumerate(shown):
+                ax = axs[d][c]
+                pcm = ax.pcolormesh(a2, a1, vals[c], shading="nearest", vmin=lo, vmax=hi, cmap="viridis")
+                fig.colorbar(pcm, ax=ax, label=f"{ENTRIES[d]} (N/m)")
+                ax.set_title(f"{m}: {ENTRIES[d]}", fontsize=9)
+                ax.set_xlabel(f"{names[1]} (deg)")
+                ax.set_ylabel(f"{names[0]} (deg)")
+        fig.suptitle(f"{s['name']}: diagonal stiffness over the sub-workspace (common colour scale per row)")
+        save(fig, out, f"{s['name']}_stiffness")
+    for comp in comps:
+        rel = s["relative_difference"][comp]
+        if not any(v is not None for v in rel[0]):
+            continue
+        fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
+        for d in range(6):
+            ax = axs[d // 3][d % 3]
+            v = 100.0 * arr(rel[d], (n1, n2))
+            m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
+            m = m if m > 0 else 1.0
+            pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m)
+            fig.colorbar(pcm, ax=ax, label="%")
+            ax.set_title(f"{ENTRIES[d]}: (FE - analytic)/|analytic|", fontsize=9)
+            ax.set_xlabel(f"{names[1]} (deg)")
+            ax.set_ylabel(f"{names[0]} (deg)")
+        fe, an = comp.split(":")
+        fig.suptitle(f"{s['name']}: relative difference {fe} vs {an}")
+        save(fig, out, f"{s['name']}_reldiff_{fe}_vs_{an}")
+
+
+def index_figures(s, models, out):
+    fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
+    for d in range(6):
+        ax = axs[d // 3][d % 3]
+        for m in models:
+            v = arr(s["diagonal"][m][d])
+            if np.isfinite(v).any():
+                ax.plot(np.arange(len(v)), v, marker=".", label=m)
+        ax.set_title(ENTRIES[d], fontsize=9)
+        ax.set_xlabel("pose index")
+        ax.set_ylabel("N/m")
+    axs[0][0].legend(fontsize=7)
+    fig.suptitle(f"{s['name']} ({s['kind']}): diagonal stiffness per pose")
+    save(fig, out, f"{s['name']}_diagonal")
+
+
+def pose_figure(c, out):
+    mats = [(m, np.array(k, float)) for m, k in c["models"].items()]
+    rels = [(comp, np.array(r["relative_difference"], float)) for comp, r in c["comparisons"].items()]
+    panels = len(mats) + len(rels)
+    if panels == 0:
+        return
+    fig, axs = plt.subplots(1, panels, figsize=(4.6 * panels, 4.4), squeeze=False, layout="constrained")
+    for i, (m, k) in enumerate(mats):
+        ax = axs[0][i]
+        with np.errstate(divide="ignore"):
+            im = ax.imshow(np.log10(np.abs(k) + 1e-300), cmap="magma", vmin=np.log10(np.abs(k).max()) - 8)
+        fig.colorbar(im, ax=ax, label="log10 |K| (N/m)")
+        ax.set_title(m, fontsize=9)
+    for j, (comp, r) in enumerate(rels):
+        ax = axs[0][len(mats) + j]
+        m = max(np.abs(r).max(), 1e-16) * 100
+        im = ax.imshow(100 * r, cmap="RdBu_r", vmin=-m, vmax=m)
+        fig.colorbar(im, ax=ax, label="%")
+        ax.set_title(f"relative difference {comp}", fontsize=9)
+    for ax in axs[0]:
+        ax.set_xticks(range(6), AXES)
+        ax.set_yticks(range(6), AXES)
+    q = c["q_display"]
+    n = c["coordinate_names"]
+    fig.suptitle(f"{c['set']} pose {c['index']}: {n[0]} = {q[0]:.4g} deg, {n[1]} = {q[1]:.4g} deg, {n[2]} = {q[2]:.5g} mm")
+    save(fig, out, f"pose_{c['set']}_{c['index']}")
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    with open(sys.argv[1]) as f:
+        data = json.load(f)
+    out = sys.argv[2]
+    os.makedirs(out, exist_ok=True)
+    for s in data["sets"]:
+        if "grid" in s:
+            grid_figures(s, data["models"], data["comparisons"], out)
+        else:
+            index_figures(s, data["models"], out)
+    for c in data["chosen"]:
+        pose_figure(c, out)
+
+
+if __name__ == "__main__":
+    main()
