@@ -1,6 +1,6 @@
 # The `pkmfem` command line (CLI11), thin over the libraries.
 add_executable(pkmfem main.cpp command_line.cpp pose_command.cpp workspace_command.cpp analytic_command.cpp
-  compare_command.cpp)
+  compare_command.cpp convergence_command.cpp)
 # issue 7: batch runs and their reports
 target_sources(pkmfem PRIVATE batch_command.cpp report_command.cpp)
 target_compile_definitions(pkmfem PRIVATE PKM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -23,6 +23,7 @@ void add_case_options(CLI::App& sub, CaseOptions& o);
 void register_pose_command(CLI::App& app);
 void register_workspace_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
+void register_convergence_command(CLI::App& app);
 void register_analytic_command(CLI::App& app);
 void register_batch_command(CLI::App& app);
 void register_report_command(CLI::App& app);

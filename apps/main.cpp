@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   pkm::apps::register_workspace_command(app);
   pkm::apps::register_analytic_command(app);
   pkm::apps::register_compare_command(app);
+  pkm::apps::register_convergence_command(app);
   pkm::apps::register_batch_command(app);
   pkm::apps::register_report_command(app);
   try {

@@ -6,9 +6,10 @@
 // platform are those of the beam model (add_limb_around_link in leg_beam_model.hpp).
 //
 // The tube's end faces are the joint interfaces: a rigid coupling makes each face a rigid
-// disc (it stiffens the ends slightly against the ovalling a real pin or ball allows); a
-// distributing one spreads the joint load over the face without stiffening it, which leaves
-// the face free to warp and deform.
+// disc (it stiffens the ends slightly against the ovalling a real pin or ball allows). A
+// distributing coupling would spread the joint load over the face without stiffening it,
+// but it cannot be combined with the joint couplings under fem/'s master-slave elimination
+// (validate() rejects it, saying why).
 #include "fem/model.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/tube_mesher.hpp"

@@ -13,6 +13,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -44,6 +45,43 @@ void write_grid(const std::string& path, vtkUnstructuredGrid* grid) {
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp);
   commit_temporary(tmp, path);
+}
+
+// Nodal stress of the solid elements, averaged over the elements sharing a node (point
+// data stress_Pa as a VTK symmetric tensor XX YY ZZ XY YZ XZ, and von_mises_Pa); nodes of
+// no solid element get zeros.
+void add_solid_stress(vtkUnstructuredGrid& grid, const fem::Model& m, const fem::DofMap& dofs, const Eigen::VectorXd& u,
+                      const std::string& suffix) {
+  const auto n = static_cast<vtkIdType>(m.num_nodes());
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, n);
+  std::vector<int> count(static_cast<std::size_t>(n), 0);
+  for (std::size_t e = 0; e < m.solids().size(); ++e) {
+    const auto s = fem::solid_nodal_stress(m, dofs, static_cast<std::int32_t>(e), u);
+    const auto& el = m.solids()[e];
+    for (Eigen::Index k = 0; k < s.cols(); ++k) {
+      const auto node = el.nodes[static_cast<std::size_t>(k)];
+      sum.col(node) += s.col(k);
+      ++count[static_cast<std::size_t>(node)];
+    }
+  }
+  vtkNew<vtkDoubleArray> stress, mises;
+  stress->SetName(("stress_Pa" + suffix).c_str());
+  stress->SetNumberOfComponents(6);
+  stress->SetNumberOfTuples(n);
+  mises->SetName(("von_mises_Pa" + suffix).c_str());
+  mises->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const int c = count[static_cast<std::size_t>(i)];
+    const Eigen::Matrix<double, 6, 1> s = c > 0 ? Eigen::Matrix<double, 6, 1>(sum.col(i) / c) : Eigen::Matrix<double, 6, 1>::Zero();
+    // fem order xx yy zz yz xz xy -> VTK XX YY ZZ XY YZ XZ.
+    stress->SetTuple6(i, s[0], s[1], s[2], s[5], s[3], s[4]);
+    const double vm = std::sqrt(0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) +
+                                       (s[2] - s[0]) * (s[2] - s[0])) +
+                                3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+    mises->SetValue(i, vm);
+  }
+  grid.GetPointData()->AddArray(stress);
+  grid.GetPointData()->AddArray(mises);
 }
 
 // Writes the grid with the load cases `columns`; array names get "_<case name>" appended
@@ -89,6 +127,23 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     part->InsertNextValue(leg.rigid_part);
     kind->InsertNextValue(2);
   }
+  // Solids: pkm::fem's node orders are VTK's (fem/solid_shapes.hpp).
+  for (std::size_t e = 0; e < m.solids().size(); ++e) {
+    const auto& el = m.solids()[e];
+    const int n = fem::num_nodes(el.type);
+    std::array<vtkIdType, 20> ids{};
+    for (int k = 0; k < n; ++k) ids[static_cast<std::size_t>(k)] = el.nodes[static_cast<std::size_t>(k)];
+    int type = VTK_QUADRATIC_TETRA;
+    switch (el.type) {
+      case fem::SolidType::Tet4: type = VTK_TETRA; break;
+      case fem::SolidType::Tet10: type = VTK_QUADRATIC_TETRA; break;
+      case fem::SolidType::Hex8: type = VTK_HEXAHEDRON; break;
+      case fem::SolidType::Hex20: type = VTK_QUADRATIC_HEXAHEDRON; break;
+    }
+    grid->InsertNextCell(type, n, ids.data());
+    part->InsertNextValue(leg.solid_part[e]);
+    kind->InsertNextValue(3);
+  }
   grid->GetCellData()->AddArray(part);
   grid->GetCellData()->AddArray(kind);
 
@@ -133,6 +188,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     for (auto* a : {axial.Get(), shear.Get(), torsion.Get(), bending.Get(), spring.Get()}) {
       grid->GetCellData()->AddArray(a);
     }
+    if (!m.solids().empty()) add_solid_stress(*grid, m, analysis.dofs(), u, name);
   }
 
   vtkNew<vtkStringArray> parts, cases, conv;

@@ -1,0 +1,69 @@
+// The solid leg model (three Gmsh tet10 tubes tied to the joints) against the Timoshenko
+// beam model of the same leg: converged, the six eigenvalues of the 6x6 agree within 1 %
+// (issue 5). Slow: three solid meshes up to ~200k DOFs.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "analytic/stiffness_model.hpp"
+#include "cases/case_file.hpp"
+#include "cases/leg_evaluation.hpp"
+#include "fem/error.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "postproc/richardson.hpp"
+
+namespace pkm {
+namespace {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+Vector6d eigenvalues(const Matrix6d& k) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(k).eigenvalues(); }
+
+struct Leg {
+  cases::CaseFile c = cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
+  geometry::LegState st = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+  // Homogenised about O, as the paper's K10 (entries of one unit, eigenvalues comparable).
+  Matrix6d k(const cases::FeSpec& fe) const {
+    const auto r = cases::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+    return analytic::homogenise(r->condensation.stiffness, analytic::Homogenisation::divide, c.mechanism.platform_side_m);
+  }
+  cases::FeSpec solid(double size_m, mesh::FaceCoupling coupling = mesh::FaceCoupling::rigid) const {
+    cases::FeSpec fe = c.fe;
+    fe.discretisation = cases::FeDiscretisation::solid;
+    fe.solid.element = fem::SolidType::Tet10;
+    fe.solid.element_size_m = size_m;
+    fe.solid.coupling = coupling;
+    return fe;
+  }
+};
+
+TEST(SolidLeg, ConvergedEigenvaluesMatchTheTimoshenkoBeamModelWithinOnePercent) {
+  const Leg leg;
+  cases::FeSpec beam = leg.c.fe;
+  beam.discretisation = cases::FeDiscretisation::beam;
+  beam.beam_theory = fem::BeamTheory::Timoshenko;
+  const Vector6d reference = eigenvalues(leg.k(beam));
+  const double ratio = 1.5;
+  std::array<Vector6d, 3> levels;
+  for (int l = 0; l < 3; ++l) levels[static_cast<std::size_t>(l)] = eigenvalues(leg.k(leg.solid(5e-3 / std::pow(ratio, l))));
+  for (int i = 0; i < 6; ++i) {
+    const auto e = postproc::richardson(levels[0][i], levels[1][i], levels[2][i], ratio);
+    EXPECT_TRUE(e.monotone) << "eigenvalue " << i + 1;
+    EXPECT_NEAR(e.extrapolated, reference[i], 0.01 * reference[i]) << "eigenvalue " << i + 1;
+    EXPECT_NEAR(levels[2][i], reference[i], 0.01 * reference[i]) << "eigenvalue " << i + 1 << " at h = 2.2 mm";
+  }
+}
+
+TEST(SolidLeg, DistributingFaceCouplingIsRefusedWithTheReason) {
+  const Leg leg;
+  try {
+    (void)leg.k(leg.solid(4e-3, mesh::FaceCoupling::distributing));
+    FAIL() << "a distributing face coupling cannot be combined with the joint chain";
+  } catch (const fem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("multipoint constraints"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pkm
