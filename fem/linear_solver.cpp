@@ -42,7 +42,26 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& o) {
 }
 
 Eigen::MatrixXd symmetric_multiply(const SparseMatrix& upper, const Eigen::MatrixXd& x) {
-  return upper.selfadjointView<Eigen::Upper>() * x;
+  // y = (U + U^T - diag) x, one pass over the stored upper triangle per column of x.
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(upper.rows(), x.cols());
+  const int* cp = upper.outerIndexPtr();
+  const int* ri = upper.innerIndexPtr();
+  const double* v = upper.valuePtr();
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const double* xc = x.col(c).data();
+    double* yc = y.col(c).data();
+    for (Eigen::Index j = 0; j < upper.cols(); ++j) {
+      double acc = 0.0;
+      const double xj = xc[j];
+      for (int p = cp[j]; p < cp[j + 1]; ++p) {
+        const int i = ri[p];
+        acc += v[p] * xc[i];
+        if (i != j) yc[i] += v[p] * xj;
+      }
+      yc[j] += acc;
+    }
+  }
+  return y;
 }
 
 }  // namespace pkm::fem

@@ -86,3 +86,9 @@ TEST(TubeMesher, InvalidOptionsThrow) {
 
 }  // namespace
 }  // namespace pkm::mesh
+
+// LeakSanitizer (the CI's ASan run of the fast tests): Gmsh 4.8 itself leaks a few
+// allocations in its OCC extrusion and surface meshers; those are not ours.
+extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_suppressions() {
+  return "leak:libgmsh.so\n";
+}
