@@ -98,7 +98,7 @@ TEST(JointLimits, ConfigurationIHomeSitsOnItsStrokeBoundsAndPasses) {
 
 TEST(JointLimits, ThePrintedK30HomeViolatesTheRJointRangeOfLimb3) {
   // The pose that reproduces K30 (PrRS sliders at 390 mm, PR(P)S slider at 460 mm) lays link
-  // 3 almost along -Y: its angle to the actuator axis +Y is about 174.6 deg, beyond Table 1's
+  // 3 almost along -Y: its angle to the actuator axis +Y is 170.0 deg, beyond Table 1's
   // delta_max = 165 deg. A finding about the paper, reported by `pkmfem pose` and `compare`.
   auto p = tian2019_parameters();
   p.zero_stroke_position_prrs_m = 0.270;
