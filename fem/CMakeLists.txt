@@ -15,6 +15,8 @@ pkm_add_library(fem SOURCES
   static_analysis.cpp
   element_results.cpp
   convergence_table.cpp)
+# OpenMP only to cap CHOLMOD's own OpenMP threads (see SolverOptions::openmp_threads).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(pkm_fem
   PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS)
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS OpenMP::OpenMP_CXX)

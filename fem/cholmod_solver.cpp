@@ -1,5 +1,6 @@
 // CHOLMOD back-end of LinearSolver (SuiteSparse stays inside this file).
 #include <cholmod.h>
+#include <omp.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,6 +12,18 @@
 
 namespace pkm::fem {
 namespace {
+
+// Sets the calling thread's OpenMP thread count for one scope and restores it.
+class OmpThreads {
+ public:
+  explicit OmpThreads(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }
+  ~OmpThreads() { omp_set_num_threads(saved_); }
+  OmpThreads(const OmpThreads&) = delete;
+  OmpThreads& operator=(const OmpThreads&) = delete;
+
+ private:
+  int saved_;
+};
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -41,6 +54,7 @@ class CholmodSolver final : public LinearSolver {
   CholmodSolver& operator=(const CholmodSolver&) = delete;
 
   void factorize(const SparseMatrix& a) override {
+    const OmpThreads omp(options_.openmp_threads);
     if (!a.isCompressed() || a.rows() != a.cols()) throw InputError("cholmod: need a compressed square matrix");
     cholmod_sparse m = view(a);
     const auto t0 = std::chrono::steady_clock::now();
@@ -82,6 +96,7 @@ class CholmodSolver final : public LinearSolver {
   }
 
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) override {
+    const OmpThreads omp(options_.openmp_threads);
     if (factor_ == nullptr || !valid_) throw SolverError("cholmod: solve() without a valid factorization");
     Eigen::MatrixXd b = rhs;
     cholmod_dense bd{};

@@ -26,6 +26,9 @@ void validate(const SolverOptions& o) {
       o.backend != SolverBackend::Umfpack) {
     throw InputError("SolverOptions: unknown backend");
   }
+  if (o.openmp_threads < 1) {
+    throw InputError(fmt::format("SolverOptions: openmp_threads must be >= 1, got {}", o.openmp_threads));
+  }
   if (o.ordering != Ordering::Default && o.ordering != Ordering::Amd && o.ordering != Ordering::Metis) {
     throw InputError("SolverOptions: unknown ordering");
   }

@@ -36,6 +36,10 @@ struct SolverOptions {
   /// Factorizations with a reciprocal condition estimate below this are rejected as
   /// singular. CHOLMOD's estimate is (min diag L / max diag L)^2, UMFPACK's min|U_ii|/max|U_ii|.
   double min_rcond = 1e-14;
+  /// OpenMP threads for CHOLMOD's own loops during factorize/solve (set and restored
+  /// around each call). BLAS threading is OpenBLAS's (OPENBLAS_NUM_THREADS); 1 keeps the
+  /// OpenMP threads from spinning next to OpenBLAS's on the same cores.
+  int openmp_threads = 1;
 };
 /// Throws InputError unless 0 <= min_rcond < 1.
 void validate(const SolverOptions& options);
