@@ -209,7 +209,7 @@ void ResultStore::write_record(const json& record) {
   }
   const std::string row = table_row(record);
   const std::string path = (fs::path(dir_) / "records" / (key + ".json")).string();
-  postproc::write_file_atomically(path, [&](std::ostream& o) { o << record.dump(1) << '\n'; });
+  postproc::write_file_atomically(path, [&](std::ostream& o) { o << record.dump() << '\n'; });
   std::lock_guard<std::mutex> lock(*mutex_);
   rows_[key] = row;
   status_[key] = record.value("status", "");

@@ -166,7 +166,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   for (const auto model : case_.study->models) {
     const std::string name = to_string(model);
     ++attempted;
-    const auto tm = Clock::now();
+    auto tm = Clock::now();
     try {
       json m;
       if (!is_fe(model)) {
@@ -180,7 +180,11 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         fe.discretisation = model == StudyModel::fe_solid ? FeDiscretisation::solid : FeDiscretisation::beam;
         postproc::Matrix6d k;
         {
+          const auto wait = Clock::now();
           std::lock_guard<std::mutex> lock(fe_mutex());
+          // The model's time excludes the wait for the lock (reported as fe_lock_wait).
+          timings["fe_lock_wait"] = timings.value("fe_lock_wait", 0.0) + seconds_since(wait);
+          tm = Clock::now();
           const auto ev = evaluate_fe(case_, fe, state, convention.reference_point_m);
           k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
                                    convention.characteristic_length_m);

@@ -41,8 +41,9 @@ class StudyEvaluator {
 /// "I" or "III".
 [[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;
 
-/// The record with every timing removed (the "timings" object): what two runs of the same
-/// case must agree on exactly.
+/// The record with every timing removed (the "timings" object: seconds per model, FE
+/// excluding the wait for the Gmsh lock, "fe_lock_wait" that wait, "total" the whole pose):
+/// what two runs of the same case must agree on exactly.
 [[nodiscard]] nlohmann::json without_timings(nlohmann::json record);
 
 }  // namespace pkm::cases

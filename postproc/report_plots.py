@@ -45,17 +45,14 @@ def grid_figures(s, models, comps, out):
     if shown:
         fig, axs = plt.subplots(6, len(shown), figsize=(4.6 * len(shown), 17), squeeze=False, layout="constrained")
         for d in range(6):
-            vals = [arr(s["diagonal"][m][d], (n1, n2)) for m in shown]
-            lo = np.nanmin([np.nanmin(v) for v in vals]) if vals else 0
-            hi = np.nanmax([np.nanmax(v) for v in vals]) if vals else 1
             for c, m in enumerate(shown):
                 ax = axs[d][c]
-                pcm = ax.pcolormesh(a2, a1, vals[c], shading="nearest", vmin=lo, vmax=hi, cmap="viridis")
+                pcm = ax.pcolormesh(a2, a1, arr(s["diagonal"][m][d], (n1, n2)), shading="nearest", cmap="viridis")
                 fig.colorbar(pcm, ax=ax, label=f"{ENTRIES[d]} (N/m)")
                 ax.set_title(f"{m}: {ENTRIES[d]}", fontsize=9)
                 ax.set_xlabel(f"{names[1]} (deg)")
                 ax.set_ylabel(f"{names[0]} (deg)")
-        fig.suptitle(f"{s['name']}: diagonal stiffness over the sub-workspace (common colour scale per row)")
+        fig.suptitle(f"{s['name']}: diagonal stiffness over the sub-workspace (each panel its own colour scale; the offsets between models are in the relative-difference maps)")
         save(fig, out, f"{s['name']}_stiffness")
     for comp in comps:
         rel = s["relative_difference"][comp]

@@ -15,6 +15,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   calculix-ccx
   xvfb
+  python3-matplotlib
 )
 
 missing=()

@@ -8,26 +8,26 @@ pkmfem=${1:?usage: batch_bench.sh PKMFEM [CASE]}
 case_file=${2:-$(dirname "$0")/../../cases/config1_subworkspace.toml}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-run() {  # label, command...
-  local label=$1; shift
+run() {  # label, launcher prefix (may be empty), extra batch options
+  local label=$1 prefix=$2 extra=$3
   local out="$tmp/$label"
-  local t0 t1
+  local t0 t1 n
   t0=$(date +%s.%N)
-  "$@" batch "$case_file" --out "$out" --quiet > /dev/null
+  # shellcheck disable=SC2086
+  $prefix "$pkmfem" batch "$case_file" --out "$out" --quiet $extra > /dev/null
   t1=$(date +%s.%N)
-  local n
-  n=$(ls "$out/records" | wc -l)
-  awk -v l="$label" -v a="$t0" -v b="$t1" -v n="$n" 'BEGIN { s = b - a; printf "%-22s %6d poses  %7.2f s  %8.1f poses/s\n", l, n, s, n / s }'
+  n=$(find "$out/records" -name '*.json' | wc -l)
+  awk -v l="$label" -v a="$t0" -v b="$t1" -v n="$n" \
+    'BEGIN { s = b - a; printf "%-14s %6d poses  %7.2f s  %8.1f poses/s\n", l, n, s, n / s }'
   echo "$t0 $t1" > "$tmp/$label.time"
 }
 secs() { awk '{ print $2 - $1 }' "$tmp/$1.time"; }
-mpirun=(mpirun --allow-run-as-root --oversubscribe --bind-to none)
-run threads_1 "$pkmfem" --jobs 1 >/dev/null 2>&1 || true
-rm -rf "$tmp/threads_1"
+mpirun="mpirun --allow-run-as-root --oversubscribe --bind-to none"
 echo "37 x 73 sub-workspace sweep, models analytic_paper + analytic_consistent + fe_beam ($(nproc) cores)"
-run threads_1 "$pkmfem"
-run threads_2 env PKMFEM_JOBS=2 "$pkmfem" --jobs 2
-run mpi_ranks_1 "${mpirun[@]}" -np 1 "$pkmfem"
-run mpi_ranks_2 "${mpirun[@]}" -np 2 "$pkmfem"
+run warm_up "" "--jobs 1" > /dev/null  # page cache, Gmsh's first start
+run threads_1 "" "--jobs 1"
+run threads_2 "" "--jobs 2"
+run mpi_ranks_1 "$mpirun -np 1" "--jobs 1"
+run mpi_ranks_2 "$mpirun -np 2" "--jobs 1"
 awk -v a="$(secs threads_1)" -v b="$(secs threads_2)" -v c="$(secs mpi_ranks_1)" -v d="$(secs mpi_ranks_2)" \
   'BEGIN { printf "speed-up: 2 threads %.2fx over 1; 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", a / b, c / d }'
