@@ -25,10 +25,9 @@ void BM_DenseGemm(benchmark::State& state) {
     dgemm_("N", "N", &n, &n, &n, &one, a.data(), &n, b.data(), &n, &zero, c.data(), &n);
     benchmark::DoNotOptimize(c.data());
   }
+  // GFLOP per iteration, turned into a rate by the framework.
   state.counters["GFLOP/s"] =
-      benchmark::Counter(2.0 * n * n * static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate,
-                         benchmark::Counter::OneK::kIs1000);
-  state.counters["GFLOP/s"] = state.counters["GFLOP/s"] * 1e-9;
+      benchmark::Counter(2e-9 * n * n * static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_DenseGemm)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
