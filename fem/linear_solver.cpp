@@ -45,26 +45,30 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& o) {
 }
 
 Eigen::MatrixXd symmetric_multiply(const SparseMatrix& upper, const Eigen::MatrixXd& x) {
-  // y = (U + U^T - diag) x, one pass over the stored upper triangle per column of x.
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(upper.rows(), x.cols());
+  // y = (U + U^T - diag) x in one pass over the stored upper triangle; x and y row-major so
+  // that each nonzero updates all right-hand sides with contiguous loads.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor xr = x;
+  RowMajor yr = RowMajor::Zero(x.rows(), x.cols());
+  const Eigen::Index nc = x.cols();
   const int* cp = upper.outerIndexPtr();
   const int* ri = upper.innerIndexPtr();
   const double* v = upper.valuePtr();
-  for (Eigen::Index c = 0; c < x.cols(); ++c) {
-    const double* xc = x.col(c).data();
-    double* yc = y.col(c).data();
-    for (Eigen::Index j = 0; j < upper.cols(); ++j) {
-      double acc = 0.0;
-      const double xj = xc[j];
-      for (int p = cp[j]; p < cp[j + 1]; ++p) {
-        const int i = ri[p];
-        acc += v[p] * xc[i];
-        if (i != j) yc[i] += v[p] * xj;
+  for (Eigen::Index j = 0; j < upper.cols(); ++j) {
+    const double* xj = xr.data() + j * nc;
+    double* yj = yr.data() + j * nc;
+    for (int p = cp[j]; p < cp[j + 1]; ++p) {
+      const Eigen::Index i = ri[p];
+      const double a = v[p];
+      const double* xi = xr.data() + i * nc;
+      for (Eigen::Index c = 0; c < nc; ++c) yj[c] += a * xi[c];
+      if (i != j) {
+        double* yi = yr.data() + i * nc;
+        for (Eigen::Index c = 0; c < nc; ++c) yi[c] += a * xj[c];
       }
-      yc[j] += acc;
     }
   }
-  return y;
+  return yr;
 }
 
 }  // namespace pkm::fem
