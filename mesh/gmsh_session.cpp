@@ -2,34 +2,61 @@
 
 #include <gmsh.h>
 
-#include <atomic>
 #include <exception>
+#include <mutex>
 
 namespace pkm::mesh {
 namespace {
-std::atomic<bool> g_active{false};
-}
+
+// Gmsh is initialized once per process, on first use, and finalized at exit: initialize and
+// finalize cost ~0.7 ms together, more than a whole beam-leg build. A session is a lock on
+// that one instance: sessions on other threads wait (Gmsh is not thread-safe), a second
+// session on the same thread throws (it would deadlock), and a session clears Gmsh's models
+// when it ends, so every session starts from an empty model as with a fresh initialize.
+std::mutex g_mutex;
+thread_local bool t_holding = false;
+
+struct ProcessGmsh {
+  bool initialized = false;
+  ~ProcessGmsh() {
+    if (!initialized) return;
+    try {
+      gmsh::finalize();
+    } catch (...) {  // at exit; nothing left to report to
+    }
+  }
+};
+ProcessGmsh g_gmsh;
+
+}  // namespace
 
 GmshSession::GmshSession(bool verbose) {
-  if (g_active.exchange(true)) {
-    throw GmshError("GmshSession: a Gmsh session is already active (Gmsh has global state)");
+  if (t_holding) {
+    throw GmshError("GmshSession: a Gmsh session is already active on this thread (Gmsh has global state)");
   }
+  g_mutex.lock();
+  t_holding = true;
   try {
-    gmsh::initialize(0, nullptr, false);
+    if (!g_gmsh.initialized) {
+      gmsh::initialize(0, nullptr, false);
+      g_gmsh.initialized = true;
+    }
     gmsh::option::setNumber("General.Terminal", verbose ? 1 : 0);
     gmsh::option::setNumber("General.Verbosity", verbose ? 5 : 0);
   } catch (...) {
-    g_active = false;
+    t_holding = false;
+    g_mutex.unlock();
     rethrow_gmsh_error("initializing Gmsh");
   }
 }
 
 GmshSession::~GmshSession() {
   try {
-    gmsh::finalize();
-  } catch (...) {  // a destructor must not throw; Gmsh's state is gone either way
+    gmsh::clear();
+  } catch (...) {  // a destructor must not throw; the next session starts with clear() too
   }
-  g_active = false;
+  t_holding = false;
+  g_mutex.unlock();
 }
 
 void rethrow_gmsh_error(const std::string& what) {

@@ -14,9 +14,11 @@ class GmshError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One Gmsh session: initializes Gmsh on construction and finalizes it on destruction.
-/// Gmsh has process-global state, so only one session may be alive at a time (a second
-/// one throws GmshError). Not thread-safe. `verbose` = false silences Gmsh's terminal.
+/// One Gmsh session: exclusive use of the process's Gmsh instance (initialized on first use,
+/// finalized at exit) with empty models at its start and end (gmsh::clear). Gmsh has
+/// process-global state and is not thread-safe: a session on another thread waits for this
+/// one to end; a second session on the same thread throws GmshError. `verbose` = false
+/// silences Gmsh's terminal.
 class GmshSession {
  public:
   explicit GmshSession(bool verbose = false);

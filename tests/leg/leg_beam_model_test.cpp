@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "fem/error.hpp"
 #include "fem/static_analysis.hpp"
@@ -162,6 +163,22 @@ TEST(LegBeamModelParts, EveryElementHasANamedPart) {
     EXPECT_NEAR((leg.model.node(nodes[1]).position - leg.model.node(nodes[0]).position).norm(),
                 st.limbs[i].link_length_m / 6, 1e-9);
   }
+}
+
+TEST(LegBeamModelParts, ConcurrentBuildsOnTwoThreadsAreSerialisedNotBroken) {
+  // Gmsh is process-global and not thread-safe: GmshSession serialises its users. Two
+  // threads building the same leg at once must both succeed with the same model.
+  const auto p = geometry::tian2019_parameters();
+  const auto st = geometry::inverse_kinematics(p, geometry::home_pose(p, geometry::Configuration::I));
+  std::array<Mat6, 2> k;
+  auto work = [&](std::size_t t) {
+    for (int rep = 0; rep < 20; ++rep) k[t] = fe_stiffness(build_leg_beam_model(st, LegFeProperties{}, LegBeamOptions{}));
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(k[0], k[1]);
+  EXPECT_LT(max_relative_difference(k[0], closed_form(st, LegFeProperties{}, Vec3::Zero(), {}), 0.28), 1e-6);
 }
 
 TEST(LegBeamModelParts, BadOptionsAreNamed) {
