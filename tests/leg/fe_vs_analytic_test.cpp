@@ -6,6 +6,7 @@
 #include <random>
 
 #include "analytic/stiffness_model.hpp"
+#include "cases/assumption_chain.hpp"
 #include "cases/case_file.hpp"
 #include "cases/leg_evaluation.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -33,6 +34,7 @@ postproc::StiffnessComparison compare_consistent(const cases::CaseFile& c, const
   fe.beam_theory = fem::BeamTheory::EulerBernoulli;
   fe.joint_springs = mesh::JointSpringDirections::along_link;
   const auto r = cases::evaluate_fe(c, fe, st, an.stiffness.reference_point_m);
+  EXPECT_LT(r->condensation.symmetry_error, 1e-12);  // the compliance the six solves produce
   const auto k = analytic::homogenise(r->condensation.stiffness, an.stiffness.homogenisation,
                                       an.stiffness.characteristic_length_m);
   postproc::ComparisonOptions co;
@@ -47,9 +49,10 @@ void expect_agreement(const postproc::StiffnessComparison& cmp, const std::strin
   EXPECT_LT(cmp.max_relative_difference, 1e-6) << where;
   EXPECT_GT(cmp.significant_entries, 6) << where;
   EXPECT_GT(cmp.fe_min_eigenvalue, 0.0) << where;  // positive definite
-  // K = C^-1 of a compliance whose condition number reaches ~1e5 here: round-off asymmetry
-  // of ~1e-11 is expected; 1e-9 is three decades below the 1e-6 agreement asked for.
-  EXPECT_LT(cmp.fe_symmetry_error, 1e-9) << where;
+  // K = C^-1: inverting a compliance of condition number kappa turns its round-off
+  // asymmetry (~1e-16) into ~kappa * 1e-16 in K; allow a thousand times that.
+  const double kappa = cmp.eigen.fe_values.maxCoeff() / cmp.eigen.fe_values.minCoeff();
+  EXPECT_LT(cmp.fe_symmetry_error, 1e-13 * kappa) << where << " (condition number " << kappa << ")";
 }
 
 TEST(FeVsAnalytic, EulerBernoulliBeamModelIsTheConsistentModelAtBothHomes) {
@@ -77,6 +80,38 @@ TEST(FeVsAnalytic, EulerBernoulliBeamModelIsTheConsistentModelAtRandomFeasiblePo
       expect_agreement(compare_consistent(c, st), std::string(name) + " random pose " + std::to_string(i));
     }
   }
+}
+
+TEST(FeVsAnalytic, TheAssumptionChainLinksThePaperModelToTheFeModelStepByStep) {
+  // At the configuration-I home: the analytic end of the chain (consistent) and the FE
+  // Euler-Bernoulli step are the same mechanics (1e-6); the drive mapping step is small
+  // (C is ~1e-4 of the axial compliance); and the row-scaling step divides each limb's
+  // actuation part by 1/(k.s1)^2, checked on K33 against the paper model's own per-limb
+  // springs (K33 = sum_i Ka_i (k_i.z)^2 / (k_i.s1_i)^2 + constraint terms without z).
+  const auto c = shipped("config1_home.toml");
+  const auto st = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+  const auto chain = cases::assumption_chain(c, st);
+  ASSERT_EQ(chain.size(), 6U);
+  EXPECT_EQ(chain[0].label, "paper");
+  EXPECT_EQ(chain[3].label, "fe_beam_euler_bernoulli");
+  const auto same = postproc::compare_stiffness(chain[3].stiffness, chain[2].stiffness);
+  EXPECT_TRUE(same.all_agree()) << same.max_relative_difference;
+  postproc::ComparisonOptions loose;
+  loose.relative_tolerance = 1e-3;
+  EXPECT_TRUE(postproc::compare_stiffness(chain[2].stiffness, chain[1].stiffness, loose).all_agree());
+
+  analytic::ModelOptions o = c.analytic;
+  o.model = analytic::ModelKind::paper;
+  const auto paper = analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
+  double scaled = 0.0, unscaled = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double kz = st.limbs[i].link_axis.z(), ks1 = paper.limbs[i].actuator_projection;
+    scaled += paper.limbs[i].actuation_stiffness_n_per_m * kz * kz / (ks1 * ks1);
+    unscaled += paper.limbs[i].actuation_stiffness_n_per_m * kz * kz;
+  }
+  EXPECT_NEAR(chain[0].stiffness(2, 2), scaled, 1e-9 * scaled);
+  EXPECT_NEAR(chain[1].stiffness(2, 2), unscaled, 1e-9 * unscaled);
+  EXPECT_GT(scaled / unscaled, 5.0);  // the paper's K33 is over five times the physical one
 }
 
 }  // namespace

@@ -3,13 +3,23 @@
 // (issue 5). Slow: three solid meshes up to ~200k DOFs.
 #include <gtest/gtest.h>
 
+#include <vtkCellData.h>
+#include <vtkCellTypes.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
 #include <Eigen/Eigenvalues>
+#include <filesystem>
 
 #include "analytic/stiffness_model.hpp"
 #include "cases/case_file.hpp"
 #include "cases/leg_evaluation.hpp"
 #include "fem/error.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "postproc/leg_vtk.hpp"
 #include "postproc/richardson.hpp"
 
 namespace pkm {
@@ -53,6 +63,37 @@ TEST(SolidLeg, ConvergedEigenvaluesMatchTheTimoshenkoBeamModelWithinOnePercent) 
     EXPECT_NEAR(e.extrapolated, reference[i], 0.01 * reference[i]) << "eigenvalue " << i + 1;
     EXPECT_NEAR(levels[2][i], reference[i], 0.01 * reference[i]) << "eigenvalue " << i + 1 << " at h = 2.2 mm";
   }
+}
+
+TEST(SolidLeg, VtkHoldsQuadraticTetrahedraWithStressAndVonMises) {
+  const Leg leg;
+  const auto r = cases::evaluate_fe(leg.c, leg.solid(6e-3), leg.st, Eigen::Vector3d::Zero());
+  const auto path = (std::filesystem::temp_directory_path() / "pkmfem_solid_leg_test.vtu").string();
+  const std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
+  postproc::write_leg_vtu(path, r->leg, *r->analysis, r->unit_loads, names, "about O");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  vtkIdType tets = 0;
+  for (vtkIdType i = 0; i < g->GetNumberOfCells(); ++i) tets += g->GetCellType(i) == VTK_QUADRATIC_TETRA ? 1 : 0;
+  EXPECT_EQ(tets, static_cast<vtkIdType>(r->leg.model.solids().size()));
+  vtkDataArray* stress = g->GetPointData()->GetArray("stress_Pa_Fz");
+  vtkDataArray* mises = g->GetPointData()->GetArray("von_mises_Pa_Fz");
+  ASSERT_NE(stress, nullptr);
+  ASSERT_NE(mises, nullptr);
+  EXPECT_EQ(stress->GetNumberOfComponents(), 6);
+  // Von Mises recomputed from the tensor read back (VTK order XX YY ZZ XY YZ XZ).
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); i += 101) {
+    const double* t = stress->GetTuple6(i);
+    const double vm = std::sqrt(0.5 * ((t[0] - t[1]) * (t[0] - t[1]) + (t[1] - t[2]) * (t[1] - t[2]) + (t[2] - t[0]) * (t[2] - t[0])) +
+                                3.0 * (t[3] * t[3] + t[4] * t[4] + t[5] * t[5]));
+    EXPECT_NEAR(mises->GetTuple1(i), vm, 1e-9 * (vm + 1.0));
+    largest = std::max(largest, vm);
+  }
+  EXPECT_GT(largest, 0.0);
+  std::filesystem::remove(path);
 }
 
 TEST(SolidLeg, DistributingFaceCouplingIsRefusedWithTheReason) {
