@@ -51,12 +51,31 @@ void add_random(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out
 }
 
 void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out, std::size_t set) {
-  const auto home = geometry::home_pose(c.mechanism, s.configuration);
-  if (!feasible(c.mechanism, home)) {
-    throw CaseError(fmt::format("{}: [study] pose set \"{}\": the home pose is infeasible; no boundary around it",
-                                c.path, s.name));
-  }
   const auto box = s.box.value_or(geometry::default_workspace_box(c.mechanism, s.configuration));
+  auto home = geometry::home_pose(c.mechanism, s.configuration);
+  if (s.centre_q3) {
+    home.q[2] = *s.centre_q3;
+  } else {
+    // The middle of the longest feasible run of q3 at the home (q1, q2): the home itself sits
+    // on a stroke bound, so a slice through it would have a degenerate boundary.
+    constexpr int kSteps = 1024;
+    int best_lo = -1, best_len = 0, run_lo = -1;
+    for (int j = 0; j <= kSteps + 1; ++j) {
+      geometry::PoseCoordinates q = home;
+      q.q[2] = box[2][0] + (box[2][1] - box[2][0]) * j / kSteps;
+      const bool ok = j <= kSteps && feasible(c.mechanism, q);
+      if (ok && run_lo < 0) run_lo = j;
+      if (!ok && run_lo >= 0) {
+        if (j - run_lo > best_len) best_len = j - run_lo, best_lo = run_lo;
+        run_lo = -1;
+      }
+    }
+    if (best_lo >= 0) home.q[2] = box[2][0] + (box[2][1] - box[2][0]) * (best_lo + 0.5 * (best_len - 1)) / kSteps;
+  }
+  if (!feasible(c.mechanism, home)) {
+    throw CaseError(fmt::format("{}: [study] pose set \"{}\": the centre ({}, {}, {}) is infeasible; no boundary around it",
+                                c.path, s.name, home.q[0], home.q[1], home.q[2]));
+  }
   for (std::size_t k = 0; k < s.count; ++k) {
     const double theta = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(s.count);
     const double d1 = std::cos(theta), d2 = std::sin(theta);

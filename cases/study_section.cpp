@@ -115,6 +115,13 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
         if (auto seed = r.optional_integer("seed", 0, INT64_MAX)) s.seed = static_cast<std::uint64_t>(*seed);
       }
       s.box = parse_box(r, s.configuration);
+      if (s.kind == PoseSet::Kind::boundary) {
+        const std::string key = s.configuration == geometry::Configuration::I ? "zc_mm" : "yc_mm";
+        if (auto v = r.optional_number(key)) {
+          r.require_range(key, *v, -1e4, 1e4, "mm");
+          s.centre_q3 = *v * 1e-3;
+        }
+      }
       break;
     }
   }

@@ -30,9 +30,11 @@ enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid }
 ///  list:         explicit coordinates (q3 "home" when not given);
 ///  random:       the first `count` feasible poses (IK + every limit) of the seeded uniform
 ///                sampling of geometry::sample_workspace in `box`;
-///  boundary:     `count` directions in the (q1, q2) plane at q3 = the home value; along each,
-///                the last feasible pose before the first infeasible one, found by
-///                bisection to 1e-9 rad from the home (q1, q2) out to the edge of `box`.
+///  boundary:     `count` directions in the (q1, q2) plane at q3 = centre_q3 (default: the
+///                middle of the longest feasible run of q3 at the home (q1, q2), since the
+///                home pose itself sits on a stroke bound); along each, from the home (q1, q2)
+///                out to the edge of `box`, the last feasible pose before the first infeasible
+///                one, scanned in 256 steps and bisected to 1e-9 rad.
 struct PoseSet {
   enum class Kind { subworkspace, list, random, boundary } kind = Kind::subworkspace;
   std::string name;                     ///< unique within the study; names its .pvd and report section
@@ -42,6 +44,7 @@ struct PoseSet {
   std::size_t count = 0;                ///< random, boundary
   std::uint64_t seed = 1;               ///< random
   std::optional<geometry::CoordinateBox> box;  ///< random, boundary; nullopt: default_workspace_box()
+  std::optional<double> centre_q3;      ///< boundary: the slice's q3 (m); nullopt: see above
 };
 [[nodiscard]] const char* to_string(PoseSet::Kind k) noexcept;
 

@@ -1,0 +1,133 @@
+// The [study] section and its pose sets: errors that name file, line and key; the grid of
+// Eq. 44 against its closed form; random and boundary poses against the feasibility check
+// of geometry/; what the content hash covers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "batch_test_support.hpp"
+#include "cases/case_error.hpp"
+#include "cases/case_file.hpp"
+#include "cases/study_poses.hpp"
+#include "geometry/forward_kinematics.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/joint_limits.hpp"
+
+namespace {
+
+using namespace pkm;
+constexpr double kPi = 3.14159265358979323846;
+
+cases::CaseFile with_study(const std::string& study, const std::vector<std::string>& overrides = {}) {
+  return cases::parse_case(test::config1_with_study(study), "study_test.toml", overrides);
+}
+
+std::string error_of(const std::string& study) {
+  try {
+    (void)with_study(study);
+  } catch (const cases::CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool feasible(const geometry::LegParameters& p, const geometry::PoseCoordinates& q) {
+  const auto st = geometry::try_inverse_kinematics(p, q);
+  return st && geometry::first_violation(p, *st).limit == geometry::Limit::none;
+}
+
+const std::string kGrid = "[[study.poses]]\nkind = \"subworkspace\"\nconfiguration = \"I\"\ngrid = [3, 5]\n";
+
+TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
+  std::string e = error_of("[study]\nmodels = [\"fe_beam\"]\nspeed = 3\n" + kGrid);
+  EXPECT_NE(e.find("study_test.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("speed"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  e = error_of("[study]\nmodels = [\"fe_magic\"]\n" + kGrid);
+  EXPECT_NE(e.find("fe_magic"), std::string::npos) << e;
+  EXPECT_NE(e.find("analytic_consistent"), std::string::npos) << e;  // lists the allowed names
+  e = error_of("[study]\nmodels = [\"fe_beam\", \"fe_beam\"]\n" + kGrid);
+  EXPECT_NE(e.find("twice"), std::string::npos) << e;
+  e = error_of("[study]\nmodels = [\"fe_beam\"]\n");
+  EXPECT_NE(e.find("study.poses"), std::string::npos) << e;
+  const std::string named = "[[study.poses]]\nname = \"g\"\nkind = \"subworkspace\"\nconfiguration = \"I\"\n";
+  e = error_of("[study]\nmodels = [\"fe_beam\"]\n" + named + named);
+  EXPECT_NE(e.find("used twice"), std::string::npos) << e;
+  e = error_of("[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"list\"\nconfiguration = \"I\"\n"
+               "alpha_deg = [0, 1]\nbeta_deg = [0]\n");
+  EXPECT_NE(e.find("beta_deg"), std::string::npos) << e;
+  e = error_of("[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"subworkspace\"\nconfiguration = \"I\"\n"
+               "grid = [1, 5]\n");
+  EXPECT_NE(e.find("grid"), std::string::npos) << e;
+  // A case without [study] still loads.
+  EXPECT_FALSE(cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml").study.has_value());
+}
+
+TEST(StudyPoses, SubworkspaceGridIsEquation44) {
+  const auto c = with_study("[study]\nmodels = [\"analytic_paper\"]\n" + kGrid);
+  const auto poses = cases::study_poses(c);
+  ASSERT_EQ(poses.size(), 15U);
+  const double b = c.mechanism.end_link_m;
+  for (const auto& p : poses) {
+    const double alpha = -0.018 * kPi + 0.036 * kPi * p.i1 / 2.0;
+    const double beta = -0.09 * kPi + 0.18 * kPi * p.i2 / 4.0;
+    EXPECT_NEAR(p.pose.q[0], alpha, 1e-15);
+    EXPECT_NEAR(p.pose.q[1], beta, 1e-15);
+    EXPECT_NEAR(p.pose.q[2], 0.195 + b - b * std::cos(beta), 1e-15);
+    EXPECT_EQ(p.index, static_cast<std::size_t>(p.i1 * 5 + p.i2));
+  }
+}
+
+TEST(StudyPoses, RandomPosesAreFeasibleAndSeeded) {
+  const std::string set = "[[study.poses]]\nkind = \"random\"\nconfiguration = \"III\"\ncount = 12\nseed = ";
+  const auto a = cases::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n"));
+  const auto b = cases::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n"));
+  const auto c = cases::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "8\n"));
+  const auto mech = with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n").mechanism;
+  ASSERT_EQ(a.size(), 12U);
+  std::set<std::string> keys;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].pose.configuration, geometry::Configuration::III);
+    EXPECT_TRUE(feasible(mech, a[i].pose)) << i;
+    EXPECT_EQ(a[i].key, b[i].key);
+    keys.insert(a[i].key);
+  }
+  EXPECT_EQ(keys.size(), 12U);
+  EXPECT_NE(a[0].key, c[0].key);
+}
+
+TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
+  const auto c = with_study("[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
+                            "configuration = \"I\"\ncount = 8\n");
+  const auto poses = cases::study_poses(c);
+  ASSERT_EQ(poses.size(), 8U);
+  const auto home = geometry::home_pose(c.mechanism, geometry::Configuration::I);
+  const double q3 = poses[0].pose.q[2];
+  const auto box = geometry::default_workspace_box(c.mechanism, geometry::Configuration::I);
+  for (const auto& p : poses) {
+    EXPECT_TRUE(feasible(c.mechanism, p.pose)) << p.index;
+    EXPECT_EQ(p.pose.q[2], q3);  // one slice
+    EXPECT_GT(std::hypot(p.pose.q[0] - home.q[0], p.pose.q[1] - home.q[1]), 1e-3);  // not degenerate
+    const double d1 = p.pose.q[0] - home.q[0], d2 = p.pose.q[1] - home.q[1];
+    const double r = std::hypot(d1, d2);
+    ASSERT_GT(r, 0.0);
+    geometry::PoseCoordinates out = p.pose;
+    out.q[0] += 1e-6 * d1 / r;
+    out.q[1] += 1e-6 * d2 / r;
+    const bool at_box_edge = out.q[0] > box[0][1] || out.q[0] < box[0][0] || out.q[1] > box[1][1] || out.q[1] < box[1][0];
+    EXPECT_TRUE(at_box_edge || !feasible(c.mechanism, out)) << p.index;
+  }
+}
+
+TEST(StudyPoses, ContentHashCoversWhatDecidesARecord) {
+  const std::string study = "[study]\nmodels = [\"analytic_paper\"]\n" + kGrid;
+  const auto base = with_study(study).study->content_hash;
+  EXPECT_EQ(with_study(study, {"case.description=\"another text\""}).study->content_hash, base);
+  EXPECT_EQ(with_study(study, {"pose.alpha_deg=1.0"}).study->content_hash, base);
+  EXPECT_NE(with_study(study, {"physical.youngs_modulus_pa=2.1e11"}).study->content_hash, base);
+  EXPECT_NE(with_study(study, {"fe.elements_per_link=4"}).study->content_hash, base);
+  EXPECT_NE(with_study(study, {"study.models=[\"analytic_consistent\"]"}).study->content_hash, base);
+}
+
+}  // namespace
