@@ -8,7 +8,8 @@ pkm_add_library(postproc SOURCES
   stiffness_comparison.cpp
   comparison_report.cpp
   leg_vtk.cpp
-  richardson.cpp)
+  richardson.cpp
+  matrix_json.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
   PUBLIC pkm::geometry nlohmann_json::nlohmann_json

@@ -5,21 +5,13 @@
 #include <limits>
 #include <fmt/format.h>
 
+#include "postproc/matrix_json.hpp"
+
 namespace pkm::postproc {
 
 namespace {
 
 std::string entry_name(int i, int j) { return fmt::format("K{}{}", i + 1, j + 1); }
-
-nlohmann::json matrix_json(const Matrix6d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < 6; ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int j = 0; j < 6; ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::string verdict(const EntryComparison& e) {
   if (e.near_zero) return e.agrees ? "near zero, agrees" : "near zero, DIFFERS";

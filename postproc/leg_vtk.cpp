@@ -21,6 +21,7 @@
 
 #include "fem/element_results.hpp"
 #include "postproc/atomic_file.hpp"
+#include "postproc/vtk_xml_file.hpp"
 
 namespace pkm::postproc {
 
@@ -32,19 +33,6 @@ vtkNew<vtkDoubleArray> scalar_array(const std::string& name, vtkIdType n) {
   a->SetNumberOfTuples(n);
   a->Fill(0.0);
   return a;
-}
-
-void write_grid(const std::string& path, vtkUnstructuredGrid* grid) {
-  const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string tmp = temporary_path_for(path);
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(grid);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp);
-  commit_temporary(tmp, path);
 }
 
 // Nodal stress of the solid elements, averaged over the elements sharing a node (point
@@ -201,7 +189,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
   grid->GetFieldData()->AddArray(parts);
   grid->GetFieldData()->AddArray(cases);
   grid->GetFieldData()->AddArray(conv);
-  write_grid(path, grid);
+  write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "postproc/atomic_file.hpp"
+#include "postproc/vtk_xml_file.hpp"
 
 namespace pkm::postproc {
 
@@ -40,16 +40,7 @@ void write_workspace_vtp(const std::string& path, const geometry::WorkspaceOptio
   poly->SetVerts(verts);
   for (auto& a : q) poly->GetPointData()->AddArray(a);
 
-  const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string tmp = temporary_path_for(path);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(poly);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp);
-  commit_temporary(tmp, path);
+  write_vtk_xml_atomically<vtkXMLPolyDataWriter>(path, poly.Get());
 }
 
 }  // namespace pkm::postproc

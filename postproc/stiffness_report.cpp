@@ -49,15 +49,6 @@ std::string matrix_text(const analytic::Matrix6d& m) {
 
 }  // namespace
 
-nlohmann::json matrix_json(const analytic::Matrix6d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < 6; ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int j = 0; j < 6; ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::string stiffness_text(const analytic::StiffnessResult& r, const analytic::StiffnessIndices& ix,
                            const analytic::ModelOptions& options) {

@@ -8,6 +8,7 @@
 #include "analytic/indices.hpp"
 #include "analytic/stiffness_model.hpp"
 #include "analytic/subworkspace.hpp"
+#include "postproc/matrix_json.hpp"
 
 namespace pkm::postproc {
 
@@ -17,8 +18,6 @@ namespace pkm::postproc {
 [[nodiscard]] nlohmann::json stiffness_json(const analytic::StiffnessResult& r, const analytic::StiffnessIndices& ix,
                                             const analytic::ModelOptions& options);
 
-/// A 6x6 matrix as JSON rows.
-[[nodiscard]] nlohmann::json matrix_json(const analytic::Matrix6d& m);
 
 /// The fit: target, fitted pose, strokes and D0, model vs printed entry by entry
 /// (normalised residuals in half units of the last printed digit).

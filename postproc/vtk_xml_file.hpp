@@ -1,0 +1,28 @@
+#pragma once
+// Internal to postproc/ (includes VTK): write a VTK XML dataset atomically, binary and
+// zlib-compressed, through the writer type W (vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter).
+#include <vtkNew.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "postproc/atomic_file.hpp"
+
+namespace pkm::postproc {
+
+template <class Writer, class Data>
+void write_vtk_xml_atomically(const std::string& path, Data* data) {
+  const std::filesystem::path target(path);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  const std::string tmp = temporary_path_for(path);
+  vtkNew<Writer> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp);
+  commit_temporary(tmp, path);
+}
+
+}  // namespace pkm::postproc
