@@ -142,6 +142,10 @@ int straighten_invalid_tet10(SolidMesh& m) {
 
 }  // namespace
 
+int straighten_invalid_tet10_elements(SolidMesh& mesh) {
+  return mesh.type == fem::SolidType::Tet10 ? straighten_invalid_tet10(mesh) : 0;
+}
+
 void validate(const TubeMeshOptions& o) {
   const bool ok = o.outer_diameter_m > 0.0 && o.inner_diameter_m >= 0.0 && o.inner_diameter_m < o.outer_diameter_m &&
                   o.length_m > 0.0 && o.element_size_m > 0.0 && o.radial_divisions > 0 &&

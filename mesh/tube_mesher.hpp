@@ -51,6 +51,11 @@ struct TubeMesh {
   int straightened_elements = 0;
 };
 
+/// Makes straight-edged every tet10 of `mesh` whose curved mid-edge nodes give
+/// det J <= 0.05 det J_straight at a quadrature point or node (repeating while that spoils a
+/// neighbour); returns how many were straightened. Other element types are left alone.
+int straighten_invalid_tet10_elements(SolidMesh& mesh);
+
 /// Meshes the tube. Opens its own GmshSession (so none may be active). Throws GmshError.
 TubeMesh mesh_tube(const TubeMeshOptions& options);
 

@@ -17,7 +17,7 @@ function(pkm_add_test)
   gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir geometry analytic fem mesh leg cases postproc apps batch)
+foreach(dir geometry analytic fem mesh leg cases postproc apps batch joints)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

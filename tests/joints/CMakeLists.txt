@@ -1,0 +1,3 @@
+# Tests of the joint-stiffness extraction (issue 6): joint solids, bonded interface.
+pkm_add_test(NAME joints_options_test SOURCES joint_options_test.cpp LIBS pkm::mesh)
+pkm_add_test(NAME joints_models_test SOURCES joint_models_test.cpp LIBS pkm::mesh LABELS slow)
