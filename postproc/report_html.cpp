@@ -100,7 +100,7 @@ std::string verdict(const std::string& comp, const json& st, double tolerance) {
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
     return s;
   };
-  if (!holds.empty()) words += "The analytic model holds (within 5 %) for " + list(holds) + ". ";
+  if (!holds.empty()) words += "The " + esc(an) + " model holds (within 5 %) for " + list(holds) + ". ";
   if (!rough.empty()) words += "It holds only roughly (5&ndash;20 %) for " + list(rough) + ". ";
   if (!fails.empty()) words += "It does not hold (more than 20 % off) for " + list(fails) + ". ";
   words += fmt::format("Over all significant entries, off-diagonal ones included, the largest relative difference is "
@@ -184,6 +184,31 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
                          cell(e.value("max_abs", json()), "{:.3e}"));
       }
       h += "</table>\n";
+    }
+    // Which assumption moves the entries: when the consistent model agrees with an FE model
+    // (every diagonal entry within 5 %) and the paper's model does not, the difference is the
+    // paper's own reading of its equations, not the FE modelling.
+    for (const auto& [comp, st] : s["statistics"].items()) {
+      const auto colon = comp.find(':');
+      if (comp.substr(colon + 1) != "analytic_consistent") continue;
+      const std::string paper = comp.substr(0, colon) + ":analytic_paper";
+      if (!s["statistics"].contains(paper)) continue;
+      auto worst = [](const json& x) {
+        double m = 0.0;
+        for (const auto& e : x["diagonal"]) m = std::max(m, e.value("max_abs", 0.0));
+        return m;
+      };
+      const double wc = worst(st), wp = worst(s["statistics"][paper]);
+      if (wc <= 0.05 && wp > 0.05) {
+        h += fmt::format("<p>The self-consistent analytic model stays within {} of {} on the diagonal while the "
+                         "paper's model is up to {} off: over this set the gap between the paper's model and FE comes "
+                         "from the paper's own equations (the 1/(k&middot;s1) row scaling of Ja in Eq. 36, which "
+                         "weights the actuation by Ka/(k&middot;s1)&sup2;; docs/analytic.md, \"The self-consistent "
+                         "variant\"), not from the FE "
+                         "modelling (Timoshenko shear, joint-spring directions), which moves the entries by at most "
+                         "{}.</p>\n",
+                         percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
+      }
     }
     const std::string prefix = s["name"].get<std::string>() + "_";
     for (const auto& f : figures) {

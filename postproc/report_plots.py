@@ -47,7 +47,7 @@ def grid_figures(s, models, comps, out):
         for d in range(6):
             for c, m in enumerate(shown):
                 ax = axs[d][c]
-                pcm = ax.pcolormesh(a2, a1, arr(s["diagonal"][m][d], (n1, n2)), shading="nearest", cmap="viridis")
+                pcm = ax.pcolormesh(a2, a1, arr(s["diagonal"][m][d], (n1, n2)), shading="nearest", cmap="viridis", rasterized=True)
                 fig.colorbar(pcm, ax=ax, label=f"{ENTRIES[d]} (N/m)")
                 ax.set_title(f"{m}: {ENTRIES[d]}", fontsize=9)
                 ax.set_xlabel(f"{names[1]} (deg)")
@@ -64,7 +64,7 @@ def grid_figures(s, models, comps, out):
             v = 100.0 * arr(rel[d], (n1, n2))
             m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
             m = m if m > 0 else 1.0
-            pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m)
+            pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
             fig.colorbar(pcm, ax=ax, label="%")
             ax.set_title(f"{ENTRIES[d]}: (FE - analytic)/|analytic|", fontsize=9)
             ax.set_xlabel(f"{names[1]} (deg)")
