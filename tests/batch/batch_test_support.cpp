@@ -1,6 +1,7 @@
 #include "batch_test_support.hpp"
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,11 +23,28 @@ std::string config1_with_study(const std::string& study) {
   return text.substr(0, at + 1) + study;
 }
 
+namespace {
+// Removes the folders fresh_dir made when the test program ends (PKM_KEEP_TEST_DIRS keeps them).
+struct Cleanup {
+  std::vector<fs::path> dirs;
+  ~Cleanup() {
+    if (std::getenv("PKM_KEEP_TEST_DIRS") != nullptr) return;
+    std::error_code ec;
+    for (const auto& d : dirs) fs::remove_all(d, ec);
+  }
+};
+Cleanup& cleanup() {
+  static Cleanup c;
+  return c;
+}
+}  // namespace
+
 std::string fresh_dir(const std::string& tag) {
   static std::atomic<int> n{0};
   const fs::path p = fs::temp_directory_path() / ("pkm_batch_" + tag + "_" + std::to_string(::getpid()) + "_" +
                                                   std::to_string(n++));
   fs::remove_all(p);
+  cleanup().dirs.push_back(p);
   return p.string();
 }
 
