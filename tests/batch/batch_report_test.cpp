@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "batch_test_support.hpp"
@@ -17,6 +16,18 @@
 namespace {
 
 using namespace pkm;
+
+// The numbers of every data-value="..." attribute in `html`, in order (no std::regex: GCC 12
+// warns inside it under the sanitizers).
+std::vector<double> data_values(const std::string& html) {
+  std::vector<double> out;
+  const std::string tag = "data-value=\"";
+  for (std::size_t at = html.find(tag); at != std::string::npos; at = html.find(tag, at + 1)) {
+    const std::size_t begin = at + tag.size();
+    out.push_back(std::stod(html.substr(begin, html.find('"', begin) - begin)));
+  }
+  return out;
+}
 
 const std::string kStudy = R"(
 [study]
@@ -51,22 +62,15 @@ TEST(BatchReport, NumbersEqualTheStore) {
   const std::string html = buffer.str();
 
   // 6x6 tables: <div class="pose" data-key="K"> <div data-model="M"> ... data-value="v" x36.
-  const std::regex pose_re(R"re(<div class="pose" data-key="([0-9a-f]{16})">)re");
+  const std::string pose_tag = "<div class=\"pose\" data-key=\"";
   int poses_checked = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), pose_re); it != std::sregex_iterator(); ++it) {
-    const std::string key = (*it)[1];
+  for (std::size_t start = html.find(pose_tag); start != std::string::npos; start = html.find(pose_tag, start + 1)) {
+    const std::string key = html.substr(start + pose_tag.size(), 16);
     const auto& r = records.at(key);
-    const std::size_t start = static_cast<std::size_t>(it->position());
     for (const std::string model : {"analytic_paper", "fe_beam"}) {
       const std::size_t at = html.find("<div data-model=\"" + model + "\">", start);
       ASSERT_NE(at, std::string::npos);
-      const std::size_t end = html.find("</table>", at);
-      const std::string table = html.substr(at, end - at);
-      const std::regex v_re(R"re(data-value="([^"]+)")re");
-      std::vector<double> values;
-      for (auto v = std::sregex_iterator(table.begin(), table.end(), v_re); v != std::sregex_iterator(); ++v) {
-        values.push_back(std::stod((*v)[1]));
-      }
+      const auto values = data_values(html.substr(at, html.find("</table>", at) - at));
       ASSERT_EQ(values.size(), 36U);
       for (int i = 0; i < 6; ++i) {
         for (int j = 0; j < 6; ++j) EXPECT_EQ(values[static_cast<std::size_t>(6 * i + j)], r["models"][model]["k"][i][j].get<double>());
@@ -76,21 +80,16 @@ TEST(BatchReport, NumbersEqualTheStore) {
   }
   EXPECT_GE(poses_checked, 1);
 
-  // Statistics table: max |relative difference| of each diagonal entry over the grid.
+  // Statistics table: min, max, mean, max |relative difference| of each diagonal entry.
   const std::size_t at = html.find(R"(data-set="grid" data-comparison="fe_beam:analytic_paper")");
   ASSERT_NE(at, std::string::npos);
   const std::string table = html.substr(at, html.find("</table>", at) - at);
-  const std::regex row_re(R"re(<tr><th>k[xyzuvw]</th>(?:<td data-value="([^"]+)">[^<]*</td>){4}</tr>)re");
-  const std::regex cell_re(R"re(data-value="([^"]+)")re");
-  std::vector<std::vector<double>> rows;
-  for (auto it = std::sregex_iterator(table.begin(), table.end(), row_re); it != std::sregex_iterator(); ++it) {
-    const std::string row = (*it)[0];
-    std::vector<double> cells;
-    for (auto v = std::sregex_iterator(row.begin(), row.end(), cell_re); v != std::sregex_iterator(); ++v) cells.push_back(std::stod((*v)[1]));
-    rows.push_back(cells);
-  }
-  ASSERT_EQ(rows.size(), 6U);
+  const char* names[] = {"kx", "ky", "kz", "ku", "kv", "kw"};
   for (int d = 0; d < 6; ++d) {
+    const std::size_t row = table.find(std::string("<tr><th>") + names[d] + "</th>");
+    ASSERT_NE(row, std::string::npos) << names[d];
+    const auto cells = data_values(table.substr(row, table.find("</tr>", row) - row));
+    ASSERT_EQ(cells.size(), 4U);
     double lo = INFINITY, hi = -INFINITY, max_abs = 0.0;
     for (const auto& [key, r] : records) {
       // Independent recomputation from the two stored matrices.
@@ -98,7 +97,6 @@ TEST(BatchReport, NumbersEqualTheStore) {
       const double rel = (fe - an) / std::abs(an);
       lo = std::min(lo, rel), hi = std::max(hi, rel), max_abs = std::max(max_abs, std::abs(rel));
     }
-    const auto& cells = rows[static_cast<std::size_t>(d)];
     EXPECT_NEAR(cells[0], lo, 1e-14 * std::abs(lo) + 1e-300) << d;
     EXPECT_NEAR(cells[1], hi, 1e-14 * std::abs(hi) + 1e-300) << d;
     EXPECT_NEAR(cells[3], max_abs, 1e-14 * max_abs + 1e-300) << d;
