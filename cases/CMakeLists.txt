@@ -21,4 +21,6 @@ target_sources(pkm_cases PRIVATE
   batch_runner.cpp
   mpi_runner.cpp)
 target_link_libraries(pkm_cases PUBLIC pkm::postproc PRIVATE MPI::MPI_CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # batch_runner.cpp: one OpenMP thread per worker
+target_link_libraries(pkm_cases PRIVATE OpenMP::OpenMP_CXX)
 target_compile_definitions(pkm_cases PRIVATE PKMFEM_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,7 @@
 #include "cases/batch_runner.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -198,6 +199,10 @@ void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads
   std::exception_ptr error;
   std::mutex error_mutex;
   auto work = [&] {
+    // Gmsh and CHOLMOD use OpenMP. Every thread that opens a parallel region gets its own
+    // pool of spinning OpenMP threads, so with several workers the pools busy-wait on each
+    // other's cores (2 workers on 2 cores: 7x slower). One OpenMP thread per worker.
+    if (threads > 1) omp_set_num_threads(1);
     try {
       for (;;) {
         const auto [first, last] = queue.take(1);
