@@ -195,14 +195,14 @@ std::pair<std::size_t, std::size_t> WorkQueue::take(std::size_t chunk) {
   return {first, std::min(n_, first + chunk)};
 }
 
-void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads) {
+void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads, bool one_openmp_thread) {
   std::exception_ptr error;
   std::mutex error_mutex;
   auto work = [&] {
     // Gmsh and CHOLMOD use OpenMP. Every thread that opens a parallel region gets its own
     // pool of spinning OpenMP threads, so with several workers the pools busy-wait on each
     // other's cores (2 workers on 2 cores: 7x slower). One OpenMP thread per worker.
-    if (threads > 1) omp_set_num_threads(1);
+    if (threads > 1 || one_openmp_thread) omp_set_num_threads(1);
     try {
       for (;;) {
         const auto [first, last] = queue.take(1);

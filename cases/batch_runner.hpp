@@ -96,7 +96,9 @@ class WorkQueue {
 
 /// Runs `threads` threads that take positions from `queue` one at a time and evaluate
 /// session.poses()[session.todo()[pos]] into the session. Returns when the queue is out.
-void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads);
+/// With threads > 1 or `one_openmp_thread` (MPI ranks sharing a node), each worker limits
+/// OpenMP (Gmsh, CHOLMOD) to one thread: concurrent OpenMP pools busy-wait on each other.
+void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads, bool one_openmp_thread = false);
 
 /// Installs a SIGINT/SIGTERM handler that stops `queue` (finished poses stay stored); the
 /// previous handlers come back on destruction. A second signal terminates at once.

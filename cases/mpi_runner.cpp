@@ -1,6 +1,7 @@
 #include "cases/mpi_runner.hpp"
 
 #include <mpi.h>
+#include <omp.h>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -17,9 +18,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kTagRequest = 1;  // worker -> 0: give me work (empty)
+constexpr int kTagRequest = 1;  // worker -> 0: the records of its last chunk (JSON array text), and "more"
 constexpr int kTagTask = 2;     // 0 -> worker: pose indices (uint64); none = stop
-constexpr int kTagResult = 3;   // worker -> 0: one record, JSON text
 
 class MpiEnvironment {
  public:
@@ -45,13 +45,18 @@ std::string vtk_path_for(const CaseFile& c, const std::string& dir, const StudyP
 }
 
 void worker(const CaseFile& c, const std::string& dir) {
+  omp_set_num_threads(1);  // the ranks are the parallelism; OpenMP pools would spin on their cores
   const auto poses = study_poses(c);
   const StudyEvaluator evaluator(c);
   std::size_t exit_after = 0;
   if (const char* e = std::getenv("PKMFEM_TEST_RANK_EXIT_AFTER")) exit_after = std::strtoull(e, nullptr, 10);
   std::size_t sent = 0;
+  std::string done = "[]";  // the records of the last chunk, sent with the next request
   for (;;) {
-    MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD);
+    // One message per chunk: a record per message would cost a rendezvous with rank 0 per
+    // pose (records are larger than the shared-memory eager limit).
+    MPI_Send(done.data(), static_cast<int>(done.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
+    if (exit_after != 0 && sent >= exit_after) std::_Exit(17);
     MPI_Status st;
     MPI_Probe(0, kTagTask, MPI_COMM_WORLD, &st);
     int n = 0;
@@ -59,16 +64,17 @@ void worker(const CaseFile& c, const std::string& dir) {
     std::vector<std::uint64_t> task(static_cast<std::size_t>(n));
     MPI_Recv(task.data(), n, MPI_UINT64_T, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (n == 0) return;
+    json records = json::array();
     for (const auto idx : task) {
       if (idx >= poses.size()) {
         std::cerr << fmt::format("pkmfem batch: rank 0 sent pose {} of a study of {}\n", idx, poses.size());
         MPI_Abort(MPI_COMM_WORLD, 3);
       }
       const auto& p = poses[idx];
-      const std::string text = evaluator.evaluate(p, vtk_path_for(c, dir, p)).dump();
-      MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
-      if (exit_after != 0 && ++sent >= exit_after) std::_Exit(17);
+      records.push_back(evaluator.evaluate(p, vtk_path_for(c, dir, p)));
     }
+    sent += records.size();
+    done = records.dump();
   }
 }
 
@@ -85,7 +91,7 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
     std::exception_ptr local_error;
     std::thread local([&] {
       try {
-        run_local_workers(session, queue, threads);
+        run_local_workers(session, queue, threads, true);
       } catch (...) {
         local_error = std::current_exception();
       }
@@ -102,7 +108,19 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
           continue;
         }
         if (st.MPI_TAG == kTagRequest) {
-          MPI_Recv(nullptr, 0, MPI_BYTE, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          int n = 0;
+          MPI_Get_count(&st, MPI_CHAR, &n);
+          buffer.resize(static_cast<std::size_t>(n));
+          MPI_Recv(buffer.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          for (const json& r : json::parse(buffer)) {
+            if (expected.count(r.value("key", "")) == 0) {
+              throw std::runtime_error(fmt::format(
+                  "rank {} returned pose key {} that is not one rank 0 handed out: the ranks computed different "
+                  "pose lists (a different case file or pkmfem build on that machine?)",
+                  st.MPI_SOURCE, r.value("key", "")));
+            }
+            session.record(r);
+          }
           // Guided chunks: a quarter of the remaining work per worker, 1..16 poses.
           const std::size_t chunk = std::clamp<std::size_t>(queue.remaining() / (4 * workers), 1, 16);
           const auto [first, last] = queue.take(chunk);
@@ -110,19 +128,6 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
           for (std::size_t k = first; k < last; ++k) task.push_back(todo[k]);
           MPI_Send(task.data(), static_cast<int>(task.size()), MPI_UINT64_T, st.MPI_SOURCE, kTagTask, MPI_COMM_WORLD);
           if (task.empty()) --active;
-        } else if (st.MPI_TAG == kTagResult) {
-          int n = 0;
-          MPI_Get_count(&st, MPI_CHAR, &n);
-          buffer.resize(static_cast<std::size_t>(n));
-          MPI_Recv(buffer.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-          const json r = json::parse(buffer);
-          if (expected.count(r.value("key", "")) == 0) {
-            throw std::runtime_error(fmt::format(
-                "rank {} returned pose key {} that is not one rank 0 handed out: the ranks computed different pose "
-                "lists (a different case file or pkmfem build on that machine?)",
-                st.MPI_SOURCE, r.value("key", "")));
-          }
-          session.record(r);
         } else {
           throw std::runtime_error(fmt::format("unexpected MPI message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
         }

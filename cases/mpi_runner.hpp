@@ -6,11 +6,11 @@
 // request in chunks (guided self-scheduling: a chunk is a quarter of the remaining work per
 // worker, 1..16 poses, so long poses balance), writes every record the moment it arrives,
 // and evaluates poses itself on `jobs` local threads meanwhile. Ranks >= 1 compute the same
-// pose list from the case (it is deterministic), evaluate what they are given and send each
-// record back as JSON as soon as it is done. A rank that dies makes OpenMPI end the whole
-// job; every record already received is on disk (atomic writes), so the cost is the poses
-// then in flight (at most one chunk per rank), and a rerun of the same command finishes
-// the study. VTK files are written by the rank that evaluates the pose, into DIR/vtk, which
+// pose list from the case (it is deterministic), evaluate what they are given and send the
+// chunk's records back as one JSON array with their next request. A rank that dies makes
+// OpenMPI end the whole job; every record already received is on disk (atomic writes), so
+// the cost is the poses then in flight (at most one chunk per rank, <= 16 poses), and a
+// rerun of the same command finishes the study. Every rank limits OpenMP to one thread. VTK files are written by the rank that evaluates the pose, into DIR/vtk, which
 // must then be on a file system every rank sees.
 #include <optional>
 #include <string>
@@ -27,7 +27,8 @@ namespace pkm::cases {
 /// Errors of rank 0 before the work starts (foreign store, ...) are thrown on rank 0 and
 /// make the other ranks return nullopt; errors during the work abort the job (MPI_Abort).
 /// Test hook: PKMFEM_TEST_RANK_EXIT_AFTER=N makes every rank >= 1 exit (status 17) right
-/// after sending its N-th record, to test that a dead rank costs only its unfinished poses.
+/// after sending the chunk that holds its N-th record, to test that a dead rank costs only
+/// its unfinished poses.
 [[nodiscard]] std::optional<BatchSummary> run_batch_mpi(const CaseFile& c, const std::string& dir,
                                                         const BatchOptions& o);
 
