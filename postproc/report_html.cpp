@@ -161,9 +161,22 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
        "near zero and reported as 0.</li>";
   h += "<li>Analytic options: " + esc(data["analytic_options"].dump()) + "</li>";
   h += "<li>FE beam options: " + esc(data["fe_options"].dump()) + "</li>";
-  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; figures by matplotlib (postproc/report_plots.py)."
+  std::string plot_versions = "not run";
+  for (const auto& f : figures) {
+    const fs::path v = fs::path(f).parent_path() / "versions.json";
+    std::ifstream in(v);
+    if (!in) continue;
+    try {
+      const json j = json::parse(in);
+      plot_versions = fmt::format("matplotlib {}, numpy {}, Python {}", j.value("matplotlib", "?"), j.value("numpy", "?"),
+                                  j.value("python", "?"));
+    } catch (const json::exception&) {
+    }
+    break;
+  }
+  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; figures by postproc/report_plots.py with {}."
                    "</li></ul>\n",
-                   esc(data.value("batch_version", "?")), esc(o.program_version));
+                   esc(data.value("batch_version", "?")), esc(o.program_version), esc(plot_versions));
 
   const double tol = data.value("compare_tolerance", 1e-6);
   h += "<h2>Where the paper's model holds</h2>\n";

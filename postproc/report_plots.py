@@ -132,6 +132,8 @@ def main():
             index_figures(s, data["models"], out)
     for c in data["chosen"]:
         pose_figure(c, out)
+    with open(os.path.join(out, "versions.json"), "w") as f:
+        json.dump({"python": sys.version.split()[0], "matplotlib": matplotlib.__version__, "numpy": np.__version__}, f)
 
 
 if __name__ == "__main__":
