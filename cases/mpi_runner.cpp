@@ -19,7 +19,8 @@ namespace {
 using nlohmann::json;
 
 constexpr int kTagRequest = 1;  // worker -> 0: the records of its last chunk (JSON array text), and "more"
-constexpr int kTagTask = 2;     // 0 -> worker: pose indices (uint64); none = stop
+constexpr int kTagTask = 2;     // 0 -> worker: pose indices (uint64); none = the work is out
+constexpr int kTagDone = 3;     // worker -> 0: it has stopped (empty)
 
 class MpiEnvironment {
  public:
@@ -51,19 +52,29 @@ void worker(const CaseFile& c, const std::string& dir) {
   std::size_t exit_after = 0;
   if (const char* e = std::getenv("PKMFEM_TEST_RANK_EXIT_AFTER")) exit_after = std::strtoull(e, nullptr, 10);
   std::size_t sent = 0;
-  std::string done = "[]";  // the records of the last chunk, sent with the next request
-  for (;;) {
-    // One message per chunk: a record per message would cost a rendezvous with rank 0 per
-    // pose (records are larger than the shared-memory eager limit).
-    MPI_Send(done.data(), static_cast<int>(done.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
-    if (exit_after != 0 && sent >= exit_after) std::_Exit(17);
+  // Two requests are kept in flight, so the next chunk is there when the current one is
+  // done and the rank never waits for rank 0. A request carries the records of the chunk
+  // finished before it (one message per chunk: a record is larger than the shared-memory
+  // eager limit, so a message per pose would cost a rendezvous with rank 0 per pose).
+  auto request = [](const std::string& records) {
+    MPI_Send(records.data(), static_cast<int>(records.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
+  };
+  auto receive_task = [] {
     MPI_Status st;
     MPI_Probe(0, kTagTask, MPI_COMM_WORLD, &st);
     int n = 0;
     MPI_Get_count(&st, MPI_UINT64_T, &n);
     std::vector<std::uint64_t> task(static_cast<std::size_t>(n));
     MPI_Recv(task.data(), n, MPI_UINT64_T, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (n == 0) return;
+    return task;
+  };
+  request("[]");
+  request("[]");
+  int in_flight = 2;
+  for (;;) {
+    const auto task = receive_task();
+    --in_flight;
+    if (task.empty()) break;
     json records = json::array();
     for (const auto idx : task) {
       if (idx >= poses.size()) {
@@ -74,8 +85,12 @@ void worker(const CaseFile& c, const std::string& dir) {
       records.push_back(evaluator.evaluate(p, vtk_path_for(c, dir, p)));
     }
     sent += records.size();
-    done = records.dump();
+    request(records.dump());
+    ++in_flight;
+    if (exit_after != 0 && sent >= exit_after) std::_Exit(17);
   }
+  while (in_flight-- > 0) (void)receive_task();  // the work is out: the other reply is empty too
+  MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagDone, MPI_COMM_WORLD);
 }
 
 BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const BatchOptions& o) {
@@ -127,7 +142,9 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
           std::vector<std::uint64_t> task;
           for (std::size_t k = first; k < last; ++k) task.push_back(todo[k]);
           MPI_Send(task.data(), static_cast<int>(task.size()), MPI_UINT64_T, st.MPI_SOURCE, kTagTask, MPI_COMM_WORLD);
-          if (task.empty()) --active;
+        } else if (st.MPI_TAG == kTagDone) {
+          MPI_Recv(nullptr, 0, MPI_BYTE, st.MPI_SOURCE, kTagDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          --active;
         } else {
           throw std::runtime_error(fmt::format("unexpected MPI message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
         }

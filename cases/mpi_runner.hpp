@@ -7,10 +7,12 @@
 // worker, 1..16 poses, so long poses balance), writes every record the moment it arrives,
 // and evaluates poses itself on `jobs` local threads meanwhile. Ranks >= 1 compute the same
 // pose list from the case (it is deterministic), evaluate what they are given and send the
-// chunk's records back as one JSON array with their next request. A rank that dies makes
-// OpenMPI end the whole job; every record already received is on disk (atomic writes), so
-// the cost is the poses then in flight (at most one chunk per rank, <= 16 poses), and a
-// rerun of the same command finishes the study. Every rank limits OpenMP to one thread. VTK files are written by the rank that evaluates the pose, into DIR/vtk, which
+// chunk's records back as one JSON array with their next request; each keeps two requests
+// in flight, so the next chunk is there when the current one is done. A rank that dies
+// makes OpenMPI end the whole job; every record already received is on disk (atomic
+// writes), so the cost is the poses then in flight (at most two chunks per rank, <= 32
+// poses), and a rerun of the same command finishes the study. Every rank limits OpenMP to
+// one thread. VTK files are written by the rank that evaluates the pose, into DIR/vtk, which
 // must then be on a file system every rank sees.
 #include <optional>
 #include <string>
