@@ -11,19 +11,21 @@ trap 'rm -rf "$tmp"' EXIT
 run() {  # label, launcher prefix (may be empty), extra batch options
   local label=$1 prefix=$2 extra=$3
   local out="$tmp/$label"
-  local t0 t1 n
+  local t0 t1 n cpu
   t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  $prefix "$pkmfem" batch "$case_file" --out "$out" --quiet $extra > /dev/null
+  /usr/bin/time -f "%U %S" -o "$tmp/$label.cpu" $prefix "$pkmfem" batch "$case_file" --out "$out" --quiet $extra > /dev/null
   t1=$(date +%s.%N)
   n=$(find "$out/records" -name '*.json' | wc -l)
-  awk -v l="$label" -v a="$t0" -v b="$t1" -v n="$n" \
-    'BEGIN { s = b - a; printf "%-14s %6d poses  %7.2f s  %8.1f poses/s\n", l, n, s, n / s }'
+  cpu=$(awk '{ print $1 + $2 }' "$tmp/$label.cpu")
+  awk -v l="$label" -v a="$t0" -v b="$t1" -v n="$n" -v c="$cpu" \
+    'BEGIN { s = b - a; printf "%-14s %6d poses  %7.2f s wall  %8.1f poses/s  %6.2f s CPU (all processes)\n", l, n, s, n / s, c }'
   echo "$t0 $t1" > "$tmp/$label.time"
 }
 secs() { awk '{ print $2 - $1 }' "$tmp/$1.time"; }
 mpirun="mpirun --allow-run-as-root --oversubscribe --bind-to none"
-echo "37 x 73 sub-workspace sweep, models analytic_paper + analytic_consistent + fe_beam ($(nproc) cores)"
+echo "37 x 73 sub-workspace sweep, models analytic_paper + analytic_consistent + fe_beam ($(nproc) cores," \
+     "load average $(cut -d' ' -f1 /proc/loadavg) before the runs: other work on the machine slows every figure)"
 run warm_up "" "--jobs 1" > /dev/null  # page cache, Gmsh's first start
 run threads_1 "" "--jobs 1"
 run threads_2 "" "--jobs 2"
