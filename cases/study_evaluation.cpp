@@ -16,6 +16,7 @@
 #include "geometry/joint_limits.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "postproc/leg_vtk.hpp"
+#include "postproc/matrix_json.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
 namespace pkm::cases {
@@ -32,16 +33,6 @@ std::mutex& fe_mutex() {
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-json matrix_json(const postproc::Matrix6d& k) {
-  json rows = json::array();
-  for (int i = 0; i < 6; ++i) {
-    json row = json::array();
-    for (int j = 0; j < 6; ++j) row.push_back(k(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 json indices_json(const postproc::Matrix6d& k) {
   const auto ix = analytic::stiffness_indices(k);
@@ -172,7 +163,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
       if (!is_fe(model)) {
         const auto& constants = model == StudyModel::analytic_paper ? paper_ : consistent_;
         const postproc::Matrix6d k = analytic::evaluate_stiffness(constants, state).stiffness.k;
-        m["k"] = matrix_json(k);
+        m["k"] = postproc::matrix_json(k);
         m["indices"] = indices_json(k);
         analytic_results.emplace_back(name, k);
       } else {
@@ -200,7 +191,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
                                     "unit loads of 1 N and 1 N m at the reference node, frame O");
           }
         }
-        m["k"] = matrix_json(k);
+        m["k"] = postproc::matrix_json(k);
         m["indices"] = indices_json(k);
         fe_results.emplace_back(name, k);
       }
@@ -224,7 +215,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
       r["comparisons"][fe_name + ":" + an_name] = {{"fe", fe_name},
                                                   {"analytic", an_name},
                                                   {"relative_tolerance", co.relative_tolerance},
-                                                  {"relative_difference", matrix_json(rel)},
+                                                  {"relative_difference", postproc::matrix_json(rel)},
                                                   {"significant_entries", cmp.significant_entries},
                                                   {"disagreeing_entries", cmp.disagreeing_entries},
                                                   {"max_relative_difference", cmp.max_relative_difference},
