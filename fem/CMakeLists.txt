@@ -20,3 +20,6 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(pkm_fem
   PUBLIC Eigen3::Eigen fmt::fmt
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS OpenMP::OpenMP_CXX)
+
+# Frictionless node-to-surface penalty contact, active set (issue 6).
+target_sources(pkm_fem PRIVATE contact.cpp)

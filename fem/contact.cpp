@@ -1,0 +1,285 @@
+#include "fem/contact.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <unordered_set>
+
+#include "fem/assembly.hpp"
+#include "fem/constraints.hpp"
+
+namespace pkm::fem {
+namespace {
+
+constexpr std::array<std::array<int, 3>, 4> kSubTriangles{{{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}}};
+
+// Closest point of triangle (a, b, c) to p; returns barycentric weights of a, b, c.
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double n2 = n.squaredNorm();
+  const Vec3 q = p - (p - a).dot(n) / n2 * n;  // projection on the plane
+  // Barycentric of q.
+  const double wa = (b - q).cross(c - q).dot(n) / n2;
+  const double wb = (c - q).cross(a - q).dot(n) / n2;
+  const double wc = 1.0 - wa - wb;
+  if (wa >= 0.0 && wb >= 0.0 && wc >= 0.0) return {wa, wb, wc};
+  double t = 0.0;
+  Vec3 best(0, 0, 0);
+  double best_d = std::numeric_limits<double>::infinity();
+  const std::array<std::array<int, 2>, 3> edges{{{0, 1}, {1, 2}, {2, 0}}};
+  const std::array<Vec3, 3> v{a, b, c};
+  for (const auto& e : edges) {
+    const Vec3 x = closest_on_segment(p, v[static_cast<std::size_t>(e[0])], v[static_cast<std::size_t>(e[1])], t);
+    const double d = (x - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = Vec3::Zero();
+      best(e[0]) = 1.0 - t;
+      best(e[1]) = t;
+    }
+  }
+  return best;
+}
+
+struct Pairing {
+  std::size_t slave = 0;  // index into the ContactNode list
+  std::array<NodeId, 3> master{};
+  Vec3 weights = Vec3::Zero();
+};
+
+// Sparse reduced-space row a_r = T^T a of a full-DOF vector a given as (dof, value).
+std::vector<std::pair<int, double>> reduce(const ConstraintTransformation& t,
+                                           const std::vector<std::pair<std::int64_t, double>>& a, double& offset) {
+  std::map<int, double> acc;
+  offset = 0.0;
+  for (const auto& [i, v] : a) {
+    const auto cols = t.columns(i);
+    const auto coef = t.coefficients(i);
+    for (std::size_t k = 0; k < cols.size(); ++k) acc[cols[k]] += v * coef[k];
+    offset += v * t.offset(i);
+  }
+  return {acc.begin(), acc.end()};
+}
+
+}  // namespace
+
+std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const NodeId> nodes) {
+  // Corners and mid-edge nodes of the four faces of a tet10 (edges (0,1)4 (1,2)5 (2,0)6
+  // (0,3)7 (1,3)8 (2,3)9), and the opposite corner.
+  constexpr std::array<std::array<int, 7>, 4> faces{{{0, 1, 2, 4, 5, 6, 3},
+                                                      {0, 1, 3, 4, 8, 7, 2},
+                                                      {1, 2, 3, 5, 9, 8, 0},
+                                                      {2, 0, 3, 6, 7, 9, 1}}};
+  const std::unordered_set<NodeId> in(nodes.begin(), nodes.end());
+  std::map<std::array<NodeId, 3>, std::pair<int, SurfaceFace>> seen;
+  for (const SolidElement& el : model.solids()) {
+    if (el.type != SolidType::Tet10) continue;
+    for (const auto& f : faces) {
+      SurfaceFace s{};
+      bool all = true;
+      for (std::size_t i = 0; i < 6; ++i) {
+        s[i] = el.nodes[static_cast<std::size_t>(f[i])];
+        all = all && in.count(s[i]) != 0;
+      }
+      std::array<NodeId, 3> key{s[0], s[1], s[2]};
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = seen.try_emplace(key, 0, s);
+      ++it->second.first;
+      if (!fresh || !all) {
+        if (!all) it->second.first = 2;  // not wanted
+        continue;
+      }
+      const Vec3& x0 = model.node(s[0]).position;
+      const Vec3 n = (model.node(s[1]).position - x0).cross(model.node(s[2]).position - x0);
+      if (n.dot(model.node(el.nodes[static_cast<std::size_t>(f[6])]).position - x0) > 0.0) {
+        it->second.second = {s[0], s[2], s[1], s[5], s[4], s[3]};
+      }
+    }
+  }
+  std::vector<SurfaceFace> out;
+  for (const auto& [key, v] : seen)
+    if (v.first == 1) out.push_back(v.second);
+  return out;
+}
+
+void validate(const ContactOptions& o) {
+  if (!(o.penalty_n_per_m3 > 0.0 && o.search_distance_m > 0.0 && o.penetration_tolerance_m > 0.0 &&
+        o.clearance_m >= 0.0 && o.max_iterations >= 1)) {
+    throw InputError(fmt::format(
+        "ContactOptions: need penalty > 0, search distance > 0, penetration tolerance > 0, clearance >= 0, "
+        "max_iterations >= 1; got penalty={} N/m^3 search={} m tolerance={} m clearance={} m iterations={}",
+        o.penalty_n_per_m3, o.search_distance_m, o.penetration_tolerance_m, o.clearance_m, o.max_iterations));
+  }
+}
+
+ContactSolution solve_contact(const Model& model, const LoadCase& load, std::span<const SurfaceFace> slave_faces,
+                              std::span<const SurfaceFace> master_faces, const ContactOptions& o) {
+  validate(o);
+  if (slave_faces.empty() || master_faces.empty())
+    throw InputError(fmt::format("solve_contact: {} slave and {} master faces (need >= 1 each)", slave_faces.size(),
+                                 master_faces.size()));
+  auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
+  // Slave nodes and tributary areas.
+  std::map<NodeId, double> area;
+  for (const SurfaceFace& f : slave_faces) {
+    for (const auto& st : kSubTriangles) {
+      const NodeId a = f[static_cast<std::size_t>(st[0])], b = f[static_cast<std::size_t>(st[1])],
+                   c = f[static_cast<std::size_t>(st[2])];
+      const double ar = 0.5 * (pos(b) - pos(a)).cross(pos(c) - pos(a)).norm();
+      for (NodeId n : {a, b, c}) area[n] += ar / 3.0;
+    }
+  }
+  // Master sub-triangles.
+  std::vector<std::array<NodeId, 3>> tris;
+  for (const SurfaceFace& f : master_faces)
+    for (const auto& st : kSubTriangles)
+      tris.push_back({f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])],
+                      f[static_cast<std::size_t>(st[2])]});
+  ContactSolution sol;
+  std::vector<Pairing> pairs;
+  for (const auto& [node, a] : area) {
+    const Vec3& x = pos(node);
+    double best = std::numeric_limits<double>::infinity();
+    Pairing p;
+    for (const auto& t : tris) {
+      const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
+      const Vec3 xp = w(0) * pos(t[0]) + w(1) * pos(t[1]) + w(2) * pos(t[2]);
+      const double d = (x - xp).norm();
+      if (d < best) {
+        best = d;
+        p.master = t;
+        p.weights = w;
+      }
+    }
+    if (!(best <= o.search_distance_m)) continue;
+    ContactNode cn;
+    cn.node = node;
+    cn.area_m2 = a;
+    const auto& t = p.master;
+    cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
+    cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
+    cn.initial_gap_m = cn.normal.dot(x - cn.projection) - o.clearance_m;
+    p.slave = sol.nodes.size();
+    sol.nodes.push_back(cn);
+    pairs.push_back(p);
+  }
+  if (pairs.empty())
+    throw ContactError(fmt::format("solve_contact: no slave node within the search distance {} m of the master surface",
+                                   o.search_distance_m));
+
+  const DofMap dofs(model);
+  const ConstraintTransformation t(model, dofs);
+  if (t.has_offset()) throw InputError("solve_contact: prescribed non-zero displacements are not supported");
+  const ReducedPattern pattern(model, dofs, t);
+  SparseMatrix k = pattern.make_matrix();
+  assemble(model, dofs, t, pattern, k);
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(dofs.size(), 1);
+  for (const NodalLoad& l : load.loads) {
+    model.check_node(l.node, "solve_contact load");
+    for (int c = 0; c < dofs.num_dofs(l.node); ++c) f(dofs.dof(l.node, c), 0) += l.load(c);
+  }
+  const Eigen::MatrixXd f_r = t.restrict(f);
+  sol.num_reduced_dofs = t.num_reduced();
+
+  // Gap rows: a = n at the slave, -N_i n at the master nodes; reduced once.
+  std::vector<std::vector<std::pair<int, double>>> rows(pairs.size());
+  std::vector<double> row_offset(pairs.size(), 0.0);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ContactNode& cn = sol.nodes[pairs[i].slave];
+    std::vector<std::pair<std::int64_t, double>> a;
+    for (int c = 0; c < 3; ++c) a.emplace_back(dofs.dof(cn.node, c), cn.normal(c));
+    for (int m = 0; m < 3; ++m)
+      for (int c = 0; c < 3; ++c)
+        a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
+    rows[i] = reduce(t, a, row_offset[i]);
+  }
+  auto gap_of = [&](std::size_t i, const Eigen::VectorXd& u_r) {
+    double g = sol.nodes[pairs[i].slave].initial_gap_m + row_offset[i];
+    for (const auto& [r, v] : rows[i]) g += v * u_r(r);
+    return g;
+  };
+
+  std::vector<char> active(pairs.size(), 0);
+  double min_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pairs.size(); ++i) min_gap = std::min(min_gap, sol.nodes[i].initial_gap_m);
+  const double touch = std::max(0.0, min_gap) + 1e-9 * o.search_distance_m;
+  for (std::size_t i = 0; i < pairs.size(); ++i) active[i] = sol.nodes[i].initial_gap_m <= touch ? 1 : 0;
+
+  Eigen::VectorXd u_r;
+  bool settled = false;
+  // One solver for all iterations: the contact pattern holds every paired node (inactive
+  // ones with zero values), so the ordering and symbolic analysis are done once.
+  auto solver = make_linear_solver(o.solver);
+  {
+    std::vector<int> groups(static_cast<std::size_t>(t.num_reduced()));
+    for (std::int64_t r = 0; r < t.num_reduced(); ++r)
+      groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
+    solver->set_column_groups(std::move(groups));
+  }
+  for (int it = 0; it < o.max_iterations; ++it) {
+    std::vector<Eigen::Triplet<double, int>> trip;
+    Eigen::VectorXd rhs = f_r.col(0);
+    std::size_t n_active = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const double kk = active[i] ? o.penalty_n_per_m3 * sol.nodes[pairs[i].slave].area_m2 : 0.0;
+      n_active += active[i] ? 1 : 0;
+      const double g0 = sol.nodes[pairs[i].slave].initial_gap_m + row_offset[i];
+      for (const auto& [r, v] : rows[i]) {
+        rhs(r) -= kk * g0 * v;
+        for (const auto& [q, w] : rows[i])
+          if (r <= q) trip.emplace_back(r, q, kk * v * w);
+      }
+    }
+    SparseMatrix kc(k.rows(), k.cols());
+    kc.setFromTriplets(trip.begin(), trip.end());
+    SparseMatrix kt = k + kc;
+    kt.makeCompressed();
+    try {
+      solver->factorize(kt);
+    } catch (const SolverError& e) {
+      throw ContactError(fmt::format(
+          "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
+          "clearance {} m): {}",
+          it + 1, n_active, pairs.size(), o.clearance_m, e.what()));
+    }
+    u_r = solver->solve(rhs).col(0);
+    sol.iterations = it + 1;
+    bool changed = false;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const char now = gap_of(i, u_r) < 0.0 ? 1 : 0;
+      if (now != active[i]) changed = true;
+      active[i] = now;
+    }
+    if (!changed) {
+      settled = true;
+      break;
+    }
+  }
+  if (!settled)
+    throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
+  sol.displacement = t.expand(u_r, true).col(0);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    ContactNode& cn = sol.nodes[pairs[i].slave];
+    cn.gap_m = gap_of(i, u_r);
+    cn.active = active[i] != 0;
+    cn.pressure_pa = cn.active ? -o.penalty_n_per_m3 * cn.gap_m : 0.0;
+    sol.max_penetration_m = std::max(sol.max_penetration_m, -cn.gap_m);
+    sol.normal_force_n += cn.pressure_pa * cn.area_m2;
+  }
+  if (sol.max_penetration_m > o.penetration_tolerance_m)
+    throw ContactError(fmt::format("solve_contact: penetration {} m exceeds the tolerance {} m (raise the penalty {} N/m^3)",
+                                   sol.max_penetration_m, o.penetration_tolerance_m, o.penalty_n_per_m3));
+  return sol;
+}
+
+}  // namespace pkm::fem

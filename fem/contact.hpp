@@ -1,0 +1,87 @@
+#pragma once
+// Frictionless unilateral contact with small sliding, node-to-surface, penalty, in an
+// active-set loop around fem/'s linear solver.
+//
+// Surfaces are lists of tri6 faces of solid elements (corners 0-2, mid-edge nodes 3 (0,1),
+// 4 (1,2), 5 (2,0)), oriented with the corner order's right-hand normal pointing out of
+// the body (boundary_faces() gives them so). Each tri6 is split into four flat
+// sub-triangles (0,3,5) (3,1,4) (5,4,2) (3,4,5): the master surface is their union; a slave
+// node's tributary area is a third of each slave sub-triangle it is a vertex of (corners
+// A/12, mid-edge nodes A/4 per face: the lumped, all-positive weights a tet10 surface needs).
+//
+// Pairing (small sliding): once, in the reference configuration, each slave node is paired
+// with the closest point x_p = sum N_i x_i of the closest master sub-triangle (i = 1..3)
+// with outward normal n; slave nodes farther than search_distance are never in contact.
+// The gap, linear in the displacement,
+//     g = n . (x_s - x_p) - clearance + n . (u_s - sum N_i u_i),
+// must stay >= 0. Penalty: an active node adds the energy 1/2 eps A_s g^2, i.e. a normal
+// pressure p = eps max(0, -g). The active set (g < 0) is iterated until it no longer changes;
+// each iteration is one linear solve of T^T (K + K_c) T u_r = T^T f + f_c.
+//
+// Limits: small displacements and sliding (fixed pairing, fixed normals), no friction, the
+// penalty penetration -g = p / eps (checked against penetration_tolerance_m), no prescribed
+// non-zero displacements. Knows no Gmsh: the faces come from the model's solids.
+#include <array>
+#include <span>
+#include <vector>
+
+#include "fem/error.hpp"
+#include "fem/linear_solver.hpp"
+#include "fem/model.hpp"
+#include "fem/static_analysis.hpp"
+
+namespace pkm::fem {
+
+/// A contact problem that has no solution: the contact cannot close (no active node and a
+/// free body), the active set does not settle, or the penetration exceeds the tolerance.
+class ContactError : public FemError {
+ public:
+  using FemError::FemError;
+};
+
+/// tri6 surface face: corners 0-2, mid-edge nodes 3 (0,1), 4 (1,2), 5 (2,0).
+using SurfaceFace = std::array<NodeId, 6>;
+
+/// The faces of the model's tet10 elements that are on the body's boundary (belong to one
+/// element only) and whose six nodes are all in `nodes`, oriented outward (away from the
+/// element's fourth corner).
+std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const NodeId> nodes);
+
+struct ContactOptions {
+  double penalty_n_per_m3 = 0.0;         ///< eps; e.g. 100 E / h of the contact mesh
+  double clearance_m = 0.0;              ///< subtracted from every initial gap
+  double search_distance_m = 0.0;        ///< pairing radius (> 0)
+  double penetration_tolerance_m = 0.0;  ///< a converged -g above this throws (> 0)
+  int max_iterations = 40;
+  SolverOptions solver;
+};
+/// Throws InputError unless eps, search distance and tolerance are > 0, clearance >= 0 and
+/// max_iterations >= 1.
+void validate(const ContactOptions& options);
+
+struct ContactNode {
+  NodeId node = -1;
+  double area_m2 = 0.0;
+  Vec3 normal = Vec3::Zero();    ///< master outward normal
+  Vec3 projection = Vec3::Zero();///< x_p in the reference configuration
+  double initial_gap_m = 0.0;    ///< n . (x_s - x_p) - clearance
+  double gap_m = 0.0;            ///< at the solution
+  double pressure_pa = 0.0;      ///< eps max(0, -g)
+  bool active = false;
+};
+
+struct ContactSolution {
+  Eigen::VectorXd displacement;       ///< full DOFs
+  std::vector<ContactNode> nodes;     ///< the paired slave nodes
+  int iterations = 0;                 ///< linear solves
+  double max_penetration_m = 0.0;     ///< max(0, -g) over the paired nodes
+  double normal_force_n = 0.0;        ///< sum p A
+  std::int64_t num_reduced_dofs = 0;
+};
+
+/// Solves the load case with contact between the slave and master surfaces. Throws
+/// ContactError (see above), InputError for bad input, SolverError from the solver.
+ContactSolution solve_contact(const Model& model, const LoadCase& load, std::span<const SurfaceFace> slave_faces,
+                              std::span<const SurfaceFace> master_faces, const ContactOptions& options);
+
+}  // namespace pkm::fem
