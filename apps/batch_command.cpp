@@ -28,16 +28,18 @@ struct BatchCliOptions {
 
 void register_batch_command(CLI::App& app) {
   auto opts = std::make_shared<BatchCliOptions>();
-  auto* sub = app.add_subcommand("batch", "run every pose of the case's [study] (FE and analytic), resumably, into a "
-                                          "results store; under mpirun across the ranks");
+  auto* sub = app.add_subcommand("batch",
+                                 "run every pose of the case's [study] (FE and analytic), resumably, into a "
+                                 "results store; under mpirun across the ranks");
   add_case_options(*sub, opts->cases);
   sub->add_option("--out", opts->out, "results folder (created; a rerun skips the poses it holds)")->required();
   sub->add_option("--jobs", opts->jobs, "worker threads in this process (0: all cores; default 1)")
       ->check(CLI::Range(0U, 1024U));
   sub->add_option("--max-poses", opts->max_new_poses,
                   "stop after this many newly evaluated poses, as if interrupted (0: no limit)");
-  sub->add_option("--progress", opts->progress, "auto (a redrawn line on a terminal, plain lines otherwise), line, "
-                                                "plain")
+  sub->add_option("--progress", opts->progress,
+                  "auto (a redrawn line on a terminal, plain lines otherwise), line, "
+                  "plain")
       ->check(CLI::IsMember({"auto", "line", "plain"}));
   sub->add_flag("--quiet", opts->quiet, "no progress or summary on stderr");
   sub->callback([opts]() {
@@ -64,10 +66,11 @@ void register_batch_command(CLI::App& app) {
       j["result"]["out"] = opts->out;
       std::cout << j.dump(2) << '\n';
     } else {
-      std::cout << fmt::format("{}: {} poses ({} distinct): {} ok, {} partial, {} failed, {} remaining; {} evaluated, {} "
-                               "skipped\n",
-                               opts->out, summary->poses, summary->distinct, summary->ok, summary->partial,
-                               summary->failed, summary->remaining, summary->evaluated, summary->skipped);
+      std::cout << fmt::format(
+          "{}: {} poses ({} distinct): {} ok, {} partial, {} failed, {} remaining; {} evaluated, {} "
+          "skipped\n",
+          opts->out, summary->poses, summary->distinct, summary->ok, summary->partial, summary->failed,
+          summary->remaining, summary->evaluated, summary->skipped);
     }
     if (summary->remaining > 0) throw CLI::RuntimeError(4);  // interrupted: rerun to finish
   });

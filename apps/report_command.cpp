@@ -25,7 +25,9 @@ struct ReportCliOptions {
 void register_report_command(CLI::App& app) {
   auto opts = std::make_shared<ReportCliOptions>();
   auto* sub = app.add_subcommand("report", "turn a results store into an HTML report with figures (PNG, SVG)");
-  sub->add_option("dir", opts->dir, "results folder written by pkmfem batch")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("dir", opts->dir, "results folder written by pkmfem batch")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--out", opts->out, "report folder (default DIR/report)");
   sub->add_flag("--no-figures", opts->no_figures, "tables only: do not run the plotting script");
   sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
@@ -52,7 +54,8 @@ void register_report_command(CLI::App& app) {
 #endif
     const auto result = postproc::write_report(in, o);
     if (opts->json) {
-      nlohmann::json j = {{"program", "pkmfem"}, {"version", PKMFEM_VERSION}, {"command", "report"}, {"dir", opts->dir}};
+      nlohmann::json j = {
+          {"program", "pkmfem"}, {"version", PKMFEM_VERSION}, {"command", "report"}, {"dir", opts->dir}};
       j["result"] = result.to_json();
       std::cout << j.dump(2) << '\n';
     } else {

@@ -29,8 +29,7 @@ void BatchProgress::advance(bool failed) {
   if (out_ == nullptr) return;
   const auto now = Clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
-  const bool due = tty_ ? since >= 0.1
-                        : since >= 5.0 || (done_ - last_done_) * 10 >= total_;
+  const bool due = tty_ ? since >= 0.1 : since >= 5.0 || (done_ - last_done_) * 10 >= total_;
   if (due) {
     last_ = now;
     last_done_ = done_;
@@ -43,9 +42,9 @@ void BatchProgress::draw(bool final_line) {
   const double rate = elapsed > 0.0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double eta = rate > 0.0 ? static_cast<double>(total_ - done_) / rate : HUGE_VAL;
   const double pct = total_ == 0 ? 100.0 : 100.0 * static_cast<double>(done_) / static_cast<double>(total_);
-  const std::string line = fmt::format("batch: {}/{} poses ({:.1f} %), {:.1f} poses/s, {} {}, {} failed", done_, total_,
-                                       pct, rate, final_line ? "took" : "ETA",
-                                       format_duration(final_line ? elapsed : eta), failed_);
+  const std::string line =
+      fmt::format("batch: {}/{} poses ({:.1f} %), {:.1f} poses/s, {} {}, {} failed", done_, total_, pct, rate,
+                  final_line ? "took" : "ETA", format_duration(final_line ? elapsed : eta), failed_);
   if (tty_) {
     *out_ << '\r' << line << "\x1b[K" << (final_line ? "\n" : "") << std::flush;
   } else {

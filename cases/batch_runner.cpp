@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <iostream>
 #include <filesystem>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -49,7 +49,8 @@ json make_study_json(const CaseFile& c, const std::vector<StudyPose>& poses) {
     sets.push_back(j);
   }
   json list = json::array();
-  for (const auto& p : poses) list.push_back({{"set", p.set}, {"index", p.index}, {"i1", p.i1}, {"i2", p.i2}, {"key", p.key}});
+  for (const auto& p : poses)
+    list.push_back({{"set", p.set}, {"index", p.index}, {"i1", p.i1}, {"i2", p.i2}, {"key", p.key}});
   std::vector<std::string> models;
   for (const auto m : c.study->models) models.emplace_back(to_string(m));
   return {{"case_hash", hex64(c.study->content_hash)},
@@ -100,9 +101,12 @@ void validate(const BatchOptions& o) {
 }
 
 json BatchSummary::to_json() const {
-  return {{"poses", poses},         {"distinct", distinct}, {"skipped", skipped},   {"evaluated", evaluated},
-          {"remaining", remaining}, {"ok", ok},             {"partial", partial},   {"failed", failed},
-          {"seconds", seconds},     {"interrupted", interrupted}, {"workers", workers}};
+  return {{"poses", poses},         {"distinct", distinct},
+          {"skipped", skipped},     {"evaluated", evaluated},
+          {"remaining", remaining}, {"ok", ok},
+          {"partial", partial},     {"failed", failed},
+          {"seconds", seconds},     {"interrupted", interrupted},
+          {"workers", workers}};
 }
 
 BatchSession::BatchSession(const CaseFile& c, const std::string& dir, const BatchOptions& o)
@@ -128,9 +132,9 @@ BatchSession::BatchSession(const CaseFile& c, const std::string& dir, const Batc
   const bool tty = o.progress == 1 || (o.progress == -1 && o.log == &std::cerr && ::isatty(STDERR_FILENO) != 0);
   progress_ = std::make_unique<BatchProgress>(total, tty, o.log);
   if (o.log != nullptr) {
-    *o.log << fmt::format("batch: case \"{}\" (hash {}), {} poses in {} sets, {} distinct, {} already in {}, {} to run\n",
-                          c.name, hex64(c.study->content_hash), poses_.size(), c.study->pose_sets.size(), seen.size(),
-                          skipped_, dir, total);
+    *o.log << fmt::format(
+        "batch: case \"{}\" (hash {}), {} poses in {} sets, {} distinct, {} already in {}, {} to run\n", c.name,
+        hex64(c.study->content_hash), poses_.size(), c.study->pose_sets.size(), seen.size(), skipped_, dir, total);
   }
 }
 
@@ -171,7 +175,8 @@ BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
         if (p.set != si) continue;
         const std::string file = p.key + ".vtu";
         if (fs::exists(fs::path(store_.directory()) / "vtk" / file)) {
-          entries.push_back({static_cast<double>(p.index), file, fmt::format("{} pose {}", case_.study->pose_sets[si].name, p.index)});
+          entries.push_back({static_cast<double>(p.index), file,
+                             fmt::format("{} pose {}", case_.study->pose_sets[si].name, p.index)});
         }
       }
       postproc::write_pvd((fs::path(store_.directory()) / "vtk" / (case_.study->pose_sets[si].name + ".pvd")).string(),
@@ -236,7 +241,9 @@ StopOnSignal::~StopOnSignal() {
   g_signal_queue = nullptr;
 }
 
-bool StopOnSignal::signalled() const noexcept { return g_signalled.load(); }
+bool StopOnSignal::signalled() const noexcept {
+  return g_signalled.load();
+}
 
 BatchSummary run_batch(const CaseFile& c, const std::string& dir, const BatchOptions& o) {
   validate(o);

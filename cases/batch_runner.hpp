@@ -17,25 +17,25 @@
 namespace pkm::cases {
 
 struct BatchOptions {
-  unsigned jobs = 1;               ///< worker threads; 0: std::thread::hardware_concurrency()
-  std::size_t max_new_poses = 0;   ///< stop (as if interrupted) after this many new poses; 0: no limit
-  int progress = -1;               ///< -1: redrawn line if the log is a terminal, else plain lines; 0 plain; 1 line
-  std::ostream* log = nullptr;     ///< progress and messages; null: silent
+  unsigned jobs = 1;              ///< worker threads; 0: std::thread::hardware_concurrency()
+  std::size_t max_new_poses = 0;  ///< stop (as if interrupted) after this many new poses; 0: no limit
+  int progress = -1;              ///< -1: redrawn line if the log is a terminal, else plain lines; 0 plain; 1 line
+  std::ostream* log = nullptr;    ///< progress and messages; null: silent
 };
 /// Throws std::invalid_argument naming the option when unusable (jobs > 1024).
 void validate(const BatchOptions& o);
 
 /// What a batch did. Counts of the study's distinct poses (equal poses share one record).
 struct BatchSummary {
-  std::size_t poses = 0;        ///< study poses (all sets)
-  std::size_t distinct = 0;     ///< distinct keys among them
-  std::size_t skipped = 0;      ///< already in the store when the batch started
-  std::size_t evaluated = 0;    ///< evaluated by this batch
-  std::size_t remaining = 0;    ///< not in the store at the end (interrupted batch)
+  std::size_t poses = 0;                        ///< study poses (all sets)
+  std::size_t distinct = 0;                     ///< distinct keys among them
+  std::size_t skipped = 0;                      ///< already in the store when the batch started
+  std::size_t evaluated = 0;                    ///< evaluated by this batch
+  std::size_t remaining = 0;                    ///< not in the store at the end (interrupted batch)
   std::size_t ok = 0, partial = 0, failed = 0;  ///< statuses of all stored study poses
   double seconds = 0.0;
   bool interrupted = false;
-  unsigned workers = 1;         ///< threads (x ranks under MPI)
+  unsigned workers = 1;  ///< threads (x ranks under MPI)
   [[nodiscard]] nlohmann::json to_json() const;
 };
 

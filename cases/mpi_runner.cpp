@@ -146,7 +146,8 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
           MPI_Recv(nullptr, 0, MPI_BYTE, st.MPI_SOURCE, kTagDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
           --active;
         } else {
-          throw std::runtime_error(fmt::format("unexpected MPI message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
+          throw std::runtime_error(
+              fmt::format("unexpected MPI message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
         }
       }
     } catch (const std::exception& e) {

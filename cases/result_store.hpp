@@ -28,10 +28,10 @@ inline constexpr const char* kManifestName = "pkmfem-store.json";
 
 /// What a store belongs to: its manifest.
 struct StoreIdentity {
-  std::string case_hash;              ///< hex64 of StudySpec::content_hash
+  std::string case_hash;  ///< hex64 of StudySpec::content_hash
   std::string case_name;
-  std::string case_path;              ///< as given when the store was created (informative)
-  std::vector<std::string> models;    ///< StudyModel names, study order
+  std::string case_path;            ///< as given when the store was created (informative)
+  std::vector<std::string> models;  ///< StudyModel names, study order
 };
 
 class ResultStore {
@@ -84,7 +84,7 @@ class ResultStore {
 
   std::string dir_;
   StoreIdentity id_;
-  std::map<std::string, std::string> rows_;  ///< key -> record part of its CSV row
+  std::map<std::string, std::string> rows_;    ///< key -> record part of its CSV row
   std::map<std::string, std::string> status_;  ///< key -> record status
   int lock_fd_ = -1;
   mutable std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();

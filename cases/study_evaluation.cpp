@@ -32,12 +32,18 @@ std::mutex& fe_mutex() {
   return m;
 }
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 json indices_json(const postproc::Matrix6d& k) {
   const auto ix = analytic::stiffness_indices(k);
-  return {{"diagonal", ix.diagonal},   {"eigenvalues", ix.eigenvalues}, {"determinant", ix.determinant},
-          {"compliance_trace", ix.compliance_trace}, {"ksi", ix.ksi}, {"symmetry_error", ix.symmetry_error},
+  return {{"diagonal", ix.diagonal},
+          {"eigenvalues", ix.eigenvalues},
+          {"determinant", ix.determinant},
+          {"compliance_trace", ix.compliance_trace},
+          {"ksi", ix.ksi},
+          {"symmetry_error", ix.symmetry_error},
           {"positive_definite", ix.positive_definite}};
 }
 
@@ -101,8 +107,9 @@ StudyEvaluator::StudyEvaluator(const CaseFile& c) : case_(c) {
   consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);
   for (const auto m : c.study->models) {
     if (is_fe(m) && c.analytic.units != analytic::UnitReading::si) {
-      throw CaseError(fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model ({}) can only be compared in SI",
-                                  c.path, analytic::to_string(c.analytic.units), to_string(m)));
+      throw CaseError(
+          fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model ({}) can only be compared in SI", c.path,
+                      analytic::to_string(c.analytic.units), to_string(m)));
     }
   }
 }
@@ -143,13 +150,14 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   } catch (const analytic::StiffnessError&) {
     convention = analytic::evaluate_stiffness(consistent_, state).stiffness;
   }
-  r["convention"] = {{"reference", analytic::to_string(convention.reference)},
-                     {"reference_point_m", {convention.reference_point_m.x(), convention.reference_point_m.y(),
-                                            convention.reference_point_m.z()}},
-                     {"homogenisation", analytic::to_string(convention.homogenisation)},
-                     {"characteristic_length_m", convention.characteristic_length_m},
-                     {"frame", "O"},
-                     {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
+  r["convention"] = {
+      {"reference", analytic::to_string(convention.reference)},
+      {"reference_point_m",
+       {convention.reference_point_m.x(), convention.reference_point_m.y(), convention.reference_point_m.z()}},
+      {"homogenisation", analytic::to_string(convention.homogenisation)},
+      {"characteristic_length_m", convention.characteristic_length_m},
+      {"frame", "O"},
+      {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
 
   std::vector<std::pair<std::string, postproc::Matrix6d>> analytic_results;
   std::vector<std::pair<std::string, postproc::Matrix6d>> fe_results;
@@ -210,16 +218,17 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
       const auto cmp = postproc::compare_stiffness(fe_k, an_k, co);
       postproc::Matrix6d rel;
       for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
+        for (int j = 0; j < 6; ++j)
+          rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
       }
       r["comparisons"][fe_name + ":" + an_name] = {{"fe", fe_name},
-                                                  {"analytic", an_name},
-                                                  {"relative_tolerance", co.relative_tolerance},
-                                                  {"relative_difference", postproc::matrix_json(rel)},
-                                                  {"significant_entries", cmp.significant_entries},
-                                                  {"disagreeing_entries", cmp.disagreeing_entries},
-                                                  {"max_relative_difference", cmp.max_relative_difference},
-                                                  {"all_agree", cmp.all_agree()}};
+                                                   {"analytic", an_name},
+                                                   {"relative_tolerance", co.relative_tolerance},
+                                                   {"relative_difference", postproc::matrix_json(rel)},
+                                                   {"significant_entries", cmp.significant_entries},
+                                                   {"disagreeing_entries", cmp.disagreeing_entries},
+                                                   {"max_relative_difference", cmp.max_relative_difference},
+                                                   {"all_agree", cmp.all_agree()}};
     }
   }
   r["status"] = failed == 0 ? "ok" : failed == attempted ? "failed" : "partial";

@@ -44,8 +44,8 @@ void add_random(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out
       return;
     }
     if (draws > 100'000'000) {
-      throw CaseError(fmt::format("{}: [study] pose set \"{}\": only {} feasible poses in {} draws, {} asked for", c.path,
-                                  s.name, ws.points.size(), draws, s.count));
+      throw CaseError(fmt::format("{}: [study] pose set \"{}\": only {} feasible poses in {} draws, {} asked for",
+                                  c.path, s.name, ws.points.size(), draws, s.count));
     }
   }
 }
@@ -73,8 +73,9 @@ void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& o
     if (best_lo >= 0) home.q[2] = box[2][0] + (box[2][1] - box[2][0]) * (best_lo + 0.5 * (best_len - 1)) / kSteps;
   }
   if (!feasible(c.mechanism, home)) {
-    throw CaseError(fmt::format("{}: [study] pose set \"{}\": the centre ({}, {}, {}) is infeasible; no boundary around it",
-                                c.path, s.name, home.q[0], home.q[1], home.q[2]));
+    throw CaseError(
+        fmt::format("{}: [study] pose set \"{}\": the centre ({}, {}, {}) is infeasible; no boundary around it", c.path,
+                    s.name, home.q[0], home.q[1], home.q[2]));
   }
   for (std::size_t k = 0; k < s.count; ++k) {
     const double theta = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(s.count);
@@ -119,7 +120,9 @@ void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& o
 
 }  // namespace
 
-std::string hex64(std::uint64_t h) { return fmt::format("{:016x}", h); }
+std::string hex64(std::uint64_t h) {
+  return fmt::format("{:016x}", h);
+}
 
 std::string pose_key(std::uint64_t content_hash, const geometry::PoseCoordinates& pose) {
   std::string bytes = hex64(content_hash);
@@ -152,8 +155,9 @@ std::vector<StudyPose> study_poses(const CaseFile& c) {
             sp.index = index++;
             sp.i1 = i;
             sp.i2 = j;
-            sp.pose = analytic::subworkspace_pose(c.mechanism, s.configuration, static_cast<double>(i) / (s.grid[0] - 1),
-                                                  static_cast<double>(j) / (s.grid[1] - 1));
+            sp.pose =
+                analytic::subworkspace_pose(c.mechanism, s.configuration, static_cast<double>(i) / (s.grid[0] - 1),
+                                            static_cast<double>(j) / (s.grid[1] - 1));
             out.push_back(sp);
           }
         }
@@ -173,8 +177,12 @@ std::vector<StudyPose> study_poses(const CaseFile& c) {
         }
         break;
       }
-      case PoseSet::Kind::random: add_random(c, s, out, si); break;
-      case PoseSet::Kind::boundary: add_boundary(c, s, out, si); break;
+      case PoseSet::Kind::random:
+        add_random(c, s, out, si);
+        break;
+      case PoseSet::Kind::boundary:
+        add_boundary(c, s, out, si);
+        break;
     }
   }
   for (auto& p : out) p.key = pose_key(c.study->content_hash, p.pose);

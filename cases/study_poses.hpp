@@ -11,11 +11,11 @@ namespace pkm::cases {
 
 /// One pose of a study.
 struct StudyPose {
-  std::size_t set = 0;         ///< index into StudySpec::pose_sets
-  std::size_t index = 0;       ///< position within its set (row-major i1 outer for grids)
-  int i1 = -1, i2 = -1;        ///< grid indices (subworkspace only; -1 otherwise)
+  std::size_t set = 0;    ///< index into StudySpec::pose_sets
+  std::size_t index = 0;  ///< position within its set (row-major i1 outer for grids)
+  int i1 = -1, i2 = -1;   ///< grid indices (subworkspace only; -1 otherwise)
   geometry::PoseCoordinates pose;
-  std::string key;             ///< pose_key(content_hash, pose)
+  std::string key;  ///< pose_key(content_hash, pose)
 };
 
 /// The store key of a pose: 16 hex digits of FNV-1a-64 over the case's content hash, the

@@ -68,19 +68,19 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
   s.name = r.optional_string("name").value_or(fmt::format("{}{}", kind, index));
   if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
                             std::string::npos) {
-    throw CaseError(fmt::format("{}: \"{}\" must be non-empty and use only letters, digits, _ and -",
-                                r.where("name"), s.name));
+    throw CaseError(
+        fmt::format("{}: \"{}\" must be non-empty and use only letters, digits, _ and -", r.where("name"), s.name));
   }
-  s.configuration = r.string("configuration", {"I", "III"}) == "I" ? geometry::Configuration::I
-                                                                  : geometry::Configuration::III;
+  s.configuration =
+      r.string("configuration", {"I", "III"}) == "I" ? geometry::Configuration::I : geometry::Configuration::III;
   switch (s.kind) {
     case PoseSet::Kind::subworkspace: {
       if (r.has("grid")) {
         const auto g = r.numbers("grid", 2);
         for (std::size_t i = 0; i < 2; ++i) {
           if (g[i] != static_cast<double>(static_cast<int>(g[i])) || g[i] < 2 || g[i] > 100000) {
-            throw CaseError(fmt::format("{}: [{}, {}]: each count must be an integer in [2, 100000]", r.where("grid"),
-                                        g[0], g[1]));
+            throw CaseError(
+                fmt::format("{}: [{}, {}]: each count must be an integer in [2, 100000]", r.where("grid"), g[0], g[1]));
           }
           s.grid[i] = static_cast<int>(g[i]);
         }
@@ -133,24 +133,36 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
 
 const char* to_string(StudyModel m) noexcept {
   switch (m) {
-    case StudyModel::analytic_paper: return "analytic_paper";
-    case StudyModel::analytic_consistent: return "analytic_consistent";
-    case StudyModel::fe_beam: return "fe_beam";
-    case StudyModel::fe_solid: return "fe_solid";
+    case StudyModel::analytic_paper:
+      return "analytic_paper";
+    case StudyModel::analytic_consistent:
+      return "analytic_consistent";
+    case StudyModel::fe_beam:
+      return "fe_beam";
+    case StudyModel::fe_solid:
+      return "fe_solid";
   }
   return "?";
 }
 
-bool is_fe(StudyModel m) noexcept { return m == StudyModel::fe_beam || m == StudyModel::fe_solid; }
+bool is_fe(StudyModel m) noexcept {
+  return m == StudyModel::fe_beam || m == StudyModel::fe_solid;
+}
 
-std::vector<std::string> study_model_names() { return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid"}; }
+std::vector<std::string> study_model_names() {
+  return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid"};
+}
 
 const char* to_string(PoseSet::Kind k) noexcept {
   switch (k) {
-    case PoseSet::Kind::subworkspace: return "subworkspace";
-    case PoseSet::Kind::list: return "list";
-    case PoseSet::Kind::random: return "random";
-    case PoseSet::Kind::boundary: return "boundary";
+    case PoseSet::Kind::subworkspace:
+      return "subworkspace";
+    case PoseSet::Kind::list:
+      return "list";
+    case PoseSet::Kind::random:
+      return "random";
+    case PoseSet::Kind::boundary:
+      return "boundary";
   }
   return "?";
 }
@@ -183,7 +195,7 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
   StudySpec s;
   for (const auto& [key, value] : *st) {
     static const std::set<std::string, std::less<>> allowed{"models", "compare_tolerance", "check_limits", "poses",
-                                                                    "outputs"};
+                                                            "outputs"};
     if (allowed.find(key.str()) == allowed.end()) {
       throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, poses, outputs)",
                                   where(file, value, key.str())));
@@ -215,7 +227,9 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
   }
   if (const toml::node* cl = st->get("check_limits")) {
     const auto v = cl->value<bool>();
-    if (!v) throw CaseError(fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
+    if (!v)
+      throw CaseError(
+          fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
     s.check_limits = *v;
   }
   const toml::node* poses = st->get("poses");

@@ -37,14 +37,14 @@ enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid }
 ///                one, scanned in 256 steps and bisected to 1e-9 rad.
 struct PoseSet {
   enum class Kind { subworkspace, list, random, boundary } kind = Kind::subworkspace;
-  std::string name;                     ///< unique within the study; names its .pvd and report section
+  std::string name;  ///< unique within the study; names its .pvd and report section
   geometry::Configuration configuration = geometry::Configuration::I;
-  std::array<int, 2> grid{37, 73};      ///< subworkspace
+  std::array<int, 2> grid{37, 73};                                ///< subworkspace
   std::vector<std::array<std::optional<double>, 3>> coordinates;  ///< list: q (rad, rad, m); nullopt = home
-  std::size_t count = 0;                ///< random, boundary
-  std::uint64_t seed = 1;               ///< random
+  std::size_t count = 0;                                          ///< random, boundary
+  std::uint64_t seed = 1;                                         ///< random
   std::optional<geometry::CoordinateBox> box;  ///< random, boundary; nullopt: default_workspace_box()
-  std::optional<double> centre_q3;      ///< boundary: the slice's q3 (m); nullopt: see above
+  std::optional<double> centre_q3;             ///< boundary: the slice's q3 (m); nullopt: see above
 };
 [[nodiscard]] const char* to_string(PoseSet::Kind k) noexcept;
 
@@ -59,9 +59,9 @@ struct StudyOutputs {
 /// [pose], [workspace], [study.poses] and [study.outputs]: everything that decides a pose's
 /// result, so that it keys the results store (cases/result_store.hpp).
 struct StudySpec {
-  std::vector<StudyModel> models;       ///< in the order given, no duplicates
-  std::vector<PoseSet> pose_sets;       ///< at least one
-  double compare_tolerance = 1e-6;      ///< relative tolerance of the per-entry verdict
+  std::vector<StudyModel> models;   ///< in the order given, no duplicates
+  std::vector<PoseSet> pose_sets;   ///< at least one
+  double compare_tolerance = 1e-6;  ///< relative tolerance of the per-entry verdict
   /// Impose the joint-angle, stroke and interference limits of Section 2.2 (a violating pose
   /// fails with the violation). false evaluates every pose inverse kinematics solves, as the
   /// paper's Figs. 8/9 do over the whole rectangle of Eqs. 44/45.

@@ -20,7 +20,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool is_fe_name(const std::string& m) { return m.rfind("fe_", 0) == 0; }
+bool is_fe_name(const std::string& m) {
+  return m.rfind("fe_", 0) == 0;
+}
 
 std::vector<std::string> comparisons_of(const std::vector<std::string>& models) {
   std::vector<std::string> out;
@@ -43,9 +45,15 @@ json display_names(const json& names);
 
 json chosen_pose(const json& set, const json& pose, const json& r, const std::string& why,
                  const std::vector<std::string>& models, const std::vector<std::string>& comps) {
-  json c = {{"set", set.at("name")}, {"index", pose.at("index")}, {"key", pose.at("key")}, {"why", why},
-            {"configuration", r.at("configuration")}, {"coordinate_names", display_names(r.at("coordinate_names"))},
-            {"q_display", display_q(r)}, {"status", r.at("status")}, {"errors", r.at("errors")}};
+  json c = {{"set", set.at("name")},
+            {"index", pose.at("index")},
+            {"key", pose.at("key")},
+            {"why", why},
+            {"configuration", r.at("configuration")},
+            {"coordinate_names", display_names(r.at("coordinate_names"))},
+            {"q_display", display_q(r)},
+            {"status", r.at("status")},
+            {"errors", r.at("errors")}};
   c["models"] = json::object();
   for (const auto& m : models) {
     if (r["models"].contains(m)) c["models"][m] = r["models"][m]["k"];
@@ -116,8 +124,11 @@ json report_data(const ReportInput& in) {
     for (const auto& p : study.at("poses")) {
       if (p.at("set").get<std::size_t>() == si) poses.push_back(p);
     }
-    json s = {{"name", set.at("name")}, {"kind", set.at("kind")}, {"configuration", set.at("configuration")},
-              {"coordinate_names", display_names(set.at("coordinate_names"))}, {"poses", poses.size()}};
+    json s = {{"name", set.at("name")},
+              {"kind", set.at("kind")},
+              {"configuration", set.at("configuration")},
+              {"coordinate_names", display_names(set.at("coordinate_names"))},
+              {"poses", poses.size()}};
     const bool grid = set.contains("grid");
     int n1 = 0, n2 = 0;
     if (grid) {
@@ -127,8 +138,10 @@ json report_data(const ReportInput& in) {
     }
     // Per model: diagonal[d] as a flat array over the poses (grids: row-major n1 x n2).
     json diag = json::object(), rel = json::object(), stats = json::object();
-    for (const auto& m : models) diag[m] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
-    for (const auto& c : comps) rel[c] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
+    for (const auto& m : models)
+      diag[m] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
+    for (const auto& c : comps)
+      rel[c] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
     json q1 = json::array(), q2 = json::array(), q3 = json::array(), status = json::array();
     std::size_t set_ok = 0, set_failed = 0, set_partial = 0, set_missing = 0;
     const json* worst = nullptr;
@@ -141,8 +154,10 @@ json report_data(const ReportInput& in) {
         ++set_missing;
         if (counted.insert(key).second) ++missing;
         q1.push_back(nullptr), q2.push_back(nullptr), q3.push_back(nullptr), status.push_back("missing");
-        for (const auto& m : models) for (int d = 0; d < 6; ++d) diag[m][d].push_back(nullptr);
-        for (const auto& c : comps) for (int d = 0; d < 6; ++d) rel[c][d].push_back(nullptr);
+        for (const auto& m : models)
+          for (int d = 0; d < 6; ++d) diag[m][d].push_back(nullptr);
+        for (const auto& c : comps)
+          for (int d = 0; d < 6; ++d) rel[c][d].push_back(nullptr);
         continue;
       }
       const json& r = it->second;
@@ -155,7 +170,8 @@ json report_data(const ReportInput& in) {
         if (st == "partial") ++partial;
         if (st == "failed") ++failed;
         for (const auto& e : r.at("errors")) {
-          if (errors.size() < 50) errors.push_back({{"set", set.at("name")}, {"index", p.at("index")}, {"key", key}, {"error", e}});
+          if (errors.size() < 50)
+            errors.push_back({{"set", set.at("name")}, {"index", p.at("index")}, {"key", key}, {"error", e}});
         }
         if (r.contains("timings")) {
           for (const auto& m : models) {
@@ -175,7 +191,8 @@ json report_data(const ReportInput& in) {
       }
       for (const auto& c : comps) {
         const bool has = r["comparisons"].contains(c);
-        for (int d = 0; d < 6; ++d) rel[c][d].push_back(has ? r["comparisons"][c]["relative_difference"][d][d] : json(nullptr));
+        for (int d = 0; d < 6; ++d)
+          rel[c][d].push_back(has ? r["comparisons"][c]["relative_difference"][d][d] : json(nullptr));
         if (has && c == comps.front()) {
           const double v = r["comparisons"][c]["max_relative_difference"].get<double>();
           if (v > worst_value) worst_value = v, worst = &r, worst_pose = &p;
@@ -195,7 +212,12 @@ json report_data(const ReportInput& in) {
           lo = std::min(lo, x), hi = std::max(hi, x), sum += x, max_abs = std::max(max_abs, std::abs(x));
           ++n;
         }
-        per.push_back(n == 0 ? json{{"n", 0}} : json{{"n", n}, {"min", lo}, {"max", hi}, {"mean", sum / static_cast<double>(n)}, {"max_abs", max_abs}});
+        per.push_back(n == 0 ? json{{"n", 0}}
+                             : json{{"n", n},
+                                    {"min", lo},
+                                    {"max", hi},
+                                    {"mean", sum / static_cast<double>(n)},
+                                    {"max_abs", max_abs}});
       }
       for (const auto& p : poses) {
         const auto it = in.records.find(p.at("key").get<std::string>());
@@ -204,7 +226,9 @@ json report_data(const ReportInput& in) {
         if (it->second["comparisons"][c]["disagreeing_entries"].get<int>() > 0) ++disagreeing;
         ++n_overall;
       }
-      stats[c] = {{"diagonal", per}, {"poses", n_overall}, {"max_relative_difference", overall},
+      stats[c] = {{"diagonal", per},
+                  {"poses", n_overall},
+                  {"max_relative_difference", overall},
                   {"poses_with_disagreeing_entries", disagreeing}};
     }
     if (grid) {
@@ -234,10 +258,12 @@ json report_data(const ReportInput& in) {
     }
     if (centre_pose != nullptr) {
       const auto& r = in.records.at(centre_pose->at("key").get<std::string>());
-      data["chosen"].push_back(chosen_pose(set, *centre_pose, r, grid ? "grid centre" : "first evaluated pose", models, comps));
+      data["chosen"].push_back(
+          chosen_pose(set, *centre_pose, r, grid ? "grid centre" : "first evaluated pose", models, comps));
     }
     if (worst != nullptr && (centre_pose == nullptr || worst_pose->at("key") != centre_pose->at("key"))) {
-      data["chosen"].push_back(chosen_pose(set, *worst_pose, *worst, "largest FE-analytic difference (" + comps.front() + ")", models, comps));
+      data["chosen"].push_back(chosen_pose(set, *worst_pose, *worst,
+                                           "largest FE-analytic difference (" + comps.front() + ")", models, comps));
     }
   }
   data["counts"] = {{"ok", ok}, {"partial", partial}, {"failed", failed}, {"missing", missing}};

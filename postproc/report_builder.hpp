@@ -18,19 +18,19 @@ struct ReportInput {
 };
 
 struct ReportOptions {
-  std::string out_dir;           ///< created; report.html, report_data.json, figures/
-  std::string store_dir;         ///< named in the report
-  bool figures = true;           ///< run the plotting script
+  std::string out_dir;    ///< created; report.html, report_data.json, figures/
+  std::string store_dir;  ///< named in the report
+  bool figures = true;    ///< run the plotting script
   std::string program_version;
-  std::string source_dir;        ///< where postproc/report_plots.py is (PKMFEM_REPORT_SCRIPT overrides)
+  std::string source_dir;                   ///< where postproc/report_plots.py is (PKMFEM_REPORT_SCRIPT overrides)
   std::string python = "/usr/bin/python3";  ///< PKMFEM_PYTHON overrides
 };
 
 struct ReportResult {
   std::string html_path;
   std::string data_path;
-  std::vector<std::string> figures;   ///< PNG and SVG files written
-  std::string figure_note;            ///< why figures are missing, if they are
+  std::vector<std::string> figures;  ///< PNG and SVG files written
+  std::string figure_note;           ///< why figures are missing, if they are
   [[nodiscard]] nlohmann::json to_json() const;
 };
 

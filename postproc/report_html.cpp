@@ -21,11 +21,20 @@ std::string esc(const std::string& s) {
   std::string o;
   for (const char c : s) {
     switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -57,16 +66,19 @@ std::string cell(const json& v, const char* fmt_short = "{:.4g}") {
   return fmt::format("<td data-value=\"{:.17g}\">{}</td>", x, fmt::format(fmt::runtime(fmt_short), x));
 }
 
-std::string percent(double x) { return fmt::format("{:.3g} %", 100.0 * x); }
+std::string percent(double x) {
+  return fmt::format("{:.3g} %", 100.0 * x);
+}
 
 std::string figure(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream b;
   b << in.rdbuf();
   const std::string name = fs::path(path).filename().string();
-  return fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0} (also .svg in "
-                     "figures/)</figcaption></figure>\n",
-                     esc(name), base64(b.str()));
+  return fmt::format(
+      "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0} (also .svg in "
+      "figures/)</figcaption></figure>\n",
+      esc(name), base64(b.str()));
 }
 
 // Plain words for one comparison over one set, from the per-entry statistics.
@@ -91,9 +103,10 @@ std::string verdict(const std::string& comp, const json& st, double tolerance) {
   if (st.value("poses", 0) == 0) return "<p>No pose of this set has both models; nothing to compare.</p>";
   words += fmt::format("<p><b>{}</b> against <b>{}</b> over {} poses: ", esc(an), esc(fe), st["poses"].get<int>());
   if (st["max_relative_difference"].get<double>() <= tolerance) {
-    words += fmt::format("every significant entry of the 6&times;6 agrees within the tolerance {:.3g} at every pose "
-                         "(the two models rest on the same assumptions here). ",
-                         tolerance);
+    words += fmt::format(
+        "every significant entry of the 6&times;6 agrees within the tolerance {:.3g} at every pose "
+        "(the two models rest on the same assumptions here). ",
+        tolerance);
   }
   auto list = [](const std::vector<std::string>& v) {
     std::string s;
@@ -103,10 +116,11 @@ std::string verdict(const std::string& comp, const json& st, double tolerance) {
   if (!holds.empty()) words += "The " + esc(an) + " model holds (within 5 %) for " + list(holds) + ". ";
   if (!rough.empty()) words += "It holds only roughly (5&ndash;20 %) for " + list(rough) + ". ";
   if (!fails.empty()) words += "It does not hold (more than 20 % off) for " + list(fails) + ". ";
-  words += fmt::format("Over all significant entries, off-diagonal ones included, the largest relative difference is "
-                       "{}; {} of {} poses have entries outside the tolerance {:.3g}.</p>\n",
-                       percent(st["max_relative_difference"].get<double>()),
-                       st["poses_with_disagreeing_entries"].get<int>(), st["poses"].get<int>(), tolerance);
+  words += fmt::format(
+      "Over all significant entries, off-diagonal ones included, the largest relative difference is "
+      "{}; {} of {} poses have entries outside the tolerance {:.3g}.</p>\n",
+      percent(st["max_relative_difference"].get<double>()), st["poses_with_disagreeing_entries"].get<int>(),
+      st["poses"].get<int>(), tolerance);
   return words;
 }
 
@@ -128,7 +142,8 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
                         const ReportOptions& o) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pkmfem batch report: " +
-       esc(data.value("case_name", "")) + "</title>\n<style>body{font-family:sans-serif;max-width:1300px;margin:auto;"
+       esc(data.value("case_name", "")) +
+       "</title>\n<style>body{font-family:sans-serif;max-width:1300px;margin:auto;"
        "padding:1em}table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
        "text-align:right}caption{font-weight:bold;text-align:left}img{max-width:100%}figure{margin:1em 0}"
        "code{background:#f3f3f3}</style></head><body>\n";
@@ -144,18 +159,19 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
                      counts[k].get<int>());
   }
   h += fmt::format("<tr><th>models</th><td>{}</td></tr>", esc(data["models"].dump()));
-  h += fmt::format("<tr><th>mean time per pose</th><td>FE {:.3g} ms, analytic {:.3g} ms</td></tr>",
-                   1e3 * data["mean_seconds"]["fe"].get<double>(), 1e3 * data["mean_seconds"]["analytic"].get<double>());
+  h +=
+      fmt::format("<tr><th>mean time per pose</th><td>FE {:.3g} ms, analytic {:.3g} ms</td></tr>",
+                  1e3 * data["mean_seconds"]["fe"].get<double>(), 1e3 * data["mean_seconds"]["analytic"].get<double>());
   h += "</table>\n";
 
   h += "<h2>Conventions and versions</h2><ul>";
   if (data["convention"].is_object()) {
     const auto& c = data["convention"];
-    h += fmt::format("<li>Every 6&times;6: wrench [F; M] = K [dp; d&theta;] about the {} at ({}) m, frame {}, order {}; "
-                     "homogenisation {} with a = {} m (divide: every entry in N/m, Eq. 37).</li>",
-                     esc(c.value("reference", "")), esc(c["reference_point_m"].dump()), esc(c.value("frame", "")),
-                     esc(c.value("order", "")), esc(c.value("homogenisation", "")),
-                     c.value("characteristic_length_m", 0.0));
+    h += fmt::format(
+        "<li>Every 6&times;6: wrench [F; M] = K [dp; d&theta;] about the {} at ({}) m, frame {}, order {}; "
+        "homogenisation {} with a = {} m (divide: every entry in N/m, Eq. 37).</li>",
+        esc(c.value("reference", "")), esc(c["reference_point_m"].dump()), esc(c.value("frame", "")),
+        esc(c.value("order", "")), esc(c.value("homogenisation", "")), c.value("characteristic_length_m", 0.0));
   }
   h += "<li>Relative difference of an entry: (FE &minus; analytic) / |analytic|; entries below 1e-6 of the largest are "
        "near zero and reported as 0.</li>";
@@ -168,15 +184,16 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     if (!in) continue;
     try {
       const json j = json::parse(in);
-      plot_versions = fmt::format("matplotlib {}, numpy {}, Python {}", j.value("matplotlib", "?"), j.value("numpy", "?"),
-                                  j.value("python", "?"));
+      plot_versions = fmt::format("matplotlib {}, numpy {}, Python {}", j.value("matplotlib", "?"),
+                                  j.value("numpy", "?"), j.value("python", "?"));
     } catch (const json::exception&) {
     }
     break;
   }
-  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; figures by postproc/report_plots.py with {}."
-                   "</li></ul>\n",
-                   esc(data.value("batch_version", "?")), esc(o.program_version), esc(plot_versions));
+  h += fmt::format(
+      "<li>Batch written by pkmfem {}; report by pkmfem {}; figures by postproc/report_plots.py with {}."
+      "</li></ul>\n",
+      esc(data.value("batch_version", "?")), esc(o.program_version), esc(plot_versions));
 
   const double tol = data.value("compare_tolerance", 1e-6);
   h += "<h2>Where the paper's model holds</h2>\n";
@@ -186,10 +203,11 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
                      s["poses"].get<int>());
     for (const auto& [comp, st] : s["statistics"].items()) {
       h += verdict(comp, st, tol);
-      h += fmt::format("<table class=\"stats\" data-set=\"{}\" data-comparison=\"{}\"><caption>relative difference "
-                       "(FE &minus; analytic)/|analytic| of the diagonal, {}</caption><tr><th></th><th>min</th>"
-                       "<th>max</th><th>mean</th><th>max |.|</th></tr>\n",
-                       esc(s["name"].get<std::string>()), esc(comp), esc(comp));
+      h += fmt::format(
+          "<table class=\"stats\" data-set=\"{}\" data-comparison=\"{}\"><caption>relative difference "
+          "(FE &minus; analytic)/|analytic| of the diagonal, {}</caption><tr><th></th><th>min</th>"
+          "<th>max</th><th>mean</th><th>max |.|</th></tr>\n",
+          esc(s["name"].get<std::string>()), esc(comp), esc(comp));
       for (std::size_t d = 0; d < 6; ++d) {
         const auto& e = st["diagonal"][d];
         h += fmt::format("<tr><th>{}</th>{}{}{}{}</tr>\n", kEntry[d], cell(e.value("min", json()), "{:.3e}"),
@@ -213,14 +231,15 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
       };
       const double wc = worst(st), wp = worst(s["statistics"][paper]);
       if (wc <= 0.05 && wp > 0.05) {
-        h += fmt::format("<p>The self-consistent analytic model stays within {} of {} on the diagonal while the "
-                         "paper's model is up to {} off: over this set the gap between the paper's model and FE comes "
-                         "from the paper's own equations (the 1/(k&middot;s1) row scaling of Ja in Eq. 36, which "
-                         "weights the actuation by Ka/(k&middot;s1)&sup2;; docs/analytic.md, \"The self-consistent "
-                         "variant\"), not from the FE "
-                         "modelling (Timoshenko shear, joint-spring directions), which moves the entries by at most "
-                         "{}.</p>\n",
-                         percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
+        h += fmt::format(
+            "<p>The self-consistent analytic model stays within {} of {} on the diagonal while the "
+            "paper's model is up to {} off: over this set the gap between the paper's model and FE comes "
+            "from the paper's own equations (the 1/(k&middot;s1) row scaling of Ja in Eq. 36, which "
+            "weights the actuation by Ka/(k&middot;s1)&sup2;; docs/analytic.md, \"The self-consistent "
+            "variant\"), not from the FE "
+            "modelling (Timoshenko shear, joint-spring directions), which moves the entries by at most "
+            "{}.</p>\n",
+            percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
       }
     }
     const std::string prefix = s["name"].get<std::string>() + "_";

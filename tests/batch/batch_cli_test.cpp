@@ -87,8 +87,8 @@ TEST(BatchCli, DeadRankCostsOnlyItsUnfinishedPoses) {
   const std::string serial = test::fresh_dir("serial_d"), mpi = test::fresh_dir("mpi_d");
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + serial), 0);
   // Rank 1 exits after sending 3 records: OpenMPI ends the job.
-  EXPECT_NE(run("PKMFEM_TEST_RANK_EXIT_AFTER=3 " + mpirun(2) + PKMFEM_BINARY + " batch " + case_file() + " --out " + mpi),
-            0);
+  EXPECT_NE(
+      run("PKMFEM_TEST_RANK_EXIT_AFTER=3 " + mpirun(2) + PKMFEM_BINARY + " batch " + case_file() + " --out " + mpi), 0);
   const auto partial = test::read_records(mpi);
   EXPECT_GE(partial.size(), 3U);  // what rank 0 received is on disk
   const auto full = test::read_records(serial);

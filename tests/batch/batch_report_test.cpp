@@ -73,7 +73,8 @@ TEST(BatchReport, NumbersEqualTheStore) {
       const auto values = data_values(html.substr(at, html.find("</table>", at) - at));
       ASSERT_EQ(values.size(), 36U);
       for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) EXPECT_EQ(values[static_cast<std::size_t>(6 * i + j)], r["models"][model]["k"][i][j].get<double>());
+        for (int j = 0; j < 6; ++j)
+          EXPECT_EQ(values[static_cast<std::size_t>(6 * i + j)], r["models"][model]["k"][i][j].get<double>());
       }
     }
     ++poses_checked;

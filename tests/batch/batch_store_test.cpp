@@ -123,7 +123,8 @@ TEST(BatchStore, RecordEqualsDirectEvaluationOfThePose) {
     const auto state = geometry::inverse_kinematics(c.mechanism, p.pose);
     analytic::ModelOptions o = c.analytic;
     o.model = analytic::ModelKind::paper;
-    const auto an = analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), state);
+    const auto an =
+        analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), state);
     const auto fe = cases::evaluate_fe(c, c.fe, state, an.stiffness.reference_point_m);
     const auto fe_k = analytic::homogenise(fe->condensation.stiffness, an.stiffness.homogenisation,
                                            an.stiffness.characteristic_length_m);
@@ -142,7 +143,8 @@ TEST(BatchStore, RecordEqualsDirectEvaluationOfThePose) {
         }
       }
     }
-    EXPECT_GE(r["comparisons"]["fe_beam:analytic_paper"]["max_relative_difference"].get<double>(), max_rel * (1 - 1e-12));
+    EXPECT_GE(r["comparisons"]["fe_beam:analytic_paper"]["max_relative_difference"].get<double>(),
+              max_rel * (1 - 1e-12));
   }
 }
 

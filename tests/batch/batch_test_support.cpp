@@ -1,12 +1,12 @@
 #include "batch_test_support.hpp"
 
+#include <unistd.h>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 #include <vector>
 
 namespace pkm::test {
@@ -41,8 +41,8 @@ Cleanup& cleanup() {
 
 std::string fresh_dir(const std::string& tag) {
   static std::atomic<int> n{0};
-  const fs::path p = fs::temp_directory_path() / ("pkm_batch_" + tag + "_" + std::to_string(::getpid()) + "_" +
-                                                  std::to_string(n++));
+  const fs::path p =
+      fs::temp_directory_path() / ("pkm_batch_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
   fs::remove_all(p);
   cleanup().dirs.push_back(p);
   return p.string();

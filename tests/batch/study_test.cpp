@@ -54,11 +54,13 @@ TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
   const std::string named = "[[study.poses]]\nname = \"g\"\nkind = \"subworkspace\"\nconfiguration = \"I\"\n";
   e = error_of("[study]\nmodels = [\"fe_beam\"]\n" + named + named);
   EXPECT_NE(e.find("used twice"), std::string::npos) << e;
-  e = error_of("[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"list\"\nconfiguration = \"I\"\n"
-               "alpha_deg = [0, 1]\nbeta_deg = [0]\n");
+  e = error_of(
+      "[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"list\"\nconfiguration = \"I\"\n"
+      "alpha_deg = [0, 1]\nbeta_deg = [0]\n");
   EXPECT_NE(e.find("beta_deg"), std::string::npos) << e;
-  e = error_of("[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"subworkspace\"\nconfiguration = \"I\"\n"
-               "grid = [1, 5]\n");
+  e = error_of(
+      "[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"subworkspace\"\nconfiguration = \"I\"\n"
+      "grid = [1, 5]\n");
   EXPECT_NE(e.find("grid"), std::string::npos) << e;
   // A case without [study] still loads.
   EXPECT_FALSE(cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml").study.has_value());
@@ -98,8 +100,9 @@ TEST(StudyPoses, RandomPosesAreFeasibleAndSeeded) {
 }
 
 TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
-  const auto c = with_study("[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
-                            "configuration = \"I\"\ncount = 8\n");
+  const auto c = with_study(
+      "[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
+      "configuration = \"I\"\ncount = 8\n");
   const auto poses = cases::study_poses(c);
   ASSERT_EQ(poses.size(), 8U);
   const auto home = geometry::home_pose(c.mechanism, geometry::Configuration::I);
@@ -107,7 +110,7 @@ TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
   const auto box = geometry::default_workspace_box(c.mechanism, geometry::Configuration::I);
   for (const auto& p : poses) {
     EXPECT_TRUE(feasible(c.mechanism, p.pose)) << p.index;
-    EXPECT_EQ(p.pose.q[2], q3);  // one slice
+    EXPECT_EQ(p.pose.q[2], q3);                                                     // one slice
     EXPECT_GT(std::hypot(p.pose.q[0] - home.q[0], p.pose.q[1] - home.q[1]), 1e-3);  // not degenerate
     const double d1 = p.pose.q[0] - home.q[0], d2 = p.pose.q[1] - home.q[1];
     const double r = std::hypot(d1, d2);
@@ -115,7 +118,8 @@ TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
     geometry::PoseCoordinates out = p.pose;
     out.q[0] += 1e-6 * d1 / r;
     out.q[1] += 1e-6 * d2 / r;
-    const bool at_box_edge = out.q[0] > box[0][1] || out.q[0] < box[0][0] || out.q[1] > box[1][1] || out.q[1] < box[1][0];
+    const bool at_box_edge =
+        out.q[0] > box[0][1] || out.q[0] < box[0][0] || out.q[1] > box[1][1] || out.q[1] < box[1][0];
     EXPECT_TRUE(at_box_edge || !feasible(c.mechanism, out)) << p.index;
   }
 }
