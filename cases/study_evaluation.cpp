@@ -26,12 +26,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-// Gmsh has process-global state: one FE model build at a time in this process.
-std::mutex& fe_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -179,11 +173,8 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         fe.discretisation = model == StudyModel::fe_solid ? FeDiscretisation::solid : FeDiscretisation::beam;
         postproc::Matrix6d k;
         {
-          const auto wait = Clock::now();
-          std::lock_guard<std::mutex> lock(fe_mutex());
-          // The model's time excludes the wait for the lock (reported as fe_lock_wait).
-          timings["fe_lock_wait"] = timings.value("fe_lock_wait", 0.0) + seconds_since(wait);
-          tm = Clock::now();
+          // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
+          // meshing step inside evaluate_fe; assembly and solve run concurrently.
           const auto ev = evaluate_fe(case_, fe, state, convention.reference_point_m);
           k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
                                    convention.characteristic_length_m);
