@@ -1,6 +1,7 @@
 # pkm::cases — case files (TOML, only here), their validation, and later the batch runner.
 pkm_add_library(cases SOURCES
   table_reader.cpp
+  coordinate_box.cpp
   case_file.cpp
   physical_section.cpp
   printed_values.cpp

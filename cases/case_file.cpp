@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cases/case_error.hpp"
+#include "cases/coordinate_box.hpp"
 #include "cases/physical_section.hpp"
 #include "cases/study_section.hpp"
 #include "cases/table_reader.hpp"
@@ -132,27 +133,7 @@ WorkspaceSpec parse_workspace(TableReader r, geometry::Configuration c) {
   WorkspaceSpec w;
   if (auto n = r.optional_integer("samples", 1, 1'000'000'000)) w.samples = static_cast<std::size_t>(*n);
   if (auto s = r.optional_integer("seed", 0, INT64_MAX)) w.seed = static_cast<std::uint64_t>(*s);
-  const bool c1 = c == geometry::Configuration::I;
-  const std::array<const char*, 3> keys = c1 ? std::array<const char*, 3>{"alpha_range_deg", "beta_range_deg", "zc_range_mm"}
-                                             : std::array<const char*, 3>{"alpha_prime_range_deg", "gamma_range_deg", "yc_range_mm"};
-  bool any = false;
-  geometry::CoordinateBox box{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (auto v = r.optional_numbers(keys[i], 2)) {
-      any = true;
-      if (!((*v)[0] <= (*v)[1])) {
-        throw CaseError(fmt::format("{}: range [{}, {}] must have min <= max", r.where(keys[i]), (*v)[0], (*v)[1]));
-      }
-      const double scale = i < 2 ? kPi / 180.0 : 1e-3;
-      box[i] = {(*v)[0] * scale, (*v)[1] * scale};
-    }
-  }
-  if (any) {
-    for (const char* k : keys) {
-      if (!r.has(k)) throw CaseError(fmt::format("{}: missing (give all three sampling ranges or none)", r.where(k)));
-    }
-    w.box = box;
-  }
+  w.box = parse_coordinate_box(r, c);
   r.finish();
   return w;
 }

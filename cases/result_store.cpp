@@ -1,5 +1,7 @@
 #include "cases/result_store.hpp"
 
+#include "postproc/model_names.hpp"
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
@@ -18,10 +20,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-bool is_fe_name(const std::string& m) {
-  return m.rfind("fe_", 0) == 0;
-}
 
 std::string csv_quote(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -54,14 +52,7 @@ constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 std::vector<std::string> comparison_names(const std::vector<std::string>& models) {
-  std::vector<std::string> out;
-  for (const auto& f : models) {
-    if (!is_fe_name(f)) continue;
-    for (const auto& a : models) {
-      if (!is_fe_name(a)) out.push_back(f + ":" + a);
-    }
-  }
-  return out;
+  return postproc::comparison_names(models);
 }
 
 ResultStore::ResultStore(ResultStore&& o) noexcept

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cases/case_error.hpp"
+#include "cases/coordinate_box.hpp"
 #include "cases/table_reader.hpp"
 
 namespace pkm::cases {
@@ -29,33 +30,6 @@ StudyModel parse_model(const std::string& s, const std::string& at) {
   throw CaseError(fmt::format("{}: model \"{}\" is not one of: {}", at, s, fmt::join(study_model_names(), ", ")));
 }
 
-std::array<const char*, 3> coordinate_keys(geometry::Configuration c) {
-  return c == geometry::Configuration::I ? std::array<const char*, 3>{"alpha", "beta", "zc"}
-                                         : std::array<const char*, 3>{"alpha_prime", "gamma", "yc"};
-}
-
-std::optional<geometry::CoordinateBox> parse_box(TableReader& r, geometry::Configuration c) {
-  const auto names = coordinate_keys(c);
-  std::array<std::string, 3> keys;
-  for (std::size_t i = 0; i < 3; ++i) keys[i] = std::string(names[i]) + (i < 2 ? "_range_deg" : "_range_mm");
-  bool any = false;
-  geometry::CoordinateBox box{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (auto v = r.optional_numbers(keys[i], 2)) {
-      any = true;
-      if (!((*v)[0] <= (*v)[1])) {
-        throw CaseError(fmt::format("{}: range [{}, {}] must have min <= max", r.where(keys[i]), (*v)[0], (*v)[1]));
-      }
-      const double scale = i < 2 ? kPi / 180.0 : 1e-3;
-      box[i] = {(*v)[0] * scale, (*v)[1] * scale};
-    }
-  }
-  if (!any) return std::nullopt;
-  for (const auto& k : keys) {
-    if (!r.has(k)) throw CaseError(fmt::format("{}: missing (give all three ranges or none)", r.where(k)));
-  }
-  return box;
-}
 
 PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_t index) {
   TableReader r(t, file, fmt::format("study.poses[{}]", index));
@@ -114,7 +88,7 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
       if (s.kind == PoseSet::Kind::random) {
         if (auto seed = r.optional_integer("seed", 0, INT64_MAX)) s.seed = static_cast<std::uint64_t>(*seed);
       }
-      s.box = parse_box(r, s.configuration);
+      s.box = parse_coordinate_box(r, s.configuration);
       if (s.kind == PoseSet::Kind::boundary) {
         const std::string key = s.configuration == geometry::Configuration::I ? "zc_mm" : "yc_mm";
         if (auto v = r.optional_number(key)) {

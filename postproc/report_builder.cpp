@@ -1,5 +1,7 @@
 #include "postproc/report_builder.hpp"
 
+#include "postproc/model_names.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,20 +22,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool is_fe_name(const std::string& m) {
-  return m.rfind("fe_", 0) == 0;
-}
-
-std::vector<std::string> comparisons_of(const std::vector<std::string>& models) {
-  std::vector<std::string> out;
-  for (const auto& f : models) {
-    if (!is_fe_name(f)) continue;
-    for (const auto& a : models) {
-      if (!is_fe_name(a)) out.push_back(f + ":" + a);
-    }
-  }
-  return out;
-}
 
 // q of a record in display units: degrees, degrees, mm.
 json display_q(const json& r) {
@@ -96,7 +84,7 @@ json ReportResult::to_json() const {
 json report_data(const ReportInput& in) {
   const json& study = in.study;
   const auto models = study.at("models").get<std::vector<std::string>>();
-  const auto comps = comparisons_of(models);
+  const auto comps = comparison_names(models);
   json data;
   data["case_name"] = study.value("case_name", "");
   data["case_path"] = study.value("case_path", "");
@@ -176,8 +164,8 @@ json report_data(const ReportInput& in) {
         if (r.contains("timings")) {
           for (const auto& m : models) {
             if (!r["timings"].contains(m) || !r["models"].contains(m)) continue;
-            (is_fe_name(m) ? fe_seconds : an_seconds) += r["timings"][m].get<double>();
-            ++(is_fe_name(m) ? fe_n : an_n);
+            (is_fe_model_name(m) ? fe_seconds : an_seconds) += r["timings"][m].get<double>();
+            ++(is_fe_model_name(m) ? fe_n : an_n);
           }
         }
       }

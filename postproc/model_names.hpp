@@ -1,0 +1,24 @@
+#pragma once
+// How a results store names its models and comparisons (shared by the store in cases/ and
+// the report that reads it here).
+#include <string>
+#include <vector>
+
+namespace pkm::postproc {
+
+/// True for an FE model name ("fe_beam", "fe_solid").
+[[nodiscard]] inline bool is_fe_model_name(const std::string& m) { return m.rfind("fe_", 0) == 0; }
+
+/// "fe:analytic" for every FE x analytic pair of `models`, in model order.
+[[nodiscard]] inline std::vector<std::string> comparison_names(const std::vector<std::string>& models) {
+  std::vector<std::string> out;
+  for (const auto& f : models) {
+    if (!is_fe_model_name(f)) continue;
+    for (const auto& a : models) {
+      if (!is_fe_model_name(a)) out.push_back(f + ":" + a);
+    }
+  }
+  return out;
+}
+
+}  // namespace pkm::postproc
