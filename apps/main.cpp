@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error (bad option, missing file) exits 2.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const pkm::cases::CaseError& e) {
     std::cerr << "pkmfem: case error: " << e.what() << '\n';
     return 1;

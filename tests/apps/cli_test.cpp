@@ -68,9 +68,10 @@ TEST(Cli, BadInputExitsNonZeroWithTheReasonOnStderr) {
   EXPECT_EQ(unreachable.exit_code, 1);
   EXPECT_NE(unreachable.out.find("limb 1"), std::string::npos) << unreachable.out;
   const auto missing = run("pose /nonexistent.toml", true);
-  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_EQ(missing.exit_code, 2);  // usage: CLI11 checks that the case file exists
+  EXPECT_NE(missing.out.find("/nonexistent.toml"), std::string::npos) << missing.out;
   const auto usage = run("pose", true);
-  EXPECT_NE(usage.exit_code, 0);
+  EXPECT_EQ(usage.exit_code, 2);
 }
 
 TEST(Cli, WorkspaceWritesCsvAndVtpAndReportsEveryLimit) {
