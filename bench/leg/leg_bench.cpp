@@ -1,6 +1,8 @@
-// Issue 5's beam-model figure: one pose of the leg built (Gmsh line mesh), solved for the
-// six unit load cases and condensed to the 6x6 at the reference node.
+// Issue 5's figures: one pose of the leg built with Gmsh, solved for the six unit load cases
+// and condensed to the 6x6 at the reference node — the beam model and the solid model.
 #include <benchmark/benchmark.h>
+
+#include <functional>
 
 #include "cases/case_file.hpp"
 #include "cases/leg_evaluation.hpp"
@@ -8,11 +10,12 @@
 
 namespace {
 
-void BM_BeamLegBuildSolveCondense(benchmark::State& state) {
+// Times evaluate_fe at the configuration-I home with the case's [fe] changed by `adjust`.
+void run_leg(benchmark::State& state, const std::function<void(pkm::cases::FeSpec&)>& adjust) {
   const auto c = pkm::cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
   const auto st = pkm::geometry::inverse_kinematics(c.mechanism, pkm::cases::resolve_pose(c));
   pkm::cases::FeSpec fe = c.fe;
-  fe.elements_per_link = static_cast<int>(state.range(0));
+  adjust(fe);
   long long dofs = 0;
   for (auto _ : state) {
     auto r = pkm::cases::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
@@ -20,26 +23,21 @@ void BM_BeamLegBuildSolveCondense(benchmark::State& state) {
     benchmark::DoNotOptimize(r->condensation.stiffness);
   }
   state.counters["dofs"] = static_cast<double>(dofs);
+}
+
+// Arg: elements per link.
+void BM_BeamLegBuildSolveCondense(benchmark::State& state) {
+  run_leg(state, [&state](pkm::cases::FeSpec& fe) { fe.elements_per_link = static_cast<int>(state.range(0)); });
 }
 BENCHMARK(BM_BeamLegBuildSolveCondense)->Arg(1)->Arg(8)->Arg(20)->Unit(benchmark::kMicrosecond);
 
-// Issue 5's solid figure: the solid leg (three tet10 tubes) of about 300k DOFs, built with
-// Gmsh, solved for the six unit load cases and condensed.
+// The solid leg (three tet10 tubes) of about 300k DOFs. Arg: element size in 0.1 mm.
 void BM_SolidLegBuildSolveCondense(benchmark::State& state) {
-  const auto c = pkm::cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
-  const auto st = pkm::geometry::inverse_kinematics(c.mechanism, pkm::cases::resolve_pose(c));
-  pkm::cases::FeSpec fe = c.fe;
-  fe.discretisation = pkm::cases::FeDiscretisation::solid;
-  fe.solid.element_size_m = static_cast<double>(state.range(0)) * 1e-4;
-  long long dofs = 0;
-  for (auto _ : state) {
-    auto r = pkm::cases::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
-    dofs = r->analysis->dofs().size();
-    benchmark::DoNotOptimize(r->condensation.stiffness);
-  }
-  state.counters["dofs"] = static_cast<double>(dofs);
+  run_leg(state, [&state](pkm::cases::FeSpec& fe) {
+    fe.discretisation = pkm::cases::FeDiscretisation::solid;
+    fe.solid.element_size_m = static_cast<double>(state.range(0)) * 1e-4;
+  });
 }
-// Arg: element size in 0.1 mm.
 BENCHMARK(BM_SolidLegBuildSolveCondense)->Arg(18)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
