@@ -62,12 +62,14 @@ class Builder {
     return fmt::format("{} of node {}", dof_name(c), node);
   }
 
+  // A DOF that is already a slave is not eliminated twice: the two definitions give the
+  // equation def_first(u) - def_second(u) = 0, kept for combine() (general multipoint
+  // constraint), which eliminates one of its independent DOFs instead.
   void define(std::int64_t slave, Definition def) {
     auto& st = state_[static_cast<std::size_t>(slave)];
     if (st != State::Independent) {
-      throw ConstraintError(fmt::format("DOF {} is constrained twice: by {} and by {}",
-                                        dof_label(slave), describe(defs_[static_cast<std::size_t>(slave)].origin),
-                                        describe(def.origin)));
+      equations_.push_back({slave, defs_[static_cast<std::size_t>(slave)].origin, std::move(def)});
+      return;
     }
     st = State::Defined;
     defs_[static_cast<std::size_t>(slave)] = std::move(def);
@@ -244,26 +246,109 @@ class Builder {
       constant += t.coef * sub.constant;
       for (const Term& s : sub.terms) out.push_back({s.dof, t.coef * s.coef});
     }
-    std::sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return a.dof < b.dof; });
-    std::vector<Term> merged;
-    for (const Term& t : out) {
-      if (!merged.empty() && merged.back().dof == t.dof) {
-        merged.back().coef += t.coef;
-      } else {
-        merged.push_back(t);
-      }
-    }
-    std::erase_if(merged, [](const Term& t) { return t.coef == 0.0; });
-    d.terms = std::move(merged);
+    d.terms = merged(std::move(out));
     d.constant = constant;
     st = State::Resolved;
   }
+
+  // Sorted by DOF, equal DOFs summed, zero coefficients dropped.
+  static std::vector<Term> merged(std::vector<Term> out) {
+    std::sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return a.dof < b.dof; });
+    std::vector<Term> m;
+    for (const Term& t : out) {
+      if (!m.empty() && m.back().dof == t.dof) {
+        m.back().coef += t.coef;
+      } else {
+        m.push_back(t);
+      }
+    }
+    std::erase_if(m, [](const Term& t) { return t.coef == 0.0; });
+    return m;
+  }
+
+  // coef * (definition d with every slave replaced by its resolved definition) into out.
+  void substitute_into(const Definition& d, double coef, std::vector<Term>& out, double& constant) const {
+    constant += coef * d.constant;
+    for (const Term& t : d.terms) {
+      const auto tj = static_cast<std::size_t>(t.dof);
+      if (state_[tj] == State::Independent) {
+        out.push_back({t.dof, coef * t.coef});
+      } else {
+        const Definition& sub = defs_[tj];
+        constant += coef * t.coef * sub.constant;
+        for (const Term& s : sub.terms) out.push_back({s.dof, coef * t.coef * s.coef});
+      }
+    }
+  }
+
+  // General multipoint constraints, after resolve(): each equation first(u) - second(u) = 0,
+  // written in the independent DOFs, eliminates its independent DOF of largest |coefficient|
+  // (partial pivoting): u_p = -(sum_{j != p} a_j u_j + c) / a_p, substituted into every
+  // definition that uses u_p, so all definitions stay in independent DOFs. An equation that
+  // vanishes is redundant (e.g. a DOF fixed twice to the same value); one that leaves only
+  // a non-zero constant is contradictory and throws.
+  void combine() {
+    for (const Equation& eq : equations_) {
+      std::vector<Term> terms;
+      double constant = 0.0;
+      const Definition& first = defs_[static_cast<std::size_t>(eq.dof)];
+      substitute_into(first, 1.0, terms, constant);
+      substitute_into(eq.second, -1.0, terms, constant);
+      terms = merged(std::move(terms));
+      double largest = 0.0;
+      for (const Term& t : terms) largest = std::max(largest, std::abs(t.coef));
+      // Round-off of the substitutions: coefficients below 1e-12 of the largest are zero.
+      std::erase_if(terms, [&](const Term& t) { return std::abs(t.coef) <= 1e-12 * largest; });
+      if (terms.empty()) {
+        const double scale = std::max({std::abs(first.constant), std::abs(eq.second.constant), 1e-300});
+        if (std::abs(constant) > 1e-12 * scale && std::abs(constant) > 1e-300) {
+          throw ConstraintError(fmt::format(
+              "contradictory constraints on DOF {}: {} sets it to {:.6g} and {} to {:.6g}", dof_label(eq.dof),
+              describe(eq.first_origin), first.constant, describe(eq.second.origin), eq.second.constant));
+        }
+        ++redundant_;
+        continue;
+      }
+      const auto pivot = std::max_element(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+        return std::abs(a.coef) < std::abs(b.coef);
+      });
+      const std::int64_t p = pivot->dof;
+      const double ap = pivot->coef;
+      Definition dp{{}, -constant / ap, eq.second.origin};
+      for (const Term& t : terms)
+        if (t.dof != p) dp.terms.push_back({t.dof, -t.coef / ap});
+      for (std::size_t i = 0; i < defs_.size(); ++i) {
+        if (state_[i] != State::Resolved) continue;
+        Definition& d = defs_[i];
+        const auto it = std::lower_bound(d.terms.begin(), d.terms.end(), p,
+                                         [](const Term& t, std::int64_t dof) { return t.dof < dof; });
+        if (it == d.terms.end() || it->dof != p) continue;
+        const double c = it->coef;
+        d.terms.erase(it);
+        d.constant += c * dp.constant;
+        for (const Term& t : dp.terms) d.terms.push_back({t.dof, c * t.coef});
+        d.terms = merged(std::move(d.terms));
+      }
+      defs_[static_cast<std::size_t>(p)] = std::move(dp);
+      state_[static_cast<std::size_t>(p)] = State::Resolved;
+      ++combined_;
+    }
+  }
+
+  struct Equation {
+    std::int64_t dof;   ///< the DOF defined twice: defs_[dof] is the first definition
+    int first_origin;
+    Definition second;
+  };
 
   const Model& model_;
   const DofMap& dofs_;
   std::vector<Definition> defs_;
   std::vector<State> state_;
   std::vector<Origin> origins_;
+  std::vector<Equation> equations_;
+  int combined_ = 0;
+  int redundant_ = 0;
 };
 
 }  // namespace
@@ -274,6 +359,9 @@ ConstraintTransformation::ConstraintTransformation(const Model& model, const Dof
   b.couplings();
   const std::int64_t n = dofs.size();
   for (std::int64_t i = 0; i < n; ++i) b.resolve(i);
+  b.combine();
+  combined_equations_ = b.combined_;
+  redundant_equations_ = b.redundant_;
 
   std::vector<std::int32_t> reduced_of(static_cast<std::size_t>(n), -1);
   independent_.assign(static_cast<std::size_t>(n), 0);

@@ -10,8 +10,14 @@
 // T^T (f - K g).
 // Joint couplings in a rotated frame pick, by the largest |det|, which global components
 // of the slave node to eliminate, so any orthonormal frame works.
-// Errors (ConstraintError): a DOF constrained twice, a dependency cycle, a 3-DOF master
-// for a rigid arm of non-zero length, collinear RBE3 nodes.
+// A DOF that two constraints define (e.g. an RBE3 reference node that a joint also makes
+// the slave of another node) gives a general multipoint constraint first(u) = second(u):
+// after the chains are substituted it eliminates its independent DOF of largest
+// |coefficient| (partial pivoting), which is then substituted into every definition. A
+// redundant equation (the same value twice) is dropped and counted.
+// Errors (ConstraintError): contradictory constraints (a DOF set to two different values),
+// a dependency cycle, a 3-DOF master for a rigid arm of non-zero length, collinear RBE3
+// nodes.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -43,6 +49,10 @@ class ConstraintTransformation {
   [[nodiscard]] double offset(std::int64_t i) const { return offset_[i]; }
   [[nodiscard]] bool has_offset() const { return has_offset_; }
   [[nodiscard]] std::int64_t full_of_reduced(std::int64_t r) const { return full_of_reduced_[r]; }
+  /// Multipoint equations from DOFs defined twice: eliminated (combined) and dropped as
+  /// redundant.
+  [[nodiscard]] int combined_equations() const { return combined_equations_; }
+  [[nodiscard]] int redundant_equations() const { return redundant_equations_; }
 
   /// u_full = T u_reduced (+ g if with_offset); columns are load cases.
   [[nodiscard]] Eigen::MatrixXd expand(const Eigen::MatrixXd& reduced, bool with_offset) const;
@@ -61,6 +71,8 @@ class ConstraintTransformation {
   std::vector<std::uint8_t> independent_;
   std::vector<std::int64_t> full_of_reduced_;
   bool has_offset_ = false;
+  int combined_equations_ = 0;
+  int redundant_equations_ = 0;
 };
 
 }  // namespace pkm::fem

@@ -25,14 +25,6 @@ void validate(const LegSolidOptions& o) {
                                       o.radial_divisions, o.circumferential_divisions));
   }
   if (!o.reference_point_m.allFinite()) throw fem::InputError("leg solid model: reference point is not finite");
-  if (o.coupling == FaceCoupling::distributing) {
-    // The RBE3 reference node is a slave of the face nodes; the R and S joints make the link
-    // end nodes slaves of the slider and the platform. fem/ eliminates constraints by
-    // master-slave substitution, where a DOF can be the slave of one constraint only.
-    throw fem::InputError(
-        "leg solid model: face_coupling = \"distributing\" is not available: the RBE3 reference node and the joint "
-        "couplings would both eliminate the link-end DOFs (needs general multipoint constraints); use \"rigid\"");
-  }
 }
 
 namespace {

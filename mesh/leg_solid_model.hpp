@@ -7,9 +7,11 @@
 //
 // The tube's end faces are the joint interfaces: a rigid coupling makes each face a rigid
 // disc (it stiffens the ends slightly against the ovalling a real pin or ball allows). A
-// distributing coupling would spread the joint load over the face without stiffening it,
-// but it cannot be combined with the joint couplings under fem/'s master-slave elimination
-// (validate() rejects it, saying why).
+// distributing coupling spreads the joint load over the face without stiffening it: its
+// reference node (the link end) is an RBE3 slave of the face and also the joint's slave,
+// which fem/ solves as a multipoint constraint (fem/constraints.hpp). Since every rigid
+// face motion satisfies the RBE3 equations, the rigid model's admissible set is a subset of
+// the distributing one's: K_rigid - K_distributing is positive semi-definite.
 #include "fem/model.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/tube_mesher.hpp"

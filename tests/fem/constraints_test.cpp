@@ -220,18 +220,96 @@ TEST(DistributingCoupling, ForcesAreDistributedAndNothingIsStiffened) {
   EXPECT_LT(rel(an2.displacement(s2, c2.nodes[0], 0)[2], -my * 0.03 / sum_x2 / kk), 1e-12);
 }
 
-TEST(Constraints, DoubleConstraintAndCycleAreReported) {
+// RBE3 over four unequal springs whose reference node is also the slave of a second
+// constraint to node q (a rigid link from an offset q, or a fixed joint in a rotated frame
+// to a coincident q): the reference DOFs are defined twice, which gives the multipoint
+// constraint RBE3(u) = other(u). A load F at q must act on the springs exactly as F plus
+// the moment (x_q - x_ref) x F at the reference of the RBE3 alone, and q must move with
+// the reference's rigid motion carried to q.
+void expect_load_at_q_acts_through_the_rbe3(bool rigid_link, const Vec3& xq) {
+  const std::array<double, 4> k{1e6, 2e6, 3e6, 4e6};
+  const Vec3 force(3.0, -2.0, 40.0);
+  Corners alone = corners(k, Vec3::Zero());
+  alone.m.add_distributing_coupling(alone.ref, alone.nodes);
+  Vec6 at_ref;
+  at_ref << force, xq.cross(force);
+  StaticAnalysis an_alone(alone.m);
+  const auto s_alone = an_alone.solve(std::vector<LoadCase>{{"f", {{alone.ref, at_ref}}}});
+
+  Corners both = corners(k, Vec3::Zero());
+  both.m.add_distributing_coupling(both.ref, both.nodes);
+  const NodeId q = both.m.add_node(xq);
+  if (rigid_link) {
+    both.m.add_rigid_link(q, both.ref);
+  } else {
+    const Mat3 frame = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    both.m.add_joint(q, both.ref, frame, JointKind::Fixed);
+  }
+  const ConstraintTransformation t(both.m, DofMap(both.m));
+  EXPECT_EQ(t.combined_equations(), 6);
+  EXPECT_EQ(t.redundant_equations(), 0);
+  Vec6 at_q;
+  at_q << force, Vec3::Zero();
+  StaticAnalysis an_both(both.m);
+  const auto s_both = an_both.solve(std::vector<LoadCase>{{"f", {{q, at_q}}}});
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec6 want = an_alone.displacement(s_alone, alone.nodes[i], 0);
+    const Vec6 got = an_both.displacement(s_both, both.nodes[i], 0);
+    EXPECT_LT((got.head<3>() - want.head<3>()).norm(), 1e-10 * want.head<3>().norm()) << "node " << i;
+  }
+  const Vec6 ref = an_alone.displacement(s_alone, alone.ref, 0);
+  const Vec6 uq = an_both.displacement(s_both, q, 0);
+  const Vec3 carried = ref.head<3>() + ref.tail<3>().cross(xq);
+  EXPECT_LT((uq.head<3>() - carried).norm(), 1e-10 * carried.norm());
+  EXPECT_LT((uq.tail<3>() - ref.tail<3>()).norm(), 1e-10 * ref.tail<3>().norm());
+}
+
+TEST(MultipointConstraint, RbeReferenceThatARigidLinkAlsoDefinesActsThroughTheLink) {
+  expect_load_at_q_acts_through_the_rbe3(true, Vec3(0.01, 0.005, 0.02));
+}
+
+TEST(MultipointConstraint, RbeReferenceThatARotatedJointAlsoDefinesActsThroughTheJoint) {
+  expect_load_at_q_acts_through_the_rbe3(false, Vec3::Zero());
+}
+
+TEST(MultipointConstraint, OverConstrainedButConsistentModelsAreSolved) {
+  // A rigid link a -> b with b held: the link's definition of b and the support agree only
+  // if a is held too, so all 12 DOFs are eliminated (6 combined equations).
   Model m;
   const NodeId a = m.add_node(Vec3::Zero());
   const NodeId b = m.add_node(Vec3(1, 0, 0));
   m.add_rigid_link(a, b);
   m.add_support(b, kAllDofs);
-  const DofMap d(m);
+  const ConstraintTransformation t(m, DofMap(m));
+  EXPECT_EQ(t.num_reduced(), 0);
+  EXPECT_EQ(t.combined_equations(), 6);
+  // The same DOF held twice at the same value: redundant, dropped.
+  Model r;
+  const NodeId c = r.add_node(Vec3::Zero());
+  r.add_support(c, kAllDofs);
+  r.add_support(c, 0b100u);
+  const ConstraintTransformation tr(r, DofMap(r));
+  EXPECT_EQ(tr.num_reduced(), 0);
+  EXPECT_EQ(tr.redundant_equations(), 1);
+}
+
+TEST(Constraints, ContradictionAndCycleAreReported) {
+  // uz of node 1 prescribed to 0 and to 1 mm: no u satisfies both.
+  Model m;
+  m.add_node(Vec3::Zero());
+  const NodeId b = m.add_node(Vec3(1, 0, 0));
+  m.add_support(b, kAllDofs);
+  Vec6 v = Vec6::Zero();
+  v[2] = 1e-3;
+  m.add_support(b, 0b100u, v);
   try {
-    ConstraintTransformation t(m, d);
+    ConstraintTransformation t(m, DofMap(m));
     FAIL() << "expected ConstraintError";
   } catch (const ConstraintError& e) {
-    EXPECT_NE(std::string(e.what()).find("of node 1"), std::string::npos) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("contradictory"), std::string::npos) << what;
+    EXPECT_NE(what.find("of node 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("0.001"), std::string::npos) << what;
   }
   Model c;
   const NodeId x = c.add_node(Vec3::Zero());

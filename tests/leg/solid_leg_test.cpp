@@ -12,6 +12,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
 #include <filesystem>
 
 #include "analytic/stiffness_model.hpp"
@@ -96,13 +97,24 @@ TEST(SolidLeg, VtkHoldsQuadraticTetrahedraWithStressAndVonMises) {
   std::filesystem::remove(path);
 }
 
-TEST(SolidLeg, DistributingFaceCouplingIsRefusedWithTheReason) {
+TEST(SolidLeg, DistributingFaceCouplingIsSofterThanRigidAndWithinOnePercentOfIt) {
+  // Same mesh, two face couplings. Every rigid motion of a face satisfies the RBE3
+  // equations, so the rigid model is the distributing one with more constraints: by the
+  // principle of minimum potential energy K_rigid - K_distributing is positive
+  // semi-definite. The two differ only by the ovalling of the end faces, local to the ends
+  // of 10 mm tubes some 250 mm long: every eigenvalue within 1 %.
   const Leg leg;
-  try {
-    (void)leg.k(leg.solid(4e-3, mesh::FaceCoupling::distributing));
-    FAIL() << "a distributing face coupling cannot be combined with the joint chain";
-  } catch (const fem::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("multipoint constraints"), std::string::npos) << e.what();
+  const Matrix6d rigid = leg.k(leg.solid(4e-3, mesh::FaceCoupling::rigid));
+  const Matrix6d distributing = leg.k(leg.solid(4e-3, mesh::FaceCoupling::distributing));
+  EXPECT_LT((distributing - distributing.transpose()).norm(), 1e-8 * distributing.norm());
+  const Vector6d gap = eigenvalues(0.5 * (rigid + rigid.transpose()) - 0.5 * (distributing + distributing.transpose()));
+  EXPECT_GT(gap.minCoeff(), -1e-9 * rigid.norm()) << "K_rigid - K_distributing has eigenvalue " << gap.minCoeff();
+  const Vector6d er = eigenvalues(rigid), ed = eigenvalues(distributing);
+  for (int i = 0; i < 6; ++i) {
+    std::printf("eigenvalue %d: rigid %.6e distributing %.6e (%+.3f %%)\n", i + 1, er[i], ed[i],
+                100.0 * (ed[i] / er[i] - 1.0));
+    EXPECT_LE(ed[i], er[i] * (1.0 + 1e-9)) << "eigenvalue " << i + 1;
+    EXPECT_NEAR(ed[i], er[i], 0.01 * er[i]) << "eigenvalue " << i + 1;
   }
 }
 
