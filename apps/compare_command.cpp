@@ -118,9 +118,7 @@ void register_compare_command(CLI::App& app) {
     ctx.case_name = c.name;
     ctx.case_path = c.path;
     ctx.pose = pose_description(state) + limit_note;
-    ctx.fe_model = fmt::format("{}, {}, {} elements per link, joint springs {}, Poisson ratio {}",
-                               cases::to_string(fe.discretisation), cases::to_string(fe.beam_theory),
-                               fe.elements_per_link, mesh::to_string(fe.joint_springs), fe.poisson_ratio);
+    ctx.fe_model = cases::describe(fe);
     ctx.analytic_model = fmt::format("{} (section {})", analytic::to_string(options.model),
                                      analytic::to_string(options.section));
     ctx.convention = convention_description(an.stiffness);

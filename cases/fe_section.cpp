@@ -11,6 +11,21 @@ const char* to_string(fem::BeamTheory t) noexcept {
   return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
 }
 
+std::string describe(const FeSpec& fe) {
+  const std::string tail =
+      fmt::format("joint springs {}, Poisson ratio {}", mesh::to_string(fe.joint_springs), fe.poisson_ratio);
+  if (fe.discretisation == FeDiscretisation::beam) {
+    return fmt::format("beam, {}, {} elements per link, {}", to_string(fe.beam_theory), fe.elements_per_link, tail);
+  }
+  const auto& s = fe.solid;
+  const std::string mesh =
+      s.element == fem::SolidType::Tet10
+          ? fmt::format("tet10, element size {:g} mm", s.element_size_m * 1e3)
+          : fmt::format("hex20, {} radial x {} circumferential, axial {:g} mm", s.radial_divisions,
+                        s.circumferential_divisions, s.axial_element_length_m * 1e3);
+  return fmt::format("solid, {}, {} face coupling, {}", mesh, mesh::to_string(s.coupling), tail);
+}
+
 fem::BeamTheory parse_beam_theory(const std::string& s) {
   if (s == "euler_bernoulli") return fem::BeamTheory::EulerBernoulli;
   if (s == "timoshenko") return fem::BeamTheory::Timoshenko;

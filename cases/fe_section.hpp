@@ -34,6 +34,10 @@ struct FeSpec {
   mesh::LegSolidOptions solid;  ///< reference point and joint springs are set per evaluation
 };
 
+/// One line naming the FE model as run: beam (theory, elements per link) or solid (element,
+/// mesh sizes in mm, face coupling), joint springs and Poisson ratio.
+[[nodiscard]] std::string describe(const FeSpec& fe);
+
 /// Parses [fe]; throws CaseError naming file:line, key and value.
 [[nodiscard]] FeSpec parse_fe(TableReader r);
 
