@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The tests, on a fresh Debian 12 machine as root: install, build with warnings as errors,
-# run every test (ctest); then build again with AddressSanitizer + UndefinedBehaviorSanitizer
+# run every test (ctest, ParaView's own reading of the VTK output included); then build again with AddressSanitizer + UndefinedBehaviorSanitizer
 # and run the fast tests there. .ci/run calls exactly this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+bash scripts/fetch-paraview-python.sh   # ParaView 5.11 + its pvpython beside the build (test paraview_opens_vtk)
 jobs=$(nproc)
 
 echo "== Release build, warnings as errors"

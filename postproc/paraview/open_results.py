@@ -19,6 +19,12 @@ import glob
 import os
 import sys
 
+# Debian's python3-paraview extracted beside the build (scripts/fetch-paraview-python.sh):
+# its site-packages must come before python3-vtk9's, which pvpython puts first.
+_site = os.environ.get("PKMFEM_PARAVIEW_SITE")
+if _site:
+    sys.path.insert(0, _site)
+
 from paraview.simple import (  # noqa: F401  (pvpython provides paraview.simple)
     ColorBy, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction, OpenDataFile, Render, ResetCamera,
     SaveScreenshot, Show, WarpByVector)

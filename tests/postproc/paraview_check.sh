@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# ParaView itself (Debian's 5.11, pvpython from scripts/fetch-paraview-python.sh) opens the
+# VTK files pkmfem writes and Warp By Vector deforms them by exactly scale x displacement:
+# the beam and solid leg of `pkmfem compare` (six load cases in one .pvd) and the poses of a
+# `pkmfem batch` sweep; postproc/paraview/open_results.py opens the batch folder and saves
+# its view. Checks in postproc/paraview/check_vtk.py; any failure exits non-zero.
+#   paraview_check.sh PKMFEM SOURCE_DIR PVPYTHON WORK_DIR
+set -euo pipefail
+# One virtual X server for all the pvpython runs (one xvfb-run each can race for a display).
+if [ -z "${DISPLAY:-}" ]; then exec xvfb-run -a -s "-screen 0 1280x1024x24" bash "$0" "$@"; fi
+pkmfem=$1 src=$2 pvpython=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work"
+check="$src/postproc/paraview/check_vtk.py"
+
+echo "== beam leg, config I home (pkmfem compare)"
+"$pkmfem" compare "$src/cases/default.toml" --out "$work/beam" >"$work/beam.log"
+"$pvpython" "$check" "$work/beam/leg_load_cases.pvd" --field displacement_m --field rotation_rad \
+  --cell-field part_id --cell-field axial_force_N --cell-field bending_moment_N_m --screenshot "$work/beam.png"
+
+echo "== solid leg (tet10, 6 mm), distributing face coupling"
+"$pkmfem" compare "$src/cases/config1_home.toml" --fe solid --set fe.element_size_mm=6 \
+  --set 'fe.face_coupling="distributing"' --out "$work/solid" >"$work/solid.log"
+"$pvpython" "$check" "$work/solid/leg_load_cases.pvd" --field displacement_m --field stress_Pa --field von_mises_Pa \
+  --cell-field part_id --screenshot "$work/solid.png"
+
+echo "== batch sweep, 3 x 5 poses, one .pvd over the poses"
+sed -e 's/^grid = \[37, 73\]/grid = [3, 5]/' -e 's/^vtk = false/vtk = true/' \
+  -e 's/^models = .*/models = ["analytic_consistent", "fe_beam"]/' \
+  "$src/cases/config1_subworkspace.toml" >"$work/study.toml"
+grep -q '^grid = \[3, 5\]' "$work/study.toml" && grep -q '^vtk = true' "$work/study.toml"
+"$pkmfem" batch "$work/study.toml" --out "$work/batch" >"$work/batch.log" 2>&1
+"$pvpython" "$check" "$work/batch/vtk/fig8.pvd" --field displacement_m_Fz --field displacement_m_Mx \
+  --cell-field part_id --screenshot "$work/batch_check.png"
+"$pvpython" "$src/postproc/paraview/open_results.py" "$work/batch" --load-case Mx --screenshot "$work/open_results.png"
+test -s "$work/open_results.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
+echo "paraview_check: all ParaView checks passed ($work)"
