@@ -140,7 +140,7 @@ BatchSession::BatchSession(const CaseFile& c, const std::string& dir, const Batc
 
 std::string BatchSession::vtk_path(const StudyPose& p) const {
   if (!case_.study->outputs.vtk) return {};
-  return (fs::path(store_.directory()) / "vtk" / (p.key + ".vtu")).string();
+  return (fs::path(store_.directory()) / "vtk" / vtk_file_name(p.key, false)).string();
 }
 
 void BatchSession::record(const json& r) {
@@ -169,18 +169,25 @@ BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
   s.distinct = seen.size();
   s.interrupted = interrupted || s.remaining > 0;
   if (case_.study->outputs.vtk) {
+    // One .pvd per pose set over its poses (time = pose index): <set>.pvd of the beam legs,
+    // <set>.solid.pvd of the solid legs (set names have no dot); none for a model not run.
+    const fs::path vtk_dir = fs::path(store_.directory()) / "vtk";
     for (std::size_t si = 0; si < case_.study->pose_sets.size(); ++si) {
-      std::vector<postproc::PvdEntry> entries;
-      for (const auto& p : poses_) {
-        if (p.set != si) continue;
-        const std::string file = p.key + ".vtu";
-        if (fs::exists(fs::path(store_.directory()) / "vtk" / file)) {
-          entries.push_back({static_cast<double>(p.index), file,
-                             fmt::format("{} pose {}", case_.study->pose_sets[si].name, p.index)});
+      for (const bool solid : {false, true}) {
+        std::vector<postproc::PvdEntry> entries;
+        for (const auto& p : poses_) {
+          if (p.set != si) continue;
+          const std::string file = vtk_file_name(p.key, solid);
+          if (fs::exists(vtk_dir / file)) {
+            entries.push_back({static_cast<double>(p.index), file,
+                               fmt::format("{} pose {}{}", case_.study->pose_sets[si].name, p.index,
+                                           solid ? " (solid leg)" : "")});
+          }
         }
+        if (entries.empty()) continue;
+        const std::string name = case_.study->pose_sets[si].name + (solid ? ".solid" : "");
+        postproc::write_pvd((vtk_dir / (name + ".pvd")).string(), entries);
       }
-      postproc::write_pvd((fs::path(store_.directory()) / "vtk" / (case_.study->pose_sets[si].name + ".pvd")).string(),
-                          entries);
     }
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

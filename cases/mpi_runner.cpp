@@ -42,7 +42,7 @@ class MpiEnvironment {
 
 std::string vtk_path_for(const CaseFile& c, const std::string& dir, const StudyPose& p) {
   if (!c.study->outputs.vtk) return {};
-  return dir + "/vtk/" + p.key + ".vtu";
+  return dir + "/vtk/" + vtk_file_name(p.key, false);
 }
 
 void worker(const CaseFile& c, const std::string& dir) {

@@ -1,5 +1,7 @@
 #include "cases/study_evaluation.hpp"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -108,6 +110,8 @@ StudyEvaluator::StudyEvaluator(const CaseFile& c) : case_(c) {
   }
 }
 
+std::string vtk_file_name(const std::string& key, bool solid) { return key + (solid ? ".solid.vtu" : ".vtu"); }
+
 json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
   const auto t0 = Clock::now();
   json r;
@@ -184,9 +188,13 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           m["beam_theory"] = to_string(fe.beam_theory);
           m["elements_per_link"] = fe.elements_per_link;
           m["joint_springs"] = mesh::to_string(fe.joint_springs);
-          if (!vtk_path.empty() && model == StudyModel::fe_beam) {
+          if (!vtk_path.empty()) {
+            const bool solid = model == StudyModel::fe_solid;
+            const std::string path =
+                solid ? (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, true)).string()
+                      : vtk_path;
             const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
-            postproc::write_leg_vtu(vtk_path, ev->leg, *ev->analysis, ev->unit_loads, cases,
+            postproc::write_leg_vtu(path, ev->leg, *ev->analysis, ev->unit_loads, cases,
                                     "unit loads of 1 N and 1 N m at the reference node, frame O");
           }
         }

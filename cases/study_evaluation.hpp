@@ -27,7 +27,8 @@ class StudyEvaluator {
   /// pose or (with [study] check_limits) a violated limit gives status "failed" with the error; a model that throws
   /// (singular stiffness, solver or mesh failure, fe_solid) is recorded in "errors" against
   /// that model and the others still run (status "partial"). `vtk_path` non-empty: the FE
-  /// beam result (fe_beam only) is also written there as a leg .vtu (all six unit load cases).
+  /// beam result is also written there as a leg .vtu (all six unit load cases), and the FE
+  /// solid result (with stress and von Mises) beside it, as vtk_file_name(key, true).
   [[nodiscard]] nlohmann::json evaluate(const StudyPose& pose, const std::string& vtk_path = {}) const;
 
   [[nodiscard]] const CaseFile& case_file() const noexcept { return case_; }
@@ -37,6 +38,10 @@ class StudyEvaluator {
   analytic::ModelConstants paper_;
   analytic::ModelConstants consistent_;
 };
+
+/// The .vtu of a pose's FE result in a store's vtk/ folder: "<key>.vtu" for the beam leg,
+/// "<key>.solid.vtu" for the solid leg.
+[[nodiscard]] std::string vtk_file_name(const std::string& key, bool solid);
 
 /// "I" or "III".
 [[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;

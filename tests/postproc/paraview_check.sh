@@ -34,4 +34,17 @@ grep -q '^grid = \[3, 5\]' "$work/study.toml" && grep -q '^vtk = true' "$work/st
   --cell-field part_id --screenshot "$work/batch_check.png"
 "$pvpython" "$src/postproc/paraview/open_results.py" "$work/batch" --load-case Mx --screenshot "$work/open_results.png"
 test -s "$work/open_results.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
+
+echo "== batch with the solid leg (2 x 2 poses, tet10 6 mm): <set>.solid.pvd with von Mises"
+sed -e 's/^grid = \[37, 73\]/grid = [2, 2]/' -e 's/^vtk = false/vtk = true/' \
+  -e 's/^models = .*/models = ["analytic_consistent", "fe_solid"]/' \
+  "$src/cases/config1_subworkspace.toml" >"$work/solid_study.toml"
+"$pkmfem" batch "$work/solid_study.toml" --set fe.element_size_mm=6 --out "$work/solid_batch" \
+  >"$work/solid_batch.log" 2>&1
+"$pvpython" "$check" "$work/solid_batch/vtk/fig8.solid.pvd" --field displacement_m_Fz --field von_mises_Pa_Fz \
+  --field stress_Pa_Fz --cell-field part_id --screenshot "$work/solid_batch_check.png"
+"$pvpython" "$src/postproc/paraview/open_results.py" "$work/solid_batch" --set fig8 --color von_mises \
+  --screenshot "$work/open_results_solid.png" | tee "$work/open_results_solid.log"
+grep -q "fig8.solid.pvd: warp displacement_m_Fz .* coloured by von_mises_Pa_Fz" "$work/open_results_solid.log"
+test -s "$work/open_results_solid.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
 echo "paraview_check: all ParaView checks passed ($work)"
