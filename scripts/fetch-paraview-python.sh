@@ -6,7 +6,7 @@
 # libvtk9-dev needs): both ship the `vtkmodules` package. So this installs Debian's
 # `paraview` (the GUI and its libraries, with apt-get) and only *extracts* the matching
 # python3-paraview .deb (dpkg -x, not installed) into DIR; a wrapper DIR/pvpython-pkmfem
-# runs its pvpython (on $DISPLAY, or under a virtual X display when unset) with PKMFEM_PARAVIEW_SITE set, so that the
+# runs its pvpython (on $DISPLAY, or on its own Xvfb when unset) with PKMFEM_PARAVIEW_SITE set, so that the
 # scripts put ParaView's vtkmodules before python3-vtk9's.
 #
 #   bash scripts/fetch-paraview-python.sh [DIR]    (default /opt/pkmfem/paraview-python)
@@ -15,7 +15,7 @@ set -euo pipefail
 dir=${1:-${PKMFEM_PARAVIEW_DIR:-/opt/pkmfem/paraview-python}}
 wrapper="$dir/pvpython-pkmfem"
 
-for p in paraview xvfb xauth; do
+for p in paraview xvfb; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     if [ "$(id -u)" -ne 0 ]; then
       echo "fetch-paraview-python: package $p missing and not root" >&2
@@ -27,8 +27,10 @@ for p in paraview xvfb xauth; do
   fi
 done
 version=$(dpkg-query -W -f='${Version}' paraview)
+# The stamp covers this script too: a changed wrapper template is rewritten.
+stamp="$version $(sha256sum "$0" | cut -c1-16)"
 
-if [ -x "$wrapper" ] && [ "$(cat "$dir/version" 2>/dev/null)" = "$version" ]; then
+if [ -x "$wrapper" ] && [ "$(cat "$dir/version" 2>/dev/null)" = "$stamp" ]; then
   echo "fetch-paraview-python: $wrapper (paraview $version) present"
   exit 0
 fi
@@ -45,11 +47,25 @@ site="$dir/root/usr/lib/python3/dist-packages"
 cat >"$wrapper" <<EOF
 #!/usr/bin/env bash
 # pvpython of Debian's python3-paraview $version, extracted by scripts/fetch-paraview-python.sh.
-# Renders on \$DISPLAY when set, else under its own virtual X server.
+# Renders on \$DISPLAY when set, else on its own Xvfb, which picks a free display itself
+# (-displayfd: no race between concurrent runs, unlike xvfb-run -a) and never resets
+# (-noreset: by default an X server resets when its last client disconnects, and ParaView,
+# which probes the display with one connection before opening its own, then fails with
+# "bad X server connection" whenever the machine is busy).
 export PKMFEM_PARAVIEW_SITE="$site"
-if [ -n "\${DISPLAY:-}" ]; then exec "$dir/root/usr/bin/pvpython" "\$@"; fi
-exec xvfb-run -a -s "-screen 0 1280x1024x24" "$dir/root/usr/bin/pvpython" "\$@"
+if [ -z "\${DISPLAY:-}" ]; then
+  fd_file=\$(mktemp)
+  Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp -noreset 3>"\$fd_file" 2>/dev/null &
+  xvfb_pid=\$!
+  # On exit, wait for Xvfb to be gone: a server still shutting down keeps its display's
+  # abstract socket, and the next run's client would connect to it and fail.
+  trap 'kill \$xvfb_pid 2>/dev/null; wait \$xvfb_pid 2>/dev/null; rm -f "\$fd_file"' EXIT
+  for _ in \$(seq 200); do [ -s "\$fd_file" ] && break; sleep 0.05; done
+  [ -s "\$fd_file" ] || { echo "pvpython-pkmfem: Xvfb did not start" >&2; exit 1; }
+  export DISPLAY=":\$(head -n1 "\$fd_file")"
+fi
+"$dir/root/usr/bin/pvpython" "\$@"
 EOF
 chmod +x "$wrapper"
-echo "$version" >"$dir/version"
+echo "$stamp" >"$dir/version"
 echo "fetch-paraview-python: $wrapper (paraview $version)"

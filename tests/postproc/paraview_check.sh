@@ -6,8 +6,6 @@
 # its view. Checks in postproc/paraview/check_vtk.py; any failure exits non-zero.
 #   paraview_check.sh PKMFEM SOURCE_DIR PVPYTHON WORK_DIR
 set -euo pipefail
-# One virtual X server for all the pvpython runs (one xvfb-run each can race for a display).
-if [ -z "${DISPLAY:-}" ]; then exec xvfb-run -a -s "-screen 0 1280x1024x24" bash "$0" "$@"; fi
 pkmfem=$1 src=$2 pvpython=$3 work=$4
 rm -rf "$work"
 mkdir -p "$work"
