@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/command_line.hpp"
 #include "cases/result_store.hpp"
@@ -18,6 +20,7 @@ struct ReportCliOptions {
   std::string out;
   bool no_figures = false;
   bool json = false;
+  std::vector<std::string> poses;
 };
 
 }  // namespace
@@ -29,6 +32,9 @@ void register_report_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("--out", opts->out, "report folder (default DIR/report)");
+  sub->add_option("--pose", opts->poses,
+                  "also show this pose in full (6x6 tables and heat maps): SET:INDEX, repeatable")
+      ->type_name("SET:INDEX");
   sub->add_flag("--no-figures", opts->no_figures, "tables only: do not run the plotting script");
   sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
   sub->callback([opts]() {
@@ -44,6 +50,7 @@ void register_report_command(CLI::App& app) {
     } catch (const cases::StoreError& e) {
       throw std::invalid_argument(std::string("results store: ") + e.what());
     }
+    in.chosen_poses = opts->poses;
     postproc::ReportOptions o;
     o.out_dir = opts->out.empty() ? (std::filesystem::path(opts->dir) / "report").string() : opts->out;
     o.figures = !opts->no_figures;

@@ -3,13 +3,16 @@
 #include "postproc/model_names.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <stdexcept>
 
 #include "postproc/atomic_file.hpp"
 
@@ -81,6 +84,50 @@ json ReportResult::to_json() const {
   return {{"html", html_path}, {"data", data_path}, {"figures", figures}, {"figure_note", figure_note}};
 }
 
+namespace {
+
+// "SET:INDEX" -> (set, index); the set must exist and the index lie within it.
+std::map<std::string, std::vector<int>> parse_chosen_poses(const std::vector<std::string>& wanted, const json& study) {
+  std::map<std::string, std::size_t> set_sizes;
+  std::vector<std::string> names;
+  for (std::size_t si = 0; si < study.at("sets").size(); ++si) {
+    const std::string name = study["sets"][si].at("name").get<std::string>();
+    names.push_back(name);
+    set_sizes[name] = 0;
+    for (const auto& p : study.at("poses"))
+      if (p.at("set").get<std::size_t>() == si) ++set_sizes[name];
+  }
+  std::map<std::string, std::vector<int>> out;
+  for (const std::string& w : wanted) {
+    const auto colon = w.rfind(':');
+    std::size_t used = 0;
+    int index = -1;
+    try {
+      if (colon != std::string::npos) index = std::stoi(w.substr(colon + 1), &used);
+    } catch (const std::exception&) {
+      index = -1;
+    }
+    if (colon == std::string::npos || used == 0 || used != w.size() - colon - 1) {
+      throw std::invalid_argument(fmt::format("--pose \"{}\": expected SET:INDEX, e.g. \"{}:0\"", w,
+                                              names.empty() ? "fig8" : names.front()));
+    }
+    const std::string set = w.substr(0, colon);
+    const auto it = set_sizes.find(set);
+    if (it == set_sizes.end()) {
+      throw std::invalid_argument(
+          fmt::format("--pose \"{}\": no pose set \"{}\" in the store (sets: {})", w, set, fmt::join(names, ", ")));
+    }
+    if (index < 0 || static_cast<std::size_t>(index) >= it->second) {
+      throw std::invalid_argument(fmt::format("--pose \"{}\": index {} is outside set \"{}\" (0 to {})", w, index, set,
+                                              static_cast<long long>(it->second) - 1));
+    }
+    out[set].push_back(index);
+  }
+  return out;
+}
+
+}  // namespace
+
 json report_data(const ReportInput& in) {
   const json& study = in.study;
   const auto models = study.at("models").get<std::vector<std::string>>();
@@ -98,6 +145,7 @@ json report_data(const ReportInput& in) {
   data["batch_version"] = study.value("version", "");
   data["sets"] = json::array();
   data["chosen"] = json::array();
+  const auto user_chosen = parse_chosen_poses(in.chosen_poses, study);
   std::size_t ok = 0, partial = 0, failed = 0, missing = 0;
   json errors = json::array();
   std::set<std::string> counted;
@@ -252,6 +300,19 @@ json report_data(const ReportInput& in) {
     if (worst != nullptr && (centre_pose == nullptr || worst_pose->at("key") != centre_pose->at("key"))) {
       data["chosen"].push_back(chosen_pose(set, *worst_pose, *worst,
                                            "largest FE-analytic difference (" + comps.front() + ")", models, comps));
+    }
+    if (const auto uc = user_chosen.find(set.at("name").get<std::string>()); uc != user_chosen.end()) {
+      for (const int index : uc->second) {
+        const auto pi = std::find_if(poses.begin(), poses.end(),
+                                     [&](const json& q) { return q.at("index").get<int>() == index; });
+        const json& p = *pi;  // parse_chosen_poses checked 0 <= index < size
+        const auto it = in.records.find(p.at("key").get<std::string>());
+        if (it == in.records.end()) {
+          throw std::invalid_argument(fmt::format("--pose \"{}:{}\": that pose is not in the store yet (rerun the batch)",
+                                                  set.at("name").get<std::string>(), index));
+        }
+        data["chosen"].push_back(chosen_pose(set, p, it->second, "chosen (--pose)", models, comps));
+      }
     }
   }
   data["counts"] = {{"ok", ok}, {"partial", partial}, {"failed", failed}, {"missing", missing}};

@@ -15,6 +15,10 @@ struct ReportInput {
   nlohmann::json study;
   std::map<std::string, nlohmann::json> records;
   std::string manifest_case_hash;
+  /// Poses the user asks to see in full, as "SET:INDEX" (pose set name, index in the set),
+  /// shown after the automatic ones; report_data throws std::invalid_argument naming the
+  /// value for a malformed one, an unknown set or an index out of range.
+  std::vector<std::string> chosen_poses;
 };
 
 struct ReportOptions {
@@ -39,8 +43,9 @@ struct ReportResult {
 ///          diagonal kx..kw over the grid (null where the record lacks it), per comparison
 ///          "fe:analytic" the relative difference (fe - an)/|an| of each diagonal entry, and
 ///          per comparison and entry the min, max and mean over the set's poses;
-///  chosen[]: the poses shown in full (per set: the grid centre or first pose, and the pose
-///          of the largest max_relative_difference of the first comparison), with every
+///  chosen[]: the poses shown in full (per set: the grid centre or first pose, the pose
+///          of the largest max_relative_difference of the first comparison, and the
+///          ReportInput::chosen_poses of that set), with every
 ///          model's 6x6 and the relative-difference 6x6 per comparison;
 ///  counts: ok / partial / failed / missing poses, and the errors seen (first 50).
 /// Pure function of the input.

@@ -52,6 +52,8 @@ TEST(BatchReport, NumbersEqualTheStore) {
   const auto store = cases::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  // Two poses chosen by the user besides the automatic ones (centre, largest difference).
+  in.chosen_poses = {"grid:0", "grid:8"};
   postproc::ReportOptions o;
   o.out_dir = dir + "/report";
   o.figures = false;
@@ -79,7 +81,13 @@ TEST(BatchReport, NumbersEqualTheStore) {
     }
     ++poses_checked;
   }
-  EXPECT_GE(poses_checked, 1);
+  EXPECT_GE(poses_checked, 3);
+  for (const int index : {0, 8}) {
+    std::string key;
+    for (const auto& p : in.study["poses"])
+      if (p["index"] == index) key = p["key"];
+    EXPECT_NE(html.find(pose_tag + key), std::string::npos) << "chosen pose grid:" << index << " not shown";
+  }
 
   // Statistics table: min, max, mean, max |relative difference| of each diagonal entry.
   const std::size_t at = html.find(R"(data-set="grid" data-comparison="fe_beam:analytic_paper")");
@@ -104,6 +112,36 @@ TEST(BatchReport, NumbersEqualTheStore) {
   }
   // Counts.
   EXPECT_NE(html.find(R"(<tr><th>poses ok</th><td data-value="9">)"), std::string::npos);
+}
+
+TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
+  const auto c = cases::parse_case(test::config1_with_study(kStudy), "report_test.toml");
+  const std::string dir = test::fresh_dir("report_chosen");
+  (void)cases::run_batch(c, dir, {});
+  postproc::ReportInput in;
+  const auto store = cases::ResultStore::open_existing(dir);
+  in.study = store.read_study();
+  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"grid:9", "index 9 is outside set \"grid\" (0 to 8)"},
+      {"edge:1", "no pose set \"edge\""},
+      {"grid", "expected SET:INDEX"},
+      {"grid:1x", "expected SET:INDEX"}};
+  for (const auto& [value, message] : bad) {
+    in.chosen_poses = {value};
+    try {
+      (void)postproc::report_data(in);
+      ADD_FAILURE() << value << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(value), std::string::npos) << e.what();
+    }
+  }
+  in.chosen_poses = {"grid:4"};
+  const auto data = postproc::report_data(in);
+  int chosen = 0;
+  for (const auto& p : data["chosen"]) chosen += p["why"] == "chosen (--pose)" && p["index"] == 4 ? 1 : 0;
+  EXPECT_EQ(chosen, 1);
 }
 
 }  // namespace
