@@ -109,7 +109,10 @@ void register_convergence_command(CLI::App& app) {
       const double vs_beam = (e.extrapolated - beam_value) / std::abs(beam_value);
       md += fmt::format(" {} | {:.6e} | {:.6e} | {:+.3e} |\n", e.monotone ? fmt::format("{:.2f}", e.order) : "–",
                         e.extrapolated, beam_value, vs_beam);
+      std::vector<double> values;
+      for (const auto& lv : levels) values.push_back(value_of(lv));
       res["quantities"].push_back({{"name", name},
+                                   {"values", values},
                                    {"monotone", e.monotone},
                                    {"order", e.monotone ? nlohmann::json(e.order) : nlohmann::json(nullptr)},
                                    {"extrapolated", e.extrapolated},

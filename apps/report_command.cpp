@@ -21,6 +21,7 @@ struct ReportCliOptions {
   bool no_figures = false;
   bool json = false;
   std::vector<std::string> poses;
+  std::vector<std::string> convergence;
 };
 
 }  // namespace
@@ -35,6 +36,10 @@ void register_report_command(CLI::App& app) {
   sub->add_option("--pose", opts->poses,
                   "also show this pose in full (6x6 tables and heat maps): SET:INDEX, repeatable")
       ->type_name("SET:INDEX");
+  sub->add_option("--convergence", opts->convergence,
+                  "include this mesh-convergence study (convergence.json of pkmfem convergence --out); "
+                  "default DIR/convergence/convergence.json when present")
+      ->check(CLI::ExistingFile);
   sub->add_flag("--no-figures", opts->no_figures, "tables only: do not run the plotting script");
   sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
   sub->callback([opts]() {
@@ -51,6 +56,12 @@ void register_report_command(CLI::App& app) {
       throw std::invalid_argument(std::string("results store: ") + e.what());
     }
     in.chosen_poses = opts->poses;
+    std::vector<std::string> convergence = opts->convergence;
+    const auto default_convergence = std::filesystem::path(opts->dir) / "convergence" / "convergence.json";
+    if (convergence.empty() && std::filesystem::exists(default_convergence)) {
+      convergence.push_back(default_convergence.string());
+    }
+    for (const auto& f : convergence) in.convergence.push_back(postproc::read_convergence_document(f));
     postproc::ReportOptions o;
     o.out_dir = opts->out.empty() ? (std::filesystem::path(opts->dir) / "report").string() : opts->out;
     o.figures = !opts->no_figures;

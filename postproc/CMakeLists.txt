@@ -17,4 +17,4 @@ target_link_libraries(pkm_postproc
 target_link_libraries(pkm_postproc PUBLIC pkm::analytic)
 target_link_libraries(pkm_postproc PUBLIC pkm::mesh pkm::fem)
 # issue 7: the report of a batch's results store (pkmfem report)
-target_sources(pkm_postproc PRIVATE report_builder.cpp report_html.cpp)
+target_sources(pkm_postproc PRIVATE report_builder.cpp report_html.cpp report_convergence.cpp)

@@ -320,8 +320,9 @@ json report_data(const ReportInput& in) {
   data["convention"] = convention;
   data["mean_seconds"] = {{"fe", fe_n ? fe_seconds / static_cast<double>(fe_n) : 0.0},
                           {"analytic", an_n ? an_seconds / static_cast<double>(an_n) : 0.0}};
-  // The store holds no mesh-convergence or joint-extraction data (a batch does not run them).
-  data["mesh_convergence"] = nullptr;
+  // Mesh-convergence studies given with the store (pkmfem convergence --out DIR/convergence).
+  data["mesh_convergence"] = json::array();
+  for (const auto& d : in.convergence) data["mesh_convergence"].push_back(convergence_summary(d));
   data["joint_extraction"] = nullptr;
   return data;
 }

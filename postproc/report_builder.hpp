@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "postproc/report_convergence.hpp"
+
 namespace pkm::postproc {
 
 /// study.json of the store and the records of its poses, by key.
@@ -19,6 +21,8 @@ struct ReportInput {
   /// shown after the automatic ones; report_data throws std::invalid_argument naming the
   /// value for a malformed one, an unknown set or an index out of range.
   std::vector<std::string> chosen_poses;
+  /// Mesh-convergence studies to include (pkmfem convergence --out: convergence.json).
+  std::vector<ConvergenceDocument> convergence;
 };
 
 struct ReportOptions {

@@ -287,8 +287,14 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     }
     h += "</table><p>(at most 50 listed; results.csv has every one)</p>\n";
   }
-  h += "<h2>Mesh convergence and joint extraction</h2>\n<p>This store holds no mesh-convergence study and no "
-       "joint-stiffness extraction (a batch runs neither), so the report shows neither.</p>\n";
+  h += "<h2>Mesh convergence</h2>\n";
+  if (data["mesh_convergence"].empty()) {
+    h += "<p>No mesh-convergence study given: <code>pkmfem convergence CASE --out " + esc(o.store_dir) +
+         "/convergence</code> writes one that the report then shows (or pass <code>--convergence FILE</code>).</p>\n";
+  } else {
+    h += convergence_html(data["mesh_convergence"], figures, figure);
+  }
+  h += "<h2>Joint extraction</h2>\n<p>No joint-stiffness extraction given with this store.</p>\n";
   h += "<h2>ParaView</h2>\n<p>With <code>[study.outputs] vtk = true</code> the batch writes <code>vtk/&lt;set&gt;.pvd"
        "</code> over the poses of each set; <code>pvpython postproc/paraview/open_results.py " +
        esc(o.store_dir) + "</code> opens them warped by the displacement of a unit load case.</p>\n";

@@ -9,6 +9,9 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
   <set>_reldiff_<fe>_vs_<an>  the relative difference (fe - an)/|an| of each diagonal entry
   <set>_diagonal         kx..kw against the pose index (list, random and boundary sets)
   pose_<set>_<index>     heat maps of the 6x6 of each model and of the relative difference
+  convergence_<n>        mesh convergence of study n: |f_h - f_extrapolated| / |f_extrapolated| of
+                         each eigenvalue against the element size (log-log, observed order in the
+                         legend), and f_h / f_beam against the element size
 Missing values (failed poses) are left blank. Uses Debian's python3-matplotlib.
 """
 import json
@@ -118,6 +121,34 @@ def pose_figure(c, out):
     save(fig, out, f"pose_{c['set']}_{c['index']}")
 
 
+def convergence_figure(n, s, out):
+    h = np.array([lv["element_size_m"] * 1e3 for lv in s["levels"]])
+    eig = [q for q in s["quantities"] if q["name"].startswith("eigenvalue")]
+    if not eig:
+        return
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.4), layout="constrained")
+    for q in eig:
+        v = np.array(q["values"], float)
+        order = q["order"]
+        label = f"{q['name']} (p = {order:.2f})" if order is not None else f"{q['name']} (not monotone)"
+        err = np.abs(v - q["extrapolated"]) / abs(q["extrapolated"])
+        a1.loglog(h, np.where(err > 0, err, np.nan), "o-", label=label)
+        a2.semilogx(h, v / q["beam_timoshenko"], "o-", label=q["name"])
+    a1.set_xlabel("element size h (mm)")
+    a1.set_ylabel("|f_h - f_Richardson| / |f_Richardson|")
+    a1.legend(fontsize=7)
+    a1.set_title("distance to the extrapolated value", fontsize=9)
+    a2.axhline(1.0, color="k", lw=0.8, ls="--")
+    a2.set_xlabel("element size h (mm)")
+    a2.set_ylabel("f_h / f_beam (Timoshenko)")
+    a2.legend(fontsize=7)
+    a2.set_title("solid vs beam model", fontsize=9)
+    for ax in (a1, a2):
+        ax.invert_xaxis()
+    fig.suptitle(f"mesh convergence {n}: {s['case']}, {s['element']}, ratio {s['ratio']}")
+    save(fig, out, f"convergence_{n}")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -132,6 +163,8 @@ def main():
             index_figures(s, data["models"], out)
     for c in data["chosen"]:
         pose_figure(c, out)
+    for n, s in enumerate(data.get("mesh_convergence") or [], start=1):
+        convergence_figure(n, s, out)
     with open(os.path.join(out, "versions.json"), "w") as f:
         json.dump({"python": sys.version.split()[0], "matplotlib": matplotlib.__version__, "numpy": np.__version__}, f)
 

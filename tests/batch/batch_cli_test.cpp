@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "batch_test_support.hpp"
 
@@ -110,6 +112,51 @@ TEST(BatchCli, ReportMakesFiguresAndRefusesAForeignFolder) {
   test::write_text(foreign + "/x.txt", "x");
   EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + foreign), 1);
   EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " report " + foreign), 1);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+TEST(BatchCli, ReportShowsTheMeshConvergenceStudyOfTheStore) {
+  // pkmfem convergence --out DIR/convergence (coarse tet10 meshes: 6, 4.8, 3.84 mm), then
+  // pkmfem report DIR: the convergence table's numbers are the study's, and its figure exists.
+  const std::string dir = test::fresh_dir("rep_conv");
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + dir), 0);
+  const std::string home = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " convergence " + home + " --levels 3 --coarsest-mm 6 --ratio 1.25 --out " +
+                dir + "/convergence"),
+            0);
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " report " + dir), 0);
+  EXPECT_TRUE(fs::exists(dir + "/report/figures/convergence_1.png"));
+  const auto study = nlohmann::json::parse(read_text(dir + "/convergence/convergence.json"));
+  const std::string html = read_text(dir + "/report/report.html");
+  const std::size_t at = html.find("<table data-convergence=\"0\">");
+  ASSERT_NE(at, std::string::npos);
+  const std::string table = html.substr(at, html.find("</table>", at) - at);
+  // Per quantity row: the three level values, then (order), extrapolated, beam, difference.
+  const auto& quantities = study["result"]["quantities"];
+  ASSERT_GE(quantities.size(), 6U);
+  for (const auto& q : quantities) {
+    const std::string name = q["name"];
+    const std::size_t row = table.find("<tr><th>" + name + "</th>");
+    ASSERT_NE(row, std::string::npos) << name;
+    std::vector<double> cells;
+    const std::string tr = table.substr(row, table.find("</tr>", row) - row);
+    for (std::size_t p = tr.find("data-value=\""); p != std::string::npos; p = tr.find("data-value=\"", p + 1))
+      cells.push_back(std::stod(tr.substr(p + 12)));
+    const std::size_t with_order = q["order"].is_null() ? 0 : 1;
+    ASSERT_EQ(cells.size(), 3 + with_order + 3) << name;
+    for (std::size_t l = 0; l < 3; ++l) EXPECT_EQ(cells[l], q["values"][l].get<double>()) << name;
+    EXPECT_EQ(cells[3 + with_order], q["extrapolated"].get<double>()) << name;
+    EXPECT_EQ(cells[4 + with_order], q["beam_timoshenko"].get<double>()) << name;
+  }
+  // A file that is not a convergence study is refused, naming it.
+  test::write_text(dir + "/not_convergence.json", R"({"program": "pkmfem", "command": "compare", "result": {}})");
+  EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " report " + dir + " --convergence " + dir + "/not_convergence.json"), 1);
 }
 
 }  // namespace
