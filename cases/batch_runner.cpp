@@ -45,6 +45,7 @@ json make_study_json(const CaseFile& c, const std::vector<StudyPose>& poses) {
               {"coordinate_names", {names[0], names[1], names[2]}}};
     if (s.kind == PoseSet::Kind::subworkspace) j["grid"] = s.grid;
     if (s.kind == PoseSet::Kind::random || s.kind == PoseSet::Kind::boundary) j["count"] = s.count;
+    if (s.kind == PoseSet::Kind::boundary) j["slices"] = s.slices;
     if (s.kind == PoseSet::Kind::random) j["seed"] = s.seed;
     sets.push_back(j);
   }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <utility>
 
 #include "analytic/subworkspace.hpp"
 #include "cases/case_error.hpp"
@@ -50,28 +52,10 @@ void add_random(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out
   }
 }
 
-void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out, std::size_t set) {
-  const auto box = s.box.value_or(geometry::default_workspace_box(c.mechanism, s.configuration));
-  auto home = geometry::home_pose(c.mechanism, s.configuration);
-  if (s.centre_q3) {
-    home.q[2] = *s.centre_q3;
-  } else {
-    // The middle of the longest feasible run of q3 at the home (q1, q2): the home itself sits
-    // on a stroke bound, so a slice through it would have a degenerate boundary.
-    constexpr int kSteps = 1024;
-    int best_lo = -1, best_len = 0, run_lo = -1;
-    for (int j = 0; j <= kSteps + 1; ++j) {
-      geometry::PoseCoordinates q = home;
-      q.q[2] = box[2][0] + (box[2][1] - box[2][0]) * j / kSteps;
-      const bool ok = j <= kSteps && feasible(c.mechanism, q);
-      if (ok && run_lo < 0) run_lo = j;
-      if (!ok && run_lo >= 0) {
-        if (j - run_lo > best_len) best_len = j - run_lo, best_lo = run_lo;
-        run_lo = -1;
-      }
-    }
-    if (best_lo >= 0) home.q[2] = box[2][0] + (box[2][1] - box[2][0]) * (best_lo + 0.5 * (best_len - 1)) / kSteps;
-  }
+// `count` poses on the boundary of the (q1, q2) slice through `home` (see PoseSet).
+void add_boundary_slice(const CaseFile& c, const PoseSet& s, const geometry::PoseCoordinates& home,
+                        const geometry::CoordinateBox& box, std::size_t first_index, std::vector<StudyPose>& out,
+                        std::size_t set) {
   if (!feasible(c.mechanism, home)) {
     throw CaseError(
         fmt::format("{}: [study] pose set \"{}\": the centre ({}, {}, {}) is infeasible; no boundary around it", c.path,
@@ -112,9 +96,58 @@ void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& o
     }
     StudyPose sp;
     sp.set = set;
-    sp.index = k;
+    sp.index = first_index + k;
     sp.pose = at(lo);
     out.push_back(sp);
+  }
+}
+
+// The longest run of feasible q3 at the home (q1, q2), scanned in kQ3Steps steps over the
+// box: (first step, number of steps) of the run; nullopt when no q3 is feasible.
+constexpr int kQ3Steps = 1024;
+std::optional<std::pair<int, int>> longest_feasible_q3_run(const CaseFile& c, const geometry::PoseCoordinates& home,
+                                                           const geometry::CoordinateBox& box) {
+  constexpr int kSteps = kQ3Steps;
+  int best_lo = -1, best_len = 0, run_lo = -1;
+  for (int j = 0; j <= kSteps + 1; ++j) {
+    geometry::PoseCoordinates q = home;
+    q.q[2] = box[2][0] + (box[2][1] - box[2][0]) * j / kSteps;
+    const bool ok = j <= kSteps && feasible(c.mechanism, q);
+    if (ok && run_lo < 0) run_lo = j;
+    if (!ok && run_lo >= 0) {
+      if (j - run_lo > best_len) best_len = j - run_lo, best_lo = run_lo;
+      run_lo = -1;
+    }
+  }
+  if (best_lo < 0) return std::nullopt;
+  return std::make_pair(best_lo, best_len);
+}
+
+void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& out, std::size_t set) {
+  const auto box = s.box.value_or(geometry::default_workspace_box(c.mechanism, s.configuration));
+  const auto home0 = geometry::home_pose(c.mechanism, s.configuration);
+  // The slices' q3: the given one, or `slices` values at the middles of equal parts of the
+  // longest feasible run of q3 at the home (q1, q2) (one slice: the run's middle; the home
+  // itself sits on a stroke bound, so a slice through it would have a degenerate boundary).
+  std::vector<double> q3s;
+  if (s.centre_q3) {
+    q3s.push_back(*s.centre_q3);
+  } else {
+    const auto run = longest_feasible_q3_run(c, home0, box);
+    if (!run) {
+      throw CaseError(fmt::format("{}: [study] pose set \"{}\": no feasible q3 at the home (q1, q2) = ({}, {})",
+                                  c.path, s.name, home0.q[0], home0.q[1]));
+    }
+    const auto [lo, len] = *run;
+    for (std::size_t k = 0; k < s.slices; ++k) {
+      const double step = lo + (len - 1) * (static_cast<double>(k) + 0.5) / static_cast<double>(s.slices);
+      q3s.push_back(box[2][0] + (box[2][1] - box[2][0]) * step / kQ3Steps);
+    }
+  }
+  for (std::size_t slice = 0; slice < q3s.size(); ++slice) {
+    auto home = home0;
+    home.q[2] = q3s[slice];
+    add_boundary_slice(c, s, home, box, slice * s.count, out, set);
   }
 }
 

@@ -95,6 +95,14 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
           r.require_range(key, *v, -1e4, 1e4, "mm");
           s.centre_q3 = *v * 1e-3;
         }
+        if (auto n = r.optional_integer("slices", 1, 1000)) {
+          if (s.centre_q3 && *n > 1) {
+            throw CaseError(fmt::format("{}: slices = {} and {} exclude each other (one slice at {} or {} spread "
+                                        "over the feasible range)",
+                                        r.where("slices"), *n, key, key, *n));
+          }
+          s.slices = static_cast<std::size_t>(*n);
+        }
       }
       break;
     }

@@ -32,7 +32,9 @@ enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid }
 ///                sampling of geometry::sample_workspace in `box`;
 ///  boundary:     `count` directions in the (q1, q2) plane at q3 = centre_q3 (default: the
 ///                middle of the longest feasible run of q3 at the home (q1, q2), since the
-///                home pose itself sits on a stroke bound); along each, from the home (q1, q2)
+///                home pose itself sits on a stroke bound; with `slices` = N > 1, N slices at
+///                the middles of N equal parts of that run, pose index = slice * count + k,
+///                which samples the 3-D boundary's side); along each, from the home (q1, q2)
 ///                out to the edge of `box`, the last feasible pose before the first infeasible
 ///                one, scanned in 256 steps and bisected to 1e-9 rad.
 struct PoseSet {
@@ -42,6 +44,7 @@ struct PoseSet {
   std::array<int, 2> grid{37, 73};                                ///< subworkspace
   std::vector<std::array<std::optional<double>, 3>> coordinates;  ///< list: q (rad, rad, m); nullopt = home
   std::size_t count = 0;                                          ///< random, boundary
+  std::size_t slices = 1;                                         ///< boundary: q3 slices
   std::uint64_t seed = 1;                                         ///< random
   std::optional<geometry::CoordinateBox> box;  ///< random, boundary; nullopt: default_workspace_box()
   std::optional<double> centre_q3;             ///< boundary: the slice's q3 (m); nullopt: see above

@@ -124,6 +124,42 @@ TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
   }
 }
 
+TEST(StudyPoses, BoundarySlicesSpreadOverTheFeasibleRunOfQ3) {
+  const std::string head = "[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
+                           "configuration = \"I\"\ncount = 6\n";
+  const auto one = cases::study_poses(with_study(head));
+  const auto c = with_study(head + "slices = 3\n");
+  const auto three = cases::study_poses(c);
+  ASSERT_EQ(three.size(), 18U);
+  std::array<double, 3> q3{};
+  for (std::size_t slice = 0; slice < 3; ++slice) {
+    q3[slice] = three[slice * 6].pose.q[2];
+    for (std::size_t k = 0; k < 6; ++k) {
+      const auto& p = three[slice * 6 + k];
+      EXPECT_EQ(p.index, slice * 6 + k);
+      EXPECT_EQ(p.pose.q[2], q3[slice]) << "slice " << slice;
+      EXPECT_TRUE(feasible(c.mechanism, p.pose)) << p.index;
+    }
+  }
+  EXPECT_LT(q3[0], q3[1]);
+  EXPECT_LT(q3[1], q3[2]);
+  // The middle of three equal parts of the run is the run's middle: the single slice's q3,
+  // and the outer slices sit symmetrically about it.
+  EXPECT_NEAR(q3[1], one[0].pose.q[2], 1e-15);
+  EXPECT_NEAR(q3[2] - q3[1], q3[1] - q3[0], 1e-12);
+  // Directions of slice 1 are those of the single slice, so its poses are the same.
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_NEAR(three[6 + k].pose.q[0], one[k].pose.q[0], 1e-12) << k;
+    EXPECT_NEAR(three[6 + k].pose.q[1], one[k].pose.q[1], 1e-12) << k;
+  }
+  try {
+    (void)with_study(head + "slices = 2\nzc_mm = 210.0\n");
+    ADD_FAILURE() << "slices with zc_mm accepted";
+  } catch (const cases::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("slices = 2 and zc_mm exclude each other"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StudyPoses, ContentHashCoversWhatDecidesARecord) {
   const std::string study = "[study]\nmodels = [\"analytic_paper\"]\n" + kGrid;
   const auto base = with_study(study).study->content_hash;
