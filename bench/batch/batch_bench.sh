@@ -33,3 +33,17 @@ run mpi_ranks_1 "$mpirun -np 1" "--jobs 1"
 run mpi_ranks_2 "$mpirun -np 2" "--jobs 1"
 awk -v a="$(secs threads_1)" -v b="$(secs threads_2)" -v c="$(secs mpi_ranks_1)" -v d="$(secs mpi_ranks_2)" \
   'BEGIN { printf "speed-up: 2 threads %.2fx over 1; 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", a / b, c / d }'
+
+# Scaling where each pose is heavy: a 4 x 4 grid with the solid leg only (tet10, 6 mm,
+# ~34k DOFs, ~1 s per pose), 1 and 2 MPI ranks. Here the runner's start-up and the store's
+# writes are small next to the work, so the speed-up measures the distribution itself.
+solid_case="$tmp/solid_study.toml"
+sed -e 's/^grid = \[37, 73\]/grid = [4, 4]/' -e 's/^models = .*/models = ["fe_solid"]/' "$case_file" >"$solid_case"
+case_file=$solid_case
+extra_set="--set fe.element_size_mm=6"
+run solid_warm_up "" "--jobs 1 $extra_set" > /dev/null
+run solid_ranks_1 "$mpirun -np 1" "--jobs 1 $extra_set"
+run solid_ranks_2 "$mpirun -np 2" "--jobs 1 $extra_set"
+awk -v c="$(secs solid_ranks_1)" -v d="$(secs solid_ranks_2)" \
+  'BEGIN { printf "solid-leg sweep (16 poses): 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", c / d }'
+echo "load average after the runs: $(cut -d' ' -f1 /proc/loadavg)"
