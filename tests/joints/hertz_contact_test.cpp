@@ -5,14 +5,23 @@
 // The approach of the finite bodies is delta(P) + c P (the bodies' bulk compliance is
 // linear in P); with loads P and 8P the bulk term cancels: delta(P) = (8 u(P) - u(8P)) / 4,
 // u the reference node's displacement. Asserted: equilibrium, a and delta within 5 %,
-// penetration <= 1e-3 delta; the peak pressure is only printed (see below).
+// penetration <= 1e-3 delta, and the peak pressure p0 within 5 %, measured as -sigma_zz at
+// the pole node of each body (the element stresses at that node, averaged over the elements
+// sharing it). The lumped nodal penalty pressures f_i / A_i alternate between corner and
+// mid-edge nodes (their Hertz fit is 16-18 % high, the pole corner node 95 % low) and are
+// only printed; an L2 projection of the nodal contact forces onto the quadratic surface
+// field was tried and is no better (pole +27 %), so the pressure is read from the stress.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "fem/contact.hpp"
+#include "fem/element_results.hpp"
 #include "mesh/hertz_models.hpp"
 
 namespace pkm::mesh {
@@ -20,7 +29,24 @@ namespace {
 
 struct Measured {
   double u = 0.0, p0 = 0.0, p_pole = 0.0, a_fit = 0.0, r_out = 0.0, force = 0.0, penetration = 0.0;
+  double p_pole_stress_slave = 0.0, p_pole_stress_master = 0.0;
 };
+
+// Least squares of the Hertz form p^2 = A + B r^2 over the active nodes with r < 0.8 a:
+// peak pressure p0 = sqrt(A), contact radius a = sqrt(-A/B).
+std::pair<double, double> hertz_fit(const fem::ContactSolution& s, const std::vector<double>& p, double a_hertz) {
+  double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0;
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    const fem::ContactNode& n = s.nodes[i];
+    const double rr = std::hypot(n.projection.x(), n.projection.y());
+    if (!n.active || rr > 0.8 * a_hertz) continue;
+    const double x = rr * rr, y = p[i] * p[i];
+    s0 += 1; s1 += x; s2 += x * x; t0 += y; t1 += x * y;
+  }
+  const double b = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
+  const double a0 = (t0 - b * s1) / s0;
+  return {std::sqrt(a0), std::sqrt(-a0 / b)};
+}
 
 Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOptions& o, double a_hertz) {
   fem::ContactOptions c;
@@ -35,21 +61,47 @@ Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOpti
   r.u = -s.displacement(fem::DofMap(m.model).dof(m.reference, 2));
   r.force = 4.0 * s.normal_force_n;
   r.penetration = s.max_penetration_m;
-  // Least squares of the Hertz form p^2 = A + B r^2 over the active nodes with r < 0.8 a:
-  // peak pressure p0 = sqrt(A), contact radius a = sqrt(-A / B).
-  double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0;
+  std::vector<double> lumped;
   for (const fem::ContactNode& n : s.nodes) {
     const double rr = std::hypot(n.projection.x(), n.projection.y());
     if (n.active) r.r_out = std::max(r.r_out, rr);
     if (rr < 1e-12) r.p_pole = n.pressure_pa;
-    if (!n.active || rr > 0.8 * a_hertz) continue;
-    const double x = rr * rr, y = n.pressure_pa * n.pressure_pa;
-    s0 += 1; s1 += x; s2 += x * x; t0 += y; t1 += x * y;
+    lumped.push_back(n.pressure_pa);
   }
-  const double b = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
-  const double a0 = (t0 - b * s1) / s0;
-  r.a_fit = std::sqrt(-a0 / b);
-  r.p0 = std::sqrt(a0);
+  std::tie(r.p0, r.a_fit) = hertz_fit(s, lumped, a_hertz);
+  // Pressure from the bodies' stress: -sigma_zz at the pole nodes of the sphere (slave) and
+  // the block (master), averaged over the elements that share the node.
+  const fem::DofMap dofs(m.model);
+  auto pole_stress = [&](fem::NodeId pole) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t e = 0; e < m.model.solids().size(); ++e) {
+      const auto& el = m.model.solids()[e];
+      for (int k = 0; k < 10; ++k) {
+        if (el.nodes[static_cast<std::size_t>(k)] != pole) continue;
+        const auto sigma = fem::solid_nodal_stress(m.model, dofs, static_cast<std::int32_t>(e), s.displacement);
+        sum += -sigma(2, k);
+        ++count;
+      }
+    }
+    return count > 0 ? sum / count : 0.0;
+  };
+  fem::NodeId slave_pole = -1, master_pole = -1;
+  double best = 1e300;
+  for (const auto& n : s.nodes) {
+    if (std::hypot(n.projection.x(), n.projection.y()) < 1e-12) slave_pole = n.node;
+  }
+  for (const auto& f : m.master_faces) {
+    for (const fem::NodeId id : f) {
+      const auto& x = m.model.node(id).position;
+      if (std::hypot(x.x(), x.y()) < best) best = std::hypot(x.x(), x.y()), master_pole = id;
+    }
+  }
+  r.p_pole_stress_slave = pole_stress(slave_pole);
+  r.p_pole_stress_master = pole_stress(master_pole);
+  std::printf("P=%.1f N: -sigma_zz at the pole: sphere %.4e Pa, block %.4e Pa, mean %.4e Pa (block node at r = %.2e m)\n",
+              p_full, r.p_pole_stress_slave, r.p_pole_stress_master,
+              0.5 * (r.p_pole_stress_slave + r.p_pole_stress_master), best);
   std::printf("P=%.1f N: %d iterations, %lld reduced DOFs, force %.2f N, p0 (fit) %.4e Pa, pole node %.4e Pa, a_fit %.4e m, outermost active %.4e m, u %.4e m, penetration %.2e m\n",
               p_full, s.iterations, static_cast<long long>(s.num_reduced_dofs), r.force, r.p0, r.p_pole, r.a_fit, r.r_out, r.u,
               r.penetration);
@@ -74,9 +126,11 @@ TEST(HertzSphereOnFlat, ContactRadiusAndApproachWithinFivePercentOfHertz) {
   EXPECT_NEAR(m8.force, 8 * p, 1e-6 * 8 * p);
   for (const auto& [mm, a, load] : {std::tuple{m1, a1, p}, std::tuple{m8, a8, 8 * p}}) {
     EXPECT_NEAR(mm.a_fit, a, 0.05 * a) << load;
-    // The peak pressure is NOT asserted: the lumped nodal penalty pressures of the tet10
-    // surface oscillate (measured: fitted p0 16-18 % above Hertz, the pole node far below);
-    // a pressure recovery (surface projection of the nodal forces) is still to be done.
+    // Peak pressure from the bodies' stress at the pole (the lumped nodal pressures
+    // oscillate: their fitted p0 is 16-18 % high, the pole corner node far low).
+    const double p0 = 3.0 * load / (2.0 * std::numbers::pi * a * a);
+    EXPECT_NEAR(mm.p_pole_stress_slave, p0, 0.05 * p0) << load;
+    EXPECT_NEAR(mm.p_pole_stress_master, p0, 0.05 * p0) << load;
     EXPECT_LE(mm.penetration, 1e-3 * a * a / r);
   }
   const double delta = (8.0 * m1.u - m8.u) / 4.0;
