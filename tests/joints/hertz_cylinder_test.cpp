@@ -1,0 +1,111 @@
+// The contact solver (fem/contact.hpp) against Hertz line contact: a pin of radius R1 in a
+// conforming bore of radius R2 (plane strain slab, half model; mesh/hertz_models.hpp).
+// Closed forms (Johnson, Contact Mechanics, ch. 4, two cylinders, the bore concave):
+// 1/R* = 1/R1 - 1/R2, E* = E / (2 (1 - nu^2)), half-width b = sqrt(4 P' R* / (pi E*)),
+// peak pressure p0 = 2 P' / (pi b), P' the load per unit length. Valid while b << R1 and
+// b << R2 - R1 ... here b / R1 = 0.06 (Persson's conforming solution departs from Hertz
+// only at larger b / R). Asserted: equilibrium, the half-width (outermost active node, and
+// the Hertz fit of the pin's surface normal stress) and p0 (the same fit) within 5 %, the
+// penetration within 1e-3 b^2 / R*.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "fem/contact.hpp"
+#include "fem/element_results.hpp"
+#include "mesh/hertz_models.hpp"
+
+namespace pkm::mesh {
+namespace {
+
+// -sigma_yy at `nodes`, each averaged over the elements that share it, then over the nodes.
+double pole_pressure(const fem::Model& model, const fem::Vec3& normal, const std::vector<fem::NodeId>& nodes,
+                     const Eigen::VectorXd& u) {
+  const fem::DofMap dofs(model);
+  double sum = 0.0;
+  int count = 0;
+  for (const fem::NodeId pole : nodes) {
+    for (std::size_t e = 0; e < model.solids().size(); ++e) {
+      const auto& el = model.solids()[e];
+      for (int k = 0; k < 10; ++k) {
+        if (el.nodes[static_cast<std::size_t>(k)] != pole) continue;
+        const auto s = fem::solid_nodal_stress(model, dofs, static_cast<std::int32_t>(e), u);
+        // Voigt order xx yy zz yz xz xy: sigma_nn for a normal in the xy plane.
+        const double snn = normal.x() * normal.x() * s(0, k) + normal.y() * normal.y() * s(1, k) +
+                           2.0 * normal.x() * normal.y() * s(5, k);
+        sum += -snn;
+        ++count;
+      }
+    }
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
+  const PinInBoreOptions o;
+  const PinInBoreModel m = make_pin_in_bore(o);
+  ASSERT_FALSE(m.slave_faces.empty());
+  ASSERT_FALSE(m.master_faces.empty());
+  ASSERT_FALSE(m.pin_pole_nodes.empty());
+  ASSERT_FALSE(m.bore_pole_nodes.empty());
+  const double e_star = o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
+  const double r_star = 1.0 / (1.0 / o.pin_radius_m - 1.0 / o.bore_radius_m);
+  const double b_target = 0.3e-3;
+  const double p_line = b_target * b_target * std::numbers::pi * e_star / (4.0 * r_star);  // N/m
+  const double b = std::sqrt(4.0 * p_line * r_star / (std::numbers::pi * e_star));
+  const double p0 = 2.0 * p_line / (std::numbers::pi * b);
+
+  fem::ContactOptions c;
+  c.penalty_n_per_m3 = 100.0 * o.material.youngs_modulus_pa / o.contact_element_size_m;
+  c.search_distance_m = 0.5 * o.refine_radius_m;
+  c.penetration_tolerance_m = 1e-3 * b * b / r_star;
+  const double load = 0.5 * p_line * o.thickness_m;  // half model of a slab of thickness t
+  fem::Vec6 w = fem::Vec6::Zero();
+  w(1) = -load;
+  const fem::ContactSolution s = fem::solve_contact(m.model, fem::LoadCase{"press", {{m.reference, w}}}, m.slave_faces,
+                                                    m.master_faces, c);
+  // The contact pressure as the pin's surface normal stress, -sigma_nn (n the pin's outward
+  // normal), at its surface nodes; least squares of the Hertz form p^2 = p0^2 (1 - x^2/b^2)
+  // over 3 h_c < x < 0.8 b: p0 and b. The nodes within three contact elements of the
+  // symmetry plane x = 0 are left out: their nodal stresses (element values extrapolated to
+  // the corner of a tet on two boundaries) scatter by +-30 %. The lumped nodal penalty
+  // pressures alternate between corner and mid-edge nodes and are not used.
+  const double yc = -(o.bore_radius_m - o.pin_radius_m);
+  double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0, x_out = 0;
+  for (const fem::ContactNode& n : s.nodes) {
+    const double x = std::abs(n.projection.x());
+    if (n.active) x_out = std::max(x_out, x);
+    if (x < 3.0 * o.contact_element_size_m || x > 0.8 * b) continue;
+    const fem::Vec3& xp = m.model.node(n.node).position;
+    const fem::Vec3 normal = fem::Vec3(xp.x(), xp.y() - yc, 0.0).normalized();
+    const double p = pole_pressure(m.model, normal, {n.node}, s.displacement);
+    const double xx = x * x, y = p * p;
+    s0 += 1; s1 += xx; s2 += xx * xx; t0 += y; t1 += xx * y;
+  }
+  const double slope = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
+  const double a0 = (t0 - slope * s1) / s0;
+  const double b_fit = std::sqrt(-a0 / slope);
+  const double p0_fit = std::sqrt(a0);
+  const double p_pin = pole_pressure(m.model, fem::Vec3(0, 1, 0), m.pin_pole_nodes, s.displacement);
+  const double p_bore = pole_pressure(m.model, fem::Vec3(0, 1, 0), m.bore_pole_nodes, s.displacement);
+  std::printf("pin in bore: R1 %.2f mm, R2 %.2f mm, R* %.1f mm, P' %.4g N/m, %d iterations, %lld reduced DOFs\n"
+              "  force %.6g N (load %.6g N), half-width: stress fit %.4e m, outermost active node %.4e m, Hertz %.4e m "
+              "(%+.2f %%, %+.2f %%)\n"
+              "  p0: stress fit %.4e Pa (%+.2f %%), Hertz %.4e Pa; at the pole nodes (not used): pin %.4e Pa, bore %.4e Pa; "
+              "penetration %.2e m\n",
+              o.pin_radius_m * 1e3, o.bore_radius_m * 1e3, r_star * 1e3, p_line, s.iterations,
+              static_cast<long long>(s.num_reduced_dofs), s.normal_force_n, load, b_fit, x_out, b, 100 * (b_fit / b - 1),
+              100 * (x_out / b - 1), p0_fit, 100 * (p0_fit / p0 - 1), p0, p_pin, p_bore, s.max_penetration_m);
+  // Equilibrium along the load (the contact normals at the pole are along y; the force is
+  // the sum of p A over nodes whose normals tilt by at most zone / R2).
+  EXPECT_NEAR(s.normal_force_n, load, 1e-3 * load);
+  EXPECT_NEAR(b_fit, b, 0.05 * b);
+  EXPECT_NEAR(x_out, b, 0.05 * b);
+  EXPECT_NEAR(p0_fit, p0, 0.05 * p0);
+  EXPECT_LE(s.max_penetration_m, c.penetration_tolerance_m);
+}
+
+}  // namespace
+}  // namespace pkm::mesh
