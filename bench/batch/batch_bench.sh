@@ -41,6 +41,9 @@ solid_case="$tmp/solid_study.toml"
 sed -e 's/^grid = \[37, 73\]/grid = [4, 4]/' -e 's/^models = .*/models = ["fe_solid"]/' "$case_file" >"$solid_case"
 case_file=$solid_case
 extra_set="--set fe.element_size_mm=6"
+# One BLAS thread per process: otherwise the single rank already factorises on both cores
+# (OpenBLAS's own threads) and the comparison measures BLAS threading, not the runner.
+export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 run solid_warm_up "" "--jobs 1 $extra_set" > /dev/null
 run solid_ranks_1 "$mpirun -np 1" "--jobs 1 $extra_set"
 run solid_ranks_2 "$mpirun -np 2" "--jobs 1 $extra_set"
