@@ -6,6 +6,10 @@ pkm_add_library(cases SOURCES
   physical_section.cpp
   printed_values.cpp
   fe_section.cpp
+  joints_section.cpp
+  joint_stiffness_file.cpp
+  joint_extraction.cpp
+  joint_k10_change.cpp
   leg_evaluation.cpp
   assumption_chain.cpp)
 target_link_libraries(pkm_cases PUBLIC pkm::geometry PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

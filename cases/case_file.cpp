@@ -166,9 +166,10 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (!pose) throw CaseError(fmt::format("{}: missing required table [pose]", origin));
   c.pose = parse_pose(*pose);
   if (auto ws = r.table("workspace")) c.workspace = parse_workspace(*ws, c.pose.configuration);
-  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph);
+  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph, &c.joint_stiffness_file);
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
+  if (auto j = r.table("joints")) c.joints = parse_joints(*j);
   if (r.table("study")) c.study = parse_study(root, origin);
   r.finish();
   return c;

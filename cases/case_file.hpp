@@ -10,6 +10,7 @@
 #include "analytic/model_options.hpp"
 #include "analytic/physical_parameters.hpp"
 #include "cases/fe_section.hpp"
+#include "cases/joints_section.hpp"
 #include "cases/study_spec.hpp"
 #include "geometry/leg_parameters.hpp"
 #include "geometry/pose.hpp"
@@ -41,8 +42,10 @@ struct CaseFile {
   PoseSpec pose;
   WorkspaceSpec workspace;
   analytic::PhysicalParameters physical;  ///< [physical] (Table 2); Table 2 when absent
+  std::string joint_stiffness_file;       ///< [physical] joint_stiffness_file, resolved; empty: Ksp, Krp inline
   analytic::ModelOptions analytic;        ///< [analytic]; analytic::default_options() when absent
   FeSpec fe;                              ///< [fe]; FeSpec{} defaults when absent
+  JointsSpec joints;                      ///< [joints] (the solid joint models); defaults when absent
   std::optional<StudySpec> study;         ///< [study] (cases/study_spec.hpp); only batch runs need it
 };
 

@@ -1,13 +1,15 @@
 #include "cases/physical_section.hpp"
 
+#include <filesystem>
 #include <fmt/format.h>
 
 #include "analytic/errors.hpp"
 #include "cases/case_error.hpp"
+#include "cases/joint_stiffness_file.hpp"
 
 namespace pkm::cases {
 
-analytic::PhysicalParameters parse_physical(TableReader r) {
+analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file) {
   analytic::PhysicalParameters p;
   auto positive = [&r](const char* key) {
     const double v = r.number(key);
@@ -19,8 +21,34 @@ analytic::PhysicalParameters parse_physical(TableReader r) {
   p.link_bending_inertia_m4 = positive("link_bending_inertia_m4");
   p.link_outer_diameter_m = positive("link_outer_diameter_mm") * 1e-3;
   p.link_inner_diameter_m = r.number("link_inner_diameter_mm") * 1e-3;
-  p.s_joint_stiffness_n_per_m = positive("s_joint_stiffness_n_per_m");
-  p.r_joint_stiffness_n_per_m = positive("r_joint_stiffness_n_per_m");
+  if (auto file = r.optional_string("joint_stiffness_file")) {
+    // The file replaces both joint stiffnesses; giving them too would leave two sources of
+    // one number, so it is an error rather than a precedence rule.
+    for (const char* key : {"s_joint_stiffness_n_per_m", "r_joint_stiffness_n_per_m"}) {
+      if (r.has(key)) {
+        throw CaseError(fmt::format("{}: is given together with joint_stiffness_file ({}); the file replaces "
+                                    "s_joint_stiffness_n_per_m and r_joint_stiffness_n_per_m: remove one or the other",
+                                    r.where(key), r.where("joint_stiffness_file")));
+      }
+    }
+    // Relative to the case file's folder.
+    namespace fs = std::filesystem;
+    fs::path path(*file);
+    if (path.is_relative()) path = fs::path(r.file()).parent_path() / path;
+    const std::string resolved = path.lexically_normal().string();
+    JointStiffnessFile f;
+    try {
+      f = read_joint_stiffness_file(resolved);
+    } catch (const CaseError& e) {
+      throw CaseError(fmt::format("{}: {}", r.where("joint_stiffness_file"), e.what()));
+    }
+    p.s_joint_stiffness_n_per_m = f.ksp.value_n_per_m;
+    p.r_joint_stiffness_n_per_m = f.krp.value_n_per_m;
+    if (joint_stiffness_file != nullptr) *joint_stiffness_file = resolved;
+  } else {
+    p.s_joint_stiffness_n_per_m = positive("s_joint_stiffness_n_per_m");
+    p.r_joint_stiffness_n_per_m = positive("r_joint_stiffness_n_per_m");
+  }
   p.servo_torsional_stiffness_n_m_per_rad = positive("servo_torsional_stiffness_n_m_per_rad");
   p.screw_friction_coefficient = positive("screw_friction_coefficient");
   p.screw_pitch_diameter_m = positive("screw_pitch_diameter_mm") * 1e-3;

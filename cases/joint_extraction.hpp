@@ -1,0 +1,58 @@
+#pragma once
+// The joint-stiffness extraction of `pkmfem joints`: the S and R joint solids of a case's
+// [joints] section meshed at refinement levels 0..L-1 (both element sizes divided by the
+// ratio r per level), the bonded stiffness along the mechanism's directions at each level
+// (mesh::extract_bonded_stiffness), Richardson's observed order and extrapolated value from
+// the three finest levels (postproc/richardson.hpp), and the joint stiffness file's content.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cases/joint_stiffness_file.hpp"
+#include "cases/joints_section.hpp"
+#include "mesh/joint_models.hpp"
+
+namespace pkm::cases {
+
+struct JointLevel {
+  double element_size_m = 0.0;
+  double interface_element_size_m = 0.0;
+  std::int64_t dofs = 0;
+  std::size_t nodes = 0;
+  std::size_t elements = 0;
+  std::vector<double> k_n_per_m;  ///< per direction
+  double mesh_seconds = 0.0;
+  double solve_seconds = 0.0;     ///< analysis + condensation (+ fields at the finest level)
+};
+
+struct JointConvergenceResult {
+  std::string joint;  ///< "spherical" | "revolute"
+  std::vector<std::string> direction_names;
+  std::vector<JointLevel> levels;                        ///< coarse to fine
+  std::vector<JointDirectionConvergence> directions;     ///< per direction: k per level, order, value
+  mesh::JointMesh finest_mesh;
+  mesh::JointStiffness finest;  ///< with fields when asked for
+};
+
+struct JointExtraction {
+  JointConvergenceResult spherical, revolute;
+  int levels = 0;
+  double refinement_ratio = 0.0;
+};
+
+/// Runs the levels; `progress` (may be empty) gets one line per step. `with_fields` keeps
+/// the finest level's unit-load displacement and von Mises fields (for VTK).
+[[nodiscard]] JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool with_fields,
+                                                      const std::function<void(const std::string&)>& progress);
+
+/// The file content: Ksp = the S joint's `spec.ksp_direction` value, Krp = the R joint's
+/// `spec.krp_direction` value (Richardson-extrapolated when the three finest levels are
+/// monotone, else the finest level's k), with their meaning and the provenance.
+[[nodiscard]] JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSpec& spec,
+                                                      const std::string& case_path, const std::string& case_hash,
+                                                      const std::string& version);
+
+/// The entry of `direction` in `r.directions`; throws std::invalid_argument naming it.
+[[nodiscard]] const JointDirectionConvergence& direction(const JointConvergenceResult& r, const std::string& direction);
+
+}  // namespace pkm::cases

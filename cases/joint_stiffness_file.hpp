@@ -1,0 +1,68 @@
+#pragma once
+// The joint stiffness file: what `pkmfem joints` extracts from the solid S and R joint
+// models and what a case's [physical] joint_stiffness_file key feeds into the analytic and
+// leg FE models in place of s_joint_stiffness_n_per_m (Ksp) and r_joint_stiffness_n_per_m
+// (Krp). TOML, written atomically; format described in docs/joints.md ("The joint
+// stiffness file"). SI units, the unit in every key.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pkm::cases {
+
+inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
+inline constexpr int kJointStiffnessVersion = 1;
+
+/// One extracted direction of one joint over the refinement levels (coarse to fine).
+struct JointDirectionConvergence {
+  std::string joint;      ///< "spherical" | "revolute"
+  std::string direction;  ///< "radial", "axial" | "radial_along_link", "radial_across_clevis", "axial"
+  std::vector<double> element_size_m;
+  std::vector<double> interface_element_size_m;
+  std::vector<std::int64_t> dofs;
+  std::vector<double> k_n_per_m;
+  bool monotone = false;          ///< Richardson applicable (>= 3 levels, differences of one sign)
+  double observed_order = 0.0;    ///< only when monotone
+  double extrapolated_n_per_m = 0.0;  ///< Richardson value when monotone, else the finest k
+  [[nodiscard]] double value_n_per_m() const { return extrapolated_n_per_m; }
+  [[nodiscard]] const char* value_source() const { return monotone ? "richardson" : "finest"; }
+};
+
+/// The value that replaces one [physical] key.
+struct JointStiffnessValue {
+  double value_n_per_m = 0.0;
+  std::string joint;
+  std::string direction;
+  std::string value_source;  ///< "richardson" | "finest"
+  std::string meaning;
+};
+
+struct JointStiffnessFile {
+  JointStiffnessValue ksp;  ///< replaces s_joint_stiffness_n_per_m
+  JointStiffnessValue krp;  ///< replaces r_joint_stiffness_n_per_m
+  std::string interface_model = "bonded";
+  std::string loading;
+  int levels = 0;
+  double refinement_ratio = 0.0;
+  std::string case_file;
+  std::string case_fnv1a64;  ///< FNV-1a-64 of the case file's bytes, 16 hex digits
+  std::string pkmfem_version;
+  std::vector<JointDirectionConvergence> convergence;  ///< S radial, S axial, R along, R across, R axial
+};
+
+/// The direction names of each joint, in the file's [convergence.<joint>_<direction>] order.
+[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_direction_keys();
+
+/// Writes `f` atomically (temporary + rename). Throws std::runtime_error naming the path.
+void write_joint_stiffness_file(const std::string& path, const JointStiffnessFile& f);
+
+/// Reads and validates the file. Throws CaseError naming file:line, [section] key and value
+/// for a missing file, a TOML error, a foreign format, a wrong version, a missing, mistyped
+/// or unknown key, or a stiffness that is not finite and positive.
+[[nodiscard]] JointStiffnessFile read_joint_stiffness_file(const std::string& path);
+
+/// FNV-1a 64 of bytes, as 16 hex digits.
+[[nodiscard]] std::string fnv1a64_hex(std::string_view bytes);
+
+}  // namespace pkm::cases

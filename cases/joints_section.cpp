@@ -1,0 +1,147 @@
+#include "cases/joints_section.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "cases/case_error.hpp"
+#include "mesh/gmsh_session.hpp"
+
+namespace pkm::cases {
+
+namespace {
+
+// An optional length in mm, > 0 unless `allow_non_positive`, converted to metres.
+void length(TableReader& r, const char* key, double& target_m, bool allow_non_positive = false) {
+  if (auto v = r.optional_number(key)) {
+    if (allow_non_positive) {
+      r.require_range(key, *v, -1e4, 1e4, "mm");
+    } else if (!(*v > 0.0 && *v <= 1e4)) {
+      throw CaseError(fmt::format("{}: value {} mm out of range (0, 1e4] mm", r.where(key), *v));
+    }
+    target_m = *v * 1e-3;
+  }
+}
+
+// "<part>_youngs_modulus_pa" (> 0) and "<part>_poisson_ratio" (-1, 0.5).
+void material(TableReader& r, const std::string& part, fem::IsotropicMaterial& m) {
+  const std::string e_key = part + "_youngs_modulus_pa", nu_key = part + "_poisson_ratio";
+  if (auto e = r.optional_number(e_key)) {
+    if (!(*e > 0.0)) throw CaseError(fmt::format("{}: value {} Pa must be > 0", r.where(e_key), *e));
+    m.youngs_modulus_pa = *e;
+  }
+  if (auto nu = r.optional_number(nu_key)) {
+    if (!(*nu > -1.0 && *nu < 0.5)) {
+      throw CaseError(fmt::format("{}: value {} out of range (-1, 0.5)", r.where(nu_key), *nu));
+    }
+    m.poisson_ratio = *nu;
+  }
+}
+
+mesh::JointMeshOptions parse_mesh(TableReader r) {
+  mesh::JointMeshOptions m;
+  length(r, "element_size_mm", m.element_size_m);
+  length(r, "interface_element_size_mm", m.interface_element_size_m);
+  if (auto v = r.optional_number("interface_refinement_distance_mm")) {
+    r.require_range("interface_refinement_distance_mm", *v, 0.0, 1e4, "mm");
+    m.interface_refinement_distance_m = *v * 1e-3;
+  }
+  if (m.interface_element_size_m > m.element_size_m) {
+    throw CaseError(fmt::format("{}: value {} mm must not exceed element_size_mm = {} mm",
+                                r.where("interface_element_size_mm"), m.interface_element_size_m * 1e3,
+                                m.element_size_m * 1e3));
+  }
+  r.finish();
+  return m;
+}
+
+mesh::SphericalJointOptions parse_spherical(TableReader r) {
+  mesh::SphericalJointOptions o;
+  length(r, "ball_diameter_mm", o.ball_diameter_m);
+  length(r, "neck_diameter_mm", o.neck_diameter_m);
+  length(r, "stud_length_mm", o.stud_length_m);
+  length(r, "housing_diameter_mm", o.housing_diameter_m);
+  length(r, "housing_depth_mm", o.housing_depth_m);
+  length(r, "housing_top_mm", o.housing_top_m, true);
+  material(r, "stud", o.stud_material);
+  material(r, "housing", o.housing_material);
+  r.finish();
+  return o;
+}
+
+mesh::RevoluteJointOptions parse_revolute(TableReader r) {
+  mesh::RevoluteJointOptions o;
+  length(r, "pin_diameter_mm", o.pin_diameter_m);
+  length(r, "eye_outer_diameter_mm", o.eye_outer_diameter_m);
+  length(r, "eye_thickness_mm", o.eye_thickness_m);
+  length(r, "arm_length_mm", o.arm_length_m);
+  length(r, "lug_outer_diameter_mm", o.lug_outer_diameter_m);
+  length(r, "lug_thickness_mm", o.lug_thickness_m);
+  length(r, "lug_height_mm", o.lug_height_m);
+  length(r, "axial_gap_mm", o.axial_gap_m);
+  material(r, "pin", o.pin_material);
+  material(r, "eye", o.eye_material);
+  material(r, "clevis", o.clevis_material);
+  r.finish();
+  return o;
+}
+
+// Runs mesh::validate on `o`, reporting its message under [section] of `file`.
+template <class Options>
+void validate_in(const Options& o, const std::string& file, const char* section) {
+  try {
+    mesh::validate(o);
+  } catch (const mesh::GmshError& e) {
+    throw CaseError(fmt::format("{}: [{}]: {}", file, section, e.what()));
+  }
+}
+
+}  // namespace
+
+JointsSpec parse_joints(TableReader r) {
+  JointsSpec s;
+  if (auto n = r.optional_integer("levels", 1, 6)) s.levels = static_cast<int>(*n);
+  if (auto v = r.optional_number("refinement_ratio")) {
+    if (!(*v > 1.0 && *v <= 4.0)) {
+      throw CaseError(fmt::format("{}: value {} out of range (1, 4]", r.where("refinement_ratio"), *v));
+    }
+    s.refinement_ratio = *v;
+  }
+  if (auto d = r.optional_string("ksp_direction", {"axial", "radial"})) s.ksp_direction = *d;
+  if (auto d = r.optional_string("krp_direction", {"radial_along_link", "radial_across_clevis", "axial"})) {
+    s.krp_direction = *d;
+  }
+  mesh::JointMeshOptions m;
+  if (auto t = r.table("mesh")) m = parse_mesh(*t);
+  if (auto t = r.table("spherical")) s.spherical = parse_spherical(*t);
+  if (auto t = r.table("revolute")) s.revolute = parse_revolute(*t);
+  r.finish();
+  s.spherical.mesh = m;
+  s.revolute.mesh = m;
+  validate_in(s.spherical, r.file(), "joints.spherical");
+  validate_in(s.revolute, r.file(), "joints.revolute");
+  return s;
+}
+
+namespace {
+mesh::JointMeshOptions refined(const mesh::JointMeshOptions& m, double ratio, int level) {
+  mesh::JointMeshOptions out = m;
+  const double f = std::pow(ratio, -level);
+  out.element_size_m *= f;
+  out.interface_element_size_m *= f;
+  return out;
+}
+}  // namespace
+
+mesh::SphericalJointOptions spherical_at_level(const JointsSpec& s, int level) {
+  mesh::SphericalJointOptions o = s.spherical;
+  o.mesh = refined(o.mesh, s.refinement_ratio, level);
+  return o;
+}
+
+mesh::RevoluteJointOptions revolute_at_level(const JointsSpec& s, int level) {
+  mesh::RevoluteJointOptions o = s.revolute;
+  o.mesh = refined(o.mesh, s.refinement_ratio, level);
+  return o;
+}
+
+}  // namespace pkm::cases

@@ -1,0 +1,46 @@
+#pragma once
+// The [joints] section of a case file: the solid models of the S and R joints whose bonded
+// stiffness `pkmfem joints` extracts (issue 6, docs/joints.md). Lengths in mm (key suffix
+// _mm, as the rest of the case file), moduli in Pa; SI after load.
+#include <string>
+
+#include "cases/table_reader.hpp"
+#include "mesh/joint_models.hpp"
+
+namespace pkm::cases {
+
+/// Every key is optional; the defaults are the C++ defaults of mesh/joint_models.hpp.
+///   [joints]            levels (1..6, 3), refinement_ratio ((1, 4], 2^(1/3): the DOFs double
+///                       per level), ksp_direction ("axial" | "radial", "axial"),
+///                       krp_direction ("radial_along_link" | "radial_across_clevis" | "axial",
+///                       "radial_along_link")
+///   [joints.mesh]       element_size_mm, interface_element_size_mm,
+///                       interface_refinement_distance_mm (both joints)
+///   [joints.spherical]  ball_diameter_mm, neck_diameter_mm, stud_length_mm,
+///                       housing_diameter_mm, housing_depth_mm, housing_top_mm (may be <= 0),
+///                       stud_youngs_modulus_pa, stud_poisson_ratio,
+///                       housing_youngs_modulus_pa, housing_poisson_ratio
+///   [joints.revolute]   pin_diameter_mm, eye_outer_diameter_mm, eye_thickness_mm,
+///                       arm_length_mm, lug_outer_diameter_mm, lug_thickness_mm,
+///                       lug_height_mm, axial_gap_mm, {pin,eye,clevis}_youngs_modulus_pa,
+///                       {pin,eye,clevis}_poisson_ratio
+/// Level i meshes with both element sizes divided by refinement_ratio^i (level 0 = the
+/// [joints.mesh] sizes); the refinement distance is geometry and is kept.
+struct JointsSpec {
+  mesh::SphericalJointOptions spherical;
+  mesh::RevoluteJointOptions revolute;
+  int levels = 3;
+  double refinement_ratio = 1.2599210498948732;  // 2^(1/3)
+  std::string ksp_direction = "axial";
+  std::string krp_direction = "radial_along_link";
+};
+
+/// Parses [joints]; throws CaseError naming file:line, [joints.sub] key and value; the
+/// cross-key conditions of mesh::validate() are reported with the section and its message.
+[[nodiscard]] JointsSpec parse_joints(TableReader r);
+
+/// The options of refinement level `level` (0 = as given).
+[[nodiscard]] mesh::SphericalJointOptions spherical_at_level(const JointsSpec& s, int level);
+[[nodiscard]] mesh::RevoluteJointOptions revolute_at_level(const JointsSpec& s, int level);
+
+}  // namespace pkm::cases

@@ -1,0 +1,271 @@
+// The [joints] case section, the joint stiffness file and [physical] joint_stiffness_file:
+// defaults are the C++ defaults, keys convert to SI, every bad input names its key; the
+// file round-trips; the analytic K computed through the file equals the K computed with
+// the same numbers written inline (a separate path: parse_physical's inline keys).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "analytic/component_stiffness.hpp"
+#include "analytic/stiffness_model.hpp"
+#include "cases/case_error.hpp"
+#include "cases/case_file.hpp"
+#include "cases/joint_k10_change.hpp"
+#include "cases/joint_stiffness_file.hpp"
+#include "geometry/inverse_kinematics.hpp"
+
+namespace pkm::cases {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::string home_case() { return read(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml"); }
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+std::string error_of(const std::string& text, const std::string& origin = "test.toml") {
+  try {
+    (void)parse_case(text, origin);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A temporary folder, removed at the end of the test.
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("pkm_joint_case_" + std::to_string(::getpid()) + "_" +
+                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+JointStiffnessFile sample_file() {
+  JointStiffnessFile f;
+  f.ksp = {3.25e8, "spherical", "axial", "richardson", "S joint \"along\" the link"};
+  f.krp = {1.5e8, "revolute", "radial_along_link", "finest", "R joint along the link"};
+  f.loading = "bonded";
+  f.levels = 3;
+  f.refinement_ratio = 1.2599210498948732;
+  f.case_file = "cases/x.toml";
+  f.case_fnv1a64 = fnv1a64_hex("abc");
+  f.pkmfem_version = "0.1.0";
+  for (const auto& [j, d] : joint_direction_keys()) {
+    JointDirectionConvergence c;
+    c.joint = j;
+    c.direction = d;
+    c.element_size_m = {1.5e-3, 1.19e-3, 0.945e-3};
+    c.interface_element_size_m = {0.6e-3, 0.476e-3, 0.378e-3};
+    c.dofs = {57144, 110000, 220000};
+    c.k_n_per_m = {2.1e7, 2.05e7, 2.03e7};
+    c.monotone = d != "axial";
+    c.observed_order = 2.1;
+    c.extrapolated_n_per_m = c.monotone ? 2.0e7 : 2.03e7;
+    f.convergence.push_back(c);
+  }
+  return f;
+}
+
+TEST(JointsSection, DefaultsAreTheCppDefaultsAndKeysConvertToSi) {
+  const auto c = parse_case(home_case(), "test.toml");
+  const mesh::SphericalJointOptions s;
+  EXPECT_EQ(c.joints.spherical.ball_diameter_m, s.ball_diameter_m);
+  EXPECT_EQ(c.joints.spherical.housing_top_m, s.housing_top_m);
+  EXPECT_EQ(c.joints.revolute.axial_gap_m, mesh::RevoluteJointOptions{}.axial_gap_m);
+  EXPECT_EQ(c.joints.spherical.mesh.element_size_m, mesh::JointMeshOptions{}.element_size_m);
+  EXPECT_EQ(c.joints.levels, 3);
+  EXPECT_EQ(c.joints.ksp_direction, "axial");
+
+  const auto d = parse_case(home_case() + R"(
+[joints]
+levels = 2
+refinement_ratio = 1.5
+ksp_direction = "radial"
+[joints.mesh]
+element_size_mm = 2.0
+interface_element_size_mm = 1.0
+interface_refinement_distance_mm = 3.0
+[joints.spherical]
+ball_diameter_mm = 12.0
+housing_top_mm = -1.0
+housing_youngs_modulus_pa = 7.0e10
+housing_poisson_ratio = 0.33
+[joints.revolute]
+pin_diameter_mm = 6.0
+clevis_youngs_modulus_pa = 1.1e11
+)",
+                            "test.toml");
+  EXPECT_EQ(d.joints.levels, 2);
+  EXPECT_EQ(d.joints.refinement_ratio, 1.5);
+  EXPECT_EQ(d.joints.ksp_direction, "radial");
+  EXPECT_DOUBLE_EQ(d.joints.spherical.mesh.element_size_m, 2.0e-3);
+  EXPECT_DOUBLE_EQ(d.joints.revolute.mesh.interface_element_size_m, 1.0e-3);
+  EXPECT_DOUBLE_EQ(d.joints.revolute.mesh.interface_refinement_distance_m, 3.0e-3);
+  EXPECT_DOUBLE_EQ(d.joints.spherical.ball_diameter_m, 12.0e-3);
+  EXPECT_DOUBLE_EQ(d.joints.spherical.housing_top_m, -1.0e-3);
+  EXPECT_EQ(d.joints.spherical.housing_material.youngs_modulus_pa, 7.0e10);
+  EXPECT_EQ(d.joints.spherical.housing_material.poisson_ratio, 0.33);
+  EXPECT_EQ(d.joints.spherical.stud_material.youngs_modulus_pa, 210.0e9);
+  EXPECT_DOUBLE_EQ(d.joints.revolute.pin_diameter_m, 6.0e-3);
+  EXPECT_EQ(d.joints.revolute.clevis_material.youngs_modulus_pa, 1.1e11);
+  // Level 2 divides both sizes by 1.5^2 and keeps the refinement distance.
+  const auto l2 = revolute_at_level(d.joints, 2);
+  EXPECT_DOUBLE_EQ(l2.mesh.element_size_m, 2.0e-3 / 2.25);
+  EXPECT_DOUBLE_EQ(l2.mesh.interface_element_size_m, 1.0e-3 / 2.25);
+  EXPECT_DOUBLE_EQ(l2.mesh.interface_refinement_distance_m, 3.0e-3);
+}
+
+TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
+  const std::string base = home_case();
+  auto err = [&](const std::string& extra) { return error_of(base + extra); };
+  std::string e = err("[joints.spherical]\nball_diameter_mm = -10\n");
+  EXPECT_NE(e.find("[joints.spherical] ball_diameter_mm"), std::string::npos) << e;
+  EXPECT_NE(e.find("-10"), std::string::npos) << e;
+  e = err("[joints.revolute]\npin_diamter_mm = 5\n");
+  EXPECT_NE(e.find("[joints.revolute] pin_diamter_mm"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  e = err("[joints.revolute]\npin_poisson_ratio = 0.5\n");
+  EXPECT_NE(e.find("[joints.revolute] pin_poisson_ratio"), std::string::npos) << e;
+  e = err("[joints]\nlevels = 9\n");
+  EXPECT_NE(e.find("[joints] levels"), std::string::npos) << e;
+  e = err("[joints]\nksp_direction = \"sideways\"\n");
+  EXPECT_NE(e.find("[joints] ksp_direction"), std::string::npos) << e;
+  e = err("[joints.mesh]\ninterface_element_size_mm = 3.0\n");
+  EXPECT_NE(e.find("[joints.mesh] interface_element_size_mm"), std::string::npos) << e;
+  // A cross-key condition of mesh::validate: the neck wider than the ball.
+  e = err("[joints.spherical]\nneck_diameter_mm = 11.0\n");
+  EXPECT_NE(e.find("[joints.spherical]"), std::string::npos) << e;
+  EXPECT_NE(e.find("d_neck=0.011"), std::string::npos) << e;
+}
+
+TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
+  TempDir dir;
+  const auto f = sample_file();
+  const std::string path = (dir.path / "k.toml").string();
+  write_joint_stiffness_file(path, f);
+  const auto g = read_joint_stiffness_file(path);
+  EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
+  EXPECT_EQ(g.ksp.meaning, f.ksp.meaning);
+  EXPECT_EQ(g.krp.value_n_per_m, f.krp.value_n_per_m);
+  EXPECT_EQ(g.krp.value_source, "finest");
+  EXPECT_EQ(g.refinement_ratio, f.refinement_ratio);
+  EXPECT_EQ(g.case_fnv1a64, f.case_fnv1a64);
+  ASSERT_EQ(g.convergence.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(g.convergence[i].k_n_per_m, f.convergence[i].k_n_per_m);
+    EXPECT_EQ(g.convergence[i].dofs, f.convergence[i].dofs);
+    EXPECT_EQ(g.convergence[i].monotone, f.convergence[i].monotone);
+    EXPECT_EQ(g.convergence[i].extrapolated_n_per_m, f.convergence[i].extrapolated_n_per_m);
+  }
+  // FNV-1a-64 test vectors (the published offset basis and the value for "a").
+  EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
+}
+
+TEST(JointStiffnessFile, AnalyticStiffnessThroughTheFileEqualsTheInlineNumbers) {
+  TempDir dir;
+  write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
+  const std::string base = home_case();
+  // Inline: the same numbers typed as [physical] keys.
+  const std::string inline_text = replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "s_joint_stiffness_n_per_m = 3.25e8"),
+                                          "r_joint_stiffness_n_per_m = 0.8e8", "r_joint_stiffness_n_per_m = 1.5e8");
+  const std::string file_text = replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
+                                        "r_joint_stiffness_n_per_m = 0.8e8", "");
+  const auto a = parse_case(inline_text, (dir.path / "inline.toml").string());
+  const auto b = parse_case(file_text, (dir.path / "case.toml").string());  // k.toml relative to this
+  EXPECT_EQ(b.joint_stiffness_file, (dir.path / "k.toml").lexically_normal().string());
+  EXPECT_TRUE(a.joint_stiffness_file.empty());
+  auto k = [](const CaseFile& c) {
+    const auto o = analytic::default_options(analytic::ModelKind::paper);
+    const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
+    return analytic::stiffness_matrix(constants, geometry::inverse_kinematics(c.mechanism, resolve_pose(c)));
+  };
+  const auto ka = k(a), kb = k(b), kp = k(parse_case(base, "paper.toml"));
+  EXPECT_EQ((ka - kb).cwiseAbs().maxCoeff(), 0.0);
+  // ... and the joint values matter: K differs from the paper's numbers.
+  EXPECT_GT((ka - kp).cwiseAbs().maxCoeff(), 1e-6 * kp.cwiseAbs().maxCoeff());
+  // k10_change with the paper's own values changes nothing.
+  const auto same = k10_change(a, kPaperKsp, kPaperKrp);
+  EXPECT_EQ((same.paper - same.extracted).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((same.paper - kp).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
+  TempDir dir;
+  const std::string base = home_case();
+  const std::string case_path = (dir.path / "case.toml").string();
+  const std::string with_file = replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
+                                        "r_joint_stiffness_n_per_m = 0.8e8", "");
+  // Missing file.
+  std::string e = error_of(with_file, case_path);
+  EXPECT_NE(e.find("[physical] joint_stiffness_file"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot open"), std::string::npos) << e;
+  // Both the file and an explicit value.
+  write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
+  e = error_of(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""), case_path);
+  EXPECT_NE(e.find("r_joint_stiffness_n_per_m"), std::string::npos) << e;
+  EXPECT_NE(e.find("joint_stiffness_file"), std::string::npos) << e;
+  // Foreign, wrong version, malformed, mistyped value.
+  const std::string good = read((dir.path / "k.toml").string());
+  auto file_error = [&](const std::string& content) {
+    std::ofstream((dir.path / "k.toml").string()) << content;
+    return error_of(with_file, case_path);
+  };
+  e = file_error(replace(good, "format = \"pkmfem-joint-stiffness\"", "format = \"something-else\""));
+  EXPECT_NE(e.find("k.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("[file] format"), std::string::npos) << e;
+  e = file_error(replace(good, "version = 1", "version = 2"));
+  EXPECT_NE(e.find("[file] version"), std::string::npos) << e;
+  EXPECT_NE(e.find("version 2 is not supported"), std::string::npos) << e;
+  e = file_error("[ksp\nvalue_n_per_m = 1\n");
+  EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
+  e = file_error(replace(good, "value_n_per_m = 325000000", "value_n_per_m = -325000000"));
+  EXPECT_NE(e.find("[ksp] value_n_per_m"), std::string::npos) << e;
+  e = file_error(replace(good, "value_n_per_m = 150000000", "value_n_per_m = \"1.5e8\""));
+  EXPECT_NE(e.find("[krp] value_n_per_m"), std::string::npos) << e;
+  e = file_error("[case]\nname = \"x\"\n");
+  EXPECT_NE(e.find("missing table [file]"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace pkm::cases
+
+namespace pkm::cases {
+namespace {
+// The shipped joints case spells out every key at its C++ default.
+TEST(JointsSection, ShippedJointsCaseIsTheDefaults) {
+  const auto c = load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_default.toml");
+  const mesh::SphericalJointOptions s;
+  const mesh::RevoluteJointOptions r;
+  const auto& a = c.joints.spherical;
+  const auto& b = c.joints.revolute;
+  for (auto [x, y] : {std::pair{a.ball_diameter_m, s.ball_diameter_m}, {a.neck_diameter_m, s.neck_diameter_m},
+                      {a.stud_length_m, s.stud_length_m}, {a.housing_diameter_m, s.housing_diameter_m},
+                      {a.housing_depth_m, s.housing_depth_m}, {a.housing_top_m, s.housing_top_m},
+                      {a.mesh.element_size_m, s.mesh.element_size_m},
+                      {a.mesh.interface_element_size_m, s.mesh.interface_element_size_m},
+                      {a.mesh.interface_refinement_distance_m, s.mesh.interface_refinement_distance_m},
+                      {b.pin_diameter_m, r.pin_diameter_m}, {b.eye_outer_diameter_m, r.eye_outer_diameter_m},
+                      {b.eye_thickness_m, r.eye_thickness_m}, {b.arm_length_m, r.arm_length_m},
+                      {b.lug_outer_diameter_m, r.lug_outer_diameter_m}, {b.lug_thickness_m, r.lug_thickness_m},
+                      {b.lug_height_m, r.lug_height_m}, {b.axial_gap_m, r.axial_gap_m},
+                      {b.clevis_material.youngs_modulus_pa, r.clevis_material.youngs_modulus_pa}}) {
+    EXPECT_DOUBLE_EQ(x, y);
+  }
+  EXPECT_DOUBLE_EQ(c.joints.refinement_ratio, JointsSpec{}.refinement_ratio);
+}
+}  // namespace
+}  // namespace pkm::cases
