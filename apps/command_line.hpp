@@ -27,5 +27,6 @@ void register_convergence_command(CLI::App& app);
 void register_analytic_command(CLI::App& app);
 void register_batch_command(CLI::App& app);
 void register_report_command(CLI::App& app);
+void register_joints_command(CLI::App& app);
 
 }  // namespace pkm::apps

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   pkm::apps::register_convergence_command(app);
   pkm::apps::register_batch_command(app);
   pkm::apps::register_report_command(app);
+  pkm::apps::register_joints_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

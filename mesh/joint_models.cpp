@@ -9,6 +9,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "fem/element_results.hpp"
 #include "fem/error.hpp"
 #include "mesh/gmsh_session.hpp"
 
@@ -319,7 +320,7 @@ JointModel make_bonded_joint_model(const JointMesh& joint) {
   return jm;
 }
 
-JointStiffness extract_bonded_stiffness(const JointMesh& joint) {
+JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields) {
   const auto t0 = std::chrono::steady_clock::now();
   const JointModel jm = make_bonded_joint_model(joint);
   fem::StaticAnalysis analysis(jm.model);
@@ -330,6 +331,47 @@ JointStiffness extract_bonded_stiffness(const JointMesh& joint) {
   s.direction_names = joint.direction_names;
   const fem::Mat3 ctt = s.condensation.compliance.topLeftCorner<3, 3>();
   for (const fem::Vec3& d : joint.directions) s.stiffness_n_per_m.push_back(1.0 / d.dot(ctt * d));
+  if (with_fields) {
+    std::vector<fem::LoadCase> cases;
+    for (std::size_t k = 0; k < joint.directions.size(); ++k) {
+      fem::Vec6 f = fem::Vec6::Zero();
+      f.head<3>() = joint.directions[k];
+      cases.push_back({joint.direction_names[k], {{jm.reference, f}}});
+    }
+    const fem::StaticSolution sol = analysis.solve(cases);
+    const auto nn = static_cast<Eigen::Index>(joint.mesh.nodes.size());
+    const auto nc = static_cast<Eigen::Index>(cases.size());
+    s.displacement_m.resize(3 * nn, nc);
+    s.von_mises_pa.setZero(nn, nc);
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      for (Eigen::Index i = 0; i < nn; ++i) {
+        s.displacement_m.block<3, 1>(3 * i, c) =
+            analysis.displacement(sol, jm.mesh_nodes[static_cast<std::size_t>(i)], c).head<3>();
+      }
+      // Nodal average of the element-node stresses (model node ids of the mesh nodes are
+      // 0..n-1: make_bonded_joint_model adds them first, in mesh order).
+      Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, nn);
+      std::vector<int> count(static_cast<std::size_t>(nn), 0);
+      const Eigen::VectorXd u = sol.displacements.col(c);
+      for (std::size_t e = 0; e < jm.model.solids().size(); ++e) {
+        const auto st = fem::solid_nodal_stress(jm.model, analysis.dofs(), static_cast<std::int32_t>(e), u);
+        const auto& el = jm.model.solids()[e];
+        for (Eigen::Index a = 0; a < st.cols(); ++a) {
+          const auto node = el.nodes[static_cast<std::size_t>(a)];
+          sum.col(node) += st.col(a);
+          ++count[static_cast<std::size_t>(node)];
+        }
+      }
+      for (Eigen::Index i = 0; i < nn; ++i) {
+        const int n = count[static_cast<std::size_t>(i)];
+        if (n == 0) continue;
+        const Eigen::Matrix<double, 6, 1> t = sum.col(i) / n;  // xx yy zz yz xz xy
+        s.von_mises_pa(i, c) = std::sqrt(0.5 * ((t[0] - t[1]) * (t[0] - t[1]) + (t[1] - t[2]) * (t[1] - t[2]) +
+                                                (t[2] - t[0]) * (t[2] - t[0])) +
+                                         3.0 * (t[3] * t[3] + t[4] * t[4] + t[5] * t[5]));
+      }
+    }
+  }
   s.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }

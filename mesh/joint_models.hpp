@@ -119,8 +119,14 @@ struct JointStiffness {
   std::vector<double> stiffness_n_per_m;
   fem::Condensation condensation;
   std::int64_t num_dofs = 0;      ///< full DOFs of the model
-  double solve_seconds = 0.0;     ///< analysis + condensation wall time
+  double solve_seconds = 0.0;     ///< analysis + condensation (+ fields) wall time
+  /// Only with `with_fields`: the field of a 1 N force along each direction at the joint
+  /// centre (linear: scale by the load). displacement_m: (3 x mesh nodes) x directions,
+  /// node-major (ux uy uz of mesh node 0, ...); von_mises_pa: mesh nodes x directions, the
+  /// nodal stress averaged over the elements sharing the node, then von Mises.
+  Eigen::MatrixXd displacement_m;
+  Eigen::MatrixXd von_mises_pa;
 };
-JointStiffness extract_bonded_stiffness(const JointMesh& joint);
+JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields = false);
 
 }  // namespace pkm::mesh

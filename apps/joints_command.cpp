@@ -1,0 +1,265 @@
+// `pkmfem joints CASE [--levels N] [--out FILE] [--vtk DIR] [--json]`: the bonded stiffness
+// of the case's S and R joint solids ([joints], docs/joints.md) over mesh refinement levels,
+// the observed order and Richardson value per direction, the joint stiffness file (Ksp, Krp)
+// that [physical] joint_stiffness_file reads, a markdown report beside it with the paper
+// comparison and the change of K10, and VTK of the finest meshes' unit-load fields.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fmt/core.h>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command_line.hpp"
+#include "cases/case_error.hpp"
+#include "cases/case_file.hpp"
+#include "cases/joint_extraction.hpp"
+#include "cases/joint_k10_change.hpp"
+#include "postproc/atomic_file.hpp"
+#include "postproc/joint_vtk.hpp"
+#include "postproc/matrix_json.hpp"
+
+namespace pkm::apps {
+
+namespace {
+
+struct JointsCliOptions {
+  CaseOptions cases;
+  std::string out = "joint_stiffness.toml";
+  std::string vtk;
+  int levels = 0;  // 0: the case's [joints] levels
+};
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw cases::CaseError(fmt::format("{}: cannot open the case file", path));
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// A relative change in percent; "—" for NaN (an entry zero by symmetry).
+std::string cell(double v) { return std::isnan(v) ? std::string("—") : fmt::format("{:+.3f} %", 100.0 * v); }
+
+// Everything the text, markdown and JSON outputs show.
+struct Summary {
+  const cases::CaseFile* c = nullptr;
+  const cases::JointExtraction* x = nullptr;
+  const cases::JointStiffnessFile* file = nullptr;
+  const cases::K10Change* k10 = nullptr;
+  double total_seconds = 0.0;
+  std::vector<std::string> files;
+};
+
+// The convergence table: one row per joint, direction and level (markdown when `md`).
+std::string convergence_table(const Summary& s, bool md) {
+  std::string t;
+  if (md) {
+    t += "| joint | direction | level | h [mm] | h_interface [mm] | DOFs | k [N/m] | mesh [s] | solve [s] |\n";
+    t += "|---|---|---|---|---|---|---|---|---|\n";
+  } else {
+    t += fmt::format("{:<10} {:<21} {:>5} {:>7} {:>9} {:>9} {:>12} {:>7} {:>8}\n", "joint", "direction", "level", "h_mm",
+                     "h_if_mm", "DOFs", "k [N/m]", "mesh s", "solve s");
+  }
+  for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
+    for (std::size_t d = 0; d < j->direction_names.size(); ++d) {
+      for (std::size_t l = 0; l < j->levels.size(); ++l) {
+        const auto& lv = j->levels[l];
+        if (md) {
+          t += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {} | {:.5e} | {:.1f} | {:.1f} |\n", j->joint,
+                           j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3, lv.dofs,
+                           lv.k_n_per_m[d], lv.mesh_seconds, lv.solve_seconds);
+        } else {
+          t += fmt::format("{:<10} {:<21} {:>5} {:>7.4g} {:>9.4g} {:>9} {:>12.5e} {:>7.1f} {:>8.1f}\n", j->joint,
+                           j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3,
+                           lv.dofs, lv.k_n_per_m[d], lv.mesh_seconds, lv.solve_seconds);
+        }
+      }
+    }
+  }
+  return t;
+}
+
+std::string estimates_table(const Summary& s, bool md) {
+  std::string t;
+  if (md) {
+    t += "| joint | direction | observed order | extrapolated k [N/m] | finest k [N/m] | value used [N/m] | source |\n";
+    t += "|---|---|---|---|---|---|---|\n";
+  } else {
+    t += fmt::format("{:<10} {:<21} {:>8} {:>14} {:>12} {:>12} {}\n", "joint", "direction", "order", "extrapolated",
+                     "finest", "value", "source");
+  }
+  for (const auto& d : s.file->convergence) {
+    const std::string order = d.monotone ? fmt::format("{:.2f}", d.observed_order) : std::string("n/a");
+    const std::string extra = d.monotone ? fmt::format("{:.5e}", d.extrapolated_n_per_m) : std::string("n/a");
+    if (md) {
+      t += fmt::format("| {} | {} | {} | {} | {:.5e} | {:.5e} | {} |\n", d.joint, d.direction, order, extra,
+                       d.k_n_per_m.back(), d.value_n_per_m(), d.value_source());
+    } else {
+      t += fmt::format("{:<10} {:<21} {:>8} {:>14} {:>12.5e} {:>12.5e} {}\n", d.joint, d.direction, order, extra,
+                       d.k_n_per_m.back(), d.value_n_per_m(), d.value_source());
+    }
+  }
+  return t;
+}
+
+std::string paper_lines(const Summary& s, bool md) {
+  const auto& f = *s.file;
+  const std::string b = md ? "- " : "";
+  return fmt::format(
+      "{}Ksp = {:.4e} N/m ({} joint, {} direction, {}); paper 2.5e8 N/m; ratio extracted/paper {:.3f}\n"
+      "{}Krp = {:.4e} N/m ({} joint, {} direction, {}); paper 0.8e8 N/m; ratio extracted/paper {:.3f}\n",
+      b, f.ksp.value_n_per_m, f.ksp.joint, f.ksp.direction, f.ksp.value_source, f.ksp.value_n_per_m / cases::kPaperKsp,
+      b, f.krp.value_n_per_m, f.krp.joint, f.krp.direction, f.krp.value_source, f.krp.value_n_per_m / cases::kPaperKrp);
+}
+
+std::string k10_text(const Summary& s, bool md) {
+  const auto& k = *s.k10;
+  std::string t;
+  auto matrix = [&](const char* title, const Eigen::Matrix<double, 6, 6>& m, bool relative) {
+    t += md ? fmt::format("\n{}\n\n| | 1 | 2 | 3 | 4 | 5 | 6 |\n|---|---|---|---|---|---|---|\n", title)
+            : fmt::format("{}\n", title);
+    for (int i = 0; i < 6; ++i) {
+      t += md ? fmt::format("| {} |", i + 1) : std::string("  ");
+      for (int j = 0; j < 6; ++j) {
+        const std::string v = relative ? cell(m(i, j)) : fmt::format("{:.4e}", m(i, j));
+        t += md ? fmt::format(" {} |", v) : fmt::format(" {:>12}", v);
+      }
+      t += '\n';
+    }
+  };
+  matrix("K10 with the paper's Ksp, Krp (N/m, homogenised: divide, reference point origin):", k.paper, false);
+  matrix("K10 with the extracted Ksp, Krp:", k.extracted, false);
+  matrix("relative change extracted/paper - 1 (— : an entry zero by symmetry):", k.relative_change, true);
+  t += md ? "\n| eigenvalue | paper | extracted | change |\n|---|---|---|---|\n" : "eigenvalues (symmetric part, ascending):\n";
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double p = k.eigenvalues_paper[i], e = k.eigenvalues_extracted[i];
+    t += md ? fmt::format("| {} | {:.5e} | {:.5e} | {} |\n", i + 1, p, e, cell(e / p - 1.0))
+            : fmt::format("  {} {:>12.5e} {:>12.5e} {:>9}\n", i + 1, p, e, cell(e / p - 1.0));
+  }
+  return t;
+}
+
+std::string finest_line(const Summary& s) {
+  std::string t;
+  for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
+    const auto& lv = j->levels.back();
+    t += fmt::format("finest {} level: {} DOFs, mesh {:.1f} s, analysis + condensation {:.1f} s\n", j->joint, lv.dofs,
+                     lv.mesh_seconds, lv.solve_seconds);
+  }
+  return t;
+}
+
+std::string markdown(const Summary& s) {
+  const auto& f = *s.file;
+  std::string t = fmt::format("# Joint stiffness extraction: {}\n\n", s.c->name);
+  t += fmt::format("Case `{}` (FNV-1a-64 {}), pkmfem {}. Interface model: {}; {}. {} level(s), element sizes divided "
+                   "by {:.6g} per level.\n\n",
+                   f.case_file, f.case_fnv1a64, f.pkmfem_version, f.interface_model, f.loading, f.levels,
+                   f.refinement_ratio);
+  t += "## Convergence\n\n" + convergence_table(s, true) + "\n" + estimates_table(s, true) + "\n" + finest_line(s);
+  t += "\n## Against the paper (Table 2)\n\n" + paper_lines(s, true);
+  t += fmt::format("\nKsp: {}\n\nKrp: {}\n", f.ksp.meaning, f.krp.meaning);
+  t += "\n## K10 (configuration I home, paper model)\n" + k10_text(s, true);
+  return t;
+}
+
+nlohmann::json result_json(const Summary& s) {
+  using nlohmann::json;
+  json joints = json::array();
+  for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
+    json levels = json::array();
+    for (const auto& lv : j->levels) {
+      levels.push_back({{"element_size_m", lv.element_size_m}, {"interface_element_size_m", lv.interface_element_size_m},
+                        {"dofs", lv.dofs}, {"nodes", lv.nodes}, {"elements", lv.elements}, {"k_n_per_m", lv.k_n_per_m},
+                        {"mesh_seconds", lv.mesh_seconds}, {"solve_seconds", lv.solve_seconds}});
+    }
+    json dirs = json::array();
+    for (const auto& d : j->directions) {
+      dirs.push_back({{"direction", d.direction}, {"k_n_per_m", d.k_n_per_m}, {"monotone", d.monotone},
+                      {"observed_order", d.monotone ? json(d.observed_order) : json(nullptr)},
+                      {"value_n_per_m", d.value_n_per_m()}, {"value_source", d.value_source()}});
+    }
+    joints.push_back({{"joint", j->joint}, {"levels", levels}, {"directions", dirs}});
+  }
+  auto value = [](const cases::JointStiffnessValue& v, double paper) {
+    return json{{"value_n_per_m", v.value_n_per_m}, {"joint", v.joint}, {"direction", v.direction},
+                {"value_source", v.value_source}, {"meaning", v.meaning}, {"paper_n_per_m", paper},
+                {"ratio_to_paper", v.value_n_per_m / paper}};
+  };
+  const auto& k = *s.k10;
+  return {{"interface", s.file->interface_model},
+          {"levels", s.x->levels},
+          {"refinement_ratio", s.x->refinement_ratio},
+          {"joints", joints},
+          {"ksp", value(s.file->ksp, cases::kPaperKsp)},
+          {"krp", value(s.file->krp, cases::kPaperKrp)},
+          {"k10", {{"convention", "configuration I home, paper model, default options (homogenised: divide, origin)"},
+                   {"paper", postproc::matrix_json(k.paper)},
+                   {"extracted", postproc::matrix_json(k.extracted)},
+                   {"relative_change", postproc::matrix_json(k.relative_change)},
+                   {"eigenvalues_paper", k.eigenvalues_paper},
+                   {"eigenvalues_extracted", k.eigenvalues_extracted}}},
+          {"seconds", s.total_seconds},
+          {"files", s.files}};
+}
+
+}  // namespace
+
+void register_joints_command(CLI::App& app) {
+  auto opts = std::make_shared<JointsCliOptions>();
+  auto* sub = app.add_subcommand("joints", "bonded stiffness of the S and R joint solids over mesh levels; writes the "
+                                           "joint stiffness file (Ksp, Krp) and compares with the paper and K10");
+  add_case_options(*sub, opts->cases);
+  sub->add_option("--out", opts->out,
+                  "joint stiffness file to write (TOML; default joint_stiffness.toml); the report goes beside it (.md)");
+  sub->add_option("--vtk", opts->vtk, "write spherical_joint.vtu and revolute_joint.vtu (finest level) here");
+  sub->add_option("--levels", opts->levels, "refinement levels (default: the case's [joints] levels, 3)")
+      ->check(CLI::Range(1, 6));
+  sub->callback([opts]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
+    const int levels = opts->levels > 0 ? opts->levels : c.joints.levels;
+    auto progress = [](const std::string& line) { std::cerr << "pkmfem joints: " << line << std::endl; };
+    const auto x = cases::extract_joint_stiffness(c.joints, levels, !opts->vtk.empty(), progress);
+    const auto file = cases::joint_stiffness_file(x, c.joints, c.path, cases::fnv1a64_hex(read_bytes(c.path)),
+                                                  PKMFEM_VERSION);
+    const auto k10 = cases::k10_change(c, file.ksp.value_n_per_m, file.krp.value_n_per_m);
+
+    namespace fs = std::filesystem;
+    const fs::path out(opts->out);
+    if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    Summary s{&c, &x, &file, &k10, 0.0, {}};
+    cases::write_joint_stiffness_file(out.string(), file);
+    s.files.push_back(out.string());
+    const std::string report = fs::path(out).replace_extension(".md").string();
+    s.files.push_back(report);
+    if (!opts->vtk.empty()) {
+      const fs::path dir(opts->vtk);
+      fs::create_directories(dir);
+      const std::string conv = "displacement_m_<direction>: a 1 N force along the direction at the joint centre, "
+                               "bonded interface, mounting faces held; m, Pa";
+      postproc::write_joint_vtu((dir / "spherical_joint.vtu").string(), x.spherical.finest_mesh, x.spherical.finest, conv);
+      postproc::write_joint_vtu((dir / "revolute_joint.vtu").string(), x.revolute.finest_mesh, x.revolute.finest, conv);
+      s.files.push_back((dir / "spherical_joint.vtu").string());
+      s.files.push_back((dir / "revolute_joint.vtu").string());
+    }
+    s.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    postproc::write_file_atomically(report, [&](std::ostream& o) { o << markdown(s); });
+    if (opts->cases.json) {
+      auto j = json_envelope("joints", opts->cases);
+      j["result"] = result_json(s);
+      std::cout << j.dump(2) << '\n';
+      return;
+    }
+    std::cout << fmt::format("case {} ({}): joint stiffness, {} interface, {} level(s), ratio {:.6g}\n", c.name, c.path,
+                             file.interface_model, levels, c.joints.refinement_ratio)
+              << convergence_table(s, false) << estimates_table(s, false) << finest_line(s) << paper_lines(s, false)
+              << k10_text(s, false) << fmt::format("total {:.1f} s; wrote:", s.total_seconds);
+    for (const auto& f : s.files) std::cout << ' ' << f;
+    std::cout << '\n';
+  });
+}
+
+}  // namespace pkm::apps

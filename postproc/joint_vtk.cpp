@@ -1,0 +1,96 @@
+// VTK lives in postproc/ only.
+#include "postproc/joint_vtk.hpp"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "postproc/vtk_xml_file.hpp"
+
+namespace pkm::postproc {
+
+void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const mesh::JointStiffness& stiffness,
+                     const std::string& convention) {
+  const auto n = static_cast<vtkIdType>(joint.mesh.nodes.size());
+  const auto nd = static_cast<Eigen::Index>(stiffness.direction_names.size());
+  if (stiffness.displacement_m.rows() != 3 * n || stiffness.displacement_m.cols() != nd ||
+      stiffness.von_mises_pa.rows() != n || stiffness.von_mises_pa.cols() != nd) {
+    throw std::invalid_argument(fmt::format(
+        "write_joint_vtu({}): the stiffness has no fields for this mesh ({} nodes, {} directions; displacement {}x{}, "
+        "von Mises {}x{}): extract it with with_fields = true",
+        path, n, nd, stiffness.displacement_m.rows(), stiffness.displacement_m.cols(), stiffness.von_mises_pa.rows(),
+        stiffness.von_mises_pa.cols()));
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const auto& p = joint.mesh.nodes[static_cast<std::size_t>(i)];
+    points->SetPoint(i, p.x(), p.y(), p.z());
+  }
+  grid->SetPoints(points);
+  grid->Allocate(static_cast<vtkIdType>(joint.mesh.elements.size()));
+  vtkNew<vtkIntArray> part;
+  part->SetName("part_id");
+  std::array<vtkIdType, 10> ids{};
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    for (std::size_t k = 0; k < 10; ++k) ids[k] = joint.mesh.elements[e][k];
+    grid->InsertNextCell(VTK_QUADRATIC_TETRA, 10, ids.data());
+    part->InsertNextValue(joint.element_part[e]);
+  }
+  grid->GetCellData()->AddArray(part);
+
+  for (Eigen::Index d = 0; d < nd; ++d) {
+    const std::string& name = stiffness.direction_names[static_cast<std::size_t>(d)];
+    vtkNew<vtkDoubleArray> disp, mises;
+    disp->SetName(("displacement_m_" + name).c_str());
+    disp->SetNumberOfComponents(3);
+    disp->SetNumberOfTuples(n);
+    mises->SetName(("von_mises_Pa_" + name).c_str());
+    mises->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+      disp->SetTuple3(i, stiffness.displacement_m(3 * i, d), stiffness.displacement_m(3 * i + 1, d),
+                      stiffness.displacement_m(3 * i + 2, d));
+      mises->SetValue(i, stiffness.von_mises_pa(i, d));
+    }
+    grid->GetPointData()->AddArray(disp);
+    grid->GetPointData()->AddArray(mises);
+  }
+  for (const auto& [name, set] : {std::pair{"mounting", &joint.mounting_nodes}, std::pair{"loaded", &joint.loaded_nodes}}) {
+    vtkNew<vtkIntArray> flag;
+    flag->SetName(name);
+    flag->SetNumberOfTuples(n);
+    flag->Fill(0);
+    for (std::int32_t i : *set) flag->SetValue(i, 1);
+    grid->GetPointData()->AddArray(flag);
+  }
+
+  vtkNew<vtkStringArray> parts, dirs, conv;
+  parts->SetName("part_names");
+  for (const auto& p : joint.part_names) parts->InsertNextValue(p);
+  dirs->SetName("direction_names");
+  for (const auto& d : stiffness.direction_names) dirs->InsertNextValue(d);
+  conv->SetName("convention");
+  conv->InsertNextValue(convention);
+  vtkNew<vtkDoubleArray> k;
+  k->SetName("stiffness_n_per_m");
+  for (double v : stiffness.stiffness_n_per_m) k->InsertNextValue(v);
+  grid->GetFieldData()->AddArray(parts);
+  grid->GetFieldData()->AddArray(dirs);
+  grid->GetFieldData()->AddArray(k);
+  grid->GetFieldData()->AddArray(conv);
+  write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
+}
+
+}  // namespace pkm::postproc

@@ -1,0 +1,21 @@
+#pragma once
+// VTK output of a meshed joint (mesh/joint_models.hpp) and its unit-load fields for
+// ParaView (VTK 9.1 XML unstructured grid, binary, zlib-compressed, written atomically).
+#include <string>
+
+#include "mesh/joint_models.hpp"
+
+namespace pkm::postproc {
+
+/// Points = the joint's mesh nodes; cells = its tet10 (VTK_QUADRATIC_TETRA, pkm::fem's node
+/// order is VTK's). Cell data: part_id (index into the field data part_names). Point data
+/// for each direction name n of `stiffness` (which must have been extracted with fields):
+/// displacement_m_<n> (3 components, a 1 N force along the direction at the joint centre)
+/// and von_mises_Pa_<n>; point data mounting (1 on held nodes) and loaded (1 on the coupled
+/// face). Field data: part_names, direction_names, stiffness_n_per_m (per direction),
+/// convention. Throws std::invalid_argument when the fields are missing or of the wrong
+/// size, std::runtime_error when the file cannot be written.
+void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const mesh::JointStiffness& stiffness,
+                     const std::string& convention);
+
+}  // namespace pkm::postproc
