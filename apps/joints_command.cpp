@@ -92,7 +92,9 @@ std::string estimates_table(const Summary& s, bool md) {
   }
   for (const auto& d : s.file->convergence) {
     const std::string order = d.monotone ? fmt::format("{:.2f}", d.observed_order) : std::string("n/a");
-    const std::string extra = d.monotone ? fmt::format("{:.5e}", d.extrapolated_n_per_m) : std::string("n/a");
+    const std::string extra = d.extrapolated ? fmt::format("{:.5e}", d.extrapolated_n_per_m)
+                              : d.monotone  ? std::string("p <= 0: unused")
+                                            : std::string("n/a");
     if (md) {
       t += fmt::format("| {} | {} | {} | {} | {:.5e} | {:.5e} | {} |\n", d.joint, d.direction, order, extra,
                        d.k_n_per_m.back(), d.value_n_per_m(), d.value_source());
@@ -179,6 +181,7 @@ nlohmann::json result_json(const Summary& s) {
     for (const auto& d : j->directions) {
       dirs.push_back({{"direction", d.direction}, {"k_n_per_m", d.k_n_per_m}, {"monotone", d.monotone},
                       {"observed_order", d.monotone ? json(d.observed_order) : json(nullptr)},
+                      {"extrapolated", d.extrapolated},
                       {"value_n_per_m", d.value_n_per_m()}, {"value_source", d.value_source()}});
     }
     joints.push_back({{"joint", j->joint}, {"levels", levels}, {"directions", dirs}});

@@ -66,10 +66,9 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
     if (n >= 3) {
       const auto e = postproc::richardson(c.k_n_per_m[n - 3], c.k_n_per_m[n - 2], c.k_n_per_m[n - 1], ratio);
       c.monotone = e.monotone;
-      if (e.monotone) {
-        c.observed_order = e.order;
-        c.extrapolated_n_per_m = e.extrapolated;
-      }
+      if (e.monotone) c.observed_order = e.order;
+      c.extrapolated = e.monotone && e.order > 0.0;
+      if (c.extrapolated) c.extrapolated_n_per_m = e.extrapolated;
     }
     r.directions.push_back(std::move(c));
   }

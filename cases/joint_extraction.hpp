@@ -3,7 +3,7 @@
 // [joints] section meshed at refinement levels 0..L-1 (both element sizes divided by the
 // ratio r per level), the bonded stiffness along the mechanism's directions at each level
 // (mesh::extract_bonded_stiffness), Richardson's observed order and extrapolated value from
-// the three finest levels (postproc/richardson.hpp), and the joint stiffness file's content.
+// the three finest levels (postproc/richardson.hpp; used only when monotone with p > 0), and the joint stiffness file's content.
 #include <functional>
 #include <string>
 #include <vector>

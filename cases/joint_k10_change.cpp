@@ -33,7 +33,7 @@ K10Change k10_change(const CaseFile& c, double ksp_n_per_m, double krp_n_per_m) 
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       const double p = r.paper(i, j);
-      r.relative_change(i, j) = std::abs(p) > 1e-9 * scale ? (r.extracted(i, j) - p) / std::abs(p)
+      r.relative_change(i, j) = std::abs(p) > 1e-9 * scale ? r.extracted(i, j) / p - 1.0
                                                            : std::numeric_limits<double>::quiet_NaN();
     }
   }

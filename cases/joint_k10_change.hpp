@@ -18,8 +18,8 @@ struct K10Change {
   double ksp_n_per_m = 0.0, krp_n_per_m = 0.0;  ///< the extracted values used
   Eigen::Matrix<double, 6, 6> paper;      ///< K10 with Ksp, Krp of Table 2
   Eigen::Matrix<double, 6, 6> extracted;  ///< K10 with the extracted Ksp, Krp
-  /// (extracted - paper) / |paper| entry by entry; NaN where |paper| <= 1e-9 max|paper|
-  /// (an entry that is zero by symmetry).
+  /// extracted / paper - 1 entry by entry (> 0: the entry's magnitude grows); NaN where
+  /// |paper| <= 1e-9 max|paper| (an entry that is zero by symmetry).
   Eigen::Matrix<double, 6, 6> relative_change;
   std::array<double, 6> eigenvalues_paper{}, eigenvalues_extracted{};  ///< of the symmetric part, ascending
 };

@@ -107,6 +107,8 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
       o << "k_n_per_m = " << array(c.k_n_per_m) << '\n';
       o << fmt::format("monotone = {}\n", c.monotone ? "true" : "false");
       if (c.monotone) o << fmt::format("observed_order = {:.17g}\n", c.observed_order);
+      o << fmt::format("extrapolated = {}  # Richardson used: monotone and observed_order > 0\n",
+                       c.extrapolated ? "true" : "false");
       o << fmt::format("value_n_per_m = {:.17g}  # {}\n", c.extrapolated_n_per_m, c.value_source());
     }
   });
@@ -176,6 +178,7 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     c.k_n_per_m = t->numbers("k_n_per_m", n);
     c.monotone = t->optional_bool("monotone").value_or(false);
     if (c.monotone) c.observed_order = t->number("observed_order");
+    c.extrapolated = t->optional_bool("extrapolated").value_or(false);
     c.extrapolated_n_per_m = t->number("value_n_per_m");
     t->finish();
     f.convergence.push_back(std::move(c));

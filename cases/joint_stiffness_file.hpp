@@ -22,11 +22,15 @@ struct JointDirectionConvergence {
   std::vector<double> interface_element_size_m;
   std::vector<std::int64_t> dofs;
   std::vector<double> k_n_per_m;
-  bool monotone = false;          ///< Richardson applicable (>= 3 levels, differences of one sign)
-  double observed_order = 0.0;    ///< only when monotone
-  double extrapolated_n_per_m = 0.0;  ///< Richardson value when monotone, else the finest k
+  bool monotone = false;          ///< >= 3 levels and the two finest differences of one sign
+  double observed_order = 0.0;    ///< p of the three finest levels; only when monotone
+  /// Richardson's value is used only when monotone and p > 0: a negative p (differences
+  /// growing with refinement) means the levels are not in the asymptotic range, and the
+  /// "extrapolation" would step away from the finest value, against the convergence.
+  bool extrapolated = false;
+  double extrapolated_n_per_m = 0.0;  ///< the value used: Richardson's when extrapolated, else the finest k
   [[nodiscard]] double value_n_per_m() const { return extrapolated_n_per_m; }
-  [[nodiscard]] const char* value_source() const { return monotone ? "richardson" : "finest"; }
+  [[nodiscard]] const char* value_source() const { return extrapolated ? "richardson" : "finest"; }
 };
 
 /// The value that replaces one [physical] key.

@@ -73,6 +73,7 @@ JointStiffnessFile sample_file() {
     c.k_n_per_m = {2.1e7, 2.05e7, 2.03e7};
     c.monotone = d != "axial";
     c.observed_order = 2.1;
+    c.extrapolated = c.monotone;
     c.extrapolated_n_per_m = c.monotone ? 2.0e7 : 2.03e7;
     f.convergence.push_back(c);
   }
@@ -168,6 +169,8 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
     EXPECT_EQ(g.convergence[i].k_n_per_m, f.convergence[i].k_n_per_m);
     EXPECT_EQ(g.convergence[i].dofs, f.convergence[i].dofs);
     EXPECT_EQ(g.convergence[i].monotone, f.convergence[i].monotone);
+    EXPECT_EQ(g.convergence[i].extrapolated, f.convergence[i].extrapolated);
+    EXPECT_EQ(g.convergence[i].observed_order, f.convergence[i].monotone ? f.convergence[i].observed_order : 0.0);
     EXPECT_EQ(g.convergence[i].extrapolated_n_per_m, f.convergence[i].extrapolated_n_per_m);
   }
   // FNV-1a-64 test vectors (the published offset basis and the value for "a").

@@ -1,0 +1,141 @@
+// The joints pipeline on a coarse S joint (seconds; runs under ASan+UBSan): equilibrium of
+// the bonded model, Maxwell-Betti symmetry, the unit-load fields against the condensed
+// compliance (the loaded face moves rigidly with the reference node), the axial stress in
+// the neck against F/A, and the VTK file read back with VTK's own reader.
+#include <gtest/gtest.h>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <unistd.h>
+
+#include "fem/static_analysis.hpp"
+#include "mesh/joint_models.hpp"
+#include "postproc/joint_vtk.hpp"
+
+namespace pkm::mesh {
+namespace {
+
+SphericalJointOptions coarse() {
+  SphericalJointOptions o;
+  o.mesh.element_size_m = 3.0e-3;
+  o.mesh.interface_element_size_m = 1.5e-3;
+  return o;
+}
+
+class CoarseSphericalJoint : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { joint_ = new JointMesh(mesh_spherical_joint(coarse())); }
+  static void TearDownTestSuite() { delete joint_; }
+  static inline JointMesh* joint_ = nullptr;
+};
+
+TEST_F(CoarseSphericalJoint, ReactionsBalanceTheLoadAndTheComplianceIsSymmetric) {
+  const JointModel jm = make_bonded_joint_model(*joint_);
+  fem::StaticAnalysis an(jm.model);
+  fem::Vec6 f;
+  f << 30.0, -20.0, 100.0, 0.0, 0.0, 0.0;  // N, through the joint centre
+  const std::vector<fem::LoadCase> cases{{"oblique", {{jm.reference, f}}}};
+  const auto sol = an.solve(cases);
+  fem::Vec3 force = fem::Vec3::Zero(), moment = fem::Vec3::Zero();
+  for (std::int32_t n : joint_->mounting_nodes) {
+    const fem::NodeId id = jm.mesh_nodes[static_cast<std::size_t>(n)];
+    const fem::Vec3 r = an.reaction(sol, id, 0).head<3>();
+    force += r;
+    moment += jm.model.node(id).position.cross(r);
+  }
+  // Statics: the mounting reactions carry the load and its moment about the origin (the
+  // load passes through the centre at the origin: zero moment).
+  EXPECT_LT((force + f.head<3>()).norm(), 1e-8 * f.norm());
+  EXPECT_LT(moment.norm(), 1e-8 * f.norm() * 0.01);
+  const auto c = an.condense(jm.reference);
+  EXPECT_LT(c.symmetry_error, 1e-8);
+  EXPECT_GT(c.stiffness.diagonal().minCoeff(), 0.0);
+}
+
+TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStress) {
+  const JointStiffness s = extract_bonded_stiffness(*joint_, true);
+  ASSERT_EQ(s.direction_names.size(), 2u);
+  const auto nn = static_cast<Eigen::Index>(joint_->mesh.nodes.size());
+  ASSERT_EQ(s.displacement_m.rows(), 3 * nn);
+  ASSERT_EQ(s.displacement_m.cols(), 2);
+  for (Eigen::Index d = 0; d < 2; ++d) {
+    const fem::Vec3 dir = s.directions[static_cast<std::size_t>(d)];
+    EXPECT_NEAR(1.0 / s.stiffness_n_per_m[static_cast<std::size_t>(d)], dir.dot(s.condensation.compliance.topLeftCorner<3, 3>() * dir),
+                1e-12 / s.stiffness_n_per_m[static_cast<std::size_t>(d)]);
+    // The rigidly coupled face: u = u_t + theta x (x - c), (u_t, theta) = C [d; 0].
+    fem::Vec6 load = fem::Vec6::Zero();
+    load.head<3>() = dir;
+    const fem::Vec6 ref = s.condensation.compliance * load;
+    double worst = 0.0;
+    for (std::int32_t n : joint_->loaded_nodes) {
+      const fem::Vec3 x = joint_->mesh.nodes[static_cast<std::size_t>(n)];
+      const fem::Vec3 expected = ref.head<3>() + ref.tail<3>().cross(x - joint_->centre);
+      worst = std::max(worst, (s.displacement_m.block<3, 1>(3 * n, d) - expected).norm());
+    }
+    EXPECT_LT(worst, 1e-9 * ref.head<3>().norm());
+  }
+  // Axial 1 N: the neck (z from sqrt(r_b^2 - r_n^2) = 4 mm to the loaded face at 12 mm)
+  // carries sigma_zz = F / (pi r_n^2); at mid-neck, 4 mm (2/3 of a diameter) from both
+  // ends, Saint-Venant leaves it uniform: median von Mises of the nodes at 7.5 < z < 8.5 mm.
+  const double rn = 0.5 * coarse().neck_diameter_m;
+  const double sigma = 1.0 / (std::numbers::pi * rn * rn);
+  std::vector<double> vm;
+  for (Eigen::Index i = 0; i < nn; ++i) {
+    const double z = joint_->mesh.nodes[static_cast<std::size_t>(i)].z();
+    if (z > 7.5e-3 && z < 8.5e-3) vm.push_back(s.von_mises_pa(i, 1));
+  }
+  ASSERT_GT(vm.size(), 5u);
+  std::nth_element(vm.begin(), vm.begin() + static_cast<std::ptrdiff_t>(vm.size() / 2), vm.end());
+  EXPECT_NEAR(vm[vm.size() / 2], sigma, 0.05 * sigma);
+}
+
+TEST_F(CoarseSphericalJoint, VtkFileReadsBackWithTheNamedArrays) {
+  const JointStiffness s = extract_bonded_stiffness(*joint_, true);
+  const auto dir = std::filesystem::temp_directory_path() / ("pkm_joint_vtk_" + std::to_string(::getpid()));
+  const std::string path = (dir / "spherical_joint.vtu").string();
+  postproc::write_joint_vtu(path, *joint_, s, "test");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  const auto nn = static_cast<vtkIdType>(joint_->mesh.nodes.size());
+  ASSERT_EQ(g->GetNumberOfPoints(), nn);
+  ASSERT_EQ(g->GetNumberOfCells(), static_cast<vtkIdType>(joint_->mesh.elements.size()));
+  EXPECT_EQ(g->GetCellType(0), VTK_QUADRATIC_TETRA);
+  vtkDataArray* part = g->GetCellData()->GetArray("part_id");
+  ASSERT_NE(part, nullptr);
+  double range[2];
+  part->GetRange(range);
+  EXPECT_EQ(range[0], 0.0);
+  EXPECT_EQ(range[1], 1.0);
+  auto* names = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("part_names"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(0), "stud");
+  EXPECT_EQ(names->GetValue(1), "housing");
+  for (Eigen::Index d = 0; d < 2; ++d) {
+    const std::string name = s.direction_names[static_cast<std::size_t>(d)];
+    vtkDataArray* u = g->GetPointData()->GetArray(("displacement_m_" + name).c_str());
+    ASSERT_NE(u, nullptr) << name;
+    EXPECT_EQ(u->GetNumberOfComponents(), 3);
+    EXPECT_EQ(u->GetNumberOfTuples(), nn);
+    ASSERT_NE(g->GetPointData()->GetArray(("von_mises_Pa_" + name).c_str()), nullptr) << name;
+    // The loaded face's first node: the value in the file is the solution's.
+    const std::int32_t n = joint_->loaded_nodes.front();
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(u->GetComponent(n, k), s.displacement_m(3 * n + k, d));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pkm::mesh
