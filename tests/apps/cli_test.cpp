@@ -5,6 +5,9 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
@@ -32,7 +35,7 @@ Run run(const std::string& args, bool merge_stderr = false) {
 std::string shipped(const std::string& name) { return std::string(PKM_SOURCE_DIR) + "/cases/" + name; }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "pose", "workspace", "analytic", "compare"}) {
+  for (const char* sub : {"", "pose", "workspace", "analytic", "compare", "joints"}) {
     const auto r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;
@@ -117,6 +120,80 @@ TEST(Cli, CompareRejectsWhatItCannotDo) {
   EXPECT_EQ(limit.exit_code, 1);
   EXPECT_NE(limit.out.find("limb 1"), std::string::npos) << limit.out;
   EXPECT_NE(limit.out.find("--allow-limit-violations"), std::string::npos) << limit.out;
+}
+
+// A joint stiffness file written by hand (not by pkmfem's writer), one level.
+std::string joint_stiffness_toml(double ksp, double krp) {
+  std::string conv;
+  for (const char* key : {"spherical_radial", "spherical_axial", "revolute_radial_along_link",
+                          "revolute_radial_across_clevis", "revolute_axial"}) {
+    conv += std::string("[convergence.") + key +
+            "]\nelement_size_m = [0.0015]\ninterface_element_size_m = [0.0006]\ndofs = [1000]\n"
+            "k_n_per_m = [1.0e8]\nmonotone = false\nextrapolated = false\nvalue_n_per_m = 1.0e8\n";
+  }
+  return "[file]\nformat = \"pkmfem-joint-stiffness\"\nversion = 1\n"
+         "[ksp]\nvalue_n_per_m = " + std::to_string(ksp) +
+         "\njoint = \"spherical\"\ndirection = \"axial\"\nvalue_source = \"finest\"\nmeaning = \"test\"\n"
+         "[krp]\nvalue_n_per_m = " + std::to_string(krp) +
+         "\njoint = \"revolute\"\ndirection = \"radial_along_link\"\nvalue_source = \"finest\"\nmeaning = \"test\"\n"
+         "[model]\ninterface = \"bonded\"\nloading = \"test\"\nlevels = 1\nrefinement_ratio = 1.26\n"
+         "[provenance]\ncase_file = \"x\"\ncase_fnv1a64 = \"0\"\npkmfem_version = \"0\"\n" + conv;
+}
+
+TEST(Cli, AnalyticAndCompareReadTheJointStiffnessFileOfTheCase) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pkmfem_cli_jsf_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "k.toml") << joint_stiffness_toml(4.0e8, 3.0e8);
+  // The shipped home case with the two inline values replaced by the file key.
+  std::ifstream in(shipped("config1_home.toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string c = text.str();
+  c.replace(c.find("s_joint_stiffness_n_per_m = 2.5e8"), 33, "joint_stiffness_file = \"k.toml\"");
+  c.replace(c.find("r_joint_stiffness_n_per_m = 0.8e8"), 33, "");
+  std::ofstream(dir / "case.toml") << c;
+  const auto from_file = run("analytic " + (dir / "case.toml").string() + " --json");
+  ASSERT_EQ(from_file.exit_code, 0);
+  const auto inline_values = run("analytic " + shipped("config1_home.toml") +
+                                 " --json --set physical.s_joint_stiffness_n_per_m=4.0e8"
+                                 " --set physical.r_joint_stiffness_n_per_m=3.0e8");
+  ASSERT_EQ(inline_values.exit_code, 0);
+  const auto paper = run("analytic " + shipped("config1_home.toml") + " --json");
+  const auto a = nlohmann::json::parse(from_file.out)["result"]["stiffness"];
+  const auto b = nlohmann::json::parse(inline_values.out)["result"]["stiffness"];
+  const auto p = nlohmann::json::parse(paper.out)["result"]["stiffness"];
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, p);
+  // The leg FE model (beam) reads it too: compare runs and its analytic side is the same K.
+  const auto cmp = run("compare " + (dir / "case.toml").string() + " --json --no-chain");
+  ASSERT_EQ(cmp.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(cmp.out)["result"]["analytic"]["stiffness"], a);
+  // Both the file and an inline value: exit 1 naming both keys.
+  const auto both = run("analytic " + (dir / "case.toml").string() + " --set physical.r_joint_stiffness_n_per_m=1e8", true);
+  EXPECT_EQ(both.exit_code, 1);
+  EXPECT_NE(both.out.find("r_joint_stiffness_n_per_m"), std::string::npos) << both.out;
+  EXPECT_NE(both.out.find("joint_stiffness_file"), std::string::npos) << both.out;
+  std::ofstream(dir / "k.toml") << "[file]\nformat = \"pkmfem-joint-stiffness\"\nversion = 7\n";
+  const auto version = run("analytic " + (dir / "case.toml").string(), true);
+  EXPECT_EQ(version.exit_code, 1);
+  EXPECT_NE(version.out.find("k.toml:3: [file] version: version 7 is not supported"), std::string::npos) << version.out;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, JointsRefusesBadKeysBeforeMeshing) {
+  const auto bad = run("joints " + shipped("joints_default.toml") + " --set joints.spherical.ball_diameter_mm=-10", true);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.out.find("[joints.spherical] ball_diameter_mm: value -10 mm out of range"), std::string::npos)
+      << bad.out;
+  const auto unknown = run("joints " + shipped("joints_default.toml") + " --set joints.revolute.pin_mm=5", true);
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.out.find("unknown key: "), std::string::npos) << unknown.out;
+  EXPECT_NE(unknown.out.find("(--set): [joints.revolute] pin_mm"), std::string::npos) << unknown.out;
+  const auto cross = run("joints " + shipped("joints_default.toml") + " --set joints.spherical.housing_top_mm=4.5", true);
+  EXPECT_EQ(cross.exit_code, 1);
+  EXPECT_NE(cross.out.find("[joints.spherical]: SphericalJointOptions"), std::string::npos) << cross.out;
+  const auto levels = run("joints " + shipped("joints_default.toml") + " --levels 0", true);
+  EXPECT_EQ(levels.exit_code, 2);
 }
 
 }  // namespace

@@ -7,3 +7,8 @@ pkm_add_test(NAME joints_case_test SOURCES joint_case_test.cpp LIBS pkm::cases)
 # fast: a coarse S joint through the bonded pipeline and its VTK (runs under ASan+UBSan)
 pkm_add_test(NAME joints_coarse_test SOURCES joint_coarse_test.cpp
   LIBS pkm::mesh pkm::postproc VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# slow: `pkmfem joints` end to end on the default joints
+find_package(nlohmann_json 3.10 REQUIRED)
+pkm_add_test(NAME joints_cli_test SOURCES joints_cli_test.cpp LIBS nlohmann_json::nlohmann_json LABELS slow)
+target_compile_definitions(joints_cli_test PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>")
+add_dependencies(joints_cli_test pkmfem)

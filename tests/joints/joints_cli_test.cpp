@@ -1,0 +1,130 @@
+// `pkmfem joints` end to end (slow: meshes the default joints): exit 0, the stiffness file,
+// the report and the VTK written; Ksp, Krp against the free-neck complementary-energy
+// bounds; the Richardson value recomputed from the printed levels; the K10 change is zero
+// for an entry Ksp, Krp cannot reach and the case reading the written file gets the same K.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int exit_code;
+  std::string out;
+};
+Run run(const std::string& args) {
+  const std::string cmd = std::string(PKMFEM_BINARY) + " " + args + " 2>/dev/null";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  EXPECT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+std::string shipped(const std::string& name) { return std::string(PKM_SOURCE_DIR) + "/cases/" + name; }
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("pkm_joints_cli_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() {
+    if (std::getenv("PKM_KEEP_TEST_DIRS") == nullptr) fs::remove_all(path);
+  }
+};
+
+TEST(JointsCommand, DefaultMeshWritesTheFileAndTheValuesObeyTheNeckBounds) {
+  TempDir dir;
+  const auto file = dir.path / "k.toml";
+  const auto r = run("joints " + shipped("joints_default.toml") + " --levels 1 --json --out " + file.string() +
+                     " --vtk " + (dir.path / "vtk").string());
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["command"], "joints");
+  for (const char* f : {"k.toml", "k.md", "vtk/spherical_joint.vtu", "vtk/revolute_joint.vtu"}) {
+    EXPECT_TRUE(fs::exists(dir.path / f)) << f;
+  }
+  // Complementary energy of the free neck alone (radius 3 mm from z_e = 4 mm to L = 12 mm,
+  // steel), with the P-wave modulus M (lateral strains suppressed: an upper bound):
+  // k_axial < M A / (L - z_e), k_radial < 3 M I / (L^3 - z_e^3).
+  const double E = 210e9, nu = 0.3, M = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+  const double rn = 3e-3, L = 12e-3, ze = 4e-3;
+  const double A = std::numbers::pi * rn * rn, I = std::numbers::pi * rn * rn * rn * rn / 4;
+  const double ksp = j["result"]["ksp"]["value_n_per_m"].get<double>();
+  EXPECT_EQ(j["result"]["ksp"]["direction"], "axial");
+  EXPECT_GT(ksp, 0.0);
+  EXPECT_LT(ksp, M * A / (L - ze));
+  const auto& s_dirs = j["result"]["joints"][0]["directions"];
+  EXPECT_EQ(s_dirs[0]["direction"], "radial");
+  EXPECT_LT(s_dirs[0]["value_n_per_m"].get<double>(), 3 * M * I / (L * L * L - ze * ze * ze));
+  // The R joint has no such simple bound (the bores' bearing compliance is not a free
+  // member): positive, and the ratio to the paper's value is the printed one.
+  const double krp = j["result"]["krp"]["value_n_per_m"].get<double>();
+  EXPECT_GT(krp, 0.0);
+  EXPECT_DOUBLE_EQ(j["result"]["krp"]["ratio_to_paper"].get<double>(), krp / 0.8e8);
+  EXPECT_DOUBLE_EQ(j["result"]["ksp"]["ratio_to_paper"].get<double>(), ksp / 2.5e8);
+  // K10: Ksp and Krp enter the limbs' springs only; entry (6, 6) (rotation about z: the
+  // servo and the links' bending) does not change, K(1,1) does.
+  const auto& rel = j["result"]["k10"]["relative_change"];
+  EXPECT_NEAR(rel[5][5].get<double>(), 0.0, 1e-12);
+  EXPECT_GT(std::abs(rel[0][0].get<double>()), 1e-3);
+
+  // The case that reads the written file: analytic K with the file == with the numbers inline.
+  std::ifstream in(shipped("config1_home.toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string c = text.str();
+  c.replace(c.find("s_joint_stiffness_n_per_m = 2.5e8"), 33, "joint_stiffness_file = \"k.toml\"");
+  c.replace(c.find("r_joint_stiffness_n_per_m = 0.8e8"), 33, "");
+  std::ofstream(dir.path / "case.toml") << c;
+  const auto a = run("analytic " + (dir.path / "case.toml").string() + " --json");
+  ASSERT_EQ(a.exit_code, 0);
+  const auto ja = nlohmann::json::parse(a.out);
+  const auto& k_extracted = j["result"]["k10"]["extracted"];
+  const auto& k_file = ja["result"]["stiffness"];
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 6; ++k) {
+      const double x = k_extracted[i][k].get<double>(), y = k_file[i][k].get<double>();
+      EXPECT_NEAR(x, y, 1e-12 * std::abs(x) + 1e-300) << i << k;
+    }
+  }
+}
+
+TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
+  TempDir dir;
+  const auto r = run("joints " + shipped("joints_default.toml") +
+                     " --json --set joints.mesh.element_size_mm=3.0 --set joints.mesh.interface_element_size_mm=1.5"
+                     " --set joints.refinement_ratio=1.5 --out " + (dir.path / "k.toml").string());
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["result"]["levels"], 3);
+  for (const auto& joint : j["result"]["joints"]) {
+    ASSERT_EQ(joint["levels"].size(), 3u);
+    EXPECT_NEAR(joint["levels"][2]["element_size_m"].get<double>(), 3e-3 / 2.25, 1e-15);
+    for (const auto& d : joint["directions"]) {
+      const auto& k = d["k_n_per_m"];
+      const double f1 = k[0], f2 = k[1], f3 = k[2];
+      const bool monotone = (f1 - f2) * (f2 - f3) > 0;
+      EXPECT_EQ(d["monotone"].get<bool>(), monotone) << d;
+      const double p = std::log((f1 - f2) / (f2 - f3)) / std::log(1.5);
+      const bool used = monotone && p > 0;
+      EXPECT_EQ(d["extrapolated"].get<bool>(), used) << d;
+      const double expected = used ? f3 + (f3 - f2) / (std::pow(1.5, p) - 1) : f3;
+      EXPECT_NEAR(d["value_n_per_m"].get<double>(), expected, 1e-9 * std::abs(expected)) << d;
+    }
+  }
+}
+
+}  // namespace
