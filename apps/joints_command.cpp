@@ -3,10 +3,10 @@
 // the observed order and Richardson value per direction, the joint stiffness file (Ksp, Krp)
 // that [physical] joint_stiffness_file reads, a markdown report beside it with the paper
 // comparison and the change of K10, and VTK of the finest meshes' unit-load fields.
+#include <fmt/core.h>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fmt/core.h>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -40,7 +40,9 @@ std::string read_bytes(const std::string& path) {
 }
 
 // A relative change in percent; "—" for NaN (an entry zero by symmetry).
-std::string cell(double v) { return std::isnan(v) ? std::string("—") : fmt::format("{:+.3f} %", 100.0 * v); }
+std::string cell(double v) {
+  return std::isnan(v) ? std::string("—") : fmt::format("{:+.3f} %", 100.0 * v);
+}
 
 // Everything the text, markdown and JSON outputs show.
 struct Summary {
@@ -59,8 +61,8 @@ std::string convergence_table(const Summary& s, bool md) {
     t += "| joint | direction | level | h [mm] | h_interface [mm] | DOFs | k [N/m] | mesh [s] | solve [s] |\n";
     t += "|---|---|---|---|---|---|---|---|---|\n";
   } else {
-    t += fmt::format("{:<10} {:<21} {:>5} {:>7} {:>9} {:>9} {:>12} {:>7} {:>8}\n", "joint", "direction", "level", "h_mm",
-                     "h_if_mm", "DOFs", "k [N/m]", "mesh s", "solve s");
+    t += fmt::format("{:<10} {:<21} {:>5} {:>7} {:>9} {:>9} {:>12} {:>7} {:>8}\n", "joint", "direction", "level",
+                     "h_mm", "h_if_mm", "DOFs", "k [N/m]", "mesh s", "solve s");
   }
   for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
     for (std::size_t d = 0; d < j->direction_names.size(); ++d) {
@@ -68,8 +70,8 @@ std::string convergence_table(const Summary& s, bool md) {
         const auto& lv = j->levels[l];
         if (md) {
           t += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {} | {:.5e} | {:.1f} | {:.1f} |\n", j->joint,
-                           j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3, lv.dofs,
-                           lv.k_n_per_m[d], lv.mesh_seconds, lv.solve_seconds);
+                           j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3,
+                           lv.dofs, lv.k_n_per_m[d], lv.mesh_seconds, lv.solve_seconds);
         } else {
           t += fmt::format("{:<10} {:<21} {:>5} {:>7.4g} {:>9.4g} {:>9} {:>12.5e} {:>7.1f} {:>8.1f}\n", j->joint,
                            j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3,
@@ -93,8 +95,8 @@ std::string estimates_table(const Summary& s, bool md) {
   for (const auto& d : s.file->convergence) {
     const std::string order = d.monotone ? fmt::format("{:.2f}", d.observed_order) : std::string("n/a");
     const std::string extra = d.extrapolated ? fmt::format("{:.5e}", d.extrapolated_n_per_m)
-                              : d.monotone  ? std::string("p <= 0: unused")
-                                            : std::string("n/a");
+                              : d.monotone   ? std::string("p <= 0: unused")
+                                             : std::string("n/a");
     if (md) {
       t += fmt::format("| {} | {} | {} | {} | {:.5e} | {:.5e} | {} |\n", d.joint, d.direction, order, extra,
                        d.k_n_per_m.back(), d.value_n_per_m(), d.value_source());
@@ -134,7 +136,8 @@ std::string k10_text(const Summary& s, bool md) {
   matrix("K10 with the paper's Ksp, Krp (N/m, homogenised: divide, reference point origin):", k.paper, false);
   matrix("K10 with the extracted Ksp, Krp:", k.extracted, false);
   matrix("relative change extracted/paper - 1 (— : an entry zero by symmetry):", k.relative_change, true);
-  t += md ? "\n| eigenvalue | paper | extracted | change |\n|---|---|---|---|\n" : "eigenvalues (symmetric part, ascending):\n";
+  t += md ? "\n| eigenvalue | paper | extracted | change |\n|---|---|---|---|\n"
+          : "eigenvalues (symmetric part, ascending):\n";
   for (std::size_t i = 0; i < 6; ++i) {
     const double p = k.eigenvalues_paper[i], e = k.eigenvalues_extracted[i];
     t += md ? fmt::format("| {} | {:.5e} | {:.5e} | {} |\n", i + 1, p, e, cell(e / p - 1.0))
@@ -156,10 +159,10 @@ std::string finest_line(const Summary& s) {
 std::string markdown(const Summary& s) {
   const auto& f = *s.file;
   std::string t = fmt::format("# Joint stiffness extraction: {}\n\n", s.c->name);
-  t += fmt::format("Case `{}` (FNV-1a-64 {}), pkmfem {}. Interface model: {}; {}. {} level(s), element sizes divided "
-                   "by {:.6g} per level.\n\n",
-                   f.case_file, f.case_fnv1a64, f.pkmfem_version, f.interface_model, f.loading, f.levels,
-                   f.refinement_ratio);
+  t += fmt::format(
+      "Case `{}` (FNV-1a-64 {}), pkmfem {}. Interface model: {}; {}. {} level(s), element sizes divided "
+      "by {:.6g} per level.\n\n",
+      f.case_file, f.case_fnv1a64, f.pkmfem_version, f.interface_model, f.loading, f.levels, f.refinement_ratio);
   t += "## Convergence\n\n" + convergence_table(s, true) + "\n" + estimates_table(s, true) + "\n" + finest_line(s);
   t += "\n## Against the paper (Table 2)\n\n" + paper_lines(s, true);
   t += fmt::format("\nKsp: {}\n\nKrp: {}\n", f.ksp.meaning, f.krp.meaning);
@@ -173,22 +176,30 @@ nlohmann::json result_json(const Summary& s) {
   for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
     json levels = json::array();
     for (const auto& lv : j->levels) {
-      levels.push_back({{"element_size_m", lv.element_size_m}, {"interface_element_size_m", lv.interface_element_size_m},
-                        {"dofs", lv.dofs}, {"nodes", lv.nodes}, {"elements", lv.elements}, {"k_n_per_m", lv.k_n_per_m},
-                        {"mesh_seconds", lv.mesh_seconds}, {"solve_seconds", lv.solve_seconds}});
+      levels.push_back({{"element_size_m", lv.element_size_m},
+                        {"interface_element_size_m", lv.interface_element_size_m},
+                        {"dofs", lv.dofs},
+                        {"nodes", lv.nodes},
+                        {"elements", lv.elements},
+                        {"k_n_per_m", lv.k_n_per_m},
+                        {"mesh_seconds", lv.mesh_seconds},
+                        {"solve_seconds", lv.solve_seconds}});
     }
     json dirs = json::array();
     for (const auto& d : j->directions) {
-      dirs.push_back({{"direction", d.direction}, {"k_n_per_m", d.k_n_per_m}, {"monotone", d.monotone},
+      dirs.push_back({{"direction", d.direction},
+                      {"k_n_per_m", d.k_n_per_m},
+                      {"monotone", d.monotone},
                       {"observed_order", d.monotone ? json(d.observed_order) : json(nullptr)},
                       {"extrapolated", d.extrapolated},
-                      {"value_n_per_m", d.value_n_per_m()}, {"value_source", d.value_source()}});
+                      {"value_n_per_m", d.value_n_per_m()},
+                      {"value_source", d.value_source()}});
     }
     joints.push_back({{"joint", j->joint}, {"levels", levels}, {"directions", dirs}});
   }
   auto value = [](const cases::JointStiffnessValue& v, double paper) {
-    return json{{"value_n_per_m", v.value_n_per_m}, {"joint", v.joint}, {"direction", v.direction},
-                {"value_source", v.value_source}, {"meaning", v.meaning}, {"paper_n_per_m", paper},
+    return json{{"value_n_per_m", v.value_n_per_m},         {"joint", v.joint},     {"direction", v.direction},
+                {"value_source", v.value_source},           {"meaning", v.meaning}, {"paper_n_per_m", paper},
                 {"ratio_to_paper", v.value_n_per_m / paper}};
   };
   const auto& k = *s.k10;
@@ -198,12 +209,13 @@ nlohmann::json result_json(const Summary& s) {
           {"joints", joints},
           {"ksp", value(s.file->ksp, cases::kPaperKsp)},
           {"krp", value(s.file->krp, cases::kPaperKrp)},
-          {"k10", {{"convention", "configuration I home, paper model, default options (homogenised: divide, origin)"},
-                   {"paper", postproc::matrix_json(k.paper)},
-                   {"extracted", postproc::matrix_json(k.extracted)},
-                   {"relative_change", postproc::matrix_json(k.relative_change)},
-                   {"eigenvalues_paper", k.eigenvalues_paper},
-                   {"eigenvalues_extracted", k.eigenvalues_extracted}}},
+          {"k10",
+           {{"convention", "configuration I home, paper model, default options (homogenised: divide, origin)"},
+            {"paper", postproc::matrix_json(k.paper)},
+            {"extracted", postproc::matrix_json(k.extracted)},
+            {"relative_change", postproc::matrix_json(k.relative_change)},
+            {"eigenvalues_paper", k.eigenvalues_paper},
+            {"eigenvalues_extracted", k.eigenvalues_extracted}}},
           {"seconds", s.total_seconds},
           {"files", s.files}};
 }
@@ -212,11 +224,13 @@ nlohmann::json result_json(const Summary& s) {
 
 void register_joints_command(CLI::App& app) {
   auto opts = std::make_shared<JointsCliOptions>();
-  auto* sub = app.add_subcommand("joints", "bonded stiffness of the S and R joint solids over mesh levels; writes the "
-                                           "joint stiffness file (Ksp, Krp) and compares with the paper and K10");
+  auto* sub = app.add_subcommand("joints",
+                                 "bonded stiffness of the S and R joint solids over mesh levels; writes the "
+                                 "joint stiffness file (Ksp, Krp) and compares with the paper and K10");
   add_case_options(*sub, opts->cases);
-  sub->add_option("--out", opts->out,
-                  "joint stiffness file to write (TOML; default joint_stiffness.toml); the report goes beside it (.md)");
+  sub->add_option(
+      "--out", opts->out,
+      "joint stiffness file to write (TOML; default joint_stiffness.toml); the report goes beside it (.md)");
   sub->add_option("--vtk", opts->vtk, "write spherical_joint.vtu and revolute_joint.vtu (finest level) here");
   sub->add_option("--levels", opts->levels, "refinement levels (default: the case's [joints] levels, 3)")
       ->check(CLI::Range(1, 6));
@@ -226,8 +240,8 @@ void register_joints_command(CLI::App& app) {
     const int levels = opts->levels > 0 ? opts->levels : c.joints.levels;
     auto progress = [](const std::string& line) { std::cerr << "pkmfem joints: " << line << std::endl; };
     const auto x = cases::extract_joint_stiffness(c.joints, levels, !opts->vtk.empty(), progress);
-    const auto file = cases::joint_stiffness_file(x, c.joints, c.path, cases::fnv1a64_hex(read_bytes(c.path)),
-                                                  PKMFEM_VERSION);
+    const auto file =
+        cases::joint_stiffness_file(x, c.joints, c.path, cases::fnv1a64_hex(read_bytes(c.path)), PKMFEM_VERSION);
     const auto k10 = cases::k10_change(c, file.ksp.value_n_per_m, file.krp.value_n_per_m);
 
     namespace fs = std::filesystem;
@@ -241,9 +255,11 @@ void register_joints_command(CLI::App& app) {
     if (!opts->vtk.empty()) {
       const fs::path dir(opts->vtk);
       fs::create_directories(dir);
-      const std::string conv = "displacement_m_<direction>: a 1 N force along the direction at the joint centre, "
-                               "bonded interface, mounting faces held; m, Pa";
-      postproc::write_joint_vtu((dir / "spherical_joint.vtu").string(), x.spherical.finest_mesh, x.spherical.finest, conv);
+      const std::string conv =
+          "displacement_m_<direction>: a 1 N force along the direction at the joint centre, "
+          "bonded interface, mounting faces held; m, Pa";
+      postproc::write_joint_vtu((dir / "spherical_joint.vtu").string(), x.spherical.finest_mesh, x.spherical.finest,
+                                conv);
       postproc::write_joint_vtu((dir / "revolute_joint.vtu").string(), x.revolute.finest_mesh, x.revolute.finest, conv);
       s.files.push_back((dir / "spherical_joint.vtu").string());
       s.files.push_back((dir / "revolute_joint.vtu").string());

@@ -1,7 +1,7 @@
 #include "cases/joint_extraction.hpp"
 
-#include <chrono>
 #include <fmt/format.h>
+#include <chrono>
 #include <stdexcept>
 
 #include "postproc/richardson.hpp"
@@ -43,7 +43,9 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
     lv.dofs = s.num_dofs;
     lv.k_n_per_m = s.stiffness_n_per_m;
     lv.solve_seconds = s.solve_seconds;
-    if (progress) progress(fmt::format("{} joint, level {}/{}: {} DOFs solved in {:.1f} s", name, level + 1, levels, lv.dofs, lv.solve_seconds));
+    if (progress)
+      progress(fmt::format("{} joint, level {}/{}: {} DOFs solved in {:.1f} s", name, level + 1, levels, lv.dofs,
+                           lv.solve_seconds));
     r.direction_names = s.direction_names;
     r.levels.push_back(std::move(lv));
     if (last) {
@@ -84,11 +86,11 @@ JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool
   x.levels = levels;
   x.refinement_ratio = spec.refinement_ratio;
   x.spherical = run_joint<mesh::SphericalJointOptions>(
-      "spherical", levels, spec.refinement_ratio, with_fields,
-      [&](int l) { return spherical_at_level(spec, l); }, mesh::mesh_spherical_joint, progress);
+      "spherical", levels, spec.refinement_ratio, with_fields, [&](int l) { return spherical_at_level(spec, l); },
+      mesh::mesh_spherical_joint, progress);
   x.revolute = run_joint<mesh::RevoluteJointOptions>(
-      "revolute", levels, spec.refinement_ratio, with_fields,
-      [&](int l) { return revolute_at_level(spec, l); }, mesh::mesh_revolute_joint, progress);
+      "revolute", levels, spec.refinement_ratio, with_fields, [&](int l) { return revolute_at_level(spec, l); },
+      mesh::mesh_revolute_joint, progress);
   return x;
 }
 

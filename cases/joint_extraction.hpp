@@ -3,7 +3,8 @@
 // [joints] section meshed at refinement levels 0..L-1 (both element sizes divided by the
 // ratio r per level), the bonded stiffness along the mechanism's directions at each level
 // (mesh::extract_bonded_stiffness), Richardson's observed order and extrapolated value from
-// the three finest levels (postproc/richardson.hpp; used only when monotone with p > 0), and the joint stiffness file's content.
+// the three finest levels (postproc/richardson.hpp; used only when monotone with p > 0), and the joint stiffness file's
+// content.
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,14 +23,14 @@ struct JointLevel {
   std::size_t elements = 0;
   std::vector<double> k_n_per_m;  ///< per direction
   double mesh_seconds = 0.0;
-  double solve_seconds = 0.0;     ///< analysis + condensation (+ fields at the finest level)
+  double solve_seconds = 0.0;  ///< analysis + condensation (+ fields at the finest level)
 };
 
 struct JointConvergenceResult {
   std::string joint;  ///< "spherical" | "revolute"
   std::vector<std::string> direction_names;
-  std::vector<JointLevel> levels;                        ///< coarse to fine
-  std::vector<JointDirectionConvergence> directions;     ///< per direction: k per level, order, value
+  std::vector<JointLevel> levels;                     ///< coarse to fine
+  std::vector<JointDirectionConvergence> directions;  ///< per direction: k per level, order, value
   mesh::JointMesh finest_mesh;
   mesh::JointStiffness finest;  ///< with fields when asked for
 };

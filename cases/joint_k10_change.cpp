@@ -18,7 +18,8 @@ Eigen::Matrix<double, 6, 6> k10(const CaseFile& c, double ksp, double krp) {
   p.r_joint_stiffness_n_per_m = krp;
   const auto options = analytic::default_options(analytic::ModelKind::paper);
   const auto constants = analytic::resolve_constants(p, options, c.mechanism.platform_side_m);
-  const auto state = geometry::inverse_kinematics(c.mechanism, geometry::home_pose(c.mechanism, geometry::Configuration::I));
+  const auto state =
+      geometry::inverse_kinematics(c.mechanism, geometry::home_pose(c.mechanism, geometry::Configuration::I));
   return analytic::stiffness_matrix(constants, state);
 }
 }  // namespace
@@ -33,8 +34,8 @@ K10Change k10_change(const CaseFile& c, double ksp_n_per_m, double krp_n_per_m) 
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       const double p = r.paper(i, j);
-      r.relative_change(i, j) = std::abs(p) > 1e-9 * scale ? r.extracted(i, j) / p - 1.0
-                                                           : std::numeric_limits<double>::quiet_NaN();
+      r.relative_change(i, j) =
+          std::abs(p) > 1e-9 * scale ? r.extracted(i, j) / p - 1.0 : std::numeric_limits<double>::quiet_NaN();
     }
   }
   r.eigenvalues_paper = analytic::stiffness_indices(r.paper).eigenvalues;

@@ -16,8 +16,8 @@ inline constexpr double kPaperKrp = 0.8e8;  ///< N/m, Table 2
 
 struct K10Change {
   double ksp_n_per_m = 0.0, krp_n_per_m = 0.0;  ///< the extracted values used
-  Eigen::Matrix<double, 6, 6> paper;      ///< K10 with Ksp, Krp of Table 2
-  Eigen::Matrix<double, 6, 6> extracted;  ///< K10 with the extracted Ksp, Krp
+  Eigen::Matrix<double, 6, 6> paper;            ///< K10 with Ksp, Krp of Table 2
+  Eigen::Matrix<double, 6, 6> extracted;        ///< K10 with the extracted Ksp, Krp
   /// extracted / paper - 1 entry by entry (> 0: the entry's magnitude grows); NaN where
   /// |paper| <= 1e-9 max|paper| (an entry that is zero by symmetry).
   Eigen::Matrix<double, 6, 6> relative_change;

@@ -97,8 +97,8 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
     write_value(o, "krp", "r_joint_stiffness_n_per_m", f.krp);
     o << fmt::format("[model]\ninterface = {}\nloading = {}\nlevels = {}\nrefinement_ratio = {:.17g}\n\n",
                      quoted(f.interface_model), quoted(f.loading), f.levels, f.refinement_ratio);
-    o << fmt::format("[provenance]\ncase_file = {}\ncase_fnv1a64 = {}\npkmfem_version = {}\n",
-                     quoted(f.case_file), quoted(f.case_fnv1a64), quoted(f.pkmfem_version));
+    o << fmt::format("[provenance]\ncase_file = {}\ncase_fnv1a64 = {}\npkmfem_version = {}\n", quoted(f.case_file),
+                     quoted(f.case_fnv1a64), quoted(f.pkmfem_version));
     for (const auto& c : f.convergence) {
       o << fmt::format("\n[convergence.{}_{}]\n", c.joint, c.direction);
       o << "element_size_m = " << array(c.element_size_m) << '\n';
@@ -123,8 +123,8 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
   try {
     root = toml::parse(buf.str(), path);
   } catch (const toml::parse_error& e) {
-    throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                e.source().begin.column, e.description()));
+    throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.source().begin.column,
+                                e.description()));
   }
   TableReader r(root, path, "");
   JointStiffnessFile f;
@@ -133,7 +133,8 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     if (!t) throw CaseError(fmt::format("{}: missing table [file]: not a {} file", path, kJointStiffnessFormat));
     const std::string format = t->string("format");
     if (format != kJointStiffnessFormat) {
-      throw CaseError(fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
+      throw CaseError(
+          fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
     }
     const auto version = t->integer("version", 0, 1'000'000);
     if (version != kJointStiffnessVersion) {

@@ -22,8 +22,8 @@ struct JointDirectionConvergence {
   std::vector<double> interface_element_size_m;
   std::vector<std::int64_t> dofs;
   std::vector<double> k_n_per_m;
-  bool monotone = false;          ///< >= 3 levels and the two finest differences of one sign
-  double observed_order = 0.0;    ///< p of the three finest levels; only when monotone
+  bool monotone = false;        ///< >= 3 levels and the two finest differences of one sign
+  double observed_order = 0.0;  ///< p of the three finest levels; only when monotone
   /// Richardson's value is used only when monotone and p > 0: a negative p (differences
   /// growing with refinement) means the levels are not in the asymptotic range, and the
   /// "extrapolation" would step away from the finest value, against the convergence.

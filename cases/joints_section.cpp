@@ -1,7 +1,7 @@
 #include "cases/joints_section.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "cases/case_error.hpp"
 #include "mesh/gmsh_session.hpp"

@@ -67,7 +67,8 @@ void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, cons
     grid->GetPointData()->AddArray(disp);
     grid->GetPointData()->AddArray(mises);
   }
-  for (const auto& [name, set] : {std::pair{"mounting", &joint.mounting_nodes}, std::pair{"loaded", &joint.loaded_nodes}}) {
+  for (const auto& [name, set] :
+       {std::pair{"mounting", &joint.mounting_nodes}, std::pair{"loaded", &joint.loaded_nodes}}) {
     vtkNew<vtkIntArray> flag;
     flag->SetName(name);
     flag->SetNumberOfTuples(n);

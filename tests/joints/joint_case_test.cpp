@@ -4,10 +4,10 @@
 // the same numbers written inline (a separate path: parse_physical's inline keys).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "analytic/component_stiffness.hpp"
 #include "analytic/stiffness_model.hpp"
@@ -28,7 +28,9 @@ std::string read(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-std::string home_case() { return read(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml"); }
+std::string home_case() {
+  return read(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
+}
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto pos = s.find(from);
@@ -183,10 +185,12 @@ TEST(JointStiffnessFile, AnalyticStiffnessThroughTheFileEqualsTheInlineNumbers) 
   write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
   const std::string base = home_case();
   // Inline: the same numbers typed as [physical] keys.
-  const std::string inline_text = replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "s_joint_stiffness_n_per_m = 3.25e8"),
-                                          "r_joint_stiffness_n_per_m = 0.8e8", "r_joint_stiffness_n_per_m = 1.5e8");
-  const std::string file_text = replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
-                                        "r_joint_stiffness_n_per_m = 0.8e8", "");
+  const std::string inline_text =
+      replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "s_joint_stiffness_n_per_m = 3.25e8"),
+              "r_joint_stiffness_n_per_m = 0.8e8", "r_joint_stiffness_n_per_m = 1.5e8");
+  const std::string file_text =
+      replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
+              "r_joint_stiffness_n_per_m = 0.8e8", "");
   const auto a = parse_case(inline_text, (dir.path / "inline.toml").string());
   const auto b = parse_case(file_text, (dir.path / "case.toml").string());  // k.toml relative to this
   EXPECT_EQ(b.joint_stiffness_file, (dir.path / "k.toml").lexically_normal().string());
@@ -210,8 +214,9 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   TempDir dir;
   const std::string base = home_case();
   const std::string case_path = (dir.path / "case.toml").string();
-  const std::string with_file = replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
-                                        "r_joint_stiffness_n_per_m = 0.8e8", "");
+  const std::string with_file =
+      replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
+              "r_joint_stiffness_n_per_m = 0.8e8", "");
   // Missing file.
   std::string e = error_of(with_file, case_path);
   EXPECT_NE(e.find("[physical] joint_stiffness_file"), std::string::npos) << e;
@@ -255,16 +260,23 @@ TEST(JointsSection, ShippedJointsCaseIsTheDefaults) {
   const mesh::RevoluteJointOptions r;
   const auto& a = c.joints.spherical;
   const auto& b = c.joints.revolute;
-  for (auto [x, y] : {std::pair{a.ball_diameter_m, s.ball_diameter_m}, {a.neck_diameter_m, s.neck_diameter_m},
-                      {a.stud_length_m, s.stud_length_m}, {a.housing_diameter_m, s.housing_diameter_m},
-                      {a.housing_depth_m, s.housing_depth_m}, {a.housing_top_m, s.housing_top_m},
+  for (auto [x, y] : {std::pair{a.ball_diameter_m, s.ball_diameter_m},
+                      {a.neck_diameter_m, s.neck_diameter_m},
+                      {a.stud_length_m, s.stud_length_m},
+                      {a.housing_diameter_m, s.housing_diameter_m},
+                      {a.housing_depth_m, s.housing_depth_m},
+                      {a.housing_top_m, s.housing_top_m},
                       {a.mesh.element_size_m, s.mesh.element_size_m},
                       {a.mesh.interface_element_size_m, s.mesh.interface_element_size_m},
                       {a.mesh.interface_refinement_distance_m, s.mesh.interface_refinement_distance_m},
-                      {b.pin_diameter_m, r.pin_diameter_m}, {b.eye_outer_diameter_m, r.eye_outer_diameter_m},
-                      {b.eye_thickness_m, r.eye_thickness_m}, {b.arm_length_m, r.arm_length_m},
-                      {b.lug_outer_diameter_m, r.lug_outer_diameter_m}, {b.lug_thickness_m, r.lug_thickness_m},
-                      {b.lug_height_m, r.lug_height_m}, {b.axial_gap_m, r.axial_gap_m},
+                      {b.pin_diameter_m, r.pin_diameter_m},
+                      {b.eye_outer_diameter_m, r.eye_outer_diameter_m},
+                      {b.eye_thickness_m, r.eye_thickness_m},
+                      {b.arm_length_m, r.arm_length_m},
+                      {b.lug_outer_diameter_m, r.lug_outer_diameter_m},
+                      {b.lug_thickness_m, r.lug_thickness_m},
+                      {b.lug_height_m, r.lug_height_m},
+                      {b.axial_gap_m, r.axial_gap_m},
                       {b.clevis_material.youngs_modulus_pa, r.clevis_material.youngs_modulus_pa}}) {
     EXPECT_DOUBLE_EQ(x, y);
   }

@@ -13,11 +13,11 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <unistd.h>
 
 #include "fem/static_analysis.hpp"
 #include "mesh/joint_models.hpp"
@@ -71,7 +71,8 @@ TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStre
   ASSERT_EQ(s.displacement_m.cols(), 2);
   for (Eigen::Index d = 0; d < 2; ++d) {
     const fem::Vec3 dir = s.directions[static_cast<std::size_t>(d)];
-    EXPECT_NEAR(1.0 / s.stiffness_n_per_m[static_cast<std::size_t>(d)], dir.dot(s.condensation.compliance.topLeftCorner<3, 3>() * dir),
+    EXPECT_NEAR(1.0 / s.stiffness_n_per_m[static_cast<std::size_t>(d)],
+                dir.dot(s.condensation.compliance.topLeftCorner<3, 3>() * dir),
                 1e-12 / s.stiffness_n_per_m[static_cast<std::size_t>(d)]);
     // The rigidly coupled face: u = u_t + theta x (x - c), (u_t, theta) = C [d; 0].
     fem::Vec6 load = fem::Vec6::Zero();

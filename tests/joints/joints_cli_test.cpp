@@ -4,6 +4,8 @@
 // for an entry Ksp, Krp cannot reach and the case reading the written file gets the same K.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -13,8 +15,6 @@
 #include <numbers>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -35,7 +35,9 @@ Run run(const std::string& args) {
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
-std::string shipped(const std::string& name) { return std::string(PKM_SOURCE_DIR) + "/cases/" + name; }
+std::string shipped(const std::string& name) {
+  return std::string(PKM_SOURCE_DIR) + "/cases/" + name;
+}
 
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("pkm_joints_cli_" + std::to_string(::getpid()));
@@ -106,7 +108,8 @@ TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
   TempDir dir;
   const auto r = run("joints " + shipped("joints_default.toml") +
                      " --json --set joints.mesh.element_size_mm=3.0 --set joints.mesh.interface_element_size_mm=1.5"
-                     " --set joints.refinement_ratio=1.5 --out " + (dir.path / "k.toml").string());
+                     " --set joints.refinement_ratio=1.5 --out " +
+                     (dir.path / "k.toml").string());
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["result"]["levels"], 3);
