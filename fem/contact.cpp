@@ -168,7 +168,7 @@ ContactSolution solve_contact(const Model& model, const LoadCase& load, std::spa
     const auto& t = p.master;
     cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
     cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
-    cn.initial_gap_m = cn.normal.dot(x - cn.projection) - o.clearance_m;
+    cn.initial_gap_m = cn.normal.dot(x - cn.projection) + o.clearance_m;  // a clearance opens the gap
     p.slave = sol.nodes.size();
     sol.nodes.push_back(cn);
     pairs.push_back(p);

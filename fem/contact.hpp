@@ -13,7 +13,7 @@
 // with the closest point x_p = sum N_i x_i of the closest master sub-triangle (i = 1..3)
 // with outward normal n; slave nodes farther than search_distance are never in contact.
 // The gap, linear in the displacement,
-//     g = n . (x_s - x_p) - clearance + n . (u_s - sum N_i u_i),
+//     g = n . (x_s - x_p) + clearance + n . (u_s - sum N_i u_i),
 // must stay >= 0. Penalty: an active node adds the energy 1/2 eps A_s g^2, i.e. a normal
 // pressure p = eps max(0, -g). The active set (g < 0) is iterated until it no longer changes;
 // each iteration is one linear solve of T^T (K + K_c) T u_r = T^T f + f_c.
@@ -49,7 +49,7 @@ std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const Node
 
 struct ContactOptions {
   double penalty_n_per_m3 = 0.0;         ///< eps; e.g. 100 E / h of the contact mesh
-  double clearance_m = 0.0;              ///< subtracted from every initial gap
+  double clearance_m = 0.0;              ///< added to every initial gap (opens it)
   double search_distance_m = 0.0;        ///< pairing radius (> 0)
   double penetration_tolerance_m = 0.0;  ///< a converged -g above this throws (> 0)
   int max_iterations = 40;
@@ -64,7 +64,7 @@ struct ContactNode {
   double area_m2 = 0.0;
   Vec3 normal = Vec3::Zero();    ///< master outward normal
   Vec3 projection = Vec3::Zero();///< x_p in the reference configuration
-  double initial_gap_m = 0.0;    ///< n . (x_s - x_p) - clearance
+  double initial_gap_m = 0.0;    ///< n . (x_s - x_p) + clearance
   double gap_m = 0.0;            ///< at the solution
   double pressure_pa = 0.0;      ///< eps max(0, -g)
   bool active = false;

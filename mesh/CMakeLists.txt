@@ -9,4 +9,4 @@ target_sources(pkm_mesh PRIVATE leg_beam_model.cpp leg_solid_model.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::geometry PRIVATE fmt::fmt)
 
 # Solid models of the S and R joints for stiffness extraction (issue 6).
-target_sources(pkm_mesh PRIVATE joint_models.cpp hertz_models.cpp)
+target_sources(pkm_mesh PRIVATE joint_models.cpp hertz_models.cpp joint_contact.cpp)

@@ -20,6 +20,7 @@
 #include <numbers>
 
 #include "fem/static_analysis.hpp"
+#include "mesh/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 #include "postproc/joint_vtk.hpp"
 
@@ -136,6 +137,20 @@ TEST_F(CoarseSphericalJoint, VtkFileReadsBackWithTheNamedArrays) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(u->GetComponent(n, k), s.displacement_m(3 * n + k, d));
   }
   std::filesystem::remove_all(dir);
+}
+
+// A frictionless ball pulled out of an open socket (housing_top below the equator) has no
+// contact to carry the load: the contact solve reports it.
+TEST(SphericalContact, BallPulledOutOfAnOpenSocketCannotBeCarried) {
+  SphericalJointOptions o = coarse();
+  o.housing_top_m = -1.0e-3;  // the socket ends below the equator: nothing holds the ball up
+  const JointMesh j = mesh_spherical_joint(o);
+  try {
+    (void)spherical_contact_load_deflection(j, fem::Vec3(0, 0, 1), {1000.0}, JointContactOptions{});
+    ADD_FAILURE() << "no ContactError";
+  } catch (const fem::ContactError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot carry the load"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
