@@ -8,6 +8,7 @@
 
 #include "cases/case_file.hpp"
 #include "cases/joints_section.hpp"
+#include "mesh/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace {
@@ -44,6 +45,36 @@ void BM_RevoluteJointBondedExtraction(benchmark::State& state) {
 }
 BENCHMARK(BM_SphericalJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_RevoluteJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// Contact inside the S joint at a level (Arg 0) and a clearance (Arg 1, micrometres): the
+// stud pressed into the socket (-z) at 250, 1000, 4000 N. Counters: the secant stiffness at
+// each load, the tangent between 1000 and 4000 N, and the bonded stiffness with the same
+// boundary conditions (reference rotations held).
+void BM_SphericalJointContactLoadDeflection(benchmark::State& state) {
+  const auto o = pkm::cases::spherical_at_level(spec(), static_cast<int>(state.range(0)));
+  const auto joint = pkm::mesh::mesh_spherical_joint(o);
+  pkm::mesh::JointContactOptions co;
+  co.clearance_m = static_cast<double>(state.range(1)) * 1e-6;
+  std::vector<pkm::mesh::ContactLoadStep> steps;
+  for (auto _ : state) {
+    steps = pkm::mesh::spherical_contact_load_deflection(joint, pkm::fem::Vec3(0, 0, -1), {250.0, 1000.0, 4000.0}, co);
+  }
+  state.counters["dofs"] = static_cast<double>(3 * joint.mesh.nodes.size() + 3 * joint.interface_nodes.size() + 6);
+  state.counters["k_sec_250N"] = steps[0].secant_n_per_m;
+  state.counters["k_sec_1kN"] = steps[1].secant_n_per_m;
+  state.counters["k_sec_4kN"] = steps[2].secant_n_per_m;
+  state.counters["k_tan_4kN"] = steps[2].tangent_n_per_m;
+  state.counters["active_4kN"] = static_cast<double>(steps[2].active_nodes);
+  state.counters["paired"] = static_cast<double>(steps[2].paired_nodes);
+  state.counters["iter_4kN"] = steps[2].iterations;
+  state.counters["k_bonded"] = pkm::mesh::bonded_stiffness_rotations_held(joint, pkm::fem::Vec3(0, 0, -1));
+}
+BENCHMARK(BM_SphericalJointContactLoadDeflection)
+    ->Args({0, 0})
+    ->Args({0, 5})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 
