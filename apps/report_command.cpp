@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "apps/command_line.hpp"
+#include "cases/joint_stiffness_file.hpp"
+#include "cases/joint_k10_change.hpp"
 #include "cases/result_store.hpp"
 #include "postproc/report_builder.hpp"
 
@@ -22,7 +24,40 @@ struct ReportCliOptions {
   bool json = false;
   std::vector<std::string> poses;
   std::vector<std::string> convergence;
+  std::string joints;
 };
+
+// The joint stiffness file (pkmfem joints) as the report shows it: the values that replaced
+// Ksp and Krp, against the paper's, and each direction's refinement levels.
+nlohmann::json joint_extraction_json(const std::string& path) {
+  const cases::JointStiffnessFile f = cases::read_joint_stiffness_file(path);
+  auto value = [](const cases::JointStiffnessValue& v, double paper) {
+    return nlohmann::json{{"value_n_per_m", v.value_n_per_m}, {"joint", v.joint}, {"direction", v.direction},
+                          {"value_source", v.value_source}, {"meaning", v.meaning}, {"paper_n_per_m", paper},
+                          {"ratio_to_paper", v.value_n_per_m / paper}};
+  };
+  nlohmann::json j = {{"source", path},
+                      {"interface", f.interface_model},
+                      {"loading", f.loading},
+                      {"levels", f.levels},
+                      {"refinement_ratio", f.refinement_ratio},
+                      {"case_file", f.case_file},
+                      {"pkmfem_version", f.pkmfem_version},
+                      {"ksp", value(f.ksp, cases::kPaperKsp)},
+                      {"krp", value(f.krp, cases::kPaperKrp)},
+                      {"directions", nlohmann::json::array()}};
+  for (const auto& d : f.convergence) {
+    j["directions"].push_back({{"joint", d.joint},
+                               {"direction", d.direction},
+                               {"dofs", d.dofs},
+                               {"element_size_m", d.element_size_m},
+                               {"k_n_per_m", d.k_n_per_m},
+                               {"observed_order", d.monotone ? nlohmann::json(d.observed_order) : nlohmann::json(nullptr)},
+                               {"value_n_per_m", d.value_n_per_m()},
+                               {"value_source", d.value_source()}});
+  }
+  return j;
+}
 
 }  // namespace
 
@@ -39,6 +74,10 @@ void register_report_command(CLI::App& app) {
   sub->add_option("--convergence", opts->convergence,
                   "include this mesh-convergence study (convergence.json of pkmfem convergence --out); "
                   "default DIR/convergence/convergence.json when present")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--joints", opts->joints,
+                  "include this joint stiffness file (pkmfem joints); default: the one the batch's case used "
+                  "([physical] joint_stiffness_file)")
       ->check(CLI::ExistingFile);
   sub->add_flag("--no-figures", opts->no_figures, "tables only: do not run the plotting script");
   sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
@@ -62,6 +101,15 @@ void register_report_command(CLI::App& app) {
       convergence.push_back(default_convergence.string());
     }
     for (const auto& f : convergence) in.convergence.push_back(postproc::read_convergence_document(f));
+    std::string joints = opts->joints;
+    if (joints.empty()) joints = in.study.value("joint_stiffness_file", "");
+    if (!joints.empty()) {
+      if (!std::filesystem::exists(joints)) {
+        throw std::invalid_argument("the batch's case used the joint stiffness file " + joints +
+                                    ", which no longer exists (give --joints FILE)");
+      }
+      in.joints = joint_extraction_json(joints);
+    }
     postproc::ReportOptions o;
     o.out_dir = opts->out.empty() ? (std::filesystem::path(opts->dir) / "report").string() : opts->out;
     o.figures = !opts->no_figures;

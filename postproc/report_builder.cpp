@@ -323,7 +323,9 @@ json report_data(const ReportInput& in) {
   // Mesh-convergence studies given with the store (pkmfem convergence --out DIR/convergence).
   data["mesh_convergence"] = json::array();
   for (const auto& d : in.convergence) data["mesh_convergence"].push_back(convergence_summary(d));
-  data["joint_extraction"] = nullptr;
+  data["joint_extraction"] = in.joints;
+  data["joint_stiffness_file"] = study.value("joint_stiffness_file", "");
+  data["joint_stiffnesses_n_per_m"] = study.value("joint_stiffnesses_n_per_m", json(nullptr));
   return data;
 }
 

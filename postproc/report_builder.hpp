@@ -23,6 +23,9 @@ struct ReportInput {
   std::vector<std::string> chosen_poses;
   /// Mesh-convergence studies to include (pkmfem convergence --out: convergence.json).
   std::vector<ConvergenceDocument> convergence;
+  /// The joint stiffness file the batch used (or --joints), as JSON (apps/report_command:
+  /// ksp, krp with the paper's values, per-direction levels); null when none.
+  nlohmann::json joints;
 };
 
 struct ReportOptions {

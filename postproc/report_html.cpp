@@ -294,7 +294,55 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
   } else {
     h += convergence_html(data["mesh_convergence"], figures, figure);
   }
-  h += "<h2>Joint extraction</h2>\n<p>No joint-stiffness extraction given with this store.</p>\n";
+  h += "<h2>Joint extraction</h2>\n";
+  const json& used = data["joint_stiffnesses_n_per_m"];
+  if (!used.is_null()) {
+    h += fmt::format("<p>The batch's models used Ksp = <span data-value=\"{:.17g}\">{:.4e}</span> N/m and Krp = "
+                     "<span data-value=\"{:.17g}\">{:.4e}</span> N/m ({}).</p>\n",
+                     used["ksp"].get<double>(), used["ksp"].get<double>(), used["krp"].get<double>(),
+                     used["krp"].get<double>(),
+                     data["joint_stiffness_file"].get<std::string>().empty()
+                         ? std::string("from the case's [physical] section")
+                         : "from the joint stiffness file " + esc(data["joint_stiffness_file"].get<std::string>()));
+  }
+  const json& jx = data["joint_extraction"];
+  if (jx.is_null()) {
+    h += "<p>No joint-stiffness extraction given: <code>pkmfem joints CASE --out FILE</code> writes one, which a case's "
+         "<code>[physical] joint_stiffness_file</code> then uses (and the report shows), or pass <code>--joints "
+         "FILE</code>.</p>\n";
+  } else {
+    h += fmt::format("<p>From <code>{}</code>: {} interface, {}; {} refinement levels, ratio {}.</p>\n",
+                     esc(jx["source"].get<std::string>()), esc(jx["interface"].get<std::string>()),
+                     esc(jx["loading"].get<std::string>()), jx["levels"].get<int>(),
+                     jx["refinement_ratio"].get<double>());
+    h += "<table id=\"joint_values\"><tr><th></th><th>extracted (N/m)</th><th>joint, direction</th><th>value</th>"
+         "<th>paper (N/m)</th><th>extracted / paper</th></tr>\n";
+    for (const char* key : {"ksp", "krp"}) {
+      const json& v = jx[key];
+      h += fmt::format("<tr><th>{}</th><td data-value=\"{:.17g}\">{:.4e}</td><td>{}, {}</td><td>{}</td>"
+                       "<td data-value=\"{:.17g}\">{:.3e}</td><td data-value=\"{:.17g}\">{:.3f}</td></tr>\n",
+                       key == std::string("ksp") ? "Ksp" : "Krp", v["value_n_per_m"].get<double>(),
+                       v["value_n_per_m"].get<double>(), esc(v["joint"].get<std::string>()),
+                       esc(v["direction"].get<std::string>()), esc(v["value_source"].get<std::string>()),
+                       v["paper_n_per_m"].get<double>(), v["paper_n_per_m"].get<double>(),
+                       v["ratio_to_paper"].get<double>(), v["ratio_to_paper"].get<double>());
+    }
+    h += "</table>\n<table id=\"joint_levels\"><tr><th>joint</th><th>direction</th><th>k per level, coarse to fine "
+         "(N/m)</th><th>DOFs (finest)</th><th>order</th><th>value used (N/m)</th></tr>\n";
+    for (const auto& d : jx["directions"]) {
+      std::string ks;
+      for (const auto& k : d["k_n_per_m"]) ks += fmt::format("<span data-value=\"{:.17g}\">{:.4e}</span> ", k.get<double>(), k.get<double>());
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td data-value=\"{:.17g}\">{:.4e} "
+                       "({})</td></tr>\n",
+                       esc(d["joint"].get<std::string>()), esc(d["direction"].get<std::string>()), ks,
+                       d["dofs"].empty() ? 0LL : d["dofs"].back().get<long long>(),
+                       d["observed_order"].is_null() ? std::string("–")
+                                                     : fmt::format("{:.2f}", d["observed_order"].get<double>()),
+                       d["value_n_per_m"].get<double>(), d["value_n_per_m"].get<double>(),
+                       esc(d["value_source"].get<std::string>()));
+    }
+    h += "</table>\n";
+  }
   h += "<h2>ParaView</h2>\n<p>With <code>[study.outputs] vtk = true</code> the batch writes <code>vtk/&lt;set&gt;.pvd"
        "</code> over the poses of each set; <code>pvpython postproc/paraview/open_results.py " +
        esc(o.store_dir) + "</code> opens them warped by the displacement of a unit load case.</p>\n";

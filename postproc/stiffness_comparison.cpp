@@ -1,5 +1,7 @@
 #include "postproc/stiffness_comparison.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
@@ -61,7 +63,7 @@ StiffnessComparison compare_stiffness(const Matrix6d& fe, const Matrix6d& analyt
         e.agrees = std::abs(e.absolute_difference) <= options.relative_tolerance * scale;
       } else {
         ++c.significant_entries;
-        e.relative_difference = e.absolute_difference / std::abs(e.analytic);
+        e.relative_difference = e.absolute_difference / std::max(std::abs(e.analytic), options.significance * scale);
         e.agrees = std::abs(e.relative_difference) <= options.relative_tolerance;
         c.max_relative_difference = std::max(c.max_relative_difference, std::abs(e.relative_difference));
       }

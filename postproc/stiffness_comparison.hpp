@@ -23,7 +23,10 @@ void validate(const ComparisonOptions& o);
 struct EntryComparison {
   double fe = 0.0, analytic = 0.0;
   double absolute_difference = 0.0;  ///< fe - analytic
-  double relative_difference = 0.0;  ///< (fe - analytic)/|analytic|, 0 for near-zero entries
+  /// (fe - analytic) / max(|analytic|, significance * max|K_analytic|), 0 for near-zero
+  /// entries: the floor keeps it finite where the analytic entry is zero (e.g. by symmetry)
+  /// but the FE one is not, which then shows as a large difference instead of infinity.
+  double relative_difference = 0.0;
   bool near_zero = false;
   bool agrees = false;
 };

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "batch_test_support.hpp"
 
@@ -157,6 +158,59 @@ TEST(BatchCli, ReportShowsTheMeshConvergenceStudyOfTheStore) {
   // A file that is not a convergence study is refused, naming it.
   test::write_text(dir + "/not_convergence.json", R"({"program": "pkmfem", "command": "compare", "result": {}})");
   EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " report " + dir + " --convergence " + dir + "/not_convergence.json"), 1);
+}
+
+TEST(BatchCli, ReportShowsTheJointExtractionTheBatchUsed) {
+  // pkmfem joints (coarse, 2 levels) writes a joint stiffness file; a study whose [physical]
+  // joint_stiffness_file points at it runs, and the report names the file and shows the
+  // extracted Ksp, Krp, the paper's values and the ratio, equal to the file's numbers.
+  const std::string dir = test::fresh_dir("rep_joints");
+  fs::create_directories(dir);
+  const std::string joints = dir + "/joint_stiffness.toml";
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " joints " + std::string(PKM_SOURCE_DIR) +
+                "/cases/joints_default.toml --levels 2 --set joints.mesh.element_size_mm=3 --set "
+                "joints.mesh.interface_element_size_mm=1.5 --out " + joints),
+            0);
+  std::string study = test::config1_with_study(kStudy);
+  // Replace the inline joint stiffnesses by the file.
+  for (const std::string key : {"s_joint_stiffness_n_per_m", "r_joint_stiffness_n_per_m"}) {
+    const auto at = study.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    study.erase(at, study.find('\n', at) - at + 1);
+  }
+  const auto physical = study.find("\n[physical]");
+  ASSERT_NE(physical, std::string::npos);
+  study.insert(study.find('\n', physical + 1) + 1, "joint_stiffness_file = \"" + joints + "\"\n");
+  const std::string case_path = dir + "/study.toml";
+  test::write_text(case_path, study);
+  const std::string store = dir + "/store";
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_path + " --out " + store), 0);
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " report " + store + " --no-figures"), 0);
+  const std::string html = read_text(store + "/report/report.html");
+  EXPECT_NE(html.find("from the joint stiffness file " + joints), std::string::npos);
+  const std::string file = read_text(joints);
+  // The file's values: [ksp] / [krp] value_n_per_m.
+  auto file_value = [&](const std::string& table) {
+    const auto t = file.find("[" + table + "]");
+    const auto v = file.find("value_n_per_m", t);
+    return std::stod(file.substr(file.find('=', v) + 1));
+  };
+  const std::size_t at = html.find("<table id=\"joint_values\">");
+  ASSERT_NE(at, std::string::npos);
+  const std::string table = html.substr(at, html.find("</table>", at) - at);
+  for (const auto& [name, key, paper] : {std::tuple{"Ksp", "ksp", 2.5e8}, std::tuple{"Krp", "krp", 0.8e8}}) {
+    const auto row = table.find(std::string("<tr><th>") + name + "</th>");
+    ASSERT_NE(row, std::string::npos) << name;
+    std::vector<double> cells;
+    const std::string tr = table.substr(row, table.find("</tr>", row) - row);
+    for (std::size_t p = tr.find("data-value=\""); p != std::string::npos; p = tr.find("data-value=\"", p + 1))
+      cells.push_back(std::stod(tr.substr(p + 12)));
+    ASSERT_EQ(cells.size(), 3U) << name;
+    const double k = file_value(key);
+    EXPECT_NEAR(cells[0], k, 1e-12 * k) << name;  // the file holds the value to its printed precision
+    EXPECT_EQ(cells[1], paper) << name;
+    EXPECT_NEAR(cells[2], k / paper, 1e-12 * k / paper) << name;
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-pkm_add_test(NAME postproc_tests SOURCES point_cloud_vtk_test.cpp richardson_test.cpp
+pkm_add_test(NAME postproc_tests SOURCES point_cloud_vtk_test.cpp richardson_test.cpp stiffness_comparison_test.cpp
   LIBS pkm::postproc pkm::geometry VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 # ParaView itself opens and warps the VTK output (issue 5): registered when the pvpython

@@ -1,0 +1,35 @@
+// postproc::compare_stiffness on hand-made matrices: verdicts, and a finite relative
+// difference where the analytic entry is exactly zero but the FE one is not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "postproc/stiffness_comparison.hpp"
+
+namespace pkm::postproc {
+namespace {
+
+TEST(StiffnessComparison, ExactZeroAnalyticEntryGivesAFiniteLargeDifference) {
+  Matrix6d an = Matrix6d::Identity() * 1e8;
+  an(0, 1) = an(1, 0) = 2e7;
+  Matrix6d fe = an;
+  fe(0, 1) = fe(1, 0) = 2.02e7;  // +1 %
+  fe(3, 4) = fe(4, 3) = 500.0;   // analytic exactly 0 there; 5e-6 of the largest: significant
+  ComparisonOptions o;
+  o.relative_tolerance = 0.02;
+  const auto c = compare_stiffness(fe, an, o);
+  const auto& e01 = c.entries[0][1];
+  EXPECT_NEAR(e01.relative_difference, 0.01, 1e-12);
+  EXPECT_TRUE(e01.agrees);
+  const auto& e34 = c.entries[3][4];
+  EXPECT_FALSE(e34.near_zero);
+  EXPECT_TRUE(std::isfinite(e34.relative_difference));
+  // 500 / (1e-6 * 1e8) = 5: measured against the significance floor, not divided by zero.
+  EXPECT_NEAR(e34.relative_difference, 500.0 / (o.significance * 1e8), 1e-12);
+  EXPECT_FALSE(e34.agrees);
+  EXPECT_TRUE(std::isfinite(c.max_relative_difference));
+  EXPECT_EQ(c.disagreeing_entries, 2);
+}
+
+}  // namespace
+}  // namespace pkm::postproc
