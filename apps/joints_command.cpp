@@ -240,8 +240,8 @@ void register_joints_command(CLI::App& app) {
     const int levels = opts->levels > 0 ? opts->levels : c.joints.levels;
     auto progress = [](const std::string& line) { std::cerr << "pkmfem joints: " << line << std::endl; };
     const auto x = cases::extract_joint_stiffness(c.joints, levels, !opts->vtk.empty(), progress);
-    const auto file =
-        cases::joint_stiffness_file(x, c.joints, c.path, cases::fnv1a64_hex(read_bytes(c.path)), PKMFEM_VERSION);
+    const auto file = cases::joint_stiffness_file(x, c.joints, c.path, cases::fnv1a64_hex(read_bytes(c.path)),
+                                                  PKMFEM_VERSION, opts->cases.overrides);
     const auto k10 = cases::k10_change(c, file.ksp.value_n_per_m, file.krp.value_n_per_m);
 
     namespace fs = std::filesystem;

@@ -102,7 +102,8 @@ const JointDirectionConvergence& direction(const JointConvergenceResult& r, cons
 }
 
 JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSpec& spec, const std::string& case_path,
-                                        const std::string& case_hash, const std::string& version) {
+                                        const std::string& case_hash, const std::string& version,
+                                        const std::vector<std::string>& overrides) {
   JointStiffnessFile f;
   const auto& s = direction(x.spherical, spec.ksp_direction);
   const auto& r = direction(x.revolute, spec.krp_direction);
@@ -126,6 +127,7 @@ JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSp
   f.refinement_ratio = x.refinement_ratio;
   f.case_file = case_path;
   f.case_fnv1a64 = case_hash;
+  for (const auto& o : overrides) f.case_overrides += (f.case_overrides.empty() ? "" : " ") + o;
   f.pkmfem_version = version;
   for (const auto* j : {&x.spherical, &x.revolute}) {
     for (const auto& d : j->directions) f.convergence.push_back(d);

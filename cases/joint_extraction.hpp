@@ -51,7 +51,8 @@ struct JointExtraction {
 /// monotone, else the finest level's k), with their meaning and the provenance.
 [[nodiscard]] JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSpec& spec,
                                                       const std::string& case_path, const std::string& case_hash,
-                                                      const std::string& version);
+                                                      const std::string& version,
+                                                      const std::vector<std::string>& overrides = {});
 
 /// The entry of `direction` in `r.directions`; throws std::invalid_argument naming it.
 [[nodiscard]] const JointDirectionConvergence& direction(const JointConvergenceResult& r, const std::string& direction);

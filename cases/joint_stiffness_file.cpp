@@ -97,8 +97,8 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
     write_value(o, "krp", "r_joint_stiffness_n_per_m", f.krp);
     o << fmt::format("[model]\ninterface = {}\nloading = {}\nlevels = {}\nrefinement_ratio = {:.17g}\n\n",
                      quoted(f.interface_model), quoted(f.loading), f.levels, f.refinement_ratio);
-    o << fmt::format("[provenance]\ncase_file = {}\ncase_fnv1a64 = {}\npkmfem_version = {}\n", quoted(f.case_file),
-                     quoted(f.case_fnv1a64), quoted(f.pkmfem_version));
+    o << fmt::format("[provenance]\ncase_file = {}\ncase_fnv1a64 = {}\ncase_overrides = {}\npkmfem_version = {}\n",
+                     quoted(f.case_file), quoted(f.case_fnv1a64), quoted(f.case_overrides), quoted(f.pkmfem_version));
     for (const auto& c : f.convergence) {
       o << fmt::format("\n[convergence.{}_{}]\n", c.joint, c.direction);
       o << "element_size_m = " << array(c.element_size_m) << '\n';
@@ -162,6 +162,7 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     auto t = required("provenance");
     f.case_file = t.string("case_file");
     f.case_fnv1a64 = t.string("case_fnv1a64");
+    f.case_overrides = t.optional_string("case_overrides").value_or("");
     f.pkmfem_version = t.string("pkmfem_version");
     t.finish();
   }

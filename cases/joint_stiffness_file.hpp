@@ -51,6 +51,7 @@ struct JointStiffnessFile {
   double refinement_ratio = 0.0;
   std::string case_file;
   std::string case_fnv1a64;  ///< FNV-1a-64 of the case file's bytes, 16 hex digits
+  std::string case_overrides;  ///< the --set overrides applied on top of the file, space-separated ("" for none)
   std::string pkmfem_version;
   std::vector<JointDirectionConvergence> convergence;  ///< S radial, S axial, R along, R across, R axial
 };

@@ -12,6 +12,14 @@ if(PKM_SANITIZE)
   target_compile_options(pkm_compile_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(pkm_compile_options INTERFACE -fsanitize=address,undefined)
+  # The sanitizer build emits out-of-line copies of inline Eigen functions (e.g. the
+  # PartialPivLU<MatrixXd> constructor from fem/constraints.cpp); a test executable exports
+  # them and they interpose libgmsh's own, differently laid out Eigen copies: ASan reports a
+  # bad free inside gmsh::model::mesh::setOrder (polynomialBasis -> compute_inverse) in any
+  # test that meshes with Gmsh and links fem's constraints. With hidden visibility the
+  # project's copies (template instantiations included) stay private to the executable.
+  # (-fvisibility-inlines-hidden is not enough: the constructor is a non-inline template.)
+  target_compile_options(pkm_compile_options INTERFACE -fvisibility=hidden)
 endif()
 
 # A library of this project: pkm_add_library(geometry SOURCES a.cpp b.cpp) makes

@@ -4,9 +4,12 @@ pkm_add_test(NAME joints_models_test SOURCES joint_models_test.cpp LIBS pkm::mes
 pkm_add_test(NAME joints_hertz_contact_test SOURCES hertz_contact_test.cpp LIBS pkm::mesh LABELS slow)
 # issue 6, second milestone: [joints], the joint stiffness file, [physical] joint_stiffness_file
 pkm_add_test(NAME joints_case_test SOURCES joint_case_test.cpp LIBS pkm::cases)
-# fast: a coarse S joint through the bonded pipeline and its VTK (runs under ASan+UBSan)
-pkm_add_test(NAME joints_coarse_test SOURCES joint_coarse_test.cpp
-  LIBS pkm::mesh pkm::postproc VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# fast: a coarse S joint through the bonded pipeline (runs under ASan+UBSan); the joint VTK
+# writer on a hand-made tet10 (kept apart: VTK and Gmsh meshing in one test trip ASan in
+# libgmsh's Eigen)
+pkm_add_test(NAME joints_coarse_test SOURCES joint_coarse_test.cpp LIBS pkm::mesh)
+pkm_add_test(NAME joints_vtk_test SOURCES joint_vtk_test.cpp
+  LIBS pkm::postproc VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 # slow: `pkmfem joints` end to end on the default joints
 find_package(nlohmann_json 3.10 REQUIRED)
 pkm_add_test(NAME joints_cli_test SOURCES joints_cli_test.cpp LIBS nlohmann_json::nlohmann_json LABELS slow)

@@ -64,6 +64,7 @@ JointStiffnessFile sample_file() {
   f.refinement_ratio = 1.2599210498948732;
   f.case_file = "cases/x.toml";
   f.case_fnv1a64 = fnv1a64_hex("abc");
+  f.case_overrides = "joints.levels=2 joints.spherical.ball_diameter_mm=11";
   f.pkmfem_version = "0.1.0";
   for (const auto& [j, d] : joint_direction_keys()) {
     JointDirectionConvergence c;
@@ -166,6 +167,7 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
   EXPECT_EQ(g.krp.value_source, "finest");
   EXPECT_EQ(g.refinement_ratio, f.refinement_ratio);
   EXPECT_EQ(g.case_fnv1a64, f.case_fnv1a64);
+  EXPECT_EQ(g.case_overrides, f.case_overrides);
   ASSERT_EQ(g.convergence.size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(g.convergence[i].k_n_per_m, f.convergence[i].k_n_per_m);

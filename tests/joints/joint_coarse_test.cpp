@@ -1,17 +1,11 @@
 // The joints pipeline on a coarse S joint (seconds; runs under ASan+UBSan): equilibrium of
 // the bonded model, Maxwell-Betti symmetry, the unit-load fields against the condensed
 // compliance (the loaded face moves rigidly with the reference node), the axial stress in
-// the neck against F/A, and the VTK file read back with VTK's own reader.
+// the neck against F/A, and a ball pulled out of an open socket (ContactError). The VTK
+// writer is tested on a hand-made tet10 in joint_vtk_test.cpp: linking VTK into a test that
+// meshes with Gmsh trips ASan inside libgmsh's own Eigen (a bad free in
+// polynomialBasis/compute_inverse, an allocator mismatch between the two Eigen builds).
 #include <gtest/gtest.h>
-
-#include <vtkCellData.h>
-#include <vtkDataArray.h>
-#include <vtkFieldData.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkStringArray.h>
-#include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridReader.h>
 
 #include <unistd.h>
 #include <algorithm>
@@ -22,7 +16,15 @@
 #include "fem/static_analysis.hpp"
 #include "mesh/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
-#include "postproc/joint_vtk.hpp"
+
+// LeakSanitizer: Gmsh 4.8 leaks a few small objects in meshGFace (surface meshing of the
+// OCC sphere patches; about 3 kB per mesh, third-party). Suppressed for libgmsh only, so
+// that a leak of this project's code still fails the sanitizer run. Default visibility: the
+// sanitizer runtime looks the hook up dynamically (the sanitizer build hides pkm symbols).
+extern "C" __attribute__((visibility("default"))) const char* __lsan_default_suppressions();
+extern "C" __attribute__((visibility("default"))) const char* __lsan_default_suppressions() {
+  return "leak:libgmsh.so\n";
+}
 
 namespace pkm::mesh {
 namespace {
@@ -100,43 +102,6 @@ TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStre
   ASSERT_GT(vm.size(), 5u);
   std::nth_element(vm.begin(), vm.begin() + static_cast<std::ptrdiff_t>(vm.size() / 2), vm.end());
   EXPECT_NEAR(vm[vm.size() / 2], sigma, 0.05 * sigma);
-}
-
-TEST_F(CoarseSphericalJoint, VtkFileReadsBackWithTheNamedArrays) {
-  const JointStiffness s = extract_bonded_stiffness(*joint_, true);
-  const auto dir = std::filesystem::temp_directory_path() / ("pkm_joint_vtk_" + std::to_string(::getpid()));
-  const std::string path = (dir / "spherical_joint.vtu").string();
-  postproc::write_joint_vtu(path, *joint_, s, "test");
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkUnstructuredGrid* g = reader->GetOutput();
-  const auto nn = static_cast<vtkIdType>(joint_->mesh.nodes.size());
-  ASSERT_EQ(g->GetNumberOfPoints(), nn);
-  ASSERT_EQ(g->GetNumberOfCells(), static_cast<vtkIdType>(joint_->mesh.elements.size()));
-  EXPECT_EQ(g->GetCellType(0), VTK_QUADRATIC_TETRA);
-  vtkDataArray* part = g->GetCellData()->GetArray("part_id");
-  ASSERT_NE(part, nullptr);
-  double range[2];
-  part->GetRange(range);
-  EXPECT_EQ(range[0], 0.0);
-  EXPECT_EQ(range[1], 1.0);
-  auto* names = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("part_names"));
-  ASSERT_NE(names, nullptr);
-  EXPECT_EQ(names->GetValue(0), "stud");
-  EXPECT_EQ(names->GetValue(1), "housing");
-  for (Eigen::Index d = 0; d < 2; ++d) {
-    const std::string name = s.direction_names[static_cast<std::size_t>(d)];
-    vtkDataArray* u = g->GetPointData()->GetArray(("displacement_m_" + name).c_str());
-    ASSERT_NE(u, nullptr) << name;
-    EXPECT_EQ(u->GetNumberOfComponents(), 3);
-    EXPECT_EQ(u->GetNumberOfTuples(), nn);
-    ASSERT_NE(g->GetPointData()->GetArray(("von_mises_Pa_" + name).c_str()), nullptr) << name;
-    // The loaded face's first node: the value in the file is the solution's.
-    const std::int32_t n = joint_->loaded_nodes.front();
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(u->GetComponent(n, k), s.displacement_m(3 * n + k, d));
-  }
-  std::filesystem::remove_all(dir);
 }
 
 // A frictionless ball pulled out of an open socket (housing_top below the equator) has no

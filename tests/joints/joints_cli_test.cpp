@@ -113,6 +113,15 @@ TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["result"]["levels"], 3);
+  // The provenance names the overrides applied on top of the case file.
+  std::ifstream written(dir.path / "k.toml");
+  std::stringstream text;
+  text << written.rdbuf();
+  EXPECT_NE(
+      text.str().find("case_overrides = \"joints.mesh.element_size_mm=3.0 joints.mesh.interface_element_size_mm=1.5 "
+                      "joints.refinement_ratio=1.5\""),
+      std::string::npos)
+      << text.str();
   for (const auto& joint : j["result"]["joints"]) {
     ASSERT_EQ(joint["levels"].size(), 3u);
     EXPECT_NEAR(joint["levels"][2]["element_size_m"].get<double>(), 3e-3 / 2.25, 1e-15);

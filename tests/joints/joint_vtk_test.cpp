@@ -1,0 +1,114 @@
+// postproc::write_joint_vtu on a hand-made one-element joint (a tet10 in pkm::fem = VTK node
+// order), read back with vtkXMLUnstructuredGridReader: sizes, cell type, part ids and names,
+// the named per-direction arrays and every value against what was written; a stiffness
+// without fields is refused.
+#include <gtest/gtest.h>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <stdexcept>
+
+#include "postproc/joint_vtk.hpp"
+
+namespace pkm::postproc {
+namespace {
+
+mesh::JointMesh one_tet() {
+  mesh::JointMesh j;
+  const fem::Vec3 c[4] = {{0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0}, {0, 0, 1e-3}};
+  for (const auto& p : c) j.mesh.nodes.push_back(p);
+  // Mid-edge nodes (0,1) (1,2) (2,0) (0,3) (1,3) (2,3).
+  for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}})
+    j.mesh.nodes.push_back(0.5 * (c[a] + c[b]));
+  std::array<std::int32_t, 20> e{};  // tet10 uses the first 10
+  for (int i = 0; i < 10; ++i) e[static_cast<std::size_t>(i)] = i;
+  j.mesh.elements.push_back(e);
+  j.element_part = {1};
+  j.part_names = {"stud", "housing"};
+  j.mounting_nodes = {0, 1, 2};
+  j.loaded_nodes = {3};
+  return j;
+}
+
+mesh::JointStiffness fields(const mesh::JointMesh& j) {
+  mesh::JointStiffness s;
+  s.direction_names = {"radial", "axial"};
+  s.stiffness_n_per_m = {2e7, 5e8};
+  const auto n = static_cast<Eigen::Index>(j.mesh.nodes.size());
+  s.displacement_m.resize(3 * n, 2);
+  s.von_mises_pa.resize(n, 2);
+  for (Eigen::Index i = 0; i < 3 * n; ++i) {
+    s.displacement_m(i, 0) = 1e-9 * static_cast<double>(i + 1);
+    s.displacement_m(i, 1) = -2e-9 * static_cast<double>(i + 1);
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    s.von_mises_pa(i, 0) = 1e3 * static_cast<double>(i);
+    s.von_mises_pa(i, 1) = 7e3 * static_cast<double>(i);
+  }
+  return s;
+}
+
+TEST(JointVtk, RoundTripThroughVtkXmlReader) {
+  const auto j = one_tet();
+  const auto s = fields(j);
+  const auto dir = std::filesystem::temp_directory_path() / ("pkm_joint_vtk_" + std::to_string(::getpid()));
+  const std::string path = (dir / "joint.vtu").string();
+  write_joint_vtu(path, j, s, "test convention");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), 10);
+  ASSERT_EQ(g->GetNumberOfCells(), 1);
+  EXPECT_EQ(g->GetCellType(0), VTK_QUADRATIC_TETRA);
+  for (int i = 0; i < 10; ++i) {
+    double p[3];
+    g->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(p[k], j.mesh.nodes[static_cast<std::size_t>(i)][k]);
+  }
+  vtkDataArray* part = g->GetCellData()->GetArray("part_id");
+  ASSERT_NE(part, nullptr);
+  EXPECT_EQ(part->GetTuple1(0), 1.0);
+  auto* names = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("part_names"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(1), "housing");
+  vtkDataArray* k = g->GetFieldData()->GetArray("stiffness_n_per_m");
+  ASSERT_NE(k, nullptr);
+  EXPECT_EQ(k->GetTuple1(1), 5e8);
+  for (Eigen::Index d = 0; d < 2; ++d) {
+    const std::string name = s.direction_names[static_cast<std::size_t>(d)];
+    vtkDataArray* u = g->GetPointData()->GetArray(("displacement_m_" + name).c_str());
+    vtkDataArray* vm = g->GetPointData()->GetArray(("von_mises_Pa_" + name).c_str());
+    ASSERT_NE(u, nullptr) << name;
+    ASSERT_NE(vm, nullptr) << name;
+    ASSERT_EQ(u->GetNumberOfComponents(), 3);
+    for (vtkIdType i = 0; i < 10; ++i) {
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(u->GetComponent(i, c), s.displacement_m(3 * i + c, d));
+      EXPECT_EQ(vm->GetTuple1(i), s.von_mises_pa(i, d));
+    }
+  }
+  vtkDataArray* mounting = g->GetPointData()->GetArray("mounting");
+  ASSERT_NE(mounting, nullptr);
+  EXPECT_EQ(mounting->GetTuple1(2), 1.0);
+  EXPECT_EQ(mounting->GetTuple1(3), 0.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(JointVtk, StiffnessWithoutFieldsIsRefused) {
+  const auto j = one_tet();
+  mesh::JointStiffness s;
+  s.direction_names = {"radial"};
+  EXPECT_THROW(write_joint_vtu("/tmp/never.vtu", j, s, ""), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pkm::postproc
