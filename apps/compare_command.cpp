@@ -119,8 +119,10 @@ void register_compare_command(CLI::App& app) {
     ctx.case_path = c.path;
     ctx.pose = pose_description(state) + limit_note;
     ctx.fe_model = cases::describe(fe);
-    ctx.analytic_model = fmt::format("{} (section {})", analytic::to_string(options.model),
-                                     analytic::to_string(options.section));
+    ctx.analytic_model = fmt::format(
+        "{} (section {}); both models with Ksp = {:.4e} N/m, Krp = {:.4e} N/m {}", analytic::to_string(options.model),
+        analytic::to_string(options.section), c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m,
+        c.joint_stiffness_file.empty() ? std::string("([physical])") : "(from " + c.joint_stiffness_file + ")");
     ctx.convention = convention_description(an.stiffness);
     ctx.units = units_description(an.stiffness);
     ctx.fe_dofs = fe_eval->analysis->dofs().size();
