@@ -1,5 +1,7 @@
 #include "cases/case_file.hpp"
 
+#include <cstring>
+
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -171,6 +173,20 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
   if (auto j = r.table("joints")) c.joints = parse_joints(*j);
   if (r.table("study")) c.study = parse_study(root, origin);
+  if (c.study && !c.joint_stiffness_file.empty()) {
+    // The hash covers the case text, where a joint stiffness file is only a path: fold in the
+    // Ksp and Krp read from it, so that a rewritten file does not reuse the stored records.
+    std::uint64_t h = c.study->content_hash;
+    for (const double v : {c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m}) {
+      unsigned char bytes[sizeof(double)];
+      std::memcpy(bytes, &v, sizeof v);
+      for (const unsigned char b : bytes) {
+        h ^= b;
+        h *= 1099511628211ULL;  // FNV-1a-64 prime
+      }
+    }
+    c.study->content_hash = h;
+  }
   r.finish();
   return c;
 }

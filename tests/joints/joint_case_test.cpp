@@ -212,6 +212,33 @@ TEST(JointStiffnessFile, AnalyticStiffnessThroughTheFileEqualsTheInlineNumbers) 
   EXPECT_EQ((same.paper - kp).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(JointStiffnessFile, AStudyHashCoversTheFilesValuesNotOnlyItsPath) {
+  // A results store is keyed by the study's content hash: rewriting the stiffness file under
+  // the same name (other Ksp) must change it, so that stored records are not reused.
+  TempDir dir;
+  const std::string study = R"(
+[study]
+models = ["analytic_paper"]
+[[study.poses]]
+kind = "list"
+configuration = "I"
+alpha_deg = [0.0]
+beta_deg = [0.0]
+)";
+  const std::string text =
+      replace(replace(home_case(), "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
+              "r_joint_stiffness_n_per_m = 0.8e8", "") +
+      study;
+  const std::string case_path = (dir.path / "case.toml").string();
+  JointStiffnessFile f = sample_file();
+  write_joint_stiffness_file((dir.path / "k.toml").string(), f);
+  const auto first = parse_case(text, case_path).study->content_hash;
+  EXPECT_EQ(parse_case(text, case_path).study->content_hash, first);  // deterministic
+  f.ksp.value_n_per_m *= 1.01;
+  write_joint_stiffness_file((dir.path / "k.toml").string(), f);
+  EXPECT_NE(parse_case(text, case_path).study->content_hash, first);
+}
+
 TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   TempDir dir;
   const std::string base = home_case();
