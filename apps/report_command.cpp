@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "apps/command_line.hpp"
-#include "cases/joint_stiffness_file.hpp"
 #include "cases/joint_k10_change.hpp"
+#include "cases/joint_stiffness_file.hpp"
 #include "cases/result_store.hpp"
 #include "postproc/report_builder.hpp"
 
@@ -32,9 +32,10 @@ struct ReportCliOptions {
 nlohmann::json joint_extraction_json(const std::string& path) {
   const cases::JointStiffnessFile f = cases::read_joint_stiffness_file(path);
   auto value = [](const cases::JointStiffnessValue& v, double paper) {
-    return nlohmann::json{{"value_n_per_m", v.value_n_per_m}, {"joint", v.joint}, {"direction", v.direction},
-                          {"value_source", v.value_source}, {"meaning", v.meaning}, {"paper_n_per_m", paper},
-                          {"ratio_to_paper", v.value_n_per_m / paper}};
+    return nlohmann::json{
+        {"value_n_per_m", v.value_n_per_m},         {"joint", v.joint},     {"direction", v.direction},
+        {"value_source", v.value_source},           {"meaning", v.meaning}, {"paper_n_per_m", paper},
+        {"ratio_to_paper", v.value_n_per_m / paper}};
   };
   nlohmann::json j = {{"source", path},
                       {"interface", f.interface_model},
@@ -47,14 +48,15 @@ nlohmann::json joint_extraction_json(const std::string& path) {
                       {"krp", value(f.krp, cases::kPaperKrp)},
                       {"directions", nlohmann::json::array()}};
   for (const auto& d : f.convergence) {
-    j["directions"].push_back({{"joint", d.joint},
-                               {"direction", d.direction},
-                               {"dofs", d.dofs},
-                               {"element_size_m", d.element_size_m},
-                               {"k_n_per_m", d.k_n_per_m},
-                               {"observed_order", d.monotone ? nlohmann::json(d.observed_order) : nlohmann::json(nullptr)},
-                               {"value_n_per_m", d.value_n_per_m()},
-                               {"value_source", d.value_source()}});
+    j["directions"].push_back(
+        {{"joint", d.joint},
+         {"direction", d.direction},
+         {"dofs", d.dofs},
+         {"element_size_m", d.element_size_m},
+         {"k_n_per_m", d.k_n_per_m},
+         {"observed_order", d.monotone ? nlohmann::json(d.observed_order) : nlohmann::json(nullptr)},
+         {"value_n_per_m", d.value_n_per_m()},
+         {"value_source", d.value_source()}});
   }
   return j;
 }

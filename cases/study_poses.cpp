@@ -135,8 +135,8 @@ void add_boundary(const CaseFile& c, const PoseSet& s, std::vector<StudyPose>& o
   } else {
     const auto run = longest_feasible_q3_run(c, home0, box);
     if (!run) {
-      throw CaseError(fmt::format("{}: [study] pose set \"{}\": no feasible q3 at the home (q1, q2) = ({}, {})",
-                                  c.path, s.name, home0.q[0], home0.q[1]));
+      throw CaseError(fmt::format("{}: [study] pose set \"{}\": no feasible q3 at the home (q1, q2) = ({}, {})", c.path,
+                                  s.name, home0.q[0], home0.q[1]));
     }
     const auto [lo, len] = *run;
     for (std::size_t k = 0; k < s.slices; ++k) {

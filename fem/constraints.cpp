@@ -47,10 +47,14 @@ class Builder {
     if (origin < 0) return "?";
     const Origin& o = origins_[static_cast<std::size_t>(origin)];
     switch (o.kind) {
-      case Origin::Kind::Support: return fmt::format("a support on node {}", o.a);
-      case Origin::Kind::RigidLink: return fmt::format("rigid link {} ({} -> {})", o.index, o.a, o.b);
-      case Origin::Kind::Joint: return fmt::format("joint {} ({} -> {})", o.index, o.a, o.b);
-      case Origin::Kind::RigidCoupling: return fmt::format("rigid coupling {} (reference {})", o.index, o.a);
+      case Origin::Kind::Support:
+        return fmt::format("a support on node {}", o.a);
+      case Origin::Kind::RigidLink:
+        return fmt::format("rigid link {} ({} -> {})", o.index, o.a, o.b);
+      case Origin::Kind::Joint:
+        return fmt::format("joint {} ({} -> {})", o.index, o.a, o.b);
+      case Origin::Kind::RigidCoupling:
+        return fmt::format("rigid coupling {} (reference {})", o.index, o.a);
       case Origin::Kind::DistributingCoupling:
         return fmt::format("distributing coupling {} (reference {})", o.index, o.a);
     }
@@ -91,9 +95,9 @@ class Builder {
     const Node& s = model_.node(slave);
     const Vec3 r = s.position - m.position;
     if (m.num_dofs == 3 && (r.norm() > 0.0 || s.num_dofs == 6)) {
-      throw ConstraintError(fmt::format(
-          "{}: master node {} has 3 DOFs but the link needs its rotations (arm {} m, slave DOFs {})",
-          describe(origin), master, r.norm(), s.num_dofs));
+      throw ConstraintError(
+          fmt::format("{}: master node {} has 3 DOFs but the link needs its rotations (arm {} m, slave DOFs {})",
+                      describe(origin), master, r.norm(), s.num_dofs));
     }
     const Mat3 sk = skew(r);
     for (int k = 0; k < 3; ++k) {
@@ -106,14 +110,12 @@ class Builder {
       define(dofs_.dof(slave, k), std::move(d));
     }
     if (s.num_dofs == 6) {
-      for (int k = 0; k < 3; ++k)
-        define(dofs_.dof(slave, 3 + k), {{{dofs_.dof(master, 3 + k), 1.0}}, 0.0, origin});
+      for (int k = 0; k < 3; ++k) define(dofs_.dof(slave, 3 + k), {{{dofs_.dof(master, 3 + k), 1.0}}, 0.0, origin});
     }
   }
 
   // Coupled local components (rows e_k^T of the frame) of a 3-vector block at `base`.
-  void joint_block(NodeId master, NodeId slave, const Mat3& frame, unsigned bits, int base,
-                   int origin) {
+  void joint_block(NodeId master, NodeId slave, const Mat3& frame, unsigned bits, int base, int origin) {
     std::vector<int> ks;
     for (int k = 0; k < 3; ++k)
       if ((bits >> k) & 1u) ks.push_back(k);
@@ -309,9 +311,8 @@ class Builder {
         ++redundant_;
         continue;
       }
-      const auto pivot = std::max_element(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
-        return std::abs(a.coef) < std::abs(b.coef);
-      });
+      const auto pivot = std::max_element(
+          terms.begin(), terms.end(), [](const Term& a, const Term& b) { return std::abs(a.coef) < std::abs(b.coef); });
       const std::int64_t p = pivot->dof;
       const double ap = pivot->coef;
       Definition dp{{}, -constant / ap, eq.second.origin};
@@ -336,7 +337,7 @@ class Builder {
   }
 
   struct Equation {
-    std::int64_t dof;   ///< the DOF defined twice: defs_[dof] is the first definition
+    std::int64_t dof;  ///< the DOF defined twice: defs_[dof] is the first definition
     int first_origin;
     Definition second;
   };

@@ -33,9 +33,7 @@ class ConstraintTransformation {
   ConstraintTransformation(const Model& model, const DofMap& dofs);
 
   [[nodiscard]] std::int64_t num_full() const { return static_cast<std::int64_t>(offset_.size()); }
-  [[nodiscard]] std::int64_t num_reduced() const {
-    return static_cast<std::int64_t>(full_of_reduced_.size());
-  }
+  [[nodiscard]] std::int64_t num_reduced() const { return static_cast<std::int64_t>(full_of_reduced_.size()); }
   /// Row i of T: reduced columns and coefficients (one entry, 1.0, for an independent DOF;
   /// none for a fixed one).
   [[nodiscard]] std::span<const std::int32_t> columns(std::int64_t i) const {

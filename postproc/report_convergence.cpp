@@ -71,9 +71,8 @@ json convergence_summary(const ConvergenceDocument& d) {
             {"levels", json::array()},
             {"quantities", json::array()}};
   for (const auto& lv : r["levels"]) {
-    s["levels"].push_back({{"element_size_m", lv.at("element_size_m")},
-                           {"dofs", lv.at("dofs")},
-                           {"seconds", lv.value("seconds", 0.0)}});
+    s["levels"].push_back(
+        {{"element_size_m", lv.at("element_size_m")}, {"dofs", lv.at("dofs")}, {"seconds", lv.value("seconds", 0.0)}});
   }
   for (const auto& q : r["quantities"]) {
     if (!q.contains("values") || q["values"].size() != n) {

@@ -14,7 +14,9 @@ namespace {
 
 using test::rel;
 
-BeamSection tube() { return BeamSection::circular_tube(0.010, 0.007, 0.3); }
+BeamSection tube() {
+  return BeamSection::circular_tube(0.010, 0.007, 0.3);
+}
 
 Mat6 translational(double k) {
   Mat6 m = Mat6::Zero();

@@ -41,7 +41,11 @@ std::pair<double, double> hertz_fit(const fem::ContactSolution& s, const std::ve
     const double rr = std::hypot(n.projection.x(), n.projection.y());
     if (!n.active || rr > 0.8 * a_hertz) continue;
     const double x = rr * rr, y = p[i] * p[i];
-    s0 += 1; s1 += x; s2 += x * x; t0 += y; t1 += x * y;
+    s0 += 1;
+    s1 += x;
+    s2 += x * x;
+    t0 += y;
+    t1 += x * y;
   }
   const double b = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
   const double a0 = (t0 - b * s1) / s0;
@@ -99,12 +103,15 @@ Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOpti
   }
   r.p_pole_stress_slave = pole_stress(slave_pole);
   r.p_pole_stress_master = pole_stress(master_pole);
-  std::printf("P=%.1f N: -sigma_zz at the pole: sphere %.4e Pa, block %.4e Pa, mean %.4e Pa (block node at r = %.2e m)\n",
-              p_full, r.p_pole_stress_slave, r.p_pole_stress_master,
-              0.5 * (r.p_pole_stress_slave + r.p_pole_stress_master), best);
-  std::printf("P=%.1f N: %d iterations, %lld reduced DOFs, force %.2f N, p0 (fit) %.4e Pa, pole node %.4e Pa, a_fit %.4e m, outermost active %.4e m, u %.4e m, penetration %.2e m\n",
-              p_full, s.iterations, static_cast<long long>(s.num_reduced_dofs), r.force, r.p0, r.p_pole, r.a_fit, r.r_out, r.u,
-              r.penetration);
+  std::printf(
+      "P=%.1f N: -sigma_zz at the pole: sphere %.4e Pa, block %.4e Pa, mean %.4e Pa (block node at r = %.2e m)\n",
+      p_full, r.p_pole_stress_slave, r.p_pole_stress_master, 0.5 * (r.p_pole_stress_slave + r.p_pole_stress_master),
+      best);
+  std::printf(
+      "P=%.1f N: %d iterations, %lld reduced DOFs, force %.2f N, p0 (fit) %.4e Pa, pole node %.4e Pa, a_fit %.4e m, "
+      "outermost active %.4e m, u %.4e m, penetration %.2e m\n",
+      p_full, s.iterations, static_cast<long long>(s.num_reduced_dofs), r.force, r.p0, r.p_pole, r.a_fit, r.r_out, r.u,
+      r.penetration);
   return r;
 }
 
@@ -113,7 +120,8 @@ TEST(HertzSphereOnFlat, ContactRadiusAndApproachWithinFivePercentOfHertz) {
   const SphereOnBlockModel m = make_sphere_on_block(o);
   ASSERT_FALSE(m.slave_faces.empty());
   ASSERT_FALSE(m.master_faces.empty());
-  const double e_star = o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
+  const double e_star =
+      o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
   const double r = o.sphere_radius_m;
   const double a_target = 0.6e-3;
   const double p = 4.0 * e_star * a_target * a_target * a_target / (3.0 * r);

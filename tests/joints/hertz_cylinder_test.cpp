@@ -50,7 +50,8 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
   ASSERT_FALSE(m.master_faces.empty());
   ASSERT_FALSE(m.pin_pole_nodes.empty());
   ASSERT_FALSE(m.bore_pole_nodes.empty());
-  const double e_star = o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
+  const double e_star =
+      o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
   const double r_star = 1.0 / (1.0 / o.pin_radius_m - 1.0 / o.bore_radius_m);
   const double b_target = 0.3e-3;
   const double p_line = b_target * b_target * std::numbers::pi * e_star / (4.0 * r_star);  // N/m
@@ -64,8 +65,8 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
   const double load = 0.5 * p_line * o.thickness_m;  // half model of a slab of thickness t
   fem::Vec6 w = fem::Vec6::Zero();
   w(1) = -load;
-  const fem::ContactSolution s = fem::solve_contact(m.model, fem::LoadCase{"press", {{m.reference, w}}}, m.slave_faces,
-                                                    m.master_faces, c);
+  const fem::ContactSolution s =
+      fem::solve_contact(m.model, fem::LoadCase{"press", {{m.reference, w}}}, m.slave_faces, m.master_faces, c);
   // The contact pressure as the pin's surface normal stress, -sigma_nn (n the pin's outward
   // normal), at its surface nodes; least squares of the Hertz form p^2 = p0^2 (1 - x^2/b^2)
   // over 3 h_c < x < 0.8 b: p0 and b. The nodes within three contact elements of the
@@ -82,7 +83,11 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
     const fem::Vec3 normal = fem::Vec3(xp.x(), xp.y() - yc, 0.0).normalized();
     const double p = pole_pressure(m.model, normal, {n.node}, s.displacement);
     const double xx = x * x, y = p * p;
-    s0 += 1; s1 += xx; s2 += xx * xx; t0 += y; t1 += xx * y;
+    s0 += 1;
+    s1 += xx;
+    s2 += xx * xx;
+    t0 += y;
+    t1 += xx * y;
   }
   const double slope = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
   const double a0 = (t0 - slope * s1) / s0;
@@ -90,14 +95,15 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
   const double p0_fit = std::sqrt(a0);
   const double p_pin = pole_pressure(m.model, fem::Vec3(0, 1, 0), m.pin_pole_nodes, s.displacement);
   const double p_bore = pole_pressure(m.model, fem::Vec3(0, 1, 0), m.bore_pole_nodes, s.displacement);
-  std::printf("pin in bore: R1 %.2f mm, R2 %.2f mm, R* %.1f mm, P' %.4g N/m, %d iterations, %lld reduced DOFs\n"
-              "  force %.6g N (load %.6g N), half-width: stress fit %.4e m, outermost active node %.4e m, Hertz %.4e m "
-              "(%+.2f %%, %+.2f %%)\n"
-              "  p0: stress fit %.4e Pa (%+.2f %%), Hertz %.4e Pa; at the pole nodes (not used): pin %.4e Pa, bore %.4e Pa; "
-              "penetration %.2e m\n",
-              o.pin_radius_m * 1e3, o.bore_radius_m * 1e3, r_star * 1e3, p_line, s.iterations,
-              static_cast<long long>(s.num_reduced_dofs), s.normal_force_n, load, b_fit, x_out, b, 100 * (b_fit / b - 1),
-              100 * (x_out / b - 1), p0_fit, 100 * (p0_fit / p0 - 1), p0, p_pin, p_bore, s.max_penetration_m);
+  std::printf(
+      "pin in bore: R1 %.2f mm, R2 %.2f mm, R* %.1f mm, P' %.4g N/m, %d iterations, %lld reduced DOFs\n"
+      "  force %.6g N (load %.6g N), half-width: stress fit %.4e m, outermost active node %.4e m, Hertz %.4e m "
+      "(%+.2f %%, %+.2f %%)\n"
+      "  p0: stress fit %.4e Pa (%+.2f %%), Hertz %.4e Pa; at the pole nodes (not used): pin %.4e Pa, bore %.4e Pa; "
+      "penetration %.2e m\n",
+      o.pin_radius_m * 1e3, o.bore_radius_m * 1e3, r_star * 1e3, p_line, s.iterations,
+      static_cast<long long>(s.num_reduced_dofs), s.normal_force_n, load, b_fit, x_out, b, 100 * (b_fit / b - 1),
+      100 * (x_out / b - 1), p0_fit, 100 * (p0_fit / p0 - 1), p0, p_pin, p_bore, s.max_penetration_m);
   // Equilibrium along the load (the contact normals at the pole are along y; the force is
   // the sum of p A over nodes whose normals tilt by at most zone / R2).
   EXPECT_NEAR(s.normal_force_n, load, 1e-3 * load);
