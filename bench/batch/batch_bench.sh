@@ -33,6 +33,22 @@ run mpi_ranks_1 "$mpirun -np 1" "--jobs 1"
 run mpi_ranks_2 "$mpirun -np 2" "--jobs 1"
 awk -v a="$(secs threads_1)" -v b="$(secs threads_2)" -v c="$(secs mpi_ranks_1)" -v d="$(secs mpi_ranks_2)" \
   'BEGIN { printf "speed-up: 2 threads %.2fx over 1; 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", a / b, c / d }'
+# The fixed cost of a run (mpirun and MPI start-up, the pose list, Gmsh's start, opening the
+# store): the same command again over the finished store, which evaluates nothing. The
+# evaluation part of each run is its wall time minus that.
+rerun() {  # label of a finished run, launcher prefix
+  local t0 t1
+  t0=$(date +%s.%N)
+  # shellcheck disable=SC2086
+  $2 "$pkmfem" batch "$case_file" --out "$tmp/$1" --quiet --jobs 1 > /dev/null
+  t1=$(date +%s.%N)
+  echo "$t0 $t1" > "$tmp/$1.rerun"
+}
+rerun mpi_ranks_1 "$mpirun -np 1"
+rerun mpi_ranks_2 "$mpirun -np 2"
+awk -v w1="$(secs mpi_ranks_1)" -v w2="$(secs mpi_ranks_2)" \
+    -v f1="$(awk '{ print $2 - $1 }' "$tmp/mpi_ranks_1.rerun")" -v f2="$(awk '{ print $2 - $1 }' "$tmp/mpi_ranks_2.rerun")" \
+  'BEGIN { printf "fixed cost (rerun over the finished store): 1 rank %.2f s, 2 ranks %.2f s; evaluation part %.2f s vs %.2f s: 2 MPI ranks %.2fx over 1 (ideal 2.00x)\n", f1, f2, w1 - f1, w2 - f2, (w1 - f1) / (w2 - f2) }'
 
 # Scaling where each pose is heavy: a 4 x 4 grid with the solid leg only (tet10, 6 mm,
 # ~34k DOFs, ~1 s per pose), 1 and 2 MPI ranks. Here the runner's start-up and the store's
