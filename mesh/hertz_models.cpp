@@ -49,6 +49,48 @@ void read_tet10_parts(const std::vector<const gmsh::vectorpair*>& parts, SolidMe
   }
 }
 
+// Gmsh's mesh of the current model: tets of size h_contact within `radius` of `centre`,
+// graded to h over `grading` (a Ball field), second order with curved mid-edge nodes.
+void mesh_refined_at(const fem::Vec3& centre, double radius, double grading, double h_contact, double h) {
+  const int ball = gmsh::model::mesh::field::add("Ball");
+  gmsh::model::mesh::field::setNumber(ball, "Radius", radius);
+  gmsh::model::mesh::field::setNumber(ball, "Thickness", grading);
+  gmsh::model::mesh::field::setNumber(ball, "VIn", h_contact);
+  gmsh::model::mesh::field::setNumber(ball, "VOut", h);
+  gmsh::model::mesh::field::setNumber(ball, "XCenter", centre.x());
+  gmsh::model::mesh::field::setNumber(ball, "YCenter", centre.y());
+  gmsh::model::mesh::field::setNumber(ball, "ZCenter", centre.z());
+  gmsh::model::mesh::field::setAsBackgroundMesh(ball);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * h_contact);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::option::setNumber("Mesh.SecondOrderLinear", 0);
+  gmsh::model::mesh::setOrder(2);
+}
+
+// The mesh's nodes (3 DOFs) and tet10 elements of one material into `model`; body[n] is the
+// part of mesh node n. Returns the model node of each mesh node.
+std::vector<fem::NodeId> add_bodies(const SolidMesh& mesh, const std::vector<std::int32_t>& part,
+                                    const fem::IsotropicMaterial& material, fem::Model& model,
+                                    std::vector<std::int32_t>& body) {
+  body.assign(mesh.nodes.size(), -1);
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
+    for (std::size_t i = 0; i < 10; ++i) body[static_cast<std::size_t>(mesh.elements[e][i])] = part[e];
+  const std::int32_t mat = model.add_solid_material(material);
+  std::vector<fem::NodeId> ids;
+  for (const fem::Vec3& p : mesh.nodes) ids.push_back(model.add_node(p, 3));
+  std::array<fem::NodeId, 10> ns{};
+  for (const auto& el : mesh.elements) {
+    for (std::size_t i = 0; i < 10; ++i) ns[i] = ids[static_cast<std::size_t>(el[i])];
+    model.add_solid(fem::SolidType::Tet10, mat, ns);
+  }
+  return ids;
+}
+
 }  // namespace
 
 void validate(const SphereOnBlockOptions& o) {
@@ -92,24 +134,8 @@ SphereOnBlockModel make_sphere_on_block(const SphereOnBlockOptions& o) {
       occ::intersect({{3, c}}, {{3, cb}}, out, map);
       const gmsh::vectorpair block = out;
       occ::synchronize();
-      const int ball = gmsh::model::mesh::field::add("Ball");
-      gmsh::model::mesh::field::setNumber(ball, "Radius", o.refine_radius_m);
-      gmsh::model::mesh::field::setNumber(ball, "Thickness", o.grading_distance_m);
-      gmsh::model::mesh::field::setNumber(ball, "VIn", o.contact_element_size_m);
-      gmsh::model::mesh::field::setNumber(ball, "VOut", o.element_size_m);
-      gmsh::model::mesh::field::setNumber(ball, "XCenter", 0);
-      gmsh::model::mesh::field::setNumber(ball, "YCenter", 0);
-      gmsh::model::mesh::field::setNumber(ball, "ZCenter", 0);
-      gmsh::model::mesh::field::setAsBackgroundMesh(ball);
-      gmsh::option::setNumber("Mesh.MeshSizeMax", o.element_size_m);
-      gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * o.contact_element_size_m);
-      gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-      gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-      gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-      gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 1);
-      gmsh::model::mesh::generate(3);
-      gmsh::option::setNumber("Mesh.SecondOrderLinear", 0);
-      gmsh::model::mesh::setOrder(2);
+      mesh_refined_at(fem::Vec3::Zero(), o.refine_radius_m, o.grading_distance_m, o.contact_element_size_m,
+                      o.element_size_m);
       read_tet10_parts({&sphere, &block}, mesh, part);
     });
   }
@@ -117,17 +143,8 @@ SphereOnBlockModel make_sphere_on_block(const SphereOnBlockOptions& o) {
   m.straightened_elements = straighten_invalid_tet10_elements(mesh);
   m.num_nodes = static_cast<std::int64_t>(mesh.nodes.size());
   // Which body each node belongs to (the bodies share none).
-  std::vector<std::int32_t> body(mesh.nodes.size(), -1);
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    for (std::size_t i = 0; i < 10; ++i) body[static_cast<std::size_t>(mesh.elements[e][i])] = part[e];
-  const std::int32_t mat = m.model.add_solid_material(o.material);
-  std::vector<fem::NodeId> ids;
-  for (const fem::Vec3& p : mesh.nodes) ids.push_back(m.model.add_node(p, 3));
-  std::array<fem::NodeId, 10> ns{};
-  for (const auto& el : mesh.elements) {
-    for (std::size_t i = 0; i < 10; ++i) ns[i] = ids[static_cast<std::size_t>(el[i])];
-    m.model.add_solid(fem::SolidType::Tet10, mat, ns);
-  }
+  std::vector<std::int32_t> body;
+  const std::vector<fem::NodeId> ids = add_bodies(mesh, part, o.material, m.model, body);
   const double tol = 1e-9 * r;
   m.reference = m.model.add_node(fem::Vec3(0, 0, r), 6);
   m.model.add_support(m.reference, static_cast<fem::DofMask>(fem::kAllDofs & ~fem::DofMask{0b100}));
@@ -208,40 +225,15 @@ PinInBoreModel make_pin_in_bore(const PinInBoreOptions& o) {
       const gmsh::vectorpair pin = volumes(pin2d);
       const gmsh::vectorpair bore = volumes(plate2d);
       occ::synchronize();
-      const int ball = gmsh::model::mesh::field::add("Ball");
-      gmsh::model::mesh::field::setNumber(ball, "Radius", o.refine_radius_m);
-      gmsh::model::mesh::field::setNumber(ball, "Thickness", o.grading_distance_m);
-      gmsh::model::mesh::field::setNumber(ball, "VIn", o.contact_element_size_m);
-      gmsh::model::mesh::field::setNumber(ball, "VOut", o.element_size_m);
-      gmsh::model::mesh::field::setNumber(ball, "XCenter", 0);
-      gmsh::model::mesh::field::setNumber(ball, "YCenter", -r2);
-      gmsh::model::mesh::field::setNumber(ball, "ZCenter", 0);
-      gmsh::model::mesh::field::setAsBackgroundMesh(ball);
-      gmsh::option::setNumber("Mesh.MeshSizeMax", o.element_size_m);
-      gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * o.contact_element_size_m);
-      gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-      gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-      gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-      gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 1);
-      gmsh::model::mesh::generate(3);
-      gmsh::option::setNumber("Mesh.SecondOrderLinear", 0);
-      gmsh::model::mesh::setOrder(2);
+      mesh_refined_at(fem::Vec3(0, -r2, 0), o.refine_radius_m, o.grading_distance_m, o.contact_element_size_m,
+                      o.element_size_m);
       read_tet10_parts({&pin, &bore}, mesh, part);
     });
   }
   PinInBoreModel m;
   m.straightened_elements = straighten_invalid_tet10_elements(mesh);
-  std::vector<std::int32_t> body(mesh.nodes.size(), -1);
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    for (std::size_t i = 0; i < 10; ++i) body[static_cast<std::size_t>(mesh.elements[e][i])] = part[e];
-  const std::int32_t mat = m.model.add_solid_material(o.material);
-  std::vector<fem::NodeId> ids;
-  for (const fem::Vec3& p : mesh.nodes) ids.push_back(m.model.add_node(p, 3));
-  std::array<fem::NodeId, 10> ns{};
-  for (const auto& el : mesh.elements) {
-    for (std::size_t i = 0; i < 10; ++i) ns[i] = ids[static_cast<std::size_t>(el[i])];
-    m.model.add_solid(fem::SolidType::Tet10, mat, ns);
-  }
+  std::vector<std::int32_t> body;
+  const std::vector<fem::NodeId> ids = add_bodies(mesh, part, o.material, m.model, body);
   const double tol = 1e-9 * r2;
   const double zone = 2.0 * o.refine_radius_m;
   const fem::Vec3 contact(0, -r2, 0);
