@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "fem/contact.hpp"
-#include "fem/element_results.hpp"
+#include "hertz_measures.hpp"
 #include "mesh/hertz_models.hpp"
 
 namespace pkm::mesh {
@@ -31,26 +31,6 @@ struct Measured {
   double u = 0.0, p0 = 0.0, p_pole = 0.0, a_fit = 0.0, r_out = 0.0, force = 0.0, penetration = 0.0;
   double p_pole_stress_slave = 0.0, p_pole_stress_master = 0.0;
 };
-
-// Least squares of the Hertz form p^2 = A + B r^2 over the active nodes with r < 0.8 a:
-// peak pressure p0 = sqrt(A), contact radius a = sqrt(-A/B).
-std::pair<double, double> hertz_fit(const fem::ContactSolution& s, const std::vector<double>& p, double a_hertz) {
-  double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0;
-  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
-    const fem::ContactNode& n = s.nodes[i];
-    const double rr = std::hypot(n.projection.x(), n.projection.y());
-    if (!n.active || rr > 0.8 * a_hertz) continue;
-    const double x = rr * rr, y = p[i] * p[i];
-    s0 += 1;
-    s1 += x;
-    s2 += x * x;
-    t0 += y;
-    t1 += x * y;
-  }
-  const double b = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
-  const double a0 = (t0 - b * s1) / s0;
-  return {std::sqrt(a0), std::sqrt(-a0 / b)};
-}
 
 Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOptions& o, double a_hertz) {
   fem::ContactOptions c;
@@ -65,31 +45,17 @@ Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOpti
   r.u = -s.displacement(fem::DofMap(m.model).dof(m.reference, 2));
   r.force = 4.0 * s.normal_force_n;
   r.penetration = s.max_penetration_m;
-  std::vector<double> lumped;
+  // Hertz fit of the lumped nodal pressures of the active nodes with r < 0.8 a.
+  std::vector<std::pair<double, double>> lumped;
   for (const fem::ContactNode& n : s.nodes) {
     const double rr = std::hypot(n.projection.x(), n.projection.y());
     if (n.active) r.r_out = std::max(r.r_out, rr);
     if (rr < 1e-12) r.p_pole = n.pressure_pa;
-    lumped.push_back(n.pressure_pa);
+    if (n.active && rr <= 0.8 * a_hertz) lumped.emplace_back(rr, n.pressure_pa);
   }
-  std::tie(r.p0, r.a_fit) = hertz_fit(s, lumped, a_hertz);
+  std::tie(r.p0, r.a_fit) = test::hertz_profile_fit(lumped);
   // Pressure from the bodies' stress: -sigma_zz at the pole nodes of the sphere (slave) and
   // the block (master), averaged over the elements that share the node.
-  const fem::DofMap dofs(m.model);
-  auto pole_stress = [&](fem::NodeId pole) {
-    double sum = 0.0;
-    int count = 0;
-    for (std::size_t e = 0; e < m.model.solids().size(); ++e) {
-      const auto& el = m.model.solids()[e];
-      for (int k = 0; k < 10; ++k) {
-        if (el.nodes[static_cast<std::size_t>(k)] != pole) continue;
-        const auto sigma = fem::solid_nodal_stress(m.model, dofs, static_cast<std::int32_t>(e), s.displacement);
-        sum += -sigma(2, k);
-        ++count;
-      }
-    }
-    return count > 0 ? sum / count : 0.0;
-  };
   fem::NodeId slave_pole = -1, master_pole = -1;
   double best = 1e300;
   for (const auto& n : s.nodes) {
@@ -101,8 +67,8 @@ Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOpti
       if (std::hypot(x.x(), x.y()) < best) best = std::hypot(x.x(), x.y()), master_pole = id;
     }
   }
-  r.p_pole_stress_slave = pole_stress(slave_pole);
-  r.p_pole_stress_master = pole_stress(master_pole);
+  r.p_pole_stress_slave = test::normal_pressure(m.model, fem::Vec3::UnitZ(), {slave_pole}, s.displacement);
+  r.p_pole_stress_master = test::normal_pressure(m.model, fem::Vec3::UnitZ(), {master_pole}, s.displacement);
   std::printf(
       "P=%.1f N: -sigma_zz at the pole: sphere %.4e Pa, block %.4e Pa, mean %.4e Pa (block node at r = %.2e m)\n",
       p_full, r.p_pole_stress_slave, r.p_pole_stress_master, 0.5 * (r.p_pole_stress_slave + r.p_pole_stress_master),

@@ -14,34 +14,11 @@
 #include <numbers>
 
 #include "fem/contact.hpp"
-#include "fem/element_results.hpp"
+#include "hertz_measures.hpp"
 #include "mesh/hertz_models.hpp"
 
 namespace pkm::mesh {
 namespace {
-
-// -sigma_yy at `nodes`, each averaged over the elements that share it, then over the nodes.
-double pole_pressure(const fem::Model& model, const fem::Vec3& normal, const std::vector<fem::NodeId>& nodes,
-                     const Eigen::VectorXd& u) {
-  const fem::DofMap dofs(model);
-  double sum = 0.0;
-  int count = 0;
-  for (const fem::NodeId pole : nodes) {
-    for (std::size_t e = 0; e < model.solids().size(); ++e) {
-      const auto& el = model.solids()[e];
-      for (int k = 0; k < 10; ++k) {
-        if (el.nodes[static_cast<std::size_t>(k)] != pole) continue;
-        const auto s = fem::solid_nodal_stress(model, dofs, static_cast<std::int32_t>(e), u);
-        // Voigt order xx yy zz yz xz xy: sigma_nn for a normal in the xy plane.
-        const double snn = normal.x() * normal.x() * s(0, k) + normal.y() * normal.y() * s(1, k) +
-                           2.0 * normal.x() * normal.y() * s(5, k);
-        sum += -snn;
-        ++count;
-      }
-    }
-  }
-  return count > 0 ? sum / count : 0.0;
-}
 
 TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
   const PinInBoreOptions o;
@@ -74,27 +51,19 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
   // the corner of a tet on two boundaries) scatter by +-30 %. The lumped nodal penalty
   // pressures alternate between corner and mid-edge nodes and are not used.
   const double yc = -(o.bore_radius_m - o.pin_radius_m);
-  double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0, x_out = 0;
+  double x_out = 0;
+  std::vector<std::pair<double, double>> samples;
   for (const fem::ContactNode& n : s.nodes) {
     const double x = std::abs(n.projection.x());
     if (n.active) x_out = std::max(x_out, x);
     if (x < 3.0 * o.contact_element_size_m || x > 0.8 * b) continue;
     const fem::Vec3& xp = m.model.node(n.node).position;
     const fem::Vec3 normal = fem::Vec3(xp.x(), xp.y() - yc, 0.0).normalized();
-    const double p = pole_pressure(m.model, normal, {n.node}, s.displacement);
-    const double xx = x * x, y = p * p;
-    s0 += 1;
-    s1 += xx;
-    s2 += xx * xx;
-    t0 += y;
-    t1 += xx * y;
+    samples.emplace_back(x, test::normal_pressure(m.model, normal, {n.node}, s.displacement));
   }
-  const double slope = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
-  const double a0 = (t0 - slope * s1) / s0;
-  const double b_fit = std::sqrt(-a0 / slope);
-  const double p0_fit = std::sqrt(a0);
-  const double p_pin = pole_pressure(m.model, fem::Vec3(0, 1, 0), m.pin_pole_nodes, s.displacement);
-  const double p_bore = pole_pressure(m.model, fem::Vec3(0, 1, 0), m.bore_pole_nodes, s.displacement);
+  const auto [p0_fit, b_fit] = test::hertz_profile_fit(samples);
+  const double p_pin = test::normal_pressure(m.model, fem::Vec3(0, 1, 0), m.pin_pole_nodes, s.displacement);
+  const double p_bore = test::normal_pressure(m.model, fem::Vec3(0, 1, 0), m.bore_pole_nodes, s.displacement);
   std::printf(
       "pin in bore: R1 %.2f mm, R2 %.2f mm, R* %.1f mm, P' %.4g N/m, %d iterations, %lld reduced DOFs\n"
       "  force %.6g N (load %.6g N), half-width: stress fit %.4e m, outermost active node %.4e m, Hertz %.4e m "

@@ -1,0 +1,54 @@
+#pragma once
+// What the Hertz tests measure on a contact solution: the Hertz profile fitted to pressures
+// along the contact, and the contact pressure read from the bodies' stress at nodes.
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "fem/element_results.hpp"
+#include "fem/model.hpp"
+
+namespace pkm::test {
+
+/// Least squares of the Hertz form p^2 = p0^2 (1 - x^2 / a^2), i.e. p^2 = A + B x^2, over
+/// the (x, p) samples: {p0 = sqrt(A), a = sqrt(-A / B)}.
+inline std::pair<double, double> hertz_profile_fit(const std::vector<std::pair<double, double>>& samples) {
+  double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0;
+  for (const auto& [x, p] : samples) {
+    const double xx = x * x, y = p * p;
+    s0 += 1;
+    s1 += xx;
+    s2 += xx * xx;
+    t0 += y;
+    t1 += xx * y;
+  }
+  const double b = (s0 * t1 - s1 * t0) / (s0 * s2 - s1 * s1);
+  const double a = (t0 - b * s1) / s0;
+  return {std::sqrt(a), std::sqrt(-a / b)};
+}
+
+/// -n^T sigma n at `nodes` (the element stresses at each node averaged over the tet10
+/// elements sharing it, then over the nodes): the contact pressure on a face of normal n.
+inline double normal_pressure(const fem::Model& model, const fem::Vec3& n, const std::vector<fem::NodeId>& nodes,
+                              const Eigen::VectorXd& u) {
+  const fem::DofMap dofs(model);
+  double sum = 0.0;
+  int count = 0;
+  for (const fem::NodeId node : nodes) {
+    for (std::size_t e = 0; e < model.solids().size(); ++e) {
+      const auto& el = model.solids()[e];
+      for (int k = 0; k < 10; ++k) {
+        if (el.nodes[static_cast<std::size_t>(k)] != node) continue;
+        const auto s = fem::solid_nodal_stress(model, dofs, static_cast<std::int32_t>(e), u);
+        // Voigt order xx yy zz yz xz xy.
+        const double snn = n.x() * n.x() * s(0, k) + n.y() * n.y() * s(1, k) + n.z() * n.z() * s(2, k) +
+                           2.0 * (n.y() * n.z() * s(3, k) + n.x() * n.z() * s(4, k) + n.x() * n.y() * s(5, k));
+        sum += -snn;
+        ++count;
+      }
+    }
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+}  // namespace pkm::test
