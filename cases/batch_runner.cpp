@@ -83,7 +83,14 @@ json make_study_json(const CaseFile& c, const std::vector<StudyPose>& poses) {
           {"poses", list}};
 }
 
-StoreIdentity identity_of(const CaseFile& c) {
+const CaseFile& require_study(const CaseFile& c) {
+  if (!c.study) throw CaseError(fmt::format("{}: no [study] section: a batch needs one (docs/batch.md)", c.path));
+  return c;
+}
+
+}  // namespace
+
+StoreIdentity store_identity(const CaseFile& c) {
   StoreIdentity id;
   id.case_hash = hex64(c.study->content_hash);
   id.case_name = c.name;
@@ -91,13 +98,6 @@ StoreIdentity identity_of(const CaseFile& c) {
   for (const auto m : c.study->models) id.models.emplace_back(to_string(m));
   return id;
 }
-
-const CaseFile& require_study(const CaseFile& c) {
-  if (!c.study) throw CaseError(fmt::format("{}: no [study] section: a batch needs one (docs/batch.md)", c.path));
-  return c;
-}
-
-}  // namespace
 
 void validate(const BatchOptions& o) {
   if (o.jobs > 1024) throw std::invalid_argument(fmt::format("batch: jobs = {} is more than 1024", o.jobs));
@@ -118,7 +118,7 @@ BatchSession::BatchSession(const CaseFile& c, const std::string& dir, const Batc
       options_(o),
       poses_(study_poses(c)),
       evaluator_(c),
-      store_(ResultStore::open_for_batch(dir, identity_of(c))) {
+      store_(ResultStore::open_for_batch(dir, store_identity(c))) {
   validate(o);
   study_ = make_study_json(c, poses_);
   store_.write_study(study_);
@@ -153,6 +153,12 @@ void BatchSession::record(const json& r) {
   progress_->advance(r.value("status", "") != "ok");
 }
 
+void BatchSession::adopt(const StoredRecord& written) {
+  store_.adopt(written);
+  evaluated_.fetch_add(1);
+  progress_->advance(written.status != "ok");
+}
+
 BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
   progress_->finish();
   store_.write_table(study_);
@@ -183,9 +189,9 @@ BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
           if (p.set != si) continue;
           const std::string file = vtk_file_name(p.key, solid);
           if (fs::exists(vtk_dir / file)) {
-            entries.push_back({static_cast<double>(p.index), file,
-                               fmt::format("{} pose {}{}", case_.study->pose_sets[si].name, p.index,
-                                           solid ? " (solid leg)" : "")});
+            entries.push_back(
+                {static_cast<double>(p.index), file,
+                 fmt::format("{} pose {}{}", case_.study->pose_sets[si].name, p.index, solid ? " (solid leg)" : "")});
           }
         }
         if (entries.empty()) continue;

@@ -25,6 +25,9 @@ struct BatchOptions {
 /// Throws std::invalid_argument naming the option when unusable (jobs > 1024).
 void validate(const BatchOptions& o);
 
+/// The identity of the case's results store: its content hash and model list.
+[[nodiscard]] StoreIdentity store_identity(const CaseFile& c);
+
 /// What a batch did. Counts of the study's distinct poses (equal poses share one record).
 struct BatchSummary {
   std::size_t poses = 0;                        ///< study poses (all sets)
@@ -56,6 +59,9 @@ class BatchSession {
 
   /// Stores one record (thread-safe) and advances the progress display.
   void record(const nlohmann::json& r);
+  /// Takes in a record another process wrote into the store (ResultStore::adopt) and
+  /// advances the progress display. Thread-safe.
+  void adopt(const StoredRecord& written);
   /// Writes results.csv and the .pvd files and returns the summary.
   BatchSummary finish(bool interrupted, unsigned workers);
 

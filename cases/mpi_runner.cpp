@@ -18,9 +18,10 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kTagRequest = 1;  // worker -> 0: the records of its last chunk (JSON array text), and "more"
-constexpr int kTagTask = 2;     // 0 -> worker: pose indices (uint64); none = the work is out
-constexpr int kTagDone = 3;     // worker -> 0: it has stopped (empty)
+constexpr int kTagRequest =
+    1;                       // worker -> 0: the entries of the records of its last chunk (JSON array text), and "more"
+constexpr int kTagTask = 2;  // 0 -> worker: pose indices (uint64); none = the work is out
+constexpr int kTagDone = 3;  // worker -> 0: it has stopped (empty)
 
 class MpiEnvironment {
  public:
@@ -49,13 +50,16 @@ void worker(const CaseFile& c, const std::string& dir) {
   omp_set_num_threads(1);  // the ranks are the parallelism; OpenMP pools would spin on their cores
   const auto poses = study_poses(c);
   const StudyEvaluator evaluator(c);
+  // The worker writes its records into the store itself (atomically, as rank 0 would) and
+  // sends rank 0 only their table entries: the JSON parse, serialisation and file writes of
+  // every record would otherwise all fall on rank 0, which also evaluates (Amdahl).
+  const RecordWriter writer(dir, store_identity(c));
   std::size_t exit_after = 0;
   if (const char* e = std::getenv("PKMFEM_TEST_RANK_EXIT_AFTER")) exit_after = std::strtoull(e, nullptr, 10);
   std::size_t sent = 0;
   // Two requests are kept in flight, so the next chunk is there when the current one is
-  // done and the rank never waits for rank 0. A request carries the records of the chunk
-  // finished before it (one message per chunk: a record is larger than the shared-memory
-  // eager limit, so a message per pose would cost a rendezvous with rank 0 per pose).
+  // done and the rank never waits for rank 0. A request carries the entries (key, status,
+  // table row) of the records of the chunk finished before it, one message per chunk.
   auto request = [](const std::string& records) {
     MPI_Send(records.data(), static_cast<int>(records.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
   };
@@ -75,17 +79,23 @@ void worker(const CaseFile& c, const std::string& dir) {
     const auto task = receive_task();
     --in_flight;
     if (task.empty()) break;
-    json records = json::array();
+    json entries = json::array();
     for (const auto idx : task) {
       if (idx >= poses.size()) {
         std::cerr << fmt::format("pkmfem batch: rank 0 sent pose {} of a study of {}\n", idx, poses.size());
         MPI_Abort(MPI_COMM_WORLD, 3);
       }
       const auto& p = poses[idx];
-      records.push_back(evaluator.evaluate(p, vtk_path_for(c, dir, p)));
+      try {
+        const StoredRecord w = writer.write(evaluator.evaluate(p, vtk_path_for(c, dir, p)));
+        entries.push_back({{"key", w.key}, {"status", w.status}, {"row", w.row}});
+      } catch (const std::exception& e) {  // a store write failing (disk full): the job cannot go on
+        std::cerr << fmt::format("pkmfem batch: a rank >= 1: pose {}: {}\n", p.key, e.what());
+        MPI_Abort(MPI_COMM_WORLD, 3);
+      }
     }
-    sent += records.size();
-    request(records.dump());
+    sent += entries.size();
+    request(entries.dump());
     ++in_flight;
     if (exit_after != 0 && sent >= exit_after) std::_Exit(17);
   }
@@ -134,7 +144,8 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
                   "pose lists (a different case file or pkmfem build on that machine?)",
                   st.MPI_SOURCE, r.value("key", "")));
             }
-            session.record(r);
+            session.adopt(StoredRecord{r.at("key").get<std::string>(), r.at("status").get<std::string>(),
+                                       r.at("row").get<std::string>()});
           }
           // Guided chunks: a quarter of the remaining work per worker, 1..16 poses.
           const std::size_t chunk = std::clamp<std::size_t>(queue.remaining() / (4 * workers), 1, 16);

@@ -149,12 +149,13 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
       throw StoreError(fmt::format("{}: another pkmfem batch is writing to this results store", dir));
     }
   }
+  const RecordWriter rows(s.dir_, s.id_);
   for (const auto& e : fs::directory_iterator(root / "records")) {
     const fs::path p = e.path();
     if (p.extension() != ".json") continue;  // temporaries of interrupted writes: *.json.tmp.<pid>
     const std::string key = p.stem().string();
     const json r = s.check_record(p.string(), key);
-    s.rows_[key] = s.table_row(r);
+    s.rows_[key] = rows.table_row(r);
     s.status_[key] = r.value("status", "");
   }
   return s;
@@ -189,21 +190,53 @@ std::size_t ResultStore::size() const {
   return rows_.size();
 }
 
-void ResultStore::write_record(const json& record) {
-  const std::string key = record.value("key", "");
-  if (key.size() != 16 || key.find_first_not_of("0123456789abcdef") != std::string::npos) {
-    throw StoreError(fmt::format("{}: record key \"{}\" is not 16 hex digits", dir_, key));
+namespace {
+
+bool is_record_key(const std::string& key) {
+  return key.size() == 16 && key.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+}  // namespace
+
+RecordWriter::RecordWriter(std::string dir, StoreIdentity id) : dir_(std::move(dir)), id_(std::move(id)) {}
+
+StoredRecord RecordWriter::write(const json& record) const {
+  StoredRecord w{record.value("key", ""), record.value("status", ""), {}};
+  if (!is_record_key(w.key)) {
+    throw StoreError(fmt::format("{}: record key \"{}\" is not 16 hex digits", dir_, w.key));
   }
   if (record.value("case_hash", "") != id_.case_hash) {
-    throw StoreError(fmt::format("{}: record {} of case hash {} does not belong to this store ({})", dir_, key,
+    throw StoreError(fmt::format("{}: record {} of case hash {} does not belong to this store ({})", dir_, w.key,
                                  record.value("case_hash", ""), id_.case_hash));
   }
-  const std::string row = table_row(record);
-  const std::string path = (fs::path(dir_) / "records" / (key + ".json")).string();
+  w.row = table_row(record);
+  const std::string path = (fs::path(dir_) / "records" / (w.key + ".json")).string();
   postproc::write_file_atomically(path, [&](std::ostream& o) { o << record.dump() << '\n'; });
+  return w;
+}
+
+void ResultStore::write_record(const json& record) {
+  const StoredRecord w = RecordWriter(dir_, id_).write(record);
   std::lock_guard<std::mutex> lock(*mutex_);
-  rows_[key] = row;
-  status_[key] = record.value("status", "");
+  rows_[w.key] = w.row;
+  status_[w.key] = w.status;
+}
+
+void ResultStore::adopt(const StoredRecord& written) {
+  if (!is_record_key(written.key)) {
+    throw StoreError(fmt::format("{}: adopted record key \"{}\" is not 16 hex digits", dir_, written.key));
+  }
+  const fs::path path = fs::path(dir_) / "records" / (written.key + ".json");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    throw StoreError(
+        fmt::format("{}: a record reported written is not there (is the folder on a file system "
+                    "every MPI rank sees?)",
+                    path.string()));
+  }
+  std::lock_guard<std::mutex> lock(*mutex_);
+  rows_[written.key] = written.row;
+  status_[written.key] = written.status;
 }
 
 std::string ResultStore::status(const std::string& key) const {
@@ -247,7 +280,7 @@ std::string ResultStore::table_header() const {
   return h + ",total_seconds";
 }
 
-std::string ResultStore::table_row(const json& r) const {
+std::string RecordWriter::table_row(const json& r) const {
   std::string row = r.value("key", "") + "," + r.value("configuration", "");
   const auto& q = r.at("q");
   row += fmt::format(",{},{},{}", q.at(0).get<double>() * 180.0 / kPi, q.at(1).get<double>() * 180.0 / kPi,

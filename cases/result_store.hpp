@@ -34,6 +34,32 @@ struct StoreIdentity {
   std::vector<std::string> models;  ///< StudyModel names, study order
 };
 
+/// What the store keeps of a written record: its key, status and the record's part of the
+/// CSV row (results.csv).
+struct StoredRecord {
+  std::string key;
+  std::string status;
+  std::string row;
+};
+
+/// The record-writing half of a store, without the folder's lock or its scan: used by the
+/// store itself and by a process that does not own the store (an MPI rank >= 1 writing the
+/// records it evaluates into the folder rank 0 opened, which then only adopts their entries;
+/// cases/mpi_runner.hpp). Stateless after construction, so thread-safe.
+class RecordWriter {
+ public:
+  RecordWriter(std::string dir, StoreIdentity id);
+  /// Checks the record's key (16 hex digits) and case hash (this store's), writes
+  /// records/<key>.json atomically and returns its entry. Throws StoreError otherwise.
+  [[nodiscard]] StoredRecord write(const nlohmann::json& record) const;
+  /// The record's part of its CSV row (columns: docs/batch.md, "Table").
+  [[nodiscard]] std::string table_row(const nlohmann::json& record) const;
+
+ private:
+  std::string dir_;
+  StoreIdentity id_;
+};
+
 class ResultStore {
  public:
   /// Opens `dir` for a batch of the case `id`, creating it (and its manifest) when it does
@@ -62,6 +88,11 @@ class ResultStore {
   /// Thread-safe. Throws StoreError if the record's key or case hash is not this store's.
   void write_record(const nlohmann::json& record);
 
+  /// Takes in a record that a RecordWriter of this store (another process) has written:
+  /// remembers its row and status. Thread-safe. Throws StoreError if the key is not 16 hex
+  /// digits or records/<key>.json does not exist.
+  void adopt(const StoredRecord& written);
+
   /// Reads and checks records/<key>.json. Throws StoreError when missing or corrupt.
   [[nodiscard]] nlohmann::json read_record(const std::string& key) const;
 
@@ -80,7 +111,6 @@ class ResultStore {
   ResultStore() = default;
   static ResultStore open(const std::string& dir, const StoreIdentity* id, bool lock);
   [[nodiscard]] nlohmann::json check_record(const std::string& path, const std::string& key) const;
-  [[nodiscard]] std::string table_row(const nlohmann::json& record) const;
 
   std::string dir_;
   StoreIdentity id_;

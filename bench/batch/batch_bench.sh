@@ -14,15 +14,20 @@ run() {  # label, launcher prefix (may be empty), extra batch options
   local t0 t1 n cpu
   t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  /usr/bin/time -f "%U %S" -o "$tmp/$label.cpu" $prefix "$pkmfem" batch "$case_file" --out "$out" --quiet $extra > /dev/null
+  /usr/bin/time -f "%U %S" -o "$tmp/$label.cpu" $prefix "$pkmfem" batch "$case_file" --out "$out" --quiet --json $extra > "$tmp/$label.json"
   t1=$(date +%s.%N)
   n=$(find "$out/records" -name '*.json' | wc -l)
   cpu=$(awk '{ print $1 + $2 }' "$tmp/$label.cpu")
-  awk -v l="$label" -v a="$t0" -v b="$t1" -v n="$n" -v c="$cpu" \
-    'BEGIN { s = b - a; printf "%-14s %6d poses  %7.2f s wall  %8.1f poses/s  %6.2f s CPU (all processes)\n", l, n, s, n / s, c }'
+  # The batch's own seconds (rank 0: from the store opened and the pose list made to the
+  # table written), i.e. without process start, MPI start-up and mpirun.
+  inproc=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["result"]["seconds"])' "$tmp/$label.json")
+  awk -v l="$label" -v a="$t0" -v b="$t1" -v n="$n" -v c="$cpu" -v p="$inproc" \
+    'BEGIN { s = b - a; printf "%-14s %6d poses  %7.2f s wall  %8.1f poses/s  %6.2f s in the batch  %6.2f s CPU (all processes)\n", l, n, s, n / s, p, c }'
   echo "$t0 $t1" > "$tmp/$label.time"
+  echo "$inproc" > "$tmp/$label.inproc"
 }
 secs() { awk '{ print $2 - $1 }' "$tmp/$1.time"; }
+inproc() { cat "$tmp/$1.inproc"; }
 mpirun="mpirun --allow-run-as-root --oversubscribe --bind-to none"
 echo "37 x 73 sub-workspace sweep, models analytic_paper + analytic_consistent + fe_beam ($(nproc) cores," \
      "load average $(cut -d' ' -f1 /proc/loadavg) before the runs: other work on the machine slows every figure)"
@@ -32,10 +37,13 @@ run threads_2 "" "--jobs 2"
 run mpi_ranks_1 "$mpirun -np 1" "--jobs 1"
 run mpi_ranks_2 "$mpirun -np 2" "--jobs 1"
 awk -v a="$(secs threads_1)" -v b="$(secs threads_2)" -v c="$(secs mpi_ranks_1)" -v d="$(secs mpi_ranks_2)" \
-  'BEGIN { printf "speed-up: 2 threads %.2fx over 1; 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", a / b, c / d }'
-# The fixed cost of a run (mpirun and MPI start-up, the pose list, Gmsh's start, opening the
-# store): the same command again over the finished store, which evaluates nothing. The
-# evaluation part of each run is its wall time minus that.
+  'BEGIN { printf "speed-up of the wall time: 2 threads %.2fx over 1; 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", a / b, c / d }'
+awk -v a="$(inproc threads_1)" -v b="$(inproc threads_2)" -v c="$(inproc mpi_ranks_1)" -v d="$(inproc mpi_ranks_2)" \
+  'BEGIN { printf "speed-up of the batch itself (without process and MPI start-up): 2 threads %.2fx over 1; 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", a / b, c / d }'
+# The cost of a run that evaluates nothing: the same command again over the finished store
+# (mpirun and MPI start-up, Gmsh's start, the pose list, opening the store and reading and
+# checking its 2701 records, the table). An upper bound of a fresh run's fixed cost, which
+# reads no records.
 rerun() {  # label of a finished run, launcher prefix
   local t0 t1
   t0=$(date +%s.%N)
@@ -48,7 +56,7 @@ rerun mpi_ranks_1 "$mpirun -np 1"
 rerun mpi_ranks_2 "$mpirun -np 2"
 awk -v w1="$(secs mpi_ranks_1)" -v w2="$(secs mpi_ranks_2)" \
     -v f1="$(awk '{ print $2 - $1 }' "$tmp/mpi_ranks_1.rerun")" -v f2="$(awk '{ print $2 - $1 }' "$tmp/mpi_ranks_2.rerun")" \
-  'BEGIN { printf "fixed cost (rerun over the finished store): 1 rank %.2f s, 2 ranks %.2f s; evaluation part %.2f s vs %.2f s: 2 MPI ranks %.2fx over 1 (ideal 2.00x)\n", f1, f2, w1 - f1, w2 - f2, (w1 - f1) / (w2 - f2) }'
+  'BEGIN { printf "rerun over the finished store (nothing to evaluate): 1 rank %.2f s, 2 ranks %.2f s\n", f1, f2 }'
 
 # Scaling where each pose is heavy: a 4 x 4 grid with the solid leg only (tet10, 6 mm,
 # ~34k DOFs, ~1 s per pose), 1 and 2 MPI ranks. Here the runner's start-up and the store's
@@ -63,6 +71,6 @@ export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 run solid_warm_up "" "--jobs 1 $extra_set" > /dev/null
 run solid_ranks_1 "$mpirun -np 1" "--jobs 1 $extra_set"
 run solid_ranks_2 "$mpirun -np 2" "--jobs 1 $extra_set"
-awk -v c="$(secs solid_ranks_1)" -v d="$(secs solid_ranks_2)" \
-  'BEGIN { printf "solid-leg sweep (16 poses): 2 MPI ranks %.2fx over 1 rank (ideal 2.00x)\n", c / d }'
+awk -v c="$(secs solid_ranks_1)" -v d="$(secs solid_ranks_2)" -v e="$(inproc solid_ranks_1)" -v f="$(inproc solid_ranks_2)" \
+  'BEGIN { printf "solid-leg sweep (16 poses): 2 MPI ranks %.2fx over 1 rank in wall time, %.2fx in the batch itself (ideal 2.00x)\n", c / d, e / f }'
 echo "load average after the runs: $(cut -d' ' -f1 /proc/loadavg)"

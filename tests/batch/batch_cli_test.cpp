@@ -93,7 +93,7 @@ TEST(BatchCli, DeadRankCostsOnlyItsUnfinishedPoses) {
   EXPECT_NE(
       run("PKMFEM_TEST_RANK_EXIT_AFTER=3 " + mpirun(2) + PKMFEM_BINARY + " batch " + case_file() + " --out " + mpi), 0);
   const auto partial = test::read_records(mpi);
-  EXPECT_GE(partial.size(), 3U);  // what rank 0 received is on disk
+  EXPECT_GE(partial.size(), 3U);  // what rank 1 wrote before it died is on disk
   const auto full = test::read_records(serial);
   for (const auto& [key, r] : partial) EXPECT_EQ(r, full.at(key)) << key;  // and complete
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + mpi), 0);

@@ -12,6 +12,7 @@
 #include "cases/batch_runner.hpp"
 #include "cases/case_file.hpp"
 #include "cases/leg_evaluation.hpp"
+#include "cases/result_store.hpp"
 #include "cases/study_poses.hpp"
 #include "geometry/inverse_kinematics.hpp"
 
@@ -145,6 +146,60 @@ TEST(BatchStore, RecordEqualsDirectEvaluationOfThePose) {
     }
     EXPECT_GE(r["comparisons"]["fe_beam:analytic_paper"]["max_relative_difference"].get<double>(),
               max_rel * (1 - 1e-12));
+  }
+}
+
+TEST(BatchStore, RecordsWrittenByAnotherProcessAreAdoptedAsIfTheStoreWroteThem) {
+  // Under MPI, ranks >= 1 write their records with a RecordWriter and rank 0's store only
+  // adopts the entries. A store filled half that way and half by write_record must equal a
+  // store written by one process: the same record files and the same results.csv.
+  const auto c = study_case();
+  const std::string whole = test::fresh_dir("adopt_whole");
+  (void)cases::run_batch(c, whole, quiet(1));
+  const auto records = test::read_records(whole);
+  ASSERT_EQ(records.size(), 14U);
+
+  const std::string split = test::fresh_dir("adopt_split");
+  auto store = cases::ResultStore::open_for_batch(split, cases::store_identity(c));
+  const cases::RecordWriter writer(split, cases::store_identity(c));  // "another process": no lock
+  std::size_t n = 0;
+  for (const auto& [key, r] : records) {
+    if (n++ % 2 == 0) {
+      const auto w = writer.write(r);
+      EXPECT_EQ(w.key, key);
+      EXPECT_EQ(w.status, r["status"]);
+      EXPECT_FALSE(store.has(key));  // written, not adopted yet
+      store.adopt(w);
+    } else {
+      store.write_record(r);
+    }
+    EXPECT_TRUE(store.has(key));
+  }
+  store.write_table(cases::ResultStore::open_existing(whole).read_study());
+  EXPECT_EQ(test::read_records(split), records);
+  // (read_records drops the timings, so the records fed back here have none: the table is
+  // compared without its timing columns.)
+  const auto table = test::csv_without_timings(split);
+  EXPECT_EQ(table.size(), 16U);  // header + one row per study pose
+  EXPECT_EQ(table, test::csv_without_timings(whole));
+
+  // An entry whose record file is not in the folder (a rank on another file system), a bad
+  // key, and a record of another case are refused, naming what.
+  try {
+    store.adopt({"0123456789abcdef", "ok", "row"});
+    FAIL() << "an entry without its record file was adopted";
+  } catch (const cases::StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("0123456789abcdef.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(store.has("0123456789abcdef"));
+  EXPECT_THROW(store.adopt({"../../etc/passwd", "ok", "row"}), cases::StoreError);
+  auto foreign = records.begin()->second;
+  foreign["case_hash"] = "ffffffffffffffff";
+  try {
+    (void)writer.write(foreign);
+    FAIL() << "a record of another case was written";
+  } catch (const cases::StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("ffffffffffffffff"), std::string::npos) << e.what();
   }
 }
 
