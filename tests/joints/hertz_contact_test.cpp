@@ -4,8 +4,9 @@
 // p0 = 3 P / (2 pi a^2), p(r) = p0 sqrt(1 - r^2/a^2), approach delta = a^2 / R.
 // The approach of the finite bodies is delta(P) + c P (the bodies' bulk compliance is
 // linear in P); with loads P and 8P the bulk term cancels: delta(P) = (8 u(P) - u(8P)) / 4,
-// u the reference node's displacement. Asserted: equilibrium, a and delta within 5 %,
-// penetration <= 1e-3 delta, and the peak pressure p0 within 5 %, measured as -sigma_zz at
+// u the reference node's displacement. Asserted over three meshes: equilibrium and
+// penetration <= 1e-3 delta on each; at the finest, a and delta within 5 % and converged (see
+// the test), and the peak pressure p0 within 5 %, measured as -sigma_zz at
 // the pole node of each body (the element stresses at that node, averaged over the elements
 // sharing it). The lumped nodal penalty pressures f_i / A_i alternate between corner and
 // mid-edge nodes (their Hertz fit is 16-18 % high, the pole corner node 95 % low) and are
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <tuple>
@@ -28,13 +30,18 @@ namespace pkm::mesh {
 namespace {
 
 struct Measured {
-  double u = 0.0, p0 = 0.0, p_pole = 0.0, a_fit = 0.0, r_out = 0.0, force = 0.0, penetration = 0.0;
+  double u = 0.0, p0 = 0.0, p_pole = 0.0, a_fit = 0.0, a_moment = 0.0, r_out = 0.0, force = 0.0, penetration = 0.0;
   double p_pole_stress_slave = 0.0, p_pole_stress_master = 0.0;
+  std::int64_t dofs = 0;  ///< reduced
 };
 
-Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOptions& o, double a_hertz) {
+// eps = 100 E / penalty_h: the same penalty on every mesh of the study (penalty_h the
+// finest contact element size), so the penalty's own compliance (-g = p / eps) does not vary
+// with the mesh and the study measures the discretisation alone.
+Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOptions& o, double a_hertz,
+             double penalty_h) {
   fem::ContactOptions c;
-  c.penalty_n_per_m3 = 100.0 * o.material.youngs_modulus_pa / o.contact_element_size_m;
+  c.penalty_n_per_m3 = 100.0 * o.material.youngs_modulus_pa / penalty_h;
   c.search_distance_m = 0.5 * o.refine_radius_m;
   c.penetration_tolerance_m = 1e-3 * a_hertz * a_hertz / o.sphere_radius_m;
   fem::Vec6 w = fem::Vec6::Zero();
@@ -45,15 +52,18 @@ Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOpti
   r.u = -s.displacement(fem::DofMap(m.model).dof(m.reference, 2));
   r.force = 4.0 * s.normal_force_n;
   r.penetration = s.max_penetration_m;
+  r.dofs = s.num_reduced_dofs;
   // Hertz fit of the lumped nodal pressures of the active nodes with r < 0.8 a.
-  std::vector<std::pair<double, double>> lumped;
+  std::vector<std::pair<double, double>> lumped, forces;
   for (const fem::ContactNode& n : s.nodes) {
     const double rr = std::hypot(n.projection.x(), n.projection.y());
     if (n.active) r.r_out = std::max(r.r_out, rr);
+    if (n.active) forces.emplace_back(rr, n.pressure_pa * n.area_m2);
     if (rr < 1e-12) r.p_pole = n.pressure_pa;
     if (n.active && rr <= 0.8 * a_hertz) lumped.emplace_back(rr, n.pressure_pa);
   }
   std::tie(r.p0, r.a_fit) = test::hertz_profile_fit(lumped);
+  r.a_moment = test::hertz_radius_from_force_moment(forces, 2.5);
   // Pressure from the bodies' stress: -sigma_zz at the pole nodes of the sphere (slave) and
   // the block (master), averaged over the elements that share the node.
   fem::NodeId slave_pole = -1, master_pole = -1;
@@ -75,43 +85,112 @@ Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOpti
       best);
   std::printf(
       "P=%.1f N: %d iterations, %lld reduced DOFs, force %.2f N, p0 (fit) %.4e Pa, pole node %.4e Pa, a_fit %.4e m, "
-      "outermost active %.4e m, u %.4e m, penetration %.2e m\n",
-      p_full, s.iterations, static_cast<long long>(s.num_reduced_dofs), r.force, r.p0, r.p_pole, r.a_fit, r.r_out, r.u,
-      r.penetration);
+      "a from the force moment %.4e m, outermost active %.4e m, u %.4e m, penetration %.2e m\n",
+      p_full, s.iterations, static_cast<long long>(s.num_reduced_dofs), r.force, r.p0, r.p_pole, r.a_fit, r.a_moment,
+      r.r_out, r.u, r.penetration);
   return r;
 }
 
-TEST(HertzSphereOnFlat, ContactRadiusAndApproachWithinFivePercentOfHertz) {
-  const SphereOnBlockOptions o;
+struct SphereLevel {
+  double h = 0.0;
+  std::int64_t dofs = 0;
+  double a_moment = 0.0, a_fit = 0.0, p0_sphere = 0.0, p0_block = 0.0, p0_mean = 0.0;       // at P
+  double delta = 0.0;                                                                       // from P and 8P
+  double a8_moment = 0.0, a8_fit = 0.0, p08_sphere = 0.0, p08_block = 0.0, p08_mean = 0.0;  // at 8P
+};
+
+// One mesh (contact element size h): the contact solved at P and 8P, each load's checks
+// that hold on any mesh asserted (equilibrium, penetration), the Hertz quantities returned.
+SphereLevel sphere_level(double h, double penalty_h, double p, double e_star) {
+  SphereOnBlockOptions o;
+  o.contact_element_size_m = h;
   const SphereOnBlockModel m = make_sphere_on_block(o);
-  ASSERT_FALSE(m.slave_faces.empty());
-  ASSERT_FALSE(m.master_faces.empty());
-  const double e_star =
-      o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
+  EXPECT_FALSE(m.slave_faces.empty());
+  EXPECT_FALSE(m.master_faces.empty());
   const double r = o.sphere_radius_m;
-  const double a_target = 0.6e-3;
-  const double p = 4.0 * e_star * a_target * a_target * a_target / (3.0 * r);
   auto hertz_a = [&](double load) { return std::cbrt(3.0 * load * r / (4.0 * e_star)); };
   const double a1 = hertz_a(p), a8 = hertz_a(8 * p);
-  const Measured m1 = run(m, p, o, a1);
-  const Measured m8 = run(m, 8 * p, o, a8);
+  const Measured m1 = run(m, p, o, a1, penalty_h);
+  const Measured m8 = run(m, 8 * p, o, a8, penalty_h);
   // Equilibrium: the contact carries the load (the sphere has no other support along z).
-  EXPECT_NEAR(m1.force, p, 1e-6 * p);
-  EXPECT_NEAR(m8.force, 8 * p, 1e-6 * 8 * p);
-  for (const auto& [mm, a, load] : {std::tuple{m1, a1, p}, std::tuple{m8, a8, 8 * p}}) {
-    EXPECT_NEAR(mm.a_fit, a, 0.05 * a) << load;
-    // Peak pressure from the bodies' stress at the pole (the lumped nodal pressures
-    // oscillate: their fitted p0 is 16-18 % high, the pole corner node far low).
-    const double p0 = 3.0 * load / (2.0 * std::numbers::pi * a * a);
-    EXPECT_NEAR(mm.p_pole_stress_slave, p0, 0.05 * p0) << load;
-    EXPECT_NEAR(mm.p_pole_stress_master, p0, 0.05 * p0) << load;
-    EXPECT_LE(mm.penetration, 1e-3 * a * a / r);
+  EXPECT_NEAR(m1.force, p, 1e-6 * p) << h;
+  EXPECT_NEAR(m8.force, 8 * p, 1e-6 * 8 * p) << h;
+  EXPECT_LE(m1.penetration, 1e-3 * a1 * a1 / r) << h;
+  EXPECT_LE(m8.penetration, 1e-3 * a8 * a8 / r) << h;
+  SphereLevel l;
+  l.h = h;
+  l.dofs = m1.dofs;
+  l.a_moment = m1.a_moment;
+  l.a_fit = m1.a_fit;
+  l.p0_sphere = m1.p_pole_stress_slave;
+  l.p0_block = m1.p_pole_stress_master;
+  l.p0_mean = 0.5 * (m1.p_pole_stress_slave + m1.p_pole_stress_master);
+  l.delta = (8.0 * m1.u - m8.u) / 4.0;
+  l.a8_moment = m8.a_moment;
+  l.a8_fit = m8.a_fit;
+  l.p08_sphere = m8.p_pole_stress_slave;
+  l.p08_block = m8.p_pole_stress_master;
+  l.p08_mean = 0.5 * (m8.p_pole_stress_slave + m8.p_pole_stress_master);
+  return l;
+}
+
+// Mesh convergence: the contact element size h = 0.2, 0.141, 0.1 mm (ratio sqrt 2; a = 0.6 mm
+// at P spans 3, 4.2, 6 elements). "Within 5 % at a converged mesh" (issue 6): at the finest
+// mesh every quantity is within 5 % of Hertz. The integral measures -- the contact radius
+// from the nodal forces' second moment, the approach, and the peak pressure as the mean of
+// the two bodies' pole stresses (the traction is continuous across the interface; the FE
+// stress of the sphere lies below it and the block's above on every mesh) -- must also be
+// converged: the last refinement changed each by less than 2 % of its Hertz value (under
+// half the tolerance). The pointwise measures (each body's pole-node stress, the Hertz fit
+// of the oscillating nodal pressures) are asserted at the finest mesh only; their
+// mesh-to-mesh scatter is printed (docs/joints.md section 2).
+TEST(HertzSphereOnFlat, ContactRadiusPressureAndApproachConvergeToWithinFivePercentOfHertz) {
+  const SphereOnBlockOptions defaults;
+  const double e_star = defaults.material.youngs_modulus_pa /
+                        (2.0 * (1.0 - defaults.material.poisson_ratio * defaults.material.poisson_ratio));
+  const double r = defaults.sphere_radius_m;
+  const double a_target = 0.6e-3;
+  const double p = 4.0 * e_star * a_target * a_target * a_target / (3.0 * r);
+  const double a1 = std::cbrt(3.0 * p * r / (4.0 * e_star)), a8 = 2.0 * a1;
+  const double p01 = 3.0 * p / (2.0 * std::numbers::pi * a1 * a1), p08 = 2.0 * p01;
+  const double delta = a1 * a1 / r;
+  std::vector<SphereLevel> levels;
+  for (const double h : {0.2e-3, 0.2e-3 / std::sqrt(2.0), 0.1e-3}) {
+    levels.push_back(sphere_level(h, defaults.contact_element_size_m, p, e_star));
   }
-  const double delta = (8.0 * m1.u - m8.u) / 4.0;
-  EXPECT_NEAR(delta, a1 * a1 / r, 0.05 * a1 * a1 / r);
-  std::printf("Hertz: a %.4e / %.4e m, p0 %.4e / %.4e Pa; approach from P, 8P: %.4e m vs a^2/R = %.4e m\n", a1, a8,
-              3 * p / (2 * std::numbers::pi * a1 * a1), 3 * 8 * p / (2 * std::numbers::pi * a8 * a8), delta,
-              a1 * a1 / r);
+  ASSERT_EQ(levels.back().h, defaults.contact_element_size_m);  // the finest is the default mesh
+
+  struct Quantity {
+    const char* name;
+    double SphereLevel::*field;
+    double hertz;
+    bool integral;  ///< asserted converged as well
+  };
+  const Quantity quantities[] = {{"a at P, force moment", &SphereLevel::a_moment, a1, true},
+                                 {"a at P, fit of nodal pressures", &SphereLevel::a_fit, a1, false},
+                                 {"p0 at P, mean of the two poles", &SphereLevel::p0_mean, p01, true},
+                                 {"p0 at P, sphere pole -sigma_zz", &SphereLevel::p0_sphere, p01, false},
+                                 {"p0 at P, block pole -sigma_zz", &SphereLevel::p0_block, p01, false},
+                                 {"approach from P and 8P", &SphereLevel::delta, delta, true},
+                                 {"a at 8P, force moment", &SphereLevel::a8_moment, a8, true},
+                                 {"a at 8P, fit of nodal pressures", &SphereLevel::a8_fit, a8, false},
+                                 {"p0 at 8P, mean of the two poles", &SphereLevel::p08_mean, p08, true},
+                                 {"p0 at 8P, sphere pole", &SphereLevel::p08_sphere, p08, false},
+                                 {"p0 at 8P, block pole", &SphereLevel::p08_block, p08, false}};
+  std::printf("sphere on flat, mesh convergence (difference from Hertz per contact element size h):\n%-34s",
+              "quantity");
+  for (const auto& l : levels) std::printf("  h %.3f mm (%lld DOFs)", l.h * 1e3, static_cast<long long>(l.dofs));
+  std::printf("  Hertz\n");
+  for (const auto& q : quantities) {
+    std::printf("%-34s", q.name);
+    for (const auto& l : levels) std::printf("  %+21.2f %%", 100.0 * (l.*q.field / q.hertz - 1.0));
+    std::printf("  %.4e\n", q.hertz);
+    const double finest = levels[2].*q.field, previous = levels[1].*q.field;
+    EXPECT_NEAR(finest, q.hertz, 0.05 * q.hertz) << q.name;
+    if (q.integral) {
+      EXPECT_LT(std::abs(finest - previous), 0.02 * q.hertz) << q.name << ": not converged";
+    }
+  }
 }
 
 }  // namespace

@@ -4,14 +4,16 @@
 // 1/R* = 1/R1 - 1/R2, E* = E / (2 (1 - nu^2)), half-width b = sqrt(4 P' R* / (pi E*)),
 // peak pressure p0 = 2 P' / (pi b), P' the load per unit length. Valid while b << R1 and
 // b << R2 - R1 ... here b / R1 = 0.06 (Persson's conforming solution departs from Hertz
-// only at larger b / R). Asserted: equilibrium, the half-width (outermost active node, and
-// the Hertz fit of the pin's surface normal stress) and p0 (the same fit) within 5 %, the
-// penetration within 1e-3 b^2 / R*.
+// only at larger b / R). Asserted over three meshes: equilibrium and the penetration within
+// 1e-3 b^2 / R* on each; at the finest, the half-width (outermost active node, and the Hertz
+// fit of the pin's surface normal stress) and p0 (the same fit) within 5 % and converged.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "fem/contact.hpp"
 #include "hertz_measures.hpp"
@@ -20,23 +22,31 @@
 namespace pkm::mesh {
 namespace {
 
-TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
-  const PinInBoreOptions o;
+struct PinLevel {
+  double h = 0.0;
+  std::int64_t dofs = 0;
+  double b_moment = 0.0, b_fit = 0.0, b_outermost = 0.0, p0_fit = 0.0;
+};
+
+// One mesh (contact element size h): the contact solved, the checks that hold on any mesh
+// asserted (equilibrium, penetration), the Hertz quantities returned.
+// eps = 100 E / penalty_h, the same on every mesh (see the sphere's study).
+PinLevel pin_level(double h, double penalty_h, double b_target) {
+  PinInBoreOptions o;
+  o.contact_element_size_m = h;
   const PinInBoreModel m = make_pin_in_bore(o);
-  ASSERT_FALSE(m.slave_faces.empty());
-  ASSERT_FALSE(m.master_faces.empty());
-  ASSERT_FALSE(m.pin_pole_nodes.empty());
-  ASSERT_FALSE(m.bore_pole_nodes.empty());
+  EXPECT_FALSE(m.slave_faces.empty());
+  EXPECT_FALSE(m.master_faces.empty());
+  EXPECT_FALSE(m.pin_pole_nodes.empty());
+  EXPECT_FALSE(m.bore_pole_nodes.empty());
   const double e_star =
       o.material.youngs_modulus_pa / (2.0 * (1.0 - o.material.poisson_ratio * o.material.poisson_ratio));
   const double r_star = 1.0 / (1.0 / o.pin_radius_m - 1.0 / o.bore_radius_m);
-  const double b_target = 0.3e-3;
   const double p_line = b_target * b_target * std::numbers::pi * e_star / (4.0 * r_star);  // N/m
   const double b = std::sqrt(4.0 * p_line * r_star / (std::numbers::pi * e_star));
   const double p0 = 2.0 * p_line / (std::numbers::pi * b);
-
   fem::ContactOptions c;
-  c.penalty_n_per_m3 = 100.0 * o.material.youngs_modulus_pa / o.contact_element_size_m;
+  c.penalty_n_per_m3 = 100.0 * o.material.youngs_modulus_pa / penalty_h;
   c.search_distance_m = 0.5 * o.refine_radius_m;
   c.penetration_tolerance_m = 1e-3 * b * b / r_star;
   const double load = 0.5 * p_line * o.thickness_m;  // half model of a slab of thickness t
@@ -52,10 +62,11 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
   // pressures alternate between corner and mid-edge nodes and are not used.
   const double yc = -(o.bore_radius_m - o.pin_radius_m);
   double x_out = 0;
-  std::vector<std::pair<double, double>> samples;
+  std::vector<std::pair<double, double>> samples, forces;
   for (const fem::ContactNode& n : s.nodes) {
     const double x = std::abs(n.projection.x());
     if (n.active) x_out = std::max(x_out, x);
+    if (n.active) forces.emplace_back(x, n.pressure_pa * n.area_m2);
     if (x < 3.0 * o.contact_element_size_m || x > 0.8 * b) continue;
     const fem::Vec3& xp = m.model.node(n.node).position;
     const fem::Vec3 normal = fem::Vec3(xp.x(), xp.y() - yc, 0.0).normalized();
@@ -75,11 +86,48 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureWithinFivePercentOfHertz) {
       100 * (x_out / b - 1), p0_fit, 100 * (p0_fit / p0 - 1), p0, p_pin, p_bore, s.max_penetration_m);
   // Equilibrium along the load (the contact normals at the pole are along y; the force is
   // the sum of p A over nodes whose normals tilt by at most zone / R2).
-  EXPECT_NEAR(s.normal_force_n, load, 1e-3 * load);
-  EXPECT_NEAR(b_fit, b, 0.05 * b);
-  EXPECT_NEAR(x_out, b, 0.05 * b);
-  EXPECT_NEAR(p0_fit, p0, 0.05 * p0);
-  EXPECT_LE(s.max_penetration_m, c.penetration_tolerance_m);
+  EXPECT_NEAR(s.normal_force_n, load, 1e-3 * load) << h;
+  EXPECT_LE(s.max_penetration_m, c.penetration_tolerance_m) << h;
+  return {h, s.num_reduced_dofs, test::hertz_radius_from_force_moment(forces, 4.0), b_fit, x_out, p0_fit};
+}
+
+// Mesh convergence: contact element size h = 0.04, 0.028, 0.02 mm (ratio sqrt 2; b = 0.3 mm
+// spans 7.5, 10.6, 15 elements). At the finest mesh (the default) every quantity within 5 %
+// of Hertz, and converged: the last refinement changed each by less than 2 % of its Hertz
+// value (the stress fit spans many nodes here, unlike the sphere's single pole node, so
+// every measure is held to it). The coarser levels' errors are printed, not asserted.
+TEST(HertzPinInBore, HalfWidthAndPeakPressureConvergeToWithinFivePercentOfHertz) {
+  const PinInBoreOptions defaults;
+  const double e_star = defaults.material.youngs_modulus_pa /
+                        (2.0 * (1.0 - defaults.material.poisson_ratio * defaults.material.poisson_ratio));
+  const double r_star = 1.0 / (1.0 / defaults.pin_radius_m - 1.0 / defaults.bore_radius_m);
+  const double b = 0.3e-3;
+  const double p_line = b * b * std::numbers::pi * e_star / (4.0 * r_star);
+  const double p0 = 2.0 * p_line / (std::numbers::pi * b);
+  std::vector<PinLevel> levels;
+  for (const double h : {0.04e-3, 0.04e-3 / std::sqrt(2.0), 0.02e-3})
+    levels.push_back(pin_level(h, defaults.contact_element_size_m, b));
+  ASSERT_EQ(levels.back().h, defaults.contact_element_size_m);  // the finest is the default mesh
+  struct Quantity {
+    const char* name;
+    double PinLevel::*field;
+    double hertz;
+  };
+  const Quantity quantities[] = {{"half-width, force moment", &PinLevel::b_moment, b},
+                                 {"half-width, stress fit", &PinLevel::b_fit, b},
+                                 {"half-width, outermost active node", &PinLevel::b_outermost, b},
+                                 {"p0, stress fit", &PinLevel::p0_fit, p0}};
+  std::printf("pin in bore, mesh convergence (difference from Hertz per contact element size h):\n%-34s", "quantity");
+  for (const auto& l : levels) std::printf("  h %.4f mm (%lld DOFs)", l.h * 1e3, static_cast<long long>(l.dofs));
+  std::printf("  Hertz\n");
+  for (const auto& q : quantities) {
+    std::printf("%-34s", q.name);
+    for (const auto& l : levels) std::printf("  %+22.2f %%", 100.0 * (l.*q.field / q.hertz - 1.0));
+    std::printf("  %.4e\n", q.hertz);
+    const double finest = levels[2].*q.field, previous = levels[1].*q.field;
+    EXPECT_NEAR(finest, q.hertz, 0.05 * q.hertz) << q.name;
+    EXPECT_LT(std::abs(finest - previous), 0.02 * q.hertz) << q.name << ": not converged";
+  }
 }
 
 }  // namespace

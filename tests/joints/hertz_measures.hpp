@@ -27,6 +27,22 @@ inline std::pair<double, double> hertz_profile_fit(const std::vector<std::pair<d
   return {std::sqrt(a), std::sqrt(-a / b)};
 }
 
+/// The contact half-width or radius from the second moment of the transmitted nodal contact
+/// forces f_i = p_i A_i at distances x_i from the contact centre: a = sqrt(k sum f x^2 / sum f).
+/// For the Hertz pressure p0 sqrt(1 - x^2/a^2): k = 5/2 for a circle (int p r^2 dA / int p dA
+/// = 2 a^2 / 5), k = 4 for a line contact (b^2 / 4). An integral measure: the nodal forces
+/// are what the contact transmits (their sum is the load), and their second moment does not
+/// depend on how a quadratic face splits its force between corner and mid-edge nodes, which
+/// makes the nodal pressures p_i oscillate (see hertz_contact_test.cpp).
+inline double hertz_radius_from_force_moment(const std::vector<std::pair<double, double>>& distance_force, double k) {
+  double f = 0.0, fx2 = 0.0;
+  for (const auto& [x, fi] : distance_force) {
+    f += fi;
+    fx2 += fi * x * x;
+  }
+  return std::sqrt(k * fx2 / f);
+}
+
 /// -n^T sigma n at `nodes` (the element stresses at each node averaged over the tet10
 /// elements sharing it, then over the nodes): the contact pressure on a face of normal n.
 inline double normal_pressure(const fem::Model& model, const fem::Vec3& n, const std::vector<fem::NodeId>& nodes,
