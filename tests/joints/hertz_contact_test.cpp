@@ -160,37 +160,19 @@ TEST(HertzSphereOnFlat, ContactRadiusPressureAndApproachConvergeToWithinFivePerc
   }
   ASSERT_EQ(levels.back().h, defaults.contact_element_size_m);  // the finest is the default mesh
 
-  struct Quantity {
-    const char* name;
-    double SphereLevel::*field;
-    double hertz;
-    bool integral;  ///< asserted converged as well
-  };
-  const Quantity quantities[] = {{"a at P, force moment", &SphereLevel::a_moment, a1, true},
-                                 {"a at P, fit of nodal pressures", &SphereLevel::a_fit, a1, false},
-                                 {"p0 at P, mean of the two poles", &SphereLevel::p0_mean, p01, true},
-                                 {"p0 at P, sphere pole -sigma_zz", &SphereLevel::p0_sphere, p01, false},
-                                 {"p0 at P, block pole -sigma_zz", &SphereLevel::p0_block, p01, false},
-                                 {"approach from P and 8P", &SphereLevel::delta, delta, true},
-                                 {"a at 8P, force moment", &SphereLevel::a8_moment, a8, true},
-                                 {"a at 8P, fit of nodal pressures", &SphereLevel::a8_fit, a8, false},
-                                 {"p0 at 8P, mean of the two poles", &SphereLevel::p08_mean, p08, true},
-                                 {"p0 at 8P, sphere pole", &SphereLevel::p08_sphere, p08, false},
-                                 {"p0 at 8P, block pole", &SphereLevel::p08_block, p08, false}};
-  std::printf("sphere on flat, mesh convergence (difference from Hertz per contact element size h):\n%-34s",
-              "quantity");
-  for (const auto& l : levels) std::printf("  h %.3f mm (%lld DOFs)", l.h * 1e3, static_cast<long long>(l.dofs));
-  std::printf("  Hertz\n");
-  for (const auto& q : quantities) {
-    std::printf("%-34s", q.name);
-    for (const auto& l : levels) std::printf("  %+21.2f %%", 100.0 * (l.*q.field / q.hertz - 1.0));
-    std::printf("  %.4e\n", q.hertz);
-    const double finest = levels[2].*q.field, previous = levels[1].*q.field;
-    EXPECT_NEAR(finest, q.hertz, 0.05 * q.hertz) << q.name;
-    if (q.integral) {
-      EXPECT_LT(std::abs(finest - previous), 0.02 * q.hertz) << q.name << ": not converged";
-    }
-  }
+  const std::vector<test::HertzQuantity<SphereLevel>> quantities = {
+      {"a at P, force moment", &SphereLevel::a_moment, a1, true},
+      {"a at P, fit of nodal pressures", &SphereLevel::a_fit, a1, false},
+      {"p0 at P, mean of the two poles", &SphereLevel::p0_mean, p01, true},
+      {"p0 at P, sphere pole -sigma_zz", &SphereLevel::p0_sphere, p01, false},
+      {"p0 at P, block pole -sigma_zz", &SphereLevel::p0_block, p01, false},
+      {"approach from P and 8P", &SphereLevel::delta, delta, true},
+      {"a at 8P, force moment", &SphereLevel::a8_moment, a8, true},
+      {"a at 8P, fit of nodal pressures", &SphereLevel::a8_fit, a8, false},
+      {"p0 at 8P, mean of the two poles", &SphereLevel::p08_mean, p08, true},
+      {"p0 at 8P, sphere pole", &SphereLevel::p08_sphere, p08, false},
+      {"p0 at 8P, block pole", &SphereLevel::p08_block, p08, false}};
+  test::check_hertz_convergence("sphere on flat", levels, quantities);
 }
 
 }  // namespace

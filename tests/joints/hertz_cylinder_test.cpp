@@ -108,26 +108,12 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureConvergeToWithinFivePercentOfHertz)
   for (const double h : {0.04e-3, 0.04e-3 / std::sqrt(2.0), 0.02e-3})
     levels.push_back(pin_level(h, defaults.contact_element_size_m, b));
   ASSERT_EQ(levels.back().h, defaults.contact_element_size_m);  // the finest is the default mesh
-  struct Quantity {
-    const char* name;
-    double PinLevel::*field;
-    double hertz;
-  };
-  const Quantity quantities[] = {{"half-width, force moment", &PinLevel::b_moment, b},
-                                 {"half-width, stress fit", &PinLevel::b_fit, b},
-                                 {"half-width, outermost active node", &PinLevel::b_outermost, b},
-                                 {"p0, stress fit", &PinLevel::p0_fit, p0}};
-  std::printf("pin in bore, mesh convergence (difference from Hertz per contact element size h):\n%-34s", "quantity");
-  for (const auto& l : levels) std::printf("  h %.4f mm (%lld DOFs)", l.h * 1e3, static_cast<long long>(l.dofs));
-  std::printf("  Hertz\n");
-  for (const auto& q : quantities) {
-    std::printf("%-34s", q.name);
-    for (const auto& l : levels) std::printf("  %+22.2f %%", 100.0 * (l.*q.field / q.hertz - 1.0));
-    std::printf("  %.4e\n", q.hertz);
-    const double finest = levels[2].*q.field, previous = levels[1].*q.field;
-    EXPECT_NEAR(finest, q.hertz, 0.05 * q.hertz) << q.name;
-    EXPECT_LT(std::abs(finest - previous), 0.02 * q.hertz) << q.name << ": not converged";
-  }
+  const std::vector<test::HertzQuantity<PinLevel>> quantities = {
+      {"half-width, force moment", &PinLevel::b_moment, b, true},
+      {"half-width, stress fit", &PinLevel::b_fit, b, true},
+      {"half-width, outermost active node", &PinLevel::b_outermost, b, true},
+      {"p0, stress fit", &PinLevel::p0_fit, p0, true}};
+  test::check_hertz_convergence("pin in bore", levels, quantities);
 }
 
 }  // namespace

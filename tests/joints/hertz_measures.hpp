@@ -1,7 +1,10 @@
 #pragma once
 // What the Hertz tests measure on a contact solution: the Hertz profile fitted to pressures
 // along the contact, and the contact pressure read from the bodies' stress at nodes.
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -65,6 +68,39 @@ inline double normal_pressure(const fem::Model& model, const fem::Vec3& n, const
     }
   }
   return count > 0 ? sum / count : 0.0;
+}
+
+/// One quantity of a Hertz mesh-convergence study over levels of type Level (which has the
+/// contact element size `h` [m] and the reduced `dofs`).
+template <class Level>
+struct HertzQuantity {
+  const char* name;
+  double Level::*field;
+  double hertz;           ///< the closed-form value
+  bool assert_converged;  ///< also held to the convergence band
+};
+
+/// Prints the study (difference from Hertz per mesh, coarsest first) and asserts, for every
+/// quantity, the finest level within `tolerance` x Hertz and, for those marked, that the last
+/// refinement changed the value by less than `band` x Hertz (converged).
+template <class Level>
+void check_hertz_convergence(const char* title, const std::vector<Level>& levels,
+                             const std::vector<HertzQuantity<Level>>& quantities, double tolerance = 0.05,
+                             double band = 0.02) {
+  ASSERT_GE(levels.size(), 2U);
+  std::printf("%s, mesh convergence (difference from Hertz per contact element size h):\n%-34s", title, "quantity");
+  for (const auto& l : levels) std::printf("  h %.4f mm (%lld DOFs)", l.h * 1e3, static_cast<long long>(l.dofs));
+  std::printf("  Hertz\n");
+  for (const auto& q : quantities) {
+    std::printf("%-34s", q.name);
+    for (const auto& l : levels) std::printf("  %+22.2f %%", 100.0 * (l.*q.field / q.hertz - 1.0));
+    std::printf("  %.4e\n", q.hertz);
+    const double finest = levels.back().*q.field, previous = levels[levels.size() - 2].*q.field;
+    EXPECT_NEAR(finest, q.hertz, tolerance * q.hertz) << q.name;
+    if (q.assert_converged) {
+      EXPECT_LT(std::abs(finest - previous), band * q.hertz) << q.name << ": not converged";
+    }
+  }
 }
 
 }  // namespace pkm::test
