@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <thread>
 
@@ -46,10 +47,16 @@ std::string vtk_path_for(const CaseFile& c, const std::string& dir, const StudyP
   return dir + "/vtk/" + vtk_file_name(p.key, false);
 }
 
-void worker(const CaseFile& c, const std::string& dir) {
-  omp_set_num_threads(1);  // the ranks are the parallelism; OpenMP pools would spin on their cores
-  const auto poses = study_poses(c);
-  const StudyEvaluator evaluator(c);
+// A rank >= 1: its pose list and evaluator, made while rank 0 opens the store (before the
+// broadcast that says whether the work starts), so the ranks' set-ups overlap.
+struct WorkerSetup {
+  std::vector<StudyPose> poses;
+  std::unique_ptr<StudyEvaluator> evaluator;
+};
+
+void worker(const CaseFile& c, const std::string& dir, const WorkerSetup& setup) {
+  const auto& poses = setup.poses;
+  const StudyEvaluator& evaluator = *setup.evaluator;
   // The worker writes its records into the store itself (atomically, as rank 0 would) and
   // sends rank 0 only their table entries: the JSON parse, serialisation and file writes of
   // every record would otherwise all fall on rank 0, which also evaluates (Amdahl).
@@ -190,9 +197,23 @@ std::optional<BatchSummary> run_batch_mpi(const CaseFile& c, const std::string& 
   validate(o);
   MpiEnvironment env;
   if (env.rank() != 0) {
+    omp_set_num_threads(1);  // the ranks are the parallelism; OpenMP pools would spin on their cores
+    WorkerSetup setup;
+    std::string setup_error;
+    try {
+      setup.poses = study_poses(c);
+      setup.evaluator = std::make_unique<StudyEvaluator>(c);
+    } catch (const std::exception& e) {
+      setup_error = e.what();
+    }
     int ready = 0;
     MPI_Bcast(&ready, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (ready != 0) worker(c, dir);
+    if (ready == 0) return std::nullopt;  // rank 0 reports its own error
+    if (!setup_error.empty()) {
+      std::cerr << fmt::format("pkmfem batch: rank {}: {}\n", env.rank(), setup_error);
+      MPI_Abort(MPI_COMM_WORLD, 3);
+    }
+    worker(c, dir, setup);
     return std::nullopt;
   }
   std::unique_ptr<BatchSession> session;
