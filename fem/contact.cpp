@@ -76,10 +76,8 @@ std::vector<std::pair<int, double>> reduce(const ConstraintTransformation& t,
 std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const NodeId> nodes) {
   // Corners and mid-edge nodes of the four faces of a tet10 (edges (0,1)4 (1,2)5 (2,0)6
   // (0,3)7 (1,3)8 (2,3)9), and the opposite corner.
-  constexpr std::array<std::array<int, 7>, 4> faces{{{0, 1, 2, 4, 5, 6, 3},
-                                                      {0, 1, 3, 4, 8, 7, 2},
-                                                      {1, 2, 3, 5, 9, 8, 0},
-                                                      {2, 0, 3, 6, 7, 9, 1}}};
+  constexpr std::array<std::array<int, 7>, 4> faces{
+      {{0, 1, 2, 4, 5, 6, 3}, {0, 1, 3, 4, 8, 7, 2}, {1, 2, 3, 5, 9, 8, 0}, {2, 0, 3, 6, 7, 9, 1}}};
   const std::unordered_set<NodeId> in(nodes.begin(), nodes.end());
   std::map<std::array<NodeId, 3>, std::pair<int, SurfaceFace>> seen;
   for (const SolidElement& el : model.solids()) {
@@ -122,12 +120,42 @@ void validate(const ContactOptions& o) {
   }
 }
 
-ContactSolution solve_contact(const Model& model, const LoadCase& load, std::span<const SurfaceFace> slave_faces,
-                              std::span<const SurfaceFace> master_faces, const ContactOptions& o) {
+struct ContactProblem::State {
+  const Model* model = nullptr;
+  ContactOptions o;
+  std::vector<ContactNode> nodes;  // paired slave nodes
+  std::unique_ptr<DofMap> dofs;
+  std::unique_ptr<ConstraintTransformation> t;
+  SparseMatrix k;
+  std::vector<std::vector<std::pair<int, double>>> rows;  // reduced gap rows
+  std::vector<double> row_offset;
+  std::unique_ptr<LinearSolver> solver;
+
+  double gap_of(std::size_t i, const Eigen::VectorXd& u_r) const {
+    double g = nodes[i].initial_gap_m + row_offset[i];
+    for (const auto& [r, v] : rows[i]) g += v * u_r(r);
+    return g;
+  }
+};
+
+ContactProblem::~ContactProblem() = default;
+const std::vector<ContactNode>& ContactProblem::paired_nodes() const {
+  return state_->nodes;
+}
+std::int64_t ContactProblem::num_reduced_dofs() const {
+  return state_->t->num_reduced();
+}
+
+ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,
+                               std::span<const SurfaceFace> master_faces, const ContactOptions& o)
+    : state_(std::make_unique<State>()) {
   validate(o);
   if (slave_faces.empty() || master_faces.empty())
     throw InputError(fmt::format("solve_contact: {} slave and {} master faces (need >= 1 each)", slave_faces.size(),
                                  master_faces.size()));
+  State& s = *state_;
+  s.model = &model;
+  s.o = o;
   auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
   // Slave nodes and tributary areas.
   std::map<NodeId, double> area;
@@ -143,9 +171,8 @@ ContactSolution solve_contact(const Model& model, const LoadCase& load, std::spa
   std::vector<std::array<NodeId, 3>> tris;
   for (const SurfaceFace& f : master_faces)
     for (const auto& st : kSubTriangles)
-      tris.push_back({f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])],
-                      f[static_cast<std::size_t>(st[2])]});
-  ContactSolution sol;
+      tris.push_back(
+          {f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])], f[static_cast<std::size_t>(st[2])]});
   std::vector<Pairing> pairs;
   for (const auto& [node, a] : area) {
     const Vec3& x = pos(node);
@@ -169,96 +196,124 @@ ContactSolution solve_contact(const Model& model, const LoadCase& load, std::spa
     cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
     cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
     cn.initial_gap_m = cn.normal.dot(x - cn.projection) + o.clearance_m;  // a clearance opens the gap
-    p.slave = sol.nodes.size();
-    sol.nodes.push_back(cn);
+    p.slave = s.nodes.size();
+    s.nodes.push_back(cn);
     pairs.push_back(p);
   }
   if (pairs.empty())
     throw ContactError(fmt::format("solve_contact: no slave node within the search distance {} m of the master surface",
                                    o.search_distance_m));
 
-  const DofMap dofs(model);
-  const ConstraintTransformation t(model, dofs);
+  s.dofs = std::make_unique<DofMap>(model);
+  const DofMap& dofs = *s.dofs;
+  s.t = std::make_unique<ConstraintTransformation>(model, dofs);
+  const ConstraintTransformation& t = *s.t;
   if (t.has_offset()) throw InputError("solve_contact: prescribed non-zero displacements are not supported");
   const ReducedPattern pattern(model, dofs, t);
-  SparseMatrix k = pattern.make_matrix();
-  assemble(model, dofs, t, pattern, k);
+  s.k = pattern.make_matrix();
+  assemble(model, dofs, t, pattern, s.k);
+
+  // Gap rows: a = n at the slave, -N_i n at the master nodes; reduced once.
+  s.rows.resize(pairs.size());
+  s.row_offset.assign(pairs.size(), 0.0);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ContactNode& cn = s.nodes[pairs[i].slave];
+    std::vector<std::pair<std::int64_t, double>> a;
+    for (int c = 0; c < 3; ++c) a.emplace_back(dofs.dof(cn.node, c), cn.normal(c));
+    for (int m = 0; m < 3; ++m)
+      for (int c = 0; c < 3; ++c)
+        a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
+    s.rows[i] = reduce(t, a, s.row_offset[i]);
+  }
+  // One solver for all iterations and loads: the contact pattern holds every paired node
+  // (inactive ones with zero values), so the ordering and symbolic analysis are done once.
+  s.solver = make_linear_solver(o.solver);
+  std::vector<int> groups(static_cast<std::size_t>(t.num_reduced()));
+  for (std::int64_t r = 0; r < t.num_reduced(); ++r)
+    groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
+  s.solver->set_column_groups(std::move(groups));
+}
+
+ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char> initial_active) {
+  State& s = *state_;
+  const Model& model = *s.model;
+  const ContactOptions& o = s.o;
+  const DofMap& dofs = *s.dofs;
+  const ConstraintTransformation& t = *s.t;
+  const std::size_t np = s.nodes.size();
+  if (!initial_active.empty() && initial_active.size() != np)
+    throw InputError(
+        fmt::format("ContactProblem::solve: {} initial active flags for {} paired nodes", initial_active.size(), np));
+  ContactSolution sol;
+  sol.nodes = s.nodes;
+  sol.num_reduced_dofs = t.num_reduced();
   Eigen::MatrixXd f = Eigen::MatrixXd::Zero(dofs.size(), 1);
   for (const NodalLoad& l : load.loads) {
     model.check_node(l.node, "solve_contact load");
     for (int c = 0; c < dofs.num_dofs(l.node); ++c) f(dofs.dof(l.node, c), 0) += l.load(c);
   }
   const Eigen::MatrixXd f_r = t.restrict(f);
-  sol.num_reduced_dofs = t.num_reduced();
 
-  // Gap rows: a = n at the slave, -N_i n at the master nodes; reduced once.
-  std::vector<std::vector<std::pair<int, double>>> rows(pairs.size());
-  std::vector<double> row_offset(pairs.size(), 0.0);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const ContactNode& cn = sol.nodes[pairs[i].slave];
-    std::vector<std::pair<std::int64_t, double>> a;
-    for (int c = 0; c < 3; ++c) a.emplace_back(dofs.dof(cn.node, c), cn.normal(c));
-    for (int m = 0; m < 3; ++m)
-      for (int c = 0; c < 3; ++c)
-        a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
-    rows[i] = reduce(t, a, row_offset[i]);
+  std::vector<char> active(np, 0);
+  if (!initial_active.empty()) {
+    for (std::size_t i = 0; i < np; ++i) active[i] = initial_active[i] != 0 ? 1 : 0;
+  } else {
+    double min_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < np; ++i) min_gap = std::min(min_gap, s.nodes[i].initial_gap_m);
+    const double touch = std::max(0.0, min_gap) + 1e-9 * o.search_distance_m;
+    for (std::size_t i = 0; i < np; ++i) active[i] = s.nodes[i].initial_gap_m <= touch ? 1 : 0;
   }
-  auto gap_of = [&](std::size_t i, const Eigen::VectorXd& u_r) {
-    double g = sol.nodes[pairs[i].slave].initial_gap_m + row_offset[i];
-    for (const auto& [r, v] : rows[i]) g += v * u_r(r);
-    return g;
-  };
-
-  std::vector<char> active(pairs.size(), 0);
-  double min_gap = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < pairs.size(); ++i) min_gap = std::min(min_gap, sol.nodes[i].initial_gap_m);
-  const double touch = std::max(0.0, min_gap) + 1e-9 * o.search_distance_m;
-  for (std::size_t i = 0; i < pairs.size(); ++i) active[i] = sol.nodes[i].initial_gap_m <= touch ? 1 : 0;
 
   Eigen::VectorXd u_r;
   bool settled = false;
-  // One solver for all iterations: the contact pattern holds every paired node (inactive
-  // ones with zero values), so the ordering and symbolic analysis are done once.
-  auto solver = make_linear_solver(o.solver);
-  {
-    std::vector<int> groups(static_cast<std::size_t>(t.num_reduced()));
-    for (std::int64_t r = 0; r < t.num_reduced(); ++r)
-      groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
-    solver->set_column_groups(std::move(groups));
-  }
   for (int it = 0; it < o.max_iterations; ++it) {
     std::vector<Eigen::Triplet<double, int>> trip;
     Eigen::VectorXd rhs = f_r.col(0);
     std::size_t n_active = 0;
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const double kk = active[i] ? o.penalty_n_per_m3 * sol.nodes[pairs[i].slave].area_m2 : 0.0;
+    for (std::size_t i = 0; i < np; ++i) {
+      const double kk = active[i] ? o.penalty_n_per_m3 * s.nodes[i].area_m2 : 0.0;
       n_active += active[i] ? 1 : 0;
-      const double g0 = sol.nodes[pairs[i].slave].initial_gap_m + row_offset[i];
-      for (const auto& [r, v] : rows[i]) {
+      const double g0 = s.nodes[i].initial_gap_m + s.row_offset[i];
+      for (const auto& [r, v] : s.rows[i]) {
         rhs(r) -= kk * g0 * v;
-        for (const auto& [q, w] : rows[i])
+        for (const auto& [q, w] : s.rows[i])
           if (r <= q) trip.emplace_back(r, q, kk * v * w);
       }
     }
-    SparseMatrix kc(k.rows(), k.cols());
+    SparseMatrix kc(s.k.rows(), s.k.cols());
     kc.setFromTriplets(trip.begin(), trip.end());
-    SparseMatrix kt = k + kc;
+    SparseMatrix kt = s.k + kc;
     kt.makeCompressed();
     try {
-      solver->factorize(kt);
+      s.solver->factorize(kt);
     } catch (const SolverError& e) {
       throw ContactError(fmt::format(
           "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
           "clearance {} m): {}",
-          it + 1, n_active, pairs.size(), o.clearance_m, e.what()));
+          it + 1, n_active, np, o.clearance_m, e.what()));
     }
-    u_r = solver->solve(rhs).col(0);
+    u_r = s.solver->solve(rhs).col(0);
     sol.iterations = it + 1;
+    std::vector<char> next(np, 0);
+    std::size_t n_next = 0;
+    for (std::size_t i = 0; i < np; ++i) {
+      next[i] = s.gap_of(i, u_r) < 0.0 ? 1 : 0;
+      n_next += next[i];
+    }
+    // A body held by the contact alone, with a clearance: the touching start (every node
+    // at the smallest gap active) holds it from all sides at once, so every gap opens and the
+    // next set would be empty (a singular system). Take the nodes that the load closes
+    // instead (their gap decreased): those facing the load. When the load closes none (e.g.
+    // a ball pulled out of an open socket), the empty set stays and the next factorization
+    // reports that the contact cannot carry the load.
+    if (n_next == 0 && n_active > 0) {
+      for (std::size_t i = 0; i < np; ++i)
+        next[i] = s.gap_of(i, u_r) - s.nodes[i].initial_gap_m - s.row_offset[i] < 0.0 ? 1 : 0;
+    }
     bool changed = false;
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const char now = gap_of(i, u_r) < 0.0 ? 1 : 0;
-      if (now != active[i]) changed = true;
-      active[i] = now;
+    for (std::size_t i = 0; i < np; ++i) {
+      if (next[i] != active[i]) changed = true;
+      active[i] = next[i];
     }
     if (!changed) {
       settled = true;
@@ -268,18 +323,25 @@ ContactSolution solve_contact(const Model& model, const LoadCase& load, std::spa
   if (!settled)
     throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
   sol.displacement = t.expand(u_r, true).col(0);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    ContactNode& cn = sol.nodes[pairs[i].slave];
-    cn.gap_m = gap_of(i, u_r);
+  for (std::size_t i = 0; i < np; ++i) {
+    ContactNode& cn = sol.nodes[i];
+    cn.gap_m = s.gap_of(i, u_r);
     cn.active = active[i] != 0;
     cn.pressure_pa = cn.active ? -o.penalty_n_per_m3 * cn.gap_m : 0.0;
     sol.max_penetration_m = std::max(sol.max_penetration_m, -cn.gap_m);
     sol.normal_force_n += cn.pressure_pa * cn.area_m2;
   }
   if (sol.max_penetration_m > o.penetration_tolerance_m)
-    throw ContactError(fmt::format("solve_contact: penetration {} m exceeds the tolerance {} m (raise the penalty {} N/m^3)",
-                                   sol.max_penetration_m, o.penetration_tolerance_m, o.penalty_n_per_m3));
+    throw ContactError(
+        fmt::format("solve_contact: penetration {} m exceeds the tolerance {} m (raise the penalty {} N/m^3)",
+                    sol.max_penetration_m, o.penetration_tolerance_m, o.penalty_n_per_m3));
   return sol;
+}
+
+ContactSolution solve_contact(const Model& model, const LoadCase& load, std::span<const SurfaceFace> slave_faces,
+                              std::span<const SurfaceFace> master_faces, const ContactOptions& o) {
+  ContactProblem p(model, slave_faces, master_faces, o);
+  return p.solve(load);
 }
 
 }  // namespace pkm::fem

@@ -22,6 +22,7 @@
 // penalty penetration -g = p / eps (checked against penetration_tolerance_m), no prescribed
 // non-zero displacements. Knows no Gmsh: the faces come from the model's solids.
 #include <array>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -62,25 +63,52 @@ void validate(const ContactOptions& options);
 struct ContactNode {
   NodeId node = -1;
   double area_m2 = 0.0;
-  Vec3 normal = Vec3::Zero();    ///< master outward normal
-  Vec3 projection = Vec3::Zero();///< x_p in the reference configuration
-  double initial_gap_m = 0.0;    ///< n . (x_s - x_p) + clearance
-  double gap_m = 0.0;            ///< at the solution
-  double pressure_pa = 0.0;      ///< eps max(0, -g)
+  Vec3 normal = Vec3::Zero();      ///< master outward normal
+  Vec3 projection = Vec3::Zero();  ///< x_p in the reference configuration
+  double initial_gap_m = 0.0;      ///< n . (x_s - x_p) + clearance
+  double gap_m = 0.0;              ///< at the solution
+  double pressure_pa = 0.0;        ///< eps max(0, -g)
   bool active = false;
 };
 
 struct ContactSolution {
-  Eigen::VectorXd displacement;       ///< full DOFs
-  std::vector<ContactNode> nodes;     ///< the paired slave nodes
-  int iterations = 0;                 ///< linear solves
-  double max_penetration_m = 0.0;     ///< max(0, -g) over the paired nodes
-  double normal_force_n = 0.0;        ///< sum p A
+  Eigen::VectorXd displacement;    ///< full DOFs
+  std::vector<ContactNode> nodes;  ///< the paired slave nodes
+  int iterations = 0;              ///< linear solves
+  double max_penetration_m = 0.0;  ///< max(0, -g) over the paired nodes
+  double normal_force_n = 0.0;     ///< sum p A
   std::int64_t num_reduced_dofs = 0;
 };
 
-/// Solves the load case with contact between the slave and master surfaces. Throws
-/// ContactError (see above), InputError for bad input, SolverError from the solver.
+/// One contact problem solved for several loads (a load-deflection curve): the pairing, the
+/// gap rows, the stiffness and the solver's ordering and symbolic analysis are built once;
+/// each solve() refactors (numeric only) once per active-set iteration. The model must
+/// outlive the problem. Throws like solve_contact.
+class ContactProblem {
+ public:
+  ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,
+                 std::span<const SurfaceFace> master_faces, const ContactOptions& options);
+  ~ContactProblem();
+  ContactProblem(const ContactProblem&) = delete;
+  ContactProblem& operator=(const ContactProblem&) = delete;
+
+  /// Solves the load case. `initial_active` (one flag per paired node, in the order of
+  /// ContactSolution::nodes; empty: the nodes whose initial gap is the smallest, i.e. the
+  /// touching ones) starts the active-set iteration: pass the previous load step's set
+  /// (warm start). Throws ContactError, SolverError.
+  [[nodiscard]] ContactSolution solve(const LoadCase& load, std::span<const char> initial_active = {});
+  /// The paired slave nodes (gap_m, pressure_pa, active unset), in solve()'s order.
+  [[nodiscard]] const std::vector<ContactNode>& paired_nodes() const;
+  [[nodiscard]] std::int64_t num_reduced_dofs() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// Solves the load case with contact between the slave and master surfaces (one
+/// ContactProblem, one solve). Throws ContactError (see above), InputError for bad input,
+/// SolverError from the solver.
 ContactSolution solve_contact(const Model& model, const LoadCase& load, std::span<const SurfaceFace> slave_faces,
                               std::span<const SurfaceFace> master_faces, const ContactOptions& options);
 

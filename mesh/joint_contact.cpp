@@ -2,36 +2,89 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace pkm::mesh {
 
-JointContactModel make_spherical_contact_model(const JointMesh& joint) {
-  if (joint.part_names.size() != 2 || joint.part_names[0] != "stud" || joint.part_names[1] != "housing") {
-    throw std::invalid_argument(fmt::format("make_spherical_contact_model: expected the parts stud, housing; got {}",
-                                            fmt::join(joint.part_names, ", ")));
+namespace {
+
+bool is_spherical(const JointMesh& j) {
+  return j.part_names.size() == 2 && j.part_names[0] == "stud" && j.part_names[1] == "housing";
+}
+bool is_revolute(const JointMesh& j) {
+  return j.part_names.size() == 4 && j.part_names[0] == "pin" && j.part_names[1] == "eye";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3& direction) {
+  JointContactLayout l;
+  if (is_spherical(joint)) {
+    l.held_reference = fem::kRotations;
+    l.free_modes =
+        "frictionless ball in its socket: free to spin about the joint centre; the reference node's rotations are "
+        "held (the normal contact forces pass through the centre)";
+    return l;
   }
+  if (is_revolute(joint)) {
+    const fem::Vec3 d = direction.normalized();
+    if (std::abs(d.y()) > 1e-9) {
+      throw std::invalid_argument(fmt::format(
+          "R joint contact: direction ({}, {}, {}) has a component along the pin axis y: the frictionless eye would "
+          "slide along the pin across the axial gap until it meets a lug face; that face contact is not modelled "
+          "(radial directions only)",
+          d.x(), d.y(), d.z()));
+    }
+    l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b010);
+    l.free_modes =
+        "pin press-fitted (bonded) in the clevis lugs, frictionless in the eye bore: the eye spins about the pin axis "
+        "and slides along it; the reference node's rotations and its translation along the pin axis (uy) are held";
+    return l;
+  }
+  throw std::invalid_argument(fmt::format("joint contact: expected the parts stud, housing or pin, eye, lugs; got {}",
+                                          fmt::join(joint.part_names, ", ")));
+}
+
+JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Vec3& direction) {
   JointContactModel c;
+  c.layout = joint_contact_layout(joint, direction);
+  const auto slave = c.layout.slave_part, master = c.layout.master_part;
   fem::Model& m = c.joint.model;
   std::vector<std::int32_t> material;
   for (const auto& mat : joint.part_materials) material.push_back(m.add_solid_material(mat));
   c.joint.mesh_nodes.reserve(joint.mesh.nodes.size());
   for (const fem::Vec3& p : joint.mesh.nodes) c.joint.mesh_nodes.push_back(m.add_node(p, 3));
-  // The housing's copies of the interface nodes.
+  // The interface nodes that the master part's elements use get a master-side copy (for the
+  // S joint all of them; for the R joint those of the eye bore, not those of the lug bores).
+  std::unordered_set<std::int32_t> in_master;
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e)
+    if (joint.element_part[e] == master) in_master.insert(joint.mesh.elements[e].begin(), joint.mesh.elements[e].end());
   std::unordered_map<std::int32_t, fem::NodeId> copy;
   for (std::int32_t n : joint.interface_nodes) {
+    if (in_master.count(n) == 0) continue;
     const fem::NodeId d = m.add_node(joint.mesh.nodes[static_cast<std::size_t>(n)], 3);
     copy.emplace(n, d);
+    c.duplicated_mesh_nodes.push_back(n);
     c.duplicate_of_interface.push_back(d);
   }
   std::array<fem::NodeId, 10> ns{};
   for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
-    const bool housing = joint.element_part[e] == 1;
+    const bool on_master = joint.element_part[e] == master;
     for (std::size_t i = 0; i < 10; ++i) {
       const std::int32_t n = joint.mesh.elements[e][i];
-      const auto it = housing ? copy.find(n) : copy.end();
+      const auto it = on_master ? copy.find(n) : copy.end();
       ns[i] = it != copy.end() ? it->second : c.joint.mesh_nodes[static_cast<std::size_t>(n)];
     }
     m.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
@@ -44,34 +97,28 @@ JointContactModel make_spherical_contact_model(const JointMesh& joint) {
   std::vector<fem::NodeId> loaded;
   for (std::int32_t n : joint.loaded_nodes) loaded.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
   m.add_rigid_coupling(c.joint.reference, loaded);
-  m.add_support(c.joint.reference, fem::kRotations);  // the frictionless ball would spin
-  std::vector<fem::NodeId> ball;
-  for (std::int32_t n : joint.interface_nodes) ball.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
-  c.slave_faces = fem::boundary_faces(m, ball);
+  m.add_support(c.joint.reference, c.layout.held_reference);
+  // Slave: the slave part's faces on the duplicated interface (their nodes are the originals).
+  std::vector<fem::NodeId> originals;
+  for (std::int32_t n : c.duplicated_mesh_nodes) originals.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+  c.slave_faces = fem::boundary_faces(m, originals);
   c.master_faces = fem::boundary_faces(m, c.duplicate_of_interface);
+  (void)slave;
   return c;
 }
 
-std::vector<ContactLoadStep> spherical_contact_load_deflection(const JointMesh& joint, const fem::Vec3& direction,
-                                                               const std::vector<double>& loads_n,
-                                                               const JointContactOptions& o) {
-  if (loads_n.empty() || !(loads_n.front() > 0.0) || !std::is_sorted(loads_n.begin(), loads_n.end()) ||
-      std::adjacent_find(loads_n.begin(), loads_n.end()) != loads_n.end()) {
-    throw std::invalid_argument("spherical_contact_load_deflection: loads must be positive and increasing");
-  }
-  const JointContactModel c = make_spherical_contact_model(joint);
+namespace {
+
+fem::ContactOptions contact_options(const JointMesh& joint, const JointContactModel& c, const JointContactOptions& o) {
   double e_min = joint.part_materials[0].youngs_modulus_pa;
   for (const auto& mat : joint.part_materials) e_min = std::min(e_min, mat.youngs_modulus_pa);
   // The interface size: the shortest corner-to-corner edge of the slave faces (the mesh's
   // interface_element_size is not stored with the mesh).
-  double h = 1e300;
+  double h = std::numeric_limits<double>::infinity();
   const auto& model = c.joint.model;
   for (const auto& f : c.slave_faces) {
-    for (int a = 0; a < 3; ++a) {
-      h = std::min(h, (model.node(f[static_cast<std::size_t>(a)]).position -
-                       model.node(f[static_cast<std::size_t>((a + 1) % 3)]).position)
-                          .norm());
-    }
+    for (std::size_t a = 0; a < 3; ++a)
+      h = std::min(h, (model.node(f[a]).position - model.node(f[(a + 1) % 3]).position).norm());
   }
   fem::ContactOptions co;
   co.penalty_n_per_m3 = o.penalty_factor * e_min / h;
@@ -79,40 +126,158 @@ std::vector<ContactLoadStep> spherical_contact_load_deflection(const JointMesh& 
   co.search_distance_m = std::max(2.0 * h, 10.0 * o.clearance_m);
   co.penetration_tolerance_m = o.penetration_tolerance_m;
   co.max_iterations = o.max_iterations;
-  const fem::Vec3 d = direction.normalized();
-  const fem::DofMap dofs(model);
-  std::vector<ContactLoadStep> steps;
-  for (double f : loads_n) {
-    fem::Vec6 load = fem::Vec6::Zero();
-    load.head<3>() = f * d;
-    const fem::LoadCase lc{"contact", {{c.joint.reference, load}}};
-    const fem::ContactSolution s = fem::solve_contact(model, lc, c.slave_faces, c.master_faces, co);
-    // The reference node's translations: its first three DOFs in the full vector.
-    ContactLoadStep st;
-    st.load_n = f;
-    fem::Vec3 u;
-    for (int k = 0; k < 3; ++k) u[k] = s.displacement(dofs.dof(c.joint.reference, k));
-    st.deflection_m = d.dot(u);
-    st.secant_n_per_m = f / st.deflection_m;
-    st.tangent_n_per_m =
-        steps.empty() ? st.secant_n_per_m : (f - steps.back().load_n) / (st.deflection_m - steps.back().deflection_m);
-    st.iterations = s.iterations;
-    st.paired_nodes = s.nodes.size();
-    for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
-    st.normal_force_n = s.normal_force_n;
-    st.max_penetration_m = s.max_penetration_m;
-    steps.push_back(st);
-  }
-  return steps;
+  return co;
 }
 
-double bonded_stiffness_rotations_held(const JointMesh& joint, const fem::Vec3& direction) {
+void check_loads(const std::vector<double>& loads_n) {
+  if (loads_n.empty() || !(loads_n.front() > 0.0) || !std::is_sorted(loads_n.begin(), loads_n.end()) ||
+      std::adjacent_find(loads_n.begin(), loads_n.end()) != loads_n.end()) {
+    throw std::invalid_argument(
+        fmt::format("joint contact: loads must be positive and increasing; got [{}] N", fmt::join(loads_n, ", ")));
+  }
+}
+
+JointContactFields fields_of(const JointContactModel& c, const fem::DofMap& dofs, const fem::ContactSolution& s,
+                             double load, const fem::Vec3& d, const JointMesh& joint) {
+  JointContactFields f;
+  f.load_n = load;
+  f.direction = d;
+  const fem::Model& m = c.joint.model;
+  const auto np = static_cast<Eigen::Index>(joint.mesh.nodes.size() + c.duplicate_of_interface.size());
+  for (Eigen::Index i = 0; i < np; ++i) f.points.push_back(m.node(static_cast<fem::NodeId>(i)).position);
+  for (std::size_t e = 0; e < m.solids().size(); ++e) {
+    std::array<std::int32_t, 10> cell{};
+    for (std::size_t k = 0; k < 10; ++k) cell[k] = m.solids()[e].nodes[k];
+    f.cells.push_back(cell);
+    f.cell_part.push_back(joint.element_part[e]);
+  }
+  f.displacement_m.resize(3, np);
+  for (Eigen::Index i = 0; i < np; ++i)
+    for (int k = 0; k < 3; ++k) f.displacement_m(k, i) = s.displacement(dofs.dof(static_cast<fem::NodeId>(i), k));
+  f.von_mises_pa = nodal_von_mises_pa(m, dofs, s.displacement, np);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  f.contact_pressure_pa = Eigen::VectorXd::Constant(np, nan);
+  f.gap_m = Eigen::VectorXd::Constant(np, nan);
+  f.active.assign(static_cast<std::size_t>(np), 0);
+  f.paired.assign(static_cast<std::size_t>(np), 0);
+  for (const auto& n : s.nodes) {
+    f.contact_pressure_pa(n.node) = n.pressure_pa;
+    f.gap_m(n.node) = n.gap_m;
+    f.active[static_cast<std::size_t>(n.node)] = n.active ? 1 : 0;
+    f.paired[static_cast<std::size_t>(n.node)] = 1;
+  }
+  return f;
+}
+
+}  // namespace
+
+std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, const std::vector<fem::Vec3>& directions,
+                                                    const std::vector<std::string>& direction_names,
+                                                    const std::vector<double>& loads_n, const JointContactOptions& o,
+                                                    int fields_step, std::vector<JointContactFields>* fields) {
+  check_loads(loads_n);
+  if (directions.size() != direction_names.size())
+    throw std::invalid_argument("joint_contact_curves: one name per direction");
+  if (fields_step >= static_cast<int>(loads_n.size()))
+    throw std::invalid_argument(
+        fmt::format("joint_contact_curves: fields step {} of {} loads", fields_step, loads_n.size()));
+  if (fields != nullptr) fields->clear();
+  // The bonded comparison: one condensation of the bonded model.
+  const fem::Mat6 k_bonded = [&] {
+    const JointModel jm = make_bonded_joint_model(joint);
+    fem::StaticAnalysis an(jm.model);
+    return fem::Mat6(an.condense(jm.reference).stiffness);
+  }();
+  std::vector<JointContactCurve> curves;
+  std::unique_ptr<JointContactModel> model;
+  std::unique_ptr<fem::DofMap> dofs;
+  std::unique_ptr<fem::ContactProblem> problem;
+  for (std::size_t k = 0; k < directions.size(); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const fem::Vec3 d = directions[k].normalized();
+    const JointContactLayout layout = joint_contact_layout(joint, d);
+    if (!model || model->layout.held_reference != layout.held_reference) {
+      problem.reset();
+      model = std::make_unique<JointContactModel>(make_joint_contact_model(joint, d));
+      dofs = std::make_unique<fem::DofMap>(model->joint.model);
+      problem = std::make_unique<fem::ContactProblem>(model->joint.model, model->slave_faces, model->master_faces,
+                                                      contact_options(joint, *model, o));
+    }
+    JointContactCurve curve;
+    curve.direction_name = direction_names[k];
+    curve.direction = d;
+    curve.bonded_n_per_m = bonded_stiffness_same_bcs(k_bonded, d, layout.held_reference);
+    std::vector<char> active;  // warm start: the previous step's active set
+    for (std::size_t i = 0; i < loads_n.size(); ++i) {
+      const double f = loads_n[i];
+      fem::Vec6 load = fem::Vec6::Zero();
+      load.head<3>() = f * d;
+      const fem::LoadCase lc{"contact", {{model->joint.reference, load}}};
+      fem::ContactSolution s;
+      try {
+        s = problem->solve(lc, active);
+      } catch (const fem::ContactError& e) {
+        throw fem::ContactError(fmt::format("direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): {}",
+                                            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(),
+                                            e.what()));
+      }
+      active.clear();
+      for (const auto& n : s.nodes) active.push_back(n.active ? 1 : 0);
+      ContactLoadStep st;
+      st.load_n = f;
+      fem::Vec3 u;
+      for (int c = 0; c < 3; ++c) u[c] = s.displacement(dofs->dof(model->joint.reference, c));
+      st.deflection_m = d.dot(u);
+      st.secant_n_per_m = f / st.deflection_m;
+      st.tangent_n_per_m = curve.steps.empty()
+                               ? st.secant_n_per_m
+                               : (f - curve.steps.back().load_n) / (st.deflection_m - curve.steps.back().deflection_m);
+      st.iterations = s.iterations;
+      st.paired_nodes = s.nodes.size();
+      for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
+      st.normal_force_n = s.normal_force_n;
+      st.max_penetration_m = s.max_penetration_m;
+      curve.steps.push_back(st);
+      if (fields != nullptr && static_cast<int>(i) == fields_step)
+        fields->push_back(fields_of(*model, *dofs, s, f, d, joint));
+    }
+    curve.seconds = seconds_since(t0);
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+std::vector<ContactLoadStep> joint_contact_load_deflection(const JointMesh& joint, const fem::Vec3& direction,
+                                                           const std::vector<double>& loads_n,
+                                                           const JointContactOptions& options) {
+  return joint_contact_curves(joint, {direction}, {"d"}, loads_n, options).front().steps;
+}
+
+double bonded_stiffness_same_bcs(const fem::Mat6& k, const fem::Vec3& direction, fem::DofMask held) {
+  std::vector<int> free;
+  for (int c = 0; c < 3; ++c)
+    if ((held & (1u << c)) == 0) free.push_back(c);
+  const fem::Vec3 d = direction.normalized();
+  const auto n = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd kff(n, n);
+  Eigen::VectorXd df(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    df(i) = d(free[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < n; ++j)
+      kff(i, j) = k(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
+  }
+  for (int c = 0; c < 3; ++c) {
+    if ((held & (1u << c)) != 0 && std::abs(d(c)) > 1e-9)
+      throw std::invalid_argument(fmt::format("bonded_stiffness_same_bcs: direction along held DOF {}", c));
+  }
+  return 1.0 / df.dot(kff.ldlt().solve(df));
+}
+
+double bonded_stiffness_same_bcs(const JointMesh& joint, const fem::Vec3& direction) {
+  const JointContactLayout layout = joint_contact_layout(joint, direction);
   const JointModel jm = make_bonded_joint_model(joint);
   fem::StaticAnalysis an(jm.model);
-  const fem::Condensation c = an.condense(jm.reference);
-  const fem::Vec3 d = direction.normalized();
-  const fem::Mat3 ktt = c.stiffness.topLeftCorner<3, 3>();
-  return 1.0 / d.dot(ktt.inverse() * d);
+  return bonded_stiffness_same_bcs(fem::Mat6(an.condense(jm.reference).stiffness), direction, layout.held_reference);
 }
 
 }  // namespace pkm::mesh

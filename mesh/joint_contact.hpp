@@ -1,23 +1,39 @@
 #pragma once
-// The spherical joint with a frictionless unilateral contact interface instead of the bonded
-// one (fem/contact.hpp): the ball and the socket meshed conformingly as before, then the
-// housing's elements given their own copies of the interface nodes, so that the two parts
-// touch without sharing nodes. Slave surface: the ball's cap (part 0, the stud); master:
-// the socket (part 1, the housing). A clearance opens every initial gap by the same amount
-// (a ball smaller than the socket by 2 c in diameter).
+// The S and R joints with a frictionless unilateral contact interface instead of the bonded
+// one (fem/contact.hpp). The parts are meshed conformingly as for the bonded model
+// (mesh/joint_models.hpp); then the elements of the master part get their own copies of the
+// interface nodes they share with the slave part, so that the two touch without sharing nodes.
 //
-// Loading: a force F d at the joint centre's reference node (RBE2 to the stud's loaded face),
-// housing mounting face held, and the reference node's rotations held. The rotations must be
-// held: a frictionless ball in a spherical socket is free to spin about its centre (the
-// bonded model is not). Its normal contact forces pass through the centre, so the held
-// rotations carry (almost) no moment; the bonded comparison uses the same boundary
-// conditions: k_bonded = 1 / (d^T K_tt^-1 d) with K_tt the translational block of the
-// condensed stiffness (rotations held), which is >= the contact stiffness (contact only
-// relaxes the bonded interface: unilateral, no tangential tie, penalty compliance).
+//   S joint: slave = the ball's cap (part 0, "stud"), master = the socket (part 1,
+//            "housing"). The only interface.
+//   R joint: a clevis pin is press-fitted in the clevis lugs and the link eye turns on it:
+//            the pin stays bonded to both lugs (shared nodes), and only the pin / eye-bore
+//            interface is frictionless contact: slave = the pin's surface inside the eye bore
+//            (part 0, "pin"), master = the eye's bore (part 1, "eye").
+//   A clearance opens every initial gap by the same amount c (a ball, a pin, 2 c smaller in
+//   diameter than its bore).
+//
+// Loading: a force F d at the joint centre's reference node (RBE2 to the loaded face),
+// mounting faces held, and the rigid-body modes that the frictionless interface frees held
+// at the reference node:
+//   S joint: the ball spins freely about its centre: the reference rotations are held.
+//   R joint: the eye spins about the pin axis (y) and slides along it: the reference
+//            rotations are held (the spin; the tilts are carried by the contact anyway) and
+//            the reference translation uy is held. Loads are radial only (d . y = 0): an
+//            axial load would slide the frictionless eye along the pin across the axial gap
+//            until it meets a lug face: that face contact is not modelled, so an axial
+//            direction is refused (std::invalid_argument).
+// The normal contact forces of S pass through the centre and those of R are normal to the
+// pin axis, so the held DOFs carry (almost) no reaction under these loads. The bonded
+// comparison uses the same boundary conditions: k_bonded = 1 / (d_F^T K_FF^-1 d_F), K_FF the
+// block of the bonded model's condensed 6x6 stiffness at the reference node over its free
+// translations F (the held DOFs at zero displacement). It is >= the contact stiffness
+// (contact only relaxes the bonded interface: unilateral, no tangential tie, penalty
+// compliance, clearance).
 //
 // Limits: those of fem/contact.hpp (small sliding, fixed pairing and normals, no friction,
-// penalty). The revolute joint is not done: its pin is a free body in contact (it needs its
-// axial sliding and spin held), see docs/joints.md.
+// penalty).
+#include <string>
 #include <vector>
 
 #include "fem/contact.hpp"
@@ -25,21 +41,35 @@
 
 namespace pkm::mesh {
 
-struct JointContactModel {
-  JointModel joint;  ///< mesh_nodes: the part-0 (and non-interface) model node of each mesh node
-  std::vector<fem::NodeId> duplicate_of_interface;  ///< housing-side copy of each joint.interface_nodes[i]
-  std::vector<fem::SurfaceFace> slave_faces;        ///< the ball's cap
-  std::vector<fem::SurfaceFace> master_faces;       ///< the socket
+/// Which parts touch and which reference DOFs the frictionless interface needs held.
+struct JointContactLayout {
+  int slave_part = 0;
+  int master_part = 1;
+  fem::DofMask held_reference = fem::kRotations;
+  std::string free_modes;  ///< what the frictionless interface frees and how it is held (for reports)
 };
-/// Throws std::invalid_argument unless the joint has exactly the parts "stud", "housing".
-JointContactModel make_spherical_contact_model(const JointMesh& joint);
+/// S joint (parts stud, housing) or R joint (parts pin, eye, lug_neg_y, lug_pos_y); throws
+/// std::invalid_argument for other parts or an R direction with an axial (y) component.
+JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3& direction);
+
+struct JointContactModel {
+  JointModel joint;  ///< mesh_nodes: the model node of each mesh node (the slave-side original)
+  JointContactLayout layout;
+  std::vector<std::int32_t> duplicated_mesh_nodes;  ///< the interface nodes given a master-side copy
+  std::vector<fem::NodeId> duplicate_of_interface;  ///< the copy of each duplicated_mesh_nodes[i]
+  std::vector<fem::SurfaceFace> slave_faces;
+  std::vector<fem::SurfaceFace> master_faces;
+};
+/// Model node ids: the mesh nodes 0..n-1 (in mesh order), then the copies, then the
+/// reference node. Throws std::invalid_argument (joint_contact_layout).
+JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Vec3& direction);
 
 struct ContactLoadStep {
   double load_n = 0.0;
   double deflection_m = 0.0;     ///< d . u of the reference node
-  double secant_n_per_m = 0.0;   ///< load / deflection
+  double secant_n_per_m = 0.0;   ///< load / deflection (from the unloaded state)
   double tangent_n_per_m = 0.0;  ///< (load - previous load) / (deflection - previous); the first step: secant
-  int iterations = 0;            ///< active-set iterations (linear solves)
+  int iterations = 0;            ///< active-set iterations (linear solves; warm-started from the previous step)
   std::size_t active_nodes = 0;
   std::size_t paired_nodes = 0;
   double normal_force_n = 0.0;  ///< sum of p A over the active nodes
@@ -48,19 +78,59 @@ struct ContactLoadStep {
 
 struct JointContactOptions {
   double clearance_m = 0.0;
-  double penalty_factor = 100.0;  ///< eps = factor * E_min / interface_element_size
+  double penalty_factor = 100.0;  ///< eps = factor * E_min / h, h the shortest edge of the slave faces
   double penetration_tolerance_m = 1e-7;
   int max_iterations = 40;
 };
 
-/// The load-deflection curve along the unit direction d at the loads (N, increasing; the
-/// first is the preload), one contact solve per load. Throws fem::ContactError when a load
-/// cannot be carried (e.g. pulled out of an open socket).
-std::vector<ContactLoadStep> spherical_contact_load_deflection(const JointMesh& joint, const fem::Vec3& direction,
-                                                               const std::vector<double>& loads_n,
-                                                               const JointContactOptions& options);
+/// The contact solution's fields on the contact model's mesh (points: the mesh nodes, then
+/// the master-side copies; cells: tet10 in pkm::fem's = VTK's node order).
+struct JointContactFields {
+  double load_n = 0.0;
+  fem::Vec3 direction = fem::Vec3::Zero();
+  std::vector<fem::Vec3> points;
+  std::vector<std::array<std::int32_t, 10>> cells;
+  std::vector<std::int32_t> cell_part;
+  Eigen::MatrixXd displacement_m;  ///< 3 x points
+  Eigen::VectorXd von_mises_pa;    ///< per point, the element-node stresses averaged over the elements sharing it
+  /// Per point: paired slave nodes carry their values; every other point NaN (pressure, gap)
+  /// and 0 (active, paired).
+  Eigen::VectorXd contact_pressure_pa, gap_m;
+  std::vector<std::int32_t> active, paired;
+};
 
-/// The bonded stiffness along d with the same boundary conditions (reference rotations held).
-double bonded_stiffness_rotations_held(const JointMesh& joint, const fem::Vec3& direction);
+/// One direction's load-deflection curve.
+struct JointContactCurve {
+  std::string direction_name;
+  fem::Vec3 direction = fem::Vec3::Zero();  ///< the unit load direction (signed)
+  std::vector<ContactLoadStep> steps;
+  double bonded_n_per_m = 0.0;  ///< the bonded stiffness with the same boundary conditions
+  double seconds = 0.0;         ///< the contact solves of this curve (model and pairing included)
+};
+
+/// The load-deflection curves along the unit directions d at the loads (N, increasing; the
+/// first is the preload), one contact solve per load, the active set warm-started from the
+/// previous load step; one contact model, pairing and symbolic factorization per distinct
+/// set of held DOFs. With `fields_step` >= 0 the fields of that load step of every direction
+/// are returned in `fields` (one per direction). Throws fem::ContactError when a load cannot
+/// be carried (pulled out of an open socket, a missing support), std::invalid_argument for
+/// bad loads or an R axial direction.
+std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, const std::vector<fem::Vec3>& directions,
+                                                    const std::vector<std::string>& direction_names,
+                                                    const std::vector<double>& loads_n,
+                                                    const JointContactOptions& options, int fields_step = -1,
+                                                    std::vector<JointContactFields>* fields = nullptr);
+
+/// One direction's curve (joint_contact_curves with one direction, no bonded value).
+std::vector<ContactLoadStep> joint_contact_load_deflection(const JointMesh& joint, const fem::Vec3& direction,
+                                                           const std::vector<double>& loads_n,
+                                                           const JointContactOptions& options);
+
+/// The bonded stiffness along d with the contact model's boundary conditions
+/// (joint_contact_layout: the held reference DOFs), from the bonded condensed 6x6 stiffness.
+double bonded_stiffness_same_bcs(const fem::Mat6& condensed_stiffness, const fem::Vec3& direction,
+                                 fem::DofMask held_reference);
+/// The same, condensing the bonded model of `joint`.
+double bonded_stiffness_same_bcs(const JointMesh& joint, const fem::Vec3& direction);
 
 }  // namespace pkm::mesh

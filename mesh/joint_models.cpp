@@ -27,8 +27,8 @@ void check_material(const fem::IsotropicMaterial& m, const char* owner, const ch
 }
 
 void check_mesh(const JointMeshOptions& m, const char* owner) {
-  if (!(m.element_size_m > 0.0 && m.interface_element_size_m > 0.0 &&
-        m.interface_element_size_m <= m.element_size_m && m.interface_refinement_distance_m >= 0.0)) {
+  if (!(m.element_size_m > 0.0 && m.interface_element_size_m > 0.0 && m.interface_element_size_m <= m.element_size_m &&
+        m.interface_refinement_distance_m >= 0.0)) {
     throw GmshError(fmt::format(
         "{}: need 0 < interface_element_size <= element_size and refinement distance >= 0; got element_size={} "
         "interface_element_size={} distance={}",
@@ -219,7 +219,8 @@ JointMesh mesh_spherical_joint(const SphericalJointOptions& o) {
     occ::synchronize();
     const gmsh::vectorpair stud_v = map[0];
     gmsh::vectorpair housing_v;
-    for (std::size_t i = stud.size(); i < map.size(); ++i) housing_v.insert(housing_v.end(), map[i].begin(), map[i].end());
+    for (std::size_t i = stud.size(); i < map.size(); ++i)
+      housing_v.insert(housing_v.end(), map[i].begin(), map[i].end());
     const std::vector<int> sa = tags_of(boundary_surfaces(stud_v)), sb = tags_of(boundary_surfaces(housing_v));
     std::vector<int> shared;
     std::set_intersection(sa.begin(), sa.end(), sb.begin(), sb.end(), std::back_inserter(shared));
@@ -311,13 +312,40 @@ JointModel make_bonded_joint_model(const JointMesh& joint) {
     for (std::size_t i = 0; i < 10; ++i) ns[i] = jm.mesh_nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])];
     jm.model.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
   }
-  for (std::int32_t n : joint.mounting_nodes) jm.model.add_support(jm.mesh_nodes[static_cast<std::size_t>(n)], fem::kTranslations);
+  for (std::int32_t n : joint.mounting_nodes)
+    jm.model.add_support(jm.mesh_nodes[static_cast<std::size_t>(n)], fem::kTranslations);
   jm.reference = jm.model.add_node(joint.centre, 6);
   std::vector<fem::NodeId> loaded;
   loaded.reserve(joint.loaded_nodes.size());
   for (std::int32_t n : joint.loaded_nodes) loaded.push_back(jm.mesh_nodes[static_cast<std::size_t>(n)]);
   jm.model.add_rigid_coupling(jm.reference, loaded);
   return jm;
+}
+
+Eigen::VectorXd nodal_von_mises_pa(const fem::Model& model, const fem::DofMap& dofs, const Eigen::VectorXd& u,
+                                   Eigen::Index num_nodes) {
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, num_nodes);
+  std::vector<int> count(static_cast<std::size_t>(num_nodes), 0);
+  for (std::size_t e = 0; e < model.solids().size(); ++e) {
+    const auto st = fem::solid_nodal_stress(model, dofs, static_cast<std::int32_t>(e), u);
+    const auto& el = model.solids()[e];
+    for (Eigen::Index a = 0; a < st.cols(); ++a) {
+      const auto node = el.nodes[static_cast<std::size_t>(a)];
+      if (node >= num_nodes) continue;
+      sum.col(node) += st.col(a);
+      ++count[static_cast<std::size_t>(node)];
+    }
+  }
+  Eigen::VectorXd vm = Eigen::VectorXd::Zero(num_nodes);
+  for (Eigen::Index i = 0; i < num_nodes; ++i) {
+    const int n = count[static_cast<std::size_t>(i)];
+    if (n == 0) continue;
+    const Eigen::Matrix<double, 6, 1> t = sum.col(i) / n;  // xx yy zz yz xz xy
+    vm(i) = std::sqrt(
+        0.5 * ((t[0] - t[1]) * (t[0] - t[1]) + (t[1] - t[2]) * (t[1] - t[2]) + (t[2] - t[0]) * (t[2] - t[0])) +
+        3.0 * (t[3] * t[3] + t[4] * t[4] + t[5] * t[5]));
+  }
+  return vm;
 }
 
 JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields) {
@@ -348,28 +376,8 @@ JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields
         s.displacement_m.block<3, 1>(3 * i, c) =
             analysis.displacement(sol, jm.mesh_nodes[static_cast<std::size_t>(i)], c).head<3>();
       }
-      // Nodal average of the element-node stresses (model node ids of the mesh nodes are
-      // 0..n-1: make_bonded_joint_model adds them first, in mesh order).
-      Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, nn);
-      std::vector<int> count(static_cast<std::size_t>(nn), 0);
-      const Eigen::VectorXd u = sol.displacements.col(c);
-      for (std::size_t e = 0; e < jm.model.solids().size(); ++e) {
-        const auto st = fem::solid_nodal_stress(jm.model, analysis.dofs(), static_cast<std::int32_t>(e), u);
-        const auto& el = jm.model.solids()[e];
-        for (Eigen::Index a = 0; a < st.cols(); ++a) {
-          const auto node = el.nodes[static_cast<std::size_t>(a)];
-          sum.col(node) += st.col(a);
-          ++count[static_cast<std::size_t>(node)];
-        }
-      }
-      for (Eigen::Index i = 0; i < nn; ++i) {
-        const int n = count[static_cast<std::size_t>(i)];
-        if (n == 0) continue;
-        const Eigen::Matrix<double, 6, 1> t = sum.col(i) / n;  // xx yy zz yz xz xy
-        s.von_mises_pa(i, c) = std::sqrt(0.5 * ((t[0] - t[1]) * (t[0] - t[1]) + (t[1] - t[2]) * (t[1] - t[2]) +
-                                                (t[2] - t[0]) * (t[2] - t[0])) +
-                                         3.0 * (t[3] * t[3] + t[4] * t[4] + t[5] * t[5]));
-      }
+      // Model node ids of the mesh nodes are 0..n-1: make_bonded_joint_model adds them first.
+      s.von_mises_pa.col(c) = nodal_von_mises_pa(jm.model, analysis.dofs(), sol.displacements.col(c), nn);
     }
   }
   s.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -45,10 +45,10 @@ struct JointMeshOptions {
 struct SphericalJointOptions {
   double ball_diameter_m = 10.0e-3;
   double neck_diameter_m = 6.0e-3;
-  double stud_length_m = 12.0e-3;    ///< ball centre to the stud's loaded end face
+  double stud_length_m = 12.0e-3;  ///< ball centre to the stud's loaded end face
   double housing_diameter_m = 20.0e-3;
-  double housing_depth_m = 9.0e-3;   ///< ball centre to the housing's mounting face
-  double housing_top_m = 2.5e-3;     ///< ball centre to the housing's top face (>0: the socket wraps past the equator)
+  double housing_depth_m = 9.0e-3;  ///< ball centre to the housing's mounting face
+  double housing_top_m = 2.5e-3;    ///< ball centre to the housing's top face (>0: the socket wraps past the equator)
   fem::IsotropicMaterial stud_material{210.0e9, 0.3};     ///< steel
   fem::IsotropicMaterial housing_material{210.0e9, 0.3};  ///< steel
   JointMeshOptions mesh;
@@ -63,11 +63,11 @@ struct RevoluteJointOptions {
   double pin_diameter_m = 5.0e-3;
   double eye_outer_diameter_m = 12.0e-3;
   double eye_thickness_m = 8.0e-3;
-  double arm_length_m = 12.0e-3;     ///< joint centre to the link's loaded end face
+  double arm_length_m = 12.0e-3;  ///< joint centre to the link's loaded end face
   double lug_outer_diameter_m = 12.0e-3;
   double lug_thickness_m = 4.0e-3;
-  double lug_height_m = 10.0e-3;     ///< joint centre to the lugs' mounting faces
-  double axial_gap_m = 0.5e-3;       ///< between the eye and each lug
+  double lug_height_m = 10.0e-3;  ///< joint centre to the lugs' mounting faces
+  double axial_gap_m = 0.5e-3;    ///< between the eye and each lug
   fem::IsotropicMaterial pin_material{210.0e9, 0.3};
   fem::IsotropicMaterial eye_material{210.0e9, 0.3};
   fem::IsotropicMaterial clevis_material{210.0e9, 0.3};
@@ -80,14 +80,14 @@ void validate(const RevoluteJointOptions& options);
 /// A meshed joint: tet10 mesh, the part of every element, node sets, the centre.
 struct JointMesh {
   SolidMesh mesh;
-  std::vector<std::int32_t> element_part;    ///< index into part_names / part_materials
-  std::vector<std::string> part_names;       ///< "stud", "housing" / "pin", "eye", "lug_neg_y", "lug_pos_y"
+  std::vector<std::int32_t> element_part;  ///< index into part_names / part_materials
+  std::vector<std::string> part_names;     ///< "stud", "housing" / "pin", "eye", "lug_neg_y", "lug_pos_y"
   std::vector<fem::IsotropicMaterial> part_materials;
-  std::vector<double> part_volumes_m3;       ///< OCC volume of each part's geometry
-  std::vector<std::int32_t> mounting_nodes;  ///< held
-  std::vector<std::int32_t> loaded_nodes;    ///< rigidly coupled to the reference node
-  std::vector<std::int32_t> interface_nodes; ///< on the shared (bonded) interface
-  fem::Vec3 centre = fem::Vec3::Zero();      ///< joint centre: the reference point
+  std::vector<double> part_volumes_m3;        ///< OCC volume of each part's geometry
+  std::vector<std::int32_t> mounting_nodes;   ///< held
+  std::vector<std::int32_t> loaded_nodes;     ///< rigidly coupled to the reference node
+  std::vector<std::int32_t> interface_nodes;  ///< on the shared (bonded) interface
+  fem::Vec3 centre = fem::Vec3::Zero();       ///< joint centre: the reference point
   /// Directions the mechanism loads the joint, unit vectors, with names: S joint
   /// {radial (x), axial (z)}; R joint {radial along the link (z), radial across the
   /// clevis (x), axial along the pin (y)}.
@@ -118,8 +118,8 @@ struct JointStiffness {
   std::vector<fem::Vec3> directions;
   std::vector<double> stiffness_n_per_m;
   fem::Condensation condensation;
-  std::int64_t num_dofs = 0;      ///< full DOFs of the model
-  double solve_seconds = 0.0;     ///< analysis + condensation (+ fields) wall time
+  std::int64_t num_dofs = 0;   ///< full DOFs of the model
+  double solve_seconds = 0.0;  ///< analysis + condensation (+ fields) wall time
   /// Only with `with_fields`: the field of a 1 N force along each direction at the joint
   /// centre (linear: scale by the load). displacement_m: (3 x mesh nodes) x directions,
   /// node-major (ux uy uz of mesh node 0, ...); von_mises_pa: mesh nodes x directions, the
@@ -128,5 +128,11 @@ struct JointStiffness {
   Eigen::MatrixXd von_mises_pa;
 };
 JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields = false);
+
+/// Von Mises stress at the model nodes 0..num_nodes-1 of the full displacement u: the
+/// element-node stresses of the tet10 sharing each node averaged, then von Mises (0 for a
+/// node in no element).
+Eigen::VectorXd nodal_von_mises_pa(const fem::Model& model, const fem::DofMap& dofs, const Eigen::VectorXd& u,
+                                   Eigen::Index num_nodes);
 
 }  // namespace pkm::mesh

@@ -57,7 +57,7 @@ void BM_SphericalJointContactLoadDeflection(benchmark::State& state) {
   co.clearance_m = static_cast<double>(state.range(1)) * 1e-6;
   std::vector<pkm::mesh::ContactLoadStep> steps;
   for (auto _ : state) {
-    steps = pkm::mesh::spherical_contact_load_deflection(joint, pkm::fem::Vec3(0, 0, -1), {250.0, 1000.0, 4000.0}, co);
+    steps = pkm::mesh::joint_contact_load_deflection(joint, pkm::fem::Vec3(0, 0, -1), {250.0, 1000.0, 4000.0}, co);
   }
   state.counters["dofs"] = static_cast<double>(3 * joint.mesh.nodes.size() + 3 * joint.interface_nodes.size() + 6);
   state.counters["k_sec_250N"] = steps[0].secant_n_per_m;
@@ -67,7 +67,7 @@ void BM_SphericalJointContactLoadDeflection(benchmark::State& state) {
   state.counters["active_4kN"] = static_cast<double>(steps[2].active_nodes);
   state.counters["paired"] = static_cast<double>(steps[2].paired_nodes);
   state.counters["iter_4kN"] = steps[2].iterations;
-  state.counters["k_bonded"] = pkm::mesh::bonded_stiffness_rotations_held(joint, pkm::fem::Vec3(0, 0, -1));
+  state.counters["k_bonded"] = pkm::mesh::bonded_stiffness_same_bcs(joint, pkm::fem::Vec3(0, 0, -1));
 }
 BENCHMARK(BM_SphericalJointContactLoadDeflection)
     ->Args({0, 0})

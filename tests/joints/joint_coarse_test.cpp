@@ -111,7 +111,7 @@ TEST(SphericalContact, BallPulledOutOfAnOpenSocketCannotBeCarried) {
   o.housing_top_m = -1.0e-3;  // the socket ends below the equator: nothing holds the ball up
   const JointMesh j = mesh_spherical_joint(o);
   try {
-    (void)spherical_contact_load_deflection(j, fem::Vec3(0, 0, 1), {1000.0}, JointContactOptions{});
+    (void)joint_contact_load_deflection(j, fem::Vec3(0, 0, 1), {1000.0}, JointContactOptions{});
     ADD_FAILURE() << "no ContactError";
   } catch (const fem::ContactError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot carry the load"), std::string::npos) << e.what();

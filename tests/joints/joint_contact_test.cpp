@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "mesh/joint_contact.hpp"
 
@@ -23,8 +24,8 @@ SphericalJointOptions coarse() {
 TEST(SphericalContact, PressedBallIsCarriedByContactAndIsSofterThanBonded) {
   const JointMesh j = mesh_spherical_joint(coarse());
   const fem::Vec3 down(0, 0, -1);
-  const auto steps = spherical_contact_load_deflection(j, down, {500.0, 1000.0, 2000.0}, JointContactOptions{});
-  const double bonded = bonded_stiffness_rotations_held(j, down);
+  const auto steps = joint_contact_load_deflection(j, down, {500.0, 1000.0, 2000.0}, JointContactOptions{});
+  const double bonded = bonded_stiffness_same_bcs(j, down);
   ASSERT_EQ(steps.size(), 3u);
   std::printf("bonded (rotations held) k = %.6e N/m\n", bonded);
   for (const auto& s : steps) {
@@ -53,8 +54,8 @@ TEST(SphericalContact, ClearanceIsTakenUpBeforeTheSocketCarries) {
   const fem::Vec3 down(0, 0, -1);
   JointContactOptions tight, loose;
   loose.clearance_m = 2e-6;
-  const auto a = spherical_contact_load_deflection(j, down, {1000.0, 2000.0}, tight);
-  const auto b = spherical_contact_load_deflection(j, down, {1000.0, 2000.0}, loose);
+  const auto a = joint_contact_load_deflection(j, down, {1000.0, 2000.0}, tight);
+  const auto b = joint_contact_load_deflection(j, down, {1000.0, 2000.0}, loose);
   for (const auto* v : {&a, &b}) {
     for (const auto& s : *v) {
       std::printf("F = %g N: deflection %.6e m, secant %.6e, tangent %.6e N/m, %zu of %zu active, %d iterations\n",
@@ -68,6 +69,81 @@ TEST(SphericalContact, ClearanceIsTakenUpBeforeTheSocketCarries) {
   // ... and the secant stiffness drops, the tangent one much less.
   EXPECT_LT(b[0].secant_n_per_m, a[0].secant_n_per_m);
   EXPECT_GT(b[1].tangent_n_per_m, b[1].secant_n_per_m);
+}
+
+RevoluteJointOptions coarse_revolute() {
+  RevoluteJointOptions o;
+  o.mesh.element_size_m = 3.0e-3;
+  o.mesh.interface_element_size_m = 1.2e-3;
+  return o;
+}
+
+// The pin press-fitted in the lugs, frictionless in the eye bore: loaded radially along the
+// link (-z, the link pushing) and across the clevis (+x), zero clearance. Contact relaxes the
+// bonded pin/eye interface, so it is softer than bonded with the same boundary conditions
+// (reference rotations and uy held); conforming surfaces at zero clearance keep their active
+// set, so the response is linear (the secant does not change with the load).
+TEST(RevoluteContact, RadialContactIsLinearAtZeroClearanceAndSofterThanBonded) {
+  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const std::vector<fem::Vec3> dirs{fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
+  const auto curves =
+      joint_contact_curves(j, dirs, {"radial_along_link", "radial_across_clevis"}, {500.0, 1000.0, 2000.0}, {});
+  ASSERT_EQ(curves.size(), 2u);
+  for (const auto& c : curves) {
+    std::printf("%s: bonded (same BCs) %.6e N/m, %.1f s\n", c.direction_name.c_str(), c.bonded_n_per_m, c.seconds);
+    for (const auto& s : c.steps) {
+      std::printf("  F = %g N: deflection %.6e m, secant %.6e, tangent %.6e N/m, %zu of %zu active, %d iterations\n",
+                  s.load_n, s.deflection_m, s.secant_n_per_m, s.tangent_n_per_m, s.active_nodes, s.paired_nodes,
+                  s.iterations);
+      EXPECT_GT(s.active_nodes, 0u);
+      EXPECT_LT(s.active_nodes, s.paired_nodes);  // the unloaded side of the bore opens
+      EXPECT_GE(s.normal_force_n, s.load_n * (1 - 1e-9));
+      EXPECT_LT(s.secant_n_per_m, c.bonded_n_per_m);
+      EXPECT_LT(s.max_penetration_m, 1e-7);
+    }
+    EXPECT_NEAR(c.steps[2].secant_n_per_m, c.steps[0].secant_n_per_m, 1e-3 * c.steps[0].secant_n_per_m);
+    // Warm start: the active set of the previous load is the answer, one solve confirms it.
+    EXPECT_EQ(c.steps[2].iterations, 1);
+  }
+  // The same bonded value from the bonded model condensed on its own.
+  EXPECT_NEAR(bonded_stiffness_same_bcs(j, dirs[0]), curves[0].bonded_n_per_m, 1e-9 * curves[0].bonded_n_per_m);
+}
+
+// A radial clearance c: the free eye first travels through the clearance (rigid travel c
+// along the load), then the pin bears on a patch narrower than the conforming half-bore, so
+// the curve lies to the right of the zero-clearance one by at least c (a closed-form lower
+// bound), and by about c: the band 2 c above is a sanity bound, not a theorem; the tangent
+// stays below the zero-clearance stiffness (a smaller patch). (At a load of 1 N the patch is
+// a single row of nodes whose normals cannot hold the eye across the load, and the active set
+// does not settle: a ContactError, not a stiffness.)
+TEST(RevoluteContact, AClearanceShiftsTheCurveByAboutTheClearance) {
+  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const fem::Vec3 d(0, 0, -1);
+  JointContactOptions loose;
+  loose.clearance_m = 5e-6;
+  const auto a = joint_contact_load_deflection(j, d, {1000.0, 2000.0}, {});
+  const auto b = joint_contact_load_deflection(j, d, {1000.0, 2000.0}, loose);
+  for (std::size_t i = 0; i < 2; ++i) {
+    std::printf(
+        "F = %g N: deflection %.6e (c = 0) / %.6e m (c = 5 um), shift %.4f c; %zu / %zu active; tangent %.4e / %.4e\n",
+        a[i].load_n, a[i].deflection_m, b[i].deflection_m, (b[i].deflection_m - a[i].deflection_m) / loose.clearance_m,
+        a[i].active_nodes, b[i].active_nodes, a[i].tangent_n_per_m, b[i].tangent_n_per_m);
+    EXPECT_GT(b[i].deflection_m - a[i].deflection_m, loose.clearance_m);
+    EXPECT_LT(b[i].deflection_m - a[i].deflection_m, 2.0 * loose.clearance_m);
+    EXPECT_LT(b[i].secant_n_per_m, a[i].secant_n_per_m);
+  }
+  EXPECT_LT(b[1].tangent_n_per_m, a[1].tangent_n_per_m);
+  EXPECT_LT(b[1].active_nodes, a[1].active_nodes);
+}
+
+TEST(RevoluteContact, AxialLoadingIsRefusedNotSolved) {
+  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  try {
+    (void)joint_contact_load_deflection(j, fem::Vec3(0, 1, 0), {1000.0}, {});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pin axis"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
