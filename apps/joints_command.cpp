@@ -156,6 +156,108 @@ std::string finest_line(const Summary& s) {
   return t;
 }
 
+// The contact curves (interface = "contact"): one block per joint, one row per load step.
+std::string contact_text(const Summary& s, bool md) {
+  if (!s.c->joints.contact.contact()) return {};
+  const auto& cs = s.c->joints.contact;
+  std::string t = fmt::format(
+      "{}contact interface: clearance {:.6g} um, preload {:.6g} N, stated load {:.6g} N, {} step(s), measure {} "
+      "(becomes Ksp/Krp), penalty factor {:.6g}, mesh level {}\n",
+      md ? "\n" : "", cs.clearance_m * 1e6, cs.preload_n, cs.load_n, cs.load_steps, cs.stiffness, cs.penalty_factor,
+      cs.level);
+  for (const auto* j : {&s.x->spherical_contact, &s.x->revolute_contact}) {
+    t += fmt::format(
+        "{}{} joint: {} DOFs (h = {:.4g} / {:.4g} mm), mesh {:.1f} s, contact curves and bonded "
+        "comparison {:.1f} s; {}\n",
+        md ? "\n" : "", j->joint, j->dofs, j->element_size_m * 1e3, j->interface_element_size_m * 1e3, j->mesh_seconds,
+        j->seconds, j->free_modes);
+    for (const auto& b : j->bonded_only) t += fmt::format("{}{} {}\n", md ? "\n" : "  ", j->joint, b);
+    if (md) {
+      t += "\n| direction | load [N] | deflection [m] | secant [N/m] | tangent [N/m] | active / paired | penetration "
+           "[m] "
+           "| iterations |\n|---|---|---|---|---|---|---|---|\n";
+    } else {
+      t += fmt::format("  {:<21} {:>10} {:>13} {:>12} {:>12} {:>13} {:>11} {:>5}\n", "direction", "load N",
+                       "deflection m", "secant N/m", "tangent N/m", "active/paired", "penetr. m", "iter");
+    }
+    for (const auto& c : j->curves) {
+      for (const auto& st : c.steps) {
+        const std::string ap = fmt::format("{}/{}", st.active_nodes, st.paired_nodes);
+        t += md ? fmt::format("| {} | {:.6g} | {:.6e} | {:.5e} | {:.5e} | {} | {:.2e} | {} |\n", c.direction_name,
+                              st.load_n, st.deflection_m, st.secant_n_per_m, st.tangent_n_per_m, ap,
+                              st.max_penetration_m, st.iterations)
+                : fmt::format("  {:<21} {:>10.6g} {:>13.6e} {:>12.5e} {:>12.5e} {:>13} {:>11.2e} {:>5}\n",
+                              c.direction_name, st.load_n, st.deflection_m, st.secant_n_per_m, st.tangent_n_per_m, ap,
+                              st.max_penetration_m, st.iterations);
+      }
+    }
+    for (const auto& c : j->curves) {
+      const double k = cases::contact_measure(c, cs.stiffness);
+      const bool ok = c.bonded_n_per_m >= k;
+      t += fmt::format(
+          "{}{} {}: {} {:.5e} N/m at {:.6g} N; bonded with the same BCs {:.5e} N/m; contact/bonded "
+          "{:.4f}; bonded >= contact: {}; {:.1f} s\n",
+          md ? "- " : "  ", j->joint, c.direction_name, cs.stiffness, k, cs.load_n, c.bonded_n_per_m,
+          k / c.bonded_n_per_m,
+          ok ? "yes"
+             : "NO (the contact model is stiffer than its bound: a bug or a "
+               "penalty far too high)",
+          c.seconds);
+    }
+  }
+  return t;
+}
+
+nlohmann::json contact_json(const Summary& s) {
+  using nlohmann::json;
+  if (!s.c->joints.contact.contact()) return nullptr;
+  const auto& cs = s.c->joints.contact;
+  json joints = json::array();
+  for (const auto* j : {&s.x->spherical_contact, &s.x->revolute_contact}) {
+    json curves = json::array();
+    for (const auto& c : j->curves) {
+      json steps = json::array();
+      for (const auto& st : c.steps) {
+        steps.push_back({{"load_n", st.load_n},
+                         {"deflection_m", st.deflection_m},
+                         {"secant_n_per_m", st.secant_n_per_m},
+                         {"tangent_n_per_m", st.tangent_n_per_m},
+                         {"active_nodes", st.active_nodes},
+                         {"paired_nodes", st.paired_nodes},
+                         {"normal_force_n", st.normal_force_n},
+                         {"max_penetration_m", st.max_penetration_m},
+                         {"iterations", st.iterations}});
+      }
+      const double k = cases::contact_measure(c, cs.stiffness);
+      curves.push_back({{"direction", c.direction_name},
+                        {"load_direction", {c.direction.x(), c.direction.y(), c.direction.z()}},
+                        {"steps", steps},
+                        {"value_n_per_m", k},
+                        {"bonded_n_per_m", c.bonded_n_per_m},
+                        {"bonded_ge_contact", c.bonded_n_per_m >= k},
+                        {"seconds", c.seconds}});
+    }
+    joints.push_back({{"joint", j->joint},
+                      {"level", j->level},
+                      {"element_size_m", j->element_size_m},
+                      {"interface_element_size_m", j->interface_element_size_m},
+                      {"dofs", j->dofs},
+                      {"mesh_seconds", j->mesh_seconds},
+                      {"seconds", j->seconds},
+                      {"free_modes", j->free_modes},
+                      {"bonded_only", j->bonded_only},
+                      {"curves", curves}});
+  }
+  return {{"clearance_m", cs.clearance_m},
+          {"preload_n", cs.preload_n},
+          {"load_n", cs.load_n},
+          {"load_steps", cs.load_steps},
+          {"stiffness", cs.stiffness},
+          {"penalty_factor", cs.penalty_factor},
+          {"level", cs.level},
+          {"joints", joints}};
+}
+
 std::string markdown(const Summary& s) {
   const auto& f = *s.file;
   std::string t = fmt::format("# Joint stiffness extraction: {}\n\n", s.c->name);
@@ -164,6 +266,7 @@ std::string markdown(const Summary& s) {
       "by {:.6g} per level.\n\n",
       f.case_file, f.case_fnv1a64, f.pkmfem_version, f.interface_model, f.loading, f.levels, f.refinement_ratio);
   t += "## Convergence\n\n" + convergence_table(s, true) + "\n" + estimates_table(s, true) + "\n" + finest_line(s);
+  if (s.c->joints.contact.contact()) t += "\n## Contact (load-deflection curves)\n" + contact_text(s, true);
   t += "\n## Against the paper (Table 2)\n\n" + paper_lines(s, true);
   t += fmt::format("\nKsp: {}\n\nKrp: {}\n", f.ksp.meaning, f.krp.meaning);
   t += "\n## K10 (configuration I home, paper model)\n" + k10_text(s, true);
@@ -207,6 +310,7 @@ nlohmann::json result_json(const Summary& s) {
           {"levels", s.x->levels},
           {"refinement_ratio", s.x->refinement_ratio},
           {"joints", joints},
+          {"contact", contact_json(s)},
           {"ksp", value(s.file->ksp, cases::kPaperKsp)},
           {"krp", value(s.file->krp, cases::kPaperKrp)},
           {"k10",
@@ -225,8 +329,9 @@ nlohmann::json result_json(const Summary& s) {
 void register_joints_command(CLI::App& app) {
   auto opts = std::make_shared<JointsCliOptions>();
   auto* sub = app.add_subcommand("joints",
-                                 "bonded stiffness of the S and R joint solids over mesh levels; writes the "
-                                 "joint stiffness file (Ksp, Krp) and compares with the paper and K10");
+                                 "bonded stiffness of the S and R joint solids over mesh levels (and, with "
+                                 "[joints.contact] interface = \"contact\", the contact load-deflection curves); "
+                                 "writes the joint stiffness file (Ksp, Krp) and compares with the paper and K10");
   add_case_options(*sub, opts->cases);
   sub->add_option(
       "--out", opts->out,
@@ -263,6 +368,20 @@ void register_joints_command(CLI::App& app) {
       postproc::write_joint_vtu((dir / "revolute_joint.vtu").string(), x.revolute.finest_mesh, x.revolute.finest, conv);
       s.files.push_back((dir / "spherical_joint.vtu").string());
       s.files.push_back((dir / "revolute_joint.vtu").string());
+      for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
+        for (std::size_t k = 0; k < j->fields.size(); ++k) {
+          const std::string name = j->curves[k].direction_name;
+          const std::string path = (dir / fmt::format("{}_joint_contact_{}.vtu", j->joint, name)).string();
+          postproc::write_joint_contact_vtu(
+              path, j->fields[k], j->mesh.part_names, name,
+              fmt::format("contact solution at the stated load {:g} N along ({:g}, {:g}, {:g}), clearance {:g} um; "
+                          "points: mesh nodes then the master-side copies of the interface nodes; contact_pressure_Pa "
+                          "and gap_m on the paired slave nodes, NaN elsewhere; m, Pa",
+                          j->fields[k].load_n, j->fields[k].direction.x(), j->fields[k].direction.y(),
+                          j->fields[k].direction.z(), c.joints.contact.clearance_m * 1e6));
+          s.files.push_back(path);
+        }
+      }
     }
     s.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     postproc::write_file_atomically(report, [&](std::ostream& o) { o << markdown(s); });
@@ -274,8 +393,8 @@ void register_joints_command(CLI::App& app) {
     }
     std::cout << fmt::format("case {} ({}): joint stiffness, {} interface, {} level(s), ratio {:.6g}\n", c.name, c.path,
                              file.interface_model, levels, c.joints.refinement_ratio)
-              << convergence_table(s, false) << estimates_table(s, false) << finest_line(s) << paper_lines(s, false)
-              << k10_text(s, false) << fmt::format("total {:.1f} s; wrote:", s.total_seconds);
+              << convergence_table(s, false) << estimates_table(s, false) << finest_line(s) << contact_text(s, false)
+              << paper_lines(s, false) << k10_text(s, false) << fmt::format("total {:.1f} s; wrote:", s.total_seconds);
     for (const auto& f : s.files) std::cout << ' ' << f;
     std::cout << '\n';
   });

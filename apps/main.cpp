@@ -1,11 +1,12 @@
 // pkmfem: the command line. Thin over the libraries: parse, load the case, call, print.
 // Exit codes: 0 success, 1 bad input (case file, pose, limits), 2 usage, 3 internal error.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "apps/command_line.hpp"
 #include "cases/case_error.hpp"
+#include "fem/contact.hpp"
 #include "geometry/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const pkm::geometry::ParameterError& e) {
     std::cerr << "pkmfem: parameter error: " << e.what() << '\n';
+    return 1;
+  } catch (const pkm::fem::ContactError& e) {
+    std::cerr << "pkmfem: contact error: " << e.what() << '\n';
     return 1;
   } catch (const std::invalid_argument& e) {
     std::cerr << "pkmfem: invalid argument: " << e.what() << '\n';

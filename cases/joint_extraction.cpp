@@ -77,7 +77,86 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
   return r;
 }
 
+template <class Options, class Mesher>
+JointContactResult run_contact(const std::string& name, const JointsSpec& spec, const Options& o, Mesher mesher,
+                               const std::vector<std::string>& direction_names, bool with_fields,
+                               const std::function<void(const std::string&)>& progress) {
+  const JointsContactSpec& cs = spec.contact;
+  JointContactResult r;
+  r.joint = name;
+  r.level = cs.level;
+  r.element_size_m = o.mesh.element_size_m;
+  r.interface_element_size_m = o.mesh.interface_element_size_m;
+  auto t0 = std::chrono::steady_clock::now();
+  r.mesh = mesher(o);
+  r.mesh_seconds = seconds_since(t0);
+  std::vector<fem::Vec3> dirs;
+  std::vector<std::string> names;
+  for (const auto& d : direction_names) {
+    if (name == "revolute" && d == "axial") {
+      r.bonded_only.push_back(
+          "axial: not solved with contact (the frictionless eye slides along the pin across the axial gap until it "
+          "meets a lug face; that face contact is not modelled): bonded value only");
+      continue;
+    }
+    dirs.push_back(contact_load_direction(name, d));
+    names.push_back(d);
+  }
+  mesh::JointContactOptions co;
+  co.clearance_m = cs.clearance_m;
+  co.penalty_factor = cs.penalty_factor;
+  const std::vector<double> loads = cs.loads_n();
+  if (progress) {
+    progress(
+        fmt::format("{} joint, contact at level {} ({} nodes): {} direction(s) x {} loads {:.6g}..{:.6g} N, "
+                    "clearance {:.6g} um",
+                    name, cs.level, r.mesh.mesh.nodes.size(), dirs.size(), loads.size(), loads.front(), loads.back(),
+                    cs.clearance_m * 1e6));
+  }
+  t0 = std::chrono::steady_clock::now();
+  try {
+    r.curves = mesh::joint_contact_curves(r.mesh, dirs, names, loads, co,
+                                          with_fields ? static_cast<int>(loads.size()) - 1 : -1,
+                                          with_fields ? &r.fields : nullptr);
+  } catch (const fem::ContactError& e) {
+    throw fem::ContactError(fmt::format("{} joint, clearance {:.6g} um, loads {:.6g}..{:.6g} N: {}", name,
+                                        cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));
+  }
+  if (progress) {
+    for (const auto& c : r.curves) {
+      int n = 0;
+      for (const auto& st : c.steps) n += st.iterations;
+      progress(
+          fmt::format("{} joint, contact {}: {} loads in {:.1f} s ({} active-set iterations), secant {:.4e}, "
+                      "tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
+                      name, c.direction_name, c.steps.size(), c.seconds, n, c.steps.back().secant_n_per_m,
+                      c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
+    }
+  }
+  r.seconds = seconds_since(t0);
+  if (!dirs.empty()) {
+    const auto cm = mesh::make_joint_contact_model(r.mesh, dirs.front());
+    r.dofs = fem::DofMap(cm.joint.model).size();
+    r.free_modes = cm.layout.free_modes;
+  }
+  return r;
+}
+
 }  // namespace
+
+fem::Vec3 contact_load_direction(const std::string& joint, const std::string& direction) {
+  if (joint == "spherical" && direction == "axial") return {0, 0, -1};
+  if (joint == "spherical" && direction == "radial") return {1, 0, 0};
+  if (joint == "revolute" && direction == "radial_along_link") return {0, 0, -1};
+  if (joint == "revolute" && direction == "radial_across_clevis") return {1, 0, 0};
+  throw std::invalid_argument(
+      fmt::format("no contact load direction for the {} joint's {} direction", joint, direction));
+}
+
+double contact_measure(const mesh::JointContactCurve& c, const std::string& stiffness) {
+  if (c.steps.empty()) throw std::invalid_argument("contact_measure: empty curve");
+  return stiffness == "tangent" ? c.steps.back().tangent_n_per_m : c.steps.back().secant_n_per_m;
+}
 
 JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool with_fields,
                                         const std::function<void(const std::string&)>& progress) {
@@ -91,6 +170,12 @@ JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool
   x.revolute = run_joint<mesh::RevoluteJointOptions>(
       "revolute", levels, spec.refinement_ratio, with_fields, [&](int l) { return revolute_at_level(spec, l); },
       mesh::mesh_revolute_joint, progress);
+  if (spec.contact.contact()) {
+    x.spherical_contact = run_contact("spherical", spec, spherical_at_level(spec, spec.contact.level),
+                                      mesh::mesh_spherical_joint, x.spherical.direction_names, with_fields, progress);
+    x.revolute_contact = run_contact("revolute", spec, revolute_at_level(spec, spec.contact.level),
+                                     mesh::mesh_revolute_joint, x.revolute.direction_names, with_fields, progress);
+  }
   return x;
 }
 
@@ -131,6 +216,67 @@ JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSp
   f.pkmfem_version = version;
   for (const auto* j : {&x.spherical, &x.revolute}) {
     for (const auto& d : j->directions) f.convergence.push_back(d);
+  }
+  const JointsContactSpec& cs = spec.contact;
+  if (cs.contact()) {
+    if (x.spherical_contact.joint.empty() || x.revolute_contact.joint.empty())
+      throw std::invalid_argument("joint_stiffness_file: interface = contact but no contact curves");
+    f.interface_model = "contact";
+    f.contact = {cs.clearance_m,
+                 cs.preload_n,
+                 cs.load_n,
+                 cs.load_steps,
+                 cs.stiffness,
+                 cs.penalty_factor,
+                 cs.level,
+                 x.spherical_contact.element_size_m,
+                 x.spherical_contact.interface_element_size_m};
+    f.loading = fmt::format(
+        "frictionless unilateral contact (S: ball in socket; R: pin bonded in the lugs, in contact with the eye bore), "
+        "radial clearance {:.6g} um, penalty factor {:.6g}; mounting faces held; loaded face rigidly coupled to the "
+        "joint centre; the modes the frictionless interface frees held there (S: rotations; R: rotations and the "
+        "slide along the pin); a force along d through the centre at {} loads from the preload {:.6g} N to {:.6g} N; "
+        "k = the {} stiffness at {:.6g} N; mesh level {}",
+        cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, cs.stiffness, cs.load_n,
+        cs.level);
+    for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
+      for (const auto& c : j->curves) {
+        JointContactCurveRecord rec;
+        rec.joint = j->joint;
+        rec.direction = c.direction_name;
+        rec.load_direction = {c.direction.x(), c.direction.y(), c.direction.z()};
+        for (const auto& st : c.steps) {
+          rec.load_n.push_back(st.load_n);
+          rec.deflection_m.push_back(st.deflection_m);
+          rec.secant_n_per_m.push_back(st.secant_n_per_m);
+          rec.tangent_n_per_m.push_back(st.tangent_n_per_m);
+          rec.active_nodes.push_back(static_cast<std::int64_t>(st.active_nodes));
+          rec.iterations.push_back(st.iterations);
+          rec.max_penetration_m.push_back(st.max_penetration_m);
+          rec.paired_nodes = static_cast<std::int64_t>(st.paired_nodes);
+        }
+        rec.dofs = j->dofs;
+        rec.bonded_n_per_m = c.bonded_n_per_m;
+        rec.value_n_per_m = contact_measure(c, cs.stiffness);
+        f.contact_curves.push_back(std::move(rec));
+      }
+    }
+    auto pick = [&](JointStiffnessValue& v, const std::string& joint, const std::string& dir) {
+      for (const auto& rec : f.contact_curves) {
+        if (rec.joint == joint && rec.direction == dir) {
+          v.value_n_per_m = rec.value_n_per_m;
+          v.value_source = "contact_" + cs.stiffness;
+          v.meaning += fmt::format(
+              "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
+              "{:.6g} um)",
+              cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6);
+          return;
+        }
+      }
+      throw std::invalid_argument(fmt::format("joint_stiffness_file: no contact curve for {} {}", joint, dir));
+    };
+    pick(f.ksp, "spherical", spec.ksp_direction);
+    pick(f.krp, "revolute", spec.krp_direction);
   }
   return f;
 }

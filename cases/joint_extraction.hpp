@@ -11,6 +11,7 @@
 
 #include "cases/joint_stiffness_file.hpp"
 #include "cases/joints_section.hpp"
+#include "mesh/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace pkm::cases {
@@ -35,13 +36,43 @@ struct JointConvergenceResult {
   mesh::JointStiffness finest;  ///< with fields when asked for
 };
 
+/// One joint's contact extraction ([joints.contact], mesh/joint_contact.hpp): the
+/// load-deflection curve of each contact direction on the mesh of the contact level, the
+/// bonded stiffness with the same boundary conditions beside it.
+struct JointContactResult {
+  std::string joint;  ///< "spherical" | "revolute"; empty when not run
+  int level = 0;
+  double element_size_m = 0.0;
+  double interface_element_size_m = 0.0;
+  std::int64_t dofs = 0;  ///< full DOFs of the contact model (interface copies included)
+  double mesh_seconds = 0.0;
+  double seconds = 0.0;  ///< the contact curves and the bonded comparison
+  std::string free_modes;
+  std::vector<mesh::JointContactCurve> curves;
+  std::vector<std::string> bonded_only;          ///< directions not solved with contact (R axial), with the reason
+  std::vector<mesh::JointContactFields> fields;  ///< per curve, at load_n, when fields were asked for
+  mesh::JointMesh mesh;
+};
+
+/// The signed unit load of a named direction in the contact run: S "axial" -z (the stud
+/// pressed into the socket: the link in compression), S "radial" +x, R "radial_along_link" -z
+/// (the link pushing the eye onto the pin), R "radial_across_clevis" +x. R "axial" has none
+/// (std::invalid_argument).
+[[nodiscard]] fem::Vec3 contact_load_direction(const std::string& joint, const std::string& direction);
+
+/// The chosen measure ([joints.contact] stiffness) of a curve at its last step (load_n).
+[[nodiscard]] double contact_measure(const mesh::JointContactCurve& c, const std::string& stiffness);
+
 struct JointExtraction {
   JointConvergenceResult spherical, revolute;
+  JointContactResult spherical_contact, revolute_contact;  ///< only with [joints.contact] interface = "contact"
   int levels = 0;
   double refinement_ratio = 0.0;
 };
 
-/// Runs the levels; `progress` (may be empty) gets one line per step. `with_fields` keeps
+/// Runs the levels (and, with interface = "contact", the contact curves; a contact that
+/// cannot carry a load throws fem::ContactError naming the joint, direction, load and
+/// clearance); `progress` (may be empty) gets one line per step. `with_fields` keeps
 /// the finest level's unit-load displacement and von Mises fields (for VTK).
 [[nodiscard]] JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool with_fields,
                                                       const std::function<void(const std::string&)>& progress);

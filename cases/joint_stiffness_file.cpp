@@ -21,6 +21,14 @@ const std::vector<std::pair<std::string, std::string>>& joint_direction_keys() {
   return keys;
 }
 
+const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys() {
+  static const std::vector<std::pair<std::string, std::string>> keys{{"spherical", "radial"},
+                                                                     {"spherical", "axial"},
+                                                                     {"revolute", "radial_along_link"},
+                                                                     {"revolute", "radial_across_clevis"}};
+  return keys;
+}
+
 std::string fnv1a64_hex(std::string_view bytes) {
   std::uint64_t h = 14695981039346656037ULL;
   for (const char c : bytes) {
@@ -67,12 +75,14 @@ void write_value(std::ostream& o, const char* table, const char* replaces, const
   o << fmt::format("value_n_per_m = {:.17g}\n", v.value_n_per_m);
   o << fmt::format("joint = {}\n", quoted(v.joint));
   o << fmt::format("direction = {}\n", quoted(v.direction));
-  o << fmt::format("value_source = {}  # richardson: extrapolated; finest: the finest level's k\n",
-                   quoted(v.value_source));
+  o << fmt::format(
+      "value_source = {}  # richardson: extrapolated; finest: the finest level's k; contact_*: the contact measure\n",
+      quoted(v.value_source));
   o << fmt::format("meaning = {}\n\n", quoted(v.meaning));
 }
 
-JointStiffnessValue read_value(TableReader r, const char* joint, const std::vector<std::string>& directions) {
+JointStiffnessValue read_value(TableReader r, const char* joint, const std::vector<std::string>& directions,
+                               const std::vector<std::string>& value_sources) {
   JointStiffnessValue v;
   v.value_n_per_m = r.number("value_n_per_m");
   if (!(v.value_n_per_m > 0.0)) {
@@ -80,7 +90,7 @@ JointStiffnessValue read_value(TableReader r, const char* joint, const std::vect
   }
   v.joint = r.string("joint", {joint});
   v.direction = r.string("direction", directions);
-  v.value_source = r.string("value_source", {"richardson", "finest"});
+  v.value_source = r.string("value_source", value_sources);
   v.meaning = r.string("meaning");
   r.finish();
   return v;
@@ -111,6 +121,30 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
                        c.extrapolated ? "true" : "false");
       o << fmt::format("value_n_per_m = {:.17g}  # {}\n", c.extrapolated_n_per_m, c.value_source());
     }
+    if (f.interface_model == "contact") {
+      const auto& c = f.contact;
+      o << fmt::format(
+          "\n[contact]  # frictionless contact interface (docs/joints.md section 9)\nclearance_m = {:.17g}\n"
+          "preload_n = {:.17g}\nload_n = {:.17g}  # the stated load: the measure is taken here\nload_steps = {}\n"
+          "stiffness = {}  # the measure that became Ksp, Krp\npenalty_factor = {:.17g}\nlevel = {}\n"
+          "element_size_m = {:.17g}\ninterface_element_size_m = {:.17g}\n",
+          c.clearance_m, c.preload_n, c.load_n, c.load_steps, quoted(c.stiffness), c.penalty_factor, c.level,
+          c.element_size_m, c.interface_element_size_m);
+      for (const auto& k : f.contact_curves) {
+        o << fmt::format("\n[contact.{}_{}]\n", k.joint, k.direction);
+        o << "load_direction = " << array(k.load_direction) << '\n';
+        o << "load_n = " << array(k.load_n) << '\n';
+        o << "deflection_m = " << array(k.deflection_m) << '\n';
+        o << "secant_n_per_m = " << array(k.secant_n_per_m) << '\n';
+        o << "tangent_n_per_m = " << array(k.tangent_n_per_m) << '\n';
+        o << "active_nodes = " << int_array(k.active_nodes) << '\n';
+        o << "iterations = " << int_array(k.iterations) << '\n';
+        o << "max_penetration_m = " << array(k.max_penetration_m) << '\n';
+        o << fmt::format("paired_nodes = {}\ndofs = {}\n", k.paired_nodes, k.dofs);
+        o << fmt::format("bonded_n_per_m = {:.17g}  # bonded, same boundary conditions\n", k.bonded_n_per_m);
+        o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n\n", k.value_n_per_m, c.stiffness);
+      }
+    }
   });
 }
 
@@ -137,10 +171,11 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
           fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
     }
     const auto version = t->integer("version", 0, 1'000'000);
-    if (version != kJointStiffnessVersion) {
-      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads version {})", t->where("version"),
-                                  version, kJointStiffnessVersion));
+    if (version != 1 && version != 2) {
+      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 and 2)",
+                                  t->where("version"), version));
     }
+    f.version = static_cast<int>(version);
     t->finish();
   }
   auto required = [&](const char* name) {
@@ -148,11 +183,24 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     if (!t) throw CaseError(fmt::format("{}: missing required table [{}]", path, name));
     return *t;
   };
-  f.ksp = read_value(required("ksp"), "spherical", {"radial", "axial"});
-  f.krp = read_value(required("krp"), "revolute", {"radial_along_link", "radial_across_clevis", "axial"});
+  // Version 1 knows the bonded interface only; the model's interface is read first, so that
+  // the value sources can be checked against it.
   {
     auto t = required("model");
-    f.interface_model = t.string("interface", {"bonded"});
+    f.interface_model = t.string("interface", f.version == 1 ? std::vector<std::string>{"bonded"}
+                                                             : std::vector<std::string>{"bonded", "contact"});
+  }
+  const bool contact = f.interface_model == "contact";
+  const std::vector<std::string> sources = contact ? std::vector<std::string>{"contact_secant", "contact_tangent"}
+                                                   : std::vector<std::string>{"richardson", "finest"};
+  f.ksp = read_value(required("ksp"), "spherical", {"radial", "axial"}, sources);
+  f.krp = read_value(required("krp"), "revolute",
+                     contact ? std::vector<std::string>{"radial_along_link", "radial_across_clevis"}
+                             : std::vector<std::string>{"radial_along_link", "radial_across_clevis", "axial"},
+                     sources);
+  {
+    auto t = required("model");
+    (void)t.string("interface");
     f.loading = t.string("loading");
     f.levels = static_cast<int>(t.integer("levels", 1, 100));
     f.refinement_ratio = t.number("refinement_ratio");
@@ -186,6 +234,64 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     f.convergence.push_back(std::move(c));
   }
   conv.finish();
+  if (contact) {
+    auto t = required("contact");
+    auto& c = f.contact;
+    c.clearance_m = t.number("clearance_m");
+    t.require_range("clearance_m", c.clearance_m, 0.0, 1e-3, "m");
+    c.preload_n = t.number("preload_n");
+    c.load_n = t.number("load_n");
+    if (!(c.preload_n > 0.0 && c.load_n > c.preload_n)) {
+      throw CaseError(
+          fmt::format("{}: value {} N must exceed preload_n = {} N > 0", t.where("load_n"), c.load_n, c.preload_n));
+    }
+    c.load_steps = static_cast<int>(t.integer("load_steps", 1, 50));
+    c.stiffness = t.string("stiffness", {"secant", "tangent"});
+    c.penalty_factor = t.number("penalty_factor");
+    c.level = static_cast<int>(t.integer("level", 0, 5));
+    c.element_size_m = t.number("element_size_m");
+    c.interface_element_size_m = t.number("interface_element_size_m");
+    const auto m = static_cast<std::size_t>(c.load_steps + 1);
+    for (const auto& [joint, direction] : joint_contact_direction_keys()) {
+      auto k = t.table(joint + "_" + direction);
+      if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", path, joint, direction));
+      JointContactCurveRecord cr;
+      cr.joint = joint;
+      cr.direction = direction;
+      cr.load_direction = k->numbers("load_direction", 3);
+      cr.load_n = k->numbers("load_n", m);
+      cr.deflection_m = k->numbers("deflection_m", m);
+      cr.secant_n_per_m = k->numbers("secant_n_per_m", m);
+      cr.tangent_n_per_m = k->numbers("tangent_n_per_m", m);
+      for (double v : k->numbers("active_nodes", m)) cr.active_nodes.push_back(static_cast<std::int64_t>(v));
+      for (double v : k->numbers("iterations", m)) cr.iterations.push_back(static_cast<std::int64_t>(v));
+      cr.max_penetration_m = k->numbers("max_penetration_m", m);
+      cr.paired_nodes = k->integer("paired_nodes", 1, 1'000'000'000);
+      cr.dofs = k->integer("dofs", 1, 1'000'000'000'000);
+      cr.bonded_n_per_m = k->number("bonded_n_per_m");
+      cr.value_n_per_m = k->number("value_n_per_m");
+      if (!(cr.value_n_per_m > 0.0)) {
+        throw CaseError(fmt::format("{}: value {} N/m must be > 0", k->where("value_n_per_m"), cr.value_n_per_m));
+      }
+      k->finish();
+      f.contact_curves.push_back(std::move(cr));
+    }
+    t.finish();
+    // Ksp and Krp are the measure of their direction's curve.
+    for (const auto* v : {&f.ksp, &f.krp}) {
+      if (v->value_source != "contact_" + c.stiffness) {
+        throw CaseError(fmt::format("{}: [{}] value_source \"{}\" does not match [contact] stiffness \"{}\"", path,
+                                    v == &f.ksp ? "ksp" : "krp", v->value_source, c.stiffness));
+      }
+      for (const auto& cr : f.contact_curves) {
+        if (cr.joint == v->joint && cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {
+          throw CaseError(fmt::format("{}: [{}] value_n_per_m = {} differs from [contact.{}_{}] value_n_per_m = {}",
+                                      path, v == &f.ksp ? "ksp" : "krp", v->value_n_per_m, cr.joint, cr.direction,
+                                      cr.value_n_per_m));
+        }
+      }
+    }
+  }
   r.finish();
   return f;
 }

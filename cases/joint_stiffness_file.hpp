@@ -12,7 +12,8 @@
 namespace pkm::cases {
 
 inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
-inline constexpr int kJointStiffnessVersion = 1;
+/// Written: 2 (adds [contact]); read: 1 (bonded only) and 2.
+inline constexpr int kJointStiffnessVersion = 2;
 
 /// One extracted direction of one joint over the refinement levels (coarse to fine).
 struct JointDirectionConvergence {
@@ -38,9 +39,38 @@ struct JointStiffnessValue {
   double value_n_per_m = 0.0;
   std::string joint;
   std::string direction;
-  std::string value_source;  ///< "richardson" | "finest"
+  std::string value_source;  ///< "richardson" | "finest" (bonded) | "contact_secant" | "contact_tangent"
   std::string meaning;
 };
+
+/// [contact] of a version-2 file with interface = "contact": the settings of the curves.
+struct JointContactSettings {
+  double clearance_m = 0.0;
+  double preload_n = 0.0;
+  double load_n = 0.0;  ///< the stated load: where the measure is taken
+  int load_steps = 0;
+  std::string stiffness;  ///< "secant" | "tangent": which measure became Ksp / Krp
+  double penalty_factor = 0.0;
+  int level = 0;
+  double element_size_m = 0.0;
+  double interface_element_size_m = 0.0;
+};
+
+/// [contact.<joint>_<direction>]: one load-deflection curve (preload first, load_n last).
+struct JointContactCurveRecord {
+  std::string joint;
+  std::string direction;
+  std::vector<double> load_direction;  ///< the unit load vector (3)
+  std::vector<double> load_n, deflection_m, secant_n_per_m, tangent_n_per_m, max_penetration_m;
+  std::vector<std::int64_t> active_nodes, iterations;
+  std::int64_t paired_nodes = 0;
+  std::int64_t dofs = 0;
+  double bonded_n_per_m = 0.0;  ///< bonded, with the contact model's boundary conditions
+  double value_n_per_m = 0.0;   ///< the chosen measure at load_n
+};
+
+/// The contact directions of each joint, in the file's [contact.<joint>_<direction>] order.
+[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys();
 
 struct JointStiffnessFile {
   JointStiffnessValue ksp;  ///< replaces s_joint_stiffness_n_per_m
@@ -50,10 +80,13 @@ struct JointStiffnessFile {
   int levels = 0;
   double refinement_ratio = 0.0;
   std::string case_file;
-  std::string case_fnv1a64;  ///< FNV-1a-64 of the case file's bytes, 16 hex digits
+  std::string case_fnv1a64;    ///< FNV-1a-64 of the case file's bytes, 16 hex digits
   std::string case_overrides;  ///< the --set overrides applied on top of the file, space-separated ("" for none)
   std::string pkmfem_version;
-  std::vector<JointDirectionConvergence> convergence;  ///< S radial, S axial, R along, R across, R axial
+  std::vector<JointDirectionConvergence> convergence;   ///< S radial, S axial, R along, R across, R axial
+  int version = kJointStiffnessVersion;                 ///< as read (1 or 2); written: always kJointStiffnessVersion
+  JointContactSettings contact;                         ///< only when interface_model == "contact"
+  std::vector<JointContactCurveRecord> contact_curves;  ///< joint_contact_direction_keys() order
 };
 
 /// The direction names of each joint, in the file's [convergence.<joint>_<direction>] order.

@@ -85,6 +85,46 @@ mesh::RevoluteJointOptions parse_revolute(TableReader r) {
   return o;
 }
 
+JointsContactSpec parse_contact(TableReader r, const JointsSpec& s) {
+  JointsContactSpec c;
+  if (auto v = r.optional_string("interface", {"bonded", "contact"})) c.interface_model = *v;
+  if (auto v = r.optional_number("clearance_um")) {
+    r.require_range("clearance_um", *v, 0.0, 1e3, "um");
+    c.clearance_m = *v * 1e-6;
+  }
+  if (auto v = r.optional_number("preload_n")) {
+    if (!(*v > 0.0 && *v <= 1e7))
+      throw CaseError(fmt::format("{}: value {} N out of range (0, 1e7] N", r.where("preload_n"), *v));
+    c.preload_n = *v;
+  }
+  if (auto v = r.optional_number("load_n")) {
+    if (!(*v > 0.0 && *v <= 1e7))
+      throw CaseError(fmt::format("{}: value {} N out of range (0, 1e7] N", r.where("load_n"), *v));
+    c.load_n = *v;
+  }
+  if (!(c.load_n > c.preload_n)) {
+    throw CaseError(
+        fmt::format("{}: value {} N must exceed preload_n = {} N", r.where("load_n"), c.load_n, c.preload_n));
+  }
+  if (auto n = r.optional_integer("load_steps", 1, 50)) c.load_steps = static_cast<int>(*n);
+  if (auto v = r.optional_string("stiffness", {"secant", "tangent"})) c.stiffness = *v;
+  if (auto v = r.optional_number("penalty_factor")) {
+    if (!(*v > 0.0 && *v <= 1e6))
+      throw CaseError(fmt::format("{}: value {} out of range (0, 1e6]", r.where("penalty_factor"), *v));
+    c.penalty_factor = *v;
+  }
+  if (auto n = r.optional_integer("level", 0, 5)) c.level = static_cast<int>(*n);
+  if (c.contact() && s.krp_direction == "axial") {
+    throw CaseError(fmt::format(
+        "{}: value \"contact\" with [joints] krp_direction = \"axial\": the frictionless eye slides along the pin "
+        "until it meets a lug face across the axial gap; that face contact is not modelled (use a radial krp_direction "
+        "or interface = \"bonded\")",
+        r.where("interface")));
+  }
+  r.finish();
+  return c;
+}
+
 // Runs mesh::validate on `o`, reporting its message under [section] of `file`.
 template <class Options>
 void validate_in(const Options& o, const std::string& file, const char* section) {
@@ -114,6 +154,7 @@ JointsSpec parse_joints(TableReader r) {
   if (auto t = r.table("mesh")) m = parse_mesh(*t);
   if (auto t = r.table("spherical")) s.spherical = parse_spherical(*t);
   if (auto t = r.table("revolute")) s.revolute = parse_revolute(*t);
+  if (auto t = r.table("contact")) s.contact = parse_contact(*t, s);
   r.finish();
   s.spherical.mesh = m;
   s.revolute.mesh = m;
@@ -131,6 +172,13 @@ mesh::JointMeshOptions refined(const mesh::JointMeshOptions& m, double ratio, in
   return out;
 }
 }  // namespace
+
+std::vector<double> JointsContactSpec::loads_n() const {
+  std::vector<double> l;
+  for (int i = 0; i <= load_steps; ++i) l.push_back(preload_n + (load_n - preload_n) * i / load_steps);
+  l.back() = load_n;
+  return l;
+}
 
 mesh::SphericalJointOptions spherical_at_level(const JointsSpec& s, int level) {
   mesh::SphericalJointOptions o = s.spherical;

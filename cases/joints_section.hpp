@@ -3,6 +3,7 @@
 // stiffness `pkmfem joints` extracts (issue 6, docs/joints.md). Lengths in mm (key suffix
 // _mm, as the rest of the case file), moduli in Pa; SI after load.
 #include <string>
+#include <vector>
 
 #include "cases/table_reader.hpp"
 #include "mesh/joint_models.hpp"
@@ -24,8 +25,31 @@ namespace pkm::cases {
 ///                       arm_length_mm, lug_outer_diameter_mm, lug_thickness_mm,
 ///                       lug_height_mm, axial_gap_mm, {pin,eye,clevis}_youngs_modulus_pa,
 ///                       {pin,eye,clevis}_poisson_ratio
+///   [joints.contact]    interface ("bonded" | "contact", "bonded"), clearance_um (>= 0, 0),
+///                       preload_n (> 0, 250), load_n (> preload_n, 1000), load_steps (1..50,
+///                       2), stiffness ("secant" | "tangent", "secant"), penalty_factor
+///                       ((0, 1e6], 100), level (0..5, 0)
 /// Level i meshes with both element sizes divided by refinement_ratio^i (level 0 = the
 /// [joints.mesh] sizes); the refinement distance is geometry and is kept.
+/// The contact interface of `pkmfem joints` (mesh/joint_contact.hpp): with interface =
+/// "contact" every contact direction is loaded at preload_n + (load_n - preload_n) i /
+/// load_steps, i = 0..load_steps, on the mesh of refinement `level`, and Ksp / Krp become the
+/// chosen measure at load_n (secant load_n / deflection; tangent the last step's
+/// difference quotient).
+struct JointsContactSpec {
+  std::string interface_model = "bonded";
+  double clearance_m = 0.0;
+  double preload_n = 250.0;
+  double load_n = 1000.0;
+  int load_steps = 2;
+  std::string stiffness = "secant";
+  double penalty_factor = 100.0;
+  int level = 0;
+  [[nodiscard]] bool contact() const { return interface_model == "contact"; }
+  /// The curve's loads, preload first, load_n last.
+  [[nodiscard]] std::vector<double> loads_n() const;
+};
+
 struct JointsSpec {
   mesh::SphericalJointOptions spherical;
   mesh::RevoluteJointOptions revolute;
@@ -33,6 +57,7 @@ struct JointsSpec {
   double refinement_ratio = 1.2599210498948732;  // 2^(1/3)
   std::string ksp_direction = "axial";
   std::string krp_direction = "radial_along_link";
+  JointsContactSpec contact;
 };
 
 /// Parses [joints]; throws CaseError naming file:line, [joints.sub] key and value; the

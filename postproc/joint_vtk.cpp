@@ -94,4 +94,76 @@ void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, cons
   write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
 }
 
+void write_joint_contact_vtu(const std::string& path, const mesh::JointContactFields& f,
+                             const std::vector<std::string>& part_names, const std::string& direction,
+                             const std::string& convention) {
+  const auto n = static_cast<vtkIdType>(f.points.size());
+  if (f.displacement_m.rows() != 3 || f.displacement_m.cols() != n || f.von_mises_pa.size() != n ||
+      f.contact_pressure_pa.size() != n || f.gap_m.size() != n || f.active.size() != f.points.size() ||
+      f.paired.size() != f.points.size() || f.cell_part.size() != f.cells.size()) {
+    throw std::invalid_argument(
+        fmt::format("write_joint_contact_vtu({}): fields of inconsistent sizes for {} points", path, n));
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const auto& p = f.points[static_cast<std::size_t>(i)];
+    points->SetPoint(i, p.x(), p.y(), p.z());
+  }
+  grid->SetPoints(points);
+  grid->Allocate(static_cast<vtkIdType>(f.cells.size()));
+  vtkNew<vtkIntArray> part;
+  part->SetName("part_id");
+  std::array<vtkIdType, 10> ids{};
+  for (std::size_t e = 0; e < f.cells.size(); ++e) {
+    for (std::size_t k = 0; k < 10; ++k) ids[k] = f.cells[e][k];
+    grid->InsertNextCell(VTK_QUADRATIC_TETRA, 10, ids.data());
+    part->InsertNextValue(f.cell_part[e]);
+  }
+  grid->GetCellData()->AddArray(part);
+  vtkNew<vtkDoubleArray> disp;
+  disp->SetName("displacement_m");
+  disp->SetNumberOfComponents(3);
+  disp->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    disp->SetTuple3(i, f.displacement_m(0, i), f.displacement_m(1, i), f.displacement_m(2, i));
+  grid->GetPointData()->AddArray(disp);
+  for (const auto& [name, v] :
+       {std::pair{"von_mises_Pa", &f.von_mises_pa}, std::pair{"contact_pressure_Pa", &f.contact_pressure_pa},
+        std::pair{"gap_m", &f.gap_m}}) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, (*v)(i));
+    grid->GetPointData()->AddArray(a);
+  }
+  for (const auto& [name, v] : {std::pair{"contact_active", &f.active}, std::pair{"contact_paired", &f.paired}}) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, (*v)[static_cast<std::size_t>(i)]);
+    grid->GetPointData()->AddArray(a);
+  }
+  vtkNew<vtkStringArray> parts, dir, conv;
+  parts->SetName("part_names");
+  for (const auto& p : part_names) parts->InsertNextValue(p);
+  dir->SetName("direction");
+  dir->InsertNextValue(direction);
+  conv->SetName("convention");
+  conv->InsertNextValue(convention);
+  vtkNew<vtkDoubleArray> load, ld;
+  load->SetName("load_n");
+  load->InsertNextValue(f.load_n);
+  ld->SetName("load_direction");
+  for (int k = 0; k < 3; ++k) ld->InsertNextValue(f.direction(k));
+  grid->GetFieldData()->AddArray(parts);
+  grid->GetFieldData()->AddArray(dir);
+  grid->GetFieldData()->AddArray(load);
+  grid->GetFieldData()->AddArray(ld);
+  grid->GetFieldData()->AddArray(conv);
+  write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
+}
+
 }  // namespace pkm::postproc

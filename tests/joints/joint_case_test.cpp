@@ -264,9 +264,9 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   e = file_error(replace(good, "format = \"pkmfem-joint-stiffness\"", "format = \"something-else\""));
   EXPECT_NE(e.find("k.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("[file] format"), std::string::npos) << e;
-  e = file_error(replace(good, "version = 1", "version = 2"));
+  e = file_error(replace(good, "version = 2", "version = 3"));
   EXPECT_NE(e.find("[file] version"), std::string::npos) << e;
-  EXPECT_NE(e.find("version 2 is not supported"), std::string::npos) << e;
+  EXPECT_NE(e.find("version 3 is not supported"), std::string::npos) << e;
   e = file_error("[ksp\nvalue_n_per_m = 1\n");
   EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
   e = file_error(replace(good, "value_n_per_m = 325000000", "value_n_per_m = -325000000"));
@@ -275,6 +275,178 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   EXPECT_NE(e.find("[krp] value_n_per_m"), std::string::npos) << e;
   e = file_error("[case]\nname = \"x\"\n");
   EXPECT_NE(e.find("missing table [file]"), std::string::npos) << e;
+}
+
+TEST(JointsSection, ContactKeysDefaultToBondedAndConvertToSi) {
+  const auto d = parse_case(home_case(), "test.toml");
+  EXPECT_EQ(d.joints.contact.interface_model, "bonded");
+  EXPECT_FALSE(d.joints.contact.contact());
+  const auto c = parse_case(home_case() + R"(
+[joints.contact]
+interface = "contact"
+clearance_um = 4.5
+preload_n = 100
+load_n = 400
+load_steps = 3
+stiffness = "tangent"
+penalty_factor = 50
+level = 1
+)",
+                            "test.toml");
+  const auto& k = c.joints.contact;
+  EXPECT_TRUE(k.contact());
+  EXPECT_DOUBLE_EQ(k.clearance_m, 4.5e-6);
+  EXPECT_EQ(k.stiffness, "tangent");
+  EXPECT_EQ(k.penalty_factor, 50.0);
+  EXPECT_EQ(k.level, 1);
+  const std::vector<double> loads{100.0, 200.0, 300.0, 400.0};
+  EXPECT_EQ(k.loads_n(), loads);
+  // The shipped contact case: joints_default.toml plus interface = "contact".
+  const auto s = load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_contact.toml");
+  EXPECT_TRUE(s.joints.contact.contact());
+  EXPECT_EQ(s.joints.contact.loads_n(), (std::vector<double>{250.0, 625.0, 1000.0}));
+}
+
+TEST(JointsSection, BadContactKeysNameFileLineKeyAndValue) {
+  const std::string base = home_case();
+  auto err = [&](const std::string& extra) { return error_of(base + "\n[joints.contact]\n" + extra); };
+  std::string e = err("interface = \"glued\"\n");
+  EXPECT_NE(e.find("[joints.contact] interface"), std::string::npos) << e;
+  EXPECT_NE(e.find("glued"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.toml:"), std::string::npos) << e;
+  e = err("clearance_um = -1\n");
+  EXPECT_NE(e.find("[joints.contact] clearance_um"), std::string::npos) << e;
+  EXPECT_NE(e.find("-1"), std::string::npos) << e;
+  e = err("preload_n = 0\n");
+  EXPECT_NE(e.find("[joints.contact] preload_n"), std::string::npos) << e;
+  e = err("preload_n = 500\nload_n = 400\n");
+  EXPECT_NE(e.find("[joints.contact] load_n"), std::string::npos) << e;
+  EXPECT_NE(e.find("400"), std::string::npos) << e;
+  EXPECT_NE(e.find("preload_n = 500"), std::string::npos) << e;
+  e = err("load_steps = 0\n");
+  EXPECT_NE(e.find("[joints.contact] load_steps"), std::string::npos) << e;
+  e = err("stiffness = \"chord\"\n");
+  EXPECT_NE(e.find("[joints.contact] stiffness"), std::string::npos) << e;
+  e = err("penalty_factor = 0\n");
+  EXPECT_NE(e.find("[joints.contact] penalty_factor"), std::string::npos) << e;
+  e = err("level = 6\n");
+  EXPECT_NE(e.find("[joints.contact] level"), std::string::npos) << e;
+  e = err("clearence_um = 1\n");
+  EXPECT_NE(e.find("clearence_um"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  // The R joint's axial direction cannot be a contact Krp (the lug face contact is not modelled).
+  e = error_of(base + "\n[joints]\nkrp_direction = \"axial\"\n[joints.contact]\ninterface = \"contact\"\n");
+  EXPECT_NE(e.find("[joints.contact] interface"), std::string::npos) << e;
+  EXPECT_NE(e.find("krp_direction"), std::string::npos) << e;
+}
+
+JointStiffnessFile sample_contact_file() {
+  JointStiffnessFile f = sample_file();
+  f.interface_model = "contact";
+  f.contact = {2e-6, 250.0, 1000.0, 2, "secant", 100.0, 0, 1.5e-3, 0.6e-3};
+  for (const auto& [j, d] : joint_contact_direction_keys()) {
+    JointContactCurveRecord c;
+    c.joint = j;
+    c.direction = d;
+    c.load_direction = {0.0, 0.0, -1.0};
+    c.load_n = {250.0, 625.0, 1000.0};
+    c.deflection_m = {1.1e-6, 2.3e-6, 3.4e-6};
+    for (std::size_t i = 0; i < 3; ++i) c.secant_n_per_m.push_back(c.load_n[i] / c.deflection_m[i]);
+    c.tangent_n_per_m = {c.secant_n_per_m[0], 375.0 / 1.2e-6, 375.0 / 1.1e-6};
+    c.active_nodes = {100, 150, 170};
+    c.iterations = {6, 2, 1};
+    c.max_penetration_m = {1e-9, 2e-9, 3e-9};
+    c.paired_nodes = 480;
+    c.dofs = 65370;
+    c.bonded_n_per_m = 5.2e8;
+    c.value_n_per_m = c.secant_n_per_m[2];
+    f.contact_curves.push_back(c);
+  }
+  f.ksp = {f.contact_curves[1].value_n_per_m, "spherical", "axial", "contact_secant", "S joint, contact"};
+  f.krp = {f.contact_curves[2].value_n_per_m, "revolute", "radial_along_link", "contact_secant", "R joint, contact"};
+  return f;
+}
+
+TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
+  TempDir dir;
+  const auto f = sample_contact_file();
+  const std::string path = (dir.path / "k.toml").string();
+  write_joint_stiffness_file(path, f);
+  const auto g = read_joint_stiffness_file(path);
+  EXPECT_EQ(g.version, 2);
+  EXPECT_EQ(g.interface_model, "contact");
+  EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
+  EXPECT_EQ(g.ksp.value_source, "contact_secant");
+  EXPECT_EQ(g.krp.value_n_per_m, f.krp.value_n_per_m);
+  EXPECT_EQ(g.contact.clearance_m, 2e-6);
+  EXPECT_EQ(g.contact.preload_n, 250.0);
+  EXPECT_EQ(g.contact.load_n, 1000.0);
+  EXPECT_EQ(g.contact.load_steps, 2);
+  EXPECT_EQ(g.contact.stiffness, "secant");
+  EXPECT_EQ(g.contact.penalty_factor, 100.0);
+  EXPECT_EQ(g.contact.element_size_m, 1.5e-3);
+  ASSERT_EQ(g.contact_curves.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto &a = f.contact_curves[k], &b = g.contact_curves[k];
+    EXPECT_EQ(a.joint, b.joint);
+    EXPECT_EQ(a.direction, b.direction);
+    EXPECT_EQ(a.load_direction, b.load_direction);
+    EXPECT_EQ(a.load_n, b.load_n);
+    EXPECT_EQ(a.deflection_m, b.deflection_m);
+    EXPECT_EQ(a.secant_n_per_m, b.secant_n_per_m);
+    EXPECT_EQ(a.tangent_n_per_m, b.tangent_n_per_m);
+    EXPECT_EQ(a.active_nodes, b.active_nodes);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.max_penetration_m, b.max_penetration_m);
+    EXPECT_EQ(a.paired_nodes, b.paired_nodes);
+    EXPECT_EQ(a.dofs, b.dofs);
+    EXPECT_EQ(a.bonded_n_per_m, b.bonded_n_per_m);
+    EXPECT_EQ(a.value_n_per_m, b.value_n_per_m);
+  }
+  // The bonded file has no [contact] table.
+  write_joint_stiffness_file(path, sample_file());
+  EXPECT_EQ(read(path).find("[contact"), std::string::npos);
+}
+
+TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
+  TempDir dir;
+  const std::string path = (dir.path / "k.toml").string();
+  auto error = [&](const std::string& content) -> std::string {
+    std::ofstream(path) << content;
+    try {
+      (void)read_joint_stiffness_file(path);
+    } catch (const CaseError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  write_joint_stiffness_file(path, sample_file());
+  const std::string bonded = read(path);
+  // A version-1 file (bonded; the same tables) is still read, with its values.
+  std::ofstream(path) << replace(bonded, "version = 2", "version = 1");
+  const auto v1 = read_joint_stiffness_file(path);
+  EXPECT_EQ(v1.version, 1);
+  EXPECT_EQ(v1.ksp.value_n_per_m, 3.25e8);
+  write_joint_stiffness_file(path, sample_contact_file());
+  const std::string contact = read(path);
+  // Version 1 knows no contact interface.
+  std::string e = error(replace(contact, "version = 2", "version = 1"));
+  EXPECT_NE(e.find("[model] interface"), std::string::npos) << e;
+  // A missing curve table, an unknown key, a curve of the wrong length, a Ksp that is not its curve's value.
+  e = error(replace(contact, "[contact.revolute_radial_across_clevis]", "[contact.revolute_sideways]"));
+  EXPECT_NE(e.find("missing required table [contact.revolute_radial_across_clevis]"), std::string::npos) << e;
+  e = error(replace(contact, "bonded_n_per_m = 520000000", "bonded_n_per_m = 520000000\nfoo = 1"));
+  EXPECT_NE(e.find("foo"), std::string::npos) << e;
+  e = error(replace(contact, "load_n = [250, 625, 1000]", "load_n = [250, 1000]"));
+  EXPECT_NE(e.find("load_n"), std::string::npos) << e;
+  e = error(replace(contact, "stiffness = \"secant\"", "stiffness = \"tangent\""));
+  EXPECT_NE(e.find("value_source"), std::string::npos) << e;
+  // A contact Krp from the R axial direction does not exist.
+  e = error(replace(contact, "direction = \"radial_along_link\"", "direction = \"axial\""));
+  EXPECT_NE(e.find("[krp] direction"), std::string::npos) << e;
+  // A bonded file's value source in a contact file.
+  e = error(replace(contact, "value_source = \"contact_secant\"", "value_source = \"finest\""));
+  EXPECT_NE(e.find("[ksp] value_source"), std::string::npos) << e;
 }
 
 }  // namespace
