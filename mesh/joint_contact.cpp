@@ -35,7 +35,8 @@ JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3&
     l.held_reference = fem::kRotations;
     l.free_modes =
         "frictionless ball in its socket: free to spin about the joint centre; the reference node's rotations are "
-        "held (the normal contact forces pass through the centre)";
+        "held (the normal contact forces pass through the centre; under a radial load the held rotations carry the "
+        "neck's bending moment: the loaded face is guided, unlike the moment-free bonded extraction)";
     return l;
   }
   if (is_revolute(joint)) {

@@ -24,7 +24,12 @@
 //            until it meets a lug face: that face contact is not modelled, so an axial
 //            direction is refused (std::invalid_argument).
 // The normal contact forces of S pass through the centre and those of R are normal to the
-// pin axis, so the held DOFs carry (almost) no reaction under these loads. The bonded
+// pin axis, so the held DOFs carry (almost) no reaction under the S axial and the R radial
+// loads. Under the S radial load they do: the force at the centre bends the neck, and the
+// held rotations of the loaded face carry that moment (the face is guided, where the
+// moment-free bonded extraction of joint_models.hpp leaves it free to turn), so the S radial
+// contact value is not comparable with the bonded Ksp radial value, only with the bonded
+// value with the same boundary conditions. The bonded
 // comparison uses the same boundary conditions: k_bonded = 1 / (d_F^T K_FF^-1 d_F), K_FF the
 // block of the bonded model's condensed 6x6 stiffness at the reference node over its free
 // translations F (the held DOFs at zero displacement). It is >= the contact stiffness

@@ -14,7 +14,9 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <unistd.h>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "postproc/joint_vtk.hpp"
@@ -108,6 +110,83 @@ TEST(JointVtk, StiffnessWithoutFieldsIsRefused) {
   mesh::JointStiffness s;
   s.direction_names = {"radial"};
   EXPECT_THROW(write_joint_vtu("/tmp/never.vtu", j, s, ""), std::invalid_argument);
+}
+
+// The contact writer: a hand-made contact field on two tets (the second uses a copy of a
+// node of the first, as the master side of an interface does): every array value by value,
+// NaN pressure and gap off the paired nodes.
+TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
+  const auto j = one_tet();
+  mesh::JointContactFields f;
+  f.load_n = 1000.0;
+  f.direction = fem::Vec3(0, 0, -1);
+  f.points = j.mesh.nodes;
+  f.points.push_back(j.mesh.nodes[3]);  // point 10: a copy of node 3
+  std::array<std::int32_t, 10> a{}, b{};
+  for (int i = 0; i < 10; ++i) a[static_cast<std::size_t>(i)] = b[static_cast<std::size_t>(i)] = i;
+  b[3] = 10;
+  f.cells = {a, b};
+  f.cell_part = {0, 1};
+  const auto n = static_cast<Eigen::Index>(f.points.size());
+  f.displacement_m.resize(3, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) f.displacement_m(c, i) = 1e-9 * static_cast<double>(3 * i + c + 1);
+  f.von_mises_pa = Eigen::VectorXd::LinSpaced(n, 1e6, 2e6);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  f.contact_pressure_pa = Eigen::VectorXd::Constant(n, nan);
+  f.gap_m = Eigen::VectorXd::Constant(n, nan);
+  f.active.assign(static_cast<std::size_t>(n), 0);
+  f.paired.assign(static_cast<std::size_t>(n), 0);
+  f.contact_pressure_pa(3) = 2.5e8;  // paired, in contact
+  f.gap_m(3) = -1e-9;
+  f.active[3] = 1;
+  f.paired[3] = 1;
+  f.contact_pressure_pa(0) = 0.0;  // paired, open
+  f.gap_m(0) = 3e-7;
+  f.paired[0] = 1;
+  const auto dir = std::filesystem::temp_directory_path() / ("pkm_joint_contact_vtk_" + std::to_string(::getpid()));
+  const std::string path = (dir / "contact.vtu").string();
+  write_joint_contact_vtu(path, f, {"stud", "housing"}, "axial", "test convention");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), n);
+  ASSERT_EQ(g->GetNumberOfCells(), 2);
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  g->GetCellPoints(1, npts, pts);
+  ASSERT_EQ(npts, 10);
+  EXPECT_EQ(pts[3], 10);
+  EXPECT_EQ(g->GetCellData()->GetArray("part_id")->GetTuple1(1), 1.0);
+  vtkDataArray* u = g->GetPointData()->GetArray("displacement_m");
+  vtkDataArray* vm = g->GetPointData()->GetArray("von_mises_Pa");
+  vtkDataArray* p = g->GetPointData()->GetArray("contact_pressure_Pa");
+  vtkDataArray* gap = g->GetPointData()->GetArray("gap_m");
+  vtkDataArray* act = g->GetPointData()->GetArray("contact_active");
+  vtkDataArray* pair = g->GetPointData()->GetArray("contact_paired");
+  for (auto* x : {u, vm, p, gap, act, pair}) ASSERT_NE(x, nullptr);
+  for (vtkIdType i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(u->GetComponent(i, c), f.displacement_m(c, i));
+    EXPECT_EQ(vm->GetTuple1(i), f.von_mises_pa(i));
+    if (f.paired[static_cast<std::size_t>(i)] != 0) {
+      EXPECT_EQ(p->GetTuple1(i), f.contact_pressure_pa(i));
+      EXPECT_EQ(gap->GetTuple1(i), f.gap_m(i));
+    } else {
+      EXPECT_TRUE(std::isnan(p->GetTuple1(i))) << i;
+      EXPECT_TRUE(std::isnan(gap->GetTuple1(i))) << i;
+    }
+    EXPECT_EQ(act->GetTuple1(i), f.active[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(pair->GetTuple1(i), f.paired[static_cast<std::size_t>(i)]);
+  }
+  EXPECT_EQ(g->GetFieldData()->GetArray("load_n")->GetTuple1(0), 1000.0);
+  EXPECT_EQ(g->GetFieldData()->GetArray("load_direction")->GetTuple1(2), -1.0);
+  auto* d = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("direction"));
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->GetValue(0), "axial");
+  std::filesystem::remove_all(dir);
+  f.gap_m.resize(3);
+  EXPECT_THROW(write_joint_contact_vtu(path, f, {}, "axial", ""), std::invalid_argument);
 }
 
 }  // namespace

@@ -24,8 +24,8 @@ struct Run {
   int exit_code;
   std::string out;
 };
-Run run(const std::string& args) {
-  const std::string cmd = std::string(PKMFEM_BINARY) + " " + args + " 2>/dev/null";
+Run run(const std::string& args, bool with_stderr = false) {
+  const std::string cmd = std::string(PKMFEM_BINARY) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = ::popen(cmd.c_str(), "r");
   EXPECT_NE(pipe, nullptr);
   std::string out;
@@ -137,6 +137,81 @@ TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
       EXPECT_NEAR(d["value_n_per_m"].get<double>(), expected, 1e-9 * std::abs(expected)) << d;
     }
   }
+}
+
+// The shipped contact case on a coarse mesh with a clearance and the tangent measure: exit 0,
+// the file says interface "contact", each curve's bonded value (same BCs) bounds its contact
+// measure, and Ksp, Krp are the tangent at the stated load recomputed from the printed curve's
+// loads and deflections, (F_n - F_n-1) / (d_n - d_n-1); the contact VTK files are written.
+TEST(JointsCommand, CoarseContactCaseWritesTheMeasureOfItsPrintedCurve) {
+  TempDir dir;
+  const auto r = run("joints " + shipped("joints_contact.toml") +
+                     " --levels 1 --json --set joints.mesh.element_size_mm=3.0 --set "
+                     "joints.mesh.interface_element_size_mm=1.2 --set joints.contact.clearance_um=1 --set "
+                     "joints.contact.stiffness=\\\"tangent\\\" --set joints.contact.preload_n=1000 --set "
+                     "joints.contact.load_n=3000 --out " +
+                     (dir.path / "k.toml").string() + " --vtk " + (dir.path / "vtk").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& res = j["result"];
+  EXPECT_EQ(res["interface"], "contact");
+  std::ifstream written(dir.path / "k.toml");
+  std::stringstream text;
+  text << written.rdbuf();
+  EXPECT_NE(text.str().find("interface = \"contact\""), std::string::npos);
+  EXPECT_NE(text.str().find("value_source = \"contact_tangent\""), std::string::npos);
+  const auto& contact = res["contact"];
+  EXPECT_EQ(contact["stiffness"], "tangent");
+  EXPECT_DOUBLE_EQ(contact["clearance_m"].get<double>(), 1e-6);
+  auto tangent_of = [&](const std::string& joint, const std::string& direction) {
+    for (const auto& jt : contact["joints"]) {
+      if (jt["joint"] != joint) continue;
+      for (const auto& c : jt["curves"]) {
+        if (c["direction"] != direction) continue;
+        const auto& st = c["steps"];
+        const std::size_t n = st.size();
+        EXPECT_EQ(n, 3u);
+        EXPECT_DOUBLE_EQ(st[0]["load_n"].get<double>(), 1000.0);
+        EXPECT_DOUBLE_EQ(st[n - 1]["load_n"].get<double>(), 3000.0);
+        const double df = st[n - 1]["load_n"].get<double>() - st[n - 2]["load_n"].get<double>();
+        const double dd = st[n - 1]["deflection_m"].get<double>() - st[n - 2]["deflection_m"].get<double>();
+        return df / dd;
+      }
+    }
+    ADD_FAILURE() << joint << " " << direction << " not in the JSON";
+    return 0.0;
+  };
+  for (const auto& jt : contact["joints"]) {
+    for (const auto& c : jt["curves"]) {
+      EXPECT_GE(c["bonded_n_per_m"].get<double>(), c["value_n_per_m"].get<double>()) << c;
+      EXPECT_TRUE(c["bonded_ge_contact"].get<bool>());
+      // With a clearance the first step's secant is below the last tangent (travel first).
+      EXPECT_LT(c["steps"][0]["secant_n_per_m"].get<double>(), c["value_n_per_m"].get<double>()) << c;
+      EXPECT_TRUE(fs::exists(
+          dir.path / "vtk" /
+          (jt["joint"].get<std::string>() + "_joint_contact_" + c["direction"].get<std::string>() + ".vtu")));
+    }
+  }
+  const double ksp = tangent_of("spherical", "axial"), krp = tangent_of("revolute", "radial_along_link");
+  EXPECT_NEAR(res["ksp"]["value_n_per_m"].get<double>(), ksp, 1e-9 * ksp);
+  EXPECT_NEAR(res["krp"]["value_n_per_m"].get<double>(), krp, 1e-9 * krp);
+  EXPECT_EQ(res["ksp"]["value_source"], "contact_tangent");
+}
+
+// A socket that ends below the ball's equator cannot hold the ball against a radial push
+// (every contact force on the lower cap pushes the ball up): a contact error naming the
+// joint, the direction, the loads and the clearance, exit 1, no stiffness file.
+TEST(JointsCommand, ContactThatCannotCarryTheLoadIsAnErrorNotAStiffness) {
+  TempDir dir;
+  const auto r = run("joints " + shipped("joints_contact.toml") +
+                         " --levels 1 --set joints.mesh.element_size_mm=3.0 --set "
+                         "joints.mesh.interface_element_size_mm=1.5 --set joints.spherical.housing_top_mm=-1 --out " +
+                         (dir.path / "k.toml").string(),
+                     true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  for (const char* s : {"contact error", "spherical joint", "direction radial", "clearance 0 um", "250..1000 N"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  EXPECT_FALSE(fs::exists(dir.path / "k.toml"));
 }
 
 }  // namespace
