@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "cases/case_file.hpp"
+#include "cases/joint_extraction.hpp"
 #include "cases/joints_section.hpp"
 #include "mesh/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
@@ -46,30 +47,58 @@ void BM_RevoluteJointBondedExtraction(benchmark::State& state) {
 BENCHMARK(BM_SphericalJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_RevoluteJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-// Contact inside the S joint at a level (Arg 0) and a clearance (Arg 1, micrometres): the
-// stud pressed into the socket (-z) at 250, 1000, 4000 N. Counters: the secant stiffness at
-// each load, the tangent between 1000 and 4000 N, and the bonded stiffness with the same
-// boundary conditions (reference rotations held).
-void BM_SphericalJointContactLoadDeflection(benchmark::State& state) {
-  const auto o = pkm::cases::spherical_at_level(spec(), static_cast<int>(state.range(0)));
-  const auto joint = pkm::mesh::mesh_spherical_joint(o);
+// One contact extraction (issue 6's bar: < 2 min at the default mesh): a joint at a level
+// (Arg 0) and a clearance (Arg 1, micrometres), its contact directions as `pkmfem joints`
+// loads them (cases::contact_load_direction), the curve at 250, 625, 1000 N (the
+// joints_contact.toml loads), the active set warm-started from the previous load, plus the
+// bonded comparison. Counters: DOFs, the secant and tangent at 1 kN per direction, the
+// bonded value with the same BCs, the active-set iterations of all loads.
+template <class Options, class Mesher>
+void run_contact(benchmark::State& state, const std::string& joint, const Options& o, Mesher mesher) {
+  const auto mesh = mesher(o);
   pkm::mesh::JointContactOptions co;
   co.clearance_m = static_cast<double>(state.range(1)) * 1e-6;
-  std::vector<pkm::mesh::ContactLoadStep> steps;
-  for (auto _ : state) {
-    steps = pkm::mesh::joint_contact_load_deflection(joint, pkm::fem::Vec3(0, 0, -1), {250.0, 1000.0, 4000.0}, co);
+  std::vector<pkm::fem::Vec3> dirs;
+  std::vector<std::string> names;
+  for (const auto& d : mesh.direction_names) {
+    if (joint == "revolute" && d == "axial") continue;
+    dirs.push_back(pkm::cases::contact_load_direction(joint, d));
+    names.push_back(d);
   }
-  state.counters["dofs"] = static_cast<double>(3 * joint.mesh.nodes.size() + 3 * joint.interface_nodes.size() + 6);
-  state.counters["k_sec_250N"] = steps[0].secant_n_per_m;
-  state.counters["k_sec_1kN"] = steps[1].secant_n_per_m;
-  state.counters["k_sec_4kN"] = steps[2].secant_n_per_m;
-  state.counters["k_tan_4kN"] = steps[2].tangent_n_per_m;
-  state.counters["active_4kN"] = static_cast<double>(steps[2].active_nodes);
-  state.counters["paired"] = static_cast<double>(steps[2].paired_nodes);
-  state.counters["iter_4kN"] = steps[2].iterations;
-  state.counters["k_bonded"] = pkm::mesh::bonded_stiffness_same_bcs(joint, pkm::fem::Vec3(0, 0, -1));
+  std::vector<pkm::mesh::JointContactCurve> curves;
+  for (auto _ : state) {
+    try {
+      curves = pkm::mesh::joint_contact_curves(mesh, dirs, names, {250.0, 625.0, 1000.0}, co);
+    } catch (const pkm::fem::ContactError& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+  }
+  state.counters["dofs"] = static_cast<double>(3 * mesh.mesh.nodes.size() + 6);
+  int iterations = 0;
+  for (const auto& c : curves) {
+    state.counters["k_sec_" + c.direction_name] = c.steps.back().secant_n_per_m;
+    state.counters["k_tan_" + c.direction_name] = c.steps.back().tangent_n_per_m;
+    state.counters["k_bond_" + c.direction_name] = c.bonded_n_per_m;
+    for (const auto& st : c.steps) iterations += st.iterations;
+  }
+  state.counters["iterations"] = iterations;
 }
-BENCHMARK(BM_SphericalJointContactLoadDeflection)
+void BM_SphericalJointContactExtraction(benchmark::State& state) {
+  run_contact(state, "spherical", pkm::cases::spherical_at_level(spec(), static_cast<int>(state.range(0))),
+              pkm::mesh::mesh_spherical_joint);
+}
+void BM_RevoluteJointContactExtraction(benchmark::State& state) {
+  run_contact(state, "revolute", pkm::cases::revolute_at_level(spec(), static_cast<int>(state.range(0))),
+              pkm::mesh::mesh_revolute_joint);
+}
+BENCHMARK(BM_SphericalJointContactExtraction)
+    ->Args({0, 0})
+    ->Args({0, 5})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_RevoluteJointContactExtraction)
     ->Args({0, 0})
     ->Args({0, 5})
     ->Unit(benchmark::kSecond)
