@@ -25,6 +25,10 @@ int main(int argc, char** argv) {
   pkm::apps::register_joints_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // A subcommand's own exit status (CLI11 derives RuntimeError from ParseError): batch
+    // exits 4 when poses remain (interrupted, or --max-poses reached).
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every usage error (bad option, missing file) exits 2.
     return app.exit(e) == 0 ? 0 : 2;

@@ -86,6 +86,17 @@ TEST(BatchCli, ThreadsEqualTheSerialRun) {
   expect_same_store(one, two);
 }
 
+TEST(BatchCli, AnUnfinishedBatchExitsFourAndARerunFinishesIt) {
+  // docs/batch.md: a batch that stops with poses remaining (Ctrl-C, --max-poses) exits 4, so
+  // scripts can tell "rerun me" from success (0) and from errors (1, 2, 3).
+  const std::string whole = test::fresh_dir("exit4_whole"), parts = test::fresh_dir("exit4_parts");
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + whole), 0);
+  EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + parts + " --max-poses 2"), 4);
+  EXPECT_EQ(test::read_records(parts).size(), 2U);
+  EXPECT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + parts), 0);
+  expect_same_store(whole, parts);
+}
+
 TEST(BatchCli, DeadRankCostsOnlyItsUnfinishedPoses) {
   const std::string serial = test::fresh_dir("serial_d"), mpi = test::fresh_dir("mpi_d");
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + serial), 0);
@@ -128,8 +139,8 @@ TEST(BatchCli, ReportShowsTheMeshConvergenceStudyOfTheStore) {
   const std::string dir = test::fresh_dir("rep_conv");
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + dir), 0);
   const std::string home = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
-  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " convergence " + home + " --levels 3 --coarsest-mm 6 --ratio 1.25 --out " +
-                dir + "/convergence"),
+  ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " convergence " + home +
+                " --levels 3 --coarsest-mm 6 --ratio 1.25 --out " + dir + "/convergence"),
             0);
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " report " + dir), 0);
   EXPECT_TRUE(fs::exists(dir + "/report/figures/convergence_1.png"));
@@ -169,7 +180,8 @@ TEST(BatchCli, ReportShowsTheJointExtractionTheBatchUsed) {
   const std::string joints = dir + "/joint_stiffness.toml";
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " joints " + std::string(PKM_SOURCE_DIR) +
                 "/cases/joints_default.toml --levels 2 --set joints.mesh.element_size_mm=3 --set "
-                "joints.mesh.interface_element_size_mm=1.5 --out " + joints),
+                "joints.mesh.interface_element_size_mm=1.5 --out " +
+                joints),
             0);
   std::string study = test::config1_with_study(kStudy);
   // Replace the inline joint stiffnesses by the file.
