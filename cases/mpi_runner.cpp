@@ -136,7 +136,10 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
         MPI_Status st;
         MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
         if (flag == 0) {
-          std::this_thread::sleep_for(std::chrono::microseconds(200));  // leave the core to the workers
+          // Leave the core to rank 0's own workers: a worker rank keeps two requests in flight
+          // and a chunk lasts >= ~10 ms, so 1 ms of latency costs nothing (200 us polling took
+          // ~3 % of the evaluating thread's core: 0.92 s vs 0.89 s for the 37 x 73 beam sweep).
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
         }
         if (st.MPI_TAG == kTagRequest) {

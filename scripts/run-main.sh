@@ -2,8 +2,9 @@
 # The main job, on a fresh Debian 12 machine as root: install what pkmfem needs, build it,
 # and run the most complete thing it can do on the shipped default case (cases/default.toml):
 # the pose, the workspace, the FE leg (beam and solid) against the virtual-work model at the
-# configuration-I home with reports and VTK, the joint-stiffness extraction and the comparison
-# with the extracted Ksp and Krp, and a batch over Fig. 8's sub-workspace with its report.
+# configuration-I home with reports and VTK, the joint-stiffness extraction (bonded, and with
+# frictionless contact) and the comparisons with the extracted Ksp and Krp, and a batch over
+# Fig. 8's sub-workspace with its report.
 # Results go to out/default/ (a few minutes after the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,13 +31,24 @@ echo "== pkmfem joints cases/joints_default.toml  (Ksp, Krp from the solid S and
 mkdir -p "$out/joints"
 ./build/apps/pkmfem joints cases/joints_default.toml --out "$out/joints/joint_stiffness.toml" --vtk "$out/joints" |
   tee "$out/joints.txt"
-# The default case with the extracted joint stiffnesses instead of Table 2's Ksp and Krp.
-extracted="$out/joints/default_extracted_joints.toml"
-sed -e '/^s_joint_stiffness_n_per_m/d' -e '/^r_joint_stiffness_n_per_m/d' \
-    -e 's|^\[physical\].*|&\njoint_stiffness_file = "joint_stiffness.toml"  # written by pkmfem joints|' \
-    cases/default.toml > "$extracted"
-echo "== pkmfem compare $extracted --out $out/extracted_joints  (FE vs the paper's model, both with the extracted Ksp, Krp)"
-./build/apps/pkmfem compare "$extracted" --out "$out/extracted_joints" | tee "$out/compare_extracted_joints.txt"
+echo "== pkmfem joints cases/joints_contact.toml --levels 1  (the same joints with frictionless contact at the default"
+echo "   mesh: load-deflection curves, secant and tangent, beside the bonded value with the same supports)"
+mkdir -p "$out/joints_contact"
+./build/apps/pkmfem joints cases/joints_contact.toml --levels 1 --out "$out/joints_contact/joint_stiffness.toml" \
+  --vtk "$out/joints_contact" | tee "$out/joints_contact.txt"
+
+# The default case with extracted joint stiffnesses instead of Table 2's Ksp and Krp: a copy of
+# cases/default.toml beside the stiffness file (DIR), compared into OUT.
+compare_with_joints() {  # DIR OUT LABEL
+  local case_copy="$1/default_with_these_joints.toml"
+  sed -e '/^s_joint_stiffness_n_per_m/d' -e '/^r_joint_stiffness_n_per_m/d' \
+      -e 's|^\[physical\].*|&\njoint_stiffness_file = "joint_stiffness.toml"  # written by pkmfem joints|' \
+      cases/default.toml > "$case_copy"
+  echo "== pkmfem compare $case_copy --out $2  (FE vs the paper's model, both with the $3 Ksp, Krp)"
+  ./build/apps/pkmfem compare "$case_copy" --out "$2" | tee "$2.txt"
+}
+compare_with_joints "$out/joints" "$out/extracted_joints" "bonded-extracted"
+compare_with_joints "$out/joints_contact" "$out/extracted_joints_contact" "contact-extracted"
 
 echo "== pkmfem batch: a 9 x 17 grid over the sub-workspace of Eq. 44 (Fig. 8), then pkmfem report"
 study="$out/study/fig8_9x17.toml"
@@ -47,4 +59,4 @@ sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' -e 's/^vtk = false/vtk = true/' ca
 ./build/apps/pkmfem report "$out/study/store" --joints "$out/joints/joint_stiffness.toml"
 
 echo "main job done: results in $out/ (open $out/leg_load_cases.pvd in ParaView, read $out/comparison.html,"
-echo "  $out/joints/joint_stiffness.md and $out/study/store/report/report.html)"
+echo "  $out/joints/joint_stiffness.md, $out/joints_contact/joint_stiffness.md and $out/study/store/report/report.html)"
