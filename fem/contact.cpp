@@ -264,21 +264,43 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     for (std::size_t i = 0; i < np; ++i) active[i] = s.nodes[i].initial_gap_m <= touch ? 1 : 0;
   }
 
-  Eigen::VectorXd u_r;
-  bool settled = false;
-  for (int it = 0; it < o.max_iterations; ++it) {
-    std::vector<Eigen::Triplet<double, int>> trip;
-    Eigen::VectorXd rhs = f_r.col(0);
-    std::size_t n_active = 0;
+  // Damped semi-smooth Newton on the total potential energy
+  //   Pi(u) = 1/2 u^T K u - f^T u + sum_i 1/2 eps A_i min(0, g_i(u))^2,
+  // convex and C^1 (K positive semi-definite, each penalty term convex), so a step along any
+  // direction d = -H^-1 grad Pi with H symmetric positive definite descends, and an exact line
+  // search along it (Pi is a convex piecewise quadratic in the step length) makes the energy
+  // decrease at every iteration: the active set cannot cycle. H = K + sum_{i in S} eps A_i a_i a_i^T
+  // with S the active set at the current u (the Newton matrix; for the first step, the given
+  // or touching set, which makes H non-singular for a body held by the contact alone). The
+  // solution is reached when the set at the new point equals S and grad Pi vanishes there;
+  // H is refactored only when S changes. The converged solution is the unique minimiser of
+  // Pi, the same as the plain active-set iteration's wherever that settles.
+  const Eigen::VectorXd f_vec = f_r.col(0);
+  Eigen::VectorXd u_r = Eigen::VectorXd::Zero(t.num_reduced());
+  auto gaps_at = [&](const Eigen::VectorXd& u) {
+    std::vector<double> g(np);
+    for (std::size_t i = 0; i < np; ++i) g[i] = s.gap_of(i, u);
+    return g;
+  };
+  auto gradient_at = [&](const Eigen::VectorXd& u, const std::vector<double>& g) {
+    Eigen::VectorXd grad = symmetric_multiply(s.k, u).col(0) - f_vec;
     for (std::size_t i = 0; i < np; ++i) {
-      const double kk = active[i] ? o.penalty_n_per_m3 * s.nodes[i].area_m2 : 0.0;
-      n_active += active[i] ? 1 : 0;
-      const double g0 = s.nodes[i].initial_gap_m + s.row_offset[i];
-      for (const auto& [r, v] : s.rows[i]) {
-        rhs(r) -= kk * g0 * v;
+      if (g[i] >= 0.0) continue;
+      const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * g[i];
+      for (const auto& [r, v] : s.rows[i]) grad(r) += w * v;
+    }
+    return grad;
+  };
+  auto factorize_with = [&](const std::vector<char>& set, int it) {
+    std::vector<Eigen::Triplet<double, int>> trip;
+    std::size_t n_set = 0;
+    for (std::size_t i = 0; i < np; ++i) {
+      // Every paired node enters the pattern (zero when not in the set): one symbolic analysis.
+      const double kk = set[i] ? o.penalty_n_per_m3 * s.nodes[i].area_m2 : 0.0;
+      n_set += set[i] ? 1 : 0;
+      for (const auto& [r, v] : s.rows[i])
         for (const auto& [q, w] : s.rows[i])
           if (r <= q) trip.emplace_back(r, q, kk * v * w);
-      }
     }
     SparseMatrix kc(s.k.rows(), s.k.cols());
     kc.setFromTriplets(trip.begin(), trip.end());
@@ -290,38 +312,108 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
       throw ContactError(fmt::format(
           "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
           "clearance {} m): {}",
-          it + 1, n_active, np, o.clearance_m, e.what()));
+          it + 1, n_set, np, o.clearance_m, e.what()));
     }
-    u_r = s.solver->solve(rhs).col(0);
+  };
+  std::vector<double> g = gaps_at(u_r);
+  std::vector<char> factorized_set;
+  bool settled = false;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    if (active != factorized_set) {
+      factorize_with(active, it);
+      factorized_set = active;
+    }
+    // The Newton point: the minimiser of the quadratic model in which the nodes of S are
+    // bilateral springs, H u_N = f - sum_{i in S} eps A_i g0_i a_i (g = g0 + a . u).
+    Eigen::VectorXd rhs = f_vec;
+    for (std::size_t i = 0; i < np; ++i) {
+      if (!active[i]) continue;
+      const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * (s.nodes[i].initial_gap_m + s.row_offset[i]);
+      for (const auto& [r, v] : s.rows[i]) rhs(r) -= w * v;
+    }
+    const Eigen::VectorXd u_newton = s.solver->solve(rhs).col(0);
     sol.iterations = it + 1;
+    const std::vector<double> g_newton = gaps_at(u_newton);
     std::vector<char> next(np, 0);
-    std::size_t n_next = 0;
-    for (std::size_t i = 0; i < np; ++i) {
-      next[i] = s.gap_of(i, u_r) < 0.0 ? 1 : 0;
-      n_next += next[i];
-    }
-    // A body held by the contact alone, with a clearance: the touching start (every node
-    // at the smallest gap active) holds it from all sides at once, so every gap opens and the
-    // next set would be empty (a singular system). Take the nodes that the load closes
-    // instead (their gap decreased): those facing the load. When the load closes none (e.g.
-    // a ball pulled out of an open socket), the empty set stays and the next factorization
-    // reports that the contact cannot carry the load.
-    if (n_next == 0 && n_active > 0) {
-      for (std::size_t i = 0; i < np; ++i)
-        next[i] = s.gap_of(i, u_r) - s.nodes[i].initial_gap_m - s.row_offset[i] < 0.0 ? 1 : 0;
-    }
-    bool changed = false;
-    for (std::size_t i = 0; i < np; ++i) {
-      if (next[i] != active[i]) changed = true;
-      active[i] = next[i];
-    }
-    if (!changed) {
+    for (std::size_t i = 0; i < np; ++i) next[i] = g_newton[i] < 0.0 ? 1 : 0;
+    if (next == active) {  // the model's own set: the solution
+      u_r = u_newton;
+      g = g_newton;
       settled = true;
       break;
     }
+    // Otherwise an exact line search of the true energy along a descent direction d:
+    // phi'(alpha) = c0 + alpha c1 + sum_i eps A_i min(0, g_i + alpha s_i) s_i, increasing in
+    // alpha, its root bracketed by doubling from 1. d = u_N - u when that descends (c0 < 0:
+    // always once S is the set at u, where it is the Newton direction of Pi itself); else
+    // (S is not the set at u: the given or touching start, or a set kept because every gap
+    // opened) d = -H^-1 grad Pi(u), which descends because H is positive definite.
+    const Eigen::VectorXd grad = gradient_at(u_r, g);
+    Eigen::VectorXd d = u_newton - u_r;
+    double c0 = grad.dot(d);
+    if (!(c0 < 0.0)) {
+      d = -s.solver->solve(grad).col(0);
+      c0 = grad.dot(d);
+    }
+    if (!(c0 < 0.0)) {  // grad Pi(u) = 0: u is the minimiser
+      settled = true;
+      break;
+    }
+    // The full step to the model point is taken whenever it lowers the energy (the plain
+    // active-set step, fast where it works); otherwise the exact line search below.
+    auto energy = [&](const Eigen::VectorXd& u, const std::vector<double>& gg) {
+      double e = 0.5 * u.dot(symmetric_multiply(s.k, u).col(0)) - f_vec.dot(u);
+      for (std::size_t i = 0; i < np; ++i)
+        if (gg[i] < 0.0) e += 0.5 * o.penalty_n_per_m3 * s.nodes[i].area_m2 * gg[i] * gg[i];
+      return e;
+    };
+    double alpha = 0.0;
+    std::vector<double> slope(np);  // d g_i / d alpha
+    for (std::size_t i = 0; i < np; ++i) {
+      double si = 0.0;
+      for (const auto& [r, v] : s.rows[i]) si += v * d(r);
+      slope[i] = si;
+    }
+    const bool model_direction = (d - (u_newton - u_r)).norm() == 0.0;
+    if (model_direction && energy(u_newton, g_newton) < energy(u_r, g)) {
+      alpha = 1.0;
+    } else {
+      const double c1 = d.dot(symmetric_multiply(s.k, d).col(0));
+      auto dphi = [&](double step) {
+        double v = c0 + step * c1;
+        for (std::size_t i = 0; i < np; ++i) {
+          const double gi = g[i] + step * slope[i];
+          if (gi < 0.0) v += o.penalty_n_per_m3 * s.nodes[i].area_m2 * gi * slope[i];
+        }
+        return v;
+      };
+      double lo = 0.0, hi = 1.0;
+      while (dphi(hi) < 0.0) {
+        lo = hi;
+        hi *= 2.0;
+        if (hi > 1e12)
+          throw ContactError(fmt::format(
+              "solve_contact: the contact cannot carry the load (iteration {}: the energy decreases without bound "
+              "along the Newton direction, clearance {} m)",
+              it + 1, o.clearance_m));
+      }
+      for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (dphi(mid) < 0.0 ? lo : hi) = mid;
+      }
+      alpha = hi;
+    }
+    u_r += alpha * d;
+    g = gaps_at(u_r);
+    for (std::size_t i = 0; i < np; ++i) next[i] = g[i] < 0.0 ? 1 : 0;
+    // The next Newton matrix takes the set at the new point, also when it is empty (a body in
+    // its clearance: then K alone must be non-singular, e.g. with a weak stabilising spring,
+    // or the factorization reports that the contact cannot carry the load).
+    active = next;
   }
   if (!settled)
     throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
+  for (std::size_t i = 0; i < np; ++i) active[i] = g[i] < 0.0 ? 1 : 0;
   sol.displacement = t.expand(u_r, true).col(0);
   for (std::size_t i = 0; i < np; ++i) {
     ContactNode& cn = sol.nodes[i];

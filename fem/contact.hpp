@@ -15,8 +15,15 @@
 // The gap, linear in the displacement,
 //     g = n . (x_s - x_p) + clearance + n . (u_s - sum N_i u_i),
 // must stay >= 0. Penalty: an active node adds the energy 1/2 eps A_s g^2, i.e. a normal
-// pressure p = eps max(0, -g). The active set (g < 0) is iterated until it no longer changes;
-// each iteration is one linear solve of T^T (K + K_c) T u_r = T^T f + f_c.
+// pressure p = eps max(0, -g). The solution minimises the convex, C^1 total potential energy
+// Pi(u) = 1/2 u^T K u - f^T u + sum 1/2 eps A min(0, g)^2. Each iteration solves the model in
+// which the current set S of nodes are bilateral springs, T^T (K + K_c) T u_N = T^T f + f_c
+// (one factorization when S changed); when the set at u_N is S, u_N is the solution. Otherwise
+// the step to u_N is taken if it lowers Pi (the plain active-set iteration), else an exact
+// line search of Pi along a descent direction (u_N - u, or -H^-1 grad Pi) sets the step, so the
+// energy decreases at every iteration and the set cannot swing back and forth; S becomes the
+// set at the new point (possibly empty: a body in its clearance needs a non-singular K, e.g.
+// a weak spring, or the factorization reports that the contact cannot carry the load).
 //
 // Limits: small displacements and sliding (fixed pairing, fixed normals), no friction, the
 // penalty penetration -g = p / eps (checked against penetration_tolerance_m), no prescribed

@@ -58,6 +58,14 @@ JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3&
                                           fmt::join(joint.part_names, ", ")));
 }
 
+fem::Mat6 stabilising_spring(const JointMesh& joint) {
+  double e_min = joint.part_materials[0].youngs_modulus_pa;
+  for (const auto& mat : joint.part_materials) e_min = std::min(e_min, mat.youngs_modulus_pa);
+  fem::Mat6 k = fem::Mat6::Zero();
+  k.topLeftCorner<3, 3>() = fem::Mat3::Identity() * (kStabilisingSpringFactor * e_min * 1e-3);
+  return k;
+}
+
 JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Vec3& direction) {
   JointContactModel c;
   c.layout = joint_contact_layout(joint, direction);
@@ -99,6 +107,13 @@ JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Ve
   for (std::int32_t n : joint.loaded_nodes) loaded.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
   m.add_rigid_coupling(c.joint.reference, loaded);
   m.add_support(c.joint.reference, c.layout.held_reference);
+  // A weak spring to ground on the reference node's translations, k = 1e-6 E_min x 1 mm
+  // (210 N/m for steel, ~1e-6 of the joints' stiffnesses, in parallel with them): the loaded
+  // part is held by the contact alone, and inside a clearance it has no stiffness; the spring
+  // keeps the contact solver's Newton matrix non-singular there, so it moves the part across
+  // the clearance onto the contact. joint_contact_curves refuses a solution in which the
+  // spring, not the contact, carries the load.
+  m.add_spring(c.joint.reference, fem::SpringElement::kGround, stabilising_spring(joint));
   // Slave: the slave part's faces on the duplicated interface (their nodes are the originals).
   std::vector<fem::NodeId> originals;
   for (std::int32_t n : c.duplicated_mesh_nodes) originals.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
@@ -228,6 +243,17 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       st.load_n = f;
       fem::Vec3 u;
       for (int c = 0; c < 3; ++c) u[c] = s.displacement(dofs->dof(model->joint.reference, c));
+      // The stabilising spring must carry next to nothing: more than 1e-3 of the load means
+      // the contact did not (e.g. a ball pulled out of an open socket).
+      const double spring_force = (stabilising_spring(joint).topLeftCorner<3, 3>() * u).norm();
+      if (spring_force > 1e-3 * f) {
+        throw fem::ContactError(fmt::format(
+            "direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): solve_contact: the contact cannot carry "
+            "the load: the weak stabilising spring of the reference node carries {:.4g} N of it ({} of {} paired "
+            "nodes in contact, clearance {} m)",
+            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(), spring_force,
+            std::count(active.begin(), active.end(), 1), active.size(), o.clearance_m));
+      }
       st.deflection_m = d.dot(u);
       st.secant_n_per_m = f / st.deflection_m;
       st.tangent_n_per_m = curve.steps.empty()

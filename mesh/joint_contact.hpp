@@ -69,6 +69,11 @@ struct JointContactModel {
 /// reference node. Throws std::invalid_argument (joint_contact_layout).
 JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Vec3& direction);
 
+/// The contact models' weak spring to ground on the reference node's translations:
+/// kStabilisingSpringFactor x E_min x 1 mm (see make_joint_contact_model).
+inline constexpr double kStabilisingSpringFactor = 1e-6;
+[[nodiscard]] fem::Mat6 stabilising_spring(const JointMesh& joint);
+
 struct ContactLoadStep {
   double load_n = 0.0;
   double deflection_m = 0.0;     ///< d . u of the reference node

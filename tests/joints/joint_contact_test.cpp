@@ -136,6 +136,38 @@ TEST(RevoluteContact, AClearanceShiftsTheCurveByAboutTheClearance) {
   EXPECT_LT(b[1].active_nodes, a[1].active_nodes);
 }
 
+// A light load on a clearance: the free eye must cross the clearance and settle on a narrow
+// patch. Before the energy line search (fem/contact.cpp) the plain active-set iteration
+// swung between ~20 and ~300 active nodes here and gave up ("did not settle", c = 2 um at 1 N
+// across the clevis). Now a stiffness, within the closed-form lower bound of the rigid
+// travel (deflection > c) and the bonded bound with the same supports, the contact carrying
+// the load. The lightest load is 2 N: the reference node's stabilising spring (210 N/m)
+// carries k c / F of it, and joint_contact_curves refuses a share above 1e-3 (at 1 N and
+// c = 5 um it is 1.05e-3: refused, by design).
+TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
+  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const std::vector<fem::Vec3> dirs = {fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
+  for (const double c : {2e-6, 5e-6}) {
+    JointContactOptions loose;
+    loose.clearance_m = c;
+    for (const auto& d : dirs) {
+      const double bonded = bonded_stiffness_same_bcs(j, d);
+      const auto steps = joint_contact_load_deflection(j, d, {2.0, 250.0, 500.0}, loose);
+      for (const auto& s : steps) {
+        std::printf(
+            "c = %.0f um, d = (%g, %g, %g), F = %g N: deflection %.6e m, secant %.4e, bonded %.4e N/m, %zu / %zu "
+            "active, %d iterations\n",
+            c * 1e6, d.x(), d.y(), d.z(), s.load_n, s.deflection_m, s.secant_n_per_m, bonded, s.active_nodes,
+            s.paired_nodes, s.iterations);
+        EXPECT_GT(s.deflection_m, c);  // the rigid travel through the clearance
+        EXPECT_LT(s.secant_n_per_m, bonded);
+        EXPECT_GE(s.normal_force_n, s.load_n * (1 - 1e-3));  // the contact carries the load
+        EXPECT_LT(s.max_penetration_m, 1e-7);
+      }
+    }
+  }
+}
+
 TEST(RevoluteContact, AxialLoadingIsRefusedNotSolved) {
   const JointMesh j = mesh_revolute_joint(coarse_revolute());
   try {
