@@ -346,8 +346,8 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     // phi'(alpha) = c0 + alpha c1 + sum_i eps A_i min(0, g_i + alpha s_i) s_i, increasing in
     // alpha, its root bracketed by doubling from 1. d = u_N - u when that descends (c0 < 0:
     // always once S is the set at u, where it is the Newton direction of Pi itself); else
-    // (S is not the set at u: the given or touching start, or a set kept because every gap
-    // opened) d = -H^-1 grad Pi(u), which descends because H is positive definite.
+    // (S is not the set at u: the given or the touching start) d = -H^-1 grad Pi(u), which
+    // descends because H is positive definite.
     const Eigen::VectorXd grad = gradient_at(u_r, g);
     Eigen::VectorXd d = u_newton - u_r;
     double c0 = grad.dot(d);
