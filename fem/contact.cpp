@@ -351,7 +351,8 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     const Eigen::VectorXd grad = gradient_at(u_r, g);
     Eigen::VectorXd d = u_newton - u_r;
     double c0 = grad.dot(d);
-    if (!(c0 < 0.0)) {
+    const bool towards_model_point = c0 < 0.0;
+    if (!towards_model_point) {
       d = -s.solver->solve(grad).col(0);
       c0 = grad.dot(d);
     }
@@ -374,8 +375,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
       for (const auto& [r, v] : s.rows[i]) si += v * d(r);
       slope[i] = si;
     }
-    const bool model_direction = (d - (u_newton - u_r)).norm() == 0.0;
-    if (model_direction && energy(u_newton, g_newton) < energy(u_r, g)) {
+    if (towards_model_point && energy(u_newton, g_newton) < energy(u_r, g)) {
       alpha = 1.0;
     } else {
       const double c1 = d.dot(symmetric_multiply(s.k, d).col(0));

@@ -58,9 +58,17 @@ JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3&
                                           fmt::join(joint.part_names, ", ")));
 }
 
-fem::Mat6 stabilising_spring(const JointMesh& joint) {
+namespace {
+// The softest part's Young's modulus: the scale of the penalty and of the stabilising spring.
+double smallest_youngs_modulus(const JointMesh& joint) {
   double e_min = joint.part_materials[0].youngs_modulus_pa;
   for (const auto& mat : joint.part_materials) e_min = std::min(e_min, mat.youngs_modulus_pa);
+  return e_min;
+}
+}  // namespace
+
+fem::Mat6 stabilising_spring(const JointMesh& joint) {
+  const double e_min = smallest_youngs_modulus(joint);
   fem::Mat6 k = fem::Mat6::Zero();
   k.topLeftCorner<3, 3>() = fem::Mat3::Identity() * (kStabilisingSpringFactor * e_min * 1e-3);
   return k;
@@ -126,8 +134,7 @@ JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Ve
 namespace {
 
 fem::ContactOptions contact_options(const JointMesh& joint, const JointContactModel& c, const JointContactOptions& o) {
-  double e_min = joint.part_materials[0].youngs_modulus_pa;
-  for (const auto& mat : joint.part_materials) e_min = std::min(e_min, mat.youngs_modulus_pa);
+  const double e_min = smallest_youngs_modulus(joint);
   // The interface size: the shortest corner-to-corner edge of the slave faces (the mesh's
   // interface_element_size is not stored with the mesh).
   double h = std::numeric_limits<double>::infinity();
