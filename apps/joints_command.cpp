@@ -171,7 +171,6 @@ std::string contact_text(const Summary& s, bool md) {
         "comparison {:.1f} s; {}\n",
         md ? "\n" : "", j->joint, j->dofs, j->element_size_m * 1e3, j->interface_element_size_m * 1e3, j->mesh_seconds,
         j->seconds, j->free_modes);
-    for (const auto& b : j->bonded_only) t += fmt::format("{}{} {}\n", md ? "\n" : "  ", j->joint, b);
     if (md) {
       t += "\n| direction | load [N] | deflection [m] | secant [N/m] | tangent [N/m] | active / paired | penetration "
            "[m] "
@@ -193,16 +192,19 @@ std::string contact_text(const Summary& s, bool md) {
     }
     for (const auto& c : j->curves) {
       const double k = cases::contact_measure(c, cs.stiffness);
-      const bool ok = c.bonded_n_per_m >= k;
+      // The bonded model bounds the contact model only where contact relaxes the same
+      // interface (not for the R thrust face: another load path).
+      const std::string check =
+          !c.bonded_is_bound
+              ? "bonded is not a bound here (another load path: eye tied to the pin, not on the lug face)"
+          : c.bonded_n_per_m >= k
+              ? "bonded >= contact: yes"
+              : "bonded >= contact: NO (the contact model is stiffer than its bound: a bug or a penalty far too high)";
       t += fmt::format(
           "{}{} {}: {} {:.5e} N/m at {:.6g} N; bonded with the same BCs {:.5e} N/m; contact/bonded "
-          "{:.4f}; bonded >= contact: {}; {:.1f} s\n",
+          "{:.4f}; {}; {:.1f} s\n",
           md ? "- " : "  ", j->joint, c.direction_name, cs.stiffness, k, cs.load_n, c.bonded_n_per_m,
-          k / c.bonded_n_per_m,
-          ok ? "yes"
-             : "NO (the contact model is stiffer than its bound: a bug or a "
-               "penalty far too high)",
-          c.seconds);
+          k / c.bonded_n_per_m, check, c.seconds);
     }
   }
   return t;
@@ -234,6 +236,7 @@ nlohmann::json contact_json(const Summary& s) {
                         {"steps", steps},
                         {"value_n_per_m", k},
                         {"bonded_n_per_m", c.bonded_n_per_m},
+                        {"bonded_is_bound", c.bonded_is_bound},
                         {"bonded_ge_contact", c.bonded_n_per_m >= k},
                         {"seconds", c.seconds}});
     }
@@ -245,7 +248,6 @@ nlohmann::json contact_json(const Summary& s) {
                       {"mesh_seconds", j->mesh_seconds},
                       {"seconds", j->seconds},
                       {"free_modes", j->free_modes},
-                      {"bonded_only", j->bonded_only},
                       {"curves", curves}});
   }
   return {{"clearance_m", cs.clearance_m},

@@ -93,12 +93,6 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec, 
   std::vector<fem::Vec3> dirs;
   std::vector<std::string> names;
   for (const auto& d : direction_names) {
-    if (name == "revolute" && d == "axial") {
-      r.bonded_only.push_back(
-          "axial: not solved with contact (the frictionless eye slides along the pin across the axial gap until it "
-          "meets a lug face; that face contact is not modelled): bonded value only");
-      continue;
-    }
     dirs.push_back(contact_load_direction(name, d));
     names.push_back(d);
   }
@@ -137,7 +131,10 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec, 
   if (!dirs.empty()) {
     const auto cm = mesh::make_joint_contact_model(r.mesh, dirs.front());
     r.dofs = fem::DofMap(cm.joint.model).size();
-    r.free_modes = cm.layout.free_modes;
+  }
+  for (const auto& c : r.curves) {  // one line per distinct layout (the R joint: radial, axial)
+    if (r.free_modes.find(c.free_modes) == std::string::npos)
+      r.free_modes += (r.free_modes.empty() ? "" : "; ") + c.free_modes;
   }
   return r;
 }
@@ -149,6 +146,7 @@ fem::Vec3 contact_load_direction(const std::string& joint, const std::string& di
   if (joint == "spherical" && direction == "radial") return {1, 0, 0};
   if (joint == "revolute" && direction == "radial_along_link") return {0, 0, -1};
   if (joint == "revolute" && direction == "radial_across_clevis") return {1, 0, 0};
+  if (joint == "revolute" && direction == "axial") return {0, 1, 0};
   throw std::invalid_argument(
       fmt::format("no contact load direction for the {} joint's {} direction", joint, direction));
 }

@@ -49,15 +49,14 @@ struct JointContactResult {
   double seconds = 0.0;  ///< the contact curves and the bonded comparison
   std::string free_modes;
   std::vector<mesh::JointContactCurve> curves;
-  std::vector<std::string> bonded_only;          ///< directions not solved with contact (R axial), with the reason
   std::vector<mesh::JointContactFields> fields;  ///< per curve, at load_n, when fields were asked for
   mesh::JointMesh mesh;
 };
 
 /// The signed unit load of a named direction in the contact run: S "axial" -z (the stud
 /// pressed into the socket: the link in compression), S "radial" +x, R "radial_along_link" -z
-/// (the link pushing the eye onto the pin), R "radial_across_clevis" +x. R "axial" has none
-/// (std::invalid_argument).
+/// (the link pushing the eye onto the pin), R "radial_across_clevis" +x, R "axial" +y (the eye
+/// pushed across its axial play onto the lug_pos_y face). Other names: std::invalid_argument.
 [[nodiscard]] fem::Vec3 contact_load_direction(const std::string& joint, const std::string& direction);
 
 /// The chosen measure ([joints.contact] stiffness) of a curve at its last step (load_n).

@@ -21,12 +21,12 @@ const std::vector<std::pair<std::string, std::string>>& joint_direction_keys() {
   return keys;
 }
 
-const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys() {
-  static const std::vector<std::pair<std::string, std::string>> keys{{"spherical", "radial"},
-                                                                     {"spherical", "axial"},
-                                                                     {"revolute", "radial_along_link"},
-                                                                     {"revolute", "radial_across_clevis"}};
-  return keys;
+const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys(int version) {
+  static const std::vector<std::pair<std::string, std::string>> v2{{"spherical", "radial"},
+                                                                   {"spherical", "axial"},
+                                                                   {"revolute", "radial_along_link"},
+                                                                   {"revolute", "radial_across_clevis"}};
+  return version == 2 ? v2 : joint_direction_keys();
 }
 
 std::string fnv1a64_hex(std::string_view bytes) {
@@ -171,8 +171,8 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
           fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
     }
     const auto version = t->integer("version", 0, 1'000'000);
-    if (version != 1 && version != 2) {
-      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 and 2)",
+    if (version < 1 || version > 3) {
+      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 to 3)",
                                   t->where("version"), version));
     }
     f.version = static_cast<int>(version);
@@ -195,8 +195,9 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
                                                    : std::vector<std::string>{"richardson", "finest"};
   f.ksp = read_value(required("ksp"), "spherical", {"radial", "axial"}, sources);
   f.krp = read_value(required("krp"), "revolute",
-                     contact ? std::vector<std::string>{"radial_along_link", "radial_across_clevis"}
-                             : std::vector<std::string>{"radial_along_link", "radial_across_clevis", "axial"},
+                     contact && f.version == 2
+                         ? std::vector<std::string>{"radial_along_link", "radial_across_clevis"}
+                         : std::vector<std::string>{"radial_along_link", "radial_across_clevis", "axial"},
                      sources);
   {
     auto t = required("model");
@@ -252,7 +253,7 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     c.element_size_m = t.number("element_size_m");
     c.interface_element_size_m = t.number("interface_element_size_m");
     const auto m = static_cast<std::size_t>(c.load_steps + 1);
-    for (const auto& [joint, direction] : joint_contact_direction_keys()) {
+    for (const auto& [joint, direction] : joint_contact_direction_keys(f.version)) {
       auto k = t.table(joint + "_" + direction);
       if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", path, joint, direction));
       JointContactCurveRecord cr;

@@ -12,8 +12,9 @@
 namespace pkm::cases {
 
 inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
-/// Written: 2 (adds [contact]); read: 1 (bonded only) and 2.
-inline constexpr int kJointStiffnessVersion = 2;
+/// Written: 3; read: 1 (bonded only), 2 (adds [contact], without the R axial curve) and 3
+/// (adds [contact.revolute_axial], the thrust-face curve, and allows it as a contact Krp).
+inline constexpr int kJointStiffnessVersion = 3;
 
 /// One extracted direction of one joint over the refinement levels (coarse to fine).
 struct JointDirectionConvergence {
@@ -43,7 +44,7 @@ struct JointStiffnessValue {
   std::string meaning;
 };
 
-/// [contact] of a version-2 file with interface = "contact": the settings of the curves.
+/// [contact] of a version-2 or -3 file with interface = "contact": the settings of the curves.
 struct JointContactSettings {
   double clearance_m = 0.0;
   double preload_n = 0.0;
@@ -69,8 +70,10 @@ struct JointContactCurveRecord {
   double value_n_per_m = 0.0;   ///< the chosen measure at load_n
 };
 
-/// The contact directions of each joint, in the file's [contact.<joint>_<direction>] order.
-[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys();
+/// The contact directions of each joint in a file of `version` (2: no revolute axial; 3: all
+/// five), in the file's [contact.<joint>_<direction>] order.
+[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys(
+    int version = kJointStiffnessVersion);
 
 struct JointStiffnessFile {
   JointStiffnessValue ksp;  ///< replaces s_joint_stiffness_n_per_m
@@ -84,7 +87,7 @@ struct JointStiffnessFile {
   std::string case_overrides;  ///< the --set overrides applied on top of the file, space-separated ("" for none)
   std::string pkmfem_version;
   std::vector<JointDirectionConvergence> convergence;   ///< S radial, S axial, R along, R across, R axial
-  int version = kJointStiffnessVersion;                 ///< as read (1 or 2); written: always kJointStiffnessVersion
+  int version = kJointStiffnessVersion;                 ///< as read (1, 2 or 3); written: always kJointStiffnessVersion
   JointContactSettings contact;                         ///< only when interface_model == "contact"
   std::vector<JointContactCurveRecord> contact_curves;  ///< joint_contact_direction_keys() order
 };

@@ -85,7 +85,7 @@ mesh::RevoluteJointOptions parse_revolute(TableReader r) {
   return o;
 }
 
-JointsContactSpec parse_contact(TableReader r, const JointsSpec& s) {
+JointsContactSpec parse_contact(TableReader r) {
   JointsContactSpec c;
   if (auto v = r.optional_string("interface", {"bonded", "contact"})) c.interface_model = *v;
   if (auto v = r.optional_number("clearance_um")) {
@@ -114,13 +114,6 @@ JointsContactSpec parse_contact(TableReader r, const JointsSpec& s) {
     c.penalty_factor = *v;
   }
   if (auto n = r.optional_integer("level", 0, 5)) c.level = static_cast<int>(*n);
-  if (c.contact() && s.krp_direction == "axial") {
-    throw CaseError(fmt::format(
-        "{}: value \"contact\" with [joints] krp_direction = \"axial\": the frictionless eye slides along the pin "
-        "until it meets a lug face across the axial gap; that face contact is not modelled (use a radial krp_direction "
-        "or interface = \"bonded\")",
-        r.where("interface")));
-  }
   r.finish();
   return c;
 }
@@ -154,7 +147,7 @@ JointsSpec parse_joints(TableReader r) {
   if (auto t = r.table("mesh")) m = parse_mesh(*t);
   if (auto t = r.table("spherical")) s.spherical = parse_spherical(*t);
   if (auto t = r.table("revolute")) s.revolute = parse_revolute(*t);
-  if (auto t = r.table("contact")) s.contact = parse_contact(*t, s);
+  if (auto t = r.table("contact")) s.contact = parse_contact(*t);
   r.finish();
   s.spherical.mesh = m;
   s.revolute.mesh = m;

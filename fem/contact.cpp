@@ -111,12 +111,14 @@ std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const Node
 }
 
 void validate(const ContactOptions& o) {
-  if (!(o.penalty_n_per_m3 > 0.0 && o.search_distance_m > 0.0 && o.penetration_tolerance_m > 0.0 &&
-        o.clearance_m >= 0.0 && o.max_iterations >= 1)) {
+  if (!(o.penalty_n_per_m3 > 0.0 && o.search_distance_m > 0.0 && o.max_tangential_offset_m > 0.0 &&
+        o.penetration_tolerance_m > 0.0 && o.clearance_m >= 0.0 && o.max_iterations >= 1)) {
     throw InputError(fmt::format(
-        "ContactOptions: need penalty > 0, search distance > 0, penetration tolerance > 0, clearance >= 0, "
-        "max_iterations >= 1; got penalty={} N/m^3 search={} m tolerance={} m clearance={} m iterations={}",
-        o.penalty_n_per_m3, o.search_distance_m, o.penetration_tolerance_m, o.clearance_m, o.max_iterations));
+        "ContactOptions: need penalty > 0, search distance > 0, tangential offset > 0, penetration tolerance > 0, "
+        "clearance >= 0, max_iterations >= 1; got penalty={} N/m^3 search={} m offset={} m tolerance={} m "
+        "clearance={} m iterations={}",
+        o.penalty_n_per_m3, o.search_distance_m, o.max_tangential_offset_m, o.penetration_tolerance_m, o.clearance_m,
+        o.max_iterations));
   }
 }
 
@@ -195,6 +197,8 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
     const auto& t = p.master;
     cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
     cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
+    const Vec3 offset = x - cn.projection;
+    if ((offset - cn.normal.dot(offset) * cn.normal).norm() > o.max_tangential_offset_m) continue;  // beyond the edge
     cn.initial_gap_m = cn.normal.dot(x - cn.projection) + o.clearance_m;  // a clearance opens the gap
     p.slave = s.nodes.size();
     s.nodes.push_back(cn);

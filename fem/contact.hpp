@@ -11,7 +11,11 @@
 //
 // Pairing (small sliding): once, in the reference configuration, each slave node is paired
 // with the closest point x_p = sum N_i x_i of the closest master sub-triangle (i = 1..3)
-// with outward normal n; slave nodes farther than search_distance are never in contact.
+// with outward normal n; slave nodes farther than search_distance are never in contact, and
+// neither are those whose closest point is more than max_tangential_offset from their normal
+// projection on that sub-triangle's plane (nodes beyond the master surface's edge: a face
+// overhanging the edge of a smaller flat face; the default, infinity, pairs them all, which
+// a curved faceted master needs where a node's closest point falls on a facet edge).
 // The gap, linear in the displacement,
 //     g = n . (x_s - x_p) + clearance + n . (u_s - sum N_i u_i),
 // must stay >= 0. Penalty: an active node adds the energy 1/2 eps A_s g^2, i.e. a normal
@@ -29,6 +33,7 @@
 // penalty penetration -g = p / eps (checked against penetration_tolerance_m), no prescribed
 // non-zero displacements. Knows no Gmsh: the faces come from the model's solids.
 #include <array>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -56,15 +61,18 @@ using SurfaceFace = std::array<NodeId, 6>;
 std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const NodeId> nodes);
 
 struct ContactOptions {
-  double penalty_n_per_m3 = 0.0;         ///< eps; e.g. 100 E / h of the contact mesh
-  double clearance_m = 0.0;              ///< added to every initial gap (opens it)
-  double search_distance_m = 0.0;        ///< pairing radius (> 0)
+  double penalty_n_per_m3 = 0.0;   ///< eps; e.g. 100 E / h of the contact mesh
+  double clearance_m = 0.0;        ///< added to every initial gap (opens it)
+  double search_distance_m = 0.0;  ///< pairing radius (> 0)
+  /// Pair only nodes whose closest master point is within this of their normal projection
+  /// (> 0; infinity: no edge filter).
+  double max_tangential_offset_m = std::numeric_limits<double>::infinity();
   double penetration_tolerance_m = 0.0;  ///< a converged -g above this throws (> 0)
   int max_iterations = 40;
   SolverOptions solver;
 };
-/// Throws InputError unless eps, search distance and tolerance are > 0, clearance >= 0 and
-/// max_iterations >= 1.
+/// Throws InputError unless eps, search distance, tangential offset and tolerance are > 0,
+/// clearance >= 0 and max_iterations >= 1.
 void validate(const ContactOptions& options);
 
 struct ContactNode {

@@ -32,6 +32,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3& direction) {
   JointContactLayout l;
   if (is_spherical(joint)) {
+    l.interface = JointContactInterface::ball_in_socket;
     l.held_reference = fem::kRotations;
     l.free_modes =
         "frictionless ball in its socket: free to spin about the joint centre; the reference node's rotations are "
@@ -41,18 +42,28 @@ JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3&
   }
   if (is_revolute(joint)) {
     const fem::Vec3 d = direction.normalized();
-    if (std::abs(d.y()) > 1e-9) {
-      throw std::invalid_argument(fmt::format(
-          "R joint contact: direction ({}, {}, {}) has a component along the pin axis y: the frictionless eye would "
-          "slide along the pin across the axial gap until it meets a lug face; that face contact is not modelled "
-          "(radial directions only)",
-          d.x(), d.y(), d.z()));
+    if (std::abs(d.y()) < 1e-9) {
+      l.interface = JointContactInterface::pin_in_eye_bore;
+      l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b010);
+      l.free_modes =
+          "radial: pin press-fitted (bonded) in the clevis lugs, frictionless in the eye bore: the eye spins about the "
+          "pin axis and slides along it; the reference node's rotations and its translation along the pin axis (uy) "
+          "are held";
+      return l;
     }
-    l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b010);
-    l.free_modes =
-        "pin press-fitted (bonded) in the clevis lugs, frictionless in the eye bore: the eye spins about the pin axis "
-        "and slides along it; the reference node's rotations and its translation along the pin axis (uy) are held";
-    return l;
+    if (std::abs(std::abs(d.y()) - 1.0) < 1e-9) {
+      l.interface = JointContactInterface::eye_on_lug_face;
+      l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b101);
+      l.free_modes =
+          "axial: the frictionless eye slides along the pin across the axial play onto the facing lug's inner face "
+          "(frictionless thrust-face contact); the unloaded pin / eye-bore interface is left out, the eye guided "
+          "radially instead: the reference node's rotations and its translations across the pin (ux, uz) are held";
+      return l;
+    }
+    throw std::invalid_argument(fmt::format(
+        "R joint contact: direction ({}, {}, {}) is neither radial (normal to the pin axis y) nor axial (along y): "
+        "load one of them at a time",
+        d.x(), d.y(), d.z()));
   }
   throw std::invalid_argument(fmt::format("joint contact: expected the parts stud, housing or pin, eye, lugs; got {}",
                                           fmt::join(joint.part_names, ", ")));
@@ -74,10 +85,58 @@ fem::Mat6 stabilising_spring(const JointMesh& joint) {
   return k;
 }
 
+namespace {
+
+// The R joint's thrust faces: the eye's (part 1) two side faces y = y_min, y_max of its
+// nodes, slave; the lugs' inner faces (part 2 at its largest y, part 3 at its smallest),
+// master. Planar faces: their tet10 nodes lie on the plane to rounding. `copy`: the eye's
+// own copies of the nodes it shared with the pin.
+void set_thrust_faces(const JointMesh& joint, const std::unordered_map<std::int32_t, fem::NodeId>& copy,
+                      JointContactModel& c) {
+  constexpr int kEye = 1, kLugNeg = 2, kLugPos = 3;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 4> y_min{inf, inf, inf, inf}, y_max{-inf, -inf, -inf, -inf};
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    const auto part = static_cast<std::size_t>(joint.element_part[e]);
+    for (std::size_t i = 0; i < 10; ++i) {
+      const double y = joint.mesh.nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])].y();
+      y_min[part] = std::min(y_min[part], y);
+      y_max[part] = std::max(y_max[part], y);
+    }
+  }
+  const double tol = 1e-9;
+  std::unordered_set<fem::NodeId> eye_sides, lug_faces;
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    const int part = joint.element_part[e];
+    for (std::size_t i = 0; i < 10; ++i) {
+      const std::int32_t n = joint.mesh.elements[e][i];
+      const double y = joint.mesh.nodes[static_cast<std::size_t>(n)].y();
+      if (part == kEye && (std::abs(y - y_min[kEye]) < tol || std::abs(y - y_max[kEye]) < tol)) {
+        const auto it = copy.find(n);
+        eye_sides.insert(it != copy.end() ? it->second : c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+      } else if ((part == kLugNeg && std::abs(y - y_max[kLugNeg]) < tol) ||
+                 (part == kLugPos && std::abs(y - y_min[kLugPos]) < tol)) {
+        lug_faces.insert(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+      }
+    }
+  }
+  const std::vector<fem::NodeId> slave(eye_sides.begin(), eye_sides.end()), master(lug_faces.begin(), lug_faces.end());
+  c.slave_faces = fem::boundary_faces(c.joint.model, slave);
+  c.master_faces = fem::boundary_faces(c.joint.model, master);
+  c.initial_separation_m = std::min(y_min[kLugPos] - y_max[kEye], y_min[kEye] - y_max[kLugNeg]);
+  if (!(c.initial_separation_m > 0.0) || c.slave_faces.empty() || c.master_faces.empty()) {
+    throw std::invalid_argument(fmt::format(
+        "R joint thrust faces: {} eye side faces, {} lug faces, axial play {} m (need faces and a play > 0)",
+        c.slave_faces.size(), c.master_faces.size(), c.initial_separation_m));
+  }
+}
+
+}  // namespace
+
 JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Vec3& direction) {
   JointContactModel c;
   c.layout = joint_contact_layout(joint, direction);
-  const auto slave = c.layout.slave_part, master = c.layout.master_part;
+  const auto master = c.layout.separated_part;
   fem::Model& m = c.joint.model;
   std::vector<std::int32_t> material;
   for (const auto& mat : joint.part_materials) material.push_back(m.add_solid_material(mat));
@@ -122,18 +181,21 @@ JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Ve
   // the clearance onto the contact. joint_contact_curves refuses a solution in which the
   // spring, not the contact, carries the load.
   m.add_spring(c.joint.reference, fem::SpringElement::kGround, stabilising_spring(joint));
-  // Slave: the slave part's faces on the duplicated interface (their nodes are the originals).
-  std::vector<fem::NodeId> originals;
-  for (std::int32_t n : c.duplicated_mesh_nodes) originals.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
-  c.slave_faces = fem::boundary_faces(m, originals);
-  c.master_faces = fem::boundary_faces(m, c.duplicate_of_interface);
-  (void)slave;
+  if (c.layout.interface != JointContactInterface::eye_on_lug_face) {
+    // Slave: part 0's faces on the duplicated interface (their nodes are the originals);
+    // master: the separated part's faces on the copies.
+    std::vector<fem::NodeId> originals;
+    for (std::int32_t n : c.duplicated_mesh_nodes) originals.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+    c.slave_faces = fem::boundary_faces(m, originals);
+    c.master_faces = fem::boundary_faces(m, c.duplicate_of_interface);
+  } else {
+    set_thrust_faces(joint, copy, c);
+  }
   return c;
 }
 
-namespace {
-
-fem::ContactOptions contact_options(const JointMesh& joint, const JointContactModel& c, const JointContactOptions& o) {
+fem::ContactOptions joint_contact_options(const JointMesh& joint, const JointContactModel& c,
+                                          const JointContactOptions& o) {
   const double e_min = smallest_youngs_modulus(joint);
   // The interface size: the shortest corner-to-corner edge of the slave faces (the mesh's
   // interface_element_size is not stored with the mesh).
@@ -145,12 +207,19 @@ fem::ContactOptions contact_options(const JointMesh& joint, const JointContactMo
   }
   fem::ContactOptions co;
   co.penalty_n_per_m3 = o.penalty_factor * e_min / h;
-  co.clearance_m = o.clearance_m;
-  co.search_distance_m = std::max(2.0 * h, 10.0 * o.clearance_m);
+  const bool thrust = c.layout.interface == JointContactInterface::eye_on_lug_face;
+  // The radial clearance opens the ball/socket and pin/bore gaps; the thrust face's gap is the
+  // geometric axial play. Its pairing reaches across the play, and only nodes whose normal
+  // projection lands on the lug face (to 5 % of an edge: the faceted edge of a round lug) pair.
+  co.clearance_m = thrust ? 0.0 : o.clearance_m;
+  co.search_distance_m = std::max(2.0 * h, 10.0 * co.clearance_m) + c.initial_separation_m;
+  if (thrust) co.max_tangential_offset_m = 0.05 * h;
   co.penetration_tolerance_m = o.penetration_tolerance_m;
   co.max_iterations = o.max_iterations;
   return co;
 }
+
+namespace {
 
 void check_loads(const std::vector<double>& loads_n) {
   if (loads_n.empty() || !(loads_n.front() > 0.0) || !std::is_sorted(loads_n.begin(), loads_n.end()) ||
@@ -219,18 +288,27 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
     const auto t0 = std::chrono::steady_clock::now();
     const fem::Vec3 d = directions[k].normalized();
     const JointContactLayout layout = joint_contact_layout(joint, d);
-    if (!model || model->layout.held_reference != layout.held_reference) {
+    if (!model || model->layout.interface != layout.interface) {
       problem.reset();
       model = std::make_unique<JointContactModel>(make_joint_contact_model(joint, d));
       dofs = std::make_unique<fem::DofMap>(model->joint.model);
       problem = std::make_unique<fem::ContactProblem>(model->joint.model, model->slave_faces, model->master_faces,
-                                                      contact_options(joint, *model, o));
+                                                      joint_contact_options(joint, *model, o));
     }
+    const double problem_clearance =
+        layout.interface == JointContactInterface::eye_on_lug_face ? model->initial_separation_m : o.clearance_m;
     JointContactCurve curve;
     curve.direction_name = direction_names[k];
     curve.direction = d;
     curve.bonded_n_per_m = bonded_stiffness_same_bcs(k_bonded, d, layout.held_reference);
+    curve.bonded_is_bound = layout.interface != JointContactInterface::eye_on_lug_face;
+    curve.free_modes = layout.free_modes;
     std::vector<char> active;  // warm start: the previous step's active set
+    if (layout.interface == JointContactInterface::eye_on_lug_face) {
+      // Nothing touches across the play: start from the face the load pushes the eye onto
+      // (master normal against the load), not from every node at the smallest gap (both sides).
+      for (const auto& n : problem->paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
+    }
     for (std::size_t i = 0; i < loads_n.size(); ++i) {
       const double f = loads_n[i];
       fem::Vec6 load = fem::Vec6::Zero();
@@ -257,9 +335,9 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
         throw fem::ContactError(fmt::format(
             "direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): solve_contact: the contact cannot carry "
             "the load: the weak stabilising spring of the reference node carries {:.4g} N of it ({} of {} paired "
-            "nodes in contact, clearance {} m)",
+            "nodes in contact, initial gap {} m)",
             curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(), spring_force,
-            std::count(active.begin(), active.end(), 1), active.size(), o.clearance_m));
+            std::count(active.begin(), active.end(), 1), active.size(), problem_clearance));
       }
       st.deflection_m = d.dot(u);
       st.secant_n_per_m = f / st.deflection_m;

@@ -6,35 +6,46 @@
 //
 //   S joint: slave = the ball's cap (part 0, "stud"), master = the socket (part 1,
 //            "housing"). The only interface.
-//   R joint: a clevis pin is press-fitted in the clevis lugs and the link eye turns on it:
-//            the pin stays bonded to both lugs (shared nodes), and only the pin / eye-bore
-//            interface is frictionless contact: slave = the pin's surface inside the eye bore
-//            (part 0, "pin"), master = the eye's bore (part 1, "eye").
-//   A clearance opens every initial gap by the same amount c (a ball, a pin, 2 c smaller in
-//   diameter than its bore).
+//   R joint, radial loads: a clevis pin is press-fitted in the clevis lugs and the link eye
+//            turns on it: the pin stays bonded to both lugs (shared nodes), and only the pin /
+//            eye-bore interface is frictionless contact: slave = the pin's surface inside the
+//            eye bore (part 0, "pin"), master = the eye's bore (part 1, "eye").
+//   R joint, axial loads (along the pin, y): the frictionless eye slides along the pin across
+//            the axial gap g until its side face bears on the facing lug's inner face (the
+//            thrust face): slave = the eye's two side faces, master = the lugs' inner faces,
+//            initial gap g (the axial play, geometric; the radial clearance does not apply).
+//            Only nodes whose normal projection lands on the lug face are paired (the eye's
+//            arm overhangs the lug's edge). The pin / eye-bore interface carries no load under
+//            a pure axial force on a frictionless pin and is left out: the eye is separated
+//            from the pin (its own bore nodes) and guided radially by the held reference
+//            translations ux, uz instead. The secant stiffness (from the unloaded state)
+//            includes the play g; the tangent between load steps on the closed face does not.
+//   A clearance opens every initial gap of the S ball/socket and R pin/bore interfaces by the
+//   same amount c (a ball, a pin, 2 c smaller in diameter than its bore).
 //
 // Loading: a force F d at the joint centre's reference node (RBE2 to the loaded face),
 // mounting faces held, and the rigid-body modes that the frictionless interface frees held
 // at the reference node:
 //   S joint: the ball spins freely about its centre: the reference rotations are held.
-//   R joint: the eye spins about the pin axis (y) and slides along it: the reference
+//   R joint, radial: the eye spins about the pin axis (y) and slides along it: the reference
 //            rotations are held (the spin; the tilts are carried by the contact anyway) and
-//            the reference translation uy is held. Loads are radial only (d . y = 0): an
-//            axial load would slide the frictionless eye along the pin across the axial gap
-//            until it meets a lug face: that face contact is not modelled, so an axial
-//            direction is refused (std::invalid_argument).
+//            the reference translation uy is held.
+//   R joint, axial: the reference rotations and ux, uz are held (the guidance of the pin).
+//   A direction that is neither radial (d . y = 0) nor axial (d = +-y) is refused for the R
+//   joint (std::invalid_argument).
 // The normal contact forces of S pass through the centre and those of R are normal to the
 // pin axis, so the held DOFs carry (almost) no reaction under the S axial and the R radial
-// loads. Under the S radial load they do: the force at the centre bends the neck, and the
-// held rotations of the loaded face carry that moment (the face is guided, where the
-// moment-free bonded extraction of joint_models.hpp leaves it free to turn), so the S radial
-// contact value is not comparable with the bonded Ksp radial value, only with the bonded
-// value with the same boundary conditions. The bonded
-// comparison uses the same boundary conditions: k_bonded = 1 / (d_F^T K_FF^-1 d_F), K_FF the
-// block of the bonded model's condensed 6x6 stiffness at the reference node over its free
-// translations F (the held DOFs at zero displacement). It is >= the contact stiffness
-// (contact only relaxes the bonded interface: unilateral, no tangential tie, penalty
-// compliance, clearance).
+// loads (under the R axial load the lug face tilts as the lug bends, and the held ux, uz,
+// rotations carry what the tilted face pushes sideways). Under the S radial load they do: the force at the centre bends
+// the neck, and the held rotations of the loaded face carry that moment (the face is guided, where the moment-free
+// bonded extraction of joint_models.hpp leaves it free to turn), so the S radial contact value is not comparable with
+// the bonded Ksp radial value, only with the bonded value with the same boundary conditions. The bonded comparison uses
+// the same boundary conditions: k_bonded = 1 / (d_F^T K_FF^-1 d_F), K_FF the block of the bonded model's condensed 6x6
+// stiffness at the reference node over its free translations F (the held DOFs at zero displacement). It is >= the
+// contact stiffness (contact only relaxes the bonded interface: unilateral, no tangential tie, penalty compliance,
+// clearance) for every interface but the R thrust face: that load path (eye side face on one lug face) is not in the
+// bonded model (eye tied to the pin, open axial gaps), so the bonded R axial value is a comparison there, not a bound
+// (JointContactCurve::bonded_is_bound).
 //
 // Limits: those of fem/contact.hpp (small sliding, fixed pairing and normals, no friction,
 // penalty).
@@ -46,15 +57,21 @@
 
 namespace pkm::mesh {
 
+/// Which surfaces touch.
+enum class JointContactInterface {
+  ball_in_socket,   ///< S: the ball's cap on the socket
+  pin_in_eye_bore,  ///< R radial: the pin in the eye's bore
+  eye_on_lug_face,  ///< R axial: the eye's side faces on the lugs' inner faces, across the axial play
+};
 /// Which parts touch and which reference DOFs the frictionless interface needs held.
 struct JointContactLayout {
-  int slave_part = 0;
-  int master_part = 1;
+  JointContactInterface interface = JointContactInterface::ball_in_socket;
+  int separated_part = 1;  ///< its interface nodes shared with part 0 get their own copies (S housing, R eye)
   fem::DofMask held_reference = fem::kRotations;
   std::string free_modes;  ///< what the frictionless interface frees and how it is held (for reports)
 };
 /// S joint (parts stud, housing) or R joint (parts pin, eye, lug_neg_y, lug_pos_y); throws
-/// std::invalid_argument for other parts or an R direction with an axial (y) component.
+/// std::invalid_argument for other parts or an R direction neither radial nor axial.
 JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3& direction);
 
 struct JointContactModel {
@@ -64,6 +81,7 @@ struct JointContactModel {
   std::vector<fem::NodeId> duplicate_of_interface;  ///< the copy of each duplicated_mesh_nodes[i]
   std::vector<fem::SurfaceFace> slave_faces;
   std::vector<fem::SurfaceFace> master_faces;
+  double initial_separation_m = 0.0;  ///< the geometric gap the pairing bridges (R thrust: the axial play g; else 0)
 };
 /// Model node ids: the mesh nodes 0..n-1 (in mesh order), then the copies, then the
 /// reference node. Throws std::invalid_argument (joint_contact_layout).
@@ -93,6 +111,13 @@ struct JointContactOptions {
   int max_iterations = 40;
 };
 
+/// The fem::ContactOptions of a joint contact model: penalty factor x E_min / h (h the
+/// shortest edge of the slave faces), the clearance (not on the R thrust face, whose gap is
+/// the geometric play), a pairing radius max(2 h, 10 c) plus the model's initial separation,
+/// and on the thrust face the edge filter max_tangential_offset = 0.05 h.
+[[nodiscard]] fem::ContactOptions joint_contact_options(const JointMesh& joint, const JointContactModel& model,
+                                                        const JointContactOptions& options);
+
 /// The contact solution's fields on the contact model's mesh (points: the mesh nodes, then
 /// the master-side copies; cells: tet10 in pkm::fem's = VTK's node order).
 struct JointContactFields {
@@ -115,16 +140,18 @@ struct JointContactCurve {
   fem::Vec3 direction = fem::Vec3::Zero();  ///< the unit load direction (signed)
   std::vector<ContactLoadStep> steps;
   double bonded_n_per_m = 0.0;  ///< the bonded stiffness with the same boundary conditions
+  bool bonded_is_bound = true;  ///< false for the R thrust face (a different load path; see above)
+  std::string free_modes;       ///< the layout's free_modes
   double seconds = 0.0;         ///< the contact solves of this curve (model and pairing included)
 };
 
 /// The load-deflection curves along the unit directions d at the loads (N, increasing; the
 /// first is the preload), one contact solve per load, the active set warm-started from the
-/// previous load step; one contact model, pairing and symbolic factorization per distinct
-/// set of held DOFs. With `fields_step` >= 0 the fields of that load step of every direction
+/// previous load step; one contact model, pairing and symbolic factorization per interface
+/// (JointContactInterface) in turn. With `fields_step` >= 0 the fields of that load step of every direction
 /// are returned in `fields` (one per direction). Throws fem::ContactError when a load cannot
 /// be carried (pulled out of an open socket, a missing support), std::invalid_argument for
-/// bad loads or an R axial direction.
+/// bad loads or an R direction neither radial nor axial.
 std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, const std::vector<fem::Vec3>& directions,
                                                     const std::vector<std::string>& direction_names,
                                                     const std::vector<double>& loads_n,

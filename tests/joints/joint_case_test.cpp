@@ -264,9 +264,9 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   e = file_error(replace(good, "format = \"pkmfem-joint-stiffness\"", "format = \"something-else\""));
   EXPECT_NE(e.find("k.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("[file] format"), std::string::npos) << e;
-  e = file_error(replace(good, "version = 2", "version = 3"));
+  e = file_error(replace(good, "version = 3", "version = 4"));
   EXPECT_NE(e.find("[file] version"), std::string::npos) << e;
-  EXPECT_NE(e.find("version 3 is not supported"), std::string::npos) << e;
+  EXPECT_NE(e.find("version 4 is not supported"), std::string::npos) << e;
   e = file_error("[ksp\nvalue_n_per_m = 1\n");
   EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
   e = file_error(replace(good, "value_n_per_m = 325000000", "value_n_per_m = -325000000"));
@@ -334,10 +334,11 @@ TEST(JointsSection, BadContactKeysNameFileLineKeyAndValue) {
   e = err("clearence_um = 1\n");
   EXPECT_NE(e.find("clearence_um"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
-  // The R joint's axial direction cannot be a contact Krp (the lug face contact is not modelled).
-  e = error_of(base + "\n[joints]\nkrp_direction = \"axial\"\n[joints.contact]\ninterface = \"contact\"\n");
-  EXPECT_NE(e.find("[joints.contact] interface"), std::string::npos) << e;
-  EXPECT_NE(e.find("krp_direction"), std::string::npos) << e;
+  // The R joint's axial direction (the thrust face) can be a contact Krp.
+  const auto axial = parse_case(
+      base + "\n[joints]\nkrp_direction = \"axial\"\n[joints.contact]\ninterface = \"contact\"\n", "test.toml");
+  EXPECT_EQ(axial.joints.krp_direction, "axial");
+  EXPECT_TRUE(axial.joints.contact.contact());
 }
 
 JointStiffnessFile sample_contact_file() {
@@ -350,9 +351,10 @@ JointStiffnessFile sample_contact_file() {
     c.direction = d;
     c.load_direction = {0.0, 0.0, -1.0};
     c.load_n = {250.0, 625.0, 1000.0};
-    c.deflection_m = {1.1e-6, 2.3e-6, 3.4e-6};
+    const double scale = 1.0 + 0.1 * static_cast<double>(f.contact_curves.size());  // distinct curves
+    c.deflection_m = {1.1e-6 * scale, 2.3e-6 * scale, 3.4e-6 * scale};
     for (std::size_t i = 0; i < 3; ++i) c.secant_n_per_m.push_back(c.load_n[i] / c.deflection_m[i]);
-    c.tangent_n_per_m = {c.secant_n_per_m[0], 375.0 / 1.2e-6, 375.0 / 1.1e-6};
+    c.tangent_n_per_m = {c.secant_n_per_m[0], 375.0 / (1.2e-6 * scale), 375.0 / (1.1e-6 * scale)};
     c.active_nodes = {100, 150, 170};
     c.iterations = {6, 2, 1};
     c.max_penetration_m = {1e-9, 2e-9, 3e-9};
@@ -373,7 +375,7 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   const std::string path = (dir.path / "k.toml").string();
   write_joint_stiffness_file(path, f);
   const auto g = read_joint_stiffness_file(path);
-  EXPECT_EQ(g.version, 2);
+  EXPECT_EQ(g.version, 3);
   EXPECT_EQ(g.interface_model, "contact");
   EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
   EXPECT_EQ(g.ksp.value_source, "contact_secant");
@@ -385,8 +387,9 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   EXPECT_EQ(g.contact.stiffness, "secant");
   EXPECT_EQ(g.contact.penalty_factor, 100.0);
   EXPECT_EQ(g.contact.element_size_m, 1.5e-3);
-  ASSERT_EQ(g.contact_curves.size(), 4u);
-  for (std::size_t k = 0; k < 4; ++k) {
+  ASSERT_EQ(g.contact_curves.size(), 5u);  // R axial (the thrust face) included from version 3
+  EXPECT_EQ(g.contact_curves.back().direction, "axial");
+  for (std::size_t k = 0; k < 5; ++k) {
     const auto &a = f.contact_curves[k], &b = g.contact_curves[k];
     EXPECT_EQ(a.joint, b.joint);
     EXPECT_EQ(a.direction, b.direction);
@@ -423,14 +426,14 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   write_joint_stiffness_file(path, sample_file());
   const std::string bonded = read(path);
   // A version-1 file (bonded; the same tables) is still read, with its values.
-  std::ofstream(path) << replace(bonded, "version = 2", "version = 1");
+  std::ofstream(path) << replace(bonded, "version = 3", "version = 1");
   const auto v1 = read_joint_stiffness_file(path);
   EXPECT_EQ(v1.version, 1);
   EXPECT_EQ(v1.ksp.value_n_per_m, 3.25e8);
   write_joint_stiffness_file(path, sample_contact_file());
   const std::string contact = read(path);
   // Version 1 knows no contact interface.
-  std::string e = error(replace(contact, "version = 2", "version = 1"));
+  std::string e = error(replace(contact, "version = 3", "version = 1"));
   EXPECT_NE(e.find("[model] interface"), std::string::npos) << e;
   // A missing curve table, an unknown key, a curve of the wrong length, a Ksp that is not its curve's value.
   e = error(replace(contact, "[contact.revolute_radial_across_clevis]", "[contact.revolute_sideways]"));
@@ -441,9 +444,16 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   EXPECT_NE(e.find("load_n"), std::string::npos) << e;
   e = error(replace(contact, "stiffness = \"secant\"", "stiffness = \"tangent\""));
   EXPECT_NE(e.find("value_source"), std::string::npos) << e;
-  // A contact Krp from the R axial direction does not exist.
-  e = error(replace(contact, "direction = \"radial_along_link\"", "direction = \"axial\""));
+  // Version 2 (no R axial contact curve) is still read; there a contact Krp from the R axial
+  // direction does not exist. From version 3 it does, and must be that curve's value.
+  const std::string v2 =
+      replace(contact, "version = 3", "version = 2").substr(0, contact.find("\n[contact.revolute_axial]"));
+  EXPECT_EQ(error(v2), "");
+  EXPECT_EQ(read_joint_stiffness_file(path).contact_curves.size(), 4u);
+  e = error(replace(v2, "direction = \"radial_along_link\"", "direction = \"axial\""));
   EXPECT_NE(e.find("[krp] direction"), std::string::npos) << e;
+  e = error(replace(contact, "direction = \"radial_along_link\"", "direction = \"axial\""));
+  EXPECT_NE(e.find("differs from [contact.revolute_axial]"), std::string::npos) << e;
   // A bonded file's value source in a contact file.
   e = error(replace(contact, "value_source = \"contact_secant\"", "value_source = \"finest\""));
   EXPECT_NE(e.find("[ksp] value_source"), std::string::npos) << e;

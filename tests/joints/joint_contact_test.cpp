@@ -7,12 +7,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "mesh/joint_contact.hpp"
 
 namespace pkm::mesh {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 SphericalJointOptions coarse() {
   SphericalJointOptions o;
@@ -168,13 +171,74 @@ TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
   }
 }
 
-TEST(RevoluteContact, AxialLoadingIsRefusedNotSolved) {
+// An axial load (along the pin, +y) slides the frictionless eye across its axial play g onto
+// the facing lug's inner face (the thrust face) at the default mesh. Closed forms: the paired
+// eye nodes on that side cover the overlap of the eye's side face and the lug face, the ring
+// pi (r_l^2 - r_p^2) (equal outer radii), to within the tributary-area quantisation along the
+// part of its rim where the eye's face runs on past the lug (the upper half circle, length
+// pi r_l, at most half an element of the unrefined size h either way); without the edge filter
+// the nodes of the eye's arm within the search distance (2 h_interface + g) of the lug's edge
+// would pair too. Equilibrium: the held reference DOFs (ux, uz, rotations) cannot carry a
+// force along y, so the thrust face carries the load (the weak spring its k u share). Every
+// deflection exceeds the play g (the rigid slide), and only the face the load pushes onto
+// is active.
+TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
+  const RevoluteJointOptions o;
+  const JointMesh j = mesh_revolute_joint(o);
+  const fem::Vec3 d(0, 1, 0);
+  const JointContactModel cm = make_joint_contact_model(j, d);
+  EXPECT_EQ(cm.layout.interface, JointContactInterface::eye_on_lug_face);
+  EXPECT_NEAR(cm.initial_separation_m, o.axial_gap_m, 1e-12);
+  const double rl = 0.5 * o.lug_outer_diameter_m, rp = 0.5 * o.pin_diameter_m;
+  const double face_y = 0.5 * o.eye_thickness_m;
+  {
+    const fem::ContactOptions co = joint_contact_options(j, cm, {});
+    EXPECT_LT(co.max_tangential_offset_m, 0.1 * o.mesh.interface_element_size_m);
+    const fem::ContactProblem p(cm.joint.model, cm.slave_faces, cm.master_faces, co);
+    double area_pos = 0.0, area_neg = 0.0;
+    for (const auto& n : p.paired_nodes()) {
+      const double y = cm.joint.model.node(n.node).position.y();
+      EXPECT_NEAR(std::abs(y), face_y, 1e-9);
+      EXPECT_NEAR(std::abs(n.normal.y()), 1.0, 1e-9);
+      EXPECT_NEAR(n.initial_gap_m, o.axial_gap_m, 1e-9);
+      (y > 0 ? area_pos : area_neg) += n.area_m2;
+    }
+    const double ring = kPi * (rl * rl - rp * rp);
+    const double band = kPi * rl * 0.5 * o.mesh.element_size_m;
+    std::printf("thrust face: paired area +y %.4f mm^2, -y %.4f mm^2, overlap ring %.4f mm^2 (bound +-%.2f mm^2)\n",
+                area_pos * 1e6, area_neg * 1e6, ring * 1e6, band * 1e6);
+    EXPECT_NEAR(area_pos, ring, band);
+    EXPECT_NEAR(area_neg, ring, band);
+  }
+  const auto curves = joint_contact_curves(j, {d}, {"axial"}, {250.0, 625.0, 1000.0}, {});
+  ASSERT_EQ(curves.size(), 1u);
+  const auto& c = curves.front();
+  EXPECT_FALSE(c.bonded_is_bound);
+  const double t = o.lug_thickness_m, b = o.lug_outer_diameter_m, l = o.lug_height_m, e = 210e9;
+  const double two_cantilevers = 2 * 3 * e * (b * t * t * t / 12) / (l * l * l);
+  for (const auto& s : c.steps) {
+    std::printf(
+        "F = %g N: deflection %.6e m (play %.3e), secant %.4e, tangent %.4e N/m (two lug cantilevers, Euler-Bernoulli: "
+        "%.4e), %zu of %zu active, normal force %.4f N, %d iterations\n",
+        s.load_n, s.deflection_m, o.axial_gap_m, s.secant_n_per_m, s.tangent_n_per_m, two_cantilevers, s.active_nodes,
+        s.paired_nodes, s.normal_force_n, s.iterations);
+    EXPECT_GT(s.deflection_m, o.axial_gap_m);
+    EXPECT_LT(s.secant_n_per_m, s.load_n / o.axial_gap_m);
+    EXPECT_NEAR(s.normal_force_n, s.load_n, 1e-3 * s.load_n);
+    EXPECT_LT(s.max_penetration_m, 1e-7);
+    EXPECT_GT(s.active_nodes, 0u);
+    EXPECT_LE(2 * s.active_nodes, s.paired_nodes);  // one face of two
+  }
+  EXPECT_GT(c.steps.back().tangent_n_per_m, c.steps.back().secant_n_per_m);
+}
+
+TEST(RevoluteContact, AnObliqueLoadIsRefusedNotSolved) {
   const JointMesh j = mesh_revolute_joint(coarse_revolute());
   try {
-    (void)joint_contact_load_deflection(j, fem::Vec3(0, 1, 0), {1000.0}, {});
+    (void)joint_contact_load_deflection(j, fem::Vec3(0, 1, 1), {1000.0}, {});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("pin axis"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("neither radial"), std::string::npos) << e.what();
   }
 }
 

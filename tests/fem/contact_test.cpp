@@ -1,0 +1,217 @@
+// Frictionless penalty contact (fem/contact.hpp) between two structured tet10 blocks stacked
+// along z across a gap, in a state of uniaxial stress: small and fast (no Gmsh; runs in the
+// sanitizer build). Symmetry planes x = 0 and y = 0 (ux, uy held there, frictionless like the
+// contact), the lower block's bottom held in uz, a uniform pressure p on the upper block's
+// top face (consistent tri6 loads: A/3 on each mid-edge node, 0 on the corners).
+//
+// Closed form (homogeneous uniaxial stress sigma = -p in both blocks of height L): the top
+// face moves down by the gap g, twice p L / E, and the penalty penetration p / eps; the
+// contact pressure averages p (equilibrium). The contact's lumped tributary weights (corners
+// A/12, mid-edge nodes A/4 of each face) differ from the consistent weights of a uniform
+// pressure (0, A/3): a self-equilibrated nodal system at the interface, which adds a little
+// compliance that vanishes with the interface element size (the first test).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "fem/contact.hpp"
+#include "test_support.hpp"
+
+namespace pkm::fem {
+namespace {
+
+using test::steel;
+
+// A structured tet10 block [x0,x1] x [y0,y1] x [z0,z1] of n[0] x n[1] x n[2] cells, six Kuhn
+// tetrahedra per cell; the tet10 nodes are the points of the doubled lattice (mid-edge nodes
+// at odd indices), shared within the block.
+struct Block {
+  std::map<std::array<int, 3>, NodeId> nodes;  // doubled-lattice index -> node
+  std::array<double, 3> lo{}, hi{};
+  std::array<int, 3> n{};
+};
+
+Block add_block(Model& m, int material, std::array<double, 3> lo, std::array<double, 3> hi, std::array<int, 3> n) {
+  Block b{{}, lo, hi, n};
+  auto node = [&](std::array<int, 3> q) {
+    auto it = b.nodes.find(q);
+    if (it != b.nodes.end()) return it->second;
+    Vec3 p;
+    for (std::size_t c = 0; c < 3; ++c) p(static_cast<Eigen::Index>(c)) = lo[c] + (hi[c] - lo[c]) * q[c] / (2.0 * n[c]);
+    const NodeId id = m.add_node(p, 3);
+    b.nodes.emplace(q, id);
+    return id;
+  };
+  constexpr std::array<std::array<int, 4>, 6> kuhn{
+      {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}}};
+  constexpr std::array<std::array<int, 3>, 8> hex{
+      {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+  constexpr std::array<std::array<int, 2>, 6> edges{{{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}};
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+        for (const auto& t : kuhn) {
+          std::array<std::array<int, 3>, 4> v{};
+          for (std::size_t a = 0; a < 4; ++a) {
+            const auto& h = hex[static_cast<std::size_t>(t[a])];
+            v[a] = {2 * (i + h[0]), 2 * (j + h[1]), 2 * (k + h[2])};
+          }
+          auto pos = [&](std::size_t a) { return m.node(node(v[a])).position; };
+          if ((pos(1) - pos(0)).cross(pos(2) - pos(0)).dot(pos(3) - pos(0)) < 0) std::swap(v[1], v[2]);
+          std::vector<NodeId> ns;
+          for (const auto& c : v) ns.push_back(node(c));
+          for (const auto& e : edges) {
+            const auto &a = v[static_cast<std::size_t>(e[0])], &c = v[static_cast<std::size_t>(e[1])];
+            ns.push_back(node({(a[0] + c[0]) / 2, (a[1] + c[1]) / 2, (a[2] + c[2]) / 2}));
+          }
+          m.add_solid(SolidType::Tet10, material, ns);
+        }
+  return b;
+}
+
+// The block's nodes on the face where lattice coordinate `axis` is at its `high` end.
+std::vector<NodeId> face_nodes(const Block& b, int axis, bool high) {
+  std::vector<NodeId> out;
+  const int at = high ? 2 * b.n[static_cast<std::size_t>(axis)] : 0;
+  for (const auto& [q, id] : b.nodes)
+    if (q[static_cast<std::size_t>(axis)] == at) out.push_back(id);
+  return out;
+}
+
+struct Stack {
+  Model model;
+  Block lower, upper;
+  std::vector<SurfaceFace> slave, master;
+  LoadCase load;
+  double force = 0.0;
+};
+
+// Lower block [0, a] x [0, a] x [0, L], upper block [0, w] x [0, a] x [L + g, 2 L + g]
+// (w > a: the upper block overhangs the lower one along x), pressure p on the upper top.
+std::unique_ptr<Stack> make_stack(double a, double w, double length, double gap, double p, std::array<int, 3> nl,
+                                  std::array<int, 3> nu) {
+  auto s = std::make_unique<Stack>();
+  Model& m = s->model;
+  const int mat = m.add_solid_material(steel());
+  s->lower = add_block(m, mat, {0, 0, 0}, {a, a, length}, nl);
+  s->upper = add_block(m, mat, {0, 0, length + gap}, {w, a, 2 * length + gap}, nu);
+  std::map<NodeId, DofMask> held;
+  for (const Block* b : {&s->lower, &s->upper}) {
+    for (NodeId n : face_nodes(*b, 0, false)) held[n] |= 0b001;
+    for (NodeId n : face_nodes(*b, 1, false)) held[n] |= 0b010;
+  }
+  for (NodeId n : face_nodes(s->lower, 2, false)) held[n] |= 0b100;
+  for (const auto& [n, mask] : held) m.add_support(n, mask);
+  s->slave = boundary_faces(m, face_nodes(s->upper, 2, false));
+  s->master = boundary_faces(m, face_nodes(s->lower, 2, true));
+  // Consistent loads of a uniform pressure on flat tri6 faces: A/3 on each mid-edge node.
+  std::map<NodeId, double> fz;
+  for (const SurfaceFace& f : boundary_faces(m, face_nodes(s->upper, 2, true))) {
+    const Vec3 x0 = m.node(f[0]).position;
+    const double area = 0.5 * (m.node(f[1]).position - x0).cross(m.node(f[2]).position - x0).norm();
+    for (std::size_t i = 3; i < 6; ++i) fz[f[i]] -= p * area / 3.0;
+  }
+  s->load.name = "pressure";
+  for (const auto& [n, f] : fz) {
+    s->load.loads.push_back({n, (Vec6() << 0, 0, f, 0, 0, 0).finished()});
+    s->force -= f;
+  }
+  return s;
+}
+
+ContactOptions options(double h) {
+  ContactOptions o;
+  o.penalty_n_per_m3 = 100.0 * steel().youngs_modulus_pa / h;
+  o.search_distance_m = 2.0 * h;
+  o.penetration_tolerance_m = 1e-6;
+  return o;
+}
+
+// The mean downward displacement of the upper top face and the extreme nodal pressures, for
+// interface meshes n times finer in-plane than 3 x 3 (lower) and 2 x 2 (upper) cells.
+struct StackResult {
+  double top_m = 0.0, closed_form_m = 0.0, elastic_m = 0.0;
+};
+StackResult solve_stack(int n) {
+  const double a = 0.01, length = 0.01, gap = 1e-4, p = 50e6;
+  const auto s = make_stack(a, a, length, gap, p, {3 * n, 3 * n, 3}, {2 * n, 2 * n, 3});  // non-matching interface
+  const double h = a / (2.0 * 3 * n);  // the sub-triangle edge of the master
+  const ContactOptions o = options(h);
+  const ContactSolution sol = solve_contact(s->model, s->load, s->slave, s->master, o);
+  const DofMap dofs(s->model);
+  EXPECT_NEAR(s->force, p * a * a, 1e-9 * p * a * a);
+  EXPECT_NEAR(sol.normal_force_n, s->force, 1e-9 * s->force);  // equilibrium: the contact carries it all
+  double area = 0.0, pmin = 1e300, pmax = 0.0;
+  for (const auto& c : sol.nodes) {
+    EXPECT_TRUE(c.active);
+    area += c.area_m2;
+    pmin = std::min(pmin, c.pressure_pa);
+    pmax = std::max(pmax, c.pressure_pa);
+  }
+  EXPECT_NEAR(area, a * a, 1e-12 * a * a);
+  EXPECT_LT(sol.max_penetration_m, o.penetration_tolerance_m);
+  StackResult r;
+  r.elastic_m = 2 * p * length / steel().youngs_modulus_pa;
+  r.closed_form_m = gap + r.elastic_m + p / o.penalty_n_per_m3;
+  const auto top = face_nodes(s->upper, 2, true);
+  for (NodeId t : top) r.top_m -= sol.displacement(dofs.dof(t, 2)) / static_cast<double>(top.size());
+  std::printf(
+      "n = %d: top face moves %.9e m (closed form %.9e: gap %.3e + elastic %.6e + penetration %.3e); excess %.3e "
+      "of the elastic part; nodal pressure %.4g..%.4g MPa (p = %.4g MPa); %d iterations\n",
+      n, r.top_m, r.closed_form_m, gap, r.elastic_m, p / o.penalty_n_per_m3, (r.top_m - r.closed_form_m) / r.elastic_m,
+      pmin * 1e-6, pmax * 1e-6, p * 1e-6, sol.iterations);
+  return r;
+}
+
+// The lumped weights' self-equilibrated difference from the consistent traction is felt
+// within about an element of the interface: the top face moves a little more than the closed
+// form (measured: 2.8 %, 0.94 %, 0.45 % of the elastic shortening for n = 1, 2, 3, an order of
+// about 1.6), and the excess vanishes with the interface element size, at least linearly
+// (asserted). The nodal pressures oscillate about p (the known scatter of lumped
+// node-to-surface contact on quadratic faces): printed, not asserted.
+TEST(ContactBlocks, StackedBlocksInUniaxialStressConvergeToTheClosedForm) {
+  const StackResult coarse = solve_stack(1), fine = solve_stack(2);
+  const double e1 = (coarse.top_m - coarse.closed_form_m) / coarse.elastic_m;
+  const double e2 = (fine.top_m - fine.closed_form_m) / fine.elastic_m;
+  EXPECT_GT(e1, 0.0);
+  EXPECT_GT(e2, 0.0);
+  EXPECT_LT(e2, 0.5 * e1);  // at least first order in h
+  EXPECT_LT(e1, 0.05);      // and small already on the coarse mesh
+}
+
+// The upper block overhangs the lower one (w = 1.5 a). Only the nodes of the upper block's
+// bottom face over the lower block (x <= a) may pair; the edge filter drops the others, which
+// the closest-point pairing alone would pair with the lower block's edge. All the load still
+// passes through the paired nodes.
+TEST(ContactBlocks, TheEdgeFilterPairsOnlyTheNodesOverTheMasterFace) {
+  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
+  const auto s = make_stack(a, w, length, gap, p, {2, 2, 2}, {3, 2, 2});  // upper grid lines at x = 0, 5, 10, 15 mm
+  const double h = a / 2 / 2;
+  ContactOptions o = options(h);
+  o.search_distance_m = gap + 2.0 * h;
+  std::size_t over = 0, beyond = 0;
+  for (const auto& [q, id] : s->upper.nodes) {
+    if (q[2] != 0) continue;
+    (s->model.node(id).position.x() <= a + 1e-12 ? over : beyond) += 1;
+  }
+  const ContactProblem all(s->model, s->slave, s->master, o);
+  o.max_tangential_offset_m = 1e-3 * h;
+  const ContactProblem filtered(s->model, s->slave, s->master, o);
+  std::printf("upper bottom face: %zu nodes over the lower block, %zu beyond; paired %zu unfiltered, %zu filtered\n",
+              over, beyond, all.paired_nodes().size(), filtered.paired_nodes().size());
+  EXPECT_GT(all.paired_nodes().size(), over);  // without the filter the overhang pairs with the edge
+  EXPECT_EQ(filtered.paired_nodes().size(), over);
+  for (const auto& n : filtered.paired_nodes()) EXPECT_LE(s->model.node(n.node).position.x(), a + 1e-12);
+  ContactOptions bad = o;
+  bad.max_tangential_offset_m = 0.0;
+  EXPECT_THROW(validate(bad), InputError);
+  // The upper block tilts a little about its edge over x = a (it is held by the contact and
+  // the symmetry planes only); the contact still carries the whole load.
+  o.penetration_tolerance_m = 1e-5;
+  const ContactSolution sol = solve_contact(s->model, s->load, s->slave, s->master, o);
+  EXPECT_NEAR(sol.normal_force_n, s->force, 1e-9 * s->force);
+}
+
+}  // namespace
+}  // namespace pkm::fem
