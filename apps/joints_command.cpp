@@ -190,8 +190,9 @@ std::string contact_text(const Summary& s, bool md) {
                               st.max_penetration_m, st.iterations);
       }
     }
-    for (const auto& c : j->curves) {
-      const double k = cases::contact_measure(c, cs.stiffness);
+    for (std::size_t d = 0; d < j->curves.size(); ++d) {
+      const auto& c = j->curves[d];
+      const double k = j->convergence.at(d).value_n_per_m();
       // The bonded model bounds the contact model only where contact relaxes the same
       // interface (not for the R thrust face: another load path).
       const std::string check =
@@ -201,10 +202,24 @@ std::string contact_text(const Summary& s, bool md) {
               ? "bonded >= contact: yes"
               : "bonded >= contact: NO (the contact model is stiffer than its bound: a bug or a penalty far too high)";
       t += fmt::format(
-          "{}{} {}: {} {:.5e} N/m at {:.6g} N; bonded with the same BCs {:.5e} N/m; contact/bonded "
+          "{}{} {}: {} {:.5e} N/m at {:.6g} N{}; bonded with the same BCs {:.5e} N/m; contact/bonded "
           "{:.4f}; {}; {:.1f} s\n",
-          md ? "- " : "  ", j->joint, c.direction_name, cs.stiffness, k, cs.load_n, c.bonded_n_per_m,
+          md ? "- " : "  ", j->joint, c.direction_name, cs.stiffness, k, cs.load_n,
+          j->convergence.at(d).extrapolated ? " (Richardson over the contact levels)" : "", c.bonded_n_per_m,
           k / c.bonded_n_per_m, check, c.seconds);
+    }
+    if (cs.levels >= 2) {  // the measure over the contact mesh levels
+      for (const auto& cv : j->convergence) {
+        std::string levels;
+        for (std::size_t l = 0; l < cv.k_n_per_m.size(); ++l)
+          levels += fmt::format("{}{:.5e} ({} DOFs)", l ? ", " : "", cv.k_n_per_m[l], cv.dofs[l]);
+        const std::string order = cv.monotone                ? fmt::format("observed order {:.2f}", cv.observed_order)
+                                  : cv.k_n_per_m.size() >= 3 ? std::string("not monotone")
+                                                             : std::string("two levels: no order");
+        t += fmt::format("{}{} {} {} at levels {}..{}: {}; {}; value used {:.5e} N/m ({})\n", md ? "- " : "  ",
+                         j->joint, cv.direction, cs.stiffness, cs.level, cs.level + cs.levels - 1, levels, order,
+                         cv.value_n_per_m(), cv.extrapolated ? "Richardson" : "the finest level");
+      }
     }
   }
   return t;
@@ -230,12 +245,18 @@ nlohmann::json contact_json(const Summary& s) {
                          {"max_penetration_m", st.max_penetration_m},
                          {"iterations", st.iterations}});
       }
-      const double k = cases::contact_measure(c, cs.stiffness);
+      const auto& cv = j->convergence.at(curves.size());
+      const double k = cv.value_n_per_m();
       curves.push_back({{"direction", c.direction_name},
                         {"load_direction", {c.direction.x(), c.direction.y(), c.direction.z()}},
                         {"steps", steps},
                         {"value_n_per_m", k},
                         {"bonded_n_per_m", c.bonded_n_per_m},
+                        {"levels_value_n_per_m", cv.k_n_per_m},
+                        {"levels_dofs", cv.dofs},
+                        {"monotone", cv.monotone},
+                        {"observed_order", cv.monotone ? json(cv.observed_order) : json(nullptr)},
+                        {"extrapolated", cv.extrapolated},
                         {"bonded_is_bound", c.bonded_is_bound},
                         {"bonded_ge_contact", c.bonded_n_per_m >= k},
                         {"seconds", c.seconds}});
@@ -257,6 +278,7 @@ nlohmann::json contact_json(const Summary& s) {
           {"stiffness", cs.stiffness},
           {"penalty_factor", cs.penalty_factor},
           {"level", cs.level},
+          {"levels", cs.levels},
           {"joints", joints}};
 }
 

@@ -14,6 +14,20 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Observed order and Richardson value of the three finest levels of c.k_n_per_m (refinement
+// ratio `ratio`), used only when monotone with p > 0; else the finest value.
+void finish_convergence(JointDirectionConvergence& c, double ratio) {
+  c.extrapolated_n_per_m = c.k_n_per_m.back();
+  const std::size_t n = c.k_n_per_m.size();
+  if (n >= 3) {
+    const auto e = postproc::richardson(c.k_n_per_m[n - 3], c.k_n_per_m[n - 2], c.k_n_per_m[n - 1], ratio);
+    c.monotone = e.monotone;
+    if (e.monotone) c.observed_order = e.order;
+    c.extrapolated = e.monotone && e.order > 0.0;
+    if (c.extrapolated) c.extrapolated_n_per_m = e.extrapolated;
+  }
+}
+
 template <class Options, class Mesher>
 JointConvergenceResult run_joint(const std::string& name, int levels, double ratio, bool with_fields,
                                  const std::function<Options(int)>& options_at, Mesher mesher,
@@ -63,75 +77,80 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
       c.dofs.push_back(lv.dofs);
       c.k_n_per_m.push_back(lv.k_n_per_m[d]);
     }
-    c.extrapolated_n_per_m = c.k_n_per_m.back();
-    const std::size_t n = c.k_n_per_m.size();
-    if (n >= 3) {
-      const auto e = postproc::richardson(c.k_n_per_m[n - 3], c.k_n_per_m[n - 2], c.k_n_per_m[n - 1], ratio);
-      c.monotone = e.monotone;
-      if (e.monotone) c.observed_order = e.order;
-      c.extrapolated = e.monotone && e.order > 0.0;
-      if (c.extrapolated) c.extrapolated_n_per_m = e.extrapolated;
-    }
+    finish_convergence(c, ratio);
     r.directions.push_back(std::move(c));
   }
   return r;
 }
 
 template <class Options, class Mesher>
-JointContactResult run_contact(const std::string& name, const JointsSpec& spec, const Options& o, Mesher mesher,
+JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
+                               const std::function<Options(int)>& options_at, Mesher mesher,
                                const std::vector<std::string>& direction_names, bool with_fields,
                                const std::function<void(const std::string&)>& progress) {
   const JointsContactSpec& cs = spec.contact;
   JointContactResult r;
   r.joint = name;
-  r.level = cs.level;
-  r.element_size_m = o.mesh.element_size_m;
-  r.interface_element_size_m = o.mesh.interface_element_size_m;
-  auto t0 = std::chrono::steady_clock::now();
-  r.mesh = mesher(o);
-  r.mesh_seconds = seconds_since(t0);
   std::vector<fem::Vec3> dirs;
-  std::vector<std::string> names;
-  for (const auto& d : direction_names) {
-    dirs.push_back(contact_load_direction(name, d));
-    names.push_back(d);
-  }
+  for (const auto& d : direction_names) dirs.push_back(contact_load_direction(name, d));
   mesh::JointContactOptions co;
   co.clearance_m = cs.clearance_m;
   co.penalty_factor = cs.penalty_factor;
   const std::vector<double> loads = cs.loads_n();
-  if (progress) {
-    progress(
-        fmt::format("{} joint, contact at level {} ({} nodes): {} direction(s) x {} loads {:.6g}..{:.6g} N, "
-                    "clearance {:.6g} um",
-                    name, cs.level, r.mesh.mesh.nodes.size(), dirs.size(), loads.size(), loads.front(), loads.back(),
-                    cs.clearance_m * 1e6));
+  for (std::size_t d = 0; d < direction_names.size(); ++d) {
+    JointDirectionConvergence c;
+    c.joint = name;
+    c.direction = direction_names[d];
+    r.convergence.push_back(std::move(c));
   }
-  t0 = std::chrono::steady_clock::now();
-  try {
-    r.curves = mesh::joint_contact_curves(r.mesh, dirs, names, loads, co,
-                                          with_fields ? static_cast<int>(loads.size()) - 1 : -1,
-                                          with_fields ? &r.fields : nullptr);
-  } catch (const fem::ContactError& e) {
-    throw fem::ContactError(fmt::format("{} joint, clearance {:.6g} um, loads {:.6g}..{:.6g} N: {}", name,
-                                        cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));
-  }
-  if (progress) {
-    for (const auto& c : r.curves) {
-      int n = 0;
-      for (const auto& st : c.steps) n += st.iterations;
-      progress(
-          fmt::format("{} joint, contact {}: {} loads in {:.1f} s ({} active-set iterations), secant {:.4e}, "
-                      "tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
-                      name, c.direction_name, c.steps.size(), c.seconds, n, c.steps.back().secant_n_per_m,
-                      c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
+  const int last = cs.level + cs.levels - 1;
+  for (int level = cs.level; level <= last; ++level) {
+    const Options o = options_at(level);
+    const bool finest = level == last;
+    r.level = level;
+    r.element_size_m = o.mesh.element_size_m;
+    r.interface_element_size_m = o.mesh.interface_element_size_m;
+    auto t0 = std::chrono::steady_clock::now();
+    r.mesh = mesher(o);
+    r.mesh_seconds = seconds_since(t0);
+    if (progress) {
+      progress(fmt::format(
+          "{} joint, contact at level {} ({} of {}; {} nodes): {} direction(s) x {} loads {:.6g}..{:.6g} N, "
+          "clearance {:.6g} um",
+          name, level, level - cs.level + 1, cs.levels, r.mesh.mesh.nodes.size(), dirs.size(), loads.size(),
+          loads.front(), loads.back(), cs.clearance_m * 1e6));
+    }
+    t0 = std::chrono::steady_clock::now();
+    try {
+      r.fields.clear();
+      r.curves = mesh::joint_contact_curves(r.mesh, dirs, direction_names, loads, co,
+                                            with_fields && finest ? static_cast<int>(loads.size()) - 1 : -1,
+                                            with_fields && finest ? &r.fields : nullptr);
+    } catch (const fem::ContactError& e) {
+      throw fem::ContactError(fmt::format("{} joint, mesh level {}, clearance {:.6g} um, loads {:.6g}..{:.6g} N: {}",
+                                          name, level, cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));
+    }
+    r.seconds = seconds_since(t0);
+    r.dofs = fem::DofMap(mesh::make_joint_contact_model(r.mesh, dirs.front()).joint.model).size();
+    for (std::size_t d = 0; d < r.curves.size(); ++d) {
+      const auto& c = r.curves[d];
+      auto& cv = r.convergence[d];
+      cv.element_size_m.push_back(r.element_size_m);
+      cv.interface_element_size_m.push_back(r.interface_element_size_m);
+      cv.dofs.push_back(r.dofs);
+      cv.k_n_per_m.push_back(contact_measure(c, cs.stiffness));
+      if (progress) {
+        int n = 0;
+        for (const auto& st : c.steps) n += st.iterations;
+        progress(
+            fmt::format("{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations), secant "
+                        "{:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
+                        name, c.direction_name, level, c.steps.size(), c.seconds, n, c.steps.back().secant_n_per_m,
+                        c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
+      }
     }
   }
-  r.seconds = seconds_since(t0);
-  if (!dirs.empty()) {
-    const auto cm = mesh::make_joint_contact_model(r.mesh, dirs.front());
-    r.dofs = fem::DofMap(cm.joint.model).size();
-  }
+  for (auto& cv : r.convergence) finish_convergence(cv, spec.refinement_ratio);
   for (const auto& c : r.curves) {  // one line per distinct layout (the R joint: radial, axial)
     if (r.free_modes.find(c.free_modes) == std::string::npos)
       r.free_modes += (r.free_modes.empty() ? "" : "; ") + c.free_modes;
@@ -169,10 +188,12 @@ JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool
       "revolute", levels, spec.refinement_ratio, with_fields, [&](int l) { return revolute_at_level(spec, l); },
       mesh::mesh_revolute_joint, progress);
   if (spec.contact.contact()) {
-    x.spherical_contact = run_contact("spherical", spec, spherical_at_level(spec, spec.contact.level),
-                                      mesh::mesh_spherical_joint, x.spherical.direction_names, with_fields, progress);
-    x.revolute_contact = run_contact("revolute", spec, revolute_at_level(spec, spec.contact.level),
-                                     mesh::mesh_revolute_joint, x.revolute.direction_names, with_fields, progress);
+    x.spherical_contact = run_contact<mesh::SphericalJointOptions>(
+        "spherical", spec, [&](int l) { return spherical_at_level(spec, l); }, mesh::mesh_spherical_joint,
+        x.spherical.direction_names, with_fields, progress);
+    x.revolute_contact = run_contact<mesh::RevoluteJointOptions>(
+        "revolute", spec, [&](int l) { return revolute_at_level(spec, l); }, mesh::mesh_revolute_joint,
+        x.revolute.direction_names, with_fields, progress);
   }
   return x;
 }
@@ -226,19 +247,25 @@ JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSp
                  cs.load_steps,
                  cs.stiffness,
                  cs.penalty_factor,
-                 cs.level,
+                 x.spherical_contact.level,
+                 cs.levels,
                  x.spherical_contact.element_size_m,
                  x.spherical_contact.interface_element_size_m};
     f.loading = fmt::format(
-        "frictionless unilateral contact (S: ball in socket; R: pin bonded in the lugs, in contact with the eye bore), "
-        "radial clearance {:.6g} um, penalty factor {:.6g}; mounting faces held; loaded face rigidly coupled to the "
-        "joint centre; the modes the frictionless interface frees held there (S: rotations; R: rotations and the "
-        "slide along the pin); a force along d through the centre at {} loads from the preload {:.6g} N to {:.6g} N; "
-        "k = the {} stiffness at {:.6g} N; mesh level {}",
+        "frictionless unilateral contact (S: ball in socket; R radial: pin bonded in the lugs, in contact with the eye "
+        "bore; R axial: the eye's side face on the facing lug face across the axial play), radial clearance {:.6g} "
+        "um, penalty factor {:.6g}; mounting faces held; loaded face rigidly coupled to the joint centre; the modes "
+        "the frictionless interface frees held there (S: rotations; R radial: rotations and the slide along the pin; "
+        "R axial: rotations and ux, uz); a force along d through the centre at {} loads from the preload {:.6g} N "
+        "to {:.6g} N; k = the {} stiffness at {:.6g} N; mesh levels {}..{} ({})",
         cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, cs.stiffness, cs.load_n,
-        cs.level);
+        cs.level, cs.level + cs.levels - 1,
+        cs.levels >= 3 ? "Richardson over the three finest when monotone with p > 0, else the finest"
+                       : "the finest level's value");
     for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
-      for (const auto& c : j->curves) {
+      for (std::size_t d = 0; d < j->curves.size(); ++d) {
+        const auto& c = j->curves[d];
+        const auto& cv = j->convergence.at(d);
         JointContactCurveRecord rec;
         rec.joint = j->joint;
         rec.direction = c.direction_name;
@@ -255,7 +282,12 @@ JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSp
         }
         rec.dofs = j->dofs;
         rec.bonded_n_per_m = c.bonded_n_per_m;
-        rec.value_n_per_m = contact_measure(c, cs.stiffness);
+        rec.level_k_n_per_m = cv.k_n_per_m;
+        rec.level_dofs = cv.dofs;
+        rec.monotone = cv.monotone;
+        rec.observed_order = cv.observed_order;
+        rec.extrapolated = cv.extrapolated;
+        rec.value_n_per_m = cv.value_n_per_m();
         f.contact_curves.push_back(std::move(rec));
       }
     }
@@ -266,8 +298,9 @@ JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSp
           v.value_source = "contact_" + cs.stiffness;
           v.meaning += fmt::format(
               "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
-              "{:.6g} um)",
-              cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6);
+              "{:.6g} um), {}",
+              cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
+              rec.extrapolated ? "Richardson-extrapolated over the contact mesh levels" : "the finest contact level");
           return;
         }
       }

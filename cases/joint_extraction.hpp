@@ -37,11 +37,12 @@ struct JointConvergenceResult {
 };
 
 /// One joint's contact extraction ([joints.contact], mesh/joint_contact.hpp): the
-/// load-deflection curve of each contact direction on the mesh of the contact level, the
-/// bonded stiffness with the same boundary conditions beside it.
+/// load-deflection curve of each contact direction on each contact mesh level, the bonded
+/// stiffness with the same boundary conditions beside it; curves, fields, mesh and sizes are
+/// the finest contact level's, `convergence` the measure over the levels.
 struct JointContactResult {
   std::string joint;  ///< "spherical" | "revolute"; empty when not run
-  int level = 0;
+  int level = 0;      ///< the finest contact level
   double element_size_m = 0.0;
   double interface_element_size_m = 0.0;
   std::int64_t dofs = 0;  ///< full DOFs of the contact model (interface copies included)
@@ -49,6 +50,10 @@ struct JointContactResult {
   double seconds = 0.0;  ///< the contact curves and the bonded comparison
   std::string free_modes;
   std::vector<mesh::JointContactCurve> curves;
+  /// Per curve (same order): the contact measure at load_n on each contact level, its
+  /// observed order and Richardson value (the bonded levels' rule); value_n_per_m() is the
+  /// measure that becomes Ksp / Krp.
+  std::vector<JointDirectionConvergence> convergence;
   std::vector<mesh::JointContactFields> fields;  ///< per curve, at load_n, when fields were asked for
   mesh::JointMesh mesh;
 };

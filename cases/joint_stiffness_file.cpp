@@ -126,9 +126,10 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
       o << fmt::format(
           "\n[contact]  # frictionless contact interface (docs/joints.md section 9)\nclearance_m = {:.17g}\n"
           "preload_n = {:.17g}\nload_n = {:.17g}  # the stated load: the measure is taken here\nload_steps = {}\n"
-          "stiffness = {}  # the measure that became Ksp, Krp\npenalty_factor = {:.17g}\nlevel = {}\n"
+          "stiffness = {}  # the measure that became Ksp, Krp\npenalty_factor = {:.17g}\n"
+          "level = {}  # the finest contact level: the curves below are its\nlevels = {}\n"
           "element_size_m = {:.17g}\ninterface_element_size_m = {:.17g}\n",
-          c.clearance_m, c.preload_n, c.load_n, c.load_steps, quoted(c.stiffness), c.penalty_factor, c.level,
+          c.clearance_m, c.preload_n, c.load_n, c.load_steps, quoted(c.stiffness), c.penalty_factor, c.level, c.levels,
           c.element_size_m, c.interface_element_size_m);
       for (const auto& k : f.contact_curves) {
         o << fmt::format("\n[contact.{}_{}]\n", k.joint, k.direction);
@@ -142,7 +143,13 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
         o << "max_penetration_m = " << array(k.max_penetration_m) << '\n';
         o << fmt::format("paired_nodes = {}\ndofs = {}\n", k.paired_nodes, k.dofs);
         o << fmt::format("bonded_n_per_m = {:.17g}  # bonded, same boundary conditions\n", k.bonded_n_per_m);
-        o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n\n", k.value_n_per_m, c.stiffness);
+        o << "level_k_n_per_m = " << array(k.level_k_n_per_m) << "  # the measure at load_n per contact level\n";
+        o << "level_dofs = " << int_array(k.level_dofs) << '\n';
+        o << fmt::format("monotone = {}\n", k.monotone ? "true" : "false");
+        if (k.monotone) o << fmt::format("observed_order = {:.17g}\n", k.observed_order);
+        o << fmt::format("extrapolated = {}\n", k.extrapolated ? "true" : "false");
+        o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n, {}\n", k.value_n_per_m, c.stiffness,
+                         k.extrapolated ? "Richardson over the contact levels" : "the finest contact level");
       }
     }
   });
@@ -250,6 +257,7 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     c.stiffness = t.string("stiffness", {"secant", "tangent"});
     c.penalty_factor = t.number("penalty_factor");
     c.level = static_cast<int>(t.integer("level", 0, 5));
+    c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 6)) : 1;
     c.element_size_m = t.number("element_size_m");
     c.interface_element_size_m = t.number("interface_element_size_m");
     const auto m = static_cast<std::size_t>(c.load_steps + 1);
@@ -271,6 +279,21 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
       cr.dofs = k->integer("dofs", 1, 1'000'000'000'000);
       cr.bonded_n_per_m = k->number("bonded_n_per_m");
       cr.value_n_per_m = k->number("value_n_per_m");
+      if (f.version >= 3) {
+        const auto nl = static_cast<std::size_t>(c.levels);
+        cr.level_k_n_per_m = k->numbers("level_k_n_per_m", nl);
+        for (double v : k->numbers("level_dofs", nl)) cr.level_dofs.push_back(static_cast<std::int64_t>(v));
+        cr.monotone = k->optional_bool("monotone").value_or(false);
+        if (cr.monotone) cr.observed_order = k->number("observed_order");
+        cr.extrapolated = k->optional_bool("extrapolated").value_or(false);
+        if (!cr.extrapolated && cr.value_n_per_m != cr.level_k_n_per_m.back()) {
+          throw CaseError(fmt::format("{}: value {} N/m is not extrapolated, so it must be the finest level's {} N/m",
+                                      k->where("value_n_per_m"), cr.value_n_per_m, cr.level_k_n_per_m.back()));
+        }
+      } else {
+        cr.level_k_n_per_m = {cr.value_n_per_m};
+        cr.level_dofs = {cr.dofs};
+      }
       if (!(cr.value_n_per_m > 0.0)) {
         throw CaseError(fmt::format("{}: value {} N/m must be > 0", k->where("value_n_per_m"), cr.value_n_per_m));
       }

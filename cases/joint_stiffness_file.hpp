@@ -52,7 +52,8 @@ struct JointContactSettings {
   int load_steps = 0;
   std::string stiffness;  ///< "secant" | "tangent": which measure became Ksp / Krp
   double penalty_factor = 0.0;
-  int level = 0;
+  int level = 0;   ///< the finest contact level (whose curves the file holds)
+  int levels = 1;  ///< contact mesh levels (version 3; a version-2 file: 1)
   double element_size_m = 0.0;
   double interface_element_size_m = 0.0;
 };
@@ -67,7 +68,14 @@ struct JointContactCurveRecord {
   std::int64_t paired_nodes = 0;
   std::int64_t dofs = 0;
   double bonded_n_per_m = 0.0;  ///< bonded, with the contact model's boundary conditions
-  double value_n_per_m = 0.0;   ///< the chosen measure at load_n
+  /// Version 3: the chosen measure at load_n on each contact level (coarse to fine), their
+  /// DOFs, and the Richardson rule's outcome over the three finest (as for the bonded levels).
+  std::vector<double> level_k_n_per_m;
+  std::vector<std::int64_t> level_dofs;
+  bool monotone = false;
+  double observed_order = 0.0;  ///< only when monotone
+  bool extrapolated = false;
+  double value_n_per_m = 0.0;  ///< the Richardson value when extrapolated, else the finest level's measure
 };
 
 /// The contact directions of each joint in a file of `version` (2: no revolute axial; 3: all

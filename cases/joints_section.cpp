@@ -114,6 +114,11 @@ JointsContactSpec parse_contact(TableReader r) {
     c.penalty_factor = *v;
   }
   if (auto n = r.optional_integer("level", 0, 5)) c.level = static_cast<int>(*n);
+  if (auto n = r.optional_integer("levels", 1, 4)) c.levels = static_cast<int>(*n);
+  if (c.level + c.levels - 1 > 5) {
+    throw CaseError(fmt::format("{}: value {} with level = {} reaches level {} (the finest is 5)", r.where("levels"),
+                                c.levels, c.level, c.level + c.levels - 1));
+  }
   r.finish();
   return c;
 }

@@ -28,14 +28,17 @@ namespace pkm::cases {
 ///   [joints.contact]    interface ("bonded" | "contact", "bonded"), clearance_um (>= 0, 0),
 ///                       preload_n (> 0, 250), load_n (> preload_n, 1000), load_steps (1..50,
 ///                       2), stiffness ("secant" | "tangent", "secant"), penalty_factor
-///                       ((0, 1e6], 100), level (0..5, 0)
+///                       ((0, 1e6], 100), level (0..5, 0), levels (1..4 with level + levels
+///                       - 1 <= 5, 1)
 /// Level i meshes with both element sizes divided by refinement_ratio^i (level 0 = the
 /// [joints.mesh] sizes); the refinement distance is geometry and is kept.
 /// The contact interface of `pkmfem joints` (mesh/joint_contact.hpp): with interface =
 /// "contact" every contact direction is loaded at preload_n + (load_n - preload_n) i /
-/// load_steps, i = 0..load_steps, on the mesh of refinement `level`, and Ksp / Krp become the
-/// chosen measure at load_n (secant load_n / deflection; tangent the last step's
-/// difference quotient).
+/// load_steps, i = 0..load_steps, on the meshes of refinement level, level + 1, ...,
+/// level + levels - 1, and Ksp / Krp become the chosen measure at load_n (secant load_n /
+/// deflection; tangent the last step's difference quotient), Richardson-extrapolated over the
+/// three finest contact levels by the bonded levels' rule (monotone with a positive observed
+/// order; else the finest level's measure).
 struct JointsContactSpec {
   std::string interface_model = "bonded";
   double clearance_m = 0.0;
@@ -45,6 +48,7 @@ struct JointsContactSpec {
   std::string stiffness = "secant";
   double penalty_factor = 100.0;
   int level = 0;
+  int levels = 1;  ///< contact mesh levels: level .. level + levels - 1
   [[nodiscard]] bool contact() const { return interface_model == "contact"; }
   /// The curve's loads, preload first, load_n last.
   [[nodiscard]] std::vector<double> loads_n() const;

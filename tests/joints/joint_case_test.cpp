@@ -344,7 +344,7 @@ TEST(JointsSection, BadContactKeysNameFileLineKeyAndValue) {
 JointStiffnessFile sample_contact_file() {
   JointStiffnessFile f = sample_file();
   f.interface_model = "contact";
-  f.contact = {2e-6, 250.0, 1000.0, 2, "secant", 100.0, 0, 1.5e-3, 0.6e-3};
+  f.contact = {2e-6, 250.0, 1000.0, 2, "secant", 100.0, 2, 3, 1.5e-3, 0.6e-3};
   for (const auto& [j, d] : joint_contact_direction_keys()) {
     JointContactCurveRecord c;
     c.joint = j;
@@ -361,7 +361,14 @@ JointStiffnessFile sample_contact_file() {
     c.paired_nodes = 480;
     c.dofs = 65370;
     c.bonded_n_per_m = 5.2e8;
-    c.value_n_per_m = c.secant_n_per_m[2];
+    const double finest = c.secant_n_per_m[2];
+    c.level_k_n_per_m = {1.2 * finest, 1.05 * finest, finest};
+    c.level_dofs = {20000, 40000, 80000};
+    // The first curve extrapolated (monotone, p = 1.7), the others the finest level's value.
+    c.monotone = f.contact_curves.empty();
+    c.observed_order = c.monotone ? 1.7 : 0.0;
+    c.extrapolated = c.monotone;
+    c.value_n_per_m = c.extrapolated ? 0.98 * finest : finest;
     f.contact_curves.push_back(c);
   }
   f.ksp = {f.contact_curves[1].value_n_per_m, "spherical", "axial", "contact_secant", "S joint, contact"};
@@ -404,11 +411,33 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
     EXPECT_EQ(a.paired_nodes, b.paired_nodes);
     EXPECT_EQ(a.dofs, b.dofs);
     EXPECT_EQ(a.bonded_n_per_m, b.bonded_n_per_m);
+    EXPECT_EQ(a.level_k_n_per_m, b.level_k_n_per_m);
+    EXPECT_EQ(a.level_dofs, b.level_dofs);
+    EXPECT_EQ(a.monotone, b.monotone);
+    EXPECT_EQ(a.observed_order, b.observed_order);
+    EXPECT_EQ(a.extrapolated, b.extrapolated);
     EXPECT_EQ(a.value_n_per_m, b.value_n_per_m);
   }
+  EXPECT_EQ(g.contact.levels, 3);
+  EXPECT_EQ(g.contact.level, 2);
   // The bonded file has no [contact] table.
   write_joint_stiffness_file(path, sample_file());
   EXPECT_EQ(read(path).find("[contact"), std::string::npos);
+}
+
+// The same content as a version-2 file: no R axial curve, no per-level contact keys.
+std::string as_version_2(const std::string& v3) {
+  const auto contact_at = v3.find("\n[contact]");
+  const std::string head = v3.substr(0, contact_at);
+  std::istringstream tail(v3.substr(contact_at, v3.find("\n[contact.revolute_axial]") - contact_at));
+  std::string line, out;
+  while (std::getline(tail, line)) {
+    bool drop = false;
+    for (const char* k : {"level_k_n_per_m", "level_dofs", "monotone", "observed_order", "extrapolated", "levels ="})
+      drop = drop || line.rfind(k, 0) == 0;
+    if (!drop) out += line + "\n";
+  }
+  return replace(head, "version = 3", "version = 2") + out;
 }
 
 TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
@@ -446,14 +475,21 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   EXPECT_NE(e.find("value_source"), std::string::npos) << e;
   // Version 2 (no R axial contact curve) is still read; there a contact Krp from the R axial
   // direction does not exist. From version 3 it does, and must be that curve's value.
-  const std::string v2 =
-      replace(contact, "version = 3", "version = 2").substr(0, contact.find("\n[contact.revolute_axial]"));
+  const std::string v2 = as_version_2(contact);
   EXPECT_EQ(error(v2), "");
   EXPECT_EQ(read_joint_stiffness_file(path).contact_curves.size(), 4u);
   e = error(replace(v2, "direction = \"radial_along_link\"", "direction = \"axial\""));
   EXPECT_NE(e.find("[krp] direction"), std::string::npos) << e;
   e = error(replace(contact, "direction = \"radial_along_link\"", "direction = \"axial\""));
   EXPECT_NE(e.find("differs from [contact.revolute_axial]"), std::string::npos) << e;
+  // A value that is not extrapolated must be the finest contact level's.
+  const std::string k2 = "[contact.spherical_axial]";
+  const auto at = contact.find(k2);
+  std::string tampered = contact;
+  const auto lk = tampered.find("level_k_n_per_m = [", at);
+  tampered.replace(lk, tampered.find(']', lk) - lk + 1, "level_k_n_per_m = [1, 2, 3]");
+  e = error(tampered);
+  EXPECT_NE(e.find("must be the finest level's 3 N/m"), std::string::npos) << e;
   // A bonded file's value source in a contact file.
   e = error(replace(contact, "value_source = \"contact_secant\"", "value_source = \"finest\""));
   EXPECT_NE(e.find("[ksp] value_source"), std::string::npos) << e;

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "cases/joint_stiffness_file.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -183,8 +185,13 @@ TEST(JointsCommand, CoarseContactCaseWritesTheMeasureOfItsPrintedCurve) {
   };
   for (const auto& jt : contact["joints"]) {
     for (const auto& c : jt["curves"]) {
-      EXPECT_GE(c["bonded_n_per_m"].get<double>(), c["value_n_per_m"].get<double>()) << c;
-      EXPECT_TRUE(c["bonded_ge_contact"].get<bool>());
+      if (c["bonded_is_bound"].get<bool>()) {  // not for the R thrust face (another load path)
+        EXPECT_GE(c["bonded_n_per_m"].get<double>(), c["value_n_per_m"].get<double>()) << c;
+        EXPECT_TRUE(c["bonded_ge_contact"].get<bool>());
+      } else {
+        EXPECT_EQ(jt["joint"], "revolute");
+        EXPECT_EQ(c["direction"], "axial");
+      }
       // With a clearance the first step's secant is below the last tangent (travel first).
       EXPECT_LT(c["steps"][0]["secant_n_per_m"].get<double>(), c["value_n_per_m"].get<double>()) << c;
       EXPECT_TRUE(fs::exists(
@@ -196,6 +203,56 @@ TEST(JointsCommand, CoarseContactCaseWritesTheMeasureOfItsPrintedCurve) {
   EXPECT_NEAR(res["ksp"]["value_n_per_m"].get<double>(), ksp, 1e-9 * ksp);
   EXPECT_NEAR(res["krp"]["value_n_per_m"].get<double>(), krp, 1e-9 * krp);
   EXPECT_EQ(res["ksp"]["value_source"], "contact_tangent");
+}
+
+// Contact over three coarse mesh levels (4 / 2 mm, ratio 1.5): every curve's printed measure per level
+// gives the value in the JSON and the file by the bonded levels' Richardson rule (recomputed
+// here from the printed numbers), and Ksp, Krp are those values.
+TEST(JointsCommand, ThreeContactLevelsGiveTheRichardsonValueOfThePrintedMeasures) {
+  TempDir dir;
+  const auto r = run("joints " + shipped("joints_contact.toml") +
+                     " --levels 1 --json --set joints.mesh.element_size_mm=4.0 --set "
+                     "joints.mesh.interface_element_size_mm=2.0 --set joints.refinement_ratio=1.5 --set "
+                     "joints.contact.levels=3 --out " +
+                     (dir.path / "k.toml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& contact = j["result"]["contact"];
+  EXPECT_EQ(contact["levels"], 3);
+  const auto file = pkm::cases::read_joint_stiffness_file((dir.path / "k.toml").string());
+  EXPECT_EQ(file.contact.levels, 3);
+  EXPECT_EQ(file.contact.level, 2);
+  int curves = 0;
+  for (const auto& jt : contact["joints"]) {
+    EXPECT_EQ(jt["level"], 2);  // the finest contact level's curves
+    for (const auto& c : jt["curves"]) {
+      ++curves;
+      const auto& k = c["levels_value_n_per_m"];
+      ASSERT_EQ(k.size(), 3u) << c;
+      const double f1 = k[0], f2 = k[1], f3 = k[2];
+      EXPECT_LT(c["levels_dofs"][0].get<double>(), c["levels_dofs"][2].get<double>());
+      // The finest level's measure is the one of the printed curve at the stated load.
+      const auto& last = c["steps"][c["steps"].size() - 1];
+      EXPECT_NEAR(f3, last["load_n"].get<double>() / last["deflection_m"].get<double>(), 1e-9 * f3);
+      const bool monotone = (f1 - f2) * (f2 - f3) > 0;
+      EXPECT_EQ(c["monotone"].get<bool>(), monotone) << c;
+      const double p = std::log((f1 - f2) / (f2 - f3)) / std::log(1.5);
+      const bool used = monotone && p > 0;
+      EXPECT_EQ(c["extrapolated"].get<bool>(), used) << c;
+      const double expected = used ? f3 + (f3 - f2) / (std::pow(1.5, p) - 1) : f3;
+      EXPECT_NEAR(c["value_n_per_m"].get<double>(), expected, 1e-9 * std::abs(expected)) << c;
+      for (const auto& rec : file.contact_curves) {
+        if (rec.joint == jt["joint"] && rec.direction == c["direction"]) {
+          EXPECT_NEAR(rec.value_n_per_m, expected, 1e-9 * std::abs(expected));
+        }
+      }
+      std::printf("%s %s: %.5e %.5e %.5e -> %.5e (%s)\n", jt["joint"].get<std::string>().c_str(),
+                  c["direction"].get<std::string>().c_str(), f1, f2, f3, expected, used ? "Richardson" : "finest");
+    }
+  }
+  EXPECT_EQ(curves, 5);
+  EXPECT_EQ(file.ksp.value_n_per_m, file.contact_curves[1].value_n_per_m);  // spherical axial
+  EXPECT_EQ(file.krp.value_n_per_m, file.contact_curves[2].value_n_per_m);  // revolute radial along the link
 }
 
 // A socket that ends below the ball's equator cannot hold the ball against a radial push
