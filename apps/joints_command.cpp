@@ -162,9 +162,9 @@ std::string contact_text(const Summary& s, bool md) {
   const auto& cs = s.c->joints.contact;
   std::string t = fmt::format(
       "{}contact interface: clearance {:.6g} um, preload {:.6g} N, stated load {:.6g} N, {} step(s), measure {} "
-      "(becomes Ksp/Krp), penalty factor {:.6g}, mesh level {}\n",
+      "(becomes Ksp/Krp), penalty factor {:.6g}, contact mesh level{} {}{}\n",
       md ? "\n" : "", cs.clearance_m * 1e6, cs.preload_n, cs.load_n, cs.load_steps, cs.stiffness, cs.penalty_factor,
-      cs.level);
+      cs.levels > 1 ? "s" : "", cs.level, cs.levels > 1 ? fmt::format("..{}", cs.level + cs.levels - 1) : "");
   for (const auto* j : {&s.x->spherical_contact, &s.x->revolute_contact}) {
     t += fmt::format(
         "{}{} joint: {} DOFs (h = {:.4g} / {:.4g} mm), mesh {:.1f} s, contact curves and bonded "

@@ -37,8 +37,8 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
   for (int level = 0; level < levels; ++level) {
     const Options o = options_at(level);
     JointLevel lv;
-    lv.element_size_m = o.mesh.element_size_m;
-    lv.interface_element_size_m = o.mesh.interface_element_size_m;
+    lv.element_size_m = o.mesh.effective_element_size_m();
+    lv.interface_element_size_m = o.mesh.effective_interface_element_size_m();
     if (progress) {
       progress(fmt::format("{} joint, level {}/{}: meshing (h = {:.4g} mm, interface {:.4g} mm)", name, level + 1,
                            levels, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3));
@@ -108,8 +108,8 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
     const Options o = options_at(level);
     const bool finest = level == last;
     r.level = level;
-    r.element_size_m = o.mesh.element_size_m;
-    r.interface_element_size_m = o.mesh.interface_element_size_m;
+    r.element_size_m = o.mesh.effective_element_size_m();
+    r.interface_element_size_m = o.mesh.effective_interface_element_size_m();
     auto t0 = std::chrono::steady_clock::now();
     r.mesh = mesher(o);
     r.mesh_seconds = seconds_since(t0);

@@ -138,9 +138,16 @@ void validate_in(const Options& o, const std::string& file, const char* section)
 JointsSpec parse_joints(TableReader r) {
   JointsSpec s;
   if (auto n = r.optional_integer("levels", 1, 6)) s.levels = static_cast<int>(*n);
+  if (auto v = r.optional_string("refinement", {"remesh", "split"})) s.refinement = *v;
+  if (s.refinement == "split") s.refinement_ratio = 2.0;
   if (auto v = r.optional_number("refinement_ratio")) {
     if (!(*v > 1.0 && *v <= 4.0)) {
       throw CaseError(fmt::format("{}: value {} out of range (1, 4]", r.where("refinement_ratio"), *v));
+    }
+    if (s.refinement == "split" && *v != 2.0) {
+      throw CaseError(
+          fmt::format("{}: value {} with refinement = \"split\" (each split halves the sizes: the ratio is 2)",
+                      r.where("refinement_ratio"), *v));
     }
     s.refinement_ratio = *v;
   }
@@ -162,9 +169,13 @@ JointsSpec parse_joints(TableReader r) {
 }
 
 namespace {
-mesh::JointMeshOptions refined(const mesh::JointMeshOptions& m, double ratio, int level) {
+mesh::JointMeshOptions refined(const mesh::JointMeshOptions& m, const JointsSpec& s, int level) {
   mesh::JointMeshOptions out = m;
-  const double f = std::pow(ratio, -level);
+  if (s.refinement == "split") {
+    out.uniform_splits = level;
+    return out;
+  }
+  const double f = std::pow(s.refinement_ratio, -level);
   out.element_size_m *= f;
   out.interface_element_size_m *= f;
   return out;
@@ -180,13 +191,13 @@ std::vector<double> JointsContactSpec::loads_n() const {
 
 mesh::SphericalJointOptions spherical_at_level(const JointsSpec& s, int level) {
   mesh::SphericalJointOptions o = s.spherical;
-  o.mesh = refined(o.mesh, s.refinement_ratio, level);
+  o.mesh = refined(o.mesh, s, level);
   return o;
 }
 
 mesh::RevoluteJointOptions revolute_at_level(const JointsSpec& s, int level) {
   mesh::RevoluteJointOptions o = s.revolute;
-  o.mesh = refined(o.mesh, s.refinement_ratio, level);
+  o.mesh = refined(o.mesh, s, level);
   return o;
 }
 

@@ -11,8 +11,9 @@
 namespace pkm::cases {
 
 /// Every key is optional; the defaults are the C++ defaults of mesh/joint_models.hpp.
-///   [joints]            levels (1..6, 3), refinement_ratio ((1, 4], 2^(1/3): the DOFs double
-///                       per level), ksp_direction ("axial" | "radial", "axial"),
+///   [joints]            levels (1..6, 3), refinement ("remesh" | "split", "remesh"),
+///                       refinement_ratio ((1, 4], 2^(1/3): the DOFs double per level; with
+///                       "split" it is 2 and may only be given as 2), ksp_direction ("axial" | "radial", "axial"),
 ///                       krp_direction ("radial_along_link" | "radial_across_clevis" | "axial",
 ///                       "radial_along_link")
 ///   [joints.mesh]       element_size_mm, interface_element_size_mm,
@@ -31,7 +32,9 @@ namespace pkm::cases {
 ///                       ((0, 1e6], 100), level (0..5, 0), levels (1..4 with level + levels
 ///                       - 1 <= 5, 1)
 /// Level i meshes with both element sizes divided by refinement_ratio^i (level 0 = the
-/// [joints.mesh] sizes); the refinement distance is geometry and is kept.
+/// [joints.mesh] sizes), a new Gmsh mesh per level ("remesh"); or ("split") level i is the
+/// level-0 mesh split into 8 i times (nested meshes, ratio 2, DOFs x8 per level); the
+/// refinement distance is geometry and is kept.
 /// The contact interface of `pkmfem joints` (mesh/joint_contact.hpp): with interface =
 /// "contact" every contact direction is loaded at preload_n + (load_n - preload_n) i /
 /// load_steps, i = 0..load_steps, on the meshes of refinement level, level + 1, ...,
@@ -58,7 +61,8 @@ struct JointsSpec {
   mesh::SphericalJointOptions spherical;
   mesh::RevoluteJointOptions revolute;
   int levels = 3;
-  double refinement_ratio = 1.2599210498948732;  // 2^(1/3)
+  std::string refinement = "remesh";             ///< "remesh" | "split"
+  double refinement_ratio = 1.2599210498948732;  // 2^(1/3); 2 with "split"
   std::string ksp_direction = "axial";
   std::string krp_direction = "radial_along_link";
   JointsContactSpec contact;

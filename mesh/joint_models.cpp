@@ -28,11 +28,11 @@ void check_material(const fem::IsotropicMaterial& m, const char* owner, const ch
 
 void check_mesh(const JointMeshOptions& m, const char* owner) {
   if (!(m.element_size_m > 0.0 && m.interface_element_size_m > 0.0 && m.interface_element_size_m <= m.element_size_m &&
-        m.interface_refinement_distance_m >= 0.0)) {
+        m.interface_refinement_distance_m >= 0.0 && m.uniform_splits >= 0 && m.uniform_splits <= 4)) {
     throw GmshError(fmt::format(
-        "{}: need 0 < interface_element_size <= element_size and refinement distance >= 0; got element_size={} "
-        "interface_element_size={} distance={}",
-        owner, m.element_size_m, m.interface_element_size_m, m.interface_refinement_distance_m));
+        "{}: need 0 < interface_element_size <= element_size, refinement distance >= 0 and 0..4 uniform splits; got "
+        "element_size={} interface_element_size={} distance={} splits={}",
+        owner, m.element_size_m, m.interface_element_size_m, m.interface_refinement_distance_m, m.uniform_splits));
   }
 }
 
@@ -106,7 +106,8 @@ JointMesh mesh_parts(const std::vector<PartSpec>& parts, const std::vector<int>&
   set_interface_refinement(interface_surfaces, m);
   gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 1);
   gmsh::model::mesh::generate(3);
-  gmsh::option::setNumber("Mesh.SecondOrderLinear", 0);
+  gmsh::option::setNumber("Mesh.SecondOrderLinear", 0);  // curved: also where refine() places its new nodes
+  for (int i = 0; i < m.uniform_splits; ++i) gmsh::model::mesh::refine();
   gmsh::model::mesh::setOrder(2);
 
   const std::vector<int> perm = gmsh_to_pkm_order(kGmshTet10);

@@ -34,11 +34,20 @@ namespace pkm::mesh {
 
 /// Mesh density shared by both joints: tets of size element_size_m away from the interface,
 /// interface_element_size_m within interface_refinement_distance_m of it, graded between.
+/// With uniform_splits = k > 0 the mesh made at these sizes is then split k times (Gmsh's
+/// refine: every tet into 8, the new boundary nodes placed on the geometry), so meshes with
+/// k = 0, 1, 2 are nested (up to that boundary placement) and their sizes halve exactly.
 struct JointMeshOptions {
   double element_size_m = 1.5e-3;
   double interface_element_size_m = 0.6e-3;
   double interface_refinement_distance_m = 2.0e-3;  ///< distance over which the size grades
+  int uniform_splits = 0;
   bool verbose = false;
+  /// The sizes of the final mesh (halved per split).
+  [[nodiscard]] double effective_element_size_m() const { return element_size_m / (1 << uniform_splits); }
+  [[nodiscard]] double effective_interface_element_size_m() const {
+    return interface_element_size_m / (1 << uniform_splits);
+  }
 };
 
 /// Spherical (S) joint; defaults sized for the paper's 10/7 mm links (a 10 mm ball stud).

@@ -130,6 +130,14 @@ clevis_youngs_modulus_pa = 1.1e11
   EXPECT_DOUBLE_EQ(l2.mesh.element_size_m, 2.0e-3 / 2.25);
   EXPECT_DOUBLE_EQ(l2.mesh.interface_element_size_m, 1.0e-3 / 2.25);
   EXPECT_DOUBLE_EQ(l2.mesh.interface_refinement_distance_m, 3.0e-3);
+  EXPECT_EQ(l2.mesh.uniform_splits, 0);
+  // refinement = "split": level i is the level-0 mesh split i times, the ratio 2.
+  const auto split = parse_case(home_case() + "\n[joints]\nrefinement = \"split\"\n", "test.toml");
+  EXPECT_EQ(split.joints.refinement_ratio, 2.0);
+  const auto s2 = spherical_at_level(split.joints, 2);
+  EXPECT_EQ(s2.mesh.uniform_splits, 2);
+  EXPECT_DOUBLE_EQ(s2.mesh.element_size_m, mesh::JointMeshOptions{}.element_size_m);
+  EXPECT_DOUBLE_EQ(s2.mesh.effective_interface_element_size_m(), mesh::JointMeshOptions{}.interface_element_size_m / 4);
 }
 
 TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
@@ -145,6 +153,11 @@ TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
   EXPECT_NE(e.find("[joints.revolute] pin_poisson_ratio"), std::string::npos) << e;
   e = err("[joints]\nlevels = 9\n");
   EXPECT_NE(e.find("[joints] levels"), std::string::npos) << e;
+  e = err("[joints]\nrefinement = \"split\"\nrefinement_ratio = 1.5\n");
+  EXPECT_NE(e.find("[joints] refinement_ratio"), std::string::npos) << e;
+  EXPECT_NE(e.find("the ratio is 2"), std::string::npos) << e;
+  e = err("[joints]\nrefinement = \"bisect\"\n");
+  EXPECT_NE(e.find("[joints] refinement"), std::string::npos) << e;
   e = err("[joints]\nksp_direction = \"sideways\"\n");
   EXPECT_NE(e.find("[joints] ksp_direction"), std::string::npos) << e;
   e = err("[joints.mesh]\ninterface_element_size_mm = 3.0\n");

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <set>
 
 #include "fem/static_analysis.hpp"
 #include "mesh/joint_contact.hpp"
@@ -116,6 +117,54 @@ TEST(SphericalContact, BallPulledOutOfAnOpenSocketCannotBeCarried) {
   } catch (const fem::ContactError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot carry the load"), std::string::npos) << e.what();
   }
+}
+
+// One uniform split (mesh.uniform_splits = 1) of the coarse S joint is the same mesh with every
+// tet cut into 8: exactly 8x the elements per part, and every corner node of the unsplit mesh
+// is a node of the split one at the same place (nested meshes; the split's new nodes on
+// curved faces sit on the geometry, so the meshed part volumes get closer to the exact ones).
+TEST(JointMeshing, AUniformSplitIsTheSameMeshCutIntoEight) {
+  SphericalJointOptions o = coarse();
+  const JointMesh a = mesh_spherical_joint(o);
+  o.mesh.uniform_splits = 1;
+  const JointMesh b = mesh_spherical_joint(o);
+  EXPECT_DOUBLE_EQ(o.mesh.effective_element_size_m(), 0.5 * coarse().mesh.element_size_m);
+  for (int part = 0; part < 2; ++part) {
+    const auto na = std::count(a.element_part.begin(), a.element_part.end(), part);
+    const auto nb = std::count(b.element_part.begin(), b.element_part.end(), part);
+    EXPECT_EQ(nb, 8 * na) << a.part_names[static_cast<std::size_t>(part)];
+  }
+  auto key = [](const fem::Vec3& p) {
+    return std::array<long long, 3>{std::llround(p.x() * 1e9), std::llround(p.y() * 1e9), std::llround(p.z() * 1e9)};
+  };
+  std::set<std::array<long long, 3>> fine;
+  for (const auto& p : b.mesh.nodes) fine.insert(key(p));
+  std::size_t corners = 0, found = 0;
+  std::set<std::int32_t> seen;
+  for (const auto& el : a.mesh.elements) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!seen.insert(el[i]).second) continue;
+      ++corners;
+      found += fine.count(key(a.mesh.nodes[static_cast<std::size_t>(el[i])]));
+    }
+  }
+  EXPECT_EQ(found, corners);
+  // The meshed volume of the ball stud approaches the exact one.
+  auto volume = [](const JointMesh& j, int part) {  // of the straight-sided corner tetrahedra
+    double v = 0.0;
+    for (std::size_t e = 0; e < j.mesh.elements.size(); ++e) {
+      if (j.element_part[e] != part) continue;
+      const auto& el = j.mesh.elements[e];
+      auto x = [&](std::size_t i) -> const fem::Vec3& { return j.mesh.nodes[static_cast<std::size_t>(el[i])]; };
+      v += std::abs((x(1) - x(0)).cross(x(2) - x(0)).dot(x(3) - x(0))) / 6.0;
+    }
+    return v;
+  };
+  const double exact = a.part_volumes_m3[0];
+  const double va = volume(a, 0), vb = volume(b, 0);
+  std::printf("stud volume of the straight-sided corner tets: %.6e (unsplit), %.6e (split), exact %.6e m^3\n", va, vb,
+              exact);
+  EXPECT_LT(std::abs(vb - exact), std::abs(va - exact));
 }
 
 }  // namespace
