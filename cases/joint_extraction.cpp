@@ -121,11 +121,14 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
           loads.front(), loads.back(), cs.clearance_m * 1e6));
     }
     t0 = std::chrono::steady_clock::now();
+    // A finer level starts each curve's active set from the coarser level's (same loads).
+    std::vector<mesh::ContactStatusPoints> start;
+    for (const auto& c : r.curves) start.push_back(c.first_step_status);
     try {
       r.fields.clear();
-      r.curves = mesh::joint_contact_curves(r.mesh, dirs, direction_names, loads, co,
-                                            with_fields && finest ? static_cast<int>(loads.size()) - 1 : -1,
-                                            with_fields && finest ? &r.fields : nullptr);
+      r.curves = mesh::joint_contact_curves(
+          r.mesh, dirs, direction_names, loads, co, with_fields && finest ? static_cast<int>(loads.size()) - 1 : -1,
+          with_fields && finest ? &r.fields : nullptr, start.empty() ? nullptr : &start);
     } catch (const fem::ContactError& e) {
       throw fem::ContactError(fmt::format("{} joint, mesh level {}, clearance {:.6g} um, loads {:.6g}..{:.6g} N: {}",
                                           name, level, cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));

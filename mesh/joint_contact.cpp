@@ -263,11 +263,36 @@ JointContactFields fields_of(const JointContactModel& c, const fem::DofMap& dofs
 
 }  // namespace
 
+namespace {
+// Each paired node takes the status of the nearest point of `from` (brute force: a few
+// thousand points on each side, a fraction of a second next to one factorization).
+std::vector<char> status_from(const ContactStatusPoints& from, const fem::Model& model,
+                              const std::vector<fem::ContactNode>& paired) {
+  std::vector<char> active(paired.size(), 0);
+  for (std::size_t i = 0; i < paired.size(); ++i) {
+    const fem::Vec3& x = model.node(paired[i].node).position;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < from.points.size(); ++k) {
+      const double d = (from.points[k] - x).squaredNorm();
+      if (d < best) {
+        best = d;
+        active[i] = from.active[k];
+      }
+    }
+  }
+  return active;
+}
+}  // namespace
+
 std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, const std::vector<fem::Vec3>& directions,
                                                     const std::vector<std::string>& direction_names,
                                                     const std::vector<double>& loads_n, const JointContactOptions& o,
-                                                    int fields_step, std::vector<JointContactFields>* fields) {
+                                                    int fields_step, std::vector<JointContactFields>* fields,
+                                                    const std::vector<ContactStatusPoints>* start) {
   check_loads(loads_n);
+  if (start != nullptr && start->size() != directions.size())
+    throw std::invalid_argument(
+        fmt::format("joint_contact_curves: {} start sets for {} directions", start->size(), directions.size()));
   if (directions.size() != direction_names.size())
     throw std::invalid_argument("joint_contact_curves: one name per direction");
   if (fields_step >= static_cast<int>(loads_n.size()))
@@ -304,7 +329,9 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
     curve.bonded_is_bound = layout.interface != JointContactInterface::eye_on_lug_face;
     curve.free_modes = layout.free_modes;
     std::vector<char> active;  // warm start: the previous step's active set
-    if (layout.interface == JointContactInterface::eye_on_lug_face) {
+    if (start != nullptr && !(*start)[k].points.empty()) {
+      active = status_from((*start)[k], model->joint.model, problem->paired_nodes());
+    } else if (layout.interface == JointContactInterface::eye_on_lug_face) {
       // Nothing touches across the play: start from the face the load pushes the eye onto
       // (master normal against the load), not from every node at the smallest gap (both sides).
       for (const auto& n : problem->paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
@@ -324,6 +351,11 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       }
       active.clear();
       for (const auto& n : s.nodes) active.push_back(n.active ? 1 : 0);
+      if (i == 0) {
+        for (const auto& n : s.nodes)
+          curve.first_step_status.points.push_back(model->joint.model.node(n.node).position);
+        curve.first_step_status.active = active;
+      }
       ContactLoadStep st;
       st.load_n = f;
       fem::Vec3 u;

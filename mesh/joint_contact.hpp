@@ -134,29 +134,43 @@ struct JointContactFields {
   std::vector<std::int32_t> active, paired;
 };
 
+/// The contact status of the paired slave nodes after one load step, as points (reference
+/// positions): a solve of the same joint on another mesh can start its active set from it
+/// (each paired node takes the status of the nearest point): a warm start across meshes.
+struct ContactStatusPoints {
+  std::vector<fem::Vec3> points;
+  std::vector<char> active;
+};
+
 /// One direction's load-deflection curve.
 struct JointContactCurve {
   std::string direction_name;
   fem::Vec3 direction = fem::Vec3::Zero();  ///< the unit load direction (signed)
   std::vector<ContactLoadStep> steps;
-  double bonded_n_per_m = 0.0;  ///< the bonded stiffness with the same boundary conditions
-  bool bonded_is_bound = true;  ///< false for the R thrust face (a different load path; see above)
-  std::string free_modes;       ///< the layout's free_modes
-  double seconds = 0.0;         ///< the contact solves of this curve (model and pairing included)
+  double bonded_n_per_m = 0.0;            ///< the bonded stiffness with the same boundary conditions
+  bool bonded_is_bound = true;            ///< false for the R thrust face (a different load path; see above)
+  std::string free_modes;                 ///< the layout's free_modes
+  double seconds = 0.0;                   ///< the contact solves of this curve (model and pairing included)
+  ContactStatusPoints first_step_status;  ///< after the first load (for a finer mesh's start)
 };
 
 /// The load-deflection curves along the unit directions d at the loads (N, increasing; the
 /// first is the preload), one contact solve per load, the active set warm-started from the
 /// previous load step; one contact model, pairing and symbolic factorization per interface
 /// (JointContactInterface) in turn. With `fields_step` >= 0 the fields of that load step of every direction
-/// are returned in `fields` (one per direction). Throws fem::ContactError when a load cannot
-/// be carried (pulled out of an open socket, a missing support), std::invalid_argument for
-/// bad loads or an R direction neither radial nor axial.
+/// are returned in `fields` (one per direction). With `start` (one entry per direction, e.g.
+/// the curves of a coarser mesh of the same joint and loads: their first_step_status) the
+/// first load's active set starts from it instead of the touching nodes; the solution does
+/// not depend on the start (the same minimiser), only the number of iterations does. Throws
+/// fem::ContactError when a load cannot be carried (pulled out of an open socket, a missing
+/// support), std::invalid_argument for bad loads, a `start` of the wrong size or an R
+/// direction neither radial nor axial.
 std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, const std::vector<fem::Vec3>& directions,
                                                     const std::vector<std::string>& direction_names,
                                                     const std::vector<double>& loads_n,
                                                     const JointContactOptions& options, int fields_step = -1,
-                                                    std::vector<JointContactFields>* fields = nullptr);
+                                                    std::vector<JointContactFields>* fields = nullptr,
+                                                    const std::vector<ContactStatusPoints>* start = nullptr);
 
 /// One direction's curve (joint_contact_curves with one direction, no bonded value).
 std::vector<ContactLoadStep> joint_contact_load_deflection(const JointMesh& joint, const fem::Vec3& direction,

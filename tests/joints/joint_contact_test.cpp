@@ -232,6 +232,38 @@ TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
   EXPECT_GT(c.steps.back().tangent_n_per_m, c.steps.back().secant_n_per_m);
 }
 
+// The active set of a coarser mesh as the start of a finer mesh's first load (a warm start
+// across meshes, as pkmfem joints does from one contact level to the next): the same
+// minimiser (the curve to rounding), in no more iterations.
+TEST(RevoluteContact, StartingFromACoarserMeshsActiveSetGivesTheSameCurve) {
+  RevoluteJointOptions coarser = coarse_revolute();
+  coarser.mesh.element_size_m = 4.0e-3;
+  coarser.mesh.interface_element_size_m = 2.0e-3;
+  const JointMesh a = mesh_revolute_joint(coarser), b = mesh_revolute_joint(coarse_revolute());
+  const std::vector<fem::Vec3> dirs{fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
+  const std::vector<std::string> names{"along", "across"};
+  const std::vector<double> loads{500.0, 1000.0};
+  const auto from = joint_contact_curves(a, dirs, names, loads, {});
+  std::vector<ContactStatusPoints> start;
+  for (const auto& c : from) start.push_back(c.first_step_status);
+  const auto cold = joint_contact_curves(b, dirs, names, loads, {});
+  const auto warm = joint_contact_curves(b, dirs, names, loads, {}, -1, nullptr, &start);
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    int n_cold = 0, n_warm = 0;
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+      EXPECT_NEAR(warm[k].steps[i].deflection_m, cold[k].steps[i].deflection_m, 1e-9 * cold[k].steps[i].deflection_m);
+      EXPECT_EQ(warm[k].steps[i].active_nodes, cold[k].steps[i].active_nodes);
+      n_cold += cold[k].steps[i].iterations;
+      n_warm += warm[k].steps[i].iterations;
+    }
+    std::printf("%s: %d iterations from the touching set, %d from the coarser mesh's set\n", names[k].c_str(), n_cold,
+                n_warm);
+    EXPECT_LE(n_warm, n_cold);
+  }
+  const std::vector<ContactStatusPoints> wrong(1);
+  EXPECT_THROW((void)joint_contact_curves(b, dirs, names, loads, {}, -1, nullptr, &wrong), std::invalid_argument);
+}
+
 TEST(RevoluteContact, AnObliqueLoadIsRefusedNotSolved) {
   const JointMesh j = mesh_revolute_joint(coarse_revolute());
   try {
