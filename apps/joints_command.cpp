@@ -243,7 +243,9 @@ nlohmann::json contact_json(const Summary& s) {
                          {"paired_nodes", st.paired_nodes},
                          {"normal_force_n", st.normal_force_n},
                          {"max_penetration_m", st.max_penetration_m},
-                         {"iterations", st.iterations}});
+                         {"iterations", st.iterations},
+                         {"factorizations", st.factorizations},
+                         {"spring_force_n", st.spring_force_n}});
       }
       const auto& cv = j->convergence.at(curves.size());
       const double k = cv.value_n_per_m();

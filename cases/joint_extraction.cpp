@@ -143,12 +143,15 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
       cv.dofs.push_back(r.dofs);
       cv.k_n_per_m.push_back(contact_measure(c, cs.stiffness));
       if (progress) {
-        int n = 0;
-        for (const auto& st : c.steps) n += st.iterations;
+        int n = 0, nf = 0;
+        for (const auto& st : c.steps) {
+          n += st.iterations;
+          nf += st.factorizations;
+        }
         progress(
-            fmt::format("{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations), secant "
-                        "{:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
-                        name, c.direction_name, level, c.steps.size(), c.seconds, n, c.steps.back().secant_n_per_m,
+            fmt::format("{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations, {} "
+                        "factorizations), secant {:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
+                        name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, c.steps.back().secant_n_per_m,
                         c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
       }
     }
@@ -181,6 +184,12 @@ double contact_measure(const mesh::JointContactCurve& c, const std::string& stif
 JointExtraction extract_joint_stiffness(const JointsSpec& spec, int levels, bool with_fields,
                                         const std::function<void(const std::string&)>& progress) {
   if (levels < 1) throw std::invalid_argument(fmt::format("joint extraction: levels = {} must be >= 1", levels));
+  if (spec.refinement == "split" && levels - 1 > kMaxUniformSplits) {
+    throw std::invalid_argument(
+        fmt::format("joint extraction: {} levels with [joints] refinement = \"split\": at most {} ({} splits of x8 "
+                    "elements; --levels or [joints] levels)",
+                    levels, kMaxUniformSplits + 1, kMaxUniformSplits));
+  }
   JointExtraction x;
   x.levels = levels;
   x.refinement_ratio = spec.refinement_ratio;
@@ -304,6 +313,8 @@ JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const JointsSp
               "{:.6g} um), {}",
               cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
               rec.extrapolated ? "Richardson-extrapolated over the contact mesh levels" : "the finest contact level");
+          if (joint == "revolute" && dir == "axial" && cs.stiffness == "secant")
+            v.meaning += "; the R axial secant includes the axial play (the eye's free slide onto the lug face)";
           return;
         }
       }

@@ -1,7 +1,9 @@
 #include "cases/joint_stiffness_file.hpp"
 
 #include <fmt/format.h>
+
 #include <toml++/toml.h>
+#include <cmath>
 
 #include <fstream>
 #include <sstream>
@@ -257,7 +259,11 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     c.stiffness = t.string("stiffness", {"secant", "tangent"});
     c.penalty_factor = t.number("penalty_factor");
     c.level = static_cast<int>(t.integer("level", 0, 5));
-    c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 6)) : 1;
+    c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 4)) : 1;
+    if (c.level + c.levels - 1 > 5) {
+      throw CaseError(fmt::format("{}: value {} with level = {} reaches level {} (the finest is 5)", t.where("levels"),
+                                  c.levels, c.level, c.level + c.levels - 1));
+    }
     c.element_size_m = t.number("element_size_m");
     c.interface_element_size_m = t.number("interface_element_size_m");
     const auto m = static_cast<std::size_t>(c.load_steps + 1);
@@ -282,7 +288,11 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
       if (f.version >= 3) {
         const auto nl = static_cast<std::size_t>(c.levels);
         cr.level_k_n_per_m = k->numbers("level_k_n_per_m", nl);
-        for (double v : k->numbers("level_dofs", nl)) cr.level_dofs.push_back(static_cast<std::int64_t>(v));
+        for (double v : k->numbers("level_dofs", nl)) {
+          if (!(v >= 1.0 && v == std::floor(v)))
+            throw CaseError(fmt::format("{}: value {} is not a positive integer", k->where("level_dofs"), v));
+          cr.level_dofs.push_back(static_cast<std::int64_t>(v));
+        }
         cr.monotone = k->optional_bool("monotone").value_or(false);
         if (cr.monotone) cr.observed_order = k->number("observed_order");
         cr.extrapolated = k->optional_bool("extrapolated").value_or(false);

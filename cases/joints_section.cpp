@@ -160,6 +160,19 @@ JointsSpec parse_joints(TableReader r) {
   if (auto t = r.table("spherical")) s.spherical = parse_spherical(*t);
   if (auto t = r.table("revolute")) s.revolute = parse_revolute(*t);
   if (auto t = r.table("contact")) s.contact = parse_contact(*t);
+  if (s.refinement == "split") {  // level i is i splits, each x8 elements; mesh/ takes at most 4
+    if (s.levels - 1 > kMaxUniformSplits) {
+      throw CaseError(
+          fmt::format("{}: value {} with refinement = \"split\": at most {} levels ({} splits of x8 elements)",
+                      r.where("levels"), s.levels, kMaxUniformSplits + 1, kMaxUniformSplits));
+    }
+    if (s.contact.level + s.contact.levels - 1 > kMaxUniformSplits) {
+      throw CaseError(fmt::format(
+          "{}: [joints.contact] level {} and levels {} reach level {} with refinement = \"split\": at most level {}",
+          r.where("refinement"), s.contact.level, s.contact.levels, s.contact.level + s.contact.levels - 1,
+          kMaxUniformSplits));
+    }
+  }
   r.finish();
   s.spherical.mesh = m;
   s.revolute.mesh = m;

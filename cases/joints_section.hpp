@@ -57,6 +57,9 @@ struct JointsContactSpec {
   [[nodiscard]] std::vector<double> loads_n() const;
 };
 
+/// With refinement = "split", level i is i uniform splits; mesh/ accepts at most this many.
+inline constexpr int kMaxUniformSplits = 4;
+
 struct JointsSpec {
   mesh::SphericalJointOptions spherical;
   mesh::RevoluteJointOptions revolute;

@@ -132,6 +132,9 @@ struct ContactProblem::State {
   std::vector<std::vector<std::pair<int, double>>> rows;  // reduced gap rows
   std::vector<double> row_offset;
   std::unique_ptr<LinearSolver> solver;
+  /// The active set of the factorization in `solver` (empty: none yet): a solve whose first
+  /// set equals it (a warm start from the previous load's solution) reuses the factor.
+  std::vector<char> factorized_set;
 
   double gap_of(std::size_t i, const Eigen::VectorXd& u_r) const {
     double g = nodes[i].initial_gap_m + row_offset[i];
@@ -205,8 +208,10 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
     pairs.push_back(p);
   }
   if (pairs.empty())
-    throw ContactError(fmt::format("solve_contact: no slave node within the search distance {} m of the master surface",
-                                   o.search_distance_m));
+    throw ContactError(
+        fmt::format("solve_contact: no slave node within the search distance {} m of the master surface and within the "
+                    "tangential offset {} m of its normal projection ({} slave nodes)",
+                    o.search_distance_m, o.max_tangential_offset_m, area.size()));
 
   s.dofs = std::make_unique<DofMap>(model);
   const DofMap& dofs = *s.dofs;
@@ -310,6 +315,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     kc.setFromTriplets(trip.begin(), trip.end());
     SparseMatrix kt = s.k + kc;
     kt.makeCompressed();
+    s.factorized_set.clear();  // invalid until the factorization succeeds
     try {
       s.solver->factorize(kt);
     } catch (const SolverError& e) {
@@ -320,12 +326,12 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     }
   };
   std::vector<double> g = gaps_at(u_r);
-  std::vector<char> factorized_set;
   bool settled = false;
   for (int it = 0; it < o.max_iterations; ++it) {
-    if (active != factorized_set) {
+    if (active != s.factorized_set) {
       factorize_with(active, it);
-      factorized_set = active;
+      s.factorized_set = active;
+      ++sol.factorizations;
     }
     // The Newton point: the minimiser of the quadratic model in which the nodes of S are
     // bilateral springs, H u_N = f - sum_{i in S} eps A_i g0_i a_i (g = g0 + a . u).

@@ -90,6 +90,7 @@ struct ContactSolution {
   Eigen::VectorXd displacement;    ///< full DOFs
   std::vector<ContactNode> nodes;  ///< the paired slave nodes
   int iterations = 0;              ///< linear solves
+  int factorizations = 0;          ///< numeric factorizations (none when the start set is the last one factorized)
   double max_penetration_m = 0.0;  ///< max(0, -g) over the paired nodes
   double normal_force_n = 0.0;     ///< sum p A
   std::int64_t num_reduced_dofs = 0;
@@ -97,7 +98,8 @@ struct ContactSolution {
 
 /// One contact problem solved for several loads (a load-deflection curve): the pairing, the
 /// gap rows, the stiffness and the solver's ordering and symbolic analysis are built once;
-/// each solve() refactors (numeric only) once per active-set iteration. The model must
+/// each solve() refactors (numeric only) once per active-set change; a solve that starts
+/// from the set last factorized (the previous load's, warm-started) reuses that factor. The model must
 /// outlive the problem. Throws like solve_contact.
 class ContactProblem {
  public:

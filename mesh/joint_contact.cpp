@@ -178,8 +178,8 @@ JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Ve
   // (210 N/m for steel, ~1e-6 of the joints' stiffnesses, in parallel with them): the loaded
   // part is held by the contact alone, and inside a clearance it has no stiffness; the spring
   // keeps the contact solver's Newton matrix non-singular there, so it moves the part across
-  // the clearance onto the contact. joint_contact_curves refuses a solution in which the
-  // spring, not the contact, carries the load.
+  // the clearance onto the contact. joint_contact_curves subtracts its share from the curve
+  // and refuses a solution in which the spring, not the contact, carries the load.
   m.add_spring(c.joint.reference, fem::SpringElement::kGround, stabilising_spring(joint));
   if (c.layout.interface != JointContactInterface::eye_on_lug_face) {
     // Slave: part 0's faces on the duplicated interface (their nodes are the originals);
@@ -360,23 +360,30 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       st.load_n = f;
       fem::Vec3 u;
       for (int c = 0; c < 3; ++c) u[c] = s.displacement(dofs->dof(model->joint.reference, c));
-      // The stabilising spring must carry next to nothing: more than 1e-3 of the load means
-      // the contact did not (e.g. a ball pulled out of an open socket).
-      const double spring_force = (stabilising_spring(joint).topLeftCorner<3, 3>() * u).norm();
-      if (spring_force > 1e-3 * f) {
+      // The stabilising spring k I on the reference translations is in parallel with the
+      // joint along d (the held reference DOFs are normal to d and carry no force along it),
+      // so its share k d.u is subtracted exactly: the curve is the joint's own, F_joint =
+      // F - k delta. A solution in which the spring carries half the load or more means the
+      // contact did not carry it (e.g. a ball pulled out of an open socket): refused.
+      const double k_spring = stabilising_spring(joint)(0, 0);
+      st.deflection_m = d.dot(u);
+      const double spring_force = k_spring * st.deflection_m;
+      if (!(spring_force < 0.5 * f)) {
         throw fem::ContactError(fmt::format(
             "direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): solve_contact: the contact cannot carry "
-            "the load: the weak stabilising spring of the reference node carries {:.4g} N of it ({} of {} paired "
-            "nodes in contact, initial gap {} m)",
-            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(), spring_force,
+            "the load: the weak stabilising spring of the reference node ({:g} N/m) carries {:.4g} N of it ({} of {} "
+            "paired nodes in contact, initial gap {} m)",
+            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(), k_spring, spring_force,
             std::count(active.begin(), active.end(), 1), active.size(), problem_clearance));
       }
-      st.deflection_m = d.dot(u);
-      st.secant_n_per_m = f / st.deflection_m;
+      st.spring_force_n = spring_force;
+      st.secant_n_per_m = (f - spring_force) / st.deflection_m;
       st.tangent_n_per_m = curve.steps.empty()
                                ? st.secant_n_per_m
-                               : (f - curve.steps.back().load_n) / (st.deflection_m - curve.steps.back().deflection_m);
+                               : (f - spring_force - (curve.steps.back().load_n - curve.steps.back().spring_force_n)) /
+                                     (st.deflection_m - curve.steps.back().deflection_m);
       st.iterations = s.iterations;
+      st.factorizations = s.factorizations;
       st.paired_nodes = s.nodes.size();
       for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
       st.normal_force_n = s.normal_force_n;

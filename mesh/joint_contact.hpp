@@ -88,16 +88,22 @@ struct JointContactModel {
 JointContactModel make_joint_contact_model(const JointMesh& joint, const fem::Vec3& direction);
 
 /// The contact models' weak spring to ground on the reference node's translations:
-/// kStabilisingSpringFactor x E_min x 1 mm (see make_joint_contact_model).
+/// kStabilisingSpringFactor x E_min x 1 mm (see make_joint_contact_model). It is in parallel
+/// with the joint along the load; joint_contact_curves subtracts its share k delta from the
+/// load, so the reported curve is the joint's own, and refuses a step where it carries half
+/// the load or more (the contact does not carry it).
 inline constexpr double kStabilisingSpringFactor = 1e-6;
 [[nodiscard]] fem::Mat6 stabilising_spring(const JointMesh& joint);
 
 struct ContactLoadStep {
   double load_n = 0.0;
-  double deflection_m = 0.0;     ///< d . u of the reference node
-  double secant_n_per_m = 0.0;   ///< load / deflection (from the unloaded state)
-  double tangent_n_per_m = 0.0;  ///< (load - previous load) / (deflection - previous); the first step: secant
-  int iterations = 0;            ///< active-set iterations (linear solves; warm-started from the previous step)
+  double deflection_m = 0.0;    ///< d . u of the reference node
+  double spring_force_n = 0.0;  ///< the stabilising spring's share k delta of the load (subtracted below)
+  double secant_n_per_m = 0.0;  ///< (load - spring share) / deflection (from the unloaded state)
+  double tangent_n_per_m =
+      0.0;                 ///< the same difference quotient between this step and the previous; first step: secant
+  int iterations = 0;      ///< active-set iterations (linear solves; warm-started from the previous step)
+  int factorizations = 0;  ///< numeric refactorizations among them (0: the previous step's factor reused)
   std::size_t active_nodes = 0;
   std::size_t paired_nodes = 0;
   double normal_force_n = 0.0;  ///< sum of p A over the active nodes

@@ -28,7 +28,8 @@ void check_material(const fem::IsotropicMaterial& m, const char* owner, const ch
 
 void check_mesh(const JointMeshOptions& m, const char* owner) {
   if (!(m.element_size_m > 0.0 && m.interface_element_size_m > 0.0 && m.interface_element_size_m <= m.element_size_m &&
-        m.interface_refinement_distance_m >= 0.0 && m.uniform_splits >= 0 && m.uniform_splits <= 4)) {
+        m.interface_refinement_distance_m >= 0.0 && m.uniform_splits >= 0 &&
+        m.uniform_splits <= 4)) {  // cases::kMaxUniformSplits
     throw GmshError(fmt::format(
         "{}: need 0 < interface_element_size <= element_size, refinement distance >= 0 and 0..4 uniform splits; got "
         "element_size={} interface_element_size={} distance={} splits={}",

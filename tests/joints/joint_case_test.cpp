@@ -156,6 +156,14 @@ TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
   e = err("[joints]\nrefinement = \"split\"\nrefinement_ratio = 1.5\n");
   EXPECT_NE(e.find("[joints] refinement_ratio"), std::string::npos) << e;
   EXPECT_NE(e.find("the ratio is 2"), std::string::npos) << e;
+  e = err("[joints]\nrefinement = \"split\"\nlevels = 6\n");
+  EXPECT_NE(e.find("[joints] levels"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most 5 levels"), std::string::npos) << e;
+  EXPECT_EQ(err("[joints]\nrefinement = \"split\"\n[joints.contact]\nlevel = 3\nlevels = 2\n"),
+            "");  // level 4: allowed
+  e = err("[joints]\nrefinement = \"split\"\n[joints.contact]\nlevel = 4\nlevels = 2\n");
+  EXPECT_NE(e.find("reach level 5"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most level 4"), std::string::npos) << e;
   e = err("[joints]\nrefinement = \"bisect\"\n");
   EXPECT_NE(e.find("[joints] refinement"), std::string::npos) << e;
   e = err("[joints]\nksp_direction = \"sideways\"\n");

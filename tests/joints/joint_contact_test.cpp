@@ -105,8 +105,11 @@ TEST(RevoluteContact, RadialContactIsLinearAtZeroClearanceAndSofterThanBonded) {
       EXPECT_LT(s.max_penetration_m, 1e-7);
     }
     EXPECT_NEAR(c.steps[2].secant_n_per_m, c.steps[0].secant_n_per_m, 1e-3 * c.steps[0].secant_n_per_m);
-    // Warm start: the active set of the previous load is the answer, one solve confirms it.
+    // Warm start: the active set of the previous load is the answer, one solve confirms it,
+    // with the previous load's factor (the same set: the same matrix).
     EXPECT_EQ(c.steps[2].iterations, 1);
+    EXPECT_EQ(c.steps[2].factorizations, 0);
+    EXPECT_GE(c.steps[0].factorizations, 1);
   }
   // The same bonded value from the bonded model condensed on its own.
   EXPECT_NEAR(bonded_stiffness_same_bcs(j, dirs[0]), curves[0].bonded_n_per_m, 1e-9 * curves[0].bonded_n_per_m);
@@ -145,8 +148,7 @@ TEST(RevoluteContact, AClearanceShiftsTheCurveByAboutTheClearance) {
 // across the clevis). Now a stiffness, within the closed-form lower bound of the rigid
 // travel (deflection > c) and the bonded bound with the same supports, the contact carrying
 // the load. The lightest load is 2 N: the reference node's stabilising spring (210 N/m)
-// carries k c / F of it, and joint_contact_curves refuses a share above 1e-3 (at 1 N and
-// c = 5 um it is 1.05e-3: refused, by design).
+// carries about k c / F of it (5e-4 at c = 5 um), which joint_contact_curves subtracts.
 TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
   const JointMesh j = mesh_revolute_joint(coarse_revolute());
   const std::vector<fem::Vec3> dirs = {fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
@@ -164,7 +166,7 @@ TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
             s.paired_nodes, s.iterations);
         EXPECT_GT(s.deflection_m, c);  // the rigid travel through the clearance
         EXPECT_LT(s.secant_n_per_m, bonded);
-        EXPECT_GE(s.normal_force_n, s.load_n * (1 - 1e-3));  // the contact carries the load
+        EXPECT_GE(s.normal_force_n, (s.load_n - s.spring_force_n) * (1 - 1e-9));  // the contact carries the rest
         EXPECT_LT(s.max_penetration_m, 1e-7);
       }
     }
@@ -179,9 +181,9 @@ TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
 // pi r_l, at most half an element of the unrefined size h either way); without the edge filter
 // the nodes of the eye's arm within the search distance (2 h_interface + g) of the lug's edge
 // would pair too. Equilibrium: the held reference DOFs (ux, uz, rotations) cannot carry a
-// force along y, so the thrust face carries the load (the weak spring its k u share). Every
-// deflection exceeds the play g (the rigid slide), and only the face the load pushes onto
-// is active.
+// force along y, so the thrust face carries the load less the weak spring's k delta share.
+// Every deflection exceeds the play g (the rigid slide), only the face the load pushes onto
+// is active, and the tangent lies below the beam-theory bound of two rigidly tied lugs.
 TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
   const RevoluteJointOptions o;
   const JointMesh j = mesh_revolute_joint(o);
@@ -223,13 +225,20 @@ TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
         s.load_n, s.deflection_m, o.axial_gap_m, s.secant_n_per_m, s.tangent_n_per_m, two_cantilevers, s.active_nodes,
         s.paired_nodes, s.normal_force_n, s.iterations);
     EXPECT_GT(s.deflection_m, o.axial_gap_m);
-    EXPECT_LT(s.secant_n_per_m, s.load_n / o.axial_gap_m);
-    EXPECT_NEAR(s.normal_force_n, s.load_n, 1e-3 * s.load_n);
+    // The thrust face carries the load, less the stabilising spring's share k delta.
+    EXPECT_NEAR(s.normal_force_n, s.load_n - s.spring_force_n, 1e-6 * s.load_n);
+    EXPECT_NEAR(s.spring_force_n, stabilising_spring(j)(0, 0) * s.deflection_m, 1e-12);
     EXPECT_LT(s.max_penetration_m, 1e-7);
     EXPECT_GT(s.active_nodes, 0u);
     EXPECT_LE(2 * s.active_nodes, s.paired_nodes);  // one face of two
   }
-  EXPECT_GT(c.steps.back().tangent_n_per_m, c.steps.back().secant_n_per_m);
+  // An upper bound on the thrust-face tangent: the two lugs as clamped Euler-Bernoulli
+  // cantilevers loaded at the pin height and tied by a rigid pin (the FE lug is softer: shear,
+  // the bore, the base, the contact patch). The lower end of the band (a quarter of it) is a
+  // sanity bound, not a theorem.
+  const double tangent = c.steps.back().tangent_n_per_m;
+  EXPECT_LT(tangent, two_cantilevers);
+  EXPECT_GT(tangent, 0.25 * two_cantilevers);
 }
 
 // The active set of a coarser mesh as the start of a finer mesh's first load (a warm start

@@ -144,7 +144,8 @@ TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
 // The shipped contact case on a coarse mesh with a clearance and the tangent measure: exit 0,
 // the file says interface "contact", each curve's bonded value (same BCs) bounds its contact
 // measure, and Ksp, Krp are the tangent at the stated load recomputed from the printed curve's
-// loads and deflections, (F_n - F_n-1) / (d_n - d_n-1); the contact VTK files are written.
+// loads and deflections, (F_n - F_n-1) / (d_n - d_n-1) with F less the stabilising spring's
+// printed share k d (k = 210 N/m); the contact VTK files are written.
 TEST(JointsCommand, CoarseContactCaseWritesTheMeasureOfItsPrintedCurve) {
   TempDir dir;
   const auto r = run("joints " + shipped("joints_contact.toml") +
@@ -175,7 +176,13 @@ TEST(JointsCommand, CoarseContactCaseWritesTheMeasureOfItsPrintedCurve) {
         EXPECT_EQ(n, 3u);
         EXPECT_DOUBLE_EQ(st[0]["load_n"].get<double>(), 1000.0);
         EXPECT_DOUBLE_EQ(st[n - 1]["load_n"].get<double>(), 3000.0);
-        const double df = st[n - 1]["load_n"].get<double>() - st[n - 2]["load_n"].get<double>();
+        // The joint's own load: F less the stabilising spring's share k delta, k = 1e-6 E 1 mm
+        // = 210 N/m for the shipped steel parts (mesh/joint_contact.hpp).
+        auto joint_load = [&](std::size_t i) {
+          EXPECT_NEAR(st[i]["spring_force_n"].get<double>(), 210.0 * st[i]["deflection_m"].get<double>(), 1e-9);
+          return st[i]["load_n"].get<double>() - st[i]["spring_force_n"].get<double>();
+        };
+        const double df = joint_load(n - 1) - joint_load(n - 2);
         const double dd = st[n - 1]["deflection_m"].get<double>() - st[n - 2]["deflection_m"].get<double>();
         return df / dd;
       }
@@ -233,7 +240,10 @@ TEST(JointsCommand, ThreeContactLevelsGiveTheRichardsonValueOfThePrintedMeasures
       EXPECT_LT(c["levels_dofs"][0].get<double>(), c["levels_dofs"][2].get<double>());
       // The finest level's measure is the one of the printed curve at the stated load.
       const auto& last = c["steps"][c["steps"].size() - 1];
-      EXPECT_NEAR(f3, last["load_n"].get<double>() / last["deflection_m"].get<double>(), 1e-9 * f3);
+      EXPECT_NEAR(f3,
+                  (last["load_n"].get<double>() - 210.0 * last["deflection_m"].get<double>()) /
+                      last["deflection_m"].get<double>(),
+                  1e-9 * f3);
       const bool monotone = (f1 - f2) * (f2 - f3) > 0;
       EXPECT_EQ(c["monotone"].get<bool>(), monotone) << c;
       const double p = std::log((f1 - f2) / (f2 - f3)) / std::log(1.5);
