@@ -12,8 +12,8 @@
 namespace pkm::cases {
 
 struct ChainStep {
-  std::string label;                      ///< short name, e.g. "paper", "fe_beam_timoshenko"
-  std::string assumption;                 ///< what this step changes relative to the previous one
+  std::string label;        ///< short name, e.g. "paper", "fe_beam_timoshenko"
+  std::string assumption;   ///< what this step changes relative to the previous one
   Eigen::Matrix<double, 6, 6> stiffness;  ///< in the case's [analytic] convention
 };
 

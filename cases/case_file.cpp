@@ -73,10 +73,10 @@ geometry::LegParameters parse_mechanism(TableReader r) {
   p.link_diameter_m = r.length_mm("link_diameter_mm");
   p.zero_stroke_position_prrs_m = r.length_mm("zero_stroke_position_prrs_mm");
   p.zero_stroke_position_prps_m = r.length_mm("zero_stroke_position_prps_mm");
-  for (const char* key :
-       {"platform_side_mm", "link_length_prrs_mm", "link_length_prps_config1_mm", "link_length_prps_config3_mm",
-        "dc_mm", "end_link_mm", "actuator_zero_length_mm", "stroke_max_mm", "segment_initial_mm", "segment_middle_mm",
-        "segment_end_mm", "link_diameter_mm", "zero_stroke_position_prrs_mm", "zero_stroke_position_prps_mm"}) {
+  for (const char* key : {"platform_side_mm", "link_length_prrs_mm", "link_length_prps_config1_mm",
+                          "link_length_prps_config3_mm", "dc_mm", "end_link_mm", "actuator_zero_length_mm",
+                          "stroke_max_mm", "segment_initial_mm", "segment_middle_mm", "segment_end_mm",
+                          "link_diameter_mm", "zero_stroke_position_prrs_mm", "zero_stroke_position_prps_mm"}) {
     r.require_range(key, r.number(key), 1e-3, 1e5, "mm");
   }
   for (const char* key : {"s_joint_min_deg", "s_joint_max_deg", "r_joint_min_deg", "r_joint_max_deg"}) {
@@ -108,8 +108,7 @@ PoseSpec parse_pose(TableReader r) {
   }
   if (r.has("strokes_mm")) {
     for (const char* k : keys) {
-      if (r.has(k))
-        throw CaseError(fmt::format("{}: give either strokes_mm or the pose coordinates, not both", r.where(k)));
+      if (r.has(k)) throw CaseError(fmt::format("{}: give either strokes_mm or the pose coordinates, not both", r.where(k)));
     }
     s.kind = PoseSpec::Kind::strokes;
     const auto v = r.numbers("strokes_mm", 3);
@@ -203,8 +202,7 @@ CaseFile load_case(const std::string& path, const std::vector<std::string>& over
 geometry::PoseCoordinates resolve_pose(const CaseFile& c) {
   const auto home = geometry::home_pose(c.mechanism, c.pose.configuration);
   if (c.pose.kind == PoseSpec::Kind::strokes) {
-    return geometry::forward_kinematics_from_home(c.mechanism, c.pose.configuration, c.pose.strokes_m)
-        .state.coordinates;
+    return geometry::forward_kinematics_from_home(c.mechanism, c.pose.configuration, c.pose.strokes_m).state.coordinates;
   }
   geometry::PoseCoordinates q = home;
   for (std::size_t i = 0; i < 3; ++i) {

@@ -6,9 +6,7 @@
 
 namespace pkm::cases {
 
-const char* to_string(FeDiscretisation d) noexcept {
-  return d == FeDiscretisation::beam ? "beam" : "solid";
-}
+const char* to_string(FeDiscretisation d) noexcept { return d == FeDiscretisation::beam ? "beam" : "solid"; }
 const char* to_string(fem::BeamTheory t) noexcept {
   return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
 }
@@ -20,10 +18,11 @@ std::string describe(const FeSpec& fe) {
     return fmt::format("beam, {}, {} elements per link, {}", to_string(fe.beam_theory), fe.elements_per_link, tail);
   }
   const auto& s = fe.solid;
-  const std::string mesh = s.element == fem::SolidType::Tet10
-                               ? fmt::format("tet10, element size {:g} mm", s.element_size_m * 1e3)
-                               : fmt::format("hex20, {} radial x {} circumferential, axial {:g} mm", s.radial_divisions,
-                                             s.circumferential_divisions, s.axial_element_length_m * 1e3);
+  const std::string mesh =
+      s.element == fem::SolidType::Tet10
+          ? fmt::format("tet10, element size {:g} mm", s.element_size_m * 1e3)
+          : fmt::format("hex20, {} radial x {} circumferential, axial {:g} mm", s.radial_divisions,
+                        s.circumferential_divisions, s.axial_element_length_m * 1e3);
   return fmt::format("solid, {}, {} face coupling, {}", mesh, mesh::to_string(s.coupling), tail);
 }
 
@@ -46,11 +45,9 @@ mesh::JointSpringDirections parse_joint_springs(const std::string& s) {
 FeSpec parse_fe(TableReader r) {
   FeSpec f;
   if (auto d = r.optional_string("discretisation", {"beam", "solid"})) f.discretisation = parse_discretisation(*d);
-  if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"}))
-    f.beam_theory = parse_beam_theory(*t);
+  if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"})) f.beam_theory = parse_beam_theory(*t);
   if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);
-  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled"}))
-    f.joint_springs = parse_joint_springs(*j);
+  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled"})) f.joint_springs = parse_joint_springs(*j);
   if (auto nu = r.optional_number("poisson_ratio")) {
     if (!(*nu > -1.0 && *nu < 0.5)) {
       throw CaseError(fmt::format("{}: value {} out of range (-1, 0.5)", r.where("poisson_ratio"), *nu));
@@ -67,8 +64,7 @@ FeSpec parse_fe(TableReader r) {
   if (auto n = r.optional_integer("hex_radial_divisions", 1, 64)) f.solid.radial_divisions = static_cast<int>(*n);
   if (auto n = r.optional_integer("hex_circumferential_divisions", 4, 1024)) {
     if (*n % 4 != 0) {
-      throw CaseError(
-          fmt::format("{}: value {} must be a multiple of 4", r.where("hex_circumferential_divisions"), *n));
+      throw CaseError(fmt::format("{}: value {} must be a multiple of 4", r.where("hex_circumferential_divisions"), *n));
     }
     f.solid.circumferential_divisions = static_cast<int>(*n);
   }

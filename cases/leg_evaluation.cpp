@@ -9,8 +9,8 @@ namespace pkm::cases {
 
 mesh::LegFeProperties fe_properties(const CaseFile& c) {
   // The drive compliance C along s1 is the analytic model's (one formula, Eqs. 38-40).
-  const auto constants = analytic::resolve_constants(
-      c.physical, analytic::default_options(analytic::ModelKind::consistent), c.mechanism.platform_side_m);
+  const auto constants = analytic::resolve_constants(c.physical, analytic::default_options(analytic::ModelKind::consistent),
+                                                     c.mechanism.platform_side_m);
   mesh::LegFeProperties p;
   p.youngs_modulus_pa = c.physical.youngs_modulus_pa;
   p.poisson_ratio = c.fe.poisson_ratio;

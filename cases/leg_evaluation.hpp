@@ -18,9 +18,9 @@ namespace pkm::cases {
 struct FeEvaluation {
   mesh::LegFeModel leg;
   std::unique_ptr<fem::StaticAnalysis> analysis;
-  fem::StaticSolution unit_loads;  ///< the six unit wrenches at the reference node (Fx..Mz)
-  fem::Condensation condensation;  ///< K about the reference point, physical units, frame O
-  double seconds = 0.0;            ///< build + solve + condense
+  fem::StaticSolution unit_loads;        ///< the six unit wrenches at the reference node (Fx..Mz)
+  fem::Condensation condensation;        ///< K about the reference point, physical units, frame O
+  double seconds = 0.0;                  ///< build + solve + condense
 };
 
 /// Builds and solves the FE model of `state` as the case's [fe] says, with the wrench

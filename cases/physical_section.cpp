@@ -1,7 +1,7 @@
 #include "cases/physical_section.hpp"
 
-#include <fmt/format.h>
 #include <filesystem>
+#include <fmt/format.h>
 
 #include "analytic/errors.hpp"
 #include "cases/case_error.hpp"
@@ -26,10 +26,9 @@ analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_st
     // one number, so it is an error rather than a precedence rule.
     for (const char* key : {"s_joint_stiffness_n_per_m", "r_joint_stiffness_n_per_m"}) {
       if (r.has(key)) {
-        throw CaseError(
-            fmt::format("{}: is given together with joint_stiffness_file ({}); the file replaces "
-                        "s_joint_stiffness_n_per_m and r_joint_stiffness_n_per_m: remove one or the other",
-                        r.where(key), r.where("joint_stiffness_file")));
+        throw CaseError(fmt::format("{}: is given together with joint_stiffness_file ({}); the file replaces "
+                                    "s_joint_stiffness_n_per_m and r_joint_stiffness_n_per_m: remove one or the other",
+                                    r.where(key), r.where("joint_stiffness_file")));
       }
     }
     // Relative to the case file's folder.

@@ -110,9 +110,7 @@ StudyEvaluator::StudyEvaluator(const CaseFile& c) : case_(c) {
   }
 }
 
-std::string vtk_file_name(const std::string& key, bool solid) {
-  return key + (solid ? ".solid.vtu" : ".vtu");
-}
+std::string vtk_file_name(const std::string& key, bool solid) { return key + (solid ? ".solid.vtu" : ".vtu"); }
 
 json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
   const auto t0 = Clock::now();

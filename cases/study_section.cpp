@@ -30,6 +30,7 @@ StudyModel parse_model(const std::string& s, const std::string& at) {
   throw CaseError(fmt::format("{}: model \"{}\" is not one of: {}", at, s, fmt::join(study_model_names(), ", ")));
 }
 
+
 PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_t index) {
   TableReader r(t, file, fmt::format("study.poses[{}]", index));
   PoseSet s;
@@ -96,10 +97,9 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
         }
         if (auto n = r.optional_integer("slices", 1, 1000)) {
           if (s.centre_q3 && *n > 1) {
-            throw CaseError(
-                fmt::format("{}: slices = {} and {} exclude each other (one slice at {} or {} spread "
-                            "over the feasible range)",
-                            r.where("slices"), *n, key, key, *n));
+            throw CaseError(fmt::format("{}: slices = {} and {} exclude each other (one slice at {} or {} spread "
+                                        "over the feasible range)",
+                                        r.where("slices"), *n, key, key, *n));
           }
           s.slices = static_cast<std::size_t>(*n);
         }

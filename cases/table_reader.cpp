@@ -1,8 +1,8 @@
 #include "cases/table_reader.hpp"
 
-#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <sstream>
 
 #include "cases/case_error.hpp"
@@ -26,20 +26,13 @@ std::string describe(const toml::node& n) {
 namespace {
 const char* type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::table:
-      return "a table";
-    default:
-      return "a date/time";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::table: return "a table";
+    default: return "a date/time";
   }
 }
 }  // namespace
@@ -47,9 +40,7 @@ const char* type_name(const toml::node& n) {
 TableReader::TableReader(const toml::table& table, std::string file, std::string section)
     : table_(&table), file_(std::move(file)), section_(std::move(section)) {}
 
-bool TableReader::has(std::string_view key) const {
-  return table_->contains(key);
-}
+bool TableReader::has(std::string_view key) const { return table_->contains(key); }
 
 std::string TableReader::where(std::string_view key) const {
   std::string loc = file_;
@@ -109,9 +100,7 @@ std::optional<double> TableReader::number_or_word(std::string_view key, std::str
   return number(key);
 }
 
-double TableReader::angle_deg(std::string_view key) {
-  return number(key) * 3.14159265358979323846 / 180.0;
-}
+double TableReader::angle_deg(std::string_view key) { return number(key) * 3.14159265358979323846 / 180.0; }
 
 std::optional<std::int64_t> TableReader::optional_integer(std::string_view key, std::int64_t min, std::int64_t max) {
   const toml::node* n = node(key);

@@ -23,8 +23,7 @@ double mesh_volume(const JointMesh& j, std::int32_t part) {
   for (std::size_t e = 0; e < j.mesh.elements.size(); ++e) {
     if (j.element_part[e] != part) continue;
     Eigen::Matrix<double, 3, 10> x;
-    for (int a = 0; a < 10; ++a)
-      x.col(a) = j.mesh.nodes[static_cast<std::size_t>(j.mesh.elements[e][static_cast<std::size_t>(a)])];
+    for (int a = 0; a < 10; ++a) x.col(a) = j.mesh.nodes[static_cast<std::size_t>(j.mesh.elements[e][static_cast<std::size_t>(a)])];
     for (const auto& q : fem::Tet10::quadrature)
       v += q.weight * (x * fem::Tet10::gradients(Eigen::Vector3d(q.xi, q.eta, q.zeta))).determinant();
   }
