@@ -260,9 +260,9 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     c.penalty_factor = t.number("penalty_factor");
     c.level = static_cast<int>(t.integer("level", 0, 5));
     c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 4)) : 1;
-    if (c.level + c.levels - 1 > 5) {
-      throw CaseError(fmt::format("{}: value {} with level = {} reaches level {} (the finest is 5)", t.where("levels"),
-                                  c.levels, c.level, c.level + c.levels - 1));
+    if (c.levels - 1 > c.level) {  // [contact] level is the finest: the first is level - levels + 1 >= 0
+      throw CaseError(fmt::format("{}: value {} with the finest level = {} starts below level 0 (at {})",
+                                  t.where("levels"), c.levels, c.level, c.level - c.levels + 1));
     }
     c.element_size_m = t.number("element_size_m");
     c.interface_element_size_m = t.number("interface_element_size_m");

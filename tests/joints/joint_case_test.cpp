@@ -503,6 +503,11 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   EXPECT_NE(e.find("[krp] direction"), std::string::npos) << e;
   e = error(replace(contact, "direction = \"radial_along_link\"", "direction = \"axial\""));
   EXPECT_NE(e.find("differs from [contact.revolute_axial]"), std::string::npos) << e;
+  // [contact] level is the finest contact level: three levels ending at level 1 cannot be.
+  e = error(replace(contact, "level = 2  # the finest", "level = 1  # the finest"));
+  EXPECT_NE(e.find("[contact] levels"), std::string::npos) << e;
+  EXPECT_NE(e.find("starts below level 0 (at -1)"), std::string::npos) << e;
+  EXPECT_EQ(error(replace(contact, "level = 2  # the finest", "level = 5  # the finest")), "");
   // A value that is not extrapolated must be the finest contact level's.
   const std::string k2 = "[contact.spherical_axial]";
   const auto at = contact.find(k2);
