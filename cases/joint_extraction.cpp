@@ -134,7 +134,7 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
                                           name, level, cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));
     }
     r.seconds = seconds_since(t0);
-    r.dofs = fem::DofMap(mesh::make_joint_contact_model(r.mesh, dirs.front()).joint.model).size();
+    r.dofs = r.curves.front().dofs;
     for (std::size_t d = 0; d < r.curves.size(); ++d) {
       const auto& c = r.curves[d];
       auto& cv = r.convergence[d];

@@ -327,6 +327,7 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
     curve.direction = d;
     curve.bonded_n_per_m = bonded_stiffness_same_bcs(k_bonded, d, layout.held_reference);
     curve.bonded_is_bound = layout.interface != JointContactInterface::eye_on_lug_face;
+    curve.dofs = dofs->size();
     curve.free_modes = layout.free_modes;
     std::vector<char> active;  // warm start: the previous step's active set
     if (start != nullptr && !(*start)[k].points.empty()) {

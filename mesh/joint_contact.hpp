@@ -157,6 +157,7 @@ struct JointContactCurve {
   bool bonded_is_bound = true;            ///< false for the R thrust face (a different load path; see above)
   std::string free_modes;                 ///< the layout's free_modes
   double seconds = 0.0;                   ///< the contact solves of this curve (model and pairing included)
+  std::int64_t dofs = 0;                  ///< full DOFs of the contact model (interface copies included)
   ContactStatusPoints first_step_status;  ///< after the first load (for a finer mesh's start)
 };
 
