@@ -106,6 +106,23 @@ TEST(JointsCommand, DefaultMeshWritesTheFileAndTheValuesObeyTheNeckBounds) {
   }
 }
 
+// The value rule of joints.md section 4, recomputed independently from three printed levels
+// k1, k2, k3 (coarse to fine) at refinement ratio r: Richardson's value when the differences
+// keep their sign and the observed order p > 0, else the finest.
+struct RichardsonRule {
+  bool monotone = false;
+  bool extrapolated = false;
+  double value = 0.0;
+};
+RichardsonRule richardson_rule(double f1, double f2, double f3, double r) {
+  RichardsonRule out;
+  out.monotone = (f1 - f2) * (f2 - f3) > 0;
+  const double p = std::log((f1 - f2) / (f2 - f3)) / std::log(r);
+  out.extrapolated = out.monotone && p > 0;
+  out.value = out.extrapolated ? f3 + (f3 - f2) / (std::pow(r, p) - 1) : f3;
+  return out;
+}
+
 TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
   TempDir dir;
   const auto r = run("joints " + shipped("joints_default.toml") +
@@ -129,14 +146,10 @@ TEST(JointsCommand, ThreeCoarseLevelsGiveTheRichardsonValueOfThePrintedLevels) {
     EXPECT_NEAR(joint["levels"][2]["element_size_m"].get<double>(), 3e-3 / 2.25, 1e-15);
     for (const auto& d : joint["directions"]) {
       const auto& k = d["k_n_per_m"];
-      const double f1 = k[0], f2 = k[1], f3 = k[2];
-      const bool monotone = (f1 - f2) * (f2 - f3) > 0;
-      EXPECT_EQ(d["monotone"].get<bool>(), monotone) << d;
-      const double p = std::log((f1 - f2) / (f2 - f3)) / std::log(1.5);
-      const bool used = monotone && p > 0;
-      EXPECT_EQ(d["extrapolated"].get<bool>(), used) << d;
-      const double expected = used ? f3 + (f3 - f2) / (std::pow(1.5, p) - 1) : f3;
-      EXPECT_NEAR(d["value_n_per_m"].get<double>(), expected, 1e-9 * std::abs(expected)) << d;
+      const RichardsonRule rule = richardson_rule(k[0], k[1], k[2], 1.5);
+      EXPECT_EQ(d["monotone"].get<bool>(), rule.monotone) << d;
+      EXPECT_EQ(d["extrapolated"].get<bool>(), rule.extrapolated) << d;
+      EXPECT_NEAR(d["value_n_per_m"].get<double>(), rule.value, 1e-9 * std::abs(rule.value)) << d;
     }
   }
 }
@@ -244,12 +257,11 @@ TEST(JointsCommand, ThreeContactLevelsGiveTheRichardsonValueOfThePrintedMeasures
                   (last["load_n"].get<double>() - 210.0 * last["deflection_m"].get<double>()) /
                       last["deflection_m"].get<double>(),
                   1e-9 * f3);
-      const bool monotone = (f1 - f2) * (f2 - f3) > 0;
-      EXPECT_EQ(c["monotone"].get<bool>(), monotone) << c;
-      const double p = std::log((f1 - f2) / (f2 - f3)) / std::log(1.5);
-      const bool used = monotone && p > 0;
+      const RichardsonRule rule = richardson_rule(f1, f2, f3, 1.5);
+      const bool used = rule.extrapolated;
+      const double expected = rule.value;
+      EXPECT_EQ(c["monotone"].get<bool>(), rule.monotone) << c;
       EXPECT_EQ(c["extrapolated"].get<bool>(), used) << c;
-      const double expected = used ? f3 + (f3 - f2) / (std::pow(1.5, p) - 1) : f3;
       EXPECT_NEAR(c["value_n_per_m"].get<double>(), expected, 1e-9 * std::abs(expected)) << c;
       for (const auto& rec : file.contact_curves) {
         if (rec.joint == jt["joint"] && rec.direction == c["direction"]) {
