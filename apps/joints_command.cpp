@@ -245,6 +245,7 @@ nlohmann::json contact_json(const Summary& s) {
                          {"max_penetration_m", st.max_penetration_m},
                          {"iterations", st.iterations},
                          {"factorizations", st.factorizations},
+                         {"update_rows", st.update_rows},
                          {"spring_force_n", st.spring_force_n}});
       }
       const auto& cv = j->convergence.at(curves.size());

@@ -144,14 +144,20 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
       cv.k_n_per_m.push_back(contact_measure(c, cs.stiffness));
       if (progress) {
         int n = 0, nf = 0;
+        std::int64_t nu = 0;
+        double tf = 0.0, tu = 0.0, ts = 0.0;
         for (const auto& st : c.steps) {
           n += st.iterations;
           nf += st.factorizations;
+          nu += st.update_rows;
+          tf += st.factor_seconds;
+          tu += st.update_seconds;
+          ts += st.solve_seconds;
         }
         progress(
-            fmt::format("{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations, {} "
-                        "factorizations), secant {:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
-                        name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, c.steps.back().secant_n_per_m,
+            fmt::format("{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations; {} "
+                        "factorizations {:.1f} s, {} low-rank update rows {:.1f} s, solves {:.1f} s), secant {:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
+                        name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, tf, nu, tu, ts, c.steps.back().secant_n_per_m,
                         c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
       }
     }

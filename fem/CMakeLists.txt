@@ -22,4 +22,4 @@ target_link_libraries(pkm_fem
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS OpenMP::OpenMP_CXX)
 
 # Frictionless node-to-surface penalty contact, active set (issue 6).
-target_sources(pkm_fem PRIVATE contact.cpp)
+target_sources(pkm_fem PRIVATE contact.cpp active_set_matrix.cpp)

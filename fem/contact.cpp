@@ -8,6 +8,7 @@
 #include <map>
 #include <unordered_set>
 
+#include "fem/active_set_matrix.hpp"
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
 
@@ -131,10 +132,10 @@ struct ContactProblem::State {
   SparseMatrix k;
   std::vector<std::vector<std::pair<int, double>>> rows;  // reduced gap rows
   std::vector<double> row_offset;
-  std::unique_ptr<LinearSolver> solver;
-  /// The active set of the factorization in `solver` (empty: none yet): a solve whose first
-  /// set equals it (a warm start from the previous load's solution) reuses the factor.
-  std::vector<char> factorized_set;
+  /// H_S = K + sum_{i in S} eps A_i a_i a_i^T, factorized for a reference set and updated
+  /// by low rank across iterations, loads and solves (a warm start from the previous load's
+  /// set reuses the factor).
+  std::unique_ptr<ActiveSetMatrix> matrix;
 
   double gap_of(std::size_t i, const Eigen::VectorXd& u_r) const {
     double g = nodes[i].initial_gap_m + row_offset[i];
@@ -234,13 +235,15 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
         a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
     s.rows[i] = reduce(t, a, s.row_offset[i]);
   }
-  // One solver for all iterations and loads: the contact pattern holds every paired node
+  // One matrix for all iterations and loads: the contact pattern holds every paired node
   // (inactive ones with zero values), so the ordering and symbolic analysis are done once.
-  s.solver = make_linear_solver(o.solver);
   std::vector<int> groups(static_cast<std::size_t>(t.num_reduced()));
   for (std::int64_t r = 0; r < t.num_reduced(); ++r)
     groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
-  s.solver->set_column_groups(std::move(groups));
+  std::vector<double> springs(s.nodes.size());
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) springs[i] = o.penalty_n_per_m3 * s.nodes[i].area_m2;
+  s.matrix = std::make_unique<ActiveSetMatrix>(s.k, s.rows, std::move(springs), o.solver, std::move(groups),
+                                               o.low_rank_updates);
 }
 
 ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char> initial_active) {
@@ -282,7 +285,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   // with S the active set at the current u (the Newton matrix; for the first step, the given
   // or touching set, which makes H non-singular for a body held by the contact alone). The
   // solution is reached when the set at the new point equals S and grad Pi vanishes there;
-  // H is refactored only when S changes. The converged solution is the unique minimiser of
+  // H changes only when S does (active_set_matrix.hpp). The converged solution is the unique minimiser of
   // Pi, the same as the plain active-set iteration's wherever that settles.
   const Eigen::VectorXd f_vec = f_r.col(0);
   Eigen::VectorXd u_r = Eigen::VectorXd::Zero(t.num_reduced());
@@ -300,25 +303,12 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     }
     return grad;
   };
-  auto factorize_with = [&](const std::vector<char>& set, int it) {
-    std::vector<Eigen::Triplet<double, int>> trip;
-    std::size_t n_set = 0;
-    for (std::size_t i = 0; i < np; ++i) {
-      // Every paired node enters the pattern (zero when not in the set): one symbolic analysis.
-      const double kk = set[i] ? o.penalty_n_per_m3 * s.nodes[i].area_m2 : 0.0;
-      n_set += set[i] ? 1 : 0;
-      for (const auto& [r, v] : s.rows[i])
-        for (const auto& [q, w] : s.rows[i])
-          if (r <= q) trip.emplace_back(r, q, kk * v * w);
-    }
-    SparseMatrix kc(s.k.rows(), s.k.cols());
-    kc.setFromTriplets(trip.begin(), trip.end());
-    SparseMatrix kt = s.k + kc;
-    kt.makeCompressed();
-    s.factorized_set.clear();  // invalid until the factorization succeeds
+  const ActiveSetMatrix::Cost cost_before = s.matrix->cost();
+  auto use_set = [&](const std::vector<char>& set, int it) {
     try {
-      s.solver->factorize(kt);
+      s.matrix->set_active(set);
     } catch (const SolverError& e) {
+      const auto n_set = std::count(set.begin(), set.end(), 1);
       throw ContactError(fmt::format(
           "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
           "clearance {} m): {}",
@@ -328,11 +318,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   std::vector<double> g = gaps_at(u_r);
   bool settled = false;
   for (int it = 0; it < o.max_iterations; ++it) {
-    if (active != s.factorized_set) {
-      factorize_with(active, it);
-      s.factorized_set = active;
-      ++sol.factorizations;
-    }
+    use_set(active, it);
     // The Newton point: the minimiser of the quadratic model in which the nodes of S are
     // bilateral springs, H u_N = f - sum_{i in S} eps A_i g0_i a_i (g = g0 + a . u).
     Eigen::VectorXd rhs = f_vec;
@@ -341,7 +327,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
       const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * (s.nodes[i].initial_gap_m + s.row_offset[i]);
       for (const auto& [r, v] : s.rows[i]) rhs(r) -= w * v;
     }
-    const Eigen::VectorXd u_newton = s.solver->solve(rhs).col(0);
+    const Eigen::VectorXd u_newton = s.matrix->solve(rhs);
     sol.iterations = it + 1;
     const std::vector<double> g_newton = gaps_at(u_newton);
     std::vector<char> next(np, 0);
@@ -363,7 +349,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     double c0 = grad.dot(d);
     const bool towards_model_point = c0 < 0.0;
     if (!towards_model_point) {
-      d = -s.solver->solve(grad).col(0);
+      d = -s.matrix->solve(grad);
       c0 = grad.dot(d);
     }
     if (!(c0 < 0.0)) {  // grad Pi(u) = 0: u is the minimiser
@@ -423,6 +409,12 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   }
   if (!settled)
     throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
+  const ActiveSetMatrix::Cost& cost = s.matrix->cost();
+  sol.factorizations = cost.factorizations - cost_before.factorizations;
+  sol.update_rows = cost.update_rows - cost_before.update_rows;
+  sol.factor_seconds = cost.factor_seconds - cost_before.factor_seconds;
+  sol.update_seconds = cost.update_seconds - cost_before.update_seconds;
+  sol.solve_seconds = cost.solve_seconds - cost_before.solve_seconds;
   for (std::size_t i = 0; i < np; ++i) active[i] = g[i] < 0.0 ? 1 : 0;
   sol.displacement = t.expand(u_r, true).col(0);
   for (std::size_t i = 0; i < np; ++i) {

@@ -22,7 +22,8 @@
 // pressure p = eps max(0, -g). The solution minimises the convex, C^1 total potential energy
 // Pi(u) = 1/2 u^T K u - f^T u + sum 1/2 eps A min(0, g)^2. Each iteration solves the model in
 // which the current set S of nodes are bilateral springs, T^T (K + K_c) T u_N = T^T f + f_c
-// (one factorization when S changed); when the set at u_N is S, u_N is the solution. Otherwise
+// (a low-rank update of the last factor, or a factorization, when S changed:
+// active_set_matrix.hpp); when the set at u_N is S, u_N is the solution. Otherwise
 // the step to u_N is taken if it lowers Pi (the plain active-set iteration), else an exact
 // line search of Pi along a descent direction (u_N - u, or -H^-1 grad Pi) sets the step, so the
 // energy decreases at every iteration and the set cannot swing back and forth; S becomes the
@@ -69,6 +70,10 @@ struct ContactOptions {
   double max_tangential_offset_m = std::numeric_limits<double>::infinity();
   double penetration_tolerance_m = 0.0;  ///< a converged -g above this throws (> 0)
   int max_iterations = 40;
+  /// Reach a changed active set by a low-rank update of the last factor where that costs
+  /// fewer flops than a factorization (see active_set_matrix.hpp); false refactorizes at
+  /// every change (the same solution to round-off).
+  bool low_rank_updates = true;
   SolverOptions solver;
 };
 /// Throws InputError unless eps, search distance, tangential offset and tolerance are > 0,
@@ -90,7 +95,11 @@ struct ContactSolution {
   Eigen::VectorXd displacement;    ///< full DOFs
   std::vector<ContactNode> nodes;  ///< the paired slave nodes
   int iterations = 0;              ///< linear solves
-  int factorizations = 0;          ///< numeric factorizations (none when the start set is the last one factorized)
+  int factorizations = 0;          ///< numeric factorizations (none when every set was reached by low-rank updates)
+  std::int64_t update_rows = 0;    ///< rows whose H_R^-1 a_j were solved for low-rank updates
+  double factor_seconds = 0.0;     ///< of this solve: factorizations (ActiveSetMatrix::Cost)
+  double update_seconds = 0.0;     ///< low-rank update rows and capacitance
+  double solve_seconds = 0.0;      ///< substitutions
   double max_penetration_m = 0.0;  ///< max(0, -g) over the paired nodes
   double normal_force_n = 0.0;     ///< sum p A
   std::int64_t num_reduced_dofs = 0;
@@ -98,9 +107,10 @@ struct ContactSolution {
 
 /// One contact problem solved for several loads (a load-deflection curve): the pairing, the
 /// gap rows, the stiffness and the solver's ordering and symbolic analysis are built once;
-/// each solve() refactors (numeric only) once per active-set change; a solve that starts
-/// from the set last factorized (the previous load's, warm-started) reuses that factor. The model must
-/// outlive the problem. Throws like solve_contact.
+/// each active-set change is a low-rank update of the last factor or a numeric
+/// refactorization, whichever costs fewer flops, and the factor and its update columns are
+/// kept from solve() to solve() (a warm start from the previous load's set reuses them).
+/// The model must outlive the problem. Throws like solve_contact.
 class ContactProblem {
  public:
   ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,

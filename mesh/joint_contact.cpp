@@ -385,6 +385,10 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
                                      (st.deflection_m - curve.steps.back().deflection_m);
       st.iterations = s.iterations;
       st.factorizations = s.factorizations;
+      st.update_rows = s.update_rows;
+      st.factor_seconds = s.factor_seconds;
+      st.update_seconds = s.update_seconds;
+      st.solve_seconds = s.solve_seconds;
       st.paired_nodes = s.nodes.size();
       for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
       st.normal_force_n = s.normal_force_n;

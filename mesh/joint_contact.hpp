@@ -103,7 +103,9 @@ struct ContactLoadStep {
   double tangent_n_per_m =
       0.0;                 ///< the same difference quotient between this step and the previous; first step: secant
   int iterations = 0;      ///< active-set iterations (linear solves; warm-started from the previous step)
-  int factorizations = 0;  ///< numeric refactorizations among them (0: the previous step's factor reused)
+  int factorizations = 0;  ///< numeric factorizations among them (0: every set reached by low-rank updates)
+  std::int64_t update_rows = 0;  ///< contact rows solved for the low-rank updates (fem::ActiveSetMatrix)
+  double factor_seconds = 0.0, update_seconds = 0.0, solve_seconds = 0.0;  ///< fem::ContactSolution's
   std::size_t active_nodes = 0;
   std::size_t paired_nodes = 0;
   double normal_force_n = 0.0;  ///< sum of p A over the active nodes

@@ -47,12 +47,14 @@ void BM_RevoluteJointBondedExtraction(benchmark::State& state) {
 BENCHMARK(BM_SphericalJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_RevoluteJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-// One contact extraction (issue 6's bar: < 2 min at the default mesh): a joint at a level
-// (Arg 0) and a clearance (Arg 1, micrometres), its contact directions as `pkmfem joints`
-// loads them (cases::contact_load_direction), the curve at 250, 625, 1000 N (the
-// joints_contact.toml loads), the active set warm-started from the previous load, plus the
-// bonded comparison. Counters: DOFs, the secant and tangent at 1 kN per direction, the
-// bonded value with the same BCs, the active-set iterations of all loads.
+// One contact extraction (issue 6's bar: < 2 min at the default mesh): a joint at a contact
+// level of cases/joints_contact.toml (Arg 0; level 2 is ~210k DOFs) and a clearance (Arg 1,
+// micrometres), all its contact directions as `pkmfem joints` loads them
+// (cases::contact_load_direction), the curve at 250, 625, 1000 N (the joints_contact.toml
+// loads), the active set warm-started from the previous load, plus the bonded comparison.
+// Counters: DOFs, the secant and tangent at 1 kN and the seconds per direction, the bonded
+// value with the same BCs; over all loads, the active-set iterations, factorizations,
+// low-rank update rows and the seconds of each (fem::ActiveSetMatrix::Cost).
 template <class Options, class Mesher>
 void run_contact(benchmark::State& state, const std::string& joint, const Options& o, Mesher mesher) {
   const auto mesh = mesher(o);
@@ -61,7 +63,6 @@ void run_contact(benchmark::State& state, const std::string& joint, const Option
   std::vector<pkm::fem::Vec3> dirs;
   std::vector<std::string> names;
   for (const auto& d : mesh.direction_names) {
-    if (joint == "revolute" && d == "axial") continue;
     dirs.push_back(pkm::cases::contact_load_direction(joint, d));
     names.push_back(d);
   }
@@ -74,33 +75,54 @@ void run_contact(benchmark::State& state, const std::string& joint, const Option
       return;
     }
   }
-  state.counters["dofs"] = static_cast<double>(3 * mesh.mesh.nodes.size() + 6);
-  int iterations = 0;
+  state.counters["dofs"] = static_cast<double>(curves.front().dofs);
+  int iterations = 0, factorizations = 0;
+  double update_rows = 0.0, factor_s = 0.0, update_s = 0.0, solve_s = 0.0;
   for (const auto& c : curves) {
     state.counters["k_sec_" + c.direction_name] = c.steps.back().secant_n_per_m;
     state.counters["k_tan_" + c.direction_name] = c.steps.back().tangent_n_per_m;
     state.counters["k_bond_" + c.direction_name] = c.bonded_n_per_m;
-    for (const auto& st : c.steps) iterations += st.iterations;
+    state.counters["s_" + c.direction_name] = c.seconds;
+    for (const auto& st : c.steps) {
+      iterations += st.iterations;
+      factorizations += st.factorizations;
+      update_rows += static_cast<double>(st.update_rows);
+      factor_s += st.factor_seconds;
+      update_s += st.update_seconds;
+      solve_s += st.solve_seconds;
+    }
   }
   state.counters["iterations"] = iterations;
+  state.counters["factorizations"] = factorizations;
+  state.counters["update_rows"] = update_rows;
+  state.counters["factor_s"] = factor_s;
+  state.counters["update_s"] = update_s;
+  state.counters["solve_s"] = solve_s;
+}
+pkm::cases::JointsSpec contact_spec() {
+  return pkm::cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_contact.toml").joints;
 }
 void BM_SphericalJointContactExtraction(benchmark::State& state) {
-  run_contact(state, "spherical", pkm::cases::spherical_at_level(spec(), static_cast<int>(state.range(0))),
+  const int level = static_cast<int>(state.range(0));
+  run_contact(state, "spherical", pkm::cases::spherical_at_level(contact_spec(), level),
               pkm::mesh::mesh_spherical_joint);
 }
 void BM_RevoluteJointContactExtraction(benchmark::State& state) {
-  run_contact(state, "revolute", pkm::cases::revolute_at_level(spec(), static_cast<int>(state.range(0))),
+  const int level = static_cast<int>(state.range(0));
+  run_contact(state, "revolute", pkm::cases::revolute_at_level(contact_spec(), level),
               pkm::mesh::mesh_revolute_joint);
 }
 BENCHMARK(BM_SphericalJointContactExtraction)
     ->Args({0, 0})
     ->Args({0, 5})
+    ->Args({2, 0})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK(BM_RevoluteJointContactExtraction)
     ->Args({0, 0})
     ->Args({0, 5})
+    ->Args({2, 0})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -213,5 +213,39 @@ TEST(ContactBlocks, TheEdgeFilterPairsOnlyTheNodesOverTheMasterFace) {
   EXPECT_NEAR(sol.normal_force_n, s->force, 1e-9 * s->force);
 }
 
+// The same tilting overhang solved with and without low-rank updates of the Newton matrix
+// (fem::ActiveSetMatrix) and without the bounded steps that go with them: the same
+// minimiser (displacements and contact status), and the updated solve never factorizes
+// more. An independent check of the update path, as the refactorizing iteration is the
+// reference algorithm.
+TEST(ContactBlocks, LowRankUpdatesGiveTheRefactorizedSolution) {
+  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
+  const auto s = make_stack(a, w, length, gap, p, {4, 4, 2}, {6, 4, 2});
+  ContactOptions o = options(a / 4 / 2);
+  o.search_distance_m = gap + a / 4;
+  o.max_tangential_offset_m = 1e-6;
+  o.penetration_tolerance_m = 1e-5;
+  ContactOptions reference = o;
+  reference.low_rank_updates = false;
+  const ContactSolution updated = solve_contact(s->model, s->load, s->slave, s->master, o);
+  const ContactSolution refactorized = solve_contact(s->model, s->load, s->slave, s->master, reference);
+  std::size_t active = 0;
+  for (const auto& n : refactorized.nodes) active += n.active ? 1 : 0;
+  std::printf(
+      "low-rank: %d iterations, %d factorizations, %lld update rows; refactorized: %d iterations, %d "
+      "factorizations; %zu of %zu nodes active; |du| / |u| = %.3e\n",
+      updated.iterations, updated.factorizations, static_cast<long long>(updated.update_rows),
+      refactorized.iterations, refactorized.factorizations, active, refactorized.nodes.size(),
+      (updated.displacement - refactorized.displacement).norm() / refactorized.displacement.norm());
+  EXPECT_GT(refactorized.factorizations, 1);  // the set does change: the comparison means something
+  EXPECT_GT(active, 0u);
+  EXPECT_LT(active, refactorized.nodes.size());
+  EXPECT_LT((updated.displacement - refactorized.displacement).norm(), 1e-9 * refactorized.displacement.norm());
+  ASSERT_EQ(updated.nodes.size(), refactorized.nodes.size());
+  for (std::size_t i = 0; i < updated.nodes.size(); ++i) EXPECT_EQ(updated.nodes[i].active, refactorized.nodes[i].active);
+  EXPECT_LE(updated.factorizations, refactorized.factorizations);
+  EXPECT_EQ(refactorized.update_rows, 0);
+}
+
 }  // namespace
 }  // namespace pkm::fem

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "fem/contact.hpp"
 #include "mesh/joint_contact.hpp"
 
 namespace pkm::mesh {
@@ -72,6 +73,54 @@ TEST(SphericalContact, ClearanceIsTakenUpBeforeTheSocketCarries) {
   // ... and the secant stiffness drops, the tangent one much less.
   EXPECT_LT(b[0].secant_n_per_m, a[0].secant_n_per_m);
   EXPECT_GT(b[1].tangent_n_per_m, b[1].secant_n_per_m);
+}
+
+// The ball pushed sideways (radial, +x) from every touching node: the set shrinks by about
+// half per iteration to a patch, the case the low-rank updates of the Newton matrix
+// (fem::ActiveSetMatrix) are for. Solved with and without them (the refactorizing iteration
+// is the reference algorithm): the same minimiser (deflection, contact status, every
+// displacement) at both loads, in fewer factorizations.
+TEST(SphericalContact, LowRankUpdatesGiveTheRefactorizedCurve) {
+  const JointMesh j = mesh_spherical_joint(coarse());
+  const fem::Vec3 d(1, 0, 0);
+  const JointContactModel cm = make_joint_contact_model(j, d);
+  fem::ContactOptions co = joint_contact_options(j, cm, {});
+  fem::ContactProblem updated(cm.joint.model, cm.slave_faces, cm.master_faces, co);
+  co.low_rank_updates = false;
+  fem::ContactProblem refactorized(cm.joint.model, cm.slave_faces, cm.master_faces, co);
+  std::vector<char> start_u, start_r;
+  int factorizations_u = 0, factorizations_r = 0;
+  long long rows = 0;
+  for (const double f : {500.0, 1000.0}) {
+    fem::Vec6 load = fem::Vec6::Zero();
+    load.head<3>() = f * d;
+    const fem::LoadCase lc{"radial", {{cm.joint.reference, load}}};
+    const fem::ContactSolution a = updated.solve(lc, start_u);
+    const fem::ContactSolution b = refactorized.solve(lc, start_r);
+    factorizations_u += a.factorizations;
+    factorizations_r += b.factorizations;
+    rows += a.update_rows;
+    std::size_t active = 0;
+    start_u.clear();
+    start_r.clear();
+    for (std::size_t i = 0; i < b.nodes.size(); ++i) {
+      EXPECT_EQ(a.nodes[i].active, b.nodes[i].active) << "node " << i;
+      active += b.nodes[i].active ? 1 : 0;
+      start_u.push_back(a.nodes[i].active ? 1 : 0);
+      start_r.push_back(b.nodes[i].active ? 1 : 0);
+    }
+    const double du = (a.displacement - b.displacement).norm() / b.displacement.norm();
+    std::printf(
+        "F = %g N: %zu of %zu active; low-rank %d iterations, %d factorizations, %lld update rows; refactorized %d "
+        "iterations, %d factorizations; |du| / |u| = %.3e\n",
+        f, active, b.nodes.size(), a.iterations, a.factorizations, static_cast<long long>(a.update_rows), b.iterations,
+        b.factorizations, du);
+    EXPECT_LT(du, 1e-9);
+    EXPECT_GT(active, 0u);
+    EXPECT_LT(2 * active, b.nodes.size());  // a patch: the set did shrink
+  }
+  EXPECT_GT(rows, 0);  // the updates were used
+  EXPECT_LT(factorizations_u, factorizations_r);
 }
 
 RevoluteJointOptions coarse_revolute() {

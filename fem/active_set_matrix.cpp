@@ -1,0 +1,214 @@
+#include "fem/active_set_matrix.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/SparseCore>
+
+namespace pkm::fem {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double dot(const SparseRow& a, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  double v = 0.0;
+  for (const auto& [r, c] : a) v += c * x(r);
+  return v;
+}
+
+// Right-hand sides per multi-column solve of H_R (a 212k-DOF block of 64 is ~110 MB).
+constexpr Eigen::Index kColumnBlock = 64;
+// A scaled capacitance matrix with a smaller pivot or reciprocal condition estimate is not
+// trusted: H_S is factorized instead (which reports a singular H_S itself). A removed row
+// whose structure stiffness along it is k_s has the scaled pivot ~ k_s / (2 k) (~5e-3 for a
+// penalty 100 times the local stiffness); 0 when the row was the only support.
+constexpr double kMinScaledPivot = 1e-10;
+constexpr double kMinCapacitanceRcond = 1e-12;
+// Relative residual above which one step of iterative refinement follows an updated solve.
+constexpr double kRefineResidual = 1e-10;
+
+}  // namespace
+
+ActiveSetMatrix::ActiveSetMatrix(const SparseMatrix& k_upper, std::vector<SparseRow> rows, std::vector<double> springs,
+                                 const SolverOptions& solver, std::vector<int> groups, bool low_rank)
+    : k_(k_upper),
+      rows_(std::move(rows)),
+      springs_(std::move(springs)),
+      solver_(make_linear_solver(solver)),
+      low_rank_(low_rank),
+      column_of_(rows_.size(), -1) {
+  if (springs_.size() != rows_.size())
+    throw std::invalid_argument(fmt::format("ActiveSetMatrix: {} springs for {} rows", springs_.size(), rows_.size()));
+  for (std::size_t i = 0; i < springs_.size(); ++i)
+    if (!(springs_[i] > 0.0))
+      throw std::invalid_argument(fmt::format("ActiveSetMatrix: spring {} of row {} is not > 0", springs_[i], i));
+  if (!groups.empty()) solver_->set_column_groups(std::move(groups));
+}
+
+ActiveSetMatrix::~ActiveSetMatrix() = default;
+
+void ActiveSetMatrix::factorize(const std::vector<char>& set) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::Triplet<double, int>> trip;
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    // Every row enters the pattern (zero when not in the set): one symbolic analysis.
+    const double k = set[i] != 0 ? springs_[i] : 0.0;
+    for (const auto& [r, v] : rows_[i])
+      for (const auto& [q, w] : rows_[i])
+        if (r <= q) trip.emplace_back(r, q, k * v * w);
+  }
+  SparseMatrix kc(k_.rows(), k_.cols());
+  kc.setFromTriplets(trip.begin(), trip.end());
+  SparseMatrix kt = k_ + kc;
+  kt.makeCompressed();
+  reference_.clear();  // invalid until the factorization succeeds
+  has_set_ = false;
+  changed_.clear();
+  std::fill(column_of_.begin(), column_of_.end(), -1);
+  num_columns_ = 0;
+  try {
+    solver_->factorize(kt);
+  } catch (...) {
+    cost_.factor_seconds += seconds_since(t0);
+    throw;
+  }
+  ++cost_.factorizations;
+  cost_.factor_seconds += seconds_since(t0);
+  reference_ = set;
+  current_ = set;
+  has_set_ = true;
+}
+
+void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
+  const Eigen::Index n = k_.rows();
+  const auto np = static_cast<Eigen::Index>(rows_.size());
+  const auto total = static_cast<Eigen::Index>(new_rows.size());
+  if (num_columns_ + total > w_.cols())
+    w_.conservativeResize(np, std::max<Eigen::Index>(2 * w_.cols(), num_columns_ + total));
+  for (Eigen::Index start = 0; start < total; start += kColumnBlock) {
+    const Eigen::Index nb = std::min(kColumnBlock, total - start);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, nb);
+    for (Eigen::Index c = 0; c < nb; ++c)
+      for (const auto& [r, v] : rows_[static_cast<std::size_t>(new_rows[static_cast<std::size_t>(start + c)])])
+        b(r, c) += v;
+    const Eigen::MatrixXd x = solver_->solve(b);
+    for (Eigen::Index c = 0; c < nb; ++c) {
+      const int col = num_columns_ + static_cast<int>(c);
+      for (Eigen::Index i = 0; i < np; ++i) w_(i, col) = dot(rows_[static_cast<std::size_t>(i)], x.col(c));
+      column_of_[static_cast<std::size_t>(new_rows[static_cast<std::size_t>(start + c)])] = col;
+    }
+    num_columns_ += static_cast<int>(nb);
+  }
+  cost_.update_rows += total;
+}
+
+double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<int>& changed,
+                                     std::vector<int>& fresh) const {
+  changed.clear();
+  fresh.clear();
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if ((set[i] != 0) == (reference_[i] != 0)) continue;
+    changed.push_back(static_cast<int>(i));
+    if (column_of_[i] < 0) fresh.push_back(static_cast<int>(i));
+  }
+  const double d = static_cast<double>(changed.size());
+  return static_cast<double>(fresh.size()) * kSolveToFactorRate * 4.0 * solver_->stats().factor_nonzeros +
+         2.0 / 3.0 * d * d * d;
+}
+
+void ActiveSetMatrix::set_active(const std::vector<char>& set) {
+  if (set.size() != rows_.size())
+    throw std::invalid_argument(
+        fmt::format("ActiveSetMatrix::set_active: {} flags for {} rows", set.size(), rows_.size()));
+  if (has_set_ && set == current_) return;
+  if (!low_rank_ || reference_.empty()) {
+    factorize(set);
+    return;
+  }
+  std::vector<int> changed;
+  std::vector<int> fresh;
+  const double flops = update_flops(set, changed, fresh);
+  if (changed.empty()) {
+    current_ = set;
+    changed_.clear();
+    return;
+  }
+  const SolverStats& st = solver_->stats();
+  if (flops > st.factor_flops) {
+    factorize(set);
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  compute_columns(fresh);
+  const auto nd = static_cast<Eigen::Index>(changed.size());
+  Eigen::MatrixXd c(nd, nd);
+  for (Eigen::Index q = 0; q < nd; ++q) {
+    const int col = column_of_[static_cast<std::size_t>(changed[static_cast<std::size_t>(q)])];
+    for (Eigen::Index p = 0; p < nd; ++p) c(p, q) = w_(changed[static_cast<std::size_t>(p)], col);
+  }
+  // Symmetric diagonal scaling by s_p = 1/k_p + |W_pp| (the two terms whose difference is
+  // C_pp for a removed row): a removal that leaves H_S singular cancels them exactly, which
+  // the scaled pivots show (an unscaled 1 x 1 C would look perfectly conditioned).
+  capacitance_scale_.resize(nd);
+  for (Eigen::Index p = 0; p < nd; ++p) {
+    const auto j = static_cast<std::size_t>(changed[static_cast<std::size_t>(p)]);
+    capacitance_scale_(p) = 1.0 / std::sqrt(1.0 / springs_[j] + std::abs(c(p, p)));
+    c(p, p) += (set[j] != 0 ? 1.0 : -1.0) / springs_[j];
+  }
+  c = capacitance_scale_.asDiagonal() * c * capacitance_scale_.asDiagonal();
+  capacitance_.compute(c);
+  const double min_pivot = capacitance_.matrixLU().diagonal().cwiseAbs().minCoeff();
+  cost_.update_seconds += seconds_since(t0);
+  if (!(min_pivot >= kMinScaledPivot && capacitance_.rcond() >= kMinCapacitanceRcond)) {
+    factorize(set);
+    return;
+  }
+  current_ = set;
+  changed_ = std::move(changed);
+}
+
+Eigen::VectorXd ActiveSetMatrix::woodbury_solve(const Eigen::VectorXd& b) {
+  Eigen::VectorXd y = solver_->solve(b).col(0);
+  if (changed_.empty()) return y;
+  const auto nd = static_cast<Eigen::Index>(changed_.size());
+  Eigen::VectorXd r(nd);
+  for (Eigen::Index p = 0; p < nd; ++p)
+    r(p) = dot(rows_[static_cast<std::size_t>(changed_[static_cast<std::size_t>(p)])], y);
+  const Eigen::VectorXd z =
+      capacitance_scale_.asDiagonal() * capacitance_.solve(capacitance_scale_.asDiagonal() * r).eval();
+  Eigen::VectorXd b2 = b;
+  for (Eigen::Index p = 0; p < nd; ++p)
+    for (const auto& [col, v] : rows_[static_cast<std::size_t>(changed_[static_cast<std::size_t>(p)])])
+      b2(col) -= v * z(p);
+  return solver_->solve(b2).col(0);
+}
+
+Eigen::VectorXd ActiveSetMatrix::multiply(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd y = symmetric_multiply(k_, x).col(0);
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    if (current_[i] == 0) continue;
+    const double t = springs_[i] * dot(rows_[i], x);
+    for (const auto& [r, v] : rows_[i]) y(r) += t * v;
+  }
+  return y;
+}
+
+Eigen::VectorXd ActiveSetMatrix::solve(const Eigen::VectorXd& b) {
+  if (!has_set_) throw std::logic_error("ActiveSetMatrix::solve: no active set (set_active first)");
+  const auto t0 = std::chrono::steady_clock::now();
+  Eigen::VectorXd x = woodbury_solve(b);
+  if (!changed_.empty()) {  // else the factor of H_S itself
+    const Eigen::VectorXd res = b - multiply(x);
+    if (res.norm() > kRefineResidual * b.norm()) x += woodbury_solve(res);
+  }
+  cost_.solve_seconds += seconds_since(t0);
+  return x;
+}
+
+}  // namespace pkm::fem

@@ -1,0 +1,185 @@
+// fem::ActiveSetMatrix: the Newton matrix H_S = K + sum_{i in S} k_i a_i a_i^T reached by
+// low-rank (Woodbury) updates of a reference factor, against an independent sparse Cholesky
+// (Eigen's SimplicialLDLT) of the explicitly assembled H_S.
+//
+// K is the 7-point graph Laplacian of an n^3 grid with unit edge weights, made positive
+// definite by tying the z = 0 layer to ground (unit springs) unless said; the rows a_i are
+// contact-like: 4-12 scattered entries of either sign, springs 1e3 (stiff against K's unit
+// weights, like a penalty).
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+#include <cstdio>
+#include <random>
+
+#include "fem/active_set_matrix.hpp"
+#include "fem/error.hpp"
+
+namespace pkm::fem {
+namespace {
+
+constexpr double kSpring = 1e3;
+
+// Full symmetric Laplacian (both triangles) of an n x n x n grid; `grounded`: + I on z = 0.
+SparseMatrix grid_laplacian(int n, bool grounded) {
+  std::vector<Eigen::Triplet<double, int>> t;
+  auto id = [n](int i, int j, int k) { return i + n * (j + n * k); };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = id(i, j, k);
+        if (grounded && k == 0) t.emplace_back(a, a, 1.0);
+        const std::array<std::array<int, 3>, 3> next{{{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}}};
+        for (const auto& q : next) {
+          if (q[0] >= n || q[1] >= n || q[2] >= n) continue;
+          const int b = id(q[0], q[1], q[2]);
+          t.emplace_back(a, a, 1.0);
+          t.emplace_back(b, b, 1.0);
+          t.emplace_back(a, b, -1.0);
+          t.emplace_back(b, a, -1.0);
+        }
+      }
+  SparseMatrix k(n * n * n, n * n * n);
+  k.setFromTriplets(t.begin(), t.end());
+  return k;
+}
+
+std::vector<SparseRow> random_rows(int count, int size, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_int_distribution<int> col(0, size - 1), len(4, 12);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  std::vector<SparseRow> rows(static_cast<std::size_t>(count));
+  for (auto& r : rows) {
+    const int m = len(gen);
+    for (int e = 0; e < m; ++e) r.emplace_back(col(gen), val(gen));
+  }
+  return rows;
+}
+
+// The reference solution: H_S assembled explicitly, Eigen's own sparse LDL^T.
+Eigen::VectorXd direct_solve(const SparseMatrix& k_full, const std::vector<SparseRow>& rows,
+                             const std::vector<char>& set, const Eigen::VectorXd& b) {
+  std::vector<Eigen::Triplet<double, int>> t;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (set[i] == 0) continue;
+    for (const auto& [r, v] : rows[i])
+      for (const auto& [q, w] : rows[i]) t.emplace_back(r, q, kSpring * v * w);
+  }
+  SparseMatrix kc(k_full.rows(), k_full.cols());
+  kc.setFromTriplets(t.begin(), t.end());
+  const SparseMatrix h = k_full + kc;
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt(h);
+  EXPECT_EQ(ldlt.info(), Eigen::Success);
+  return ldlt.solve(b);
+}
+
+struct Fixture {
+  SparseMatrix k_full;
+  std::vector<SparseRow> rows;
+  std::unique_ptr<ActiveSetMatrix> matrix;
+  Eigen::VectorXd b;
+};
+
+Fixture make_fixture(int n, int num_rows, bool grounded, bool low_rank) {
+  Fixture f;
+  f.k_full = grid_laplacian(n, grounded);
+  const SparseMatrix upper = f.k_full.triangularView<Eigen::Upper>();
+  f.rows = random_rows(num_rows, n * n * n, 7u);
+  f.matrix = std::make_unique<ActiveSetMatrix>(upper, f.rows, std::vector<double>(f.rows.size(), kSpring),
+                                               SolverOptions{}, std::vector<int>{}, low_rank);
+  f.b = Eigen::VectorXd::LinSpaced(n * n * n, -1.0, 2.0);
+  return f;
+}
+
+double relative_difference(const Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
+  return (x - ref).norm() / ref.norm();
+}
+
+// Rows 0-39 active, then 5 of them removed and 10 others added: 15 changed rows, fewer than
+// a factorization's worth on an 8000-DOF 3D grid (whose factorization costs as much as the
+// substitutions of a few dozen rows), so the factor is updated, not redone; the solutions equal the independent
+// direct ones to 1e-10, removals included (an indefinite capacitance). Back to the reference
+// set: no update rows, no factorization.
+TEST(ActiveSetMatrix, AFewChangedRowsAreALowRankUpdateWithTheDirectSolution) {
+  Fixture f = make_fixture(20, 200, true, true);
+  std::vector<char> ref(f.rows.size(), 0);
+  for (int i = 0; i < 40; ++i) ref[static_cast<std::size_t>(i)] = 1;
+  f.matrix->set_active(ref);
+  EXPECT_EQ(f.matrix->factorizations(), 1);
+  const Eigen::VectorXd x_ref = f.matrix->solve(f.b);
+  const double e_ref = relative_difference(x_ref, direct_solve(f.k_full, f.rows, ref, f.b));
+
+  std::vector<char> s = ref;
+  for (int i = 0; i < 5; ++i) s[static_cast<std::size_t>(i)] = 0;
+  for (int i = 100; i < 110; ++i) s[static_cast<std::size_t>(i)] = 1;
+  f.matrix->set_active(s);
+  EXPECT_EQ(f.matrix->factorizations(), 1);
+  EXPECT_EQ(f.matrix->changed_rows(), 15u);
+  EXPECT_EQ(f.matrix->update_rows(), 15);
+  const Eigen::VectorXd x = f.matrix->solve(f.b);
+  const Eigen::VectorXd x_direct = direct_solve(f.k_full, f.rows, s, f.b);
+  const double e = relative_difference(x, x_direct);
+  std::printf(
+      "reference set: |x - x_direct| / |x_direct| = %.3e; after 15 changed rows: %.3e (the change itself: %.3e)\n",
+      e_ref, e, relative_difference(x_ref, x_direct));
+  EXPECT_LT(e_ref, 1e-10);
+  EXPECT_LT(e, 1e-10);
+  EXPECT_GT(relative_difference(x_ref, x_direct), 1e3 * e);  // the update did change the solution
+
+  f.matrix->set_active(ref);
+  EXPECT_EQ(f.matrix->changed_rows(), 0u);
+  EXPECT_EQ(f.matrix->factorizations(), 1);
+  EXPECT_LT(relative_difference(f.matrix->solve(f.b), x_ref), 1e-12);
+  // A second visit to the changed set needs no new rows.
+  f.matrix->set_active(s);
+  EXPECT_EQ(f.matrix->update_rows(), 15);
+  EXPECT_LT(relative_difference(f.matrix->solve(f.b), x_direct), 1e-10);
+}
+
+// Every row toggled (200 rows at once) would cost more in substitutions than a new
+// factorization: the set is factorized instead and becomes the reference.
+TEST(ActiveSetMatrix, AChangeDearerThanAFactorizationRefactorizes) {
+  Fixture f = make_fixture(16, 400, true, true);
+  std::vector<char> s(f.rows.size(), 0);
+  for (std::size_t i = 0; i < s.size(); i += 2) s[i] = 1;
+  f.matrix->set_active(s);
+  for (auto& c : s) c = c != 0 ? 0 : 1;
+  f.matrix->set_active(s);
+  EXPECT_EQ(f.matrix->factorizations(), 2);
+  EXPECT_EQ(f.matrix->update_rows(), 0);
+  EXPECT_EQ(f.matrix->changed_rows(), 0u);
+  EXPECT_LT(relative_difference(f.matrix->solve(f.b), direct_solve(f.k_full, f.rows, s, f.b)), 1e-10);
+}
+
+// Without low-rank updates every change of the set is a factorization (the reference
+// behaviour), with the same solution.
+TEST(ActiveSetMatrix, WithoutLowRankUpdatesEveryChangeIsAFactorization) {
+  Fixture f = make_fixture(16, 200, true, false);
+  std::vector<char> s(f.rows.size(), 0);
+  s[0] = 1;
+  f.matrix->set_active(s);
+  s[1] = 1;
+  f.matrix->set_active(s);
+  EXPECT_EQ(f.matrix->factorizations(), 2);
+  EXPECT_EQ(f.matrix->update_rows(), 0);
+  EXPECT_LT(relative_difference(f.matrix->solve(f.b), direct_solve(f.k_full, f.rows, s, f.b)), 1e-10);
+}
+
+// A free-floating grid (no ground) held only by one row pinning node 0: removing that row
+// leaves H_S = K singular. The capacitance is then singular (-1/k + a^T H_R^-1 a = 0), so
+// the set is factorized, and the factorization reports it: SolverError, and no set is held.
+TEST(ActiveSetMatrix, ASetWhoseMatrixIsSingularIsReportedNotSolved) {
+  Fixture f = make_fixture(12, 3, false, true);
+  f.rows[0] = {{0, 1.0}};
+  f.matrix =
+      std::make_unique<ActiveSetMatrix>(SparseMatrix(f.k_full.triangularView<Eigen::Upper>()), f.rows,
+                                        std::vector<double>(3, kSpring), SolverOptions{}, std::vector<int>{}, true);
+  f.matrix->set_active({1, 0, 0});
+  EXPECT_NO_THROW((void)f.matrix->solve(f.b));
+  EXPECT_THROW(f.matrix->set_active({0, 0, 0}), SolverError);
+  EXPECT_THROW((void)f.matrix->solve(f.b), std::logic_error);
+  EXPECT_THROW(f.matrix->set_active({1, 0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pkm::fem
