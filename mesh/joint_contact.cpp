@@ -309,6 +309,7 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
   std::unique_ptr<JointContactModel> model;
   std::unique_ptr<fem::DofMap> dofs;
   std::unique_ptr<fem::ContactProblem> problem;
+  fem::ContactOptions contact_options;
   for (std::size_t k = 0; k < directions.size(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const fem::Vec3 d = directions[k].normalized();
@@ -317,8 +318,9 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       problem.reset();
       model = std::make_unique<JointContactModel>(make_joint_contact_model(joint, d));
       dofs = std::make_unique<fem::DofMap>(model->joint.model);
+      contact_options = joint_contact_options(joint, *model, o);
       problem = std::make_unique<fem::ContactProblem>(model->joint.model, model->slave_faces, model->master_faces,
-                                                      joint_contact_options(joint, *model, o));
+                                                      contact_options);
     }
     const double problem_clearance =
         layout.interface == JointContactInterface::eye_on_lug_face ? model->initial_separation_m : o.clearance_m;
@@ -336,6 +338,18 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       // Nothing touches across the play: start from the face the load pushes the eye onto
       // (master normal against the load), not from every node at the smallest gap (both sides).
       for (const auto& n : problem->paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
+    } else {
+      // The touching nodes the load pushes onto: a rigid motion of the loaded part along d
+      // closes the gap of a node by -n.d per unit, so the nodes with n.d < 0 (master normal
+      // against the load) are the ones it closes. Only a start (the iteration decides the
+      // set, the same minimiser), but half the paired nodes fewer than fem's default start
+      // (every touching node), whose first Newton point releases about that half anyway:
+      // one factorization fewer per direction (default meshes: S 7 -> 5, R 10 -> 9).
+      double min_gap = std::numeric_limits<double>::infinity();
+      for (const auto& n : problem->paired_nodes()) min_gap = std::min(min_gap, n.initial_gap_m);
+      const double touch = std::max(0.0, min_gap) + 1e-9 * contact_options.search_distance_m;
+      for (const auto& n : problem->paired_nodes())
+        active.push_back(n.initial_gap_m <= touch && n.normal.dot(d) < 0.0 ? 1 : 0);
     }
     for (std::size_t i = 0; i < loads_n.size(); ++i) {
       const double f = loads_n[i];
