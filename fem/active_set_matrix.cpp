@@ -22,7 +22,8 @@ double dot(const SparseRow& a, const Eigen::Ref<const Eigen::VectorXd>& x) {
   return v;
 }
 
-// Right-hand sides per multi-column solve of H_R (a 212k-DOF block of 64 is ~110 MB).
+// Right-hand sides per multi-column solve of H_R (a 212k-DOF block of 64 is ~110 MB; with the
+// solver's copies of the right-hand side and the solution, ~4-5 times that at the peak).
 constexpr Eigen::Index kColumnBlock = 64;
 // A scaled capacitance matrix with a smaller pivot or reciprocal condition estimate is not
 // trusted: H_S is factorized instead (which reports a singular H_S itself). A removed row
@@ -204,8 +205,21 @@ Eigen::VectorXd ActiveSetMatrix::solve(const Eigen::VectorXd& b) {
   const auto t0 = std::chrono::steady_clock::now();
   Eigen::VectorXd x = woodbury_solve(b);
   if (!changed_.empty()) {  // else the factor of H_S itself
-    const Eigen::VectorXd res = b - multiply(x);
-    if (res.norm() > kRefineResidual * b.norm()) x += woodbury_solve(res);
+    const double tolerance = kRefineResidual * b.norm();
+    if ((b - multiply(x)).norm() > tolerance) {
+      x += woodbury_solve(b - multiply(x));
+      if ((b - multiply(x)).norm() > tolerance) {
+        // The update is not accurate enough (an ill-conditioned capacitance): H_S itself is
+        // factorized (and becomes the reference), which also applies the linear solver's own
+        // conditioning check to it.
+        cost_.solve_seconds += seconds_since(t0);
+        factorize(std::vector<char>(current_));
+        const auto t1 = std::chrono::steady_clock::now();
+        x = woodbury_solve(b);
+        cost_.solve_seconds += seconds_since(t1);
+        return x;
+      }
+    }
   }
   cost_.solve_seconds += seconds_since(t0);
   return x;

@@ -19,8 +19,15 @@
 // and a back substitution) times kSolveToFactorRate plus (2/3)|D|^3 for C against the
 // factorization's flop count; or when the scaled C has a pivot below 1e-10 or is
 // ill-conditioned (then H_S is factorized, so a singular H_S is reported by the linear
-// solver, not hidden in C). Each solve is checked by
-// its residual ||H_S x - b|| / ||b|| and improved by one refinement step if above 1e-10.
+// solver, not hidden in C). Each updated solve is checked by
+// its residual ||H_S x - b|| / ||b||: above 1e-10, one refinement step; still above, H_S is
+// factorized and solved directly. The rule is greedy: it weighs only the rows a change
+// adds, not those already solved for the same reference nor the second substitution of
+// every updated solve; update_rows() counts every row solved, also those of a change
+// that the pivot test then sends to a factorization. Limits: the scaled pivot of a removed
+// row is (W_jj - 1/k_j) / (W_jj + 1/k_j), known to ~ machine epsilon x cond(H_R), so the pivot
+// test tells a singular H_S only while cond(H_R) is well below 1e6; beyond that the residual
+// test is the guard, and an updated set does not get the linear solver's conditioning check.
 //
 // The result equals the refactorized one to round-off; the choice of update or
 // refactorization depends only on counts (flops), never on timing, so runs are repeatable.

@@ -44,6 +44,7 @@ JointContactLayout joint_contact_layout(const JointMesh& joint, const fem::Vec3&
     const fem::Vec3 d = direction.normalized();
     if (std::abs(d.y()) < 1e-9) {
       l.interface = JointContactInterface::pin_in_eye_bore;
+      l.loaded_part_is_slave = false;  // the eye (loaded) carries the bore, the master
       l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b010);
       l.free_modes =
           "radial: pin press-fitted (bonded) in the clevis lugs, frictionless in the eye bore: the eye spins about the "
@@ -340,16 +341,17 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       for (const auto& n : problem->paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
     } else {
       // The touching nodes the load pushes onto: a rigid motion of the loaded part along d
-      // closes the gap of a node by -n.d per unit, so the nodes with n.d < 0 (master normal
-      // against the load) are the ones it closes. Only a start (the iteration decides the
-      // set, the same minimiser), but half the paired nodes fewer than fem's default start
-      // (every touching node), whose first Newton point releases about that half anyway:
-      // one factorization fewer per direction (default meshes: S 7 -> 5, R 10 -> 9).
+      // changes a paired node's gap by s n.d per unit (s = +1 when the loaded part carries
+      // the slave surface, -1 when it carries the master: JointContactLayout), so the nodes
+      // with s n.d < 0 are the ones it closes. Only a start (the iteration decides the set,
+      // the same minimiser), about half the paired nodes fewer than fem's default start
+      // (every touching node), whose first Newton point releases about that half anyway.
+      const double s = layout.loaded_part_is_slave ? 1.0 : -1.0;
       double min_gap = std::numeric_limits<double>::infinity();
       for (const auto& n : problem->paired_nodes()) min_gap = std::min(min_gap, n.initial_gap_m);
       const double touch = std::max(0.0, min_gap) + 1e-9 * contact_options.search_distance_m;
       for (const auto& n : problem->paired_nodes())
-        active.push_back(n.initial_gap_m <= touch && n.normal.dot(d) < 0.0 ? 1 : 0);
+        active.push_back(n.initial_gap_m <= touch && s * n.normal.dot(d) < 0.0 ? 1 : 0);
     }
     for (std::size_t i = 0; i < loads_n.size(); ++i) {
       const double f = loads_n[i];

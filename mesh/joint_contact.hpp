@@ -67,6 +67,11 @@ enum class JointContactInterface {
 struct JointContactLayout {
   JointContactInterface interface = JointContactInterface::ball_in_socket;
   int separated_part = 1;  ///< its interface nodes shared with part 0 get their own copies (S housing, R eye)
+  /// The loaded part (coupled to the reference node) carries the slave surface (S: the ball;
+  /// R thrust face: the eye's side faces), or the master (R radial: the eye bore; the pin is
+  /// the slave). A rigid motion of the loaded part along d changes a paired node's gap by
+  /// +n.d per unit (slave loaded) or -n.d (master loaded), n the master's outward normal.
+  bool loaded_part_is_slave = true;
   fem::DofMask held_reference = fem::kRotations;
   std::string free_modes;  ///< what the frictionless interface frees and how it is held (for reports)
 };

@@ -149,6 +149,15 @@ TEST(ActiveSetMatrix, AChangeDearerThanAFactorizationRefactorizes) {
   EXPECT_EQ(f.matrix->update_rows(), 0);
   EXPECT_EQ(f.matrix->changed_rows(), 0u);
   EXPECT_LT(relative_difference(f.matrix->solve(f.b), direct_solve(f.k_full, f.rows, s, f.b)), 1e-10);
+  // A small change against the new reference: its rows are solved anew (stale columns of the
+  // old reference would give a wrong solution), no factorization.
+  s[0] = s[0] != 0 ? 0 : 1;
+  s[1] = s[1] != 0 ? 0 : 1;
+  s[2] = s[2] != 0 ? 0 : 1;
+  f.matrix->set_active(s);
+  EXPECT_EQ(f.matrix->factorizations(), 2);
+  EXPECT_EQ(f.matrix->update_rows(), 3);
+  EXPECT_LT(relative_difference(f.matrix->solve(f.b), direct_solve(f.k_full, f.rows, s, f.b)), 1e-10);
 }
 
 // Without low-rank updates every change of the set is a factorization (the reference
@@ -177,6 +186,8 @@ TEST(ActiveSetMatrix, ASetWhoseMatrixIsSingularIsReportedNotSolved) {
   f.matrix->set_active({1, 0, 0});
   EXPECT_NO_THROW((void)f.matrix->solve(f.b));
   EXPECT_THROW(f.matrix->set_active({0, 0, 0}), SolverError);
+  EXPECT_EQ(f.matrix->update_rows(), 1);     // the update was computed and its pivot refused it
+  EXPECT_EQ(f.matrix->factorizations(), 1);  // the failed factorization is not counted
   EXPECT_THROW((void)f.matrix->solve(f.b), std::logic_error);
   EXPECT_THROW(f.matrix->set_active({1, 0}), std::invalid_argument);
 }

@@ -214,10 +214,9 @@ TEST(ContactBlocks, TheEdgeFilterPairsOnlyTheNodesOverTheMasterFace) {
 }
 
 // The same tilting overhang solved with and without low-rank updates of the Newton matrix
-// (fem::ActiveSetMatrix) and without the bounded steps that go with them: the same
-// minimiser (displacements and contact status), and the updated solve never factorizes
-// more. An independent check of the update path, as the refactorizing iteration is the
-// reference algorithm.
+// (fem::ActiveSetMatrix): the same minimiser (displacements and contact status), and the
+// updated solve, which does update (rows solved), never factorizes more. An independent check
+// of the update path, as the refactorizing iteration is the reference algorithm.
 TEST(ContactBlocks, LowRankUpdatesGiveTheRefactorizedSolution) {
   const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
   const auto s = make_stack(a, w, length, gap, p, {4, 4, 2}, {6, 4, 2});
@@ -244,6 +243,7 @@ TEST(ContactBlocks, LowRankUpdatesGiveTheRefactorizedSolution) {
   ASSERT_EQ(updated.nodes.size(), refactorized.nodes.size());
   for (std::size_t i = 0; i < updated.nodes.size(); ++i) EXPECT_EQ(updated.nodes[i].active, refactorized.nodes[i].active);
   EXPECT_LE(updated.factorizations, refactorized.factorizations);
+  EXPECT_GT(updated.update_rows, 0);  // the update path was taken
   EXPECT_EQ(refactorized.update_rows, 0);
 }
 

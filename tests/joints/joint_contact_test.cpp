@@ -158,7 +158,8 @@ TEST(RevoluteContact, RadialContactIsLinearAtZeroClearanceAndSofterThanBonded) {
     // with the previous load's factor (the same set: the same matrix).
     EXPECT_EQ(c.steps[2].iterations, 1);
     EXPECT_EQ(c.steps[2].factorizations, 0);
-    EXPECT_GE(c.steps[0].factorizations, 1);
+    EXPECT_EQ(c.steps[2].update_rows, 0);
+    EXPECT_TRUE(c.steps[0].factorizations >= 1 || c.steps[0].update_rows > 0);  // the first load did change the set
   }
   // The same bonded value from the bonded model condensed on its own.
   EXPECT_NEAR(bonded_stiffness_same_bcs(j, dirs[0]), curves[0].bonded_n_per_m, 1e-9 * curves[0].bonded_n_per_m);
