@@ -5,9 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/SparseCore>
+
+extern "C" void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k, const double* alpha,
+                       const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
+                       const int* ldc);
 
 namespace pkm::fem {
 namespace {
@@ -25,6 +30,9 @@ double dot(const SparseRow& a, const Eigen::Ref<const Eigen::VectorXd>& x) {
 // Right-hand sides per multi-column solve of H_R (a 212k-DOF block of 64 is ~110 MB; with the
 // solver's copies of the right-hand side and the solution, ~4-5 times that at the peak).
 constexpr Eigen::Index kColumnBlock = 64;
+// The kept columns L^-1 P a_j (n doubles each) may take this much memory; a change that needs
+// more is refactorized (at 212k DOFs: ~2400 columns).
+constexpr double kMaxColumnBytes = 4e9;
 // A scaled capacitance matrix with a smaller pivot or reciprocal condition estimate is not
 // trusted: H_S is factorized instead (which reports a singular H_S itself). A removed row
 // whose structure stiffness along it is k_s has the scaled pivot ~ k_s / (2 k) (~5e-3 for a
@@ -72,6 +80,7 @@ void ActiveSetMatrix::factorize(const std::vector<char>& set) {
   has_set_ = false;
   changed_.clear();
   std::fill(column_of_.begin(), column_of_.end(), -1);
+  row_of_column_.clear();
   num_columns_ = 0;
   try {
     solver_->factorize(kt);
@@ -88,25 +97,52 @@ void ActiveSetMatrix::factorize(const std::vector<char>& set) {
 
 void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
   const Eigen::Index n = k_.rows();
-  const auto np = static_cast<Eigen::Index>(rows_.size());
   const auto total = static_cast<Eigen::Index>(new_rows.size());
-  if (num_columns_ + total > w_.cols())
-    w_.conservativeResize(np, std::max<Eigen::Index>(2 * w_.cols(), num_columns_ + total));
+  const Eigen::Index end = num_columns_ + total;
+  if (end > g_.cols()) {
+    const Eigen::Index cap = std::max<Eigen::Index>(2 * g_.cols(), end);
+    g_.conservativeResize(cap, cap);
+  }
   for (Eigen::Index start = 0; start < total; start += kColumnBlock) {
     const Eigen::Index nb = std::min(kColumnBlock, total - start);
+    const Eigen::Index c0 = num_columns_, m = c0 + nb;
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, nb);
-    for (Eigen::Index c = 0; c < nb; ++c)
-      for (const auto& [r, v] : rows_[static_cast<std::size_t>(new_rows[static_cast<std::size_t>(start + c)])])
-        b(r, c) += v;
-    const Eigen::MatrixXd x = solver_->solve(b);
+    std::vector<int> block_rows;
     for (Eigen::Index c = 0; c < nb; ++c) {
-      const int col = num_columns_ + static_cast<int>(c);
-      for (Eigen::Index i = 0; i < np; ++i) w_(i, col) = dot(rows_[static_cast<std::size_t>(i)], x.col(c));
-      column_of_[static_cast<std::size_t>(new_rows[static_cast<std::size_t>(start + c)])] = col;
+      const int row = new_rows[static_cast<std::size_t>(start + c)];
+      for (const auto& [r, v] : rows_[static_cast<std::size_t>(row)]) b(r, c) += v;
+      block_rows.push_back(row);
     }
-    num_columns_ += static_cast<int>(nb);
+    auto row_of = [&](Eigen::Index q) {
+      return q < c0 ? row_of_column_[static_cast<std::size_t>(q)] : block_rows[static_cast<std::size_t>(q - c0)];
+    };
+    const Eigen::MatrixXd y = solver_->solve_forward(b);
+    if (y.size() != 0) {
+      // Cholesky: a_i^T H_R^-1 a_j = y_i^T y_j, y = L^-1 P a (one substitution per row); the
+      // new block of G against every kept column, by OpenBLAS.
+      if (m > y_.cols()) y_.conservativeResize(n, std::max<Eigen::Index>(2 * y_.cols(), end));
+      y_.middleCols(c0, nb) = y;
+      Eigen::MatrixXd block(m, nb);
+      const int mm = static_cast<int>(m), nn = static_cast<int>(n), kb = static_cast<int>(nb);
+      const double one = 1.0, zero = 0.0;
+      dgemm_("T", "N", &mm, &kb, &nn, &one, y_.data(), &nn, y.data(), &nn, &zero, block.data(), &mm);
+      g_.block(0, c0, m, nb) = block;
+      g_.block(c0, 0, nb, c0) = block.topRows(c0).transpose();
+    } else {
+      // LU: x = H_R^-1 a_j, then a_i^T x for every kept column's row.
+      const Eigen::MatrixXd x = solver_->solve(b);
+      for (Eigen::Index c = 0; c < nb; ++c)
+        for (Eigen::Index q = 0; q < m; ++q) g_(q, c0 + c) = dot(rows_[static_cast<std::size_t>(row_of(q))], x.col(c));
+      g_.block(c0, 0, nb, c0) = g_.block(0, c0, c0, nb).transpose();
+    }
+    // Kept only once computed (a failed solve leaves the kept columns as they were).
+    for (Eigen::Index c = 0; c < nb; ++c) {
+      row_of_column_.push_back(block_rows[static_cast<std::size_t>(c)]);
+      column_of_[static_cast<std::size_t>(block_rows[static_cast<std::size_t>(c)])] = static_cast<int>(c0 + c);
+    }
+    num_columns_ = static_cast<int>(m);
+    cost_.update_rows += nb;
   }
-  cost_.update_rows += total;
 }
 
 double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<int>& changed,
@@ -119,7 +155,10 @@ double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<i
     if (column_of_[i] < 0) fresh.push_back(static_cast<int>(i));
   }
   const double d = static_cast<double>(changed.size());
-  return static_cast<double>(fresh.size()) * kSolveToFactorRate * 4.0 * solver_->stats().factor_nonzeros +
+  const double f = static_cast<double>(fresh.size());
+  const double n = static_cast<double>(k_.rows());
+  if (8.0 * n * (num_columns_ + f) > kMaxColumnBytes) return std::numeric_limits<double>::infinity();
+  return f * kSolveToFactorRate * 2.0 * solver_->stats().factor_nonzeros + 2.0 * n * (num_columns_ + f) * f +
          2.0 / 3.0 * d * d * d;
 }
 
@@ -151,7 +190,8 @@ void ActiveSetMatrix::set_active(const std::vector<char>& set) {
   Eigen::MatrixXd c(nd, nd);
   for (Eigen::Index q = 0; q < nd; ++q) {
     const int col = column_of_[static_cast<std::size_t>(changed[static_cast<std::size_t>(q)])];
-    for (Eigen::Index p = 0; p < nd; ++p) c(p, q) = w_(changed[static_cast<std::size_t>(p)], col);
+    for (Eigen::Index p = 0; p < nd; ++p)
+      c(p, q) = g_(column_of_[static_cast<std::size_t>(changed[static_cast<std::size_t>(p)])], col);
   }
   // Symmetric diagonal scaling by s_p = 1/k_p + |W_pp| (the two terms whose difference is
   // C_pp for a removed row): a removal that leaves H_S singular cancels them exactly, which

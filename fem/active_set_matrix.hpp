@@ -12,12 +12,14 @@
 //     H_S = H_R + A Sigma A^T,
 //     H_S^-1 b = H_R^-1 (b - A z),   C z = A^T H_R^-1 b,   C = Sigma^-1 + A^T H_R^-1 A,
 // the capacitance C being a dense |D| x |D| matrix (symmetric, indefinite when rows are
-// removed: LU, after a diagonal scaling). Its entries a_j^T H_R^-1 a_l are kept column by column (one solve of H_R per
-// row j, many rows per multi-right-hand-side solve) and reused by every later set with
-// the same reference. A set is refactorized instead (and becomes the reference) when the
-// rows it would need cost more than a factorization: 4 nnz(L) flops per new row (a forward
-// and a back substitution) times kSolveToFactorRate plus (2/3)|D|^3 for C against the
-// factorization's flop count; or when the scaled C has a pivot below 1e-10 or is
+// removed: LU, after a diagonal scaling). Its entries a_i^T H_R^-1 a_j = y_i^T y_j, y = L^-1 P a
+// (P H_R P^T = L L^T: one forward substitution per row, many rows per multi-right-hand-side
+// solve; an LU back-end takes a full solve per row instead), are kept for every row solved
+// and reused by every later set with the same reference. A set is refactorized instead (and
+// becomes the reference) when the rows it would need cost more than a factorization:
+// 2 nnz(factor) flops per new row times kSolveToFactorRate, plus 2 n m per new row for its
+// entries against the m kept ones, plus (2/3)|D|^3 for C, against the factorization's flop
+// count (or when the kept y columns would pass 4 GB); or when the scaled C has a pivot below 1e-10 or is
 // ill-conditioned (then H_S is factorized, so a singular H_S is reported by the linear
 // solver, not hidden in C). Each updated solve is checked by
 // its residual ||H_S x - b|| / ||b||: above 1e-10, one refinement step; still above, H_S is
@@ -79,13 +81,16 @@ class ActiveSetMatrix {
   /// Rows changed against the reference factor in the current set (0 after a factorization).
   [[nodiscard]] std::size_t changed_rows() const { return changed_.size(); }
 
-  /// The cost of one update row (a column of a multi-right-hand-side solve, 4 nnz(L) flops)
-  /// in factorization flops: the substitutions run at a lower rate than the factorization.
-  /// Measured on this machine (2 cores, OpenBLAS) on the S joint contact model at 212k DOFs,
-  /// nnz(L) = 2.40e8: factorization 8.88e11 flops in 12.9 s (69 GFLOP/s), 31-35 ms per update
-  /// row (blocks of 64), i.e. 2.2-2.5 x 4 nnz(L) at the factorization's rate; a
-  /// factorization costs as much as ~400 update rows.
-  static constexpr double kSolveToFactorRate = 2.4;
+  /// The cost of one update row (a column of a multi-right-hand-side forward substitution,
+  /// 2 nnz(L) flops) in factorization flops: substitutions run at a lower rate than the
+  /// factorization. Measured on this machine (2 cores, OpenBLAS) on the S joint contact model
+  /// at 212k DOFs, nnz(L) = 2.40e8, factorization 8.88e11 flops in 12.9 s (69 GFLOP/s):
+  /// full solves (forward and back) took 31-35 ms per row in blocks of 64, i.e. 2.2-2.5 x
+  /// 4 nnz(L) at the factorization's rate; the forward substitutions with their entries
+  /// against the kept rows take 24 ms per row (761 rows in 18.2 s), ~21 ms of it the
+  /// substitution, i.e. ~3.0 x 2 nnz(L) at the factorization's rate: a factorization costs
+  /// as much as ~550 update rows.
+  static constexpr double kSolveToFactorRate = 3.0;
 
  private:
   void factorize(const std::vector<char>& set);
@@ -105,9 +110,11 @@ class ActiveSetMatrix {
   std::vector<char> reference_;  // R (empty: no factorization)
   std::vector<char> current_;    // S
   bool has_set_ = false;
-  std::vector<int> changed_;    // D = S xor R
-  std::vector<int> column_of_;  // row -> column of w_ (-1: not computed)
-  Eigen::MatrixXd w_;           // w_(i, c) = a_i^T H_R^-1 a_j, j = the row of column c
+  std::vector<int> changed_;        // D = S xor R
+  std::vector<int> column_of_;      // row -> its column (-1: not computed)
+  std::vector<int> row_of_column_;  // column -> its row
+  Eigen::MatrixXd g_;               // g_(c, c') = a_i^T H_R^-1 a_j, i, j the rows of columns c, c' (kept columns)
+  Eigen::MatrixXd y_;               // y_(:, c) = L^-1 P a_i (Cholesky back-ends; empty for LU)
   int num_columns_ = 0;
   Eigen::VectorXd capacitance_scale_;                 // s^-1/2
   Eigen::PartialPivLU<Eigen::MatrixXd> capacitance_;  // s^-1/2 C s^-1/2, for the rows of changed_

@@ -114,6 +114,29 @@ class CholmodSolver final : public LinearSolver {
     return out;
   }
 
+  Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs) override {
+    const OmpThreads omp(options_.openmp_threads);
+    if (factor_ == nullptr || !valid_) throw SolverError("cholmod: solve_forward() without a valid factorization");
+    if (factor_->is_ll == 0) return {};  // LDL^T: not L L^T
+    Eigen::MatrixXd b = rhs;
+    cholmod_dense bd{};
+    bd.nrow = static_cast<std::size_t>(b.rows());
+    bd.ncol = static_cast<std::size_t>(b.cols());
+    bd.nzmax = bd.nrow * bd.ncol;
+    bd.d = bd.nrow;
+    bd.x = b.data();
+    bd.xtype = CHOLMOD_REAL;
+    bd.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* pb = cholmod_solve(CHOLMOD_P, factor_, &bd, &common_);
+    check_status("solve (P)");
+    cholmod_dense* y = cholmod_solve(CHOLMOD_L, factor_, pb, &common_);
+    cholmod_free_dense(&pb, &common_);
+    check_status("solve (L)");
+    Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(y->x), b.rows(), b.cols());
+    cholmod_free_dense(&y, &common_);
+    return out;
+  }
+
   const SolverStats& stats() const override { return stats_; }
 
   void set_column_groups(std::vector<int> groups) override { groups_ = std::move(groups); }

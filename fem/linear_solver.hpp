@@ -69,6 +69,13 @@ class LinearSolver {
   virtual void set_column_groups(std::vector<int> group_of_column) { (void)group_of_column; }
   /// Solves A X = B for all columns of B (non-const: the back-end's workspace is used).
   virtual Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) = 0;
+  /// For a Cholesky factorization P A P^T = L L^T: Y = L^-1 P B (the forward substitution
+  /// only, half of solve()), so that B^T A^-1 C = Y_B^T Y_C. Back-ends without such a factor
+  /// (LU) return an empty matrix.
+  virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs) {
+    (void)rhs;
+    return {};
+  }
   [[nodiscard]] virtual const SolverStats& stats() const = 0;
 };
 

@@ -80,13 +80,13 @@ struct Fixture {
   Eigen::VectorXd b;
 };
 
-Fixture make_fixture(int n, int num_rows, bool grounded, bool low_rank) {
+Fixture make_fixture(int n, int num_rows, bool grounded, bool low_rank, SolverOptions solver = {}) {
   Fixture f;
   f.k_full = grid_laplacian(n, grounded);
   const SparseMatrix upper = f.k_full.triangularView<Eigen::Upper>();
   f.rows = random_rows(num_rows, n * n * n, 7u);
-  f.matrix = std::make_unique<ActiveSetMatrix>(upper, f.rows, std::vector<double>(f.rows.size(), kSpring),
-                                               SolverOptions{}, std::vector<int>{}, low_rank);
+  f.matrix = std::make_unique<ActiveSetMatrix>(upper, f.rows, std::vector<double>(f.rows.size(), kSpring), solver,
+                                               std::vector<int>{}, low_rank);
   f.b = Eigen::VectorXd::LinSpaced(n * n * n, -1.0, 2.0);
   return f;
 }
@@ -134,6 +134,23 @@ TEST(ActiveSetMatrix, AFewChangedRowsAreALowRankUpdateWithTheDirectSolution) {
   f.matrix->set_active(s);
   EXPECT_EQ(f.matrix->update_rows(), 15);
   EXPECT_LT(relative_difference(f.matrix->solve(f.b), x_direct), 1e-10);
+}
+
+// The same update on an LU back-end (UMFPACK: no L L^T factor, so the capacitance entries
+// come from full solves a_i^T H_R^-1 a_j instead of the forward substitutions' y_i^T y_j).
+TEST(ActiveSetMatrix, AnLuBackEndGivesTheSameUpdate) {
+  SolverOptions lu;
+  lu.backend = SolverBackend::Umfpack;
+  Fixture f = make_fixture(20, 200, true, true, lu);
+  std::vector<char> s(f.rows.size(), 0);
+  for (int i = 0; i < 40; ++i) s[static_cast<std::size_t>(i)] = 1;
+  f.matrix->set_active(s);
+  for (int i = 0; i < 5; ++i) s[static_cast<std::size_t>(i)] = 0;
+  for (int i = 100; i < 110; ++i) s[static_cast<std::size_t>(i)] = 1;
+  f.matrix->set_active(s);
+  EXPECT_EQ(f.matrix->factorizations(), 1);
+  EXPECT_EQ(f.matrix->update_rows(), 15);
+  EXPECT_LT(relative_difference(f.matrix->solve(f.b), direct_solve(f.k_full, f.rows, s, f.b)), 1e-10);
 }
 
 // Every row toggled (200 rows at once) would cost more in substitutions than a new
