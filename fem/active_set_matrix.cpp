@@ -44,9 +44,9 @@ constexpr double kRefineResidual = 1e-10;
 
 }  // namespace
 
-ActiveSetMatrix::ActiveSetMatrix(const SparseMatrix& k_upper, std::vector<SparseRow> rows, std::vector<double> springs,
+ActiveSetMatrix::ActiveSetMatrix(SparseMatrix k_upper, std::vector<SparseRow> rows, std::vector<double> springs,
                                  const SolverOptions& solver, std::vector<int> groups, bool low_rank)
-    : k_(k_upper),
+    : k_(std::move(k_upper)),
       rows_(std::move(rows)),
       springs_(std::move(springs)),
       solver_(make_linear_solver(solver)),

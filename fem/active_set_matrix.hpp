@@ -54,7 +54,7 @@ class ActiveSetMatrix {
   /// `k_upper`: K's upper triangle; `rows`, `springs`: a_i and k_i > 0, one per candidate
   /// row; `groups`: the solver's column groups (may be empty); `low_rank`: false
   /// refactorizes at every change of the set (the reference behaviour).
-  ActiveSetMatrix(const SparseMatrix& k_upper, std::vector<SparseRow> rows, std::vector<double> springs,
+  ActiveSetMatrix(SparseMatrix k_upper, std::vector<SparseRow> rows, std::vector<double> springs,
                   const SolverOptions& solver, std::vector<int> groups, bool low_rank);
   ~ActiveSetMatrix();
   ActiveSetMatrix(const ActiveSetMatrix&) = delete;
@@ -76,6 +76,8 @@ class ActiveSetMatrix {
     double solve_seconds = 0.0;    ///< solve() (both substitutions, the update, refinement)
   };
   [[nodiscard]] const Cost& cost() const { return cost_; }
+  [[nodiscard]] const SparseMatrix& stiffness() const { return k_; }  ///< K's upper triangle
+  [[nodiscard]] const std::vector<SparseRow>& rows() const { return rows_; }
   [[nodiscard]] int factorizations() const { return cost_.factorizations; }
   [[nodiscard]] std::int64_t update_rows() const { return cost_.update_rows; }
   /// Rows changed against the reference factor in the current set (0 after a factorization).

@@ -99,19 +99,10 @@ class CholmodSolver final : public LinearSolver {
     const OmpThreads omp(options_.openmp_threads);
     if (factor_ == nullptr || !valid_) throw SolverError("cholmod: solve() without a valid factorization");
     Eigen::MatrixXd b = rhs;
-    cholmod_dense bd{};
-    bd.nrow = static_cast<std::size_t>(b.rows());
-    bd.ncol = static_cast<std::size_t>(b.cols());
-    bd.nzmax = bd.nrow * bd.ncol;
-    bd.d = bd.nrow;
-    bd.x = b.data();
-    bd.xtype = CHOLMOD_REAL;
-    bd.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense bd = dense_view(b);
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &bd, &common_);
     check_status("solve");
-    Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), b.rows(), b.cols());
-    cholmod_free_dense(&x, &common_);
-    return out;
+    return take_dense(x);
   }
 
   Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs) override {
@@ -119,22 +110,13 @@ class CholmodSolver final : public LinearSolver {
     if (factor_ == nullptr || !valid_) throw SolverError("cholmod: solve_forward() without a valid factorization");
     if (factor_->is_ll == 0) return {};  // LDL^T: not L L^T
     Eigen::MatrixXd b = rhs;
-    cholmod_dense bd{};
-    bd.nrow = static_cast<std::size_t>(b.rows());
-    bd.ncol = static_cast<std::size_t>(b.cols());
-    bd.nzmax = bd.nrow * bd.ncol;
-    bd.d = bd.nrow;
-    bd.x = b.data();
-    bd.xtype = CHOLMOD_REAL;
-    bd.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense bd = dense_view(b);
     cholmod_dense* pb = cholmod_solve(CHOLMOD_P, factor_, &bd, &common_);
     check_status("solve (P)");
     cholmod_dense* y = cholmod_solve(CHOLMOD_L, factor_, pb, &common_);
     cholmod_free_dense(&pb, &common_);
     check_status("solve (L)");
-    Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(y->x), b.rows(), b.cols());
-    cholmod_free_dense(&y, &common_);
-    return out;
+    return take_dense(y);
   }
 
   const SolverStats& stats() const override { return stats_; }
@@ -201,6 +183,27 @@ class CholmodSolver final : public LinearSolver {
 
   SolverBackend backend() const {
     return supernodal_ ? SolverBackend::CholmodSupernodal : SolverBackend::CholmodSimplicial;
+  }
+
+  // A CHOLMOD view of a column-major dense matrix (no copy).
+  static cholmod_dense dense_view(Eigen::MatrixXd& b) {
+    cholmod_dense d{};
+    d.nrow = static_cast<std::size_t>(b.rows());
+    d.ncol = static_cast<std::size_t>(b.cols());
+    d.nzmax = d.nrow * d.ncol;
+    d.d = d.nrow;
+    d.x = b.data();
+    d.xtype = CHOLMOD_REAL;
+    d.dtype = CHOLMOD_DOUBLE;
+    return d;
+  }
+
+  // Copies a CHOLMOD result into an Eigen matrix and frees it.
+  Eigen::MatrixXd take_dense(cholmod_dense* x) {
+    Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), static_cast<Eigen::Index>(x->nrow),
+                                                      static_cast<Eigen::Index>(x->ncol));
+    cholmod_free_dense(&x, &common_);
+    return out;
   }
 
   static cholmod_sparse view(const SparseMatrix& a) {

@@ -129,17 +129,18 @@ struct ContactProblem::State {
   std::vector<ContactNode> nodes;  // paired slave nodes
   std::unique_ptr<DofMap> dofs;
   std::unique_ptr<ConstraintTransformation> t;
-  SparseMatrix k;
-  std::vector<std::vector<std::pair<int, double>>> rows;  // reduced gap rows
   std::vector<double> row_offset;
   /// H_S = K + sum_{i in S} eps A_i a_i a_i^T, factorized for a reference set and updated
   /// by low rank across iterations, loads and solves (a warm start from the previous load's
   /// set reuses the factor).
   std::unique_ptr<ActiveSetMatrix> matrix;
+  /// K and the reduced gap rows, held by the matrix.
+  const SparseMatrix& k() const { return matrix->stiffness(); }
+  const std::vector<SparseRow>& rows() const { return matrix->rows(); }
 
   double gap_of(std::size_t i, const Eigen::VectorXd& u_r) const {
     double g = nodes[i].initial_gap_m + row_offset[i];
-    for (const auto& [r, v] : rows[i]) g += v * u_r(r);
+    for (const auto& [r, v] : rows()[i]) g += v * u_r(r);
     return g;
   }
 };
@@ -147,6 +148,16 @@ struct ContactProblem::State {
 ContactProblem::~ContactProblem() = default;
 const std::vector<ContactNode>& ContactProblem::paired_nodes() const {
   return state_->nodes;
+}
+std::vector<char> ContactProblem::touching() const {
+  const State& s = *state_;
+  double min_gap = std::numeric_limits<double>::infinity();
+  for (const ContactNode& n : s.nodes) min_gap = std::min(min_gap, n.initial_gap_m);
+  const double touch = std::max(0.0, min_gap) + 1e-9 * s.o.search_distance_m;
+  std::vector<char> out;
+  out.reserve(s.nodes.size());
+  for (const ContactNode& n : s.nodes) out.push_back(n.initial_gap_m <= touch ? 1 : 0);
+  return out;
 }
 std::int64_t ContactProblem::num_reduced_dofs() const {
   return state_->t->num_reduced();
@@ -220,11 +231,11 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
   const ConstraintTransformation& t = *s.t;
   if (t.has_offset()) throw InputError("solve_contact: prescribed non-zero displacements are not supported");
   const ReducedPattern pattern(model, dofs, t);
-  s.k = pattern.make_matrix();
-  assemble(model, dofs, t, pattern, s.k);
+  SparseMatrix k = pattern.make_matrix();
+  assemble(model, dofs, t, pattern, k);
 
   // Gap rows: a = n at the slave, -N_i n at the master nodes; reduced once.
-  s.rows.resize(pairs.size());
+  std::vector<SparseRow> rows(pairs.size());
   s.row_offset.assign(pairs.size(), 0.0);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const ContactNode& cn = s.nodes[pairs[i].slave];
@@ -233,7 +244,7 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
     for (int m = 0; m < 3; ++m)
       for (int c = 0; c < 3; ++c)
         a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
-    s.rows[i] = reduce(t, a, s.row_offset[i]);
+    rows[i] = reduce(t, a, s.row_offset[i]);
   }
   // One matrix for all iterations and loads: the contact pattern holds every paired node
   // (inactive ones with zero values), so the ordering and symbolic analysis are done once.
@@ -242,8 +253,8 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
     groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
   std::vector<double> springs(s.nodes.size());
   for (std::size_t i = 0; i < s.nodes.size(); ++i) springs[i] = o.penalty_n_per_m3 * s.nodes[i].area_m2;
-  s.matrix = std::make_unique<ActiveSetMatrix>(s.k, s.rows, std::move(springs), o.solver, std::move(groups),
-                                               o.low_rank_updates);
+  s.matrix = std::make_unique<ActiveSetMatrix>(std::move(k), std::move(rows), std::move(springs), o.solver,
+                                               std::move(groups), o.low_rank_updates);
 }
 
 ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char> initial_active) {
@@ -270,10 +281,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   if (!initial_active.empty()) {
     for (std::size_t i = 0; i < np; ++i) active[i] = initial_active[i] != 0 ? 1 : 0;
   } else {
-    double min_gap = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < np; ++i) min_gap = std::min(min_gap, s.nodes[i].initial_gap_m);
-    const double touch = std::max(0.0, min_gap) + 1e-9 * o.search_distance_m;
-    for (std::size_t i = 0; i < np; ++i) active[i] = s.nodes[i].initial_gap_m <= touch ? 1 : 0;
+    active = touching();
   }
 
   // Damped semi-smooth Newton on the total potential energy
@@ -295,11 +303,11 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     return g;
   };
   auto gradient_at = [&](const Eigen::VectorXd& u, const std::vector<double>& g) {
-    Eigen::VectorXd grad = symmetric_multiply(s.k, u).col(0) - f_vec;
+    Eigen::VectorXd grad = symmetric_multiply(s.k(), u).col(0) - f_vec;
     for (std::size_t i = 0; i < np; ++i) {
       if (g[i] >= 0.0) continue;
       const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * g[i];
-      for (const auto& [r, v] : s.rows[i]) grad(r) += w * v;
+      for (const auto& [r, v] : s.rows()[i]) grad(r) += w * v;
     }
     return grad;
   };
@@ -325,7 +333,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     for (std::size_t i = 0; i < np; ++i) {
       if (!active[i]) continue;
       const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * (s.nodes[i].initial_gap_m + s.row_offset[i]);
-      for (const auto& [r, v] : s.rows[i]) rhs(r) -= w * v;
+      for (const auto& [r, v] : s.rows()[i]) rhs(r) -= w * v;
     }
     const Eigen::VectorXd u_newton = s.matrix->solve(rhs);
     sol.iterations = it + 1;
@@ -359,7 +367,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     // The full step to the model point is taken whenever it lowers the energy (the plain
     // active-set step, fast where it works); otherwise the exact line search below.
     auto energy = [&](const Eigen::VectorXd& u, const std::vector<double>& gg) {
-      double e = 0.5 * u.dot(symmetric_multiply(s.k, u).col(0)) - f_vec.dot(u);
+      double e = 0.5 * u.dot(symmetric_multiply(s.k(), u).col(0)) - f_vec.dot(u);
       for (std::size_t i = 0; i < np; ++i)
         if (gg[i] < 0.0) e += 0.5 * o.penalty_n_per_m3 * s.nodes[i].area_m2 * gg[i] * gg[i];
       return e;
@@ -368,13 +376,13 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
     std::vector<double> slope(np);  // d g_i / d alpha
     for (std::size_t i = 0; i < np; ++i) {
       double si = 0.0;
-      for (const auto& [r, v] : s.rows[i]) si += v * d(r);
+      for (const auto& [r, v] : s.rows()[i]) si += v * d(r);
       slope[i] = si;
     }
     if (towards_model_point && energy(u_newton, g_newton) < energy(u_r, g)) {
       alpha = 1.0;
     } else {
-      const double c1 = d.dot(symmetric_multiply(s.k, d).col(0));
+      const double c1 = d.dot(symmetric_multiply(s.k(), d).col(0));
       auto dphi = [&](double step) {
         double v = c0 + step * c1;
         for (std::size_t i = 0; i < np; ++i) {

@@ -126,7 +126,11 @@ class ContactProblem {
   [[nodiscard]] ContactSolution solve(const LoadCase& load, std::span<const char> initial_active = {});
   /// The paired slave nodes (gap_m, pressure_pa, active unset), in solve()'s order.
   [[nodiscard]] const std::vector<ContactNode>& paired_nodes() const;
+  /// The paired nodes at the smallest initial gap (within 1e-9 of the search distance), in
+  /// solve()'s order: solve()'s start when no initial set is given.
+  [[nodiscard]] std::vector<char> touching() const;
   [[nodiscard]] std::int64_t num_reduced_dofs() const;
+
 
  private:
   struct State;

@@ -310,7 +310,6 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
   std::unique_ptr<JointContactModel> model;
   std::unique_ptr<fem::DofMap> dofs;
   std::unique_ptr<fem::ContactProblem> problem;
-  fem::ContactOptions contact_options;
   for (std::size_t k = 0; k < directions.size(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const fem::Vec3 d = directions[k].normalized();
@@ -319,9 +318,8 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       problem.reset();
       model = std::make_unique<JointContactModel>(make_joint_contact_model(joint, d));
       dofs = std::make_unique<fem::DofMap>(model->joint.model);
-      contact_options = joint_contact_options(joint, *model, o);
       problem = std::make_unique<fem::ContactProblem>(model->joint.model, model->slave_faces, model->master_faces,
-                                                      contact_options);
+                                                      joint_contact_options(joint, *model, o));
     }
     const double problem_clearance =
         layout.interface == JointContactInterface::eye_on_lug_face ? model->initial_separation_m : o.clearance_m;
@@ -347,11 +345,10 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
       // the same minimiser), about half the paired nodes fewer than fem's default start
       // (every touching node), whose first Newton point releases about that half anyway.
       const double s = layout.loaded_part_is_slave ? 1.0 : -1.0;
-      double min_gap = std::numeric_limits<double>::infinity();
-      for (const auto& n : problem->paired_nodes()) min_gap = std::min(min_gap, n.initial_gap_m);
-      const double touch = std::max(0.0, min_gap) + 1e-9 * contact_options.search_distance_m;
-      for (const auto& n : problem->paired_nodes())
-        active.push_back(n.initial_gap_m <= touch && s * n.normal.dot(d) < 0.0 ? 1 : 0);
+      active = problem->touching();
+      const auto& paired = problem->paired_nodes();
+      for (std::size_t i = 0; i < paired.size(); ++i)
+        if (!(s * paired[i].normal.dot(d) < 0.0)) active[i] = 0;
     }
     for (std::size_t i = 0; i < loads_n.size(); ++i) {
       const double f = loads_n[i];

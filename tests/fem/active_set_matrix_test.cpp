@@ -91,6 +91,19 @@ Fixture make_fixture(int n, int num_rows, bool grounded, bool low_rank, SolverOp
   return f;
 }
 
+// The reference set of the update tests: rows 0-39 active.
+std::vector<char> reference_set(std::size_t rows) {
+  std::vector<char> s(rows, 0);
+  for (std::size_t i = 0; i < 40; ++i) s[i] = 1;
+  return s;
+}
+// It with 5 rows removed (0-4) and 10 added (100-109): 15 changed rows.
+std::vector<char> changed_set(std::vector<char> s) {
+  for (std::size_t i = 0; i < 5; ++i) s[i] = 0;
+  for (std::size_t i = 100; i < 110; ++i) s[i] = 1;
+  return s;
+}
+
 double relative_difference(const Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
   return (x - ref).norm() / ref.norm();
 }
@@ -102,16 +115,13 @@ double relative_difference(const Eigen::VectorXd& x, const Eigen::VectorXd& ref)
 // set: no update rows, no factorization.
 TEST(ActiveSetMatrix, AFewChangedRowsAreALowRankUpdateWithTheDirectSolution) {
   Fixture f = make_fixture(20, 200, true, true);
-  std::vector<char> ref(f.rows.size(), 0);
-  for (int i = 0; i < 40; ++i) ref[static_cast<std::size_t>(i)] = 1;
+  const std::vector<char> ref = reference_set(f.rows.size());
   f.matrix->set_active(ref);
   EXPECT_EQ(f.matrix->factorizations(), 1);
   const Eigen::VectorXd x_ref = f.matrix->solve(f.b);
   const double e_ref = relative_difference(x_ref, direct_solve(f.k_full, f.rows, ref, f.b));
 
-  std::vector<char> s = ref;
-  for (int i = 0; i < 5; ++i) s[static_cast<std::size_t>(i)] = 0;
-  for (int i = 100; i < 110; ++i) s[static_cast<std::size_t>(i)] = 1;
+  const std::vector<char> s = changed_set(ref);
   f.matrix->set_active(s);
   EXPECT_EQ(f.matrix->factorizations(), 1);
   EXPECT_EQ(f.matrix->changed_rows(), 15u);
@@ -142,11 +152,8 @@ TEST(ActiveSetMatrix, AnLuBackEndGivesTheSameUpdate) {
   SolverOptions lu;
   lu.backend = SolverBackend::Umfpack;
   Fixture f = make_fixture(20, 200, true, true, lu);
-  std::vector<char> s(f.rows.size(), 0);
-  for (int i = 0; i < 40; ++i) s[static_cast<std::size_t>(i)] = 1;
-  f.matrix->set_active(s);
-  for (int i = 0; i < 5; ++i) s[static_cast<std::size_t>(i)] = 0;
-  for (int i = 100; i < 110; ++i) s[static_cast<std::size_t>(i)] = 1;
+  f.matrix->set_active(reference_set(f.rows.size()));
+  const std::vector<char> s = changed_set(reference_set(f.rows.size()));
   f.matrix->set_active(s);
   EXPECT_EQ(f.matrix->factorizations(), 1);
   EXPECT_EQ(f.matrix->update_rows(), 15);
