@@ -11,6 +11,7 @@ pkm_add_library(fem SOURCES
   assembly.cpp
   linear_solver.cpp
   cholmod_solver.cpp
+  supernodal_forward.cpp
   umfpack_solver.cpp
   static_analysis.cpp
   element_results.cpp
@@ -22,4 +23,4 @@ target_link_libraries(pkm_fem
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS OpenMP::OpenMP_CXX)
 
 # Frictionless node-to-surface penalty contact, active set (issue 6).
-target_sources(pkm_fem PRIVATE contact.cpp active_set_matrix.cpp)
+target_sources(pkm_fem PRIVATE contact.cpp active_set_matrix.cpp dense_lu.cpp)

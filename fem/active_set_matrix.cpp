@@ -30,8 +30,8 @@ double dot(const SparseRow& a, const Eigen::Ref<const Eigen::VectorXd>& x) {
 // Right-hand sides per multi-column solve of H_R (a 212k-DOF block of 64 is ~110 MB; with the
 // solver's copies of the right-hand side and the solution, ~4-5 times that at the peak).
 constexpr Eigen::Index kColumnBlock = 64;
-// The kept columns L^-1 P a_j (n doubles each) may take this much memory; a change that needs
-// more is refactorized (at 212k DOFs: ~2400 columns).
+// The kept columns L^-1 P a_j (on the rows they reach) may take this much memory; a change that
+// needs more is refactorized.
 constexpr double kMaxColumnBytes = 4e9;
 // A scaled capacitance matrix with a smaller pivot or reciprocal condition estimate is not
 // trusted: H_S is factorized instead (which reports a singular H_S itself). A removed row
@@ -43,6 +43,15 @@ constexpr double kMinCapacitanceRcond = 1e-12;
 constexpr double kRefineResidual = 1e-10;
 
 }  // namespace
+
+std::vector<int> ActiveSetMatrix::pattern_of(const std::vector<int>& rows) const {
+  std::vector<int> cols;
+  for (int row : rows)
+    for (const auto& [c, v] : rows_[static_cast<std::size_t>(row)]) cols.push_back(c);
+  std::sort(cols.begin(), cols.end());
+  cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+  return cols;
+}
 
 ActiveSetMatrix::ActiveSetMatrix(SparseMatrix k_upper, std::vector<SparseRow> rows, std::vector<double> springs,
                                  const SolverOptions& solver, std::vector<int> groups, bool low_rank)
@@ -81,6 +90,8 @@ void ActiveSetMatrix::factorize(const std::vector<char>& set) {
   changed_.clear();
   std::fill(column_of_.begin(), column_of_.end(), -1);
   row_of_column_.clear();
+  blocks_.clear();
+  column_bytes_ = 0.0;
   num_columns_ = 0;
   try {
     solver_->factorize(kt);
@@ -113,27 +124,40 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
       for (const auto& [r, v] : rows_[static_cast<std::size_t>(row)]) b(r, c) += v;
       block_rows.push_back(row);
     }
-    auto row_of = [&](Eigen::Index q) {
-      return q < c0 ? row_of_column_[static_cast<std::size_t>(q)] : block_rows[static_cast<std::size_t>(q - c0)];
-    };
-    const Eigen::MatrixXd y = solver_->solve_forward(b);
+    const std::vector<int> pattern = pattern_of(block_rows);
+    const Eigen::MatrixXd y = solver_->solve_forward(b, pattern);
     if (y.size() != 0) {
-      // Cholesky: a_i^T H_R^-1 a_j = y_i^T y_j, y = L^-1 P a (one substitution per row); the
-      // new block of G against every kept column, by OpenBLAS.
-      if (m > y_.cols()) y_.conservativeResize(n, std::max<Eigen::Index>(2 * y_.cols(), end));
-      y_.middleCols(c0, nb) = y;
-      Eigen::MatrixXd block(m, nb);
-      const int mm = static_cast<int>(m), nn = static_cast<int>(n), kb = static_cast<int>(nb);
-      const double one = 1.0, zero = 0.0;
-      dgemm_("T", "N", &mm, &kb, &nn, &one, y_.data(), &nn, y.data(), &nn, &zero, block.data(), &mm);
-      g_.block(0, c0, m, nb) = block;
-      g_.block(c0, 0, nb, c0) = block.topRows(c0).transpose();
+      // Cholesky: a_i^T H_R^-1 a_j = y_i^T y_j, y = L^-1 P a (one substitution per row), kept
+      // on the rows the block can reach; its entries against every kept block (and itself)
+      // over the rows both reach, by OpenBLAS.
+      ColumnBlock kept;
+      kept.support = solver_->forward_support(pattern);
+      if (kept.support.empty()) {
+        kept.support.resize(static_cast<std::size_t>(n));
+        for (Eigen::Index r = 0; r < n; ++r) kept.support[static_cast<std::size_t>(r)] = static_cast<int>(r);
+      }
+      kept.y.resize(static_cast<Eigen::Index>(kept.support.size()), nb);
+      for (std::size_t q = 0; q < kept.support.size(); ++q)
+        kept.y.row(static_cast<Eigen::Index>(q)) = y.row(kept.support[q]);
+      kept.first_column = c0;
+      blocks_.push_back(std::move(kept));
+      const ColumnBlock& nbk = blocks_.back();
+      for (const ColumnBlock& a : blocks_) {
+        const Eigen::MatrixXd gab = gram(a, nbk);
+        g_.block(a.first_column, c0, a.y.cols(), nb) = gab;
+        g_.block(c0, a.first_column, nb, a.y.cols()) = gab.transpose();
+      }
+      column_bytes_ += 8.0 * static_cast<double>(nbk.y.size());
     } else {
       // LU: x = H_R^-1 a_j, then a_i^T x for every kept column's row.
+      auto row_of = [&](Eigen::Index q) {
+        return q < c0 ? row_of_column_[static_cast<std::size_t>(q)] : block_rows[static_cast<std::size_t>(q - c0)];
+      };
       const Eigen::MatrixXd x = solver_->solve(b);
       for (Eigen::Index c = 0; c < nb; ++c)
         for (Eigen::Index q = 0; q < m; ++q) g_(q, c0 + c) = dot(rows_[static_cast<std::size_t>(row_of(q))], x.col(c));
       g_.block(c0, 0, nb, c0) = g_.block(0, c0, c0, nb).transpose();
+      column_bytes_ += 8.0 * static_cast<double>(n * nb);
     }
     // Kept only once computed (a failed solve leaves the kept columns as they were).
     for (Eigen::Index c = 0; c < nb; ++c) {
@@ -143,6 +167,28 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
     num_columns_ = static_cast<int>(m);
     cost_.update_rows += nb;
   }
+}
+
+Eigen::MatrixXd ActiveSetMatrix::gram(const ColumnBlock& a, const ColumnBlock& b) {
+  // The rows both blocks reach (their supports are increasing), gathered, then Y_a^T Y_b.
+  std::vector<Eigen::Index> ia, ib;
+  for (std::size_t p = 0, q = 0; p < a.support.size() && q < b.support.size();) {
+    if (a.support[p] < b.support[q]) {
+      ++p;
+    } else if (b.support[q] < a.support[p]) {
+      ++q;
+    } else {
+      ia.push_back(static_cast<Eigen::Index>(p++));
+      ib.push_back(static_cast<Eigen::Index>(q++));
+    }
+  }
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(a.y.cols(), b.y.cols());
+  if (ia.empty()) return out;
+  const Eigen::MatrixXd ya = a.y(ia, Eigen::all), yb = b.y(ib, Eigen::all);
+  const int ma = static_cast<int>(ya.cols()), mb = static_cast<int>(yb.cols()), k = static_cast<int>(ia.size());
+  const double one = 1.0, zero = 0.0;
+  dgemm_("T", "N", &ma, &mb, &k, &one, ya.data(), &k, yb.data(), &k, &zero, out.data(), &ma);
+  return out;
 }
 
 double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<int>& changed,
@@ -155,11 +201,33 @@ double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<i
     if (column_of_[i] < 0) fresh.push_back(static_cast<int>(i));
   }
   const double d = static_cast<double>(changed.size());
-  const double f = static_cast<double>(fresh.size());
   const double n = static_cast<double>(k_.rows());
-  if (8.0 * n * (num_columns_ + f) > kMaxColumnBytes) return std::numeric_limits<double>::infinity();
-  return f * kSolveToFactorRate * 2.0 * solver_->stats().factor_nonzeros + 2.0 * n * (num_columns_ + f) * f +
-         2.0 / 3.0 * d * d * d;
+  // Fresh rows in the order of their first pivot, so that a block's rows share their paths in
+  // the elimination tree. A block costs its substitution flops per right-hand side (those of
+  // the union of its rows' paths) times (its columns + kBlockOverheadColumns), and its entries
+  // against all kept columns at most 2 x support x columns x kept.
+  std::vector<std::pair<std::int64_t, int>> keyed;
+  keyed.reserve(fresh.size());
+  for (int row : fresh) keyed.emplace_back(solver_->forward_order(pattern_of(std::vector<int>{row})), row);
+  std::sort(keyed.begin(), keyed.end());
+  double flops = 2.0 / 3.0 * d * d * d;
+  double bytes = column_bytes_;
+  double kept = num_columns_;
+  for (std::size_t start = 0; start < keyed.size(); start += kColumnBlock) {
+    std::vector<int> block;
+    for (std::size_t q = start; q < std::min(keyed.size(), start + kColumnBlock); ++q) block.push_back(keyed[q].second);
+    for (std::size_t q = 0; q < block.size(); ++q) fresh[start + q] = block[q];
+    const std::vector<int> pattern = pattern_of(block);
+    const auto nb = static_cast<double>(block.size());
+    const std::size_t support = solver_->forward_support(pattern).size();
+    const double rows = support == 0 ? n : static_cast<double>(support);
+    kept += nb;
+    flops += solver_->forward_flops(pattern) * (nb + kBlockOverheadColumns) * kSubstitutionRate +
+             2.0 * rows * nb * kept * kGramRate;
+    bytes += 8.0 * rows * nb;
+  }
+  if (bytes > kMaxColumnBytes) return std::numeric_limits<double>::infinity();
+  return flops;
 }
 
 void ActiveSetMatrix::set_active(const std::vector<char>& set) {
@@ -203,8 +271,8 @@ void ActiveSetMatrix::set_active(const std::vector<char>& set) {
     c(p, p) += (set[j] != 0 ? 1.0 : -1.0) / springs_[j];
   }
   c = capacitance_scale_.asDiagonal() * c * capacitance_scale_.asDiagonal();
-  capacitance_.compute(c);
-  const double min_pivot = capacitance_.matrixLU().diagonal().cwiseAbs().minCoeff();
+  capacitance_.compute(std::move(c));
+  const double min_pivot = capacitance_.min_abs_pivot();
   cost_.update_seconds += seconds_since(t0);
   if (!(min_pivot >= kMinScaledPivot && capacitance_.rcond() >= kMinCapacitanceRcond)) {
     factorize(set);

@@ -12,14 +12,21 @@
 //     H_S = H_R + A Sigma A^T,
 //     H_S^-1 b = H_R^-1 (b - A z),   C z = A^T H_R^-1 b,   C = Sigma^-1 + A^T H_R^-1 A,
 // the capacitance C being a dense |D| x |D| matrix (symmetric, indefinite when rows are
-// removed: LU, after a diagonal scaling). Its entries a_i^T H_R^-1 a_j = y_i^T y_j, y = L^-1 P a
-// (P H_R P^T = L L^T: one forward substitution per row, many rows per multi-right-hand-side
-// solve; an LU back-end takes a full solve per row instead), are kept for every row solved
-// and reused by every later set with the same reference. A set is refactorized instead (and
-// becomes the reference) when the rows it would need cost more than a factorization:
-// 2 nnz(factor) flops per new row times kSolveToFactorRate, plus 2 n m per new row for its
-// entries against the m kept ones, plus (2/3)|D|^3 for C, against the factorization's flop
-// count (or when the kept y columns would pass 4 GB); or when the scaled C has a pivot below 1e-10 or is
+// removed: LU by LAPACK, after a diagonal scaling). Its entries a_i^T H_R^-1 a_j = y_i^T y_j,
+// y = L^-1 P a (P H_R P^T = L L^T: one forward substitution per row, 64 rows per
+// multi-right-hand-side solve; an LU back-end takes a full solve per row instead), are kept
+// for every row solved and reused by every later set with the same reference. A gap row
+// touches a few nodes, so its y is nonzero only on the supernodes on the paths from them to
+// the root of the elimination tree: the supernodal CHOLMOD back-end substitutes over those
+// only (supernodal_forward.hpp; about a third of L's flops for a block of 64 contact rows,
+// against all of L), and y is kept on those rows only (its support), the entries y_i^T y_j
+// taken over the rows both supports share. Rows are blocked in the order of their first
+// pivot, so that a block's rows share their paths. A set is refactorized instead (and
+// becomes the reference) when the rows it would need cost more than a factorization: per
+// block of nb new rows, the substitution flops of its supernodes per right-hand side times
+// (nb + kBlockOverheadColumns) kSubstitutionRate, plus 2 x support x nb x m kGramRate for its
+// entries against the m kept columns, plus (2/3)|D|^3 for C, against the factorization's flop
+// count (or when the kept y would pass 4 GB); or when the scaled C has a pivot below 1e-10 or is
 // ill-conditioned (then H_S is factorized, so a singular H_S is reported by the linear
 // solver, not hidden in C). Each updated solve is checked by
 // its residual ||H_S x - b|| / ||b||: above 1e-10, one refinement step; still above, H_S is
@@ -39,9 +46,9 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "fem/assembly.hpp"
+#include "fem/dense_lu.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace pkm::fem {
@@ -83,16 +90,16 @@ class ActiveSetMatrix {
   /// Rows changed against the reference factor in the current set (0 after a factorization).
   [[nodiscard]] std::size_t changed_rows() const { return changed_.size(); }
 
-  /// The cost of one update row (a column of a multi-right-hand-side forward substitution,
-  /// 2 nnz(L) flops) in factorization flops: substitutions run at a lower rate than the
-  /// factorization. Measured on this machine (2 cores, OpenBLAS) on the S joint contact model
-  /// at 212k DOFs, nnz(L) = 2.40e8, factorization 8.88e11 flops in 12.9 s (69 GFLOP/s):
-  /// full solves (forward and back) took 31-35 ms per row in blocks of 64, i.e. 2.2-2.5 x
-  /// 4 nnz(L) at the factorization's rate; the forward substitutions with their entries
-  /// against the kept rows take 24 ms per row (761 rows in 18.2 s), ~21 ms of it the
-  /// substitution, i.e. ~3.0 x 2 nnz(L) at the factorization's rate: a factorization costs
-  /// as much as ~550 update rows.
-  static constexpr double kSolveToFactorRate = 3.0;
+  /// The cost of the update rows' forward substitutions in factorization flops: a block of
+  /// nb rows costs f (nb + kBlockOverheadColumns) kSubstitutionRate, f the substitution flops per
+  /// right-hand side over the block's supernodes (LinearSolver::forward_flops), the overhead
+  /// standing for the pass over those supernodes' share of L, which costs the same for any nb.
+  /// Measured on this machine (2 cores, OpenBLAS): see docs/joints.md section 9.
+  static constexpr double kSubstitutionRate = 1.0;
+  static constexpr double kBlockOverheadColumns = 24.0;
+  /// The cost of a new block's entries against the kept columns, per flop of the bound
+  /// 2 x support x columns x kept columns (the intersection of the supports is gathered first).
+  static constexpr double kGramRate = 2.0;
 
  private:
   void factorize(const std::vector<char>& set);
@@ -100,7 +107,18 @@ class ActiveSetMatrix {
   /// those without a column yet in `fresh`).
   [[nodiscard]] double update_flops(const std::vector<char>& set, std::vector<int>& changed,
                                     std::vector<int>& fresh) const;
+  /// Kept columns y = L^-1 P a_i of one multi-right-hand-side substitution, on the rows they
+  /// can reach (support, in L's order; all n rows for a dense substitution).
+  struct ColumnBlock {
+    std::vector<int> support;
+    Eigen::MatrixXd y;  // support.size() x columns
+    Eigen::Index first_column = 0;
+  };
   void compute_columns(const std::vector<int>& new_rows);
+  /// Y_a^T Y_b over the rows both blocks reach.
+  [[nodiscard]] static Eigen::MatrixXd gram(const ColumnBlock& a, const ColumnBlock& b);
+  /// The columns in which any of the rows is nonzero (sorted).
+  [[nodiscard]] std::vector<int> pattern_of(const std::vector<int>& rows) const;
   Eigen::VectorXd woodbury_solve(const Eigen::VectorXd& b);
   Eigen::VectorXd multiply(const Eigen::VectorXd& x) const;  // H_S x
 
@@ -112,14 +130,15 @@ class ActiveSetMatrix {
   std::vector<char> reference_;  // R (empty: no factorization)
   std::vector<char> current_;    // S
   bool has_set_ = false;
-  std::vector<int> changed_;        // D = S xor R
-  std::vector<int> column_of_;      // row -> its column (-1: not computed)
-  std::vector<int> row_of_column_;  // column -> its row
-  Eigen::MatrixXd g_;               // g_(c, c') = a_i^T H_R^-1 a_j, i, j the rows of columns c, c' (kept columns)
-  Eigen::MatrixXd y_;               // y_(:, c) = L^-1 P a_i (Cholesky back-ends; empty for LU)
+  std::vector<int> changed_;         // D = S xor R
+  std::vector<int> column_of_;       // row -> its column (-1: not computed)
+  std::vector<int> row_of_column_;   // column -> its row
+  Eigen::MatrixXd g_;                // g_(c, c') = a_i^T H_R^-1 a_j, i, j the rows of columns c, c' (kept columns)
+  std::vector<ColumnBlock> blocks_;  // y = L^-1 P a_i of the kept columns (Cholesky back-ends; none for LU)
+  double column_bytes_ = 0.0;        // of blocks_ (LU: n per kept column, the solves' size)
   int num_columns_ = 0;
-  Eigen::VectorXd capacitance_scale_;                 // s^-1/2
-  Eigen::PartialPivLU<Eigen::MatrixXd> capacitance_;  // s^-1/2 C s^-1/2, for the rows of changed_
+  Eigen::VectorXd capacitance_scale_;  // s^-1/2
+  DenseLu capacitance_;                // s^-1/2 C s^-1/2, for the rows of changed_
   Cost cost_;
 };
 

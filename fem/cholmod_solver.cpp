@@ -1,14 +1,16 @@
 // CHOLMOD back-end of LinearSolver (SuiteSparse stays inside this file).
 #include <cholmod.h>
-#include <omp.h>
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <vector>
 
 #include "fem/error.hpp"
 #include "fem/linear_solver.hpp"
+#include "fem/supernodal_forward.hpp"
 
 namespace pkm::fem {
 namespace {
@@ -57,6 +59,7 @@ class CholmodSolver final : public LinearSolver {
     const OmpThreads omp(options_.openmp_threads);
     if (!a.isCompressed() || a.rows() != a.cols()) throw InputError("cholmod: need a compressed square matrix");
     cholmod_sparse m = view(a);
+    forward_.reset();
     const auto t0 = std::chrono::steady_clock::now();
     if (factor_ == nullptr || factor_->n != static_cast<std::size_t>(a.rows())) {
       if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
@@ -87,12 +90,16 @@ class CholmodSolver final : public LinearSolver {
       const auto k = static_cast<std::int64_t>(factor_->minor);
       const auto* perm = static_cast<const int*>(factor_->Perm);
       const std::int64_t col = (perm != nullptr && k < a.rows()) ? perm[k] : k;
-      throw SolverError(fmt::format("{}: matrix is not positive definite, i.e. singular or indefinite (pivot {} of {}, input column {})",
-                                    backend_name(backend()), k, a.rows(), col),
-                        col);
+      throw SolverError(
+          fmt::format(
+              "{}: matrix is not positive definite, i.e. singular or indefinite (pivot {} of {}, input column {})",
+              backend_name(backend()), k, a.rows(), col),
+          col);
     }
     check_status("factorize");
     check_conditioning(a.rows());
+    // The sparse forward substitution over the factor's supernodes (LL^T, int indices).
+    if (factor_->is_super != 0 && factor_->is_ll != 0) forward_ = std::make_unique<SupernodalForward>(factor_);
   }
 
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) override {
@@ -117,6 +124,21 @@ class CholmodSolver final : public LinearSolver {
     cholmod_free_dense(&pb, &common_);
     check_status("solve (L)");
     return take_dense(y);
+  }
+
+  Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs, std::span<const int> rows) override {
+    if (factor_ == nullptr || !valid_) throw SolverError("cholmod: solve_forward() without a valid factorization");
+    if (!forward_) return solve_forward(rhs);
+    return forward_->solve(rhs, rows);
+  }
+  double forward_flops(std::span<const int> rows) const override {
+    return forward_ ? forward_->flops(rows) : LinearSolver::forward_flops(rows);
+  }
+  std::vector<int> forward_support(std::span<const int> rows) const override {
+    return forward_ ? forward_->support(rows) : std::vector<int>{};
+  }
+  std::int64_t forward_order(std::span<const int> rows) const override {
+    return forward_ ? forward_->first_pivot(rows) : 0;
   }
 
   const SolverStats& stats() const override { return stats_; }
@@ -229,8 +251,8 @@ class CholmodSolver final : public LinearSolver {
       throw SolverError(fmt::format("{}: out of memory in {}", backend_name(backend()), step));
     }
     if (common_.status < CHOLMOD_OK) {
-      throw SolverError(fmt::format("{}: {} failed with CHOLMOD status {}", backend_name(backend()), step,
-                                    common_.status));
+      throw SolverError(
+          fmt::format("{}: {} failed with CHOLMOD status {}", backend_name(backend()), step, common_.status));
     }
     valid_ = true;
   }
@@ -274,11 +296,10 @@ class CholmodSolver final : public LinearSolver {
       valid_ = false;
       const auto* perm = static_cast<const int*>(factor_->Perm);
       const std::int64_t col = (perm != nullptr && kmin >= 0) ? perm[kmin] : kmin;
-      throw SolverError(
-          fmt::format("{}: matrix is singular or ill-conditioned (rcond estimate {:.3e} < {:.1e}; "
-                      "smallest pivot at input column {})",
-                      backend_name(backend()), rcond, options_.min_rcond, col),
-          col);
+      throw SolverError(fmt::format("{}: matrix is singular or ill-conditioned (rcond estimate {:.3e} < {:.1e}; "
+                                    "smallest pivot at input column {})",
+                                    backend_name(backend()), rcond, options_.min_rcond, col),
+                        col);
     }
   }
 
@@ -288,6 +309,7 @@ class CholmodSolver final : public LinearSolver {
   bool valid_ = false;
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
+  std::unique_ptr<SupernodalForward> forward_;
   SolverStats stats_;
 };
 

@@ -11,6 +11,7 @@
 // column with the smallest pivot), out of memory.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,13 +47,13 @@ void validate(const SolverOptions& options);
 
 struct SolverStats {
   std::int64_t n = 0;
-  std::int64_t matrix_nonzeros = 0;   ///< stored (upper triangle for Cholesky input)
-  double factor_nonzeros = 0.0;       ///< nnz(L) (Cholesky) or nnz(L)+nnz(U) (LU)
-  double factor_flops = 0.0;          ///< floating-point operations of the numeric factorization
-  double analyze_seconds = 0.0;       ///< ordering + symbolic
-  double factor_seconds = 0.0;        ///< numeric factorization
+  std::int64_t matrix_nonzeros = 0;  ///< stored (upper triangle for Cholesky input)
+  double factor_nonzeros = 0.0;      ///< nnz(L) (Cholesky) or nnz(L)+nnz(U) (LU)
+  double factor_flops = 0.0;         ///< floating-point operations of the numeric factorization
+  double analyze_seconds = 0.0;      ///< ordering + symbolic
+  double factor_seconds = 0.0;       ///< numeric factorization
   double rcond = 0.0;
-  double peak_memory_bytes = 0.0;     ///< back-end's own peak allocation
+  double peak_memory_bytes = 0.0;  ///< back-end's own peak allocation
 };
 
 class LinearSolver {
@@ -75,6 +76,30 @@ class LinearSolver {
   virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs) {
     (void)rhs;
     return {};
+  }
+  /// solve_forward() for a right-hand side block that is nonzero only in `rows`: the
+  /// supernodal CHOLMOD back-end then visits only the supernodes these rows reach in the
+  /// elimination tree (supernodal_forward.hpp); others do the dense substitution.
+  virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs, std::span<const int> rows) {
+    (void)rows;
+    return solve_forward(rhs);
+  }
+  /// Flops per right-hand side of solve_forward(rhs, rows) (after a factorization).
+  [[nodiscard]] virtual double forward_flops(std::span<const int> rows) const {
+    (void)rows;
+    return 2.0 * stats().factor_nonzeros;
+  }
+  /// The rows of solve_forward(rhs, rows)'s result that can be nonzero (in L's order), increasing
+  /// (empty: all).
+  [[nodiscard]] virtual std::vector<int> forward_support(std::span<const int> rows) const {
+    (void)rows;
+    return {};
+  }
+  /// A sort key for right-hand sides (nonzero in `rows`): blocks of nearby keys share their
+  /// substitution paths (0 where it does not matter).
+  [[nodiscard]] virtual std::int64_t forward_order(std::span<const int> rows) const {
+    (void)rows;
+    return 0;
   }
   [[nodiscard]] virtual const SolverStats& stats() const = 0;
 };
