@@ -132,13 +132,15 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
       // over the rows both reach, by OpenBLAS.
       ColumnBlock kept;
       kept.support = solver_->forward_support(pattern);
-      if (kept.support.empty()) {
-        kept.support.resize(static_cast<std::size_t>(n));
-        for (Eigen::Index r = 0; r < n; ++r) kept.support[static_cast<std::size_t>(r)] = static_cast<int>(r);
+      if (kept.support.empty()) kept.support.emplace_back(0, static_cast<int>(n));
+      Eigen::Index rows = 0;
+      for (const auto& [first, last] : kept.support) rows += last - first;
+      kept.y.resize(rows, nb);
+      rows = 0;
+      for (const auto& [first, last] : kept.support) {
+        kept.y.middleRows(rows, last - first) = y.middleRows(first, last - first);
+        rows += last - first;
       }
-      kept.y.resize(static_cast<Eigen::Index>(kept.support.size()), nb);
-      for (std::size_t q = 0; q < kept.support.size(); ++q)
-        kept.y.row(static_cast<Eigen::Index>(q)) = y.row(kept.support[q]);
       kept.first_column = c0;
       blocks_.push_back(std::move(kept));
       const ColumnBlock& nbk = blocks_.back();
@@ -170,22 +172,39 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
 }
 
 Eigen::MatrixXd ActiveSetMatrix::gram(const ColumnBlock& a, const ColumnBlock& b) {
-  // The rows both blocks reach (their supports are increasing), gathered, then Y_a^T Y_b.
-  std::vector<Eigen::Index> ia, ib;
+  // The row ranges both blocks reach (increasing, disjoint in each), gathered, then Y_a^T Y_b.
+  struct Piece {
+    Eigen::Index at_a, at_b, length;
+  };
+  std::vector<Piece> pieces;
+  Eigen::Index shared = 0;
+  Eigen::Index off_a = 0, off_b = 0;  // compact row of the current range's first row
   for (std::size_t p = 0, q = 0; p < a.support.size() && q < b.support.size();) {
-    if (a.support[p] < b.support[q]) {
+    const auto [fa, la] = a.support[p];
+    const auto [fb, lb] = b.support[q];
+    const int lo = std::max(fa, fb), hi = std::min(la, lb);
+    if (lo < hi) {
+      pieces.push_back({off_a + lo - fa, off_b + lo - fb, hi - lo});
+      shared += hi - lo;
+    }
+    if (la <= lb) {
+      off_a += la - fa;
       ++p;
-    } else if (b.support[q] < a.support[p]) {
-      ++q;
     } else {
-      ia.push_back(static_cast<Eigen::Index>(p++));
-      ib.push_back(static_cast<Eigen::Index>(q++));
+      off_b += lb - fb;
+      ++q;
     }
   }
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(a.y.cols(), b.y.cols());
-  if (ia.empty()) return out;
-  const Eigen::MatrixXd ya = a.y(ia, Eigen::all), yb = b.y(ib, Eigen::all);
-  const int ma = static_cast<int>(ya.cols()), mb = static_cast<int>(yb.cols()), k = static_cast<int>(ia.size());
+  if (shared == 0) return out;
+  Eigen::MatrixXd ya(shared, a.y.cols()), yb(shared, b.y.cols());
+  Eigen::Index at = 0;
+  for (const Piece& piece : pieces) {
+    ya.middleRows(at, piece.length) = a.y.middleRows(piece.at_a, piece.length);
+    yb.middleRows(at, piece.length) = b.y.middleRows(piece.at_b, piece.length);
+    at += piece.length;
+  }
+  const int ma = static_cast<int>(ya.cols()), mb = static_cast<int>(yb.cols()), k = static_cast<int>(shared);
   const double one = 1.0, zero = 0.0;
   dgemm_("T", "N", &ma, &mb, &k, &one, ya.data(), &k, yb.data(), &k, &zero, out.data(), &ma);
   return out;
@@ -219,8 +238,9 @@ double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<i
     for (std::size_t q = 0; q < block.size(); ++q) fresh[start + q] = block[q];
     const std::vector<int> pattern = pattern_of(block);
     const auto nb = static_cast<double>(block.size());
-    const std::size_t support = solver_->forward_support(pattern).size();
-    const double rows = support == 0 ? n : static_cast<double>(support);
+    double rows = 0.0;
+    for (const auto& [first, last] : solver_->forward_support(pattern)) rows += last - first;
+    if (rows == 0.0) rows = n;
     kept += nb;
     flops += solver_->forward_flops(pattern) * (nb + kBlockOverheadColumns) * kSubstitutionRate +
              2.0 * rows * nb * kept * kGramRate;

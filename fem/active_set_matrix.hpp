@@ -110,8 +110,8 @@ class ActiveSetMatrix {
   /// Kept columns y = L^-1 P a_i of one multi-right-hand-side substitution, on the rows they
   /// can reach (support, in L's order; all n rows for a dense substitution).
   struct ColumnBlock {
-    std::vector<int> support;
-    Eigen::MatrixXd y;  // support.size() x columns
+    std::vector<std::pair<int, int>> support;  // row ranges [first, end) of L's order, increasing
+    Eigen::MatrixXd y;                         // the support's rows (in order) x columns
     Eigen::Index first_column = 0;
   };
   void compute_columns(const std::vector<int>& new_rows);

@@ -134,8 +134,8 @@ class CholmodSolver final : public LinearSolver {
   double forward_flops(std::span<const int> rows) const override {
     return forward_ ? forward_->flops(rows) : LinearSolver::forward_flops(rows);
   }
-  std::vector<int> forward_support(std::span<const int> rows) const override {
-    return forward_ ? forward_->support(rows) : std::vector<int>{};
+  std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const override {
+    return forward_ ? forward_->support(rows) : std::vector<std::pair<int, int>>{};
   }
   std::int64_t forward_order(std::span<const int> rows) const override {
     return forward_ ? forward_->first_pivot(rows) : 0;

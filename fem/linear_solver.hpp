@@ -13,6 +13,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -89,9 +90,9 @@ class LinearSolver {
     (void)rows;
     return 2.0 * stats().factor_nonzeros;
   }
-  /// The rows of solve_forward(rhs, rows)'s result that can be nonzero (in L's order), increasing
-  /// (empty: all).
-  [[nodiscard]] virtual std::vector<int> forward_support(std::span<const int> rows) const {
+  /// The row ranges [first, end) of solve_forward(rhs, rows)'s result that can be nonzero (in
+  /// L's order; increasing, disjoint; empty: all rows).
+  [[nodiscard]] virtual std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const {
     (void)rows;
     return {};
   }

@@ -65,11 +65,17 @@ double SupernodalForward::flops(std::span<const int> rows) const {
   return f;
 }
 
-std::vector<int> SupernodalForward::support(std::span<const int> rows) const {
+std::vector<std::pair<int, int>> SupernodalForward::support(std::span<const int> rows) const {
   const auto* super = static_cast<const int*>(factor_->super);
-  std::vector<int> out;
-  for (int s : reach(rows))
-    for (int k = super[static_cast<std::size_t>(s)]; k < super[static_cast<std::size_t>(s) + 1]; ++k) out.push_back(k);
+  std::vector<std::pair<int, int>> out;
+  for (int s : reach(rows)) {
+    const int first = super[static_cast<std::size_t>(s)], end = super[static_cast<std::size_t>(s) + 1];
+    if (!out.empty() && out.back().second == first) {
+      out.back().second = end;
+    } else {
+      out.emplace_back(first, end);
+    }
+  }
   return out;
 }
 

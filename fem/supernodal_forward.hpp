@@ -19,6 +19,7 @@
 // same symbolic analysis keeps the structure, so the object stays valid).
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,8 +37,9 @@ class SupernodalForward {
   [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& b, std::span<const int> rows) const;
   /// Flops of solve() per right-hand side whose nonzeros are within `rows`.
   [[nodiscard]] double flops(std::span<const int> rows) const;
-  /// Pivot positions (rows of Y) that solve() can make nonzero for `rows`, increasing.
-  [[nodiscard]] std::vector<int> support(std::span<const int> rows) const;
+  /// The pivot ranges [first, end) (rows of Y) that solve() can make nonzero for `rows`:
+  /// increasing, disjoint, adjacent ranges merged.
+  [[nodiscard]] std::vector<std::pair<int, int>> support(std::span<const int> rows) const;
   /// The first pivot (position in P) of the row set: right-hand sides with nearby positions
   /// share most of their paths, so sorting by it makes tight blocks.
   [[nodiscard]] std::int64_t first_pivot(std::span<const int> rows) const;

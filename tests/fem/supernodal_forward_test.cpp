@@ -90,12 +90,18 @@ TEST(SparseForward, SupernodalMatchesTheDenseSubstitutionOnTheReachedRowsOnly) {
   ASSERT_EQ(sparse.cols(), 10);
   EXPECT_LE((sparse - dense).norm(), 1e-13 * dense.norm());
   // The support holds every nonzero of the dense result, and is a part of the rows only.
-  const std::vector<int> support = solver->forward_support(r.rows);
+  const std::vector<std::pair<int, int>> support = solver->forward_support(r.rows);
   ASSERT_FALSE(support.empty());
-  EXPECT_TRUE(std::is_sorted(support.begin(), support.end()));
-  EXPECT_LT(support.size(), static_cast<std::size_t>(a.rows()));
   Eigen::MatrixXd outside = dense;
-  for (int p : support) outside.row(p).setZero();
+  int covered = 0, previous_end = -1;
+  for (const auto& [first, end] : support) {
+    EXPECT_LT(previous_end, first);  // increasing, disjoint, adjacent ones merged
+    EXPECT_LT(first, end);
+    previous_end = end;
+    covered += end - first;
+    outside.middleRows(first, end - first).setZero();
+  }
+  EXPECT_LT(covered, a.rows());
   EXPECT_EQ(outside.norm(), 0.0);
   // Fewer flops than the dense substitution (2 nnz(L) per right-hand side), more than none.
   const double flops = solver->forward_flops(r.rows);
