@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "fem/active_set_matrix.hpp"
@@ -51,6 +52,64 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   }
   return best;
 }
+
+// Master sub-triangles bucketed in a uniform grid (cell size >= the search distance), each in
+// every cell its bounding box grown by the search distance overlaps: the triangles within the
+// search distance of a point are among its cell's candidates, which are in increasing index
+// order (the brute-force scan's order, so ties resolve the same way).
+class TriangleGrid {
+ public:
+  template <class Pos>
+  TriangleGrid(const std::vector<std::array<NodeId, 3>>& tris, Pos pos, double reach) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    double extent = 0.0;
+    for (const auto& t : tris) {
+      Vec3 tlo = pos(t[0]), thi = pos(t[0]);
+      for (const NodeId n : t) {
+        tlo = tlo.cwiseMin(pos(n));
+        thi = thi.cwiseMax(pos(n));
+      }
+      lo = lo.cwiseMin(tlo);
+      hi = hi.cwiseMax(thi);
+      extent = std::max(extent, (thi - tlo).maxCoeff());
+    }
+    cell_ = std::max({reach, extent, 1e-12});
+    origin_ = lo - Vec3::Constant(reach);
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      Vec3 tlo = pos(tris[i][0]), thi = tlo;
+      for (const NodeId n : tris[i]) {
+        tlo = tlo.cwiseMin(pos(n));
+        thi = thi.cwiseMax(pos(n));
+      }
+      const auto a = cell_of(tlo - Vec3::Constant(reach)), b = cell_of(thi + Vec3::Constant(reach));
+      for (std::int64_t x = a[0]; x <= b[0]; ++x)
+        for (std::int64_t y = a[1]; y <= b[1]; ++y)
+          for (std::int64_t z = a[2]; z <= b[2]; ++z) cells_[key({x, y, z})].push_back(static_cast<int>(i));
+    }
+  }
+  [[nodiscard]] const std::vector<int>& candidates(const Vec3& x) const {
+    static const std::vector<int> none;
+    const auto it = cells_.find(key(cell_of(x)));
+    return it == cells_.end() ? none : it->second;
+  }
+
+ private:
+  [[nodiscard]] std::array<std::int64_t, 3> cell_of(const Vec3& x) const {
+    std::array<std::int64_t, 3> c{};
+    for (int k = 0; k < 3; ++k)
+      c[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor((x(k) - origin_(k)) / cell_));
+    return c;
+  }
+  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
+    // 21 bits per axis (cells are >= the search distance, so far fewer than 2^21 per axis); an
+    // alias (or a point outside the grid) only adds candidates, never hides one.
+    auto b = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1FFFFFu; };
+    return b(c[0]) | (b(c[1]) << 21) | (b(c[2]) << 42);
+  }
+  double cell_ = 1.0;
+  Vec3 origin_ = Vec3::Zero();
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
 
 struct Pairing {
   std::size_t slave = 0;  // index into the ContactNode list
@@ -190,12 +249,14 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
     for (const auto& st : kSubTriangles)
       tris.push_back(
           {f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])], f[static_cast<std::size_t>(st[2])]});
+  const TriangleGrid grid(tris, pos, o.search_distance_m);
   std::vector<Pairing> pairs;
   for (const auto& [node, a] : area) {
     const Vec3& x = pos(node);
     double best = std::numeric_limits<double>::infinity();
     Pairing p;
-    for (const auto& t : tris) {
+    for (const int ti : grid.candidates(x)) {
+      const auto& t = tris[static_cast<std::size_t>(ti)];
       const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
       const Vec3 xp = w(0) * pos(t[0]) + w(1) * pos(t[1]) + w(2) * pos(t[2]);
       const double d = (x - xp).norm();
