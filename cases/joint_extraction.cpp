@@ -120,6 +120,28 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
           name, level, level - cs.level + 1, cs.levels, r.mesh.mesh.nodes.size(), dirs.size(), loads.size(),
           loads.front(), loads.back(), cs.clearance_m * 1e6));
     }
+    // One progress line per direction as it finishes (a level-2 direction takes tens of seconds).
+    const auto report_curve = [&](const mesh::JointContactCurve& c) {
+      if (!progress) return;
+      int n = 0, nf = 0;
+      std::int64_t nu = 0;
+      double tf = 0.0, tu = 0.0, ts = 0.0;
+      for (const auto& st : c.steps) {
+        n += st.iterations;
+        nf += st.factorizations;
+        nu += st.update_rows;
+        tf += st.factor_seconds;
+        tu += st.update_seconds;
+        ts += st.solve_seconds;
+      }
+      progress(fmt::format(
+          "{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations; {} factorizations {:.1f} "
+          "s, "
+          "{} low-rank update rows {:.1f} s, solves {:.1f} s), secant {:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} "
+          "N/m",
+          name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, tf, nu, tu, ts,
+          c.steps.back().secant_n_per_m, c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
+    };
     t0 = std::chrono::steady_clock::now();
     // A finer level starts each curve's active set from the coarser level's (same loads).
     std::vector<mesh::ContactStatusPoints> start;
@@ -128,7 +150,7 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
       r.fields.clear();
       r.curves = mesh::joint_contact_curves(
           r.mesh, dirs, direction_names, loads, co, with_fields && finest ? static_cast<int>(loads.size()) - 1 : -1,
-          with_fields && finest ? &r.fields : nullptr, start.empty() ? nullptr : &start);
+          with_fields && finest ? &r.fields : nullptr, start.empty() ? nullptr : &start, report_curve);
     } catch (const fem::ContactError& e) {
       throw fem::ContactError(fmt::format("{} joint, mesh level {}, clearance {:.6g} um, loads {:.6g}..{:.6g} N: {}",
                                           name, level, cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));
@@ -142,24 +164,6 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
       cv.interface_element_size_m.push_back(r.interface_element_size_m);
       cv.dofs.push_back(r.dofs);
       cv.k_n_per_m.push_back(contact_measure(c, cs.stiffness));
-      if (progress) {
-        int n = 0, nf = 0;
-        std::int64_t nu = 0;
-        double tf = 0.0, tu = 0.0, ts = 0.0;
-        for (const auto& st : c.steps) {
-          n += st.iterations;
-          nf += st.factorizations;
-          nu += st.update_rows;
-          tf += st.factor_seconds;
-          tu += st.update_seconds;
-          ts += st.solve_seconds;
-        }
-        progress(
-            fmt::format("{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations; {} "
-                        "factorizations {:.1f} s, {} low-rank update rows {:.1f} s, solves {:.1f} s), secant {:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} N/m",
-                        name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, tf, nu, tu, ts, c.steps.back().secant_n_per_m,
-                        c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
-      }
     }
   }
   for (auto& cv : r.convergence) finish_convergence(cv, spec.refinement_ratio);

@@ -289,7 +289,8 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
                                                     const std::vector<std::string>& direction_names,
                                                     const std::vector<double>& loads_n, const JointContactOptions& o,
                                                     int fields_step, std::vector<JointContactFields>* fields,
-                                                    const std::vector<ContactStatusPoints>* start) {
+                                                    const std::vector<ContactStatusPoints>* start,
+                                                    const std::function<void(const JointContactCurve&)>& on_curve) {
   check_loads(loads_n);
   if (start != nullptr && start->size() != directions.size())
     throw std::invalid_argument(
@@ -411,6 +412,7 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
         fields->push_back(fields_of(*model, *dofs, s, f, d, joint));
     }
     curve.seconds = seconds_since(t0);
+    if (on_curve) on_curve(curve);
     curves.push_back(std::move(curve));
   }
   return curves;

@@ -49,6 +49,7 @@
 //
 // Limits: those of fem/contact.hpp (small sliding, fixed pairing and normals, no friction,
 // penalty).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -184,7 +185,8 @@ std::vector<JointContactCurve> joint_contact_curves(const JointMesh& joint, cons
                                                     const std::vector<double>& loads_n,
                                                     const JointContactOptions& options, int fields_step = -1,
                                                     std::vector<JointContactFields>* fields = nullptr,
-                                                    const std::vector<ContactStatusPoints>* start = nullptr);
+                                                    const std::vector<ContactStatusPoints>* start = nullptr,
+                                                    const std::function<void(const JointContactCurve&)>& on_curve = {});
 
 /// One direction's curve (joint_contact_curves with one direction, no bonded value).
 std::vector<ContactLoadStep> joint_contact_load_deflection(const JointMesh& joint, const fem::Vec3& direction,
