@@ -132,7 +132,6 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
       // over the rows both reach, by OpenBLAS.
       ColumnBlock kept;
       kept.support = solver_->forward_support(pattern);
-      if (kept.support.empty()) kept.support.emplace_back(0, static_cast<int>(n));
       Eigen::Index rows = 0;
       for (const auto& [first, last] : kept.support) rows += last - first;
       kept.y.resize(rows, nb);
@@ -142,14 +141,18 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
         rows += last - first;
       }
       kept.first_column = c0;
-      blocks_.push_back(std::move(kept));
-      const ColumnBlock& nbk = blocks_.back();
-      for (const ColumnBlock& a : blocks_) {
-        const Eigen::MatrixXd gab = gram(a, nbk);
-        g_.block(a.first_column, c0, a.y.cols(), nb) = gab;
-        g_.block(c0, a.first_column, nb, a.y.cols()) = gab.transpose();
+      // All entries first, then the block is kept (a throw here leaves the kept ones as they were).
+      std::vector<Eigen::MatrixXd> against(blocks_.size());
+      for (std::size_t q = 0; q < blocks_.size(); ++q) against[q] = gram(blocks_[q], kept);
+      const Eigen::MatrixXd self = gram(kept, kept);
+      for (std::size_t q = 0; q < blocks_.size(); ++q) {
+        const ColumnBlock& a = blocks_[q];
+        g_.block(a.first_column, c0, a.y.cols(), nb) = against[q];
+        g_.block(c0, a.first_column, nb, a.y.cols()) = against[q].transpose();
       }
-      column_bytes_ += 8.0 * static_cast<double>(nbk.y.size());
+      g_.block(c0, c0, nb, nb) = self;
+      column_bytes_ += 8.0 * static_cast<double>(kept.y.size());
+      blocks_.push_back(std::move(kept));
     } else {
       // LU: x = H_R^-1 a_j, then a_i^T x for every kept column's row.
       auto row_of = [&](Eigen::Index q) {
@@ -240,10 +243,13 @@ double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<i
     const auto nb = static_cast<double>(block.size());
     double rows = 0.0;
     for (const auto& [first, last] : solver_->forward_support(pattern)) rows += last - first;
-    if (rows == 0.0) rows = n;
     kept += nb;
-    flops += solver_->forward_flops(pattern) * (nb + kBlockOverheadColumns) * kSubstitutionRate +
-             2.0 * rows * nb * kept * kGramRate;
+    if (solver_->sparse_forward()) {
+      flops += solver_->forward_flops(pattern) * (nb + kBlockOverheadColumns) * kSubstitutionRate +
+               2.0 * rows * nb * kept * kGramRate;
+    } else {  // dense substitutions (or full LU solves) and a plain GEMM (or dot products)
+      flops += solver_->forward_flops(pattern) * nb * kDenseSubstitutionRate + 2.0 * n * nb * kept;
+    }
     bytes += 8.0 * rows * nb;
   }
   if (bytes > kMaxColumnBytes) return std::numeric_limits<double>::infinity();
@@ -335,6 +341,7 @@ Eigen::VectorXd ActiveSetMatrix::solve(const Eigen::VectorXd& b) {
   if (!changed_.empty()) {  // else the factor of H_S itself
     const double tolerance = kRefineResidual * b.norm();
     if ((b - multiply(x)).norm() > tolerance) {
+      ++cost_.refinements;
       x += woodbury_solve(b - multiply(x));
       if ((b - multiply(x)).norm() > tolerance) {
         // The update is not accurate enough (an ill-conditioned capacitance): H_S itself is

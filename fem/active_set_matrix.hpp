@@ -18,8 +18,8 @@
 // for every row solved and reused by every later set with the same reference. A gap row
 // touches a few nodes, so its y is nonzero only on the supernodes on the paths from them to
 // the root of the elimination tree: the supernodal CHOLMOD back-end substitutes over those
-// only (supernodal_forward.hpp; about a third of L's flops for a block of 64 contact rows,
-// against all of L), and y is kept on those rows only (its support), the entries y_i^T y_j
+// only (supernodal_forward.hpp; 0.23-0.63 of L's flops for a block of 64 contact rows of the
+// S joint, against all of L), and y is kept on those rows only (its support), the entries y_i^T y_j
 // taken over the rows both supports share. Rows are blocked in the order of their first
 // pivot, so that a block's rows share their paths. A set is refactorized instead (and
 // becomes the reference) when the rows it would need cost more than a factorization: per
@@ -81,6 +81,7 @@ class ActiveSetMatrix {
     double factor_seconds = 0.0;   ///< assembling and factorizing H_S
     double update_seconds = 0.0;   ///< the update rows' solves and the capacitance LU
     double solve_seconds = 0.0;    ///< solve() (both substitutions, the update, refinement)
+    int refinements = 0;           ///< updated solves whose residual needed a refinement step
   };
   [[nodiscard]] const Cost& cost() const { return cost_; }
   [[nodiscard]] const SparseMatrix& stiffness() const { return k_; }  ///< K's upper triangle
@@ -94,12 +95,17 @@ class ActiveSetMatrix {
   /// nb rows costs f (nb + kBlockOverheadColumns) kSubstitutionRate, f the substitution flops per
   /// right-hand side over the block's supernodes (LinearSolver::forward_flops), the overhead
   /// standing for the pass over those supernodes' share of L, which costs the same for any nb.
-  /// Measured on this machine (2 cores, OpenBLAS): see docs/joints.md section 9.
+  /// Measured on this machine (2 cores, OpenBLAS): see docs/joints.md section 2.
   static constexpr double kSubstitutionRate = 1.0;
   static constexpr double kBlockOverheadColumns = 24.0;
   /// The cost of a new block's entries against the kept columns, per flop of the bound
   /// 2 x support x columns x kept columns (the intersection of the supports is gathered first).
   static constexpr double kGramRate = 2.0;
+  /// Back-ends without sparse substitutions (CHOLMOD simplicial: the dense substitution;
+  /// UMFPACK: a full solve per row) keep session 5's rule: 2 nnz(factor) flops per row times
+  /// this (measured with CHOLMOD's dense substitution at 212k DOFs: 761 rows in 18.2 s, ~3.0 x
+  /// 2 nnz(L) at the factorization's rate), plus 2 n m per row for its entries.
+  static constexpr double kDenseSubstitutionRate = 3.0;
 
  private:
   void factorize(const std::vector<char>& set);

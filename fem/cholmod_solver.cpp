@@ -87,6 +87,7 @@ class CholmodSolver final : public LinearSolver {
     stats_.matrix_nonzeros = a.nonZeros();
     stats_.peak_memory_bytes = static_cast<double>(common_.memory_usage);
     if (common_.status == CHOLMOD_NOT_POSDEF) {
+      valid_ = false;  // a partial factor: no solve on it
       const auto k = static_cast<std::int64_t>(factor_->minor);
       const auto* perm = static_cast<const int*>(factor_->Perm);
       const std::int64_t col = (perm != nullptr && k < a.rows()) ? perm[k] : k;
@@ -131,11 +132,12 @@ class CholmodSolver final : public LinearSolver {
     if (!forward_) return solve_forward(rhs);
     return forward_->solve(rhs, rows);
   }
+  bool sparse_forward() const override { return forward_ != nullptr; }
   double forward_flops(std::span<const int> rows) const override {
     return forward_ ? forward_->flops(rows) : LinearSolver::forward_flops(rows);
   }
   std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const override {
-    return forward_ ? forward_->support(rows) : std::vector<std::pair<int, int>>{};
+    return forward_ ? forward_->support(rows) : LinearSolver::forward_support(rows);
   }
   std::int64_t forward_order(std::span<const int> rows) const override {
     return forward_ ? forward_->first_pivot(rows) : 0;

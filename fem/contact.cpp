@@ -60,7 +60,10 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
 class TriangleGrid {
  public:
   template <class Pos>
-  TriangleGrid(const std::vector<std::array<NodeId, 3>>& tris, Pos pos, double reach) {
+  TriangleGrid(const std::vector<std::array<NodeId, 3>>& tris, Pos pos, double search_distance) {
+    // Grown a little beyond the search distance: a point at the distance to within round-off
+    // stays inside the box (the candidates only grow).
+    const double reach = search_distance * (1.0 + 1e-9);
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     double extent = 0.0;
     for (const auto& t : tris) {
@@ -171,14 +174,16 @@ std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const Node
 }
 
 void validate(const ContactOptions& o) {
-  if (!(o.penalty_n_per_m3 > 0.0 && o.search_distance_m > 0.0 && o.max_tangential_offset_m > 0.0 &&
-        o.penetration_tolerance_m > 0.0 && o.clearance_m >= 0.0 && o.max_iterations >= 1)) {
-    throw InputError(fmt::format(
-        "ContactOptions: need penalty > 0, search distance > 0, tangential offset > 0, penetration tolerance > 0, "
-        "clearance >= 0, max_iterations >= 1; got penalty={} N/m^3 search={} m offset={} m tolerance={} m "
-        "clearance={} m iterations={}",
-        o.penalty_n_per_m3, o.search_distance_m, o.max_tangential_offset_m, o.penetration_tolerance_m, o.clearance_m,
-        o.max_iterations));
+  if (!(o.penalty_n_per_m3 > 0.0 && o.search_distance_m > 0.0 && std::isfinite(o.search_distance_m) &&
+        o.max_tangential_offset_m > 0.0 && o.penetration_tolerance_m > 0.0 && o.clearance_m >= 0.0 &&
+        o.max_iterations >= 1)) {
+    throw InputError(
+        fmt::format("ContactOptions: need penalty > 0, finite search distance > 0, tangential offset > 0, penetration "
+                    "tolerance > 0, "
+                    "clearance >= 0, max_iterations >= 1; got penalty={} N/m^3 search={} m offset={} m tolerance={} m "
+                    "clearance={} m iterations={}",
+                    o.penalty_n_per_m3, o.search_distance_m, o.max_tangential_offset_m, o.penetration_tolerance_m,
+                    o.clearance_m, o.max_iterations));
   }
 }
 

@@ -85,16 +85,19 @@ class LinearSolver {
     (void)rows;
     return solve_forward(rhs);
   }
+  /// True when solve_forward(rhs, rows) visits only what the rows reach (else it is the dense
+  /// substitution, or for LU back-ends nothing: see solve_forward).
+  [[nodiscard]] virtual bool sparse_forward() const { return false; }
   /// Flops per right-hand side of solve_forward(rhs, rows) (after a factorization).
   [[nodiscard]] virtual double forward_flops(std::span<const int> rows) const {
     (void)rows;
     return 2.0 * stats().factor_nonzeros;
   }
   /// The row ranges [first, end) of solve_forward(rhs, rows)'s result that can be nonzero (in
-  /// L's order; increasing, disjoint; empty: all rows).
+  /// L's order; increasing, disjoint; empty when `rows` is; a dense substitution: all rows).
   [[nodiscard]] virtual std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const {
-    (void)rows;
-    return {};
+    if (rows.empty()) return {};
+    return {{0, static_cast<int>(stats().n)}};
   }
   /// A sort key for right-hand sides (nonzero in `rows`): blocks of nearby keys share their
   /// substitution paths (0 where it does not matter).

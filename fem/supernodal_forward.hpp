@@ -15,8 +15,8 @@
 // (flops()), so a caller can weigh it against a refactorization.
 //
 // Limits: supernodal LL^T factors of int index type (cholmod_analyze/cholmod_factorize);
-// the factor must outlive the object and not change (a new numeric factorization with the
-// same symbolic analysis keeps the structure, so the object stays valid).
+// the factor must outlive the object and not change (the CHOLMOD back-end makes a new object
+// after every factorization).
 #include <cstdint>
 #include <span>
 #include <utility>

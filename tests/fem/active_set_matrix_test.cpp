@@ -218,3 +218,60 @@ TEST(ActiveSetMatrix, ASetWhoseMatrixIsSingularIsReportedNotSolved) {
 
 }  // namespace
 }  // namespace pkm::fem
+
+namespace pkm::fem {
+namespace {
+
+// Contact-like rows localized in two patches under the top face of an n^3 grid: row r has
+// entries at (i, j, k), (i+1, j, k), (i, j+1, k), (i, j, k+1), k = n - 3, (i, j) in the patch
+// [i0, i0 + 6) x [i0, i0 + 6) of row r's patch (A: i0 = 2, B: i0 = n - 8).
+std::vector<SparseRow> patch_rows(int n, int per_patch) {
+  std::mt19937 gen(11);
+  std::uniform_int_distribution<int> pos(0, 5);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  auto id = [n](int i, int j, int k) { return i + n * (j + n * k); };
+  std::vector<SparseRow> rows;
+  for (const int i0 : {2, n - 8}) {
+    for (int r = 0; r < per_patch; ++r) {
+      const int i = i0 + pos(gen), j = i0 + pos(gen), k = n - 3;
+      rows.push_back({{id(i, j, k), val(gen)},
+                      {id(i + 1, j, k), val(gen)},
+                      {id(i, j + 1, k), val(gen)},
+                      {id(i, j, k + 1), val(gen)}});
+    }
+  }
+  return rows;
+}
+
+// Localized rows reach a part of the factor only (sparse substitutions, kept on their
+// supports): 100 rows in two patches (two blocks of 64 and 36), then 40 more (a third block
+// whose entries against the two kept blocks are taken over the shared rows). With wrong
+// entries between blocks the update's residual would need refinement or a refactorization:
+// asserted neither, one factorization, the direct solutions to 1e-10.
+TEST(ActiveSetMatrix, UpdateRowsInSeveralBlocksKeepTheirEntriesAcrossBlocks) {
+  const int n = 22;
+  const SparseMatrix k_full = grid_laplacian(n, true);
+  const SparseMatrix upper = k_full.triangularView<Eigen::Upper>();
+  const std::vector<SparseRow> rows = patch_rows(n, 70);
+  ActiveSetMatrix matrix(upper, rows, std::vector<double>(rows.size(), kSpring), SolverOptions{}, std::vector<int>{},
+                         true);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n * n * n, -1.0, 2.0);
+  std::vector<char> s(rows.size(), 0);
+  matrix.set_active(s);  // K alone (grounded)
+  for (std::size_t i = 0; i < 100; ++i) s[i] = 1;
+  matrix.set_active(s);
+  EXPECT_EQ(matrix.update_rows(), 100);
+  const Eigen::VectorXd x1 = matrix.solve(b);
+  EXPECT_LT(relative_difference(x1, direct_solve(k_full, rows, s, b)), 1e-10);
+  for (std::size_t i = 100; i < 140; ++i) s[i] = 1;
+  matrix.set_active(s);
+  EXPECT_EQ(matrix.update_rows(), 140);
+  EXPECT_EQ(matrix.changed_rows(), 140u);
+  const Eigen::VectorXd x2 = matrix.solve(b);
+  EXPECT_LT(relative_difference(x2, direct_solve(k_full, rows, s, b)), 1e-10);
+  EXPECT_EQ(matrix.factorizations(), 1);
+  EXPECT_EQ(matrix.cost().refinements, 0);
+}
+
+}  // namespace
+}  // namespace pkm::fem

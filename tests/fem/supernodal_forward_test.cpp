@@ -90,6 +90,7 @@ TEST(SparseForward, SupernodalMatchesTheDenseSubstitutionOnTheReachedRowsOnly) {
   ASSERT_EQ(sparse.cols(), 10);
   EXPECT_LE((sparse - dense).norm(), 1e-13 * dense.norm());
   // The support holds every nonzero of the dense result, and is a part of the rows only.
+  EXPECT_TRUE(solver->sparse_forward());
   const std::vector<std::pair<int, int>> support = solver->forward_support(r.rows);
   ASSERT_FALSE(support.empty());
   Eigen::MatrixXd outside = dense;
@@ -117,11 +118,20 @@ TEST(SparseForward, SupernodalMatchesTheDenseSubstitutionOnTheReachedRowsOnly) {
 TEST(SparseForward, SortKeyIsTheFirstPivotOfTheRows) {
   const SparseMatrix a = grounded_grid_laplacian();
   const auto solver = factorized(SolverBackend::CholmodSupernodal, a);
-  const SparseRhs r = local_rhs(1);
-  // The first pivot of a set is the smallest of its members' pivots.
+  // The pivot position of row r is the first nonzero of L^-1 P e_r (P e_r = e_pivot, L lower
+  // triangular with a nonzero diagonal), read off the dense substitution.
   std::int64_t smallest = std::numeric_limits<std::int64_t>::max();
-  for (int row : r.rows) smallest = std::min(smallest, solver->forward_order(std::vector<int>{row}));
-  EXPECT_EQ(solver->forward_order(r.rows), smallest);
+  const SparseRhs r = local_rhs(1);
+  for (int row : r.rows) {
+    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(a.rows(), 1);
+    e(row, 0) = 1.0;
+    const Eigen::MatrixXd y = solver->solve_forward(e);
+    Eigen::Index first = 0;
+    while (first < y.rows() && y(first, 0) == 0.0) ++first;
+    EXPECT_EQ(solver->forward_order(std::vector<int>{row}), first) << "row " << row;
+    smallest = std::min<std::int64_t>(smallest, first);
+  }
+  EXPECT_EQ(solver->forward_order(r.rows), smallest);  // of a set: its first member's
 }
 
 TEST(SparseForward, SimplicialBackendDoesTheDenseSubstitution) {
@@ -131,7 +141,10 @@ TEST(SparseForward, SimplicialBackendDoesTheDenseSubstitution) {
   const Eigen::MatrixXd dense = solver->solve_forward(r.b);
   ASSERT_EQ(dense.rows(), a.rows());
   EXPECT_LE((solver->solve_forward(r.b, r.rows) - dense).norm(), 1e-14 * dense.norm());
-  EXPECT_TRUE(solver->forward_support(r.rows).empty());  // all rows
+  EXPECT_FALSE(solver->sparse_forward());
+  const std::vector<std::pair<int, int>> all{{0, static_cast<int>(a.rows())}};
+  EXPECT_EQ(solver->forward_support(r.rows), all);
+  EXPECT_TRUE(solver->forward_support(std::vector<int>{}).empty());
   EXPECT_EQ(solver->forward_flops(r.rows), 2.0 * solver->stats().factor_nonzeros);
 }
 
