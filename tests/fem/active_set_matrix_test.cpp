@@ -14,35 +14,14 @@
 
 #include "fem/active_set_matrix.hpp"
 #include "fem/error.hpp"
+#include "grid_laplacian.hpp"
 
 namespace pkm::fem {
 namespace {
 
 constexpr double kSpring = 1e3;
 
-// Full symmetric Laplacian (both triangles) of an n x n x n grid; `grounded`: + I on z = 0.
-SparseMatrix grid_laplacian(int n, bool grounded) {
-  std::vector<Eigen::Triplet<double, int>> t;
-  auto id = [n](int i, int j, int k) { return i + n * (j + n * k); };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const int a = id(i, j, k);
-        if (grounded && k == 0) t.emplace_back(a, a, 1.0);
-        const std::array<std::array<int, 3>, 3> next{{{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}}};
-        for (const auto& q : next) {
-          if (q[0] >= n || q[1] >= n || q[2] >= n) continue;
-          const int b = id(q[0], q[1], q[2]);
-          t.emplace_back(a, a, 1.0);
-          t.emplace_back(b, b, 1.0);
-          t.emplace_back(a, b, -1.0);
-          t.emplace_back(b, a, -1.0);
-        }
-      }
-  SparseMatrix k(n * n * n, n * n * n);
-  k.setFromTriplets(t.begin(), t.end());
-  return k;
-}
+using test::grid_laplacian;
 
 std::vector<SparseRow> random_rows(int count, int size, unsigned seed) {
   std::mt19937 gen(seed);

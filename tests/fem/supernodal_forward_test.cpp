@@ -15,6 +15,7 @@
 
 #include "fem/dense_lu.hpp"
 #include "fem/linear_solver.hpp"
+#include "grid_laplacian.hpp"
 
 namespace pkm::fem {
 namespace {
@@ -22,27 +23,7 @@ namespace {
 constexpr int kGrid = 16;
 
 SparseMatrix grounded_grid_laplacian() {
-  const int n = kGrid;
-  std::vector<Eigen::Triplet<double, int>> t;
-  auto id = [n](int i, int j, int k) { return i + n * (j + n * k); };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const int a = id(i, j, k);
-        if (k == 0) t.emplace_back(a, a, 1.0);
-        const std::array<std::array<int, 3>, 3> next{{{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}}};
-        for (const auto& q : next) {
-          if (q[0] >= n || q[1] >= n || q[2] >= n) continue;
-          const int b = id(q[0], q[1], q[2]);
-          t.emplace_back(a, a, 1.0);
-          t.emplace_back(b, b, 1.0);
-          t.emplace_back(a, b, -1.0);
-          t.emplace_back(b, a, -1.0);
-        }
-      }
-  SparseMatrix a(n * n * n, n * n * n);
-  a.setFromTriplets(t.begin(), t.end());
-  return a;
+  return test::grid_laplacian(kGrid, true);
 }
 
 struct SparseRhs {
