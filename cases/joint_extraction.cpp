@@ -135,10 +135,9 @@ JointContactResult run_contact(const std::string& name, const JointsSpec& spec,
         ts += st.solve_seconds;
       }
       progress(fmt::format(
-          "{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations; {} factorizations {:.1f} "
-          "s, "
-          "{} low-rank update rows {:.1f} s, solves {:.1f} s), secant {:.4e}, tangent {:.4e}, bonded (same BCs) {:.4e} "
-          "N/m",
+          "{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations; {} factorizations "
+          "{:.1f} s, {} low-rank update rows {:.1f} s, solves {:.1f} s), secant {:.4e}, tangent {:.4e}, bonded "
+          "(same BCs) {:.4e} N/m",
           name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, tf, nu, tu, ts,
           c.steps.back().secant_n_per_m, c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
     };

@@ -340,9 +340,10 @@ Eigen::VectorXd ActiveSetMatrix::solve(const Eigen::VectorXd& b) {
   Eigen::VectorXd x = woodbury_solve(b);
   if (!changed_.empty()) {  // else the factor of H_S itself
     const double tolerance = kRefineResidual * b.norm();
-    if ((b - multiply(x)).norm() > tolerance) {
+    const Eigen::VectorXd residual = b - multiply(x);
+    if (residual.norm() > tolerance) {
       ++cost_.refinements;
-      x += woodbury_solve(b - multiply(x));
+      x += woodbury_solve(residual);
       if ((b - multiply(x)).norm() > tolerance) {
         // The update is not accurate enough (an ill-conditioned capacitance): H_S itself is
         // factorized (and becomes the reference), which also applies the linear solver's own

@@ -64,26 +64,24 @@ class TriangleGrid {
     // Grown a little beyond the search distance: a point at the distance to within round-off
     // stays inside the box (the candidates only grow).
     const double reach = search_distance * (1.0 + 1e-9);
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    std::vector<std::pair<Vec3, Vec3>> boxes;  // per triangle: lowest and highest corner
+    boxes.reserve(tris.size());
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
     double extent = 0.0;
     for (const auto& t : tris) {
-      Vec3 tlo = pos(t[0]), thi = pos(t[0]);
+      Vec3 tlo = pos(t[0]), thi = tlo;
       for (const NodeId n : t) {
         tlo = tlo.cwiseMin(pos(n));
         thi = thi.cwiseMax(pos(n));
       }
       lo = lo.cwiseMin(tlo);
-      hi = hi.cwiseMax(thi);
       extent = std::max(extent, (thi - tlo).maxCoeff());
+      boxes.emplace_back(tlo, thi);
     }
     cell_ = std::max({reach, extent, 1e-12});
     origin_ = lo - Vec3::Constant(reach);
     for (std::size_t i = 0; i < tris.size(); ++i) {
-      Vec3 tlo = pos(tris[i][0]), thi = tlo;
-      for (const NodeId n : tris[i]) {
-        tlo = tlo.cwiseMin(pos(n));
-        thi = thi.cwiseMax(pos(n));
-      }
+      const auto& [tlo, thi] = boxes[i];
       const auto a = cell_of(tlo - Vec3::Constant(reach)), b = cell_of(thi + Vec3::Constant(reach));
       for (std::int64_t x = a[0]; x <= b[0]; ++x)
         for (std::int64_t y = a[1]; y <= b[1]; ++y)
@@ -178,10 +176,9 @@ void validate(const ContactOptions& o) {
         o.max_tangential_offset_m > 0.0 && o.penetration_tolerance_m > 0.0 && o.clearance_m >= 0.0 &&
         o.max_iterations >= 1)) {
     throw InputError(
-        fmt::format("ContactOptions: need penalty > 0, finite search distance > 0, tangential offset > 0, penetration "
-                    "tolerance > 0, "
-                    "clearance >= 0, max_iterations >= 1; got penalty={} N/m^3 search={} m offset={} m tolerance={} m "
-                    "clearance={} m iterations={}",
+        fmt::format("ContactOptions: need penalty > 0, finite search distance > 0, tangential offset > 0, "
+                    "penetration tolerance > 0, clearance >= 0, max_iterations >= 1; got penalty={} N/m^3 search={} m "
+                    "offset={} m tolerance={} m clearance={} m iterations={}",
                     o.penalty_n_per_m3, o.search_distance_m, o.max_tangential_offset_m, o.penetration_tolerance_m,
                     o.clearance_m, o.max_iterations));
   }
