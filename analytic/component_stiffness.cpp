@@ -1,7 +1,7 @@
 #include "analytic/component_stiffness.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "analytic/errors.hpp"
 
@@ -46,9 +46,12 @@ double constraint_stiffness(const ModelConstants& c, double link_length_m) noexc
 
 double paper_drive_compliance(const ModelConstants& c, double actuator_projection) noexcept {
   switch (c.options.drive_compliance_sign) {
-    case DriveComplianceSign::signed_projection: return actuator_projection * c.drive_compliance_m_per_n;
-    case DriveComplianceSign::absolute_projection: return std::abs(actuator_projection) * c.drive_compliance_m_per_n;
-    case DriveComplianceSign::omitted: return 0.0;
+    case DriveComplianceSign::signed_projection:
+      return actuator_projection * c.drive_compliance_m_per_n;
+    case DriveComplianceSign::absolute_projection:
+      return std::abs(actuator_projection) * c.drive_compliance_m_per_n;
+    case DriveComplianceSign::omitted:
+      return 0.0;
   }
   return 0.0;
 }

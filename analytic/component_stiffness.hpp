@@ -11,14 +11,14 @@ namespace pkm::analytic {
 struct ModelConstants {
   ModelOptions options;
   double youngs_modulus_pa = 0.0;
-  double link_area_m2 = 0.0;                 ///< A: Table 2 or the exact tube
-  double link_bending_inertia_m4 = 0.0;      ///< Iz: Table 2 or the exact tube
-  double drive_compliance_m_per_n = 0.0;     ///< C = mu_c ds p / (2 Ksm), Eqs. 38-40, along s1
-  double joint_compliance_m_per_n = 0.0;     ///< 1/Ksp + 1/Krp, along the link
+  double link_area_m2 = 0.0;              ///< A: Table 2 or the exact tube
+  double link_bending_inertia_m4 = 0.0;   ///< Iz: Table 2 or the exact tube
+  double drive_compliance_m_per_n = 0.0;  ///< C = mu_c ds p / (2 Ksm), Eqs. 38-40, along s1
+  double joint_compliance_m_per_n = 0.0;  ///< 1/Ksp + 1/Krp, along the link
   double s_joint_stiffness_n_per_m = 0.0;
   double r_joint_stiffness_n_per_m = 0.0;
-  double length_scale = 1.0;                 ///< 1 (si) or 1000 (millimetre_lengths)
-  double characteristic_length_m = 0.0;      ///< a of Eq. 37 (in metres, before length_scale)
+  double length_scale = 1.0;             ///< 1 (si) or 1000 (millimetre_lengths)
+  double characteristic_length_m = 0.0;  ///< a of Eq. 37 (in metres, before length_scale)
 };
 
 /// Validates `physical` and `options`, selects A and Iz, computes C, and sets a (the

@@ -1,9 +1,9 @@
 #include "analytic/fit.hpp"
 
-#include <Eigen/Cholesky>
-#include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <Eigen/Cholesky>
+#include <cmath>
 #include <optional>
 
 #include "analytic/errors.hpp"
@@ -16,9 +16,12 @@ namespace pkm::analytic {
 
 const char* to_string(FitVariables v) noexcept {
   switch (v) {
-    case FitVariables::pose: return "pose";
-    case FitVariables::height: return "height";
-    case FitVariables::d0: return "d0";
+    case FitVariables::pose:
+      return "pose";
+    case FitVariables::height:
+      return "height";
+    case FitVariables::d0:
+      return "d0";
   }
   return "?";
 }
@@ -86,7 +89,7 @@ struct Problem {
     const auto st = state_at(x);
     if (!st) return std::nullopt;
     try {
-      Matrix6d r = normalised_residual(stiffness_matrix(model, *st), target);
+      Matrix6 r = normalised_residual(stiffness_matrix(model, *st), target);
       for (int i = 0; i < 36; ++i) {
         if (excluded[static_cast<std::size_t>(i)]) r(i) = 0.0;
       }

@@ -29,12 +29,12 @@ struct FitOptions {
 };
 
 struct FitResult {
-  geometry::PoseCoordinates pose;         ///< the fitted pose
-  geometry::LegParameters mechanism;      ///< with the fitted D0 when variables = d0
-  std::array<double, 3> strokes_m{};      ///< strokes at the fitted pose (with the mechanism's D0)
-  Matrix6d model = Matrix6d::Zero();      ///< K at the fitted pose
-  PrintedComparison comparison;           ///< against the target
-  double cost = 0.0;                      ///< sum of squared normalised residuals
+  geometry::PoseCoordinates pose;     ///< the fitted pose
+  geometry::LegParameters mechanism;  ///< with the fitted D0 when variables = d0
+  std::array<double, 3> strokes_m{};  ///< strokes at the fitted pose (with the mechanism's D0)
+  Matrix6 model = Matrix6::Zero();    ///< K at the fitted pose
+  PrintedComparison comparison;       ///< against the target
+  double cost = 0.0;                  ///< sum of squared normalised residuals
   int iterations = 0;
   bool converged = false;
 };

@@ -25,6 +25,6 @@ struct StiffnessIndices {
   bool positive_definite = false;
 };
 
-[[nodiscard]] StiffnessIndices stiffness_indices(const Matrix6d& k);
+[[nodiscard]] StiffnessIndices stiffness_indices(const Matrix6& k);
 
 }  // namespace pkm::analytic

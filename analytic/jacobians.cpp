@@ -1,7 +1,7 @@
 #include "analytic/jacobians.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "analytic/errors.hpp"
 #include "analytic/stiffness_matrix.hpp"
@@ -10,9 +10,12 @@ namespace pkm::analytic {
 
 Eigen::Vector3d reference_point_position(const geometry::LegState& s, ReferencePoint r) noexcept {
   switch (r) {
-    case ReferencePoint::origin: return Eigen::Vector3d::Zero();
-    case ReferencePoint::platform_centre: return s.platform_centre;
-    case ReferencePoint::end_link_tip: return s.end_link_tip;
+    case ReferencePoint::origin:
+      return Eigen::Vector3d::Zero();
+    case ReferencePoint::platform_centre:
+      return s.platform_centre;
+    case ReferencePoint::end_link_tip:
+      return s.end_link_tip;
   }
   return Eigen::Vector3d::Zero();
 }
@@ -45,8 +48,8 @@ Matrix36d actuation_jacobian(const geometry::LegState& s, const Eigen::Vector3d&
   return ja;
 }
 
-Matrix6d overall_jacobian(const Matrix36d& ja, const Matrix36d& jc, Homogenisation h, double a) noexcept {
-  Matrix6d j;
+Matrix6 overall_jacobian(const Matrix36d& ja, const Matrix36d& jc, Homogenisation h, double a) noexcept {
+  Matrix6 j;
   j.topRows<3>() = ja;
   j.bottomRows<3>() = jc;
   j.rightCols<3>() *= homogenisation_scale(h, a);

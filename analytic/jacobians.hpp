@@ -27,6 +27,6 @@ using Matrix36d = Eigen::Matrix<double, 3, 6>;
                                            ActuationRowScaling scaling);
 
 /// Eq. 37: J = [Ja; Jc] H, H = diag(I3, s I3), s = homogenisation_scale(h, a).
-[[nodiscard]] Matrix6d overall_jacobian(const Matrix36d& ja, const Matrix36d& jc, Homogenisation h, double a) noexcept;
+[[nodiscard]] Matrix6 overall_jacobian(const Matrix36d& ja, const Matrix36d& jc, Homogenisation h, double a) noexcept;
 
 }  // namespace pkm::analytic

@@ -1,15 +1,16 @@
 #include "analytic/physical_parameters.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <utility>
 
 #include "analytic/errors.hpp"
+#include "core/units.hpp"
 
 namespace pkm::analytic {
 
 TubeSection tube_section(double outer_diameter_m, double inner_diameter_m) noexcept {
-  constexpr double pi = 3.14159265358979323846;
+  constexpr double pi = core::kPi;
   const double d2 = outer_diameter_m * outer_diameter_m, i2 = inner_diameter_m * inner_diameter_m;
   return {pi * (d2 - i2) / 4.0, pi * (d2 * d2 - i2 * i2) / 64.0};
 }

@@ -4,13 +4,15 @@
 
 namespace pkm::analytic {
 
-double PrintedMatrix::half_unit() const noexcept { return 0.5 * std::pow(10.0, -decimals) * scale; }
+double PrintedMatrix::half_unit() const noexcept {
+  return 0.5 * std::pow(10.0, -decimals) * scale;
+}
 
-Matrix6d normalised_residual(const Matrix6d& k, const PrintedMatrix& printed) noexcept {
+Matrix6 normalised_residual(const Matrix6& k, const PrintedMatrix& printed) noexcept {
   return (k - printed.values) / printed.half_unit();
 }
 
-PrintedComparison compare_with_printed(const Matrix6d& k, const PrintedMatrix& printed) noexcept {
+PrintedComparison compare_with_printed(const Matrix6& k, const PrintedMatrix& printed) noexcept {
   PrintedComparison c;
   c.normalised = normalised_residual(k, printed);
   // A tiny slack absorbs the rounding of the difference itself (values exactly on a half).

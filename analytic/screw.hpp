@@ -3,11 +3,12 @@
 // = forces then moments for wrenches, translations then rotations for twists.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include "core/matrix6.hpp"
 
 namespace pkm::analytic {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using core::Matrix6;
+using core::Vector6;
 
 /// [v]x, the matrix with skew(v) u = v x u.
 [[nodiscard]] inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) noexcept {
@@ -20,8 +21,8 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// r from the reference point: w = [n; r x n]. It is also the row that maps a twist
 /// t = [dp; dtheta] about the reference point to the displacement n . (dp + dtheta x r)
 /// of that point along n: w^T t.
-[[nodiscard]] inline Vector6d unit_wrench(const Eigen::Vector3d& n, const Eigen::Vector3d& r) noexcept {
-  Vector6d w;
+[[nodiscard]] inline Vector6 unit_wrench(const Eigen::Vector3d& n, const Eigen::Vector3d& r) noexcept {
+  Vector6 w;
   w.head<3>() = n;
   w.tail<3>() = r.cross(n);
   return w;

@@ -4,16 +4,19 @@ namespace pkm::analytic {
 
 double homogenisation_scale(Homogenisation h, double a) noexcept {
   switch (h) {
-    case Homogenisation::divide: return 1.0 / a;
-    case Homogenisation::multiply: return a;
-    case Homogenisation::none: return 1.0;
+    case Homogenisation::divide:
+      return 1.0 / a;
+    case Homogenisation::multiply:
+      return a;
+    case Homogenisation::none:
+      return 1.0;
   }
   return 1.0;
 }
 
 namespace {
-Matrix6d scale_blocks(const Matrix6d& k, double s) noexcept {
-  Matrix6d out = k;
+Matrix6 scale_blocks(const Matrix6& k, double s) noexcept {
+  Matrix6 out = k;
   out.topRightCorner<3, 3>() *= s;
   out.bottomLeftCorner<3, 3>() *= s;
   out.bottomRightCorner<3, 3>() *= s * s;
@@ -21,24 +24,23 @@ Matrix6d scale_blocks(const Matrix6d& k, double s) noexcept {
 }
 }  // namespace
 
-Matrix6d homogenise(const Matrix6d& k_physical, Homogenisation h, double a) noexcept {
+Matrix6 homogenise(const Matrix6& k_physical, Homogenisation h, double a) noexcept {
   return scale_blocks(k_physical, homogenisation_scale(h, a));
 }
 
-Matrix6d dehomogenise(const Matrix6d& k_homogenised, Homogenisation h, double a) noexcept {
+Matrix6 dehomogenise(const Matrix6& k_homogenised, Homogenisation h, double a) noexcept {
   return scale_blocks(k_homogenised, 1.0 / homogenisation_scale(h, a));
 }
 
-Matrix6d change_reference_point(const Matrix6d& k_about_p, const Eigen::Vector3d& p,
-                                const Eigen::Vector3d& q) noexcept {
-  Matrix6d t = Matrix6d::Identity();
+Matrix6 change_reference_point(const Matrix6& k_about_p, const Eigen::Vector3d& p, const Eigen::Vector3d& q) noexcept {
+  Matrix6 t = Matrix6::Identity();
   t.bottomLeftCorner<3, 3>() = skew(p - q);
   return t * k_about_p * t.transpose();
 }
 
 StiffnessMatrix moved_to(const StiffnessMatrix& k, ReferencePoint reference, const Eigen::Vector3d& point_m) noexcept {
   StiffnessMatrix out = k;
-  const Matrix6d phys = dehomogenise(k.k, k.homogenisation, k.characteristic_length_m);
+  const Matrix6 phys = dehomogenise(k.k, k.homogenisation, k.characteristic_length_m);
   out.k = homogenise(change_reference_point(phys, k.reference_point_m, point_m), k.homogenisation,
                      k.characteristic_length_m);
   out.reference = reference;

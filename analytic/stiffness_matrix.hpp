@@ -14,7 +14,7 @@ namespace pkm::analytic {
 /// K holds H K_phys H with H = diag(I, I/a): every entry in N/m (the paper's K10, K30).
 /// Physical units (none): N/m | N/rad ; N | N m/rad.
 struct StiffnessMatrix {
-  Matrix6d k = Matrix6d::Zero();
+  Matrix6 k = Matrix6::Zero();
   ReferencePoint reference = ReferencePoint::origin;
   Eigen::Vector3d reference_point_m = Eigen::Vector3d::Zero();
   Homogenisation homogenisation = Homogenisation::none;
@@ -26,16 +26,16 @@ struct StiffnessMatrix {
 [[nodiscard]] double homogenisation_scale(Homogenisation h, double a) noexcept;
 
 /// H K H with H = diag(I3, s I3), s = homogenisation_scale(h, a). Exact; no allocation.
-[[nodiscard]] Matrix6d homogenise(const Matrix6d& k_physical, Homogenisation h, double a) noexcept;
+[[nodiscard]] Matrix6 homogenise(const Matrix6& k_physical, Homogenisation h, double a) noexcept;
 /// The inverse of homogenise.
-[[nodiscard]] Matrix6d dehomogenise(const Matrix6d& k_homogenised, Homogenisation h, double a) noexcept;
+[[nodiscard]] Matrix6 dehomogenise(const Matrix6& k_homogenised, Homogenisation h, double a) noexcept;
 
 /// Change of reference point of a physical (not homogenised) stiffness, the adjoint map:
 /// a wrench about P becomes m_Q = m_P + (P - Q) x f about Q, a twist v_Q = v_P + dtheta x (Q - P),
 /// so K_Q = T K_P T^T with T = [[I, 0], [[P - Q]x, I]]. Exact for any K (it is the congruence
 /// that keeps the stored energy t^T K t of every rigid displacement). No allocation.
-[[nodiscard]] Matrix6d change_reference_point(const Matrix6d& k_about_p, const Eigen::Vector3d& p,
-                                              const Eigen::Vector3d& q) noexcept;
+[[nodiscard]] Matrix6 change_reference_point(const Matrix6& k_about_p, const Eigen::Vector3d& p,
+                                             const Eigen::Vector3d& q) noexcept;
 
 /// The same stiffness about another point, keeping its homogenisation and a: it is
 /// dehomogenised, moved by change_reference_point and homogenised again.

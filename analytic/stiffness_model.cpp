@@ -11,7 +11,7 @@ namespace {
 
 // The springs of limb i: unit wrenches (physical, about P, lengths scaled) and stiffnesses.
 struct LimbSprings {
-  Vector6d wa, wc;
+  Vector6 wa, wc;
   double ka, kc, row_scale, projection, drive_compliance, link_compliance;
 };
 
@@ -29,8 +29,9 @@ LimbSprings limb_springs(const ModelConstants& c, const geometry::LimbFrame& f, 
     out.row_scale = 1.0;
     if (c.options.actuation_row_scaling == ActuationRowScaling::inverse_projection) {
       if (!(std::abs(out.projection) > 1e-12)) {
-        throw StiffnessError("limb " + std::to_string(limb) + ": k.s1 = 0 (actuation singularity); Eq. 36's 1/(k.s1) "
-                             "is undefined",
+        throw StiffnessError("limb " + std::to_string(limb) +
+                                 ": k.s1 = 0 (actuation singularity); Eq. 36's 1/(k.s1) "
+                                 "is undefined",
                              limb);
       }
       out.row_scale = 1.0 / out.projection;
@@ -45,10 +46,10 @@ LimbSprings limb_springs(const ModelConstants& c, const geometry::LimbFrame& f, 
 
 }  // namespace
 
-Matrix6d stiffness_matrix(const ModelConstants& c, const geometry::LegState& s) {
+Matrix6 stiffness_matrix(const ModelConstants& c, const geometry::LegState& s) {
   const Eigen::Vector3d p = reference_point_position(s, c.options.reference_point);
   const double h = homogenisation_scale(c.options.homogenisation, c.length_scale * c.characteristic_length_m);
-  Matrix6d k = Matrix6d::Zero();
+  Matrix6 k = Matrix6::Zero();
   for (int i = 0; i < 3; ++i) {
     LimbSprings sp = limb_springs(c, s.limbs[static_cast<std::size_t>(i)], p, i + 1);
     sp.wa.tail<3>() *= h;

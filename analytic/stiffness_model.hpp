@@ -14,21 +14,21 @@ namespace pkm::analytic {
 /// One limb's springs and its share of K (in the output convention of the result).
 struct LimbStiffness {
   double link_length_m = 0.0;
-  double actuator_projection = 0.0;              ///< ki . s1i (negative on this leg)
-  double drive_compliance_m_per_n = 0.0;         ///< as the model uses it: paper Ca, consistent (k.s1)^2 C
-  double link_axial_compliance_m_per_n = 0.0;    ///< Cl = l/(AE)
-  double joint_compliance_m_per_n = 0.0;         ///< 1/Ksp + 1/Krp
-  double actuation_stiffness_n_per_m = 0.0;      ///< paper Ka_i (Eq. 43a), consistent k_a
-  double constraint_stiffness_n_per_m = 0.0;     ///< Kc_i = 3 E Iz / l^3 (Eq. 43b)
-  double actuation_row_scale = 1.0;              ///< 1/(k.s1) (paper, inverse_projection) or 1
-  Matrix6d actuation_part = Matrix6d::Zero();    ///< Ka_i ja_i^T ja_i (homogenised as K)
-  Matrix6d constraint_part = Matrix6d::Zero();   ///< Kc_i jc_i^T jc_i
+  double actuator_projection = 0.0;            ///< ki . s1i (negative on this leg)
+  double drive_compliance_m_per_n = 0.0;       ///< as the model uses it: paper Ca, consistent (k.s1)^2 C
+  double link_axial_compliance_m_per_n = 0.0;  ///< Cl = l/(AE)
+  double joint_compliance_m_per_n = 0.0;       ///< 1/Ksp + 1/Krp
+  double actuation_stiffness_n_per_m = 0.0;    ///< paper Ka_i (Eq. 43a), consistent k_a
+  double constraint_stiffness_n_per_m = 0.0;   ///< Kc_i = 3 E Iz / l^3 (Eq. 43b)
+  double actuation_row_scale = 1.0;            ///< 1/(k.s1) (paper, inverse_projection) or 1
+  Matrix6 actuation_part = Matrix6::Zero();    ///< Ka_i ja_i^T ja_i (homogenised as K)
+  Matrix6 constraint_part = Matrix6::Zero();   ///< Kc_i jc_i^T jc_i
 };
 
 struct StiffnessResult {
-  StiffnessMatrix stiffness;          ///< K in the options' convention
-  Matrix36d actuation_jacobian;       ///< Ja about the reference point, physical (scaled rows if paper)
-  Matrix36d constraint_jacobian;      ///< Jc about the reference point, physical
+  StiffnessMatrix stiffness;      ///< K in the options' convention
+  Matrix36d actuation_jacobian;   ///< Ja about the reference point, physical (scaled rows if paper)
+  Matrix36d constraint_jacobian;  ///< Jc about the reference point, physical
   std::array<LimbStiffness, 3> limbs;
 };
 
@@ -49,6 +49,6 @@ struct StiffnessResult {
 
 /// K only (the hot path of sweeps and the benchmark): the same matrix as
 /// evaluate_stiffness(c, s).stiffness.k, without the per-limb breakdown.
-[[nodiscard]] Matrix6d stiffness_matrix(const ModelConstants& c, const geometry::LegState& s);
+[[nodiscard]] Matrix6 stiffness_matrix(const ModelConstants& c, const geometry::LegState& s);
 
 }  // namespace pkm::analytic

@@ -1,19 +1,22 @@
 #include "analytic/subworkspace.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "analytic/errors.hpp"
 #include "analytic/stiffness_model.hpp"
+#include "core/units.hpp"
 #include "geometry/inverse_kinematics.hpp"
 
 namespace pkm::analytic {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-double lerp(double lo, double hi, double u) { return lo + (hi - lo) * u; }
+using core::kPi;
+double lerp(double lo, double hi, double u) {
+  return lo + (hi - lo) * u;
+}
 }  // namespace
 
 geometry::PoseCoordinates subworkspace_pose(const geometry::LegParameters& p, geometry::Configuration c, double u1,
@@ -48,7 +51,7 @@ std::vector<SweepPoint> sweep_subworkspace(const geometry::LegParameters& p, con
       pt.i2 = j;
       pt.pose = subworkspace_pose(p, c, static_cast<double>(i) / (grid.n1 - 1), static_cast<double>(j) / (grid.n2 - 1));
       if (auto st = geometry::try_inverse_kinematics(p, pt.pose)) {
-        const Matrix6d k = stiffness_matrix(model, *st);
+        const Matrix6 k = stiffness_matrix(model, *st);
         for (int d = 0; d < 6; ++d) pt.diagonal[static_cast<std::size_t>(d)] = k(d, d);
         pt.feasible = true;
       }
@@ -137,8 +140,9 @@ std::vector<ClaimCheck> check_section42_claims(geometry::Configuration c, const 
   }
   auto ratio = [&](const char* claim, int dom, int o1, int o2, bool dominant_larger) {
     const double v = min_ratio(points, dom, {o1, o2}, dominant_larger);
-    const std::string m = dominant_larger ? fmt::format("min over grid of {0}/{1} and {0}/{2}", names[dom], names[o1], names[o2])
-                                          : fmt::format("min over grid of {1}/{0} and {2}/{0}", names[dom], names[o1], names[o2]);
+    const std::string m = dominant_larger
+                              ? fmt::format("min over grid of {0}/{1} and {0}/{2}", names[dom], names[o1], names[o2])
+                              : fmt::format("min over grid of {1}/{0} and {2}/{0}", names[dom], names[o1], names[o2]);
     out.push_back({claim, m, v, 5.0, v >= 5.0});
   };
   auto corr = [&](const char* claim, int d1, int d2, bool antipodal) {
@@ -150,8 +154,8 @@ std::vector<ClaimCheck> check_section42_claims(geometry::Configuration c, const 
   if (c == geometry::Configuration::I) {
     ratio("kz is significantly larger than kx and ky", 2, 0, 1, true);
     ratio("kw is much lower than ku and kv", 5, 3, 4, false);
-    out.push_back({"all variations are symmetric about beta = 0", "max relative |k(alpha, beta) - k(alpha, -beta)|", sym,
-                   1e-9, sym <= 1e-9});
+    out.push_back({"all variations are symmetric about beta = 0", "max relative |k(alpha, beta) - k(alpha, -beta)|",
+                   sym, 1e-9, sym <= 1e-9});
     corr("kx and ky have similar variation tendencies", 0, 1, false);
     for (int d : {0, 1}) {
       const double rr = relative_range(series(points, d));
@@ -163,8 +167,8 @@ std::vector<ClaimCheck> check_section42_claims(geometry::Configuration c, const 
     corr("kz, ku and kv have similar variation tendencies", 3, 4, false);
   } else {
     ratio("kv is significantly lower than ku and kw", 4, 3, 5, false);
-    out.push_back({"all variations are symmetric about gamma = 0", "max relative |k(alpha', gamma) - k(alpha', -gamma)|",
-                   sym, 1e-9, sym <= 1e-9});
+    out.push_back({"all variations are symmetric about gamma = 0",
+                   "max relative |k(alpha', gamma) - k(alpha', -gamma)|", sym, 1e-9, sym <= 1e-9});
     corr("kx and ky have antipodal variation tendencies", 0, 1, true);
     corr("kz, ku and kv have similar variation tendencies", 2, 3, false);
     corr("kz, ku and kv have similar variation tendencies", 2, 4, false);

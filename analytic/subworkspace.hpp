@@ -28,10 +28,10 @@ struct SubworkspaceGrid {
                                                           double u1, double u2) noexcept;
 
 struct SweepPoint {
-  int i1 = 0, i2 = 0;                  ///< grid indices
+  int i1 = 0, i2 = 0;  ///< grid indices
   geometry::PoseCoordinates pose;
-  bool feasible = false;               ///< inverse kinematics solved (joint limits not imposed)
-  std::array<double, 6> diagonal{};    ///< kx, ky, kz, ku, kv, kw in the model's convention
+  bool feasible = false;             ///< inverse kinematics solved (joint limits not imposed)
+  std::array<double, 6> diagonal{};  ///< kx, ky, kz, ku, kv, kw in the model's convention
 };
 
 /// Evaluates the model on the grid (row-major: i1 outer). Throws OptionsError for a grid

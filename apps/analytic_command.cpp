@@ -1,7 +1,7 @@
 // `pkmfem analytic CASE`: the analytic stiffness at the case's pose; `analytic fit` and
 // `analytic sweep` (docs/analytic.md).
-#include <cstdlib>
 #include <fmt/core.h>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -12,9 +12,9 @@
 #include "analytic/stiffness_model.hpp"
 #include "analytic/subworkspace.hpp"
 #include "apps/command_line.hpp"
-#include "cases/case_error.hpp"
-#include "cases/case_file.hpp"
-#include "cases/printed_values.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "casefile/printed_values.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "postproc/stiffness_report.hpp"
 
@@ -45,7 +45,7 @@ struct SweepCliOptions {
 };
 
 // Options of the case with --model applied, validated.
-analytic::ModelOptions model_options(const cases::CaseFile& c, const std::string& model) {
+analytic::ModelOptions model_options(const casefile::CaseFile& c, const std::string& model) {
   analytic::ModelOptions o = c.analytic;
   if (!model.empty()) o.model = analytic::parse_model_kind(model);
   analytic::validate(o);
@@ -55,46 +55,53 @@ analytic::ModelOptions model_options(const cases::CaseFile& c, const std::string
 // "16" -> entries (1, 6) and (6, 1), 1-based.
 void exclude_entry(std::array<bool, 36>& mask, const std::string& text) {
   if (text.size() != 2 || text[0] < '1' || text[0] > '6' || text[1] < '1' || text[1] > '6') {
-    throw analytic::OptionsError(fmt::format("--exclude \"{}\": expected two digits 1-6, e.g. 16 for K16 and K61", text));
+    throw analytic::OptionsError(
+        fmt::format("--exclude \"{}\": expected two digits 1-6, e.g. 16 for K16 and K61", text));
   }
   const int i = text[0] - '1', j = text[1] - '1';
   mask[static_cast<std::size_t>(i + 6 * j)] = true;
   mask[static_cast<std::size_t>(j + 6 * i)] = true;
 }
 
+// The project's copy of the paper's printed values, in the source tree the binary was built from.
 std::string default_printed_path() {
-  if (const char* env = std::getenv("PKM_PAPER_DIR")) return std::string(env) + "/printed-values.toml";
-  return "../shared/paper/printed-values.toml";
+  return PKM_PRINTED_VALUES;
 }
 
 }  // namespace
 
 void register_analytic_command(CLI::App& app) {
   auto opts = std::make_shared<AnalyticOptions>();
-  auto* sub = app.add_subcommand("analytic", "the analytic (virtual-work) stiffness at the case's pose; subcommands fit, sweep");
+  auto* sub = app.add_subcommand("analytic",
+                                 "the analytic (virtual-work) stiffness at the case's pose; subcommands fit, sweep");
   sub->add_option("case", opts->cases.case_path, "case file (TOML)")->check(CLI::ExistingFile);
-  sub->add_option("--set", opts->cases.overrides, "override a key of the case file, TOML syntax, repeatable")->take_all();
+  sub->add_option("--set", opts->cases.overrides, "override a key of the case file, TOML syntax, repeatable")
+      ->take_all();
   sub->add_flag("--json", opts->cases.json, "print a machine-readable JSON result on stdout");
   sub->add_option("--model", opts->model, "paper | consistent (default: the case's [analytic] model)")
       ->check(CLI::IsMember({"paper", "consistent"}));
   sub->require_subcommand(0, 1);
 
   auto fopts = std::make_shared<FitCliOptions>();
-  auto* fit = sub->add_subcommand("fit", "the pose (or zero-stroke offset D0) that best reproduces a printed stiffness");
+  auto* fit =
+      sub->add_subcommand("fit", "the pose (or zero-stroke offset D0) that best reproduces a printed stiffness");
   add_case_options(*fit, fopts->cases);
   fit->add_option("--model", fopts->model, "paper | consistent")->check(CLI::IsMember({"paper", "consistent"}));
   fit->add_option("--target", fopts->target, "table of the printed-values file: K10 or K30 (default K10)");
   fit->add_option("--printed", fopts->printed,
-                  "printed-values TOML (default $PKM_PAPER_DIR/printed-values.toml or ../shared/paper/printed-values.toml)");
-  fit->add_option("--vary", fopts->vary, "pose | height | d0 (default pose)")->check(CLI::IsMember({"pose", "height", "d0"}));
-  fit->add_option("--exclude", fopts->exclude, "leave entry ij (and ji) out of the cost, e.g. --exclude 16 34")->take_all();
+                  "printed-values TOML (default: the project's data/paper/tian2019-printed-values.toml)");
+  fit->add_option("--vary", fopts->vary, "pose | height | d0 (default pose)")
+      ->check(CLI::IsMember({"pose", "height", "d0"}));
+  fit->add_option("--exclude", fopts->exclude, "leave entry ij (and ji) out of the cost, e.g. --exclude 16 34")
+      ->take_all();
   fit->add_flag("--sign-slip-test", fopts->sign_slip,
                 "also compare the printed matrix with K of the fitted pose with limbs 1, 2 mirrored across y = 0 "
                 "(the K30 sign-slip hypothesis; not a rigid platform)");
 
   auto sopts = std::make_shared<SweepCliOptions>();
-  auto* sweep = sub->add_subcommand("sweep", "the sub-workspace of Eq. 44 (I) or 45 (III): diagonal stiffnesses as CSV, "
-                                             "and the claims of Section 4.2 for both models");
+  auto* sweep = sub->add_subcommand("sweep",
+                                    "the sub-workspace of Eq. 44 (I) or 45 (III): diagonal stiffnesses as CSV, "
+                                    "and the claims of Section 4.2 for both models");
   add_case_options(*sweep, sopts->cases);
   sweep->add_option("--model", sopts->model, "model written to the CSV: paper | consistent")
       ->check(CLI::IsMember({"paper", "consistent"}));
@@ -102,23 +109,23 @@ void register_analytic_command(CLI::App& app) {
   sweep->add_option("--grid", sopts->grid, "N1xN2 grid of (alpha, beta) or (alpha', gamma) (default 37x73)");
 
   fit->callback([fopts]() {
-    const auto c = cases::load_case(fopts->cases.case_path, fopts->cases.overrides);
+    const auto c = casefile::load_case(fopts->cases.case_path, fopts->cases.overrides);
     const auto options = model_options(c, fopts->model);
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto target = cases::read_printed_matrix(fopts->printed.empty() ? default_printed_path() : fopts->printed,
-                                                   fopts->target);
+    const auto target =
+        casefile::read_printed_matrix(fopts->printed.empty() ? default_printed_path() : fopts->printed, fopts->target);
     analytic::FitOptions fo;
     fo.variables = analytic::parse_fit_variables(fopts->vary);
     for (const auto& e : fopts->exclude) exclude_entry(fo.excluded, e);
-    const auto stated_pose = cases::resolve_pose(c);
+    const auto stated_pose = casefile::resolve_pose(c);
     const auto stated_state = geometry::inverse_kinematics(c.mechanism, stated_pose);
     const auto stated = analytic::compare_with_printed(analytic::stiffness_matrix(constants, stated_state), target);
     const auto f = analytic::fit_to_printed(c.mechanism, constants, target, stated_pose, fo);
     std::optional<analytic::PrintedComparison> slip;
     if (fopts->sign_slip) {
       const auto st = geometry::inverse_kinematics(f.mechanism, f.pose);
-      slip = analytic::compare_with_printed(analytic::stiffness_matrix(constants, analytic::mirror_prrs_limbs_across_xz(st)),
-                                            target);
+      slip = analytic::compare_with_printed(
+          analytic::stiffness_matrix(constants, analytic::mirror_prrs_limbs_across_xz(st)), target);
     }
     if (fopts->cases.json) {
       auto j = json_envelope("analytic fit", fopts->cases);
@@ -131,13 +138,14 @@ void register_analytic_command(CLI::App& app) {
       }
       std::cout << j.dump(2) << '\n';
     } else {
-      std::cout << fmt::format("case {} ({}), model {}, varying {}\n", c.name, c.path, analytic::to_string(options.model),
-                               fopts->vary)
+      std::cout << fmt::format("case {} ({}), model {}, varying {}\n", c.name, c.path,
+                               analytic::to_string(options.model), fopts->vary)
                 << postproc::fit_text(f, target, stated, stated_pose);
       if (slip) {
-        std::cout << fmt::format("sign-slip test (limbs 1, 2 mirrored across y = 0 at the fitted pose): {} of 36 within "
-                                 "(max {:.3f})\n",
-                                 slip->entries_within, slip->max_abs_normalised);
+        std::cout << fmt::format(
+            "sign-slip test (limbs 1, 2 mirrored across y = 0 at the fitted pose): {} of 36 within "
+            "(max {:.3f})\n",
+            slip->entries_within, slip->max_abs_normalised);
         for (int i = 0; i < 6; ++i) {
           for (int jj = 0; jj < 6; ++jj) std::cout << fmt::format("{:>9.2f}", slip->normalised(i, jj));
           std::cout << '\n';
@@ -147,7 +155,7 @@ void register_analytic_command(CLI::App& app) {
   });
 
   sweep->callback([sopts]() {
-    const auto c = cases::load_case(sopts->cases.case_path, sopts->cases.overrides);
+    const auto c = casefile::load_case(sopts->cases.case_path, sopts->cases.overrides);
     const auto options = model_options(c, sopts->model);
     analytic::SubworkspaceGrid grid;
     char x = 0;
@@ -178,18 +186,23 @@ void register_analytic_command(CLI::App& app) {
       }
       const auto checks = analytic::check_section42_claims(conf, points, grid);
       claims[analytic::to_string(kind)] = postproc::claims_json(checks);
-      text += fmt::format("claims of Section 4.2, model {}:\n", analytic::to_string(kind)) + postproc::claims_text(checks);
+      text +=
+          fmt::format("claims of Section 4.2, model {}:\n", analytic::to_string(kind)) + postproc::claims_text(checks);
     }
     if (sopts->cases.json) {
       auto j = json_envelope("analytic sweep", sopts->cases);
-      j["result"] = {{"csv", sopts->out}, {"grid", {grid.n1, grid.n2}}, {"feasible", feasible}, {"points", total},
+      j["result"] = {{"csv", sopts->out},
+                     {"grid", {grid.n1, grid.n2}},
+                     {"feasible", feasible},
+                     {"points", total},
                      {"claims", claims}};
       std::cout << j.dump(2) << '\n';
     } else {
-      std::cout << fmt::format("case {}: configuration {} sub-workspace, {}x{} grid, {} of {} poses feasible; "
-                               "model {} written to {}\n",
-                               c.name, geometry::to_string(conf), grid.n1, grid.n2, feasible, total,
-                               analytic::to_string(options.model), sopts->out)
+      std::cout << fmt::format(
+                       "case {}: configuration {} sub-workspace, {}x{} grid, {} of {} poses feasible; "
+                       "model {} written to {}\n",
+                       c.name, geometry::to_string(conf), grid.n1, grid.n2, feasible, total,
+                       analytic::to_string(options.model), sopts->out)
                 << text;
     }
   });
@@ -197,10 +210,10 @@ void register_analytic_command(CLI::App& app) {
   sub->callback([opts, sub]() {
     if (!sub->get_subcommands().empty()) return;
     if (opts->cases.case_path.empty()) throw CLI::RequiredError("analytic: the case file");
-    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
+    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto options = model_options(c, opts->model);
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
     const auto r = analytic::evaluate_stiffness(constants, state);
     const auto ix = analytic::stiffness_indices(r.stiffness.k);
     if (opts->cases.json) {
@@ -211,9 +224,10 @@ void register_analytic_command(CLI::App& app) {
       std::cout << j.dump(2) << '\n';
     } else {
       const auto names = geometry::coordinate_names(state.coordinates.configuration);
-      std::cout << fmt::format("case {} ({}), configuration {}, pose {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", c.name, c.path,
-                               geometry::to_string(state.coordinates.configuration), names[0], state.coordinates.q[0],
-                               names[1], state.coordinates.q[1], names[2], state.coordinates.q[2])
+      std::cout << fmt::format("case {} ({}), configuration {}, pose {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", c.name,
+                               c.path, geometry::to_string(state.coordinates.configuration), names[0],
+                               state.coordinates.q[0], names[1], state.coordinates.q[1], names[2],
+                               state.coordinates.q[2])
                 << postproc::stiffness_text(r, ix, options);
     }
   });

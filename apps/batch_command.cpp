@@ -1,15 +1,15 @@
 // `pkmfem batch CASE --out DIR`: every pose of the case's [study] through the models it names,
 // into a resumable results store (docs/batch.md). Under mpirun the poses are spread over the
-// ranks (cases/mpi_runner.hpp); otherwise over --jobs local threads.
+// ranks (batch/mpi_runner.hpp); otherwise over --jobs local threads.
 #include <fmt/core.h>
 
 #include <iostream>
 #include <optional>
 
 #include "apps/command_line.hpp"
-#include "cases/batch_runner.hpp"
-#include "cases/case_file.hpp"
-#include "cases/mpi_runner.hpp"
+#include "batch/batch_runner.hpp"
+#include "batch/mpi_runner.hpp"
+#include "casefile/case_file.hpp"
 
 namespace pkm::apps {
 
@@ -43,22 +43,18 @@ void register_batch_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "line", "plain"}));
   sub->add_flag("--quiet", opts->quiet, "no progress or summary on stderr");
   sub->callback([opts]() {
-    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
-    cases::BatchOptions o;
+    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
+    batch::BatchOptions o;
     o.jobs = opts->jobs;
     o.max_new_poses = opts->max_new_poses;
     o.progress = opts->progress == "auto" ? -1 : opts->progress == "line" ? 1 : 0;
     o.log = opts->quiet ? nullptr : &std::cerr;
-    std::optional<cases::BatchSummary> summary;
-    try {
-      if (cases::launched_by_mpi()) {
-        summary = cases::run_batch_mpi(c, opts->out, o);
-        if (!summary) return;  // ranks >= 1 print nothing
-      } else {
-        summary = cases::run_batch(c, opts->out, o);
-      }
-    } catch (const cases::StoreError& e) {  // bad input (exit 1), not an internal error
-      throw std::invalid_argument(std::string("results store: ") + e.what());
+    std::optional<batch::BatchSummary> summary;
+    if (batch::launched_by_mpi()) {
+      summary = batch::run_batch_mpi(c, opts->out, o);
+      if (!summary) return;  // ranks >= 1 print nothing
+    } else {
+      summary = batch::run_batch(c, opts->out, o);
     }
     if (opts->cases.json) {
       auto j = json_envelope("batch", opts->cases);

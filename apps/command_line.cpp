@@ -11,12 +11,9 @@ void add_case_options(CLI::App& sub, CaseOptions& o) {
 }
 
 nlohmann::json json_envelope(const std::string& command, const CaseOptions& o) {
-  return {{"program", "pkmfem"},
-          {"version", PKMFEM_VERSION},
-          {"command", command},
-          {"case", o.case_path},
-          {"overrides", o.overrides},
-          {"units", "SI (m, rad, N, N/m, N m/rad); the unit of each field is in its name"}};
+  return {{"program", "pkmfem"},      {"version", PKMFEM_VERSION},
+          {"command", command},       {"case", o.case_path},
+          {"overrides", o.overrides}, {"units", "SI (m, rad, N, N/m, N m/rad); the unit of each field is in its name"}};
 }
 
 }  // namespace pkm::apps

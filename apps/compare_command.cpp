@@ -1,20 +1,21 @@
 // `pkmfem compare CASE`: the leg's 6x6 stiffness from FE and from the analytic model at the
 // same reference point and convention, entry by entry, with the assumption chain that says
 // where and why they differ; --out writes the report (md, html, json) and VTK for ParaView.
-#include <filesystem>
 #include <fmt/core.h>
+#include <filesystem>
 #include <iostream>
 
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
-#include "cases/assumption_chain.hpp"
-#include "cases/case_error.hpp"
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/units.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/joint_limits.hpp"
-#include "postproc/atomic_file.hpp"
+#include "pipeline/assumption_chain.hpp"
+#include "pipeline/leg_evaluation.hpp"
 #include "postproc/comparison_report.hpp"
 #include "postproc/leg_vtk.hpp"
 
@@ -24,16 +25,16 @@ namespace {
 
 struct CompareCliOptions {
   CaseOptions cases;
-  std::string fe;       // beam | solid; empty: the case's [fe]
-  std::string theory;   // euler_bernoulli | timoshenko; empty: the case's [fe]
-  std::string model;    // paper | consistent; empty: the case's [analytic]
+  std::string fe;      // beam | solid; empty: the case's [fe]
+  std::string theory;  // euler_bernoulli | timoshenko; empty: the case's [fe]
+  std::string model;   // paper | consistent; empty: the case's [analytic]
   double tolerance = 1e-6;
   std::string out;
   bool no_chain = false;
   bool allow_limit_violations = false;
 };
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / core::kPi;
 
 std::string pose_description(const geometry::LegState& st) {
   const auto& q = st.coordinates.q;
@@ -65,8 +66,9 @@ std::string units_description(const analytic::StiffnessMatrix& k) {
 
 void register_compare_command(CLI::App& app) {
   auto opts = std::make_shared<CompareCliOptions>();
-  auto* sub = app.add_subcommand("compare", "the 6x6 stiffness from FE and from the analytic model, entry by entry, "
-                                            "with where and why they differ");
+  auto* sub = app.add_subcommand("compare",
+                                 "the 6x6 stiffness from FE and from the analytic model, entry by entry, "
+                                 "with where and why they differ");
   add_case_options(*sub, opts->cases);
   sub->add_option("--fe", opts->fe, "FE discretisation (default: the case's [fe])")
       ->check(CLI::IsMember({"beam", "solid"}));
@@ -81,8 +83,8 @@ void register_compare_command(CLI::App& app) {
   sub->add_flag("--allow-limit-violations", opts->allow_limit_violations,
                 "compare at a pose that violates a limit of Eqs. 12-14 (the report names the limit)");
   sub->callback([opts]() {
-    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
+    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
     std::string limit_note;
     try {
       geometry::require_within_limits(c.mechanism, state);
@@ -98,18 +100,18 @@ void register_compare_command(CLI::App& app) {
     if (!opts->model.empty()) options.model = analytic::parse_model_kind(opts->model);
     analytic::validate(options);
     if (options.units != analytic::UnitReading::si) {
-      throw cases::CaseError(c.path + ": [analytic] units = \"" + analytic::to_string(options.units) +
-                             "\" is not SI; the FE model can only be compared in SI");
+      throw casefile::CaseError(c.path + ": [analytic] units = \"" + analytic::to_string(options.units) +
+                                "\" is not SI; the FE model can only be compared in SI");
     }
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
     const auto an = analytic::evaluate_stiffness(constants, state);
 
-    cases::FeSpec fe = c.fe;
-    if (!opts->fe.empty()) fe.discretisation = cases::parse_discretisation(opts->fe);
-    if (!opts->theory.empty()) fe.beam_theory = cases::parse_beam_theory(opts->theory);
-    const auto fe_eval = cases::evaluate_fe(c, fe, state, an.stiffness.reference_point_m);
-    const postproc::Matrix6d fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
-                                                         an.stiffness.characteristic_length_m);
+    casefile::FeSpec fe = c.fe;
+    if (!opts->fe.empty()) fe.discretisation = casefile::parse_discretisation(opts->fe);
+    if (!opts->theory.empty()) fe.beam_theory = casefile::parse_beam_theory(opts->theory);
+    const auto fe_eval = pipeline::evaluate_fe(c, fe, state, an.stiffness.reference_point_m);
+    const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
+                                                    an.stiffness.characteristic_length_m);
     postproc::ComparisonOptions co;
     co.relative_tolerance = opts->tolerance;
     const auto cmp = postproc::compare_stiffness(fe_k, an.stiffness.k, co);
@@ -118,10 +120,11 @@ void register_compare_command(CLI::App& app) {
     ctx.case_name = c.name;
     ctx.case_path = c.path;
     ctx.pose = pose_description(state) + limit_note;
-    ctx.fe_model = cases::describe(fe);
+    ctx.fe_model = casefile::describe(fe);
     ctx.analytic_model = fmt::format(
         "{} (section {}); both models with Ksp = {:.4e} N/m, Krp = {:.4e} N/m {}", analytic::to_string(options.model),
-        analytic::to_string(options.section), c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m,
+        analytic::to_string(options.section), c.physical.s_joint_stiffness_n_per_m,
+        c.physical.r_joint_stiffness_n_per_m,
         c.joint_stiffness_file.empty() ? std::string("([physical])") : "(from " + c.joint_stiffness_file + ")");
     ctx.convention = convention_description(an.stiffness);
     ctx.units = units_description(an.stiffness);
@@ -130,7 +133,7 @@ void register_compare_command(CLI::App& app) {
     ctx.fe_symmetry_error = fe_eval->condensation.symmetry_error;
     ctx.fe_equilibrium_residual = fe_eval->condensation.max_relative_residual;
     if (!opts->no_chain) {
-      for (auto& s : cases::assumption_chain(c, state)) ctx.chain.push_back({s.label, s.assumption, s.stiffness});
+      for (auto& s : pipeline::assumption_chain(c, state)) ctx.chain.push_back({s.label, s.assumption, s.stiffness});
     }
 
     if (!opts->out.empty()) {
@@ -152,12 +155,12 @@ void register_compare_command(CLI::App& app) {
       for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "comparison.md", "comparison.html", "comparison.json"}) {
         ctx.files.push_back((dir / f).string());
       }
-      postproc::write_file_atomically((dir / "comparison.md").string(),
-                                      [&](std::ostream& o) { o << postproc::comparison_markdown(ctx, cmp); });
-      postproc::write_file_atomically((dir / "comparison.html").string(),
-                                      [&](std::ostream& o) { o << postproc::comparison_html(ctx, cmp); });
-      postproc::write_file_atomically((dir / "comparison.json").string(),
-                                      [&](std::ostream& o) { o << postproc::comparison_json(ctx, cmp).dump(2) << '\n'; });
+      core::write_file_atomically((dir / "comparison.md").string(),
+                                  [&](std::ostream& o) { o << postproc::comparison_markdown(ctx, cmp); });
+      core::write_file_atomically((dir / "comparison.html").string(),
+                                  [&](std::ostream& o) { o << postproc::comparison_html(ctx, cmp); });
+      core::write_file_atomically((dir / "comparison.json").string(),
+                                  [&](std::ostream& o) { o << postproc::comparison_json(ctx, cmp).dump(2) << '\n'; });
     }
     if (opts->cases.json) {
       auto j = json_envelope("compare", opts->cases);

@@ -1,18 +1,18 @@
 // `pkmfem convergence CASE`: the solid leg model on meshes refined by a constant ratio; per
 // level the 6x6 entries and eigenvalues, then the observed order and the Richardson
 // extrapolation of each, against the Timoshenko beam model of the same leg.
+#include <fmt/core.h>
 #include <Eigen/Eigenvalues>
 #include <filesystem>
-#include <fmt/core.h>
 #include <iostream>
 
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
+#include "casefile/case_file.hpp"
+#include "core/atomic_file.hpp"
+#include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
-#include "postproc/atomic_file.hpp"
-#include "postproc/richardson.hpp"
+#include "pipeline/leg_evaluation.hpp"
 
 namespace pkm::apps {
 
@@ -25,75 +25,82 @@ struct ConvergenceCliOptions {
   std::string out;
 };
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-Vector6d eigenvalues(const Matrix6d& k) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(0.5 * (k + k.transpose())).eigenvalues(); }
+Vector6 eigenvalues(const Matrix6& k) {
+  return Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (k + k.transpose())).eigenvalues();
+}
 }  // namespace
 
 void register_convergence_command(CLI::App& app) {
   auto opts = std::make_shared<ConvergenceCliOptions>();
-  auto* sub = app.add_subcommand("convergence", "mesh convergence of the solid leg model: 6x6 entries per level, "
-                                                "observed order, Richardson extrapolation, against the beam model");
+  auto* sub = app.add_subcommand("convergence",
+                                 "mesh convergence of the solid leg model: 6x6 entries per level, "
+                                 "observed order, Richardson extrapolation, against the beam model");
   add_case_options(*sub, opts->cases);
   sub->add_option("--levels", opts->levels, "number of meshes (>= 3 for an order; default 3)")->check(CLI::Range(2, 8));
   sub->add_option("--coarsest-mm", opts->coarsest_mm, "element size of the coarsest mesh, mm (default 4)")
       ->check(CLI::Range(0.2, 50.0));
-  sub->add_option("--ratio", opts->ratio, "refinement ratio between levels (default 1.5)")->check(CLI::Range(1.05, 4.0));
+  sub->add_option("--ratio", opts->ratio, "refinement ratio between levels (default 1.5)")
+      ->check(CLI::Range(1.05, 4.0));
   sub->add_option("--out", opts->out, "write convergence.json and convergence.md here");
   sub->callback([opts]() {
-    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
+    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
     const auto an = analytic::evaluate_stiffness(
         analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
     const auto& conv = an.stiffness;
-    auto homogenised = [&conv](const Matrix6d& k) {
+    auto homogenised = [&conv](const Matrix6& k) {
       return analytic::homogenise(k, conv.homogenisation, conv.characteristic_length_m);
     };
-    cases::FeSpec beam = c.fe;
-    beam.discretisation = cases::FeDiscretisation::beam;
+    casefile::FeSpec beam = c.fe;
+    beam.discretisation = casefile::FeDiscretisation::beam;
     beam.beam_theory = fem::BeamTheory::Timoshenko;
-    const Matrix6d k_beam = homogenised(cases::evaluate_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness);
+    const Matrix6 k_beam =
+        homogenised(pipeline::evaluate_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness);
 
     struct Level {
       double size_m;
       long long dofs;
       double seconds;
-      Matrix6d k;
-      Vector6d eig;
+      Matrix6 k;
+      Vector6 eig;
     };
     std::vector<Level> levels;
     for (int l = 0; l < opts->levels; ++l) {
-      cases::FeSpec fe = c.fe;
-      fe.discretisation = cases::FeDiscretisation::solid;
+      casefile::FeSpec fe = c.fe;
+      fe.discretisation = casefile::FeDiscretisation::solid;
       fe.solid.element_size_m = opts->coarsest_mm * 1e-3 / std::pow(opts->ratio, l);
       fe.solid.axial_element_length_m = fe.solid.element_size_m;
-      const auto r = cases::evaluate_fe(c, fe, state, conv.reference_point_m);
-      const Matrix6d k = homogenised(r->condensation.stiffness);
-      levels.push_back({fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k,
-                        eigenvalues(k)});
+      const auto r = pipeline::evaluate_fe(c, fe, state, conv.reference_point_m);
+      const Matrix6 k = homogenised(r->condensation.stiffness);
+      levels.push_back(
+          {fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k, eigenvalues(k)});
       if (!opts->cases.json) {
         std::cerr << fmt::format("level {}: element size {:.3f} mm, {} DOFs, {:.1f} s\n", l + 1,
                                  fe.solid.element_size_m * 1e3, levels.back().dofs, r->seconds);
       }
     }
-    const Vector6d eig_beam = eigenvalues(k_beam);
+    const Vector6 eig_beam = eigenvalues(k_beam);
     nlohmann::json j = json_envelope("convergence", opts->cases);
     nlohmann::json& res = j["result"];
-    res["convention"] = fmt::format("about the {} point, frame O, homogenisation {} (a = {} m)",
-                                    analytic::to_string(conv.reference), analytic::to_string(conv.homogenisation),
-                                    conv.characteristic_length_m);
+    res["convention"] =
+        fmt::format("about the {} point, frame O, homogenisation {} (a = {} m)", analytic::to_string(conv.reference),
+                    analytic::to_string(conv.homogenisation), conv.characteristic_length_m);
     res["element"] = c.fe.solid.element == fem::SolidType::Tet10 ? "tet10" : "hex20";
     res["ratio"] = opts->ratio;
     for (const auto& lv : levels) {
-      res["levels"].push_back({{"element_size_m", lv.size_m}, {"dofs", lv.dofs}, {"seconds", lv.seconds},
+      res["levels"].push_back({{"element_size_m", lv.size_m},
+                               {"dofs", lv.dofs},
+                               {"seconds", lv.seconds},
                                {"eigenvalues", std::vector<double>(lv.eig.data(), lv.eig.data() + 6)}});
     }
-    std::string md = fmt::format("# Mesh convergence of the solid leg model: {}\n\n{}; {} elements, refinement ratio {}; "
-                                 "Richardson extrapolation over the last three levels; the Timoshenko beam model of "
-                                 "the same leg for reference.\n\n| quantity |",
-                                 c.name, res["convention"].get<std::string>(), res["element"].get<std::string>(),
-                                 opts->ratio);
+    std::string md = fmt::format(
+        "# Mesh convergence of the solid leg model: {}\n\n{}; {} elements, refinement ratio {}; "
+        "Richardson extrapolation over the last three levels; the Timoshenko beam model of "
+        "the same leg for reference.\n\n| quantity |",
+        c.name, res["convention"].get<std::string>(), res["element"].get<std::string>(), opts->ratio);
     for (const auto& lv : levels) md += fmt::format(" h = {:.3f} mm ({} DOFs) |", lv.size_m * 1e3, lv.dofs);
     md += " order | extrapolated | beam (Timoshenko) | extrapolated vs beam |\n|---|";
     for (std::size_t k = 0; k < levels.size() + 4; ++k) md += "---:|";
@@ -101,10 +108,10 @@ void register_convergence_command(CLI::App& app) {
     auto row = [&](const std::string& name, auto value_of, double beam_value) {
       md += fmt::format("| {} |", name);
       for (const auto& lv : levels) md += fmt::format(" {:.6e} |", value_of(lv));
-      postproc::RichardsonEstimate e{false, 0.0, value_of(levels.back())};
+      fem::RichardsonEstimate e{false, 0.0, value_of(levels.back())};
       if (levels.size() >= 3) {
         const auto n = levels.size();
-        e = postproc::richardson(value_of(levels[n - 3]), value_of(levels[n - 2]), value_of(levels[n - 1]), opts->ratio);
+        e = fem::richardson(value_of(levels[n - 3]), value_of(levels[n - 2]), value_of(levels[n - 1]), opts->ratio);
       }
       const double vs_beam = (e.extrapolated - beam_value) / std::abs(beam_value);
       md += fmt::format(" {} | {:.6e} | {:.6e} | {:+.3e} |\n", e.monotone ? fmt::format("{:.2f}", e.order) : "–",
@@ -119,18 +126,22 @@ void register_convergence_command(CLI::App& app) {
                                    {"beam_timoshenko", beam_value},
                                    {"relative_difference_to_beam", vs_beam}});
     };
-    for (int k = 0; k < 6; ++k) row(fmt::format("eigenvalue {}", k + 1), [k](const Level& lv) { return lv.eig[k]; }, eig_beam[k]);
+    for (int k = 0; k < 6; ++k)
+      row(
+          fmt::format("eigenvalue {}", k + 1), [k](const Level& lv) { return lv.eig[k]; }, eig_beam[k]);
     const double big = k_beam.cwiseAbs().maxCoeff();
     for (int r = 0; r < 6; ++r) {
       for (int s = r; s < 6; ++s) {
         if (std::abs(k_beam(r, s)) < 1e-6 * big) continue;
-        row(fmt::format("K{}{}", r + 1, s + 1), [r, s](const Level& lv) { return lv.k(r, s); }, k_beam(r, s));
+        row(
+            fmt::format("K{}{}", r + 1, s + 1), [r, s](const Level& lv) { return lv.k(r, s); }, k_beam(r, s));
       }
     }
     if (!opts->out.empty()) {
       const std::filesystem::path dir(opts->out);
-      postproc::write_file_atomically((dir / "convergence.md").string(), [&](std::ostream& o) { o << md; });
-      postproc::write_file_atomically((dir / "convergence.json").string(), [&](std::ostream& o) { o << j.dump(2) << '\n'; });
+      core::write_file_atomically((dir / "convergence.md").string(), [&](std::ostream& o) { o << md; });
+      core::write_file_atomically((dir / "convergence.json").string(),
+                                  [&](std::ostream& o) { o << j.dump(2) << '\n'; });
     }
     if (opts->cases.json) {
       std::cout << j.dump(2) << '\n';

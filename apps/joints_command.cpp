@@ -12,11 +12,11 @@
 #include <sstream>
 
 #include "apps/command_line.hpp"
-#include "cases/case_error.hpp"
-#include "cases/case_file.hpp"
-#include "cases/joint_extraction.hpp"
-#include "cases/joint_k10_change.hpp"
-#include "postproc/atomic_file.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "core/atomic_file.hpp"
+#include "joints/joint_extraction.hpp"
+#include "joints/joint_k10_change.hpp"
 #include "postproc/joint_vtk.hpp"
 #include "postproc/matrix_json.hpp"
 
@@ -33,7 +33,7 @@ struct JointsCliOptions {
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw cases::CaseError(fmt::format("{}: cannot open the case file", path));
+  if (!in) throw casefile::CaseError(fmt::format("{}: cannot open the case file", path));
   std::stringstream b;
   b << in.rdbuf();
   return b.str();
@@ -46,10 +46,10 @@ std::string cell(double v) {
 
 // Everything the text, markdown and JSON outputs show.
 struct Summary {
-  const cases::CaseFile* c = nullptr;
-  const cases::JointExtraction* x = nullptr;
-  const cases::JointStiffnessFile* file = nullptr;
-  const cases::K10Change* k10 = nullptr;
+  const casefile::CaseFile* c = nullptr;
+  const joints::JointExtraction* x = nullptr;
+  const casefile::JointStiffnessFile* file = nullptr;
+  const joints::K10Change* k10 = nullptr;
   double total_seconds = 0.0;
   std::vector<std::string> files;
 };
@@ -114,8 +114,9 @@ std::string paper_lines(const Summary& s, bool md) {
   return fmt::format(
       "{}Ksp = {:.4e} N/m ({} joint, {} direction, {}); paper 2.5e8 N/m; ratio extracted/paper {:.3f}\n"
       "{}Krp = {:.4e} N/m ({} joint, {} direction, {}); paper 0.8e8 N/m; ratio extracted/paper {:.3f}\n",
-      b, f.ksp.value_n_per_m, f.ksp.joint, f.ksp.direction, f.ksp.value_source, f.ksp.value_n_per_m / cases::kPaperKsp,
-      b, f.krp.value_n_per_m, f.krp.joint, f.krp.direction, f.krp.value_source, f.krp.value_n_per_m / cases::kPaperKrp);
+      b, f.ksp.value_n_per_m, f.ksp.joint, f.ksp.direction, f.ksp.value_source, f.ksp.value_n_per_m / joints::kPaperKsp,
+      b, f.krp.value_n_per_m, f.krp.joint, f.krp.direction, f.krp.value_source,
+      f.krp.value_n_per_m / joints::kPaperKrp);
 }
 
 std::string k10_text(const Summary& s, bool md) {
@@ -327,7 +328,7 @@ nlohmann::json result_json(const Summary& s) {
     }
     joints.push_back({{"joint", j->joint}, {"levels", levels}, {"directions", dirs}});
   }
-  auto value = [](const cases::JointStiffnessValue& v, double paper) {
+  auto value = [](const casefile::JointStiffnessValue& v, double paper) {
     return json{{"value_n_per_m", v.value_n_per_m},         {"joint", v.joint},     {"direction", v.direction},
                 {"value_source", v.value_source},           {"meaning", v.meaning}, {"paper_n_per_m", paper},
                 {"ratio_to_paper", v.value_n_per_m / paper}};
@@ -338,8 +339,8 @@ nlohmann::json result_json(const Summary& s) {
           {"refinement_ratio", s.x->refinement_ratio},
           {"joints", joints},
           {"contact", contact_json(s)},
-          {"ksp", value(s.file->ksp, cases::kPaperKsp)},
-          {"krp", value(s.file->krp, cases::kPaperKrp)},
+          {"ksp", value(s.file->ksp, joints::kPaperKsp)},
+          {"krp", value(s.file->krp, joints::kPaperKrp)},
           {"k10",
            {{"convention", "configuration I home, paper model, default options (homogenised: divide, origin)"},
             {"paper", postproc::matrix_json(k.paper)},
@@ -368,19 +369,19 @@ void register_joints_command(CLI::App& app) {
       ->check(CLI::Range(1, 6));
   sub->callback([opts]() {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto c = cases::load_case(opts->cases.case_path, opts->cases.overrides);
+    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const int levels = opts->levels > 0 ? opts->levels : c.joints.levels;
     auto progress = [](const std::string& line) { std::cerr << "pkmfem joints: " << line << std::endl; };
-    const auto x = cases::extract_joint_stiffness(c.joints, levels, !opts->vtk.empty(), progress);
-    const auto file = cases::joint_stiffness_file(x, c.joints, c.path, cases::fnv1a64_hex(read_bytes(c.path)),
-                                                  PKMFEM_VERSION, opts->cases.overrides);
-    const auto k10 = cases::k10_change(c, file.ksp.value_n_per_m, file.krp.value_n_per_m);
+    const auto x = joints::extract_joint_stiffness(c.joints, levels, !opts->vtk.empty(), progress);
+    const auto file = joints::joint_stiffness_file(x, c.joints, c.path, casefile::fnv1a64_hex(read_bytes(c.path)),
+                                                   PKMFEM_VERSION, opts->cases.overrides);
+    const auto k10 = joints::k10_change(c, file.ksp.value_n_per_m, file.krp.value_n_per_m);
 
     namespace fs = std::filesystem;
     const fs::path out(opts->out);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
     Summary s{&c, &x, &file, &k10, 0.0, {}};
-    cases::write_joint_stiffness_file(out.string(), file);
+    casefile::write_joint_stiffness_file(out.string(), file);
     s.files.push_back(out.string());
     const std::string report = fs::path(out).replace_extension(".md").string();
     s.files.push_back(report);
@@ -411,7 +412,7 @@ void register_joints_command(CLI::App& app) {
       }
     }
     s.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    postproc::write_file_atomically(report, [&](std::ostream& o) { o << markdown(s); });
+    core::write_file_atomically(report, [&](std::ostream& o) { o << markdown(s); });
     if (opts->cases.json) {
       auto j = json_envelope("joints", opts->cases);
       j["result"] = result_json(s);

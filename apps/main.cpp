@@ -1,13 +1,12 @@
 // pkmfem: the command line. Thin over the libraries: parse, load the case, call, print.
-// Exit codes: 0 success, 1 bad input (case file, pose, limits), 2 usage, 3 internal error.
+// Exit codes: 0 success, 1 the user's error (core::Error of kind input, pose, numerical or io),
+// 2 usage, 3 internal error, 4 a batch that stopped with poses left (interrupted, --max-poses).
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "apps/command_line.hpp"
-#include "cases/case_error.hpp"
-#include "fem/contact.hpp"
-#include "geometry/errors.hpp"
+#include "core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"pkmfem " PKMFEM_VERSION
@@ -32,21 +31,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every usage error (bad option, missing file) exits 2.
     return app.exit(e) == 0 ? 0 : 2;
-  } catch (const pkm::cases::CaseError& e) {
-    std::cerr << "pkmfem: case error: " << e.what() << '\n';
-    return 1;
-  } catch (const pkm::geometry::PoseError& e) {
-    std::cerr << "pkmfem: pose error: " << e.what() << '\n';
-    return 1;
-  } catch (const pkm::geometry::ParameterError& e) {
-    std::cerr << "pkmfem: parameter error: " << e.what() << '\n';
-    return 1;
-  } catch (const pkm::fem::ContactError& e) {
-    std::cerr << "pkmfem: contact error: " << e.what() << '\n';
-    return 1;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "pkmfem: invalid argument: " << e.what() << '\n';
-    return 1;
+  } catch (const pkm::core::Error& e) {
+    // Every error pkmfem throws on purpose: its kind alone decides the exit code.
+    std::cerr << "pkmfem: " << pkm::core::to_string(e.kind()) << " error: " << e.what() << '\n';
+    return pkm::core::exit_code(e.kind());
   } catch (const std::exception& e) {
     std::cerr << "pkmfem: internal error: " << e.what() << '\n';
     return 3;

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "apps/command_line.hpp"
-#include "cases/case_file.hpp"
+#include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "postproc/pose_report.hpp"
 
@@ -11,11 +11,12 @@ namespace pkm::apps {
 
 void register_pose_command(CLI::App& app) {
   auto opts = std::make_shared<CaseOptions>();
-  auto* sub = app.add_subcommand("pose", "strokes, parasitic motions, joint frames and limit margins at the case's pose");
+  auto* sub =
+      app.add_subcommand("pose", "strokes, parasitic motions, joint frames and limit margins at the case's pose");
   add_case_options(*sub, *opts);
   sub->callback([opts]() {
-    const auto c = cases::load_case(opts->case_path, opts->overrides);
-    const auto state = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+    const auto c = casefile::load_case(opts->case_path, opts->overrides);
+    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
     if (opts->json) {
       auto j = json_envelope("pose", *opts);
       j["result"] = postproc::pose_json(c.mechanism, state);

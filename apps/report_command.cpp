@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "apps/command_line.hpp"
-#include "cases/joint_k10_change.hpp"
-#include "cases/joint_stiffness_file.hpp"
-#include "cases/result_store.hpp"
+#include "batch/result_store.hpp"
+#include "casefile/joint_stiffness_file.hpp"
+#include "joints/joint_k10_change.hpp"
 #include "postproc/report_builder.hpp"
 
 namespace pkm::apps {
@@ -30,8 +30,8 @@ struct ReportCliOptions {
 // The joint stiffness file (pkmfem joints) as the report shows it: the values that replaced
 // Ksp and Krp, against the paper's, and each direction's refinement levels.
 nlohmann::json joint_extraction_json(const std::string& path) {
-  const cases::JointStiffnessFile f = cases::read_joint_stiffness_file(path);
-  auto value = [](const cases::JointStiffnessValue& v, double paper) {
+  const casefile::JointStiffnessFile f = casefile::read_joint_stiffness_file(path);
+  auto value = [](const casefile::JointStiffnessValue& v, double paper) {
     return nlohmann::json{
         {"value_n_per_m", v.value_n_per_m},         {"joint", v.joint},     {"direction", v.direction},
         {"value_source", v.value_source},           {"meaning", v.meaning}, {"paper_n_per_m", paper},
@@ -44,8 +44,8 @@ nlohmann::json joint_extraction_json(const std::string& path) {
                       {"refinement_ratio", f.refinement_ratio},
                       {"case_file", f.case_file},
                       {"pkmfem_version", f.pkmfem_version},
-                      {"ksp", value(f.ksp, cases::kPaperKsp)},
-                      {"krp", value(f.krp, cases::kPaperKrp)},
+                      {"ksp", value(f.ksp, joints::kPaperKsp)},
+                      {"krp", value(f.krp, joints::kPaperKrp)},
                       {"directions", nlohmann::json::array()}};
   for (const auto& d : f.convergence) {
     j["directions"].push_back(
@@ -85,16 +85,14 @@ void register_report_command(CLI::App& app) {
   sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
   sub->callback([opts]() {
     postproc::ReportInput in;
-    try {
-      const auto store = cases::ResultStore::open_existing(opts->dir);
+    {
+      const auto store = batch::ResultStore::open_existing(opts->dir);
       in.study = store.read_study();
       in.manifest_case_hash = store.identity().case_hash;
       for (const auto& p : in.study.at("poses")) {
         const std::string key = p.at("key").get<std::string>();
         if (in.records.count(key) == 0 && store.has(key)) in.records.emplace(key, store.read_record(key));
       }
-    } catch (const cases::StoreError& e) {
-      throw std::invalid_argument(std::string("results store: ") + e.what());
     }
     in.chosen_poses = opts->poses;
     std::vector<std::string> convergence = opts->convergence;
@@ -107,8 +105,8 @@ void register_report_command(CLI::App& app) {
     if (joints.empty()) joints = in.study.value("joint_stiffness_file", "");
     if (!joints.empty()) {
       if (!std::filesystem::exists(joints)) {
-        throw std::invalid_argument("the batch's case used the joint stiffness file " + joints +
-                                    ", which no longer exists (give --joints FILE)");
+        throw core::Error(core::ErrorKind::input, "the batch's case used the joint stiffness file " + joints +
+                                                      ", which no longer exists (give --joints FILE)");
       }
       in.joints = joint_extraction_json(joints);
     }

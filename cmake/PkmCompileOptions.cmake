@@ -5,6 +5,11 @@ target_compile_options(pkm_compile_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wnull-dereference
   -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+# Invariants (core/assert.hpp) are checked in Debug and sanitizer builds.
+target_compile_definitions(pkm_compile_options INTERFACE $<$<CONFIG:Debug>:PKM_ENABLE_ASSERTIONS>)
+if(PKM_SANITIZE)
+  target_compile_definitions(pkm_compile_options INTERFACE PKM_ENABLE_ASSERTIONS)
+endif()
 if(PKM_WERROR)
   target_compile_options(pkm_compile_options INTERFACE -Werror)
 endif()

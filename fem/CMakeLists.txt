@@ -1,5 +1,8 @@
-# pkm::fem: a small, generic linear-static FE library (no mechanism, Gmsh or VTK here).
-# SuiteSparse is linked PRIVATE: it lives only behind linear_solver.hpp.
+# pkm::fem: a generic FE library: elements, materials and sections, the model and its
+# constraints, assembly, linear-static analysis and condensation, convergence tables and
+# Richardson extrapolation; solvers/ (LinearSolver over CHOLMOD and UMFPACK, the only place
+# SuiteSparse appears, linked PRIVATE) and contact/ (frictionless node-to-surface contact).
+# No mechanism, Gmsh or VTK here.
 pkm_add_library(fem SOURCES
   material.cpp
   section.cpp
@@ -9,18 +12,19 @@ pkm_add_library(fem SOURCES
   model.cpp
   constraints.cpp
   assembly.cpp
-  linear_solver.cpp
-  cholmod_solver.cpp
-  supernodal_forward.cpp
-  umfpack_solver.cpp
   static_analysis.cpp
   element_results.cpp
-  convergence_table.cpp)
+  convergence_table.cpp
+  richardson.cpp
+  solvers/linear_solver.cpp
+  solvers/cholmod_solver.cpp
+  solvers/supernodal_forward.cpp
+  solvers/umfpack_solver.cpp
+  solvers/dense_lu.cpp
+  contact/contact.cpp
+  contact/active_set_matrix.cpp)
 # OpenMP only to cap CHOLMOD's own OpenMP threads (see SolverOptions::openmp_threads).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(pkm_fem
-  PUBLIC Eigen3::Eigen fmt::fmt
+  PUBLIC pkm::core Eigen3::Eigen fmt::fmt
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS OpenMP::OpenMP_CXX)
-
-# Frictionless node-to-surface penalty contact, active set (issue 6).
-target_sources(pkm_fem PRIVATE contact.cpp active_set_matrix.cpp dense_lu.cpp)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/assert.hpp"
 #include "fem/element_loop.hpp"
 #include "fem/error.hpp"
 
@@ -30,8 +31,7 @@ bool all_identity(const ConstraintTransformation& t, const std::array<std::int64
 
 }  // namespace
 
-ReducedPattern::ReducedPattern(const Model& model, const DofMap& dofs,
-                               const ConstraintTransformation& t)
+ReducedPattern::ReducedPattern(const Model& model, const DofMap& dofs, const ConstraintTransformation& t)
     : n_(t.num_reduced()) {
   if (n_ >= std::int64_t{1} << 31) throw InputError("assembly: more than 2^31 reduced DOFs");
   // Element -> reduced DOFs (CSR), then its transpose (DOF -> elements).
@@ -46,7 +46,10 @@ ReducedPattern::ReducedPattern(const Model& model, const DofMap& dofs,
   const std::size_t ne = eptr.size() - 1;
   const auto n = static_cast<std::size_t>(n_);
   std::vector<std::int64_t> dptr(n + 1, 0);
-  for (int c : edofs) ++dptr[static_cast<std::size_t>(c) + 1];
+  for (int c : edofs) {
+    PKM_ASSERT(c >= 0 && c < n_, "an element's reduced DOF lies in [0, n)");
+    ++dptr[static_cast<std::size_t>(c) + 1];
+  }
   for (std::size_t i = 0; i < n; ++i) dptr[i + 1] += dptr[i];
   std::vector<std::int32_t> delems(edofs.size());
   {
@@ -66,6 +69,7 @@ ReducedPattern::ReducedPattern(const Model& model, const DofMap& dofs,
       const auto e = static_cast<std::size_t>(delems[static_cast<std::size_t>(p)]);
       for (std::int64_t q = eptr[e]; q < eptr[e + 1]; ++q) {
         const int i = edofs[static_cast<std::size_t>(q)];
+        PKM_ASSERT(q == eptr[e] || edofs[static_cast<std::size_t>(q - 1)] < i, "element DOF lists are sorted");
         if (i > static_cast<int>(j)) break;  // element lists are sorted
         if (marker[static_cast<std::size_t>(i)] != static_cast<int>(j)) {
           marker[static_cast<std::size_t>(i)] = static_cast<int>(j);
@@ -137,8 +141,8 @@ AssemblyReport assemble(const Model& model, const DofMap& dofs, const Constraint
     ++report.num_elements;
     const double scale = ke.cwiseAbs().maxCoeff();
     if (scale > 0.0) {
-      report.max_element_asymmetry = std::max(
-          report.max_element_asymmetry, (ke - ke.transpose()).cwiseAbs().maxCoeff() / scale);
+      report.max_element_asymmetry =
+          std::max(report.max_element_asymmetry, (ke - ke.transpose()).cwiseAbs().maxCoeff() / scale);
     }
     constexpr int n = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(d)>>);
     const int* red = pattern.elem_dofs_.data() + pattern.elem_ptr_[e];

@@ -35,8 +35,8 @@ class ReducedPattern {
   [[nodiscard]] std::int64_t nonzeros() const { return static_cast<std::int64_t>(rows_.size()); }
 
  private:
-  friend AssemblyReport assemble(const Model&, const DofMap&, const ConstraintTransformation&,
-                                 const ReducedPattern&, SparseMatrix&);
+  friend AssemblyReport assemble(const Model&, const DofMap&, const ConstraintTransformation&, const ReducedPattern&,
+                                 SparseMatrix&);
   std::int64_t n_ = 0;
   std::vector<int> col_ptr_;
   std::vector<int> rows_;

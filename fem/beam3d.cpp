@@ -10,15 +10,14 @@ Mat3 beam_rotation(const Vec3& a, const Vec3& b, const Vec3& v) {
   const Vec3 d = b - a;
   const double length = d.norm();
   if (!(length > 0.0)) {
-    throw InputError(fmt::format("beam: zero length between ({}, {}, {}) and ({}, {}, {})", a.x(),
-                                 a.y(), a.z(), b.x(), b.y(), b.z()));
+    throw InputError(fmt::format("beam: zero length between ({}, {}, {}) and ({}, {}, {})", a.x(), a.y(), a.z(), b.x(),
+                                 b.y(), b.z()));
   }
   const Vec3 x = d / length;
   const Vec3 y_raw = v - v.dot(x) * x;
   if (!(y_raw.norm() > 1e-9 * v.norm())) {
-    throw InputError(fmt::format(
-        "beam: orientation vector ({}, {}, {}) is parallel to the axis ({}, {}, {})", v.x(), v.y(),
-        v.z(), x.x(), x.y(), x.z()));
+    throw InputError(fmt::format("beam: orientation vector ({}, {}, {}) is parallel to the axis ({}, {}, {})", v.x(),
+                                 v.y(), v.z(), x.x(), x.y(), x.z()));
   }
   const Vec3 y = y_raw.normalized();
   const Vec3 z = x.cross(y);
@@ -29,15 +28,12 @@ Mat3 beam_rotation(const Vec3& a, const Vec3& b, const Vec3& v) {
   return r;
 }
 
-Mat12 beam_local_stiffness(double l, const IsotropicMaterial& mat, const BeamSection& s,
-                           BeamTheory theory) {
+Mat12 beam_local_stiffness(double l, const IsotropicMaterial& mat, const BeamSection& s, BeamTheory theory) {
   const double e = mat.youngs_modulus_pa;
   const double g = mat.shear_modulus_pa();
   const bool timo = theory == BeamTheory::Timoshenko;
-  const double phi_y =
-      (timo && s.shear_area_y_m2 > 0.0) ? 12.0 * e * s.iz_m4 / (g * s.shear_area_y_m2 * l * l) : 0.0;
-  const double phi_z =
-      (timo && s.shear_area_z_m2 > 0.0) ? 12.0 * e * s.iy_m4 / (g * s.shear_area_z_m2 * l * l) : 0.0;
+  const double phi_y = (timo && s.shear_area_y_m2 > 0.0) ? 12.0 * e * s.iz_m4 / (g * s.shear_area_y_m2 * l * l) : 0.0;
+  const double phi_z = (timo && s.shear_area_z_m2 > 0.0) ? 12.0 * e * s.iy_m4 / (g * s.shear_area_z_m2 * l * l) : 0.0;
 
   Mat12 k = Mat12::Zero();
   const double ea = e * s.area_m2 / l;
@@ -72,9 +68,8 @@ Mat12 beam_local_stiffness(double l, const IsotropicMaterial& mat, const BeamSec
   return k;
 }
 
-Mat12 beam_global_stiffness(const Vec3& a, const Vec3& b, const Vec3& orientation,
-                            const IsotropicMaterial& material, const BeamSection& section,
-                            BeamTheory theory) {
+Mat12 beam_global_stiffness(const Vec3& a, const Vec3& b, const Vec3& orientation, const IsotropicMaterial& material,
+                            const BeamSection& section, BeamTheory theory) {
   const Mat3 r = beam_rotation(a, b, orientation);
   const Mat12 kl = beam_local_stiffness((b - a).norm(), material, section, theory);
   // T^T K T block by block (T = diag(R, R, R, R)): 3x3 products instead of a 12x12 GEMM.

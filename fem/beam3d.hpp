@@ -24,12 +24,11 @@ Mat3 beam_rotation(const Vec3& a, const Vec3& b, const Vec3& orientation);
 /// cantilever tip deflection P L^3/(3EI) + P L/(G A_s), rotation P L^2/(2EI).
 /// Limits: straight prismatic beam, small displacements, no warping, shear centre at the
 /// centroid, principal axes along local y and z.
-Mat12 beam_local_stiffness(double length_m, const IsotropicMaterial& material,
-                           const BeamSection& section, BeamTheory theory);
+Mat12 beam_local_stiffness(double length_m, const IsotropicMaterial& material, const BeamSection& section,
+                           BeamTheory theory);
 
 /// Global 12x12 stiffness T^T K_local T with T = diag(R, R, R, R).
-Mat12 beam_global_stiffness(const Vec3& a, const Vec3& b, const Vec3& orientation,
-                            const IsotropicMaterial& material, const BeamSection& section,
-                            BeamTheory theory);
+Mat12 beam_global_stiffness(const Vec3& a, const Vec3& b, const Vec3& orientation, const IsotropicMaterial& material,
+                            const BeamSection& section, BeamTheory theory);
 
 }  // namespace pkm::fem

@@ -32,8 +32,8 @@ void for_each_element(const Model& m, const DofMap& d, F&& f) {
       dofs[static_cast<std::size_t>(6 + c)] = d.dof(b.b, c);
     }
     if constexpr (kWithMatrix) {
-      const Mat12 k = beam_global_stiffness(m.node(b.a).position, m.node(b.b).position, b.orientation,
-                                            b.material, b.section, b.theory);
+      const Mat12 k = beam_global_stiffness(m.node(b.a).position, m.node(b.b).position, b.orientation, b.material,
+                                            b.section, b.theory);
       f(dofs, &k);
     } else {
       f(dofs, static_cast<const Mat12*>(nullptr));
@@ -44,10 +44,10 @@ void for_each_element(const Model& m, const DofMap& d, F&& f) {
       std::array<std::int64_t, 6> dofs{};
       for (int c = 0; c < 6; ++c) dofs[static_cast<std::size_t>(c)] = d.dof(s.a, c);
       if constexpr (kWithMatrix) {
-        const Mat6 k = spring_ground_stiffness(s.local_stiffness, s.frame);
+        const Matrix6 k = spring_ground_stiffness(s.local_stiffness, s.frame);
         f(dofs, &k);
       } else {
-        f(dofs, static_cast<const Mat6*>(nullptr));
+        f(dofs, static_cast<const Matrix6*>(nullptr));
       }
     } else {
       std::array<std::int64_t, 12> dofs{};
@@ -82,10 +82,18 @@ void for_each_element(const Model& m, const DofMap& d, F&& f) {
   };
   for (const SolidElement& e : m.solids()) {
     switch (e.type) {
-      case SolidType::Tet4: solid.template operator()<Tet4>(e); break;
-      case SolidType::Tet10: solid.template operator()<Tet10>(e); break;
-      case SolidType::Hex8: solid.template operator()<Hex8>(e); break;
-      case SolidType::Hex20: solid.template operator()<Hex20>(e); break;
+      case SolidType::Tet4:
+        solid.template operator()<Tet4>(e);
+        break;
+      case SolidType::Tet10:
+        solid.template operator()<Tet10>(e);
+        break;
+      case SolidType::Hex8:
+        solid.template operator()<Hex8>(e);
+        break;
+      case SolidType::Hex20:
+        solid.template operator()<Hex20>(e);
+        break;
     }
   }
 }

@@ -25,15 +25,17 @@ Eigen::Matrix<double, 12, 1> beam_end_forces(const Model& m, const DofMap& d, st
   return beam_local_stiffness((pb - pa).norm(), b.material, b.section, b.theory) * ul;
 }
 
-Vec6 spring_force(const Model& m, const DofMap& d, std::int32_t spring, const Eigen::VectorXd& u) {
+Vector6 spring_force(const Model& m, const DofMap& d, std::int32_t spring, const Eigen::VectorXd& u) {
   if (spring < 0 || static_cast<std::size_t>(spring) >= m.springs().size()) {
     throw InputError(fmt::format("spring_force: spring {} does not exist", spring));
   }
   const SpringElement& s = m.springs()[static_cast<std::size_t>(spring)];
-  Vec6 rel = -u.segment<6>(d.dof(s.a, 0));
-  if (s.b != SpringElement::kGround) rel += u.segment<6>(d.dof(s.b, 0));
-  else rel = -rel;
-  Vec6 local;
+  Vector6 rel = -u.segment<6>(d.dof(s.a, 0));
+  if (s.b != SpringElement::kGround)
+    rel += u.segment<6>(d.dof(s.b, 0));
+  else
+    rel = -rel;
+  Vector6 local;
   local.head<3>() = s.frame.transpose() * rel.head<3>();
   local.tail<3>() = s.frame.transpose() * rel.tail<3>();
   return s.local_stiffness * local;
@@ -41,8 +43,8 @@ Vec6 spring_force(const Model& m, const DofMap& d, std::int32_t spring, const Ei
 
 namespace {
 template <class E>
-Eigen::Matrix<double, 6, Eigen::Dynamic> strain_at_nodes(const Model& m, const DofMap& d,
-                                                         const SolidElement& e, const Eigen::VectorXd& u) {
+Eigen::Matrix<double, 6, Eigen::Dynamic> strain_at_nodes(const Model& m, const DofMap& d, const SolidElement& e,
+                                                         const Eigen::VectorXd& u) {
   constexpr int n = E::num_nodes;
   const SolidCoords<n> x = solid_coordinates<E>(m, e);
   Eigen::Matrix<double, 3, n> ue;
@@ -55,22 +57,26 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> strain_at_nodes(const Model& m, const D
 }  // namespace
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> solid_nodal_strain(const Model& m, const DofMap& d, std::int32_t element,
-                                                             const Eigen::VectorXd& u) {
+                                                            const Eigen::VectorXd& u) {
   if (element < 0 || static_cast<std::size_t>(element) >= m.solids().size()) {
     throw InputError(fmt::format("solid_nodal_strain: element {} does not exist", element));
   }
   const SolidElement& e = m.solids()[static_cast<std::size_t>(element)];
   switch (e.type) {
-    case SolidType::Tet4: return strain_at_nodes<Tet4>(m, d, e, u);
-    case SolidType::Tet10: return strain_at_nodes<Tet10>(m, d, e, u);
-    case SolidType::Hex8: return strain_at_nodes<Hex8>(m, d, e, u);
-    case SolidType::Hex20: return strain_at_nodes<Hex20>(m, d, e, u);
+    case SolidType::Tet4:
+      return strain_at_nodes<Tet4>(m, d, e, u);
+    case SolidType::Tet10:
+      return strain_at_nodes<Tet10>(m, d, e, u);
+    case SolidType::Hex8:
+      return strain_at_nodes<Hex8>(m, d, e, u);
+    case SolidType::Hex20:
+      return strain_at_nodes<Hex20>(m, d, e, u);
   }
   return {};
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> solid_nodal_stress(const Model& m, const DofMap& d, std::int32_t element,
-                                                             const Eigen::VectorXd& u) {
+                                                            const Eigen::VectorXd& u) {
   const auto strain = solid_nodal_strain(m, d, element, u);
   const SolidElement& e = m.solids()[static_cast<std::size_t>(element)];
   return m.solid_materials()[static_cast<std::size_t>(e.material)].elasticity_matrix() * strain;

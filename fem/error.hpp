@@ -2,27 +2,30 @@
 // Typed errors of the fem library. Bad input (an invalid section, a node id out of
 // range, a singular stiffness) throws one of these; programmer errors are assertions.
 #include <cstdint>
-#include <stdexcept>
 #include <string>
+
+#include "core/error.hpp"
 
 namespace pkm::fem {
 
-/// Base of every error the fem library throws for bad input.
-class FemError : public std::runtime_error {
+/// Base of every error the fem library throws for bad input. Kind numerical unless said:
+/// the model data make the problem unsolvable.
+class FemError : public core::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit FemError(const std::string& message, core::ErrorKind kind = core::ErrorKind::numerical)
+      : core::Error(kind, message) {}
 };
 
 /// Invalid model data: a non-positive section property, an unknown node, a zero-length beam...
 class InputError : public FemError {
  public:
-  using FemError::FemError;
+  explicit InputError(const std::string& message) : FemError(message, core::ErrorKind::input) {}
 };
 
 /// Inconsistent constraints: a DOF constrained twice, a dependency cycle, a singular coupling.
 class ConstraintError : public FemError {
  public:
-  using FemError::FemError;
+  explicit ConstraintError(const std::string& message) : FemError(message, core::ErrorKind::input) {}
 };
 
 /// A linear-solver failure (not positive definite, singular, out of memory, ill-conditioned).
@@ -30,8 +33,7 @@ class ConstraintError : public FemError {
 /// it, -1 otherwise; the analysis layer rethrows it with the node and DOF named.
 class SolverError : public FemError {
  public:
-  SolverError(const std::string& what, std::int64_t column = -1)
-      : FemError(what), column_(column) {}
+  SolverError(const std::string& what, std::int64_t column = -1) : FemError(what), column_(column) {}
   [[nodiscard]] std::int64_t column() const noexcept { return column_; }
 
  private:

@@ -22,12 +22,12 @@ Eigen::Matrix<double, 6, 6> IsotropicMaterial::elasticity_matrix() const {
 
 void validate(const IsotropicMaterial& material) {
   if (!(material.youngs_modulus_pa > 0.0) || !std::isfinite(material.youngs_modulus_pa)) {
-    throw InputError(fmt::format("IsotropicMaterial: Young's modulus must be > 0, got {} Pa",
-                                 material.youngs_modulus_pa));
+    throw InputError(
+        fmt::format("IsotropicMaterial: Young's modulus must be > 0, got {} Pa", material.youngs_modulus_pa));
   }
   if (!(material.poisson_ratio > -1.0 && material.poisson_ratio < 0.5)) {
-    throw InputError(fmt::format("IsotropicMaterial: Poisson's ratio must be in (-1, 0.5), got {}",
-                                 material.poisson_ratio));
+    throw InputError(
+        fmt::format("IsotropicMaterial: Poisson's ratio must be in (-1, 0.5), got {}", material.poisson_ratio));
   }
 }
 

@@ -10,9 +10,7 @@ struct IsotropicMaterial {
   double poisson_ratio = 0.0;
 
   /// G = E / (2 (1 + nu)).
-  [[nodiscard]] double shear_modulus_pa() const {
-    return youngs_modulus_pa / (2.0 * (1.0 + poisson_ratio));
-  }
+  [[nodiscard]] double shear_modulus_pa() const { return youngs_modulus_pa / (2.0 * (1.0 + poisson_ratio)); }
   /// 6x6 elasticity matrix D in Voigt order (xx, yy, zz, yz, xz, xy) with engineering
   /// shear strains (gamma = 2 eps): sigma = D eps.
   [[nodiscard]] Eigen::Matrix<double, 6, 6> elasticity_matrix() const;

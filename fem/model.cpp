@@ -16,38 +16,49 @@ const char* dof_name(int c) {
 
 int num_nodes(SolidType t) {
   switch (t) {
-    case SolidType::Tet4: return 4;
-    case SolidType::Tet10: return 10;
-    case SolidType::Hex8: return 8;
-    case SolidType::Hex20: return 20;
+    case SolidType::Tet4:
+      return 4;
+    case SolidType::Tet10:
+      return 10;
+    case SolidType::Hex8:
+      return 8;
+    case SolidType::Hex20:
+      return 20;
   }
   return 0;
 }
 
 const char* solid_type_name(SolidType t) {
   switch (t) {
-    case SolidType::Tet4: return "tet4";
-    case SolidType::Tet10: return "tet10";
-    case SolidType::Hex8: return "hex8";
-    case SolidType::Hex20: return "hex20";
+    case SolidType::Tet4:
+      return "tet4";
+    case SolidType::Tet10:
+      return "tet10";
+    case SolidType::Hex8:
+      return "hex8";
+    case SolidType::Hex20:
+      return "hex20";
   }
   return "?";
 }
 
 DofMask coupled_dofs(JointKind k) {
   switch (k) {
-    case JointKind::Spherical: return kTranslations;
-    case JointKind::Revolute: return kTranslations | 0b110000;
-    case JointKind::Prismatic: return 0b000110 | kRotations;
-    case JointKind::Fixed: return kAllDofs;
+    case JointKind::Spherical:
+      return kTranslations;
+    case JointKind::Revolute:
+      return kTranslations | 0b110000;
+    case JointKind::Prismatic:
+      return 0b000110 | kRotations;
+    case JointKind::Fixed:
+      return kAllDofs;
   }
   return 0;
 }
 
 void Model::check_node(NodeId id, const char* what) const {
   if (id < 0 || static_cast<std::size_t>(id) >= nodes_.size()) {
-    throw InputError(fmt::format("{}: node {} does not exist (model has {} nodes)", what, id,
-                                 nodes_.size()));
+    throw InputError(fmt::format("{}: node {} does not exist (model has {} nodes)", what, id, nodes_.size()));
   }
 }
 
@@ -84,7 +95,7 @@ std::int32_t Model::add_beam(NodeId a, NodeId b, const BeamSection& s, const Iso
   return static_cast<std::int32_t>(beams_.size() - 1);
 }
 
-std::int32_t Model::add_spring(NodeId a, NodeId b, const Mat6& k, const Mat3& frame) {
+std::int32_t Model::add_spring(NodeId a, NodeId b, const Matrix6& k, const Mat3& frame) {
   check_node(a, "add_spring");
   if (b != SpringElement::kGround) check_node(b, "add_spring");
   if (node(a).num_dofs != 6 || (b != SpringElement::kGround && node(b).num_dofs != 6)) {
@@ -104,8 +115,7 @@ std::int32_t Model::add_solid_material(const IsotropicMaterial& m) {
 std::int32_t Model::add_solid(SolidType type, std::int32_t material, std::span<const NodeId> ns) {
   const int n = pkm::fem::num_nodes(type);
   if (static_cast<int>(ns.size()) != n) {
-    throw InputError(fmt::format("add_solid: {} needs {} nodes, got {}", solid_type_name(type), n,
-                                 ns.size()));
+    throw InputError(fmt::format("add_solid: {} needs {} nodes, got {}", solid_type_name(type), n, ns.size()));
   }
   if (material < 0 || static_cast<std::size_t>(material) >= solid_materials_.size()) {
     throw InputError(fmt::format("add_solid: material {} does not exist", material));
@@ -120,12 +130,11 @@ std::int32_t Model::add_solid(SolidType type, std::int32_t material, std::span<c
   return static_cast<std::int32_t>(solids_.size() - 1);
 }
 
-void Model::add_support(NodeId n, DofMask mask, const Vec6& values) {
+void Model::add_support(NodeId n, DofMask mask, const Vector6& values) {
   check_node(n, "add_support");
   const int nd = node(n).num_dofs;
   if ((mask & ~((1u << nd) - 1u)) != 0u) {
-    throw InputError(fmt::format("add_support: node {} has {} DOFs, mask {:#b} selects more", n,
-                                 nd, mask));
+    throw InputError(fmt::format("add_support: node {} has {} DOFs, mask {:#b} selects more", n, nd, mask));
   }
   supports_.push_back({n, mask, values});
 }
@@ -145,8 +154,7 @@ void Model::add_joint(NodeId master, NodeId slave, const Mat3& frame, DofMask co
     throw InputError(fmt::format("add_joint {}-{}: frame is not orthonormal", master, slave));
   }
   if ((coupled & kRotations) != 0 && (node(master).num_dofs != 6 || node(slave).num_dofs != 6)) {
-    throw InputError(fmt::format("add_joint {}-{}: rotations coupled but a node has 3 DOFs",
-                                 master, slave));
+    throw InputError(fmt::format("add_joint {}-{}: rotations coupled but a node has 3 DOFs", master, slave));
   }
   couplings_.push_back({Coupling::Kind::Joint, master, slave, frame, coupled});
 }
@@ -158,39 +166,33 @@ void Model::add_rigid_coupling(NodeId ref, std::span<const NodeId> ns) {
   }
   if (ns.empty()) throw InputError("add_rigid_coupling: empty node set");
   for (NodeId n : ns) check_node(n, "add_rigid_coupling");
-  node_set_couplings_.push_back(
-      {NodeSetCoupling::Kind::Rigid, ref, std::vector<NodeId>(ns.begin(), ns.end()), {}});
+  node_set_couplings_.push_back({NodeSetCoupling::Kind::Rigid, ref, std::vector<NodeId>(ns.begin(), ns.end()), {}});
 }
 
-void Model::add_distributing_coupling(NodeId ref, std::span<const NodeId> ns,
-                                      std::span<const double> w) {
+void Model::add_distributing_coupling(NodeId ref, std::span<const NodeId> ns, std::span<const double> w) {
   check_node(ref, "add_distributing_coupling");
   if (node(ref).num_dofs != 6) {
     throw InputError(fmt::format("add_distributing_coupling: reference node {} needs 6 DOFs", ref));
   }
   if (ns.size() < 3) {
-    throw InputError(fmt::format(
-        "add_distributing_coupling: reference {} needs >= 3 non-collinear nodes, got {}", ref,
-        ns.size()));
+    throw InputError(
+        fmt::format("add_distributing_coupling: reference {} needs >= 3 non-collinear nodes, got {}", ref, ns.size()));
   }
   if (!w.empty() && w.size() != ns.size()) {
-    throw InputError(fmt::format("add_distributing_coupling: {} weights for {} nodes", w.size(),
-                                 ns.size()));
+    throw InputError(fmt::format("add_distributing_coupling: {} weights for {} nodes", w.size(), ns.size()));
   }
   for (double x : w) {
     if (!(x > 0.0)) throw InputError(fmt::format("add_distributing_coupling: weight {} <= 0", x));
   }
   for (NodeId n : ns) check_node(n, "add_distributing_coupling");
-  node_set_couplings_.push_back({NodeSetCoupling::Kind::Distributing, ref,
-                                 std::vector<NodeId>(ns.begin(), ns.end()),
+  node_set_couplings_.push_back({NodeSetCoupling::Kind::Distributing, ref, std::vector<NodeId>(ns.begin(), ns.end()),
                                  std::vector<double>(w.begin(), w.end())});
 }
 
 DofMap::DofMap(const Model& model) {
   offsets_.resize(model.num_nodes() + 1);
   offsets_[0] = 0;
-  for (std::size_t i = 0; i < model.num_nodes(); ++i)
-    offsets_[i + 1] = offsets_[i] + model.nodes()[i].num_dofs;
+  for (std::size_t i = 0; i < model.num_nodes(); ++i) offsets_[i + 1] = offsets_[i] + model.nodes()[i].num_dofs;
 }
 
 std::pair<NodeId, int> DofMap::node_of(std::int64_t dof) const {

@@ -49,7 +49,7 @@ struct BeamElement {
 struct SpringElement {
   static constexpr NodeId kGround = -1;
   NodeId a, b;
-  Mat6 local_stiffness;
+  Matrix6 local_stiffness;
   Mat3 frame;  ///< columns = local axes in global coordinates
 };
 
@@ -60,15 +60,15 @@ const char* solid_type_name(SolidType type);
 
 struct SolidElement {
   SolidType type;
-  std::int32_t material;          ///< index into Model::solid_materials()
-  std::array<NodeId, 20> nodes;   ///< first num_nodes(type) used, order of solid_shapes.hpp
+  std::int32_t material;         ///< index into Model::solid_materials()
+  std::array<NodeId, 20> nodes;  ///< first num_nodes(type) used, order of solid_shapes.hpp
 };
 
 /// Homogeneous or prescribed displacement of the selected DOFs (values[i] for DOF i).
 struct Support {
   NodeId node;
   DofMask mask;
-  Vec6 values;
+  Vector6 values;
 };
 
 /// Coupling of coincident nodes: the selected local DOFs (in `frame`, columns = local
@@ -107,18 +107,16 @@ class Model {
   /// Adds a node with 3 or 6 DOFs; returns its id.
   NodeId add_node(const Vec3& position_m, int num_dofs = 6);
   /// Two-node beam between 6-DOF nodes; returns the beam index.
-  std::int32_t add_beam(NodeId a, NodeId b, const BeamSection& section,
-                        const IsotropicMaterial& material, const Vec3& orientation,
-                        BeamTheory theory = BeamTheory::Timoshenko);
+  std::int32_t add_beam(NodeId a, NodeId b, const BeamSection& section, const IsotropicMaterial& material,
+                        const Vec3& orientation, BeamTheory theory = BeamTheory::Timoshenko);
   /// 6x6 spring on u_b - u_a in `frame`; b = SpringElement::kGround ties a to ground.
-  std::int32_t add_spring(NodeId a, NodeId b, const Mat6& local_stiffness,
-                          const Mat3& frame = Mat3::Identity());
+  std::int32_t add_spring(NodeId a, NodeId b, const Matrix6& local_stiffness, const Mat3& frame = Mat3::Identity());
   /// Registers a solid material; returns its index for add_solid.
   std::int32_t add_solid_material(const IsotropicMaterial& material);
   /// Solid element on 3-DOF (or 6-DOF: rotations unused) nodes, node order of solid_shapes.hpp.
   std::int32_t add_solid(SolidType type, std::int32_t material, std::span<const NodeId> nodes);
   /// Fixes (values = 0) or prescribes the DOFs in mask.
-  void add_support(NodeId node, DofMask mask, const Vec6& values = Vec6::Zero());
+  void add_support(NodeId node, DofMask mask, const Vector6& values = Vector6::Zero());
   /// Slave follows master rigidly (master needs 6 DOFs unless the nodes coincide).
   void add_rigid_link(NodeId master, NodeId slave);
   /// Couples the `coupled` local DOFs (in frame) of slave to master; see JointKind.
@@ -129,8 +127,7 @@ class Model {
   /// RBE2-like rigid coupling of `nodes` to the 6-DOF reference node.
   void add_rigid_coupling(NodeId reference, std::span<const NodeId> nodes);
   /// RBE3-like distributing coupling (weights empty = uniform).
-  void add_distributing_coupling(NodeId reference, std::span<const NodeId> nodes,
-                                 std::span<const double> weights = {});
+  void add_distributing_coupling(NodeId reference, std::span<const NodeId> nodes, std::span<const double> weights = {});
 
   /// Moves a node (same topology: a pose sweep reuses the sparsity pattern).
   void set_node_position(NodeId node, const Vec3& position_m);
@@ -142,14 +139,10 @@ class Model {
   [[nodiscard]] const std::vector<SpringElement>& springs() const { return springs_; }
   [[nodiscard]] std::vector<SpringElement>& springs() { return springs_; }
   [[nodiscard]] const std::vector<SolidElement>& solids() const { return solids_; }
-  [[nodiscard]] const std::vector<IsotropicMaterial>& solid_materials() const {
-    return solid_materials_;
-  }
+  [[nodiscard]] const std::vector<IsotropicMaterial>& solid_materials() const { return solid_materials_; }
   [[nodiscard]] const std::vector<Support>& supports() const { return supports_; }
   [[nodiscard]] const std::vector<Coupling>& couplings() const { return couplings_; }
-  [[nodiscard]] const std::vector<NodeSetCoupling>& node_set_couplings() const {
-    return node_set_couplings_;
-  }
+  [[nodiscard]] const std::vector<NodeSetCoupling>& node_set_couplings() const { return node_set_couplings_; }
   [[nodiscard]] std::size_t num_nodes() const { return nodes_.size(); }
 
   /// Throws InputError unless `id` is a node of this model (`what` names the caller).
@@ -172,9 +165,7 @@ class DofMap {
   explicit DofMap(const Model& model);
   /// Full DOF index of component c (0..num_dofs-1) of node n.
   [[nodiscard]] std::int64_t dof(NodeId n, int c) const { return offsets_[n] + c; }
-  [[nodiscard]] int num_dofs(NodeId n) const {
-    return static_cast<int>(offsets_[n + 1] - offsets_[n]);
-  }
+  [[nodiscard]] int num_dofs(NodeId n) const { return static_cast<int>(offsets_[n + 1] - offsets_[n]); }
   [[nodiscard]] std::int64_t size() const { return offsets_.back(); }
   /// Node owning a full DOF (binary search) and its component.
   [[nodiscard]] std::pair<NodeId, int> node_of(std::int64_t dof) const;

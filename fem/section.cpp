@@ -17,8 +17,7 @@ double cowper_tube_shear_factor(double m, double nu) {
 BeamSection BeamSection::circular_tube(double d_o, double d_i, double nu) {
   if (!(d_o > 0.0) || !(d_i >= 0.0) || !(d_i < d_o)) {
     throw InputError(fmt::format(
-        "BeamSection::circular_tube: need 0 <= inner < outer diameter, got outer {} m, inner {} m",
-        d_o, d_i));
+        "BeamSection::circular_tube: need 0 <= inner < outer diameter, got outer {} m, inner {} m", d_o, d_i));
   }
   const double pi = std::numbers::pi;
   const double r_o = 0.5 * d_o;
@@ -34,18 +33,19 @@ BeamSection BeamSection::circular_tube(double d_o, double d_i, double nu) {
   return s;
 }
 
-BeamSection BeamSection::solid_circle(double d, double nu) { return circular_tube(d, 0.0, nu); }
+BeamSection BeamSection::solid_circle(double d, double nu) {
+  return circular_tube(d, 0.0, nu);
+}
 
 void validate(const BeamSection& s) {
-  const bool ok = s.area_m2 > 0.0 && s.iy_m4 > 0.0 && s.iz_m4 > 0.0 &&
-                  s.torsion_constant_m4 > 0.0 && s.shear_area_y_m2 >= 0.0 &&
-                  s.shear_area_z_m2 >= 0.0 && std::isfinite(s.area_m2) && std::isfinite(s.iy_m4) &&
-                  std::isfinite(s.iz_m4) && std::isfinite(s.torsion_constant_m4);
+  const bool ok = s.area_m2 > 0.0 && s.iy_m4 > 0.0 && s.iz_m4 > 0.0 && s.torsion_constant_m4 > 0.0 &&
+                  s.shear_area_y_m2 >= 0.0 && s.shear_area_z_m2 >= 0.0 && std::isfinite(s.area_m2) &&
+                  std::isfinite(s.iy_m4) && std::isfinite(s.iz_m4) && std::isfinite(s.torsion_constant_m4);
   if (!ok) {
-    throw InputError(fmt::format(
-        "BeamSection: need A, Iy, Iz, J > 0 and shear areas >= 0; got A={} Iy={} Iz={} J={} "
-        "Asy={} Asz={}",
-        s.area_m2, s.iy_m4, s.iz_m4, s.torsion_constant_m4, s.shear_area_y_m2, s.shear_area_z_m2));
+    throw InputError(
+        fmt::format("BeamSection: need A, Iy, Iz, J > 0 and shear areas >= 0; got A={} Iy={} Iz={} J={} "
+                    "Asy={} Asz={}",
+                    s.area_m2, s.iy_m4, s.iz_m4, s.torsion_constant_m4, s.shear_area_y_m2, s.shear_area_z_m2));
   }
 }
 

@@ -18,8 +18,7 @@ struct BeamSection {
   ///   kappa = 6 (1 + nu)(1 + m^2)^2 / ((7 + 6 nu)(1 + m^2)^2 + (20 + 12 nu) m^2),
   /// which gives 6(1+nu)/(7+6nu) for the solid circle (m = 0) and the thin-walled
   /// 2(1+nu)/(4+3nu) as m -> 1. Throws InputError unless 0 <= d_i < d_o.
-  static BeamSection circular_tube(double outer_diameter_m, double inner_diameter_m,
-                                   double poisson_ratio);
+  static BeamSection circular_tube(double outer_diameter_m, double inner_diameter_m, double poisson_ratio);
   /// Solid circle: kappa = 6(1+nu)/(7+6nu) (Cowper).
   static BeamSection solid_circle(double diameter_m, double poisson_ratio);
 };

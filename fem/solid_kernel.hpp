@@ -1,9 +1,9 @@
 #pragma once
 // Isotropic linear-elastic stiffness and stress recovery of isoparametric solids.
 // Templates over the element families of solid_shapes.hpp; fixed-size, no allocation.
+#include <fmt/format.h>
 #include <Eigen/Core>
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "fem/error.hpp"
 #include "fem/solid_shapes.hpp"
@@ -24,8 +24,8 @@ double cartesian_gradients(const SolidCoords<E::num_nodes>& x, const Eigen::Vect
   const Eigen::Matrix3d jac = x * dn;  // J_ij = dx_i / dxi_j
   const double det = jac.determinant();
   if (!(det > 0.0)) {
-    throw InputError(fmt::format("solid element: non-positive Jacobian determinant {} at ({}, {}, {})",
-                                 det, xi.x(), xi.y(), xi.z()));
+    throw InputError(fmt::format("solid element: non-positive Jacobian determinant {} at ({}, {}, {})", det, xi.x(),
+                                 xi.y(), xi.z()));
   }
   dndx = dn * jac.inverse();
   return det;
@@ -36,8 +36,7 @@ double cartesian_gradients(const SolidCoords<E::num_nodes>& x, const Eigen::Vect
 ///                            + mu delta_ij grad N_a . grad N_b).
 /// DOF order: (ux, uy, uz) of node 0, node 1, ...
 template <class E>
-void solid_stiffness(const SolidCoords<E::num_nodes>& x, double lambda, double mu,
-                     SolidMatrix<E::num_nodes>& k) {
+void solid_stiffness(const SolidCoords<E::num_nodes>& x, double lambda, double mu, SolidMatrix<E::num_nodes>& k) {
   constexpr int n = E::num_nodes;
   k.setZero();
   ShapeGradients<n> g;
@@ -67,8 +66,7 @@ void solid_stiffness(const SolidCoords<E::num_nodes>& x, double lambda, double m
 /// displacements u (3 x N).
 template <class E>
 Eigen::Matrix<double, 6, 1> solid_strain(const SolidCoords<E::num_nodes>& x,
-                                         const Eigen::Matrix<double, 3, E::num_nodes>& u,
-                                         const Eigen::Vector3d& xi) {
+                                         const Eigen::Matrix<double, 3, E::num_nodes>& u, const Eigen::Vector3d& xi) {
   ShapeGradients<E::num_nodes> g;
   cartesian_gradients<E>(x, xi, g);
   const Eigen::Matrix3d h = u * g;  // displacement gradient du_i/dx_j

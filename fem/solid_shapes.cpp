@@ -4,8 +4,8 @@ namespace pkm::fem {
 namespace {
 using V3 = Eigen::Vector3d;
 constexpr std::array<std::array<int, 2>, 6> kTetEdges{{{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}};
-constexpr std::array<std::array<int, 2>, 12> kHexEdges{{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                                        {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+constexpr std::array<std::array<int, 2>, 12> kHexEdges{
+    {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
 std::array<V3, 8> hex_corners() {
   return {V3(-1, -1, -1), V3(1, -1, -1), V3(1, 1, -1), V3(-1, 1, -1),
           V3(-1, -1, 1),  V3(1, -1, 1),  V3(1, 1, 1),  V3(-1, 1, 1)};
@@ -51,12 +51,13 @@ ShapeGradients<10> Tet10::gradients(const V3& x) {
   return g;
 }
 
-std::array<V3, 8> Hex8::node_coordinates() { return hex_corners(); }
+std::array<V3, 8> Hex8::node_coordinates() {
+  return hex_corners();
+}
 ShapeValues<8> Hex8::values(const V3& x) {
   const auto c = hex_corners();
   ShapeValues<8> n;
-  for (int i = 0; i < 8; ++i)
-    n[i] = 0.125 * (1 + x.x() * c[i].x()) * (1 + x.y() * c[i].y()) * (1 + x.z() * c[i].z());
+  for (int i = 0; i < 8; ++i) n[i] = 0.125 * (1 + x.x() * c[i].x()) * (1 + x.y() * c[i].y()) * (1 + x.z() * c[i].z());
   return n;
 }
 ShapeGradients<8> Hex8::gradients(const V3& x) {

@@ -36,18 +36,16 @@ struct Tet10 {
   static constexpr int num_nodes = 10;
   static constexpr double qa = 0.5854101966249685;
   static constexpr double qb = 0.1381966011250105;
-  static constexpr std::array<QuadraturePoint, 4> quadrature{{{qb, qb, qb, 1.0 / 24.0},
-                                                              {qa, qb, qb, 1.0 / 24.0},
-                                                              {qb, qa, qb, 1.0 / 24.0},
-                                                              {qb, qb, qa, 1.0 / 24.0}}};
+  static constexpr std::array<QuadraturePoint, 4> quadrature{
+      {{qb, qb, qb, 1.0 / 24.0}, {qa, qb, qb, 1.0 / 24.0}, {qb, qa, qb, 1.0 / 24.0}, {qb, qb, qa, 1.0 / 24.0}}};
   static std::array<Eigen::Vector3d, 10> node_coordinates();
   static ShapeValues<10> values(const Eigen::Vector3d& xi);
   static ShapeGradients<10> gradients(const Eigen::Vector3d& xi);
 };
 
 namespace detail {
-inline constexpr double g2 = 0.5773502691896257645;   // 1/sqrt(3)
-inline constexpr double g3 = 0.7745966692414833770;   // sqrt(3/5)
+inline constexpr double g2 = 0.5773502691896257645;  // 1/sqrt(3)
+inline constexpr double g3 = 0.7745966692414833770;  // sqrt(3/5)
 template <int M>
 constexpr std::array<QuadraturePoint, M * M * M> gauss_cube() {
   std::array<double, 3> p{};

@@ -10,13 +10,13 @@ namespace pkm::fem {
 /// 1/2 (P^T d)^T k (P^T d). The returned 12x12 matrix is [[G, -G], [-G, G]], G = P k P^T.
 /// Limits: the spring has no length; it is meant for coincident nodes (joint and drive
 /// compliance). Between separated nodes its translational part resists rigid rotation.
-Mat12 spring_pair_stiffness(const Mat6& local_stiffness, const Mat3& frame);
+Mat12 spring_pair_stiffness(const Matrix6& local_stiffness, const Mat3& frame);
 
 /// Spring from a node to ground: G = P k P^T on that node's 6 DOFs.
-Mat6 spring_ground_stiffness(const Mat6& local_stiffness, const Mat3& frame);
+Matrix6 spring_ground_stiffness(const Matrix6& local_stiffness, const Mat3& frame);
 
 /// Throws InputError unless k is symmetric (to 1e-12 relative) positive semidefinite and
 /// the frame is orthonormal (to 1e-9).
-void validate_spring(const Mat6& local_stiffness, const Mat3& frame);
+void validate_spring(const Matrix6& local_stiffness, const Mat3& frame);
 
 }  // namespace pkm::fem

@@ -12,12 +12,11 @@ namespace pkm::fem {
 void validate(const AnalysisOptions& o) {
   validate(o.solver);
   if (!(o.max_backward_error > 0.0)) {
-    throw InputError(fmt::format("AnalysisOptions: max_backward_error must be > 0, got {}",
-                                 o.max_backward_error));
+    throw InputError(fmt::format("AnalysisOptions: max_backward_error must be > 0, got {}", o.max_backward_error));
   }
   if (!(o.max_element_asymmetry > 0.0)) {
-    throw InputError(fmt::format("AnalysisOptions: max_element_asymmetry must be > 0, got {}",
-                                 o.max_element_asymmetry));
+    throw InputError(
+        fmt::format("AnalysisOptions: max_element_asymmetry must be > 0, got {}", o.max_element_asymmetry));
   }
 }
 
@@ -136,8 +135,9 @@ StaticSolution StaticAnalysis::solve(std::span<const LoadCase> cases) {
     s.backward_error.push_back(eta);
     s.strain_energy.push_back(0.5 * s.displacements.col(c).dot(fint.col(c)));
     if (!(eta <= options_.max_backward_error)) {
-      throw SolverError(fmt::format("load case {} ('{}'): backward error {:.3e} exceeds {:.1e} (relative residual {:.3e})",
-                                    c, cases[static_cast<std::size_t>(c)].name, eta, options_.max_backward_error, rel));
+      throw SolverError(
+          fmt::format("load case {} ('{}'): backward error {:.3e} exceeds {:.1e} (relative residual {:.3e})", c,
+                      cases[static_cast<std::size_t>(c)].name, eta, options_.max_backward_error, rel));
     }
   }
   return s;
@@ -149,16 +149,16 @@ double StaticAnalysis::backward_error(const Eigen::VectorXd& r, const Eigen::Vec
   return den > 0.0 ? r.lpNorm<Eigen::Infinity>() / den : 0.0;
 }
 
-Vec6 StaticAnalysis::displacement(const StaticSolution& s, NodeId node, Eigen::Index c) const {
+Vector6 StaticAnalysis::displacement(const StaticSolution& s, NodeId node, Eigen::Index c) const {
   model_.check_node(node, "displacement");
-  Vec6 u = Vec6::Zero();
+  Vector6 u = Vector6::Zero();
   for (int k = 0; k < dofs_.num_dofs(node); ++k) u[k] = s.displacements(dofs_.dof(node, k), c);
   return u;
 }
 
-Vec6 StaticAnalysis::reaction(const StaticSolution& s, NodeId node, Eigen::Index c) const {
+Vector6 StaticAnalysis::reaction(const StaticSolution& s, NodeId node, Eigen::Index c) const {
   model_.check_node(node, "reaction");
-  Vec6 r = Vec6::Zero();
+  Vector6 r = Vector6::Zero();
   for (int k = 0; k < dofs_.num_dofs(node); ++k) r[k] = s.reactions(dofs_.dof(node, k), c);
   return r;
 }
@@ -183,9 +183,10 @@ Condensation StaticAnalysis::condense(NodeId ref) {
   for (int i = 0; i < 6; ++i) {
     const double fn = fr.col(i).norm();
     if (fn == 0.0) {
-      throw InputError(fmt::format("condense: {} of reference node {} is constrained to ground; "
-                                   "its compliance is zero and the 6x6 stiffness is unbounded",
-                                   dof_name(i), ref));
+      throw InputError(
+          fmt::format("condense: {} of reference node {} is constrained to ground; "
+                      "its compliance is zero and the 6x6 stiffness is unbounded",
+                      dof_name(i), ref));
     }
     out.max_relative_residual = std::max(out.max_relative_residual, res.col(i).norm() / fn);
     out.max_backward_error = std::max(out.max_backward_error, backward_error(res.col(i), ur.col(i), fr.col(i)));
@@ -203,7 +204,7 @@ Condensation StaticAnalysis::condense(NodeId ref) {
                                   options_.max_backward_error));
   }
   out.symmetry_error = (out.compliance - out.compliance.transpose()).norm() / out.compliance.norm();
-  Eigen::FullPivLU<Mat6> lu(out.compliance);
+  Eigen::FullPivLU<Matrix6> lu(out.compliance);
   if (lu.rank() < 6) {
     throw InputError(fmt::format("condense: compliance at node {} is singular (rank {})", ref, lu.rank()));
   }

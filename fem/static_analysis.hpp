@@ -7,7 +7,7 @@
 //   Model m = ...;                         // nodes, elements, supports, couplings
 //   StaticAnalysis analysis(m);            // T, pattern, K_r = T^T K T, factorization
 //   StaticSolution s = analysis.solve(cases);
-//   Vec6 u = analysis.displacement(s, tip, 0);
+//   Vector6 u = analysis.displacement(s, tip, 0);
 //   Condensation c = analysis.condense(reference);   // 6x6 stiffness at that node
 //
 // The Model must outlive the analysis. After changing node positions or element values
@@ -19,15 +19,15 @@
 
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
-#include "fem/linear_solver.hpp"
 #include "fem/model.hpp"
+#include "fem/solvers/linear_solver.hpp"
 
 namespace pkm::fem {
 
 /// Load at a node: forces [N] then moments [N m], global axes. A 3-DOF node takes forces only.
 struct NodalLoad {
   NodeId node;
-  Vec6 load;
+  Vector6 load;
 };
 struct LoadCase {
   std::string name;
@@ -47,11 +47,11 @@ struct AnalysisOptions {
 void validate(const AnalysisOptions& options);
 
 struct StaticSolution {
-  Eigen::MatrixXd displacements;         ///< full DOFs x cases (u = T u_r + g)
-  Eigen::MatrixXd reactions;             ///< full DOFs x cases: K u - f (constraint forces)
-  std::vector<double> strain_energy;     ///< 1/2 u^T K u per case [J]
-  std::vector<double> relative_residual; ///< ||K_r u_r - f_r||_2 / ||f_r||_2 per case
-  std::vector<double> backward_error;    ///< ||r||_inf / (||K_r||_inf ||u_r||_inf + ||f_r||_inf)
+  Eigen::MatrixXd displacements;          ///< full DOFs x cases (u = T u_r + g)
+  Eigen::MatrixXd reactions;              ///< full DOFs x cases: K u - f (constraint forces)
+  std::vector<double> strain_energy;      ///< 1/2 u^T K u per case [J]
+  std::vector<double> relative_residual;  ///< ||K_r u_r - f_r||_2 / ||f_r||_2 per case
+  std::vector<double> backward_error;     ///< ||r||_inf / (||K_r||_inf ||u_r||_inf + ||f_r||_inf)
 };
 
 /// 6x6 stiffness of the structure seen at a 6-DOF reference node, from the six unit load
@@ -59,11 +59,11 @@ struct StaticSolution {
 /// forces then moments), K = C^-1. Rotation columns are not homogenised.
 struct Condensation {
   NodeId reference = -1;
-  Mat6 compliance;
-  Mat6 stiffness;
-  double symmetry_error = 0.0;          ///< ||C - C^T||_F / ||C||_F
-  double max_relative_residual = 0.0;   ///< ||r||_2/||f||_2, max over the six solves
-  double max_backward_error = 0.0;      ///< as in StaticSolution, max over the six solves
+  Matrix6 compliance;
+  Matrix6 stiffness;
+  double symmetry_error = 0.0;         ///< ||C - C^T||_F / ||C||_F
+  double max_relative_residual = 0.0;  ///< ||r||_2/||f||_2, max over the six solves
+  double max_backward_error = 0.0;     ///< as in StaticSolution, max over the six solves
 };
 
 class StaticAnalysis {
@@ -82,8 +82,8 @@ class StaticAnalysis {
   [[nodiscard]] Condensation condense(NodeId reference);
 
   /// Displacement (translations, rotations) of a node in a solution; zeros pad 3-DOF nodes.
-  [[nodiscard]] Vec6 displacement(const StaticSolution& s, NodeId node, Eigen::Index load_case) const;
-  [[nodiscard]] Vec6 reaction(const StaticSolution& s, NodeId node, Eigen::Index load_case) const;
+  [[nodiscard]] Vector6 displacement(const StaticSolution& s, NodeId node, Eigen::Index load_case) const;
+  [[nodiscard]] Vector6 reaction(const StaticSolution& s, NodeId node, Eigen::Index load_case) const;
 
   /// "uz of node 12" for a reduced DOF.
   [[nodiscard]] std::string describe_reduced_dof(std::int64_t reduced) const;

@@ -3,13 +3,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include "core/matrix6.hpp"
 
 namespace pkm::fem {
 
 using Vec3 = Eigen::Vector3d;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
+using core::Vector6;
 using Mat3 = Eigen::Matrix3d;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
+using core::Matrix6;
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 
 /// Index of a node in a Model (dense, 0-based, in insertion order).

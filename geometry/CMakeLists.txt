@@ -7,4 +7,4 @@ pkm_add_library(geometry SOURCES
   joint_limits.cpp
   segment_distance_cgal.cpp
   workspace.cpp)
-target_link_libraries(pkm_geometry PUBLIC Eigen3::Eigen PRIVATE fmt::fmt CGAL::CGAL Threads::Threads)
+target_link_libraries(pkm_geometry PUBLIC pkm::core Eigen3::Eigen PRIVATE fmt::fmt CGAL::CGAL Threads::Threads)

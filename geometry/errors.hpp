@@ -1,16 +1,17 @@
 #pragma once
 // Typed errors of the geometry library: bad input (an unreachable pose, a violated limit,
 // inconsistent parameters). Messages say what, where (limb, joint) and the values involved.
-#include <stdexcept>
 #include <string>
+
+#include "core/error.hpp"
 
 namespace pkm::geometry {
 
 /// A pose the mechanism cannot take: no real inverse-kinematics solution, or a limit of
 /// Eqs. 12-14 violated. `limb` is 1-based (0 when no single limb is concerned).
-class PoseError : public std::runtime_error {
+class PoseError : public core::Error {
  public:
-  PoseError(const std::string& message, int limb) : std::runtime_error(message), limb_(limb) {}
+  PoseError(const std::string& message, int limb) : core::Error(core::ErrorKind::pose, message), limb_(limb) {}
   [[nodiscard]] int limb() const noexcept { return limb_; }
 
  private:
@@ -18,9 +19,9 @@ class PoseError : public std::runtime_error {
 };
 
 /// Mechanism parameters that cannot describe a mechanism (negative lengths, empty ranges).
-class ParameterError : public std::invalid_argument {
+class ParameterError : public core::Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  explicit ParameterError(const std::string& message) : core::Error(core::ErrorKind::input, message) {}
 };
 
 }  // namespace pkm::geometry

@@ -1,9 +1,10 @@
 #include "geometry/forward_kinematics.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/LU>
 #include <cmath>
-#include <fmt/format.h>
 
+#include "core/units.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/inverse_kinematics.hpp"
 
@@ -40,8 +41,7 @@ Eigen::Matrix3d slider_position_jacobian(const LegParameters& p, const PoseCoord
 }
 
 ForwardKinematicsResult forward_kinematics(const LegParameters& p, Configuration c,
-                                           const std::array<double, 3>& strokes_m,
-                                           const PoseCoordinates& initial_guess,
+                                           const std::array<double, 3>& strokes_m, const PoseCoordinates& initial_guess,
                                            const ForwardKinematicsOptions& options) {
   if (initial_guess.configuration != c) {
     throw PoseError("forward kinematics: the initial guess is in another configuration", 0);
@@ -83,8 +83,8 @@ ForwardKinematicsResult forward_kinematics(const LegParameters& p, Configuration
   }
   throw PoseError(fmt::format("forward kinematics did not converge for strokes ({:.6g}, {:.6g}, {:.6g}) mm in "
                               "configuration {}: residual {:.3g} mm after {} iterations",
-                              strokes_m[0] * 1e3, strokes_m[1] * 1e3, strokes_m[2] * 1e3, to_string(c),
-                              residual * 1e3, options.max_iterations),
+                              strokes_m[0] * 1e3, strokes_m[1] * 1e3, strokes_m[2] * 1e3, to_string(c), residual * 1e3,
+                              options.max_iterations),
                   0);
 }
 
@@ -110,12 +110,12 @@ ForwardKinematicsResult forward_kinematics_from_home(const LegParameters& p, Con
     } catch (const PoseError&) {
       dt *= 0.5;
       if (dt < 1.0 / 1024.0) {
-        throw PoseError(fmt::format("forward kinematics: the stroke path from home to ({:.6g}, {:.6g}, {:.6g}) mm "
-                                    "in configuration {} meets a singularity or the edge of the reachable set "
-                                    "{:.1f} % of the way",
-                                    strokes_m[0] * 1e3, strokes_m[1] * 1e3, strokes_m[2] * 1e3, to_string(c),
-                                    100.0 * t),
-                        0);
+        throw PoseError(
+            fmt::format("forward kinematics: the stroke path from home to ({:.6g}, {:.6g}, {:.6g}) mm "
+                        "in configuration {} meets a singularity or the edge of the reachable set "
+                        "{:.1f} % of the way",
+                        strokes_m[0] * 1e3, strokes_m[1] * 1e3, strokes_m[2] * 1e3, to_string(c), 100.0 * t),
+            0);
       }
     }
   }
@@ -139,7 +139,7 @@ PoseCoordinates home_pose(const LegParameters& p, Configuration c) {
   // Initial guess: alpha' = pi/6, gamma = 0 and yc from limb 1 at that angle.
   const double a = p.platform_side_m, l1 = p.link_length_prrs_m;
   const double dx = p.zero_stroke_position_prrs_m + prrs - a / 2;
-  const double alpha0 = 3.14159265358979323846 / 6.0;
+  const double alpha0 = core::kPi / 6.0;
   const double y1 = -std::sqrt(std::max(0.0, l1 * l1 - dx * dx));
   const double yc0 = y1 + std::sqrt(3.0) / 6.0 * a * std::cos(alpha0);
   return forward_kinematics(p, c, {prrs, prrs, p.stroke_max_m}, PoseCoordinates{c, {alpha0, 0.0, yc0}})

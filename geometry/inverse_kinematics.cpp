@@ -1,7 +1,7 @@
 #include "geometry/inverse_kinematics.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "geometry/errors.hpp"
 #include "geometry/rotation.hpp"

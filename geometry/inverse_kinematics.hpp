@@ -8,7 +8,7 @@ namespace pkm::geometry {
 
 /// Why an inverse-kinematics evaluation has no solution.
 struct IkFailure {
-  int limb = 0;              ///< 0-based limb whose link cannot reach
+  int limb = 0;                  ///< 0-based limb whose link cannot reach
   double reach_deficit_m = 0.0;  ///< distance from Si to the actuator line minus the link length
 };
 

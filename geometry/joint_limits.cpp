@@ -1,9 +1,10 @@
 #include "geometry/joint_limits.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
+#include "core/units.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/segment_distance.hpp"
 
@@ -11,18 +12,26 @@ namespace pkm::geometry {
 
 const char* to_string(Limit l) noexcept {
   switch (l) {
-    case Limit::none: return "none";
-    case Limit::stroke_low: return "stroke below its segment";
-    case Limit::stroke_high: return "stroke above its segment";
-    case Limit::s_joint_angle: return "S-joint angle";
-    case Limit::r_joint_angle: return "R-joint angle";
-    case Limit::interference: return "link interference";
+    case Limit::none:
+      return "none";
+    case Limit::stroke_low:
+      return "stroke below its segment";
+    case Limit::stroke_high:
+      return "stroke above its segment";
+    case Limit::s_joint_angle:
+      return "S-joint angle";
+    case Limit::r_joint_angle:
+      return "R-joint angle";
+    case Limit::interference:
+      return "link interference";
   }
   return "?";
 }
 
 namespace {
-double clamped_acos(double c) noexcept { return std::acos(std::clamp(c, -1.0, 1.0)); }
+double clamped_acos(double c) noexcept {
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
 
 double link_distance(const LegState& st, int pair) noexcept {
   const auto& pr = link_pairs[static_cast<std::size_t>(pair)];
@@ -87,7 +96,7 @@ LimitViolation first_violation(const LegParameters& p, const LegState& st) noexc
 void require_within_limits(const LegParameters& p, const LegState& st) {
   const LimitViolation v = first_violation(p, st);
   if (v.limit == Limit::none) return;
-  constexpr double deg = 180.0 / 3.14159265358979323846;
+  constexpr double deg = 180.0 / core::kPi;
   switch (v.limit) {
     case Limit::stroke_low:
     case Limit::stroke_high:
@@ -108,7 +117,8 @@ void require_within_limits(const LegParameters& p, const LegState& st) {
                                   pr[0] + 1, pr[1] + 1, to_string(v.limit), v.value * 1e3, v.bound * 1e3),
                       pr[0] + 1);
     }
-    case Limit::none: break;
+    case Limit::none:
+      break;
   }
 }
 

@@ -35,7 +35,8 @@ struct LimitMargins {
   std::array<double, 3> interference_m{};
 };
 
-[[nodiscard]] LimitMargins limit_margins(const LegParameters& p, const LegState& st, const JointAngles& angles) noexcept;
+[[nodiscard]] LimitMargins limit_margins(const LegParameters& p, const LegState& st,
+                                         const JointAngles& angles) noexcept;
 
 /// The first violated limit (in the order stroke, S joint, R joint, interference), or
 /// Limit::none. `index` is the 0-based limb, or the pair index for interference.

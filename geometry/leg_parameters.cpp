@@ -3,13 +3,18 @@
 #include <cmath>
 #include <string>
 
+#include "core/units.hpp"
 #include "geometry/errors.hpp"
 
 namespace pkm::geometry {
 
-const char* to_string(Configuration c) noexcept { return c == Configuration::I ? "I" : "III"; }
+const char* to_string(Configuration c) noexcept {
+  return c == Configuration::I ? "I" : "III";
+}
 
-LegParameters tian2019_parameters() noexcept { return LegParameters{}; }
+LegParameters tian2019_parameters() noexcept {
+  return LegParameters{};
+}
 
 namespace {
 void require_positive(double value, const char* name) {
@@ -19,7 +24,7 @@ void require_positive(double value, const char* name) {
   }
 }
 void require_angle_range(double lo, double hi, const char* name) {
-  if (!(lo >= 0.0 && lo < hi && hi <= 3.14159265358979323846)) {
+  if (!(lo >= 0.0 && lo < hi && hi <= core::kPi)) {
     throw ParameterError(std::string("joint angle range ") + name + " must satisfy 0 <= min < max <= 180 deg, got [" +
                          std::to_string(lo) + ", " + std::to_string(hi) + "] rad");
   }

@@ -23,22 +23,22 @@ struct PoseCoordinates {
 /// One PRS limb at a pose: the joint frames that the analytic and FE models use.
 /// All vectors in frame O, metres; unit vectors are exactly normalised.
 struct LimbFrame {
-  Eigen::Vector3d r_joint_centre;    ///< Bi: R-joint centre = slider end, on the actuator axis
-  Eigen::Vector3d s_joint_centre;    ///< Si: S-joint centre, on the platform
-  Eigen::Vector3d actuator_axis;     ///< s1i: unit, the direction the slider moves as the stroke grows
-  Eigen::Vector3d r_joint_axis;      ///< s2i: unit R-joint axis, normal to the limb plane
-  Eigen::Vector3d link_axis;         ///< ki: unit vector from Bi to Si
-  double link_length_m = 0.0;        ///< |BiSi|
-  double slider_position_m = 0.0;    ///< Di: distance from O to Bi along s1i
-  double stroke_m = 0.0;             ///< Di - D0i
+  Eigen::Vector3d r_joint_centre;  ///< Bi: R-joint centre = slider end, on the actuator axis
+  Eigen::Vector3d s_joint_centre;  ///< Si: S-joint centre, on the platform
+  Eigen::Vector3d actuator_axis;   ///< s1i: unit, the direction the slider moves as the stroke grows
+  Eigen::Vector3d r_joint_axis;    ///< s2i: unit R-joint axis, normal to the limb plane
+  Eigen::Vector3d link_axis;       ///< ki: unit vector from Bi to Si
+  double link_length_m = 0.0;      ///< |BiSi|
+  double slider_position_m = 0.0;  ///< Di: distance from O to Bi along s1i
+  double stroke_m = 0.0;           ///< Di - D0i
 };
 
 /// The leg at a pose: platform position and orientation, the end-link tip, the three limbs.
 struct LegState {
-  PoseCoordinates coordinates;          ///< the independent coordinates it was solved from
-  Eigen::Vector3d platform_centre;      ///< o1 in O (includes the parasitic components)
-  Eigen::Matrix3d rotation;             ///< R^O_{o1}: columns are x1, y1, z1 in O
-  Eigen::Vector3d end_link_tip;         ///< o1 + b z1
+  PoseCoordinates coordinates;      ///< the independent coordinates it was solved from
+  Eigen::Vector3d platform_centre;  ///< o1 in O (includes the parasitic components)
+  Eigen::Matrix3d rotation;         ///< R^O_{o1}: columns are x1, y1, z1 in O
+  Eigen::Vector3d end_link_tip;     ///< o1 + b z1
   std::array<LimbFrame, 3> limbs;
   /// The parasitic (dependent) coordinates: configuration I (xc, yc), III (xc, zc), metres.
   [[nodiscard]] std::array<double, 2> parasitic_m() const noexcept;

@@ -8,7 +8,9 @@ namespace pkm::geometry {
 
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-Kernel::Point_3 to_cgal(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Kernel::Point_3 to_cgal(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 }  // namespace
 
 double squared_distance_between_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,

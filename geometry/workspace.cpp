@@ -7,12 +7,14 @@
 #include <string>
 #include <thread>
 
+#include "core/error.hpp"
+#include "core/units.hpp"
 #include "geometry/inverse_kinematics.hpp"
 
 namespace pkm::geometry {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr std::size_t kChunk = 8192;
 
 // SplitMix64 (Steele, Lea, Flood 2014): a small, well-mixed generator whose state is one word.
@@ -67,12 +69,13 @@ CoordinateBox default_workspace_box(const LegParameters& p, Configuration c) noe
 }
 
 void validate(const WorkspaceOptions& o) {
-  if (o.samples == 0) throw std::invalid_argument("workspace: samples must be at least 1, got 0");
+  if (o.samples == 0) throw core::Error(core::ErrorKind::input, "workspace: samples must be at least 1, got 0");
   for (std::size_t k = 0; k < 3; ++k) {
     if (!(o.box[k][0] <= o.box[k][1]) || !std::isfinite(o.box[k][0]) || !std::isfinite(o.box[k][1])) {
-      throw std::invalid_argument("workspace: sampling range of coordinate " + std::to_string(k + 1) +
-                                  " must be finite with min <= max, got [" + std::to_string(o.box[k][0]) + ", " +
-                                  std::to_string(o.box[k][1]) + "]");
+      throw core::Error(core::ErrorKind::input, "workspace: sampling range of coordinate " + std::to_string(k + 1) +
+                                                    " must be finite with min <= max, got [" +
+                                                    std::to_string(o.box[k][0]) + ", " + std::to_string(o.box[k][1]) +
+                                                    "]");
     }
   }
 }
@@ -108,7 +111,8 @@ WorkspaceResult sample_workspace(const LegParameters& p, const WorkspaceOptions&
     for (std::size_t k = 0; k < r.rejected_by.size(); ++k) r.rejected_by[k] += c.rejected_by[k];
     for (const auto& pt : c.points) {
       for (std::size_t k = 0; k < 3; ++k) {
-        r.feasible_q_range[k] = {std::min(r.feasible_q_range[k][0], pt.q[k]), std::max(r.feasible_q_range[k][1], pt.q[k])};
+        r.feasible_q_range[k] = {std::min(r.feasible_q_range[k][0], pt.q[k]),
+                                 std::max(r.feasible_q_range[k][1], pt.q[k])};
         r.tip_range[k] = {std::min(r.tip_range[k][0], pt.tip[static_cast<Eigen::Index>(k)]),
                           std::max(r.tip_range[k][1], pt.tip[static_cast<Eigen::Index>(k)])};
       }

@@ -23,26 +23,26 @@ struct WorkspaceOptions {
   std::size_t samples = 300000;
   std::uint64_t seed = 1;
   CoordinateBox box{};
-  unsigned threads = 0;      ///< 0: std::thread::hardware_concurrency()
-  bool keep_points = true;   ///< keep the feasible points (the point cloud)
+  unsigned threads = 0;     ///< 0: std::thread::hardware_concurrency()
+  bool keep_points = true;  ///< keep the feasible points (the point cloud)
 };
 
 /// Throws std::invalid_argument naming the option and value when the options are unusable.
 void validate(const WorkspaceOptions& o);
 
 struct WorkspacePoint {
-  std::array<double, 3> q;      ///< independent coordinates
-  Eigen::Vector3d tip;          ///< end-link tip in O, metres (the paper's reference point)
+  std::array<double, 3> q;  ///< independent coordinates
+  Eigen::Vector3d tip;      ///< end-link tip in O, metres (the paper's reference point)
 };
 
 struct WorkspaceResult {
   std::size_t samples = 0;
   std::size_t feasible = 0;
-  std::size_t unreachable = 0;                    ///< no inverse-kinematics solution
-  std::array<std::size_t, 6> rejected_by{};       ///< indexed by Limit (index 0 unused)
-  CoordinateBox feasible_q_range{};               ///< min/max of each q over the feasible set
+  std::size_t unreachable = 0;                       ///< no inverse-kinematics solution
+  std::array<std::size_t, 6> rejected_by{};          ///< indexed by Limit (index 0 unused)
+  CoordinateBox feasible_q_range{};                  ///< min/max of each q over the feasible set
   std::array<std::array<double, 2>, 3> tip_range{};  ///< min/max of tip x, y, z
-  std::vector<WorkspacePoint> points;             ///< feasible points, in sample order
+  std::vector<WorkspacePoint> points;                ///< feasible points, in sample order
   [[nodiscard]] double feasible_fraction() const noexcept {
     return samples == 0 ? 0.0 : static_cast<double>(feasible) / static_cast<double>(samples);
   }

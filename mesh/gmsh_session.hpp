@@ -2,16 +2,18 @@
 // RAII around the Gmsh SDK's global state (gmsh::initialize / gmsh::finalize), and the
 // conversion of Gmsh's exceptions (Gmsh 4.8 throws std::string or int, not
 // std::exception) into a typed GmshError. Gmsh is used in mesh/ only.
-#include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "core/error.hpp"
+
 namespace pkm::mesh {
 
-/// An error raised inside Gmsh (or by the mesh adapters around it).
-class GmshError : public std::runtime_error {
+/// An error raised inside Gmsh (or by the mesh adapters around it). Kind internal: Gmsh
+/// failing on geometry that passed validation is pkmfem's to fix.
+class GmshError : public core::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit GmshError(const std::string& message) : core::Error(core::ErrorKind::internal, message) {}
 };
 
 /// One Gmsh session: exclusive use of the process's Gmsh instance (initialized on first use,

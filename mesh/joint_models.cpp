@@ -29,7 +29,7 @@ void check_material(const fem::IsotropicMaterial& m, const char* owner, const ch
 void check_mesh(const JointMeshOptions& m, const char* owner) {
   if (!(m.element_size_m > 0.0 && m.interface_element_size_m > 0.0 && m.interface_element_size_m <= m.element_size_m &&
         m.interface_refinement_distance_m >= 0.0 && m.uniform_splits >= 0 &&
-        m.uniform_splits <= 4)) {  // cases::kMaxUniformSplits
+        m.uniform_splits <= 4)) {  // casefile::kMaxUniformSplits
     throw GmshError(fmt::format(
         "{}: need 0 < interface_element_size <= element_size, refinement distance >= 0 and 0..4 uniform splits; got "
         "element_size={} interface_element_size={} distance={} splits={}",
@@ -364,7 +364,7 @@ JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields
   if (with_fields) {
     std::vector<fem::LoadCase> cases;
     for (std::size_t k = 0; k < joint.directions.size(); ++k) {
-      fem::Vec6 f = fem::Vec6::Zero();
+      core::Vector6 f = core::Vector6::Zero();
       f.head<3>() = joint.directions[k];
       cases.push_back({joint.direction_names[k], {{jm.reference, f}}});
     }

@@ -2,9 +2,9 @@
 
 #include <gmsh.h>
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <map>
 
 #include "fem/error.hpp"
@@ -28,7 +28,8 @@ void validate(const LegFeProperties& p) {
   positive(p.r_joint_stiffness_n_per_m, "r_joint_stiffness_n_per_m");
   positive(p.drive_stiffness_n_per_m, "drive_stiffness_n_per_m");
   if (!(p.poisson_ratio > -1.0 && p.poisson_ratio < 0.5)) {
-    throw fem::InputError(fmt::format("leg FE properties: poisson_ratio must lie in (-1, 0.5), got {}", p.poisson_ratio));
+    throw fem::InputError(
+        fmt::format("leg FE properties: poisson_ratio must lie in (-1, 0.5), got {}", p.poisson_ratio));
   }
   if (!(p.tube_inner_diameter_m >= 0.0 && p.tube_inner_diameter_m < p.tube_outer_diameter_m)) {
     throw fem::InputError(fmt::format("leg FE properties: tube inner diameter {} m must lie in [0, outer = {} m)",
@@ -38,8 +39,8 @@ void validate(const LegFeProperties& p) {
 
 void validate(const LegBeamOptions& o) {
   if (o.elements_per_link < 1 || o.elements_per_link > 10000) {
-    throw fem::InputError(fmt::format("leg beam model: elements_per_link must lie in [1, 10000], got {}",
-                                      o.elements_per_link));
+    throw fem::InputError(
+        fmt::format("leg beam model: elements_per_link must lie in [1, 10000], got {}", o.elements_per_link));
   }
   if (!o.reference_point_m.allFinite()) throw fem::InputError("leg beam model: reference point is not finite");
 }
@@ -57,10 +58,12 @@ fem::Mat3 frame_from(const fem::Vec3& x, const fem::Vec3& y) {
   return f;
 }
 
-constexpr fem::DofMask bit(int i) { return static_cast<fem::DofMask>(1U << i); }
+constexpr fem::DofMask bit(int i) {
+  return static_cast<fem::DofMask>(1U << i);
+}
 
-fem::Mat6 translational_spring(double kx, double ky, double kz) {
-  fem::Mat6 k = fem::Mat6::Zero();
+core::Matrix6 translational_spring(double kx, double ky, double kz) {
+  core::Matrix6 k = core::Matrix6::Zero();
   k(0, 0) = kx;
   k(1, 1) = ky;
   k(2, 2) = kz;
@@ -104,9 +107,8 @@ std::array<GmshLink, 3> mesh_links(const geometry::LegState& st, const fem::Vec3
       const fem::Vec3 b = st.limbs[i].r_joint_centre;
       std::vector<fem::Vec3> pts;
       for (std::size_t n = 0; n < tags.size(); ++n) pts.emplace_back(coord[3 * n], coord[3 * n + 1], coord[3 * n + 2]);
-      std::sort(pts.begin(), pts.end(), [&b](const fem::Vec3& p, const fem::Vec3& q) {
-        return (p - b).squaredNorm() < (q - b).squaredNorm();
-      });
+      std::sort(pts.begin(), pts.end(),
+                [&b](const fem::Vec3& p, const fem::Vec3& q) { return (p - b).squaredNorm() < (q - b).squaredNorm(); });
       if (pts.size() != static_cast<std::size_t>(elements) + 1) {
         throw GmshError(fmt::format("Gmsh meshed link {} with {} nodes, expected {}", i + 1, pts.size(), elements + 1));
       }
@@ -160,8 +162,8 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
   leg.rigid_segments.push_back({leg.reference_node, L.platform});
   const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);
   if (along_link) m.add_joint(L.platform, link_last, s_frame, fem::DofMask(bit(1) | bit(2)));
-  m.add_spring(L.platform, link_last, along_link ? translational_spring(ksp, 0, 0) : translational_spring(ksp, ksp, ksp),
-               s_frame);
+  m.add_spring(L.platform, link_last,
+               along_link ? translational_spring(ksp, 0, 0) : translational_spring(ksp, ksp, ksp), s_frame);
   leg.spring_part.push_back(s_part);
   return link_part;
 }

@@ -57,10 +57,10 @@ void validate(const LegBeamOptions& o);
 struct LegFeModel {
   fem::Model model;
   fem::NodeId reference_node = -1;
-  std::vector<std::string> part_names;   ///< part id -> name (the Gmsh physical group names)
-  std::vector<int> beam_part;            ///< part id of each beam element
-  std::vector<int> spring_part;          ///< part id of each spring element
-  std::vector<int> solid_part;           ///< part id of each solid element (solid links only)
+  std::vector<std::string> part_names;  ///< part id -> name (the Gmsh physical group names)
+  std::vector<int> beam_part;           ///< part id of each beam element
+  std::vector<int> spring_part;         ///< part id of each spring element
+  std::vector<int> solid_part;          ///< part id of each solid element (solid links only)
   struct Limb {
     fem::NodeId ground, slider, link_first, link_last, platform;
     std::vector<fem::NodeId> link_nodes;  ///< B_i to S_i, in order

@@ -1,28 +1,31 @@
 #include "mesh/leg_solid_model.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <map>
 
 #include "fem/error.hpp"
 
 namespace pkm::mesh {
 
-const char* to_string(FaceCoupling c) noexcept { return c == FaceCoupling::rigid ? "rigid" : "distributing"; }
+const char* to_string(FaceCoupling c) noexcept {
+  return c == FaceCoupling::rigid ? "rigid" : "distributing";
+}
 
 void validate(const LegSolidOptions& o) {
   if (o.element != fem::SolidType::Tet10 && o.element != fem::SolidType::Hex20) {
-    throw fem::InputError(fmt::format("leg solid model: element must be tet10 or hex20, got {}",
-                                      fem::solid_type_name(o.element)));
+    throw fem::InputError(
+        fmt::format("leg solid model: element must be tet10 or hex20, got {}", fem::solid_type_name(o.element)));
   }
   if (!(o.element_size_m > 0.0) || !(o.axial_element_length_m > 0.0)) {
     throw fem::InputError(fmt::format("leg solid model: element sizes must be positive, got {} m and {} m",
                                       o.element_size_m, o.axial_element_length_m));
   }
   if (o.radial_divisions < 1 || o.circumferential_divisions < 4 || o.circumferential_divisions % 4 != 0) {
-    throw fem::InputError(fmt::format("leg solid model: radial divisions >= 1 and circumferential divisions a "
-                                      "positive multiple of 4 required, got {} and {}",
-                                      o.radial_divisions, o.circumferential_divisions));
+    throw fem::InputError(
+        fmt::format("leg solid model: radial divisions >= 1 and circumferential divisions a "
+                    "positive multiple of 4 required, got {} and {}",
+                    o.radial_divisions, o.circumferential_divisions));
   }
   if (!o.reference_point_m.allFinite()) throw fem::InputError("leg solid model: reference point is not finite");
 }
@@ -60,7 +63,8 @@ LegFeModel build_leg_solid_model(const geometry::LegState& st, const LegFeProper
   std::map<long long, TubeMesh> meshes;
   auto key = [](double l) { return std::llround(l * 1e9); };
   for (const auto& f : st.limbs) {
-    if (!meshes.contains(key(f.link_length_m))) meshes.emplace(key(f.link_length_m), mesh_link(f.link_length_m, props, options));
+    if (!meshes.contains(key(f.link_length_m)))
+      meshes.emplace(key(f.link_length_m), mesh_link(f.link_length_m, props, options));
   }
 
   LegFeModel leg;

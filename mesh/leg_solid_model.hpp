@@ -23,10 +23,10 @@ enum class FaceCoupling { rigid, distributing };
 
 struct LegSolidOptions {
   fem::SolidType element = fem::SolidType::Tet10;
-  double element_size_m = 1.5e-3;       ///< tet10: target edge length
-  int radial_divisions = 2;             ///< hex20: through the wall
-  int circumferential_divisions = 16;   ///< hex20: multiple of 4
-  double axial_element_length_m = 2e-3; ///< hex20: axial layers = round(l / this)
+  double element_size_m = 1.5e-3;        ///< tet10: target edge length
+  int radial_divisions = 2;              ///< hex20: through the wall
+  int circumferential_divisions = 16;    ///< hex20: multiple of 4
+  double axial_element_length_m = 2e-3;  ///< hex20: axial layers = round(l / this)
   FaceCoupling coupling = FaceCoupling::rigid;
   JointSpringDirections joint_springs = JointSpringDirections::along_link;
   fem::Vec3 reference_point_m = fem::Vec3::Zero();

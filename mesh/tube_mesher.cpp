@@ -16,10 +16,14 @@ namespace {
 
 int gmsh_type(fem::SolidType t) {
   switch (t) {
-    case fem::SolidType::Tet4: return 4;
-    case fem::SolidType::Tet10: return 11;
-    case fem::SolidType::Hex8: return 5;
-    case fem::SolidType::Hex20: return 17;
+    case fem::SolidType::Tet4:
+      return 4;
+    case fem::SolidType::Tet10:
+      return 11;
+    case fem::SolidType::Hex8:
+      return 5;
+    case fem::SolidType::Hex20:
+      return 17;
   }
   return 0;
 }
@@ -32,11 +36,16 @@ std::vector<Eigen::Vector3d> pkm_reference_nodes() {
 
 std::vector<Eigen::Vector3d> reference_nodes(int gmsh_element_type) {
   switch (gmsh_element_type) {
-    case 4: return pkm_reference_nodes<fem::Tet4>();
-    case 11: return pkm_reference_nodes<fem::Tet10>();
-    case 5: return pkm_reference_nodes<fem::Hex8>();
-    case 17: return pkm_reference_nodes<fem::Hex20>();
-    default: throw GmshError(fmt::format("gmsh_to_pkm_order: unsupported Gmsh element type {}", gmsh_element_type));
+    case 4:
+      return pkm_reference_nodes<fem::Tet4>();
+    case 11:
+      return pkm_reference_nodes<fem::Tet10>();
+    case 5:
+      return pkm_reference_nodes<fem::Hex8>();
+    case 17:
+      return pkm_reference_nodes<fem::Hex20>();
+    default:
+      throw GmshError(fmt::format("gmsh_to_pkm_order: unsupported Gmsh element type {}", gmsh_element_type));
   }
 }
 
@@ -69,7 +78,9 @@ void build_hex_geometry(const TubeMeshOptions& o) {
     pout[static_cast<std::size_t>(q)] = addPoint(0, ro * std::cos(phi), ro * std::sin(phi));
   }
   std::array<int, 4> radial{}, arc_in{}, arc_out{};
-  for (int q = 0; q < 4; ++q) radial[static_cast<std::size_t>(q)] = gmsh::model::occ::addLine(pin[static_cast<std::size_t>(q)], pout[static_cast<std::size_t>(q)]);
+  for (int q = 0; q < 4; ++q)
+    radial[static_cast<std::size_t>(q)] =
+        gmsh::model::occ::addLine(pin[static_cast<std::size_t>(q)], pout[static_cast<std::size_t>(q)]);
   for (int q = 0; q < 4; ++q) {
     const auto a = static_cast<std::size_t>(q);
     const auto b = static_cast<std::size_t>((q + 1) % 4);
@@ -164,7 +175,8 @@ std::vector<int> gmsh_to_pkm_order(int type) {
   std::string name;
   int dim = 0, order = 0, nn = 0, np = 0;
   std::vector<double> local;
-  gmsh_call("getElementProperties", [&] { gmsh::model::mesh::getElementProperties(type, name, dim, order, nn, local, np); });
+  gmsh_call("getElementProperties",
+            [&] { gmsh::model::mesh::getElementProperties(type, name, dim, order, nn, local, np); });
   if (nn != static_cast<int>(pkm.size())) {
     throw GmshError(fmt::format("gmsh_to_pkm_order: Gmsh type {} has {} nodes, pkm element {}", type, nn, pkm.size()));
   }
@@ -175,7 +187,8 @@ std::vector<int> gmsh_to_pkm_order(int type) {
                               local[static_cast<std::size_t>(3 * g + 2)]);
       if ((q - pkm[i]).norm() < 1e-9) perm[i] = g;
     }
-    if (perm[i] < 0) throw GmshError(fmt::format("gmsh_to_pkm_order: no Gmsh node matches pkm node {} of type {}", i, type));
+    if (perm[i] < 0)
+      throw GmshError(fmt::format("gmsh_to_pkm_order: no Gmsh node matches pkm node {} of type {}", i, type));
   }
   return perm;
 }
@@ -251,7 +264,8 @@ std::vector<fem::NodeId> add_to_model(const SolidMesh& mesh, fem::Model& model, 
   const int n = fem::num_nodes(mesh.type);
   std::array<fem::NodeId, 20> ns{};
   for (const auto& el : mesh.elements) {
-    for (int i = 0; i < n; ++i) ns[static_cast<std::size_t>(i)] = ids[static_cast<std::size_t>(el[static_cast<std::size_t>(i)])];
+    for (int i = 0; i < n; ++i)
+      ns[static_cast<std::size_t>(i)] = ids[static_cast<std::size_t>(el[static_cast<std::size_t>(i)])];
     model.add_solid(mesh.type, material, std::span<const fem::NodeId>(ns.data(), static_cast<std::size_t>(n)));
   }
   return ids;
@@ -262,7 +276,8 @@ TubeCantilever make_tube_cantilever(const TubeMesh& tube, const fem::IsotropicMa
   TubeCantilever c;
   const std::int32_t mat = c.model.add_solid_material(material);
   c.mesh_nodes = add_to_model(tube.mesh, c.model, mat);
-  for (std::int32_t n : tube.root_nodes) c.model.add_support(c.mesh_nodes[static_cast<std::size_t>(n)], fem::kTranslations);
+  for (std::int32_t n : tube.root_nodes)
+    c.model.add_support(c.mesh_nodes[static_cast<std::size_t>(n)], fem::kTranslations);
   c.reference = c.model.add_node(fem::Vec3(tube.options.length_m, 0, 0), 6);
   std::vector<fem::NodeId> tip;
   tip.reserve(tube.tip_nodes.size());

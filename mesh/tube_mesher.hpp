@@ -24,11 +24,11 @@ struct TubeMeshOptions {
   double inner_diameter_m = 0.007;
   double length_m = 0.280;
   fem::SolidType element = fem::SolidType::Tet10;
-  double element_size_m = 1.0e-3;  ///< tets: target edge length
-  int radial_divisions = 2;        ///< hexes: elements through the wall
+  double element_size_m = 1.0e-3;      ///< tets: target edge length
+  int radial_divisions = 2;            ///< hexes: elements through the wall
   int circumferential_divisions = 16;  ///< hexes: around the circumference (multiple of 4)
-  int axial_divisions = 140;       ///< hexes: along the length
-  bool curved = true;               ///< quadratic: mid-edge nodes on the circles (else straight)
+  int axial_divisions = 140;           ///< hexes: along the length
+  bool curved = true;                  ///< quadratic: mid-edge nodes on the circles (else straight)
   bool verbose = false;
 };
 /// Throws GmshError (as an input error) unless 0 <= d_i < d_o, L > 0, sizes > 0, and the
@@ -37,8 +37,8 @@ void validate(const TubeMeshOptions& options);
 
 struct SolidMesh {
   fem::SolidType type = fem::SolidType::Tet10;
-  std::vector<fem::Vec3> nodes;                      ///< positions [m]
-  std::vector<std::array<std::int32_t, 20>> elements; ///< first num_nodes(type) used, pkm order
+  std::vector<fem::Vec3> nodes;                        ///< positions [m]
+  std::vector<std::array<std::int32_t, 20>> elements;  ///< first num_nodes(type) used, pkm order
 };
 
 struct TubeMesh {

@@ -1,17 +1,20 @@
 #include "postproc/comparison_report.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <fmt/format.h>
 
+#include "core/text_escape.hpp"
 #include "postproc/matrix_json.hpp"
 
 namespace pkm::postproc {
 
 namespace {
 
-std::string entry_name(int i, int j) { return fmt::format("K{}{}", i + 1, j + 1); }
+std::string entry_name(int i, int j) {
+  return fmt::format("K{}{}", i + 1, j + 1);
+}
 
 std::string verdict(const EntryComparison& e) {
   if (e.near_zero) return e.agrees ? "near zero, agrees" : "near zero, DIFFERS";
@@ -45,8 +48,8 @@ std::string why_paragraph(const std::vector<StepEffect>& effects) {
 std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold) {
   std::vector<StepEffect> out;
   for (std::size_t s = 1; s < chain.size(); ++s) {
-    const Matrix6d& prev = chain[s - 1].stiffness;
-    const Matrix6d& cur = chain[s].stiffness;
+    const Matrix6& prev = chain[s - 1].stiffness;
+    const Matrix6& cur = chain[s].stiffness;
     const double big = std::max(prev.cwiseAbs().maxCoeff(), cur.cwiseAbs().maxCoeff());
     StepEffect e{chain[s].label, chain[s].assumption, 0.0, {}};
     std::vector<std::pair<double, std::string>> moved;
@@ -56,7 +59,8 @@ std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, doub
         if (std::max(std::abs(a), std::abs(b)) < 1e-6 * big) continue;
         const double rel = std::abs(a) > 0 ? (b - a) / std::abs(a) : std::numeric_limits<double>::infinity();
         e.max_relative_change = std::max(e.max_relative_change, std::abs(rel));
-        if (std::abs(rel) > threshold) moved.emplace_back(std::abs(rel), fmt::format("{} {:+.3g}%", entry_name(i, j), 100.0 * rel));
+        if (std::abs(rel) > threshold)
+          moved.emplace_back(std::abs(rel), fmt::format("{} {:+.3g}%", entry_name(i, j), 100.0 * rel));
       }
     }
     std::sort(moved.begin(), moved.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
@@ -105,14 +109,16 @@ nlohmann::json comparison_json(const ComparisonContext& ctx, const StiffnessComp
   for (int k = 0; k < 6; ++k) {
     const int p = c.eigen.paired[static_cast<std::size_t>(k)];
     eig.push_back({{"fe_value", c.eigen.fe_values[k]},
-                   {"fe_vector", {c.eigen.fe_vectors(0, k), c.eigen.fe_vectors(1, k), c.eigen.fe_vectors(2, k),
-                                  c.eigen.fe_vectors(3, k), c.eigen.fe_vectors(4, k), c.eigen.fe_vectors(5, k)}},
+                   {"fe_vector",
+                    {c.eigen.fe_vectors(0, k), c.eigen.fe_vectors(1, k), c.eigen.fe_vectors(2, k),
+                     c.eigen.fe_vectors(3, k), c.eigen.fe_vectors(4, k), c.eigen.fe_vectors(5, k)}},
                    {"paired_analytic_value", c.eigen.analytic_values[p]},
                    {"alignment", c.eigen.alignment[k]}});
   }
   j["eigen"] = eig;
   json chain = json::array();
-  for (const auto& s : ctx.chain) chain.push_back({{"label", s.label}, {"assumption", s.assumption}, {"stiffness", matrix_json(s.stiffness)}});
+  for (const auto& s : ctx.chain)
+    chain.push_back({{"label", s.label}, {"assumption", s.assumption}, {"stiffness", matrix_json(s.stiffness)}});
   j["assumption_chain"] = chain;
   json effects = json::array();
   for (const auto& e : chain_effects(ctx.chain)) {
@@ -137,8 +143,8 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
                      verdict(e));
   });
   s += fmt::format("\n{} of {} significant entries agree within {:.1e} (largest relative difference {:.3e})\n",
-                   c.significant_entries - (c.disagreeing_entries), c.significant_entries,
-                   c.options.relative_tolerance, c.max_relative_difference);
+                   c.significant_entries - (c.disagreeing_entries), c.significant_entries, c.options.relative_tolerance,
+                   c.max_relative_difference);
   s += "\neigenvalues (ascending)   FE            analytic(paired)  alignment |v_fe . v_an|\n";
   for (int k = 0; k < 6; ++k) {
     s += fmt::format("  {}                     {:>12.5e}  {:>12.5e}      {:.6f}\n", k + 1, c.eigen.fe_values[k],
@@ -157,15 +163,16 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
 
 std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessComparison& c) {
   std::string s = fmt::format("# FE vs analytic stiffness: {}\n\n", ctx.case_name);
-  s += fmt::format("- case: `{}`\n- pose: {}\n- FE model: {} ({} DOFs, {:.3f} ms)\n- analytic model: {}\n"
-                   "- convention: {}\n- units: {}\n- order: x, y, z, u, v, w (forces then moments)\n"
-                   "- FE checks: symmetry {:.1e}, equilibrium residual {:.1e}, smallest eigenvalue {:.4g} ({})\n"
-                   "- tolerance: an entry agrees when |FE − analytic| ≤ {:.1e} |analytic|; entries below {:.0e} of "
-                   "the largest are near zero\n\n",
-                   ctx.case_path, ctx.pose, ctx.fe_model, ctx.fe_dofs, ctx.fe_seconds * 1e3, ctx.analytic_model,
-                   ctx.convention, ctx.units, c.fe_symmetry_error, ctx.fe_equilibrium_residual, c.fe_min_eigenvalue,
-                   c.fe_min_eigenvalue > 0 ? "positive definite" : "NOT positive definite",
-                   c.options.relative_tolerance, c.options.significance);
+  s += fmt::format(
+      "- case: `{}`\n- pose: {}\n- FE model: {} ({} DOFs, {:.3f} ms)\n- analytic model: {}\n"
+      "- convention: {}\n- units: {}\n- order: x, y, z, u, v, w (forces then moments)\n"
+      "- FE checks: symmetry {:.1e}, equilibrium residual {:.1e}, smallest eigenvalue {:.4g} ({})\n"
+      "- tolerance: an entry agrees when |FE − analytic| ≤ {:.1e} |analytic|; entries below {:.0e} of "
+      "the largest are near zero\n\n",
+      ctx.case_path, ctx.pose, ctx.fe_model, ctx.fe_dofs, ctx.fe_seconds * 1e3, ctx.analytic_model, ctx.convention,
+      ctx.units, c.fe_symmetry_error, ctx.fe_equilibrium_residual, c.fe_min_eigenvalue,
+      c.fe_min_eigenvalue > 0 ? "positive definite" : "NOT positive definite", c.options.relative_tolerance,
+      c.options.significance);
   s += fmt::format("**{} of {} significant entries agree** (largest relative difference {:.3e}).\n\n",
                    c.significant_entries - c.disagreeing_entries, c.significant_entries, c.max_relative_difference);
   s += "| entry | FE | analytic | FE − analytic | relative | verdict |\n|---|---:|---:|---:|---:|---|\n";
@@ -174,7 +181,8 @@ std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessCom
                      e.absolute_difference, e.near_zero ? "–" : fmt::format("{:+.3e}", e.relative_difference),
                      verdict(e));
   });
-  s += "\n## Eigenvalues and eigenvectors\n\n| # | FE eigenvalue | paired analytic eigenvalue | alignment \\|v_FE·v_an\\| | FE eigenvector (x y z u v w) |\n|---|---:|---:|---:|---|\n";
+  s += "\n## Eigenvalues and eigenvectors\n\n| # | FE eigenvalue | paired analytic eigenvalue | alignment "
+       "\\|v_FE·v_an\\| | FE eigenvector (x y z u v w) |\n|---|---:|---:|---:|---|\n";
   for (int k = 0; k < 6; ++k) {
     const auto v = c.eigen.fe_vectors.col(k);
     s += fmt::format("| {} | {:.5e} | {:.5e} | {:.6f} | {:+.3f} {:+.3f} {:+.3f} {:+.3f} {:+.3f} {:+.3f} |\n", k + 1,
@@ -206,42 +214,38 @@ std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessCom
 }
 
 std::string comparison_html(const ComparisonContext& ctx, const StiffnessComparison& c) {
-  auto esc = [](const std::string& in) {
-    std::string o;
-    for (char ch : in) {
-      if (ch == '<') o += "&lt;";
-      else if (ch == '>') o += "&gt;";
-      else if (ch == '&') o += "&amp;";
-      else o += ch;
-    }
-    return o;
-  };
-  std::string s = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pkmfem comparison " + esc(ctx.case_name) +
-                  "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}table{border-collapse:"
-                  "collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}td:first-child{text-align:left}"
-                  ".bad{background:#fdd}.ok{background:#dfd}</style></head><body>\n";
+  auto esc = [](const std::string& in) { return core::html_escape(in); };
+  std::string s =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pkmfem comparison " + esc(ctx.case_name) +
+      "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}table{border-collapse:"
+      "collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}td:first-child{text-align:left}"
+      ".bad{background:#fdd}.ok{background:#dfd}</style></head><body>\n";
   s += "<h1>FE vs analytic stiffness: " + esc(ctx.case_name) + "</h1>\n<ul>";
   for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{{"case", ctx.case_path},
-                                                                            {"pose", ctx.pose},
-                                                                            {"FE model", ctx.fe_model},
-                                                                            {"analytic model", ctx.analytic_model},
-                                                                            {"convention", ctx.convention},
-                                                                            {"units", ctx.units}}) {
+                                                                             {"pose", ctx.pose},
+                                                                             {"FE model", ctx.fe_model},
+                                                                             {"analytic model", ctx.analytic_model},
+                                                                             {"convention", ctx.convention},
+                                                                             {"units", ctx.units}}) {
     s += "<li><b>" + k + "</b>: " + esc(v) + "</li>";
   }
-  s += fmt::format("<li><b>FE checks</b>: symmetry {:.1e}, equilibrium residual {:.1e}, smallest eigenvalue {:.4g}</li>"
-                   "</ul>\n<p><b>{} of {} significant entries agree</b> within {:.1e} (largest relative difference "
-                   "{:.3e}).</p>\n",
-                   c.fe_symmetry_error, ctx.fe_equilibrium_residual, c.fe_min_eigenvalue,
-                   c.significant_entries - c.disagreeing_entries, c.significant_entries, c.options.relative_tolerance,
-                   c.max_relative_difference);
-  s += "<table><tr><th>entry</th><th>FE</th><th>analytic</th><th>FE − analytic</th><th>relative</th><th>verdict</th></tr>\n";
+  s += fmt::format(
+      "<li><b>FE checks</b>: symmetry {:.1e}, equilibrium residual {:.1e}, smallest eigenvalue {:.4g}</li>"
+      "</ul>\n<p><b>{} of {} significant entries agree</b> within {:.1e} (largest relative difference "
+      "{:.3e}).</p>\n",
+      c.fe_symmetry_error, ctx.fe_equilibrium_residual, c.fe_min_eigenvalue,
+      c.significant_entries - c.disagreeing_entries, c.significant_entries, c.options.relative_tolerance,
+      c.max_relative_difference);
+  s += "<table><tr><th>entry</th><th>FE</th><th>analytic</th><th>FE − "
+       "analytic</th><th>relative</th><th>verdict</th></tr>\n";
   for_each_upper_entry(c, [&](int i, int j, const EntryComparison& e) {
-    s += fmt::format("<tr class=\"{}\"><td>{}</td><td>{:.6e}</td><td>{:.6e}</td><td>{:.3e}</td><td>{}</td><td>{}</td></tr>\n",
-                     e.agrees ? "ok" : "bad", entry_name(i, j), e.fe, e.analytic, e.absolute_difference,
-                     e.near_zero ? "–" : fmt::format("{:+.3e}", e.relative_difference), verdict(e));
+    s += fmt::format(
+        "<tr class=\"{}\"><td>{}</td><td>{:.6e}</td><td>{:.6e}</td><td>{:.3e}</td><td>{}</td><td>{}</td></tr>\n",
+        e.agrees ? "ok" : "bad", entry_name(i, j), e.fe, e.analytic, e.absolute_difference,
+        e.near_zero ? "–" : fmt::format("{:+.3e}", e.relative_difference), verdict(e));
   });
-  s += "</table>\n<h2>Eigenvalues</h2>\n<table><tr><th>#</th><th>FE</th><th>analytic (paired)</th><th>alignment</th></tr>\n";
+  s += "</table>\n<h2>Eigenvalues</h2>\n<table><tr><th>#</th><th>FE</th><th>analytic "
+       "(paired)</th><th>alignment</th></tr>\n";
   for (int k = 0; k < 6; ++k) {
     s += fmt::format("<tr><td>{}</td><td>{:.5e}</td><td>{:.5e}</td><td>{:.6f}</td></tr>\n", k + 1, c.eigen.fe_values[k],
                      c.eigen.analytic_values[c.eigen.paired[static_cast<std::size_t>(k)]], c.eigen.alignment[k]);
@@ -250,9 +254,10 @@ std::string comparison_html(const ComparisonContext& ctx, const StiffnessCompari
   if (!ctx.chain.empty()) {
     s += "<h2>Where they differ and why</h2>\n<ul>\n";
     for (const auto& e : chain_effects(ctx.chain)) {
-      s += fmt::format("<li><b>{}</b>: {}. Largest change {:.3g} %{}</li>\n", esc(e.label), esc(e.assumption),
-                       100.0 * e.max_relative_change,
-                       e.moved.empty() ? std::string() : "; moved: " + esc(fmt::format("{}", fmt::join(e.moved, ", "))));
+      s +=
+          fmt::format("<li><b>{}</b>: {}. Largest change {:.3g} %{}</li>\n", esc(e.label), esc(e.assumption),
+                      100.0 * e.max_relative_change,
+                      e.moved.empty() ? std::string() : "; moved: " + esc(fmt::format("{}", fmt::join(e.moved, ", "))));
     }
     s += "</ul>\n";
   }

@@ -9,20 +9,20 @@
 
 namespace pkm::postproc {
 
-/// One model of the assumption chain (see cases/assumption_chain.hpp).
+/// One model of the assumption chain (see pipeline/assumption_chain.hpp).
 struct ChainEntry {
   std::string label;
   std::string assumption;
-  Matrix6d stiffness;
+  Matrix6 stiffness;
 };
 
 struct ComparisonContext {
   std::string case_name, case_path;
-  std::string pose;              ///< e.g. "configuration I, alpha = 0 deg, beta = 0 deg, zc = 247.992 mm"
-  std::string fe_model;          ///< e.g. "beam, Timoshenko, 8 elements per link, joint springs along_link"
-  std::string analytic_model;    ///< e.g. "paper" or "consistent"
-  std::string convention;        ///< reference point, frame, homogenisation, units
-  std::string units;             ///< unit of the entries, e.g. "N/m (homogenised by a = 0.28 m)"
+  std::string pose;            ///< e.g. "configuration I, alpha = 0 deg, beta = 0 deg, zc = 247.992 mm"
+  std::string fe_model;        ///< e.g. "beam, Timoshenko, 8 elements per link, joint springs along_link"
+  std::string analytic_model;  ///< e.g. "paper" or "consistent"
+  std::string convention;      ///< reference point, frame, homogenisation, units
+  std::string units;           ///< unit of the entries, e.g. "N/m (homogenised by a = 0.28 m)"
   long long fe_dofs = 0;
   double fe_seconds = 0.0;
   double fe_symmetry_error = 0.0;

@@ -94,7 +94,7 @@ void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, cons
   write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
 }
 
-void write_joint_contact_vtu(const std::string& path, const mesh::JointContactFields& f,
+void write_joint_contact_vtu(const std::string& path, const joints::JointContactFields& f,
                              const std::vector<std::string>& part_names, const std::string& direction,
                              const std::string& convention) {
   const auto n = static_cast<vtkIdType>(f.points.size());

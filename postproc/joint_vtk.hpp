@@ -3,7 +3,7 @@
 // ParaView (VTK 9.1 XML unstructured grid, binary, zlib-compressed, written atomically).
 #include <string>
 
-#include "mesh/joint_contact.hpp"
+#include "joints/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace pkm::postproc {
@@ -19,14 +19,14 @@ namespace pkm::postproc {
 void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const mesh::JointStiffness& stiffness,
                      const std::string& convention);
 
-/// The contact solution of one direction at one load (mesh/joint_contact.hpp): points = the
+/// The contact solution of one direction at one load (joints/joint_contact.hpp): points = the
 /// contact model's mesh nodes then the master-side copies of the interface nodes (so the two
 /// sides of the interface are separate points), cells = its tet10, cell data part_id. Point
 /// data: displacement_m (3), von_mises_Pa, and on the paired slave nodes contact_pressure_Pa,
 /// gap_m (NaN on every other point), contact_active (1 in contact, else 0), contact_paired
 /// (1 on the paired slave nodes). Field data: part_names, direction, load_direction (3),
 /// load_n, convention. Throws std::invalid_argument for inconsistent fields.
-void write_joint_contact_vtu(const std::string& path, const mesh::JointContactFields& fields,
+void write_joint_contact_vtu(const std::string& path, const joints::JointContactFields& fields,
                              const std::vector<std::string>& part_names, const std::string& direction,
                              const std::string& convention);
 

@@ -13,14 +13,14 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include <cmath>
-#include <filesystem>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "fem/element_results.hpp"
-#include "postproc/atomic_file.hpp"
 #include "postproc/vtk_xml_file.hpp"
 
 namespace pkm::postproc {
@@ -60,12 +60,13 @@ void add_solid_stress(vtkUnstructuredGrid& grid, const fem::Model& m, const fem:
   mises->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i) {
     const int c = count[static_cast<std::size_t>(i)];
-    const Eigen::Matrix<double, 6, 1> s = c > 0 ? Eigen::Matrix<double, 6, 1>(sum.col(i) / c) : Eigen::Matrix<double, 6, 1>::Zero();
+    const Eigen::Matrix<double, 6, 1> s =
+        c > 0 ? Eigen::Matrix<double, 6, 1>(sum.col(i) / c) : Eigen::Matrix<double, 6, 1>::Zero();
     // fem order xx yy zz yz xz xy -> VTK XX YY ZZ XY YZ XZ.
     stress->SetTuple6(i, s[0], s[1], s[2], s[5], s[3], s[4]);
-    const double vm = std::sqrt(0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) +
-                                       (s[2] - s[0]) * (s[2] - s[0])) +
-                                3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+    const double vm = std::sqrt(
+        0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) + (s[2] - s[0]) * (s[2] - s[0])) +
+        3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
     mises->SetValue(i, vm);
   }
   grid.GetPointData()->AddArray(stress);
@@ -123,10 +124,18 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     for (int k = 0; k < n; ++k) ids[static_cast<std::size_t>(k)] = el.nodes[static_cast<std::size_t>(k)];
     int type = VTK_QUADRATIC_TETRA;
     switch (el.type) {
-      case fem::SolidType::Tet4: type = VTK_TETRA; break;
-      case fem::SolidType::Tet10: type = VTK_QUADRATIC_TETRA; break;
-      case fem::SolidType::Hex8: type = VTK_HEXAHEDRON; break;
-      case fem::SolidType::Hex20: type = VTK_QUADRATIC_HEXAHEDRON; break;
+      case fem::SolidType::Tet4:
+        type = VTK_TETRA;
+        break;
+      case fem::SolidType::Tet10:
+        type = VTK_QUADRATIC_TETRA;
+        break;
+      case fem::SolidType::Hex8:
+        type = VTK_HEXAHEDRON;
+        break;
+      case fem::SolidType::Hex20:
+        type = VTK_QUADRATIC_HEXAHEDRON;
+        break;
     }
     grid->InsertNextCell(type, n, ids.data());
     part->InsertNextValue(leg.solid_part[e]);
@@ -149,7 +158,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     disp->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
     rot->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
     for (std::size_t n = 0; n < m.num_nodes(); ++n) {
-      const fem::Vec6 un = analysis.displacement(solution, static_cast<fem::NodeId>(n), c);
+      const core::Vector6 un = analysis.displacement(solution, static_cast<fem::NodeId>(n), c);
       disp->SetTuple3(static_cast<vtkIdType>(n), un[0], un[1], un[2]);
       rot->SetTuple3(static_cast<vtkIdType>(n), un[3], un[4], un[5]);
     }
@@ -170,7 +179,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
       bending->SetValue(b, std::max(std::hypot(f[4], f[5]), std::hypot(f[10], f[11])));
     }
     for (std::size_t s = 0; s < m.springs().size(); ++s) {
-      const fem::Vec6 f = fem::spring_force(m, analysis.dofs(), static_cast<std::int32_t>(s), u);
+      const core::Vector6 f = fem::spring_force(m, analysis.dofs(), static_cast<std::int32_t>(s), u);
       spring->SetValue(num_beams + static_cast<vtkIdType>(s), f.head<3>().norm());
     }
     for (auto* a : {axial.Get(), shear.Get(), torsion.Get(), bending.Get(), spring.Get()}) {
@@ -210,14 +219,14 @@ void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& 
                                const fem::StaticAnalysis& analysis, const fem::StaticSolution& solution,
                                Eigen::Index load_case, const std::string& case_name, const std::string& convention) {
   if (load_case < 0 || load_case >= solution.displacements.cols()) {
-    throw std::invalid_argument(fmt::format("write_leg_vtu_single_case: load case {} of {}", load_case,
-                                            solution.displacements.cols()));
+    throw std::invalid_argument(
+        fmt::format("write_leg_vtu_single_case: load case {} of {}", load_case, solution.displacements.cols()));
   }
   write_leg_grid(path, leg, analysis, solution, {load_case}, {case_name}, true, convention);
 }
 
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
-  write_file_atomically(path, [&](std::ostream& out) {
+  core::write_file_atomically(path, [&](std::ostream& out) {
     out << "<?xml version=\"1.0\"?>\n"
            "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n  <Collection>\n";
     for (const auto& e : entries) {

@@ -7,7 +7,9 @@
 namespace pkm::postproc {
 
 /// True for an FE model name ("fe_beam", "fe_solid").
-[[nodiscard]] inline bool is_fe_model_name(const std::string& m) { return m.rfind("fe_", 0) == 0; }
+[[nodiscard]] inline bool is_fe_model_name(const std::string& m) {
+  return m.rfind("fe_", 0) == 0;
+}
 
 /// "fe:analytic" for every FE x analytic pair of `models`, in model order.
 [[nodiscard]] inline std::vector<std::string> comparison_names(const std::vector<std::string>& models) {

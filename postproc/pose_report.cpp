@@ -1,14 +1,17 @@
 #include "postproc/pose_report.hpp"
+#include "core/units.hpp"
 
 #include <fmt/format.h>
 
 namespace pkm::postproc {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / core::kPi;
 }
 
-nlohmann::json to_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json to_json(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 
 nlohmann::json pose_json(const geometry::LegParameters& p, const geometry::LegState& st) {
   using nlohmann::json;
@@ -16,13 +19,14 @@ nlohmann::json pose_json(const geometry::LegParameters& p, const geometry::LegSt
   const auto names = geometry::coordinate_names(c);
   json j;
   j["configuration"] = geometry::to_string(c);
-  j["frame"] = "O: origin at the intersection of the actuator axes, X along limb 1's actuator, Y to the base vertex, Z up";
+  j["frame"] =
+      "O: origin at the intersection of the actuator axes, X along limb 1's actuator, Y to the base vertex, Z up";
   json q;
   for (std::size_t i = 0; i < 3; ++i) q[names[i]] = st.coordinates.q[i];
   j["coordinates"] = q;
   const auto par = st.parasitic_m();
   j["parasitic"] = c == geometry::Configuration::I ? json{{"xc_m", par[0]}, {"yc_m", par[1]}}
-                                                    : json{{"xc_m", par[0]}, {"zc_m", par[1]}};
+                                                   : json{{"xc_m", par[0]}, {"zc_m", par[1]}};
   j["platform_centre_m"] = to_json(st.platform_centre);
   j["rotation"] = json::array();
   for (int r = 0; r < 3; ++r) j["rotation"].push_back({st.rotation(r, 0), st.rotation(r, 1), st.rotation(r, 2)});
@@ -87,9 +91,8 @@ std::string pose_text(const geometry::LegParameters& p, const geometry::LegState
     out("{:<5} {:>10.4f} {:>10.4f} ({:>8.3f},{:>8.3f},{:>8.3f})   ({:>8.3f},{:>8.3f},{:>8.3f})   "
         "({:>6.4f},{:>6.4f},{:>6.4f}) {:>9.3f} {:>9.3f}\n",
         i + 1, f.stroke_m * 1e3, f.slider_position_m * 1e3, f.r_joint_centre.x() * 1e3, f.r_joint_centre.y() * 1e3,
-        f.r_joint_centre.z() * 1e3, f.s_joint_centre.x() * 1e3, f.s_joint_centre.y() * 1e3,
-        f.s_joint_centre.z() * 1e3, f.link_axis.x(), f.link_axis.y(), f.link_axis.z(), angles.s_joint_rad[i] * kDeg,
-        angles.r_joint_rad[i] * kDeg);
+        f.r_joint_centre.z() * 1e3, f.s_joint_centre.x() * 1e3, f.s_joint_centre.y() * 1e3, f.s_joint_centre.z() * 1e3,
+        f.link_axis.x(), f.link_axis.y(), f.link_axis.z(), angles.s_joint_rad[i] * kDeg, angles.r_joint_rad[i] * kDeg);
   }
   out("\nR-joint axes s2: ({:.0f},{:.0f},{:.0f}) ({:.0f},{:.0f},{:.0f}) ({:.0f},{:.0f},{:.0f}); actuator axes s1: "
       "+X, -X, +Y\n",

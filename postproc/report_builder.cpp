@@ -1,5 +1,6 @@
 #include "postproc/report_builder.hpp"
 
+#include "core/units.hpp"
 #include "postproc/model_names.hpp"
 
 #include <fmt/format.h>
@@ -14,7 +15,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "postproc/atomic_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
 
 namespace pkm::postproc {
 
@@ -23,8 +25,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
+using core::kPi;
 
 // q of a record in display units: degrees, degrees, mm.
 json display_q(const json& r) {
@@ -108,18 +109,18 @@ std::map<std::string, std::vector<int>> parse_chosen_poses(const std::vector<std
       index = -1;
     }
     if (colon == std::string::npos || used == 0 || used != w.size() - colon - 1) {
-      throw std::invalid_argument(fmt::format("--pose \"{}\": expected SET:INDEX, e.g. \"{}:0\"", w,
-                                              names.empty() ? "fig8" : names.front()));
+      throw core::Error(core::ErrorKind::input, fmt::format("--pose \"{}\": expected SET:INDEX, e.g. \"{}:0\"", w,
+                                                            names.empty() ? "fig8" : names.front()));
     }
     const std::string set = w.substr(0, colon);
     const auto it = set_sizes.find(set);
     if (it == set_sizes.end()) {
-      throw std::invalid_argument(
-          fmt::format("--pose \"{}\": no pose set \"{}\" in the store (sets: {})", w, set, fmt::join(names, ", ")));
+      throw core::Error(core::ErrorKind::input, fmt::format("--pose \"{}\": no pose set \"{}\" in the store (sets: {})",
+                                                            w, set, fmt::join(names, ", ")));
     }
     if (index < 0 || static_cast<std::size_t>(index) >= it->second) {
-      throw std::invalid_argument(fmt::format("--pose \"{}\": index {} is outside set \"{}\" (0 to {})", w, index, set,
-                                              static_cast<long long>(it->second) - 1));
+      throw core::Error(core::ErrorKind::input, fmt::format("--pose \"{}\": index {} is outside set \"{}\" (0 to {})",
+                                                            w, index, set, static_cast<long long>(it->second) - 1));
     }
     out[set].push_back(index);
   }
@@ -303,13 +304,14 @@ json report_data(const ReportInput& in) {
     }
     if (const auto uc = user_chosen.find(set.at("name").get<std::string>()); uc != user_chosen.end()) {
       for (const int index : uc->second) {
-        const auto pi = std::find_if(poses.begin(), poses.end(),
-                                     [&](const json& q) { return q.at("index").get<int>() == index; });
+        const auto pi =
+            std::find_if(poses.begin(), poses.end(), [&](const json& q) { return q.at("index").get<int>() == index; });
         const json& p = *pi;  // parse_chosen_poses checked 0 <= index < size
         const auto it = in.records.find(p.at("key").get<std::string>());
         if (it == in.records.end()) {
-          throw std::invalid_argument(fmt::format("--pose \"{}:{}\": that pose is not in the store yet (rerun the batch)",
-                                                  set.at("name").get<std::string>(), index));
+          throw core::Error(core::ErrorKind::input,
+                            fmt::format("--pose \"{}:{}\": that pose is not in the store yet (rerun the batch)",
+                                        set.at("name").get<std::string>(), index));
         }
         data["chosen"].push_back(chosen_pose(set, p, it->second, "chosen (--pose)", models, comps));
       }
@@ -335,7 +337,7 @@ ReportResult write_report(const ReportInput& in, const ReportOptions& o) {
   fs::create_directories(out / "figures");
   const json data = report_data(in);
   result.data_path = (out / "report_data.json").string();
-  write_file_atomically(result.data_path, [&](std::ostream& s) { s << data.dump(1) << '\n'; });
+  core::write_file_atomically(result.data_path, [&](std::ostream& s) { s << data.dump(1) << '\n'; });
 
   if (o.figures) {
     std::string script = (fs::path(o.source_dir) / "postproc" / "report_plots.py").string();
@@ -370,7 +372,7 @@ ReportResult write_report(const ReportInput& in, const ReportOptions& o) {
   }
   result.html_path = (out / "report.html").string();
   const std::string html = report_html(data, result.figures, result.figure_note, o);
-  write_file_atomically(result.html_path, [&](std::ostream& s) { s << html; });
+  core::write_file_atomically(result.html_path, [&](std::ostream& s) { s << html; });
   return result;
 }
 

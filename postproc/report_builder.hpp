@@ -2,7 +2,7 @@
 // The report of a batch's results store (pkmfem report): the data it shows, reduced from the
 // store's records, written as a self-contained HTML file plus PNG and SVG figures made by
 // matplotlib (postproc/report_plots.py, run with Debian's /usr/bin/python3). The store is
-// read by the caller (cases::ResultStore); this module sees plain JSON only.
+// read by the caller (batch::ResultStore); this module sees plain JSON only.
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include "core/error.hpp"
+#include "core/text_escape.hpp"
 
 namespace pkm::postproc {
 
@@ -14,23 +16,11 @@ using nlohmann::json;
 namespace {
 
 [[noreturn]] void refuse(const std::string& source, const std::string& why) {
-  throw std::invalid_argument(fmt::format("mesh convergence file {}: {}", source, why));
+  throw core::Error(core::ErrorKind::input, fmt::format("mesh convergence file {}: {}", source, why));
 }
 
 std::string esc(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    if (c == '<') {
-      o += "&lt;";
-    } else if (c == '>') {
-      o += "&gt;";
-    } else if (c == '&') {
-      o += "&amp;";
-    } else {
-      o += c;
-    }
-  }
-  return o;
+  return core::html_escape(s);
 }
 
 std::string cell(double v, const char* format = "{:.6e}") {

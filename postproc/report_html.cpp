@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_escape.hpp"
 #include "postproc/report_builder.hpp"
 
 namespace pkm::postproc {
@@ -18,26 +19,7 @@ namespace {
 constexpr std::array<const char*, 6> kEntry{"kx", "ky", "kz", "ku", "kv", "kw"};
 
 std::string esc(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    switch (c) {
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '&':
-        o += "&amp;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
+  return core::html_escape(s);
 }
 
 std::string base64(const std::string& in) {
@@ -297,19 +279,20 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
   h += "<h2>Joint extraction</h2>\n";
   const json& used = data["joint_stiffnesses_n_per_m"];
   if (!used.is_null()) {
-    h += fmt::format("<p>The batch's models used Ksp = <span data-value=\"{:.17g}\">{:.4e}</span> N/m and Krp = "
-                     "<span data-value=\"{:.17g}\">{:.4e}</span> N/m ({}).</p>\n",
-                     used["ksp"].get<double>(), used["ksp"].get<double>(), used["krp"].get<double>(),
-                     used["krp"].get<double>(),
-                     data["joint_stiffness_file"].get<std::string>().empty()
-                         ? std::string("from the case's [physical] section")
-                         : "from the joint stiffness file " + esc(data["joint_stiffness_file"].get<std::string>()));
+    h += fmt::format(
+        "<p>The batch's models used Ksp = <span data-value=\"{:.17g}\">{:.4e}</span> N/m and Krp = "
+        "<span data-value=\"{:.17g}\">{:.4e}</span> N/m ({}).</p>\n",
+        used["ksp"].get<double>(), used["ksp"].get<double>(), used["krp"].get<double>(), used["krp"].get<double>(),
+        data["joint_stiffness_file"].get<std::string>().empty()
+            ? std::string("from the case's [physical] section")
+            : "from the joint stiffness file " + esc(data["joint_stiffness_file"].get<std::string>()));
   }
   const json& jx = data["joint_extraction"];
   if (jx.is_null()) {
-    h += "<p>No joint-stiffness extraction given: <code>pkmfem joints CASE --out FILE</code> writes one, which a case's "
-         "<code>[physical] joint_stiffness_file</code> then uses (and the report shows), or pass <code>--joints "
-         "FILE</code>.</p>\n";
+    h +=
+        "<p>No joint-stiffness extraction given: <code>pkmfem joints CASE --out FILE</code> writes one, which a case's "
+        "<code>[physical] joint_stiffness_file</code> then uses (and the report shows), or pass <code>--joints "
+        "FILE</code>.</p>\n";
   } else {
     h += fmt::format("<p>From <code>{}</code>: {} interface, {}; {} refinement levels, ratio {}.</p>\n",
                      esc(jx["source"].get<std::string>()), esc(jx["interface"].get<std::string>()),
@@ -319,27 +302,28 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
          "<th>paper (N/m)</th><th>extracted / paper</th></tr>\n";
     for (const char* key : {"ksp", "krp"}) {
       const json& v = jx[key];
-      h += fmt::format("<tr><th>{}</th><td data-value=\"{:.17g}\">{:.4e}</td><td>{}, {}</td><td>{}</td>"
-                       "<td data-value=\"{:.17g}\">{:.3e}</td><td data-value=\"{:.17g}\">{:.3f}</td></tr>\n",
-                       key == std::string("ksp") ? "Ksp" : "Krp", v["value_n_per_m"].get<double>(),
-                       v["value_n_per_m"].get<double>(), esc(v["joint"].get<std::string>()),
-                       esc(v["direction"].get<std::string>()), esc(v["value_source"].get<std::string>()),
-                       v["paper_n_per_m"].get<double>(), v["paper_n_per_m"].get<double>(),
-                       v["ratio_to_paper"].get<double>(), v["ratio_to_paper"].get<double>());
+      h += fmt::format(
+          "<tr><th>{}</th><td data-value=\"{:.17g}\">{:.4e}</td><td>{}, {}</td><td>{}</td>"
+          "<td data-value=\"{:.17g}\">{:.3e}</td><td data-value=\"{:.17g}\">{:.3f}</td></tr>\n",
+          key == std::string("ksp") ? "Ksp" : "Krp", v["value_n_per_m"].get<double>(), v["value_n_per_m"].get<double>(),
+          esc(v["joint"].get<std::string>()), esc(v["direction"].get<std::string>()),
+          esc(v["value_source"].get<std::string>()), v["paper_n_per_m"].get<double>(), v["paper_n_per_m"].get<double>(),
+          v["ratio_to_paper"].get<double>(), v["ratio_to_paper"].get<double>());
     }
     h += "</table>\n<table id=\"joint_levels\"><tr><th>joint</th><th>direction</th><th>k per level, coarse to fine "
          "(N/m)</th><th>DOFs (finest)</th><th>order</th><th>value used (N/m)</th></tr>\n";
     for (const auto& d : jx["directions"]) {
       std::string ks;
-      for (const auto& k : d["k_n_per_m"]) ks += fmt::format("<span data-value=\"{:.17g}\">{:.4e}</span> ", k.get<double>(), k.get<double>());
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td data-value=\"{:.17g}\">{:.4e} "
-                       "({})</td></tr>\n",
-                       esc(d["joint"].get<std::string>()), esc(d["direction"].get<std::string>()), ks,
-                       d["dofs"].empty() ? 0LL : d["dofs"].back().get<long long>(),
-                       d["observed_order"].is_null() ? std::string("–")
-                                                     : fmt::format("{:.2f}", d["observed_order"].get<double>()),
-                       d["value_n_per_m"].get<double>(), d["value_n_per_m"].get<double>(),
-                       esc(d["value_source"].get<std::string>()));
+      for (const auto& k : d["k_n_per_m"])
+        ks += fmt::format("<span data-value=\"{:.17g}\">{:.4e}</span> ", k.get<double>(), k.get<double>());
+      h += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td data-value=\"{:.17g}\">{:.4e} "
+          "({})</td></tr>\n",
+          esc(d["joint"].get<std::string>()), esc(d["direction"].get<std::string>()), ks,
+          d["dofs"].empty() ? 0LL : d["dofs"].back().get<long long>(),
+          d["observed_order"].is_null() ? std::string("–") : fmt::format("{:.2f}", d["observed_order"].get<double>()),
+          d["value_n_per_m"].get<double>(), d["value_n_per_m"].get<double>(),
+          esc(d["value_source"].get<std::string>()));
     }
     h += "</table>\n";
   }

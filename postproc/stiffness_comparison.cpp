@@ -6,24 +6,26 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "core/error.hpp"
 
 namespace pkm::postproc {
 
 void validate(const ComparisonOptions& o) {
   if (!(o.relative_tolerance > 0.0 && o.relative_tolerance < 1.0)) {
-    throw std::invalid_argument("comparison: relative_tolerance must lie in (0, 1), got " +
-                                std::to_string(o.relative_tolerance));
+    throw core::Error(core::ErrorKind::input,
+                      "comparison: relative_tolerance must lie in (0, 1), got " + std::to_string(o.relative_tolerance));
   }
   if (!(o.significance > 0.0 && o.significance < 1.0)) {
-    throw std::invalid_argument("comparison: significance must lie in (0, 1), got " + std::to_string(o.significance));
+    throw core::Error(core::ErrorKind::input,
+                      "comparison: significance must lie in (0, 1), got " + std::to_string(o.significance));
   }
 }
 
 namespace {
-EigenComparison compare_eigen(const Matrix6d& fe, const Matrix6d& analytic) {
+EigenComparison compare_eigen(const Matrix6& fe, const Matrix6& analytic) {
   EigenComparison e;
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> sf(0.5 * (fe + fe.transpose()));
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> sa(0.5 * (analytic + analytic.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Matrix6> sf(0.5 * (fe + fe.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Matrix6> sa(0.5 * (analytic + analytic.transpose()));
   e.fe_values = sf.eigenvalues();
   e.analytic_values = sa.eigenvalues();
   e.fe_vectors = sf.eigenvectors();
@@ -45,7 +47,7 @@ EigenComparison compare_eigen(const Matrix6d& fe, const Matrix6d& analytic) {
 }
 }  // namespace
 
-StiffnessComparison compare_stiffness(const Matrix6d& fe, const Matrix6d& analytic, const ComparisonOptions& options) {
+StiffnessComparison compare_stiffness(const Matrix6& fe, const Matrix6& analytic, const ComparisonOptions& options) {
   validate(options);
   StiffnessComparison c;
   c.options = options;
@@ -58,7 +60,8 @@ StiffnessComparison compare_stiffness(const Matrix6d& fe, const Matrix6d& analyt
       e.fe = fe(i, j);
       e.analytic = analytic(i, j);
       e.absolute_difference = e.fe - e.analytic;
-      e.near_zero = std::abs(e.analytic) < options.significance * scale && std::abs(e.fe) < options.significance * scale;
+      e.near_zero =
+          std::abs(e.analytic) < options.significance * scale && std::abs(e.fe) < options.significance * scale;
       if (e.near_zero) {
         e.agrees = std::abs(e.absolute_difference) <= options.relative_tolerance * scale;
       } else {

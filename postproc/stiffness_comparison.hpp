@@ -4,11 +4,12 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include "core/matrix6.hpp"
 
 namespace pkm::postproc {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
+using core::Matrix6;
+using core::Vector6;
 
 struct ComparisonOptions {
   /// An entry agrees when |fe - analytic| <= relative_tolerance * |analytic|.
@@ -34,27 +35,27 @@ struct EntryComparison {
 /// Eigen-decomposition side by side. Eigenvalues ascending; FE eigenvector j is paired with
 /// the analytic one it is most parallel to; alignment = |v_fe . v_analytic| (1 = same direction).
 struct EigenComparison {
-  Vector6d fe_values, analytic_values;
-  Matrix6d fe_vectors, analytic_vectors;  ///< columns, unit
-  std::array<int, 6> paired{};            ///< analytic index paired with FE index j
-  Vector6d alignment;
+  Vector6 fe_values, analytic_values;
+  Matrix6 fe_vectors, analytic_vectors;  ///< columns, unit
+  std::array<int, 6> paired{};           ///< analytic index paired with FE index j
+  Vector6 alignment;
 };
 
 struct StiffnessComparison {
   ComparisonOptions options;
-  Matrix6d fe, analytic;
+  Matrix6 fe, analytic;
   std::array<std::array<EntryComparison, 6>, 6> entries{};
   int significant_entries = 0;
   int disagreeing_entries = 0;
   double max_relative_difference = 0.0;  ///< over significant entries
   EigenComparison eigen;
-  double fe_symmetry_error = 0.0;        ///< ||K - K^T||_F / ||K||_F
-  double fe_min_eigenvalue = 0.0;        ///< positive-definite iff > 0
+  double fe_symmetry_error = 0.0;  ///< ||K - K^T||_F / ||K||_F
+  double fe_min_eigenvalue = 0.0;  ///< positive-definite iff > 0
   [[nodiscard]] bool all_agree() const noexcept { return disagreeing_entries == 0; }
 };
 
 /// Compares `fe` with `analytic` (both symmetric 6x6 in one convention).
-[[nodiscard]] StiffnessComparison compare_stiffness(const Matrix6d& fe, const Matrix6d& analytic,
+[[nodiscard]] StiffnessComparison compare_stiffness(const Matrix6& fe, const Matrix6& analytic,
                                                     const ComparisonOptions& options = {});
 
 /// Axis names of the 6 entries, in order (x, y, z, u, v, w).

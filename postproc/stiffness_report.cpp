@@ -1,11 +1,11 @@
 #include "postproc/stiffness_report.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <cmath>
 #include <sstream>
 
-#include "postproc/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace pkm::postproc {
 
@@ -19,23 +19,33 @@ std::string convention(const analytic::StiffnessMatrix& k, const analytic::Model
   s += fmt::format("reference point {} = ({:.6f}, {:.6f}, {:.6f}) mm in frame O (moments about it)\n",
                    analytic::to_string(k.reference), k.reference_point_m.x() * 1e3, k.reference_point_m.y() * 1e3,
                    k.reference_point_m.z() * 1e3);
-  s += "frame           O (origin at the actuator-axis intersection, X along limb 1's actuator, Y to the base vertex, Z up)\n";
+  s += "frame           O (origin at the actuator-axis intersection, X along limb 1's actuator, Y to the base vertex, "
+       "Z up)\n";
   s += "order           (x, y, z, u, v, w): forces then moments; translations then rotations about X, Y, Z\n";
-  s += fmt::format("homogenisation  {} (a = {:.6g} m): ", analytic::to_string(k.homogenisation), k.characteristic_length_m);
+  s += fmt::format("homogenisation  {} (a = {:.6g} m): ", analytic::to_string(k.homogenisation),
+                   k.characteristic_length_m);
   switch (k.homogenisation) {
-    case analytic::Homogenisation::divide: s += "H K H, H = diag(I, I/a); every entry in N/m\n"; break;
-    case analytic::Homogenisation::multiply: s += "H K H, H = diag(I, a I)\n"; break;
-    case analytic::Homogenisation::none: s += "physical: N/m | N/rad ; N/rad | N m/rad\n"; break;
+    case analytic::Homogenisation::divide:
+      s += "H K H, H = diag(I, I/a); every entry in N/m\n";
+      break;
+    case analytic::Homogenisation::multiply:
+      s += "H K H, H = diag(I, a I)\n";
+      break;
+    case analytic::Homogenisation::none:
+      s += "physical: N/m | N/rad ; N/rad | N m/rad\n";
+      break;
   }
-  s += fmt::format("units reading   {}; link section {}\n", analytic::to_string(k.units), analytic::to_string(o.section));
+  s += fmt::format("units reading   {}; link section {}\n", analytic::to_string(k.units),
+                   analytic::to_string(o.section));
   if (o.model == analytic::ModelKind::paper) {
-    s += fmt::format("paper readings  Eq. 43a {}, drive term {}, Ja rows {}\n", analytic::to_string(o.actuation_combination),
-                     analytic::to_string(o.drive_compliance_sign), analytic::to_string(o.actuation_row_scaling));
+    s += fmt::format("paper readings  Eq. 43a {}, drive term {}, Ja rows {}\n",
+                     analytic::to_string(o.actuation_combination), analytic::to_string(o.drive_compliance_sign),
+                     analytic::to_string(o.actuation_row_scaling));
   }
   return s;
 }
 
-std::string matrix_text(const analytic::Matrix6d& m) {
+std::string matrix_text(const core::Matrix6& m) {
   std::string s = "      ";
   for (const char* a : kAxes) s += fmt::format("{:>14}", a);
   s += '\n';
@@ -49,7 +59,6 @@ std::string matrix_text(const analytic::Matrix6d& m) {
 
 }  // namespace
 
-
 std::string stiffness_text(const analytic::StiffnessResult& r, const analytic::StiffnessIndices& ix,
                            const analytic::ModelOptions& options) {
   std::string s = convention(r.stiffness, options);
@@ -58,13 +67,16 @@ std::string stiffness_text(const analytic::StiffnessResult& r, const analytic::S
   s += fmt::format("  eigenvalues      {:.6e}\n", fmt::join(ix.eigenvalues, " "));
   s += fmt::format("  determinant      {:.6e}\n  trace(K^-1)      {:.6e}\n  KSI (min/max)    {:.6e}\n", ix.determinant,
                    ix.compliance_trace, ix.ksi);
-  s += fmt::format("  symmetry error   {:.3e}   positive definite: {}\n", ix.symmetry_error, ix.positive_definite ? "yes" : "no");
-  s += "limbs  k.s1        drive C [m/N]   link l/AE [m/N]  joints [m/N]    Ka [N/m]        Kc [N/m]        row scale\n";
+  s += fmt::format("  symmetry error   {:.3e}   positive definite: {}\n", ix.symmetry_error,
+                   ix.positive_definite ? "yes" : "no");
+  s +=
+      "limbs  k.s1        drive C [m/N]   link l/AE [m/N]  joints [m/N]    Ka [N/m]        Kc [N/m]        row scale\n";
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& l = r.limbs[i];
-    s += fmt::format("  {}   {:+.6f}  {:+.6e}  {:.6e}     {:.6e}    {:.6e}    {:.6e}    {:+.6f}\n", i + 1, l.actuator_projection,
-                     l.drive_compliance_m_per_n, l.link_axial_compliance_m_per_n, l.joint_compliance_m_per_n,
-                     l.actuation_stiffness_n_per_m, l.constraint_stiffness_n_per_m, l.actuation_row_scale);
+    s += fmt::format("  {}   {:+.6f}  {:+.6e}  {:.6e}     {:.6e}    {:.6e}    {:.6e}    {:+.6f}\n", i + 1,
+                     l.actuator_projection, l.drive_compliance_m_per_n, l.link_axial_compliance_m_per_n,
+                     l.joint_compliance_m_per_n, l.actuation_stiffness_n_per_m, l.constraint_stiffness_n_per_m,
+                     l.actuation_row_scale);
   }
   for (std::size_t i = 0; i < 3; ++i) {
     s += fmt::format("limb {} actuation share of K:\n", i + 1) + matrix_text(r.limbs[i].actuation_part);
@@ -112,7 +124,8 @@ nlohmann::json stiffness_json(const analytic::StiffnessResult& r, const analytic
            {{"diagonal", ix.diagonal},
             {"eigenvalues", ix.eigenvalues},
             {"determinant", ix.determinant},
-            {"compliance_trace", std::isfinite(ix.compliance_trace) ? nlohmann::json(ix.compliance_trace) : nlohmann::json()},
+            {"compliance_trace",
+             std::isfinite(ix.compliance_trace) ? nlohmann::json(ix.compliance_trace) : nlohmann::json()},
             {"ksi", ix.ksi},
             {"symmetry_error", ix.symmetry_error},
             {"positive_definite", ix.positive_definite}}},
@@ -124,11 +137,12 @@ std::string fit_text(const analytic::FitResult& f, const analytic::PrintedMatrix
   const auto names = geometry::coordinate_names(f.pose.configuration);
   std::string s = fmt::format("target {} (scale {:g}, {} decimals; half unit {:g} N/m)\n", target.name, target.scale,
                               target.decimals, target.half_unit());
-  s += fmt::format("stated home   {} = {:.9g}, {} = {:.9g}, {} = {:.9g}: {} of 36 entries within half a unit (max {:.3f})\n",
-                   names[0], stated_pose.q[0], names[1], stated_pose.q[1], names[2], stated_pose.q[2], stated.entries_within,
-                   stated.max_abs_normalised);
-  s += fmt::format("fitted pose   {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", names[0], f.pose.q[0], names[1], f.pose.q[1],
-                   names[2], f.pose.q[2]);
+  s += fmt::format(
+      "stated home   {} = {:.9g}, {} = {:.9g}, {} = {:.9g}: {} of 36 entries within half a unit (max {:.3f})\n",
+      names[0], stated_pose.q[0], names[1], stated_pose.q[1], names[2], stated_pose.q[2], stated.entries_within,
+      stated.max_abs_normalised);
+  s += fmt::format("fitted pose   {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", names[0], f.pose.q[0], names[1],
+                   f.pose.q[1], names[2], f.pose.q[2]);
   s += fmt::format("              D0 (PrRS, PR(P)S) = ({:.6f}, {:.6f}) mm; strokes = ({:.6f}, {:.6f}, {:.6f}) mm\n",
                    f.mechanism.zero_stroke_position_prrs_m * 1e3, f.mechanism.zero_stroke_position_prps_m * 1e3,
                    f.strokes_m[0] * 1e3, f.strokes_m[1] * 1e3, f.strokes_m[2] * 1e3);
@@ -138,7 +152,8 @@ std::string fit_text(const analytic::FitResult& f, const analytic::PrintedMatrix
                    (f.strokes_m[2] + f.mechanism.zero_stroke_position_prps_m) * 1e3);
   s += fmt::format("fit           {} iterations, cost {:.6g}; {} of 36 entries within half a unit (max {:.3f})\n",
                    f.iterations, f.cost, f.comparison.entries_within, f.comparison.max_abs_normalised);
-  s += fmt::format("model / {} (printed units, x {:g}) and (model - printed) / half unit:\n", target.name, target.scale);
+  s +=
+      fmt::format("model / {} (printed units, x {:g}) and (model - printed) / half unit:\n", target.name, target.scale);
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) s += fmt::format("{:>10.5f}", f.model(i, j) / target.scale);
     s += "   |";
@@ -175,8 +190,8 @@ nlohmann::json fit_json(const analytic::FitResult& f, const analytic::PrintedMat
 std::string claims_text(const std::vector<analytic::ClaimCheck>& claims) {
   std::string s;
   for (const auto& c : claims) {
-    s += fmt::format("  [{}] {}: {} = {:.6g} (threshold {:g})\n", c.holds ? "holds" : "FAILS", c.claim, c.measure, c.value,
-                     c.threshold);
+    s += fmt::format("  [{}] {}: {} = {:.6g} (threshold {:g})\n", c.holds ? "holds" : "FAILS", c.claim, c.measure,
+                     c.value, c.threshold);
   }
   return s;
 }
@@ -184,7 +199,11 @@ std::string claims_text(const std::vector<analytic::ClaimCheck>& claims) {
 nlohmann::json claims_json(const std::vector<analytic::ClaimCheck>& claims) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& c : claims) {
-    out.push_back({{"claim", c.claim}, {"measure", c.measure}, {"value", c.value}, {"threshold", c.threshold}, {"holds", c.holds}});
+    out.push_back({{"claim", c.claim},
+                   {"measure", c.measure},
+                   {"value", c.value},
+                   {"threshold", c.threshold},
+                   {"holds", c.holds}});
   }
   return out;
 }
@@ -192,10 +211,11 @@ nlohmann::json claims_json(const std::vector<analytic::ClaimCheck>& claims) {
 void write_sweep_csv(const std::string& path, geometry::Configuration c, const analytic::ModelOptions& options,
                      const std::vector<analytic::SweepPoint>& points) {
   const auto names = geometry::coordinate_names(c);
-  write_file_atomically(path, [&](std::ostream& out) {
-    out << fmt::format("# pkmfem analytic sweep, configuration {}, model {}, reference point {}, homogenisation {} (a)\n",
-                       geometry::to_string(c), analytic::to_string(options.model), analytic::to_string(options.reference_point),
-                       analytic::to_string(options.homogenisation));
+  core::write_file_atomically(path, [&](std::ostream& out) {
+    out << fmt::format(
+        "# pkmfem analytic sweep, configuration {}, model {}, reference point {}, homogenisation {} (a)\n",
+        geometry::to_string(c), analytic::to_string(options.model), analytic::to_string(options.reference_point),
+        analytic::to_string(options.homogenisation));
     out << fmt::format("i1,i2,{},{},{},feasible,kx,ky,kz,ku,kv,kw\n", names[0], names[1], names[2]);
     for (const auto& p : points) {
       out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{}", p.i1, p.i2, p.pose.q[0], p.pose.q[1], p.pose.q[2],

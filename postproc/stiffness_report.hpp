@@ -18,11 +18,11 @@ namespace pkm::postproc {
 [[nodiscard]] nlohmann::json stiffness_json(const analytic::StiffnessResult& r, const analytic::StiffnessIndices& ix,
                                             const analytic::ModelOptions& options);
 
-
 /// The fit: target, fitted pose, strokes and D0, model vs printed entry by entry
 /// (normalised residuals in half units of the last printed digit).
 [[nodiscard]] std::string fit_text(const analytic::FitResult& f, const analytic::PrintedMatrix& target,
-                                   const analytic::PrintedComparison& stated, const geometry::PoseCoordinates& stated_pose);
+                                   const analytic::PrintedComparison& stated,
+                                   const geometry::PoseCoordinates& stated_pose);
 [[nodiscard]] nlohmann::json fit_json(const analytic::FitResult& f, const analytic::PrintedMatrix& target,
                                       const analytic::PrintedComparison& stated,
                                       const geometry::PoseCoordinates& stated_pose);

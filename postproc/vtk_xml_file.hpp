@@ -7,7 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "postproc/atomic_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
 
 namespace pkm::postproc {
 
@@ -15,14 +16,15 @@ template <class Writer, class Data>
 void write_vtk_xml_atomically(const std::string& path, Data* data) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string tmp = temporary_path_for(path);
+  const std::string tmp = core::temporary_path_for(path);
   vtkNew<Writer> writer;
   writer->SetFileName(tmp.c_str());
   writer->SetInputData(data);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp);
-  commit_temporary(tmp, path);
+  if (writer->Write() != 1)
+    throw core::Error(core::ErrorKind::io, "cannot write " + path + ": VTK could not write " + tmp);
+  core::commit_temporary(tmp, path);
 }
 
 }  // namespace pkm::postproc

@@ -3,21 +3,28 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "postproc/atomic_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/units.hpp"
 
 namespace pkm::postproc {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / core::kPi;
 
 const char* limit_key(geometry::Limit l) {
   switch (l) {
-    case geometry::Limit::stroke_low: return "stroke_low";
-    case geometry::Limit::stroke_high: return "stroke_high";
-    case geometry::Limit::s_joint_angle: return "s_joint_angle";
-    case geometry::Limit::r_joint_angle: return "r_joint_angle";
-    case geometry::Limit::interference: return "interference";
-    case geometry::Limit::none: break;
+    case geometry::Limit::stroke_low:
+      return "stroke_low";
+    case geometry::Limit::stroke_high:
+      return "stroke_high";
+    case geometry::Limit::s_joint_angle:
+      return "s_joint_angle";
+    case geometry::Limit::r_joint_angle:
+      return "r_joint_angle";
+    case geometry::Limit::interference:
+      return "interference";
+    case geometry::Limit::none:
+      break;
   }
   return "none";
 }
@@ -89,7 +96,7 @@ std::string workspace_text(const geometry::WorkspaceOptions& o, const geometry::
 void write_workspace_csv(const std::string& path, const geometry::WorkspaceOptions& o,
                          const geometry::WorkspaceResult& r) {
   const auto names = geometry::coordinate_names(o.configuration);
-  write_file_atomically(path, [&](std::ostream& out) {
+  core::write_file_atomically(path, [&](std::ostream& out) {
     fmt::print(out, "{},{},{},tip_x_m,tip_y_m,tip_z_m\n", names[0], names[1], names[2]);
     for (const auto& pt : r.points) {
       fmt::print(out, "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", pt.q[0], pt.q[1], pt.q[2], pt.tip.x(),

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git clang-format python3
   libeigen3-dev
   libsuitesparse-dev libopenblas-dev libopenblas0-pthread
   libgmsh-dev gmsh

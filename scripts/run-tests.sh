@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The tests, on a fresh Debian 12 machine as root: install, build with warnings as errors,
-# run every test (ctest, ParaView's own reading of the VTK output included); then build again with AddressSanitizer + UndefinedBehaviorSanitizer
+# run every test (ctest: clang-format and layering checks, ParaView's own reading of the VTK output included); then build again with AddressSanitizer + UndefinedBehaviorSanitizer
 # and run the fast tests there. .ci/run calls exactly this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."

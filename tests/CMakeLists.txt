@@ -10,14 +10,21 @@ function(pkm_add_test)
                         pkm::compile_options)
   target_compile_definitions(${ARG_NAME} PRIVATE
     PKM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PKM_PAPER_DIR="${PROJECT_SOURCE_DIR}/../shared/paper")
+    PKM_PRINTED_VALUES="${PROJECT_SOURCE_DIR}/data/paper/tian2019-printed-values.toml")
   if(NOT ARG_LABELS)
     set(ARG_LABELS fast)
   endif()
   gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir geometry analytic fem mesh leg cases postproc apps batch joints)
+add_subdirectory(support)
+
+# Style and layering of the whole tree (docs/architecture.md holds the layering rule).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering format PROPERTIES LABELS fast)
+foreach(dir core geometry analytic fem mesh casefile leg postproc apps batch joints)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -14,7 +14,8 @@ using namespace pkm;
 
 void pose_evaluation(benchmark::State& state, geometry::Configuration c, analytic::ModelKind kind) {
   const auto p = geometry::tian2019_parameters();
-  const auto mc = analytic::resolve_constants(analytic::PhysicalParameters{}, analytic::default_options(kind), p.platform_side_m);
+  const auto mc =
+      analytic::resolve_constants(analytic::PhysicalParameters{}, analytic::default_options(kind), p.platform_side_m);
   const bool one = c == geometry::Configuration::I;
   double phase = 0.0, sink = 0.0;
   for (auto _ : state) {
@@ -24,15 +25,19 @@ void pose_evaluation(benchmark::State& state, geometry::Configuration c, analyti
                                        : std::array<double, 3>{0.52 + 0.05 * s, 0.05 * s, -0.05 + 0.01 * s}};
     const auto st = geometry::try_inverse_kinematics(p, q);
     if (!st) continue;
-    const analytic::Matrix6d k = analytic::stiffness_matrix(mc, *st);
+    const core::Matrix6 k = analytic::stiffness_matrix(mc, *st);
     sink += k(2, 2);
     benchmark::DoNotOptimize(sink);
   }
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_PaperConfigI(benchmark::State& s) { pose_evaluation(s, geometry::Configuration::I, analytic::ModelKind::paper); }
-void BM_PaperConfigIII(benchmark::State& s) { pose_evaluation(s, geometry::Configuration::III, analytic::ModelKind::paper); }
+void BM_PaperConfigI(benchmark::State& s) {
+  pose_evaluation(s, geometry::Configuration::I, analytic::ModelKind::paper);
+}
+void BM_PaperConfigIII(benchmark::State& s) {
+  pose_evaluation(s, geometry::Configuration::III, analytic::ModelKind::paper);
+}
 void BM_ConsistentConfigI(benchmark::State& s) {
   pose_evaluation(s, geometry::Configuration::I, analytic::ModelKind::consistent);
 }

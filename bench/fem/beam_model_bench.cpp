@@ -1,6 +1,6 @@
 // A beam model of 60 Timoshenko elements (three 20-element limbs from the ground to a
 // platform node, each tied to it by a spherical joint, and a stiff 6x6 drive spring per
-// limb) condensed onto the platform's 6 DOFs: six load cases. Issue 4 asks < 100 us.
+// limb) condensed onto the platform's 6 DOFs: six load cases. The bar: < 100 us.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -30,7 +30,7 @@ Leg make_leg(int elements_per_limb) {
     const NodeId ground = m.add_node(base);
     m.add_support(ground, kAllDofs);
     const NodeId slider = m.add_node(base);
-    Mat6 k = Mat6::Identity() * 1e9;
+    Matrix6 k = Matrix6::Identity() * 1e9;
     k(0, 0) = 2e7;  // drive compliance along the local x (the actuator axis)
     m.add_spring(ground, slider, k, Mat3::Identity());
     NodeId prev = slider;

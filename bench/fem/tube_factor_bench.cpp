@@ -50,7 +50,7 @@ void BM_TubeTet10Pipeline(benchmark::State& state) {
   for (auto _ : state) {
     mesh::TubeCantilever c = mesh::make_tube_cantilever(t, steel);
     fem::StaticAnalysis an(c.model);
-    fem::Vec6 f = fem::Vec6::Zero();
+    core::Vector6 f = core::Vector6::Zero();
     f[1] = 100.0;
     const auto s = an.solve(std::vector<fem::LoadCase>{{"Fy", {{c.reference, f}}}});
     benchmark::DoNotOptimize(s.displacements.data());

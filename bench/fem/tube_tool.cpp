@@ -25,7 +25,9 @@ namespace {
 
 using namespace pkm;
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 double peak_rss_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -101,7 +103,7 @@ int solve(const std::string& dir, const std::string& backend, const std::string&
   for (std::int32_t n : root) m.add_support(n, fem::kTranslations);
   fem::LoadCase lc{"Fy", {}};
   for (std::size_t i = 0; i < fn.size(); ++i) {
-    fem::Vec6 v = fem::Vec6::Zero();
+    core::Vector6 v = core::Vector6::Zero();
     v.head<3>() = fem::Vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
     lc.loads.push_back({fn[i], v});
   }
@@ -117,12 +119,15 @@ int solve(const std::string& dir, const std::string& backend, const std::string&
   for (std::int32_t n : fn) mean_uy += an.displacement(s, n, 0)[1];
   mean_uy /= static_cast<double>(fn.size());
   const auto& st = an.solver_stats();
-  std::printf("pkmfem %s (ordering %s): dofs %lld, nnz(K upper) %lld, nnz(L) %.4g\n", fem::backend_name(opt.solver.backend), ordering.c_str(),
-              static_cast<long long>(st.n), static_cast<long long>(st.matrix_nonzeros), st.factor_nonzeros);
-  std::printf("pkmfem time: model %.3f s, T+pattern+assembly+ordering+factorization %.3f s (ordering+symbolic %.3f, "
-              "numeric factorization %.3f), solve %.3f s, total %.3f s\n",
-              t_model, t_setup, st.analyze_seconds, st.factor_seconds, t_solve, total);
-  std::printf("pkmfem factorization: %.4g flop, %.2f GFLOP/s\n", st.factor_flops, st.factor_flops / st.factor_seconds * 1e-9);
+  std::printf("pkmfem %s (ordering %s): dofs %lld, nnz(K upper) %lld, nnz(L) %.4g\n",
+              fem::backend_name(opt.solver.backend), ordering.c_str(), static_cast<long long>(st.n),
+              static_cast<long long>(st.matrix_nonzeros), st.factor_nonzeros);
+  std::printf(
+      "pkmfem time: model %.3f s, T+pattern+assembly+ordering+factorization %.3f s (ordering+symbolic %.3f, "
+      "numeric factorization %.3f), solve %.3f s, total %.3f s\n",
+      t_model, t_setup, st.analyze_seconds, st.factor_seconds, t_solve, total);
+  std::printf("pkmfem factorization: %.4g flop, %.2f GFLOP/s\n", st.factor_flops,
+              st.factor_flops / st.factor_seconds * 1e-9);
   std::printf("pkmfem backward error %.3e, relative residual %.3e\n", s.backward_error[0], s.relative_residual[0]);
   std::printf("pkmfem mean tip uy %.12e m\n", mean_uy);
   std::printf("pkmfem peak RSS %.1f MiB\n", peak_rss_mib());
@@ -153,7 +158,8 @@ int main(int argc, char** argv) {
       return solve(argv[2], argc > 3 ? argv[3] : "cholmod-supernodal", argc > 4 ? argv[4] : "default");
     }
     if (cmd == "gemm") return gemm(argc > 2 ? std::stoi(argv[2]) : 3000);
-    std::fprintf(stderr, "usage: tube_tool prepare <h_m> <dir> | solve <dir> [backend] [default|metis|amd] | gemm [n]\n");
+    std::fprintf(stderr,
+                 "usage: tube_tool prepare <h_m> <dir> | solve <dir> [backend] [default|metis|amd] | gemm [n]\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tube_tool: %s\n", e.what());

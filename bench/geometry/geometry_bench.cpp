@@ -1,4 +1,4 @@
-// Benchmarks of issue 2: the Monte-Carlo workspace (300000 samples, every limit, both cores)
+// Benchmarks of geometry: the Monte-Carlo workspace (300000 samples, every limit, both cores)
 // and one inverse kinematics with joint frames.
 #include <benchmark/benchmark.h>
 

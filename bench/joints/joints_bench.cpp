@@ -1,4 +1,4 @@
-// Issue 6's performance bar: one bonded joint-stiffness extraction (Gmsh meshing, assembly,
+// The performance bar: one bonded joint-stiffness extraction (Gmsh meshing, assembly,
 // CHOLMOD factorization, condensation at the joint centre) at a few hundred thousand DOFs
 // in under 2 minutes on this machine. Arg: refinement level of cases/joints_default.toml
 // (element sizes 1.5 / 0.6 mm divided by 2^(level/3)); counters: DOFs, mesh and solve seconds.
@@ -6,10 +6,10 @@
 
 #include <chrono>
 
-#include "cases/case_file.hpp"
-#include "cases/joint_extraction.hpp"
-#include "cases/joints_section.hpp"
-#include "mesh/joint_contact.hpp"
+#include "casefile/case_file.hpp"
+#include "casefile/joints_section.hpp"
+#include "joints/joint_contact.hpp"
+#include "joints/joint_extraction.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace {
@@ -32,25 +32,25 @@ void run_joint(benchmark::State& state, const Options& o, Mesher mesher) {
   state.counters["solve_s"] = solve_s;
 }
 
-pkm::cases::JointsSpec spec() {
-  return pkm::cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_default.toml").joints;
+pkm::casefile::JointsSpec spec() {
+  return pkm::casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_default.toml").joints;
 }
 
 void BM_SphericalJointBondedExtraction(benchmark::State& state) {
-  run_joint(state, pkm::cases::spherical_at_level(spec(), static_cast<int>(state.range(0))),
+  run_joint(state, pkm::casefile::spherical_at_level(spec(), static_cast<int>(state.range(0))),
             pkm::mesh::mesh_spherical_joint);
 }
 void BM_RevoluteJointBondedExtraction(benchmark::State& state) {
-  run_joint(state, pkm::cases::revolute_at_level(spec(), static_cast<int>(state.range(0))),
+  run_joint(state, pkm::casefile::revolute_at_level(spec(), static_cast<int>(state.range(0))),
             pkm::mesh::mesh_revolute_joint);
 }
 BENCHMARK(BM_SphericalJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_RevoluteJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-// One contact extraction (issue 6's bar: < 2 min at the default mesh): a joint at a contact
+// One contact extraction (the bar: < 2 min at the default mesh): a joint at a contact
 // level of cases/joints_contact.toml (Arg 0; level 2 is ~210k DOFs) and a clearance (Arg 1,
 // micrometres), all its contact directions as `pkmfem joints` loads them
-// (cases::contact_load_direction), the curve at 250, 625, 1000 N (the joints_contact.toml
+// (joints::contact_load_direction), the curve at 250, 625, 1000 N (the joints_contact.toml
 // loads), the active set warm-started from the previous load, plus the bonded comparison.
 // Counters: DOFs, the secant and tangent at 1 kN and the seconds per direction, the bonded
 // value with the same BCs; over all loads, the active-set iterations, factorizations,
@@ -58,18 +58,18 @@ BENCHMARK(BM_RevoluteJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSe
 template <class Options, class Mesher>
 void run_contact(benchmark::State& state, const std::string& joint, const Options& o, Mesher mesher) {
   const auto mesh = mesher(o);
-  pkm::mesh::JointContactOptions co;
+  pkm::joints::JointContactOptions co;
   co.clearance_m = static_cast<double>(state.range(1)) * 1e-6;
   std::vector<pkm::fem::Vec3> dirs;
   std::vector<std::string> names;
   for (const auto& d : mesh.direction_names) {
-    dirs.push_back(pkm::cases::contact_load_direction(joint, d));
+    dirs.push_back(pkm::joints::contact_load_direction(joint, d));
     names.push_back(d);
   }
-  std::vector<pkm::mesh::JointContactCurve> curves;
+  std::vector<pkm::joints::JointContactCurve> curves;
   for (auto _ : state) {
     try {
-      curves = pkm::mesh::joint_contact_curves(mesh, dirs, names, {250.0, 625.0, 1000.0}, co);
+      curves = pkm::joints::joint_contact_curves(mesh, dirs, names, {250.0, 625.0, 1000.0}, co);
     } catch (const pkm::fem::ContactError& e) {
       state.SkipWithError(e.what());
       return;
@@ -99,17 +99,17 @@ void run_contact(benchmark::State& state, const std::string& joint, const Option
   state.counters["update_s"] = update_s;
   state.counters["solve_s"] = solve_s;
 }
-pkm::cases::JointsSpec contact_spec() {
-  return pkm::cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_contact.toml").joints;
+pkm::casefile::JointsSpec contact_spec() {
+  return pkm::casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_contact.toml").joints;
 }
 void BM_SphericalJointContactExtraction(benchmark::State& state) {
   const int level = static_cast<int>(state.range(0));
-  run_contact(state, "spherical", pkm::cases::spherical_at_level(contact_spec(), level),
+  run_contact(state, "spherical", pkm::casefile::spherical_at_level(contact_spec(), level),
               pkm::mesh::mesh_spherical_joint);
 }
 void BM_RevoluteJointContactExtraction(benchmark::State& state) {
   const int level = static_cast<int>(state.range(0));
-  run_contact(state, "revolute", pkm::cases::revolute_at_level(contact_spec(), level),
+  run_contact(state, "revolute", pkm::casefile::revolute_at_level(contact_spec(), level),
               pkm::mesh::mesh_revolute_joint);
 }
 BENCHMARK(BM_SphericalJointContactExtraction)

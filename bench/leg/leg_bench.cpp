@@ -1,24 +1,24 @@
-// Issue 5's figures: one pose of the leg built with Gmsh, solved for the six unit load cases
+// The leg's figures: one pose of the leg built with Gmsh, solved for the six unit load cases
 // and condensed to the 6x6 at the reference node — the beam model and the solid model.
 #include <benchmark/benchmark.h>
 
 #include <functional>
 
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
+#include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "pipeline/leg_evaluation.hpp"
 
 namespace {
 
 // Times evaluate_fe at the configuration-I home with the case's [fe] changed by `adjust`.
-void run_leg(benchmark::State& state, const std::function<void(pkm::cases::FeSpec&)>& adjust) {
-  const auto c = pkm::cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
-  const auto st = pkm::geometry::inverse_kinematics(c.mechanism, pkm::cases::resolve_pose(c));
-  pkm::cases::FeSpec fe = c.fe;
+void run_leg(benchmark::State& state, const std::function<void(pkm::casefile::FeSpec&)>& adjust) {
+  const auto c = pkm::casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
+  const auto st = pkm::geometry::inverse_kinematics(c.mechanism, pkm::casefile::resolve_pose(c));
+  pkm::casefile::FeSpec fe = c.fe;
   adjust(fe);
   long long dofs = 0;
   for (auto _ : state) {
-    auto r = pkm::cases::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+    auto r = pkm::pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
     dofs = r->analysis->dofs().size();
     benchmark::DoNotOptimize(r->condensation.stiffness);
   }
@@ -27,14 +27,14 @@ void run_leg(benchmark::State& state, const std::function<void(pkm::cases::FeSpe
 
 // Arg: elements per link.
 void BM_BeamLegBuildSolveCondense(benchmark::State& state) {
-  run_leg(state, [&state](pkm::cases::FeSpec& fe) { fe.elements_per_link = static_cast<int>(state.range(0)); });
+  run_leg(state, [&state](pkm::casefile::FeSpec& fe) { fe.elements_per_link = static_cast<int>(state.range(0)); });
 }
 BENCHMARK(BM_BeamLegBuildSolveCondense)->Arg(1)->Arg(8)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 // The solid leg (three tet10 tubes) of about 300k DOFs. Arg: element size in 0.1 mm.
 void BM_SolidLegBuildSolveCondense(benchmark::State& state) {
-  run_leg(state, [&state](pkm::cases::FeSpec& fe) {
-    fe.discretisation = pkm::cases::FeDiscretisation::solid;
+  run_leg(state, [&state](pkm::casefile::FeSpec& fe) {
+    fe.discretisation = pkm::casefile::FeDiscretisation::solid;
     fe.solid.element_size_m = static_cast<double>(state.range(0)) * 1e-4;
   });
 }

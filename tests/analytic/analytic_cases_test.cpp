@@ -3,17 +3,17 @@
 
 #include <toml++/toml.h>
 
-#include "cases/case_error.hpp"
-#include "cases/case_file.hpp"
-#include "cases/printed_values.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "casefile/printed_values.hpp"
 
-namespace pkm::cases {
+namespace pkm::casefile {
 namespace {
 
 const std::string kCase = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
 
 TEST(PhysicalSection, ShippedCaseCarriesTable2) {
-  const auto root = toml::parse_file(std::string(PKM_PAPER_DIR) + "/printed-values.toml");
+  const auto root = toml::parse_file(std::string(PKM_PRINTED_VALUES));
   const auto c = load_case(kCase);
   EXPECT_EQ(c.physical.youngs_modulus_pa, root["table2_physical"]["E"].value<double>().value());
   EXPECT_EQ(c.physical.link_area_m2, root["table2_physical"]["A"].value<double>().value());
@@ -37,11 +37,11 @@ TEST(PhysicalSection, BadValuesNameTheKey) {
 }
 
 TEST(PrintedValues, ReaderScalesTheRows) {
-  const auto m = read_printed_matrix(std::string(PKM_PAPER_DIR) + "/printed-values.toml", "K10");
+  const auto m = read_printed_matrix(std::string(PKM_PRINTED_VALUES), "K10");
   EXPECT_DOUBLE_EQ(m.values(2, 2), 4.2617e8);
   EXPECT_DOUBLE_EQ(m.half_unit(), 5000.0);
-  EXPECT_THROW((void)read_printed_matrix(std::string(PKM_PAPER_DIR) + "/printed-values.toml", "K99"), CaseError);
+  EXPECT_THROW((void)read_printed_matrix(std::string(PKM_PRINTED_VALUES), "K99"), CaseError);
 }
 
 }  // namespace
-}  // namespace pkm::cases
+}  // namespace pkm::casefile

@@ -22,10 +22,10 @@ double slider_position(const geometry::LimbFrame& f, const Eigen::Vector3d& s) {
   return along + std::sqrt(f.link_length_m * f.link_length_m - perp2);
 }
 
-Eigen::Vector3d moved(const Eigen::Vector3d& s, const Eigen::Vector3d& p, const Vector6d& t, double eps) {
+Eigen::Vector3d moved(const Eigen::Vector3d& s, const Eigen::Vector3d& p, const Vector6& t, double eps) {
   const Eigen::Vector3d w = t.tail<3>();
-  const Eigen::Matrix3d r = w.norm() > 0 ? Eigen::AngleAxisd(eps * w.norm(), w.normalized()).toRotationMatrix()
-                                         : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d r =
+      w.norm() > 0 ? Eigen::AngleAxisd(eps * w.norm(), w.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity();
   return p + eps * t.head<3>() + r * (s - p);
 }
 
@@ -38,7 +38,7 @@ TEST_P(JacobianFd, RowsAreTheDerivativesOfSliderAndOutOfPlaneDisplacement) {
     for (const Eigen::Vector3d& p : {Eigen::Vector3d(Eigen::Vector3d::Zero()), st.platform_centre, st.end_link_tip}) {
       const Matrix36d ja = actuation_jacobian(st, p, ActuationRowScaling::inverse_projection);
       const Matrix36d jc = constraint_jacobian(st, p);
-      Vector6d t;
+      Vector6 t;
       for (int k = 0; k < 6; ++k) t(k) = n(rng);
       const double eps = 1e-6;
       for (int i = 0; i < 3; ++i) {
@@ -54,10 +54,10 @@ TEST_P(JacobianFd, RowsAreTheDerivativesOfSliderAndOutOfPlaneDisplacement) {
 }
 
 // The twist about O that takes state a to state b (exact log of the rotation).
-Vector6d twist_between(const geometry::LegState& a, const geometry::LegState& b) {
+Vector6 twist_between(const geometry::LegState& a, const geometry::LegState& b) {
   const Eigen::Matrix3d dr = b.rotation * a.rotation.transpose();
   const Eigen::AngleAxisd aa(dr);
-  Vector6d t;
+  Vector6 t;
   t.head<3>() = b.platform_centre - dr * a.platform_centre;  // the platform point at O
   t.tail<3>() = aa.angle() * aa.axis();
   return t;
@@ -73,7 +73,7 @@ TEST_P(JacobianFd, StrokeChangeByForwardKinematicsGivesUnitActuationAndNoConstra
     const Matrix36d jc = constraint_jacobian(st, Eigen::Vector3d::Zero());
     // Finite differences of forward kinematics are only accurate away from singularities:
     // keep the poses whose overall Jacobian (homogenised by a) is well conditioned.
-    const Eigen::JacobiSVD<Matrix6d> svd(overall_jacobian(ja, jc, Homogenisation::divide, p.platform_side_m));
+    const Eigen::JacobiSVD<Matrix6> svd(overall_jacobian(ja, jc, Homogenisation::divide, p.platform_side_m));
     if (svd.singularValues()(0) > 50.0 * svd.singularValues()(5)) continue;
     ++checked;
     for (int i = 0; i < 3; ++i) {
@@ -84,9 +84,9 @@ TEST_P(JacobianFd, StrokeChangeByForwardKinematicsGivesUnitActuationAndNoConstra
         sm[static_cast<std::size_t>(i)] -= eps;
         const auto a = geometry::forward_kinematics(p, GetParam(), sp, st.coordinates).state;
         const auto b = geometry::forward_kinematics(p, GetParam(), sm, st.coordinates).state;
-        return Vector6d((twist_between(st, a) - twist_between(st, b)) / (2 * eps));
+        return Vector6((twist_between(st, a) - twist_between(st, b)) / (2 * eps));
       };
-      const Vector6d t = (4.0 * fd(1e-5) - fd(2e-5)) / 3.0;
+      const Vector6 t = (4.0 * fd(1e-5) - fd(2e-5)) / 3.0;
       const Eigen::Vector3d act = ja * t, con = jc * t;
       for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(act(k), k == i ? 1.0 : 0.0, 1e-5) << "stroke " << i + 1 << " row " << k + 1;

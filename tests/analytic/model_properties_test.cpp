@@ -19,9 +19,9 @@ TEST(ModelProperties, SymmetricAndPositiveDefiniteAtRandomPoses) {
     for (auto kind : {ModelKind::paper, ModelKind::consistent}) {
       const auto mc = resolve_constants(PhysicalParameters{}, default_options(kind), 0.28);
       for (const auto& st : states) {
-        const Matrix6d k = stiffness_matrix(mc, st);
+        const Matrix6 k = stiffness_matrix(mc, st);
         ASSERT_LE((k - k.transpose()).cwiseAbs().maxCoeff(), 1e-15 * k.cwiseAbs().maxCoeff());
-        const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(k, Eigen::EigenvaluesOnly);
+        const Eigen::SelfAdjointEigenSolver<Matrix6> eig(k, Eigen::EigenvaluesOnly);
         // Six springs with independent wrenches away from singularities: positive definite.
         ASSERT_GT(eig.eigenvalues()(0), 1e-12 * eig.eigenvalues()(5)) << "configuration " << geometry::to_string(c);
         ++evaluated;
@@ -39,7 +39,7 @@ TEST(ConsistentModel, EnergyEqualsTheSumOverSpringsOfTheirElongations) {
     ModelOptions phys = default_options(ModelKind::consistent);
     phys.homogenisation = Homogenisation::none;
     const auto r = evaluate_stiffness(resolve_constants(PhysicalParameters{}, phys, 0.28), st);
-    Vector6d t;
+    Vector6 t;
     for (int i = 0; i < 6; ++i) t(i) = n(rng);
     double energy = 0.0;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -58,8 +58,10 @@ TEST(ConsistentModel, EnergyEqualsTheSumOverSpringsOfTheirElongations) {
 TEST(ConsistentModel, PaperRowScalingWeightsActuationByInverseSquaredProjection) {
   // The paper's actuation share is the consistent one times Ka/k_a/(k.s1)^2 per limb.
   const auto st = testing::random_states(geometry::Configuration::I, 1, 2).front();
-  const auto paper = evaluate_stiffness(resolve_constants(PhysicalParameters{}, default_options(ModelKind::paper), 0.28), st);
-  const auto cons = evaluate_stiffness(resolve_constants(PhysicalParameters{}, default_options(ModelKind::consistent), 0.28), st);
+  const auto paper =
+      evaluate_stiffness(resolve_constants(PhysicalParameters{}, default_options(ModelKind::paper), 0.28), st);
+  const auto cons =
+      evaluate_stiffness(resolve_constants(PhysicalParameters{}, default_options(ModelKind::consistent), 0.28), st);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& lp = paper.limbs[i];
     const auto& lc = cons.limbs[i];
@@ -67,7 +69,8 @@ TEST(ConsistentModel, PaperRowScalingWeightsActuationByInverseSquaredProjection)
                           (lp.actuator_projection * lp.actuator_projection);
     EXPECT_LE((lp.actuation_part - factor * lc.actuation_part).cwiseAbs().maxCoeff(),
               1e-12 * lp.actuation_part.cwiseAbs().maxCoeff());
-    EXPECT_LE((lp.constraint_part - lc.constraint_part).cwiseAbs().maxCoeff(), 1e-12 * lp.constraint_part.cwiseAbs().maxCoeff());
+    EXPECT_LE((lp.constraint_part - lc.constraint_part).cwiseAbs().maxCoeff(),
+              1e-12 * lp.constraint_part.cwiseAbs().maxCoeff());
   }
 }
 

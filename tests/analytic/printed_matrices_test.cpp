@@ -3,9 +3,9 @@
 // docs/analytic.md), the reference values are the printed ones.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "analytic/fit.hpp"
 #include "analytic/sign_slip.hpp"
@@ -59,7 +59,7 @@ TEST(PrintedValues, Table2MatchesTheLibraryDefaults) {
   EXPECT_EQ(ph.screw_pitch_diameter_m, testing::table2("ds"));
   EXPECT_EQ(ph.screw_lead_m, testing::table2("p"));
   const TubeSection t = tube_section(ph.link_outer_diameter_m, ph.link_inner_diameter_m);
-  EXPECT_NEAR(t.area_m2, 4.0055e-5, 5e-10);             // the file's comment: 4.0055e-5
+  EXPECT_NEAR(t.area_m2, 4.0055e-5, 5e-10);              // the file's comment: 4.0055e-5
   EXPECT_NEAR(t.bending_inertia_m4, 3.7302e-10, 5e-15);  // and 3.7302e-10
 }
 
@@ -67,7 +67,7 @@ TEST(PrintedValues, PrintedMatricesAreSymmetricAndPositiveDefinite) {
   for (const char* name : {"K10", "K30"}) {
     const PrintedMatrix m = printed(name);
     EXPECT_EQ((m.values - m.values.transpose()).cwiseAbs().maxCoeff(), 0.0) << name;
-    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(m.values);
+    const Eigen::SelfAdjointEigenSolver<Matrix6> eig(m.values);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0) << name;
   }
 }
@@ -75,7 +75,7 @@ TEST(PrintedValues, PrintedMatricesAreSymmetricAndPositiveDefinite) {
 TEST(PaperModel, K10AllEntriesWithinHalfAPrintedUnit) {
   const PrintedMatrix target = printed("K10");
   const auto st = config1_home_265();
-  const Matrix6d k = stiffness_matrix(paper_constants(geometry::tian2019_parameters()), st);
+  const Matrix6 k = stiffness_matrix(paper_constants(geometry::tian2019_parameters()), st);
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       EXPECT_LE(std::abs(k(i, j) - target.values(i, j)), target.half_unit())
@@ -93,7 +93,8 @@ TEST(PaperModel, K10FitFromTheStatedHomeReachesAll36Entries) {
   EXPECT_EQ(f.comparison.entries_within, 36);
   EXPECT_NEAR(f.mechanism.zero_stroke_position_prrs_m, 0.265, 2e-6);
   // The stated reading D0 = Sd0 + dc/2 = 270 mm misses most of the coupling entries.
-  const Matrix6d stated = stiffness_matrix(c, geometry::inverse_kinematics(p, geometry::home_pose(p, geometry::Configuration::I)));
+  const Matrix6 stated =
+      stiffness_matrix(c, geometry::inverse_kinematics(p, geometry::home_pose(p, geometry::Configuration::I)));
   EXPECT_LT(compare_with_printed(stated, printed("K10")).entries_within, 30);
 }
 
@@ -108,7 +109,8 @@ TEST(PaperModel, K10RejectsTheRoundedSectionAndTheUnsignedDriveTerm) {
     ModelOptions o = default_options();
     o.section = section;
     o.drive_compliance_sign = sign;
-    const auto f = fit_to_printed(p, paper_constants(p, o), printed("K10"), geometry::home_pose(p, geometry::Configuration::I), fo);
+    const auto f = fit_to_printed(p, paper_constants(p, o), printed("K10"),
+                                  geometry::home_pose(p, geometry::Configuration::I), fo);
     EXPECT_LT(f.comparison.entries_within, 36) << to_string(section) << " " << to_string(sign);
   }
 }
@@ -116,8 +118,10 @@ TEST(PaperModel, K10RejectsTheRoundedSectionAndTheUnsignedDriveTerm) {
 TEST(PaperModel, K30AllButTheFourSignSlippedEntriesWithinHalfAUnit) {
   const PrintedMatrix target = printed("K30");
   const auto st = config3_home_fitted();
-  const Matrix6d k = stiffness_matrix(paper_constants(geometry::tian2019_parameters()), st);
-  auto slipped = [](int i, int j) { return (i == 0 && j == 5) || (i == 5 && j == 0) || (i == 2 && j == 3) || (i == 3 && j == 2); };
+  const Matrix6 k = stiffness_matrix(paper_constants(geometry::tian2019_parameters()), st);
+  auto slipped = [](int i, int j) {
+    return (i == 0 && j == 5) || (i == 5 && j == 0) || (i == 2 && j == 3) || (i == 3 && j == 2);
+  };
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       const double err = std::abs(k(i, j) - target.values(i, j));
@@ -136,7 +140,7 @@ TEST(PaperModel, K30SignSlipHypothesisReproducesAll36Entries) {
   // actuation part of K16 and the constraint part of K34. All 36 printed entries follow.
   const PrintedMatrix target = printed("K30");
   const auto st = mirror_prrs_limbs_across_xz(config3_home_fitted());
-  const Matrix6d k = stiffness_matrix(paper_constants(geometry::tian2019_parameters()), st);
+  const Matrix6 k = stiffness_matrix(paper_constants(geometry::tian2019_parameters()), st);
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       EXPECT_LE(std::abs(k(i, j) - target.values(i, j)), target.half_unit())
@@ -149,7 +153,8 @@ TEST(PaperModel, K30PoseFitReachesTheStatedPrrsStrokes) {
   const geometry::LegParameters p = stated_reading();
   FitOptions fo;
   fo.excluded[0 + 6 * 5] = fo.excluded[5 + 6 * 0] = fo.excluded[2 + 6 * 3] = fo.excluded[3 + 6 * 2] = true;
-  const auto f = fit_to_printed(p, paper_constants(p), printed("K30"), geometry::home_pose(p, geometry::Configuration::III), fo);
+  const auto f =
+      fit_to_printed(p, paper_constants(p), printed("K30"), geometry::home_pose(p, geometry::Configuration::III), fo);
   EXPECT_EQ(f.comparison.entries_within, 32);
   // The stated PrRS strokes Sd1 + Sd2 = 120 mm come out of the fit (to 0.01 mm).
   EXPECT_NEAR(f.strokes_m[0], p.segment_initial_m + p.segment_middle_m, 1e-5);

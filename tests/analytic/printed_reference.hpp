@@ -1,5 +1,5 @@
 #pragma once
-// The paper's printed values (../shared/paper/printed-values.toml), read with toml++ here,
+// The paper's printed values (data/paper/tian2019-printed-values.toml, the project's copy), read with toml++ here,
 // independently of the library's reader, for the tests.
 #include <toml++/toml.h>
 
@@ -10,7 +10,7 @@
 namespace pkm::analytic::testing {
 
 inline PrintedMatrix printed(const std::string& name) {
-  const auto root = toml::parse_file(std::string(PKM_PAPER_DIR) + "/printed-values.toml");
+  const auto root = toml::parse_file(std::string(PKM_PRINTED_VALUES));
   PrintedMatrix m;
   m.name = name;
   m.scale = root[name]["scale"].value<double>().value();
@@ -24,7 +24,7 @@ inline PrintedMatrix printed(const std::string& name) {
 }
 
 inline double table2(const char* key) {
-  const auto root = toml::parse_file(std::string(PKM_PAPER_DIR) + "/printed-values.toml");
+  const auto root = toml::parse_file(std::string(PKM_PRINTED_VALUES));
   return root["table2_physical"][key].value<double>().value();
 }
 

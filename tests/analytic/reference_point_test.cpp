@@ -35,22 +35,23 @@ TEST(ReferencePoint, AdjointMapEqualsDirectEvaluation) {
 
 TEST(ReferencePoint, EnergyOfARigidDisplacementIsInvariant) {
   const auto st = testing::random_states(geometry::Configuration::I, 1, 9).front();
-  const Matrix6d ko = stiffness_matrix(constants(ModelKind::consistent, ReferencePoint::origin, Homogenisation::none), st);
+  const Matrix6 ko =
+      stiffness_matrix(constants(ModelKind::consistent, ReferencePoint::origin, Homogenisation::none), st);
   const Eigen::Vector3d q(0.1, -0.2, 0.3);
-  const Matrix6d kq = change_reference_point(ko, Eigen::Vector3d::Zero(), q);
-  Vector6d to;
+  const Matrix6 kq = change_reference_point(ko, Eigen::Vector3d::Zero(), q);
+  Vector6 to;
   to << 1e-4, -2e-4, 3e-4, 1e-3, 2e-3, -1e-3;
-  Vector6d tq = to;
+  Vector6 tq = to;
   tq.head<3>() += to.tail<3>().cross(q);  // velocity of the platform point at q
   EXPECT_NEAR(to.dot(ko * to), tq.dot(kq * tq), 1e-12 * to.dot(ko * to));
 }
 
 TEST(ReferencePoint, HomogenisationRoundTrips) {
-  Matrix6d k = Matrix6d::Random();
+  Matrix6 k = Matrix6::Random();
   for (auto h : {Homogenisation::none, Homogenisation::divide, Homogenisation::multiply}) {
     EXPECT_LE((dehomogenise(homogenise(k, h, 0.28), h, 0.28) - k).cwiseAbs().maxCoeff(), 1e-14);
   }
-  const Matrix6d d = homogenise(k, Homogenisation::divide, 0.5);
+  const Matrix6 d = homogenise(k, Homogenisation::divide, 0.5);
   EXPECT_DOUBLE_EQ(d(0, 0), k(0, 0));
   EXPECT_DOUBLE_EQ(d(0, 3), k(0, 3) * 2.0);
   EXPECT_DOUBLE_EQ(d(4, 5), k(4, 5) * 4.0);

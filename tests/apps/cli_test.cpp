@@ -2,15 +2,19 @@
 // stderr with a non-zero exit) on the shipped cases.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <utility>
+#include <vector>
+
+#include "core/units.hpp"
 
 namespace {
 
@@ -32,7 +36,9 @@ Run run(const std::string& args, bool merge_stderr = false) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-std::string shipped(const std::string& name) { return std::string(PKM_SOURCE_DIR) + "/cases/" + name; }
+std::string shipped(const std::string& name) {
+  return std::string(PKM_SOURCE_DIR) + "/cases/" + name;
+}
 
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "pose", "workspace", "analytic", "compare", "joints"}) {
@@ -41,6 +47,30 @@ TEST(Cli, HelpOnEverySubcommand) {
     EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;
   }
   EXPECT_NE(run("pose --help").out.find("--set"), std::string::npos);
+}
+
+// The error root: every error of the user's making exits 1 with its kind named, never 3
+// ("internal"). A Young's modulus of 0.5 Pa makes the beam leg's stiffness indefinite in
+// floating point (numerical); a lead of 1e-300 mm an infinite drive stiffness (input); an
+// unknown key a case-file error (input); a folder that is no results store an io error.
+TEST(Cli, TheUsersErrorsExitOneWithTheirKind) {
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("pkmfem-cli-kinds-" + std::to_string(::getpid()))).string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"compare " + shipped("default.toml") + " --no-chain --set physical.youngs_modulus_pa=0.5 --out " + out,
+       "pkmfem: numerical error: "},
+      {"compare " + shipped("default.toml") + " --no-chain --set physical.screw_lead_mm=1e-300 --out " + out,
+       "pkmfem: input error: "},
+      {"pose " + shipped("default.toml") + " --set mechanism.bogus_mm=1", "pkmfem: input error: "},
+      {"report " + out + "/not-a-store", "pkmfem: io error: "}};
+  std::filesystem::create_directories(out + "/not-a-store");
+  for (const auto& [args, prefix] : cases) {
+    const auto r = run(args, true);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(prefix), std::string::npos) << args << "\n" << r.out;
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << args << "\n" << r.out;
+  }
+  std::filesystem::remove_all(out);
 }
 
 TEST(Cli, PoseJsonCarriesUnitsAndTheStateOfEveryLimb) {
@@ -60,7 +90,7 @@ TEST(Cli, SetOverridesReachTheResult) {
   const auto r = run("pose " + shipped("config1_home.toml") + " --json --set pose.beta_deg=5");
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["result"]["coordinates"]["beta_rad"].get<double>(), 5.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_NEAR(j["result"]["coordinates"]["beta_rad"].get<double>(), 5.0 * pkm::core::kPi / 180.0, 1e-15);
 }
 
 TEST(Cli, BadInputExitsNonZeroWithTheReasonOnStderr) {
@@ -80,8 +110,8 @@ TEST(Cli, BadInputExitsNonZeroWithTheReasonOnStderr) {
 TEST(Cli, WorkspaceWritesCsvAndVtpAndReportsEveryLimit) {
   const auto dir = std::filesystem::temp_directory_path() / "pkmfem_cli_ws";
   std::filesystem::remove_all(dir);
-  const auto r = run("workspace " + shipped("default.toml") + " --samples 20000 --configuration I --json --out " +
-                     dir.string());
+  const auto r =
+      run("workspace " + shipped("default.toml") + " --samples 20000 --configuration I --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
   const auto& w = j["result"][0];
@@ -105,8 +135,8 @@ TEST(Cli, CompareWritesTheReportAndVtkAndTheConsistentModelAgrees) {
   EXPECT_LT(j["result"]["summary"]["max_relative_difference"].get<double>(), 1e-6);
   EXPECT_TRUE(j["result"]["fe"]["positive_definite"].get<bool>());
   EXPECT_EQ(j["result"]["assumption_chain"].size(), 6U);
-  for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "leg_Fx.vtu", "leg_Mz.vtu", "comparison.md",
-                        "comparison.html", "comparison.json"}) {
+  for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "leg_Fx.vtu", "leg_Mz.vtu", "comparison.md", "comparison.html",
+                        "comparison.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }
   std::filesystem::remove_all(dir);
@@ -132,12 +162,15 @@ std::string joint_stiffness_toml(double ksp, double krp) {
             "k_n_per_m = [1.0e8]\nmonotone = false\nextrapolated = false\nvalue_n_per_m = 1.0e8\n";
   }
   return "[file]\nformat = \"pkmfem-joint-stiffness\"\nversion = 1\n"
-         "[ksp]\nvalue_n_per_m = " + std::to_string(ksp) +
+         "[ksp]\nvalue_n_per_m = " +
+         std::to_string(ksp) +
          "\njoint = \"spherical\"\ndirection = \"axial\"\nvalue_source = \"finest\"\nmeaning = \"test\"\n"
-         "[krp]\nvalue_n_per_m = " + std::to_string(krp) +
+         "[krp]\nvalue_n_per_m = " +
+         std::to_string(krp) +
          "\njoint = \"revolute\"\ndirection = \"radial_along_link\"\nvalue_source = \"finest\"\nmeaning = \"test\"\n"
          "[model]\ninterface = \"bonded\"\nloading = \"test\"\nlevels = 1\nrefinement_ratio = 1.26\n"
-         "[provenance]\ncase_file = \"x\"\ncase_fnv1a64 = \"0\"\npkmfem_version = \"0\"\n" + conv;
+         "[provenance]\ncase_file = \"x\"\ncase_fnv1a64 = \"0\"\npkmfem_version = \"0\"\n" +
+         conv;
 }
 
 TEST(Cli, AnalyticAndCompareReadTheJointStiffnessFileOfTheCase) {
@@ -169,7 +202,8 @@ TEST(Cli, AnalyticAndCompareReadTheJointStiffnessFileOfTheCase) {
   ASSERT_EQ(cmp.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(cmp.out)["result"]["analytic"]["stiffness"], a);
   // Both the file and an inline value: exit 1 naming both keys.
-  const auto both = run("analytic " + (dir / "case.toml").string() + " --set physical.r_joint_stiffness_n_per_m=1e8", true);
+  const auto both =
+      run("analytic " + (dir / "case.toml").string() + " --set physical.r_joint_stiffness_n_per_m=1e8", true);
   EXPECT_EQ(both.exit_code, 1);
   EXPECT_NE(both.out.find("r_joint_stiffness_n_per_m"), std::string::npos) << both.out;
   EXPECT_NE(both.out.find("joint_stiffness_file"), std::string::npos) << both.out;
@@ -181,7 +215,8 @@ TEST(Cli, AnalyticAndCompareReadTheJointStiffnessFileOfTheCase) {
 }
 
 TEST(Cli, JointsRefusesBadKeysBeforeMeshing) {
-  const auto bad = run("joints " + shipped("joints_default.toml") + " --set joints.spherical.ball_diameter_mm=-10", true);
+  const auto bad =
+      run("joints " + shipped("joints_default.toml") + " --set joints.spherical.ball_diameter_mm=-10", true);
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.out.find("[joints.spherical] ball_diameter_mm: value -10 mm out of range"), std::string::npos)
       << bad.out;
@@ -189,7 +224,8 @@ TEST(Cli, JointsRefusesBadKeysBeforeMeshing) {
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.out.find("unknown key: "), std::string::npos) << unknown.out;
   EXPECT_NE(unknown.out.find("(--set): [joints.revolute] pin_mm"), std::string::npos) << unknown.out;
-  const auto cross = run("joints " + shipped("joints_default.toml") + " --set joints.spherical.housing_top_mm=4.5", true);
+  const auto cross =
+      run("joints " + shipped("joints_default.toml") + " --set joints.spherical.housing_top_mm=4.5", true);
   EXPECT_EQ(cross.exit_code, 1);
   EXPECT_NE(cross.out.find("[joints.spherical]: SphericalJointOptions"), std::string::npos) << cross.out;
   const auto levels = run("joints " + shipped("joints_default.toml") + " --levels 0", true);

@@ -1,11 +1,11 @@
-# Batch runs (issue 7): resume, store refusal, failing poses, records vs direct evaluation,
+# Batch runs: resume, store refusal, failing poses, records vs direct evaluation,
 # report vs store (fast, in-process); two-rank MPI vs serial, a dying rank, report figures
 # (slow, through the pkmfem binary and mpirun).
 find_package(nlohmann_json 3.10 REQUIRED)
 pkm_add_test(NAME batch_tests SOURCES batch_test_support.cpp batch_store_test.cpp batch_report_test.cpp study_test.cpp
-             LIBS pkm::cases pkm::postproc nlohmann_json::nlohmann_json LABELS fast)
+             LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS fast)
 pkm_add_test(NAME batch_cli_tests SOURCES batch_test_support.cpp batch_cli_test.cpp
-             LIBS pkm::cases pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
+             LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
 target_compile_definitions(batch_cli_tests PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
                            PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(batch_cli_tests pkmfem)

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "batch/batch_runner.hpp"
+#include "batch/result_store.hpp"
 #include "batch_test_support.hpp"
-#include "cases/batch_runner.hpp"
-#include "cases/case_file.hpp"
-#include "cases/result_store.hpp"
+#include "casefile/case_file.hpp"
 #include "postproc/report_builder.hpp"
 
 namespace {
@@ -42,14 +42,14 @@ grid = [3, 3]
 )";
 
 TEST(BatchReport, NumbersEqualTheStore) {
-  const auto c = cases::parse_case(test::config1_with_study(kStudy), "report_test.toml");
+  const auto c = casefile::parse_case(test::config1_with_study(kStudy), "report_test.toml");
   const std::string dir = test::fresh_dir("report");
-  (void)cases::run_batch(c, dir, {});
+  (void)batch::run_batch(c, dir, {});
   const auto records = test::read_records(dir);
   ASSERT_EQ(records.size(), 9U);
 
   postproc::ReportInput in;
-  const auto store = cases::ResultStore::open_existing(dir);
+  const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
   // Two poses chosen by the user besides the automatic ones (centre, largest difference).
@@ -115,24 +115,24 @@ TEST(BatchReport, NumbersEqualTheStore) {
 }
 
 TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
-  const auto c = cases::parse_case(test::config1_with_study(kStudy), "report_test.toml");
+  const auto c = casefile::parse_case(test::config1_with_study(kStudy), "report_test.toml");
   const std::string dir = test::fresh_dir("report_chosen");
-  (void)cases::run_batch(c, dir, {});
+  (void)batch::run_batch(c, dir, {});
   postproc::ReportInput in;
-  const auto store = cases::ResultStore::open_existing(dir);
+  const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {"grid:9", "index 9 is outside set \"grid\" (0 to 8)"},
-      {"edge:1", "no pose set \"edge\""},
-      {"grid", "expected SET:INDEX"},
-      {"grid:1x", "expected SET:INDEX"}};
+  const std::vector<std::pair<std::string, std::string>> bad = {{"grid:9", "index 9 is outside set \"grid\" (0 to 8)"},
+                                                                {"edge:1", "no pose set \"edge\""},
+                                                                {"grid", "expected SET:INDEX"},
+                                                                {"grid:1x", "expected SET:INDEX"}};
   for (const auto& [value, message] : bad) {
     in.chosen_poses = {value};
     try {
       (void)postproc::report_data(in);
       ADD_FAILURE() << value << " accepted";
-    } catch (const std::invalid_argument& e) {
+    } catch (const core::Error& e) {
+      EXPECT_EQ(e.kind(), core::ErrorKind::input) << e.what();
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(value), std::string::npos) << e.what();
     }

@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include "analytic/stiffness_model.hpp"
+#include "batch/batch_runner.hpp"
+#include "batch/result_store.hpp"
+#include "batch/study_poses.hpp"
 #include "batch_test_support.hpp"
-#include "cases/batch_runner.hpp"
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
-#include "cases/result_store.hpp"
-#include "cases/study_poses.hpp"
+#include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "pipeline/leg_evaluation.hpp"
 
 namespace {
 
@@ -43,12 +43,12 @@ beta_deg = [0.0, 2.0, 2.0]
 zc_mm = [2000.0, 200.0, 200.0]
 )";
 
-cases::CaseFile study_case(const std::vector<std::string>& overrides = {}) {
-  return cases::parse_case(test::config1_with_study(kStudy), "batch_test.toml", overrides);
+casefile::CaseFile study_case(const std::vector<std::string>& overrides = {}) {
+  return casefile::parse_case(test::config1_with_study(kStudy), "batch_test.toml", overrides);
 }
 
-cases::BatchOptions quiet(unsigned jobs, std::size_t max_new = 0) {
-  cases::BatchOptions o;
+batch::BatchOptions quiet(unsigned jobs, std::size_t max_new = 0) {
+  batch::BatchOptions o;
   o.jobs = jobs;
   o.max_new_poses = max_new;
   return o;
@@ -56,29 +56,29 @@ cases::BatchOptions quiet(unsigned jobs, std::size_t max_new = 0) {
 
 TEST(BatchStore, ResumeAfterInterruptionEqualsUninterruptedRun) {
   const auto c = study_case();
-  const auto poses = cases::study_poses(c);
+  const auto poses = batch::study_poses(c);
   std::set<std::string> distinct;
   for (const auto& p : poses) distinct.insert(p.key);
   ASSERT_EQ(poses.size(), 15U);
   ASSERT_EQ(distinct.size(), 14U);
 
   const std::string whole = test::fresh_dir("whole");
-  const auto s_whole = cases::run_batch(c, whole, quiet(1));
+  const auto s_whole = batch::run_batch(c, whole, quiet(1));
   EXPECT_EQ(s_whole.evaluated, distinct.size());
   EXPECT_EQ(s_whole.remaining, 0U);
 
   const std::string parts = test::fresh_dir("parts");
-  const auto s1 = cases::run_batch(c, parts, quiet(2, 5));
+  const auto s1 = batch::run_batch(c, parts, quiet(2, 5));
   EXPECT_EQ(s1.evaluated, 5U);
   EXPECT_TRUE(s1.interrupted);
   EXPECT_EQ(s1.remaining, distinct.size() - 5);
   // A crash mid-write leaves a temporary beside the records: it must be ignored.
   test::write_text(parts + "/records/0123456789abcdef.json.tmp.999", "{\"trunc");
-  const auto s2 = cases::run_batch(c, parts, quiet(2));
+  const auto s2 = batch::run_batch(c, parts, quiet(2));
   EXPECT_EQ(s2.skipped, 5U);
   EXPECT_EQ(s2.evaluated, distinct.size() - 5);
   EXPECT_EQ(s2.remaining, 0U);
-  const auto s3 = cases::run_batch(c, parts, quiet(1));
+  const auto s3 = batch::run_batch(c, parts, quiet(1));
   EXPECT_EQ(s3.evaluated, 0U);  // nothing left: a rerun skips everything
 
   const auto a = test::read_records(whole), b = test::read_records(parts);
@@ -98,8 +98,8 @@ TEST(BatchStore, ResumeAfterInterruptionEqualsUninterruptedRun) {
 TEST(BatchStore, FailingPoseIsRecordedAndTheBatchGoesOn) {
   const auto c = study_case();
   const std::string dir = test::fresh_dir("fail");
-  const auto s = cases::run_batch(c, dir, quiet(1));
-  const auto poses = cases::study_poses(c);
+  const auto s = batch::run_batch(c, dir, quiet(1));
+  const auto poses = batch::study_poses(c);
   const auto& bad = poses[12];  // extra[0]: zc = 2000 mm
   ASSERT_EQ(c.study->pose_sets[bad.set].name, "extra");
   ASSERT_FALSE(geometry::try_inverse_kinematics(c.mechanism, bad.pose).has_value());
@@ -116,9 +116,9 @@ TEST(BatchStore, FailingPoseIsRecordedAndTheBatchGoesOn) {
 TEST(BatchStore, RecordEqualsDirectEvaluationOfThePose) {
   const auto c = study_case();
   const std::string dir = test::fresh_dir("direct");
-  (void)cases::run_batch(c, dir, quiet(2));
+  (void)batch::run_batch(c, dir, quiet(2));
   const auto records = test::read_records(dir);
-  const auto poses = cases::study_poses(c);
+  const auto poses = batch::study_poses(c);
   for (const std::size_t i : {0UL, 7UL, 11UL}) {
     const auto& p = poses[i];
     const auto state = geometry::inverse_kinematics(c.mechanism, p.pose);
@@ -126,7 +126,7 @@ TEST(BatchStore, RecordEqualsDirectEvaluationOfThePose) {
     o.model = analytic::ModelKind::paper;
     const auto an =
         analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), state);
-    const auto fe = cases::evaluate_fe(c, c.fe, state, an.stiffness.reference_point_m);
+    const auto fe = pipeline::evaluate_fe(c, c.fe, state, an.stiffness.reference_point_m);
     const auto fe_k = analytic::homogenise(fe->condensation.stiffness, an.stiffness.homogenisation,
                                            an.stiffness.characteristic_length_m);
     const auto& r = records.at(p.key);
@@ -155,13 +155,13 @@ TEST(BatchStore, RecordsWrittenByAnotherProcessAreAdoptedAsIfTheStoreWroteThem) 
   // store written by one process: the same record files and the same results.csv.
   const auto c = study_case();
   const std::string whole = test::fresh_dir("adopt_whole");
-  (void)cases::run_batch(c, whole, quiet(1));
+  (void)batch::run_batch(c, whole, quiet(1));
   const auto records = test::read_records(whole);
   ASSERT_EQ(records.size(), 14U);
 
   const std::string split = test::fresh_dir("adopt_split");
-  auto store = cases::ResultStore::open_for_batch(split, cases::store_identity(c));
-  const cases::RecordWriter writer(split, cases::store_identity(c));  // "another process": no lock
+  auto store = batch::ResultStore::open_for_batch(split, batch::store_identity(c));
+  const batch::RecordWriter writer(split, batch::store_identity(c));  // "another process": no lock
   std::size_t n = 0;
   for (const auto& [key, r] : records) {
     if (n++ % 2 == 0) {
@@ -175,7 +175,7 @@ TEST(BatchStore, RecordsWrittenByAnotherProcessAreAdoptedAsIfTheStoreWroteThem) 
     }
     EXPECT_TRUE(store.has(key));
   }
-  store.write_table(cases::ResultStore::open_existing(whole).read_study());
+  store.write_table(batch::ResultStore::open_existing(whole).read_study());
   EXPECT_EQ(test::read_records(split), records);
   // (read_records drops the timings, so the records fed back here have none: the table is
   // compared without its timing columns.)
@@ -188,17 +188,17 @@ TEST(BatchStore, RecordsWrittenByAnotherProcessAreAdoptedAsIfTheStoreWroteThem) 
   try {
     store.adopt({"0123456789abcdef", "ok", "row"});
     FAIL() << "an entry without its record file was adopted";
-  } catch (const cases::StoreError& e) {
+  } catch (const batch::StoreError& e) {
     EXPECT_NE(std::string(e.what()).find("0123456789abcdef.json"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(store.has("0123456789abcdef"));
-  EXPECT_THROW(store.adopt({"../../etc/passwd", "ok", "row"}), cases::StoreError);
+  EXPECT_THROW(store.adopt({"../../etc/passwd", "ok", "row"}), batch::StoreError);
   auto foreign = records.begin()->second;
   foreign["case_hash"] = "ffffffffffffffff";
   try {
     (void)writer.write(foreign);
     FAIL() << "a record of another case was written";
-  } catch (const cases::StoreError& e) {
+  } catch (const batch::StoreError& e) {
     EXPECT_NE(std::string(e.what()).find("ffffffffffffffff"), std::string::npos) << e.what();
   }
 }
@@ -210,21 +210,21 @@ TEST(BatchStore, ForeignAndCorruptFoldersAreRefused) {
   fs::create_directories(foreign);
   test::write_text(foreign + "/notes.txt", "my thesis");
   try {
-    (void)cases::run_batch(c, foreign, quiet(1));
+    (void)batch::run_batch(c, foreign, quiet(1));
     FAIL() << "a foreign folder was accepted";
-  } catch (const cases::StoreError& e) {
+  } catch (const batch::StoreError& e) {
     EXPECT_NE(std::string(e.what()).find("foreign"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::exists(foreign + "/notes.txt"));
 
   // A store of another case (E changed): refused, its records untouched.
   const std::string dir = test::fresh_dir("other");
-  (void)cases::run_batch(c, dir, quiet(1, 2));
+  (void)batch::run_batch(c, dir, quiet(1, 2));
   const auto other = study_case({"physical.youngs_modulus_pa=2.1e11"});
   try {
-    (void)cases::run_batch(other, dir, quiet(1));
+    (void)batch::run_batch(other, dir, quiet(1));
     FAIL() << "a store of another case was accepted";
-  } catch (const cases::StoreError& e) {
+  } catch (const batch::StoreError& e) {
     EXPECT_NE(std::string(e.what()).find("foreign results store"), std::string::npos) << e.what();
   }
   EXPECT_EQ(test::read_records(dir).size(), 2U);
@@ -244,15 +244,15 @@ TEST(BatchStore, ForeignAndCorruptFoldersAreRefused) {
     test::write_text(path, text.substr(0, text.size() / 2));
   }
   try {
-    (void)cases::run_batch(c, dir, quiet(1));
+    (void)batch::run_batch(c, dir, quiet(1));
     FAIL() << "a corrupt record was accepted";
-  } catch (const cases::StoreError& e) {
+  } catch (const batch::StoreError& e) {
     EXPECT_NE(std::string(e.what()).find("corrupt record"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(fs::path(path).filename().string()), std::string::npos) << e.what();
   }
   // A corrupt manifest.
   test::write_text(dir + "/pkmfem-store.json", "[1, 2");
-  EXPECT_THROW((void)cases::run_batch(c, dir, quiet(1)), cases::StoreError);
+  EXPECT_THROW((void)batch::run_batch(c, dir, quiet(1)), batch::StoreError);
   (void)first;
 }
 

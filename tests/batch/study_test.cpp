@@ -6,10 +6,11 @@
 #include <cmath>
 #include <set>
 
+#include "batch/study_poses.hpp"
 #include "batch_test_support.hpp"
-#include "cases/case_error.hpp"
-#include "cases/case_file.hpp"
-#include "cases/study_poses.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "core/units.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/joint_limits.hpp"
@@ -17,16 +18,16 @@
 namespace {
 
 using namespace pkm;
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
-cases::CaseFile with_study(const std::string& study, const std::vector<std::string>& overrides = {}) {
-  return cases::parse_case(test::config1_with_study(study), "study_test.toml", overrides);
+casefile::CaseFile with_study(const std::string& study, const std::vector<std::string>& overrides = {}) {
+  return casefile::parse_case(test::config1_with_study(study), "study_test.toml", overrides);
 }
 
 std::string error_of(const std::string& study) {
   try {
     (void)with_study(study);
-  } catch (const cases::CaseError& e) {
+  } catch (const casefile::CaseError& e) {
     return e.what();
   }
   return "";
@@ -63,12 +64,12 @@ TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
       "grid = [1, 5]\n");
   EXPECT_NE(e.find("grid"), std::string::npos) << e;
   // A case without [study] still loads.
-  EXPECT_FALSE(cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml").study.has_value());
+  EXPECT_FALSE(casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml").study.has_value());
 }
 
 TEST(StudyPoses, SubworkspaceGridIsEquation44) {
   const auto c = with_study("[study]\nmodels = [\"analytic_paper\"]\n" + kGrid);
-  const auto poses = cases::study_poses(c);
+  const auto poses = batch::study_poses(c);
   ASSERT_EQ(poses.size(), 15U);
   const double b = c.mechanism.end_link_m;
   for (const auto& p : poses) {
@@ -83,9 +84,9 @@ TEST(StudyPoses, SubworkspaceGridIsEquation44) {
 
 TEST(StudyPoses, RandomPosesAreFeasibleAndSeeded) {
   const std::string set = "[[study.poses]]\nkind = \"random\"\nconfiguration = \"III\"\ncount = 12\nseed = ";
-  const auto a = cases::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n"));
-  const auto b = cases::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n"));
-  const auto c = cases::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "8\n"));
+  const auto a = batch::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n"));
+  const auto b = batch::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n"));
+  const auto c = batch::study_poses(with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "8\n"));
   const auto mech = with_study("[study]\nmodels = [\"analytic_paper\"]\n" + set + "7\n").mechanism;
   ASSERT_EQ(a.size(), 12U);
   std::set<std::string> keys;
@@ -103,7 +104,7 @@ TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
   const auto c = with_study(
       "[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
       "configuration = \"I\"\ncount = 8\n");
-  const auto poses = cases::study_poses(c);
+  const auto poses = batch::study_poses(c);
   ASSERT_EQ(poses.size(), 8U);
   const auto home = geometry::home_pose(c.mechanism, geometry::Configuration::I);
   const double q3 = poses[0].pose.q[2];
@@ -125,11 +126,12 @@ TEST(StudyPoses, BoundaryPosesSitOnTheFeasibleEdge) {
 }
 
 TEST(StudyPoses, BoundarySlicesSpreadOverTheFeasibleRunOfQ3) {
-  const std::string head = "[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
-                           "configuration = \"I\"\ncount = 6\n";
-  const auto one = cases::study_poses(with_study(head));
+  const std::string head =
+      "[study]\nmodels = [\"analytic_paper\"]\n[[study.poses]]\nkind = \"boundary\"\n"
+      "configuration = \"I\"\ncount = 6\n";
+  const auto one = batch::study_poses(with_study(head));
   const auto c = with_study(head + "slices = 3\n");
-  const auto three = cases::study_poses(c);
+  const auto three = batch::study_poses(c);
   ASSERT_EQ(three.size(), 18U);
   std::array<double, 3> q3{};
   for (std::size_t slice = 0; slice < 3; ++slice) {
@@ -155,7 +157,7 @@ TEST(StudyPoses, BoundarySlicesSpreadOverTheFeasibleRunOfQ3) {
   try {
     (void)with_study(head + "slices = 2\nzc_mm = 210.0\n");
     ADD_FAILURE() << "slices with zc_mm accepted";
-  } catch (const cases::CaseError& e) {
+  } catch (const casefile::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("slices = 2 and zc_mm exclude each other"), std::string::npos) << e.what();
   }
 }

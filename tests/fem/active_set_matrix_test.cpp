@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <random>
 
-#include "fem/active_set_matrix.hpp"
+#include "fem/contact/active_set_matrix.hpp"
 #include "fem/error.hpp"
 #include "grid_laplacian.hpp"
 

@@ -36,13 +36,15 @@ struct CantileverCase {
 
 // Tip displacement (local components) of a cantilever of length L under a unit tip
 // load on local component `dof`: the closed forms of beam theory.
-Vec6 closed_form(int dof, double l, const IsotropicMaterial& m, const BeamSection& s, BeamTheory th) {
+Vector6 closed_form(int dof, double l, const IsotropicMaterial& m, const BeamSection& s, BeamTheory th) {
   const double e = m.youngs_modulus_pa;
   const double g = m.shear_modulus_pa();
   const bool timo = th == BeamTheory::Timoshenko;
-  Vec6 u = Vec6::Zero();
+  Vector6 u = Vector6::Zero();
   switch (dof) {
-    case 0: u[0] = l / (e * s.area_m2); break;
+    case 0:
+      u[0] = l / (e * s.area_m2);
+      break;
     case 1:
       u[1] = l * l * l / (3 * e * s.iz_m4) + (timo ? l / (g * s.shear_area_y_m2) : 0.0);
       u[5] = l * l / (2 * e * s.iz_m4);
@@ -51,7 +53,9 @@ Vec6 closed_form(int dof, double l, const IsotropicMaterial& m, const BeamSectio
       u[2] = l * l * l / (3 * e * s.iy_m4) + (timo ? l / (g * s.shear_area_z_m2) : 0.0);
       u[4] = -l * l / (2 * e * s.iy_m4);
       break;
-    case 3: u[3] = l / (g * s.torsion_constant_m4); break;
+    case 3:
+      u[3] = l / (g * s.torsion_constant_m4);
+      break;
     case 4:
       u[4] = l / (e * s.iy_m4);
       u[2] = -l * l / (2 * e * s.iy_m4);
@@ -60,13 +64,14 @@ Vec6 closed_form(int dof, double l, const IsotropicMaterial& m, const BeamSectio
       u[5] = l / (e * s.iz_m4);
       u[1] = l * l / (2 * e * s.iz_m4);
       break;
-    default: break;
+    default:
+      break;
   }
   return u;
 }
 
 // Cantilever of `n` elements from the origin along unit axis `x` with local y along `y`.
-Vec6 solve_cantilever(const Vec3& x, const Vec3& y, int dof, BeamTheory th, int n = 7) {
+Vector6 solve_cantilever(const Vec3& x, const Vec3& y, int dof, BeamTheory th, int n = 7) {
   const double l = 0.28;
   const IsotropicMaterial m = test::steel();
   Model model;
@@ -81,9 +86,9 @@ Vec6 solve_cantilever(const Vec3& x, const Vec3& y, int dof, BeamTheory th, int 
   r.col(0) = x;
   r.col(1) = y;
   r.col(2) = x.cross(y);
-  Vec6 local = Vec6::Zero();
+  Vector6 local = Vector6::Zero();
   local[dof] = 1.0;
-  Vec6 load;
+  Vector6 load;
   load.head<3>() = r * local.head<3>();
   load.tail<3>() = r * local.tail<3>();
   StaticAnalysis analysis(model);
@@ -91,8 +96,8 @@ Vec6 solve_cantilever(const Vec3& x, const Vec3& y, int dof, BeamTheory th, int 
   const StaticSolution s = analysis.solve(cases);
   // Backward error of a stable Cholesky solve: ~ eps * cond(K) (cond ~ 1e5 here).
   EXPECT_LT(s.relative_residual[0], 1e-9);
-  const Vec6 u = analysis.displacement(s, prev, 0);
-  Vec6 ul;
+  const Vector6 u = analysis.displacement(s, prev, 0);
+  Vector6 ul;
   ul.head<3>() = r.transpose() * u.head<3>();
   ul.tail<3>() = r.transpose() * u.tail<3>();
   // Energy balance: 1/2 u^T K u == 1/2 f . u (Clapeyron).
@@ -102,17 +107,17 @@ Vec6 solve_cantilever(const Vec3& x, const Vec3& y, int dof, BeamTheory th, int 
 
 class CantileverTest : public ::testing::TestWithParam<CantileverCase> {};
 
-void expect_matches(const Vec6& got, const Vec6& want) {
+void expect_matches(const Vector6& got, const Vector6& want) {
   const double scale = want.cwiseAbs().maxCoeff();
   for (int k = 0; k < 6; ++k) {
-    EXPECT_LE(std::abs(got[k] - want[k]), 1e-10 * scale) << "component " << k << " got " << got[k]
-                                                         << " want " << want[k];
+    EXPECT_LE(std::abs(got[k] - want[k]), 1e-10 * scale)
+        << "component " << k << " got " << got[k] << " want " << want[k];
   }
 }
 
 TEST_P(CantileverTest, TipResponseMatchesClosedFormAlongX) {
   const auto p = GetParam();
-  const Vec6 u = solve_cantilever(Vec3::UnitX(), Vec3::UnitY(), p.load_dof, p.theory);
+  const Vector6 u = solve_cantilever(Vec3::UnitX(), Vec3::UnitY(), p.load_dof, p.theory);
   expect_matches(u, closed_form(p.load_dof, 0.28, test::steel(), odd_section(), p.theory));
 }
 
@@ -120,7 +125,7 @@ TEST_P(CantileverTest, ArbitrarilyOrientedBeamGivesTheSame) {
   const auto p = GetParam();
   const Vec3 x = Vec3(0.3, -0.5, 0.81).normalized();
   const Vec3 y = (Vec3(1.0, 0.7, 0.2) - Vec3(1.0, 0.7, 0.2).dot(x) * x).normalized();
-  const Vec6 u = solve_cantilever(x, y, p.load_dof, p.theory);
+  const Vector6 u = solve_cantilever(x, y, p.load_dof, p.theory);
   expect_matches(u, closed_form(p.load_dof, 0.28, test::steel(), odd_section(), p.theory));
 }
 
@@ -131,12 +136,10 @@ std::vector<CantileverCase> all_cases() {
   return c;
 }
 
-INSTANTIATE_TEST_SUITE_P(SixTipLoads, CantileverTest, ::testing::ValuesIn(all_cases()),
-                         [](const auto& param_info) {
-                           return std::string(param_info.param.theory == BeamTheory::Timoshenko ? "Timoshenko"
-                                                                                          : "EulerBernoulli") +
-                                  "_" + dof_name(param_info.param.load_dof);
-                         });
+INSTANTIATE_TEST_SUITE_P(SixTipLoads, CantileverTest, ::testing::ValuesIn(all_cases()), [](const auto& param_info) {
+  return std::string(param_info.param.theory == BeamTheory::Timoshenko ? "Timoshenko" : "EulerBernoulli") + "_" +
+         dof_name(param_info.param.load_dof);
+});
 
 TEST(Beam3d, FreeElementHasSixZeroEnergyRigidBodyModes) {
   const Vec3 a(0.1, -0.2, 0.05);
@@ -147,8 +150,10 @@ TEST(Beam3d, FreeElementHasSixZeroEnergyRigidBodyModes) {
     const double top = eig.eigenvalues().maxCoeff();
     int zeros = 0;
     for (int i = 0; i < 12; ++i) {
-      if (std::abs(eig.eigenvalues()[i]) < 1e-12 * top) ++zeros;
-      else EXPECT_GT(eig.eigenvalues()[i], 1e-9 * top);
+      if (std::abs(eig.eigenvalues()[i]) < 1e-12 * top)
+        ++zeros;
+      else
+        EXPECT_GT(eig.eigenvalues()[i], 1e-9 * top);
     }
     EXPECT_EQ(zeros, 6);
     // The six rigid motions u = t + theta x (x - a) cost no energy.

@@ -18,8 +18,8 @@ BeamSection tube() {
   return BeamSection::circular_tube(0.010, 0.007, 0.3);
 }
 
-Mat6 translational(double k) {
-  Mat6 m = Mat6::Zero();
+Matrix6 translational(double k) {
+  Matrix6 m = Matrix6::Zero();
   m.diagonal() << k, k, k, 0, 0, 0;
   return m;
 }
@@ -37,11 +37,11 @@ TEST(RigidLink, LoadOnAnArmActsAsForcePlusMoment) {
   m.add_beam(root, tip, tube(), e, Vec3::UnitY(), BeamTheory::EulerBernoulli);
   m.add_rigid_link(tip, arm);
   StaticAnalysis an(m);
-  Vec6 f = Vec6::Zero();
+  Vector6 f = Vector6::Zero();
   f[1] = fy;
   const auto s = an.solve(std::vector<LoadCase>{{"arm", {{arm, f}}}});
-  const Vec6 ut = an.displacement(s, tip, 0);
-  const Vec6 ua = an.displacement(s, arm, 0);
+  const Vector6 ut = an.displacement(s, tip, 0);
+  const Vector6 ua = an.displacement(s, arm, 0);
   // Hand solution: at the tip, Fy and torque Mx = (r x F)_x = -h Fy.
   const double ei = e.youngs_modulus_pa * tube().iz_m4;
   const double gj = e.shear_modulus_pa() * tube().torsion_constant_m4;
@@ -77,7 +77,7 @@ TEST(JointRelease, HingeCarriesNoMoment) {
   frame.col(2) = Vec3::UnitX();
   m.add_joint(h1, h2, frame, JointKind::Revolute);
   StaticAnalysis an(m);
-  Vec6 f = Vec6::Zero();
+  Vector6 f = Vector6::Zero();
   f[2] = p;
   const auto s = an.solve(std::vector<LoadCase>{{"p", {{h1, f}}}});
   const double ei = e.youngs_modulus_pa * tube().iy_m4;
@@ -111,7 +111,7 @@ TEST(JointRelease, WeldedJointGivesThePropedCantilever) {
   m.add_beam(h2, n3, tube(), e, Vec3::UnitY(), BeamTheory::EulerBernoulli);
   m.add_joint(h1, h2, Mat3::Identity(), JointKind::Fixed);
   StaticAnalysis an(m);
-  Vec6 f = Vec6::Zero();
+  Vector6 f = Vector6::Zero();
   f[2] = p;
   const auto s = an.solve(std::vector<LoadCase>{{"p", {{h1, f}}}});
   const double ei = e.youngs_modulus_pa * tube().iy_m4;
@@ -136,14 +136,14 @@ TEST(JointRelease, PrismaticSliderMovesOnlyAlongItsAxis) {
   const NodeId s = m.add_node(Vec3(0.1, 0.1, 0.1));
   m.add_support(g, kAllDofs);
   m.add_joint(g, s, frame, JointKind::Prismatic);
-  Mat6 ks = Mat6::Zero();
+  Matrix6 ks = Matrix6::Zero();
   ks(0, 0) = k;
   m.add_spring(s, SpringElement::kGround, ks, frame);
   StaticAnalysis an(m);
-  Vec6 f;
+  Vector6 f;
   f << 12.0, -7.0, 3.0, 1.0, 2.0, -1.0;
   const auto sol = an.solve(std::vector<LoadCase>{{"f", {{s, f}}}});
-  const Vec6 u = an.displacement(sol, s, 0);
+  const Vector6 u = an.displacement(sol, s, 0);
   const Vec3 want = f.head<3>().dot(axis) / k * axis;
   EXPECT_LT((u.head<3>() - want).norm(), 1e-12 * want.norm());
   EXPECT_LT(u.tail<3>().norm(), 1e-15);
@@ -161,7 +161,7 @@ Corners corners(const std::array<double, 4>& k, const Vec3& ref_pos) {
   const std::array<Vec3, 4> p{Vec3(a, b, 0), Vec3(-a, b, 0), Vec3(-a, -b, 0), Vec3(a, -b, 0)};
   for (int i = 0; i < 4; ++i) {
     c.nodes.push_back(c.m.add_node(p[static_cast<std::size_t>(i)]));
-    Mat6 s = translational(k[static_cast<std::size_t>(i)]);
+    Matrix6 s = translational(k[static_cast<std::size_t>(i)]);
     s.bottomRightCorner<3, 3>() = 1e-3 * Mat3::Identity();  // tiny rotational springs: node rotations defined
     c.m.add_spring(c.nodes.back(), SpringElement::kGround, s);
   }
@@ -176,7 +176,7 @@ TEST(RigidCoupling, PlateOnFourSpringsMovesRigidly) {
   Corners c = corners({k, k, k, k}, Vec3::Zero());
   c.m.add_rigid_coupling(c.ref, c.nodes);
   StaticAnalysis an(c.m);
-  Vec6 f1 = Vec6::Zero(), f2 = Vec6::Zero();
+  Vector6 f1 = Vector6::Zero(), f2 = Vector6::Zero();
   f1[2] = fz;
   f2[3] = mx;
   const auto s = an.solve(std::vector<LoadCase>{{"fz", {{c.ref, f1}}}, {"mx", {{c.ref, f2}}}});
@@ -195,7 +195,7 @@ TEST(DistributingCoupling, ForcesAreDistributedAndNothingIsStiffened) {
   Corners c = corners(k, Vec3::Zero());
   c.m.add_distributing_coupling(c.ref, c.nodes);
   StaticAnalysis an(c.m);
-  Vec6 f = Vec6::Zero();
+  Vector6 f = Vector6::Zero();
   f[2] = fz;
   const auto s = an.solve(std::vector<LoadCase>{{"fz", {{c.ref, f}}}});
   double mean = 0.0;
@@ -212,7 +212,7 @@ TEST(DistributingCoupling, ForcesAreDistributedAndNothingIsStiffened) {
   Corners c2 = corners({kk, kk, kk, kk}, Vec3(0, 0, h));
   c2.m.add_distributing_coupling(c2.ref, c2.nodes);
   StaticAnalysis an2(c2.m);
-  Vec6 g = Vec6::Zero();
+  Vector6 g = Vector6::Zero();
   g[0] = fx;
   const auto s2 = an2.solve(std::vector<LoadCase>{{"fx", {{c2.ref, g}}}});
   const double my = h * fx;
@@ -233,7 +233,7 @@ void expect_load_at_q_acts_through_the_rbe3(bool rigid_link, const Vec3& xq) {
   const Vec3 force(3.0, -2.0, 40.0);
   Corners alone = corners(k, Vec3::Zero());
   alone.m.add_distributing_coupling(alone.ref, alone.nodes);
-  Vec6 at_ref;
+  Vector6 at_ref;
   at_ref << force, xq.cross(force);
   StaticAnalysis an_alone(alone.m);
   const auto s_alone = an_alone.solve(std::vector<LoadCase>{{"f", {{alone.ref, at_ref}}}});
@@ -250,17 +250,17 @@ void expect_load_at_q_acts_through_the_rbe3(bool rigid_link, const Vec3& xq) {
   const ConstraintTransformation t(both.m, DofMap(both.m));
   EXPECT_EQ(t.combined_equations(), 6);
   EXPECT_EQ(t.redundant_equations(), 0);
-  Vec6 at_q;
+  Vector6 at_q;
   at_q << force, Vec3::Zero();
   StaticAnalysis an_both(both.m);
   const auto s_both = an_both.solve(std::vector<LoadCase>{{"f", {{q, at_q}}}});
   for (std::size_t i = 0; i < 4; ++i) {
-    const Vec6 want = an_alone.displacement(s_alone, alone.nodes[i], 0);
-    const Vec6 got = an_both.displacement(s_both, both.nodes[i], 0);
+    const Vector6 want = an_alone.displacement(s_alone, alone.nodes[i], 0);
+    const Vector6 got = an_both.displacement(s_both, both.nodes[i], 0);
     EXPECT_LT((got.head<3>() - want.head<3>()).norm(), 1e-10 * want.head<3>().norm()) << "node " << i;
   }
-  const Vec6 ref = an_alone.displacement(s_alone, alone.ref, 0);
-  const Vec6 uq = an_both.displacement(s_both, q, 0);
+  const Vector6 ref = an_alone.displacement(s_alone, alone.ref, 0);
+  const Vector6 uq = an_both.displacement(s_both, q, 0);
   const Vec3 carried = ref.head<3>() + ref.tail<3>().cross(xq);
   EXPECT_LT((uq.head<3>() - carried).norm(), 1e-10 * carried.norm());
   EXPECT_LT((uq.tail<3>() - ref.tail<3>()).norm(), 1e-10 * ref.tail<3>().norm());
@@ -301,7 +301,7 @@ TEST(Constraints, ContradictionAndCycleAreReported) {
   m.add_node(Vec3::Zero());
   const NodeId b = m.add_node(Vec3(1, 0, 0));
   m.add_support(b, kAllDofs);
-  Vec6 v = Vec6::Zero();
+  Vector6 v = Vector6::Zero();
   v[2] = 1e-3;
   m.add_support(b, 0b100u, v);
   try {

@@ -1,4 +1,4 @@
-// Frictionless penalty contact (fem/contact.hpp) between two structured tet10 blocks stacked
+// Frictionless penalty contact (fem/contact/contact.hpp) between two structured tet10 blocks stacked
 // along z across a gap, in a state of uniaxial stress: small and fast (no Gmsh; runs in the
 // sanitizer build). Symmetry planes x = 0 and y = 0 (ux, uy held there, frictionless like the
 // contact), the lower block's bottom held in uz, a uniform pressure p on the upper block's
@@ -15,7 +15,7 @@
 #include <cstdio>
 #include <map>
 
-#include "fem/contact.hpp"
+#include "fem/contact/contact.hpp"
 #include "test_support.hpp"
 
 namespace pkm::fem {
@@ -114,7 +114,7 @@ std::unique_ptr<Stack> make_stack(double a, double w, double length, double gap,
   }
   s->load.name = "pressure";
   for (const auto& [n, f] : fz) {
-    s->load.loads.push_back({n, (Vec6() << 0, 0, f, 0, 0, 0).finished()});
+    s->load.loads.push_back({n, (Vector6() << 0, 0, f, 0, 0, 0).finished()});
     s->force -= f;
   }
   return s;
@@ -233,15 +233,16 @@ TEST(ContactBlocks, LowRankUpdatesGiveTheRefactorizedSolution) {
   std::printf(
       "low-rank: %d iterations, %d factorizations, %lld update rows; refactorized: %d iterations, %d "
       "factorizations; %zu of %zu nodes active; |du| / |u| = %.3e\n",
-      updated.iterations, updated.factorizations, static_cast<long long>(updated.update_rows),
-      refactorized.iterations, refactorized.factorizations, active, refactorized.nodes.size(),
+      updated.iterations, updated.factorizations, static_cast<long long>(updated.update_rows), refactorized.iterations,
+      refactorized.factorizations, active, refactorized.nodes.size(),
       (updated.displacement - refactorized.displacement).norm() / refactorized.displacement.norm());
   EXPECT_GT(refactorized.factorizations, 1);  // the set does change: the comparison means something
   EXPECT_GT(active, 0u);
   EXPECT_LT(active, refactorized.nodes.size());
   EXPECT_LT((updated.displacement - refactorized.displacement).norm(), 1e-9 * refactorized.displacement.norm());
   ASSERT_EQ(updated.nodes.size(), refactorized.nodes.size());
-  for (std::size_t i = 0; i < updated.nodes.size(); ++i) EXPECT_EQ(updated.nodes[i].active, refactorized.nodes[i].active);
+  for (std::size_t i = 0; i < updated.nodes.size(); ++i)
+    EXPECT_EQ(updated.nodes[i].active, refactorized.nodes[i].active);
   EXPECT_LE(updated.factorizations, refactorized.factorizations);
   EXPECT_GT(updated.update_rows, 0);  // the update path was taken
   EXPECT_EQ(refactorized.update_rows, 0);

@@ -7,9 +7,13 @@
 namespace pkm::fem {
 namespace {
 
-TEST(Hex20, PatchTestReproducesConstantStrainExactly) { test::run_patch_test(SolidType::Hex20); }
+TEST(Hex20, PatchTestReproducesConstantStrainExactly) {
+  test::run_patch_test(SolidType::Hex20);
+}
 
-TEST(Hex20, ElementHasSixRigidBodyModes) { test::run_rigid_body_test<Hex20>(SolidType::Hex20); }
+TEST(Hex20, ElementHasSixRigidBodyModes) {
+  test::run_rigid_body_test<Hex20>(SolidType::Hex20);
+}
 
 }  // namespace
 }  // namespace pkm::fem

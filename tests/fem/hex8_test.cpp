@@ -7,9 +7,13 @@
 namespace pkm::fem {
 namespace {
 
-TEST(Hex8, PatchTestReproducesConstantStrainExactly) { test::run_patch_test(SolidType::Hex8); }
+TEST(Hex8, PatchTestReproducesConstantStrainExactly) {
+  test::run_patch_test(SolidType::Hex8);
+}
 
-TEST(Hex8, ElementHasSixRigidBodyModes) { test::run_rigid_body_test<Hex8>(SolidType::Hex8); }
+TEST(Hex8, ElementHasSixRigidBodyModes) {
+  test::run_rigid_body_test<Hex8>(SolidType::Hex8);
+}
 
 }  // namespace
 }  // namespace pkm::fem

@@ -1,6 +1,6 @@
 // Every solver back-end against a dense Eigen solve on small random systems, and the
 // typed errors on indefinite and singular matrices.
-#include "fem/linear_solver.hpp"
+#include "fem/solvers/linear_solver.hpp"
 
 #include <gtest/gtest.h>
 

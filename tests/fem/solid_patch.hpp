@@ -70,9 +70,10 @@ inline PatchMesh patch_mesh(SolidType type) {
           std::vector<NodeId> ns;
           for (int v : h) ns.push_back(corner[static_cast<std::size_t>(v)]);
           if (type == SolidType::Hex20) {
-            constexpr std::array<std::array<int, 2>, 12> e{{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                                            {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
-            for (const auto& ed : e) ns.push_back(mid(h[static_cast<std::size_t>(ed[0])], h[static_cast<std::size_t>(ed[1])]));
+            constexpr std::array<std::array<int, 2>, 12> e{
+                {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+            for (const auto& ed : e)
+              ns.push_back(mid(h[static_cast<std::size_t>(ed[0])], h[static_cast<std::size_t>(ed[1])]));
           }
           pm.model.add_solid(type, mat, ns);
         } else {
@@ -81,13 +82,16 @@ inline PatchMesh patch_mesh(SolidType type) {
           for (const auto& t : kuhn) {
             std::array<int, 4> v{h[static_cast<std::size_t>(t[0])], h[static_cast<std::size_t>(t[1])],
                                  h[static_cast<std::size_t>(t[2])], h[static_cast<std::size_t>(t[3])]};
-            auto pos = [&](int q) { return pm.model.node(corner[static_cast<std::size_t>(v[static_cast<std::size_t>(q)])]).position; };
+            auto pos = [&](int q) {
+              return pm.model.node(corner[static_cast<std::size_t>(v[static_cast<std::size_t>(q)])]).position;
+            };
             if ((pos(1) - pos(0)).cross(pos(2) - pos(0)).dot(pos(3) - pos(0)) < 0) std::swap(v[1], v[2]);
             std::vector<NodeId> ns;
             for (int q : v) ns.push_back(corner[static_cast<std::size_t>(q)]);
             if (type == SolidType::Tet10) {
               constexpr std::array<std::array<int, 2>, 6> e{{{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}};
-              for (const auto& ed : e) ns.push_back(mid(v[static_cast<std::size_t>(ed[0])], v[static_cast<std::size_t>(ed[1])]));
+              for (const auto& ed : e)
+                ns.push_back(mid(v[static_cast<std::size_t>(ed[0])], v[static_cast<std::size_t>(ed[1])]));
             }
             pm.model.add_solid(type, mat, ns);
           }
@@ -107,7 +111,7 @@ inline void run_patch_test(SolidType type) {
       ++interior;
       continue;
     }
-    Vec6 v = Vec6::Zero();
+    Vector6 v = Vector6::Zero();
     v.head<3>() = a + h * pm.model.node(static_cast<NodeId>(n)).position;
     pm.model.add_support(static_cast<NodeId>(n), kTranslations, v);
   }
@@ -145,8 +149,10 @@ void run_rigid_body_test(SolidType type) {
   const double top = eig.eigenvalues().maxCoeff();
   int zeros = 0;
   for (Eigen::Index i = 0; i < eig.eigenvalues().size(); ++i) {
-    if (std::abs(eig.eigenvalues()[i]) < 1e-10 * top) ++zeros;
-    else EXPECT_GT(eig.eigenvalues()[i], 0.0);
+    if (std::abs(eig.eigenvalues()[i]) < 1e-10 * top)
+      ++zeros;
+    else
+      EXPECT_GT(eig.eigenvalues()[i], 0.0);
   }
   EXPECT_EQ(zeros, 6);
 }

@@ -13,9 +13,9 @@
 namespace pkm::fem {
 namespace {
 
-Mat6 full_local_stiffness() {
+Matrix6 full_local_stiffness() {
   // Symmetric positive definite with coupling terms (hand-made).
-  Mat6 k = Mat6::Zero();
+  Matrix6 k = Matrix6::Zero();
   k.diagonal() << 3e6, 5e6, 7e6, 2e3, 4e3, 6e3;
   k(0, 4) = k(4, 0) = 1e4;
   k(1, 5) = k(5, 1) = -2e4;
@@ -30,16 +30,16 @@ TEST(Spring6, GroundSpringInRotatedFrame) {
   Model m;
   const NodeId a = m.add_node(Vec3(0.1, 0.2, 0.3));
   m.add_spring(a, SpringElement::kGround, full_local_stiffness(), rotated_frame());
-  Vec6 f;
+  Vector6 f;
   f << 10.0, -3.0, 4.0, 0.2, -0.1, 0.05;
   StaticAnalysis an(m);
   const auto s = an.solve(std::vector<LoadCase>{{"f", {{a, f}}}});
   // Hand solution: local load Q^T f, local displacement k^-1 Q^T f, back with Q.
   const Mat3 q = rotated_frame();
-  Vec6 fl;
+  Vector6 fl;
   fl << q.transpose() * f.head<3>(), q.transpose() * f.tail<3>();
-  const Vec6 ul = full_local_stiffness().inverse() * fl;
-  Vec6 want;
+  const Vector6 ul = full_local_stiffness().inverse() * fl;
+  Vector6 want;
   want << q * ul.head<3>(), q * ul.tail<3>();
   EXPECT_LT((an.displacement(s, a, 0) - want).norm(), 1e-12 * want.norm());
   // Reaction at the grounded spring balances the load: K u - f = 0 at a free node.
@@ -52,17 +52,17 @@ TEST(Spring6, SeriesSpringsAddCompliances) {
   const NodeId b = m.add_node(Vec3::Zero());
   const NodeId c = m.add_node(Vec3::Zero());
   m.add_support(g, kAllDofs);
-  const Mat6 k1 = full_local_stiffness();
-  const Mat6 k2 = 2.5 * full_local_stiffness();
+  const Matrix6 k1 = full_local_stiffness();
+  const Matrix6 k2 = 2.5 * full_local_stiffness();
   m.add_spring(g, b, k1, rotated_frame());
   m.add_spring(b, c, k2, rotated_frame());
   StaticAnalysis an(m);
   const Condensation cond = an.condense(c);
   // Series: C = Q (k1^-1 + k2^-1) Q^T.
-  Mat6 p = Mat6::Zero();
+  Matrix6 p = Matrix6::Zero();
   p.topLeftCorner<3, 3>() = rotated_frame();
   p.bottomRightCorner<3, 3>() = rotated_frame();
-  const Mat6 want = p * (k1.inverse() + k2.inverse()) * p.transpose();
+  const Matrix6 want = p * (k1.inverse() + k2.inverse()) * p.transpose();
   EXPECT_LT((cond.compliance - want).norm(), 1e-10 * want.norm());
   EXPECT_LT(cond.symmetry_error, 1e-12);
 }
@@ -70,7 +70,7 @@ TEST(Spring6, SeriesSpringsAddCompliances) {
 TEST(Spring6, RejectsAsymmetricOrIndefiniteStiffness) {
   Model m;
   const NodeId a = m.add_node(Vec3::Zero());
-  Mat6 k = full_local_stiffness();
+  Matrix6 k = full_local_stiffness();
   k(0, 1) = 5.0;
   EXPECT_THROW(m.add_spring(a, SpringElement::kGround, k), InputError);
   k = full_local_stiffness();

@@ -13,7 +13,9 @@ namespace {
 
 using test::rel;
 
-BeamSection tube() { return BeamSection::circular_tube(0.010, 0.007, 0.3); }
+BeamSection tube() {
+  return BeamSection::circular_tube(0.010, 0.007, 0.3);
+}
 
 struct Cantilever {
   Model m;
@@ -74,7 +76,7 @@ TEST(StaticAnalysis, CondensedTipStiffnessIsTheInverseClosedFormCompliance) {
   const BeamSection s = tube();
   const double ei = e.youngs_modulus_pa * s.iy_m4;
   const double ga = e.shear_modulus_pa() * s.shear_area_y_m2;
-  Mat6 cf = Mat6::Zero();  // closed-form tip compliance of a Timoshenko cantilever
+  Matrix6 cf = Matrix6::Zero();  // closed-form tip compliance of a Timoshenko cantilever
   cf(0, 0) = l / (e.youngs_modulus_pa * s.area_m2);
   cf(1, 1) = cf(2, 2) = l * l * l / (3 * ei) + l / ga;
   cf(3, 3) = l / (e.shear_modulus_pa() * s.torsion_constant_m4);
@@ -82,7 +84,7 @@ TEST(StaticAnalysis, CondensedTipStiffnessIsTheInverseClosedFormCompliance) {
   cf(1, 5) = cf(5, 1) = l * l / (2 * ei);
   cf(2, 4) = cf(4, 2) = -l * l / (2 * ei);
   EXPECT_LT((k.compliance - cf).norm(), 1e-10 * cf.norm());
-  EXPECT_LT((k.stiffness * cf - Mat6::Identity()).norm(), 1e-8);
+  EXPECT_LT((k.stiffness * cf - Matrix6::Identity()).norm(), 1e-8);
   EXPECT_LT(k.symmetry_error, 1e-12);
   EXPECT_LT(k.max_relative_residual, 1e-10);  // ~ eps * cond(K)
   EXPECT_LT(k.max_backward_error, 1e-15);
@@ -95,13 +97,14 @@ TEST(StaticAnalysis, PrescribedDisplacementAndReactions) {
   // force that produces d, d / (L^3/(3EI) + L/(kGA)); the root reactions balance it.
   const double l = 0.2, d = 1e-3;
   Cantilever c = cantilever(l, 4, true);
-  Vec6 v = Vec6::Zero();
+  Vector6 v = Vector6::Zero();
   v[2] = d;
   c.m.add_support(c.tip, 0b000100, v);
   StaticAnalysis an(c.m);
   const auto s = an.solve(std::vector<LoadCase>{{"none", {}}});
   const IsotropicMaterial e = test::steel();
-  const double flex = l * l * l / (3 * e.youngs_modulus_pa * tube().iy_m4) + l / (e.shear_modulus_pa() * tube().shear_area_z_m2);
+  const double flex =
+      l * l * l / (3 * e.youngs_modulus_pa * tube().iy_m4) + l / (e.shear_modulus_pa() * tube().shear_area_z_m2);
   const double p = d / flex;
   EXPECT_LT(rel(an.displacement(s, c.tip, 0)[2], d), 1e-14);
   EXPECT_LT(rel(an.reaction(s, c.tip, 0)[2], p), 1e-9);

@@ -13,8 +13,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "fem/dense_lu.hpp"
-#include "fem/linear_solver.hpp"
+#include "fem/solvers/dense_lu.hpp"
+#include "fem/solvers/linear_solver.hpp"
 #include "grid_laplacian.hpp"
 
 namespace pkm::fem {

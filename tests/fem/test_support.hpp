@@ -7,9 +7,13 @@
 
 namespace pkm::fem::test {
 
-inline IsotropicMaterial steel() { return {2.03e11, 0.3}; }
+inline IsotropicMaterial steel() {
+  return {2.03e11, 0.3};
+}
 
 /// Relative difference |a - b| / |b|.
-inline double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+inline double rel(double a, double b) {
+  return std::abs(a - b) / std::abs(b);
+}
 
 }  // namespace pkm::fem::test

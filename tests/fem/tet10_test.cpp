@@ -7,9 +7,13 @@
 namespace pkm::fem {
 namespace {
 
-TEST(Tet10, PatchTestReproducesConstantStrainExactly) { test::run_patch_test(SolidType::Tet10); }
+TEST(Tet10, PatchTestReproducesConstantStrainExactly) {
+  test::run_patch_test(SolidType::Tet10);
+}
 
-TEST(Tet10, ElementHasSixRigidBodyModes) { test::run_rigid_body_test<Tet10>(SolidType::Tet10); }
+TEST(Tet10, ElementHasSixRigidBodyModes) {
+  test::run_rigid_body_test<Tet10>(SolidType::Tet10);
+}
 
 }  // namespace
 }  // namespace pkm::fem

@@ -7,9 +7,13 @@
 namespace pkm::fem {
 namespace {
 
-TEST(Tet4, PatchTestReproducesConstantStrainExactly) { test::run_patch_test(SolidType::Tet4); }
+TEST(Tet4, PatchTestReproducesConstantStrainExactly) {
+  test::run_patch_test(SolidType::Tet4);
+}
 
-TEST(Tet4, ElementHasSixRigidBodyModes) { test::run_rigid_body_test<Tet4>(SolidType::Tet4); }
+TEST(Tet4, ElementHasSixRigidBodyModes) {
+  test::run_rigid_body_test<Tet4>(SolidType::Tet4);
+}
 
 }  // namespace
 }  // namespace pkm::fem

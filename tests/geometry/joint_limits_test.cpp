@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/units.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -12,7 +13,7 @@
 namespace pkm::geometry {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = core::kPi / 180.0;
 
 std::string message_of(const LegParameters& p, const LegState& st) {
   try {
@@ -68,7 +69,7 @@ TEST(JointLimits, RJointAngleIsTheAngleBetweenLinkAndActuatorAxis) {
   const auto st = inverse_kinematics(p, home_pose(p, Configuration::I));
   const auto ja = joint_angles(st);
   const double zc = st.coordinates.q[2];
-  EXPECT_NEAR(ja.r_joint_rad[0], 3.14159265358979323846 / 2 + std::atan2(0.125, zc), 1e-13);
+  EXPECT_NEAR(ja.r_joint_rad[0], core::kPi / 2 + std::atan2(0.125, zc), 1e-13);
   p.r_joint_max_rad = 100.0 * kDeg;
   const auto v = first_violation(p, st);
   EXPECT_EQ(v.limit, Limit::r_joint_angle);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/units.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -17,12 +18,11 @@
 namespace pkm::geometry {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr double kDeg = kPi / 180.0;
 
 // Random poses that inverse kinematics can solve, from a box around the workspace.
-std::vector<PoseCoordinates> random_reachable_poses(const LegParameters& p, Configuration c, int count,
-                                                    unsigned seed) {
+std::vector<PoseCoordinates> random_reachable_poses(const LegParameters& p, Configuration c, int count, unsigned seed) {
   std::mt19937_64 rng(seed);
   const auto box = default_workspace_box(p, c);
   std::vector<PoseCoordinates> out;
@@ -144,15 +144,15 @@ TEST(ForwardKinematics, TheSameStrokesHaveSeveralAssemblyModes) {
   // Two poses of configuration I, far apart, with identical strokes (found by this test
   // suite's round trips): the 3-PRS forward problem is not unique, so the guess matters.
   const auto p = tian2019_parameters();
-  const auto a = inverse_kinematics(p, PoseCoordinates{Configuration::I, {0.32127948143060436, -0.43828138846168807, 0.19299215263925429}});
+  const auto a = inverse_kinematics(
+      p, PoseCoordinates{Configuration::I, {0.32127948143060436, -0.43828138846168807, 0.19299215263925429}});
   const auto b = forward_kinematics(p, Configuration::I, a.strokes_m(), home_pose(p, Configuration::I));
   EXPECT_GT(std::abs(b.state.coordinates.q[1] - a.coordinates.q[1]), 0.1);
   const auto again = inverse_kinematics(p, b.state.coordinates).strokes_m();
   for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(again[i], a.strokes_m()[i], 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothConfigurations, KinematicsTest,
-                         ::testing::Values(Configuration::I, Configuration::III),
+INSTANTIATE_TEST_SUITE_P(BothConfigurations, KinematicsTest, ::testing::Values(Configuration::I, Configuration::III),
                          [](const auto& param_info) { return std::string("Config") + to_string(param_info.param); });
 
 TEST(HomePose, ConfigurationIHasZeroPrrsStrokesAndAParallelPlatform) {

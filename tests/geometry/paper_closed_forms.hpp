@@ -8,7 +8,8 @@
 namespace pkm::test {
 
 /// Eq. 10: slider positions D1, D2, D3 (m) at (alpha, beta, zc).
-inline std::array<double, 3> eq10_slider_positions(double a, double l1, double l, double alpha, double beta, double zc) {
+inline std::array<double, 3> eq10_slider_positions(double a, double l1, double l, double alpha, double beta,
+                                                   double zc) {
   const double r3 = std::sqrt(3.0);
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
   const double z1 = zc - a / 2 * sb - r3 / 6 * a * sa * cb;
@@ -20,7 +21,8 @@ inline std::array<double, 3> eq10_slider_positions(double a, double l1, double l
 }
 
 /// Eq. 11: slider positions D1, D2, D3 (m) at (alpha', gamma, yc).
-inline std::array<double, 3> eq11_slider_positions(double a, double l1, double L, double alpha, double gamma, double yc) {
+inline std::array<double, 3> eq11_slider_positions(double a, double l1, double L, double alpha, double gamma,
+                                                   double yc) {
   const double r3 = std::sqrt(3.0);
   const double ca = std::cos(alpha), sa = std::sin(alpha), cg = std::cos(gamma), sg = std::sin(gamma);
   const double y1 = yc + a / 2 * sg - r3 / 6 * a * ca * cg;

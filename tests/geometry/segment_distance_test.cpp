@@ -10,7 +10,9 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-double dist(const V& a, const V& b, const V& c, const V& d) { return std::sqrt(squared_distance_between_segments(a, b, c, d)); }
+double dist(const V& a, const V& b, const V& c, const V& d) {
+  return std::sqrt(squared_distance_between_segments(a, b, c, d));
+}
 
 TEST(SegmentDistance, SkewSegmentsCrossingInProjection) {
   // x-axis segment at z = 0 and y-direction segment at z = 3: closest points (0,0,0), (0,0,3).

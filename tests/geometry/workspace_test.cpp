@@ -1,6 +1,7 @@
 // Monte-Carlo workspace: bookkeeping, determinism, and that every point kept is feasible.
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/workspace.hpp"
 
@@ -61,10 +62,10 @@ TEST(Workspace, BadOptionsAreRejected) {
   const auto p = tian2019_parameters();
   auto o = options(Configuration::I, 1);
   o.samples = 0;
-  EXPECT_THROW((void)sample_workspace(p, o), std::invalid_argument);
+  EXPECT_THROW((void)sample_workspace(p, o), core::Error);
   o = options(Configuration::I, 1);
   o.box[2] = {0.3, 0.1};
-  EXPECT_THROW((void)sample_workspace(p, o), std::invalid_argument);
+  EXPECT_THROW((void)sample_workspace(p, o), core::Error);
 }
 
 }  // namespace

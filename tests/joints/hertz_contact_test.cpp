@@ -1,5 +1,5 @@
-// The contact solver (fem/contact.hpp) against Hertz: a sphere of radius R on a flat block
-// of the same material, quarter model (mesh/hertz_models.hpp). Closed forms (Johnson,
+// The contact solver (fem/contact/contact.hpp) against Hertz: a sphere of radius R on a flat block
+// of the same material, quarter model (tests/support/hertz_models.hpp). Closed forms (Johnson,
 // Contact Mechanics, ch. 4): E* = E / (2 (1 - nu^2)), a = (3 P R / (4 E*))^(1/3),
 // p0 = 3 P / (2 pi a^2), p(r) = p0 sqrt(1 - r^2/a^2), approach delta = a^2 / R.
 // The approach of the finite bodies is delta(P) + c P (the bodies' bulk compliance is
@@ -22,11 +22,11 @@
 #include <utility>
 #include <vector>
 
-#include "fem/contact.hpp"
+#include "fem/contact/contact.hpp"
 #include "hertz_measures.hpp"
-#include "mesh/hertz_models.hpp"
+#include "tests/support/hertz_models.hpp"
 
-namespace pkm::mesh {
+namespace pkm::joints {
 namespace {
 
 struct Measured {
@@ -38,13 +38,13 @@ struct Measured {
 // eps = 100 E / penalty_h: the same penalty on every mesh of the study (penalty_h the
 // finest contact element size), so the penalty's own compliance (-g = p / eps) does not vary
 // with the mesh and the study measures the discretisation alone.
-Measured run(const SphereOnBlockModel& m, double p_full, const SphereOnBlockOptions& o, double a_hertz,
-             double penalty_h) {
+Measured run(const mesh::testing::SphereOnBlockModel& m, double p_full, const mesh::testing::SphereOnBlockOptions& o,
+             double a_hertz, double penalty_h) {
   fem::ContactOptions c;
   c.penalty_n_per_m3 = 100.0 * o.material.youngs_modulus_pa / penalty_h;
   c.search_distance_m = 0.5 * o.refine_radius_m;
   c.penetration_tolerance_m = 1e-3 * a_hertz * a_hertz / o.sphere_radius_m;
-  fem::Vec6 w = fem::Vec6::Zero();
+  core::Vector6 w = core::Vector6::Zero();
   w(2) = -0.25 * p_full;  // the quarter carries P / 4
   const fem::LoadCase lc{"press", {{m.reference, w}}};
   const fem::ContactSolution s = fem::solve_contact(m.model, lc, m.slave_faces, m.master_faces, c);
@@ -102,9 +102,9 @@ struct SphereLevel {
 // One mesh (contact element size h): the contact solved at P and 8P, each load's checks
 // that hold on any mesh asserted (equilibrium, penetration), the Hertz quantities returned.
 SphereLevel sphere_level(double h, double penalty_h, double p, double e_star) {
-  SphereOnBlockOptions o;
+  mesh::testing::SphereOnBlockOptions o;
   o.contact_element_size_m = h;
-  const SphereOnBlockModel m = make_sphere_on_block(o);
+  const mesh::testing::SphereOnBlockModel m = mesh::testing::make_sphere_on_block(o);
   EXPECT_FALSE(m.slave_faces.empty());
   EXPECT_FALSE(m.master_faces.empty());
   const double r = o.sphere_radius_m;
@@ -135,7 +135,7 @@ SphereLevel sphere_level(double h, double penalty_h, double p, double e_star) {
 }
 
 // Mesh convergence: the contact element size h = 0.2, 0.141, 0.1 mm (ratio sqrt 2; a = 0.6 mm
-// at P spans 3, 4.2, 6 elements). "Within 5 % at a converged mesh" (issue 6): at the finest
+// at P spans 3, 4.2, 6 elements). "Within 5 % at a converged mesh" (the bar for the contact solver): at the finest
 // mesh every quantity is within 5 % of Hertz. The integral measures -- the contact radius
 // from the nodal forces' second moment, the approach, and the peak pressure as the mean of
 // the two bodies' pole stresses (the traction is continuous across the interface; the FE
@@ -145,7 +145,7 @@ SphereLevel sphere_level(double h, double penalty_h, double p, double e_star) {
 // of the oscillating nodal pressures) are asserted at the finest mesh only; their
 // mesh-to-mesh scatter is printed (docs/joints.md section 2).
 TEST(HertzSphereOnFlat, ContactRadiusPressureAndApproachConvergeToWithinFivePercentOfHertz) {
-  const SphereOnBlockOptions defaults;
+  const mesh::testing::SphereOnBlockOptions defaults;
   const double e_star = defaults.material.youngs_modulus_pa /
                         (2.0 * (1.0 - defaults.material.poisson_ratio * defaults.material.poisson_ratio));
   const double r = defaults.sphere_radius_m;
@@ -176,4 +176,4 @@ TEST(HertzSphereOnFlat, ContactRadiusPressureAndApproachConvergeToWithinFivePerc
 }
 
 }  // namespace
-}  // namespace pkm::mesh
+}  // namespace pkm::joints

@@ -1,5 +1,5 @@
-// The contact solver (fem/contact.hpp) against Hertz line contact: a pin of radius R1 in a
-// conforming bore of radius R2 (plane strain slab, half model; mesh/hertz_models.hpp).
+// The contact solver (fem/contact/contact.hpp) against Hertz line contact: a pin of radius R1 in a
+// conforming bore of radius R2 (plane strain slab, half model; tests/support/hertz_models.hpp).
 // Closed forms (Johnson, Contact Mechanics, ch. 4, two cylinders, the bore concave):
 // 1/R* = 1/R1 - 1/R2, E* = E / (2 (1 - nu^2)), half-width b = sqrt(4 P' R* / (pi E*)),
 // peak pressure p0 = 2 P' / (pi b), P' the load per unit length. Valid while b << R1 and
@@ -15,11 +15,11 @@
 #include <numbers>
 #include <vector>
 
-#include "fem/contact.hpp"
+#include "fem/contact/contact.hpp"
 #include "hertz_measures.hpp"
-#include "mesh/hertz_models.hpp"
+#include "tests/support/hertz_models.hpp"
 
-namespace pkm::mesh {
+namespace pkm::joints {
 namespace {
 
 struct PinLevel {
@@ -32,9 +32,9 @@ struct PinLevel {
 // asserted (equilibrium, penetration), the Hertz quantities returned.
 // eps = 100 E / penalty_h, the same on every mesh (see the sphere's study).
 PinLevel pin_level(double h, double penalty_h, double b_target) {
-  PinInBoreOptions o;
+  mesh::testing::PinInBoreOptions o;
   o.contact_element_size_m = h;
-  const PinInBoreModel m = make_pin_in_bore(o);
+  const mesh::testing::PinInBoreModel m = mesh::testing::make_pin_in_bore(o);
   EXPECT_FALSE(m.slave_faces.empty());
   EXPECT_FALSE(m.master_faces.empty());
   EXPECT_FALSE(m.pin_pole_nodes.empty());
@@ -50,7 +50,7 @@ PinLevel pin_level(double h, double penalty_h, double b_target) {
   c.search_distance_m = 0.5 * o.refine_radius_m;
   c.penetration_tolerance_m = 1e-3 * b * b / r_star;
   const double load = 0.5 * p_line * o.thickness_m;  // half model of a slab of thickness t
-  fem::Vec6 w = fem::Vec6::Zero();
+  core::Vector6 w = core::Vector6::Zero();
   w(1) = -load;
   const fem::ContactSolution s =
       fem::solve_contact(m.model, fem::LoadCase{"press", {{m.reference, w}}}, m.slave_faces, m.master_faces, c);
@@ -97,7 +97,7 @@ PinLevel pin_level(double h, double penalty_h, double b_target) {
 // value (the stress fit spans many nodes here, unlike the sphere's single pole node, so
 // every measure is held to it). The coarser levels' errors are printed, not asserted.
 TEST(HertzPinInBore, HalfWidthAndPeakPressureConvergeToWithinFivePercentOfHertz) {
-  const PinInBoreOptions defaults;
+  const mesh::testing::PinInBoreOptions defaults;
   const double e_star = defaults.material.youngs_modulus_pa /
                         (2.0 * (1.0 - defaults.material.poisson_ratio * defaults.material.poisson_ratio));
   const double r_star = 1.0 / (1.0 / defaults.pin_radius_m - 1.0 / defaults.bore_radius_m);
@@ -117,4 +117,4 @@ TEST(HertzPinInBore, HalfWidthAndPeakPressureConvergeToWithinFivePercentOfHertz)
 }
 
 }  // namespace
-}  // namespace pkm::mesh
+}  // namespace pkm::joints

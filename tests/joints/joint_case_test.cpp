@@ -11,13 +11,13 @@
 
 #include "analytic/component_stiffness.hpp"
 #include "analytic/stiffness_model.hpp"
-#include "cases/case_error.hpp"
-#include "cases/case_file.hpp"
-#include "cases/joint_k10_change.hpp"
-#include "cases/joint_stiffness_file.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "casefile/joint_stiffness_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "joints/joint_k10_change.hpp"
 
-namespace pkm::cases {
+namespace pkm::joints {
 namespace {
 
 namespace fs = std::filesystem;
@@ -40,8 +40,8 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 
 std::string error_of(const std::string& text, const std::string& origin = "test.toml") {
   try {
-    (void)parse_case(text, origin);
-  } catch (const CaseError& e) {
+    (void)casefile::parse_case(text, origin);
+  } catch (const casefile::CaseError& e) {
     return e.what();
   }
   return "";
@@ -55,19 +55,19 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-JointStiffnessFile sample_file() {
-  JointStiffnessFile f;
+casefile::JointStiffnessFile sample_file() {
+  casefile::JointStiffnessFile f;
   f.ksp = {3.25e8, "spherical", "axial", "richardson", "S joint \"along\" the link"};
   f.krp = {1.5e8, "revolute", "radial_along_link", "finest", "R joint along the link"};
   f.loading = "bonded";
   f.levels = 3;
   f.refinement_ratio = 1.2599210498948732;
   f.case_file = "cases/x.toml";
-  f.case_fnv1a64 = fnv1a64_hex("abc");
+  f.case_fnv1a64 = casefile::fnv1a64_hex("abc");
   f.case_overrides = "joints.levels=2 joints.spherical.ball_diameter_mm=11";
   f.pkmfem_version = "0.1.0";
-  for (const auto& [j, d] : joint_direction_keys()) {
-    JointDirectionConvergence c;
+  for (const auto& [j, d] : casefile::joint_direction_keys()) {
+    casefile::JointDirectionConvergence c;
     c.joint = j;
     c.direction = d;
     c.element_size_m = {1.5e-3, 1.19e-3, 0.945e-3};
@@ -84,7 +84,7 @@ JointStiffnessFile sample_file() {
 }
 
 TEST(JointsSection, DefaultsAreTheCppDefaultsAndKeysConvertToSi) {
-  const auto c = parse_case(home_case(), "test.toml");
+  const auto c = casefile::parse_case(home_case(), "test.toml");
   const mesh::SphericalJointOptions s;
   EXPECT_EQ(c.joints.spherical.ball_diameter_m, s.ball_diameter_m);
   EXPECT_EQ(c.joints.spherical.housing_top_m, s.housing_top_m);
@@ -93,7 +93,7 @@ TEST(JointsSection, DefaultsAreTheCppDefaultsAndKeysConvertToSi) {
   EXPECT_EQ(c.joints.levels, 3);
   EXPECT_EQ(c.joints.ksp_direction, "axial");
 
-  const auto d = parse_case(home_case() + R"(
+  const auto d = casefile::parse_case(home_case() + R"(
 [joints]
 levels = 2
 refinement_ratio = 1.5
@@ -111,7 +111,7 @@ housing_poisson_ratio = 0.33
 pin_diameter_mm = 6.0
 clevis_youngs_modulus_pa = 1.1e11
 )",
-                            "test.toml");
+                                      "test.toml");
   EXPECT_EQ(d.joints.levels, 2);
   EXPECT_EQ(d.joints.refinement_ratio, 1.5);
   EXPECT_EQ(d.joints.ksp_direction, "radial");
@@ -126,15 +126,15 @@ clevis_youngs_modulus_pa = 1.1e11
   EXPECT_DOUBLE_EQ(d.joints.revolute.pin_diameter_m, 6.0e-3);
   EXPECT_EQ(d.joints.revolute.clevis_material.youngs_modulus_pa, 1.1e11);
   // Level 2 divides both sizes by 1.5^2 and keeps the refinement distance.
-  const auto l2 = revolute_at_level(d.joints, 2);
+  const auto l2 = casefile::revolute_at_level(d.joints, 2);
   EXPECT_DOUBLE_EQ(l2.mesh.element_size_m, 2.0e-3 / 2.25);
   EXPECT_DOUBLE_EQ(l2.mesh.interface_element_size_m, 1.0e-3 / 2.25);
   EXPECT_DOUBLE_EQ(l2.mesh.interface_refinement_distance_m, 3.0e-3);
   EXPECT_EQ(l2.mesh.uniform_splits, 0);
   // refinement = "split": level i is the level-0 mesh split i times, the ratio 2.
-  const auto split = parse_case(home_case() + "\n[joints]\nrefinement = \"split\"\n", "test.toml");
+  const auto split = casefile::parse_case(home_case() + "\n[joints]\nrefinement = \"split\"\n", "test.toml");
   EXPECT_EQ(split.joints.refinement_ratio, 2.0);
-  const auto s2 = spherical_at_level(split.joints, 2);
+  const auto s2 = casefile::spherical_at_level(split.joints, 2);
   EXPECT_EQ(s2.mesh.uniform_splits, 2);
   EXPECT_DOUBLE_EQ(s2.mesh.element_size_m, mesh::JointMeshOptions{}.element_size_m);
   EXPECT_DOUBLE_EQ(s2.mesh.effective_interface_element_size_m(), mesh::JointMeshOptions{}.interface_element_size_m / 4);
@@ -180,8 +180,8 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
   TempDir dir;
   const auto f = sample_file();
   const std::string path = (dir.path / "k.toml").string();
-  write_joint_stiffness_file(path, f);
-  const auto g = read_joint_stiffness_file(path);
+  casefile::write_joint_stiffness_file(path, f);
+  const auto g = casefile::read_joint_stiffness_file(path);
   EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
   EXPECT_EQ(g.ksp.meaning, f.ksp.meaning);
   EXPECT_EQ(g.krp.value_n_per_m, f.krp.value_n_per_m);
@@ -199,13 +199,13 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
     EXPECT_EQ(g.convergence[i].extrapolated_n_per_m, f.convergence[i].extrapolated_n_per_m);
   }
   // FNV-1a-64 test vectors (the published offset basis and the value for "a").
-  EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
-  EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(casefile::fnv1a64_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(casefile::fnv1a64_hex("a"), "af63dc4c8601ec8c");
 }
 
 TEST(JointStiffnessFile, AnalyticStiffnessThroughTheFileEqualsTheInlineNumbers) {
   TempDir dir;
-  write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
+  casefile::write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
   const std::string base = home_case();
   // Inline: the same numbers typed as [physical] keys.
   const std::string inline_text =
@@ -214,16 +214,16 @@ TEST(JointStiffnessFile, AnalyticStiffnessThroughTheFileEqualsTheInlineNumbers) 
   const std::string file_text =
       replace(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
               "r_joint_stiffness_n_per_m = 0.8e8", "");
-  const auto a = parse_case(inline_text, (dir.path / "inline.toml").string());
-  const auto b = parse_case(file_text, (dir.path / "case.toml").string());  // k.toml relative to this
+  const auto a = casefile::parse_case(inline_text, (dir.path / "inline.toml").string());
+  const auto b = casefile::parse_case(file_text, (dir.path / "case.toml").string());  // k.toml relative to this
   EXPECT_EQ(b.joint_stiffness_file, (dir.path / "k.toml").lexically_normal().string());
   EXPECT_TRUE(a.joint_stiffness_file.empty());
-  auto k = [](const CaseFile& c) {
+  auto k = [](const casefile::CaseFile& c) {
     const auto o = analytic::default_options(analytic::ModelKind::paper);
     const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
-    return analytic::stiffness_matrix(constants, geometry::inverse_kinematics(c.mechanism, resolve_pose(c)));
+    return analytic::stiffness_matrix(constants, geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c)));
   };
-  const auto ka = k(a), kb = k(b), kp = k(parse_case(base, "paper.toml"));
+  const auto ka = k(a), kb = k(b), kp = k(casefile::parse_case(base, "paper.toml"));
   EXPECT_EQ((ka - kb).cwiseAbs().maxCoeff(), 0.0);
   // ... and the joint values matter: K differs from the paper's numbers.
   EXPECT_GT((ka - kp).cwiseAbs().maxCoeff(), 1e-6 * kp.cwiseAbs().maxCoeff());
@@ -251,13 +251,13 @@ beta_deg = [0.0]
               "r_joint_stiffness_n_per_m = 0.8e8", "") +
       study;
   const std::string case_path = (dir.path / "case.toml").string();
-  JointStiffnessFile f = sample_file();
-  write_joint_stiffness_file((dir.path / "k.toml").string(), f);
-  const auto first = parse_case(text, case_path).study->content_hash;
-  EXPECT_EQ(parse_case(text, case_path).study->content_hash, first);  // deterministic
+  casefile::JointStiffnessFile f = sample_file();
+  casefile::write_joint_stiffness_file((dir.path / "k.toml").string(), f);
+  const auto first = casefile::parse_case(text, case_path).study->content_hash;
+  EXPECT_EQ(casefile::parse_case(text, case_path).study->content_hash, first);  // deterministic
   f.ksp.value_n_per_m *= 1.01;
-  write_joint_stiffness_file((dir.path / "k.toml").string(), f);
-  EXPECT_NE(parse_case(text, case_path).study->content_hash, first);
+  casefile::write_joint_stiffness_file((dir.path / "k.toml").string(), f);
+  EXPECT_NE(casefile::parse_case(text, case_path).study->content_hash, first);
 }
 
 TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
@@ -272,7 +272,7 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   EXPECT_NE(e.find("[physical] joint_stiffness_file"), std::string::npos) << e;
   EXPECT_NE(e.find("cannot open"), std::string::npos) << e;
   // Both the file and an explicit value.
-  write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
+  casefile::write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
   e = error_of(replace(base, "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""), case_path);
   EXPECT_NE(e.find("r_joint_stiffness_n_per_m"), std::string::npos) << e;
   EXPECT_NE(e.find("joint_stiffness_file"), std::string::npos) << e;
@@ -299,10 +299,10 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
 }
 
 TEST(JointsSection, ContactKeysDefaultToBondedAndConvertToSi) {
-  const auto d = parse_case(home_case(), "test.toml");
+  const auto d = casefile::parse_case(home_case(), "test.toml");
   EXPECT_EQ(d.joints.contact.interface_model, "bonded");
   EXPECT_FALSE(d.joints.contact.contact());
-  const auto c = parse_case(home_case() + R"(
+  const auto c = casefile::parse_case(home_case() + R"(
 [joints.contact]
 interface = "contact"
 clearance_um = 4.5
@@ -313,7 +313,7 @@ stiffness = "tangent"
 penalty_factor = 50
 level = 1
 )",
-                            "test.toml");
+                                      "test.toml");
   const auto& k = c.joints.contact;
   EXPECT_TRUE(k.contact());
   EXPECT_DOUBLE_EQ(k.clearance_m, 4.5e-6);
@@ -323,7 +323,7 @@ level = 1
   const std::vector<double> loads{100.0, 200.0, 300.0, 400.0};
   EXPECT_EQ(k.loads_n(), loads);
   // The shipped contact case: joints_default.toml plus interface = "contact".
-  const auto s = load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_contact.toml");
+  const auto s = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_contact.toml");
   EXPECT_TRUE(s.joints.contact.contact());
   EXPECT_EQ(s.joints.contact.loads_n(), (std::vector<double>{250.0, 625.0, 1000.0}));
 }
@@ -356,18 +356,18 @@ TEST(JointsSection, BadContactKeysNameFileLineKeyAndValue) {
   EXPECT_NE(e.find("clearence_um"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
   // The R joint's axial direction (the thrust face) can be a contact Krp.
-  const auto axial = parse_case(
+  const auto axial = casefile::parse_case(
       base + "\n[joints]\nkrp_direction = \"axial\"\n[joints.contact]\ninterface = \"contact\"\n", "test.toml");
   EXPECT_EQ(axial.joints.krp_direction, "axial");
   EXPECT_TRUE(axial.joints.contact.contact());
 }
 
-JointStiffnessFile sample_contact_file() {
-  JointStiffnessFile f = sample_file();
+casefile::JointStiffnessFile sample_contact_file() {
+  casefile::JointStiffnessFile f = sample_file();
   f.interface_model = "contact";
   f.contact = {2e-6, 250.0, 1000.0, 2, "secant", 100.0, 2, 3, 1.5e-3, 0.6e-3};
-  for (const auto& [j, d] : joint_contact_direction_keys()) {
-    JointContactCurveRecord c;
+  for (const auto& [j, d] : casefile::joint_contact_direction_keys()) {
+    casefile::JointContactCurveRecord c;
     c.joint = j;
     c.direction = d;
     c.load_direction = {0.0, 0.0, -1.0};
@@ -401,8 +401,8 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   TempDir dir;
   const auto f = sample_contact_file();
   const std::string path = (dir.path / "k.toml").string();
-  write_joint_stiffness_file(path, f);
-  const auto g = read_joint_stiffness_file(path);
+  casefile::write_joint_stiffness_file(path, f);
+  const auto g = casefile::read_joint_stiffness_file(path);
   EXPECT_EQ(g.version, 3);
   EXPECT_EQ(g.interface_model, "contact");
   EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
@@ -442,7 +442,7 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   EXPECT_EQ(g.contact.levels, 3);
   EXPECT_EQ(g.contact.level, 2);
   // The bonded file has no [contact] table.
-  write_joint_stiffness_file(path, sample_file());
+  casefile::write_joint_stiffness_file(path, sample_file());
   EXPECT_EQ(read(path).find("[contact"), std::string::npos);
 }
 
@@ -467,20 +467,20 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   auto error = [&](const std::string& content) -> std::string {
     std::ofstream(path) << content;
     try {
-      (void)read_joint_stiffness_file(path);
-    } catch (const CaseError& e) {
+      (void)casefile::read_joint_stiffness_file(path);
+    } catch (const casefile::CaseError& e) {
       return e.what();
     }
     return "";
   };
-  write_joint_stiffness_file(path, sample_file());
+  casefile::write_joint_stiffness_file(path, sample_file());
   const std::string bonded = read(path);
   // A version-1 file (bonded; the same tables) is still read, with its values.
   std::ofstream(path) << replace(bonded, "version = 3", "version = 1");
-  const auto v1 = read_joint_stiffness_file(path);
+  const auto v1 = casefile::read_joint_stiffness_file(path);
   EXPECT_EQ(v1.version, 1);
   EXPECT_EQ(v1.ksp.value_n_per_m, 3.25e8);
-  write_joint_stiffness_file(path, sample_contact_file());
+  casefile::write_joint_stiffness_file(path, sample_contact_file());
   const std::string contact = read(path);
   // Version 1 knows no contact interface.
   std::string e = error(replace(contact, "version = 3", "version = 1"));
@@ -498,7 +498,7 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   // direction does not exist. From version 3 it does, and must be that curve's value.
   const std::string v2 = as_version_2(contact);
   EXPECT_EQ(error(v2), "");
-  EXPECT_EQ(read_joint_stiffness_file(path).contact_curves.size(), 4u);
+  EXPECT_EQ(casefile::read_joint_stiffness_file(path).contact_curves.size(), 4u);
   e = error(replace(v2, "direction = \"radial_along_link\"", "direction = \"axial\""));
   EXPECT_NE(e.find("[krp] direction"), std::string::npos) << e;
   e = error(replace(contact, "direction = \"radial_along_link\"", "direction = \"axial\""));
@@ -522,13 +522,13 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
 }
 
 }  // namespace
-}  // namespace pkm::cases
+}  // namespace pkm::joints
 
-namespace pkm::cases {
+namespace pkm::joints {
 namespace {
 // The shipped joints case spells out every key at its C++ default.
 TEST(JointsSection, ShippedJointsCaseIsTheDefaults) {
-  const auto c = load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_default.toml");
+  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/joints_default.toml");
   const mesh::SphericalJointOptions s;
   const mesh::RevoluteJointOptions r;
   const auto& a = c.joints.spherical;
@@ -553,7 +553,7 @@ TEST(JointsSection, ShippedJointsCaseIsTheDefaults) {
                       {b.clevis_material.youngs_modulus_pa, r.clevis_material.youngs_modulus_pa}}) {
     EXPECT_DOUBLE_EQ(x, y);
   }
-  EXPECT_DOUBLE_EQ(c.joints.refinement_ratio, JointsSpec{}.refinement_ratio);
+  EXPECT_DOUBLE_EQ(c.joints.refinement_ratio, casefile::JointsSpec{}.refinement_ratio);
 }
 }  // namespace
-}  // namespace pkm::cases
+}  // namespace pkm::joints

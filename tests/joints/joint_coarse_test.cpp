@@ -1,7 +1,7 @@
 // The joints pipeline on a coarse S joint (seconds; runs under ASan+UBSan): equilibrium of
 // the bonded model, Maxwell-Betti symmetry, the unit-load fields against the condensed
 // compliance (the loaded face moves rigidly with the reference node), the axial stress in
-// the neck against F/A, and a ball pulled out of an open socket (ContactError). The VTK
+// the neck against F/A, and a ball pulled out of an open socket (fem::ContactError). The VTK
 // writer is tested on a hand-made tet10 in joint_vtk_test.cpp: linking VTK into a test that
 // meshes with Gmsh trips ASan inside libgmsh's own Eigen (a bad free in
 // polynomialBasis/compute_inverse, an allocator mismatch between the two Eigen builds).
@@ -15,7 +15,7 @@
 #include <set>
 
 #include "fem/static_analysis.hpp"
-#include "mesh/joint_contact.hpp"
+#include "joints/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
 // LeakSanitizer: Gmsh 4.8 leaks a few small objects in meshGFace (surface meshing of the
@@ -27,11 +27,11 @@ extern "C" __attribute__((visibility("default"))) const char* __lsan_default_sup
   return "leak:libgmsh.so\n";
 }
 
-namespace pkm::mesh {
+namespace pkm::joints {
 namespace {
 
-SphericalJointOptions coarse() {
-  SphericalJointOptions o;
+mesh::SphericalJointOptions coarse() {
+  mesh::SphericalJointOptions o;
   o.mesh.element_size_m = 3.0e-3;
   o.mesh.interface_element_size_m = 1.5e-3;
   return o;
@@ -39,15 +39,15 @@ SphericalJointOptions coarse() {
 
 class CoarseSphericalJoint : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { joint_ = new JointMesh(mesh_spherical_joint(coarse())); }
+  static void SetUpTestSuite() { joint_ = new mesh::JointMesh(mesh::mesh_spherical_joint(coarse())); }
   static void TearDownTestSuite() { delete joint_; }
-  static inline JointMesh* joint_ = nullptr;
+  static inline mesh::JointMesh* joint_ = nullptr;
 };
 
 TEST_F(CoarseSphericalJoint, ReactionsBalanceTheLoadAndTheComplianceIsSymmetric) {
-  const JointModel jm = make_bonded_joint_model(*joint_);
+  const mesh::JointModel jm = mesh::make_bonded_joint_model(*joint_);
   fem::StaticAnalysis an(jm.model);
-  fem::Vec6 f;
+  core::Vector6 f;
   f << 30.0, -20.0, 100.0, 0.0, 0.0, 0.0;  // N, through the joint centre
   const std::vector<fem::LoadCase> cases{{"oblique", {{jm.reference, f}}}};
   const auto sol = an.solve(cases);
@@ -68,7 +68,7 @@ TEST_F(CoarseSphericalJoint, ReactionsBalanceTheLoadAndTheComplianceIsSymmetric)
 }
 
 TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStress) {
-  const JointStiffness s = extract_bonded_stiffness(*joint_, true);
+  const mesh::JointStiffness s = mesh::extract_bonded_stiffness(*joint_, true);
   ASSERT_EQ(s.direction_names.size(), 2u);
   const auto nn = static_cast<Eigen::Index>(joint_->mesh.nodes.size());
   ASSERT_EQ(s.displacement_m.rows(), 3 * nn);
@@ -79,9 +79,9 @@ TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStre
                 dir.dot(s.condensation.compliance.topLeftCorner<3, 3>() * dir),
                 1e-12 / s.stiffness_n_per_m[static_cast<std::size_t>(d)]);
     // The rigidly coupled face: u = u_t + theta x (x - c), (u_t, theta) = C [d; 0].
-    fem::Vec6 load = fem::Vec6::Zero();
+    core::Vector6 load = core::Vector6::Zero();
     load.head<3>() = dir;
-    const fem::Vec6 ref = s.condensation.compliance * load;
+    const core::Vector6 ref = s.condensation.compliance * load;
     double worst = 0.0;
     for (std::int32_t n : joint_->loaded_nodes) {
       const fem::Vec3 x = joint_->mesh.nodes[static_cast<std::size_t>(n)];
@@ -108,12 +108,12 @@ TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStre
 // A frictionless ball pulled out of an open socket (housing_top below the equator) has no
 // contact to carry the load: the contact solve reports it.
 TEST(SphericalContact, BallPulledOutOfAnOpenSocketCannotBeCarried) {
-  SphericalJointOptions o = coarse();
+  mesh::SphericalJointOptions o = coarse();
   o.housing_top_m = -1.0e-3;  // the socket ends below the equator: nothing holds the ball up
-  const JointMesh j = mesh_spherical_joint(o);
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(o);
   try {
     (void)joint_contact_load_deflection(j, fem::Vec3(0, 0, 1), {1000.0}, JointContactOptions{});
-    ADD_FAILURE() << "no ContactError";
+    ADD_FAILURE() << "no fem::ContactError";
   } catch (const fem::ContactError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot carry the load"), std::string::npos) << e.what();
   }
@@ -124,10 +124,10 @@ TEST(SphericalContact, BallPulledOutOfAnOpenSocketCannotBeCarried) {
 // is a node of the split one at the same place (nested meshes; the split's new nodes on
 // curved faces sit on the geometry, so the meshed part volumes get closer to the exact ones).
 TEST(JointMeshing, AUniformSplitIsTheSameMeshCutIntoEight) {
-  SphericalJointOptions o = coarse();
-  const JointMesh a = mesh_spherical_joint(o);
+  mesh::SphericalJointOptions o = coarse();
+  const mesh::JointMesh a = mesh::mesh_spherical_joint(o);
   o.mesh.uniform_splits = 1;
-  const JointMesh b = mesh_spherical_joint(o);
+  const mesh::JointMesh b = mesh::mesh_spherical_joint(o);
   EXPECT_DOUBLE_EQ(o.mesh.effective_element_size_m(), 0.5 * coarse().mesh.element_size_m);
   for (int part = 0; part < 2; ++part) {
     const auto na = std::count(a.element_part.begin(), a.element_part.end(), part);
@@ -150,7 +150,7 @@ TEST(JointMeshing, AUniformSplitIsTheSameMeshCutIntoEight) {
   }
   EXPECT_EQ(found, corners);
   // The meshed volume of the ball stud approaches the exact one.
-  auto volume = [](const JointMesh& j, int part) {  // of the straight-sided corner tetrahedra
+  auto volume = [](const mesh::JointMesh& j, int part) {  // of the straight-sided corner tetrahedra
     double v = 0.0;
     for (std::size_t e = 0; e < j.mesh.elements.size(); ++e) {
       if (j.element_part[e] != part) continue;
@@ -168,4 +168,4 @@ TEST(JointMeshing, AUniformSplitIsTheSameMeshCutIntoEight) {
 }
 
 }  // namespace
-}  // namespace pkm::mesh
+}  // namespace pkm::joints

@@ -10,23 +10,23 @@
 #include <numbers>
 #include <string>
 
-#include "fem/contact.hpp"
-#include "mesh/joint_contact.hpp"
+#include "fem/contact/contact.hpp"
+#include "joints/joint_contact.hpp"
 
-namespace pkm::mesh {
+namespace pkm::joints {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-SphericalJointOptions coarse() {
-  SphericalJointOptions o;
+mesh::SphericalJointOptions coarse() {
+  mesh::SphericalJointOptions o;
   o.mesh.element_size_m = 3.0e-3;
   o.mesh.interface_element_size_m = 1.5e-3;
   return o;
 }
 
 TEST(SphericalContact, PressedBallIsCarriedByContactAndIsSofterThanBonded) {
-  const JointMesh j = mesh_spherical_joint(coarse());
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(coarse());
   const fem::Vec3 down(0, 0, -1);
   const auto steps = joint_contact_load_deflection(j, down, {500.0, 1000.0, 2000.0}, JointContactOptions{});
   const double bonded = bonded_stiffness_same_bcs(j, down);
@@ -54,7 +54,7 @@ TEST(SphericalContact, PressedBallIsCarriedByContactAndIsSofterThanBonded) {
 }
 
 TEST(SphericalContact, ClearanceIsTakenUpBeforeTheSocketCarries) {
-  const JointMesh j = mesh_spherical_joint(coarse());
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(coarse());
   const fem::Vec3 down(0, 0, -1);
   JointContactOptions tight, loose;
   loose.clearance_m = 2e-6;
@@ -81,7 +81,7 @@ TEST(SphericalContact, ClearanceIsTakenUpBeforeTheSocketCarries) {
 // is the reference algorithm): the same minimiser (deflection, contact status, every
 // displacement) at both loads, in fewer factorizations.
 TEST(SphericalContact, LowRankUpdatesGiveTheRefactorizedCurve) {
-  const JointMesh j = mesh_spherical_joint(coarse());
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(coarse());
   const fem::Vec3 d(1, 0, 0);
   const JointContactModel cm = make_joint_contact_model(j, d);
   fem::ContactOptions co = joint_contact_options(j, cm, {});
@@ -92,7 +92,7 @@ TEST(SphericalContact, LowRankUpdatesGiveTheRefactorizedCurve) {
   int factorizations_u = 0, factorizations_r = 0;
   long long rows = 0;
   for (const double f : {500.0, 1000.0}) {
-    fem::Vec6 load = fem::Vec6::Zero();
+    core::Vector6 load = core::Vector6::Zero();
     load.head<3>() = f * d;
     const fem::LoadCase lc{"radial", {{cm.joint.reference, load}}};
     const fem::ContactSolution a = updated.solve(lc, start_u);
@@ -123,8 +123,8 @@ TEST(SphericalContact, LowRankUpdatesGiveTheRefactorizedCurve) {
   EXPECT_LT(factorizations_u, factorizations_r);
 }
 
-RevoluteJointOptions coarse_revolute() {
-  RevoluteJointOptions o;
+mesh::RevoluteJointOptions coarse_revolute() {
+  mesh::RevoluteJointOptions o;
   o.mesh.element_size_m = 3.0e-3;
   o.mesh.interface_element_size_m = 1.2e-3;
   return o;
@@ -136,7 +136,7 @@ RevoluteJointOptions coarse_revolute() {
 // (reference rotations and uy held); conforming surfaces at zero clearance keep their active
 // set, so the response is linear (the secant does not change with the load).
 TEST(RevoluteContact, RadialContactIsLinearAtZeroClearanceAndSofterThanBonded) {
-  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
   const std::vector<fem::Vec3> dirs{fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
   const auto curves =
       joint_contact_curves(j, dirs, {"radial_along_link", "radial_across_clevis"}, {500.0, 1000.0, 2000.0}, {});
@@ -171,9 +171,9 @@ TEST(RevoluteContact, RadialContactIsLinearAtZeroClearanceAndSofterThanBonded) {
 // bound), and by about c: the band 2 c above is a sanity bound, not a theorem; the tangent
 // stays below the zero-clearance stiffness (a smaller patch). (At a load of 1 N the patch is
 // a single row of nodes whose normals cannot hold the eye across the load, and the active set
-// does not settle: a ContactError, not a stiffness.)
+// does not settle: a fem::ContactError, not a stiffness.)
 TEST(RevoluteContact, AClearanceShiftsTheCurveByAboutTheClearance) {
-  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
   const fem::Vec3 d(0, 0, -1);
   JointContactOptions loose;
   loose.clearance_m = 5e-6;
@@ -193,14 +193,14 @@ TEST(RevoluteContact, AClearanceShiftsTheCurveByAboutTheClearance) {
 }
 
 // A light load on a clearance: the free eye must cross the clearance and settle on a narrow
-// patch. Before the energy line search (fem/contact.cpp) the plain active-set iteration
+// patch. Before the energy line search (fem/contact/contact.cpp) the plain active-set iteration
 // swung between ~20 and ~300 active nodes here and gave up ("did not settle", c = 2 um at 1 N
 // across the clevis). Now a stiffness, within the closed-form lower bound of the rigid
 // travel (deflection > c) and the bonded bound with the same supports, the contact carrying
 // the load. The lightest load is 2 N: the reference node's stabilising spring (210 N/m)
 // carries about k c / F of it (5e-4 at c = 5 um), which joint_contact_curves subtracts.
 TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
-  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
   const std::vector<fem::Vec3> dirs = {fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
   for (const double c : {2e-6, 5e-6}) {
     JointContactOptions loose;
@@ -235,8 +235,8 @@ TEST(RevoluteContact, ALightLoadOnAClearanceSettlesWithinTheBounds) {
 // Every deflection exceeds the play g (the rigid slide), only the face the load pushes onto
 // is active, and the tangent lies below the beam-theory bound of two rigidly tied lugs.
 TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
-  const RevoluteJointOptions o;
-  const JointMesh j = mesh_revolute_joint(o);
+  const mesh::RevoluteJointOptions o;
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(o);
   const fem::Vec3 d(0, 1, 0);
   const JointContactModel cm = make_joint_contact_model(j, d);
   EXPECT_EQ(cm.layout.interface, JointContactInterface::eye_on_lug_face);
@@ -295,10 +295,10 @@ TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
 // across meshes, as pkmfem joints does from one contact level to the next): the same
 // minimiser (the curve to rounding), in no more iterations.
 TEST(RevoluteContact, StartingFromACoarserMeshsActiveSetGivesTheSameCurve) {
-  RevoluteJointOptions coarser = coarse_revolute();
+  mesh::RevoluteJointOptions coarser = coarse_revolute();
   coarser.mesh.element_size_m = 4.0e-3;
   coarser.mesh.interface_element_size_m = 2.0e-3;
-  const JointMesh a = mesh_revolute_joint(coarser), b = mesh_revolute_joint(coarse_revolute());
+  const mesh::JointMesh a = mesh::mesh_revolute_joint(coarser), b = mesh::mesh_revolute_joint(coarse_revolute());
   const std::vector<fem::Vec3> dirs{fem::Vec3(0, 0, -1), fem::Vec3(1, 0, 0)};
   const std::vector<std::string> names{"along", "across"};
   const std::vector<double> loads{500.0, 1000.0};
@@ -324,7 +324,7 @@ TEST(RevoluteContact, StartingFromACoarserMeshsActiveSetGivesTheSameCurve) {
 }
 
 TEST(RevoluteContact, AnObliqueLoadIsRefusedNotSolved) {
-  const JointMesh j = mesh_revolute_joint(coarse_revolute());
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
   try {
     (void)joint_contact_load_deflection(j, fem::Vec3(0, 1, 1), {1000.0}, {});
     FAIL() << "expected std::invalid_argument";
@@ -334,4 +334,4 @@ TEST(RevoluteContact, AnObliqueLoadIsRefusedNotSolved) {
 }
 
 }  // namespace
-}  // namespace pkm::mesh
+}  // namespace pkm::joints

@@ -23,7 +23,8 @@ double mesh_volume(const JointMesh& j, std::int32_t part) {
   for (std::size_t e = 0; e < j.mesh.elements.size(); ++e) {
     if (j.element_part[e] != part) continue;
     Eigen::Matrix<double, 3, 10> x;
-    for (int a = 0; a < 10; ++a) x.col(a) = j.mesh.nodes[static_cast<std::size_t>(j.mesh.elements[e][static_cast<std::size_t>(a)])];
+    for (int a = 0; a < 10; ++a)
+      x.col(a) = j.mesh.nodes[static_cast<std::size_t>(j.mesh.elements[e][static_cast<std::size_t>(a)])];
     for (const auto& q : fem::Tet10::quadrature)
       v += q.weight * (x * fem::Tet10::gradients(Eigen::Vector3d(q.xi, q.eta, q.zeta))).determinant();
   }
@@ -79,8 +80,8 @@ TEST_F(SphericalJoint, BondedReactionsBalanceTheLoadAndTheStiffnessObeysTheNeckB
   const JointModel jm = make_bonded_joint_model(*joint_);
   fem::StaticAnalysis an(jm.model);
   const double f = 1000.0;
-  std::vector<fem::LoadCase> cases{{"radial", {{jm.reference, (fem::Vec6() << f, 0, 0, 0, 0, 0).finished()}}},
-                                   {"axial", {{jm.reference, (fem::Vec6() << 0, 0, f, 0, 0, 0).finished()}}}};
+  std::vector<fem::LoadCase> cases{{"radial", {{jm.reference, (core::Vector6() << f, 0, 0, 0, 0, 0).finished()}}},
+                                   {"axial", {{jm.reference, (core::Vector6() << 0, 0, f, 0, 0, 0).finished()}}}};
   const fem::StaticSolution s = an.solve(cases);
   for (Eigen::Index c = 0; c < 2; ++c) {
     fem::Vec3 sum = fem::Vec3::Zero();
@@ -146,7 +147,7 @@ TEST_F(RevoluteJoint, BondedReactionsBalanceAndTheMirrorPlaneDecouplesTheAxis) {
   const char* names[3] = {"fx", "fy", "fz"};
   std::vector<fem::LoadCase> cases;
   for (int d = 0; d < 3; ++d) {
-    fem::Vec6 w = fem::Vec6::Zero();
+    core::Vector6 w = core::Vector6::Zero();
     w(d) = f;
     cases.push_back({names[d], {{jm.reference, w}}});
   }
@@ -163,7 +164,7 @@ TEST_F(RevoluteJoint, BondedReactionsBalanceAndTheMirrorPlaneDecouplesTheAxis) {
   for (double v : k.stiffness_n_per_m) EXPECT_GT(v, 0.0);
   // The geometry is symmetric about y = 0: an axial force moves the centre along y only
   // (to the mesh's asymmetry).
-  const fem::Mat6& c = k.condensation.compliance;
+  const core::Matrix6& c = k.condensation.compliance;
   EXPECT_LT(std::abs(c(0, 1)), 0.02 * std::sqrt(c(0, 0) * c(1, 1)));
   EXPECT_LT(std::abs(c(2, 1)), 0.02 * std::sqrt(c(2, 2) * c(1, 1)));
   std::printf("R joint bonded: %lld DOFs, k_along = %.4e, k_across = %.4e, k_axial = %.4e N/m, %.2f s\n",

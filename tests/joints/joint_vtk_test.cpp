@@ -117,7 +117,7 @@ TEST(JointVtk, StiffnessWithoutFieldsIsRefused) {
 // NaN pressure and gap off the paired nodes.
 TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
   const auto j = one_tet();
-  mesh::JointContactFields f;
+  joints::JointContactFields f;
   f.load_n = 1000.0;
   f.direction = fem::Vec3(0, 0, -1);
   f.points = j.mesh.nodes;

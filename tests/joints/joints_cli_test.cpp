@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string>
 
-#include "cases/joint_stiffness_file.hpp"
+#include "casefile/joint_stiffness_file.hpp"
 
 namespace {
 
@@ -190,7 +190,7 @@ TEST(JointsCommand, CoarseContactCaseWritesTheMeasureOfItsPrintedCurve) {
         EXPECT_DOUBLE_EQ(st[0]["load_n"].get<double>(), 1000.0);
         EXPECT_DOUBLE_EQ(st[n - 1]["load_n"].get<double>(), 3000.0);
         // The joint's own load: F less the stabilising spring's share k delta, k = 1e-6 E 1 mm
-        // = 210 N/m for the shipped steel parts (mesh/joint_contact.hpp).
+        // = 210 N/m for the shipped steel parts (joints/joint_contact.hpp).
         auto joint_load = [&](std::size_t i) {
           EXPECT_NEAR(st[i]["spring_force_n"].get<double>(), 210.0 * st[i]["deflection_m"].get<double>(), 1e-9);
           return st[i]["load_n"].get<double>() - st[i]["spring_force_n"].get<double>();
@@ -239,7 +239,7 @@ TEST(JointsCommand, ThreeContactLevelsGiveTheRichardsonValueOfThePrintedMeasures
   const auto j = nlohmann::json::parse(r.out);
   const auto& contact = j["result"]["contact"];
   EXPECT_EQ(contact["levels"], 3);
-  const auto file = pkm::cases::read_joint_stiffness_file((dir.path / "k.toml").string());
+  const auto file = pkm::casefile::read_joint_stiffness_file((dir.path / "k.toml").string());
   EXPECT_EQ(file.contact.levels, 3);
   EXPECT_EQ(file.contact.level, 2);
   int curves = 0;
@@ -279,7 +279,7 @@ TEST(JointsCommand, ThreeContactLevelsGiveTheRichardsonValueOfThePrintedMeasures
 
 // A socket that ends below the ball's equator cannot hold the ball against a radial push
 // (every contact force on the lower cap pushes the ball up): a contact error naming the
-// joint, the direction, the loads and the clearance, exit 1, no stiffness file.
+// joint, the direction, the loads and the clearance (kind numerical), exit 1, no stiffness file.
 TEST(JointsCommand, ContactThatCannotCarryTheLoadIsAnErrorNotAStiffness) {
   TempDir dir;
   const auto r = run("joints " + shipped("joints_contact.toml") +
@@ -288,7 +288,7 @@ TEST(JointsCommand, ContactThatCannotCarryTheLoadIsAnErrorNotAStiffness) {
                          (dir.path / "k.toml").string(),
                      true);
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  for (const char* s : {"contact error", "spherical joint", "direction radial", "clearance 0 um", "250..1000 N"})
+  for (const char* s : {"numerical error", "spherical joint", "direction radial", "clearance 0 um", "250..1000 N"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
   EXPECT_FALSE(fs::exists(dir.path / "k.toml"));
 }

@@ -1,4 +1,4 @@
-// The expected agreements of FE and analytic models (issue 5), through the same pipeline
+// The expected agreements of FE and analytic models, through the same pipeline
 // that `pkmfem compare` runs: case file -> pose -> analytic model and FE model -> one convention.
 #include <gtest/gtest.h>
 
@@ -6,34 +6,35 @@
 #include <random>
 
 #include "analytic/stiffness_model.hpp"
-#include "cases/assumption_chain.hpp"
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
+#include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/workspace.hpp"
+#include "pipeline/assumption_chain.hpp"
+#include "pipeline/leg_evaluation.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
 namespace pkm {
 namespace {
 
-cases::CaseFile shipped(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  return cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + name, overrides);
+casefile::CaseFile shipped(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + name, overrides);
 }
 
 // FE (Euler-Bernoulli, springs along the link) and the consistent analytic model in the
 // case's convention, compared entry by entry.
-postproc::StiffnessComparison compare_consistent(const cases::CaseFile& c, const geometry::LegState& st) {
+postproc::StiffnessComparison compare_consistent(const casefile::CaseFile& c, const geometry::LegState& st) {
   analytic::ModelOptions o = c.analytic;
   o.model = analytic::ModelKind::consistent;
   o.section = analytic::LinkSection::exact_tube;  // the FE tube
   o.actuation_combination = analytic::ActuationCombination::series;
   o.drive_compliance_sign = analytic::DriveComplianceSign::signed_projection;
   o.actuation_row_scaling = analytic::ActuationRowScaling::inverse_projection;
-  const auto an = analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
-  cases::FeSpec fe = c.fe;
+  const auto an =
+      analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
+  casefile::FeSpec fe = c.fe;
   fe.beam_theory = fem::BeamTheory::EulerBernoulli;
   fe.joint_springs = mesh::JointSpringDirections::along_link;
-  const auto r = cases::evaluate_fe(c, fe, st, an.stiffness.reference_point_m);
+  const auto r = pipeline::evaluate_fe(c, fe, st, an.stiffness.reference_point_m);
   EXPECT_LT(r->condensation.symmetry_error, 1e-12);  // the compliance the six solves produce
   const auto k = analytic::homogenise(r->condensation.stiffness, an.stiffness.homogenisation,
                                       an.stiffness.characteristic_length_m);
@@ -59,7 +60,7 @@ TEST(FeVsAnalytic, EulerBernoulliBeamModelIsTheConsistentModelAtBothHomes) {
   for (const char* name : {"config1_home.toml", "config3_home.toml"}) {
     for (const char* ref : {"origin", "platform_centre", "end_link_tip"}) {
       const auto c = shipped(name, {std::string("analytic.reference_point=\"") + ref + "\""});
-      const auto st = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+      const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
       expect_agreement(compare_consistent(c, st), std::string(name) + " about " + ref);
     }
   }
@@ -76,7 +77,8 @@ TEST(FeVsAnalytic, EulerBernoulliBeamModelIsTheConsistentModelAtRandomFeasiblePo
     const auto ws = geometry::sample_workspace(c.mechanism, w);
     ASSERT_GE(ws.points.size(), 20U);
     for (std::size_t i = 0; i < 20; ++i) {
-      const auto st = geometry::inverse_kinematics(c.mechanism, {c.pose.configuration, ws.points[i * (ws.points.size() / 20)].q});
+      const auto st =
+          geometry::inverse_kinematics(c.mechanism, {c.pose.configuration, ws.points[i * (ws.points.size() / 20)].q});
       expect_agreement(compare_consistent(c, st), std::string(name) + " random pose " + std::to_string(i));
     }
   }
@@ -89,8 +91,8 @@ TEST(FeVsAnalytic, TheAssumptionChainLinksThePaperModelToTheFeModelStepByStep) {
   // actuation part by 1/(k.s1)^2, checked on K33 against the paper model's own per-limb
   // springs (K33 = sum_i Ka_i (k_i.z)^2 / (k_i.s1_i)^2 + constraint terms without z).
   const auto c = shipped("config1_home.toml");
-  const auto st = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
-  const auto chain = cases::assumption_chain(c, st);
+  const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+  const auto chain = pipeline::assumption_chain(c, st);
   ASSERT_EQ(chain.size(), 6U);
   EXPECT_EQ(chain[0].label, "paper");
   EXPECT_EQ(chain[3].label, "fe_beam_euler_bernoulli");
@@ -102,7 +104,8 @@ TEST(FeVsAnalytic, TheAssumptionChainLinksThePaperModelToTheFeModelStepByStep) {
 
   analytic::ModelOptions o = c.analytic;
   o.model = analytic::ModelKind::paper;
-  const auto paper = analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
+  const auto paper =
+      analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
   double scaled = 0.0, unscaled = 0.0;
   for (std::size_t i = 0; i < 3; ++i) {
     const double kz = st.limbs[i].link_axis.z(), ks1 = paper.limbs[i].actuator_projection;

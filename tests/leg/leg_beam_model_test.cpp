@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/units.hpp"
 #include "fem/error.hpp"
 #include "fem/static_analysis.hpp"
 #include "geometry/forward_kinematics.hpp"
@@ -16,14 +17,14 @@
 namespace pkm::mesh {
 namespace {
 
-using fem::Mat6;
+using core::Matrix6;
+using core::Vector6;
 using fem::Vec3;
-using fem::Vec6;
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
-Vec6 unit_wrench(const Vec3& direction, const Vec3& point, const Vec3& reference) {
-  Vec6 w;
+Vector6 unit_wrench(const Vec3& direction, const Vec3& point, const Vec3& reference) {
+  Vector6 w;
   w << direction, (point - reference).cross(direction);
   return w;
 }
@@ -34,14 +35,14 @@ struct Springs {
 };
 
 // K = sum_i k_a,i w_a w_a^T + k_c,i w_c w_c^T about `reference`.
-Mat6 closed_form(const geometry::LegState& st, const LegFeProperties& p, const Vec3& reference, const Springs& s) {
+Matrix6 closed_form(const geometry::LegState& st, const LegFeProperties& p, const Vec3& reference, const Springs& s) {
   const double d = p.tube_outer_diameter_m, di = p.tube_inner_diameter_m;
   const double area = kPi * (d * d - di * di) / 4, inertia = kPi * (std::pow(d, 4) - std::pow(di, 4)) / 64;
   const double shear_modulus = p.youngs_modulus_pa / (2 * (1 + p.poisson_ratio));
   const double m = di / d, nu = p.poisson_ratio;  // Cowper's factor for a hollow circle
-  const double kappa = 6 * (1 + nu) * std::pow(1 + m * m, 2) /
-                       ((7 + 6 * nu) * std::pow(1 + m * m, 2) + (20 + 12 * nu) * m * m);
-  Mat6 k = Mat6::Zero();
+  const double kappa =
+      6 * (1 + nu) * std::pow(1 + m * m, 2) / ((7 + 6 * nu) * std::pow(1 + m * m, 2) + (20 + 12 * nu) * m * m);
+  Matrix6 k = Matrix6::Zero();
   for (const auto& f : st.limbs) {
     const double l = f.link_length_m;
     const double ks1 = f.link_axis.dot(f.actuator_axis);
@@ -49,8 +50,8 @@ Mat6 closed_form(const geometry::LegState& st, const LegFeProperties& p, const V
                                     1 / p.s_joint_stiffness_n_per_m + 1 / p.r_joint_stiffness_n_per_m;
     double bending_compliance = l * l * l / (3 * p.youngs_modulus_pa * inertia) + s.bending_extra_compliance;
     if (s.timoshenko) bending_compliance += l / (kappa * shear_modulus * area);
-    const Vec6 wa = unit_wrench(f.link_axis, f.s_joint_centre, reference);
-    const Vec6 wc = unit_wrench(f.r_joint_axis, f.s_joint_centre, reference);
+    const Vector6 wa = unit_wrench(f.link_axis, f.s_joint_centre, reference);
+    const Vector6 wc = unit_wrench(f.r_joint_axis, f.s_joint_centre, reference);
     k += wa * wa.transpose() / axial_compliance + wc * wc.transpose() / bending_compliance;
   }
   return k;
@@ -58,10 +59,10 @@ Mat6 closed_form(const geometry::LegState& st, const LegFeProperties& p, const V
 
 // Entry-wise relative agreement over the entries above 1e-6 of the largest, with rotations
 // homogenised by a (so that force and moment entries are comparable).
-double max_relative_difference(const Mat6& a, const Mat6& b, double length) {
-  Vec6 h;
+double max_relative_difference(const Matrix6& a, const Matrix6& b, double length) {
+  Vector6 h;
   h << 1, 1, 1, 1 / length, 1 / length, 1 / length;
-  const Mat6 ah = h.asDiagonal() * a * h.asDiagonal(), bh = h.asDiagonal() * b * h.asDiagonal();
+  const Matrix6 ah = h.asDiagonal() * a * h.asDiagonal(), bh = h.asDiagonal() * b * h.asDiagonal();
   const double big = bh.cwiseAbs().maxCoeff();
   double worst = 0.0;
   for (int i = 0; i < 6; ++i) {
@@ -76,7 +77,7 @@ double max_relative_difference(const Mat6& a, const Mat6& b, double length) {
   return worst;
 }
 
-Mat6 fe_stiffness(const LegFeModel& leg) {
+Matrix6 fe_stiffness(const LegFeModel& leg) {
   fem::StaticAnalysis analysis(leg.model);
   const auto c = analysis.condense(leg.reference_node);
   EXPECT_LT(c.symmetry_error, 1e-10);
@@ -136,12 +137,11 @@ TEST_P(LegBeamModel, SpringsInAllCoupledDirectionsSoftenTheConstraint) {
   EXPECT_LT(max_relative_difference(fe_stiffness(leg), closed_form(st, props, Vec3::Zero(), s), 0.28), 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Poses, LegBeamModel,
-    ::testing::Values(PoseCase{geometry::Configuration::I, {0.0, 0.0, 0.0}},
-                      PoseCase{geometry::Configuration::I, {0.03, -0.12, -0.01}},
-                      PoseCase{geometry::Configuration::III, {0.0, 0.0, 0.0}},
-                      PoseCase{geometry::Configuration::III, {0.02, 0.04, 0.002}}));
+INSTANTIATE_TEST_SUITE_P(Poses, LegBeamModel,
+                         ::testing::Values(PoseCase{geometry::Configuration::I, {0.0, 0.0, 0.0}},
+                                           PoseCase{geometry::Configuration::I, {0.03, -0.12, -0.01}},
+                                           PoseCase{geometry::Configuration::III, {0.0, 0.0, 0.0}},
+                                           PoseCase{geometry::Configuration::III, {0.02, 0.04, 0.002}}));
 
 TEST(LegBeamModelParts, EveryElementHasANamedPart) {
   const auto p = geometry::tian2019_parameters();
@@ -170,9 +170,10 @@ TEST(LegBeamModelParts, ConcurrentBuildsOnTwoThreadsAreSerialisedNotBroken) {
   // threads building the same leg at once must both succeed with the same model.
   const auto p = geometry::tian2019_parameters();
   const auto st = geometry::inverse_kinematics(p, geometry::home_pose(p, geometry::Configuration::I));
-  std::array<Mat6, 2> k;
+  std::array<Matrix6, 2> k;
   auto work = [&](std::size_t t) {
-    for (int rep = 0; rep < 20; ++rep) k[t] = fe_stiffness(build_leg_beam_model(st, LegFeProperties{}, LegBeamOptions{}));
+    for (int rep = 0; rep < 20; ++rep)
+      k[t] = fe_stiffness(build_leg_beam_model(st, LegFeProperties{}, LegBeamOptions{}));
   };
   std::thread a(work, 0), b(work, 1);
   a.join();

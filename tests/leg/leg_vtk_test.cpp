@@ -18,20 +18,20 @@
 #include <sstream>
 
 #include "analytic/stiffness_model.hpp"
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
+#include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "pipeline/leg_evaluation.hpp"
 #include "postproc/leg_vtk.hpp"
 
 namespace pkm {
 namespace {
 
 TEST(LegVtk, RoundTripThroughVtkXmlReader) {
-  const auto c = cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
-  const auto st = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
-  cases::FeSpec fe = c.fe;
+  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
+  const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+  casefile::FeSpec fe = c.fe;
   fe.beam_theory = fem::BeamTheory::EulerBernoulli;
-  const auto r = cases::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+  const auto r = pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
   const auto dir = std::filesystem::temp_directory_path() / "pkmfem_leg_vtk_test";
   std::filesystem::create_directories(dir);
   const std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
@@ -57,7 +57,8 @@ TEST(LegVtk, RoundTripThroughVtkXmlReader) {
   // displacement and rotation under each unit wrench.
   analytic::ModelOptions o = analytic::default_options(analytic::ModelKind::consistent);
   o.homogenisation = analytic::Homogenisation::none;
-  const auto an = analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
+  const auto an =
+      analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), st);
   const Eigen::Matrix<double, 6, 6> compliance = an.stiffness.k.inverse();
   const auto ref = static_cast<vtkIdType>(r->leg.reference_node);
   for (std::size_t j = 0; j < 6; ++j) {
@@ -81,7 +82,8 @@ TEST(LegVtk, RoundTripThroughVtkXmlReader) {
 
   // The load-case collection.
   std::vector<postproc::PvdEntry> entries;
-  for (std::size_t k = 0; k < names.size(); ++k) entries.push_back({static_cast<double>(k), "leg_" + names[k] + ".vtu", names[k]});
+  for (std::size_t k = 0; k < names.size(); ++k)
+    entries.push_back({static_cast<double>(k), "leg_" + names[k] + ".vtu", names[k]});
   postproc::write_pvd((dir / "leg.pvd").string(), entries);
   std::ifstream in(dir / "leg.pvd");
   std::stringstream text;

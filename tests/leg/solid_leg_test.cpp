@@ -1,6 +1,6 @@
 // The solid leg model (three Gmsh tet10 tubes tied to the joints) against the Timoshenko
 // beam model of the same leg: converged, the six eigenvalues of the 6x6 agree within 1 %
-// (issue 5). Slow: three solid meshes up to ~200k DOFs.
+// Slow: three solid meshes up to ~200k DOFs.
 #include <gtest/gtest.h>
 
 #include <vtkCellData.h>
@@ -16,32 +16,35 @@
 #include <filesystem>
 
 #include "analytic/stiffness_model.hpp"
-#include "cases/case_file.hpp"
-#include "cases/leg_evaluation.hpp"
+#include "casefile/case_file.hpp"
 #include "fem/error.hpp"
+#include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "pipeline/leg_evaluation.hpp"
 #include "postproc/leg_vtk.hpp"
-#include "postproc/richardson.hpp"
 
 namespace pkm {
 namespace {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-Vector6d eigenvalues(const Matrix6d& k) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(k).eigenvalues(); }
+Vector6 eigenvalues(const Matrix6& k) {
+  return Eigen::SelfAdjointEigenSolver<Matrix6>(k).eigenvalues();
+}
 
 struct Leg {
-  cases::CaseFile c = cases::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
-  geometry::LegState st = geometry::inverse_kinematics(c.mechanism, cases::resolve_pose(c));
+  casefile::CaseFile c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
+  geometry::LegState st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
   // Homogenised about O, as the paper's K10 (entries of one unit, eigenvalues comparable).
-  Matrix6d k(const cases::FeSpec& fe) const {
-    const auto r = cases::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
-    return analytic::homogenise(r->condensation.stiffness, analytic::Homogenisation::divide, c.mechanism.platform_side_m);
+  Matrix6 k(const casefile::FeSpec& fe) const {
+    const auto r = pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+    return analytic::homogenise(r->condensation.stiffness, analytic::Homogenisation::divide,
+                                c.mechanism.platform_side_m);
   }
-  cases::FeSpec solid(double size_m, mesh::FaceCoupling coupling = mesh::FaceCoupling::rigid) const {
-    cases::FeSpec fe = c.fe;
-    fe.discretisation = cases::FeDiscretisation::solid;
+  casefile::FeSpec solid(double size_m, mesh::FaceCoupling coupling = mesh::FaceCoupling::rigid) const {
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::solid;
     fe.solid.element = fem::SolidType::Tet10;
     fe.solid.element_size_m = size_m;
     fe.solid.coupling = coupling;
@@ -51,15 +54,16 @@ struct Leg {
 
 TEST(SolidLeg, ConvergedEigenvaluesMatchTheTimoshenkoBeamModelWithinOnePercent) {
   const Leg leg;
-  cases::FeSpec beam = leg.c.fe;
-  beam.discretisation = cases::FeDiscretisation::beam;
+  casefile::FeSpec beam = leg.c.fe;
+  beam.discretisation = casefile::FeDiscretisation::beam;
   beam.beam_theory = fem::BeamTheory::Timoshenko;
-  const Vector6d reference = eigenvalues(leg.k(beam));
+  const Vector6 reference = eigenvalues(leg.k(beam));
   const double ratio = 1.5;
-  std::array<Vector6d, 3> levels;
-  for (int l = 0; l < 3; ++l) levels[static_cast<std::size_t>(l)] = eigenvalues(leg.k(leg.solid(5e-3 / std::pow(ratio, l))));
+  std::array<Vector6, 3> levels;
+  for (int l = 0; l < 3; ++l)
+    levels[static_cast<std::size_t>(l)] = eigenvalues(leg.k(leg.solid(5e-3 / std::pow(ratio, l))));
   for (int i = 0; i < 6; ++i) {
-    const auto e = postproc::richardson(levels[0][i], levels[1][i], levels[2][i], ratio);
+    const auto e = fem::richardson(levels[0][i], levels[1][i], levels[2][i], ratio);
     EXPECT_TRUE(e.monotone) << "eigenvalue " << i + 1;
     EXPECT_NEAR(e.extrapolated, reference[i], 0.01 * reference[i]) << "eigenvalue " << i + 1;
     EXPECT_NEAR(levels[2][i], reference[i], 0.01 * reference[i]) << "eigenvalue " << i + 1 << " at h = 2.2 mm";
@@ -68,7 +72,7 @@ TEST(SolidLeg, ConvergedEigenvaluesMatchTheTimoshenkoBeamModelWithinOnePercent) 
 
 TEST(SolidLeg, VtkHoldsQuadraticTetrahedraWithStressAndVonMises) {
   const Leg leg;
-  const auto r = cases::evaluate_fe(leg.c, leg.solid(6e-3), leg.st, Eigen::Vector3d::Zero());
+  const auto r = pipeline::evaluate_fe(leg.c, leg.solid(6e-3), leg.st, Eigen::Vector3d::Zero());
   const auto path = (std::filesystem::temp_directory_path() / "pkmfem_solid_leg_test.vtu").string();
   const std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
   postproc::write_leg_vtu(path, r->leg, *r->analysis, r->unit_loads, names, "about O");
@@ -88,8 +92,9 @@ TEST(SolidLeg, VtkHoldsQuadraticTetrahedraWithStressAndVonMises) {
   double largest = 0.0;
   for (vtkIdType i = 0; i < g->GetNumberOfPoints(); i += 101) {
     const double* t = stress->GetTuple6(i);
-    const double vm = std::sqrt(0.5 * ((t[0] - t[1]) * (t[0] - t[1]) + (t[1] - t[2]) * (t[1] - t[2]) + (t[2] - t[0]) * (t[2] - t[0])) +
-                                3.0 * (t[3] * t[3] + t[4] * t[4] + t[5] * t[5]));
+    const double vm = std::sqrt(
+        0.5 * ((t[0] - t[1]) * (t[0] - t[1]) + (t[1] - t[2]) * (t[1] - t[2]) + (t[2] - t[0]) * (t[2] - t[0])) +
+        3.0 * (t[3] * t[3] + t[4] * t[4] + t[5] * t[5]));
     EXPECT_NEAR(mises->GetTuple1(i), vm, 1e-9 * (vm + 1.0));
     largest = std::max(largest, vm);
   }
@@ -104,12 +109,12 @@ TEST(SolidLeg, DistributingFaceCouplingIsSofterThanRigidAndWithinOnePercentOfIt)
   // semi-definite. The two differ only by the ovalling of the end faces, local to the ends
   // of 10 mm tubes some 250 mm long: every eigenvalue within 1 %.
   const Leg leg;
-  const Matrix6d rigid = leg.k(leg.solid(4e-3, mesh::FaceCoupling::rigid));
-  const Matrix6d distributing = leg.k(leg.solid(4e-3, mesh::FaceCoupling::distributing));
+  const Matrix6 rigid = leg.k(leg.solid(4e-3, mesh::FaceCoupling::rigid));
+  const Matrix6 distributing = leg.k(leg.solid(4e-3, mesh::FaceCoupling::distributing));
   EXPECT_LT((distributing - distributing.transpose()).norm(), 1e-8 * distributing.norm());
-  const Vector6d gap = eigenvalues(0.5 * (rigid + rigid.transpose()) - 0.5 * (distributing + distributing.transpose()));
+  const Vector6 gap = eigenvalues(0.5 * (rigid + rigid.transpose()) - 0.5 * (distributing + distributing.transpose()));
   EXPECT_GT(gap.minCoeff(), -1e-9 * rigid.norm()) << "K_rigid - K_distributing has eigenvalue " << gap.minCoeff();
-  const Vector6d er = eigenvalues(rigid), ed = eigenvalues(distributing);
+  const Vector6 er = eigenvalues(rigid), ed = eigenvalues(distributing);
   for (int i = 0; i < 6; ++i) {
     std::printf("eigenvalue %d: rigid %.6e distributing %.6e (%+.3f %%)\n", i + 1, er[i], ed[i],
                 100.0 * (ed[i] / er[i] - 1.0));

@@ -37,7 +37,7 @@ void cross_check(TubeMesh tube, const std::string& name) {
   for (const auto& c : cases) {
     fem::LoadCase lc{c.name, {}};
     for (const auto& [n, f] : c.forces) {
-      fem::Vec6 v = fem::Vec6::Zero();
+      core::Vector6 v = core::Vector6::Zero();
       v.head<3>() = f;
       lc.loads.push_back({ids[static_cast<std::size_t>(n)], v});
     }

@@ -9,8 +9,12 @@
 
 namespace pkm::mesh::ccx {
 
-std::string number(double v) { return fmt::format("{:.12e}", v); }
-double round_trip(double v) { return std::strtod(number(v).c_str(), nullptr); }
+std::string number(double v) {
+  return fmt::format("{:.12e}", v);
+}
+double round_trip(double v) {
+  return std::strtod(number(v).c_str(), nullptr);
+}
 
 namespace {
 void write_set(std::ofstream& out, const std::string& name, const std::vector<std::int32_t>& nodes) {

@@ -30,7 +30,7 @@ ClosedForms closed_forms() {
 
 struct TipResponse {
   std::int64_t dofs;
-  fem::Vec6 under_fx, under_fy, under_mx;  // reference-node displacement per unit load
+  core::Vector6 under_fx, under_fy, under_mx;  // reference-node displacement per unit load
 };
 
 TipResponse solve(const TubeMesh& tube, TipCoupling coupling) {
@@ -38,7 +38,7 @@ TipResponse solve(const TubeMesh& tube, TipCoupling coupling) {
   fem::StaticAnalysis an(c.model);
   std::vector<fem::LoadCase> cases(3);
   for (int i = 0; i < 3; ++i) {
-    fem::Vec6 f = fem::Vec6::Zero();
+    core::Vector6 f = core::Vector6::Zero();
     f[i == 2 ? 3 : i] = 1.0;
     cases[static_cast<std::size_t>(i)] = {i == 0 ? "Fx" : i == 1 ? "Fy" : "Mx", {{c.reference, f}}};
   }

@@ -3,8 +3,8 @@
 // conversion of Gmsh's errors.
 #include "mesh/tube_mesher.hpp"
 
-#include <gtest/gtest.h>
 #include <gmsh.h>
+#include <gtest/gtest.h>
 
 #include <numbers>
 
@@ -30,12 +30,13 @@ TEST(GmshNodeOrder, MatchesTheDocumentedPermutations) {
 TEST(GmshSession, ErrorsAreTypedAndSessionsDoNotNest) {
   GmshSession session;
   EXPECT_THROW(GmshSession second, GmshError);
-  EXPECT_THROW(gmsh_call("bad element type", [] {
-                 std::string name;
-                 int d, o, n, p;
-                 std::vector<double> c;
-                 gmsh::model::mesh::getElementProperties(9999, name, d, o, n, c, p);
-               }),
+  EXPECT_THROW(gmsh_call("bad element type",
+                         [] {
+                           std::string name;
+                           int d, o, n, p;
+                           std::vector<double> c;
+                           gmsh::model::mesh::getElementProperties(9999, name, d, o, n, c, p);
+                         }),
                GmshError);
 }
 
@@ -53,7 +54,8 @@ double mesh_volume(const TubeMesh& t) {
         s += q.weight * fem::cartesian_gradients<E>(x, Eigen::Vector3d(q.xi, q.eta, q.zeta), g);
       return s;
     };
-    v += e.type == fem::SolidType::Tet10 ? vol.template operator()<fem::Tet10>() : vol.template operator()<fem::Hex20>();
+    v +=
+        e.type == fem::SolidType::Tet10 ? vol.template operator()<fem::Tet10>() : vol.template operator()<fem::Hex20>();
   }
   return v;
 }

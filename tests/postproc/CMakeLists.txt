@@ -1,7 +1,7 @@
-pkm_add_test(NAME postproc_tests SOURCES point_cloud_vtk_test.cpp richardson_test.cpp stiffness_comparison_test.cpp
+pkm_add_test(NAME postproc_tests SOURCES point_cloud_vtk_test.cpp stiffness_comparison_test.cpp
   LIBS pkm::postproc pkm::geometry VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
-# ParaView itself opens and warps the VTK output (issue 5): registered when the pvpython
+# ParaView itself opens and warps the VTK output: registered when the pvpython
 # wrapper of scripts/fetch-paraview-python.sh exists (scripts/run-tests.sh runs it first).
 find_program(PKM_PVPYTHON pvpython-pkmfem HINTS $ENV{PKMFEM_PARAVIEW_DIR} /opt/pkmfem/paraview-python
              NO_DEFAULT_PATH)

@@ -10,9 +10,9 @@ namespace pkm::postproc {
 namespace {
 
 TEST(StiffnessComparison, ExactZeroAnalyticEntryGivesAFiniteLargeDifference) {
-  Matrix6d an = Matrix6d::Identity() * 1e8;
+  Matrix6 an = Matrix6::Identity() * 1e8;
   an(0, 1) = an(1, 0) = 2e7;
-  Matrix6d fe = an;
+  Matrix6 fe = an;
   fe(0, 1) = fe(1, 0) = 2.02e7;  // +1 %
   fe(3, 4) = fe(4, 3) = 500.0;   // analytic exactly 0 there; 5e-6 of the largest: significant
   ComparisonOptions o;

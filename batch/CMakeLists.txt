@@ -1,0 +1,13 @@
+# pkm::batch: pose sets, per-pose evaluation for a study, the results store, progress, and
+# the runners: threads (OpenMP) and MPI ranks, the only place either appears.
+pkm_add_library(batch SOURCES
+  study_poses.cpp
+  study_evaluation.cpp
+  result_store.cpp
+  batch_progress.cpp
+  batch_runner.cpp
+  mpi_runner.cpp)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(pkm_batch PUBLIC pkm::pipeline pkm::casefile pkm::postproc
+                      PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX fmt::fmt)
+target_compile_definitions(pkm_batch PRIVATE PKMFEM_VERSION="${PROJECT_VERSION}")

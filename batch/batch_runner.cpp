@@ -1,0 +1,283 @@
+#include "batch/batch_runner.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "casefile/case_error.hpp"
+#include "core/error.hpp"
+#include "postproc/leg_vtk.hpp"
+
+namespace pkm::batch {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::atomic<WorkQueue*> g_signal_queue{nullptr};
+std::atomic<bool> g_signalled{false};
+using Handler = void (*)(int);
+Handler g_old_int = SIG_DFL, g_old_term = SIG_DFL;
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_signalled.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  if (WorkQueue* q = g_signal_queue.load()) q->stop();
+}
+
+json make_study_json(const casefile::CaseFile& c, const std::vector<StudyPose>& poses) {
+  json sets = json::array();
+  for (const auto& s : c.study->pose_sets) {
+    const auto names = geometry::coordinate_names(s.configuration);
+    json j = {{"name", s.name},
+              {"kind", to_string(s.kind)},
+              {"configuration", configuration_name(s.configuration)},
+              {"coordinate_names", {names[0], names[1], names[2]}}};
+    if (s.kind == casefile::PoseSet::Kind::subworkspace) j["grid"] = s.grid;
+    if (s.kind == casefile::PoseSet::Kind::random || s.kind == casefile::PoseSet::Kind::boundary) j["count"] = s.count;
+    if (s.kind == casefile::PoseSet::Kind::boundary) j["slices"] = s.slices;
+    if (s.kind == casefile::PoseSet::Kind::random) j["seed"] = s.seed;
+    sets.push_back(j);
+  }
+  json list = json::array();
+  for (const auto& p : poses)
+    list.push_back({{"set", p.set}, {"index", p.index}, {"i1", p.i1}, {"i2", p.i2}, {"key", p.key}});
+  std::vector<std::string> models;
+  for (const auto m : c.study->models) models.emplace_back(to_string(m));
+  return {{"case_hash", hex64(c.study->content_hash)},
+          {"case_name", c.name},
+          {"case_path", c.path},
+          {"description", c.description},
+          {"models", models},
+          {"compare_tolerance", c.study->compare_tolerance},
+          {"check_limits", c.study->check_limits},
+          {"vtk", c.study->outputs.vtk},
+          {"joint_stiffness_file", c.joint_stiffness_file},
+          {"joint_stiffnesses_n_per_m",
+           {{"ksp", c.physical.s_joint_stiffness_n_per_m}, {"krp", c.physical.r_joint_stiffness_n_per_m}}},
+          {"analytic_options",
+           {{"reference_point", analytic::to_string(c.analytic.reference_point)},
+            {"homogenisation", analytic::to_string(c.analytic.homogenisation)},
+            {"link_section", analytic::to_string(c.analytic.section)},
+            {"characteristic_length_m", c.analytic.characteristic_length_m}}},
+          {"fe_options",
+           {{"beam_theory", casefile::to_string(c.fe.beam_theory)},
+            {"elements_per_link", c.fe.elements_per_link},
+            {"joint_springs", mesh::to_string(c.fe.joint_springs)},
+            {"poisson_ratio", c.fe.poisson_ratio}}},
+          {"program", "pkmfem"},
+#ifdef PKMFEM_VERSION
+          {"version", PKMFEM_VERSION},
+#endif
+          {"sets", sets},
+          {"poses", list}};
+}
+
+const casefile::CaseFile& require_study(const casefile::CaseFile& c) {
+  if (!c.study)
+    throw casefile::CaseError(fmt::format("{}: no [study] section: a batch needs one (docs/batch.md)", c.path));
+  return c;
+}
+
+}  // namespace
+
+StoreIdentity store_identity(const casefile::CaseFile& c) {
+  StoreIdentity id;
+  id.case_hash = hex64(c.study->content_hash);
+  id.case_name = c.name;
+  id.case_path = c.path;
+  for (const auto m : c.study->models) id.models.emplace_back(to_string(m));
+  return id;
+}
+
+void validate(const BatchOptions& o) {
+  if (o.jobs > 1024)
+    throw core::Error(core::ErrorKind::input, fmt::format("batch: jobs = {} is more than 1024", o.jobs));
+  if (o.progress < -1 || o.progress > 1)
+    throw core::Error(core::ErrorKind::input, fmt::format("batch: progress = {}", o.progress));
+}
+
+json BatchSummary::to_json() const {
+  return {{"poses", poses},         {"distinct", distinct},
+          {"skipped", skipped},     {"evaluated", evaluated},
+          {"remaining", remaining}, {"ok", ok},
+          {"partial", partial},     {"failed", failed},
+          {"seconds", seconds},     {"interrupted", interrupted},
+          {"workers", workers}};
+}
+
+BatchSession::BatchSession(const casefile::CaseFile& c, const std::string& dir, const BatchOptions& o)
+    : case_(require_study(c)),
+      options_(o),
+      poses_(study_poses(c)),
+      evaluator_(c),
+      store_(ResultStore::open_for_batch(dir, store_identity(c))) {
+  validate(o);
+  study_ = make_study_json(c, poses_);
+  store_.write_study(study_);
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    if (!seen.insert(poses_[i].key).second) continue;
+    if (store_.has(poses_[i].key)) {
+      ++skipped_;
+    } else {
+      todo_.push_back(i);
+    }
+  }
+  if (c.study->outputs.vtk) fs::create_directories(fs::path(dir) / "vtk");
+  const std::size_t total = o.max_new_poses == 0 ? todo_.size() : std::min(todo_.size(), o.max_new_poses);
+  const bool tty = o.progress == 1 || (o.progress == -1 && o.log == &std::cerr && ::isatty(STDERR_FILENO) != 0);
+  progress_ = std::make_unique<BatchProgress>(total, tty, o.log);
+  if (o.log != nullptr) {
+    *o.log << fmt::format(
+        "batch: case \"{}\" (hash {}), {} poses in {} sets, {} distinct, {} already in {}, {} to run\n", c.name,
+        hex64(c.study->content_hash), poses_.size(), c.study->pose_sets.size(), seen.size(), skipped_, dir, total);
+  }
+}
+
+std::string BatchSession::vtk_path(const StudyPose& p) const {
+  if (!case_.study->outputs.vtk) return {};
+  return (fs::path(store_.directory()) / "vtk" / vtk_file_name(p.key, false)).string();
+}
+
+void BatchSession::record(const json& r) {
+  store_.write_record(r);
+  evaluated_.fetch_add(1);
+  progress_->advance(r.value("status", "") != "ok");
+}
+
+void BatchSession::adopt(const StoredRecord& written) {
+  store_.adopt(written);
+  evaluated_.fetch_add(1);
+  progress_->advance(written.status != "ok");
+}
+
+BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
+  progress_->finish();
+  store_.write_table(study_);
+  BatchSummary s;
+  s.poses = poses_.size();
+  s.skipped = skipped_;
+  s.evaluated = evaluated_.load();
+  s.workers = workers;
+  std::set<std::string> seen;
+  for (const auto& p : poses_) {
+    if (!seen.insert(p.key).second) continue;
+    const std::string st = store_.status(p.key);
+    if (st.empty()) ++s.remaining;
+    if (st == "ok") ++s.ok;
+    if (st == "partial") ++s.partial;
+    if (st == "failed") ++s.failed;
+  }
+  s.distinct = seen.size();
+  s.interrupted = interrupted || s.remaining > 0;
+  if (case_.study->outputs.vtk) {
+    // One .pvd per pose set over its poses (time = pose index): <set>.pvd of the beam legs,
+    // <set>.solid.pvd of the solid legs (set names have no dot); none for a model not run.
+    const fs::path vtk_dir = fs::path(store_.directory()) / "vtk";
+    for (std::size_t si = 0; si < case_.study->pose_sets.size(); ++si) {
+      for (const bool solid : {false, true}) {
+        std::vector<postproc::PvdEntry> entries;
+        for (const auto& p : poses_) {
+          if (p.set != si) continue;
+          const std::string file = vtk_file_name(p.key, solid);
+          if (fs::exists(vtk_dir / file)) {
+            entries.push_back(
+                {static_cast<double>(p.index), file,
+                 fmt::format("{} pose {}{}", case_.study->pose_sets[si].name, p.index, solid ? " (solid leg)" : "")});
+          }
+        }
+        if (entries.empty()) continue;
+        const std::string name = case_.study->pose_sets[si].name + (solid ? ".solid" : "");
+        postproc::write_pvd((vtk_dir / (name + ".pvd")).string(), entries);
+      }
+    }
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (options_.log != nullptr) {
+    *options_.log << fmt::format(
+        "batch: {} evaluated in {}, {} skipped (already stored); study: {} ok, {} partial, {} failed, {} remaining{}\n",
+        s.evaluated, format_duration(s.seconds), s.skipped, s.ok, s.partial, s.failed, s.remaining,
+        s.interrupted ? " (interrupted: rerun the same command to finish)" : "");
+  }
+  return s;
+}
+
+std::pair<std::size_t, std::size_t> WorkQueue::take(std::size_t chunk) {
+  if (stopped_) return {n_, n_};
+  const std::size_t first = next_.fetch_add(chunk);
+  if (first >= n_) return {n_, n_};
+  return {first, std::min(n_, first + chunk)};
+}
+
+void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads, bool one_openmp_thread) {
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    // Gmsh and CHOLMOD use OpenMP. Every thread that opens a parallel region gets its own
+    // pool of spinning OpenMP threads, so with several workers the pools busy-wait on each
+    // other's cores (2 workers on 2 cores: 7x slower). One OpenMP thread per worker.
+    if (threads > 1 || one_openmp_thread) omp_set_num_threads(1);
+    try {
+      for (;;) {
+        const auto [first, last] = queue.take(1);
+        if (first == last) return;
+        const StudyPose& p = session.poses()[session.todo()[first]];
+        session.record(session.evaluator().evaluate(p, session.vtk_path(p)));
+      }
+    } catch (...) {  // a store write failing (disk full): stop everyone, report once
+      queue.stop();
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+StopOnSignal::StopOnSignal(WorkQueue& queue) {
+  g_signalled = false;
+  g_signal_queue = &queue;
+  g_old_int = std::signal(SIGINT, on_stop_signal);
+  g_old_term = std::signal(SIGTERM, on_stop_signal);
+}
+
+StopOnSignal::~StopOnSignal() {
+  std::signal(SIGINT, g_old_int == SIG_ERR ? SIG_DFL : g_old_int);
+  std::signal(SIGTERM, g_old_term == SIG_ERR ? SIG_DFL : g_old_term);
+  g_signal_queue = nullptr;
+}
+
+bool StopOnSignal::signalled() const noexcept {
+  return g_signalled.load();
+}
+
+BatchSummary run_batch(const casefile::CaseFile& c, const std::string& dir, const BatchOptions& o) {
+  validate(o);
+  BatchSession session(c, dir, o);
+  const unsigned threads = o.jobs == 0 ? std::max(1U, std::thread::hardware_concurrency()) : o.jobs;
+  WorkQueue queue(session.todo().size(), o.max_new_poses);
+  bool interrupted = false;
+  {
+    StopOnSignal guard(queue);
+    run_local_workers(session, queue, threads);
+    interrupted = guard.signalled();
+  }
+  return session.finish(interrupted, threads);
+}
+
+}  // namespace pkm::batch

@@ -1,0 +1,344 @@
+#include "batch/result_store.hpp"
+
+#include "core/units.hpp"
+#include "postproc/model_names.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "batch/study_evaluation.hpp"
+#include "core/atomic_file.hpp"
+
+namespace pkm::batch {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string csv_quote(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char ch : s) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + '"';
+}
+
+std::string num(const json& v) {
+  if (v.is_number()) return fmt::format("{}", v.get<double>());
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  return "";
+}
+
+json parse_json_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw StoreError(fmt::format("{}: cannot read the {}", path, what));
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw StoreError(fmt::format("{}: corrupt {}: not valid JSON ({})", path, what, e.what()));
+  }
+}
+
+using core::kPi;
+
+}  // namespace
+
+std::vector<std::string> comparison_names(const std::vector<std::string>& models) {
+  return postproc::comparison_names(models);
+}
+
+ResultStore::ResultStore(ResultStore&& o) noexcept
+    : dir_(std::move(o.dir_)),
+      id_(std::move(o.id_)),
+      rows_(std::move(o.rows_)),
+      status_(std::move(o.status_)),
+      lock_fd_(o.lock_fd_),
+      mutex_(std::move(o.mutex_)) {
+  o.lock_fd_ = -1;
+}
+
+ResultStore& ResultStore::operator=(ResultStore&& o) noexcept {
+  if (this != &o) {
+    if (lock_fd_ >= 0) ::close(lock_fd_);
+    dir_ = std::move(o.dir_);
+    id_ = std::move(o.id_);
+    rows_ = std::move(o.rows_);
+    status_ = std::move(o.status_);
+    lock_fd_ = o.lock_fd_;
+    mutex_ = std::move(o.mutex_);
+    o.lock_fd_ = -1;
+  }
+  return *this;
+}
+
+ResultStore::~ResultStore() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
+}
+
+ResultStore ResultStore::open_for_batch(const std::string& dir, const StoreIdentity& id) {
+  return open(dir, &id, true);
+}
+
+ResultStore ResultStore::open_existing(const std::string& dir) {
+  return open(dir, nullptr, false);
+}
+
+ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, bool lock) {
+  ResultStore s;
+  s.dir_ = dir;
+  const fs::path root(dir);
+  const fs::path manifest = root / kManifestName;
+  std::error_code ec;
+  const bool exists = fs::exists(root, ec);
+  if (exists && !fs::is_directory(root, ec)) throw StoreError(fmt::format("{}: exists and is not a folder", dir));
+  const bool empty = !exists || fs::is_empty(root, ec);
+  if (empty) {
+    if (id == nullptr) throw StoreError(fmt::format("{}: no results store here (no {})", dir, kManifestName));
+    fs::create_directories(root / "records", ec);
+    if (ec) throw StoreError(fmt::format("{}: cannot create the results folder: {}", dir, ec.message()));
+    s.id_ = *id;
+    const json m = {{"format", kStoreFormat},     {"format_version", kStoreFormatVersion},
+                    {"case_hash", id->case_hash}, {"case_name", id->case_name},
+                    {"case_path", id->case_path}, {"models", id->models},
+                    {"program", "pkmfem"}};
+    core::write_file_atomically(manifest.string(), [&](std::ostream& o) { o << m.dump(2) << '\n'; });
+  } else {
+    if (!fs::exists(manifest, ec)) {
+      throw StoreError(
+          fmt::format("{}: refusing a foreign folder: it is not empty and has no {} (not a pkmfem "
+                      "results store); give --out a new or empty folder",
+                      dir, kManifestName));
+    }
+    const json m = parse_json_file(manifest.string(), "store manifest");
+    if (!m.is_object() || m.value("format", "") != kStoreFormat || !m.contains("case_hash") ||
+        !m["case_hash"].is_string() || !m.contains("models") || !m["models"].is_array()) {
+      throw StoreError(fmt::format("{}: corrupt store manifest: expected format \"{}\" with case_hash and models",
+                                   manifest.string(), kStoreFormat));
+    }
+    if (m.value("format_version", 0) != kStoreFormatVersion) {
+      throw StoreError(fmt::format("{}: store format version {} is not {}, the one this pkmfem reads",
+                                   manifest.string(), m.value("format_version", 0), kStoreFormatVersion));
+    }
+    s.id_.case_hash = m["case_hash"].get<std::string>();
+    s.id_.case_name = m.value("case_name", "");
+    s.id_.case_path = m.value("case_path", "");
+    s.id_.models = m["models"].get<std::vector<std::string>>();
+    if (id != nullptr && (id->case_hash != s.id_.case_hash || id->models != s.id_.models)) {
+      throw StoreError(fmt::format(
+          "{}: refusing a foreign results store: it belongs to case \"{}\" ({}) with hash {} and models [{}]; this "
+          "case \"{}\" has hash {} and models [{}] (a changed [mechanism], [physical], [analytic], [fe] or [study] "
+          "models); give --out another folder",
+          dir, s.id_.case_name, s.id_.case_path, s.id_.case_hash, fmt::join(s.id_.models, ", "), id->case_name,
+          id->case_hash, fmt::join(id->models, ", ")));
+    }
+    fs::create_directories(root / "records", ec);
+  }
+  if (lock) {
+    const std::string lp = (root / "pkmfem-store.lock").string();
+    s.lock_fd_ = ::open(lp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (s.lock_fd_ < 0) throw StoreError(fmt::format("{}: cannot open the lock file", lp));
+    if (::flock(s.lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      throw StoreError(fmt::format("{}: another pkmfem batch is writing to this results store", dir));
+    }
+  }
+  const RecordWriter rows(s.dir_, s.id_);
+  for (const auto& e : fs::directory_iterator(root / "records")) {
+    const fs::path p = e.path();
+    if (p.extension() != ".json") continue;  // temporaries of interrupted writes: *.json.tmp.<pid>
+    const std::string key = p.stem().string();
+    const json r = s.check_record(p.string(), key);
+    s.rows_[key] = rows.table_row(r);
+    s.status_[key] = r.value("status", "");
+  }
+  return s;
+}
+
+json ResultStore::check_record(const std::string& path, const std::string& key) const {
+  const json r = parse_json_file(path, "record");
+  auto bad = [&](const std::string& why) {
+    return StoreError(fmt::format("{}: corrupt record: {}; delete the file to recompute that pose", path, why));
+  };
+  if (!r.is_object()) throw bad("not a JSON object");
+  if (r.value("format", "") != kRecordFormat || r.value("format_version", 0) != kRecordFormatVersion) {
+    throw bad(fmt::format("format is not \"{}\" version {}", kRecordFormat, kRecordFormatVersion));
+  }
+  if (r.value("key", "") != key) throw bad(fmt::format("its key \"{}\" is not its file name", r.value("key", "")));
+  if (r.value("case_hash", "") != id_.case_hash) {
+    throw bad(fmt::format("case hash {} is not the store's {}", r.value("case_hash", ""), id_.case_hash));
+  }
+  for (const char* k : {"status", "q", "configuration", "errors", "models", "comparisons"}) {
+    if (!r.contains(k)) throw bad(fmt::format("missing \"{}\"", k));
+  }
+  return r;
+}
+
+bool ResultStore::has(const std::string& key) const {
+  std::lock_guard<std::mutex> lock(*mutex_);
+  return rows_.count(key) != 0;
+}
+
+std::size_t ResultStore::size() const {
+  std::lock_guard<std::mutex> lock(*mutex_);
+  return rows_.size();
+}
+
+namespace {
+
+bool is_record_key(const std::string& key) {
+  return key.size() == 16 && key.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+}  // namespace
+
+RecordWriter::RecordWriter(std::string dir, StoreIdentity id) : dir_(std::move(dir)), id_(std::move(id)) {}
+
+StoredRecord RecordWriter::write(const json& record) const {
+  StoredRecord w{record.value("key", ""), record.value("status", ""), {}};
+  if (!is_record_key(w.key)) {
+    throw StoreError(fmt::format("{}: record key \"{}\" is not 16 hex digits", dir_, w.key));
+  }
+  if (record.value("case_hash", "") != id_.case_hash) {
+    throw StoreError(fmt::format("{}: record {} of case hash {} does not belong to this store ({})", dir_, w.key,
+                                 record.value("case_hash", ""), id_.case_hash));
+  }
+  w.row = table_row(record);
+  const std::string path = (fs::path(dir_) / "records" / (w.key + ".json")).string();
+  core::write_file_atomically(path, [&](std::ostream& o) { o << record.dump() << '\n'; });
+  return w;
+}
+
+void ResultStore::write_record(const json& record) {
+  const StoredRecord w = RecordWriter(dir_, id_).write(record);
+  std::lock_guard<std::mutex> lock(*mutex_);
+  rows_[w.key] = w.row;
+  status_[w.key] = w.status;
+}
+
+void ResultStore::adopt(const StoredRecord& written) {
+  if (!is_record_key(written.key)) {
+    throw StoreError(fmt::format("{}: adopted record key \"{}\" is not 16 hex digits", dir_, written.key));
+  }
+  const fs::path path = fs::path(dir_) / "records" / (written.key + ".json");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    throw StoreError(
+        fmt::format("{}: a record reported written is not there (is the folder on a file system "
+                    "every MPI rank sees?)",
+                    path.string()));
+  }
+  std::lock_guard<std::mutex> lock(*mutex_);
+  rows_[written.key] = written.row;
+  status_[written.key] = written.status;
+}
+
+std::string ResultStore::status(const std::string& key) const {
+  std::lock_guard<std::mutex> lock(*mutex_);
+  const auto it = status_.find(key);
+  return it == status_.end() ? std::string() : it->second;
+}
+
+json ResultStore::read_record(const std::string& key) const {
+  return check_record((fs::path(dir_) / "records" / (key + ".json")).string(), key);
+}
+
+void ResultStore::write_study(const json& study) const {
+  core::write_file_atomically((fs::path(dir_) / "study.json").string(),
+                              [&](std::ostream& o) { o << study.dump(1) << '\n'; });
+}
+
+json ResultStore::read_study() const {
+  const std::string p = (fs::path(dir_) / "study.json").string();
+  const json s = parse_json_file(p, "study file");
+  if (!s.is_object() || !s.contains("sets") || !s.contains("poses") || s.value("case_hash", "") != id_.case_hash) {
+    throw StoreError(fmt::format("{}: corrupt study file: expected sets, poses and case hash {}", p, id_.case_hash));
+  }
+  return s;
+}
+
+std::string ResultStore::table_header() const {
+  std::string h = "set,index,i1,i2,key,configuration,q1_deg,q2_deg,q3_mm,status,errors";
+  for (const auto& m : id_.models) {
+    for (int i = 1; i <= 6; ++i) {
+      for (int j = 1; j <= 6; ++j) h += fmt::format(",{}_K{}{}", m, i, j);
+    }
+    h += fmt::format(",{0}_ksi,{0}_min_eigenvalue,{0}_determinant,{0}_seconds", m);
+  }
+  for (const auto& c : comparison_names(id_.models)) {
+    std::string n = c;
+    n.replace(n.find(':'), 1, "_vs_");
+    h += fmt::format(",{0}_max_relative_difference,{0}_disagreeing_entries", n);
+    for (int i = 1; i <= 6; ++i) h += fmt::format(",{}_relative_difference_K{}{}", n, i, i);
+  }
+  return h + ",total_seconds";
+}
+
+std::string RecordWriter::table_row(const json& r) const {
+  std::string row = r.value("key", "") + "," + r.value("configuration", "");
+  const auto& q = r.at("q");
+  row += fmt::format(",{},{},{}", q.at(0).get<double>() * 180.0 / kPi, q.at(1).get<double>() * 180.0 / kPi,
+                     q.at(2).get<double>() * 1e3);
+  std::string errors;
+  for (const auto& e : r.at("errors")) {
+    if (!errors.empty()) errors += " | ";
+    errors += e.value("model", "") + ": " + e.value("type", "") + ": " + e.value("message", "");
+  }
+  row += ',';
+  row += r.value("status", "") + "," + csv_quote(errors);
+  const json& timings = r.contains("timings") ? r["timings"] : json::object();
+  for (const auto& m : id_.models) {
+    const json* mr = r["models"].contains(m) ? &r["models"][m] : nullptr;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        row += ',';
+        row += mr ? num((*mr)["k"][i][j]) : std::string();
+      }
+    }
+    if (mr) {
+      const auto& ix = (*mr)["indices"];
+      row += ',';
+      row += num(ix["ksi"]) + "," + num(ix["eigenvalues"][0]) + "," + num(ix["determinant"]);
+    } else {
+      row += ",,,";
+    }
+    row += ',';
+    row += (timings.contains(m) ? num(timings[m]) : "");
+  }
+  for (const auto& c : comparison_names(id_.models)) {
+    const json* cr = r["comparisons"].contains(c) ? &r["comparisons"][c] : nullptr;
+    row += ',';
+    row += (cr ? num((*cr)["max_relative_difference"]) : "");
+    row += ',';
+    row += (cr ? num((*cr)["disagreeing_entries"]) : "");
+    for (int i = 0; i < 6; ++i) {
+      row += ',';
+      row += cr ? num((*cr)["relative_difference"][i][i]) : std::string();
+    }
+  }
+  return row + "," + (timings.contains("total") ? num(timings["total"]) : "");
+}
+
+void ResultStore::write_table(const json& study) const {
+  std::lock_guard<std::mutex> lock(*mutex_);
+  const auto& sets = study.at("sets");
+  core::write_file_atomically((fs::path(dir_) / "results.csv").string(), [&](std::ostream& o) {
+    o << table_header() << '\n';
+    for (const auto& p : study.at("poses")) {
+      const auto it = rows_.find(p.at("key").get<std::string>());
+      if (it == rows_.end()) continue;
+      const std::size_t set = p.at("set").get<std::size_t>();
+      o << sets.at(set).at("name").get<std::string>() << ',' << p.at("index").get<std::size_t>() << ','
+        << p.at("i1").get<int>() << ',' << p.at("i2").get<int>() << ',' << it->second << '\n';
+    }
+  });
+}
+
+}  // namespace pkm::batch

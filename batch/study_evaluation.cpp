@@ -1,0 +1,250 @@
+#include "batch/study_evaluation.hpp"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <mutex>
+
+#include "analytic/errors.hpp"
+#include "analytic/indices.hpp"
+#include "analytic/stiffness_model.hpp"
+#include "casefile/case_error.hpp"
+#include "core/error.hpp"
+#include "fem/error.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/joint_limits.hpp"
+#include "mesh/gmsh_session.hpp"
+#include "pipeline/leg_evaluation.hpp"
+#include "postproc/leg_vtk.hpp"
+#include "postproc/matrix_json.hpp"
+#include "postproc/stiffness_comparison.hpp"
+
+namespace pkm::batch {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+json indices_json(const core::Matrix6& k) {
+  const auto ix = analytic::stiffness_indices(k);
+  return {{"diagonal", ix.diagonal},
+          {"eigenvalues", ix.eigenvalues},
+          {"determinant", ix.determinant},
+          {"compliance_trace", ix.compliance_trace},
+          {"ksi", ix.ksi},
+          {"symmetry_error", ix.symmetry_error},
+          {"positive_definite", ix.positive_definite}};
+}
+
+// The kind (core::ErrorKind), type and message of the exception being handled (call inside
+// catch (...)). An exception that is not a core::Error is of kind internal.
+json current_error(const std::string& model) {
+  std::string type = "unknown";
+  std::string message = "non-standard exception";
+  core::ErrorKind kind = core::ErrorKind::internal;
+  try {
+    throw;
+  } catch (const core::Error& e) {
+    kind = e.kind(), message = e.what();
+    if (dynamic_cast<const geometry::PoseError*>(&e) != nullptr)
+      type = "PoseError";
+    else if (dynamic_cast<const geometry::ParameterError*>(&e) != nullptr)
+      type = "ParameterError";
+    else if (dynamic_cast<const analytic::StiffnessError*>(&e) != nullptr)
+      type = "StiffnessError";
+    else if (dynamic_cast<const analytic::OptionsError*>(&e) != nullptr)
+      type = "OptionsError";
+    else if (dynamic_cast<const casefile::CaseError*>(&e) != nullptr)
+      type = "casefile::CaseError";
+    else if (dynamic_cast<const fem::SolverError*>(&e) != nullptr)
+      type = "SolverError";
+    else if (dynamic_cast<const fem::FemError*>(&e) != nullptr)
+      type = "FemError";
+    else if (dynamic_cast<const mesh::GmshError*>(&e) != nullptr)
+      type = "mesh::GmshError";
+    else
+      type = "Error";
+  } catch (const std::exception& e) {
+    type = "std::exception", message = e.what();
+  } catch (...) {
+  }
+  return {{"model", model}, {"kind", core::to_string(kind)}, {"type", type}, {"message", message}};
+}
+
+analytic::ModelOptions consistent_options(analytic::ModelOptions o) {
+  const analytic::ModelOptions d = analytic::default_options(analytic::ModelKind::consistent);
+  o.model = analytic::ModelKind::consistent;
+  o.actuation_combination = d.actuation_combination;
+  o.drive_compliance_sign = d.drive_compliance_sign;
+  o.actuation_row_scaling = d.actuation_row_scaling;
+  return o;
+}
+
+}  // namespace
+
+const char* configuration_name(geometry::Configuration c) noexcept {
+  return c == geometry::Configuration::I ? "I" : "III";
+}
+
+json without_timings(json record) {
+  record.erase("timings");
+  return record;
+}
+
+StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
+  if (!c.study)
+    throw casefile::CaseError(fmt::format("{}: no [study] section: a batch needs one (docs/batch.md)", c.path));
+  analytic::ModelOptions po = c.analytic;
+  po.model = analytic::ModelKind::paper;
+  analytic::validate(po);
+  const auto co = consistent_options(c.analytic);
+  analytic::validate(co);
+  paper_ = analytic::resolve_constants(c.physical, po, c.mechanism.platform_side_m);
+  consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);
+  for (const auto m : c.study->models) {
+    if (casefile::is_fe(m) && c.analytic.units != analytic::UnitReading::si) {
+      throw casefile::CaseError(
+          fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model ({}) can only be compared in SI", c.path,
+                      analytic::to_string(c.analytic.units), to_string(m)));
+    }
+  }
+}
+
+std::string vtk_file_name(const std::string& key, bool solid) {
+  return key + (solid ? ".solid.vtu" : ".vtu");
+}
+
+json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
+  const auto t0 = Clock::now();
+  json r;
+  r["format"] = kRecordFormat;
+  r["format_version"] = kRecordFormatVersion;
+  r["key"] = pose.key;
+  r["case_hash"] = hex64(case_.study->content_hash);
+  r["configuration"] = configuration_name(pose.pose.configuration);
+  r["q"] = pose.pose.q;
+  const auto names = geometry::coordinate_names(pose.pose.configuration);
+  r["coordinate_names"] = {names[0], names[1], names[2]};
+  r["errors"] = json::array();
+  r["models"] = json::object();
+  r["comparisons"] = json::object();
+  json timings = json::object();
+
+  geometry::LegState state;
+  try {
+    state = geometry::inverse_kinematics(case_.mechanism, pose.pose);
+    if (case_.study->check_limits) geometry::require_within_limits(case_.mechanism, state);
+  } catch (...) {
+    r["errors"].push_back(current_error("pose"));
+    r["status"] = "failed";
+    timings["total"] = seconds_since(t0);
+    r["timings"] = timings;
+    return r;
+  }
+
+  // The convention of every matrix of the record: the case's [analytic] one.
+  // (The consistent model has no actuation singularity; it gives the same convention.)
+  analytic::StiffnessMatrix convention;
+  try {
+    convention = analytic::evaluate_stiffness(paper_, state).stiffness;
+  } catch (const analytic::StiffnessError&) {
+    convention = analytic::evaluate_stiffness(consistent_, state).stiffness;
+  }
+  r["convention"] = {
+      {"reference", analytic::to_string(convention.reference)},
+      {"reference_point_m",
+       {convention.reference_point_m.x(), convention.reference_point_m.y(), convention.reference_point_m.z()}},
+      {"homogenisation", analytic::to_string(convention.homogenisation)},
+      {"characteristic_length_m", convention.characteristic_length_m},
+      {"frame", "O"},
+      {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
+
+  std::vector<std::pair<std::string, core::Matrix6>> analytic_results;
+  std::vector<std::pair<std::string, core::Matrix6>> fe_results;
+  std::size_t attempted = 0, failed = 0;
+  for (const auto model : case_.study->models) {
+    const std::string name = to_string(model);
+    ++attempted;
+    auto tm = Clock::now();
+    try {
+      json m;
+      if (!casefile::is_fe(model)) {
+        const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
+        const core::Matrix6 k = analytic::evaluate_stiffness(constants, state).stiffness.k;
+        m["k"] = postproc::matrix_json(k);
+        m["indices"] = indices_json(k);
+        analytic_results.emplace_back(name, k);
+      } else {
+        casefile::FeSpec fe = case_.fe;
+        fe.discretisation = model == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
+                                                                    : casefile::FeDiscretisation::beam;
+        core::Matrix6 k;
+        {
+          // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
+          // meshing step inside evaluate_fe; assembly and solve run concurrently.
+          const auto ev = pipeline::evaluate_fe(case_, fe, state, convention.reference_point_m);
+          k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
+                                   convention.characteristic_length_m);
+          m["dofs"] = ev->analysis->dofs().size();
+          m["symmetry_error"] = ev->condensation.symmetry_error;
+          m["equilibrium_residual"] = ev->condensation.max_relative_residual;
+          m["beam_theory"] = casefile::to_string(fe.beam_theory);
+          m["elements_per_link"] = fe.elements_per_link;
+          m["joint_springs"] = mesh::to_string(fe.joint_springs);
+          if (!vtk_path.empty()) {
+            const bool solid = model == casefile::StudyModel::fe_solid;
+            const std::string path =
+                solid ? (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, true)).string()
+                      : vtk_path;
+            const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
+            postproc::write_leg_vtu(path, ev->leg, *ev->analysis, ev->unit_loads, cases,
+                                    "unit loads of 1 N and 1 N m at the reference node, frame O");
+          }
+        }
+        m["k"] = postproc::matrix_json(k);
+        m["indices"] = indices_json(k);
+        fe_results.emplace_back(name, k);
+      }
+      r["models"][name] = m;
+    } catch (...) {
+      ++failed;
+      r["errors"].push_back(current_error(name));
+    }
+    timings[name] = seconds_since(tm);
+  }
+
+  postproc::ComparisonOptions co;
+  co.relative_tolerance = case_.study->compare_tolerance;
+  for (const auto& [fe_name, fe_k] : fe_results) {
+    for (const auto& [an_name, an_k] : analytic_results) {
+      const auto cmp = postproc::compare_stiffness(fe_k, an_k, co);
+      core::Matrix6 rel;
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j)
+          rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
+      }
+      r["comparisons"][fe_name + ":" + an_name] = {{"fe", fe_name},
+                                                   {"analytic", an_name},
+                                                   {"relative_tolerance", co.relative_tolerance},
+                                                   {"relative_difference", postproc::matrix_json(rel)},
+                                                   {"significant_entries", cmp.significant_entries},
+                                                   {"disagreeing_entries", cmp.disagreeing_entries},
+                                                   {"max_relative_difference", cmp.max_relative_difference},
+                                                   {"all_agree", cmp.all_agree()}};
+    }
+  }
+  r["status"] = failed == 0 ? "ok" : failed == attempted ? "failed" : "partial";
+  timings["total"] = seconds_since(t0);
+  r["timings"] = timings;
+  return r;
+}
+
+}  // namespace pkm::batch

@@ -1,0 +1,54 @@
+#pragma once
+// One pose of a study through every model it asks for: the record that the results store
+// keeps for that pose (format in docs/batch.md, "Records").
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "analytic/component_stiffness.hpp"
+#include "batch/study_poses.hpp"
+#include "casefile/case_file.hpp"
+
+namespace pkm::batch {
+
+/// The format name and version written into every record and checked on load.
+inline constexpr const char* kRecordFormat = "pkmfem-batch-record";
+inline constexpr int kRecordFormatVersion = 1;
+
+/// Evaluates study poses of one case. Construction resolves the analytic constants once and
+/// validates the combination (throws casefile::CaseError: no [study], or an FE model with [analytic]
+/// units other than SI). evaluate() is safe to call from several threads at once: the FE
+/// step (Gmsh, which has process-global state and is not thread-safe) and the VTK output
+/// are serialised by one process-wide mutex; everything else runs concurrently.
+class StudyEvaluator {
+ public:
+  explicit StudyEvaluator(const casefile::CaseFile& c);
+
+  /// The record of `pose`. Never throws for a bad pose or a failing model: an unreachable
+  /// pose or (with [study] check_limits) a violated limit gives status "failed" with the error; a model that throws
+  /// (singular stiffness, solver or mesh failure, fe_solid) is recorded in "errors" against
+  /// that model and the others still run (status "partial"). `vtk_path` non-empty: the FE
+  /// beam result is also written there as a leg .vtu (all six unit load cases), and the FE
+  /// solid result (with stress and von Mises) beside it, as vtk_file_name(key, true).
+  [[nodiscard]] nlohmann::json evaluate(const StudyPose& pose, const std::string& vtk_path = {}) const;
+
+  [[nodiscard]] const casefile::CaseFile& case_file() const noexcept { return case_; }
+
+ private:
+  casefile::CaseFile case_;
+  analytic::ModelConstants paper_;
+  analytic::ModelConstants consistent_;
+};
+
+/// The .vtu of a pose's FE result in a store's vtk/ folder: "<key>.vtu" for the beam leg,
+/// "<key>.solid.vtu" for the solid leg.
+[[nodiscard]] std::string vtk_file_name(const std::string& key, bool solid);
+
+/// "I" or "III".
+[[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;
+
+/// The record with every timing removed (the "timings" object: seconds per model, FE
+/// excluding the wait for the Gmsh lock, "fe_lock_wait" that wait, "total" the whole pose):
+/// what two runs of the same case must agree on exactly.
+[[nodiscard]] nlohmann::json without_timings(nlohmann::json record);
+
+}  // namespace pkm::batch

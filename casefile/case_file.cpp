@@ -1,0 +1,215 @@
+#include "casefile/case_file.hpp"
+
+#include <cstring>
+
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "casefile/case_error.hpp"
+#include "casefile/coordinate_box.hpp"
+#include "casefile/physical_section.hpp"
+#include "casefile/study_section.hpp"
+#include "casefile/table_reader.hpp"
+#include "core/hash.hpp"
+#include "core/units.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/forward_kinematics.hpp"
+
+namespace pkm::casefile {
+
+namespace {
+
+using core::kPi;
+
+// Applies one "a.b.c=value" override to the parsed document.
+void apply_override(toml::table& root, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw CaseError(fmt::format("--set \"{}\": expected key=value (for example pose.beta_deg=5)", text));
+  }
+  const std::string key = text.substr(0, eq);
+  const std::string value = text.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ks(key);
+  for (std::string part; std::getline(ks, part, '.');) {
+    if (part.empty()) throw CaseError(fmt::format("--set \"{}\": empty component in key \"{}\"", text, key));
+    parts.push_back(part);
+  }
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* n = t->get(parts[i]);
+    if (n == nullptr) {
+      t->insert(parts[i], toml::table{});
+      n = t->get(parts[i]);
+    }
+    t = n->as_table();
+    if (t == nullptr) throw CaseError(fmt::format("--set \"{}\": \"{}\" is not a table", text, parts[i]));
+  }
+  try {
+    const std::string source = "v = " + value;
+    toml::table parsed = toml::parse(std::string_view(source), std::string_view("--set"));
+    t->insert_or_assign(parts.back(), *parsed.get("v"));
+  } catch (const toml::parse_error&) {
+    t->insert_or_assign(parts.back(), value);  // a bare word, e.g. pose.configuration=III
+  }
+}
+
+geometry::LegParameters parse_mechanism(TableReader r) {
+  geometry::LegParameters p;
+  p.platform_side_m = r.length_mm("platform_side_mm");
+  p.link_length_prrs_m = r.length_mm("link_length_prrs_mm");
+  p.link_length_prps_config1_m = r.length_mm("link_length_prps_config1_mm");
+  p.link_length_prps_config3_m = r.length_mm("link_length_prps_config3_mm");
+  p.dc_m = r.length_mm("dc_mm");
+  p.end_link_m = r.length_mm("end_link_mm");
+  p.actuator_zero_length_m = r.length_mm("actuator_zero_length_mm");
+  p.stroke_max_m = r.length_mm("stroke_max_mm");
+  p.segment_initial_m = r.length_mm("segment_initial_mm");
+  p.segment_middle_m = r.length_mm("segment_middle_mm");
+  p.segment_end_m = r.length_mm("segment_end_mm");
+  p.s_joint_min_rad = r.angle_deg("s_joint_min_deg");
+  p.s_joint_max_rad = r.angle_deg("s_joint_max_deg");
+  p.r_joint_min_rad = r.angle_deg("r_joint_min_deg");
+  p.r_joint_max_rad = r.angle_deg("r_joint_max_deg");
+  p.link_diameter_m = r.length_mm("link_diameter_mm");
+  p.zero_stroke_position_prrs_m = r.length_mm("zero_stroke_position_prrs_mm");
+  p.zero_stroke_position_prps_m = r.length_mm("zero_stroke_position_prps_mm");
+  for (const char* key :
+       {"platform_side_mm", "link_length_prrs_mm", "link_length_prps_config1_mm", "link_length_prps_config3_mm",
+        "dc_mm", "end_link_mm", "actuator_zero_length_mm", "stroke_max_mm", "segment_initial_mm", "segment_middle_mm",
+        "segment_end_mm", "link_diameter_mm", "zero_stroke_position_prrs_mm", "zero_stroke_position_prps_mm"}) {
+    r.require_range(key, r.number(key), 1e-3, 1e5, "mm");
+  }
+  for (const char* key : {"s_joint_min_deg", "s_joint_max_deg", "r_joint_min_deg", "r_joint_max_deg"}) {
+    r.require_range(key, r.number(key), 0.0, 180.0, "deg");
+  }
+  r.finish();
+  try {
+    geometry::validate(p);
+  } catch (const geometry::ParameterError& e) {
+    throw CaseError(fmt::format("{}: [mechanism]: {}", r.file(), e.what()));
+  }
+  return p;
+}
+
+PoseSpec parse_pose(TableReader r) {
+  PoseSpec s;
+  const std::string conf = r.string("configuration", {"I", "III"});
+  s.configuration = conf == "I" ? geometry::Configuration::I : geometry::Configuration::III;
+  const bool c1 = s.configuration == geometry::Configuration::I;
+  const std::array<const char*, 3> keys = c1 ? std::array<const char*, 3>{"alpha_deg", "beta_deg", "zc_mm"}
+                                             : std::array<const char*, 3>{"alpha_prime_deg", "gamma_deg", "yc_mm"};
+  const std::array<const char*, 3> other = c1 ? std::array<const char*, 3>{"alpha_prime_deg", "gamma_deg", "yc_mm"}
+                                              : std::array<const char*, 3>{"alpha_deg", "beta_deg", "zc_mm"};
+  for (const char* k : other) {
+    if (r.has(k)) {
+      throw CaseError(fmt::format("{}: is a coordinate of the other configuration; configuration {} uses {}, {}, {}",
+                                  r.where(k), conf, keys[0], keys[1], keys[2]));
+    }
+  }
+  if (r.has("strokes_mm")) {
+    for (const char* k : keys) {
+      if (r.has(k))
+        throw CaseError(fmt::format("{}: give either strokes_mm or the pose coordinates, not both", r.where(k)));
+    }
+    s.kind = PoseSpec::Kind::strokes;
+    const auto v = r.numbers("strokes_mm", 3);
+    for (std::size_t i = 0; i < 3; ++i) s.strokes_m[i] = v[i] * 1e-3;
+  } else {
+    s.kind = PoseSpec::Kind::coordinates;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto v = r.number_or_word(keys[i], "home");
+      if (!v) continue;
+      if (i < 2) {
+        r.require_range(keys[i], *v, -180.0, 180.0, "deg");
+        s.q[i] = *v * kPi / 180.0;
+      } else {
+        r.require_range(keys[i], *v, -1e4, 1e4, "mm");
+        s.q[i] = *v * 1e-3;
+      }
+    }
+  }
+  r.finish();
+  return s;
+}
+
+WorkspaceSpec parse_workspace(TableReader r, geometry::Configuration c) {
+  WorkspaceSpec w;
+  if (auto n = r.optional_integer("samples", 1, 1'000'000'000)) w.samples = static_cast<std::size_t>(*n);
+  if (auto s = r.optional_integer("seed", 0, INT64_MAX)) w.seed = static_cast<std::uint64_t>(*s);
+  w.box = parse_coordinate_box(r, c);
+  r.finish();
+  return w;
+}
+
+}  // namespace
+
+CaseFile parse_case(std::string_view text, const std::string& origin, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", origin, e.source().begin.line,
+                                e.source().begin.column, e.description()));
+  }
+  for (const auto& o : overrides) apply_override(root, o);
+
+  TableReader r(root, origin, "");
+  CaseFile c;
+  c.path = origin;
+  auto meta = r.table("case");
+  if (!meta) throw CaseError(fmt::format("{}: missing required table [case]", origin));
+  c.name = meta->string("name");
+  c.description = meta->optional_string("description").value_or("");
+  meta->finish();
+
+  auto mech = r.table("mechanism");
+  if (!mech) throw CaseError(fmt::format("{}: missing required table [mechanism]", origin));
+  c.mechanism = parse_mechanism(*mech);
+  auto pose = r.table("pose");
+  if (!pose) throw CaseError(fmt::format("{}: missing required table [pose]", origin));
+  c.pose = parse_pose(*pose);
+  if (auto ws = r.table("workspace")) c.workspace = parse_workspace(*ws, c.pose.configuration);
+  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph, &c.joint_stiffness_file);
+  if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
+  if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
+  if (auto j = r.table("joints")) c.joints = parse_joints(*j);
+  if (r.table("study")) c.study = parse_study(root, origin);
+  if (c.study && !c.joint_stiffness_file.empty()) {
+    // The hash covers the case text, where a joint stiffness file is only a path: fold in the
+    // Ksp and Krp read from it, so that a rewritten file does not reuse the stored records.
+    std::uint64_t h = c.study->content_hash;
+    for (const double v : {c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m}) {
+      char bytes[sizeof(double)];
+      std::memcpy(bytes, &v, sizeof v);
+      h = core::fnv1a64(std::string_view(bytes, sizeof bytes), h);
+    }
+    c.study->content_hash = h;
+  }
+  r.finish();
+  return c;
+}
+
+CaseFile load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(fmt::format("{}: cannot open the case file", path));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_case(buf.str(), path, overrides);
+}
+
+geometry::PoseCoordinates resolve_pose(const CaseFile& c) {
+  const auto home = geometry::home_pose(c.mechanism, c.pose.configuration);
+  if (c.pose.kind == PoseSpec::Kind::strokes) {
+    return geometry::forward_kinematics_from_home(c.mechanism, c.pose.configuration, c.pose.strokes_m)
+        .state.coordinates;
+  }
+  geometry::PoseCoordinates q = home;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (c.pose.q[i]) q.q[i] = *c.pose.q[i];
+  }
+  return q;
+}
+
+}  // namespace pkm::casefile

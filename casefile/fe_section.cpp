@@ -1,0 +1,86 @@
+#include "casefile/fe_section.hpp"
+
+#include <fmt/format.h>
+
+#include "casefile/case_error.hpp"
+
+namespace pkm::casefile {
+
+const char* to_string(FeDiscretisation d) noexcept {
+  return d == FeDiscretisation::beam ? "beam" : "solid";
+}
+const char* to_string(fem::BeamTheory t) noexcept {
+  return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
+}
+
+std::string describe(const FeSpec& fe) {
+  const std::string tail =
+      fmt::format("joint springs {}, Poisson ratio {}", mesh::to_string(fe.joint_springs), fe.poisson_ratio);
+  if (fe.discretisation == FeDiscretisation::beam) {
+    return fmt::format("beam, {}, {} elements per link, {}", to_string(fe.beam_theory), fe.elements_per_link, tail);
+  }
+  const auto& s = fe.solid;
+  const std::string mesh = s.element == fem::SolidType::Tet10
+                               ? fmt::format("tet10, element size {:g} mm", s.element_size_m * 1e3)
+                               : fmt::format("hex20, {} radial x {} circumferential, axial {:g} mm", s.radial_divisions,
+                                             s.circumferential_divisions, s.axial_element_length_m * 1e3);
+  return fmt::format("solid, {}, {} face coupling, {}", mesh, mesh::to_string(s.coupling), tail);
+}
+
+fem::BeamTheory parse_beam_theory(const std::string& s) {
+  if (s == "euler_bernoulli") return fem::BeamTheory::EulerBernoulli;
+  if (s == "timoshenko") return fem::BeamTheory::Timoshenko;
+  throw CaseError(fmt::format("beam theory \"{}\" is not one of: euler_bernoulli, timoshenko", s));
+}
+FeDiscretisation parse_discretisation(const std::string& s) {
+  if (s == "beam") return FeDiscretisation::beam;
+  if (s == "solid") return FeDiscretisation::solid;
+  throw CaseError(fmt::format("FE discretisation \"{}\" is not one of: beam, solid", s));
+}
+mesh::JointSpringDirections parse_joint_springs(const std::string& s) {
+  if (s == "along_link") return mesh::JointSpringDirections::along_link;
+  if (s == "all_coupled") return mesh::JointSpringDirections::all_coupled;
+  throw CaseError(fmt::format("joint springs \"{}\" is not one of: along_link, all_coupled", s));
+}
+
+FeSpec parse_fe(TableReader r) {
+  FeSpec f;
+  if (auto d = r.optional_string("discretisation", {"beam", "solid"})) f.discretisation = parse_discretisation(*d);
+  if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"}))
+    f.beam_theory = parse_beam_theory(*t);
+  if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);
+  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled"}))
+    f.joint_springs = parse_joint_springs(*j);
+  if (auto nu = r.optional_number("poisson_ratio")) {
+    if (!(*nu > -1.0 && *nu < 0.5)) {
+      throw CaseError(fmt::format("{}: value {} out of range (-1, 0.5)", r.where("poisson_ratio"), *nu));
+    }
+    f.poisson_ratio = *nu;
+  }
+  if (auto e = r.optional_string("solid_element", {"tet10", "hex20"})) {
+    f.solid.element = *e == "tet10" ? fem::SolidType::Tet10 : fem::SolidType::Hex20;
+  }
+  if (auto h = r.optional_number("element_size_mm")) {
+    r.require_range("element_size_mm", *h, 0.05, 50.0, "mm");
+    f.solid.element_size_m = *h * 1e-3;
+  }
+  if (auto n = r.optional_integer("hex_radial_divisions", 1, 64)) f.solid.radial_divisions = static_cast<int>(*n);
+  if (auto n = r.optional_integer("hex_circumferential_divisions", 4, 1024)) {
+    if (*n % 4 != 0) {
+      throw CaseError(
+          fmt::format("{}: value {} must be a multiple of 4", r.where("hex_circumferential_divisions"), *n));
+    }
+    f.solid.circumferential_divisions = static_cast<int>(*n);
+  }
+  if (auto h = r.optional_number("hex_axial_element_length_mm")) {
+    r.require_range("hex_axial_element_length_mm", *h, 0.05, 100.0, "mm");
+    f.solid.axial_element_length_m = *h * 1e-3;
+  }
+  if (auto c = r.optional_string("face_coupling", {"rigid", "distributing"})) {
+    f.solid.coupling = *c == "rigid" ? mesh::FaceCoupling::rigid : mesh::FaceCoupling::distributing;
+  }
+  r.finish();
+  return f;
+}
+
+}  // namespace pkm::casefile

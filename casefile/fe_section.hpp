@@ -1,0 +1,48 @@
+#pragma once
+// The [fe] section of a case file: how the leg's finite-element model is built.
+#include <string>
+
+#include "casefile/table_reader.hpp"
+#include "fem/beam3d.hpp"
+#include "mesh/leg_beam_model.hpp"
+#include "mesh/leg_solid_model.hpp"
+
+namespace pkm::casefile {
+
+enum class FeDiscretisation { beam, solid };
+[[nodiscard]] const char* to_string(FeDiscretisation d) noexcept;
+[[nodiscard]] const char* to_string(fem::BeamTheory t) noexcept;
+
+/// The FE model of a case. Every key of [fe] is optional:
+///   discretisation = "beam" | "solid"                      (beam)
+///   beam_theory = "euler_bernoulli" | "timoshenko"         (timoshenko)
+///   elements_per_link = 1..10000                           (8)
+///   joint_springs = "along_link" | "all_coupled"           (along_link, the paper's assumption)
+///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
+/// and, for discretisation = "solid":
+///   solid_element = "tet10" | "hex20"                      (tet10)
+///   element_size_mm = (0.05, 50]                           (1.5; tet10 target edge length)
+///   hex_radial_divisions, hex_circumferential_divisions    (2, 16; hex20 sweep)
+///   hex_axial_element_length_mm                            (2.0; hex20 axial layer length)
+///   face_coupling = "rigid" | "distributing"               (rigid; tube end faces to joint nodes)
+struct FeSpec {
+  FeDiscretisation discretisation = FeDiscretisation::beam;
+  fem::BeamTheory beam_theory = fem::BeamTheory::Timoshenko;
+  int elements_per_link = 8;
+  mesh::JointSpringDirections joint_springs = mesh::JointSpringDirections::along_link;
+  double poisson_ratio = 0.3;
+  mesh::LegSolidOptions solid;  ///< reference point and joint springs are set per evaluation
+};
+
+/// One line naming the FE model as run: beam (theory, elements per link) or solid (element,
+/// mesh sizes in mm, face coupling), joint springs and Poisson ratio.
+[[nodiscard]] std::string describe(const FeSpec& fe);
+
+/// Parses [fe]; throws CaseError naming file:line, key and value.
+[[nodiscard]] FeSpec parse_fe(TableReader r);
+
+[[nodiscard]] fem::BeamTheory parse_beam_theory(const std::string& s);
+[[nodiscard]] FeDiscretisation parse_discretisation(const std::string& s);
+[[nodiscard]] mesh::JointSpringDirections parse_joint_springs(const std::string& s);
+
+}  // namespace pkm::casefile

@@ -1,0 +1,329 @@
+#include "casefile/joint_stiffness_file.hpp"
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+#include <cmath>
+
+#include <fstream>
+#include <sstream>
+
+#include "casefile/case_error.hpp"
+#include "casefile/table_reader.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hash.hpp"
+
+namespace pkm::casefile {
+
+const std::vector<std::pair<std::string, std::string>>& joint_direction_keys() {
+  static const std::vector<std::pair<std::string, std::string>> keys{{"spherical", "radial"},
+                                                                     {"spherical", "axial"},
+                                                                     {"revolute", "radial_along_link"},
+                                                                     {"revolute", "radial_across_clevis"},
+                                                                     {"revolute", "axial"}};
+  return keys;
+}
+
+const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys(int version) {
+  static const std::vector<std::pair<std::string, std::string>> v2{{"spherical", "radial"},
+                                                                   {"spherical", "axial"},
+                                                                   {"revolute", "radial_along_link"},
+                                                                   {"revolute", "radial_across_clevis"}};
+  return version == 2 ? v2 : joint_direction_keys();
+}
+
+std::string fnv1a64_hex(std::string_view bytes) {
+  return core::hex64(core::fnv1a64(bytes));
+}
+
+namespace {
+
+// A TOML basic string with the characters TOML requires escaped.
+std::string quoted(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<int>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+template <class T>
+std::string array(const std::vector<T>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt::format("{:.17g}", static_cast<double>(v[i]));
+  return out + "]";
+}
+std::string int_array(const std::vector<std::int64_t>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i]);
+  return out + "]";
+}
+
+void write_value(std::ostream& o, const char* table, const char* replaces, const JointStiffnessValue& v) {
+  o << fmt::format("[{}]  # replaces [physical] {}\n", table, replaces);
+  o << fmt::format("value_n_per_m = {:.17g}\n", v.value_n_per_m);
+  o << fmt::format("joint = {}\n", quoted(v.joint));
+  o << fmt::format("direction = {}\n", quoted(v.direction));
+  o << fmt::format(
+      "value_source = {}  # richardson: extrapolated; finest: the finest level's k; contact_*: the contact measure\n",
+      quoted(v.value_source));
+  o << fmt::format("meaning = {}\n\n", quoted(v.meaning));
+}
+
+JointStiffnessValue read_value(TableReader r, const char* joint, const std::vector<std::string>& directions,
+                               const std::vector<std::string>& value_sources) {
+  JointStiffnessValue v;
+  v.value_n_per_m = r.number("value_n_per_m");
+  if (!(v.value_n_per_m > 0.0)) {
+    throw CaseError(fmt::format("{}: value {} N/m must be > 0", r.where("value_n_per_m"), v.value_n_per_m));
+  }
+  v.joint = r.string("joint", {joint});
+  v.direction = r.string("direction", directions);
+  v.value_source = r.string("value_source", value_sources);
+  v.meaning = r.string("meaning");
+  r.finish();
+  return v;
+}
+
+}  // namespace
+
+void write_joint_stiffness_file(const std::string& path, const JointStiffnessFile& f) {
+  core::write_file_atomically(path, [&](std::ostream& o) {
+    o << "# Joint stiffnesses extracted by `pkmfem joints` from solid FE models of the S and R joints\n"
+         "# (docs/joints.md). A case reads them with [physical] joint_stiffness_file = \"<this file>\".\n";
+    o << fmt::format("[file]\nformat = {}\nversion = {}\n\n", quoted(kJointStiffnessFormat), kJointStiffnessVersion);
+    write_value(o, "ksp", "s_joint_stiffness_n_per_m", f.ksp);
+    write_value(o, "krp", "r_joint_stiffness_n_per_m", f.krp);
+    o << fmt::format("[model]\ninterface = {}\nloading = {}\nlevels = {}\nrefinement_ratio = {:.17g}\n\n",
+                     quoted(f.interface_model), quoted(f.loading), f.levels, f.refinement_ratio);
+    o << fmt::format("[provenance]\ncase_file = {}\ncase_fnv1a64 = {}\ncase_overrides = {}\npkmfem_version = {}\n",
+                     quoted(f.case_file), quoted(f.case_fnv1a64), quoted(f.case_overrides), quoted(f.pkmfem_version));
+    for (const auto& c : f.convergence) {
+      o << fmt::format("\n[convergence.{}_{}]\n", c.joint, c.direction);
+      o << "element_size_m = " << array(c.element_size_m) << '\n';
+      o << "interface_element_size_m = " << array(c.interface_element_size_m) << '\n';
+      o << "dofs = " << int_array(c.dofs) << '\n';
+      o << "k_n_per_m = " << array(c.k_n_per_m) << '\n';
+      o << fmt::format("monotone = {}\n", c.monotone ? "true" : "false");
+      if (c.monotone) o << fmt::format("observed_order = {:.17g}\n", c.observed_order);
+      o << fmt::format("extrapolated = {}  # Richardson used: monotone and observed_order > 0\n",
+                       c.extrapolated ? "true" : "false");
+      o << fmt::format("value_n_per_m = {:.17g}  # {}\n", c.extrapolated_n_per_m, c.value_source());
+    }
+    if (f.interface_model == "contact") {
+      const auto& c = f.contact;
+      o << fmt::format(
+          "\n[contact]  # frictionless contact interface (docs/joints.md section 9)\nclearance_m = {:.17g}\n"
+          "preload_n = {:.17g}\nload_n = {:.17g}  # the stated load: the measure is taken here\nload_steps = {}\n"
+          "stiffness = {}  # the measure that became Ksp, Krp\npenalty_factor = {:.17g}\n"
+          "level = {}  # the finest contact level: the curves below are its\nlevels = {}\n"
+          "element_size_m = {:.17g}\ninterface_element_size_m = {:.17g}\n",
+          c.clearance_m, c.preload_n, c.load_n, c.load_steps, quoted(c.stiffness), c.penalty_factor, c.level, c.levels,
+          c.element_size_m, c.interface_element_size_m);
+      for (const auto& k : f.contact_curves) {
+        o << fmt::format("\n[contact.{}_{}]\n", k.joint, k.direction);
+        o << "load_direction = " << array(k.load_direction) << '\n';
+        o << "load_n = " << array(k.load_n) << '\n';
+        o << "deflection_m = " << array(k.deflection_m) << '\n';
+        o << "secant_n_per_m = " << array(k.secant_n_per_m) << '\n';
+        o << "tangent_n_per_m = " << array(k.tangent_n_per_m) << '\n';
+        o << "active_nodes = " << int_array(k.active_nodes) << '\n';
+        o << "iterations = " << int_array(k.iterations) << '\n';
+        o << "max_penetration_m = " << array(k.max_penetration_m) << '\n';
+        o << fmt::format("paired_nodes = {}\ndofs = {}\n", k.paired_nodes, k.dofs);
+        o << fmt::format("bonded_n_per_m = {:.17g}  # bonded, same boundary conditions\n", k.bonded_n_per_m);
+        o << "level_k_n_per_m = " << array(k.level_k_n_per_m) << "  # the measure at load_n per contact level\n";
+        o << "level_dofs = " << int_array(k.level_dofs) << '\n';
+        o << fmt::format("monotone = {}\n", k.monotone ? "true" : "false");
+        if (k.monotone) o << fmt::format("observed_order = {:.17g}\n", k.observed_order);
+        o << fmt::format("extrapolated = {}\n", k.extrapolated ? "true" : "false");
+        o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n, {}\n", k.value_n_per_m, c.stiffness,
+                         k.extrapolated ? "Richardson over the contact levels" : "the finest contact level");
+      }
+    }
+  });
+}
+
+JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(fmt::format("{}: cannot open the joint stiffness file", path));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  toml::table root;
+  try {
+    root = toml::parse(buf.str(), path);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.source().begin.column,
+                                e.description()));
+  }
+  TableReader r(root, path, "");
+  JointStiffnessFile f;
+  {
+    auto t = r.table("file");
+    if (!t) throw CaseError(fmt::format("{}: missing table [file]: not a {} file", path, kJointStiffnessFormat));
+    const std::string format = t->string("format");
+    if (format != kJointStiffnessFormat) {
+      throw CaseError(
+          fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
+    }
+    const auto version = t->integer("version", 0, 1'000'000);
+    if (version < 1 || version > 3) {
+      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 to 3)",
+                                  t->where("version"), version));
+    }
+    f.version = static_cast<int>(version);
+    t->finish();
+  }
+  auto required = [&](const char* name) {
+    auto t = r.table(name);
+    if (!t) throw CaseError(fmt::format("{}: missing required table [{}]", path, name));
+    return *t;
+  };
+  // Version 1 knows the bonded interface only; the model's interface is read first, so that
+  // the value sources can be checked against it.
+  {
+    auto t = required("model");
+    f.interface_model = t.string("interface", f.version == 1 ? std::vector<std::string>{"bonded"}
+                                                             : std::vector<std::string>{"bonded", "contact"});
+  }
+  const bool contact = f.interface_model == "contact";
+  const std::vector<std::string> sources = contact ? std::vector<std::string>{"contact_secant", "contact_tangent"}
+                                                   : std::vector<std::string>{"richardson", "finest"};
+  f.ksp = read_value(required("ksp"), "spherical", {"radial", "axial"}, sources);
+  f.krp = read_value(required("krp"), "revolute",
+                     contact && f.version == 2
+                         ? std::vector<std::string>{"radial_along_link", "radial_across_clevis"}
+                         : std::vector<std::string>{"radial_along_link", "radial_across_clevis", "axial"},
+                     sources);
+  {
+    auto t = required("model");
+    (void)t.string("interface");
+    f.loading = t.string("loading");
+    f.levels = static_cast<int>(t.integer("levels", 1, 100));
+    f.refinement_ratio = t.number("refinement_ratio");
+    t.finish();
+  }
+  {
+    auto t = required("provenance");
+    f.case_file = t.string("case_file");
+    f.case_fnv1a64 = t.string("case_fnv1a64");
+    f.case_overrides = t.optional_string("case_overrides").value_or("");
+    f.pkmfem_version = t.string("pkmfem_version");
+    t.finish();
+  }
+  auto conv = required("convergence");
+  const auto n = static_cast<std::size_t>(f.levels);
+  for (const auto& [joint, direction] : joint_direction_keys()) {
+    auto t = conv.table(joint + "_" + direction);
+    if (!t) throw CaseError(fmt::format("{}: missing required table [convergence.{}_{}]", path, joint, direction));
+    JointDirectionConvergence c;
+    c.joint = joint;
+    c.direction = direction;
+    c.element_size_m = t->numbers("element_size_m", n);
+    c.interface_element_size_m = t->numbers("interface_element_size_m", n);
+    for (double d : t->numbers("dofs", n)) c.dofs.push_back(static_cast<std::int64_t>(d));
+    c.k_n_per_m = t->numbers("k_n_per_m", n);
+    c.monotone = t->optional_bool("monotone").value_or(false);
+    if (c.monotone) c.observed_order = t->number("observed_order");
+    c.extrapolated = t->optional_bool("extrapolated").value_or(false);
+    c.extrapolated_n_per_m = t->number("value_n_per_m");
+    t->finish();
+    f.convergence.push_back(std::move(c));
+  }
+  conv.finish();
+  if (contact) {
+    auto t = required("contact");
+    auto& c = f.contact;
+    c.clearance_m = t.number("clearance_m");
+    t.require_range("clearance_m", c.clearance_m, 0.0, 1e-3, "m");
+    c.preload_n = t.number("preload_n");
+    c.load_n = t.number("load_n");
+    if (!(c.preload_n > 0.0 && c.load_n > c.preload_n)) {
+      throw CaseError(
+          fmt::format("{}: value {} N must exceed preload_n = {} N > 0", t.where("load_n"), c.load_n, c.preload_n));
+    }
+    c.load_steps = static_cast<int>(t.integer("load_steps", 1, 50));
+    c.stiffness = t.string("stiffness", {"secant", "tangent"});
+    c.penalty_factor = t.number("penalty_factor");
+    c.level = static_cast<int>(t.integer("level", 0, 5));
+    c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 4)) : 1;
+    if (c.levels - 1 > c.level) {  // [contact] level is the finest: the first is level - levels + 1 >= 0
+      throw CaseError(fmt::format("{}: value {} with the finest level = {} starts below level 0 (at {})",
+                                  t.where("levels"), c.levels, c.level, c.level - c.levels + 1));
+    }
+    c.element_size_m = t.number("element_size_m");
+    c.interface_element_size_m = t.number("interface_element_size_m");
+    const auto m = static_cast<std::size_t>(c.load_steps + 1);
+    for (const auto& [joint, direction] : joint_contact_direction_keys(f.version)) {
+      auto k = t.table(joint + "_" + direction);
+      if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", path, joint, direction));
+      JointContactCurveRecord cr;
+      cr.joint = joint;
+      cr.direction = direction;
+      cr.load_direction = k->numbers("load_direction", 3);
+      cr.load_n = k->numbers("load_n", m);
+      cr.deflection_m = k->numbers("deflection_m", m);
+      cr.secant_n_per_m = k->numbers("secant_n_per_m", m);
+      cr.tangent_n_per_m = k->numbers("tangent_n_per_m", m);
+      for (double v : k->numbers("active_nodes", m)) cr.active_nodes.push_back(static_cast<std::int64_t>(v));
+      for (double v : k->numbers("iterations", m)) cr.iterations.push_back(static_cast<std::int64_t>(v));
+      cr.max_penetration_m = k->numbers("max_penetration_m", m);
+      cr.paired_nodes = k->integer("paired_nodes", 1, 1'000'000'000);
+      cr.dofs = k->integer("dofs", 1, 1'000'000'000'000);
+      cr.bonded_n_per_m = k->number("bonded_n_per_m");
+      cr.value_n_per_m = k->number("value_n_per_m");
+      if (f.version >= 3) {
+        const auto nl = static_cast<std::size_t>(c.levels);
+        cr.level_k_n_per_m = k->numbers("level_k_n_per_m", nl);
+        for (double v : k->numbers("level_dofs", nl)) {
+          if (!(v >= 1.0 && v == std::floor(v)))
+            throw CaseError(fmt::format("{}: value {} is not a positive integer", k->where("level_dofs"), v));
+          cr.level_dofs.push_back(static_cast<std::int64_t>(v));
+        }
+        cr.monotone = k->optional_bool("monotone").value_or(false);
+        if (cr.monotone) cr.observed_order = k->number("observed_order");
+        cr.extrapolated = k->optional_bool("extrapolated").value_or(false);
+        if (!cr.extrapolated && cr.value_n_per_m != cr.level_k_n_per_m.back()) {
+          throw CaseError(fmt::format("{}: value {} N/m is not extrapolated, so it must be the finest level's {} N/m",
+                                      k->where("value_n_per_m"), cr.value_n_per_m, cr.level_k_n_per_m.back()));
+        }
+      } else {
+        cr.level_k_n_per_m = {cr.value_n_per_m};
+        cr.level_dofs = {cr.dofs};
+      }
+      if (!(cr.value_n_per_m > 0.0)) {
+        throw CaseError(fmt::format("{}: value {} N/m must be > 0", k->where("value_n_per_m"), cr.value_n_per_m));
+      }
+      k->finish();
+      f.contact_curves.push_back(std::move(cr));
+    }
+    t.finish();
+    // Ksp and Krp are the measure of their direction's curve.
+    for (const auto* v : {&f.ksp, &f.krp}) {
+      if (v->value_source != "contact_" + c.stiffness) {
+        throw CaseError(fmt::format("{}: [{}] value_source \"{}\" does not match [contact] stiffness \"{}\"", path,
+                                    v == &f.ksp ? "ksp" : "krp", v->value_source, c.stiffness));
+      }
+      for (const auto& cr : f.contact_curves) {
+        if (cr.joint == v->joint && cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {
+          throw CaseError(fmt::format("{}: [{}] value_n_per_m = {} differs from [contact.{}_{}] value_n_per_m = {}",
+                                      path, v == &f.ksp ? "ksp" : "krp", v->value_n_per_m, cr.joint, cr.direction,
+                                      cr.value_n_per_m));
+        }
+      }
+    }
+  }
+  r.finish();
+  return f;
+}
+
+}  // namespace pkm::casefile

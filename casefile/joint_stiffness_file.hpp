@@ -1,0 +1,117 @@
+#pragma once
+// The joint stiffness file: what `pkmfem joints` extracts from the solid S and R joint
+// models and what a case's [physical] joint_stiffness_file key feeds into the analytic and
+// leg FE models in place of s_joint_stiffness_n_per_m (Ksp) and r_joint_stiffness_n_per_m
+// (Krp). TOML, written atomically; format described in docs/joints.md ("The joint
+// stiffness file"). SI units, the unit in every key.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pkm::casefile {
+
+inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
+/// Written: 3; read: 1 (bonded only), 2 (adds [contact], without the R axial curve) and 3
+/// (adds [contact.revolute_axial], the thrust-face curve, and allows it as a contact Krp).
+inline constexpr int kJointStiffnessVersion = 3;
+
+/// One extracted direction of one joint over the refinement levels (coarse to fine).
+struct JointDirectionConvergence {
+  std::string joint;      ///< "spherical" | "revolute"
+  std::string direction;  ///< "radial", "axial" | "radial_along_link", "radial_across_clevis", "axial"
+  std::vector<double> element_size_m;
+  std::vector<double> interface_element_size_m;
+  std::vector<std::int64_t> dofs;
+  std::vector<double> k_n_per_m;
+  bool monotone = false;        ///< >= 3 levels and the two finest differences of one sign
+  double observed_order = 0.0;  ///< p of the three finest levels; only when monotone
+  /// Richardson's value is used only when monotone and p > 0: a negative p (differences
+  /// growing with refinement) means the levels are not in the asymptotic range, and the
+  /// "extrapolation" would step away from the finest value, against the convergence.
+  bool extrapolated = false;
+  double extrapolated_n_per_m = 0.0;  ///< the value used: Richardson's when extrapolated, else the finest k
+  [[nodiscard]] double value_n_per_m() const { return extrapolated_n_per_m; }
+  [[nodiscard]] const char* value_source() const { return extrapolated ? "richardson" : "finest"; }
+};
+
+/// The value that replaces one [physical] key.
+struct JointStiffnessValue {
+  double value_n_per_m = 0.0;
+  std::string joint;
+  std::string direction;
+  std::string value_source;  ///< "richardson" | "finest" (bonded) | "contact_secant" | "contact_tangent"
+  std::string meaning;
+};
+
+/// [contact] of a version-2 or -3 file with interface = "contact": the settings of the curves.
+struct JointContactSettings {
+  double clearance_m = 0.0;
+  double preload_n = 0.0;
+  double load_n = 0.0;  ///< the stated load: where the measure is taken
+  int load_steps = 0;
+  std::string stiffness;  ///< "secant" | "tangent": which measure became Ksp / Krp
+  double penalty_factor = 0.0;
+  int level = 0;   ///< the finest contact level (whose curves the file holds)
+  int levels = 1;  ///< contact mesh levels (version 3; a version-2 file: 1)
+  double element_size_m = 0.0;
+  double interface_element_size_m = 0.0;
+};
+
+/// [contact.<joint>_<direction>]: one load-deflection curve (preload first, load_n last).
+struct JointContactCurveRecord {
+  std::string joint;
+  std::string direction;
+  std::vector<double> load_direction;  ///< the unit load vector (3)
+  std::vector<double> load_n, deflection_m, secant_n_per_m, tangent_n_per_m, max_penetration_m;
+  std::vector<std::int64_t> active_nodes, iterations;
+  std::int64_t paired_nodes = 0;
+  std::int64_t dofs = 0;
+  double bonded_n_per_m = 0.0;  ///< bonded, with the contact model's boundary conditions
+  /// Version 3: the chosen measure at load_n on each contact level (coarse to fine), their
+  /// DOFs, and the Richardson rule's outcome over the three finest (as for the bonded levels).
+  std::vector<double> level_k_n_per_m;
+  std::vector<std::int64_t> level_dofs;
+  bool monotone = false;
+  double observed_order = 0.0;  ///< only when monotone
+  bool extrapolated = false;
+  double value_n_per_m = 0.0;  ///< the Richardson value when extrapolated, else the finest level's measure
+};
+
+/// The contact directions of each joint in a file of `version` (2: no revolute axial; 3: all
+/// five), in the file's [contact.<joint>_<direction>] order.
+[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys(
+    int version = kJointStiffnessVersion);
+
+struct JointStiffnessFile {
+  JointStiffnessValue ksp;  ///< replaces s_joint_stiffness_n_per_m
+  JointStiffnessValue krp;  ///< replaces r_joint_stiffness_n_per_m
+  std::string interface_model = "bonded";
+  std::string loading;
+  int levels = 0;
+  double refinement_ratio = 0.0;
+  std::string case_file;
+  std::string case_fnv1a64;    ///< FNV-1a-64 of the case file's bytes, 16 hex digits
+  std::string case_overrides;  ///< the --set overrides applied on top of the file, space-separated ("" for none)
+  std::string pkmfem_version;
+  std::vector<JointDirectionConvergence> convergence;   ///< S radial, S axial, R along, R across, R axial
+  int version = kJointStiffnessVersion;                 ///< as read (1, 2 or 3); written: always kJointStiffnessVersion
+  JointContactSettings contact;                         ///< only when interface_model == "contact"
+  std::vector<JointContactCurveRecord> contact_curves;  ///< joint_contact_direction_keys() order
+};
+
+/// The direction names of each joint, in the file's [convergence.<joint>_<direction>] order.
+[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_direction_keys();
+
+/// Writes `f` atomically (temporary + rename). Throws std::runtime_error naming the path.
+void write_joint_stiffness_file(const std::string& path, const JointStiffnessFile& f);
+
+/// Reads and validates the file. Throws CaseError naming file:line, [section] key and value
+/// for a missing file, a TOML error, a foreign format, a wrong version, a missing, mistyped
+/// or unknown key, or a stiffness that is not finite and positive.
+[[nodiscard]] JointStiffnessFile read_joint_stiffness_file(const std::string& path);
+
+/// FNV-1a 64 of bytes, as 16 hex digits.
+[[nodiscard]] std::string fnv1a64_hex(std::string_view bytes);
+
+}  // namespace pkm::casefile

@@ -1,0 +1,101 @@
+#include "casefile/physical_section.hpp"
+
+#include <fmt/format.h>
+#include <filesystem>
+
+#include "analytic/errors.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/joint_stiffness_file.hpp"
+
+namespace pkm::casefile {
+
+analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file) {
+  analytic::PhysicalParameters p;
+  auto positive = [&r](const char* key) {
+    const double v = r.number(key);
+    r.require_range(key, v, 1e-300, 1e300, "");
+    return v;
+  };
+  p.youngs_modulus_pa = positive("youngs_modulus_pa");
+  p.link_area_m2 = positive("link_area_m2");
+  p.link_bending_inertia_m4 = positive("link_bending_inertia_m4");
+  p.link_outer_diameter_m = positive("link_outer_diameter_mm") * 1e-3;
+  p.link_inner_diameter_m = r.number("link_inner_diameter_mm") * 1e-3;
+  if (auto file = r.optional_string("joint_stiffness_file")) {
+    // The file replaces both joint stiffnesses; giving them too would leave two sources of
+    // one number, so it is an error rather than a precedence rule.
+    for (const char* key : {"s_joint_stiffness_n_per_m", "r_joint_stiffness_n_per_m"}) {
+      if (r.has(key)) {
+        throw CaseError(
+            fmt::format("{}: is given together with joint_stiffness_file ({}); the file replaces "
+                        "s_joint_stiffness_n_per_m and r_joint_stiffness_n_per_m: remove one or the other",
+                        r.where(key), r.where("joint_stiffness_file")));
+      }
+    }
+    // Relative to the case file's folder.
+    namespace fs = std::filesystem;
+    fs::path path(*file);
+    if (path.is_relative()) path = fs::path(r.file()).parent_path() / path;
+    const std::string resolved = path.lexically_normal().string();
+    JointStiffnessFile f;
+    try {
+      f = read_joint_stiffness_file(resolved);
+    } catch (const CaseError& e) {
+      throw CaseError(fmt::format("{}: {}", r.where("joint_stiffness_file"), e.what()));
+    }
+    p.s_joint_stiffness_n_per_m = f.ksp.value_n_per_m;
+    p.r_joint_stiffness_n_per_m = f.krp.value_n_per_m;
+    if (joint_stiffness_file != nullptr) *joint_stiffness_file = resolved;
+  } else {
+    p.s_joint_stiffness_n_per_m = positive("s_joint_stiffness_n_per_m");
+    p.r_joint_stiffness_n_per_m = positive("r_joint_stiffness_n_per_m");
+  }
+  p.servo_torsional_stiffness_n_m_per_rad = positive("servo_torsional_stiffness_n_m_per_rad");
+  p.screw_friction_coefficient = positive("screw_friction_coefficient");
+  p.screw_pitch_diameter_m = positive("screw_pitch_diameter_mm") * 1e-3;
+  p.screw_lead_m = positive("screw_lead_mm") * 1e-3;
+  r.finish();
+  try {
+    analytic::validate(p);
+  } catch (const analytic::OptionsError& e) {
+    throw CaseError(fmt::format("{}: [physical]: {}", r.file(), e.what()));
+  }
+  return p;
+}
+
+analytic::ModelOptions parse_analytic_options(TableReader r) {
+  analytic::ModelOptions o;
+  if (auto v = r.optional_string("model", analytic::model_kind_names())) o.model = analytic::parse_model_kind(*v);
+  if (auto v = r.optional_string("reference_point", analytic::reference_point_names())) {
+    o.reference_point = analytic::parse_reference_point(*v);
+  }
+  if (auto v = r.optional_string("homogenisation", analytic::homogenisation_names())) {
+    o.homogenisation = analytic::parse_homogenisation(*v);
+  }
+  if (auto v = r.optional_number("characteristic_length_mm")) {
+    r.require_range("characteristic_length_mm", *v, 0.0, 1e5, "mm");
+    o.characteristic_length_m = *v * 1e-3;
+  }
+  if (auto v = r.optional_string("link_section", analytic::link_section_names())) {
+    o.section = analytic::parse_link_section(*v);
+  }
+  if (auto v = r.optional_string("units", analytic::unit_reading_names())) o.units = analytic::parse_unit_reading(*v);
+  if (auto v = r.optional_string("actuation_combination", analytic::actuation_combination_names())) {
+    o.actuation_combination = analytic::parse_actuation_combination(*v);
+  }
+  if (auto v = r.optional_string("drive_compliance_sign", analytic::drive_compliance_sign_names())) {
+    o.drive_compliance_sign = analytic::parse_drive_compliance_sign(*v);
+  }
+  if (auto v = r.optional_string("actuation_row_scaling", analytic::actuation_row_scaling_names())) {
+    o.actuation_row_scaling = analytic::parse_actuation_row_scaling(*v);
+  }
+  r.finish();
+  try {
+    analytic::validate(o);
+  } catch (const analytic::OptionsError& e) {
+    throw CaseError(fmt::format("{}: [analytic]: {}", r.file(), e.what()));
+  }
+  return o;
+}
+
+}  // namespace pkm::casefile

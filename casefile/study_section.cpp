@@ -1,0 +1,237 @@
+#include "casefile/study_section.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "casefile/case_error.hpp"
+#include "casefile/coordinate_box.hpp"
+#include "casefile/table_reader.hpp"
+#include "core/hash.hpp"
+#include "core/units.hpp"
+
+namespace pkm::casefile {
+
+namespace {
+
+using core::kPi;
+
+std::string where(const std::string& file, const toml::node& n, std::string_view key) {
+  const auto line = n.source().begin.line;
+  if (line == 0) return fmt::format("{}: [study] {}", file, key);
+  return fmt::format("{}:{}: [study] {}", file, line, key);
+}
+
+StudyModel parse_model(const std::string& s, const std::string& at) {
+  if (s == "analytic_paper") return StudyModel::analytic_paper;
+  if (s == "analytic_consistent") return StudyModel::analytic_consistent;
+  if (s == "fe_beam") return StudyModel::fe_beam;
+  if (s == "fe_solid") return StudyModel::fe_solid;
+  throw CaseError(fmt::format("{}: model \"{}\" is not one of: {}", at, s, fmt::join(study_model_names(), ", ")));
+}
+
+PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_t index) {
+  TableReader r(t, file, fmt::format("study.poses[{}]", index));
+  PoseSet s;
+  const std::string kind = r.string("kind", {"subworkspace", "list", "random", "boundary"});
+  s.kind = kind == "subworkspace" ? PoseSet::Kind::subworkspace
+           : kind == "list"       ? PoseSet::Kind::list
+           : kind == "random"     ? PoseSet::Kind::random
+                                  : PoseSet::Kind::boundary;
+  s.name = r.optional_string("name").value_or(fmt::format("{}{}", kind, index));
+  if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
+                            std::string::npos) {
+    throw CaseError(
+        fmt::format("{}: \"{}\" must be non-empty and use only letters, digits, _ and -", r.where("name"), s.name));
+  }
+  s.configuration =
+      r.string("configuration", {"I", "III"}) == "I" ? geometry::Configuration::I : geometry::Configuration::III;
+  switch (s.kind) {
+    case PoseSet::Kind::subworkspace: {
+      if (r.has("grid")) {
+        const auto g = r.numbers("grid", 2);
+        for (std::size_t i = 0; i < 2; ++i) {
+          if (g[i] != static_cast<double>(static_cast<int>(g[i])) || g[i] < 2 || g[i] > 100000) {
+            throw CaseError(
+                fmt::format("{}: [{}, {}]: each count must be an integer in [2, 100000]", r.where("grid"), g[0], g[1]));
+          }
+          s.grid[i] = static_cast<int>(g[i]);
+        }
+      }
+      break;
+    }
+    case PoseSet::Kind::list: {
+      const auto names = coordinate_keys(s.configuration);
+      std::array<std::string, 3> keys{std::string(names[0]) + "_deg", std::string(names[1]) + "_deg",
+                                      std::string(names[2]) + "_mm"};
+      const auto* first = t.get(keys[0]);
+      const auto* arr = first != nullptr ? first->as_array() : nullptr;
+      if (arr == nullptr || arr->empty()) {
+        throw CaseError(fmt::format("{}: required, a non-empty array of numbers", r.where(keys[0])));
+      }
+      const std::size_t n = arr->size();
+      const auto q1 = r.numbers(keys[0], n);
+      const auto q2 = r.numbers(keys[1], n);
+      std::optional<std::vector<double>> q3;
+      if (r.has(keys[2])) q3 = r.numbers(keys[2], n);
+      for (std::size_t i = 0; i < n; ++i) {
+        std::array<std::optional<double>, 3> q{q1[i] * kPi / 180.0, q2[i] * kPi / 180.0, std::nullopt};
+        if (q3) q[2] = (*q3)[i] * 1e-3;
+        s.coordinates.push_back(q);
+      }
+      break;
+    }
+    case PoseSet::Kind::random:
+    case PoseSet::Kind::boundary: {
+      s.count = static_cast<std::size_t>(r.integer("count", 1, 10'000'000));
+      if (s.kind == PoseSet::Kind::random) {
+        if (auto seed = r.optional_integer("seed", 0, INT64_MAX)) s.seed = static_cast<std::uint64_t>(*seed);
+      }
+      s.box = parse_coordinate_box(r, s.configuration);
+      if (s.kind == PoseSet::Kind::boundary) {
+        const std::string key = s.configuration == geometry::Configuration::I ? "zc_mm" : "yc_mm";
+        if (auto v = r.optional_number(key)) {
+          r.require_range(key, *v, -1e4, 1e4, "mm");
+          s.centre_q3 = *v * 1e-3;
+        }
+        if (auto n = r.optional_integer("slices", 1, 1000)) {
+          if (s.centre_q3 && *n > 1) {
+            throw CaseError(
+                fmt::format("{}: slices = {} and {} exclude each other (one slice at {} or {} spread "
+                            "over the feasible range)",
+                            r.where("slices"), *n, key, key, *n));
+          }
+          s.slices = static_cast<std::size_t>(*n);
+        }
+      }
+      break;
+    }
+  }
+  r.finish();
+  return s;
+}
+
+}  // namespace
+
+const char* to_string(StudyModel m) noexcept {
+  switch (m) {
+    case StudyModel::analytic_paper:
+      return "analytic_paper";
+    case StudyModel::analytic_consistent:
+      return "analytic_consistent";
+    case StudyModel::fe_beam:
+      return "fe_beam";
+    case StudyModel::fe_solid:
+      return "fe_solid";
+  }
+  return "?";
+}
+
+bool is_fe(StudyModel m) noexcept {
+  return m == StudyModel::fe_beam || m == StudyModel::fe_solid;
+}
+
+std::vector<std::string> study_model_names() {
+  return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid"};
+}
+
+const char* to_string(PoseSet::Kind k) noexcept {
+  switch (k) {
+    case PoseSet::Kind::subworkspace:
+      return "subworkspace";
+    case PoseSet::Kind::list:
+      return "list";
+    case PoseSet::Kind::random:
+      return "random";
+    case PoseSet::Kind::boundary:
+      return "boundary";
+  }
+  return "?";
+}
+
+std::uint64_t case_content_hash(const toml::table& root) {
+  toml::table copy = root;
+  for (const char* k : {"case", "pose", "workspace"}) copy.erase(k);
+  if (auto* st = copy.get_as<toml::table>("study")) {
+    st->erase("poses");
+    st->erase("outputs");
+  }
+  std::ostringstream os;
+  os << toml::toml_formatter{copy};
+  return core::fnv1a64(os.str());
+}
+
+StudySpec parse_study(const toml::table& root, const std::string& file) {
+  const toml::node* node = root.get("study");
+  const toml::table* st = node != nullptr ? node->as_table() : nullptr;
+  if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
+  StudySpec s;
+  for (const auto& [key, value] : *st) {
+    static const std::set<std::string, std::less<>> allowed{"models", "compare_tolerance", "check_limits", "poses",
+                                                            "outputs"};
+    if (allowed.find(key.str()) == allowed.end()) {
+      throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, poses, outputs)",
+                                  where(file, value, key.str())));
+    }
+  }
+  const toml::node* models = st->get("models");
+  const toml::array* ma = models != nullptr ? models->as_array() : nullptr;
+  if (ma == nullptr || ma->empty()) {
+    throw CaseError(fmt::format("{}: required, a non-empty array of model names ({})",
+                                where(file, models != nullptr ? *models : *st, "models"),
+                                fmt::join(study_model_names(), ", ")));
+  }
+  for (const auto& m : *ma) {
+    const auto* str = m.as_string();
+    if (str == nullptr) throw CaseError(fmt::format("{}: every entry must be a string", where(file, m, "models")));
+    const StudyModel model = parse_model(str->get(), where(file, m, "models"));
+    if (std::find(s.models.begin(), s.models.end(), model) != s.models.end()) {
+      throw CaseError(fmt::format("{}: \"{}\" listed twice", where(file, m, "models"), str->get()));
+    }
+    s.models.push_back(model);
+  }
+  if (const toml::node* tol = st->get("compare_tolerance")) {
+    const auto v = tol->value<double>();
+    if (!v || !(*v > 0.0 && *v < 1.0)) {
+      throw CaseError(fmt::format("{}: value {} must be a number in (0, 1)", where(file, *tol, "compare_tolerance"),
+                                  describe(*tol)));
+    }
+    s.compare_tolerance = *v;
+  }
+  if (const toml::node* cl = st->get("check_limits")) {
+    const auto v = cl->value<bool>();
+    if (!v)
+      throw CaseError(
+          fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
+    s.check_limits = *v;
+  }
+  const toml::node* poses = st->get("poses");
+  const toml::array* pa = poses != nullptr ? poses->as_array() : nullptr;
+  if (pa == nullptr || pa->empty()) {
+    throw CaseError(fmt::format("{}: required: at least one [[study.poses]] table",
+                                where(file, poses != nullptr ? *poses : *st, "poses")));
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < pa->size(); ++i) {
+    const auto* t = (*pa)[i].as_table();
+    if (t == nullptr) throw CaseError(fmt::format("{}: entry {} must be a table", where(file, (*pa)[i], "poses"), i));
+    PoseSet set = parse_pose_set(*t, file, i);
+    if (!names.insert(set.name).second) {
+      throw CaseError(fmt::format("{}: pose set name \"{}\" used twice", where(file, *t, "poses"), set.name));
+    }
+    s.pose_sets.push_back(std::move(set));
+  }
+  if (const toml::node* out = st->get("outputs")) {
+    const auto* t = out->as_table();
+    if (t == nullptr) throw CaseError(fmt::format("{}: must be a table", where(file, *out, "outputs")));
+    TableReader r(*t, file, "study.outputs");
+    s.outputs.vtk = r.optional_bool("vtk").value_or(false);
+    r.finish();
+  }
+  s.content_hash = case_content_hash(root);
+  return s;
+}
+
+}  // namespace pkm::casefile

@@ -1,0 +1,76 @@
+#pragma once
+// The [study] section of a case file: which poses a batch runs (pose sets), which models it
+// evaluates at each, and what it writes besides the results store. SI units after load.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.hpp"
+#include "geometry/workspace.hpp"
+
+namespace pkm::casefile {
+
+/// A model a study evaluates at every pose.
+///  analytic_paper / analytic_consistent: the virtual-work model (analytic::ModelKind) in the
+///    case's [analytic] convention (the paper-only readings are reset to their defaults for
+///    the consistent model, which rejects them);
+///  fe_beam: the beam FE leg of pipeline::evaluate_fe with the case's [fe] settings;
+///  fe_solid: the solid (tube) FE leg of pipeline::evaluate_fe with the case's [fe] solid settings;
+///    when evaluate_fe cannot build it, the error is recorded against the model at each pose.
+enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid };
+[[nodiscard]] const char* to_string(StudyModel m) noexcept;
+[[nodiscard]] bool is_fe(StudyModel m) noexcept;
+[[nodiscard]] std::vector<std::string> study_model_names();
+
+/// How one pose set of a study is generated.
+///  subworkspace: the grid of Eq. 44 (configuration I) or Eq. 45 (III), n1 x n2 points
+///                including the interval ends (analytic::subworkspace_pose);
+///  list:         explicit coordinates (q3 "home" when not given);
+///  random:       the first `count` feasible poses (IK + every limit) of the seeded uniform
+///                sampling of geometry::sample_workspace in `box`;
+///  boundary:     `count` directions in the (q1, q2) plane at q3 = centre_q3 (default: the
+///                middle of the longest feasible run of q3 at the home (q1, q2), since the
+///                home pose itself sits on a stroke bound; with `slices` = N > 1, N slices at
+///                the middles of N equal parts of that run, pose index = slice * count + k,
+///                which samples the 3-D boundary's side); along each, from the home (q1, q2)
+///                out to the edge of `box`, the last feasible pose before the first infeasible
+///                one, scanned in 256 steps and bisected to 1e-9 rad.
+struct PoseSet {
+  enum class Kind { subworkspace, list, random, boundary } kind = Kind::subworkspace;
+  std::string name;  ///< unique within the study; names its .pvd and report section
+  geometry::Configuration configuration = geometry::Configuration::I;
+  std::array<int, 2> grid{37, 73};                                ///< subworkspace
+  std::vector<std::array<std::optional<double>, 3>> coordinates;  ///< list: q (rad, rad, m); nullopt = home
+  std::size_t count = 0;                                          ///< random, boundary
+  std::size_t slices = 1;                                         ///< boundary: q3 slices
+  std::uint64_t seed = 1;                                         ///< random
+  std::optional<geometry::CoordinateBox> box;  ///< random, boundary; nullopt: default_workspace_box()
+  std::optional<double> centre_q3;             ///< boundary: the slice's q3 (m); nullopt: see above
+};
+[[nodiscard]] const char* to_string(PoseSet::Kind k) noexcept;
+
+/// What a batch writes besides the store.
+///  vtk: one leg .vtu per pose with an FE beam result (the six unit load cases' displacement
+///       and section forces) and one .pvd per pose set over its poses (false).
+struct StudyOutputs {
+  bool vtk = false;
+};
+
+/// The study. `content_hash` is FNV-1a-64 of the case's canonical TOML without [case],
+/// [pose], [workspace], [study.poses] and [study.outputs]: everything that decides a pose's
+/// result, so that it keys the results store (batch/result_store.hpp).
+struct StudySpec {
+  std::vector<StudyModel> models;   ///< in the order given, no duplicates
+  std::vector<PoseSet> pose_sets;   ///< at least one
+  double compare_tolerance = 1e-6;  ///< relative tolerance of the per-entry verdict
+  /// Impose the joint-angle, stroke and interference limits of Section 2.2 (a violating pose
+  /// fails with the violation). false evaluates every pose inverse kinematics solves, as the
+  /// paper's Figs. 8/9 do over the whole rectangle of Eqs. 44/45.
+  bool check_limits = true;
+  StudyOutputs outputs;
+  std::uint64_t content_hash = 0;
+};
+
+}  // namespace pkm::casefile

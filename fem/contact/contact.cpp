@@ -1,0 +1,512 @@
+#include "fem/contact/contact.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "fem/assembly.hpp"
+#include "fem/constraints.hpp"
+#include "fem/contact/active_set_matrix.hpp"
+
+namespace pkm::fem {
+namespace {
+
+constexpr std::array<std::array<int, 3>, 4> kSubTriangles{{{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}}};
+
+// Closest point of triangle (a, b, c) to p; returns barycentric weights of a, b, c.
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double n2 = n.squaredNorm();
+  const Vec3 q = p - (p - a).dot(n) / n2 * n;  // projection on the plane
+  // Barycentric of q.
+  const double wa = (b - q).cross(c - q).dot(n) / n2;
+  const double wb = (c - q).cross(a - q).dot(n) / n2;
+  const double wc = 1.0 - wa - wb;
+  if (wa >= 0.0 && wb >= 0.0 && wc >= 0.0) return {wa, wb, wc};
+  double t = 0.0;
+  Vec3 best(0, 0, 0);
+  double best_d = std::numeric_limits<double>::infinity();
+  const std::array<std::array<int, 2>, 3> edges{{{0, 1}, {1, 2}, {2, 0}}};
+  const std::array<Vec3, 3> v{a, b, c};
+  for (const auto& e : edges) {
+    const Vec3 x = closest_on_segment(p, v[static_cast<std::size_t>(e[0])], v[static_cast<std::size_t>(e[1])], t);
+    const double d = (x - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = Vec3::Zero();
+      best(e[0]) = 1.0 - t;
+      best(e[1]) = t;
+    }
+  }
+  return best;
+}
+
+// Master sub-triangles bucketed in a uniform grid (cell size >= the search distance), each in
+// every cell its bounding box grown by the search distance overlaps: the triangles within the
+// search distance of a point are among its cell's candidates, which are in increasing index
+// order (the brute-force scan's order, so ties resolve the same way).
+class TriangleGrid {
+ public:
+  template <class Pos>
+  TriangleGrid(const std::vector<std::array<NodeId, 3>>& tris, Pos pos, double search_distance) {
+    // Grown a little beyond the search distance: a point at the distance to within round-off
+    // stays inside the box (the candidates only grow).
+    const double reach = search_distance * (1.0 + 1e-9);
+    std::vector<std::pair<Vec3, Vec3>> boxes;  // per triangle: lowest and highest corner
+    boxes.reserve(tris.size());
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    double extent = 0.0;
+    for (const auto& t : tris) {
+      Vec3 tlo = pos(t[0]), thi = tlo;
+      for (const NodeId n : t) {
+        tlo = tlo.cwiseMin(pos(n));
+        thi = thi.cwiseMax(pos(n));
+      }
+      lo = lo.cwiseMin(tlo);
+      extent = std::max(extent, (thi - tlo).maxCoeff());
+      boxes.emplace_back(tlo, thi);
+    }
+    cell_ = std::max({reach, extent, 1e-12});
+    origin_ = lo - Vec3::Constant(reach);
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      const auto& [tlo, thi] = boxes[i];
+      const auto a = cell_of(tlo - Vec3::Constant(reach)), b = cell_of(thi + Vec3::Constant(reach));
+      for (std::int64_t x = a[0]; x <= b[0]; ++x)
+        for (std::int64_t y = a[1]; y <= b[1]; ++y)
+          for (std::int64_t z = a[2]; z <= b[2]; ++z) cells_[key({x, y, z})].push_back(static_cast<int>(i));
+    }
+  }
+  [[nodiscard]] const std::vector<int>& candidates(const Vec3& x) const {
+    static const std::vector<int> none;
+    const auto it = cells_.find(key(cell_of(x)));
+    return it == cells_.end() ? none : it->second;
+  }
+
+ private:
+  [[nodiscard]] std::array<std::int64_t, 3> cell_of(const Vec3& x) const {
+    std::array<std::int64_t, 3> c{};
+    for (int k = 0; k < 3; ++k)
+      c[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor((x(k) - origin_(k)) / cell_));
+    return c;
+  }
+  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
+    // 21 bits per axis (cells are >= the search distance, so far fewer than 2^21 per axis); an
+    // alias (or a point outside the grid) only adds candidates, never hides one.
+    auto b = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1FFFFFu; };
+    return b(c[0]) | (b(c[1]) << 21) | (b(c[2]) << 42);
+  }
+  double cell_ = 1.0;
+  Vec3 origin_ = Vec3::Zero();
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
+
+struct Pairing {
+  std::size_t slave = 0;  // index into the ContactNode list
+  std::array<NodeId, 3> master{};
+  Vec3 weights = Vec3::Zero();
+};
+
+// Sparse reduced-space row a_r = T^T a of a full-DOF vector a given as (dof, value).
+std::vector<std::pair<int, double>> reduce(const ConstraintTransformation& t,
+                                           const std::vector<std::pair<std::int64_t, double>>& a, double& offset) {
+  std::map<int, double> acc;
+  offset = 0.0;
+  for (const auto& [i, v] : a) {
+    const auto cols = t.columns(i);
+    const auto coef = t.coefficients(i);
+    for (std::size_t k = 0; k < cols.size(); ++k) acc[cols[k]] += v * coef[k];
+    offset += v * t.offset(i);
+  }
+  return {acc.begin(), acc.end()};
+}
+
+}  // namespace
+
+std::vector<SurfaceFace> boundary_faces(const Model& model, std::span<const NodeId> nodes) {
+  // Corners and mid-edge nodes of the four faces of a tet10 (edges (0,1)4 (1,2)5 (2,0)6
+  // (0,3)7 (1,3)8 (2,3)9), and the opposite corner.
+  constexpr std::array<std::array<int, 7>, 4> faces{
+      {{0, 1, 2, 4, 5, 6, 3}, {0, 1, 3, 4, 8, 7, 2}, {1, 2, 3, 5, 9, 8, 0}, {2, 0, 3, 6, 7, 9, 1}}};
+  const std::unordered_set<NodeId> in(nodes.begin(), nodes.end());
+  std::map<std::array<NodeId, 3>, std::pair<int, SurfaceFace>> seen;
+  for (const SolidElement& el : model.solids()) {
+    if (el.type != SolidType::Tet10) continue;
+    for (const auto& f : faces) {
+      SurfaceFace s{};
+      bool all = true;
+      for (std::size_t i = 0; i < 6; ++i) {
+        s[i] = el.nodes[static_cast<std::size_t>(f[i])];
+        all = all && in.count(s[i]) != 0;
+      }
+      std::array<NodeId, 3> key{s[0], s[1], s[2]};
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = seen.try_emplace(key, 0, s);
+      ++it->second.first;
+      if (!fresh || !all) {
+        if (!all) it->second.first = 2;  // not wanted
+        continue;
+      }
+      const Vec3& x0 = model.node(s[0]).position;
+      const Vec3 n = (model.node(s[1]).position - x0).cross(model.node(s[2]).position - x0);
+      if (n.dot(model.node(el.nodes[static_cast<std::size_t>(f[6])]).position - x0) > 0.0) {
+        it->second.second = {s[0], s[2], s[1], s[5], s[4], s[3]};
+      }
+    }
+  }
+  std::vector<SurfaceFace> out;
+  for (const auto& [key, v] : seen)
+    if (v.first == 1) out.push_back(v.second);
+  return out;
+}
+
+void validate(const ContactOptions& o) {
+  if (!(o.penalty_n_per_m3 > 0.0 && o.search_distance_m > 0.0 && std::isfinite(o.search_distance_m) &&
+        o.max_tangential_offset_m > 0.0 && o.penetration_tolerance_m > 0.0 && o.clearance_m >= 0.0 &&
+        o.max_iterations >= 1)) {
+    throw InputError(
+        fmt::format("ContactOptions: need penalty > 0, finite search distance > 0, tangential offset > 0, "
+                    "penetration tolerance > 0, clearance >= 0, max_iterations >= 1; got penalty={} N/m^3 search={} m "
+                    "offset={} m tolerance={} m clearance={} m iterations={}",
+                    o.penalty_n_per_m3, o.search_distance_m, o.max_tangential_offset_m, o.penetration_tolerance_m,
+                    o.clearance_m, o.max_iterations));
+  }
+}
+
+struct ContactProblem::State {
+  const Model* model = nullptr;
+  ContactOptions o;
+  std::vector<ContactNode> nodes;  // paired slave nodes
+  std::unique_ptr<DofMap> dofs;
+  std::unique_ptr<ConstraintTransformation> t;
+  std::vector<double> row_offset;
+  /// H_S = K + sum_{i in S} eps A_i a_i a_i^T, factorized for a reference set and updated
+  /// by low rank across iterations, loads and solves (a warm start from the previous load's
+  /// set reuses the factor).
+  std::unique_ptr<ActiveSetMatrix> matrix;
+  /// K and the reduced gap rows, held by the matrix.
+  const SparseMatrix& k() const { return matrix->stiffness(); }
+  const std::vector<SparseRow>& rows() const { return matrix->rows(); }
+
+  double gap_of(std::size_t i, const Eigen::VectorXd& u_r) const {
+    double g = nodes[i].initial_gap_m + row_offset[i];
+    for (const auto& [r, v] : rows()[i]) g += v * u_r(r);
+    return g;
+  }
+};
+
+ContactProblem::~ContactProblem() = default;
+const std::vector<ContactNode>& ContactProblem::paired_nodes() const {
+  return state_->nodes;
+}
+std::vector<char> ContactProblem::touching() const {
+  const State& s = *state_;
+  double min_gap = std::numeric_limits<double>::infinity();
+  for (const ContactNode& n : s.nodes) min_gap = std::min(min_gap, n.initial_gap_m);
+  const double touch = std::max(0.0, min_gap) + 1e-9 * s.o.search_distance_m;
+  std::vector<char> out;
+  out.reserve(s.nodes.size());
+  for (const ContactNode& n : s.nodes) out.push_back(n.initial_gap_m <= touch ? 1 : 0);
+  return out;
+}
+std::int64_t ContactProblem::num_reduced_dofs() const {
+  return state_->t->num_reduced();
+}
+
+ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,
+                               std::span<const SurfaceFace> master_faces, const ContactOptions& o)
+    : state_(std::make_unique<State>()) {
+  validate(o);
+  if (slave_faces.empty() || master_faces.empty())
+    throw InputError(fmt::format("solve_contact: {} slave and {} master faces (need >= 1 each)", slave_faces.size(),
+                                 master_faces.size()));
+  State& s = *state_;
+  s.model = &model;
+  s.o = o;
+  auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
+  // Slave nodes and tributary areas.
+  std::map<NodeId, double> area;
+  for (const SurfaceFace& f : slave_faces) {
+    for (const auto& st : kSubTriangles) {
+      const NodeId a = f[static_cast<std::size_t>(st[0])], b = f[static_cast<std::size_t>(st[1])],
+                   c = f[static_cast<std::size_t>(st[2])];
+      const double ar = 0.5 * (pos(b) - pos(a)).cross(pos(c) - pos(a)).norm();
+      for (NodeId n : {a, b, c}) area[n] += ar / 3.0;
+    }
+  }
+  // Master sub-triangles.
+  std::vector<std::array<NodeId, 3>> tris;
+  for (const SurfaceFace& f : master_faces)
+    for (const auto& st : kSubTriangles)
+      tris.push_back(
+          {f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])], f[static_cast<std::size_t>(st[2])]});
+  const TriangleGrid grid(tris, pos, o.search_distance_m);
+  std::vector<Pairing> pairs;
+  for (const auto& [node, a] : area) {
+    const Vec3& x = pos(node);
+    double best = std::numeric_limits<double>::infinity();
+    Pairing p;
+    for (const int ti : grid.candidates(x)) {
+      const auto& t = tris[static_cast<std::size_t>(ti)];
+      const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
+      const Vec3 xp = w(0) * pos(t[0]) + w(1) * pos(t[1]) + w(2) * pos(t[2]);
+      const double d = (x - xp).norm();
+      if (d < best) {
+        best = d;
+        p.master = t;
+        p.weights = w;
+      }
+    }
+    if (!(best <= o.search_distance_m)) continue;
+    ContactNode cn;
+    cn.node = node;
+    cn.area_m2 = a;
+    const auto& t = p.master;
+    cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
+    cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
+    const Vec3 offset = x - cn.projection;
+    if ((offset - cn.normal.dot(offset) * cn.normal).norm() > o.max_tangential_offset_m) continue;  // beyond the edge
+    cn.initial_gap_m = cn.normal.dot(x - cn.projection) + o.clearance_m;  // a clearance opens the gap
+    p.slave = s.nodes.size();
+    s.nodes.push_back(cn);
+    pairs.push_back(p);
+  }
+  if (pairs.empty())
+    throw ContactError(
+        fmt::format("solve_contact: no slave node within the search distance {} m of the master surface and within the "
+                    "tangential offset {} m of its normal projection ({} slave nodes)",
+                    o.search_distance_m, o.max_tangential_offset_m, area.size()));
+
+  s.dofs = std::make_unique<DofMap>(model);
+  const DofMap& dofs = *s.dofs;
+  s.t = std::make_unique<ConstraintTransformation>(model, dofs);
+  const ConstraintTransformation& t = *s.t;
+  if (t.has_offset()) throw InputError("solve_contact: prescribed non-zero displacements are not supported");
+  const ReducedPattern pattern(model, dofs, t);
+  SparseMatrix k = pattern.make_matrix();
+  assemble(model, dofs, t, pattern, k);
+
+  // Gap rows: a = n at the slave, -N_i n at the master nodes; reduced once.
+  std::vector<SparseRow> rows(pairs.size());
+  s.row_offset.assign(pairs.size(), 0.0);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ContactNode& cn = s.nodes[pairs[i].slave];
+    std::vector<std::pair<std::int64_t, double>> a;
+    for (int c = 0; c < 3; ++c) a.emplace_back(dofs.dof(cn.node, c), cn.normal(c));
+    for (int m = 0; m < 3; ++m)
+      for (int c = 0; c < 3; ++c)
+        a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
+    rows[i] = reduce(t, a, s.row_offset[i]);
+  }
+  // One matrix for all iterations and loads: the contact pattern holds every paired node
+  // (inactive ones with zero values), so the ordering and symbolic analysis are done once.
+  std::vector<int> groups(static_cast<std::size_t>(t.num_reduced()));
+  for (std::int64_t r = 0; r < t.num_reduced(); ++r)
+    groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
+  std::vector<double> springs(s.nodes.size());
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) springs[i] = o.penalty_n_per_m3 * s.nodes[i].area_m2;
+  s.matrix = std::make_unique<ActiveSetMatrix>(std::move(k), std::move(rows), std::move(springs), o.solver,
+                                               std::move(groups), o.low_rank_updates);
+}
+
+ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char> initial_active) {
+  State& s = *state_;
+  const Model& model = *s.model;
+  const ContactOptions& o = s.o;
+  const DofMap& dofs = *s.dofs;
+  const ConstraintTransformation& t = *s.t;
+  const std::size_t np = s.nodes.size();
+  if (!initial_active.empty() && initial_active.size() != np)
+    throw InputError(
+        fmt::format("ContactProblem::solve: {} initial active flags for {} paired nodes", initial_active.size(), np));
+  ContactSolution sol;
+  sol.nodes = s.nodes;
+  sol.num_reduced_dofs = t.num_reduced();
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(dofs.size(), 1);
+  for (const NodalLoad& l : load.loads) {
+    model.check_node(l.node, "solve_contact load");
+    for (int c = 0; c < dofs.num_dofs(l.node); ++c) f(dofs.dof(l.node, c), 0) += l.load(c);
+  }
+  const Eigen::MatrixXd f_r = t.restrict(f);
+
+  std::vector<char> active(np, 0);
+  if (!initial_active.empty()) {
+    for (std::size_t i = 0; i < np; ++i) active[i] = initial_active[i] != 0 ? 1 : 0;
+  } else {
+    active = touching();
+  }
+
+  // Damped semi-smooth Newton on the total potential energy
+  //   Pi(u) = 1/2 u^T K u - f^T u + sum_i 1/2 eps A_i min(0, g_i(u))^2,
+  // convex and C^1 (K positive semi-definite, each penalty term convex), so a step along any
+  // direction d = -H^-1 grad Pi with H symmetric positive definite descends, and an exact line
+  // search along it (Pi is a convex piecewise quadratic in the step length) makes the energy
+  // decrease at every iteration: the active set cannot cycle. H = K + sum_{i in S} eps A_i a_i a_i^T
+  // with S the active set at the current u (the Newton matrix; for the first step, the given
+  // or touching set, which makes H non-singular for a body held by the contact alone). The
+  // solution is reached when the set at the new point equals S and grad Pi vanishes there;
+  // H changes only when S does (active_set_matrix.hpp). The converged solution is the unique minimiser of
+  // Pi, the same as the plain active-set iteration's wherever that settles.
+  const Eigen::VectorXd f_vec = f_r.col(0);
+  Eigen::VectorXd u_r = Eigen::VectorXd::Zero(t.num_reduced());
+  auto gaps_at = [&](const Eigen::VectorXd& u) {
+    std::vector<double> g(np);
+    for (std::size_t i = 0; i < np; ++i) g[i] = s.gap_of(i, u);
+    return g;
+  };
+  auto gradient_at = [&](const Eigen::VectorXd& u, const std::vector<double>& g) {
+    Eigen::VectorXd grad = symmetric_multiply(s.k(), u).col(0) - f_vec;
+    for (std::size_t i = 0; i < np; ++i) {
+      if (g[i] >= 0.0) continue;
+      const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * g[i];
+      for (const auto& [r, v] : s.rows()[i]) grad(r) += w * v;
+    }
+    return grad;
+  };
+  const ActiveSetMatrix::Cost cost_before = s.matrix->cost();
+  auto use_set = [&](const std::vector<char>& set, int it) {
+    try {
+      s.matrix->set_active(set);
+    } catch (const SolverError& e) {
+      const auto n_set = std::count(set.begin(), set.end(), 1);
+      throw ContactError(fmt::format(
+          "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
+          "clearance {} m): {}",
+          it + 1, n_set, np, o.clearance_m, e.what()));
+    }
+  };
+  std::vector<double> g = gaps_at(u_r);
+  bool settled = false;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    use_set(active, it);
+    // The Newton point: the minimiser of the quadratic model in which the nodes of S are
+    // bilateral springs, H u_N = f - sum_{i in S} eps A_i g0_i a_i (g = g0 + a . u).
+    Eigen::VectorXd rhs = f_vec;
+    for (std::size_t i = 0; i < np; ++i) {
+      if (!active[i]) continue;
+      const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * (s.nodes[i].initial_gap_m + s.row_offset[i]);
+      for (const auto& [r, v] : s.rows()[i]) rhs(r) -= w * v;
+    }
+    const Eigen::VectorXd u_newton = s.matrix->solve(rhs);
+    sol.iterations = it + 1;
+    const std::vector<double> g_newton = gaps_at(u_newton);
+    std::vector<char> next(np, 0);
+    for (std::size_t i = 0; i < np; ++i) next[i] = g_newton[i] < 0.0 ? 1 : 0;
+    if (next == active) {  // the model's own set: the solution
+      u_r = u_newton;
+      g = g_newton;
+      settled = true;
+      break;
+    }
+    // Otherwise an exact line search of the true energy along a descent direction d:
+    // phi'(alpha) = c0 + alpha c1 + sum_i eps A_i min(0, g_i + alpha s_i) s_i, increasing in
+    // alpha, its root bracketed by doubling from 1. d = u_N - u when that descends (c0 < 0:
+    // always once S is the set at u, where it is the Newton direction of Pi itself); else
+    // (S is not the set at u: the given or the touching start) d = -H^-1 grad Pi(u), which
+    // descends because H is positive definite.
+    const Eigen::VectorXd grad = gradient_at(u_r, g);
+    Eigen::VectorXd d = u_newton - u_r;
+    double c0 = grad.dot(d);
+    const bool towards_model_point = c0 < 0.0;
+    if (!towards_model_point) {
+      d = -s.matrix->solve(grad);
+      c0 = grad.dot(d);
+    }
+    if (!(c0 < 0.0)) {  // grad Pi(u) = 0: u is the minimiser
+      settled = true;
+      break;
+    }
+    // The full step to the model point is taken whenever it lowers the energy (the plain
+    // active-set step, fast where it works); otherwise the exact line search below.
+    auto energy = [&](const Eigen::VectorXd& u, const std::vector<double>& gg) {
+      double e = 0.5 * u.dot(symmetric_multiply(s.k(), u).col(0)) - f_vec.dot(u);
+      for (std::size_t i = 0; i < np; ++i)
+        if (gg[i] < 0.0) e += 0.5 * o.penalty_n_per_m3 * s.nodes[i].area_m2 * gg[i] * gg[i];
+      return e;
+    };
+    double alpha = 0.0;
+    std::vector<double> slope(np);  // d g_i / d alpha
+    for (std::size_t i = 0; i < np; ++i) {
+      double si = 0.0;
+      for (const auto& [r, v] : s.rows()[i]) si += v * d(r);
+      slope[i] = si;
+    }
+    if (towards_model_point && energy(u_newton, g_newton) < energy(u_r, g)) {
+      alpha = 1.0;
+    } else {
+      const double c1 = d.dot(symmetric_multiply(s.k(), d).col(0));
+      auto dphi = [&](double step) {
+        double v = c0 + step * c1;
+        for (std::size_t i = 0; i < np; ++i) {
+          const double gi = g[i] + step * slope[i];
+          if (gi < 0.0) v += o.penalty_n_per_m3 * s.nodes[i].area_m2 * gi * slope[i];
+        }
+        return v;
+      };
+      double lo = 0.0, hi = 1.0;
+      while (dphi(hi) < 0.0) {
+        lo = hi;
+        hi *= 2.0;
+        if (hi > 1e12)
+          throw ContactError(fmt::format(
+              "solve_contact: the contact cannot carry the load (iteration {}: the energy decreases without bound "
+              "along the Newton direction, clearance {} m)",
+              it + 1, o.clearance_m));
+      }
+      for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (dphi(mid) < 0.0 ? lo : hi) = mid;
+      }
+      alpha = hi;
+    }
+    u_r += alpha * d;
+    g = gaps_at(u_r);
+    for (std::size_t i = 0; i < np; ++i) next[i] = g[i] < 0.0 ? 1 : 0;
+    // The next Newton matrix takes the set at the new point, also when it is empty (a body in
+    // its clearance: then K alone must be non-singular, e.g. with a weak stabilising spring,
+    // or the factorization reports that the contact cannot carry the load).
+    active = next;
+  }
+  if (!settled)
+    throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
+  const ActiveSetMatrix::Cost& cost = s.matrix->cost();
+  sol.factorizations = cost.factorizations - cost_before.factorizations;
+  sol.update_rows = cost.update_rows - cost_before.update_rows;
+  sol.factor_seconds = cost.factor_seconds - cost_before.factor_seconds;
+  sol.update_seconds = cost.update_seconds - cost_before.update_seconds;
+  sol.solve_seconds = cost.solve_seconds - cost_before.solve_seconds;
+  for (std::size_t i = 0; i < np; ++i) active[i] = g[i] < 0.0 ? 1 : 0;
+  sol.displacement = t.expand(u_r, true).col(0);
+  for (std::size_t i = 0; i < np; ++i) {
+    ContactNode& cn = sol.nodes[i];
+    cn.gap_m = s.gap_of(i, u_r);
+    cn.active = active[i] != 0;
+    cn.pressure_pa = cn.active ? -o.penalty_n_per_m3 * cn.gap_m : 0.0;
+    sol.max_penetration_m = std::max(sol.max_penetration_m, -cn.gap_m);
+    sol.normal_force_n += cn.pressure_pa * cn.area_m2;
+  }
+  if (sol.max_penetration_m > o.penetration_tolerance_m)
+    throw ContactError(
+        fmt::format("solve_contact: penetration {} m exceeds the tolerance {} m (raise the penalty {} N/m^3)",
+                    sol.max_penetration_m, o.penetration_tolerance_m, o.penalty_n_per_m3));
+  return sol;
+}
+
+ContactSolution solve_contact(const Model& model, const LoadCase& load, std::span<const SurfaceFace> slave_faces,
+                              std::span<const SurfaceFace> master_faces, const ContactOptions& o) {
+  ContactProblem p(model, slave_faces, master_faces, o);
+  return p.solve(load);
+}
+
+}  // namespace pkm::fem

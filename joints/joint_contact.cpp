@@ -1,0 +1,456 @@
+#include "joints/joint_contact.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace pkm::joints {
+
+namespace {
+
+bool is_spherical(const mesh::JointMesh& j) {
+  return j.part_names.size() == 2 && j.part_names[0] == "stud" && j.part_names[1] == "housing";
+}
+bool is_revolute(const mesh::JointMesh& j) {
+  return j.part_names.size() == 4 && j.part_names[0] == "pin" && j.part_names[1] == "eye";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+JointContactLayout joint_contact_layout(const mesh::JointMesh& joint, const fem::Vec3& direction) {
+  JointContactLayout l;
+  if (is_spherical(joint)) {
+    l.interface = JointContactInterface::ball_in_socket;
+    l.held_reference = fem::kRotations;
+    l.free_modes =
+        "frictionless ball in its socket: free to spin about the joint centre; the reference node's rotations are "
+        "held (the normal contact forces pass through the centre; under a radial load the held rotations carry the "
+        "neck's bending moment: the loaded face is guided, unlike the moment-free bonded extraction)";
+    return l;
+  }
+  if (is_revolute(joint)) {
+    const fem::Vec3 d = direction.normalized();
+    if (std::abs(d.y()) < 1e-9) {
+      l.interface = JointContactInterface::pin_in_eye_bore;
+      l.loaded_part_is_slave = false;  // the eye (loaded) carries the bore, the master
+      l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b010);
+      l.free_modes =
+          "radial: pin press-fitted (bonded) in the clevis lugs, frictionless in the eye bore: the eye spins about the "
+          "pin axis and slides along it; the reference node's rotations and its translation along the pin axis (uy) "
+          "are held";
+      return l;
+    }
+    if (std::abs(std::abs(d.y()) - 1.0) < 1e-9) {
+      l.interface = JointContactInterface::eye_on_lug_face;
+      l.held_reference = static_cast<fem::DofMask>(fem::kRotations | 0b101);
+      l.free_modes =
+          "axial: the frictionless eye slides along the pin across the axial play onto the facing lug's inner face "
+          "(frictionless thrust-face contact); the unloaded pin / eye-bore interface is left out, the eye guided "
+          "radially instead: the reference node's rotations and its translations across the pin (ux, uz) are held";
+      return l;
+    }
+    throw std::invalid_argument(fmt::format(
+        "R joint contact: direction ({}, {}, {}) is neither radial (normal to the pin axis y) nor axial (along y): "
+        "load one of them at a time",
+        d.x(), d.y(), d.z()));
+  }
+  throw std::invalid_argument(fmt::format("joint contact: expected the parts stud, housing or pin, eye, lugs; got {}",
+                                          fmt::join(joint.part_names, ", ")));
+}
+
+namespace {
+// The softest part's Young's modulus: the scale of the penalty and of the stabilising spring.
+double smallest_youngs_modulus(const mesh::JointMesh& joint) {
+  double e_min = joint.part_materials[0].youngs_modulus_pa;
+  for (const auto& mat : joint.part_materials) e_min = std::min(e_min, mat.youngs_modulus_pa);
+  return e_min;
+}
+}  // namespace
+
+core::Matrix6 stabilising_spring(const mesh::JointMesh& joint) {
+  const double e_min = smallest_youngs_modulus(joint);
+  core::Matrix6 k = core::Matrix6::Zero();
+  k.topLeftCorner<3, 3>() = fem::Mat3::Identity() * (kStabilisingSpringFactor * e_min * 1e-3);
+  return k;
+}
+
+namespace {
+
+// The R joint's thrust faces: the eye's (part 1) two side faces y = y_min, y_max of its
+// nodes, slave; the lugs' inner faces (part 2 at its largest y, part 3 at its smallest),
+// master. Planar faces: their tet10 nodes lie on the plane to rounding. `copy`: the eye's
+// own copies of the nodes it shared with the pin.
+void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std::int32_t, fem::NodeId>& copy,
+                      JointContactModel& c) {
+  constexpr int kEye = 1, kLugNeg = 2, kLugPos = 3;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 4> y_min{inf, inf, inf, inf}, y_max{-inf, -inf, -inf, -inf};
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    const auto part = static_cast<std::size_t>(joint.element_part[e]);
+    for (std::size_t i = 0; i < 10; ++i) {
+      const double y = joint.mesh.nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])].y();
+      y_min[part] = std::min(y_min[part], y);
+      y_max[part] = std::max(y_max[part], y);
+    }
+  }
+  const double tol = 1e-9;
+  std::unordered_set<fem::NodeId> eye_sides, lug_faces;
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    const int part = joint.element_part[e];
+    for (std::size_t i = 0; i < 10; ++i) {
+      const std::int32_t n = joint.mesh.elements[e][i];
+      const double y = joint.mesh.nodes[static_cast<std::size_t>(n)].y();
+      if (part == kEye && (std::abs(y - y_min[kEye]) < tol || std::abs(y - y_max[kEye]) < tol)) {
+        const auto it = copy.find(n);
+        eye_sides.insert(it != copy.end() ? it->second : c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+      } else if ((part == kLugNeg && std::abs(y - y_max[kLugNeg]) < tol) ||
+                 (part == kLugPos && std::abs(y - y_min[kLugPos]) < tol)) {
+        lug_faces.insert(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+      }
+    }
+  }
+  const std::vector<fem::NodeId> slave(eye_sides.begin(), eye_sides.end()), master(lug_faces.begin(), lug_faces.end());
+  c.slave_faces = fem::boundary_faces(c.joint.model, slave);
+  c.master_faces = fem::boundary_faces(c.joint.model, master);
+  c.initial_separation_m = std::min(y_min[kLugPos] - y_max[kEye], y_min[kEye] - y_max[kLugNeg]);
+  if (!(c.initial_separation_m > 0.0) || c.slave_faces.empty() || c.master_faces.empty()) {
+    throw std::invalid_argument(fmt::format(
+        "R joint thrust faces: {} eye side faces, {} lug faces, axial play {} m (need faces and a play > 0)",
+        c.slave_faces.size(), c.master_faces.size(), c.initial_separation_m));
+  }
+}
+
+}  // namespace
+
+JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction) {
+  JointContactModel c;
+  c.layout = joint_contact_layout(joint, direction);
+  const auto master = c.layout.separated_part;
+  fem::Model& m = c.joint.model;
+  std::vector<std::int32_t> material;
+  for (const auto& mat : joint.part_materials) material.push_back(m.add_solid_material(mat));
+  c.joint.mesh_nodes.reserve(joint.mesh.nodes.size());
+  for (const fem::Vec3& p : joint.mesh.nodes) c.joint.mesh_nodes.push_back(m.add_node(p, 3));
+  // The interface nodes that the master part's elements use get a master-side copy (for the
+  // S joint all of them; for the R joint those of the eye bore, not those of the lug bores).
+  std::unordered_set<std::int32_t> in_master;
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e)
+    if (joint.element_part[e] == master) in_master.insert(joint.mesh.elements[e].begin(), joint.mesh.elements[e].end());
+  std::unordered_map<std::int32_t, fem::NodeId> copy;
+  for (std::int32_t n : joint.interface_nodes) {
+    if (in_master.count(n) == 0) continue;
+    const fem::NodeId d = m.add_node(joint.mesh.nodes[static_cast<std::size_t>(n)], 3);
+    copy.emplace(n, d);
+    c.duplicated_mesh_nodes.push_back(n);
+    c.duplicate_of_interface.push_back(d);
+  }
+  std::array<fem::NodeId, 10> ns{};
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    const bool on_master = joint.element_part[e] == master;
+    for (std::size_t i = 0; i < 10; ++i) {
+      const std::int32_t n = joint.mesh.elements[e][i];
+      const auto it = on_master ? copy.find(n) : copy.end();
+      ns[i] = it != copy.end() ? it->second : c.joint.mesh_nodes[static_cast<std::size_t>(n)];
+    }
+    m.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
+  }
+  for (std::int32_t n : joint.mounting_nodes) {
+    m.add_support(c.joint.mesh_nodes[static_cast<std::size_t>(n)], fem::kTranslations);
+    if (const auto it = copy.find(n); it != copy.end()) m.add_support(it->second, fem::kTranslations);
+  }
+  c.joint.reference = m.add_node(joint.centre, 6);
+  std::vector<fem::NodeId> loaded;
+  for (std::int32_t n : joint.loaded_nodes) loaded.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+  m.add_rigid_coupling(c.joint.reference, loaded);
+  m.add_support(c.joint.reference, c.layout.held_reference);
+  // A weak spring to ground on the reference node's translations, k = 1e-6 E_min x 1 mm
+  // (210 N/m for steel, ~1e-6 of the joints' stiffnesses, in parallel with them): the loaded
+  // part is held by the contact alone, and inside a clearance it has no stiffness; the spring
+  // keeps the contact solver's Newton matrix non-singular there, so it moves the part across
+  // the clearance onto the contact. joint_contact_curves subtracts its share from the curve
+  // and refuses a solution in which the spring, not the contact, carries the load.
+  m.add_spring(c.joint.reference, fem::SpringElement::kGround, stabilising_spring(joint));
+  if (c.layout.interface != JointContactInterface::eye_on_lug_face) {
+    // Slave: part 0's faces on the duplicated interface (their nodes are the originals);
+    // master: the separated part's faces on the copies.
+    std::vector<fem::NodeId> originals;
+    for (std::int32_t n : c.duplicated_mesh_nodes) originals.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
+    c.slave_faces = fem::boundary_faces(m, originals);
+    c.master_faces = fem::boundary_faces(m, c.duplicate_of_interface);
+  } else {
+    set_thrust_faces(joint, copy, c);
+  }
+  return c;
+}
+
+fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const JointContactModel& c,
+                                          const JointContactOptions& o) {
+  const double e_min = smallest_youngs_modulus(joint);
+  // The interface size: the shortest corner-to-corner edge of the slave faces (the mesh's
+  // interface_element_size is not stored with the mesh).
+  double h = std::numeric_limits<double>::infinity();
+  const auto& model = c.joint.model;
+  for (const auto& f : c.slave_faces) {
+    for (std::size_t a = 0; a < 3; ++a)
+      h = std::min(h, (model.node(f[a]).position - model.node(f[(a + 1) % 3]).position).norm());
+  }
+  fem::ContactOptions co;
+  co.penalty_n_per_m3 = o.penalty_factor * e_min / h;
+  const bool thrust = c.layout.interface == JointContactInterface::eye_on_lug_face;
+  // The radial clearance opens the ball/socket and pin/bore gaps; the thrust face's gap is the
+  // geometric axial play. Its pairing reaches across the play, and only nodes whose normal
+  // projection lands on the lug face (to 5 % of an edge: the faceted edge of a round lug) pair.
+  co.clearance_m = thrust ? 0.0 : o.clearance_m;
+  co.search_distance_m = std::max(2.0 * h, 10.0 * co.clearance_m) + c.initial_separation_m;
+  if (thrust) co.max_tangential_offset_m = 0.05 * h;
+  co.penetration_tolerance_m = o.penetration_tolerance_m;
+  co.max_iterations = o.max_iterations;
+  return co;
+}
+
+namespace {
+
+void check_loads(const std::vector<double>& loads_n) {
+  if (loads_n.empty() || !(loads_n.front() > 0.0) || !std::is_sorted(loads_n.begin(), loads_n.end()) ||
+      std::adjacent_find(loads_n.begin(), loads_n.end()) != loads_n.end()) {
+    throw std::invalid_argument(
+        fmt::format("joint contact: loads must be positive and increasing; got [{}] N", fmt::join(loads_n, ", ")));
+  }
+}
+
+JointContactFields fields_of(const JointContactModel& c, const fem::DofMap& dofs, const fem::ContactSolution& s,
+                             double load, const fem::Vec3& d, const mesh::JointMesh& joint) {
+  JointContactFields f;
+  f.load_n = load;
+  f.direction = d;
+  const fem::Model& m = c.joint.model;
+  const auto np = static_cast<Eigen::Index>(joint.mesh.nodes.size() + c.duplicate_of_interface.size());
+  for (Eigen::Index i = 0; i < np; ++i) f.points.push_back(m.node(static_cast<fem::NodeId>(i)).position);
+  for (std::size_t e = 0; e < m.solids().size(); ++e) {
+    std::array<std::int32_t, 10> cell{};
+    for (std::size_t k = 0; k < 10; ++k) cell[k] = m.solids()[e].nodes[k];
+    f.cells.push_back(cell);
+    f.cell_part.push_back(joint.element_part[e]);
+  }
+  f.displacement_m.resize(3, np);
+  for (Eigen::Index i = 0; i < np; ++i)
+    for (int k = 0; k < 3; ++k) f.displacement_m(k, i) = s.displacement(dofs.dof(static_cast<fem::NodeId>(i), k));
+  f.von_mises_pa = mesh::nodal_von_mises_pa(m, dofs, s.displacement, np);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  f.contact_pressure_pa = Eigen::VectorXd::Constant(np, nan);
+  f.gap_m = Eigen::VectorXd::Constant(np, nan);
+  f.active.assign(static_cast<std::size_t>(np), 0);
+  f.paired.assign(static_cast<std::size_t>(np), 0);
+  for (const auto& n : s.nodes) {
+    f.contact_pressure_pa(n.node) = n.pressure_pa;
+    f.gap_m(n.node) = n.gap_m;
+    f.active[static_cast<std::size_t>(n.node)] = n.active ? 1 : 0;
+    f.paired[static_cast<std::size_t>(n.node)] = 1;
+  }
+  return f;
+}
+
+}  // namespace
+
+namespace {
+// Each paired node takes the status of the nearest point of `from` (brute force: a few
+// thousand points on each side, a fraction of a second next to one factorization).
+std::vector<char> status_from(const ContactStatusPoints& from, const fem::Model& model,
+                              const std::vector<fem::ContactNode>& paired) {
+  std::vector<char> active(paired.size(), 0);
+  for (std::size_t i = 0; i < paired.size(); ++i) {
+    const fem::Vec3& x = model.node(paired[i].node).position;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < from.points.size(); ++k) {
+      const double d = (from.points[k] - x).squaredNorm();
+      if (d < best) {
+        best = d;
+        active[i] = from.active[k];
+      }
+    }
+  }
+  return active;
+}
+}  // namespace
+
+std::vector<JointContactCurve> joint_contact_curves(const mesh::JointMesh& joint,
+                                                    const std::vector<fem::Vec3>& directions,
+                                                    const std::vector<std::string>& direction_names,
+                                                    const std::vector<double>& loads_n, const JointContactOptions& o,
+                                                    int fields_step, std::vector<JointContactFields>* fields,
+                                                    const std::vector<ContactStatusPoints>* start,
+                                                    const std::function<void(const JointContactCurve&)>& on_curve) {
+  check_loads(loads_n);
+  if (start != nullptr && start->size() != directions.size())
+    throw std::invalid_argument(
+        fmt::format("joint_contact_curves: {} start sets for {} directions", start->size(), directions.size()));
+  if (directions.size() != direction_names.size())
+    throw std::invalid_argument("joint_contact_curves: one name per direction");
+  if (fields_step >= static_cast<int>(loads_n.size()))
+    throw std::invalid_argument(
+        fmt::format("joint_contact_curves: fields step {} of {} loads", fields_step, loads_n.size()));
+  if (fields != nullptr) fields->clear();
+  // The bonded comparison: one condensation of the bonded model.
+  const core::Matrix6 k_bonded = [&] {
+    const mesh::JointModel jm = mesh::make_bonded_joint_model(joint);
+    fem::StaticAnalysis an(jm.model);
+    return core::Matrix6(an.condense(jm.reference).stiffness);
+  }();
+  std::vector<JointContactCurve> curves;
+  std::unique_ptr<JointContactModel> model;
+  std::unique_ptr<fem::DofMap> dofs;
+  std::unique_ptr<fem::ContactProblem> problem;
+  for (std::size_t k = 0; k < directions.size(); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const fem::Vec3 d = directions[k].normalized();
+    const JointContactLayout layout = joint_contact_layout(joint, d);
+    if (!model || model->layout.interface != layout.interface) {
+      problem.reset();
+      model = std::make_unique<JointContactModel>(make_joint_contact_model(joint, d));
+      dofs = std::make_unique<fem::DofMap>(model->joint.model);
+      problem = std::make_unique<fem::ContactProblem>(model->joint.model, model->slave_faces, model->master_faces,
+                                                      joint_contact_options(joint, *model, o));
+    }
+    const double problem_clearance =
+        layout.interface == JointContactInterface::eye_on_lug_face ? model->initial_separation_m : o.clearance_m;
+    JointContactCurve curve;
+    curve.direction_name = direction_names[k];
+    curve.direction = d;
+    curve.bonded_n_per_m = bonded_stiffness_same_bcs(k_bonded, d, layout.held_reference);
+    curve.bonded_is_bound = layout.interface != JointContactInterface::eye_on_lug_face;
+    curve.dofs = dofs->size();
+    curve.free_modes = layout.free_modes;
+    std::vector<char> active;  // warm start: the previous step's active set
+    if (start != nullptr && !(*start)[k].points.empty()) {
+      active = status_from((*start)[k], model->joint.model, problem->paired_nodes());
+    } else if (layout.interface == JointContactInterface::eye_on_lug_face) {
+      // Nothing touches across the play: start from the face the load pushes the eye onto
+      // (master normal against the load), not from every node at the smallest gap (both sides).
+      for (const auto& n : problem->paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
+    } else {
+      // The touching nodes the load pushes onto: a rigid motion of the loaded part along d
+      // changes a paired node's gap by s n.d per unit (s = +1 when the loaded part carries
+      // the slave surface, -1 when it carries the master: JointContactLayout), so the nodes
+      // with s n.d < 0 are the ones it closes. Only a start (the iteration decides the set,
+      // the same minimiser), about half the paired nodes fewer than fem's default start
+      // (every touching node), whose first Newton point releases about that half anyway.
+      const double s = layout.loaded_part_is_slave ? 1.0 : -1.0;
+      active = problem->touching();
+      const auto& paired = problem->paired_nodes();
+      for (std::size_t i = 0; i < paired.size(); ++i)
+        if (!(s * paired[i].normal.dot(d) < 0.0)) active[i] = 0;
+    }
+    for (std::size_t i = 0; i < loads_n.size(); ++i) {
+      const double f = loads_n[i];
+      core::Vector6 load = core::Vector6::Zero();
+      load.head<3>() = f * d;
+      const fem::LoadCase lc{"contact", {{model->joint.reference, load}}};
+      fem::ContactSolution s;
+      try {
+        s = problem->solve(lc, active);
+      } catch (const fem::ContactError& e) {
+        throw fem::ContactError(fmt::format("direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): {}",
+                                            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(),
+                                            e.what()));
+      }
+      active.clear();
+      for (const auto& n : s.nodes) active.push_back(n.active ? 1 : 0);
+      if (i == 0) {
+        for (const auto& n : s.nodes)
+          curve.first_step_status.points.push_back(model->joint.model.node(n.node).position);
+        curve.first_step_status.active = active;
+      }
+      ContactLoadStep st;
+      st.load_n = f;
+      fem::Vec3 u;
+      for (int c = 0; c < 3; ++c) u[c] = s.displacement(dofs->dof(model->joint.reference, c));
+      // The stabilising spring k I on the reference translations is in parallel with the
+      // joint along d (the held reference DOFs are normal to d and carry no force along it),
+      // so its share k d.u is subtracted exactly: the curve is the joint's own, F_joint =
+      // F - k delta. A solution in which the spring carries half the load or more means the
+      // contact did not carry it (e.g. a ball pulled out of an open socket): refused.
+      const double k_spring = stabilising_spring(joint)(0, 0);
+      st.deflection_m = d.dot(u);
+      const double spring_force = k_spring * st.deflection_m;
+      if (!(spring_force < 0.5 * f)) {
+        throw fem::ContactError(fmt::format(
+            "direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): solve_contact: the contact cannot carry "
+            "the load: the weak stabilising spring of the reference node ({:g} N/m) carries {:.4g} N of it ({} of {} "
+            "paired nodes in contact, initial gap {} m)",
+            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(), k_spring, spring_force,
+            std::count(active.begin(), active.end(), 1), active.size(), problem_clearance));
+      }
+      st.spring_force_n = spring_force;
+      st.secant_n_per_m = (f - spring_force) / st.deflection_m;
+      st.tangent_n_per_m = curve.steps.empty()
+                               ? st.secant_n_per_m
+                               : (f - spring_force - (curve.steps.back().load_n - curve.steps.back().spring_force_n)) /
+                                     (st.deflection_m - curve.steps.back().deflection_m);
+      st.iterations = s.iterations;
+      st.factorizations = s.factorizations;
+      st.update_rows = s.update_rows;
+      st.factor_seconds = s.factor_seconds;
+      st.update_seconds = s.update_seconds;
+      st.solve_seconds = s.solve_seconds;
+      st.paired_nodes = s.nodes.size();
+      for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
+      st.normal_force_n = s.normal_force_n;
+      st.max_penetration_m = s.max_penetration_m;
+      curve.steps.push_back(st);
+      if (fields != nullptr && static_cast<int>(i) == fields_step)
+        fields->push_back(fields_of(*model, *dofs, s, f, d, joint));
+    }
+    curve.seconds = seconds_since(t0);
+    if (on_curve) on_curve(curve);
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+std::vector<ContactLoadStep> joint_contact_load_deflection(const mesh::JointMesh& joint, const fem::Vec3& direction,
+                                                           const std::vector<double>& loads_n,
+                                                           const JointContactOptions& options) {
+  return joint_contact_curves(joint, {direction}, {"d"}, loads_n, options).front().steps;
+}
+
+double bonded_stiffness_same_bcs(const core::Matrix6& k, const fem::Vec3& direction, fem::DofMask held) {
+  std::vector<int> free;
+  for (int c = 0; c < 3; ++c)
+    if ((held & (1u << c)) == 0) free.push_back(c);
+  const fem::Vec3 d = direction.normalized();
+  const auto n = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd kff(n, n);
+  Eigen::VectorXd df(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    df(i) = d(free[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < n; ++j)
+      kff(i, j) = k(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
+  }
+  for (int c = 0; c < 3; ++c) {
+    if ((held & (1u << c)) != 0 && std::abs(d(c)) > 1e-9)
+      throw std::invalid_argument(fmt::format("bonded_stiffness_same_bcs: direction along held DOF {}", c));
+  }
+  return 1.0 / df.dot(kff.ldlt().solve(df));
+}
+
+double bonded_stiffness_same_bcs(const mesh::JointMesh& joint, const fem::Vec3& direction) {
+  const JointContactLayout layout = joint_contact_layout(joint, direction);
+  const mesh::JointModel jm = mesh::make_bonded_joint_model(joint);
+  fem::StaticAnalysis an(jm.model);
+  return bonded_stiffness_same_bcs(core::Matrix6(an.condense(jm.reference).stiffness), direction,
+                                   layout.held_reference);
+}
+
+}  // namespace pkm::joints

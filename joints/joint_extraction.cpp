@@ -1,0 +1,342 @@
+#include "joints/joint_extraction.hpp"
+
+#include <fmt/format.h>
+#include <chrono>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "fem/richardson.hpp"
+
+namespace pkm::joints {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Observed order and Richardson value of the three finest levels of c.k_n_per_m (refinement
+// ratio `ratio`), used only when monotone with p > 0; else the finest value.
+void finish_convergence(casefile::JointDirectionConvergence& c, double ratio) {
+  c.extrapolated_n_per_m = c.k_n_per_m.back();
+  const std::size_t n = c.k_n_per_m.size();
+  if (n >= 3) {
+    const auto e = fem::richardson(c.k_n_per_m[n - 3], c.k_n_per_m[n - 2], c.k_n_per_m[n - 1], ratio);
+    c.monotone = e.monotone;
+    if (e.monotone) c.observed_order = e.order;
+    c.extrapolated = e.monotone && e.order > 0.0;
+    if (c.extrapolated) c.extrapolated_n_per_m = e.extrapolated;
+  }
+}
+
+template <class Options, class Mesher>
+JointConvergenceResult run_joint(const std::string& name, int levels, double ratio, bool with_fields,
+                                 const std::function<Options(int)>& options_at, Mesher mesher,
+                                 const std::function<void(const std::string&)>& progress) {
+  JointConvergenceResult r;
+  r.joint = name;
+  for (int level = 0; level < levels; ++level) {
+    const Options o = options_at(level);
+    JointLevel lv;
+    lv.element_size_m = o.mesh.effective_element_size_m();
+    lv.interface_element_size_m = o.mesh.effective_interface_element_size_m();
+    if (progress) {
+      progress(fmt::format("{} joint, level {}/{}: meshing (h = {:.4g} mm, interface {:.4g} mm)", name, level + 1,
+                           levels, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3));
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    mesh::JointMesh jm = mesher(o);
+    lv.mesh_seconds = seconds_since(t0);
+    lv.nodes = jm.mesh.nodes.size();
+    lv.elements = jm.mesh.elements.size();
+    if (progress) {
+      progress(fmt::format("{} joint, level {}/{}: {} nodes, {} tet10 in {:.1f} s; solving", name, level + 1, levels,
+                           lv.nodes, lv.elements, lv.mesh_seconds));
+    }
+    const bool last = level + 1 == levels;
+    mesh::JointStiffness s = mesh::extract_bonded_stiffness(jm, with_fields && last);
+    lv.dofs = s.num_dofs;
+    lv.k_n_per_m = s.stiffness_n_per_m;
+    lv.solve_seconds = s.solve_seconds;
+    if (progress)
+      progress(fmt::format("{} joint, level {}/{}: {} DOFs solved in {:.1f} s", name, level + 1, levels, lv.dofs,
+                           lv.solve_seconds));
+    r.direction_names = s.direction_names;
+    r.levels.push_back(std::move(lv));
+    if (last) {
+      r.finest_mesh = std::move(jm);
+      r.finest = std::move(s);
+    }
+  }
+  for (std::size_t d = 0; d < r.direction_names.size(); ++d) {
+    casefile::JointDirectionConvergence c;
+    c.joint = name;
+    c.direction = r.direction_names[d];
+    for (const auto& lv : r.levels) {
+      c.element_size_m.push_back(lv.element_size_m);
+      c.interface_element_size_m.push_back(lv.interface_element_size_m);
+      c.dofs.push_back(lv.dofs);
+      c.k_n_per_m.push_back(lv.k_n_per_m[d]);
+    }
+    finish_convergence(c, ratio);
+    r.directions.push_back(std::move(c));
+  }
+  return r;
+}
+
+template <class Options, class Mesher>
+JointContactResult run_contact(const std::string& name, const casefile::JointsSpec& spec,
+                               const std::function<Options(int)>& options_at, Mesher mesher,
+                               const std::vector<std::string>& direction_names, bool with_fields,
+                               const std::function<void(const std::string&)>& progress) {
+  const casefile::JointsContactSpec& cs = spec.contact;
+  JointContactResult r;
+  r.joint = name;
+  std::vector<fem::Vec3> dirs;
+  for (const auto& d : direction_names) dirs.push_back(contact_load_direction(name, d));
+  JointContactOptions co;
+  co.clearance_m = cs.clearance_m;
+  co.penalty_factor = cs.penalty_factor;
+  const std::vector<double> loads = cs.loads_n();
+  for (std::size_t d = 0; d < direction_names.size(); ++d) {
+    casefile::JointDirectionConvergence c;
+    c.joint = name;
+    c.direction = direction_names[d];
+    r.convergence.push_back(std::move(c));
+  }
+  const int last = cs.level + cs.levels - 1;
+  for (int level = cs.level; level <= last; ++level) {
+    const Options o = options_at(level);
+    const bool finest = level == last;
+    r.level = level;
+    r.element_size_m = o.mesh.effective_element_size_m();
+    r.interface_element_size_m = o.mesh.effective_interface_element_size_m();
+    auto t0 = std::chrono::steady_clock::now();
+    r.mesh = mesher(o);
+    r.mesh_seconds = seconds_since(t0);
+    if (progress) {
+      progress(fmt::format(
+          "{} joint, contact at level {} ({} of {}; {} nodes): {} direction(s) x {} loads {:.6g}..{:.6g} N, "
+          "clearance {:.6g} um",
+          name, level, level - cs.level + 1, cs.levels, r.mesh.mesh.nodes.size(), dirs.size(), loads.size(),
+          loads.front(), loads.back(), cs.clearance_m * 1e6));
+    }
+    // One progress line per direction as it finishes (a level-2 direction takes tens of seconds).
+    const auto report_curve = [&](const JointContactCurve& c) {
+      if (!progress) return;
+      int n = 0, nf = 0;
+      std::int64_t nu = 0;
+      double tf = 0.0, tu = 0.0, ts = 0.0;
+      for (const auto& st : c.steps) {
+        n += st.iterations;
+        nf += st.factorizations;
+        nu += st.update_rows;
+        tf += st.factor_seconds;
+        tu += st.update_seconds;
+        ts += st.solve_seconds;
+      }
+      progress(fmt::format(
+          "{} joint, contact {} at level {}: {} loads in {:.1f} s ({} active-set iterations; {} factorizations "
+          "{:.1f} s, {} low-rank update rows {:.1f} s, solves {:.1f} s), secant {:.4e}, tangent {:.4e}, bonded "
+          "(same BCs) {:.4e} N/m",
+          name, c.direction_name, level, c.steps.size(), c.seconds, n, nf, tf, nu, tu, ts,
+          c.steps.back().secant_n_per_m, c.steps.back().tangent_n_per_m, c.bonded_n_per_m));
+    };
+    t0 = std::chrono::steady_clock::now();
+    // A finer level starts each curve's active set from the coarser level's (same loads).
+    std::vector<ContactStatusPoints> start;
+    for (const auto& c : r.curves) start.push_back(c.first_step_status);
+    try {
+      r.fields.clear();
+      r.curves = joint_contact_curves(
+          r.mesh, dirs, direction_names, loads, co, with_fields && finest ? static_cast<int>(loads.size()) - 1 : -1,
+          with_fields && finest ? &r.fields : nullptr, start.empty() ? nullptr : &start, report_curve);
+    } catch (const fem::ContactError& e) {
+      throw fem::ContactError(fmt::format("{} joint, mesh level {}, clearance {:.6g} um, loads {:.6g}..{:.6g} N: {}",
+                                          name, level, cs.clearance_m * 1e6, loads.front(), loads.back(), e.what()));
+    }
+    r.seconds = seconds_since(t0);
+    r.dofs = r.curves.front().dofs;
+    for (std::size_t d = 0; d < r.curves.size(); ++d) {
+      const auto& c = r.curves[d];
+      auto& cv = r.convergence[d];
+      cv.element_size_m.push_back(r.element_size_m);
+      cv.interface_element_size_m.push_back(r.interface_element_size_m);
+      cv.dofs.push_back(r.dofs);
+      cv.k_n_per_m.push_back(contact_measure(c, cs.stiffness));
+    }
+  }
+  for (auto& cv : r.convergence) finish_convergence(cv, spec.refinement_ratio);
+  for (const auto& c : r.curves) {  // one line per distinct layout (the R joint: radial, axial)
+    if (r.free_modes.find(c.free_modes) == std::string::npos)
+      r.free_modes += (r.free_modes.empty() ? "" : "; ") + c.free_modes;
+  }
+  return r;
+}
+
+}  // namespace
+
+fem::Vec3 contact_load_direction(const std::string& joint, const std::string& direction) {
+  if (joint == "spherical" && direction == "axial") return {0, 0, -1};
+  if (joint == "spherical" && direction == "radial") return {1, 0, 0};
+  if (joint == "revolute" && direction == "radial_along_link") return {0, 0, -1};
+  if (joint == "revolute" && direction == "radial_across_clevis") return {1, 0, 0};
+  if (joint == "revolute" && direction == "axial") return {0, 1, 0};
+  throw std::invalid_argument(
+      fmt::format("no contact load direction for the {} joint's {} direction", joint, direction));
+}
+
+double contact_measure(const JointContactCurve& c, const std::string& stiffness) {
+  if (c.steps.empty()) throw std::invalid_argument("contact_measure: empty curve");
+  return stiffness == "tangent" ? c.steps.back().tangent_n_per_m : c.steps.back().secant_n_per_m;
+}
+
+JointExtraction extract_joint_stiffness(const casefile::JointsSpec& spec, int levels, bool with_fields,
+                                        const std::function<void(const std::string&)>& progress) {
+  if (levels < 1)
+    throw core::Error(core::ErrorKind::input, fmt::format("joint extraction: levels = {} must be >= 1", levels));
+  if (spec.refinement == "split" && levels - 1 > casefile::kMaxUniformSplits) {
+    throw core::Error(
+        core::ErrorKind::input,
+        fmt::format("joint extraction: {} levels with [joints] refinement = \"split\": at most {} ({} splits of x8 "
+                    "elements; --levels or [joints] levels)",
+                    levels, casefile::kMaxUniformSplits + 1, casefile::kMaxUniformSplits));
+  }
+  JointExtraction x;
+  x.levels = levels;
+  x.refinement_ratio = spec.refinement_ratio;
+  x.spherical = run_joint<mesh::SphericalJointOptions>(
+      "spherical", levels, spec.refinement_ratio, with_fields,
+      [&](int l) { return casefile::spherical_at_level(spec, l); }, mesh::mesh_spherical_joint, progress);
+  x.revolute = run_joint<mesh::RevoluteJointOptions>(
+      "revolute", levels, spec.refinement_ratio, with_fields,
+      [&](int l) { return casefile::revolute_at_level(spec, l); }, mesh::mesh_revolute_joint, progress);
+  if (spec.contact.contact()) {
+    x.spherical_contact = run_contact<mesh::SphericalJointOptions>(
+        "spherical", spec, [&](int l) { return casefile::spherical_at_level(spec, l); }, mesh::mesh_spherical_joint,
+        x.spherical.direction_names, with_fields, progress);
+    x.revolute_contact = run_contact<mesh::RevoluteJointOptions>(
+        "revolute", spec, [&](int l) { return casefile::revolute_at_level(spec, l); }, mesh::mesh_revolute_joint,
+        x.revolute.direction_names, with_fields, progress);
+  }
+  return x;
+}
+
+const casefile::JointDirectionConvergence& direction(const JointConvergenceResult& r, const std::string& name) {
+  for (const auto& d : r.directions) {
+    if (d.direction == name) return d;
+  }
+  throw std::invalid_argument(fmt::format("{} joint has no direction \"{}\"", r.joint, name));
+}
+
+casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const casefile::JointsSpec& spec,
+                                                  const std::string& case_path, const std::string& case_hash,
+                                                  const std::string& version,
+                                                  const std::vector<std::string>& overrides) {
+  casefile::JointStiffnessFile f;
+  const auto& s = direction(x.spherical, spec.ksp_direction);
+  const auto& r = direction(x.revolute, spec.krp_direction);
+  f.ksp = {s.value_n_per_m(), "spherical", s.direction, s.value_source(),
+           spec.ksp_direction == "axial"
+               ? "S joint loaded along the stud axis (the link is screwed into the stud's loaded end face, so the "
+                 "link's force passes through the joint centre along the stud): the stiffness of the series spring "
+                 "Ksp in the link direction"
+               : "S joint loaded across the stud axis (the link perpendicular to the stud): neck bending; the "
+                 "stiffness of the series spring Ksp in the link direction for that mounting"};
+  f.krp = {r.value_n_per_m(), "revolute", r.direction, r.value_source(),
+           spec.krp_direction == "radial_along_link"
+               ? "R joint loaded radially along the link (pin shear and bearing in the eye and lug bores, the link's "
+                 "force along its axis): the stiffness of the series spring Krp in the link direction"
+               : fmt::format("R joint loaded along its {} direction (chosen by [joints] krp_direction)",
+                             spec.krp_direction)};
+  f.loading =
+      "bonded parts; mounting faces held; loaded face rigidly coupled to the joint centre; k = 1/(d^T C d), a force "
+      "along d through the joint centre and no moment";
+  f.levels = x.levels;
+  f.refinement_ratio = x.refinement_ratio;
+  f.case_file = case_path;
+  f.case_fnv1a64 = case_hash;
+  for (const auto& o : overrides) f.case_overrides += (f.case_overrides.empty() ? "" : " ") + o;
+  f.pkmfem_version = version;
+  for (const auto* j : {&x.spherical, &x.revolute}) {
+    for (const auto& d : j->directions) f.convergence.push_back(d);
+  }
+  const casefile::JointsContactSpec& cs = spec.contact;
+  if (cs.contact()) {
+    if (x.spherical_contact.joint.empty() || x.revolute_contact.joint.empty())
+      throw std::invalid_argument("joint_stiffness_file: interface = contact but no contact curves");
+    f.interface_model = "contact";
+    f.contact = {cs.clearance_m,
+                 cs.preload_n,
+                 cs.load_n,
+                 cs.load_steps,
+                 cs.stiffness,
+                 cs.penalty_factor,
+                 x.spherical_contact.level,
+                 cs.levels,
+                 x.spherical_contact.element_size_m,
+                 x.spherical_contact.interface_element_size_m};
+    f.loading = fmt::format(
+        "frictionless unilateral contact (S: ball in socket; R radial: pin bonded in the lugs, in contact with the eye "
+        "bore; R axial: the eye's side face on the facing lug face across the axial play), radial clearance {:.6g} "
+        "um, penalty factor {:.6g}; mounting faces held; loaded face rigidly coupled to the joint centre; the modes "
+        "the frictionless interface frees held there (S: rotations; R radial: rotations and the slide along the pin; "
+        "R axial: rotations and ux, uz); a force along d through the centre at {} loads from the preload {:.6g} N "
+        "to {:.6g} N; k = the {} stiffness at {:.6g} N; mesh levels {}..{} ({})",
+        cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, cs.stiffness, cs.load_n,
+        cs.level, cs.level + cs.levels - 1,
+        cs.levels >= 3 ? "Richardson over the three finest when monotone with p > 0, else the finest"
+                       : "the finest level's value");
+    for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
+      for (std::size_t d = 0; d < j->curves.size(); ++d) {
+        const auto& c = j->curves[d];
+        const auto& cv = j->convergence.at(d);
+        casefile::JointContactCurveRecord rec;
+        rec.joint = j->joint;
+        rec.direction = c.direction_name;
+        rec.load_direction = {c.direction.x(), c.direction.y(), c.direction.z()};
+        for (const auto& st : c.steps) {
+          rec.load_n.push_back(st.load_n);
+          rec.deflection_m.push_back(st.deflection_m);
+          rec.secant_n_per_m.push_back(st.secant_n_per_m);
+          rec.tangent_n_per_m.push_back(st.tangent_n_per_m);
+          rec.active_nodes.push_back(static_cast<std::int64_t>(st.active_nodes));
+          rec.iterations.push_back(st.iterations);
+          rec.max_penetration_m.push_back(st.max_penetration_m);
+          rec.paired_nodes = static_cast<std::int64_t>(st.paired_nodes);
+        }
+        rec.dofs = j->dofs;
+        rec.bonded_n_per_m = c.bonded_n_per_m;
+        rec.level_k_n_per_m = cv.k_n_per_m;
+        rec.level_dofs = cv.dofs;
+        rec.monotone = cv.monotone;
+        rec.observed_order = cv.observed_order;
+        rec.extrapolated = cv.extrapolated;
+        rec.value_n_per_m = cv.value_n_per_m();
+        f.contact_curves.push_back(std::move(rec));
+      }
+    }
+    auto pick = [&](casefile::JointStiffnessValue& v, const std::string& joint, const std::string& dir) {
+      for (const auto& rec : f.contact_curves) {
+        if (rec.joint == joint && rec.direction == dir) {
+          v.value_n_per_m = rec.value_n_per_m;
+          v.value_source = "contact_" + cs.stiffness;
+          v.meaning += fmt::format(
+              "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
+              "{:.6g} um), {}",
+              cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
+              rec.extrapolated ? "Richardson-extrapolated over the contact mesh levels" : "the finest contact level");
+          if (joint == "revolute" && dir == "axial" && cs.stiffness == "secant")
+            v.meaning += "; the R axial secant includes the axial play (the eye's free slide onto the lug face)";
+          return;
+        }
+      }
+      throw std::invalid_argument(fmt::format("joint_stiffness_file: no contact curve for {} {}", joint, dir));
+    };
+    pick(f.ksp, "spherical", spec.ksp_direction);
+    pick(f.krp, "revolute", spec.krp_direction);
+  }
+  return f;
+}
+
+}  // namespace pkm::joints

@@ -1,0 +1,54 @@
+#include "pipeline/assumption_chain.hpp"
+
+#include "analytic/stiffness_model.hpp"
+#include "pipeline/leg_evaluation.hpp"
+
+namespace pkm::pipeline {
+
+std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state) {
+  std::vector<ChainStep> chain;
+  auto analytic_step = [&](analytic::ModelOptions o, std::string label, std::string assumption) {
+    const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
+    const auto r = analytic::evaluate_stiffness(constants, state);
+    chain.push_back({std::move(label), std::move(assumption), r.stiffness.k});
+    return r.stiffness;
+  };
+  analytic::ModelOptions paper = c.analytic;
+  paper.model = analytic::ModelKind::paper;
+  const auto convention = analytic_step(paper, "paper", "the paper's model, Eqs. 27-43, as printed");
+  analytic::ModelOptions unscaled = paper;
+  unscaled.actuation_row_scaling = analytic::ActuationRowScaling::none;
+  analytic_step(unscaled, "paper_unscaled_rows",
+                "Ja rows not divided by k.s1 (Eq. 36): the actuation acts as a spring along the link");
+  analytic::ModelOptions consistent = analytic::default_options(analytic::ModelKind::consistent);
+  consistent.reference_point = c.analytic.reference_point;
+  consistent.homogenisation = c.analytic.homogenisation;
+  consistent.characteristic_length_m = c.analytic.characteristic_length_m;
+  consistent.section = c.analytic.section;
+  analytic_step(consistent, "consistent",
+                "drive compliance mapped onto the link as (k.s1)^2 C instead of (k.s1) C (Eq. 40): the "
+                "self-consistent model");
+
+  auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption) {
+    const auto fe = evaluate_fe(c, spec, state, convention.reference_point_m);
+    chain.push_back({std::move(label), std::move(assumption),
+                     analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
+                                          convention.characteristic_length_m)});
+  };
+  casefile::FeSpec spec = c.fe;
+  spec.discretisation = casefile::FeDiscretisation::beam;
+  spec.joint_springs = mesh::JointSpringDirections::along_link;
+  spec.beam_theory = fem::BeamTheory::EulerBernoulli;
+  fe_step(spec, "fe_beam_euler_bernoulli",
+          "FE beam model, Euler-Bernoulli links, joint springs along the link: the same mechanics as the "
+          "consistent model, solved by FE (differences are discretisation or a bug)");
+  spec.beam_theory = fem::BeamTheory::Timoshenko;
+  fe_step(spec, "fe_beam_timoshenko", "Timoshenko links: shear deformation softens the link bending (Kc)");
+  spec.joint_springs = mesh::JointSpringDirections::all_coupled;
+  fe_step(spec, "fe_beam_timoshenko_all_springs",
+          "joint compliance in every coupled translation, not only along the link: Ksp and Krp also act in "
+          "series with the bending (constraint) spring");
+  return chain;
+}
+
+}  // namespace pkm::pipeline

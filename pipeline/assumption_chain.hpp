@@ -1,0 +1,27 @@
+#pragma once
+// The chain of models from the paper's virtual-work model to the physical FE beam model,
+// each step changing one assumption, all in one convention: it shows which assumption
+// moves which entry of the 6x6 stiffness.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "casefile/case_file.hpp"
+#include "geometry/pose.hpp"
+
+namespace pkm::pipeline {
+
+struct ChainStep {
+  std::string label;                      ///< short name, e.g. "paper", "fe_beam_timoshenko"
+  std::string assumption;                 ///< what this step changes relative to the previous one
+  Eigen::Matrix<double, 6, 6> stiffness;  ///< in the case's [analytic] convention
+};
+
+/// paper -> paper without the 1/(k.s1) row scaling of Eq. 36 -> consistent (drive mapped
+/// as (k.s1)^2 C) -> FE beam, Euler-Bernoulli, springs along the link (the consistent
+/// model's mechanics) -> FE Timoshenko (shear) -> FE Timoshenko with joint springs in every
+/// coupled direction. Uses the case's [physical], [analytic] (reference point,
+/// homogenisation, section) and [fe] (elements, Poisson ratio).
+[[nodiscard]] std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state);
+
+}  // namespace pkm::pipeline

@@ -1,0 +1,62 @@
+#include "pipeline/leg_evaluation.hpp"
+
+#include <chrono>
+
+#include "analytic/component_stiffness.hpp"
+#include "casefile/case_error.hpp"
+
+namespace pkm::pipeline {
+
+mesh::LegFeProperties fe_properties(const casefile::CaseFile& c) {
+  // The drive compliance C along s1 is the analytic model's (one formula, Eqs. 38-40).
+  const auto constants = analytic::resolve_constants(
+      c.physical, analytic::default_options(analytic::ModelKind::consistent), c.mechanism.platform_side_m);
+  mesh::LegFeProperties p;
+  p.youngs_modulus_pa = c.physical.youngs_modulus_pa;
+  p.poisson_ratio = c.fe.poisson_ratio;
+  p.tube_outer_diameter_m = c.physical.link_outer_diameter_m;
+  p.tube_inner_diameter_m = c.physical.link_inner_diameter_m;
+  p.s_joint_stiffness_n_per_m = c.physical.s_joint_stiffness_n_per_m;
+  p.r_joint_stiffness_n_per_m = c.physical.r_joint_stiffness_n_per_m;
+  p.drive_stiffness_n_per_m = 1.0 / constants.drive_compliance_m_per_n;
+  return p;
+}
+
+std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
+                                          const geometry::LegState& state, const Eigen::Vector3d& reference_point_m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = std::make_unique<FeEvaluation>();
+  mesh::LegFeProperties props = fe_properties(c);
+  props.poisson_ratio = fe.poisson_ratio;
+  fem::AnalysisOptions analysis_options;
+  if (fe.discretisation == casefile::FeDiscretisation::beam) {
+    mesh::LegBeamOptions o;
+    o.theory = fe.beam_theory;
+    o.elements_per_link = fe.elements_per_link;
+    o.joint_springs = fe.joint_springs;
+    o.reference_point_m = reference_point_m;
+    r->leg = mesh::build_leg_beam_model(state, props, o);
+    // A beam leg has a few hundred DOFs: the simplicial factorization avoids the supernodal
+    // one's BLAS calls and thread start-up, which dominate at this size.
+    analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
+  } else {
+    mesh::LegSolidOptions o = fe.solid;
+    o.joint_springs = fe.joint_springs;
+    o.reference_point_m = reference_point_m;
+    r->leg = mesh::build_leg_solid_model(state, props, o);
+  }
+  r->analysis = std::make_unique<fem::StaticAnalysis>(r->leg.model, analysis_options);
+  std::vector<fem::LoadCase> cases(6);
+  const std::array<const char*, 6> names{"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  for (int j = 0; j < 6; ++j) {
+    core::Vector6 w = core::Vector6::Zero();
+    w[j] = 1.0;
+    cases[static_cast<std::size_t>(j)] = {names[static_cast<std::size_t>(j)], {{r->leg.reference_node, w}}};
+  }
+  r->unit_loads = r->analysis->solve(cases);
+  r->condensation = r->analysis->condense(r->leg.reference_node);
+  r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace pkm::pipeline

@@ -1,0 +1,33 @@
+#pragma once
+// One pose of a case through the FE pipeline: the leg model built by mesh/, solved for the
+// six unit load cases at the reference node, condensed to the 6x6 stiffness there.
+#include <Eigen/Core>
+#include <memory>
+
+#include "casefile/case_file.hpp"
+#include "fem/static_analysis.hpp"
+#include "mesh/leg_beam_model.hpp"
+
+namespace pkm::pipeline {
+
+/// The FE properties of a case: [physical] E and tube, Ksp, Krp, the drive stiffness
+/// 1/C with C = mu_c ds p / (2 Ksm) (Eqs. 38-40), and [fe] poisson_ratio.
+[[nodiscard]] mesh::LegFeProperties fe_properties(const casefile::CaseFile& c);
+
+/// The FE model and its solution. Heap-held as a whole: `analysis` refers to `leg.model`.
+struct FeEvaluation {
+  mesh::LegFeModel leg;
+  std::unique_ptr<fem::StaticAnalysis> analysis;
+  fem::StaticSolution unit_loads;  ///< the six unit wrenches at the reference node (Fx..Mz)
+  fem::Condensation condensation;  ///< K about the reference point, physical units, frame O
+  double seconds = 0.0;            ///< build + solve + condense
+};
+
+/// Builds and solves the FE model of `state` as the case's [fe] says, with the wrench
+/// applied at `reference_point_m`. `fe` overrides the case's [fe] (the CLI's --fe, --theory).
+/// Throws casefile::CaseError for an FE variant that does not exist yet, fem/mesh errors otherwise.
+[[nodiscard]] std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
+                                                        const geometry::LegState& state,
+                                                        const Eigen::Vector3d& reference_point_m);
+
+}  // namespace pkm::pipeline
