@@ -58,6 +58,15 @@ E parse(const NameTable<E, N>& t, std::string_view s, const char* what) {
 
 }  // namespace
 
+ModelOptions consistent_counterpart(ModelOptions o) noexcept {
+  const ModelOptions d = default_options(ModelKind::consistent);
+  o.model = ModelKind::consistent;
+  o.actuation_combination = d.actuation_combination;
+  o.drive_compliance_sign = d.drive_compliance_sign;
+  o.actuation_row_scaling = d.actuation_row_scaling;
+  return o;
+}
+
 void validate(const ModelOptions& o) {
   if (!(std::isfinite(o.characteristic_length_m) && o.characteristic_length_m >= 0.0)) {
     throw OptionsError(

@@ -66,6 +66,12 @@ struct ModelOptions {
   return o;
 }
 
+/// The self-consistent model in the convention of `o`: the same reference point,
+/// homogenisation, characteristic length, link section and unit reading, with the consistent
+/// model's own actuation (the paper-only readings at their defaults). The one definition of
+/// "the consistent counterpart" that the assumption chain, the batch and the reports use.
+[[nodiscard]] ModelOptions consistent_counterpart(ModelOptions o) noexcept;
+
 /// Throws OptionsError naming the first option that cannot be used: a characteristic
 /// length that is negative or not finite, or a paper-only reading changed from its
 /// default while model = consistent (it would be silently ignored otherwise).

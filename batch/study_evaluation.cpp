@@ -79,15 +79,6 @@ json current_error(const std::string& model) {
   return {{"model", model}, {"kind", core::to_string(kind)}, {"type", type}, {"message", message}};
 }
 
-analytic::ModelOptions consistent_options(analytic::ModelOptions o) {
-  const analytic::ModelOptions d = analytic::default_options(analytic::ModelKind::consistent);
-  o.model = analytic::ModelKind::consistent;
-  o.actuation_combination = d.actuation_combination;
-  o.drive_compliance_sign = d.drive_compliance_sign;
-  o.actuation_row_scaling = d.actuation_row_scaling;
-  return o;
-}
-
 }  // namespace
 
 const char* configuration_name(geometry::Configuration c) noexcept {
@@ -105,7 +96,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   analytic::ModelOptions po = c.analytic;
   po.model = analytic::ModelKind::paper;
   analytic::validate(po);
-  const auto co = consistent_options(c.analytic);
+  const auto co = analytic::consistent_counterpart(c.analytic);
   analytic::validate(co);
   paper_ = analytic::resolve_constants(c.physical, po, c.mechanism.platform_side_m);
   consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);

@@ -20,12 +20,7 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   unscaled.actuation_row_scaling = analytic::ActuationRowScaling::none;
   analytic_step(unscaled, "paper_unscaled_rows",
                 "Ja rows not divided by k.s1 (Eq. 36): the actuation acts as a spring along the link");
-  analytic::ModelOptions consistent = analytic::default_options(analytic::ModelKind::consistent);
-  consistent.reference_point = c.analytic.reference_point;
-  consistent.homogenisation = c.analytic.homogenisation;
-  consistent.characteristic_length_m = c.analytic.characteristic_length_m;
-  consistent.section = c.analytic.section;
-  analytic_step(consistent, "consistent",
+  analytic_step(analytic::consistent_counterpart(c.analytic), "consistent",
                 "drive compliance mapped onto the link as (k.s1)^2 C instead of (k.s1) C (Eq. 40): the "
                 "self-consistent model");
 
