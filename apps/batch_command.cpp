@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "apps/command_line.hpp"
+#include "apps/fe_commands.hpp"
 #include "batch/batch_runner.hpp"
 #include "batch/mpi_runner.hpp"
 #include "casefile/case_file.hpp"
@@ -28,9 +29,7 @@ struct BatchCliOptions {
 
 void register_batch_command(CLI::App& app) {
   auto opts = std::make_shared<BatchCliOptions>();
-  auto* sub = app.add_subcommand("batch",
-                                 "run every pose of the case's [study] (FE and analytic), resumably, into a "
-                                 "results store; under mpirun across the ranks");
+  auto* sub = app.add_subcommand("batch", std::string(fe_command_description("batch")));
   add_case_options(*sub, opts->cases);
   sub->add_option("--out", opts->out, "results folder (created; a rerun skips the poses it holds)")->required();
   sub->add_option("--jobs", opts->jobs, "worker threads in this process (0: all cores; default 1)")

@@ -7,6 +7,7 @@
 
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
+#include "apps/fe_commands.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
@@ -66,9 +67,7 @@ std::string units_description(const analytic::StiffnessMatrix& k) {
 
 void register_compare_command(CLI::App& app) {
   auto opts = std::make_shared<CompareCliOptions>();
-  auto* sub = app.add_subcommand("compare",
-                                 "the 6x6 stiffness from FE and from the analytic model, entry by entry, "
-                                 "with where and why they differ");
+  auto* sub = app.add_subcommand("compare", std::string(fe_command_description("compare")));
   add_case_options(*sub, opts->cases);
   sub->add_option("--fe", opts->fe, "FE discretisation (default: the case's [fe])")
       ->check(CLI::IsMember({"beam", "solid"}));

@@ -8,6 +8,7 @@
 
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
+#include "apps/fe_commands.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
 #include "fem/richardson.hpp"
@@ -35,9 +36,7 @@ Vector6 eigenvalues(const Matrix6& k) {
 
 void register_convergence_command(CLI::App& app) {
   auto opts = std::make_shared<ConvergenceCliOptions>();
-  auto* sub = app.add_subcommand("convergence",
-                                 "mesh convergence of the solid leg model: 6x6 entries per level, "
-                                 "observed order, Richardson extrapolation, against the beam model");
+  auto* sub = app.add_subcommand("convergence", std::string(fe_command_description("convergence")));
   add_case_options(*sub, opts->cases);
   sub->add_option("--levels", opts->levels, "number of meshes (>= 3 for an order; default 3)")->check(CLI::Range(2, 8));
   sub->add_option("--coarsest-mm", opts->coarsest_mm, "element size of the coarsest mesh, mm (default 4)")

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "apps/command_line.hpp"
+#include "apps/fe_commands.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
@@ -356,10 +357,7 @@ nlohmann::json result_json(const Summary& s) {
 
 void register_joints_command(CLI::App& app) {
   auto opts = std::make_shared<JointsCliOptions>();
-  auto* sub = app.add_subcommand("joints",
-                                 "bonded stiffness of the S and R joint solids over mesh levels (and, with "
-                                 "[joints.contact] interface = \"contact\", the contact load-deflection curves); "
-                                 "writes the joint stiffness file (Ksp, Krp) and compares with the paper and K10");
+  auto* sub = app.add_subcommand("joints", std::string(fe_command_description("joints")));
   add_case_options(*sub, opts->cases);
   sub->add_option(
       "--out", opts->out,

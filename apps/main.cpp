@@ -1,43 +1,25 @@
-// pkmfem: the command line. Thin over the libraries: parse, load the case, call, print.
-// Exit codes: 0 success, 1 the user's error (core::Error of kind input, pose, numerical or io),
-// 2 usage, 3 internal error, 4 a batch that stopped with poses left (interrupted, --max-poses).
-#include <fmt/core.h>
+// pkmfem: the command line. The kinematic and analytic commands (pose, analytic, workspace)
+// run here; the finite-element commands (apps/fe_commands.hpp) are handed over to the
+// program pkmfem-fe beside this one, so that this program never loads Gmsh, SuiteSparse, VTK
+// or MPI. Exit codes: apps/run_app.hpp.
 #include <CLI/CLI.hpp>
-#include <iostream>
+#include <string>
 
 #include "apps/command_line.hpp"
-#include "core/error.hpp"
+#include "apps/fe_commands.hpp"
+#include "apps/fe_handover.hpp"
+#include "apps/run_app.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"pkmfem " PKMFEM_VERSION
-               ": finite-element verification of the stiffness of parallel-mechanism legs "
-               "(Tian et al. 2019, 2-PrRS+PR(P)S)"};
-  app.set_version_flag("--version", "pkmfem " PKMFEM_VERSION);
-  app.require_subcommand(1);
+  if (argc > 1 && !pkm::apps::fe_command_description(argv[1]).empty()) {
+    return pkm::apps::hand_over_to_fe_program(argc, argv);
+  }
+  CLI::App app;
+  pkm::apps::configure_app(app);
   pkm::apps::register_pose_command(app);
   pkm::apps::register_workspace_command(app);
   pkm::apps::register_analytic_command(app);
-  pkm::apps::register_compare_command(app);
-  pkm::apps::register_convergence_command(app);
-  pkm::apps::register_batch_command(app);
-  pkm::apps::register_report_command(app);
-  pkm::apps::register_joints_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::RuntimeError& e) {
-    // A subcommand's own exit status (CLI11 derives RuntimeError from ParseError): batch
-    // exits 4 when poses remain (interrupted, or --max-poses reached).
-    return e.get_exit_code();
-  } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; every usage error (bad option, missing file) exits 2.
-    return app.exit(e) == 0 ? 0 : 2;
-  } catch (const pkm::core::Error& e) {
-    // Every error pkmfem throws on purpose: its kind alone decides the exit code.
-    std::cerr << "pkmfem: " << pkm::core::to_string(e.kind()) << " error: " << e.what() << '\n';
-    return pkm::core::exit_code(e.kind());
-  } catch (const std::exception& e) {
-    std::cerr << "pkmfem: internal error: " << e.what() << '\n';
-    return 3;
-  }
-  return 0;
+  // Listed for --help; reached through hand_over_to_fe_program above.
+  for (const auto& c : pkm::apps::kFeCommands) app.add_subcommand(std::string(c.name), std::string(c.description));
+  return pkm::apps::run_app(app, argc, argv);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/command_line.hpp"
+#include "apps/fe_commands.hpp"
 #include "batch/result_store.hpp"
 #include "casefile/joint_stiffness_file.hpp"
 #include "joints/joint_k10_change.hpp"
@@ -65,7 +66,7 @@ nlohmann::json joint_extraction_json(const std::string& path) {
 
 void register_report_command(CLI::App& app) {
   auto opts = std::make_shared<ReportCliOptions>();
-  auto* sub = app.add_subcommand("report", "turn a results store into an HTML report with figures (PNG, SVG)");
+  auto* sub = app.add_subcommand("report", std::string(fe_command_description("report")));
   sub->add_option("dir", opts->dir, "results folder written by pkmfem batch")
       ->required()
       ->check(CLI::ExistingDirectory);

@@ -5,5 +5,6 @@ pkm_add_library(mesh SOURCES
   tube_mesher.cpp
   leg_beam_model.cpp
   leg_solid_model.cpp
-  joint_models.cpp)
+  joint_models.cpp
+  mesh_options.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::fem pkm::geometry PRIVATE Gmsh::Gmsh fmt::fmt)

@@ -18,25 +18,6 @@ namespace {
 
 constexpr int kGmshTet10 = 11;
 
-void check_material(const fem::IsotropicMaterial& m, const char* owner, const char* name) {
-  try {
-    fem::validate(m);
-  } catch (const std::exception& e) {
-    throw GmshError(fmt::format("{}: {}: {}", owner, name, e.what()));
-  }
-}
-
-void check_mesh(const JointMeshOptions& m, const char* owner) {
-  if (!(m.element_size_m > 0.0 && m.interface_element_size_m > 0.0 && m.interface_element_size_m <= m.element_size_m &&
-        m.interface_refinement_distance_m >= 0.0 && m.uniform_splits >= 0 &&
-        m.uniform_splits <= 4)) {  // casefile::kMaxUniformSplits
-    throw GmshError(fmt::format(
-        "{}: need 0 < interface_element_size <= element_size, refinement distance >= 0 and 0..4 uniform splits; got "
-        "element_size={} interface_element_size={} distance={} splits={}",
-        owner, m.element_size_m, m.interface_element_size_m, m.interface_refinement_distance_m, m.uniform_splits));
-  }
-}
-
 gmsh::vectorpair boundary_surfaces(const gmsh::vectorpair& volumes) {
   gmsh::vectorpair out;
   gmsh::model::getBoundary(volumes, out, false, false, false);
@@ -163,42 +144,6 @@ JointMesh mesh_parts(const std::vector<PartSpec>& parts, const std::vector<int>&
 }
 
 }  // namespace
-
-void validate(const SphericalJointOptions& o) {
-  const double rb = 0.5 * o.ball_diameter_m, rn = 0.5 * o.neck_diameter_m, rh = 0.5 * o.housing_diameter_m;
-  const double neck_exit = rn < rb ? std::sqrt(rb * rb - rn * rn) : 0.0;
-  const bool ok = rn > 0.0 && rn < rb && rb < rh && o.housing_top_m < neck_exit && o.housing_top_m > -rb &&
-                  o.housing_depth_m > rb && o.stud_length_m > neck_exit;
-  if (!ok) {
-    throw GmshError(fmt::format(
-        "SphericalJointOptions: need 0 < r_neck < r_ball < r_housing, -r_ball < housing_top < sqrt(r_ball^2 - "
-        "r_neck^2) = {} (the neck clears the socket), housing_depth > r_ball and stud_length > {}; got d_ball={} "
-        "d_neck={} d_housing={} housing_top={} housing_depth={} stud_length={} [m]",
-        neck_exit, neck_exit, o.ball_diameter_m, o.neck_diameter_m, o.housing_diameter_m, o.housing_top_m,
-        o.housing_depth_m, o.stud_length_m));
-  }
-  check_material(o.stud_material, "SphericalJointOptions", "stud_material");
-  check_material(o.housing_material, "SphericalJointOptions", "housing_material");
-  check_mesh(o.mesh, "SphericalJointOptions");
-}
-
-void validate(const RevoluteJointOptions& o) {
-  const double rp = 0.5 * o.pin_diameter_m, re = 0.5 * o.eye_outer_diameter_m, rl = 0.5 * o.lug_outer_diameter_m;
-  const bool ok = rp > 0.0 && rp < re && rp < rl && o.arm_length_m > re && o.lug_height_m > rl &&
-                  o.eye_thickness_m > 0.0 && o.lug_thickness_m > 0.0 && o.axial_gap_m > 0.0;
-  if (!ok) {
-    throw GmshError(fmt::format(
-        "RevoluteJointOptions: need 0 < d_pin < d_eye, d_pin < d_lug, arm_length > r_eye, lug_height > r_lug, "
-        "thicknesses and axial gap > 0; got d_pin={} d_eye={} d_lug={} arm_length={} lug_height={} t_eye={} "
-        "t_lug={} gap={} [m]",
-        o.pin_diameter_m, o.eye_outer_diameter_m, o.lug_outer_diameter_m, o.arm_length_m, o.lug_height_m,
-        o.eye_thickness_m, o.lug_thickness_m, o.axial_gap_m));
-  }
-  check_material(o.pin_material, "RevoluteJointOptions", "pin_material");
-  check_material(o.eye_material, "RevoluteJointOptions", "eye_material");
-  check_material(o.clevis_material, "RevoluteJointOptions", "clevis_material");
-  check_mesh(o.mesh, "RevoluteJointOptions");
-}
 
 JointMesh mesh_spherical_joint(const SphericalJointOptions& o) {
   validate(o);

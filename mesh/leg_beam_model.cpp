@@ -12,10 +12,6 @@
 
 namespace pkm::mesh {
 
-const char* to_string(JointSpringDirections d) noexcept {
-  return d == JointSpringDirections::along_link ? "along_link" : "all_coupled";
-}
-
 void validate(const LegFeProperties& p) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {

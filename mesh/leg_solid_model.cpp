@@ -8,10 +8,6 @@
 
 namespace pkm::mesh {
 
-const char* to_string(FaceCoupling c) noexcept {
-  return c == FaceCoupling::rigid ? "rigid" : "distributing";
-}
-
 void validate(const LegSolidOptions& o) {
   if (o.element != fem::SolidType::Tet10 && o.element != fem::SolidType::Hex20) {
     throw fem::InputError(

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmarks that the issues' performance figures come from (Release build).
+# The benchmarks that the performance figures of docs/ come from (Release build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
@@ -8,3 +8,5 @@ for b in build/bench/*/*_bench; do
   echo "== $b"
   "$b"
 done
+echo "== start-up of the light commands"
+bash bench/startup/startup_bench.sh build/apps/pkmfem

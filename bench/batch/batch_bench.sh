@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The issue-7 benchmark: the 37 x 73 sub-workspace sweep of cases/config1_subworkspace.toml
+# The batch benchmark: the 37 x 73 sub-workspace sweep of cases/config1_subworkspace.toml
 # (analytic paper + consistent models and the FE beam leg, 2701 poses) into a fresh results
 # store, with 1 and 2 threads and with 1 and 2 MPI ranks; prints seconds, poses/s and the
 # speed-up over one worker. Usage: batch_bench.sh PKMFEM [CASE]
