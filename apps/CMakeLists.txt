@@ -9,11 +9,11 @@ set(pkm_app_definitions
   PKMFEM_VERSION="${PROJECT_VERSION}"
   PKM_PRINTED_VALUES="${PROJECT_SOURCE_DIR}/data/paper/tian2019-printed-values.toml")
 
-add_library(pkm_app_common STATIC command_line.cpp run_app.cpp)
+add_library(pkm_app_common STATIC command_line.cpp run_app.cpp pose_limits.cpp)
 target_include_directories(pkm_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pkm_app_common PRIVATE ${pkm_app_definitions})
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(pkm_app_common PUBLIC pkm::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(pkm_app_common PUBLIC pkm::core pkm::geometry CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt pkm::compile_options)
 
 add_executable(pkmfem-fe fe_main.cpp compare_command.cpp convergence_command.cpp batch_command.cpp

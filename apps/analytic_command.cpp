@@ -1,6 +1,8 @@
 // `pkmfem analytic CASE`: the analytic stiffness at the case's pose; `analytic fit` and
 // `analytic sweep` (docs/analytic.md).
 #include <fmt/core.h>
+
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -12,9 +14,12 @@
 #include "analytic/stiffness_model.hpp"
 #include "analytic/subworkspace.hpp"
 #include "apps/command_line.hpp"
+#include "apps/pose_limits.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "casefile/printed_values.hpp"
+#include "core/error.hpp"
+#include "core/matrix6.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "postproc/stiffness_report.hpp"
 
@@ -25,6 +30,7 @@ namespace {
 struct AnalyticOptions {
   CaseOptions cases;
   std::string model;  // empty: the case's [analytic] model
+  bool allow_limit_violations = false;
 };
 
 struct FitCliOptions {
@@ -50,6 +56,23 @@ analytic::ModelOptions model_options(const casefile::CaseFile& c, const std::str
   if (!model.empty()) o.model = analytic::parse_model_kind(model);
   analytic::validate(o);
   return o;
+}
+
+// A stiffness whose entries or indices are not finite (an overflow, or a singular K whose
+// compliance trace is infinite) is no answer: a numerical error naming the case, never exit 0.
+void require_finite(const core::Matrix6& k, const analytic::StiffnessIndices& ix, const std::string& case_path) {
+  std::string what;
+  if (!k.allFinite())
+    what = "K has entries that are not finite";
+  else if (!std::isfinite(ix.compliance_trace))
+    what = fmt::format("K is singular (trace(K^-1) = {})", ix.compliance_trace);
+  else if (!std::isfinite(ix.determinant) || !std::isfinite(ix.ksi))
+    what = "det(K) or the KSI is not finite";
+  if (what.empty()) return;
+  throw core::Error(core::ErrorKind::numerical,
+                    fmt::format("{}: the analytic stiffness at this pose is no answer: {}; check the case's physical "
+                                "inputs ([physical]: moduli, joint and drive stiffnesses) and the pose",
+                                case_path, what));
 }
 
 // "16" -> entries (1, 6) and (6, 1), 1-based.
@@ -80,6 +103,7 @@ void register_analytic_command(CLI::App& app) {
   sub->add_flag("--json", opts->cases.json, "print a machine-readable JSON result on stdout");
   sub->add_option("--model", opts->model, "paper | consistent (default: the case's [analytic] model)")
       ->check(CLI::IsMember({"paper", "consistent"}));
+  add_limit_option(*sub, opts->allow_limit_violations);
   sub->require_subcommand(0, 1);
 
   auto fopts = std::make_shared<FitCliOptions>();
@@ -170,12 +194,11 @@ void register_analytic_command(CLI::App& app) {
     for (auto kind : {analytic::ModelKind::paper, analytic::ModelKind::consistent}) {
       analytic::ModelOptions o = options;
       if (kind != options.model) {  // the other model, in the same output convention
-        o = analytic::default_options(kind);
-        o.reference_point = options.reference_point;
-        o.homogenisation = options.homogenisation;
-        o.characteristic_length_m = options.characteristic_length_m;
-        o.section = options.section;
-        o.units = options.units;
+        if (kind == analytic::ModelKind::consistent) {
+          o = analytic::consistent_counterpart(options);
+        } else {
+          o.model = analytic::ModelKind::paper;  // options are consistent: the paper's readings are the defaults
+        }
       }
       const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
       const auto points = analytic::sweep_subworkspace(c.mechanism, constants, conf, grid);
@@ -214,11 +237,15 @@ void register_analytic_command(CLI::App& app) {
     const auto options = model_options(c, opts->model);
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+    const std::string violation = limit_violation(c.mechanism, state, opts->allow_limit_violations, "evaluate");
     const auto r = analytic::evaluate_stiffness(constants, state);
     const auto ix = analytic::stiffness_indices(r.stiffness.k);
+    require_finite(r.stiffness.k, ix, c.path);
     if (opts->cases.json) {
       auto j = json_envelope("analytic", opts->cases);
       j["result"] = postproc::stiffness_json(r, ix, options);
+      j["result"]["within_limits"] = violation.empty();
+      if (!violation.empty()) j["result"]["limit_violation"] = violation;
       j["result"]["pose_q"] = state.coordinates.q;
       j["result"]["coordinate_names"] = geometry::coordinate_names(state.coordinates.configuration);
       std::cout << j.dump(2) << '\n';
@@ -228,7 +255,7 @@ void register_analytic_command(CLI::App& app) {
                                c.path, geometry::to_string(state.coordinates.configuration), names[0],
                                state.coordinates.q[0], names[1], state.coordinates.q[1], names[2],
                                state.coordinates.q[2])
-                << postproc::stiffness_text(r, ix, options);
+                << (violation.empty() ? "" : violation + "\n") << postproc::stiffness_text(r, ix, options);
     }
   });
 }

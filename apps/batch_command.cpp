@@ -3,7 +3,9 @@
 // ranks (batch/mpi_runner.hpp); otherwise over --jobs local threads.
 #include <fmt/core.h>
 
+#include <cstdint>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include "apps/command_line.hpp"
@@ -20,7 +22,7 @@ struct BatchCliOptions {
   CaseOptions cases;
   std::string out;
   unsigned jobs = 1;
-  std::size_t max_new_poses = 0;
+  std::optional<std::int64_t> max_new_poses;  ///< absent: no limit
   std::string progress = "auto";
   bool quiet = false;
 };
@@ -35,7 +37,8 @@ void register_batch_command(CLI::App& app) {
   sub->add_option("--jobs", opts->jobs, "worker threads in this process (0: all cores; default 1)")
       ->check(CLI::Range(0U, 1024U));
   sub->add_option("--max-poses", opts->max_new_poses,
-                  "stop after this many newly evaluated poses, as if interrupted (0: no limit)");
+                  "stop after this many newly evaluated poses (at least 1), as if interrupted; default: no limit")
+      ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()));
   sub->add_option("--progress", opts->progress,
                   "auto (a redrawn line on a terminal, plain lines otherwise), line, "
                   "plain")
@@ -45,7 +48,7 @@ void register_batch_command(CLI::App& app) {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     batch::BatchOptions o;
     o.jobs = opts->jobs;
-    o.max_new_poses = opts->max_new_poses;
+    o.max_new_poses = static_cast<std::size_t>(opts->max_new_poses.value_or(0));  // 0: no limit
     o.progress = opts->progress == "auto" ? -1 : opts->progress == "line" ? 1 : 0;
     o.log = opts->quiet ? nullptr : &std::cerr;
     std::optional<batch::BatchSummary> summary;

@@ -8,6 +8,7 @@
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
+#include "apps/pose_limits.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
@@ -79,21 +80,12 @@ void register_compare_command(CLI::App& app) {
       ->check(CLI::Range(1e-15, 0.999));
   sub->add_option("--out", opts->out, "write comparison.{md,html,json}, leg.vtu and leg_load_cases.pvd here");
   sub->add_flag("--no-chain", opts->no_chain, "skip the assumption chain (faster)");
-  sub->add_flag("--allow-limit-violations", opts->allow_limit_violations,
-                "compare at a pose that violates a limit of Eqs. 12-14 (the report names the limit)");
+  add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
-    std::string limit_note;
-    try {
-      geometry::require_within_limits(c.mechanism, state);
-    } catch (const geometry::PoseError& e) {
-      if (!opts->allow_limit_violations) {
-        throw geometry::PoseError(std::string(e.what()) + " (pass --allow-limit-violations to compare anyway)",
-                                  e.limb());
-      }
-      limit_note = std::string(" — OUTSIDE THE LIMITS: ") + e.what();
-    }
+    const std::string violation = limit_violation(c.mechanism, state, opts->allow_limit_violations, "compare");
+    const std::string limit_note = violation.empty() ? "" : " — " + violation;
 
     analytic::ModelOptions options = c.analytic;
     if (!opts->model.empty()) options.model = analytic::parse_model_kind(opts->model);
@@ -138,7 +130,7 @@ void register_compare_command(CLI::App& app) {
     if (!opts->out.empty()) {
       namespace fs = std::filesystem;
       const fs::path dir(opts->out);
-      fs::create_directories(dir);
+      core::create_folders(dir.string());
       std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
       const std::string conv = ctx.convention + "; unit loads of 1 N and 1 N m at the reference node";
       postproc::write_leg_vtu((dir / "leg.vtu").string(), fe_eval->leg, *fe_eval->analysis, fe_eval->unit_loads, names,

@@ -13,13 +13,12 @@
 namespace pkm::apps {
 
 int hand_over_to_fe_program(int argc, char** argv) {
+  // Beside the running executable; beside argv[0] when that is not where pkmfem lives (a
+  // wrapper such as valgrind runs pkmfem under its own executable).
   std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) {
-    std::cerr << "pkmfem: internal error: cannot find the running program (/proc/self/exe): " << ec.message() << '\n';
-    return 3;
-  }
-  const std::string fe = (self.parent_path() / "pkmfem-fe").string();
+  std::filesystem::path folder = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
+  if (ec || !std::filesystem::exists(folder / "pkmfem-fe")) folder = std::filesystem::path(argv[0]).parent_path();
+  const std::string fe = (folder / "pkmfem-fe").string();
   std::vector<char*> args{const_cast<char*>(fe.c_str())};
   for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);

@@ -369,6 +369,10 @@ void register_joints_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const int levels = opts->levels > 0 ? opts->levels : c.joints.levels;
+    // The output folders first: a folder that cannot be made is refused before the extraction.
+    const std::filesystem::path out_parent = std::filesystem::path(opts->out).parent_path();
+    if (!out_parent.empty()) core::create_folders(out_parent.string());
+    if (!opts->vtk.empty()) core::create_folders(opts->vtk);
     auto progress = [](const std::string& line) { std::cerr << "pkmfem joints: " << line << std::endl; };
     const auto x = joints::extract_joint_stiffness(c.joints, levels, !opts->vtk.empty(), progress);
     const auto file = joints::joint_stiffness_file(x, c.joints, c.path, casefile::fnv1a64_hex(read_bytes(c.path)),
@@ -377,7 +381,6 @@ void register_joints_command(CLI::App& app) {
 
     namespace fs = std::filesystem;
     const fs::path out(opts->out);
-    if (out.has_parent_path()) fs::create_directories(out.parent_path());
     Summary s{&c, &x, &file, &k10, 0.0, {}};
     casefile::write_joint_stiffness_file(out.string(), file);
     s.files.push_back(out.string());
@@ -385,7 +388,6 @@ void register_joints_command(CLI::App& app) {
     s.files.push_back(report);
     if (!opts->vtk.empty()) {
       const fs::path dir(opts->vtk);
-      fs::create_directories(dir);
       const std::string conv =
           "displacement_m_<direction>: a 1 N force along the direction at the joint centre, "
           "bonded interface, mounting faces held; m, Pa";

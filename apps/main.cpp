@@ -1,7 +1,7 @@
 // pkmfem: the command line. The kinematic and analytic commands (pose, analytic, workspace)
 // run here; the finite-element commands (apps/fe_commands.hpp) are handed over to the
-// program pkmfem-fe beside this one, so that this program never loads Gmsh, SuiteSparse, VTK
-// or MPI. Exit codes: apps/run_app.hpp.
+// program pkmfem-fe beside this one, so that this program never loads Gmsh (with OpenCASCADE
+// and FLTK), SuiteSparse or MPI. Exit codes: apps/run_app.hpp.
 #include <CLI/CLI.hpp>
 #include <string>
 

@@ -3,6 +3,9 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "apps/command_line.hpp"
 #include "casefile/case_file.hpp"
@@ -14,8 +17,10 @@ namespace pkm::apps {
 namespace {
 struct WorkspaceCliOptions {
   CaseOptions base;
-  std::optional<std::size_t> samples;
-  std::optional<std::uint64_t> seed;
+  // Given on the command line, these are the case's keys [workspace] samples and seed (as
+  // --set workspace.samples=N): one parser, one range and one message for both ways in.
+  std::optional<std::string> samples;
+  std::optional<std::string> seed;
   std::string configuration = "both";
   std::string out_dir;
 };
@@ -27,13 +32,16 @@ void register_workspace_command(CLI::App& app) {
                                  "Monte-Carlo workspace (Section 2.3): feasible fraction, ranges, "
                                  "rejections per limit, point cloud");
   add_case_options(*sub, opts->base);
-  sub->add_option("--samples", opts->samples, "number of samples (default: the case's [workspace] samples, 300000)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", opts->seed, "random seed (default: the case's [workspace] seed)");
+  sub->add_option("--samples", opts->samples,
+                  "number of samples, 1 to 1e9 (sets the case's [workspace] samples; default 300000)");
+  sub->add_option("--seed", opts->seed, "random seed, 0 to 2^63-1 (sets the case's [workspace] seed)");
   sub->add_option("--configuration", opts->configuration, "I, III or both")->check(CLI::IsMember({"I", "III", "both"}));
   sub->add_option("--out", opts->out_dir, "write workspace_config<I|III>.csv and .vtp (ParaView) into this folder");
   sub->callback([opts]() {
-    const auto c = casefile::load_case(opts->base.case_path, opts->base.overrides);
+    std::vector<std::string> overrides = opts->base.overrides;
+    if (opts->samples) overrides.push_back("workspace.samples=" + *opts->samples);
+    if (opts->seed) overrides.push_back("workspace.seed=" + *opts->seed);
+    const auto c = casefile::load_case(opts->base.case_path, overrides);
     std::vector<geometry::Configuration> confs;
     if (opts->configuration != "III") confs.push_back(geometry::Configuration::I);
     if (opts->configuration != "I") confs.push_back(geometry::Configuration::III);
@@ -41,8 +49,8 @@ void register_workspace_command(CLI::App& app) {
     for (const auto conf : confs) {
       geometry::WorkspaceOptions w;
       w.configuration = conf;
-      w.samples = opts->samples.value_or(c.workspace.samples);
-      w.seed = opts->seed.value_or(c.workspace.seed);
+      w.samples = c.workspace.samples;
+      w.seed = c.workspace.seed;
       // The case's sampling box is given in its pose configuration's coordinates.
       w.box = (c.workspace.box && conf == c.pose.configuration) ? *c.workspace.box
                                                                 : geometry::default_workspace_box(c.mechanism, conf);

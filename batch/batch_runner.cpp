@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "casefile/case_error.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "postproc/leg_vtk.hpp"
 
@@ -135,7 +136,7 @@ BatchSession::BatchSession(const casefile::CaseFile& c, const std::string& dir, 
       todo_.push_back(i);
     }
   }
-  if (c.study->outputs.vtk) fs::create_directories(fs::path(dir) / "vtk");
+  if (c.study->outputs.vtk) core::create_folders((fs::path(dir) / "vtk").string());
   const std::size_t total = o.max_new_poses == 0 ? todo_.size() : std::min(todo_.size(), o.max_new_poses);
   const bool tty = o.progress == 1 || (o.progress == -1 && o.log == &std::cerr && ::isatty(STDERR_FILENO) != 0);
   progress_ = std::make_unique<BatchProgress>(total, tty, o.log);

@@ -63,13 +63,13 @@ json current_error(const std::string& model) {
     else if (dynamic_cast<const analytic::OptionsError*>(&e) != nullptr)
       type = "OptionsError";
     else if (dynamic_cast<const casefile::CaseError*>(&e) != nullptr)
-      type = "casefile::CaseError";
+      type = "CaseError";
     else if (dynamic_cast<const fem::SolverError*>(&e) != nullptr)
       type = "SolverError";
     else if (dynamic_cast<const fem::FemError*>(&e) != nullptr)
       type = "FemError";
     else if (dynamic_cast<const mesh::GmshError*>(&e) != nullptr)
-      type = "mesh::GmshError";
+      type = "GmshError";
     else
       type = "Error";
   } catch (const std::exception& e) {

@@ -51,6 +51,13 @@ void apply_override(toml::table& root, const std::string& text) {
     toml::table parsed = toml::parse(std::string_view(source), std::string_view("--set"));
     t->insert_or_assign(parts.back(), *parsed.get("v"));
   } catch (const toml::parse_error&) {
+    // Digits that TOML cannot read are an integer beyond 64 bits, not a word.
+    const bool digits = value.find_first_not_of("+-0123456789_") == std::string::npos &&
+                        value.find_first_of("0123456789") != std::string::npos;
+    if (digits) {
+      throw CaseError(
+          fmt::format("--set \"{}\": {} is outside the range of a 64-bit integer (-2^63 to 2^63-1)", text, value));
+    }
     t->insert_or_assign(parts.back(), value);  // a bare word, e.g. pose.configuration=III
   }
 }
@@ -115,7 +122,7 @@ PoseSpec parse_pose(TableReader r) {
     }
     s.kind = PoseSpec::Kind::strokes;
     const auto v = r.numbers("strokes_mm", 3);
-    for (std::size_t i = 0; i < 3; ++i) s.strokes_m[i] = v[i] * 1e-3;
+    for (std::size_t i = 0; i < 3; ++i) s.strokes_m[i] = core::mm_to_m(v[i]);
   } else {
     s.kind = PoseSpec::Kind::coordinates;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -123,10 +130,10 @@ PoseSpec parse_pose(TableReader r) {
       if (!v) continue;
       if (i < 2) {
         r.require_range(keys[i], *v, -180.0, 180.0, "deg");
-        s.q[i] = *v * kPi / 180.0;
+        s.q[i] = core::deg_to_rad(*v);
       } else {
         r.require_range(keys[i], *v, -1e4, 1e4, "mm");
-        s.q[i] = *v * 1e-3;
+        s.q[i] = core::mm_to_m(*v);
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "casefile/case_error.hpp"
+#include "core/units.hpp"
 
 namespace pkm::casefile {
 
@@ -62,7 +63,7 @@ FeSpec parse_fe(TableReader r) {
   }
   if (auto h = r.optional_number("element_size_mm")) {
     r.require_range("element_size_mm", *h, 0.05, 50.0, "mm");
-    f.solid.element_size_m = *h * 1e-3;
+    f.solid.element_size_m = core::mm_to_m(*h);
   }
   if (auto n = r.optional_integer("hex_radial_divisions", 1, 64)) f.solid.radial_divisions = static_cast<int>(*n);
   if (auto n = r.optional_integer("hex_circumferential_divisions", 4, 1024)) {
@@ -74,7 +75,7 @@ FeSpec parse_fe(TableReader r) {
   }
   if (auto h = r.optional_number("hex_axial_element_length_mm")) {
     r.require_range("hex_axial_element_length_mm", *h, 0.05, 100.0, "mm");
-    f.solid.axial_element_length_m = *h * 1e-3;
+    f.solid.axial_element_length_m = core::mm_to_m(*h);
   }
   if (auto c = r.optional_string("face_coupling", {"rigid", "distributing"})) {
     f.solid.coupling = *c == "rigid" ? mesh::FaceCoupling::rigid : mesh::FaceCoupling::distributing;

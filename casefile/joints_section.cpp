@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "casefile/case_error.hpp"
+#include "core/units.hpp"
 #include "mesh/gmsh_session.hpp"
 
 namespace pkm::casefile {
@@ -18,7 +19,7 @@ void length(TableReader& r, const char* key, double& target_m, bool allow_non_po
     } else if (!(*v > 0.0 && *v <= 1e4)) {
       throw CaseError(fmt::format("{}: value {} mm out of range (0, 1e4] mm", r.where(key), *v));
     }
-    target_m = *v * 1e-3;
+    target_m = core::mm_to_m(*v);
   }
 }
 
@@ -43,7 +44,7 @@ mesh::JointMeshOptions parse_mesh(TableReader r) {
   length(r, "interface_element_size_mm", m.interface_element_size_m);
   if (auto v = r.optional_number("interface_refinement_distance_mm")) {
     r.require_range("interface_refinement_distance_mm", *v, 0.0, 1e4, "mm");
-    m.interface_refinement_distance_m = *v * 1e-3;
+    m.interface_refinement_distance_m = core::mm_to_m(*v);
   }
   if (m.interface_element_size_m > m.element_size_m) {
     throw CaseError(fmt::format("{}: value {} mm must not exceed element_size_mm = {} mm",

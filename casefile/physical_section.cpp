@@ -6,6 +6,7 @@
 #include "analytic/errors.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/joint_stiffness_file.hpp"
+#include "core/units.hpp"
 
 namespace pkm::casefile {
 
@@ -19,8 +20,8 @@ analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_st
   p.youngs_modulus_pa = positive("youngs_modulus_pa");
   p.link_area_m2 = positive("link_area_m2");
   p.link_bending_inertia_m4 = positive("link_bending_inertia_m4");
-  p.link_outer_diameter_m = positive("link_outer_diameter_mm") * 1e-3;
-  p.link_inner_diameter_m = r.number("link_inner_diameter_mm") * 1e-3;
+  p.link_outer_diameter_m = core::mm_to_m(positive("link_outer_diameter_mm"));
+  p.link_inner_diameter_m = core::mm_to_m(r.number("link_inner_diameter_mm"));
   if (auto file = r.optional_string("joint_stiffness_file")) {
     // The file replaces both joint stiffnesses; giving them too would leave two sources of
     // one number, so it is an error rather than a precedence rule.
@@ -52,8 +53,8 @@ analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_st
   }
   p.servo_torsional_stiffness_n_m_per_rad = positive("servo_torsional_stiffness_n_m_per_rad");
   p.screw_friction_coefficient = positive("screw_friction_coefficient");
-  p.screw_pitch_diameter_m = positive("screw_pitch_diameter_mm") * 1e-3;
-  p.screw_lead_m = positive("screw_lead_mm") * 1e-3;
+  p.screw_pitch_diameter_m = core::mm_to_m(positive("screw_pitch_diameter_mm"));
+  p.screw_lead_m = core::mm_to_m(positive("screw_lead_mm"));
   r.finish();
   try {
     analytic::validate(p);
@@ -74,7 +75,7 @@ analytic::ModelOptions parse_analytic_options(TableReader r) {
   }
   if (auto v = r.optional_number("characteristic_length_mm")) {
     r.require_range("characteristic_length_mm", *v, 0.0, 1e5, "mm");
-    o.characteristic_length_m = *v * 1e-3;
+    o.characteristic_length_m = core::mm_to_m(*v);
   }
   if (auto v = r.optional_string("link_section", analytic::link_section_names())) {
     o.section = analytic::parse_link_section(*v);

@@ -77,8 +77,8 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
       std::optional<std::vector<double>> q3;
       if (r.has(keys[2])) q3 = r.numbers(keys[2], n);
       for (std::size_t i = 0; i < n; ++i) {
-        std::array<std::optional<double>, 3> q{q1[i] * kPi / 180.0, q2[i] * kPi / 180.0, std::nullopt};
-        if (q3) q[2] = (*q3)[i] * 1e-3;
+        std::array<std::optional<double>, 3> q{core::deg_to_rad(q1[i]), core::deg_to_rad(q2[i]), std::nullopt};
+        if (q3) q[2] = core::mm_to_m((*q3)[i]);
         s.coordinates.push_back(q);
       }
       break;
@@ -94,7 +94,7 @@ PoseSet parse_pose_set(const toml::table& t, const std::string& file, std::size_
         const std::string key = s.configuration == geometry::Configuration::I ? "zc_mm" : "yc_mm";
         if (auto v = r.optional_number(key)) {
           r.require_range(key, *v, -1e4, 1e4, "mm");
-          s.centre_q3 = *v * 1e-3;
+          s.centre_q3 = core::mm_to_m(*v);
         }
         if (auto n = r.optional_integer("slices", 1, 1000)) {
           if (s.centre_q3 && *n > 1) {

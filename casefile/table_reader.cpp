@@ -71,6 +71,8 @@ const toml::node* TableReader::node(std::string_view key) {
 }
 
 void TableReader::type_error(std::string_view key, const toml::node& n, std::string_view expected) const {
+  // A table has no short value to show: its type says it all.
+  if (n.is_table()) throw CaseError(fmt::format("{}: expected {}, got a table", where(key), expected));
   throw CaseError(fmt::format("{}: expected {}, got {} {}", where(key), expected, type_name(n), describe(n)));
 }
 
@@ -111,7 +113,7 @@ std::optional<double> TableReader::number_or_word(std::string_view key, std::str
 }
 
 double TableReader::angle_deg(std::string_view key) {
-  return number(key) * core::kPi / 180.0;
+  return core::deg_to_rad(number(key));
 }
 
 std::optional<std::int64_t> TableReader::optional_integer(std::string_view key, std::int64_t min, std::int64_t max) {

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/units.hpp"
+
 namespace pkm::casefile {
 
 class TableReader {
@@ -25,7 +27,7 @@ class TableReader {
   /// A number, or the string `word` (returns nullopt for the word).
   [[nodiscard]] std::optional<double> number_or_word(std::string_view key, std::string_view word);
   /// Lengths given in mm (key ends in _mm), returned in metres.
-  [[nodiscard]] double length_mm(std::string_view key) { return number(key) * 1e-3; }
+  [[nodiscard]] double length_mm(std::string_view key) { return core::mm_to_m(number(key)); }
   /// Angles given in degrees (key ends in _deg), returned in radians.
   [[nodiscard]] double angle_deg(std::string_view key);
   [[nodiscard]] std::int64_t integer(std::string_view key, std::int64_t min, std::int64_t max);

@@ -25,6 +25,12 @@ void commit_temporary(const std::string& temporary_path, const std::string& path
   }
 }
 
+void create_folders(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw Error(ErrorKind::io, "cannot create the folder " + path + ": " + ec.message());
+}
+
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) {
@@ -37,7 +43,13 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(ErrorKind::io, "cannot write " + path + ": " + std::strerror(errno));
-    write(out);
+    try {
+      write(out);
+    } catch (...) {  // the writer's own error: no half-written temporary is left behind
+      out.close();
+      std::remove(tmp.c_str());
+      throw;
+    }
     errno = 0;
     out.flush();
     if (!out) {

@@ -16,6 +16,10 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 /// such as VTK's). Throws core::Error of kind io naming both paths on failure.
 void commit_temporary(const std::string& temporary_path, const std::string& path);
 
+/// Creates folder `path` and its parents (nothing when it exists). Throws core::Error of kind io
+/// naming the folder and the OS reason (a file in the way, read-only, no space).
+void create_folders(const std::string& path);
+
 /// The temporary name write_file_atomically would use for `path`.
 [[nodiscard]] std::string temporary_path_for(const std::string& path);
 

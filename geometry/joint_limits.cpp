@@ -96,7 +96,7 @@ LimitViolation first_violation(const LegParameters& p, const LegState& st) noexc
 void require_within_limits(const LegParameters& p, const LegState& st) {
   const LimitViolation v = first_violation(p, st);
   if (v.limit == Limit::none) return;
-  constexpr double deg = 180.0 / core::kPi;
+  constexpr double deg = core::kDegreesPerRadian;
   switch (v.limit) {
     case Limit::stroke_low:
     case Limit::stroke_high:

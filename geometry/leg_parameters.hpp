@@ -18,22 +18,22 @@ enum class Configuration { I, III };
 /// Table 1 plus the readings the paper leaves open (see docs/theory.md, "Geometry").
 /// All lengths in metres, angles in radians.
 struct LegParameters {
-  double platform_side_m = 0.280;                      ///< a: side of the S-joint triangle
-  double link_length_prrs_m = 0.280;                   ///< l1: links B1S1, B2S2
-  double link_length_prps_config1_m = 0.260;           ///< l: link B3S3 in configuration I
-  double link_length_prps_config3_m = 0.357;           ///< L: link B3S3 in configuration III
-  double dc_m = 0.040;                                 ///< dc: PR(P)S actuator end to PrRS centre line
-  double end_link_m = 0.180;                           ///< b: end link, along the platform's +z1 axis
-  double actuator_zero_length_m = 0.250;               ///< Sd0: actuator length at zero stroke
-  double stroke_max_m = 0.150;                         ///< Sd: maximum stroke of every actuator
-  double segment_initial_m = 0.100;                    ///< Sd1: initial segment of the PrRS stroke
-  double segment_middle_m = 0.020;                     ///< Sd2
-  double segment_end_m = 0.030;                        ///< Sd3
-  double s_joint_min_rad = 15.0 * core::kPi / 180.0;   ///< theta_min
-  double s_joint_max_rad = 165.0 * core::kPi / 180.0;  ///< theta_max
-  double r_joint_min_rad = 15.0 * core::kPi / 180.0;   ///< delta_min
-  double r_joint_max_rad = 165.0 * core::kPi / 180.0;  ///< delta_max
-  double link_diameter_m = 0.010;                      ///< d of Eq. 14 (10/7 mm tube of Table 2)
+  double platform_side_m = 0.280;                    ///< a: side of the S-joint triangle
+  double link_length_prrs_m = 0.280;                 ///< l1: links B1S1, B2S2
+  double link_length_prps_config1_m = 0.260;         ///< l: link B3S3 in configuration I
+  double link_length_prps_config3_m = 0.357;         ///< L: link B3S3 in configuration III
+  double dc_m = 0.040;                               ///< dc: PR(P)S actuator end to PrRS centre line
+  double end_link_m = 0.180;                         ///< b: end link, along the platform's +z1 axis
+  double actuator_zero_length_m = 0.250;             ///< Sd0: actuator length at zero stroke
+  double stroke_max_m = 0.150;                       ///< Sd: maximum stroke of every actuator
+  double segment_initial_m = 0.100;                  ///< Sd1: initial segment of the PrRS stroke
+  double segment_middle_m = 0.020;                   ///< Sd2
+  double segment_end_m = 0.030;                      ///< Sd3
+  double s_joint_min_rad = core::deg_to_rad(15.0);   ///< theta_min
+  double s_joint_max_rad = core::deg_to_rad(165.0);  ///< theta_max
+  double r_joint_min_rad = core::deg_to_rad(15.0);   ///< delta_min
+  double r_joint_max_rad = core::deg_to_rad(165.0);  ///< delta_max
+  double link_diameter_m = 0.010;                    ///< d of Eq. 14 (10/7 mm tube of Table 2)
   /// Distance D0 from O to the slider end (the R-joint centre Bi) at zero stroke. Table 1
   /// does not pin it; the defaults are the readings that reproduce the printed K10 (the
   /// configuration-I home, `pkmfem analytic fit --target K10 --vary d0`): D0 = 265 mm for the

@@ -1,5 +1,5 @@
 #pragma once
-// How a results store names its models and comparisons (shared by the store in cases/ and
+// How a results store names its models and comparisons (shared by the store in batch/ and
 // the report that reads it here).
 #include <string>
 #include <vector>

@@ -6,7 +6,7 @@
 namespace pkm::postproc {
 
 namespace {
-constexpr double kDeg = 180.0 / core::kPi;
+constexpr double kDeg = core::kDegreesPerRadian;
 }
 
 nlohmann::json to_json(const Eigen::Vector3d& v) {

@@ -334,7 +334,7 @@ json report_data(const ReportInput& in) {
 ReportResult write_report(const ReportInput& in, const ReportOptions& o) {
   ReportResult result;
   const fs::path out(o.out_dir);
-  fs::create_directories(out / "figures");
+  core::create_folders((out / "figures").string());
   const json data = report_data(in);
   result.data_path = (out / "report_data.json").string();
   core::write_file_atomically(result.data_path, [&](std::ostream& s) { s << data.dump(1) << '\n'; });

@@ -15,7 +15,7 @@ namespace pkm::postproc {
 template <class Writer, class Data>
 void write_vtk_xml_atomically(const std::string& path, Data* data) {
   const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  if (target.has_parent_path()) core::create_folders(target.parent_path().string());
   const std::string tmp = core::temporary_path_for(path);
   vtkNew<Writer> writer;
   writer->SetFileName(tmp.c_str());

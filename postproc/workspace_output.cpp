@@ -9,7 +9,7 @@
 namespace pkm::postproc {
 
 namespace {
-constexpr double kDeg = 180.0 / core::kPi;
+constexpr double kDeg = core::kDegreesPerRadian;
 
 const char* limit_key(geometry::Limit l) {
   switch (l) {

@@ -16,6 +16,8 @@ for side in old new; do
   tree="$work/$side"
   if [ ! -d "$tree" ]; then
     git -C "$repo" worktree add --detach "$tree" "$commit" > /dev/null
+  else
+    git -C "$tree" checkout -q --detach "$commit"  # a worktree kept from an earlier run
   fi
   echo "== $side: $(git -C "$tree" log --oneline -1)"
   rm -rf "$tree/out"

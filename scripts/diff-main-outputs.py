@@ -2,10 +2,11 @@
 """Diffs two output folders of the main job (scripts/run-main.sh's out/default/), file by file.
 
 Compares every text output (.txt, .md, .json, .csv, .toml, .log, .html) present in either
-folder, after masking what legitimately changes from run to run: wall-clock times, dates,
-process ids, the pkmfem version, and absolute paths of the source tree. Numbers are compared
-as printed, digit for digit. Prints one line per differing file with its first differing
-line, and a summary; exits 1 if anything differs. Usage: diff-main-outputs.py OLD NEW [--show N]
+folder, after masking what legitimately changes from run to run: wall-clock times (JSON keys,
+CSV columns and table columns of seconds, durations in text), dates, process ids and the
+absolute paths of the two trees. Numbers are compared as printed, digit for digit. Prints the
+first differing line of each differing file and a summary; exits 1 if anything differs.
+Usage: diff-main-outputs.py OLD NEW
 """
 import json
 import pathlib
@@ -14,7 +15,8 @@ import sys
 
 TEXT = {".txt", ".md", ".json", ".csv", ".toml", ".log", ".html"}
 # JSON keys whose values are timings or run metadata.
-TIMING_KEY = re.compile(r"(second|time|timing|elapsed|wall|duration|started|finished|date|pid|host|_s$|^t_)", re.I)
+TIMING_KEY = re.compile(r"^(timings?|seconds|elapsed|wall|duration|started|finished|date|pid|host(name)?)$|"
+                        r"(_seconds|_time|_s|_date|_wall)$", re.I)
 
 
 def mask_json(v):

@@ -6,5 +6,5 @@ add_dependencies(cli_tests pkmfem)
 # The light program keeps the finite-element rooms' libraries out of its start-up: no Gmsh,
 # SuiteSparse or MPI among what it loads (the FE commands run in pkmfem-fe).
 add_test(NAME pkmfem_loads_no_fe_library
-         COMMAND bash -c "! ldd \"$1\" | grep -E 'libgmsh|libcholmod|libumfpack|libmpi|libTKernel'" _ $<TARGET_FILE:pkmfem>)
+         COMMAND bash -c "set -o pipefail; libs=$(ldd \"$1\") && ! grep -E 'libgmsh|libcholmod|libumfpack|libmpi|libTKernel' <<< \"$libs\"" _ $<TARGET_FILE:pkmfem>)
 set_tests_properties(pkmfem_loads_no_fe_library PROPERTIES LABELS fast)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +72,55 @@ TEST(Cli, TheUsersErrorsExitOneWithTheirKind) {
     EXPECT_EQ(r.out.find("internal error"), std::string::npos) << args << "\n" << r.out;
   }
   std::filesystem::remove_all(out);
+}
+
+// --samples and --seed are the case's [workspace] keys: the same ranges as in a case file,
+// and integers beyond 64 bits are refused, never wrapped.
+TEST(Cli, WorkspaceOptionsShareTheCaseFileRanges) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--samples 0", "[workspace] samples: value 0 out of range [1, 1000000000]"},
+      {"--samples 1000000001", "out of range [1, 1000000000]"},
+      {"--samples 99999999999999999999", "outside the range of a 64-bit integer"},
+      {"--seed -1", "[workspace] seed: value -1 out of range"},
+      {"--seed 18446744073709551617", "outside the range of a 64-bit integer"}};
+  for (const auto& [args, message] : bad) {
+    const auto r = run("workspace " + shipped("default.toml") + " " + args, true);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+  }
+  const auto ok = run("workspace " + shipped("default.toml") + " --samples 1000 --seed 7 --json");
+  ASSERT_EQ(ok.exit_code, 0);
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["result"][0]["samples"].get<std::int64_t>(), 1000);
+  EXPECT_EQ(j["result"][0]["seed"].get<std::int64_t>(), 7);
+  EXPECT_EQ(run("batch " + shipped("config1_subworkspace.toml") + " --out /tmp/never --max-poses 0").exit_code, 2);
+}
+
+// analytic at a pose outside the limits of Eqs. 12-14 (zc = 150 mm: limb 1's stroke 111 mm
+// > 100 mm) is refused like compare; with --allow-limit-violations it runs and says so.
+TEST(Cli, AnalyticSaysWhenThePoseBreaksALimit) {
+  const std::string a = "analytic " + shipped("default.toml") + " --set pose.zc_mm=150";
+  const auto refused = run(a, true);
+  EXPECT_EQ(refused.exit_code, 1) << refused.out;
+  EXPECT_NE(refused.out.find("pkmfem: pose error: limb 1: stroke"), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("--allow-limit-violations"), std::string::npos) << refused.out;
+  const auto allowed = run(a + " --allow-limit-violations --json");
+  ASSERT_EQ(allowed.exit_code, 0);
+  const auto j = nlohmann::json::parse(allowed.out);
+  EXPECT_FALSE(j["result"]["within_limits"].get<bool>());
+  EXPECT_NE(j["result"]["limit_violation"].get<std::string>().find("limb 1"), std::string::npos);
+  const auto home = nlohmann::json::parse(run("analytic " + shipped("default.toml") + " --json").out);
+  EXPECT_TRUE(home["result"]["within_limits"].get<bool>());
+}
+
+// A modulus of 1e-300 Pa makes K underflow to a singular matrix (trace(K^-1) infinite): a
+// numerical error naming the case, never a printed "inf" with exit 0.
+TEST(Cli, AnalyticNeverPrintsANonFiniteStiffness) {
+  const auto r = run("analytic " + shipped("default.toml") + " --set physical.youngs_modulus_pa=1e-300", true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("pkmfem: numerical error: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("default.toml"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf\n"), std::string::npos) << r.out;
 }
 
 TEST(Cli, PoseJsonCarriesUnitsAndTheStateOfEveryLimb) {

@@ -11,7 +11,7 @@
 // sharing it). The lumped nodal penalty pressures f_i / A_i alternate between corner and
 // mid-edge nodes (their Hertz fit is 16-18 % high, the pole corner node 95 % low) and are
 // only printed; an L2 projection of the nodal contact forces onto the quadratic surface
-// field was tried and is no better (pole +27 %), so the pressure is read from the stress.
+// field is no better (pole +27 %), so the pressure is read from the stress.
 #include <gtest/gtest.h>
 
 #include <cmath>
