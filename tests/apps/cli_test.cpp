@@ -123,6 +123,19 @@ TEST(Cli, AnalyticNeverPrintsANonFiniteStiffness) {
   EXPECT_EQ(r.out.find("inf\n"), std::string::npos) << r.out;
 }
 
+// An output folder that cannot be made (a file in its way) is an io error naming it, and
+// `joints` says so before it spends minutes on the extraction.
+TEST(Cli, AnOutputFolderThatCannotBeMadeIsAnIoError) {
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("pkmfem-cli-blocker-" + std::to_string(::getpid()))).string();
+  std::ofstream(file) << "in the way\n";
+  const auto r = run("joints " + shipped("joints_default.toml") + " --out " + file + "/k.toml", true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("pkmfem: io error: cannot create the folder " + file), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("meshing"), std::string::npos) << r.out;
+  std::filesystem::remove(file);
+}
+
 TEST(Cli, PoseJsonCarriesUnitsAndTheStateOfEveryLimb) {
   const auto r = run("pose " + shipped("config1_home.toml") + " --json");
   ASSERT_EQ(r.exit_code, 0);

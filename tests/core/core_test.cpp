@@ -103,5 +103,40 @@ TEST(AtomicFile, CommitFailureRemovesTheTemporary) {
   fs::remove_all(dir);
 }
 
+// A writer that throws: its error passes through, the old file stays, no temporary is left.
+TEST(AtomicFile, AThrowingWriterLeavesTheOldFileAndNoTemporary) {
+  const fs::path dir = fresh_folder("throw");
+  const std::string path = (dir / "out.txt").string();
+  write_file_atomically(path, [](std::ostream& o) { o << "old\n"; });
+  EXPECT_THROW(write_file_atomically(path,
+                                     [](std::ostream& o) {
+                                       o << "half";
+                                       throw Error(ErrorKind::input, "writer failed");
+                                     }),
+               Error);
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "old");
+  EXPECT_FALSE(fs::exists(temporary_path_for(path)));
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, AFolderThatCannotBeMadeIsAnIoErrorNamingIt) {
+  const fs::path dir = fresh_folder("folders");
+  std::ofstream(dir / "file") << "x";
+  const std::string wanted = (dir / "file" / "sub").string();
+  try {
+    create_folders(wanted);
+    FAIL() << "expected an io error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::io);
+    EXPECT_NE(std::string(e.what()).find(wanted), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(create_folders((dir / "a" / "b").string()));
+  EXPECT_TRUE(fs::is_directory(dir / "a" / "b"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pkm::core
