@@ -237,7 +237,8 @@ void register_analytic_command(CLI::App& app) {
     const auto options = model_options(c, opts->model);
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
-    const std::string violation = limit_violation(c.mechanism, state, opts->allow_limit_violations, "evaluate");
+    const std::string violation = limit_violation(
+        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "analytic");
     const auto r = analytic::evaluate_stiffness(constants, state);
     const auto ix = analytic::stiffness_indices(r.stiffness.k);
     require_finite(r.stiffness.k, ix, c.path);

@@ -12,6 +12,7 @@
 #include "apps/fe_commands.hpp"
 #include "batch/batch_runner.hpp"
 #include "batch/mpi_runner.hpp"
+#include "batch/stop_request.hpp"
 #include "casefile/case_file.hpp"
 
 namespace pkm::apps {
@@ -45,6 +46,7 @@ void register_batch_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "line", "plain"}));
   sub->add_flag("--quiet", opts->quiet, "no progress or summary on stderr");
   sub->callback([opts]() {
+    batch::install_stop_handlers();  // before the case is read: a signal in the first second stops cleanly
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     batch::BatchOptions o;
     o.jobs = opts->jobs;

@@ -84,7 +84,8 @@ void register_compare_command(CLI::App& app) {
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
-    const std::string violation = limit_violation(c.mechanism, state, opts->allow_limit_violations, "compare");
+    const std::string violation = limit_violation(
+        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "compare");
     const std::string limit_note = violation.empty() ? "" : " — " + violation;
 
     analytic::ModelOptions options = c.analytic;

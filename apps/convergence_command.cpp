@@ -9,6 +9,7 @@
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
+#include "apps/pose_limits.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
 #include "fem/richardson.hpp"
@@ -24,6 +25,7 @@ struct ConvergenceCliOptions {
   double coarsest_mm = 4.0;
   double ratio = 1.5;
   std::string out;
+  bool allow_limit_violations = false;
 };
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
@@ -44,9 +46,12 @@ void register_convergence_command(CLI::App& app) {
   sub->add_option("--ratio", opts->ratio, "refinement ratio between levels (default 1.5)")
       ->check(CLI::Range(1.05, 4.0));
   sub->add_option("--out", opts->out, "write convergence.json and convergence.md here");
+  add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+    const std::string violation = limit_violation(
+        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "convergence");
     const auto an = analytic::evaluate_stiffness(
         analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
     const auto& conv = an.stiffness;
@@ -89,6 +94,8 @@ void register_convergence_command(CLI::App& app) {
                     analytic::to_string(conv.homogenisation), conv.characteristic_length_m);
     res["element"] = c.fe.solid.element == fem::SolidType::Tet10 ? "tet10" : "hex20";
     res["ratio"] = opts->ratio;
+    res["within_limits"] = violation.empty();
+    if (!violation.empty()) res["limit_violation"] = violation;
     for (const auto& lv : levels) {
       res["levels"].push_back({{"element_size_m", lv.size_m},
                                {"dofs", lv.dofs},
@@ -100,6 +107,7 @@ void register_convergence_command(CLI::App& app) {
         "Richardson extrapolation over the last three levels; the Timoshenko beam model of "
         "the same leg for reference.\n\n| quantity |",
         c.name, res["convention"].get<std::string>(), res["element"].get<std::string>(), opts->ratio);
+    if (!violation.empty()) md.insert(md.find("\n\n") + 2, "**" + violation + "**\n\n");
     for (const auto& lv : levels) md += fmt::format(" h = {:.3f} mm ({} DOFs) |", lv.size_m * 1e3, lv.dofs);
     md += " order | extrapolated | beam (Timoshenko) | extrapolated vs beam |\n|---|";
     for (std::size_t k = 0; k < levels.size() + 4; ++k) md += "---:|";

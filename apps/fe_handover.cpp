@@ -1,5 +1,6 @@
 #include "apps/fe_handover.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -22,7 +23,16 @@ int hand_over_to_fe_program(int argc, char** argv) {
   std::vector<char*> args{const_cast<char*>(fe.c_str())};
   for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
+  // A batch treats SIGINT/SIGTERM/SIGUSR1 as a stop request (batch/stop_request.hpp). The
+  // handlers cannot survive exec, but the signal mask and pending signals do: blocked here,
+  // a signal that arrives while pkmfem-fe loads waits until its handlers are in place.
+  sigset_t stops, previous;
+  sigemptyset(&stops);
+  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&stops, sig);
+  const bool batch = std::string(argv[1]) == "batch";
+  if (batch) ::sigprocmask(SIG_BLOCK, &stops, &previous);
   ::execv(fe.c_str(), args.data());
+  if (batch) ::sigprocmask(SIG_SETMASK, &previous, nullptr);
   std::cerr << "pkmfem: internal error: cannot run " << fe << " for the command " << argv[1] << ": "
             << std::strerror(errno) << '\n';
   return 3;

@@ -1,11 +1,22 @@
 // pkmfem-fe: the finite-element commands of pkmfem (apps/fe_commands.hpp), which `pkmfem`
 // hands over to; run by hand it behaves as `pkmfem` restricted to these commands.
+#include <signal.h>
 #include <CLI/CLI.hpp>
+
+#include <cstring>
 
 #include "apps/command_line.hpp"
 #include "apps/run_app.hpp"
+#include "batch/stop_request.hpp"
 
 int main(int argc, char** argv) {
+  // pkmfem hands a batch over with the stop signals blocked (apps/fe_handover.cpp): install
+  // the batch's handlers first, then unblock, so a signal of the first moments is a stop.
+  if (argc > 1 && std::strcmp(argv[1], "batch") == 0) pkm::batch::install_stop_handlers();
+  sigset_t stops;
+  sigemptyset(&stops);
+  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&stops, sig);
+  ::sigprocmask(SIG_UNBLOCK, &stops, nullptr);
   CLI::App app;
   pkm::apps::configure_app(app);
   pkm::apps::register_compare_command(app);

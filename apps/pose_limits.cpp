@@ -1,5 +1,7 @@
 #include "apps/pose_limits.hpp"
 
+#include <iostream>
+
 #include "geometry/errors.hpp"
 #include "geometry/joint_limits.hpp"
 
@@ -10,16 +12,21 @@ void add_limit_option(CLI::App& sub, bool& allow) {
                "evaluate at a pose that violates a limit of Eqs. 12-14 (the output names the limit)");
 }
 
-std::string limit_violation(const geometry::LegParameters& mechanism, const geometry::LegState& state, bool allow,
-                            const std::string& command) {
+std::string limit_violation(const geometry::LegParameters& mechanism, const geometry::LegState& state,
+                            const LimitAllowance& allowance, const std::string& command) {
   try {
     geometry::require_within_limits(mechanism, state);
   } catch (const geometry::PoseError& e) {
-    if (!allow) {
-      throw geometry::PoseError(std::string(e.what()) + " (pass --allow-limit-violations to " + command + " anyway)",
+    if (!allowance.flag && !allowance.case_file) {
+      throw geometry::PoseError(std::string(e.what()) + " (pass --allow-limit-violations to " + command +
+                                    " anyway, or state it in the case: [pose] allow_limit_violations = true)",
                                 e.limb());
     }
-    return std::string("OUTSIDE THE LIMITS: ") + e.what();
+    const std::string by = allowance.flag ? std::string("--allow-limit-violations")
+                                          : "[pose] allow_limit_violations = true in " + allowance.case_path;
+    const std::string note = std::string("OUTSIDE THE LIMITS: ") + e.what() + " (allowed by " + by + ")";
+    std::cerr << "pkmfem " << command << ": warning: " << note << '\n';
+    return note;
   }
   return {};
 }

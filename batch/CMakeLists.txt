@@ -3,9 +3,11 @@
 pkm_add_library(batch SOURCES
   study_poses.cpp
   study_evaluation.cpp
+  record_check.cpp
   result_store.cpp
   batch_progress.cpp
   batch_runner.cpp
+  stop_request.cpp
   mpi_runner.cpp)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(pkm_batch PUBLIC pkm::pipeline pkm::casefile pkm::postproc

@@ -1,10 +1,10 @@
 #include "batch/batch_runner.hpp"
+#include "batch/stop_request.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -22,20 +22,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::atomic<WorkQueue*> g_signal_queue{nullptr};
-std::atomic<bool> g_signalled{false};
-using Handler = void (*)(int);
-Handler g_old_int = SIG_DFL, g_old_term = SIG_DFL;
-
-extern "C" void on_stop_signal(int sig) {
-  if (g_signalled.exchange(true)) {
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-    return;
-  }
-  if (WorkQueue* q = g_signal_queue.load()) q->stop();
-}
 
 json make_study_json(const casefile::CaseFile& c, const std::vector<StudyPose>& poses) {
   json sets = json::array();
@@ -164,6 +150,26 @@ void BatchSession::adopt(const StoredRecord& written) {
   progress_->advance(written.status != "ok");
 }
 
+void BatchSession::write_table_at_stop() {
+  store_.write_table(study_);
+  if (options_.log != nullptr) {
+    *options_.log << fmt::format(
+        "\nbatch: stop requested: no more poses are handed out; results.csv written over the {} stored poses; "
+        "waiting up to {} s for the running ones\n",
+        store_.size(), kStopGraceSeconds);
+  }
+}
+
+void BatchSession::write_table_after_stop() {
+  store_.write_table(study_);
+  if (options_.log != nullptr) {
+    *options_.log << fmt::format(
+        "\nbatch: interrupted: the running poses did not finish within {} s and are abandoned; {} evaluated, "
+        "results.csv written over the {} stored poses; rerun the same command to finish\n",
+        kStopGraceSeconds, evaluated_.load(), store_.size());
+  }
+}
+
 BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
   progress_->finish();
   store_.write_table(study_);
@@ -250,35 +256,23 @@ void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads
   if (error) std::rethrow_exception(error);
 }
 
-StopOnSignal::StopOnSignal(WorkQueue& queue) {
-  g_signalled = false;
-  g_signal_queue = &queue;
-  g_old_int = std::signal(SIGINT, on_stop_signal);
-  g_old_term = std::signal(SIGTERM, on_stop_signal);
-}
-
-StopOnSignal::~StopOnSignal() {
-  std::signal(SIGINT, g_old_int == SIG_ERR ? SIG_DFL : g_old_int);
-  std::signal(SIGTERM, g_old_term == SIG_ERR ? SIG_DFL : g_old_term);
-  g_signal_queue = nullptr;
-}
-
-bool StopOnSignal::signalled() const noexcept {
-  return g_signalled.load();
-}
-
 BatchSummary run_batch(const casefile::CaseFile& c, const std::string& dir, const BatchOptions& o) {
   validate(o);
+  install_stop_handlers();
   BatchSession session(c, dir, o);
   const unsigned threads = o.jobs == 0 ? std::max(1U, std::thread::hardware_concurrency()) : o.jobs;
   WorkQueue queue(session.todo().size(), o.max_new_poses);
-  bool interrupted = false;
   {
-    StopOnSignal guard(queue);
+    StopWatchdog watchdog(
+        [&] {
+          queue.stop();
+          session.write_table_at_stop();
+        },
+        [&] { session.write_table_after_stop(); });
     run_local_workers(session, queue, threads);
-    interrupted = guard.signalled();
+    watchdog.finished();
   }
-  return session.finish(interrupted, threads);
+  return session.finish(stop_requested(), threads);
 }
 
 }  // namespace pkm::batch

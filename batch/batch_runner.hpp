@@ -64,6 +64,12 @@ class BatchSession {
   void adopt(const StoredRecord& written);
   /// Writes results.csv and the .pvd files and returns the summary.
   BatchSummary finish(bool interrupted, unsigned workers);
+  /// Writes results.csv over the records stored so far, poses may still be running
+  /// (thread-safe), and says so on the log. At a stop request, batch/stop_request.hpp.
+  void write_table_at_stop();
+  /// The same at the stop watchdog's deadline, saying on the log that the running poses
+  /// are abandoned.
+  void write_table_after_stop();
 
  private:
   const casefile::CaseFile& case_;
@@ -106,18 +112,9 @@ class WorkQueue {
 /// OpenMP (Gmsh, CHOLMOD) to one thread: concurrent OpenMP pools busy-wait on each other.
 void run_local_workers(BatchSession& session, WorkQueue& queue, unsigned threads, bool one_openmp_thread = false);
 
-/// Installs a SIGINT/SIGTERM handler that stops `queue` (finished poses stay stored); the
-/// previous handlers come back on destruction. A second signal terminates at once.
-class StopOnSignal {
- public:
-  explicit StopOnSignal(WorkQueue& queue);
-  ~StopOnSignal();
-  StopOnSignal(const StopOnSignal&) = delete;
-  StopOnSignal& operator=(const StopOnSignal&) = delete;
-  [[nodiscard]] bool signalled() const noexcept;
-};
-
-/// The whole batch in this process with o.jobs threads.
+/// The whole batch in this process with o.jobs threads. Interruptible (SIGINT, SIGTERM,
+/// SIGUSR1; batch/stop_request.hpp): finished poses stay stored, results.csv is written, and
+/// the summary's `remaining` counts the poses left.
 [[nodiscard]] BatchSummary run_batch(const casefile::CaseFile& c, const std::string& dir, const BatchOptions& o);
 
 }  // namespace pkm::batch

@@ -1,4 +1,5 @@
 #include "batch/mpi_runner.hpp"
+#include "batch/stop_request.hpp"
 
 #include <mpi.h>
 #include <omp.h>
@@ -88,6 +89,9 @@ void worker(const casefile::CaseFile& c, const std::string& dir, const WorkerSet
     if (task.empty()) break;
     json entries = json::array();
     for (const auto idx : task) {
+      // A stop (mpirun forwards SIGUSR1; SIGTERM from mpirun is followed by SIGKILL) ends the
+      // chunk after the running pose: the rest goes back unevaluated, rank 0 hands out no more.
+      if (stop_requested()) break;
       if (idx >= poses.size()) {
         std::cerr << fmt::format("pkmfem batch: rank 0 sent pose {} of a study of {}\n", idx, poses.size());
         MPI_Abort(MPI_COMM_WORLD, 3);
@@ -117,9 +121,13 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
   std::set<std::string> expected;
   for (const auto i : todo) expected.insert(session.poses()[i].key);
   const std::size_t workers = static_cast<std::size_t>(env.size() - 1) + threads;
-  bool interrupted = false;
   {
-    StopOnSignal guard(queue);
+    StopWatchdog watchdog(
+        [&] {
+          queue.stop();
+          session.write_table_at_stop();
+        },
+        [&] { session.write_table_after_stop(); });
     std::exception_ptr local_error;
     std::thread local([&] {
       try {
@@ -184,9 +192,9 @@ BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const
         MPI_Abort(MPI_COMM_WORLD, 3);
       }
     }
-    interrupted = guard.signalled();
+    watchdog.finished();
   }
-  return session.finish(interrupted, static_cast<unsigned>(workers));
+  return session.finish(stop_requested(), static_cast<unsigned>(workers));
 }
 
 }  // namespace
@@ -198,6 +206,7 @@ bool launched_by_mpi() noexcept {
 
 std::optional<BatchSummary> run_batch_mpi(const casefile::CaseFile& c, const std::string& dir, const BatchOptions& o) {
   validate(o);
+  install_stop_handlers();
   MpiEnvironment env;
   if (env.rank() != 0) {
     omp_set_num_threads(1);  // the ranks are the parallelism; OpenMP pools would spin on their cores

@@ -8,10 +8,13 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "batch/record_check.hpp"
 #include "batch/study_evaluation.hpp"
 #include "core/atomic_file.hpp"
 
@@ -38,15 +41,18 @@ std::string num(const json& v) {
   return "";
 }
 
-json parse_json_file(const std::string& path, const std::string& what) {
+// `remedy` ends the message of a file that does not parse ("" for none).
+json parse_json_file(const std::string& path, const std::string& what, const std::string& remedy = "") {
   std::ifstream in(path);
-  if (!in) throw StoreError(fmt::format("{}: cannot read the {}", path, what));
+  if (!in) throw StoreError(fmt::format("{}: cannot read the {}: {}", path, what, std::strerror(errno)));
   try {
     return json::parse(in);
   } catch (const json::exception& e) {
-    throw StoreError(fmt::format("{}: corrupt {}: not valid JSON ({})", path, what, e.what()));
+    throw StoreError(fmt::format("corrupt {} {}: not valid JSON ({}){}", what, path, e.what(), remedy));
   }
 }
+
+constexpr const char* kRecordRemedy = "; delete the file to recompute that pose";
 
 using core::kPi;
 
@@ -113,10 +119,12 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     core::write_file_atomically(manifest.string(), [&](std::ostream& o) { o << m.dump(2) << '\n'; });
   } else {
     if (!fs::exists(manifest, ec)) {
-      throw StoreError(
-          fmt::format("{}: refusing a foreign folder: it is not empty and has no {} (not a pkmfem "
-                      "results store); give --out a new or empty folder",
-                      dir, kManifestName));
+      // For a batch the remedy is another --out; for a reader, another folder to read.
+      throw StoreError(fmt::format(
+          "{}: refusing a foreign folder: it is not empty and has no {} (not a pkmfem "
+          "results store); {}",
+          dir, kManifestName,
+          id != nullptr ? "give --out a new or empty folder" : "give the folder a `pkmfem batch` wrote (its --out)"));
     }
     const json m = parse_json_file(manifest.string(), "store manifest");
     if (!m.is_object() || m.value("format", "") != kStoreFormat || !m.contains("case_hash") ||
@@ -163,20 +171,14 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
 }
 
 json ResultStore::check_record(const std::string& path, const std::string& key) const {
-  const json r = parse_json_file(path, "record");
-  auto bad = [&](const std::string& why) {
-    return StoreError(fmt::format("{}: corrupt record: {}; delete the file to recompute that pose", path, why));
-  };
-  if (!r.is_object()) throw bad("not a JSON object");
-  if (r.value("format", "") != kRecordFormat || r.value("format_version", 0) != kRecordFormatVersion) {
-    throw bad(fmt::format("format is not \"{}\" version {}", kRecordFormat, kRecordFormatVersion));
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
+    throw StoreError(fmt::format("corrupt record {}: it is not a regular file (a folder?){}", path, kRecordRemedy));
   }
-  if (r.value("key", "") != key) throw bad(fmt::format("its key \"{}\" is not its file name", r.value("key", "")));
-  if (r.value("case_hash", "") != id_.case_hash) {
-    throw bad(fmt::format("case hash {} is not the store's {}", r.value("case_hash", ""), id_.case_hash));
-  }
-  for (const char* k : {"status", "q", "configuration", "errors", "models", "comparisons"}) {
-    if (!r.contains(k)) throw bad(fmt::format("missing \"{}\"", k));
+  const json r = parse_json_file(path, "record", kRecordRemedy);
+  const std::string defect = record_defect(r, {key, id_.case_hash, id_.models});
+  if (!defect.empty()) {
+    throw StoreError(fmt::format("corrupt record {}: {}{}", path, defect, kRecordRemedy));
   }
   return r;
 }

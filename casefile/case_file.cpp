@@ -137,6 +137,7 @@ PoseSpec parse_pose(TableReader r) {
       }
     }
   }
+  s.allow_limit_violations = r.optional_bool("allow_limit_violations").value_or(false);
   r.finish();
   return s;
 }

@@ -26,6 +26,10 @@ struct PoseSpec {
   enum class Kind { coordinates, strokes } kind = Kind::coordinates;
   std::array<std::optional<double>, 3> q{};  ///< nullopt = "home"; radians, metres
   std::array<double, 3> strokes_m{};
+  /// The case's own statement that its pose breaks a limit of Eqs. 12-14 on purpose (the
+  /// paper's configuration-III home): the commands then run there, as with
+  /// --allow-limit-violations, and every output names the violation.
+  bool allow_limit_violations = false;
 };
 
 struct WorkspaceSpec {

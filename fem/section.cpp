@@ -30,6 +30,7 @@ BeamSection BeamSection::circular_tube(double d_o, double d_i, double nu) {
   const double kappa = cowper_tube_shear_factor(d_i / d_o, nu);
   s.shear_area_y_m2 = kappa * s.area_m2;
   s.shear_area_z_m2 = kappa * s.area_m2;
+  s.outer_diameter_m = d_o;
   return s;
 }
 

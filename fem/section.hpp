@@ -12,6 +12,7 @@ struct BeamSection {
   double torsion_constant_m4 = 0.0;  ///< J (Saint-Venant); equals Ip for circular sections
   double shear_area_y_m2 = 0.0;      ///< kappa_y * A
   double shear_area_z_m2 = 0.0;      ///< kappa_z * A
+  double outer_diameter_m = 0.0;     ///< for drawing only (VTK tubes); 0 when the section is not circular
 
   /// Circular tube of outer and inner diameter. Shear correction factor from Cowper (1966)
   /// for a hollow circle, m = d_i / d_o:

@@ -92,11 +92,16 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
   vtkNew<vtkIntArray> part, kind;
   part->SetName("part_id");
   kind->SetName("element_kind");
+  // Drawing aid: the beam's outer radius, so ParaView can draw the tubes at their real size;
+  // 0 for springs, rigid segments, solids and non-circular sections.
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("section_outer_radius_m");
   for (std::size_t b = 0; b < m.beams().size(); ++b) {
     const vtkIdType ids[2] = {m.beams()[b].a, m.beams()[b].b};
     grid->InsertNextCell(VTK_LINE, 2, ids);
     part->InsertNextValue(leg.beam_part[b]);
     kind->InsertNextValue(0);
+    radius->InsertNextValue(0.5 * m.beams()[b].section.outer_diameter_m);
   }
   for (std::size_t s = 0; s < m.springs().size(); ++s) {
     const auto& sp = m.springs()[s];
@@ -109,12 +114,14 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     }
     part->InsertNextValue(leg.spring_part[s]);
     kind->InsertNextValue(1);
+    radius->InsertNextValue(0.0);
   }
   for (const auto& seg : leg.rigid_segments) {
     const vtkIdType ids[2] = {seg[0], seg[1]};
     grid->InsertNextCell(VTK_LINE, 2, ids);
     part->InsertNextValue(leg.rigid_part);
     kind->InsertNextValue(2);
+    radius->InsertNextValue(0.0);
   }
   // Solids: pkm::fem's node orders are VTK's (fem/solid_shapes.hpp).
   for (std::size_t e = 0; e < m.solids().size(); ++e) {
@@ -140,9 +147,11 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     grid->InsertNextCell(type, n, ids.data());
     part->InsertNextValue(leg.solid_part[e]);
     kind->InsertNextValue(3);
+    radius->InsertNextValue(0.0);
   }
   grid->GetCellData()->AddArray(part);
   grid->GetCellData()->AddArray(kind);
+  grid->GetCellData()->AddArray(radius);
 
   const vtkIdType num_cells = grid->GetNumberOfCells();
   const auto num_beams = static_cast<vtkIdType>(m.beams().size());

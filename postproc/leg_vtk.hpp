@@ -14,11 +14,11 @@ inline constexpr std::array<const char*, 6> kUnitLoadNames{"Fx", "Fy", "Fz", "Mx
 /// Writes the leg as an unstructured grid: points = model nodes; cells = beams (VTK_LINE),
 /// springs (VTK_LINE between their nodes, VTK_VERTEX for springs to ground), the rigid
 /// platform segments (VTK_LINE), solids (VTK_QUADRATIC_TETRA / _HEXAHEDRON). Cell data:
-/// part_id, element_kind (0 beam, 1 spring, 2 rigid, 3 solid); per load case c in `case_names` (columns of `solution`):
-/// beam axial_force_N_c, shear_force_N_c, torsion_N_m_c, bending_moment_N_m_c (largest magnitude over the two ends),
-/// spring_force_N_c. Point data per case: displacement_m_c, rotation_rad_c, and for solids stress_Pa_c (nodal average,
-/// symmetric tensor) and von_mises_Pa_c. Field data: part_names, load_case_names, convention. Atomic (temporary +
-/// rename).
+/// part_id, element_kind (0 beam, 1 spring, 2 rigid, 3 solid), section_outer_radius_m (beams; 0 otherwise); per load
+/// case c in `case_names` (columns of `solution`): beam axial_force_N_c, shear_force_N_c, torsion_N_m_c,
+/// bending_moment_N_m_c (largest magnitude over the two ends), spring_force_N_c. Point data per case: displacement_m_c,
+/// rotation_rad_c, and for solids stress_Pa_c (nodal average, symmetric tensor) and von_mises_Pa_c. Field data:
+/// part_names, load_case_names, convention. Atomic (temporary + rename).
 void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
                    const fem::StaticSolution& solution, const std::vector<std::string>& case_names,
                    const std::string& convention);

@@ -16,6 +16,7 @@ packages=(
   calculix-ccx
   xvfb
   python3-matplotlib
+  chromium
 )
 
 missing=()

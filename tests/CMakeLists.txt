@@ -29,3 +29,4 @@ foreach(dir core geometry analytic fem mesh casefile leg postproc apps batch joi
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(browser)

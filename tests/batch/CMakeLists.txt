@@ -3,9 +3,15 @@
 # (slow, through the pkmfem binary and mpirun).
 find_package(nlohmann_json 3.10 REQUIRED)
 pkm_add_test(NAME batch_tests SOURCES batch_test_support.cpp batch_store_test.cpp batch_report_test.cpp study_test.cpp
+             record_check_test.cpp
              LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS fast)
 pkm_add_test(NAME batch_cli_tests SOURCES batch_test_support.cpp batch_cli_test.cpp
              LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
 target_compile_definitions(batch_cli_tests PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
                            PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(batch_cli_tests pkmfem)
+pkm_add_test(NAME batch_interrupt_tests SOURCES batch_test_support.cpp batch_interrupt_test.cpp
+             LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
+target_compile_definitions(batch_interrupt_tests PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
+                           PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
+add_dependencies(batch_interrupt_tests pkmfem)

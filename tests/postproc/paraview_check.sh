@@ -2,19 +2,24 @@
 # ParaView itself (Debian's 5.11, pvpython from scripts/fetch-paraview-python.sh) opens the
 # VTK files pkmfem writes and Warp By Vector deforms them by exactly scale x displacement:
 # the beam and solid leg of `pkmfem compare` (six load cases in one .pvd) and the poses of a
-# `pkmfem batch` sweep; postproc/paraview/open_results.py opens the batch folder and saves
-# its view. Checks in postproc/paraview/check_vtk.py; any failure exits non-zero.
+# `pkmfem batch` sweep; postproc/paraview/open_results.py opens the compare and batch folders
+# and saves its view as a screenshot and a ParaView state, which postproc/paraview/check_state.py
+# loads back in a fresh pvpython and renders again (it must match the screenshot). Checks in
+# postproc/paraview/check_vtk.py and check_state.py; any failure exits non-zero. The
+# screenshots stay in WORK_DIR: open_results*.png (the views), *_reloaded.png (from the state).
 #   paraview_check.sh PKMFEM SOURCE_DIR PVPYTHON WORK_DIR
 set -euo pipefail
 pkmfem=$1 src=$2 pvpython=$3 work=$4
 rm -rf "$work"
 mkdir -p "$work"
 check="$src/postproc/paraview/check_vtk.py"
+open_results="$src/postproc/paraview/open_results.py"
 
 echo "== beam leg, config I home (pkmfem compare)"
 "$pkmfem" compare "$src/cases/default.toml" --out "$work/beam" >"$work/beam.log"
 "$pvpython" "$check" "$work/beam/leg_load_cases.pvd" --field displacement_m --field rotation_rad \
   --cell-field part_id --cell-field axial_force_N --cell-field bending_moment_N_m --screenshot "$work/beam.png"
+"$pvpython" "$open_results" "$work/beam" --load-case My --screenshot "$work/open_results_compare.png"
 
 echo "== solid leg (tet10, 6 mm), distributing face coupling"
 "$pkmfem" compare "$src/cases/config1_home.toml" --fe solid --set fe.element_size_mm=6 \
@@ -30,7 +35,7 @@ grep -q '^grid = \[3, 5\]' "$work/study.toml" && grep -q '^vtk = true' "$work/st
 "$pkmfem" batch "$work/study.toml" --out "$work/batch" >"$work/batch.log" 2>&1
 "$pvpython" "$check" "$work/batch/vtk/fig8.pvd" --field displacement_m_Fz --field displacement_m_Mx \
   --cell-field part_id --screenshot "$work/batch_check.png"
-"$pvpython" "$src/postproc/paraview/open_results.py" "$work/batch" --load-case Mx --screenshot "$work/open_results.png"
+"$pvpython" "$open_results" "$work/batch" --load-case Mx --screenshot "$work/open_results.png"
 test -s "$work/open_results.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
 
 echo "== batch with the solid leg (2 x 2 poses, tet10 6 mm): <set>.solid.pvd with von Mises"
@@ -41,8 +46,12 @@ sed -e 's/^grid = \[37, 73\]/grid = [2, 2]/' -e 's/^vtk = false/vtk = true/' \
   >"$work/solid_batch.log" 2>&1
 "$pvpython" "$check" "$work/solid_batch/vtk/fig8.solid.pvd" --field displacement_m_Fz --field von_mises_Pa_Fz \
   --field stress_Pa_Fz --cell-field part_id --screenshot "$work/solid_batch_check.png"
-"$pvpython" "$src/postproc/paraview/open_results.py" "$work/solid_batch" --set fig8 --color von_mises \
-  --screenshot "$work/open_results_solid.png" | tee "$work/open_results_solid.log"
+"$pvpython" "$open_results" "$work/solid_batch" --set fig8 --pose 2 --color von_mises \
+  --screenshot "$work/open_results_solid.png" --state "$work/open_results_solid.pvsm" | tee "$work/open_results_solid.log"
 grep -q "fig8.solid.pvd: warp displacement_m_Fz .* coloured by von_mises_Pa_Fz" "$work/open_results_solid.log"
 test -s "$work/open_results_solid.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
+
+echo "== open_results.py's states (saved beside its screenshots) load back and show the same views"
+"$pvpython" "$src/postproc/paraview/check_state.py" "$work/open_results_compare.pvsm" "$work/open_results.pvsm" \
+  "$work/open_results_solid.pvsm"
 echo "paraview_check: all ParaView checks passed ($work)"
