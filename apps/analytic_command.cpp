@@ -17,6 +17,7 @@
 #include "apps/pose_limits.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
+#include "casefile/case_stiffness.hpp"
 #include "casefile/printed_values.hpp"
 #include "core/error.hpp"
 #include "core/matrix6.hpp"
@@ -239,7 +240,7 @@ void register_analytic_command(CLI::App& app) {
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
     const std::string violation = limit_violation(
         c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "analytic");
-    const auto r = analytic::evaluate_stiffness(constants, state);
+    const auto r = casefile::evaluate_case_stiffness(c, constants, state);
     const auto ix = analytic::stiffness_indices(r.stiffness.k);
     require_finite(r.stiffness.k, ix, c.path);
     if (opts->cases.json) {

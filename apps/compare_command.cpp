@@ -11,6 +11,7 @@
 #include "apps/pose_limits.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
+#include "casefile/case_stiffness.hpp"
 #include "core/atomic_file.hpp"
 #include "core/units.hpp"
 #include "geometry/errors.hpp"
@@ -96,12 +97,14 @@ void register_compare_command(CLI::App& app) {
                                 "\" is not SI; the FE model can only be compared in SI");
     }
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto an = analytic::evaluate_stiffness(constants, state);
+    const auto an = casefile::evaluate_case_stiffness(c, constants, state);
 
     casefile::FeSpec fe = c.fe;
     if (!opts->fe.empty()) fe.discretisation = casefile::parse_discretisation(opts->fe);
     if (!opts->theory.empty()) fe.beam_theory = casefile::parse_beam_theory(opts->theory);
-    const auto fe_eval = pipeline::evaluate_fe(c, fe, state, an.stiffness.reference_point_m);
+    const bool solid = fe.discretisation == casefile::FeDiscretisation::solid;
+    const auto fe_eval =
+        pipeline::evaluate_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
     const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
                                                     an.stiffness.characteristic_length_m);
     postproc::ComparisonOptions co;

@@ -11,6 +11,7 @@
 #include "apps/fe_commands.hpp"
 #include "apps/pose_limits.hpp"
 #include "casefile/case_file.hpp"
+#include "casefile/case_stiffness.hpp"
 #include "core/atomic_file.hpp"
 #include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -52,8 +53,8 @@ void register_convergence_command(CLI::App& app) {
     const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
     const std::string violation = limit_violation(
         c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "convergence");
-    const auto an = analytic::evaluate_stiffness(
-        analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
+    const auto an = casefile::evaluate_case_stiffness(
+        c, analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
     const auto& conv = an.stiffness;
     auto homogenised = [&conv](const Matrix6& k) {
       return analytic::homogenise(k, conv.homogenisation, conv.characteristic_length_m);
@@ -77,7 +78,8 @@ void register_convergence_command(CLI::App& app) {
       fe.discretisation = casefile::FeDiscretisation::solid;
       fe.solid.element_size_m = opts->coarsest_mm * 1e-3 / std::pow(opts->ratio, l);
       fe.solid.axial_element_length_m = fe.solid.element_size_m;
-      const auto r = pipeline::evaluate_fe(c, fe, state, conv.reference_point_m);
+      std::cerr << fmt::format("level {} of {}:\n", l + 1, opts->levels);
+      const auto r = pipeline::evaluate_fe(c, fe, state, conv.reference_point_m, &std::cerr);
       const Matrix6 k = homogenised(r->condensation.stiffness);
       levels.push_back(
           {fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k, eigenvalues(k)});

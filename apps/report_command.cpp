@@ -119,7 +119,15 @@ void register_report_command(CLI::App& app) {
 #ifdef PKM_SOURCE_DIR
     o.source_dir = PKM_SOURCE_DIR;
 #endif
-    const auto result = postproc::write_report(in, o);
+    postproc::ReportResult result;
+    try {
+      result = postproc::write_report(in, o);
+    } catch (const core::Error& e) {
+      // The default folder is inside the store, which may be read-only (an archive).
+      if (e.kind() != core::ErrorKind::io || !opts->out.empty()) throw;
+      throw core::Error(core::ErrorKind::io,
+                        std::string(e.what()) + " (the report goes into DIR/report by default: give --out DIR)");
+    }
     if (opts->json) {
       nlohmann::json j = {
           {"program", "pkmfem"}, {"version", PKMFEM_VERSION}, {"command", "report"}, {"dir", opts->dir}};

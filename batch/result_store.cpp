@@ -153,7 +153,7 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
   if (lock) {
     const std::string lp = (root / "pkmfem-store.lock").string();
     s.lock_fd_ = ::open(lp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (s.lock_fd_ < 0) throw StoreError(fmt::format("{}: cannot open the lock file", lp));
+    if (s.lock_fd_ < 0) throw StoreError(fmt::format("{}: cannot open the lock file: {}", lp, std::strerror(errno)));
     if (::flock(s.lock_fd_, LOCK_EX | LOCK_NB) != 0) {
       throw StoreError(fmt::format("{}: another pkmfem batch is writing to this results store", dir));
     }

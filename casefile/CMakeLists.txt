@@ -5,6 +5,7 @@ pkm_add_library(casefile SOURCES
   table_reader.cpp
   coordinate_box.cpp
   case_file.cpp
+  case_stiffness.cpp
   physical_section.cpp
   printed_values.cpp
   fe_section.cpp

@@ -12,16 +12,19 @@ namespace pkm::casefile {
 
 analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file) {
   analytic::PhysicalParameters p;
-  auto positive = [&r](const char* key) {
+  // Each input within the range of a real leg, checked where it enters (the case file and
+  // --set alike), so that no derived quantity (a drive stiffness, a section, K) can overflow,
+  // underflow or lose definiteness in floating point for want of a check.
+  auto ranged = [&r](const char* key, double lo, double hi, const char* unit) {
     const double v = r.number(key);
-    r.require_range(key, v, 1e-300, 1e300, "");
+    r.require_range(key, v, lo, hi, unit);
     return v;
   };
-  p.youngs_modulus_pa = positive("youngs_modulus_pa");
-  p.link_area_m2 = positive("link_area_m2");
-  p.link_bending_inertia_m4 = positive("link_bending_inertia_m4");
-  p.link_outer_diameter_m = core::mm_to_m(positive("link_outer_diameter_mm"));
-  p.link_inner_diameter_m = core::mm_to_m(r.number("link_inner_diameter_mm"));
+  p.youngs_modulus_pa = ranged("youngs_modulus_pa", 1e6, 1e13, "Pa");
+  p.link_area_m2 = ranged("link_area_m2", 1e-12, 1.0, "m^2");
+  p.link_bending_inertia_m4 = ranged("link_bending_inertia_m4", 1e-24, 1.0, "m^4");
+  p.link_outer_diameter_m = core::mm_to_m(ranged("link_outer_diameter_mm", 0.01, 1e4, "mm"));
+  p.link_inner_diameter_m = core::mm_to_m(ranged("link_inner_diameter_mm", 0.0, 1e4, "mm"));
   if (auto file = r.optional_string("joint_stiffness_file")) {
     // The file replaces both joint stiffnesses; giving them too would leave two sources of
     // one number, so it is an error rather than a precedence rule.
@@ -48,13 +51,13 @@ analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_st
     p.r_joint_stiffness_n_per_m = f.krp.value_n_per_m;
     if (joint_stiffness_file != nullptr) *joint_stiffness_file = resolved;
   } else {
-    p.s_joint_stiffness_n_per_m = positive("s_joint_stiffness_n_per_m");
-    p.r_joint_stiffness_n_per_m = positive("r_joint_stiffness_n_per_m");
+    p.s_joint_stiffness_n_per_m = ranged("s_joint_stiffness_n_per_m", 1.0, 1e15, "N/m");
+    p.r_joint_stiffness_n_per_m = ranged("r_joint_stiffness_n_per_m", 1.0, 1e15, "N/m");
   }
-  p.servo_torsional_stiffness_n_m_per_rad = positive("servo_torsional_stiffness_n_m_per_rad");
-  p.screw_friction_coefficient = positive("screw_friction_coefficient");
-  p.screw_pitch_diameter_m = core::mm_to_m(positive("screw_pitch_diameter_mm"));
-  p.screw_lead_m = core::mm_to_m(positive("screw_lead_mm"));
+  p.servo_torsional_stiffness_n_m_per_rad = ranged("servo_torsional_stiffness_n_m_per_rad", 1e-3, 1e12, "N m/rad");
+  p.screw_friction_coefficient = ranged("screw_friction_coefficient", 1e-6, 1.0, "");
+  p.screw_pitch_diameter_m = core::mm_to_m(ranged("screw_pitch_diameter_mm", 0.01, 1e4, "mm"));
+  p.screw_lead_m = core::mm_to_m(ranged("screw_lead_mm", 1e-3, 1e4, "mm"));
   r.finish();
   try {
     analytic::validate(p);

@@ -43,6 +43,7 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(ErrorKind::io, "cannot write " + path + ": " + std::strerror(errno));
+    errno = 0;
     try {
       write(out);
     } catch (...) {  // the writer's own error: no half-written temporary is left behind
@@ -50,16 +51,22 @@ void write_file_atomically(const std::string& path, const std::function<void(std
       std::remove(tmp.c_str());
       throw;
     }
-    errno = 0;
-    out.flush();
+    // A full disk fails the stream inside write() (a buffer overflow writing out), which is
+    // when errno holds the reason (ENOSPC); after that, at the flush.
+    int err = out ? 0 : errno;
+    if (out) {
+      errno = 0;
+      out.flush();
+      err = errno;
+    }
     if (!out) {
-      const int err = errno;
       std::remove(tmp.c_str());
       throw Error(ErrorKind::io, "cannot write " + path + ": " + (err != 0 ? std::strerror(err) : "the stream failed"));
     }
+    errno = 0;
     out.close();
     if (out.fail()) {
-      const int err = errno;
+      err = errno;
       std::remove(tmp.c_str());
       throw Error(ErrorKind::io,
                   "cannot write " + path + ": " + (err != 0 ? std::strerror(err) : "closing the file failed"));

@@ -1,5 +1,7 @@
 #include "pipeline/leg_evaluation.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 
 #include "analytic/component_stiffness.hpp"
@@ -23,8 +25,14 @@ mesh::LegFeProperties fe_properties(const casefile::CaseFile& c) {
 }
 
 std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
-                                          const geometry::LegState& state, const Eigen::Vector3d& reference_point_m) {
+                                          const geometry::LegState& state, const Eigen::Vector3d& reference_point_m,
+                                          std::ostream* log) {
   const auto t0 = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& what) {
+    if (log == nullptr) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    *log << fmt::format("fe: {:7.1f} s  {}\n", s, what) << std::flush;
+  };
   auto r = std::make_unique<FeEvaluation>();
   mesh::LegFeProperties props = fe_properties(c);
   props.poisson_ratio = fe.poisson_ratio;
@@ -43,9 +51,14 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
     mesh::LegSolidOptions o = fe.solid;
     o.joint_springs = fe.joint_springs;
     o.reference_point_m = reference_point_m;
+    say(fmt::format("meshing the solid leg with Gmsh ({}, element size {:.3g} mm)",
+                    o.element == fem::SolidType::Tet10 ? "tet10" : "hex20", o.element_size_m * 1e3));
     r->leg = mesh::build_leg_solid_model(state, props, o);
   }
+  say(fmt::format("model: {} nodes, {} solid and {} beam elements; assembling and factorizing (CHOLMOD)",
+                  r->leg.model.num_nodes(), r->leg.model.solids().size(), r->leg.model.beams().size()));
   r->analysis = std::make_unique<fem::StaticAnalysis>(r->leg.model, analysis_options);
+  say(fmt::format("factorized, {} DOFs; solving the six unit load cases", r->analysis->dofs().size()));
   std::vector<fem::LoadCase> cases(6);
   const std::array<const char*, 6> names{"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   for (int j = 0; j < 6; ++j) {
@@ -56,6 +69,7 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   r->unit_loads = r->analysis->solve(cases);
   r->condensation = r->analysis->condense(r->leg.reference_node);
   r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  say("solved and condensed to the 6x6 stiffness at the reference node");
   return r;
 }
 

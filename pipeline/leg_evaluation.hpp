@@ -3,6 +3,7 @@
 // six unit load cases at the reference node, condensed to the 6x6 stiffness there.
 #include <Eigen/Core>
 #include <memory>
+#include <ostream>
 
 #include "casefile/case_file.hpp"
 #include "fem/static_analysis.hpp"
@@ -26,8 +27,11 @@ struct FeEvaluation {
 /// Builds and solves the FE model of `state` as the case's [fe] says, with the wrench
 /// applied at `reference_point_m`. `fe` overrides the case's [fe] (the CLI's --fe, --theory).
 /// Throws casefile::CaseError for an FE variant that does not exist yet, fem/mesh errors otherwise.
+/// With `log`, each stage (meshing, assembly and factorization, solves) is announced and
+/// timed there as a plain line: the solid leg takes seconds to minutes.
 [[nodiscard]] std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                                         const geometry::LegState& state,
-                                                        const Eigen::Vector3d& reference_point_m);
+                                                        const Eigen::Vector3d& reference_point_m,
+                                                        std::ostream* log = nullptr);
 
 }  // namespace pkm::pipeline

@@ -159,7 +159,7 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
        "near zero and reported as 0.</li>";
   h += "<li>Analytic options: " + esc(data["analytic_options"].dump()) + "</li>";
   h += "<li>FE beam options: " + esc(data["fe_options"].dump()) + "</li>";
-  std::string plot_versions = "not run";
+  std::string plot_versions;  // empty: no figures were made
   for (const auto& f : figures) {
     const fs::path v = fs::path(f).parent_path() / "versions.json";
     std::ifstream in(v);
@@ -172,10 +172,10 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     }
     break;
   }
-  h += fmt::format(
-      "<li>Batch written by pkmfem {}; report by pkmfem {}; figures by postproc/report_plots.py with {}."
-      "</li></ul>\n",
-      esc(data.value("batch_version", "?")), esc(o.program_version), esc(plot_versions));
+  const std::string figures_by =
+      plot_versions.empty() ? "no figures made" : "figures by postproc/report_plots.py with " + plot_versions;
+  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; {}.</li></ul>\n",
+                   esc(data.value("batch_version", "?")), esc(o.program_version), esc(figures_by));
 
   const double tol = data.value("compare_tolerance", 1e-6);
   h += "<h2>Where the paper's model holds</h2>\n";

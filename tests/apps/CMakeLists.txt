@@ -8,3 +8,11 @@ add_dependencies(cli_tests pkmfem)
 add_test(NAME pkmfem_loads_no_fe_library
          COMMAND bash -c "set -o pipefail; libs=$(ldd \"$1\") && ! grep -E 'libgmsh|libcholmod|libumfpack|libmpi|libTKernel' <<< \"$libs\"" _ $<TARGET_FILE:pkmfem>)
 set_tests_properties(pkmfem_loads_no_fe_library PROPERTIES LABELS fast)
+
+# Seeded mutation fuzzing of the shipped cases through the pose, analytic and compare
+# handlers, in process (the same apps and exit-code mapping as the programs).
+pkm_add_test(NAME case_fuzz_tests
+  SOURCES case_fuzz_test.cpp ${PROJECT_SOURCE_DIR}/apps/pose_command.cpp ${PROJECT_SOURCE_DIR}/apps/analytic_command.cpp
+          ${PROJECT_SOURCE_DIR}/apps/compare_command.cpp
+  LIBS pkm_app_common pkm::pipeline pkm::casefile pkm::postproc pkm::analytic pkm::geometry fmt::fmt)
+target_compile_definitions(case_fuzz_tests PRIVATE PKMFEM_VERSION="${PROJECT_VERSION}")

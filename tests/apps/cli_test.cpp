@@ -51,17 +51,20 @@ TEST(Cli, HelpOnEverySubcommand) {
 }
 
 // The error root: every error of the user's making exits 1 with its kind named, never 3
-// ("internal"). A Young's modulus of 0.5 Pa makes the beam leg's stiffness indefinite in
-// floating point (numerical); a lead of 1e-300 mm an infinite drive stiffness (input); an
-// unknown key a case-file error (input); a folder that is no results store an io error.
+// ("internal"). A Young's modulus of 0.5 Pa and a lead of 1e-300 mm are outside their ranges
+// (input, naming the key); a servo of 1e-3 N m/rad is in range but makes the paper's series
+// compliance of Eq. 43a negative (numerical, naming the file and the drive keys); an unknown
+// key a case-file error (input); a folder that is no results store an io error.
 TEST(Cli, TheUsersErrorsExitOneWithTheirKind) {
   const std::string out =
       (std::filesystem::temp_directory_path() / ("pkmfem-cli-kinds-" + std::to_string(::getpid()))).string();
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"compare " + shipped("default.toml") + " --no-chain --set physical.youngs_modulus_pa=0.5 --out " + out,
-       "pkmfem: numerical error: "},
+       "pkmfem: input error: " + shipped("default.toml") + " (--set): [physical] youngs_modulus_pa: value 0.5 Pa"},
       {"compare " + shipped("default.toml") + " --no-chain --set physical.screw_lead_mm=1e-300 --out " + out,
-       "pkmfem: input error: "},
+       "pkmfem: input error: " + shipped("default.toml") + " (--set): [physical] screw_lead_mm: value 1e-300 mm"},
+      {"analytic " + shipped("default.toml") + " --set physical.servo_torsional_stiffness_n_m_per_rad=1e-3",
+       "pkmfem: numerical error: " + shipped("default.toml") + ": [physical]: limb 1: the series compliance"},
       {"pose " + shipped("default.toml") + " --set mechanism.bogus_mm=1", "pkmfem: input error: "},
       {"report " + out + "/not-a-store", "pkmfem: io error: "}};
   std::filesystem::create_directories(out + "/not-a-store");
@@ -113,13 +116,14 @@ TEST(Cli, AnalyticSaysWhenThePoseBreaksALimit) {
   EXPECT_TRUE(home["result"]["within_limits"].get<bool>());
 }
 
-// A modulus of 1e-300 Pa makes K underflow to a singular matrix (trace(K^-1) infinite): a
-// numerical error naming the case, never a printed "inf" with exit 0.
+// A modulus of 1e-300 Pa would make K underflow to a singular matrix (trace(K^-1) infinite):
+// refused where it enters, naming the key, its value and the range, never a printed "inf".
 TEST(Cli, AnalyticNeverPrintsANonFiniteStiffness) {
   const auto r = run("analytic " + shipped("default.toml") + " --set physical.youngs_modulus_pa=1e-300", true);
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find("pkmfem: numerical error: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("default.toml"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pkmfem: input error: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("youngs_modulus_pa"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("out of range [1000000, 10000000000000] Pa"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("inf\n"), std::string::npos) << r.out;
 }
 
