@@ -116,6 +116,24 @@ TEST(Cli, AnalyticSaysWhenThePoseBreaksALimit) {
   EXPECT_TRUE(home["result"]["within_limits"].get<bool>());
 }
 
+// The shipped configuration-III home breaks limb 3's R-joint limit (170 deg > 165 deg) and says
+// so in the case ([pose] allow_limit_violations): every command meant for it runs there, and
+// each output names the violation and who allowed it; a mutant without that key is refused.
+TEST(Cli, TheShippedConfigurationThreeHomeRunsAndSaysItBreaksALimit) {
+  const auto c = run("compare " + shipped("config3_home.toml") + " --fe beam --no-chain", true);
+  ASSERT_EQ(c.exit_code, 0) << c.out;
+  EXPECT_NE(c.out.find("warning: OUTSIDE THE LIMITS: limb 3: R-joint angle 170.0"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("(allowed by [pose] allow_limit_violations = true in " + shipped("config3_home.toml")),
+            std::string::npos)
+      << c.out;
+  const auto a = nlohmann::json::parse(run("analytic " + shipped("config3_home.toml") + " --json").out);
+  EXPECT_FALSE(a["result"]["within_limits"].get<bool>());
+  const auto refused =
+      run("analytic " + shipped("config3_home.toml") + " --set pose.allow_limit_violations=false", true);
+  EXPECT_EQ(refused.exit_code, 1) << refused.out;
+  EXPECT_NE(refused.out.find("[pose] allow_limit_violations = true"), std::string::npos) << refused.out;
+}
+
 // A modulus of 1e-300 Pa would make K underflow to a singular matrix (trace(K^-1) infinite):
 // refused where it enters, naming the key, its value and the range, never a printed "inf".
 TEST(Cli, AnalyticNeverPrintsANonFiniteStiffness) {
