@@ -16,7 +16,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_app_common PUBLIC pkm::core pkm::geometry CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt pkm::compile_options)
 
-add_executable(pkmfem-fe fe_main.cpp compare_command.cpp convergence_command.cpp batch_command.cpp
+add_executable(pkmfem-fe fe_main.cpp compare_command.cpp convergence_command.cpp batch_command.cpp mpi_launch.cpp
   report_command.cpp joints_command.cpp)
 target_compile_definitions(pkmfem-fe PRIVATE ${pkm_app_definitions})
 target_link_libraries(pkmfem-fe PRIVATE pkm_app_common pkm::batch pkm::joints pkm::pipeline pkm::casefile

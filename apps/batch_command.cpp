@@ -10,10 +10,12 @@
 
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
+#include "apps/mpi_launch.hpp"
 #include "batch/batch_runner.hpp"
 #include "batch/mpi_runner.hpp"
 #include "batch/stop_request.hpp"
 #include "casefile/case_file.hpp"
+#include "core/error.hpp"
 
 namespace pkm::apps {
 
@@ -26,7 +28,19 @@ struct BatchCliOptions {
   std::optional<std::int64_t> max_new_poses;  ///< absent: no limit
   std::string progress = "auto";
   bool quiet = false;
+  int ranks = 0;  ///< 0: this process (or the ranks mpirun started)
 };
+
+// The batch command line again, without --ranks: what each rank runs.
+std::vector<std::string> rank_arguments(const BatchCliOptions& o) {
+  std::vector<std::string> a{"batch",  o.cases.case_path,      "--out",      o.out,
+                             "--jobs", std::to_string(o.jobs), "--progress", o.progress};
+  for (const auto& s : o.cases.overrides) a.insert(a.end(), {"--set", s});
+  if (o.max_new_poses) a.insert(a.end(), {"--max-poses", std::to_string(*o.max_new_poses)});
+  if (o.quiet) a.emplace_back("--quiet");
+  if (o.cases.json) a.emplace_back("--json");
+  return a;
+}
 
 }  // namespace
 
@@ -45,7 +59,19 @@ void register_batch_command(CLI::App& app) {
                   "plain")
       ->check(CLI::IsMember({"auto", "line", "plain"}));
   sub->add_flag("--quiet", opts->quiet, "no progress or summary on stderr");
+  sub->add_option("--ranks", opts->ranks,
+                  "run over N MPI ranks on this machine: pkmfem starts mpirun itself, and Ctrl-C then stops the "
+                  "job cleanly (exit 4) as it does a single process")
+      ->check(CLI::Range(2, 1024));
   sub->callback([opts]() {
+    if (opts->ranks > 0) {
+      if (batch::launched_by_mpi()) {
+        throw core::Error(core::ErrorKind::input, "batch: --ranks starts mpirun itself; under mpirun give no --ranks");
+      }
+      const int status = run_under_mpirun(opts->ranks, rank_arguments(*opts));
+      if (status != 0) throw CLI::RuntimeError(status);
+      return;
+    }
     batch::install_stop_handlers();  // before the case is read: a signal in the first second stops cleanly
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     batch::BatchOptions o;

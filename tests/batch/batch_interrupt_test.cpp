@@ -3,7 +3,8 @@
 // with exit status 4, keep every finished record (valid: the rerun accepts them), write
 // results.csv over them, and a rerun finishes the study. Under mpirun: SIGUSR1 to mpirun
 // (forwarded to the ranks) exits 4; SIGINT to mpirun ends the job with mpirun's own status
-// after rank 0 has written results.csv. Slow: real solid poses (tet10, 3 mm, a few seconds
+// after rank 0 has written results.csv; SIGINT to `batch --ranks N` (pkmfem's own mpirun
+// launcher) exits 4. Slow: real solid poses (tet10, 3 mm, a few seconds
 // each) so that a pose is running when the signal arrives.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -171,6 +172,20 @@ TEST(BatchInterrupt, UnderMpirun) {
     EXPECT_GE(csv_rows(dir), 1U);
     expect_rerun_finishes(dir, 4);
   }
+}
+
+TEST(BatchInterrupt, CtrlCUnderTheRanksLauncherExitsFour) {
+  // `batch --ranks 2` starts mpirun in its own process group and turns SIGINT into the
+  // SIGUSR1 that mpirun forwards: the job stops cleanly and the status is 4, not mpirun's 1.
+  const std::string dir = test::fresh_dir("interrupt_ranks");
+  const auto f = run_and_signal(batch_command(dir, 4) + " --ranks 2", SIGINT, std::chrono::milliseconds(300),
+                                dir + "/records", test::fresh_dir("interrupt_log"));
+  EXPECT_EQ(f.status, 4);
+  EXPECT_LT(f.after_signal, 4.0);
+  ASSERT_TRUE(fs::exists(dir + "/results.csv"));
+  EXPECT_GE(csv_rows(dir), 1U);
+  EXPECT_LE(csv_rows(dir), test::read_records(dir).size());
+  expect_rerun_finishes(dir, 4);
 }
 
 }  // namespace
