@@ -62,6 +62,10 @@ void worker(const casefile::CaseFile& c, const std::string& dir, const WorkerSet
   // sends rank 0 only their table entries: the JSON parse, serialisation and file writes of
   // every record would otherwise all fall on rank 0, which also evaluates (Amdahl).
   const RecordWriter writer(dir, store_identity(c));
+  // A stop leaves a rank the same grace as rank 0 for its running pose; then it leaves too
+  // (exit 4), rather than wait for the SIGKILL mpirun sends a second after ending the job.
+  StopWatchdog watchdog([] {},
+                        [] { std::cerr << "pkmfem batch: a rank >= 1: interrupted; its running pose is abandoned\n"; });
   std::size_t exit_after = 0;
   if (const char* e = std::getenv("PKMFEM_TEST_RANK_EXIT_AFTER")) exit_after = std::strtoull(e, nullptr, 10);
   std::size_t sent = 0;
@@ -112,6 +116,7 @@ void worker(const casefile::CaseFile& c, const std::string& dir, const WorkerSet
   }
   while (in_flight-- > 0) (void)receive_task();  // the work is out: the other reply is empty too
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagDone, MPI_COMM_WORLD);
+  watchdog.finished();
 }
 
 BatchSummary coordinator(BatchSession& session, const MpiEnvironment& env, const BatchOptions& o) {

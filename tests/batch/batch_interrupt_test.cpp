@@ -181,7 +181,7 @@ TEST(BatchInterrupt, CtrlCUnderTheRanksLauncherExitsFour) {
   const auto f = run_and_signal(batch_command(dir, 4) + " --ranks 2", SIGINT, std::chrono::milliseconds(300),
                                 dir + "/records", test::fresh_dir("interrupt_log"));
   EXPECT_EQ(f.status, 4);
-  EXPECT_LT(f.after_signal, 4.0);
+  EXPECT_LT(f.after_signal, 3.0);  // measured 1.6 s on 2 idle cores
   ASSERT_TRUE(fs::exists(dir + "/results.csv"));
   EXPECT_GE(csv_rows(dir), 1U);
   EXPECT_LE(csv_rows(dir), test::read_records(dir).size());
