@@ -237,7 +237,7 @@ void register_analytic_command(CLI::App& app) {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto options = model_options(c, opts->model);
     const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+    const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
         c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "analytic");
     const auto r = casefile::evaluate_case_stiffness(c, constants, state);

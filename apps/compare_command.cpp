@@ -84,7 +84,7 @@ void register_compare_command(CLI::App& app) {
   add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+    const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
         c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "compare");
     const std::string limit_note = violation.empty() ? "" : " — " + violation;
@@ -104,7 +104,7 @@ void register_compare_command(CLI::App& app) {
     if (!opts->theory.empty()) fe.beam_theory = casefile::parse_beam_theory(opts->theory);
     const bool solid = fe.discretisation == casefile::FeDiscretisation::solid;
     const auto fe_eval =
-        pipeline::evaluate_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
+        pipeline::evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
     const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
                                                     an.stiffness.characteristic_length_m);
     postproc::ComparisonOptions co;

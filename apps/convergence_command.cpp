@@ -50,7 +50,7 @@ void register_convergence_command(CLI::App& app) {
   add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+    const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
         c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "convergence");
     const auto an = casefile::evaluate_case_stiffness(
@@ -63,7 +63,7 @@ void register_convergence_command(CLI::App& app) {
     beam.discretisation = casefile::FeDiscretisation::beam;
     beam.beam_theory = fem::BeamTheory::Timoshenko;
     const Matrix6 k_beam =
-        homogenised(pipeline::evaluate_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness);
+        homogenised(pipeline::evaluate_case_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness);
 
     struct Level {
       double size_m;
@@ -79,7 +79,7 @@ void register_convergence_command(CLI::App& app) {
       fe.solid.element_size_m = opts->coarsest_mm * 1e-3 / std::pow(opts->ratio, l);
       fe.solid.axial_element_length_m = fe.solid.element_size_m;
       std::cerr << fmt::format("level {} of {}:\n", l + 1, opts->levels);
-      const auto r = pipeline::evaluate_fe(c, fe, state, conv.reference_point_m, &std::cerr);
+      const auto r = pipeline::evaluate_case_fe(c, fe, state, conv.reference_point_m, &std::cerr);
       const Matrix6 k = homogenised(r->condensation.stiffness);
       levels.push_back(
           {fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k, eigenvalues(k)});

@@ -4,14 +4,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
+#include "batch/stop_request.hpp"
 #include "core/error.hpp"
 
 namespace pkm::apps {
@@ -50,16 +54,19 @@ int run_under_mpirun(int ranks, const std::vector<std::string>& args) {
   argv.push_back(ec ? std::string("pkmfem-fe") : self);
   argv.insert(argv.end(), args.begin(), args.end());
 
+  // Stop signals are counted by the handler and forwarded by the polling loop below, which
+  // also sees a stop that arrived before this function (batch::stop_requested, the handlers
+  // pkmfem-fe installs at start): nothing can fall between a check and a blocking wait.
   struct sigaction sa {};
   sa.sa_handler = count_signal;
   sigemptyset(&sa.sa_mask);
-  for (const int sig : {SIGINT, SIGTERM}) ::sigaction(sig, &sa, nullptr);
+  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) ::sigaction(sig, &sa, nullptr);
 
   const pid_t child = ::fork();
   if (child < 0) throw core::Error(core::ErrorKind::io, std::string("batch --ranks: fork: ") + std::strerror(errno));
   if (child == 0) {
     ::setpgid(0, 0);  // out of the terminal's foreground group: Ctrl-C reaches only pkmfem
-    for (const int sig : {SIGINT, SIGTERM}) std::signal(sig, SIG_DFL);
+    for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, SIG_DFL);
     std::vector<char*> cargv;
     for (auto& a : argv) cargv.push_back(a.data());
     cargv.push_back(nullptr);
@@ -71,7 +78,7 @@ int run_under_mpirun(int ranks, const std::vector<std::string>& args) {
   int forwarded = 0;
   for (;;) {
     int status = 0;
-    const pid_t r = ::waitpid(child, &status, 0);
+    const pid_t r = ::waitpid(child, &status, WNOHANG);
     if (r == child) {
       if (WIFEXITED(status)) return WEXITSTATUS(status);
       return 128 + WTERMSIG(status);
@@ -79,11 +86,14 @@ int run_under_mpirun(int ranks, const std::vector<std::string>& args) {
     if (r < 0 && errno != EINTR) {
       throw core::Error(core::ErrorKind::internal, std::string("batch --ranks: waitpid: ") + std::strerror(errno));
     }
-    // Interrupted by a signal: the first stops the job cleanly, a further one ends it.
-    while (forwarded < g_signals.load()) {
+    // The first stop signal stops the job cleanly (SIGUSR1, which mpirun forwards to the
+    // ranks); a further one ends it (SIGINT: mpirun's own abort).
+    const int pending = std::max(g_signals.load(), batch::stop_requested() ? 1 : 0);
+    while (forwarded < pending) {
       ::kill(child, forwarded == 0 ? SIGUSR1 : SIGINT);
       ++forwarded;
     }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 

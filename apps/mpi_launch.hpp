@@ -2,8 +2,8 @@
 // `pkmfem batch --ranks N`: pkmfem starts mpirun itself, so that Ctrl-C ends an MPI batch as
 // it ends a single process (results.csv written, exit status 4). Under a plain `mpirun`,
 // Ctrl-C reaches mpirun, which kills the job and exits 1 (OpenMPI's rule); here mpirun runs
-// in its own process group, out of the terminal's reach, and pkmfem turns the first SIGINT or
-// SIGTERM into a SIGUSR1 to mpirun, which OpenMPI forwards to every rank as a stop request
+// in its own process group, out of the terminal's reach, and pkmfem turns the first SIGINT,
+// SIGTERM or SIGUSR1 into a SIGUSR1 to mpirun, which OpenMPI forwards to every rank as a stop request
 // (batch/stop_request.hpp). A second SIGINT is passed on as SIGINT: mpirun ends the job at once.
 #include <string>
 #include <vector>

@@ -16,7 +16,7 @@ void register_pose_command(CLI::App& app) {
   add_case_options(*sub, *opts);
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->case_path, opts->overrides);
-    const auto state = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+    const auto state = casefile::resolve_state(c);
     if (opts->json) {
       auto j = json_envelope("pose", *opts);
       j["result"] = postproc::pose_json(c.mechanism, state);

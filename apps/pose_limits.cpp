@@ -18,7 +18,8 @@ std::string limit_violation(const geometry::LegParameters& mechanism, const geom
     geometry::require_within_limits(mechanism, state);
   } catch (const geometry::PoseError& e) {
     if (!allowance.flag && !allowance.case_file) {
-      throw geometry::PoseError(std::string(e.what()) + " (pass --allow-limit-violations to " + command +
+      const std::string source = allowance.case_path.empty() ? "" : allowance.case_path + ": [pose]: ";
+      throw geometry::PoseError(source + e.what() + " (pass --allow-limit-violations to " + command +
                                     " anyway, or state it in the case: [pose] allow_limit_violations = true)",
                                 e.limb());
     }

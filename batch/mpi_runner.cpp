@@ -94,7 +94,8 @@ void worker(const casefile::CaseFile& c, const std::string& dir, const WorkerSet
     json entries = json::array();
     for (const auto idx : task) {
       // A stop (mpirun forwards SIGUSR1; SIGTERM from mpirun is followed by SIGKILL) ends the
-      // chunk after the running pose: the rest goes back unevaluated, rank 0 hands out no more.
+      // chunk after the running pose; its other poses stay unevaluated (rank 0, stopped too,
+      // hands out no more), and the rerun evaluates them.
       if (stop_requested()) break;
       if (idx >= poses.size()) {
         std::cerr << fmt::format("pkmfem batch: rank 0 sent pose {} of a study of {}\n", idx, poses.size());

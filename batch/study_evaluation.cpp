@@ -79,6 +79,16 @@ json current_error(const std::string& model) {
   return {{"model", model}, {"kind", core::to_string(kind)}, {"type", type}, {"message", message}};
 }
 
+// A stiffness that is not finite cannot be stored (JSON has no inf or NaN: it would become a
+// null that the store then refuses): it is the model's numerical error at this pose.
+void require_finite(const core::Matrix6& k, const std::string& model) {
+  if (!k.allFinite()) {
+    throw core::Error(
+        core::ErrorKind::numerical,
+        fmt::format("{}: the stiffness at this pose is not finite (an overflow or a singular model)", model));
+  }
+}
+
 }  // namespace
 
 const char* configuration_name(geometry::Configuration c) noexcept {
@@ -170,6 +180,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
       if (!casefile::is_fe(model)) {
         const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
         const core::Matrix6 k = analytic::evaluate_stiffness(constants, state).stiffness.k;
+        require_finite(k, name);
         m["k"] = postproc::matrix_json(k);
         m["indices"] = indices_json(k);
         analytic_results.emplace_back(name, k);
@@ -200,6 +211,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
                                     "unit loads of 1 N and 1 N m at the reference node, frame O");
           }
         }
+        require_finite(k, name);
         m["k"] = postproc::matrix_json(k);
         m["indices"] = indices_json(k);
         fe_results.emplace_back(name, k);

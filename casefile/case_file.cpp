@@ -15,6 +15,7 @@
 #include "core/units.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/forward_kinematics.hpp"
+#include "geometry/inverse_kinematics.hpp"
 
 namespace pkm::casefile {
 
@@ -218,6 +219,14 @@ geometry::PoseCoordinates resolve_pose(const CaseFile& c) {
     if (c.pose.q[i]) q.q[i] = *c.pose.q[i];
   }
   return q;
+}
+
+geometry::LegState resolve_state(const CaseFile& c) {
+  try {
+    return geometry::inverse_kinematics(c.mechanism, resolve_pose(c));
+  } catch (const geometry::PoseError& e) {
+    throw geometry::PoseError(fmt::format("{}: [pose]: {}", c.path, e.what()), e.limb());
+  }
 }
 
 }  // namespace pkm::casefile

@@ -66,4 +66,9 @@ struct CaseFile {
 /// forward kinematics run). Throws geometry::PoseError when the pose cannot be solved.
 [[nodiscard]] geometry::PoseCoordinates resolve_pose(const CaseFile& c);
 
+/// The leg's state at the case's pose (inverse kinematics of resolve_pose). A pose that
+/// cannot be solved is a geometry::PoseError whose message starts with the case file and
+/// "[pose]", so that it names its source like every other error about a case.
+[[nodiscard]] geometry::LegState resolve_state(const CaseFile& c);
+
 }  // namespace pkm::casefile

@@ -58,6 +58,19 @@ analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_st
   p.screw_friction_coefficient = ranged("screw_friction_coefficient", 1e-6, 1.0, "");
   p.screw_pitch_diameter_m = core::mm_to_m(ranged("screw_pitch_diameter_mm", 0.01, 1e4, "mm"));
   p.screw_lead_m = core::mm_to_m(ranged("screw_lead_mm", 1e-3, 1e4, "mm"));
+  // The drive stiffness the four drive keys make (Eqs. 38-40): 1/Ca = 2 Ksmi / (mu_c ds p).
+  // Each key in range can still give a drive stiffer than any joint by ten or more orders of
+  // magnitude, which no stiffness matrix survives in floating point: checked here, by name.
+  const double drive = 2.0 * p.servo_torsional_stiffness_n_m_per_rad /
+                       (p.screw_friction_coefficient * p.screw_pitch_diameter_m * p.screw_lead_m);
+  if (!(drive >= 1.0 && drive <= 1e13)) {
+    throw CaseError(fmt::format(
+        "{}: [physical]: the drive stiffness 2 servo_torsional_stiffness_n_m_per_rad / (screw_friction_coefficient x "
+        "screw_pitch_diameter_mm x screw_lead_mm) = 2 x {:g} / ({:g} x {:g} mm x {:g} mm) = {:.6g} N/m is outside "
+        "[1, 1e13] N/m (Table 2 gives 1.16e11 N/m)",
+        r.file(), p.servo_torsional_stiffness_n_m_per_rad, p.screw_friction_coefficient, p.screw_pitch_diameter_m * 1e3,
+        p.screw_lead_m * 1e3, drive));
+  }
   r.finish();
   try {
     analytic::validate(p);

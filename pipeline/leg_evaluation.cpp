@@ -6,6 +6,7 @@
 
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
+#include "core/error.hpp"
 
 namespace pkm::pipeline {
 
@@ -71,6 +72,23 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say("solved and condensed to the 6x6 stiffness at the reference node");
   return r;
+}
+
+std::unique_ptr<FeEvaluation> evaluate_case_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
+                                               const geometry::LegState& state,
+                                               const Eigen::Vector3d& reference_point_m, std::ostream* log) {
+  try {
+    return evaluate_fe(c, fe, state, reference_point_m, log);
+  } catch (const core::Error& e) {
+    if (e.kind() != core::ErrorKind::numerical) throw;
+    const auto props = fe_properties(c);
+    throw core::Error(core::ErrorKind::numerical,
+                      fmt::format("{}: the FE model of this case cannot be solved: {}; it is built from [physical] "
+                                  "youngs_modulus_pa = {:g}, the drive stiffness {:.6g} N/m (servo and screw keys), "
+                                  "s_joint_stiffness_n_per_m = {:g}, r_joint_stiffness_n_per_m = {:g}",
+                                  c.path, e.what(), props.youngs_modulus_pa, props.drive_stiffness_n_per_m,
+                                  c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m));
+  }
 }
 
 }  // namespace pkm::pipeline

@@ -34,4 +34,12 @@ struct FeEvaluation {
                                                         const Eigen::Vector3d& reference_point_m,
                                                         std::ostream* log = nullptr);
 
+/// evaluate_fe for a command about one case: a numerical failure of the FE model (a singular
+/// or indefinite stiffness) is rethrown as a numerical error that starts with the case file
+/// and names the [physical] stiffnesses the model was built from.
+[[nodiscard]] std::unique_ptr<FeEvaluation> evaluate_case_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
+                                                             const geometry::LegState& state,
+                                                             const Eigen::Vector3d& reference_point_m,
+                                                             std::ostream* log = nullptr);
+
 }  // namespace pkm::pipeline

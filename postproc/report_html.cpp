@@ -172,8 +172,9 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     }
     break;
   }
-  const std::string figures_by =
-      plot_versions.empty() ? "no figures made" : "figures by postproc/report_plots.py with " + plot_versions;
+  const std::string figures_by = figures.empty()         ? std::string("no figures made")
+                                 : plot_versions.empty() ? std::string("figures by postproc/report_plots.py")
+                                                         : "figures by postproc/report_plots.py with " + plot_versions;
   h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; {}.</li></ul>\n",
                    esc(data.value("batch_version", "?")), esc(o.program_version), esc(figures_by));
 

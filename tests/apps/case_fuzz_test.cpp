@@ -6,7 +6,7 @@
 // deleted or duplicated, a key misspelt, a table header damaged, the file truncated.
 // The contract (docs/user-guide.md, "Exit status"):
 //   - every run exits 0, 1 or 2 (never 3, "internal error", and never a crash);
-//   - exit 1 names its source: the case file's path, or a key that occurs in the case;
+//   - exit 1 names its source: the case file's path (then the key and value);
 //   - exit 0 prints only finite numbers (no nan or inf on stdout).
 // The counts are printed; PKM_FUZZ_MUTANTS sets the number of mutants (default 3000).
 #include <gtest/gtest.h>
@@ -146,22 +146,10 @@ CommandRun run_command(std::vector<std::string> args) {
   return r;
 }
 
-// Keys of a case text, for "names a key".
-std::vector<std::string> keys_of(const std::string& text) {
-  std::vector<std::string> keys;
-  static const std::regex re(R"(^\s*\[*\s*([A-Za-z_][A-Za-z0-9_.]*))");
-  for (const auto& line : split_lines(text)) {
-    std::smatch m;
-    if (std::regex_search(line, m, re)) keys.push_back(m[1]);
-  }
-  return keys;
-}
-
-bool names_a_source(const std::string& message, const std::string& path, const std::string& text) {
-  if (message.find(path) != std::string::npos) return true;
-  const auto keys = keys_of(text);
-  return std::any_of(keys.begin(), keys.end(),
-                     [&](const std::string& k) { return k.size() > 2 && message.find(k) != std::string::npos; });
+// An exit 1 must name the mutant's file: every message about a case starts from its path
+// (keys and values follow it), so a bare word of the case ("pose", "model") does not count.
+bool names_a_source(const std::string& message, const std::string& path) {
+  return message.find(path) != std::string::npos;
 }
 
 // "nan" or "inf" as a printed number (not inside a word such as "info" or "infinite").
@@ -201,8 +189,8 @@ TEST(CaseFuzz, MutantsOfTheShippedCasesExitCleanlyAndNameTheirSource) {
       ++counts[label][static_cast<std::size_t>(r.code)];
       if (std::getenv("PKM_FUZZ_VERBOSE") != nullptr)
         std::cout << context << ": exit " << r.code << ": " << r.err.substr(0, 300) << '\n';
-      if (r.code == 1 && !names_a_source(r.err, path, text)) {
-        ADD_FAILURE() << context << ": exit 1 without naming the file or a key: " << r.err;
+      if (r.code == 1 && !names_a_source(r.err, path)) {
+        ADD_FAILURE() << context << ": exit 1 without naming the file: " << r.err;
         ++failures;
       }
       if (r.code == 0 && prints_non_finite(r.out)) {

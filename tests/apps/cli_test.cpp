@@ -105,7 +105,9 @@ TEST(Cli, AnalyticSaysWhenThePoseBreaksALimit) {
   const std::string a = "analytic " + shipped("default.toml") + " --set pose.zc_mm=150";
   const auto refused = run(a, true);
   EXPECT_EQ(refused.exit_code, 1) << refused.out;
-  EXPECT_NE(refused.out.find("pkmfem: pose error: limb 1: stroke"), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("pkmfem: pose error: " + shipped("default.toml") + ": [pose]: limb 1: stroke"),
+            std::string::npos)
+      << refused.out;
   EXPECT_NE(refused.out.find("--allow-limit-violations"), std::string::npos) << refused.out;
   const auto allowed = run(a + " --allow-limit-violations --json");
   ASSERT_EQ(allowed.exit_code, 0);

@@ -91,7 +91,8 @@ TEST(BatchIo, AFullDiskIsAnIoErrorNamingTheRecordAndTheReason) {
   if (!full.ok()) GTEST_SKIP() << "cannot mount a tmpfs here";
   const auto r = run(pkmfem() + " batch " + case_file() + " --out " + full.dir() + "/store --quiet");
   EXPECT_EQ(r.code, 1) << r.text;
-  EXPECT_NE(r.text.find("pkmfem: io error: cannot write " + full.dir() + "/store/"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("pkmfem: io error: cannot write " + full.dir() + "/store/records/"), std::string::npos)
+      << r.text;
   EXPECT_NE(r.text.find("No space left on device"), std::string::npos) << r.text;
   EXPECT_EQ(r.text.find(".tmp."), std::string::npos) << r.text;
   EXPECT_EQ(r.text.find("internal error"), std::string::npos) << r.text;
