@@ -13,13 +13,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,12 +51,21 @@ std::string join_lines(const std::vector<std::string>& lines) {
   return out;
 }
 
-// Lines of the form `key = value` (not comments, not headers).
+bool is_key_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+
+// Lines of the form `key = value` (not comments, not headers). Hand-parsed: std::regex trips
+// GCC 12's -Wmaybe-uninitialized in the sanitizer build.
 std::vector<std::size_t> assignment_lines(const std::vector<std::string>& lines) {
   std::vector<std::size_t> out;
-  static const std::regex re(R"(^\s*[A-Za-z_][A-Za-z0-9_]*\s*=)");
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (std::regex_search(lines[i], re)) out.push_back(i);
+    const std::string& l = lines[i];
+    std::size_t k = l.find_first_not_of(" \t");
+    if (k == std::string::npos || !(std::isalpha(static_cast<unsigned char>(l[k])) != 0 || l[k] == '_')) continue;
+    while (k < l.size() && is_key_char(l[k])) ++k;
+    k = l.find_first_not_of(" \t", k);
+    if (k != std::string::npos && l[k] == '=') out.push_back(i);
   }
   return out;
 }
@@ -79,10 +88,10 @@ std::string mutate(const std::string& text, std::mt19937_64& rng, std::string& w
     const std::string key = lines[i].substr(0, lines[i].find('='));
     std::string value = kHostileValues[pick(kHostileValues.size())];
     if (op == 4 || op >= 10) {  // a number scaled instead: often plausible, so the FE runs
-      static const std::regex num(R"(=\s*(-?[0-9.]+(e-?[0-9]+)?))");
-      std::smatch m;
-      if (std::regex_search(lines[i], m, num)) {
-        const double v = std::stod(m[1]);
+      const std::string rhs = lines[i].substr(lines[i].find('=') + 1);
+      char* end = nullptr;
+      const double v = std::strtod(rhs.c_str(), &end);
+      if (end != rhs.c_str()) {
         const double f = std::array<double, 8>{0.5, 0.9, 1.1, 2.0, 1e-3, 10.0, -1.0, 1e6}[pick(8)];
         value = std::to_string(v * f);
       }
@@ -154,8 +163,19 @@ bool names_a_source(const std::string& message, const std::string& path) {
 
 // "nan" or "inf" as a printed number (not inside a word such as "info" or "infinite").
 bool prints_non_finite(const std::string& out) {
-  static const std::regex re(R"((^|[^A-Za-z_])[-+]?(nan|inf)($|[^A-Za-z_]))", std::regex::icase);
-  return std::regex_search(out, re);
+  std::string lower(out.size(), ' ');
+  std::transform(out.begin(), out.end(), lower.begin(),
+                 [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+  for (const std::string word : {"nan", "inf"}) {
+    for (std::size_t p = lower.find(word); p != std::string::npos; p = lower.find(word, p + 1)) {
+      const bool before = p > 0 && (std::isalpha(static_cast<unsigned char>(lower[p - 1])) != 0 || lower[p - 1] == '_');
+      const std::size_t q = p + word.size();
+      const bool after =
+          q < lower.size() && (std::isalpha(static_cast<unsigned char>(lower[q])) != 0 || lower[q] == '_');
+      if (!before && !after) return true;
+    }
+  }
+  return false;
 }
 
 TEST(CaseFuzz, MutantsOfTheShippedCasesExitCleanlyAndNameTheirSource) {
