@@ -11,6 +11,8 @@
 #include <system_error>
 #include <vector>
 
+#include "core/stop_signals.hpp"
+
 namespace pkm::apps {
 
 int hand_over_to_fe_program(int argc, char** argv) {
@@ -26,9 +28,8 @@ int hand_over_to_fe_program(int argc, char** argv) {
   // A batch treats SIGINT/SIGTERM/SIGUSR1 as a stop request (batch/stop_request.hpp). The
   // handlers cannot survive exec, but the signal mask and pending signals do: blocked here,
   // a signal that arrives while pkmfem-fe loads waits until its handlers are in place.
-  sigset_t stops, previous;
-  sigemptyset(&stops);
-  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&stops, sig);
+  const sigset_t stops = core::stop_signal_set();
+  sigset_t previous;
   const bool batch = std::string(argv[1]) == "batch";
   if (batch) ::sigprocmask(SIG_BLOCK, &stops, &previous);
   ::execv(fe.c_str(), args.data());

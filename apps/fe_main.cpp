@@ -8,14 +8,13 @@
 #include "apps/command_line.hpp"
 #include "apps/run_app.hpp"
 #include "batch/stop_request.hpp"
+#include "core/stop_signals.hpp"
 
 int main(int argc, char** argv) {
   // pkmfem hands a batch over with the stop signals blocked (apps/fe_handover.cpp): install
   // the batch's handlers first, then unblock, so a signal of the first moments is a stop.
   if (argc > 1 && std::strcmp(argv[1], "batch") == 0) pkm::batch::install_stop_handlers();
-  sigset_t stops;
-  sigemptyset(&stops);
-  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&stops, sig);
+  const sigset_t stops = pkm::core::stop_signal_set();
   ::sigprocmask(SIG_UNBLOCK, &stops, nullptr);
   CLI::App app;
   pkm::apps::configure_app(app);

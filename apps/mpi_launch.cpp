@@ -17,6 +17,7 @@
 
 #include "batch/stop_request.hpp"
 #include "core/error.hpp"
+#include "core/stop_signals.hpp"
 
 namespace pkm::apps {
 
@@ -60,13 +61,13 @@ int run_under_mpirun(int ranks, const std::vector<std::string>& args) {
   struct sigaction sa {};
   sa.sa_handler = count_signal;
   sigemptyset(&sa.sa_mask);
-  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) ::sigaction(sig, &sa, nullptr);
+  for (const int sig : core::kStopSignals) ::sigaction(sig, &sa, nullptr);
 
   const pid_t child = ::fork();
   if (child < 0) throw core::Error(core::ErrorKind::io, std::string("batch --ranks: fork: ") + std::strerror(errno));
   if (child == 0) {
     ::setpgid(0, 0);  // out of the terminal's foreground group: Ctrl-C reaches only pkmfem
-    for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, SIG_DFL);
+    for (const int sig : core::kStopSignals) std::signal(sig, SIG_DFL);
     std::vector<char*> cargv;
     for (auto& a : argv) cargv.push_back(a.data());
     cargv.push_back(nullptr);

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <exception>
 
+#include "core/stop_signals.hpp"
+
 namespace pkm::batch {
 
 namespace {
@@ -31,7 +33,7 @@ constexpr auto kPoll = std::chrono::milliseconds(10);
 
 void install_stop_handlers() {
   if (g_installed.exchange(true)) return;
-  for (const int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_stop_signal);
+  for (const int sig : core::kStopSignals) std::signal(sig, on_stop_signal);
 }
 
 bool stop_requested() noexcept {
