@@ -17,7 +17,7 @@ target_link_libraries(pkm_app_common PUBLIC pkm::core pkm::geometry CLI11::CLI11
                       PRIVATE fmt::fmt pkm::compile_options)
 
 add_executable(pkmfem-fe fe_main.cpp compare_command.cpp convergence_command.cpp batch_command.cpp mpi_launch.cpp
-  report_command.cpp joints_command.cpp)
+  superelement_option.cpp   report_command.cpp joints_command.cpp)
 target_compile_definitions(pkmfem-fe PRIVATE ${pkm_app_definitions})
 target_link_libraries(pkmfem-fe PRIVATE pkm_app_common pkm::batch pkm::joints pkm::pipeline pkm::casefile
                       pkm::postproc pkm::geometry fmt::fmt pkm::compile_options)

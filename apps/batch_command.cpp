@@ -11,6 +11,7 @@
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
 #include "apps/mpi_launch.hpp"
+#include "apps/superelement_option.hpp"
 #include "batch/batch_runner.hpp"
 #include "batch/mpi_runner.hpp"
 #include "batch/stop_request.hpp"
@@ -29,6 +30,7 @@ struct BatchCliOptions {
   std::string progress = "auto";
   bool quiet = false;
   int ranks = 0;  ///< 0: this process (or the ranks mpirun started)
+  std::string superelement_cache;
 };
 
 // The batch command line again, without --ranks: what each rank runs.
@@ -38,6 +40,7 @@ std::vector<std::string> rank_arguments(const BatchCliOptions& o) {
   for (const auto& s : o.cases.overrides) a.insert(a.end(), {"--set", s});
   if (o.max_new_poses) a.insert(a.end(), {"--max-poses", std::to_string(*o.max_new_poses)});
   if (o.quiet) a.emplace_back("--quiet");
+  if (!o.superelement_cache.empty()) a.insert(a.end(), {"--superelement-cache", o.superelement_cache});
   if (o.cases.json) a.emplace_back("--json");
   return a;
 }
@@ -63,6 +66,7 @@ void register_batch_command(CLI::App& app) {
                   "run over N MPI ranks on this machine: pkmfem starts mpirun itself, and Ctrl-C then stops the "
                   "job cleanly (exit 4) as it does a single process")
       ->check(CLI::Range(2, 1024));
+  add_superelement_cache_option(*sub, opts->superelement_cache);
   sub->callback([opts]() {
     if (opts->ranks > 0) {
       if (batch::launched_by_mpi()) {
@@ -73,6 +77,7 @@ void register_batch_command(CLI::App& app) {
       return;
     }
     batch::install_stop_handlers();  // before the case is read: a signal in the first second stops cleanly
+    apply_superelement_cache_option(opts->superelement_cache);
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     batch::BatchOptions o;
     o.jobs = opts->jobs;

@@ -9,6 +9,7 @@
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
 #include "apps/pose_limits.hpp"
+#include "apps/superelement_option.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "casefile/case_stiffness.hpp"
@@ -28,11 +29,12 @@ namespace {
 
 struct CompareCliOptions {
   CaseOptions cases;
-  std::string fe;      // beam | solid; empty: the case's [fe]
+  std::string fe;      // beam | solid | solid_reduced; empty: the case's [fe]
   std::string theory;  // euler_bernoulli | timoshenko; empty: the case's [fe]
   std::string model;   // paper | consistent; empty: the case's [analytic]
   double tolerance = 1e-6;
   std::string out;
+  std::string superelement_cache;
   bool no_chain = false;
   bool allow_limit_violations = false;
 };
@@ -72,7 +74,8 @@ void register_compare_command(CLI::App& app) {
   auto* sub = app.add_subcommand("compare", std::string(fe_command_description("compare")));
   add_case_options(*sub, opts->cases);
   sub->add_option("--fe", opts->fe, "FE discretisation (default: the case's [fe])")
-      ->check(CLI::IsMember({"beam", "solid"}));
+      ->check(CLI::IsMember({"beam", "solid", "solid_reduced"}));
+  add_superelement_cache_option(*sub, opts->superelement_cache);
   sub->add_option("--theory", opts->theory, "beam theory (default: the case's [fe])")
       ->check(CLI::IsMember({"euler_bernoulli", "timoshenko"}));
   sub->add_option("--model", opts->model, "analytic model (default: the case's [analytic])")
@@ -83,6 +86,7 @@ void register_compare_command(CLI::App& app) {
   sub->add_flag("--no-chain", opts->no_chain, "skip the assumption chain (faster)");
   add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
+    apply_superelement_cache_option(opts->superelement_cache);
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
@@ -102,7 +106,7 @@ void register_compare_command(CLI::App& app) {
     casefile::FeSpec fe = c.fe;
     if (!opts->fe.empty()) fe.discretisation = casefile::parse_discretisation(opts->fe);
     if (!opts->theory.empty()) fe.beam_theory = casefile::parse_beam_theory(opts->theory);
-    const bool solid = fe.discretisation == casefile::FeDiscretisation::solid;
+    const bool solid = fe.discretisation != casefile::FeDiscretisation::beam;
     const auto fe_eval =
         pipeline::evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
     const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,

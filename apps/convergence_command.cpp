@@ -10,6 +10,7 @@
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
 #include "apps/pose_limits.hpp"
+#include "apps/superelement_option.hpp"
 #include "casefile/case_file.hpp"
 #include "casefile/case_stiffness.hpp"
 #include "core/atomic_file.hpp"
@@ -26,6 +27,8 @@ struct ConvergenceCliOptions {
   double coarsest_mm = 4.0;
   double ratio = 1.5;
   std::string out;
+  std::string fe = "solid";
+  std::string superelement_cache;
   bool allow_limit_violations = false;
 };
 
@@ -47,8 +50,14 @@ void register_convergence_command(CLI::App& app) {
   sub->add_option("--ratio", opts->ratio, "refinement ratio between levels (default 1.5)")
       ->check(CLI::Range(1.05, 4.0));
   sub->add_option("--out", opts->out, "write convergence.json and convergence.md here");
+  sub->add_option("--fe", opts->fe,
+                  "solid (remeshed and solved whole at each level) or solid_reduced (the same links as "
+                  "superelements: the same stiffness, the levels kept in the superelement cache); default solid")
+      ->check(CLI::IsMember({"solid", "solid_reduced"}));
+  add_superelement_cache_option(*sub, opts->superelement_cache);
   add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
+    apply_superelement_cache_option(opts->superelement_cache);
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
@@ -75,7 +84,7 @@ void register_convergence_command(CLI::App& app) {
     std::vector<Level> levels;
     for (int l = 0; l < opts->levels; ++l) {
       casefile::FeSpec fe = c.fe;
-      fe.discretisation = casefile::FeDiscretisation::solid;
+      fe.discretisation = casefile::parse_discretisation(opts->fe);
       fe.solid.element_size_m = opts->coarsest_mm * 1e-3 / std::pow(opts->ratio, l);
       fe.solid.axial_element_length_m = fe.solid.element_size_m;
       std::cerr << fmt::format("level {} of {}:\n", l + 1, opts->levels);

@@ -187,7 +187,9 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
       } else {
         casefile::FeSpec fe = case_.fe;
         fe.discretisation = model == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
-                                                                    : casefile::FeDiscretisation::beam;
+                            : model == casefile::StudyModel::fe_solid_reduced
+                                ? casefile::FeDiscretisation::solid_reduced
+                                : casefile::FeDiscretisation::beam;
         core::Matrix6 k;
         {
           // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
@@ -201,7 +203,8 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           m["beam_theory"] = casefile::to_string(fe.beam_theory);
           m["elements_per_link"] = fe.elements_per_link;
           m["joint_springs"] = mesh::to_string(fe.joint_springs);
-          if (!vtk_path.empty()) {
+          // The reduced solid leg has no link elements to draw (its links are superelements).
+          if (!vtk_path.empty() && model != casefile::StudyModel::fe_solid_reduced) {
             const bool solid = model == casefile::StudyModel::fe_solid;
             const std::string path =
                 solid ? (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, true)).string()

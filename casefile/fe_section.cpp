@@ -8,7 +8,15 @@
 namespace pkm::casefile {
 
 const char* to_string(FeDiscretisation d) noexcept {
-  return d == FeDiscretisation::beam ? "beam" : "solid";
+  switch (d) {
+    case FeDiscretisation::beam:
+      return "beam";
+    case FeDiscretisation::solid:
+      return "solid";
+    case FeDiscretisation::solid_reduced:
+      return "solid_reduced";
+  }
+  return "?";
 }
 const char* to_string(fem::BeamTheory t) noexcept {
   return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
@@ -25,7 +33,8 @@ std::string describe(const FeSpec& fe) {
                                ? fmt::format("tet10, element size {:g} mm", s.element_size_m * 1e3)
                                : fmt::format("hex20, {} radial x {} circumferential, axial {:g} mm", s.radial_divisions,
                                              s.circumferential_divisions, s.axial_element_length_m * 1e3);
-  return fmt::format("solid, {}, {} face coupling, {}", mesh, mesh::to_string(s.coupling), tail);
+  const char* what = fe.discretisation == FeDiscretisation::solid ? "solid" : "solid, links as superelements";
+  return fmt::format("{}, {}, {} face coupling, {}", what, mesh, mesh::to_string(s.coupling), tail);
 }
 
 fem::BeamTheory parse_beam_theory(const std::string& s) {
@@ -36,7 +45,8 @@ fem::BeamTheory parse_beam_theory(const std::string& s) {
 FeDiscretisation parse_discretisation(const std::string& s) {
   if (s == "beam") return FeDiscretisation::beam;
   if (s == "solid") return FeDiscretisation::solid;
-  throw CaseError(fmt::format("FE discretisation \"{}\" is not one of: beam, solid", s));
+  if (s == "solid_reduced") return FeDiscretisation::solid_reduced;
+  throw CaseError(fmt::format("FE discretisation \"{}\" is not one of: beam, solid, solid_reduced", s));
 }
 mesh::JointSpringDirections parse_joint_springs(const std::string& s) {
   if (s == "along_link") return mesh::JointSpringDirections::along_link;
@@ -46,7 +56,8 @@ mesh::JointSpringDirections parse_joint_springs(const std::string& s) {
 
 FeSpec parse_fe(TableReader r) {
   FeSpec f;
-  if (auto d = r.optional_string("discretisation", {"beam", "solid"})) f.discretisation = parse_discretisation(*d);
+  if (auto d = r.optional_string("discretisation", {"beam", "solid", "solid_reduced"}))
+    f.discretisation = parse_discretisation(*d);
   if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"}))
     f.beam_theory = parse_beam_theory(*t);
   if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);

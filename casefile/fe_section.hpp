@@ -9,17 +9,20 @@
 
 namespace pkm::casefile {
 
-enum class FeDiscretisation { beam, solid };
+/// beam: links as Timoshenko/Euler-Bernoulli beams; solid: links as meshed tubes, remeshed and
+/// solved per pose; solid_reduced: the same tube bodies condensed once into superelements
+/// (mesh/leg_reduced_model.hpp), exactly the solid leg's stiffness at beam cost.
+enum class FeDiscretisation { beam, solid, solid_reduced };
 [[nodiscard]] const char* to_string(FeDiscretisation d) noexcept;
 [[nodiscard]] const char* to_string(fem::BeamTheory t) noexcept;
 
 /// The FE model of a case. Every key of [fe] is optional:
-///   discretisation = "beam" | "solid"                      (beam)
+///   discretisation = "beam" | "solid" | "solid_reduced"    (beam)
 ///   beam_theory = "euler_bernoulli" | "timoshenko"         (timoshenko)
 ///   elements_per_link = 1..10000                           (8)
 ///   joint_springs = "along_link" | "all_coupled"           (along_link, the paper's assumption)
 ///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
-/// and, for discretisation = "solid":
+/// and, for discretisation = "solid" or "solid_reduced":
 ///   solid_element = "tet10" | "hex20"                      (tet10)
 ///   element_size_mm = (0.05, 50]                           (1.5; tet10 target edge length)
 ///   hex_radial_divisions, hex_circumferential_divisions    (2, 16; hex20 sweep)

@@ -29,6 +29,7 @@ StudyModel parse_model(const std::string& s, const std::string& at) {
   if (s == "analytic_consistent") return StudyModel::analytic_consistent;
   if (s == "fe_beam") return StudyModel::fe_beam;
   if (s == "fe_solid") return StudyModel::fe_solid;
+  if (s == "fe_solid_reduced") return StudyModel::fe_solid_reduced;
   throw CaseError(fmt::format("{}: model \"{}\" is not one of: {}", at, s, fmt::join(study_model_names(), ", ")));
 }
 
@@ -125,16 +126,18 @@ const char* to_string(StudyModel m) noexcept {
       return "fe_beam";
     case StudyModel::fe_solid:
       return "fe_solid";
+    case StudyModel::fe_solid_reduced:
+      return "fe_solid_reduced";
   }
   return "?";
 }
 
 bool is_fe(StudyModel m) noexcept {
-  return m == StudyModel::fe_beam || m == StudyModel::fe_solid;
+  return m == StudyModel::fe_beam || m == StudyModel::fe_solid || m == StudyModel::fe_solid_reduced;
 }
 
 std::vector<std::string> study_model_names() {
-  return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid"};
+  return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid", "fe_solid_reduced"};
 }
 
 const char* to_string(PoseSet::Kind k) noexcept {

@@ -18,8 +18,10 @@ namespace pkm::casefile {
 ///    the consistent model, which rejects them);
 ///  fe_beam: the beam FE leg of pipeline::evaluate_fe with the case's [fe] settings;
 ///  fe_solid: the solid (tube) FE leg of pipeline::evaluate_fe with the case's [fe] solid settings;
-///    when evaluate_fe cannot build it, the error is recorded against the model at each pose.
-enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid };
+///    when evaluate_fe cannot build it, the error is recorded against the model at each pose;
+///  fe_solid_reduced: the same solid leg with its link bodies condensed once into
+///    superelements (FeDiscretisation::solid_reduced): the solid's stiffness at beam cost.
+enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid, fe_solid_reduced };
 [[nodiscard]] const char* to_string(StudyModel m) noexcept;
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
 [[nodiscard]] std::vector<std::string> study_model_names();

@@ -1,5 +1,6 @@
 # pkm::fem: a generic FE library: elements, materials and sections, the model and its
-# constraints, assembly, linear-static analysis and condensation, convergence tables and
+# constraints, assembly, linear-static analysis and condensation, superelements (static
+# condensation onto boundary nodes, their file format), convergence tables and
 # Richardson extrapolation; solvers/ (LinearSolver over CHOLMOD and UMFPACK, the only place
 # SuiteSparse appears, linked PRIVATE) and contact/ (frictionless node-to-surface contact).
 # No mechanism, Gmsh or VTK here.
@@ -13,6 +14,8 @@ pkm_add_library(fem SOURCES
   constraints.cpp
   assembly.cpp
   static_analysis.cpp
+  superelement.cpp
+  superelement_file.cpp
   element_results.cpp
   convergence_table.cpp
   richardson.cpp

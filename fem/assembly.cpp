@@ -12,9 +12,8 @@ namespace pkm::fem {
 namespace {
 
 // Reduced DOFs of an element: sorted unique reduced columns over the T rows of its DOFs.
-template <std::size_t N>
-void element_reduced(const ConstraintTransformation& t, const std::array<std::int64_t, N>& dofs,
-                     std::vector<int>& out) {
+template <class Dofs>
+void element_reduced(const ConstraintTransformation& t, const Dofs& dofs, std::vector<int>& out) {
   out.clear();
   for (std::int64_t f : dofs)
     for (int c : t.columns(f)) out.push_back(c);
@@ -22,8 +21,8 @@ void element_reduced(const ConstraintTransformation& t, const std::array<std::in
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
-template <std::size_t N>
-bool all_identity(const ConstraintTransformation& t, const std::array<std::int64_t, N>& dofs) {
+template <class Dofs>
+bool all_identity(const ConstraintTransformation& t, const Dofs& dofs) {
   for (std::int64_t f : dofs)
     if (!t.is_independent(f) && !t.columns(f).empty()) return false;
   return true;
@@ -136,6 +135,7 @@ AssemblyReport assemble(const Model& model, const DofMap& dofs, const Constraint
   AssemblyReport report;
   const bool tabled = !pattern.scatter_ptr_.empty();
   std::size_t e = 0;
+  std::vector<int> r;
   for_each_element<true>(model, dofs, [&](const auto& d, const auto* kp) {
     const auto& ke = *kp;
     ++report.num_elements;
@@ -144,7 +144,7 @@ AssemblyReport assemble(const Model& model, const DofMap& dofs, const Constraint
       report.max_element_asymmetry =
           std::max(report.max_element_asymmetry, (ke - ke.transpose()).cwiseAbs().maxCoeff() / scale);
     }
-    constexpr int n = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(d)>>);
+    const int n = static_cast<int>(d.size());
     const int* red = pattern.elem_dofs_.data() + pattern.elem_ptr_[e];
     const auto nr = static_cast<int>(pattern.elem_ptr_[e + 1] - pattern.elem_ptr_[e]);
     const int* pos = tabled ? pattern.scatter_.data() + pattern.scatter_ptr_[e] : nullptr;
@@ -159,7 +159,7 @@ AssemblyReport assemble(const Model& model, const DofMap& dofs, const Constraint
     };
     auto local = [&](int col) { return static_cast<int>(std::lower_bound(red, red + nr, col) - red); };
     if (all_identity(t, d)) {
-      std::array<int, n> r{};
+      r.assign(static_cast<std::size_t>(n), -1);
       for (int a = 0; a < n; ++a) {
         const auto cols = t.columns(d[static_cast<std::size_t>(a)]);
         r[static_cast<std::size_t>(a)] = cols.empty() ? -1 : local(cols[0]);
@@ -191,11 +191,12 @@ Eigen::MatrixXd internal_forces(const Model& model, const DofMap& dofs, const Ei
   Eigen::MatrixXd f = Eigen::MatrixXd::Zero(u.rows(), u.cols());
   for_each_element<true>(model, dofs, [&](const auto& d, const auto* kp) {
     const auto& ke = *kp;
-    constexpr int n = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(d)>>);
-    Eigen::Matrix<double, n, 1> ue;
+    const int n = static_cast<int>(d.size());
+    Eigen::Matrix<double, kStaticDofCount<std::decay_t<decltype(d)>>, 1> ue;
+    ue.resize(n);
     for (Eigen::Index c = 0; c < u.cols(); ++c) {
       for (int a = 0; a < n; ++a) ue[a] = u(d[static_cast<std::size_t>(a)], c);
-      const Eigen::Matrix<double, n, 1> fe = ke * ue;
+      const auto fe = (ke * ue).eval();
       for (int a = 0; a < n; ++a) f(d[static_cast<std::size_t>(a)], c) += fe[a];
     }
   });

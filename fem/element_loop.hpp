@@ -1,6 +1,7 @@
 #pragma once
 // Iteration over all elements of a Model with their full DOF lists and global stiffness
-// matrices (fixed-size, one instantiation per element family). Internal to the library's
+// matrices (fixed-size, one instantiation per element family; superelements dynamic-size:
+// std::vector DOFs and Eigen::MatrixXd). Internal to the library's
 // assembly and post-processing; usable by callers that need element-level data.
 #include <array>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include "fem/model.hpp"
 #include "fem/solid_kernel.hpp"
 #include "fem/spring6.hpp"
+#include "fem/superelement.hpp"
 
 namespace pkm::fem {
 
@@ -18,6 +20,22 @@ SolidCoords<E::num_nodes> solid_coordinates(const Model& m, const SolidElement& 
   SolidCoords<E::num_nodes> x;
   for (int a = 0; a < E::num_nodes; ++a) x.col(a) = m.nodes()[static_cast<std::size_t>(e.nodes[a])].position;
   return x;
+}
+
+/// Number of DOFs of an element DOF list known at compile time (Eigen::Dynamic for a vector).
+template <class D>
+inline constexpr int kStaticDofCount = Eigen::Dynamic;
+template <std::size_t N>
+inline constexpr int kStaticDofCount<std::array<std::int64_t, N>> = static_cast<int>(N);
+
+/// A placed superelement's stiffness in global axes: B K B^T, B = diag(rotation) per 3 DOFs.
+inline Eigen::MatrixXd superelement_global_stiffness(const SuperelementInstance& s) {
+  const Eigen::MatrixXd& k = s.body->stiffness;
+  Eigen::MatrixXd bk(k.rows(), k.cols());
+  for (Eigen::Index i = 0; i < k.rows(); i += 3) bk.middleRows<3>(i) = s.rotation * k.middleRows<3>(i);
+  Eigen::MatrixXd out(k.rows(), k.cols());
+  for (Eigen::Index j = 0; j < k.cols(); j += 3) out.middleCols<3>(j) = bk.middleCols<3>(j) * s.rotation.transpose();
+  return out;
 }
 
 /// Calls f(dofs, k) for every element: dofs = std::array<int64, n> of full DOFs,
@@ -80,6 +98,18 @@ void for_each_element(const Model& m, const DofMap& d, F&& f) {
       f(dofs, static_cast<const SolidMatrix<n>*>(nullptr));
     }
   };
+  for (const SuperelementInstance& s : m.superelements()) {
+    std::vector<std::int64_t> dofs;
+    dofs.reserve(static_cast<std::size_t>(s.body->num_boundary_dofs()));
+    for (NodeId n : s.nodes)
+      for (int c = 0; c < d.num_dofs(n); ++c) dofs.push_back(d.dof(n, c));
+    if constexpr (kWithMatrix) {
+      const Eigen::MatrixXd k = superelement_global_stiffness(s);
+      f(dofs, &k);
+    } else {
+      f(dofs, static_cast<const Eigen::MatrixXd*>(nullptr));
+    }
+  }
   for (const SolidElement& e : m.solids()) {
     switch (e.type) {
       case SolidType::Tet4:

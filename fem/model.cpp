@@ -6,6 +6,7 @@
 
 #include "fem/error.hpp"
 #include "fem/spring6.hpp"
+#include "fem/superelement.hpp"
 
 namespace pkm::fem {
 
@@ -128,6 +129,45 @@ std::int32_t Model::add_solid(SolidType type, std::int32_t material, std::span<c
   }
   solids_.push_back(e);
   return static_cast<std::int32_t>(solids_.size() - 1);
+}
+
+std::int32_t Model::add_superelement(std::shared_ptr<const Superelement> body, std::span<const NodeId> ns,
+                                     const Mat3& rotation) {
+  if (!body) throw InputError("add_superelement: no superelement given");
+  const std::size_t nb = body->boundary_positions.size();
+  if (ns.size() != nb) {
+    throw InputError(
+        fmt::format("add_superelement: superelement {} has {} boundary nodes, got {}", body->name, nb, ns.size()));
+  }
+  if (!rotation.allFinite() || (rotation.transpose() * rotation - Mat3::Identity()).norm() > 1e-9 ||
+      rotation.determinant() < 0.0) {
+    throw InputError(
+        fmt::format("add_superelement: superelement {}: the rotation is not proper orthogonal", body->name));
+  }
+  double size = 0.0;
+  for (const Vec3& p : body->boundary_positions) size = std::max(size, (p - body->boundary_positions[0]).norm());
+  const double tolerance = 1e-9 * std::max(size, 1e-3);
+  for (std::size_t i = 0; i < nb; ++i) {
+    check_node(ns[i], "add_superelement");
+    if (node(ns[i]).num_dofs != body->boundary_num_dofs[i]) {
+      throw InputError(
+          fmt::format("add_superelement: superelement {}: boundary node {} has {} DOFs, model node {} has {}",
+                      body->name, i, body->boundary_num_dofs[i], ns[i], node(ns[i]).num_dofs));
+    }
+  }
+  const Vec3 translation = node(ns[0]).position - rotation * body->boundary_positions[0];
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Vec3 expected = rotation * body->boundary_positions[i] + translation;
+    const double miss = (node(ns[i]).position - expected).norm();
+    if (miss > tolerance) {
+      throw InputError(
+          fmt::format("add_superelement: superelement {}: model node {} is {:.3e} m from where the rigid "
+                      "placement puts boundary node {} (tolerance {:.1e} m)",
+                      body->name, ns[i], miss, i, tolerance));
+    }
+  }
+  superelements_.push_back({std::move(body), std::vector<NodeId>(ns.begin(), ns.end()), rotation});
+  return static_cast<std::int32_t>(superelements_.size() - 1);
 }
 
 void Model::add_support(NodeId n, DofMask mask, const Vector6& values) {

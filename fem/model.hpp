@@ -14,6 +14,7 @@
 // throws InputError with the element/node and the offending values.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -23,6 +24,8 @@
 #include "fem/types.hpp"
 
 namespace pkm::fem {
+
+struct Superelement;  // fem/superelement.hpp
 
 /// Bit i set = local DOF i (ux uy uz rx ry rz) selected.
 using DofMask = std::uint8_t;
@@ -102,6 +105,15 @@ struct NodeSetCoupling {
   std::vector<double> weights;  ///< Distributing only; empty = all 1
 };
 
+/// A superelement (fem/superelement.hpp) placed in the model by the rigid motion
+/// x = rotation x_body + translation: boundary node i of the body is model node nodes[i]. Its
+/// stiffness in global axes is B K B^T with B = diag(rotation) per 3-DOF block.
+struct SuperelementInstance {
+  std::shared_ptr<const Superelement> body;
+  std::vector<NodeId> nodes;
+  Mat3 rotation;
+};
+
 class Model {
  public:
   /// Adds a node with 3 or 6 DOFs; returns its id.
@@ -129,6 +141,12 @@ class Model {
   /// RBE3-like distributing coupling (weights empty = uniform).
   void add_distributing_coupling(NodeId reference, std::span<const NodeId> nodes, std::span<const double> weights = {});
 
+  /// Places a superelement: `nodes` (one per boundary node, same DOF counts) must be the body's
+  /// boundary rigidly moved by `rotation` (proper orthogonal) and a translation, to 1e-9 of
+  /// the body's size. Returns the instance index.
+  std::int32_t add_superelement(std::shared_ptr<const Superelement> body, std::span<const NodeId> nodes,
+                                const Mat3& rotation);
+
   /// Moves a node (same topology: a pose sweep reuses the sparsity pattern).
   void set_node_position(NodeId node, const Vec3& position_m);
 
@@ -140,6 +158,7 @@ class Model {
   [[nodiscard]] std::vector<SpringElement>& springs() { return springs_; }
   [[nodiscard]] const std::vector<SolidElement>& solids() const { return solids_; }
   [[nodiscard]] const std::vector<IsotropicMaterial>& solid_materials() const { return solid_materials_; }
+  [[nodiscard]] const std::vector<SuperelementInstance>& superelements() const { return superelements_; }
   [[nodiscard]] const std::vector<Support>& supports() const { return supports_; }
   [[nodiscard]] const std::vector<Coupling>& couplings() const { return couplings_; }
   [[nodiscard]] const std::vector<NodeSetCoupling>& node_set_couplings() const { return node_set_couplings_; }
@@ -154,6 +173,7 @@ class Model {
   std::vector<SpringElement> springs_;
   std::vector<SolidElement> solids_;
   std::vector<IsotropicMaterial> solid_materials_;
+  std::vector<SuperelementInstance> superelements_;
   std::vector<Support> supports_;
   std::vector<Coupling> couplings_;
   std::vector<NodeSetCoupling> node_set_couplings_;

@@ -1,10 +1,13 @@
-# pkm::mesh: Gmsh SDK adapters and model builders: the leg at a pose (beam, solid) and the
-# S and R joint solids. Gmsh lives only here, linked PRIVATE.
+# pkm::mesh: Gmsh SDK adapters and model builders: the leg at a pose (beam, solid, solid with
+# its links as superelements, their on-disk cache) and the S and R joint solids. Gmsh lives only here, linked PRIVATE.
 pkm_add_library(mesh SOURCES
   gmsh_session.cpp
   tube_mesher.cpp
   leg_beam_model.cpp
   leg_solid_model.cpp
+  link_body.cpp
+  superelement_cache.cpp
+  leg_reduced_model.cpp
   joint_models.cpp
   mesh_options.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::fem pkm::geometry PRIVATE Gmsh::Gmsh fmt::fmt)

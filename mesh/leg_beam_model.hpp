@@ -61,6 +61,7 @@ struct LegFeModel {
   std::vector<int> beam_part;           ///< part id of each beam element
   std::vector<int> spring_part;         ///< part id of each spring element
   std::vector<int> solid_part;          ///< part id of each solid element (solid links only)
+  std::vector<int> superelement_part;   ///< part id of each superelement (reduced solid links only)
   struct Limb {
     fem::NodeId ground, slider, link_first, link_last, platform;
     std::vector<fem::NodeId> link_nodes;  ///< B_i to S_i, in order

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fem/error.hpp"
+#include "mesh/link_body.hpp"
 
 namespace pkm::mesh {
 
@@ -28,19 +29,6 @@ void validate(const LegSolidOptions& o) {
 
 namespace {
 
-TubeMesh mesh_link(double length_m, const LegFeProperties& props, const LegSolidOptions& o) {
-  TubeMeshOptions t;
-  t.outer_diameter_m = props.tube_outer_diameter_m;
-  t.inner_diameter_m = props.tube_inner_diameter_m;
-  t.length_m = length_m;
-  t.element = o.element;
-  t.element_size_m = o.element_size_m;
-  t.radial_divisions = o.radial_divisions;
-  t.circumferential_divisions = o.circumferential_divisions;
-  t.axial_divisions = std::max(1, static_cast<int>(std::lround(length_m / o.axial_element_length_m)));
-  return mesh_tube(t);
-}
-
 void couple_face(fem::Model& m, FaceCoupling kind, fem::NodeId reference, const std::vector<fem::NodeId>& nodes) {
   if (kind == FaceCoupling::rigid) {
     m.add_rigid_coupling(reference, nodes);
@@ -60,7 +48,7 @@ LegFeModel build_leg_solid_model(const geometry::LegState& st, const LegFeProper
   auto key = [](double l) { return std::llround(l * 1e9); };
   for (const auto& f : st.limbs) {
     if (!meshes.contains(key(f.link_length_m)))
-      meshes.emplace(key(f.link_length_m), mesh_link(f.link_length_m, props, options));
+      meshes.emplace(key(f.link_length_m), mesh_tube(tube_options(link_body(f.link_length_m, props, options))));
   }
 
   LegFeModel leg;

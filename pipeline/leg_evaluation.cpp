@@ -7,6 +7,8 @@
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
+#include "mesh/leg_reduced_model.hpp"
+#include "pipeline/superelement_store.hpp"
 
 namespace pkm::pipeline {
 
@@ -48,6 +50,12 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
     // A beam leg has a few hundred DOFs: the simplicial factorization avoids the supernodal
     // one's BLAS calls and thread start-up, which dominate at this size.
     analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
+  } else if (fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
+    mesh::LegSolidOptions o = fe.solid;
+    o.joint_springs = fe.joint_springs;
+    o.reference_point_m = reference_point_m;
+    r->leg = mesh::build_leg_reduced_model(state, props, o, superelement_cache());
+    analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
   } else {
     mesh::LegSolidOptions o = fe.solid;
     o.joint_springs = fe.joint_springs;
@@ -56,8 +64,9 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
                     o.element == fem::SolidType::Tet10 ? "tet10" : "hex20", o.element_size_m * 1e3));
     r->leg = mesh::build_leg_solid_model(state, props, o);
   }
-  say(fmt::format("model: {} nodes, {} solid and {} beam elements; assembling and factorizing (CHOLMOD)",
-                  r->leg.model.num_nodes(), r->leg.model.solids().size(), r->leg.model.beams().size()));
+  say(fmt::format("model: {} nodes, {} solid, {} beam and {} superelements; assembling and factorizing (CHOLMOD)",
+                  r->leg.model.num_nodes(), r->leg.model.solids().size(), r->leg.model.beams().size(),
+                  r->leg.model.superelements().size()));
   r->analysis = std::make_unique<fem::StaticAnalysis>(r->leg.model, analysis_options);
   say(fmt::format("factorized, {} DOFs; solving the six unit load cases", r->analysis->dofs().size()));
   std::vector<fem::LoadCase> cases(6);

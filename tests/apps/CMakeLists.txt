@@ -13,6 +13,6 @@ set_tests_properties(pkmfem_loads_no_fe_library PROPERTIES LABELS fast)
 # handlers, in process (the same apps and exit-code mapping as the programs).
 pkm_add_test(NAME case_fuzz_tests
   SOURCES case_fuzz_test.cpp ${PROJECT_SOURCE_DIR}/apps/pose_command.cpp ${PROJECT_SOURCE_DIR}/apps/analytic_command.cpp
-          ${PROJECT_SOURCE_DIR}/apps/compare_command.cpp
+          ${PROJECT_SOURCE_DIR}/apps/compare_command.cpp ${PROJECT_SOURCE_DIR}/apps/superelement_option.cpp
   LIBS pkm_app_common pkm::pipeline pkm::casefile pkm::postproc pkm::analytic pkm::geometry fmt::fmt)
 target_compile_definitions(case_fuzz_tests PRIVATE PKMFEM_VERSION="${PROJECT_VERSION}")

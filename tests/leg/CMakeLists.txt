@@ -5,3 +5,5 @@ pkm_add_test(NAME fe_vs_analytic_tests SOURCES fe_vs_analytic_test.cpp leg_vtk_t
 pkm_add_test(NAME solid_leg_tests SOURCES solid_leg_test.cpp
   LIBS pkm::pipeline pkm::casefile pkm::analytic pkm::postproc pkm::mesh pkm::fem pkm::geometry
        VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS slow)
+pkm_add_test(NAME reduced_leg_tests SOURCES reduced_leg_test.cpp
+  LIBS pkm::pipeline pkm::casefile pkm::mesh pkm::fem pkm::geometry LABELS slow)

@@ -1,0 +1,115 @@
+#include "mesh/superelement_cache.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
+#include "core/hash.hpp"
+#include "fem/superelement_file.hpp"
+
+namespace pkm::mesh {
+
+SuperelementCache::SuperelementCache(std::string folder, std::ostream* log) : folder_(std::move(folder)), log_(log) {}
+
+void SuperelementCache::say(const std::string& line) {
+  if (log_ != nullptr) *log_ << line << '\n' << std::flush;
+}
+
+SuperelementCache::Stats SuperelementCache::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+std::string SuperelementCache::folder() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return folder_;
+}
+
+std::string SuperelementCache::file_for(const LinkBody& body) const {
+  const std::string f = folder();
+  return f.empty() ? std::string() : fmt::format("{}/link-{}.pkmse", f, core::hex64(core::fnv1a64(identity(body))));
+}
+
+std::shared_ptr<const fem::Superelement> SuperelementCache::link(const LinkBody& body) {
+  const std::string key = identity(body);
+  std::promise<std::shared_ptr<const fem::Superelement>> promise;
+  std::shared_future<std::shared_ptr<const fem::Superelement>> future;
+  bool build_here = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = bodies_.find(key);
+    if (it != bodies_.end()) {
+      future = it->second;
+    } else {
+      build_here = true;
+      future = promise.get_future().share();
+      bodies_.emplace(key, future);
+    }
+  }
+  if (!build_here) return future.get();  // built (or being built) by another call
+  try {
+    auto s = load_or_build(body);
+    promise.set_value(s);
+    return s;
+  } catch (...) {
+    // Forget the failure so that a later call retries, and pass it to the waiting threads.
+    promise.set_exception(std::current_exception());
+    std::lock_guard<std::mutex> lock(mutex_);
+    bodies_.erase(key);
+    throw;
+  }
+}
+
+std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const LinkBody& body) {
+  const std::string key = identity(body);
+  const std::string path = file_for(body);
+  if (!path.empty() && std::filesystem::exists(path)) {
+    try {
+      auto s = std::make_shared<fem::Superelement>(fem::read_superelement(path, key));
+      fem::check_superelement(*s);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++stats_.read;
+      }
+      say(fmt::format("superelements: read {} from {}", describe(body), path));
+      return s;
+    } catch (const core::Error& e) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++stats_.refused;
+      }
+      say(fmt::format("superelements: refusing {} ({}); rebuilding it", path, e.what()));
+    }
+  }
+  fem::SuperelementReport report;
+  auto s = std::make_shared<fem::Superelement>(condense_link_body(body, &report));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.built;
+    stats_.build_seconds += report.seconds;
+  }
+  say(fmt::format(
+      "superelements: built {} ({} DOFs condensed to 12 in {:.1f} s; rigid modes: 6th eigenvalue "
+      "{:.1e}, 7th {:.1e} of the largest)",
+      describe(body), report.model_dofs, report.seconds, report.sixth_eigen_fraction, report.seventh_eigen_fraction));
+  if (!path.empty()) {
+    try {
+      core::create_folders(std::filesystem::path(path).parent_path().string());
+      fem::write_superelement(path, *s, key);
+    } catch (const core::Error& e) {
+      std::string gone;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        gone = folder_;
+        folder_.clear();
+      }
+      say(fmt::format("superelements: cannot keep superelements in {} ({}); running without the on-disk cache", gone,
+                      e.what()));
+    }
+  }
+  return s;
+}
+
+}  // namespace pkm::mesh

@@ -1,0 +1,53 @@
+#pragma once
+// The link bodies' superelements, built once and kept: in memory for the process (threads
+// share one build: a second thread asking for a body being built waits for it) and on disk in
+// a folder shared by processes and MPI ranks, one file per body named by the FNV-1a hash of
+// its identity (mesh/link_body.hpp). A file is used only when its identity equals the asking
+// body's, its checksum holds and it passes the rigid-mode check; otherwise it is rebuilt and
+// replaced (atomically, so concurrent ranks at worst build the same body twice). A folder that
+// cannot be created or written is said once on the log and the cache runs in memory only.
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <ostream>
+#include <string>
+
+#include "fem/superelement.hpp"
+#include "mesh/link_body.hpp"
+
+namespace pkm::mesh {
+
+class SuperelementCache {
+ public:
+  /// `folder` empty: memory only. `log` (may be null) receives one line per body built, read
+  /// or refused, and the folder's problems.
+  explicit SuperelementCache(std::string folder = {}, std::ostream* log = nullptr);
+
+  /// The body's superelement; throws what building it throws (GmshError, fem errors).
+  [[nodiscard]] std::shared_ptr<const fem::Superelement> link(const LinkBody& body);
+
+  struct Stats {
+    int built = 0;    ///< condensed in this process
+    int read = 0;     ///< read from the folder
+    int refused = 0;  ///< files found stale, damaged or foreign (then rebuilt)
+    double build_seconds = 0.0;
+  };
+  [[nodiscard]] Stats stats() const;
+  /// The folder in use ("" when memory only, also after a write failure).
+  [[nodiscard]] std::string folder() const;
+  /// The file a body is kept in (whether or not it exists).
+  [[nodiscard]] std::string file_for(const LinkBody& body) const;
+
+ private:
+  std::shared_ptr<const fem::Superelement> load_or_build(const LinkBody& body);
+  void say(const std::string& line);
+
+  mutable std::mutex mutex_;
+  std::string folder_;
+  std::ostream* log_;
+  std::map<std::string, std::shared_future<std::shared_ptr<const fem::Superelement>>> bodies_;
+  Stats stats_;
+};
+
+}  // namespace pkm::mesh

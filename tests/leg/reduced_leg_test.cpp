@@ -1,0 +1,208 @@
+// The solid leg with its links as superelements (mesh/leg_reduced_model.hpp) against the
+// monolithic solid leg built from the same link meshes moved rigidly into the pose
+// (mesh/leg_solid_model.hpp): static condensation is exact, so the two 6x6 stiffnesses agree
+// to the rounding of the monolithic solve (see the bounds below), at the two homes and at
+// random feasible poses of both configurations, for rigid and distributing face couplings;
+// and the link body condensed on its own is the monolithic cantilever of the same body.
+// Slow: 20 monolithic solid solves.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "casefile/case_file.hpp"
+#include "fem/error.hpp"
+#include "fem/static_analysis.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/workspace.hpp"
+#include "mesh/leg_reduced_model.hpp"
+#include "mesh/leg_solid_model.hpp"
+#include "mesh/link_body.hpp"
+#include "mesh/tube_mesher.hpp"
+#include "pipeline/leg_evaluation.hpp"
+
+namespace pkm {
+namespace {
+
+using core::Matrix6;
+
+casefile::CaseFile shipped(const char* name) {
+  return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + name);
+}
+
+Matrix6 stiffness(const mesh::LegFeModel& leg) {
+  fem::StaticAnalysis a(leg.model);
+  return a.condense(leg.reference_node).stiffness;
+}
+
+/// Largest |difference| over the entries above 1e-6 of the largest entry of their unit
+/// block (force/translation, coupling, moment/rotation), relative to that entry.
+double max_significant_difference(const Matrix6& a, const Matrix6& b) {
+  double worst = 0.0;
+  for (int bi = 0; bi < 2; ++bi)
+    for (int bj = 0; bj < 2; ++bj) {
+      const auto block = b.block<3, 3>(3 * bi, 3 * bj);
+      const double scale = block.cwiseAbs().maxCoeff();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double v = b(3 * bi + i, 3 * bj + j);
+          if (std::abs(v) < 1e-6 * scale) continue;
+          worst = std::max(worst, std::abs(a(3 * bi + i, 3 * bj + j) - v) / std::abs(v));
+        }
+    }
+  return worst;
+}
+
+std::vector<geometry::LegState> poses(const casefile::CaseFile& c, std::size_t random_count) {
+  std::vector<geometry::LegState> out{geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c))};
+  geometry::WorkspaceOptions w;
+  w.configuration = c.pose.configuration;
+  w.samples = 20000;
+  w.seed = 29;
+  w.box = geometry::default_workspace_box(c.mechanism, w.configuration);
+  const auto ws = geometry::sample_workspace(c.mechanism, w);
+  EXPECT_GE(ws.points.size(), random_count);
+  for (std::size_t i = 0; i < random_count && i < ws.points.size(); ++i) {
+    out.push_back(geometry::inverse_kinematics(
+        c.mechanism, {c.pose.configuration, ws.points[i * (ws.points.size() / random_count)].q}));
+  }
+  return out;
+}
+
+/// Largest difference of the compliances C = K^-1, each entry scaled by sqrt(C_ii C_jj): what
+/// the FE solves compute directly (displacements under unit loads), free of the cancellation
+/// that small entries of K suffer when C is inverted.
+double max_scaled_compliance_difference(const Matrix6& a, const Matrix6& b) {
+  const Matrix6 ca = a.inverse(), cb = b.inverse();
+  double worst = 0.0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) worst = std::max(worst, std::abs(ca(i, j) - cb(i, j)) / std::sqrt(cb(i, i) * cb(j, j)));
+  return worst;
+}
+
+double condition_number(const Matrix6& k) {
+  const Eigen::SelfAdjointEigenSolver<Matrix6> es(0.5 * (k + k.transpose()));
+  return es.eigenvalues()[5] / es.eigenvalues()[0];
+}
+
+class ReducedLeg : public ::testing::TestWithParam<mesh::FaceCoupling> {};
+
+// Static condensation is exact (the link body alone agrees with its monolithic cantilever to
+// 1e-14, below), so the two legs differ only by the rounding of the monolithic leg's solve,
+// which is ill-conditioned: bending of 0.3 m tubes resolved by 4 mm tetrahedra beside
+// 1e11 N/m drive springs, and some configuration-III poses near a singularity (a weakest
+// stiffness of 0.03 N/m). The scaled compliance difference is bounded by 1e-13 cond(K)
+// (about 1000 eps cond(K); measured 1e-15 to 6e-14 cond(K)); the significant entries of K by
+// 1e-6 where cond(K) < 1e7. A pose whose monolithic solve CHOLMOD refuses as singular is
+// skipped and counted.
+TEST_P(ReducedLeg, EqualsTheMonolithicSolidLegAtHomesAndRandomPoses) {
+  const auto tmp = std::filesystem::temp_directory_path() / "pkmfem_reduced_leg_test";
+  std::filesystem::remove_all(tmp);
+  mesh::SuperelementCache cache(tmp.string(), &std::cerr);
+  double worst_k = 0.0, worst_c = 0.0;
+  int well_conditioned = 0, singular = 0;
+  std::map<std::string, int> random_solved;
+  for (const char* name : {"config1_home.toml", "config3_home.toml"}) {
+    const auto c = shipped(name);
+    const auto props = pipeline::fe_properties(c);
+    mesh::LegSolidOptions o = c.fe.solid;
+    o.element = fem::SolidType::Tet10;
+    o.element_size_m = 4e-3;
+    o.coupling = GetParam();
+    o.reference_point_m = Eigen::Vector3d(0.01, -0.02, 0.03);  // off every symmetry
+    const auto states = poses(c, GetParam() == mesh::FaceCoupling::rigid ? 6 : 2);
+    for (std::size_t p = 0; p < states.size(); ++p) {
+      Matrix6 mono;
+      try {
+        mono = stiffness(mesh::build_leg_solid_model(states[p], props, o));
+      } catch (const fem::SolverError& e) {
+        ++singular;
+        std::cout << name << " pose " << p << ": monolithic solve refused: " << e.what() << "\n";
+        continue;
+      }
+      if (p > 0) ++random_solved[name];
+      const auto reduced_leg = mesh::build_leg_reduced_model(states[p], props, o, cache);
+      EXPECT_EQ(reduced_leg.model.superelements().size(), 3U);
+      const Matrix6 reduced = stiffness(reduced_leg);
+      const double dk = max_significant_difference(reduced, mono);
+      const double dc = max_scaled_compliance_difference(reduced, mono);
+      const double kappa = condition_number(mono);
+      std::cout << name << " pose " << p << ": condition number " << kappa << ", K " << dk << ", scaled C " << dc
+                << "\n";
+      EXPECT_LT(dc, 1e-13 * kappa) << name << " pose " << p;
+      worst_c = std::max(worst_c, dc / kappa);
+      if (kappa < 1e7) {
+        ++well_conditioned;
+        worst_k = std::max(worst_k, dk);
+        EXPECT_LT(dk, 1e-6) << name << " pose " << p;
+      }
+    }
+  }
+  for (const char* name : {"config1_home.toml", "config3_home.toml"})
+    EXPECT_GE(random_solved[name], GetParam() == mesh::FaceCoupling::rigid ? 5 : 2) << name;
+  EXPECT_LE(singular, 1);
+  // Three bodies (280, 260 and 357 mm links) serve both configurations.
+  EXPECT_EQ(cache.stats().built, 3);
+  std::cout << "reduced vs monolithic solid leg (" << mesh::to_string(GetParam()) << " faces), " << well_conditioned
+            << " poses with cond(K) < 1e7, " << singular << " refused as singular: largest significant K difference "
+            << worst_k << " (cond < 1e7), largest scaled compliance difference / cond(K) " << worst_c << "\n";
+  std::filesystem::remove_all(tmp);
+}
+
+INSTANTIATE_TEST_SUITE_P(Couplings, ReducedLeg,
+                         ::testing::Values(mesh::FaceCoupling::rigid, mesh::FaceCoupling::distributing),
+                         [](const ::testing::TestParamInfo<mesh::FaceCoupling>& p) {
+                           return std::string(mesh::to_string(p.param));
+                         });
+
+TEST(LinkSuperelement, TubeCantileverCondensedToItsTipIsBeamTheory) {
+  // The 280 mm tube, tet10 2 mm, root face clamped, tip face distributed onto a 6-DOF node:
+  // condensed onto that node (a held superelement, K = C^-1) it is the tube cantilever of
+  // beam theory within the element's error at this mesh (1e-3, the mesher's cantilever test).
+  mesh::TubeMeshOptions t;
+  t.element_size_m = 2e-3;
+  const mesh::TubeMesh tube = mesh::mesh_tube(t);
+  const mesh::TubeCantilever cant = mesh::make_tube_cantilever(tube, {2.03e11, 0.3});
+  const std::array<fem::NodeId, 1> tip{cant.reference};
+  const fem::Superelement s = fem::condense_to_superelement(cant.model, tip, "tube cantilever");
+  EXPECT_FALSE(s.free);
+  const Matrix6 c = Matrix6(s.stiffness).inverse();
+  const auto sec = fem::BeamSection::circular_tube(0.010, 0.007, 0.3);
+  const double e = 2.03e11, g = e / 2.6, l = t.length_m;
+  const double bending_eb = l * l * l / (3 * e * sec.iz_m4);
+  std::cout << "tube cantilever superelement: axial " << c(0, 0) * e * sec.area_m2 / l - 1 << ", bending vs EB "
+            << c(1, 1) / bending_eb - 1 << ", torsion " << c(3, 3) * g * sec.torsion_constant_m4 / l - 1 << "\n";
+  EXPECT_NEAR(c(0, 0) * e * sec.area_m2 / l, 1.0, 1e-3);
+  EXPECT_NEAR(c(1, 1) / bending_eb, 1.0, 1e-3);
+  EXPECT_NEAR(c(2, 2) / bending_eb, 1.0, 1e-3);
+  EXPECT_NEAR(c(3, 3) * g * sec.torsion_constant_m4 / l, 1.0, 1e-3);
+}
+
+TEST(LinkSuperelement, FreeLinkBodyHeldAtItsRootIsTheMonolithicCantilever) {
+  // The free 12-DOF link body (rigid faces) with its root DOFs removed gives the tip
+  // compliance of the same body model clamped at its root node and solved whole.
+  mesh::LinkBody b;
+  b.element_size_m = 3e-3;
+  fem::SuperelementReport rep;
+  const fem::Superelement s = mesh::condense_link_body(b, &rep);
+  EXPECT_TRUE(s.free);
+  EXPECT_LT(rep.sixth_eigen_fraction, 1e-12);
+  EXPECT_GT(rep.seventh_eigen_fraction, 1e-6);
+  const Matrix6 c = Matrix6(s.stiffness.bottomRightCorner<6, 6>()).inverse();
+  mesh::LinkBodyModel m = mesh::build_link_body_model(b);
+  m.model.add_support(m.root, fem::kAllDofs);
+  fem::StaticAnalysis a(m.model);
+  const Matrix6 mono = a.condense(m.tip).compliance;
+  double worst = 0.0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      worst = std::max(worst, std::abs(c(i, j) - mono(i, j)) / std::sqrt(mono(i, i) * mono(j, j)));
+  std::cout << "link body: " << rep.model_dofs << " DOFs condensed in " << rep.seconds
+            << " s; held-root tip compliance vs monolithic (scaled) " << worst << "\n";
+  EXPECT_LT(worst, 1e-9);
+}
+
+}  // namespace
+}  // namespace pkm
