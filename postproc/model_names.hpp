@@ -23,4 +23,14 @@ namespace pkm::postproc {
   return out;
 }
 
+/// "later:earlier" for every pair of FE models of `models` (e.g. "fe_solid_reduced:fe_beam"):
+/// the report's FE-vs-FE maps, (later - earlier)/|earlier| of each diagonal entry.
+[[nodiscard]] inline std::vector<std::string> fe_pair_names(const std::vector<std::string>& models) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < models.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i)
+      if (is_fe_model_name(models[i]) && is_fe_model_name(models[j])) out.push_back(models[j] + ":" + models[i]);
+  return out;
+}
+
 }  // namespace pkm::postproc

@@ -140,6 +140,8 @@ json report_data(const ReportInput& in) {
   data["description"] = study.value("description", "");
   data["models"] = models;
   data["comparisons"] = comps;
+  const auto fe_pairs = fe_pair_names(models);
+  data["fe_pairs"] = fe_pairs;
   data["compare_tolerance"] = study.value("compare_tolerance", 0.0);
   data["analytic_options"] = study.value("analytic_options", json::object());
   data["fe_options"] = study.value("fe_options", json::object());
@@ -275,6 +277,46 @@ json report_data(const ReportInput& in) {
       s["axis1_deg"] = a1;
       s["axis2_deg"] = a2;
     }
+    // FE vs FE (e.g. the solid leg against the beam leg): (a - b)/|b| of each diagonal entry
+    // from the diagonals above, and per entry the largest |.| and the pose where it is.
+    json fe_rel = json::object(), fe_stats = json::object();
+    for (const auto& pair : fe_pairs) {
+      const auto colon = pair.find(':');
+      const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
+      fe_rel[pair] = json::array();
+      json per = json::array();
+      for (int d = 0; d < 6; ++d) {
+        json values = json::array();
+        double max_abs = -1.0, sum = 0.0;
+        std::size_t n = 0, at = 0;
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+          const json& va = diag[a][d][k];
+          const json& vb = diag[b][d][k];
+          if (va.is_null() || vb.is_null() || vb.get<double>() == 0.0) {
+            values.push_back(nullptr);
+            continue;
+          }
+          const double x = (va.get<double>() - vb.get<double>()) / std::abs(vb.get<double>());
+          values.push_back(x);
+          sum += std::abs(x);
+          ++n;
+          if (std::abs(x) > max_abs) {
+            max_abs = std::abs(x);
+            at = k;
+          }
+        }
+        fe_rel[pair].push_back(values);
+        per.push_back(n == 0 ? json{{"n", 0}}
+                             : json{{"n", n},
+                                    {"max_abs", max_abs},
+                                    {"mean_abs", sum / static_cast<double>(n)},
+                                    {"where_index", poses[at].at("index")},
+                                    {"where_q_display", {q1[at], q2[at], q3[at]}}});
+      }
+      fe_stats[pair] = per;
+    }
+    s["fe_relative_difference"] = fe_rel;
+    s["fe_statistics"] = fe_stats;
     s["q_display"] = {q1, q2, q3};
     s["status"] = status;
     s["diagonal"] = diag;

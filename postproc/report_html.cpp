@@ -225,6 +225,39 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
             percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
       }
     }
+    // FE vs FE: how far one FE leg is from another (the solid leg from the beam leg), per entry.
+    for (const auto& [pair, per] : s["fe_statistics"].items()) {
+      const auto colon = pair.find(':');
+      const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
+      const auto& names = s["coordinate_names"];
+      std::string worst_entry;
+      double worst = -1.0;
+      std::string rows;
+      for (std::size_t d = 0; d < 6; ++d) {
+        const auto& e = per[d];
+        if (e.value("n", 0) == 0) continue;
+        const double m = e["max_abs"].get<double>();
+        const auto& q = e["where_q_display"];
+        rows += fmt::format("<tr><th>{}</th>{}{}<td>{} = {:.4g}&deg;, {} = {:.4g}&deg;, {} = {:.4g} mm</td></tr>\n",
+                            kEntry[d], cell(e["max_abs"], "{:.3e}"), cell(e["mean_abs"], "{:.3e}"),
+                            esc(names[0].get<std::string>()), q[0].get<double>(), esc(names[1].get<std::string>()),
+                            q[1].get<double>(), esc(names[2].get<std::string>()), q[2].get<double>());
+        if (m > worst) {
+          worst = m;
+          worst_entry = kEntry[d];
+        }
+      }
+      if (rows.empty()) continue;
+      h += fmt::format(
+          "<p data-fe-pair=\"{}\">Over this set {} differs from {} by at most {} on the diagonal (entry {}); "
+          "the table gives per entry the largest and the mean |({} &minus; {})/{}| and the pose of the "
+          "largest.</p>\n",
+          esc(pair), esc(a), esc(b), percent(worst), worst_entry, esc(a), esc(b), esc(b));
+      h += fmt::format(
+          "<table class=\"stats\" data-set=\"{}\" data-fe-pair=\"{}\"><caption>{} vs {}</caption><tr><th></th>"
+          "<th>max |.|</th><th>mean |.|</th><th>where the largest is</th></tr>\n{}</table>\n",
+          esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), rows);
+    }
     const std::string prefix = s["name"].get<std::string>() + "_";
     for (const auto& f : figures) {
       const std::string name = fs::path(f).filename().string();

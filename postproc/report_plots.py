@@ -7,6 +7,8 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
   <set>_stiffness        kx..kw over the two pose angles for every model side by side
                          (grid sets; the paper's Figs. 8 and 9 show the same surfaces)
   <set>_reldiff_<fe>_vs_<an>  the relative difference (fe - an)/|an| of each diagonal entry
+  <set>_fediff_<a>_vs_<b>     the same between two FE models, (a - b)/|b| (the solid leg vs
+                              the beam leg: where the beam idealisation holds)
   <set>_diagonal         kx..kw against the pose index (list, random and boundary sets)
   pose_<set>_<index>     heat maps of the 6x6 of each model and of the relative difference
   convergence_<n>        mesh convergence of study n: |f_h - f_extrapolated| / |f_extrapolated| of
@@ -75,6 +77,23 @@ def grid_figures(s, models, comps, out):
         fe, an = comp.split(":")
         fig.suptitle(f"{s['name']}: relative difference {fe} vs {an}")
         save(fig, out, f"{s['name']}_reldiff_{fe}_vs_{an}")
+    for pair, rel in s.get("fe_relative_difference", {}).items():
+        if not any(v is not None for v in rel[0]):
+            continue
+        a, b = pair.split(":")
+        fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
+        for d in range(6):
+            ax = axs[d // 3][d % 3]
+            v = 100.0 * arr(rel[d], (n1, n2))
+            m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
+            m = m if m > 0 else 1.0
+            pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
+            fig.colorbar(pcm, ax=ax, label="%")
+            ax.set_title(f"{ENTRIES[d]}: ({a} - {b})/|{b}|", fontsize=9)
+            ax.set_xlabel(f"{names[1]} (deg)")
+            ax.set_ylabel(f"{names[0]} (deg)")
+        fig.suptitle(f"{s['name']}: relative difference {a} vs {b}")
+        save(fig, out, f"{s['name']}_fediff_{a}_vs_{b}")
 
 
 def index_figures(s, models, out):
