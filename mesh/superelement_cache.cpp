@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 
@@ -10,6 +14,32 @@
 #include "fem/superelement_file.hpp"
 
 namespace pkm::mesh {
+namespace {
+
+/// An exclusive advisory lock (flock) on "<file>.lock" for as long as it lives, so that of
+/// several processes asking for one body (MPI ranks, concurrent batches) one builds it and the
+/// others then read its file. No lock (the folder cannot hold one) only costs duplicate builds.
+class BodyLock {
+ public:
+  explicit BodyLock(const std::string& file) {
+    if (file.empty()) return;
+    fd_ = ::open((file + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~BodyLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  BodyLock(const BodyLock&) = delete;
+  BodyLock& operator=(const BodyLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
 
 SuperelementCache::SuperelementCache(std::string folder, std::ostream* log) : folder_(std::move(folder)), log_(log) {}
 
@@ -64,7 +94,16 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::link(const LinkBody&
 
 std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const LinkBody& body) {
   const std::string key = identity(body);
-  const std::string path = file_for(body);
+  std::string path = file_for(body);
+  if (!path.empty()) {
+    try {
+      core::create_folders(std::filesystem::path(path).parent_path().string());
+    } catch (const core::Error& e) {
+      forget_folder(e.what());
+      path.clear();
+    }
+  }
+  const BodyLock body_lock(path);
   if (!path.empty() && std::filesystem::exists(path)) {
     try {
       auto s = std::make_shared<fem::Superelement>(fem::read_superelement(path, key));
@@ -96,20 +135,23 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const 
       describe(body), report.model_dofs, report.seconds, report.sixth_eigen_fraction, report.seventh_eigen_fraction));
   if (!path.empty()) {
     try {
-      core::create_folders(std::filesystem::path(path).parent_path().string());
       fem::write_superelement(path, *s, key);
     } catch (const core::Error& e) {
-      std::string gone;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        gone = folder_;
-        folder_.clear();
-      }
-      say(fmt::format("superelements: cannot keep superelements in {} ({}); running without the on-disk cache", gone,
-                      e.what()));
+      forget_folder(e.what());
     }
   }
   return s;
+}
+
+void SuperelementCache::forget_folder(const std::string& reason) {
+  std::string gone;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    gone = folder_;
+    folder_.clear();
+  }
+  say(fmt::format("superelements: cannot keep superelements in {} ({}); running without the on-disk cache", gone,
+                  reason));
 }
 
 }  // namespace pkm::mesh

@@ -4,7 +4,8 @@
 // a folder shared by processes and MPI ranks, one file per body named by the FNV-1a hash of
 // its identity (mesh/link_body.hpp). A file is used only when its identity equals the asking
 // body's, its checksum holds and it passes the rigid-mode check; otherwise it is rebuilt and
-// replaced (atomically, so concurrent ranks at worst build the same body twice). A folder that
+// replaced atomically. Processes sharing the folder take an advisory lock per body while they
+// look for and build it, so one of them builds and the others read its file. A folder that
 // cannot be created or written is said once on the log and the cache runs in memory only.
 #include <future>
 #include <map>
@@ -42,6 +43,8 @@ class SuperelementCache {
  private:
   std::shared_ptr<const fem::Superelement> load_or_build(const LinkBody& body);
   void say(const std::string& line);
+  /// After a folder error: memory only from now on, said once on the log.
+  void forget_folder(const std::string& reason);
 
   mutable std::mutex mutex_;
   std::string folder_;
