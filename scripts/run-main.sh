@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The main job, on a fresh Debian 12 machine as root: install what pkmfem needs, build it,
 # and run the most complete thing it can do on the shipped default case (cases/default.toml):
-# the pose, the workspace, the FE leg (beam and solid) against the virtual-work model at the
-# configuration-I home with reports and VTK, the joint-stiffness extraction (bonded, and with
-# frictionless contact) and the comparisons with the extracted Ksp and Krp, and a batch over
-# Fig. 8's sub-workspace with its report.
+# the pose, the workspace, the FE leg (beam, solid, and solid with its links as superelements)
+# against the virtual-work model at the configuration-I home with reports and VTK, the
+# joint-stiffness extraction (bonded, and with frictionless contact) and the comparisons with
+# the extracted Ksp and Krp, and a batch over Fig. 8's sub-workspace (analytic, beam and
+# reduced solid legs) with its report.
 # Results go to out/default/ (a few minutes after the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,6 +27,10 @@ echo "== pkmfem compare cases/default.toml --model consistent --theory euler_ber
   --out "$out/consistent" | tee "$out/compare_consistent.txt"
 echo "== pkmfem compare cases/default.toml --fe solid --out $out/solid  (the links as tet10 tubes, ~300k DOFs)"
 ./build/apps/pkmfem compare cases/default.toml --fe solid --no-chain --out "$out/solid" | tee "$out/compare_solid.txt"
+echo "== pkmfem compare cases/default.toml --fe solid_reduced  (the same tet10 links condensed once into superelements,"
+echo "   kept in $out/superelements: the solid leg's stiffness with ~100 DOFs per pose)"
+./build/apps/pkmfem compare cases/default.toml --fe solid_reduced --no-chain --superelement-cache "$out/superelements" \
+  --out "$out/solid_reduced" | tee "$out/compare_solid_reduced.txt"
 
 echo "== pkmfem joints cases/joints_default.toml  (Ksp, Krp from the solid S and R joints, 3 mesh levels)"
 mkdir -p "$out/joints"
@@ -54,7 +59,7 @@ echo "== pkmfem batch: a 9 x 17 grid over the sub-workspace of Eq. 44 (Fig. 8), 
 study="$out/study/fig8_9x17.toml"
 mkdir -p "$out/study"
 sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' -e 's/^vtk = false/vtk = true/' cases/config1_subworkspace.toml > "$study"
-./build/apps/pkmfem batch "$study" --out "$out/study/store" --jobs "$(nproc)"
+./build/apps/pkmfem batch "$study" --out "$out/study/store" --jobs "$(nproc)" --superelement-cache "$out/superelements"
 ./build/apps/pkmfem convergence cases/default.toml --out "$out/study/store/convergence" > "$out/study/convergence.txt"
 ./build/apps/pkmfem report "$out/study/store" --joints "$out/joints/joint_stiffness.toml"
 

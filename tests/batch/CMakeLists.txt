@@ -4,7 +4,7 @@
 # the pkmfem binary and mpirun).
 find_package(nlohmann_json 3.10 REQUIRED)
 pkm_add_test(NAME batch_tests SOURCES batch_test_support.cpp batch_store_test.cpp batch_report_test.cpp study_test.cpp
-             record_check_test.cpp
+             record_check_test.cpp batch_reduced_test.cpp
              LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS fast)
 pkm_add_test(NAME batch_cli_tests SOURCES batch_test_support.cpp batch_cli_test.cpp
              LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
