@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "analytic/stiffness_model.hpp"
 #include "apps/command_line.hpp"
@@ -18,6 +19,7 @@
 #include "geometry/errors.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/joint_limits.hpp"
+#include "mesh/reduced_leg_expansion.hpp"
 #include "pipeline/assumption_chain.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "postproc/comparison_report.hpp"
@@ -141,13 +143,20 @@ void register_compare_command(CLI::App& app) {
       core::create_folders(dir.string());
       std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
       const std::string conv = ctx.convention + "; unit loads of 1 N and 1 N m at the reference node";
-      postproc::write_leg_vtu((dir / "leg.vtu").string(), fe_eval->leg, *fe_eval->analysis, fe_eval->unit_loads, names,
-                              conv);
+      // The reduced solid leg is drawn as the full solid: its links' interiors recovered.
+      std::optional<mesh::ExpandedLeg> expanded;
+      if (fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
+        expanded = mesh::expand_reduced_leg(fe_eval->leg, fe_eval->analysis->dofs(), fe_eval->unit_loads.displacements);
+      }
+      const mesh::LegFeModel& drawn = expanded ? expanded->leg : fe_eval->leg;
+      const fem::DofMap drawn_dofs(drawn.model);
+      const Eigen::MatrixXd& drawn_u = expanded ? expanded->displacements : fe_eval->unit_loads.displacements;
+      postproc::write_leg_vtu((dir / "leg.vtu").string(), drawn, drawn_dofs, drawn_u, names, conv);
       std::vector<postproc::PvdEntry> entries;
       for (std::size_t k = 0; k < names.size(); ++k) {
         const std::string file = "leg_" + names[k] + ".vtu";
-        postproc::write_leg_vtu_single_case((dir / file).string(), fe_eval->leg, *fe_eval->analysis,
-                                            fe_eval->unit_loads, static_cast<Eigen::Index>(k), names[k], conv);
+        postproc::write_leg_vtu_single_case((dir / file).string(), drawn, drawn_dofs, drawn_u,
+                                            static_cast<Eigen::Index>(k), names[k], conv);
         entries.push_back({static_cast<double>(k), file, names[k]});
       }
       postproc::write_pvd((dir / "leg_load_cases.pvd").string(), entries);

@@ -135,7 +135,7 @@ BatchSession::BatchSession(const casefile::CaseFile& c, const std::string& dir, 
 
 std::string BatchSession::vtk_path(const StudyPose& p) const {
   if (!case_.study->outputs.vtk) return {};
-  return (fs::path(store_.directory()) / "vtk" / vtk_file_name(p.key, false)).string();
+  return (fs::path(store_.directory()) / "vtk" / vtk_file_name(p.key, "")).string();
 }
 
 void BatchSession::record(const json& r) {
@@ -194,19 +194,20 @@ BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
     // <set>.solid.pvd of the solid legs (set names have no dot); none for a model not run.
     const fs::path vtk_dir = fs::path(store_.directory()) / "vtk";
     for (std::size_t si = 0; si < case_.study->pose_sets.size(); ++si) {
-      for (const bool solid : {false, true}) {
+      for (const std::string_view variant : {"", "solid", "solid_reduced"}) {
         std::vector<postproc::PvdEntry> entries;
         for (const auto& p : poses_) {
           if (p.set != si) continue;
-          const std::string file = vtk_file_name(p.key, solid);
+          const std::string file = vtk_file_name(p.key, variant);
           if (fs::exists(vtk_dir / file)) {
-            entries.push_back(
-                {static_cast<double>(p.index), file,
-                 fmt::format("{} pose {}{}", case_.study->pose_sets[si].name, p.index, solid ? " (solid leg)" : "")});
+            entries.push_back({static_cast<double>(p.index), file,
+                               fmt::format("{} pose {}{}", case_.study->pose_sets[si].name, p.index,
+                                           variant.empty() ? "" : fmt::format(" ({} leg)", variant))});
           }
         }
         if (entries.empty()) continue;
-        const std::string name = case_.study->pose_sets[si].name + (solid ? ".solid" : "");
+        const std::string& set_name = case_.study->pose_sets[si].name;
+        const std::string name = variant.empty() ? set_name : fmt::format("{}.{}", set_name, variant);
         postproc::write_pvd((vtk_dir / (name + ".pvd")).string(), entries);
       }
     }

@@ -45,7 +45,7 @@ class MpiEnvironment {
 
 std::string vtk_path_for(const casefile::CaseFile& c, const std::string& dir, const StudyPose& p) {
   if (!c.study->outputs.vtk) return {};
-  return dir + "/vtk/" + vtk_file_name(p.key, false);
+  return dir + "/vtk/" + vtk_file_name(p.key, "");
 }
 
 // A rank >= 1: its pose list and evaluator, made while rank 0 opens the store (before the

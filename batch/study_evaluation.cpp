@@ -17,6 +17,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/joint_limits.hpp"
 #include "mesh/gmsh_session.hpp"
+#include "mesh/reduced_leg_expansion.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "postproc/leg_vtk.hpp"
 #include "postproc/matrix_json.hpp"
@@ -119,8 +120,14 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   }
 }
 
-std::string vtk_file_name(const std::string& key, bool solid) {
-  return key + (solid ? ".solid.vtu" : ".vtu");
+std::string vtk_file_name(const std::string& key, std::string_view variant) {
+  return variant.empty() ? key + ".vtu" : fmt::format("{}.{}.vtu", key, variant);
+}
+
+std::string_view vtk_variant(casefile::StudyModel m) noexcept {
+  if (m == casefile::StudyModel::fe_solid) return "solid";
+  if (m == casefile::StudyModel::fe_solid_reduced) return "solid_reduced";
+  return "";
 }
 
 json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
@@ -203,15 +210,21 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           m["beam_theory"] = casefile::to_string(fe.beam_theory);
           m["elements_per_link"] = fe.elements_per_link;
           m["joint_springs"] = mesh::to_string(fe.joint_springs);
-          // The reduced solid leg has no link elements to draw (its links are superelements).
-          if (!vtk_path.empty() && model != casefile::StudyModel::fe_solid_reduced) {
-            const bool solid = model == casefile::StudyModel::fe_solid;
+          if (!vtk_path.empty()) {
+            const std::string_view variant = vtk_variant(model);
             const std::string path =
-                solid ? (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, true)).string()
-                      : vtk_path;
+                variant.empty()
+                    ? vtk_path
+                    : (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, variant)).string();
             const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
-            postproc::write_leg_vtu(path, ev->leg, *ev->analysis, ev->unit_loads, cases,
-                                    "unit loads of 1 N and 1 N m at the reference node, frame O");
+            const std::string conv = "unit loads of 1 N and 1 N m at the reference node, frame O";
+            if (model == casefile::StudyModel::fe_solid_reduced) {
+              // Drawn as the full solid leg: the links' interiors recovered from their ends.
+              const auto drawn = mesh::expand_reduced_leg(ev->leg, ev->analysis->dofs(), ev->unit_loads.displacements);
+              postproc::write_leg_vtu(path, drawn.leg, fem::DofMap(drawn.leg.model), drawn.displacements, cases, conv);
+            } else {
+              postproc::write_leg_vtu(path, ev->leg, *ev->analysis, ev->unit_loads, cases, conv);
+            }
           }
         }
         require_finite(k, name);

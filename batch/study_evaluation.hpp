@@ -3,6 +3,7 @@
 // keeps for that pose (format in docs/batch.md, "Records").
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "analytic/component_stiffness.hpp"
 #include "batch/study_poses.hpp"
@@ -41,7 +42,10 @@ class StudyEvaluator {
 
 /// The .vtu of a pose's FE result in a store's vtk/ folder: "<key>.vtu" for the beam leg,
 /// "<key>.solid.vtu" for the solid leg.
-[[nodiscard]] std::string vtk_file_name(const std::string& key, bool solid);
+[[nodiscard]] std::string vtk_file_name(const std::string& key, std::string_view variant);
+/// The variant of an FE study model's leg files: "" (beam), "solid", "solid_reduced" (drawn as
+/// the full solid, its links' interiors recovered).
+[[nodiscard]] std::string_view vtk_variant(casefile::StudyModel m) noexcept;
 
 /// "I" or "III".
 [[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;

@@ -237,6 +237,9 @@ Superelement condense_to_superelement(const Model& model, std::span<const NodeId
   check_superelement(s, o, &rep);
   s.stiffness = 0.5 * (s.stiffness + s.stiffness.transpose()).eval();
   s.recovery = sol.displacements * kc;
+  s.boundary_model_nodes.assign(boundary.begin(), boundary.end());
+  s.model_solids = held.solids();
+  s.model_materials = held.solid_materials();
   for (const Node& n : held.nodes()) {
     s.model_positions.push_back(n.position);
     s.model_num_dofs.push_back(n.num_dofs);

@@ -31,6 +31,7 @@
 
 #include <Eigen/Core>
 
+#include "fem/model.hpp"
 #include "fem/static_analysis.hpp"
 #include "fem/types.hpp"
 
@@ -46,6 +47,9 @@ struct Superelement {
   // and the deformation modes.
   std::vector<Vec3> model_positions;
   std::vector<int> model_num_dofs;
+  std::vector<NodeId> boundary_model_nodes;  ///< the sub-model node of each boundary node
+  std::vector<SolidElement> model_solids;    ///< the sub-model's solids (for drawing a recovery)
+  std::vector<IsotropicMaterial> model_materials;
   std::vector<int> anchor_dofs;  ///< boundary-DOF indices of s (empty when not free)
   std::vector<int> loaded_dofs;  ///< boundary-DOF indices of f
   Eigen::MatrixXd recovery;      ///< Psi: full sub-model DOFs x f

@@ -128,6 +128,18 @@ std::string encode_superelement(const Superelement& s, const std::string& identi
   w.put_matrix(s.stiffness);
   w.put_points(s.model_positions);
   w.put_ints(s.model_num_dofs);
+  w.put_ints(std::vector<int>(s.boundary_model_nodes.begin(), s.boundary_model_nodes.end()));
+  w.put(static_cast<std::uint64_t>(s.model_solids.size()));
+  for (const SolidElement& e : s.model_solids) {
+    w.put(static_cast<std::uint8_t>(e.type));
+    w.put(e.material);
+    for (NodeId n : e.nodes) w.put(n);
+  }
+  w.put(static_cast<std::uint64_t>(s.model_materials.size()));
+  for (const IsotropicMaterial& m : s.model_materials) {
+    w.put(m.youngs_modulus_pa);
+    w.put(m.poisson_ratio);
+  }
   w.put_ints(s.anchor_dofs);
   w.put_ints(s.loaded_dofs);
   w.put_matrix(s.recovery);
@@ -165,6 +177,22 @@ Superelement decode_superelement(const std::string& bytes, const std::string& id
   s.stiffness = r.matrix("stiffness");
   s.model_positions = r.points("model positions");
   s.model_num_dofs = r.ints("model DOF counts");
+  for (int n : r.ints("boundary model nodes")) s.boundary_model_nodes.push_back(n);
+  const std::uint64_t ns = r.count("solids", 1 + 4 + 20 * 4);
+  s.model_solids.resize(ns);
+  for (auto& e : s.model_solids) {
+    const auto type = r.get<std::uint8_t>("solid type");
+    if (type > static_cast<std::uint8_t>(SolidType::Hex20)) r.fail(fmt::format("solid type {}", type));
+    e.type = static_cast<SolidType>(type);
+    e.material = r.get<std::int32_t>("solid material");
+    for (auto& n : e.nodes) n = r.get<std::int32_t>("solid node");
+  }
+  const std::uint64_t nmat = r.count("materials", 16);
+  s.model_materials.resize(nmat);
+  for (auto& m : s.model_materials) {
+    m.youngs_modulus_pa = r.get<double>("material");
+    m.poisson_ratio = r.get<double>("material");
+  }
   s.anchor_dofs = r.ints("anchor DOFs");
   s.loaded_dofs = r.ints("loaded DOFs");
   s.recovery = r.matrix("recovery");
@@ -183,6 +211,17 @@ Superelement decode_superelement(const std::string& bytes, const std::string& id
       if (d < 0 || d >= nb) fail(fmt::format("boundary DOF index {} outside [0, {})", d, nb));
   for (int d : s.boundary_num_dofs)
     if (d != 3 && d != 6) fail(fmt::format("a boundary node with {} DOFs", d));
+  if (s.boundary_model_nodes.size() != s.boundary_positions.size()) fail("boundary model nodes do not match");
+  const auto model_nodes = static_cast<NodeId>(s.model_positions.size());
+  for (NodeId n : s.boundary_model_nodes)
+    if (n < 0 || n >= model_nodes) fail(fmt::format("boundary model node {} outside the model", n));
+  for (const SolidElement& e : s.model_solids) {
+    if (e.material < 0 || static_cast<std::size_t>(e.material) >= s.model_materials.size())
+      fail(fmt::format("solid material {} does not exist", e.material));
+    for (int a = 0; a < num_nodes(e.type); ++a)
+      if (e.nodes[static_cast<std::size_t>(a)] < 0 || e.nodes[static_cast<std::size_t>(a)] >= model_nodes)
+        fail(fmt::format("solid node {} outside the model", e.nodes[static_cast<std::size_t>(a)]));
+  }
   return s;
 }
 

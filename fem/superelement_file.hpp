@@ -16,7 +16,7 @@
 
 namespace pkm::fem {
 
-inline constexpr std::uint32_t kSuperelementFormatVersion = 1;
+inline constexpr std::uint32_t kSuperelementFormatVersion = 2;
 
 class SuperelementFileError : public FemError {
  public:

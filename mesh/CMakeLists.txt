@@ -8,6 +8,7 @@ pkm_add_library(mesh SOURCES
   link_body.cpp
   superelement_cache.cpp
   leg_reduced_model.cpp
+  reduced_leg_expansion.cpp
   joint_models.cpp
   mesh_options.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::fem pkm::geometry PRIVATE Gmsh::Gmsh fmt::fmt)

@@ -75,8 +75,8 @@ void add_solid_stress(vtkUnstructuredGrid& grid, const fem::Model& m, const fem:
 
 // Writes the grid with the load cases `columns`; array names get "_<case name>" appended
 // unless `plain_names`.
-void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
-                    const fem::StaticSolution& solution, const std::vector<Eigen::Index>& columns,
+void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                    const Eigen::MatrixXd& displacements, const std::vector<Eigen::Index>& columns,
                     const std::vector<std::string>& case_names, bool plain_names, const std::string& convention) {
   const fem::Model& m = leg.model;
   vtkNew<vtkUnstructuredGrid> grid;
@@ -158,7 +158,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
   for (std::size_t k = 0; k < columns.size(); ++k) {
     const Eigen::Index c = columns[k];
     const std::string name = plain_names ? std::string() : "_" + case_names[k];
-    const Eigen::VectorXd u = solution.displacements.col(c);
+    const Eigen::VectorXd u = displacements.col(c);
     vtkNew<vtkDoubleArray> disp, rot;
     disp->SetName(("displacement_m" + name).c_str());
     rot->SetName(("rotation_rad" + name).c_str());
@@ -167,7 +167,9 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     disp->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
     rot->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
     for (std::size_t n = 0; n < m.num_nodes(); ++n) {
-      const core::Vector6 un = analysis.displacement(solution, static_cast<fem::NodeId>(n), c);
+      core::Vector6 un = core::Vector6::Zero();
+      const auto node = static_cast<fem::NodeId>(n);
+      for (int d = 0; d < dofs.num_dofs(node); ++d) un[d] = u[dofs.dof(node, d)];
       disp->SetTuple3(static_cast<vtkIdType>(n), un[0], un[1], un[2]);
       rot->SetTuple3(static_cast<vtkIdType>(n), un[3], un[4], un[5]);
     }
@@ -180,7 +182,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     auto bending = scalar_array("bending_moment_N_m" + name, num_cells);
     auto spring = scalar_array("spring_force_N" + name, num_cells);
     for (vtkIdType b = 0; b < num_beams; ++b) {
-      const auto f = fem::beam_end_forces(m, analysis.dofs(), static_cast<std::int32_t>(b), u);
+      const auto f = fem::beam_end_forces(m, dofs, static_cast<std::int32_t>(b), u);
       // Forces the nodes exert on the element: node b's axial force is the tension.
       axial->SetValue(b, f[6]);
       shear->SetValue(b, std::max(std::hypot(f[1], f[2]), std::hypot(f[7], f[8])));
@@ -188,13 +190,13 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
       bending->SetValue(b, std::max(std::hypot(f[4], f[5]), std::hypot(f[10], f[11])));
     }
     for (std::size_t s = 0; s < m.springs().size(); ++s) {
-      const core::Vector6 f = fem::spring_force(m, analysis.dofs(), static_cast<std::int32_t>(s), u);
+      const core::Vector6 f = fem::spring_force(m, dofs, static_cast<std::int32_t>(s), u);
       spring->SetValue(num_beams + static_cast<vtkIdType>(s), f.head<3>().norm());
     }
     for (auto* a : {axial.Get(), shear.Get(), torsion.Get(), bending.Get(), spring.Get()}) {
       grid->GetCellData()->AddArray(a);
     }
-    if (!m.solids().empty()) add_solid_stress(*grid, m, analysis.dofs(), u, name);
+    if (!m.solids().empty()) add_solid_stress(*grid, m, dofs, u, name);
   }
 
   vtkNew<vtkStringArray> parts, cases, conv;
@@ -212,16 +214,26 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
 
 }  // namespace
 
+void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                   const Eigen::MatrixXd& displacements, const std::vector<std::string>& case_names,
+                   const std::string& convention) {
+  if (static_cast<Eigen::Index>(case_names.size()) != displacements.cols()) {
+    throw std::invalid_argument(
+        fmt::format("write_leg_vtu: {} case names for {} load cases", case_names.size(), displacements.cols()));
+  }
+  if (displacements.rows() != dofs.size()) {
+    throw std::invalid_argument(
+        fmt::format("write_leg_vtu: {} displacement rows for {} DOFs", displacements.rows(), dofs.size()));
+  }
+  std::vector<Eigen::Index> columns;
+  for (Eigen::Index c = 0; c < displacements.cols(); ++c) columns.push_back(c);
+  write_leg_grid(path, leg, dofs, displacements, columns, case_names, false, convention);
+}
+
 void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::StaticAnalysis& analysis,
                    const fem::StaticSolution& solution, const std::vector<std::string>& case_names,
                    const std::string& convention) {
-  if (static_cast<Eigen::Index>(case_names.size()) != solution.displacements.cols()) {
-    throw std::invalid_argument(fmt::format("write_leg_vtu: {} case names for {} load cases", case_names.size(),
-                                            solution.displacements.cols()));
-  }
-  std::vector<Eigen::Index> columns;
-  for (Eigen::Index c = 0; c < solution.displacements.cols(); ++c) columns.push_back(c);
-  write_leg_grid(path, leg, analysis, solution, columns, case_names, false, convention);
+  write_leg_vtu(path, leg, analysis.dofs(), solution.displacements, case_names, convention);
 }
 
 void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& leg,
@@ -231,7 +243,17 @@ void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& 
     throw std::invalid_argument(
         fmt::format("write_leg_vtu_single_case: load case {} of {}", load_case, solution.displacements.cols()));
   }
-  write_leg_grid(path, leg, analysis, solution, {load_case}, {case_name}, true, convention);
+  write_leg_grid(path, leg, analysis.dofs(), solution.displacements, {load_case}, {case_name}, true, convention);
+}
+
+void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                               const Eigen::MatrixXd& displacements, Eigen::Index load_case,
+                               const std::string& case_name, const std::string& convention) {
+  if (load_case < 0 || load_case >= displacements.cols()) {
+    throw std::invalid_argument(
+        fmt::format("write_leg_vtu_single_case: load case {} of {}", load_case, displacements.cols()));
+  }
+  write_leg_grid(path, leg, dofs, displacements, {load_case}, {case_name}, true, convention);
 }
 
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {

@@ -23,12 +23,22 @@ void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const f
                    const fem::StaticSolution& solution, const std::vector<std::string>& case_names,
                    const std::string& convention);
 
+/// The same from a DOF map and displacements (full DOFs x cases) instead of an analysis: for a
+/// model drawn but not solved (the reduced leg expanded to its solids, mesh/reduced_leg_expansion.hpp).
+void write_leg_vtu(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                   const Eigen::MatrixXd& displacements, const std::vector<std::string>& case_names,
+                   const std::string& convention);
+
 /// The same for one load case (column `load_case` of `solution`), with the per-case arrays
 /// under plain names (displacement_m, rotation_rad, axial_force_N, ...), so that a .pvd over
 /// such files lets ParaView step through the load cases with one Warp By Vector.
 void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& leg,
                                const fem::StaticAnalysis& analysis, const fem::StaticSolution& solution,
                                Eigen::Index load_case, const std::string& case_name, const std::string& convention);
+
+void write_leg_vtu_single_case(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                               const Eigen::MatrixXd& displacements, Eigen::Index load_case,
+                               const std::string& case_name, const std::string& convention);
 
 /// One file of a ParaView collection.
 struct PvdEntry {

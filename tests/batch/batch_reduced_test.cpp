@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "batch/batch_runner.hpp"
 #include "batch/result_store.hpp"
@@ -16,6 +17,17 @@
 namespace {
 
 using namespace pkm;
+
+// The <Piece NumberOfPoints=".." NumberOfCells=".."> line of a VTK XML file.
+std::string piece_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto at = line.find("<Piece");
+    if (at != std::string::npos) return line.substr(at, line.find('>', at) - at);
+  }
+  return "";
+}
 
 const std::string kStudy = R"(
 [fe]
@@ -33,6 +45,9 @@ name = "grid"
 kind = "subworkspace"
 configuration = "I"
 grid = [2, 3]
+
+[study.outputs]
+vtk = true
 )";
 
 TEST(BatchReduced, ReducedSolidLegEqualsTheSolidLegAtEveryPoseAndTheReportSaysHowFarTheBeamIs) {
@@ -79,6 +94,18 @@ TEST(BatchReduced, ReducedSolidLegEqualsTheSolidLegAtEveryPoseAndTheReportSaysHo
   EXPECT_DOUBLE_EQ(st["max_abs"].get<double>(), expected);
   EXPECT_EQ(st["n"].get<int>(), 6);
   EXPECT_LT(set["fe_statistics"]["fe_solid_reduced:fe_solid"][2]["max_abs"].get<double>(), 1e-7);
+
+  // VTK: the reduced legs drawn as full solids, one .pvd over the poses beside the others.
+  for (const char* pvd : {"grid.pvd", "grid.solid.pvd", "grid.solid_reduced.pvd"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/vtk/" + pvd)) << pvd;
+  for (const auto& [key, r] : records) {
+    const auto reduced_vtu = dir + "/vtk/" + key + ".solid_reduced.vtu";
+    const auto solid_vtu = dir + "/vtk/" + key + ".solid.vtu";
+    ASSERT_TRUE(std::filesystem::exists(reduced_vtu)) << reduced_vtu;
+    // The same points and cells as the per-pose solid leg's file (the XML header says).
+    EXPECT_EQ(piece_header(reduced_vtu), piece_header(solid_vtu)) << key;
+    EXPECT_NE(piece_header(reduced_vtu).find("NumberOfCells"), std::string::npos);
+  }
 
   // A rerun evaluates nothing; a new store reads the superelements instead of building them.
   EXPECT_EQ(batch::run_batch(c, dir, {}).evaluated, 0U);

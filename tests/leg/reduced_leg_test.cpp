@@ -20,6 +20,7 @@
 #include "mesh/leg_reduced_model.hpp"
 #include "mesh/leg_solid_model.hpp"
 #include "mesh/link_body.hpp"
+#include "mesh/reduced_leg_expansion.hpp"
 #include "mesh/tube_mesher.hpp"
 #include "pipeline/leg_evaluation.hpp"
 
@@ -156,6 +157,65 @@ INSTANTIATE_TEST_SUITE_P(Couplings, ReducedLeg,
                          [](const ::testing::TestParamInfo<mesh::FaceCoupling>& p) {
                            return std::string(mesh::to_string(p.param));
                          });
+
+TEST(ReducedLegRecovery, RecoveredSolidEqualsTheMonolithicSolidLegNodeByNode) {
+  // Configuration-I home, tet10 4 mm, rigid faces: the six unit wrenches on both legs; the
+  // reduced leg expanded to its solids (mesh/reduced_leg_expansion.hpp) has, at every node of
+  // the monolithic leg, the same displacement to the monolithic solve's rounding (1e-7 of the
+  // largest displacement of the load case), and every solid of it.
+  const auto c = shipped("config1_home.toml");
+  const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+  const auto props = pipeline::fe_properties(c);
+  mesh::LegSolidOptions o = c.fe.solid;
+  o.element_size_m = 4e-3;
+  mesh::SuperelementCache cache;
+  std::vector<fem::LoadCase> cases;
+  for (int j = 0; j < 6; ++j) {
+    core::Vector6 w = core::Vector6::Zero();
+    w[j] = 1.0;
+    cases.push_back({"unit", {{0, w}}});  // node 0 is the reference node of both legs
+  }
+  const auto mono = mesh::build_leg_solid_model(st, props, o);
+  fem::StaticAnalysis am(mono.model);
+  const auto um = am.solve(cases);
+  const auto reduced = mesh::build_leg_reduced_model(st, props, o, cache);
+  fem::StaticAnalysis ar(reduced.model);
+  const auto ur = ar.solve(cases);
+  const auto drawn = mesh::expand_reduced_leg(reduced, ar.dofs(), ur.displacements);
+  EXPECT_EQ(drawn.leg.model.solids().size(), mono.model.solids().size());
+  EXPECT_EQ(drawn.leg.solid_part.size(), drawn.leg.model.solids().size());
+  // Nodes by position (1e-9 m cells): every monolithic node has its twin in the drawing.
+  std::map<std::array<long long, 3>, fem::NodeId> at;
+  auto cell = [](const fem::Vec3& p) {
+    return std::array<long long, 3>{std::llround(p.x() * 1e9), std::llround(p.y() * 1e9), std::llround(p.z() * 1e9)};
+  };
+  for (std::size_t n = 0; n < drawn.leg.model.num_nodes(); ++n)
+    at[cell(drawn.leg.model.nodes()[n].position)] = static_cast<fem::NodeId>(n);
+  const fem::DofMap dd(drawn.leg.model);
+  double worst = 0.0;
+  std::size_t matched = 0;
+  for (Eigen::Index lc = 0; lc < 6; ++lc) {
+    const double scale = um.displacements.col(lc).cwiseAbs().maxCoeff();
+    for (std::size_t n = 0; n < mono.model.num_nodes(); ++n) {
+      if (mono.model.nodes()[n].num_dofs != 3) continue;  // the tube nodes (joint node pairs coincide)
+      const auto it = at.find(cell(mono.model.nodes()[n].position));
+      if (it == at.end()) continue;
+      if (lc == 0) ++matched;
+      const auto node = static_cast<fem::NodeId>(n);
+      for (int k = 0; k < 3; ++k) {
+        worst = std::max(worst, std::abs(drawn.displacements(dd.dof(it->second, k), lc) -
+                                         um.displacements(am.dofs().dof(node, k), lc)) /
+                                    scale);
+      }
+    }
+  }
+  std::size_t tube_nodes = 0;
+  for (const auto& n : mono.model.nodes()) tube_nodes += n.num_dofs == 3 ? 1 : 0;
+  EXPECT_EQ(matched, tube_nodes);
+  std::cout << "recovered solid vs monolithic: " << matched << " tube nodes of " << mono.model.num_nodes()
+            << " matched, largest difference " << worst << " of the largest displacement\n";
+  EXPECT_LT(worst, 1e-7);
+}
 
 TEST(LinkSuperelement, TubeCantileverCondensedToItsTipIsBeamTheory) {
   // The 280 mm tube, tet10 2 mm, root face clamped, tip face distributed onto a 6-DOF node:
