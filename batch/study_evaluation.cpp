@@ -210,7 +210,10 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           m["beam_theory"] = casefile::to_string(fe.beam_theory);
           m["elements_per_link"] = fe.elements_per_link;
           m["joint_springs"] = mesh::to_string(fe.joint_springs);
-          if (!vtk_path.empty()) {
+          const std::int64_t stride = case_.study->outputs.solid_reduced_vtk_stride;
+          const bool drawn_here = model != casefile::StudyModel::fe_solid_reduced ||
+                                  (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
+          if (!vtk_path.empty() && drawn_here) {
             const std::string_view variant = vtk_variant(model);
             const std::string path =
                 variant.empty()

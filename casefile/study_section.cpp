@@ -231,6 +231,7 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     if (t == nullptr) throw CaseError(fmt::format("{}: must be a table", where(file, *out, "outputs")));
     TableReader r(*t, file, "study.outputs");
     s.outputs.vtk = r.optional_bool("vtk").value_or(false);
+    s.outputs.solid_reduced_vtk_stride = r.optional_integer("solid_reduced_vtk_stride", 0, 1'000'000'000).value_or(0);
     r.finish();
   }
   s.content_hash = case_content_hash(root);

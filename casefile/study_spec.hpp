@@ -56,8 +56,12 @@ struct PoseSet {
 /// What a batch writes besides the store.
 ///  vtk: one leg .vtu per pose with an FE beam result (the six unit load cases' displacement
 ///       and section forces) and one .pvd per pose set over its poses (false).
+///  solid_reduced_vtk_stride: with vtk, the reduced solid leg (fe_solid_reduced) is drawn as the
+///       full solid (~30 MB per pose at tet10 1.5 mm) only at the poses whose index in their set
+///       is a multiple of this (0: at none; 1: at every pose; default 0).
 struct StudyOutputs {
   bool vtk = false;
+  std::int64_t solid_reduced_vtk_stride = 0;
 };
 
 /// The study. `content_hash` is FNV-1a-64 of the case's canonical TOML without [case],

@@ -56,9 +56,11 @@ compare_with_joints "$out/joints" "$out/extracted_joints" "bonded-extracted"
 compare_with_joints "$out/joints_contact" "$out/extracted_joints_contact" "contact-extracted"
 
 echo "== pkmfem batch: a 9 x 17 grid over the sub-workspace of Eq. 44 (Fig. 8), then pkmfem report"
+echo "   (the reduced solid leg drawn as the full solid at poses 0, 76 (the grid centre) and 152)"
 study="$out/study/fig8_9x17.toml"
 mkdir -p "$out/study"
-sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' -e 's/^vtk = false/vtk = true/' cases/config1_subworkspace.toml > "$study"
+sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' -e 's/^vtk = false/vtk = true/' \
+  -e 's/^solid_reduced_vtk_stride = 0/solid_reduced_vtk_stride = 76/' cases/config1_subworkspace.toml > "$study"
 ./build/apps/pkmfem batch "$study" --out "$out/study/store" --jobs "$(nproc)" --superelement-cache "$out/superelements"
 ./build/apps/pkmfem convergence cases/default.toml --out "$out/study/store/convergence" > "$out/study/convergence.txt"
 ./build/apps/pkmfem report "$out/study/store" --joints "$out/joints/joint_stiffness.toml"

@@ -48,6 +48,7 @@ grid = [2, 3]
 
 [study.outputs]
 vtk = true
+solid_reduced_vtk_stride = 2
 )";
 
 TEST(BatchReduced, ReducedSolidLegEqualsTheSolidLegAtEveryPoseAndTheReportSaysHowFarTheBeamIs) {
@@ -98,14 +99,18 @@ TEST(BatchReduced, ReducedSolidLegEqualsTheSolidLegAtEveryPoseAndTheReportSaysHo
   // VTK: the reduced legs drawn as full solids, one .pvd over the poses beside the others.
   for (const char* pvd : {"grid.pvd", "grid.solid.pvd", "grid.solid_reduced.pvd"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/vtk/" + pvd)) << pvd;
+  // solid_reduced_vtk_stride = 2: drawn at the poses of index 0, 2 and 4 only.
+  int drawn = 0;
   for (const auto& [key, r] : records) {
     const auto reduced_vtu = dir + "/vtk/" + key + ".solid_reduced.vtu";
-    const auto solid_vtu = dir + "/vtk/" + key + ".solid.vtu";
-    ASSERT_TRUE(std::filesystem::exists(reduced_vtu)) << reduced_vtu;
+    if (!std::filesystem::exists(reduced_vtu)) continue;
+    ++drawn;
     // The same points and cells as the per-pose solid leg's file (the XML header says).
+    const auto solid_vtu = dir + "/vtk/" + key + ".solid.vtu";
     EXPECT_EQ(piece_header(reduced_vtu), piece_header(solid_vtu)) << key;
     EXPECT_NE(piece_header(reduced_vtu).find("NumberOfCells"), std::string::npos);
   }
+  EXPECT_EQ(drawn, 3);
 
   // A rerun evaluates nothing; a new store reads the superelements instead of building them.
   EXPECT_EQ(batch::run_batch(c, dir, {}).evaluated, 0U);
