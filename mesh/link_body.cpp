@@ -8,6 +8,13 @@
 #include "fem/superelement_file.hpp"
 
 namespace pkm::mesh {
+namespace {
+
+/// Raised whenever pkmfem's tube mesher, solid elements or face couplings change what a link
+/// body's superelement is, so that the cache never reuses a body built by another pkmfem.
+constexpr int kLinkBodyRevision = 1;
+
+}  // namespace
 
 LinkBody link_body(double length_m, const LegFeProperties& p, const LegSolidOptions& o) {
   LinkBody b;
@@ -29,10 +36,10 @@ std::string identity(const LinkBody& b) {
   // and the tet10 size not a hex20 one.
   const bool tet = b.element == fem::SolidType::Tet10 || b.element == fem::SolidType::Tet4;
   return fmt::format(
-      "pkmfem link body; superelement format {}; Gmsh {}; length_m {:.17g}; outer_diameter_m {:.17g}; "
+      "pkmfem link body revision {}; superelement format {}; Gmsh {}; length_m {:.17g}; outer_diameter_m {:.17g}; "
       "inner_diameter_m {:.17g}; youngs_modulus_pa {:.17g}; poisson_ratio {:.17g}; element {}; {}; coupling {}",
-      fem::kSuperelementFormatVersion, GMSH_API_VERSION, b.length_m, b.outer_diameter_m, b.inner_diameter_m,
-      b.material.youngs_modulus_pa, b.material.poisson_ratio, fem::solid_type_name(b.element),
+      kLinkBodyRevision, fem::kSuperelementFormatVersion, GMSH_API_VERSION, b.length_m, b.outer_diameter_m,
+      b.inner_diameter_m, b.material.youngs_modulus_pa, b.material.poisson_ratio, fem::solid_type_name(b.element),
       tet ? fmt::format("element_size_m {:.17g}", b.element_size_m)
           : fmt::format("divisions radial {} circumferential {} axial {}", b.radial_divisions,
                         b.circumferential_divisions, b.axial_divisions),

@@ -4,7 +4,9 @@ include(GoogleTest)
 
 # pkm_add_test(NAME name SOURCES ... LIBS ... [LABELS fast|slow])
 function(pkm_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  # SERIAL: ctest runs the program's tests alone (tests that time the program itself, such as
+  # the stop latency of an interrupted batch, and must not share the two cores).
+  cmake_parse_arguments(ARG "SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main
                         pkm::compile_options)
@@ -14,7 +16,11 @@ function(pkm_add_test)
   if(NOT ARG_LABELS)
     set(ARG_LABELS fast)
   endif()
-  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(support)

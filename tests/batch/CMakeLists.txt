@@ -12,7 +12,7 @@ target_compile_definitions(batch_cli_tests PRIVATE PKMFEM_BINARY="$<TARGET_FILE:
                            PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(batch_cli_tests pkmfem)
 pkm_add_test(NAME batch_interrupt_tests SOURCES batch_test_support.cpp batch_interrupt_test.cpp
-             LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
+             LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow SERIAL)
 target_compile_definitions(batch_interrupt_tests PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
                            PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(batch_interrupt_tests pkmfem)
