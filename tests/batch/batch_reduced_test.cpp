@@ -1,5 +1,5 @@
 // A batch with the reduced solid leg (fe_solid_reduced) beside the per-pose solid leg and the
-// beam leg, on coarse hex20 links: the reduced leg gives the solid leg's stiffness at every
+// beam leg, on coarse tet10 links: the reduced leg gives the solid leg's stiffness at every
 // pose (same meshes, condensation exact), its superelements are built once into the cache
 // folder, and the report's FE-vs-FE statistics are those of the records.
 #include <gtest/gtest.h>
@@ -31,10 +31,8 @@ std::string piece_header(const std::string& path) {
 
 const std::string kStudy = R"(
 [fe]
-solid_element = "hex20"
-hex_radial_divisions = 1
-hex_circumferential_divisions = 8
-hex_axial_element_length_mm = 14.0
+solid_element = "tet10"
+element_size_mm = 6.0
 
 [study]
 models = ["fe_beam", "fe_solid", "fe_solid_reduced"]

@@ -1,5 +1,5 @@
 // The link bodies' superelement cache (mesh/superelement_cache.hpp) on real Gmsh meshes of a
-// coarse hex20 tube: built once, read back bit for bit by another process's cache, rebuilt
+// coarse tet10 tube: built once, read back bit for bit by another process's cache, rebuilt
 // when the file is damaged or belongs to other inputs, shared by threads (one build), and
 // running in memory only, with a message, when its folder cannot be written.
 #include <gtest/gtest.h>
@@ -18,10 +18,8 @@ namespace fs = std::filesystem;
 
 LinkBody coarse_body() {
   LinkBody b;
-  b.element = fem::SolidType::Hex20;
-  b.radial_divisions = 1;
-  b.circumferential_divisions = 8;
-  b.axial_divisions = 20;
+  b.element = fem::SolidType::Tet10;
+  b.element_size_m = 6e-3;
   return b;
 }
 
