@@ -4,8 +4,11 @@
 # the pkmfem binary and mpirun).
 find_package(nlohmann_json 3.10 REQUIRED)
 pkm_add_test(NAME batch_tests SOURCES batch_test_support.cpp batch_store_test.cpp batch_report_test.cpp study_test.cpp
-             record_check_test.cpp batch_reduced_test.cpp
+             record_check_test.cpp
              LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS fast)
+# Slow: meshes link bodies with Gmsh (libgmsh's leaks trip LeakSanitizer in the fast set).
+pkm_add_test(NAME batch_reduced_tests SOURCES batch_test_support.cpp batch_reduced_test.cpp
+             LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
 pkm_add_test(NAME batch_cli_tests SOURCES batch_test_support.cpp batch_cli_test.cpp
              LIBS pkm::batch pkm::postproc nlohmann_json::nlohmann_json LABELS slow)
 target_compile_definitions(batch_cli_tests PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
