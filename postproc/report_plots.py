@@ -60,40 +60,36 @@ def grid_figures(s, models, comps, out):
         fig.suptitle(f"{s['name']}: diagonal stiffness over the sub-workspace (each panel its own colour scale; the offsets between models are in the relative-difference maps)")
         save(fig, out, f"{s['name']}_stiffness")
     for comp in comps:
-        rel = s["relative_difference"][comp]
-        if not any(v is not None for v in rel[0]):
-            continue
-        fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
-        for d in range(6):
-            ax = axs[d // 3][d % 3]
-            v = 100.0 * arr(rel[d], (n1, n2))
-            m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
-            m = m if m > 0 else 1.0
-            pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
-            fig.colorbar(pcm, ax=ax, label="%")
-            ax.set_title(f"{ENTRIES[d]}: (FE - analytic)/|analytic|", fontsize=9)
-            ax.set_xlabel(f"{names[1]} (deg)")
-            ax.set_ylabel(f"{names[0]} (deg)")
         fe, an = comp.split(":")
-        fig.suptitle(f"{s['name']}: relative difference {fe} vs {an}")
-        save(fig, out, f"{s['name']}_reldiff_{fe}_vs_{an}")
+        relative_difference_map(s, s["relative_difference"][comp], "(FE - analytic)/|analytic|",
+                                f"relative difference {fe} vs {an}", f"reldiff_{fe}_vs_{an}", out)
     for pair, rel in s.get("fe_relative_difference", {}).items():
-        if not any(v is not None for v in rel[0]):
-            continue
         a, b = pair.split(":")
-        fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
-        for d in range(6):
-            ax = axs[d // 3][d % 3]
-            v = 100.0 * arr(rel[d], (n1, n2))
-            m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
-            m = m if m > 0 else 1.0
-            pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
-            fig.colorbar(pcm, ax=ax, label="%")
-            ax.set_title(f"{ENTRIES[d]}: ({a} - {b})/|{b}|", fontsize=9)
-            ax.set_xlabel(f"{names[1]} (deg)")
-            ax.set_ylabel(f"{names[0]} (deg)")
-        fig.suptitle(f"{s['name']}: relative difference {a} vs {b}")
-        save(fig, out, f"{s['name']}_fediff_{a}_vs_{b}")
+        relative_difference_map(s, rel, f"({a} - {b})/|{b}|", f"relative difference {a} vs {b}",
+                                f"fediff_{a}_vs_{b}", out)
+
+
+def relative_difference_map(s, rel, what, title, name, out):
+    """Six maps (one per diagonal entry) of a relative difference over a grid set, in %, each
+    on a symmetric colour scale; nothing when no pose has a value."""
+    if not any(v is not None for v in rel[0]):
+        return
+    n1, n2 = s["grid"]
+    names = s["coordinate_names"]
+    a1, a2 = np.array(s["axis1_deg"], float), np.array(s["axis2_deg"], float)
+    fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
+    for d in range(6):
+        ax = axs[d // 3][d % 3]
+        v = 100.0 * arr(rel[d], (n1, n2))
+        m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
+        m = m if m > 0 else 1.0
+        pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
+        fig.colorbar(pcm, ax=ax, label="%")
+        ax.set_title(f"{ENTRIES[d]}: {what}", fontsize=9)
+        ax.set_xlabel(f"{names[1]} (deg)")
+        ax.set_ylabel(f"{names[0]} (deg)")
+    fig.suptitle(f"{s['name']}: {title}")
+    save(fig, out, f"{s['name']}_{name}")
 
 
 def index_figures(s, models, out):
