@@ -19,6 +19,7 @@ option(PKM_WERROR "Treat compiler warnings as errors" OFF)
 option(PKM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PKM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PKM_BUILD_BENCH "Build the benchmarks" ON)
+option(PKM_FAST_TESTS_ONLY "Build only the test programs labelled fast (the sanitizer build's set)" OFF)
 
 include(PkmCompileOptions)
 

@@ -15,7 +15,10 @@ if(PKM_WERROR)
 endif()
 if(PKM_SANITIZE)
   target_compile_options(pkm_compile_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # -O1 and line tables only: what ASan documents as enough for its reports, and half the
+    # compile time of -O2 -g on this tree's Eigen-heavy translation units.
+    -O1 -g1)
   target_link_options(pkm_compile_options INTERFACE -fsanitize=address,undefined)
   # The sanitizer build emits out-of-line copies of inline Eigen functions (e.g. the
   # PartialPivLU<MatrixXd> constructor from fem/constraints.cpp); a test executable exports

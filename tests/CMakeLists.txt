@@ -2,19 +2,28 @@
 # ASan+UBSan CI build too; "slow" ones (large meshes, external codes) only in Release.
 include(GoogleTest)
 
-# pkm_add_test(NAME name SOURCES ... LIBS ... [LABELS fast|slow])
+# pkm_add_test(NAME name SOURCES ... LIBS ... [LABELS fast|slow] [SERIAL] [RUNS_PKMFEM])
+#   SERIAL: ctest runs the program's tests alone (tests that time the program itself, such as
+#           the stop latency of an interrupted batch, and must not share the two cores).
+#   RUNS_PKMFEM: the tests run the built programs (PKMFEM_BINARY) and mpirun (PKM_MPIRUN).
 function(pkm_add_test)
-  # SERIAL: ctest runs the program's tests alone (tests that time the program itself, such as
-  # the stop latency of an interrupted batch, and must not share the two cores).
-  cmake_parse_arguments(ARG "SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL;RUNS_PKMFEM" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS fast)
+  endif()
+  if(PKM_FAST_TESTS_ONLY AND NOT "fast" IN_LIST ARG_LABELS)
+    return()  # a build that runs only the fast set does not compile the slow programs
+  endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main
                         pkm::compile_options)
   target_compile_definitions(${ARG_NAME} PRIVATE
     PKM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PKM_PRINTED_VALUES="${PROJECT_SOURCE_DIR}/data/paper/tian2019-printed-values.toml")
-  if(NOT ARG_LABELS)
-    set(ARG_LABELS fast)
+  if(ARG_RUNS_PKMFEM)
+    target_compile_definitions(${ARG_NAME} PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
+                               PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
+    add_dependencies(${ARG_NAME} pkmfem)
   endif()
   set(serial FALSE)
   if(ARG_SERIAL)
