@@ -25,6 +25,7 @@ void register_workspace_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
 void register_convergence_command(CLI::App& app);
 void register_analytic_command(CLI::App& app);
+void register_sensitivity_command(CLI::App& app);
 void register_batch_command(CLI::App& app);
 void register_report_command(CLI::App& app);
 void register_joints_command(CLI::App& app);

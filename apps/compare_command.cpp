@@ -41,18 +41,6 @@ struct CompareCliOptions {
   bool allow_limit_violations = false;
 };
 
-constexpr double kDeg = 180.0 / core::kPi;
-
-std::string pose_description(const geometry::LegState& st) {
-  const auto& q = st.coordinates.q;
-  if (st.coordinates.configuration == geometry::Configuration::I) {
-    return fmt::format("configuration I, alpha = {:.6g} deg, beta = {:.6g} deg, zc = {:.6g} mm", q[0] * kDeg,
-                       q[1] * kDeg, q[2] * 1e3);
-  }
-  return fmt::format("configuration III, alpha' = {:.6g} deg, gamma = {:.6g} deg, yc = {:.6g} mm", q[0] * kDeg,
-                     q[1] * kDeg, q[2] * 1e3);
-}
-
 std::string convention_description(const analytic::StiffnessMatrix& k) {
   const auto& p = k.reference_point_m;
   std::string h = k.homogenisation == analytic::Homogenisation::none

@@ -13,7 +13,7 @@ struct FeCommand {
   std::string_view description;
 };
 
-inline constexpr std::array<FeCommand, 5> kFeCommands{{
+inline constexpr std::array<FeCommand, 6> kFeCommands{{
     {"compare",
      "the 6x6 stiffness from FE and from the analytic model, entry by entry, with where and why they differ"},
     {"convergence",
@@ -27,6 +27,9 @@ inline constexpr std::array<FeCommand, 5> kFeCommands{{
      "bonded stiffness of the S and R joint solids over mesh levels (and, with [joints.contact] interface = "
      "\"contact\", the contact load-deflection curves); writes the joint stiffness file (Ksp, Krp) and compares "
      "with the paper and K10"},
+    {"sensitivity",
+     "derivatives and elasticities of the stiffness (entries, eigenvalues, indices) with respect to every physical "
+     "input, for the analytic and FE beam models, ranked, with tornado charts"},
 }};
 
 /// The description of FE command `name` (empty for an unknown name).

@@ -23,5 +23,6 @@ int main(int argc, char** argv) {
   pkm::apps::register_batch_command(app);
   pkm::apps::register_report_command(app);
   pkm::apps::register_joints_command(app);
+  pkm::apps::register_sensitivity_command(app);
   return pkm::apps::run_app(app, argc, argv);
 }

@@ -1,11 +1,26 @@
 #include "apps/pose_limits.hpp"
 
+#include <fmt/format.h>
+
 #include <iostream>
+
+#include "core/units.hpp"
 
 #include "geometry/errors.hpp"
 #include "geometry/joint_limits.hpp"
 
 namespace pkm::apps {
+
+std::string pose_description(const geometry::LegState& st) {
+  const auto& q = st.coordinates.q;
+  const double deg = core::kDegreesPerRadian;
+  if (st.coordinates.configuration == geometry::Configuration::I) {
+    return fmt::format("configuration I, alpha = {:.6g} deg, beta = {:.6g} deg, zc = {:.6g} mm", q[0] * deg,
+                       q[1] * deg, q[2] * 1e3);
+  }
+  return fmt::format("configuration III, alpha' = {:.6g} deg, gamma = {:.6g} deg, yc = {:.6g} mm", q[0] * deg,
+                     q[1] * deg, q[2] * 1e3);
+}
 
 void add_limit_option(CLI::App& sub, bool& allow) {
   sub.add_flag("--allow-limit-violations", allow,

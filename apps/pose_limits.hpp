@@ -11,6 +11,9 @@
 
 namespace pkm::apps {
 
+/// "configuration I, alpha = 0 deg, beta = 0 deg, zc = 250.549 mm": the pose in words, with units.
+[[nodiscard]] std::string pose_description(const geometry::LegState& state);
+
 /// Adds --allow-limit-violations to a subcommand.
 void add_limit_option(CLI::App& sub, bool& allow);
 

@@ -4,12 +4,13 @@ pkm_add_library(batch SOURCES
   study_poses.cpp
   study_evaluation.cpp
   record_check.cpp
+  record_sensitivity.cpp
   result_store.cpp
   batch_progress.cpp
   batch_runner.cpp
   stop_request.cpp
   mpi_runner.cpp)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-target_link_libraries(pkm_batch PUBLIC pkm::pipeline pkm::casefile pkm::postproc
+target_link_libraries(pkm_batch PUBLIC pkm::pipeline pkm::casefile pkm::postproc pkm::sensitivity
                       PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX fmt::fmt)
 target_compile_definitions(pkm_batch PRIVATE PKMFEM_VERSION="${PROJECT_VERSION}")

@@ -84,7 +84,10 @@ StoreIdentity store_identity(const casefile::CaseFile& c) {
   id.case_hash = hex64(c.study->content_hash);
   id.case_name = c.name;
   id.case_path = c.path;
-  for (const auto m : c.study->models) id.models.emplace_back(to_string(m));
+  for (const auto m : c.study->models) {
+    id.models.emplace_back(to_string(m));
+    if (c.study->sensitivity && casefile::records_sensitivity(m)) id.sensitivity_models.emplace_back(to_string(m));
+  }
   return id;
 }
 

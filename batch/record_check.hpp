@@ -15,6 +15,7 @@ struct RecordExpectation {
   std::string key;
   std::string case_hash;
   std::vector<std::string> models;
+  std::vector<std::string> sensitivity_models;  ///< models whose results must carry "sensitivity"
 };
 
 /// The first defect of `record`, as a phrase naming the field and the value ("models.fe_beam.k

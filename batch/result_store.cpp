@@ -115,7 +115,7 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     const json m = {{"format", kStoreFormat},     {"format_version", kStoreFormatVersion},
                     {"case_hash", id->case_hash}, {"case_name", id->case_name},
                     {"case_path", id->case_path}, {"models", id->models},
-                    {"program", "pkmfem"}};
+                    {"sensitivity_models", id->sensitivity_models}, {"program", "pkmfem"}};
     core::write_file_atomically(manifest.string(), [&](std::ostream& o) { o << m.dump(2) << '\n'; });
   } else {
     if (!fs::exists(manifest, ec)) {
@@ -140,6 +140,9 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     s.id_.case_name = m.value("case_name", "");
     s.id_.case_path = m.value("case_path", "");
     s.id_.models = m["models"].get<std::vector<std::string>>();
+    if (m.contains("sensitivity_models") && m["sensitivity_models"].is_array()) {
+      s.id_.sensitivity_models = m["sensitivity_models"].get<std::vector<std::string>>();
+    }
     if (id != nullptr && (id->case_hash != s.id_.case_hash || id->models != s.id_.models)) {
       throw StoreError(fmt::format(
           "{}: refusing a foreign results store: it belongs to case \"{}\" ({}) with hash {} and models [{}]; this "
@@ -176,7 +179,7 @@ json ResultStore::check_record(const std::string& path, const std::string& key) 
     throw StoreError(fmt::format("corrupt record {}: it is not a regular file (a folder?){}", path, kRecordRemedy));
   }
   const json r = parse_json_file(path, "record", kRecordRemedy);
-  const std::string defect = record_defect(r, {key, id_.case_hash, id_.models});
+  const std::string defect = record_defect(r, {key, id_.case_hash, id_.models, id_.sensitivity_models});
   if (!defect.empty()) {
     throw StoreError(fmt::format("corrupt record {}: {}{}", path, defect, kRecordRemedy));
   }

@@ -33,6 +33,8 @@ struct StoreIdentity {
   std::string case_name;
   std::string case_path;            ///< as given when the store was created (informative)
   std::vector<std::string> models;  ///< casefile::StudyModel names, study order
+  /// The models whose results carry a "sensitivity" block ([study] sensitivity).
+  std::vector<std::string> sensitivity_models;
 };
 
 /// What the store keeps of a written record: its key, status and the record's part of the

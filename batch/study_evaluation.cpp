@@ -1,5 +1,10 @@
 #include "batch/study_evaluation.hpp"
 
+#include "batch/record_sensitivity.hpp"
+#include "pipeline/case_sensitivity.hpp"
+#include "sensitivity/analytic_derivatives.hpp"
+#include "sensitivity/fe_beam_derivatives.hpp"
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -190,6 +195,13 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         require_finite(k, name);
         m["k"] = postproc::matrix_json(k);
         m["indices"] = indices_json(k);
+        if (case_.study->sensitivity) {
+          const auto d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
+          const auto inputs = pipeline::case_inputs(case_);
+          m["sensitivity"] =
+              sensitivity_block(sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs), inputs,
+                                case_.uncertainty);
+        }
         analytic_results.emplace_back(name, k);
       } else {
         casefile::FeSpec fe = case_.fe;
@@ -204,6 +216,18 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           const auto ev = pipeline::evaluate_fe(case_, fe, state, convention.reference_point_m);
           k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
                                    convention.characteristic_length_m);
+          if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
+            const auto inputs = pipeline::case_inputs(case_);
+            const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
+            analytic::StiffnessMatrix sm = convention;
+            sm.k = k;
+            std::array<core::Matrix6, sensitivity::kInputCount> dk;
+            for (std::size_t u = 0; u < dk.size(); ++u) {
+              dk[u] = analytic::homogenise(d.dk[u], convention.homogenisation, convention.characteristic_length_m);
+            }
+            m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs,
+                                                 case_.uncertainty);
+          }
           m["dofs"] = ev->analysis->dofs().size();
           m["symmetry_error"] = ev->condensation.symmetry_error;
           m["equilibrium_residual"] = ev->condensation.max_relative_residual;

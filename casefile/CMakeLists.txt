@@ -11,6 +11,7 @@ pkm_add_library(casefile SOURCES
   fe_section.cpp
   joints_section.cpp
   study_section.cpp
+  sensitivity_section.cpp
   joint_stiffness_file.cpp)
-target_link_libraries(pkm_casefile PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh
+target_link_libraries(pkm_casefile PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::sensitivity
                       PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

@@ -9,6 +9,7 @@
 #include "casefile/case_error.hpp"
 #include "casefile/coordinate_box.hpp"
 #include "casefile/physical_section.hpp"
+#include "casefile/sensitivity_section.hpp"
 #include "casefile/study_section.hpp"
 #include "casefile/table_reader.hpp"
 #include "core/hash.hpp"
@@ -184,6 +185,7 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
   if (auto j = r.table("joints")) c.joints = parse_joints(*j);
+  if (auto sens = r.table("sensitivity")) c.uncertainty = parse_sensitivity(*sens);
   if (r.table("study")) c.study = parse_study(root, origin);
   if (c.study && !c.joint_stiffness_file.empty()) {
     // The hash covers the case text, where a joint stiffness file is only a path: fold in the

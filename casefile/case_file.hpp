@@ -15,6 +15,7 @@
 #include "geometry/leg_parameters.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/workspace.hpp"
+#include "sensitivity/uncertainty.hpp"
 
 namespace pkm::casefile {
 
@@ -51,6 +52,7 @@ struct CaseFile {
   FeSpec fe;                              ///< [fe]; FeSpec{} defaults when absent
   JointsSpec joints;                      ///< [joints] (the solid joint models); defaults when absent
   std::optional<StudySpec> study;         ///< [study] (casefile/study_spec.hpp); only batch runs need it
+  std::optional<sensitivity::UncertaintySpec> uncertainty;  ///< [sensitivity] (casefile/sensitivity_section.hpp)
 };
 
 /// Parses and validates a case file, after applying `overrides` ("section.key=value", the

@@ -136,6 +136,10 @@ bool is_fe(StudyModel m) noexcept {
   return m == StudyModel::fe_beam || m == StudyModel::fe_solid || m == StudyModel::fe_solid_reduced;
 }
 
+bool records_sensitivity(StudyModel m) noexcept {
+  return m == StudyModel::analytic_paper || m == StudyModel::analytic_consistent || m == StudyModel::fe_beam;
+}
+
 std::vector<std::string> study_model_names() {
   return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid", "fe_solid_reduced"};
 }
@@ -172,10 +176,10 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
   if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
   StudySpec s;
   for (const auto& [key, value] : *st) {
-    static const std::set<std::string, std::less<>> allowed{"models", "compare_tolerance", "check_limits", "poses",
-                                                            "outputs"};
+    static const std::set<std::string, std::less<>> allowed{"models",      "compare_tolerance", "check_limits",
+                                                            "sensitivity", "poses",             "outputs"};
     if (allowed.find(key.str()) == allowed.end()) {
-      throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, poses, outputs)",
+      throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, sensitivity, poses, outputs)",
                                   where(file, value, key.str())));
     }
   }
@@ -209,6 +213,14 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
       throw CaseError(
           fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
     s.check_limits = *v;
+  }
+  if (const toml::node* se = st->get("sensitivity")) {
+    const auto v = se->value<bool>();
+    if (!v) {
+      throw CaseError(
+          fmt::format("{}: value {} must be true or false", where(file, *se, "sensitivity"), describe(*se)));
+    }
+    s.sensitivity = *v;
   }
   const toml::node* poses = st->get("poses");
   const toml::array* pa = poses != nullptr ? poses->as_array() : nullptr;

@@ -24,6 +24,9 @@ namespace pkm::casefile {
 enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid, fe_solid_reduced };
 [[nodiscard]] const char* to_string(StudyModel m) noexcept;
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
+/// Whether a model records its sensitivity when the study asks for it ([study] sensitivity):
+/// the analytic models and the FE beam leg (the models with exact derivatives).
+[[nodiscard]] bool records_sensitivity(StudyModel m) noexcept;
 [[nodiscard]] std::vector<std::string> study_model_names();
 
 /// How one pose set of a study is generated.
@@ -75,6 +78,10 @@ struct StudySpec {
   /// fails with the violation). false evaluates every pose inverse kinematics solves, as the
   /// paper's Figs. 8/9 do over the whole rectangle of Eqs. 44/45.
   bool check_limits = true;
+  /// Record at every pose, for the models that can (records_sensitivity), the derivatives of
+  /// the diagonal entries, eigenvalues, trace(K^-1) and KSI with respect to every input, and
+  /// with the case's [sensitivity] uncertain inputs their first-order bands (docs/sensitivity.md).
+  bool sensitivity = false;
   StudyOutputs outputs;
   std::uint64_t content_hash = 0;
 };

@@ -52,6 +52,15 @@ bool TableReader::has(std::string_view key) const {
   return table_->contains(key);
 }
 
+std::vector<std::string> TableReader::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+  std::sort(out.begin(), out.end(), [this](const std::string& x, const std::string& y) {
+    return table_->get(x)->source().begin < table_->get(y)->source().begin;
+  });
+  return out;
+}
+
 std::string TableReader::where(std::string_view key) const {
   std::string loc = file_;
   const toml::node* n = table_->get(key);

@@ -20,6 +20,8 @@ class TableReader {
   TableReader(const toml::table& table, std::string file, std::string section);
 
   [[nodiscard]] bool has(std::string_view key) const;
+  /// The table's keys, in the file's order (for tables whose keys are names, not fields).
+  [[nodiscard]] std::vector<std::string> keys() const;
 
   /// Required number (integers accepted). Units are the caller's: the key names them.
   [[nodiscard]] double number(std::string_view key);

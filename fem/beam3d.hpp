@@ -27,6 +27,16 @@ Mat3 beam_rotation(const Vec3& a, const Vec3& b, const Vec3& orientation);
 Mat12 beam_local_stiffness(double length_m, const IsotropicMaterial& material, const BeamSection& section,
                            BeamTheory theory);
 
+/// The derivative of beam_local_stiffness for derivatives d_youngs of E, d_shear of G and
+/// `d_section` of every section property (each field of d_section the derivative of that
+/// field), all with respect to one input: exact (the closed form differentiated, Phi included).
+Mat12 beam_local_stiffness_derivative(double length_m, const IsotropicMaterial& material, const BeamSection& section,
+                                      BeamTheory theory, double d_youngs, double d_shear,
+                                      const BeamSection& d_section);
+
+/// T^T K_local T with T = diag(R, R, R, R), R from beam_rotation.
+Mat12 beam_rotate_to_global(const Mat3& rotation, const Mat12& local);
+
 /// Global 12x12 stiffness T^T K_local T with T = diag(R, R, R, R).
 Mat12 beam_global_stiffness(const Vec3& a, const Vec3& b, const Vec3& orientation, const IsotropicMaterial& material,
                             const BeamSection& section, BeamTheory theory);

@@ -24,6 +24,11 @@ struct BeamSection {
   static BeamSection solid_circle(double diameter_m, double poisson_ratio);
 };
 
+/// The derivative of circular_tube(d_o, d_i, nu) for derivatives dd_o, dd_i, d_nu of its
+/// arguments: every field of the result is the derivative of that field (exact).
+BeamSection circular_tube_derivative(double outer_diameter_m, double inner_diameter_m, double poisson_ratio,
+                                     double d_outer, double d_inner, double d_poisson);
+
 /// Cowper's shear correction factor of a hollow circle with diameter ratio m = d_i/d_o.
 double cowper_tube_shear_factor(double diameter_ratio, double poisson_ratio);
 

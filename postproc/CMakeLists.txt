@@ -5,6 +5,7 @@ pkm_add_library(postproc SOURCES
   workspace_output.cpp
   point_cloud_vtk.cpp
   stiffness_report.cpp
+  sensitivity_report.cpp
   stiffness_comparison.cpp
   comparison_report.cpp
   leg_vtk.cpp
@@ -12,8 +13,9 @@ pkm_add_library(postproc SOURCES
   report_builder.cpp
   report_html.cpp
   report_convergence.cpp
+  report_sensitivity.cpp
   joint_vtk.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
-  PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::fem pkm::joints nlohmann_json::nlohmann_json
+  PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::fem pkm::joints pkm::sensitivity nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

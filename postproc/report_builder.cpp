@@ -1,5 +1,7 @@
 #include "postproc/report_builder.hpp"
 
+#include "postproc/report_sensitivity.hpp"
+
 #include "core/units.hpp"
 #include "postproc/model_names.hpp"
 
@@ -314,6 +316,9 @@ json report_data(const ReportInput& in) {
                                     {"where_q_display", {q1[at], q2[at], q3[at]}}});
       }
       fe_stats[pair] = per;
+    }
+    if (grid) {
+      if (auto sens = sensitivity_map_data(poses, in.records, models); !sens.empty()) s["sensitivity"] = sens;
     }
     s["fe_relative_difference"] = fe_rel;
     s["fe_statistics"] = fe_stats;

@@ -258,6 +258,30 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
           "<th>max |.|</th><th>mean |.|</th><th>where the largest is</th></tr>\n{}</table>\n",
           esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), rows);
     }
+    // Sensitivity: which input dominates each diagonal entry over the set, and how often.
+    if (s.contains("sensitivity")) {
+      for (const auto& [model, sens] : s["sensitivity"].items()) {
+        std::string parts;
+        for (std::size_t d = 0; d < 6; ++d) {
+          std::string best;
+          double share = 0.0;
+          for (const auto& [sym, v] : sens["dominant_share"][d].items()) {
+            if (v.get<double>() > share) share = v.get<double>(), best = sym;
+          }
+          if (!best.empty()) {
+            parts += fmt::format("{}{}: {} ({:.0f} % of the poses)", parts.empty() ? "" : "; ", kEntry[d], esc(best),
+                                 100.0 * share);
+          }
+        }
+        h += fmt::format(
+            "<p data-sensitivity=\"{}\">Sensitivity of {} (elasticities (p/K) dK/dp, the pose held): the input "
+            "with the largest |elasticity| is, per diagonal entry, {}.{}</p>\n",
+            esc(model), esc(model), parts,
+            sens.contains("spread") ? " The band figure gives the first-order sd(K)/K under " +
+                                          esc(sens["spread"].get<std::string>()) + "."
+                                    : std::string());
+      }
+    }
     const std::string prefix = s["name"].get<std::string>() + "_";
     for (const auto& f : figures) {
       const std::string name = fs::path(f).filename().string();

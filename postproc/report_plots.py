@@ -11,6 +11,12 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
                               the beam leg: where the beam idealisation holds)
   <set>_diagonal         kx..kw against the pose index (list, random and boundary sets)
   pose_<set>_<index>     heat maps of the 6x6 of each model and of the relative difference
+  <set>_dominant_<model>      the input with the largest |elasticity| at each pose, for each
+                              diagonal entry (grid sets of a study with [study] sensitivity)
+  <set>_elasticity_<model>    the elasticities (p/K) dK/dp of kx..kw over the grid for the four
+                              inputs that move them most
+  <set>_band_<model>          the first-order relative standard deviation sd(K)/K of kx..kw from
+                              the case's [sensitivity] spread (with uncertain inputs)
   convergence_<n>        mesh convergence of study n: |f_h - f_extrapolated| / |f_extrapolated| of
                          each eigenvalue against the element size (log-log, observed order in the
                          legend), and f_h / f_beam against the element size
@@ -90,6 +96,72 @@ def relative_difference_map(s, rel, what, title, name, out):
         ax.set_ylabel(f"{names[0]} (deg)")
     fig.suptitle(f"{s['name']}: {title}")
     save(fig, out, f"{s['name']}_{name}")
+
+
+def grid_panels(s, title, name, out, rows, panel):
+    """rows x 6 panels over a grid set; panel(ax, row, entry) draws one and returns its mappable
+    and colour-bar label."""
+    names = s["coordinate_names"]
+    fig, axs = plt.subplots(rows, 6, figsize=(24, 3.6 * rows + 0.6), squeeze=False, layout="constrained")
+    for r in range(rows):
+        for d in range(6):
+            ax = axs[r][d]
+            drawn = panel(ax, r, d)
+            if drawn is not None:
+                fig.colorbar(drawn[0], ax=ax, label=drawn[1])
+            ax.set_xlabel(f"{names[1]} (deg)")
+            ax.set_ylabel(f"{names[0]} (deg)")
+    fig.suptitle(f"{s['name']}: {title}")
+    save(fig, out, f"{s['name']}_{name}")
+
+
+def sensitivity_figures(s, out):
+    n1, n2 = s["grid"]
+    a1, a2 = np.array(s["axis1_deg"], float), np.array(s["axis2_deg"], float)
+    for model, sens in s.get("sensitivity", {}).items():
+        inputs = sens["inputs"]
+        el = [[arr(sens["elasticity"][d][k], (n1, n2)) for k in range(len(inputs))] for d in range(6)]
+        # The dominant input: a categorical map over the inputs that dominate somewhere.
+        dom = [arr(sens["dominant"][d], (n1, n2)) for d in range(6)]
+        present = sorted({int(v) for d in range(6) for v in dom[d][np.isfinite(dom[d])].ravel()})
+        if present:
+            cmap = matplotlib.colormaps["tab10"].resampled(max(len(present), 2))
+            code = {k: i for i, k in enumerate(present)}
+
+            def dominant_panel(ax, _r, d):
+                v = np.vectorize(lambda x: code.get(int(x), np.nan) if np.isfinite(x) else np.nan)(dom[d])
+                pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap=cmap, vmin=-0.5, vmax=len(present) - 0.5,
+                                    rasterized=True)
+                ax.set_title(f"{ENTRIES[d]}: dominant input", fontsize=9)
+                return None if d < 5 else (pcm, "input")
+
+            grid_panels(s, f"{model}: the input with the largest |elasticity| of each diagonal entry "
+                           f"(colours: {', '.join(f'{i}={inputs[k]}' for i, k in enumerate(present))})",
+                        f"dominant_{model}", out, 1, dominant_panel)
+        # The four inputs with the largest |elasticity| anywhere.
+        peak = [max(np.nanmax(np.abs(el[d][k])) if np.isfinite(el[d][k]).any() else 0.0 for d in range(6))
+                for k in range(len(inputs))]
+        top = [k for k in np.argsort(peak)[::-1][:4] if peak[k] > 0]
+        if top:
+            def elasticity_panel(ax, r, d):
+                v = el[d][top[r]]
+                m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
+                m = m if m > 0 else 1.0
+                pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
+                ax.set_title(f"{ENTRIES[d]}: elasticity to {inputs[top[r]]}", fontsize=9)
+                return pcm, "(p/K) dK/dp"
+
+            grid_panels(s, f"{model}: elasticities of kx..kw to the inputs that move them most", f"elasticity_{model}",
+                        out, len(top), elasticity_panel)
+        if "relative_sd" in sens:
+            def band_panel(ax, _r, d):
+                v = 100.0 * arr(sens["relative_sd"][d], (n1, n2))
+                pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="viridis", rasterized=True)
+                ax.set_title(f"{ENTRIES[d]}: first-order sd / K", fontsize=9)
+                return pcm, "%"
+
+            grid_panels(s, f"{model}: first-order band of kx..kw under the case's [sensitivity] spread "
+                           f"({sens.get('spread', '')})", f"band_{model}", out, 1, band_panel)
 
 
 def index_figures(s, models, out):
@@ -174,6 +246,7 @@ def main():
     for s in data["sets"]:
         if "grid" in s:
             grid_figures(s, data["models"], data["comparisons"], out)
+            sensitivity_figures(s, out)
         else:
             index_figures(s, data["models"], out)
     for c in data["chosen"]:

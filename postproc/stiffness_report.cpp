@@ -13,7 +13,9 @@ namespace {
 
 constexpr const char* kAxes[6] = {"x", "y", "z", "u", "v", "w"};
 
-std::string convention(const analytic::StiffnessMatrix& k, const analytic::ModelOptions& o) {
+}  // namespace
+
+std::string stiffness_convention_text(const analytic::StiffnessMatrix& k, const analytic::ModelOptions& o) {
   std::string s;
   s += fmt::format("model           {}\n", analytic::to_string(o.model));
   s += fmt::format("reference point {} = ({:.6f}, {:.6f}, {:.6f}) mm in frame O (moments about it)\n",
@@ -45,6 +47,8 @@ std::string convention(const analytic::StiffnessMatrix& k, const analytic::Model
   return s;
 }
 
+namespace {
+
 std::string matrix_text(const core::Matrix6& m) {
   std::string s = "      ";
   for (const char* a : kAxes) s += fmt::format("{:>14}", a);
@@ -61,7 +65,7 @@ std::string matrix_text(const core::Matrix6& m) {
 
 std::string stiffness_text(const analytic::StiffnessResult& r, const analytic::StiffnessIndices& ix,
                            const analytic::ModelOptions& options) {
-  std::string s = convention(r.stiffness, options);
+  std::string s = stiffness_convention_text(r.stiffness, options);
   s += "K =\n" + matrix_text(r.stiffness.k);
   s += fmt::format("indices (on K as printed above)\n  diagonal kx..kw  {:.6e}\n", fmt::join(ix.diagonal, " "));
   s += fmt::format("  eigenvalues      {:.6e}\n", fmt::join(ix.eigenvalues, " "));

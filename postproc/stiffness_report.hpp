@@ -12,6 +12,10 @@
 
 namespace pkm::postproc {
 
+/// The convention lines alone: model, reference point, frame O, order, homogenisation, units.
+[[nodiscard]] std::string stiffness_convention_text(const analytic::StiffnessMatrix& k,
+                                                    const analytic::ModelOptions& options);
+
 /// Convention block: reference point (name and position), frame O, order, homogenisation, units.
 [[nodiscard]] std::string stiffness_text(const analytic::StiffnessResult& r, const analytic::StiffnessIndices& ix,
                                          const analytic::ModelOptions& options);

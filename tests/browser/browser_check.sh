@@ -2,7 +2,8 @@
 # Headless Chromium (Debian's chromium) opens every HTML page pkmfem writes and fails on any
 # resource that does not load, console error or uncaught exception, image that is not shown,
 # or empty title/body (checks in tests/browser/open_page.py): the comparison page of
-# `pkmfem compare` and the report of a 3 x 5 `pkmfem batch` sweep, with and without figures.
+# `pkmfem compare`, the sensitivity page of `pkmfem sensitivity` (inline SVG tornado charts) and
+# the report of a 3 x 5 `pkmfem batch` sweep with sensitivity maps, with and without figures.
 # First a fixture page with a missing image, a console.error and an uncaught exception must
 # fail each of those checks, so a checker that sees nothing cannot pass. Screenshots of every
 # page stay in WORK_DIR/screenshots.
@@ -38,10 +39,14 @@ grep -q 'problem: \[exception\] .*fixtureUndefinedFunction' "$work/fixture.log" 
 echo "== comparison page (pkmfem compare, default case)"
 "$pkmfem" compare "$src/cases/default.toml" --out "$work/compare" >"$work/compare.log"
 
-echo "== batch report (3 x 5 poses, analytic_consistent and fe_beam)"
+echo "== sensitivity page (pkmfem sensitivity, default case, 20 Monte Carlo samples)"
+"$pkmfem" sensitivity "$src/cases/default.toml" --set sensitivity.monte_carlo_samples=20 --out "$work/sensitivity" \
+  >"$work/sensitivity.log"
+
+echo "== batch report (3 x 5 poses, analytic_consistent and fe_beam, with their sensitivity maps)"
 sed -e 's/^grid = \[37, 73\]/grid = [3, 5]/' \
   -e 's/^models = .*/models = ["analytic_consistent", "fe_beam"]/' \
-  "$src/cases/config1_subworkspace.toml" >"$work/study.toml"
+  "$src/cases/config1_sensitivity.toml" >"$work/study.toml"
 grep -q '^grid = \[3, 5\]' "$work/study.toml"
 "$pkmfem" batch "$work/study.toml" --out "$work/batch" >"$work/batch.log" 2>&1
 # pkmfem batch writes no HTML; pkmfem report does, with figures and as tables only.
@@ -50,7 +55,7 @@ grep -q '^grid = \[3, 5\]' "$work/study.toml"
 
 echo "== open every page in Chromium"
 mapfile -t pages < <(find "$work" -path "$work/fixture" -prune -o -name '*.html' -print | sort)
-for expected in compare/comparison.html report/report.html report_tables/report.html; do
+for expected in compare/comparison.html sensitivity/sensitivity.html report/report.html report_tables/report.html; do
   [ -f "$work/$expected" ] || { echo "browser_check: pkmfem wrote no $expected" >&2; exit 1; }
 done
 "${open_page[@]}" --screenshot-dir "$work/screenshots" "${pages[@]}"

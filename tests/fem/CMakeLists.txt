@@ -1,7 +1,7 @@
 # Tests of pkm::fem: one file per element family / component, closed forms and hand
 # solutions only.
 pkm_add_test(NAME fem_section_test SOURCES section_test.cpp LIBS pkm::fem)
-pkm_add_test(NAME fem_beam3d_test SOURCES beam3d_test.cpp LIBS pkm::fem)
+pkm_add_test(NAME fem_beam3d_test SOURCES beam3d_test.cpp beam_derivative_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_spring6_test SOURCES spring6_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_constraints_test SOURCES constraints_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_linear_solver_test SOURCES linear_solver_test.cpp LIBS pkm::fem)

@@ -1,0 +1,92 @@
+// The cost of all derivatives at one pose against one evaluation of the same model, for the
+// analytic models and the FE beam leg. The bar: all derivatives <= 5x one evaluation.
+//   evaluation:  inverse kinematics, K and its responses' values (entries, eigenvalues, det,
+//                trace(K^-1), KSI) -- analytic; the FE leg meshed, solved and condensed -- FE
+//   derivatives: the same plus dK/dp for every input and every response's derivatives
+// Run: ./build/bench/sensitivity/sensitivity_bench [CASE] (default: cases/config1_home.toml)
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "analytic/component_stiffness.hpp"
+#include "analytic/indices.hpp"
+#include "casefile/case_file.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "pipeline/case_sensitivity.hpp"
+#include "pipeline/leg_evaluation.hpp"
+#include "sensitivity/analytic_derivatives.hpp"
+#include "sensitivity/fe_beam_derivatives.hpp"
+
+namespace {
+
+using namespace pkm;
+using Clock = std::chrono::steady_clock;
+
+template <class F>
+double seconds_per_call(int n, F&& f) {
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) f(i);
+  return std::chrono::duration<double>(Clock::now() - t0).count() / n;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
+  const auto c = casefile::load_case(path);
+  const auto pose = casefile::resolve_pose(c);
+  const auto inputs = pipeline::case_inputs(c);
+  double sink = 0.0;
+  fmt::print("case {}: all derivatives ({} inputs) at one pose vs one evaluation (bar: <= 5x)\n", c.name,
+             sensitivity::kInputCount);
+  for (auto kind : {analytic::ModelKind::paper, analytic::ModelKind::consistent}) {
+    auto o = c.analytic;
+    o.model = kind;
+    if (kind == analytic::ModelKind::consistent) o = analytic::consistent_counterpart(c.analytic);
+    const auto k = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
+    const int n = 200000;
+    auto moved = [&](int i) {  // a slightly different pose every call, as in a sweep
+      geometry::PoseCoordinates q = pose;
+      q.q[0] += 1e-9 * (i % 1000);
+      return geometry::inverse_kinematics(c.mechanism, q);
+    };
+    const double t_eval = seconds_per_call(n, [&](int i) {
+      const auto r = analytic::evaluate_stiffness(k, moved(i));
+      const auto ix = analytic::stiffness_indices(r.stiffness.k);
+      sink += ix.compliance_trace + r.stiffness.k(0, 0);
+    });
+    const double t_deriv = seconds_per_call(n, [&](int i) {
+      const auto d = sensitivity::analytic_stiffness_derivatives(k, c.physical, moved(i));
+      const auto rs = sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs);
+      sink += rs.back().derivative[0];
+    });
+    fmt::print("  {:<10} evaluation {:8.3f} us, all derivatives {:8.3f} us: ratio {:.2f}\n", analytic::to_string(kind),
+               t_eval * 1e6, t_deriv * 1e6, t_deriv / t_eval);
+  }
+  {
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::beam;
+    const auto state = geometry::inverse_kinematics(c.mechanism, pose);
+    const auto k = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
+    const auto ref = analytic::evaluate_stiffness(k, state).stiffness.reference_point_m;
+    const int n = 40;
+    const double t_eval = seconds_per_call(n, [&](int) {
+      const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
+      const auto ix = analytic::stiffness_indices(ev->condensation.stiffness);
+      sink += ix.compliance_trace;
+    });
+    const double t_deriv = seconds_per_call(n, [&](int) {
+      const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
+      const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
+      analytic::StiffnessMatrix sm;
+      sm.k = d.k;
+      const auto rs = sensitivity::stiffness_responses(sm, d.dk, inputs);
+      sink += rs.back().derivative[0];
+    });
+    fmt::print("  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({})\n", "fe_beam",
+               t_eval * 1e3, t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe));
+  }
+  return std::isfinite(sink) ? 0 : 1;
+}

@@ -1,0 +1,54 @@
+#include "casefile/sensitivity_section.hpp"
+
+#include <fmt/format.h>
+
+#include <limits>
+
+#include "casefile/case_error.hpp"
+#include "core/error.hpp"
+
+namespace pkm::casefile {
+
+sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
+  sensitivity::UncertaintySpec spec;
+  spec.monte_carlo_samples = static_cast<int>(r.optional_integer("monte_carlo_samples", 0, 10'000'000).value_or(1000));
+  spec.seed = static_cast<std::uint64_t>(
+      r.optional_integer("seed", 0, std::numeric_limits<std::int64_t>::max()).value_or(20261220));
+  if (auto u = r.table("uncertain")) {
+    for (const auto& key : u->keys()) {
+      const auto input = sensitivity::find_input(key);
+      if (!input) {
+        throw CaseError(fmt::format("{}: unknown input \"{}\"; the inputs are (case key or symbol): {}", u->where(key),
+                                    key, sensitivity::input_keys()));
+      }
+      const auto& info = sensitivity::info(*input);
+      auto t = u->table(key);
+      if (!t) continue;
+      sensitivity::UncertainInput in;
+      in.input = *input;
+      const auto interval = t->optional_numbers("interval", 2);
+      const auto normal = t->optional_numbers("normal", 2);
+      if (interval.has_value() == normal.has_value()) {
+        throw CaseError(fmt::format("{}: give exactly one of interval = [lower, upper] or normal = [mean, sd] (in {})",
+                                    u->where(key), info.key));
+      }
+      const auto& v = interval ? *interval : *normal;
+      in.distribution = interval ? sensitivity::Distribution::interval : sensitivity::Distribution::normal;
+      in.where = fmt::format("{} = {{ {} = [{}, {}] }}", u->where(key), interval ? "interval" : "normal", v[0], v[1]);
+      in.a = v[0] * info.case_to_si;
+      in.b = v[1] * info.case_to_si;
+      t->finish();
+      spec.inputs.push_back(in);
+    }
+    u->finish();
+  }
+  r.finish();
+  try {
+    sensitivity::validate(spec);
+  } catch (const core::Error& e) {
+    throw CaseError(e.what());
+  }
+  return spec;
+}
+
+}  // namespace pkm::casefile

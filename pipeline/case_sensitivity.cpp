@@ -1,0 +1,125 @@
+#include "pipeline/case_sensitivity.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "analytic/component_stiffness.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_stiffness.hpp"
+#include "pipeline/leg_evaluation.hpp"
+#include "sensitivity/analytic_derivatives.hpp"
+#include "sensitivity/fe_beam_derivatives.hpp"
+
+namespace pkm::pipeline {
+
+namespace {
+
+// The case's options for `kind`, in the convention of the case's own model.
+analytic::ModelOptions options_for(const casefile::CaseFile& c, analytic::ModelKind kind) {
+  if (kind == c.analytic.model) return c.analytic;
+  if (kind == analytic::ModelKind::consistent) return analytic::consistent_counterpart(c.analytic);
+  analytic::ModelOptions o = c.analytic;  // a consistent case: the paper's readings are the defaults
+  o.model = analytic::ModelKind::paper;
+  return o;
+}
+
+sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const geometry::LegState& state,
+                                             analytic::ModelKind kind, const sensitivity::InputValues& inputs) {
+  sensitivity::ModelSensitivity m;
+  m.model = analytic::to_string(kind);
+  m.method = "exact: closed-form derivatives of the limb springs ka and Kc, the geometry held (docs/sensitivity.md)";
+  m.convention = options_for(c, kind);
+  const auto constants = analytic::resolve_constants(c.physical, m.convention, c.mechanism.platform_side_m);
+  (void)casefile::evaluate_case_stiffness(c, constants, state);  // names the case's keys if the model fails
+  const auto d = sensitivity::analytic_stiffness_derivatives(constants, c.physical, state);
+  m.stiffness = d.result.stiffness;
+  m.dk = d.dk;
+  m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
+  return m;
+}
+
+sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
+                                            const sensitivity::InputValues& inputs) {
+  if (c.analytic.units != analytic::UnitReading::si) {
+    throw casefile::CaseError(fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
+                                          "only be given in SI",
+                                          c.path, analytic::to_string(c.analytic.units)));
+  }
+  sensitivity::ModelSensitivity m;
+  m.model = "fe_beam";
+  m.convention = c.analytic;
+  const auto constants = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
+  const auto an = casefile::evaluate_case_stiffness(c, constants, state);
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = casefile::FeDiscretisation::beam;
+  const auto ev = evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m);
+  const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
+  m.method = fmt::format(
+      "exact: the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions, "
+      "element derivatives in closed form; {}; in the {} model's convention",
+      casefile::describe(fe), analytic::to_string(c.analytic.model));
+  m.stiffness = an.stiffness;
+  const auto& h = an.stiffness;
+  m.stiffness.k = analytic::homogenise(d.k, h.homogenisation, h.characteristic_length_m);
+  for (std::size_t k = 0; k < d.dk.size(); ++k) {
+    m.dk[k] = analytic::homogenise(d.dk[k], h.homogenisation, h.characteristic_length_m);
+  }
+  m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
+  return m;
+}
+
+}  // namespace
+
+casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v) {
+  c.physical = v.physical;
+  c.fe.poisson_ratio = v.poisson_ratio;
+  return c;
+}
+
+sensitivity::InputValues case_inputs(const casefile::CaseFile& c) {
+  sensitivity::InputValues v;
+  v.physical = c.physical;
+  v.poisson_ratio = c.fe.poisson_ratio;
+  return v;
+}
+
+std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::CaseFile& c,
+                                                            const geometry::LegState& state,
+                                                            const SensitivityModels& which) {
+  const auto inputs = case_inputs(c);
+  std::vector<sensitivity::ModelSensitivity> out;
+  if (which.paper) out.push_back(analytic_model(c, state, analytic::ModelKind::paper, inputs));
+  if (which.consistent) out.push_back(analytic_model(c, state, analytic::ModelKind::consistent, inputs));
+  if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs));
+  return out;
+}
+
+std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c, const geometry::LegState& state,
+                                               const SensitivityModels& which, const sensitivity::UncertaintySpec& spec,
+                                               std::ostream* log) {
+  const auto centre = sensitivity::centred(case_inputs(c), spec);
+  const casefile::CaseFile at_centre = case_with_inputs(c, centre);
+  std::vector<sensitivity::ModelUncertainty> out;
+  for (const auto& m : case_sensitivity(at_centre, state, which)) {
+    sensitivity::ModelUncertainty u;
+    u.model = m.model;
+    u.bands = sensitivity::first_order_bands(m.responses, spec);
+    const SensitivityModels only{m.model == "paper", m.model == "consistent", m.model == "fe_beam"};
+    int done = 0;
+    const int tenth = std::max(1, spec.monte_carlo_samples / 10);
+    sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {
+      auto r = case_sensitivity(case_with_inputs(c, v), state, only).at(0).responses;
+      if (log != nullptr && only.fe_beam && ++done % tenth == 0) {
+        *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples\n", m.model, done,
+                            spec.monte_carlo_samples)
+             << std::flush;
+      }
+      return r;
+    });
+    out.push_back(std::move(u));
+  }
+  return out;
+}
+
+}  // namespace pkm::pipeline

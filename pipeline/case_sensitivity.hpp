@@ -1,0 +1,45 @@
+#pragma once
+// The sensitivity of a case's stiffness at a pose for each model: the analytic models (exact
+// closed-form derivatives) and the FE beam leg (the adjoint of its condensation), all in the
+// convention of the case's [analytic] options (reference point, homogenisation, frame O).
+#include <ostream>
+#include <vector>
+
+#include "casefile/case_file.hpp"
+#include "sensitivity/model_sensitivity.hpp"
+#include "sensitivity/uncertainty.hpp"
+
+namespace pkm::pipeline {
+
+/// Which models to differentiate.
+struct SensitivityModels {
+  bool paper = true;
+  bool consistent = true;
+  bool fe_beam = true;  ///< the case's [fe] beam options (theory, elements), whatever its discretisation
+};
+
+/// The inputs' values in the case: [physical] and [fe] poisson_ratio.
+[[nodiscard]] sensitivity::InputValues case_inputs(const casefile::CaseFile& c);
+
+/// The case with the inputs' values replaced by `v` ([physical] and [fe] poisson_ratio).
+[[nodiscard]] casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v);
+
+/// Each chosen model's K, dK/dp and responses at `state`. The analytic models use the case's
+/// [analytic] options for its own model and the same convention for the other (the consistent
+/// counterpart, or the paper's default readings); the FE beam leg is condensed at the case's
+/// reference point and homogenised as the case says. Throws what the models throw; the FE
+/// model requires [analytic] units = "si".
+[[nodiscard]] std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::CaseFile& c,
+                                                                          const geometry::LegState& state,
+                                                                          const SensitivityModels& which = {});
+
+/// The bands of each chosen model: first order from the derivatives at the inputs' centres,
+/// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded). With `log`,
+/// the Monte Carlo of the FE model reports its progress there.
+[[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
+                                                             const geometry::LegState& state,
+                                                             const SensitivityModels& which,
+                                                             const sensitivity::UncertaintySpec& spec,
+                                                             std::ostream* log = nullptr);
+
+}  // namespace pkm::pipeline

@@ -1,0 +1,21 @@
+#pragma once
+// The sensitivity maps of a grid set for the batch report: per model and diagonal entry,
+// the elasticity (p/K) dK/dp of every input at every pose, the dominant input (largest
+// |elasticity|) and, with the case's uncertain inputs, the first-order relative band sd(K)/K.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace pkm::postproc {
+
+/// `poses` the set's poses (each with "key"), `records` the store's records by key. Returns
+/// {model: {"inputs": [symbols], "elasticity": [6][inputs][poses], "dominant": [6][poses]
+/// (input index or null), "dominant_share": [6]{symbol: share of the poses}, "relative_sd":
+/// [6][poses] and "spread": text (when recorded)}} for the
+/// models whose records carry a "sensitivity" block; an empty object when none does.
+[[nodiscard]] nlohmann::json sensitivity_map_data(const nlohmann::json& poses,
+                                                  const std::map<std::string, nlohmann::json>& records,
+                                                  const std::vector<std::string>& models);
+
+}  // namespace pkm::postproc

@@ -1,0 +1,136 @@
+#include "sensitivity/fe_beam_derivatives.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "fem/beam3d.hpp"
+#include "fem/section.hpp"
+#include "fem/spring6.hpp"
+
+namespace pkm::sensitivity {
+
+namespace {
+
+using Gradient = std::array<double, kInputCount>;
+
+constexpr std::size_t at(Input i) noexcept {
+  return static_cast<std::size_t>(i);
+}
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// d ln k / dp of a spring of the part `name`: the drive 1/C, Ksp or Krp.
+Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p) {
+  Gradient g{};
+  if (ends_with(name, "_drive")) {  // k = 2 Ksm / (mu_c ds p)
+    g[at(Input::screw_friction_coefficient)] = -1.0 / p.screw_friction_coefficient;
+    g[at(Input::screw_pitch_diameter)] = -1.0 / p.screw_pitch_diameter_m;
+    g[at(Input::screw_lead)] = -1.0 / p.screw_lead_m;
+    g[at(Input::servo_torsional_stiffness)] = 1.0 / p.servo_torsional_stiffness_n_m_per_rad;
+  } else if (ends_with(name, "_s_joint")) {
+    g[at(Input::s_joint_stiffness)] = 1.0 / p.s_joint_stiffness_n_per_m;
+  } else if (ends_with(name, "_r_joint")) {
+    g[at(Input::r_joint_stiffness)] = 1.0 / p.r_joint_stiffness_n_per_m;
+  } else {
+    throw core::Error(core::ErrorKind::internal,
+                      fmt::format("FE sensitivity: a spring of part \"{}\" has no known dependence on the inputs", name));
+  }
+  return g;
+}
+
+// Rows of U (full DOFs x 6) at an element's DOFs.
+template <std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), 6> element_rows(const Eigen::MatrixXd& u,
+                                                           const std::array<std::int64_t, N>& dofs) {
+  Eigen::Matrix<double, static_cast<int>(N), 6> out;
+  for (std::size_t i = 0; i < N; ++i) out.row(static_cast<Eigen::Index>(i)) = u.row(dofs[i]);
+  return out;
+}
+
+}  // namespace
+
+FeStiffnessDerivatives fe_beam_stiffness_derivatives(const mesh::LegFeModel& leg, const fem::StaticSolution& unit_loads,
+                                                     const fem::Condensation& condensed, const InputValues& inputs) {
+  const fem::Model& m = leg.model;
+  if (!m.solids().empty() || !m.superelements().empty()) {
+    throw core::Error(core::ErrorKind::internal,
+                      "FE sensitivity: the adjoint is implemented for the beam leg only (the model has solids or "
+                      "superelements)");
+  }
+  const fem::DofMap dofs(m);
+  const Eigen::MatrixXd& u = unit_loads.displacements;
+  std::array<core::Matrix6, kInputCount> g;  // U^T dK/dp U
+  for (auto& x : g) x.setZero();
+
+  // Beams: E, nu (through G and Cowper's factor), D and d (through the section).
+  const auto& ph = inputs.physical;
+  const double nu = inputs.poisson_ratio;
+  struct BeamTangent {
+    Input input;
+    double d_youngs, d_shear;
+    fem::BeamSection d_section;
+  };
+  const double e = ph.youngs_modulus_pa;
+  const double od = ph.link_outer_diameter_m, id = ph.link_inner_diameter_m;
+  const std::array<BeamTangent, 4> tangents{{
+      {Input::youngs_modulus, 1.0, 1.0 / (2.0 * (1.0 + nu)), fem::BeamSection{}},
+      {Input::poisson_ratio, 0.0, -e / (2.0 * (1.0 + nu) * (1.0 + nu)),
+       fem::circular_tube_derivative(od, id, nu, 0.0, 0.0, 1.0)},
+      {Input::link_outer_diameter, 0.0, 0.0, fem::circular_tube_derivative(od, id, nu, 1.0, 0.0, 0.0)},
+      {Input::link_inner_diameter, 0.0, 0.0, fem::circular_tube_derivative(od, id, nu, 0.0, 1.0, 0.0)},
+  }};
+  for (const fem::BeamElement& b : m.beams()) {
+    std::array<std::int64_t, 12> d{};
+    for (int c = 0; c < 6; ++c) {
+      d[static_cast<std::size_t>(c)] = dofs.dof(b.a, c);
+      d[static_cast<std::size_t>(6 + c)] = dofs.dof(b.b, c);
+    }
+    const auto ue = element_rows(u, d);
+    const fem::Vec3 pa = m.node(b.a).position, pb = m.node(b.b).position;
+    const fem::Mat3 r = fem::beam_rotation(pa, pb, b.orientation);
+    const double length = (pb - pa).norm();
+    for (const auto& t : tangents) {
+      const fem::Mat12 dkl = fem::beam_local_stiffness_derivative(length, b.material, b.section, b.theory, t.d_youngs,
+                                                                  t.d_shear, t.d_section);
+      g[at(t.input)].noalias() += ue.transpose() * fem::beam_rotate_to_global(r, dkl) * ue;
+    }
+  }
+
+  // Springs: K_e linear in the spring's stiffness, dK_e/dp = (d ln k/dp) K_e.
+  for (std::size_t s = 0; s < m.springs().size(); ++s) {
+    const fem::SpringElement& sp = m.springs()[s];
+    const Gradient gl = spring_log_gradient(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), ph);
+    core::Matrix6 q;  // U_e^T K_e U_e
+    if (sp.b == fem::SpringElement::kGround) {
+      std::array<std::int64_t, 6> d{};
+      for (int c = 0; c < 6; ++c) d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+      const auto ue = element_rows(u, d);
+      q = ue.transpose() * fem::spring_ground_stiffness(sp.local_stiffness, sp.frame) * ue;
+    } else {
+      std::array<std::int64_t, 12> d{};
+      for (int c = 0; c < 6; ++c) {
+        d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+        d[static_cast<std::size_t>(6 + c)] = dofs.dof(sp.b, c);
+      }
+      const auto ue = element_rows(u, d);
+      q = ue.transpose() * fem::spring_pair_stiffness(sp.local_stiffness, sp.frame) * ue;
+    }
+    for (std::size_t k = 0; k < gl.size(); ++k) {
+      if (gl[k] != 0.0) g[k] += gl[k] * q;
+    }
+  }
+
+  FeStiffnessDerivatives out;
+  out.k = condensed.stiffness;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const core::Matrix6 gs = 0.5 * (g[k] + g[k].transpose());
+    out.dk[k] = out.k * gs * out.k;
+  }
+  return out;
+}
+
+}  // namespace pkm::sensitivity

@@ -1,0 +1,61 @@
+#pragma once
+// The physical inputs of a case with respect to which the stiffness is differentiated: each
+// one a key of the case file, its symbol, and the SI unit its derivatives are taken per.
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "analytic/physical_parameters.hpp"
+
+namespace pkm::sensitivity {
+
+enum class Input {
+  s_joint_stiffness,          ///< Ksp, N/m
+  r_joint_stiffness,          ///< Krp, N/m
+  servo_torsional_stiffness,  ///< Ksm, N m/rad
+  screw_friction_coefficient, ///< mu_c
+  screw_pitch_diameter,       ///< ds, m
+  screw_lead,                 ///< p, m
+  youngs_modulus,             ///< E, Pa
+  poisson_ratio,              ///< nu (the FE models' material; the analytic models do not use it)
+  link_outer_diameter,        ///< D of the tube, m (the exact-tube section)
+  link_inner_diameter,        ///< d of the tube, m (the exact-tube section)
+  link_area,                  ///< A as printed, m^2 (the table2_rounded section)
+  link_bending_inertia,       ///< Iz as printed, m^4 (the table2_rounded section)
+};
+inline constexpr int kInputCount = 12;
+
+struct InputInfo {
+  Input input;
+  const char* key;      ///< the case file's key, e.g. "physical.s_joint_stiffness_n_per_m"
+  const char* symbol;   ///< e.g. "Ksp"
+  const char* si_unit;  ///< the unit of the value and of the derivatives' denominator
+  double case_to_si;    ///< a value in the case key's unit times this is SI (1e-3 for the _mm keys)
+  double lowest;        ///< values must exceed this (0 for the positive inputs; -1 for nu)
+  double highest;       ///< and stay below this (0.5 for nu; infinity otherwise)
+  bool lowest_allowed;  ///< the lowest value itself is allowed (d = 0, a solid rod)
+};
+
+/// Every input, in the order of Input.
+[[nodiscard]] const std::array<InputInfo, kInputCount>& input_table() noexcept;
+[[nodiscard]] const InputInfo& info(Input input) noexcept;
+[[nodiscard]] inline int index(Input input) noexcept { return static_cast<int>(input); }
+
+/// The input of a case-file key or a symbol ("physical.screw_lead_mm" or "p"); nullopt if none.
+[[nodiscard]] std::optional<Input> find_input(std::string_view key_or_symbol) noexcept;
+/// The known inputs, "Ksp (physical.s_joint_stiffness_n_per_m), ...", for messages.
+[[nodiscard]] std::string input_keys();
+
+/// The values the inputs take in a case: the [physical] parameters and the FE material's nu.
+struct InputValues {
+  analytic::PhysicalParameters physical;
+  double poisson_ratio = 0.3;
+};
+
+/// The value of an input, SI.
+[[nodiscard]] double value(const InputValues& v, Input input) noexcept;
+/// Sets the value of an input, SI (no validation: the caller validates the changed parameters).
+void set_value(InputValues& v, Input input, double value_si) noexcept;
+
+}  // namespace pkm::sensitivity

@@ -1,0 +1,148 @@
+#include "sensitivity/uncertainty.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
+#include "core/error.hpp"
+
+namespace pkm::sensitivity {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+double UncertainInput::centre() const noexcept {
+  return distribution == Distribution::interval ? 0.5 * (a + b) : a;
+}
+
+double UncertainInput::standard_deviation() const noexcept {
+  return distribution == Distribution::interval ? (b - a) / std::sqrt(12.0) : b;
+}
+
+namespace {
+
+[[noreturn]] void refuse(const UncertainInput& u, const std::string& why) {
+  throw core::Error(core::ErrorKind::input, fmt::format("{}: {}", u.where, why));
+}
+
+std::string domain_text(const InputInfo& i) {
+  if (std::isinf(i.highest)) return fmt::format("{} {} (SI)", i.lowest_allowed ? ">=" : ">", i.lowest);
+  return fmt::format("in ({}, {})", i.lowest, i.highest);
+}
+
+bool in_domain(const InputInfo& i, double v) {
+  const bool above = i.lowest_allowed ? v >= i.lowest : v > i.lowest;
+  return std::isfinite(v) && above && v < i.highest;
+}
+
+}  // namespace
+
+void validate(const UncertaintySpec& spec) {
+  std::vector<bool> seen(kInputCount, false);
+  for (const auto& u : spec.inputs) {
+    const InputInfo& i = info(u.input);
+    if (seen[static_cast<std::size_t>(index(u.input))]) refuse(u, fmt::format("{} is uncertain twice", i.key));
+    seen[static_cast<std::size_t>(index(u.input))] = true;
+    if (u.distribution == Distribution::interval) {
+      if (!(u.a <= u.b)) refuse(u, fmt::format("interval lower {:.6g} > upper {:.6g} (SI)", u.a, u.b));
+      if (!in_domain(i, u.a) || !in_domain(i, u.b)) {
+        refuse(u, fmt::format("interval [{:.6g}, {:.6g}] (SI) leaves the domain of {}: it must be {}", u.a, u.b,
+                              i.symbol, domain_text(i)));
+      }
+    } else {
+      if (!(u.b >= 0.0) || !std::isfinite(u.b)) {
+        refuse(u, fmt::format("normal standard deviation {:.6g} must be finite and >= 0", u.b));
+      }
+      if (!in_domain(i, u.a - 6.0 * u.b) || !in_domain(i, u.a + 6.0 * u.b)) {
+        refuse(u, fmt::format("normal (mean {:.6g}, sd {:.6g}) (SI) puts more than 1e-9 of its mass outside the "
+                              "domain of {} ({}): mean -/+ 6 sd = {:.6g}, {:.6g}; narrow it or give an interval",
+                              u.a, u.b, i.symbol, domain_text(i), u.a - 6.0 * u.b, u.a + 6.0 * u.b));
+      }
+    }
+  }
+  if (spec.monte_carlo_samples < 0) {
+    throw core::Error(core::ErrorKind::input,
+                      fmt::format("[sensitivity] monte_carlo_samples = {} must be >= 0", spec.monte_carlo_samples));
+  }
+}
+
+InputValues centred(const InputValues& base, const UncertaintySpec& spec) {
+  InputValues v = base;
+  for (const auto& u : spec.inputs) set_value(v, u.input, u.centre());
+  return v;
+}
+
+std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_centre, const UncertaintySpec& spec) {
+  std::vector<ResponseBand> out;
+  for (const auto& r : at_centre) {
+    ResponseBand b;
+    b.name = r.name;
+    b.unit = r.unit;
+    b.centre = r.value;
+    double var = 0.0, half = 0.0;
+    for (const auto& u : spec.inputs) {
+      const double d = r.differentiable ? r.derivative[static_cast<std::size_t>(index(u.input))] : kNaN;
+      const double sd = u.standard_deviation();
+      var += d * d * sd * sd;
+      half += std::abs(d) * (u.distribution == Distribution::interval ? 0.5 * (u.b - u.a) : 3.0 * sd);
+    }
+    b.first_order_sd = std::sqrt(var);
+    b.linear_low = r.value - half;
+    b.linear_high = r.value + half;
+    out.push_back(b);
+  }
+  return out;
+}
+
+void add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
+                     const std::function<std::vector<Response>(const InputValues&)>& model) {
+  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return;
+  std::mt19937_64 rng(spec.seed);
+  std::map<std::string, std::vector<double>> values;
+  for (int s = 0; s < spec.monte_carlo_samples; ++s) {
+    InputValues v = centre;
+    for (const auto& u : spec.inputs) {
+      double x = 0.0;
+      if (u.distribution == Distribution::interval) {
+        x = std::uniform_real_distribution<double>(u.a, u.b)(rng);
+        if (u.a == u.b) x = u.a;
+      } else {
+        x = u.b > 0.0 ? std::normal_distribution<double>(u.a, u.b)(rng) : u.a;
+      }
+      set_value(v, u.input, x);
+    }
+    for (const auto& r : model(v)) values[r.name].push_back(r.value);
+  }
+  for (auto& b : bands) {
+    auto it = values.find(b.name);
+    if (it == values.end() || it->second.empty()) continue;
+    auto& x = it->second;
+    std::sort(x.begin(), x.end());
+    const double n = static_cast<double>(x.size());
+    double mean = 0.0;
+    for (double v : x) mean += v;
+    mean /= n;
+    double ss = 0.0;
+    for (double v : x) ss += (v - mean) * (v - mean);
+    auto quantile = [&x](double q) {  // linear interpolation between order statistics
+      const double pos = q * static_cast<double>(x.size() - 1);
+      const auto lo = static_cast<std::size_t>(std::floor(pos));
+      const auto hi = std::min(lo + 1, x.size() - 1);
+      return x[lo] + (pos - static_cast<double>(lo)) * (x[hi] - x[lo]);
+    };
+    b.samples = static_cast<int>(x.size());
+    b.mc_mean = mean;
+    b.mc_sd = x.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;
+    b.mc_p025 = quantile(0.025);
+    b.mc_p975 = quantile(0.975);
+    b.mc_min = x.front();
+    b.mc_max = x.back();
+  }
+}
+
+}  // namespace pkm::sensitivity

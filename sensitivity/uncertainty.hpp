@@ -1,0 +1,78 @@
+#pragma once
+// Uncertain inputs and the propagation of their spread to the stiffness responses
+// (docs/sensitivity.md, "Uncertainty"):
+//   first order:  R ~ R(c) + sum_p dR/dp (p - c_p) about the inputs' centres c, so
+//                 sd(R) = sqrt(sum_p (dR/dp)^2 var(p)) (independent inputs) and, for intervals,
+//                 the linear worst case R(c) -/+ sum_p |dR/dp| (hi_p - lo_p)/2;
+//   Monte Carlo:  seeded samples of every uncertain input (mt19937_64), the model evaluated at
+//                 each: mean, standard deviation, the 2.5 and 97.5 percentiles, min and max.
+// The first order is exact for a response linear in the inputs and drifts from the Monte Carlo
+// as the spread grows: the joint springs enter K through 1/(... + 1/Ksp + 1/Krp).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sensitivity/inputs.hpp"
+#include "sensitivity/responses.hpp"
+
+namespace pkm::sensitivity {
+
+enum class Distribution {
+  interval,  ///< uniform on [a, b]
+  normal,    ///< mean a, standard deviation b
+};
+
+struct UncertainInput {
+  Input input;
+  Distribution distribution = Distribution::interval;
+  double a = 0.0, b = 0.0;  ///< SI: [lower, upper] or (mean, standard deviation)
+  std::string where;        ///< the case key that gave it, for messages
+  [[nodiscard]] double centre() const noexcept;
+  [[nodiscard]] double standard_deviation() const noexcept;
+};
+
+struct UncertaintySpec {
+  std::vector<UncertainInput> inputs;
+  int monte_carlo_samples = 0;  ///< 0: first order only
+  std::uint64_t seed = 20261220;
+};
+
+/// Throws core::Error (input) naming `where` and the values: an interval with lower > upper,
+/// a negative standard deviation, a value outside the input's domain (a stiffness, length or
+/// modulus that is not positive; nu outside (-1, 0.5)), or a normal distribution whose mass
+/// below the lowest allowed value exceeds 1e-9 (mean - 6 sd at or below it), and an input
+/// given twice.
+void validate(const UncertaintySpec& spec);
+
+/// `base` with every uncertain input at its centre.
+[[nodiscard]] InputValues centred(const InputValues& base, const UncertaintySpec& spec);
+
+struct ResponseBand {
+  std::string name;
+  std::string unit;
+  double centre = 0.0;          ///< R at the inputs' centres
+  double first_order_sd = 0.0;  ///< sqrt(sum (dR/dp)^2 var p)
+  double linear_low = 0.0;      ///< R(c) - sum |dR/dp| half-width (intervals; 3 sd for normals)
+  double linear_high = 0.0;
+  int samples = 0;  ///< Monte Carlo samples (0: none)
+  double mc_mean = 0.0, mc_sd = 0.0, mc_p025 = 0.0, mc_p975 = 0.0, mc_min = 0.0, mc_max = 0.0;
+};
+
+/// One model's response bands under the uncertain inputs.
+struct ModelUncertainty {
+  std::string model;
+  std::vector<ResponseBand> bands;
+};
+
+/// The first-order bands of the responses evaluated (with derivatives) at the centres.
+[[nodiscard]] std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_centre,
+                                                          const UncertaintySpec& spec);
+
+/// Monte Carlo: spec.monte_carlo_samples evaluations of `model` (response values by name) at
+/// seeded samples of the uncertain inputs about `centre`, filled into `bands` by name. A
+/// response missing from a sample (an entry that dropped below significance) is skipped there.
+void add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
+                     const std::function<std::vector<Response>(const InputValues&)>& model);
+
+}  // namespace pkm::sensitivity

@@ -1,0 +1,12 @@
+find_package(nlohmann_json 3.10 REQUIRED)
+# Tests of pkm::sensitivity: the exact derivatives of the analytic models against central
+# finite differences (fast); the FE beam adjoint against central differences of the FE leg
+# and against direct differentiation (slow: Gmsh meshes every pose).
+pkm_add_test(NAME sensitivity_analytic_tests SOURCES analytic_sensitivity_test.cpp
+             LIBS pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
+pkm_add_test(NAME sensitivity_fe_tests SOURCES fe_beam_sensitivity_test.cpp
+             LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS slow)
+pkm_add_test(NAME sensitivity_uncertainty_tests SOURCES uncertainty_test.cpp
+             LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
+pkm_add_test(NAME sensitivity_cli_tests SOURCES sensitivity_cli_test.cpp LIBS nlohmann_json::nlohmann_json
+             LABELS slow RUNS_PKMFEM)

@@ -1,0 +1,140 @@
+// The analytic models' exact derivatives against central finite differences at both homes and
+// 20 random poses per configuration, for every reading of the paper's model; inputs a model
+// does not use have derivatives that are exactly zero.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "../analytic/random_poses.hpp"
+#include "analytic/component_stiffness.hpp"
+#include "casefile/case_file.hpp"
+#include "sensitivity/analytic_derivatives.hpp"
+#include "sensitivity_fd.hpp"
+
+namespace pkm::sensitivity {
+namespace {
+
+std::vector<Response> responses_at(const analytic::ModelOptions& o, const InputValues& v, const geometry::LegState& s,
+                                   double platform_side) {
+  const auto c = analytic::resolve_constants(v.physical, o, platform_side);
+  const auto d = analytic_stiffness_derivatives(c, v.physical, s);
+  return stiffness_responses(d.result.stiffness, d.dk, v);
+}
+
+struct Reading {
+  std::string name;
+  analytic::ModelOptions options;
+};
+
+std::vector<Reading> readings() {
+  std::vector<Reading> out;
+  out.push_back({"paper", analytic::default_options(analytic::ModelKind::paper)});
+  out.push_back({"consistent", analytic::default_options(analytic::ModelKind::consistent)});
+  auto o = analytic::default_options(analytic::ModelKind::paper);
+  o.actuation_combination = analytic::ActuationCombination::parallel;
+  out.push_back({"paper, parallel Eq. 43a", o});
+  o = analytic::default_options(analytic::ModelKind::paper);
+  o.drive_compliance_sign = analytic::DriveComplianceSign::absolute_projection;
+  o.section = analytic::LinkSection::table2_rounded;
+  o.reference_point = analytic::ReferencePoint::end_link_tip;
+  out.push_back({"paper, |k.s1|, rounded section, about the end-link tip", o});
+  o = analytic::default_options(analytic::ModelKind::consistent);
+  o.homogenisation = analytic::Homogenisation::none;
+  o.reference_point = analytic::ReferencePoint::platform_centre;
+  out.push_back({"consistent, physical, about the platform centre", o});
+  return out;
+}
+
+std::vector<geometry::LegState> poses(geometry::Configuration conf) {
+  const std::string home = conf == geometry::Configuration::I ? "config1_home.toml" : "config3_home.toml";
+  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home);
+  std::vector<geometry::LegState> out{casefile::resolve_state(c)};
+  for (const auto& s : analytic::testing::random_states(conf, 20, 11)) out.push_back(s);
+  return out;
+}
+
+TEST(AnalyticSensitivity, EveryDerivativeEqualsCentralDifferencesAtTheHomesAndRandomPoses) {
+  const double side = geometry::tian2019_parameters().platform_side_m;
+  InputValues v;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto states = poses(conf);
+    ASSERT_EQ(states.size(), 21u);
+    for (const auto& reading : readings()) {
+      double worst = 0.0;
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        const auto& s = states[i];
+        const auto exact = responses_at(reading.options, v, s, side);
+        const auto where = fmt::format("{}, configuration {}, pose {}", reading.name, geometry::to_string(conf), i);
+        worst = std::max(worst, testing::expect_matches_central_differences(
+                                    exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s, side); },
+                                    where));
+      }
+      std::cout << fmt::format("[ figures  ] {}, configuration {}: largest |exact - central| / |exact| = {:.2e} "
+                               "(where the difference resolves the derivative to 1e-7, 21 poses)\n",
+                               reading.name, geometry::to_string(conf), worst);
+    }
+  }
+}
+
+TEST(AnalyticSensitivity, InputsAModelDoesNotUseHaveExactlyZeroDerivatives) {
+  const double side = geometry::tian2019_parameters().platform_side_m;
+  const InputValues v;
+  const auto s = analytic::testing::random_states(geometry::Configuration::I, 1, 3).at(0);
+  for (const auto& reading : readings()) {
+    const auto exact = responses_at(reading.options, v, s, side);
+    std::vector<Input> unused{Input::poisson_ratio};
+    if (reading.options.section == analytic::LinkSection::exact_tube) {
+      unused.insert(unused.end(), {Input::link_area, Input::link_bending_inertia});
+    } else {
+      unused.insert(unused.end(), {Input::link_outer_diameter, Input::link_inner_diameter});
+    }
+    for (const auto& r : exact) {
+      if (!r.differentiable) continue;
+      for (Input i : unused) {
+        EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0) << reading.name << ": " << r.name << " / "
+                                                                        << info(i).symbol;
+      }
+    }
+    // And every input it does use moves K (no derivative lost): the diagonal of K.
+    for (int k = 0; k < kInputCount; ++k) {
+      const auto i = static_cast<Input>(k);
+      if (std::find(unused.begin(), unused.end(), i) != unused.end()) continue;
+      const bool omitted_drive = reading.options.drive_compliance_sign == analytic::DriveComplianceSign::omitted;
+      double sum = 0.0;
+      for (const auto& r : exact) {
+        if (r.differentiable) sum += std::abs(r.derivative[static_cast<std::size_t>(k)]);
+      }
+      if (!omitted_drive) {
+        EXPECT_GT(sum, 0.0) << reading.name << ": " << info(i).symbol;
+      }
+    }
+  }
+}
+
+TEST(AnalyticSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliSoTheirElasticitiesSumToTheDegree) {
+  // Scaling Ksp, Krp, Ksm and E by t scales every compliance (1/Ksp, 1/Krp, C = mu_c ds p / (2 Ksm),
+  // l/(AE)) by 1/t and Kc = 3 E Iz / l^3 by t: K(t p) = t K(p). Euler's theorem then gives
+  // sum_p p dK/dp = K, i.e. the four elasticities of every entry and eigenvalue sum to 1.
+  const double side = geometry::tian2019_parameters().platform_side_m;
+  const InputValues v;
+  for (const auto& reading : readings()) {
+    for (const auto& s : analytic::testing::random_states(geometry::Configuration::III, 4, 9)) {
+      const auto all = responses_at(reading.options, v, s, side);
+      for (const auto& r : all) {
+        if (!r.differentiable) continue;
+        // det K is of degree 6, trace(K^-1) of degree -1, the KSI of degree 0.
+        const double degree = r.name == "det" ? 6.0 : r.name == "trace_compliance" ? -1.0 : r.name == "ksi" ? 0.0 : 1.0;
+        double sum = 0.0;
+        for (Input i : {Input::s_joint_stiffness, Input::r_joint_stiffness, Input::servo_torsional_stiffness,
+                        Input::youngs_modulus}) {
+          sum += r.elasticity[static_cast<std::size_t>(index(i))];
+        }
+        // The elasticities carry the rounding of their derivative relative to R (sensitivity_fd.hpp).
+        const double allowed = 1e-10 + 16.0 * testing::rounding(all, r, testing::FdTolerance{}.eps) / std::abs(r.value);
+        EXPECT_NEAR(sum, degree, allowed) << reading.name << ": " << r.name;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pkm::sensitivity

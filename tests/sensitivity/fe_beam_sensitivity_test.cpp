@@ -1,0 +1,162 @@
+// The FE beam leg's adjoint derivatives against central finite differences of the FE leg
+// (rebuilt and solved at each perturbed input) at both homes and 20 random poses per
+// configuration, and against direct differentiation (K dU = -dK U solved for each unit load).
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "../analytic/random_poses.hpp"
+#include "casefile/case_file.hpp"
+#include "fem/beam3d.hpp"
+#include "fem/spring6.hpp"
+#include "pipeline/case_sensitivity.hpp"
+#include "pipeline/leg_evaluation.hpp"
+#include "sensitivity/fe_beam_derivatives.hpp"
+#include "sensitivity_fd.hpp"
+
+namespace pkm::sensitivity {
+namespace {
+
+casefile::CaseFile home_case(geometry::Configuration conf) {
+  const std::string home = conf == geometry::Configuration::I ? "config1_home.toml" : "config3_home.toml";
+  return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home);
+}
+
+casefile::CaseFile with_inputs(casefile::CaseFile c, const InputValues& v) {
+  c.physical = v.physical;
+  c.fe.poisson_ratio = v.poisson_ratio;
+  return c;
+}
+
+std::vector<Response> fe_responses(const casefile::CaseFile& c, const geometry::LegState& s) {
+  return pipeline::case_sensitivity(c, s, {false, false, true}).at(0).responses;
+}
+
+TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRandomPoses) {
+  // The FE leg's condensed K is C^-1 of the solved compliance, so its rounding grows with
+  // cond(K) (sensitivity_fd.hpp). At random pose 2 of configuration I (cond 1.5e6) the
+  // adjoint-vs-central discrepancy in dK11/dKsp is 8.5e-5, 7.6e-6 and 8.7e-7 at h = 1e-2, 3e-3
+  // and 1e-3 of p (truncation, as for the analytic model) and then grows again with sign flips,
+  // -7.3e-6, +3.1e-6 and -2.5e-5 at 1e-4, 3e-5 and 1e-5 (rounding): ~5e-11 ||K|| there, under the
+  // bound u cond(K) ||K|| = 1.6e-10 ||K|| the allowance takes (u the unit roundoff). The adjoint
+  // itself equals direct differentiation to 3e-12 (AdjointEqualsDirectDifferentiation).
+  testing::FdTolerance tol;
+  tol.eps = 1.1e-16;
+  tol.scale_with_condition = true;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto c = home_case(conf);
+    std::vector<geometry::LegState> states{casefile::resolve_state(c)};
+    for (const auto& s : analytic::testing::random_states(conf, 20, 11)) states.push_back(s);
+    ASSERT_EQ(states.size(), 21u);
+    const InputValues v = pipeline::case_inputs(c);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const auto& s = states[i];
+      const auto exact = fe_responses(c, s);
+      worst = std::max(worst, testing::expect_matches_central_differences(
+                                  exact, v, [&](const InputValues& x) { return fe_responses(with_inputs(c, x), s); },
+                                  fmt::format("fe_beam, configuration {}, pose {}", geometry::to_string(conf), i),
+                                  tol));
+    }
+    std::cout << fmt::format("[ figures  ] fe_beam, configuration {}: largest |adjoint - central| / |adjoint| = "
+                             "{:.2e} (where the difference resolves the derivative to 1e-7, 21 poses)\n",
+                             geometry::to_string(conf), worst);
+  }
+}
+
+// -dK U for the unit-load displacements U, for an input on which the elements depend linearly
+// (dK_e = K_e / q for the beams (q = E, at fixed nu) or for the springs of one part (q = Ksp)).
+Eigen::MatrixXd pseudo_loads(const mesh::LegFeModel& leg, const Eigen::MatrixXd& u, Input input, double q) {
+  const fem::Model& m = leg.model;
+  const fem::DofMap dofs(m);
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(u.rows(), u.cols());
+  auto scatter = [&](const auto& d, const auto& k) {
+    Eigen::MatrixXd ue(d.size(), u.cols());
+    for (std::size_t i = 0; i < d.size(); ++i) ue.row(static_cast<Eigen::Index>(i)) = u.row(d[i]);
+    const Eigen::MatrixXd fe = -(k * ue) / q;
+    for (std::size_t i = 0; i < d.size(); ++i) f.row(d[i]) += fe.row(static_cast<Eigen::Index>(i));
+  };
+  if (input == Input::youngs_modulus) {
+    for (const auto& b : m.beams()) {
+      std::array<std::int64_t, 12> d{};
+      for (int c = 0; c < 6; ++c) {
+        d[static_cast<std::size_t>(c)] = dofs.dof(b.a, c);
+        d[static_cast<std::size_t>(6 + c)] = dofs.dof(b.b, c);
+      }
+      scatter(d, fem::beam_global_stiffness(m.node(b.a).position, m.node(b.b).position, b.orientation, b.material,
+                                            b.section, b.theory));
+    }
+  } else {
+    for (std::size_t s = 0; s < m.springs().size(); ++s) {
+      const auto& name = leg.part_names[static_cast<std::size_t>(leg.spring_part[s])];
+      if (name.find("_s_joint") == std::string::npos) continue;
+      const auto& sp = m.springs()[s];
+      std::array<std::int64_t, 12> d{};
+      for (int c = 0; c < 6; ++c) {
+        d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+        d[static_cast<std::size_t>(6 + c)] = dofs.dof(sp.b, c);
+      }
+      scatter(d, fem::spring_pair_stiffness(sp.local_stiffness, sp.frame));
+    }
+  }
+  return f;
+}
+
+TEST(FeBeamSensitivity, AdjointEqualsDirectDifferentiation) {
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto c = home_case(conf);
+    const auto state = casefile::resolve_state(c);
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::beam;
+    const auto ev = pipeline::evaluate_fe(c, fe, state, Eigen::Vector3d::Zero());
+    const InputValues v = pipeline::case_inputs(c);
+    const auto adj = fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, v);
+    const fem::DofMap dofs(ev->leg.model);
+    for (Input input : {Input::youngs_modulus, Input::s_joint_stiffness}) {
+      const Eigen::MatrixXd f = pseudo_loads(ev->leg, ev->unit_loads.displacements, input, value(v, input));
+      std::vector<fem::LoadCase> cases(6);
+      for (int j = 0; j < 6; ++j) {
+        for (fem::NodeId n = 0; n < static_cast<fem::NodeId>(ev->leg.model.nodes().size()); ++n) {
+          fem::Vector6 load = fem::Vector6::Zero();
+          for (int k = 0; k < dofs.num_dofs(n); ++k) load(k) = f(dofs.dof(n, k), j);
+          if (!load.isZero(0.0)) cases[static_cast<std::size_t>(j)].loads.push_back({n, load});
+        }
+      }
+      const auto du = ev->analysis->solve(cases);  // direct: K_r dU_r = T^T (-dK U)
+      core::Matrix6 dc;
+      for (int j = 0; j < 6; ++j) dc.col(j) = ev->analysis->displacement(du, ev->leg.reference_node, j);
+      const core::Matrix6 direct = -ev->condensation.stiffness * dc * ev->condensation.stiffness;
+      const core::Matrix6& a = adj.dk[static_cast<std::size_t>(index(input))];
+      const double err = (0.5 * (direct + direct.transpose()) - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
+      std::cout << fmt::format("[ figures  ] configuration {}, d/d{}: max |direct - adjoint| / max |adjoint| = {:.2e}\n",
+                               geometry::to_string(conf), info(input).symbol, err);
+      EXPECT_LT(err, 1e-9);
+    }
+  }
+}
+
+TEST(FeBeamSensitivity, InputsTheFeLegDoesNotUseHaveExactlyZeroDerivatives) {
+  const auto c = home_case(geometry::Configuration::I);
+  for (const auto& r : fe_responses(c, casefile::resolve_state(c))) {
+    for (Input i : {Input::link_area, Input::link_bending_inertia}) {
+      EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0) << r.name << " / " << info(i).symbol;
+    }
+  }
+}
+
+TEST(FeBeamSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuli) {
+  // Beams linear in E at fixed nu, springs linear in Ksp, Krp and the drive 2 Ksm/(mu_c ds p):
+  // K(t Ksp, t Krp, t Ksm, t E) = t K, so those four elasticities of every entry sum to 1.
+  const auto c = home_case(geometry::Configuration::III);
+  for (const auto& r : fe_responses(c, casefile::resolve_state(c))) {
+    if (!r.differentiable || r.name == "det" || r.name == "trace_compliance" || r.name == "ksi") continue;
+    double sum = 0.0;
+    for (Input i : {Input::s_joint_stiffness, Input::r_joint_stiffness, Input::servo_torsional_stiffness,
+                    Input::youngs_modulus}) {
+      sum += r.elasticity[static_cast<std::size_t>(index(i))];
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-8) << r.name;
+  }
+}
+
+}  // namespace
+}  // namespace pkm::sensitivity

@@ -1,0 +1,103 @@
+// `pkmfem sensitivity` end to end on the shipped default case: the JSON names every input and
+// model, its derivatives equal the Euler identity of the moduli, --out writes the three files,
+// the uncertainty section is reported, and bad input exits 1 or 2 naming what is wrong.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string out;
+};
+
+Run run(const std::string& args, bool merge_stderr = false) {
+  const std::string cmd = std::string(PKMFEM_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  EXPECT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string shipped(const std::string& name) {
+  return std::string(PKM_SOURCE_DIR) + "/cases/" + name;
+}
+
+TEST(SensitivityCli, JsonHasEveryModelInputAndResponseAndTheBands) {
+  const auto r = run("sensitivity " + shipped("default.toml") + " --json --set sensitivity.monte_carlo_samples=50");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out)["result"];
+  ASSERT_EQ(j["models"].size(), 3u);
+  EXPECT_EQ(j["inputs"].size(), 12u);
+  for (const auto& m : j["models"]) {
+    bool has_lambda1 = false;
+    for (const auto& resp : m["responses"]) {
+      if (resp["name"] == "lambda1") has_lambda1 = true;
+      // K is homogeneous of degree 1 in Ksp, Krp, Ksm and E (docs/sensitivity.md).
+      if (resp["name"].get<std::string>().rfind("lambda", 0) == 0 && resp["differentiable"].get<bool>()) {
+        const auto& e = resp["elasticity"];
+        const double sum = e["physical.s_joint_stiffness_n_per_m"].get<double>() +
+                           e["physical.r_joint_stiffness_n_per_m"].get<double>() +
+                           e["physical.servo_torsional_stiffness_n_m_per_rad"].get<double>() +
+                           e["physical.youngs_modulus_pa"].get<double>();
+        EXPECT_NEAR(sum, 1.0, 1e-8) << m["model"] << " " << resp["name"];
+      }
+    }
+    EXPECT_TRUE(has_lambda1) << m["model"];
+  }
+  ASSERT_TRUE(j.contains("uncertainty"));
+  EXPECT_EQ(j["uncertainty"]["monte_carlo_samples"], 50);
+  EXPECT_EQ(j["uncertainty"]["models"].size(), 3u);
+  for (const auto& m : j["uncertainty"]["models"]) {
+    for (const auto& b : m["bands"]) EXPECT_EQ(b["samples"], 50) << m["model"] << " " << b["name"];
+  }
+}
+
+TEST(SensitivityCli, OutWritesJsonMarkdownAndHtmlWithTornadoCharts) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pkmfem-sensitivity-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto r =
+      run("sensitivity " + shipped("config3_home.toml") + " --models paper fe_beam --out " + dir.string(), true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("held fixed: the pose coordinates q"), std::string::npos);
+  EXPECT_NE(r.out.find("model fe_beam"), std::string::npos);
+  for (const char* f : {"sensitivity.json", "sensitivity.md", "sensitivity.html"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  }
+  std::ifstream in(dir / "sensitivity.html");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string html = text.str();
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("aria-label=\"elasticities of lambda1\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SensitivityCli, BadInputExitsOneOrTwoNamingIt) {
+  auto r = run("sensitivity " + shipped("default.toml") + " --models fe_solid", true);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("fe_solid"), std::string::npos) << r.out;
+  r = run("sensitivity " + shipped("default.toml") +
+              " --set 'sensitivity.uncertain.Ksp={interval=[3e8,2e8]}' --models paper",
+          true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("lower 3e+08 > upper 2e+08"), std::string::npos) << r.out;
+  r = run("sensitivity " + shipped("default.toml") + " --set 'sensitivity.uncertain.Kxx={interval=[1,2]}'", true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("unknown input \"Kxx\""), std::string::npos) << r.out;
+}
+
+}  // namespace

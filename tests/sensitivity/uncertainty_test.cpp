@@ -1,0 +1,102 @@
+// First-order bands against seeded Monte Carlo: equal for a small spread (to the Monte Carlo's
+// own sampling error), different for a large one (the joint springs enter K nonlinearly); and
+// the [sensitivity] section's errors, which name the key and the values.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "pipeline/case_sensitivity.hpp"
+
+namespace pkm::sensitivity {
+namespace {
+
+std::string case_text(const std::string& name) {
+  std::ifstream in(std::string(PKM_SOURCE_DIR) + "/cases/" + name);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+casefile::CaseFile with_uncertainty(const std::string& section) {
+  return casefile::parse_case(case_text("config1_home.toml") + "\n" + section, "config1_home+uncertainty");
+}
+
+const ResponseBand& band(const std::vector<ModelUncertainty>& u, const std::string& response) {
+  for (const auto& b : u.at(0).bands) {
+    if (b.name == response) return b;
+  }
+  throw std::runtime_error("no band " + response);
+}
+
+TEST(Uncertainty, FirstOrderEqualsMonteCarloForASmallSpread) {
+  // +-0.2 % on Ksp and Krp, uniform: the responses are linear to ~1e-6 over that range, so the
+  // first-order sd must equal the Monte Carlo sd to its sampling error, ~1/sqrt(2N) = 0.5 %
+  // at N = 20000 (checked at 3 of those), and the means agree to 3 sd/sqrt(N).
+  const auto c = with_uncertainty(
+      "[sensitivity]\nmonte_carlo_samples = 20000\nseed = 7\n[sensitivity.uncertain]\n"
+      "Ksp = { interval = [2.495e8, 2.505e8] }\nKrp = { interval = [0.7984e8, 0.8016e8] }\n");
+  const auto state = casefile::resolve_state(c);
+  const auto u = pipeline::case_uncertainty(c, state, {true, false, false}, *c.uncertainty);
+  const double n = 20000.0;
+  int checked = 0;
+  for (const auto& b : u.at(0).bands) {
+    if (!(b.first_order_sd > 1e-9 * std::abs(b.centre))) continue;  // a response these inputs do not move
+    ++checked;
+    EXPECT_NEAR(b.mc_sd / b.first_order_sd, 1.0, 3.0 / std::sqrt(2.0 * n)) << b.name;
+    EXPECT_NEAR(b.mc_mean, b.centre, 3.0 * b.first_order_sd / std::sqrt(n)) << b.name;
+  }
+  EXPECT_GT(checked, 8);
+}
+
+TEST(Uncertainty, FirstOrderMissesTheMonteCarloForALargeSpread) {
+  // Ksp from the paper's 2.5e8 to the bonded extraction's 5.171e8 and Krp from 0.8e8 to
+  // 4.769e8: ka = 1/(C' + 1/Ksp + 1/Krp) is concave in each, so the Monte Carlo mean of the
+  // stiffest directions lies below K at the centres by many standard errors (Jensen), which the
+  // first order (a linear response, mean = R(centre)) cannot show.
+  const auto c = with_uncertainty(
+      "[sensitivity]\nmonte_carlo_samples = 4000\nseed = 7\n[sensitivity.uncertain]\n"
+      "Ksp = { interval = [2.5e8, 5.171e8] }\nKrp = { interval = [0.8e8, 4.769e8] }\n");
+  const auto state = casefile::resolve_state(c);
+  const auto u = pipeline::case_uncertainty(c, state, {true, false, false}, *c.uncertainty);
+  const auto& b = band(u, "lambda6");
+  const double standard_error = b.mc_sd / std::sqrt(4000.0);
+  std::cout << fmt::format("[ figures  ] lambda6: R(centre) {:.6g}, MC mean {:.6g} ({:.1f} standard errors below), "
+                           "first-order sd {:.4g} vs MC sd {:.4g}\n",
+                           b.centre, b.mc_mean, (b.centre - b.mc_mean) / standard_error, b.first_order_sd, b.mc_sd);
+  EXPECT_GT(b.centre - b.mc_mean, 10.0 * standard_error);
+}
+
+void expect_case_error(const std::string& section, const std::vector<std::string>& named) {
+  try {
+    (void)with_uncertainty(section);
+    ADD_FAILURE() << "accepted:\n" << section;
+  } catch (const casefile::CaseError& e) {
+    const std::string what = e.what();
+    for (const auto& n : named) EXPECT_NE(what.find(n), std::string::npos) << "\"" << n << "\" not in: " << what;
+  }
+}
+
+TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
+  expect_case_error("[sensitivity.uncertain]\nKsq = { interval = [1e8, 2e8] }\n",
+                    {"config1_home+uncertainty", "[sensitivity.uncertain] Ksq", "unknown input", "Ksp"});
+  expect_case_error("[sensitivity.uncertain]\nKsp = { interval = [3e8, 2e8] }\n",
+                    {"Ksp", "lower 3e+08 > upper 2e+08"});
+  expect_case_error("[sensitivity.uncertain]\nKrp = { normal = [0.8e8, 0.3e8] }\n",
+                    {"Krp", "normal", "mean 8e+07, sd 3e+07", "1e-9"});
+  expect_case_error("[sensitivity.uncertain]\n\"physical.link_inner_diameter_mm\" = { interval = [-1, 7] }\n",
+                    {"physical.link_inner_diameter_mm", "[-1, 7]", ">= 0"});
+  expect_case_error("[sensitivity.uncertain]\nE = { interval = [1e11, 2e11], normal = [2e11, 1e9] }\n",
+                    {"[sensitivity.uncertain] E", "exactly one of"});
+  expect_case_error("[sensitivity.uncertain]\nE = { interval = [1e11, 2e11] }\n\"physical.youngs_modulus_pa\" = { "
+                    "interval = [1e11, 2e11] }\n",
+                    {"uncertain twice"});
+  expect_case_error("[sensitivity]\nmonte_carlo_samples = -3\n", {"monte_carlo_samples", "-3"});
+}
+
+}  // namespace
+}  // namespace pkm::sensitivity
