@@ -121,23 +121,35 @@ def sensitivity_figures(s, out):
     for model, sens in s.get("sensitivity", {}).items():
         inputs = sens["inputs"]
         el = [[arr(sens["elasticity"][d][k], (n1, n2)) for k in range(len(inputs))] for d in range(6)]
-        # The dominant input: a categorical map over the inputs that dominate somewhere.
-        dom = [arr(sens["dominant"][d], (n1, n2)) for d in range(6)]
-        present = sorted({int(v) for d in range(6) for v in dom[d][np.isfinite(dom[d])].ravel()})
+        # The dominant input, a categorical map: over every input (row 1), and over the inputs the
+        # paper takes unmeasured, the joint springs and the drive (row 2).
+        unmeasured = [k for k, sym in enumerate(inputs) if sym in ("Ksp", "Krp", "Ksm", "mu_c", "ds", "p")]
+
+        def dominant(d, among):
+            stack = np.stack([np.abs(el[d][k]) for k in among])
+            best = np.nanargmax(np.where(np.isfinite(stack), stack, -1.0), axis=0).astype(float)
+            # No input dominates where none moves the entry beyond rounding (|e| <= 1e-9).
+            best[~np.isfinite(stack).any(axis=0) | (np.nanmax(np.where(np.isfinite(stack), stack, 0.0), axis=0) <= 1e-9)] = np.nan
+            return np.vectorize(lambda b: among[int(b)] if np.isfinite(b) else np.nan)(best)
+
+        rows = [dominant(d, list(range(len(inputs)))) for d in range(6)]
+        rows = [rows, [dominant(d, unmeasured) for d in range(6)]] if unmeasured else [rows]
+        present = sorted({int(v) for row in rows for m in row for v in m[np.isfinite(m)].ravel()})
         if present:
             cmap = matplotlib.colormaps["tab10"].resampled(max(len(present), 2))
             code = {k: i for i, k in enumerate(present)}
 
-            def dominant_panel(ax, _r, d):
-                v = np.vectorize(lambda x: code.get(int(x), np.nan) if np.isfinite(x) else np.nan)(dom[d])
+            def dominant_panel(ax, r, d):
+                v = np.vectorize(lambda x: code.get(int(x), np.nan) if np.isfinite(x) else np.nan)(rows[r][d])
                 pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap=cmap, vmin=-0.5, vmax=len(present) - 0.5,
                                     rasterized=True)
-                ax.set_title(f"{ENTRIES[d]}: dominant input", fontsize=9)
+                what = "every input" if r == 0 else "joints and drive"
+                ax.set_title(f"{ENTRIES[d]}: dominant of {what}", fontsize=9)
                 return None if d < 5 else (pcm, "input")
 
             grid_panels(s, f"{model}: the input with the largest |elasticity| of each diagonal entry "
                            f"(colours: {', '.join(f'{i}={inputs[k]}' for i, k in enumerate(present))})",
-                        f"dominant_{model}", out, 1, dominant_panel)
+                        f"dominant_{model}", out, len(rows), dominant_panel)
         # The four inputs with the largest |elasticity| anywhere.
         peak = [max(np.nanmax(np.abs(el[d][k])) if np.isfinite(el[d][k]).any() else 0.0 for d in range(6))
                 for k in range(len(inputs))]
@@ -145,10 +157,10 @@ def sensitivity_figures(s, out):
         if top:
             def elasticity_panel(ax, r, d):
                 v = el[d][top[r]]
-                m = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 1.0
-                m = m if m > 0 else 1.0
-                pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="RdBu_r", vmin=-m, vmax=m, rasterized=True)
-                ax.set_title(f"{ENTRIES[d]}: elasticity to {inputs[top[r]]}", fontsize=9)
+                # Each panel on its own range: the elasticities vary little over a sub-workspace.
+                pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="viridis", rasterized=True)
+                lo, hi = (np.nanmin(v), np.nanmax(v)) if np.isfinite(v).any() else (np.nan, np.nan)
+                ax.set_title(f"{ENTRIES[d]}: elasticity to {inputs[top[r]]} [{lo:.3g}, {hi:.3g}]", fontsize=9)
                 return pcm, "(p/K) dK/dp"
 
             grid_panels(s, f"{model}: elasticities of kx..kw to the inputs that move them most", f"elasticity_{model}",

@@ -49,7 +49,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, json>& 
             kdd = mr["k"][d][d].get<double>();
           }
         }
-        double best = 0.0;
+        double best = 1e-9;  // an elasticity at or below this is rounding: the input does not move K
         json best_k = nullptr;
         for (std::size_t k = 0; k < n_inputs; ++k) {
           const json& dv = s != nullptr ? (*s)["derivatives"][name][k] : json(nullptr);

@@ -1,7 +1,8 @@
 #pragma once
 // The sensitivity maps of a grid set for the batch report: per model and diagonal entry,
 // the elasticity (p/K) dK/dp of every input at every pose, the dominant input (largest
-// |elasticity|) and, with the case's uncertain inputs, the first-order relative band sd(K)/K.
+// |elasticity|; none where no |elasticity| exceeds 1e-9, the rounding of an input that does
+// not move K) and, with the case's uncertain inputs, the first-order relative band sd(K)/K.
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
