@@ -15,8 +15,8 @@ std::string pose_description(const geometry::LegState& st) {
   const auto& q = st.coordinates.q;
   const double deg = core::kDegreesPerRadian;
   if (st.coordinates.configuration == geometry::Configuration::I) {
-    return fmt::format("configuration I, alpha = {:.6g} deg, beta = {:.6g} deg, zc = {:.6g} mm", q[0] * deg,
-                       q[1] * deg, q[2] * 1e3);
+    return fmt::format("configuration I, alpha = {:.6g} deg, beta = {:.6g} deg, zc = {:.6g} mm", q[0] * deg, q[1] * deg,
+                       q[2] * 1e3);
   }
   return fmt::format("configuration III, alpha' = {:.6g} deg, gamma = {:.6g} deg, yc = {:.6g} mm", q[0] * deg,
                      q[1] * deg, q[2] * 1e3);

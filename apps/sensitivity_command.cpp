@@ -59,9 +59,8 @@ void register_sensitivity_command(CLI::App& app) {
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = casefile::resolve_state(c);
-    const std::string violation =
-        limit_violation(c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path},
-                        "sensitivity");
+    const std::string violation = limit_violation(
+        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "sensitivity");
     pipeline::SensitivityModels which{false, false, false};
     for (const auto& m : opts->models) {
       if (m == "paper") which.paper = true;

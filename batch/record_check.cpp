@@ -135,8 +135,8 @@ std::string record_defect(const json& r, const RecordExpectation& x) {
       return fmt::format("models.{} is not a model of this store ([{}])", name, fmt::join(x.models, ", "));
     }
     if (auto d = model_defect(m, "models." + name); !d.empty()) return d;
-    const bool wanted = std::find(x.sensitivity_models.begin(), x.sensitivity_models.end(), name) !=
-                        x.sensitivity_models.end();
+    const bool wanted =
+        std::find(x.sensitivity_models.begin(), x.sensitivity_models.end(), name) != x.sensitivity_models.end();
     if (wanted && !m.contains("sensitivity")) return fmt::format("models.{} has no \"sensitivity\"", name);
     if (m.contains("sensitivity")) {
       if (auto d = sensitivity_block_defect(m["sensitivity"], "models." + name + ".sensitivity"); !d.empty()) return d;

@@ -112,10 +112,14 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     fs::create_directories(root / "records", ec);
     if (ec) throw StoreError(fmt::format("{}: cannot create the results folder: {}", dir, ec.message()));
     s.id_ = *id;
-    const json m = {{"format", kStoreFormat},     {"format_version", kStoreFormatVersion},
-                    {"case_hash", id->case_hash}, {"case_name", id->case_name},
-                    {"case_path", id->case_path}, {"models", id->models},
-                    {"sensitivity_models", id->sensitivity_models}, {"program", "pkmfem"}};
+    const json m = {{"format", kStoreFormat},
+                    {"format_version", kStoreFormatVersion},
+                    {"case_hash", id->case_hash},
+                    {"case_name", id->case_name},
+                    {"case_path", id->case_path},
+                    {"models", id->models},
+                    {"sensitivity_models", id->sensitivity_models},
+                    {"program", "pkmfem"}};
     core::write_file_atomically(manifest.string(), [&](std::ostream& o) { o << m.dump(2) << '\n'; });
   } else {
     if (!fs::exists(manifest, ec)) {

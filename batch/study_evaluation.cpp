@@ -198,9 +198,8 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         if (case_.study->sensitivity) {
           const auto d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
           const auto inputs = pipeline::case_inputs(case_);
-          m["sensitivity"] =
-              sensitivity_block(sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs), inputs,
-                                case_.uncertainty);
+          m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs),
+                                               inputs, case_.uncertainty);
         }
         analytic_results.emplace_back(name, k);
       } else {
@@ -218,15 +217,16 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
                                    convention.characteristic_length_m);
           if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
             const auto inputs = pipeline::case_inputs(case_);
-            const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
+            const auto d =
+                sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
             analytic::StiffnessMatrix sm = convention;
             sm.k = k;
             std::array<core::Matrix6, sensitivity::kInputCount> dk;
             for (std::size_t u = 0; u < dk.size(); ++u) {
               dk[u] = analytic::homogenise(d.dk[u], convention.homogenisation, convention.characteristic_length_m);
             }
-            m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs,
-                                                 case_.uncertainty);
+            m["sensitivity"] =
+                sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs, case_.uncertainty);
           }
           m["dofs"] = ev->analysis->dofs().size();
           m["symmetry_error"] = ev->condensation.symmetry_error;

@@ -176,11 +176,12 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
   if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
   StudySpec s;
   for (const auto& [key, value] : *st) {
-    static const std::set<std::string, std::less<>> allowed{"models",      "compare_tolerance", "check_limits",
-                                                            "sensitivity", "poses",             "outputs"};
+    static const std::set<std::string, std::less<>> allowed{
+        "models", "compare_tolerance", "check_limits", "sensitivity", "poses", "outputs"};
     if (allowed.find(key.str()) == allowed.end()) {
-      throw CaseError(fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, sensitivity, poses, outputs)",
-                                  where(file, value, key.str())));
+      throw CaseError(
+          fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, sensitivity, poses, outputs)",
+                      where(file, value, key.str())));
     }
   }
   const toml::node* models = st->get("models");

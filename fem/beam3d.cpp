@@ -114,10 +114,11 @@ Mat12 beam_local_stiffness_derivative(double l, const IsotropicMaterial& mat, co
   const double d_gj = (d_shear * s.torsion_constant_m4 + g * ds.torsion_constant_m4) / l;
   const double d_eiz = d_youngs * s.iz_m4 + e * ds.iz_m4;
   const double d_eiy = d_youngs * s.iy_m4 + e * ds.iy_m4;
-  return assemble_local(
-      d_ea, d_gj,
-      bending_terms_derivative(l, e * s.iz_m4, phi_y, d_eiz, d_phi(s.iz_m4, ds.iz_m4, s.shear_area_y_m2, ds.shear_area_y_m2)),
-      bending_terms_derivative(l, e * s.iy_m4, phi_z, d_eiy, d_phi(s.iy_m4, ds.iy_m4, s.shear_area_z_m2, ds.shear_area_z_m2)));
+  return assemble_local(d_ea, d_gj,
+                        bending_terms_derivative(l, e * s.iz_m4, phi_y, d_eiz,
+                                                 d_phi(s.iz_m4, ds.iz_m4, s.shear_area_y_m2, ds.shear_area_y_m2)),
+                        bending_terms_derivative(l, e * s.iy_m4, phi_z, d_eiy,
+                                                 d_phi(s.iy_m4, ds.iy_m4, s.shear_area_z_m2, ds.shear_area_z_m2)));
 }
 
 Mat12 beam_rotate_to_global(const Mat3& r, const Mat12& kl) {

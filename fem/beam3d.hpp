@@ -31,8 +31,7 @@ Mat12 beam_local_stiffness(double length_m, const IsotropicMaterial& material, c
 /// `d_section` of every section property (each field of d_section the derivative of that
 /// field), all with respect to one input: exact (the closed form differentiated, Phi included).
 Mat12 beam_local_stiffness_derivative(double length_m, const IsotropicMaterial& material, const BeamSection& section,
-                                      BeamTheory theory, double d_youngs, double d_shear,
-                                      const BeamSection& d_section);
+                                      BeamTheory theory, double d_youngs, double d_shear, const BeamSection& d_section);
 
 /// T^T K_local T with T = diag(R, R, R, R), R from beam_rotation.
 Mat12 beam_rotate_to_global(const Mat3& rotation, const Mat12& local);

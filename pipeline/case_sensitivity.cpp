@@ -42,9 +42,10 @@ sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const 
 sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
                                             const sensitivity::InputValues& inputs) {
   if (c.analytic.units != analytic::UnitReading::si) {
-    throw casefile::CaseError(fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
-                                          "only be given in SI",
-                                          c.path, analytic::to_string(c.analytic.units)));
+    throw casefile::CaseError(
+        fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
+                    "only be given in SI",
+                    c.path, analytic::to_string(c.analytic.units)));
   }
   sensitivity::ModelSensitivity m;
   m.model = "fe_beam";
@@ -95,9 +96,11 @@ std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::Case
   return out;
 }
 
-std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c, const geometry::LegState& state,
-                                               const SensitivityModels& which, const sensitivity::UncertaintySpec& spec,
-                                               std::ostream* log) {
+std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
+                                                            const geometry::LegState& state,
+                                                            const SensitivityModels& which,
+                                                            const sensitivity::UncertaintySpec& spec,
+                                                            std::ostream* log) {
   const auto centre = sensitivity::centred(case_inputs(c), spec);
   const casefile::CaseFile at_centre = case_with_inputs(c, centre);
   std::vector<sensitivity::ModelUncertainty> out;

@@ -37,9 +37,9 @@ struct SensitivityModels {
 /// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded). With `log`,
 /// the Monte Carlo of the FE model reports its progress there.
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
-                                                             const geometry::LegState& state,
-                                                             const SensitivityModels& which,
-                                                             const sensitivity::UncertaintySpec& spec,
-                                                             std::ostream* log = nullptr);
+                                                                          const geometry::LegState& state,
+                                                                          const SensitivityModels& which,
+                                                                          const sensitivity::UncertaintySpec& spec,
+                                                                          std::ostream* log = nullptr);
 
 }  // namespace pkm::pipeline

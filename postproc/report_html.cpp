@@ -277,9 +277,9 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
             "<p data-sensitivity=\"{}\">Sensitivity of {} (elasticities (p/K) dK/dp, the pose held): the input "
             "with the largest |elasticity| is, per diagonal entry, {}.{}</p>\n",
             esc(model), esc(model), parts,
-            sens.contains("spread") ? " The band figure gives the first-order sd(K)/K under " +
-                                          esc(sens["spread"].get<std::string>()) + "."
-                                    : std::string());
+            sens.contains("spread")
+                ? " The band figure gives the first-order sd(K)/K under " + esc(sens["spread"].get<std::string>()) + "."
+                : std::string());
       }
     }
     const std::string prefix = s["name"].get<std::string>() + "_";

@@ -116,14 +116,14 @@ std::vector<std::array<std::string, 8>> band_rows(const sensitivity::ModelUncert
   for (const auto& b : m.bands) {
     const bool mc = b.samples > 0;
     rows.push_back({b.name, number(b.centre), number(b.first_order_sd),
-                    fmt::format("[{}, {}]", number(b.linear_low), number(b.linear_high)),
-                    mc ? number(b.mc_mean) : "-", mc ? number(b.mc_sd) : "-",
+                    fmt::format("[{}, {}]", number(b.linear_low), number(b.linear_high)), mc ? number(b.mc_mean) : "-",
+                    mc ? number(b.mc_sd) : "-",
                     mc ? fmt::format("[{}, {}]", number(b.mc_p025), number(b.mc_p975)) : "-", b.unit});
   }
   return rows;
 }
 
-constexpr std::array<const char*, 8> kBandHeader{"response", "at centre", "1st-order sd", "1st-order linear range",
+constexpr std::array<const char*, 8> kBandHeader{"response", "at centre", "1st-order sd",  "1st-order linear range",
                                                  "MC mean",  "MC sd",     "MC 95 % range", "unit"};
 
 }  // namespace
@@ -141,8 +141,8 @@ std::string sensitivity_text(const SensitivityReport& r) {
   s += sensitivity_conventions_text();
   s += "\ninputs\n";
   for (const auto& i : input_table()) {
-    s += fmt::format("  {:<5} {:<48} {:>12.6g} {}\n", i.symbol, i.key, sensitivity::value(r.inputs, i.input),
-                     i.si_unit);
+    s +=
+        fmt::format("  {:<5} {:<48} {:>12.6g} {}\n", i.symbol, i.key, sensitivity::value(r.inputs, i.input), i.si_unit);
   }
   for (const auto& m : r.models) {
     s += fmt::format("\nmodel {}: {}\n{}", m.model, m.method, convention_text(m));
@@ -223,11 +223,19 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
     for (const auto& m : r.bands) {
       nlohmann::json jb = nlohmann::json::array();
       for (const auto& b : m.bands) {
-        jb.push_back({{"name", b.name},           {"unit", b.unit},       {"centre", b.centre},
-                      {"first_order_sd", b.first_order_sd}, {"linear_low", b.linear_low},
-                      {"linear_high", b.linear_high}, {"samples", b.samples}, {"mc_mean", b.mc_mean},
-                      {"mc_sd", b.mc_sd},         {"mc_p025", b.mc_p025}, {"mc_p975", b.mc_p975},
-                      {"mc_min", b.mc_min},       {"mc_max", b.mc_max}});
+        jb.push_back({{"name", b.name},
+                      {"unit", b.unit},
+                      {"centre", b.centre},
+                      {"first_order_sd", b.first_order_sd},
+                      {"linear_low", b.linear_low},
+                      {"linear_high", b.linear_high},
+                      {"samples", b.samples},
+                      {"mc_mean", b.mc_mean},
+                      {"mc_sd", b.mc_sd},
+                      {"mc_p025", b.mc_p025},
+                      {"mc_p975", b.mc_p975},
+                      {"mc_min", b.mc_min},
+                      {"mc_max", b.mc_max}});
       }
       j["uncertainty"]["models"].push_back({{"model", m.model}, {"bands", jb}});
     }
@@ -240,8 +248,8 @@ std::string sensitivity_markdown(const SensitivityReport& r) {
                               r.case_name, r.case_path, r.pose, sensitivity_conventions_text());
   s += "| symbol | case key | value | SI unit |\n|---|---|---|---|\n";
   for (const auto& i : input_table()) {
-    s += fmt::format("| {} | `{}` | {:.6g} | {} |\n", i.symbol, i.key, sensitivity::value(r.inputs, i.input),
-                     i.si_unit);
+    s +=
+        fmt::format("| {} | `{}` | {:.6g} | {} |\n", i.symbol, i.key, sensitivity::value(r.inputs, i.input), i.si_unit);
   }
   for (const auto& m : r.models) {
     s += fmt::format("\n## Model {}\n\n{}\n\n```\n{}```\n\n| response | value | unit |", m.model, m.method,
@@ -287,9 +295,10 @@ std::string sensitivity_html(const SensitivityReport& r) {
   }
   s += "</table>\n";
   for (const auto& m : r.models) {
-    s += fmt::format("<h2>Model {}</h2>\n<p>{}</p>\n<pre>{}</pre>\n<table><tr><th>response</th><th>value</th>"
-                     "<th>unit</th>",
-                     core::html_escape(m.model), core::html_escape(m.method), core::html_escape(convention_text(m)));
+    s += fmt::format(
+        "<h2>Model {}</h2>\n<p>{}</p>\n<pre>{}</pre>\n<table><tr><th>response</th><th>value</th>"
+        "<th>unit</th>",
+        core::html_escape(m.model), core::html_escape(m.method), core::html_escape(convention_text(m)));
     for (const auto& i : input_table()) s += fmt::format("<th>{}</th>", core::html_escape(i.symbol));
     s += "</tr>\n";
     for (const auto& resp : m.responses) {
@@ -306,7 +315,8 @@ std::string sensitivity_html(const SensitivityReport& r) {
     }
   }
   if (!r.bands.empty()) {
-    s += fmt::format("<h2>Uncertainty</h2>\n<pre>{}</pre>\n", core::html_escape(uncertainty_conventions(r.uncertainty)));
+    s +=
+        fmt::format("<h2>Uncertainty</h2>\n<pre>{}</pre>\n", core::html_escape(uncertainty_conventions(r.uncertainty)));
   }
   for (const auto& m : r.bands) {
     s += fmt::format("<h3>Model {}</h3>\n<table><tr>", core::html_escape(m.model));

@@ -5,7 +5,8 @@
 # against the virtual-work model at the configuration-I home with reports and VTK, the
 # joint-stiffness extraction (bonded, and with frictionless contact) and the comparisons with
 # the extracted Ksp and Krp, and a batch over Fig. 8's sub-workspace (analytic, beam and
-# reduced solid legs) with its report.
+# reduced solid legs) with its report; the sensitivity of the stiffness to every physical input at
+# the home (with the bands of the uncertain joint stiffnesses) and over a 9 x 17 grid of Eq. 44.
 # Results go to out/default/ (a few minutes after the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -65,5 +66,15 @@ sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' -e 's/^vtk = false/vtk = true/' \
 ./build/apps/pkmfem convergence cases/default.toml --out "$out/study/store/convergence" > "$out/study/convergence.txt"
 ./build/apps/pkmfem report "$out/study/store" --joints "$out/joints/joint_stiffness.toml"
 
+echo "== pkmfem sensitivity cases/default.toml  (dK/dp and elasticities for every input, paper, consistent and FE beam"
+echo "   models; the bands of K with Ksp, Krp between pkmfem's contact and bonded extractions)"
+./build/apps/pkmfem sensitivity cases/default.toml --out "$out/sensitivity" | tee "$out/sensitivity.txt"
+echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44, then pkmfem report (dominant-input maps)"
+mkdir -p "$out/sensitivity_map"
+sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' cases/config1_sensitivity.toml > "$out/sensitivity_map/fig8_9x17.toml"
+./build/apps/pkmfem batch "$out/sensitivity_map/fig8_9x17.toml" --out "$out/sensitivity_map/store" --jobs "$(nproc)"
+./build/apps/pkmfem report "$out/sensitivity_map/store"
+
 echo "main job done: results in $out/ (open $out/leg_load_cases.pvd in ParaView, read $out/comparison.html,"
-echo "  $out/joints/joint_stiffness.md, $out/joints_contact/joint_stiffness.md and $out/study/store/report/report.html)"
+echo "  $out/joints/joint_stiffness.md, $out/joints_contact/joint_stiffness.md, $out/study/store/report/report.html,"
+echo "  $out/sensitivity/sensitivity.html and $out/sensitivity_map/store/report/report.html)"

@@ -23,7 +23,7 @@
 namespace pkm::sensitivity {
 
 struct StiffnessDerivatives {
-  analytic::StiffnessResult result;         ///< K at the pose, with its per-limb parts
+  analytic::StiffnessResult result;           ///< K at the pose, with its per-limb parts
   std::array<core::Matrix6, kInputCount> dk;  ///< dK/dp for each input, index(Input)
 };
 

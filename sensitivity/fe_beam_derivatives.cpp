@@ -36,8 +36,9 @@ Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalPa
   } else if (ends_with(name, "_r_joint")) {
     g[at(Input::r_joint_stiffness)] = 1.0 / p.r_joint_stiffness_n_per_m;
   } else {
-    throw core::Error(core::ErrorKind::internal,
-                      fmt::format("FE sensitivity: a spring of part \"{}\" has no known dependence on the inputs", name));
+    throw core::Error(
+        core::ErrorKind::internal,
+        fmt::format("FE sensitivity: a spring of part \"{}\" has no known dependence on the inputs", name));
   }
   return g;
 }

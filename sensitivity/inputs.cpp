@@ -11,7 +11,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::array<InputInfo, kInputCount> kInputs{{
     {Input::s_joint_stiffness, "physical.s_joint_stiffness_n_per_m", "Ksp", "N/m", 1.0, 0.0, kInf, false},
     {Input::r_joint_stiffness, "physical.r_joint_stiffness_n_per_m", "Krp", "N/m", 1.0, 0.0, kInf, false},
-    {Input::servo_torsional_stiffness, "physical.servo_torsional_stiffness_n_m_per_rad", "Ksm", "N m/rad", 1.0, 0.0, kInf, false},
+    {Input::servo_torsional_stiffness, "physical.servo_torsional_stiffness_n_m_per_rad", "Ksm", "N m/rad", 1.0, 0.0,
+     kInf, false},
     {Input::screw_friction_coefficient, "physical.screw_friction_coefficient", "mu_c", "1", 1.0, 0.0, kInf, false},
     {Input::screw_pitch_diameter, "physical.screw_pitch_diameter_mm", "ds", "m", 1e-3, 0.0, kInf, false},
     {Input::screw_lead, "physical.screw_lead_mm", "p", "m", 1e-3, 0.0, kInf, false},
@@ -48,18 +49,30 @@ std::string input_keys() {
 double value(const InputValues& v, Input input) noexcept {
   const auto& p = v.physical;
   switch (input) {
-    case Input::s_joint_stiffness: return p.s_joint_stiffness_n_per_m;
-    case Input::r_joint_stiffness: return p.r_joint_stiffness_n_per_m;
-    case Input::servo_torsional_stiffness: return p.servo_torsional_stiffness_n_m_per_rad;
-    case Input::screw_friction_coefficient: return p.screw_friction_coefficient;
-    case Input::screw_pitch_diameter: return p.screw_pitch_diameter_m;
-    case Input::screw_lead: return p.screw_lead_m;
-    case Input::youngs_modulus: return p.youngs_modulus_pa;
-    case Input::poisson_ratio: return v.poisson_ratio;
-    case Input::link_outer_diameter: return p.link_outer_diameter_m;
-    case Input::link_inner_diameter: return p.link_inner_diameter_m;
-    case Input::link_area: return p.link_area_m2;
-    case Input::link_bending_inertia: return p.link_bending_inertia_m4;
+    case Input::s_joint_stiffness:
+      return p.s_joint_stiffness_n_per_m;
+    case Input::r_joint_stiffness:
+      return p.r_joint_stiffness_n_per_m;
+    case Input::servo_torsional_stiffness:
+      return p.servo_torsional_stiffness_n_m_per_rad;
+    case Input::screw_friction_coefficient:
+      return p.screw_friction_coefficient;
+    case Input::screw_pitch_diameter:
+      return p.screw_pitch_diameter_m;
+    case Input::screw_lead:
+      return p.screw_lead_m;
+    case Input::youngs_modulus:
+      return p.youngs_modulus_pa;
+    case Input::poisson_ratio:
+      return v.poisson_ratio;
+    case Input::link_outer_diameter:
+      return p.link_outer_diameter_m;
+    case Input::link_inner_diameter:
+      return p.link_inner_diameter_m;
+    case Input::link_area:
+      return p.link_area_m2;
+    case Input::link_bending_inertia:
+      return p.link_bending_inertia_m4;
   }
   return 0.0;
 }
@@ -67,18 +80,42 @@ double value(const InputValues& v, Input input) noexcept {
 void set_value(InputValues& v, Input input, double value_si) noexcept {
   auto& p = v.physical;
   switch (input) {
-    case Input::s_joint_stiffness: p.s_joint_stiffness_n_per_m = value_si; return;
-    case Input::r_joint_stiffness: p.r_joint_stiffness_n_per_m = value_si; return;
-    case Input::servo_torsional_stiffness: p.servo_torsional_stiffness_n_m_per_rad = value_si; return;
-    case Input::screw_friction_coefficient: p.screw_friction_coefficient = value_si; return;
-    case Input::screw_pitch_diameter: p.screw_pitch_diameter_m = value_si; return;
-    case Input::screw_lead: p.screw_lead_m = value_si; return;
-    case Input::youngs_modulus: p.youngs_modulus_pa = value_si; return;
-    case Input::poisson_ratio: v.poisson_ratio = value_si; return;
-    case Input::link_outer_diameter: p.link_outer_diameter_m = value_si; return;
-    case Input::link_inner_diameter: p.link_inner_diameter_m = value_si; return;
-    case Input::link_area: p.link_area_m2 = value_si; return;
-    case Input::link_bending_inertia: p.link_bending_inertia_m4 = value_si; return;
+    case Input::s_joint_stiffness:
+      p.s_joint_stiffness_n_per_m = value_si;
+      return;
+    case Input::r_joint_stiffness:
+      p.r_joint_stiffness_n_per_m = value_si;
+      return;
+    case Input::servo_torsional_stiffness:
+      p.servo_torsional_stiffness_n_m_per_rad = value_si;
+      return;
+    case Input::screw_friction_coefficient:
+      p.screw_friction_coefficient = value_si;
+      return;
+    case Input::screw_pitch_diameter:
+      p.screw_pitch_diameter_m = value_si;
+      return;
+    case Input::screw_lead:
+      p.screw_lead_m = value_si;
+      return;
+    case Input::youngs_modulus:
+      p.youngs_modulus_pa = value_si;
+      return;
+    case Input::poisson_ratio:
+      v.poisson_ratio = value_si;
+      return;
+    case Input::link_outer_diameter:
+      p.link_outer_diameter_m = value_si;
+      return;
+    case Input::link_inner_diameter:
+      p.link_inner_diameter_m = value_si;
+      return;
+    case Input::link_area:
+      p.link_area_m2 = value_si;
+      return;
+    case Input::link_bending_inertia:
+      p.link_bending_inertia_m4 = value_si;
+      return;
   }
 }
 

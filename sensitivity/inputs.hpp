@@ -11,18 +11,18 @@
 namespace pkm::sensitivity {
 
 enum class Input {
-  s_joint_stiffness,          ///< Ksp, N/m
-  r_joint_stiffness,          ///< Krp, N/m
-  servo_torsional_stiffness,  ///< Ksm, N m/rad
-  screw_friction_coefficient, ///< mu_c
-  screw_pitch_diameter,       ///< ds, m
-  screw_lead,                 ///< p, m
-  youngs_modulus,             ///< E, Pa
-  poisson_ratio,              ///< nu (the FE models' material; the analytic models do not use it)
-  link_outer_diameter,        ///< D of the tube, m (the exact-tube section)
-  link_inner_diameter,        ///< d of the tube, m (the exact-tube section)
-  link_area,                  ///< A as printed, m^2 (the table2_rounded section)
-  link_bending_inertia,       ///< Iz as printed, m^4 (the table2_rounded section)
+  s_joint_stiffness,           ///< Ksp, N/m
+  r_joint_stiffness,           ///< Krp, N/m
+  servo_torsional_stiffness,   ///< Ksm, N m/rad
+  screw_friction_coefficient,  ///< mu_c
+  screw_pitch_diameter,        ///< ds, m
+  screw_lead,                  ///< p, m
+  youngs_modulus,              ///< E, Pa
+  poisson_ratio,               ///< nu (the FE models' material; the analytic models do not use it)
+  link_outer_diameter,         ///< D of the tube, m (the exact-tube section)
+  link_inner_diameter,         ///< d of the tube, m (the exact-tube section)
+  link_area,                   ///< A as printed, m^2 (the table2_rounded section)
+  link_bending_inertia,        ///< Iz as printed, m^4 (the table2_rounded section)
 };
 inline constexpr int kInputCount = 12;
 
@@ -40,7 +40,9 @@ struct InputInfo {
 /// Every input, in the order of Input.
 [[nodiscard]] const std::array<InputInfo, kInputCount>& input_table() noexcept;
 [[nodiscard]] const InputInfo& info(Input input) noexcept;
-[[nodiscard]] inline int index(Input input) noexcept { return static_cast<int>(input); }
+[[nodiscard]] inline int index(Input input) noexcept {
+  return static_cast<int>(input);
+}
 
 /// The input of a case-file key or a symbol ("physical.screw_lead_mm" or "p"); nullopt if none.
 [[nodiscard]] std::optional<Input> find_input(std::string_view key_or_symbol) noexcept;

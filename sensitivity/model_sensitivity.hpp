@@ -12,10 +12,10 @@
 namespace pkm::sensitivity {
 
 struct ModelSensitivity {
-  std::string model;                 ///< "paper", "consistent", "fe_beam"
-  std::string method;                ///< how the derivatives were obtained, in words
-  analytic::StiffnessMatrix stiffness;  ///< K with its convention
-  analytic::ModelOptions convention;    ///< the analytic options that define the convention
+  std::string model;                            ///< "paper", "consistent", "fe_beam"
+  std::string method;                           ///< how the derivatives were obtained, in words
+  analytic::StiffnessMatrix stiffness;          ///< K with its convention
+  analytic::ModelOptions convention;            ///< the analytic options that define the convention
   std::array<core::Matrix6, kInputCount> dk{};  ///< dK/dp in K's convention, per SI unit of p
   std::vector<Response> responses;
 };

@@ -31,8 +31,8 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
                                           double significance) {
   const core::Matrix6& k = stiffness.k;
   // Eigenvalues, det and trace(K^-1) have units only when every entry has the same one.
-  const bool uniform = stiffness.homogenisation == analytic::Homogenisation::divide &&
-                       stiffness.units == analytic::UnitReading::si;
+  const bool uniform =
+      stiffness.homogenisation == analytic::Homogenisation::divide && stiffness.units == analytic::UnitReading::si;
   const std::string mixed = "mixed (physical K)";
   std::vector<Response> out;
   const double kmax = k.cwiseAbs().maxCoeff();
@@ -74,8 +74,8 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
   const bool positive_definite = invertible && lambda(0) > 0.0;
   const core::Matrix6 kinv = invertible ? core::Matrix6(lu.inverse()) : core::Matrix6::Zero();
   Response rdet{"det", uniform ? "(N/m)^6" : mixed, det, invertible, {}, {}};
-  Response rtrace{"trace_compliance", uniform ? "m/N" : mixed, positive_definite ? kinv.trace() : kInf,
-                  positive_definite, {}, {}};
+  Response rtrace{
+      "trace_compliance", uniform ? "m/N" : mixed, positive_definite ? kinv.trace() : kInf, positive_definite, {}, {}};
   Response rksi{"ksi", "1", lambda(5) != 0.0 ? lambda(0) / lambda(5) : 0.0, true, {}, {}};
   const core::Matrix6 kinv2 = kinv * kinv;
   const Response& l1 = eigen_responses[0];

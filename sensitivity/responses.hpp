@@ -26,7 +26,7 @@ struct Response {
   std::string name;  ///< "K11", "lambda1", "det", "trace_compliance", "ksi"
   std::string unit;  ///< of the value, in K's convention
   double value = 0.0;
-  bool differentiable = true;                 ///< false for a repeated eigenvalue
+  bool differentiable = true;                    ///< false for a repeated eigenvalue
   std::array<double, kInputCount> derivative{};  ///< dR/dp per SI unit of p
   std::array<double, kInputCount> elasticity{};  ///< (p/R) dR/dp
 };

@@ -24,6 +24,7 @@ function(pkm_add_test)
     target_compile_definitions(${ARG_NAME} PRIVATE PKMFEM_BINARY="$<TARGET_FILE:pkmfem>"
                                PKM_MPIRUN="${MPIEXEC_EXECUTABLE}")
     add_dependencies(${ARG_NAME} pkmfem)
+    target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # pkmfem_run.hpp
   endif()
   set(serial FALSE)
   if(ARG_SERIAL)

@@ -17,28 +17,18 @@
 
 #include "core/units.hpp"
 
+#include "pkmfem_run.hpp"
+
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out;
-};
+using pkm::testing::Run;
 
-// Runs pkmfem with `args`, capturing stdout (stderr too when `merge_stderr`).
 Run run(const std::string& args, bool merge_stderr = false) {
-  const std::string cmd = std::string(PKMFEM_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  EXPECT_NE(pipe, nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return pkm::testing::run_pkmfem(args, merge_stderr);
 }
 
 std::string shipped(const std::string& name) {
-  return std::string(PKM_SOURCE_DIR) + "/cases/" + name;
+  return pkm::testing::shipped_case(name);
 }
 
 TEST(Cli, HelpOnEverySubcommand) {

@@ -60,8 +60,8 @@ TEST(BeamDerivative, LocalStiffnessDerivativesEqualCentralDifferences) {
         const Mat12 d = exact(a, t, which);
         const double scale = d.cwiseAbs().maxCoeff();
         ASSERT_GT(scale, 0.0) << which;
-        EXPECT_LT((d - fd).cwiseAbs().maxCoeff(), 1e-8 * scale) << "theory " << static_cast<int>(t) << " length "
-                                                                 << length << " input " << which;
+        EXPECT_LT((d - fd).cwiseAbs().maxCoeff(), 1e-8 * scale)
+            << "theory " << static_cast<int>(t) << " length " << length << " input " << which;
       }
     }
   }

@@ -18,27 +18,19 @@
 
 #include "casefile/joint_stiffness_file.hpp"
 
+#include "pkmfem_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int exit_code;
-  std::string out;
-};
-Run run(const std::string& args, bool with_stderr = false) {
-  const std::string cmd = std::string(PKMFEM_BINARY) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  EXPECT_NE(pipe, nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+using pkm::testing::Run;
+
+Run run(const std::string& args, bool merge_stderr = false) {
+  return pkm::testing::run_pkmfem(args, merge_stderr);
 }
 std::string shipped(const std::string& name) {
-  return std::string(PKM_SOURCE_DIR) + "/cases/" + name;
+  return pkm::testing::shipped_case(name);
 }
 
 struct TempDir {

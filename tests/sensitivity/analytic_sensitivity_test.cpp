@@ -64,13 +64,15 @@ TEST(AnalyticSensitivity, EveryDerivativeEqualsCentralDifferencesAtTheHomesAndRa
         const auto& s = states[i];
         const auto exact = responses_at(reading.options, v, s, side);
         const auto where = fmt::format("{}, configuration {}, pose {}", reading.name, geometry::to_string(conf), i);
-        worst = std::max(worst, testing::expect_matches_central_differences(
-                                    exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s, side); },
-                                    where));
+        worst = std::max(
+            worst,
+            testing::expect_matches_central_differences(
+                exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s, side); }, where));
       }
-      std::cout << fmt::format("[ figures  ] {}, configuration {}: largest |exact - central| / |exact| = {:.2e} "
-                               "(where the difference resolves the derivative to 1e-7, 21 poses)\n",
-                               reading.name, geometry::to_string(conf), worst);
+      std::cout << fmt::format(
+          "[ figures  ] {}, configuration {}: largest |exact - central| / |exact| = {:.2e} "
+          "(where the difference resolves the derivative to 1e-7, 21 poses)\n",
+          reading.name, geometry::to_string(conf), worst);
     }
   }
 }
@@ -90,8 +92,8 @@ TEST(AnalyticSensitivity, InputsAModelDoesNotUseHaveExactlyZeroDerivatives) {
     for (const auto& r : exact) {
       if (!r.differentiable) continue;
       for (Input i : unused) {
-        EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0) << reading.name << ": " << r.name << " / "
-                                                                        << info(i).symbol;
+        EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0)
+            << reading.name << ": " << r.name << " / " << info(i).symbol;
       }
     }
     // And every input it does use moves K (no derivative lost): the diagonal of K.

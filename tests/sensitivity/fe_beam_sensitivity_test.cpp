@@ -52,14 +52,15 @@ TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRa
     for (std::size_t i = 0; i < states.size(); ++i) {
       const auto& s = states[i];
       const auto exact = fe_responses(c, s);
-      worst = std::max(worst, testing::expect_matches_central_differences(
-                                  exact, v, [&](const InputValues& x) { return fe_responses(with_inputs(c, x), s); },
-                                  fmt::format("fe_beam, configuration {}, pose {}", geometry::to_string(conf), i),
-                                  tol));
+      worst =
+          std::max(worst, testing::expect_matches_central_differences(
+                              exact, v, [&](const InputValues& x) { return fe_responses(with_inputs(c, x), s); },
+                              fmt::format("fe_beam, configuration {}, pose {}", geometry::to_string(conf), i), tol));
     }
-    std::cout << fmt::format("[ figures  ] fe_beam, configuration {}: largest |adjoint - central| / |adjoint| = "
-                             "{:.2e} (where the difference resolves the derivative to 1e-7, 21 poses)\n",
-                             geometry::to_string(conf), worst);
+    std::cout << fmt::format(
+        "[ figures  ] fe_beam, configuration {}: largest |adjoint - central| / |adjoint| = "
+        "{:.2e} (where the difference resolves the derivative to 1e-7, 21 poses)\n",
+        geometry::to_string(conf), worst);
   }
 }
 
@@ -127,8 +128,9 @@ TEST(FeBeamSensitivity, AdjointEqualsDirectDifferentiation) {
       const core::Matrix6 direct = -ev->condensation.stiffness * dc * ev->condensation.stiffness;
       const core::Matrix6& a = adj.dk[static_cast<std::size_t>(index(input))];
       const double err = (0.5 * (direct + direct.transpose()) - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
-      std::cout << fmt::format("[ figures  ] configuration {}, d/d{}: max |direct - adjoint| / max |adjoint| = {:.2e}\n",
-                               geometry::to_string(conf), info(input).symbol, err);
+      std::cout << fmt::format(
+          "[ figures  ] configuration {}, d/d{}: max |direct - adjoint| / max |adjoint| = {:.2e}\n",
+          geometry::to_string(conf), info(input).symbol, err);
       EXPECT_LT(err, 1e-9);
     }
   }

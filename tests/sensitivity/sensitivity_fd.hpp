@@ -9,9 +9,9 @@
 // The comparison allows 1e-6 of the derivative plus delta_R / h (FdTolerance states eps).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
-#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -83,9 +83,10 @@ inline double expect_matches_central_differences(const std::vector<Response>& ex
       const double fd = (r_hi[r.name] - r_lo[r.name]) / (2.0 * h);
       const double d = r.derivative[static_cast<std::size_t>(k)];
       const double allowed = tol.relative * std::abs(d) + rounding(exact, r, tol.eps, tol.scale_with_condition) / h;
-      EXPECT_LE(std::abs(d - fd), allowed) << where << ": d" << r.name << "/d" << info(input).symbol << " exact " << d
-                                           << ", central difference " << fd;
-      if (rounding(exact, r, tol.eps, tol.scale_with_condition) / h < 1e-7 * std::abs(d)) worst = std::max(worst, std::abs(d - fd) / std::abs(d));
+      EXPECT_LE(std::abs(d - fd), allowed)
+          << where << ": d" << r.name << "/d" << info(input).symbol << " exact " << d << ", central difference " << fd;
+      if (rounding(exact, r, tol.eps, tol.scale_with_condition) / h < 1e-7 * std::abs(d))
+        worst = std::max(worst, std::abs(d - fd) / std::abs(d));
     }
   }
   return worst;

@@ -65,9 +65,10 @@ TEST(Uncertainty, FirstOrderMissesTheMonteCarloForALargeSpread) {
   const auto u = pipeline::case_uncertainty(c, state, {true, false, false}, *c.uncertainty);
   const auto& b = band(u, "lambda6");
   const double standard_error = b.mc_sd / std::sqrt(4000.0);
-  std::cout << fmt::format("[ figures  ] lambda6: R(centre) {:.6g}, MC mean {:.6g} ({:.1f} standard errors below), "
-                           "first-order sd {:.4g} vs MC sd {:.4g}\n",
-                           b.centre, b.mc_mean, (b.centre - b.mc_mean) / standard_error, b.first_order_sd, b.mc_sd);
+  std::cout << fmt::format(
+      "[ figures  ] lambda6: R(centre) {:.6g}, MC mean {:.6g} ({:.1f} standard errors below), "
+      "first-order sd {:.4g} vs MC sd {:.4g}\n",
+      b.centre, b.mc_mean, (b.centre - b.mc_mean) / standard_error, b.first_order_sd, b.mc_sd);
   EXPECT_GT(b.centre - b.mc_mean, 10.0 * standard_error);
 }
 
@@ -84,17 +85,17 @@ void expect_case_error(const std::string& section, const std::vector<std::string
 TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
   expect_case_error("[sensitivity.uncertain]\nKsq = { interval = [1e8, 2e8] }\n",
                     {"config1_home+uncertainty", "[sensitivity.uncertain] Ksq", "unknown input", "Ksp"});
-  expect_case_error("[sensitivity.uncertain]\nKsp = { interval = [3e8, 2e8] }\n",
-                    {"Ksp", "lower 3e+08 > upper 2e+08"});
+  expect_case_error("[sensitivity.uncertain]\nKsp = { interval = [3e8, 2e8] }\n", {"Ksp", "lower 3e+08 > upper 2e+08"});
   expect_case_error("[sensitivity.uncertain]\nKrp = { normal = [0.8e8, 0.3e8] }\n",
                     {"Krp", "normal", "mean 8e+07, sd 3e+07", "1e-9"});
   expect_case_error("[sensitivity.uncertain]\n\"physical.link_inner_diameter_mm\" = { interval = [-1, 7] }\n",
                     {"physical.link_inner_diameter_mm", "[-1, 7]", ">= 0"});
   expect_case_error("[sensitivity.uncertain]\nE = { interval = [1e11, 2e11], normal = [2e11, 1e9] }\n",
                     {"[sensitivity.uncertain] E", "exactly one of"});
-  expect_case_error("[sensitivity.uncertain]\nE = { interval = [1e11, 2e11] }\n\"physical.youngs_modulus_pa\" = { "
-                    "interval = [1e11, 2e11] }\n",
-                    {"uncertain twice"});
+  expect_case_error(
+      "[sensitivity.uncertain]\nE = { interval = [1e11, 2e11] }\n\"physical.youngs_modulus_pa\" = { "
+      "interval = [1e11, 2e11] }\n",
+      {"uncertain twice"});
   expect_case_error("[sensitivity]\nmonte_carlo_samples = -3\n", {"monte_carlo_samples", "-3"});
 }
 
