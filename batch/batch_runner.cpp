@@ -5,6 +5,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -143,14 +144,21 @@ std::string BatchSession::vtk_path(const StudyPose& p) const {
 
 void BatchSession::record(const json& r) {
   store_.write_record(r);
-  evaluated_.fetch_add(1);
+  const std::size_t n = evaluated_.fetch_add(1) + 1;
   progress_->advance(r.value("status", "") != "ok");
+  table_at_tenths(n);
 }
 
 void BatchSession::adopt(const StoredRecord& written) {
   store_.adopt(written);
-  evaluated_.fetch_add(1);
+  const std::size_t n = evaluated_.fetch_add(1) + 1;
   progress_->advance(written.status != "ok");
+  table_at_tenths(n);
+}
+
+void BatchSession::table_at_tenths(std::size_t evaluated) {
+  const std::size_t tenth = std::max<std::size_t>(1, todo_.size() / 10);
+  if (evaluated % tenth == 0) store_.write_table(study_);
 }
 
 void BatchSession::write_table_at_stop() {

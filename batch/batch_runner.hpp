@@ -57,10 +57,13 @@ class BatchSession {
   /// Where the FE result of a pose goes as .vtu ("" when the study writes no VTK).
   [[nodiscard]] std::string vtk_path(const StudyPose& p) const;
 
-  /// Stores one record (thread-safe) and advances the progress display.
+  /// Stores one record (thread-safe) and advances the progress display. At every tenth of
+  /// the work (every record when there are fewer than ten) results.csv is rewritten, so a
+  /// batch killed outright (SIGKILL, out of memory, mpirun's SIGKILL after Ctrl-C) still leaves
+  /// the table of what it had stored by the last tenth.
   void record(const nlohmann::json& r);
   /// Takes in a record another process wrote into the store (ResultStore::adopt) and
-  /// advances the progress display. Thread-safe.
+  /// advances the progress display and the table as record() does. Thread-safe.
   void adopt(const StoredRecord& written);
   /// Writes results.csv and the .pvd files and returns the summary.
   BatchSummary finish(bool interrupted, unsigned workers);
@@ -72,6 +75,8 @@ class BatchSession {
   void write_table_after_stop();
 
  private:
+  /// results.csv rewritten when `evaluated` (the count after this record) ends a tenth.
+  void table_at_tenths(std::size_t evaluated);
   const casefile::CaseFile& case_;
   BatchOptions options_;
   std::vector<StudyPose> poses_;

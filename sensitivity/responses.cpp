@@ -11,11 +11,9 @@
 namespace pkm::sensitivity {
 
 namespace {
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
-
-namespace {
 
 void set_elasticities(Response& r, const InputValues& inputs) {
   for (int k = 0; k < kInputCount; ++k) {

@@ -12,10 +12,6 @@
 
 namespace pkm::sensitivity {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
-
 double UncertainInput::centre() const noexcept {
   return distribution == Distribution::interval ? 0.5 * (a + b) : a;
 }
@@ -25,6 +21,8 @@ double UncertainInput::standard_deviation() const noexcept {
 }
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void refuse(const UncertainInput& u, const std::string& why) {
   throw core::Error(core::ErrorKind::input, fmt::format("{}: {}", u.where, why));

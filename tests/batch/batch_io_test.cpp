@@ -85,13 +85,17 @@ class Mount {
   bool ok_ = false;
 };
 
-TEST(BatchIo, AFullDiskIsAnIoErrorNamingTheRecordAndTheReason) {
+TEST(BatchIo, AFullDiskIsAnIoErrorNamingTheFileAndTheReason) {
   if (::geteuid() != 0) GTEST_SKIP() << "mounting a tmpfs needs root";
   Mount full("size=48k", "tmpfs", "tmpfs");
   if (!full.ok()) GTEST_SKIP() << "cannot mount a tmpfs here";
   const auto r = run(pkmfem() + " batch " + case_file() + " --out " + full.dir() + "/store --quiet");
   EXPECT_EQ(r.code, 1) << r.text;
-  EXPECT_NE(r.text.find("pkmfem: io error: cannot write " + full.dir() + "/store/records/"), std::string::npos)
+  // The first file that does not fit is a record or the table the batch rewrites at every
+  // tenth of the work: either is named by its final path, never the temporary.
+  const std::string named = "pkmfem: io error: cannot write " + full.dir() + "/store/";
+  EXPECT_TRUE(r.text.find(named + "records/") != std::string::npos ||
+              r.text.find(named + "results.csv") != std::string::npos)
       << r.text;
   EXPECT_NE(r.text.find("No space left on device"), std::string::npos) << r.text;
   EXPECT_EQ(r.text.find(".tmp."), std::string::npos) << r.text;
