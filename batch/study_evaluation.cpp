@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include "analytic/errors.hpp"
 #include "analytic/indices.hpp"
@@ -191,15 +192,19 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
       json m;
       if (!casefile::is_fe(model)) {
         const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
-        const core::Matrix6 k = analytic::evaluate_stiffness(constants, state).stiffness.k;
+        // With the sensitivity, K comes with its derivatives from one evaluation.
+        std::optional<sensitivity::StiffnessDerivatives> d;
+        if (case_.study->sensitivity) {
+          d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
+        }
+        const core::Matrix6 k = d ? d->result.stiffness.k : analytic::evaluate_stiffness(constants, state).stiffness.k;
         require_finite(k, name);
         m["k"] = postproc::matrix_json(k);
         m["indices"] = indices_json(k);
-        if (case_.study->sensitivity) {
-          const auto d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
+        if (d) {
           const auto inputs = pipeline::case_inputs(case_);
-          m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs),
-                                               inputs, case_.uncertainty);
+          m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs),
+                                               inputs, case_.uncertainty, sensitivity::every_input());
         }
         analytic_results.emplace_back(name, k);
       } else {
@@ -225,8 +230,8 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
             for (std::size_t u = 0; u < dk.size(); ++u) {
               dk[u] = analytic::homogenise(d.dk[u], convention.homogenisation, convention.characteristic_length_m);
             }
-            m["sensitivity"] =
-                sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs, case_.uncertainty);
+            m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs,
+                                                 case_.uncertainty, sensitivity::physical_inputs());
           }
           m["dofs"] = ev->analysis->dofs().size();
           m["symmetry_error"] = ev->condensation.symmetry_error;

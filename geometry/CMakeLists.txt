@@ -3,6 +3,7 @@
 pkm_add_library(geometry SOURCES
   leg_parameters.cpp
   inverse_kinematics.cpp
+  inverse_kinematics_tangent.cpp
   forward_kinematics.cpp
   joint_limits.cpp
   segment_distance_cgal.cpp

@@ -7,6 +7,7 @@
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_stiffness.hpp"
+#include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
@@ -28,7 +29,9 @@ sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const 
                                              analytic::ModelKind kind, const sensitivity::InputValues& inputs) {
   sensitivity::ModelSensitivity m;
   m.model = analytic::to_string(kind);
-  m.method = "exact: closed-form derivatives of the limb springs ka and Kc, the geometry held (docs/sensitivity.md)";
+  m.method =
+      "exact: closed-form derivatives of the limb springs ka and Kc, and for the architecture (a, l1, l, L, b, D0) of "
+      "the joint frames by the differentiated inverse kinematics at the fixed pose q (docs/sensitivity.md)";
   m.convention = options_for(c, kind);
   const auto constants = analytic::resolve_constants(c.physical, m.convention, c.mechanism.platform_side_m);
   (void)casefile::evaluate_case_stiffness(c, constants, state);  // names the case's keys if the model fails
@@ -50,6 +53,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   sensitivity::ModelSensitivity m;
   m.model = "fe_beam";
   m.convention = c.analytic;
+  m.differentiated = sensitivity::physical_inputs();
   const auto constants = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
   const auto an = casefile::evaluate_case_stiffness(c, constants, state);
   casefile::FeSpec fe = c.fe;
@@ -58,7 +62,8 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
   m.method = fmt::format(
       "exact: the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions, "
-      "element derivatives in closed form; {}; in the {} model's convention",
+      "element derivatives in closed form; the architecture (a, l1, l, L, b, D0) not differentiated (n/a); {}; in "
+      "the {} model's convention",
       casefile::describe(fe), analytic::to_string(c.analytic.model));
   m.stiffness = an.stiffness;
   const auto& h = an.stiffness;
@@ -75,6 +80,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
 casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v) {
   c.physical = v.physical;
   c.fe.poisson_ratio = v.poisson_ratio;
+  c.mechanism = v.mechanism;
   return c;
 }
 
@@ -82,6 +88,7 @@ sensitivity::InputValues case_inputs(const casefile::CaseFile& c) {
   sensitivity::InputValues v;
   v.physical = c.physical;
   v.poisson_ratio = c.fe.poisson_ratio;
+  v.mechanism = c.mechanism;
   return v;
 }
 
@@ -104,7 +111,11 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
   const auto centre = sensitivity::centred(case_inputs(c), spec);
   const casefile::CaseFile at_centre = case_with_inputs(c, centre);
   std::vector<sensitivity::ModelUncertainty> out;
-  for (const auto& m : case_sensitivity(at_centre, state, which)) {
+  // The architecture may be uncertain: each set of inputs solves the pose q again.
+  const auto state_of = [&state](const casefile::CaseFile& x) {
+    return geometry::inverse_kinematics(x.mechanism, state.coordinates);
+  };
+  for (const auto& m : case_sensitivity(at_centre, state_of(at_centre), which)) {
     sensitivity::ModelUncertainty u;
     u.model = m.model;
     u.bands = sensitivity::first_order_bands(m.responses, spec);
@@ -112,7 +123,8 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     int done = 0;
     const int tenth = std::max(1, spec.monte_carlo_samples / 10);
     sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {
-      auto r = case_sensitivity(case_with_inputs(c, v), state, only).at(0).responses;
+      const casefile::CaseFile sample = case_with_inputs(c, v);
+      auto r = case_sensitivity(sample, state_of(sample), only).at(0).responses;
       if (log != nullptr && only.fe_beam && ++done % tenth == 0) {
         *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples\n", m.model, done,
                             spec.monte_carlo_samples)

@@ -18,13 +18,13 @@ struct SensitivityModels {
   bool fe_beam = true;  ///< the case's [fe] beam options (theory, elements), whatever its discretisation
 };
 
-/// The inputs' values in the case: [physical] and [fe] poisson_ratio.
+/// The inputs' values in the case: [physical], [fe] poisson_ratio and [mechanism].
 [[nodiscard]] sensitivity::InputValues case_inputs(const casefile::CaseFile& c);
 
-/// The case with the inputs' values replaced by `v` ([physical] and [fe] poisson_ratio).
+/// The case with the inputs' values replaced by `v` ([physical], [fe] poisson_ratio, [mechanism]).
 [[nodiscard]] casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v);
 
-/// Each chosen model's K, dK/dp and responses at `state`. The analytic models use the case's
+/// Each chosen model's K, dK/dp and responses at `state` (solved from c.mechanism). The analytic models use the case's
 /// [analytic] options for its own model and the same convention for the other (the consistent
 /// counterpart, or the paper's default readings); the FE beam leg is condensed at the case's
 /// reference point and homogenised as the case says. Throws what the models throw; the FE
@@ -34,7 +34,8 @@ struct SensitivityModels {
                                                                           const SensitivityModels& which = {});
 
 /// The bands of each chosen model: first order from the derivatives at the inputs' centres,
-/// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded). With `log`,
+/// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded), each set of
+/// inputs solving the pose state.coordinates again (the architecture may be uncertain). With `log`,
 /// the Monte Carlo of the FE model reports its progress there.
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
                                                                           const geometry::LegState& state,

@@ -137,7 +137,7 @@ def sensitivity_figures(s, out):
         rows = [rows, [dominant(d, unmeasured) for d in range(6)]] if unmeasured else [rows]
         present = sorted({int(v) for row in rows for m in row for v in m[np.isfinite(m)].ravel()})
         if present:
-            cmap = matplotlib.colormaps["tab10"].resampled(max(len(present), 2))
+            cmap = matplotlib.colormaps["tab20"].resampled(max(len(present), 2))
             code = {k: i for i, k in enumerate(present)}
 
             def dominant_panel(ax, r, d):

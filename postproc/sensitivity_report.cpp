@@ -24,9 +24,10 @@ std::string number(double v) {
   return fmt::format("{:.4g}", v);
 }
 
+// "n/a": no derivative (a repeated eigenvalue, or an input the model does not differentiate).
 std::string elasticity_cell(const Response& r, std::size_t u) {
-  if (!r.differentiable) return "n/a";
   const double e = r.elasticity[u];
+  if (!r.differentiable || std::isnan(e)) return "n/a";
   if (e == 0.0) return "0";
   return fmt::format("{:+.3g}", e);
 }
@@ -38,7 +39,7 @@ std::string dominant_text(const Response& r, int count) {
   const auto order = sensitivity::ranked_inputs(r);
   for (int k = 0; k < count; ++k) {
     const auto u = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-    if (r.elasticity[u] == 0.0) break;
+    if (r.elasticity[u] == 0.0 || std::isnan(r.elasticity[u])) break;  // ranked last: no more to name
     out += fmt::format("{}{} ({:+.3g})", out.empty() ? "" : ", ", input_table()[u].symbol, r.elasticity[u]);
   }
   return out.empty() ? "none (no input moves it)" : out;
@@ -61,7 +62,7 @@ std::string tornado_svg(const Response& r) {
   double emax = 0.0;
   for (Input i : order) {
     const auto u = static_cast<std::size_t>(i);
-    if (r.elasticity[u] == 0.0) continue;
+    if (r.elasticity[u] == 0.0 || !std::isfinite(r.elasticity[u])) continue;
     shown.push_back(u);
     emax = std::max(emax, std::abs(r.elasticity[u]));
   }
@@ -129,7 +130,10 @@ constexpr std::array<const char*, 8> kBandHeader{"response", "at centre", "1st-o
 }  // namespace
 
 std::string sensitivity_conventions_text() {
-  return "held fixed: the pose coordinates q (the platform's independent coordinates) and every other input\n"
+  return "held fixed: the pose coordinates q (the platform's independent coordinates) and every other input;\n"
+         "            the architecture (a, l1, l, L, b, D0) moves the joint frames at that q (the inverse\n"
+         "            kinematics differentiated); n/a: no derivative (a repeated eigenvalue, or an input the\n"
+         "            model does not differentiate)\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"
          "responses:  significant entries of K (|K_ij| >= 1e-6 max|K|, i <= j), eigenvalues of (K + K^T)/2\n"
@@ -142,7 +146,7 @@ std::string sensitivity_text(const SensitivityReport& r) {
   s += "\ninputs\n";
   for (const auto& i : input_table()) {
     s +=
-        fmt::format("  {:<5} {:<48} {:>12.6g} {}\n", i.symbol, i.key, sensitivity::value(r.inputs, i.input), i.si_unit);
+        fmt::format("  {:<7} {:<48} {:>12.6g} {}\n", i.symbol, i.key, sensitivity::value(r.inputs, i.input), i.si_unit);
   }
   for (const auto& m : r.models) {
     s += fmt::format("\nmodel {}: {}\n{}", m.model, m.method, convention_text(m));
@@ -192,11 +196,14 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
       nlohmann::json d = nlohmann::json::object(), e = nlohmann::json::object();
       for (std::size_t u = 0; u < kInputCount; ++u) {
         const char* key = input_table()[u].key;
-        d[key] = resp.differentiable ? nlohmann::json(resp.derivative[u]) : nlohmann::json(nullptr);
-        e[key] = resp.differentiable ? nlohmann::json(resp.elasticity[u]) : nlohmann::json(nullptr);
+        const bool given = resp.differentiable && m.differentiated[u];
+        d[key] = given ? nlohmann::json(resp.derivative[u]) : nlohmann::json(nullptr);
+        e[key] = given ? nlohmann::json(resp.elasticity[u]) : nlohmann::json(nullptr);
       }
-      nlohmann::json ranking = nlohmann::json::array();
-      for (Input i : sensitivity::ranked_inputs(resp)) ranking.push_back(info(i).key);
+      nlohmann::json ranking = nlohmann::json::array();  // of the inputs the model differentiates
+      for (Input i : sensitivity::ranked_inputs(resp)) {
+        if (m.differentiated[static_cast<std::size_t>(index(i))]) ranking.push_back(info(i).key);
+      }
       jm["responses"].push_back({{"name", resp.name},
                                  {"unit", resp.unit},
                                  {"value", std::isfinite(resp.value) ? nlohmann::json(resp.value) : nullptr},

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/units.hpp"
+#include "sensitivity/analytic_geometric_derivative.hpp"
 
 namespace pkm::sensitivity {
 
@@ -62,7 +63,7 @@ StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstan
     const double s_term = limb.drive_compliance_m_per_n / drive;
     const double cl = limb.link_axial_compliance_m_per_n;
     const double ka = limb.actuation_stiffness_n_per_m;
-    for (int k = 0; k < kInputCount; ++k) {
+    for (int k = 0; k < index(kFirstGeometricInput); ++k) {
       const auto u = static_cast<std::size_t>(k);
       const double d_ln_a = d_area[u] / c.link_area_m2;
       const double d_cl = -cl * (d_ln_a + d_ln_e[u]);
@@ -80,6 +81,10 @@ StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstan
       if (d_ln_ka != 0.0) out.dk[u] += d_ln_ka * limb.actuation_part;
       if (d_ln_kc != 0.0) out.dk[u] += d_ln_kc * limb.constraint_part;
     }
+  }
+  for (int k = index(kFirstGeometricInput); k < kInputCount; ++k) {
+    const auto input = static_cast<Input>(k);
+    out.dk[static_cast<std::size_t>(k)] = analytic_geometric_derivative(c, out.result, s, geometric_direction(input));
   }
   return out;
 }

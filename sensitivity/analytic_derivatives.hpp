@@ -12,8 +12,11 @@
 //   parallel: ka = 1/(s C) + 1/Cl + Ksp + Krp (the drive term absent when s C = 0);
 //   Kc = 3 E Iz / l^3: d ln Kc = d ln E + d ln Iz;
 //   exact tube: A = pi (D^2 - d^2)/4, Iz = pi (D^4 - d^4)/64; table2_rounded: A, Iz are inputs.
-// Inputs a model does not use (nu always; D, d with the rounded section; A, Iz with the exact
-// tube) have derivatives that are exactly zero. Derivatives are per SI unit of the input, in
+// The architecture (a, l1, l, L, b, D0) moves the joint frames instead; its derivatives are those
+// of analytic_geometric_derivative.hpp. Inputs a model does not use (nu always; D, d with the
+// rounded section; A, Iz with the exact tube; the other configuration's PR(P)S link length; b
+// unless K is about the end-link tip; D0, which at a pose given by q moves only the stroke
+// reading) have derivatives that are exactly zero. Derivatives are per SI unit of the input, in
 // K's own convention (reference point, homogenisation) and frame O.
 #include <array>
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -130,6 +131,7 @@ FeStiffnessDerivatives fe_beam_stiffness_derivatives(const mesh::LegFeModel& leg
   for (std::size_t k = 0; k < g.size(); ++k) {
     const core::Matrix6 gs = 0.5 * (g[k] + g[k].transpose());
     out.dk[k] = out.k * gs * out.k;
+    if (is_geometric(static_cast<Input>(k))) out.dk[k].setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return out;
 }

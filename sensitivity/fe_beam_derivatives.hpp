@@ -12,7 +12,10 @@
 // stiffness (Ksp at S, Krp at R, the drive 1/C with C = mu_c ds p / (2 Ksm)); the beams through
 // fem::beam_local_stiffness_derivative with E, G = E / (2 (1 + nu)) and the tube section
 // (fem::circular_tube_derivative: A, I, J and Cowper's shear area). Printed A and Iz are not
-// used by the FE model: their derivatives are exactly zero.
+// used by the FE model: their derivatives are exactly zero. The architecture (a, l1, l, L, b, D0)
+// is not differentiated here: it moves the nodes, the beams' frames and the rigid links of the
+// platform, whose derivatives this adjoint does not hold. Those derivatives are NaN, which every
+// output shows as "no derivative" (n/a, JSON null).
 #include <array>
 
 #include "core/matrix6.hpp"
@@ -24,7 +27,7 @@ namespace pkm::sensitivity {
 
 struct FeStiffnessDerivatives {
   core::Matrix6 k;                            ///< physical, about the reference node, frame O
-  std::array<core::Matrix6, kInputCount> dk;  ///< dK/dp, the same convention, per SI unit of p
+  std::array<core::Matrix6, kInputCount> dk;  ///< dK/dp, the same convention, per SI unit of p (NaN: none)
 };
 
 /// The derivatives of `condensed` (the stiffness at leg.reference_node, from `unit_loads`,

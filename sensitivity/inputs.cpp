@@ -22,7 +22,30 @@ constexpr std::array<InputInfo, kInputCount> kInputs{{
     {Input::link_inner_diameter, "physical.link_inner_diameter_mm", "d", "m", 1e-3, 0.0, kInf, true},
     {Input::link_area, "physical.link_area_m2", "A", "m^2", 1.0, 0.0, kInf, false},
     {Input::link_bending_inertia, "physical.link_bending_inertia_m4", "Iz", "m^4", 1.0, 0.0, kInf, false},
+    {Input::platform_side, "mechanism.platform_side_mm", "a", "m", 1e-3, 0.0, kInf, false},
+    {Input::link_length_prrs, "mechanism.link_length_prrs_mm", "l1", "m", 1e-3, 0.0, kInf, false},
+    {Input::link_length_prps_i, "mechanism.link_length_prps_config1_mm", "l", "m", 1e-3, 0.0, kInf, false},
+    {Input::link_length_prps_iii, "mechanism.link_length_prps_config3_mm", "L", "m", 1e-3, 0.0, kInf, false},
+    {Input::end_link, "mechanism.end_link_mm", "b", "m", 1e-3, 0.0, kInf, false},
+    {Input::zero_stroke_prrs, "mechanism.zero_stroke_position_prrs_mm", "D0_PrRS", "m", 1e-3, 0.0, kInf, false},
+    {Input::zero_stroke_prps, "mechanism.zero_stroke_position_prps_mm", "D0_PRPS", "m", 1e-3, 0.0, kInf, false},
 }};
+
+// The LegParameters field of each geometric input, in the order of Input from kFirstGeometricInput.
+using Field = double geometry::LegParameters::*;
+constexpr std::array<Field, kInputCount - index(kFirstGeometricInput)> kGeometricFields{
+    &geometry::LegParameters::platform_side_m,
+    &geometry::LegParameters::link_length_prrs_m,
+    &geometry::LegParameters::link_length_prps_config1_m,
+    &geometry::LegParameters::link_length_prps_config3_m,
+    &geometry::LegParameters::end_link_m,
+    &geometry::LegParameters::zero_stroke_position_prrs_m,
+    &geometry::LegParameters::zero_stroke_position_prps_m,
+};
+
+Field geometric_field(Input input) noexcept {
+  return kGeometricFields[static_cast<std::size_t>(index(input) - index(kFirstGeometricInput))];
+}
 }  // namespace
 
 const std::array<InputInfo, kInputCount>& input_table() noexcept {
@@ -46,8 +69,28 @@ std::string input_keys() {
   return out;
 }
 
+InputMask every_input() noexcept {
+  InputMask m{};
+  m.fill(true);
+  return m;
+}
+
+InputMask physical_inputs() noexcept {
+  InputMask m{};
+  for (int k = 0; k < kInputCount; ++k) m[static_cast<std::size_t>(k)] = !is_geometric(static_cast<Input>(k));
+  return m;
+}
+
+geometry::LegParameters geometric_direction(Input input) noexcept {
+  geometry::LegParameters d;  // the fields inverse_kinematics_tangent reads are set; it reads no other
+  for (const Field f : kGeometricFields) d.*f = 0.0;
+  if (is_geometric(input)) d.*geometric_field(input) = 1.0;
+  return d;
+}
+
 double value(const InputValues& v, Input input) noexcept {
   const auto& p = v.physical;
+  if (is_geometric(input)) return v.mechanism.*geometric_field(input);
   switch (input) {
     case Input::s_joint_stiffness:
       return p.s_joint_stiffness_n_per_m;
@@ -73,12 +116,18 @@ double value(const InputValues& v, Input input) noexcept {
       return p.link_area_m2;
     case Input::link_bending_inertia:
       return p.link_bending_inertia_m4;
+    default:  // the geometric inputs, above
+      break;
   }
   return 0.0;
 }
 
 void set_value(InputValues& v, Input input, double value_si) noexcept {
   auto& p = v.physical;
+  if (is_geometric(input)) {
+    v.mechanism.*geometric_field(input) = value_si;
+    return;
+  }
   switch (input) {
     case Input::s_joint_stiffness:
       p.s_joint_stiffness_n_per_m = value_si;
@@ -115,6 +164,8 @@ void set_value(InputValues& v, Input input, double value_si) noexcept {
       return;
     case Input::link_bending_inertia:
       p.link_bending_inertia_m4 = value_si;
+      return;
+    default:  // the geometric inputs, above
       return;
   }
 }

@@ -1,12 +1,14 @@
 #pragma once
-// The physical inputs of a case with respect to which the stiffness is differentiated: each
-// one a key of the case file, its symbol, and the SI unit its derivatives are taken per.
+// The inputs of a case with respect to which the stiffness is differentiated: the physical
+// constants and the leg's architecture, each one a key of the case file, its symbol, and the SI
+// unit its derivatives are taken per.
 #include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "analytic/physical_parameters.hpp"
+#include "geometry/leg_parameters.hpp"
 
 namespace pkm::sensitivity {
 
@@ -23,8 +25,18 @@ enum class Input {
   link_inner_diameter,         ///< d of the tube, m (the exact-tube section)
   link_area,                   ///< A as printed, m^2 (the table2_rounded section)
   link_bending_inertia,        ///< Iz as printed, m^4 (the table2_rounded section)
+  // The architecture (Table 1): at a pose given by q they move the joint frames.
+  platform_side,         ///< a, m
+  link_length_prrs,      ///< l1 (links B1S1, B2S2), m
+  link_length_prps_i,    ///< l (link B3S3 in configuration I), m
+  link_length_prps_iii,  ///< L (link B3S3 in configuration III), m
+  end_link,              ///< b, m (moves the end-link tip only)
+  zero_stroke_prrs,      ///< D0 of the PrRS limbs, m (moves the stroke reading only)
+  zero_stroke_prps,      ///< D0 of the PR(P)S limb, m
 };
-inline constexpr int kInputCount = 12;
+inline constexpr int kInputCount = 19;
+/// The first architecture input: the inputs from here on are geometric.
+inline constexpr Input kFirstGeometricInput = Input::platform_side;
 
 struct InputInfo {
   Input input;
@@ -40,19 +52,33 @@ struct InputInfo {
 /// Every input, in the order of Input.
 [[nodiscard]] const std::array<InputInfo, kInputCount>& input_table() noexcept;
 [[nodiscard]] const InputInfo& info(Input input) noexcept;
-[[nodiscard]] inline int index(Input input) noexcept {
+[[nodiscard]] constexpr int index(Input input) noexcept {
   return static_cast<int>(input);
 }
+[[nodiscard]] constexpr bool is_geometric(Input input) noexcept {
+  return index(input) >= index(kFirstGeometricInput);
+}
+/// Which inputs a model differentiates, in the order of Input. An input it does not differentiate
+/// has NaN derivatives, shown as "n/a" (JSON null): no number, neither zero nor a guess.
+using InputMask = std::array<bool, kInputCount>;
+/// Every input (the analytic models).
+[[nodiscard]] InputMask every_input() noexcept;
+/// Every input but the architecture's (the FE beam leg).
+[[nodiscard]] InputMask physical_inputs() noexcept;
+/// The parameter change of a geometric input: its LegParameters field 1, every other 0.
+[[nodiscard]] geometry::LegParameters geometric_direction(Input input) noexcept;
 
 /// The input of a case-file key or a symbol ("physical.screw_lead_mm" or "p"); nullopt if none.
 [[nodiscard]] std::optional<Input> find_input(std::string_view key_or_symbol) noexcept;
 /// The known inputs, "Ksp (physical.s_joint_stiffness_n_per_m), ...", for messages.
 [[nodiscard]] std::string input_keys();
 
-/// The values the inputs take in a case: the [physical] parameters and the FE material's nu.
+/// The values the inputs take in a case: the [physical] parameters, the FE material's nu and
+/// the [mechanism].
 struct InputValues {
   analytic::PhysicalParameters physical;
   double poisson_ratio = 0.3;
+  geometry::LegParameters mechanism = geometry::tian2019_parameters();
 };
 
 /// The value of an input, SI.

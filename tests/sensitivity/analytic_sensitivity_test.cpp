@@ -1,22 +1,25 @@
 // The analytic models' exact derivatives against central finite differences at both homes and
-// 20 random poses per configuration, for every reading of the paper's model; inputs a model
-// does not use have derivatives that are exactly zero.
+// 20 random poses per configuration, for every reading of the paper's model and every input,
+// the architecture included; inputs a model does not use have derivatives that are exactly zero.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "../analytic/random_poses.hpp"
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_file.hpp"
+#include "geometry/inverse_kinematics.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity_fd.hpp"
 
 namespace pkm::sensitivity {
 namespace {
 
-std::vector<Response> responses_at(const analytic::ModelOptions& o, const InputValues& v, const geometry::LegState& s,
-                                   double platform_side) {
-  const auto c = analytic::resolve_constants(v.physical, o, platform_side);
-  const auto d = analytic_stiffness_derivatives(c, v.physical, s);
+// The responses at the inputs v, the pose q of `s` solved again from v.mechanism (so a central
+// difference in a, l1, l, L, b or D0 moves the joint frames as the leg would).
+std::vector<Response> responses_at(const analytic::ModelOptions& o, const InputValues& v, const geometry::LegState& s) {
+  const auto state = geometry::inverse_kinematics(v.mechanism, s.coordinates);
+  const auto c = analytic::resolve_constants(v.physical, o, v.mechanism.platform_side_m);
+  const auto d = analytic_stiffness_derivatives(c, v.physical, state);
   return stiffness_responses(d.result.stiffness, d.dk, v);
 }
 
@@ -41,33 +44,47 @@ std::vector<Reading> readings() {
   o.homogenisation = analytic::Homogenisation::none;
   o.reference_point = analytic::ReferencePoint::platform_centre;
   out.push_back({"consistent, physical, about the platform centre", o});
+  o = analytic::default_options(analytic::ModelKind::paper);
+  o.units = analytic::UnitReading::millimetre_lengths;
+  o.homogenisation = analytic::Homogenisation::multiply;
+  o.actuation_row_scaling = analytic::ActuationRowScaling::none;
+  out.push_back({"paper, millimetre lengths, multiplied, unscaled rows", o});
+  o = analytic::default_options(analytic::ModelKind::consistent);
+  o.characteristic_length_m = 0.2;
+  o.reference_point = analytic::ReferencePoint::end_link_tip;
+  out.push_back({"consistent, a = 0.2 m given, about the end-link tip", o});
   return out;
 }
 
-std::vector<geometry::LegState> poses(geometry::Configuration conf) {
+// The home of the configuration (with its case's architecture) and 20 random poses (Table 1's).
+struct PoseAndInputs {
+  geometry::LegState state;
+  InputValues inputs;
+};
+
+std::vector<PoseAndInputs> poses(geometry::Configuration conf) {
   const std::string home = conf == geometry::Configuration::I ? "config1_home.toml" : "config3_home.toml";
   const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home);
-  std::vector<geometry::LegState> out{casefile::resolve_state(c)};
-  for (const auto& s : analytic::testing::random_states(conf, 20, 11)) out.push_back(s);
+  InputValues at_home;
+  at_home.mechanism = c.mechanism;
+  std::vector<PoseAndInputs> out{{casefile::resolve_state(c), at_home}};
+  for (const auto& s : analytic::testing::random_states(conf, 20, 11)) out.push_back({s, InputValues{}});
   return out;
 }
 
 TEST(AnalyticSensitivity, EveryDerivativeEqualsCentralDifferencesAtTheHomesAndRandomPoses) {
-  const double side = geometry::tian2019_parameters().platform_side_m;
-  InputValues v;
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto states = poses(conf);
     ASSERT_EQ(states.size(), 21u);
     for (const auto& reading : readings()) {
       double worst = 0.0;
       for (std::size_t i = 0; i < states.size(); ++i) {
-        const auto& s = states[i];
-        const auto exact = responses_at(reading.options, v, s, side);
+        const auto& [s, v] = states[i];
+        const auto exact = responses_at(reading.options, v, s);
         const auto where = fmt::format("{}, configuration {}, pose {}", reading.name, geometry::to_string(conf), i);
         worst = std::max(
-            worst,
-            testing::expect_matches_central_differences(
-                exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s, side); }, where));
+            worst, testing::expect_matches_central_differences(
+                       exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s); }, where));
       }
       std::cout << fmt::format(
           "[ figures  ] {}, configuration {}: largest |exact - central| / |exact| = {:.2e} "
@@ -78,12 +95,15 @@ TEST(AnalyticSensitivity, EveryDerivativeEqualsCentralDifferencesAtTheHomesAndRa
 }
 
 TEST(AnalyticSensitivity, InputsAModelDoesNotUseHaveExactlyZeroDerivatives) {
-  const double side = geometry::tian2019_parameters().platform_side_m;
   const InputValues v;
   const auto s = analytic::testing::random_states(geometry::Configuration::I, 1, 3).at(0);
   for (const auto& reading : readings()) {
-    const auto exact = responses_at(reading.options, v, s, side);
-    std::vector<Input> unused{Input::poisson_ratio};
+    const auto exact = responses_at(reading.options, v, s);
+    // At a pose given by q, D0 moves only the stroke reading; configuration I has no L; b moves
+    // only the end-link tip.
+    std::vector<Input> unused{Input::poisson_ratio, Input::zero_stroke_prrs, Input::zero_stroke_prps,
+                              Input::link_length_prps_iii};
+    if (reading.options.reference_point != analytic::ReferencePoint::end_link_tip) unused.push_back(Input::end_link);
     if (reading.options.section == analytic::LinkSection::exact_tube) {
       unused.insert(unused.end(), {Input::link_area, Input::link_bending_inertia});
     } else {
@@ -116,11 +136,10 @@ TEST(AnalyticSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliSoTheirEla
   // Scaling Ksp, Krp, Ksm and E by t scales every compliance (1/Ksp, 1/Krp, C = mu_c ds p / (2 Ksm),
   // l/(AE)) by 1/t and Kc = 3 E Iz / l^3 by t: K(t p) = t K(p). Euler's theorem then gives
   // sum_p p dK/dp = K, i.e. the four elasticities of every entry and eigenvalue sum to 1.
-  const double side = geometry::tian2019_parameters().platform_side_m;
   const InputValues v;
   for (const auto& reading : readings()) {
     for (const auto& s : analytic::testing::random_states(geometry::Configuration::III, 4, 9)) {
-      const auto all = responses_at(reading.options, v, s, side);
+      const auto all = responses_at(reading.options, v, s);
       for (const auto& r : all) {
         if (!r.differentiable) continue;
         // det K is of degree 6, trace(K^-1) of degree -1, the KSI of degree 0.

@@ -42,6 +42,7 @@ TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRa
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
+  tol.geometric_inputs = false;
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = home_case(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};

@@ -32,11 +32,20 @@ TEST(SensitivityCli, JsonHasEveryModelInputAndResponseAndTheBands) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out)["result"];
   ASSERT_EQ(j["models"].size(), 3u);
-  EXPECT_EQ(j["inputs"].size(), 12u);
+  EXPECT_EQ(j["inputs"].size(), 19u);  // 12 physical, 7 of the architecture
   for (const auto& m : j["models"]) {
     bool has_lambda1 = false;
     for (const auto& resp : m["responses"]) {
       if (resp["name"] == "lambda1") has_lambda1 = true;
+      // The analytic models differentiate the architecture; the FE beam leg does not (null).
+      if (resp["differentiable"].get<bool>()) {
+        const auto& d = resp["derivative"]["mechanism.link_length_prrs_mm"];
+        if (m["model"] == "fe_beam") {
+          EXPECT_TRUE(d.is_null()) << resp["name"];
+        } else {
+          EXPECT_TRUE(d.is_number()) << m["model"] << " " << resp["name"];
+        }
+      }
       // K is homogeneous of degree 1 in Ksp, Krp, Ksm and E (docs/sensitivity.md).
       if (resp["name"].get<std::string>().rfind("lambda", 0) == 0 && resp["differentiable"].get<bool>()) {
         const auto& e = resp["elasticity"];

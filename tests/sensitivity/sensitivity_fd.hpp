@@ -1,7 +1,9 @@
 #pragma once
 // Central finite differences of the stiffness responses, the independent check of the exact
 // derivatives. Step: h = 1e-4 |p| (relative), so the truncation error of the central
-// difference is ~ (h/p)^2 / 6 ~ 2e-9 of the derivative for the power laws of these models.
+// difference is ~ (h/p)^2 / 6 ~ 2e-9 of the derivative for the power laws of these models; the
+// architecture's inputs, which enter through the kinematics, take Richardson's extrapolation of
+// the steps h and h/2 (below).
 // Its rounding error is delta_R / h, with delta_R the absolute rounding of R computed from a
 // K whose entries carry errors of eps ||K|| (rounding(), first-order perturbation theory):
 //   entries, eigenvalues: eps ||K||;  det: |det| eps ||K|| sum 1/|lambda_i|;
@@ -31,6 +33,9 @@ struct FdTolerance {
   /// An FE K is C^-1 of a compliance solved to machine precision: dK = -K dC K bounds its
   /// rounding by eps cond(K) ||K||, so eps is scaled by cond(K) = |lambda|max / |lambda|min.
   bool scale_with_condition = false;
+  /// The model differentiates the architecture (a, l1, l, L, b, D0). When not (the FE beam
+  /// leg), those derivatives must be NaN, "no derivative", and are not compared.
+  bool geometric_inputs = true;
 };
 
 /// delta_R: the absolute rounding of response r of `all` (the responses of one K), see above.
@@ -57,7 +62,8 @@ inline double rounding(const std::vector<Response>& all, const Response& r, doub
   return d;
 }
 
-/// Responses of the model at the inputs `v` (the derivatives need not be filled).
+/// Responses of the model at the inputs `v` (the derivatives need not be filled), the pose
+/// solved again from v.mechanism where the architecture is differentiated.
 using ResponseFunction = std::function<std::vector<Response>(const InputValues& v)>;
 
 /// Largest |exact - fd| / |exact| over the comparisons where the difference's rounding
@@ -70,23 +76,46 @@ inline double expect_matches_central_differences(const std::vector<Response>& ex
   double worst = 0.0;
   for (int k = 0; k < kInputCount; ++k) {
     const auto input = static_cast<Input>(k);
+    if (is_geometric(input) && !tol.geometric_inputs) {
+      for (const auto& r : exact) {
+        EXPECT_TRUE(std::isnan(r.derivative[static_cast<std::size_t>(k)]))
+            << where << ": d" << r.name << "/d" << info(input).symbol << " should be absent (NaN)";
+      }
+      continue;
+    }
     const double p = value(at, input);
     const double h = kRelativeStep * std::abs(p);
-    InputValues lo = at, hi = at;
-    set_value(lo, input, p - h);
-    set_value(hi, input, p + h);
-    std::map<std::string, double> r_lo, r_hi;
-    for (const auto& r : f(lo)) r_lo[r.name] = r.value;
-    for (const auto& r : f(hi)) r_hi[r.name] = r.value;
+    // Central difference of step `step`, each response by name.
+    const auto central = [&](double step) {
+      InputValues lo = at, hi = at;
+      set_value(lo, input, p - step);
+      set_value(hi, input, p + step);
+      std::map<std::string, double> r_lo, d;
+      for (const auto& r : f(lo)) r_lo[r.name] = r.value;
+      for (const auto& r : f(hi)) {
+        if (r_lo.count(r.name)) d[r.name] = (r.value - r_lo[r.name]) / (2.0 * step);
+      }
+      return d;
+    };
+    // The architecture's inputs: Richardson's extrapolation of the central differences at h and
+    // h/2, (4 D(h/2) - D(h)) / 3, truncation O(h^4). Near an actuation singularity the slider's
+    // dD/dl = 1/(k.s1) makes the third derivatives ~ 1/(k.s1)^3: at |k.s1| = 0.05 the plain
+    // central difference misses the derivative by ~1e-4 at this h. Rounding: D(h) carries
+    // delta_R / h, so the extrapolation carries (4 * 2 + 1) / 3 = 3 delta_R / h.
+    const bool extrapolated = is_geometric(input);
+    const auto fd_h = central(h);
+    const auto fd_half = extrapolated ? central(0.5 * h) : fd_h;
+    const double rounding_factor = extrapolated ? 3.0 : 1.0;
     for (const auto& r : exact) {
-      if (!r.differentiable || !r_lo.count(r.name) || !r_hi.count(r.name)) continue;
-      const double fd = (r_hi[r.name] - r_lo[r.name]) / (2.0 * h);
+      if (!r.differentiable || !fd_h.count(r.name) || !fd_half.count(r.name)) continue;
+      const double fd = extrapolated ? (4.0 * fd_half.at(r.name) - fd_h.at(r.name)) / 3.0 : fd_h.at(r.name);
       const double d = r.derivative[static_cast<std::size_t>(k)];
-      const double allowed = tol.relative * std::abs(d) + rounding(exact, r, tol.eps, tol.scale_with_condition) / h;
+      const double round = rounding_factor * rounding(exact, r, tol.eps, tol.scale_with_condition) / h;
+      const double allowed = tol.relative * std::abs(d) + round;
       EXPECT_LE(std::abs(d - fd), allowed)
-          << where << ": d" << r.name << "/d" << info(input).symbol << " exact " << d << ", central difference " << fd;
-      if (rounding(exact, r, tol.eps, tol.scale_with_condition) / h < 1e-7 * std::abs(d))
-        worst = std::max(worst, std::abs(d - fd) / std::abs(d));
+          << where << ": d" << r.name << "/d" << info(input).symbol << " exact " << d
+          << (extrapolated ? ", extrapolated central difference " : ", central difference ") << fd;
+      if (round < 1e-7 * std::abs(d)) worst = std::max(worst, std::abs(d - fd) / std::abs(d));
     }
   }
   return worst;

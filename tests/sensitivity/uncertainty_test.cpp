@@ -53,6 +53,28 @@ TEST(Uncertainty, FirstOrderEqualsMonteCarloForASmallSpread) {
   EXPECT_GT(checked, 8);
 }
 
+TEST(Uncertainty, AManufacturingToleranceOnTheArchitectureFirstOrderEqualsMonteCarlo) {
+  // +-0.02 mm on the link lengths l1 and l and on the platform side a, uniform (a machining
+  // tolerance): each Monte Carlo sample solves the pose again with its own architecture, and
+  // over that range the responses are linear to ~1e-6, so the first-order sd (from the
+  // derivatives of the differentiated kinematics) equals the Monte Carlo sd to its sampling error.
+  const auto c = with_uncertainty(
+      "[sensitivity]\nmonte_carlo_samples = 20000\nseed = 11\n[sensitivity.uncertain]\n"
+      "l1 = { interval = [279.98, 280.02] }\nl = { interval = [259.98, 260.02] }\n"
+      "a = { interval = [279.98, 280.02] }\n");
+  const auto state = casefile::resolve_state(c);
+  const auto u = pipeline::case_uncertainty(c, state, {false, true, false}, *c.uncertainty);
+  const double n = 20000.0;
+  int checked = 0;
+  for (const auto& b : u.at(0).bands) {
+    if (!(b.first_order_sd > 1e-9 * std::abs(b.centre))) continue;
+    ++checked;
+    EXPECT_NEAR(b.mc_sd / b.first_order_sd, 1.0, 3.0 / std::sqrt(2.0 * n)) << b.name;
+    EXPECT_NEAR(b.mc_mean, b.centre, 3.0 * b.first_order_sd / std::sqrt(n)) << b.name;
+  }
+  EXPECT_GT(checked, 8);
+}
+
 TEST(Uncertainty, FirstOrderMissesTheMonteCarloForALargeSpread) {
   // Ksp from the paper's 2.5e8 to the bonded extraction's 5.171e8 and Krp from 0.8e8 to
   // 4.769e8: ka = 1/(C' + 1/Ksp + 1/Krp) is concave in each, so the Monte Carlo mean of the
