@@ -33,7 +33,7 @@ void require_finite(const std::vector<sensitivity::ModelSensitivity>& models, co
     for (const auto& r : m.responses) {
       bool ok = std::isfinite(r.value);
       for (std::size_t u = 0; ok && r.differentiable && u < r.derivative.size(); ++u) {
-        ok = !m.differentiated[u] || std::isfinite(r.derivative[u]);
+        ok = std::isfinite(r.derivative[u]);
       }
       if (!ok) {
         throw core::Error(core::ErrorKind::numerical,

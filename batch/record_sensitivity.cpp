@@ -35,8 +35,7 @@ std::string spread_text(const sensitivity::UncertaintySpec& spec) {
 }  // namespace
 
 json sensitivity_block(const std::vector<sensitivity::Response>& responses, const sensitivity::InputValues& inputs,
-                       const std::optional<sensitivity::UncertaintySpec>& spread,
-                       const sensitivity::InputMask& differentiated) {
+                       const std::optional<sensitivity::UncertaintySpec>& spread) {
   json keys = json::array(), values = json::array();
   for (const auto& i : sensitivity::input_table()) {
     keys.push_back(i.key);
@@ -47,11 +46,7 @@ json sensitivity_block(const std::vector<sensitivity::Response>& responses, cons
   for (const auto& r : responses) {
     if (!recorded(r)) continue;
     json d = json::array();
-    // null: no derivative (a repeated eigenvalue, or an input the model does not differentiate);
-    // a non-finite derivative of an input it does is written as it is, and refused on reading.
-    for (std::size_t u = 0; u < r.derivative.size(); ++u) {
-      d.push_back(r.differentiable && differentiated[u] ? json(r.derivative[u]) : json(nullptr));
-    }
+    for (double x : r.derivative) d.push_back(r.differentiable ? json(x) : json(nullptr));
     derivatives[r.name] = d;
     kept.push_back(r);
   }
@@ -91,9 +86,10 @@ std::string sensitivity_block_defect(const json& s, const std::string& where) {
     if (!d.is_array() || d.size() != table.size()) {
       return fmt::format("{}.derivatives.{} is not {} numbers", where, name, table.size());
     }
+    const bool none = std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); });
+    if (none) continue;
     for (const auto& v : d) {
-      if (!v.is_null() && !finite(v))
-        return fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump());
+      if (!finite(v)) return fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump());
     }
   }
   if (s.contains("first_order_sd")) {

@@ -14,15 +14,13 @@
 
 namespace pkm::batch {
 
-/// `differentiated` names the inputs the model differentiates: the others are null.
 [[nodiscard]] nlohmann::json sensitivity_block(const std::vector<sensitivity::Response>& responses,
                                                const sensitivity::InputValues& inputs,
-                                               const std::optional<sensitivity::UncertaintySpec>& spread,
-                                               const sensitivity::InputMask& differentiated);
+                                               const std::optional<sensitivity::UncertaintySpec>& spread);
 
 /// The first defect of a sensitivity block as a phrase naming the field and the value; empty
-/// when sound: inputs the known keys in order, input_values one finite number per input, every
-/// derivative array one finite number or null (no derivative) per input, first_order_sd
+/// when sound: inputs the known keys in order, input_values and every derivative array one
+/// finite number per input (a derivative array may be all null: no derivative), first_order_sd
 /// (optional) finite numbers >= 0.
 [[nodiscard]] std::string sensitivity_block_defect(const nlohmann::json& s, const std::string& where);
 

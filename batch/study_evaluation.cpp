@@ -2,8 +2,8 @@
 
 #include "batch/record_sensitivity.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/fe_beam_sensitivity.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
-#include "sensitivity/fe_beam_derivatives.hpp"
 
 #include <filesystem>
 
@@ -204,7 +204,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         if (d) {
           const auto inputs = pipeline::case_inputs(case_);
           m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs),
-                                               inputs, case_.uncertainty, sensitivity::every_input());
+                                               inputs, case_.uncertainty);
         }
         analytic_results.emplace_back(name, k);
       } else {
@@ -222,16 +222,11 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
                                    convention.characteristic_length_m);
           if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
             const auto inputs = pipeline::case_inputs(case_);
-            const auto d =
-                sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
+            const auto dk = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
             analytic::StiffnessMatrix sm = convention;
             sm.k = k;
-            std::array<core::Matrix6, sensitivity::kInputCount> dk;
-            for (std::size_t u = 0; u < dk.size(); ++u) {
-              dk[u] = analytic::homogenise(d.dk[u], convention.homogenisation, convention.characteristic_length_m);
-            }
-            m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs,
-                                                 case_.uncertainty, sensitivity::physical_inputs());
+            m["sensitivity"] =
+                sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs, case_.uncertainty);
           }
           m["dofs"] = ev->analysis->dofs().size();
           m["symmetry_error"] = ev->condensation.symmetry_error;

@@ -173,7 +173,13 @@ LegFeModel build_leg_beam_model(const geometry::LegState& st, const LegFePropert
     GmshSession session(false);
     links = mesh_links(st, options.reference_point_m, options.elements_per_link);
   }
+  LinkNodes nodes;
+  for (std::size_t i = 0; i < 3; ++i) nodes[i] = std::move(links[i].nodes);
+  return assemble_leg_beam_model(st, props, options, nodes);
+}
 
+LegFeModel assemble_leg_beam_model(const geometry::LegState& st, const LegFeProperties& props,
+                                   const LegBeamOptions& options, const LinkNodes& link_nodes) {
   LegFeModel leg;
   fem::Model& m = leg.model;
   const fem::IsotropicMaterial material{props.youngs_modulus_pa, props.poisson_ratio};
@@ -182,9 +188,9 @@ LegFeModel build_leg_beam_model(const geometry::LegState& st, const LegFePropert
   leg.reference_node = m.add_node(options.reference_point_m);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& f = st.limbs[i];
-    // Link nodes from Gmsh, beams between consecutive ones.
+    // The link nodes, beams between consecutive ones.
     std::vector<fem::NodeId> nodes;
-    for (const auto& p : links[i].nodes) nodes.push_back(m.add_node(p));
+    for (const auto& p : link_nodes[i]) nodes.push_back(m.add_node(p));
     const int link_part =
         add_limb_around_link(leg, f, static_cast<int>(i), props, options.joint_springs, nodes.front(), nodes.back());
     leg.limbs[i].link_nodes = nodes;

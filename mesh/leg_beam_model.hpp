@@ -84,4 +84,13 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
 [[nodiscard]] LegFeModel build_leg_beam_model(const geometry::LegState& state, const LegFeProperties& properties,
                                               const LegBeamOptions& options);
 
+/// The link nodes of each limb, B_i to S_i in order (options.elements_per_link + 1 each).
+using LinkNodes = std::array<std::vector<fem::Vec3>, 3>;
+
+/// What build_leg_beam_model builds once Gmsh has meshed the links: the model around the given
+/// link nodes, with the same node, element and part numbering. No Gmsh; for models that share
+/// a mesh's topology (the same leg with its architecture perturbed).
+[[nodiscard]] LegFeModel assemble_leg_beam_model(const geometry::LegState& state, const LegFeProperties& properties,
+                                                 const LegBeamOptions& options, const LinkNodes& link_nodes);
+
 }  // namespace pkm::mesh

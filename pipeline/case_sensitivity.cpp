@@ -8,9 +8,10 @@
 #include "casefile/case_error.hpp"
 #include "casefile/case_stiffness.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
-#include "sensitivity/fe_beam_derivatives.hpp"
+#include "sensitivity/fe_beam_geometric_derivative.hpp"
 
 namespace pkm::pipeline {
 
@@ -53,24 +54,21 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   sensitivity::ModelSensitivity m;
   m.model = "fe_beam";
   m.convention = c.analytic;
-  m.differentiated = sensitivity::physical_inputs();
   const auto constants = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
   const auto an = casefile::evaluate_case_stiffness(c, constants, state);
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
   const auto ev = evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m);
-  const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
   m.method = fmt::format(
-      "exact: the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions, "
-      "element derivatives in closed form; the architecture (a, l1, l, L, b, D0) not differentiated (n/a); {}; in "
+      "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: exact element "
+      "derivatives for the physical inputs; for the architecture (a, l1, l, L, b, D0) with the constraints' "
+      "derivative, dK U and dT U_r by central differences (h = {:g} p) of the leg rebuilt on the same mesh; {}; in "
       "the {} model's convention",
-      casefile::describe(fe), analytic::to_string(c.analytic.model));
+      sensitivity::kGeometricRelativeStep, casefile::describe(fe), analytic::to_string(c.analytic.model));
   m.stiffness = an.stiffness;
   const auto& h = an.stiffness;
-  m.stiffness.k = analytic::homogenise(d.k, h.homogenisation, h.characteristic_length_m);
-  for (std::size_t k = 0; k < d.dk.size(); ++k) {
-    m.dk[k] = analytic::homogenise(d.dk[k], h.homogenisation, h.characteristic_length_m);
-  }
+  m.stiffness.k = analytic::homogenise(ev->condensation.stiffness, h.homogenisation, h.characteristic_length_m);
+  m.dk = fe_beam_case_derivatives(c, fe, state, *ev, an.stiffness);
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
   return m;
 }

@@ -27,6 +27,15 @@ mesh::LegFeProperties fe_properties(const casefile::CaseFile& c) {
   return p;
 }
 
+mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m) {
+  mesh::LegBeamOptions o;
+  o.theory = fe.beam_theory;
+  o.elements_per_link = fe.elements_per_link;
+  o.joint_springs = fe.joint_springs;
+  o.reference_point_m = reference_point_m;
+  return o;
+}
+
 std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                           const geometry::LegState& state, const Eigen::Vector3d& reference_point_m,
                                           std::ostream* log) {
@@ -41,12 +50,7 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   props.poisson_ratio = fe.poisson_ratio;
   fem::AnalysisOptions analysis_options;
   if (fe.discretisation == casefile::FeDiscretisation::beam) {
-    mesh::LegBeamOptions o;
-    o.theory = fe.beam_theory;
-    o.elements_per_link = fe.elements_per_link;
-    o.joint_springs = fe.joint_springs;
-    o.reference_point_m = reference_point_m;
-    r->leg = mesh::build_leg_beam_model(state, props, o);
+    r->leg = mesh::build_leg_beam_model(state, props, beam_options(fe, reference_point_m));
     // A beam leg has a few hundred DOFs: the simplicial factorization avoids the supernodal
     // one's BLAS calls and thread start-up, which dominate at this size.
     analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;

@@ -15,6 +15,10 @@ namespace pkm::pipeline {
 /// 1/C with C = mu_c ds p / (2 Ksm) (Eqs. 38-40), and [fe] poisson_ratio.
 [[nodiscard]] mesh::LegFeProperties fe_properties(const casefile::CaseFile& c);
 
+/// The beam leg's options of a case's [fe] (theory, elements, joint springs), the wrench at
+/// `reference_point_m`.
+[[nodiscard]] mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m);
+
 /// The FE model and its solution. Heap-held as a whole: `analysis` refers to `leg.model`.
 struct FeEvaluation {
   mesh::LegFeModel leg;

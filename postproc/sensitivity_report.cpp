@@ -24,7 +24,7 @@ std::string number(double v) {
   return fmt::format("{:.4g}", v);
 }
 
-// "n/a": no derivative (a repeated eigenvalue, or an input the model does not differentiate).
+// "n/a": no derivative (a repeated eigenvalue).
 std::string elasticity_cell(const Response& r, std::size_t u) {
   const double e = r.elasticity[u];
   if (!r.differentiable || std::isnan(e)) return "n/a";
@@ -132,8 +132,7 @@ constexpr std::array<const char*, 8> kBandHeader{"response", "at centre", "1st-o
 std::string sensitivity_conventions_text() {
   return "held fixed: the pose coordinates q (the platform's independent coordinates) and every other input;\n"
          "            the architecture (a, l1, l, L, b, D0) moves the joint frames at that q (the inverse\n"
-         "            kinematics differentiated); n/a: no derivative (a repeated eigenvalue, or an input the\n"
-         "            model does not differentiate)\n"
+         "            kinematics differentiated); n/a: no derivative (a repeated eigenvalue)\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"
          "responses:  significant entries of K (|K_ij| >= 1e-6 max|K|, i <= j), eigenvalues of (K + K^T)/2\n"
@@ -196,14 +195,11 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
       nlohmann::json d = nlohmann::json::object(), e = nlohmann::json::object();
       for (std::size_t u = 0; u < kInputCount; ++u) {
         const char* key = input_table()[u].key;
-        const bool given = resp.differentiable && m.differentiated[u];
-        d[key] = given ? nlohmann::json(resp.derivative[u]) : nlohmann::json(nullptr);
-        e[key] = given ? nlohmann::json(resp.elasticity[u]) : nlohmann::json(nullptr);
+        d[key] = resp.differentiable ? nlohmann::json(resp.derivative[u]) : nlohmann::json(nullptr);
+        e[key] = resp.differentiable ? nlohmann::json(resp.elasticity[u]) : nlohmann::json(nullptr);
       }
-      nlohmann::json ranking = nlohmann::json::array();  // of the inputs the model differentiates
-      for (Input i : sensitivity::ranked_inputs(resp)) {
-        if (m.differentiated[static_cast<std::size_t>(index(i))]) ranking.push_back(info(i).key);
-      }
+      nlohmann::json ranking = nlohmann::json::array();
+      for (Input i : sensitivity::ranked_inputs(resp)) ranking.push_back(info(i).key);
       jm["responses"].push_back({{"name", resp.name},
                                  {"unit", resp.unit},
                                  {"value", std::isfinite(resp.value) ? nlohmann::json(resp.value) : nullptr},

@@ -51,6 +51,10 @@ core::Matrix6 analytic_geometric_derivative(const analytic::ModelConstants& c, c
   const double ls = c.length_scale;
   const double h = analytic::homogenisation_scale(c.options.homogenisation, ls * c.characteristic_length_m);
   const double dh = homogenisation_scale_derivative(c, h, dp.platform_side_m);
+  bool moves = dh != 0.0;  // a change that moves no joint frame (D0; the other configuration's link) is exactly 0
+  for (const auto& df : t.limbs) moves = moves || !df.s_joint_centre.isZero(0.0) || df.link_length_m != 0.0;
+  if (c.options.reference_point == analytic::ReferencePoint::end_link_tip) moves = moves || !t.end_link_tip.isZero(0.0);
+  if (!moves) return core::Matrix6::Zero();
   const Eigen::Vector3d p = result.stiffness.reference_point_m;
   Eigen::Vector3d dp_point = Eigen::Vector3d::Zero();
   switch (c.options.reference_point) {

@@ -13,9 +13,8 @@
 // fem::beam_local_stiffness_derivative with E, G = E / (2 (1 + nu)) and the tube section
 // (fem::circular_tube_derivative: A, I, J and Cowper's shear area). Printed A and Iz are not
 // used by the FE model: their derivatives are exactly zero. The architecture (a, l1, l, L, b, D0)
-// is not differentiated here: it moves the nodes, the beams' frames and the rigid links of the
-// platform, whose derivatives this adjoint does not hold. Those derivatives are NaN, which every
-// output shows as "no derivative" (n/a, JSON null).
+// moves the nodes and the constraints, which this function leaves to
+// fe_beam_geometric_derivative.hpp: its entries here are NaN.
 #include <array>
 
 #include "core/matrix6.hpp"
@@ -27,7 +26,7 @@ namespace pkm::sensitivity {
 
 struct FeStiffnessDerivatives {
   core::Matrix6 k;                            ///< physical, about the reference node, frame O
-  std::array<core::Matrix6, kInputCount> dk;  ///< dK/dp, the same convention, per SI unit of p (NaN: none)
+  std::array<core::Matrix6, kInputCount> dk;  ///< dK/dp, the same convention, per SI unit of p (NaN: the architecture)
 };
 
 /// The derivatives of `condensed` (the stiffness at leg.reference_node, from `unit_loads`,

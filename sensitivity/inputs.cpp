@@ -69,18 +69,6 @@ std::string input_keys() {
   return out;
 }
 
-InputMask every_input() noexcept {
-  InputMask m{};
-  m.fill(true);
-  return m;
-}
-
-InputMask physical_inputs() noexcept {
-  InputMask m{};
-  for (int k = 0; k < kInputCount; ++k) m[static_cast<std::size_t>(k)] = !is_geometric(static_cast<Input>(k));
-  return m;
-}
-
 geometry::LegParameters geometric_direction(Input input) noexcept {
   geometry::LegParameters d;  // the fields inverse_kinematics_tangent reads are set; it reads no other
   for (const Field f : kGeometricFields) d.*f = 0.0;

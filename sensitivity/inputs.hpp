@@ -58,13 +58,6 @@ struct InputInfo {
 [[nodiscard]] constexpr bool is_geometric(Input input) noexcept {
   return index(input) >= index(kFirstGeometricInput);
 }
-/// Which inputs a model differentiates, in the order of Input. An input it does not differentiate
-/// has NaN derivatives, shown as "n/a" (JSON null): no number, neither zero nor a guess.
-using InputMask = std::array<bool, kInputCount>;
-/// Every input (the analytic models).
-[[nodiscard]] InputMask every_input() noexcept;
-/// Every input but the architecture's (the FE beam leg).
-[[nodiscard]] InputMask physical_inputs() noexcept;
 /// The parameter change of a geometric input: its LegParameters field 1, every other 0.
 [[nodiscard]] geometry::LegParameters geometric_direction(Input input) noexcept;
 

@@ -17,7 +17,6 @@ struct ModelSensitivity {
   analytic::StiffnessMatrix stiffness;          ///< K with its convention
   analytic::ModelOptions convention;            ///< the analytic options that define the convention
   std::array<core::Matrix6, kInputCount> dk{};  ///< dK/dp in K's convention, per SI unit of p
-  InputMask differentiated = every_input();     ///< the inputs whose dk is given (the others NaN)
   std::vector<Response> responses;
 };
 

@@ -1,7 +1,5 @@
 #include "sensitivity/responses.hpp"
 
-#include <fmt/format.h>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
@@ -38,7 +36,7 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
     for (int j = i; j < 6; ++j) {
       if (!(std::abs(k(i, j)) >= significance * kmax)) continue;
       Response r;
-      r.name = fmt::format("K{}{}", i + 1, j + 1);
+      r.name = {'K', static_cast<char>('1' + i), static_cast<char>('1' + j)};
       r.value = k(i, j);
       r.unit = analytic::entry_unit(stiffness, i, j);
       for (std::size_t u = 0; u < dk.size(); ++u) r.derivative[u] = dk[u](i, j);
@@ -53,16 +51,15 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
   std::array<Response, 6> eigen_responses;
   for (int e = 0; e < 6; ++e) {
     Response& r = eigen_responses[static_cast<std::size_t>(e)];
-    r.name = fmt::format("lambda{}", e + 1);
+    r.name = std::string("lambda") + static_cast<char>('1' + e);
     r.value = lambda(e);
     r.unit = uniform ? "N/m" : mixed;
     const double gap_below = e > 0 ? lambda(e) - lambda(e - 1) : kInf;
     const double gap_above = e < 5 ? lambda(e + 1) - lambda(e) : kInf;
     r.differentiable = std::min(gap_below, gap_above) > kDegenerateGap * lmax;
-    for (std::size_t u = 0; u < dk.size(); ++u) {
-      const core::Matrix6 dsym = 0.5 * (dk[u] + dk[u].transpose());
-      r.derivative[u] = r.differentiable ? v.col(e).dot(dsym * v.col(e)) : kNaN;
-    }
+    // v^T dK v = v^T ((dK + dK^T)/2) v: the skew part of dK has no quadratic form.
+    for (std::size_t u = 0; u < dk.size(); ++u)
+      r.derivative[u] = r.differentiable ? v.col(e).dot(dk[u] * v.col(e)) : kNaN;
   }
   // det K needs K invertible; trace(K^-1) is defined (as in analytic::stiffness_indices) for a
   // positive definite K only.

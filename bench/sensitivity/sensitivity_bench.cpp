@@ -15,9 +15,9 @@
 #include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
-#include "sensitivity/fe_beam_derivatives.hpp"
 
 namespace {
 
@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
     fe.discretisation = casefile::FeDiscretisation::beam;
     const auto state = geometry::inverse_kinematics(c.mechanism, pose);
     const auto k = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
-    const auto ref = analytic::evaluate_stiffness(k, state).stiffness.reference_point_m;
+    const analytic::StiffnessMatrix convention = analytic::evaluate_stiffness(k, state).stiffness;
+    const auto ref = convention.reference_point_m;
     const int n = 40;
     const double t_eval = seconds_per_call(n, [&](int) {
       const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
@@ -79,10 +80,11 @@ int main(int argc, char** argv) {
     });
     const double t_deriv = seconds_per_call(n, [&](int) {
       const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
-      const auto d = sensitivity::fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
-      analytic::StiffnessMatrix sm;
-      sm.k = d.k;
-      const auto rs = sensitivity::stiffness_responses(sm, d.dk, inputs);
+      const auto dk = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
+      analytic::StiffnessMatrix sm = convention;
+      sm.k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
+                                  convention.characteristic_length_m);
+      const auto rs = sensitivity::stiffness_responses(sm, dk, inputs);
       sink += rs.back().derivative[0];
     });
     fmt::print("  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({})\n", "fe_beam",

@@ -77,19 +77,18 @@ TEST(AnalyticSensitivity, EveryDerivativeEqualsCentralDifferencesAtTheHomesAndRa
     const auto states = poses(conf);
     ASSERT_EQ(states.size(), 21u);
     for (const auto& reading : readings()) {
-      double worst = 0.0;
+      testing::Worst worst;
       for (std::size_t i = 0; i < states.size(); ++i) {
         const auto& [s, v] = states[i];
         const auto exact = responses_at(reading.options, v, s);
         const auto where = fmt::format("{}, configuration {}, pose {}", reading.name, geometry::to_string(conf), i);
-        worst = std::max(
-            worst, testing::expect_matches_central_differences(
-                       exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s); }, where));
+        worst.merge(testing::expect_matches_central_differences(
+            exact, v, [&](const InputValues& x) { return responses_at(reading.options, x, s); }, where));
       }
       std::cout << fmt::format(
-          "[ figures  ] {}, configuration {}: largest |exact - central| / |exact| = {:.2e} "
-          "(where the difference resolves the derivative to 1e-7, 21 poses)\n",
-          reading.name, geometry::to_string(conf), worst);
+          "[ figures  ] {}, configuration {}: largest |exact - central| / |exact| = {:.2e} (physical inputs), "
+          "{:.2e} (architecture, extrapolated); where the difference resolves the derivative to 1e-7, 21 poses\n",
+          reading.name, geometry::to_string(conf), worst.physical, worst.geometric);
     }
   }
 }

@@ -1,6 +1,7 @@
 // The FE beam leg's adjoint derivatives against central finite differences of the FE leg
-// (rebuilt and solved at each perturbed input) at both homes and 20 random poses per
-// configuration, and against direct differentiation (K dU = -dK U solved for each unit load).
+// (rebuilt, remeshed by Gmsh and solved at each perturbed input, the architecture included) at
+// both homes and 20 random poses per configuration, and against direct differentiation
+// (K dU = -dK U solved for each unit load) for the physical inputs.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include "casefile/case_file.hpp"
 #include "fem/beam3d.hpp"
 #include "fem/spring6.hpp"
+#include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
@@ -21,14 +23,11 @@ casefile::CaseFile home_case(geometry::Configuration conf) {
   return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home);
 }
 
-casefile::CaseFile with_inputs(casefile::CaseFile c, const InputValues& v) {
-  c.physical = v.physical;
-  c.fe.poisson_ratio = v.poisson_ratio;
-  return c;
-}
-
+// The responses of the case, the pose q of `s` solved again from c.mechanism (so a central
+// difference in the architecture rebuilds and remeshes the leg as it would be).
 std::vector<Response> fe_responses(const casefile::CaseFile& c, const geometry::LegState& s) {
-  return pipeline::case_sensitivity(c, s, {false, false, true}).at(0).responses;
+  const auto state = geometry::inverse_kinematics(c.mechanism, s.coordinates);
+  return pipeline::case_sensitivity(c, state, {false, false, true}).at(0).responses;
 }
 
 TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRandomPoses) {
@@ -42,26 +41,25 @@ TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRa
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
-  tol.geometric_inputs = false;
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = home_case(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
     for (const auto& s : analytic::testing::random_states(conf, 20, 11)) states.push_back(s);
     ASSERT_EQ(states.size(), 21u);
     const InputValues v = pipeline::case_inputs(c);
-    double worst = 0.0;
+    testing::Worst worst;
     for (std::size_t i = 0; i < states.size(); ++i) {
       const auto& s = states[i];
       const auto exact = fe_responses(c, s);
-      worst =
-          std::max(worst, testing::expect_matches_central_differences(
-                              exact, v, [&](const InputValues& x) { return fe_responses(with_inputs(c, x), s); },
-                              fmt::format("fe_beam, configuration {}, pose {}", geometry::to_string(conf), i), tol));
+      worst.merge(testing::expect_matches_central_differences(
+          exact, v, [&](const InputValues& x) { return fe_responses(pipeline::case_with_inputs(c, x), s); },
+          fmt::format("fe_beam, configuration {}, pose {}", geometry::to_string(conf), i), tol));
     }
     std::cout << fmt::format(
-        "[ figures  ] fe_beam, configuration {}: largest |adjoint - central| / |adjoint| = "
-        "{:.2e} (where the difference resolves the derivative to 1e-7, 21 poses)\n",
-        geometry::to_string(conf), worst);
+        "[ figures  ] fe_beam, configuration {}: largest |adjoint - central| / |adjoint| = {:.2e} (physical "
+        "inputs), {:.2e} (architecture, extrapolated); where the difference resolves the derivative to 1e-7, 21 "
+        "poses\n",
+        geometry::to_string(conf), worst.physical, worst.geometric);
   }
 }
 

@@ -37,14 +37,9 @@ TEST(SensitivityCli, JsonHasEveryModelInputAndResponseAndTheBands) {
     bool has_lambda1 = false;
     for (const auto& resp : m["responses"]) {
       if (resp["name"] == "lambda1") has_lambda1 = true;
-      // The analytic models differentiate the architecture; the FE beam leg does not (null).
-      if (resp["differentiable"].get<bool>()) {
-        const auto& d = resp["derivative"]["mechanism.link_length_prrs_mm"];
-        if (m["model"] == "fe_beam") {
-          EXPECT_TRUE(d.is_null()) << resp["name"];
-        } else {
-          EXPECT_TRUE(d.is_number()) << m["model"] << " " << resp["name"];
-        }
+      // Every model differentiates the architecture: K11's derivative in l1 is a number.
+      if (resp["name"] == "K11") {
+        EXPECT_TRUE(resp["derivative"]["mechanism.link_length_prrs_mm"].is_number()) << m["model"];
       }
       // K is homogeneous of degree 1 in Ksp, Krp, Ksm and E (docs/sensitivity.md).
       if (resp["name"].get<std::string>().rfind("lambda", 0) == 0 && resp["differentiable"].get<bool>()) {

@@ -33,9 +33,6 @@ struct FdTolerance {
   /// An FE K is C^-1 of a compliance solved to machine precision: dK = -K dC K bounds its
   /// rounding by eps cond(K) ||K||, so eps is scaled by cond(K) = |lambda|max / |lambda|min.
   bool scale_with_condition = false;
-  /// The model differentiates the architecture (a, l1, l, L, b, D0). When not (the FE beam
-  /// leg), those derivatives must be NaN, "no derivative", and are not compared.
-  bool geometric_inputs = true;
 };
 
 /// delta_R: the absolute rounding of response r of `all` (the responses of one K), see above.
@@ -68,21 +65,24 @@ using ResponseFunction = std::function<std::vector<Response>(const InputValues& 
 
 /// Largest |exact - fd| / |exact| over the comparisons where the difference's rounding
 /// allowance is below 1e-7 of the derivative (where the central difference is itself accurate
-/// enough to measure the exact one: a figure to print), after checking every response and
-/// input against the tolerance.
-inline double expect_matches_central_differences(const std::vector<Response>& exact, const InputValues& at,
-                                                 const ResponseFunction& f, const std::string& where,
-                                                 const FdTolerance& tol = {}) {
-  double worst = 0.0;
+/// enough to measure the exact one: a figure to print), for the physical inputs and for the
+/// architecture's.
+struct Worst {
+  double physical = 0.0;
+  double geometric = 0.0;
+  void merge(const Worst& o) {
+    physical = std::max(physical, o.physical);
+    geometric = std::max(geometric, o.geometric);
+  }
+};
+
+/// Checks every response and input against the tolerance; returns the largest discrepancies.
+inline Worst expect_matches_central_differences(const std::vector<Response>& exact, const InputValues& at,
+                                                const ResponseFunction& f, const std::string& where,
+                                                const FdTolerance& tol = {}) {
+  Worst worst;
   for (int k = 0; k < kInputCount; ++k) {
     const auto input = static_cast<Input>(k);
-    if (is_geometric(input) && !tol.geometric_inputs) {
-      for (const auto& r : exact) {
-        EXPECT_TRUE(std::isnan(r.derivative[static_cast<std::size_t>(k)]))
-            << where << ": d" << r.name << "/d" << info(input).symbol << " should be absent (NaN)";
-      }
-      continue;
-    }
     const double p = value(at, input);
     const double h = kRelativeStep * std::abs(p);
     // Central difference of step `step`, each response by name.
@@ -115,7 +115,8 @@ inline double expect_matches_central_differences(const std::vector<Response>& ex
       EXPECT_LE(std::abs(d - fd), allowed)
           << where << ": d" << r.name << "/d" << info(input).symbol << " exact " << d
           << (extrapolated ? ", extrapolated central difference " : ", central difference ") << fd;
-      if (round < 1e-7 * std::abs(d)) worst = std::max(worst, std::abs(d - fd) / std::abs(d));
+      double& w = extrapolated ? worst.geometric : worst.physical;
+      if (round < 1e-7 * std::abs(d)) w = std::max(w, std::abs(d - fd) / std::abs(d));
     }
   }
   return worst;

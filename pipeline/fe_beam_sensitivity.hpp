@@ -1,0 +1,23 @@
+#pragma once
+// The FE beam leg's derivatives for every input of a case, in the case's convention: the
+// physical inputs by the adjoint of the condensation (sensitivity/fe_beam_derivatives.hpp), the
+// architecture by the adjoint with the constraints' derivative on models rebuilt at p -/+ h on
+// the same mesh topology (sensitivity/fe_beam_geometric_derivative.hpp).
+#include <array>
+
+#include "analytic/stiffness_matrix.hpp"
+#include "casefile/case_file.hpp"
+#include "pipeline/leg_evaluation.hpp"
+#include "sensitivity/inputs.hpp"
+
+namespace pkm::pipeline {
+
+/// dK/dp for every input of the beam leg `ev`, which evaluate_fe built and solved for the case
+/// `c` with `fe` at `state` (solved from c.mechanism), the wrench at the reference point of
+/// `convention`; homogenised as `convention` says, with the derivative of the homogenisation's
+/// a where a is the platform side (c.analytic.characteristic_length_m = 0).
+[[nodiscard]] std::array<core::Matrix6, sensitivity::kInputCount> fe_beam_case_derivatives(
+    const casefile::CaseFile& c, const casefile::FeSpec& fe, const geometry::LegState& state, const FeEvaluation& ev,
+    const analytic::StiffnessMatrix& convention);
+
+}  // namespace pkm::pipeline
