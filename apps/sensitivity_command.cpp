@@ -1,7 +1,8 @@
 // `pkmfem sensitivity CASE`: at the case's pose, the derivative and the elasticity of every
 // significant entry of K, each eigenvalue and the paper's indices with respect to every
-// physical input, for the paper, consistent and FE beam models; with the case's [sensitivity]
-// uncertain inputs, their first-order and Monte Carlo bands (docs/sensitivity.md).
+// physical input and every length of the architecture, for the paper, consistent and FE beam
+// models; with the case's [sensitivity] uncertain inputs, their first-order and Monte Carlo
+// bands (docs/sensitivity.md).
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -24,6 +25,7 @@ struct SensitivityCliOptions {
   CaseOptions cases;
   std::vector<std::string> models{"paper", "consistent", "fe_beam"};
   std::string out;
+  std::string hold = "q";
   bool allow_limit_violations = false;
 };
 
@@ -55,13 +57,19 @@ void register_sensitivity_command(CLI::App& app) {
       ->check(CLI::IsMember({"paper", "consistent", "fe_beam"}))
       ->take_all();
   sub->add_option("--out", opts->out, "write sensitivity.{json,md,html} (tornado charts) here");
+  sub->add_option("--hold", opts->hold,
+                  "what the architecture's derivatives hold fixed: q (the platform pose, default) or strokes "
+                  "(the actuator strokes; the pose moves with the architecture)")
+      ->check(CLI::IsMember({"q", "strokes"}));
   add_limit_option(*sub, opts->allow_limit_violations);
   sub->callback([opts]() {
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
         c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "sensitivity");
-    pipeline::SensitivityModels which{false, false, false};
+    pipeline::SensitivityModels which{
+        false, false, false,
+        opts->hold == "strokes" ? sensitivity::PoseHold::strokes : sensitivity::PoseHold::coordinates};
     for (const auto& m : opts->models) {
       if (m == "paper") which.paper = true;
       if (m == "consistent") which.consistent = true;
@@ -72,6 +80,7 @@ void register_sensitivity_command(CLI::App& app) {
     report.case_path = c.path;
     report.pose = pose_description(state) + (violation.empty() ? "" : " — " + violation);
     report.inputs = pipeline::case_inputs(c);
+    report.hold = which.hold;
     report.models = pipeline::case_sensitivity(c, state, which);
     require_finite(report.models, c.path);
     if (c.uncertainty && !c.uncertainty->inputs.empty()) {

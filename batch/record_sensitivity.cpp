@@ -35,29 +35,36 @@ std::string spread_text(const sensitivity::UncertaintySpec& spec) {
 }  // namespace
 
 json sensitivity_block(const std::vector<sensitivity::Response>& responses, const sensitivity::InputValues& inputs,
-                       const std::optional<sensitivity::UncertaintySpec>& spread) {
+                       const std::optional<sensitivity::UncertaintySpec>& spread,
+                       const std::vector<sensitivity::Response>& at_centre) {
   json keys = json::array(), values = json::array();
   for (const auto& i : sensitivity::input_table()) {
     keys.push_back(i.key);
     values.push_back(sensitivity::value(inputs, i.input));
   }
   json derivatives = json::object();
-  std::vector<sensitivity::Response> kept;
   for (const auto& r : responses) {
     if (!recorded(r)) continue;
     json d = json::array();
     for (double x : r.derivative) d.push_back(r.differentiable ? json(x) : json(nullptr));
     derivatives[r.name] = d;
-    kept.push_back(r);
   }
   json out{{"inputs", keys}, {"input_values", values}, {"derivatives", derivatives}};
   if (spread && !spread->inputs.empty()) {
-    json sd = json::object();
+    std::vector<sensitivity::Response> kept;
+    for (const auto& r : at_centre) {
+      if (recorded(r)) kept.push_back(r);
+    }
+    json sd = json::object(), centre = json::object();
     for (const auto& b : sensitivity::first_order_bands(kept, *spread)) {
-      if (std::isfinite(b.first_order_sd)) sd[b.name] = b.first_order_sd;
+      if (std::isfinite(b.first_order_sd) && std::isfinite(b.centre)) {
+        sd[b.name] = b.first_order_sd;
+        centre[b.name] = b.centre;
+      }
     }
     out["first_order_sd"] = sd;
-    out["spread"] = spread_text(*spread) + " (first order about the case's values)";
+    out["first_order_centre"] = centre;
+    out["spread"] = spread_text(*spread) + " (first order about the centres)";
   }
   return out;
 }
@@ -98,6 +105,12 @@ std::string sensitivity_block_defect(const json& s, const std::string& where) {
       if (!finite(v) || v.get<double>() < 0.0) {
         return fmt::format("{}.first_order_sd.{} is {}, not a finite number >= 0", where, name, v.dump());
       }
+    }
+  }
+  if (s.contains("first_order_centre")) {
+    if (!s["first_order_centre"].is_object()) return fmt::format("{}.first_order_centre is not an object", where);
+    for (const auto& [name, v] : s["first_order_centre"].items()) {
+      if (!finite(v)) return fmt::format("{}.first_order_centre.{} is {}, not a finite number", where, name, v.dump());
     }
   }
   return {};

@@ -117,6 +117,11 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   analytic::validate(co);
   paper_ = analytic::resolve_constants(c.physical, po, c.mechanism.platform_side_m);
   consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);
+  if (c.study->sensitivity && c.uncertainty && !c.uncertainty->inputs.empty()) {
+    centre_ = pipeline::case_with_inputs(c, sensitivity::centred(pipeline::case_inputs(c), *c.uncertainty));
+    paper_centre_ = analytic::resolve_constants(centre_->physical, po, centre_->mechanism.platform_side_m);
+    consistent_centre_ = analytic::resolve_constants(centre_->physical, co, centre_->mechanism.platform_side_m);
+  }
   for (const auto m : c.study->models) {
     if (casefile::is_fe(m) && c.analytic.units != analytic::UnitReading::si) {
       throw casefile::CaseError(
@@ -124,6 +129,32 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
                       analytic::to_string(c.analytic.units), to_string(m)));
     }
   }
+}
+
+std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::StudyModel model,
+                                                                    const geometry::PoseCoordinates& q) const {
+  const casefile::CaseFile& c = *centre_;
+  const auto state = geometry::inverse_kinematics(c.mechanism, q);
+  const auto inputs = pipeline::case_inputs(c);
+  if (!casefile::is_fe(model)) {
+    const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_centre_ : consistent_centre_;
+    const auto d = sensitivity::analytic_stiffness_derivatives(constants, c.physical, state);
+    return sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs);
+  }
+  analytic::StiffnessMatrix convention;
+  try {
+    convention = analytic::evaluate_stiffness(paper_centre_, state).stiffness;
+  } catch (const analytic::StiffnessError&) {
+    convention = analytic::evaluate_stiffness(consistent_centre_, state).stiffness;
+  }
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = casefile::FeDiscretisation::beam;
+  const auto ev = pipeline::evaluate_fe(c, fe, state, convention.reference_point_m);
+  const auto dk = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
+  analytic::StiffnessMatrix sm = convention;
+  sm.k =
+      analytic::homogenise(ev->condensation.stiffness, convention.homogenisation, convention.characteristic_length_m);
+  return sensitivity::stiffness_responses(sm, dk, inputs);
 }
 
 std::string vtk_file_name(const std::string& key, std::string_view variant) {
@@ -203,8 +234,9 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         m["indices"] = indices_json(k);
         if (d) {
           const auto inputs = pipeline::case_inputs(case_);
-          m["sensitivity"] = sensitivity_block(sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs),
-                                               inputs, case_.uncertainty);
+          m["sensitivity"] = sensitivity_block(
+              sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs, case_.uncertainty,
+              centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
         }
         analytic_results.emplace_back(name, k);
       } else {
@@ -225,8 +257,9 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
             const auto dk = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
             analytic::StiffnessMatrix sm = convention;
             sm.k = k;
-            m["sensitivity"] =
-                sensitivity_block(sensitivity::stiffness_responses(sm, dk, inputs), inputs, case_.uncertainty);
+            m["sensitivity"] = sensitivity_block(
+                sensitivity::stiffness_responses(sm, dk, inputs), inputs, case_.uncertainty,
+                centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
           }
           m["dofs"] = ev->analysis->dofs().size();
           m["symmetry_error"] = ev->condensation.symmetry_error;

@@ -2,12 +2,15 @@
 // One pose of a study through every model it asks for: the record that the results store
 // keeps for that pose (format in docs/batch.md, "Records").
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "analytic/component_stiffness.hpp"
 #include "batch/study_poses.hpp"
 #include "casefile/case_file.hpp"
+#include "sensitivity/responses.hpp"
 
 namespace pkm::batch {
 
@@ -35,9 +38,18 @@ class StudyEvaluator {
   [[nodiscard]] const casefile::CaseFile& case_file() const noexcept { return case_; }
 
  private:
+  /// The responses of `model` with their derivatives at the spread's centres, at the pose q
+  /// solved there: the first order of the bands is taken there, as `pkmfem sensitivity` does.
+  [[nodiscard]] std::vector<sensitivity::Response> centre_responses(casefile::StudyModel model,
+                                                                    const geometry::PoseCoordinates& q) const;
+
   casefile::CaseFile case_;
   analytic::ModelConstants paper_;
   analytic::ModelConstants consistent_;
+  /// With [study] sensitivity and uncertain inputs: the case with them at their centres.
+  std::optional<casefile::CaseFile> centre_;
+  analytic::ModelConstants paper_centre_;
+  analytic::ModelConstants consistent_centre_;
 };
 
 /// The .vtu of a pose's FE result in a store's vtk/ folder: "<key>.vtu" for the beam leg,

@@ -7,6 +7,7 @@
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_stiffness.hpp"
+#include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
@@ -27,7 +28,8 @@ analytic::ModelOptions options_for(const casefile::CaseFile& c, analytic::ModelK
 }
 
 sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const geometry::LegState& state,
-                                             analytic::ModelKind kind, const sensitivity::InputValues& inputs) {
+                                             analytic::ModelKind kind, const sensitivity::InputValues& inputs,
+                                             sensitivity::PoseHold hold) {
   sensitivity::ModelSensitivity m;
   m.model = analytic::to_string(kind);
   m.method =
@@ -36,7 +38,7 @@ sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const 
   m.convention = options_for(c, kind);
   const auto constants = analytic::resolve_constants(c.physical, m.convention, c.mechanism.platform_side_m);
   (void)casefile::evaluate_case_stiffness(c, constants, state);  // names the case's keys if the model fails
-  const auto d = sensitivity::analytic_stiffness_derivatives(constants, c.physical, state);
+  const auto d = sensitivity::analytic_stiffness_derivatives(constants, c.physical, state, hold);
   m.stiffness = d.result.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
@@ -44,7 +46,7 @@ sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const 
 }
 
 sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
-                                            const sensitivity::InputValues& inputs) {
+                                            const sensitivity::InputValues& inputs, sensitivity::PoseHold hold) {
   if (c.analytic.units != analytic::UnitReading::si) {
     throw casefile::CaseError(
         fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
@@ -68,7 +70,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   m.stiffness = an.stiffness;
   const auto& h = an.stiffness;
   m.stiffness.k = analytic::homogenise(ev->condensation.stiffness, h.homogenisation, h.characteristic_length_m);
-  m.dk = fe_beam_case_derivatives(c, fe, state, *ev, an.stiffness);
+  m.dk = fe_beam_case_derivatives(c, fe, state, *ev, an.stiffness, hold);
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
   return m;
 }
@@ -95,9 +97,9 @@ std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::Case
                                                             const SensitivityModels& which) {
   const auto inputs = case_inputs(c);
   std::vector<sensitivity::ModelSensitivity> out;
-  if (which.paper) out.push_back(analytic_model(c, state, analytic::ModelKind::paper, inputs));
-  if (which.consistent) out.push_back(analytic_model(c, state, analytic::ModelKind::consistent, inputs));
-  if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs));
+  if (which.paper) out.push_back(analytic_model(c, state, analytic::ModelKind::paper, inputs, which.hold));
+  if (which.consistent) out.push_back(analytic_model(c, state, analytic::ModelKind::consistent, inputs, which.hold));
+  if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs, which.hold));
   return out;
 }
 
@@ -109,15 +111,21 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
   const auto centre = sensitivity::centred(case_inputs(c), spec);
   const casefile::CaseFile at_centre = case_with_inputs(c, centre);
   std::vector<sensitivity::ModelUncertainty> out;
-  // The architecture may be uncertain: each set of inputs solves the pose q again.
-  const auto state_of = [&state](const casefile::CaseFile& x) {
+  // The architecture may be uncertain: each set of inputs solves the pose again, at the same q
+  // or at the same strokes (forward kinematics from q).
+  const auto state_of = [&state, &which](const casefile::CaseFile& x) {
+    if (which.hold == sensitivity::PoseHold::strokes) {
+      return geometry::forward_kinematics(x.mechanism, state.coordinates.configuration, state.strokes_m(),
+                                          state.coordinates)
+          .state;
+    }
     return geometry::inverse_kinematics(x.mechanism, state.coordinates);
   };
   for (const auto& m : case_sensitivity(at_centre, state_of(at_centre), which)) {
     sensitivity::ModelUncertainty u;
     u.model = m.model;
     u.bands = sensitivity::first_order_bands(m.responses, spec);
-    const SensitivityModels only{m.model == "paper", m.model == "consistent", m.model == "fe_beam"};
+    const SensitivityModels only{m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold};
     int done = 0;
     const int tenth = std::max(1, spec.monte_carlo_samples / 10);
     sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {

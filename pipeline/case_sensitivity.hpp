@@ -11,11 +11,12 @@
 
 namespace pkm::pipeline {
 
-/// Which models to differentiate.
+/// Which models to differentiate, and what the architecture's derivatives hold fixed.
 struct SensitivityModels {
   bool paper = true;
   bool consistent = true;
   bool fe_beam = true;  ///< the case's [fe] beam options (theory, elements), whatever its discretisation
+  sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates;
 };
 
 /// The inputs' values in the case: [physical], [fe] poisson_ratio and [mechanism].
@@ -35,7 +36,8 @@ struct SensitivityModels {
 
 /// The bands of each chosen model: first order from the derivatives at the inputs' centres,
 /// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded), each set of
-/// inputs solving the pose state.coordinates again (the architecture may be uncertain). With `log`,
+/// inputs solving the pose again (the architecture may be uncertain): at q = state.coordinates,
+/// or by the forward kinematics at state's strokes when which.hold is strokes. With `log`,
 /// the Monte Carlo of the FE model reports its progress there.
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
                                                                           const geometry::LegState& state,

@@ -54,7 +54,7 @@ core::Matrix6 homogenisation_derivative(const core::Matrix6& k_homogenised, anal
 
 std::array<core::Matrix6, sensitivity::kInputCount> fe_beam_case_derivatives(
     const casefile::CaseFile& c, const casefile::FeSpec& fe, const geometry::LegState& state, const FeEvaluation& ev,
-    const analytic::StiffnessMatrix& convention) {
+    const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
   using sensitivity::Input;
   const sensitivity::InputValues inputs = case_inputs(c);
   auto d = sensitivity::fe_beam_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
@@ -64,18 +64,24 @@ std::array<core::Matrix6, sensitivity::kInputCount> fe_beam_case_derivatives(
   for (int k = sensitivity::index(sensitivity::kFirstGeometricInput); k < sensitivity::kInputCount; ++k) {
     const auto input = static_cast<Input>(k);
     auto& dk = d.dk[static_cast<std::size_t>(k)];
-    const auto tangent = geometry::inverse_kinematics_tangent(state, sensitivity::geometric_direction(input));
+    const auto dp = sensitivity::geometric_direction(input);
+    const std::array<double, 3> dq = hold == sensitivity::PoseHold::strokes
+                                         ? geometry::fixed_stroke_pose_change(state, dp)
+                                         : std::array<double, 3>{};
+    const auto tangent = geometry::inverse_kinematics_tangent(state, dp, dq);
     if (!moves_the_leg(tangent, convention.reference)) {
       dk.setZero();
       continue;
     }
     const double p = sensitivity::value(inputs, input);
-    // The leg with the input at p + s, meshed as the evaluated one: each link node keeps its
-    // place t along the link.
+    // The leg with the input at p + s (and q at q + s dq), meshed as the evaluated one: each
+    // link node keeps its place t along the link.
     const auto model_at = [&](double s) {
       sensitivity::InputValues v = inputs;
       sensitivity::set_value(v, input, p + s);
-      const auto moved = geometry::inverse_kinematics(v.mechanism, state.coordinates);
+      geometry::PoseCoordinates q = state.coordinates;
+      for (std::size_t j = 0; j < 3; ++j) q.q[j] += s * dq[j];
+      const auto moved = geometry::inverse_kinematics(v.mechanism, q);
       mesh::LinkNodes nodes;
       for (std::size_t i = 0; i < 3; ++i) {
         const auto& f = moved.limbs[i];

@@ -62,8 +62,13 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, json>& 
           if (std::abs(e) > best) best = std::abs(e), best_k = k;
         }
         dom.push_back(best_k);
-        if (s != nullptr && s->contains("first_order_sd") && (*s)["first_order_sd"].contains(name) && kdd != 0.0) {
-          sd.push_back((*s)["first_order_sd"][name].get<double>() / std::abs(kdd));
+        // sd relative to K at the spread's centres, where the first order is taken.
+        const bool banded = s != nullptr && s->contains("first_order_sd") && (*s)["first_order_sd"].contains(name) &&
+                            s->contains("first_order_centre") && (*s)["first_order_centre"].contains(name) &&
+                            (*s)["first_order_centre"][name].get<double>() != 0.0;
+        if (banded) {
+          sd.push_back((*s)["first_order_sd"][name].get<double>() /
+                       std::abs((*s)["first_order_centre"][name].get<double>()));
           has_sd = true;
         } else {
           sd.push_back(nullptr);

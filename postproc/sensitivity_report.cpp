@@ -24,7 +24,7 @@ std::string number(double v) {
   return fmt::format("{:.4g}", v);
 }
 
-// "n/a": no derivative (a repeated eigenvalue).
+// "n/a": no derivative (a repeated eigenvalue; det and trace(K^-1) of a singular or indefinite K).
 std::string elasticity_cell(const Response& r, std::size_t u) {
   const double e = r.elasticity[u];
   if (!r.differentiable || std::isnan(e)) return "n/a";
@@ -129,10 +129,18 @@ constexpr std::array<const char*, 8> kBandHeader{"response", "at centre", "1st-o
 
 }  // namespace
 
-std::string sensitivity_conventions_text() {
-  return "held fixed: the pose coordinates q (the platform's independent coordinates) and every other input;\n"
-         "            the architecture (a, l1, l, L, b, D0) moves the joint frames at that q (the inverse\n"
-         "            kinematics differentiated); n/a: no derivative (a repeated eigenvalue)\n"
+std::string sensitivity_conventions_text(sensitivity::PoseHold hold) {
+  const std::string held =
+      hold == sensitivity::PoseHold::strokes
+          ? "held fixed: the three actuator strokes (--hold strokes) and every other input; the\n"
+            "            architecture (a, l1, l, L, b, D0) moves the pose q with it (dq = -J^-1 ds/dp, the\n"
+            "            forward kinematics differentiated) and the joint frames\n"
+          : "held fixed: the pose coordinates q (the platform's independent coordinates; --hold q) and\n"
+            "            every other input; the architecture (a, l1, l, L, b, D0) moves the joint frames at\n"
+            "            that q (the inverse kinematics differentiated; a pose given by strokes or as the home\n"
+            "            is held at its q)\n";
+  return held +
+         "n/a:        no derivative (a repeated eigenvalue; det, trace(K^-1) of a singular K)\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"
          "responses:  significant entries of K (|K_ij| >= 1e-6 max|K|, i <= j), eigenvalues of (K + K^T)/2\n"
@@ -141,7 +149,7 @@ std::string sensitivity_conventions_text() {
 
 std::string sensitivity_text(const SensitivityReport& r) {
   std::string s = fmt::format("case {} ({}), {}\n", r.case_name, r.case_path, r.pose);
-  s += sensitivity_conventions_text();
+  s += sensitivity_conventions_text(r.hold);
   s += "\ninputs\n";
   for (const auto& i : input_table()) {
     s +=
@@ -179,7 +187,8 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
   j["case"] = r.case_name;
   j["case_path"] = r.case_path;
   j["pose"] = r.pose;
-  j["conventions"] = sensitivity_conventions_text();
+  j["conventions"] = sensitivity_conventions_text(r.hold);
+  j["hold"] = sensitivity::to_string(r.hold);
   j["inputs"] = nlohmann::json::array();
   for (const auto& i : input_table()) {
     j["inputs"].push_back({{"key", i.key},
@@ -248,7 +257,7 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
 
 std::string sensitivity_markdown(const SensitivityReport& r) {
   std::string s = fmt::format("# Sensitivity of the stiffness: case {}\n\n`{}`, {}\n\n```\n{}```\n\n## Inputs\n\n",
-                              r.case_name, r.case_path, r.pose, sensitivity_conventions_text());
+                              r.case_name, r.case_path, r.pose, sensitivity_conventions_text(r.hold));
   s += "| symbol | case key | value | SI unit |\n|---|---|---|---|\n";
   for (const auto& i : input_table()) {
     s +=
@@ -289,7 +298,7 @@ std::string sensitivity_html(const SensitivityReport& r) {
       "pre{{background:#f4f4f4;padding:0.5em}}</style></head><body>\n"
       "<h1>Sensitivity of the stiffness: case {}</h1>\n<p><code>{}</code>, {}</p>\n<pre>{}</pre>\n",
       core::html_escape(r.case_name), core::html_escape(r.case_name), core::html_escape(r.case_path),
-      core::html_escape(r.pose), core::html_escape(sensitivity_conventions_text()));
+      core::html_escape(r.pose), core::html_escape(sensitivity_conventions_text(r.hold)));
   s += "<h2>Inputs</h2>\n<table><tr><th>symbol</th><th>case key</th><th>value</th><th>SI unit</th></tr>\n";
   for (const auto& i : input_table()) {
     s += fmt::format("<tr><td>{}</td><td><code>{}</code></td><td>{:.6g}</td><td>{}</td></tr>\n",

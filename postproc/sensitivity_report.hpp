@@ -20,10 +20,11 @@ struct SensitivityReport {
   /// With the case's [sensitivity]: the uncertain inputs and each model's bands.
   sensitivity::UncertaintySpec uncertainty;
   std::vector<sensitivity::ModelUncertainty> bands;
+  sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates;  ///< what the architecture's derivatives hold
 };
 
 /// What is held fixed and how the figures read; printed in every output.
-[[nodiscard]] std::string sensitivity_conventions_text();
+[[nodiscard]] std::string sensitivity_conventions_text(sensitivity::PoseHold hold);
 
 [[nodiscard]] std::string sensitivity_text(const SensitivityReport& r);
 [[nodiscard]] nlohmann::json sensitivity_json(const SensitivityReport& r);

@@ -35,8 +35,8 @@ void section_gradients(const analytic::ModelConstants& c, const analytic::Physic
 }  // namespace
 
 StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstants& c,
-                                                    const analytic::PhysicalParameters& p,
-                                                    const geometry::LegState& s) {
+                                                    const analytic::PhysicalParameters& p, const geometry::LegState& s,
+                                                    PoseHold hold) {
   StiffnessDerivatives out;
   out.result = analytic::evaluate_stiffness(c, s);
   for (auto& m : out.dk) m.setZero();
@@ -84,7 +84,8 @@ StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstan
   }
   for (int k = index(kFirstGeometricInput); k < kInputCount; ++k) {
     const auto input = static_cast<Input>(k);
-    out.dk[static_cast<std::size_t>(k)] = analytic_geometric_derivative(c, out.result, s, geometric_direction(input));
+    out.dk[static_cast<std::size_t>(k)] =
+        analytic_geometric_derivative(c, out.result, s, geometric_direction(input), hold);
   }
   return out;
 }

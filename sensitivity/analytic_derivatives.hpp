@@ -1,6 +1,7 @@
 #pragma once
 // Exact derivatives of the analytic stiffness (paper and consistent models) with respect to
-// every physical input, derived by hand (docs/sensitivity.md, "Analytic models").
+// every input, derived by hand (docs/sensitivity.md, "Analytic models"); the architecture's
+// through analytic_geometric_derivative.hpp.
 //
 // At a fixed pose q, K = H (sum_i ka_i r_i^2 wa_i wa_i^T + kc_i wc_i wc_i^T) H, and the physical
 // inputs enter only the limb springs ka_i and kc_i: the unit wrenches w, the row scales r and
@@ -30,10 +31,11 @@ struct StiffnessDerivatives {
   std::array<core::Matrix6, kInputCount> dk;  ///< dK/dp for each input, index(Input)
 };
 
-/// K and dK/dp at the pose `s`, for constants resolved from `physical` (resolve_constants).
-/// Throws what evaluate_stiffness throws.
+/// K and dK/dp at the pose `s`, for constants resolved from `physical` (resolve_constants); the
+/// architecture's at fixed q or at fixed strokes (`hold`). Throws what evaluate_stiffness throws.
 [[nodiscard]] StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstants& c,
                                                                   const analytic::PhysicalParameters& physical,
-                                                                  const geometry::LegState& s);
+                                                                  const geometry::LegState& s,
+                                                                  PoseHold hold = PoseHold::coordinates);
 
 }  // namespace pkm::sensitivity

@@ -1,7 +1,5 @@
 #include "sensitivity/analytic_geometric_derivative.hpp"
 
-#include <cmath>
-
 #include "geometry/inverse_kinematics_tangent.hpp"
 
 namespace pkm::sensitivity {
@@ -46,12 +44,15 @@ core::Vector6 homogenised(const core::Vector6& w, double h) {
 }  // namespace
 
 core::Matrix6 analytic_geometric_derivative(const analytic::ModelConstants& c, const analytic::StiffnessResult& result,
-                                            const geometry::LegState& state, const geometry::LegParameters& dp) {
-  const geometry::LegStateTangent t = geometry::inverse_kinematics_tangent(state, dp);
+                                            const geometry::LegState& state, const geometry::LegParameters& dp,
+                                            PoseHold hold) {
+  const std::array<double, 3> dq =
+      hold == PoseHold::strokes ? geometry::fixed_stroke_pose_change(state, dp) : std::array<double, 3>{};
+  const geometry::LegStateTangent t = geometry::inverse_kinematics_tangent(state, dp, dq);
   const double ls = c.length_scale;
   const double h = analytic::homogenisation_scale(c.options.homogenisation, ls * c.characteristic_length_m);
   const double dh = homogenisation_scale_derivative(c, h, dp.platform_side_m);
-  bool moves = dh != 0.0;  // a change that moves no joint frame (D0; the other configuration's link) is exactly 0
+  bool moves = dh != 0.0;  // a change that moves no joint frame (D0 at fixed q; the other configuration's link) is 0
   for (const auto& df : t.limbs) moves = moves || !df.s_joint_centre.isZero(0.0) || df.link_length_m != 0.0;
   if (c.options.reference_point == analytic::ReferencePoint::end_link_tip) moves = moves || !t.end_link_tip.isZero(0.0);
   if (!moves) return core::Matrix6::Zero();

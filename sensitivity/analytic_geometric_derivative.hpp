@@ -16,14 +16,16 @@
 // derivative dD/dp diverges.
 #include "analytic/stiffness_model.hpp"
 #include "geometry/leg_parameters.hpp"
+#include "sensitivity/inputs.hpp"
 
 namespace pkm::sensitivity {
 
 /// dK/dp along the architecture change `dp` (see geometry::inverse_kinematics_tangent), for
-/// the model `c` whose evaluation at `state` is `result`.
+/// the model `c` whose evaluation at `state` is `result`, at fixed q or at fixed strokes (then
+/// the pose moves by geometry::fixed_stroke_pose_change).
 [[nodiscard]] core::Matrix6 analytic_geometric_derivative(const analytic::ModelConstants& c,
                                                           const analytic::StiffnessResult& result,
                                                           const geometry::LegState& state,
-                                                          const geometry::LegParameters& dp);
+                                                          const geometry::LegParameters& dp, PoseHold hold);
 
 }  // namespace pkm::sensitivity

@@ -96,7 +96,7 @@ core::Matrix6 fe_beam_geometric_derivative(const fem::StaticAnalysis& analysis, 
   // The fields of the six unit twists at the reference node, U K_ref (and their constraint
   // forces R K_ref): dK_ref = -K dC K is summed from them directly, so each element's term is
   // of the size of its share of K_ref, and the differences' rounding is not multiplied by
-  // cond(K_ref) as it would be in -K (dC) K.
+  // cond(K_ref)^2 as it would be in -K (dC) K.
   const Eigen::MatrixXd u = unit_loads.displacements * stiffness;
   const Eigen::MatrixXd r = -unit_loads.reactions * stiffness;  // R = F - K U, the constraint forces
   Eigen::MatrixXd u_reduced(t.num_reduced(), u.cols());

@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "geometry/inverse_kinematics_tangent.hpp"
+
 namespace pkm::sensitivity {
 
 namespace {
@@ -69,9 +71,12 @@ std::string input_keys() {
   return out;
 }
 
+const char* to_string(PoseHold h) noexcept {
+  return h == PoseHold::strokes ? "strokes" : "q";
+}
+
 geometry::LegParameters geometric_direction(Input input) noexcept {
-  geometry::LegParameters d;  // the fields inverse_kinematics_tangent reads are set; it reads no other
-  for (const Field f : kGeometricFields) d.*f = 0.0;
+  geometry::LegParameters d = geometry::no_architecture_change();
   if (is_geometric(input)) d.*geometric_field(input) = 1.0;
   return d;
 }

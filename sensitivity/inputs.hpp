@@ -58,6 +58,12 @@ struct InputInfo {
 [[nodiscard]] constexpr bool is_geometric(Input input) noexcept {
   return index(input) >= index(kFirstGeometricInput);
 }
+/// What the architecture's derivatives hold fixed besides the other inputs: the pose
+/// coordinates q ("K at this platform pose"), or the three actuator strokes ("K at this
+/// command": q moves with the architecture by the forward kinematics, dq = -J^-1 ds/dp).
+enum class PoseHold { coordinates, strokes };
+[[nodiscard]] const char* to_string(PoseHold h) noexcept;
+
 /// The parameter change of a geometric input: its LegParameters field 1, every other 0.
 [[nodiscard]] geometry::LegParameters geometric_direction(Input input) noexcept;
 

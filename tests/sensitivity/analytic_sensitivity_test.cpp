@@ -7,6 +7,7 @@
 #include "../analytic/random_poses.hpp"
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_file.hpp"
+#include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity_fd.hpp"
@@ -93,39 +94,88 @@ TEST(AnalyticSensitivity, EveryDerivativeEqualsCentralDifferencesAtTheHomesAndRa
   }
 }
 
+// The responses at the inputs v with the strokes of `s` held: the pose solved by the forward
+// kinematics from s's q with v.mechanism (converged to 1e-14 m on D).
+std::vector<Response> responses_at_strokes(const analytic::ModelOptions& o, const InputValues& v,
+                                           const geometry::LegState& s) {
+  geometry::ForwardKinematicsOptions tight;
+  tight.tolerance_m = 1e-14;
+  const auto state =
+      geometry::forward_kinematics(v.mechanism, s.coordinates.configuration, s.strokes_m(), s.coordinates, tight).state;
+  const auto c = analytic::resolve_constants(v.physical, o, v.mechanism.platform_side_m);
+  const auto d = analytic_stiffness_derivatives(c, v.physical, state, PoseHold::strokes);
+  return stiffness_responses(d.result.stiffness, d.dk, v);
+}
+
+TEST(AnalyticSensitivity, AtFixedStrokesEveryDerivativeEqualsCentralDifferencesOfTheForwardKinematics) {
+  // Holding the strokes, the architecture moves the pose: dq = -J^-1 ds/dp. D0 now moves K.
+  // Step h = 2.5e-5 p: at random pose 7 of configuration I the pose moves fast with l1 and D0
+  // (the forward kinematics is near a fold), and the extrapolation's O(h^4) truncation is
+  // 4.8e-6 of dK13/dl1 at h = 1e-4 p and 1.2e-3 at 4e-4 p.
+  testing::FdTolerance tol;
+  tol.relative_step = 2.5e-5;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto states = poses(conf);
+    for (const auto& reading : {readings()[0], readings()[1], readings()[3]}) {
+      testing::Worst worst;
+      double d0_moves = 0.0;
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        const auto& [s, v] = states[i];
+        const auto exact = responses_at_strokes(reading.options, v, s);
+        for (const auto& r : exact) {
+          if (r.differentiable)
+            d0_moves += std::abs(r.derivative[static_cast<std::size_t>(index(Input::zero_stroke_prrs))]);
+        }
+        worst.merge(testing::expect_matches_central_differences(
+            exact, v, [&](const InputValues& x) { return responses_at_strokes(reading.options, x, s); },
+            fmt::format("{}, at fixed strokes, configuration {}, pose {}", reading.name, geometry::to_string(conf), i),
+            tol));
+      }
+      EXPECT_GT(d0_moves, 0.0) << "at fixed strokes D0 moves the pose and K";
+      std::cout << fmt::format(
+          "[ figures  ] {}, at fixed strokes, configuration {}: largest |exact - central| / |exact| = {:.2e} "
+          "(architecture, extrapolated, 21 poses)\n",
+          reading.name, geometry::to_string(conf), worst.geometric);
+    }
+  }
+}
+
 TEST(AnalyticSensitivity, InputsAModelDoesNotUseHaveExactlyZeroDerivatives) {
   const InputValues v;
-  const auto s = analytic::testing::random_states(geometry::Configuration::I, 1, 3).at(0);
-  for (const auto& reading : readings()) {
-    const auto exact = responses_at(reading.options, v, s);
-    // At a pose given by q, D0 moves only the stroke reading; configuration I has no L; b moves
-    // only the end-link tip.
-    std::vector<Input> unused{Input::poisson_ratio, Input::zero_stroke_prrs, Input::zero_stroke_prps,
-                              Input::link_length_prps_iii};
-    if (reading.options.reference_point != analytic::ReferencePoint::end_link_tip) unused.push_back(Input::end_link);
-    if (reading.options.section == analytic::LinkSection::exact_tube) {
-      unused.insert(unused.end(), {Input::link_area, Input::link_bending_inertia});
-    } else {
-      unused.insert(unused.end(), {Input::link_outer_diameter, Input::link_inner_diameter});
-    }
-    for (const auto& r : exact) {
-      if (!r.differentiable) continue;
-      for (Input i : unused) {
-        EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0)
-            << reading.name << ": " << r.name << " / " << info(i).symbol;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto s = analytic::testing::random_states(conf, 1, 3).at(0);
+    for (const auto& reading : readings()) {
+      const auto exact = responses_at(reading.options, v, s);
+      // At fixed q, D0 moves only the stroke reading; each configuration uses one PR(P)S link
+      // length; b moves only the end-link tip.
+      std::vector<Input> unused{
+          Input::poisson_ratio, Input::zero_stroke_prrs, Input::zero_stroke_prps,
+          conf == geometry::Configuration::I ? Input::link_length_prps_iii : Input::link_length_prps_i};
+      if (reading.options.reference_point != analytic::ReferencePoint::end_link_tip) unused.push_back(Input::end_link);
+      if (reading.options.section == analytic::LinkSection::exact_tube) {
+        unused.insert(unused.end(), {Input::link_area, Input::link_bending_inertia});
+      } else {
+        unused.insert(unused.end(), {Input::link_outer_diameter, Input::link_inner_diameter});
       }
-    }
-    // And every input it does use moves K (no derivative lost): the diagonal of K.
-    for (int k = 0; k < kInputCount; ++k) {
-      const auto i = static_cast<Input>(k);
-      if (std::find(unused.begin(), unused.end(), i) != unused.end()) continue;
-      const bool omitted_drive = reading.options.drive_compliance_sign == analytic::DriveComplianceSign::omitted;
-      double sum = 0.0;
       for (const auto& r : exact) {
-        if (r.differentiable) sum += std::abs(r.derivative[static_cast<std::size_t>(k)]);
+        if (!r.differentiable) continue;
+        for (Input i : unused) {
+          EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0)
+              << reading.name << ": " << r.name << " / " << info(i).symbol;
+        }
       }
-      if (!omitted_drive) {
-        EXPECT_GT(sum, 0.0) << reading.name << ": " << info(i).symbol;
+      // And every input it does use moves K (no derivative lost): the diagonal of K.
+      for (int k = 0; k < kInputCount; ++k) {
+        const auto i = static_cast<Input>(k);
+        if (std::find(unused.begin(), unused.end(), i) != unused.end()) continue;
+        const bool omitted_drive = reading.options.drive_compliance_sign == analytic::DriveComplianceSign::omitted;
+        double sum = 0.0;
+        for (const auto& r : exact) {
+          if (r.differentiable) sum += std::abs(r.derivative[static_cast<std::size_t>(k)]);
+        }
+        if (!omitted_drive) {
+          EXPECT_GT(sum, 0.0) << reading.name << ": " << info(i).symbol;
+        }
       }
     }
   }

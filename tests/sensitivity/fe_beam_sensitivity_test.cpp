@@ -9,6 +9,7 @@
 #include "casefile/case_file.hpp"
 #include "fem/beam3d.hpp"
 #include "fem/spring6.hpp"
+#include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
@@ -60,6 +61,71 @@ TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRa
         "inputs), {:.2e} (architecture, extrapolated); where the difference resolves the derivative to 1e-7, 21 "
         "poses\n",
         geometry::to_string(conf), worst.physical, worst.geometric);
+  }
+}
+
+TEST(FeBeamSensitivity, TheArchitectureAboutTheTipAndTheCentreEqualsCentralDifferences) {
+  // The reference point moves with the architecture about the end-link tip (b too) and the
+  // platform centre; a given a has no homogenisation derivative, a physical K none at all.
+  testing::FdTolerance tol;
+  tol.eps = 1.1e-16;
+  tol.scale_with_condition = true;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    for (int variant = 0; variant < 2; ++variant) {
+      auto c = home_case(conf);
+      if (variant == 0) {
+        c.analytic.reference_point = analytic::ReferencePoint::end_link_tip;
+        c.analytic.characteristic_length_m = 0.2;
+      } else {
+        c.analytic.reference_point = analytic::ReferencePoint::platform_centre;
+        c.analytic.homogenisation = analytic::Homogenisation::none;
+      }
+      std::vector<geometry::LegState> states{casefile::resolve_state(c)};
+      for (const auto& s : analytic::testing::random_states(conf, 2, 5)) states.push_back(s);
+      const InputValues v = pipeline::case_inputs(c);
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        const auto exact = fe_responses(c, states[i]);
+        if (variant == 0) {
+          bool b_moves = false;
+          for (const auto& r : exact)
+            b_moves = b_moves || r.derivative[static_cast<std::size_t>(index(Input::end_link))] != 0.0;
+          EXPECT_TRUE(b_moves) << "about the tip, b must move K";
+        }
+        (void)testing::expect_matches_central_differences(
+            exact, v, [&](const InputValues& x) { return fe_responses(pipeline::case_with_inputs(c, x), states[i]); },
+            fmt::format("fe_beam, configuration {}, {}, pose {}", geometry::to_string(conf),
+                        variant == 0 ? "about the tip, a = 0.2 m" : "about o1, physical", i),
+            tol);
+      }
+    }
+  }
+}
+
+TEST(FeBeamSensitivity, AtFixedStrokesTheArchitecturesDerivativesEqualCentralDifferences) {
+  testing::FdTolerance tol;
+  tol.eps = 1.1e-16;
+  tol.scale_with_condition = true;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto c = home_case(conf);
+    std::vector<geometry::LegState> states{casefile::resolve_state(c)};
+    for (const auto& s : analytic::testing::random_states(conf, 2, 5)) states.push_back(s);
+    const InputValues v = pipeline::case_inputs(c);
+    // The pose at the strokes of s for the architecture of x (forward kinematics from s's q).
+    const auto at_strokes = [](const casefile::CaseFile& x, const geometry::LegState& s) {
+      geometry::ForwardKinematicsOptions tight;
+      tight.tolerance_m = 1e-14;
+      const auto state =
+          geometry::forward_kinematics(x.mechanism, s.coordinates.configuration, s.strokes_m(), s.coordinates, tight)
+              .state;
+      pipeline::SensitivityModels fe_only{false, false, true, PoseHold::strokes};
+      return pipeline::case_sensitivity(x, state, fe_only).at(0).responses;
+    };
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const auto exact = at_strokes(c, states[i]);
+      (void)testing::expect_matches_central_differences(
+          exact, v, [&](const InputValues& x) { return at_strokes(pipeline::case_with_inputs(c, x), states[i]); },
+          fmt::format("fe_beam, at fixed strokes, configuration {}, pose {}", geometry::to_string(conf), i), tol);
+    }
   }
 }
 
@@ -136,10 +202,18 @@ TEST(FeBeamSensitivity, AdjointEqualsDirectDifferentiation) {
 }
 
 TEST(FeBeamSensitivity, InputsTheFeLegDoesNotUseHaveExactlyZeroDerivatives) {
-  const auto c = home_case(geometry::Configuration::I);
-  for (const auto& r : fe_responses(c, casefile::resolve_state(c))) {
-    for (Input i : {Input::link_area, Input::link_bending_inertia}) {
-      EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0) << r.name << " / " << info(i).symbol;
+  // The printed A and Iz; at fixed q the two D0 (the stroke reading only); the other
+  // configuration's PR(P)S link; b, which moves only the end-link tip, with K about O.
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto c = home_case(conf);
+    ASSERT_EQ(c.analytic.reference_point, analytic::ReferencePoint::origin);
+    const Input other_link =
+        conf == geometry::Configuration::I ? Input::link_length_prps_iii : Input::link_length_prps_i;
+    for (const auto& r : fe_responses(c, casefile::resolve_state(c))) {
+      for (Input i : {Input::link_area, Input::link_bending_inertia, Input::zero_stroke_prrs, Input::zero_stroke_prps,
+                      other_link, Input::end_link}) {
+        EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0) << r.name << " / " << info(i).symbol;
+      }
     }
   }
 }

@@ -33,6 +33,8 @@ struct FdTolerance {
   /// An FE K is C^-1 of a compliance solved to machine precision: dK = -K dC K bounds its
   /// rounding by eps cond(K) ||K||, so eps is scaled by cond(K) = |lambda|max / |lambda|min.
   bool scale_with_condition = false;
+  /// The step h, relative to |p|.
+  double relative_step = kRelativeStep;
 };
 
 /// delta_R: the absolute rounding of response r of `all` (the responses of one K), see above.
@@ -84,7 +86,7 @@ inline Worst expect_matches_central_differences(const std::vector<Response>& exa
   for (int k = 0; k < kInputCount; ++k) {
     const auto input = static_cast<Input>(k);
     const double p = value(at, input);
-    const double h = kRelativeStep * std::abs(p);
+    const double h = tol.relative_step * std::abs(p);
     // Central difference of step `step`, each response by name.
     const auto central = [&](double step) {
       InputValues lo = at, hi = at;
@@ -99,7 +101,7 @@ inline Worst expect_matches_central_differences(const std::vector<Response>& exa
     };
     // The architecture's inputs: Richardson's extrapolation of the central differences at h and
     // h/2, (4 D(h/2) - D(h)) / 3, truncation O(h^4). Near an actuation singularity the slider's
-    // dD/dl = 1/(k.s1) makes the third derivatives ~ 1/(k.s1)^3: at |k.s1| = 0.05 the plain
+    // dD/dl = 1/|k.s1| makes the third derivatives ~ 1/(k.s1)^3: at |k.s1| = 0.05 the plain
     // central difference misses the derivative by ~1e-4 at this h. Rounding: D(h) carries
     // delta_R / h, so the extrapolation carries (4 * 2 + 1) / 3 = 3 delta_R / h.
     const bool extrapolated = is_geometric(input);
