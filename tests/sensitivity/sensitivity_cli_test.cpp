@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,34 @@ TEST(SensitivityCli, BadInputExitsOneOrTwoNamingIt) {
   r = run("sensitivity " + shipped("default.toml") + " --set 'sensitivity.uncertain.Kxx={interval=[1,2]}'", true);
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("unknown input \"Kxx\""), std::string::npos) << r.out;
+  r = run("sensitivity " + shipped("default.toml") + " --hold platform", true);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--hold"), std::string::npos) << r.out;
+}
+
+TEST(SensitivityCli, HoldStrokesMovesThePoseSoD0MovesK) {
+  // At fixed q, D0 moves nothing; at fixed strokes it moves the pose and K33 with it.
+  for (const char* hold : {"q", "strokes"}) {
+    const auto r = run("sensitivity " + shipped("config3_home.toml") + " --json --models paper consistent --hold " +
+                       hold + " --set sensitivity.monte_carlo_samples=0");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out)["result"];
+    EXPECT_EQ(j["hold"], hold);
+    EXPECT_NE(j["conventions"].get<std::string>().find(std::string(hold) == "q" ? "the pose coordinates q"
+                                                                                : "the three actuator strokes"),
+              std::string::npos);
+    for (const auto& m : j["models"]) {
+      for (const auto& resp : m["responses"]) {
+        if (resp["name"] != "K33") continue;
+        const double e = resp["elasticity"]["mechanism.zero_stroke_position_prrs_mm"].get<double>();
+        if (std::string(hold) == "q") {
+          EXPECT_EQ(e, 0.0) << m["model"];
+        } else {
+          EXPECT_GT(std::abs(e), 1.0) << m["model"];
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
