@@ -31,6 +31,14 @@ std::vector<Response> fe_responses(const casefile::CaseFile& c, const geometry::
   return pipeline::case_sensitivity(c, state, {false, false, true}).at(0).responses;
 }
 
+// The central differences' tolerance for the FE leg: K's rounding u cond(K) ||K||.
+testing::FdTolerance fe_tolerance() {
+  testing::FdTolerance tol;
+  tol.eps = 1.1e-16;
+  tol.scale_with_condition = true;
+  return tol;
+}
+
 TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRandomPoses) {
   // The FE leg's condensed K is C^-1 of the solved compliance, so its rounding grows with
   // cond(K) (sensitivity_fd.hpp). At random pose 2 of configuration I (cond 1.5e6) the
@@ -39,9 +47,7 @@ TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRa
   // -7.3e-6, +3.1e-6 and -2.5e-5 at 1e-4, 3e-5 and 1e-5 (rounding): ~5e-11 ||K|| there, under the
   // bound u cond(K) ||K|| = 1.6e-10 ||K|| the allowance takes (u the unit roundoff). The adjoint
   // itself equals direct differentiation to 3e-12 (AdjointEqualsDirectDifferentiation).
-  testing::FdTolerance tol;
-  tol.eps = 1.1e-16;
-  tol.scale_with_condition = true;
+  const testing::FdTolerance tol = fe_tolerance();
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = home_case(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
@@ -67,9 +73,7 @@ TEST(FeBeamSensitivity, AdjointDerivativesEqualCentralDifferencesAtTheHomesAndRa
 TEST(FeBeamSensitivity, TheArchitectureAboutTheTipAndTheCentreEqualsCentralDifferences) {
   // The reference point moves with the architecture about the end-link tip (b too) and the
   // platform centre; a given a has no homogenisation derivative, a physical K none at all.
-  testing::FdTolerance tol;
-  tol.eps = 1.1e-16;
-  tol.scale_with_condition = true;
+  const testing::FdTolerance tol = fe_tolerance();
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     for (int variant = 0; variant < 2; ++variant) {
       auto c = home_case(conf);
@@ -102,9 +106,7 @@ TEST(FeBeamSensitivity, TheArchitectureAboutTheTipAndTheCentreEqualsCentralDiffe
 }
 
 TEST(FeBeamSensitivity, AtFixedStrokesTheArchitecturesDerivativesEqualCentralDifferences) {
-  testing::FdTolerance tol;
-  tol.eps = 1.1e-16;
-  tol.scale_with_condition = true;
+  const testing::FdTolerance tol = fe_tolerance();
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = home_case(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
