@@ -26,8 +26,8 @@ std::string number(double v) {
 
 // "n/a": no derivative (a repeated eigenvalue; det and trace(K^-1) of a singular or indefinite K).
 std::string elasticity_cell(const Response& r, std::size_t u) {
+  if (!r.differentiable) return "n/a";
   const double e = r.elasticity[u];
-  if (!r.differentiable || std::isnan(e)) return "n/a";
   if (e == 0.0) return "0";
   return fmt::format("{:+.3g}", e);
 }
@@ -39,7 +39,7 @@ std::string dominant_text(const Response& r, int count) {
   const auto order = sensitivity::ranked_inputs(r);
   for (int k = 0; k < count; ++k) {
     const auto u = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-    if (r.elasticity[u] == 0.0 || std::isnan(r.elasticity[u])) break;  // ranked last: no more to name
+    if (r.elasticity[u] == 0.0) break;
     out += fmt::format("{}{} ({:+.3g})", out.empty() ? "" : ", ", input_table()[u].symbol, r.elasticity[u]);
   }
   return out.empty() ? "none (no input moves it)" : out;
@@ -62,7 +62,7 @@ std::string tornado_svg(const Response& r) {
   double emax = 0.0;
   for (Input i : order) {
     const auto u = static_cast<std::size_t>(i);
-    if (r.elasticity[u] == 0.0 || !std::isfinite(r.elasticity[u])) continue;
+    if (r.elasticity[u] == 0.0) continue;
     shown.push_back(u);
     emax = std::max(emax, std::abs(r.elasticity[u]));
   }
