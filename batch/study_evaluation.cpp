@@ -150,11 +150,8 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
   const auto ev = pipeline::evaluate_fe(c, fe, state, convention.reference_point_m);
-  const auto dk = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
-  analytic::StiffnessMatrix sm = convention;
-  sm.k =
-      analytic::homogenise(ev->condensation.stiffness, convention.homogenisation, convention.characteristic_length_m);
-  return sensitivity::stiffness_responses(sm, dk, inputs);
+  const auto d = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
+  return sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
 }
 
 std::string vtk_file_name(const std::string& key, std::string_view variant) {
@@ -254,11 +251,9 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
                                    convention.characteristic_length_m);
           if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
             const auto inputs = pipeline::case_inputs(case_);
-            const auto dk = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
-            analytic::StiffnessMatrix sm = convention;
-            sm.k = k;
+            const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
             m["sensitivity"] = sensitivity_block(
-                sensitivity::stiffness_responses(sm, dk, inputs), inputs, case_.uncertainty,
+                sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
                 centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
           }
           m["dofs"] = ev->analysis->dofs().size();

@@ -67,10 +67,9 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
       "derivative, dK U and dT U_r by central differences (h = {:g} p) of the leg rebuilt on the same mesh; {}; in "
       "the {} model's convention",
       sensitivity::kGeometricRelativeStep, casefile::describe(fe), analytic::to_string(c.analytic.model));
-  m.stiffness = an.stiffness;
-  const auto& h = an.stiffness;
-  m.stiffness.k = analytic::homogenise(ev->condensation.stiffness, h.homogenisation, h.characteristic_length_m);
-  m.dk = fe_beam_case_derivatives(c, fe, state, *ev, an.stiffness, hold);
+  auto d = fe_beam_case_derivatives(c, fe, state, *ev, an.stiffness, hold);
+  m.stiffness = d.stiffness;
+  m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
   return m;
 }

@@ -52,9 +52,9 @@ core::Matrix6 homogenisation_derivative(const core::Matrix6& k_homogenised, anal
 
 }  // namespace
 
-std::array<core::Matrix6, sensitivity::kInputCount> fe_beam_case_derivatives(
-    const casefile::CaseFile& c, const casefile::FeSpec& fe, const geometry::LegState& state, const FeEvaluation& ev,
-    const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
+FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const casefile::FeSpec& fe,
+                                           const geometry::LegState& state, const FeEvaluation& ev,
+                                           const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
   using sensitivity::Input;
   const sensitivity::InputValues inputs = case_inputs(c);
   auto d = sensitivity::fe_beam_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
@@ -93,13 +93,16 @@ std::array<core::Matrix6, sensitivity::kInputCount> fe_beam_case_derivatives(
     };
     dk = sensitivity::fe_beam_geometric_derivative(*ev.analysis, ev.unit_loads, ev.condensation.stiffness, p, model_at);
   }
-  std::array<core::Matrix6, sensitivity::kInputCount> out;
+  FeBeamDerivatives out;
   const double a = convention.characteristic_length_m;
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = analytic::homogenise(d.dk[k], convention.homogenisation, a);
+  out.stiffness = convention;
+  out.stiffness.k = analytic::homogenise(ev.condensation.stiffness, convention.homogenisation, a);
+  for (std::size_t k = 0; k < out.dk.size(); ++k) {
+    out.dk[k] = analytic::homogenise(d.dk[k], convention.homogenisation, a);
+  }
   if (!(c.analytic.characteristic_length_m > 0.0)) {
-    const core::Matrix6 k_h = analytic::homogenise(ev.condensation.stiffness, convention.homogenisation, a);
-    out[static_cast<std::size_t>(sensitivity::index(Input::platform_side))] +=
-        homogenisation_derivative(k_h, convention.homogenisation, a);
+    out.dk[static_cast<std::size_t>(sensitivity::index(Input::platform_side))] +=
+        homogenisation_derivative(out.stiffness.k, convention.homogenisation, a);
   }
   return out;
 }

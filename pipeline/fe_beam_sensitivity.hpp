@@ -12,12 +12,18 @@
 
 namespace pkm::pipeline {
 
-/// dK/dp for every input of the beam leg `ev`, which evaluate_fe built and solved for the case
-/// `c` with `fe` at `state` (solved from c.mechanism), the wrench at the reference point of
+/// The FE beam leg's K in a convention with its derivatives for every input.
+struct FeBeamDerivatives {
+  analytic::StiffnessMatrix stiffness;                     ///< K, homogenised as the convention says
+  std::array<core::Matrix6, sensitivity::kInputCount> dk;  ///< dK/dp in the same convention
+};
+
+/// K and dK/dp for every input of the beam leg `ev`, which evaluate_fe built and solved for the
+/// case `c` with `fe` at `state` (solved from c.mechanism), the wrench at the reference point of
 /// `convention`; homogenised as `convention` says, with the derivative of the homogenisation's
 /// a where a is the platform side (c.analytic.characteristic_length_m = 0); the architecture's
 /// at fixed q or at fixed strokes (`hold`).
-[[nodiscard]] std::array<core::Matrix6, sensitivity::kInputCount> fe_beam_case_derivatives(
+[[nodiscard]] FeBeamDerivatives fe_beam_case_derivatives(
     const casefile::CaseFile& c, const casefile::FeSpec& fe, const geometry::LegState& state, const FeEvaluation& ev,
     const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates);
 

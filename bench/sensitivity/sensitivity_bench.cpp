@@ -80,11 +80,8 @@ int main(int argc, char** argv) {
     });
     const double t_deriv = seconds_per_call(n, [&](int) {
       const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
-      const auto dk = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
-      analytic::StiffnessMatrix sm = convention;
-      sm.k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
-                                  convention.characteristic_length_m);
-      const auto rs = sensitivity::stiffness_responses(sm, dk, inputs);
+      const auto d = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
+      const auto rs = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
       sink += rs.back().derivative[0];
     });
     fmt::print("  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({})\n", "fe_beam",
