@@ -48,10 +48,11 @@ FeDiscretisation parse_discretisation(const std::string& s) {
   if (s == "solid_reduced") return FeDiscretisation::solid_reduced;
   throw CaseError(fmt::format("FE discretisation \"{}\" is not one of: beam, solid, solid_reduced", s));
 }
-mesh::JointSpringDirections parse_joint_springs(const std::string& s) {
-  if (s == "along_link") return mesh::JointSpringDirections::along_link;
-  if (s == "all_coupled") return mesh::JointSpringDirections::all_coupled;
-  throw CaseError(fmt::format("joint springs \"{}\" is not one of: along_link, all_coupled", s));
+mesh::JointRepresentation parse_joint_springs(const std::string& s) {
+  if (s == "along_link") return mesh::JointRepresentation::along_link;
+  if (s == "all_coupled") return mesh::JointRepresentation::all_coupled;
+  if (s == "bonded_solids") return mesh::JointRepresentation::bonded_solids;
+  throw CaseError(fmt::format("joint springs \"{}\" is not one of: along_link, all_coupled, bonded_solids", s));
 }
 
 FeSpec parse_fe(TableReader r) {
@@ -61,7 +62,7 @@ FeSpec parse_fe(TableReader r) {
   if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"}))
     f.beam_theory = parse_beam_theory(*t);
   if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);
-  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled"}))
+  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled", "bonded_solids"}))
     f.joint_springs = parse_joint_springs(*j);
   if (auto nu = r.optional_number("poisson_ratio")) {
     if (!(*nu > -1.0 && *nu < 0.5)) {

@@ -20,7 +20,10 @@ enum class FeDiscretisation { beam, solid, solid_reduced };
 ///   discretisation = "beam" | "solid" | "solid_reduced"    (beam)
 ///   beam_theory = "euler_bernoulli" | "timoshenko"         (timoshenko)
 ///   elements_per_link = 1..10000                           (8)
-///   joint_springs = "along_link" | "all_coupled"           (along_link, the paper's assumption)
+///   joint_springs = "along_link" | "all_coupled" | "bonded_solids"
+///                                                          (along_link, the paper's assumption;
+///                                                          bonded_solids: the [joints] solids'
+///                                                          full stiffness, joint_superelement.hpp)
 ///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
 /// and, for discretisation = "solid" or "solid_reduced":
 ///   solid_element = "tet10" | "hex20"                      (tet10)
@@ -32,7 +35,7 @@ struct FeSpec {
   FeDiscretisation discretisation = FeDiscretisation::beam;
   fem::BeamTheory beam_theory = fem::BeamTheory::Timoshenko;
   int elements_per_link = 8;
-  mesh::JointSpringDirections joint_springs = mesh::JointSpringDirections::along_link;
+  mesh::JointRepresentation joint_springs = mesh::JointRepresentation::along_link;
   double poisson_ratio = 0.3;
   mesh::LegSolidOptions solid;  ///< reference point and joint springs are set per evaluation
 };
@@ -46,6 +49,6 @@ struct FeSpec {
 
 [[nodiscard]] fem::BeamTheory parse_beam_theory(const std::string& s);
 [[nodiscard]] FeDiscretisation parse_discretisation(const std::string& s);
-[[nodiscard]] mesh::JointSpringDirections parse_joint_springs(const std::string& s);
+[[nodiscard]] mesh::JointRepresentation parse_joint_springs(const std::string& s);
 
 }  // namespace pkm::casefile

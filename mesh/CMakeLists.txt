@@ -1,5 +1,6 @@
 # pkm::mesh: Gmsh SDK adapters and model builders: the leg at a pose (beam, solid, solid with
-# its links as superelements, their on-disk cache) and the S and R joint solids. Gmsh lives only here, linked PRIVATE.
+# its links as superelements, their on-disk cache) and the S and R joint solids, condensed into
+# joint superelements for the assembled leg. Gmsh lives only here, linked PRIVATE.
 pkm_add_library(mesh SOURCES
   gmsh_session.cpp
   tube_mesher.cpp
@@ -10,5 +11,6 @@ pkm_add_library(mesh SOURCES
   leg_reduced_model.cpp
   reduced_leg_expansion.cpp
   joint_models.cpp
+  joint_superelement.cpp
   mesh_options.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::fem pkm::geometry PRIVATE Gmsh::Gmsh fmt::fmt)

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "fem/error.hpp"
+#include "fem/spring6.hpp"
 #include "mesh/gmsh_session.hpp"
+#include "mesh/joint_superelement.hpp"
 
 namespace pkm::mesh {
 
@@ -30,6 +33,24 @@ void validate(const LegFeProperties& p) {
   if (!(p.tube_inner_diameter_m >= 0.0 && p.tube_inner_diameter_m < p.tube_outer_diameter_m)) {
     throw fem::InputError(fmt::format("leg FE properties: tube inner diameter {} m must lie in [0, outer = {} m)",
                                       p.tube_inner_diameter_m, p.tube_outer_diameter_m));
+  }
+}
+
+void validate_joint_matrices(const LegFeProperties& p) {
+  for (const auto& [type, k, rigid] : {std::tuple{JointType::spherical, &p.s_joint_matrix, p.s_joint_rigid},
+                                       std::tuple{JointType::revolute, &p.r_joint_matrix, p.r_joint_rigid}}) {
+    const fem::DofMask freedoms = joint_freedoms(type);
+    for (int i = 0; i < 6; ++i) {
+      const bool is_free = ((freedoms >> i) & 1U) != 0, is_rigid = ((rigid >> i) & 1U) != 0;
+      const bool zero = k->row(i).isZero(0.0) && k->col(i).isZero(0.0);
+      if ((is_free && is_rigid) || (is_free || is_rigid) != zero || (!zero && !((*k)(i, i) > 0.0))) {
+        throw fem::InputError(fmt::format(
+            "leg FE properties: the {} matrix must be zero exactly at the joint's freedoms and rigid directions "
+            "(a freedom cannot be rigid) and have a positive diagonal elsewhere; DOF {} ({}{}) has diagonal {}",
+            to_string(type), i, is_free ? "a freedom" : "constrained", is_rigid ? ", rigid" : "", (*k)(i, i)));
+      }
+    }
+    fem::validate_spring(*k, fem::Mat3::Identity());
   }
 }
 
@@ -118,9 +139,10 @@ std::array<GmshLink, 3> mesh_links(const geometry::LegState& st, const fem::Vec3
 }  // namespace
 
 int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb, const LegFeProperties& props,
-                         JointSpringDirections joint_springs, fem::NodeId link_first, fem::NodeId link_last) {
+                         JointRepresentation joint_springs, fem::NodeId link_first, fem::NodeId link_last) {
   fem::Model& m = leg.model;
-  const bool along_link = joint_springs == JointSpringDirections::along_link;
+  const bool along_link = joint_springs == JointRepresentation::along_link;
+  if (joint_springs == JointRepresentation::bonded_solids && limb == 0) validate_joint_matrices(props);
   const double ksp = props.s_joint_stiffness_n_per_m, krp = props.r_joint_stiffness_n_per_m;
   auto part = [&leg](const std::string& name) {
     leg.part_names.push_back(name);
@@ -145,21 +167,33 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
   leg.spring_part.push_back(drive_part);
 
   // R joint at B: frame (s2, k, s2 x k); rotation about s2 free.
-  const fem::Mat3 r_frame = frame_from(f.r_joint_axis, f.link_axis);
-  const fem::DofMask r_rot = bit(4) | bit(5);
-  m.add_joint(L.slider, link_first, r_frame, along_link ? fem::DofMask(bit(0) | bit(2) | r_rot) : r_rot);
-  m.add_spring(L.slider, link_first, along_link ? translational_spring(0, krp, 0) : translational_spring(krp, krp, krp),
-               r_frame);
+  if (joint_springs == JointRepresentation::bonded_solids) {
+    const fem::Mat3 frame = joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis);
+    if (props.r_joint_rigid != 0) m.add_joint(L.slider, link_first, frame, props.r_joint_rigid);
+    m.add_spring(L.slider, link_first, props.r_joint_matrix, frame);
+  } else {
+    const fem::Mat3 r_frame = frame_from(f.r_joint_axis, f.link_axis);
+    const fem::DofMask r_rot = bit(4) | bit(5);
+    m.add_joint(L.slider, link_first, r_frame, along_link ? fem::DofMask(bit(0) | bit(2) | r_rot) : r_rot);
+    m.add_spring(L.slider, link_first,
+                 along_link ? translational_spring(0, krp, 0) : translational_spring(krp, krp, krp), r_frame);
+  }
   leg.spring_part.push_back(r_part);
 
   // Platform node at S, a rigid link of the reference node; S joint to the link end.
   L.platform = m.add_node(f.s_joint_centre);
   m.add_rigid_link(leg.reference_node, L.platform);
   leg.rigid_segments.push_back({leg.reference_node, L.platform});
-  const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);
-  if (along_link) m.add_joint(L.platform, link_last, s_frame, fem::DofMask(bit(1) | bit(2)));
-  m.add_spring(L.platform, link_last,
-               along_link ? translational_spring(ksp, 0, 0) : translational_spring(ksp, ksp, ksp), s_frame);
+  if (joint_springs == JointRepresentation::bonded_solids) {
+    const fem::Mat3 frame = joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis);
+    if (props.s_joint_rigid != 0) m.add_joint(L.platform, link_last, frame, props.s_joint_rigid);
+    m.add_spring(L.platform, link_last, props.s_joint_matrix, frame);
+  } else {
+    const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);
+    if (along_link) m.add_joint(L.platform, link_last, s_frame, fem::DofMask(bit(1) | bit(2)));
+    m.add_spring(L.platform, link_last,
+                 along_link ? translational_spring(ksp, 0, 0) : translational_spring(ksp, ksp, ksp), s_frame);
+  }
   leg.spring_part.push_back(s_part);
   return link_part;
 }

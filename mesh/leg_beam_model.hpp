@@ -12,10 +12,15 @@
 //     two-node beam (Euler-Bernoulli or Timoshenko) with the 10/7 mm tube section;
 //   S joint at S_i between the link's last node and the platform node: three
 //     translations coupled, rotations free;
-//   joint compliance: the coupling along the link direction k_i is replaced by a spring
-//     (Ksp at S, Krp at R); option all_coupled replaces every coupled translation by a
-//     spring of that stiffness (rotational couplings stay rigid: the paper gives no
-//     rotational joint stiffness).
+//   joint compliance (JointRepresentation):
+//     along_link: the coupling along the link direction k_i is replaced by a spring (Ksp at
+//       S, Krp at R): the paper's assumption;
+//     all_coupled: every coupled translation is replaced by a spring of that stiffness
+//       (rotational couplings stay rigid: the paper gives no rotational joint stiffness);
+//     bonded_solids: no coupling; each joint is the 6x6 stiffness of its bonded solid in its
+//       constrained directions (mesh/joint_superelement.hpp: S translations, R translations
+//       and tilts with their couplings, the joint's freedoms free), placed in the joint frame
+//       at the pose (joint_frame_in_leg).
 // Platform and end link rigid (the paper's assumptions 3 and 5): the three platform S
 // nodes are rigid links of the reference node, which sits at `reference_point_m`.
 // Physical groups name every part: limb<i>_link (curves), limb<i>_r_joint,
@@ -38,16 +43,29 @@ struct LegFeProperties {
   double s_joint_stiffness_n_per_m = 2.5e8;  ///< Ksp
   double r_joint_stiffness_n_per_m = 0.8e8;  ///< Krp
   double drive_stiffness_n_per_m = 1.16e11;  ///< along the actuator axis, 1/C_i
+  /// The joints' stiffness in their own frames (mesh/joint_superelement.hpp), for
+  /// JointRepresentation::bonded_solids only; zero otherwise.
+  core::Matrix6 s_joint_matrix = core::Matrix6::Zero();
+  core::Matrix6 r_joint_matrix = core::Matrix6::Zero();
+  /// Directions (joint frame, bits ux..rz) the joint holds rigidly instead, their rows and
+  /// columns of the matrix zero: none for a joint solid. With them the same joint element
+  /// expresses the scalar-spring models (e.g. R: all but uz and ry rigid, K = Krp e_z e_z^T).
+  fem::DofMask s_joint_rigid = 0;
+  fem::DofMask r_joint_rigid = 0;
 };
 void validate(const LegFeProperties& p);
+/// Throws fem::InputError unless the joint matrices bonded_solids needs are symmetric positive
+/// semidefinite, zero exactly at the joints' freedoms and rigid directions, the freedoms not
+/// rigid, and with a positive diagonal elsewhere.
+void validate_joint_matrices(const LegFeProperties& p);
 
-enum class JointSpringDirections { along_link, all_coupled };
-[[nodiscard]] const char* to_string(JointSpringDirections d) noexcept;
+enum class JointRepresentation { along_link, all_coupled, bonded_solids };
+[[nodiscard]] const char* to_string(JointRepresentation d) noexcept;
 
 struct LegBeamOptions {
   fem::BeamTheory theory = fem::BeamTheory::EulerBernoulli;
   int elements_per_link = 8;
-  JointSpringDirections joint_springs = JointSpringDirections::along_link;
+  JointRepresentation joint_springs = JointRepresentation::along_link;
   fem::Vec3 reference_point_m = fem::Vec3::Zero();  ///< where the wrench is applied (frame O)
 };
 /// Throws fem::InputError naming the option unless elements_per_link is in [1, 10000].
@@ -77,7 +95,7 @@ struct LegFeModel {
 /// the beam and the solid models. Records the limb's nodes, parts and rigid segment in `leg`
 /// (the reference node must exist). Returns the link's part id.
 int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb, const LegFeProperties& props,
-                         JointSpringDirections joint_springs, fem::NodeId link_first, fem::NodeId link_last);
+                         JointRepresentation joint_springs, fem::NodeId link_first, fem::NodeId link_last);
 
 /// Builds the beam model of the leg at `state`. Opens its own Gmsh session (none may be
 /// active). Throws mesh::GmshError or fem::InputError naming the part and the values.

@@ -28,7 +28,7 @@ struct LegSolidOptions {
   int circumferential_divisions = 16;    ///< hex20: multiple of 4
   double axial_element_length_m = 2e-3;  ///< hex20: axial layers = round(l / this)
   FaceCoupling coupling = FaceCoupling::rigid;
-  JointSpringDirections joint_springs = JointSpringDirections::along_link;
+  JointRepresentation joint_springs = JointRepresentation::along_link;
   fem::Vec3 reference_point_m = fem::Vec3::Zero();
 };
 /// Throws fem::InputError naming the option unless sizes are positive, the divisions valid

@@ -35,8 +35,16 @@ void check_mesh(const JointMeshOptions& m, const char* owner) {
 
 }  // namespace
 
-const char* to_string(JointSpringDirections d) noexcept {
-  return d == JointSpringDirections::along_link ? "along_link" : "all_coupled";
+const char* to_string(JointRepresentation d) noexcept {
+  switch (d) {
+    case JointRepresentation::along_link:
+      return "along_link";
+    case JointRepresentation::all_coupled:
+      return "all_coupled";
+    case JointRepresentation::bonded_solids:
+      return "bonded_solids";
+  }
+  return "?";
 }
 
 const char* to_string(FaceCoupling c) noexcept {

@@ -62,8 +62,23 @@ std::string SuperelementCache::file_for(const LinkBody& body) const {
   return f.empty() ? std::string() : fmt::format("{}/link-{}.pkmse", f, core::hex64(core::fnv1a64(identity(body))));
 }
 
+std::string SuperelementCache::file_for(const JointBody& body) const {
+  const std::string f = folder();
+  return f.empty() ? std::string() : fmt::format("{}/joint-{}.pkmse", f, core::hex64(core::fnv1a64(identity(body))));
+}
+
 std::shared_ptr<const fem::Superelement> SuperelementCache::link(const LinkBody& body) {
-  const std::string key = identity(body);
+  return get({identity(body), file_for(body), describe(body),
+              [body](fem::SuperelementReport* report) { return condense_link_body(body, report); }});
+}
+
+std::shared_ptr<const fem::Superelement> SuperelementCache::joint(const JointBody& body) {
+  return get({identity(body), file_for(body), describe(body),
+              [body](fem::SuperelementReport* report) { return condense_joint_body(body, report); }});
+}
+
+std::shared_ptr<const fem::Superelement> SuperelementCache::get(const Body& body) {
+  const std::string& key = body.identity;
   std::promise<std::shared_ptr<const fem::Superelement>> promise;
   std::shared_future<std::shared_ptr<const fem::Superelement>> future;
   bool build_here = false;
@@ -92,9 +107,9 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::link(const LinkBody&
   }
 }
 
-std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const LinkBody& body) {
-  const std::string key = identity(body);
-  std::string path = file_for(body);
+std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(Body body) {
+  const std::string& key = body.identity;
+  std::string& path = body.file;
   if (!path.empty()) {
     try {
       core::create_folders(std::filesystem::path(path).parent_path().string());
@@ -112,7 +127,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const 
         std::lock_guard<std::mutex> lock(mutex_);
         ++stats_.read;
       }
-      say(fmt::format("superelements: read {} from {}", describe(body), path));
+      say(fmt::format("superelements: read {} from {}", body.description, path));
       return s;
     } catch (const core::Error& e) {
       {
@@ -123,7 +138,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const 
     }
   }
   fem::SuperelementReport report;
-  auto s = std::make_shared<fem::Superelement>(condense_link_body(body, &report));
+  auto s = std::make_shared<fem::Superelement>(body.build(&report));
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.built;
@@ -132,7 +147,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const 
   say(fmt::format(
       "superelements: built {} ({} DOFs condensed to 12 in {:.1f} s; rigid modes: 6th eigenvalue "
       "{:.1e}, 7th {:.1e} of the largest)",
-      describe(body), report.model_dofs, report.seconds, report.sixth_eigen_fraction, report.seventh_eigen_fraction));
+      body.description, report.model_dofs, report.seconds, report.sixth_eigen_fraction, report.seventh_eigen_fraction));
   if (!path.empty()) {
     try {
       fem::write_superelement(path, *s, key);

@@ -1,5 +1,5 @@
 #pragma once
-// The link bodies' superelements, built once and kept: in memory for the process (threads
+// The link bodies' and the joints' superelements, built once and kept: in memory for the process (threads
 // share one build: a second thread asking for a body being built waits for it) and on disk in
 // a folder shared by processes and MPI ranks, one file per body named by the FNV-1a hash of
 // its identity (mesh/link_body.hpp). A file is used only when its identity equals the asking
@@ -7,6 +7,7 @@
 // replaced atomically. Processes sharing the folder take an advisory lock per body while they
 // look for and build it, so one of them builds and the others read its file. A folder that
 // cannot be created or written is said once on the log and the cache runs in memory only.
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "fem/superelement.hpp"
+#include "mesh/joint_superelement.hpp"
 #include "mesh/link_body.hpp"
 
 namespace pkm::mesh {
@@ -27,6 +29,8 @@ class SuperelementCache {
 
   /// The body's superelement; throws what building it throws (GmshError, fem errors).
   [[nodiscard]] std::shared_ptr<const fem::Superelement> link(const LinkBody& body);
+  /// The joint's superelement (mesh/joint_superelement.hpp); throws as link() does.
+  [[nodiscard]] std::shared_ptr<const fem::Superelement> joint(const JointBody& body);
 
   struct Stats {
     int built = 0;    ///< condensed in this process
@@ -39,9 +43,18 @@ class SuperelementCache {
   [[nodiscard]] std::string folder() const;
   /// The file a body is kept in (whether or not it exists).
   [[nodiscard]] std::string file_for(const LinkBody& body) const;
+  [[nodiscard]] std::string file_for(const JointBody& body) const;
 
  private:
-  std::shared_ptr<const fem::Superelement> load_or_build(const LinkBody& body);
+  /// What the cache needs of a body: its key, its file, its name and how to build it.
+  struct Body {
+    std::string identity;
+    std::string file;
+    std::string description;
+    std::function<fem::Superelement(fem::SuperelementReport*)> build;
+  };
+  std::shared_ptr<const fem::Superelement> get(const Body& body);
+  std::shared_ptr<const fem::Superelement> load_or_build(Body body);
   void say(const std::string& line);
   /// After a folder error: memory only from now on, said once on the log.
   void forget_folder(const std::string& reason);

@@ -32,17 +32,24 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   };
   casefile::FeSpec spec = c.fe;
   spec.discretisation = casefile::FeDiscretisation::beam;
-  spec.joint_springs = mesh::JointSpringDirections::along_link;
+  spec.joint_springs = mesh::JointRepresentation::along_link;
   spec.beam_theory = fem::BeamTheory::EulerBernoulli;
   fe_step(spec, "fe_beam_euler_bernoulli",
           "FE beam model, Euler-Bernoulli links, joint springs along the link: the same mechanics as the "
           "consistent model, solved by FE (differences are discretisation or a bug)");
   spec.beam_theory = fem::BeamTheory::Timoshenko;
   fe_step(spec, "fe_beam_timoshenko", "Timoshenko links: shear deformation softens the link bending (Kc)");
-  spec.joint_springs = mesh::JointSpringDirections::all_coupled;
+  spec.joint_springs = mesh::JointRepresentation::all_coupled;
   fe_step(spec, "fe_beam_timoshenko_all_springs",
           "joint compliance in every coupled translation, not only along the link: Ksp and Krp also act in "
           "series with the bending (constraint) spring");
+  if (c.fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+    spec.joint_springs = mesh::JointRepresentation::bonded_solids;
+    fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
+            "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction, "
+            "the R joint's tilts (the links' bending clamp) compliant, instead of Ksp and Krp springs and rigid "
+            "tilts");
+  }
   return chain;
 }
 

@@ -20,7 +20,8 @@ struct ChainStep {
 /// paper -> paper without the 1/(k.s1) row scaling of Eq. 36 -> consistent (drive mapped
 /// as (k.s1)^2 C) -> FE beam, Euler-Bernoulli, springs along the link (the consistent
 /// model's mechanics) -> FE Timoshenko (shear) -> FE Timoshenko with joint springs in every
-/// coupled direction. Uses the case's [physical], [analytic] (reference point,
+/// coupled direction -> (when the case's [fe] joint_springs is bonded_solids) FE Timoshenko with
+/// the joints as their bonded solids. Uses the case's [physical], [analytic] (reference point,
 /// homogenisation, section) and [fe] (elements, Poisson ratio).
 [[nodiscard]] std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state);
 

@@ -60,6 +60,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   const auto an = casefile::evaluate_case_stiffness(c, constants, state);
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
+  require_fe_beam_sensitivity(c, fe);
   const auto ev = evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m);
   m.method = fmt::format(
       "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: exact element "

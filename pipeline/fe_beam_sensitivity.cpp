@@ -1,6 +1,9 @@
 #include "pipeline/fe_beam_sensitivity.hpp"
 
+#include <fmt/format.h>
+
 #include "analytic/jacobians.hpp"
+#include "casefile/case_error.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/inverse_kinematics_tangent.hpp"
 #include "pipeline/case_sensitivity.hpp"
@@ -52,10 +55,20 @@ core::Matrix6 homogenisation_derivative(const core::Matrix6& k_homogenised, anal
 
 }  // namespace
 
+void require_fe_beam_sensitivity(const casefile::CaseFile& c, const casefile::FeSpec& fe) {
+  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+    throw casefile::CaseError(fmt::format(
+        "{}: [fe] joint_springs = \"bonded_solids\" has no FE sensitivity yet (the joint solids' dimensions are "
+        "not inputs); use along_link or all_coupled",
+        c.path));
+  }
+}
+
 FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                            const geometry::LegState& state, const FeEvaluation& ev,
                                            const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
   using sensitivity::Input;
+  require_fe_beam_sensitivity(c, fe);
   const sensitivity::InputValues inputs = case_inputs(c);
   auto d = sensitivity::fe_beam_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
   mesh::LegFeProperties props = fe_properties(c);

@@ -8,6 +8,7 @@
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
 #include "mesh/leg_reduced_model.hpp"
+#include "pipeline/joint_solids.hpp"
 #include "pipeline/superelement_store.hpp"
 
 namespace pkm::pipeline {
@@ -48,6 +49,10 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   auto r = std::make_unique<FeEvaluation>();
   mesh::LegFeProperties props = fe_properties(c);
   props.poisson_ratio = fe.poisson_ratio;
+  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+    say("joint solids: the [joints] S and R solids as superelements (built once, then cached)");
+    set_joint_solids(c, props);
+  }
   fem::AnalysisOptions analysis_options;
   if (fe.discretisation == casefile::FeDiscretisation::beam) {
     r->leg = mesh::build_leg_beam_model(state, props, beam_options(fe, reference_point_m));

@@ -153,7 +153,7 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
   if (!ctx.chain.empty()) {
     s += "\nwhere they differ and why (each step changes one assumption):\n";
     for (const auto& e : chain_effects(ctx.chain)) {
-      s += fmt::format("  {:<32} max change {:>9.3g} %  {}\n", e.label, 100.0 * e.max_relative_change,
+      s += fmt::format("  {:<40} max change {:>9.3g} %  {}\n", e.label, 100.0 * e.max_relative_change,
                        fmt::join(e.moved, ", "));
     }
   }

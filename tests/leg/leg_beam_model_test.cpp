@@ -31,6 +31,7 @@ Vector6 unit_wrench(const Vec3& direction, const Vec3& point, const Vec3& refere
 
 struct Springs {
   double bending_extra_compliance = 0.0;  // added in series to l^3/(3EI)
+  double root_tilt_stiffness = 0.0;       // > 0: a rotational spring at the root adds l^2/k
   bool timoshenko = false;
 };
 
@@ -50,6 +51,7 @@ Matrix6 closed_form(const geometry::LegState& st, const LegFeProperties& p, cons
                                     1 / p.s_joint_stiffness_n_per_m + 1 / p.r_joint_stiffness_n_per_m;
     double bending_compliance = l * l * l / (3 * p.youngs_modulus_pa * inertia) + s.bending_extra_compliance;
     if (s.timoshenko) bending_compliance += l / (kappa * shear_modulus * area);
+    if (s.root_tilt_stiffness > 0.0) bending_compliance += l * l / s.root_tilt_stiffness;
     const Vector6 wa = unit_wrench(f.link_axis, f.s_joint_centre, reference);
     const Vector6 wc = unit_wrench(f.r_joint_axis, f.s_joint_centre, reference);
     k += wa * wa.transpose() / axial_compliance + wc * wc.transpose() / bending_compliance;
@@ -130,11 +132,49 @@ TEST_P(LegBeamModel, SpringsInAllCoupledDirectionsSoftenTheConstraint) {
   const auto st = state();
   const LegFeProperties props;
   LegBeamOptions o;
-  o.joint_springs = JointSpringDirections::all_coupled;
+  o.joint_springs = JointRepresentation::all_coupled;
   const auto leg = build_leg_beam_model(st, props, o);
   Springs s;
   s.bending_extra_compliance = 1 / props.s_joint_stiffness_n_per_m + 1 / props.r_joint_stiffness_n_per_m;
   EXPECT_LT(max_relative_difference(fe_stiffness(leg), closed_form(st, props, Vec3::Zero(), s), 0.28), 1e-6);
+}
+
+// Joint matrices (joint frames of mesh/joint_superelement.hpp: R pin y, link z; S stud z = -k,
+// x = s2) with distinct diagonal entries: the along-link ones act in series with the link's
+// axial spring, the S x and R y translations and the R tilt rx (about s2 x k, the cantilever's
+// clamp) in series with the bending spring, and the rest meet a freedom (the link swinging
+// about the pin, its spin about k), so they move nothing.
+TEST_P(LegBeamModel, JointMatricesActInTheirJointFrames) {
+  const auto st = state();
+  LegFeProperties props;
+  const double s_along = 3.1e8, r_along = 0.9e8, s_bending = 4.3e8, r_bending = 2.2e8, tilt = 5.0e4;
+  props.s_joint_stiffness_n_per_m = s_along;
+  props.r_joint_stiffness_n_per_m = r_along;
+  props.s_joint_matrix.diagonal() << s_bending, 7.7e8, s_along, 0, 0, 0;
+  props.r_joint_matrix.diagonal() << 6.1e8, r_bending, r_along, tilt, 0, 3.3e3;
+  LegBeamOptions o;
+  o.joint_springs = JointRepresentation::bonded_solids;
+  const auto leg = build_leg_beam_model(st, props, o);
+  Springs s;
+  s.bending_extra_compliance = 1 / s_bending + 1 / r_bending;
+  s.root_tilt_stiffness = tilt;
+  EXPECT_LT(max_relative_difference(fe_stiffness(leg), closed_form(st, props, Vec3::Zero(), s), 0.28), 1e-6);
+}
+
+// A joint matrix with only its along-link entry, every other constrained direction rigid, is
+// the paper's scalar spring: the same leg as along_link, built through the other frames.
+TEST_P(LegBeamModel, AJointMatrixWithOnlyItsAlongLinkEntryIsTheScalarSpring) {
+  const auto st = state();
+  LegFeProperties props;
+  props.s_joint_matrix(2, 2) = props.s_joint_stiffness_n_per_m;
+  props.s_joint_rigid = fem::DofMask(0b000011);
+  props.r_joint_matrix(2, 2) = props.r_joint_stiffness_n_per_m;
+  props.r_joint_rigid = fem::DofMask(0b101011);
+  LegBeamOptions o;
+  const Matrix6 springs = fe_stiffness(build_leg_beam_model(st, props, o));
+  o.joint_springs = JointRepresentation::bonded_solids;
+  const Matrix6 matrices = fe_stiffness(build_leg_beam_model(st, props, o));
+  EXPECT_LT(max_relative_difference(matrices, springs, 0.28), 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Poses, LegBeamModel,
@@ -191,6 +231,20 @@ TEST(LegBeamModelParts, BadOptionsAreNamed) {
   LegFeProperties bad;
   bad.tube_inner_diameter_m = 0.012;
   EXPECT_THROW((void)build_leg_beam_model(st, bad, LegBeamOptions{}), fem::InputError);
+  // Joint matrices: missing, stiff at a freedom, or a freedom held rigid.
+  o = LegBeamOptions{};
+  o.joint_springs = JointRepresentation::bonded_solids;
+  EXPECT_THROW((void)build_leg_beam_model(st, LegFeProperties{}, o), fem::InputError);
+  LegFeProperties joints;
+  joints.s_joint_matrix.diagonal() << 1e8, 1e8, 1e8, 0, 0, 0;
+  joints.r_joint_matrix.diagonal() << 1e8, 1e8, 1e8, 1e4, 0, 1e4;
+  EXPECT_NO_THROW((void)build_leg_beam_model(st, joints, o));
+  LegFeProperties stiff_freedom = joints;
+  stiff_freedom.r_joint_matrix(4, 4) = 1e4;
+  EXPECT_THROW((void)build_leg_beam_model(st, stiff_freedom, o), fem::InputError);
+  LegFeProperties rigid_freedom = joints;
+  rigid_freedom.s_joint_rigid = fem::kRotations;
+  EXPECT_THROW((void)build_leg_beam_model(st, rigid_freedom, o), fem::InputError);
 }
 
 }  // namespace

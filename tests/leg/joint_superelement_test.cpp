@@ -1,0 +1,288 @@
+// The joint superelements (mesh/joint_superelement.hpp) on coarse S and R joint meshes:
+// against the bonded extraction of `pkmfem joints` on the same mesh (StaticAnalysis::condense,
+// an independent path), the null space of the released matrix, the cache's round trip, and in
+// the assembled leg: against a monolithic model in which the six joint solids are meshed into
+// the leg with their freedoms released by kinematic couplings, and the stiff-joint limit.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "fem/static_analysis.hpp"
+#include "geometry/forward_kinematics.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "mesh/joint_superelement.hpp"
+#include "mesh/leg_beam_model.hpp"
+#include "mesh/superelement_cache.hpp"
+
+namespace pkm::mesh {
+namespace {
+
+using core::Matrix6;
+
+JointBody coarse(JointType type) {
+  JointBody b;
+  b.type = type;
+  for (JointMeshOptions* m : {&b.spherical.mesh, &b.revolute.mesh}) {
+    m->element_size_m = 3.0e-3;
+    m->interface_element_size_m = 1.5e-3;
+  }
+  return b;
+}
+
+JointMesh mesh_of(const JointBody& b) {
+  return b.type == JointType::spherical ? mesh_spherical_joint(b.spherical) : mesh_revolute_joint(b.revolute);
+}
+
+std::vector<int> constrained(JointType type) {
+  std::vector<int> c;
+  for (int i = 0; i < 6; ++i)
+    if (((joint_freedoms(type) >> i) & 1U) == 0) c.push_back(i);
+  return c;
+}
+
+struct Joint {
+  JointMesh mesh;
+  fem::Superelement superelement;
+  Matrix6 matrix;
+};
+
+class JointSuperelement : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    for (JointType t : {JointType::spherical, JointType::revolute}) {
+      auto* j = new Joint;
+      j->mesh = mesh_of(coarse(t));
+      j->superelement = condense_joint_mesh(j->mesh, describe(coarse(t)));
+      j->matrix = joint_stiffness_matrix(j->superelement, t);
+      (t == JointType::spherical ? s_ : r_) = j;
+    }
+  }
+  static void TearDownTestSuite() {
+    delete s_;
+    delete r_;
+  }
+  static const Joint& of(JointType t) { return t == JointType::spherical ? *s_ : *r_; }
+  static inline Joint* s_ = nullptr;
+  static inline Joint* r_ = nullptr;
+};
+
+// Loaded as `pkmfem joints` loads the joint (mounting face held, a force through the centre with
+// no moment), the released matrix has the extraction's compliance: C_cc = K_cc^-1 over the
+// constrained directions c, and so 1/(d^T C_tt d) is the extracted stiffness along each d.
+TEST_F(JointSuperelement, BondedGivesTheExtractedComplianceAndStiffnesses) {
+  for (JointType t : {JointType::spherical, JointType::revolute}) {
+    const Joint& j = of(t);
+    const JointStiffness extracted = extract_bonded_stiffness(j.mesh);
+    const std::vector<int> c = constrained(t);
+    const auto n = static_cast<Eigen::Index>(c.size());
+    Eigen::MatrixXd kcc(n, n), ccc(n, n);
+    for (Eigen::Index a = 0; a < n; ++a) {
+      for (Eigen::Index b = 0; b < n; ++b) {
+        kcc(a, b) = j.matrix(c[static_cast<std::size_t>(a)], c[static_cast<std::size_t>(b)]);
+        ccc(a, b) = extracted.condensation.compliance(c[static_cast<std::size_t>(a)], c[static_cast<std::size_t>(b)]);
+      }
+    }
+    const Eigen::MatrixXd compliance = kcc.inverse();
+    // Entries of mixed units: compare each against its own row and column scale.
+    for (Eigen::Index a = 0; a < n; ++a) {
+      for (Eigen::Index b = 0; b < n; ++b) {
+        const double scale = std::sqrt(ccc(a, a) * ccc(b, b));
+        EXPECT_LT(std::abs(compliance(a, b) - ccc(a, b)), 1e-9 * scale)
+            << to_string(t) << " C(" << a << "," << b << ")";
+      }
+    }
+    const fem::Mat3 ctt = compliance.topLeftCorner<3, 3>();
+    for (std::size_t k = 0; k < extracted.directions.size(); ++k) {
+      const fem::Vec3& d = extracted.directions[k];
+      const double from_matrix = 1.0 / d.dot(ctt * d);
+      EXPECT_NEAR(from_matrix / extracted.stiffness_n_per_m[k], 1.0, 1e-9)
+          << to_string(t) << " " << extracted.direction_names[k];
+    }
+    // In the leg the R joint's tilts are held by the link, not free: along the link with the
+    // other constrained directions held, the entry exceeds the extracted Krp.
+    if (t == JointType::revolute) {
+      EXPECT_GT(j.matrix(2, 2), extracted.stiffness_n_per_m[0]);
+    }
+  }
+}
+
+// The freedoms (S: the rotations, R: about the pin) carry no moment, and nothing else is free:
+// the released matrix is zero at them and positive definite on the constrained directions; the
+// 12-DOF superelement has exactly the six rigid modes.
+TEST_F(JointSuperelement, OnlyTheJointsFreedomsAreFree) {
+  for (JointType t : {JointType::spherical, JointType::revolute}) {
+    const Joint& j = of(t);
+    for (int i = 0; i < 6; ++i) {
+      if (((joint_freedoms(t) >> i) & 1U) == 0) continue;
+      EXPECT_TRUE(j.matrix.row(i).isZero(0.0) && j.matrix.col(i).isZero(0.0)) << to_string(t) << " DOF " << i;
+    }
+    EXPECT_EQ((j.matrix - j.matrix.transpose()).cwiseAbs().maxCoeff(), 0.0);
+    // Positive definite on the constrained directions: with a unit entry at each freedom the
+    // eigenvalues are the constrained block's and ones.
+    Matrix6 filled = j.matrix;
+    for (int i = 0; i < 6; ++i)
+      if (((joint_freedoms(t) >> i) & 1U) != 0) filled(i, i) = 1.0;
+    const Eigen::Matrix<double, 6, 1> ev = Eigen::SelfAdjointEigenSolver<Matrix6>(filled).eigenvalues();
+    EXPECT_GT(ev(0), 0.0) << to_string(t);
+
+    const auto& se = j.superelement;
+    ASSERT_EQ(se.num_boundary_dofs(), 12);
+    const Eigen::Matrix<double, 12, 12> k = se.stiffness;
+    const Eigen::Matrix<double, 12, 6> modes =
+        fem::rigid_modes(se.boundary_positions, se.boundary_num_dofs, fem::Vec3::Zero());
+    const double big = k.cwiseAbs().maxCoeff();
+    EXPECT_LT((k * modes).cwiseAbs().maxCoeff(), 1e-9 * big) << to_string(t);
+    const Eigen::Matrix<double, 12, 1> all =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>>(k).eigenvalues();
+    EXPECT_GT(all(6), 1e-9 * big) << to_string(t) << ": a seventh zero mode";
+  }
+}
+
+TEST_F(JointSuperelement, TheCacheKeepsAJointAndTellsTheTwoApart) {
+  EXPECT_NE(identity(coarse(JointType::spherical)), identity(coarse(JointType::revolute)));
+  JointBody other = coarse(JointType::revolute);
+  other.revolute.pin_diameter_m = 6.0e-3;
+  EXPECT_NE(identity(other), identity(coarse(JointType::revolute)));
+  JointBody unused = coarse(JointType::revolute);
+  unused.spherical.ball_diameter_m = 11.0e-3;  // an S option does not change an R joint
+  EXPECT_EQ(identity(unused), identity(coarse(JointType::revolute)));
+
+  const auto folder = std::filesystem::temp_directory_path() / ("pkmfem-joint-cache-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(folder);
+  Matrix6 built, read;
+  {
+    SuperelementCache cache(folder.string());
+    built = joint_stiffness_matrix(*cache.joint(coarse(JointType::revolute)), JointType::revolute);
+    EXPECT_EQ(cache.stats().built, 1);
+    EXPECT_TRUE(std::filesystem::exists(cache.file_for(coarse(JointType::revolute))));
+  }
+  {
+    SuperelementCache cache(folder.string());
+    read = joint_stiffness_matrix(*cache.joint(coarse(JointType::revolute)), JointType::revolute);
+    EXPECT_EQ(cache.stats().read, 1);
+    EXPECT_EQ(cache.stats().built, 0);
+  }
+  EXPECT_EQ(built, read);
+  EXPECT_EQ(built, of(JointType::revolute).matrix);  // Gmsh meshes the same options the same way
+  std::filesystem::remove_all(folder);
+}
+
+// --- in the leg -----------------------------------------------------------------------------
+
+geometry::LegState home(geometry::Configuration c) {
+  const auto p = geometry::tian2019_parameters();
+  return geometry::inverse_kinematics(p, geometry::home_pose(p, c));
+}
+
+Matrix6 stiffness_of(const fem::Model& model, fem::NodeId reference) {
+  fem::StaticAnalysis analysis(model);
+  return analysis.condense(reference).stiffness;
+}
+
+double max_relative_difference(const Matrix6& a, const Matrix6& b) {
+  Eigen::Matrix<double, 6, 1> h;
+  h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
+  const Matrix6 ah = h.asDiagonal() * a * h.asDiagonal(), bh = h.asDiagonal() * b * h.asDiagonal();
+  const double big = bh.cwiseAbs().maxCoeff();
+  double worst = 0.0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (std::abs(bh(i, j)) >= 1e-6 * big) worst = std::max(worst, std::abs(ah(i, j) - bh(i, j)) / std::abs(bh(i, j)));
+  return worst;
+}
+
+// Meshes the joint solid into `m` at `centre` in the joint frame `q`: its mounting face rigidly
+// on `mount` (the slider or the platform), its loaded face on a reference node that carries
+// `link` in the joint's constrained directions only (the freedoms released kinematically).
+void add_joint_solid(fem::Model& m, const JointMesh& joint, const fem::Vec3& centre, const fem::Mat3& q, JointType type,
+                     fem::NodeId mount, fem::NodeId link) {
+  std::vector<std::int32_t> material;
+  for (const auto& mat : joint.part_materials) material.push_back(m.add_solid_material(mat));
+  std::vector<fem::NodeId> nodes;
+  for (const fem::Vec3& p : joint.mesh.nodes) nodes.push_back(m.add_node(centre + q * p, 3));
+  std::array<fem::NodeId, 10> ns{};
+  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
+    for (std::size_t i = 0; i < 10; ++i) ns[i] = nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])];
+    m.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
+  }
+  auto face = [&](const std::vector<std::int32_t>& f) {
+    std::vector<fem::NodeId> out;
+    for (std::int32_t n : f) out.push_back(nodes[static_cast<std::size_t>(n)]);
+    return out;
+  };
+  const fem::NodeId mount_ref = m.add_node(centre, 6);
+  m.add_rigid_coupling(mount_ref, face(joint.mounting_nodes));
+  m.add_rigid_link(mount, mount_ref);
+  const fem::NodeId link_ref = m.add_node(centre, 6);
+  m.add_rigid_coupling(link_ref, face(joint.loaded_nodes));
+  m.add_joint(link_ref, link, q, static_cast<fem::DofMask>(fem::kAllDofs & ~joint_freedoms(type)));
+}
+
+// The leg with joint superelements against one model of links and joint solids together: the
+// superelement's condensation and release are exact, so the two agree to rounding.
+TEST_F(JointSuperelement, TheLegWithJointMatricesIsTheLegWithTheJointSolidsMeshedIn) {
+  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto st = home(configuration);
+    LegFeProperties props;
+    props.s_joint_matrix = of(JointType::spherical).matrix;
+    props.r_joint_matrix = of(JointType::revolute).matrix;
+    LegBeamOptions o;
+    o.joint_springs = JointRepresentation::bonded_solids;
+    const LegFeModel reduced = build_leg_beam_model(st, props, o);
+    const Matrix6 k_reduced = stiffness_of(reduced.model, reduced.reference_node);
+
+    // The same leg with joint matrices 1e-24 of these (nothing, at 1e-8) and the solids meshed in.
+    props.s_joint_matrix *= 1e-24;
+    props.r_joint_matrix *= 1e-24;
+    LegFeModel full = build_leg_beam_model(st, props, o);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& f = st.limbs[i];
+      const auto& limb = full.limbs[i];
+      add_joint_solid(full.model, of(JointType::revolute).mesh, f.r_joint_centre,
+                      joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis), JointType::revolute,
+                      limb.slider, limb.link_first);
+      add_joint_solid(full.model, of(JointType::spherical).mesh, f.s_joint_centre,
+                      joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis), JointType::spherical,
+                      limb.platform, limb.link_last);
+    }
+    const Matrix6 k_full = stiffness_of(full.model, full.reference_node);
+    const double diff = max_relative_difference(k_reduced, k_full);
+    std::printf("configuration %s: leg with joint matrices vs joint solids meshed in: %.2e\n",
+                configuration == geometry::Configuration::I ? "I" : "III", diff);
+    EXPECT_LT(diff, 1e-8);
+  }
+}
+
+// Joint solids made stiffer and stiffer tend to the rigid joints: every constrained direction
+// held, the freedoms free; the difference falls as 1/stiffness.
+TEST_F(JointSuperelement, StiffJointSolidsTendToTheRigidCouplings) {
+  const auto st = home(geometry::Configuration::I);
+  LegBeamOptions o;
+  o.joint_springs = JointRepresentation::bonded_solids;
+  LegFeProperties rigid;
+  rigid.s_joint_rigid = fem::kTranslations;
+  rigid.r_joint_rigid = fem::DofMask(0b101111);
+  const LegFeModel held = build_leg_beam_model(st, rigid, o);
+  const Matrix6 k_rigid = stiffness_of(held.model, held.reference_node);
+  std::vector<double> diff;
+  for (double scale : {1e2, 1e3, 1e4}) {
+    LegFeProperties props;
+    props.s_joint_matrix = scale * of(JointType::spherical).matrix;
+    props.r_joint_matrix = scale * of(JointType::revolute).matrix;
+    const LegFeModel leg = build_leg_beam_model(st, props, o);
+    diff.push_back(max_relative_difference(stiffness_of(leg.model, leg.reference_node), k_rigid));
+    std::printf("joint solids x %.0e: %.3e from rigid joints\n", scale, diff.back());
+  }
+  EXPECT_LT(diff[2], 1e-3);
+  EXPECT_NEAR(diff[0] / diff[1], 10.0, 1.0);
+  EXPECT_NEAR(diff[1] / diff[2], 10.0, 1.0);
+}
+
+}  // namespace
+}  // namespace pkm::mesh
