@@ -41,7 +41,10 @@ double link_axial_compliance(const ModelConstants& c, double link_length_m) noex
 
 double constraint_stiffness(const ModelConstants& c, double link_length_m) noexcept {
   const double l = c.length_scale * link_length_m;
-  return 3.0 * c.youngs_modulus_pa * c.link_bending_inertia_m4 / (l * l * l);
+  const double cantilever = 3.0 * c.youngs_modulus_pa * c.link_bending_inertia_m4 / (l * l * l);
+  const ConstraintJointCompliance& j = c.constraint_joints;
+  if (!j.any()) return cantilever;
+  return 1.0 / (1.0 / cantilever + j.translation_m_per_n + l * l * j.tilt_rad_per_n_m - 2.0 * l * j.coupling_per_n);
 }
 
 double paper_drive_compliance(const ModelConstants& c, double actuator_projection) noexcept {

@@ -8,6 +8,24 @@ namespace pkm::analytic {
 /// The model's resolved constants: section, drive compliance, length scale and a. Built
 /// once from the parameters and options (resolve_constants validates both), then used by
 /// every pose evaluation.
+/// The joints' compliance in series with the constraint spring Kc of a limb (the link loaded at
+/// Si along s2, across the limb plane): zero in the paper, whose joints are rigid there. With
+/// it, Kc = (l^3/(3 E Iz) + translation + l^2 tilt - 2 l coupling)^-1, where for a force F
+/// along s2 at Si the R joint sees F and the moment -l F about s2 x k:
+///   translation = C_S(s2, s2) + C_R(s2, s2), the S and R joints' compliances along s2;
+///   tilt = C_R(theta, theta), the R joint's about s2 x k (the cantilever's clamp);
+///   coupling = C_R(s2, theta), the R joint's force-tilt coupling.
+/// The pipeline sets it from the joint solids (pipeline/joint_solids.hpp); the sensitivity's
+/// closed forms assume it zero.
+struct ConstraintJointCompliance {
+  double translation_m_per_n = 0.0;
+  double coupling_per_n = 0.0;
+  double tilt_rad_per_n_m = 0.0;
+  [[nodiscard]] bool any() const noexcept {
+    return translation_m_per_n != 0.0 || coupling_per_n != 0.0 || tilt_rad_per_n_m != 0.0;
+  }
+};
+
 struct ModelConstants {
   ModelOptions options;
   double youngs_modulus_pa = 0.0;
@@ -17,8 +35,9 @@ struct ModelConstants {
   double joint_compliance_m_per_n = 0.0;  ///< 1/Ksp + 1/Krp, along the link
   double s_joint_stiffness_n_per_m = 0.0;
   double r_joint_stiffness_n_per_m = 0.0;
-  double length_scale = 1.0;             ///< 1 (si) or 1000 (millimetre_lengths)
-  double characteristic_length_m = 0.0;  ///< a of Eq. 37 (in metres, before length_scale)
+  double length_scale = 1.0;                    ///< 1 (si) or 1000 (millimetre_lengths)
+  double characteristic_length_m = 0.0;         ///< a of Eq. 37 (in metres, before length_scale)
+  ConstraintJointCompliance constraint_joints;  ///< zero (rigid) unless set after resolve_constants
 };
 
 /// Validates `physical` and `options`, selects A and Iz, computes C, and sets a (the
@@ -30,7 +49,7 @@ struct ModelConstants {
 [[nodiscard]] double link_axial_compliance(const ModelConstants& c, double link_length_m) noexcept;
 
 /// Eq. 43b: the constraint stiffness Kc = 3 E Iz / l^3 (a cantilever from the R joint
-/// loaded at Si across the limb plane), N/m.
+/// loaded at Si across the limb plane), N/m; in series with c.constraint_joints when set.
 [[nodiscard]] double constraint_stiffness(const ModelConstants& c, double link_length_m) noexcept;
 
 /// Eq. 40 as the paper's model uses it: Ca = (k.s1) C under drive_compliance_sign

@@ -142,6 +142,27 @@ core::Matrix6 joint_stiffness_matrix(const fem::Superelement& joint, JointType t
   return out;
 }
 
+core::Matrix6 joint_compliance(const core::Matrix6& k, JointType type) {
+  // Unit entries at the freedoms make the matrix regular without touching the constrained
+  // block's inverse; they are zeroed again after.
+  const fem::DofMask freedoms = joint_freedoms(type);
+  core::Matrix6 filled = k;
+  for (int i = 0; i < 6; ++i)
+    if (((freedoms >> i) & 1U) != 0) filled(i, i) = 1.0;
+  const Eigen::LLT<core::Matrix6> llt(filled);
+  if (llt.info() != Eigen::Success) {
+    throw fem::FemError(
+        fmt::format("the {} matrix is not positive definite in its constrained directions", to_string(type)));
+  }
+  core::Matrix6 c = llt.solve(core::Matrix6::Identity());
+  for (int i = 0; i < 6; ++i) {
+    if (((freedoms >> i) & 1U) == 0) continue;
+    c.row(i).setZero();
+    c.col(i).setZero();
+  }
+  return 0.5 * (c + c.transpose());
+}
+
 fem::Mat3 joint_frame_in_leg(JointType type, const fem::Vec3& link_axis, const fem::Vec3& r_axis) {
   const fem::Vec3 k = link_axis.normalized();
   const fem::Vec3 s2 = (r_axis - r_axis.dot(k) * k).normalized();

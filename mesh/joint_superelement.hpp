@@ -68,6 +68,10 @@ inline constexpr int kJointLinkNode = 1;
 /// freedoms. Throws fem::FemError when the block is not positive definite.
 [[nodiscard]] core::Matrix6 joint_stiffness_matrix(const fem::Superelement& joint, JointType type);
 
+/// The joint's compliance under loads on its constrained directions (joint frame; the freedoms
+/// free, their rows and columns zero): the inverse of the matrix's constrained block.
+[[nodiscard]] core::Matrix6 joint_compliance(const core::Matrix6& stiffness, JointType type);
+
 /// The joint frame in the leg (columns: the joint's x, y, z in frame O) from the limb's unit
 /// link axis k (B to S) and R axis s2: R joint y = s2, z = k (the eye's arm points to S); S
 /// joint z = -k (the stud points back along the link to B), x = s2.

@@ -1,6 +1,9 @@
 #include "pipeline/assumption_chain.hpp"
 
+#include <fmt/format.h>
 #include "analytic/stiffness_model.hpp"
+
+#include "pipeline/joint_solids.hpp"
 #include "pipeline/leg_evaluation.hpp"
 
 namespace pkm::pipeline {
@@ -44,11 +47,29 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
           "joint compliance in every coupled translation, not only along the link: Ksp and Krp also act in "
           "series with the bending (constraint) spring");
   if (c.fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+    const JointSolids joints = case_joint_solids(c);
+    casefile::CaseFile extracted = c;
+    extracted.physical.s_joint_stiffness_n_per_m = joints.s_along_link_n_per_m();
+    extracted.physical.r_joint_stiffness_n_per_m = joints.r_along_link_n_per_m();
+    spec.joint_springs = mesh::JointRepresentation::along_link;
+    const auto fe = evaluate_fe(extracted, spec, state, convention.reference_point_m);
+    chain.push_back({"fe_beam_timoshenko_joint_solid_springs",
+                     fmt::format("springs along the link only again, Ksp = {:.4g} and Krp = {:.4g} N/m: the bonded "
+                                 "joint solids' along-link values (what `pkmfem joints` extracts), not [physical]'s",
+                                 joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
+                     analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
+                                          convention.characteristic_length_m)});
     spec.joint_springs = mesh::JointRepresentation::bonded_solids;
     fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
-            "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction, "
-            "the R joint's tilts (the links' bending clamp) compliant, instead of Ksp and Krp springs and rigid "
-            "tilts");
+            "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction with "
+            "its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of springs along "
+            "the link and rigid transverse directions and tilts");
+    const auto scalar = analytic::evaluate_stiffness(consistent_with_joint_solids(c, joints), state);
+    chain.push_back({"consistent_joint_solids",
+                     "back to the consistent model, fed the joint solids: Ksp and Krp their along-link values, Kc in "
+                     "series with their compliance across the limb plane (the R joint's tilt clamp): what a scalar "
+                     "model keeps of the joint solids",
+                     scalar.stiffness.k});
   }
   return chain;
 }

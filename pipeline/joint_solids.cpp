@@ -1,5 +1,8 @@
 #include "pipeline/joint_solids.hpp"
 
+#include <fmt/format.h>
+
+#include "casefile/case_error.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "pipeline/superelement_store.hpp"
 
@@ -17,7 +20,28 @@ JointSolids case_joint_solids(const casefile::CaseFile& c) {
   j.r_joint = superelement_cache().joint(r);
   j.s_matrix = mesh::joint_stiffness_matrix(*j.s_joint, mesh::JointType::spherical);
   j.r_matrix = mesh::joint_stiffness_matrix(*j.r_joint, mesh::JointType::revolute);
+  j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
+  j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
   return j;
+}
+
+analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& c, const JointSolids& joints) {
+  if (c.analytic.units != analytic::UnitReading::si) {
+    throw casefile::CaseError(
+        fmt::format("{}: the consistent model with the joint solids needs [analytic] units = "
+                    "\"si\", got \"{}\"",
+                    c.path, analytic::to_string(c.analytic.units)));
+  }
+  analytic::PhysicalParameters physical = c.physical;
+  physical.s_joint_stiffness_n_per_m = joints.s_along_link_n_per_m();
+  physical.r_joint_stiffness_n_per_m = joints.r_along_link_n_per_m();
+  analytic::ModelConstants k =
+      analytic::resolve_constants(physical, analytic::consistent_counterpart(c.analytic), c.mechanism.platform_side_m);
+  constexpr int ux = 0, uy = 1, rx = 3;
+  k.constraint_joints.translation_m_per_n = joints.s_compliance(ux, ux) + joints.r_compliance(uy, uy);
+  k.constraint_joints.tilt_rad_per_n_m = joints.r_compliance(rx, rx);
+  k.constraint_joints.coupling_per_n = joints.r_compliance(uy, rx);
+  return k;
 }
 
 void set_joint_solids(const casefile::CaseFile& c, mesh::LegFeProperties& props) {

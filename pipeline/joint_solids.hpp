@@ -5,6 +5,7 @@
 // (mesh/joint_superelement.hpp).
 #include <memory>
 
+#include "analytic/component_stiffness.hpp"
 #include "casefile/case_file.hpp"
 #include "core/matrix6.hpp"
 #include "fem/superelement.hpp"
@@ -14,13 +15,28 @@ namespace pkm::pipeline {
 
 struct JointSolids {
   std::shared_ptr<const fem::Superelement> s_joint, r_joint;
-  core::Matrix6 s_matrix = core::Matrix6::Zero();  ///< S joint frame: stud axis z
-  core::Matrix6 r_matrix = core::Matrix6::Zero();  ///< R joint frame: pin y, link z
+  core::Matrix6 s_matrix = core::Matrix6::Zero();      ///< S joint frame: stud axis z
+  core::Matrix6 r_matrix = core::Matrix6::Zero();      ///< R joint frame: pin y, link z
+  core::Matrix6 s_compliance = core::Matrix6::Zero();  ///< mesh::joint_compliance of s_matrix
+  core::Matrix6 r_compliance = core::Matrix6::Zero();
+  /// Along the link, a force through the centre with no moment (what `pkmfem joints` extracts
+  /// as Ksp axial and Krp radial along the link): 1/C_S(z, z) and 1/C_R(z, z).
+  [[nodiscard]] double s_along_link_n_per_m() const { return 1.0 / s_compliance(2, 2); }
+  [[nodiscard]] double r_along_link_n_per_m() const { return 1.0 / r_compliance(2, 2); }
 };
 
 /// Builds (or reads from the cache) the case's two joint superelements. Throws what meshing and
 /// condensing throw.
 [[nodiscard]] JointSolids case_joint_solids(const casefile::CaseFile& c);
+
+/// The consistent model in the case's [analytic] convention fed with the joint solids: Ksp and
+/// Krp their along-link values, and Kc in series with their compliance across the limb plane
+/// (analytic::ConstraintJointCompliance: S and R along s2, the R joint's tilt about s2 x k and
+/// its force-tilt coupling; the joint frames' x of S and y of R are s2, the R joint's x is
+/// s2 x k). What the scalar model leaves out: the other couplings of the joint matrices.
+/// Throws casefile::CaseError when [analytic] units is not si (the joint compliances are SI).
+[[nodiscard]] analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& c,
+                                                                    const JointSolids& joints);
 
 /// Puts the case's joint matrices into `props` (for JointRepresentation::bonded_solids).
 void set_joint_solids(const casefile::CaseFile& c, mesh::LegFeProperties& props);

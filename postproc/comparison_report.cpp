@@ -1,5 +1,7 @@
 #include "postproc/comparison_report.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -47,6 +49,14 @@ std::string why_paragraph(const std::vector<StepEffect>& effects) {
 
 std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold) {
   std::vector<StepEffect> out;
+  auto ascending_eigenvalues = [](const Matrix6& k) {
+    const Matrix6 sym = 0.5 * (k + k.transpose());
+    const Eigen::Matrix<double, 6, 1> v =
+        Eigen::SelfAdjointEigenSolver<Matrix6>(sym, Eigen::EigenvaluesOnly).eigenvalues();
+    std::array<double, 6> a{};
+    for (int i = 0; i < 6; ++i) a[static_cast<std::size_t>(i)] = v[i];
+    return a;
+  };
   for (std::size_t s = 1; s < chain.size(); ++s) {
     const Matrix6& prev = chain[s - 1].stiffness;
     const Matrix6& cur = chain[s].stiffness;
@@ -65,6 +75,9 @@ std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, doub
     }
     std::sort(moved.begin(), moved.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
     for (std::size_t k = 0; k < std::min<std::size_t>(moved.size(), 8); ++k) e.moved.push_back(moved[k].second);
+    const std::array<double, 6> before = ascending_eigenvalues(prev);
+    e.eigenvalues = ascending_eigenvalues(cur);
+    for (std::size_t k = 0; k < 6; ++k) e.eigenvalue_change[k] = (e.eigenvalues[k] - before[k]) / std::abs(before[k]);
     out.push_back(std::move(e));
   }
   return out;
@@ -122,7 +135,11 @@ nlohmann::json comparison_json(const ComparisonContext& ctx, const StiffnessComp
   j["assumption_chain"] = chain;
   json effects = json::array();
   for (const auto& e : chain_effects(ctx.chain)) {
-    effects.push_back({{"label", e.label}, {"max_relative_change", e.max_relative_change}, {"moved", e.moved}});
+    effects.push_back({{"label", e.label},
+                       {"max_relative_change", e.max_relative_change},
+                       {"moved", e.moved},
+                       {"eigenvalues", e.eigenvalues},
+                       {"eigenvalue_relative_change", e.eigenvalue_change}});
   }
   j["chain_effects"] = effects;
   j["files"] = ctx.files;
@@ -155,6 +172,13 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
     for (const auto& e : chain_effects(ctx.chain)) {
       s += fmt::format("  {:<40} max change {:>9.3g} %  {}\n", e.label, 100.0 * e.max_relative_change,
                        fmt::join(e.moved, ", "));
+    }
+    s += "\neigenvalues of each step (ascending; change from the step before, weakest paired with weakest):\n";
+    for (const auto& e : chain_effects(ctx.chain)) {
+      s += fmt::format("  {:<40}", e.label);
+      for (std::size_t k = 0; k < 6; ++k)
+        s += fmt::format(" {:>10.4e} ({:+8.3f}%)", e.eigenvalues[k], 100.0 * e.eigenvalue_change[k]);
+      s += "\n";
     }
   }
   for (const auto& f : ctx.files) s += fmt::format("wrote {}\n", f);
@@ -205,6 +229,15 @@ std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessCom
         s += "\n";
       }
     }
+    s += "\nEigenvalues of each step, ascending (of the symmetric part), with the change from the step before "
+         "(the weakest paired with the weakest):\n\n| step | λ1 | λ2 | λ3 | λ4 | λ5 | λ6 "
+         "|\n|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& e : chain_effects(ctx.chain)) {
+      s += fmt::format("| {} |", e.label);
+      for (std::size_t k = 0; k < 6; ++k)
+        s += fmt::format(" {:.4e} ({:+.3f} %) |", e.eigenvalues[k], 100.0 * e.eigenvalue_change[k]);
+      s += "\n";
+    }
   }
   if (!ctx.files.empty()) {
     s += "\n## Files\n\n";
@@ -254,10 +287,12 @@ std::string comparison_html(const ComparisonContext& ctx, const StiffnessCompari
   if (!ctx.chain.empty()) {
     s += "<h2>Where they differ and why</h2>\n<ul>\n";
     for (const auto& e : chain_effects(ctx.chain)) {
-      s +=
-          fmt::format("<li><b>{}</b>: {}. Largest change {:.3g} %{}</li>\n", esc(e.label), esc(e.assumption),
-                      100.0 * e.max_relative_change,
-                      e.moved.empty() ? std::string() : "; moved: " + esc(fmt::format("{}", fmt::join(e.moved, ", "))));
+      std::vector<std::string> eig;
+      for (std::size_t k = 0; k < 6; ++k) eig.push_back(fmt::format("{:+.3g} %", 100.0 * e.eigenvalue_change[k]));
+      s += fmt::format("<li><b>{}</b>: {}. Largest change {:.3g} %{}; eigenvalues, weakest first: {}</li>\n",
+                       esc(e.label), esc(e.assumption), 100.0 * e.max_relative_change,
+                       e.moved.empty() ? std::string() : "; moved: " + esc(fmt::format("{}", fmt::join(e.moved, ", "))),
+                       esc(fmt::format("{}", fmt::join(eig, ", "))));
     }
     s += "</ul>\n";
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The FE-vs-analytic comparison report: text for the terminal, Markdown and HTML for
 // reading, JSON for machines. Every convention is named in every output.
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ struct StepEffect {
   std::string label, assumption;
   double max_relative_change = 0.0;
   std::vector<std::string> moved;  ///< "K33 -95.2%" for the largest changes, largest first
+  /// Eigenvalues of the step's K (of its symmetric part), ascending, and their relative change
+  /// from the previous step's, paired in ascending order (the weakest with the weakest).
+  std::array<double, 6> eigenvalues{};
+  std::array<double, 6> eigenvalue_change{};
 };
 [[nodiscard]] std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold = 1e-3);
 

@@ -1,5 +1,7 @@
 #include "sensitivity/analytic_derivatives.hpp"
 
+#include "core/assert.hpp"
+
 #include <cmath>
 
 #include "core/units.hpp"
@@ -37,6 +39,7 @@ void section_gradients(const analytic::ModelConstants& c, const analytic::Physic
 StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstants& c,
                                                     const analytic::PhysicalParameters& p, const geometry::LegState& s,
                                                     PoseHold hold) {
+  PKM_ASSERT(!c.constraint_joints.any(), "the closed forms take Kc = 3 E Iz / l^3 (rigid joints across the limb)");
   StiffnessDerivatives out;
   out.result = analytic::evaluate_stiffness(c, s);
   for (auto& m : out.dk) m.setZero();

@@ -1,15 +1,21 @@
 // The expected agreements of FE and analytic models, through the same pipeline
 // that `pkmfem compare` runs: case file -> pose -> analytic model and FE model -> one convention.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <random>
 
 #include "analytic/stiffness_model.hpp"
 #include "casefile/case_file.hpp"
+#include "fem/static_analysis.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/workspace.hpp"
+#include "mesh/joint_superelement.hpp"
 #include "pipeline/assumption_chain.hpp"
+#include "pipeline/joint_solids.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
@@ -115,6 +121,52 @@ TEST(FeVsAnalytic, TheAssumptionChainLinksThePaperModelToTheFeModelStepByStep) {
   EXPECT_NEAR(chain[0].stiffness(2, 2), scaled, 1e-9 * scaled);
   EXPECT_NEAR(chain[1].stiffness(2, 2), unscaled, 1e-9 * unscaled);
   EXPECT_GT(scaled / unscaled, 5.0);  // the paper's K33 is over five times the physical one
+}
+
+// The consistent model fed with joint compliances (Kc in series with the S and R joints across
+// the limb plane, the R joint's tilt clamp and its force-tilt coupling) against the Euler-
+// Bernoulli beam leg with joint matrices that hold exactly those terms: the same mechanics, so
+// they agree to 1e-6. The matrices are made up (distinct entries, a coupling of either sign), so
+// a wrong index, axis or sign in the mapping from the joint frames to s2 shows.
+TEST(FeVsAnalytic, TheConsistentModelWithJointCompliancesIsTheBeamLegWithThoseJointMatrices) {
+  for (const char* name : {"config1_home.toml", "config3_home.toml"}) {
+    for (double coupling : {+4.0e5, -7.0e5}) {
+      const auto c = shipped(name);
+      const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+      pipeline::JointSolids j;
+      j.s_matrix.diagonal() << 4.1e8, 6.3e8, 5.2e8, 0, 0, 0;
+      j.r_matrix.diagonal() << 3.7e8, 2.9e8, 4.4e8, 2.5e4, 0, 1.1e3;
+      j.r_matrix(1, 3) = j.r_matrix(3, 1) = coupling;  // uy-rx, N/rad
+      j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
+      j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
+      const auto constants = pipeline::consistent_with_joint_solids(c, j);
+      ASSERT_TRUE(constants.constraint_joints.any());
+      const auto an = analytic::evaluate_stiffness(constants, st);
+
+      mesh::LegFeProperties props = pipeline::fe_properties(c);
+      props.s_joint_matrix = j.s_matrix;
+      props.r_joint_matrix = j.r_matrix;
+      mesh::LegBeamOptions o;
+      o.theory = fem::BeamTheory::EulerBernoulli;
+      o.joint_springs = mesh::JointRepresentation::bonded_solids;
+      o.reference_point_m = an.stiffness.reference_point_m;
+      const auto leg = mesh::build_leg_beam_model(st, props, o);
+      fem::StaticAnalysis analysis(leg.model);
+      const auto k = analytic::homogenise(analysis.condense(leg.reference_node).stiffness, an.stiffness.homogenisation,
+                                          an.stiffness.characteristic_length_m);
+      postproc::ComparisonOptions co;
+      co.relative_tolerance = 1e-6;
+      co.significance = 1e-6;
+      expect_agreement(postproc::compare_stiffness(k, an.stiffness.k, co),
+                       fmt::format("{}, coupling {:g}", name, coupling));
+      // The joints soften the constraint: the rigid-joint model is stiffer in the weakest direction.
+      const auto rigid = analytic::evaluate_stiffness(
+          analytic::resolve_constants(c.physical, analytic::consistent_counterpart(c.analytic),
+                                      c.mechanism.platform_side_m),
+          st);
+      EXPECT_GT(rigid.stiffness.k.eigenvalues().real().minCoeff(), an.stiffness.k.eigenvalues().real().minCoeff());
+    }
+  }
 }
 
 }  // namespace
