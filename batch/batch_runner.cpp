@@ -205,7 +205,8 @@ BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
     // <set>.solid.pvd of the solid legs (set names have no dot); none for a model not run.
     const fs::path vtk_dir = fs::path(store_.directory()) / "vtk";
     for (std::size_t si = 0; si < case_.study->pose_sets.size(); ++si) {
-      for (const std::string_view variant : {"", "solid", "solid_reduced"}) {
+      for (const std::string_view variant :
+           {"", "solid", "solid_reduced", "beam_joint_solids", "solid_reduced_joint_solids"}) {
         std::vector<postproc::PvdEntry> entries;
         for (const auto& p : poses_) {
           if (p.set != si) continue;

@@ -161,6 +161,8 @@ std::string vtk_file_name(const std::string& key, std::string_view variant) {
 std::string_view vtk_variant(casefile::StudyModel m) noexcept {
   if (m == casefile::StudyModel::fe_solid) return "solid";
   if (m == casefile::StudyModel::fe_solid_reduced) return "solid_reduced";
+  if (m == casefile::StudyModel::fe_beam_joint_solids) return "beam_joint_solids";
+  if (m == casefile::StudyModel::fe_solid_reduced_joint_solids) return "solid_reduced_joint_solids";
   return "";
 }
 
@@ -238,10 +240,15 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
         analytic_results.emplace_back(name, k);
       } else {
         casefile::FeSpec fe = case_.fe;
+        const bool reduced = model == casefile::StudyModel::fe_solid_reduced ||
+                             model == casefile::StudyModel::fe_solid_reduced_joint_solids;
         fe.discretisation = model == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
-                            : model == casefile::StudyModel::fe_solid_reduced
-                                ? casefile::FeDiscretisation::solid_reduced
-                                : casefile::FeDiscretisation::beam;
+                            : reduced                               ? casefile::FeDiscretisation::solid_reduced
+                                                                    : casefile::FeDiscretisation::beam;
+        if (model == casefile::StudyModel::fe_beam_joint_solids ||
+            model == casefile::StudyModel::fe_solid_reduced_joint_solids) {
+          fe.joint_springs = mesh::JointRepresentation::bonded_solids;
+        }
         core::Matrix6 k;
         {
           // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
@@ -263,8 +270,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
           m["elements_per_link"] = fe.elements_per_link;
           m["joint_springs"] = mesh::to_string(fe.joint_springs);
           const std::int64_t stride = case_.study->outputs.solid_reduced_vtk_stride;
-          const bool drawn_here = model != casefile::StudyModel::fe_solid_reduced ||
-                                  (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
+          const bool drawn_here = !reduced || (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
           if (!vtk_path.empty() && drawn_here) {
             const std::string_view variant = vtk_variant(model);
             const std::string path =
@@ -273,7 +279,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
                     : (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, variant)).string();
             const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
             const std::string conv = "unit loads of 1 N and 1 N m at the reference node, frame O";
-            if (model == casefile::StudyModel::fe_solid_reduced) {
+            if (reduced) {
               // Drawn as the full solid leg: the links' interiors recovered from their ends.
               const auto drawn = mesh::expand_reduced_leg(ev->leg, ev->analysis->dofs(), ev->unit_loads.displacements);
               postproc::write_leg_vtu(path, drawn.leg, fem::DofMap(drawn.leg.model), drawn.displacements, cases, conv);

@@ -30,6 +30,8 @@ StudyModel parse_model(const std::string& s, const std::string& at) {
   if (s == "fe_beam") return StudyModel::fe_beam;
   if (s == "fe_solid") return StudyModel::fe_solid;
   if (s == "fe_solid_reduced") return StudyModel::fe_solid_reduced;
+  if (s == "fe_beam_joint_solids") return StudyModel::fe_beam_joint_solids;
+  if (s == "fe_solid_reduced_joint_solids") return StudyModel::fe_solid_reduced_joint_solids;
   throw CaseError(fmt::format("{}: model \"{}\" is not one of: {}", at, s, fmt::join(study_model_names(), ", ")));
 }
 
@@ -128,12 +130,16 @@ const char* to_string(StudyModel m) noexcept {
       return "fe_solid";
     case StudyModel::fe_solid_reduced:
       return "fe_solid_reduced";
+    case StudyModel::fe_beam_joint_solids:
+      return "fe_beam_joint_solids";
+    case StudyModel::fe_solid_reduced_joint_solids:
+      return "fe_solid_reduced_joint_solids";
   }
   return "?";
 }
 
 bool is_fe(StudyModel m) noexcept {
-  return m == StudyModel::fe_beam || m == StudyModel::fe_solid || m == StudyModel::fe_solid_reduced;
+  return m != StudyModel::analytic_paper && m != StudyModel::analytic_consistent;
 }
 
 bool records_sensitivity(StudyModel m) noexcept {
@@ -141,7 +147,8 @@ bool records_sensitivity(StudyModel m) noexcept {
 }
 
 std::vector<std::string> study_model_names() {
-  return {"analytic_paper", "analytic_consistent", "fe_beam", "fe_solid", "fe_solid_reduced"};
+  return {"analytic_paper",       "analytic_consistent",          "fe_beam", "fe_solid", "fe_solid_reduced",
+          "fe_beam_joint_solids", "fe_solid_reduced_joint_solids"};
 }
 
 const char* to_string(PoseSet::Kind k) noexcept {

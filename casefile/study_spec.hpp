@@ -20,8 +20,18 @@ namespace pkm::casefile {
 ///  fe_solid: the solid (tube) FE leg of pipeline::evaluate_fe with the case's [fe] solid settings;
 ///    when evaluate_fe cannot build it, the error is recorded against the model at each pose;
 ///  fe_solid_reduced: the same solid leg with its link bodies condensed once into
-///    superelements (FeDiscretisation::solid_reduced): the solid's stiffness at beam cost.
-enum class StudyModel { analytic_paper, analytic_consistent, fe_beam, fe_solid, fe_solid_reduced };
+///    superelements (FeDiscretisation::solid_reduced): the solid's stiffness at beam cost;
+///  fe_beam_joint_solids / fe_solid_reduced_joint_solids: fe_beam / fe_solid_reduced with the
+///    joints as the [joints] bonded solids (joint_springs = bonded_solids, whatever [fe] says).
+enum class StudyModel {
+  analytic_paper,
+  analytic_consistent,
+  fe_beam,
+  fe_solid,
+  fe_solid_reduced,
+  fe_beam_joint_solids,
+  fe_solid_reduced_joint_solids
+};
 [[nodiscard]] const char* to_string(StudyModel m) noexcept;
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
 /// Whether a model records its sensitivity when the study asks for it ([study] sensitivity):

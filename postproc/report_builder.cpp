@@ -1,5 +1,6 @@
 #include "postproc/report_builder.hpp"
 
+#include "postproc/report_fe_eigenvalues.hpp"
 #include "postproc/report_sensitivity.hpp"
 
 #include "core/units.hpp"
@@ -281,7 +282,7 @@ json report_data(const ReportInput& in) {
     }
     // FE vs FE (e.g. the solid leg against the beam leg): (a - b)/|b| of each diagonal entry
     // from the diagonals above, and per entry the largest |.| and the pose where it is.
-    json fe_rel = json::object(), fe_stats = json::object();
+    json fe_rel = json::object(), fe_stats = json::object(), fe_eigen = json::object();
     for (const auto& pair : fe_pairs) {
       const auto colon = pair.find(':');
       const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
@@ -316,12 +317,14 @@ json report_data(const ReportInput& in) {
                                     {"where_q_display", {q1[at], q2[at], q3[at]}}});
       }
       fe_stats[pair] = per;
+      fe_eigen[pair] = fe_eigenvalue_change(poses, in.records, a, b);
     }
     if (grid) {
       if (auto sens = sensitivity_map_data(poses, in.records, models); !sens.empty()) s["sensitivity"] = sens;
     }
     s["fe_relative_difference"] = fe_rel;
     s["fe_statistics"] = fe_stats;
+    s["fe_eigenvalue_change"] = fe_eigen;
     s["q_display"] = {q1, q2, q3};
     s["status"] = status;
     s["diagonal"] = diag;

@@ -257,6 +257,23 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
           "<table class=\"stats\" data-set=\"{}\" data-fe-pair=\"{}\"><caption>{} vs {}</caption><tr><th></th>"
           "<th>max |.|</th><th>mean |.|</th><th>where the largest is</th></tr>\n{}</table>\n",
           esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), rows);
+      if (s.contains("fe_eigenvalue_change") && s["fe_eigenvalue_change"].contains(pair)) {
+        std::string erows;
+        for (std::size_t i = 0; i < 6; ++i) {
+          const auto& e = s["fe_eigenvalue_change"][pair][i];
+          if (e.value("n", 0) == 0) continue;
+          erows += fmt::format("<tr><th>&lambda;{}</th>{}{}{}</tr>\n", i + 1, cell(e["min"], "{:+.3e}"),
+                               cell(e["mean"], "{:+.3e}"), cell(e["max"], "{:+.3e}"));
+        }
+        if (!erows.empty()) {
+          h += fmt::format(
+              "<table class=\"stats\" data-set=\"{}\" data-fe-pair-eigenvalues=\"{}\"><caption>eigenvalues of {} "
+              "vs {}, weakest first: (&lambda;<sub>i</sub>({}) &minus; "
+              "&lambda;<sub>i</sub>({}))/|&lambda;<sub>i</sub>({})|"
+              "</caption><tr><th></th><th>min</th><th>mean</th><th>max</th></tr>\n{}</table>\n",
+              esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), esc(a), esc(b), esc(b), erows);
+        }
+      }
     }
     // Sensitivity: which input dominates each diagonal entry over the set, and how often.
     if (s.contains("sensitivity")) {
