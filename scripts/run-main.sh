@@ -55,6 +55,10 @@ compare_with_joints() {  # DIR OUT LABEL
 }
 compare_with_joints "$out/joints" "$out/extracted_joints" "bonded-extracted"
 compare_with_joints "$out/joints_contact" "$out/extracted_joints_contact" "contact-extracted"
+echo "== pkmfem compare cases/default.toml with the joints as their bonded solids (joint superelements: the chain's"
+echo "   joint-solid springs, bonded joint solids and consistent_joint_solids steps)"
+./build/apps/pkmfem compare cases/default.toml --set 'fe.joint_springs="bonded_solids"' \
+  --superelement-cache "$out/superelements" --out "$out/joint_solids" | tee "$out/compare_joint_solids.txt"
 
 echo "== pkmfem batch: a 9 x 17 grid over the sub-workspace of Eq. 44 (Fig. 8), then pkmfem report"
 echo "   (the reduced solid leg drawn as the full solid at poses 0, 76 (the grid centre) and 152)"
