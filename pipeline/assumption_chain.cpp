@@ -64,11 +64,15 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
             "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction with "
             "its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of springs along "
             "the link and rigid transverse directions and tilts");
-    const auto scalar = analytic::evaluate_stiffness(consistent_with_joint_solids(c, joints), state);
+    const auto fed = consistent_with_joint_solids(c, joints);
+    const auto scalar = analytic::evaluate_stiffness(fed, state);
     chain.push_back({"consistent_joint_solids",
-                     "back to the consistent model, fed the joint solids: Ksp and Krp their along-link values, Kc in "
-                     "series with their compliance across the limb plane (the R joint's tilt clamp): what a scalar "
-                     "model keeps of the joint solids",
+                     fmt::format("back to the consistent model, fed the joint solids: Ksp and Krp their along-link "
+                                 "values, Kc in series with their compliance across the limb plane (translations "
+                                 "{:.4g} m/N, the R joint's tilt clamp {:.4g} rad/(N m), its force-tilt coupling "
+                                 "{:.4g} 1/N): what a scalar model keeps of the joint solids",
+                                 fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m,
+                                 fed.constraint_joints.coupling_per_n),
                      scalar.stiffness.k});
   }
   return chain;
