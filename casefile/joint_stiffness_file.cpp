@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <cmath>
 
 #include <fstream>
@@ -30,6 +31,10 @@ const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_
                                                                    {"revolute", "radial_along_link"},
                                                                    {"revolute", "radial_across_clevis"}};
   return version == 2 ? v2 : joint_direction_keys();
+}
+
+const char* joint_freedom_names(const std::string& joint) {
+  return joint == "spherical" ? "rx ry rz" : "ry";
 }
 
 std::string fnv1a64_hex(std::string_view bytes) {
@@ -119,6 +124,13 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
                        c.extrapolated ? "true" : "false");
       o << fmt::format("value_n_per_m = {:.17g}  # {}\n", c.extrapolated_n_per_m, c.value_source());
     }
+    for (const auto& m : f.matrices) {
+      o << fmt::format(
+          "\n[matrices.{}]  # the bonded joint's stiffness in its constrained directions, freedoms released\n"
+          "level = {}\ndofs = {}\nframe = {}\nfreedoms = {}\nrelative_angle_deg = {:.17g}\n"
+          "stiffness = {}  # 6 x 6 row-major, ux uy uz rx ry rz about the centre: N/m, N/rad, N m/rad\n",
+          m.joint, m.level, m.dofs, quoted(m.frame), quoted(m.freedoms), m.relative_angle_deg, array(m.stiffness));
+    }
     if (f.interface_model == "contact") {
       const auto& c = f.contact;
       o << fmt::format(
@@ -176,9 +188,9 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
           fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
     }
     const auto version = t->integer("version", 0, 1'000'000);
-    if (version < 1 || version > 3) {
-      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 to 3)",
-                                  t->where("version"), version));
+    if (version < 1 || version > kJointStiffnessVersion) {
+      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 to {})",
+                                  t->where("version"), version, kJointStiffnessVersion));
     }
     f.version = static_cast<int>(version);
     t->finish();
@@ -240,6 +252,40 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     f.convergence.push_back(std::move(c));
   }
   conv.finish();
+  if (f.version >= 4) {
+    auto mt = required("matrices");
+    for (const char* joint : {"spherical", "revolute"}) {
+      auto t = mt.table(joint);
+      if (!t) throw CaseError(fmt::format("{}: missing required table [matrices.{}]", path, joint));
+      JointMatrixRecord m;
+      m.joint = joint;
+      m.level = static_cast<int>(t->integer("level", 0, f.levels - 1));
+      m.dofs = t->integer("dofs", 1, 1'000'000'000'000);
+      m.frame = t->string("frame");
+      m.freedoms = t->string("freedoms", {joint_freedom_names(joint)});
+      m.relative_angle_deg = t->number("relative_angle_deg");
+      t->require_range("relative_angle_deg", m.relative_angle_deg, -180.0, 180.0, "deg");
+      m.stiffness = t->numbers("stiffness", 36);
+      double big = 0.0;
+      for (double v : m.stiffness) big = std::max(big, std::abs(v));
+      for (int i = 0; i < 6; ++i) {
+        const double d = m.stiffness[static_cast<std::size_t>(7 * i)];
+        if (!(d >= 0.0))
+          throw CaseError(fmt::format("{}: diagonal entry {} is {}, not >= 0", t->where("stiffness"), i, d));
+        for (int j = 0; j < i; ++j) {
+          const double a = m.stiffness[static_cast<std::size_t>(6 * i + j)],
+                       b = m.stiffness[static_cast<std::size_t>(6 * j + i)];
+          if (std::abs(a - b) > 1e-9 * big) {
+            throw CaseError(fmt::format("{}: not symmetric: entry ({}, {}) = {} but ({}, {}) = {}",
+                                        t->where("stiffness"), i, j, a, j, i, b));
+          }
+        }
+      }
+      t->finish();
+      f.matrices.push_back(std::move(m));
+    }
+    mt.finish();
+  }
   if (contact) {
     auto t = required("contact");
     auto& c = f.contact;

@@ -12,9 +12,26 @@
 namespace pkm::casefile {
 
 inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
-/// Written: 3; read: 1 (bonded only), 2 (adds [contact], without the R axial curve) and 3
-/// (adds [contact.revolute_axial], the thrust-face curve, and allows it as a contact Krp).
-inline constexpr int kJointStiffnessVersion = 3;
+/// Written: 4; read: 1 (bonded only), 2 (adds [contact], without the R axial curve), 3
+/// (adds [contact.revolute_axial], the thrust-face curve, and allows it as a contact Krp) and 4
+/// (adds [matrices.spherical] and [matrices.revolute], the bonded joints' matrices).
+inline constexpr int kJointStiffnessVersion = 4;
+
+/// [matrices.<joint>] (version 4): the bonded joint's stiffness in its constrained directions at
+/// the finest bonded level, in the joint frame, the joint's freedoms released (zero rows and
+/// columns): the matrix the leg's bonded_solids joints use (mesh/joint_superelement.hpp).
+struct JointMatrixRecord {
+  std::string joint;  ///< "spherical" | "revolute"
+  int level = 0;      ///< the bonded refinement level it was condensed at
+  std::int64_t dofs = 0;
+  std::string frame;                ///< the joint frame, and how the leg places it at a pose
+  std::string freedoms;             ///< "rx ry rz" (S) | "ry" (R)
+  double relative_angle_deg = 0.0;  ///< of the parts as meshed: 0 = the stud along the housing, the arm along the lugs
+  std::vector<double> stiffness;    ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad
+};
+
+/// The freedoms' names of a joint ("rx ry rz" for "spherical", "ry" for "revolute").
+[[nodiscard]] const char* joint_freedom_names(const std::string& joint);
 
 /// One extracted direction of one joint over the refinement levels (coarse to fine).
 struct JointDirectionConvergence {
@@ -98,6 +115,7 @@ struct JointStiffnessFile {
   int version = kJointStiffnessVersion;                 ///< as read (1, 2 or 3); written: always kJointStiffnessVersion
   JointContactSettings contact;                         ///< only when interface_model == "contact"
   std::vector<JointContactCurveRecord> contact_curves;  ///< joint_contact_direction_keys() order
+  std::vector<JointMatrixRecord> matrices;              ///< version 4: spherical, revolute; empty before
 };
 
 /// The direction names of each joint, in the file's [convergence.<joint>_<direction>] order.

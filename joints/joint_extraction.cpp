@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "fem/richardson.hpp"
+#include "mesh/joint_superelement.hpp"
 
 namespace pkm::joints {
 
@@ -260,6 +261,25 @@ casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, cons
   f.pkmfem_version = version;
   for (const auto* j : {&x.spherical, &x.revolute}) {
     for (const auto& d : j->directions) f.convergence.push_back(d);
+  }
+  // The finest bonded level's compliance C, inverted on the constrained block: the joint
+  // superelement's matrix (the same as condensing the mesh onto its two centre nodes).
+  for (const auto& [j, type] :
+       {std::pair{&x.spherical, mesh::JointType::spherical}, std::pair{&x.revolute, mesh::JointType::revolute}}) {
+    casefile::JointMatrixRecord m;
+    m.joint = j->joint;
+    m.level = static_cast<int>(j->levels.size()) - 1;
+    m.dofs = j->levels.back().dofs;
+    m.frame = type == mesh::JointType::spherical
+                  ? "centre at the origin, stud axis z, the stud (link side) at +z; in the leg z = -k (back along "
+                    "the link), x = s2"
+                  : "centre at the origin, pin axis y, the eye's arm (link side) along +z; in the leg y = s2, z = k";
+    m.freedoms = casefile::joint_freedom_names(j->joint);
+    m.relative_angle_deg = 0.0;
+    const core::Matrix6 k = mesh::joint_compliance(j->finest.condensation.compliance, type);
+    for (int row = 0; row < 6; ++row)
+      for (int col = 0; col < 6; ++col) m.stiffness.push_back(k(row, col));
+    f.matrices.push_back(std::move(m));
   }
   const casefile::JointsContactSpec& cs = spec.contact;
   if (cs.contact()) {

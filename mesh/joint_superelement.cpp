@@ -143,12 +143,16 @@ core::Matrix6 joint_stiffness_matrix(const fem::Superelement& joint, JointType t
 }
 
 core::Matrix6 joint_compliance(const core::Matrix6& k, JointType type) {
-  // Unit entries at the freedoms make the matrix regular without touching the constrained
-  // block's inverse; they are zeroed again after.
+  // The freedoms' rows and columns replaced by those of the identity: the matrix is then block
+  // diagonal, so its inverse holds the constrained block's inverse; they are zeroed again after.
   const fem::DofMask freedoms = joint_freedoms(type);
   core::Matrix6 filled = k;
-  for (int i = 0; i < 6; ++i)
-    if (((freedoms >> i) & 1U) != 0) filled(i, i) = 1.0;
+  for (int i = 0; i < 6; ++i) {
+    if (((freedoms >> i) & 1U) == 0) continue;
+    filled.row(i).setZero();
+    filled.col(i).setZero();
+    filled(i, i) = 1.0;
+  }
   const Eigen::LLT<core::Matrix6> llt(filled);
   if (llt.info() != Eigen::Success) {
     throw fem::FemError(

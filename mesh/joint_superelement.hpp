@@ -69,7 +69,9 @@ inline constexpr int kJointLinkNode = 1;
 [[nodiscard]] core::Matrix6 joint_stiffness_matrix(const fem::Superelement& joint, JointType type);
 
 /// The joint's compliance under loads on its constrained directions (joint frame; the freedoms
-/// free, their rows and columns zero): the inverse of the matrix's constrained block.
+/// free, their rows and columns zero): the inverse of the matrix's constrained block. The same
+/// inverse maps a compliance C (e.g. the bonded extraction's, mounting face held) to the
+/// joint's stiffness matrix, C_cc^-1.
 [[nodiscard]] core::Matrix6 joint_compliance(const core::Matrix6& stiffness, JointType type);
 
 /// The joint frame in the leg (columns: the joint's x, y, z in frame O) from the limb's unit

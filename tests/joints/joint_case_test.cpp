@@ -80,6 +80,22 @@ casefile::JointStiffnessFile sample_file() {
     c.extrapolated_n_per_m = c.monotone ? 2.0e7 : 2.03e7;
     f.convergence.push_back(c);
   }
+  for (const char* joint : {"spherical", "revolute"}) {
+    casefile::JointMatrixRecord m;
+    m.joint = joint;
+    m.level = 2;
+    m.dofs = 220000;
+    m.frame = std::string("the ") + joint + " joint's frame";
+    m.freedoms = casefile::joint_freedom_names(joint);
+    m.stiffness.assign(36, 0.0);
+    const bool s = m.joint == "spherical";
+    for (int i = 0; i < (s ? 3 : 6); ++i)
+      m.stiffness[static_cast<std::size_t>(7 * i)] = i < 3 ? 5.0e8 + 1e7 * i : 6.4e3;
+    if (!s) m.stiffness[6 * 4 + 4] = 0.0;                               // ry free
+    m.stiffness[6 * 1 + 3] = m.stiffness[6 * 3 + 1] = s ? 0.0 : 7.5e5;  // uy-rx
+    m.stiffness[6 * 0 + 1] = m.stiffness[6 * 1 + 0] = -1.25e6;
+    f.matrices.push_back(m);
+  }
   return f;
 }
 
@@ -198,6 +214,15 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
     EXPECT_EQ(g.convergence[i].observed_order, f.convergence[i].monotone ? f.convergence[i].observed_order : 0.0);
     EXPECT_EQ(g.convergence[i].extrapolated_n_per_m, f.convergence[i].extrapolated_n_per_m);
   }
+  ASSERT_EQ(g.matrices.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(g.matrices[i].joint, f.matrices[i].joint);
+    EXPECT_EQ(g.matrices[i].freedoms, f.matrices[i].freedoms);
+    EXPECT_EQ(g.matrices[i].frame, f.matrices[i].frame);
+    EXPECT_EQ(g.matrices[i].level, 2);
+    EXPECT_EQ(g.matrices[i].dofs, 220000);
+    EXPECT_EQ(g.matrices[i].stiffness, f.matrices[i].stiffness);
+  }
   // FNV-1a-64 test vectors (the published offset basis and the value for "a").
   EXPECT_EQ(casefile::fnv1a64_hex(""), "cbf29ce484222325");
   EXPECT_EQ(casefile::fnv1a64_hex("a"), "af63dc4c8601ec8c");
@@ -285,9 +310,19 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   e = file_error(replace(good, "format = \"pkmfem-joint-stiffness\"", "format = \"something-else\""));
   EXPECT_NE(e.find("k.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("[file] format"), std::string::npos) << e;
-  e = file_error(replace(good, "version = 3", "version = 4"));
+  e = file_error(replace(good, "version = 4", "version = 5"));
   EXPECT_NE(e.find("[file] version"), std::string::npos) << e;
-  EXPECT_NE(e.find("version 4 is not supported"), std::string::npos) << e;
+  EXPECT_NE(e.find("version 5 is not supported"), std::string::npos) << e;
+  // The joint matrices: missing, not symmetric, the wrong freedoms, a level that was not run.
+  e = file_error(replace(good, "[matrices.revolute]", "[matrices.prismatic]"));
+  EXPECT_NE(e.find("missing required table [matrices.revolute]"), std::string::npos) << e;
+  e = file_error(replace(good, "stiffness = [500000000, -1250000, 0", "stiffness = [500000000, -1250001, 0"));
+  EXPECT_NE(e.find("[matrices.spherical] stiffness"), std::string::npos) << e;
+  EXPECT_NE(e.find("not symmetric"), std::string::npos) << e;
+  e = file_error(replace(good, "freedoms = \"ry\"", "freedoms = \"rx ry rz\""));
+  EXPECT_NE(e.find("[matrices.revolute] freedoms"), std::string::npos) << e;
+  e = file_error(replace(good, "level = 2\ndofs = 220000", "level = 3\ndofs = 220000"));
+  EXPECT_NE(e.find("[matrices.spherical] level"), std::string::npos) << e;
   e = file_error("[ksp\nvalue_n_per_m = 1\n");
   EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
   e = file_error(replace(good, "value_n_per_m = 325000000", "value_n_per_m = -325000000"));
@@ -403,7 +438,7 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   const std::string path = (dir.path / "k.toml").string();
   casefile::write_joint_stiffness_file(path, f);
   const auto g = casefile::read_joint_stiffness_file(path);
-  EXPECT_EQ(g.version, 3);
+  EXPECT_EQ(g.version, casefile::kJointStiffnessVersion);
   EXPECT_EQ(g.interface_model, "contact");
   EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
   EXPECT_EQ(g.ksp.value_source, "contact_secant");
@@ -446,8 +481,17 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   EXPECT_EQ(read(path).find("[contact"), std::string::npos);
 }
 
+// A version-4 file without its [matrices.*] tables (the content of a version-3 file).
+std::string without_matrices(const std::string& v4) {
+  const auto at = v4.find("\n[matrices.spherical]");
+  if (at == std::string::npos) return v4;
+  const auto end = v4.find("\n[contact", at);
+  return v4.substr(0, at) + (end == std::string::npos ? std::string("\n") : v4.substr(end));
+}
+
 // The same content as a version-2 file: no R axial curve, no per-level contact keys.
-std::string as_version_2(const std::string& v3) {
+std::string as_version_2(const std::string& v4) {
+  const std::string v3 = without_matrices(v4);
   const auto contact_at = v3.find("\n[contact]");
   const std::string head = v3.substr(0, contact_at);
   std::istringstream tail(v3.substr(contact_at, v3.find("\n[contact.revolute_axial]") - contact_at));
@@ -458,7 +502,7 @@ std::string as_version_2(const std::string& v3) {
       drop = drop || line.rfind(k, 0) == 0;
     if (!drop) out += line + "\n";
   }
-  return replace(head, "version = 3", "version = 2") + out;
+  return replace(head, "version = 4", "version = 2") + out;
 }
 
 TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
@@ -476,14 +520,14 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   casefile::write_joint_stiffness_file(path, sample_file());
   const std::string bonded = read(path);
   // A version-1 file (bonded; the same tables) is still read, with its values.
-  std::ofstream(path) << replace(bonded, "version = 3", "version = 1");
+  std::ofstream(path) << replace(without_matrices(bonded), "version = 4", "version = 1");
   const auto v1 = casefile::read_joint_stiffness_file(path);
   EXPECT_EQ(v1.version, 1);
   EXPECT_EQ(v1.ksp.value_n_per_m, 3.25e8);
   casefile::write_joint_stiffness_file(path, sample_contact_file());
   const std::string contact = read(path);
   // Version 1 knows no contact interface.
-  std::string e = error(replace(contact, "version = 3", "version = 1"));
+  std::string e = error(replace(without_matrices(contact), "version = 4", "version = 1"));
   EXPECT_NE(e.find("[model] interface"), std::string::npos) << e;
   // A missing curve table, an unknown key, a curve of the wrong length, a Ksp that is not its curve's value.
   e = error(replace(contact, "[contact.revolute_radial_across_clevis]", "[contact.revolute_sideways]"));

@@ -16,6 +16,7 @@
 #include "fem/static_analysis.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "joints/joint_extraction.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/superelement_cache.hpp"
@@ -171,6 +172,33 @@ TEST_F(JointSuperelement, TheCacheKeepsAJointAndTellsTheTwoApart) {
   EXPECT_EQ(built, read);
   EXPECT_EQ(built, of(JointType::revolute).matrix);  // Gmsh meshes the same options the same way
   std::filesystem::remove_all(folder);
+}
+
+// `pkmfem joints` writes the matrices into the joint stiffness file from its bonded extraction's
+// compliance (the finest level, here the only one): the superelement's matrix on the same mesh.
+TEST_F(JointSuperelement, TheJointStiffnessFileCarriesTheSuperelementsMatrices) {
+  casefile::JointsSpec spec;
+  spec.spherical = coarse(JointType::spherical).spherical;
+  spec.revolute = coarse(JointType::revolute).revolute;
+  const auto extraction = joints::extract_joint_stiffness(spec, 1, false, {});
+  const auto file = joints::joint_stiffness_file(extraction, spec, "test.toml", "0", "test");
+  ASSERT_EQ(file.matrices.size(), 2U);
+  for (const auto& m : file.matrices) {
+    const JointType t = m.joint == "spherical" ? JointType::spherical : JointType::revolute;
+    const Matrix6& k = of(t).matrix;
+    EXPECT_EQ(m.freedoms, t == JointType::spherical ? "rx ry rz" : "ry");
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        const double scale = std::sqrt(k(i, i) * k(j, j));
+        const double v = m.stiffness[static_cast<std::size_t>(6 * i + j)];
+        if (scale == 0.0) {
+          EXPECT_EQ(v, 0.0) << m.joint << " (" << i << "," << j << ")";
+        } else {
+          EXPECT_LT(std::abs(v - k(i, j)), 1e-9 * scale) << m.joint << " (" << i << "," << j << ")";
+        }
+      }
+    }
+  }
 }
 
 // --- in the leg -----------------------------------------------------------------------------
