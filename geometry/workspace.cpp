@@ -29,11 +29,20 @@ struct SplitMix64 {
   double uniform01() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 struct ChunkResult {
   std::size_t feasible = 0, unreachable = 0;
   std::array<std::size_t, 6> rejected_by{};
+  // The feasible set's ranges, kept whether or not the points are.
+  CoordinateBox q_range{{{kInf, -kInf}, {kInf, -kInf}, {kInf, -kInf}}};
+  std::array<std::array<double, 2>, 3> tip_range{{{kInf, -kInf}, {kInf, -kInf}, {kInf, -kInf}}};
   std::vector<WorkspacePoint> points;
 };
+
+void widen(std::array<double, 2>& range, double v) noexcept {
+  range = {std::min(range[0], v), std::max(range[1], v)};
+}
 
 void run_chunk(const LegParameters& p, const WorkspaceOptions& o, std::size_t chunk, ChunkResult& out) {
   SplitMix64 rng{o.seed * 0xD1B54A32D192ED03ULL + chunk + 1};
@@ -56,6 +65,10 @@ void run_chunk(const LegParameters& p, const WorkspaceOptions& o, std::size_t ch
       continue;
     }
     ++out.feasible;
+    for (std::size_t k = 0; k < 3; ++k) {
+      widen(out.q_range[k], pose.q[k]);
+      widen(out.tip_range[k], st->end_link_tip[static_cast<Eigen::Index>(k)]);
+    }
     if (o.keep_points) out.points.push_back({pose.q, st->end_link_tip});
   }
 }
@@ -99,9 +112,8 @@ WorkspaceResult sample_workspace(const LegParameters& p, const WorkspaceOptions&
 
   WorkspaceResult r;
   r.samples = o.samples;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  for (auto& range : r.feasible_q_range) range = {inf, -inf};
-  for (auto& range : r.tip_range) range = {inf, -inf};
+  for (auto& range : r.feasible_q_range) range = {kInf, -kInf};
+  for (auto& range : r.tip_range) range = {kInf, -kInf};
   std::size_t total_points = 0;
   for (const auto& c : results) total_points += c.points.size();
   r.points.reserve(total_points);
@@ -109,13 +121,10 @@ WorkspaceResult sample_workspace(const LegParameters& p, const WorkspaceOptions&
     r.feasible += c.feasible;
     r.unreachable += c.unreachable;
     for (std::size_t k = 0; k < r.rejected_by.size(); ++k) r.rejected_by[k] += c.rejected_by[k];
-    for (const auto& pt : c.points) {
-      for (std::size_t k = 0; k < 3; ++k) {
-        r.feasible_q_range[k] = {std::min(r.feasible_q_range[k][0], pt.q[k]),
-                                 std::max(r.feasible_q_range[k][1], pt.q[k])};
-        r.tip_range[k] = {std::min(r.tip_range[k][0], pt.tip[static_cast<Eigen::Index>(k)]),
-                          std::max(r.tip_range[k][1], pt.tip[static_cast<Eigen::Index>(k)])};
-      }
+    for (std::size_t k = 0; k < 3; ++k) {
+      r.feasible_q_range[k] = {std::min(r.feasible_q_range[k][0], c.q_range[k][0]),
+                               std::max(r.feasible_q_range[k][1], c.q_range[k][1])};
+      r.tip_range[k] = {std::min(r.tip_range[k][0], c.tip_range[k][0]), std::max(r.tip_range[k][1], c.tip_range[k][1])};
     }
     r.points.insert(r.points.end(), c.points.begin(), c.points.end());
   }

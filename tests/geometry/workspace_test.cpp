@@ -1,6 +1,8 @@
 // Monte-Carlo workspace: bookkeeping, determinism, and that every point kept is feasible.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/workspace.hpp"
@@ -38,6 +40,37 @@ TEST(Workspace, CountsAddUpAndEveryKeptPointIsFeasible) {
         EXPECT_LE(pt.q[k], o.box[k][1]);
       }
     }
+  }
+}
+
+// The feasible set's ranges are those of its points, and the same when the points are not kept
+// (the `workspace` command keeps them only for --out).
+TEST(Workspace, FeasibleRangesAreThePointsRangesWithOrWithoutThePoints) {
+  const auto p = tian2019_parameters();
+  for (auto c : {Configuration::I, Configuration::III}) {
+    auto o = options(c, 2);
+    const auto kept = sample_workspace(p, o);
+    ASSERT_GT(kept.points.size(), 1U);
+    for (std::size_t k = 0; k < 3; ++k) {
+      double lo = kept.points.front().q[k], hi = lo, tlo = kept.points.front().tip[static_cast<Eigen::Index>(k)],
+             thi = tlo;
+      for (const auto& pt : kept.points) {
+        lo = std::min(lo, pt.q[k]);
+        hi = std::max(hi, pt.q[k]);
+        tlo = std::min(tlo, pt.tip[static_cast<Eigen::Index>(k)]);
+        thi = std::max(thi, pt.tip[static_cast<Eigen::Index>(k)]);
+      }
+      EXPECT_EQ(kept.feasible_q_range[k][0], lo);
+      EXPECT_EQ(kept.feasible_q_range[k][1], hi);
+      EXPECT_EQ(kept.tip_range[k][0], tlo);
+      EXPECT_EQ(kept.tip_range[k][1], thi);
+    }
+    o.keep_points = false;
+    const auto counted = sample_workspace(p, o);
+    EXPECT_TRUE(counted.points.empty());
+    EXPECT_EQ(counted.feasible, kept.feasible);
+    EXPECT_EQ(counted.feasible_q_range, kept.feasible_q_range);
+    EXPECT_EQ(counted.tip_range, kept.tip_range);
   }
 }
 
