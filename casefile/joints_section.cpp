@@ -79,6 +79,10 @@ mesh::RevoluteJointOptions parse_revolute(TableReader r) {
   length(r, "lug_thickness_mm", o.lug_thickness_m);
   length(r, "lug_height_mm", o.lug_height_m);
   length(r, "axial_gap_mm", o.axial_gap_m);
+  if (auto v = r.optional_number("clevis_angle_deg")) {
+    r.require_range("clevis_angle_deg", *v, -90.0, 90.0, "deg");
+    o.clevis_angle_rad = core::deg_to_rad(*v);
+  }
   material(r, "pin", o.pin_material);
   material(r, "eye", o.eye_material);
   material(r, "clevis", o.clevis_material);

@@ -24,7 +24,8 @@ namespace pkm::casefile {
 ///                       housing_youngs_modulus_pa, housing_poisson_ratio
 ///   [joints.revolute]   pin_diameter_mm, eye_outer_diameter_mm, eye_thickness_mm,
 ///                       arm_length_mm, lug_outer_diameter_mm, lug_thickness_mm,
-///                       lug_height_mm, axial_gap_mm, {pin,eye,clevis}_youngs_modulus_pa,
+///                       lug_height_mm, axial_gap_mm, clevis_angle_deg ([-90, 90], 0: the
+///                       lugs opposite the arm), {pin,eye,clevis}_youngs_modulus_pa,
 ///                       {pin,eye,clevis}_poisson_ratio
 ///   [joints.contact]    interface ("bonded" | "contact", "bonded"), clearance_um (>= 0, 0),
 ///                       preload_n (> 0, 250), load_n (> preload_n, 1000), load_steps (1..50,

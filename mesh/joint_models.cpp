@@ -209,6 +209,11 @@ JointMesh mesh_revolute_joint(const RevoluteJointOptions& o) {
     const gmsh::vectorpair eye = ring(-0.5 * te, te, re, 0.0, o.arm_length_m);
     const gmsh::vectorpair lug_n = ring(-half_pin, tl, rl, -o.lug_height_m, 0.0);
     const gmsh::vectorpair lug_p = ring(0.5 * te + g, tl, rl, -o.lug_height_m, 0.0);
+    const double phi = o.clevis_angle_rad;
+    if (phi != 0.0) {
+      occ::rotate(lug_n, 0, 0, 0, 0, 1, 0, phi);
+      occ::rotate(lug_p, 0, 0, 0, 0, 1, 0, phi);
+    }
     gmsh::vectorpair tools = eye;
     tools.insert(tools.end(), lug_n.begin(), lug_n.end());
     tools.insert(tools.end(), lug_p.begin(), lug_p.end());
@@ -233,8 +238,12 @@ JointMesh mesh_revolute_joint(const RevoluteJointOptions& o) {
     std::vector<int> shared;
     std::set_intersection(sp.begin(), sp.end(), so.begin(), so.end(), std::back_inserter(shared));
     const double e = 1e-6;
-    const std::vector<int> mount =
-        surfaces_in_box(-rl - e, -half_pin - e, -o.lug_height_m - e, rl + e, half_pin + e, -o.lug_height_m + e);
+    // The lugs' bottom faces (x in [-r_l, r_l] at z = -lug_height) turned about y by phi: the
+    // box around the turned rectangle holds them and no other surface.
+    const double c = std::cos(phi), s = std::sin(phi), h = o.lug_height_m;
+    const double x_mid = -h * s, z_mid = -h * c, x_half = rl * std::abs(c), z_half = rl * std::abs(s);
+    const std::vector<int> mount = surfaces_in_box(x_mid - x_half - e, -half_pin - e, z_mid - z_half - e,
+                                                   x_mid + x_half + e, half_pin + e, z_mid + z_half + e);
     const std::vector<int> loaded =
         surfaces_in_box(-re - e, -0.5 * te - e, o.arm_length_m - e, re + e, 0.5 * te + e, o.arm_length_m + e);
     return mesh_parts({{"pin", o.pin_material, pin_v},

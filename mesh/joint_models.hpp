@@ -17,7 +17,8 @@
 //                |y| <= t_e/2, 0 <= z <= arm_length) minus the bore; its end face z =
 //                arm_length is the loaded face;
 //   clevis     = two lugs, each (cylinder of radius r_l about y over t_l)  U  (box |x| <= r_l,
-//                -lug_height <= z <= 0) minus the bore, at |y| in [t_e/2 + g, t_e/2 + g + t_l];
+//                -lug_height <= z <= 0) minus the bore, at |y| in [t_e/2 + g, t_e/2 + g + t_l],
+//                turned about y by clevis_angle (0: the lugs straight opposite the arm);
 //   interface  = the pin's surface inside the three bores;
 //   mounting   = the lugs' bottom faces z = -lug_height (held).
 // Gmsh is used in mesh/ only; the result is a plain mesh in pkm::fem's node order.
@@ -77,6 +78,10 @@ struct RevoluteJointOptions {
   double lug_thickness_m = 4.0e-3;
   double lug_height_m = 10.0e-3;  ///< joint centre to the lugs' mounting faces
   double axial_gap_m = 0.5e-3;    ///< between the eye and each lug
+  /// The relative angle of the parts: the clevis (both lugs) turned about the pin (+y) by this
+  /// angle from straight opposite the eye's arm, in [-pi/2, pi/2]; the eye, the arm and the loaded
+  /// face stay along +z. The leg's R joint turns so as it moves (joint_superelement.hpp).
+  double clevis_angle_rad = 0.0;
   fem::IsotropicMaterial pin_material{210.0e9, 0.3};
   fem::IsotropicMaterial eye_material{210.0e9, 0.3};
   fem::IsotropicMaterial clevis_material{210.0e9, 0.3};

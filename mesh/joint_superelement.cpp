@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "core/units.hpp"
 #include "fem/error.hpp"
 #include "fem/superelement_file.hpp"
 
@@ -53,9 +54,9 @@ std::string identity(const JointBody& b) {
     geometry = fmt::format(
         "revolute; pin_diameter_m {:.17g}; eye_outer_diameter_m {:.17g}; eye_thickness_m {:.17g}; arm_length_m "
         "{:.17g}; lug_outer_diameter_m {:.17g}; lug_thickness_m {:.17g}; lug_height_m {:.17g}; axial_gap_m {:.17g}; "
-        "{}; {}; {}",
+        "clevis_angle_rad {:.17g}; {}; {}; {}",
         r.pin_diameter_m, r.eye_outer_diameter_m, r.eye_thickness_m, r.arm_length_m, r.lug_outer_diameter_m,
-        r.lug_thickness_m, r.lug_height_m, r.axial_gap_m, material_text("pin", r.pin_material),
+        r.lug_thickness_m, r.lug_height_m, r.axial_gap_m, r.clevis_angle_rad, material_text("pin", r.pin_material),
         material_text("eye", r.eye_material), material_text("clevis", r.clevis_material));
   }
   return fmt::format("pkmfem joint body revision {}; superelement format {}; Gmsh {}; {}; {}; bonded; tet10",
@@ -65,8 +66,12 @@ std::string identity(const JointBody& b) {
 
 std::string describe(const JointBody& b) {
   const JointMeshOptions& m = mesh_of(b);
-  return fmt::format("{}, tet10 {:.3g} / {:.3g} mm, bonded", to_string(b.type), m.effective_element_size_m() * 1e3,
-                     m.effective_interface_element_size_m() * 1e3);
+  const std::string angle =
+      b.type == JointType::revolute && b.revolute.clevis_angle_rad != 0.0
+          ? fmt::format(", clevis at {:+.3g} deg", b.revolute.clevis_angle_rad * 180.0 / core::kPi)
+          : std::string();
+  return fmt::format("{}, tet10 {:.3g} / {:.3g} mm, bonded{}", to_string(b.type), m.effective_element_size_m() * 1e3,
+                     m.effective_interface_element_size_m() * 1e3, angle);
 }
 
 fem::Superelement condense_joint_mesh(const JointMesh& joint, const std::string& name,

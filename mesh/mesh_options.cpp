@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/units.hpp"
 #include "fem/error.hpp"
 #include "fem/material.hpp"
 #include "mesh/gmsh_session.hpp"
@@ -80,6 +81,10 @@ void validate(const RevoluteJointOptions& o) {
         "t_lug={} gap={} [m]",
         o.pin_diameter_m, o.eye_outer_diameter_m, o.lug_outer_diameter_m, o.arm_length_m, o.lug_height_m,
         o.eye_thickness_m, o.lug_thickness_m, o.axial_gap_m));
+  }
+  if (!(std::abs(o.clevis_angle_rad) <= 0.5 * core::kPi)) {
+    throw GmshError(
+        fmt::format("RevoluteJointOptions: clevis_angle must lie in [-90, 90] deg, got {} rad", o.clevis_angle_rad));
   }
   check_material(o.pin_material, "RevoluteJointOptions", "pin_material");
   check_material(o.eye_material, "RevoluteJointOptions", "eye_material");

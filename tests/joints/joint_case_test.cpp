@@ -14,6 +14,7 @@
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "casefile/joint_stiffness_file.hpp"
+#include "core/units.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "joints/joint_k10_change.hpp"
 
@@ -165,6 +166,12 @@ TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
   e = err("[joints.revolute]\npin_diamter_mm = 5\n");
   EXPECT_NE(e.find("[joints.revolute] pin_diamter_mm"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  e = err("[joints.revolute]\nclevis_angle_deg = 120\n");
+  EXPECT_NE(e.find("[joints.revolute] clevis_angle_deg"), std::string::npos) << e;
+  EXPECT_NE(e.find("120"), std::string::npos) << e;
+  EXPECT_NEAR(casefile::parse_case(base + "[joints.revolute]\nclevis_angle_deg = -12\n", "test.toml")
+                  .joints.revolute.clevis_angle_rad,
+              -12.0 * core::kPi / 180.0, 1e-15);
   e = err("[joints.revolute]\npin_poisson_ratio = 0.5\n");
   EXPECT_NE(e.find("[joints.revolute] pin_poisson_ratio"), std::string::npos) << e;
   e = err("[joints]\nlevels = 9\n");
@@ -594,6 +601,7 @@ TEST(JointsSection, ShippedJointsCaseIsTheDefaults) {
                       {b.lug_thickness_m, r.lug_thickness_m},
                       {b.lug_height_m, r.lug_height_m},
                       {b.axial_gap_m, r.axial_gap_m},
+                      {b.clevis_angle_rad, r.clevis_angle_rad},
                       {b.clevis_material.youngs_modulus_pa, r.clevis_material.youngs_modulus_pa}}) {
     EXPECT_DOUBLE_EQ(x, y);
   }

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "analytic/subworkspace.hpp"
+#include "core/units.hpp"
 #include "fem/static_analysis.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -310,6 +312,61 @@ TEST_F(JointSuperelement, StiffJointSolidsTendToTheRigidCouplings) {
   EXPECT_LT(diff[2], 1e-3);
   EXPECT_NEAR(diff[0] / diff[1], 10.0, 1.0);
   EXPECT_NEAR(diff[1] / diff[2], 10.0, 1.0);
+}
+
+// The pose: the eye turns on the pin as the leg moves (the R-joint angle delta = acos(k.s1)
+// changes), so the clevis meets the arm at another angle. Over both maps (Eqs. 44 and 45, 37 x 73)
+// delta moves by at most Delta from its value at the map's centre; the R joint built with its
+// clevis turned by -Delta, 0 and +Delta must move every eigenvalue of the leg by less than 1 % (a
+// tenth of what the joint solids change), so that one angle serves every pose of the maps.
+TEST_F(JointSuperelement, TheRJointsTurnOverTheMapsMovesTheLegByLessThanOnePercent) {
+  const auto p = geometry::tian2019_parameters();
+  double delta_max = 0.0;
+  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto centre = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
+    for (int i = 0; i < 37; ++i) {
+      for (int j = 0; j < 73; ++j) {
+        const auto st =
+            geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, i / 36.0, j / 72.0));
+        for (std::size_t l = 0; l < 3; ++l) {
+          const double d = std::acos(st.limbs[l].link_axis.dot(st.limbs[l].actuator_axis)) -
+                           std::acos(centre.limbs[l].link_axis.dot(centre.limbs[l].actuator_axis));
+          delta_max = std::max(delta_max, std::abs(d));
+        }
+      }
+    }
+  }
+  std::printf("the R-joint angle moves by at most %.3f deg over the maps\n", delta_max * 180.0 / core::kPi);
+  ASSERT_GT(delta_max, 0.0);
+  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto st = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
+    LegBeamOptions o;
+    o.joint_springs = JointRepresentation::bonded_solids;
+    LegFeProperties props;
+    props.s_joint_matrix = of(JointType::spherical).matrix;
+    auto eigenvalues = [&](const Matrix6& r) {
+      props.r_joint_matrix = r;
+      const LegFeModel leg = build_leg_beam_model(st, props, o);
+      return Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness_of(leg.model, leg.reference_node)).eigenvalues().eval();
+    };
+    const Eigen::Matrix<double, 6, 1> straight = eigenvalues(of(JointType::revolute).matrix);
+    for (double angle : {-delta_max, delta_max}) {
+      JointBody turned = coarse(JointType::revolute);
+      turned.revolute.clevis_angle_rad = angle;
+      const Matrix6 r = joint_stiffness_matrix(condense_joint_body(turned), JointType::revolute);
+      const Matrix6 c0 = joint_compliance(of(JointType::revolute).matrix, JointType::revolute);
+      const Matrix6 c1 = joint_compliance(r, JointType::revolute);
+      const Eigen::Matrix<double, 6, 1> ev = eigenvalues(r);
+      double worst = 0.0;
+      for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(ev[k] - straight[k]) / straight[k]);
+      std::printf(
+          "configuration %s, clevis at %+.2f deg: R tilt compliance %+.3f %%, along the link %+.3f %%; the leg's "
+          "eigenvalues move by at most %.3f %%\n",
+          configuration == geometry::Configuration::I ? "I" : "III", angle * 180.0 / core::kPi,
+          100.0 * (c1(3, 3) / c0(3, 3) - 1.0), 100.0 * (c1(2, 2) / c0(2, 2) - 1.0), 100.0 * worst);
+      EXPECT_LT(worst, 0.01);
+    }
+  }
 }
 
 }  // namespace
