@@ -5,9 +5,6 @@
 
 namespace pkm::analytic {
 
-/// The model's resolved constants: section, drive compliance, length scale and a. Built
-/// once from the parameters and options (resolve_constants validates both), then used by
-/// every pose evaluation.
 /// The joints' compliance in series with the constraint spring Kc of a limb (the link loaded at
 /// Si along s2, across the limb plane): zero in the paper, whose joints are rigid there. With
 /// it, Kc = (l^3/(3 E Iz) + translation + l^2 tilt - 2 l coupling)^-1, where for a force F
@@ -26,6 +23,9 @@ struct ConstraintJointCompliance {
   }
 };
 
+/// The model's resolved constants: section, drive compliance, length scale and a. Built
+/// once from the parameters and options (resolve_constants validates both), then used by
+/// every pose evaluation.
 struct ModelConstants {
   ModelOptions options;
   double youngs_modulus_pa = 0.0;

@@ -3,6 +3,7 @@
 #include "batch/record_sensitivity.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/joint_solids.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 
 #include <filesystem>
@@ -122,13 +123,20 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
     paper_centre_ = analytic::resolve_constants(centre_->physical, po, centre_->mechanism.platform_side_m);
     consistent_centre_ = analytic::resolve_constants(centre_->physical, co, centre_->mechanism.platform_side_m);
   }
+  bool joint_solids = c.fe.joint_springs == mesh::JointRepresentation::bonded_solids;
   for (const auto m : c.study->models) {
     if (casefile::is_fe(m) && c.analytic.units != analytic::UnitReading::si) {
       throw casefile::CaseError(
           fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model ({}) can only be compared in SI", c.path,
                       analytic::to_string(c.analytic.units), to_string(m)));
     }
+    if (m == casefile::StudyModel::fe_beam && c.study->sensitivity) pipeline::require_fe_beam_sensitivity(c, c.fe);
+    joint_solids = joint_solids || m == casefile::StudyModel::fe_beam_joint_solids ||
+                   m == casefile::StudyModel::fe_solid_reduced_joint_solids;
   }
+  // The joint superelements are built (or read) here, once: a joint that cannot be built is the
+  // case's error, before any pose, not a failure recorded at every pose.
+  if (joint_solids) (void)pipeline::case_joint_solids(c);
 }
 
 std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::StudyModel model,

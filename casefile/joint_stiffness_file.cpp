@@ -264,7 +264,8 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
       m.frame = t->string("frame");
       m.freedoms = t->string("freedoms", {joint_freedom_names(joint)});
       m.relative_angle_deg = t->number("relative_angle_deg");
-      t->require_range("relative_angle_deg", m.relative_angle_deg, -180.0, 180.0, "deg");
+      t->require_range("relative_angle_deg", m.relative_angle_deg, joint == std::string("revolute") ? -90.0 : 0.0,
+                       joint == std::string("revolute") ? 90.0 : 0.0, "deg");
       m.stiffness = t->numbers("stiffness", 36);
       double big = 0.0;
       for (double v : m.stiffness) big = std::max(big, std::abs(v));

@@ -19,15 +19,18 @@ inline constexpr int kJointStiffnessVersion = 4;
 
 /// [matrices.<joint>] (version 4): the bonded joint's stiffness in its constrained directions at
 /// the finest bonded level, in the joint frame, the joint's freedoms released (zero rows and
-/// columns): the matrix the leg's bonded_solids joints use (mesh/joint_superelement.hpp).
+/// columns), as mesh/joint_superelement.hpp defines it. The leg's bonded_solids joints condense
+/// [joints] at level 0 themselves; this is the finest level the extraction ran.
 struct JointMatrixRecord {
   std::string joint;  ///< "spherical" | "revolute"
   int level = 0;      ///< the bonded refinement level it was condensed at
   std::int64_t dofs = 0;
-  std::string frame;                ///< the joint frame, and how the leg places it at a pose
-  std::string freedoms;             ///< "rx ry rz" (S) | "ry" (R)
-  double relative_angle_deg = 0.0;  ///< of the parts as meshed: 0 = the stud along the housing, the arm along the lugs
-  std::vector<double> stiffness;    ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad
+  std::string frame;     ///< the joint frame, and how the leg places it at a pose
+  std::string freedoms;  ///< "rx ry rz" (S) | "ry" (R)
+  /// Of the parts as meshed: R the clevis angle ([joints.revolute] clevis_angle_deg, 0: the lugs
+  /// straight opposite the arm); S 0 (the stud along the housing's axis).
+  double relative_angle_deg = 0.0;
+  std::vector<double> stiffness;  ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad
 };
 
 /// The freedoms' names of a joint ("rx ry rz" for "spherical", "ry" for "revolute").
@@ -112,7 +115,7 @@ struct JointStiffnessFile {
   std::string case_overrides;  ///< the --set overrides applied on top of the file, space-separated ("" for none)
   std::string pkmfem_version;
   std::vector<JointDirectionConvergence> convergence;   ///< S radial, S axial, R along, R across, R axial
-  int version = kJointStiffnessVersion;                 ///< as read (1, 2 or 3); written: always kJointStiffnessVersion
+  int version = kJointStiffnessVersion;                 ///< as read (1 to 4); written: always kJointStiffnessVersion
   JointContactSettings contact;                         ///< only when interface_model == "contact"
   std::vector<JointContactCurveRecord> contact_curves;  ///< joint_contact_direction_keys() order
   std::vector<JointMatrixRecord> matrices;              ///< version 4: spherical, revolute; empty before

@@ -246,6 +246,12 @@ JointMesh mesh_revolute_joint(const RevoluteJointOptions& o) {
                                                    x_mid + x_half + e, half_pin + e, z_mid + z_half + e);
     const std::vector<int> loaded =
         surfaces_in_box(-re - e, -0.5 * te - e, o.arm_length_m - e, re + e, 0.5 * te + e, o.arm_length_m + e);
+    if (mount.size() != 2) {
+      throw GmshError(
+          fmt::format("mesh_revolute_joint: found {} mounting faces with the clevis at {} rad, expected "
+                      "the two lugs' bottom faces",
+                      mount.size(), phi));
+    }
     return mesh_parts({{"pin", o.pin_material, pin_v},
                        {"eye", o.eye_material, eye_v},
                        {"lug_neg_y", o.clevis_material, lug_n_v},

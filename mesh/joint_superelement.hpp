@@ -16,9 +16,10 @@
 // translational block (= C_tt^-1), R the translations and the two tilts rx, rz with their
 // couplings (= C_cc^-1 over c = {ux, uy, uz, rx, rz}), zero rows and columns at the freedoms.
 // A force through the centre (no moment) then sees exactly the extraction's compliance, so
-// 1/(d^T K_t^-1 d) is the extracted Ksp or Krp along d. What differs from the extraction is
-// the leg's use: the R joint's tilts are held by the link instead of free, so the diagonal
-// entry K_zz (along the link, the other constrained directions held) exceeds Krp = 1/C_zz.
+// 1/(d^T C_tt d) with C = (K_cc)^-1 is the extracted Ksp or Krp along d. What differs from the
+// extraction is the leg's use: the extraction keeps one number per direction under a pure
+// force, the leg the whole matrix; a link bending out of its limb's plane loads the R joint with
+// a force along s2 and a moment about s2 x k, which the extraction never applies.
 //
 // Limits: one relative angle (the stud along the housing axis, the eye's arm along the lugs);
 // bonded, so no play; the joint's stubs (the stud's neck, the eye's arm) overlap the link that

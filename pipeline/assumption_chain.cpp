@@ -51,19 +51,19 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
     casefile::CaseFile extracted = c;
     extracted.physical.s_joint_stiffness_n_per_m = joints.s_along_link_n_per_m();
     extracted.physical.r_joint_stiffness_n_per_m = joints.r_along_link_n_per_m();
-    spec.joint_springs = mesh::JointRepresentation::along_link;
     const auto fe = evaluate_fe(extracted, spec, state, convention.reference_point_m);
     chain.push_back({"fe_beam_timoshenko_joint_solid_springs",
-                     fmt::format("springs along the link only again, Ksp = {:.4g} and Krp = {:.4g} N/m: the bonded "
-                                 "joint solids' along-link values (what `pkmfem joints` extracts), not [physical]'s",
+                     fmt::format("the same springs in every coupled translation with Ksp = {:.4g} and Krp = {:.4g} "
+                                 "N/m: the bonded joint solids' along-link values (what `pkmfem joints` extracts), not "
+                                 "[physical]'s",
                                  joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
                      analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
                                           convention.characteristic_length_m)});
     spec.joint_springs = mesh::JointRepresentation::bonded_solids;
     fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
             "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction with "
-            "its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of springs along "
-            "the link and rigid transverse directions and tilts");
+            "its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of isotropic "
+            "translational springs and rigid tilts");
     const auto fed = consistent_with_joint_solids(c, joints);
     const auto scalar = analytic::evaluate_stiffness(fed, state);
     chain.push_back({"consistent_joint_solids",

@@ -20,9 +20,10 @@ struct ChainStep {
 /// paper -> paper without the 1/(k.s1) row scaling of Eq. 36 -> consistent (drive mapped
 /// as (k.s1)^2 C) -> FE beam, Euler-Bernoulli, springs along the link (the consistent
 /// model's mechanics) -> FE Timoshenko (shear) -> FE Timoshenko with joint springs in every
-/// coupled direction -> (when the case's [fe] joint_springs is bonded_solids) FE Timoshenko with
-/// the joints as their bonded solids. Uses the case's [physical], [analytic] (reference point,
-/// homogenisation, section) and [fe] (elements, Poisson ratio).
+/// coupled direction -> (when the case's [fe] joint_springs is bonded_solids) the same with Ksp
+/// and Krp the bonded joint solids' along-link values -> FE Timoshenko with the joints as their
+/// bonded solids -> the consistent model fed with the joint solids. Uses the case's [physical], [analytic] (reference
+/// point, homogenisation, section) and [fe] (elements, Poisson ratio).
 [[nodiscard]] std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state);
 
 }  // namespace pkm::pipeline

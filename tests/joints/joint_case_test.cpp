@@ -88,6 +88,7 @@ casefile::JointStiffnessFile sample_file() {
     m.dofs = 220000;
     m.frame = std::string("the ") + joint + " joint's frame";
     m.freedoms = casefile::joint_freedom_names(joint);
+    m.relative_angle_deg = m.joint == "revolute" ? 12.5 : 0.0;
     m.stiffness.assign(36, 0.0);
     const bool s = m.joint == "spherical";
     for (int i = 0; i < (s ? 3 : 6); ++i)
@@ -229,6 +230,7 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
     EXPECT_EQ(g.matrices[i].level, 2);
     EXPECT_EQ(g.matrices[i].dofs, 220000);
     EXPECT_EQ(g.matrices[i].stiffness, f.matrices[i].stiffness);
+    EXPECT_EQ(g.matrices[i].relative_angle_deg, f.matrices[i].relative_angle_deg);
   }
   // FNV-1a-64 test vectors (the published offset basis and the value for "a").
   EXPECT_EQ(casefile::fnv1a64_hex(""), "cbf29ce484222325");

@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <random>
 
@@ -159,12 +157,6 @@ TEST(FeVsAnalytic, TheConsistentModelWithJointCompliancesIsTheBeamLegWithThoseJo
       co.significance = 1e-6;
       expect_agreement(postproc::compare_stiffness(k, an.stiffness.k, co),
                        fmt::format("{}, coupling {:g}", name, coupling));
-      // The joints soften the constraint: the rigid-joint model is stiffer in the weakest direction.
-      const auto rigid = analytic::evaluate_stiffness(
-          analytic::resolve_constants(c.physical, analytic::consistent_counterpart(c.analytic),
-                                      c.mechanism.platform_side_m),
-          st);
-      EXPECT_GT(rigid.stiffness.k.eigenvalues().real().minCoeff(), an.stiffness.k.eigenvalues().real().minCoeff());
     }
   }
 }

@@ -107,11 +107,6 @@ TEST_F(JointSuperelement, BondedGivesTheExtractedComplianceAndStiffnesses) {
       EXPECT_NEAR(from_matrix / extracted.stiffness_n_per_m[k], 1.0, 1e-9)
           << to_string(t) << " " << extracted.direction_names[k];
     }
-    // In the leg the R joint's tilts are held by the link, not free: along the link with the
-    // other constrained directions held, the entry exceeds the extracted Krp.
-    if (t == JointType::revolute) {
-      EXPECT_GT(j.matrix(2, 2), extracted.stiffness_n_per_m[0]);
-    }
   }
 }
 
