@@ -39,6 +39,20 @@ class BodyLock {
   int fd_ = -1;
 };
 
+// The file name's prefix and the condensation of each kind of body.
+const char* file_prefix(const LinkBody&) noexcept {
+  return "link";
+}
+const char* file_prefix(const JointBody&) noexcept {
+  return "joint";
+}
+fem::Superelement condense(const LinkBody& body, fem::SuperelementReport* report) {
+  return condense_link_body(body, report);
+}
+fem::Superelement condense(const JointBody& body, fem::SuperelementReport* report) {
+  return condense_joint_body(body, report);
+}
+
 }  // namespace
 
 SuperelementCache::SuperelementCache(std::string folder, std::ostream* log) : folder_(std::move(folder)), log_(log) {}
@@ -57,28 +71,30 @@ std::string SuperelementCache::folder() const {
   return folder_;
 }
 
-std::string SuperelementCache::file_for(const LinkBody& body) const {
+std::string SuperelementCache::file_for(const char* prefix, const std::string& key) const {
   const std::string f = folder();
-  return f.empty() ? std::string() : fmt::format("{}/link-{}.pkmse", f, core::hex64(core::fnv1a64(identity(body))));
+  return f.empty() ? std::string() : fmt::format("{}/{}-{}.pkmse", f, prefix, core::hex64(core::fnv1a64(key)));
+}
+
+std::string SuperelementCache::file_for(const LinkBody& body) const {
+  return file_for(file_prefix(body), identity(body));
 }
 
 std::string SuperelementCache::file_for(const JointBody& body) const {
-  const std::string f = folder();
-  return f.empty() ? std::string() : fmt::format("{}/joint-{}.pkmse", f, core::hex64(core::fnv1a64(identity(body))));
+  return file_for(file_prefix(body), identity(body));
 }
 
 std::shared_ptr<const fem::Superelement> SuperelementCache::link(const LinkBody& body) {
-  return get({identity(body), file_for(body), describe(body),
-              [body](fem::SuperelementReport* report) { return condense_link_body(body, report); }});
+  return get(body);
 }
 
 std::shared_ptr<const fem::Superelement> SuperelementCache::joint(const JointBody& body) {
-  return get({identity(body), file_for(body), describe(body),
-              [body](fem::SuperelementReport* report) { return condense_joint_body(body, report); }});
+  return get(body);
 }
 
+template <class Body>
 std::shared_ptr<const fem::Superelement> SuperelementCache::get(const Body& body) {
-  const std::string& key = body.identity;
+  const std::string key = identity(body);
   std::promise<std::shared_ptr<const fem::Superelement>> promise;
   std::shared_future<std::shared_ptr<const fem::Superelement>> future;
   bool build_here = false;
@@ -95,7 +111,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::get(const Body& body
   }
   if (!build_here) return future.get();  // built (or being built) by another call
   try {
-    auto s = load_or_build(body);
+    auto s = load_or_build(body, key);
     promise.set_value(s);
     return s;
   } catch (...) {
@@ -107,9 +123,10 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::get(const Body& body
   }
 }
 
-std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(Body body) {
-  const std::string& key = body.identity;
-  std::string& path = body.file;
+template <class Body>
+std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const Body& body, const std::string& key) {
+  const std::string description = describe(body);
+  std::string path = file_for(file_prefix(body), key);
   if (!path.empty()) {
     try {
       core::create_folders(std::filesystem::path(path).parent_path().string());
@@ -127,7 +144,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(Body b
         std::lock_guard<std::mutex> lock(mutex_);
         ++stats_.read;
       }
-      say(fmt::format("superelements: read {} from {}", body.description, path));
+      say(fmt::format("superelements: read {} from {}", description, path));
       return s;
     } catch (const core::Error& e) {
       {
@@ -138,7 +155,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(Body b
     }
   }
   fem::SuperelementReport report;
-  auto s = std::make_shared<fem::Superelement>(body.build(&report));
+  auto s = std::make_shared<fem::Superelement>(condense(body, &report));
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.built;
@@ -147,7 +164,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(Body b
   say(fmt::format(
       "superelements: built {} ({} DOFs condensed to 12 in {:.1f} s; rigid modes: 6th eigenvalue "
       "{:.1e}, 7th {:.1e} of the largest)",
-      body.description, report.model_dofs, report.seconds, report.sixth_eigen_fraction, report.seventh_eigen_fraction));
+      description, report.model_dofs, report.seconds, report.sixth_eigen_fraction, report.seventh_eigen_fraction));
   if (!path.empty()) {
     try {
       fem::write_superelement(path, *s, key);

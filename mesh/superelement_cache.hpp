@@ -7,7 +7,6 @@
 // replaced atomically. Processes sharing the folder take an advisory lock per body while they
 // look for and build it, so one of them builds and the others read its file. A folder that
 // cannot be created or written is said once on the log and the cache runs in memory only.
-#include <functional>
 #include <future>
 #include <map>
 #include <memory>
@@ -46,15 +45,14 @@ class SuperelementCache {
   [[nodiscard]] std::string file_for(const JointBody& body) const;
 
  private:
-  /// What the cache needs of a body: its key, its file, its name and how to build it.
-  struct Body {
-    std::string identity;
-    std::string file;
-    std::string description;
-    std::function<fem::Superelement(fem::SuperelementReport*)> build;
-  };
+  /// One path for both kinds of body (LinkBody, JointBody: identity(), describe() and their
+  /// condensation); the file and the description are made only when the body is not in memory.
+  template <class Body>
   std::shared_ptr<const fem::Superelement> get(const Body& body);
-  std::shared_ptr<const fem::Superelement> load_or_build(Body body);
+  template <class Body>
+  std::shared_ptr<const fem::Superelement> load_or_build(const Body& body, const std::string& key);
+  /// "<folder>/<prefix>-<FNV-1a of key>.pkmse", "" when memory only.
+  [[nodiscard]] std::string file_for(const char* prefix, const std::string& key) const;
   void say(const std::string& line);
   /// After a folder error: memory only from now on, said once on the log.
   void forget_folder(const std::string& reason);
