@@ -263,17 +263,23 @@ JointMesh mesh_revolute_joint(const RevoluteJointOptions& o) {
   return j;
 }
 
-JointModel make_bonded_joint_model(const JointMesh& joint) {
-  JointModel jm;
+std::vector<fem::NodeId> add_bonded_joint_solids(fem::Model& model, const JointMesh& joint) {
   std::vector<std::int32_t> material;
-  for (const auto& m : joint.part_materials) material.push_back(jm.model.add_solid_material(m));
-  jm.mesh_nodes.reserve(joint.mesh.nodes.size());
-  for (const fem::Vec3& p : joint.mesh.nodes) jm.mesh_nodes.push_back(jm.model.add_node(p, 3));
+  for (const auto& m : joint.part_materials) material.push_back(model.add_solid_material(m));
+  std::vector<fem::NodeId> nodes;
+  nodes.reserve(joint.mesh.nodes.size());
+  for (const fem::Vec3& p : joint.mesh.nodes) nodes.push_back(model.add_node(p, 3));
   std::array<fem::NodeId, 10> ns{};
   for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
-    for (std::size_t i = 0; i < 10; ++i) ns[i] = jm.mesh_nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])];
-    jm.model.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
+    for (std::size_t i = 0; i < 10; ++i) ns[i] = nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])];
+    model.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
   }
+  return nodes;
+}
+
+JointModel make_bonded_joint_model(const JointMesh& joint) {
+  JointModel jm;
+  jm.mesh_nodes = add_bonded_joint_solids(jm.model, joint);
   for (std::int32_t n : joint.mounting_nodes)
     jm.model.add_support(jm.mesh_nodes[static_cast<std::size_t>(n)], fem::kTranslations);
   jm.reference = jm.model.add_node(joint.centre, 6);

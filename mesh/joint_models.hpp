@@ -124,6 +124,10 @@ struct JointModel {
 };
 JointModel make_bonded_joint_model(const JointMesh& joint);
 
+/// The joint's tet10 solids, bonded (the parts share the interface nodes), added to `model`:
+/// returns the model node of each mesh node (3-DOF nodes, added in mesh order).
+std::vector<fem::NodeId> add_bonded_joint_solids(fem::Model& model, const JointMesh& joint);
+
 /// Stiffness of the joint along each direction d: a force through the joint centre with
 /// no moment (the joints transmit forces only: an S joint no moment at all, an R joint
 /// none about its axis), k = 1 / (d^T C_tt d) with C the reference node's 6x6 compliance.

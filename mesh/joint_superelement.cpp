@@ -77,16 +77,7 @@ std::string describe(const JointBody& b) {
 fem::Superelement condense_joint_mesh(const JointMesh& joint, const std::string& name,
                                       fem::SuperelementReport* report) {
   fem::Model model;
-  std::vector<std::int32_t> material;
-  for (const auto& m : joint.part_materials) material.push_back(model.add_solid_material(m));
-  std::vector<fem::NodeId> nodes;
-  nodes.reserve(joint.mesh.nodes.size());
-  for (const fem::Vec3& p : joint.mesh.nodes) nodes.push_back(model.add_node(p, 3));
-  std::array<fem::NodeId, 10> ns{};
-  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
-    for (std::size_t i = 0; i < 10; ++i) ns[i] = nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])];
-    model.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
-  }
+  const std::vector<fem::NodeId> nodes = add_bonded_joint_solids(model, joint);
   auto coupled = [&](const std::vector<std::int32_t>& face) {
     const fem::NodeId reference = model.add_node(joint.centre, 6);
     std::vector<fem::NodeId> face_nodes;

@@ -227,15 +227,9 @@ double max_relative_difference(const Matrix6& a, const Matrix6& b) {
 // `link` in the joint's constrained directions only (the freedoms released kinematically).
 void add_joint_solid(fem::Model& m, const JointMesh& joint, const fem::Vec3& centre, const fem::Mat3& q, JointType type,
                      fem::NodeId mount, fem::NodeId link) {
-  std::vector<std::int32_t> material;
-  for (const auto& mat : joint.part_materials) material.push_back(m.add_solid_material(mat));
-  std::vector<fem::NodeId> nodes;
-  for (const fem::Vec3& p : joint.mesh.nodes) nodes.push_back(m.add_node(centre + q * p, 3));
-  std::array<fem::NodeId, 10> ns{};
-  for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e) {
-    for (std::size_t i = 0; i < 10; ++i) ns[i] = nodes[static_cast<std::size_t>(joint.mesh.elements[e][i])];
-    m.add_solid(fem::SolidType::Tet10, material[static_cast<std::size_t>(joint.element_part[e])], ns);
-  }
+  JointMesh placed = joint;
+  for (fem::Vec3& p : placed.mesh.nodes) p = centre + q * p;
+  const std::vector<fem::NodeId> nodes = add_bonded_joint_solids(m, placed);
   auto face = [&](const std::vector<std::int32_t>& f) {
     std::vector<fem::NodeId> out;
     for (std::int32_t n : f) out.push_back(nodes[static_cast<std::size_t>(n)]);
