@@ -148,6 +148,13 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
     leg.part_names.push_back(name);
     return static_cast<int>(leg.part_names.size()) - 1;
   };
+  // A joint as its matrix (bonded_solids) between `a` and the link's node `b`, in the joint frame
+  // at the pose, with the directions it holds rigidly coupled.
+  auto joint_matrix = [&](JointType type, fem::NodeId a, fem::NodeId b, const core::Matrix6& k, fem::DofMask rigid) {
+    const fem::Mat3 frame = joint_frame_in_leg(type, f.link_axis, f.r_joint_axis);
+    if (rigid != 0) m.add_joint(a, b, frame, rigid);
+    m.add_spring(a, b, k, frame);
+  };
   const int drive_part = part(fmt::format("limb{}_drive", limb + 1));
   const int r_part = part(fmt::format("limb{}_r_joint", limb + 1));
   const int link_part = part(fmt::format("limb{}_link", limb + 1));
@@ -168,9 +175,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
 
   // R joint at B: frame (s2, k, s2 x k); rotation about s2 free.
   if (joint_springs == JointRepresentation::bonded_solids) {
-    const fem::Mat3 frame = joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis);
-    if (props.r_joint_rigid != 0) m.add_joint(L.slider, link_first, frame, props.r_joint_rigid);
-    m.add_spring(L.slider, link_first, props.r_joint_matrix, frame);
+    joint_matrix(JointType::revolute, L.slider, link_first, props.r_joint_matrix, props.r_joint_rigid);
   } else {
     const fem::Mat3 r_frame = frame_from(f.r_joint_axis, f.link_axis);
     const fem::DofMask r_rot = bit(4) | bit(5);
@@ -185,9 +190,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
   m.add_rigid_link(leg.reference_node, L.platform);
   leg.rigid_segments.push_back({leg.reference_node, L.platform});
   if (joint_springs == JointRepresentation::bonded_solids) {
-    const fem::Mat3 frame = joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis);
-    if (props.s_joint_rigid != 0) m.add_joint(L.platform, link_last, frame, props.s_joint_rigid);
-    m.add_spring(L.platform, link_last, props.s_joint_matrix, frame);
+    joint_matrix(JointType::spherical, L.platform, link_last, props.s_joint_matrix, props.s_joint_rigid);
   } else {
     const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);
     if (along_link) m.add_joint(L.platform, link_last, s_frame, fem::DofMask(bit(1) | bit(2)));
