@@ -1,7 +1,5 @@
 #include "postproc/comparison_report.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -50,9 +48,7 @@ std::string why_paragraph(const std::vector<StepEffect>& effects) {
 std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold) {
   std::vector<StepEffect> out;
   auto ascending_eigenvalues = [](const Matrix6& k) {
-    const Matrix6 sym = 0.5 * (k + k.transpose());
-    const Eigen::Matrix<double, 6, 1> v =
-        Eigen::SelfAdjointEigenSolver<Matrix6>(sym, Eigen::EigenvaluesOnly).eigenvalues();
+    const Eigen::Matrix<double, 6, 1> v = symmetric_eigenvalues(k);
     std::array<double, 6> a{};
     for (int i = 0; i < 6; ++i) a[static_cast<std::size_t>(i)] = v[i];
     return a;

@@ -1,22 +1,20 @@
 #include "postproc/report_fe_eigenvalues.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <limits>
 
+#include "postproc/stiffness_comparison.hpp"
+
 namespace pkm::postproc {
 namespace {
-
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 Eigen::Matrix<double, 6, 1> ascending_eigenvalues(const nlohmann::json& k) {
   Matrix6 m;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
       m(i, j) = k.at(static_cast<std::size_t>(i)).at(static_cast<std::size_t>(j)).get<double>();
-  const Matrix6 sym = 0.5 * (m + m.transpose());
-  return Eigen::SelfAdjointEigenSolver<Matrix6>(sym, Eigen::EigenvaluesOnly).eigenvalues();
+  return symmetric_eigenvalues(m);
 }
 
 }  // namespace

@@ -21,6 +21,10 @@ void validate(const ComparisonOptions& o) {
   }
 }
 
+Eigen::Matrix<double, 6, 1> symmetric_eigenvalues(const Matrix6& k) {
+  return Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (k + k.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
+}
+
 namespace {
 EigenComparison compare_eigen(const Matrix6& fe, const Matrix6& analytic) {
   EigenComparison e;

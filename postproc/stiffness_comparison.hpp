@@ -55,6 +55,10 @@ struct StiffnessComparison {
 };
 
 /// Compares `fe` with `analytic` (both symmetric 6x6 in one convention).
+/// The eigenvalues of K's symmetric part, ascending: the order in which every report pairs
+/// eigenvalues (the weakest with the weakest).
+[[nodiscard]] Eigen::Matrix<double, 6, 1> symmetric_eigenvalues(const Matrix6& k);
+
 [[nodiscard]] StiffnessComparison compare_stiffness(const Matrix6& fe, const Matrix6& analytic,
                                                     const ComparisonOptions& options = {});
 
