@@ -27,11 +27,15 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
                 "drive compliance mapped onto the link as (k.s1)^2 C instead of (k.s1) C (Eq. 40): the "
                 "self-consistent model");
 
-  auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption) {
-    const auto fe = evaluate_fe(c, spec, state, convention.reference_point_m);
+  // An FE step of case `k` (the case itself, or it with other [physical] values).
+  auto fe_step_of = [&](const casefile::CaseFile& k, casefile::FeSpec spec, std::string label, std::string assumption) {
+    const auto fe = evaluate_fe(k, spec, state, convention.reference_point_m);
     chain.push_back({std::move(label), std::move(assumption),
                      analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
                                           convention.characteristic_length_m)});
+  };
+  auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption) {
+    fe_step_of(c, std::move(spec), std::move(label), std::move(assumption));
   };
   casefile::FeSpec spec = c.fe;
   spec.discretisation = casefile::FeDiscretisation::beam;
@@ -51,14 +55,10 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
     casefile::CaseFile extracted = c;
     extracted.physical.s_joint_stiffness_n_per_m = joints.s_along_link_n_per_m();
     extracted.physical.r_joint_stiffness_n_per_m = joints.r_along_link_n_per_m();
-    const auto fe = evaluate_fe(extracted, spec, state, convention.reference_point_m);
-    chain.push_back({"fe_beam_timoshenko_joint_solid_springs",
-                     fmt::format("the same springs in every coupled translation with Ksp = {:.4g} and Krp = {:.4g} "
-                                 "N/m: the bonded joint solids' along-link values (what `pkmfem joints` extracts), not "
-                                 "[physical]'s",
-                                 joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
-                     analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
-                                          convention.characteristic_length_m)});
+    fe_step_of(extracted, spec, "fe_beam_timoshenko_joint_solid_springs",
+               fmt::format("the same springs in every coupled translation with Ksp = {:.4g} and Krp = {:.4g} N/m: the "
+                           "bonded joint solids' along-link values (what `pkmfem joints` extracts), not [physical]'s",
+                           joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()));
     spec.joint_springs = mesh::JointRepresentation::bonded_solids;
     fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
             "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction with "
