@@ -122,7 +122,11 @@ void register_compare_command(CLI::App& app) {
     ctx.fe_symmetry_error = fe_eval->condensation.symmetry_error;
     ctx.fe_equilibrium_residual = fe_eval->condensation.max_relative_residual;
     if (!opts->no_chain) {
-      for (auto& s : pipeline::assumption_chain(c, state)) ctx.chain.push_back({s.label, s.assumption, s.stiffness});
+      // The chain of the case as compared: with --fe solid_reduced it gains the solid step.
+      casefile::CaseFile chain_case = c;
+      chain_case.fe = fe;
+      for (auto& s : pipeline::assumption_chain(chain_case, state))
+        ctx.chain.push_back({s.label, s.assumption, s.relative_to, s.stiffness});
     }
 
     if (!opts->out.empty()) {

@@ -5,6 +5,7 @@ pkm_add_library(batch SOURCES
   study_evaluation.cpp
   record_check.cpp
   record_sensitivity.cpp
+  record_extrapolation.cpp
   result_store.cpp
   batch_progress.cpp
   batch_runner.cpp

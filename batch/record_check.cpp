@@ -1,5 +1,6 @@
 #include "batch/record_check.hpp"
 
+#include "batch/record_extrapolation.hpp"
 #include "batch/record_sensitivity.hpp"
 
 #include <fmt/format.h>
@@ -140,6 +141,10 @@ std::string record_defect(const json& r, const RecordExpectation& x) {
     if (wanted && !m.contains("sensitivity")) return fmt::format("models.{} has no \"sensitivity\"", name);
     if (m.contains("sensitivity")) {
       if (auto d = sensitivity_block_defect(m["sensitivity"], "models." + name + ".sensitivity"); !d.empty()) return d;
+    }
+    if (name == casefile::to_string(casefile::StudyModel::fe_solid_reduced_extrapolated)) {
+      if (!m.contains("richardson")) return fmt::format("models.{} has no \"richardson\"", name);
+      if (auto d = extrapolation_block_defect(m["richardson"], "models." + name + ".richardson"); !d.empty()) return d;
     }
   }
   const bool pose_failed = failed_models.count("pose") != 0;

@@ -1,7 +1,9 @@
 #include "batch/study_evaluation.hpp"
 
+#include "batch/record_extrapolation.hpp"
 #include "batch/record_sensitivity.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/extrapolated_solid.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/joint_solids.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
@@ -131,6 +133,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
                       analytic::to_string(c.analytic.units), to_string(m)));
     }
     if (m == casefile::StudyModel::fe_beam && c.study->sensitivity) pipeline::require_fe_beam_sensitivity(c, c.fe);
+    if (m == casefile::StudyModel::fe_solid_reduced_extrapolated) pipeline::require_extrapolatable(c.fe, c.path);
     joint_solids = joint_solids || m == casefile::StudyModel::fe_beam_joint_solids ||
                    m == casefile::StudyModel::fe_solid_reduced_joint_solids;
   }
@@ -246,6 +249,19 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
               centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
         }
         analytic_results.emplace_back(name, k);
+      } else if (model == casefile::StudyModel::fe_solid_reduced_extrapolated) {
+        // Three reduced legs, no leg file: the recorded K is the extrapolation of theirs.
+        const auto& orders = case_.study->extrapolation_orders;
+        const auto x = pipeline::evaluate_extrapolated_solid_reduced(
+            case_, case_.fe, state, convention, case_.study->extrapolation_ratio, {orders[0], orders[1]});
+        const core::Matrix6& k = x.stiffness.stiffness;
+        require_finite(k, name);
+        m["k"] = postproc::matrix_json(k);
+        m["indices"] = indices_json(k);
+        m["dofs"] = x.dofs[2];
+        m["joint_springs"] = mesh::to_string(case_.fe.joint_springs);
+        m["richardson"] = extrapolation_block(x);
+        fe_results.emplace_back(name, k);
       } else {
         casefile::FeSpec fe = case_.fe;
         const bool reduced = model == casefile::StudyModel::fe_solid_reduced ||

@@ -57,7 +57,8 @@ class StudyEvaluator {
 [[nodiscard]] std::string vtk_file_name(const std::string& key, std::string_view variant);
 /// The variant of an FE study model's leg files: "" (beam), "solid", "solid_reduced" (drawn as
 /// the full solid, its links' interiors recovered), "beam_joint_solids",
-/// "solid_reduced_joint_solids".
+/// "solid_reduced_joint_solids". fe_solid_reduced_extrapolated (an extrapolation of three legs,
+/// not a leg) writes no leg file.
 [[nodiscard]] std::string_view vtk_variant(casefile::StudyModel m) noexcept;
 
 /// "I" or "III".

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -32,6 +33,7 @@ StudyModel parse_model(const std::string& s, const std::string& at) {
   if (s == "fe_solid_reduced") return StudyModel::fe_solid_reduced;
   if (s == "fe_beam_joint_solids") return StudyModel::fe_beam_joint_solids;
   if (s == "fe_solid_reduced_joint_solids") return StudyModel::fe_solid_reduced_joint_solids;
+  if (s == "fe_solid_reduced_extrapolated") return StudyModel::fe_solid_reduced_extrapolated;
   throw CaseError(fmt::format("{}: model \"{}\" is not one of: {}", at, s, fmt::join(study_model_names(), ", ")));
 }
 
@@ -134,6 +136,8 @@ const char* to_string(StudyModel m) noexcept {
       return "fe_beam_joint_solids";
     case StudyModel::fe_solid_reduced_joint_solids:
       return "fe_solid_reduced_joint_solids";
+    case StudyModel::fe_solid_reduced_extrapolated:
+      return "fe_solid_reduced_extrapolated";
   }
   return "?";
 }
@@ -147,8 +151,14 @@ bool records_sensitivity(StudyModel m) noexcept {
 }
 
 std::vector<std::string> study_model_names() {
-  return {"analytic_paper",       "analytic_consistent",          "fe_beam", "fe_solid", "fe_solid_reduced",
-          "fe_beam_joint_solids", "fe_solid_reduced_joint_solids"};
+  return {"analytic_paper",
+          "analytic_consistent",
+          "fe_beam",
+          "fe_solid",
+          "fe_solid_reduced",
+          "fe_beam_joint_solids",
+          "fe_solid_reduced_joint_solids",
+          "fe_solid_reduced_extrapolated"};
 }
 
 const char* to_string(PoseSet::Kind k) noexcept {
@@ -183,11 +193,18 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
   if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
   StudySpec s;
   for (const auto& [key, value] : *st) {
-    static const std::set<std::string, std::less<>> allowed{
-        "models", "compare_tolerance", "check_limits", "sensitivity", "poses", "outputs"};
+    static const std::set<std::string, std::less<>> allowed{"models",
+                                                            "compare_tolerance",
+                                                            "check_limits",
+                                                            "sensitivity",
+                                                            "extrapolation_ratio",
+                                                            "extrapolation_orders",
+                                                            "poses",
+                                                            "outputs"};
     if (allowed.find(key.str()) == allowed.end()) {
       throw CaseError(
-          fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, sensitivity, poses, outputs)",
+          fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, sensitivity, "
+                      "extrapolation_ratio, extrapolation_orders, poses, outputs)",
                       where(file, value, key.str())));
     }
   }
@@ -229,6 +246,28 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
           fmt::format("{}: value {} must be true or false", where(file, *se, "sensitivity"), describe(*se)));
     }
     s.sensitivity = *v;
+  }
+  if (const toml::node* er = st->get("extrapolation_ratio")) {
+    const auto v = er->value<double>();
+    if (!v || !(*v >= 1.1 && *v <= 3.0)) {
+      throw CaseError(
+          fmt::format("{}: value {} must be a number in [1.1, 3] (the ratio between the element sizes "
+                      "of fe_solid_reduced_extrapolated's three meshes)",
+                      where(file, *er, "extrapolation_ratio"), describe(*er)));
+    }
+    s.extrapolation_ratio = *v;
+  }
+  if (const toml::node* eo = st->get("extrapolation_orders")) {
+    const auto* a = eo->as_array();
+    std::optional<double> lo, hi;
+    if (a != nullptr && a->size() == 2) lo = (*a)[0].value<double>(), hi = (*a)[1].value<double>();
+    if (!lo || !hi || !(*lo > 0.0 && *lo < *hi && *hi <= 20.0)) {
+      throw CaseError(
+          fmt::format("{}: value {} must be two numbers [min, max] with 0 < min < max <= 20 (the "
+                      "observed orders fe_solid_reduced_extrapolated accepts as asymptotic)",
+                      where(file, *eo, "extrapolation_orders"), describe(*eo)));
+    }
+    s.extrapolation_orders = {*lo, *hi};
   }
   const toml::node* poses = st->get("poses");
   const toml::array* pa = poses != nullptr ? poses->as_array() : nullptr;

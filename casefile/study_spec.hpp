@@ -22,7 +22,11 @@ namespace pkm::casefile {
 ///  fe_solid_reduced: the same solid leg with its link bodies condensed once into
 ///    superelements (FeDiscretisation::solid_reduced): the solid's stiffness at beam cost;
 ///  fe_beam_joint_solids / fe_solid_reduced_joint_solids: fe_beam / fe_solid_reduced with the
-///    joints as the [joints] bonded solids (joint_springs = bonded_solids, whatever [fe] says).
+///    joints as the [joints] bonded solids (joint_springs = bonded_solids, whatever [fe] says);
+///  fe_solid_reduced_extrapolated: fe_solid_reduced on three tet10 meshes, element sizes
+///    h r^2, h r and h ([fe] element_size_mm = h, r = extrapolation_ratio), Richardson-
+///    extrapolated entry by entry and eigenvalue by eigenvalue with their observed orders
+///    (fem/richardson_stiffness.hpp).
 enum class StudyModel {
   analytic_paper,
   analytic_consistent,
@@ -30,7 +34,8 @@ enum class StudyModel {
   fe_solid,
   fe_solid_reduced,
   fe_beam_joint_solids,
-  fe_solid_reduced_joint_solids
+  fe_solid_reduced_joint_solids,
+  fe_solid_reduced_extrapolated
 };
 [[nodiscard]] const char* to_string(StudyModel m) noexcept;
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
@@ -92,6 +97,12 @@ struct StudySpec {
   /// the diagonal entries, eigenvalues, trace(K^-1) and KSI with respect to every input, and
   /// with the case's [sensitivity] uncertain inputs their first-order bands (docs/sensitivity.md).
   bool sensitivity = false;
+  /// fe_solid_reduced_extrapolated: the ratio r between its three element sizes, in [1.1, 3].
+  double extrapolation_ratio = 1.5;
+  /// fe_solid_reduced_extrapolated: the observed orders accepted as asymptotic. The default is
+  /// tet10's formal order for K give or take half: K is an energy quantity, and order-k
+  /// elements converge in energy as h^(2k), 4 for tet10 (k = 2) where the field is smooth.
+  std::array<double, 2> extrapolation_orders{2.0, 6.0};
   StudyOutputs outputs;
   std::uint64_t content_hash = 0;
 };

@@ -19,6 +19,7 @@ pkm_add_library(fem SOURCES
   element_results.cpp
   convergence_table.cpp
   richardson.cpp
+  richardson_stiffness.cpp
   solvers/linear_solver.cpp
   solvers/cholmod_solver.cpp
   solvers/supernodal_forward.cpp

@@ -30,7 +30,7 @@ ProcessGmsh g_gmsh;
 
 }  // namespace
 
-GmshSession::GmshSession(bool verbose) {
+GmshSession::GmshSession(bool verbose) : exceptions_at_start_(std::uncaught_exceptions()) {
   if (t_holding) {
     throw GmshError("GmshSession: a Gmsh session is already active on this thread (Gmsh has global state)");
   }
@@ -52,7 +52,12 @@ GmshSession::GmshSession(bool verbose) {
 
 GmshSession::~GmshSession() {
   try {
-    gmsh::clear();
+    if (std::uncaught_exceptions() > exceptions_at_start_) {
+      g_gmsh.initialized = false;  // the next session initializes again
+      gmsh::finalize();
+    } else {
+      gmsh::clear();
+    }
   } catch (...) {  // a destructor must not throw; the next session starts with clear() too
   }
   t_holding = false;

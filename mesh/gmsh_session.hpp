@@ -20,13 +20,19 @@ class GmshError : public core::Error {
 /// finalized at exit) with empty models at its start and end (gmsh::clear). Gmsh has
 /// process-global state and is not thread-safe: a session on another thread waits for this
 /// one to end; a second session on the same thread throws GmshError. `verbose` = false
-/// silences Gmsh's terminal.
+/// silences Gmsh's terminal. A session left by an exception (a Gmsh failure, say a tube its
+/// mesher cannot tetrahedralise) finalizes Gmsh instead of clearing it: what a failed mesh
+/// leaves behind is not all in the models that clear() removes, so the next session starts from
+/// a fresh initialize, and a failure at one pose does not spoil the next.
 class GmshSession {
  public:
   explicit GmshSession(bool verbose = false);
   ~GmshSession();
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  int exceptions_at_start_;
 };
 
 /// Rethrows whatever Gmsh threw as GmshError("<what>: <Gmsh message>"). Call inside a

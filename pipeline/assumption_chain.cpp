@@ -13,7 +13,7 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   auto analytic_step = [&](analytic::ModelOptions o, std::string label, std::string assumption) {
     const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
     const auto r = analytic::evaluate_stiffness(constants, state);
-    chain.push_back({std::move(label), std::move(assumption), r.stiffness.k});
+    chain.push_back({std::move(label), std::move(assumption), {}, r.stiffness.k});
     return r.stiffness;
   };
   analytic::ModelOptions paper = c.analytic;
@@ -28,14 +28,15 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
                 "self-consistent model");
 
   // An FE step of case `k` (the case itself, or it with other [physical] values).
-  auto fe_step_of = [&](const casefile::CaseFile& k, casefile::FeSpec spec, std::string label, std::string assumption) {
+  auto fe_step_of = [&](const casefile::CaseFile& k, casefile::FeSpec spec, std::string label, std::string assumption,
+                        std::string relative_to = {}) {
     const auto fe = evaluate_fe(k, spec, state, convention.reference_point_m);
-    chain.push_back({std::move(label), std::move(assumption),
+    chain.push_back({std::move(label), std::move(assumption), std::move(relative_to),
                      analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
                                           convention.characteristic_length_m)});
   };
-  auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption) {
-    fe_step_of(c, std::move(spec), std::move(label), std::move(assumption));
+  auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption, std::string relative_to = {}) {
+    fe_step_of(c, std::move(spec), std::move(label), std::move(assumption), std::move(relative_to));
   };
   casefile::FeSpec spec = c.fe;
   spec.discretisation = casefile::FeDiscretisation::beam;
@@ -50,6 +51,18 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   fe_step(spec, "fe_beam_timoshenko_all_springs",
           "joint compliance in every coupled translation, not only along the link: Ksp and Krp also act in "
           "series with the bending (constraint) spring");
+  const std::string beam_leg = chain.back().label;
+  // The joint steps below change the beam leg; after the solid step they name it as their base.
+  std::string joints_base;
+  if (c.fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
+    casefile::FeSpec solid = spec;
+    solid.discretisation = casefile::FeDiscretisation::solid_reduced;
+    fe_step(solid, "fe_solid_reduced_all_springs",
+            fmt::format("the links as solids ({}) condensed into superelements instead of Timoshenko beams, the same "
+                        "springs: the tube's own shear and section warping, the rigid or distributing end faces",
+                        casefile::describe(solid)));
+    joints_base = beam_leg;
+  }
   if (c.fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
     const JointSolids joints = case_joint_solids(c);
     casefile::CaseFile extracted = c;
@@ -58,7 +71,8 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
     fe_step_of(extracted, spec, "fe_beam_timoshenko_joint_solid_springs",
                fmt::format("the same springs in every coupled translation with Ksp = {:.4g} and Krp = {:.4g} N/m: the "
                            "bonded joint solids' along-link values (what `pkmfem joints` extracts), not [physical]'s",
-                           joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()));
+                           joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
+               joints_base);
     spec.joint_springs = mesh::JointRepresentation::bonded_solids;
     fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
             "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction with "
@@ -73,6 +87,7 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
                                  "{:.4g} 1/N): what a scalar model keeps of the joint solids",
                                  fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m,
                                  fed.constraint_joints.coupling_per_n),
+                     {},
                      scalar.stiffness.k});
   }
   return chain;

@@ -15,6 +15,7 @@ pkm_add_library(postproc SOURCES
   report_convergence.cpp
   report_sensitivity.cpp
   report_fe_eigenvalues.cpp
+  report_extrapolation.cpp
   joint_vtk.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc

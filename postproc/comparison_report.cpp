@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/error.hpp"
 #include "core/text_escape.hpp"
 #include "postproc/matrix_json.hpp"
 
@@ -29,10 +30,16 @@ void for_each_upper_entry(const StiffnessComparison& c, Row&& row) {
   }
 }
 
+// "" for a step measured from the step before, else " (from BASE)".
+std::string from_note(const StepEffect& e) {
+  return e.from_previous ? std::string() : " (from " + e.relative_to + ")";
+}
+
 std::string why_paragraph(const std::vector<StepEffect>& effects) {
   std::string s;
   for (const auto& e : effects) {
-    s += fmt::format("- **{}**: {}. ", e.label, e.assumption);
+    s += fmt::format("- **{}**{}: {}. ", e.label, e.from_previous ? "" : " (from **" + e.relative_to + "**)",
+                     e.assumption);
     if (e.moved.empty()) {
       s += "No entry moves by more than 0.1 %.\n";
     } else {
@@ -54,10 +61,19 @@ std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, doub
     return a;
   };
   for (std::size_t s = 1; s < chain.size(); ++s) {
-    const Matrix6& prev = chain[s - 1].stiffness;
+    std::size_t base = s - 1;
+    if (!chain[s].relative_to.empty()) {
+      while (base > 0 && chain[base].label != chain[s].relative_to) --base;
+      if (chain[base].label != chain[s].relative_to) {
+        throw core::Error(core::ErrorKind::internal, fmt::format("assumption chain: step {} names base {}, which is "
+                                                                 "not an earlier step",
+                                                                 chain[s].label, chain[s].relative_to));
+      }
+    }
+    const Matrix6& prev = chain[base].stiffness;
     const Matrix6& cur = chain[s].stiffness;
     const double big = std::max(prev.cwiseAbs().maxCoeff(), cur.cwiseAbs().maxCoeff());
-    StepEffect e{chain[s].label, chain[s].assumption, 0.0, {}};
+    StepEffect e{chain[s].label, chain[s].assumption, chain[base].label, base == s - 1, 0.0, {}};
     std::vector<std::pair<double, std::string>> moved;
     for (int i = 0; i < 6; ++i) {
       for (int j = i; j < 6; ++j) {
@@ -132,6 +148,7 @@ nlohmann::json comparison_json(const ComparisonContext& ctx, const StiffnessComp
   json effects = json::array();
   for (const auto& e : chain_effects(ctx.chain)) {
     effects.push_back({{"label", e.label},
+                       {"relative_to", e.relative_to},
                        {"max_relative_change", e.max_relative_change},
                        {"moved", e.moved},
                        {"eigenvalues", e.eigenvalues},
@@ -166,15 +183,15 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
   if (!ctx.chain.empty()) {
     s += "\nwhere they differ and why (each step changes one assumption):\n";
     for (const auto& e : chain_effects(ctx.chain)) {
-      s += fmt::format("  {:<40} max change {:>9.3g} %  {}\n", e.label, 100.0 * e.max_relative_change,
-                       fmt::join(e.moved, ", "));
+      s += fmt::format("  {:<40} max change {:>9.3g} %  {}{}\n", e.label, 100.0 * e.max_relative_change,
+                       fmt::join(e.moved, ", "), from_note(e));
     }
     s += "\neigenvalues of each step (ascending; change from the step before, weakest paired with weakest):\n";
     for (const auto& e : chain_effects(ctx.chain)) {
       s += fmt::format("  {:<40}", e.label);
       for (std::size_t k = 0; k < 6; ++k)
         s += fmt::format(" {:>10.4e} ({:+8.3f}%)", e.eigenvalues[k], 100.0 * e.eigenvalue_change[k]);
-      s += "\n";
+      s += from_note(e) + "\n";
     }
   }
   for (const auto& f : ctx.files) s += fmt::format("wrote {}\n", f);
@@ -229,7 +246,7 @@ std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessCom
          "(the weakest paired with the weakest):\n\n| step | λ1 | λ2 | λ3 | λ4 | λ5 | λ6 "
          "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& e : chain_effects(ctx.chain)) {
-      s += fmt::format("| {} |", e.label);
+      s += fmt::format("| {}{} |", e.label, from_note(e));
       for (std::size_t k = 0; k < 6; ++k)
         s += fmt::format(" {:.4e} ({:+.3f} %) |", e.eigenvalues[k], 100.0 * e.eigenvalue_change[k]);
       s += "\n";
@@ -285,8 +302,8 @@ std::string comparison_html(const ComparisonContext& ctx, const StiffnessCompari
     for (const auto& e : chain_effects(ctx.chain)) {
       std::vector<std::string> eig;
       for (std::size_t k = 0; k < 6; ++k) eig.push_back(fmt::format("{:+.3g} %", 100.0 * e.eigenvalue_change[k]));
-      s += fmt::format("<li><b>{}</b>: {}. Largest change {:.3g} %{}; eigenvalues, weakest first: {}</li>\n",
-                       esc(e.label), esc(e.assumption), 100.0 * e.max_relative_change,
+      s += fmt::format("<li><b>{}</b>{}: {}. Largest change {:.3g} %{}; eigenvalues, weakest first: {}</li>\n",
+                       esc(e.label), esc(from_note(e)), esc(e.assumption), 100.0 * e.max_relative_change,
                        e.moved.empty() ? std::string() : "; moved: " + esc(fmt::format("{}", fmt::join(e.moved, ", "))),
                        esc(fmt::format("{}", fmt::join(eig, ", "))));
     }

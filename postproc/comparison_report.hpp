@@ -14,6 +14,7 @@ namespace pkm::postproc {
 struct ChainEntry {
   std::string label;
   std::string assumption;
+  std::string relative_to;  ///< the label of the step it changes; empty: the step before
   Matrix6 stiffness;
 };
 
@@ -38,16 +39,20 @@ struct ComparisonContext {
 [[nodiscard]] std::string comparison_html(const ComparisonContext& ctx, const StiffnessComparison& c);
 
 /// What each step of the chain changes: the entries whose value moves by more than
-/// `threshold` relative to the previous step (over entries above 1e-6 of the largest).
+/// `threshold` relative to its base step (the step before unless the entry names another; over
+/// entries above 1e-6 of the largest).
 struct StepEffect {
   std::string label, assumption;
+  std::string relative_to;    ///< the base step's label
+  bool from_previous = true;  ///< whether the base is the step before
   double max_relative_change = 0.0;
   std::vector<std::string> moved;  ///< "K33 -95.2%" for the largest changes, largest first
   /// Eigenvalues of the step's K (of its symmetric part), ascending, and their relative change
-  /// from the previous step's, paired in ascending order (the weakest with the weakest).
+  /// from the base step's, paired in ascending order (the weakest with the weakest).
   std::array<double, 6> eigenvalues{};
   std::array<double, 6> eigenvalue_change{};
 };
+/// Throws core::Error (internal) when an entry's relative_to names no earlier step.
 [[nodiscard]] std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold = 1e-3);
 
 }  // namespace pkm::postproc

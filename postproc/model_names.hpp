@@ -6,6 +6,10 @@
 
 namespace pkm::postproc {
 
+/// The study model whose records carry a "richardson" block (casefile::StudyModel::
+/// fe_solid_reduced_extrapolated).
+inline constexpr const char* kExtrapolatedSolidModel = "fe_solid_reduced_extrapolated";
+
 /// True for an FE model name ("fe_beam", "fe_solid").
 [[nodiscard]] inline bool is_fe_model_name(const std::string& m) {
   return m.rfind("fe_", 0) == 0;

@@ -1,5 +1,6 @@
 #include "postproc/report_builder.hpp"
 
+#include "postproc/report_extrapolation.hpp"
 #include "postproc/report_fe_eigenvalues.hpp"
 #include "postproc/report_sensitivity.hpp"
 
@@ -325,6 +326,11 @@ json report_data(const ReportInput& in) {
     s["fe_relative_difference"] = fe_rel;
     s["fe_statistics"] = fe_stats;
     s["fe_eigenvalue_change"] = fe_eigen;
+    if (std::find(models.begin(), models.end(), kExtrapolatedSolidModel) != models.end()) {
+      if (json x = extrapolation_summary(poses, in.records, kExtrapolatedSolidModel); !x.is_null()) {
+        s["extrapolation"] = std::move(x);
+      }
+    }
     s["q_display"] = {q1, q2, q3};
     s["status"] = status;
     s["diagonal"] = diag;

@@ -8,6 +8,7 @@
 
 #include "core/text_escape.hpp"
 #include "postproc/report_builder.hpp"
+#include "postproc/report_extrapolation.hpp"
 
 namespace pkm::postproc {
 
@@ -275,6 +276,7 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
         }
       }
     }
+    if (s.contains("extrapolation")) h += extrapolation_html(s["name"].get<std::string>(), s["extrapolation"]);
     // Sensitivity: which input dominates each diagonal entry over the set, and how often.
     if (s.contains("sensitivity")) {
       for (const auto& [model, sens] : s["sensitivity"].items()) {

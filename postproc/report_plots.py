@@ -17,6 +17,10 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
                               inputs that move them most
   <set>_band_<model>          the first-order relative standard deviation sd(K)/K of kx..kw from
                               the case's [sensitivity] spread (with uncertain inputs)
+  <set>_extrapolation    the Richardson-extrapolated solid leg (fe_solid_reduced_extrapolated): the
+                         observed order of each eigenvalue over the grid (row 1), the estimated
+                         error of the finest mesh, |lambda_fine - lambda*|/|lambda*| (row 2, where
+                         extrapolated), and the change between the two finest meshes (row 3)
   convergence_<n>        mesh convergence of study n: |f_h - f_extrapolated| / |f_extrapolated| of
                          each eigenvalue against the element size (log-log, observed order in the
                          legend), and f_h / f_beam against the element size
@@ -177,6 +181,31 @@ def sensitivity_figures(s, out):
                            f"({sens.get('spread', '')})", f"band_{model}", out, 1, band_panel)
 
 
+def extrapolation_figure(s, out):
+    x = s.get("extrapolation")
+    if x is None:
+        return
+    n1, n2 = s["grid"]
+    a1, a2 = np.array(s["axis1_deg"], float), np.array(s["axis2_deg"], float)
+
+    rows = [("order", "observed order p", 1.0, "p"),
+            ("error", "estimated error of the finest mesh", 100.0, "%"),
+            ("finest_change", "change between the two finest meshes", 100.0, "%")]
+
+    def panel(ax, row, d):
+        key, title, scale, unit = rows[row]
+        values = arr(x[key][d], (n1, n2))
+        ax.set_title(f"lambda{d + 1}: {title}")
+        if np.all(np.isnan(values)):
+            return None
+        pcm = ax.pcolormesh(a2, a1, scale * values, shading="nearest", cmap="viridis", rasterized=True)
+        return pcm, unit
+
+    h = [1e3 * v for v in x["element_sizes_m"]]
+    grid_panels(s, f"Richardson extrapolation of the reduced solid leg, h = {h[0]:.3g}, {h[1]:.3g}, {h[2]:.3g} mm "
+                f"(blank: not monotone or outside the order band {x['order_band']})", "extrapolation", out, 3, panel)
+
+
 def index_figures(s, models, out):
     fig, axs = plt.subplots(2, 3, figsize=(15, 8), squeeze=False, layout="constrained")
     for d in range(6):
@@ -260,6 +289,7 @@ def main():
         if "grid" in s:
             grid_figures(s, data["models"], data["comparisons"], out)
             sensitivity_figures(s, out)
+            extrapolation_figure(s, out)
         else:
             index_figures(s, data["models"], out)
     for c in data["chosen"]:

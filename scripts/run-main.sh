@@ -29,8 +29,8 @@ echo "== pkmfem compare cases/default.toml --model consistent --theory euler_ber
 echo "== pkmfem compare cases/default.toml --fe solid --out $out/solid  (the links as tet10 tubes, ~300k DOFs)"
 ./build/apps/pkmfem compare cases/default.toml --fe solid --no-chain --out "$out/solid" | tee "$out/compare_solid.txt"
 echo "== pkmfem compare cases/default.toml --fe solid_reduced  (the same tet10 links condensed once into superelements,"
-echo "   kept in $out/superelements: the solid leg's stiffness with ~100 DOFs per pose)"
-./build/apps/pkmfem compare cases/default.toml --fe solid_reduced --no-chain --superelement-cache "$out/superelements" \
+echo "   kept in $out/superelements: the solid leg's stiffness with ~100 DOFs per pose; the chain's solid step)"
+./build/apps/pkmfem compare cases/default.toml --fe solid_reduced --superelement-cache "$out/superelements" \
   --out "$out/solid_reduced" | tee "$out/compare_solid_reduced.txt"
 
 echo "== pkmfem joints cases/joints_default.toml  (Ksp, Krp from the solid S and R joints, 3 mesh levels)"

@@ -1,16 +1,19 @@
 """Open pkmfem results in ParaView with a ready view of the deformed leg.
 
     pvpython postproc/paraview/open_results.py RESULTS_DIR [--load-case Fz] [--set NAME]
-                                               [--leg beam|solid] [--pose N]
+                                               [--leg LEG] [--pose N]
                                                [--color displacement|von_mises] [--scale S]
                                                [--screenshot FILE.png] [--state FILE.pvsm]
 or, inside the ParaView GUI: View > Python Shell > Run Script (set RESULTS_DIR in the
 environment variable PKMFEM_RESULTS).
 
 RESULTS_DIR is either a `pkmfem batch` folder, whose vtk/<set>.pvd (beam legs) and
-<set>.solid.pvd (solid legs, when the study ran fe_solid) hold one leg per pose of the set
-(written when the case has [study.outputs] vtk = true; the time slider scrubs through the
-poses, --pose picks the one shown), or a `pkmfem compare --out` folder, whose
+vtk/<set>.<LEG>.pvd hold one leg per pose of the set (written when the case has
+[study.outputs] vtk = true; the time slider scrubs through the poses, --pose picks the one
+shown). LEG is the leg's model: beam (fe_beam, <set>.pvd), solid (fe_solid), solid_reduced
+(fe_solid_reduced, drawn as the full solid at every solid_reduced_vtk_stride-th pose),
+beam_joint_solids and solid_reduced_joint_solids (the same with the joints as solids); by
+default the beam leg, or with --color von_mises the first solid one. Or a `pkmfem compare --out` folder, whose
 leg_load_cases.pvd holds the leg once per unit load case (the time slider scrubs through the
 load cases, --load-case picks the one shown).
 
@@ -111,30 +114,41 @@ def pose_label(index, count, row):
     return label
 
 
+# The leg variants of a batch folder's .pvd files (batch::vtk_variant), and the solid ones
+# (those with a stress field).
+LEGS = ("beam", "solid", "solid_reduced", "beam_joint_solids", "solid_reduced_joint_solids")
+SOLID_LEGS = ("solid", "solid_reduced", "solid_reduced_joint_solids")
+
+
+def leg_of(pvd):
+    """The leg of a batch .pvd: <set>.pvd is the beam leg, <set>.<leg>.pvd another (set names have no dot)."""
+    parts = os.path.basename(pvd)[: -len(".pvd")].split(".", 1)
+    return parts[1] if len(parts) == 2 else "beam"
+
+
 def batch_legs(results, set_name):
-    """The beam and solid .pvd of the chosen pose set of a batch folder (the first set by default)."""
-    beams = sorted(p for p in glob.glob(os.path.join(results, "vtk", "*.pvd")) if not p.endswith(".solid.pvd"))
-    solids = sorted(glob.glob(os.path.join(results, "vtk", "*.solid.pvd")))
-    sets = sorted({os.path.basename(p).split(".")[0] for p in beams + solids})
+    """{leg: .pvd} of the chosen pose set of a batch folder (the first set by default)."""
+    pvds = sorted(p for p in glob.glob(os.path.join(results, "vtk", "*.pvd")) if leg_of(p) in LEGS)
+    sets = sorted({os.path.basename(p).split(".")[0] for p in pvds})
     if not sets:
-        return None, []
+        return None, {}
     name = set_name or sets[0]
     if len(sets) > 1 and not set_name:
         print(f"open_results.py: showing set {name}; the folder also has {', '.join(sets[1:])} (--set)")
-    found = [p for p in (os.path.join(results, "vtk", name + ".pvd"), os.path.join(results, "vtk", name + ".solid.pvd"))
-             if os.path.isfile(p)]
-    return name, found
+    return name, {leg_of(p): p for p in pvds if os.path.basename(p).split(".")[0] == name}
 
 
-def choose_pvd(found, leg, color):
-    """One leg per view: --leg, else the solid one for von Mises colouring, else the beam one."""
-    solid = [p for p in found if p.endswith(".solid.pvd")]
-    beam = [p for p in found if not p.endswith(".solid.pvd")]
-    want = leg or ("solid" if color == "von_mises" else "beam")
-    pick = (solid if want == "solid" else beam) or found
-    if len(found) > 1:
-        print(f"open_results.py: showing {pick[0]}; also {[p for p in found if p != pick[0]][0]} (--leg)")
-    return pick[0]
+def choose_pvd(name, found, leg, color):
+    """One leg per view: --leg, else the first solid one for von Mises colouring, else the beam one."""
+    if leg is not None and leg not in found:
+        sys.exit(f"open_results.py: --leg {leg}: set {name} has no {leg} legs (it has {', '.join(sorted(found))})")
+    solids = [g for g in SOLID_LEGS if g in found]
+    want = leg or (solids[0] if color == "von_mises" and solids else "beam")
+    pick = want if want in found else next(g for g in LEGS if g in found)
+    others = [g for g in LEGS if g in found and g != pick]
+    if others:
+        print(f"open_results.py: showing the {pick} legs; also {', '.join(others)} (--leg)")
+    return found[pick], pick
 
 
 def open_batch(a):
@@ -142,7 +156,7 @@ def open_batch(a):
     name, found = batch_legs(a.results, a.set)
     if not found:
         return None
-    pvd = choose_pvd(found, a.leg, a.color)
+    pvd, kind = choose_pvd(name, found, a.leg, a.color)
     steps = pvd_steps(pvd)
     if not 0 <= a.pose < len(steps):
         sys.exit(f"open_results.py: --pose {a.pose}: {pvd} has poses 0 to {len(steps) - 1}")
@@ -150,7 +164,6 @@ def open_batch(a):
     labels = [pose_label(i, len(steps), rows.get(os.path.basename(f).split(".")[0]))
               for i, (_, _, f) in enumerate(steps)]
     case = read_json(os.path.join(a.results, "study.json")).get("case_name", os.path.basename(a.results))
-    kind = "solid" if pvd.endswith(".solid.pvd") else "beam"
     title = f"{case}: pose set {name}, {kind} leg (pkmfem batch)"
     return Leg(pvd, "batch", title, steps, a.pose, f"displacement_m_{a.load_case}", a.load_case, labels)
 
@@ -392,7 +405,7 @@ def main(argv):
     p.add_argument("results", nargs="?", default=os.environ.get("PKMFEM_RESULTS", "."))
     p.add_argument("--load-case", default="Fz", choices=LOAD_CASES)
     p.add_argument("--set", default=None, help="pose set name (default: the first of the folder)")
-    p.add_argument("--leg", default=None, choices=["beam", "solid"], help="when the set has both legs")
+    p.add_argument("--leg", default=None, choices=LEGS, help="which leg, when the set has several")
     p.add_argument("--pose", type=int, default=0, help="index of the pose shown (batch folders)")
     p.add_argument("--color", default="displacement", choices=["displacement", "von_mises"])
     p.add_argument("--scale", type=float, default=None, help="warp scale factor (default: automatic)")

@@ -12,6 +12,7 @@ pkm_add_test(NAME batch_tests SOURCES batch_store_test.cpp batch_report_test.cpp
 # Slow: meshes link bodies with Gmsh (libgmsh's leaks trip LeakSanitizer in the fast set).
 pkm_add_test(NAME batch_reduced_tests SOURCES batch_reduced_test.cpp LIBS pkm_batch_test_support LABELS slow)
 pkm_add_test(NAME batch_joint_solids_tests SOURCES batch_joint_solids_test.cpp LIBS pkm_batch_test_support LABELS slow)
+pkm_add_test(NAME batch_extrapolated_tests SOURCES batch_extrapolated_test.cpp LIBS pkm_batch_test_support LABELS slow)
 pkm_add_test(NAME batch_cli_tests SOURCES batch_cli_test.cpp LIBS pkm_batch_test_support LABELS slow RUNS_PKMFEM)
 pkm_add_test(NAME batch_interrupt_tests SOURCES batch_interrupt_test.cpp LIBS pkm_batch_test_support
              LABELS slow SERIAL RUNS_PKMFEM)

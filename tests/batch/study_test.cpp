@@ -63,6 +63,28 @@ TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
       "[study]\nmodels = [\"fe_beam\"]\n[[study.poses]]\nkind = \"subworkspace\"\nconfiguration = \"I\"\n"
       "grid = [1, 5]\n");
   EXPECT_NE(e.find("grid"), std::string::npos) << e;
+  for (const char* ratio : {"1.05", "3.5", "\"fast\""}) {
+    e = error_of(std::string("[study]\nmodels = [\"fe_solid_reduced_extrapolated\"]\nextrapolation_ratio = ") + ratio +
+                 "\n" + kGrid);
+    EXPECT_NE(e.find("study_test.toml:"), std::string::npos) << e;
+    EXPECT_NE(e.find("[study] extrapolation_ratio"), std::string::npos) << e;
+    EXPECT_NE(e.find(ratio), std::string::npos) << e;
+    EXPECT_NE(e.find("[1.1, 3]"), std::string::npos) << e;
+  }
+  EXPECT_EQ(with_study("[study]\nmodels = [\"fe_solid_reduced_extrapolated\"]\nextrapolation_ratio = 2\n" + kGrid)
+                .study->extrapolation_ratio,
+            2.0);
+  for (const char* band : {"[6, 2]", "[0, 2]", "[1, 2, 3]", "[1, 30]", "4"}) {
+    e = error_of(std::string("[study]\nmodels = [\"fe_solid_reduced_extrapolated\"]\nextrapolation_orders = ") + band +
+                 "\n" + kGrid);
+    EXPECT_NE(e.find("[study] extrapolation_orders"), std::string::npos) << band << ": " << e;
+    EXPECT_NE(e.find("0 < min < max <= 20"), std::string::npos) << e;
+  }
+  const auto orders =
+      with_study("[study]\nmodels = [\"fe_solid_reduced_extrapolated\"]\nextrapolation_orders = [1, 5.5]\n" + kGrid)
+          .study->extrapolation_orders;
+  EXPECT_EQ(orders[0], 1.0);
+  EXPECT_EQ(orders[1], 5.5);
   // A case without [study] still loads.
   EXPECT_FALSE(casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml").study.has_value());
 }

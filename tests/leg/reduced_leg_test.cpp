@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 
+#include "analytic/stiffness_model.hpp"
 #include "casefile/case_file.hpp"
 #include "fem/error.hpp"
 #include "fem/static_analysis.hpp"
@@ -22,7 +23,10 @@
 #include "mesh/link_body.hpp"
 #include "mesh/reduced_leg_expansion.hpp"
 #include "mesh/tube_mesher.hpp"
+#include "pipeline/assumption_chain.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/superelement_store.hpp"
+#include "postproc/comparison_report.hpp"
 
 namespace pkm {
 namespace {
@@ -262,6 +266,80 @@ TEST(LinkSuperelement, FreeLinkBodyHeldAtItsRootIsTheMonolithicCantilever) {
   std::cout << "link body: " << rep.model_dofs << " DOFs condensed in " << rep.seconds
             << " s; held-root tip compliance vs monolithic (scaled) " << worst << "\n";
   EXPECT_LT(worst, 1e-9);
+}
+
+// A case whose [fe] is the reduced solid leg gains the chain's solid step, after the Timoshenko
+// beam leg with all springs: its K is that leg with the links as the [fe] solids, built here;
+// and with bonded joint solids too, the joint steps (which change the beam leg) are measured
+// from the beam leg, not from the solid step before them.
+TEST(ReducedLegChain, TheSolidStepIsTheReducedLegAndTheJointStepsAreMeasuredFromTheBeamLeg) {
+  pipeline::use_superelement_folder("");  // memory only
+  const auto c = casefile::load_case(
+      std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
+      {"fe.discretisation=\"solid_reduced\"", "fe.element_size_mm=2", "fe.joint_springs=\"bonded_solids\"",
+       "joints.mesh.element_size_mm=3", "joints.mesh.interface_element_size_mm=1.5"});
+  const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+  const auto chain = pipeline::assumption_chain(c, st);
+  std::vector<std::string> labels;
+  for (const auto& s : chain) labels.push_back(s.label);
+  const std::vector<std::string> expected{"paper",
+                                          "paper_unscaled_rows",
+                                          "consistent",
+                                          "fe_beam_euler_bernoulli",
+                                          "fe_beam_timoshenko",
+                                          "fe_beam_timoshenko_all_springs",
+                                          "fe_solid_reduced_all_springs",
+                                          "fe_beam_timoshenko_joint_solid_springs",
+                                          "fe_beam_timoshenko_bonded_joint_solids",
+                                          "consistent_joint_solids"};
+  ASSERT_EQ(labels, expected);
+
+  // The solid step: the reduced leg with springs in every coupled translation, built here,
+  // homogenised by a = 0.28 m about the paper model's reference point.
+  casefile::FeSpec fe = c.fe;
+  fe.joint_springs = mesh::JointRepresentation::all_coupled;
+  analytic::ModelOptions paper = c.analytic;
+  paper.model = analytic::ModelKind::paper;
+  const auto conv =
+      analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, paper, c.mechanism.platform_side_m), st)
+          .stiffness;
+  const auto ev = pipeline::evaluate_fe(c, fe, st, conv.reference_point_m);
+  Eigen::Matrix<double, 6, 1> h;
+  h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
+  const Matrix6 direct = h.asDiagonal() * ev->condensation.stiffness * h.asDiagonal();
+  EXPECT_LT((chain[6].stiffness - direct).cwiseAbs().maxCoeff(), 1e-12 * direct.cwiseAbs().maxCoeff());
+  EXPECT_EQ(chain[6].relative_to, "");
+  EXPECT_EQ(chain[7].relative_to, "fe_beam_timoshenko_all_springs");
+
+  std::vector<postproc::ChainEntry> entries;
+  for (const auto& s : chain) entries.push_back({s.label, s.assumption, s.relative_to, s.stiffness});
+  const auto effects = postproc::chain_effects(entries);
+  ASSERT_EQ(effects.size(), chain.size() - 1);
+  auto ascending = [](const Matrix6& k) {
+    return Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (k + k.transpose())).eigenvalues().eval();
+  };
+  const auto beam = ascending(chain[5].stiffness), solid = ascending(chain[6].stiffness),
+             joint_springs = ascending(chain[7].stiffness), bonded = ascending(chain[8].stiffness);
+  for (int i = 0; i < 6; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    // The solid step from the beam leg. The tube (2 mm tets) is stiffer than the Timoshenko beam
+    // (its rigid end faces, and a displacement model's discretisation only adds stiffness), by
+    // less than 1 % (0.1-0.2 % converged, docs/superelements.md).
+    EXPECT_NEAR(effects[5].eigenvalue_change[k], (solid[i] - beam[i]) / beam[i], 1e-12);
+    EXPECT_GT(effects[5].eigenvalue_change[k], 0.0) << "lambda" << i + 1;
+    EXPECT_LT(effects[5].eigenvalue_change[k], 0.01) << "lambda" << i + 1;
+    // The joint-solid springs from the beam leg, the bonded solids from the step before.
+    EXPECT_NEAR(effects[6].eigenvalue_change[k], (joint_springs[i] - beam[i]) / beam[i], 1e-12);
+    EXPECT_NEAR(effects[7].eigenvalue_change[k], (bonded[i] - joint_springs[i]) / joint_springs[i], 1e-12);
+  }
+  EXPECT_TRUE(effects[5].from_previous);
+  EXPECT_FALSE(effects[6].from_previous);
+  EXPECT_EQ(effects[6].relative_to, "fe_beam_timoshenko_all_springs");
+  EXPECT_TRUE(effects[7].from_previous);
+
+  // A base that is not an earlier step is pkmfem's own error.
+  entries[3].relative_to = "no_such_step";
+  EXPECT_THROW((void)postproc::chain_effects(entries), core::Error);
 }
 
 }  // namespace

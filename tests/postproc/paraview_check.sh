@@ -51,6 +51,24 @@ sed -e 's/^grid = \[37, 73\]/grid = [2, 2]/' -e 's/^vtk = false/vtk = true/' \
 grep -q "fig8.solid.pvd: warp displacement_m_Fz .* coloured by von_mises_Pa_Fz" "$work/open_results_solid.log"
 test -s "$work/open_results_solid.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
 
+echo "== batch with the reduced solid leg (2 x 2 poses, tet10 6 mm): <set>.solid_reduced.pvd, drawn as the full solid"
+sed -e 's/^grid = \[37, 73\]/grid = [2, 2]/' -e 's/^vtk = false/vtk = true/' \
+  -e 's/^solid_reduced_vtk_stride = .*/solid_reduced_vtk_stride = 1/' \
+  -e 's/^models = .*/models = ["analytic_consistent", "fe_beam", "fe_solid_reduced"]/' \
+  "$src/cases/config1_subworkspace.toml" >"$work/reduced_study.toml"
+grep -q '^solid_reduced_vtk_stride = 1' "$work/reduced_study.toml"
+"$pkmfem" batch "$work/reduced_study.toml" --set fe.element_size_mm=6 --superelement-cache "$work/superelements" \
+  --out "$work/reduced_batch" >"$work/reduced_batch.log" 2>&1
+"$pvpython" "$open_results" "$work/reduced_batch" --leg solid_reduced --pose 1 --color von_mises \
+  --screenshot "$work/open_results_reduced.png" | tee "$work/open_results_reduced.log"
+grep -q "showing the solid_reduced legs; also beam" "$work/open_results_reduced.log"
+grep -q "fig8.solid_reduced.pvd: warp displacement_m_Fz .* coloured by von_mises_Pa_Fz" "$work/open_results_reduced.log"
+test -s "$work/open_results_reduced.png" || { echo "open_results.py wrote no screenshot" >&2; exit 1; }
+if "$pvpython" "$open_results" "$work/reduced_batch" --leg solid >"$work/open_results_missing.log" 2>&1; then
+  echo "open_results.py accepted --leg solid for a folder without solid legs" >&2; exit 1
+fi
+grep -q "has no solid legs (it has beam, solid_reduced)" "$work/open_results_missing.log"
+
 echo "== open_results.py's states (saved beside its screenshots) load back and show the same views"
 "$pvpython" "$src/postproc/paraview/check_state.py" "$work/open_results_compare.pvsm" "$work/open_results.pvsm" \
   "$work/open_results_solid.pvsm"
