@@ -2,6 +2,7 @@
 
 #include <gmsh.h>
 
+#include <array>
 #include <exception>
 #include <mutex>
 
@@ -16,8 +17,18 @@ namespace {
 std::mutex g_mutex;
 thread_local bool t_holding = false;
 
+// The meshing options pkmfem's meshers set (mesh/*.cpp, tests/support). clear() keeps options, so
+// without a reset one mesher's settings would leak into the next session's mesh (a tube meshed
+// after a joint would differ from the same tube in a fresh process). Each session starts with
+// these at the values Gmsh had when initialized. A mesher that sets another option adds it here.
+constexpr std::array<const char*, 7> kMeshOptions{"Mesh.MeshSizeMax",           "Mesh.MeshSizeMin",
+                                                  "Mesh.MeshSizeFromCurvature", "Mesh.MeshSizeExtendFromBoundary",
+                                                  "Mesh.MeshSizeFromPoints",    "Mesh.SecondOrderIncomplete",
+                                                  "Mesh.SecondOrderLinear"};
+
 struct ProcessGmsh {
   bool initialized = false;
+  std::array<double, kMeshOptions.size()> defaults{};
   ~ProcessGmsh() {
     if (!initialized) return;
     try {
@@ -40,7 +51,10 @@ GmshSession::GmshSession(bool verbose) : exceptions_at_start_(std::uncaught_exce
     if (!g_gmsh.initialized) {
       gmsh::initialize(0, nullptr, false);
       g_gmsh.initialized = true;
+      for (std::size_t i = 0; i < kMeshOptions.size(); ++i)
+        gmsh::option::getNumber(kMeshOptions[i], g_gmsh.defaults[i]);
     }
+    for (std::size_t i = 0; i < kMeshOptions.size(); ++i) gmsh::option::setNumber(kMeshOptions[i], g_gmsh.defaults[i]);
     gmsh::option::setNumber("General.Terminal", verbose ? 1 : 0);
     gmsh::option::setNumber("General.Verbosity", verbose ? 5 : 0);
   } catch (...) {

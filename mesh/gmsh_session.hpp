@@ -17,7 +17,9 @@ class GmshError : public core::Error {
 };
 
 /// One Gmsh session: exclusive use of the process's Gmsh instance (initialized on first use,
-/// finalized at exit) with empty models at its start and end (gmsh::clear). Gmsh has
+/// finalized at exit) with empty models at its start and end (gmsh::clear) and the meshing
+/// options pkmfem sets back at Gmsh's defaults at its start, so a mesh does not depend on what
+/// the process meshed before. Gmsh has
 /// process-global state and is not thread-safe: a session on another thread waits for this
 /// one to end; a second session on the same thread throws GmshError. `verbose` = false
 /// silences Gmsh's terminal. A session left by an exception (a Gmsh failure, say a tube its

@@ -12,7 +12,7 @@ namespace {
 
 /// Raised whenever pkmfem's tube mesher, solid elements or face couplings change what a link
 /// body's superelement is, so that the cache never reuses a body built by another pkmfem.
-constexpr int kLinkBodyRevision = 1;
+constexpr int kLinkBodyRevision = 2;
 
 }  // namespace
 
