@@ -197,6 +197,9 @@ def extrapolation_figure(s, out):
         values = arr(x[key][d], (n1, n2))
         ax.set_title(f"lambda{d + 1}: {title}")
         if np.all(np.isnan(values)):
+            ax.text(0.5, 0.5, "at no pose", ha="center", va="center", transform=ax.transAxes)
+            ax.set_xticks([])
+            ax.set_yticks([])
             return None
         pcm = ax.pcolormesh(a2, a1, scale * values, shading="nearest", cmap="viridis", rasterized=True)
         return pcm, unit
