@@ -18,7 +18,9 @@
 #include "core/atomic_file.hpp"
 #include "joints/joint_extraction.hpp"
 #include "joints/joint_k10_change.hpp"
+#include "mesh/joint_drawing.hpp"
 #include "postproc/joint_vtk.hpp"
+#include "postproc/leg_vtk.hpp"
 #include "postproc/matrix_json.hpp"
 
 namespace pkm::apps {
@@ -362,7 +364,9 @@ void register_joints_command(CLI::App& app) {
   sub->add_option(
       "--out", opts->out,
       "joint stiffness file to write (TOML; default joint_stiffness.toml); the report goes beside it (.md)");
-  sub->add_option("--vtk", opts->vtk, "write spherical_joint.vtu and revolute_joint.vtu (finest level) here");
+  sub->add_option("--vtk", opts->vtk,
+                  "write spherical_joint.vtu and revolute_joint.vtu (finest level) and the same joints as "
+                  "superelements, spherical_joint_superelement.vtu and revolute_joint_superelement.vtu, here");
   sub->add_option("--levels", opts->levels, "refinement levels (default: the case's [joints] levels, 3)")
       ->check(CLI::Range(1, 6));
   sub->callback([opts]() {
@@ -396,6 +400,22 @@ void register_joints_command(CLI::App& app) {
       postproc::write_joint_vtu((dir / "revolute_joint.vtu").string(), x.revolute.finest_mesh, x.revolute.finest, conv);
       s.files.push_back((dir / "spherical_joint.vtu").string());
       s.files.push_back((dir / "revolute_joint.vtu").string());
+      // The same finest meshes as joint superelements, drawn from their two centre nodes.
+      for (const auto& [j, type] :
+           {std::pair{&x.spherical, mesh::JointType::spherical}, std::pair{&x.revolute, mesh::JointType::revolute}}) {
+        progress(fmt::format("{}: the finest level condensed into its joint superelement, drawn under unit loads",
+                             j->joint));
+        const auto body = std::make_shared<const fem::Superelement>(
+            mesh::condense_joint_mesh(j->finest_mesh, fmt::format("{} joint, finest level", j->joint)));
+        const mesh::DrawnJoint d = mesh::draw_joint_unit_loads(body, type);
+        const std::string path = (dir / fmt::format("{}_joint_superelement.vtu", j->joint)).string();
+        postproc::write_leg_vtu(
+            path, d.drawn.leg, fem::DofMap(d.drawn.leg.model), d.drawn.displacements, d.case_names,
+            "the joint superelement's solid recovered from its two centre nodes: mount node held, a unit load at the "
+            "link node in the joint frame (1 N along x, y, z; R also 1 N m about x and z), no load on its other DOFs; "
+            "points 0 and 1 the mount and link nodes; m, Pa");
+        s.files.push_back(path);
+      }
       for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
         for (std::size_t k = 0; k < j->fields.size(); ++k) {
           const std::string name = j->curves[k].direction_name;

@@ -12,5 +12,6 @@ pkm_add_library(mesh SOURCES
   reduced_leg_expansion.cpp
   joint_models.cpp
   joint_superelement.cpp
+  joint_drawing.cpp
   mesh_options.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::fem pkm::geometry PRIVATE Gmsh::Gmsh fmt::fmt)

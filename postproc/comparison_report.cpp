@@ -186,7 +186,8 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
       s += fmt::format("  {:<40} max change {:>9.3g} %  {}{}\n", e.label, 100.0 * e.max_relative_change,
                        fmt::join(e.moved, ", "), from_note(e));
     }
-    s += "\neigenvalues of each step (ascending; change from the step before, weakest paired with weakest):\n";
+    s += "\neigenvalues of each step (ascending; change from the step before or the one named, weakest paired with "
+         "weakest):\n";
     for (const auto& e : chain_effects(ctx.chain)) {
       s += fmt::format("  {:<40}", e.label);
       for (std::size_t k = 0; k < 6; ++k)
@@ -242,7 +243,8 @@ std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessCom
         s += "\n";
       }
     }
-    s += "\nEigenvalues of each step, ascending (of the symmetric part), with the change from the step before "
+    s += "\nEigenvalues of each step, ascending (of the symmetric part), with the change from the step before or the "
+         "one named "
          "(the weakest paired with the weakest):\n\n| step | λ1 | λ2 | λ3 | λ4 | λ5 | λ6 "
          "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& e : chain_effects(ctx.chain)) {

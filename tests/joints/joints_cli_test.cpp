@@ -49,7 +49,8 @@ TEST(JointsCommand, DefaultMeshWritesTheFileAndTheValuesObeyTheNeckBounds) {
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["command"], "joints");
-  for (const char* f : {"k.toml", "k.md", "vtk/spherical_joint.vtu", "vtk/revolute_joint.vtu"}) {
+  for (const char* f : {"k.toml", "k.md", "vtk/spherical_joint.vtu", "vtk/revolute_joint.vtu",
+                        "vtk/spherical_joint_superelement.vtu", "vtk/revolute_joint_superelement.vtu"}) {
     EXPECT_TRUE(fs::exists(dir.path / f)) << f;
   }
   // Complementary energy of the free neck alone (radius 3 mm from z_e = 4 mm to L = 12 mm,

@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <vector>
 
 #include "analytic/subworkspace.hpp"
@@ -19,6 +20,7 @@
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "joints/joint_extraction.hpp"
+#include "mesh/joint_drawing.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/superelement_cache.hpp"
@@ -106,6 +108,47 @@ TEST_F(JointSuperelement, BondedGivesTheExtractedComplianceAndStiffnesses) {
       const double from_matrix = 1.0 / d.dot(ctt * d);
       EXPECT_NEAR(from_matrix / extracted.stiffness_n_per_m[k], 1.0, 1e-9)
           << to_string(t) << " " << extracted.direction_names[k];
+    }
+  }
+}
+
+// The joint superelement drawn under unit forces (mount node held, the link node loaded with no
+// moment): the recovered solid is, node by node, the field of the bonded extraction on the same
+// mesh under a 1 N force along each of its directions (a monolithic solve of the whole mesh).
+TEST_F(JointSuperelement, TheDrawnSolidUnderAUnitForceIsTheExtractionsField) {
+  for (JointType t : {JointType::spherical, JointType::revolute}) {
+    const Joint& j = of(t);
+    const JointStiffness extracted = extract_bonded_stiffness(j.mesh, true);
+    const DrawnJoint d = draw_joint_unit_loads(std::make_shared<const fem::Superelement>(j.superelement), t);
+    ASSERT_EQ(d.case_names.size(), t == JointType::spherical ? 3U : 5U);
+    EXPECT_EQ(d.case_names[2], "Fz");
+    const fem::Model& m = d.drawn.leg.model;
+    const fem::DofMap dofs(m);
+    const std::size_t nodes = j.mesh.mesh.nodes.size();
+    ASSERT_EQ(m.num_nodes(), nodes + 2) << "the mount and link nodes, then every mesh node";
+    double placed = 0.0;
+    for (std::size_t n = 0; n < nodes; ++n)
+      placed = std::max(placed, (m.node(static_cast<fem::NodeId>(n + 2)).position - j.mesh.mesh.nodes[n]).norm());
+    ASSERT_EQ(placed, 0.0);
+    EXPECT_EQ(m.solids().size(), j.mesh.mesh.elements.size());
+    for (std::size_t k = 0; k < extracted.directions.size(); ++k) {
+      const fem::Vec3& dir = extracted.directions[k];
+      const Eigen::VectorXd& field = extracted.displacement_m.col(static_cast<Eigen::Index>(k));
+      double worst = 0.0;
+      for (std::size_t n = 0; n < nodes; ++n) {
+        fem::Vec3 u = fem::Vec3::Zero();
+        for (int c = 0; c < 3; ++c) {
+          const fem::Vec3 uc(d.drawn.displacements(dofs.dof(static_cast<fem::NodeId>(n + 2), 0), c),
+                             d.drawn.displacements(dofs.dof(static_cast<fem::NodeId>(n + 2), 1), c),
+                             d.drawn.displacements(dofs.dof(static_cast<fem::NodeId>(n + 2), 2), c));
+          u += dir[c] * uc;
+        }
+        worst = std::max(worst, (u - field.segment<3>(static_cast<Eigen::Index>(3 * n))).norm());
+      }
+      std::cout << to_string(t) << " drawn under a unit force " << extracted.direction_names[k]
+                << ": largest nodal difference to the extraction's field " << worst / field.cwiseAbs().maxCoeff()
+                << " of its largest displacement\n";
+      EXPECT_LT(worst, 1e-9 * field.cwiseAbs().maxCoeff()) << to_string(t) << " " << extracted.direction_names[k];
     }
   }
 }
