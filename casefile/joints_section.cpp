@@ -63,6 +63,10 @@ mesh::SphericalJointOptions parse_spherical(TableReader r) {
   length(r, "housing_diameter_mm", o.housing_diameter_m);
   length(r, "housing_depth_mm", o.housing_depth_m);
   length(r, "housing_top_mm", o.housing_top_m, true);
+  if (auto v = r.optional_number("housing_tilt_deg")) {
+    r.require_range("housing_tilt_deg", *v, -45.0, 45.0, "deg");
+    o.housing_tilt_rad = core::deg_to_rad(*v);
+  }
   material(r, "stud", o.stud_material);
   material(r, "housing", o.housing_material);
   r.finish();

@@ -276,7 +276,9 @@ casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, cons
                     "the link), x = s2"
                   : "centre at the origin, pin axis y, the eye's arm (link side) along +z; in the leg y = s2, z = k";
     m.freedoms = casefile::joint_freedom_names(j->joint);
-    m.relative_angle_deg = type == mesh::JointType::revolute ? spec.revolute.clevis_angle_rad / core::kPi * 180.0 : 0.0;
+    m.relative_angle_deg =
+        (type == mesh::JointType::revolute ? spec.revolute.clevis_angle_rad : spec.spherical.housing_tilt_rad) /
+        core::kPi * 180.0;
     const core::Matrix6 k = mesh::joint_compliance(j->finest.condensation.compliance, type);
     for (int row = 0; row < 6; ++row)
       for (int col = 0; col < 6; ++col) m.stiffness.push_back(k(row, col));

@@ -161,6 +161,8 @@ JointMesh mesh_spherical_joint(const SphericalJointOptions& o) {
     const int cavity = occ::addSphere(0, 0, 0, rb);
     gmsh::vectorpair housing;
     occ::cut({{3, body}}, {{3, cavity}}, housing, map);
+    const double t = o.housing_tilt_rad;
+    if (t != 0.0) occ::rotate(housing, 0, 0, 0, 1, 0, 0, t);
     gmsh::vectorpair all;
     occ::fragment(stud, housing, all, map);
     occ::synchronize();
@@ -172,8 +174,16 @@ JointMesh mesh_spherical_joint(const SphericalJointOptions& o) {
     std::vector<int> shared;
     std::set_intersection(sa.begin(), sa.end(), sb.begin(), sb.end(), std::back_inserter(shared));
     const double e = 1e-6;
-    const std::vector<int> mount =
-        surfaces_in_box(-rh - e, -rh - e, -o.housing_depth_m - e, rh + e, rh + e, -o.housing_depth_m + e);
+    // The housing's bottom disc (radius r_h at z = -housing_depth) turned about x by t: the box
+    // around the turned disc holds it and no other surface.
+    const double c = std::cos(t), sn = std::sin(t), d = o.housing_depth_m;
+    const double y_mid = d * sn, z_mid = -d * c, y_half = rh * std::abs(c), z_half = rh * std::abs(sn);
+    const std::vector<int> mount = surfaces_in_box(-rh - e, y_mid - y_half - e, z_mid - z_half - e, rh + e,
+                                                   y_mid + y_half + e, z_mid + z_half + e);
+    if (mount.size() != 1) {
+      throw GmshError(
+          fmt::format("mesh_spherical_joint: {} surfaces found as the housing's mounting face, not 1", mount.size()));
+    }
     const std::vector<int> loaded =
         surfaces_in_box(-rn - e, -rn - e, o.stud_length_m - e, rn + e, rn + e, o.stud_length_m + e);
     return mesh_parts({{"stud", o.stud_material, stud_v}, {"housing", o.housing_material, housing_v}}, shared, mount,

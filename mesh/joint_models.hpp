@@ -59,13 +59,18 @@ struct SphericalJointOptions {
   double housing_diameter_m = 20.0e-3;
   double housing_depth_m = 9.0e-3;  ///< ball centre to the housing's mounting face
   double housing_top_m = 2.5e-3;    ///< ball centre to the housing's top face (>0: the socket wraps past the equator)
+  /// The stud turned in its socket: the housing (with its mounting face) turned about the x axis
+  /// through the ball centre, the stud staying along z, rad.
+  double housing_tilt_rad = 0.0;
   fem::IsotropicMaterial stud_material{210.0e9, 0.3};     ///< steel
   fem::IsotropicMaterial housing_material{210.0e9, 0.3};  ///< steel
   JointMeshOptions mesh;
 };
 /// Throws GmshError naming the values unless 0 < r_n < r_b < r_h, sqrt(r_b^2 - r_n^2) >
 /// housing_top > -r_b (the neck clears the socket and there is a socket), housing_depth > r_b,
-/// stud_length > sqrt(r_b^2 - r_n^2), the materials are valid and the sizes positive.
+/// stud_length > sqrt(r_b^2 - r_n^2), the materials are valid and the sizes positive; and, with
+/// the housing tilted by t, unless the neck still clears the socket's rim:
+/// housing_top tan|t| + r_n / cos t < sqrt(r_b^2 - housing_top^2).
 void validate(const SphericalJointOptions& options);
 
 /// Revolute (R) joint; defaults sized for the paper's 10 mm links (a 5 mm pin).

@@ -46,9 +46,9 @@ std::string identity(const JointBody& b) {
     const SphericalJointOptions& s = b.spherical;
     geometry = fmt::format(
         "spherical; ball_diameter_m {:.17g}; neck_diameter_m {:.17g}; stud_length_m {:.17g}; housing_diameter_m "
-        "{:.17g}; housing_depth_m {:.17g}; housing_top_m {:.17g}; {}; {}",
+        "{:.17g}; housing_depth_m {:.17g}; housing_top_m {:.17g}; housing_tilt_rad {:.17g}; {}; {}",
         s.ball_diameter_m, s.neck_diameter_m, s.stud_length_m, s.housing_diameter_m, s.housing_depth_m, s.housing_top_m,
-        material_text("stud", s.stud_material), material_text("housing", s.housing_material));
+        s.housing_tilt_rad, material_text("stud", s.stud_material), material_text("housing", s.housing_material));
   } else {
     const RevoluteJointOptions& r = b.revolute;
     geometry = fmt::format(
@@ -66,10 +66,11 @@ std::string identity(const JointBody& b) {
 
 std::string describe(const JointBody& b) {
   const JointMeshOptions& m = mesh_of(b);
-  const std::string angle =
-      b.type == JointType::revolute && b.revolute.clevis_angle_rad != 0.0
-          ? fmt::format(", clevis at {:+.3g} deg", b.revolute.clevis_angle_rad * 180.0 / core::kPi)
-          : std::string();
+  std::string angle;
+  if (b.type == JointType::revolute && b.revolute.clevis_angle_rad != 0.0)
+    angle = fmt::format(", clevis at {:+.3g} deg", b.revolute.clevis_angle_rad * 180.0 / core::kPi);
+  if (b.type == JointType::spherical && b.spherical.housing_tilt_rad != 0.0)
+    angle = fmt::format(", housing tilted {:+.3g} deg", b.spherical.housing_tilt_rad * 180.0 / core::kPi);
   return fmt::format("{}, tet10 {:.3g} / {:.3g} mm, bonded{}", to_string(b.type), m.effective_element_size_m() * 1e3,
                      m.effective_interface_element_size_m() * 1e3, angle);
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/units.hpp"
 #include "fem/error.hpp"
@@ -64,6 +65,16 @@ void validate(const SphericalJointOptions& o) {
         "d_neck={} d_housing={} housing_top={} housing_depth={} stud_length={} [m]",
         neck_exit, neck_exit, o.ball_diameter_m, o.neck_diameter_m, o.housing_diameter_m, o.housing_top_m,
         o.housing_depth_m, o.stud_length_m));
+  }
+  const double t = o.housing_tilt_rad, rim = std::sqrt(rb * rb - o.housing_top_m * o.housing_top_m);
+  if (!(std::abs(t) < 0.5 * core::kPi && o.housing_top_m * std::tan(std::abs(t)) + rn / std::cos(t) < rim)) {
+    throw GmshError(fmt::format(
+        "SphericalJointOptions: the housing tilted by {:.4g} deg does not clear the neck: need housing_top tan|t| + "
+        "r_neck / cos t = {:.4g} < sqrt(r_ball^2 - housing_top^2) = {:.4g} [m]",
+        t * 180.0 / core::kPi,
+        std::abs(t) < 0.5 * core::kPi ? o.housing_top_m * std::tan(std::abs(t)) + rn / std::cos(t)
+                                      : std::numeric_limits<double>::infinity(),
+        rim));
   }
   check_material(o.stud_material, "SphericalJointOptions", "stud_material");
   check_material(o.housing_material, "SphericalJointOptions", "housing_material");

@@ -173,6 +173,15 @@ TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
   EXPECT_NEAR(casefile::parse_case(base + "[joints.revolute]\nclevis_angle_deg = -12\n", "test.toml")
                   .joints.revolute.clevis_angle_rad,
               -12.0 * core::kPi / 180.0, 1e-15);
+  e = err("[joints.spherical]\nhousing_tilt_deg = 60\n");
+  EXPECT_NE(e.find("[joints.spherical] housing_tilt_deg"), std::string::npos) << e;
+  EXPECT_NE(e.find("60"), std::string::npos) << e;
+  // 30 deg is in range, but the default socket's rim then cuts the neck (the limit is ~23 deg).
+  e = err("[joints.spherical]\nhousing_tilt_deg = 30\n");
+  EXPECT_NE(e.find("does not clear the neck"), std::string::npos) << e;
+  EXPECT_NEAR(casefile::parse_case(base + "[joints.spherical]\nhousing_tilt_deg = -12\n", "test.toml")
+                  .joints.spherical.housing_tilt_rad,
+              -12.0 * core::kPi / 180.0, 1e-15);
   e = err("[joints.revolute]\npin_poisson_ratio = 0.5\n");
   EXPECT_NE(e.find("[joints.revolute] pin_poisson_ratio"), std::string::npos) << e;
   e = err("[joints]\nlevels = 9\n");

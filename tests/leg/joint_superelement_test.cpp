@@ -7,8 +7,12 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -397,6 +401,91 @@ TEST_F(JointSuperelement, TheRJointsTurnOverTheMapsMovesTheLegByLessThanOnePerce
           configuration == geometry::Configuration::I ? "I" : "III", angle * 180.0 / core::kPi,
           100.0 * (c1(3, 3) / c0(3, 3) - 1.0), 100.0 * (c1(2, 2) / c0(2, 2) - 1.0), 100.0 * worst);
       EXPECT_LT(worst, 0.01);
+    }
+  }
+}
+
+// The pose, S joint: the stud turns in its socket as the platform turns against the link. Over
+// both maps the stud's axis in the platform frame (the housing is the platform's, mounted along
+// the link at the map's centre) moves by at most Theta from its direction at the map's centre.
+// That is more than the default socket lets the stud turn before its neck meets the rim (printed),
+// so the study uses a shallower socket (its top 1 mm above the ball centre instead of 2.5 mm),
+// which clears Theta. The S joint built with its housing tilted by -Theta, 0 and +Theta about x,
+// and the same turned a quarter about the stud's axis (a tilt about y: both parts are
+// axisymmetric, so that is the matrix rotated about z), must move every eigenvalue of the leg by
+// less than 1 %, so that one angle serves every pose of the maps.
+TEST_F(JointSuperelement, TheSJointsTurnOverTheMapsMovesTheLegByLessThanOnePercent) {
+  const auto p = geometry::tian2019_parameters();
+  double theta_max = 0.0;
+  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto centre = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
+    for (int i = 0; i < 37; ++i) {
+      for (int j = 0; j < 73; ++j) {
+        const auto st =
+            geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, i / 36.0, j / 72.0));
+        for (std::size_t l = 0; l < 3; ++l) {
+          const fem::Vec3 now = st.rotation.transpose() * st.limbs[l].link_axis;
+          const fem::Vec3 then = centre.rotation.transpose() * centre.limbs[l].link_axis;
+          theta_max = std::max(theta_max, std::acos(std::clamp(now.dot(then), -1.0, 1.0)));
+        }
+      }
+    }
+  }
+  // The default socket's limit: housing_top tan t + r_neck / cos t = sqrt(r_ball^2 - housing_top^2).
+  const SphericalJointOptions defaults;
+  const double rb = 0.5 * defaults.ball_diameter_m, rn = 0.5 * defaults.neck_diameter_m, top = defaults.housing_top_m;
+  double lo = 0.0, hi = 0.5 * core::kPi - 1e-9;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (top * std::tan(mid) + rn / std::cos(mid) < std::sqrt(rb * rb - top * top) ? lo : hi) = mid;
+  }
+  std::printf(
+      "the S-joint angle moves by at most %.3f deg over the maps; the default socket lets the stud turn by "
+      "%.3f deg\n",
+      theta_max * 180.0 / core::kPi, lo * 180.0 / core::kPi);
+  ASSERT_GT(theta_max, 0.0);
+  auto shallow = [](double tilt) {
+    JointBody b = coarse(JointType::spherical);
+    b.spherical.housing_top_m = 1.0e-3;
+    b.spherical.housing_tilt_rad = tilt;
+    return joint_stiffness_matrix(condense_joint_body(b), JointType::spherical);
+  };
+  const Matrix6 base = shallow(0.0);
+  Matrix6 quarter = Matrix6::Zero();  // a quarter turn about z, on forces and moments
+  const fem::Mat3 rz = Eigen::AngleAxisd(0.5 * core::kPi, fem::Vec3::UnitZ()).toRotationMatrix();
+  quarter.topLeftCorner<3, 3>() = rz;
+  quarter.bottomRightCorner<3, 3>() = rz;
+  std::vector<std::pair<std::string, Matrix6>> turned;
+  for (double angle : {-theta_max, theta_max}) {
+    const Matrix6 k = shallow(angle);
+    turned.emplace_back(fmt::format("{:+.2f} deg about x", angle * 180.0 / core::kPi), k);
+    turned.emplace_back(fmt::format("{:+.2f} deg about y", angle * 180.0 / core::kPi),
+                        quarter * k * quarter.transpose());
+  }
+  const Matrix6 c0 = joint_compliance(base, JointType::spherical);
+  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto st = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
+    LegBeamOptions o;
+    o.joint_springs = JointRepresentation::bonded_solids;
+    LegFeProperties props;
+    props.r_joint_matrix = of(JointType::revolute).matrix;
+    auto eigenvalues = [&](const Matrix6& s_matrix) {
+      props.s_joint_matrix = s_matrix;
+      const LegFeModel leg = build_leg_beam_model(st, props, o);
+      return Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness_of(leg.model, leg.reference_node)).eigenvalues().eval();
+    };
+    const Eigen::Matrix<double, 6, 1> straight = eigenvalues(base);
+    for (const auto& [name, k] : turned) {
+      const Matrix6 c1 = joint_compliance(k, JointType::spherical);
+      const Eigen::Matrix<double, 6, 1> ev = eigenvalues(k);
+      double worst = 0.0;
+      for (int e = 0; e < 6; ++e) worst = std::max(worst, std::abs(ev[e] - straight[e]) / straight[e]);
+      std::printf(
+          "configuration %s, housing at %s: S compliance along the stud %+.3f %%, across it (x, y) %+.3f %%, %+.3f %%; "
+          "the leg's eigenvalues move by at most %.3f %%\n",
+          configuration == geometry::Configuration::I ? "I" : "III", name.c_str(), 100.0 * (c1(2, 2) / c0(2, 2) - 1.0),
+          100.0 * (c1(0, 0) / c0(0, 0) - 1.0), 100.0 * (c1(1, 1) / c0(1, 1) - 1.0), 100.0 * worst);
+      EXPECT_LT(worst, 0.01) << name;
     }
   }
 }
