@@ -181,17 +181,37 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (!pose) throw CaseError(fmt::format("{}: missing required table [pose]", origin));
   c.pose = parse_pose(*pose);
   if (auto ws = r.table("workspace")) c.workspace = parse_workspace(*ws, c.pose.configuration);
-  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph, &c.joint_stiffness_file);
+  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph, &c.joint_stiffness_file, &c.joint_matrices);
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
+  if (c.fe.joint_matrices == JointMatrixSource::joint_stiffness_file) {
+    if (c.joint_stiffness_file.empty()) {
+      throw CaseError(
+          fmt::format("{}: [fe] joint_matrices = \"joint_stiffness_file\" needs [physical] "
+                      "joint_stiffness_file (a file `pkmfem joints` wrote); the case gives Ksp and Krp "
+                      "inline",
+                      origin));
+    }
+    if (c.joint_matrices.size() != 2) {
+      throw CaseError(
+          fmt::format("{}: [fe] joint_matrices = \"joint_stiffness_file\": {} has no [matrices.spherical] "
+                      "and [matrices.revolute] (written from version 4 on: run `pkmfem joints` again)",
+                      origin, c.joint_stiffness_file));
+    }
+  }
   if (auto j = r.table("joints")) c.joints = parse_joints(*j);
   if (auto sens = r.table("sensitivity")) c.uncertainty = parse_sensitivity(*sens);
   if (r.table("study")) c.study = parse_study(root, origin);
   if (c.study && !c.joint_stiffness_file.empty()) {
     // The hash covers the case text, where a joint stiffness file is only a path: fold in the
     // Ksp and Krp read from it, so that a rewritten file does not reuse the stored records.
+    // With [fe] joint_matrices from the file, its joint matrices too.
     std::uint64_t h = c.study->content_hash;
-    for (const double v : {c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m}) {
+    std::vector<double> folded{c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m};
+    if (c.fe.joint_matrices == JointMatrixSource::joint_stiffness_file) {
+      for (const auto& m : c.joint_matrices) folded.insert(folded.end(), m.stiffness.begin(), m.stiffness.end());
+    }
+    for (const double v : folded) {
       char bytes[sizeof(double)];
       std::memcpy(bytes, &v, sizeof v);
       h = core::fnv1a64(std::string_view(bytes, sizeof bytes), h);

@@ -10,6 +10,7 @@
 #include "analytic/model_options.hpp"
 #include "analytic/physical_parameters.hpp"
 #include "casefile/fe_section.hpp"
+#include "casefile/joint_stiffness_file.hpp"
 #include "casefile/joints_section.hpp"
 #include "casefile/study_spec.hpp"
 #include "geometry/leg_parameters.hpp"
@@ -46,12 +47,13 @@ struct CaseFile {
   geometry::LegParameters mechanism;
   PoseSpec pose;
   WorkspaceSpec workspace;
-  analytic::PhysicalParameters physical;  ///< [physical] (Table 2); Table 2 when absent
-  std::string joint_stiffness_file;       ///< [physical] joint_stiffness_file, resolved; empty: Ksp, Krp inline
-  analytic::ModelOptions analytic;        ///< [analytic]; analytic::default_options() when absent
-  FeSpec fe;                              ///< [fe]; FeSpec{} defaults when absent
-  JointsSpec joints;                      ///< [joints] (the solid joint models); defaults when absent
-  std::optional<StudySpec> study;         ///< [study] (casefile/study_spec.hpp); only batch runs need it
+  analytic::PhysicalParameters physical;          ///< [physical] (Table 2); Table 2 when absent
+  std::string joint_stiffness_file;               ///< [physical] joint_stiffness_file, resolved; empty: Ksp, Krp inline
+  std::vector<JointMatrixRecord> joint_matrices;  ///< that file's [matrices] (version 4), for [fe] joint_matrices
+  analytic::ModelOptions analytic;                ///< [analytic]; analytic::default_options() when absent
+  FeSpec fe;                                      ///< [fe]; FeSpec{} defaults when absent
+  JointsSpec joints;                              ///< [joints] (the solid joint models); defaults when absent
+  std::optional<StudySpec> study;                 ///< [study] (casefile/study_spec.hpp); only batch runs need it
   std::optional<sensitivity::UncertaintySpec> uncertainty;  ///< [sensitivity] (casefile/sensitivity_section.hpp)
 };
 

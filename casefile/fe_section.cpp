@@ -22,9 +22,15 @@ const char* to_string(fem::BeamTheory t) noexcept {
   return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
 }
 
+const char* to_string(JointMatrixSource s) noexcept {
+  return s == JointMatrixSource::joints_section ? "joints_section" : "joint_stiffness_file";
+}
+
 std::string describe(const FeSpec& fe) {
-  const std::string tail =
-      fmt::format("joint springs {}, Poisson ratio {}", mesh::to_string(fe.joint_springs), fe.poisson_ratio);
+  const bool from_file = fe.joint_springs == mesh::JointRepresentation::bonded_solids &&
+                         fe.joint_matrices == JointMatrixSource::joint_stiffness_file;
+  const std::string tail = fmt::format("joint springs {}{}, Poisson ratio {}", mesh::to_string(fe.joint_springs),
+                                       from_file ? " (matrices from the joint stiffness file)" : "", fe.poisson_ratio);
   if (fe.discretisation == FeDiscretisation::beam) {
     return fmt::format("beam, {}, {} elements per link, {}", to_string(fe.beam_theory), fe.elements_per_link, tail);
   }
@@ -64,6 +70,10 @@ FeSpec parse_fe(TableReader r) {
   if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);
   if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled", "bonded_solids"}))
     f.joint_springs = parse_joint_springs(*j);
+  if (auto m = r.optional_string("joint_matrices", {"joints_section", "joint_stiffness_file"})) {
+    f.joint_matrices =
+        *m == "joints_section" ? JointMatrixSource::joints_section : JointMatrixSource::joint_stiffness_file;
+  }
   if (auto nu = r.optional_number("poisson_ratio")) {
     if (!(*nu > -1.0 && *nu < 0.5)) {
       throw CaseError(fmt::format("{}: value {} out of range (-1, 0.5)", r.where("poisson_ratio"), *nu));

@@ -24,6 +24,8 @@ enum class FeDiscretisation { beam, solid, solid_reduced };
 ///                                                          (along_link, the paper's assumption;
 ///                                                          bonded_solids: the [joints] solids'
 ///                                                          full stiffness, joint_superelement.hpp)
+///   joint_matrices = "joints_section" | "joint_stiffness_file"
+///                                                          (joints_section; see JointMatrixSource)
 ///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
 /// and, for discretisation = "solid" or "solid_reduced":
 ///   solid_element = "tet10" | "hex20"                      (tet10)
@@ -31,11 +33,18 @@ enum class FeDiscretisation { beam, solid, solid_reduced };
 ///   hex_radial_divisions, hex_circumferential_divisions    (2, 16; hex20 sweep)
 ///   hex_axial_element_length_mm                            (2.0; hex20 axial layer length)
 ///   face_coupling = "rigid" | "distributing"               (rigid; tube end faces to joint nodes)
+/// Where the bonded_solids joints' matrices come from: the case's [joints] S and R solids
+/// condensed at level 0 (its [joints.mesh] sizes), or the [matrices] of the case's [physical]
+/// joint_stiffness_file (version 4: the finest level `pkmfem joints` ran).
+enum class JointMatrixSource { joints_section, joint_stiffness_file };
+[[nodiscard]] const char* to_string(JointMatrixSource s) noexcept;
+
 struct FeSpec {
   FeDiscretisation discretisation = FeDiscretisation::beam;
   fem::BeamTheory beam_theory = fem::BeamTheory::Timoshenko;
   int elements_per_link = 8;
   mesh::JointRepresentation joint_springs = mesh::JointRepresentation::along_link;
+  JointMatrixSource joint_matrices = JointMatrixSource::joints_section;
   double poisson_ratio = 0.3;
   mesh::LegSolidOptions solid;  ///< reference point and joint springs are set per evaluation
 };

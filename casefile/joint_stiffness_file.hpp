@@ -19,8 +19,9 @@ inline constexpr int kJointStiffnessVersion = 4;
 
 /// [matrices.<joint>] (version 4): the bonded joint's stiffness in its constrained directions at
 /// the finest bonded level, in the joint frame, the joint's freedoms released (zero rows and
-/// columns), as mesh/joint_superelement.hpp defines it. The leg's bonded_solids joints condense
-/// [joints] at level 0 themselves; this is the finest level the extraction ran.
+/// columns), as mesh/joint_superelement.hpp defines it: the finest level the extraction ran. The
+/// leg's bonded_solids joints take these with [fe] joint_matrices = "joint_stiffness_file";
+/// otherwise they condense [joints] at level 0 themselves.
 struct JointMatrixRecord {
   std::string joint;  ///< "spherical" | "revolute"
   int level = 0;      ///< the bonded refinement level it was condensed at

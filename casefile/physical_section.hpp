@@ -4,6 +4,7 @@
 
 #include "analytic/model_options.hpp"
 #include "analytic/physical_parameters.hpp"
+#include "casefile/joint_stiffness_file.hpp"
 #include "casefile/table_reader.hpp"
 
 namespace pkm::casefile {
@@ -17,11 +18,13 @@ namespace pkm::casefile {
 /// joint_stiffness_file = "path" (relative to the case file's folder; written by `pkmfem
 /// joints`, casefile/joint_stiffness_file.hpp) replaces s_joint_stiffness_n_per_m and
 /// r_joint_stiffness_n_per_m by the file's [ksp] and [krp] values; giving the file and
-/// either key is an error naming both. The resolved path goes to `joint_stiffness_file`.
+/// either key is an error naming both. The resolved path goes to `joint_stiffness_file`, and
+/// the file's [matrices] (version 4; empty before) to `joint_matrices`.
 /// Throws CaseError naming file:line and key for a missing, mistyped, unknown or
 /// non-positive value, and the case key and the stiffness file's own file:line and key for
 /// a missing, foreign, malformed or wrong-version stiffness file.
-[[nodiscard]] analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file = nullptr);
+[[nodiscard]] analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file = nullptr,
+                                                          std::vector<JointMatrixRecord>* joint_matrices = nullptr);
 
 /// [analytic]: the model options, every key optional (defaults: analytic::default_options()):
 ///   model, reference_point, homogenisation, characteristic_length_mm (0 = platform side),

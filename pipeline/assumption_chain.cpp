@@ -74,10 +74,14 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
                            joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
                joints_base);
     spec.joint_springs = mesh::JointRepresentation::bonded_solids;
+    const std::string source = c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file
+                                   ? "the [matrices] of " + c.joint_stiffness_file
+                                   : std::string("[joints]");
     fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
-            "the joints as their bonded solids ([joints]): the full stiffness in every constrained direction with "
-            "its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of isotropic "
-            "translational springs and rigid tilts");
+            fmt::format("the joints as their bonded solids ({}): the full stiffness in every constrained direction "
+                        "with its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of "
+                        "isotropic translational springs and rigid tilts",
+                        source));
     const auto fed = consistent_with_joint_solids(c, joints);
     const auto scalar = analytic::evaluate_stiffness(fed, state);
     chain.push_back({"consistent_joint_solids",

@@ -8,14 +8,39 @@
 
 namespace pkm::pipeline {
 
+namespace {
+
+// The 6x6 of a [matrices.<joint>] record (checked when the file was read: 36 finite entries,
+// symmetric, the freedoms' rows and columns zero).
+core::Matrix6 record_matrix(const casefile::CaseFile& c, const char* joint) {
+  for (const auto& m : c.joint_matrices) {
+    if (m.joint != joint) continue;
+    core::Matrix6 k;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) k(i, j) = m.stiffness[static_cast<std::size_t>(6 * i + j)];
+    return k;
+  }
+  throw casefile::CaseError(
+      fmt::format("{}: the joint stiffness file {} has no [matrices.{}]", c.path, c.joint_stiffness_file, joint));
+}
+
+}  // namespace
+
 JointSolids case_joint_solids(const casefile::CaseFile& c) {
+  JointSolids j;
+  if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file) {
+    j.s_matrix = record_matrix(c, "spherical");
+    j.r_matrix = record_matrix(c, "revolute");
+    j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
+    j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
+    return j;
+  }
   mesh::JointBody s;
   s.type = mesh::JointType::spherical;
   s.spherical = casefile::spherical_at_level(c.joints, 0);
   mesh::JointBody r;
   r.type = mesh::JointType::revolute;
   r.revolute = casefile::revolute_at_level(c.joints, 0);
-  JointSolids j;
   j.s_joint = superelement_cache().joint(s);
   j.r_joint = superelement_cache().joint(r);
   j.s_matrix = mesh::joint_stiffness_matrix(*j.s_joint, mesh::JointType::spherical);

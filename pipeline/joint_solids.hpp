@@ -2,7 +2,9 @@
 // The case's joint solids for the leg's `bonded_solids` joints: the [joints] S and R solids
 // (level 0: the [joints.mesh] sizes) condensed into joint superelements once per process and
 // folder (pipeline/superelement_store.hpp), and their stiffness in the constrained directions
-// (mesh/joint_superelement.hpp).
+// (mesh/joint_superelement.hpp); or, with [fe] joint_matrices = "joint_stiffness_file", the
+// matrices of the case's joint stiffness file (the finest level `pkmfem joints` ran), no
+// superelement built.
 #include <memory>
 
 #include "analytic/component_stiffness.hpp"
@@ -14,10 +16,10 @@
 namespace pkm::pipeline {
 
 struct JointSolids {
-  std::shared_ptr<const fem::Superelement> s_joint, r_joint;
-  core::Matrix6 s_matrix = core::Matrix6::Zero();      ///< S joint frame: stud axis z
-  core::Matrix6 r_matrix = core::Matrix6::Zero();      ///< R joint frame: pin y, link z
-  core::Matrix6 s_compliance = core::Matrix6::Zero();  ///< mesh::joint_compliance of s_matrix
+  std::shared_ptr<const fem::Superelement> s_joint, r_joint;  ///< null when read from the file
+  core::Matrix6 s_matrix = core::Matrix6::Zero();             ///< S joint frame: stud axis z
+  core::Matrix6 r_matrix = core::Matrix6::Zero();             ///< R joint frame: pin y, link z
+  core::Matrix6 s_compliance = core::Matrix6::Zero();         ///< mesh::joint_compliance of s_matrix
   core::Matrix6 r_compliance = core::Matrix6::Zero();
   /// Along the link, a force through the centre with no moment (what `pkmfem joints` extracts
   /// as Ksp axial and Krp radial along the link): 1/C_S(z, z) and 1/C_R(z, z).

@@ -8,4 +8,4 @@ pkm_add_test(NAME solid_leg_tests SOURCES solid_leg_test.cpp
 pkm_add_test(NAME reduced_leg_tests SOURCES reduced_leg_test.cpp
   LIBS pkm::pipeline pkm::casefile pkm::postproc pkm::mesh pkm::fem pkm::geometry LABELS slow)
 pkm_add_test(NAME joint_superelement_tests SOURCES joint_superelement_test.cpp
-  LIBS pkm::joints pkm::analytic pkm::mesh pkm::fem pkm::geometry LABELS slow)
+  LIBS pkm::pipeline pkm::casefile pkm::joints pkm::analytic pkm::mesh pkm::fem pkm::geometry LABELS slow)

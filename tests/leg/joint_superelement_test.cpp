@@ -15,10 +15,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <vector>
 
 #include "analytic/subworkspace.hpp"
+#include "casefile/case_error.hpp"
+#include "casefile/case_file.hpp"
+#include "casefile/joint_stiffness_file.hpp"
 #include "core/units.hpp"
 #include "fem/static_analysis.hpp"
 #include "geometry/forward_kinematics.hpp"
@@ -28,6 +32,8 @@
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/superelement_cache.hpp"
+#include "pipeline/leg_evaluation.hpp"
+#include "pipeline/superelement_store.hpp"
 
 namespace pkm::mesh {
 namespace {
@@ -488,6 +494,85 @@ TEST_F(JointSuperelement, TheSJointsTurnOverTheMapsMovesTheLegByLessThanOnePerce
       EXPECT_LT(worst, 0.01) << name;
     }
   }
+}
+
+// With [fe] joint_matrices = "joint_stiffness_file", the leg's bonded_solids joints are the
+// file's matrices (the finest level `pkmfem joints` ran), not the [joints] solids condensed
+// again: the case's FE leg is the beam leg built here from the file's matrices and Ksp, Krp; it
+// equals the leg that condenses the same meshes itself; and the key without a file is refused.
+TEST_F(JointSuperelement, TheLegTakesTheJointStiffnessFilesMatricesWhenTheCaseSaysSo) {
+  casefile::JointsSpec spec;
+  spec.spherical = coarse(JointType::spherical).spherical;
+  spec.revolute = coarse(JointType::revolute).revolute;
+  const auto file =
+      joints::joint_stiffness_file(joints::extract_joint_stiffness(spec, 1, false, {}), spec, "test.toml", "0", "test");
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("pkm_joint_matrices_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  casefile::write_joint_stiffness_file((dir / "k.toml").string(), file);
+  std::ifstream in(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("s_joint_stiffness_n_per_m", 0) == 0 || line.rfind("r_joint_stiffness_n_per_m", 0) == 0) continue;
+    text += line + "\n";
+    if (line.rfind("[physical]", 0) == 0) text += "joint_stiffness_file = \"k.toml\"\n";
+  }
+  const std::string case_path = (dir / "case.toml").string();
+  std::ofstream(case_path) << text;
+  pipeline::use_superelement_folder("");  // memory only
+  const auto c = casefile::load_case(
+      case_path, {"fe.joint_springs=\"bonded_solids\"", "fe.joint_matrices=\"joint_stiffness_file\""});
+  const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
+  const Matrix6 from_file = pipeline::evaluate_fe(c, c.fe, st, Eigen::Vector3d::Zero())->condensation.stiffness;
+
+  mesh::LegFeProperties props = pipeline::fe_properties(c);
+  EXPECT_EQ(props.s_joint_stiffness_n_per_m, file.ksp.value_n_per_m);
+  for (const auto& m : file.matrices) {
+    Matrix6 k;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) k(i, j) = m.stiffness[static_cast<std::size_t>(6 * i + j)];
+    (m.joint == "spherical" ? props.s_joint_matrix : props.r_joint_matrix) = k;
+  }
+  LegBeamOptions o = pipeline::beam_options(c.fe, Eigen::Vector3d::Zero());
+  o.joint_springs = JointRepresentation::bonded_solids;
+  const LegFeModel leg = build_leg_beam_model(st, props, o);
+  fem::AnalysisOptions simplicial;  // the factorization evaluate_fe uses for a beam leg
+  simplicial.solver.backend = fem::SolverBackend::CholmodSimplicial;
+  const Matrix6 direct = fem::StaticAnalysis(leg.model, simplicial).condense(leg.reference_node).stiffness;
+  EXPECT_LT(max_relative_difference(from_file, direct), 1e-12);
+
+  // The same meshes condensed by the leg itself ([joints] at level 0 = the file's only level).
+  const auto itself =
+      casefile::load_case(case_path, {"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                      "joints.mesh.interface_element_size_mm=1.5"});
+  const Matrix6 condensed =
+      pipeline::evaluate_fe(itself, itself.fe, st, Eigen::Vector3d::Zero())->condensation.stiffness;
+  EXPECT_LT(max_relative_difference(from_file, condensed), 1e-8);
+
+  // A study's content hash covers the file's matrices when the leg takes them, not otherwise.
+  const std::string study = text +
+                            "\n[study]\nmodels = [\"fe_beam_joint_solids\"]\n[[study.poses]]\nkind = "
+                            "\"list\"\nconfiguration = \"I\"\nalpha_deg = [0]\nbeta_deg = [0]\n";
+  auto hash = [&](const char* source) {
+    return casefile::parse_case(study, case_path, {fmt::format("fe.joint_matrices=\"{}\"", source)})
+        .study->content_hash;
+  };
+  const auto with_file = hash("joint_stiffness_file"), without = hash("joints_section");
+  auto changed = file;
+  changed.matrices[0].stiffness[0] *= 1.01;  // S joint, ux ux
+  casefile::write_joint_stiffness_file((dir / "k.toml").string(), changed);
+  EXPECT_NE(hash("joint_stiffness_file"), with_file);
+  EXPECT_EQ(hash("joints_section"), without);
+
+  try {
+    (void)casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
+                              {"fe.joint_matrices=\"joint_stiffness_file\""});
+    FAIL() << "joint_matrices from a file was accepted without a file";
+  } catch (const casefile::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("[fe] joint_matrices"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[physical] joint_stiffness_file"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
