@@ -49,17 +49,6 @@ configuration = "I"
 grid = [2, 2]
 )";
 
-Matrix6 matrix(const nlohmann::json& k) {
-  Matrix6 m;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) m(i, j) = k[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
-  return m;
-}
-
-Vector6 ascending(const Matrix6& k) {
-  return Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (k + k.transpose())).eigenvalues();
-}
-
 TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtThreeSizes) {
   const std::string cache = test::fresh_dir("extrapolated_cache");
   pipeline::use_superelement_folder(cache);
@@ -98,14 +87,14 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
       fe.solid.element_size_m = sizes_m[l];
       const auto ev = pipeline::evaluate_fe(c, fe, state, reference);
       const Matrix6 k = h.asDiagonal() * ev->condensation.stiffness * h.asDiagonal();
-      levels[l] = ascending(k);
+      levels[l] = test::ascending_eigenvalues(k);
       for (int i = 0; i < 6; ++i) {
         const double recorded = b["eigenvalues"][l][static_cast<std::size_t>(i)].get<double>();
         EXPECT_NEAR(recorded / levels[l][i], 1.0, 1e-9) << key << " level " << l << " lambda" << i + 1;
       }
     }
     // The finest level is the reduced solid leg the same record holds.
-    const Vector6 reduced = ascending(matrix(r["models"]["fe_solid_reduced"]["k"]));
+    const Vector6 reduced = test::ascending_eigenvalues(test::matrix_of(r["models"]["fe_solid_reduced"]["k"]));
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(levels[2][i] / reduced[i], 1.0, 1e-9) << key;
 
     for (std::size_t i = 0; i < 6; ++i) {

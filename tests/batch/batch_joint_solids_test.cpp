@@ -50,17 +50,6 @@ vtk = true
 solid_reduced_vtk_stride = 3
 )";
 
-Matrix6 matrix(const nlohmann::json& k) {
-  Matrix6 m;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) m(i, j) = k[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
-  return m;
-}
-
-Eigen::Matrix<double, 6, 1> ascending(const Matrix6& k) {
-  return Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (k + k.transpose())).eigenvalues();
-}
-
 TEST(BatchJointSolids, RecordsAreTheLegWithTheJointSuperelementsAndTheReportGivesTheEigenvalueChange) {
   const std::string cache = test::fresh_dir("joint_solids_cache");
   pipeline::use_superelement_folder(cache);
@@ -102,15 +91,16 @@ TEST(BatchJointSolids, RecordsAreTheLegWithTheJointSuperelementsAndTheReportGive
     const auto leg = mesh::build_leg_beam_model(st, props, o);
     fem::StaticAnalysis analysis(leg.model);
     const Matrix6 direct = analysis.condense(leg.reference_node).stiffness;
-    const Matrix6 recorded = matrix(m["k"]);
+    const Matrix6 recorded = test::matrix_of(m["k"]);
     // The record is homogenised (divide by a = 0.28 m): undo it for the comparison.
     Eigen::Matrix<double, 6, 1> h;
     h << 1, 1, 1, 0.28, 0.28, 0.28;
     const Matrix6 physical = h.asDiagonal() * recorded * h.asDiagonal();
     EXPECT_LT((physical - direct).cwiseAbs().maxCoeff(), 1e-9 * direct.cwiseAbs().maxCoeff()) << key;
 
-    const Eigen::Matrix<double, 6, 1> solids = ascending(recorded);
-    const Eigen::Matrix<double, 6, 1> springs = ascending(matrix(r["models"]["fe_beam"]["k"]));
+    const Eigen::Matrix<double, 6, 1> solids = test::ascending_eigenvalues(recorded);
+    const Eigen::Matrix<double, 6, 1> springs =
+        test::ascending_eigenvalues(test::matrix_of(r["models"]["fe_beam"]["k"]));
     const Eigen::Matrix<double, 6, 1> change = (solids - springs).cwiseQuotient(springs.cwiseAbs());
     for (std::size_t i = 0; i < 6; ++i) {
       lo[i] = std::min(lo[i], change[static_cast<Eigen::Index>(i)]);

@@ -1,6 +1,8 @@
 #include "batch_test_support.hpp"
 
 #include <unistd.h>
+
+#include <Eigen/Eigenvalues>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +23,17 @@ std::string config1_with_study(const std::string& study) {
   const auto at = text.find("\n[study]");
   if (at == std::string::npos) throw std::runtime_error("config1_subworkspace.toml has no [study]");
   return text.substr(0, at + 1) + study;
+}
+
+core::Matrix6 matrix_of(const nlohmann::json& k) {
+  core::Matrix6 m;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) m(i, j) = k[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
+  return m;
+}
+
+core::Vector6 ascending_eigenvalues(const core::Matrix6& k) {
+  return Eigen::SelfAdjointEigenSolver<core::Matrix6>(0.5 * (k + k.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
 }
 
 namespace {

@@ -1,8 +1,11 @@
 #pragma once
 // Shared helpers of the batch tests: a small study case, temporary folders, store reading.
+#include <Eigen/Core>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "core/matrix6.hpp"
 
 namespace pkm::test {
 
@@ -17,6 +20,12 @@ void write_text(const std::string& path, const std::string& text);
 
 /// Every record of DIR/records by key, timings removed, parsed independently of ResultStore.
 [[nodiscard]] std::map<std::string, nlohmann::json> read_records(const std::string& dir);
+
+/// A record's 6x6 ("k" of a model, row-major arrays).
+[[nodiscard]] core::Matrix6 matrix_of(const nlohmann::json& k);
+
+/// The eigenvalues of the symmetric part of `k`, ascending.
+[[nodiscard]] core::Vector6 ascending_eigenvalues(const core::Matrix6& k);
 
 /// The lines of DIR/results.csv with the timing columns (*_seconds) dropped.
 [[nodiscard]] std::vector<std::string> csv_without_timings(const std::string& dir);

@@ -356,6 +356,28 @@ TEST_F(JointSuperelement, StiffJointSolidsTendToTheRigidCouplings) {
   EXPECT_NEAR(diff[1] / diff[2], 10.0, 1.0);
 }
 
+// Every pose of both 37 x 73 maps (Eqs. 44 and 45), with the centre of its map: f(centre, pose).
+template <class F>
+void for_each_map_pose(const geometry::LegParameters& p, F&& f) {
+  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto centre = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
+    for (int i = 0; i < 37; ++i)
+      for (int j = 0; j < 73; ++j)
+        f(centre, geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, i / 36.0, j / 72.0)));
+  }
+}
+
+// The six eigenvalues (ascending) of the beam leg at `st` with these joint matrices.
+Eigen::Matrix<double, 6, 1> leg_eigenvalues(const geometry::LegState& st, const Matrix6& s, const Matrix6& r) {
+  LegBeamOptions o;
+  o.joint_springs = JointRepresentation::bonded_solids;
+  LegFeProperties props;
+  props.s_joint_matrix = s;
+  props.r_joint_matrix = r;
+  const LegFeModel leg = build_leg_beam_model(st, props, o);
+  return Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness_of(leg.model, leg.reference_node)).eigenvalues();
+}
+
 // The pose: the eye turns on the pin as the leg moves (the R-joint angle delta = acos(k.s1)
 // changes), so the clevis meets the arm at another angle. Over both maps (Eqs. 44 and 45, 37 x 73)
 // delta moves by at most Delta from its value at the map's centre; the R joint built with its
@@ -364,33 +386,18 @@ TEST_F(JointSuperelement, StiffJointSolidsTendToTheRigidCouplings) {
 TEST_F(JointSuperelement, TheRJointsTurnOverTheMapsMovesTheLegByLessThanOnePercent) {
   const auto p = geometry::tian2019_parameters();
   double delta_max = 0.0;
-  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
-    const auto centre = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
-    for (int i = 0; i < 37; ++i) {
-      for (int j = 0; j < 73; ++j) {
-        const auto st =
-            geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, i / 36.0, j / 72.0));
-        for (std::size_t l = 0; l < 3; ++l) {
-          const double d = std::acos(st.limbs[l].link_axis.dot(st.limbs[l].actuator_axis)) -
-                           std::acos(centre.limbs[l].link_axis.dot(centre.limbs[l].actuator_axis));
-          delta_max = std::max(delta_max, std::abs(d));
-        }
-      }
+  for_each_map_pose(p, [&](const geometry::LegState& centre, const geometry::LegState& st) {
+    for (std::size_t l = 0; l < 3; ++l) {
+      const double d = std::acos(st.limbs[l].link_axis.dot(st.limbs[l].actuator_axis)) -
+                       std::acos(centre.limbs[l].link_axis.dot(centre.limbs[l].actuator_axis));
+      delta_max = std::max(delta_max, std::abs(d));
     }
-  }
+  });
   std::printf("the R-joint angle moves by at most %.3f deg over the maps\n", delta_max * 180.0 / core::kPi);
   ASSERT_GT(delta_max, 0.0);
   for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto st = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
-    LegBeamOptions o;
-    o.joint_springs = JointRepresentation::bonded_solids;
-    LegFeProperties props;
-    props.s_joint_matrix = of(JointType::spherical).matrix;
-    auto eigenvalues = [&](const Matrix6& r) {
-      props.r_joint_matrix = r;
-      const LegFeModel leg = build_leg_beam_model(st, props, o);
-      return Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness_of(leg.model, leg.reference_node)).eigenvalues().eval();
-    };
+    auto eigenvalues = [&](const Matrix6& r) { return leg_eigenvalues(st, of(JointType::spherical).matrix, r); };
     const Eigen::Matrix<double, 6, 1> straight = eigenvalues(of(JointType::revolute).matrix);
     for (double angle : {-delta_max, delta_max}) {
       JointBody turned = coarse(JointType::revolute);
@@ -423,20 +430,13 @@ TEST_F(JointSuperelement, TheRJointsTurnOverTheMapsMovesTheLegByLessThanOnePerce
 TEST_F(JointSuperelement, TheSJointsTurnOverTheMapsMovesTheLegByLessThanOnePercent) {
   const auto p = geometry::tian2019_parameters();
   double theta_max = 0.0;
-  for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
-    const auto centre = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
-    for (int i = 0; i < 37; ++i) {
-      for (int j = 0; j < 73; ++j) {
-        const auto st =
-            geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, i / 36.0, j / 72.0));
-        for (std::size_t l = 0; l < 3; ++l) {
-          const fem::Vec3 now = st.rotation.transpose() * st.limbs[l].link_axis;
-          const fem::Vec3 then = centre.rotation.transpose() * centre.limbs[l].link_axis;
-          theta_max = std::max(theta_max, std::acos(std::clamp(now.dot(then), -1.0, 1.0)));
-        }
-      }
+  for_each_map_pose(p, [&](const geometry::LegState& centre, const geometry::LegState& st) {
+    for (std::size_t l = 0; l < 3; ++l) {
+      const fem::Vec3 now = st.rotation.transpose() * st.limbs[l].link_axis;
+      const fem::Vec3 then = centre.rotation.transpose() * centre.limbs[l].link_axis;
+      theta_max = std::max(theta_max, std::acos(std::clamp(now.dot(then), -1.0, 1.0)));
     }
-  }
+  });
   // The default socket's limit: housing_top tan t + r_neck / cos t = sqrt(r_ball^2 - housing_top^2).
   const SphericalJointOptions defaults;
   const double rb = 0.5 * defaults.ball_diameter_m, rn = 0.5 * defaults.neck_diameter_m, top = defaults.housing_top_m;
@@ -471,14 +471,8 @@ TEST_F(JointSuperelement, TheSJointsTurnOverTheMapsMovesTheLegByLessThanOnePerce
   const Matrix6 c0 = joint_compliance(base, JointType::spherical);
   for (auto configuration : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto st = geometry::inverse_kinematics(p, analytic::subworkspace_pose(p, configuration, 0.5, 0.5));
-    LegBeamOptions o;
-    o.joint_springs = JointRepresentation::bonded_solids;
-    LegFeProperties props;
-    props.r_joint_matrix = of(JointType::revolute).matrix;
     auto eigenvalues = [&](const Matrix6& s_matrix) {
-      props.s_joint_matrix = s_matrix;
-      const LegFeModel leg = build_leg_beam_model(st, props, o);
-      return Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness_of(leg.model, leg.reference_node)).eigenvalues().eval();
+      return leg_eigenvalues(st, s_matrix, of(JointType::revolute).matrix);
     };
     const Eigen::Matrix<double, 6, 1> straight = eigenvalues(base);
     for (const auto& [name, k] : turned) {
