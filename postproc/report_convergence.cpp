@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include "core/error.hpp"
 #include "core/text_escape.hpp"
+#include "postproc/html_cell.hpp"
 
 namespace pkm::postproc {
 
@@ -24,7 +25,7 @@ std::string esc(const std::string& s) {
 }
 
 std::string cell(double v, const char* format = "{:.6e}") {
-  return fmt::format("<td data-value=\"{:.17g}\">{}</td>", v, fmt::format(fmt::runtime(format), v));
+  return html_value_cell(v, format);
 }
 
 }  // namespace

@@ -8,16 +8,13 @@
 #include <vector>
 
 #include "core/text_escape.hpp"
+#include "postproc/html_cell.hpp"
 
 namespace pkm::postproc {
 
 using nlohmann::json;
 
 namespace {
-
-std::string cell(double v, const char* format) {
-  return fmt::format("<td data-value=\"{:.17g}\">{}</td>", v, fmt::format(fmt::runtime(format), v));
-}
 
 json six_arrays() {
   json a = json::array();
@@ -123,13 +120,15 @@ std::string extrapolation_rows(const json& s, double& worst, std::size_t& worst_
     const json& e = s.at("eigenvalues")[k];
     const double change = e.at("finest_change_max").get<double>();
     if (change > change_worst) change_worst = change, change_k = k;
-    rows += fmt::format("<tr><th>&lambda;{}</th>", k + 1) + cell(change, "{:.2e}") +
+    rows += fmt::format("<tr><th>&lambda;{}</th>", k + 1) + html_value_cell(change, "{:.2e}") +
             fmt::format("<td>{}</td><td>{}</td>", e.at("monotone").get<std::size_t>(),
                         e.at("extrapolated").get<std::size_t>());
     if (e.contains("order_min")) {
-      rows += cell(e["order_min"].get<double>(), "{:.2f}") + cell(e["order_median"].get<double>(), "{:.2f}") +
-              cell(e["order_max"].get<double>(), "{:.2f}") + cell(e["error_max"].get<double>(), "{:.2e}") +
-              cell(e["error_mean"].get<double>(), "{:.2e}") +
+      rows += html_value_cell(e["order_min"].get<double>(), "{:.2f}") +
+              html_value_cell(e["order_median"].get<double>(), "{:.2f}") +
+              html_value_cell(e["order_max"].get<double>(), "{:.2f}") +
+              html_value_cell(e["error_max"].get<double>(), "{:.2e}") +
+              html_value_cell(e["error_mean"].get<double>(), "{:.2e}") +
               fmt::format("<td>{}</td>", e["where_index"].get<long long>());
       if (e["error_max"].get<double>() > worst) worst = e["error_max"].get<double>(), worst_k = k;
     } else {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/text_escape.hpp"
+#include "postproc/html_cell.hpp"
 #include "postproc/report_builder.hpp"
 #include "postproc/report_extrapolation.hpp"
 
@@ -45,8 +46,7 @@ std::string base64(const std::string& in) {
 // A table cell with the exact value in data-value and a short rendering.
 std::string cell(const json& v, const char* fmt_short = "{:.4g}") {
   if (!v.is_number()) return "<td>&ndash;</td>";
-  const double x = v.get<double>();
-  return fmt::format("<td data-value=\"{:.17g}\">{}</td>", x, fmt::format(fmt::runtime(fmt_short), x));
+  return html_value_cell(v.get<double>(), fmt_short);
 }
 
 std::string percent(double x) {
