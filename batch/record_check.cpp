@@ -2,6 +2,7 @@
 
 #include "batch/record_extrapolation.hpp"
 #include "batch/record_sensitivity.hpp"
+#include "batch/record_values.hpp"
 
 #include <fmt/format.h>
 
@@ -17,17 +18,6 @@ namespace pkm::batch {
 using nlohmann::json;
 
 namespace {
-
-// JSON cannot hold inf or NaN: nlohmann writes them as null, so a finite number is a JSON
-// number (a null where a number belongs is a non-finite result that was written).
-bool finite_number(const json& v) {
-  return v.is_number() && std::isfinite(v.get<double>());
-}
-
-std::string brief(const json& v) {
-  std::string s = v.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
-}
 
 // "" when `v` at `where` is a 6x6 array of finite numbers.
 std::string matrix6_defect(const json& v, const std::string& where) {

@@ -1,5 +1,7 @@
 #include "batch/record_extrapolation.hpp"
 
+#include "batch/record_values.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -12,15 +14,6 @@ namespace {
 
 json vector_json(const core::Vector6& v) {
   return std::vector<double>(v.data(), v.data() + 6);
-}
-
-bool finite_number(const json& v) {
-  return v.is_number() && std::isfinite(v.get<double>());
-}
-
-std::string brief(const json& v) {
-  std::string s = v.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
 }
 
 // "" when b[field] is an array of n entries that each pass `ok`.

@@ -1,5 +1,7 @@
 #include "batch/record_sensitivity.hpp"
 
+#include "batch/record_values.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,10 +17,6 @@ bool recorded(const sensitivity::Response& r) {
   const std::string& n = r.name;
   const bool diagonal = n.size() == 3 && n[0] == 'K' && n[1] == n[2];
   return diagonal || n.rfind("lambda", 0) == 0 || n == "trace_compliance" || n == "ksi";
-}
-
-bool finite(const json& v) {
-  return v.is_number() && std::isfinite(v.get<double>());
 }
 
 std::string spread_text(const sensitivity::UncertaintySpec& spec) {
@@ -84,7 +82,7 @@ std::string sensitivity_block_defect(const json& s, const std::string& where) {
     return fmt::format("{}.input_values is not {} numbers", where, table.size());
   }
   for (const auto& v : s["input_values"]) {
-    if (!finite(v)) return fmt::format("{}.input_values holds {}, not a finite number", where, v.dump());
+    if (!finite_number(v)) return fmt::format("{}.input_values holds {}, not a finite number", where, v.dump());
   }
   if (!s.contains("derivatives") || !s["derivatives"].is_object() || s["derivatives"].empty()) {
     return fmt::format("{} has no \"derivatives\" object", where);
@@ -96,13 +94,14 @@ std::string sensitivity_block_defect(const json& s, const std::string& where) {
     const bool none = std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); });
     if (none) continue;
     for (const auto& v : d) {
-      if (!finite(v)) return fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump());
+      if (!finite_number(v))
+        return fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump());
     }
   }
   if (s.contains("first_order_sd")) {
     if (!s["first_order_sd"].is_object()) return fmt::format("{}.first_order_sd is not an object", where);
     for (const auto& [name, v] : s["first_order_sd"].items()) {
-      if (!finite(v) || v.get<double>() < 0.0) {
+      if (!finite_number(v) || v.get<double>() < 0.0) {
         return fmt::format("{}.first_order_sd.{} is {}, not a finite number >= 0", where, name, v.dump());
       }
     }
@@ -110,7 +109,8 @@ std::string sensitivity_block_defect(const json& s, const std::string& where) {
   if (s.contains("first_order_centre")) {
     if (!s["first_order_centre"].is_object()) return fmt::format("{}.first_order_centre is not an object", where);
     for (const auto& [name, v] : s["first_order_centre"].items()) {
-      if (!finite(v)) return fmt::format("{}.first_order_centre.{} is {}, not a finite number", where, name, v.dump());
+      if (!finite_number(v))
+        return fmt::format("{}.first_order_centre.{} is {}, not a finite number", where, name, v.dump());
     }
   }
   return {};
