@@ -367,6 +367,13 @@ void for_each_map_pose(const geometry::LegParameters& p, F&& f) {
   }
 }
 
+// max_k |a_k - b_k| / b_k over six positive eigenvalues.
+double largest_relative_change(const Eigen::Matrix<double, 6, 1>& a, const Eigen::Matrix<double, 6, 1>& b) {
+  double worst = 0.0;
+  for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(a[k] - b[k]) / b[k]);
+  return worst;
+}
+
 // The six eigenvalues (ascending) of the beam leg at `st` with these joint matrices.
 Eigen::Matrix<double, 6, 1> leg_eigenvalues(const geometry::LegState& st, const Matrix6& s, const Matrix6& r) {
   LegBeamOptions o;
@@ -405,9 +412,7 @@ TEST_F(JointSuperelement, TheRJointsTurnOverTheMapsMovesTheLegByLessThanOnePerce
       const Matrix6 r = joint_stiffness_matrix(condense_joint_body(turned), JointType::revolute);
       const Matrix6 c0 = joint_compliance(of(JointType::revolute).matrix, JointType::revolute);
       const Matrix6 c1 = joint_compliance(r, JointType::revolute);
-      const Eigen::Matrix<double, 6, 1> ev = eigenvalues(r);
-      double worst = 0.0;
-      for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(ev[k] - straight[k]) / straight[k]);
+      const double worst = largest_relative_change(eigenvalues(r), straight);
       std::printf(
           "configuration %s, clevis at %+.2f deg: R tilt compliance %+.3f %%, along the link %+.3f %%; the leg's "
           "eigenvalues move by at most %.3f %%\n",
@@ -477,9 +482,7 @@ TEST_F(JointSuperelement, TheSJointsTurnOverTheMapsMovesTheLegByLessThanOnePerce
     const Eigen::Matrix<double, 6, 1> straight = eigenvalues(base);
     for (const auto& [name, k] : turned) {
       const Matrix6 c1 = joint_compliance(k, JointType::spherical);
-      const Eigen::Matrix<double, 6, 1> ev = eigenvalues(k);
-      double worst = 0.0;
-      for (int e = 0; e < 6; ++e) worst = std::max(worst, std::abs(ev[e] - straight[e]) / straight[e]);
+      const double worst = largest_relative_change(eigenvalues(k), straight);
       std::printf(
           "configuration %s, housing at %s: S compliance along the stud %+.3f %%, across it (x, y) %+.3f %%, %+.3f %%; "
           "the leg's eigenvalues move by at most %.3f %%\n",
