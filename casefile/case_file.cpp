@@ -7,11 +7,8 @@
 #include <sstream>
 
 #include "casefile/case_error.hpp"
-#include "casefile/coordinate_box.hpp"
-#include "casefile/physical_section.hpp"
-#include "casefile/sensitivity_section.hpp"
-#include "casefile/study_section.hpp"
-#include "casefile/table_reader.hpp"
+#include "casefile/detail/sections.hpp"
+#include "casefile/detail/table_reader.hpp"
 #include "core/hash.hpp"
 #include "core/units.hpp"
 #include "geometry/errors.hpp"

@@ -1,4 +1,4 @@
-#include "casefile/coordinate_box.hpp"
+#include "casefile/detail/sections.hpp"
 
 #include <fmt/format.h>
 #include <string>

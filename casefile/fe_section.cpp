@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "casefile/case_error.hpp"
+#include "casefile/detail/sections.hpp"
 #include "core/units.hpp"
 
 namespace pkm::casefile {

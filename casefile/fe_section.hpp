@@ -2,7 +2,6 @@
 // The [fe] section of a case file: how the leg's finite-element model is built.
 #include <string>
 
-#include "casefile/table_reader.hpp"
 #include "fem/beam3d.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/leg_solid_model.hpp"
@@ -52,9 +51,6 @@ struct FeSpec {
 /// One line naming the FE model as run: beam (theory, elements per link) or solid (element,
 /// mesh sizes in mm, face coupling), joint springs and Poisson ratio.
 [[nodiscard]] std::string describe(const FeSpec& fe);
-
-/// Parses [fe]; throws CaseError naming file:line, key and value.
-[[nodiscard]] FeSpec parse_fe(TableReader r);
 
 [[nodiscard]] fem::BeamTheory parse_beam_theory(const std::string& s);
 [[nodiscard]] FeDiscretisation parse_discretisation(const std::string& s);

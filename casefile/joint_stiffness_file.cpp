@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "casefile/case_error.hpp"
-#include "casefile/table_reader.hpp"
+#include "casefile/detail/table_reader.hpp"
 #include "core/atomic_file.hpp"
 #include "core/hash.hpp"
 

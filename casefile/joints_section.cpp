@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "casefile/case_error.hpp"
+#include "casefile/detail/sections.hpp"
 #include "core/units.hpp"
 #include "mesh/gmsh_session.hpp"
 

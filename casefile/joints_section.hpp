@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "casefile/table_reader.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace pkm::casefile {
@@ -71,10 +70,6 @@ struct JointsSpec {
   std::string krp_direction = "radial_along_link";
   JointsContactSpec contact;
 };
-
-/// Parses [joints]; throws CaseError naming file:line, [joints.sub] key and value; the
-/// cross-key conditions of mesh::validate() are reported with the section and its message.
-[[nodiscard]] JointsSpec parse_joints(TableReader r);
 
 /// The options of refinement level `level` (0 = as given).
 [[nodiscard]] mesh::SphericalJointOptions spherical_at_level(const JointsSpec& s, int level);

@@ -1,4 +1,4 @@
-#include "casefile/sensitivity_section.hpp"
+#include "casefile/detail/sections.hpp"
 
 #include <fmt/format.h>
 

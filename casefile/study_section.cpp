@@ -1,4 +1,4 @@
-#include "casefile/study_section.hpp"
+#include "casefile/detail/sections.hpp"
 
 #include <fmt/format.h>
 
@@ -8,8 +8,7 @@
 #include <sstream>
 
 #include "casefile/case_error.hpp"
-#include "casefile/coordinate_box.hpp"
-#include "casefile/table_reader.hpp"
+#include "casefile/detail/table_reader.hpp"
 #include "core/hash.hpp"
 #include "core/units.hpp"
 

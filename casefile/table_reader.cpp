@@ -1,4 +1,4 @@
-#include "casefile/table_reader.hpp"
+#include "casefile/detail/table_reader.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>

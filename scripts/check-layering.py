@@ -3,10 +3,13 @@
 
 Reads the two tables between the <!-- layering:... --> markers of docs/architecture.md:
   folders:     each library folder and the pkmfem folders it may include from;
-  third-party: each third-party header prefix and the only paths that may include it.
+  third-party: each third-party header prefix and the only paths that may include it (a file,
+               a folder, or a glob such as casefile/*.cpp for a folder's own files).
+A folder's detail/ headers are included only by that folder.
 Then scans every .cpp/.hpp of the repository and fails (exit 1), naming file, line and
 include, on any include the tables do not allow. Usage: check-layering.py [REPO_ROOT]
 """
+import fnmatch
 import pathlib
 import re
 import sys
@@ -39,6 +42,13 @@ for cells in table("folders"):
     allowed[folder] = set(names(cells[-1])) | {folder}
 third_party = [(cells[0].strip("`"), names(cells[1])) for cells in table("third-party")]
 
+def place_matches(rel, place):
+    """A place is a file, a folder (ending in /) or a glob ("casefile/*.cpp": that folder's own files)."""
+    if "*" in place:
+        return fnmatch.fnmatch(rel, place) and rel.count("/") == place.count("/")
+    return rel == place or rel.startswith(place)
+
+
 include_re = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 problems = []
 checked = 0
@@ -60,11 +70,14 @@ for path in sorted(root.rglob("*")):
         header = m.group(2)
         if m.group(1) == '"':
             target = header.split("/")[0]
+            if "/detail/" in header and top != target:
+                problems.append(f"{rel}:{number}: includes \"{header}\": a folder's detail/ headers are "
+                                f"included only by that folder ({target}/)")
             if "/" in header and target in allowed and top in allowed and target not in allowed[top]:
                 problems.append(f"{rel}:{number}: includes \"{header}\": {top}/ may include only "
                                 f"{', '.join(sorted(allowed[top]))}")
         for prefix, places in third_party:
-            if header.startswith(prefix) and not any(rel == p or rel.startswith(p) for p in places):
+            if header.startswith(prefix) and not any(place_matches(rel, p) for p in places):
                 problems.append(f"{rel}:{number}: includes <{header}>, which belongs only in {', '.join(places)}")
 
 for p in problems:
