@@ -119,10 +119,7 @@ std::string matrix_table(const std::string& title, const json& k, const char* sh
   return h + "</table>\n";
 }
 
-}  // namespace
-
-std::string report_html(const json& data, const std::vector<std::string>& figures, const std::string& figure_note,
-                        const ReportOptions& o) {
+std::string head(const json& data) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pkmfem batch report: " +
        esc(data.value("case_name", "")) +
@@ -132,8 +129,12 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
        "code{background:#f3f3f3}</style></head><body>\n";
   h += "<h1>pkmfem batch report: " + esc(data.value("case_name", "")) + "</h1>\n";
   h += "<p>" + esc(data.value("description", "")) + "</p>\n";
+  return h;
+}
+
+std::string store_section(const json& data, const ReportOptions& o) {
   const auto& counts = data["counts"];
-  h += "<h2>Store</h2><table id=\"summary\">";
+  std::string h = "<h2>Store</h2><table id=\"summary\">";
   h += fmt::format("<tr><th>results folder</th><td>{}</td></tr>", esc(o.store_dir));
   h += fmt::format("<tr><th>case</th><td>{} (hash {})</td></tr>", esc(data.value("case_path", "")),
                    esc(data.value("case_hash", "")));
@@ -146,20 +147,11 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
       fmt::format("<tr><th>mean time per pose</th><td>FE {:.3g} ms, analytic {:.3g} ms</td></tr>",
                   1e3 * data["mean_seconds"]["fe"].get<double>(), 1e3 * data["mean_seconds"]["analytic"].get<double>());
   h += "</table>\n";
+  return h;
+}
 
-  h += "<h2>Conventions and versions</h2><ul>";
-  if (data["convention"].is_object()) {
-    const auto& c = data["convention"];
-    h += fmt::format(
-        "<li>Every 6&times;6: wrench [F; M] = K [dp; d&theta;] about the {} at ({}) m, frame {}, order {}; "
-        "homogenisation {} with a = {} m (divide: every entry in N/m, Eq. 37).</li>",
-        esc(c.value("reference", "")), esc(c["reference_point_m"].dump()), esc(c.value("frame", "")),
-        esc(c.value("order", "")), esc(c.value("homogenisation", "")), c.value("characteristic_length_m", 0.0));
-  }
-  h += "<li>Relative difference of an entry: (FE &minus; analytic) / |analytic|; entries below 1e-6 of the largest are "
-       "near zero and reported as 0.</li>";
-  h += "<li>Analytic options: " + esc(data["analytic_options"].dump()) + "</li>";
-  h += "<li>FE beam options: " + esc(data["fe_options"].dump()) + "</li>";
+// "figures by ... with matplotlib x, numpy y, Python z", from the versions.json beside the figures.
+std::string figures_by(const std::vector<std::string>& figures) {
   std::string plot_versions;  // empty: no figures were made
   for (const auto& f : figures) {
     const fs::path v = fs::path(f).parent_path() / "versions.json";
@@ -173,143 +165,187 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     }
     break;
   }
-  const std::string figures_by = figures.empty()         ? std::string("no figures made")
-                                 : plot_versions.empty() ? std::string("figures by postproc/report_plots.py")
-                                                         : "figures by postproc/report_plots.py with " + plot_versions;
-  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; {}.</li></ul>\n",
-                   esc(data.value("batch_version", "?")), esc(o.program_version), esc(figures_by));
+  return figures.empty()         ? std::string("no figures made")
+         : plot_versions.empty() ? std::string("figures by postproc/report_plots.py")
+                                 : "figures by postproc/report_plots.py with " + plot_versions;
+}
 
-  const double tol = data.value("compare_tolerance", 1e-6);
-  h += "<h2>Where the paper's model holds</h2>\n";
-  for (const auto& s : data["sets"]) {
-    h += fmt::format("<h3>{} ({}, configuration {}, {} poses)</h3>\n", esc(s["name"].get<std::string>()),
-                     esc(s["kind"].get<std::string>()), esc(s["configuration"].get<std::string>()),
-                     s["poses"].get<int>());
-    for (const auto& [comp, st] : s["statistics"].items()) {
-      h += verdict(comp, st, tol);
+std::string conventions_section(const json& data, const std::vector<std::string>& figures, const ReportOptions& o) {
+  std::string h = "<h2>Conventions and versions</h2><ul>";
+  if (data["convention"].is_object()) {
+    const auto& c = data["convention"];
+    h += fmt::format(
+        "<li>Every 6&times;6: wrench [F; M] = K [dp; d&theta;] about the {} at ({}) m, frame {}, order {}; "
+        "homogenisation {} with a = {} m (divide: every entry in N/m, Eq. 37).</li>",
+        esc(c.value("reference", "")), esc(c["reference_point_m"].dump()), esc(c.value("frame", "")),
+        esc(c.value("order", "")), esc(c.value("homogenisation", "")), c.value("characteristic_length_m", 0.0));
+  }
+  h += "<li>Relative difference of an entry: (FE &minus; analytic) / |analytic|; entries below 1e-6 of the largest are "
+       "near zero and reported as 0.</li>";
+  h += "<li>Analytic options: " + esc(data["analytic_options"].dump()) + "</li>";
+  h += "<li>FE beam options: " + esc(data["fe_options"].dump()) + "</li>";
+  h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; {}.</li></ul>\n",
+                   esc(data.value("batch_version", "?")), esc(o.program_version), esc(figures_by(figures)));
+  return h;
+}
+
+// The verdict and the diagonal's statistics of every FE:analytic comparison of a set.
+std::string comparison_tables(const json& s, double tol) {
+  std::string h;
+  for (const auto& [comp, st] : s["statistics"].items()) {
+    h += verdict(comp, st, tol);
+    h += fmt::format(
+        "<table class=\"stats\" data-set=\"{}\" data-comparison=\"{}\"><caption>relative difference "
+        "(FE &minus; analytic)/|analytic| of the diagonal, {}</caption><tr><th></th><th>min</th>"
+        "<th>max</th><th>mean</th><th>max |.|</th></tr>\n",
+        esc(s["name"].get<std::string>()), esc(comp), esc(comp));
+    for (std::size_t d = 0; d < 6; ++d) {
+      const auto& e = st["diagonal"][d];
+      h += fmt::format("<tr><th>{}</th>{}{}{}{}</tr>\n", kEntry[d], cell(e.value("min", json()), "{:.3e}"),
+                       cell(e.value("max", json()), "{:.3e}"), cell(e.value("mean", json()), "{:.3e}"),
+                       cell(e.value("max_abs", json()), "{:.3e}"));
+    }
+    h += "</table>\n";
+  }
+  return h;
+}
+
+// Which assumption moves the entries: when the consistent model agrees with an FE model
+// (every diagonal entry within 5 %) and the paper's model does not, the difference is the
+// paper's own reading of its equations, not the FE modelling.
+std::string assumption_notes(const json& s) {
+  std::string h;
+  for (const auto& [comp, st] : s["statistics"].items()) {
+    const auto colon = comp.find(':');
+    if (comp.substr(colon + 1) != "analytic_consistent") continue;
+    const std::string paper = comp.substr(0, colon) + ":analytic_paper";
+    if (!s["statistics"].contains(paper)) continue;
+    auto worst = [](const json& x) {
+      double m = 0.0;
+      for (const auto& e : x["diagonal"]) m = std::max(m, e.value("max_abs", 0.0));
+      return m;
+    };
+    const double wc = worst(st), wp = worst(s["statistics"][paper]);
+    if (wc <= 0.05 && wp > 0.05) {
       h += fmt::format(
-          "<table class=\"stats\" data-set=\"{}\" data-comparison=\"{}\"><caption>relative difference "
-          "(FE &minus; analytic)/|analytic| of the diagonal, {}</caption><tr><th></th><th>min</th>"
-          "<th>max</th><th>mean</th><th>max |.|</th></tr>\n",
-          esc(s["name"].get<std::string>()), esc(comp), esc(comp));
-      for (std::size_t d = 0; d < 6; ++d) {
-        const auto& e = st["diagonal"][d];
-        h += fmt::format("<tr><th>{}</th>{}{}{}{}</tr>\n", kEntry[d], cell(e.value("min", json()), "{:.3e}"),
-                         cell(e.value("max", json()), "{:.3e}"), cell(e.value("mean", json()), "{:.3e}"),
-                         cell(e.value("max_abs", json()), "{:.3e}"));
-      }
-      h += "</table>\n";
-    }
-    // Which assumption moves the entries: when the consistent model agrees with an FE model
-    // (every diagonal entry within 5 %) and the paper's model does not, the difference is the
-    // paper's own reading of its equations, not the FE modelling.
-    for (const auto& [comp, st] : s["statistics"].items()) {
-      const auto colon = comp.find(':');
-      if (comp.substr(colon + 1) != "analytic_consistent") continue;
-      const std::string paper = comp.substr(0, colon) + ":analytic_paper";
-      if (!s["statistics"].contains(paper)) continue;
-      auto worst = [](const json& x) {
-        double m = 0.0;
-        for (const auto& e : x["diagonal"]) m = std::max(m, e.value("max_abs", 0.0));
-        return m;
-      };
-      const double wc = worst(st), wp = worst(s["statistics"][paper]);
-      if (wc <= 0.05 && wp > 0.05) {
-        h += fmt::format(
-            "<p>The self-consistent analytic model stays within {} of {} on the diagonal while the "
-            "paper's model is up to {} off: over this set the gap between the paper's model and FE comes "
-            "from the paper's own equations (the 1/(k&middot;s1) row scaling of Ja in Eq. 36, which "
-            "weights the actuation by Ka/(k&middot;s1)&sup2;; docs/analytic.md, \"The self-consistent "
-            "variant\"), not from the FE "
-            "modelling (Timoshenko shear, joint-spring directions), which moves the entries by at most "
-            "{}.</p>\n",
-            percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
-      }
-    }
-    // FE vs FE: how far one FE leg is from another (the solid leg from the beam leg), per entry.
-    for (const auto& [pair, per] : s["fe_statistics"].items()) {
-      const auto colon = pair.find(':');
-      const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
-      const auto& names = s["coordinate_names"];
-      std::string worst_entry;
-      double worst = -1.0;
-      std::string rows;
-      for (std::size_t d = 0; d < 6; ++d) {
-        const auto& e = per[d];
-        if (e.value("n", 0) == 0) continue;
-        const double m = e["max_abs"].get<double>();
-        const auto& q = e["where_q_display"];
-        rows += fmt::format("<tr><th>{}</th>{}{}<td>{} = {:.4g}&deg;, {} = {:.4g}&deg;, {} = {:.4g} mm</td></tr>\n",
-                            kEntry[d], cell(e["max_abs"], "{:.3e}"), cell(e["mean_abs"], "{:.3e}"),
-                            esc(names[0].get<std::string>()), q[0].get<double>(), esc(names[1].get<std::string>()),
-                            q[1].get<double>(), esc(names[2].get<std::string>()), q[2].get<double>());
-        if (m > worst) {
-          worst = m;
-          worst_entry = kEntry[d];
-        }
-      }
-      if (rows.empty()) continue;
-      h += fmt::format(
-          "<p data-fe-pair=\"{}\">Over this set {} differs from {} by at most {} on the diagonal (entry {}); "
-          "the table gives per entry the largest and the mean |({} &minus; {})/{}| and the pose of the "
-          "largest.</p>\n",
-          esc(pair), esc(a), esc(b), percent(worst), worst_entry, esc(a), esc(b), esc(b));
-      h += fmt::format(
-          "<table class=\"stats\" data-set=\"{}\" data-fe-pair=\"{}\"><caption>{} vs {}</caption><tr><th></th>"
-          "<th>max |.|</th><th>mean |.|</th><th>where the largest is</th></tr>\n{}</table>\n",
-          esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), rows);
-      if (s.contains("fe_eigenvalue_change") && s["fe_eigenvalue_change"].contains(pair)) {
-        std::string erows;
-        for (std::size_t i = 0; i < 6; ++i) {
-          const auto& e = s["fe_eigenvalue_change"][pair][i];
-          if (e.value("n", 0) == 0) continue;
-          erows += fmt::format("<tr><th>&lambda;{}</th>{}{}{}</tr>\n", i + 1, cell(e["min"], "{:+.3e}"),
-                               cell(e["mean"], "{:+.3e}"), cell(e["max"], "{:+.3e}"));
-        }
-        if (!erows.empty()) {
-          h += fmt::format(
-              "<table class=\"stats\" data-set=\"{}\" data-fe-pair-eigenvalues=\"{}\"><caption>eigenvalues of {} "
-              "vs {}, weakest first: (&lambda;<sub>i</sub>({}) &minus; "
-              "&lambda;<sub>i</sub>({}))/|&lambda;<sub>i</sub>({})|"
-              "</caption><tr><th></th><th>min</th><th>mean</th><th>max</th></tr>\n{}</table>\n",
-              esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), esc(a), esc(b), esc(b), erows);
-        }
-      }
-    }
-    if (s.contains("extrapolation")) h += extrapolation_html(s["name"].get<std::string>(), s["extrapolation"]);
-    // Sensitivity: which input dominates each diagonal entry over the set, and how often.
-    if (s.contains("sensitivity")) {
-      for (const auto& [model, sens] : s["sensitivity"].items()) {
-        std::string parts;
-        for (std::size_t d = 0; d < 6; ++d) {
-          std::string best;
-          double share = 0.0;
-          for (const auto& [sym, v] : sens["dominant_share"][d].items()) {
-            if (v.get<double>() > share) share = v.get<double>(), best = sym;
-          }
-          if (!best.empty()) {
-            parts += fmt::format("{}{}: {} ({:.0f} % of the poses)", parts.empty() ? "" : "; ", kEntry[d], esc(best),
-                                 100.0 * share);
-          }
-        }
-        h += fmt::format(
-            "<p data-sensitivity=\"{}\">Sensitivity of {} (elasticities (p/K) dK/dp, the pose held): the input "
-            "with the largest |elasticity| is, per diagonal entry, {}.{}</p>\n",
-            esc(model), esc(model), parts,
-            sens.contains("spread")
-                ? " The band figure gives the first-order sd(K)/K under " + esc(sens["spread"].get<std::string>()) + "."
-                : std::string());
-      }
-    }
-    const std::string prefix = s["name"].get<std::string>() + "_";
-    for (const auto& f : figures) {
-      const std::string name = fs::path(f).filename().string();
-      if (name.rfind(prefix, 0) == 0 && fs::path(f).extension() == ".png") h += figure(f);
+          "<p>The self-consistent analytic model stays within {} of {} on the diagonal while the "
+          "paper's model is up to {} off: over this set the gap between the paper's model and FE comes "
+          "from the paper's own equations (the 1/(k&middot;s1) row scaling of Ja in Eq. 36, which "
+          "weights the actuation by Ka/(k&middot;s1)&sup2;; docs/analytic.md, \"The self-consistent "
+          "variant\"), not from the FE "
+          "modelling (Timoshenko shear, joint-spring directions), which moves the entries by at most "
+          "{}.</p>\n",
+          percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
     }
   }
-  if (!figure_note.empty()) h += "<p><b>Figures:</b> " + esc(figure_note) + "</p>\n";
+  return h;
+}
 
-  h += "<h2>The 6&times;6 at chosen poses</h2>\n";
+// The eigenvalue change table of one FE pair of a set ("" when the set has none).
+std::string fe_pair_eigenvalues(const json& s, const std::string& pair, const std::string& a, const std::string& b) {
+  if (!s.contains("fe_eigenvalue_change") || !s["fe_eigenvalue_change"].contains(pair)) return {};
+  std::string erows;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& e = s["fe_eigenvalue_change"][pair][i];
+    if (e.value("n", 0) == 0) continue;
+    erows += fmt::format("<tr><th>&lambda;{}</th>{}{}{}</tr>\n", i + 1, cell(e["min"], "{:+.3e}"),
+                         cell(e["mean"], "{:+.3e}"), cell(e["max"], "{:+.3e}"));
+  }
+  if (erows.empty()) return {};
+  return fmt::format(
+      "<table class=\"stats\" data-set=\"{}\" data-fe-pair-eigenvalues=\"{}\"><caption>eigenvalues of {} "
+      "vs {}, weakest first: (&lambda;<sub>i</sub>({}) &minus; "
+      "&lambda;<sub>i</sub>({}))/|&lambda;<sub>i</sub>({})|"
+      "</caption><tr><th></th><th>min</th><th>mean</th><th>max</th></tr>\n{}</table>\n",
+      esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), esc(a), esc(b), esc(b), erows);
+}
+
+// FE vs FE: how far one FE leg is from another (the solid leg from the beam leg), per entry.
+std::string fe_pair_tables(const json& s) {
+  std::string h;
+  for (const auto& [pair, per] : s["fe_statistics"].items()) {
+    const auto colon = pair.find(':');
+    const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
+    const auto& names = s["coordinate_names"];
+    std::string worst_entry;
+    double worst = -1.0;
+    std::string rows;
+    for (std::size_t d = 0; d < 6; ++d) {
+      const auto& e = per[d];
+      if (e.value("n", 0) == 0) continue;
+      const double m = e["max_abs"].get<double>();
+      const auto& q = e["where_q_display"];
+      rows += fmt::format("<tr><th>{}</th>{}{}<td>{} = {:.4g}&deg;, {} = {:.4g}&deg;, {} = {:.4g} mm</td></tr>\n",
+                          kEntry[d], cell(e["max_abs"], "{:.3e}"), cell(e["mean_abs"], "{:.3e}"),
+                          esc(names[0].get<std::string>()), q[0].get<double>(), esc(names[1].get<std::string>()),
+                          q[1].get<double>(), esc(names[2].get<std::string>()), q[2].get<double>());
+      if (m > worst) {
+        worst = m;
+        worst_entry = kEntry[d];
+      }
+    }
+    if (rows.empty()) continue;
+    h += fmt::format(
+        "<p data-fe-pair=\"{}\">Over this set {} differs from {} by at most {} on the diagonal (entry {}); "
+        "the table gives per entry the largest and the mean |({} &minus; {})/{}| and the pose of the "
+        "largest.</p>\n",
+        esc(pair), esc(a), esc(b), percent(worst), worst_entry, esc(a), esc(b), esc(b));
+    h += fmt::format(
+        "<table class=\"stats\" data-set=\"{}\" data-fe-pair=\"{}\"><caption>{} vs {}</caption><tr><th></th>"
+        "<th>max |.|</th><th>mean |.|</th><th>where the largest is</th></tr>\n{}</table>\n",
+        esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), rows);
+    h += fe_pair_eigenvalues(s, pair, a, b);
+  }
+  return h;
+}
+
+// Sensitivity: which input dominates each diagonal entry over the set, and how often.
+std::string sensitivity_notes(const json& s) {
+  if (!s.contains("sensitivity")) return {};
+  std::string h;
+  for (const auto& [model, sens] : s["sensitivity"].items()) {
+    std::string parts;
+    for (std::size_t d = 0; d < 6; ++d) {
+      std::string best;
+      double share = 0.0;
+      for (const auto& [sym, v] : sens["dominant_share"][d].items()) {
+        if (v.get<double>() > share) share = v.get<double>(), best = sym;
+      }
+      if (!best.empty()) {
+        parts += fmt::format("{}{}: {} ({:.0f} % of the poses)", parts.empty() ? "" : "; ", kEntry[d], esc(best),
+                             100.0 * share);
+      }
+    }
+    h += fmt::format(
+        "<p data-sensitivity=\"{}\">Sensitivity of {} (elasticities (p/K) dK/dp, the pose held): the input "
+        "with the largest |elasticity| is, per diagonal entry, {}.{}</p>\n",
+        esc(model), esc(model), parts,
+        sens.contains("spread")
+            ? " The band figure gives the first-order sd(K)/K under " + esc(sens["spread"].get<std::string>()) + "."
+            : std::string());
+  }
+  return h;
+}
+
+std::string set_section(const json& s, const std::vector<std::string>& figures, double tol) {
+  std::string h =
+      fmt::format("<h3>{} ({}, configuration {}, {} poses)</h3>\n", esc(s["name"].get<std::string>()),
+                  esc(s["kind"].get<std::string>()), esc(s["configuration"].get<std::string>()), s["poses"].get<int>());
+  h += comparison_tables(s, tol);
+  h += assumption_notes(s);
+  h += fe_pair_tables(s);
+  if (s.contains("extrapolation")) h += extrapolation_html(s["name"].get<std::string>(), s["extrapolation"]);
+  h += sensitivity_notes(s);
+  const std::string prefix = s["name"].get<std::string>() + "_";
+  for (const auto& f : figures) {
+    const std::string name = fs::path(f).filename().string();
+    if (name.rfind(prefix, 0) == 0 && fs::path(f).extension() == ".png") h += figure(f);
+  }
+  return h;
+}
+
+std::string chosen_poses_section(const json& data, const std::vector<std::string>& figures) {
+  std::string h = "<h2>The 6&times;6 at chosen poses</h2>\n";
   for (const auto& c : data["chosen"]) {
     const auto& q = c["q_display"];
     const auto& n = c["coordinate_names"];
@@ -332,8 +368,11 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
       if (fs::path(f).filename().string() == fname) h += figure(f);
     }
   }
+  return h;
+}
 
-  h += "<h2>Failures</h2>\n";
+std::string failures_section(const json& data) {
+  std::string h = "<h2>Failures</h2>\n";
   if (data["errors"].empty()) {
     h += "<p>No pose and no model failed.</p>\n";
   } else {
@@ -346,14 +385,11 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     }
     h += "</table><p>(at most 50 listed; results.csv has every one)</p>\n";
   }
-  h += "<h2>Mesh convergence</h2>\n";
-  if (data["mesh_convergence"].empty()) {
-    h += "<p>No mesh-convergence study given: <code>pkmfem convergence CASE --out " + esc(o.store_dir) +
-         "/convergence</code> writes one that the report then shows (or pass <code>--convergence FILE</code>).</p>\n";
-  } else {
-    h += convergence_html(data["mesh_convergence"], figures, figure);
-  }
-  h += "<h2>Joint extraction</h2>\n";
+  return h;
+}
+
+std::string joint_extraction_section(const json& data) {
+  std::string h = "<h2>Joint extraction</h2>\n";
   const json& used = data["joint_stiffnesses_n_per_m"];
   if (!used.is_null()) {
     h += fmt::format(
@@ -404,6 +440,30 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
     }
     h += "</table>\n";
   }
+  return h;
+}
+
+}  // namespace
+
+std::string report_html(const json& data, const std::vector<std::string>& figures, const std::string& figure_note,
+                        const ReportOptions& o) {
+  std::string h = head(data);
+  h += store_section(data, o);
+  h += conventions_section(data, figures, o);
+  const double tol = data.value("compare_tolerance", 1e-6);
+  h += "<h2>Where the paper's model holds</h2>\n";
+  for (const auto& s : data["sets"]) h += set_section(s, figures, tol);
+  if (!figure_note.empty()) h += "<p><b>Figures:</b> " + esc(figure_note) + "</p>\n";
+  h += chosen_poses_section(data, figures);
+  h += failures_section(data);
+  h += "<h2>Mesh convergence</h2>\n";
+  if (data["mesh_convergence"].empty()) {
+    h += "<p>No mesh-convergence study given: <code>pkmfem convergence CASE --out " + esc(o.store_dir) +
+         "/convergence</code> writes one that the report then shows (or pass <code>--convergence FILE</code>).</p>\n";
+  } else {
+    h += convergence_html(data["mesh_convergence"], figures, figure);
+  }
+  h += joint_extraction_section(data);
   h += "<h2>ParaView</h2>\n<p>With <code>[study.outputs] vtk = true</code> the batch writes <code>vtk/&lt;set&gt;.pvd"
        "</code> over the poses of each set; <code>pvpython postproc/paraview/open_results.py " +
        esc(o.store_dir) + "</code> opens them warped by the displacement of a unit load case.</p>\n";
