@@ -133,10 +133,266 @@ std::map<std::string, std::vector<int>> parse_chosen_poses(const std::vector<std
 
 }  // namespace
 
+namespace {
+
+// Store-wide counts over the distinct poses of all sets (a pose in two sets counts once).
+struct StoreTally {
+  std::size_t ok = 0, partial = 0, failed = 0, missing = 0;
+  json errors = json::array();  ///< at most 50
+  std::set<std::string> counted;
+  json convention = nullptr;  ///< of the first record that has one
+  double fe_seconds = 0.0, an_seconds = 0.0;
+  std::size_t fe_n = 0, an_n = 0;
+};
+
+// One set's per-pose columns: per model diagonal[d] and per comparison relative difference
+// [d] as flat arrays over the poses (grids: row-major n1 x n2), q in display units, status.
+struct SetColumns {
+  json diag = json::object(), rel = json::object();
+  json q1 = json::array(), q2 = json::array(), q3 = json::array(), status = json::array();
+  std::size_t ok = 0, failed = 0, partial = 0, missing = 0;
+  const json* worst = nullptr;  ///< the record with the largest difference of the first comparison
+  const json* worst_pose = nullptr;
+};
+
+json six_empty_arrays() {
+  return json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
+}
+
+void tally_record(StoreTally& t, const json& set, const json& p, const std::string& key, const json& r,
+                  const std::vector<std::string>& models) {
+  const std::string st = r.at("status").get<std::string>();
+  if (st == "ok") ++t.ok;
+  if (st == "partial") ++t.partial;
+  if (st == "failed") ++t.failed;
+  for (const auto& e : r.at("errors")) {
+    if (t.errors.size() < 50)
+      t.errors.push_back({{"set", set.at("name")}, {"index", p.at("index")}, {"key", key}, {"error", e}});
+  }
+  if (r.contains("timings")) {
+    for (const auto& m : models) {
+      if (!r["timings"].contains(m) || !r["models"].contains(m)) continue;
+      (is_fe_model_name(m) ? t.fe_seconds : t.an_seconds) += r["timings"][m].get<double>();
+      ++(is_fe_model_name(m) ? t.fe_n : t.an_n);
+    }
+  }
+}
+
+SetColumns gather_set(const json& set, const std::vector<json>& poses, const ReportInput& in,
+                      const std::vector<std::string>& models, const std::vector<std::string>& comps, StoreTally& t) {
+  SetColumns c;
+  for (const auto& m : models) c.diag[m] = six_empty_arrays();
+  for (const auto& k : comps) c.rel[k] = six_empty_arrays();
+  double worst_value = -1.0;
+  for (const auto& p : poses) {
+    const std::string key = p.at("key").get<std::string>();
+    const auto it = in.records.find(key);
+    if (it == in.records.end()) {
+      ++c.missing;
+      if (t.counted.insert(key).second) ++t.missing;
+      c.q1.push_back(nullptr), c.q2.push_back(nullptr), c.q3.push_back(nullptr), c.status.push_back("missing");
+      for (const auto& m : models)
+        for (int d = 0; d < 6; ++d) c.diag[m][d].push_back(nullptr);
+      for (const auto& k : comps)
+        for (int d = 0; d < 6; ++d) c.rel[k][d].push_back(nullptr);
+      continue;
+    }
+    const json& r = it->second;
+    const std::string st = r.at("status").get<std::string>();
+    if (st == "ok") ++c.ok;
+    if (st == "partial") ++c.partial;
+    if (st == "failed") ++c.failed;
+    if (t.counted.insert(key).second) tally_record(t, set, p, key, r, models);
+    if (t.convention.is_null() && r.contains("convention")) t.convention = r["convention"];
+    const json q = display_q(r);
+    c.q1.push_back(q[0]), c.q2.push_back(q[1]), c.q3.push_back(q[2]), c.status.push_back(st);
+    for (const auto& m : models) {
+      for (int d = 0; d < 6; ++d) {
+        c.diag[m][d].push_back(r["models"].contains(m) ? r["models"][m]["k"][d][d] : json(nullptr));
+      }
+    }
+    for (const auto& k : comps) {
+      const bool has = r["comparisons"].contains(k);
+      for (int d = 0; d < 6; ++d)
+        c.rel[k][d].push_back(has ? r["comparisons"][k]["relative_difference"][d][d] : json(nullptr));
+      if (has && k == comps.front()) {
+        const double v = r["comparisons"][k]["max_relative_difference"].get<double>();
+        if (v > worst_value) worst_value = v, c.worst = &r, c.worst_pose = &p;
+      }
+    }
+  }
+  return c;
+}
+
+// Per comparison: min, max, mean and max |.| of each diagonal entry's relative difference,
+// and over all significant entries the largest difference and the poses that disagree.
+json comparison_statistics(const SetColumns& c, const std::vector<json>& poses, const ReportInput& in,
+                           const std::vector<std::string>& comps) {
+  json stats = json::object();
+  for (const auto& k : comps) {
+    json per = json::array();
+    double overall = 0.0;
+    std::size_t n_overall = 0, disagreeing = 0;
+    for (int d = 0; d < 6; ++d) {
+      double lo = INFINITY, hi = -INFINITY, sum = 0.0, max_abs = 0.0;
+      std::size_t n = 0;
+      for (const auto& v : c.rel[k][d]) {
+        if (v.is_null()) continue;
+        const double x = v.get<double>();
+        lo = std::min(lo, x), hi = std::max(hi, x), sum += x, max_abs = std::max(max_abs, std::abs(x));
+        ++n;
+      }
+      per.push_back(
+          n == 0
+              ? json{{"n", 0}}
+              : json{{"n", n}, {"min", lo}, {"max", hi}, {"mean", sum / static_cast<double>(n)}, {"max_abs", max_abs}});
+    }
+    for (const auto& p : poses) {
+      const auto it = in.records.find(p.at("key").get<std::string>());
+      if (it == in.records.end() || !it->second["comparisons"].contains(k)) continue;
+      overall = std::max(overall, it->second["comparisons"][k]["max_relative_difference"].get<double>());
+      if (it->second["comparisons"][k]["disagreeing_entries"].get<int>() > 0) ++disagreeing;
+      ++n_overall;
+    }
+    stats[k] = {{"diagonal", per},
+                {"poses", n_overall},
+                {"max_relative_difference", overall},
+                {"poses_with_disagreeing_entries", disagreeing}};
+  }
+  return stats;
+}
+
+// FE vs FE (e.g. the solid leg against the beam leg): (a - b)/|b| of each diagonal entry
+// from the set's diagonals, and per entry the largest |.| and the pose where it is.
+void add_fe_pairs(json& s, const SetColumns& c, const std::vector<json>& poses, const ReportInput& in,
+                  const std::vector<std::string>& fe_pairs) {
+  json fe_rel = json::object(), fe_stats = json::object(), fe_eigen = json::object();
+  for (const auto& pair : fe_pairs) {
+    const auto colon = pair.find(':');
+    const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
+    fe_rel[pair] = json::array();
+    json per = json::array();
+    for (int d = 0; d < 6; ++d) {
+      json values = json::array();
+      double max_abs = -1.0, sum = 0.0;
+      std::size_t n = 0, at = 0;
+      for (std::size_t k = 0; k < poses.size(); ++k) {
+        const json& va = c.diag[a][d][k];
+        const json& vb = c.diag[b][d][k];
+        if (va.is_null() || vb.is_null() || vb.get<double>() == 0.0) {
+          values.push_back(nullptr);
+          continue;
+        }
+        const double x = (va.get<double>() - vb.get<double>()) / std::abs(vb.get<double>());
+        values.push_back(x);
+        sum += std::abs(x);
+        ++n;
+        if (std::abs(x) > max_abs) {
+          max_abs = std::abs(x);
+          at = k;
+        }
+      }
+      fe_rel[pair].push_back(values);
+      per.push_back(n == 0 ? json{{"n", 0}}
+                           : json{{"n", n},
+                                  {"max_abs", max_abs},
+                                  {"mean_abs", sum / static_cast<double>(n)},
+                                  {"where_index", poses[at].at("index")},
+                                  {"where_q_display", {c.q1[at], c.q2[at], c.q3[at]}}});
+    }
+    fe_stats[pair] = per;
+    fe_eigen[pair] = fe_eigenvalue_change(poses, in.records, a, b);
+  }
+  s["fe_relative_difference"] = fe_rel;
+  s["fe_statistics"] = fe_stats;
+  s["fe_eigenvalue_change"] = fe_eigen;
+}
+
+// Chosen poses of a set: the centre (or first stored) pose, the worst of the first
+// comparison, and the user's --pose SET:INDEX.
+void add_chosen_poses(json& chosen, const json& set, const std::vector<json>& poses, const SetColumns& c, const json& s,
+                      const ReportInput& in, const std::map<std::string, std::vector<int>>& user_chosen,
+                      const std::vector<std::string>& models, const std::vector<std::string>& comps) {
+  const bool grid = s.contains("grid");
+  const json* centre_pose = nullptr;
+  if (!poses.empty()) {
+    const std::size_t c_index = grid
+                                    ? static_cast<std::size_t>((s["grid"][0].get<int>() / 2) * s["grid"][1].get<int>() +
+                                                               s["grid"][1].get<int>() / 2)
+                                    : 0;
+    for (std::size_t k = 0; k < poses.size() && centre_pose == nullptr; ++k) {
+      const json& p = poses[(c_index + k) % poses.size()];
+      const auto it = in.records.find(p.at("key").get<std::string>());
+      if (it != in.records.end() && it->second.at("status") != "failed") centre_pose = &p;
+    }
+  }
+  if (centre_pose != nullptr) {
+    const auto& r = in.records.at(centre_pose->at("key").get<std::string>());
+    chosen.push_back(chosen_pose(set, *centre_pose, r, grid ? "grid centre" : "first evaluated pose", models, comps));
+  }
+  if (c.worst != nullptr && (centre_pose == nullptr || c.worst_pose->at("key") != centre_pose->at("key"))) {
+    chosen.push_back(chosen_pose(set, *c.worst_pose, *c.worst, "largest FE-analytic difference (" + comps.front() + ")",
+                                 models, comps));
+  }
+  if (const auto uc = user_chosen.find(set.at("name").get<std::string>()); uc != user_chosen.end()) {
+    for (const int index : uc->second) {
+      const auto pi =
+          std::find_if(poses.begin(), poses.end(), [&](const json& q) { return q.at("index").get<int>() == index; });
+      const json& p = *pi;  // parse_chosen_poses checked 0 <= index < size
+      const auto it = in.records.find(p.at("key").get<std::string>());
+      if (it == in.records.end()) {
+        throw core::Error(core::ErrorKind::input,
+                          fmt::format("--pose \"{}:{}\": that pose is not in the store yet (rerun the batch)",
+                                      set.at("name").get<std::string>(), index));
+      }
+      chosen.push_back(chosen_pose(set, p, it->second, "chosen (--pose)", models, comps));
+    }
+  }
+}
+
+json set_data(const json& set, const std::vector<json>& poses, const SetColumns& c, const ReportInput& in,
+              const std::vector<std::string>& models, const std::vector<std::string>& comps,
+              const std::vector<std::string>& fe_pairs) {
+  json s = {{"name", set.at("name")},
+            {"kind", set.at("kind")},
+            {"configuration", set.at("configuration")},
+            {"coordinate_names", display_names(set.at("coordinate_names"))},
+            {"poses", poses.size()}};
+  const bool grid = set.contains("grid");
+  if (grid) {
+    const int n1 = set["grid"][0].get<int>(), n2 = set["grid"][1].get<int>();
+    s["grid"] = {n1, n2};
+    json a1 = json::array(), a2 = json::array();
+    for (int i = 0; i < n1; ++i) a1.push_back(c.q1[static_cast<std::size_t>(i * n2)]);
+    for (int j = 0; j < n2; ++j) a2.push_back(c.q2[static_cast<std::size_t>(j)]);
+    s["axis1_deg"] = a1;
+    s["axis2_deg"] = a2;
+  }
+  add_fe_pairs(s, c, poses, in, fe_pairs);
+  if (grid) {
+    if (auto sens = sensitivity_map_data(poses, in.records, models); !sens.empty()) s["sensitivity"] = sens;
+  }
+  if (std::find(models.begin(), models.end(), kExtrapolatedSolidModel) != models.end()) {
+    if (json x = extrapolation_summary(poses, in.records, kExtrapolatedSolidModel); !x.is_null()) {
+      s["extrapolation"] = std::move(x);
+    }
+  }
+  s["q_display"] = {c.q1, c.q2, c.q3};
+  s["status"] = c.status;
+  s["diagonal"] = c.diag;
+  s["relative_difference"] = c.rel;
+  s["statistics"] = comparison_statistics(c, poses, in, comps);
+  s["counts"] = {{"ok", c.ok}, {"partial", c.partial}, {"failed", c.failed}, {"missing", c.missing}};
+  return s;
+}
+
+}  // namespace
+
 json report_data(const ReportInput& in) {
   const json& study = in.study;
   const auto models = study.at("models").get<std::vector<std::string>>();
   const auto comps = comparison_names(models);
+  const auto fe_pairs = fe_pair_names(models);
   json data;
   data["case_name"] = study.value("case_name", "");
   data["case_path"] = study.value("case_path", "");
@@ -144,7 +400,6 @@ json report_data(const ReportInput& in) {
   data["description"] = study.value("description", "");
   data["models"] = models;
   data["comparisons"] = comps;
-  const auto fe_pairs = fe_pair_names(models);
   data["fe_pairs"] = fe_pairs;
   data["compare_tolerance"] = study.value("compare_tolerance", 0.0);
   data["analytic_options"] = study.value("analytic_options", json::object());
@@ -153,13 +408,7 @@ json report_data(const ReportInput& in) {
   data["sets"] = json::array();
   data["chosen"] = json::array();
   const auto user_chosen = parse_chosen_poses(in.chosen_poses, study);
-  std::size_t ok = 0, partial = 0, failed = 0, missing = 0;
-  json errors = json::array();
-  std::set<std::string> counted;
-  json convention = nullptr;
-  double fe_seconds = 0.0, an_seconds = 0.0;
-  std::size_t fe_n = 0, an_n = 0;
-
+  StoreTally tally;
   const auto& sets = study.at("sets");
   for (std::size_t si = 0; si < sets.size(); ++si) {
     const json& set = sets[si];
@@ -167,217 +416,15 @@ json report_data(const ReportInput& in) {
     for (const auto& p : study.at("poses")) {
       if (p.at("set").get<std::size_t>() == si) poses.push_back(p);
     }
-    json s = {{"name", set.at("name")},
-              {"kind", set.at("kind")},
-              {"configuration", set.at("configuration")},
-              {"coordinate_names", display_names(set.at("coordinate_names"))},
-              {"poses", poses.size()}};
-    const bool grid = set.contains("grid");
-    int n1 = 0, n2 = 0;
-    if (grid) {
-      n1 = set["grid"][0].get<int>();
-      n2 = set["grid"][1].get<int>();
-      s["grid"] = {n1, n2};
-    }
-    // Per model: diagonal[d] as a flat array over the poses (grids: row-major n1 x n2).
-    json diag = json::object(), rel = json::object(), stats = json::object();
-    for (const auto& m : models)
-      diag[m] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
-    for (const auto& c : comps)
-      rel[c] = json::array({json::array(), json::array(), json::array(), json::array(), json::array(), json::array()});
-    json q1 = json::array(), q2 = json::array(), q3 = json::array(), status = json::array();
-    std::size_t set_ok = 0, set_failed = 0, set_partial = 0, set_missing = 0;
-    const json* worst = nullptr;
-    const json* worst_pose = nullptr;
-    double worst_value = -1.0;
-    for (const auto& p : poses) {
-      const std::string key = p.at("key").get<std::string>();
-      const auto it = in.records.find(key);
-      if (it == in.records.end()) {
-        ++set_missing;
-        if (counted.insert(key).second) ++missing;
-        q1.push_back(nullptr), q2.push_back(nullptr), q3.push_back(nullptr), status.push_back("missing");
-        for (const auto& m : models)
-          for (int d = 0; d < 6; ++d) diag[m][d].push_back(nullptr);
-        for (const auto& c : comps)
-          for (int d = 0; d < 6; ++d) rel[c][d].push_back(nullptr);
-        continue;
-      }
-      const json& r = it->second;
-      const std::string st = r.at("status").get<std::string>();
-      if (st == "ok") ++set_ok;
-      if (st == "partial") ++set_partial;
-      if (st == "failed") ++set_failed;
-      if (counted.insert(key).second) {
-        if (st == "ok") ++ok;
-        if (st == "partial") ++partial;
-        if (st == "failed") ++failed;
-        for (const auto& e : r.at("errors")) {
-          if (errors.size() < 50)
-            errors.push_back({{"set", set.at("name")}, {"index", p.at("index")}, {"key", key}, {"error", e}});
-        }
-        if (r.contains("timings")) {
-          for (const auto& m : models) {
-            if (!r["timings"].contains(m) || !r["models"].contains(m)) continue;
-            (is_fe_model_name(m) ? fe_seconds : an_seconds) += r["timings"][m].get<double>();
-            ++(is_fe_model_name(m) ? fe_n : an_n);
-          }
-        }
-      }
-      if (convention.is_null() && r.contains("convention")) convention = r["convention"];
-      const json q = display_q(r);
-      q1.push_back(q[0]), q2.push_back(q[1]), q3.push_back(q[2]), status.push_back(st);
-      for (const auto& m : models) {
-        for (int d = 0; d < 6; ++d) {
-          diag[m][d].push_back(r["models"].contains(m) ? r["models"][m]["k"][d][d] : json(nullptr));
-        }
-      }
-      for (const auto& c : comps) {
-        const bool has = r["comparisons"].contains(c);
-        for (int d = 0; d < 6; ++d)
-          rel[c][d].push_back(has ? r["comparisons"][c]["relative_difference"][d][d] : json(nullptr));
-        if (has && c == comps.front()) {
-          const double v = r["comparisons"][c]["max_relative_difference"].get<double>();
-          if (v > worst_value) worst_value = v, worst = &r, worst_pose = &p;
-        }
-      }
-    }
-    for (const auto& c : comps) {
-      json per = json::array();
-      double overall = 0.0;
-      std::size_t n_overall = 0, disagreeing = 0;
-      for (int d = 0; d < 6; ++d) {
-        double lo = INFINITY, hi = -INFINITY, sum = 0.0, max_abs = 0.0;
-        std::size_t n = 0;
-        for (const auto& v : rel[c][d]) {
-          if (v.is_null()) continue;
-          const double x = v.get<double>();
-          lo = std::min(lo, x), hi = std::max(hi, x), sum += x, max_abs = std::max(max_abs, std::abs(x));
-          ++n;
-        }
-        per.push_back(n == 0 ? json{{"n", 0}}
-                             : json{{"n", n},
-                                    {"min", lo},
-                                    {"max", hi},
-                                    {"mean", sum / static_cast<double>(n)},
-                                    {"max_abs", max_abs}});
-      }
-      for (const auto& p : poses) {
-        const auto it = in.records.find(p.at("key").get<std::string>());
-        if (it == in.records.end() || !it->second["comparisons"].contains(c)) continue;
-        overall = std::max(overall, it->second["comparisons"][c]["max_relative_difference"].get<double>());
-        if (it->second["comparisons"][c]["disagreeing_entries"].get<int>() > 0) ++disagreeing;
-        ++n_overall;
-      }
-      stats[c] = {{"diagonal", per},
-                  {"poses", n_overall},
-                  {"max_relative_difference", overall},
-                  {"poses_with_disagreeing_entries", disagreeing}};
-    }
-    if (grid) {
-      json a1 = json::array(), a2 = json::array();
-      for (int i = 0; i < n1; ++i) a1.push_back(q1[static_cast<std::size_t>(i * n2)]);
-      for (int j = 0; j < n2; ++j) a2.push_back(q2[static_cast<std::size_t>(j)]);
-      s["axis1_deg"] = a1;
-      s["axis2_deg"] = a2;
-    }
-    // FE vs FE (e.g. the solid leg against the beam leg): (a - b)/|b| of each diagonal entry
-    // from the diagonals above, and per entry the largest |.| and the pose where it is.
-    json fe_rel = json::object(), fe_stats = json::object(), fe_eigen = json::object();
-    for (const auto& pair : fe_pairs) {
-      const auto colon = pair.find(':');
-      const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
-      fe_rel[pair] = json::array();
-      json per = json::array();
-      for (int d = 0; d < 6; ++d) {
-        json values = json::array();
-        double max_abs = -1.0, sum = 0.0;
-        std::size_t n = 0, at = 0;
-        for (std::size_t k = 0; k < poses.size(); ++k) {
-          const json& va = diag[a][d][k];
-          const json& vb = diag[b][d][k];
-          if (va.is_null() || vb.is_null() || vb.get<double>() == 0.0) {
-            values.push_back(nullptr);
-            continue;
-          }
-          const double x = (va.get<double>() - vb.get<double>()) / std::abs(vb.get<double>());
-          values.push_back(x);
-          sum += std::abs(x);
-          ++n;
-          if (std::abs(x) > max_abs) {
-            max_abs = std::abs(x);
-            at = k;
-          }
-        }
-        fe_rel[pair].push_back(values);
-        per.push_back(n == 0 ? json{{"n", 0}}
-                             : json{{"n", n},
-                                    {"max_abs", max_abs},
-                                    {"mean_abs", sum / static_cast<double>(n)},
-                                    {"where_index", poses[at].at("index")},
-                                    {"where_q_display", {q1[at], q2[at], q3[at]}}});
-      }
-      fe_stats[pair] = per;
-      fe_eigen[pair] = fe_eigenvalue_change(poses, in.records, a, b);
-    }
-    if (grid) {
-      if (auto sens = sensitivity_map_data(poses, in.records, models); !sens.empty()) s["sensitivity"] = sens;
-    }
-    s["fe_relative_difference"] = fe_rel;
-    s["fe_statistics"] = fe_stats;
-    s["fe_eigenvalue_change"] = fe_eigen;
-    if (std::find(models.begin(), models.end(), kExtrapolatedSolidModel) != models.end()) {
-      if (json x = extrapolation_summary(poses, in.records, kExtrapolatedSolidModel); !x.is_null()) {
-        s["extrapolation"] = std::move(x);
-      }
-    }
-    s["q_display"] = {q1, q2, q3};
-    s["status"] = status;
-    s["diagonal"] = diag;
-    s["relative_difference"] = rel;
-    s["statistics"] = stats;
-    s["counts"] = {{"ok", set_ok}, {"partial", set_partial}, {"failed", set_failed}, {"missing", set_missing}};
-    data["sets"].push_back(s);
-
-    // Chosen poses: the centre (or first stored) pose, and the worst of the first comparison.
-    const json* centre_pose = nullptr;
-    if (!poses.empty()) {
-      std::size_t c_index = grid ? static_cast<std::size_t>((n1 / 2) * n2 + n2 / 2) : 0;
-      for (std::size_t k = 0; k < poses.size() && centre_pose == nullptr; ++k) {
-        const json& p = poses[(c_index + k) % poses.size()];
-        const auto it = in.records.find(p.at("key").get<std::string>());
-        if (it != in.records.end() && it->second.at("status") != "failed") centre_pose = &p;
-      }
-    }
-    if (centre_pose != nullptr) {
-      const auto& r = in.records.at(centre_pose->at("key").get<std::string>());
-      data["chosen"].push_back(
-          chosen_pose(set, *centre_pose, r, grid ? "grid centre" : "first evaluated pose", models, comps));
-    }
-    if (worst != nullptr && (centre_pose == nullptr || worst_pose->at("key") != centre_pose->at("key"))) {
-      data["chosen"].push_back(chosen_pose(set, *worst_pose, *worst,
-                                           "largest FE-analytic difference (" + comps.front() + ")", models, comps));
-    }
-    if (const auto uc = user_chosen.find(set.at("name").get<std::string>()); uc != user_chosen.end()) {
-      for (const int index : uc->second) {
-        const auto pi =
-            std::find_if(poses.begin(), poses.end(), [&](const json& q) { return q.at("index").get<int>() == index; });
-        const json& p = *pi;  // parse_chosen_poses checked 0 <= index < size
-        const auto it = in.records.find(p.at("key").get<std::string>());
-        if (it == in.records.end()) {
-          throw core::Error(core::ErrorKind::input,
-                            fmt::format("--pose \"{}:{}\": that pose is not in the store yet (rerun the batch)",
-                                        set.at("name").get<std::string>(), index));
-        }
-        data["chosen"].push_back(chosen_pose(set, p, it->second, "chosen (--pose)", models, comps));
-      }
-    }
+    const SetColumns columns = gather_set(set, poses, in, models, comps, tally);
+    data["sets"].push_back(set_data(set, poses, columns, in, models, comps, fe_pairs));
+    add_chosen_poses(data["chosen"], set, poses, columns, data["sets"].back(), in, user_chosen, models, comps);
   }
-  data["counts"] = {{"ok", ok}, {"partial", partial}, {"failed", failed}, {"missing", missing}};
-  data["errors"] = errors;
-  data["convention"] = convention;
-  data["mean_seconds"] = {{"fe", fe_n ? fe_seconds / static_cast<double>(fe_n) : 0.0},
-                          {"analytic", an_n ? an_seconds / static_cast<double>(an_n) : 0.0}};
+  data["counts"] = {{"ok", tally.ok}, {"partial", tally.partial}, {"failed", tally.failed}, {"missing", tally.missing}};
+  data["errors"] = tally.errors;
+  data["convention"] = tally.convention;
+  data["mean_seconds"] = {{"fe", tally.fe_n ? tally.fe_seconds / static_cast<double>(tally.fe_n) : 0.0},
+                          {"analytic", tally.an_n ? tally.an_seconds / static_cast<double>(tally.an_n) : 0.0}};
   // Mesh-convergence studies given with the store (pkmfem convergence --out DIR/convergence).
   data["mesh_convergence"] = json::array();
   for (const auto& d : in.convergence) data["mesh_convergence"].push_back(convergence_summary(d));
