@@ -165,78 +165,84 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
   });
 }
 
-JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
+namespace {
+
+toml::table parse_document(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw CaseError(fmt::format("{}: cannot open the joint stiffness file", path));
   std::stringstream buf;
   buf << in.rdbuf();
-  toml::table root;
   try {
-    root = toml::parse(buf.str(), path);
+    return toml::parse(buf.str(), path);
   } catch (const toml::parse_error& e) {
     throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.source().begin.column,
                                 e.description()));
   }
-  TableReader r(root, path, "");
-  JointStiffnessFile f;
-  {
-    auto t = r.table("file");
-    if (!t) throw CaseError(fmt::format("{}: missing table [file]: not a {} file", path, kJointStiffnessFormat));
-    const std::string format = t->string("format");
-    if (format != kJointStiffnessFormat) {
-      throw CaseError(
-          fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
-    }
-    const auto version = t->integer("version", 0, 1'000'000);
-    if (version < 1 || version > kJointStiffnessVersion) {
-      throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 to {})",
-                                  t->where("version"), version, kJointStiffnessVersion));
-    }
-    f.version = static_cast<int>(version);
-    t->finish();
+}
+
+TableReader required(TableReader& r, const char* name) {
+  auto t = r.table(name);
+  if (!t) throw CaseError(fmt::format("{}: missing required table [{}]", r.file(), name));
+  return *t;
+}
+
+// [file]: the format's name and a version this pkmfem reads.
+int read_version(TableReader& r) {
+  auto t = r.table("file");
+  if (!t) throw CaseError(fmt::format("{}: missing table [file]: not a {} file", r.file(), kJointStiffnessFormat));
+  const std::string format = t->string("format");
+  if (format != kJointStiffnessFormat) {
+    throw CaseError(fmt::format("{}: format \"{}\" is not \"{}\"", t->where("format"), format, kJointStiffnessFormat));
   }
-  auto required = [&](const char* name) {
-    auto t = r.table(name);
-    if (!t) throw CaseError(fmt::format("{}: missing required table [{}]", path, name));
-    return *t;
-  };
-  // Version 1 knows the bonded interface only; the model's interface is read first, so that
-  // the value sources can be checked against it.
+  const auto version = t->integer("version", 0, 1'000'000);
+  if (version < 1 || version > kJointStiffnessVersion) {
+    throw CaseError(fmt::format("{}: version {} is not supported (this pkmfem reads versions 1 to {})",
+                                t->where("version"), version, kJointStiffnessVersion));
+  }
+  t->finish();
+  return static_cast<int>(version);
+}
+
+// [model], [ksp], [krp] and [provenance]. Version 1 knows the bonded interface only; the
+// model's interface is read first, so that the value sources can be checked against it.
+void read_values(TableReader& r, JointStiffnessFile& f) {
   {
-    auto t = required("model");
+    auto t = required(r, "model");
     f.interface_model = t.string("interface", f.version == 1 ? std::vector<std::string>{"bonded"}
                                                              : std::vector<std::string>{"bonded", "contact"});
   }
   const bool contact = f.interface_model == "contact";
   const std::vector<std::string> sources = contact ? std::vector<std::string>{"contact_secant", "contact_tangent"}
                                                    : std::vector<std::string>{"richardson", "finest"};
-  f.ksp = read_value(required("ksp"), "spherical", {"radial", "axial"}, sources);
-  f.krp = read_value(required("krp"), "revolute",
+  f.ksp = read_value(required(r, "ksp"), "spherical", {"radial", "axial"}, sources);
+  f.krp = read_value(required(r, "krp"), "revolute",
                      contact && f.version == 2
                          ? std::vector<std::string>{"radial_along_link", "radial_across_clevis"}
                          : std::vector<std::string>{"radial_along_link", "radial_across_clevis", "axial"},
                      sources);
   {
-    auto t = required("model");
+    auto t = required(r, "model");
     (void)t.string("interface");
     f.loading = t.string("loading");
     f.levels = static_cast<int>(t.integer("levels", 1, 100));
     f.refinement_ratio = t.number("refinement_ratio");
     t.finish();
   }
-  {
-    auto t = required("provenance");
-    f.case_file = t.string("case_file");
-    f.case_fnv1a64 = t.string("case_fnv1a64");
-    f.case_overrides = t.optional_string("case_overrides").value_or("");
-    f.pkmfem_version = t.string("pkmfem_version");
-    t.finish();
-  }
-  auto conv = required("convergence");
+  auto t = required(r, "provenance");
+  f.case_file = t.string("case_file");
+  f.case_fnv1a64 = t.string("case_fnv1a64");
+  f.case_overrides = t.optional_string("case_overrides").value_or("");
+  f.pkmfem_version = t.string("pkmfem_version");
+  t.finish();
+}
+
+// [convergence.<joint>_<direction>]: the bonded levels of every direction.
+void read_convergence(TableReader& r, JointStiffnessFile& f) {
+  auto conv = required(r, "convergence");
   const auto n = static_cast<std::size_t>(f.levels);
   for (const auto& [joint, direction] : joint_direction_keys()) {
     auto t = conv.table(joint + "_" + direction);
-    if (!t) throw CaseError(fmt::format("{}: missing required table [convergence.{}_{}]", path, joint, direction));
+    if (!t) throw CaseError(fmt::format("{}: missing required table [convergence.{}_{}]", r.file(), joint, direction));
     JointDirectionConvergence c;
     c.joint = joint;
     c.direction = direction;
@@ -252,123 +258,154 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
     f.convergence.push_back(std::move(c));
   }
   conv.finish();
-  if (f.version >= 4) {
-    auto mt = required("matrices");
-    for (const char* joint : {"spherical", "revolute"}) {
-      auto t = mt.table(joint);
-      if (!t) throw CaseError(fmt::format("{}: missing required table [matrices.{}]", path, joint));
-      JointMatrixRecord m;
-      m.joint = joint;
-      m.level = static_cast<int>(t->integer("level", 0, f.levels - 1));
-      m.dofs = t->integer("dofs", 1, 1'000'000'000'000);
-      m.frame = t->string("frame");
-      m.freedoms = t->string("freedoms", {joint_freedom_names(joint)});
-      m.relative_angle_deg = t->number("relative_angle_deg");
-      t->require_range("relative_angle_deg", m.relative_angle_deg, joint == std::string("revolute") ? -90.0 : 0.0,
-                       joint == std::string("revolute") ? 90.0 : 0.0, "deg");
-      m.stiffness = t->numbers("stiffness", 36);
-      double big = 0.0;
-      for (double v : m.stiffness) big = std::max(big, std::abs(v));
-      for (int i = 0; i < 6; ++i) {
-        const double d = m.stiffness[static_cast<std::size_t>(7 * i)];
-        if (!(d >= 0.0))
-          throw CaseError(fmt::format("{}: diagonal entry {} is {}, not >= 0", t->where("stiffness"), i, d));
-        for (int j = 0; j < i; ++j) {
-          const double a = m.stiffness[static_cast<std::size_t>(6 * i + j)],
-                       b = m.stiffness[static_cast<std::size_t>(6 * j + i)];
-          if (std::abs(a - b) > 1e-9 * big) {
-            throw CaseError(fmt::format("{}: not symmetric: entry ({}, {}) = {} but ({}, {}) = {}",
-                                        t->where("stiffness"), i, j, a, j, i, b));
-          }
-        }
-      }
-      t->finish();
-      f.matrices.push_back(std::move(m));
-    }
-    mt.finish();
-  }
-  if (contact) {
-    auto t = required("contact");
-    auto& c = f.contact;
-    c.clearance_m = t.number("clearance_m");
-    t.require_range("clearance_m", c.clearance_m, 0.0, 1e-3, "m");
-    c.preload_n = t.number("preload_n");
-    c.load_n = t.number("load_n");
-    if (!(c.preload_n > 0.0 && c.load_n > c.preload_n)) {
-      throw CaseError(
-          fmt::format("{}: value {} N must exceed preload_n = {} N > 0", t.where("load_n"), c.load_n, c.preload_n));
-    }
-    c.load_steps = static_cast<int>(t.integer("load_steps", 1, 50));
-    c.stiffness = t.string("stiffness", {"secant", "tangent"});
-    c.penalty_factor = t.number("penalty_factor");
-    c.level = static_cast<int>(t.integer("level", 0, 5));
-    c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 4)) : 1;
-    if (c.levels - 1 > c.level) {  // [contact] level is the finest: the first is level - levels + 1 >= 0
-      throw CaseError(fmt::format("{}: value {} with the finest level = {} starts below level 0 (at {})",
-                                  t.where("levels"), c.levels, c.level, c.level - c.levels + 1));
-    }
-    c.element_size_m = t.number("element_size_m");
-    c.interface_element_size_m = t.number("interface_element_size_m");
-    const auto m = static_cast<std::size_t>(c.load_steps + 1);
-    for (const auto& [joint, direction] : joint_contact_direction_keys(f.version)) {
-      auto k = t.table(joint + "_" + direction);
-      if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", path, joint, direction));
-      JointContactCurveRecord cr;
-      cr.joint = joint;
-      cr.direction = direction;
-      cr.load_direction = k->numbers("load_direction", 3);
-      cr.load_n = k->numbers("load_n", m);
-      cr.deflection_m = k->numbers("deflection_m", m);
-      cr.secant_n_per_m = k->numbers("secant_n_per_m", m);
-      cr.tangent_n_per_m = k->numbers("tangent_n_per_m", m);
-      for (double v : k->numbers("active_nodes", m)) cr.active_nodes.push_back(static_cast<std::int64_t>(v));
-      for (double v : k->numbers("iterations", m)) cr.iterations.push_back(static_cast<std::int64_t>(v));
-      cr.max_penetration_m = k->numbers("max_penetration_m", m);
-      cr.paired_nodes = k->integer("paired_nodes", 1, 1'000'000'000);
-      cr.dofs = k->integer("dofs", 1, 1'000'000'000'000);
-      cr.bonded_n_per_m = k->number("bonded_n_per_m");
-      cr.value_n_per_m = k->number("value_n_per_m");
-      if (f.version >= 3) {
-        const auto nl = static_cast<std::size_t>(c.levels);
-        cr.level_k_n_per_m = k->numbers("level_k_n_per_m", nl);
-        for (double v : k->numbers("level_dofs", nl)) {
-          if (!(v >= 1.0 && v == std::floor(v)))
-            throw CaseError(fmt::format("{}: value {} is not a positive integer", k->where("level_dofs"), v));
-          cr.level_dofs.push_back(static_cast<std::int64_t>(v));
-        }
-        cr.monotone = k->optional_bool("monotone").value_or(false);
-        if (cr.monotone) cr.observed_order = k->number("observed_order");
-        cr.extrapolated = k->optional_bool("extrapolated").value_or(false);
-        if (!cr.extrapolated && cr.value_n_per_m != cr.level_k_n_per_m.back()) {
-          throw CaseError(fmt::format("{}: value {} N/m is not extrapolated, so it must be the finest level's {} N/m",
-                                      k->where("value_n_per_m"), cr.value_n_per_m, cr.level_k_n_per_m.back()));
-        }
-      } else {
-        cr.level_k_n_per_m = {cr.value_n_per_m};
-        cr.level_dofs = {cr.dofs};
-      }
-      if (!(cr.value_n_per_m > 0.0)) {
-        throw CaseError(fmt::format("{}: value {} N/m must be > 0", k->where("value_n_per_m"), cr.value_n_per_m));
-      }
-      k->finish();
-      f.contact_curves.push_back(std::move(cr));
-    }
-    t.finish();
-    // Ksp and Krp are the measure of their direction's curve.
-    for (const auto* v : {&f.ksp, &f.krp}) {
-      if (v->value_source != "contact_" + c.stiffness) {
-        throw CaseError(fmt::format("{}: [{}] value_source \"{}\" does not match [contact] stiffness \"{}\"", path,
-                                    v == &f.ksp ? "ksp" : "krp", v->value_source, c.stiffness));
-      }
-      for (const auto& cr : f.contact_curves) {
-        if (cr.joint == v->joint && cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {
-          throw CaseError(fmt::format("{}: [{}] value_n_per_m = {} differs from [contact.{}_{}] value_n_per_m = {}",
-                                      path, v == &f.ksp ? "ksp" : "krp", v->value_n_per_m, cr.joint, cr.direction,
-                                      cr.value_n_per_m));
-        }
+}
+
+// A 6 x 6 joint stiffness: non-negative diagonal, symmetric to 1e-9 of its largest entry.
+void check_joint_matrix(const TableReader& t, const std::vector<double>& k) {
+  double big = 0.0;
+  for (double v : k) big = std::max(big, std::abs(v));
+  for (int i = 0; i < 6; ++i) {
+    const double d = k[static_cast<std::size_t>(7 * i)];
+    if (!(d >= 0.0)) throw CaseError(fmt::format("{}: diagonal entry {} is {}, not >= 0", t.where("stiffness"), i, d));
+    for (int j = 0; j < i; ++j) {
+      const double a = k[static_cast<std::size_t>(6 * i + j)], b = k[static_cast<std::size_t>(6 * j + i)];
+      if (std::abs(a - b) > 1e-9 * big) {
+        throw CaseError(fmt::format("{}: not symmetric: entry ({}, {}) = {} but ({}, {}) = {}", t.where("stiffness"), i,
+                                    j, a, j, i, b));
       }
     }
   }
+}
+
+// [matrices.spherical], [matrices.revolute] (version 4 on).
+void read_matrices(TableReader& r, JointStiffnessFile& f) {
+  auto mt = required(r, "matrices");
+  for (const char* joint : {"spherical", "revolute"}) {
+    auto t = mt.table(joint);
+    if (!t) throw CaseError(fmt::format("{}: missing required table [matrices.{}]", r.file(), joint));
+    JointMatrixRecord m;
+    m.joint = joint;
+    m.level = static_cast<int>(t->integer("level", 0, f.levels - 1));
+    m.dofs = t->integer("dofs", 1, 1'000'000'000'000);
+    m.frame = t->string("frame");
+    m.freedoms = t->string("freedoms", {joint_freedom_names(joint)});
+    m.relative_angle_deg = t->number("relative_angle_deg");
+    t->require_range("relative_angle_deg", m.relative_angle_deg, joint == std::string("revolute") ? -90.0 : 0.0,
+                     joint == std::string("revolute") ? 90.0 : 0.0, "deg");
+    m.stiffness = t->numbers("stiffness", 36);
+    check_joint_matrix(*t, m.stiffness);
+    t->finish();
+    f.matrices.push_back(std::move(m));
+  }
+  mt.finish();
+}
+
+// [contact.<joint>_<direction>]: one load-deflection curve of the finest contact level, and
+// (version 3 on) the measure per contact level.
+JointContactCurveRecord read_contact_curve(TableReader& k, const std::string& joint, const std::string& direction,
+                                           const JointContactSettings& c, int version) {
+  const auto m = static_cast<std::size_t>(c.load_steps + 1);
+  JointContactCurveRecord cr;
+  cr.joint = joint;
+  cr.direction = direction;
+  cr.load_direction = k.numbers("load_direction", 3);
+  cr.load_n = k.numbers("load_n", m);
+  cr.deflection_m = k.numbers("deflection_m", m);
+  cr.secant_n_per_m = k.numbers("secant_n_per_m", m);
+  cr.tangent_n_per_m = k.numbers("tangent_n_per_m", m);
+  for (double v : k.numbers("active_nodes", m)) cr.active_nodes.push_back(static_cast<std::int64_t>(v));
+  for (double v : k.numbers("iterations", m)) cr.iterations.push_back(static_cast<std::int64_t>(v));
+  cr.max_penetration_m = k.numbers("max_penetration_m", m);
+  cr.paired_nodes = k.integer("paired_nodes", 1, 1'000'000'000);
+  cr.dofs = k.integer("dofs", 1, 1'000'000'000'000);
+  cr.bonded_n_per_m = k.number("bonded_n_per_m");
+  cr.value_n_per_m = k.number("value_n_per_m");
+  if (version >= 3) {
+    const auto nl = static_cast<std::size_t>(c.levels);
+    cr.level_k_n_per_m = k.numbers("level_k_n_per_m", nl);
+    for (double v : k.numbers("level_dofs", nl)) {
+      if (!(v >= 1.0 && v == std::floor(v)))
+        throw CaseError(fmt::format("{}: value {} is not a positive integer", k.where("level_dofs"), v));
+      cr.level_dofs.push_back(static_cast<std::int64_t>(v));
+    }
+    cr.monotone = k.optional_bool("monotone").value_or(false);
+    if (cr.monotone) cr.observed_order = k.number("observed_order");
+    cr.extrapolated = k.optional_bool("extrapolated").value_or(false);
+    if (!cr.extrapolated && cr.value_n_per_m != cr.level_k_n_per_m.back()) {
+      throw CaseError(fmt::format("{}: value {} N/m is not extrapolated, so it must be the finest level's {} N/m",
+                                  k.where("value_n_per_m"), cr.value_n_per_m, cr.level_k_n_per_m.back()));
+    }
+  } else {
+    cr.level_k_n_per_m = {cr.value_n_per_m};
+    cr.level_dofs = {cr.dofs};
+  }
+  if (!(cr.value_n_per_m > 0.0)) {
+    throw CaseError(fmt::format("{}: value {} N/m must be > 0", k.where("value_n_per_m"), cr.value_n_per_m));
+  }
+  k.finish();
+  return cr;
+}
+
+// Ksp and Krp are the measure of their direction's curve.
+void check_contact_values(const JointStiffnessFile& f, const std::string& path) {
+  for (const auto* v : {&f.ksp, &f.krp}) {
+    if (v->value_source != "contact_" + f.contact.stiffness) {
+      throw CaseError(fmt::format("{}: [{}] value_source \"{}\" does not match [contact] stiffness \"{}\"", path,
+                                  v == &f.ksp ? "ksp" : "krp", v->value_source, f.contact.stiffness));
+    }
+    for (const auto& cr : f.contact_curves) {
+      if (cr.joint == v->joint && cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {
+        throw CaseError(fmt::format("{}: [{}] value_n_per_m = {} differs from [contact.{}_{}] value_n_per_m = {}", path,
+                                    v == &f.ksp ? "ksp" : "krp", v->value_n_per_m, cr.joint, cr.direction,
+                                    cr.value_n_per_m));
+      }
+    }
+  }
+}
+
+// [contact] and its curves (a contact interface only).
+void read_contact(TableReader& r, JointStiffnessFile& f) {
+  auto t = required(r, "contact");
+  auto& c = f.contact;
+  c.clearance_m = t.number("clearance_m");
+  t.require_range("clearance_m", c.clearance_m, 0.0, 1e-3, "m");
+  c.preload_n = t.number("preload_n");
+  c.load_n = t.number("load_n");
+  if (!(c.preload_n > 0.0 && c.load_n > c.preload_n)) {
+    throw CaseError(
+        fmt::format("{}: value {} N must exceed preload_n = {} N > 0", t.where("load_n"), c.load_n, c.preload_n));
+  }
+  c.load_steps = static_cast<int>(t.integer("load_steps", 1, 50));
+  c.stiffness = t.string("stiffness", {"secant", "tangent"});
+  c.penalty_factor = t.number("penalty_factor");
+  c.level = static_cast<int>(t.integer("level", 0, 5));
+  c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 4)) : 1;
+  if (c.levels - 1 > c.level) {  // [contact] level is the finest: the first is level - levels + 1 >= 0
+    throw CaseError(fmt::format("{}: value {} with the finest level = {} starts below level 0 (at {})",
+                                t.where("levels"), c.levels, c.level, c.level - c.levels + 1));
+  }
+  c.element_size_m = t.number("element_size_m");
+  c.interface_element_size_m = t.number("interface_element_size_m");
+  for (const auto& [joint, direction] : joint_contact_direction_keys(f.version)) {
+    auto k = t.table(joint + "_" + direction);
+    if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", r.file(), joint, direction));
+    f.contact_curves.push_back(read_contact_curve(*k, joint, direction, c, f.version));
+  }
+  t.finish();
+  check_contact_values(f, r.file());
+}
+
+}  // namespace
+
+JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
+  const toml::table root = parse_document(path);
+  TableReader r(root, path, "");
+  JointStiffnessFile f;
+  f.version = read_version(r);
+  read_values(r, f);
+  read_convergence(r, f);
+  if (f.version >= 4) read_matrices(r, f);
+  if (f.interface_model == "contact") read_contact(r, f);
   r.finish();
   return f;
 }
