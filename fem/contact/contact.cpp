@@ -114,6 +114,114 @@ struct ContactProblem::State {
     for (const auto& [r, v] : rows()[i]) g += v * u_r(r);
     return g;
   }
+
+  // The penalised total potential energy of solve()
+  //   Pi(u) = 1/2 u^T K u - f^T u + sum_i 1/2 eps A_i min(0, g_i(u))^2
+  // and its pieces, with g the gaps at u.
+  std::vector<double> gaps_at(const Eigen::VectorXd& u) const {
+    std::vector<double> g(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) g[i] = gap_of(i, u);
+    return g;
+  }
+  Eigen::VectorXd gradient_at(const Eigen::VectorXd& u, const std::vector<double>& g, const Eigen::VectorXd& f) const {
+    Eigen::VectorXd grad = symmetric_multiply(k(), u).col(0) - f;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (g[i] >= 0.0) continue;
+      const double w = o.penalty_n_per_m3 * nodes[i].area_m2 * g[i];
+      for (const auto& [r, v] : rows()[i]) grad(r) += w * v;
+    }
+    return grad;
+  }
+  double energy(const Eigen::VectorXd& u, const std::vector<double>& g, const Eigen::VectorXd& f) const {
+    double e = 0.5 * u.dot(symmetric_multiply(k(), u).col(0)) - f.dot(u);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (g[i] < 0.0) e += 0.5 * o.penalty_n_per_m3 * nodes[i].area_m2 * g[i] * g[i];
+    return e;
+  }
+  // The Newton point's right-hand side: the nodes of S as bilateral springs,
+  // f - sum_{i in S} eps A_i g0_i a_i (g = g0 + a . u).
+  Eigen::VectorXd newton_rhs(const Eigen::VectorXd& f, const std::vector<char>& active) const {
+    Eigen::VectorXd rhs = f;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (!active[i]) continue;
+      const double w = o.penalty_n_per_m3 * nodes[i].area_m2 * (nodes[i].initial_gap_m + row_offset[i]);
+      for (const auto& [r, v] : rows()[i]) rhs(r) -= w * v;
+    }
+    return rhs;
+  }
+  // H_S for the set S; a factorization that fails means the contact cannot carry the load.
+  void use_set(const std::vector<char>& set, int it) {
+    try {
+      matrix->set_active(set);
+    } catch (const SolverError& e) {
+      const auto n_set = std::count(set.begin(), set.end(), 1);
+      throw ContactError(fmt::format(
+          "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
+          "clearance {} m): {}",
+          it + 1, n_set, nodes.size(), o.clearance_m, e.what()));
+    }
+  }
+  // The exact line search along d from u (gaps g, phi'(0) = c0 < 0): the root of
+  //   phi'(alpha) = c0 + alpha c1 + sum_i eps A_i min(0, g_i + alpha s_i) s_i,  c1 = d^T K d,
+  // increasing in alpha, bracketed by doubling from 1 and bisected to 1e-12 relative.
+  double line_search(double c0, const Eigen::VectorXd& d, const std::vector<double>& g, int it) const {
+    const std::size_t np = nodes.size();
+    std::vector<double> slope(np);  // d g_i / d alpha
+    for (std::size_t i = 0; i < np; ++i) {
+      double si = 0.0;
+      for (const auto& [r, v] : rows()[i]) si += v * d(r);
+      slope[i] = si;
+    }
+    const double c1 = d.dot(symmetric_multiply(k(), d).col(0));
+    auto dphi = [&](double step) {
+      double v = c0 + step * c1;
+      for (std::size_t i = 0; i < np; ++i) {
+        const double gi = g[i] + step * slope[i];
+        if (gi < 0.0) v += o.penalty_n_per_m3 * nodes[i].area_m2 * gi * slope[i];
+      }
+      return v;
+    };
+    double lo = 0.0, hi = 1.0;
+    while (dphi(hi) < 0.0) {
+      lo = hi;
+      hi *= 2.0;
+      if (hi > 1e12)
+        throw ContactError(fmt::format(
+            "solve_contact: the contact cannot carry the load (iteration {}: the energy decreases without bound "
+            "along the Newton direction, clearance {} m)",
+            it + 1, o.clearance_m));
+    }
+    for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (dphi(mid) < 0.0 ? lo : hi) = mid;
+    }
+    return hi;
+  }
+  // The converged state into the solution: displacements, per-node gap, contact state and
+  // pressure, the total normal force, the factorization cost since `before`; the
+  // penetration checked against its tolerance.
+  void fill_solution(ContactSolution& sol, const Eigen::VectorXd& u_r, const std::vector<double>& g,
+                     const ActiveSetMatrix::Cost& before) const {
+    const ActiveSetMatrix::Cost& cost = matrix->cost();
+    sol.factorizations = cost.factorizations - before.factorizations;
+    sol.update_rows = cost.update_rows - before.update_rows;
+    sol.factor_seconds = cost.factor_seconds - before.factor_seconds;
+    sol.update_seconds = cost.update_seconds - before.update_seconds;
+    sol.solve_seconds = cost.solve_seconds - before.solve_seconds;
+    sol.displacement = t->expand(u_r, true).col(0);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      ContactNode& cn = sol.nodes[i];
+      cn.gap_m = gap_of(i, u_r);
+      cn.active = g[i] < 0.0;
+      cn.pressure_pa = cn.active ? -o.penalty_n_per_m3 * cn.gap_m : 0.0;
+      sol.max_penetration_m = std::max(sol.max_penetration_m, -cn.gap_m);
+      sol.normal_force_n += cn.pressure_pa * cn.area_m2;
+    }
+    if (sol.max_penetration_m > o.penetration_tolerance_m)
+      throw ContactError(
+          fmt::format("solve_contact: penetration {} m exceeds the tolerance {} m (raise the penalty {} N/m^3)",
+                      sol.max_penetration_m, o.penetration_tolerance_m, o.penalty_n_per_m3));
+  }
 };
 
 ContactProblem::~ContactProblem() = default;
@@ -270,47 +378,16 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   // Pi, the same as the plain active-set iteration's wherever that settles.
   const Eigen::VectorXd f_vec = f_r.col(0);
   Eigen::VectorXd u_r = Eigen::VectorXd::Zero(t.num_reduced());
-  auto gaps_at = [&](const Eigen::VectorXd& u) {
-    std::vector<double> g(np);
-    for (std::size_t i = 0; i < np; ++i) g[i] = s.gap_of(i, u);
-    return g;
-  };
-  auto gradient_at = [&](const Eigen::VectorXd& u, const std::vector<double>& g) {
-    Eigen::VectorXd grad = symmetric_multiply(s.k(), u).col(0) - f_vec;
-    for (std::size_t i = 0; i < np; ++i) {
-      if (g[i] >= 0.0) continue;
-      const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * g[i];
-      for (const auto& [r, v] : s.rows()[i]) grad(r) += w * v;
-    }
-    return grad;
-  };
   const ActiveSetMatrix::Cost cost_before = s.matrix->cost();
-  auto use_set = [&](const std::vector<char>& set, int it) {
-    try {
-      s.matrix->set_active(set);
-    } catch (const SolverError& e) {
-      const auto n_set = std::count(set.begin(), set.end(), 1);
-      throw ContactError(fmt::format(
-          "solve_contact: the contact cannot carry the load (iteration {}, {} of {} paired nodes in contact, "
-          "clearance {} m): {}",
-          it + 1, n_set, np, o.clearance_m, e.what()));
-    }
-  };
-  std::vector<double> g = gaps_at(u_r);
+  std::vector<double> g = s.gaps_at(u_r);
   bool settled = false;
   for (int it = 0; it < o.max_iterations; ++it) {
-    use_set(active, it);
+    s.use_set(active, it);
     // The Newton point: the minimiser of the quadratic model in which the nodes of S are
-    // bilateral springs, H u_N = f - sum_{i in S} eps A_i g0_i a_i (g = g0 + a . u).
-    Eigen::VectorXd rhs = f_vec;
-    for (std::size_t i = 0; i < np; ++i) {
-      if (!active[i]) continue;
-      const double w = o.penalty_n_per_m3 * s.nodes[i].area_m2 * (s.nodes[i].initial_gap_m + s.row_offset[i]);
-      for (const auto& [r, v] : s.rows()[i]) rhs(r) -= w * v;
-    }
-    const Eigen::VectorXd u_newton = s.matrix->solve(rhs);
+    // bilateral springs.
+    const Eigen::VectorXd u_newton = s.matrix->solve(s.newton_rhs(f_vec, active));
     sol.iterations = it + 1;
-    const std::vector<double> g_newton = gaps_at(u_newton);
+    const std::vector<double> g_newton = s.gaps_at(u_newton);
     std::vector<char> next(np, 0);
     for (std::size_t i = 0; i < np; ++i) next[i] = g_newton[i] < 0.0 ? 1 : 0;
     if (next == active) {  // the model's own set: the solution
@@ -319,13 +396,11 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
       settled = true;
       break;
     }
-    // Otherwise an exact line search of the true energy along a descent direction d:
-    // phi'(alpha) = c0 + alpha c1 + sum_i eps A_i min(0, g_i + alpha s_i) s_i, increasing in
-    // alpha, its root bracketed by doubling from 1. d = u_N - u when that descends (c0 < 0:
-    // always once S is the set at u, where it is the Newton direction of Pi itself); else
-    // (S is not the set at u: the given or the touching start) d = -H^-1 grad Pi(u), which
-    // descends because H is positive definite.
-    const Eigen::VectorXd grad = gradient_at(u_r, g);
+    // Otherwise a step of the true energy along a descent direction d: d = u_N - u when that
+    // descends (c0 = grad Pi . d < 0: always once S is the set at u, where it is the Newton
+    // direction of Pi itself); else (S is not the set at u: the given or the touching start)
+    // d = -H^-1 grad Pi(u), which descends because H is positive definite.
+    const Eigen::VectorXd grad = s.gradient_at(u_r, g, f_vec);
     Eigen::VectorXd d = u_newton - u_r;
     double c0 = grad.dot(d);
     const bool towards_model_point = c0 < 0.0;
@@ -338,50 +413,12 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
       break;
     }
     // The full step to the model point is taken whenever it lowers the energy (the plain
-    // active-set step, fast where it works); otherwise the exact line search below.
-    auto energy = [&](const Eigen::VectorXd& u, const std::vector<double>& gg) {
-      double e = 0.5 * u.dot(symmetric_multiply(s.k(), u).col(0)) - f_vec.dot(u);
-      for (std::size_t i = 0; i < np; ++i)
-        if (gg[i] < 0.0) e += 0.5 * o.penalty_n_per_m3 * s.nodes[i].area_m2 * gg[i] * gg[i];
-      return e;
-    };
-    double alpha = 0.0;
-    std::vector<double> slope(np);  // d g_i / d alpha
-    for (std::size_t i = 0; i < np; ++i) {
-      double si = 0.0;
-      for (const auto& [r, v] : s.rows()[i]) si += v * d(r);
-      slope[i] = si;
-    }
-    if (towards_model_point && energy(u_newton, g_newton) < energy(u_r, g)) {
-      alpha = 1.0;
-    } else {
-      const double c1 = d.dot(symmetric_multiply(s.k(), d).col(0));
-      auto dphi = [&](double step) {
-        double v = c0 + step * c1;
-        for (std::size_t i = 0; i < np; ++i) {
-          const double gi = g[i] + step * slope[i];
-          if (gi < 0.0) v += o.penalty_n_per_m3 * s.nodes[i].area_m2 * gi * slope[i];
-        }
-        return v;
-      };
-      double lo = 0.0, hi = 1.0;
-      while (dphi(hi) < 0.0) {
-        lo = hi;
-        hi *= 2.0;
-        if (hi > 1e12)
-          throw ContactError(fmt::format(
-              "solve_contact: the contact cannot carry the load (iteration {}: the energy decreases without bound "
-              "along the Newton direction, clearance {} m)",
-              it + 1, o.clearance_m));
-      }
-      for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (dphi(mid) < 0.0 ? lo : hi) = mid;
-      }
-      alpha = hi;
-    }
+    // active-set step, fast where it works); otherwise the exact line search.
+    const double alpha = towards_model_point && s.energy(u_newton, g_newton, f_vec) < s.energy(u_r, g, f_vec)
+                             ? 1.0
+                             : s.line_search(c0, d, g, it);
     u_r += alpha * d;
-    g = gaps_at(u_r);
+    g = s.gaps_at(u_r);
     for (std::size_t i = 0; i < np; ++i) next[i] = g[i] < 0.0 ? 1 : 0;
     // The next Newton matrix takes the set at the new point, also when it is empty (a body in
     // its clearance: then K alone must be non-singular, e.g. with a weak stabilising spring,
@@ -390,26 +427,7 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   }
   if (!settled)
     throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
-  const ActiveSetMatrix::Cost& cost = s.matrix->cost();
-  sol.factorizations = cost.factorizations - cost_before.factorizations;
-  sol.update_rows = cost.update_rows - cost_before.update_rows;
-  sol.factor_seconds = cost.factor_seconds - cost_before.factor_seconds;
-  sol.update_seconds = cost.update_seconds - cost_before.update_seconds;
-  sol.solve_seconds = cost.solve_seconds - cost_before.solve_seconds;
-  for (std::size_t i = 0; i < np; ++i) active[i] = g[i] < 0.0 ? 1 : 0;
-  sol.displacement = t.expand(u_r, true).col(0);
-  for (std::size_t i = 0; i < np; ++i) {
-    ContactNode& cn = sol.nodes[i];
-    cn.gap_m = s.gap_of(i, u_r);
-    cn.active = active[i] != 0;
-    cn.pressure_pa = cn.active ? -o.penalty_n_per_m3 * cn.gap_m : 0.0;
-    sol.max_penetration_m = std::max(sol.max_penetration_m, -cn.gap_m);
-    sol.normal_force_n += cn.pressure_pa * cn.area_m2;
-  }
-  if (sol.max_penetration_m > o.penetration_tolerance_m)
-    throw ContactError(
-        fmt::format("solve_contact: penetration {} m exceeds the tolerance {} m (raise the penalty {} N/m^3)",
-                    sol.max_penetration_m, o.penetration_tolerance_m, o.penalty_n_per_m3));
+  s.fill_solution(sol, u_r, g, cost_before);
   return sol;
 }
 
