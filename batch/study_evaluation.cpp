@@ -177,13 +177,14 @@ std::string_view vtk_variant(casefile::StudyModel m) noexcept {
   return "";
 }
 
-json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
-  const auto t0 = Clock::now();
+namespace {
+
+json record_header(const StudyPose& pose, std::uint64_t case_hash) {
   json r;
   r["format"] = kRecordFormat;
   r["format_version"] = kRecordFormatVersion;
   r["key"] = pose.key;
-  r["case_hash"] = hex64(case_.study->content_hash);
+  r["case_hash"] = hex64(case_hash);
   r["configuration"] = configuration_name(pose.pose.configuration);
   r["q"] = pose.pose.q;
   const auto names = geometry::coordinate_names(pose.pose.configuration);
@@ -191,6 +192,149 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   r["errors"] = json::array();
   r["models"] = json::object();
   r["comparisons"] = json::object();
+  return r;
+}
+
+json convention_json(const analytic::StiffnessMatrix& convention) {
+  return {{"reference", analytic::to_string(convention.reference)},
+          {"reference_point_m",
+           {convention.reference_point_m.x(), convention.reference_point_m.y(), convention.reference_point_m.z()}},
+          {"homogenisation", analytic::to_string(convention.homogenisation)},
+          {"characteristic_length_m", convention.characteristic_length_m},
+          {"frame", "O"},
+          {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
+}
+
+// The leg of an FE model at a pose as .vtu: the beam leg at `vtk_path`, the other variants
+// beside it (vtk_file_name), a reduced solid leg drawn as the full solid with its links'
+// interiors recovered from their ends.
+void write_fe_vtk(const std::string& vtk_path, const StudyPose& pose, casefile::StudyModel model, bool reduced,
+                  const pipeline::FeEvaluation& ev) {
+  const std::string_view variant = vtk_variant(model);
+  const std::string path =
+      variant.empty() ? vtk_path
+                      : (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, variant)).string();
+  const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
+  const std::string conv = "unit loads of 1 N and 1 N m at the reference node, frame O";
+  if (reduced) {
+    const auto drawn = mesh::expand_reduced_leg(ev.leg, ev.analysis->dofs(), ev.unit_loads.displacements);
+    postproc::write_leg_vtu(path, drawn.leg, fem::DofMap(drawn.leg.model), drawn.displacements, cases, conv);
+  } else {
+    postproc::write_leg_vtu(path, ev.leg, *ev.analysis, ev.unit_loads, cases, conv);
+  }
+}
+
+// Every FE model against every analytic model: the relative difference entry by entry.
+json comparisons_json(const std::vector<std::pair<std::string, core::Matrix6>>& fe_results,
+                      const std::vector<std::pair<std::string, core::Matrix6>>& analytic_results, double tolerance) {
+  json out = json::object();
+  postproc::ComparisonOptions co;
+  co.relative_tolerance = tolerance;
+  for (const auto& [fe_name, fe_k] : fe_results) {
+    for (const auto& [an_name, an_k] : analytic_results) {
+      const auto cmp = postproc::compare_stiffness(fe_k, an_k, co);
+      core::Matrix6 rel;
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j)
+          rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
+      }
+      out[fe_name + ":" + an_name] = {{"fe", fe_name},
+                                      {"analytic", an_name},
+                                      {"relative_tolerance", co.relative_tolerance},
+                                      {"relative_difference", postproc::matrix_json(rel)},
+                                      {"significant_entries", cmp.significant_entries},
+                                      {"disagreeing_entries", cmp.disagreeing_entries},
+                                      {"max_relative_difference", cmp.max_relative_difference},
+                                      {"all_agree", cmp.all_agree()}};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+json StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,
+                                    core::Matrix6& k) const {
+  json m;
+  const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
+  // With the sensitivity, K comes with its derivatives from one evaluation.
+  std::optional<sensitivity::StiffnessDerivatives> d;
+  if (case_.study->sensitivity) d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
+  k = d ? d->result.stiffness.k : analytic::evaluate_stiffness(constants, state).stiffness.k;
+  require_finite(k, to_string(model));
+  m["k"] = postproc::matrix_json(k);
+  m["indices"] = indices_json(k);
+  if (d) {
+    const auto inputs = pipeline::case_inputs(case_);
+    m["sensitivity"] = sensitivity_block(
+        sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs, case_.uncertainty,
+        centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
+  }
+  return m;
+}
+
+json StudyEvaluator::extrapolated_block(const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
+                                        core::Matrix6& k) const {
+  // Three reduced legs, no leg file: the recorded K is the extrapolation of theirs.
+  json m;
+  const auto& orders = case_.study->extrapolation_orders;
+  const auto x = pipeline::evaluate_extrapolated_solid_reduced(
+      case_, case_.fe, state, convention, case_.study->extrapolation_ratio, {orders[0], orders[1]});
+  k = x.stiffness.stiffness;
+  require_finite(k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
+  m["k"] = postproc::matrix_json(k);
+  m["indices"] = indices_json(k);
+  m["dofs"] = x.dofs[2];
+  m["joint_springs"] = mesh::to_string(case_.fe.joint_springs);
+  m["richardson"] = extrapolation_block(x);
+  return m;
+}
+
+json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose, const geometry::LegState& state,
+                              const analytic::StiffnessMatrix& convention, const std::string& vtk_path,
+                              core::Matrix6& k) const {
+  json m;
+  casefile::FeSpec fe = case_.fe;
+  const bool reduced =
+      model == casefile::StudyModel::fe_solid_reduced || model == casefile::StudyModel::fe_solid_reduced_joint_solids;
+  fe.discretisation = model == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
+                      : reduced                               ? casefile::FeDiscretisation::solid_reduced
+                                                              : casefile::FeDiscretisation::beam;
+  if (model == casefile::StudyModel::fe_beam_joint_solids ||
+      model == casefile::StudyModel::fe_solid_reduced_joint_solids) {
+    fe.joint_springs = mesh::JointRepresentation::bonded_solids;
+  }
+  {
+    // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
+    // meshing step inside evaluate_fe; assembly and solve run concurrently.
+    const auto ev = pipeline::evaluate_fe(case_, fe, state, convention.reference_point_m);
+    k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation, convention.characteristic_length_m);
+    if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
+      const auto inputs = pipeline::case_inputs(case_);
+      const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
+      m["sensitivity"] = sensitivity_block(
+          sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
+          centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
+    }
+    m["dofs"] = ev->analysis->dofs().size();
+    m["symmetry_error"] = ev->condensation.symmetry_error;
+    m["equilibrium_residual"] = ev->condensation.max_relative_residual;
+    m["beam_theory"] = casefile::to_string(fe.beam_theory);
+    m["elements_per_link"] = fe.elements_per_link;
+    m["joint_springs"] = mesh::to_string(fe.joint_springs);
+    const std::int64_t stride = case_.study->outputs.solid_reduced_vtk_stride;
+    const bool drawn_here = !reduced || (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
+    if (!vtk_path.empty() && drawn_here) write_fe_vtk(vtk_path, pose, model, reduced, *ev);
+  }
+  require_finite(k, to_string(model));
+  m["k"] = postproc::matrix_json(k);
+  m["indices"] = indices_json(k);
+  return m;
+}
+
+json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
+  const auto t0 = Clock::now();
+  json r = record_header(pose, case_.study->content_hash);
   json timings = json::object();
 
   geometry::LegState state;
@@ -213,14 +357,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   } catch (const analytic::StiffnessError&) {
     convention = analytic::evaluate_stiffness(consistent_, state).stiffness;
   }
-  r["convention"] = {
-      {"reference", analytic::to_string(convention.reference)},
-      {"reference_point_m",
-       {convention.reference_point_m.x(), convention.reference_point_m.y(), convention.reference_point_m.z()}},
-      {"homogenisation", analytic::to_string(convention.homogenisation)},
-      {"characteristic_length_m", convention.characteristic_length_m},
-      {"frame", "O"},
-      {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
+  r["convention"] = convention_json(convention);
 
   std::vector<std::pair<std::string, core::Matrix6>> analytic_results;
   std::vector<std::pair<std::string, core::Matrix6>> fe_results;
@@ -230,121 +367,23 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
     ++attempted;
     auto tm = Clock::now();
     try {
-      json m;
+      core::Matrix6 k;
       if (!casefile::is_fe(model)) {
-        const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
-        // With the sensitivity, K comes with its derivatives from one evaluation.
-        std::optional<sensitivity::StiffnessDerivatives> d;
-        if (case_.study->sensitivity) {
-          d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
-        }
-        const core::Matrix6 k = d ? d->result.stiffness.k : analytic::evaluate_stiffness(constants, state).stiffness.k;
-        require_finite(k, name);
-        m["k"] = postproc::matrix_json(k);
-        m["indices"] = indices_json(k);
-        if (d) {
-          const auto inputs = pipeline::case_inputs(case_);
-          m["sensitivity"] = sensitivity_block(
-              sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs, case_.uncertainty,
-              centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
-        }
+        r["models"][name] = analytic_block(model, state, k);
         analytic_results.emplace_back(name, k);
-      } else if (model == casefile::StudyModel::fe_solid_reduced_extrapolated) {
-        // Three reduced legs, no leg file: the recorded K is the extrapolation of theirs.
-        const auto& orders = case_.study->extrapolation_orders;
-        const auto x = pipeline::evaluate_extrapolated_solid_reduced(
-            case_, case_.fe, state, convention, case_.study->extrapolation_ratio, {orders[0], orders[1]});
-        const core::Matrix6& k = x.stiffness.stiffness;
-        require_finite(k, name);
-        m["k"] = postproc::matrix_json(k);
-        m["indices"] = indices_json(k);
-        m["dofs"] = x.dofs[2];
-        m["joint_springs"] = mesh::to_string(case_.fe.joint_springs);
-        m["richardson"] = extrapolation_block(x);
-        fe_results.emplace_back(name, k);
       } else {
-        casefile::FeSpec fe = case_.fe;
-        const bool reduced = model == casefile::StudyModel::fe_solid_reduced ||
-                             model == casefile::StudyModel::fe_solid_reduced_joint_solids;
-        fe.discretisation = model == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
-                            : reduced                               ? casefile::FeDiscretisation::solid_reduced
-                                                                    : casefile::FeDiscretisation::beam;
-        if (model == casefile::StudyModel::fe_beam_joint_solids ||
-            model == casefile::StudyModel::fe_solid_reduced_joint_solids) {
-          fe.joint_springs = mesh::JointRepresentation::bonded_solids;
-        }
-        core::Matrix6 k;
-        {
-          // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
-          // meshing step inside evaluate_fe; assembly and solve run concurrently.
-          const auto ev = pipeline::evaluate_fe(case_, fe, state, convention.reference_point_m);
-          k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation,
-                                   convention.characteristic_length_m);
-          if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
-            const auto inputs = pipeline::case_inputs(case_);
-            const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
-            m["sensitivity"] = sensitivity_block(
-                sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
-                centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
-          }
-          m["dofs"] = ev->analysis->dofs().size();
-          m["symmetry_error"] = ev->condensation.symmetry_error;
-          m["equilibrium_residual"] = ev->condensation.max_relative_residual;
-          m["beam_theory"] = casefile::to_string(fe.beam_theory);
-          m["elements_per_link"] = fe.elements_per_link;
-          m["joint_springs"] = mesh::to_string(fe.joint_springs);
-          const std::int64_t stride = case_.study->outputs.solid_reduced_vtk_stride;
-          const bool drawn_here = !reduced || (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
-          if (!vtk_path.empty() && drawn_here) {
-            const std::string_view variant = vtk_variant(model);
-            const std::string path =
-                variant.empty()
-                    ? vtk_path
-                    : (std::filesystem::path(vtk_path).parent_path() / vtk_file_name(pose.key, variant)).string();
-            const std::vector<std::string> cases(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
-            const std::string conv = "unit loads of 1 N and 1 N m at the reference node, frame O";
-            if (reduced) {
-              // Drawn as the full solid leg: the links' interiors recovered from their ends.
-              const auto drawn = mesh::expand_reduced_leg(ev->leg, ev->analysis->dofs(), ev->unit_loads.displacements);
-              postproc::write_leg_vtu(path, drawn.leg, fem::DofMap(drawn.leg.model), drawn.displacements, cases, conv);
-            } else {
-              postproc::write_leg_vtu(path, ev->leg, *ev->analysis, ev->unit_loads, cases, conv);
-            }
-          }
-        }
-        require_finite(k, name);
-        m["k"] = postproc::matrix_json(k);
-        m["indices"] = indices_json(k);
+        r["models"][name] = model == casefile::StudyModel::fe_solid_reduced_extrapolated
+                                ? extrapolated_block(state, convention, k)
+                                : fe_block(model, pose, state, convention, vtk_path, k);
         fe_results.emplace_back(name, k);
       }
-      r["models"][name] = m;
     } catch (...) {
       ++failed;
       r["errors"].push_back(current_error(name));
     }
     timings[name] = seconds_since(tm);
   }
-
-  postproc::ComparisonOptions co;
-  co.relative_tolerance = case_.study->compare_tolerance;
-  for (const auto& [fe_name, fe_k] : fe_results) {
-    for (const auto& [an_name, an_k] : analytic_results) {
-      const auto cmp = postproc::compare_stiffness(fe_k, an_k, co);
-      core::Matrix6 rel;
-      for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j)
-          rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
-      }
-      r["comparisons"][fe_name + ":" + an_name] = {{"fe", fe_name},
-                                                   {"analytic", an_name},
-                                                   {"relative_tolerance", co.relative_tolerance},
-                                                   {"relative_difference", postproc::matrix_json(rel)},
-                                                   {"significant_entries", cmp.significant_entries},
-                                                   {"disagreeing_entries", cmp.disagreeing_entries},
-                                                   {"max_relative_difference", cmp.max_relative_difference},
-                                                   {"all_agree", cmp.all_agree()}};
-    }
-  }
+  r["comparisons"] = comparisons_json(fe_results, analytic_results, case_.study->compare_tolerance);
   r["status"] = failed == 0 ? "ok" : failed == attempted ? "failed" : "partial";
   timings["total"] = seconds_since(t0);
   r["timings"] = timings;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analytic/component_stiffness.hpp"
+#include "analytic/stiffness_model.hpp"
 #include "batch/study_poses.hpp"
 #include "casefile/case_file.hpp"
 #include "sensitivity/responses.hpp"
@@ -42,6 +43,16 @@ class StudyEvaluator {
   /// solved there: the first order of the bands is taken there, as `pkmfem sensitivity` does.
   [[nodiscard]] std::vector<sensitivity::Response> centre_responses(casefile::StudyModel model,
                                                                     const geometry::PoseCoordinates& q) const;
+  /// One model's block of the record at a solved pose, and its K in the record's convention
+  /// (`convention`: the case's analytic model at the pose) into `k`. Each throws what the
+  /// model throws; evaluate() records it against the model.
+  [[nodiscard]] nlohmann::json analytic_block(casefile::StudyModel model, const geometry::LegState& state,
+                                              core::Matrix6& k) const;
+  [[nodiscard]] nlohmann::json extrapolated_block(const geometry::LegState& state,
+                                                  const analytic::StiffnessMatrix& convention, core::Matrix6& k) const;
+  [[nodiscard]] nlohmann::json fe_block(casefile::StudyModel model, const StudyPose& pose,
+                                        const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
+                                        const std::string& vtk_path, core::Matrix6& k) const;
 
   casefile::CaseFile case_;
   analytic::ModelConstants paper_;
