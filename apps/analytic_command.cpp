@@ -92,6 +92,131 @@ std::string default_printed_path() {
   return PKM_PRINTED_VALUES;
 }
 
+// analytic fit: the pose (or D0) that best reproduces a printed matrix.
+void run_fit(const FitCliOptions& o) {
+  const auto c = casefile::load_case(o.cases.case_path, o.cases.overrides);
+  const auto options = model_options(c, o.model);
+  const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
+  const auto target = casefile::read_printed_matrix(o.printed.empty() ? default_printed_path() : o.printed, o.target);
+  analytic::FitOptions fo;
+  fo.variables = analytic::parse_fit_variables(o.vary);
+  for (const auto& e : o.exclude) exclude_entry(fo.excluded, e);
+  const auto stated_pose = casefile::resolve_pose(c);
+  const auto stated_state = geometry::inverse_kinematics(c.mechanism, stated_pose);
+  const auto stated = analytic::compare_with_printed(analytic::stiffness_matrix(constants, stated_state), target);
+  const auto f = analytic::fit_to_printed(c.mechanism, constants, target, stated_pose, fo);
+  std::optional<analytic::PrintedComparison> slip;
+  if (o.sign_slip) {
+    const auto st = geometry::inverse_kinematics(f.mechanism, f.pose);
+    slip = analytic::compare_with_printed(
+        analytic::stiffness_matrix(constants, analytic::mirror_prrs_limbs_across_xz(st)), target);
+  }
+  if (o.cases.json) {
+    auto j = json_envelope("analytic fit", o.cases);
+    j["result"] = postproc::fit_json(f, target, stated, stated_pose);
+    j["result"]["model_options"] = analytic::to_string(options.model);
+    if (slip) {
+      j["result"]["sign_slip_test"] = {{"entries_within", slip->entries_within},
+                                       {"max_abs_normalised", slip->max_abs_normalised},
+                                       {"normalised_residual", postproc::matrix_json(slip->normalised)}};
+    }
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << fmt::format("case {} ({}), model {}, varying {}\n", c.name, c.path, analytic::to_string(options.model),
+                             o.vary)
+              << postproc::fit_text(f, target, stated, stated_pose);
+    if (slip) {
+      std::cout << fmt::format(
+          "sign-slip test (limbs 1, 2 mirrored across y = 0 at the fitted pose): {} of 36 within "
+          "(max {:.3f})\n",
+          slip->entries_within, slip->max_abs_normalised);
+      for (int i = 0; i < 6; ++i) {
+        for (int jj = 0; jj < 6; ++jj) std::cout << fmt::format("{:>9.2f}", slip->normalised(i, jj));
+        std::cout << '\n';
+      }
+    }
+  }
+}
+
+// analytic sweep: the sub-workspace grid as CSV and the claims of Section 4.2 for both models.
+void run_sweep(const SweepCliOptions& cli) {
+  const auto c = casefile::load_case(cli.cases.case_path, cli.cases.overrides);
+  const auto options = model_options(c, cli.model);
+  analytic::SubworkspaceGrid grid;
+  char x = 0;
+  std::istringstream gs(cli.grid);
+  if (!(gs >> grid.n1 >> x >> grid.n2) || x != 'x' || !gs.eof()) {
+    throw analytic::OptionsError(fmt::format("--grid \"{}\": expected N1xN2, e.g. 37x73", cli.grid));
+  }
+  const auto conf = c.pose.configuration;
+  nlohmann::json claims = nlohmann::json::object();
+  std::string text;
+  std::size_t feasible = 0, total = 0;
+  for (auto kind : {analytic::ModelKind::paper, analytic::ModelKind::consistent}) {
+    analytic::ModelOptions o = options;
+    if (kind != options.model) {  // the other model, in the same output convention
+      if (kind == analytic::ModelKind::consistent) {
+        o = analytic::consistent_counterpart(options);
+      } else {
+        o.model = analytic::ModelKind::paper;  // options are consistent: the paper's readings are the defaults
+      }
+    }
+    const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
+    const auto points = analytic::sweep_subworkspace(c.mechanism, constants, conf, grid);
+    if (kind == options.model) {
+      postproc::write_sweep_csv(cli.out, conf, o, points);
+      total = points.size();
+      for (const auto& p : points) feasible += p.feasible ? 1 : 0;
+    }
+    const auto checks = analytic::check_section42_claims(conf, points, grid);
+    claims[analytic::to_string(kind)] = postproc::claims_json(checks);
+    text +=
+        fmt::format("claims of Section 4.2, model {}:\n", analytic::to_string(kind)) + postproc::claims_text(checks);
+  }
+  if (cli.cases.json) {
+    auto j = json_envelope("analytic sweep", cli.cases);
+    j["result"] = {
+        {"csv", cli.out}, {"grid", {grid.n1, grid.n2}}, {"feasible", feasible}, {"points", total}, {"claims", claims}};
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << fmt::format(
+                     "case {}: configuration {} sub-workspace, {}x{} grid, {} of {} poses feasible; "
+                     "model {} written to {}\n",
+                     c.name, geometry::to_string(conf), grid.n1, grid.n2, feasible, total,
+                     analytic::to_string(options.model), cli.out)
+              << text;
+  }
+}
+
+// The command itself (no subcommand): K at the case's pose.
+void run_analytic(const AnalyticOptions& o) {
+  if (o.cases.case_path.empty()) throw CLI::RequiredError("analytic: the case file");
+  const auto c = casefile::load_case(o.cases.case_path, o.cases.overrides);
+  const auto options = model_options(c, o.model);
+  const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
+  const auto state = casefile::resolve_state(c);
+  const std::string violation = limit_violation(
+      c.mechanism, state, {o.allow_limit_violations, c.pose.allow_limit_violations, c.path}, "analytic");
+  const auto r = casefile::evaluate_case_stiffness(c, constants, state);
+  const auto ix = analytic::stiffness_indices(r.stiffness.k);
+  require_finite(r.stiffness.k, ix, c.path);
+  if (o.cases.json) {
+    auto j = json_envelope("analytic", o.cases);
+    j["result"] = postproc::stiffness_json(r, ix, options);
+    j["result"]["within_limits"] = violation.empty();
+    if (!violation.empty()) j["result"]["limit_violation"] = violation;
+    j["result"]["pose_q"] = state.coordinates.q;
+    j["result"]["coordinate_names"] = geometry::coordinate_names(state.coordinates.configuration);
+    std::cout << j.dump(2) << '\n';
+  } else {
+    const auto names = geometry::coordinate_names(state.coordinates.configuration);
+    std::cout << fmt::format("case {} ({}), configuration {}, pose {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", c.name,
+                             c.path, geometry::to_string(state.coordinates.configuration), names[0],
+                             state.coordinates.q[0], names[1], state.coordinates.q[1], names[2], state.coordinates.q[2])
+              << (violation.empty() ? "" : violation + "\n") << postproc::stiffness_text(r, ix, options);
+  }
+}
+
 }  // namespace
 
 void register_analytic_command(CLI::App& app) {
@@ -133,132 +258,12 @@ void register_analytic_command(CLI::App& app) {
   sweep->add_option("--out", sopts->out, "CSV file to write (atomically)")->required();
   sweep->add_option("--grid", sopts->grid, "N1xN2 grid of (alpha, beta) or (alpha', gamma) (default 37x73)");
 
-  fit->callback([fopts]() {
-    const auto c = casefile::load_case(fopts->cases.case_path, fopts->cases.overrides);
-    const auto options = model_options(c, fopts->model);
-    const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto target =
-        casefile::read_printed_matrix(fopts->printed.empty() ? default_printed_path() : fopts->printed, fopts->target);
-    analytic::FitOptions fo;
-    fo.variables = analytic::parse_fit_variables(fopts->vary);
-    for (const auto& e : fopts->exclude) exclude_entry(fo.excluded, e);
-    const auto stated_pose = casefile::resolve_pose(c);
-    const auto stated_state = geometry::inverse_kinematics(c.mechanism, stated_pose);
-    const auto stated = analytic::compare_with_printed(analytic::stiffness_matrix(constants, stated_state), target);
-    const auto f = analytic::fit_to_printed(c.mechanism, constants, target, stated_pose, fo);
-    std::optional<analytic::PrintedComparison> slip;
-    if (fopts->sign_slip) {
-      const auto st = geometry::inverse_kinematics(f.mechanism, f.pose);
-      slip = analytic::compare_with_printed(
-          analytic::stiffness_matrix(constants, analytic::mirror_prrs_limbs_across_xz(st)), target);
-    }
-    if (fopts->cases.json) {
-      auto j = json_envelope("analytic fit", fopts->cases);
-      j["result"] = postproc::fit_json(f, target, stated, stated_pose);
-      j["result"]["model_options"] = analytic::to_string(options.model);
-      if (slip) {
-        j["result"]["sign_slip_test"] = {{"entries_within", slip->entries_within},
-                                         {"max_abs_normalised", slip->max_abs_normalised},
-                                         {"normalised_residual", postproc::matrix_json(slip->normalised)}};
-      }
-      std::cout << j.dump(2) << '\n';
-    } else {
-      std::cout << fmt::format("case {} ({}), model {}, varying {}\n", c.name, c.path,
-                               analytic::to_string(options.model), fopts->vary)
-                << postproc::fit_text(f, target, stated, stated_pose);
-      if (slip) {
-        std::cout << fmt::format(
-            "sign-slip test (limbs 1, 2 mirrored across y = 0 at the fitted pose): {} of 36 within "
-            "(max {:.3f})\n",
-            slip->entries_within, slip->max_abs_normalised);
-        for (int i = 0; i < 6; ++i) {
-          for (int jj = 0; jj < 6; ++jj) std::cout << fmt::format("{:>9.2f}", slip->normalised(i, jj));
-          std::cout << '\n';
-        }
-      }
-    }
-  });
+  fit->callback([fopts]() { run_fit(*fopts); });
 
-  sweep->callback([sopts]() {
-    const auto c = casefile::load_case(sopts->cases.case_path, sopts->cases.overrides);
-    const auto options = model_options(c, sopts->model);
-    analytic::SubworkspaceGrid grid;
-    char x = 0;
-    std::istringstream gs(sopts->grid);
-    if (!(gs >> grid.n1 >> x >> grid.n2) || x != 'x' || !gs.eof()) {
-      throw analytic::OptionsError(fmt::format("--grid \"{}\": expected N1xN2, e.g. 37x73", sopts->grid));
-    }
-    const auto conf = c.pose.configuration;
-    nlohmann::json claims = nlohmann::json::object();
-    std::string text;
-    std::size_t feasible = 0, total = 0;
-    for (auto kind : {analytic::ModelKind::paper, analytic::ModelKind::consistent}) {
-      analytic::ModelOptions o = options;
-      if (kind != options.model) {  // the other model, in the same output convention
-        if (kind == analytic::ModelKind::consistent) {
-          o = analytic::consistent_counterpart(options);
-        } else {
-          o.model = analytic::ModelKind::paper;  // options are consistent: the paper's readings are the defaults
-        }
-      }
-      const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
-      const auto points = analytic::sweep_subworkspace(c.mechanism, constants, conf, grid);
-      if (kind == options.model) {
-        postproc::write_sweep_csv(sopts->out, conf, o, points);
-        total = points.size();
-        for (const auto& p : points) feasible += p.feasible ? 1 : 0;
-      }
-      const auto checks = analytic::check_section42_claims(conf, points, grid);
-      claims[analytic::to_string(kind)] = postproc::claims_json(checks);
-      text +=
-          fmt::format("claims of Section 4.2, model {}:\n", analytic::to_string(kind)) + postproc::claims_text(checks);
-    }
-    if (sopts->cases.json) {
-      auto j = json_envelope("analytic sweep", sopts->cases);
-      j["result"] = {{"csv", sopts->out},
-                     {"grid", {grid.n1, grid.n2}},
-                     {"feasible", feasible},
-                     {"points", total},
-                     {"claims", claims}};
-      std::cout << j.dump(2) << '\n';
-    } else {
-      std::cout << fmt::format(
-                       "case {}: configuration {} sub-workspace, {}x{} grid, {} of {} poses feasible; "
-                       "model {} written to {}\n",
-                       c.name, geometry::to_string(conf), grid.n1, grid.n2, feasible, total,
-                       analytic::to_string(options.model), sopts->out)
-                << text;
-    }
-  });
+  sweep->callback([sopts]() { run_sweep(*sopts); });
 
   sub->callback([opts, sub]() {
-    if (!sub->get_subcommands().empty()) return;
-    if (opts->cases.case_path.empty()) throw CLI::RequiredError("analytic: the case file");
-    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto options = model_options(c, opts->model);
-    const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto state = casefile::resolve_state(c);
-    const std::string violation = limit_violation(
-        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "analytic");
-    const auto r = casefile::evaluate_case_stiffness(c, constants, state);
-    const auto ix = analytic::stiffness_indices(r.stiffness.k);
-    require_finite(r.stiffness.k, ix, c.path);
-    if (opts->cases.json) {
-      auto j = json_envelope("analytic", opts->cases);
-      j["result"] = postproc::stiffness_json(r, ix, options);
-      j["result"]["within_limits"] = violation.empty();
-      if (!violation.empty()) j["result"]["limit_violation"] = violation;
-      j["result"]["pose_q"] = state.coordinates.q;
-      j["result"]["coordinate_names"] = geometry::coordinate_names(state.coordinates.configuration);
-      std::cout << j.dump(2) << '\n';
-    } else {
-      const auto names = geometry::coordinate_names(state.coordinates.configuration);
-      std::cout << fmt::format("case {} ({}), configuration {}, pose {} = {:.9g}, {} = {:.9g}, {} = {:.9g}\n", c.name,
-                               c.path, geometry::to_string(state.coordinates.configuration), names[0],
-                               state.coordinates.q[0], names[1], state.coordinates.q[1], names[2],
-                               state.coordinates.q[2])
-                << (violation.empty() ? "" : violation + "\n") << postproc::stiffness_text(r, ix, options);
-    }
+    if (sub->get_subcommands().empty()) run_analytic(*opts);
   });
 }
 

@@ -57,6 +57,108 @@ std::string units_description(const analytic::StiffnessMatrix& k) {
   return "N/m scaled by a and a^2 (homogenised by multiplication)";
 }
 
+// Into `out`: leg.vtu with the six unit load cases, one .vtu per case and their .pvd (a
+// reduced solid leg drawn as the full solid, its links' interiors recovered), and the
+// comparison as Markdown, HTML and JSON (their paths added to ctx.files).
+void write_compare_files(const std::string& out, postproc::ComparisonContext& ctx,
+                         const postproc::StiffnessComparison& cmp, const casefile::FeSpec& fe,
+                         const pipeline::FeEvaluation& ev) {
+  namespace fs = std::filesystem;
+  const fs::path dir(out);
+  core::create_folders(dir.string());
+  std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
+  const std::string conv = ctx.convention + "; unit loads of 1 N and 1 N m at the reference node";
+  // The reduced solid leg is drawn as the full solid: its links' interiors recovered.
+  std::optional<mesh::ExpandedLeg> expanded;
+  if (fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
+    expanded = mesh::expand_reduced_leg(ev.leg, ev.analysis->dofs(), ev.unit_loads.displacements);
+  }
+  const mesh::LegFeModel& drawn = expanded ? expanded->leg : ev.leg;
+  const fem::DofMap drawn_dofs(drawn.model);
+  const Eigen::MatrixXd& drawn_u = expanded ? expanded->displacements : ev.unit_loads.displacements;
+  postproc::write_leg_vtu((dir / "leg.vtu").string(), drawn, drawn_dofs, drawn_u, names, conv);
+  std::vector<postproc::PvdEntry> entries;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string file = "leg_" + names[k] + ".vtu";
+    postproc::write_leg_vtu_single_case((dir / file).string(), drawn, drawn_dofs, drawn_u, static_cast<Eigen::Index>(k),
+                                        names[k], conv);
+    entries.push_back({static_cast<double>(k), file, names[k]});
+  }
+  postproc::write_pvd((dir / "leg_load_cases.pvd").string(), entries);
+  for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "comparison.md", "comparison.html", "comparison.json"}) {
+    ctx.files.push_back((dir / f).string());
+  }
+  core::write_file_atomically((dir / "comparison.md").string(),
+                              [&](std::ostream& o) { o << postproc::comparison_markdown(ctx, cmp); });
+  core::write_file_atomically((dir / "comparison.html").string(),
+                              [&](std::ostream& o) { o << postproc::comparison_html(ctx, cmp); });
+  core::write_file_atomically((dir / "comparison.json").string(),
+                              [&](std::ostream& o) { o << postproc::comparison_json(ctx, cmp).dump(2) << '\n'; });
+}
+
+void run_compare(const CompareCliOptions& o) {
+  apply_superelement_cache_option(o.superelement_cache);
+  const auto c = casefile::load_case(o.cases.case_path, o.cases.overrides);
+  const auto state = casefile::resolve_state(c);
+  const std::string violation =
+      limit_violation(c.mechanism, state, {o.allow_limit_violations, c.pose.allow_limit_violations, c.path}, "compare");
+  const std::string limit_note = violation.empty() ? "" : " — " + violation;
+
+  analytic::ModelOptions options = c.analytic;
+  if (!o.model.empty()) options.model = analytic::parse_model_kind(o.model);
+  analytic::validate(options);
+  if (options.units != analytic::UnitReading::si) {
+    throw casefile::CaseError(c.path + ": [analytic] units = \"" + analytic::to_string(options.units) +
+                              "\" is not SI; the FE model can only be compared in SI");
+  }
+  const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
+  const auto an = casefile::evaluate_case_stiffness(c, constants, state);
+
+  casefile::FeSpec fe = c.fe;
+  if (!o.fe.empty()) fe.discretisation = casefile::parse_discretisation(o.fe);
+  if (!o.theory.empty()) fe.beam_theory = casefile::parse_beam_theory(o.theory);
+  const bool solid = fe.discretisation != casefile::FeDiscretisation::beam;
+  const auto fe_eval =
+      pipeline::evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
+  const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
+                                                  an.stiffness.characteristic_length_m);
+  postproc::ComparisonOptions co;
+  co.relative_tolerance = o.tolerance;
+  const auto cmp = postproc::compare_stiffness(fe_k, an.stiffness.k, co);
+
+  postproc::ComparisonContext ctx;
+  ctx.case_name = c.name;
+  ctx.case_path = c.path;
+  ctx.pose = pose_description(state) + limit_note;
+  ctx.fe_model = casefile::describe(fe);
+  ctx.analytic_model = fmt::format(
+      "{} (section {}); both models with Ksp = {:.4e} N/m, Krp = {:.4e} N/m {}", analytic::to_string(options.model),
+      analytic::to_string(options.section), c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m,
+      c.joint_stiffness_file.empty() ? std::string("([physical])") : "(from " + c.joint_stiffness_file + ")");
+  ctx.convention = convention_description(an.stiffness);
+  ctx.units = units_description(an.stiffness);
+  ctx.fe_dofs = fe_eval->analysis->dofs().size();
+  ctx.fe_seconds = fe_eval->seconds;
+  ctx.fe_symmetry_error = fe_eval->condensation.symmetry_error;
+  ctx.fe_equilibrium_residual = fe_eval->condensation.max_relative_residual;
+  if (!o.no_chain) {
+    // The chain of the case as compared: with --fe solid_reduced it gains the solid step.
+    casefile::CaseFile chain_case = c;
+    chain_case.fe = fe;
+    for (auto& s : pipeline::assumption_chain(chain_case, state))
+      ctx.chain.push_back({s.label, s.assumption, s.relative_to, s.stiffness});
+  }
+
+  if (!o.out.empty()) write_compare_files(o.out, ctx, cmp, fe, *fe_eval);
+  if (o.cases.json) {
+    auto j = json_envelope("compare", o.cases);
+    j["result"] = postproc::comparison_json(ctx, cmp);
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << postproc::comparison_text(ctx, cmp);
+  }
+}
+
 }  // namespace
 
 void register_compare_command(CLI::App& app) {
@@ -75,101 +177,7 @@ void register_compare_command(CLI::App& app) {
   sub->add_option("--out", opts->out, "write comparison.{md,html,json}, leg.vtu and leg_load_cases.pvd here");
   sub->add_flag("--no-chain", opts->no_chain, "skip the assumption chain (faster)");
   add_limit_option(*sub, opts->allow_limit_violations);
-  sub->callback([opts]() {
-    apply_superelement_cache_option(opts->superelement_cache);
-    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto state = casefile::resolve_state(c);
-    const std::string violation = limit_violation(
-        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "compare");
-    const std::string limit_note = violation.empty() ? "" : " — " + violation;
-
-    analytic::ModelOptions options = c.analytic;
-    if (!opts->model.empty()) options.model = analytic::parse_model_kind(opts->model);
-    analytic::validate(options);
-    if (options.units != analytic::UnitReading::si) {
-      throw casefile::CaseError(c.path + ": [analytic] units = \"" + analytic::to_string(options.units) +
-                                "\" is not SI; the FE model can only be compared in SI");
-    }
-    const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-    const auto an = casefile::evaluate_case_stiffness(c, constants, state);
-
-    casefile::FeSpec fe = c.fe;
-    if (!opts->fe.empty()) fe.discretisation = casefile::parse_discretisation(opts->fe);
-    if (!opts->theory.empty()) fe.beam_theory = casefile::parse_beam_theory(opts->theory);
-    const bool solid = fe.discretisation != casefile::FeDiscretisation::beam;
-    const auto fe_eval =
-        pipeline::evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
-    const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
-                                                    an.stiffness.characteristic_length_m);
-    postproc::ComparisonOptions co;
-    co.relative_tolerance = opts->tolerance;
-    const auto cmp = postproc::compare_stiffness(fe_k, an.stiffness.k, co);
-
-    postproc::ComparisonContext ctx;
-    ctx.case_name = c.name;
-    ctx.case_path = c.path;
-    ctx.pose = pose_description(state) + limit_note;
-    ctx.fe_model = casefile::describe(fe);
-    ctx.analytic_model = fmt::format(
-        "{} (section {}); both models with Ksp = {:.4e} N/m, Krp = {:.4e} N/m {}", analytic::to_string(options.model),
-        analytic::to_string(options.section), c.physical.s_joint_stiffness_n_per_m,
-        c.physical.r_joint_stiffness_n_per_m,
-        c.joint_stiffness_file.empty() ? std::string("([physical])") : "(from " + c.joint_stiffness_file + ")");
-    ctx.convention = convention_description(an.stiffness);
-    ctx.units = units_description(an.stiffness);
-    ctx.fe_dofs = fe_eval->analysis->dofs().size();
-    ctx.fe_seconds = fe_eval->seconds;
-    ctx.fe_symmetry_error = fe_eval->condensation.symmetry_error;
-    ctx.fe_equilibrium_residual = fe_eval->condensation.max_relative_residual;
-    if (!opts->no_chain) {
-      // The chain of the case as compared: with --fe solid_reduced it gains the solid step.
-      casefile::CaseFile chain_case = c;
-      chain_case.fe = fe;
-      for (auto& s : pipeline::assumption_chain(chain_case, state))
-        ctx.chain.push_back({s.label, s.assumption, s.relative_to, s.stiffness});
-    }
-
-    if (!opts->out.empty()) {
-      namespace fs = std::filesystem;
-      const fs::path dir(opts->out);
-      core::create_folders(dir.string());
-      std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
-      const std::string conv = ctx.convention + "; unit loads of 1 N and 1 N m at the reference node";
-      // The reduced solid leg is drawn as the full solid: its links' interiors recovered.
-      std::optional<mesh::ExpandedLeg> expanded;
-      if (fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
-        expanded = mesh::expand_reduced_leg(fe_eval->leg, fe_eval->analysis->dofs(), fe_eval->unit_loads.displacements);
-      }
-      const mesh::LegFeModel& drawn = expanded ? expanded->leg : fe_eval->leg;
-      const fem::DofMap drawn_dofs(drawn.model);
-      const Eigen::MatrixXd& drawn_u = expanded ? expanded->displacements : fe_eval->unit_loads.displacements;
-      postproc::write_leg_vtu((dir / "leg.vtu").string(), drawn, drawn_dofs, drawn_u, names, conv);
-      std::vector<postproc::PvdEntry> entries;
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        const std::string file = "leg_" + names[k] + ".vtu";
-        postproc::write_leg_vtu_single_case((dir / file).string(), drawn, drawn_dofs, drawn_u,
-                                            static_cast<Eigen::Index>(k), names[k], conv);
-        entries.push_back({static_cast<double>(k), file, names[k]});
-      }
-      postproc::write_pvd((dir / "leg_load_cases.pvd").string(), entries);
-      for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "comparison.md", "comparison.html", "comparison.json"}) {
-        ctx.files.push_back((dir / f).string());
-      }
-      core::write_file_atomically((dir / "comparison.md").string(),
-                                  [&](std::ostream& o) { o << postproc::comparison_markdown(ctx, cmp); });
-      core::write_file_atomically((dir / "comparison.html").string(),
-                                  [&](std::ostream& o) { o << postproc::comparison_html(ctx, cmp); });
-      core::write_file_atomically((dir / "comparison.json").string(),
-                                  [&](std::ostream& o) { o << postproc::comparison_json(ctx, cmp).dump(2) << '\n'; });
-    }
-    if (opts->cases.json) {
-      auto j = json_envelope("compare", opts->cases);
-      j["result"] = postproc::comparison_json(ctx, cmp);
-      std::cout << j.dump(2) << '\n';
-    } else {
-      std::cout << postproc::comparison_text(ctx, cmp);
-    }
-  });
+  sub->callback([opts]() { run_compare(*opts); });
 }
 
 }  // namespace pkm::apps

@@ -14,6 +14,7 @@
 #include "casefile/case_file.hpp"
 #include "casefile/case_stiffness.hpp"
 #include "core/atomic_file.hpp"
+#include "core/matrix6.hpp"
 #include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
@@ -32,12 +33,139 @@ struct ConvergenceCliOptions {
   bool allow_limit_violations = false;
 };
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
+using core::Matrix6;
+using core::Vector6;
 
 Vector6 eigenvalues(const Matrix6& k) {
   return Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (k + k.transpose())).eigenvalues();
 }
+// One mesh level: its element size, DOFs, time, and the homogenised K with its eigenvalues.
+struct Level {
+  double size_m;
+  long long dofs;
+  double seconds;
+  Matrix6 k;
+  Vector6 eig;
+};
+
+// The FE leg at each level: element size coarsest_mm / ratio^l, l = 0 .. levels - 1.
+std::vector<Level> solve_levels(const ConvergenceCliOptions& o, const casefile::CaseFile& c,
+                                const geometry::LegState& state, const analytic::StiffnessMatrix& conv) {
+  std::vector<Level> levels;
+  for (int l = 0; l < o.levels; ++l) {
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::parse_discretisation(o.fe);
+    fe.solid.element_size_m = o.coarsest_mm * 1e-3 / std::pow(o.ratio, l);
+    fe.solid.axial_element_length_m = fe.solid.element_size_m;
+    std::cerr << fmt::format("level {} of {}:\n", l + 1, o.levels);
+    const auto r = pipeline::evaluate_case_fe(c, fe, state, conv.reference_point_m, &std::cerr);
+    const Matrix6 k =
+        analytic::homogenise(r->condensation.stiffness, conv.homogenisation, conv.characteristic_length_m);
+    levels.push_back(
+        {fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k, eigenvalues(k)});
+    if (!o.cases.json) {
+      std::cerr << fmt::format("level {}: element size {:.3f} mm, {} DOFs, {:.1f} s\n", l + 1,
+                               fe.solid.element_size_m * 1e3, levels.back().dofs, r->seconds);
+    }
+  }
+  return levels;
+}
+
+// The table's rows, one per quantity (each eigenvalue, each significant upper entry of K):
+// its value per level, the observed order and Richardson value over the last three levels,
+// and the beam's value; into the Markdown `md` and the JSON result's "quantities".
+void add_quantity_rows(std::string& md, nlohmann::json& res, const std::vector<Level>& levels, const Matrix6& k_beam,
+                       double ratio) {
+  auto row = [&](const std::string& name, auto value_of, double beam_value) {
+    md += fmt::format("| {} |", name);
+    for (const auto& lv : levels) md += fmt::format(" {:.6e} |", value_of(lv));
+    fem::RichardsonEstimate e{false, 0.0, value_of(levels.back())};
+    if (levels.size() >= 3) {
+      const auto n = levels.size();
+      e = fem::richardson(value_of(levels[n - 3]), value_of(levels[n - 2]), value_of(levels[n - 1]), ratio);
+    }
+    const double vs_beam = (e.extrapolated - beam_value) / std::abs(beam_value);
+    md += fmt::format(" {} | {:.6e} | {:.6e} | {:+.3e} |\n", e.monotone ? fmt::format("{:.2f}", e.order) : "–",
+                      e.extrapolated, beam_value, vs_beam);
+    std::vector<double> values;
+    for (const auto& lv : levels) values.push_back(value_of(lv));
+    res["quantities"].push_back({{"name", name},
+                                 {"values", values},
+                                 {"monotone", e.monotone},
+                                 {"order", e.monotone ? nlohmann::json(e.order) : nlohmann::json(nullptr)},
+                                 {"extrapolated", e.extrapolated},
+                                 {"beam_timoshenko", beam_value},
+                                 {"relative_difference_to_beam", vs_beam}});
+  };
+  const Vector6 eig_beam = eigenvalues(k_beam);
+  for (int k = 0; k < 6; ++k)
+    row(
+        fmt::format("eigenvalue {}", k + 1), [k](const Level& lv) { return lv.eig[k]; }, eig_beam[k]);
+  const double big = k_beam.cwiseAbs().maxCoeff();
+  for (int r = 0; r < 6; ++r) {
+    for (int s = r; s < 6; ++s) {
+      if (std::abs(k_beam(r, s)) < 1e-6 * big) continue;
+      row(
+          fmt::format("K{}{}", r + 1, s + 1), [r, s](const Level& lv) { return lv.k(r, s); }, k_beam(r, s));
+    }
+  }
+}
+
+void run_convergence(const ConvergenceCliOptions& o) {
+  apply_superelement_cache_option(o.superelement_cache);
+  const auto c = casefile::load_case(o.cases.case_path, o.cases.overrides);
+  const auto state = casefile::resolve_state(c);
+  const std::string violation = limit_violation(
+      c.mechanism, state, {o.allow_limit_violations, c.pose.allow_limit_violations, c.path}, "convergence");
+  const auto an = casefile::evaluate_case_stiffness(
+      c, analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
+  const auto& conv = an.stiffness;
+  casefile::FeSpec beam = c.fe;
+  beam.discretisation = casefile::FeDiscretisation::beam;
+  beam.beam_theory = fem::BeamTheory::Timoshenko;
+  const Matrix6 k_beam =
+      analytic::homogenise(pipeline::evaluate_case_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness,
+                           conv.homogenisation, conv.characteristic_length_m);
+  const std::vector<Level> levels = solve_levels(o, c, state, conv);
+
+  nlohmann::json j = json_envelope("convergence", o.cases);
+  nlohmann::json& res = j["result"];
+  res["convention"] =
+      fmt::format("about the {} point, frame O, homogenisation {} (a = {} m)", analytic::to_string(conv.reference),
+                  analytic::to_string(conv.homogenisation), conv.characteristic_length_m);
+  res["element"] = c.fe.solid.element == fem::SolidType::Tet10 ? "tet10" : "hex20";
+  res["ratio"] = o.ratio;
+  res["within_limits"] = violation.empty();
+  if (!violation.empty()) res["limit_violation"] = violation;
+  for (const auto& lv : levels) {
+    res["levels"].push_back({{"element_size_m", lv.size_m},
+                             {"dofs", lv.dofs},
+                             {"seconds", lv.seconds},
+                             {"eigenvalues", std::vector<double>(lv.eig.data(), lv.eig.data() + 6)}});
+  }
+  std::string md = fmt::format(
+      "# Mesh convergence of the solid leg model: {}\n\n{}; {} elements, refinement ratio {}; "
+      "Richardson extrapolation over the last three levels; the Timoshenko beam model of "
+      "the same leg for reference.\n\n| quantity |",
+      c.name, res["convention"].get<std::string>(), res["element"].get<std::string>(), o.ratio);
+  if (!violation.empty()) md.insert(md.find("\n\n") + 2, "**" + violation + "**\n\n");
+  for (const auto& lv : levels) md += fmt::format(" h = {:.3f} mm ({} DOFs) |", lv.size_m * 1e3, lv.dofs);
+  md += " order | extrapolated | beam (Timoshenko) | extrapolated vs beam |\n|---|";
+  for (std::size_t k = 0; k < levels.size() + 4; ++k) md += "---:|";
+  md += "\n";
+  add_quantity_rows(md, res, levels, k_beam, o.ratio);
+  if (!o.out.empty()) {
+    const std::filesystem::path dir(o.out);
+    core::write_file_atomically((dir / "convergence.md").string(), [&](std::ostream& f) { f << md; });
+    core::write_file_atomically((dir / "convergence.json").string(), [&](std::ostream& f) { f << j.dump(2) << '\n'; });
+  }
+  if (o.cases.json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << md;
+  }
+}
+
 }  // namespace
 
 void register_convergence_command(CLI::App& app) {
@@ -56,117 +184,7 @@ void register_convergence_command(CLI::App& app) {
       ->check(CLI::IsMember({"solid", "solid_reduced"}));
   add_superelement_cache_option(*sub, opts->superelement_cache);
   add_limit_option(*sub, opts->allow_limit_violations);
-  sub->callback([opts]() {
-    apply_superelement_cache_option(opts->superelement_cache);
-    const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
-    const auto state = casefile::resolve_state(c);
-    const std::string violation = limit_violation(
-        c.mechanism, state, {opts->allow_limit_violations, c.pose.allow_limit_violations, c.path}, "convergence");
-    const auto an = casefile::evaluate_case_stiffness(
-        c, analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
-    const auto& conv = an.stiffness;
-    auto homogenised = [&conv](const Matrix6& k) {
-      return analytic::homogenise(k, conv.homogenisation, conv.characteristic_length_m);
-    };
-    casefile::FeSpec beam = c.fe;
-    beam.discretisation = casefile::FeDiscretisation::beam;
-    beam.beam_theory = fem::BeamTheory::Timoshenko;
-    const Matrix6 k_beam =
-        homogenised(pipeline::evaluate_case_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness);
-
-    struct Level {
-      double size_m;
-      long long dofs;
-      double seconds;
-      Matrix6 k;
-      Vector6 eig;
-    };
-    std::vector<Level> levels;
-    for (int l = 0; l < opts->levels; ++l) {
-      casefile::FeSpec fe = c.fe;
-      fe.discretisation = casefile::parse_discretisation(opts->fe);
-      fe.solid.element_size_m = opts->coarsest_mm * 1e-3 / std::pow(opts->ratio, l);
-      fe.solid.axial_element_length_m = fe.solid.element_size_m;
-      std::cerr << fmt::format("level {} of {}:\n", l + 1, opts->levels);
-      const auto r = pipeline::evaluate_case_fe(c, fe, state, conv.reference_point_m, &std::cerr);
-      const Matrix6 k = homogenised(r->condensation.stiffness);
-      levels.push_back(
-          {fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k, eigenvalues(k)});
-      if (!opts->cases.json) {
-        std::cerr << fmt::format("level {}: element size {:.3f} mm, {} DOFs, {:.1f} s\n", l + 1,
-                                 fe.solid.element_size_m * 1e3, levels.back().dofs, r->seconds);
-      }
-    }
-    const Vector6 eig_beam = eigenvalues(k_beam);
-    nlohmann::json j = json_envelope("convergence", opts->cases);
-    nlohmann::json& res = j["result"];
-    res["convention"] =
-        fmt::format("about the {} point, frame O, homogenisation {} (a = {} m)", analytic::to_string(conv.reference),
-                    analytic::to_string(conv.homogenisation), conv.characteristic_length_m);
-    res["element"] = c.fe.solid.element == fem::SolidType::Tet10 ? "tet10" : "hex20";
-    res["ratio"] = opts->ratio;
-    res["within_limits"] = violation.empty();
-    if (!violation.empty()) res["limit_violation"] = violation;
-    for (const auto& lv : levels) {
-      res["levels"].push_back({{"element_size_m", lv.size_m},
-                               {"dofs", lv.dofs},
-                               {"seconds", lv.seconds},
-                               {"eigenvalues", std::vector<double>(lv.eig.data(), lv.eig.data() + 6)}});
-    }
-    std::string md = fmt::format(
-        "# Mesh convergence of the solid leg model: {}\n\n{}; {} elements, refinement ratio {}; "
-        "Richardson extrapolation over the last three levels; the Timoshenko beam model of "
-        "the same leg for reference.\n\n| quantity |",
-        c.name, res["convention"].get<std::string>(), res["element"].get<std::string>(), opts->ratio);
-    if (!violation.empty()) md.insert(md.find("\n\n") + 2, "**" + violation + "**\n\n");
-    for (const auto& lv : levels) md += fmt::format(" h = {:.3f} mm ({} DOFs) |", lv.size_m * 1e3, lv.dofs);
-    md += " order | extrapolated | beam (Timoshenko) | extrapolated vs beam |\n|---|";
-    for (std::size_t k = 0; k < levels.size() + 4; ++k) md += "---:|";
-    md += "\n";
-    auto row = [&](const std::string& name, auto value_of, double beam_value) {
-      md += fmt::format("| {} |", name);
-      for (const auto& lv : levels) md += fmt::format(" {:.6e} |", value_of(lv));
-      fem::RichardsonEstimate e{false, 0.0, value_of(levels.back())};
-      if (levels.size() >= 3) {
-        const auto n = levels.size();
-        e = fem::richardson(value_of(levels[n - 3]), value_of(levels[n - 2]), value_of(levels[n - 1]), opts->ratio);
-      }
-      const double vs_beam = (e.extrapolated - beam_value) / std::abs(beam_value);
-      md += fmt::format(" {} | {:.6e} | {:.6e} | {:+.3e} |\n", e.monotone ? fmt::format("{:.2f}", e.order) : "–",
-                        e.extrapolated, beam_value, vs_beam);
-      std::vector<double> values;
-      for (const auto& lv : levels) values.push_back(value_of(lv));
-      res["quantities"].push_back({{"name", name},
-                                   {"values", values},
-                                   {"monotone", e.monotone},
-                                   {"order", e.monotone ? nlohmann::json(e.order) : nlohmann::json(nullptr)},
-                                   {"extrapolated", e.extrapolated},
-                                   {"beam_timoshenko", beam_value},
-                                   {"relative_difference_to_beam", vs_beam}});
-    };
-    for (int k = 0; k < 6; ++k)
-      row(
-          fmt::format("eigenvalue {}", k + 1), [k](const Level& lv) { return lv.eig[k]; }, eig_beam[k]);
-    const double big = k_beam.cwiseAbs().maxCoeff();
-    for (int r = 0; r < 6; ++r) {
-      for (int s = r; s < 6; ++s) {
-        if (std::abs(k_beam(r, s)) < 1e-6 * big) continue;
-        row(
-            fmt::format("K{}{}", r + 1, s + 1), [r, s](const Level& lv) { return lv.k(r, s); }, k_beam(r, s));
-      }
-    }
-    if (!opts->out.empty()) {
-      const std::filesystem::path dir(opts->out);
-      core::write_file_atomically((dir / "convergence.md").string(), [&](std::ostream& o) { o << md; });
-      core::write_file_atomically((dir / "convergence.json").string(),
-                                  [&](std::ostream& o) { o << j.dump(2) << '\n'; });
-    }
-    if (opts->cases.json) {
-      std::cout << j.dump(2) << '\n';
-    } else {
-      std::cout << md;
-    }
-  });
+  sub->callback([opts]() { run_convergence(*opts); });
 }
 
 }  // namespace pkm::apps
