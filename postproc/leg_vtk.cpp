@@ -73,13 +73,7 @@ void add_solid_stress(vtkUnstructuredGrid& grid, const fem::Model& m, const fem:
   grid.GetPointData()->AddArray(mises);
 }
 
-// Writes the grid with the load cases `columns`; array names get "_<case name>" appended
-// unless `plain_names`.
-void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
-                    const Eigen::MatrixXd& displacements, const std::vector<Eigen::Index>& columns,
-                    const std::vector<std::string>& case_names, bool plain_names, const std::string& convention) {
-  const fem::Model& m = leg.model;
-  vtkNew<vtkUnstructuredGrid> grid;
+void add_points(vtkUnstructuredGrid& grid, const fem::Model& m) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(m.num_nodes()));
@@ -87,18 +81,36 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     const auto& p = m.nodes()[n].position;
     points->SetPoint(static_cast<vtkIdType>(n), p.x(), p.y(), p.z());
   }
-  grid->SetPoints(points);
+  grid.SetPoints(points);
+}
 
+int vtk_cell_type(fem::SolidType t) {
+  switch (t) {
+    case fem::SolidType::Tet4:
+      return VTK_TETRA;
+    case fem::SolidType::Tet10:
+      return VTK_QUADRATIC_TETRA;
+    case fem::SolidType::Hex8:
+      return VTK_HEXAHEDRON;
+    case fem::SolidType::Hex20:
+      return VTK_QUADRATIC_HEXAHEDRON;
+  }
+  return VTK_QUADRATIC_TETRA;
+}
+
+// The cells in the order beams, springs (a vertex when grounded), rigid segments, solids,
+// with per cell part_id, element_kind (0 beam, 1 spring, 2 rigid, 3 solid) and the beam's
+// outer radius (a drawing aid: ParaView draws the tubes at their real size; 0 for the rest).
+void add_cells(vtkUnstructuredGrid& grid, const mesh::LegFeModel& leg) {
+  const fem::Model& m = leg.model;
   vtkNew<vtkIntArray> part, kind;
   part->SetName("part_id");
   kind->SetName("element_kind");
-  // Drawing aid: the beam's outer radius, so ParaView can draw the tubes at their real size;
-  // 0 for springs, rigid segments, solids and non-circular sections.
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("section_outer_radius_m");
   for (std::size_t b = 0; b < m.beams().size(); ++b) {
     const vtkIdType ids[2] = {m.beams()[b].a, m.beams()[b].b};
-    grid->InsertNextCell(VTK_LINE, 2, ids);
+    grid.InsertNextCell(VTK_LINE, 2, ids);
     part->InsertNextValue(leg.beam_part[b]);
     kind->InsertNextValue(0);
     radius->InsertNextValue(0.5 * m.beams()[b].section.outer_diameter_m);
@@ -107,10 +119,10 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     const auto& sp = m.springs()[s];
     if (sp.b == fem::SpringElement::kGround) {
       const vtkIdType id = sp.a;
-      grid->InsertNextCell(VTK_VERTEX, 1, &id);
+      grid.InsertNextCell(VTK_VERTEX, 1, &id);
     } else {
       const vtkIdType ids[2] = {sp.a, sp.b};
-      grid->InsertNextCell(VTK_LINE, 2, ids);
+      grid.InsertNextCell(VTK_LINE, 2, ids);
     }
     part->InsertNextValue(leg.spring_part[s]);
     kind->InsertNextValue(1);
@@ -118,7 +130,7 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
   }
   for (const auto& seg : leg.rigid_segments) {
     const vtkIdType ids[2] = {seg[0], seg[1]};
-    grid->InsertNextCell(VTK_LINE, 2, ids);
+    grid.InsertNextCell(VTK_LINE, 2, ids);
     part->InsertNextValue(leg.rigid_part);
     kind->InsertNextValue(2);
     radius->InsertNextValue(0.0);
@@ -129,76 +141,75 @@ void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const 
     const int n = fem::num_nodes(el.type);
     std::array<vtkIdType, 20> ids{};
     for (int k = 0; k < n; ++k) ids[static_cast<std::size_t>(k)] = el.nodes[static_cast<std::size_t>(k)];
-    int type = VTK_QUADRATIC_TETRA;
-    switch (el.type) {
-      case fem::SolidType::Tet4:
-        type = VTK_TETRA;
-        break;
-      case fem::SolidType::Tet10:
-        type = VTK_QUADRATIC_TETRA;
-        break;
-      case fem::SolidType::Hex8:
-        type = VTK_HEXAHEDRON;
-        break;
-      case fem::SolidType::Hex20:
-        type = VTK_QUADRATIC_HEXAHEDRON;
-        break;
-    }
-    grid->InsertNextCell(type, n, ids.data());
+    grid.InsertNextCell(vtk_cell_type(el.type), n, ids.data());
     part->InsertNextValue(leg.solid_part[e]);
     kind->InsertNextValue(3);
     radius->InsertNextValue(0.0);
   }
-  grid->GetCellData()->AddArray(part);
-  grid->GetCellData()->AddArray(kind);
-  grid->GetCellData()->AddArray(radius);
+  grid.GetCellData()->AddArray(part);
+  grid.GetCellData()->AddArray(kind);
+  grid.GetCellData()->AddArray(radius);
+}
 
-  const vtkIdType num_cells = grid->GetNumberOfCells();
-  const auto num_beams = static_cast<vtkIdType>(m.beams().size());
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    const Eigen::Index c = columns[k];
-    const std::string name = plain_names ? std::string() : "_" + case_names[k];
-    const Eigen::VectorXd u = displacements.col(c);
-    vtkNew<vtkDoubleArray> disp, rot;
-    disp->SetName(("displacement_m" + name).c_str());
-    rot->SetName(("rotation_rad" + name).c_str());
-    disp->SetNumberOfComponents(3);
-    rot->SetNumberOfComponents(3);
-    disp->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
-    rot->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
-    for (std::size_t n = 0; n < m.num_nodes(); ++n) {
-      core::Vector6 un = core::Vector6::Zero();
-      const auto node = static_cast<fem::NodeId>(n);
-      for (int d = 0; d < dofs.num_dofs(node); ++d) un[d] = u[dofs.dof(node, d)];
-      disp->SetTuple3(static_cast<vtkIdType>(n), un[0], un[1], un[2]);
-      rot->SetTuple3(static_cast<vtkIdType>(n), un[3], un[4], un[5]);
-    }
-    grid->GetPointData()->AddArray(disp);
-    grid->GetPointData()->AddArray(rot);
-
-    auto axial = scalar_array("axial_force_N" + name, num_cells);
-    auto shear = scalar_array("shear_force_N" + name, num_cells);
-    auto torsion = scalar_array("torsion_N_m" + name, num_cells);
-    auto bending = scalar_array("bending_moment_N_m" + name, num_cells);
-    auto spring = scalar_array("spring_force_N" + name, num_cells);
-    for (vtkIdType b = 0; b < num_beams; ++b) {
-      const auto f = fem::beam_end_forces(m, dofs, static_cast<std::int32_t>(b), u);
-      // Forces the nodes exert on the element: node b's axial force is the tension.
-      axial->SetValue(b, f[6]);
-      shear->SetValue(b, std::max(std::hypot(f[1], f[2]), std::hypot(f[7], f[8])));
-      torsion->SetValue(b, f[9]);
-      bending->SetValue(b, std::max(std::hypot(f[4], f[5]), std::hypot(f[10], f[11])));
-    }
-    for (std::size_t s = 0; s < m.springs().size(); ++s) {
-      const core::Vector6 f = fem::spring_force(m, dofs, static_cast<std::int32_t>(s), u);
-      spring->SetValue(num_beams + static_cast<vtkIdType>(s), f.head<3>().norm());
-    }
-    for (auto* a : {axial.Get(), shear.Get(), torsion.Get(), bending.Get(), spring.Get()}) {
-      grid->GetCellData()->AddArray(a);
-    }
-    if (!m.solids().empty()) add_solid_stress(*grid, m, dofs, u, name);
+// One load case u: nodal displacement and rotation; per beam cell the tension, the larger
+// end's shear, torsion and bending moment; per spring cell |force|; solid stress and von
+// Mises. Array names end in `suffix`.
+void add_load_case(vtkUnstructuredGrid& grid, const fem::Model& m, const fem::DofMap& dofs, const Eigen::VectorXd& u,
+                   const std::string& suffix) {
+  vtkNew<vtkDoubleArray> disp, rot;
+  disp->SetName(("displacement_m" + suffix).c_str());
+  rot->SetName(("rotation_rad" + suffix).c_str());
+  disp->SetNumberOfComponents(3);
+  rot->SetNumberOfComponents(3);
+  disp->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
+  rot->SetNumberOfTuples(static_cast<vtkIdType>(m.num_nodes()));
+  for (std::size_t n = 0; n < m.num_nodes(); ++n) {
+    core::Vector6 un = core::Vector6::Zero();
+    const auto node = static_cast<fem::NodeId>(n);
+    for (int d = 0; d < dofs.num_dofs(node); ++d) un[d] = u[dofs.dof(node, d)];
+    disp->SetTuple3(static_cast<vtkIdType>(n), un[0], un[1], un[2]);
+    rot->SetTuple3(static_cast<vtkIdType>(n), un[3], un[4], un[5]);
   }
+  grid.GetPointData()->AddArray(disp);
+  grid.GetPointData()->AddArray(rot);
 
+  const vtkIdType num_cells = grid.GetNumberOfCells();
+  const auto num_beams = static_cast<vtkIdType>(m.beams().size());
+  auto axial = scalar_array("axial_force_N" + suffix, num_cells);
+  auto shear = scalar_array("shear_force_N" + suffix, num_cells);
+  auto torsion = scalar_array("torsion_N_m" + suffix, num_cells);
+  auto bending = scalar_array("bending_moment_N_m" + suffix, num_cells);
+  auto spring = scalar_array("spring_force_N" + suffix, num_cells);
+  for (vtkIdType b = 0; b < num_beams; ++b) {
+    const auto f = fem::beam_end_forces(m, dofs, static_cast<std::int32_t>(b), u);
+    // Forces the nodes exert on the element: node b's axial force is the tension.
+    axial->SetValue(b, f[6]);
+    shear->SetValue(b, std::max(std::hypot(f[1], f[2]), std::hypot(f[7], f[8])));
+    torsion->SetValue(b, f[9]);
+    bending->SetValue(b, std::max(std::hypot(f[4], f[5]), std::hypot(f[10], f[11])));
+  }
+  for (std::size_t s = 0; s < m.springs().size(); ++s) {
+    const core::Vector6 f = fem::spring_force(m, dofs, static_cast<std::int32_t>(s), u);
+    spring->SetValue(num_beams + static_cast<vtkIdType>(s), f.head<3>().norm());
+  }
+  for (auto* a : {axial.Get(), shear.Get(), torsion.Get(), bending.Get(), spring.Get()}) {
+    grid.GetCellData()->AddArray(a);
+  }
+  if (!m.solids().empty()) add_solid_stress(grid, m, dofs, u, suffix);
+}
+
+// Writes the grid with the load cases `columns`; array names get "_<case name>" appended
+// unless `plain_names`.
+void write_leg_grid(const std::string& path, const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                    const Eigen::MatrixXd& displacements, const std::vector<Eigen::Index>& columns,
+                    const std::vector<std::string>& case_names, bool plain_names, const std::string& convention) {
+  vtkNew<vtkUnstructuredGrid> grid;
+  add_points(*grid, leg.model);
+  add_cells(*grid, leg);
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const std::string suffix = plain_names ? std::string() : "_" + case_names[k];
+    add_load_case(*grid, leg.model, dofs, displacements.col(columns[k]), suffix);
+  }
   vtkNew<vtkStringArray> parts, cases, conv;
   parts->SetName("part_names");
   for (const auto& p : leg.part_names) parts->InsertNextValue(p);
