@@ -231,6 +231,124 @@ const casefile::JointDirectionConvergence& direction(const JointConvergenceResul
   throw std::invalid_argument(fmt::format("{} joint has no direction \"{}\"", r.joint, name));
 }
 
+namespace {
+
+// The finest bonded level's compliance C, inverted on the constrained block: the joint
+// superelement's matrix (the same as condensing the mesh onto its two centre nodes).
+std::vector<casefile::JointMatrixRecord> matrix_records(const JointExtraction& x, const casefile::JointsSpec& spec) {
+  std::vector<casefile::JointMatrixRecord> out;
+  for (const auto& [j, type] :
+       {std::pair{&x.spherical, mesh::JointType::spherical}, std::pair{&x.revolute, mesh::JointType::revolute}}) {
+    casefile::JointMatrixRecord m;
+    m.joint = j->joint;
+    m.level = static_cast<int>(j->levels.size()) - 1;
+    m.dofs = j->levels.back().dofs;
+    m.frame = type == mesh::JointType::spherical
+                  ? "centre at the origin, stud axis z, the stud (link side) at +z; in the leg z = -k (back along "
+                    "the link), x = s2"
+                  : "centre at the origin, pin axis y, the eye's arm (link side) along +z; in the leg y = s2, z = k";
+    m.freedoms = casefile::joint_freedom_names(j->joint);
+    m.relative_angle_deg =
+        (type == mesh::JointType::revolute ? spec.revolute.clevis_angle_rad : spec.spherical.housing_tilt_rad) /
+        core::kPi * 180.0;
+    const core::Matrix6 k = mesh::joint_compliance(j->finest.condensation.compliance, type);
+    for (int row = 0; row < 6; ++row)
+      for (int col = 0; col < 6; ++col) m.stiffness.push_back(k(row, col));
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+// The contact curves of the finest contact level, with the measure per contact level.
+std::vector<casefile::JointContactCurveRecord> contact_curve_records(const JointExtraction& x) {
+  std::vector<casefile::JointContactCurveRecord> out;
+  for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
+    for (std::size_t d = 0; d < j->curves.size(); ++d) {
+      const auto& c = j->curves[d];
+      const auto& cv = j->convergence.at(d);
+      casefile::JointContactCurveRecord rec;
+      rec.joint = j->joint;
+      rec.direction = c.direction_name;
+      rec.load_direction = {c.direction.x(), c.direction.y(), c.direction.z()};
+      for (const auto& st : c.steps) {
+        rec.load_n.push_back(st.load_n);
+        rec.deflection_m.push_back(st.deflection_m);
+        rec.secant_n_per_m.push_back(st.secant_n_per_m);
+        rec.tangent_n_per_m.push_back(st.tangent_n_per_m);
+        rec.active_nodes.push_back(static_cast<std::int64_t>(st.active_nodes));
+        rec.iterations.push_back(st.iterations);
+        rec.max_penetration_m.push_back(st.max_penetration_m);
+        rec.paired_nodes = static_cast<std::int64_t>(st.paired_nodes);
+      }
+      rec.dofs = j->dofs;
+      rec.bonded_n_per_m = c.bonded_n_per_m;
+      rec.level_k_n_per_m = cv.k_n_per_m;
+      rec.level_dofs = cv.dofs;
+      rec.monotone = cv.monotone;
+      rec.observed_order = cv.observed_order;
+      rec.extrapolated = cv.extrapolated;
+      rec.value_n_per_m = cv.value_n_per_m();
+      out.push_back(std::move(rec));
+    }
+  }
+  return out;
+}
+
+// Ksp or Krp becomes the contact measure of its direction's curve.
+void take_contact_value(casefile::JointStiffnessValue& v, const std::string& joint, const std::string& dir,
+                        const casefile::JointStiffnessFile& f, const casefile::JointsContactSpec& cs) {
+  for (const auto& rec : f.contact_curves) {
+    if (rec.joint == joint && rec.direction == dir) {
+      v.value_n_per_m = rec.value_n_per_m;
+      v.value_source = "contact_" + cs.stiffness;
+      v.meaning += fmt::format(
+          "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
+          "{:.6g} um), {}",
+          cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
+          rec.extrapolated ? "Richardson-extrapolated over the contact mesh levels" : "the finest contact level");
+      if (joint == "revolute" && dir == "axial" && cs.stiffness == "secant")
+        v.meaning += "; the R axial secant includes the axial play (the eye's free slide onto the lug face)";
+      return;
+    }
+  }
+  throw std::invalid_argument(fmt::format("joint_stiffness_file: no contact curve for {} {}", joint, dir));
+}
+
+// A contact interface: its settings, loading and curves, and Ksp, Krp as the contact measure.
+void add_contact(casefile::JointStiffnessFile& f, const JointExtraction& x, const casefile::JointsSpec& spec) {
+  const casefile::JointsContactSpec& cs = spec.contact;
+  if (!cs.contact()) return;
+  if (x.spherical_contact.joint.empty() || x.revolute_contact.joint.empty())
+    throw std::invalid_argument("joint_stiffness_file: interface = contact but no contact curves");
+  f.interface_model = "contact";
+  f.contact = {cs.clearance_m,
+               cs.preload_n,
+               cs.load_n,
+               cs.load_steps,
+               cs.stiffness,
+               cs.penalty_factor,
+               x.spherical_contact.level,
+               cs.levels,
+               x.spherical_contact.element_size_m,
+               x.spherical_contact.interface_element_size_m};
+  f.loading = fmt::format(
+      "frictionless unilateral contact (S: ball in socket; R radial: pin bonded in the lugs, in contact with the eye "
+      "bore; R axial: the eye's side face on the facing lug face across the axial play), radial clearance {:.6g} "
+      "um, penalty factor {:.6g}; mounting faces held; loaded face rigidly coupled to the joint centre; the modes "
+      "the frictionless interface frees held there (S: rotations; R radial: rotations and the slide along the pin; "
+      "R axial: rotations and ux, uz); a force along d through the centre at {} loads from the preload {:.6g} N "
+      "to {:.6g} N; k = the {} stiffness at {:.6g} N; mesh levels {}..{} ({})",
+      cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, cs.stiffness, cs.load_n,
+      cs.level, cs.level + cs.levels - 1,
+      cs.levels >= 3 ? "Richardson over the three finest when monotone with p > 0, else the finest"
+                     : "the finest level's value");
+  f.contact_curves = contact_curve_records(x);
+  take_contact_value(f.ksp, "spherical", spec.ksp_direction, f, cs);
+  take_contact_value(f.krp, "revolute", spec.krp_direction, f, cs);
+}
+
+}  // namespace
+
 casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, const casefile::JointsSpec& spec,
                                                   const std::string& case_path, const std::string& case_hash,
                                                   const std::string& version,
@@ -263,102 +381,8 @@ casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, cons
   for (const auto* j : {&x.spherical, &x.revolute}) {
     for (const auto& d : j->directions) f.convergence.push_back(d);
   }
-  // The finest bonded level's compliance C, inverted on the constrained block: the joint
-  // superelement's matrix (the same as condensing the mesh onto its two centre nodes).
-  for (const auto& [j, type] :
-       {std::pair{&x.spherical, mesh::JointType::spherical}, std::pair{&x.revolute, mesh::JointType::revolute}}) {
-    casefile::JointMatrixRecord m;
-    m.joint = j->joint;
-    m.level = static_cast<int>(j->levels.size()) - 1;
-    m.dofs = j->levels.back().dofs;
-    m.frame = type == mesh::JointType::spherical
-                  ? "centre at the origin, stud axis z, the stud (link side) at +z; in the leg z = -k (back along "
-                    "the link), x = s2"
-                  : "centre at the origin, pin axis y, the eye's arm (link side) along +z; in the leg y = s2, z = k";
-    m.freedoms = casefile::joint_freedom_names(j->joint);
-    m.relative_angle_deg =
-        (type == mesh::JointType::revolute ? spec.revolute.clevis_angle_rad : spec.spherical.housing_tilt_rad) /
-        core::kPi * 180.0;
-    const core::Matrix6 k = mesh::joint_compliance(j->finest.condensation.compliance, type);
-    for (int row = 0; row < 6; ++row)
-      for (int col = 0; col < 6; ++col) m.stiffness.push_back(k(row, col));
-    f.matrices.push_back(std::move(m));
-  }
-  const casefile::JointsContactSpec& cs = spec.contact;
-  if (cs.contact()) {
-    if (x.spherical_contact.joint.empty() || x.revolute_contact.joint.empty())
-      throw std::invalid_argument("joint_stiffness_file: interface = contact but no contact curves");
-    f.interface_model = "contact";
-    f.contact = {cs.clearance_m,
-                 cs.preload_n,
-                 cs.load_n,
-                 cs.load_steps,
-                 cs.stiffness,
-                 cs.penalty_factor,
-                 x.spherical_contact.level,
-                 cs.levels,
-                 x.spherical_contact.element_size_m,
-                 x.spherical_contact.interface_element_size_m};
-    f.loading = fmt::format(
-        "frictionless unilateral contact (S: ball in socket; R radial: pin bonded in the lugs, in contact with the eye "
-        "bore; R axial: the eye's side face on the facing lug face across the axial play), radial clearance {:.6g} "
-        "um, penalty factor {:.6g}; mounting faces held; loaded face rigidly coupled to the joint centre; the modes "
-        "the frictionless interface frees held there (S: rotations; R radial: rotations and the slide along the pin; "
-        "R axial: rotations and ux, uz); a force along d through the centre at {} loads from the preload {:.6g} N "
-        "to {:.6g} N; k = the {} stiffness at {:.6g} N; mesh levels {}..{} ({})",
-        cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, cs.stiffness, cs.load_n,
-        cs.level, cs.level + cs.levels - 1,
-        cs.levels >= 3 ? "Richardson over the three finest when monotone with p > 0, else the finest"
-                       : "the finest level's value");
-    for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
-      for (std::size_t d = 0; d < j->curves.size(); ++d) {
-        const auto& c = j->curves[d];
-        const auto& cv = j->convergence.at(d);
-        casefile::JointContactCurveRecord rec;
-        rec.joint = j->joint;
-        rec.direction = c.direction_name;
-        rec.load_direction = {c.direction.x(), c.direction.y(), c.direction.z()};
-        for (const auto& st : c.steps) {
-          rec.load_n.push_back(st.load_n);
-          rec.deflection_m.push_back(st.deflection_m);
-          rec.secant_n_per_m.push_back(st.secant_n_per_m);
-          rec.tangent_n_per_m.push_back(st.tangent_n_per_m);
-          rec.active_nodes.push_back(static_cast<std::int64_t>(st.active_nodes));
-          rec.iterations.push_back(st.iterations);
-          rec.max_penetration_m.push_back(st.max_penetration_m);
-          rec.paired_nodes = static_cast<std::int64_t>(st.paired_nodes);
-        }
-        rec.dofs = j->dofs;
-        rec.bonded_n_per_m = c.bonded_n_per_m;
-        rec.level_k_n_per_m = cv.k_n_per_m;
-        rec.level_dofs = cv.dofs;
-        rec.monotone = cv.monotone;
-        rec.observed_order = cv.observed_order;
-        rec.extrapolated = cv.extrapolated;
-        rec.value_n_per_m = cv.value_n_per_m();
-        f.contact_curves.push_back(std::move(rec));
-      }
-    }
-    auto pick = [&](casefile::JointStiffnessValue& v, const std::string& joint, const std::string& dir) {
-      for (const auto& rec : f.contact_curves) {
-        if (rec.joint == joint && rec.direction == dir) {
-          v.value_n_per_m = rec.value_n_per_m;
-          v.value_source = "contact_" + cs.stiffness;
-          v.meaning += fmt::format(
-              "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
-              "{:.6g} um), {}",
-              cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
-              rec.extrapolated ? "Richardson-extrapolated over the contact mesh levels" : "the finest contact level");
-          if (joint == "revolute" && dir == "axial" && cs.stiffness == "secant")
-            v.meaning += "; the R axial secant includes the axial play (the eye's free slide onto the lug face)";
-          return;
-        }
-      }
-      throw std::invalid_argument(fmt::format("joint_stiffness_file: no contact curve for {} {}", joint, dir));
-    };
-    pick(f.ksp, "spherical", spec.ksp_direction);
-    pick(f.krp, "revolute", spec.krp_direction);
-  }
+  f.matrices = matrix_records(x, spec);
+  add_contact(f, x, spec);
   return f;
 }
 
