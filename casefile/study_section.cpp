@@ -186,12 +186,11 @@ std::uint64_t case_content_hash(const toml::table& root) {
   return core::fnv1a64(os.str());
 }
 
-StudySpec parse_study(const toml::table& root, const std::string& file) {
-  const toml::node* node = root.get("study");
-  const toml::table* st = node != nullptr ? node->as_table() : nullptr;
-  if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
-  StudySpec s;
-  for (const auto& [key, value] : *st) {
+namespace {
+
+// Every key of [study] is one of the known ones.
+void check_study_keys(const toml::table& st, const std::string& file) {
+  for (const auto& [key, value] : st) {
     static const std::set<std::string, std::less<>> allowed{"models",
                                                             "compare_tolerance",
                                                             "check_limits",
@@ -207,11 +206,15 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
                       where(file, value, key.str())));
     }
   }
-  const toml::node* models = st->get("models");
+}
+
+// models: a non-empty array of distinct model names.
+void parse_models(const toml::table& st, const std::string& file, StudySpec& s) {
+  const toml::node* models = st.get("models");
   const toml::array* ma = models != nullptr ? models->as_array() : nullptr;
   if (ma == nullptr || ma->empty()) {
     throw CaseError(fmt::format("{}: required, a non-empty array of model names ({})",
-                                where(file, models != nullptr ? *models : *st, "models"),
+                                where(file, models != nullptr ? *models : st, "models"),
                                 fmt::join(study_model_names(), ", ")));
   }
   for (const auto& m : *ma) {
@@ -223,7 +226,11 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     }
     s.models.push_back(model);
   }
-  if (const toml::node* tol = st->get("compare_tolerance")) {
+}
+
+// compare_tolerance, check_limits, sensitivity.
+void parse_checks(const toml::table& st, const std::string& file, StudySpec& s) {
+  if (const toml::node* tol = st.get("compare_tolerance")) {
     const auto v = tol->value<double>();
     if (!v || !(*v > 0.0 && *v < 1.0)) {
       throw CaseError(fmt::format("{}: value {} must be a number in (0, 1)", where(file, *tol, "compare_tolerance"),
@@ -231,14 +238,14 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     }
     s.compare_tolerance = *v;
   }
-  if (const toml::node* cl = st->get("check_limits")) {
+  if (const toml::node* cl = st.get("check_limits")) {
     const auto v = cl->value<bool>();
     if (!v)
       throw CaseError(
           fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
     s.check_limits = *v;
   }
-  if (const toml::node* se = st->get("sensitivity")) {
+  if (const toml::node* se = st.get("sensitivity")) {
     const auto v = se->value<bool>();
     if (!v) {
       throw CaseError(
@@ -246,7 +253,11 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     }
     s.sensitivity = *v;
   }
-  if (const toml::node* er = st->get("extrapolation_ratio")) {
+}
+
+// extrapolation_ratio and extrapolation_orders (fe_solid_reduced_extrapolated).
+void parse_extrapolation(const toml::table& st, const std::string& file, StudySpec& s) {
+  if (const toml::node* er = st.get("extrapolation_ratio")) {
     const auto v = er->value<double>();
     if (!v || !(*v >= 1.1 && *v <= 3.0)) {
       throw CaseError(
@@ -256,7 +267,7 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     }
     s.extrapolation_ratio = *v;
   }
-  if (const toml::node* eo = st->get("extrapolation_orders")) {
+  if (const toml::node* eo = st.get("extrapolation_orders")) {
     const auto* a = eo->as_array();
     std::optional<double> lo, hi;
     if (a != nullptr && a->size() == 2) lo = (*a)[0].value<double>(), hi = (*a)[1].value<double>();
@@ -268,11 +279,15 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     }
     s.extrapolation_orders = {*lo, *hi};
   }
-  const toml::node* poses = st->get("poses");
+}
+
+// [[study.poses]]: at least one set, names distinct.
+void parse_pose_sets(const toml::table& st, const std::string& file, StudySpec& s) {
+  const toml::node* poses = st.get("poses");
   const toml::array* pa = poses != nullptr ? poses->as_array() : nullptr;
   if (pa == nullptr || pa->empty()) {
     throw CaseError(fmt::format("{}: required: at least one [[study.poses]] table",
-                                where(file, poses != nullptr ? *poses : *st, "poses")));
+                                where(file, poses != nullptr ? *poses : st, "poses")));
   }
   std::set<std::string> names;
   for (std::size_t i = 0; i < pa->size(); ++i) {
@@ -284,7 +299,11 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     }
     s.pose_sets.push_back(std::move(set));
   }
-  if (const toml::node* out = st->get("outputs")) {
+}
+
+// [study.outputs].
+void parse_outputs(const toml::table& st, const std::string& file, StudySpec& s) {
+  if (const toml::node* out = st.get("outputs")) {
     const auto* t = out->as_table();
     if (t == nullptr) throw CaseError(fmt::format("{}: must be a table", where(file, *out, "outputs")));
     TableReader r(*t, file, "study.outputs");
@@ -292,6 +311,21 @@ StudySpec parse_study(const toml::table& root, const std::string& file) {
     s.outputs.solid_reduced_vtk_stride = r.optional_integer("solid_reduced_vtk_stride", 0, 1'000'000'000).value_or(0);
     r.finish();
   }
+}
+
+}  // namespace
+
+StudySpec parse_study(const toml::table& root, const std::string& file) {
+  const toml::node* node = root.get("study");
+  const toml::table* st = node != nullptr ? node->as_table() : nullptr;
+  if (st == nullptr) throw CaseError(fmt::format("{}: [study] must be a table", file));
+  StudySpec s;
+  check_study_keys(*st, file);
+  parse_models(*st, file, s);
+  parse_checks(*st, file, s);
+  parse_extrapolation(*st, file, s);
+  parse_pose_sets(*st, file, s);
+  parse_outputs(*st, file, s);
   s.content_hash = case_content_hash(root);
   return s;
 }

@@ -283,6 +283,72 @@ std::vector<char> status_from(const ContactStatusPoints& from, const fem::Model&
   }
   return active;
 }
+
+// The first load step's active set: the given start (the previous level's first-step
+// status, by nearest node); across the R joint's axial play, the face the load pushes the eye
+// onto (master normal against the load), not every node at the smallest gap (both sides);
+// otherwise the touching nodes the load pushes onto: a rigid motion of the loaded part along
+// d changes a paired node's gap by s n.d per unit (s = +1 when the loaded part carries the
+// slave surface, -1 when it carries the master: JointContactLayout), so the nodes with
+// s n.d < 0 are the ones it closes. Only a start (the iteration decides the set, the same
+// minimiser), about half the paired nodes fewer than fem's default start (every touching
+// node), whose first Newton point releases about that half anyway.
+std::vector<char> first_active_set(const JointContactLayout& layout, const fem::Vec3& d,
+                                   const fem::ContactProblem& problem, const fem::Model& model,
+                                   const ContactStatusPoints* start) {
+  if (start != nullptr && !start->points.empty()) return status_from(*start, model, problem.paired_nodes());
+  std::vector<char> active;
+  if (layout.interface == JointContactInterface::eye_on_lug_face) {
+    for (const auto& n : problem.paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
+    return active;
+  }
+  const double s = layout.loaded_part_is_slave ? 1.0 : -1.0;
+  active = problem.touching();
+  const auto& paired = problem.paired_nodes();
+  for (std::size_t i = 0; i < paired.size(); ++i)
+    if (!(s * paired[i].normal.dot(d) < 0.0)) active[i] = 0;
+  return active;
+}
+
+// One point of the curve from the solution `s` at load f along d: the deflection d.u of the
+// reference, the joint's own force (the stabilising spring k I on the reference translations
+// is in parallel with the joint along d, the held reference DOFs normal to d carry no force
+// along it, so its share k d.u is subtracted exactly: F_joint = F - k delta), secant and
+// tangent (from `previous`, the step before, if any), and the solver's counts. A solution in
+// which the spring carries half the load or more means the contact did not carry it (e.g. a
+// ball pulled out of an open socket): refused, naming `where`.
+ContactLoadStep load_step(const fem::ContactSolution& s, double f, const fem::Vec3& d, const fem::Vec3& u,
+                          double k_spring, const ContactLoadStep* previous, const std::string& where,
+                          double problem_clearance) {
+  ContactLoadStep st;
+  st.load_n = f;
+  st.deflection_m = d.dot(u);
+  const double spring_force = k_spring * st.deflection_m;
+  if (!(spring_force < 0.5 * f)) {
+    std::size_t in_contact = 0;
+    for (const auto& n : s.nodes) in_contact += n.active ? 1 : 0;
+    throw fem::ContactError(fmt::format(
+        "{}: solve_contact: the contact cannot carry the load: the weak stabilising spring of the reference node ({:g} "
+        "N/m) carries {:.4g} N of it ({} of {} paired nodes in contact, initial gap {} m)",
+        where, k_spring, spring_force, in_contact, s.nodes.size(), problem_clearance));
+  }
+  st.spring_force_n = spring_force;
+  st.secant_n_per_m = (f - spring_force) / st.deflection_m;
+  st.tangent_n_per_m = previous == nullptr ? st.secant_n_per_m
+                                           : (f - spring_force - (previous->load_n - previous->spring_force_n)) /
+                                                 (st.deflection_m - previous->deflection_m);
+  st.iterations = s.iterations;
+  st.factorizations = s.factorizations;
+  st.update_rows = s.update_rows;
+  st.factor_seconds = s.factor_seconds;
+  st.update_seconds = s.update_seconds;
+  st.solve_seconds = s.solve_seconds;
+  st.paired_nodes = s.nodes.size();
+  for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
+  st.normal_force_n = s.normal_force_n;
+  st.max_penetration_m = s.max_penetration_m;
+  return st;
+}
 }  // namespace
 
 std::vector<JointContactCurve> joint_contact_curves(const mesh::JointMesh& joint,
@@ -332,26 +398,8 @@ std::vector<JointContactCurve> joint_contact_curves(const mesh::JointMesh& joint
     curve.bonded_is_bound = layout.interface != JointContactInterface::eye_on_lug_face;
     curve.dofs = dofs->size();
     curve.free_modes = layout.free_modes;
-    std::vector<char> active;  // warm start: the previous step's active set
-    if (start != nullptr && !(*start)[k].points.empty()) {
-      active = status_from((*start)[k], model->joint.model, problem->paired_nodes());
-    } else if (layout.interface == JointContactInterface::eye_on_lug_face) {
-      // Nothing touches across the play: start from the face the load pushes the eye onto
-      // (master normal against the load), not from every node at the smallest gap (both sides).
-      for (const auto& n : problem->paired_nodes()) active.push_back(n.normal.dot(d) < -0.5 ? 1 : 0);
-    } else {
-      // The touching nodes the load pushes onto: a rigid motion of the loaded part along d
-      // changes a paired node's gap by s n.d per unit (s = +1 when the loaded part carries
-      // the slave surface, -1 when it carries the master: JointContactLayout), so the nodes
-      // with s n.d < 0 are the ones it closes. Only a start (the iteration decides the set,
-      // the same minimiser), about half the paired nodes fewer than fem's default start
-      // (every touching node), whose first Newton point releases about that half anyway.
-      const double s = layout.loaded_part_is_slave ? 1.0 : -1.0;
-      active = problem->touching();
-      const auto& paired = problem->paired_nodes();
-      for (std::size_t i = 0; i < paired.size(); ++i)
-        if (!(s * paired[i].normal.dot(d) < 0.0)) active[i] = 0;
-    }
+    std::vector<char> active =
+        first_active_set(layout, d, *problem, model->joint.model, start != nullptr ? &(*start)[k] : nullptr);
     for (std::size_t i = 0; i < loads_n.size(); ++i) {
       const double f = loads_n[i];
       core::Vector6 load = core::Vector6::Zero();
@@ -372,42 +420,13 @@ std::vector<JointContactCurve> joint_contact_curves(const mesh::JointMesh& joint
           curve.first_step_status.points.push_back(model->joint.model.node(n.node).position);
         curve.first_step_status.active = active;
       }
-      ContactLoadStep st;
-      st.load_n = f;
       fem::Vec3 u;
       for (int c = 0; c < 3; ++c) u[c] = s.displacement(dofs->dof(model->joint.reference, c));
-      // The stabilising spring k I on the reference translations is in parallel with the
-      // joint along d (the held reference DOFs are normal to d and carry no force along it),
-      // so its share k d.u is subtracted exactly: the curve is the joint's own, F_joint =
-      // F - k delta. A solution in which the spring carries half the load or more means the
-      // contact did not carry it (e.g. a ball pulled out of an open socket): refused.
-      const double k_spring = stabilising_spring(joint)(0, 0);
-      st.deflection_m = d.dot(u);
-      const double spring_force = k_spring * st.deflection_m;
-      if (!(spring_force < 0.5 * f)) {
-        throw fem::ContactError(fmt::format(
-            "direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {}): solve_contact: the contact cannot carry "
-            "the load: the weak stabilising spring of the reference node ({:g} N/m) carries {:.4g} N of it ({} of {} "
-            "paired nodes in contact, initial gap {} m)",
-            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size(), k_spring, spring_force,
-            std::count(active.begin(), active.end(), 1), active.size(), problem_clearance));
-      }
-      st.spring_force_n = spring_force;
-      st.secant_n_per_m = (f - spring_force) / st.deflection_m;
-      st.tangent_n_per_m = curve.steps.empty()
-                               ? st.secant_n_per_m
-                               : (f - spring_force - (curve.steps.back().load_n - curve.steps.back().spring_force_n)) /
-                                     (st.deflection_m - curve.steps.back().deflection_m);
-      st.iterations = s.iterations;
-      st.factorizations = s.factorizations;
-      st.update_rows = s.update_rows;
-      st.factor_seconds = s.factor_seconds;
-      st.update_seconds = s.update_seconds;
-      st.solve_seconds = s.solve_seconds;
-      st.paired_nodes = s.nodes.size();
-      for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
-      st.normal_force_n = s.normal_force_n;
-      st.max_penetration_m = s.max_penetration_m;
+      const std::string where = fmt::format("direction {} ({:g}, {:g}, {:g}), load {:.6g} N (step {} of {})",
+                                            curve.direction_name, d.x(), d.y(), d.z(), f, i + 1, loads_n.size());
+      const ContactLoadStep st =
+          load_step(s, f, d, u, stabilising_spring(joint)(0, 0), curve.steps.empty() ? nullptr : &curve.steps.back(),
+                    where, problem_clearance);
       curve.steps.push_back(st);
       if (fields != nullptr && static_cast<int>(i) == fields_step)
         fields->push_back(fields_of(*model, *dofs, s, f, d, joint));
