@@ -1,5 +1,8 @@
 #include "fem/element_results.hpp"
 
+#include <cmath>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "fem/beam3d.hpp"
@@ -80,6 +83,41 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> solid_nodal_stress(const Model& m, cons
   const auto strain = solid_nodal_strain(m, d, element, u);
   const SolidElement& e = m.solids()[static_cast<std::size_t>(element)];
   return m.solid_materials()[static_cast<std::size_t>(e.material)].elasticity_matrix() * strain;
+}
+
+Eigen::MatrixXd averaged_nodal_stress(const Model& model, const DofMap& dofs, const Eigen::VectorXd& u,
+                                      Eigen::Index num_nodes) {
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, num_nodes);
+  std::vector<int> count(static_cast<std::size_t>(num_nodes), 0);
+  for (std::size_t e = 0; e < model.solids().size(); ++e) {
+    const auto st = solid_nodal_stress(model, dofs, static_cast<std::int32_t>(e), u);
+    const auto& el = model.solids()[e];
+    for (Eigen::Index a = 0; a < st.cols(); ++a) {
+      const auto node = el.nodes[static_cast<std::size_t>(a)];
+      if (node >= num_nodes) continue;
+      sum.col(node) += st.col(a);
+      ++count[static_cast<std::size_t>(node)];
+    }
+  }
+  for (Eigen::Index i = 0; i < num_nodes; ++i) {
+    const int n = count[static_cast<std::size_t>(i)];
+    if (n > 0) sum.col(i) /= n;
+  }
+  return sum;
+}
+
+double von_mises(const Vector6& s) {
+  return std::sqrt(0.5 *
+                       ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) + (s[2] - s[0]) * (s[2] - s[0])) +
+                   3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+
+Eigen::VectorXd nodal_von_mises(const Model& model, const DofMap& dofs, const Eigen::VectorXd& u,
+                                Eigen::Index num_nodes) {
+  const Eigen::MatrixXd s = averaged_nodal_stress(model, dofs, u, num_nodes);
+  Eigen::VectorXd vm(num_nodes);
+  for (Eigen::Index i = 0; i < num_nodes; ++i) vm(i) = von_mises(s.col(i));
+  return vm;
 }
 
 }  // namespace pkm::fem

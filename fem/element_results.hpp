@@ -1,6 +1,6 @@
 #pragma once
 // Per-element results for post-processing: beam end forces, spring forces, solid strain
-// and stress at the element nodes.
+// and stress at the element nodes, the nodal stress averaged over the elements, von Mises.
 #include <Eigen/Core>
 
 #include "fem/model.hpp"
@@ -25,5 +25,19 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> solid_nodal_strain(const Model& model, 
 /// Stress D * strain at each element node [Pa].
 Eigen::Matrix<double, 6, Eigen::Dynamic> solid_nodal_stress(const Model& model, const DofMap& dofs,
                                                             std::int32_t element, const Eigen::VectorXd& u);
+
+/// The stress at the nodes 0..num_nodes-1 (columns; rows xx yy zz yz xz xy, Pa): the
+/// element-node stresses of the solid elements sharing the node, averaged with equal weights
+/// (a node of no solid element: zero). Smooth only where the mesh is; not a recovery.
+Eigen::MatrixXd averaged_nodal_stress(const Model& model, const DofMap& dofs, const Eigen::VectorXd& u,
+                                      Eigen::Index num_nodes);
+
+/// Von Mises equivalent stress of s (xx yy zz yz xz xy):
+/// sqrt(((sxx - syy)^2 + (syy - szz)^2 + (szz - sxx)^2) / 2 + 3 (syz^2 + sxz^2 + sxy^2)).
+[[nodiscard]] double von_mises(const Vector6& s);
+
+/// von_mises of averaged_nodal_stress at each of the nodes 0..num_nodes-1.
+Eigen::VectorXd nodal_von_mises(const Model& model, const DofMap& dofs, const Eigen::VectorXd& u,
+                                Eigen::Index num_nodes);
 
 }  // namespace pkm::fem

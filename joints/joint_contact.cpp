@@ -1,4 +1,5 @@
 #include "joints/joint_contact.hpp"
+#include "fem/element_results.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -247,7 +248,7 @@ JointContactFields fields_of(const JointContactModel& c, const fem::DofMap& dofs
   f.displacement_m.resize(3, np);
   for (Eigen::Index i = 0; i < np; ++i)
     for (int k = 0; k < 3; ++k) f.displacement_m(k, i) = s.displacement(dofs.dof(static_cast<fem::NodeId>(i), k));
-  f.von_mises_pa = mesh::nodal_von_mises_pa(m, dofs, s.displacement, np);
+  f.von_mises_pa = fem::nodal_von_mises(m, dofs, s.displacement, np);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   f.contact_pressure_pa = Eigen::VectorXd::Constant(np, nan);
   f.gap_m = Eigen::VectorXd::Constant(np, nan);

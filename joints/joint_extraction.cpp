@@ -56,7 +56,7 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
                            lv.nodes, lv.elements, lv.mesh_seconds));
     }
     const bool last = level + 1 == levels;
-    mesh::JointStiffness s = mesh::extract_bonded_stiffness(jm, with_fields && last);
+    JointStiffness s = extract_bonded_stiffness(jm, with_fields && last);
     lv.dofs = s.num_dofs;
     lv.k_n_per_m = s.stiffness_n_per_m;
     lv.solve_seconds = s.solve_seconds;

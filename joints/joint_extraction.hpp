@@ -2,7 +2,7 @@
 // The joint-stiffness extraction of `pkmfem joints`: the S and R joint solids of a case's
 // [joints] section meshed at refinement levels 0..L-1 (both element sizes divided by the
 // ratio r per level), the bonded stiffness along the mechanism's directions at each level
-// (mesh::extract_bonded_stiffness), Richardson's observed order and extrapolated value from
+// (extract_bonded_stiffness), Richardson's observed order and extrapolated value from
 // the three finest levels (fem/richardson.hpp; used only when monotone with p > 0), and the joint stiffness file's
 // content.
 #include <functional>
@@ -11,6 +11,7 @@
 
 #include "casefile/joint_stiffness_file.hpp"
 #include "casefile/joints_section.hpp"
+#include "joints/bonded_extraction.hpp"
 #include "joints/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
@@ -33,7 +34,7 @@ struct JointConvergenceResult {
   std::vector<JointLevel> levels;                               ///< coarse to fine
   std::vector<casefile::JointDirectionConvergence> directions;  ///< per direction: k per level, order, value
   mesh::JointMesh finest_mesh;
-  mesh::JointStiffness finest;  ///< with fields when asked for
+  JointStiffness finest;  ///< with fields when asked for
 };
 
 /// One joint's contact extraction ([joints.contact], joints/joint_contact.hpp): the

@@ -133,29 +133,4 @@ JointModel make_bonded_joint_model(const JointMesh& joint);
 /// returns the model node of each mesh node (3-DOF nodes, added in mesh order).
 std::vector<fem::NodeId> add_bonded_joint_solids(fem::Model& model, const JointMesh& joint);
 
-/// Stiffness of the joint along each direction d: a force through the joint centre with
-/// no moment (the joints transmit forces only: an S joint no moment at all, an R joint
-/// none about its axis), k = 1 / (d^T C_tt d) with C the reference node's 6x6 compliance.
-struct JointStiffness {
-  std::vector<std::string> direction_names;
-  std::vector<fem::Vec3> directions;
-  std::vector<double> stiffness_n_per_m;
-  fem::Condensation condensation;
-  std::int64_t num_dofs = 0;   ///< full DOFs of the model
-  double solve_seconds = 0.0;  ///< analysis + condensation (+ fields) wall time
-  /// Only with `with_fields`: the field of a 1 N force along each direction at the joint
-  /// centre (linear: scale by the load). displacement_m: (3 x mesh nodes) x directions,
-  /// node-major (ux uy uz of mesh node 0, ...); von_mises_pa: mesh nodes x directions, the
-  /// nodal stress averaged over the elements sharing the node, then von Mises.
-  Eigen::MatrixXd displacement_m;
-  Eigen::MatrixXd von_mises_pa;
-};
-JointStiffness extract_bonded_stiffness(const JointMesh& joint, bool with_fields = false);
-
-/// Von Mises stress at the model nodes 0..num_nodes-1 of the full displacement u: the
-/// element-node stresses of the tet10 sharing each node averaged, then von Mises (0 for a
-/// node in no element).
-Eigen::VectorXd nodal_von_mises_pa(const fem::Model& model, const fem::DofMap& dofs, const Eigen::VectorXd& u,
-                                   Eigen::Index num_nodes);
-
 }  // namespace pkm::mesh

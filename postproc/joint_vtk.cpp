@@ -19,7 +19,7 @@
 
 namespace pkm::postproc {
 
-void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const mesh::JointStiffness& stiffness,
+void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const joints::JointStiffness& stiffness,
                      const std::string& convention) {
   const auto n = static_cast<vtkIdType>(joint.mesh.nodes.size());
   const auto nd = static_cast<Eigen::Index>(stiffness.direction_names.size());

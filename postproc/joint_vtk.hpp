@@ -3,6 +3,7 @@
 // ParaView (VTK 9.1 XML unstructured grid, binary, zlib-compressed, written atomically).
 #include <string>
 
+#include "joints/bonded_extraction.hpp"
 #include "joints/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
@@ -16,7 +17,7 @@ namespace pkm::postproc {
 /// face). Field data: part_names, direction_names, stiffness_n_per_m (per direction),
 /// convention. Throws std::invalid_argument when the fields are missing or of the wrong
 /// size, std::runtime_error when the file cannot be written.
-void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const mesh::JointStiffness& stiffness,
+void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const joints::JointStiffness& stiffness,
                      const std::string& convention);
 
 /// The contact solution of one direction at one load (joints/joint_contact.hpp): points = the

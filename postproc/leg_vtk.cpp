@@ -41,17 +41,7 @@ vtkNew<vtkDoubleArray> scalar_array(const std::string& name, vtkIdType n) {
 void add_solid_stress(vtkUnstructuredGrid& grid, const fem::Model& m, const fem::DofMap& dofs, const Eigen::VectorXd& u,
                       const std::string& suffix) {
   const auto n = static_cast<vtkIdType>(m.num_nodes());
-  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, n);
-  std::vector<int> count(static_cast<std::size_t>(n), 0);
-  for (std::size_t e = 0; e < m.solids().size(); ++e) {
-    const auto s = fem::solid_nodal_stress(m, dofs, static_cast<std::int32_t>(e), u);
-    const auto& el = m.solids()[e];
-    for (Eigen::Index k = 0; k < s.cols(); ++k) {
-      const auto node = el.nodes[static_cast<std::size_t>(k)];
-      sum.col(node) += s.col(k);
-      ++count[static_cast<std::size_t>(node)];
-    }
-  }
+  const Eigen::MatrixXd nodal = fem::averaged_nodal_stress(m, dofs, u, n);
   vtkNew<vtkDoubleArray> stress, mises;
   stress->SetName(("stress_Pa" + suffix).c_str());
   stress->SetNumberOfComponents(6);
@@ -59,15 +49,10 @@ void add_solid_stress(vtkUnstructuredGrid& grid, const fem::Model& m, const fem:
   mises->SetName(("von_mises_Pa" + suffix).c_str());
   mises->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i) {
-    const int c = count[static_cast<std::size_t>(i)];
-    const Eigen::Matrix<double, 6, 1> s =
-        c > 0 ? Eigen::Matrix<double, 6, 1>(sum.col(i) / c) : Eigen::Matrix<double, 6, 1>::Zero();
+    const core::Vector6 s = nodal.col(i);
     // fem order xx yy zz yz xz xy -> VTK XX YY ZZ XY YZ XZ.
     stress->SetTuple6(i, s[0], s[1], s[2], s[5], s[3], s[4]);
-    const double vm = std::sqrt(
-        0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) + (s[2] - s[0]) * (s[2] - s[0])) +
-        3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
-    mises->SetValue(i, vm);
+    mises->SetValue(i, fem::von_mises(s));
   }
   grid.GetPointData()->AddArray(stress);
   grid.GetPointData()->AddArray(mises);

@@ -8,6 +8,7 @@
 
 #include "casefile/case_file.hpp"
 #include "casefile/joints_section.hpp"
+#include "joints/bonded_extraction.hpp"
 #include "joints/joint_contact.hpp"
 #include "joints/joint_extraction.hpp"
 #include "mesh/joint_models.hpp"
@@ -22,7 +23,7 @@ void run_joint(benchmark::State& state, const Options& o, Mesher mesher) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto joint = mesher(o);
     mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const auto s = pkm::mesh::extract_bonded_stiffness(joint);
+    const auto s = pkm::joints::extract_bonded_stiffness(joint);
     dofs = s.num_dofs;
     solve_s = s.solve_seconds;
     benchmark::DoNotOptimize(s.stiffness_n_per_m);

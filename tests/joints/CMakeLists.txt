@@ -1,6 +1,6 @@
 # Tests of the joint-stiffness extraction: joint solids, bonded and contact interfaces.
 pkm_add_test(NAME joints_options_test SOURCES joint_options_test.cpp LIBS pkm::mesh)
-pkm_add_test(NAME joints_models_test SOURCES joint_models_test.cpp LIBS pkm::mesh LABELS slow)
+pkm_add_test(NAME joints_models_test SOURCES joint_models_test.cpp LIBS pkm::joints LABELS slow)
 pkm_add_test(NAME joints_hertz_contact_test SOURCES hertz_contact_test.cpp LIBS pkm::test_support pkm::joints LABELS slow)
 pkm_add_test(NAME joints_hertz_cylinder_test SOURCES hertz_cylinder_test.cpp LIBS pkm::test_support pkm::joints LABELS slow)
 # [joints], the joint stiffness file, [physical] joint_stiffness_file

@@ -15,6 +15,7 @@
 #include <set>
 
 #include "fem/static_analysis.hpp"
+#include "joints/bonded_extraction.hpp"
 #include "joints/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
@@ -68,7 +69,7 @@ TEST_F(CoarseSphericalJoint, ReactionsBalanceTheLoadAndTheComplianceIsSymmetric)
 }
 
 TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStress) {
-  const mesh::JointStiffness s = mesh::extract_bonded_stiffness(*joint_, true);
+  const joints::JointStiffness s = joints::extract_bonded_stiffness(*joint_, true);
   ASSERT_EQ(s.direction_names.size(), 2u);
   const auto nn = static_cast<Eigen::Index>(joint_->mesh.nodes.size());
   ASSERT_EQ(s.displacement_m.rows(), 3 * nn);

@@ -9,11 +9,15 @@
 
 #include "fem/solid_shapes.hpp"
 #include "fem/static_analysis.hpp"
+#include "joints/bonded_extraction.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace pkm::mesh {
 namespace {
+
+using joints::extract_bonded_stiffness;
+using joints::JointStiffness;
 
 constexpr double kPi = std::numbers::pi;
 

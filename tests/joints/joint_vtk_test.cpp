@@ -19,6 +19,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "joints/bonded_extraction.hpp"
 #include "postproc/joint_vtk.hpp"
 
 namespace pkm::postproc {
@@ -41,8 +42,8 @@ mesh::JointMesh one_tet() {
   return j;
 }
 
-mesh::JointStiffness fields(const mesh::JointMesh& j) {
-  mesh::JointStiffness s;
+joints::JointStiffness fields(const mesh::JointMesh& j) {
+  joints::JointStiffness s;
   s.direction_names = {"radial", "axial"};
   s.stiffness_n_per_m = {2e7, 5e8};
   const auto n = static_cast<Eigen::Index>(j.mesh.nodes.size());
@@ -107,7 +108,7 @@ TEST(JointVtk, RoundTripThroughVtkXmlReader) {
 
 TEST(JointVtk, StiffnessWithoutFieldsIsRefused) {
   const auto j = one_tet();
-  mesh::JointStiffness s;
+  joints::JointStiffness s;
   s.direction_names = {"radial"};
   EXPECT_THROW(write_joint_vtu("/tmp/never.vtu", j, s, ""), std::invalid_argument);
 }

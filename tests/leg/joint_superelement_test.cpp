@@ -27,6 +27,7 @@
 #include "fem/static_analysis.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "joints/bonded_extraction.hpp"
 #include "joints/joint_extraction.hpp"
 #include "mesh/joint_drawing.hpp"
 #include "mesh/joint_superelement.hpp"
@@ -37,6 +38,9 @@
 
 namespace pkm::mesh {
 namespace {
+
+using joints::extract_bonded_stiffness;
+using joints::JointStiffness;
 
 using core::Matrix6;
 
