@@ -125,13 +125,14 @@ void ActiveSetMatrix::compute_columns(const std::vector<int>& new_rows) {
       block_rows.push_back(row);
     }
     const std::vector<int> pattern = pattern_of(block_rows);
-    const Eigen::MatrixXd y = solver_->solve_forward(b, pattern);
+    ForwardSubstitution* forward = solver_->forward_substitution();
+    const Eigen::MatrixXd y = forward != nullptr ? forward->solve_forward(b, pattern) : Eigen::MatrixXd();
     if (y.size() != 0) {
       // Cholesky: a_i^T H_R^-1 a_j = y_i^T y_j, y = L^-1 P a (one substitution per row), kept
       // on the rows the block can reach; its entries against every kept block (and itself)
       // over the rows both reach, by OpenBLAS.
       ColumnBlock kept;
-      kept.support = solver_->forward_support(pattern);
+      kept.support = forward->forward_support(pattern);
       Eigen::Index rows = 0;
       for (const auto& [first, last] : kept.support) rows += last - first;
       kept.y.resize(rows, nb);
@@ -230,7 +231,11 @@ double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<i
   // against all kept columns at most 2 x support x columns x kept.
   std::vector<std::pair<std::int64_t, int>> keyed;
   keyed.reserve(fresh.size());
-  for (int row : fresh) keyed.emplace_back(solver_->forward_order(pattern_of(std::vector<int>{row})), row);
+  // Without a Cholesky factor (LU) the cost model takes a full solve per right-hand side:
+  // every row reached, 2 nnz(L U) flops, no order.
+  const ForwardSubstitution* forward = solver_->forward_substitution();
+  for (int row : fresh)
+    keyed.emplace_back(forward != nullptr ? forward->forward_order(pattern_of(std::vector<int>{row})) : 0, row);
   std::sort(keyed.begin(), keyed.end());
   double flops = 2.0 / 3.0 * d * d * d;
   double bytes = column_bytes_;
@@ -242,13 +247,19 @@ double ActiveSetMatrix::update_flops(const std::vector<char>& set, std::vector<i
     const std::vector<int> pattern = pattern_of(block);
     const auto nb = static_cast<double>(block.size());
     double rows = 0.0;
-    for (const auto& [first, last] : solver_->forward_support(pattern)) rows += last - first;
+    if (forward != nullptr) {
+      for (const auto& [first, last] : forward->forward_support(pattern)) rows += last - first;
+    } else if (!pattern.empty()) {
+      rows = static_cast<double>(solver_->stats().n);
+    }
+    const double substitution_flops =
+        forward != nullptr ? forward->forward_flops(pattern) : 2.0 * solver_->stats().factor_nonzeros;
     kept += nb;
-    if (solver_->sparse_forward()) {
-      flops += solver_->forward_flops(pattern) * (nb + kBlockOverheadColumns) * kSubstitutionRate +
-               2.0 * rows * nb * kept * kGramRate;
+    if (forward != nullptr && forward->sparse_forward()) {
+      flops +=
+          substitution_flops * (nb + kBlockOverheadColumns) * kSubstitutionRate + 2.0 * rows * nb * kept * kGramRate;
     } else {  // dense substitutions (or full LU solves) and a plain GEMM (or dot products)
-      flops += solver_->forward_flops(pattern) * nb * kDenseSubstitutionRate + 2.0 * n * nb * kept;
+      flops += substitution_flops * nb * kDenseSubstitutionRate + 2.0 * n * nb * kept;
     }
     bytes += 8.0 * rows * nb;
   }

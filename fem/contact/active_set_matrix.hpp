@@ -93,7 +93,7 @@ class ActiveSetMatrix {
 
   /// The cost of the update rows' forward substitutions in factorization flops: a block of
   /// nb rows costs f (nb + kBlockOverheadColumns) kSubstitutionRate, f the substitution flops per
-  /// right-hand side over the block's supernodes (LinearSolver::forward_flops), the overhead
+  /// right-hand side over the block's supernodes (ForwardSubstitution::forward_flops), the overhead
   /// standing for the pass over those supernodes' share of L, which costs the same for any nb.
   /// Measured on this machine (2 cores, OpenBLAS): see docs/joints.md section 2.
   static constexpr double kSubstitutionRate = 1.0;

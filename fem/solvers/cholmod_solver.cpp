@@ -34,7 +34,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // From this size on, Ordering::Default with column groups uses grouped METIS.
 constexpr Eigen::Index kGroupedMetisMinColumns = 20000;
 
-class CholmodSolver final : public LinearSolver {
+class CholmodSolver final : public LinearSolver, public ForwardSubstitution {
  public:
   CholmodSolver(const SolverOptions& o, bool supernodal) : options_(o), supernodal_(supernodal) {
     cholmod_start(&common_);
@@ -134,16 +134,19 @@ class CholmodSolver final : public LinearSolver {
   }
   bool sparse_forward() const override { return forward_ != nullptr; }
   double forward_flops(std::span<const int> rows) const override {
-    return forward_ ? forward_->flops(rows) : LinearSolver::forward_flops(rows);
+    return forward_ ? forward_->flops(rows) : 2.0 * stats_.factor_nonzeros;
   }
   std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const override {
-    return forward_ ? forward_->support(rows) : LinearSolver::forward_support(rows);
+    if (forward_) return forward_->support(rows);
+    if (rows.empty()) return {};
+    return {{0, static_cast<int>(stats_.n)}};
   }
   std::int64_t forward_order(std::span<const int> rows) const override {
     return forward_ ? forward_->first_pivot(rows) : 0;
   }
 
   const SolverStats& stats() const override { return stats_; }
+  ForwardSubstitution* forward_substitution() override { return this; }
 
   void set_column_groups(std::vector<int> groups) override { groups_ = std::move(groups); }
 

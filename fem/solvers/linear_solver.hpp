@@ -57,55 +57,51 @@ struct SolverStats {
   double peak_memory_bytes = 0.0;  ///< back-end's own peak allocation
 };
 
+/// The forward substitution of a Cholesky factor P A P^T = L L^T: what the contact code's
+/// low-rank updates need (fem/contact/active_set_matrix.hpp), offered by the Cholesky
+/// back-ends only (LinearSolver::forward_substitution).
+class ForwardSubstitution {
+ public:
+  virtual ~ForwardSubstitution() = default;
+  /// Y = L^-1 P B (half of solve()), so that B^T A^-1 C = Y_B^T Y_C; an empty matrix when the
+  /// factor is L D L^T rather than L L^T.
+  virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs) = 0;
+  /// solve_forward() for a right-hand side block that is nonzero only in `rows`: the
+  /// supernodal CHOLMOD back-end then visits only the supernodes these rows reach in the
+  /// elimination tree (supernodal_forward.hpp); the simplicial one does the dense substitution.
+  virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs, std::span<const int> rows) = 0;
+  /// True when solve_forward(rhs, rows) visits only what the rows reach (else it is the dense
+  /// substitution).
+  [[nodiscard]] virtual bool sparse_forward() const = 0;
+  /// Flops per right-hand side of solve_forward(rhs, rows) (after a factorization; the dense
+  /// substitution: 2 nnz(L)).
+  [[nodiscard]] virtual double forward_flops(std::span<const int> rows) const = 0;
+  /// The row ranges [first, end) of solve_forward(rhs, rows)'s result that can be nonzero (in
+  /// L's order; increasing, disjoint; empty when `rows` is; a dense substitution: all rows).
+  [[nodiscard]] virtual std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const = 0;
+  /// A sort key for right-hand sides (nonzero in `rows`): blocks of nearby keys share their
+  /// substitution paths (0 where it does not matter).
+  [[nodiscard]] virtual std::int64_t forward_order(std::span<const int> rows) const = 0;
+};
+
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   /// Factorizes the symmetric matrix given by its upper triangle. A second call with the
   /// same pattern reuses the ordering and symbolic analysis.
   virtual void factorize(const SparseMatrix& upper) = 0;
+  /// Solves A X = B for all columns of B (non-const: the back-end's workspace is used).
+  virtual Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) = 0;
+  [[nodiscard]] virtual const SolverStats& stats() const = 0;
   /// Optional hint before the first factorize(): columns with the same group id (e.g.
   /// the DOFs of one node) are ordered together. With Ordering::Metis CHOLMOD then runs
   /// METIS on the much smaller group graph and expands it (same fill, a fraction of the
   /// ordering time). Used by CHOLMOD with Ordering::Metis, or Default on large systems;
   /// ignored otherwise.
   virtual void set_column_groups(std::vector<int> group_of_column) { (void)group_of_column; }
-  /// Solves A X = B for all columns of B (non-const: the back-end's workspace is used).
-  virtual Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) = 0;
-  /// For a Cholesky factorization P A P^T = L L^T: Y = L^-1 P B (the forward substitution
-  /// only, half of solve()), so that B^T A^-1 C = Y_B^T Y_C. Back-ends without such a factor
-  /// (LU) return an empty matrix.
-  virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs) {
-    (void)rhs;
-    return {};
-  }
-  /// solve_forward() for a right-hand side block that is nonzero only in `rows`: the
-  /// supernodal CHOLMOD back-end then visits only the supernodes these rows reach in the
-  /// elimination tree (supernodal_forward.hpp); others do the dense substitution.
-  virtual Eigen::MatrixXd solve_forward(const Eigen::MatrixXd& rhs, std::span<const int> rows) {
-    (void)rows;
-    return solve_forward(rhs);
-  }
-  /// True when solve_forward(rhs, rows) visits only what the rows reach (else it is the dense
-  /// substitution, or for LU back-ends nothing: see solve_forward).
-  [[nodiscard]] virtual bool sparse_forward() const { return false; }
-  /// Flops per right-hand side of solve_forward(rhs, rows) (after a factorization).
-  [[nodiscard]] virtual double forward_flops(std::span<const int> rows) const {
-    (void)rows;
-    return 2.0 * stats().factor_nonzeros;
-  }
-  /// The row ranges [first, end) of solve_forward(rhs, rows)'s result that can be nonzero (in
-  /// L's order; increasing, disjoint; empty when `rows` is; a dense substitution: all rows).
-  [[nodiscard]] virtual std::vector<std::pair<int, int>> forward_support(std::span<const int> rows) const {
-    if (rows.empty()) return {};
-    return {{0, static_cast<int>(stats().n)}};
-  }
-  /// A sort key for right-hand sides (nonzero in `rows`): blocks of nearby keys share their
-  /// substitution paths (0 where it does not matter).
-  [[nodiscard]] virtual std::int64_t forward_order(std::span<const int> rows) const {
-    (void)rows;
-    return 0;
-  }
-  [[nodiscard]] virtual const SolverStats& stats() const = 0;
+  /// The factor's forward substitution, or nullptr for a back-end without a Cholesky
+  /// factor (UMFPACK's LU). Owned by the solver.
+  [[nodiscard]] virtual ForwardSubstitution* forward_substitution() { return nullptr; }
 };
 
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);

@@ -1,4 +1,4 @@
-// LinearSolver::solve_forward for sparse right-hand sides (the supernodal CHOLMOD back-end
+// ForwardSubstitution::solve_forward for sparse right-hand sides (the supernodal CHOLMOD back-end
 // substitutes over the supernodes the right-hand sides reach, supernodal_forward.hpp), against
 // the back-end's dense substitution (cholmod_solve) and against Eigen's own sparse LDL^T
 // (y_i^T y_j = b_i^T A^-1 b_j); and fem::DenseLu against Eigen's PartialPivLU.
@@ -64,15 +64,15 @@ TEST(SparseForward, SupernodalMatchesTheDenseSubstitutionOnTheReachedRowsOnly) {
   const SparseMatrix a = grounded_grid_laplacian();
   const auto solver = factorized(SolverBackend::CholmodSupernodal, a);
   const SparseRhs r = local_rhs(10);
-  const Eigen::MatrixXd dense = solver->solve_forward(r.b);
-  const Eigen::MatrixXd sparse = solver->solve_forward(r.b, r.rows);
+  const Eigen::MatrixXd dense = solver->forward_substitution()->solve_forward(r.b);
+  const Eigen::MatrixXd sparse = solver->forward_substitution()->solve_forward(r.b, r.rows);
   ASSERT_EQ(dense.rows(), a.rows());
   ASSERT_EQ(sparse.rows(), a.rows());
   ASSERT_EQ(sparse.cols(), 10);
   EXPECT_LE((sparse - dense).norm(), 1e-13 * dense.norm());
   // The support holds every nonzero of the dense result, and is a part of the rows only.
-  EXPECT_TRUE(solver->sparse_forward());
-  const std::vector<std::pair<int, int>> support = solver->forward_support(r.rows);
+  EXPECT_TRUE(solver->forward_substitution()->sparse_forward());
+  const std::vector<std::pair<int, int>> support = solver->forward_substitution()->forward_support(r.rows);
   ASSERT_FALSE(support.empty());
   Eigen::MatrixXd outside = dense;
   int covered = 0, previous_end = -1;
@@ -86,7 +86,7 @@ TEST(SparseForward, SupernodalMatchesTheDenseSubstitutionOnTheReachedRowsOnly) {
   EXPECT_LT(covered, a.rows());
   EXPECT_EQ(outside.norm(), 0.0);
   // Fewer flops than the dense substitution (2 nnz(L) per right-hand side), more than none.
-  const double flops = solver->forward_flops(r.rows);
+  const double flops = solver->forward_substitution()->forward_flops(r.rows);
   EXPECT_GT(flops, 0.0);
   EXPECT_LT(flops, 2.0 * solver->stats().factor_nonzeros);
   // y_i^T y_j = b_i^T A^-1 b_j, against Eigen's own factorization.
@@ -106,27 +106,27 @@ TEST(SparseForward, SortKeyIsTheFirstPivotOfTheRows) {
   for (int row : r.rows) {
     Eigen::MatrixXd e = Eigen::MatrixXd::Zero(a.rows(), 1);
     e(row, 0) = 1.0;
-    const Eigen::MatrixXd y = solver->solve_forward(e);
+    const Eigen::MatrixXd y = solver->forward_substitution()->solve_forward(e);
     Eigen::Index first = 0;
     while (first < y.rows() && y(first, 0) == 0.0) ++first;
-    EXPECT_EQ(solver->forward_order(std::vector<int>{row}), first) << "row " << row;
+    EXPECT_EQ(solver->forward_substitution()->forward_order(std::vector<int>{row}), first) << "row " << row;
     smallest = std::min<std::int64_t>(smallest, first);
   }
-  EXPECT_EQ(solver->forward_order(r.rows), smallest);  // of a set: its first member's
+  EXPECT_EQ(solver->forward_substitution()->forward_order(r.rows), smallest);  // of a set: its first member's
 }
 
 TEST(SparseForward, SimplicialBackendDoesTheDenseSubstitution) {
   const SparseMatrix a = grounded_grid_laplacian();
   const auto solver = factorized(SolverBackend::CholmodSimplicial, a);
   const SparseRhs r = local_rhs(4);
-  const Eigen::MatrixXd dense = solver->solve_forward(r.b);
+  const Eigen::MatrixXd dense = solver->forward_substitution()->solve_forward(r.b);
   ASSERT_EQ(dense.rows(), a.rows());
-  EXPECT_LE((solver->solve_forward(r.b, r.rows) - dense).norm(), 1e-14 * dense.norm());
-  EXPECT_FALSE(solver->sparse_forward());
+  EXPECT_LE((solver->forward_substitution()->solve_forward(r.b, r.rows) - dense).norm(), 1e-14 * dense.norm());
+  EXPECT_FALSE(solver->forward_substitution()->sparse_forward());
   const std::vector<std::pair<int, int>> all{{0, static_cast<int>(a.rows())}};
-  EXPECT_EQ(solver->forward_support(r.rows), all);
-  EXPECT_TRUE(solver->forward_support(std::vector<int>{}).empty());
-  EXPECT_EQ(solver->forward_flops(r.rows), 2.0 * solver->stats().factor_nonzeros);
+  EXPECT_EQ(solver->forward_substitution()->forward_support(r.rows), all);
+  EXPECT_TRUE(solver->forward_substitution()->forward_support(std::vector<int>{}).empty());
+  EXPECT_EQ(solver->forward_substitution()->forward_flops(r.rows), 2.0 * solver->stats().factor_nonzeros);
 }
 
 TEST(DenseLu, SolvesLikeEigenAndFlagsASingularMatrix) {
