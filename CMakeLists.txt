@@ -49,6 +49,10 @@ add_subdirectory(postproc)
 add_subdirectory(batch)
 add_subdirectory(apps)
 
+# The fixtures the tests and the benchmarks share (tests/support/).
+if(PKM_BUILD_TESTS OR PKM_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(PKM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ParaView 5.11 with its Python beside the build, for the ParaView check of pkmfem's VTK
-# output (tests/postproc/paraview_check.sh) and postproc/paraview/*.py.
+# output (tests/integration/paraview_check.sh) and postproc/paraview/*.py.
 #
 # Debian's python3-paraview cannot be installed together with python3-vtk9 (which
 # libvtk9-dev needs): both ship the `vtkmodules` package. So this installs Debian's

@@ -1,4 +1,4 @@
-# GoogleTest suites, mirroring the source folders. Labels: "fast" tests run in the
+# GoogleTest suites, mirroring the source folders; integration/ runs the programs end to end. Labels: "fast" tests run in the
 # ASan+UBSan CI build too; "slow" ones (large meshes, external codes) only in Release.
 include(GoogleTest)
 
@@ -17,6 +17,7 @@ function(pkm_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main
                         pkm::compile_options)
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/*.hpp
   target_compile_definitions(${ARG_NAME} PRIVATE
     PKM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PKM_PRINTED_VALUES="${PROJECT_SOURCE_DIR}/data/paper/tian2019-printed-values.toml")
@@ -33,16 +34,13 @@ function(pkm_add_test)
   gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(support)
-
 # Style and layering of the whole tree (docs/architecture.md holds the layering rule).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layering.py ${PROJECT_SOURCE_DIR})
 add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering format PROPERTIES LABELS fast)
-foreach(dir core geometry analytic fem mesh sensitivity casefile leg postproc apps batch joints)
+foreach(dir core geometry analytic fem mesh sensitivity casefile leg postproc batch joints integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
-add_subdirectory(browser)

@@ -15,7 +15,7 @@
 
 #include "fem/static_analysis.hpp"
 #include "mesh/tube_mesher.hpp"
-#include "tests/mesh/ccx_deck.hpp"
+#include "tests/support/ccx_deck.hpp"
 
 extern "C" void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k, const double* alpha,
                        const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,

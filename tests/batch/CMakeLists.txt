@@ -13,7 +13,3 @@ pkm_add_test(NAME batch_tests SOURCES batch_store_test.cpp batch_report_test.cpp
 pkm_add_test(NAME batch_reduced_tests SOURCES batch_reduced_test.cpp LIBS pkm_batch_test_support LABELS slow)
 pkm_add_test(NAME batch_joint_solids_tests SOURCES batch_joint_solids_test.cpp LIBS pkm_batch_test_support LABELS slow)
 pkm_add_test(NAME batch_extrapolated_tests SOURCES batch_extrapolated_test.cpp LIBS pkm_batch_test_support LABELS slow)
-pkm_add_test(NAME batch_cli_tests SOURCES batch_cli_test.cpp LIBS pkm_batch_test_support LABELS slow RUNS_PKMFEM)
-pkm_add_test(NAME batch_interrupt_tests SOURCES batch_interrupt_test.cpp LIBS pkm_batch_test_support
-             LABELS slow SERIAL RUNS_PKMFEM)
-pkm_add_test(NAME batch_io_tests SOURCES batch_io_test.cpp LIBS pkm_batch_test_support LABELS slow RUNS_PKMFEM)

@@ -1,4 +1,5 @@
 #include "batch_test_support.hpp"
+#include "tests/support/temp_folder.hpp"
 
 #include <unistd.h>
 
@@ -53,10 +54,7 @@ Cleanup& cleanup() {
 }  // namespace
 
 std::string fresh_dir(const std::string& tag) {
-  static std::atomic<int> n{0};
-  const fs::path p =
-      fs::temp_directory_path() / ("pkm_batch_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
-  fs::remove_all(p);
+  const fs::path p = pkm::testing::fresh_temp_path("batch-" + tag);
   cleanup().dirs.push_back(p);
   return p.string();
 }

@@ -11,9 +11,5 @@ pkm_add_test(NAME joints_case_test SOURCES joint_case_test.cpp LIBS pkm::joints)
 pkm_add_test(NAME joints_coarse_test SOURCES joint_coarse_test.cpp LIBS pkm::joints)
 pkm_add_test(NAME joints_vtk_test SOURCES joint_vtk_test.cpp
   LIBS pkm::postproc VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-# slow: `pkmfem joints` end to end on the default joints
-find_package(nlohmann_json 3.10 REQUIRED)
-pkm_add_test(NAME joints_cli_test SOURCES joints_cli_test.cpp LIBS pkm::joints nlohmann_json::nlohmann_json
-             LABELS slow RUNS_PKMFEM)
 # slow: contact inside the S joint on a coarse mesh (several contact solves)
 pkm_add_test(NAME joints_contact_test SOURCES joint_contact_test.cpp LIBS pkm::joints LABELS slow)

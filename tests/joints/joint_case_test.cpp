@@ -17,6 +17,7 @@
 #include "core/units.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "joints/joint_k10_change.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm::joints {
 namespace {
@@ -50,9 +51,8 @@ std::string error_of(const std::string& text, const std::string& origin = "test.
 
 // A temporary folder, removed at the end of the test.
 struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("pkm_joint_case_" + std::to_string(::getpid()) + "_" +
-                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  TempDir() { fs::create_directories(path); }
+  fs::path path = pkm::testing::fresh_temp_folder(std::string("joint-case-") +
+                                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
   ~TempDir() { fs::remove_all(path); }
 };
 

@@ -21,6 +21,7 @@
 
 #include "joints/bonded_extraction.hpp"
 #include "postproc/joint_vtk.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm::postproc {
 namespace {
@@ -63,7 +64,7 @@ joints::JointStiffness fields(const mesh::JointMesh& j) {
 TEST(JointVtk, RoundTripThroughVtkXmlReader) {
   const auto j = one_tet();
   const auto s = fields(j);
-  const auto dir = std::filesystem::temp_directory_path() / ("pkm_joint_vtk_" + std::to_string(::getpid()));
+  const auto dir = pkm::testing::fresh_temp_path("joint-vtk");
   const std::string path = (dir / "joint.vtu").string();
   write_joint_vtu(path, j, s, "test convention");
   vtkNew<vtkXMLUnstructuredGridReader> reader;
@@ -145,7 +146,7 @@ TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
   f.contact_pressure_pa(0) = 0.0;  // paired, open
   f.gap_m(0) = 3e-7;
   f.paired[0] = 1;
-  const auto dir = std::filesystem::temp_directory_path() / ("pkm_joint_contact_vtk_" + std::to_string(::getpid()));
+  const auto dir = pkm::testing::fresh_temp_path("joint-contact-vtk");
   const std::string path = (dir / "contact.vtu").string();
   write_joint_contact_vtu(path, f, {"stud", "housing"}, "axial", "test convention");
   vtkNew<vtkXMLUnstructuredGridReader> reader;

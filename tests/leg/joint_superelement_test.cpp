@@ -35,6 +35,7 @@
 #include "mesh/superelement_cache.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm::mesh {
 namespace {
@@ -208,8 +209,7 @@ TEST_F(JointSuperelement, TheCacheKeepsAJointAndTellsTheTwoApart) {
   unused.spherical.ball_diameter_m = 11.0e-3;  // an S option does not change an R joint
   EXPECT_EQ(identity(unused), identity(coarse(JointType::revolute)));
 
-  const auto folder = std::filesystem::temp_directory_path() / ("pkmfem-joint-cache-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
+  const auto folder = pkm::testing::fresh_temp_path("joint-cache");
   Matrix6 built, read;
   {
     SuperelementCache cache(folder.string());
@@ -507,9 +507,7 @@ TEST_F(JointSuperelement, TheLegTakesTheJointStiffnessFilesMatricesWhenTheCaseSa
   spec.revolute = coarse(JointType::revolute).revolute;
   const auto file =
       joints::joint_stiffness_file(joints::extract_joint_stiffness(spec, 1, false, {}), spec, "test.toml", "0", "test");
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("pkm_joint_matrices_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = pkm::testing::fresh_temp_folder("joint-matrices");
   casefile::write_joint_stiffness_file((dir / "k.toml").string(), file);
   std::ifstream in(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
   std::string text, line;

@@ -22,6 +22,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "postproc/leg_vtk.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm {
 namespace {
@@ -32,8 +33,7 @@ TEST(LegVtk, RoundTripThroughVtkXmlReader) {
   casefile::FeSpec fe = c.fe;
   fe.beam_theory = fem::BeamTheory::EulerBernoulli;
   const auto r = pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
-  const auto dir = std::filesystem::temp_directory_path() / "pkmfem_leg_vtk_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = pkm::testing::fresh_temp_folder("leg-vtk");
   const std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
   const std::string path = (dir / "leg.vtu").string();
   postproc::write_leg_vtu(path, r->leg, *r->analysis, r->unit_loads, names, "about O, frame O");

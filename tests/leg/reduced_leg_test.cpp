@@ -27,6 +27,7 @@
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "postproc/comparison_report.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm {
 namespace {
@@ -103,8 +104,7 @@ class ReducedLeg : public ::testing::TestWithParam<mesh::FaceCoupling> {};
 // 1e-6 where cond(K) < 1e7. A pose whose monolithic solve CHOLMOD refuses as singular is
 // skipped and counted.
 TEST_P(ReducedLeg, EqualsTheMonolithicSolidLegAtHomesAndRandomPoses) {
-  const auto tmp = std::filesystem::temp_directory_path() / "pkmfem_reduced_leg_test";
-  std::filesystem::remove_all(tmp);
+  const auto tmp = pkm::testing::fresh_temp_path("reduced-leg");
   mesh::SuperelementCache cache(tmp.string(), &std::cerr);
   double worst_k = 0.0, worst_c = 0.0;
   int well_conditioned = 0, singular = 0;

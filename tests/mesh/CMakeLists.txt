@@ -2,7 +2,7 @@
 pkm_add_test(NAME mesh_tube_mesher_test SOURCES tube_mesher_test.cpp LIBS pkm::mesh Gmsh::Gmsh)
 pkm_add_test(NAME mesh_tube_cantilever_test SOURCES tube_cantilever_test.cpp LIBS pkm::mesh LABELS slow)
 pkm_add_test(NAME mesh_gmsh_session_state_test SOURCES gmsh_session_state_test.cpp LIBS pkm::mesh Gmsh::Gmsh LABELS slow)
-pkm_add_test(NAME mesh_ccx_crosscheck_test SOURCES ccx_crosscheck_test.cpp ccx_deck.cpp LIBS pkm::mesh LABELS slow)
+pkm_add_test(NAME mesh_ccx_crosscheck_test SOURCES ccx_crosscheck_test.cpp LIBS pkm::test_support pkm::mesh LABELS slow)
 # Slow: libgmsh leaks inside its surface mesher, which LeakSanitizer reports (the sanitizer
 # build runs the fast tests only).
 pkm_add_test(NAME mesh_superelement_cache_test SOURCES superelement_cache_test.cpp LIBS pkm::mesh LABELS slow)

@@ -9,7 +9,8 @@
 
 #include "fem/static_analysis.hpp"
 #include "mesh/tube_mesher.hpp"
-#include "tests/mesh/ccx_deck.hpp"
+#include "tests/support/ccx_deck.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm::mesh {
 namespace {
@@ -22,8 +23,7 @@ void cross_check(TubeMesh tube, const std::string& name) {
   const std::vector<ccx::NodalForces> cases{ccx::tip_force(tube, fem::Vec3(0, 100.0, 0), "Fy"),
                                             ccx::tip_force(tube, fem::Vec3(1000.0, 0, 0), "Fx"),
                                             ccx::tip_torque(tube, 10.0, "Mx")};
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pkm_ccx_" + name);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = pkm::testing::fresh_temp_folder("ccx-" + name);
   const std::string base = (dir / "tube").string();
   ccx::write_deck(base, tube, kSteel, cases);
   ASSERT_EQ(ccx::run(base), 0) << "ccx failed; see " << base << ".log";

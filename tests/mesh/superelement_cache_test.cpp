@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "mesh/superelement_cache.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace pkm::mesh {
 namespace {
@@ -24,9 +25,7 @@ LinkBody coarse_body() {
 }
 
 fs::path fresh_folder(const char* name) {
-  const fs::path p = fs::temp_directory_path() / name;
-  fs::remove_all(p);
-  return p;
+  return pkm::testing::fresh_temp_path(name);
 }
 
 TEST(SuperelementCache, BuildsOnceAndAnotherCacheReadsTheSameMatrix) {

@@ -8,7 +8,5 @@ pkm_add_test(NAME sensitivity_fe_tests SOURCES fe_beam_sensitivity_test.cpp
              LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS slow)
 pkm_add_test(NAME sensitivity_uncertainty_tests SOURCES uncertainty_test.cpp
              LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
-pkm_add_test(NAME sensitivity_cli_tests SOURCES sensitivity_cli_test.cpp LIBS nlohmann_json::nlohmann_json
-             LABELS slow RUNS_PKMFEM)
 pkm_add_test(NAME sensitivity_batch_tests SOURCES batch_sensitivity_test.cpp
              LIBS pkm::batch pkm::pipeline pkm::sensitivity pkm::casefile LABELS slow)

@@ -26,6 +26,7 @@
 
 #include "apps/command_line.hpp"
 #include "apps/run_app.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace {
 
@@ -184,8 +185,7 @@ TEST(CaseFuzz, MutantsOfTheShippedCasesExitCleanlyAndNameTheirSource) {
                                        src / "cases/config3_home.toml"};
   std::size_t mutants = 3000;
   if (const char* e = std::getenv("PKM_FUZZ_MUTANTS")) mutants = std::strtoull(e, nullptr, 10);
-  const fs::path dir = fs::temp_directory_path() / ("pkm_case_fuzz_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = pkm::testing::fresh_temp_folder("case-fuzz");
   std::mt19937_64 rng(20261218);
   std::map<std::string, std::array<std::size_t, 3>> counts;  // command -> exits 0, 1, 2
   std::size_t failures = 0;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Headless Chromium (Debian's chromium) opens every HTML page pkmfem writes and fails on any
 # resource that does not load, console error or uncaught exception, image that is not shown,
-# or empty title/body (checks in tests/browser/open_page.py): the comparison page of
+# or empty title/body (checks in tests/integration/open_page.py): the comparison page of
 # `pkmfem compare`, the sensitivity page of `pkmfem sensitivity` (inline SVG tornado charts) and
 # the report of a 3 x 5 `pkmfem batch` sweep with sensitivity maps, with and without figures.
 # First a fixture page with a missing image, a console.error and an uncaught exception must
@@ -12,7 +12,7 @@ set -euo pipefail
 pkmfem=$1 src=$2 chromium=$3 work=$4
 rm -rf "$work"
 mkdir -p "$work"
-open_page=(python3 "$src/tests/browser/open_page.py" --chromium "$chromium" --timeout 90)
+open_page=(python3 "$src/tests/integration/open_page.py" --chromium "$chromium" --timeout 90)
 
 echo "== self-check: a broken fixture page must fail"
 mkdir -p "$work/fixture"

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "batch_test_support.hpp"
+#include "tests/batch/batch_test_support.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-#include "batch_test_support.hpp"
+#include "tests/batch/batch_test_support.hpp"
 
 namespace {
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "pkmfem_run.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace {
 
@@ -63,8 +64,7 @@ TEST(SensitivityCli, JsonHasEveryModelInputAndResponseAndTheBands) {
 }
 
 TEST(SensitivityCli, OutWritesJsonMarkdownAndHtmlWithTornadoCharts) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pkmfem-sensitivity-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = pkm::testing::fresh_temp_path("sensitivity");
   const auto r =
       run("sensitivity " + shipped("config3_home.toml") + " --models paper fe_beam --out " + dir.string(), true);
   ASSERT_EQ(r.exit_code, 0) << r.out;

@@ -18,6 +18,7 @@
 #include "core/units.hpp"
 
 #include "pkmfem_run.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace {
 
@@ -46,8 +47,7 @@ TEST(Cli, HelpOnEverySubcommand) {
 // compliance of Eq. 43a negative (numerical, naming the file and the drive keys); an unknown
 // key a case-file error (input); a folder that is no results store an io error.
 TEST(Cli, TheUsersErrorsExitOneWithTheirKind) {
-  const std::string out =
-      (std::filesystem::temp_directory_path() / ("pkmfem-cli-kinds-" + std::to_string(::getpid()))).string();
+  const std::string out = pkm::testing::fresh_temp_path("cli-kinds").string();
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"compare " + shipped("default.toml") + " --no-chain --set physical.youngs_modulus_pa=0.5 --out " + out,
        "pkmfem: input error: " + shipped("default.toml") + " (--set): [physical] youngs_modulus_pa: value 0.5 Pa"},
@@ -140,8 +140,7 @@ TEST(Cli, AnalyticNeverPrintsANonFiniteStiffness) {
 // An output folder that cannot be made (a file in its way) is an io error naming it, and
 // `joints` says so before it spends minutes on the extraction.
 TEST(Cli, AnOutputFolderThatCannotBeMadeIsAnIoError) {
-  const std::string file =
-      (std::filesystem::temp_directory_path() / ("pkmfem-cli-blocker-" + std::to_string(::getpid()))).string();
+  const std::string file = pkm::testing::fresh_temp_path("cli-blocker").string();
   std::ofstream(file) << "in the way\n";
   const auto r = run("joints " + shipped("joints_default.toml") + " --out " + file + "/k.toml", true);
   EXPECT_EQ(r.exit_code, 1) << r.out;
@@ -185,8 +184,7 @@ TEST(Cli, BadInputExitsNonZeroWithTheReasonOnStderr) {
 }
 
 TEST(Cli, WorkspaceWritesCsvAndVtpAndReportsEveryLimit) {
-  const auto dir = std::filesystem::temp_directory_path() / "pkmfem_cli_ws";
-  std::filesystem::remove_all(dir);
+  const auto dir = pkm::testing::fresh_temp_path("cli-workspace");
   const auto r =
       run("workspace " + shipped("default.toml") + " --samples 20000 --configuration I --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0);
@@ -202,8 +200,7 @@ TEST(Cli, WorkspaceWritesCsvAndVtpAndReportsEveryLimit) {
 }
 
 TEST(Cli, CompareWritesTheReportAndVtkAndTheConsistentModelAgrees) {
-  const auto dir = std::filesystem::temp_directory_path() / "pkmfem_cli_compare";
-  std::filesystem::remove_all(dir);
+  const auto dir = pkm::testing::fresh_temp_path("cli-compare");
   const auto r = run("compare " + shipped("config1_home.toml") +
                      " --model consistent --theory euler_bernoulli --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0);
@@ -251,8 +248,7 @@ std::string joint_stiffness_toml(double ksp, double krp) {
 }
 
 TEST(Cli, AnalyticAndCompareReadTheJointStiffnessFileOfTheCase) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pkmfem_cli_jsf_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = pkm::testing::fresh_temp_folder("cli-joint-stiffness-file");
   std::ofstream(dir / "k.toml") << joint_stiffness_toml(4.0e8, 3.0e8);
   // The shipped home case with the two inline values replaced by the file key.
   std::ifstream in(shipped("config1_home.toml"));

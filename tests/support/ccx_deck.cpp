@@ -1,4 +1,4 @@
-#include "tests/mesh/ccx_deck.hpp"
+#include "tests/support/ccx_deck.hpp"
 
 #include <fmt/format.h>
 

@@ -19,6 +19,7 @@
 #include "casefile/joint_stiffness_file.hpp"
 
 #include "pkmfem_run.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace {
 
@@ -34,8 +35,7 @@ std::string shipped(const std::string& name) {
 }
 
 struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("pkm_joints_cli_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
+  fs::path path = pkm::testing::fresh_temp_folder("joints-cli");
   ~TempDir() {
     if (std::getenv("PKM_KEEP_TEST_DIRS") == nullptr) fs::remove_all(path);
   }

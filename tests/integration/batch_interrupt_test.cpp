@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-#include "batch_test_support.hpp"
+#include "tests/batch/batch_test_support.hpp"
 
 namespace {
 
