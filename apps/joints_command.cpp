@@ -22,6 +22,7 @@
 #include "postproc/joint_vtk.hpp"
 #include "postproc/leg_vtk.hpp"
 #include "postproc/matrix_json.hpp"
+#include "postproc/text_table.hpp"
 
 namespace pkm::apps {
 
@@ -57,56 +58,51 @@ struct Summary {
   std::vector<std::string> files;
 };
 
-// The convergence table: one row per joint, direction and level (markdown when `md`).
-std::string convergence_table(const Summary& s, bool md) {
-  std::string t;
-  if (md) {
-    t += "| joint | direction | level | h [mm] | h_interface [mm] | DOFs | k [N/m] | mesh [s] | solve [s] |\n";
-    t += "|---|---|---|---|---|---|---|---|---|\n";
-  } else {
-    t += fmt::format("{:<10} {:<21} {:>5} {:>7} {:>9} {:>9} {:>12} {:>7} {:>8}\n", "joint", "direction", "level",
-                     "h_mm", "h_if_mm", "DOFs", "k [N/m]", "mesh s", "solve s");
-  }
+std::string rendered(const postproc::TextTable& t, bool md) {
+  return md ? postproc::render_markdown(t) : postproc::render_text(t);
+}
+
+// The convergence table: one row per joint, direction and level.
+postproc::TextTable convergence_table(const Summary& s) {
+  postproc::TextTable t;
+  t.columns = {{"joint", "joint", 10, false},
+               {"direction", "direction", 21, false},
+               {"level", "level", 5},
+               {"h [mm]", "h_mm", 7},
+               {"h_interface [mm]", "h_if_mm", 9},
+               {"DOFs", "DOFs", 9},
+               {"k [N/m]", "k [N/m]", 12},
+               {"mesh [s]", "mesh s", 7},
+               {"solve [s]", "solve s", 8}};
   for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
     for (std::size_t d = 0; d < j->direction_names.size(); ++d) {
       for (std::size_t l = 0; l < j->levels.size(); ++l) {
         const auto& lv = j->levels[l];
-        if (md) {
-          t += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {} | {:.5e} | {:.1f} | {:.1f} |\n", j->joint,
-                           j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3,
-                           lv.dofs, lv.k_n_per_m[d], lv.mesh_seconds, lv.solve_seconds);
-        } else {
-          t += fmt::format("{:<10} {:<21} {:>5} {:>7.4g} {:>9.4g} {:>9} {:>12.5e} {:>7.1f} {:>8.1f}\n", j->joint,
-                           j->direction_names[d], l, lv.element_size_m * 1e3, lv.interface_element_size_m * 1e3,
-                           lv.dofs, lv.k_n_per_m[d], lv.mesh_seconds, lv.solve_seconds);
-        }
+        t.rows.push_back({j->joint, j->direction_names[d], std::to_string(l),
+                          fmt::format("{:.4g}", lv.element_size_m * 1e3),
+                          fmt::format("{:.4g}", lv.interface_element_size_m * 1e3), std::to_string(lv.dofs),
+                          fmt::format("{:.5e}", lv.k_n_per_m[d]), fmt::format("{:.1f}", lv.mesh_seconds),
+                          fmt::format("{:.1f}", lv.solve_seconds)});
       }
     }
   }
   return t;
 }
 
-std::string estimates_table(const Summary& s, bool md) {
-  std::string t;
-  if (md) {
-    t += "| joint | direction | observed order | extrapolated k [N/m] | finest k [N/m] | value used [N/m] | source |\n";
-    t += "|---|---|---|---|---|---|---|\n";
-  } else {
-    t += fmt::format("{:<10} {:<21} {:>8} {:>14} {:>12} {:>12} {}\n", "joint", "direction", "order", "extrapolated",
-                     "finest", "value", "source");
-  }
+// Per joint and direction: the observed order, the Richardson value and the value used.
+postproc::TextTable estimates_table(const Summary& s) {
+  postproc::TextTable t;
+  t.columns = {{"joint", "joint", 10, false},    {"direction", "direction", 21, false},
+               {"observed order", "order", 8},   {"extrapolated k [N/m]", "extrapolated", 14},
+               {"finest k [N/m]", "finest", 12}, {"value used [N/m]", "value", 12},
+               {"source", "source", 0}};
   for (const auto& d : s.file->convergence) {
     const std::string order = d.monotone ? fmt::format("{:.2f}", d.observed_order) : std::string("n/a");
     const std::string extra = d.extrapolated ? fmt::format("{:.5e}", d.extrapolated_n_per_m)
                               : d.monotone   ? std::string("p <= 0: unused")
                                              : std::string("n/a");
-    if (md) {
-      t += fmt::format("| {} | {} | {} | {} | {:.5e} | {:.5e} | {} |\n", d.joint, d.direction, order, extra,
-                       d.k_n_per_m.back(), d.value_n_per_m(), d.value_source());
-    } else {
-      t += fmt::format("{:<10} {:<21} {:>8} {:>14} {:>12.5e} {:>12.5e} {}\n", d.joint, d.direction, order, extra,
-                       d.k_n_per_m.back(), d.value_n_per_m(), d.value_source());
-    }
+    t.rows.push_back({d.joint, d.direction, order, extra, fmt::format("{:.5e}", d.k_n_per_m.back()),
+                      fmt::format("{:.5e}", d.value_n_per_m()), d.value_source()});
   }
   return t;
 }
@@ -122,31 +118,39 @@ std::string paper_lines(const Summary& s, bool md) {
       f.krp.value_n_per_m / joints::kPaperKrp);
 }
 
+// A 6 x 6 matrix: rows labelled 1..6 in Markdown, bare in the text.
+postproc::TextTable matrix_table(const Eigen::Matrix<double, 6, 6>& m, bool relative) {
+  postproc::TextTable t;
+  t.columns.push_back({"", "", 0, true, false});
+  for (int j = 0; j < 6; ++j) t.columns.push_back({std::to_string(j + 1), "", 12});
+  t.text_indent = "   ";
+  t.text_header = false;
+  for (int i = 0; i < 6; ++i) {
+    std::vector<std::string> row{std::to_string(i + 1)};
+    for (int j = 0; j < 6; ++j) row.push_back(relative ? cell(m(i, j)) : fmt::format("{:.4e}", m(i, j)));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 std::string k10_text(const Summary& s, bool md) {
   const auto& k = *s.k10;
   std::string t;
   auto matrix = [&](const char* title, const Eigen::Matrix<double, 6, 6>& m, bool relative) {
-    t += md ? fmt::format("\n{}\n\n| | 1 | 2 | 3 | 4 | 5 | 6 |\n|---|---|---|---|---|---|---|\n", title)
-            : fmt::format("{}\n", title);
-    for (int i = 0; i < 6; ++i) {
-      t += md ? fmt::format("| {} |", i + 1) : std::string("  ");
-      for (int j = 0; j < 6; ++j) {
-        const std::string v = relative ? cell(m(i, j)) : fmt::format("{:.4e}", m(i, j));
-        t += md ? fmt::format(" {} |", v) : fmt::format(" {:>12}", v);
-      }
-      t += '\n';
-    }
+    t += (md ? fmt::format("\n{}\n\n", title) : fmt::format("{}\n", title)) + rendered(matrix_table(m, relative), md);
   };
   matrix("K10 with the paper's Ksp, Krp (N/m, homogenised: divide, reference point origin):", k.paper, false);
   matrix("K10 with the extracted Ksp, Krp:", k.extracted, false);
   matrix("relative change extracted/paper - 1 (— : an entry zero by symmetry):", k.relative_change, true);
-  t += md ? "\n| eigenvalue | paper | extracted | change |\n|---|---|---|---|\n"
-          : "eigenvalues (symmetric part, ascending):\n";
+  postproc::TextTable e;
+  e.columns = {{"eigenvalue", "", 0}, {"paper", "", 12}, {"extracted", "", 12}, {"change", "", 9}};
+  e.text_indent = "  ";
+  e.text_header = false;
   for (std::size_t i = 0; i < 6; ++i) {
-    const double p = k.eigenvalues_paper[i], e = k.eigenvalues_extracted[i];
-    t += md ? fmt::format("| {} | {:.5e} | {:.5e} | {} |\n", i + 1, p, e, cell(e / p - 1.0))
-            : fmt::format("  {} {:>12.5e} {:>12.5e} {:>9}\n", i + 1, p, e, cell(e / p - 1.0));
+    const double p = k.eigenvalues_paper[i], x = k.eigenvalues_extracted[i];
+    e.rows.push_back({std::to_string(i + 1), fmt::format("{:.5e}", p), fmt::format("{:.5e}", x), cell(x / p - 1.0)});
   }
+  t += (md ? "\n" : "eigenvalues (symmetric part, ascending):\n") + rendered(e, md);
   return t;
 }
 
@@ -175,25 +179,22 @@ std::string contact_text(const Summary& s, bool md) {
         "comparison {:.1f} s; {}\n",
         md ? "\n" : "", j->joint, j->dofs, j->element_size_m * 1e3, j->interface_element_size_m * 1e3, j->mesh_seconds,
         j->seconds, j->free_modes);
-    if (md) {
-      t += "\n| direction | load [N] | deflection [m] | secant [N/m] | tangent [N/m] | active / paired | penetration "
-           "[m] "
-           "| iterations |\n|---|---|---|---|---|---|---|---|\n";
-    } else {
-      t += fmt::format("  {:<21} {:>10} {:>13} {:>12} {:>12} {:>13} {:>11} {:>5}\n", "direction", "load N",
-                       "deflection m", "secant N/m", "tangent N/m", "active/paired", "penetr. m", "iter");
-    }
+    postproc::TextTable curve;
+    curve.columns = {{"direction", "direction", 21, false},  {"load [N]", "load N", 10},
+                     {"deflection [m]", "deflection m", 13}, {"secant [N/m]", "secant N/m", 12},
+                     {"tangent [N/m]", "tangent N/m", 12},   {"active / paired", "active/paired", 13},
+                     {"penetration [m]", "penetr. m", 11},   {"iterations", "iter", 5}};
+    curve.text_indent = "  ";
     for (const auto& c : j->curves) {
       for (const auto& st : c.steps) {
-        const std::string ap = fmt::format("{}/{}", st.active_nodes, st.paired_nodes);
-        t += md ? fmt::format("| {} | {:.6g} | {:.6e} | {:.5e} | {:.5e} | {} | {:.2e} | {} |\n", c.direction_name,
-                              st.load_n, st.deflection_m, st.secant_n_per_m, st.tangent_n_per_m, ap,
-                              st.max_penetration_m, st.iterations)
-                : fmt::format("  {:<21} {:>10.6g} {:>13.6e} {:>12.5e} {:>12.5e} {:>13} {:>11.2e} {:>5}\n",
-                              c.direction_name, st.load_n, st.deflection_m, st.secant_n_per_m, st.tangent_n_per_m, ap,
-                              st.max_penetration_m, st.iterations);
+        curve.rows.push_back({c.direction_name, fmt::format("{:.6g}", st.load_n),
+                              fmt::format("{:.6e}", st.deflection_m), fmt::format("{:.5e}", st.secant_n_per_m),
+                              fmt::format("{:.5e}", st.tangent_n_per_m),
+                              fmt::format("{}/{}", st.active_nodes, st.paired_nodes),
+                              fmt::format("{:.2e}", st.max_penetration_m), std::to_string(st.iterations)});
       }
     }
+    t += (md ? "\n" : "") + rendered(curve, md);
     for (std::size_t d = 0; d < j->curves.size(); ++d) {
       const auto& c = j->curves[d];
       const double k = j->convergence.at(d).value_n_per_m();
@@ -296,7 +297,8 @@ std::string markdown(const Summary& s) {
       "Case `{}` (FNV-1a-64 {}), pkmfem {}. Interface model: {}; {}. {} level(s), element sizes divided "
       "by {:.6g} per level.\n\n",
       f.case_file, f.case_fnv1a64, f.pkmfem_version, f.interface_model, f.loading, f.levels, f.refinement_ratio);
-  t += "## Convergence\n\n" + convergence_table(s, true) + "\n" + estimates_table(s, true) + "\n" + finest_line(s);
+  t += "## Convergence\n\n" + postproc::render_markdown(convergence_table(s)) + "\n" +
+       postproc::render_markdown(estimates_table(s)) + "\n" + finest_line(s);
   if (s.c->joints.contact.contact()) t += "\n## Contact (load-deflection curves)\n" + contact_text(s, true);
   t += "\n## Against the paper (Table 2)\n\n" + paper_lines(s, true);
   t += fmt::format("\nKsp: {}\n\nKrp: {}\n", f.ksp.meaning, f.krp.meaning);
@@ -441,8 +443,9 @@ void register_joints_command(CLI::App& app) {
     }
     std::cout << fmt::format("case {} ({}): joint stiffness, {} interface, {} level(s), ratio {:.6g}\n", c.name, c.path,
                              file.interface_model, levels, c.joints.refinement_ratio)
-              << convergence_table(s, false) << estimates_table(s, false) << finest_line(s) << contact_text(s, false)
-              << paper_lines(s, false) << k10_text(s, false) << fmt::format("total {:.1f} s; wrote:", s.total_seconds);
+              << postproc::render_text(convergence_table(s)) << postproc::render_text(estimates_table(s))
+              << finest_line(s) << contact_text(s, false) << paper_lines(s, false) << k10_text(s, false)
+              << fmt::format("total {:.1f} s; wrote:", s.total_seconds);
     for (const auto& f : s.files) std::cout << ' ' << f;
     std::cout << '\n';
   });

@@ -16,7 +16,8 @@ pkm_add_library(postproc SOURCES
   report_sensitivity.cpp
   report_fe_eigenvalues.cpp
   report_extrapolation.cpp
-  joint_vtk.cpp)
+  joint_vtk.cpp
+  text_table.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
   PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::fem pkm::joints pkm::sensitivity nlohmann_json::nlohmann_json
