@@ -54,7 +54,7 @@ struct CaseFile {
   FeSpec fe;                                      ///< [fe]; FeSpec{} defaults when absent
   JointsSpec joints;                              ///< [joints] (the solid joint models); defaults when absent
   std::optional<StudySpec> study;                 ///< [study] (casefile/study_spec.hpp); only batch runs need it
-  std::optional<sensitivity::UncertaintySpec> uncertainty;  ///< [sensitivity] (casefile/detail/sections.hpp)
+  std::optional<sensitivity::UncertaintySpec> uncertainty;  ///< [sensitivity] (docs/sensitivity.md)
 };
 
 /// Parses and validates a case file, after applying `overrides` ("section.key=value", the

@@ -226,6 +226,10 @@ void read_values(TableReader& r, JointStiffnessFile& f) {
     f.loading = t.string("loading");
     f.levels = static_cast<int>(t.integer("levels", 1, 100));
     f.refinement_ratio = t.number("refinement_ratio");
+    if (!(f.refinement_ratio > 1.0)) {
+      throw CaseError(fmt::format("{}: value {} must be > 1 (the element sizes shrink from level to level)",
+                                  t.where("refinement_ratio"), f.refinement_ratio));
+    }
     t.finish();
   }
   auto t = required(r, "provenance");
@@ -234,6 +238,26 @@ void read_values(TableReader& r, JointStiffnessFile& f) {
   f.case_overrides = t.optional_string("case_overrides").value_or("");
   f.pkmfem_version = t.string("pkmfem_version");
   t.finish();
+}
+
+// Every entry of the array `key` > 0 (sizes, stiffnesses).
+void require_positive(const TableReader& t, const char* key, const std::vector<double>& values, const char* unit) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!(values[i] > 0.0)) {
+      throw CaseError(fmt::format("{}: entry {} is {} {}, must be > 0", t.where(key), i, values[i], unit));
+    }
+  }
+}
+
+// The array `key` of counts: every entry a positive integer.
+std::vector<std::int64_t> positive_counts(TableReader& t, const char* key, std::size_t n) {
+  std::vector<std::int64_t> out;
+  for (double v : t.numbers(key, n)) {
+    if (!(v >= 1.0 && v == std::floor(v)))
+      throw CaseError(fmt::format("{}: value {} is not a positive integer", t.where(key), v));
+    out.push_back(static_cast<std::int64_t>(v));
+  }
+  return out;
 }
 
 // [convergence.<joint>_<direction>]: the bonded levels of every direction.
@@ -247,13 +271,23 @@ void read_convergence(TableReader& r, JointStiffnessFile& f) {
     c.joint = joint;
     c.direction = direction;
     c.element_size_m = t->numbers("element_size_m", n);
+    require_positive(*t, "element_size_m", c.element_size_m, "m");
     c.interface_element_size_m = t->numbers("interface_element_size_m", n);
-    for (double d : t->numbers("dofs", n)) c.dofs.push_back(static_cast<std::int64_t>(d));
+    require_positive(*t, "interface_element_size_m", c.interface_element_size_m, "m");
+    c.dofs = positive_counts(*t, "dofs", n);
     c.k_n_per_m = t->numbers("k_n_per_m", n);
+    require_positive(*t, "k_n_per_m", c.k_n_per_m, "N/m");
     c.monotone = t->optional_bool("monotone").value_or(false);
     if (c.monotone) c.observed_order = t->number("observed_order");
     c.extrapolated = t->optional_bool("extrapolated").value_or(false);
+    if (c.extrapolated && !c.monotone) {
+      throw CaseError(
+          fmt::format("{}: true, but monotone is not: Richardson needs monotone levels", t->where("extrapolated")));
+    }
     c.extrapolated_n_per_m = t->number("value_n_per_m");
+    if (!(c.extrapolated_n_per_m > 0.0)) {
+      throw CaseError(fmt::format("{}: value {} N/m must be > 0", t->where("value_n_per_m"), c.extrapolated_n_per_m));
+    }
     t->finish();
     f.convergence.push_back(std::move(c));
   }
@@ -323,14 +357,15 @@ JointContactCurveRecord read_contact_curve(TableReader& k, const std::string& jo
   if (version >= 3) {
     const auto nl = static_cast<std::size_t>(c.levels);
     cr.level_k_n_per_m = k.numbers("level_k_n_per_m", nl);
-    for (double v : k.numbers("level_dofs", nl)) {
-      if (!(v >= 1.0 && v == std::floor(v)))
-        throw CaseError(fmt::format("{}: value {} is not a positive integer", k.where("level_dofs"), v));
-      cr.level_dofs.push_back(static_cast<std::int64_t>(v));
-    }
+    require_positive(k, "level_k_n_per_m", cr.level_k_n_per_m, "N/m");
+    cr.level_dofs = positive_counts(k, "level_dofs", nl);
     cr.monotone = k.optional_bool("monotone").value_or(false);
     if (cr.monotone) cr.observed_order = k.number("observed_order");
     cr.extrapolated = k.optional_bool("extrapolated").value_or(false);
+    if (cr.extrapolated && !cr.monotone) {
+      throw CaseError(
+          fmt::format("{}: true, but monotone is not: Richardson needs monotone levels", k.where("extrapolated")));
+    }
     if (!cr.extrapolated && cr.value_n_per_m != cr.level_k_n_per_m.back()) {
       throw CaseError(fmt::format("{}: value {} N/m is not extrapolated, so it must be the finest level's {} N/m",
                                   k.where("value_n_per_m"), cr.value_n_per_m, cr.level_k_n_per_m.back()));
@@ -378,6 +413,8 @@ void read_contact(TableReader& r, JointStiffnessFile& f) {
   c.load_steps = static_cast<int>(t.integer("load_steps", 1, 50));
   c.stiffness = t.string("stiffness", {"secant", "tangent"});
   c.penalty_factor = t.number("penalty_factor");
+  if (!(c.penalty_factor > 0.0))
+    throw CaseError(fmt::format("{}: value {} must be > 0", t.where("penalty_factor"), c.penalty_factor));
   c.level = static_cast<int>(t.integer("level", 0, 5));
   c.levels = f.version >= 3 ? static_cast<int>(t.integer("levels", 1, 4)) : 1;
   if (c.levels - 1 > c.level) {  // [contact] level is the finest: the first is level - levels + 1 >= 0
@@ -386,6 +423,10 @@ void read_contact(TableReader& r, JointStiffnessFile& f) {
   }
   c.element_size_m = t.number("element_size_m");
   c.interface_element_size_m = t.number("interface_element_size_m");
+  for (const auto& [key, value] : {std::pair{"element_size_m", c.element_size_m},
+                                   std::pair{"interface_element_size_m", c.interface_element_size_m}}) {
+    if (!(value > 0.0)) throw CaseError(fmt::format("{}: value {} m must be > 0", t.where(key), value));
+  }
   for (const auto& [joint, direction] : joint_contact_direction_keys(f.version)) {
     auto k = t.table(joint + "_" + direction);
     if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", r.file(), joint, direction));

@@ -4,12 +4,10 @@
 #include <gmsh.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <set>
 #include <unordered_map>
 
-#include "fem/element_results.hpp"
 #include "fem/error.hpp"
 #include "mesh/gmsh_session.hpp"
 

@@ -28,7 +28,6 @@
 #include <vector>
 
 #include "fem/model.hpp"
-#include "fem/static_analysis.hpp"
 #include "mesh/tube_mesher.hpp"
 
 namespace pkm::mesh {

@@ -68,11 +68,11 @@ for path in sorted(root.rglob("*")):
         if not m:
             continue
         header = m.group(2)
+        if "/detail/" in header and header.split("/")[0] in allowed and top != header.split("/")[0]:
+            problems.append(f"{rel}:{number}: includes {header}: a folder's detail/ headers are "
+                            f"included only by that folder ({header.split('/')[0]}/)")
         if m.group(1) == '"':
             target = header.split("/")[0]
-            if "/detail/" in header and top != target:
-                problems.append(f"{rel}:{number}: includes \"{header}\": a folder's detail/ headers are "
-                                f"included only by that folder ({target}/)")
             if "/" in header and target in allowed and top in allowed and target not in allowed[top]:
                 problems.append(f"{rel}:{number}: includes \"{header}\": {top}/ may include only "
                                 f"{', '.join(sorted(allowed[top]))}")

@@ -1,7 +1,7 @@
 #pragma once
 // The case file's sections parsed from TOML: the one header of casefile/ that names the
-// parsers, included only by casefile/'s own sources (the layering test enforces that
-// casefile/detail/ stays inside casefile/, so no public header carries toml++).
+// parsers. The layering test keeps it inside casefile/ (a folder's detail/ headers are its
+// own) and toml++ in casefile's sources and detail/ headers, so no public header carries it.
 #include <toml++/toml.h>
 
 #include <array>

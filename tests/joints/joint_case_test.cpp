@@ -349,6 +349,26 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   EXPECT_NE(e.find("[krp] value_n_per_m"), std::string::npos) << e;
   e = file_error("[case]\nname = \"x\"\n");
   EXPECT_NE(e.find("missing table [file]"), std::string::npos) << e;
+  // The levels' numbers: stiffnesses and sizes > 0, counts positive integers, a ratio > 1,
+  // Richardson only over monotone levels.
+  e = file_error(replace(good, "k_n_per_m = [21000000,", "k_n_per_m = [-21000000,"));
+  EXPECT_NE(e.find("[convergence.spherical_radial] k_n_per_m: entry 0 is -21000000 N/m, must be > 0"),
+            std::string::npos)
+      << e;
+  e = file_error(replace(good, "element_size_m = [0.0015,", "element_size_m = [0,"));
+  EXPECT_NE(e.find("[convergence.spherical_radial] element_size_m: entry 0 is 0 m"), std::string::npos) << e;
+  e = file_error(replace(good, "dofs = [57144,", "dofs = [57144.5,"));
+  EXPECT_NE(e.find("[convergence.spherical_radial] dofs: value 57144.5 is not a positive integer"), std::string::npos)
+      << e;
+  e = file_error(replace(good, "refinement_ratio = 1.2599210498948732", "refinement_ratio = 1"));
+  EXPECT_NE(e.find("[model] refinement_ratio: value 1 must be > 1"), std::string::npos) << e;
+  e = file_error(
+      replace(good, "interface_element_size_m = [0.00059999999999999995,", "interface_element_size_m = [-1,"));
+  EXPECT_NE(e.find("[convergence.spherical_radial] interface_element_size_m: entry 0 is -1 m"), std::string::npos) << e;
+  e = file_error(replace(good, "value_n_per_m = 20000000 ", "value_n_per_m = 0 "));
+  EXPECT_NE(e.find("[convergence.spherical_radial] value_n_per_m: value 0 N/m must be > 0"), std::string::npos) << e;
+  e = file_error(replace(good, "monotone = true", "monotone = false"));
+  EXPECT_NE(e.find("[convergence.spherical_radial] extrapolated: true, but monotone is not"), std::string::npos) << e;
 }
 
 TEST(JointsSection, ContactKeysDefaultToBondedAndConvertToSi) {
