@@ -238,20 +238,13 @@ void parse_checks(const toml::table& st, const std::string& file, StudySpec& s) 
     }
     s.compare_tolerance = *v;
   }
-  if (const toml::node* cl = st.get("check_limits")) {
-    const auto v = cl->value<bool>();
-    if (!v)
-      throw CaseError(
-          fmt::format("{}: value {} must be true or false", where(file, *cl, "check_limits"), describe(*cl)));
-    s.check_limits = *v;
-  }
-  if (const toml::node* se = st.get("sensitivity")) {
-    const auto v = se->value<bool>();
-    if (!v) {
-      throw CaseError(
-          fmt::format("{}: value {} must be true or false", where(file, *se, "sensitivity"), describe(*se)));
+  for (const auto& [key, target] :
+       {std::pair{"check_limits", &s.check_limits}, std::pair{"sensitivity", &s.sensitivity}}) {
+    if (const toml::node* n = st.get(key)) {
+      const auto v = n->value<bool>();
+      if (!v) throw CaseError(fmt::format("{}: value {} must be true or false", where(file, *n, key), describe(*n)));
+      *target = *v;
     }
-    s.sensitivity = *v;
   }
 }
 

@@ -323,15 +323,15 @@ ContactLoadStep load_step(const fem::ContactSolution& s, double f, const fem::Ve
                           double problem_clearance) {
   ContactLoadStep st;
   st.load_n = f;
+  st.paired_nodes = s.nodes.size();
+  for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
   st.deflection_m = d.dot(u);
   const double spring_force = k_spring * st.deflection_m;
   if (!(spring_force < 0.5 * f)) {
-    std::size_t in_contact = 0;
-    for (const auto& n : s.nodes) in_contact += n.active ? 1 : 0;
     throw fem::ContactError(fmt::format(
         "{}: solve_contact: the contact cannot carry the load: the weak stabilising spring of the reference node ({:g} "
         "N/m) carries {:.4g} N of it ({} of {} paired nodes in contact, initial gap {} m)",
-        where, k_spring, spring_force, in_contact, s.nodes.size(), problem_clearance));
+        where, k_spring, spring_force, st.active_nodes, st.paired_nodes, problem_clearance));
   }
   st.spring_force_n = spring_force;
   st.secant_n_per_m = (f - spring_force) / st.deflection_m;
@@ -344,8 +344,6 @@ ContactLoadStep load_step(const fem::ContactSolution& s, double f, const fem::Ve
   st.factor_seconds = s.factor_seconds;
   st.update_seconds = s.update_seconds;
   st.solve_seconds = s.solve_seconds;
-  st.paired_nodes = s.nodes.size();
-  for (const auto& n : s.nodes) st.active_nodes += n.active ? 1 : 0;
   st.normal_force_n = s.normal_force_n;
   st.max_penetration_m = s.max_penetration_m;
   return st;

@@ -135,9 +135,23 @@ std::map<std::string, std::vector<int>> parse_chosen_poses(const std::vector<std
 
 namespace {
 
+// Poses by record status ("missing": no record in the store yet).
+struct StatusCounts {
+  std::size_t ok = 0, partial = 0, failed = 0, missing = 0;
+  void add(const std::string& status) {
+    if (status == "ok") ++ok;
+    if (status == "partial") ++partial;
+    if (status == "failed") ++failed;
+    if (status == "missing") ++missing;
+  }
+  [[nodiscard]] json to_json() const {
+    return {{"ok", ok}, {"partial", partial}, {"failed", failed}, {"missing", missing}};
+  }
+};
+
 // Store-wide counts over the distinct poses of all sets (a pose in two sets counts once).
 struct StoreTally {
-  std::size_t ok = 0, partial = 0, failed = 0, missing = 0;
+  StatusCounts counts;
   json errors = json::array();  ///< at most 50
   std::set<std::string> counted;
   json convention = nullptr;  ///< of the first record that has one
@@ -150,7 +164,7 @@ struct StoreTally {
 struct SetColumns {
   json diag = json::object(), rel = json::object();
   json q1 = json::array(), q2 = json::array(), q3 = json::array(), status = json::array();
-  std::size_t ok = 0, failed = 0, partial = 0, missing = 0;
+  StatusCounts counts;
   const json* worst = nullptr;  ///< the record with the largest difference of the first comparison
   const json* worst_pose = nullptr;
 };
@@ -161,10 +175,7 @@ json six_empty_arrays() {
 
 void tally_record(StoreTally& t, const json& set, const json& p, const std::string& key, const json& r,
                   const std::vector<std::string>& models) {
-  const std::string st = r.at("status").get<std::string>();
-  if (st == "ok") ++t.ok;
-  if (st == "partial") ++t.partial;
-  if (st == "failed") ++t.failed;
+  t.counts.add(r.at("status").get<std::string>());
   for (const auto& e : r.at("errors")) {
     if (t.errors.size() < 50)
       t.errors.push_back({{"set", set.at("name")}, {"index", p.at("index")}, {"key", key}, {"error", e}});
@@ -188,8 +199,8 @@ SetColumns gather_set(const json& set, const std::vector<json>& poses, const Rep
     const std::string key = p.at("key").get<std::string>();
     const auto it = in.records.find(key);
     if (it == in.records.end()) {
-      ++c.missing;
-      if (t.counted.insert(key).second) ++t.missing;
+      c.counts.add("missing");
+      if (t.counted.insert(key).second) t.counts.add("missing");
       c.q1.push_back(nullptr), c.q2.push_back(nullptr), c.q3.push_back(nullptr), c.status.push_back("missing");
       for (const auto& m : models)
         for (int d = 0; d < 6; ++d) c.diag[m][d].push_back(nullptr);
@@ -199,9 +210,7 @@ SetColumns gather_set(const json& set, const std::vector<json>& poses, const Rep
     }
     const json& r = it->second;
     const std::string st = r.at("status").get<std::string>();
-    if (st == "ok") ++c.ok;
-    if (st == "partial") ++c.partial;
-    if (st == "failed") ++c.failed;
+    c.counts.add(st);
     if (t.counted.insert(key).second) tally_record(t, set, p, key, r, models);
     if (t.convention.is_null() && r.contains("convention")) t.convention = r["convention"];
     const json q = display_q(r);
@@ -382,7 +391,7 @@ json set_data(const json& set, const std::vector<json>& poses, const SetColumns&
   s["diagonal"] = c.diag;
   s["relative_difference"] = c.rel;
   s["statistics"] = comparison_statistics(c, poses, in, comps);
-  s["counts"] = {{"ok", c.ok}, {"partial", c.partial}, {"failed", c.failed}, {"missing", c.missing}};
+  s["counts"] = c.counts.to_json();
   return s;
 }
 
@@ -420,7 +429,7 @@ json report_data(const ReportInput& in) {
     data["sets"].push_back(set_data(set, poses, columns, in, models, comps, fe_pairs));
     add_chosen_poses(data["chosen"], set, poses, columns, data["sets"].back(), in, user_chosen, models, comps);
   }
-  data["counts"] = {{"ok", tally.ok}, {"partial", tally.partial}, {"failed", tally.failed}, {"missing", tally.missing}};
+  data["counts"] = tally.counts.to_json();
   data["errors"] = tally.errors;
   data["convention"] = tally.convention;
   data["mean_seconds"] = {{"fe", tally.fe_n ? tally.fe_seconds / static_cast<double>(tally.fe_n) : 0.0},
