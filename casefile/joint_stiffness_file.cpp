@@ -73,6 +73,38 @@ std::string int_array(const std::vector<std::int64_t>& v) {
   return out + "]";
 }
 
+// A curve's columns in [contact.<joint>_<direction>], in the file's order: each key and the
+// member of the point it holds (counts are written as integers).
+using fem::LoadDeflectionPoint;
+struct CurveColumn {
+  const char* key;
+  double LoadDeflectionPoint::*number = nullptr;
+  std::size_t LoadDeflectionPoint::*count = nullptr;
+  int LoadDeflectionPoint::*small_count = nullptr;
+};
+const std::vector<CurveColumn>& curve_columns() {
+  static const std::vector<CurveColumn> columns{{"load_n", &LoadDeflectionPoint::load_n},
+                                                {"deflection_m", &LoadDeflectionPoint::deflection_m},
+                                                {"secant_n_per_m", &LoadDeflectionPoint::secant_n_per_m},
+                                                {"tangent_n_per_m", &LoadDeflectionPoint::tangent_n_per_m},
+                                                {"active_nodes", nullptr, &LoadDeflectionPoint::active_nodes},
+                                                {"iterations", nullptr, nullptr, &LoadDeflectionPoint::iterations},
+                                                {"max_penetration_m", &LoadDeflectionPoint::max_penetration_m}};
+  return columns;
+}
+
+std::string column_array(const std::vector<LoadDeflectionPoint>& steps, const CurveColumn& c) {
+  if (c.number != nullptr) {
+    std::vector<double> v;
+    for (const auto& st : steps) v.push_back(st.*c.number);
+    return array(v);
+  }
+  std::vector<std::int64_t> v;
+  for (const auto& st : steps)
+    v.push_back(c.count != nullptr ? static_cast<std::int64_t>(st.*c.count) : st.*c.small_count);
+  return int_array(v);
+}
+
 void write_value(std::ostream& o, const char* table, const char* replaces, const JointStiffnessValue& v) {
   o << fmt::format("[{}]  # replaces [physical] {}\n", table, replaces);
   o << fmt::format("value_n_per_m = {:.17g}\n", v.value_n_per_m);
@@ -144,13 +176,7 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
       for (const auto& k : f.contact_curves) {
         o << fmt::format("\n[contact.{}_{}]\n", k.joint, k.direction);
         o << "load_direction = " << array(k.load_direction) << '\n';
-        o << "load_n = " << array(k.load_n) << '\n';
-        o << "deflection_m = " << array(k.deflection_m) << '\n';
-        o << "secant_n_per_m = " << array(k.secant_n_per_m) << '\n';
-        o << "tangent_n_per_m = " << array(k.tangent_n_per_m) << '\n';
-        o << "active_nodes = " << int_array(k.active_nodes) << '\n';
-        o << "iterations = " << int_array(k.iterations) << '\n';
-        o << "max_penetration_m = " << array(k.max_penetration_m) << '\n';
+        for (const auto& col : curve_columns()) o << col.key << " = " << column_array(k.steps, col) << '\n';
         o << fmt::format("paired_nodes = {}\ndofs = {}\n", k.paired_nodes, k.dofs);
         o << fmt::format("bonded_n_per_m = {:.17g}  # bonded, same boundary conditions\n", k.bonded_n_per_m);
         o << "level_k_n_per_m = " << array(k.level_k_n_per_m) << "  # the measure at load_n per contact level\n";
@@ -343,13 +369,21 @@ JointContactCurveRecord read_contact_curve(TableReader& k, const std::string& jo
   cr.joint = joint;
   cr.direction = direction;
   cr.load_direction = k.numbers("load_direction", 3);
-  cr.load_n = k.numbers("load_n", m);
-  cr.deflection_m = k.numbers("deflection_m", m);
-  cr.secant_n_per_m = k.numbers("secant_n_per_m", m);
-  cr.tangent_n_per_m = k.numbers("tangent_n_per_m", m);
-  for (double v : k.numbers("active_nodes", m)) cr.active_nodes.push_back(static_cast<std::int64_t>(v));
-  for (double v : k.numbers("iterations", m)) cr.iterations.push_back(static_cast<std::int64_t>(v));
-  cr.max_penetration_m = k.numbers("max_penetration_m", m);
+  cr.steps.resize(m);
+  for (const auto& col : curve_columns()) {
+    const std::vector<double> v = k.numbers(col.key, m);
+    for (std::size_t i = 0; i < m; ++i) {
+      if (col.number == nullptr && !(v[i] >= 0.0 && v[i] == std::floor(v[i]) && v[i] < 2e9))
+        throw CaseError(fmt::format("{}: value {} is not a count (a whole number >= 0)", k.where(col.key), v[i]));
+      auto& st = cr.steps[i];
+      if (col.number != nullptr)
+        st.*col.number = v[i];
+      else if (col.count != nullptr)
+        st.*col.count = static_cast<std::size_t>(v[i]);
+      else
+        st.*col.small_count = static_cast<int>(v[i]);
+    }
+  }
   cr.paired_nodes = k.integer("paired_nodes", 1, 1'000'000'000);
   cr.dofs = k.integer("dofs", 1, 1'000'000'000'000);
   cr.bonded_n_per_m = k.number("bonded_n_per_m");

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fem/contact/load_step.hpp"
+
 namespace pkm::casefile {
 
 inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
@@ -83,9 +85,8 @@ struct JointContactSettings {
 struct JointContactCurveRecord {
   std::string joint;
   std::string direction;
-  std::vector<double> load_direction;  ///< the unit load vector (3)
-  std::vector<double> load_n, deflection_m, secant_n_per_m, tangent_n_per_m, max_penetration_m;
-  std::vector<std::int64_t> active_nodes, iterations;
+  std::vector<double> load_direction;           ///< the unit load vector (3)
+  std::vector<fem::LoadDeflectionPoint> steps;  ///< load_steps + 1 points, the preload first
   std::int64_t paired_nodes = 0;
   std::int64_t dofs = 0;
   double bonded_n_per_m = 0.0;  ///< bonded, with the contact model's boundary conditions

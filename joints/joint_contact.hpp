@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "fem/contact/contact.hpp"
+#include "fem/contact/load_step.hpp"
 #include "mesh/joint_models.hpp"
 
 namespace pkm::joints {
@@ -101,21 +102,14 @@ JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const f
 inline constexpr double kStabilisingSpringFactor = 1e-6;
 [[nodiscard]] core::Matrix6 stabilising_spring(const mesh::JointMesh& joint);
 
-struct ContactLoadStep {
-  double load_n = 0.0;
-  double deflection_m = 0.0;    ///< d . u of the reference node
-  double spring_force_n = 0.0;  ///< the stabilising spring's share k delta of the load (subtracted below)
-  double secant_n_per_m = 0.0;  ///< (load - spring share) / deflection (from the unloaded state)
-  double tangent_n_per_m =
-      0.0;                 ///< the same difference quotient between this step and the previous; first step: secant
-  int iterations = 0;      ///< active-set iterations (linear solves; warm-started from the previous step)
-  int factorizations = 0;  ///< numeric factorizations among them (0: every set reached by low-rank updates)
+/// One load step: its point of the curve and the contact solver's figures.
+struct ContactLoadStep : fem::LoadDeflectionPoint {
+  double spring_force_n = 0.0;  ///< the stabilising spring's share k delta of the load (subtracted in the secant)
+  int factorizations = 0;  ///< numeric factorizations among the iterations (0: every set reached by low-rank updates)
   std::int64_t update_rows = 0;  ///< contact rows solved for the low-rank updates (fem::ActiveSetMatrix)
   double factor_seconds = 0.0, update_seconds = 0.0, solve_seconds = 0.0;  ///< fem::ContactSolution's
-  std::size_t active_nodes = 0;
   std::size_t paired_nodes = 0;
   double normal_force_n = 0.0;  ///< sum of p A over the active nodes
-  double max_penetration_m = 0.0;
 };
 
 struct JointContactOptions {

@@ -270,16 +270,9 @@ std::vector<casefile::JointContactCurveRecord> contact_curve_records(const Joint
       rec.joint = j->joint;
       rec.direction = c.direction_name;
       rec.load_direction = {c.direction.x(), c.direction.y(), c.direction.z()};
-      for (const auto& st : c.steps) {
-        rec.load_n.push_back(st.load_n);
-        rec.deflection_m.push_back(st.deflection_m);
-        rec.secant_n_per_m.push_back(st.secant_n_per_m);
-        rec.tangent_n_per_m.push_back(st.tangent_n_per_m);
-        rec.active_nodes.push_back(static_cast<std::int64_t>(st.active_nodes));
-        rec.iterations.push_back(st.iterations);
-        rec.max_penetration_m.push_back(st.max_penetration_m);
-        rec.paired_nodes = static_cast<std::int64_t>(st.paired_nodes);
-      }
+      // The file keeps each step's point of the curve, not the solver's figures.
+      rec.steps.assign(c.steps.begin(), c.steps.end());
+      if (!c.steps.empty()) rec.paired_nodes = static_cast<std::int64_t>(c.steps.back().paired_nodes);
       rec.dofs = j->dofs;
       rec.bonded_n_per_m = c.bonded_n_per_m;
       rec.level_k_n_per_m = cv.k_n_per_m;

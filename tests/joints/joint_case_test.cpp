@@ -444,18 +444,19 @@ casefile::JointStiffnessFile sample_contact_file() {
     c.joint = j;
     c.direction = d;
     c.load_direction = {0.0, 0.0, -1.0};
-    c.load_n = {250.0, 625.0, 1000.0};
     const double scale = 1.0 + 0.1 * static_cast<double>(f.contact_curves.size());  // distinct curves
-    c.deflection_m = {1.1e-6 * scale, 2.3e-6 * scale, 3.4e-6 * scale};
-    for (std::size_t i = 0; i < 3; ++i) c.secant_n_per_m.push_back(c.load_n[i] / c.deflection_m[i]);
-    c.tangent_n_per_m = {c.secant_n_per_m[0], 375.0 / (1.2e-6 * scale), 375.0 / (1.1e-6 * scale)};
-    c.active_nodes = {100, 150, 170};
-    c.iterations = {6, 2, 1};
-    c.max_penetration_m = {1e-9, 2e-9, 3e-9};
+    const double loads[3] = {250.0, 625.0, 1000.0}, deflections[3] = {1.1e-6 * scale, 2.3e-6 * scale, 3.4e-6 * scale};
+    const double tangents[3] = {loads[0] / deflections[0], 375.0 / (1.2e-6 * scale), 375.0 / (1.1e-6 * scale)};
+    const std::size_t active[3] = {100, 150, 170};
+    const int iterations[3] = {6, 2, 1};
+    for (std::size_t i = 0; i < 3; ++i) {
+      c.steps.push_back({loads[i], deflections[i], loads[i] / deflections[i], tangents[i], active[i], iterations[i],
+                         1e-9 * static_cast<double>(i + 1)});
+    }
     c.paired_nodes = 480;
     c.dofs = 65370;
     c.bonded_n_per_m = 5.2e8;
-    const double finest = c.secant_n_per_m[2];
+    const double finest = c.steps[2].secant_n_per_m;
     c.level_k_n_per_m = {1.2 * finest, 1.05 * finest, finest};
     c.level_dofs = {20000, 40000, 80000};
     // The first curve extrapolated (monotone, p = 1.7), the others the finest level's value.
@@ -495,13 +496,17 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
     EXPECT_EQ(a.joint, b.joint);
     EXPECT_EQ(a.direction, b.direction);
     EXPECT_EQ(a.load_direction, b.load_direction);
-    EXPECT_EQ(a.load_n, b.load_n);
-    EXPECT_EQ(a.deflection_m, b.deflection_m);
-    EXPECT_EQ(a.secant_n_per_m, b.secant_n_per_m);
-    EXPECT_EQ(a.tangent_n_per_m, b.tangent_n_per_m);
-    EXPECT_EQ(a.active_nodes, b.active_nodes);
-    EXPECT_EQ(a.iterations, b.iterations);
-    EXPECT_EQ(a.max_penetration_m, b.max_penetration_m);
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    for (std::size_t i = 0; i < a.steps.size(); ++i) {
+      const auto &p = a.steps[i], &q = b.steps[i];
+      EXPECT_EQ(p.load_n, q.load_n);
+      EXPECT_EQ(p.deflection_m, q.deflection_m);
+      EXPECT_EQ(p.secant_n_per_m, q.secant_n_per_m);
+      EXPECT_EQ(p.tangent_n_per_m, q.tangent_n_per_m);
+      EXPECT_EQ(p.active_nodes, q.active_nodes);
+      EXPECT_EQ(p.iterations, q.iterations);
+      EXPECT_EQ(p.max_penetration_m, q.max_penetration_m);
+    }
     EXPECT_EQ(a.paired_nodes, b.paired_nodes);
     EXPECT_EQ(a.dofs, b.dofs);
     EXPECT_EQ(a.bonded_n_per_m, b.bonded_n_per_m);
@@ -576,6 +581,11 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   EXPECT_NE(e.find("load_n"), std::string::npos) << e;
   e = error(replace(contact, "stiffness = \"secant\"", "stiffness = \"tangent\""));
   EXPECT_NE(e.find("value_source"), std::string::npos) << e;
+  // A curve's counts are whole numbers >= 0.
+  e = error(replace(contact, "active_nodes = [100, 150, 170]", "active_nodes = [100, -150, 170]"));
+  EXPECT_NE(e.find("active_nodes: value -150 is not a count"), std::string::npos) << e;
+  e = error(replace(contact, "iterations = [6, 2, 1]", "iterations = [6, 2.5, 1]"));
+  EXPECT_NE(e.find("iterations: value 2.5 is not a count"), std::string::npos) << e;
   // Version 2 (no R axial contact curve) is still read; there a contact Krp from the R axial
   // direction does not exist. From version 3 it does, and must be that curve's value.
   const std::string v2 = as_version_2(contact);
