@@ -75,10 +75,10 @@ postproc::TextTable convergence_table(const Summary& s) {
                {"mesh [s]", "mesh s", 7},
                {"solve [s]", "solve s", 8}};
   for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
-    for (std::size_t d = 0; d < j->direction_names.size(); ++d) {
+    for (std::size_t d = 0; d < j->direction_ids.size(); ++d) {
       for (std::size_t l = 0; l < j->levels.size(); ++l) {
         const auto& lv = j->levels[l];
-        t.rows.push_back({j->joint, j->direction_names[d], std::to_string(l),
+        t.rows.push_back({mesh::name(j->joint), mesh::name(j->direction_ids[d]), std::to_string(l),
                           fmt::format("{:.4g}", lv.element_size_m * 1e3),
                           fmt::format("{:.4g}", lv.interface_element_size_m * 1e3), std::to_string(lv.dofs),
                           fmt::format("{:.5e}", lv.k_n_per_m[d]), fmt::format("{:.1f}", lv.mesh_seconds),
@@ -101,8 +101,9 @@ postproc::TextTable estimates_table(const Summary& s) {
     const std::string extra = d.extrapolated ? fmt::format("{:.5e}", d.extrapolated_n_per_m)
                               : d.monotone   ? std::string("p <= 0: unused")
                                              : std::string("n/a");
-    t.rows.push_back({d.joint, d.direction, order, extra, fmt::format("{:.5e}", d.k_n_per_m.back()),
-                      fmt::format("{:.5e}", d.value_n_per_m()), d.value_source()});
+    t.rows.push_back({mesh::name(mesh::joint_of(d.direction)), mesh::name(d.direction), order, extra,
+                      fmt::format("{:.5e}", d.k_n_per_m.back()), fmt::format("{:.5e}", d.value_n_per_m()),
+                      d.value_source()});
   }
   return t;
 }
@@ -113,8 +114,9 @@ std::string paper_lines(const Summary& s, bool md) {
   return fmt::format(
       "{}Ksp = {:.4e} N/m ({} joint, {} direction, {}); paper 2.5e8 N/m; ratio extracted/paper {:.3f}\n"
       "{}Krp = {:.4e} N/m ({} joint, {} direction, {}); paper 0.8e8 N/m; ratio extracted/paper {:.3f}\n",
-      b, f.ksp.value_n_per_m, f.ksp.joint, f.ksp.direction, f.ksp.value_source, f.ksp.value_n_per_m / joints::kPaperKsp,
-      b, f.krp.value_n_per_m, f.krp.joint, f.krp.direction, f.krp.value_source,
+      b, f.ksp.value_n_per_m, mesh::name(mesh::joint_of(f.ksp.direction)), mesh::name(f.ksp.direction),
+      f.ksp.value_source, f.ksp.value_n_per_m / joints::kPaperKsp, b, f.krp.value_n_per_m,
+      mesh::name(mesh::joint_of(f.krp.direction)), mesh::name(f.krp.direction), f.krp.value_source,
       f.krp.value_n_per_m / joints::kPaperKrp);
 }
 
@@ -158,8 +160,8 @@ std::string finest_line(const Summary& s) {
   std::string t;
   for (const auto* j : {&s.x->spherical, &s.x->revolute}) {
     const auto& lv = j->levels.back();
-    t += fmt::format("finest {} level: {} DOFs, mesh {:.1f} s, analysis + condensation {:.1f} s\n", j->joint, lv.dofs,
-                     lv.mesh_seconds, lv.solve_seconds);
+    t += fmt::format("finest {} level: {} DOFs, mesh {:.1f} s, analysis + condensation {:.1f} s\n",
+                     mesh::name(j->joint), lv.dofs, lv.mesh_seconds, lv.solve_seconds);
   }
   return t;
 }
@@ -171,14 +173,15 @@ std::string contact_text(const Summary& s, bool md) {
   std::string t = fmt::format(
       "{}contact interface: clearance {:.6g} um, preload {:.6g} N, stated load {:.6g} N, {} step(s), measure {} "
       "(becomes Ksp/Krp), penalty factor {:.6g}, contact mesh level{} {}{}\n",
-      md ? "\n" : "", cs.clearance_m * 1e6, cs.preload_n, cs.load_n, cs.load_steps, cs.stiffness, cs.penalty_factor,
-      cs.levels > 1 ? "s" : "", cs.level, cs.levels > 1 ? fmt::format("..{}", cs.level + cs.levels - 1) : "");
+      md ? "\n" : "", cs.clearance_m * 1e6, cs.preload_n, cs.load_n, cs.load_steps, mesh::name(cs.stiffness),
+      cs.penalty_factor, cs.levels > 1 ? "s" : "", cs.level,
+      cs.levels > 1 ? fmt::format("..{}", cs.level + cs.levels - 1) : "");
   for (const auto* j : {&s.x->spherical_contact, &s.x->revolute_contact}) {
     t += fmt::format(
         "{}{} joint: {} DOFs (h = {:.4g} / {:.4g} mm), mesh {:.1f} s, contact curves and bonded "
         "comparison {:.1f} s; {}\n",
-        md ? "\n" : "", j->joint, j->dofs, j->element_size_m * 1e3, j->interface_element_size_m * 1e3, j->mesh_seconds,
-        j->seconds, j->free_modes);
+        md ? "\n" : "", mesh::name(j->joint), j->dofs, j->element_size_m * 1e3, j->interface_element_size_m * 1e3,
+        j->mesh_seconds, j->seconds, j->free_modes);
     postproc::TextTable curve;
     curve.columns = {{"direction", "direction", 21, false},  {"load [N]", "load N", 10},
                      {"deflection [m]", "deflection m", 13}, {"secant [N/m]", "secant N/m", 12},
@@ -209,7 +212,7 @@ std::string contact_text(const Summary& s, bool md) {
       t += fmt::format(
           "{}{} {}: {} {:.5e} N/m at {:.6g} N{}; bonded with the same BCs {:.5e} N/m; contact/bonded "
           "{:.4f}; {}; {:.1f} s\n",
-          md ? "- " : "  ", j->joint, c.direction_name, cs.stiffness, k, cs.load_n,
+          md ? "- " : "  ", mesh::name(j->joint), c.direction_name, mesh::name(cs.stiffness), k, cs.load_n,
           j->convergence.at(d).extrapolated ? " (Richardson over the contact levels)" : "", c.bonded_n_per_m,
           k / c.bonded_n_per_m, check, c.seconds);
     }
@@ -222,8 +225,9 @@ std::string contact_text(const Summary& s, bool md) {
                                   : cv.k_n_per_m.size() >= 3 ? std::string("not monotone")
                                                              : std::string("two levels: no order");
         t += fmt::format("{}{} {} {} at levels {}..{}: {}; {}; value used {:.5e} N/m ({})\n", md ? "- " : "  ",
-                         j->joint, cv.direction, cs.stiffness, cs.level, cs.level + cs.levels - 1, levels, order,
-                         cv.value_n_per_m(), cv.extrapolated ? "Richardson" : "the finest level");
+                         mesh::name(j->joint), mesh::name(cv.direction), mesh::name(cs.stiffness), cs.level,
+                         cs.level + cs.levels - 1, levels, order, cv.value_n_per_m(),
+                         cv.extrapolated ? "Richardson" : "the finest level");
       }
     }
   }
@@ -269,7 +273,7 @@ nlohmann::json contact_json(const Summary& s) {
                         {"bonded_ge_contact", c.bonded_n_per_m >= k},
                         {"seconds", c.seconds}});
     }
-    joints.push_back({{"joint", j->joint},
+    joints.push_back({{"joint", mesh::name(j->joint)},
                       {"level", j->level},
                       {"element_size_m", j->element_size_m},
                       {"interface_element_size_m", j->interface_element_size_m},
@@ -283,7 +287,7 @@ nlohmann::json contact_json(const Summary& s) {
           {"preload_n", cs.preload_n},
           {"load_n", cs.load_n},
           {"load_steps", cs.load_steps},
-          {"stiffness", cs.stiffness},
+          {"stiffness", mesh::name(cs.stiffness)},
           {"penalty_factor", cs.penalty_factor},
           {"level", cs.level},
           {"levels", cs.levels},
@@ -323,7 +327,7 @@ nlohmann::json result_json(const Summary& s) {
     }
     json dirs = json::array();
     for (const auto& d : j->directions) {
-      dirs.push_back({{"direction", d.direction},
+      dirs.push_back({{"direction", mesh::name(d.direction)},
                       {"k_n_per_m", d.k_n_per_m},
                       {"monotone", d.monotone},
                       {"observed_order", d.monotone ? json(d.observed_order) : json(nullptr)},
@@ -331,11 +335,15 @@ nlohmann::json result_json(const Summary& s) {
                       {"value_n_per_m", d.value_n_per_m()},
                       {"value_source", d.value_source()}});
     }
-    joints.push_back({{"joint", j->joint}, {"levels", levels}, {"directions", dirs}});
+    joints.push_back({{"joint", mesh::name(j->joint)}, {"levels", levels}, {"directions", dirs}});
   }
   auto value = [](const casefile::JointStiffnessValue& v, double paper) {
-    return json{{"value_n_per_m", v.value_n_per_m},         {"joint", v.joint},     {"direction", v.direction},
-                {"value_source", v.value_source},           {"meaning", v.meaning}, {"paper_n_per_m", paper},
+    return json{{"value_n_per_m", v.value_n_per_m},
+                {"joint", mesh::name(mesh::joint_of(v.direction))},
+                {"direction", mesh::name(v.direction)},
+                {"value_source", v.value_source},
+                {"meaning", v.meaning},
+                {"paper_n_per_m", paper},
                 {"ratio_to_paper", v.value_n_per_m / paper}};
   };
   const auto& k = *s.k10;
@@ -406,11 +414,11 @@ void register_joints_command(CLI::App& app) {
       for (const auto& [j, type] :
            {std::pair{&x.spherical, mesh::JointType::spherical}, std::pair{&x.revolute, mesh::JointType::revolute}}) {
         progress(fmt::format("{}: the finest level condensed into its joint superelement, drawn under unit loads",
-                             j->joint));
+                             mesh::name(j->joint)));
         const auto body = std::make_shared<const fem::Superelement>(
-            mesh::condense_joint_mesh(j->finest_mesh, fmt::format("{} joint, finest level", j->joint)));
+            mesh::condense_joint_mesh(j->finest_mesh, fmt::format("{} joint, finest level", mesh::name(j->joint))));
         const mesh::DrawnJoint d = mesh::draw_joint_unit_loads(body, type);
-        const std::string path = (dir / fmt::format("{}_joint_superelement.vtu", j->joint)).string();
+        const std::string path = (dir / fmt::format("{}_joint_superelement.vtu", mesh::name(j->joint))).string();
         postproc::write_leg_vtu(
             path, d.drawn.leg, fem::DofMap(d.drawn.leg.model), d.drawn.displacements, d.case_names,
             "the joint superelement's solid recovered from its two centre nodes: mount node held, a unit load at the "
@@ -421,7 +429,7 @@ void register_joints_command(CLI::App& app) {
       for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
         for (std::size_t k = 0; k < j->fields.size(); ++k) {
           const std::string name = j->curves[k].direction_name;
-          const std::string path = (dir / fmt::format("{}_joint_contact_{}.vtu", j->joint, name)).string();
+          const std::string path = (dir / fmt::format("{}_joint_contact_{}.vtu", mesh::name(j->joint), name)).string();
           postproc::write_joint_contact_vtu(
               path, j->fields[k], j->mesh.part_names, name,
               fmt::format("contact solution at the stated load {:g} N along ({:g}, {:g}, {:g}), clearance {:g} um; "

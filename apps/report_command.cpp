@@ -33,10 +33,13 @@ struct ReportCliOptions {
 nlohmann::json joint_extraction_json(const std::string& path) {
   const casefile::JointStiffnessFile f = casefile::read_joint_stiffness_file(path);
   auto value = [](const casefile::JointStiffnessValue& v, double paper) {
-    return nlohmann::json{
-        {"value_n_per_m", v.value_n_per_m},         {"joint", v.joint},     {"direction", v.direction},
-        {"value_source", v.value_source},           {"meaning", v.meaning}, {"paper_n_per_m", paper},
-        {"ratio_to_paper", v.value_n_per_m / paper}};
+    return nlohmann::json{{"value_n_per_m", v.value_n_per_m},
+                          {"joint", mesh::name(mesh::joint_of(v.direction))},
+                          {"direction", mesh::name(v.direction)},
+                          {"value_source", v.value_source},
+                          {"meaning", v.meaning},
+                          {"paper_n_per_m", paper},
+                          {"ratio_to_paper", v.value_n_per_m / paper}};
   };
   nlohmann::json j = {{"source", path},
                       {"interface", f.interface_model},
@@ -50,8 +53,8 @@ nlohmann::json joint_extraction_json(const std::string& path) {
                       {"directions", nlohmann::json::array()}};
   for (const auto& d : f.convergence) {
     j["directions"].push_back(
-        {{"joint", d.joint},
-         {"direction", d.direction},
+        {{"joint", mesh::name(mesh::joint_of(d.direction))},
+         {"direction", mesh::name(d.direction)},
          {"dofs", d.dofs},
          {"element_size_m", d.element_size_m},
          {"k_n_per_m", d.k_n_per_m},

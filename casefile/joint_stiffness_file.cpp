@@ -16,25 +16,18 @@
 
 namespace pkm::casefile {
 
-const std::vector<std::pair<std::string, std::string>>& joint_direction_keys() {
-  static const std::vector<std::pair<std::string, std::string>> keys{{"spherical", "radial"},
-                                                                     {"spherical", "axial"},
-                                                                     {"revolute", "radial_along_link"},
-                                                                     {"revolute", "radial_across_clevis"},
-                                                                     {"revolute", "axial"}};
+const std::vector<mesh::JointDirection>& joint_direction_keys() {
+  return mesh::all_joint_directions();
+}
+
+std::vector<mesh::JointDirection> joint_contact_direction_keys(int version) {
+  std::vector<mesh::JointDirection> keys = joint_direction_keys();
+  if (version == 2) std::erase(keys, mesh::JointDirection::revolute_axial);  // the thrust face came with version 3
   return keys;
 }
 
-const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys(int version) {
-  static const std::vector<std::pair<std::string, std::string>> v2{{"spherical", "radial"},
-                                                                   {"spherical", "axial"},
-                                                                   {"revolute", "radial_along_link"},
-                                                                   {"revolute", "radial_across_clevis"}};
-  return version == 2 ? v2 : joint_direction_keys();
-}
-
-const char* joint_freedom_names(const std::string& joint) {
-  return joint == "spherical" ? "rx ry rz" : "ry";
+const char* joint_freedom_names(mesh::JointType joint) noexcept {
+  return joint == mesh::JointType::spherical ? "rx ry rz" : "ry";
 }
 
 std::string fnv1a64_hex(std::string_view bytes) {
@@ -108,23 +101,27 @@ std::string column_array(const std::vector<LoadDeflectionPoint>& steps, const Cu
 void write_value(std::ostream& o, const char* table, const char* replaces, const JointStiffnessValue& v) {
   o << fmt::format("[{}]  # replaces [physical] {}\n", table, replaces);
   o << fmt::format("value_n_per_m = {:.17g}\n", v.value_n_per_m);
-  o << fmt::format("joint = {}\n", quoted(v.joint));
-  o << fmt::format("direction = {}\n", quoted(v.direction));
+  o << fmt::format("joint = {}\n", quoted(mesh::name(mesh::joint_of(v.direction))));
+  o << fmt::format("direction = {}\n", quoted(mesh::name(v.direction)));
   o << fmt::format(
       "value_source = {}  # richardson: extrapolated; finest: the finest level's k; contact_*: the contact measure\n",
       quoted(v.value_source));
   o << fmt::format("meaning = {}\n\n", quoted(v.meaning));
 }
 
-JointStiffnessValue read_value(TableReader r, const char* joint, const std::vector<std::string>& directions,
+// The value of one joint's table; `directions` are those the file's version and interface allow.
+JointStiffnessValue read_value(TableReader r, mesh::JointType joint,
+                               const std::vector<mesh::JointDirection>& directions,
                                const std::vector<std::string>& value_sources) {
   JointStiffnessValue v;
   v.value_n_per_m = r.number("value_n_per_m");
   if (!(v.value_n_per_m > 0.0)) {
     throw CaseError(fmt::format("{}: value {} N/m must be > 0", r.where("value_n_per_m"), v.value_n_per_m));
   }
-  v.joint = r.string("joint", {joint});
-  v.direction = r.string("direction", directions);
+  (void)r.string("joint", {mesh::name(joint)});
+  std::vector<std::string> names;
+  for (const auto d : directions) names.emplace_back(mesh::name(d));
+  v.direction = *mesh::find_direction(joint, r.string("direction", names));
   v.value_source = r.string("value_source", value_sources);
   v.meaning = r.string("meaning");
   r.finish();
@@ -145,7 +142,7 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
     o << fmt::format("[provenance]\ncase_file = {}\ncase_fnv1a64 = {}\ncase_overrides = {}\npkmfem_version = {}\n",
                      quoted(f.case_file), quoted(f.case_fnv1a64), quoted(f.case_overrides), quoted(f.pkmfem_version));
     for (const auto& c : f.convergence) {
-      o << fmt::format("\n[convergence.{}_{}]\n", c.joint, c.direction);
+      o << fmt::format("\n[convergence.{}]\n", mesh::key(c.direction));
       o << "element_size_m = " << array(c.element_size_m) << '\n';
       o << "interface_element_size_m = " << array(c.interface_element_size_m) << '\n';
       o << "dofs = " << int_array(c.dofs) << '\n';
@@ -161,7 +158,8 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
           "\n[matrices.{}]  # the bonded joint's stiffness in its constrained directions, freedoms released\n"
           "level = {}\ndofs = {}\nframe = {}\nfreedoms = {}\nrelative_angle_deg = {:.17g}\n"
           "stiffness = {}  # 6 x 6 row-major, ux uy uz rx ry rz about the centre: N/m, N/rad, N m/rad\n",
-          m.joint, m.level, m.dofs, quoted(m.frame), quoted(m.freedoms), m.relative_angle_deg, array(m.stiffness));
+          mesh::name(m.joint), m.level, m.dofs, quoted(m.frame), quoted(m.freedoms), m.relative_angle_deg,
+          array(m.stiffness));
     }
     if (f.interface_model == "contact") {
       const auto& c = f.contact;
@@ -171,10 +169,10 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
           "stiffness = {}  # the measure that became Ksp, Krp\npenalty_factor = {:.17g}\n"
           "level = {}  # the finest contact level: the curves below are its\nlevels = {}\n"
           "element_size_m = {:.17g}\ninterface_element_size_m = {:.17g}\n",
-          c.clearance_m, c.preload_n, c.load_n, c.load_steps, quoted(c.stiffness), c.penalty_factor, c.level, c.levels,
-          c.element_size_m, c.interface_element_size_m);
+          c.clearance_m, c.preload_n, c.load_n, c.load_steps, quoted(mesh::name(c.stiffness)), c.penalty_factor,
+          c.level, c.levels, c.element_size_m, c.interface_element_size_m);
       for (const auto& k : f.contact_curves) {
-        o << fmt::format("\n[contact.{}_{}]\n", k.joint, k.direction);
+        o << fmt::format("\n[contact.{}]\n", mesh::key(k.direction));
         o << "load_direction = " << array(k.load_direction) << '\n';
         for (const auto& col : curve_columns()) o << col.key << " = " << column_array(k.steps, col) << '\n';
         o << fmt::format("paired_nodes = {}\ndofs = {}\n", k.paired_nodes, k.dofs);
@@ -184,7 +182,7 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
         o << fmt::format("monotone = {}\n", k.monotone ? "true" : "false");
         if (k.monotone) o << fmt::format("observed_order = {:.17g}\n", k.observed_order);
         o << fmt::format("extrapolated = {}\n", k.extrapolated ? "true" : "false");
-        o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n, {}\n", k.value_n_per_m, c.stiffness,
+        o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n, {}\n", k.value_n_per_m, mesh::name(c.stiffness),
                          k.extrapolated ? "Richardson over the contact levels" : "the finest contact level");
       }
     }
@@ -240,12 +238,11 @@ void read_values(TableReader& r, JointStiffnessFile& f) {
   const bool contact = f.interface_model == "contact";
   const std::vector<std::string> sources = contact ? std::vector<std::string>{"contact_secant", "contact_tangent"}
                                                    : std::vector<std::string>{"richardson", "finest"};
-  f.ksp = read_value(required(r, "ksp"), "spherical", {"radial", "axial"}, sources);
-  f.krp = read_value(required(r, "krp"), "revolute",
-                     contact && f.version == 2
-                         ? std::vector<std::string>{"radial_along_link", "radial_across_clevis"}
-                         : std::vector<std::string>{"radial_along_link", "radial_across_clevis", "axial"},
-                     sources);
+  using mesh::JointType;
+  f.ksp = read_value(required(r, "ksp"), JointType::spherical, mesh::directions_of(JointType::spherical), sources);
+  std::vector<mesh::JointDirection> r_directions = mesh::directions_of(JointType::revolute);
+  if (contact && f.version == 2) std::erase(r_directions, mesh::JointDirection::revolute_axial);  // no curve there
+  f.krp = read_value(required(r, "krp"), JointType::revolute, r_directions, sources);
   {
     auto t = required(r, "model");
     (void)t.string("interface");
@@ -290,11 +287,10 @@ std::vector<std::int64_t> positive_counts(TableReader& t, const char* key, std::
 void read_convergence(TableReader& r, JointStiffnessFile& f) {
   auto conv = required(r, "convergence");
   const auto n = static_cast<std::size_t>(f.levels);
-  for (const auto& [joint, direction] : joint_direction_keys()) {
-    auto t = conv.table(joint + "_" + direction);
-    if (!t) throw CaseError(fmt::format("{}: missing required table [convergence.{}_{}]", r.file(), joint, direction));
+  for (const auto direction : joint_direction_keys()) {
+    auto t = conv.table(mesh::key(direction));
+    if (!t) throw CaseError(fmt::format("{}: missing required table [convergence.{}]", r.file(), mesh::key(direction)));
     JointDirectionConvergence c;
-    c.joint = joint;
     c.direction = direction;
     c.element_size_m = t->numbers("element_size_m", n);
     require_positive(*t, "element_size_m", c.element_size_m, "m");
@@ -340,9 +336,9 @@ void check_joint_matrix(const TableReader& t, const std::vector<double>& k) {
 // [matrices.spherical], [matrices.revolute] (version 4 on).
 void read_matrices(TableReader& r, JointStiffnessFile& f) {
   auto mt = required(r, "matrices");
-  for (const char* joint : {"spherical", "revolute"}) {
-    auto t = mt.table(joint);
-    if (!t) throw CaseError(fmt::format("{}: missing required table [matrices.{}]", r.file(), joint));
+  for (const auto joint : {mesh::JointType::spherical, mesh::JointType::revolute}) {
+    auto t = mt.table(mesh::name(joint));
+    if (!t) throw CaseError(fmt::format("{}: missing required table [matrices.{}]", r.file(), mesh::name(joint)));
     JointMatrixRecord m;
     m.joint = joint;
     m.level = static_cast<int>(t->integer("level", 0, f.levels - 1));
@@ -350,8 +346,8 @@ void read_matrices(TableReader& r, JointStiffnessFile& f) {
     m.frame = t->string("frame");
     m.freedoms = t->string("freedoms", {joint_freedom_names(joint)});
     m.relative_angle_deg = t->number("relative_angle_deg");
-    t->require_range("relative_angle_deg", m.relative_angle_deg, joint == std::string("revolute") ? -90.0 : 0.0,
-                     joint == std::string("revolute") ? 90.0 : 0.0, "deg");
+    t->require_range("relative_angle_deg", m.relative_angle_deg, joint == mesh::JointType::revolute ? -90.0 : 0.0,
+                     joint == mesh::JointType::revolute ? 90.0 : 0.0, "deg");
     m.stiffness = t->numbers("stiffness", 36);
     check_joint_matrix(*t, m.stiffness);
     t->finish();
@@ -362,11 +358,10 @@ void read_matrices(TableReader& r, JointStiffnessFile& f) {
 
 // [contact.<joint>_<direction>]: one load-deflection curve of the finest contact level, and
 // (version 3 on) the measure per contact level.
-JointContactCurveRecord read_contact_curve(TableReader& k, const std::string& joint, const std::string& direction,
+JointContactCurveRecord read_contact_curve(TableReader& k, mesh::JointDirection direction,
                                            const JointContactSettings& c, int version) {
   const auto m = static_cast<std::size_t>(c.load_steps + 1);
   JointContactCurveRecord cr;
-  cr.joint = joint;
   cr.direction = direction;
   cr.load_direction = k.numbers("load_direction", 3);
   cr.steps.resize(m);
@@ -418,14 +413,14 @@ JointContactCurveRecord read_contact_curve(TableReader& k, const std::string& jo
 // Ksp and Krp are the measure of their direction's curve.
 void check_contact_values(const JointStiffnessFile& f, const std::string& path) {
   for (const auto* v : {&f.ksp, &f.krp}) {
-    if (v->value_source != "contact_" + f.contact.stiffness) {
+    if (v->value_source != std::string("contact_") + mesh::name(f.contact.stiffness)) {
       throw CaseError(fmt::format("{}: [{}] value_source \"{}\" does not match [contact] stiffness \"{}\"", path,
-                                  v == &f.ksp ? "ksp" : "krp", v->value_source, f.contact.stiffness));
+                                  v == &f.ksp ? "ksp" : "krp", v->value_source, mesh::name(f.contact.stiffness)));
     }
     for (const auto& cr : f.contact_curves) {
-      if (cr.joint == v->joint && cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {
-        throw CaseError(fmt::format("{}: [{}] value_n_per_m = {} differs from [contact.{}_{}] value_n_per_m = {}", path,
-                                    v == &f.ksp ? "ksp" : "krp", v->value_n_per_m, cr.joint, cr.direction,
+      if (cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {
+        throw CaseError(fmt::format("{}: [{}] value_n_per_m = {} differs from [contact.{}] value_n_per_m = {}", path,
+                                    v == &f.ksp ? "ksp" : "krp", v->value_n_per_m, mesh::key(cr.direction),
                                     cr.value_n_per_m));
       }
     }
@@ -445,7 +440,7 @@ void read_contact(TableReader& r, JointStiffnessFile& f) {
         fmt::format("{}: value {} N must exceed preload_n = {} N > 0", t.where("load_n"), c.load_n, c.preload_n));
   }
   c.load_steps = static_cast<int>(t.integer("load_steps", 1, 50));
-  c.stiffness = t.string("stiffness", {"secant", "tangent"});
+  c.stiffness = *mesh::find_contact_measure(t.string("stiffness", mesh::contact_measure_names()));
   c.penalty_factor = t.number("penalty_factor");
   if (!(c.penalty_factor > 0.0))
     throw CaseError(fmt::format("{}: value {} must be > 0", t.where("penalty_factor"), c.penalty_factor));
@@ -461,10 +456,10 @@ void read_contact(TableReader& r, JointStiffnessFile& f) {
                                    std::pair{"interface_element_size_m", c.interface_element_size_m}}) {
     if (!(value > 0.0)) throw CaseError(fmt::format("{}: value {} m must be > 0", t.where(key), value));
   }
-  for (const auto& [joint, direction] : joint_contact_direction_keys(f.version)) {
-    auto k = t.table(joint + "_" + direction);
-    if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}_{}]", r.file(), joint, direction));
-    f.contact_curves.push_back(read_contact_curve(*k, joint, direction, c, f.version));
+  for (const auto direction : joint_contact_direction_keys(f.version)) {
+    auto k = t.table(mesh::key(direction));
+    if (!k) throw CaseError(fmt::format("{}: missing required table [contact.{}]", r.file(), mesh::key(direction)));
+    f.contact_curves.push_back(read_contact_curve(*k, direction, c, f.version));
   }
   t.finish();
   check_contact_values(f, r.file());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fem/contact/load_step.hpp"
+#include "mesh/joint_names.hpp"
 
 namespace pkm::casefile {
 
@@ -25,8 +26,8 @@ inline constexpr int kJointStiffnessVersion = 4;
 /// leg's bonded_solids joints take these with [fe] joint_matrices = "joint_stiffness_file";
 /// otherwise they condense [joints] at level 0 themselves.
 struct JointMatrixRecord {
-  std::string joint;  ///< "spherical" | "revolute"
-  int level = 0;      ///< the bonded refinement level it was condensed at
+  mesh::JointType joint = mesh::JointType::spherical;
+  int level = 0;  ///< the bonded refinement level it was condensed at
   std::int64_t dofs = 0;
   std::string frame;     ///< the joint frame, and how the leg places it at a pose
   std::string freedoms;  ///< "rx ry rz" (S) | "ry" (R)
@@ -36,13 +37,12 @@ struct JointMatrixRecord {
   std::vector<double> stiffness;  ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad
 };
 
-/// The freedoms' names of a joint ("rx ry rz" for "spherical", "ry" for "revolute").
-[[nodiscard]] const char* joint_freedom_names(const std::string& joint);
+/// The freedoms' names of a joint ("rx ry rz" for the S joint, "ry" for the R joint).
+[[nodiscard]] const char* joint_freedom_names(mesh::JointType joint) noexcept;
 
 /// One extracted direction of one joint over the refinement levels (coarse to fine).
 struct JointDirectionConvergence {
-  std::string joint;      ///< "spherical" | "revolute"
-  std::string direction;  ///< "radial", "axial" | "radial_along_link", "radial_across_clevis", "axial"
+  mesh::JointDirection direction = mesh::JointDirection::spherical_radial;  ///< of its joint
   std::vector<double> element_size_m;
   std::vector<double> interface_element_size_m;
   std::vector<std::int64_t> dofs;
@@ -61,8 +61,7 @@ struct JointDirectionConvergence {
 /// The value that replaces one [physical] key.
 struct JointStiffnessValue {
   double value_n_per_m = 0.0;
-  std::string joint;
-  std::string direction;
+  mesh::JointDirection direction = mesh::JointDirection::spherical_axial;  ///< of its joint
   std::string value_source;  ///< "richardson" | "finest" (bonded) | "contact_secant" | "contact_tangent"
   std::string meaning;
 };
@@ -73,7 +72,7 @@ struct JointContactSettings {
   double preload_n = 0.0;
   double load_n = 0.0;  ///< the stated load: where the measure is taken
   int load_steps = 0;
-  std::string stiffness;  ///< "secant" | "tangent": which measure became Ksp / Krp
+  mesh::ContactMeasure stiffness = mesh::ContactMeasure::secant;  ///< which measure became Ksp / Krp
   double penalty_factor = 0.0;
   int level = 0;   ///< the finest contact level (whose curves the file holds)
   int levels = 1;  ///< contact mesh levels (version 3; a version-2 file: 1)
@@ -83,8 +82,7 @@ struct JointContactSettings {
 
 /// [contact.<joint>_<direction>]: one load-deflection curve (preload first, load_n last).
 struct JointContactCurveRecord {
-  std::string joint;
-  std::string direction;
+  mesh::JointDirection direction = mesh::JointDirection::spherical_radial;
   std::vector<double> load_direction;           ///< the unit load vector (3)
   std::vector<fem::LoadDeflectionPoint> steps;  ///< load_steps + 1 points, the preload first
   std::int64_t paired_nodes = 0;
@@ -102,8 +100,7 @@ struct JointContactCurveRecord {
 
 /// The contact directions of each joint in a file of `version` (2: no revolute axial; 3: all
 /// five), in the file's [contact.<joint>_<direction>] order.
-[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_contact_direction_keys(
-    int version = kJointStiffnessVersion);
+[[nodiscard]] std::vector<mesh::JointDirection> joint_contact_direction_keys(int version = kJointStiffnessVersion);
 
 struct JointStiffnessFile {
   JointStiffnessValue ksp;  ///< replaces s_joint_stiffness_n_per_m
@@ -124,7 +121,7 @@ struct JointStiffnessFile {
 };
 
 /// The direction names of each joint, in the file's [convergence.<joint>_<direction>] order.
-[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& joint_direction_keys();
+[[nodiscard]] const std::vector<mesh::JointDirection>& joint_direction_keys();
 
 /// Writes `f` atomically (temporary + rename). Throws std::runtime_error naming the path.
 void write_joint_stiffness_file(const std::string& path, const JointStiffnessFile& f);

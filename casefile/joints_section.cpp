@@ -117,7 +117,8 @@ JointsContactSpec parse_contact(TableReader r) {
         fmt::format("{}: value {} N must exceed preload_n = {} N", r.where("load_n"), c.load_n, c.preload_n));
   }
   if (auto n = r.optional_integer("load_steps", 1, 50)) c.load_steps = static_cast<int>(*n);
-  if (auto v = r.optional_string("stiffness", {"secant", "tangent"})) c.stiffness = *v;
+  if (auto v = r.optional_string("stiffness", mesh::contact_measure_names()))
+    c.stiffness = *mesh::find_contact_measure(*v);
   if (auto v = r.optional_number("penalty_factor")) {
     if (!(*v > 0.0 && *v <= 1e6))
       throw CaseError(fmt::format("{}: value {} out of range (0, 1e6]", r.where("penalty_factor"), *v));
@@ -161,9 +162,11 @@ JointsSpec parse_joints(TableReader r) {
     }
     s.refinement_ratio = *v;
   }
-  if (auto d = r.optional_string("ksp_direction", {"axial", "radial"})) s.ksp_direction = *d;
-  if (auto d = r.optional_string("krp_direction", {"radial_along_link", "radial_across_clevis", "axial"})) {
-    s.krp_direction = *d;
+  using mesh::JointType;
+  if (auto d = r.optional_string("ksp_direction", mesh::direction_names(JointType::spherical)))
+    s.ksp_direction = *mesh::find_direction(JointType::spherical, *d);
+  if (auto d = r.optional_string("krp_direction", mesh::direction_names(JointType::revolute))) {
+    s.krp_direction = *mesh::find_direction(JointType::revolute, *d);
   }
   mesh::JointMeshOptions m;
   if (auto t = r.table("mesh")) m = parse_mesh(*t);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/joint_models.hpp"
+#include "mesh/joint_names.hpp"
 
 namespace pkm::casefile {
 
@@ -48,7 +49,7 @@ struct JointsContactSpec {
   double preload_n = 250.0;
   double load_n = 1000.0;
   int load_steps = 2;
-  std::string stiffness = "secant";
+  mesh::ContactMeasure stiffness = mesh::ContactMeasure::secant;
   double penalty_factor = 100.0;
   int level = 0;
   int levels = 1;  ///< contact mesh levels: level .. level + levels - 1
@@ -66,8 +67,8 @@ struct JointsSpec {
   int levels = 3;
   std::string refinement = "remesh";             ///< "remesh" | "split"
   double refinement_ratio = 1.2599210498948732;  // 2^(1/3); 2 with "split"
-  std::string ksp_direction = "axial";
-  std::string krp_direction = "radial_along_link";
+  mesh::JointDirection ksp_direction = mesh::JointDirection::spherical_axial;
+  mesh::JointDirection krp_direction = mesh::JointDirection::revolute_radial_along_link;
   JointsContactSpec contact;
 };
 

@@ -14,7 +14,7 @@ JointStiffness extract_bonded_stiffness(const mesh::JointMesh& joint, bool with_
   s.condensation = analysis.condense(jm.reference);
   s.num_dofs = analysis.dofs().size();
   s.directions = joint.directions;
-  s.direction_names = joint.direction_names;
+  s.direction_ids = joint.direction_ids;
   const fem::Mat3 ctt = s.condensation.compliance.topLeftCorner<3, 3>();
   for (const fem::Vec3& d : joint.directions) s.stiffness_n_per_m.push_back(1.0 / d.dot(ctt * d));
   if (with_fields) {
@@ -22,7 +22,7 @@ JointStiffness extract_bonded_stiffness(const mesh::JointMesh& joint, bool with_
     for (std::size_t k = 0; k < joint.directions.size(); ++k) {
       core::Vector6 f = core::Vector6::Zero();
       f.head<3>() = joint.directions[k];
-      cases.push_back({joint.direction_names[k], {{jm.reference, f}}});
+      cases.push_back({mesh::name(joint.direction_ids[k]), {{jm.reference, f}}});
     }
     const fem::StaticSolution sol = analysis.solve(cases);
     const auto nn = static_cast<Eigen::Index>(joint.mesh.nodes.size());

@@ -16,7 +16,7 @@ namespace pkm::joints {
 /// no moment (the joints transmit forces only: an S joint no moment at all, an R joint
 /// none about its axis), k = 1 / (d^T C_tt d) with C the reference node's 6x6 compliance.
 struct JointStiffness {
-  std::vector<std::string> direction_names;
+  std::vector<mesh::JointDirection> direction_ids;
   std::vector<fem::Vec3> directions;
   std::vector<double> stiffness_n_per_m;
   fem::Condensation condensation;

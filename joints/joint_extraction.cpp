@@ -32,11 +32,12 @@ void finish_convergence(casefile::JointDirectionConvergence& c, double ratio) {
 }
 
 template <class Options, class Mesher>
-JointConvergenceResult run_joint(const std::string& name, int levels, double ratio, bool with_fields,
+JointConvergenceResult run_joint(mesh::JointType joint, int levels, double ratio, bool with_fields,
                                  const std::function<Options(int)>& options_at, Mesher mesher,
                                  const std::function<void(const std::string&)>& progress) {
   JointConvergenceResult r;
-  r.joint = name;
+  r.joint = joint;
+  const char* name = mesh::name(joint);
   for (int level = 0; level < levels; ++level) {
     const Options o = options_at(level);
     JointLevel lv;
@@ -63,17 +64,16 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
     if (progress)
       progress(fmt::format("{} joint, level {}/{}: {} DOFs solved in {:.1f} s", name, level + 1, levels, lv.dofs,
                            lv.solve_seconds));
-    r.direction_names = s.direction_names;
+    r.direction_ids = s.direction_ids;
     r.levels.push_back(std::move(lv));
     if (last) {
       r.finest_mesh = std::move(jm);
       r.finest = std::move(s);
     }
   }
-  for (std::size_t d = 0; d < r.direction_names.size(); ++d) {
+  for (std::size_t d = 0; d < r.direction_ids.size(); ++d) {
     casefile::JointDirectionConvergence c;
-    c.joint = name;
-    c.direction = r.direction_names[d];
+    c.direction = r.direction_ids[d];
     for (const auto& lv : r.levels) {
       c.element_size_m.push_back(lv.element_size_m);
       c.interface_element_size_m.push_back(lv.interface_element_size_m);
@@ -87,23 +87,28 @@ JointConvergenceResult run_joint(const std::string& name, int levels, double rat
 }
 
 template <class Options, class Mesher>
-JointContactResult run_contact(const std::string& name, const casefile::JointsSpec& spec,
+JointContactResult run_contact(mesh::JointType joint, const casefile::JointsSpec& spec,
                                const std::function<Options(int)>& options_at, Mesher mesher,
-                               const std::vector<std::string>& direction_names, bool with_fields,
+                               const std::vector<mesh::JointDirection>& directions, bool with_fields,
                                const std::function<void(const std::string&)>& progress) {
   const casefile::JointsContactSpec& cs = spec.contact;
   JointContactResult r;
-  r.joint = name;
+  r.joint = joint;
+  r.run = true;
+  const char* name = mesh::name(joint);
   std::vector<fem::Vec3> dirs;
-  for (const auto& d : direction_names) dirs.push_back(contact_load_direction(name, d));
+  std::vector<std::string> direction_names;
+  for (const auto d : directions) {
+    dirs.push_back(contact_load_direction(d));
+    direction_names.emplace_back(mesh::name(d));
+  }
   JointContactOptions co;
   co.clearance_m = cs.clearance_m;
   co.penalty_factor = cs.penalty_factor;
   const std::vector<double> loads = cs.loads_n();
-  for (std::size_t d = 0; d < direction_names.size(); ++d) {
+  for (const auto d : directions) {
     casefile::JointDirectionConvergence c;
-    c.joint = name;
-    c.direction = direction_names[d];
+    c.direction = d;
     r.convergence.push_back(std::move(c));
   }
   const int last = cs.level + cs.levels - 1;
@@ -178,19 +183,26 @@ JointContactResult run_contact(const std::string& name, const casefile::JointsSp
 
 }  // namespace
 
-fem::Vec3 contact_load_direction(const std::string& joint, const std::string& direction) {
-  if (joint == "spherical" && direction == "axial") return {0, 0, -1};
-  if (joint == "spherical" && direction == "radial") return {1, 0, 0};
-  if (joint == "revolute" && direction == "radial_along_link") return {0, 0, -1};
-  if (joint == "revolute" && direction == "radial_across_clevis") return {1, 0, 0};
-  if (joint == "revolute" && direction == "axial") return {0, 1, 0};
-  throw std::invalid_argument(
-      fmt::format("no contact load direction for the {} joint's {} direction", joint, direction));
+fem::Vec3 contact_load_direction(mesh::JointDirection direction) noexcept {
+  using D = mesh::JointDirection;
+  switch (direction) {
+    case D::spherical_axial:
+      return {0, 0, -1};
+    case D::spherical_radial:
+      return {1, 0, 0};
+    case D::revolute_radial_along_link:
+      return {0, 0, -1};
+    case D::revolute_radial_across_clevis:
+      return {1, 0, 0};
+    case D::revolute_axial:
+      return {0, 1, 0};
+  }
+  return {0, 0, 0};  // unreachable: every enumerator is handled
 }
 
-double contact_measure(const JointContactCurve& c, const std::string& stiffness) {
+double contact_measure(const JointContactCurve& c, mesh::ContactMeasure stiffness) {
   if (c.steps.empty()) throw std::invalid_argument("contact_measure: empty curve");
-  return stiffness == "tangent" ? c.steps.back().tangent_n_per_m : c.steps.back().secant_n_per_m;
+  return stiffness == mesh::ContactMeasure::tangent ? c.steps.back().tangent_n_per_m : c.steps.back().secant_n_per_m;
 }
 
 JointExtraction extract_joint_stiffness(const casefile::JointsSpec& spec, int levels, bool with_fields,
@@ -208,27 +220,28 @@ JointExtraction extract_joint_stiffness(const casefile::JointsSpec& spec, int le
   x.levels = levels;
   x.refinement_ratio = spec.refinement_ratio;
   x.spherical = run_joint<mesh::SphericalJointOptions>(
-      "spherical", levels, spec.refinement_ratio, with_fields,
+      mesh::JointType::spherical, levels, spec.refinement_ratio, with_fields,
       [&](int l) { return casefile::spherical_at_level(spec, l); }, mesh::mesh_spherical_joint, progress);
   x.revolute = run_joint<mesh::RevoluteJointOptions>(
-      "revolute", levels, spec.refinement_ratio, with_fields,
+      mesh::JointType::revolute, levels, spec.refinement_ratio, with_fields,
       [&](int l) { return casefile::revolute_at_level(spec, l); }, mesh::mesh_revolute_joint, progress);
   if (spec.contact.contact()) {
     x.spherical_contact = run_contact<mesh::SphericalJointOptions>(
-        "spherical", spec, [&](int l) { return casefile::spherical_at_level(spec, l); }, mesh::mesh_spherical_joint,
-        x.spherical.direction_names, with_fields, progress);
+        mesh::JointType::spherical, spec, [&](int l) { return casefile::spherical_at_level(spec, l); },
+        mesh::mesh_spherical_joint, x.spherical.direction_ids, with_fields, progress);
     x.revolute_contact = run_contact<mesh::RevoluteJointOptions>(
-        "revolute", spec, [&](int l) { return casefile::revolute_at_level(spec, l); }, mesh::mesh_revolute_joint,
-        x.revolute.direction_names, with_fields, progress);
+        mesh::JointType::revolute, spec, [&](int l) { return casefile::revolute_at_level(spec, l); },
+        mesh::mesh_revolute_joint, x.revolute.direction_ids, with_fields, progress);
   }
   return x;
 }
 
-const casefile::JointDirectionConvergence& direction(const JointConvergenceResult& r, const std::string& name) {
+const casefile::JointDirectionConvergence& direction(const JointConvergenceResult& r, mesh::JointDirection direction) {
   for (const auto& d : r.directions) {
-    if (d.direction == name) return d;
+    if (d.direction == direction) return d;
   }
-  throw std::invalid_argument(fmt::format("{} joint has no direction \"{}\"", r.joint, name));
+  throw std::invalid_argument(
+      fmt::format("the {} joint's extraction has no direction {}", mesh::name(r.joint), mesh::key(direction)));
 }
 
 namespace {
@@ -267,8 +280,7 @@ std::vector<casefile::JointContactCurveRecord> contact_curve_records(const Joint
       const auto& c = j->curves[d];
       const auto& cv = j->convergence.at(d);
       casefile::JointContactCurveRecord rec;
-      rec.joint = j->joint;
-      rec.direction = c.direction_name;
+      rec.direction = cv.direction;
       rec.load_direction = {c.direction.x(), c.direction.y(), c.direction.z()};
       // The file keeps each step's point of the curve, not the solver's figures.
       rec.steps.assign(c.steps.begin(), c.steps.end());
@@ -288,30 +300,30 @@ std::vector<casefile::JointContactCurveRecord> contact_curve_records(const Joint
 }
 
 // Ksp or Krp becomes the contact measure of its direction's curve.
-void take_contact_value(casefile::JointStiffnessValue& v, const std::string& joint, const std::string& dir,
+void take_contact_value(casefile::JointStiffnessValue& v, mesh::JointDirection dir,
                         const casefile::JointStiffnessFile& f, const casefile::JointsContactSpec& cs) {
   for (const auto& rec : f.contact_curves) {
-    if (rec.joint == joint && rec.direction == dir) {
+    if (rec.direction == dir) {
       v.value_n_per_m = rec.value_n_per_m;
-      v.value_source = "contact_" + cs.stiffness;
+      v.value_source = std::string("contact_") + mesh::name(cs.stiffness);
       v.meaning += fmt::format(
           "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
           "{:.6g} um), {}",
-          cs.stiffness, cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
+          mesh::name(cs.stiffness), cs.load_n, cs.preload_n, cs.clearance_m * 1e6,
           rec.extrapolated ? "Richardson-extrapolated over the contact mesh levels" : "the finest contact level");
-      if (joint == "revolute" && dir == "axial" && cs.stiffness == "secant")
+      if (dir == mesh::JointDirection::revolute_axial && cs.stiffness == mesh::ContactMeasure::secant)
         v.meaning += "; the R axial secant includes the axial play (the eye's free slide onto the lug face)";
       return;
     }
   }
-  throw std::invalid_argument(fmt::format("joint_stiffness_file: no contact curve for {} {}", joint, dir));
+  throw std::invalid_argument(fmt::format("joint_stiffness_file: no contact curve for {}", mesh::key(dir)));
 }
 
 // A contact interface: its settings, loading and curves, and Ksp, Krp as the contact measure.
 void add_contact(casefile::JointStiffnessFile& f, const JointExtraction& x, const casefile::JointsSpec& spec) {
   const casefile::JointsContactSpec& cs = spec.contact;
   if (!cs.contact()) return;
-  if (x.spherical_contact.joint.empty() || x.revolute_contact.joint.empty())
+  if (!x.spherical_contact.run || !x.revolute_contact.run)
     throw std::invalid_argument("joint_stiffness_file: interface = contact but no contact curves");
   f.interface_model = "contact";
   f.contact = {cs.clearance_m,
@@ -331,13 +343,13 @@ void add_contact(casefile::JointStiffnessFile& f, const JointExtraction& x, cons
       "the frictionless interface frees held there (S: rotations; R radial: rotations and the slide along the pin; "
       "R axial: rotations and ux, uz); a force along d through the centre at {} loads from the preload {:.6g} N "
       "to {:.6g} N; k = the {} stiffness at {:.6g} N; mesh levels {}..{} ({})",
-      cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, cs.stiffness, cs.load_n,
-      cs.level, cs.level + cs.levels - 1,
+      cs.clearance_m * 1e6, cs.penalty_factor, cs.load_steps + 1, cs.preload_n, cs.load_n, mesh::name(cs.stiffness),
+      cs.load_n, cs.level, cs.level + cs.levels - 1,
       cs.levels >= 3 ? "Richardson over the three finest when monotone with p > 0, else the finest"
                      : "the finest level's value");
   f.contact_curves = contact_curve_records(x);
-  take_contact_value(f.ksp, "spherical", spec.ksp_direction, f, cs);
-  take_contact_value(f.krp, "revolute", spec.krp_direction, f, cs);
+  take_contact_value(f.ksp, spec.ksp_direction, f, cs);
+  take_contact_value(f.krp, spec.krp_direction, f, cs);
 }
 
 }  // namespace
@@ -349,19 +361,19 @@ casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, cons
   casefile::JointStiffnessFile f;
   const auto& s = direction(x.spherical, spec.ksp_direction);
   const auto& r = direction(x.revolute, spec.krp_direction);
-  f.ksp = {s.value_n_per_m(), "spherical", s.direction, s.value_source(),
-           spec.ksp_direction == "axial"
+  f.ksp = {s.value_n_per_m(), s.direction, s.value_source(),
+           spec.ksp_direction == mesh::JointDirection::spherical_axial
                ? "S joint loaded along the stud axis (the link is screwed into the stud's loaded end face, so the "
                  "link's force passes through the joint centre along the stud): the stiffness of the series spring "
                  "Ksp in the link direction"
                : "S joint loaded across the stud axis (the link perpendicular to the stud): neck bending; the "
                  "stiffness of the series spring Ksp in the link direction for that mounting"};
-  f.krp = {r.value_n_per_m(), "revolute", r.direction, r.value_source(),
-           spec.krp_direction == "radial_along_link"
+  f.krp = {r.value_n_per_m(), r.direction, r.value_source(),
+           spec.krp_direction == mesh::JointDirection::revolute_radial_along_link
                ? "R joint loaded radially along the link (pin shear and bearing in the eye and lug bores, the link's "
                  "force along its axis): the stiffness of the series spring Krp in the link direction"
                : fmt::format("R joint loaded along its {} direction (chosen by [joints] krp_direction)",
-                             spec.krp_direction)};
+                             mesh::name(spec.krp_direction))};
   f.loading =
       "bonded parts; mounting faces held; loaded face rigidly coupled to the joint centre; k = 1/(d^T C d), a force "
       "along d through the joint centre and no moment";

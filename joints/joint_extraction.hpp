@@ -29,8 +29,8 @@ struct JointLevel {
 };
 
 struct JointConvergenceResult {
-  std::string joint;  ///< "spherical" | "revolute"
-  std::vector<std::string> direction_names;
+  mesh::JointType joint = mesh::JointType::spherical;
+  std::vector<mesh::JointDirection> direction_ids;
   std::vector<JointLevel> levels;                               ///< coarse to fine
   std::vector<casefile::JointDirectionConvergence> directions;  ///< per direction: k per level, order, value
   mesh::JointMesh finest_mesh;
@@ -42,8 +42,9 @@ struct JointConvergenceResult {
 /// stiffness with the same boundary conditions beside it; curves, fields, mesh and sizes are
 /// the finest contact level's, `convergence` the measure over the levels.
 struct JointContactResult {
-  std::string joint;  ///< "spherical" | "revolute"; empty when not run
-  int level = 0;      ///< the finest contact level
+  mesh::JointType joint = mesh::JointType::spherical;
+  bool run = false;  ///< false: no contact interface was asked for
+  int level = 0;     ///< the finest contact level
   double element_size_m = 0.0;
   double interface_element_size_m = 0.0;
   std::int64_t dofs = 0;  ///< full DOFs of the contact model (interface copies included)
@@ -59,14 +60,14 @@ struct JointContactResult {
   mesh::JointMesh mesh;
 };
 
-/// The signed unit load of a named direction in the contact run: S "axial" -z (the stud
-/// pressed into the socket: the link in compression), S "radial" +x, R "radial_along_link" -z
-/// (the link pushing the eye onto the pin), R "radial_across_clevis" +x, R "axial" +y (the eye
-/// pushed across its axial play onto the lug_pos_y face). Other names: std::invalid_argument.
-[[nodiscard]] fem::Vec3 contact_load_direction(const std::string& joint, const std::string& direction);
+/// The signed unit load of a direction in the contact run: S axial -z (the stud pressed into
+/// the socket: the link in compression), S radial +x, R radial along the link -z (the link
+/// pushing the eye onto the pin), R radial across the clevis +x, R axial +y (the eye pushed
+/// across its axial play onto the lug_pos_y face).
+[[nodiscard]] fem::Vec3 contact_load_direction(mesh::JointDirection direction) noexcept;
 
 /// The chosen measure ([joints.contact] stiffness) of a curve at its last step (load_n).
-[[nodiscard]] double contact_measure(const JointContactCurve& c, const std::string& stiffness);
+[[nodiscard]] double contact_measure(const JointContactCurve& c, mesh::ContactMeasure stiffness);
 
 struct JointExtraction {
   JointConvergenceResult spherical, revolute;
@@ -91,6 +92,6 @@ struct JointExtraction {
 
 /// The entry of `direction` in `r.directions`; throws std::invalid_argument naming it.
 [[nodiscard]] const casefile::JointDirectionConvergence& direction(const JointConvergenceResult& r,
-                                                                   const std::string& direction);
+                                                                   mesh::JointDirection direction);
 
 }  // namespace pkm::joints

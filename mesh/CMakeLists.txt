@@ -11,6 +11,7 @@ pkm_add_library(mesh SOURCES
   leg_reduced_model.cpp
   reduced_leg_expansion.cpp
   joint_models.cpp
+  joint_names.cpp
   joint_superelement.cpp
   joint_drawing.cpp
   mesh_options.cpp)

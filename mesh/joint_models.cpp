@@ -188,7 +188,7 @@ JointMesh mesh_spherical_joint(const SphericalJointOptions& o) {
                       loaded, o.mesh, "mesh_spherical_joint");
   });
   j.directions = {fem::Vec3::UnitX(), fem::Vec3::UnitZ()};
-  j.direction_names = {"radial", "axial"};
+  j.direction_ids = directions_of(JointType::spherical);
   return j;
 }
 
@@ -267,7 +267,7 @@ JointMesh mesh_revolute_joint(const RevoluteJointOptions& o) {
                       shared, mount, loaded, o.mesh, "mesh_revolute_joint");
   });
   j.directions = {fem::Vec3::UnitZ(), fem::Vec3::UnitX(), fem::Vec3::UnitY()};
-  j.direction_names = {"radial_along_link", "radial_across_clevis", "axial"};
+  j.direction_ids = directions_of(JointType::revolute);
   return j;
 }
 

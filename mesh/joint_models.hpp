@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "fem/model.hpp"
+#include "mesh/joint_names.hpp"
 #include "mesh/tube_mesher.hpp"
 
 namespace pkm::mesh {
@@ -110,7 +111,7 @@ struct JointMesh {
   /// {radial (x), axial (z)}; R joint {radial along the link (z), radial across the
   /// clevis (x), axial along the pin (y)}.
   std::vector<fem::Vec3> directions;
-  std::vector<std::string> direction_names;
+  std::vector<JointDirection> direction_ids;  ///< the same directions' names (mesh/joint_names.hpp)
   int straightened_elements = 0;
 };
 

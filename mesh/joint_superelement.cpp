@@ -36,10 +36,6 @@ const JointMeshOptions& mesh_of(const JointBody& b) {
 
 }  // namespace
 
-const char* to_string(JointType t) noexcept {
-  return t == JointType::spherical ? "S joint" : "R joint";
-}
-
 std::string identity(const JointBody& b) {
   std::string geometry;
   if (b.type == JointType::spherical) {

@@ -31,11 +31,9 @@
 #include "fem/superelement.hpp"
 #include "fem/types.hpp"
 #include "mesh/joint_models.hpp"
+#include "mesh/joint_names.hpp"
 
 namespace pkm::mesh {
-
-enum class JointType { spherical, revolute };
-[[nodiscard]] const char* to_string(JointType t) noexcept;
 
 /// Everything a joint superelement depends on: the joint and its solid model's options (the
 /// options of the other type are not used).

@@ -12,7 +12,7 @@ namespace {
 
 // The 6x6 of a [matrices.<joint>] record (checked when the file was read: 36 finite entries,
 // symmetric, the freedoms' rows and columns zero).
-core::Matrix6 record_matrix(const casefile::CaseFile& c, const char* joint) {
+core::Matrix6 record_matrix(const casefile::CaseFile& c, mesh::JointType joint) {
   for (const auto& m : c.joint_matrices) {
     if (m.joint != joint) continue;
     core::Matrix6 k;
@@ -20,8 +20,8 @@ core::Matrix6 record_matrix(const casefile::CaseFile& c, const char* joint) {
       for (int j = 0; j < 6; ++j) k(i, j) = m.stiffness[static_cast<std::size_t>(6 * i + j)];
     return k;
   }
-  throw casefile::CaseError(
-      fmt::format("{}: the joint stiffness file {} has no [matrices.{}]", c.path, c.joint_stiffness_file, joint));
+  throw casefile::CaseError(fmt::format("{}: the joint stiffness file {} has no [matrices.{}]", c.path,
+                                        c.joint_stiffness_file, mesh::name(joint)));
 }
 
 }  // namespace
@@ -29,8 +29,8 @@ core::Matrix6 record_matrix(const casefile::CaseFile& c, const char* joint) {
 JointSolids case_joint_solids(const casefile::CaseFile& c) {
   JointSolids j;
   if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file) {
-    j.s_matrix = record_matrix(c, "spherical");
-    j.r_matrix = record_matrix(c, "revolute");
+    j.s_matrix = record_matrix(c, mesh::JointType::spherical);
+    j.r_matrix = record_matrix(c, mesh::JointType::revolute);
     j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
     j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
     return j;

@@ -22,7 +22,7 @@ namespace pkm::postproc {
 void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, const joints::JointStiffness& stiffness,
                      const std::string& convention) {
   const auto n = static_cast<vtkIdType>(joint.mesh.nodes.size());
-  const auto nd = static_cast<Eigen::Index>(stiffness.direction_names.size());
+  const auto nd = static_cast<Eigen::Index>(stiffness.direction_ids.size());
   if (stiffness.displacement_m.rows() != 3 * n || stiffness.displacement_m.cols() != nd ||
       stiffness.von_mises_pa.rows() != n || stiffness.von_mises_pa.cols() != nd) {
     throw std::invalid_argument(fmt::format(
@@ -52,7 +52,7 @@ void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, cons
   grid->GetCellData()->AddArray(part);
 
   for (Eigen::Index d = 0; d < nd; ++d) {
-    const std::string& name = stiffness.direction_names[static_cast<std::size_t>(d)];
+    const std::string name = mesh::name(stiffness.direction_ids[static_cast<std::size_t>(d)]);
     vtkNew<vtkDoubleArray> disp, mises;
     disp->SetName(("displacement_m_" + name).c_str());
     disp->SetNumberOfComponents(3);
@@ -81,7 +81,7 @@ void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, cons
   parts->SetName("part_names");
   for (const auto& p : joint.part_names) parts->InsertNextValue(p);
   dirs->SetName("direction_names");
-  for (const auto& d : stiffness.direction_names) dirs->InsertNextValue(d);
+  for (const auto d : stiffness.direction_ids) dirs->InsertNextValue(mesh::name(d));
   conv->SetName("convention");
   conv->InsertNextValue(convention);
   vtkNew<vtkDoubleArray> k;

@@ -57,15 +57,15 @@ BENCHMARK(BM_RevoluteJointBondedExtraction)->Arg(2)->Arg(3)->Unit(benchmark::kSe
 // value with the same BCs; over all loads, the active-set iterations, factorizations,
 // low-rank update rows and the seconds of each (fem::ActiveSetMatrix::Cost).
 template <class Options, class Mesher>
-void run_contact(benchmark::State& state, const std::string& joint, const Options& o, Mesher mesher) {
+void run_contact(benchmark::State& state, const Options& o, Mesher mesher) {
   const auto mesh = mesher(o);
   pkm::joints::JointContactOptions co;
   co.clearance_m = static_cast<double>(state.range(1)) * 1e-6;
   std::vector<pkm::fem::Vec3> dirs;
   std::vector<std::string> names;
-  for (const auto& d : mesh.direction_names) {
-    dirs.push_back(pkm::joints::contact_load_direction(joint, d));
-    names.push_back(d);
+  for (const auto d : mesh.direction_ids) {
+    dirs.push_back(pkm::joints::contact_load_direction(d));
+    names.emplace_back(pkm::mesh::name(d));
   }
   std::vector<pkm::joints::JointContactCurve> curves;
   for (auto _ : state) {
@@ -105,13 +105,11 @@ pkm::casefile::JointsSpec contact_spec() {
 }
 void BM_SphericalJointContactExtraction(benchmark::State& state) {
   const int level = static_cast<int>(state.range(0));
-  run_contact(state, "spherical", pkm::casefile::spherical_at_level(contact_spec(), level),
-              pkm::mesh::mesh_spherical_joint);
+  run_contact(state, pkm::casefile::spherical_at_level(contact_spec(), level), pkm::mesh::mesh_spherical_joint);
 }
 void BM_RevoluteJointContactExtraction(benchmark::State& state) {
   const int level = static_cast<int>(state.range(0));
-  run_contact(state, "revolute", pkm::casefile::revolute_at_level(contact_spec(), level),
-              pkm::mesh::mesh_revolute_joint);
+  run_contact(state, pkm::casefile::revolute_at_level(contact_spec(), level), pkm::mesh::mesh_revolute_joint);
 }
 BENCHMARK(BM_SphericalJointContactExtraction)
     ->Args({0, 0})

@@ -257,7 +257,7 @@ TEST(JointsCommand, ThreeContactLevelsGiveTheRichardsonValueOfThePrintedMeasures
       EXPECT_EQ(c["extrapolated"].get<bool>(), used) << c;
       EXPECT_NEAR(c["value_n_per_m"].get<double>(), expected, 1e-9 * std::abs(expected)) << c;
       for (const auto& rec : file.contact_curves) {
-        if (rec.joint == jt["joint"] && rec.direction == c["direction"]) {
+        if (pkm::mesh::key(rec.direction) == jt["joint"].get<std::string>() + "_" + c["direction"].get<std::string>()) {
           EXPECT_NEAR(rec.value_n_per_m, expected, 1e-9 * std::abs(expected));
         }
       }

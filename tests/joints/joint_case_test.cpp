@@ -58,8 +58,8 @@ struct TempDir {
 
 casefile::JointStiffnessFile sample_file() {
   casefile::JointStiffnessFile f;
-  f.ksp = {3.25e8, "spherical", "axial", "richardson", "S joint \"along\" the link"};
-  f.krp = {1.5e8, "revolute", "radial_along_link", "finest", "R joint along the link"};
+  f.ksp = {3.25e8, mesh::JointDirection::spherical_axial, "richardson", "S joint \"along\" the link"};
+  f.krp = {1.5e8, mesh::JointDirection::revolute_radial_along_link, "finest", "R joint along the link"};
   f.loading = "bonded";
   f.levels = 3;
   f.refinement_ratio = 1.2599210498948732;
@@ -67,30 +67,29 @@ casefile::JointStiffnessFile sample_file() {
   f.case_fnv1a64 = casefile::fnv1a64_hex("abc");
   f.case_overrides = "joints.levels=2 joints.spherical.ball_diameter_mm=11";
   f.pkmfem_version = "0.1.0";
-  for (const auto& [j, d] : casefile::joint_direction_keys()) {
+  for (const auto d : casefile::joint_direction_keys()) {
     casefile::JointDirectionConvergence c;
-    c.joint = j;
     c.direction = d;
     c.element_size_m = {1.5e-3, 1.19e-3, 0.945e-3};
     c.interface_element_size_m = {0.6e-3, 0.476e-3, 0.378e-3};
     c.dofs = {57144, 110000, 220000};
     c.k_n_per_m = {2.1e7, 2.05e7, 2.03e7};
-    c.monotone = d != "axial";
+    c.monotone = std::string(mesh::name(d)) != "axial";
     c.observed_order = 2.1;
     c.extrapolated = c.monotone;
     c.extrapolated_n_per_m = c.monotone ? 2.0e7 : 2.03e7;
     f.convergence.push_back(c);
   }
-  for (const char* joint : {"spherical", "revolute"}) {
+  for (const auto joint : {mesh::JointType::spherical, mesh::JointType::revolute}) {
     casefile::JointMatrixRecord m;
     m.joint = joint;
     m.level = 2;
     m.dofs = 220000;
-    m.frame = std::string("the ") + joint + " joint's frame";
+    m.frame = std::string("the ") + mesh::name(joint) + " joint's frame";
     m.freedoms = casefile::joint_freedom_names(joint);
-    m.relative_angle_deg = m.joint == "revolute" ? 12.5 : 0.0;
+    m.relative_angle_deg = m.joint == mesh::JointType::revolute ? 12.5 : 0.0;
     m.stiffness.assign(36, 0.0);
-    const bool s = m.joint == "spherical";
+    const bool s = m.joint == mesh::JointType::spherical;
     for (int i = 0; i < (s ? 3 : 6); ++i)
       m.stiffness[static_cast<std::size_t>(7 * i)] = i < 3 ? 5.0e8 + 1e7 * i : 6.4e3;
     if (!s) m.stiffness[6 * 4 + 4] = 0.0;                               // ry free
@@ -109,7 +108,7 @@ TEST(JointsSection, DefaultsAreTheCppDefaultsAndKeysConvertToSi) {
   EXPECT_EQ(c.joints.revolute.axial_gap_m, mesh::RevoluteJointOptions{}.axial_gap_m);
   EXPECT_EQ(c.joints.spherical.mesh.element_size_m, mesh::JointMeshOptions{}.element_size_m);
   EXPECT_EQ(c.joints.levels, 3);
-  EXPECT_EQ(c.joints.ksp_direction, "axial");
+  EXPECT_EQ(c.joints.ksp_direction, mesh::JointDirection::spherical_axial);
 
   const auto d = casefile::parse_case(home_case() + R"(
 [joints]
@@ -132,7 +131,7 @@ clevis_youngs_modulus_pa = 1.1e11
                                       "test.toml");
   EXPECT_EQ(d.joints.levels, 2);
   EXPECT_EQ(d.joints.refinement_ratio, 1.5);
-  EXPECT_EQ(d.joints.ksp_direction, "radial");
+  EXPECT_EQ(d.joints.ksp_direction, mesh::JointDirection::spherical_radial);
   EXPECT_DOUBLE_EQ(d.joints.spherical.mesh.element_size_m, 2.0e-3);
   EXPECT_DOUBLE_EQ(d.joints.revolute.mesh.interface_element_size_m, 1.0e-3);
   EXPECT_DOUBLE_EQ(d.joints.revolute.mesh.interface_refinement_distance_m, 3.0e-3);
@@ -390,7 +389,7 @@ level = 1
   const auto& k = c.joints.contact;
   EXPECT_TRUE(k.contact());
   EXPECT_DOUBLE_EQ(k.clearance_m, 4.5e-6);
-  EXPECT_EQ(k.stiffness, "tangent");
+  EXPECT_EQ(k.stiffness, mesh::ContactMeasure::tangent);
   EXPECT_EQ(k.penalty_factor, 50.0);
   EXPECT_EQ(k.level, 1);
   const std::vector<double> loads{100.0, 200.0, 300.0, 400.0};
@@ -431,17 +430,16 @@ TEST(JointsSection, BadContactKeysNameFileLineKeyAndValue) {
   // The R joint's axial direction (the thrust face) can be a contact Krp.
   const auto axial = casefile::parse_case(
       base + "\n[joints]\nkrp_direction = \"axial\"\n[joints.contact]\ninterface = \"contact\"\n", "test.toml");
-  EXPECT_EQ(axial.joints.krp_direction, "axial");
+  EXPECT_EQ(axial.joints.krp_direction, mesh::JointDirection::revolute_axial);
   EXPECT_TRUE(axial.joints.contact.contact());
 }
 
 casefile::JointStiffnessFile sample_contact_file() {
   casefile::JointStiffnessFile f = sample_file();
   f.interface_model = "contact";
-  f.contact = {2e-6, 250.0, 1000.0, 2, "secant", 100.0, 2, 3, 1.5e-3, 0.6e-3};
-  for (const auto& [j, d] : casefile::joint_contact_direction_keys()) {
+  f.contact = {2e-6, 250.0, 1000.0, 2, mesh::ContactMeasure::secant, 100.0, 2, 3, 1.5e-3, 0.6e-3};
+  for (const auto d : casefile::joint_contact_direction_keys()) {
     casefile::JointContactCurveRecord c;
-    c.joint = j;
     c.direction = d;
     c.load_direction = {0.0, 0.0, -1.0};
     const double scale = 1.0 + 0.1 * static_cast<double>(f.contact_curves.size());  // distinct curves
@@ -466,8 +464,10 @@ casefile::JointStiffnessFile sample_contact_file() {
     c.value_n_per_m = c.extrapolated ? 0.98 * finest : finest;
     f.contact_curves.push_back(c);
   }
-  f.ksp = {f.contact_curves[1].value_n_per_m, "spherical", "axial", "contact_secant", "S joint, contact"};
-  f.krp = {f.contact_curves[2].value_n_per_m, "revolute", "radial_along_link", "contact_secant", "R joint, contact"};
+  f.ksp = {f.contact_curves[1].value_n_per_m, mesh::JointDirection::spherical_axial, "contact_secant",
+           "S joint, contact"};
+  f.krp = {f.contact_curves[2].value_n_per_m, mesh::JointDirection::revolute_radial_along_link, "contact_secant",
+           "R joint, contact"};
   return f;
 }
 
@@ -486,14 +486,13 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   EXPECT_EQ(g.contact.preload_n, 250.0);
   EXPECT_EQ(g.contact.load_n, 1000.0);
   EXPECT_EQ(g.contact.load_steps, 2);
-  EXPECT_EQ(g.contact.stiffness, "secant");
+  EXPECT_EQ(g.contact.stiffness, mesh::ContactMeasure::secant);
   EXPECT_EQ(g.contact.penalty_factor, 100.0);
   EXPECT_EQ(g.contact.element_size_m, 1.5e-3);
   ASSERT_EQ(g.contact_curves.size(), 5u);  // R axial (the thrust face) included from version 3
-  EXPECT_EQ(g.contact_curves.back().direction, "axial");
+  EXPECT_EQ(g.contact_curves.back().direction, mesh::JointDirection::revolute_axial);
   for (std::size_t k = 0; k < 5; ++k) {
     const auto &a = f.contact_curves[k], &b = g.contact_curves[k];
-    EXPECT_EQ(a.joint, b.joint);
     EXPECT_EQ(a.direction, b.direction);
     EXPECT_EQ(a.load_direction, b.load_direction);
     ASSERT_EQ(a.steps.size(), b.steps.size());

@@ -70,7 +70,7 @@ TEST_F(CoarseSphericalJoint, ReactionsBalanceTheLoadAndTheComplianceIsSymmetric)
 
 TEST_F(CoarseSphericalJoint, FieldsAgreeWithTheCondensedComplianceAndTheNeckStress) {
   const joints::JointStiffness s = joints::extract_bonded_stiffness(*joint_, true);
-  ASSERT_EQ(s.direction_names.size(), 2u);
+  ASSERT_EQ(s.direction_ids.size(), 2u);
   const auto nn = static_cast<Eigen::Index>(joint_->mesh.nodes.size());
   ASSERT_EQ(s.displacement_m.rows(), 3 * nn);
   ASSERT_EQ(s.displacement_m.cols(), 2);

@@ -45,7 +45,7 @@ mesh::JointMesh one_tet() {
 
 joints::JointStiffness fields(const mesh::JointMesh& j) {
   joints::JointStiffness s;
-  s.direction_names = {"radial", "axial"};
+  s.direction_ids = mesh::directions_of(mesh::JointType::spherical);  // radial, axial
   s.stiffness_n_per_m = {2e7, 5e8};
   const auto n = static_cast<Eigen::Index>(j.mesh.nodes.size());
   s.displacement_m.resize(3 * n, 2);
@@ -89,7 +89,7 @@ TEST(JointVtk, RoundTripThroughVtkXmlReader) {
   ASSERT_NE(k, nullptr);
   EXPECT_EQ(k->GetTuple1(1), 5e8);
   for (Eigen::Index d = 0; d < 2; ++d) {
-    const std::string name = s.direction_names[static_cast<std::size_t>(d)];
+    const std::string name = d == 0 ? "radial" : "axial";  // the VTK arrays are named by the direction
     vtkDataArray* u = g->GetPointData()->GetArray(("displacement_m_" + name).c_str());
     vtkDataArray* vm = g->GetPointData()->GetArray(("von_mises_Pa_" + name).c_str());
     ASSERT_NE(u, nullptr) << name;
@@ -110,7 +110,7 @@ TEST(JointVtk, RoundTripThroughVtkXmlReader) {
 TEST(JointVtk, StiffnessWithoutFieldsIsRefused) {
   const auto j = one_tet();
   joints::JointStiffness s;
-  s.direction_names = {"radial"};
+  s.direction_ids = {mesh::JointDirection::spherical_radial};
   EXPECT_THROW(write_joint_vtu("/tmp/never.vtu", j, s, ""), std::invalid_argument);
 }
 

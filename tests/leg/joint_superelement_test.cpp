@@ -122,7 +122,7 @@ TEST_F(JointSuperelement, BondedGivesTheExtractedComplianceAndStiffnesses) {
       const fem::Vec3& d = extracted.directions[k];
       const double from_matrix = 1.0 / d.dot(ctt * d);
       EXPECT_NEAR(from_matrix / extracted.stiffness_n_per_m[k], 1.0, 1e-9)
-          << to_string(t) << " " << extracted.direction_names[k];
+          << to_string(t) << " " << mesh::name(extracted.direction_ids[k]);
     }
   }
 }
@@ -160,10 +160,11 @@ TEST_F(JointSuperelement, TheDrawnSolidUnderAUnitForceIsTheExtractionsField) {
         }
         worst = std::max(worst, (u - field.segment<3>(static_cast<Eigen::Index>(3 * n))).norm());
       }
-      std::cout << to_string(t) << " drawn under a unit force " << extracted.direction_names[k]
+      std::cout << to_string(t) << " drawn under a unit force " << mesh::name(extracted.direction_ids[k])
                 << ": largest nodal difference to the extraction's field " << worst / field.cwiseAbs().maxCoeff()
                 << " of its largest displacement\n";
-      EXPECT_LT(worst, 1e-9 * field.cwiseAbs().maxCoeff()) << to_string(t) << " " << extracted.direction_names[k];
+      EXPECT_LT(worst, 1e-9 * field.cwiseAbs().maxCoeff())
+          << to_string(t) << " " << mesh::name(extracted.direction_ids[k]);
     }
   }
 }
@@ -238,7 +239,7 @@ TEST_F(JointSuperelement, TheJointStiffnessFileCarriesTheSuperelementsMatrices) 
   const auto file = joints::joint_stiffness_file(extraction, spec, "test.toml", "0", "test");
   ASSERT_EQ(file.matrices.size(), 2U);
   for (const auto& m : file.matrices) {
-    const JointType t = m.joint == "spherical" ? JointType::spherical : JointType::revolute;
+    const JointType t = m.joint;
     const Matrix6& k = of(t).matrix;
     EXPECT_EQ(m.freedoms, t == JointType::spherical ? "rx ry rz" : "ry");
     for (int i = 0; i < 6; ++i) {
@@ -246,9 +247,9 @@ TEST_F(JointSuperelement, TheJointStiffnessFileCarriesTheSuperelementsMatrices) 
         const double scale = std::sqrt(k(i, i) * k(j, j));
         const double v = m.stiffness[static_cast<std::size_t>(6 * i + j)];
         if (scale == 0.0) {
-          EXPECT_EQ(v, 0.0) << m.joint << " (" << i << "," << j << ")";
+          EXPECT_EQ(v, 0.0) << mesh::name(m.joint) << " (" << i << "," << j << ")";
         } else {
-          EXPECT_LT(std::abs(v - k(i, j)), 1e-9 * scale) << m.joint << " (" << i << "," << j << ")";
+          EXPECT_LT(std::abs(v - k(i, j)), 1e-9 * scale) << mesh::name(m.joint) << " (" << i << "," << j << ")";
         }
       }
     }
@@ -530,7 +531,7 @@ TEST_F(JointSuperelement, TheLegTakesTheJointStiffnessFilesMatricesWhenTheCaseSa
     Matrix6 k;
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) k(i, j) = m.stiffness[static_cast<std::size_t>(6 * i + j)];
-    (m.joint == "spherical" ? props.s_joint_matrix : props.r_joint_matrix) = k;
+    (m.joint == JointType::spherical ? props.s_joint_matrix : props.r_joint_matrix) = k;
   }
   LegBeamOptions o = pipeline::beam_options(c.fe, Eigen::Vector3d::Zero());
   o.joint_springs = JointRepresentation::bonded_solids;
