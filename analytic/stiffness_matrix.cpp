@@ -1,5 +1,7 @@
 #include "analytic/stiffness_matrix.hpp"
 
+#include "core/assert.hpp"
+
 namespace pkm::analytic {
 
 double homogenisation_scale(Homogenisation h, double a) noexcept {
@@ -36,6 +38,19 @@ Matrix6 change_reference_point(const Matrix6& k_about_p, const Eigen::Vector3d& 
   Matrix6 t = Matrix6::Identity();
   t.bottomLeftCorner<3, 3>() = skew(p - q);
   return t * k_about_p * t.transpose();
+}
+
+StiffnessMatrix in_convention_of(const Matrix6& k_physical, const StiffnessMatrix& like) noexcept {
+  PKM_ASSERT(like.units == UnitReading::si, "an SI stiffness cannot take a millimetre-length convention");
+  StiffnessMatrix out = like;
+  out.k = homogenise(k_physical, like.homogenisation, like.characteristic_length_m);
+  return out;
+}
+
+bool same_convention(const StiffnessMatrix& a, const StiffnessMatrix& b) noexcept {
+  return a.reference == b.reference && a.reference_point_m == b.reference_point_m &&
+         a.homogenisation == b.homogenisation && a.characteristic_length_m == b.characteristic_length_m &&
+         a.units == b.units;
 }
 
 StiffnessMatrix moved_to(const StiffnessMatrix& k, ReferencePoint reference, const Eigen::Vector3d& point_m) noexcept {

@@ -22,6 +22,16 @@ struct StiffnessMatrix {
   UnitReading units = UnitReading::si;
 };
 
+/// The stiffness k_physical (SI, not homogenised, about like.reference_point_m in frame O: an FE
+/// condensation at that point) expressed in the convention of `like`: the same reference point
+/// and label, homogenised as `like` is by the same a. `like.units` must be SI (a stiffness with
+/// millimetre lengths has no FE counterpart; the commands refuse it first).
+[[nodiscard]] StiffnessMatrix in_convention_of(const Matrix6& k_physical, const StiffnessMatrix& like) noexcept;
+
+/// Whether a and b are expressed in the same convention (reference point and label,
+/// homogenisation, a, units): only then may their entries be compared.
+[[nodiscard]] bool same_convention(const StiffnessMatrix& a, const StiffnessMatrix& b) noexcept;
+
 /// The scale s of H = diag(I3, s I3) for a homogenisation and characteristic length a.
 [[nodiscard]] double homogenisation_scale(Homogenisation h, double a) noexcept;
 

@@ -118,13 +118,10 @@ void run_compare(const CompareCliOptions& o) {
   if (!o.fe.empty()) fe.discretisation = casefile::parse_discretisation(o.fe);
   if (!o.theory.empty()) fe.beam_theory = casefile::parse_beam_theory(o.theory);
   const bool solid = fe.discretisation != casefile::FeDiscretisation::beam;
-  const auto fe_eval =
-      pipeline::evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m, solid ? &std::cerr : nullptr);
-  const core::Matrix6 fe_k = analytic::homogenise(fe_eval->condensation.stiffness, an.stiffness.homogenisation,
-                                                  an.stiffness.characteristic_length_m);
+  const auto fe_eval = pipeline::evaluate_case_fe(c, fe, state, an.stiffness, solid ? &std::cerr : nullptr);
   postproc::ComparisonOptions co;
   co.relative_tolerance = o.tolerance;
-  const auto cmp = postproc::compare_stiffness(fe_k, an.stiffness.k, co);
+  const auto cmp = postproc::compare_stiffness(fe_eval->stiffness, an.stiffness, co);
 
   postproc::ComparisonContext ctx;
   ctx.case_name = c.name;

@@ -58,9 +58,8 @@ std::vector<Level> solve_levels(const ConvergenceCliOptions& o, const casefile::
     fe.solid.element_size_m = o.coarsest_mm * 1e-3 / std::pow(o.ratio, l);
     fe.solid.axial_element_length_m = fe.solid.element_size_m;
     std::cerr << fmt::format("level {} of {}:\n", l + 1, o.levels);
-    const auto r = pipeline::evaluate_case_fe(c, fe, state, conv.reference_point_m, &std::cerr);
-    const Matrix6 k =
-        analytic::homogenise(r->condensation.stiffness, conv.homogenisation, conv.characteristic_length_m);
+    const auto r = pipeline::evaluate_case_fe(c, fe, state, conv, &std::cerr);
+    const Matrix6 k = r->stiffness.k;
     levels.push_back(
         {fe.solid.element_size_m, static_cast<long long>(r->analysis->dofs().size()), r->seconds, k, eigenvalues(k)});
     if (!o.cases.json) {
@@ -123,9 +122,7 @@ void run_convergence(const ConvergenceCliOptions& o) {
   casefile::FeSpec beam = c.fe;
   beam.discretisation = casefile::FeDiscretisation::beam;
   beam.beam_theory = fem::BeamTheory::Timoshenko;
-  const Matrix6 k_beam =
-      analytic::homogenise(pipeline::evaluate_case_fe(c, beam, state, conv.reference_point_m)->condensation.stiffness,
-                           conv.homogenisation, conv.characteristic_length_m);
+  const Matrix6 k_beam = pipeline::evaluate_case_fe(c, beam, state, conv)->stiffness.k;
   const std::vector<Level> levels = solve_levels(o, c, state, conv);
 
   nlohmann::json j = json_envelope("convergence", o.cases);

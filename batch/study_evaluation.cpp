@@ -160,7 +160,7 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
   }
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
-  const auto ev = pipeline::evaluate_fe(c, fe, state, convention.reference_point_m);
+  const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
   const auto d = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
   return sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
 }
@@ -225,8 +225,10 @@ void write_fe_vtk(const std::string& vtk_path, const StudyPose& pose, casefile::
 }
 
 // Every FE model against every analytic model: the relative difference entry by entry.
-json comparisons_json(const std::vector<std::pair<std::string, core::Matrix6>>& fe_results,
-                      const std::vector<std::pair<std::string, core::Matrix6>>& analytic_results, double tolerance) {
+// Each pair in one convention, or the comparison refuses it (postproc::compare_stiffness).
+json comparisons_json(const std::vector<std::pair<std::string, analytic::StiffnessMatrix>>& fe_results,
+                      const std::vector<std::pair<std::string, analytic::StiffnessMatrix>>& analytic_results,
+                      double tolerance) {
   json out = json::object();
   postproc::ComparisonOptions co;
   co.relative_tolerance = tolerance;
@@ -254,16 +256,16 @@ json comparisons_json(const std::vector<std::pair<std::string, core::Matrix6>>& 
 }  // namespace
 
 json StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,
-                                    core::Matrix6& k) const {
+                                    analytic::StiffnessMatrix& k) const {
   json m;
   const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
   // With the sensitivity, K comes with its derivatives from one evaluation.
   std::optional<sensitivity::StiffnessDerivatives> d;
   if (case_.study->sensitivity) d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
-  k = d ? d->result.stiffness.k : analytic::evaluate_stiffness(constants, state).stiffness.k;
-  require_finite(k, to_string(model));
-  m["k"] = postproc::matrix_json(k);
-  m["indices"] = indices_json(k);
+  k = d ? d->result.stiffness : analytic::evaluate_stiffness(constants, state).stiffness;
+  require_finite(k.k, to_string(model));
+  m["k"] = postproc::matrix_json(k.k);
+  m["indices"] = indices_json(k.k);
   if (d) {
     const auto inputs = pipeline::case_inputs(case_);
     m["sensitivity"] = sensitivity_block(
@@ -274,16 +276,17 @@ json StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::
 }
 
 json StudyEvaluator::extrapolated_block(const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
-                                        core::Matrix6& k) const {
+                                        analytic::StiffnessMatrix& k) const {
   // Three reduced legs, no leg file: the recorded K is the extrapolation of theirs.
   json m;
   const auto& orders = case_.study->extrapolation_orders;
   const auto x = pipeline::evaluate_extrapolated_solid_reduced(
       case_, case_.fe, state, convention, case_.study->extrapolation_ratio, {orders[0], orders[1]});
-  k = x.stiffness.stiffness;
-  require_finite(k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
-  m["k"] = postproc::matrix_json(k);
-  m["indices"] = indices_json(k);
+  k = convention;  // the levels were condensed and homogenised in it
+  k.k = x.stiffness.stiffness;
+  require_finite(k.k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
+  m["k"] = postproc::matrix_json(k.k);
+  m["indices"] = indices_json(k.k);
   m["dofs"] = x.dofs[2];
   m["joint_springs"] = mesh::to_string(case_.fe.joint_springs);
   m["richardson"] = extrapolation_block(x);
@@ -292,7 +295,7 @@ json StudyEvaluator::extrapolated_block(const geometry::LegState& state, const a
 
 json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose, const geometry::LegState& state,
                               const analytic::StiffnessMatrix& convention, const std::string& vtk_path,
-                              core::Matrix6& k) const {
+                              analytic::StiffnessMatrix& k) const {
   json m;
   casefile::FeSpec fe = case_.fe;
   const bool reduced =
@@ -307,8 +310,8 @@ json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose,
   {
     // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
     // meshing step inside evaluate_fe; assembly and solve run concurrently.
-    const auto ev = pipeline::evaluate_fe(case_, fe, state, convention.reference_point_m);
-    k = analytic::homogenise(ev->condensation.stiffness, convention.homogenisation, convention.characteristic_length_m);
+    const auto ev = pipeline::evaluate_fe(case_, fe, state, convention);
+    k = ev->stiffness;
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
@@ -326,9 +329,9 @@ json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose,
     const bool drawn_here = !reduced || (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
     if (!vtk_path.empty() && drawn_here) write_fe_vtk(vtk_path, pose, model, reduced, *ev);
   }
-  require_finite(k, to_string(model));
-  m["k"] = postproc::matrix_json(k);
-  m["indices"] = indices_json(k);
+  require_finite(k.k, to_string(model));
+  m["k"] = postproc::matrix_json(k.k);
+  m["indices"] = indices_json(k.k);
   return m;
 }
 
@@ -359,15 +362,15 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   }
   r["convention"] = convention_json(convention);
 
-  std::vector<std::pair<std::string, core::Matrix6>> analytic_results;
-  std::vector<std::pair<std::string, core::Matrix6>> fe_results;
+  std::vector<std::pair<std::string, analytic::StiffnessMatrix>> analytic_results;
+  std::vector<std::pair<std::string, analytic::StiffnessMatrix>> fe_results;
   std::size_t attempted = 0, failed = 0;
   for (const auto model : case_.study->models) {
     const std::string name = to_string(model);
     ++attempted;
     auto tm = Clock::now();
     try {
-      core::Matrix6 k;
+      analytic::StiffnessMatrix k;
       if (!casefile::is_fe(model)) {
         r["models"][name] = analytic_block(model, state, k);
         analytic_results.emplace_back(name, k);

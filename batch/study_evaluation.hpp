@@ -47,12 +47,13 @@ class StudyEvaluator {
   /// (`convention`: the case's analytic model at the pose) into `k`. Each throws what the
   /// model throws; evaluate() records it against the model.
   [[nodiscard]] nlohmann::json analytic_block(casefile::StudyModel model, const geometry::LegState& state,
-                                              core::Matrix6& k) const;
+                                              analytic::StiffnessMatrix& k) const;
   [[nodiscard]] nlohmann::json extrapolated_block(const geometry::LegState& state,
-                                                  const analytic::StiffnessMatrix& convention, core::Matrix6& k) const;
+                                                  const analytic::StiffnessMatrix& convention,
+                                                  analytic::StiffnessMatrix& k) const;
   [[nodiscard]] nlohmann::json fe_block(casefile::StudyModel model, const StudyPose& pose,
                                         const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
-                                        const std::string& vtk_path, core::Matrix6& k) const;
+                                        const std::string& vtk_path, analytic::StiffnessMatrix& k) const;
 
   casefile::CaseFile case_;
   analytic::ModelConstants paper_;

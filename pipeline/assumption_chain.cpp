@@ -30,10 +30,8 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   // An FE step of case `k` (the case itself, or it with other [physical] values).
   auto fe_step_of = [&](const casefile::CaseFile& k, casefile::FeSpec spec, std::string label, std::string assumption,
                         std::string relative_to = {}) {
-    const auto fe = evaluate_fe(k, spec, state, convention.reference_point_m);
     chain.push_back({std::move(label), std::move(assumption), std::move(relative_to),
-                     analytic::homogenise(fe->condensation.stiffness, convention.homogenisation,
-                                          convention.characteristic_length_m)});
+                     evaluate_fe(k, spec, state, convention)->stiffness.k});
   };
   auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption, std::string relative_to = {}) {
     fe_step_of(c, std::move(spec), std::move(label), std::move(assumption), std::move(relative_to));

@@ -61,7 +61,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
   require_fe_beam_sensitivity(c, fe);
-  const auto ev = evaluate_case_fe(c, fe, state, an.stiffness.reference_point_m);
+  const auto ev = evaluate_case_fe(c, fe, state, an.stiffness);
   m.method = fmt::format(
       "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: exact element "
       "derivatives for the physical inputs; for the architecture (a, l1, l, L, b, D0) with the constraints' "

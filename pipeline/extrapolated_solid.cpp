@@ -37,7 +37,7 @@ ExtrapolatedSolidLeg evaluate_extrapolated_solid_reduced(const casefile::CaseFil
     level.solid.element_size_m = out.element_sizes_m[l];
     std::unique_ptr<FeEvaluation> ev;
     try {
-      ev = evaluate_fe(c, level, state, convention.reference_point_m);
+      ev = evaluate_fe(c, level, state, convention);
     } catch (const mesh::GmshError& e) {
       // The coarse levels are the likely ones: h r^2 may exceed what the tube's wall can take.
       throw casefile::CaseError(fmt::format(
@@ -47,8 +47,7 @@ ExtrapolatedSolidLeg evaluate_extrapolated_solid_reduced(const casefile::CaseFil
           c.path, out.element_sizes_m[l] * 1e3, l + 1, 2 - l, fe.solid.element_size_m * 1e3, ratio, e.what()));
     }
     out.dofs[l] = static_cast<std::int64_t>(ev->analysis->dofs().size());
-    levels[l] =
-        analytic::homogenise(ev->condensation.stiffness, convention.homogenisation, convention.characteristic_length_m);
+    levels[l] = ev->stiffness.k;
   }
   out.stiffness = fem::extrapolate_stiffness(levels, ratio, band);
   return out;

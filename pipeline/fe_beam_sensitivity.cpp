@@ -4,6 +4,7 @@
 
 #include "analytic/jacobians.hpp"
 #include "casefile/case_error.hpp"
+#include "core/assert.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/inverse_kinematics_tangent.hpp"
 #include "pipeline/case_sensitivity.hpp"
@@ -108,8 +109,9 @@ FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const ca
   }
   FeBeamDerivatives out;
   const double a = convention.characteristic_length_m;
-  out.stiffness = convention;
-  out.stiffness.k = analytic::homogenise(ev.condensation.stiffness, convention.homogenisation, a);
+  PKM_ASSERT(ev.stiffness.reference_point_m == convention.reference_point_m,
+             "the FE leg was condensed at another point than the convention's");
+  out.stiffness = analytic::in_convention_of(ev.condensation.stiffness, convention);
   for (std::size_t k = 0; k < out.dk.size(); ++k) {
     out.dk[k] = analytic::homogenise(d.dk[k], convention.homogenisation, a);
   }

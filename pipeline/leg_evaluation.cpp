@@ -38,8 +38,9 @@ mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vecto
 }
 
 std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
-                                          const geometry::LegState& state, const Eigen::Vector3d& reference_point_m,
+                                          const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
                                           std::ostream* log) {
+  const Eigen::Vector3d& reference_point_m = convention.reference_point_m;
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& what) {
     if (log == nullptr) return;
@@ -87,6 +88,7 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   }
   r->unit_loads = r->analysis->solve(cases);
   r->condensation = r->analysis->condense(r->leg.reference_node);
+  r->stiffness = analytic::in_convention_of(r->condensation.stiffness, convention);
   r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say("solved and condensed to the 6x6 stiffness at the reference node");
   return r;
@@ -94,9 +96,9 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
 
 std::unique_ptr<FeEvaluation> evaluate_case_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                                const geometry::LegState& state,
-                                               const Eigen::Vector3d& reference_point_m, std::ostream* log) {
+                                               const analytic::StiffnessMatrix& convention, std::ostream* log) {
   try {
-    return evaluate_fe(c, fe, state, reference_point_m, log);
+    return evaluate_fe(c, fe, state, convention, log);
   } catch (const core::Error& e) {
     if (e.kind() != core::ErrorKind::numerical) throw;
     const auto props = fe_properties(c);

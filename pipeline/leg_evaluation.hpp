@@ -5,6 +5,7 @@
 #include <memory>
 #include <ostream>
 
+#include "analytic/stiffness_matrix.hpp"
 #include "casefile/case_file.hpp"
 #include "fem/static_analysis.hpp"
 #include "mesh/leg_beam_model.hpp"
@@ -23,19 +24,22 @@ namespace pkm::pipeline {
 struct FeEvaluation {
   mesh::LegFeModel leg;
   std::unique_ptr<fem::StaticAnalysis> analysis;
-  fem::StaticSolution unit_loads;  ///< the six unit wrenches at the reference node (Fx..Mz)
-  fem::Condensation condensation;  ///< K about the reference point, physical units, frame O
-  double seconds = 0.0;            ///< build + solve + condense
+  fem::StaticSolution unit_loads;       ///< the six unit wrenches at the reference node (Fx..Mz)
+  fem::Condensation condensation;       ///< K about the reference point, physical units, frame O
+  analytic::StiffnessMatrix stiffness;  ///< the same K in the convention asked for (comparable with the analytic K)
+  double seconds = 0.0;                 ///< build + solve + condense
 };
 
 /// Builds and solves the FE model of `state` as the case's [fe] says, with the wrench
-/// applied at `reference_point_m`. `fe` overrides the case's [fe] (the CLI's --fe, --theory).
-/// Throws casefile::CaseError for an FE variant that does not exist yet, fem/mesh errors otherwise.
-/// With `log`, each stage (meshing, assembly and factorization, solves) is announced and
-/// timed there as a plain line: the solid leg takes seconds to minutes.
+/// applied at convention.reference_point_m; `stiffness` is K in `convention` (in_convention_of:
+/// an analytic K passed as `convention` gives an FE K to compare it with entry by entry; a
+/// default StiffnessMatrix, the physical K about the origin). `fe` overrides the case's [fe] (the CLI's --fe,
+/// --theory). Throws casefile::CaseError for an FE variant that does not exist yet, fem/mesh errors otherwise. With
+/// `log`, each stage (meshing, assembly and factorization, solves) is announced and timed there as a plain line: the
+/// solid leg takes seconds to minutes.
 [[nodiscard]] std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                                         const geometry::LegState& state,
-                                                        const Eigen::Vector3d& reference_point_m,
+                                                        const analytic::StiffnessMatrix& convention,
                                                         std::ostream* log = nullptr);
 
 /// evaluate_fe for a command about one case: a numerical failure of the FE model (a singular
@@ -43,7 +47,7 @@ struct FeEvaluation {
 /// and names the [physical] stiffnesses the model was built from.
 [[nodiscard]] std::unique_ptr<FeEvaluation> evaluate_case_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                                              const geometry::LegState& state,
-                                                             const Eigen::Vector3d& reference_point_m,
+                                                             const analytic::StiffnessMatrix& convention,
                                                              std::ostream* log = nullptr);
 
 }  // namespace pkm::pipeline

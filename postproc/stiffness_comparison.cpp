@@ -51,6 +51,16 @@ EigenComparison compare_eigen(const Matrix6& fe, const Matrix6& analytic) {
 }
 }  // namespace
 
+StiffnessComparison compare_stiffness(const analytic::StiffnessMatrix& fe, const analytic::StiffnessMatrix& analytic,
+                                      const ComparisonOptions& options) {
+  if (!analytic::same_convention(fe, analytic)) {
+    throw core::Error(core::ErrorKind::internal,
+                      "compare_stiffness: the two stiffnesses are in different conventions (reference point, "
+                      "homogenisation, a or units)");
+  }
+  return compare_stiffness(fe.k, analytic.k, options);
+}
+
 StiffnessComparison compare_stiffness(const Matrix6& fe, const Matrix6& analytic, const ComparisonOptions& options) {
   validate(options);
   StiffnessComparison c;

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+
+#include "analytic/stiffness_matrix.hpp"
 #include "core/matrix6.hpp"
 
 namespace pkm::postproc {
@@ -60,6 +62,12 @@ struct StiffnessComparison {
 [[nodiscard]] Eigen::Matrix<double, 6, 1> symmetric_eigenvalues(const Matrix6& k);
 
 [[nodiscard]] StiffnessComparison compare_stiffness(const Matrix6& fe, const Matrix6& analytic,
+                                                    const ComparisonOptions& options = {});
+/// The same for two stiffnesses that carry their conventions: they must be expressed in the same
+/// one (analytic::same_convention), or the comparison is refused (an internal error: the
+/// pipeline puts every model in the analytic model's convention before comparing).
+[[nodiscard]] StiffnessComparison compare_stiffness(const analytic::StiffnessMatrix& fe,
+                                                    const analytic::StiffnessMatrix& analytic,
                                                     const ComparisonOptions& options = {});
 
 /// Axis names of the 6 entries, in order (x, y, z, u, v, w).

@@ -22,7 +22,7 @@ void run_leg(benchmark::State& state, const std::function<void(pkm::casefile::Fe
   adjust(fe);
   long long dofs = 0;
   for (auto _ : state) {
-    auto r = pkm::pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+    auto r = pkm::pipeline::evaluate_fe(c, fe, st, pkm::analytic::StiffnessMatrix{});
     dofs = r->analysis->dofs().size();
     benchmark::DoNotOptimize(r->condensation.stiffness);
   }
@@ -73,8 +73,9 @@ void BM_ReducedLegPose(benchmark::State& state) {
     const auto c = pkm::casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml");
     pkm::casefile::FeSpec fe = c.fe;
     reduced(fe);
-    (void)pkm::pipeline::evaluate_fe(
-        c, fe, pkm::geometry::inverse_kinematics(c.mechanism, pkm::casefile::resolve_pose(c)), Eigen::Vector3d::Zero());
+    (void)pkm::pipeline::evaluate_fe(c, fe,
+                                     pkm::geometry::inverse_kinematics(c.mechanism, pkm::casefile::resolve_pose(c)),
+                                     pkm::analytic::StiffnessMatrix{});
   }
   run_leg(state, reduced);
 }

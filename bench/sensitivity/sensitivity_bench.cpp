@@ -71,15 +71,14 @@ int main(int argc, char** argv) {
     const auto state = geometry::inverse_kinematics(c.mechanism, pose);
     const auto k = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
     const analytic::StiffnessMatrix convention = analytic::evaluate_stiffness(k, state).stiffness;
-    const auto ref = convention.reference_point_m;
     const int n = 40;
     const double t_eval = seconds_per_call(n, [&](int) {
-      const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
+      const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
       const auto ix = analytic::stiffness_indices(ev->condensation.stiffness);
       sink += ix.compliance_trace;
     });
     const double t_deriv = seconds_per_call(n, [&](int) {
-      const auto ev = pipeline::evaluate_fe(c, fe, state, ref);
+      const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
       const auto d = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
       const auto rs = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
       sink += rs.back().derivative[0];

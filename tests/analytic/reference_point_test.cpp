@@ -1,5 +1,6 @@
 // The change of reference point (adjoint map) against a direct evaluation of the model
-// about the other point, and the invariance of the energy of a rigid displacement.
+// about the other point, the invariance of the energy of a rigid displacement, and a physical
+// stiffness put in a model's convention.
 #include <gtest/gtest.h>
 
 #include "analytic/stiffness_model.hpp"
@@ -55,6 +56,42 @@ TEST(ReferencePoint, HomogenisationRoundTrips) {
   EXPECT_DOUBLE_EQ(d(0, 0), k(0, 0));
   EXPECT_DOUBLE_EQ(d(0, 3), k(0, 3) * 2.0);
   EXPECT_DOUBLE_EQ(d(4, 5), k(4, 5) * 4.0);
+}
+
+TEST(ReferencePoint, APhysicalStiffnessTakesTheConventionOfTheModelEvaluatedInIt) {
+  // The model evaluated in physical units about a point, then put in the convention of the same
+  // model evaluated homogenised about that point, equals the latter (the FE leg's path).
+  for (const auto& st : testing::random_states(geometry::Configuration::I, 20, 5)) {
+    for (auto rp : {ReferencePoint::origin, ReferencePoint::platform_centre, ReferencePoint::end_link_tip}) {
+      const StiffnessMatrix physical =
+          evaluate_stiffness(constants(ModelKind::paper, rp, Homogenisation::none), st).stiffness;
+      for (auto h : {Homogenisation::divide, Homogenisation::multiply}) {
+        const StiffnessMatrix like = evaluate_stiffness(constants(ModelKind::paper, rp, h), st).stiffness;
+        const StiffnessMatrix k = in_convention_of(physical.k, like);
+        EXPECT_TRUE(same_convention(k, like));
+        EXPECT_LE((k.k - like.k).cwiseAbs().maxCoeff(), 1e-12 * like.k.cwiseAbs().maxCoeff());
+      }
+    }
+  }
+}
+
+TEST(ReferencePoint, TheConsistentCounterpartSharesThePapersConventionOnlyThere) {
+  const auto st = testing::random_states(geometry::Configuration::I, 1, 11).front();
+  ModelOptions o = default_options(ModelKind::paper);
+  o.reference_point = ReferencePoint::platform_centre;
+  const auto paper = evaluate_stiffness(resolve_constants(PhysicalParameters{}, o, 0.28), st).stiffness;
+  const auto consistent =
+      evaluate_stiffness(resolve_constants(PhysicalParameters{}, consistent_counterpart(o), 0.28), st).stiffness;
+  EXPECT_TRUE(same_convention(paper, consistent));
+  StiffnessMatrix other = consistent;
+  other.homogenisation = Homogenisation::none;
+  EXPECT_FALSE(same_convention(paper, other));
+  other = consistent;
+  other.reference_point_m.z() += 1e-9;
+  EXPECT_FALSE(same_convention(paper, other));
+  other = consistent;
+  other.characteristic_length_m *= 2.0;
+  EXPECT_FALSE(same_convention(paper, other));
 }
 
 }  // namespace

@@ -77,7 +77,8 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
     for (std::size_t i = 0; i < 3; ++i) q.q[i] = r["q"][i].get<double>();
     const auto state = geometry::inverse_kinematics(c.mechanism, q);
     const auto& rp = r["convention"]["reference_point_m"];
-    const Eigen::Vector3d reference(rp[0].get<double>(), rp[1].get<double>(), rp[2].get<double>());
+    analytic::StiffnessMatrix about;  // physical, about the record's point (homogenised below by hand)
+    about.reference_point_m = {rp[0].get<double>(), rp[1].get<double>(), rp[2].get<double>()};
     Vector6 h;
     h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
     std::array<Vector6, 3> levels;
@@ -85,7 +86,7 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
       casefile::FeSpec fe = c.fe;
       fe.discretisation = casefile::FeDiscretisation::solid_reduced;
       fe.solid.element_size_m = sizes_m[l];
-      const auto ev = pipeline::evaluate_fe(c, fe, state, reference);
+      const auto ev = pipeline::evaluate_fe(c, fe, state, about);
       const Matrix6 k = h.asDiagonal() * ev->condensation.stiffness * h.asDiagonal();
       levels[l] = test::ascending_eigenvalues(k);
       for (int i = 0; i < 6; ++i) {

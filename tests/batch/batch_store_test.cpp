@@ -126,7 +126,7 @@ TEST(BatchStore, RecordEqualsDirectEvaluationOfThePose) {
     o.model = analytic::ModelKind::paper;
     const auto an =
         analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m), state);
-    const auto fe = pipeline::evaluate_fe(c, c.fe, state, an.stiffness.reference_point_m);
+    const auto fe = pipeline::evaluate_fe(c, c.fe, state, an.stiffness);
     const auto fe_k = analytic::homogenise(fe->condensation.stiffness, an.stiffness.homogenisation,
                                            an.stiffness.characteristic_length_m);
     const auto& r = records.at(p.key);

@@ -38,7 +38,7 @@ postproc::StiffnessComparison compare_consistent(const casefile::CaseFile& c, co
   casefile::FeSpec fe = c.fe;
   fe.beam_theory = fem::BeamTheory::EulerBernoulli;
   fe.joint_springs = mesh::JointRepresentation::along_link;
-  const auto r = pipeline::evaluate_fe(c, fe, st, an.stiffness.reference_point_m);
+  const auto r = pipeline::evaluate_fe(c, fe, st, an.stiffness);
   EXPECT_LT(r->condensation.symmetry_error, 1e-12);  // the compliance the six solves produce
   const auto k = analytic::homogenise(r->condensation.stiffness, an.stiffness.homogenisation,
                                       an.stiffness.characteristic_length_m);

@@ -523,7 +523,7 @@ TEST_F(JointSuperelement, TheLegTakesTheJointStiffnessFilesMatricesWhenTheCaseSa
   const auto c = casefile::load_case(
       case_path, {"fe.joint_springs=\"bonded_solids\"", "fe.joint_matrices=\"joint_stiffness_file\""});
   const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
-  const Matrix6 from_file = pipeline::evaluate_fe(c, c.fe, st, Eigen::Vector3d::Zero())->condensation.stiffness;
+  const Matrix6 from_file = pipeline::evaluate_fe(c, c.fe, st, analytic::StiffnessMatrix{})->condensation.stiffness;
 
   mesh::LegFeProperties props = pipeline::fe_properties(c);
   EXPECT_EQ(props.s_joint_stiffness_n_per_m, file.ksp.value_n_per_m);
@@ -546,7 +546,7 @@ TEST_F(JointSuperelement, TheLegTakesTheJointStiffnessFilesMatricesWhenTheCaseSa
       casefile::load_case(case_path, {"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
                                       "joints.mesh.interface_element_size_mm=1.5"});
   const Matrix6 condensed =
-      pipeline::evaluate_fe(itself, itself.fe, st, Eigen::Vector3d::Zero())->condensation.stiffness;
+      pipeline::evaluate_fe(itself, itself.fe, st, analytic::StiffnessMatrix{})->condensation.stiffness;
   EXPECT_LT(max_relative_difference(from_file, condensed), 1e-8);
 
   // A study's content hash covers the file's matrices when the leg takes them, not otherwise.

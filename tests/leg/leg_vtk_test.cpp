@@ -32,7 +32,7 @@ TEST(LegVtk, RoundTripThroughVtkXmlReader) {
   const auto st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
   casefile::FeSpec fe = c.fe;
   fe.beam_theory = fem::BeamTheory::EulerBernoulli;
-  const auto r = pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+  const auto r = pipeline::evaluate_fe(c, fe, st, analytic::StiffnessMatrix{});
   const auto dir = pkm::testing::fresh_temp_folder("leg-vtk");
   const std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
   const std::string path = (dir / "leg.vtu").string();

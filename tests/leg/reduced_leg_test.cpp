@@ -303,7 +303,7 @@ TEST(ReducedLegChain, TheSolidStepIsTheReducedLegAndTheJointStepsAreMeasuredFrom
   const auto conv =
       analytic::evaluate_stiffness(analytic::resolve_constants(c.physical, paper, c.mechanism.platform_side_m), st)
           .stiffness;
-  const auto ev = pipeline::evaluate_fe(c, fe, st, conv.reference_point_m);
+  const auto ev = pipeline::evaluate_fe(c, fe, st, conv);
   Eigen::Matrix<double, 6, 1> h;
   h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
   const Matrix6 direct = h.asDiagonal() * ev->condensation.stiffness * h.asDiagonal();

@@ -38,7 +38,7 @@ struct Leg {
   geometry::LegState st = geometry::inverse_kinematics(c.mechanism, casefile::resolve_pose(c));
   // Homogenised about O, as the paper's K10 (entries of one unit, eigenvalues comparable).
   Matrix6 k(const casefile::FeSpec& fe) const {
-    const auto r = pipeline::evaluate_fe(c, fe, st, Eigen::Vector3d::Zero());
+    const auto r = pipeline::evaluate_fe(c, fe, st, analytic::StiffnessMatrix{});
     return analytic::homogenise(r->condensation.stiffness, analytic::Homogenisation::divide,
                                 c.mechanism.platform_side_m);
   }
@@ -72,7 +72,7 @@ TEST(SolidLeg, ConvergedEigenvaluesMatchTheTimoshenkoBeamModelWithinOnePercent) 
 
 TEST(SolidLeg, VtkHoldsQuadraticTetrahedraWithStressAndVonMises) {
   const Leg leg;
-  const auto r = pipeline::evaluate_fe(leg.c, leg.solid(6e-3), leg.st, Eigen::Vector3d::Zero());
+  const auto r = pipeline::evaluate_fe(leg.c, leg.solid(6e-3), leg.st, analytic::StiffnessMatrix{});
   const auto path = (std::filesystem::temp_directory_path() / "pkmfem_solid_leg_test.vtu").string();
   const std::vector<std::string> names(postproc::kUnitLoadNames.begin(), postproc::kUnitLoadNames.end());
   postproc::write_leg_vtu(path, r->leg, *r->analysis, r->unit_loads, names, "about O");

@@ -1,9 +1,11 @@
 // postproc::compare_stiffness on hand-made matrices: verdicts, and a finite relative
-// difference where the analytic entry is exactly zero but the FE one is not.
+// difference where the analytic entry is exactly zero but the FE one is not; two matrices in
+// different conventions are not compared.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
 namespace pkm::postproc {
@@ -29,6 +31,22 @@ TEST(StiffnessComparison, ExactZeroAnalyticEntryGivesAFiniteLargeDifference) {
   EXPECT_FALSE(e34.agrees);
   EXPECT_TRUE(std::isfinite(c.max_relative_difference));
   EXPECT_EQ(c.disagreeing_entries, 2);
+}
+
+TEST(StiffnessComparison, MatricesInDifferentConventionsAreNotCompared) {
+  analytic::StiffnessMatrix an;
+  an.k = Matrix6::Identity() * 1e8;
+  an.homogenisation = analytic::Homogenisation::divide;
+  an.characteristic_length_m = 0.28;
+  analytic::StiffnessMatrix fe = an;
+  EXPECT_TRUE(compare_stiffness(fe, an).all_agree());
+  fe.homogenisation = analytic::Homogenisation::none;  // the same entries, another meaning
+  try {
+    (void)compare_stiffness(fe, an);
+    ADD_FAILURE() << "compared across conventions";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.kind(), core::ErrorKind::internal) << e.what();
+  }
 }
 
 }  // namespace

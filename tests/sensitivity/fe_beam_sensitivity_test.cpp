@@ -175,7 +175,7 @@ TEST(FeBeamSensitivity, AdjointEqualsDirectDifferentiation) {
     const auto state = casefile::resolve_state(c);
     casefile::FeSpec fe = c.fe;
     fe.discretisation = casefile::FeDiscretisation::beam;
-    const auto ev = pipeline::evaluate_fe(c, fe, state, Eigen::Vector3d::Zero());
+    const auto ev = pipeline::evaluate_fe(c, fe, state, analytic::StiffnessMatrix{});
     const InputValues v = pipeline::case_inputs(c);
     const auto adj = fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, v);
     const fem::DofMap dofs(ev->leg.model);
