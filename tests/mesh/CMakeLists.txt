@@ -7,3 +7,4 @@ pkm_add_test(NAME mesh_ccx_crosscheck_test SOURCES ccx_crosscheck_test.cpp LIBS 
 # Slow: libgmsh leaks inside its surface mesher, which LeakSanitizer reports (the sanitizer
 # build runs the fast tests only).
 pkm_add_test(NAME mesh_superelement_cache_test SOURCES superelement_cache_test.cpp LIBS pkm::mesh LABELS slow)
+pkm_add_test(NAME mesh_leg_beam_model_test SOURCES leg_beam_model_test.cpp LIBS pkm::mesh pkm::fem pkm::geometry)

@@ -1,7 +1,7 @@
-pkm_add_test(NAME leg_tests SOURCES leg_beam_model_test.cpp LIBS pkm::mesh pkm::fem pkm::geometry)
-pkm_add_test(NAME fe_vs_analytic_tests SOURCES fe_vs_analytic_test.cpp leg_vtk_test.cpp
-  LIBS pkm::pipeline pkm::casefile pkm::analytic pkm::postproc pkm::mesh pkm::fem pkm::geometry
-       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# Tests of pkm::pipeline: the leg at a pose through the FE pipeline (beam, solid, reduced solid,
+# joint solids) against the virtual-work model, closed forms and the assembled alternatives.
+pkm_add_test(NAME fe_vs_analytic_tests SOURCES fe_vs_analytic_test.cpp
+  LIBS pkm::pipeline pkm::casefile pkm::analytic pkm::postproc pkm::mesh pkm::fem pkm::geometry)
 pkm_add_test(NAME solid_leg_tests SOURCES solid_leg_test.cpp
   LIBS pkm::pipeline pkm::casefile pkm::analytic pkm::postproc pkm::mesh pkm::fem pkm::geometry
        VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS slow)
