@@ -13,6 +13,7 @@
 
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
+#include "apps/joint_value_json.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
@@ -337,23 +338,14 @@ nlohmann::json result_json(const Summary& s) {
     }
     joints.push_back({{"joint", mesh::name(j->joint)}, {"levels", levels}, {"directions", dirs}});
   }
-  auto value = [](const casefile::JointStiffnessValue& v, double paper) {
-    return json{{"value_n_per_m", v.value_n_per_m},
-                {"joint", mesh::name(mesh::joint_of(v.direction))},
-                {"direction", mesh::name(v.direction)},
-                {"value_source", v.value_source},
-                {"meaning", v.meaning},
-                {"paper_n_per_m", paper},
-                {"ratio_to_paper", v.value_n_per_m / paper}};
-  };
   const auto& k = *s.k10;
   return {{"interface", s.file->interface_model},
           {"levels", s.x->levels},
           {"refinement_ratio", s.x->refinement_ratio},
           {"joints", joints},
           {"contact", contact_json(s)},
-          {"ksp", value(s.file->ksp, joints::kPaperKsp)},
-          {"krp", value(s.file->krp, joints::kPaperKrp)},
+          {"ksp", joint_value_json(s.file->ksp, joints::kPaperKsp)},
+          {"krp", joint_value_json(s.file->krp, joints::kPaperKrp)},
           {"k10",
            {{"convention", "configuration I home, paper model, default options (homogenised: divide, origin)"},
             {"paper", postproc::matrix_json(k.paper)},

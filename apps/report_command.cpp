@@ -9,6 +9,7 @@
 
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
+#include "apps/joint_value_json.hpp"
 #include "batch/result_store.hpp"
 #include "casefile/joint_stiffness_file.hpp"
 #include "joints/joint_k10_change.hpp"
@@ -32,15 +33,6 @@ struct ReportCliOptions {
 // Ksp and Krp, against the paper's, and each direction's refinement levels.
 nlohmann::json joint_extraction_json(const std::string& path) {
   const casefile::JointStiffnessFile f = casefile::read_joint_stiffness_file(path);
-  auto value = [](const casefile::JointStiffnessValue& v, double paper) {
-    return nlohmann::json{{"value_n_per_m", v.value_n_per_m},
-                          {"joint", mesh::name(mesh::joint_of(v.direction))},
-                          {"direction", mesh::name(v.direction)},
-                          {"value_source", v.value_source},
-                          {"meaning", v.meaning},
-                          {"paper_n_per_m", paper},
-                          {"ratio_to_paper", v.value_n_per_m / paper}};
-  };
   nlohmann::json j = {{"source", path},
                       {"interface", f.interface_model},
                       {"loading", f.loading},
@@ -48,8 +40,8 @@ nlohmann::json joint_extraction_json(const std::string& path) {
                       {"refinement_ratio", f.refinement_ratio},
                       {"case_file", f.case_file},
                       {"pkmfem_version", f.pkmfem_version},
-                      {"ksp", value(f.ksp, joints::kPaperKsp)},
-                      {"krp", value(f.krp, joints::kPaperKrp)},
+                      {"ksp", joint_value_json(f.ksp, joints::kPaperKsp)},
+                      {"krp", joint_value_json(f.krp, joints::kPaperKrp)},
                       {"directions", nlohmann::json::array()}};
   for (const auto& d : f.convergence) {
     j["directions"].push_back(
