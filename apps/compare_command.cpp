@@ -13,7 +13,6 @@
 #include "apps/superelement_option.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
-#include "casefile/case_stiffness.hpp"
 #include "core/atomic_file.hpp"
 #include "core/units.hpp"
 #include "geometry/errors.hpp"
@@ -22,6 +21,7 @@
 #include "mesh/reduced_leg_expansion.hpp"
 #include "pipeline/assumption_chain.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/pose_evaluation.hpp"
 #include "postproc/comparison_report.hpp"
 #include "postproc/leg_vtk.hpp"
 
@@ -104,21 +104,16 @@ void run_compare(const CompareCliOptions& o) {
       limit_violation(c.mechanism, state, {o.allow_limit_violations, c.pose.allow_limit_violations, c.path}, "compare");
   const std::string limit_note = violation.empty() ? "" : " — " + violation;
 
-  analytic::ModelOptions options = c.analytic;
-  if (!o.model.empty()) options.model = analytic::parse_model_kind(o.model);
-  analytic::validate(options);
-  if (options.units != analytic::UnitReading::si) {
-    throw casefile::CaseError(c.path + ": [analytic] units = \"" + analytic::to_string(options.units) +
-                              "\" is not SI; the FE model can only be compared in SI");
-  }
-  const auto constants = analytic::resolve_constants(c.physical, options, c.mechanism.platform_side_m);
-  const auto an = casefile::evaluate_case_stiffness(c, constants, state);
-
-  casefile::FeSpec fe = c.fe;
+  pipeline::PoseModels models{c.analytic, {c.fe}};
+  if (!o.model.empty()) models.analytic.model = analytic::parse_model_kind(o.model);
+  casefile::FeSpec& fe = models.fe.front();
   if (!o.fe.empty()) fe.discretisation = casefile::parse_discretisation(o.fe);
   if (!o.theory.empty()) fe.beam_theory = casefile::parse_beam_theory(o.theory);
   const bool solid = fe.discretisation != casefile::FeDiscretisation::beam;
-  const auto fe_eval = pipeline::evaluate_case_fe(c, fe, state, an.stiffness, solid ? &std::cerr : nullptr);
+  const pipeline::PoseEvaluation pose = pipeline::evaluate_pose(c, state, models, solid ? &std::cerr : nullptr);
+  const analytic::StiffnessResult& an = pose.analytic;
+  const analytic::ModelOptions& options = models.analytic;
+  const pipeline::FeEvaluation* fe_eval = pose.fe.front().get();
   postproc::ComparisonOptions co;
   co.relative_tolerance = o.tolerance;
   const auto cmp = postproc::compare_stiffness(fe_eval->stiffness, an.stiffness, co);

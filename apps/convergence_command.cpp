@@ -12,12 +12,12 @@
 #include "apps/pose_limits.hpp"
 #include "apps/superelement_option.hpp"
 #include "casefile/case_file.hpp"
-#include "casefile/case_stiffness.hpp"
 #include "core/atomic_file.hpp"
 #include "core/matrix6.hpp"
 #include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/pose_evaluation.hpp"
 
 namespace pkm::apps {
 
@@ -116,13 +116,14 @@ void run_convergence(const ConvergenceCliOptions& o) {
   const auto state = casefile::resolve_state(c);
   const std::string violation = limit_violation(
       c.mechanism, state, {o.allow_limit_violations, c.pose.allow_limit_violations, c.path}, "convergence");
-  const auto an = casefile::evaluate_case_stiffness(
-      c, analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m), state);
-  const auto& conv = an.stiffness;
+  // The analytic model and the Timoshenko beam leg the levels are measured against; the levels
+  // are then solved one by one in the same convention (solve_levels).
   casefile::FeSpec beam = c.fe;
   beam.discretisation = casefile::FeDiscretisation::beam;
   beam.beam_theory = fem::BeamTheory::Timoshenko;
-  const Matrix6 k_beam = pipeline::evaluate_case_fe(c, beam, state, conv)->stiffness.k;
+  const pipeline::PoseEvaluation pose = pipeline::evaluate_pose(c, state, {c.analytic, {beam}});
+  const analytic::StiffnessMatrix& conv = pose.convention();
+  const Matrix6 k_beam = pose.fe.front()->stiffness.k;
   const std::vector<Level> levels = solve_levels(o, c, state, conv);
 
   nlohmann::json j = json_envelope("convergence", o.cases);

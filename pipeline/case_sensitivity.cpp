@@ -11,6 +11,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/pose_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity/fe_beam_geometric_derivative.hpp"
 
@@ -56,19 +57,18 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   sensitivity::ModelSensitivity m;
   m.model = "fe_beam";
   m.convention = c.analytic;
-  const auto constants = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
-  const auto an = casefile::evaluate_case_stiffness(c, constants, state);
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
   require_fe_beam_sensitivity(c, fe);
-  const auto ev = evaluate_case_fe(c, fe, state, an.stiffness);
+  const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
+  const FeEvaluation* ev = pose.fe.front().get();
   m.method = fmt::format(
       "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: exact element "
       "derivatives for the physical inputs; for the architecture (a, l1, l, L, b, D0) with the constraints' "
       "derivative, dK U and dT U_r by central differences (h = {:g} p) of the leg rebuilt on the same mesh; {}; in "
       "the {} model's convention",
       sensitivity::kGeometricRelativeStep, casefile::describe(fe), analytic::to_string(c.analytic.model));
-  auto d = fe_beam_case_derivatives(c, fe, state, *ev, an.stiffness, hold);
+  auto d = fe_beam_case_derivatives(c, fe, state, *ev, pose.convention(), hold);
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "analytic/stiffness_model.hpp"
+#include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "fem/static_analysis.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -15,6 +16,7 @@
 #include "pipeline/assumption_chain.hpp"
 #include "pipeline/joint_solids.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/pose_evaluation.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
 namespace pkm {
@@ -86,6 +88,41 @@ TEST(FeVsAnalytic, EulerBernoulliBeamModelIsTheConsistentModelAtRandomFeasiblePo
       expect_agreement(compare_consistent(c, st), std::string(name) + " random pose " + std::to_string(i));
     }
   }
+}
+
+TEST(FeVsAnalytic, EvaluatePoseGivesEveryFeLegInTheAnalyticModelsConvention) {
+  // config1_home: homogenised by division about the case's reference point. Each FE leg's K is
+  // its physical condensation homogenised here by hand; the consistent model agrees with the
+  // Euler-Bernoulli leg.
+  const auto c = shipped("config1_home.toml");
+  const auto st = casefile::resolve_state(c);
+  pipeline::PoseModels models{c.analytic, {c.fe, c.fe}};
+  models.analytic.model = analytic::ModelKind::consistent;
+  models.analytic.actuation_combination = analytic::ActuationCombination::series;
+  models.analytic.drive_compliance_sign = analytic::DriveComplianceSign::signed_projection;
+  models.analytic.actuation_row_scaling = analytic::ActuationRowScaling::inverse_projection;
+  models.fe[0].beam_theory = fem::BeamTheory::EulerBernoulli;
+  models.fe[0].joint_springs = mesh::JointRepresentation::along_link;
+  models.fe[1].beam_theory = fem::BeamTheory::Timoshenko;
+  const auto pose = pipeline::evaluate_pose(c, st, models);
+  ASSERT_EQ(pose.fe.size(), 2U);
+  ASSERT_NE(pose.convention().homogenisation, analytic::Homogenisation::none);
+  for (const auto& ev : pose.fe) {
+    EXPECT_TRUE(analytic::same_convention(ev->stiffness, pose.convention()));
+    const double a = pose.convention().characteristic_length_m;
+    core::Matrix6 by_hand = ev->condensation.stiffness;
+    by_hand.topRightCorner<3, 3>() /= a;
+    by_hand.bottomLeftCorner<3, 3>() /= a;
+    by_hand.bottomRightCorner<3, 3>() /= a * a;
+    EXPECT_LE((ev->stiffness.k - by_hand).cwiseAbs().maxCoeff(), 1e-15 * by_hand.cwiseAbs().maxCoeff());
+  }
+  postproc::ComparisonOptions co;
+  co.relative_tolerance = 1e-6;
+  co.significance = 1e-6;
+  expect_agreement(postproc::compare_stiffness(pose.fe[0]->stiffness, pose.analytic.stiffness, co), "config1_home");
+  // The FE legs cannot be compared in millimetre lengths: refused before any FE solve.
+  models.analytic.units = analytic::UnitReading::millimetre_lengths;
+  EXPECT_THROW((void)pipeline::evaluate_pose(c, st, models), casefile::CaseError);
 }
 
 TEST(FeVsAnalytic, TheAssumptionChainLinksThePaperModelToTheFeModelStepByStep) {
