@@ -386,7 +386,13 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
     }
     timings[name] = seconds_since(tm);
   }
-  r["comparisons"] = comparisons_json(fe_results, analytic_results, case_.study->compare_tolerance);
+  try {
+    r["comparisons"] = comparisons_json(fe_results, analytic_results, case_.study->compare_tolerance);
+  } catch (...) {  // two models in different conventions (a defect of pkmfem's): recorded, not lost
+    ++attempted;
+    ++failed;
+    r["errors"].push_back(current_error("comparisons"));
+  }
   r["status"] = failed == 0 ? "ok" : failed == attempted ? "failed" : "partial";
   timings["total"] = seconds_since(t0);
   r["timings"] = timings;

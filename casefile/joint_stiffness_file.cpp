@@ -369,7 +369,8 @@ JointContactCurveRecord read_contact_curve(TableReader& k, mesh::JointDirection 
     const std::vector<double> v = k.numbers(col.key, m);
     for (std::size_t i = 0; i < m; ++i) {
       if (col.number == nullptr && !(v[i] >= 0.0 && v[i] == std::floor(v[i]) && v[i] < 2e9))
-        throw CaseError(fmt::format("{}: value {} is not a count (a whole number >= 0)", k.where(col.key), v[i]));
+        throw CaseError(
+            fmt::format("{}: value {} is not a count (a whole number from 0 to 2e9)", k.where(col.key), v[i]));
       auto& st = cr.steps[i];
       if (col.number != nullptr)
         st.*col.number = v[i];

@@ -120,7 +120,7 @@ struct JointStiffnessFile {
   std::vector<JointMatrixRecord> matrices;              ///< version 4: spherical, revolute; empty before
 };
 
-/// The direction names of each joint, in the file's [convergence.<joint>_<direction>] order.
+/// The directions of both joints, in the file's [convergence.<joint>_<direction>] order.
 [[nodiscard]] const std::vector<mesh::JointDirection>& joint_direction_keys();
 
 /// Writes `f` atomically (temporary + rename). Throws std::runtime_error naming the path.

@@ -163,7 +163,9 @@ JointsSpec parse_joints(TableReader r) {
     s.refinement_ratio = *v;
   }
   using mesh::JointType;
-  if (auto d = r.optional_string("ksp_direction", mesh::direction_names(JointType::spherical)))
+  // Ksp's names with the default first, as the message lists them.
+  if (auto d = r.optional_string("ksp_direction", {mesh::name(mesh::JointDirection::spherical_axial),
+                                                   mesh::name(mesh::JointDirection::spherical_radial)}))
     s.ksp_direction = *mesh::find_direction(JointType::spherical, *d);
   if (auto d = r.optional_string("krp_direction", mesh::direction_names(JointType::revolute))) {
     s.krp_direction = *mesh::find_direction(JointType::revolute, *d);

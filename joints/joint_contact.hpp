@@ -152,7 +152,7 @@ struct ContactStatusPoints {
 
 /// One direction's load-deflection curve.
 struct JointContactCurve {
-  std::string direction_name;
+  std::string direction_name;               ///< a label for messages and tables (the extraction's: mesh::name)
   fem::Vec3 direction = fem::Vec3::Zero();  ///< the unit load direction (signed)
   std::vector<ContactLoadStep> steps;
   double bonded_n_per_m = 0.0;            ///< the bonded stiffness with the same boundary conditions

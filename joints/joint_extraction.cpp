@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/assert.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "fem/richardson.hpp"
@@ -358,6 +359,9 @@ casefile::JointStiffnessFile joint_stiffness_file(const JointExtraction& x, cons
                                                   const std::string& case_path, const std::string& case_hash,
                                                   const std::string& version,
                                                   const std::vector<std::string>& overrides) {
+  PKM_ASSERT(mesh::joint_of(spec.ksp_direction) == mesh::JointType::spherical &&
+                 mesh::joint_of(spec.krp_direction) == mesh::JointType::revolute,
+             "Ksp is a direction of the S joint, Krp one of the R joint (casefile refuses others)");
   casefile::JointStiffnessFile f;
   const auto& s = direction(x.spherical, spec.ksp_direction);
   const auto& r = direction(x.revolute, spec.krp_direction);

@@ -111,7 +111,7 @@ struct JointMesh {
   /// {radial (x), axial (z)}; R joint {radial along the link (z), radial across the
   /// clevis (x), axial along the pin (y)}.
   std::vector<fem::Vec3> directions;
-  std::vector<JointDirection> direction_ids;  ///< the same directions' names (mesh/joint_names.hpp)
+  std::vector<JointDirection> direction_ids;  ///< which direction each is (names: mesh::name)
   int straightened_elements = 0;
 };
 

@@ -109,9 +109,8 @@ FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const ca
   }
   FeBeamDerivatives out;
   const double a = convention.characteristic_length_m;
-  PKM_ASSERT(ev.stiffness.reference_point_m == convention.reference_point_m,
-             "the FE leg was condensed at another point than the convention's");
-  out.stiffness = analytic::in_convention_of(ev.condensation.stiffness, convention);
+  PKM_ASSERT(analytic::same_convention(ev.stiffness, convention), "the FE leg was evaluated in another convention");
+  out.stiffness = ev.stiffness;
   for (std::size_t k = 0; k < out.dk.size(); ++k) {
     out.dk[k] = analytic::homogenise(d.dk[k], convention.homogenisation, a);
   }

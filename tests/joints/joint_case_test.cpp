@@ -199,7 +199,9 @@ TEST(JointsSection, BadInputNamesTheKeyAndTheValue) {
   e = err("[joints]\nrefinement = \"bisect\"\n");
   EXPECT_NE(e.find("[joints] refinement"), std::string::npos) << e;
   e = err("[joints]\nksp_direction = \"sideways\"\n");
-  EXPECT_NE(e.find("[joints] ksp_direction"), std::string::npos) << e;
+  EXPECT_NE(e.find("[joints] ksp_direction: value \"sideways\" is not one of: axial, radial"), std::string::npos) << e;
+  e = err("[joints]\nkrp_direction = \"radial\"\n");  // an S joint's direction
+  EXPECT_NE(e.find("is not one of: radial_along_link, radial_across_clevis, axial"), std::string::npos) << e;
   e = err("[joints.mesh]\ninterface_element_size_mm = 3.0\n");
   EXPECT_NE(e.find("[joints.mesh] interface_element_size_mm"), std::string::npos) << e;
   // A cross-key condition of mesh::validate: the neck wider than the ball.

@@ -1,4 +1,5 @@
-# Tests of pkm::mesh (the Gmsh tube mesher) and of pkm::fem on the meshed tube.
+# Tests of pkm::mesh: the joints' name tables, the beam leg's model builder, the Gmsh tube mesher
+# (and pkm::fem on the meshed tube), the Gmsh session state and the superelement cache.
 pkm_add_test(NAME mesh_joint_names_test SOURCES joint_names_test.cpp LIBS pkm::mesh)
 pkm_add_test(NAME mesh_tube_mesher_test SOURCES tube_mesher_test.cpp LIBS pkm::mesh Gmsh::Gmsh)
 pkm_add_test(NAME mesh_tube_cantilever_test SOURCES tube_cantilever_test.cpp LIBS pkm::mesh LABELS slow)

@@ -106,7 +106,7 @@ TEST(FeVsAnalytic, EvaluatePoseGivesEveryFeLegInTheAnalyticModelsConvention) {
   models.fe[1].beam_theory = fem::BeamTheory::Timoshenko;
   const auto pose = pipeline::evaluate_pose(c, st, models);
   ASSERT_EQ(pose.fe.size(), 2U);
-  ASSERT_NE(pose.convention().homogenisation, analytic::Homogenisation::none);
+  ASSERT_EQ(pose.convention().homogenisation, analytic::Homogenisation::divide);  // by hand below
   for (const auto& ev : pose.fe) {
     EXPECT_TRUE(analytic::same_convention(ev->stiffness, pose.convention()));
     const double a = pose.convention().characteristic_length_m;
