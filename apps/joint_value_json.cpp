@@ -6,7 +6,7 @@ nlohmann::json joint_value_json(const casefile::JointStiffnessValue& v, double p
   return nlohmann::json{{"value_n_per_m", v.value_n_per_m},
                         {"joint", mesh::name(mesh::joint_of(v.direction))},
                         {"direction", mesh::name(v.direction)},
-                        {"value_source", v.value_source},
+                        {"value_source", casefile::name(v.value_source)},
                         {"meaning", v.meaning},
                         {"paper_n_per_m", paper_n_per_m},
                         {"ratio_to_paper", v.value_n_per_m / paper_n_per_m}};

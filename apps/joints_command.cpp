@@ -104,7 +104,7 @@ postproc::TextTable estimates_table(const Summary& s) {
                                              : std::string("n/a");
     t.rows.push_back({mesh::name(mesh::joint_of(d.direction)), mesh::name(d.direction), order, extra,
                       fmt::format("{:.5e}", d.k_n_per_m.back()), fmt::format("{:.5e}", d.value_n_per_m()),
-                      d.value_source()});
+                      casefile::name(d.value_source())});
   }
   return t;
 }
@@ -116,8 +116,8 @@ std::string paper_lines(const Summary& s, bool md) {
       "{}Ksp = {:.4e} N/m ({} joint, {} direction, {}); paper 2.5e8 N/m; ratio extracted/paper {:.3f}\n"
       "{}Krp = {:.4e} N/m ({} joint, {} direction, {}); paper 0.8e8 N/m; ratio extracted/paper {:.3f}\n",
       b, f.ksp.value_n_per_m, mesh::name(mesh::joint_of(f.ksp.direction)), mesh::name(f.ksp.direction),
-      f.ksp.value_source, f.ksp.value_n_per_m / joints::kPaperKsp, b, f.krp.value_n_per_m,
-      mesh::name(mesh::joint_of(f.krp.direction)), mesh::name(f.krp.direction), f.krp.value_source,
+      casefile::name(f.ksp.value_source), f.ksp.value_n_per_m / joints::kPaperKsp, b, f.krp.value_n_per_m,
+      mesh::name(mesh::joint_of(f.krp.direction)), mesh::name(f.krp.direction), casefile::name(f.krp.value_source),
       f.krp.value_n_per_m / joints::kPaperKrp);
 }
 
@@ -334,7 +334,7 @@ nlohmann::json result_json(const Summary& s) {
                       {"observed_order", d.monotone ? json(d.observed_order) : json(nullptr)},
                       {"extrapolated", d.extrapolated},
                       {"value_n_per_m", d.value_n_per_m()},
-                      {"value_source", d.value_source()}});
+                      {"value_source", casefile::name(d.value_source())}});
     }
     joints.push_back({{"joint", mesh::name(j->joint)}, {"levels", levels}, {"directions", dirs}});
   }

@@ -52,7 +52,7 @@ nlohmann::json joint_extraction_json(const std::string& path) {
          {"k_n_per_m", d.k_n_per_m},
          {"observed_order", d.monotone ? nlohmann::json(d.observed_order) : nlohmann::json(nullptr)},
          {"value_n_per_m", d.value_n_per_m()},
-         {"value_source", d.value_source()}});
+         {"value_source", casefile::name(d.value_source())}});
   }
   return j;
 }

@@ -26,6 +26,24 @@ std::vector<mesh::JointDirection> joint_contact_direction_keys(int version) {
   return keys;
 }
 
+const char* name(ValueSource s) noexcept {
+  switch (s) {
+    case ValueSource::richardson:
+      return "richardson";
+    case ValueSource::finest:
+      return "finest";
+    case ValueSource::contact_secant:
+      return "contact_secant";
+    case ValueSource::contact_tangent:
+      return "contact_tangent";
+  }
+  return "?";
+}
+
+ValueSource contact_value_source(mesh::ContactMeasure m) noexcept {
+  return m == mesh::ContactMeasure::tangent ? ValueSource::contact_tangent : ValueSource::contact_secant;
+}
+
 const char* joint_freedom_names(mesh::JointType joint) noexcept {
   return joint == mesh::JointType::spherical ? "rx ry rz" : "ry";
 }
@@ -105,14 +123,14 @@ void write_value(std::ostream& o, const char* table, const char* replaces, const
   o << fmt::format("direction = {}\n", quoted(mesh::name(v.direction)));
   o << fmt::format(
       "value_source = {}  # richardson: extrapolated; finest: the finest level's k; contact_*: the contact measure\n",
-      quoted(v.value_source));
+      quoted(name(v.value_source)));
   o << fmt::format("meaning = {}\n\n", quoted(v.meaning));
 }
 
 // The value of one joint's table; `directions` are those the file's version and interface allow.
 JointStiffnessValue read_value(TableReader r, mesh::JointType joint,
                                const std::vector<mesh::JointDirection>& directions,
-                               const std::vector<std::string>& value_sources) {
+                               const std::vector<ValueSource>& value_sources) {
   JointStiffnessValue v;
   v.value_n_per_m = r.number("value_n_per_m");
   if (!(v.value_n_per_m > 0.0)) {
@@ -122,7 +140,11 @@ JointStiffnessValue read_value(TableReader r, mesh::JointType joint,
   std::vector<std::string> names;
   for (const auto d : directions) names.emplace_back(mesh::name(d));
   v.direction = *mesh::find_direction(joint, r.string("direction", names));
-  v.value_source = r.string("value_source", value_sources);
+  std::vector<std::string> source_names;
+  for (const auto s : value_sources) source_names.emplace_back(name(s));
+  const std::string source = r.string("value_source", source_names);
+  for (const auto s : value_sources)
+    if (source == name(s)) v.value_source = s;
   v.meaning = r.string("meaning");
   r.finish();
   return v;
@@ -151,7 +173,7 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
       if (c.monotone) o << fmt::format("observed_order = {:.17g}\n", c.observed_order);
       o << fmt::format("extrapolated = {}  # Richardson used: monotone and observed_order > 0\n",
                        c.extrapolated ? "true" : "false");
-      o << fmt::format("value_n_per_m = {:.17g}  # {}\n", c.extrapolated_n_per_m, c.value_source());
+      o << fmt::format("value_n_per_m = {:.17g}  # {}\n", c.extrapolated_n_per_m, name(c.value_source()));
     }
     for (const auto& m : f.matrices) {
       o << fmt::format(
@@ -236,8 +258,9 @@ void read_values(TableReader& r, JointStiffnessFile& f) {
                                                              : std::vector<std::string>{"bonded", "contact"});
   }
   const bool contact = f.interface_model == "contact";
-  const std::vector<std::string> sources = contact ? std::vector<std::string>{"contact_secant", "contact_tangent"}
-                                                   : std::vector<std::string>{"richardson", "finest"};
+  const std::vector<ValueSource> sources =
+      contact ? std::vector<ValueSource>{ValueSource::contact_secant, ValueSource::contact_tangent}
+              : std::vector<ValueSource>{ValueSource::richardson, ValueSource::finest};
   using mesh::JointType;
   f.ksp = read_value(required(r, "ksp"), JointType::spherical, mesh::directions_of(JointType::spherical), sources);
   std::vector<mesh::JointDirection> r_directions = mesh::directions_of(JointType::revolute);
@@ -414,9 +437,9 @@ JointContactCurveRecord read_contact_curve(TableReader& k, mesh::JointDirection 
 // Ksp and Krp are the measure of their direction's curve.
 void check_contact_values(const JointStiffnessFile& f, const std::string& path) {
   for (const auto* v : {&f.ksp, &f.krp}) {
-    if (v->value_source != std::string("contact_") + mesh::name(f.contact.stiffness)) {
+    if (v->value_source != contact_value_source(f.contact.stiffness)) {
       throw CaseError(fmt::format("{}: [{}] value_source \"{}\" does not match [contact] stiffness \"{}\"", path,
-                                  v == &f.ksp ? "ksp" : "krp", v->value_source, mesh::name(f.contact.stiffness)));
+                                  v == &f.ksp ? "ksp" : "krp", name(v->value_source), mesh::name(f.contact.stiffness)));
     }
     for (const auto& cr : f.contact_curves) {
       if (cr.direction == v->direction && cr.value_n_per_m != v->value_n_per_m) {

@@ -40,6 +40,14 @@ struct JointMatrixRecord {
 /// The freedoms' names of a joint ("rx ry rz" for the S joint, "ry" for the R joint).
 [[nodiscard]] const char* joint_freedom_names(mesh::JointType joint) noexcept;
 
+/// Where a value of the file comes from: the bonded levels' Richardson value or their finest
+/// level's k, or the contact measure (secant or tangent) of the direction's curve.
+enum class ValueSource { richardson, finest, contact_secant, contact_tangent };
+/// "richardson" | "finest" | "contact_secant" | "contact_tangent" (the file's value_source).
+[[nodiscard]] const char* name(ValueSource s) noexcept;
+/// The value source of the contact measure `m`.
+[[nodiscard]] ValueSource contact_value_source(mesh::ContactMeasure m) noexcept;
+
 /// One extracted direction of one joint over the refinement levels (coarse to fine).
 struct JointDirectionConvergence {
   mesh::JointDirection direction = mesh::JointDirection::spherical_radial;  ///< of its joint
@@ -55,14 +63,16 @@ struct JointDirectionConvergence {
   bool extrapolated = false;
   double extrapolated_n_per_m = 0.0;  ///< the value used: Richardson's when extrapolated, else the finest k
   [[nodiscard]] double value_n_per_m() const { return extrapolated_n_per_m; }
-  [[nodiscard]] const char* value_source() const { return extrapolated ? "richardson" : "finest"; }
+  [[nodiscard]] ValueSource value_source() const {
+    return extrapolated ? ValueSource::richardson : ValueSource::finest;
+  }
 };
 
 /// The value that replaces one [physical] key.
 struct JointStiffnessValue {
   double value_n_per_m = 0.0;
   mesh::JointDirection direction = mesh::JointDirection::spherical_axial;  ///< of its joint
-  std::string value_source;  ///< "richardson" | "finest" (bonded) | "contact_secant" | "contact_tangent"
+  ValueSource value_source = ValueSource::finest;
   std::string meaning;
 };
 

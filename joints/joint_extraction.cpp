@@ -306,7 +306,7 @@ void take_contact_value(casefile::JointStiffnessValue& v, mesh::JointDirection d
   for (const auto& rec : f.contact_curves) {
     if (rec.direction == dir) {
       v.value_n_per_m = rec.value_n_per_m;
-      v.value_source = std::string("contact_") + mesh::name(cs.stiffness);
+      v.value_source = casefile::contact_value_source(cs.stiffness);
       v.meaning += fmt::format(
           "; contact interface: the {} stiffness at {:.6g} N (preload {:.6g} N, clearance "
           "{:.6g} um), {}",

@@ -58,8 +58,10 @@ struct TempDir {
 
 casefile::JointStiffnessFile sample_file() {
   casefile::JointStiffnessFile f;
-  f.ksp = {3.25e8, mesh::JointDirection::spherical_axial, "richardson", "S joint \"along\" the link"};
-  f.krp = {1.5e8, mesh::JointDirection::revolute_radial_along_link, "finest", "R joint along the link"};
+  f.ksp = {3.25e8, mesh::JointDirection::spherical_axial, casefile::ValueSource::richardson,
+           "S joint \"along\" the link"};
+  f.krp = {1.5e8, mesh::JointDirection::revolute_radial_along_link, casefile::ValueSource::finest,
+           "R joint along the link"};
   f.loading = "bonded";
   f.levels = 3;
   f.refinement_ratio = 1.2599210498948732;
@@ -219,7 +221,7 @@ TEST(JointStiffnessFile, RoundTripKeepsEveryValue) {
   EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
   EXPECT_EQ(g.ksp.meaning, f.ksp.meaning);
   EXPECT_EQ(g.krp.value_n_per_m, f.krp.value_n_per_m);
-  EXPECT_EQ(g.krp.value_source, "finest");
+  EXPECT_EQ(g.krp.value_source, casefile::ValueSource::finest);
   EXPECT_EQ(g.refinement_ratio, f.refinement_ratio);
   EXPECT_EQ(g.case_fnv1a64, f.case_fnv1a64);
   EXPECT_EQ(g.case_overrides, f.case_overrides);
@@ -466,10 +468,10 @@ casefile::JointStiffnessFile sample_contact_file() {
     c.value_n_per_m = c.extrapolated ? 0.98 * finest : finest;
     f.contact_curves.push_back(c);
   }
-  f.ksp = {f.contact_curves[1].value_n_per_m, mesh::JointDirection::spherical_axial, "contact_secant",
-           "S joint, contact"};
-  f.krp = {f.contact_curves[2].value_n_per_m, mesh::JointDirection::revolute_radial_along_link, "contact_secant",
-           "R joint, contact"};
+  f.ksp = {f.contact_curves[1].value_n_per_m, mesh::JointDirection::spherical_axial,
+           casefile::ValueSource::contact_secant, "S joint, contact"};
+  f.krp = {f.contact_curves[2].value_n_per_m, mesh::JointDirection::revolute_radial_along_link,
+           casefile::ValueSource::contact_secant, "R joint, contact"};
   return f;
 }
 
@@ -482,7 +484,7 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   EXPECT_EQ(g.version, casefile::kJointStiffnessVersion);
   EXPECT_EQ(g.interface_model, "contact");
   EXPECT_EQ(g.ksp.value_n_per_m, f.ksp.value_n_per_m);
-  EXPECT_EQ(g.ksp.value_source, "contact_secant");
+  EXPECT_EQ(g.ksp.value_source, casefile::ValueSource::contact_secant);
   EXPECT_EQ(g.krp.value_n_per_m, f.krp.value_n_per_m);
   EXPECT_EQ(g.contact.clearance_m, 2e-6);
   EXPECT_EQ(g.contact.preload_n, 250.0);
