@@ -19,6 +19,7 @@
 #include "batch_test_support.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
+#include "core/matrix6.hpp"
 #include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
@@ -28,8 +29,8 @@
 namespace {
 
 using namespace pkm;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
+using core::Matrix6;
+using core::Vector6;
 
 const std::string kStudy = R"(
 [fe]

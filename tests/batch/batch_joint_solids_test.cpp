@@ -14,6 +14,7 @@
 #include "batch/result_store.hpp"
 #include "batch_test_support.hpp"
 #include "casefile/case_file.hpp"
+#include "core/matrix6.hpp"
 #include "fem/static_analysis.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "mesh/joint_superelement.hpp"
@@ -24,7 +25,7 @@
 namespace {
 
 using namespace pkm;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using core::Matrix6;
 
 const std::string kStudy = R"(
 [fe]

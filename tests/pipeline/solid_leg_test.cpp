@@ -17,6 +17,7 @@
 
 #include "analytic/stiffness_model.hpp"
 #include "casefile/case_file.hpp"
+#include "core/matrix6.hpp"
 #include "fem/error.hpp"
 #include "fem/richardson.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -26,8 +27,8 @@
 namespace pkm {
 namespace {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
+using core::Matrix6;
+using core::Vector6;
 
 Vector6 eigenvalues(const Matrix6& k) {
   return Eigen::SelfAdjointEigenSolver<Matrix6>(k).eigenvalues();
