@@ -7,13 +7,13 @@
 #include <utility>
 
 #include "analytic/errors.hpp"
+#include "core/name_table.hpp"
 
 namespace pkm::analytic {
 
 namespace {
 
-template <class E, std::size_t N>
-using NameTable = std::array<std::pair<E, const char*>, N>;
+using core::NameTable;
 
 constexpr NameTable<ModelKind, 2> kModel{{{ModelKind::paper, "paper"}, {ModelKind::consistent, "consistent"}}};
 constexpr NameTable<ReferencePoint, 3> kPoint{{{ReferencePoint::origin, "origin"},
@@ -34,26 +34,9 @@ constexpr NameTable<ActuationRowScaling, 2> kRow{
     {{ActuationRowScaling::inverse_projection, "inverse_projection"}, {ActuationRowScaling::none, "none"}}};
 
 template <class E, std::size_t N>
-const char* name_of(const NameTable<E, N>& t, E v) noexcept {
-  for (const auto& [e, n] : t) {
-    if (e == v) return n;
-  }
-  return "?";
-}
-
-template <class E, std::size_t N>
-std::vector<std::string> names_of(const NameTable<E, N>& t) {
-  std::vector<std::string> out;
-  for (const auto& [e, n] : t) out.emplace_back(n);
-  return out;
-}
-
-template <class E, std::size_t N>
 E parse(const NameTable<E, N>& t, std::string_view s, const char* what) {
-  for (const auto& [e, n] : t) {
-    if (s == n) return e;
-  }
-  throw OptionsError(fmt::format("unknown {} \"{}\" (allowed: {})", what, s, fmt::join(names_of(t), ", ")));
+  if (const auto e = core::find_in(t, s)) return *e;
+  throw OptionsError(fmt::format("unknown {} \"{}\" (allowed: {})", what, s, fmt::join(core::names_in(t), ", ")));
 }
 
 }  // namespace
@@ -92,28 +75,28 @@ void validate(const ModelOptions& o) {
 }
 
 const char* to_string(ModelKind v) noexcept {
-  return name_of(kModel, v);
+  return core::name_in(kModel, v);
 }
 const char* to_string(ReferencePoint v) noexcept {
-  return name_of(kPoint, v);
+  return core::name_in(kPoint, v);
 }
 const char* to_string(Homogenisation v) noexcept {
-  return name_of(kHom, v);
+  return core::name_in(kHom, v);
 }
 const char* to_string(LinkSection v) noexcept {
-  return name_of(kSection, v);
+  return core::name_in(kSection, v);
 }
 const char* to_string(UnitReading v) noexcept {
-  return name_of(kUnits, v);
+  return core::name_in(kUnits, v);
 }
 const char* to_string(ActuationCombination v) noexcept {
-  return name_of(kComb, v);
+  return core::name_in(kComb, v);
 }
 const char* to_string(DriveComplianceSign v) noexcept {
-  return name_of(kSign, v);
+  return core::name_in(kSign, v);
 }
 const char* to_string(ActuationRowScaling v) noexcept {
-  return name_of(kRow, v);
+  return core::name_in(kRow, v);
 }
 ModelKind parse_model_kind(std::string_view s) {
   return parse(kModel, s, "model");
@@ -140,28 +123,28 @@ ActuationRowScaling parse_actuation_row_scaling(std::string_view s) {
   return parse(kRow, s, "actuation_row_scaling");
 }
 std::vector<std::string> model_kind_names() {
-  return names_of(kModel);
+  return core::names_in(kModel);
 }
 std::vector<std::string> reference_point_names() {
-  return names_of(kPoint);
+  return core::names_in(kPoint);
 }
 std::vector<std::string> homogenisation_names() {
-  return names_of(kHom);
+  return core::names_in(kHom);
 }
 std::vector<std::string> link_section_names() {
-  return names_of(kSection);
+  return core::names_in(kSection);
 }
 std::vector<std::string> unit_reading_names() {
-  return names_of(kUnits);
+  return core::names_in(kUnits);
 }
 std::vector<std::string> actuation_combination_names() {
-  return names_of(kComb);
+  return core::names_in(kComb);
 }
 std::vector<std::string> drive_compliance_sign_names() {
-  return names_of(kSign);
+  return core::names_in(kSign);
 }
 std::vector<std::string> actuation_row_scaling_names() {
-  return names_of(kRow);
+  return core::names_in(kRow);
 }
 
 }  // namespace pkm::analytic

@@ -13,6 +13,7 @@
 #include "casefile/detail/table_reader.hpp"
 #include "core/atomic_file.hpp"
 #include "core/hash.hpp"
+#include "core/name_table.hpp"
 
 namespace pkm::casefile {
 
@@ -26,18 +27,15 @@ std::vector<mesh::JointDirection> joint_contact_direction_keys(int version) {
   return keys;
 }
 
+namespace {
+constexpr core::NameTable<ValueSource, 4> kValueSources{{{ValueSource::richardson, "richardson"},
+                                                         {ValueSource::finest, "finest"},
+                                                         {ValueSource::contact_secant, "contact_secant"},
+                                                         {ValueSource::contact_tangent, "contact_tangent"}}};
+}  // namespace
+
 const char* name(ValueSource s) noexcept {
-  switch (s) {
-    case ValueSource::richardson:
-      return "richardson";
-    case ValueSource::finest:
-      return "finest";
-    case ValueSource::contact_secant:
-      return "contact_secant";
-    case ValueSource::contact_tangent:
-      return "contact_tangent";
-  }
-  return "?";
+  return core::name_in(kValueSources, s);
 }
 
 ValueSource contact_value_source(mesh::ContactMeasure m) noexcept {
@@ -142,9 +140,7 @@ JointStiffnessValue read_value(TableReader r, mesh::JointType joint,
   v.direction = *mesh::find_direction(joint, r.string("direction", names));
   std::vector<std::string> source_names;
   for (const auto s : value_sources) source_names.emplace_back(name(s));
-  const std::string source = r.string("value_source", source_names);
-  for (const auto s : value_sources)
-    if (source == name(s)) v.value_source = s;
+  v.value_source = *core::find_in(kValueSources, r.string("value_source", source_names));
   v.meaning = r.string("meaning");
   r.finish();
   return v;

@@ -1,7 +1,8 @@
 #include "mesh/joint_names.hpp"
 
 #include <array>
-#include <utility>
+
+#include "core/name_table.hpp"
 
 namespace pkm::mesh {
 namespace {
@@ -18,9 +19,9 @@ constexpr std::array<DirectionName, 5> kDirections{{
     {JointDirection::revolute_radial_across_clevis, JointType::revolute, "radial_across_clevis"},
     {JointDirection::revolute_axial, JointType::revolute, "axial"},
 }};
-constexpr std::array<std::pair<JointType, const char*>, 2> kJoints{
+constexpr core::NameTable<JointType, 2> kJoints{
     {{JointType::spherical, "spherical"}, {JointType::revolute, "revolute"}}};
-constexpr std::array<std::pair<ContactMeasure, const char*>, 2> kMeasures{
+constexpr core::NameTable<ContactMeasure, 2> kMeasures{
     {{ContactMeasure::secant, "secant"}, {ContactMeasure::tangent, "tangent"}}};
 
 const DirectionName& entry(JointDirection d) noexcept {
@@ -29,24 +30,10 @@ const DirectionName& entry(JointDirection d) noexcept {
   return kDirections.front();  // unreachable: every enumerator is in the table
 }
 
-template <class E, std::size_t N>
-const char* name_in(const std::array<std::pair<E, const char*>, N>& table, E v) noexcept {
-  for (const auto& [e, n] : table)
-    if (e == v) return n;
-  return "?";
-}
-
-template <class E, std::size_t N>
-std::optional<E> find_in(const std::array<std::pair<E, const char*>, N>& table, std::string_view s) {
-  for (const auto& [e, n] : table)
-    if (s == n) return e;
-  return std::nullopt;
-}
-
 }  // namespace
 
 const char* name(JointType t) noexcept {
-  return name_in(kJoints, t);
+  return core::name_in(kJoints, t);
 }
 const char* to_string(JointType t) noexcept {
   return t == JointType::spherical ? "S joint" : "R joint";
@@ -55,7 +42,7 @@ const char* name(JointDirection d) noexcept {
   return entry(d).name;
 }
 const char* name(ContactMeasure m) noexcept {
-  return name_in(kMeasures, m);
+  return core::name_in(kMeasures, m);
 }
 JointType joint_of(JointDirection d) noexcept {
   return entry(d).joint;
@@ -93,16 +80,14 @@ std::vector<std::string> direction_names(JointType t) {
 }
 
 std::optional<JointType> find_joint_type(std::string_view s) {
-  return find_in(kJoints, s);
+  return core::find_in(kJoints, s);
 }
 std::optional<ContactMeasure> find_contact_measure(std::string_view s) {
-  return find_in(kMeasures, s);
+  return core::find_in(kMeasures, s);
 }
 
 std::vector<std::string> contact_measure_names() {
-  std::vector<std::string> v;
-  for (const auto& [e, n] : kMeasures) v.emplace_back(n);
-  return v;
+  return core::names_in(kMeasures);
 }
 
 }  // namespace pkm::mesh
