@@ -10,6 +10,7 @@
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
 #include "apps/joint_value_json.hpp"
+#include "batch/report_data.hpp"
 #include "batch/result_store.hpp"
 #include "casefile/joint_stiffness_file.hpp"
 #include "joints/joint_k10_change.hpp"
@@ -80,7 +81,7 @@ void register_report_command(CLI::App& app) {
   sub->add_flag("--no-figures", opts->no_figures, "tables only: do not run the plotting script");
   sub->add_flag("--json", opts->json, "print a machine-readable JSON result on stdout");
   sub->callback([opts]() {
-    postproc::ReportInput in;
+    batch::ReportInput in;
     {
       const auto store = batch::ResultStore::open_existing(opts->dir);
       in.study = store.read_study();
@@ -114,9 +115,10 @@ void register_report_command(CLI::App& app) {
 #ifdef PKM_SOURCE_DIR
     o.source_dir = PKM_SOURCE_DIR;
 #endif
+    const auto data = batch::report_data(in);
     postproc::ReportResult result;
     try {
-      result = postproc::write_report(in, o);
+      result = postproc::write_report(data, o);
     } catch (const core::Error& e) {
       // The default folder is inside the store, which may be read-only (an archive).
       if (e.kind() != core::ErrorKind::io || !opts->out.empty()) throw;

@@ -2,11 +2,16 @@
 # the runners: threads (OpenMP) and MPI ranks, the only place either appears.
 pkm_add_library(batch SOURCES
   study_poses.cpp
+  pose_record.cpp
   study_evaluation.cpp
   record_check.cpp
   record_sensitivity.cpp
   record_extrapolation.cpp
   result_store.cpp
+  report_data.cpp
+  report_sensitivity.cpp
+  report_extrapolation.cpp
+  report_fe_eigenvalues.cpp
   batch_progress.cpp
   batch_runner.cpp
   stop_request.cpp

@@ -142,10 +142,10 @@ std::string BatchSession::vtk_path(const StudyPose& p) const {
   return (fs::path(store_.directory()) / "vtk" / vtk_file_name(p.key, "")).string();
 }
 
-void BatchSession::record(const json& r) {
+void BatchSession::record(const PoseRecord& r) {
   store_.write_record(r);
   const std::size_t n = evaluated_.fetch_add(1) + 1;
-  progress_->advance(r.value("status", "") != "ok");
+  progress_->advance(r.status != PoseStatus::ok);
   table_at_tenths(n);
 }
 

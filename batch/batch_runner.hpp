@@ -61,7 +61,7 @@ class BatchSession {
   /// the work (every record when there are fewer than ten) results.csv is rewritten, so a
   /// batch killed outright (SIGKILL, out of memory, mpirun's SIGKILL after Ctrl-C) still leaves
   /// the table of what it had stored by the last tenth.
-  void record(const nlohmann::json& r);
+  void record(const PoseRecord& r);
   /// Takes in a record another process wrote into the store (ResultStore::adopt) and
   /// advances the progress display and the table as record() does. Thread-safe.
   void adopt(const StoredRecord& written);

@@ -10,7 +10,8 @@
 #include <cmath>
 #include <set>
 
-#include "batch/study_evaluation.hpp"
+#include "batch/pose_record.hpp"
+#include "core/error.hpp"
 #include "postproc/model_names.hpp"
 
 namespace pkm::batch {
@@ -73,6 +74,23 @@ std::string comparison_defect(const json& c, const std::string& where) {
   return {};
 }
 
+// "" when `errors` is an array of sound error objects; the models they name into `failed`.
+std::string errors_defect(const json& errors, std::set<std::string>& failed) {
+  if (!errors.is_array()) return fmt::format("errors is {}, not an array", brief(errors));
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    const json& e = errors[i];
+    if (!e.is_object() || !e.contains("model") || !e["model"].is_string() || !e.contains("type") ||
+        !e["type"].is_string() || !e.contains("message") || !e["message"].is_string()) {
+      return fmt::format("errors[{}] is not an object with string model, type and message", i);
+    }
+    if (e.contains("kind") && (!e["kind"].is_string() || !core::find_error_kind(e["kind"].get<std::string>()))) {
+      return fmt::format("errors[{}].kind is {}, not the name of an error kind", i, brief(e["kind"]));
+    }
+    failed.insert(e["model"].get<std::string>());
+  }
+  return {};
+}
+
 std::string string_field(const json& r, const char* field) {
   return r.contains(field) && r[field].is_string() ? r[field].get<std::string>() : std::string();
 }
@@ -108,16 +126,8 @@ std::string record_defect(const json& r, const RecordExpectation& x) {
   }
 
   const json& errors = r["errors"];
-  if (!errors.is_array()) return fmt::format("errors is {}, not an array", brief(errors));
   std::set<std::string> failed_models;
-  for (std::size_t i = 0; i < errors.size(); ++i) {
-    const json& e = errors[i];
-    if (!e.is_object() || !e.contains("model") || !e["model"].is_string() || !e.contains("type") ||
-        !e["type"].is_string() || !e.contains("message") || !e["message"].is_string()) {
-      return fmt::format("errors[{}] is not an object with string model, type and message", i);
-    }
-    failed_models.insert(e["model"].get<std::string>());
-  }
+  if (auto d = errors_defect(errors, failed_models); !d.empty()) return d;
 
   const json& models = r["models"];
   if (!models.is_object()) return fmt::format("models is {}, not an object", brief(models));

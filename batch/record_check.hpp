@@ -21,7 +21,8 @@ struct RecordExpectation {
 /// The first defect of `record`, as a phrase naming the field and the value ("models.fe_beam.k
 /// row 3 has 5 entries, not 6"); empty when the record is sound. Checks: format and version;
 /// key and case hash; configuration "I" or "III"; q three finite numbers; status "ok",
-/// "partial" or "failed"; errors an array of objects with string model, type and message;
+/// "partial" or "failed"; errors an array of objects with string model, type and message (and,
+/// when present, kind the name of an error kind);
 /// models an object of the store's models only, each with k 6x6 finite numbers and indices
 /// (eigenvalues six finite numbers, finite determinant and ksi); comparisons an object with,
 /// for every FE x analytic pair of models present, relative_difference 6x6 finite numbers and

@@ -15,7 +15,6 @@
 #include <sstream>
 
 #include "batch/record_check.hpp"
-#include "batch/study_evaluation.hpp"
 #include "core/atomic_file.hpp"
 
 namespace pkm::batch {
@@ -35,10 +34,8 @@ std::string csv_quote(const std::string& s) {
   return out + '"';
 }
 
-std::string num(const json& v) {
-  if (v.is_number()) return fmt::format("{}", v.get<double>());
-  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
-  return "";
+std::string num(double v) {
+  return fmt::format("{}", v);
 }
 
 // `remedy` ends the message of a file that does not parse ("" for none).
@@ -170,14 +167,14 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     const fs::path p = e.path();
     if (p.extension() != ".json") continue;  // temporaries of interrupted writes: *.json.tmp.<pid>
     const std::string key = p.stem().string();
-    const json r = s.check_record(p.string(), key);
+    const PoseRecord r = s.check_record(p.string(), key);
     s.rows_[key] = rows.table_row(r);
-    s.status_[key] = r.value("status", "");
+    s.status_[key] = to_string(r.status);
   }
   return s;
 }
 
-json ResultStore::check_record(const std::string& path, const std::string& key) const {
+PoseRecord ResultStore::check_record(const std::string& path, const std::string& key) const {
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
     throw StoreError(fmt::format("corrupt record {}: it is not a regular file (a folder?){}", path, kRecordRemedy));
@@ -187,7 +184,11 @@ json ResultStore::check_record(const std::string& path, const std::string& key) 
   if (!defect.empty()) {
     throw StoreError(fmt::format("corrupt record {}: {}{}", path, defect, kRecordRemedy));
   }
-  return r;
+  try {
+    return pose_record_from_json(r);
+  } catch (const std::exception& e) {  // a name this pkmfem does not write, a key the check does not test
+    throw StoreError(fmt::format("corrupt record {}: {}{}", path, e.what(), kRecordRemedy));
+  }
 }
 
 bool ResultStore::has(const std::string& key) const {
@@ -210,22 +211,22 @@ bool is_record_key(const std::string& key) {
 
 RecordWriter::RecordWriter(std::string dir, StoreIdentity id) : dir_(std::move(dir)), id_(std::move(id)) {}
 
-StoredRecord RecordWriter::write(const json& record) const {
-  StoredRecord w{record.value("key", ""), record.value("status", ""), {}};
+StoredRecord RecordWriter::write(const PoseRecord& record) const {
+  StoredRecord w{record.key, to_string(record.status), {}};
   if (!is_record_key(w.key)) {
     throw StoreError(fmt::format("{}: record key \"{}\" is not 16 hex digits", dir_, w.key));
   }
-  if (record.value("case_hash", "") != id_.case_hash) {
+  if (record.case_hash != id_.case_hash) {
     throw StoreError(fmt::format("{}: record {} of case hash {} does not belong to this store ({})", dir_, w.key,
-                                 record.value("case_hash", ""), id_.case_hash));
+                                 record.case_hash, id_.case_hash));
   }
   w.row = table_row(record);
   const std::string path = (fs::path(dir_) / "records" / (w.key + ".json")).string();
-  core::write_file_atomically(path, [&](std::ostream& o) { o << record.dump() << '\n'; });
+  core::write_file_atomically(path, [&](std::ostream& o) { o << to_json(record).dump() << '\n'; });
   return w;
 }
 
-void ResultStore::write_record(const json& record) {
+void ResultStore::write_record(const PoseRecord& record) {
   const StoredRecord w = RecordWriter(dir_, id_).write(record);
   std::lock_guard<std::mutex> lock(*mutex_);
   rows_[w.key] = w.row;
@@ -255,7 +256,7 @@ std::string ResultStore::status(const std::string& key) const {
   return it == status_.end() ? std::string() : it->second;
 }
 
-json ResultStore::read_record(const std::string& key) const {
+PoseRecord ResultStore::read_record(const std::string& key) const {
   return check_record((fs::path(dir_) / "records" / (key + ".json")).string(), key);
 }
 
@@ -290,49 +291,52 @@ std::string ResultStore::table_header() const {
   return h + ",total_seconds";
 }
 
-std::string RecordWriter::table_row(const json& r) const {
-  std::string row = r.value("key", "") + "," + r.value("configuration", "");
-  const auto& q = r.at("q");
-  row += fmt::format(",{},{},{}", q.at(0).get<double>() * 180.0 / kPi, q.at(1).get<double>() * 180.0 / kPi,
-                     q.at(2).get<double>() * 1e3);
+std::string RecordWriter::table_row(const PoseRecord& r) const {
+  std::string row = r.key + "," + configuration_name(r.configuration);
+  row += fmt::format(",{},{},{}", r.q[0] * 180.0 / kPi, r.q[1] * 180.0 / kPi, r.q[2] * 1e3);
   std::string errors;
-  for (const auto& e : r.at("errors")) {
+  for (const auto& e : r.errors) {
     if (!errors.empty()) errors += " | ";
-    errors += e.value("model", "") + ": " + e.value("type", "") + ": " + e.value("message", "");
+    errors += e.model + ": " + e.type + ": " + e.message;
   }
   row += ',';
-  row += r.value("status", "") + "," + csv_quote(errors);
-  const json& timings = r.contains("timings") ? r["timings"] : json::object();
+  row += std::string(to_string(r.status)) + "," + csv_quote(errors);
+  const auto timing = [&](const std::string& name) {
+    if (!r.timings) return std::string();
+    const auto it = r.timings->find(name);
+    return it == r.timings->end() ? std::string() : num(it->second);
+  };
   for (const auto& m : id_.models) {
-    const json* mr = r["models"].contains(m) ? &r["models"][m] : nullptr;
+    const auto it = r.models.find(m);
+    const ModelResult* mr = it == r.models.end() ? nullptr : &it->second;
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         row += ',';
-        row += mr ? num((*mr)["k"][i][j]) : std::string();
+        row += mr ? num(mr->k(i, j)) : std::string();
       }
     }
     if (mr) {
-      const auto& ix = (*mr)["indices"];
       row += ',';
-      row += num(ix["ksi"]) + "," + num(ix["eigenvalues"][0]) + "," + num(ix["determinant"]);
+      row += num(mr->indices.ksi) + "," + num(mr->indices.eigenvalues[0]) + "," + num(mr->indices.determinant);
     } else {
       row += ",,,";
     }
     row += ',';
-    row += (timings.contains(m) ? num(timings[m]) : "");
+    row += timing(m);
   }
   for (const auto& c : comparison_names(id_.models)) {
-    const json* cr = r["comparisons"].contains(c) ? &r["comparisons"][c] : nullptr;
+    const auto it = r.comparisons.find(c);
+    const ComparisonResult* cr = it == r.comparisons.end() ? nullptr : &it->second;
     row += ',';
-    row += (cr ? num((*cr)["max_relative_difference"]) : "");
+    row += (cr ? num(cr->max_relative_difference) : "");
     row += ',';
-    row += (cr ? num((*cr)["disagreeing_entries"]) : "");
+    row += (cr ? num(cr->disagreeing_entries) : "");
     for (int i = 0; i < 6; ++i) {
       row += ',';
-      row += cr ? num((*cr)["relative_difference"][i][i]) : std::string();
+      row += cr ? num(cr->relative_difference(i, i)) : std::string();
     }
   }
-  return row + "," + (timings.contains("total") ? num(timings["total"]) : "");
+  return row + "," + timing("total");
 }
 
 void ResultStore::write_table(const json& study) const {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "batch/pose_record.hpp"
 #include "core/error.hpp"
 
 namespace pkm::batch {
@@ -54,9 +55,9 @@ class RecordWriter {
   RecordWriter(std::string dir, StoreIdentity id);
   /// Checks the record's key (16 hex digits) and case hash (this store's), writes
   /// records/<key>.json atomically and returns its entry. Throws StoreError otherwise.
-  [[nodiscard]] StoredRecord write(const nlohmann::json& record) const;
+  [[nodiscard]] StoredRecord write(const PoseRecord& record) const;
   /// The record's part of its CSV row (columns: docs/batch.md, "Table").
-  [[nodiscard]] std::string table_row(const nlohmann::json& record) const;
+  [[nodiscard]] std::string table_row(const PoseRecord& record) const;
 
  private:
   std::string dir_;
@@ -89,7 +90,7 @@ class ResultStore {
 
   /// Writes the record (atomically, records/<key>.json) and remembers its table row.
   /// Thread-safe. Throws StoreError if the record's key or case hash is not this store's.
-  void write_record(const nlohmann::json& record);
+  void write_record(const PoseRecord& record);
 
   /// Takes in a record that a RecordWriter of this store (another process) has written:
   /// remembers its row and status. Thread-safe. Throws StoreError if the key is not 16 hex
@@ -97,7 +98,7 @@ class ResultStore {
   void adopt(const StoredRecord& written);
 
   /// Reads and checks records/<key>.json. Throws StoreError when missing or corrupt.
-  [[nodiscard]] nlohmann::json read_record(const std::string& key) const;
+  [[nodiscard]] PoseRecord read_record(const std::string& key) const;
 
   /// study.json: the pose list of the last batch (sets and, per pose, set/index/grid/key).
   void write_study(const nlohmann::json& study) const;
@@ -113,7 +114,7 @@ class ResultStore {
  private:
   ResultStore() = default;
   static ResultStore open(const std::string& dir, const StoreIdentity* id, bool lock);
-  [[nodiscard]] nlohmann::json check_record(const std::string& path, const std::string& key) const;
+  [[nodiscard]] PoseRecord check_record(const std::string& path, const std::string& key) const;
 
   std::string dir_;
   StoreIdentity id_;

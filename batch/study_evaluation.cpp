@@ -37,26 +37,14 @@ namespace pkm::batch {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using nlohmann::json;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-json indices_json(const core::Matrix6& k) {
-  const auto ix = analytic::stiffness_indices(k);
-  return {{"diagonal", ix.diagonal},
-          {"eigenvalues", ix.eigenvalues},
-          {"determinant", ix.determinant},
-          {"compliance_trace", ix.compliance_trace},
-          {"ksi", ix.ksi},
-          {"symmetry_error", ix.symmetry_error},
-          {"positive_definite", ix.positive_definite}};
-}
-
 // The kind (core::ErrorKind), type and message of the exception being handled (call inside
 // catch (...)). An exception that is not a core::Error is of kind internal.
-json current_error(const std::string& model) {
+RecordedError current_error(const std::string& model) {
   std::string type = "unknown";
   std::string message = "non-standard exception";
   core::ErrorKind kind = core::ErrorKind::internal;
@@ -86,7 +74,7 @@ json current_error(const std::string& model) {
     type = "std::exception", message = e.what();
   } catch (...) {
   }
-  return {{"model", model}, {"kind", core::to_string(kind)}, {"type", type}, {"message", message}};
+  return {model, kind, type, message};
 }
 
 // A stiffness that is not finite cannot be stored (JSON has no inf or NaN: it would become a
@@ -100,15 +88,6 @@ void require_finite(const core::Matrix6& k, const std::string& model) {
 }
 
 }  // namespace
-
-const char* configuration_name(geometry::Configuration c) noexcept {
-  return c == geometry::Configuration::I ? "I" : "III";
-}
-
-json without_timings(json record) {
-  record.erase("timings");
-  return record;
-}
 
 StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   if (!c.study)
@@ -179,30 +158,15 @@ std::string_view vtk_variant(casefile::StudyModel m) noexcept {
 
 namespace {
 
-json record_header(const StudyPose& pose, std::uint64_t case_hash) {
-  json r;
-  r["format"] = kRecordFormat;
-  r["format_version"] = kRecordFormatVersion;
-  r["key"] = pose.key;
-  r["case_hash"] = hex64(case_hash);
-  r["configuration"] = configuration_name(pose.pose.configuration);
-  r["q"] = pose.pose.q;
+PoseRecord record_header(const StudyPose& pose, std::uint64_t case_hash) {
+  PoseRecord r;
+  r.key = pose.key;
+  r.case_hash = hex64(case_hash);
+  r.configuration = pose.pose.configuration;
+  r.q = pose.pose.q;
   const auto names = geometry::coordinate_names(pose.pose.configuration);
-  r["coordinate_names"] = {names[0], names[1], names[2]};
-  r["errors"] = json::array();
-  r["models"] = json::object();
-  r["comparisons"] = json::object();
+  r.coordinate_names = {names[0], names[1], names[2]};
   return r;
-}
-
-json convention_json(const analytic::StiffnessMatrix& convention) {
-  return {{"reference", analytic::to_string(convention.reference)},
-          {"reference_point_m",
-           {convention.reference_point_m.x(), convention.reference_point_m.y(), convention.reference_point_m.z()}},
-          {"homogenisation", analytic::to_string(convention.homogenisation)},
-          {"characteristic_length_m", convention.characteristic_length_m},
-          {"frame", "O"},
-          {"order", "x, y, z, u, v, w (forces then moments; translations then rotations)"}};
 }
 
 // The leg of an FE model at a pose as .vtu: the beam leg at `vtk_path`, the other variants
@@ -226,77 +190,77 @@ void write_fe_vtk(const std::string& vtk_path, const StudyPose& pose, casefile::
 
 // Every FE model against every analytic model: the relative difference entry by entry.
 // Each pair in one convention, or the comparison refuses it (postproc::compare_stiffness).
-json comparisons_json(const std::vector<std::pair<std::string, analytic::StiffnessMatrix>>& fe_results,
-                      const std::vector<std::pair<std::string, analytic::StiffnessMatrix>>& analytic_results,
-                      double tolerance) {
-  json out = json::object();
+std::map<std::string, ComparisonResult> comparisons(
+    const std::vector<std::pair<std::string, analytic::StiffnessMatrix>>& fe_results,
+    const std::vector<std::pair<std::string, analytic::StiffnessMatrix>>& analytic_results, double tolerance) {
+  std::map<std::string, ComparisonResult> out;
   postproc::ComparisonOptions co;
   co.relative_tolerance = tolerance;
   for (const auto& [fe_name, fe_k] : fe_results) {
     for (const auto& [an_name, an_k] : analytic_results) {
       const auto cmp = postproc::compare_stiffness(fe_k, an_k, co);
-      core::Matrix6 rel;
+      ComparisonResult c{fe_name, an_name, co.relative_tolerance};
       for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j)
-          rel(i, j) = cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
+        for (int j = 0; j < 6; ++j) {
+          c.relative_difference(i, j) =
+              cmp.entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].relative_difference;
+        }
       }
-      out[fe_name + ":" + an_name] = {{"fe", fe_name},
-                                      {"analytic", an_name},
-                                      {"relative_tolerance", co.relative_tolerance},
-                                      {"relative_difference", postproc::matrix_json(rel)},
-                                      {"significant_entries", cmp.significant_entries},
-                                      {"disagreeing_entries", cmp.disagreeing_entries},
-                                      {"max_relative_difference", cmp.max_relative_difference},
-                                      {"all_agree", cmp.all_agree()}};
+      c.significant_entries = cmp.significant_entries;
+      c.disagreeing_entries = cmp.disagreeing_entries;
+      c.max_relative_difference = cmp.max_relative_difference;
+      c.all_agree = cmp.all_agree();
+      out.emplace(fe_name + ":" + an_name, std::move(c));
     }
   }
   return out;
 }
 
+// K and its indices, once K is known to be finite.
+ModelResult model_result(const core::Matrix6& k, const std::string& model) {
+  require_finite(k, model);
+  ModelResult m;
+  m.k = k;
+  m.indices = analytic::stiffness_indices(k);
+  return m;
+}
+
 }  // namespace
 
-json StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,
-                                    analytic::StiffnessMatrix& k) const {
-  json m;
+ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,
+                                           analytic::StiffnessMatrix& k) const {
   const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
   // With the sensitivity, K comes with its derivatives from one evaluation.
   std::optional<sensitivity::StiffnessDerivatives> d;
   if (case_.study->sensitivity) d = sensitivity::analytic_stiffness_derivatives(constants, case_.physical, state);
   k = d ? d->result.stiffness : analytic::evaluate_stiffness(constants, state).stiffness;
-  require_finite(k.k, to_string(model));
-  m["k"] = postproc::matrix_json(k.k);
-  m["indices"] = indices_json(k.k);
+  ModelResult m = model_result(k.k, to_string(model));
   if (d) {
     const auto inputs = pipeline::case_inputs(case_);
-    m["sensitivity"] = sensitivity_block(
+    m.sensitivity = sensitivity_block(
         sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs, case_.uncertainty,
         centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
   }
   return m;
 }
 
-json StudyEvaluator::extrapolated_block(const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
-                                        analytic::StiffnessMatrix& k) const {
+ModelResult StudyEvaluator::extrapolated_block(const geometry::LegState& state,
+                                               const analytic::StiffnessMatrix& convention,
+                                               analytic::StiffnessMatrix& k) const {
   // Three reduced legs, no leg file: the recorded K is the extrapolation of theirs.
-  json m;
   const auto& orders = case_.study->extrapolation_orders;
   const auto x = pipeline::evaluate_extrapolated_solid_reduced(
       case_, case_.fe, state, convention, case_.study->extrapolation_ratio, {orders[0], orders[1]});
   k = convention;  // the levels were condensed and homogenised in it
   k.k = x.stiffness.stiffness;
-  require_finite(k.k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
-  m["k"] = postproc::matrix_json(k.k);
-  m["indices"] = indices_json(k.k);
-  m["dofs"] = x.dofs[2];
-  m["joint_springs"] = mesh::to_string(case_.fe.joint_springs);
-  m["richardson"] = extrapolation_block(x);
+  ModelResult m = model_result(k.k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
+  m.extrapolated = ExtrapolatedFigures{x.dofs[2], case_.fe.joint_springs, extrapolation_block(x)};
   return m;
 }
 
-json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose, const geometry::LegState& state,
-                              const analytic::StiffnessMatrix& convention, const std::string& vtk_path,
-                              analytic::StiffnessMatrix& k) const {
-  json m;
+ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose, const geometry::LegState& state,
+                                     const analytic::StiffnessMatrix& convention, const std::string& vtk_path,
+                                     analytic::StiffnessMatrix& k) const {
   casefile::FeSpec fe = case_.fe;
   const bool reduced =
       model == casefile::StudyModel::fe_solid_reduced || model == casefile::StudyModel::fe_solid_reduced_joint_solids;
@@ -307,6 +271,8 @@ json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose,
       model == casefile::StudyModel::fe_solid_reduced_joint_solids) {
     fe.joint_springs = mesh::JointRepresentation::bonded_solids;
   }
+  nlohmann::json sensitivity;
+  FeLegFigures figures;
   {
     // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
     // meshing step inside evaluate_fe; assembly and solve run concurrently.
@@ -315,40 +281,40 @@ json StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose,
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
-      m["sensitivity"] = sensitivity_block(
+      sensitivity = sensitivity_block(
           sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
     }
-    m["dofs"] = ev->analysis->dofs().size();
-    m["symmetry_error"] = ev->condensation.symmetry_error;
-    m["equilibrium_residual"] = ev->condensation.max_relative_residual;
-    m["beam_theory"] = casefile::to_string(fe.beam_theory);
-    m["elements_per_link"] = fe.elements_per_link;
-    m["joint_springs"] = mesh::to_string(fe.joint_springs);
+    figures = {static_cast<std::int64_t>(ev->analysis->dofs().size()),
+               ev->condensation.symmetry_error,
+               ev->condensation.max_relative_residual,
+               fe.beam_theory,
+               fe.elements_per_link,
+               fe.joint_springs};
     const std::int64_t stride = case_.study->outputs.solid_reduced_vtk_stride;
     const bool drawn_here = !reduced || (stride > 0 && static_cast<std::int64_t>(pose.index) % stride == 0);
     if (!vtk_path.empty() && drawn_here) write_fe_vtk(vtk_path, pose, model, reduced, *ev);
   }
-  require_finite(k.k, to_string(model));
-  m["k"] = postproc::matrix_json(k.k);
-  m["indices"] = indices_json(k.k);
+  ModelResult m = model_result(k.k, to_string(model));
+  m.fe_leg = figures;
+  m.sensitivity = std::move(sensitivity);
   return m;
 }
 
-json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
+PoseRecord StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path) const {
   const auto t0 = Clock::now();
-  json r = record_header(pose, case_.study->content_hash);
-  json timings = json::object();
+  PoseRecord r = record_header(pose, case_.study->content_hash);
+  std::map<std::string, double> timings;
 
   geometry::LegState state;
   try {
     state = geometry::inverse_kinematics(case_.mechanism, pose.pose);
     if (case_.study->check_limits) geometry::require_within_limits(case_.mechanism, state);
   } catch (...) {
-    r["errors"].push_back(current_error("pose"));
-    r["status"] = "failed";
+    r.errors.push_back(current_error("pose"));
+    r.status = PoseStatus::failed;
     timings["total"] = seconds_since(t0);
-    r["timings"] = timings;
+    r.timings = timings;
     return r;
   }
 
@@ -360,7 +326,7 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
   } catch (const analytic::StiffnessError&) {
     convention = analytic::evaluate_stiffness(consistent_, state).stiffness;
   }
-  r["convention"] = convention_json(convention);
+  r.convention = record_convention(convention);
 
   std::vector<std::pair<std::string, analytic::StiffnessMatrix>> analytic_results;
   std::vector<std::pair<std::string, analytic::StiffnessMatrix>> fe_results;
@@ -372,30 +338,30 @@ json StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vtk_path
     try {
       analytic::StiffnessMatrix k;
       if (!casefile::is_fe(model)) {
-        r["models"][name] = analytic_block(model, state, k);
+        r.models[name] = analytic_block(model, state, k);
         analytic_results.emplace_back(name, k);
       } else {
-        r["models"][name] = model == casefile::StudyModel::fe_solid_reduced_extrapolated
-                                ? extrapolated_block(state, convention, k)
-                                : fe_block(model, pose, state, convention, vtk_path, k);
+        r.models[name] = model == casefile::StudyModel::fe_solid_reduced_extrapolated
+                             ? extrapolated_block(state, convention, k)
+                             : fe_block(model, pose, state, convention, vtk_path, k);
         fe_results.emplace_back(name, k);
       }
     } catch (...) {
       ++failed;
-      r["errors"].push_back(current_error(name));
+      r.errors.push_back(current_error(name));
     }
     timings[name] = seconds_since(tm);
   }
   try {
-    r["comparisons"] = comparisons_json(fe_results, analytic_results, case_.study->compare_tolerance);
+    r.comparisons = comparisons(fe_results, analytic_results, case_.study->compare_tolerance);
   } catch (...) {  // two models in different conventions (a defect of pkmfem's): recorded, not lost
     ++attempted;
     ++failed;
-    r["errors"].push_back(current_error("comparisons"));
+    r.errors.push_back(current_error("comparisons"));
   }
-  r["status"] = failed == 0 ? "ok" : failed == attempted ? "failed" : "partial";
+  r.status = failed == 0 ? PoseStatus::ok : failed == attempted ? PoseStatus::failed : PoseStatus::partial;
   timings["total"] = seconds_since(t0);
-  r["timings"] = timings;
+  r.timings = timings;
   return r;
 }
 

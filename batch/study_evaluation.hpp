@@ -1,7 +1,6 @@
 #pragma once
 // One pose of a study through every model it asks for: the record that the results store
 // keeps for that pose (format in docs/batch.md, "Records").
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,15 +8,12 @@
 
 #include "analytic/component_stiffness.hpp"
 #include "analytic/stiffness_model.hpp"
+#include "batch/pose_record.hpp"
 #include "batch/study_poses.hpp"
 #include "casefile/case_file.hpp"
 #include "sensitivity/responses.hpp"
 
 namespace pkm::batch {
-
-/// The format name and version written into every record and checked on load.
-inline constexpr const char* kRecordFormat = "pkmfem-batch-record";
-inline constexpr int kRecordFormatVersion = 1;
 
 /// Evaluates study poses of one case. Construction resolves the analytic constants once and
 /// validates the combination (throws casefile::CaseError: no [study], or an FE model with [analytic]
@@ -34,7 +30,7 @@ class StudyEvaluator {
   /// that model and the others still run (status "partial"). `vtk_path` non-empty: the FE
   /// beam result is also written there as a leg .vtu (all six unit load cases), and the FE
   /// solid result (with stress and von Mises) beside it, as vtk_file_name(key, true).
-  [[nodiscard]] nlohmann::json evaluate(const StudyPose& pose, const std::string& vtk_path = {}) const;
+  [[nodiscard]] PoseRecord evaluate(const StudyPose& pose, const std::string& vtk_path = {}) const;
 
   [[nodiscard]] const casefile::CaseFile& case_file() const noexcept { return case_; }
 
@@ -46,14 +42,14 @@ class StudyEvaluator {
   /// One model's block of the record at a solved pose, and its K in the record's convention
   /// (`convention`: the case's analytic model at the pose) into `k`. Each throws what the
   /// model throws; evaluate() records it against the model.
-  [[nodiscard]] nlohmann::json analytic_block(casefile::StudyModel model, const geometry::LegState& state,
-                                              analytic::StiffnessMatrix& k) const;
-  [[nodiscard]] nlohmann::json extrapolated_block(const geometry::LegState& state,
-                                                  const analytic::StiffnessMatrix& convention,
-                                                  analytic::StiffnessMatrix& k) const;
-  [[nodiscard]] nlohmann::json fe_block(casefile::StudyModel model, const StudyPose& pose,
-                                        const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
-                                        const std::string& vtk_path, analytic::StiffnessMatrix& k) const;
+  [[nodiscard]] ModelResult analytic_block(casefile::StudyModel model, const geometry::LegState& state,
+                                           analytic::StiffnessMatrix& k) const;
+  [[nodiscard]] ModelResult extrapolated_block(const geometry::LegState& state,
+                                               const analytic::StiffnessMatrix& convention,
+                                               analytic::StiffnessMatrix& k) const;
+  [[nodiscard]] ModelResult fe_block(casefile::StudyModel model, const StudyPose& pose, const geometry::LegState& state,
+                                     const analytic::StiffnessMatrix& convention, const std::string& vtk_path,
+                                     analytic::StiffnessMatrix& k) const;
 
   casefile::CaseFile case_;
   analytic::ModelConstants paper_;
@@ -72,13 +68,5 @@ class StudyEvaluator {
 /// "solid_reduced_joint_solids". fe_solid_reduced_extrapolated (an extrapolation of three legs,
 /// not a leg) writes no leg file.
 [[nodiscard]] std::string_view vtk_variant(casefile::StudyModel m) noexcept;
-
-/// "I" or "III".
-[[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;
-
-/// The record with every timing removed (the "timings" object: seconds per model, FE
-/// excluding the wait for the Gmsh lock, "fe_lock_wait" that wait, "total" the whole pose):
-/// what two runs of the same case must agree on exactly.
-[[nodiscard]] nlohmann::json without_timings(nlohmann::json record);
 
 }  // namespace pkm::batch

@@ -1,21 +1,25 @@
 #include "core/error.hpp"
 
+#include "core/name_table.hpp"
+
 namespace pkm::core {
 
+namespace {
+
+constexpr NameTable<ErrorKind, 5> kKindNames{{{ErrorKind::input, "input"},
+                                              {ErrorKind::pose, "pose"},
+                                              {ErrorKind::numerical, "numerical"},
+                                              {ErrorKind::io, "io"},
+                                              {ErrorKind::internal, "internal"}}};
+
+}  // namespace
+
 const char* to_string(ErrorKind kind) noexcept {
-  switch (kind) {
-    case ErrorKind::input:
-      return "input";
-    case ErrorKind::pose:
-      return "pose";
-    case ErrorKind::numerical:
-      return "numerical";
-    case ErrorKind::io:
-      return "io";
-    case ErrorKind::internal:
-      return "internal";
-  }
-  return "internal";
+  return name_in(kKindNames, kind);
+}
+
+std::optional<ErrorKind> find_error_kind(std::string_view name) noexcept {
+  return find_in(kKindNames, name);
 }
 
 int exit_code(ErrorKind kind) noexcept {

@@ -12,8 +12,10 @@
 //
 // Input, pose, numerical and io errors are the user's to fix: the message names what, where
 // (file, key, limb, joint) and the values involved.
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace pkm::core {
 
@@ -21,6 +23,8 @@ enum class ErrorKind { input, pose, numerical, io, internal };
 
 /// "input", "pose", "numerical", "io", "internal".
 [[nodiscard]] const char* to_string(ErrorKind kind) noexcept;
+/// The kind named `name` (as to_string writes it); none for another name.
+[[nodiscard]] std::optional<ErrorKind> find_error_kind(std::string_view name) noexcept;
 
 /// The command line's exit code of an error of this kind: 1 for the user's errors (input,
 /// pose, numerical, io), 3 for internal ones. (2 is usage, 4 an interrupted batch.)

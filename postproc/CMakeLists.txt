@@ -13,9 +13,7 @@ pkm_add_library(postproc SOURCES
   report_builder.cpp
   report_html.cpp
   report_convergence.cpp
-  report_sensitivity.cpp
-  report_fe_eigenvalues.cpp
-  report_extrapolation.cpp
+  report_extrapolation_html.cpp
   joint_vtk.cpp
   text_table.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)

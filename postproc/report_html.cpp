@@ -9,7 +9,8 @@
 #include "core/text_escape.hpp"
 #include "postproc/html_cell.hpp"
 #include "postproc/report_builder.hpp"
-#include "postproc/report_extrapolation.hpp"
+#include "postproc/report_convergence.hpp"
+#include "postproc/report_extrapolation_html.hpp"
 
 namespace pkm::postproc {
 

@@ -14,6 +14,7 @@
 #include "analytic/stiffness_model.hpp"
 #include "batch/batch_runner.hpp"
 #include "batch/record_check.hpp"
+#include "batch/report_data.hpp"
 #include "batch/result_store.hpp"
 #include "batch/study_evaluation.hpp"
 #include "batch_test_support.hpp"
@@ -118,11 +119,11 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
   EXPECT_GT(extrapolated, 0U) << "no eigenvalue in the asymptotic band at any pose";
 
   // The report summarises the records.
-  postproc::ReportInput in;
+  batch::ReportInput in;
   const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
-  const auto data = postproc::report_data(in);
+  const auto data = batch::report_data(in);
   const auto& x = data["sets"][0]["extrapolation"];
   EXPECT_EQ(x["poses"].get<int>(), 4);
   std::size_t summarised = 0;

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "batch/batch_runner.hpp"
+#include "batch/report_data.hpp"
 #include "batch/result_store.hpp"
 #include "batch_test_support.hpp"
 #include "casefile/case_file.hpp"
@@ -109,11 +110,11 @@ TEST(BatchJointSolids, RecordsAreTheLegWithTheJointSuperelementsAndTheReportGive
     }
   }
 
-  postproc::ReportInput in;
+  batch::ReportInput in;
   const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
-  const auto data = postproc::report_data(in);
+  const auto data = batch::report_data(in);
   const auto& eig = data["sets"][0]["fe_eigenvalue_change"]["fe_beam_joint_solids:fe_beam"];
   ASSERT_EQ(eig.size(), 6U);
   for (std::size_t i = 0; i < 6; ++i) {

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "batch/batch_runner.hpp"
+#include "batch/report_data.hpp"
 #include "batch/result_store.hpp"
 #include "batch_test_support.hpp"
 #include "casefile/case_file.hpp"
@@ -75,11 +76,11 @@ TEST(BatchReduced, ReducedSolidLegEqualsTheSolidLegAtEveryPoseAndTheReportSaysHo
     EXPECT_LT(r["models"]["fe_solid_reduced"]["dofs"].get<int>(), 200) << "a beam-sized model";
   }
 
-  postproc::ReportInput in;
+  batch::ReportInput in;
   const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
-  const auto data = postproc::report_data(in);
+  const auto data = batch::report_data(in);
   ASSERT_EQ(data["fe_pairs"].size(), 3U);
   const auto& set = data["sets"][0];
   // Recompute the largest |solid_reduced - beam| / |beam| of K33 from the records.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "batch/batch_runner.hpp"
+#include "batch/report_data.hpp"
 #include "batch/result_store.hpp"
 #include "batch_test_support.hpp"
 #include "casefile/case_file.hpp"
@@ -48,7 +49,7 @@ TEST(BatchReport, NumbersEqualTheStore) {
   const auto records = test::read_records(dir);
   ASSERT_EQ(records.size(), 9U);
 
-  postproc::ReportInput in;
+  batch::ReportInput in;
   const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
@@ -57,7 +58,7 @@ TEST(BatchReport, NumbersEqualTheStore) {
   postproc::ReportOptions o;
   o.out_dir = dir + "/report";
   o.figures = false;
-  const auto result = postproc::write_report(in, o);
+  const auto result = postproc::write_report(batch::report_data(in), o);
   std::ifstream f(result.html_path);
   std::stringstream buffer;
   buffer << f.rdbuf();
@@ -118,7 +119,7 @@ TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
   const auto c = casefile::parse_case(test::config1_with_study(kStudy), "report_test.toml");
   const std::string dir = test::fresh_dir("report_chosen");
   (void)batch::run_batch(c, dir, {});
-  postproc::ReportInput in;
+  batch::ReportInput in;
   const auto store = batch::ResultStore::open_existing(dir);
   in.study = store.read_study();
   for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
@@ -129,7 +130,7 @@ TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
   for (const auto& [value, message] : bad) {
     in.chosen_poses = {value};
     try {
-      (void)postproc::report_data(in);
+      (void)batch::report_data(in);
       ADD_FAILURE() << value << " accepted";
     } catch (const core::Error& e) {
       EXPECT_EQ(e.kind(), core::ErrorKind::input) << e.what();
@@ -138,7 +139,7 @@ TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
     }
   }
   in.chosen_poses = {"grid:4"};
-  const auto data = postproc::report_data(in);
+  const auto data = batch::report_data(in);
   int chosen = 0;
   for (const auto& p : data["chosen"]) chosen += p["why"] == "chosen (--pose)" && p["index"] == 4 ? 1 : 0;
   EXPECT_EQ(chosen, 1);

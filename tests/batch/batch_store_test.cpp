@@ -165,13 +165,13 @@ TEST(BatchStore, RecordsWrittenByAnotherProcessAreAdoptedAsIfTheStoreWroteThem) 
   std::size_t n = 0;
   for (const auto& [key, r] : records) {
     if (n++ % 2 == 0) {
-      const auto w = writer.write(r);
+      const auto w = writer.write(batch::pose_record_from_json(r));
       EXPECT_EQ(w.key, key);
       EXPECT_EQ(w.status, r["status"]);
       EXPECT_FALSE(store.has(key));  // written, not adopted yet
       store.adopt(w);
     } else {
-      store.write_record(r);
+      store.write_record(batch::pose_record_from_json(r));
     }
     EXPECT_TRUE(store.has(key));
   }
@@ -193,8 +193,8 @@ TEST(BatchStore, RecordsWrittenByAnotherProcessAreAdoptedAsIfTheStoreWroteThem) 
   }
   EXPECT_FALSE(store.has("0123456789abcdef"));
   EXPECT_THROW(store.adopt({"../../etc/passwd", "ok", "row"}), batch::StoreError);
-  auto foreign = records.begin()->second;
-  foreign["case_hash"] = "ffffffffffffffff";
+  auto foreign = batch::pose_record_from_json(records.begin()->second);
+  foreign.case_hash = "ffffffffffffffff";
   try {
     (void)writer.write(foreign);
     FAIL() << "a record of another case was written";

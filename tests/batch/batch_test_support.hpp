@@ -18,7 +18,8 @@ namespace pkm::test {
 /// Writes `text` to `path`.
 void write_text(const std::string& path, const std::string& text);
 
-/// Every record of DIR/records by key, timings removed, parsed independently of ResultStore.
+/// Every record of DIR/records by key, timings removed, parsed independently of ResultStore
+/// (each is also checked to pass through batch::PoseRecord unchanged: a test failure if not).
 [[nodiscard]] std::map<std::string, nlohmann::json> read_records(const std::string& dir);
 
 /// A record's 6x6 ("k" of a model, row-major arrays).

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "batch/batch_runner.hpp"
+#include "batch/pose_record.hpp"
 #include "batch/record_check.hpp"
 #include "batch_test_support.hpp"
 
@@ -123,6 +125,11 @@ TEST(RecordCheck, EveryKindOfDamageIsNamed) {
       {"format version", [](json& r) { r["format_version"] = 2; }, "format is not"},
       {"timings", [](json& r) { r["timings"]["total"] = "slow"; }, "timings.total"},
       {"missing errors", [](json& r) { r.erase("errors"); }, "missing \"errors\""},
+      {"an unknown error kind",
+       [](json& r) {
+         r["errors"].push_back({{"model", "fe_beam"}, {"kind", "cosmic"}, {"type", "T"}, {"message", "m"}});
+       },
+       "errors[0].kind is \"cosmic\""},
   };
   const auto [key, sound] = record_with_status("ok");
   for (const auto& d : damages) {
@@ -135,6 +142,20 @@ TEST(RecordCheck, EveryKindOfDamageIsNamed) {
   auto [fkey, failed] = record_with_status("failed");
   failed["models"]["fe_beam"] = sound["models"]["fe_beam"];
   EXPECT_NE(batch::record_defect(failed, expectation(fkey)).find("status \"failed\""), std::string::npos);
+}
+
+TEST(RecordCheck, TheTypedRecordWritesBackTheFileItWasReadFrom) {
+  // The record's one JSON mapping: a record file read into batch::PoseRecord and written again
+  // is the same text, byte for byte (ok and failed poses; the failed one has no convention).
+  for (const auto& e : fs::directory_iterator(fs::path(store().dir) / "records")) {
+    std::ifstream in(e.path());
+    std::ostringstream read;
+    read << in.rdbuf();
+    const std::string text = read.str();
+    const batch::PoseRecord r = batch::pose_record_from_json(json::parse(text));
+    EXPECT_EQ(batch::to_json(r).dump() + "\n", text) << e.path();
+    EXPECT_EQ(r.convention.has_value(), r.status != batch::PoseStatus::failed) << e.path();
+  }
 }
 
 TEST(RecordCheck, AStoreWithADamagedRecordIsRefusedNamingTheFile) {

@@ -20,7 +20,7 @@ TEST(BatchSensitivity, TheRecordsBandsAreTheCommandsFirstOrderAtTheSpreadsCentre
   const auto poses = batch::study_poses(c);
   ASSERT_GT(poses.size(), 100u);
   const batch::StudyPose& pose = poses[poses.size() / 3];  // away from the grid's centre and edges
-  const auto record = batch::StudyEvaluator(c).evaluate(pose);
+  const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
   ASSERT_EQ(record["status"], "ok") << record.dump(1);
 
   auto spec = *c.uncertainty;

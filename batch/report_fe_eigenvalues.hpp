@@ -8,13 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace pkm::postproc {
+#include "batch/pose_record.hpp"
+
+namespace pkm::batch {
 
 /// `poses` the set's poses (each with "key"), `records` the store's records by key. Returns
 /// [6]{"n", "min", "max", "mean"} of the signed change of each ascending eigenvalue over the
 /// poses where both models have a K ({"n": 0} where none has).
 [[nodiscard]] nlohmann::json fe_eigenvalue_change(const nlohmann::json& poses,
-                                                  const std::map<std::string, nlohmann::json>& records,
+                                                  const std::map<std::string, PoseRecord>& records,
                                                   const std::string& a, const std::string& b);
 
-}  // namespace pkm::postproc
+}  // namespace pkm::batch

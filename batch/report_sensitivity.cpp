@@ -1,4 +1,4 @@
-#include "postproc/report_sensitivity.hpp"
+#include "batch/report_sensitivity.hpp"
 
 #include <fmt/format.h>
 
@@ -6,11 +6,20 @@
 
 #include "sensitivity/inputs.hpp"
 
-namespace pkm::postproc {
+namespace pkm::batch {
 
 using nlohmann::json;
 
-json sensitivity_map_data(const json& poses, const std::map<std::string, json>& records,
+namespace {
+
+const ModelResult* model_of(const PoseRecord& r, const std::string& model) {
+  const auto it = r.models.find(model);
+  return it == r.models.end() ? nullptr : &it->second;
+}
+
+}  // namespace
+
+json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRecord>& records,
                           const std::vector<std::string>& models) {
   json out = json::object();
   for (const auto& m : models) {
@@ -18,8 +27,9 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, json>& 
     const json* first = nullptr;
     for (const auto& p : poses) {
       const auto it = records.find(p.at("key").get<std::string>());
-      if (it != records.end() && it->second["models"].contains(m) && it->second["models"][m].contains("sensitivity")) {
-        first = &it->second["models"][m]["sensitivity"];
+      const ModelResult* mr = it == records.end() ? nullptr : model_of(it->second, m);
+      if (mr != nullptr && !mr->sensitivity.is_null()) {
+        first = &mr->sensitivity;
         break;
       }
     }
@@ -42,12 +52,10 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, json>& 
         const auto it = records.find(p.at("key").get<std::string>());
         const json* s = nullptr;
         double kdd = 0.0;
-        if (it != records.end() && it->second["models"].contains(m)) {
-          const json& mr = it->second["models"][m];
-          if (mr.contains("sensitivity") && mr["sensitivity"]["derivatives"].contains(name)) {
-            s = &mr["sensitivity"];
-            kdd = mr["k"][d][d].get<double>();
-          }
+        const ModelResult* mr = it == records.end() ? nullptr : model_of(it->second, m);
+        if (mr != nullptr && !mr->sensitivity.is_null() && mr->sensitivity["derivatives"].contains(name)) {
+          s = &mr->sensitivity;
+          kdd = mr->k(d, d);
         }
         double best = 1e-9;  // an elasticity at or below this is rounding: the input does not move K
         json best_k = nullptr;
@@ -102,4 +110,4 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, json>& 
   return out;
 }
 
-}  // namespace pkm::postproc
+}  // namespace pkm::batch

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace pkm::postproc {
+#include "batch/pose_record.hpp"
+
+namespace pkm::batch {
 
 /// `poses` the set's poses (each with "key"), `records` the store's records by key. Returns
 /// {model: {"inputs": [symbols], "elasticity": [6][inputs][poses], "dominant": [6][poses]
@@ -16,7 +18,7 @@ namespace pkm::postproc {
 /// [6][poses] and "spread": text (when recorded)}} for the
 /// models whose records carry a "sensitivity" block; an empty object when none does.
 [[nodiscard]] nlohmann::json sensitivity_map_data(const nlohmann::json& poses,
-                                                  const std::map<std::string, nlohmann::json>& records,
+                                                  const std::map<std::string, PoseRecord>& records,
                                                   const std::vector<std::string>& models);
 
-}  // namespace pkm::postproc
+}  // namespace pkm::batch

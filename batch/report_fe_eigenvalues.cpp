@@ -1,25 +1,15 @@
-#include "postproc/report_fe_eigenvalues.hpp"
+#include "batch/report_fe_eigenvalues.hpp"
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "postproc/stiffness_comparison.hpp"
 
-namespace pkm::postproc {
-namespace {
+namespace pkm::batch {
 
-Eigen::Matrix<double, 6, 1> ascending_eigenvalues(const nlohmann::json& k) {
-  Matrix6 m;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      m(i, j) = k.at(static_cast<std::size_t>(i)).at(static_cast<std::size_t>(j)).get<double>();
-  return symmetric_eigenvalues(m);
-}
-
-}  // namespace
-
-nlohmann::json fe_eigenvalue_change(const nlohmann::json& poses, const std::map<std::string, nlohmann::json>& records,
+nlohmann::json fe_eigenvalue_change(const nlohmann::json& poses, const std::map<std::string, PoseRecord>& records,
                                     const std::string& a, const std::string& b) {
   std::array<double, 6> lo{}, hi{}, sum{};
   lo.fill(std::numeric_limits<double>::infinity());
@@ -27,12 +17,10 @@ nlohmann::json fe_eigenvalue_change(const nlohmann::json& poses, const std::map<
   std::size_t n = 0;
   for (const auto& p : poses) {
     const auto it = records.find(p.at("key").get<std::string>());
-    if (it == records.end() || !it->second.contains("models")) continue;
-    const auto& models = it->second.at("models");
-    if (!models.contains(a) || !models.contains(b) || !models.at(a).contains("k") || !models.at(b).contains("k")) {
-      continue;
-    }
-    const auto ea = ascending_eigenvalues(models.at(a).at("k")), eb = ascending_eigenvalues(models.at(b).at("k"));
+    if (it == records.end()) continue;
+    const auto ma = it->second.models.find(a), mb = it->second.models.find(b);
+    if (ma == it->second.models.end() || mb == it->second.models.end()) continue;
+    const auto ea = postproc::symmetric_eigenvalues(ma->second.k), eb = postproc::symmetric_eigenvalues(mb->second.k);
     ++n;
     for (std::size_t i = 0; i < 6; ++i) {
       const auto r = static_cast<Eigen::Index>(i);
@@ -53,4 +41,4 @@ nlohmann::json fe_eigenvalue_change(const nlohmann::json& poses, const std::map<
   return out;
 }
 
-}  // namespace pkm::postproc
+}  // namespace pkm::batch

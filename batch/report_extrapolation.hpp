@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace pkm::postproc {
+#include "batch/pose_record.hpp"
+
+namespace pkm::batch {
 
 /// `poses` the set's poses (each with "key" and "index"), `records` the store's records by key,
 /// `model` the extrapolated model's name. null when no record of the set has its "richardson"
@@ -20,10 +22,7 @@ namespace pkm::postproc {
 /// pose was extrapolated), "order", "error" and "finest_change": [6][poses]} (null where a pose
 /// has no value). The finest change is |lambda_fine - lambda_medium| / |lambda_fine|.
 [[nodiscard]] nlohmann::json extrapolation_summary(const nlohmann::json& poses,
-                                                   const std::map<std::string, nlohmann::json>& records,
+                                                   const std::map<std::string, PoseRecord>& records,
                                                    const std::string& model);
 
-/// The HTML paragraph and table of one set's summary, in plain words.
-[[nodiscard]] std::string extrapolation_html(const std::string& set_name, const nlohmann::json& summary);
-
-}  // namespace pkm::postproc
+}  // namespace pkm::batch

@@ -1,0 +1,124 @@
+#pragma once
+// The record a batch keeps for one pose (format: docs/batch.md, "Records"), as a type with one
+// JSON mapping: to_json writes every key of the record file and pose_record_from_json reads
+// them back. The study evaluation builds it; the store writes, tabulates and reads it; the
+// report reduces it. The sensitivity and Richardson blocks stay JSON sub-documents, each
+// written and checked by one file (record_sensitivity, record_extrapolation).
+#include <array>
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analytic/indices.hpp"
+#include "analytic/stiffness_matrix.hpp"
+#include "core/error.hpp"
+#include "core/matrix6.hpp"
+#include "fem/beam3d.hpp"
+#include "geometry/pose.hpp"
+#include "mesh/leg_beam_model.hpp"
+
+namespace pkm::batch {
+
+/// The format name and version written into every record and checked on load.
+inline constexpr const char* kRecordFormat = "pkmfem-batch-record";
+inline constexpr int kRecordFormatVersion = 1;
+
+/// ok: every model has a result; partial: some have; failed: none has (or the pose failed).
+enum class PoseStatus { ok, partial, failed };
+[[nodiscard]] const char* to_string(PoseStatus s) noexcept;
+[[nodiscard]] std::optional<PoseStatus> find_pose_status(std::string_view s) noexcept;
+
+/// "I" or "III".
+[[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;
+
+/// An error recorded against a model of the pose, or against "pose" (no inverse kinematics, a
+/// limit violated) or "comparisons" (two matrices in different conventions).
+struct RecordedError {
+  std::string model;
+  std::optional<core::ErrorKind> kind;  ///< optional in the format; every record written now has it
+  std::string type;                     ///< the exception's class: "PoseError", "SolverError", ...
+  std::string message;
+};
+
+/// The convention every matrix of a record is in: the case's analytic model at the pose (its
+/// reference point and homogenisation), in frame O, order x, y, z, u, v, w.
+struct RecordConvention {
+  analytic::ReferencePoint reference = analytic::ReferencePoint::origin;
+  Eigen::Vector3d reference_point_m = Eigen::Vector3d::Zero();
+  analytic::Homogenisation homogenisation = analytic::Homogenisation::none;
+  double characteristic_length_m = 1.0;
+};
+[[nodiscard]] RecordConvention record_convention(const analytic::StiffnessMatrix& k) noexcept;
+
+/// What an FE leg's solve reports (every FE model but the extrapolated one).
+struct FeLegFigures {
+  std::int64_t dofs = 0;
+  double symmetry_error = 0.0;        ///< of the condensed K, relative
+  double equilibrium_residual = 0.0;  ///< the largest relative residual of the six unit load cases
+  fem::BeamTheory beam_theory = fem::BeamTheory::Timoshenko;
+  int elements_per_link = 0;
+  mesh::JointRepresentation joint_springs = mesh::JointRepresentation::along_link;
+};
+
+/// The Richardson-extrapolated reduced solid leg: its finest level's DOFs and the block of
+/// batch/record_extrapolation.hpp.
+struct ExtrapolatedFigures {
+  std::int64_t dofs = 0;
+  mesh::JointRepresentation joint_springs = mesh::JointRepresentation::along_link;
+  nlohmann::json richardson;
+};
+
+/// One model's result at the pose: K in the record's convention and its indices.
+struct ModelResult {
+  core::Matrix6 k = core::Matrix6::Zero();
+  analytic::StiffnessIndices indices;
+  std::optional<FeLegFigures> fe_leg;
+  std::optional<ExtrapolatedFigures> extrapolated;
+  nlohmann::json sensitivity;  ///< null, or the block of batch/record_sensitivity.hpp
+};
+
+/// An FE model against an analytic one, entry by entry (postproc::compare_stiffness).
+struct ComparisonResult {
+  std::string fe;
+  std::string analytic;
+  double relative_tolerance = 0.0;
+  core::Matrix6 relative_difference = core::Matrix6::Zero();
+  int significant_entries = 0;
+  int disagreeing_entries = 0;
+  double max_relative_difference = 0.0;
+  bool all_agree = true;
+};
+
+struct PoseRecord {
+  std::string key;        ///< 16 hex digits (batch/study_poses.hpp)
+  std::string case_hash;  ///< hex64 of the case's study content hash
+  geometry::Configuration configuration = geometry::Configuration::I;
+  std::array<double, 3> q{};                    ///< SI (rad, rad, m)
+  std::array<std::string, 3> coordinate_names;  ///< with their units: "alpha_rad", ..., "zc_m"
+  std::optional<RecordConvention> convention;   ///< none when the pose itself failed
+  std::vector<RecordedError> errors;
+  std::map<std::string, ModelResult> models;            ///< by casefile::StudyModel name
+  std::map<std::string, ComparisonResult> comparisons;  ///< by "fe:analytic"
+  PoseStatus status = PoseStatus::failed;
+  /// Seconds per model and "total" (the whole pose); none in a record read back without them.
+  std::optional<std::map<std::string, double>> timings;
+};
+
+[[nodiscard]] nlohmann::json to_json(const PoseRecord& r);
+/// The parts of the record the report shows as the record file holds them.
+[[nodiscard]] nlohmann::json to_json(const RecordedError& e);
+[[nodiscard]] nlohmann::json to_json(const RecordConvention& c);
+
+/// The record of `j`, which record_defect has found sound. Throws (nlohmann::json::exception,
+/// core::Error of kind io) at a key it lacks or a name it does not know.
+[[nodiscard]] PoseRecord pose_record_from_json(const nlohmann::json& j);
+
+/// The record with every timing removed: what two runs of the same case must agree on exactly.
+[[nodiscard]] PoseRecord without_timings(PoseRecord r);
+
+}  // namespace pkm::batch
