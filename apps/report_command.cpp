@@ -85,7 +85,6 @@ void register_report_command(CLI::App& app) {
     {
       const auto store = batch::ResultStore::open_existing(opts->dir);
       in.study = store.read_study();
-      in.manifest_case_hash = store.identity().case_hash;
       for (const auto& p : in.study.at("poses")) {
         const std::string key = p.at("key").get<std::string>();
         if (in.records.count(key) == 0 && store.has(key)) in.records.emplace(key, store.read_record(key));

@@ -3,6 +3,7 @@
 pkm_add_library(batch SOURCES
   study_poses.cpp
   pose_record.cpp
+  pose_record_reader.cpp
   study_evaluation.cpp
   record_check.cpp
   record_sensitivity.cpp

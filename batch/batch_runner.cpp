@@ -30,7 +30,7 @@ json make_study_json(const casefile::CaseFile& c, const std::vector<StudyPose>& 
     const auto names = geometry::coordinate_names(s.configuration);
     json j = {{"name", s.name},
               {"kind", to_string(s.kind)},
-              {"configuration", configuration_name(s.configuration)},
+              {"configuration", geometry::to_string(s.configuration)},
               {"coordinate_names", {names[0], names[1], names[2]}}};
     if (s.kind == casefile::PoseSet::Kind::subworkspace) j["grid"] = s.grid;
     if (s.kind == casefile::PoseSet::Kind::random || s.kind == casefile::PoseSet::Kind::boundary) j["count"] = s.count;

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,14 +35,11 @@ enum class PoseStatus { ok, partial, failed };
 [[nodiscard]] const char* to_string(PoseStatus s) noexcept;
 [[nodiscard]] std::optional<PoseStatus> find_pose_status(std::string_view s) noexcept;
 
-/// "I" or "III".
-[[nodiscard]] const char* configuration_name(geometry::Configuration c) noexcept;
-
 /// An error recorded against a model of the pose, or against "pose" (no inverse kinematics, a
 /// limit violated) or "comparisons" (two matrices in different conventions).
 struct RecordedError {
   std::string model;
-  std::optional<core::ErrorKind> kind;  ///< optional in the format; every record written now has it
+  std::optional<core::ErrorKind> kind;  ///< optional in the format (a record of an older pkmfem lacks it)
   std::string type;                     ///< the exception's class: "PoseError", "SolverError", ...
   std::string message;
 };
@@ -73,12 +72,12 @@ struct ExtrapolatedFigures {
   nlohmann::json richardson;
 };
 
-/// One model's result at the pose: K in the record's convention and its indices.
+/// One model's result at the pose: K in the record's convention, its indices and what its
+/// kind of model reports besides (nothing for an analytic model).
 struct ModelResult {
   core::Matrix6 k = core::Matrix6::Zero();
-  analytic::StiffnessIndices indices;
-  std::optional<FeLegFigures> fe_leg;
-  std::optional<ExtrapolatedFigures> extrapolated;
+  analytic::StiffnessIndices indices;  ///< compliance_trace +inf when K is not positive definite
+  std::variant<std::monostate, FeLegFigures, ExtrapolatedFigures> figures;
   nlohmann::json sensitivity;  ///< null, or the block of batch/record_sensitivity.hpp
 };
 
@@ -114,11 +113,10 @@ struct PoseRecord {
 [[nodiscard]] nlohmann::json to_json(const RecordedError& e);
 [[nodiscard]] nlohmann::json to_json(const RecordConvention& c);
 
-/// The record of `j`, which record_defect has found sound. Throws (nlohmann::json::exception,
-/// core::Error of kind io) at a key it lacks or a name it does not know.
+/// The record of `j` (batch/pose_record_reader.cpp). Throws core::Error of kind io naming the
+/// field and its value ("models.fe_beam.dofs is 1.5, not a whole number from 0 to 2^53") at a key
+/// it lacks, a value of the wrong type or range, or a name it does not know. The consistency of
+/// the record (its status against its models and errors, the store's models) is record_defect's.
 [[nodiscard]] PoseRecord pose_record_from_json(const nlohmann::json& j);
-
-/// The record with every timing removed: what two runs of the same case must agree on exactly.
-[[nodiscard]] PoseRecord without_timings(PoseRecord r);
 
 }  // namespace pkm::batch

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "batch/pose_record.hpp"
+
 namespace pkm::batch {
 
 /// What the check needs of the store: the record's expected key, the store's case hash and
@@ -19,17 +21,16 @@ struct RecordExpectation {
 };
 
 /// The first defect of `record`, as a phrase naming the field and the value ("models.fe_beam.k
-/// row 3 has 5 entries, not 6"); empty when the record is sound. Checks: format and version;
-/// key and case hash; configuration "I" or "III"; q three finite numbers; status "ok",
-/// "partial" or "failed"; errors an array of objects with string model, type and message (and,
-/// when present, kind the name of an error kind);
-/// models an object of the store's models only, each with k 6x6 finite numbers and indices
-/// (eigenvalues six finite numbers, finite determinant and ksi); comparisons an object with,
-/// for every FE x analytic pair of models present, relative_difference 6x6 finite numbers and
-/// finite max_relative_difference and disagreeing_entries; timings, when present, an object of
-/// numbers. Status consistency: "ok" has every store model and no error; "partial" has at least
-/// one model and one error; "failed" has no model and at least one error; in every status each
+/// row 3 is not 6 entries"); empty when the record is sound. Checks: format and version; every
+/// field as batch::pose_record_from_json reads it (presence, type, range, names); key and case
+/// hash; models of the store only, each with the sensitivity block when the store asks for it
+/// and the extrapolated model with its richardson block, both sound (record_sensitivity,
+/// record_extrapolation); for every FE x analytic pair of models present, its comparison.
+/// Status consistency: "ok" has every store model and no error; "partial" has at least one
+/// model and one error; "failed" has no model and at least one error; in every status each
 /// store model is either in models or named by an error.
-[[nodiscard]] std::string record_defect(const nlohmann::json& record, const RecordExpectation& expected);
+/// `read` (when given) receives the typed record of a sound one.
+[[nodiscard]] std::string record_defect(const nlohmann::json& record, const RecordExpectation& expected,
+                                        PoseRecord* read = nullptr);
 
 }  // namespace pkm::batch

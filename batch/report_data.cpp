@@ -4,9 +4,10 @@
 #include "batch/report_fe_eigenvalues.hpp"
 #include "batch/report_sensitivity.hpp"
 
+#include "batch/model_names.hpp"
+#include "casefile/study_spec.hpp"
 #include "core/units.hpp"
 #include "postproc/matrix_json.hpp"
-#include "postproc/model_names.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -45,7 +46,7 @@ json chosen_pose(const json& set, const json& pose, const PoseRecord& r, const s
             {"index", pose.at("index")},
             {"key", pose.at("key")},
             {"why", why},
-            {"configuration", configuration_name(r.configuration)},
+            {"configuration", geometry::to_string(r.configuration)},
             {"coordinate_names", display_names(json(r.coordinate_names))},
             {"q_display", display_q(r)},
             {"status", to_string(r.status)},
@@ -181,8 +182,8 @@ void tally_record(StoreTally& t, const json& set, const json& p, const std::stri
     for (const auto& m : models) {
       const auto seconds = r.timings->find(m);
       if (seconds == r.timings->end() || r.models.count(m) == 0) continue;
-      (postproc::is_fe_model_name(m) ? t.fe_seconds : t.an_seconds) += seconds->second;
-      ++(postproc::is_fe_model_name(m) ? t.fe_n : t.an_n);
+      (is_fe_model_name(m) ? t.fe_seconds : t.an_seconds) += seconds->second;
+      ++(is_fe_model_name(m) ? t.fe_n : t.an_n);
     }
   }
 }
@@ -382,8 +383,9 @@ json set_data(const json& set, const std::vector<json>& poses, const SetColumns&
   if (grid) {
     if (auto sens = sensitivity_map_data(poses, in.records, models); !sens.empty()) s["sensitivity"] = sens;
   }
-  if (std::find(models.begin(), models.end(), postproc::kExtrapolatedSolidModel) != models.end()) {
-    if (json x = extrapolation_summary(poses, in.records, postproc::kExtrapolatedSolidModel); !x.is_null()) {
+  const std::string extrapolated = casefile::to_string(casefile::StudyModel::fe_solid_reduced_extrapolated);
+  if (std::find(models.begin(), models.end(), extrapolated) != models.end()) {
+    if (json x = extrapolation_summary(poses, in.records, extrapolated); !x.is_null()) {
       s["extrapolation"] = std::move(x);
     }
   }
@@ -401,8 +403,8 @@ json set_data(const json& set, const std::vector<json>& poses, const SetColumns&
 json report_data(const ReportInput& in) {
   const json& study = in.study;
   const auto models = study.at("models").get<std::vector<std::string>>();
-  const auto comps = postproc::comparison_names(models);
-  const auto fe_pairs = postproc::fe_pair_names(models);
+  const auto comps = comparison_names(models);
+  const auto fe_pairs = fe_pair_names(models);
   json data;
   data["case_name"] = study.value("case_name", "");
   data["case_path"] = study.value("case_path", "");

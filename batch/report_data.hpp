@@ -15,7 +15,6 @@ namespace pkm::batch {
 struct ReportInput {
   nlohmann::json study;
   std::map<std::string, PoseRecord> records;
-  std::string manifest_case_hash;
   /// Poses the user asks to see in full, as "SET:INDEX" (pose set name, index in the set),
   /// shown after the automatic ones; report_data throws a core::Error of kind input naming the
   /// value for a malformed one, an unknown set or an index out of range.
@@ -31,7 +30,8 @@ struct ReportInput {
 /// postproc::report_html read it):
 ///  sets[]: per pose set its grid axes (q1, q2 in degrees; subworkspace sets), per model the
 ///          diagonal kx..kw over the grid (null where the record lacks it), per comparison
-///          "fe:analytic" the relative difference (fe - an)/|an| of each diagonal entry, and
+///          "fe:analytic" the relative difference of each diagonal entry as the record holds it
+///          ((fe - an)/max(|an|, 1e-6 max|K_an|), 0 for near-zero entries: postproc::compare_stiffness), and
 ///          per comparison and entry the min, max and mean over the set's poses;
 ///  chosen[]: the poses shown in full (per set: the grid centre or first pose, the pose
 ///          of the largest max_relative_difference of the first comparison, and the

@@ -34,7 +34,8 @@ json extrapolation_summary(const json& poses, const std::map<std::string, PoseRe
     const json* b = nullptr;
     if (it != records.end()) {
       const auto m = it->second.models.find(model);
-      if (m != it->second.models.end() && m->second.extrapolated) b = &m->second.extrapolated->richardson;
+      const auto* x = m == it->second.models.end() ? nullptr : std::get_if<ExtrapolatedFigures>(&m->second.figures);
+      if (x != nullptr) b = &x->richardson;
     }
     if (b == nullptr) {
       for (std::size_t k = 0; k < 6; ++k) order[k].push_back(nullptr), error[k].push_back(nullptr);

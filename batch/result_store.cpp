@@ -1,7 +1,7 @@
 #include "batch/result_store.hpp"
 
+#include "batch/model_names.hpp"
 #include "core/units.hpp"
-#include "postproc/model_names.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -54,10 +54,6 @@ constexpr const char* kRecordRemedy = "; delete the file to recompute that pose"
 using core::kPi;
 
 }  // namespace
-
-std::vector<std::string> comparison_names(const std::vector<std::string>& models) {
-  return postproc::comparison_names(models);
-}
 
 ResultStore::ResultStore(ResultStore&& o) noexcept
     : dir_(std::move(o.dir_)),
@@ -180,15 +176,10 @@ PoseRecord ResultStore::check_record(const std::string& path, const std::string&
     throw StoreError(fmt::format("corrupt record {}: it is not a regular file (a folder?){}", path, kRecordRemedy));
   }
   const json r = parse_json_file(path, "record", kRecordRemedy);
-  const std::string defect = record_defect(r, {key, id_.case_hash, id_.models, id_.sensitivity_models});
-  if (!defect.empty()) {
-    throw StoreError(fmt::format("corrupt record {}: {}{}", path, defect, kRecordRemedy));
-  }
-  try {
-    return pose_record_from_json(r);
-  } catch (const std::exception& e) {  // a name this pkmfem does not write, a key the check does not test
-    throw StoreError(fmt::format("corrupt record {}: {}{}", path, e.what(), kRecordRemedy));
-  }
+  PoseRecord read;
+  const std::string defect = record_defect(r, {key, id_.case_hash, id_.models, id_.sensitivity_models}, &read);
+  if (!defect.empty()) throw StoreError(fmt::format("corrupt record {}: {}{}", path, defect, kRecordRemedy));
+  return read;
 }
 
 bool ResultStore::has(const std::string& key) const {
@@ -292,7 +283,7 @@ std::string ResultStore::table_header() const {
 }
 
 std::string RecordWriter::table_row(const PoseRecord& r) const {
-  std::string row = r.key + "," + configuration_name(r.configuration);
+  std::string row = r.key + "," + geometry::to_string(r.configuration);
   row += fmt::format(",{},{},{}", r.q[0] * 180.0 / kPi, r.q[1] * 180.0 / kPi, r.q[2] * 1e3);
   std::string errors;
   for (const auto& e : r.errors) {

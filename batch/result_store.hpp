@@ -124,7 +124,4 @@ class ResultStore {
   mutable std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
 };
 
-/// The comparisons a store's records hold: "fe:analytic" for every FE x analytic model pair.
-[[nodiscard]] std::vector<std::string> comparison_names(const std::vector<std::string>& models);
-
 }  // namespace pkm::batch

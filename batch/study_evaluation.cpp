@@ -13,7 +13,6 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <mutex>
 #include <optional>
 
 #include "analytic/errors.hpp"
@@ -29,7 +28,6 @@
 #include "mesh/reduced_leg_expansion.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "postproc/leg_vtk.hpp"
-#include "postproc/matrix_json.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
 namespace pkm::batch {
@@ -254,7 +252,7 @@ ModelResult StudyEvaluator::extrapolated_block(const geometry::LegState& state,
   k = convention;  // the levels were condensed and homogenised in it
   k.k = x.stiffness.stiffness;
   ModelResult m = model_result(k.k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
-  m.extrapolated = ExtrapolatedFigures{x.dofs[2], case_.fe.joint_springs, extrapolation_block(x)};
+  m.figures = ExtrapolatedFigures{x.dofs[2], case_.fe.joint_springs, extrapolation_block(x)};
   return m;
 }
 
@@ -296,7 +294,7 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
     if (!vtk_path.empty() && drawn_here) write_fe_vtk(vtk_path, pose, model, reduced, *ev);
   }
   ModelResult m = model_result(k.k, to_string(model));
-  m.fe_leg = figures;
+  m.figures = figures;
   m.sensitivity = std::move(sensitivity);
   return m;
 }

@@ -1,9 +1,11 @@
 #include "casefile/fe_section.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "casefile/case_error.hpp"
 #include "casefile/detail/sections.hpp"
+#include "core/name_table.hpp"
 #include "core/units.hpp"
 
 namespace pkm::casefile {
@@ -19,8 +21,17 @@ const char* to_string(FeDiscretisation d) noexcept {
   }
   return "?";
 }
+namespace {
+constexpr core::NameTable<fem::BeamTheory, 2> kBeamTheoryNames{
+    {{fem::BeamTheory::EulerBernoulli, "euler_bernoulli"}, {fem::BeamTheory::Timoshenko, "timoshenko"}}};
+}  // namespace
+
 const char* to_string(fem::BeamTheory t) noexcept {
-  return t == fem::BeamTheory::EulerBernoulli ? "euler_bernoulli" : "timoshenko";
+  return core::name_in(kBeamTheoryNames, t);
+}
+
+std::vector<std::string> beam_theory_names() {
+  return core::names_in(kBeamTheoryNames);
 }
 
 const char* to_string(JointMatrixSource s) noexcept {
@@ -45,9 +56,9 @@ std::string describe(const FeSpec& fe) {
 }
 
 fem::BeamTheory parse_beam_theory(const std::string& s) {
-  if (s == "euler_bernoulli") return fem::BeamTheory::EulerBernoulli;
-  if (s == "timoshenko") return fem::BeamTheory::Timoshenko;
-  throw CaseError(fmt::format("beam theory \"{}\" is not one of: euler_bernoulli, timoshenko", s));
+  if (const auto t = core::find_in(kBeamTheoryNames, s)) return *t;
+  throw CaseError(
+      fmt::format("beam theory \"{}\" is not one of: {}", s, fmt::join(core::names_in(kBeamTheoryNames), ", ")));
 }
 FeDiscretisation parse_discretisation(const std::string& s) {
   if (s == "beam") return FeDiscretisation::beam;
@@ -56,20 +67,19 @@ FeDiscretisation parse_discretisation(const std::string& s) {
   throw CaseError(fmt::format("FE discretisation \"{}\" is not one of: beam, solid, solid_reduced", s));
 }
 mesh::JointRepresentation parse_joint_springs(const std::string& s) {
-  if (s == "along_link") return mesh::JointRepresentation::along_link;
-  if (s == "all_coupled") return mesh::JointRepresentation::all_coupled;
-  if (s == "bonded_solids") return mesh::JointRepresentation::bonded_solids;
-  throw CaseError(fmt::format("joint springs \"{}\" is not one of: along_link, all_coupled, bonded_solids", s));
+  if (const auto j = mesh::find_joint_representation(s)) return *j;
+  throw CaseError(
+      fmt::format("joint springs \"{}\" is not one of: {}", s, fmt::join(mesh::joint_representation_names(), ", ")));
 }
 
 FeSpec parse_fe(TableReader r) {
   FeSpec f;
   if (auto d = r.optional_string("discretisation", {"beam", "solid", "solid_reduced"}))
     f.discretisation = parse_discretisation(*d);
-  if (auto t = r.optional_string("beam_theory", {"euler_bernoulli", "timoshenko"}))
+  if (auto t = r.optional_string("beam_theory", core::names_in(kBeamTheoryNames)))
     f.beam_theory = parse_beam_theory(*t);
   if (auto n = r.optional_integer("elements_per_link", 1, 10000)) f.elements_per_link = static_cast<int>(*n);
-  if (auto j = r.optional_string("joint_springs", {"along_link", "all_coupled", "bonded_solids"}))
+  if (auto j = r.optional_string("joint_springs", mesh::joint_representation_names()))
     f.joint_springs = parse_joint_springs(*j);
   if (auto m = r.optional_string("joint_matrices", {"joints_section", "joint_stiffness_file"})) {
     f.joint_matrices =

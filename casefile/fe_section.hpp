@@ -1,6 +1,7 @@
 #pragma once
 // The [fe] section of a case file: how the leg's finite-element model is built.
 #include <string>
+#include <vector>
 
 #include "fem/beam3d.hpp"
 #include "mesh/leg_beam_model.hpp"
@@ -14,6 +15,8 @@ namespace pkm::casefile {
 enum class FeDiscretisation { beam, solid, solid_reduced };
 [[nodiscard]] const char* to_string(FeDiscretisation d) noexcept;
 [[nodiscard]] const char* to_string(fem::BeamTheory t) noexcept;
+/// Every beam theory's name, in declaration order.
+[[nodiscard]] std::vector<std::string> beam_theory_names();
 
 /// The FE model of a case. Every key of [fe] is optional:
 ///   discretisation = "beam" | "solid" | "solid_reduced"    (beam)

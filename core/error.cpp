@@ -22,6 +22,10 @@ std::optional<ErrorKind> find_error_kind(std::string_view name) noexcept {
   return find_in(kKindNames, name);
 }
 
+std::vector<std::string> error_kind_names() {
+  return names_in(kKindNames);
+}
+
 int exit_code(ErrorKind kind) noexcept {
   return kind == ErrorKind::internal ? 3 : 1;
 }

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace pkm::core {
 
@@ -25,6 +26,8 @@ enum class ErrorKind { input, pose, numerical, io, internal };
 [[nodiscard]] const char* to_string(ErrorKind kind) noexcept;
 /// The kind named `name` (as to_string writes it); none for another name.
 [[nodiscard]] std::optional<ErrorKind> find_error_kind(std::string_view name) noexcept;
+/// Every kind's name, in declaration order.
+[[nodiscard]] std::vector<std::string> error_kind_names();
 
 /// The command line's exit code of an error of this kind: 1 for the user's errors (input,
 /// pose, numerical, io), 3 for internal ones. (2 is usage, 4 an interrupted batch.)

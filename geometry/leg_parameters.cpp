@@ -3,13 +3,22 @@
 #include <cmath>
 #include <string>
 
+#include "core/name_table.hpp"
 #include "core/units.hpp"
 #include "geometry/errors.hpp"
 
 namespace pkm::geometry {
 
+namespace {
+constexpr core::NameTable<Configuration, 2> kConfigurationNames{{{Configuration::I, "I"}, {Configuration::III, "III"}}};
+}  // namespace
+
 const char* to_string(Configuration c) noexcept {
-  return c == Configuration::I ? "I" : "III";
+  return core::name_in(kConfigurationNames, c);
+}
+
+std::optional<Configuration> find_configuration(std::string_view name) noexcept {
+  return core::find_in(kConfigurationNames, name);
 }
 
 LegParameters tian2019_parameters() noexcept {

@@ -26,7 +26,9 @@
 // Physical groups name every part: limb<i>_link (curves), limb<i>_r_joint,
 // limb<i>_s_joint (points), platform (points S1..S3 and the reference point).
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fem/model.hpp"
@@ -61,6 +63,10 @@ void validate_joint_matrices(const LegFeProperties& p);
 
 enum class JointRepresentation { along_link, all_coupled, bonded_solids };
 [[nodiscard]] const char* to_string(JointRepresentation d) noexcept;
+/// The representation named `name` (as to_string writes it); none for another name.
+[[nodiscard]] std::optional<JointRepresentation> find_joint_representation(std::string_view name) noexcept;
+/// Every name, in declaration order (for messages and case-file validation).
+[[nodiscard]] std::vector<std::string> joint_representation_names();
 
 struct LegBeamOptions {
   fem::BeamTheory theory = fem::BeamTheory::EulerBernoulli;

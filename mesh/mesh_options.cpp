@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/name_table.hpp"
 #include "core/units.hpp"
 #include "fem/error.hpp"
 #include "fem/material.hpp"
@@ -37,16 +38,23 @@ void check_mesh(const JointMeshOptions& m, const char* owner) {
 
 }  // namespace
 
+namespace {
+constexpr core::NameTable<JointRepresentation, 3> kJointRepresentationNames{
+    {{JointRepresentation::along_link, "along_link"},
+     {JointRepresentation::all_coupled, "all_coupled"},
+     {JointRepresentation::bonded_solids, "bonded_solids"}}};
+}  // namespace
+
 const char* to_string(JointRepresentation d) noexcept {
-  switch (d) {
-    case JointRepresentation::along_link:
-      return "along_link";
-    case JointRepresentation::all_coupled:
-      return "all_coupled";
-    case JointRepresentation::bonded_solids:
-      return "bonded_solids";
-  }
-  return "?";
+  return core::name_in(kJointRepresentationNames, d);
+}
+
+std::optional<JointRepresentation> find_joint_representation(std::string_view name) noexcept {
+  return core::find_in(kJointRepresentationNames, name);
+}
+
+std::vector<std::string> joint_representation_names() {
+  return core::names_in(kJointRepresentationNames);
 }
 
 const char* to_string(FaceCoupling c) noexcept {

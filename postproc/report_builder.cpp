@@ -1,19 +1,12 @@
 #include "postproc/report_builder.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <set>
-#include <stdexcept>
 
 #include "core/atomic_file.hpp"
-#include "core/error.hpp"
 
 namespace pkm::postproc {
 

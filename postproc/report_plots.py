@@ -136,7 +136,7 @@ def sensitivity_figures(s, out):
             best[~np.isfinite(stack).any(axis=0) | (np.nanmax(np.where(np.isfinite(stack), stack, 0.0), axis=0) <= 1e-9)] = np.nan
             return np.vectorize(lambda b: among[int(b)] if np.isfinite(b) else np.nan)(best)
 
-        # Over every input the report data has it already (postproc/report_sensitivity.cpp).
+        # Over every input the report data has it already (batch/report_sensitivity.cpp).
         rows = [arr(sens["dominant"][d], (n1, n2)) for d in range(6)]
         rows = [rows, [dominant(d, unmeasured) for d in range(6)]] if unmeasured else [rows]
         present = sorted({int(v) for row in rows for m in row for v in m[np.isfinite(m)].ravel()})

@@ -25,7 +25,6 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
-#include "postproc/report_builder.hpp"
 
 namespace {
 

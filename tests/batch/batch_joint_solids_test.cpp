@@ -21,7 +21,6 @@
 #include "mesh/joint_superelement.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
-#include "postproc/report_builder.hpp"
 
 namespace {
 

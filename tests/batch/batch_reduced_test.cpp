@@ -13,7 +13,6 @@
 #include "batch_test_support.hpp"
 #include "casefile/case_file.hpp"
 #include "pipeline/superelement_store.hpp"
-#include "postproc/report_builder.hpp"
 
 namespace {
 

@@ -74,8 +74,8 @@ std::map<std::string, nlohmann::json> read_records(const std::string& dir) {
     if (e.path().extension() != ".json") continue;
     std::ifstream in(e.path());
     auto j = nlohmann::json::parse(in);
-    // Every record a test reads passes through its typed mapping unchanged.
-    EXPECT_EQ(pkm::batch::to_json(pkm::batch::pose_record_from_json(j)), j) << e.path();
+    // Every record a test reads passes through its typed mapping unchanged, as text.
+    EXPECT_EQ(pkm::batch::to_json(pkm::batch::pose_record_from_json(j)).dump(), j.dump()) << e.path();
     j.erase("timings");
     out.emplace(e.path().stem().string(), j);
   }

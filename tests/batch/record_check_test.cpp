@@ -3,6 +3,8 @@
 // and a store holding a damaged record is refused naming the file, never counted as done.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -125,11 +127,21 @@ TEST(RecordCheck, EveryKindOfDamageIsNamed) {
       {"format version", [](json& r) { r["format_version"] = 2; }, "format is not"},
       {"timings", [](json& r) { r["timings"]["total"] = "slow"; }, "timings.total"},
       {"missing errors", [](json& r) { r.erase("errors"); }, "missing \"errors\""},
+      {"a count that is not whole", [](json& r) { r["models"]["fe_beam"]["dofs"] = 1.5; },
+       "models.fe_beam.dofs is 1.5, not a whole number"},
+      {"a count out of range",
+       [](json& r) { r["comparisons"]["fe_beam:analytic_consistent"]["disagreeing_entries"] = 1e300; },
+       "comparisons.fe_beam:analytic_consistent.disagreeing_entries is 1e+300, not a whole number"},
+      {"an unknown beam theory", [](json& r) { r["models"]["fe_beam"]["beam_theory"] = "rankine"; },
+       "models.fe_beam.beam_theory is \"rankine\", not one of: euler_bernoulli, timoshenko"},
+      {"coordinate names short", [](json& r) { r["coordinate_names"] = {"alpha_rad"}; }, "coordinate_names is"},
+      {"a convention without its reference", [](json& r) { r["convention"].erase("reference"); },
+       "convention has no \"reference\""},
       {"an unknown error kind",
        [](json& r) {
          r["errors"].push_back({{"model", "fe_beam"}, {"kind", "cosmic"}, {"type", "T"}, {"message", "m"}});
        },
-       "errors[0].kind is \"cosmic\""},
+       "errors[0].kind is \"cosmic\", not one of: input, pose"},
   };
   const auto [key, sound] = record_with_status("ok");
   for (const auto& d : damages) {
@@ -154,8 +166,22 @@ TEST(RecordCheck, TheTypedRecordWritesBackTheFileItWasReadFrom) {
     const std::string text = read.str();
     const batch::PoseRecord r = batch::pose_record_from_json(json::parse(text));
     EXPECT_EQ(batch::to_json(r).dump() + "\n", text) << e.path();
-    EXPECT_EQ(r.convention.has_value(), r.status != batch::PoseStatus::failed) << e.path();
+    const bool pose_failed =
+        std::any_of(r.errors.begin(), r.errors.end(), [](const auto& err) { return err.model == "pose"; });
+    EXPECT_EQ(r.convention.has_value(), !pose_failed) << e.path();
   }
+}
+
+TEST(RecordCheck, AStiffnessThatIsNotPositiveDefiniteIsReadBack) {
+  // Its trace of the compliance is +inf, which JSON stores as null: a sound record, read as
+  // +inf and written as null again.
+  auto [key, r] = record_with_status("ok");
+  r["models"]["fe_beam"]["indices"]["compliance_trace"] = nullptr;
+  r["models"]["fe_beam"]["indices"]["positive_definite"] = false;
+  EXPECT_EQ(batch::record_defect(r, expectation(key)), "");
+  const batch::PoseRecord typed = batch::pose_record_from_json(r);
+  EXPECT_TRUE(std::isinf(typed.models.at("fe_beam").indices.compliance_trace));
+  EXPECT_EQ(batch::to_json(typed).dump(), r.dump());
 }
 
 TEST(RecordCheck, AStoreWithADamagedRecordIsRefusedNamingTheFile) {

@@ -1,14 +1,10 @@
 #pragma once
-// How a results store names its models and comparisons (shared by the store in batch/ and
-// the report that reads it here).
+// How a results store names its models and comparisons: the record check, the table and the
+// report's data.
 #include <string>
 #include <vector>
 
-namespace pkm::postproc {
-
-/// The study model whose records carry a "richardson" block (casefile::StudyModel::
-/// fe_solid_reduced_extrapolated).
-inline constexpr const char* kExtrapolatedSolidModel = "fe_solid_reduced_extrapolated";
+namespace pkm::batch {
 
 /// True for an FE model name ("fe_beam", "fe_solid").
 [[nodiscard]] inline bool is_fe_model_name(const std::string& m) {
@@ -37,4 +33,4 @@ inline constexpr const char* kExtrapolatedSolidModel = "fe_solid_reduced_extrapo
   return out;
 }
 
-}  // namespace pkm::postproc
+}  // namespace pkm::batch
