@@ -19,6 +19,7 @@ option(PKM_WERROR "Treat compiler warnings as errors" OFF)
 option(PKM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PKM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PKM_BUILD_BENCH "Build the benchmarks" ON)
+option(PKM_UNITY_BUILD "Compile the libraries' and programs' sources in batches (unity build): a clean build in about half the time; an edit recompiles its batch" ON)
 option(PKM_FAST_TESTS_ONLY "Build only the test programs labelled fast (the sanitizer build's set)" OFF)
 
 include(PkmCompileOptions)
@@ -36,6 +37,11 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
+# A unity batch compiles up to 8 sources of one target as one translation unit, so each header
+# (Eigen, fmt, nlohmann, CLI11) is compiled once per batch instead of once per file. It asks of
+# the sources that no two files of a folder define the same file-local name: a helper two files
+# need lives once, in core/ or the folder's detail/.
+set(CMAKE_UNITY_BUILD ${PKM_UNITY_BUILD})
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(analytic)
@@ -48,6 +54,9 @@ add_subdirectory(pipeline)
 add_subdirectory(postproc)
 add_subdirectory(batch)
 add_subdirectory(apps)
+# The tests and benchmarks are one program per file, mostly, with file-local fixtures of the
+# same names: they build file by file.
+set(CMAKE_UNITY_BUILD OFF)
 
 # The fixtures the tests and the benchmarks share (tests/support/).
 if(PKM_BUILD_TESTS OR PKM_BUILD_BENCH)

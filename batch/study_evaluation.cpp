@@ -20,6 +20,7 @@
 #include "analytic/stiffness_model.hpp"
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "fem/error.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -36,9 +37,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using core::seconds_since;
 
 // The kind (core::ErrorKind), type and message of the exception being handled (call inside
 // catch (...)). An exception that is not a core::Error is of kind internal.

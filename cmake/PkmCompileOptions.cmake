@@ -40,3 +40,10 @@ function(pkm_add_library name)
   target_include_directories(pkm_${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(pkm_${name} PRIVATE pkm::compile_options)
 endfunction()
+
+# Sources that `pkmfem` links alone from a library of the finite-element rooms: it loads
+# neither Gmsh nor SuiteSparse nor MPI (test pkmfem_loads_no_fe_library), and a unity batch
+# would tie such a source to the objects that call them. These build file by file.
+function(pkm_light_sources)
+  set_source_files_properties(${ARGN} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endfunction()

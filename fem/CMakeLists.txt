@@ -32,3 +32,5 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(pkm_fem
   PUBLIC pkm::core Eigen3::Eigen fmt::fmt
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK OpenBLAS::OpenBLAS OpenMP::OpenMP_CXX)
+# What `pkmfem` (the analytic commands) links of this room.
+pkm_light_sources(material.cpp)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/non_finite.hpp"
 #include "core/units.hpp"
 #include "geometry/inverse_kinematics.hpp"
 
@@ -29,7 +30,7 @@ struct SplitMix64 {
   double uniform01() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 
 struct ChunkResult {
   std::size_t feasible = 0, unreachable = 0;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
+#include "core/stopwatch.hpp"
 
 namespace pkm::joints {
 
@@ -24,9 +25,7 @@ bool is_revolute(const mesh::JointMesh& j) {
   return j.part_names.size() == 4 && j.part_names[0] == "pin" && j.part_names[1] == "eye";
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::seconds_since;
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include "core/assert.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "core/units.hpp"
 #include "fem/richardson.hpp"
 #include "mesh/joint_superelement.hpp"
@@ -14,9 +15,7 @@ namespace pkm::joints {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::seconds_since;
 
 // Observed order and Richardson value of the three finest levels of c.k_n_per_m (refinement
 // ratio `ratio`), used only when monotone with p > 0; else the finest value.

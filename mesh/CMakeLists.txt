@@ -16,3 +16,5 @@ pkm_add_library(mesh SOURCES
   joint_drawing.cpp
   mesh_options.cpp)
 target_link_libraries(pkm_mesh PUBLIC pkm::fem pkm::geometry PRIVATE Gmsh::Gmsh fmt::fmt)
+# What `pkmfem` (the analytic commands) links of this room.
+pkm_light_sources(joint_names.cpp mesh_options.cpp)

@@ -20,3 +20,5 @@ find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
   PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::fem pkm::joints pkm::sensitivity nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# What `pkmfem` (the analytic commands) links of this room.
+pkm_light_sources(matrix_json.cpp point_cloud_vtk.cpp pose_report.cpp stiffness_report.cpp workspace_output.cpp)

@@ -5,10 +5,6 @@
 
 namespace pkm::postproc {
 
-namespace {
-constexpr double kDeg = core::kDegreesPerRadian;
-}
-
 nlohmann::json to_json(const Eigen::Vector3d& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()});
 }
@@ -74,12 +70,14 @@ std::string pose_text(const geometry::LegParameters& p, const geometry::LegState
   out("configuration {}  (frame O: origin at the actuator-axis intersection, Y to the base vertex, Z up)\n",
       geometry::to_string(c));
   if (c == geometry::Configuration::I) {
-    out("pose       alpha = {:.6f} deg, beta = {:.6f} deg, zc = {:.6f} mm\n", st.coordinates.q[0] * kDeg,
-        st.coordinates.q[1] * kDeg, st.coordinates.q[2] * 1e3);
+    out("pose       alpha = {:.6f} deg, beta = {:.6f} deg, zc = {:.6f} mm\n",
+        st.coordinates.q[0] * core::kDegreesPerRadian, st.coordinates.q[1] * core::kDegreesPerRadian,
+        st.coordinates.q[2] * 1e3);
     out("parasitic  xc = {:.6f} mm, yc = {:.6f} mm\n", st.platform_centre.x() * 1e3, st.platform_centre.y() * 1e3);
   } else {
-    out("pose       alpha' = {:.6f} deg, gamma = {:.6f} deg, yc = {:.6f} mm\n", st.coordinates.q[0] * kDeg,
-        st.coordinates.q[1] * kDeg, st.coordinates.q[2] * 1e3);
+    out("pose       alpha' = {:.6f} deg, gamma = {:.6f} deg, yc = {:.6f} mm\n",
+        st.coordinates.q[0] * core::kDegreesPerRadian, st.coordinates.q[1] * core::kDegreesPerRadian,
+        st.coordinates.q[2] * 1e3);
     out("parasitic  xc = {:.6f} mm, zc = {:.6f} mm\n", st.platform_centre.x() * 1e3, st.platform_centre.z() * 1e3);
   }
   out("end-link tip  ({:.4f}, {:.4f}, {:.4f}) mm\n\n", st.end_link_tip.x() * 1e3, st.end_link_tip.y() * 1e3,
@@ -92,7 +90,8 @@ std::string pose_text(const geometry::LegParameters& p, const geometry::LegState
         "({:>6.4f},{:>6.4f},{:>6.4f}) {:>9.3f} {:>9.3f}\n",
         i + 1, f.stroke_m * 1e3, f.slider_position_m * 1e3, f.r_joint_centre.x() * 1e3, f.r_joint_centre.y() * 1e3,
         f.r_joint_centre.z() * 1e3, f.s_joint_centre.x() * 1e3, f.s_joint_centre.y() * 1e3, f.s_joint_centre.z() * 1e3,
-        f.link_axis.x(), f.link_axis.y(), f.link_axis.z(), angles.s_joint_rad[i] * kDeg, angles.r_joint_rad[i] * kDeg);
+        f.link_axis.x(), f.link_axis.y(), f.link_axis.z(), angles.s_joint_rad[i] * core::kDegreesPerRadian,
+        angles.r_joint_rad[i] * core::kDegreesPerRadian);
   }
   out("\nR-joint axes s2: ({:.0f},{:.0f},{:.0f}) ({:.0f},{:.0f},{:.0f}) ({:.0f},{:.0f},{:.0f}); actuator axes s1: "
       "+X, -X, +Y\n",
@@ -102,8 +101,8 @@ std::string pose_text(const geometry::LegParameters& p, const geometry::LegState
   out("\nlimit margins (positive = satisfied)\n");
   for (std::size_t i = 0; i < 3; ++i) {
     out("  limb {}: stroke {:+.4f} / {:+.4f} mm (to min / max), S joint {:+.3f} deg, R joint {:+.3f} deg\n", i + 1,
-        margins.stroke_low_m[i] * 1e3, margins.stroke_high_m[i] * 1e3, margins.s_joint_rad[i] * kDeg,
-        margins.r_joint_rad[i] * kDeg);
+        margins.stroke_low_m[i] * 1e3, margins.stroke_high_m[i] * 1e3, margins.s_joint_rad[i] * core::kDegreesPerRadian,
+        margins.r_joint_rad[i] * core::kDegreesPerRadian);
   }
   for (std::size_t k = 0; k < 3; ++k) {
     const auto& pr = geometry::link_pairs[k];

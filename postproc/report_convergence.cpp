@@ -20,10 +20,6 @@ namespace {
   throw core::Error(core::ErrorKind::input, fmt::format("mesh convergence file {}: {}", source, why));
 }
 
-std::string esc(const std::string& s) {
-  return core::html_escape(s);
-}
-
 std::string cell(double v, const char* format = "{:.6e}") {
   return html_value_cell(v, format);
 }
@@ -90,8 +86,9 @@ std::string convergence_html(const json& studies, const std::vector<std::string>
         "<h3>Study {}: {}</h3>\n<p>From <code>{}</code>: solid leg, {} elements, refinement ratio {}, {}. Observed "
         "order p = ln((f1 - f2)/(f2 - f3))/ln r and the Richardson value f3 + (f3 - f2)/(r^p - 1) over the last three "
         "levels (none when the sequence is not monotone), next to the Timoshenko beam model of the same leg.</p>\n",
-        n + 1, esc(s["case"].get<std::string>()), esc(s["source"].get<std::string>()),
-        esc(s["element"].get<std::string>()), s["ratio"].get<double>(), esc(s["convention"].get<std::string>()));
+        n + 1, core::html_escape(s["case"].get<std::string>()), core::html_escape(s["source"].get<std::string>()),
+        core::html_escape(s["element"].get<std::string>()), s["ratio"].get<double>(),
+        core::html_escape(s["convention"].get<std::string>()));
     h += fmt::format("<table data-convergence=\"{}\"><tr><th>quantity</th>", n);
     for (const auto& lv : s["levels"]) {
       h += fmt::format("<th>h = {:.3f} mm<br>{} DOFs</th>", lv["element_size_m"].get<double>() * 1e3,
@@ -99,7 +96,7 @@ std::string convergence_html(const json& studies, const std::vector<std::string>
     }
     h += "<th>order</th><th>extrapolated</th><th>beam (Timoshenko)</th><th>extrapolated vs beam</th></tr>\n";
     for (const auto& q : s["quantities"]) {
-      h += "<tr><th>" + esc(q["name"].get<std::string>()) + "</th>";
+      h += "<tr><th>" + core::html_escape(q["name"].get<std::string>()) + "</th>";
       for (const auto& v : q["values"]) h += cell(v.get<double>());
       h += q["order"].is_null() ? std::string("<td>–</td>") : cell(q["order"].get<double>(), "{:.2f}");
       h += cell(q["extrapolated"].get<double>()) + cell(q["beam_timoshenko"].get<double>()) +

@@ -21,10 +21,6 @@ namespace {
 
 constexpr std::array<const char*, 6> kEntry{"kx", "ky", "kz", "ku", "kv", "kw"};
 
-std::string esc(const std::string& s) {
-  return core::html_escape(s);
-}
-
 std::string base64(const std::string& in) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -62,7 +58,7 @@ std::string figure(const std::string& path) {
   return fmt::format(
       "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0} (also .svg in "
       "figures/)</figcaption></figure>\n",
-      esc(name), base64(b.str()));
+      core::html_escape(name), base64(b.str()));
 }
 
 // Plain words for one comparison over one set, from the per-entry statistics.
@@ -85,7 +81,8 @@ std::string verdict(const std::string& comp, const json& st, double tolerance) {
     }
   }
   if (st.value("poses", 0) == 0) return "<p>No pose of this set has both models; nothing to compare.</p>";
-  words += fmt::format("<p><b>{}</b> against <b>{}</b> over {} poses: ", esc(an), esc(fe), st["poses"].get<int>());
+  words += fmt::format("<p><b>{}</b> against <b>{}</b> over {} poses: ", core::html_escape(an), core::html_escape(fe),
+                       st["poses"].get<int>());
   if (st["max_relative_difference"].get<double>() <= tolerance) {
     words += fmt::format(
         "every significant entry of the 6&times;6 agrees within the tolerance {:.3g} at every pose "
@@ -97,7 +94,7 @@ std::string verdict(const std::string& comp, const json& st, double tolerance) {
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
     return s;
   };
-  if (!holds.empty()) words += "The " + esc(an) + " model holds (within 5 %) for " + list(holds) + ". ";
+  if (!holds.empty()) words += "The " + core::html_escape(an) + " model holds (within 5 %) for " + list(holds) + ". ";
   if (!rough.empty()) words += "It holds only roughly (5&ndash;20 %) for " + list(rough) + ". ";
   if (!fails.empty()) words += "It does not hold (more than 20 % off) for " + list(fails) + ". ";
   words += fmt::format(
@@ -109,7 +106,7 @@ std::string verdict(const std::string& comp, const json& st, double tolerance) {
 }
 
 std::string matrix_table(const std::string& title, const json& k, const char* short_fmt) {
-  std::string h = fmt::format("<table class=\"m\"><caption>{}</caption><tr><th></th>", esc(title));
+  std::string h = fmt::format("<table class=\"m\"><caption>{}</caption><tr><th></th>", core::html_escape(title));
   for (const char* a : {"x", "y", "z", "u", "v", "w"}) h += fmt::format("<th>{}</th>", a);
   h += "</tr>\n";
   for (std::size_t i = 0; i < 6; ++i) {
@@ -123,27 +120,27 @@ std::string matrix_table(const std::string& title, const json& k, const char* sh
 std::string head(const json& data) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pkmfem batch report: " +
-       esc(data.value("case_name", "")) +
+       core::html_escape(data.value("case_name", "")) +
        "</title>\n<style>body{font-family:sans-serif;max-width:1300px;margin:auto;"
        "padding:1em}table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
        "text-align:right}caption{font-weight:bold;text-align:left}img{max-width:100%}figure{margin:1em 0}"
        "code{background:#f3f3f3}</style></head><body>\n";
-  h += "<h1>pkmfem batch report: " + esc(data.value("case_name", "")) + "</h1>\n";
-  h += "<p>" + esc(data.value("description", "")) + "</p>\n";
+  h += "<h1>pkmfem batch report: " + core::html_escape(data.value("case_name", "")) + "</h1>\n";
+  h += "<p>" + core::html_escape(data.value("description", "")) + "</p>\n";
   return h;
 }
 
 std::string store_section(const json& data, const ReportOptions& o) {
   const auto& counts = data["counts"];
   std::string h = "<h2>Store</h2><table id=\"summary\">";
-  h += fmt::format("<tr><th>results folder</th><td>{}</td></tr>", esc(o.store_dir));
-  h += fmt::format("<tr><th>case</th><td>{} (hash {})</td></tr>", esc(data.value("case_path", "")),
-                   esc(data.value("case_hash", "")));
+  h += fmt::format("<tr><th>results folder</th><td>{}</td></tr>", core::html_escape(o.store_dir));
+  h += fmt::format("<tr><th>case</th><td>{} (hash {})</td></tr>", core::html_escape(data.value("case_path", "")),
+                   core::html_escape(data.value("case_hash", "")));
   for (const char* k : {"ok", "partial", "failed", "missing"}) {
     h += fmt::format("<tr><th>poses {}</th><td data-value=\"{}\">{}</td></tr>", k, counts[k].get<int>(),
                      counts[k].get<int>());
   }
-  h += fmt::format("<tr><th>models</th><td>{}</td></tr>", esc(data["models"].dump()));
+  h += fmt::format("<tr><th>models</th><td>{}</td></tr>", core::html_escape(data["models"].dump()));
   h +=
       fmt::format("<tr><th>mean time per pose</th><td>FE {:.3g} ms, analytic {:.3g} ms</td></tr>",
                   1e3 * data["mean_seconds"]["fe"].get<double>(), 1e3 * data["mean_seconds"]["analytic"].get<double>());
@@ -178,15 +175,17 @@ std::string conventions_section(const json& data, const std::vector<std::string>
     h += fmt::format(
         "<li>Every 6&times;6: wrench [F; M] = K [dp; d&theta;] about the {} at ({}) m, frame {}, order {}; "
         "homogenisation {} with a = {} m (divide: every entry in N/m, Eq. 37).</li>",
-        esc(c.value("reference", "")), esc(c["reference_point_m"].dump()), esc(c.value("frame", "")),
-        esc(c.value("order", "")), esc(c.value("homogenisation", "")), c.value("characteristic_length_m", 0.0));
+        core::html_escape(c.value("reference", "")), core::html_escape(c["reference_point_m"].dump()),
+        core::html_escape(c.value("frame", "")), core::html_escape(c.value("order", "")),
+        core::html_escape(c.value("homogenisation", "")), c.value("characteristic_length_m", 0.0));
   }
   h += "<li>Relative difference of an entry: (FE &minus; analytic) / |analytic|; entries below 1e-6 of the largest are "
        "near zero and reported as 0.</li>";
-  h += "<li>Analytic options: " + esc(data["analytic_options"].dump()) + "</li>";
-  h += "<li>FE beam options: " + esc(data["fe_options"].dump()) + "</li>";
+  h += "<li>Analytic options: " + core::html_escape(data["analytic_options"].dump()) + "</li>";
+  h += "<li>FE beam options: " + core::html_escape(data["fe_options"].dump()) + "</li>";
   h += fmt::format("<li>Batch written by pkmfem {}; report by pkmfem {}; {}.</li></ul>\n",
-                   esc(data.value("batch_version", "?")), esc(o.program_version), esc(figures_by(figures)));
+                   core::html_escape(data.value("batch_version", "?")), core::html_escape(o.program_version),
+                   core::html_escape(figures_by(figures)));
   return h;
 }
 
@@ -199,7 +198,7 @@ std::string comparison_tables(const json& s, double tol) {
         "<table class=\"stats\" data-set=\"{}\" data-comparison=\"{}\"><caption>relative difference "
         "(FE &minus; analytic)/|analytic| of the diagonal, {}</caption><tr><th></th><th>min</th>"
         "<th>max</th><th>mean</th><th>max |.|</th></tr>\n",
-        esc(s["name"].get<std::string>()), esc(comp), esc(comp));
+        core::html_escape(s["name"].get<std::string>()), core::html_escape(comp), core::html_escape(comp));
     for (std::size_t d = 0; d < 6; ++d) {
       const auto& e = st["diagonal"][d];
       h += fmt::format("<tr><th>{}</th>{}{}{}{}</tr>\n", kEntry[d], cell(e.value("min", json()), "{:.3e}"),
@@ -236,7 +235,7 @@ std::string assumption_notes(const json& s) {
           "variant\"), not from the FE "
           "modelling (Timoshenko shear, joint-spring directions), which moves the entries by at most "
           "{}.</p>\n",
-          percent(wc), esc(comp.substr(0, colon)), percent(wp), percent(wc));
+          percent(wc), core::html_escape(comp.substr(0, colon)), percent(wp), percent(wc));
     }
   }
   return h;
@@ -258,7 +257,8 @@ std::string fe_pair_eigenvalues(const json& s, const std::string& pair, const st
       "vs {}, weakest first: (&lambda;<sub>i</sub>({}) &minus; "
       "&lambda;<sub>i</sub>({}))/|&lambda;<sub>i</sub>({})|"
       "</caption><tr><th></th><th>min</th><th>mean</th><th>max</th></tr>\n{}</table>\n",
-      esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), esc(a), esc(b), esc(b), erows);
+      core::html_escape(s["name"].get<std::string>()), core::html_escape(pair), core::html_escape(a),
+      core::html_escape(b), core::html_escape(a), core::html_escape(b), core::html_escape(b), erows);
 }
 
 // FE vs FE: how far one FE leg is from another (the solid leg from the beam leg), per entry.
@@ -278,8 +278,9 @@ std::string fe_pair_tables(const json& s) {
       const auto& q = e["where_q_display"];
       rows += fmt::format("<tr><th>{}</th>{}{}<td>{} = {:.4g}&deg;, {} = {:.4g}&deg;, {} = {:.4g} mm</td></tr>\n",
                           kEntry[d], cell(e["max_abs"], "{:.3e}"), cell(e["mean_abs"], "{:.3e}"),
-                          esc(names[0].get<std::string>()), q[0].get<double>(), esc(names[1].get<std::string>()),
-                          q[1].get<double>(), esc(names[2].get<std::string>()), q[2].get<double>());
+                          core::html_escape(names[0].get<std::string>()), q[0].get<double>(),
+                          core::html_escape(names[1].get<std::string>()), q[1].get<double>(),
+                          core::html_escape(names[2].get<std::string>()), q[2].get<double>());
       if (m > worst) {
         worst = m;
         worst_entry = kEntry[d];
@@ -290,11 +291,13 @@ std::string fe_pair_tables(const json& s) {
         "<p data-fe-pair=\"{}\">Over this set {} differs from {} by at most {} on the diagonal (entry {}); "
         "the table gives per entry the largest and the mean |({} &minus; {})/{}| and the pose of the "
         "largest.</p>\n",
-        esc(pair), esc(a), esc(b), percent(worst), worst_entry, esc(a), esc(b), esc(b));
+        core::html_escape(pair), core::html_escape(a), core::html_escape(b), percent(worst), worst_entry,
+        core::html_escape(a), core::html_escape(b), core::html_escape(b));
     h += fmt::format(
         "<table class=\"stats\" data-set=\"{}\" data-fe-pair=\"{}\"><caption>{} vs {}</caption><tr><th></th>"
         "<th>max |.|</th><th>mean |.|</th><th>where the largest is</th></tr>\n{}</table>\n",
-        esc(s["name"].get<std::string>()), esc(pair), esc(a), esc(b), rows);
+        core::html_escape(s["name"].get<std::string>()), core::html_escape(pair), core::html_escape(a),
+        core::html_escape(b), rows);
     h += fe_pair_eigenvalues(s, pair, a, b);
   }
   return h;
@@ -313,25 +316,26 @@ std::string sensitivity_notes(const json& s) {
         if (v.get<double>() > share) share = v.get<double>(), best = sym;
       }
       if (!best.empty()) {
-        parts += fmt::format("{}{}: {} ({:.0f} % of the poses)", parts.empty() ? "" : "; ", kEntry[d], esc(best),
-                             100.0 * share);
+        parts += fmt::format("{}{}: {} ({:.0f} % of the poses)", parts.empty() ? "" : "; ", kEntry[d],
+                             core::html_escape(best), 100.0 * share);
       }
     }
     h += fmt::format(
         "<p data-sensitivity=\"{}\">Sensitivity of {} (elasticities (p/K) dK/dp, the pose held): the input "
         "with the largest |elasticity| is, per diagonal entry, {}.{}</p>\n",
-        esc(model), esc(model), parts,
-        sens.contains("spread")
-            ? " The band figure gives the first-order sd(K)/K under " + esc(sens["spread"].get<std::string>()) + "."
-            : std::string());
+        core::html_escape(model), core::html_escape(model), parts,
+        sens.contains("spread") ? " The band figure gives the first-order sd(K)/K under " +
+                                      core::html_escape(sens["spread"].get<std::string>()) + "."
+                                : std::string());
   }
   return h;
 }
 
 std::string set_section(const json& s, const std::vector<std::string>& figures, double tol) {
   std::string h =
-      fmt::format("<h3>{} ({}, configuration {}, {} poses)</h3>\n", esc(s["name"].get<std::string>()),
-                  esc(s["kind"].get<std::string>()), esc(s["configuration"].get<std::string>()), s["poses"].get<int>());
+      fmt::format("<h3>{} ({}, configuration {}, {} poses)</h3>\n", core::html_escape(s["name"].get<std::string>()),
+                  core::html_escape(s["kind"].get<std::string>()),
+                  core::html_escape(s["configuration"].get<std::string>()), s["poses"].get<int>());
   h += comparison_tables(s, tol);
   h += assumption_notes(s);
   h += fe_pair_tables(s);
@@ -351,16 +355,18 @@ std::string chosen_poses_section(const json& data, const std::vector<std::string
     const auto& q = c["q_display"];
     const auto& n = c["coordinate_names"];
     h += fmt::format("<h3 id=\"pose-{}-{}\">{} pose {} ({}): {} = {:.6g}&deg;, {} = {:.6g}&deg;, {} = {:.6g} mm</h3>\n",
-                     esc(c["set"].get<std::string>()), c["index"].get<int>(), esc(c["set"].get<std::string>()),
-                     c["index"].get<int>(), esc(c["why"].get<std::string>()), esc(n[0].get<std::string>()),
-                     q[0].get<double>(), esc(n[1].get<std::string>()), q[1].get<double>(), esc(n[2].get<std::string>()),
-                     q[2].get<double>());
-    h += fmt::format("<div class=\"pose\" data-key=\"{}\">\n", esc(c["key"].get<std::string>()));
+                     core::html_escape(c["set"].get<std::string>()), c["index"].get<int>(),
+                     core::html_escape(c["set"].get<std::string>()), c["index"].get<int>(),
+                     core::html_escape(c["why"].get<std::string>()), core::html_escape(n[0].get<std::string>()),
+                     q[0].get<double>(), core::html_escape(n[1].get<std::string>()), q[1].get<double>(),
+                     core::html_escape(n[2].get<std::string>()), q[2].get<double>());
+    h += fmt::format("<div class=\"pose\" data-key=\"{}\">\n", core::html_escape(c["key"].get<std::string>()));
     for (const auto& [m, k] : c["models"].items()) {
-      h += "<div data-model=\"" + esc(m) + "\">" + matrix_table(m + " (N/m when homogenised)", k, "{:.4e}") + "</div>";
+      h += "<div data-model=\"" + core::html_escape(m) + "\">" +
+           matrix_table(m + " (N/m when homogenised)", k, "{:.4e}") + "</div>";
     }
     for (const auto& [comp, cr] : c["comparisons"].items()) {
-      h += "<div data-comparison=\"" + esc(comp) + "\">" +
+      h += "<div data-comparison=\"" + core::html_escape(comp) + "\">" +
            matrix_table("relative difference " + comp, cr["relative_difference"], "{:.2e}") + "</div>";
     }
     h += "</div>\n";
@@ -380,9 +386,10 @@ std::string failures_section(const json& data) {
     h += "<table id=\"errors\"><tr><th>set</th><th>index</th><th>model</th><th>error</th></tr>\n";
     for (const auto& e : data["errors"]) {
       h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td style=\"text-align:left\">{}: {}</td></tr>\n",
-                       esc(e["set"].get<std::string>()), e["index"].get<int>(),
-                       esc(e["error"]["model"].get<std::string>()), esc(e["error"]["type"].get<std::string>()),
-                       esc(e["error"]["message"].get<std::string>()));
+                       core::html_escape(e["set"].get<std::string>()), e["index"].get<int>(),
+                       core::html_escape(e["error"]["model"].get<std::string>()),
+                       core::html_escape(e["error"]["type"].get<std::string>()),
+                       core::html_escape(e["error"]["message"].get<std::string>()));
     }
     h += "</table><p>(at most 50 listed; results.csv has every one)</p>\n";
   }
@@ -399,7 +406,7 @@ std::string joint_extraction_section(const json& data) {
         used["ksp"].get<double>(), used["ksp"].get<double>(), used["krp"].get<double>(), used["krp"].get<double>(),
         data["joint_stiffness_file"].get<std::string>().empty()
             ? std::string("from the case's [physical] section")
-            : "from the joint stiffness file " + esc(data["joint_stiffness_file"].get<std::string>()));
+            : "from the joint stiffness file " + core::html_escape(data["joint_stiffness_file"].get<std::string>()));
   }
   const json& jx = data["joint_extraction"];
   if (jx.is_null()) {
@@ -409,8 +416,9 @@ std::string joint_extraction_section(const json& data) {
         "FILE</code>.</p>\n";
   } else {
     h += fmt::format("<p>From <code>{}</code>: {} interface, {}; {} refinement levels, ratio {}.</p>\n",
-                     esc(jx["source"].get<std::string>()), esc(jx["interface"].get<std::string>()),
-                     esc(jx["loading"].get<std::string>()), jx["levels"].get<int>(),
+                     core::html_escape(jx["source"].get<std::string>()),
+                     core::html_escape(jx["interface"].get<std::string>()),
+                     core::html_escape(jx["loading"].get<std::string>()), jx["levels"].get<int>(),
                      jx["refinement_ratio"].get<double>());
     h += "<table id=\"joint_values\"><tr><th></th><th>extracted (N/m)</th><th>joint, direction</th><th>value</th>"
          "<th>paper (N/m)</th><th>extracted / paper</th></tr>\n";
@@ -420,9 +428,9 @@ std::string joint_extraction_section(const json& data) {
           "<tr><th>{}</th><td data-value=\"{:.17g}\">{:.4e}</td><td>{}, {}</td><td>{}</td>"
           "<td data-value=\"{:.17g}\">{:.3e}</td><td data-value=\"{:.17g}\">{:.3f}</td></tr>\n",
           key == std::string("ksp") ? "Ksp" : "Krp", v["value_n_per_m"].get<double>(), v["value_n_per_m"].get<double>(),
-          esc(v["joint"].get<std::string>()), esc(v["direction"].get<std::string>()),
-          esc(v["value_source"].get<std::string>()), v["paper_n_per_m"].get<double>(), v["paper_n_per_m"].get<double>(),
-          v["ratio_to_paper"].get<double>(), v["ratio_to_paper"].get<double>());
+          core::html_escape(v["joint"].get<std::string>()), core::html_escape(v["direction"].get<std::string>()),
+          core::html_escape(v["value_source"].get<std::string>()), v["paper_n_per_m"].get<double>(),
+          v["paper_n_per_m"].get<double>(), v["ratio_to_paper"].get<double>(), v["ratio_to_paper"].get<double>());
     }
     h += "</table>\n<table id=\"joint_levels\"><tr><th>joint</th><th>direction</th><th>k per level, coarse to fine "
          "(N/m)</th><th>DOFs (finest)</th><th>order</th><th>value used (N/m)</th></tr>\n";
@@ -433,11 +441,11 @@ std::string joint_extraction_section(const json& data) {
       h += fmt::format(
           "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td data-value=\"{:.17g}\">{:.4e} "
           "({})</td></tr>\n",
-          esc(d["joint"].get<std::string>()), esc(d["direction"].get<std::string>()), ks,
+          core::html_escape(d["joint"].get<std::string>()), core::html_escape(d["direction"].get<std::string>()), ks,
           d["dofs"].empty() ? 0LL : d["dofs"].back().get<long long>(),
           d["observed_order"].is_null() ? std::string("–") : fmt::format("{:.2f}", d["observed_order"].get<double>()),
           d["value_n_per_m"].get<double>(), d["value_n_per_m"].get<double>(),
-          esc(d["value_source"].get<std::string>()));
+          core::html_escape(d["value_source"].get<std::string>()));
     }
     h += "</table>\n";
   }
@@ -454,12 +462,12 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
   const double tol = data.value("compare_tolerance", 1e-6);
   h += "<h2>Where the paper's model holds</h2>\n";
   for (const auto& s : data["sets"]) h += set_section(s, figures, tol);
-  if (!figure_note.empty()) h += "<p><b>Figures:</b> " + esc(figure_note) + "</p>\n";
+  if (!figure_note.empty()) h += "<p><b>Figures:</b> " + core::html_escape(figure_note) + "</p>\n";
   h += chosen_poses_section(data, figures);
   h += failures_section(data);
   h += "<h2>Mesh convergence</h2>\n";
   if (data["mesh_convergence"].empty()) {
-    h += "<p>No mesh-convergence study given: <code>pkmfem convergence CASE --out " + esc(o.store_dir) +
+    h += "<p>No mesh-convergence study given: <code>pkmfem convergence CASE --out " + core::html_escape(o.store_dir) +
          "/convergence</code> writes one that the report then shows (or pass <code>--convergence FILE</code>).</p>\n";
   } else {
     h += convergence_html(data["mesh_convergence"], figures, figure);
@@ -467,7 +475,7 @@ std::string report_html(const json& data, const std::vector<std::string>& figure
   h += joint_extraction_section(data);
   h += "<h2>ParaView</h2>\n<p>With <code>[study.outputs] vtk = true</code> the batch writes <code>vtk/&lt;set&gt;.pvd"
        "</code> over the poses of each set; <code>pvpython postproc/paraview/open_results.py " +
-       esc(o.store_dir) + "</code> opens them warped by the displacement of a unit load case.</p>\n";
+       core::html_escape(o.store_dir) + "</code> opens them warped by the displacement of a unit load case.</p>\n";
   h += "</body></html>\n";
   return h;
 }

@@ -9,7 +9,6 @@
 namespace pkm::postproc {
 
 namespace {
-constexpr double kDeg = core::kDegreesPerRadian;
 
 const char* limit_key(geometry::Limit l) {
   switch (l) {
@@ -72,7 +71,7 @@ std::string workspace_text(const geometry::WorkspaceOptions& o, const geometry::
        "                       feasible\n";
   for (std::size_t k = 0; k < 3; ++k) {
     const bool angle = k < 2;
-    const double f = angle ? kDeg : 1e3;
+    const double f = angle ? core::kDegreesPerRadian : 1e3;
     const char* unit = angle ? "deg" : "mm";
     std::string name(names[k]);
     name = name.substr(0, name.rfind('_'));

@@ -6,3 +6,5 @@ pkm_add_library(sensitivity SOURCES inputs.cpp analytic_derivatives.cpp analytic
   uncertainty.cpp)
 target_link_libraries(pkm_sensitivity PUBLIC pkm::analytic pkm::geometry pkm::mesh pkm::fem pkm::core Eigen3::Eigen
                       PRIVATE fmt::fmt)
+# What `pkmfem` (the analytic commands) links of this room.
+pkm_light_sources(inputs.cpp uncertainty.cpp)

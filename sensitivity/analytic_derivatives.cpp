@@ -13,10 +13,6 @@ namespace {
 
 using Gradient = std::array<double, kInputCount>;
 
-constexpr std::size_t at(Input i) noexcept {
-  return static_cast<std::size_t>(i);
-}
-
 // dA/dp and dIz/dp of the section the model uses.
 void section_gradients(const analytic::ModelConstants& c, const analytic::PhysicalParameters& p, Gradient& da,
                        Gradient& di) {
@@ -24,13 +20,13 @@ void section_gradients(const analytic::ModelConstants& c, const analytic::Physic
   di.fill(0.0);
   if (c.options.section == analytic::LinkSection::exact_tube) {
     const double od = p.link_outer_diameter_m, id = p.link_inner_diameter_m;
-    da[at(Input::link_outer_diameter)] = core::kPi * od / 2.0;
-    da[at(Input::link_inner_diameter)] = -core::kPi * id / 2.0;
-    di[at(Input::link_outer_diameter)] = core::kPi * od * od * od / 16.0;
-    di[at(Input::link_inner_diameter)] = -core::kPi * id * id * id / 16.0;
+    da[slot(Input::link_outer_diameter)] = core::kPi * od / 2.0;
+    da[slot(Input::link_inner_diameter)] = -core::kPi * id / 2.0;
+    di[slot(Input::link_outer_diameter)] = core::kPi * od * od * od / 16.0;
+    di[slot(Input::link_inner_diameter)] = -core::kPi * id * id * id / 16.0;
   } else {
-    da[at(Input::link_area)] = 1.0;
-    di[at(Input::link_bending_inertia)] = 1.0;
+    da[slot(Input::link_area)] = 1.0;
+    di[slot(Input::link_bending_inertia)] = 1.0;
   }
 }
 
@@ -47,17 +43,17 @@ StiffnessDerivatives analytic_stiffness_derivatives(const analytic::ModelConstan
   // Gradients of the limb-independent constants.
   const double drive = c.drive_compliance_m_per_n;  // C = mu_c ds p / (2 Ksm)
   Gradient d_drive{};
-  d_drive[at(Input::screw_friction_coefficient)] = drive / p.screw_friction_coefficient;
-  d_drive[at(Input::screw_pitch_diameter)] = drive / p.screw_pitch_diameter_m;
-  d_drive[at(Input::screw_lead)] = drive / p.screw_lead_m;
-  d_drive[at(Input::servo_torsional_stiffness)] = -drive / p.servo_torsional_stiffness_n_m_per_rad;
+  d_drive[slot(Input::screw_friction_coefficient)] = drive / p.screw_friction_coefficient;
+  d_drive[slot(Input::screw_pitch_diameter)] = drive / p.screw_pitch_diameter_m;
+  d_drive[slot(Input::screw_lead)] = drive / p.screw_lead_m;
+  d_drive[slot(Input::servo_torsional_stiffness)] = -drive / p.servo_torsional_stiffness_n_m_per_rad;
   Gradient d_joint{};  // d(1/Ksp + 1/Krp)/dp
-  d_joint[at(Input::s_joint_stiffness)] = -1.0 / (p.s_joint_stiffness_n_per_m * p.s_joint_stiffness_n_per_m);
-  d_joint[at(Input::r_joint_stiffness)] = -1.0 / (p.r_joint_stiffness_n_per_m * p.r_joint_stiffness_n_per_m);
+  d_joint[slot(Input::s_joint_stiffness)] = -1.0 / (p.s_joint_stiffness_n_per_m * p.s_joint_stiffness_n_per_m);
+  d_joint[slot(Input::r_joint_stiffness)] = -1.0 / (p.r_joint_stiffness_n_per_m * p.r_joint_stiffness_n_per_m);
   Gradient d_area{}, d_inertia{};
   section_gradients(c, p, d_area, d_inertia);
   Gradient d_ln_e{};
-  d_ln_e[at(Input::youngs_modulus)] = 1.0 / c.youngs_modulus_pa;
+  d_ln_e[slot(Input::youngs_modulus)] = 1.0 / c.youngs_modulus_pa;
 
   const bool paper = c.options.model == analytic::ModelKind::paper;
   const bool parallel = paper && c.options.actuation_combination == analytic::ActuationCombination::parallel;

@@ -9,16 +9,13 @@
 #include "fem/beam3d.hpp"
 #include "fem/section.hpp"
 #include "fem/spring6.hpp"
+#include "sensitivity/detail/element_rows.hpp"
 
 namespace pkm::sensitivity {
 
 namespace {
 
 using Gradient = std::array<double, kInputCount>;
-
-constexpr std::size_t at(Input i) noexcept {
-  return static_cast<std::size_t>(i);
-}
 
 bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -28,14 +25,14 @@ bool ends_with(const std::string& s, std::string_view suffix) {
 Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p) {
   Gradient g{};
   if (ends_with(name, "_drive")) {  // k = 2 Ksm / (mu_c ds p)
-    g[at(Input::screw_friction_coefficient)] = -1.0 / p.screw_friction_coefficient;
-    g[at(Input::screw_pitch_diameter)] = -1.0 / p.screw_pitch_diameter_m;
-    g[at(Input::screw_lead)] = -1.0 / p.screw_lead_m;
-    g[at(Input::servo_torsional_stiffness)] = 1.0 / p.servo_torsional_stiffness_n_m_per_rad;
+    g[slot(Input::screw_friction_coefficient)] = -1.0 / p.screw_friction_coefficient;
+    g[slot(Input::screw_pitch_diameter)] = -1.0 / p.screw_pitch_diameter_m;
+    g[slot(Input::screw_lead)] = -1.0 / p.screw_lead_m;
+    g[slot(Input::servo_torsional_stiffness)] = 1.0 / p.servo_torsional_stiffness_n_m_per_rad;
   } else if (ends_with(name, "_s_joint")) {
-    g[at(Input::s_joint_stiffness)] = 1.0 / p.s_joint_stiffness_n_per_m;
+    g[slot(Input::s_joint_stiffness)] = 1.0 / p.s_joint_stiffness_n_per_m;
   } else if (ends_with(name, "_r_joint")) {
-    g[at(Input::r_joint_stiffness)] = 1.0 / p.r_joint_stiffness_n_per_m;
+    g[slot(Input::r_joint_stiffness)] = 1.0 / p.r_joint_stiffness_n_per_m;
   } else {
     throw core::Error(
         core::ErrorKind::internal,
@@ -44,14 +41,7 @@ Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalPa
   return g;
 }
 
-// Rows of U (full DOFs x 6) at an element's DOFs.
-template <std::size_t N>
-Eigen::Matrix<double, static_cast<int>(N), 6> element_rows(const Eigen::MatrixXd& u,
-                                                           const std::array<std::int64_t, N>& dofs) {
-  Eigen::Matrix<double, static_cast<int>(N), 6> out;
-  for (std::size_t i = 0; i < N; ++i) out.row(static_cast<Eigen::Index>(i)) = u.row(dofs[i]);
-  return out;
-}
+using detail::element_rows;
 
 }  // namespace
 
@@ -98,7 +88,7 @@ FeStiffnessDerivatives fe_beam_stiffness_derivatives(const mesh::LegFeModel& leg
     for (const auto& t : tangents) {
       const fem::Mat12 dkl = fem::beam_local_stiffness_derivative(length, b.material, b.section, b.theory, t.d_youngs,
                                                                   t.d_shear, t.d_section);
-      g[at(t.input)].noalias() += ue.transpose() * fem::beam_rotate_to_global(r, dkl) * ue;
+      g[slot(t.input)].noalias() += ue.transpose() * fem::beam_rotate_to_global(r, dkl) * ue;
     }
   }
 

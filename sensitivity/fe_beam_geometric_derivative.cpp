@@ -8,6 +8,7 @@
 #include "fem/beam3d.hpp"
 #include "fem/constraints.hpp"
 #include "fem/spring6.hpp"
+#include "sensitivity/detail/element_rows.hpp"
 
 namespace pkm::sensitivity {
 
@@ -17,15 +18,7 @@ namespace {
   throw core::Error(core::ErrorKind::internal, "FE sensitivity to the architecture: " + why);
 }
 
-template <int N>
-using ElementRows = Eigen::Matrix<double, N, 6>;
-
-template <std::size_t N>
-ElementRows<static_cast<int>(N)> element_rows(const Eigen::MatrixXd& u, const std::array<std::int64_t, N>& dofs) {
-  ElementRows<static_cast<int>(N)> out;
-  for (std::size_t i = 0; i < N; ++i) out.row(static_cast<Eigen::Index>(i)) = u.row(dofs[i]);
-  return out;
-}
+using detail::element_rows;
 
 template <std::size_t N>
 std::array<std::int64_t, N> element_dofs(const fem::DofMap& d, fem::NodeId a, fem::NodeId b) {

@@ -4,12 +4,13 @@
 
 #include <limits>
 
+#include "core/non_finite.hpp"
 #include "geometry/inverse_kinematics_tangent.hpp"
 
 namespace pkm::sensitivity {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 constexpr std::array<InputInfo, kInputCount> kInputs{{
     {Input::s_joint_stiffness, "physical.s_joint_stiffness_n_per_m", "Ksp", "N/m", 1.0, 0.0, kInf, false},
     {Input::r_joint_stiffness, "physical.r_joint_stiffness_n_per_m", "Krp", "N/m", 1.0, 0.0, kInf, false},

@@ -55,6 +55,10 @@ struct InputInfo {
 [[nodiscard]] constexpr int index(Input input) noexcept {
   return static_cast<int>(input);
 }
+/// The input's slot in an array of kInputCount values (index() as a size).
+[[nodiscard]] constexpr std::size_t slot(Input input) noexcept {
+  return static_cast<std::size_t>(index(input));
+}
 [[nodiscard]] constexpr bool is_geometric(Input input) noexcept {
   return index(input) >= index(kFirstGeometricInput);
 }

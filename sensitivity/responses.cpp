@@ -5,13 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "core/non_finite.hpp"
 
 namespace pkm::sensitivity {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
+using core::kNaN;
 
 void set_elasticities(Response& r, const InputValues& inputs) {
   for (int k = 0; k < kInputCount; ++k) {

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "core/non_finite.hpp"
 
 namespace pkm::sensitivity {
 
@@ -22,7 +23,7 @@ double UncertainInput::standard_deviation() const noexcept {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using core::kNaN;
 
 [[noreturn]] void refuse(const UncertainInput& u, const std::string& why) {
   throw core::Error(core::ErrorKind::input, fmt::format("{}: {}", u.where, why));

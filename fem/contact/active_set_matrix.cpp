@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include <Eigen/SparseCore>
+#include "core/stopwatch.hpp"
 
 extern "C" void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k, const double* alpha,
                        const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
@@ -17,9 +18,7 @@ extern "C" void dgemm_(const char* ta, const char* tb, const int* m, const int* 
 namespace pkm::fem {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::seconds_since;
 
 double dot(const SparseRow& a, const Eigen::Ref<const Eigen::VectorXd>& x) {
   double v = 0.0;

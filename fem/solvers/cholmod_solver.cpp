@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/stopwatch.hpp"
 #include "fem/error.hpp"
 #include "fem/solvers/linear_solver.hpp"
 #include "fem/solvers/supernodal_forward.hpp"
@@ -27,9 +28,7 @@ class OmpThreads {
   int saved_;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::seconds_since;
 
 // From this size on, Ordering::Default with column groups uses grouped METIS.
 constexpr Eigen::Index kGroupedMetisMinColumns = 20000;
