@@ -74,6 +74,18 @@ RecordedError current_error(const std::string& model) {
   return {model, kind, type, message};
 }
 
+// The convention of every matrix of a record: the case's [analytic] one at the pose, as the
+// paper model states it, or the consistent model where the paper model is singular (it has no
+// actuation singularity, and the same reference point and homogenisation).
+analytic::StiffnessMatrix convention_at(const analytic::ModelConstants& paper,
+                                        const analytic::ModelConstants& consistent, const geometry::LegState& state) {
+  try {
+    return analytic::evaluate_stiffness(paper, state).stiffness;
+  } catch (const analytic::StiffnessError&) {
+    return analytic::evaluate_stiffness(consistent, state).stiffness;
+  }
+}
+
 // A stiffness that is not finite cannot be stored (JSON has no inf or NaN: it would become a
 // null that the store then refuses): it is the model's numerical error at this pose.
 void require_finite(const core::Matrix6& k, const std::string& model) {
@@ -128,12 +140,7 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
     const auto d = sensitivity::analytic_stiffness_derivatives(constants, c.physical, state);
     return sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs);
   }
-  analytic::StiffnessMatrix convention;
-  try {
-    convention = analytic::evaluate_stiffness(paper_centre_, state).stiffness;
-  } catch (const analytic::StiffnessError&) {
-    convention = analytic::evaluate_stiffness(consistent_centre_, state).stiffness;
-  }
+  const analytic::StiffnessMatrix convention = convention_at(paper_centre_, consistent_centre_, state);
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
   const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
@@ -315,14 +322,7 @@ PoseRecord StudyEvaluator::evaluate(const StudyPose& pose, const std::string& vt
     return r;
   }
 
-  // The convention of every matrix of the record: the case's [analytic] one.
-  // (The consistent model has no actuation singularity; it gives the same convention.)
-  analytic::StiffnessMatrix convention;
-  try {
-    convention = analytic::evaluate_stiffness(paper_, state).stiffness;
-  } catch (const analytic::StiffnessError&) {
-    convention = analytic::evaluate_stiffness(consistent_, state).stiffness;
-  }
+  const analytic::StiffnessMatrix convention = convention_at(paper_, consistent_, state);
   r.convention = record_convention(convention);
 
   std::vector<std::pair<std::string, analytic::StiffnessMatrix>> analytic_results;
