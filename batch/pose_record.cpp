@@ -65,6 +65,10 @@ const char* to_string(PoseStatus s) noexcept {
   return core::name_in(kStatusNames, s);
 }
 
+std::vector<std::string> pose_status_names() {
+  return core::names_in(kStatusNames);
+}
+
 std::optional<PoseStatus> find_pose_status(std::string_view s) noexcept {
   return core::find_in(kStatusNames, s);
 }

@@ -34,6 +34,7 @@ inline constexpr int kRecordFormatVersion = 1;
 enum class PoseStatus { ok, partial, failed };
 [[nodiscard]] const char* to_string(PoseStatus s) noexcept;
 [[nodiscard]] std::optional<PoseStatus> find_pose_status(std::string_view s) noexcept;
+[[nodiscard]] std::vector<std::string> pose_status_names();
 
 /// An error recorded against a model of the pose, or against "pose" (no inverse kinematics, a
 /// limit violated) or "comparisons" (two matrices in different conventions).
@@ -114,7 +115,7 @@ struct PoseRecord {
 [[nodiscard]] nlohmann::json to_json(const RecordConvention& c);
 
 /// The record of `j` (batch/pose_record_reader.cpp). Throws core::Error of kind io naming the
-/// field and its value ("models.fe_beam.dofs is 1.5, not a whole number from 0 to 2^53") at a key
+/// field and its value ("models.fe_beam.dofs is 1.5, not a whole number from 0 to 9007199254740992") at a key
 /// it lacks, a value of the wrong type or range, or a name it does not know. The consistency of
 /// the record (its status against its models and errors, the store's models) is record_defect's.
 [[nodiscard]] PoseRecord pose_record_from_json(const nlohmann::json& j);

@@ -36,6 +36,7 @@ class Fields {
 
   [[nodiscard]] std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
   [[nodiscard]] bool has(const char* key) const { return j_.contains(key); }
+  [[nodiscard]] const std::string& where() const { return where_; }
 
   [[nodiscard]] const json& at(const char* key) const {
     if (!j_.contains(key)) {
@@ -179,6 +180,12 @@ ModelResult model_from(const Fields& f) {
         "joint_springs", [](const std::string& s) { return mesh::find_joint_representation(s); },
         mesh::joint_representation_names());
   };
+  if (f.has("beam_theory") && f.has("richardson")) {
+    throw core::Error(core::ErrorKind::io,
+                      fmt::format("{} has both \"beam_theory\" (an FE leg) and \"richardson\" (the extrapolated "
+                                  "model)",
+                                  f.where()));
+  }
   if (f.has("beam_theory")) {
     m.figures =
         FeLegFigures{f.integer("dofs", 0, kMaxCount),
@@ -190,7 +197,10 @@ ModelResult model_from(const Fields& f) {
   } else if (f.has("richardson")) {
     m.figures = ExtrapolatedFigures{f.integer("dofs", 0, kMaxCount), joint_springs(), f.at("richardson")};
   }
-  if (f.has("sensitivity")) m.sensitivity = f.at("sensitivity");
+  if (f.has("sensitivity")) {
+    if (!f.at("sensitivity").is_object()) throw defect(f.path("sensitivity"), f.at("sensitivity"), "an object");
+    m.sensitivity = f.at("sensitivity");
+  }
   return m;
 }
 
@@ -212,8 +222,9 @@ PoseRecord pose_record_from_json(const json& j) {
   PoseRecord r;
   r.key = f.text("key");
   r.case_hash = f.text("case_hash");
-  r.configuration =
-      f.name("configuration", [](const std::string& s) { return geometry::find_configuration(s); }, {"I", "III"});
+  r.configuration = f.name(
+      "configuration", [](const std::string& s) { return geometry::find_configuration(s); },
+      geometry::configuration_names());
   r.q = f.numbers<3>("q");
   const json& names = f.at("coordinate_names");
   if (!names.is_array() || names.size() != 3 ||
@@ -232,7 +243,8 @@ PoseRecord pose_record_from_json(const json& j) {
   for (const auto& [name, c] : f.at("comparisons").items()) {
     r.comparisons.emplace(name, comparison_from({c, comparisons.path(name)}));
   }
-  r.status = f.name("status", [](const std::string& s) { return find_pose_status(s); }, {"ok", "partial", "failed"});
+  r.status = f.name(
+      "status", [](const std::string& s) { return find_pose_status(s); }, pose_status_names());
   if (f.has("timings")) {
     const Fields t = f.object("timings");
     std::map<std::string, double> seconds;

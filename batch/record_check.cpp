@@ -84,7 +84,7 @@ std::string record_defect(const json& j, const RecordExpectation& x, PoseRecord*
   PoseRecord r;
   try {
     r = pose_record_from_json(j);
-  } catch (const core::Error& e) {
+  } catch (const std::exception& e) {  // core::Error names the field; anything else still refuses the record
     return e.what();
   }
   if (r.key != x.key) return fmt::format("its key \"{}\" is not its file name ({})", r.key, x.key);

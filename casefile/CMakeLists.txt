@@ -12,6 +12,7 @@ pkm_add_library(casefile SOURCES
   joints_section.cpp
   study_section.cpp
   sensitivity_section.cpp
-  joint_stiffness_file.cpp)
+  joint_stiffness_file.cpp
+  joint_stiffness_file_read.cpp)
 target_link_libraries(pkm_casefile PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::sensitivity
                       PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

@@ -5,6 +5,7 @@
 // (Krp). TOML, written atomically; format described in docs/joints.md ("The joint
 // stiffness file"). SI units, the unit in every key.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,8 @@ struct JointMatrixRecord {
 enum class ValueSource { richardson, finest, contact_secant, contact_tangent };
 /// "richardson" | "finest" | "contact_secant" | "contact_tangent" (the file's value_source).
 [[nodiscard]] const char* name(ValueSource s) noexcept;
+/// The value source named `name` (as name() writes it); none for another name.
+[[nodiscard]] std::optional<ValueSource> find_value_source(std::string_view name) noexcept;
 /// The value source of the contact measure `m`.
 [[nodiscard]] ValueSource contact_value_source(mesh::ContactMeasure m) noexcept;
 

@@ -17,6 +17,10 @@ const char* to_string(Configuration c) noexcept {
   return core::name_in(kConfigurationNames, c);
 }
 
+std::vector<std::string> configuration_names() {
+  return core::names_in(kConfigurationNames);
+}
+
 std::optional<Configuration> find_configuration(std::string_view name) noexcept {
   return core::find_in(kConfigurationNames, name);
 }

@@ -2,7 +2,9 @@
 // Architecture of the 2-PrRS+PR(P)S metamorphic leg (Tian et al. 2019, Table 1), in SI units.
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/units.hpp"
 
@@ -18,6 +20,8 @@ enum class Configuration { I, III };
 [[nodiscard]] const char* to_string(Configuration c) noexcept;
 /// The configuration named `name` ("I", "III"); none for another name.
 [[nodiscard]] std::optional<Configuration> find_configuration(std::string_view name) noexcept;
+/// "I", "III".
+[[nodiscard]] std::vector<std::string> configuration_names();
 
 /// Table 1 plus the readings the paper leaves open (see docs/theory.md, "Geometry").
 /// All lengths in metres, angles in radians.

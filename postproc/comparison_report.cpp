@@ -17,7 +17,7 @@ std::string entry_name(int i, int j) {
   return fmt::format("K{}{}", i + 1, j + 1);
 }
 
-std::string verdict(const EntryComparison& e) {
+std::string entry_verdict(const EntryComparison& e) {
   if (e.near_zero) return e.agrees ? "near zero, agrees" : "near zero, DIFFERS";
   return e.agrees ? "agrees" : "DIFFERS";
 }
@@ -170,7 +170,7 @@ std::string comparison_text(const ComparisonContext& ctx, const StiffnessCompari
   for_each_upper_entry(c, [&](int i, int j, const EntryComparison& e) {
     s += fmt::format("{:<5} {:>15.6e} {:>15.6e} {:>13.3e} {:>11}  {}\n", entry_name(i, j), e.fe, e.analytic,
                      e.absolute_difference, e.near_zero ? "-" : fmt::format("{:+.3e}", e.relative_difference),
-                     verdict(e));
+                     entry_verdict(e));
   });
   s += fmt::format("\n{} of {} significant entries agree within {:.1e} (largest relative difference {:.3e})\n",
                    c.significant_entries - (c.disagreeing_entries), c.significant_entries, c.options.relative_tolerance,
@@ -217,7 +217,7 @@ std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessCom
   for_each_upper_entry(c, [&](int i, int j, const EntryComparison& e) {
     s += fmt::format("| {} | {:.6e} | {:.6e} | {:.3e} | {} | {} |\n", entry_name(i, j), e.fe, e.analytic,
                      e.absolute_difference, e.near_zero ? "–" : fmt::format("{:+.3e}", e.relative_difference),
-                     verdict(e));
+                     entry_verdict(e));
   });
   s += "\n## Eigenvalues and eigenvectors\n\n| # | FE eigenvalue | paired analytic eigenvalue | alignment "
        "\\|v_FE·v_an\\| | FE eigenvector (x y z u v w) |\n|---|---:|---:|---:|---|\n";
@@ -290,7 +290,7 @@ std::string comparison_html(const ComparisonContext& ctx, const StiffnessCompari
     s += fmt::format(
         "<tr class=\"{}\"><td>{}</td><td>{:.6e}</td><td>{:.6e}</td><td>{:.3e}</td><td>{}</td><td>{}</td></tr>\n",
         e.agrees ? "ok" : "bad", entry_name(i, j), e.fe, e.analytic, e.absolute_difference,
-        e.near_zero ? "–" : fmt::format("{:+.3e}", e.relative_difference), verdict(e));
+        e.near_zero ? "–" : fmt::format("{:+.3e}", e.relative_difference), entry_verdict(e));
   });
   s += "</table>\n<h2>Eigenvalues</h2>\n<table><tr><th>#</th><th>FE</th><th>analytic "
        "(paired)</th><th>alignment</th></tr>\n";

@@ -20,7 +20,7 @@ namespace {
   throw core::Error(core::ErrorKind::input, fmt::format("mesh convergence file {}: {}", source, why));
 }
 
-std::string cell(double v, const char* format = "{:.6e}") {
+std::string number_cell(double v, const char* format = "{:.6e}") {
   return html_value_cell(v, format);
 }
 
@@ -97,10 +97,10 @@ std::string convergence_html(const json& studies, const std::vector<std::string>
     h += "<th>order</th><th>extrapolated</th><th>beam (Timoshenko)</th><th>extrapolated vs beam</th></tr>\n";
     for (const auto& q : s["quantities"]) {
       h += "<tr><th>" + core::html_escape(q["name"].get<std::string>()) + "</th>";
-      for (const auto& v : q["values"]) h += cell(v.get<double>());
-      h += q["order"].is_null() ? std::string("<td>–</td>") : cell(q["order"].get<double>(), "{:.2f}");
-      h += cell(q["extrapolated"].get<double>()) + cell(q["beam_timoshenko"].get<double>()) +
-           cell(q["relative_difference_to_beam"].get<double>(), "{:+.3e}") + "</tr>\n";
+      for (const auto& v : q["values"]) h += number_cell(v.get<double>());
+      h += q["order"].is_null() ? std::string("<td>–</td>") : number_cell(q["order"].get<double>(), "{:.2f}");
+      h += number_cell(q["extrapolated"].get<double>()) + number_cell(q["beam_timoshenko"].get<double>()) +
+           number_cell(q["relative_difference_to_beam"].get<double>(), "{:+.3e}") + "</tr>\n";
     }
     h += "</table>\n";
     const std::string name = fmt::format("convergence_{}.png", n + 1);

@@ -14,8 +14,9 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== ASan + UBSan build, fast tests"
+# File by file (no unity batches): a source that uses a header it does not include fails here.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPKM_SANITIZE=ON -DPKM_WERROR=ON \
-      -DPKM_BUILD_BENCH=OFF -DPKM_FAST_TESTS_ONLY=ON
+      -DPKM_BUILD_BENCH=OFF -DPKM_FAST_TESTS_ONLY=ON -DPKM_UNITY_BUILD=OFF
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -L fast --output-on-failure -j"$jobs"

@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <limits>
-
 #include "core/non_finite.hpp"
 #include "geometry/inverse_kinematics_tangent.hpp"
 

@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include "core/non_finite.hpp"
 
 namespace pkm::sensitivity {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <random>
 
@@ -25,7 +24,7 @@ namespace {
 
 using core::kNaN;
 
-[[noreturn]] void refuse(const UncertainInput& u, const std::string& why) {
+[[noreturn]] void refuse_input(const UncertainInput& u, const std::string& why) {
   throw core::Error(core::ErrorKind::input, fmt::format("{}: {}", u.where, why));
 }
 
@@ -45,22 +44,22 @@ void validate(const UncertaintySpec& spec) {
   std::vector<bool> seen(kInputCount, false);
   for (const auto& u : spec.inputs) {
     const InputInfo& i = info(u.input);
-    if (seen[static_cast<std::size_t>(index(u.input))]) refuse(u, fmt::format("{} is uncertain twice", i.key));
+    if (seen[static_cast<std::size_t>(index(u.input))]) refuse_input(u, fmt::format("{} is uncertain twice", i.key));
     seen[static_cast<std::size_t>(index(u.input))] = true;
     if (u.distribution == Distribution::interval) {
-      if (!(u.a <= u.b)) refuse(u, fmt::format("interval lower {:.6g} > upper {:.6g} (SI)", u.a, u.b));
+      if (!(u.a <= u.b)) refuse_input(u, fmt::format("interval lower {:.6g} > upper {:.6g} (SI)", u.a, u.b));
       if (!in_domain(i, u.a) || !in_domain(i, u.b)) {
-        refuse(u, fmt::format("interval [{:.6g}, {:.6g}] (SI) leaves the domain of {}: it must be {}", u.a, u.b,
-                              i.symbol, domain_text(i)));
+        refuse_input(u, fmt::format("interval [{:.6g}, {:.6g}] (SI) leaves the domain of {}: it must be {}", u.a, u.b,
+                                    i.symbol, domain_text(i)));
       }
     } else {
       if (!(u.b >= 0.0) || !std::isfinite(u.b)) {
-        refuse(u, fmt::format("normal standard deviation {:.6g} must be finite and >= 0", u.b));
+        refuse_input(u, fmt::format("normal standard deviation {:.6g} must be finite and >= 0", u.b));
       }
       if (!in_domain(i, u.a - 6.0 * u.b) || !in_domain(i, u.a + 6.0 * u.b)) {
-        refuse(u, fmt::format("normal (mean {:.6g}, sd {:.6g}) (SI) puts more than 1e-9 of its mass outside the "
-                              "domain of {} ({}): mean -/+ 6 sd = {:.6g}, {:.6g}; narrow it or give an interval",
-                              u.a, u.b, i.symbol, domain_text(i), u.a - 6.0 * u.b, u.a + 6.0 * u.b));
+        refuse_input(u, fmt::format("normal (mean {:.6g}, sd {:.6g}) (SI) puts more than 1e-9 of its mass outside the "
+                                    "domain of {} ({}): mean -/+ 6 sd = {:.6g}, {:.6g}; narrow it or give an interval",
+                                    u.a, u.b, i.symbol, domain_text(i), u.a - 6.0 * u.b, u.a + 6.0 * u.b));
       }
     }
   }
