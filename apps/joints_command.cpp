@@ -17,6 +17,7 @@
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
+#include "core/stopwatch.hpp"
 #include "joints/joint_extraction.hpp"
 #include "joints/joint_k10_change.hpp"
 #include "mesh/joint_drawing.hpp"
@@ -433,7 +434,7 @@ void register_joints_command(CLI::App& app) {
         }
       }
     }
-    s.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.total_seconds = core::seconds_since(t0);
     core::write_file_atomically(report, [&](std::ostream& o) { o << markdown(s); });
     if (opts->cases.json) {
       auto j = json_envelope("joints", opts->cases);

@@ -9,6 +9,7 @@
 
 #include "apps/command_line.hpp"
 #include "casefile/case_file.hpp"
+#include "core/stopwatch.hpp"
 #include "postproc/point_cloud_vtk.hpp"
 #include "postproc/workspace_output.hpp"
 
@@ -57,7 +58,7 @@ void register_workspace_command(CLI::App& app) {
       w.keep_points = !opts->out_dir.empty();
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = geometry::sample_workspace(c.mechanism, w);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double seconds = core::seconds_since(t0);
       auto jr = postproc::workspace_json(w, r);
       jr["seconds"] = seconds;
       if (!opts->out_dir.empty()) {

@@ -1,5 +1,7 @@
 #include "batch/batch_progress.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -38,7 +40,7 @@ void BatchProgress::advance(bool failed) {
 }
 
 void BatchProgress::draw(bool final_line) {
-  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  const double elapsed = core::seconds_since(start_);
   const double rate = elapsed > 0.0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double eta = rate > 0.0 ? static_cast<double>(total_ - done_) / rate : HUGE_VAL;
   const double pct = total_ == 0 ? 100.0 : 100.0 * static_cast<double>(done_) / static_cast<double>(total_);

@@ -15,6 +15,7 @@
 #include "casefile/case_error.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "postproc/leg_vtk.hpp"
 
 namespace pkm::batch {
@@ -224,7 +225,7 @@ BatchSummary BatchSession::finish(bool interrupted, unsigned workers) {
       }
     }
   }
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  s.seconds = core::seconds_since(start_);
   if (options_.log != nullptr) {
     *options_.log << fmt::format(
         "batch: {} evaluated in {}, {} skipped (already stored); study: {} ok, {} partial, {} failed, {} remaining{}\n",

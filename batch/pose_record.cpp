@@ -3,6 +3,7 @@
 #include "analytic/model_options.hpp"
 #include "casefile/fe_section.hpp"
 #include "core/name_table.hpp"
+#include "core/units.hpp"
 #include "postproc/matrix_json.hpp"
 
 namespace pkm::batch {
@@ -90,6 +91,10 @@ json to_json(const RecordedError& e) {
   json j = {{"model", e.model}, {"type", e.type}, {"message", e.message}};
   if (e.kind) j["kind"] = core::to_string(*e.kind);
   return j;
+}
+
+std::array<double, 3> q_display(const PoseRecord& r) noexcept {
+  return {r.q[0] * 180.0 / core::kPi, r.q[1] * 180.0 / core::kPi, r.q[2] * 1e3};
 }
 
 json to_json(const PoseRecord& r) {

@@ -109,6 +109,9 @@ struct PoseRecord {
   std::optional<std::map<std::string, double>> timings;
 };
 
+/// q in the units of the results table and the report: degrees, degrees, millimetres.
+[[nodiscard]] std::array<double, 3> q_display(const PoseRecord& r) noexcept;
+
 [[nodiscard]] nlohmann::json to_json(const PoseRecord& r);
 /// The parts of the record the report shows as the record file holds them.
 [[nodiscard]] nlohmann::json to_json(const RecordedError& e);

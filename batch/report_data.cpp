@@ -6,7 +6,6 @@
 
 #include "batch/model_names.hpp"
 #include "casefile/study_spec.hpp"
-#include "core/units.hpp"
 #include "postproc/matrix_json.hpp"
 
 #include <fmt/format.h>
@@ -25,13 +24,6 @@ using nlohmann::json;
 
 namespace {
 
-using core::kPi;
-
-// q of a record in display units: degrees, degrees, mm.
-json display_q(const PoseRecord& r) {
-  return {r.q[0] * 180.0 / kPi, r.q[1] * 180.0 / kPi, r.q[2] * 1e3};
-}
-
 json display_names(const json& names);
 
 json errors_json(const PoseRecord& r) {
@@ -48,7 +40,7 @@ json chosen_pose(const json& set, const json& pose, const PoseRecord& r, const s
             {"why", why},
             {"configuration", geometry::to_string(r.configuration)},
             {"coordinate_names", display_names(json(r.coordinate_names))},
-            {"q_display", display_q(r)},
+            {"q_display", json(q_display(r))},
             {"status", to_string(r.status)},
             {"errors", errors_json(r)}};
   c["models"] = json::object();
@@ -212,7 +204,7 @@ SetColumns gather_set(const json& set, const std::vector<json>& poses, const Rep
     c.counts.add(st);
     if (t.counted.insert(key).second) tally_record(t, set, p, key, r, models);
     if (t.convention.is_null() && r.convention) t.convention = to_json(*r.convention);
-    const json q = display_q(r);
+    const json q = json(q_display(r));
     c.q1.push_back(q[0]), c.q2.push_back(q[1]), c.q3.push_back(q[2]), c.status.push_back(st);
     for (const auto& m : models) {
       const auto mr = r.models.find(m);

@@ -1,7 +1,6 @@
 #include "batch/result_store.hpp"
 
 #include "batch/model_names.hpp"
-#include "core/units.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -50,8 +49,6 @@ json parse_json_file(const std::string& path, const std::string& what, const std
 }
 
 constexpr const char* kRecordRemedy = "; delete the file to recompute that pose";
-
-using core::kPi;
 
 }  // namespace
 
@@ -284,7 +281,8 @@ std::string ResultStore::table_header() const {
 
 std::string RecordWriter::table_row(const PoseRecord& r) const {
   std::string row = r.key + "," + geometry::to_string(r.configuration);
-  row += fmt::format(",{},{},{}", r.q[0] * 180.0 / kPi, r.q[1] * 180.0 / kPi, r.q[2] * 1e3);
+  const auto q = q_display(r);
+  row += fmt::format(",{},{},{}", q[0], q[1], q[2]);
   std::string errors;
   for (const auto& e : r.errors) {
     if (!errors.empty()) errors += " | ";

@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "core/assert.hpp"
+#include "core/stopwatch.hpp"
 #include "fem/error.hpp"
 
 namespace pkm::fem {
@@ -246,7 +247,7 @@ Superelement condense_to_superelement(const Model& model, std::span<const NodeId
   }
   rep.model_dofs = analysis.dofs().size();
   rep.max_backward_error = *std::max_element(sol.backward_error.begin(), sol.backward_error.end());
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.seconds = core::seconds_since(t0);
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/stopwatch.hpp"
 #include "fem/element_results.hpp"
 
 namespace pkm::joints {
@@ -38,7 +39,7 @@ JointStiffness extract_bonded_stiffness(const mesh::JointMesh& joint, bool with_
       s.von_mises_pa.col(c) = fem::nodal_von_mises(jm.model, analysis.dofs(), sol.displacements.col(c), nn);
     }
   }
-  s.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.solve_seconds = core::seconds_since(t0);
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "mesh/leg_reduced_model.hpp"
 #include "pipeline/joint_solids.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -44,7 +45,7 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& what) {
     if (log == nullptr) return;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = core::seconds_since(t0);
     *log << fmt::format("fe: {:7.1f} s  {}\n", s, what) << std::flush;
   };
   auto r = std::make_unique<FeEvaluation>();
@@ -89,7 +90,7 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   r->unit_loads = r->analysis->solve(cases);
   r->condensation = r->analysis->condense(r->leg.reference_node);
   r->stiffness = analytic::in_convention_of(r->condensation.stiffness, convention);
-  r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r->seconds = core::seconds_since(t0);
   say("solved and condensed to the 6x6 stiffness at the reference node");
   return r;
 }
