@@ -28,7 +28,7 @@ target_link_libraries(pkm_app_compare_command PRIVATE pkm_app_common pkm::pipeli
                       pkm::geometry fmt::fmt pkm::compile_options)
 
 add_executable(pkmfem-fe fe_main.cpp convergence_command.cpp batch_command.cpp mpi_launch.cpp report_command.cpp
-  joints_command.cpp joint_value_json.cpp sensitivity_command.cpp)
+  joints_command.cpp joints_report.cpp joint_value_json.cpp sensitivity_command.cpp)
 target_compile_definitions(pkmfem-fe PRIVATE ${pkm_app_definitions})
 target_link_libraries(pkmfem-fe PRIVATE pkm_app_compare_command pkm_app_common pkm::batch pkm::joints pkm::pipeline pkm::casefile
                       pkm::postproc pkm::geometry fmt::fmt pkm::compile_options)

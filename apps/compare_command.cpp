@@ -88,10 +88,11 @@ void write_compare_files(const std::string& out, postproc::ComparisonContext& ct
   for (const char* f : {"leg.vtu", "leg_load_cases.pvd", "comparison.md", "comparison.html", "comparison.json"}) {
     ctx.files.push_back((dir / f).string());
   }
+  const postproc::Document report = postproc::comparison_document(ctx, cmp);
   core::write_file_atomically((dir / "comparison.md").string(),
-                              [&](std::ostream& o) { o << postproc::comparison_markdown(ctx, cmp); });
+                              [&](std::ostream& o) { o << postproc::to_markdown(report); });
   core::write_file_atomically((dir / "comparison.html").string(),
-                              [&](std::ostream& o) { o << postproc::comparison_html(ctx, cmp); });
+                              [&](std::ostream& o) { o << postproc::to_html(report); });
   core::write_file_atomically((dir / "comparison.json").string(),
                               [&](std::ostream& o) { o << postproc::comparison_json(ctx, cmp).dump(2) << '\n'; });
 }
@@ -147,7 +148,7 @@ void run_compare(const CompareCliOptions& o) {
     j["result"] = postproc::comparison_json(ctx, cmp);
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << postproc::comparison_text(ctx, cmp);
+    std::cout << postproc::to_text(postproc::comparison_document(ctx, cmp));
   }
 }
 

@@ -92,10 +92,11 @@ void register_sensitivity_command(CLI::App& app) {
       const std::filesystem::path dir(opts->out);
       core::write_file_atomically((dir / "sensitivity.json").string(),
                                   [&](std::ostream& o) { o << postproc::sensitivity_json(report).dump(2) << '\n'; });
+      const postproc::Document document = postproc::sensitivity_document(report);
       core::write_file_atomically((dir / "sensitivity.md").string(),
-                                  [&](std::ostream& o) { o << postproc::sensitivity_markdown(report); });
+                                  [&](std::ostream& o) { o << postproc::to_markdown(document); });
       core::write_file_atomically((dir / "sensitivity.html").string(),
-                                  [&](std::ostream& o) { o << postproc::sensitivity_html(report); });
+                                  [&](std::ostream& o) { o << postproc::to_html(document); });
     }
     if (opts->cases.json) {
       auto j = json_envelope("sensitivity", opts->cases);
@@ -103,7 +104,7 @@ void register_sensitivity_command(CLI::App& app) {
       j["result"]["within_limits"] = violation.empty();
       std::cout << j.dump(2) << '\n';
     } else {
-      std::cout << postproc::sensitivity_text(report);
+      std::cout << postproc::to_text(postproc::sensitivity_document(report));
       if (!opts->out.empty()) std::cout << fmt::format("\nwritten: {}/sensitivity.{{json,md,html}}\n", opts->out);
     }
   });

@@ -6,16 +6,19 @@ pkm_add_library(postproc SOURCES
   point_cloud_vtk.cpp
   stiffness_report.cpp
   sensitivity_report.cpp
+  sensitivity_document.cpp
   stiffness_comparison.cpp
   comparison_report.cpp
+  comparison_document.cpp
+  document.cpp
+  document_render.cpp
   leg_vtk.cpp
   matrix_json.cpp
   report_builder.cpp
   report_html.cpp
   report_convergence.cpp
   report_extrapolation_html.cpp
-  joint_vtk.cpp
-  text_table.cpp)
+  joint_vtk.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc
   PUBLIC pkm::core pkm::geometry pkm::analytic pkm::mesh pkm::fem pkm::joints pkm::sensitivity nlohmann_json::nlohmann_json

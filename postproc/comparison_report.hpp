@@ -1,11 +1,13 @@
 #pragma once
-// The FE-vs-analytic comparison report: text for the terminal, Markdown and HTML for
-// reading, JSON for machines. Every convention is named in every output.
+// The FE-vs-analytic comparison report: one document rendered as text for the terminal and
+// as Markdown and HTML for reading (postproc/document.hpp), and JSON for machines.
+// Every convention is named in every output.
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "postproc/document.hpp"
 #include "postproc/stiffness_comparison.hpp"
 
 namespace pkm::postproc {
@@ -34,9 +36,10 @@ struct ComparisonContext {
 };
 
 [[nodiscard]] nlohmann::json comparison_json(const ComparisonContext& ctx, const StiffnessComparison& c);
-[[nodiscard]] std::string comparison_text(const ComparisonContext& ctx, const StiffnessComparison& c);
-[[nodiscard]] std::string comparison_markdown(const ComparisonContext& ctx, const StiffnessComparison& c);
-[[nodiscard]] std::string comparison_html(const ComparisonContext& ctx, const StiffnessComparison& c);
+/// The report as one document: the header (case, pose, models, convention, units, checks,
+/// tolerance), the entry table, the eigenvalues and eigenvectors, the assumption chain (what each
+/// step changes, its K and its eigenvalues) when ctx.chain is set, and the files written.
+[[nodiscard]] Document comparison_document(const ComparisonContext& ctx, const StiffnessComparison& c);
 
 /// What each step of the chain changes: the entries whose value moves by more than
 /// `threshold` relative to its base step (the step before unless the entry names another; over

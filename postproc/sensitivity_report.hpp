@@ -1,10 +1,11 @@
 #pragma once
-// The sensitivity of the stiffness to its inputs as text, JSON, Markdown and HTML (with a
-// tornado chart of the elasticities of each eigenvalue, diagonal entry and index).
+// The sensitivity of the stiffness to its inputs as JSON, and as one document rendered as
+// text, Markdown and HTML (postproc/document.hpp).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "postproc/document.hpp"
 #include "sensitivity/inputs.hpp"
 #include "sensitivity/model_sensitivity.hpp"
 #include "sensitivity/uncertainty.hpp"
@@ -26,10 +27,13 @@ struct SensitivityReport {
 /// What is held fixed and how the figures read; printed in every output.
 [[nodiscard]] std::string sensitivity_conventions_text(sensitivity::PoseHold hold);
 
-[[nodiscard]] std::string sensitivity_text(const SensitivityReport& r);
+/// The uncertain inputs and how the bands read (first order, Monte Carlo); with the bands.
+[[nodiscard]] std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spec);
+
 [[nodiscard]] nlohmann::json sensitivity_json(const SensitivityReport& r);
-[[nodiscard]] std::string sensitivity_markdown(const SensitivityReport& r);
-/// A self-contained page (inline SVG, no external resource).
-[[nodiscard]] std::string sensitivity_html(const SensitivityReport& r);
+/// The report as one document: the conventions, the inputs, per model its elasticity table
+/// (with the dominant inputs) and a tornado chart (HTML) of each diagonal entry, eigenvalue
+/// and index, then the uncertainty bands. Its HTML rendering is self-contained (inline SVG).
+[[nodiscard]] Document sensitivity_document(const SensitivityReport& r);
 
 }  // namespace pkm::postproc

@@ -69,7 +69,7 @@ TEST(SensitivityCli, OutWritesJsonMarkdownAndHtmlWithTornadoCharts) {
       run("sensitivity " + shipped("config3_home.toml") + " --models paper fe_beam --out " + dir.string(), true);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("held fixed: the pose coordinates q"), std::string::npos);
-  EXPECT_NE(r.out.find("model fe_beam"), std::string::npos);
+  EXPECT_NE(r.out.find("Model fe_beam"), std::string::npos);
   for (const char* f : {"sensitivity.json", "sensitivity.md", "sensitivity.html"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }

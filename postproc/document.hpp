@@ -1,0 +1,97 @@
+#pragma once
+// A report written once as a small document and rendered three ways: Markdown (to read, and
+// for docs/generated), a self-contained HTML page, and plain text for a terminal. The blocks
+// are headings, paragraphs, key-value facts, bullet lists, preformatted text, tables with
+// units, and figures. Every rendering shows every block with the same text, except:
+// - figures (inline SVG) are drawn in HTML only; Markdown and text leave them out;
+// - a table row's class (`ok`, `bad`) only colours the HTML row; the text says the verdict.
+// Cells are text already formatted with their precision; a column's unit is written in its
+// header as "name [unit]".
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace pkm::postproc {
+
+/// A run of inline text: plain, strong (bold in Markdown and HTML) or code (a literal: a
+/// path, a case key). Text renders each as its plain text.
+struct Span {
+  enum class Style { plain, strong, code };
+  Style style = Style::plain;
+  std::string text;
+};
+using Inline = std::vector<Span>;
+[[nodiscard]] inline Span plain(std::string s) {
+  return {Span::Style::plain, std::move(s)};
+}
+[[nodiscard]] inline Span strong(std::string s) {
+  return {Span::Style::strong, std::move(s)};
+}
+[[nodiscard]] inline Span code(std::string s) {
+  return {Span::Style::code, std::move(s)};
+}
+
+struct DocColumn {
+  std::string name;
+  std::string unit;   ///< empty: none (the header is the name alone)
+  bool right = true;  ///< numbers right-aligned, names left-aligned
+};
+
+struct DocTable {
+  std::vector<DocColumn> columns;
+  std::vector<std::vector<std::string>> rows;  ///< one cell per column
+  std::vector<std::string> row_class;          ///< HTML only: per row, "" for none; empty: none
+};
+
+struct Heading {
+  int level = 1;  ///< 1 to 3
+  std::string text;
+};
+struct Paragraph {
+  Inline text;
+};
+/// "key: value" lines (a Markdown list, an HTML list with the key in bold).
+struct Facts {
+  std::vector<std::pair<std::string, Inline>> items;
+};
+struct Bullets {
+  std::vector<Inline> items;
+};
+/// Text shown as it is, in a monospace block (conventions, legends).
+struct Preformatted {
+  std::string text;
+};
+/// An inline SVG with its caption; consecutive figures sit side by side.
+struct Figure {
+  std::string svg;
+  std::string caption;
+};
+
+using Block = std::variant<Heading, Paragraph, Facts, Bullets, Preformatted, DocTable, Figure>;
+
+struct Document {
+  std::string title;  ///< the HTML page's title
+  std::vector<Block> blocks;
+
+  Document& heading(int level, std::string text);
+  Document& paragraph(Inline text);
+  Document& facts(std::vector<std::pair<std::string, Inline>> items);
+  Document& bullets(std::vector<Inline> items);
+  Document& preformatted(std::string text);
+  /// Throws std::invalid_argument for a row whose cell count is not the column count, or a
+  /// row_class that is neither empty nor one per row (a defect of the report's code).
+  Document& table(DocTable t);
+  Document& figure(std::string svg, std::string caption);
+};
+
+/// Blocks separated by an empty line; a table's `|` in a cell is escaped as `\|`.
+[[nodiscard]] std::string to_markdown(const Document& d);
+/// A complete page: a doctype, UTF-8, the title, one style sheet, the blocks; all text escaped.
+[[nodiscard]] std::string to_html(const Document& d);
+/// Headings underlined (= for level 1, - for level 2, . below), tables in columns padded to
+/// their widest cell (counted in code points) and separated by two spaces, a rule under the
+/// header.
+[[nodiscard]] std::string to_text(const Document& d);
+
+}  // namespace pkm::postproc
