@@ -43,9 +43,9 @@ json model_json(const ModelResult& m) {
   if (const auto* x = std::get_if<ExtrapolatedFigures>(&m.figures)) {
     j["dofs"] = x->dofs;
     j["joint_springs"] = mesh::to_string(x->joint_springs);
-    j["richardson"] = x->richardson;
+    j["richardson"] = to_json(x->richardson);
   }
-  if (!m.sensitivity.is_null()) j["sensitivity"] = m.sensitivity;
+  if (m.sensitivity) j["sensitivity"] = to_json(*m.sensitivity);
   return j;
 }
 

@@ -18,6 +18,8 @@
 
 #include "analytic/indices.hpp"
 #include "analytic/stiffness_matrix.hpp"
+#include "batch/record_extrapolation.hpp"
+#include "batch/record_sensitivity.hpp"
 #include "core/error.hpp"
 #include "core/matrix6.hpp"
 #include "fem/beam3d.hpp"
@@ -70,7 +72,7 @@ struct FeLegFigures {
 struct ExtrapolatedFigures {
   std::int64_t dofs = 0;
   mesh::JointRepresentation joint_springs = mesh::JointRepresentation::along_link;
-  nlohmann::json richardson;
+  ExtrapolationRecord richardson;
 };
 
 /// One model's result at the pose: K in the record's convention, its indices and what its
@@ -79,7 +81,7 @@ struct ModelResult {
   core::Matrix6 k = core::Matrix6::Zero();
   analytic::StiffnessIndices indices;  ///< compliance_trace +inf when K is not positive definite
   std::variant<std::monostate, FeLegFigures, ExtrapolatedFigures> figures;
-  nlohmann::json sensitivity;  ///< null, or the block of batch/record_sensitivity.hpp
+  std::optional<SensitivityRecord> sensitivity;  ///< with [study] sensitivity
 };
 
 /// An FE model against an analytic one, entry by entry (postproc::compare_stiffness).

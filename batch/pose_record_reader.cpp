@@ -195,11 +195,11 @@ ModelResult model_from(const Fields& f) {
                      static_cast<int>(f.integer("elements_per_link", 1, 10000)),
                      joint_springs()};
   } else if (f.has("richardson")) {
-    m.figures = ExtrapolatedFigures{f.integer("dofs", 0, kMaxCount), joint_springs(), f.at("richardson")};
+    m.figures = ExtrapolatedFigures{f.integer("dofs", 0, kMaxCount), joint_springs(),
+                                    extrapolation_record_from_json(f.at("richardson"), f.path("richardson"))};
   }
   if (f.has("sensitivity")) {
-    if (!f.at("sensitivity").is_object()) throw defect(f.path("sensitivity"), f.at("sensitivity"), "an object");
-    m.sensitivity = f.at("sensitivity");
+    m.sensitivity = sensitivity_record_from_json(f.at("sensitivity"), f.path("sensitivity"));
   }
   return m;
 }

@@ -1,8 +1,5 @@
 #include "batch/record_check.hpp"
 
-#include "batch/record_extrapolation.hpp"
-#include "batch/record_sensitivity.hpp"
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -32,18 +29,11 @@ std::string models_defect(const PoseRecord& r, const RecordExpectation& x) {
     if (!listed(x.models, name)) {
       return fmt::format("models.{} is not a model of this store ([{}])", name, fmt::join(x.models, ", "));
     }
-    if (listed(x.sensitivity_models, name) && m.sensitivity.is_null()) {
+    if (listed(x.sensitivity_models, name) && !m.sensitivity) {
       return fmt::format("models.{} has no \"sensitivity\"", name);
     }
-    if (!m.sensitivity.is_null()) {
-      if (auto d = sensitivity_block_defect(m.sensitivity, "models." + name + ".sensitivity"); !d.empty()) return d;
-    }
-    if (name == extrapolated) {
-      const auto* figures = std::get_if<ExtrapolatedFigures>(&m.figures);
-      if (figures == nullptr) return fmt::format("models.{} has no \"richardson\"", name);
-      if (auto d = extrapolation_block_defect(figures->richardson, "models." + name + ".richardson"); !d.empty()) {
-        return d;
-      }
+    if (name == extrapolated && !std::holds_alternative<ExtrapolatedFigures>(m.figures)) {
+      return fmt::format("models.{} has no \"richardson\"", name);
     }
   }
   return {};

@@ -24,8 +24,8 @@ struct RecordExpectation {
 /// row 3 is not 6 entries"); empty when the record is sound. Checks: format and version; every
 /// field as batch::pose_record_from_json reads it (presence, type, range, names); key and case
 /// hash; models of the store only, each with the sensitivity block when the store asks for it
-/// and the extrapolated model with its richardson block, both sound (record_sensitivity,
-/// record_extrapolation); for every FE x analytic pair of models present, its comparison.
+/// and the extrapolated model with its richardson block (both read and checked as
+/// record_sensitivity and record_extrapolation say); for every FE x analytic pair of models present, its comparison.
 /// Status consistency: "ok" has every store model and no error; "partial" has at least one
 /// model and one error; "failed" has no model and at least one error; in every status each
 /// store model is either in models or named by an error.

@@ -1,11 +1,11 @@
 #include "batch/record_sensitivity.hpp"
 
-#include "batch/record_values.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "batch/record_values.hpp"
 
 namespace pkm::batch {
 
@@ -30,90 +30,118 @@ std::string spread_text(const sensitivity::UncertaintySpec& spec) {
   return s;
 }
 
+// An object of finite numbers (>= 0 with `non_negative`), by response name.
+std::map<std::string, double> number_map(const json& s, const char* field, bool non_negative,
+                                         const std::string& where) {
+  const json& m = s[field];
+  if (!m.is_object()) throw record_field_error(fmt::format("{}.{} is not an object", where, field));
+  std::map<std::string, double> out;
+  for (const auto& [name, v] : m.items()) {
+    if (!finite_number(v) || (non_negative && v.get<double>() < 0.0)) {
+      throw record_field_error(fmt::format("{}.{}.{} is {}, not a finite number{}", where, field, name, v.dump(),
+                                           non_negative ? " >= 0" : ""));
+    }
+    out[name] = v.get<double>();
+  }
+  return out;
+}
+
 }  // namespace
 
-json sensitivity_block(const std::vector<sensitivity::Response>& responses, const sensitivity::InputValues& inputs,
-                       const std::optional<sensitivity::UncertaintySpec>& spread,
-                       const std::vector<sensitivity::Response>& at_centre) {
-  json keys = json::array(), values = json::array();
-  for (const auto& i : sensitivity::input_table()) {
-    keys.push_back(i.key);
-    values.push_back(sensitivity::value(inputs, i.input));
-  }
-  json derivatives = json::object();
+SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& responses,
+                                     const sensitivity::InputValues& inputs,
+                                     const std::optional<sensitivity::UncertaintySpec>& spread,
+                                     const std::vector<sensitivity::Response>& at_centre) {
+  SensitivityRecord out;
+  for (const auto& i : sensitivity::input_table()) out.input_values.push_back(sensitivity::value(inputs, i.input));
   for (const auto& r : responses) {
     if (!recorded(r)) continue;
-    json d = json::array();
-    for (double x : r.derivative) d.push_back(r.differentiable ? json(x) : json(nullptr));
-    derivatives[r.name] = d;
+    auto& d = out.derivatives[r.name];
+    if (r.differentiable) d = std::vector<double>(r.derivative.begin(), r.derivative.end());
   }
-  json out{{"inputs", keys}, {"input_values", values}, {"derivatives", derivatives}};
   if (spread && !spread->inputs.empty()) {
     std::vector<sensitivity::Response> kept;
     for (const auto& r : at_centre) {
       if (recorded(r)) kept.push_back(r);
     }
-    json sd = json::object(), centre = json::object();
+    std::map<std::string, double> sd, centre;
     for (const auto& b : sensitivity::first_order_bands(kept, *spread)) {
       if (std::isfinite(b.first_order_sd) && std::isfinite(b.centre)) {
         sd[b.name] = b.first_order_sd;
         centre[b.name] = b.centre;
       }
     }
-    out["first_order_sd"] = sd;
-    out["first_order_centre"] = centre;
-    out["spread"] = spread_text(*spread) + " (first order about the centres)";
+    out.first_order_sd = std::move(sd);
+    out.first_order_centre = std::move(centre);
+    out.spread = spread_text(*spread) + " (first order about the centres)";
   }
   return out;
 }
 
-std::string sensitivity_block_defect(const json& s, const std::string& where) {
-  if (!s.is_object()) return fmt::format("{} is not an object", where);
+json to_json(const SensitivityRecord& r) {
+  json keys = json::array();
+  for (const auto& i : sensitivity::input_table()) keys.push_back(i.key);
+  json derivatives = json::object();
+  for (const auto& [name, d] : r.derivatives) {
+    if (d) {
+      derivatives[name] = *d;
+    } else {
+      derivatives[name] = json::array();
+      for (std::size_t k = 0; k < keys.size(); ++k) derivatives[name].push_back(nullptr);
+    }
+  }
+  json out{{"inputs", keys}, {"input_values", r.input_values}, {"derivatives", derivatives}};
+  if (r.first_order_sd) out["first_order_sd"] = *r.first_order_sd;
+  if (r.first_order_centre) out["first_order_centre"] = *r.first_order_centre;
+  if (r.spread) out["spread"] = *r.spread;
+  return out;
+}
+
+SensitivityRecord sensitivity_record_from_json(const json& s, const std::string& where) {
+  if (!s.is_object()) throw record_field_error(fmt::format("{} is {}, not an object", where, brief(s)));
   const auto& table = sensitivity::input_table();
   if (!s.contains("inputs") || !s["inputs"].is_array() || s["inputs"].size() != table.size()) {
-    return fmt::format("{}.inputs is not the {} input keys", where, table.size());
+    throw record_field_error(fmt::format("{}.inputs is not the {} input keys", where, table.size()));
   }
   for (std::size_t k = 0; k < table.size(); ++k) {
     if (s["inputs"][k] != table[k].key) {
-      return fmt::format("{}.inputs[{}] is {}, not \"{}\"", where, k, s["inputs"][k].dump(), table[k].key);
+      throw record_field_error(
+          fmt::format("{}.inputs[{}] is {}, not \"{}\"", where, k, s["inputs"][k].dump(), table[k].key));
     }
   }
   if (!s.contains("input_values") || !s["input_values"].is_array() || s["input_values"].size() != table.size()) {
-    return fmt::format("{}.input_values is not {} numbers", where, table.size());
+    throw record_field_error(fmt::format("{}.input_values is not {} numbers", where, table.size()));
   }
+  SensitivityRecord r;
   for (const auto& v : s["input_values"]) {
-    if (!finite_number(v)) return fmt::format("{}.input_values holds {}, not a finite number", where, v.dump());
+    if (!finite_number(v))
+      throw record_field_error(fmt::format("{}.input_values holds {}, not a finite number", where, v.dump()));
+    r.input_values.push_back(v.get<double>());
   }
   if (!s.contains("derivatives") || !s["derivatives"].is_object() || s["derivatives"].empty()) {
-    return fmt::format("{} has no \"derivatives\" object", where);
+    throw record_field_error(fmt::format("{} has no \"derivatives\" object", where));
   }
   for (const auto& [name, d] : s["derivatives"].items()) {
     if (!d.is_array() || d.size() != table.size()) {
-      return fmt::format("{}.derivatives.{} is not {} numbers", where, name, table.size());
+      throw record_field_error(fmt::format("{}.derivatives.{} is not {} numbers", where, name, table.size()));
     }
-    const bool none = std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); });
-    if (none) continue;
+    auto& out = r.derivatives[name];
+    if (std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); })) continue;
+    out.emplace();
     for (const auto& v : d) {
       if (!finite_number(v))
-        return fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump());
+        throw record_field_error(fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump()));
+      out->push_back(v.get<double>());
     }
   }
-  if (s.contains("first_order_sd")) {
-    if (!s["first_order_sd"].is_object()) return fmt::format("{}.first_order_sd is not an object", where);
-    for (const auto& [name, v] : s["first_order_sd"].items()) {
-      if (!finite_number(v) || v.get<double>() < 0.0) {
-        return fmt::format("{}.first_order_sd.{} is {}, not a finite number >= 0", where, name, v.dump());
-      }
-    }
+  if (s.contains("first_order_sd")) r.first_order_sd = number_map(s, "first_order_sd", true, where);
+  if (s.contains("first_order_centre")) r.first_order_centre = number_map(s, "first_order_centre", false, where);
+  if (s.contains("spread")) {
+    if (!s["spread"].is_string())
+      throw record_field_error(fmt::format("{}.spread is {}, not text", where, brief(s["spread"])));
+    r.spread = s["spread"].get<std::string>();
   }
-  if (s.contains("first_order_centre")) {
-    if (!s["first_order_centre"].is_object()) return fmt::format("{}.first_order_centre is not an object", where);
-    for (const auto& [name, v] : s["first_order_centre"].items()) {
-      if (!finite_number(v))
-        return fmt::format("{}.first_order_centre.{} is {}, not a finite number", where, name, v.dump());
-    }
-  }
-  return {};
+  return r;
 }
 
 }  // namespace pkm::batch

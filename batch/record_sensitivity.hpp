@@ -1,9 +1,11 @@
 #pragma once
 // The "sensitivity" block of a model's record in a study with [study] sensitivity = true
-// (docs/batch.md, "Records"): the inputs (case keys), their values (SI), the derivatives (per SI
-// unit) of the diagonal entries, the eigenvalues, trace(K^-1) and the KSI, and with the
-// case's [sensitivity] uncertain inputs the first-order standard deviations about the spread's
-// centres and the responses there, with the spread in words.
+// (docs/batch.md, "Records"): the inputs (case keys, in sensitivity::input_table() order), their
+// values (SI), the derivatives (per SI unit) of the diagonal entries, the eigenvalues,
+// trace(K^-1) and the KSI, and with the case's [sensitivity] uncertain inputs the first-order
+// standard deviations about the spread's centres and the responses there, with the spread in
+// words.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -14,17 +16,30 @@
 
 namespace pkm::batch {
 
+struct SensitivityRecord {
+  std::vector<double> input_values;  ///< SI, one per sensitivity::input_table() entry
+  /// Per response name ("K11", "lambda1", "trace_compliance", "ksi"): dR/dp per input, or none
+  /// where the response has no derivative (a repeated eigenvalue).
+  std::map<std::string, std::optional<std::vector<double>>> derivatives;
+  /// With a spread: per response, the first-order sd and the response at the spread's centres.
+  std::optional<std::map<std::string, double>> first_order_sd, first_order_centre;
+  std::optional<std::string> spread;  ///< the spread in words
+};
+
 /// `at_centre`: the responses with their derivatives at the spread's centres (given when the
 /// spread has inputs), from which the first-order sd and the value at the centres are taken.
-[[nodiscard]] nlohmann::json sensitivity_block(const std::vector<sensitivity::Response>& responses,
-                                               const sensitivity::InputValues& inputs,
-                                               const std::optional<sensitivity::UncertaintySpec>& spread,
-                                               const std::vector<sensitivity::Response>& at_centre);
+[[nodiscard]] SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& responses,
+                                                   const sensitivity::InputValues& inputs,
+                                                   const std::optional<sensitivity::UncertaintySpec>& spread,
+                                                   const std::vector<sensitivity::Response>& at_centre);
 
-/// The first defect of a sensitivity block as a phrase naming the field and the value; empty
-/// when sound: inputs the known keys in order, input_values and every derivative array one
-/// finite number per input (a derivative array may be all null: no derivative), first_order_sd
-/// (optional) finite numbers >= 0, first_order_centre (optional) finite numbers.
-[[nodiscard]] std::string sensitivity_block_defect(const nlohmann::json& s, const std::string& where);
+[[nodiscard]] nlohmann::json to_json(const SensitivityRecord& r);
+
+/// Reads the block at `where` (a path in the record, for messages). Throws core::Error of kind io
+/// naming the field and its value unless: inputs are the known keys in order, input_values and
+/// every derivative array one finite number per input (a derivative array may be all null: no
+/// derivative), first_order_sd (optional) finite numbers >= 0, first_order_centre (optional)
+/// finite numbers, spread (optional) text.
+[[nodiscard]] SensitivityRecord sensitivity_record_from_json(const nlohmann::json& s, const std::string& where);
 
 }  // namespace pkm::batch

@@ -1,8 +1,12 @@
 #pragma once
-// The value tests of the record checks (record_check, record_sensitivity, record_extrapolation).
+// The value tests of the record checks and readers (record_check, pose_record_reader,
+// record_sensitivity, record_extrapolation), and the error a defect of a record raises.
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+
+#include "core/error.hpp"
 
 namespace pkm::batch {
 
@@ -16,6 +20,12 @@ namespace pkm::batch {
 [[nodiscard]] inline std::string brief(const nlohmann::json& v) {
   std::string s = v.dump();
   return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+}
+
+/// A record's field that is missing, of the wrong type or out of range: an io error (the file
+/// on disk is damaged), its message naming the field's path and value.
+[[nodiscard]] inline core::Error record_field_error(std::string message) {
+  return {core::ErrorKind::io, std::move(message)};
 }
 
 }  // namespace pkm::batch

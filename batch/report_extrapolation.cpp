@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace pkm::batch {
@@ -31,7 +32,7 @@ json extrapolation_summary(const json& poses, const std::map<std::string, PoseRe
   std::size_t n = 0;
   for (const auto& p : poses) {
     const auto it = records.find(p.at("key").get<std::string>());
-    const json* b = nullptr;
+    const ExtrapolationRecord* b = nullptr;
     if (it != records.end()) {
       const auto m = it->second.models.find(model);
       const auto* x = m == it->second.models.end() ? nullptr : std::get_if<ExtrapolatedFigures>(&m->second.figures);
@@ -43,33 +44,33 @@ json extrapolation_summary(const json& poses, const std::map<std::string, PoseRe
       continue;
     }
     if (n++ == 0) {
-      out["ratio"] = b->at("ratio");
-      out["element_sizes_m"] = b->at("element_sizes_m");
-      out["order_band"] = b->at("order_band");
+      out["ratio"] = b->ratio;
+      out["element_sizes_m"] = b->element_sizes_m;
+      out["order_band"] = b->order_band;
     }
-    significant += b->at("significant_entries").get<long long>();
-    entries += b->at("extrapolated_entries").get<long long>();
+    significant += b->significant_entries;
+    entries += b->extrapolated_entries;
     for (std::size_t k = 0; k < 6; ++k) {
       // The change between the two finest meshes, whether or not the three are asymptotic.
-      const double fine = b->at("eigenvalues")[2][k].get<double>();
-      const double c = std::abs(fine - b->at("eigenvalues")[1][k].get<double>()) / std::abs(fine);
+      const double fine = b->eigenvalues[2][k];
+      const double c = std::abs(fine - b->eigenvalues[1][k]) / std::abs(fine);
       change[k].push_back(c);
       change_max[k] = std::max(change_max[k], c);
       change_sum[k] += c;
-      const json& o = b->at("eigenvalue_orders")[k];
-      if (o.is_null()) {
+      const std::optional<double>& o = b->eigenvalue_orders[k];
+      if (!o) {
         order[k].push_back(nullptr), error[k].push_back(nullptr);
         continue;
       }
       ++monotone[k];
-      order[k].push_back(o);
-      if (!b->at("eigenvalue_extrapolated")[k].get<bool>()) {
+      order[k].push_back(*o);
+      if (!b->eigenvalue_extrapolated[k]) {
         error[k].push_back(nullptr);
         continue;
       }
       ++extrapolated[k];
-      orders[k].push_back(o.get<double>());
-      const double star = b->at("extrapolated_eigenvalues")[k].get<double>();
+      orders[k].push_back(*o);
+      const double star = b->extrapolated_eigenvalues[k];
       const double e = std::abs(fine - star) / std::abs(star);
       error[k].push_back(e);
       error_sum[k] += e;

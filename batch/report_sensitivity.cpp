@@ -21,62 +21,51 @@ const ModelResult* model_of(const PoseRecord& r, const std::string& model) {
 
 json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRecord>& records,
                           const std::vector<std::string>& models) {
+  const auto& table = sensitivity::input_table();
+  json symbols = json::array();
+  for (const auto& i : table) symbols.push_back(i.symbol);
   json out = json::object();
   for (const auto& m : models) {
-    // The inputs and the spread as the first record with this model's sensitivity states them.
-    const json* first = nullptr;
+    // The model's sensitivity at each pose of the set (null where it has none).
+    std::vector<const ModelResult*> at;
+    const SensitivityRecord* first = nullptr;  // the spread as the first record states it
     for (const auto& p : poses) {
       const auto it = records.find(p.at("key").get<std::string>());
       const ModelResult* mr = it == records.end() ? nullptr : model_of(it->second, m);
-      if (mr != nullptr && !mr->sensitivity.is_null()) {
-        first = &mr->sensitivity;
-        break;
-      }
+      at.push_back(mr != nullptr && mr->sensitivity ? mr : nullptr);
+      if (first == nullptr && at.back() != nullptr) first = &*mr->sensitivity;
     }
     if (first == nullptr) continue;
-    const json& keys = (*first)["inputs"];
-    json symbols = json::array();
-    for (const auto& k : keys) {
-      const auto input = sensitivity::find_input(k.get<std::string>());
-      symbols.push_back(input ? sensitivity::info(*input).symbol : k.get<std::string>());
-    }
-    const std::size_t n_inputs = keys.size();
     json elasticity = json::array(), dominant = json::array(), relative_sd = json::array();
     bool has_sd = false;
     for (int d = 0; d < 6; ++d) {
       const std::string name = fmt::format("K{0}{0}", d + 1);
       json e_d = json::array();
-      for (std::size_t k = 0; k < n_inputs; ++k) e_d.push_back(json::array());
+      for (std::size_t k = 0; k < table.size(); ++k) e_d.push_back(json::array());
       json dom = json::array(), sd = json::array();
-      for (const auto& p : poses) {
-        const auto it = records.find(p.at("key").get<std::string>());
-        const json* s = nullptr;
-        double kdd = 0.0;
-        const ModelResult* mr = it == records.end() ? nullptr : model_of(it->second, m);
-        if (mr != nullptr && !mr->sensitivity.is_null() && mr->sensitivity["derivatives"].contains(name)) {
-          s = &mr->sensitivity;
-          kdd = mr->k(d, d);
-        }
+      for (const ModelResult* mr : at) {
+        const SensitivityRecord* s =
+            mr != nullptr && mr->sensitivity->derivatives.count(name) != 0 ? &*mr->sensitivity : nullptr;
+        const double kdd = s != nullptr ? mr->k(d, d) : 0.0;
+        const std::optional<std::vector<double>>* dv = s != nullptr ? &s->derivatives.at(name) : nullptr;
         double best = 1e-9;  // an elasticity at or below this is rounding: the input does not move K
         json best_k = nullptr;
-        for (std::size_t k = 0; k < n_inputs; ++k) {
-          const json& dv = s != nullptr ? (*s)["derivatives"][name][k] : json(nullptr);
-          if (dv.is_null() || kdd == 0.0) {
+        for (std::size_t k = 0; k < table.size(); ++k) {
+          if (dv == nullptr || !dv->has_value() || kdd == 0.0) {
             e_d[k].push_back(nullptr);
             continue;
           }
-          const double e = dv.get<double>() * (*s)["input_values"][k].get<double>() / kdd;
+          const double e = (**dv)[k] * s->input_values[k] / kdd;
           e_d[k].push_back(e);
           if (std::abs(e) > best) best = std::abs(e), best_k = k;
         }
         dom.push_back(best_k);
         // sd relative to K at the spread's centres, where the first order is taken.
-        const bool banded = s != nullptr && s->contains("first_order_sd") && (*s)["first_order_sd"].contains(name) &&
-                            s->contains("first_order_centre") && (*s)["first_order_centre"].contains(name) &&
-                            (*s)["first_order_centre"][name].get<double>() != 0.0;
+        const bool banded = s != nullptr && s->first_order_sd && s->first_order_sd->count(name) != 0 &&
+                            s->first_order_centre && s->first_order_centre->count(name) != 0 &&
+                            s->first_order_centre->at(name) != 0.0;
         if (banded) {
-          sd.push_back((*s)["first_order_sd"][name].get<double>() /
-                       std::abs((*s)["first_order_centre"][name].get<double>()));
+          sd.push_back(s->first_order_sd->at(name) / std::abs(s->first_order_centre->at(name)));
           has_sd = true;
         } else {
           sd.push_back(nullptr);
@@ -93,7 +82,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
       double n = 0.0;
       for (const auto& v : dominant[static_cast<std::size_t>(d)]) {
         if (v.is_null()) continue;
-        count[symbols[v.get<std::size_t>()].get<std::string>()] += 1.0;
+        count[table[v.get<std::size_t>()].symbol] += 1.0;
         n += 1.0;
       }
       json share = json::object();
@@ -103,7 +92,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
     json entry = {{"inputs", symbols}, {"elasticity", elasticity}, {"dominant", dominant}, {"dominant_share", shares}};
     if (has_sd) {
       entry["relative_sd"] = relative_sd;
-      entry["spread"] = first->value("spread", "");
+      entry["spread"] = first->spread.value_or("");
     }
     out[m] = entry;
   }

@@ -241,7 +241,7 @@ ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geo
   ModelResult m = model_result(k.k, to_string(model));
   if (d) {
     const auto inputs = pipeline::case_inputs(case_);
-    m.sensitivity = sensitivity_block(
+    m.sensitivity = sensitivity_record(
         sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs, case_.uncertainty,
         centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
   }
@@ -258,7 +258,7 @@ ModelResult StudyEvaluator::extrapolated_block(const geometry::LegState& state,
   k = convention;  // the levels were condensed and homogenised in it
   k.k = x.stiffness.stiffness;
   ModelResult m = model_result(k.k, to_string(casefile::StudyModel::fe_solid_reduced_extrapolated));
-  m.figures = ExtrapolatedFigures{x.dofs[2], case_.fe.joint_springs, extrapolation_block(x)};
+  m.figures = ExtrapolatedFigures{x.dofs[2], case_.fe.joint_springs, extrapolation_record(x)};
   return m;
 }
 
@@ -275,7 +275,7 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
       model == casefile::StudyModel::fe_solid_reduced_joint_solids) {
     fe.joint_springs = mesh::JointRepresentation::bonded_solids;
   }
-  nlohmann::json sensitivity;
+  std::optional<SensitivityRecord> sensitivity;
   FeLegFigures figures;
   {
     // Gmsh is process-global and not thread-safe: mesh::GmshSession serialises the
@@ -285,7 +285,7 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
-      sensitivity = sensitivity_block(
+      sensitivity = sensitivity_record(
           sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
     }

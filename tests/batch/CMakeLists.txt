@@ -8,6 +8,7 @@ target_link_libraries(pkm_batch_test_support PUBLIC pkm::batch pkm::postproc nlo
                       GTest::gtest PRIVATE pkm::compile_options)
 target_compile_definitions(pkm_batch_test_support PRIVATE PKM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pkm_add_test(NAME batch_tests SOURCES batch_store_test.cpp batch_report_test.cpp study_test.cpp record_check_test.cpp
+             record_blocks_test.cpp
              LIBS pkm_batch_test_support LABELS fast)
 # Slow: meshes link bodies with Gmsh (libgmsh's leaks trip LeakSanitizer in the fast set).
 pkm_add_test(NAME batch_reduced_tests SOURCES batch_reduced_test.cpp LIBS pkm_batch_test_support LABELS slow)

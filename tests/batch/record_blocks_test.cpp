@@ -1,0 +1,142 @@
+// The typed sensitivity and Richardson blocks of a record: what the writer keeps, the
+// first-order sd against its closed form, the JSON round trip, and each defect named by its
+// path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "batch/record_extrapolation.hpp"
+#include "batch/record_sensitivity.hpp"
+#include "core/error.hpp"
+#include "sensitivity/inputs.hpp"
+
+namespace pkm::batch {
+namespace {
+
+using nlohmann::json;
+
+sensitivity::Response response(const std::string& name, double value, bool differentiable) {
+  sensitivity::Response r;
+  r.name = name;
+  r.unit = "N/m";
+  r.value = value;
+  r.differentiable = differentiable;
+  for (std::size_t u = 0; u < sensitivity::kInputCount; ++u) r.derivative[u] = 1.0 + static_cast<double>(u);
+  return r;
+}
+
+// The message of the core::Error the reader throws for `j`, or "" when it reads.
+template <class Read>
+std::string refusal(Read read, const json& j) {
+  try {
+    (void)read(j, "models.m.block");
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.kind(), core::ErrorKind::io);
+    return e.what();
+  }
+  return {};
+}
+
+TEST(SensitivityRecord, KeepsTheRecordedResponsesAndGivesTheFirstOrderSdOfAUniformInput) {
+  const sensitivity::InputValues inputs;
+  const std::vector<sensitivity::Response> responses{response("K11", 5.0, true), response("K12", 1.0, true),
+                                                     response("lambda1", 2.0, false)};
+  sensitivity::UncertaintySpec spread;
+  spread.inputs.push_back(
+      {sensitivity::Input::s_joint_stiffness, sensitivity::Distribution::interval, 2e8, 3e8, "Ksp"});
+  const SensitivityRecord r = sensitivity_record(responses, inputs, spread, responses);
+
+  ASSERT_EQ(r.input_values.size(), sensitivity::kInputCount);
+  EXPECT_EQ(r.input_values[static_cast<std::size_t>(sensitivity::Input::s_joint_stiffness)],
+            inputs.physical.s_joint_stiffness_n_per_m);
+  EXPECT_EQ(r.derivatives.count("K12"), 0U);  // off the diagonal: not recorded
+  ASSERT_TRUE(r.derivatives.at("K11").has_value());
+  EXPECT_FALSE(r.derivatives.at("lambda1").has_value());
+  // sd = |dK11/dKsp| (b - a) / sqrt(12), the only uncertain input.
+  const double d_ksp = 1.0 + static_cast<double>(sensitivity::Input::s_joint_stiffness);
+  ASSERT_TRUE(r.first_order_sd.has_value());
+  EXPECT_NEAR(r.first_order_sd->at("K11"), d_ksp * 1e8 / std::sqrt(12.0), 1e-9 * d_ksp * 1e8);
+  EXPECT_EQ(r.first_order_sd->count("lambda1"), 0U);  // no derivative: no band
+
+  const json j = to_json(r);
+  EXPECT_EQ(j["inputs"].size(), sensitivity::kInputCount);
+  EXPECT_EQ(j["inputs"][0], sensitivity::input_table()[0].key);
+  for (const auto& v : j["derivatives"]["lambda1"]) EXPECT_TRUE(v.is_null());
+  EXPECT_EQ(to_json(sensitivity_record_from_json(j, "b")).dump(), j.dump());
+}
+
+TEST(SensitivityRecord, EachDefectIsNamedByItsPath) {
+  const json good = to_json(sensitivity_record({response("K11", 5.0, true)}, {}, std::nullopt, {}));
+  ASSERT_EQ(refusal(sensitivity_record_from_json, good), "");
+  EXPECT_EQ(refusal(sensitivity_record_from_json, json(3)), "models.m.block is 3, not an object");
+  json bad = good;
+  bad["inputs"][3] = "physical.foo";
+  EXPECT_NE(refusal(sensitivity_record_from_json, bad).find("models.m.block.inputs[3] is \"physical.foo\""),
+            std::string::npos);
+  bad = good;
+  bad["derivatives"]["K11"][2] = "x";
+  EXPECT_NE(refusal(sensitivity_record_from_json, bad).find("models.m.block.derivatives.K11 holds \"x\""),
+            std::string::npos);
+  bad = good;
+  bad["first_order_sd"] = {{"K11", -1.0}};
+  EXPECT_EQ(refusal(sensitivity_record_from_json, bad),
+            "models.m.block.first_order_sd.K11 is -1.0, not a finite number >= 0");
+  bad = good;
+  bad.erase("derivatives");
+  EXPECT_EQ(refusal(sensitivity_record_from_json, bad), "models.m.block has no \"derivatives\" object");
+}
+
+json richardson_block() {
+  return {
+      {"ratio", 1.5},
+      {"element_sizes_m", {4.5e-3, 3e-3, 2e-3}},
+      {"dofs", {300, 700, 1500}},
+      {"eigenvalues", {{1.0, 2.0, 3.0, 4.0, 5.0, 6.0}, {1.1, 2.1, 3.1, 4.1, 5.1, 6.1}, {1.2, 2.2, 3.2, 4.2, 5.2, 6.2}}},
+      {"eigenvalue_orders", {2.0, nullptr, 1.5, 2.5, 3.0, nullptr}},
+      {"eigenvalue_extrapolated", {true, false, true, true, false, false}},
+      {"extrapolated_eigenvalues", {1.3, 2.2, 3.3, 4.3, 5.2, 6.2}},
+      {"order_band", {0.5, 4.0}},
+      {"significant_entries", 12},
+      {"extrapolated_entries", 7},
+      {"rule", "levels coarse to fine"}};
+}
+
+TEST(ExtrapolationRecord, ReadsEveryFieldAndWritesTheSameBlock) {
+  const ExtrapolationRecord r = extrapolation_record_from_json(richardson_block(), "b");
+  EXPECT_EQ(r.ratio, 1.5);
+  EXPECT_EQ(r.dofs[2], 1500);
+  EXPECT_EQ(r.eigenvalues[1][3], 4.1);
+  EXPECT_EQ(r.eigenvalue_orders[0], 2.0);
+  EXPECT_FALSE(r.eigenvalue_orders[1].has_value());
+  EXPECT_TRUE(r.eigenvalue_extrapolated[3]);
+  EXPECT_EQ(r.order_band[1], 4.0);
+  EXPECT_EQ(r.extrapolated_entries, 7);
+  EXPECT_EQ(to_json(r).dump(), richardson_block().dump());
+}
+
+TEST(ExtrapolationRecord, EachDefectIsNamedByItsPath) {
+  json bad = richardson_block();
+  bad["element_sizes_m"] = {2e-3, 3e-3, 4.5e-3};
+  EXPECT_NE(refusal(extrapolation_record_from_json, bad).find("element_sizes_m is [0.002,0.003,0.0045], not coarse"),
+            std::string::npos);
+  bad = richardson_block();
+  bad["eigenvalue_orders"][4] = "fast";
+  EXPECT_EQ(refusal(extrapolation_record_from_json, bad),
+            "models.m.block.eigenvalue_orders[4] is \"fast\", not a finite number or null");
+  bad = richardson_block();
+  bad["extrapolated_entries"] = 13;
+  EXPECT_EQ(refusal(extrapolation_record_from_json, bad),
+            "models.m.block.extrapolated_entries 13 exceeds significant_entries 12");
+  bad = richardson_block();
+  bad["ratio"] = 1.0;
+  EXPECT_EQ(refusal(extrapolation_record_from_json, bad), "models.m.block.ratio is 1.0, not a number > 1");
+  bad = richardson_block();
+  bad["dofs"] = {300, 700};
+  EXPECT_EQ(refusal(extrapolation_record_from_json, bad),
+            "models.m.block.dofs is [300,700], not 3 entries (a positive integer each)");
+}
+
+}  // namespace
+}  // namespace pkm::batch
