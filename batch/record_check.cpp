@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -35,6 +36,46 @@ std::string models_defect(const PoseRecord& r, const RecordExpectation& x) {
     if (name == extrapolated && !std::holds_alternative<ExtrapolatedFigures>(m.figures)) {
       return fmt::format("models.{} has no \"richardson\"", name);
     }
+  }
+  return {};
+}
+
+// A model's indices against its K: the diagonal is K's, positive definite exactly when the
+// smallest eigenvalue is positive, and then only may trace(K^-1) be finite.
+std::string indices_defect(const std::string& name, const ModelResult& m) {
+  const auto& ix = m.indices;
+  for (int i = 0; i < 6; ++i) {
+    if (ix.diagonal[static_cast<std::size_t>(i)] != m.k(i, i)) {
+      return fmt::format("models.{}.indices.diagonal[{}] is {}, not K{}{} = {}", name, i,
+                         ix.diagonal[static_cast<std::size_t>(i)], i + 1, i + 1, m.k(i, i));
+    }
+  }
+  if (ix.positive_definite != (ix.eigenvalues[0] > 0.0)) {
+    return fmt::format("models.{}.indices.positive_definite is {} but the smallest eigenvalue is {}", name,
+                       ix.positive_definite, ix.eigenvalues[0]);
+  }
+  if (!ix.positive_definite && std::isfinite(ix.compliance_trace)) {
+    return fmt::format("models.{}.indices.compliance_trace is {}, not null (K is not positive definite)", name,
+                       ix.compliance_trace);
+  }
+  return {};
+}
+
+// A comparison against its key and its own counts.
+std::string comparison_defect(const std::string& key, const ComparisonResult& c) {
+  if (key != c.fe + ":" + c.analytic) {
+    return fmt::format("comparisons.{} compares {} with {}, not what its key names", key, c.fe, c.analytic);
+  }
+  if (c.disagreeing_entries > c.significant_entries) {
+    return fmt::format("comparisons.{}: {} disagreeing entries of {} significant ones", key, c.disagreeing_entries,
+                       c.significant_entries);
+  }
+  if (c.all_agree != (c.disagreeing_entries == 0)) {
+    return fmt::format("comparisons.{}.all_agree is {} with {} disagreeing entries", key, c.all_agree,
+                       c.disagreeing_entries);
+  }
+  if (c.max_relative_difference < 0.0) {
+    return fmt::format("comparisons.{}.max_relative_difference is {}, not >= 0", key, c.max_relative_difference);
   }
   return {};
 }
@@ -82,6 +123,12 @@ std::string record_defect(const json& j, const RecordExpectation& x, PoseRecord*
     return fmt::format("case hash \"{}\" is not the store's {}", r.case_hash, x.case_hash);
   if (auto d = models_defect(r, x); !d.empty()) return d;
   if (auto d = status_defect(r, x); !d.empty()) return d;
+  for (const auto& [name, m] : r.models) {
+    if (auto d = indices_defect(name, m); !d.empty()) return d;
+  }
+  for (const auto& [key, c] : r.comparisons) {
+    if (auto d = comparison_defect(key, c); !d.empty()) return d;
+  }
   for (const auto& name : comparison_names(x.models)) {
     const auto colon = name.find(':');
     const bool both = r.models.count(name.substr(0, colon)) != 0 && r.models.count(name.substr(colon + 1)) != 0;

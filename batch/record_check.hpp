@@ -28,7 +28,10 @@ struct RecordExpectation {
 /// record_sensitivity and record_extrapolation say); for every FE x analytic pair of models present, its comparison.
 /// Status consistency: "ok" has every store model and no error; "partial" has at least one
 /// model and one error; "failed" has no model and at least one error; in every status each
-/// store model is either in models or named by an error.
+/// store model is either in models or named by an error. Each model's indices against its K (the
+/// diagonal K's, positive_definite exactly when the smallest eigenvalue is positive, and a
+/// finite trace(K^-1) only then); each comparison against its key (fe:analytic) and its counts
+/// (disagreeing <= significant, all_agree exactly when none disagrees, a maximum >= 0).
 /// `read` (when given) receives the typed record of a sound one.
 [[nodiscard]] std::string record_defect(const nlohmann::json& record, const RecordExpectation& expected,
                                         PoseRecord* read = nullptr);

@@ -3,22 +3,106 @@
 #include <fmt/format.h>
 #include "analytic/stiffness_model.hpp"
 
+#include <optional>
+
 #include "pipeline/joint_solids.hpp"
-#include "pipeline/leg_evaluation.hpp"
+#include "pipeline/pose_evaluation.hpp"
 
 namespace pkm::pipeline {
 
+namespace {
+
+// An FE step: the leg it solves and what it changes.
+struct FeStep {
+  casefile::FeSpec spec;
+  std::string label, assumption;
+  std::string relative_to;  ///< empty: the step before
+};
+
+// The steps' legs at `state`, through evaluate_pose in the paper model's convention (`paper`),
+// appended to the chain in order; returns the pose's analytic (paper) stiffness.
+analytic::StiffnessResult append_fe_steps(std::vector<ChainStep>& chain, const casefile::CaseFile& c,
+                                          const geometry::LegState& state, const analytic::ModelOptions& paper,
+                                          std::vector<FeStep> steps) {
+  PoseModels models{paper, {}};
+  for (const auto& st : steps) models.fe.push_back(st.spec);
+  PoseEvaluation pose = evaluate_pose(c, state, models);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    chain.push_back({std::move(steps[i].label), std::move(steps[i].assumption), std::move(steps[i].relative_to),
+                     pose.fe[i]->stiffness.k});
+  }
+  return std::move(pose.analytic);
+}
+
+}  // namespace
+
 std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state) {
-  std::vector<ChainStep> chain;
-  auto analytic_step = [&](analytic::ModelOptions o, std::string label, std::string assumption) {
-    const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
-    const auto r = analytic::evaluate_stiffness(constants, state);
-    chain.push_back({std::move(label), std::move(assumption), {}, r.stiffness.k});
-    return r.stiffness;
-  };
   analytic::ModelOptions paper = c.analytic;
   paper.model = analytic::ModelKind::paper;
-  const auto convention = analytic_step(paper, "paper", "the paper's model, Eqs. 27-43, as printed");
+
+  // The case's FE legs, one assumption at a time, all condensed in the paper model's convention.
+  std::vector<FeStep> beam_steps;
+  casefile::FeSpec spec = c.fe;
+  spec.discretisation = casefile::FeDiscretisation::beam;
+  spec.joint_springs = mesh::JointRepresentation::along_link;
+  spec.beam_theory = fem::BeamTheory::EulerBernoulli;
+  beam_steps.push_back({spec,
+                        "fe_beam_euler_bernoulli",
+                        "FE beam model, Euler-Bernoulli links, joint springs along the link: the same mechanics as "
+                        "the consistent model, solved by FE (differences are discretisation or a bug)",
+                        {}});
+  spec.beam_theory = fem::BeamTheory::Timoshenko;
+  beam_steps.push_back(
+      {spec, "fe_beam_timoshenko", "Timoshenko links: shear deformation softens the link bending (Kc)", {}});
+  spec.joint_springs = mesh::JointRepresentation::all_coupled;
+  beam_steps.push_back({spec,
+                        "fe_beam_timoshenko_all_springs",
+                        "joint compliance in every coupled translation, not only along the link: Ksp and Krp also "
+                        "act in series with the bending (constraint) spring",
+                        {}});
+  const std::string beam_leg = beam_steps.back().label;
+  // The joint steps below change the beam leg; after the solid step they name it as their base.
+  std::string joints_base;
+  if (c.fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
+    casefile::FeSpec solid = spec;
+    solid.discretisation = casefile::FeDiscretisation::solid_reduced;
+    beam_steps.push_back(
+        {solid,
+         "fe_solid_reduced_all_springs",
+         fmt::format("the links as solids ({}) condensed into superelements instead of Timoshenko beams, the same "
+                     "springs: the tube's own shear and section warping, the rigid or distributing end faces",
+                     casefile::describe(solid)),
+         {}});
+    joints_base = beam_leg;
+  }
+  const bool joint_solids = c.fe.joint_springs == mesh::JointRepresentation::bonded_solids;
+  casefile::FeSpec bonded = spec;
+  bonded.joint_springs = mesh::JointRepresentation::bonded_solids;
+  std::optional<FeStep> bonded_step;
+  if (joint_solids) {
+    const std::string source = c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file
+                                   ? "the [matrices] of " + c.joint_stiffness_file
+                                   : std::string("[joints]");
+    bonded_step = FeStep{bonded,
+                         "fe_beam_timoshenko_bonded_joint_solids",
+                         fmt::format("the joints as their bonded solids ({}): the full stiffness in every constrained "
+                                     "direction with its couplings, the R joint's tilts (the links' bending clamp) "
+                                     "compliant, instead of isotropic translational springs and rigid tilts",
+                                     source),
+                         {}};
+  }
+
+  std::vector<ChainStep> chain;
+  auto analytic_step = [&](const analytic::ModelOptions& o, std::string label, std::string assumption) {
+    const auto constants = analytic::resolve_constants(c.physical, o, c.mechanism.platform_side_m);
+    chain.push_back(
+        {std::move(label), std::move(assumption), {}, analytic::evaluate_stiffness(constants, state).stiffness.k});
+  };
+  std::vector<ChainStep> fe_chain;
+  std::vector<FeStep> case_steps = beam_steps;
+  if (bonded_step) case_steps.push_back(*bonded_step);
+  const analytic::StiffnessResult at_pose = append_fe_steps(fe_chain, c, state, paper, std::move(case_steps));
+  chain.push_back({"paper", "the paper's model, Eqs. 27-43, as printed", {}, at_pose.stiffness.k});
   analytic::ModelOptions unscaled = paper;
   unscaled.actuation_row_scaling = analytic::ActuationRowScaling::none;
   analytic_step(unscaled, "paper_unscaled_rows",
@@ -26,72 +110,32 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   analytic_step(analytic::consistent_counterpart(c.analytic), "consistent",
                 "drive compliance mapped onto the link as (k.s1)^2 C instead of (k.s1) C (Eq. 40): the "
                 "self-consistent model");
+  for (std::size_t i = 0; i < beam_steps.size(); ++i) chain.push_back(std::move(fe_chain[i]));
+  if (!joint_solids) return chain;
 
-  // An FE step of case `k` (the case itself, or it with other [physical] values).
-  auto fe_step_of = [&](const casefile::CaseFile& k, casefile::FeSpec spec, std::string label, std::string assumption,
-                        std::string relative_to = {}) {
-    chain.push_back({std::move(label), std::move(assumption), std::move(relative_to),
-                     evaluate_fe(k, spec, state, convention)->stiffness.k});
-  };
-  auto fe_step = [&](casefile::FeSpec spec, std::string label, std::string assumption, std::string relative_to = {}) {
-    fe_step_of(c, std::move(spec), std::move(label), std::move(assumption), std::move(relative_to));
-  };
-  casefile::FeSpec spec = c.fe;
-  spec.discretisation = casefile::FeDiscretisation::beam;
-  spec.joint_springs = mesh::JointRepresentation::along_link;
-  spec.beam_theory = fem::BeamTheory::EulerBernoulli;
-  fe_step(spec, "fe_beam_euler_bernoulli",
-          "FE beam model, Euler-Bernoulli links, joint springs along the link: the same mechanics as the "
-          "consistent model, solved by FE (differences are discretisation or a bug)");
-  spec.beam_theory = fem::BeamTheory::Timoshenko;
-  fe_step(spec, "fe_beam_timoshenko", "Timoshenko links: shear deformation softens the link bending (Kc)");
-  spec.joint_springs = mesh::JointRepresentation::all_coupled;
-  fe_step(spec, "fe_beam_timoshenko_all_springs",
-          "joint compliance in every coupled translation, not only along the link: Ksp and Krp also act in "
-          "series with the bending (constraint) spring");
-  const std::string beam_leg = chain.back().label;
-  // The joint steps below change the beam leg; after the solid step they name it as their base.
-  std::string joints_base;
-  if (c.fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
-    casefile::FeSpec solid = spec;
-    solid.discretisation = casefile::FeDiscretisation::solid_reduced;
-    fe_step(solid, "fe_solid_reduced_all_springs",
-            fmt::format("the links as solids ({}) condensed into superelements instead of Timoshenko beams, the same "
-                        "springs: the tube's own shear and section warping, the rigid or distributing end faces",
-                        casefile::describe(solid)));
-    joints_base = beam_leg;
-  }
-  if (c.fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
-    const JointSolids joints = case_joint_solids(c);
-    casefile::CaseFile extracted = c;
-    extracted.physical.s_joint_stiffness_n_per_m = joints.s_along_link_n_per_m();
-    extracted.physical.r_joint_stiffness_n_per_m = joints.r_along_link_n_per_m();
-    fe_step_of(extracted, spec, "fe_beam_timoshenko_joint_solid_springs",
-               fmt::format("the same springs in every coupled translation with Ksp = {:.4g} and Krp = {:.4g} N/m: the "
-                           "bonded joint solids' along-link values (what `pkmfem joints` extracts), not [physical]'s",
-                           joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
-               joints_base);
-    spec.joint_springs = mesh::JointRepresentation::bonded_solids;
-    const std::string source = c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file
-                                   ? "the [matrices] of " + c.joint_stiffness_file
-                                   : std::string("[joints]");
-    fe_step(spec, "fe_beam_timoshenko_bonded_joint_solids",
-            fmt::format("the joints as their bonded solids ({}): the full stiffness in every constrained direction "
-                        "with its couplings, the R joint's tilts (the links' bending clamp) compliant, instead of "
-                        "isotropic translational springs and rigid tilts",
-                        source));
-    const auto fed = consistent_with_joint_solids(c, joints);
-    const auto scalar = analytic::evaluate_stiffness(fed, state);
-    chain.push_back({"consistent_joint_solids",
-                     fmt::format("back to the consistent model, fed the joint solids: Ksp and Krp their along-link "
-                                 "values, Kc in series with their compliance across the limb plane (translations "
-                                 "{:.4g} m/N, the R joint's tilt clamp {:.4g} rad/(N m), its force-tilt coupling "
-                                 "{:.4g} 1/N): what a scalar model keeps of the joint solids",
-                                 fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m,
-                                 fed.constraint_joints.coupling_per_n),
-                     {},
-                     scalar.stiffness.k});
-  }
+  const JointSolids joints = case_joint_solids(c);
+  casefile::CaseFile extracted = c;
+  extracted.physical.s_joint_stiffness_n_per_m = joints.s_along_link_n_per_m();
+  extracted.physical.r_joint_stiffness_n_per_m = joints.r_along_link_n_per_m();
+  (void)append_fe_steps(
+      chain, extracted, state, paper,
+      {{spec, "fe_beam_timoshenko_joint_solid_springs",
+        fmt::format("the same springs in every coupled translation with Ksp = {:.4g} and Krp = {:.4g} N/m: the "
+                    "bonded joint solids' along-link values (what `pkmfem joints` extracts), not [physical]'s",
+                    joints.s_along_link_n_per_m(), joints.r_along_link_n_per_m()),
+        joints_base}});
+  chain.push_back(std::move(fe_chain.back()));
+  const auto fed = consistent_with_joint_solids(c, joints);
+  const auto scalar = analytic::evaluate_stiffness(fed, state);
+  chain.push_back({"consistent_joint_solids",
+                   fmt::format("back to the consistent model, fed the joint solids: Ksp and Krp their along-link "
+                               "values, Kc in series with their compliance across the limb plane (translations "
+                               "{:.4g} m/N, the R joint's tilt clamp {:.4g} rad/(N m), its force-tilt coupling "
+                               "{:.4g} 1/N): what a scalar model keeps of the joint solids",
+                               fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m,
+                               fed.constraint_joints.coupling_per_n),
+                   {},
+                   scalar.stiffness.k});
   return chain;
 }
 

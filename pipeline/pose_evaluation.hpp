@@ -2,9 +2,12 @@
 // One pose of a case through the analytic model and the FE legs: the analytic K in the
 // options' convention (reference point, homogenisation, a), then each FE leg condensed at that
 // reference point and returned in the same convention, so that every stiffness of the pose can
-// be compared with every other entry by entry. compare, convergence and the FE sensitivity of a
-// case take their models from here; the assumption chain (in the paper model's convention) and
-// the batch (in the convention its record states) call evaluate_fe with their convention.
+// be compared with every other entry by entry. compare, convergence, the FE sensitivity of a case
+// and the assumption chain (its FE steps in the paper model's convention) take their models from
+// here. The batch calls evaluate_fe itself, one model at a time in the convention its record
+// states (the paper model, or the consistent one where the paper model is singular), so that a
+// model that fails is recorded while the others still run, each leg is released before the next
+// is built, and its derivatives and VTK are taken from the leg as it is solved.
 #include <memory>
 #include <ostream>
 #include <vector>

@@ -87,10 +87,12 @@ void add_eigen(Document& d, const StiffnessComparison& c) {
 Inline why_item(const StepEffect& e) {
   Inline item{strong(e.label)};
   if (!e.from_previous) item.insert(item.end(), {plain(" (from "), strong(e.relative_to), plain(")")});
-  item.push_back(plain(": " + e.assumption + ". " +
-                       (e.moved.empty() ? std::string("No entry moves by more than 0.1 %.")
-                                        : fmt::format("Largest relative change {:.3g} %; moved: {}.",
-                                                      100.0 * e.max_relative_change, fmt::join(e.moved, ", ")))));
+  item.push_back(
+      plain(": " + e.assumption + ". " +
+            (e.moved.empty() ? fmt::format("No entry moves by more than 0.1 % (the largest change is {:.3g} %).",
+                                           100.0 * e.max_relative_change)
+                             : fmt::format("Largest relative change {:.3g} %; moved: {}.",
+                                           100.0 * e.max_relative_change, fmt::join(e.moved, ", ")))));
   return item;
 }
 

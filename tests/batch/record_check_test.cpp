@@ -135,6 +135,23 @@ TEST(RecordCheck, EveryKindOfDamageIsNamed) {
       {"a negative count", [](json& r) { r["models"]["fe_beam"]["dofs"] = -3; }, "models.fe_beam.dofs is -3"},
       {"a count that is a boolean", [](json& r) { r["models"]["fe_beam"]["elements_per_link"] = true; },
        "models.fe_beam.elements_per_link is true, not a whole number"},
+      {"a diagonal that is not K's", [](json& r) { r["models"]["fe_beam"]["indices"]["diagonal"][2] = 1.0; },
+       "models.fe_beam.indices.diagonal[2] is 1, not K33"},
+      {"positive definite against the eigenvalues",
+       [](json& r) { r["models"]["fe_beam"]["indices"]["positive_definite"] = false; },
+       "models.fe_beam.indices.positive_definite is false but the smallest eigenvalue is"},
+      {"a comparison under another's key",
+       [](json& r) { r["comparisons"]["fe_beam:analytic_consistent"]["analytic"] = "analytic_paper"; },
+       "compares fe_beam with analytic_paper, not what its key names"},
+      {"more disagreeing entries than significant ones",
+       [](json& r) { r["comparisons"]["fe_beam:analytic_consistent"]["disagreeing_entries"] = 30; },
+       "30 disagreeing entries of"},
+      {"all_agree against the counts",
+       [](json& r) {
+         auto& c = r["comparisons"]["fe_beam:analytic_consistent"];
+         c["all_agree"] = !c["all_agree"].get<bool>();
+       },
+       "all_agree is"},
       {"a sensitivity that is not a block", [](json& r) { r["models"]["fe_beam"]["sensitivity"] = nullptr; },
        "models.fe_beam.sensitivity is null, not an object"},
       {"an unknown beam theory", [](json& r) { r["models"]["fe_beam"]["beam_theory"] = "rankine"; },
@@ -178,11 +195,12 @@ TEST(RecordCheck, TheTypedRecordWritesBackTheFileItWasReadFrom) {
 }
 
 TEST(RecordCheck, AStiffnessThatIsNotPositiveDefiniteIsReadBack) {
-  // Its trace of the compliance is +inf, which JSON stores as null: a sound record, read as
-  // +inf and written as null again.
+  // Its smallest eigenvalue is not positive and its trace of the compliance +inf, which JSON
+  // stores as null: a sound record, read as +inf and written as null again.
   auto [key, r] = record_with_status("ok");
   r["models"]["fe_beam"]["indices"]["compliance_trace"] = nullptr;
   r["models"]["fe_beam"]["indices"]["positive_definite"] = false;
+  r["models"]["fe_beam"]["indices"]["eigenvalues"][0] = -1.0;  // what makes it so
   EXPECT_EQ(batch::record_defect(r, expectation(key)), "");
   const batch::PoseRecord typed = batch::pose_record_from_json(r);
   EXPECT_TRUE(std::isinf(typed.models.at("fe_beam").indices.compliance_trace));
