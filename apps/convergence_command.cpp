@@ -18,6 +18,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/pose_evaluation.hpp"
+#include "postproc/document.hpp"
 
 namespace pkm::apps {
 
@@ -72,20 +73,21 @@ std::vector<Level> solve_levels(const ConvergenceCliOptions& o, const casefile::
 
 // The table's rows, one per quantity (each eigenvalue, each significant upper entry of K):
 // its value per level, the observed order and Richardson value over the last three levels,
-// and the beam's value; into the Markdown `md` and the JSON result's "quantities".
-void add_quantity_rows(std::string& md, nlohmann::json& res, const std::vector<Level>& levels, const Matrix6& k_beam,
-                       double ratio) {
+// and the beam's value; into the report's table and the JSON result's "quantities".
+void add_quantity_rows(postproc::DocTable& table, nlohmann::json& res, const std::vector<Level>& levels,
+                       const Matrix6& k_beam, double ratio) {
   auto row = [&](const std::string& name, auto value_of, double beam_value) {
-    md += fmt::format("| {} |", name);
-    for (const auto& lv : levels) md += fmt::format(" {:.6e} |", value_of(lv));
+    std::vector<std::string> cells{name};
+    for (const auto& lv : levels) cells.push_back(fmt::format("{:.6e}", value_of(lv)));
     fem::RichardsonEstimate e{false, 0.0, value_of(levels.back())};
     if (levels.size() >= 3) {
       const auto n = levels.size();
       e = fem::richardson(value_of(levels[n - 3]), value_of(levels[n - 2]), value_of(levels[n - 1]), ratio);
     }
     const double vs_beam = (e.extrapolated - beam_value) / std::abs(beam_value);
-    md += fmt::format(" {} | {:.6e} | {:.6e} | {:+.3e} |\n", e.monotone ? fmt::format("{:.2f}", e.order) : "–",
-                      e.extrapolated, beam_value, vs_beam);
+    cells.insert(cells.end(), {e.monotone ? fmt::format("{:.2f}", e.order) : "–", fmt::format("{:.6e}", e.extrapolated),
+                               fmt::format("{:.6e}", beam_value), fmt::format("{:+.3e}", vs_beam)});
+    table.rows.push_back(std::move(cells));
     std::vector<double> values;
     for (const auto& lv : levels) values.push_back(value_of(lv));
     res["quantities"].push_back({{"name", name},
@@ -141,26 +143,31 @@ void run_convergence(const ConvergenceCliOptions& o) {
                              {"seconds", lv.seconds},
                              {"eigenvalues", std::vector<double>(lv.eig.data(), lv.eig.data() + 6)}});
   }
-  std::string md = fmt::format(
-      "# Mesh convergence of the solid leg model: {}\n\n{}; {} elements, refinement ratio {}; "
-      "Richardson extrapolation over the last three levels; the Timoshenko beam model of "
-      "the same leg for reference.\n\n| quantity |",
-      c.name, res["convention"].get<std::string>(), res["element"].get<std::string>(), o.ratio);
-  if (!violation.empty()) md.insert(md.find("\n\n") + 2, "**" + violation + "**\n\n");
-  for (const auto& lv : levels) md += fmt::format(" h = {:.3f} mm ({} DOFs) |", lv.size_m * 1e3, lv.dofs);
-  md += " order | extrapolated | beam (Timoshenko) | extrapolated vs beam |\n|---|";
-  for (std::size_t k = 0; k < levels.size() + 4; ++k) md += "---:|";
-  md += "\n";
-  add_quantity_rows(md, res, levels, k_beam, o.ratio);
+  postproc::Document report;
+  report.title = "Mesh convergence of the solid leg model: " + c.name;
+  report.heading(1, report.title);
+  if (!violation.empty()) report.paragraph({postproc::strong(violation)});
+  report.paragraph({postproc::plain(
+      fmt::format("{}; {} elements, refinement ratio {}; Richardson extrapolation over the last three levels; the "
+                  "Timoshenko beam model of the same leg for reference.",
+                  res["convention"].get<std::string>(), res["element"].get<std::string>(), o.ratio))});
+  postproc::DocTable table{{{"quantity", "", false}}, {}, {}};
+  for (const auto& lv : levels)
+    table.columns.push_back({fmt::format("h = {:.3f} mm ({} DOFs)", lv.size_m * 1e3, lv.dofs), "", true});
+  for (const char* h : {"order", "extrapolated", "beam (Timoshenko)", "extrapolated vs beam"})
+    table.columns.push_back({h, "", true});
+  add_quantity_rows(table, res, levels, k_beam, o.ratio);
+  report.table(std::move(table));
   if (!o.out.empty()) {
     const std::filesystem::path dir(o.out);
-    core::write_file_atomically((dir / "convergence.md").string(), [&](std::ostream& f) { f << md; });
+    core::write_file_atomically((dir / "convergence.md").string(),
+                                [&](std::ostream& f) { f << postproc::to_markdown(report); });
     core::write_file_atomically((dir / "convergence.json").string(), [&](std::ostream& f) { f << j.dump(2) << '\n'; });
   }
   if (o.cases.json) {
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << md;
+    std::cout << postproc::to_text(report);
   }
 }
 
