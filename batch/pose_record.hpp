@@ -2,8 +2,8 @@
 // The record a batch keeps for one pose (format: docs/batch.md, "Records"), as a type with one
 // JSON mapping: to_json writes every key of the record file and pose_record_from_json reads
 // them back. The study evaluation builds it; the store writes, tabulates and reads it; the
-// report reduces it. The sensitivity and Richardson blocks stay JSON sub-documents, each
-// written and checked by one file (record_sensitivity, record_extrapolation).
+// report reduces it. The sensitivity and Richardson blocks are types of their own with their
+// mappings (record_sensitivity, record_extrapolation).
 #include <array>
 #include <cstdint>
 #include <map>

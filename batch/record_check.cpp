@@ -61,14 +61,11 @@ std::string indices_defect(const std::string& name, const ModelResult& m) {
   return {};
 }
 
-// A comparison against its key and its own counts.
+// A comparison against its key and its own counts (near-zero entries may disagree too, so the
+// disagreeing entries are not bounded by the significant ones).
 std::string comparison_defect(const std::string& key, const ComparisonResult& c) {
   if (key != c.fe + ":" + c.analytic) {
     return fmt::format("comparisons.{} compares {} with {}, not what its key names", key, c.fe, c.analytic);
-  }
-  if (c.disagreeing_entries > c.significant_entries) {
-    return fmt::format("comparisons.{}: {} disagreeing entries of {} significant ones", key, c.disagreeing_entries,
-                       c.significant_entries);
   }
   if (c.all_agree != (c.disagreeing_entries == 0)) {
     return fmt::format("comparisons.{}.all_agree is {} with {} disagreeing entries", key, c.all_agree,

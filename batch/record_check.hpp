@@ -31,7 +31,7 @@ struct RecordExpectation {
 /// store model is either in models or named by an error. Each model's indices against its K (the
 /// diagonal K's, positive_definite exactly when the smallest eigenvalue is positive, and a
 /// finite trace(K^-1) only then); each comparison against its key (fe:analytic) and its counts
-/// (disagreeing <= significant, all_agree exactly when none disagrees, a maximum >= 0).
+/// (all_agree exactly when none disagrees, a maximum >= 0).
 /// `read` (when given) receives the typed record of a sound one.
 [[nodiscard]] std::string record_defect(const nlohmann::json& record, const RecordExpectation& expected,
                                         PoseRecord* read = nullptr);

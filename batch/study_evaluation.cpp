@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 
@@ -121,7 +122,14 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
                       analytic::to_string(c.analytic.units), to_string(m)));
     }
     if (m == casefile::StudyModel::fe_beam && c.study->sensitivity) pipeline::require_fe_beam_sensitivity(c, c.fe);
-    if (m == casefile::StudyModel::fe_solid_reduced_extrapolated) pipeline::require_extrapolatable(c.fe, c.path);
+    if (m == casefile::StudyModel::fe_solid_reduced_extrapolated) {
+      std::vector<geometry::Configuration> configurations;
+      for (const auto& set : c.study->pose_sets) {
+        if (std::find(configurations.begin(), configurations.end(), set.configuration) == configurations.end())
+          configurations.push_back(set.configuration);
+      }
+      pipeline::prepare_extrapolation_levels(c, c.fe, c.study->extrapolation_ratio, configurations);
+    }
     joint_solids = joint_solids || m == casefile::StudyModel::fe_beam_joint_solids ||
                    m == casefile::StudyModel::fe_solid_reduced_joint_solids;
   }

@@ -14,6 +14,9 @@ namespace pkm::mesh {
 class GmshError : public core::Error {
  public:
   explicit GmshError(const std::string& message) : core::Error(core::ErrorKind::internal, message) {}
+  /// A Gmsh failure that the inputs cause (options out of range, a body that cannot be meshed
+  /// at the sizes asked for): an input error.
+  GmshError(core::ErrorKind kind, const std::string& message) : core::Error(kind, message) {}
 };
 
 /// One Gmsh session: exclusive use of the process's Gmsh instance (initialized on first use,

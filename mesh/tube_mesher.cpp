@@ -162,11 +162,13 @@ void validate(const TubeMeshOptions& o) {
                   o.length_m > 0.0 && o.element_size_m > 0.0 && o.radial_divisions > 0 &&
                   o.circumferential_divisions >= 4 && o.circumferential_divisions % 4 == 0 && o.axial_divisions > 0;
   if (!ok) {
-    throw GmshError(fmt::format(
-        "TubeMeshOptions: need 0 <= d_i < d_o, L > 0, size > 0, divisions > 0 (circumferential a multiple of 4); "
-        "got d_o={} d_i={} L={} size={} radial={} circumferential={} axial={}",
-        o.outer_diameter_m, o.inner_diameter_m, o.length_m, o.element_size_m, o.radial_divisions,
-        o.circumferential_divisions, o.axial_divisions));
+    throw GmshError(
+        core::ErrorKind::input,
+        fmt::format(
+            "TubeMeshOptions: need 0 <= d_i < d_o, L > 0, size > 0, divisions > 0 (circumferential a multiple of 4); "
+            "got d_o={} d_i={} L={} size={} radial={} circumferential={} axial={}",
+            o.outer_diameter_m, o.inner_diameter_m, o.length_m, o.element_size_m, o.radial_divisions,
+            o.circumferential_divisions, o.axial_divisions));
   }
 }
 
@@ -202,22 +204,37 @@ TubeMesh mesh_tube(const TubeMeshOptions& o) {
   const bool hex = o.element == fem::SolidType::Hex8 || o.element == fem::SolidType::Hex20;
   const bool quadratic = o.element == fem::SolidType::Tet10 || o.element == fem::SolidType::Hex20;
   const int type = gmsh_type(o.element);
-  gmsh_call("meshing the tube", [&] {
-    gmsh::model::add("tube");
-    if (hex) {
-      build_hex_geometry(o);
-    } else {
-      build_tet_geometry(o);
-    }
-    gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 1);
-    gmsh::model::mesh::generate(3);
-    if (quadratic) {
-      // Mid-edge nodes on the true geometry (the few elements this inverts are
-      // straightened after reading, see straighten_invalid_tet10).
-      gmsh::option::setNumber("Mesh.SecondOrderLinear", o.curved ? 0 : 1);
-      gmsh::model::mesh::setOrder(2);
-    }
-  });
+  try {
+    gmsh_call("meshing the tube", [&] {
+      gmsh::model::add("tube");
+      if (hex) {
+        build_hex_geometry(o);
+      } else {
+        build_tet_geometry(o);
+      }
+      gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 1);
+      gmsh::model::mesh::generate(3);
+      if (quadratic) {
+        // Mid-edge nodes on the true geometry (the few elements this inverts are
+        // straightened after reading, see straighten_invalid_tet10).
+        gmsh::option::setNumber("Mesh.SecondOrderLinear", o.curved ? 0 : 1);
+        gmsh::model::mesh::setOrder(2);
+      }
+    });
+  } catch (const GmshError& e) {
+    // The geometry is a validated tube, so what fails here is its mesh at the sizes asked for
+    // (a tet size far above the wall thickness leaves Gmsh's surface and volume meshes
+    // inconsistent): the inputs' error.
+    throw GmshError(core::ErrorKind::input,
+                    fmt::format("the tube (outer diameter {:g} mm, inner {:g} mm: a wall of {:g} mm; length {:g} mm) "
+                                "cannot be meshed {}: {}; {}",
+                                o.outer_diameter_m * 1e3, o.inner_diameter_m * 1e3,
+                                0.5e3 * (o.outer_diameter_m - o.inner_diameter_m), o.length_m * 1e3,
+                                hex ? fmt::format("with {} radial x {} circumferential x {} axial hex elements",
+                                                  o.radial_divisions, o.circumferential_divisions, o.axial_divisions)
+                                    : fmt::format("with tet elements of size {:g} mm", o.element_size_m * 1e3),
+                                e.what(), hex ? "other divisions may mesh it" : "a smaller element size meshes it"));
+  }
   const std::vector<int> perm = gmsh_to_pkm_order(type);
   std::vector<std::size_t> etags, enodes;
   std::vector<std::size_t> ntags;

@@ -56,7 +56,8 @@ struct TubeMesh {
 /// neighbour); returns how many were straightened. Other element types are left alone.
 int straighten_invalid_tet10_elements(SolidMesh& mesh);
 
-/// Meshes the tube. Opens its own GmshSession (so none may be active). Throws GmshError.
+/// Meshes the tube. Opens its own GmshSession (so none may be active). Throws GmshError: an
+/// input error, naming the tube and its sizes, when Gmsh cannot mesh it as asked.
 TubeMesh mesh_tube(const TubeMeshOptions& options);
 
 /// Permutation p with pkm_node[i] = gmsh_node[p[i]] for a Gmsh element type (4 tet4,

@@ -7,6 +7,7 @@
 // superelements) are not refined: only the links' meshes change between the levels.
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "analytic/stiffness_model.hpp"
 #include "casefile/case_file.hpp"
@@ -29,6 +30,13 @@ struct ExtrapolatedSolidLeg {
 /// Throws casefile::CaseError naming `case_path` unless `fe` is a tet10 solid (a hex20 tube's
 /// mesh is set by integer divisions, which cannot be refined by a constant ratio).
 void require_extrapolatable(const casefile::FeSpec& fe, const std::string& case_path);
+
+/// The link superelements of the three levels, for every link of `configurations`, built (or read
+/// from the superelement cache) now: the links do not change with the pose, so a batch calls
+/// this once, before its first pose, and a level Gmsh cannot mesh is the case's error then
+/// (CaseError as evaluate_extrapolated_solid_reduced throws) rather than every pose's.
+void prepare_extrapolation_levels(const casefile::CaseFile& c, const casefile::FeSpec& fe, double ratio,
+                                  const std::vector<geometry::Configuration>& configurations);
 
 /// `fe`'s solid settings at the three sizes, each level's reduced leg at `state` condensed at
 /// `convention`'s reference point and homogenised as `convention` says, then extrapolated with

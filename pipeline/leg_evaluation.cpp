@@ -8,6 +8,7 @@
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
+#include "mesh/gmsh_session.hpp"
 #include "mesh/leg_reduced_model.hpp"
 #include "pipeline/joint_solids.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -100,6 +101,12 @@ std::unique_ptr<FeEvaluation> evaluate_case_fe(const casefile::CaseFile& c, cons
                                                const analytic::StiffnessMatrix& convention, std::ostream* log) {
   try {
     return evaluate_fe(c, fe, state, convention, log);
+  } catch (const mesh::GmshError& e) {
+    if (e.kind() != core::ErrorKind::input) throw;
+    const std::string keys = fe.solid.element == fem::SolidType::Tet10
+                                 ? fmt::format("element_size_mm = {:g}", fe.solid.element_size_m * 1e3)
+                                 : "the hex20 divisions (" + casefile::describe(fe) + ")";
+    throw casefile::CaseError(fmt::format("{}: [fe] {}: {}", c.path, keys, e.what()));
   } catch (const core::Error& e) {
     if (e.kind() != core::ErrorKind::numerical) throw;
     const auto props = fe_properties(c);

@@ -32,7 +32,7 @@ Document& Document::preformatted(std::string text) {
   return *this;
 }
 
-Document& Document::table(DocTable t) {
+void validate(const DocTable& t) {
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (t.rows[r].size() != t.columns.size()) {
       throw std::invalid_argument(fmt::format("Document: row {} of a table has {} cells for {} columns", r,
@@ -43,6 +43,10 @@ Document& Document::table(DocTable t) {
     throw std::invalid_argument(
         fmt::format("Document: a table of {} rows with {} row classes", t.rows.size(), t.row_class.size()));
   }
+}
+
+Document& Document::table(DocTable t) {
+  validate(t);
   blocks.emplace_back(std::move(t));
   return *this;
 }

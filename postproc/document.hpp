@@ -68,6 +68,11 @@ struct Figure {
   std::string caption;
 };
 
+/// Throws std::invalid_argument for a row whose cell count is not the column count, or a
+/// row_class that is neither empty nor one per row (a defect of the report's code). The
+/// renderers check every table so, also one put into `blocks` directly.
+void validate(const DocTable& t);
+
 using Block = std::variant<Heading, Paragraph, Facts, Bullets, Preformatted, DocTable, Figure>;
 
 struct Document {
@@ -79,8 +84,7 @@ struct Document {
   Document& facts(std::vector<std::pair<std::string, Inline>> items);
   Document& bullets(std::vector<Inline> items);
   Document& preformatted(std::string text);
-  /// Throws std::invalid_argument for a row whose cell count is not the column count, or a
-  /// row_class that is neither empty nor one per row (a defect of the report's code).
+  /// Throws as validate(t) does.
   Document& table(DocTable t);
   Document& figure(std::string svg, std::string caption);
 };

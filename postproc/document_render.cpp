@@ -63,6 +63,7 @@ std::string markdown_cell(const std::string& text) {
 }
 
 std::string markdown_table(const DocTable& t) {
+  validate(t);
   std::string s = "|", rule = "|";
   for (const auto& c : t.columns) {
     s += fmt::format(" {} |", markdown_cell(header_text(c)));
@@ -130,6 +131,7 @@ std::string html_inline(const Inline& text) {
 }
 
 std::string html_table(const DocTable& t) {
+  validate(t);
   std::string s = "<table><tr>";
   for (const auto& c : t.columns)
     s += fmt::format("<th{}>{}</th>", c.right ? "" : " class=\"l\"", core::html_escape(header_text(c)));
@@ -189,6 +191,7 @@ std::string text_line(const DocTable& t, const std::vector<std::string>& cells, 
 }
 
 std::string text_table(const DocTable& t) {
+  validate(t);
   std::vector<std::string> header;
   std::vector<std::size_t> w;
   for (const auto& c : t.columns) {

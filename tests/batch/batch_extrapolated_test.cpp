@@ -147,6 +147,22 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
   EXPECT_NE(batch::record_defect(bad, expect).find("no \"richardson\""), std::string::npos);
 }
 
+TEST(BatchExtrapolated, ALevelTheLinksCannotBeMeshedAtIsRefusedBeforeAnyPose) {
+  // 3 mm x 1.7^2 = 8.67 mm, far above the tube's 1.5 mm wall: the coarsest level cannot be meshed.
+  const auto c = casefile::parse_case(test::config1_with_study(std::string(kStudy).replace(
+                                          kStudy.find("extrapolation_ratio = 1.4"), 25, "extrapolation_ratio = 1.7")),
+                                      "coarse.toml");
+  try {
+    batch::StudyEvaluator evaluator(c);
+    FAIL() << "a level that cannot be meshed was accepted";
+  } catch (const casefile::CaseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("coarse.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("element size 8.67 mm (level 1 of 3"), std::string::npos) << m;
+    EXPECT_NE(m.find("extrapolation_ratio = 1.7"), std::string::npos) << m;
+  }
+}
+
 TEST(BatchExtrapolated, AHex20LegIsRefusedBeforeAnyPose) {
   const auto c = casefile::parse_case(
       test::config1_with_study(std::string(kStudy).replace(kStudy.find("\"tet10\""), 7, "\"hex20\"")), "hex20.toml");

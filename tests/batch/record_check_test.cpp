@@ -143,9 +143,15 @@ TEST(RecordCheck, EveryKindOfDamageIsNamed) {
       {"a comparison under another's key",
        [](json& r) { r["comparisons"]["fe_beam:analytic_consistent"]["analytic"] = "analytic_paper"; },
        "compares fe_beam with analytic_paper, not what its key names"},
-      {"more disagreeing entries than significant ones",
-       [](json& r) { r["comparisons"]["fe_beam:analytic_consistent"]["disagreeing_entries"] = 30; },
-       "30 disagreeing entries of"},
+      {"a negative largest difference",
+       [](json& r) { r["comparisons"]["fe_beam:analytic_consistent"]["max_relative_difference"] = -1e-3; },
+       "max_relative_difference is -0.001, not >= 0"},
+      {"a finite compliance trace of a K that is not positive definite",
+       [](json& r) {
+         r["models"]["fe_beam"]["indices"]["positive_definite"] = false;
+         r["models"]["fe_beam"]["indices"]["eigenvalues"][0] = -1.0;
+       },
+       "compliance_trace is"},
       {"all_agree against the counts",
        [](json& r) {
          auto& c = r["comparisons"]["fe_beam:analytic_consistent"];
@@ -192,6 +198,16 @@ TEST(RecordCheck, TheTypedRecordWritesBackTheFileItWasReadFrom) {
         std::any_of(r.errors.begin(), r.errors.end(), [](const auto& err) { return err.model == "pose"; });
     EXPECT_EQ(r.convention.has_value(), !pose_failed) << e.path();
   }
+}
+
+TEST(RecordCheck, ANearZeroEntryMayDisagreeBeyondTheSignificantCount) {
+  // postproc::compare_stiffness counts a near-zero entry that differs as disagreeing but not as
+  // significant: more disagreeing than significant entries is a sound comparison.
+  auto [key, r] = record_with_status("ok");
+  auto& c = r["comparisons"]["fe_beam:analytic_consistent"];
+  c["disagreeing_entries"] = c["significant_entries"].get<int>() + 1;
+  c["all_agree"] = false;
+  EXPECT_EQ(batch::record_defect(r, expectation(key)), "");
 }
 
 TEST(RecordCheck, AStiffnessThatIsNotPositiveDefiniteIsReadBack) {

@@ -93,6 +93,25 @@ TEST(Document, HtmlIsOnePageWithEveryTextEscapedRowClassesAndTheFigure) {
   EXPECT_EQ(h.substr(h.size() - 15), "</body></html>\n");
 }
 
+TEST(Document, CellsAreEscapedForEachRenderingAndAnEmptyDocumentIsEmpty) {
+  Document d;
+  d.title = "t";
+  d.table({{{"a", "", false}}, {{"x | y <b>"}}, {}});
+  EXPECT_EQ(to_markdown(d), "| a |\n|---|\n| x \\| y <b> |\n");
+  EXPECT_NE(to_html(d).find("<td class=\"l\">x | y &lt;b&gt;</td>"), std::string::npos);
+  EXPECT_EQ(to_text(d), "a\n---------\nx | y <b>\n");
+  EXPECT_EQ(to_markdown(Document{}), "");
+  EXPECT_EQ(to_text(Document{}), "");
+}
+
+TEST(Document, ARendererRefusesATableOfTheWrongShapePutInDirectly) {
+  Document d;
+  d.blocks.emplace_back(DocTable{{{"a", "", true}}, {{"1", "2"}}, {}});
+  EXPECT_THROW((void)to_text(d), std::invalid_argument);
+  EXPECT_THROW((void)to_markdown(d), std::invalid_argument);
+  EXPECT_THROW((void)to_html(d), std::invalid_argument);
+}
+
 TEST(Document, ARowOfTheWrongLengthOrABadHeadingLevelIsADefect) {
   Document d;
   EXPECT_THROW(d.table({{{"a", "", true}, {"b", "", true}}, {{"1"}}, {}}), std::invalid_argument);
