@@ -6,7 +6,10 @@ folder, after masking what legitimately changes from run to run: wall-clock time
 CSV columns and table columns of seconds, durations in text), dates, process ids and the
 absolute paths of the two trees. Numbers are compared as printed, digit for digit. Prints the
 first differing line of each differing file and a summary; exits 1 if anything differs.
-Usage: diff-main-outputs.py OLD NEW
+With --numbers, also says for each differing file how many of the old file's numbers (with a
+decimal point or an exponent, timings masked) the new one still prints, and the first missing:
+the check that a change of layout kept every value.
+Usage: diff-main-outputs.py [--numbers] OLD NEW
 """
 import json
 import pathlib
@@ -70,7 +73,15 @@ def normalise(path, roots):
     return lines
 
 
+NUMBER = re.compile(r"[-+]?\d+\.\d+(?:e[-+]?\d+)?|[-+]?\d+e[-+]?\d+")
+
+
+def numbers(lines):
+    return {x.lstrip("+") for line in lines for x in NUMBER.findall(line)}
+
+
 def main():
+    with_numbers = "--numbers" in sys.argv[1:]
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     if len(args) != 2:
         sys.exit(__doc__)
@@ -93,6 +104,11 @@ def main():
             k = next((i for i, (x, y) in enumerate(zip(la, lb)) if x != y), min(len(la), len(lb)))
             print(f"{rel}: line {k + 1} differs\n  old: {la[k] if k < len(la) else '<end>'}\n"
                   f"  new: {lb[k] if k < len(lb) else '<end>'}")
+            if with_numbers:
+                before, after = numbers(la), numbers(lb)
+                missing = sorted(before - after)
+                print(f"  numbers: {len(before) - len(missing)} of {len(before)} old ones printed again"
+                      + (f"; missing {', '.join(missing[:8])}{' ...' if len(missing) > 8 else ''}" if missing else ""))
     print(f"diff-main-outputs: {len(files)} text files compared, {differing} differ")
     sys.exit(1 if differing else 0)
 
