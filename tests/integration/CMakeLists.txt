@@ -24,6 +24,8 @@ pkm_add_test(NAME joints_cli_test SOURCES joints_cli_test.cpp LIBS pkm::joints n
              LABELS slow RUNS_PKMFEM)
 pkm_add_test(NAME sensitivity_cli_tests SOURCES sensitivity_cli_test.cpp LIBS nlohmann_json::nlohmann_json
              LABELS slow RUNS_PKMFEM)
+# slow: Gmsh meshes the links (a failed mesh leaves libgmsh's leaks for LeakSanitizer)
+pkm_add_test(NAME solid_cli_tests SOURCES solid_cli_test.cpp LABELS slow RUNS_PKMFEM)
 
 # Batches through the program and mpirun: two ranks vs serial, a dying rank, report
 # figures, interruption by signals, full and read-only file systems.

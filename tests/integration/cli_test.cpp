@@ -56,10 +56,6 @@ TEST(Cli, TheUsersErrorsExitOneWithTheirKind) {
       {"analytic " + shipped("default.toml") + " --set physical.servo_torsional_stiffness_n_m_per_rad=1e-3",
        "pkmfem: numerical error: " + shipped("default.toml") + ": [physical]: limb 1: the series compliance"},
       {"pose " + shipped("default.toml") + " --set mechanism.bogus_mm=1", "pkmfem: input error: "},
-      // A tet size far above the tube's 1.5 mm wall: Gmsh cannot mesh the link.
-      {"compare " + shipped("default.toml") + " --fe solid --no-chain --set fe.element_size_mm=8 --out " + out,
-       "pkmfem: input error: " + shipped("default.toml") +
-           ": [fe] element_size_mm = 8: the tube (outer diameter 10 mm"},
       {"report " + out + "/not-a-store", "pkmfem: io error: "}};
   std::filesystem::create_directories(out + "/not-a-store");
   for (const auto& [args, prefix] : cases) {
