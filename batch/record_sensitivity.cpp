@@ -13,12 +13,6 @@ using nlohmann::json;
 
 namespace {
 
-bool recorded(const sensitivity::Response& r) {
-  const std::string& n = r.name;
-  const bool diagonal = n.size() == 3 && n[0] == 'K' && n[1] == n[2];
-  return diagonal || n.rfind("lambda", 0) == 0 || n == "trace_compliance" || n == "ksi";
-}
-
 std::string spread_text(const sensitivity::UncertaintySpec& spec) {
   std::string s;
   for (const auto& u : spec.inputs) {
@@ -55,14 +49,14 @@ SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& r
   SensitivityRecord out;
   for (const auto& i : sensitivity::input_table()) out.input_values.push_back(sensitivity::value(inputs, i.input));
   for (const auto& r : responses) {
-    if (!recorded(r)) continue;
+    if (!sensitivity::is_principal(r)) continue;
     auto& d = out.derivatives[r.name];
     if (r.differentiable) d = std::vector<double>(r.derivative.begin(), r.derivative.end());
   }
   if (spread && !spread->inputs.empty()) {
     std::vector<sensitivity::Response> kept;
     for (const auto& r : at_centre) {
-      if (recorded(r)) kept.push_back(r);
+      if (sensitivity::is_principal(r)) kept.push_back(r);
     }
     std::map<std::string, double> sd, centre;
     for (const auto& b : sensitivity::first_order_bands(kept, *spread)) {

@@ -44,12 +44,6 @@ std::string dominant_text(const Response& r, int count) {
   return out.empty() ? "none (no input moves it)" : out;
 }
 
-bool charted(const Response& r) {
-  const std::string& n = r.name;
-  const bool diagonal = n.size() == 3 && n[0] == 'K' && n[1] == n[2];
-  return r.differentiable && (diagonal || n.rfind("lambda", 0) == 0 || n == "trace_compliance" || n == "ksi");
-}
-
 // A horizontal bar chart of one response's non-zero elasticities, largest on top.
 std::string tornado_svg(const Response& r) {
   const auto order = sensitivity::ranked_inputs(r);
@@ -111,7 +105,8 @@ void add_model(Document& d, const sensitivity::ModelSensitivity& m) {
   }
   d.table(std::move(t));
   for (const auto& resp : m.responses) {
-    if (charted(resp)) d.figure(tornado_svg(resp), fmt::format("{} = {} {}", resp.name, number(resp.value), resp.unit));
+    if (resp.differentiable && sensitivity::is_principal(resp))
+      d.figure(tornado_svg(resp), fmt::format("{} = {} {}", resp.name, number(resp.value), resp.unit));
   }
 }
 

@@ -92,6 +92,12 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
   return out;
 }
 
+bool is_principal(const Response& r) noexcept {
+  const std::string& n = r.name;
+  const bool diagonal = n.size() == 3 && n[0] == 'K' && n[1] == n[2];
+  return diagonal || n.rfind("lambda", 0) == 0 || n == "trace_compliance" || n == "ksi";
+}
+
 std::array<Input, kInputCount> ranked_inputs(const Response& r) noexcept {
   std::array<Input, kInputCount> order{};
   for (int k = 0; k < kInputCount; ++k) order[static_cast<std::size_t>(k)] = static_cast<Input>(k);

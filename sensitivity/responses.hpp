@@ -37,6 +37,11 @@ struct Response {
                                                         const std::array<core::Matrix6, kInputCount>& dk,
                                                         const InputValues& inputs, double significance = 1e-6);
 
+/// A principal response: a diagonal entry, an eigenvalue, trace(K^-1) or the KSI (not an
+/// off-diagonal entry nor det K). These are what a batch record keeps of a model's derivatives
+/// and what the sensitivity report charts.
+[[nodiscard]] bool is_principal(const Response& r) noexcept;
+
 /// The inputs ranked by |elasticity| of one response, largest first (ties keep input order).
 [[nodiscard]] std::array<Input, kInputCount> ranked_inputs(const Response& r) noexcept;
 
