@@ -130,7 +130,8 @@ void register_report_command(CLI::App& app) {
       j["result"] = result.to_json();
       std::cout << j.dump(2) << '\n';
     } else {
-      std::cout << fmt::format("{}: report {} ({} figures{})\n", opts->dir, result.html_path, result.figures.size(),
+      std::cout << fmt::format("{}: report {} and {} ({} figures{})\n", opts->dir, result.html_path,
+                               result.markdown_path, result.figures.size(),
                                result.figure_note.empty() ? "" : "; " + result.figure_note);
     }
   });

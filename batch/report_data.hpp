@@ -27,7 +27,7 @@ struct ReportInput {
 };
 
 /// The data of the report (written as report_data.json; the plotting script and
-/// postproc::report_html read it):
+/// postproc::report_document read it):
 ///  sets[]: per pose set its grid axes (q1, q2 in degrees; subworkspace sets), per model the
 ///          diagonal kx..kw over the grid (null where the record lacks it), per comparison
 ///          "fe:analytic" the relative difference of each diagonal entry as the record holds it

@@ -15,9 +15,10 @@ pkm_add_library(postproc SOURCES
   leg_vtk.cpp
   matrix_json.cpp
   report_builder.cpp
-  report_html.cpp
+  report_document.cpp
+  report_set_document.cpp
   report_convergence.cpp
-  report_extrapolation_html.cpp
+  report_extrapolation_document.cpp
   joint_vtk.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(pkm_postproc

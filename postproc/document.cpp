@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 namespace pkm::postproc {
 
-Document& Document::heading(int level, std::string text) {
+Document& Document::heading(int level, std::string text, std::string id) {
   if (level < 1 || level > 3) throw std::invalid_argument(fmt::format("Document: a heading of level {}", level));
-  blocks.emplace_back(Heading{level, std::move(text)});
+  blocks.emplace_back(Heading{level, std::move(text), std::move(id)});
   return *this;
 }
 
@@ -43,6 +45,24 @@ void validate(const DocTable& t) {
     throw std::invalid_argument(
         fmt::format("Document: a table of {} rows with {} row classes", t.rows.size(), t.row_class.size()));
   }
+  if (!t.values.empty()) {
+    if (t.values.size() != t.rows.size()) {
+      throw std::invalid_argument(
+          fmt::format("Document: a table of {} rows with values for {} rows", t.rows.size(), t.values.size()));
+    }
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      if (t.values[r].size() != t.columns.size()) {
+        throw std::invalid_argument(fmt::format("Document: row {} of a table has {} values for {} columns", r,
+                                                t.values[r].size(), t.columns.size()));
+      }
+    }
+  }
+  for (const auto& [name, value] : t.attributes) {
+    const bool ok = !name.empty() && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                    std::all_of(name.begin(), name.end(),
+                                [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
+    if (!ok) throw std::invalid_argument(fmt::format("Document: a table attribute named \"{}\"", name));
+  }
 }
 
 Document& Document::table(DocTable t) {
@@ -53,6 +73,11 @@ Document& Document::table(DocTable t) {
 
 Document& Document::figure(std::string svg, std::string caption) {
   blocks.emplace_back(Figure{std::move(svg), std::move(caption)});
+  return *this;
+}
+
+Document& Document::png_figure(std::string png, std::string caption) {
+  blocks.emplace_back(Figure{{}, std::move(caption), std::move(png)});
   return *this;
 }
 

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 
 #include "core/text_escape.hpp"
 #include "postproc/document.hpp"
@@ -64,7 +65,7 @@ std::string markdown_cell(const std::string& text) {
 
 std::string markdown_table(const DocTable& t) {
   validate(t);
-  std::string s = "|", rule = "|";
+  std::string s = t.caption.empty() ? "|" : fmt::format("**{}**\n\n|", t.caption), rule = "|";
   for (const auto& c : t.columns) {
     s += fmt::format(" {} |", markdown_cell(header_text(c)));
     rule += c.right ? "---:|" : "---|";
@@ -107,9 +108,10 @@ std::string markdown_block(const Block& b) {
 constexpr const char* kStyle =
     "body{font-family:sans-serif;max-width:75em;margin:1em auto;padding:0 1em}"
     "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}"
-    "td.l,th.l{text-align:left}tr.ok{background:#dfd}tr.bad{background:#fdd}"
+    "td.l,th.l,tr>th:first-child{text-align:left}tr.ok{background:#dfd}tr.bad{background:#fdd}"
+    "caption{font-weight:bold;text-align:left}code{background:#f3f3f3}"
     "pre{background:#f4f4f4;padding:0.5em;overflow-x:auto}figure{display:inline-block;margin:0.5em;"
-    "vertical-align:top}";
+    "vertical-align:top}img{max-width:100%}";
 
 std::string html_inline(const Inline& text) {
   std::string s;
@@ -130,26 +132,65 @@ std::string html_inline(const Inline& text) {
   return s;
 }
 
+// One body cell: a row header (th, aligned by the style sheet) or a td with its alignment and
+// exact value.
+std::string html_cell(const DocTable& t, std::size_t r, std::size_t i) {
+  const std::string text = core::html_escape(t.rows[r][i]);
+  const std::string value =
+      t.values.empty() || !t.values[r][i] ? std::string() : fmt::format(" data-value=\"{:.17g}\"", *t.values[r][i]);
+  if (i == 0 && t.row_headers) return fmt::format("<th{}>{}</th>", value, text);
+  return fmt::format("<td{}{}>{}</td>", t.columns[i].right ? "" : " class=\"l\"", value, text);
+}
+
 std::string html_table(const DocTable& t) {
   validate(t);
-  std::string s = "<table><tr>";
+  std::string s = "<table";
+  for (const auto& [name, value] : t.attributes) s += fmt::format(" {}=\"{}\"", name, core::html_escape(value));
+  s += ">";
+  if (!t.caption.empty()) s += fmt::format("<caption>{}</caption>", core::html_escape(t.caption));
+  s += "<tr>";
   for (const auto& c : t.columns)
     s += fmt::format("<th{}>{}</th>", c.right ? "" : " class=\"l\"", core::html_escape(header_text(c)));
   s += "</tr>\n";
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string cls = t.row_class.empty() ? std::string() : t.row_class[r];
     s += cls.empty() ? std::string("<tr>") : fmt::format("<tr class=\"{}\">", core::html_escape(cls));
-    for (std::size_t i = 0; i < t.columns.size(); ++i)
-      s += fmt::format("<td{}>{}</td>", t.columns[i].right ? "" : " class=\"l\"", core::html_escape(t.rows[r][i]));
+    for (std::size_t i = 0; i < t.columns.size(); ++i) s += html_cell(t, r, i);
     s += "</tr>\n";
   }
   return s + "</table>\n";
 }
 
+// RFC 4648 base64 (the alphabet with + and /, padded with =): a PNG inside a data: URL.
+std::string base64(const std::string& bytes) {
+  static constexpr const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve(4 * ((bytes.size() + 2) / 3));
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = (v << 8U) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0U);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63U] : '=';
+  }
+  return out;
+}
+
+std::string html_figure(const Figure& f) {
+  const std::string caption = core::html_escape(f.caption);
+  if (f.png.empty()) return fmt::format("<figure>{}<figcaption>{}</figcaption></figure>\n", f.svg, caption);
+  return fmt::format(
+      "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}</figcaption>"
+      "</figure>\n",
+      caption, base64(f.png));
+}
+
 std::string html_block(const Block& b) {
   return std::visit(
       Overloaded{
-          [](const Heading& h) { return fmt::format("<h{0}>{1}</h{0}>\n", h.level, core::html_escape(h.text)); },
+          [](const Heading& h) {
+            const std::string id = h.id.empty() ? std::string() : fmt::format(" id=\"{}\"", core::html_escape(h.id));
+            return fmt::format("<h{0}{1}>{2}</h{0}>\n", h.level, id, core::html_escape(h.text));
+          },
           [](const Paragraph& p) { return fmt::format("<p>{}</p>\n", html_inline(p.text)); },
           [](const Facts& f) {
             std::string s = "<ul>\n";
@@ -164,9 +205,7 @@ std::string html_block(const Block& b) {
           },
           [](const Preformatted& p) { return fmt::format("<pre>{}</pre>\n", core::html_escape(with_newline(p.text))); },
           [](const DocTable& t) { return html_table(t); },
-          [](const Figure& f) {
-            return fmt::format("<figure>{}<figcaption>{}</figcaption></figure>\n", f.svg, core::html_escape(f.caption));
-          },
+          [](const Figure& f) { return html_figure(f); },
       },
       b);
 }
@@ -203,7 +242,8 @@ std::string text_table(const DocTable& t) {
   }
   std::vector<std::string> rule;
   for (const std::size_t n : w) rule.emplace_back(n, '-');
-  std::string s = text_line(t, header, w) + text_line(t, rule, w);
+  std::string s = t.caption.empty() ? std::string() : t.caption + "\n";
+  s += text_line(t, header, w) + text_line(t, rule, w);
   for (const auto& row : t.rows) s += text_line(t, row, w);
   return s;
 }

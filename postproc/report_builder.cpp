@@ -14,7 +14,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json ReportResult::to_json() const {
-  return {{"html", html_path}, {"data", data_path}, {"figures", figures}, {"figure_note", figure_note}};
+  return {{"html", html_path},
+          {"markdown", markdown_path},
+          {"data", data_path},
+          {"figures", figures},
+          {"figure_note", figure_note}};
 }
 
 ReportResult write_report(const json& data, const ReportOptions& o) {
@@ -55,9 +59,11 @@ ReportResult write_report(const json& data, const ReportOptions& o) {
   } else {
     result.figure_note = "figures not made (--no-figures)";
   }
+  const Document report = report_document(data, result.figures, result.figure_note, o);
   result.html_path = (out / "report.html").string();
-  const std::string html = report_html(data, result.figures, result.figure_note, o);
-  core::write_file_atomically(result.html_path, [&](std::ostream& s) { s << html; });
+  core::write_file_atomically(result.html_path, [&](std::ostream& s) { s << to_html(report); });
+  result.markdown_path = (out / "report.md").string();
+  core::write_file_atomically(result.markdown_path, [&](std::ostream& s) { s << to_markdown(report); });
   return result;
 }
 

@@ -1,16 +1,19 @@
 #pragma once
 // The report of a batch's results store (pkmfem report): its data (batch/report_data.hpp, the
-// store's records reduced) written as report_data.json and as a self-contained HTML file plus
-// PNG and SVG figures made by matplotlib (postproc/report_plots.py, run with Debian's
-// /usr/bin/python3).
+// store's records reduced) written as report_data.json, PNG and SVG figures made by matplotlib
+// (postproc/report_plots.py, run with Debian's /usr/bin/python3), and one document
+// (postproc/document.hpp) rendered as a self-contained report.html (the PNG figures embedded)
+// and as report.md (the same text and tables, the figures left in figures/).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "postproc/document.hpp"
+
 namespace pkm::postproc {
 
 struct ReportOptions {
-  std::string out_dir;    ///< created; report.html, report_data.json, figures/
+  std::string out_dir;    ///< created; report.html, report.md, report_data.json, figures/
   std::string store_dir;  ///< named in the report
   bool figures = true;    ///< run the plotting script
   std::string program_version;
@@ -20,21 +23,25 @@ struct ReportOptions {
 
 struct ReportResult {
   std::string html_path;
+  std::string markdown_path;
   std::string data_path;
   std::vector<std::string> figures;  ///< PNG and SVG files written
   std::string figure_note;           ///< why figures are missing, if they are
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
-/// The HTML of the report for `data` (batch::report_data), with `figures` (file paths, PNG
-/// embedded as base64) placed by their names. Every number shown in a table carries its
-/// exact value in a data-value attribute (%.17g), so that tests can compare it to the store.
-[[nodiscard]] std::string report_html(const nlohmann::json& data, const std::vector<std::string>& figures,
-                                      const std::string& figure_note, const ReportOptions& o);
+/// The report of `data` (batch::report_data), with the PNG files among `figures` placed by
+/// their names. Every number in a table carries its exact value (the HTML's data-value, 17
+/// significant digits), so that tests compare it to the store; the tables the tests read have
+/// an id or data-* attributes (summary, errors, joint_values, joint_levels; data-set with
+/// data-comparison, data-fe-pair or data-extrapolation-table; data-pose with data-model or
+/// data-comparison; data-convergence).
+[[nodiscard]] Document report_document(const nlohmann::json& data, const std::vector<std::string>& figures,
+                                       const std::string& figure_note, const ReportOptions& o);
 
-/// `data` (batch::report_data) as report_data.json, the figures made from it and report_html,
-/// written into o.out_dir (atomically per file). A missing or failing plotting tool leaves the
-/// report without figures and says why.
+/// `data` (batch::report_data) as report_data.json, the figures made from it and the report
+/// document as report.html and report.md, written into o.out_dir (atomically per file). A missing or failing plotting
+/// tool leaves the report without figures and says why.
 ReportResult write_report(const nlohmann::json& data, const ReportOptions& o);
 
 }  // namespace pkm::postproc

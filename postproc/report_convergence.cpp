@@ -2,26 +2,19 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include "core/error.hpp"
-#include "core/text_escape.hpp"
-#include "postproc/html_cell.hpp"
+#include "postproc/detail/report_sections.hpp"
 
 namespace pkm::postproc {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
 [[noreturn]] void refuse(const std::string& source, const std::string& why) {
   throw core::Error(core::ErrorKind::input, fmt::format("mesh convergence file {}: {}", source, why));
-}
-
-std::string number_cell(double v, const char* format = "{:.6e}") {
-  return html_value_cell(v, format);
 }
 
 }  // namespace
@@ -77,38 +70,45 @@ json convergence_summary(const ConvergenceDocument& d) {
   return s;
 }
 
-std::string convergence_html(const json& studies, const std::vector<std::string>& figures,
-                             const std::function<std::string(const std::string&)>& embed) {
-  std::string h;
+namespace detail {
+
+void append_convergence(Document& d, const json& studies, const std::vector<std::string>& figures) {
   for (std::size_t n = 0; n < studies.size(); ++n) {
     const json& s = studies[n];
-    h += fmt::format(
-        "<h3>Study {}: {}</h3>\n<p>From <code>{}</code>: solid leg, {} elements, refinement ratio {}, {}. Observed "
-        "order p = ln((f1 - f2)/(f2 - f3))/ln r and the Richardson value f3 + (f3 - f2)/(r^p - 1) over the last three "
-        "levels (none when the sequence is not monotone), next to the Timoshenko beam model of the same leg.</p>\n",
-        n + 1, core::html_escape(s["case"].get<std::string>()), core::html_escape(s["source"].get<std::string>()),
-        core::html_escape(s["element"].get<std::string>()), s["ratio"].get<double>(),
-        core::html_escape(s["convention"].get<std::string>()));
-    h += fmt::format("<table data-convergence=\"{}\"><tr><th>quantity</th>", n);
+    d.heading(3, fmt::format("Study {}: {}", n + 1, s["case"].get<std::string>()));
+    d.paragraph({plain("From "), code(s["source"].get<std::string>()),
+                 plain(fmt::format(": solid leg, {} elements, refinement ratio {}, {}. Observed order p = ln((f1 - "
+                                   "f2)/(f2 - f3))/ln r and the Richardson value f3 + (f3 - f2)/(r^p - 1) over the "
+                                   "last three levels (none when the sequence is not monotone), next to the "
+                                   "Timoshenko beam model of the same leg.",
+                                   s["element"].get<std::string>(), s["ratio"].get<double>(),
+                                   s["convention"].get<std::string>()))});
+    DocTable t{{{"quantity", "", false}}, {}, {}};
+    t.row_headers = true;
+    t.attributes = {{"data-convergence", fmt::format("{}", n)}};
     for (const auto& lv : s["levels"]) {
-      h += fmt::format("<th>h = {:.3f} mm<br>{} DOFs</th>", lv["element_size_m"].get<double>() * 1e3,
-                       lv["dofs"].get<long long>());
+      t.columns.push_back(
+          {fmt::format("h = {:.3f} mm, {} DOFs", lv["element_size_m"].get<double>() * 1e3, lv["dofs"].get<long long>()),
+           "", true});
     }
-    h += "<th>order</th><th>extrapolated</th><th>beam (Timoshenko)</th><th>extrapolated vs beam</th></tr>\n";
+    for (const char* c : {"order", "extrapolated", "beam (Timoshenko)", "extrapolated vs beam"})
+      t.columns.push_back({c, "", true});
     for (const auto& q : s["quantities"]) {
-      h += "<tr><th>" + core::html_escape(q["name"].get<std::string>()) + "</th>";
-      for (const auto& v : q["values"]) h += number_cell(v.get<double>());
-      h += q["order"].is_null() ? std::string("<td>–</td>") : number_cell(q["order"].get<double>(), "{:.2f}");
-      h += number_cell(q["extrapolated"].get<double>()) + number_cell(q["beam_timoshenko"].get<double>()) +
-           number_cell(q["relative_difference_to_beam"].get<double>(), "{:+.3e}") + "</tr>\n";
+      ValueRow row;
+      row.text(q["name"].get<std::string>());
+      for (const auto& v : q["values"]) row.number(v.get<double>(), "{:.6e}");
+      row.number(q["order"], "{:.2f}")
+          .number(q["extrapolated"].get<double>(), "{:.6e}")
+          .number(q["beam_timoshenko"].get<double>(), "{:.6e}")
+          .number(q["relative_difference_to_beam"].get<double>(), "{:+.3e}");
+      add_row(t, std::move(row));
     }
-    h += "</table>\n";
+    d.table(std::move(t));
     const std::string name = fmt::format("convergence_{}.png", n + 1);
-    for (const auto& f : figures) {
-      if (fs::path(f).filename().string() == name) h += embed(f);
-    }
+    append_png_figures(d, figures, [&](const std::string& file) { return file == name; });
   }
-  return h;
 }
+
+}  // namespace detail
 
 }  // namespace pkm::postproc

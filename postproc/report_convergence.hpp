@@ -1,10 +1,9 @@
 #pragma once
 // The mesh-convergence part of `pkmfem report`: documents written by `pkmfem convergence
-// --out DIR` (convergence.json, docs/leg-fe.md) summarised for the report data, and their
-// HTML section. Per study: the levels (element size, DOFs, time) and per quantity
-// (eigenvalues, significant entries) the value at each level, the observed order p and
-// the Richardson value over the last three levels, the Timoshenko beam model's value.
-#include <functional>
+// --out DIR` (convergence.json, docs/leg-fe.md) summarised for the report data (their section
+// of the report: postproc/detail/report_sections.hpp). Per study: the levels (element size, DOFs, time) and per
+// quantity (eigenvalues, significant entries) the value at each level, the observed order p and the Richardson value
+// over the last three levels, the Timoshenko beam model's value.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -24,10 +23,5 @@ struct ConvergenceDocument {
 
 /// The report data entry of one study (validated as read_convergence_document does).
 [[nodiscard]] nlohmann::json convergence_summary(const ConvergenceDocument& d);
-
-/// The HTML section: one table per study (every number with its exact data-value) and the
-/// figure convergence_<n>.png when it is among `figures`, as embed(path) makes it.
-[[nodiscard]] std::string convergence_html(const nlohmann::json& studies, const std::vector<std::string>& figures,
-                                           const std::function<std::string(const std::string&)>& embed);
 
 }  // namespace pkm::postproc

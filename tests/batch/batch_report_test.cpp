@@ -1,10 +1,12 @@
 // The report's numbers are the store's: every 6x6 entry of the HTML tables at the chosen
 // poses equals the record's value, and the per-entry statistics equal a recomputation from
 // the records.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "batch/batch_runner.hpp"
@@ -64,15 +66,16 @@ TEST(BatchReport, NumbersEqualTheStore) {
   buffer << f.rdbuf();
   const std::string html = buffer.str();
 
-  // 6x6 tables: <div class="pose" data-key="K"> <div data-model="M"> ... data-value="v" x36.
-  const std::string pose_tag = "<div class=\"pose\" data-key=\"";
-  int poses_checked = 0;
-  for (std::size_t start = html.find(pose_tag); start != std::string::npos; start = html.find(pose_tag, start + 1)) {
-    const std::string key = html.substr(start + pose_tag.size(), 16);
+  // 6x6 tables: <table data-pose="KEY" data-model="M"> ... data-value="v" x36.
+  const std::string pose_tag = "<table data-pose=\"";
+  std::set<std::string> poses_shown;
+  for (std::size_t start = html.find(pose_tag); start != std::string::npos; start = html.find(pose_tag, start + 1))
+    poses_shown.insert(html.substr(start + pose_tag.size(), 16));
+  for (const auto& key : poses_shown) {
     const auto& r = records.at(key);
     for (const std::string model : {"analytic_paper", "fe_beam"}) {
-      const std::size_t at = html.find("<div data-model=\"" + model + "\">", start);
-      ASSERT_NE(at, std::string::npos);
+      const std::size_t at = html.find(pose_tag + key + "\" data-model=\"" + model + "\">");
+      ASSERT_NE(at, std::string::npos) << key << " " << model;
       const auto values = data_values(html.substr(at, html.find("</table>", at) - at));
       ASSERT_EQ(values.size(), 36U);
       for (int i = 0; i < 6; ++i) {
@@ -80,14 +83,13 @@ TEST(BatchReport, NumbersEqualTheStore) {
           EXPECT_EQ(values[static_cast<std::size_t>(6 * i + j)], r["models"][model]["k"][i][j].get<double>());
       }
     }
-    ++poses_checked;
   }
-  EXPECT_GE(poses_checked, 3);
+  EXPECT_GE(poses_shown.size(), 3U);
   for (const int index : {0, 8}) {
     std::string key;
     for (const auto& p : in.study["poses"])
       if (p["index"] == index) key = p["key"];
-    EXPECT_NE(html.find(pose_tag + key), std::string::npos) << "chosen pose grid:" << index << " not shown";
+    EXPECT_EQ(poses_shown.count(key), 1U) << "chosen pose grid:" << index << " not shown";
   }
 
   // Statistics table: min, max, mean, max |relative difference| of each diagonal entry.
@@ -112,7 +114,22 @@ TEST(BatchReport, NumbersEqualTheStore) {
     EXPECT_NEAR(cells[3], max_abs, 1e-14 * max_abs + 1e-300) << d;
   }
   // Counts.
-  EXPECT_NE(html.find(R"(<tr><th>poses ok</th><td data-value="9">)"), std::string::npos);
+  EXPECT_NE(html.find(R"(<tr><th>poses ok</th><td class="l" data-value="9">)"), std::string::npos);
+
+  // report.md is the same document: each row of the statistics table with the HTML's rounded texts.
+  std::ifstream md_file(result.markdown_path);
+  std::stringstream md;
+  md << md_file.rdbuf();
+  for (int d = 0; d < 6; ++d) {
+    const std::size_t row = table.find(std::string("<tr><th>") + names[d] + "</th>");
+    const std::string tr = table.substr(row, table.find("</tr>", row) - row);
+    std::string expected = fmt::format("| {} |", names[d]);
+    for (std::size_t p = tr.find("<td"); p != std::string::npos; p = tr.find("<td", p + 1)) {
+      const std::size_t text = tr.find('>', p) + 1;
+      expected += fmt::format(" {} |", tr.substr(text, tr.find("</td>", text) - text));
+    }
+    EXPECT_NE(md.str().find(expected + "\n"), std::string::npos) << expected;
+  }
 }
 
 TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "postproc/document.hpp"
 
@@ -117,6 +119,66 @@ TEST(Document, ARowOfTheWrongLengthOrABadHeadingLevelIsADefect) {
   EXPECT_THROW(d.table({{{"a", "", true}, {"b", "", true}}, {{"1"}}, {}}), std::invalid_argument);
   EXPECT_THROW(d.table({{{"a", "", true}}, {{"1"}, {"2"}}, {"ok"}}), std::invalid_argument);
   EXPECT_THROW(d.heading(4, "x"), std::invalid_argument);
+  EXPECT_TRUE(d.blocks.empty());
+}
+
+// What a program reads back from the HTML: a table's attributes and caption, the row headers,
+// each cell's exact value (17 significant digits, nothing for a text cell), a heading's anchor.
+TEST(Document, HtmlCarriesTableAttributesExactValuesRowHeadersAndAnchors) {
+  Document d;
+  d.heading(3, "pose 4", "pose-grid-4");
+  DocTable t{{{"", "", false}, {"k", "N/m", true}, {"note", "", false}}, {{"kx", "0.1", "a"}, {"ky", "–", "b"}}, {}};
+  t.values = {{std::nullopt, 0.1, std::nullopt}, {std::nullopt, std::nullopt, std::nullopt}};
+  t.caption = "K & C";
+  t.row_headers = true;
+  t.attributes = {{"data-set", "grid"}, {"data-comparison", "fe:\"a\""}};
+  d.table(t);
+  const std::string h = to_html(d);
+  for (const char* part :
+       {"<h3 id=\"pose-grid-4\">pose 4</h3>\n",
+        "<table data-set=\"grid\" data-comparison=\"fe:&quot;a&quot;\"><caption>K &amp; C</caption><tr>",
+        "<tr><th>kx</th><td data-value=\"0.10000000000000001\">0.1</td><td class=\"l\">a</td></tr>\n",
+        "<tr><th>ky</th><td>–</td><td class=\"l\">b</td></tr>\n"}) {
+    EXPECT_NE(h.find(part), std::string::npos) << part;
+  }
+  // Markdown and text show the caption above the table, and neither the anchor nor the values.
+  EXPECT_EQ(to_markdown(d),
+            "### pose 4\n\n**K & C**\n\n|  | k [N/m] | note |\n|---|---:|---|\n| kx | 0.1 | a |\n| ky | – | b |\n");
+  EXPECT_EQ(to_text(d),
+            "pose 4\n......\n\nK & C\n    k [N/m]  note\n--  -------  ----\nkx      0.1  a\nky        –  b\n");
+}
+
+// RFC 4648, section 10: the base64 test vectors, each as the PNG bytes of a figure.
+TEST(Document, APngFigureIsEmbeddedInBase64) {
+  const std::vector<std::pair<std::string, std::string>> vectors = {{"f", "Zg=="},         {"fo", "Zm8="},
+                                                                    {"foo", "Zm9v"},       {"foob", "Zm9vYg=="},
+                                                                    {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  for (const auto& [bytes, encoded] : vectors) {
+    Document d;
+    d.png_figure(bytes, "a <plot>");
+    EXPECT_NE(to_html(d).find("<figure><img alt=\"a &lt;plot&gt;\" src=\"data:image/png;base64," + encoded +
+                              "\"><figcaption>a &lt;plot&gt;</figcaption></figure>\n"),
+              std::string::npos)
+        << bytes;
+    EXPECT_EQ(to_markdown(d), "");
+  }
+  Document d;
+  d.png_figure(std::string("\x89PNG\xff\x00", 6), "binary");
+  EXPECT_NE(to_html(d).find("base64,iVBOR/8A\""), std::string::npos);
+}
+
+TEST(Document, ValuesOfTheWrongShapeOrABadAttributeNameAreADefect) {
+  Document d;
+  DocTable t{{{"a", "", true}}, {{"1"}, {"2"}}, {}};
+  t.values = {{1.0}};
+  EXPECT_THROW(d.table(t), std::invalid_argument);
+  t.values = {{1.0}, {2.0, 3.0}};
+  EXPECT_THROW(d.table(t), std::invalid_argument);
+  t.values = {};
+  for (const char* name : {"", "Data-x", "data x", "1d", "on\"click"}) {
+    t.attributes = {{name, "v"}};
+    EXPECT_THROW(d.table(t), std::invalid_argument) << name;
+  }
   EXPECT_TRUE(d.blocks.empty());
 }
 

@@ -1,0 +1,199 @@
+// One pose set of the batch report (postproc/detail/report_sections.hpp): where the analytic
+// models hold against FE over the set, in words and in tables of the diagonal's relative
+// differences.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "postproc/detail/report_sections.hpp"
+
+namespace pkm::postproc::detail {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr std::array<const char*, 6> kEntry{"kx", "ky", "kz", "ku", "kv", "kw"};
+
+std::string listed(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i > 0 ? ", " : "") + items[i];
+  return s;
+}
+
+// Plain words for one comparison over one set, from the per-entry statistics: per diagonal
+// entry, whether the analytic model holds (within 5 %), roughly (5–20 %) or not.
+Inline verdict(const std::string& comp, const json& st, double tolerance) {
+  if (st.value("poses", 0) == 0) return {plain("No pose of this set has both models; nothing to compare.")};
+  const auto colon = comp.find(':');
+  const std::string fe = comp.substr(0, colon), an = comp.substr(colon + 1);
+  std::vector<std::string> holds, rough, fails;
+  for (std::size_t d = 0; d < 6; ++d) {
+    const json& e = st["diagonal"][d];
+    if (e.value("n", 0) == 0) continue;
+    const double m = e["max_abs"].get<double>();
+    const std::string item = fmt::format("{} (max |difference| {})", kEntry[d], percent(m));
+    (m <= 0.05 ? holds : m <= 0.20 ? rough : fails).push_back(item);
+  }
+  std::string words = fmt::format(" over {} poses: ", st["poses"].get<int>());
+  if (st["max_relative_difference"].get<double>() <= tolerance) {
+    words += fmt::format(
+        "every significant entry of the 6×6 agrees within the tolerance {:.3g} at every pose (the two models rest on "
+        "the same assumptions here). ",
+        tolerance);
+  }
+  if (!holds.empty()) words += fmt::format("The {} model holds (within 5 %) for {}. ", an, listed(holds));
+  if (!rough.empty()) words += fmt::format("It holds only roughly (5–20 %) for {}. ", listed(rough));
+  if (!fails.empty()) words += fmt::format("It does not hold (more than 20 % off) for {}. ", listed(fails));
+  words += fmt::format(
+      "Over all significant entries, off-diagonal ones included, the largest relative difference is {}; {} of {} "
+      "poses have entries outside the tolerance {:.3g}.",
+      percent(st["max_relative_difference"].get<double>()), st["poses_with_disagreeing_entries"].get<int>(),
+      st["poses"].get<int>(), tolerance);
+  return {strong(an), plain(" against "), strong(fe), plain(words)};
+}
+
+// The verdict and the diagonal's statistics of every FE:analytic comparison of a set.
+void append_comparisons(Document& d, const json& s, double tolerance) {
+  for (const auto& [comp, st] : s["statistics"].items()) {
+    d.paragraph(verdict(comp, st, tolerance));
+    DocTable t{
+        {{"", "", false}, {"min", "", true}, {"max", "", true}, {"mean", "", true}, {"max |.|", "", true}}, {}, {}};
+    t.caption = fmt::format("relative difference (FE − analytic)/|analytic| of the diagonal, {}", comp);
+    t.row_headers = true;
+    t.attributes = {{"data-set", s["name"].get<std::string>()}, {"data-comparison", comp}};
+    for (std::size_t k = 0; k < 6; ++k) {
+      const json& e = st["diagonal"][k];
+      ValueRow row;
+      row.text(kEntry[k]);
+      for (const char* stat : {"min", "max", "mean", "max_abs"}) row.number(e.value(stat, json()), "{:.3e}");
+      add_row(t, std::move(row));
+    }
+    d.table(std::move(t));
+  }
+}
+
+double worst_diagonal(const json& st) {
+  double m = 0.0;
+  for (const auto& e : st["diagonal"]) m = std::max(m, e.value("max_abs", 0.0));
+  return m;
+}
+
+// Which assumption moves the entries: when the consistent model agrees with an FE model
+// (every diagonal entry within 5 %) and the paper's model does not, the difference is the
+// paper's own reading of its equations, not the FE modelling.
+void append_assumption_notes(Document& d, const json& s) {
+  for (const auto& [comp, st] : s["statistics"].items()) {
+    const auto colon = comp.find(':');
+    if (comp.substr(colon + 1) != "analytic_consistent") continue;
+    const std::string paper = comp.substr(0, colon) + ":analytic_paper";
+    if (!s["statistics"].contains(paper)) continue;
+    const double wc = worst_diagonal(st), wp = worst_diagonal(s["statistics"][paper]);
+    if (wc > 0.05 || wp <= 0.05) continue;
+    d.paragraph({plain(fmt::format(
+        "The self-consistent analytic model stays within {} of {} on the diagonal while the paper's model is up to "
+        "{} off: over this set the gap between the paper's model and FE comes from the paper's own equations (the "
+        "1/(k·s1) row scaling of Ja in Eq. 36, which weights the actuation by Ka/(k·s1)²; docs/analytic.md, \"The "
+        "self-consistent variant\"), not from the FE modelling (Timoshenko shear, joint-spring directions), which "
+        "moves the entries by at most {}.",
+        percent(wc), comp.substr(0, colon), percent(wp), percent(wc)))});
+  }
+}
+
+// The eigenvalue changes of one FE pair of a set (nothing when the set has none).
+void append_fe_pair_eigenvalues(Document& d, const json& s, const std::string& pair, const std::string& a,
+                                const std::string& b) {
+  if (!s.contains("fe_eigenvalue_change") || !s["fe_eigenvalue_change"].contains(pair)) return;
+  DocTable t{{{"", "", false}, {"min", "", true}, {"mean", "", true}, {"max", "", true}}, {}, {}};
+  t.caption = fmt::format("eigenvalues of {0} vs {1}, weakest first: (λi({0}) − λi({1}))/|λi({1})|", a, b);
+  t.row_headers = true;
+  t.attributes = {{"data-set", s["name"].get<std::string>()}, {"data-fe-pair-eigenvalues", pair}};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const json& e = s["fe_eigenvalue_change"][pair][i];
+    if (e.value("n", 0) == 0) continue;
+    ValueRow row;
+    row.text(fmt::format("λ{}", i + 1));
+    for (const char* stat : {"min", "mean", "max"}) row.number(e[stat], "{:+.3e}");
+    add_row(t, std::move(row));
+  }
+  if (!t.rows.empty()) d.table(std::move(t));
+}
+
+// FE vs FE: how far one FE leg is from another (the solid leg from the beam leg), per entry.
+void append_fe_pairs(Document& d, const json& s) {
+  for (const auto& [pair, per] : s["fe_statistics"].items()) {
+    const auto colon = pair.find(':');
+    const std::string a = pair.substr(0, colon), b = pair.substr(colon + 1);
+    const auto& names = s["coordinate_names"];
+    DocTable t{
+        {{"", "", false}, {"max |.|", "", true}, {"mean |.|", "", true}, {"where the largest is", "", false}}, {}, {}};
+    t.caption = fmt::format("{} vs {}", a, b);
+    t.row_headers = true;
+    t.attributes = {{"data-set", s["name"].get<std::string>()}, {"data-fe-pair", pair}};
+    std::string worst_entry;
+    double worst = -1.0;
+    for (std::size_t k = 0; k < 6; ++k) {
+      const json& e = per[k];
+      if (e.value("n", 0) == 0) continue;
+      const auto& q = e["where_q_display"];
+      ValueRow row;
+      row.text(kEntry[k]).number(e["max_abs"], "{:.3e}").number(e["mean_abs"], "{:.3e}");
+      row.text(fmt::format("{} = {:.4g}°, {} = {:.4g}°, {} = {:.4g} mm", names[0].get<std::string>(),
+                           q[0].get<double>(), names[1].get<std::string>(), q[1].get<double>(),
+                           names[2].get<std::string>(), q[2].get<double>()));
+      add_row(t, std::move(row));
+      if (e["max_abs"].get<double>() > worst) worst = e["max_abs"].get<double>(), worst_entry = kEntry[k];
+    }
+    if (t.rows.empty()) continue;
+    d.paragraph({plain(fmt::format(
+        "Over this set {0} differs from {1} by at most {2} on the diagonal (entry {3}); the table gives per entry the "
+        "largest and the mean |({0} − {1})/{1}| and the pose of the largest.",
+        a, b, percent(worst), worst_entry))});
+    d.table(std::move(t));
+    append_fe_pair_eigenvalues(d, s, pair, a, b);
+  }
+}
+
+// Sensitivity: which input dominates each diagonal entry over the set, and how often.
+void append_sensitivity_notes(Document& d, const json& s) {
+  if (!s.contains("sensitivity")) return;
+  for (const auto& [model, sens] : s["sensitivity"].items()) {
+    std::vector<std::string> parts;
+    for (std::size_t k = 0; k < 6; ++k) {
+      std::string best;
+      double share = 0.0;
+      for (const auto& [symbol, v] : sens["dominant_share"][k].items()) {
+        if (v.get<double>() > share) share = v.get<double>(), best = symbol;
+      }
+      if (!best.empty()) parts.push_back(fmt::format("{}: {} ({:.0f} % of the poses)", kEntry[k], best, 100.0 * share));
+    }
+    std::string words = fmt::format(
+        "Sensitivity of {} (elasticities (p/K) dK/dp, the pose held): the input with the largest |elasticity| is, per "
+        "diagonal entry, ",
+        model);
+    for (std::size_t i = 0; i < parts.size(); ++i) words += (i > 0 ? "; " : "") + parts[i];
+    words += ".";
+    if (sens.contains("spread")) {
+      words +=
+          fmt::format(" The band figure gives the first-order sd(K)/K under {}.", sens["spread"].get<std::string>());
+    }
+    d.paragraph({plain(words)});
+  }
+}
+
+}  // namespace
+
+void append_set_section(Document& d, const json& s, const std::vector<std::string>& figures, double tolerance) {
+  const std::string name = s["name"].get<std::string>();
+  d.heading(3, fmt::format("{} ({}, configuration {}, {} poses)", name, s["kind"].get<std::string>(),
+                           s["configuration"].get<std::string>(), s["poses"].get<int>()));
+  append_comparisons(d, s, tolerance);
+  append_assumption_notes(d, s);
+  append_fe_pairs(d, s);
+  if (s.contains("extrapolation")) append_extrapolation(d, name, s["extrapolation"]);
+  append_sensitivity_notes(d, s);
+  append_png_figures(d, figures, [&](const std::string& file) { return file.rfind(name + "_", 0) == 0; });
+}
+
+}  // namespace pkm::postproc::detail
