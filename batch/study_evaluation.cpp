@@ -121,7 +121,6 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
           fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model ({}) can only be compared in SI", c.path,
                       analytic::to_string(c.analytic.units), to_string(m)));
     }
-    if (m == casefile::StudyModel::fe_beam && c.study->sensitivity) pipeline::require_fe_beam_sensitivity(c, c.fe);
     if (m == casefile::StudyModel::fe_solid_reduced_extrapolated) {
       std::vector<geometry::Configuration> configurations;
       for (const auto& set : c.study->pose_sets) {

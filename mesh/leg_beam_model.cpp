@@ -143,6 +143,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
   fem::Model& m = leg.model;
   const bool along_link = joint_springs == JointRepresentation::along_link;
   if (joint_springs == JointRepresentation::bonded_solids && limb == 0) validate_joint_matrices(props);
+  leg.joints = joint_springs;
   const double ksp = props.s_joint_stiffness_n_per_m, krp = props.r_joint_stiffness_n_per_m;
   auto part = [&leg](const std::string& name) {
     leg.part_names.push_back(name);

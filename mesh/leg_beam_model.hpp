@@ -91,6 +91,9 @@ struct LegFeModel {
     std::vector<fem::NodeId> link_nodes;  ///< B_i to S_i, in order
   };
   std::array<Limb, 3> limbs{};
+  /// What the joint springs are: along_link and all_coupled, springs of Ksp and Krp;
+  /// bonded_solids, the joint solids' matrices (LegFeProperties::s_joint_matrix, r_joint_matrix).
+  JointRepresentation joints = JointRepresentation::along_link;
   /// Rigid-body segments to draw (reference node to each platform S node), with their part.
   std::vector<std::array<fem::NodeId, 2>> rigid_segments;
   int rigid_part = -1;

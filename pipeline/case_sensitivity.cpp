@@ -59,7 +59,6 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   m.convention = c.analytic;
   casefile::FeSpec fe = c.fe;
   fe.discretisation = casefile::FeDiscretisation::beam;
-  require_fe_beam_sensitivity(c, fe);
   const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
   const FeEvaluation* ev = pose.fe.front().get();
   m.method = fmt::format(
@@ -68,6 +67,11 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
       "derivative, dK U and dT U_r by central differences (h = {:g} p) of the leg rebuilt on the same mesh; {}; in "
       "the {} model's convention",
       sensitivity::kGeometricRelativeStep, casefile::describe(fe), analytic::to_string(c.analytic.model));
+  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+    m.method +=
+        "; the joints are the joint solids' matrices, held fixed as the joint frames turn with the pose (the solids' "
+        "dimensions and materials are not inputs, and Ksp and Krp do not enter)";
+  }
   auto d = fe_beam_case_derivatives(c, fe, state, *ev, pose.convention(), hold);
   m.stiffness = d.stiffness;
   m.dk = d.dk;

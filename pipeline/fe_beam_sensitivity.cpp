@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include "analytic/jacobians.hpp"
-#include "casefile/case_error.hpp"
 #include "core/assert.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/inverse_kinematics_tangent.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/joint_solids.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
 #include "sensitivity/fe_beam_geometric_derivative.hpp"
 
@@ -56,24 +56,17 @@ core::Matrix6 homogenisation_derivative(const core::Matrix6& k_homogenised, anal
 
 }  // namespace
 
-void require_fe_beam_sensitivity(const casefile::CaseFile& c, const casefile::FeSpec& fe) {
-  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
-    throw casefile::CaseError(fmt::format(
-        "{}: [fe] joint_springs = \"bonded_solids\" has no FE sensitivity yet (the joint solids' dimensions are "
-        "not inputs); use along_link or all_coupled",
-        c.path));
-  }
-}
-
 FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                            const geometry::LegState& state, const FeEvaluation& ev,
                                            const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
   using sensitivity::Input;
-  require_fe_beam_sensitivity(c, fe);
   const sensitivity::InputValues inputs = case_inputs(c);
   auto d = sensitivity::fe_beam_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
   mesh::LegFeProperties props = fe_properties(c);
   props.poisson_ratio = fe.poisson_ratio;
+  // The joint solids' matrices (cached since the evaluation) turn with the joint frames at the
+  // moved pose as they do in the evaluated leg.
+  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) set_joint_solids(c, props);
   const auto along = link_node_parameters(ev.leg, state);
   for (int k = sensitivity::index(sensitivity::kFirstGeometricInput); k < sensitivity::kInputCount; ++k) {
     const auto input = static_cast<Input>(k);

@@ -18,10 +18,6 @@ struct FeBeamDerivatives {
   std::array<core::Matrix6, sensitivity::kInputCount> dk;  ///< dK/dp in the same convention
 };
 
-/// Throws casefile::CaseError naming the case file unless the FE beam leg of `fe` has derivatives
-/// (its joints are springs: bonded joint solids depend on the [joints] dimensions, not inputs).
-void require_fe_beam_sensitivity(const casefile::CaseFile& c, const casefile::FeSpec& fe);
-
 /// K and dK/dp for every input of the beam leg `ev`, which evaluate_fe built and solved for the
 /// case `c` with `fe` at `state` (solved from c.mechanism), the wrench at the reference point of
 /// `convention`; homogenised as `convention` says, with the derivative of the homogenisation's

@@ -21,9 +21,14 @@ bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// d ln k / dp of a spring of the part `name`: the drive 1/C, Ksp or Krp.
-Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p) {
+// d ln k / dp of a spring of the part `name`: the drive 1/C, Ksp or Krp. With the joints as
+// the joint solids' matrices (bonded_solids), a joint's spring depends on no input: the solids'
+// dimensions and materials are the [joints] section's, and Ksp and Krp do not enter.
+Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p,
+                             mesh::JointRepresentation joints) {
   Gradient g{};
+  const bool joint = ends_with(name, "_s_joint") || ends_with(name, "_r_joint");
+  if (joint && joints == mesh::JointRepresentation::bonded_solids) return g;
   if (ends_with(name, "_drive")) {  // k = 2 Ksm / (mu_c ds p)
     g[slot(Input::screw_friction_coefficient)] = -1.0 / p.screw_friction_coefficient;
     g[slot(Input::screw_pitch_diameter)] = -1.0 / p.screw_pitch_diameter_m;
@@ -95,7 +100,8 @@ FeStiffnessDerivatives fe_beam_stiffness_derivatives(const mesh::LegFeModel& leg
   // Springs: K_e linear in the spring's stiffness, dK_e/dp = (d ln k/dp) K_e.
   for (std::size_t s = 0; s < m.springs().size(); ++s) {
     const fem::SpringElement& sp = m.springs()[s];
-    const Gradient gl = spring_log_gradient(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), ph);
+    const Gradient gl =
+        spring_log_gradient(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), ph, leg.joints);
     core::Matrix6 q;  // U_e^T K_e U_e
     if (sp.b == fem::SpringElement::kGround) {
       std::array<std::int64_t, 6> d{};

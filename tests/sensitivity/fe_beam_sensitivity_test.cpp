@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../analytic/random_poses.hpp"
 #include "casefile/case_file.hpp"
 #include "fem/beam3d.hpp"
@@ -13,6 +15,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/superelement_store.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
 #include "sensitivity_fd.hpp"
 
@@ -216,6 +219,38 @@ TEST(FeBeamSensitivity, InputsTheFeLegDoesNotUseHaveExactlyZeroDerivatives) {
                       other_link, Input::end_link}) {
         EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(i))], 0.0) << r.name << " / " << info(i).symbol;
       }
+    }
+  }
+}
+
+TEST(FeBeamSensitivity, WithTheJointSolidsTheDerivativesEqualCentralDifferencesAndKspKrpDoNotEnter) {
+  // The joints as the [joints] solids condensed on coarse meshes (3 mm, 1.5 mm at the
+  // interfaces), kept in memory: their matrices turn with the joint frames as the architecture
+  // moves the leg, and depend on no input (Ksp and Krp: exactly zero).
+  pipeline::use_superelement_folder("");
+  const testing::FdTolerance tol = fe_tolerance();
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const std::string home = conf == geometry::Configuration::I ? "config1_home.toml" : "config3_home.toml";
+    const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home,
+                                       {"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                        "joints.mesh.interface_element_size_mm=1.5"});
+    std::vector<geometry::LegState> states{casefile::resolve_state(c)};
+    for (const auto& s : analytic::testing::random_states(conf, 3, 17)) states.push_back(s);
+    const InputValues v = pipeline::case_inputs(c);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const auto exact = fe_responses(c, states[i]);
+      const auto springs = fe_responses(home_case(conf), states[i]);
+      ASSERT_EQ(exact.size(), springs.size());
+      // The joint solids are in the leg: K11 is not the spring leg's.
+      EXPECT_GT(std::abs(exact[0].value / springs[0].value - 1.0), 1e-3) << exact[0].name;
+      for (const auto& r : exact) {
+        for (Input in : {Input::s_joint_stiffness, Input::r_joint_stiffness})
+          EXPECT_EQ(r.derivative[static_cast<std::size_t>(index(in))], 0.0) << r.name << " / " << info(in).symbol;
+      }
+      (void)testing::expect_matches_central_differences(
+          exact, v, [&](const InputValues& x) { return fe_responses(pipeline::case_with_inputs(c, x), states[i]); },
+          fmt::format("fe_beam with bonded joint solids, configuration {}, pose {}", geometry::to_string(conf), i),
+          tol);
     }
   }
 }
