@@ -36,13 +36,13 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
       if (first == nullptr && at.back() != nullptr) first = &*mr->sensitivity;
     }
     if (first == nullptr) continue;
-    json elasticity = json::array(), dominant = json::array(), relative_sd = json::array();
+    json elasticity = json::array(), dominant = json::array(), relative_sd = json::array(), centre = json::array();
     bool has_sd = false;
     for (int d = 0; d < 6; ++d) {
       const std::string name = fmt::format("K{0}{0}", d + 1);
       json e_d = json::array();
       for (std::size_t k = 0; k < table.size(); ++k) e_d.push_back(json::array());
-      json dom = json::array(), sd = json::array();
+      json dom = json::array(), sd = json::array(), at_centres = json::array();
       for (const ModelResult* mr : at) {
         const SensitivityRecord* s =
             mr != nullptr && mr->sensitivity->derivatives.count(name) != 0 ? &*mr->sensitivity : nullptr;
@@ -66,14 +66,17 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
                             s->first_order_centre->at(name) != 0.0;
         if (banded) {
           sd.push_back(s->first_order_sd->at(name) / std::abs(s->first_order_centre->at(name)));
+          at_centres.push_back(s->first_order_centre->at(name));
           has_sd = true;
         } else {
           sd.push_back(nullptr);
+          at_centres.push_back(nullptr);
         }
       }
       elasticity.push_back(e_d);
       dominant.push_back(dom);
       relative_sd.push_back(sd);
+      centre.push_back(at_centres);
     }
     // Per entry, the share of the poses (with a result) where each input dominates.
     json shares = json::array();
@@ -92,6 +95,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
     json entry = {{"inputs", symbols}, {"elasticity", elasticity}, {"dominant", dominant}, {"dominant_share", shares}};
     if (has_sd) {
       entry["relative_sd"] = relative_sd;
+      entry["centre"] = centre;
       entry["spread"] = first->spread.value_or("");
     }
     out[m] = entry;

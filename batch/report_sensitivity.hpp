@@ -2,7 +2,8 @@
 // The sensitivity maps of a grid set for the batch report: per model and diagonal entry,
 // the elasticity (p/K) dK/dp of every input at every pose, the dominant input (largest
 // |elasticity|; none where no |elasticity| exceeds 1e-9, the rounding of an input that does
-// not move K) and, with the case's uncertain inputs, the first-order relative band sd(K)/K.
+// not move K) and, with the case's uncertain inputs, the first-order relative band sd(K)/K
+// and the entry at the spread's centres (where the first order is taken: the band's middle).
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,7 +16,8 @@ namespace pkm::batch {
 /// `poses` the set's poses (each with "key"), `records` the store's records by key. Returns
 /// {model: {"inputs": [symbols], "elasticity": [6][inputs][poses], "dominant": [6][poses]
 /// (input index or null), "dominant_share": [6]{symbol: share of the poses}, "relative_sd":
-/// [6][poses] and "spread": text (when recorded)}} for the
+/// [6][poses], "centre": [6][poses] (N/m, in the record's convention) and "spread": text (when
+/// recorded)}} for the
 /// models whose records carry a "sensitivity" block; an empty object when none does.
 [[nodiscard]] nlohmann::json sensitivity_map_data(const nlohmann::json& poses,
                                                   const std::map<std::string, PoseRecord>& records,

@@ -17,6 +17,8 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
                               inputs that move them most
   <set>_band_<model>          the first-order relative standard deviation sd(K)/K of kx..kw from
                               the case's [sensitivity] spread (with uncertain inputs)
+  <set>_band_sections_<model> kx..kw along the grid's middle row and column: the entry at the
+                              spread's centres with its band +/- 2 sd, and at the case's values
   <set>_extrapolation    the Richardson-extrapolated solid leg (fe_solid_reduced_extrapolated): the
                          observed order of each eigenvalue over the grid (row 1), the estimated
                          error of the finest mesh, |lambda_fine - lambda*|/|lambda*| (row 2, where
@@ -179,6 +181,39 @@ def sensitivity_figures(s, out):
 
             grid_panels(s, f"{model}: first-order band of kx..kw under the case's [sensitivity] spread "
                            f"({sens.get('spread', '')})", f"band_{model}", out, 1, band_panel)
+            band_sections_figure(s, model, sens, out)
+
+
+def band_sections_figure(s, model, sens, out):
+    """kx..kw along the grid's middle row and middle column: the entry at the spread's centres
+    with its first-order band +/- 2 sd shaded (about 95 % for a normal response), beside the
+    entry at the case's values (dashed; the band is not about it when the centres differ)."""
+    if "centre" not in sens:
+        return
+    n1, n2 = s["grid"]
+    names = s["coordinate_names"]
+    a1, a2 = np.array(s["axis1_deg"], float), np.array(s["axis2_deg"], float)
+    i1, i2 = n1 // 2, n2 // 2
+    cuts = [(a2, lambda g: g[i1, :], f"{names[1]} (deg), {names[0]} = {a1[i1]:.3g} deg"),
+            (a1, lambda g: g[:, i2], f"{names[0]} (deg), {names[1]} = {a2[i2]:.3g} deg")]
+    fig, axs = plt.subplots(2, 6, figsize=(24, 7.8), squeeze=False, layout="constrained")
+    for d in range(6):
+        centre = arr(sens["centre"][d], (n1, n2))
+        sd = arr(sens["relative_sd"][d], (n1, n2)) * np.abs(centre)
+        case = arr(s["diagonal"][model][d], (n1, n2))
+        for r, (x, cut, label) in enumerate(cuts):
+            ax = axs[r][d]
+            c, w = cut(centre), 2.0 * cut(sd)
+            ax.fill_between(x, c - w, c + w, color="tab:blue", alpha=0.25, linewidth=0, label="centres +/- 2 sd")
+            ax.plot(x, c, color="tab:blue", label="at the spread's centres")
+            ax.plot(x, cut(case), color="black", linestyle="--", linewidth=1, label="at the case's values")
+            ax.set_title(f"{ENTRIES[d]}", fontsize=9)
+            ax.set_xlabel(label, fontsize=8)
+            ax.set_ylabel(f"{ENTRIES[d]} (N/m)")
+    axs[0][0].legend(fontsize=7)
+    fig.suptitle(f"{s['name']}: {model}, kx..kw with the first-order band under the case's [sensitivity] spread "
+                 f"({sens.get('spread', '')}), along the grid's middle row (top) and column (bottom)")
+    save(fig, out, f"{s['name']}_band_sections_{model}")
 
 
 def extrapolation_figure(s, out):

@@ -175,8 +175,10 @@ void append_sensitivity_notes(Document& d, const json& s) {
     for (std::size_t i = 0; i < parts.size(); ++i) words += (i > 0 ? "; " : "") + parts[i];
     words += ".";
     if (sens.contains("spread")) {
-      words +=
-          fmt::format(" The band figure gives the first-order sd(K)/K under {}.", sens["spread"].get<std::string>());
+      words += fmt::format(
+          " The band figures give the first-order sd(K)/K under {} over the grid and, along its middle row and column, "
+          "the entry at the spread's centres with its band ± 2 sd beside the entry at the case's values.",
+          sens["spread"].get<std::string>());
     }
     d.paragraph({plain(words)});
   }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "batch/batch_runner.hpp"
 #include "batch/report_data.hpp"
@@ -130,6 +131,66 @@ TEST(BatchReport, NumbersEqualTheStore) {
     }
     EXPECT_NE(md.str().find(expected + "\n"), std::string::npos) << expected;
   }
+}
+
+// The sensitivity maps of report_data are the records reduced: per model, entry and pose the
+// elasticity p/K dK/dp from the record's derivative, input value and K, the dominant input (the
+// largest |elasticity| above 1e-9), sd/|K| and the entry at the spread's centres.
+TEST(BatchReport, TheSensitivityMapsAreTheRecordsReduced) {
+  std::ifstream file(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string toml = text.str();
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"grid = [37, 73]", "grid = [3, 3]"},
+                                 {"models = [\"analytic_paper\", \"analytic_consistent\", \"fe_beam\"]",
+                                  "models = [\"analytic_paper\", \"analytic_consistent\"]"}}) {
+    const auto at = toml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    toml.replace(at, from.size(), to);
+  }
+  const auto c = casefile::parse_case(toml, "sensitivity_report_test.toml");
+  const std::string dir = test::fresh_dir("report_sensitivity");
+  (void)batch::run_batch(c, dir, {});
+  const auto records = test::read_records(dir);
+  ASSERT_EQ(records.size(), 9U);
+  batch::ReportInput in;
+  const auto store = batch::ResultStore::open_existing(dir);
+  in.study = store.read_study();
+  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  const auto data = batch::report_data(in);
+  ASSERT_EQ(data["sets"].size(), 1U);
+  const auto& maps = data["sets"][0]["sensitivity"];
+  std::vector<std::string> keys;  // the set's poses in grid order
+  for (const auto& p : in.study["poses"]) keys.push_back(p["key"]);
+  int checked = 0;
+  for (const std::string model : {"analytic_paper", "analytic_consistent"}) {
+    ASSERT_TRUE(maps.contains(model)) << model;
+    const auto& m = maps[model];
+    ASSERT_TRUE(m.contains("centre") && m.contains("relative_sd")) << model;
+    for (int d = 0; d < 6; ++d) {
+      const std::string name = fmt::format("K{0}{0}", d + 1);
+      for (std::size_t p = 0; p < keys.size(); ++p) {
+        const auto& r = records.at(keys[p])["models"][model];
+        const auto& s = r["sensitivity"];
+        const double k = r["k"][d][d].get<double>();
+        double best = 1e-9;
+        nlohmann::json best_input = nullptr;
+        for (std::size_t i = 0; i < s["input_values"].size(); ++i) {
+          const double e = s["derivatives"][name][i].get<double>() * s["input_values"][i].get<double>() / k;
+          EXPECT_NEAR(m["elasticity"][d][i][p].get<double>(), e, 1e-14 * std::abs(e) + 1e-300) << model << name;
+          if (std::abs(e) > best) best = std::abs(e), best_input = i;
+        }
+        EXPECT_EQ(m["dominant"][d][p], best_input) << model << " " << name << " pose " << p;
+        const double centre = s["first_order_centre"][name].get<double>();
+        EXPECT_EQ(m["centre"][d][p].get<double>(), centre) << model << name;
+        EXPECT_NEAR(m["relative_sd"][d][p].get<double>(), s["first_order_sd"][name].get<double>() / std::abs(centre),
+                    1e-15 * std::abs(m["relative_sd"][d][p].get<double>()))
+            << model << name;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 2 * 6 * 9);
 }
 
 TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
