@@ -3,13 +3,24 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <stdexcept>
 
 namespace pkm::postproc {
 
+namespace {
+
+// An attribute name or an id: a lower-case letter, then lower-case letters, digits and '-'.
+bool is_name(const std::string& s) {
+  return !s.empty() && s[0] >= 'a' && s[0] <= 'z' && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+  });
+}
+
+}  // namespace
+
 Document& Document::heading(int level, std::string text, std::string id) {
   if (level < 1 || level > 3) throw std::invalid_argument(fmt::format("Document: a heading of level {}", level));
+  if (!id.empty() && !is_name(id)) throw std::invalid_argument(fmt::format("Document: a heading id \"{}\"", id));
   blocks.emplace_back(Heading{level, std::move(text), std::move(id)});
   return *this;
 }
@@ -57,11 +68,13 @@ void validate(const DocTable& t) {
       }
     }
   }
-  for (const auto& [name, value] : t.attributes) {
-    const bool ok = !name.empty() && std::isalpha(static_cast<unsigned char>(name[0])) &&
-                    std::all_of(name.begin(), name.end(),
-                                [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
-    if (!ok) throw std::invalid_argument(fmt::format("Document: a table attribute named \"{}\"", name));
+  for (std::size_t i = 0; i < t.attributes.size(); ++i) {
+    const std::string& name = t.attributes[i].first;
+    if (!is_name(name)) throw std::invalid_argument(fmt::format("Document: a table attribute named \"{}\"", name));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (t.attributes[j].first == name)
+        throw std::invalid_argument(fmt::format("Document: the table attribute \"{}\" given twice", name));
+    }
   }
 }
 

@@ -3,7 +3,8 @@
 // for docs/generated), a self-contained HTML page, and plain text for a terminal. The blocks
 // are headings, paragraphs, key-value facts, bullet lists, preformatted text, tables with
 // units, and figures. Every rendering shows every block with the same text, except:
-// - figures (inline SVG) are drawn in HTML only; Markdown and text leave them out;
+// - figures (an inline SVG, or a PNG embedded in base64) are drawn in HTML only; Markdown and
+//   text leave them out;
 // - a table row's class (`ok`, `bad`) only colours the HTML row; the text says the verdict;
 // - the HTML carries what a program reads back: a table's attributes (an id, data-*), each
 //   cell's exact value (data-value, 17 significant digits) and a heading's id (an anchor).
@@ -59,7 +60,7 @@ struct DocTable {
 struct Heading {
   int level = 1;  ///< 1 to 3
   std::string text;
-  std::string id = {};  ///< HTML only: the anchor; empty: none
+  std::string id = {};  ///< HTML only: the anchor (named as a table attribute is); empty: none
 };
 struct Paragraph {
   Inline text;
@@ -85,8 +86,9 @@ struct Figure {
 
 /// Throws std::invalid_argument for a row whose cell count is not the column count, a
 /// row_class or values that are neither empty nor one per row (and cell), or an attribute name
-/// that is not lower-case letters, digits and '-' (a defect of the report's code). The
-/// renderers check every table so, also one put into `blocks` directly.
+/// that is not a lower-case letter followed by lower-case letters, digits and '-', or is given
+/// twice (a defect of the report's code). The renderers check every table so, also one put
+/// into `blocks` directly.
 void validate(const DocTable& t);
 
 using Block = std::variant<Heading, Paragraph, Facts, Bullets, Preformatted, DocTable, Figure>;
@@ -107,8 +109,8 @@ struct Document {
   Document& png_figure(std::string png, std::string caption);
 };
 
-/// Blocks separated by an empty line; a table's `|` in a cell is escaped as `\|`, its caption
-/// is a bold line above it.
+/// Blocks separated by an empty line; in a table cell `|` is escaped as `\|` and a line break
+/// becomes a space; a table's caption is a bold line above it.
 [[nodiscard]] std::string to_markdown(const Document& d);
 /// A complete page: a doctype, UTF-8, the title, one style sheet, the blocks; all text escaped.
 [[nodiscard]] std::string to_html(const Document& d);

@@ -57,6 +57,10 @@ std::string markdown_inline(const Inline& text) {
 std::string markdown_cell(const std::string& text) {
   std::string s;
   for (const char c : text) {
+    if (c == '\n' || c == '\r') {  // a line break would end the table row
+      s += ' ';
+      continue;
+    }
     if (c == '|') s += '\\';
     s += c;
   }

@@ -31,11 +31,13 @@ struct ReportResult {
 };
 
 /// The report of `data` (batch::report_data), with the PNG files among `figures` placed by
-/// their names. Every number in a table carries its exact value (the HTML's data-value, 17
-/// significant digits), so that tests compare it to the store; the tables the tests read have
-/// an id or data-* attributes (summary, errors, joint_values, joint_levels; data-set with
-/// data-comparison, data-fe-pair or data-extrapolation-table; data-pose with data-model or
-/// data-comparison; data-convergence).
+/// their names. Every measured number in a table (a stiffness, a difference, an order) carries
+/// its exact value (the HTML's data-value, 17 significant digits), so that tests compare it to
+/// the store; counts and indices are text. The tables a program reads are named by an id
+/// (summary, errors, joint_used, joint_values, joint_levels) or by data-* attributes: data-set
+/// with data-comparison, data-fe-pair, data-fe-pair-eigenvalues or data-extrapolation-table;
+/// data-pose with data-model or data-comparison; data-convergence. A chosen pose's heading has
+/// the id pose-<set>-<index> (lower-cased, other characters as '-').
 [[nodiscard]] Document report_document(const nlohmann::json& data, const std::vector<std::string>& figures,
                                        const std::string& figure_note, const ReportOptions& o);
 

@@ -96,11 +96,12 @@ void append_convergence(Document& d, const json& studies, const std::vector<std:
     for (const auto& q : s["quantities"]) {
       ValueRow row;
       row.text(q["name"].get<std::string>());
-      for (const auto& v : q["values"]) row.number(v.get<double>(), "{:.6e}");
+      // A value the study could not give (null in its JSON: NaN) shows as "–".
+      for (const auto& v : q["values"]) row.number(v, "{:.6e}");
       row.number(q["order"], "{:.2f}")
-          .number(q["extrapolated"].get<double>(), "{:.6e}")
-          .number(q["beam_timoshenko"].get<double>(), "{:.6e}")
-          .number(q["relative_difference_to_beam"].get<double>(), "{:+.3e}");
+          .number(q["extrapolated"], "{:.6e}")
+          .number(q["beam_timoshenko"], "{:.6e}")
+          .number(q["relative_difference_to_beam"], "{:+.3e}");
       add_row(t, std::move(row));
     }
     d.table(std::move(t));

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +41,16 @@ namespace {
 
 using detail::add_row;
 using detail::ValueRow;
+
+// An HTML id from any text: lower-case letters, digits and '-', every other character '-'.
+std::string anchor(const std::string& text) {
+  std::string id;
+  for (const char c : text) {
+    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    id += (l >= 'a' && l <= 'z') || (l >= '0' && l <= '9') ? l : '-';
+  }
+  return id;
+}
 
 void append_store(Document& d, const json& data, const ReportOptions& o) {
   const auto& counts = data["counts"];
@@ -125,7 +136,7 @@ void append_chosen_poses(Document& d, const json& data, const std::vector<std::s
               fmt::format("{} pose {} ({}): {} = {:.6g}°, {} = {:.6g}°, {} = {:.6g} mm", set, index,
                           c["why"].get<std::string>(), n[0].get<std::string>(), q[0].get<double>(),
                           n[1].get<std::string>(), q[1].get<double>(), n[2].get<std::string>(), q[2].get<double>()),
-              fmt::format("pose-{}-{}", set, index));
+              anchor(fmt::format("pose-{}-{}", set, index)));
     for (const auto& [m, k] : c["models"].items())
       d.table(matrix_table(m + " (N/m when homogenised)", k, "{:.4e}", {{"data-pose", key}, {"data-model", m}}));
     for (const auto& [comp, cr] : c["comparisons"].items()) {
@@ -180,11 +191,11 @@ DocTable joint_values_table(const json& jx) {
   for (const char* key : {"ksp", "krp"}) {
     const json& v = jx[key];
     ValueRow row;
-    row.text(key == std::string("ksp") ? "Ksp" : "Krp").number(v["value_n_per_m"].get<double>(), "{:.4e}");
+    row.text(key == std::string("ksp") ? "Ksp" : "Krp").number(v["value_n_per_m"], "{:.4e}");
     row.text(fmt::format("{}, {}", v["joint"].get<std::string>(), v["direction"].get<std::string>()));
     row.text(v["value_source"].get<std::string>())
-        .number(v["paper_n_per_m"].get<double>(), "{:.3e}")
-        .number(v["ratio_to_paper"].get<double>(), "{:.3f}");
+        .number(v["paper_n_per_m"], "{:.3e}")
+        .number(v["ratio_to_paper"], "{:.3f}");
     add_row(t, std::move(row));
   }
   return t;
@@ -208,7 +219,7 @@ DocTable joint_levels_table(const json& jx) {
     for (std::size_t l = 0; l < levels; ++l)
       l < dir["k_n_per_m"].size() ? row.number(dir["k_n_per_m"][l], "{:.4e}") : row.text("–");
     row.text(fmt::format("{}", dir["dofs"].empty() ? 0LL : dir["dofs"].back().get<long long>()));
-    row.number(dir["observed_order"], "{:.2f}").number(dir["value_n_per_m"].get<double>(), "{:.4e}");
+    row.number(dir["observed_order"], "{:.2f}").number(dir["value_n_per_m"], "{:.4e}");
     row.text(dir["value_source"].get<std::string>());
     add_row(t, std::move(row));
   }
@@ -221,9 +232,14 @@ void append_joint_extraction(Document& d, const json& data) {
   if (!used.is_null()) {
     const std::string file = data["joint_stiffness_file"].get<std::string>();
     d.paragraph({plain(fmt::format(
-        "The batch's models used Ksp = {:.4e} N/m and Krp = {:.4e} N/m ({}).", used["ksp"].get<double>(),
-        used["krp"].get<double>(),
+        "The batch's models used these joint stiffnesses, {}:",
         file.empty() ? std::string("from the case's [physical] section") : "from the joint stiffness file " + file))});
+    DocTable t{{{"", "", false}, {"used", "N/m", true}}, {}, {}};
+    t.row_headers = true;
+    t.attributes = {{"id", "joint_used"}};
+    add_row(t, ValueRow().text("Ksp").number(used["ksp"], "{:.4e}"));
+    add_row(t, ValueRow().text("Krp").number(used["krp"], "{:.4e}"));
+    d.table(std::move(t));
   }
   const json& jx = data["joint_extraction"];
   if (jx.is_null()) {

@@ -156,7 +156,7 @@ void append_fe_pairs(Document& d, const json& s) {
 }
 
 // Sensitivity: which input dominates each diagonal entry over the set, and how often.
-void append_sensitivity_notes(Document& d, const json& s) {
+void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
   if (!s.contains("sensitivity")) return;
   for (const auto& [model, sens] : s["sensitivity"].items()) {
     std::vector<std::string> parts;
@@ -174,10 +174,15 @@ void append_sensitivity_notes(Document& d, const json& s) {
         model);
     for (std::size_t i = 0; i < parts.size(); ++i) words += (i > 0 ? "; " : "") + parts[i];
     words += ".";
-    if (sens.contains("spread")) {
+    if (sens.contains("spread") && with_figures) {
       words += fmt::format(
           " The band figures give the first-order sd(K)/K under {} over the grid and, along its middle row and column, "
           "the entry at the spread's centres with its band ± 2 sd beside the entry at the case's values.",
+          sens["spread"].get<std::string>());
+    } else if (sens.contains("spread")) {
+      words += fmt::format(
+          " The first-order sd(K)/K under {} is in report_data.json (relative_sd, and centre: the "
+          "entry at the spread's centres).",
           sens["spread"].get<std::string>());
     }
     d.paragraph({plain(words)});
@@ -194,7 +199,7 @@ void append_set_section(Document& d, const json& s, const std::vector<std::strin
   append_assumption_notes(d, s);
   append_fe_pairs(d, s);
   if (s.contains("extrapolation")) append_extrapolation(d, name, s["extrapolation"]);
-  append_sensitivity_notes(d, s);
+  append_sensitivity_notes(d, s, !figures.empty());
   append_png_figures(d, figures, [&](const std::string& file) { return file.rfind(name + "_", 0) == 0; });
 }
 

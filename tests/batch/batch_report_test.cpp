@@ -110,6 +110,12 @@ TEST(BatchReport, NumbersEqualTheStore) {
       const double rel = (fe - an) / std::abs(an);
       lo = std::min(lo, rel), hi = std::max(hi, rel), max_abs = std::max(max_abs, std::abs(rel));
     }
+    double mean = 0.0;
+    for (const auto& [key, r] : records) {
+      const double fe = r["models"]["fe_beam"]["k"][d][d], an = r["models"]["analytic_paper"]["k"][d][d];
+      mean += (fe - an) / std::abs(an) / static_cast<double>(records.size());
+    }
+    EXPECT_NEAR(cells[2], mean, 1e-13 * max_abs + 1e-300) << d;
     EXPECT_NEAR(cells[0], lo, 1e-14 * std::abs(lo) + 1e-300) << d;
     EXPECT_NEAR(cells[1], hi, 1e-14 * std::abs(hi) + 1e-300) << d;
     EXPECT_NEAR(cells[3], max_abs, 1e-14 * max_abs + 1e-300) << d;

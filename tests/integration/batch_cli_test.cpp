@@ -111,6 +111,33 @@ TEST(BatchCli, DeadRankCostsOnlyItsUnfinishedPoses) {
   expect_same_store(serial, mpi);
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// RFC 4648 base64 decoded (the test's own decoder, not the program's encoder).
+std::string base64_decoded(const std::string& text) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned bits = 0;
+  int count = 0;
+  for (const char c : text) {
+    if (c == '=') break;
+    const auto v = alphabet.find(c);
+    if (v == std::string::npos) return "not base64";
+    bits = (bits << 6U) | static_cast<unsigned>(v);
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out += static_cast<char>((bits >> static_cast<unsigned>(count)) & 0xFFU);
+    }
+  }
+  return out;
+}
+
 TEST(BatchCli, ReportMakesFiguresAndRefusesAForeignFolder) {
   const std::string dir = test::fresh_dir("rep");
   ASSERT_EQ(run(std::string(PKMFEM_BINARY) + " batch " + case_file() + " --out " + dir + " --jobs 2"), 0);
@@ -119,6 +146,35 @@ TEST(BatchCli, ReportMakesFiguresAndRefusesAForeignFolder) {
   EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_stiffness.png"));
   EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_stiffness.svg"));
   EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_reldiff_fe_beam_vs_analytic_paper.png"));
+  // Every PNG is embedded once, byte for byte, where it belongs: the set's figures after the
+  // set's heading and before the chosen poses, a pose's figure after that pose's heading.
+  const std::string html = file_text(dir + "/report/report.html");
+  const std::size_t set_heading = html.find("<h3>grid ("), chosen = html.find("<h2>The 6×6 at chosen poses</h2>");
+  ASSERT_NE(set_heading, std::string::npos);
+  ASSERT_NE(chosen, std::string::npos);
+  int embedded = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/report/figures")) {
+    if (e.path().extension() != ".png") continue;
+    const std::string name = e.path().filename().string();
+    const std::string tag = "<img alt=\"" + name + " (also .svg in figures/)\" src=\"data:image/png;base64,";
+    const std::size_t at = html.find(tag);
+    ASSERT_NE(at, std::string::npos) << name;
+    EXPECT_EQ(html.find(tag, at + 1), std::string::npos) << name << " embedded twice";
+    const std::size_t begin = at + tag.size();
+    EXPECT_EQ(base64_decoded(html.substr(begin, html.find('"', begin) - begin)), file_text(e.path().string())) << name;
+    if (name.rfind("grid_", 0) == 0) {
+      EXPECT_GT(at, set_heading) << name;
+      EXPECT_LT(at, chosen) << name;
+    } else if (name.rfind("pose_grid_", 0) == 0) {
+      const std::string index = name.substr(10, name.size() - 14);
+      const std::size_t heading = html.find("<h3 id=\"pose-grid-" + index + "\">");
+      ASSERT_NE(heading, std::string::npos) << name;
+      EXPECT_GT(at, heading) << name;
+      EXPECT_EQ(html.find("<h3", heading + 1) > at, true) << name << " is not under its pose's heading";
+    }
+    ++embedded;
+  }
+  EXPECT_GE(embedded, 4);
   const std::string foreign = test::fresh_dir("rep_foreign");
   fs::create_directories(foreign);
   test::write_text(foreign + "/x.txt", "x");

@@ -179,7 +179,16 @@ TEST(Document, ValuesOfTheWrongShapeOrABadAttributeNameAreADefect) {
     t.attributes = {{name, "v"}};
     EXPECT_THROW(d.table(t), std::invalid_argument) << name;
   }
+  t.attributes = {{"id", "a"}, {"id", "b"}};
+  EXPECT_THROW(d.table(t), std::invalid_argument) << "an attribute twice";
+  for (const char* id : {"Pose-1", "pose 1", "-x"}) EXPECT_THROW(d.heading(2, "h", id), std::invalid_argument) << id;
   EXPECT_TRUE(d.blocks.empty());
+}
+
+TEST(Document, ALineBreakInAMarkdownCellStaysInItsRow) {
+  Document d;
+  d.table({{{"error", "", false}}, {{"first line\nsecond line"}}, {}});
+  EXPECT_EQ(to_markdown(d), "| error |\n|---|\n| first line second line |\n");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "casefile/case_file.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/superelement_store.hpp"
 
 namespace pkm::sensitivity {
 namespace {
@@ -62,6 +63,35 @@ TEST(BatchSensitivity, TheRecordsBandsAreTheCommandsFirstOrderAtTheSpreadsCentre
   const double k11 = record["models"]["analytic_paper"]["k"][0][0].get<double>();
   const double centre = record["models"]["analytic_paper"]["sensitivity"]["first_order_centre"]["K11"].get<double>();
   EXPECT_GT(centre / k11, 1.2);
+}
+
+TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKrpDoNotEnter) {
+  // The joints as the [joints] solids on coarse meshes, kept in memory.
+  pipeline::use_superelement_folder("");
+  auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml",
+                               {"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                "joints.mesh.interface_element_size_mm=1.5", "study.models=[\"fe_beam\"]"});
+  const auto poses = batch::study_poses(c);
+  const batch::StudyPose& pose = poses[poses.size() / 3];
+  const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
+  ASSERT_EQ(record["status"], "ok") << record.dump(1);
+  const auto& block = record["models"]["fe_beam"]["sensitivity"];
+  const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
+  const auto at_case = pipeline::case_sensitivity(c, state, {false, false, true});
+  ASSERT_EQ(at_case.size(), 1u);
+  int checked = 0;
+  for (const auto& r : at_case[0].responses) {
+    if (!block["derivatives"].contains(r.name) || !r.differentiable) continue;
+    for (Input in : {Input::s_joint_stiffness, Input::r_joint_stiffness})
+      EXPECT_EQ(block["derivatives"][r.name][index(in)].get<double>(), 0.0) << r.name << " / " << info(in).symbol;
+    for (int k = 0; k < kInputCount; ++k) {
+      const double d = r.derivative[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(block["derivatives"][r.name][k].get<double>(), d, 1e-7 * std::abs(d) + 1e-300)
+          << "d" << r.name << "/d" << info(static_cast<Input>(k)).symbol;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
 }
 
 }  // namespace
