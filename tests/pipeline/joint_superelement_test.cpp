@@ -32,6 +32,8 @@
 #include "mesh/joint_drawing.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
+#include "mesh/leg_reduced_model.hpp"
+#include "mesh/leg_solid_model.hpp"
 #include "mesh/superelement_cache.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -334,6 +336,71 @@ TEST_F(JointSuperelement, TheLegWithJointMatricesIsTheLegWithTheJointSolidsMeshe
                 configuration == geometry::Configuration::I ? "I" : "III", diff);
     EXPECT_LT(diff, 1e-8);
   }
+}
+
+// With solid links too: the reduced solid leg (link and joint superelements) against one model
+// of the solid links (the same tet10 4 mm link meshes moved into the pose) with the six joint
+// solids meshed in, at the configuration-I home. Both condensations are exact, so the two differ
+// by the rounding of the monolithic solve: 4e-9 there for the solid links alone
+// (docs/measurements/2026-12-superelements.md).
+TEST_F(JointSuperelement, TheReducedLegWithJointMatricesIsTheSolidLegWithTheJointSolidsMeshedIn) {
+  const auto st = home(geometry::Configuration::I);
+  LegFeProperties props;
+  props.s_joint_matrix = of(JointType::spherical).matrix;
+  props.r_joint_matrix = of(JointType::revolute).matrix;
+  LegSolidOptions o;
+  o.element = fem::SolidType::Tet10;
+  o.element_size_m = 4e-3;
+  o.joint_springs = JointRepresentation::bonded_solids;
+  const auto tmp = pkm::testing::fresh_temp_path("reduced-leg-joint-solids");
+  SuperelementCache cache(tmp.string(), &std::cerr);
+  const LegFeModel reduced = build_leg_reduced_model(st, props, o, cache);
+  EXPECT_EQ(reduced.model.superelements().size(), 3U);
+  const Matrix6 k_reduced = stiffness_of(reduced.model, reduced.reference_node);
+
+  props.s_joint_matrix *= 1e-24;
+  props.r_joint_matrix *= 1e-24;
+  LegFeModel full = build_leg_solid_model(st, props, o);
+  EXPECT_TRUE(full.model.superelements().empty());
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& f = st.limbs[i];
+    const auto& limb = full.limbs[i];
+    add_joint_solid(full.model, of(JointType::revolute).mesh, f.r_joint_centre,
+                    joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis), JointType::revolute,
+                    limb.slider, limb.link_first);
+    add_joint_solid(full.model, of(JointType::spherical).mesh, f.s_joint_centre,
+                    joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis), JointType::spherical,
+                    limb.platform, limb.link_last);
+  }
+  const Matrix6 k_full = stiffness_of(full.model, full.reference_node);
+  // Entries of K above 1e-4 of the largest (homogenised by a = 0.28 m) to the 1e-8; the
+  // smaller significant couplings (1e-6 to 1e-4 of it) to the monolithic solve's rounding,
+  // u cond(K) max|K| (u the unit roundoff), which their relative difference reaches first.
+  Eigen::Matrix<double, 6, 1> h;
+  h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
+  const Matrix6 a = h.asDiagonal() * k_reduced * h.asDiagonal(), b = h.asDiagonal() * k_full * h.asDiagonal();
+  const double big = b.cwiseAbs().maxCoeff();
+  const Eigen::SelfAdjointEigenSolver<Matrix6> es(0.5 * (b + b.transpose()));
+  const double rounding = 1.1e-16 * es.eigenvalues()[5] / es.eigenvalues()[0] * big;
+  double worst_large = 0.0, worst_small = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      const double v = std::abs(b(i, j)), d = std::abs(a(i, j) - b(i, j));
+      if (v >= 1e-4 * big) {
+        worst_large = std::max(worst_large, d / v);
+        EXPECT_LT(d, 1e-8 * v) << "K" << i + 1 << j + 1;
+      } else if (v >= 1e-6 * big) {
+        worst_small = std::max(worst_small, d / v);
+        EXPECT_LT(d, rounding) << "K" << i + 1 << j + 1;
+      }
+    }
+  }
+  std::printf(
+      "configuration I home: reduced solid leg with joint matrices vs solid links and joint solids in one "
+      "model: entries above 1e-4 of the largest %.2e, the couplings from 1e-6 to 1e-4 of it %.2e "
+      "(the rounding bound u cond(K) max|K| is %.1e of the smallest of them)\n",
+      worst_large, worst_small, rounding / (1e-6 * big));
+  std::filesystem::remove_all(tmp);
 }
 
 // Joint solids made stiffer and stiffer tend to the rigid joints: every constrained direction
