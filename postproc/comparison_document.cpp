@@ -125,7 +125,7 @@ void add_chain(Document& d, const std::vector<ChainEntry>& chain) {
   for (const auto& e : effects) {
     std::vector<std::string> row{e.label + from_note(e)};
     for (std::size_t k = 0; k < 6; ++k)
-      row.push_back(fmt::format("{:.4e} ({:+#.3g} %)", e.eigenvalues[k], 100.0 * e.eigenvalue_change[k]));
+      row.push_back(fmt::format("{:.4e} ({:+.3g} %)", e.eigenvalues[k], 100.0 * e.eigenvalue_change[k]));
     eig.rows.push_back(std::move(row));
   }
   d.table(std::move(eig));
