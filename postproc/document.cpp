@@ -89,8 +89,8 @@ Document& Document::figure(std::string svg, std::string caption) {
   return *this;
 }
 
-Document& Document::png_figure(std::string png, std::string caption) {
-  blocks.emplace_back(Figure{{}, std::move(caption), std::move(png)});
+Document& Document::png_figure(std::string png, std::string caption, std::string file) {
+  blocks.emplace_back(Figure{{}, std::move(caption), std::move(png), std::move(file)});
   return *this;
 }
 

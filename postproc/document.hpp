@@ -3,8 +3,8 @@
 // for docs/generated), a self-contained HTML page, and plain text for a terminal. The blocks
 // are headings, paragraphs, key-value facts, bullet lists, preformatted text, tables with
 // units, and figures. Every rendering shows every block with the same text, except:
-// - figures (an inline SVG, or a PNG embedded in base64) are drawn in HTML only; Markdown and
-//   text leave them out;
+// - figures (an inline SVG, or a PNG embedded in base64) are drawn in HTML only; Markdown links
+//   a figure that names its file (an image beside the document), text leaves figures out;
 // - a table row's class (`ok`, `bad`) only colours the HTML row; the text says the verdict;
 // - the HTML carries what a program reads back: a table's attributes (an id, data-*), each
 //   cell's exact value (data-value, 17 significant digits) and a heading's id (an anchor).
@@ -81,7 +81,8 @@ struct Preformatted {
 struct Figure {
   std::string svg;
   std::string caption;
-  std::string png = {};  ///< the PNG file's bytes; drawn instead of `svg` when not empty
+  std::string png = {};   ///< the PNG file's bytes; drawn instead of `svg` when not empty
+  std::string file = {};  ///< Markdown only: the image's path relative to the document; empty: none
 };
 
 /// Throws std::invalid_argument for a row whose cell count is not the column count, a
@@ -105,8 +106,8 @@ struct Document {
   /// Throws as validate(t) does.
   Document& table(DocTable t);
   Document& figure(std::string svg, std::string caption);
-  /// `png`: the bytes of a PNG file.
-  Document& png_figure(std::string png, std::string caption);
+  /// `png`: the bytes of a PNG file; `file`: its path relative to the document (for Markdown).
+  Document& png_figure(std::string png, std::string caption, std::string file = {});
 };
 
 /// Blocks separated by an empty line; in a table cell `|` is escaped as `\|` and a line break

@@ -102,7 +102,9 @@ std::string markdown_block(const Block& b) {
                         },
                         [](const Preformatted& p) { return fmt::format("```\n{}```\n", with_newline(p.text)); },
                         [](const DocTable& t) { return markdown_table(t); },
-                        [](const Figure&) { return std::string(); },
+                        [](const Figure& f) {
+                          return f.file.empty() ? std::string() : fmt::format("![{}]({})\n", f.caption, f.file);
+                        },
                     },
                     b);
 }

@@ -3,7 +3,7 @@
 // store's records reduced) written as report_data.json, PNG and SVG figures made by matplotlib
 // (postproc/report_plots.py, run with Debian's /usr/bin/python3), and one document
 // (postproc/document.hpp) rendered as a self-contained report.html (the PNG figures embedded)
-// and as report.md (the same text and tables, the figures left in figures/).
+// and as report.md (the same text and tables, the figures linked from figures/).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -31,7 +31,7 @@ void append_png_figures(Document& d, const std::vector<std::string>& figures,
       d.paragraph({plain("The figure "), code(f), plain(" could not be read.")});
       continue;
     }
-    d.png_figure(bytes.str(), p.filename().string() + " (also .svg in figures/)");
+    d.png_figure(bytes.str(), p.filename().string() + " (also .svg in figures/)", "figures/" + p.filename().string());
   }
 }
 

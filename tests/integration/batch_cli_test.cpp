@@ -148,7 +148,7 @@ TEST(BatchCli, ReportMakesFiguresAndRefusesAForeignFolder) {
   EXPECT_TRUE(fs::exists(dir + "/report/figures/grid_reldiff_fe_beam_vs_analytic_paper.png"));
   // Every PNG is embedded once, byte for byte, where it belongs: the set's figures after the
   // set's heading and before the chosen poses, a pose's figure after that pose's heading.
-  const std::string html = file_text(dir + "/report/report.html");
+  const std::string html = file_text(dir + "/report/report.html"), md = file_text(dir + "/report/report.md");
   const std::size_t set_heading = html.find("<h3>grid ("), chosen = html.find("<h2>The 6×6 at chosen poses</h2>");
   ASSERT_NE(set_heading, std::string::npos);
   ASSERT_NE(chosen, std::string::npos);
@@ -162,6 +162,7 @@ TEST(BatchCli, ReportMakesFiguresAndRefusesAForeignFolder) {
     EXPECT_EQ(html.find(tag, at + 1), std::string::npos) << name << " embedded twice";
     const std::size_t begin = at + tag.size();
     EXPECT_EQ(base64_decoded(html.substr(begin, html.find('"', begin) - begin)), file_text(e.path().string())) << name;
+    EXPECT_NE(md.find("![" + name + " (also .svg in figures/)](figures/" + name + ")\n"), std::string::npos) << name;
     if (name.rfind("grid_", 0) == 0) {
       EXPECT_GT(at, set_heading) << name;
       EXPECT_LT(at, chosen) << name;

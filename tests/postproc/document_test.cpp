@@ -165,6 +165,10 @@ TEST(Document, APngFigureIsEmbeddedInBase64) {
   Document d;
   d.png_figure(std::string("\x89PNG\xff\x00", 6), "binary");
   EXPECT_NE(to_html(d).find("base64,iVBOR/8A\""), std::string::npos);
+  // Markdown links a figure that names its file; text never shows one.
+  d.png_figure("f", "the map", "figures/map.png");
+  EXPECT_EQ(to_markdown(d), "![the map](figures/map.png)\n");
+  EXPECT_EQ(to_text(d), "");
 }
 
 TEST(Document, ValuesOfTheWrongShapeOrABadAttributeNameAreADefect) {
