@@ -266,7 +266,9 @@ Document report_document(const json& data, const std::vector<std::string>& figur
   append_conventions(d, data, figures, o);
   d.heading(2, "Where the paper's model holds");
   const double tolerance = data.value("compare_tolerance", 1e-6);
-  for (const auto& s : data["sets"]) detail::append_set_section(d, s, figures, tolerance);
+  std::vector<std::string> set_names;
+  for (const auto& s : data["sets"]) set_names.push_back(s["name"].get<std::string>());
+  for (const auto& s : data["sets"]) detail::append_set_section(d, s, figures, tolerance, set_names);
   if (!figure_note.empty()) d.paragraph({strong("Figures:"), plain(" " + figure_note)});
   append_chosen_poses(d, data, figures);
   append_failures(d, data);

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "postproc/detail/report_sections.hpp"
+#include "postproc/report_figures.hpp"
 
 namespace pkm::postproc::detail {
 
@@ -191,7 +192,8 @@ void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
 
 }  // namespace
 
-void append_set_section(Document& d, const json& s, const std::vector<std::string>& figures, double tolerance) {
+void append_set_section(Document& d, const json& s, const std::vector<std::string>& figures, double tolerance,
+                        const std::vector<std::string>& set_names) {
   const std::string name = s["name"].get<std::string>();
   d.heading(3, fmt::format("{} ({}, configuration {}, {} poses)", name, s["kind"].get<std::string>(),
                            s["configuration"].get<std::string>(), s["poses"].get<int>()));
@@ -200,7 +202,26 @@ void append_set_section(Document& d, const json& s, const std::vector<std::strin
   append_fe_pairs(d, s);
   if (s.contains("extrapolation")) append_extrapolation(d, name, s["extrapolation"]);
   append_sensitivity_notes(d, s, !figures.empty());
-  append_png_figures(d, figures, [&](const std::string& file) { return file.rfind(name + "_", 0) == 0; });
+  append_png_figures(d, figures, [&](const std::string& file) { return is_set_figure(file, name, set_names); });
 }
 
 }  // namespace pkm::postproc::detail
+
+namespace pkm::postproc {
+
+bool is_set_figure(const std::string& file, const std::string& set, const std::vector<std::string>& set_names) {
+  const auto drawn_for = [&file](const std::string& name) {
+    if (file.rfind(name + "_", 0) != 0) return false;
+    const std::string kind = file.substr(name.size() + 1);
+    for (const char* k :
+         {"stiffness.", "reldiff_", "fediff_", "diagonal.", "dominant_", "elasticity_", "band_", "extrapolation."}) {
+      if (kind.rfind(k, 0) == 0) return true;
+    }
+    return false;
+  };
+  if (!drawn_for(set)) return false;
+  return std::none_of(set_names.begin(), set_names.end(),
+                      [&](const std::string& other) { return other.size() > set.size() && drawn_for(other); });
+}
+
+}  // namespace pkm::postproc

@@ -54,9 +54,9 @@ void append_png_figures(Document& d, const std::vector<std::string>& figures,
 
 /// One pose set: the verdict and diagonal statistics of each FE:analytic comparison, the
 /// assumption that moves them, FE against FE, the Richardson summary, the dominant inputs, and
-/// the set's figures.
+/// the set's figures (postproc/report_figures.hpp; `set_names`: every set of the report).
 void append_set_section(Document& d, const nlohmann::json& set, const std::vector<std::string>& figures,
-                        double tolerance);
+                        double tolerance, const std::vector<std::string>& set_names);
 
 /// One set's summary of the Richardson-extrapolated solid leg (batch/report_extrapolation.hpp).
 void append_extrapolation(Document& d, const std::string& set_name, const nlohmann::json& summary);
