@@ -7,7 +7,6 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/inverse_kinematics_tangent.hpp"
 #include "pipeline/case_sensitivity.hpp"
-#include "pipeline/joint_solids.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
 #include "sensitivity/fe_beam_geometric_derivative.hpp"
 
@@ -62,11 +61,9 @@ FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const ca
   using sensitivity::Input;
   const sensitivity::InputValues inputs = case_inputs(c);
   auto d = sensitivity::fe_beam_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
-  mesh::LegFeProperties props = fe_properties(c);
-  props.poisson_ratio = fe.poisson_ratio;
-  // The joint solids' matrices (cached since the evaluation) turn with the joint frames at the
-  // moved pose as they do in the evaluated leg.
-  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) set_joint_solids(c, props);
+  // The leg's properties as evaluated: the joint solids' matrices (cached since the evaluation)
+  // turn with the joint frames at the moved pose as they do in the evaluated leg.
+  const mesh::LegFeProperties props = leg_properties(c, fe);
   const auto along = link_node_parameters(ev.leg, state);
   for (int k = sensitivity::index(sensitivity::kFirstGeometricInput); k < sensitivity::kInputCount; ++k) {
     const auto input = static_cast<Input>(k);

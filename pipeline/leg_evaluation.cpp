@@ -30,6 +30,13 @@ mesh::LegFeProperties fe_properties(const casefile::CaseFile& c) {
   return p;
 }
 
+mesh::LegFeProperties leg_properties(const casefile::CaseFile& c, const casefile::FeSpec& fe) {
+  mesh::LegFeProperties props = fe_properties(c);
+  props.poisson_ratio = fe.poisson_ratio;
+  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) set_joint_solids(c, props);
+  return props;
+}
+
 mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m) {
   mesh::LegBeamOptions o;
   o.theory = fe.beam_theory;
@@ -50,12 +57,9 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
     *log << fmt::format("fe: {:7.1f} s  {}\n", s, what) << std::flush;
   };
   auto r = std::make_unique<FeEvaluation>();
-  mesh::LegFeProperties props = fe_properties(c);
-  props.poisson_ratio = fe.poisson_ratio;
-  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids)
     say("joint solids: the [joints] S and R solids as superelements (built once, then cached)");
-    set_joint_solids(c, props);
-  }
+  const mesh::LegFeProperties props = leg_properties(c, fe);
   fem::AnalysisOptions analysis_options;
   if (fe.discretisation == casefile::FeDiscretisation::beam) {
     r->leg = mesh::build_leg_beam_model(state, props, beam_options(fe, reference_point_m));

@@ -16,6 +16,11 @@ namespace pkm::pipeline {
 /// 1/C with C = mu_c ds p / (2 Ksm) (Eqs. 38-40), and [fe] poisson_ratio.
 [[nodiscard]] mesh::LegFeProperties fe_properties(const casefile::CaseFile& c);
 
+/// What the leg of `fe` is built from: fe_properties with fe's Poisson ratio and, for
+/// bonded_solids joints, the case's joint matrices (pipeline/joint_solids.hpp: built once per
+/// process, then cached).
+[[nodiscard]] mesh::LegFeProperties leg_properties(const casefile::CaseFile& c, const casefile::FeSpec& fe);
+
 /// The beam leg's options of a case's [fe] (theory, elements, joint springs), the wrench at
 /// `reference_point_m`.
 [[nodiscard]] mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m);
