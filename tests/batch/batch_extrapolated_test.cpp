@@ -118,10 +118,7 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
   EXPECT_GT(extrapolated, 0U) << "no eigenvalue in the asymptotic band at any pose";
 
   // The report summarises the records.
-  batch::ReportInput in;
-  const auto store = batch::ResultStore::open_existing(dir);
-  in.study = store.read_study();
-  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  batch::ReportInput in = test::report_input(dir);
   const auto data = batch::report_data(in);
   const auto& x = data["sets"][0]["extrapolation"];
   EXPECT_EQ(x["poses"].get<int>(), 4);

@@ -109,10 +109,7 @@ TEST(BatchJointSolids, RecordsAreTheLegWithTheJointSuperelementsAndTheReportGive
     }
   }
 
-  batch::ReportInput in;
-  const auto store = batch::ResultStore::open_existing(dir);
-  in.study = store.read_study();
-  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  batch::ReportInput in = test::report_input(dir);
   const auto data = batch::report_data(in);
   const auto& eig = data["sets"][0]["fe_eigenvalue_change"]["fe_beam_joint_solids:fe_beam"];
   ASSERT_EQ(eig.size(), 6U);

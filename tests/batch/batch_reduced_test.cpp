@@ -75,10 +75,7 @@ TEST(BatchReduced, ReducedSolidLegEqualsTheSolidLegAtEveryPoseAndTheReportSaysHo
     EXPECT_LT(r["models"]["fe_solid_reduced"]["dofs"].get<int>(), 200) << "a beam-sized model";
   }
 
-  batch::ReportInput in;
-  const auto store = batch::ResultStore::open_existing(dir);
-  in.study = store.read_study();
-  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  batch::ReportInput in = test::report_input(dir);
   const auto data = batch::report_data(in);
   ASSERT_EQ(data["fe_pairs"].size(), 3U);
   const auto& set = data["sets"][0];

@@ -52,10 +52,7 @@ TEST(BatchReport, NumbersEqualTheStore) {
   const auto records = test::read_records(dir);
   ASSERT_EQ(records.size(), 9U);
 
-  batch::ReportInput in;
-  const auto store = batch::ResultStore::open_existing(dir);
-  in.study = store.read_study();
-  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  batch::ReportInput in = test::report_input(dir);
   // Two poses chosen by the user besides the automatic ones (centre, largest difference).
   in.chosen_poses = {"grid:0", "grid:8"};
   postproc::ReportOptions o;
@@ -159,10 +156,7 @@ TEST(BatchReport, TheSensitivityMapsAreTheRecordsReduced) {
   (void)batch::run_batch(c, dir, {});
   const auto records = test::read_records(dir);
   ASSERT_EQ(records.size(), 9U);
-  batch::ReportInput in;
-  const auto store = batch::ResultStore::open_existing(dir);
-  in.study = store.read_study();
-  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  batch::ReportInput in = test::report_input(dir);
   const auto data = batch::report_data(in);
   ASSERT_EQ(data["sets"].size(), 1U);
   const auto& maps = data["sets"][0]["sensitivity"];
@@ -203,10 +197,7 @@ TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
   const auto c = casefile::parse_case(test::config1_with_study(kStudy), "report_test.toml");
   const std::string dir = test::fresh_dir("report_chosen");
   (void)batch::run_batch(c, dir, {});
-  batch::ReportInput in;
-  const auto store = batch::ResultStore::open_existing(dir);
-  in.study = store.read_study();
-  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  batch::ReportInput in = test::report_input(dir);
   const std::vector<std::pair<std::string, std::string>> bad = {{"grid:9", "index 9 is outside set \"grid\" (0 to 8)"},
                                                                 {"edge:1", "no pose set \"edge\""},
                                                                 {"grid", "expected SET:INDEX"},

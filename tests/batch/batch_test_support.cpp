@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "batch/pose_record.hpp"
+#include "batch/result_store.hpp"
 
 #include <unistd.h>
 
@@ -66,6 +67,14 @@ std::string fresh_dir(const std::string& tag) {
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream o(path);
   o << text;
+}
+
+batch::ReportInput report_input(const std::string& dir) {
+  batch::ReportInput in;
+  const auto store = batch::ResultStore::open_existing(dir);
+  in.study = store.read_study();
+  for (const auto& p : in.study["poses"]) in.records.emplace(p["key"], store.read_record(p["key"]));
+  return in;
 }
 
 std::map<std::string, nlohmann::json> read_records(const std::string& dir) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "batch/report_data.hpp"
 #include "core/matrix6.hpp"
 
 namespace pkm::test {
@@ -21,6 +22,10 @@ void write_text(const std::string& path, const std::string& text);
 /// Every record of DIR/records by key, timings removed, parsed independently of ResultStore
 /// (each is also checked to pass through batch::PoseRecord unchanged: a test failure if not).
 [[nodiscard]] std::map<std::string, nlohmann::json> read_records(const std::string& dir);
+
+/// The report's input from the store in DIR (batch::ResultStore): its study and the record of
+/// every pose, no chosen poses.
+[[nodiscard]] batch::ReportInput report_input(const std::string& dir);
 
 /// A record's 6x6 ("k" of a model, row-major arrays).
 [[nodiscard]] core::Matrix6 matrix_of(const nlohmann::json& k);

@@ -270,10 +270,15 @@ Matrix6 stiffness_of(const fem::Model& model, fem::NodeId reference) {
   return analysis.condense(reference).stiffness;
 }
 
-double max_relative_difference(const Matrix6& a, const Matrix6& b) {
+// K homogenised by a = 0.28 m (rotations divided by a), every entry in N/m.
+Matrix6 homogenised(const Matrix6& k) {
   Eigen::Matrix<double, 6, 1> h;
   h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
-  const Matrix6 ah = h.asDiagonal() * a * h.asDiagonal(), bh = h.asDiagonal() * b * h.asDiagonal();
+  return h.asDiagonal() * k * h.asDiagonal();
+}
+
+double max_relative_difference(const Matrix6& a, const Matrix6& b) {
+  const Matrix6 ah = homogenised(a), bh = homogenised(b);
   const double big = bh.cwiseAbs().maxCoeff();
   double worst = 0.0;
   for (int i = 0; i < 6; ++i)
@@ -303,6 +308,22 @@ void add_joint_solid(fem::Model& m, const JointMesh& joint, const fem::Vec3& cen
   m.add_joint(link_ref, link, q, static_cast<fem::DofMask>(fem::kAllDofs & ~joint_freedoms(type)));
 }
 
+// The six joint solids of a leg meshed in: at each limb the R joint between the slider and the
+// link's first node, the S joint between the platform node and the link's last node.
+void add_joint_solids(LegFeModel& leg, const geometry::LegState& st, const JointMesh& r_joint,
+                      const JointMesh& s_joint) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& f = st.limbs[i];
+    const auto& limb = leg.limbs[i];
+    add_joint_solid(leg.model, r_joint, f.r_joint_centre,
+                    joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis), JointType::revolute,
+                    limb.slider, limb.link_first);
+    add_joint_solid(leg.model, s_joint, f.s_joint_centre,
+                    joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis), JointType::spherical,
+                    limb.platform, limb.link_last);
+  }
+}
+
 // The leg with joint superelements against one model of links and joint solids together: the
 // superelement's condensation and release are exact, so the two agree to rounding.
 TEST_F(JointSuperelement, TheLegWithJointMatricesIsTheLegWithTheJointSolidsMeshedIn) {
@@ -320,16 +341,7 @@ TEST_F(JointSuperelement, TheLegWithJointMatricesIsTheLegWithTheJointSolidsMeshe
     props.s_joint_matrix *= 1e-24;
     props.r_joint_matrix *= 1e-24;
     LegFeModel full = build_leg_beam_model(st, props, o);
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto& f = st.limbs[i];
-      const auto& limb = full.limbs[i];
-      add_joint_solid(full.model, of(JointType::revolute).mesh, f.r_joint_centre,
-                      joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis), JointType::revolute,
-                      limb.slider, limb.link_first);
-      add_joint_solid(full.model, of(JointType::spherical).mesh, f.s_joint_centre,
-                      joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis), JointType::spherical,
-                      limb.platform, limb.link_last);
-    }
+    add_joint_solids(full, st, of(JointType::revolute).mesh, of(JointType::spherical).mesh);
     const Matrix6 k_full = stiffness_of(full.model, full.reference_node);
     const double diff = max_relative_difference(k_reduced, k_full);
     std::printf("configuration %s: leg with joint matrices vs joint solids meshed in: %.2e\n",
@@ -362,23 +374,12 @@ TEST_F(JointSuperelement, TheReducedLegWithJointMatricesIsTheSolidLegWithTheJoin
   props.r_joint_matrix *= 1e-24;
   LegFeModel full = build_leg_solid_model(st, props, o);
   EXPECT_TRUE(full.model.superelements().empty());
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto& f = st.limbs[i];
-    const auto& limb = full.limbs[i];
-    add_joint_solid(full.model, of(JointType::revolute).mesh, f.r_joint_centre,
-                    joint_frame_in_leg(JointType::revolute, f.link_axis, f.r_joint_axis), JointType::revolute,
-                    limb.slider, limb.link_first);
-    add_joint_solid(full.model, of(JointType::spherical).mesh, f.s_joint_centre,
-                    joint_frame_in_leg(JointType::spherical, f.link_axis, f.r_joint_axis), JointType::spherical,
-                    limb.platform, limb.link_last);
-  }
+  add_joint_solids(full, st, of(JointType::revolute).mesh, of(JointType::spherical).mesh);
   const Matrix6 k_full = stiffness_of(full.model, full.reference_node);
   // Entries of K above 1e-4 of the largest (homogenised by a = 0.28 m) to the 1e-8; the
   // smaller significant couplings (1e-6 to 1e-4 of it) to the monolithic solve's rounding,
   // u cond(K) max|K| (u the unit roundoff), which their relative difference reaches first.
-  Eigen::Matrix<double, 6, 1> h;
-  h << 1, 1, 1, 1 / 0.28, 1 / 0.28, 1 / 0.28;
-  const Matrix6 a = h.asDiagonal() * k_reduced * h.asDiagonal(), b = h.asDiagonal() * k_full * h.asDiagonal();
+  const Matrix6 a = homogenised(k_reduced), b = homogenised(k_full);
   const double big = b.cwiseAbs().maxCoeff();
   const Eigen::SelfAdjointEigenSolver<Matrix6> es(0.5 * (b + b.transpose()));
   const double rounding = 1.1e-16 * es.eigenvalues()[5] / es.eigenvalues()[0] * big;
