@@ -115,6 +115,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
     consistent_centre_ = analytic::resolve_constants(centre_->physical, co, centre_->mechanism.platform_side_m);
   }
   bool joint_solids = c.fe.joint_springs == mesh::JointRepresentation::bonded_solids;
+  const bool contact_tangents = c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids;
   for (const auto m : c.study->models) {
     if (casefile::is_fe(m) && c.analytic.units != analytic::UnitReading::si) {
       throw casefile::CaseError(
@@ -135,6 +136,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   // The joint superelements are built (or read) here, once: a joint that cannot be built is the
   // case's error, before any pose, not a failure recorded at every pose.
   if (joint_solids) (void)pipeline::case_joint_solids(c);
+  if (contact_tangents) (void)pipeline::case_contact_tangent_solids(c);
 }
 
 std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::StudyModel model,

@@ -182,6 +182,13 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
   if (c.fe.joint_matrices == JointMatrixSource::joint_stiffness_file) {
+    if (c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
+      throw CaseError(
+          fmt::format("{}: [fe] joint_matrices = \"joint_stiffness_file\" gives the bonded joints' matrices, but "
+                      "joint_springs = \"contact_tangent_solids\" takes the contact tangents of the [joints] solids: "
+                      "give joint_matrices = \"joints_section\" or joint_springs = \"bonded_solids\"",
+                      origin));
+    }
     if (c.joint_stiffness_file.empty()) {
       throw CaseError(
           fmt::format("{}: [fe] joint_matrices = \"joint_stiffness_file\" needs [physical] "

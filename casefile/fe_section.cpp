@@ -41,8 +41,13 @@ const char* to_string(JointMatrixSource s) noexcept {
 std::string describe(const FeSpec& fe) {
   const bool from_file = fe.joint_springs == mesh::JointRepresentation::bonded_solids &&
                          fe.joint_matrices == JointMatrixSource::joint_stiffness_file;
-  const std::string tail = fmt::format("joint springs {}{}, Poisson ratio {}", mesh::to_string(fe.joint_springs),
-                                       from_file ? " (matrices from the joint stiffness file)" : "", fe.poisson_ratio);
+  const std::string contact =
+      fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids
+          ? fmt::format(" (preloaded with the link in {})", mesh::name(fe.joint_contact_link_load))
+          : std::string();
+  const std::string tail =
+      fmt::format("joint springs {}{}{}, Poisson ratio {}", mesh::to_string(fe.joint_springs),
+                  from_file ? " (matrices from the joint stiffness file)" : "", contact, fe.poisson_ratio);
   if (fe.discretisation == FeDiscretisation::beam) {
     return fmt::format("beam, {}, {} elements per link, {}", to_string(fe.beam_theory), fe.elements_per_link, tail);
   }
@@ -85,6 +90,8 @@ FeSpec parse_fe(TableReader r) {
     f.joint_matrices =
         *m == "joints_section" ? JointMatrixSource::joints_section : JointMatrixSource::joint_stiffness_file;
   }
+  if (auto l = r.optional_string("joint_contact_link_load", mesh::link_load_names()))
+    f.joint_contact_link_load = *mesh::find_link_load(*l);
   if (auto nu = r.optional_number("poisson_ratio")) {
     if (!(*nu > -1.0 && *nu < 0.5)) {
       throw CaseError(fmt::format("{}: value {} out of range (-1, 0.5)", r.where("poisson_ratio"), *nu));

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "fem/beam3d.hpp"
+#include "mesh/joint_names.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/leg_solid_model.hpp"
 
@@ -22,10 +23,17 @@ enum class FeDiscretisation { beam, solid, solid_reduced };
 ///   discretisation = "beam" | "solid" | "solid_reduced"    (beam)
 ///   beam_theory = "euler_bernoulli" | "timoshenko"         (timoshenko)
 ///   elements_per_link = 1..10000                           (8)
-///   joint_springs = "along_link" | "all_coupled" | "bonded_solids"
+///   joint_springs = "along_link" | "all_coupled" | "bonded_solids" | "contact_tangent_solids"
 ///                                                          (along_link, the paper's assumption;
 ///                                                          bonded_solids: the [joints] solids'
-///                                                          full stiffness, joint_superelement.hpp)
+///                                                          full stiffness, joint_superelement.hpp;
+///                                                          contact_tangent_solids: their
+///                                                          frictionless contact tangents,
+///                                                          joints/contact_tangent.hpp)
+///   joint_contact_link_load = "compression" | "tension"   (compression; the contact tangents'
+///                                                          preload along the link: [joints.contact]
+///                                                          preload_n, clearance_um, penalty_factor
+///                                                          and level are theirs too)
 ///   joint_matrices = "joints_section" | "joint_stiffness_file"
 ///                                                          (joints_section; see JointMatrixSource)
 ///   poisson_ratio = (-1, 0.5)                              (0.3; the paper gives none)
@@ -47,6 +55,7 @@ struct FeSpec {
   int elements_per_link = 8;
   mesh::JointRepresentation joint_springs = mesh::JointRepresentation::along_link;
   JointMatrixSource joint_matrices = JointMatrixSource::joints_section;
+  mesh::LinkLoad joint_contact_link_load = mesh::LinkLoad::compression;
   double poisson_ratio = 0.3;
   mesh::LegSolidOptions solid;  ///< reference point and joint springs are set per evaluation
 };

@@ -134,9 +134,11 @@ void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std
 
 }  // namespace
 
-JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction) {
+JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction,
+                                           const fem::DofMask* held_reference) {
   JointContactModel c;
   c.layout = joint_contact_layout(joint, direction);
+  if (held_reference != nullptr) c.layout.held_reference = *held_reference;
   const auto master = c.layout.separated_part;
   fem::Model& m = c.joint.model;
   std::vector<std::int32_t> material;

@@ -91,8 +91,11 @@ struct JointContactModel {
   double initial_separation_m = 0.0;  ///< the geometric gap the pairing bridges (R thrust: the axial play g; else 0)
 };
 /// fem::Model node ids: the mesh nodes 0..n-1 (in mesh order), then the copies, then the
-/// reference node. Throws std::invalid_argument (joint_contact_layout).
-JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction);
+/// reference node. `held_reference`, when given, replaces the layout's held reference DOFs
+/// (the contact tangent frees the R joint's tilts, which the radial contact carries). Throws
+/// std::invalid_argument (joint_contact_layout).
+JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction,
+                                           const fem::DofMask* held_reference = nullptr);
 
 /// The contact models' weak spring to ground on the reference node's translations:
 /// kStabilisingSpringFactor x E_min x 1 mm (see make_joint_contact_model). It is in parallel

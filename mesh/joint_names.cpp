@@ -23,6 +23,8 @@ constexpr core::NameTable<JointType, 2> kJoints{
     {{JointType::spherical, "spherical"}, {JointType::revolute, "revolute"}}};
 constexpr core::NameTable<ContactMeasure, 2> kMeasures{
     {{ContactMeasure::secant, "secant"}, {ContactMeasure::tangent, "tangent"}}};
+constexpr core::NameTable<LinkLoad, 2> kLinkLoads{
+    {{LinkLoad::compression, "compression"}, {LinkLoad::tension, "tension"}}};
 
 const DirectionName& entry(JointDirection d) noexcept {
   for (const auto& e : kDirections)
@@ -88,6 +90,16 @@ std::optional<ContactMeasure> find_contact_measure(std::string_view s) {
 
 std::vector<std::string> contact_measure_names() {
   return core::names_in(kMeasures);
+}
+
+const char* name(LinkLoad l) noexcept {
+  return core::name_in(kLinkLoads, l);
+}
+std::optional<LinkLoad> find_link_load(std::string_view s) {
+  return core::find_in(kLinkLoads, s);
+}
+std::vector<std::string> link_load_names() {
+  return core::names_in(kLinkLoads);
 }
 
 }  // namespace pkm::mesh

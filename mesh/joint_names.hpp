@@ -28,6 +28,10 @@ enum class JointDirection {
 /// state, or the tangent (the last load step's difference quotient).
 enum class ContactMeasure { secant, tangent };
 
+/// The sign of a link's axial force, which decides the side a joint's contact closes on (the
+/// preload of the joints' contact tangents, joints/contact_tangent.hpp).
+enum class LinkLoad { compression, tension };
+
 /// "spherical" | "revolute" (case files, the joint stiffness file).
 [[nodiscard]] const char* name(JointType t) noexcept;
 /// "S joint" | "R joint" (messages and descriptions).
@@ -51,5 +55,9 @@ enum class ContactMeasure { secant, tangent };
 [[nodiscard]] std::optional<JointType> find_joint_type(std::string_view s);
 [[nodiscard]] std::optional<ContactMeasure> find_contact_measure(std::string_view s);
 [[nodiscard]] std::vector<std::string> contact_measure_names();
+/// "compression" | "tension".
+[[nodiscard]] const char* name(LinkLoad l) noexcept;
+[[nodiscard]] std::optional<LinkLoad> find_link_load(std::string_view s);
+[[nodiscard]] std::vector<std::string> link_load_names();
 
 }  // namespace pkm::mesh

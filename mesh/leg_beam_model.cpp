@@ -142,7 +142,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
                          JointRepresentation joint_springs, fem::NodeId link_first, fem::NodeId link_last) {
   fem::Model& m = leg.model;
   const bool along_link = joint_springs == JointRepresentation::along_link;
-  if (joint_springs == JointRepresentation::bonded_solids && limb == 0) validate_joint_matrices(props);
+  if (uses_joint_matrices(joint_springs) && limb == 0) validate_joint_matrices(props);
   leg.joints = joint_springs;
   const double ksp = props.s_joint_stiffness_n_per_m, krp = props.r_joint_stiffness_n_per_m;
   auto part = [&leg](const std::string& name) {
@@ -175,7 +175,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
   leg.spring_part.push_back(drive_part);
 
   // R joint at B: frame (s2, k, s2 x k); rotation about s2 free.
-  if (joint_springs == JointRepresentation::bonded_solids) {
+  if (uses_joint_matrices(joint_springs)) {
     joint_matrix(JointType::revolute, L.slider, link_first, props.r_joint_matrix, props.r_joint_rigid);
   } else {
     const fem::Mat3 r_frame = frame_from(f.r_joint_axis, f.link_axis);
@@ -190,7 +190,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
   L.platform = m.add_node(f.s_joint_centre);
   m.add_rigid_link(leg.reference_node, L.platform);
   leg.rigid_segments.push_back({leg.reference_node, L.platform});
-  if (joint_springs == JointRepresentation::bonded_solids) {
+  if (uses_joint_matrices(joint_springs)) {
     joint_matrix(JointType::spherical, L.platform, link_last, props.s_joint_matrix, props.s_joint_rigid);
   } else {
     const fem::Mat3 s_frame = frame_from(f.link_axis, f.r_joint_axis);

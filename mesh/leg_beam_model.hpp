@@ -20,7 +20,8 @@
 //     bonded_solids: no coupling; each joint is the 6x6 stiffness of its bonded solid in its
 //       constrained directions (mesh/joint_superelement.hpp: S translations, R translations
 //       and tilts with their couplings, the joint's freedoms free), placed in the joint frame
-//       at the pose (joint_frame_in_leg).
+//       at the pose (joint_frame_in_leg);
+//     contact_tangent_solids: the same with the joints' contact tangent matrices.
 // Platform and end link rigid (the paper's assumptions 3 and 5): the three platform S
 // nodes are rigid links of the reference node, which sits at `reference_point_m`.
 // Physical groups name every part: limb<i>_link (curves), limb<i>_r_joint,
@@ -45,8 +46,8 @@ struct LegFeProperties {
   double s_joint_stiffness_n_per_m = 2.5e8;  ///< Ksp
   double r_joint_stiffness_n_per_m = 0.8e8;  ///< Krp
   double drive_stiffness_n_per_m = 1.16e11;  ///< along the actuator axis, 1/C_i
-  /// The joints' stiffness in their own frames (mesh/joint_superelement.hpp), for
-  /// JointRepresentation::bonded_solids only; zero otherwise.
+  /// The joints' stiffness in their own frames (mesh/joint_superelement.hpp), for the
+  /// representations that use joint matrices (uses_joint_matrices) only; zero otherwise.
   core::Matrix6 s_joint_matrix = core::Matrix6::Zero();
   core::Matrix6 r_joint_matrix = core::Matrix6::Zero();
   /// Directions (joint frame, bits ux..rz) the joint holds rigidly instead, their rows and
@@ -61,7 +62,14 @@ void validate(const LegFeProperties& p);
 /// rigid, and with a positive diagonal elsewhere.
 void validate_joint_matrices(const LegFeProperties& p);
 
-enum class JointRepresentation { along_link, all_coupled, bonded_solids };
+/// contact_tangent_solids: as bonded_solids, the matrices being the joints' frictionless
+/// contact tangents at a stated preload (joints/contact_tangent.hpp).
+enum class JointRepresentation { along_link, all_coupled, bonded_solids, contact_tangent_solids };
+/// True for the representations whose joints are the joint solids' matrices (bonded_solids,
+/// contact_tangent_solids): LegFeProperties::s_joint_matrix and r_joint_matrix.
+[[nodiscard]] constexpr bool uses_joint_matrices(JointRepresentation r) noexcept {
+  return r == JointRepresentation::bonded_solids || r == JointRepresentation::contact_tangent_solids;
+}
 [[nodiscard]] const char* to_string(JointRepresentation d) noexcept;
 /// The representation named `name` (as to_string writes it); none for another name.
 [[nodiscard]] std::optional<JointRepresentation> find_joint_representation(std::string_view name) noexcept;
@@ -92,7 +100,8 @@ struct LegFeModel {
   };
   std::array<Limb, 3> limbs{};
   /// What the joint springs are: along_link and all_coupled, springs of Ksp and Krp;
-  /// bonded_solids, the joint solids' matrices (LegFeProperties::s_joint_matrix, r_joint_matrix).
+  /// bonded_solids and contact_tangent_solids, the joint solids' matrices
+  /// (LegFeProperties::s_joint_matrix, r_joint_matrix).
   JointRepresentation joints = JointRepresentation::along_link;
   /// Rigid-body segments to draw (reference node to each platform S node), with their part.
   std::vector<std::array<fem::NodeId, 2>> rigid_segments;

@@ -39,10 +39,11 @@ void check_mesh(const JointMeshOptions& m, const char* owner) {
 }  // namespace
 
 namespace {
-constexpr core::NameTable<JointRepresentation, 3> kJointRepresentationNames{
+constexpr core::NameTable<JointRepresentation, 4> kJointRepresentationNames{
     {{JointRepresentation::along_link, "along_link"},
      {JointRepresentation::all_coupled, "all_coupled"},
-     {JointRepresentation::bonded_solids, "bonded_solids"}}};
+     {JointRepresentation::bonded_solids, "bonded_solids"},
+     {JointRepresentation::contact_tangent_solids, "contact_tangent_solids"}}};
 }  // namespace
 
 const char* to_string(JointRepresentation d) noexcept {

@@ -88,6 +88,16 @@ FeStep bonded_joints_step(const casefile::CaseFile& c, casefile::FeSpec spec) {
           {}};
 }
 
+FeStep contact_joints_step(const casefile::CaseFile& c, casefile::FeSpec spec) {
+  spec.joint_springs = mesh::JointRepresentation::contact_tangent_solids;
+  return {spec, "fe_beam_timoshenko_contact_joint_solids",
+          fmt::format("the joints as their frictionless contact tangents at {:g} N with the link in {} (the pin "
+                      "and the ball carried by the loaded side of their bores only, the R thrust face closed) "
+                      "instead of their bonded solids",
+                      c.joints.contact.preload_n, mesh::name(c.fe.joint_contact_link_load)),
+          "fe_beam_timoshenko_bonded_joint_solids"};
+}
+
 // The joint steps after the legs: the beam leg with the joint solids' along-link springs (the
 // case with those values), `bonded` (already solved), and the consistent model fed the joints.
 void append_joint_steps(std::vector<ChainStep>& chain, const casefile::CaseFile& c, const geometry::LegState& state,
@@ -125,12 +135,14 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   casefile::FeSpec all_springs;
   std::string joints_base;
   const std::vector<FeStep> legs = leg_steps(c, all_springs, joints_base);
-  const bool joint_solids = c.fe.joint_springs == mesh::JointRepresentation::bonded_solids;
+  const bool joint_solids = mesh::uses_joint_matrices(c.fe.joint_springs);
+  const bool contact = c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids;
 
   // The case's FE legs in one evaluate_pose: the paper model's K (the chain's first step and its
   // convention) and every leg condensed in that convention.
   std::vector<FeStep> case_steps = legs;
   if (joint_solids) case_steps.push_back(bonded_joints_step(c, all_springs));
+  if (contact) case_steps.push_back(contact_joints_step(c, all_springs));
   std::vector<ChainStep> fe_chain;
   const analytic::StiffnessResult at_pose = append_fe_steps(fe_chain, c, state, paper, std::move(case_steps));
 
@@ -149,7 +161,9 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
                 "drive compliance mapped onto the link as (k.s1)^2 C instead of (k.s1) C (Eq. 40): the "
                 "self-consistent model");
   for (std::size_t i = 0; i < legs.size(); ++i) chain.push_back(std::move(fe_chain[i]));
-  if (joint_solids) append_joint_steps(chain, c, state, paper, all_springs, joints_base, std::move(fe_chain.back()));
+  if (joint_solids)
+    append_joint_steps(chain, c, state, paper, all_springs, joints_base, std::move(fe_chain[legs.size()]));
+  if (contact) chain.push_back(std::move(fe_chain.back()));
   return chain;
 }
 

@@ -23,10 +23,11 @@ struct ChainStep {
 /// model's mechanics) -> FE Timoshenko (shear) -> FE Timoshenko with joint springs in every
 /// coupled direction -> (when the case's [fe] discretisation is solid_reduced) the same leg with
 /// its links as the [fe] solids, condensed into superelements -> (when the case's [fe]
-/// joint_springs is bonded_solids, from the Timoshenko beam leg with all springs) the same with Ksp
-/// and Krp the bonded joint solids' along-link values -> FE Timoshenko with the joints as their
-/// bonded solids -> the consistent model fed with the joint solids. Uses the case's [physical], [analytic] (reference
-/// point, homogenisation, section) and [fe] (elements, Poisson ratio).
+/// joint_springs is bonded_solids or contact_tangent_solids, from the Timoshenko beam leg with all springs) the same
+/// with Ksp and Krp the bonded joint solids' along-link values -> FE Timoshenko with the joints as their bonded solids
+/// -> the consistent model fed with the joint solids -> (when joint_springs is contact_tangent_solids, from the bonded
+/// joint solids' leg) the joints as their contact tangents. Uses the case's [physical], [analytic] (reference point,
+/// homogenisation, section) and [fe] (elements, Poisson ratio).
 [[nodiscard]] std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state);
 
 }  // namespace pkm::pipeline

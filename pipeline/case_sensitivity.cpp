@@ -67,7 +67,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
       "derivative, dK U and dT U_r by central differences (h = {:g} p) of the leg rebuilt on the same mesh; {}; in "
       "the {} model's convention",
       sensitivity::kGeometricRelativeStep, casefile::describe(fe), analytic::to_string(c.analytic.model));
-  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) {
+  if (mesh::uses_joint_matrices(fe.joint_springs)) {
     m.method +=
         "; the joints are the joint solids' matrices, held fixed as the joint frames turn with the pose (the solids' "
         "dimensions and materials are not inputs, and Ksp and Krp do not enter)";

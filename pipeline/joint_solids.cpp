@@ -2,7 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+
 #include "casefile/case_error.hpp"
+#include "joints/contact_tangent.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "pipeline/superelement_store.hpp"
 
@@ -69,8 +75,69 @@ analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& 
   return k;
 }
 
-void set_joint_solids(const casefile::CaseFile& c, mesh::LegFeProperties& props) {
-  const JointSolids j = case_joint_solids(c);
+namespace {
+
+// The contact tangents already computed in this process, by their inputs' text.
+struct TangentCache {
+  std::mutex mutex;
+  std::map<std::string, std::pair<core::Matrix6, core::Matrix6>> matrices;
+};
+TangentCache& tangent_cache() {
+  static TangentCache cache;
+  return cache;
+}
+
+}  // namespace
+
+JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
+  const int level = c.joints.contact.level;
+  mesh::JointBody s, r;
+  s.type = mesh::JointType::spherical;
+  s.spherical = casefile::spherical_at_level(c.joints, level);
+  r.type = mesh::JointType::revolute;
+  r.revolute = casefile::revolute_at_level(c.joints, level);
+  joints::ContactTangentOptions o;
+  o.preload_n = c.joints.contact.preload_n;
+  o.link = c.fe.joint_contact_link_load;
+  o.contact.clearance_m = c.joints.contact.clearance_m;
+  o.contact.penalty_factor = c.joints.contact.penalty_factor;
+  const std::string key = fmt::format(
+      "{} | {} | preload {:.17g} N, link in {}, clearance {:.17g} m, penalty factor {:.17g}, tolerance {:.17g} m, "
+      "{} iterations",
+      mesh::identity(s), mesh::identity(r), o.preload_n, mesh::name(o.link), o.contact.clearance_m,
+      o.contact.penalty_factor, o.contact.penetration_tolerance_m, o.contact.max_iterations);
+  TangentCache& cache = tangent_cache();
+  std::pair<core::Matrix6, core::Matrix6> m;
+  {
+    // Held while computing: a batch's threads wait for the one that computes (Gmsh is
+    // process-global, and the joints are computed once).
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    if (const auto it = cache.matrices.find(key); it != cache.matrices.end()) {
+      m = it->second;
+    } else {
+      m.first = joints::joint_contact_tangent(mesh::mesh_spherical_joint(s.spherical), mesh::JointType::spherical, o)
+                    .stiffness;
+      m.second =
+          joints::joint_contact_tangent(mesh::mesh_revolute_joint(r.revolute), mesh::JointType::revolute, o).stiffness;
+      cache.matrices.emplace(key, m);
+    }
+  }
+  JointSolids j;
+  j.s_matrix = m.first;
+  j.r_matrix = m.second;
+  j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
+  j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
+  return j;
+}
+
+JointSolids case_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation) {
+  return representation == mesh::JointRepresentation::contact_tangent_solids ? case_contact_tangent_solids(c)
+                                                                             : case_joint_solids(c);
+}
+
+void set_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation,
+                      mesh::LegFeProperties& props) {
+  const JointSolids j = case_joint_solids(c, representation);
   props.s_joint_matrix = j.s_matrix;
   props.r_joint_matrix = j.r_matrix;
 }

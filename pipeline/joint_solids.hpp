@@ -31,6 +31,18 @@ struct JointSolids {
 /// condensing throw.
 [[nodiscard]] JointSolids case_joint_solids(const casefile::CaseFile& c);
 
+/// The case's joints for the leg's `contact_tangent_solids`: the [joints] S and R solids meshed
+/// at the [joints.contact] level, their frictionless contact tangents (joints/contact_tangent.hpp)
+/// at [joints.contact] preload_n along the link in [fe] joint_contact_link_load (the R thrust
+/// face closed at the same load), with [joints.contact] clearance_um and penalty_factor. Computed
+/// once per process for each set of these inputs (a few contact solves per joint at the default
+/// meshes); no superelement. Throws what meshing and the contact solver throw.
+[[nodiscard]] JointSolids case_contact_tangent_solids(const casefile::CaseFile& c);
+
+/// The case's joints for a representation that uses joint matrices (mesh::uses_joint_matrices):
+/// case_joint_solids or case_contact_tangent_solids.
+[[nodiscard]] JointSolids case_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation);
+
 /// The consistent model in the case's [analytic] convention fed with the joint solids: Ksp and
 /// Krp their along-link values, and Kc in series with their compliance across the limb plane
 /// (analytic::ConstraintJointCompliance: S and R along s2, the R joint's tilt about s2 x k and
@@ -40,7 +52,8 @@ struct JointSolids {
 [[nodiscard]] analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& c,
                                                                     const JointSolids& joints);
 
-/// Puts the case's joint matrices into `props` (for JointRepresentation::bonded_solids).
-void set_joint_solids(const casefile::CaseFile& c, mesh::LegFeProperties& props);
+/// Puts the case's joint matrices of `representation` into `props` (one that uses joint matrices).
+void set_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation,
+                      mesh::LegFeProperties& props);
 
 }  // namespace pkm::pipeline

@@ -33,7 +33,7 @@ mesh::LegFeProperties fe_properties(const casefile::CaseFile& c) {
 mesh::LegFeProperties leg_properties(const casefile::CaseFile& c, const casefile::FeSpec& fe) {
   mesh::LegFeProperties props = fe_properties(c);
   props.poisson_ratio = fe.poisson_ratio;
-  if (fe.joint_springs == mesh::JointRepresentation::bonded_solids) set_joint_solids(c, props);
+  if (mesh::uses_joint_matrices(fe.joint_springs)) set_joint_solids(c, fe.joint_springs, props);
   return props;
 }
 
@@ -59,6 +59,8 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
   auto r = std::make_unique<FeEvaluation>();
   if (fe.joint_springs == mesh::JointRepresentation::bonded_solids)
     say("joint solids: the [joints] S and R solids as superelements (built once, then cached)");
+  if (fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids)
+    say("joint solids: the [joints] S and R solids' contact tangents at the preload (computed once per process)");
   const mesh::LegFeProperties props = leg_properties(c, fe);
   fem::AnalysisOptions analysis_options;
   if (fe.discretisation == casefile::FeDiscretisation::beam) {

@@ -22,13 +22,13 @@ bool ends_with(const std::string& s, std::string_view suffix) {
 }
 
 // d ln k / dp of a spring of the part `name`: the drive 1/C, Ksp or Krp. With the joints as
-// the joint solids' matrices (bonded_solids), a joint's spring depends on no input: the solids'
+// the joint solids' matrices (bonded_solids, contact_tangent_solids), a joint's spring depends on no input: the solids'
 // dimensions and materials are the [joints] section's, and Ksp and Krp do not enter.
 Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p,
                              mesh::JointRepresentation joints) {
   Gradient g{};
   const bool joint = ends_with(name, "_s_joint") || ends_with(name, "_r_joint");
-  if (joint && joints == mesh::JointRepresentation::bonded_solids) return g;
+  if (joint && mesh::uses_joint_matrices(joints)) return g;
   if (ends_with(name, "_drive")) {  // k = 2 Ksm / (mu_c ds p)
     g[slot(Input::screw_friction_coefficient)] = -1.0 / p.screw_friction_coefficient;
     g[slot(Input::screw_pitch_diameter)] = -1.0 / p.screw_pitch_diameter_m;

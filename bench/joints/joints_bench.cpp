@@ -5,10 +5,12 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <string>
 
 #include "casefile/case_file.hpp"
 #include "casefile/joints_section.hpp"
 #include "joints/bonded_extraction.hpp"
+#include "joints/contact_tangent.hpp"
 #include "joints/joint_contact.hpp"
 #include "joints/joint_extraction.hpp"
 #include "mesh/joint_models.hpp"
@@ -125,6 +127,43 @@ BENCHMARK(BM_RevoluteJointContactExtraction)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
+
+// The contact tangents the leg's `contact_tangent_solids` joints take (joints/contact_tangent.hpp)
+// at the default joint meshes (level 0 of cases/joints_default.toml), 250 N, the link in
+// compression: the meshing and the contact solves (S: one model; R: radial and thrust models).
+// Counters: mesh and tangent seconds, the active nodes, and the matrix's diagonal (ux uy uz in
+// N/m; R also rx, rz in N m/rad).
+template <class Options, class Mesher>
+void run_tangent(benchmark::State& state, const Options& o, Mesher mesher, pkm::mesh::JointType type) {
+  pkm::joints::JointContactTangent t;
+  double mesh_s = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto mesh = mesher(o);
+    mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t = pkm::joints::joint_contact_tangent(mesh, type, pkm::joints::ContactTangentOptions{});
+  }
+  state.counters["mesh_s"] = mesh_s;
+  double tangent_s = 0.0;
+  for (std::size_t i = 0; i < t.parts.size(); ++i) {
+    tangent_s += t.parts[i].seconds;
+    state.counters["active_" + std::to_string(i)] = static_cast<double>(t.parts[i].active_nodes);
+  }
+  state.counters["tangent_s"] = tangent_s;
+  const char* names[] = {"k_ux", "k_uy", "k_uz", "k_rx", "k_ry", "k_rz"};
+  for (int i = 0; i < 6; ++i)
+    if (t.stiffness(i, i) != 0.0) state.counters[names[i]] = t.stiffness(i, i);
+}
+void BM_SphericalJointContactTangent(benchmark::State& state) {
+  run_tangent(state, pkm::casefile::spherical_at_level(spec(), 0), pkm::mesh::mesh_spherical_joint,
+              pkm::mesh::JointType::spherical);
+}
+void BM_RevoluteJointContactTangent(benchmark::State& state) {
+  run_tangent(state, pkm::casefile::revolute_at_level(spec(), 0), pkm::mesh::mesh_revolute_joint,
+              pkm::mesh::JointType::revolute);
+}
+BENCHMARK(BM_SphericalJointContactTangent)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_RevoluteJointContactTangent)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

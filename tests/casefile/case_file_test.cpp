@@ -129,6 +129,26 @@ TEST(CaseFile, BadOverridesAreErrorsThatSayTheyCameFromSet) {
   EXPECT_NE(error_of(base, {"pose.configuration=IV"}).find("\"IV\" is not one of: I, III"), std::string::npos);
 }
 
+// The contact tangents' preload sign is a name; the contact tangents come from the [joints]
+// solids, so the joint stiffness file's (bonded) matrices cannot be their source.
+TEST(CaseFile, TheJointContactTangentsKeysAreCheckedWhereTheyEnter) {
+  const std::string base = read(shipped("config1_home.toml"));
+  const CaseFile c = parse_case(
+      base, "test.toml", {"fe.joint_springs=\"contact_tangent_solids\"", "fe.joint_contact_link_load=\"tension\""});
+  EXPECT_EQ(c.fe.joint_springs, mesh::JointRepresentation::contact_tangent_solids);
+  EXPECT_EQ(c.fe.joint_contact_link_load, mesh::LinkLoad::tension);
+  EXPECT_NE(describe(c.fe).find("contact_tangent_solids (preloaded with the link in tension)"), std::string::npos)
+      << describe(c.fe);
+  const std::string sideways = error_of(base, {"fe.joint_contact_link_load=\"sideways\""});
+  EXPECT_NE(sideways.find("[fe] joint_contact_link_load"), std::string::npos) << sideways;
+  EXPECT_NE(sideways.find("\"sideways\" is not one of: compression, tension"), std::string::npos) << sideways;
+  const std::string from_file =
+      error_of(base, {"fe.joint_springs=\"contact_tangent_solids\"", "fe.joint_matrices=\"joint_stiffness_file\""});
+  EXPECT_NE(from_file.find("test.toml: [fe] joint_matrices = \"joint_stiffness_file\""), std::string::npos)
+      << from_file;
+  EXPECT_NE(from_file.find("joint_springs = \"contact_tangent_solids\""), std::string::npos) << from_file;
+}
+
 TEST(CaseFile, SyntaxErrorGivesTheLine) {
   const std::string text = replace(read(shipped("config1_home.toml")), "seed = 1", "seed = = 1");
   const std::string m = error_of(text);

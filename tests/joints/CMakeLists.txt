@@ -13,3 +13,5 @@ pkm_add_test(NAME joints_vtk_test SOURCES joint_vtk_test.cpp
   LIBS pkm::postproc VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 # slow: contact inside the S joint on a coarse mesh (several contact solves)
 pkm_add_test(NAME joints_contact_test SOURCES joint_contact_test.cpp LIBS pkm::joints LABELS slow)
+# slow: the joints' contact tangent matrices on coarse meshes against the curves and the bonded joint
+pkm_add_test(NAME joints_contact_tangent_test SOURCES contact_tangent_test.cpp LIBS pkm::joints LABELS slow)

@@ -9,3 +9,5 @@ pkm_add_test(NAME reduced_leg_tests SOURCES reduced_leg_test.cpp
   LIBS pkm::pipeline pkm::casefile pkm::postproc pkm::mesh pkm::fem pkm::geometry LABELS slow)
 pkm_add_test(NAME joint_superelement_tests SOURCES joint_superelement_test.cpp
   LIBS pkm::pipeline pkm::casefile pkm::joints pkm::analytic pkm::mesh pkm::fem pkm::geometry LABELS slow)
+pkm_add_test(NAME contact_tangent_leg_tests SOURCES contact_tangent_leg_test.cpp
+  LIBS pkm::pipeline pkm::casefile pkm::joints pkm::mesh pkm::fem pkm::geometry LABELS slow)

@@ -1,0 +1,149 @@
+#include "joints/contact_tangent.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Cholesky>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/stopwatch.hpp"
+#include "fem/error.hpp"
+
+namespace pkm::joints {
+
+namespace {
+
+// The length that turns a force increment into a moment increment for the rotational DOFs:
+// the joints' size (only the set's retention depends on it; the response is linear on a set).
+constexpr double kMomentArmM = 0.01;
+
+core::Vector6 unit_load(int dof, double size) {
+  core::Vector6 f = core::Vector6::Zero();
+  f(dof) = dof < 3 ? size : size * kMomentArmM;
+  return f;
+}
+
+std::vector<char> active_set(const fem::ContactSolution& s) {
+  std::vector<char> a;
+  a.reserve(s.nodes.size());
+  for (const auto& n : s.nodes) a.push_back(n.active ? 1 : 0);
+  return a;
+}
+
+}  // namespace
+
+FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction, double preload_n,
+                                    fem::DofMask held_reference, const JointContactOptions& options) {
+  if (!(preload_n > 0.0) || !std::isfinite(preload_n))
+    throw std::invalid_argument(
+        fmt::format("joint contact tangent: the preload must be > 0 and finite, got {} N", preload_n));
+  const auto t0 = std::chrono::steady_clock::now();
+  FrozenSetTangent t;
+  t.preload_direction = preload_direction.normalized();
+  for (int i = 0; i < 6; ++i)
+    if (((held_reference >> i) & 1U) == 0) t.dofs.push_back(i);
+  JointContactModel model = make_joint_contact_model(joint, t.preload_direction, &held_reference);
+  // The model's stabilising spring holds the reference translations inside a clearance; the
+  // free tilts need one too: k l^2 on the rotations (l = kMomentArmM), removed like it below.
+  const double spring = stabilising_spring(joint)(0, 0);
+  const double rotational_spring = spring * kMomentArmM * kMomentArmM;
+  core::Matrix6 tilt_spring = core::Matrix6::Zero();
+  for (int i = 3; i < 6; ++i)
+    if (((held_reference >> i) & 1U) == 0) tilt_spring(i, i) = rotational_spring;
+  if (!tilt_spring.isZero())
+    model.joint.model.add_spring(model.joint.reference, fem::SpringElement::kGround, tilt_spring);
+  const fem::DofMap dofs(model.joint.model);
+  fem::ContactProblem problem(model.joint.model, model.slave_faces, model.master_faces,
+                              joint_contact_options(joint, model, options));
+  const fem::NodeId ref = model.joint.reference;
+  auto reference_displacement = [&](const fem::ContactSolution& s) {
+    Eigen::VectorXd u(static_cast<Eigen::Index>(t.dofs.size()));
+    for (std::size_t i = 0; i < t.dofs.size(); ++i)
+      u(static_cast<Eigen::Index>(i)) = s.displacement(dofs.dof(ref, t.dofs[i]));
+    return u;
+  };
+  core::Vector6 preload = core::Vector6::Zero();
+  preload.head<3>() = preload_n * t.preload_direction;
+  const fem::ContactSolution s0 = problem.solve(fem::LoadCase{"preload", {{ref, preload}}});
+  const std::vector<char> set0 = active_set(s0);
+  const Eigen::VectorXd u0 = reference_displacement(s0);
+  t.paired_nodes = s0.nodes.size();
+  for (char a : set0) t.active_nodes += a != 0 ? 1 : 0;
+
+  const auto n = static_cast<Eigen::Index>(t.dofs.size());
+  Eigen::MatrixXd compliance(n, n);
+  double fraction = 1e-2;
+  for (int attempt = 0;; ++attempt) {
+    bool kept = true;
+    for (Eigen::Index i = 0; i < n && kept; ++i) {
+      const double delta = fraction * preload_n;
+      const core::Vector6 load = preload + unit_load(t.dofs[static_cast<std::size_t>(i)], delta);
+      const fem::ContactSolution s = problem.solve(fem::LoadCase{"increment", {{ref, load}}}, set0);
+      kept = active_set(s) == set0;
+      compliance.col(i) = (reference_displacement(s) - u0) / delta;
+    }
+    if (kept) break;
+    if (attempt == 4) {
+      throw fem::ContactError(fmt::format(
+          "joint contact tangent at {:g} N along ({:g}, {:g}, {:g}): the active set ({} of {} paired nodes) changes "
+          "under every load increment down to {:g} of the preload: nodes at the edge of contact, no tangent",
+          preload_n, t.preload_direction.x(), t.preload_direction.y(), t.preload_direction.z(), t.active_nodes,
+          t.paired_nodes, fraction));
+    }
+    fraction /= 10.0;
+  }
+  t.increment_fraction = fraction;
+  // Columns for the rotational DOFs are per moment kMomentArmM * delta: rescale to per N m.
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (t.dofs[static_cast<std::size_t>(i)] >= 3) compliance.col(i) /= kMomentArmM;
+  compliance = 0.5 * (compliance + compliance.transpose()).eval();
+  const Eigen::LLT<Eigen::MatrixXd> llt(compliance);
+  if (llt.info() != Eigen::Success)
+    throw fem::FemError("joint contact tangent: the frozen-set compliance is not positive definite");
+  t.stiffness = llt.solve(Eigen::MatrixXd::Identity(n, n));
+  for (Eigen::Index i = 0; i < n; ++i)
+    t.stiffness(i, i) -= t.dofs[static_cast<std::size_t>(i)] < 3 ? spring : rotational_spring;
+  t.stiffness = 0.5 * (t.stiffness + t.stiffness.transpose()).eval();
+  t.seconds = core::seconds_since(t0);
+  return t;
+}
+
+namespace {
+
+void place(const FrozenSetTangent& part, core::Matrix6& k) {
+  for (std::size_t a = 0; a < part.dofs.size(); ++a)
+    for (std::size_t b = 0; b < part.dofs.size(); ++b)
+      k(part.dofs[a], part.dofs[b]) = part.stiffness(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+}
+
+}  // namespace
+
+JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::JointType type,
+                                          const ContactTangentOptions& o) {
+  const bool spherical_mesh = joint.part_names.size() == 2;
+  if (spherical_mesh != (type == mesh::JointType::spherical))
+    throw std::invalid_argument(fmt::format("joint contact tangent: the mesh is not of the {}", to_string(type)));
+  JointContactTangent t;
+  t.type = type;
+  // Compression pushes the loaded part towards the mount: -z in both joint frames.
+  const fem::Vec3 along_link(0.0, 0.0, o.link == mesh::LinkLoad::compression ? -1.0 : 1.0);
+  if (type == mesh::JointType::spherical) {
+    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, fem::kRotations, o.contact));
+    t.preload =
+        fmt::format("ball in socket, link in {} at {:g} N; reference rotations held", mesh::name(o.link), o.preload_n);
+  } else {
+    constexpr fem::DofMask slide_and_spin = 0b010010;  // uy, ry
+    constexpr fem::DofMask thrust_held = static_cast<fem::DofMask>(fem::kRotations | 0b101);
+    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, slide_and_spin, o.contact));
+    t.parts.push_back(frozen_set_tangent(joint, fem::Vec3::UnitY(), o.preload_n, thrust_held, o.contact));
+    t.preload = fmt::format(
+        "pin in eye bore, link in {} at {:g} N, reference uy and ry held (tilts carried by the bore); eye on the "
+        "+y lug face at {:g} N along the pin, reference ux, uz and rotations held; uy uncoupled",
+        mesh::name(o.link), o.preload_n, o.preload_n);
+  }
+  for (const auto& part : t.parts) place(part, t.stiffness);
+  return t;
+}
+
+}  // namespace pkm::joints

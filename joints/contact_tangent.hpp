@@ -1,0 +1,86 @@
+#pragma once
+// The S and R joints' contact tangent stiffness in their constrained directions, at a stated
+// preload: the matrix the leg's `contact_tangent_solids` joints take (the counterpart of the
+// bonded joint superelement's matrix, mesh/joint_superelement.hpp; same frame, same zero rows
+// and columns at the freedoms).
+//
+// Contact is one-sided, so the tangent belongs to a load state. The models and the preload:
+//   S joint: the frictionless ball-in-socket model (joint_contact.hpp), reference rotations
+//            held (the ball's spin), preloaded by F along the link: compression pushes the stud
+//            into its socket (-z in the joint frame, the stud being at +z), tension pulls it
+//            against the socket's rim (+z). Tangent over ux, uy, uz.
+//   R joint: two contact models, one interface each.
+//            Radial: the pin in the eye bore, preloaded by F along the link (compression: the
+//            eye pushed towards the clevis, -z; tension +z), reference uy and ry (the slide
+//            along and the spin about the frictionless pin) held, the tilts rx, rz free: the
+//            bore's contact carries them. Tangent over ux, uz, rx, rz.
+//            Axial: the eye's side face on the lug face, preloaded by F along +y so that the
+//            axial play is closed (either face: the joint is symmetric about y = 0 to the
+//            mesh), reference ux, uz and the rotations held. Tangent over uy.
+//            The uy row of the R matrix therefore has no couplings with ux, uz, rx, rz: the
+//            two contact states are not one model. (ux, uz do not couple with uy in the bonded
+//            matrix either, by the same symmetry; its uy-tilt couplings are what is dropped.)
+//
+// The tangent at the preload with the active set frozen: the contact problem is piecewise
+// linear (penalty, fixed pairing and normals), so on the preload's active set S the
+// reference's response to a load increment is exactly linear: each column of the tangent
+// compliance is (u(F d + delta e_i) - u(F d)) / delta on the reference's free DOFs, the
+// increment solved from S and accepted only when the solution's active set is S (else delta is
+// divided by 10, up to four times; a set that changes under every increment has nodes at the
+// edge of contact and no tangent: refused). The models' weak stabilising spring (k I on the
+// reference translations, joint_contact.hpp; and k (10 mm)^2 on the free tilts, which a
+// clearance leaves unheld too) is subtracted from the inverted compliance exactly.
+//
+// Limits: those of the contact models (small sliding, no friction, penalty, one relative
+// angle); the S joint's held rotations guide its loaded face (a moment-free release, as the
+// bonded matrix has, is singular for a frictionless ball); the tangent holds for load
+// increments that keep the active set (small next to the preload).
+#include <string>
+#include <vector>
+
+#include "core/matrix6.hpp"
+#include "joints/joint_contact.hpp"
+#include "mesh/joint_models.hpp"
+#include "mesh/joint_names.hpp"
+
+namespace pkm::joints {
+
+struct ContactTangentOptions {
+  double preload_n = 250.0;                           ///< F, > 0 and finite
+  mesh::LinkLoad link = mesh::LinkLoad::compression;  ///< the link's axial force at the preload
+  JointContactOptions contact;
+};
+
+/// The tangent of one contact model at the preload F d, with the active set frozen, over the
+/// reference DOFs not in `held_reference` (in increasing order), N/m, N/rad, N m/rad, the
+/// stabilising spring removed.
+struct FrozenSetTangent {
+  Eigen::MatrixXd stiffness;
+  std::vector<int> dofs;
+  fem::Vec3 preload_direction = fem::Vec3::Zero();
+  std::size_t active_nodes = 0, paired_nodes = 0;
+  double increment_fraction = 0.0;  ///< delta / F of the accepted increments
+  double seconds = 0.0;
+};
+/// Throws fem::ContactError when the preload cannot be carried or no increment keeps the set,
+/// fem::FemError when the tangent is not positive definite, std::invalid_argument for a bad
+/// preload (not > 0 and finite).
+[[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction,
+                                                  double preload_n, fem::DofMask held_reference,
+                                                  const JointContactOptions& options);
+
+struct JointContactTangent {
+  mesh::JointType type = mesh::JointType::spherical;
+  /// Joint frame (S: stud axis z; R: pin y, link z), zero rows and columns at the freedoms
+  /// (S the rotations, R ry).
+  core::Matrix6 stiffness = core::Matrix6::Zero();
+  std::vector<FrozenSetTangent> parts;  ///< S: the ball in its socket; R: radial, then axial
+  /// One line: the preload and the models, for reports.
+  std::string preload;
+};
+/// The joint's contact tangent (see the header comment). Throws as frozen_set_tangent, and
+/// std::invalid_argument when the mesh is not of `type`.
+[[nodiscard]] JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::JointType type,
+                                                        const ContactTangentOptions& options);
+
+}  // namespace pkm::joints

@@ -1,0 +1,148 @@
+// The joints' contact tangent matrices (joints/contact_tangent.hpp) on coarse meshes (slow:
+// several contact solves per joint). Checked against two things the tangent code does not
+// compute:
+//   - the load-deflection curve's difference quotient (joint_contact_curves, the stabilising
+//     spring's share subtracted there) between two close loads along the preload, with the
+//     same held DOFs: the tangent along that direction, 1 / (d^T K^-1 d);
+//   - the bonded joint with the same held DOFs (its condensed 6x6 at the reference, the held
+//     rows and columns dropped): contact relaxes the bonded interface (unilateral, no
+//     tangential tie, finite penalty), so bonded - tangent is positive semi-definite.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "fem/static_analysis.hpp"
+#include "joints/contact_tangent.hpp"
+
+namespace pkm::joints {
+namespace {
+
+mesh::SphericalJointOptions coarse_spherical() {
+  mesh::SphericalJointOptions o;
+  o.mesh.element_size_m = 3.0e-3;
+  o.mesh.interface_element_size_m = 1.5e-3;
+  return o;
+}
+
+mesh::RevoluteJointOptions coarse_revolute() {
+  mesh::RevoluteJointOptions o;
+  o.mesh.element_size_m = 3.0e-3;
+  o.mesh.interface_element_size_m = 1.2e-3;
+  return o;
+}
+
+core::Matrix6 bonded_condensed(const mesh::JointMesh& j) {
+  const mesh::JointModel jm = mesh::make_bonded_joint_model(j);
+  fem::StaticAnalysis an(jm.model);
+  return core::Matrix6(an.condense(jm.reference).stiffness);
+}
+
+Eigen::MatrixXd sub(const core::Matrix6& k, const std::vector<int>& dofs) {
+  const auto n = static_cast<Eigen::Index>(dofs.size());
+  Eigen::MatrixXd s(n, n);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index b = 0; b < n; ++b)
+      s(a, b) = k(dofs[static_cast<std::size_t>(a)], dofs[static_cast<std::size_t>(b)]);
+  return s;
+}
+
+// The smallest eigenvalue of bonded - tangent over the largest of bonded.
+double relative_min_eigenvalue_of_difference(const Eigen::MatrixXd& bonded, const Eigen::MatrixXd& tangent) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> diff(bonded - tangent), b(bonded);
+  return diff.eigenvalues().minCoeff() / b.eigenvalues().maxCoeff();
+}
+
+// The curve's tangent along d between two loads 1 % apart at the preload (the set kept).
+double curve_tangent(const mesh::JointMesh& j, const fem::Vec3& d, double preload, const JointContactOptions& o) {
+  const auto steps = joint_contact_load_deflection(j, d, {preload, 1.01 * preload}, o);
+  EXPECT_EQ(steps[0].active_nodes, steps[1].active_nodes);
+  return steps[1].tangent_n_per_m;
+}
+
+double along(const Eigen::MatrixXd& k, Eigen::Index i) {
+  return 1.0 / k.ldlt().solve(Eigen::VectorXd::Unit(k.rows(), i))(i);
+}
+
+TEST(ContactTangent, SphericalIsTheCurvesTangentAlongTheLinkAndBelowTheBondedJoint) {
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(coarse_spherical());
+  ContactTangentOptions o;
+  o.preload_n = 500.0;
+  const JointContactTangent t = joint_contact_tangent(j, mesh::JointType::spherical, o);
+  ASSERT_EQ(t.parts.size(), 1u);
+  std::printf("S tangent (link in compression, %g N, %zu of %zu active):\n", o.preload_n, t.parts[0].active_nodes,
+              t.parts[0].paired_nodes);
+  for (int i = 0; i < 3; ++i)
+    std::printf("  %.6e %.6e %.6e\n", t.stiffness(i, 0), t.stiffness(i, 1), t.stiffness(i, 2));
+  // The freedoms (rotations) carry nothing; the translations are symmetric positive definite.
+  EXPECT_EQ(t.stiffness.bottomRows<3>().norm(), 0.0);
+  EXPECT_EQ(t.stiffness.rightCols<3>().norm(), 0.0);
+  const Eigen::Matrix3d ktt = t.stiffness.topLeftCorner<3, 3>();
+  EXPECT_EQ((ktt - ktt.transpose()).norm(), 0.0);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(ktt).eigenvalues().minCoeff(), 0.0);
+
+  const double from_curve = curve_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, o.contact);
+  const double from_matrix = along(ktt, 2);
+  std::printf("along -z: curve tangent %.9e N/m, matrix %.9e N/m\n", from_curve, from_matrix);
+  EXPECT_NEAR(from_matrix, from_curve, 1e-6 * from_curve);
+
+  const Eigen::MatrixXd bonded = sub(bonded_condensed(j), {0, 1, 2});  // rotations held
+  const double m = relative_min_eigenvalue_of_difference(bonded, ktt);
+  std::printf("min eig(bonded - tangent) / max eig(bonded) = %.3e\n", m);
+  EXPECT_GT(m, -1e-9);
+}
+
+TEST(ContactTangent, RevoluteRadialAndThrustAreTheCurvesTangentsAndTheRadialPartIsBelowTheBondedJoint) {
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
+  ContactTangentOptions o;
+  o.preload_n = 500.0;
+  const JointContactTangent t = joint_contact_tangent(j, mesh::JointType::revolute, o);
+  ASSERT_EQ(t.parts.size(), 2u);
+  std::printf("R tangent: %s\n", t.preload.c_str());
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 6; ++k) std::printf(" %+.4e", t.stiffness(i, k));
+    std::printf("\n");
+  }
+  // ry (the spin) is the freedom; uy (the thrust model) couples with nothing.
+  EXPECT_EQ(t.stiffness.row(4).norm(), 0.0);
+  EXPECT_EQ(t.stiffness.col(4).norm(), 0.0);
+  EXPECT_EQ(t.stiffness.row(1).norm(), t.stiffness(1, 1));
+  EXPECT_GT(t.stiffness(1, 1), 0.0);
+  const std::vector<int> radial{0, 2, 3, 5};
+  const Eigen::MatrixXd kr = sub(t.stiffness, radial);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(kr).eigenvalues().minCoeff(), 0.0);
+
+  // The curves hold the layout's DOFs: radial rotations and uy (so ux, uz here), axial ux, uz
+  // and rotations.
+  const fem::DofMask radial_held = static_cast<fem::DofMask>(fem::kRotations | 0b010);
+  const FrozenSetTangent held_tilts = frozen_set_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, radial_held, o.contact);
+  ASSERT_EQ(held_tilts.dofs, (std::vector<int>{0, 2}));
+  const double radial_curve = curve_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, o.contact);
+  std::printf("radial along -z: curve %.9e, matrix %.9e N/m\n", radial_curve, along(held_tilts.stiffness, 1));
+  EXPECT_NEAR(along(held_tilts.stiffness, 1), radial_curve, 1e-6 * radial_curve);
+  const double thrust_curve = curve_tangent(j, fem::Vec3(0, 1, 0), o.preload_n, o.contact);
+  std::printf("thrust along +y: curve %.9e, matrix %.9e N/m\n", thrust_curve, t.stiffness(1, 1));
+  EXPECT_NEAR(t.stiffness(1, 1), thrust_curve, 1e-6 * thrust_curve);
+
+  // Radial part: uy and ry held in both.
+  const Eigen::MatrixXd bonded = sub(bonded_condensed(j), radial);
+  const double m = relative_min_eigenvalue_of_difference(bonded, kr);
+  std::printf("min eig(bonded - tangent) / max eig(bonded), radial part = %.3e\n", m);
+  EXPECT_GT(m, -1e-9);
+}
+
+TEST(ContactTangent, ABadPreloadIsRefused) {
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(coarse_spherical());
+  for (double f : {0.0, -1.0, std::numeric_limits<double>::infinity()}) {
+    ContactTangentOptions o;
+    o.preload_n = f;
+    EXPECT_THROW((void)joint_contact_tangent(j, mesh::JointType::spherical, o), std::invalid_argument) << f;
+  }
+  EXPECT_THROW((void)joint_contact_tangent(j, mesh::JointType::revolute, ContactTangentOptions{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pkm::joints
