@@ -130,7 +130,8 @@ BENCHMARK(BM_RevoluteJointContactExtraction)
 
 // The contact tangents the leg's `contact_tangent_solids` joints take (joints/contact_tangent.hpp)
 // at the default joint meshes (level 0 of cases/joints_default.toml), 250 N, the link in
-// compression: the meshing and the contact solves (S: one model; R: radial and thrust models).
+// compression (Arg 0) or tension (Arg 1): the meshing and the contact solves (S: one model; R:
+// radial and thrust models).
 // Counters: mesh and tangent seconds, the active nodes, and the matrix's diagonal (ux uy uz in
 // N/m; R also rx, rz in N m/rad).
 template <class Options, class Mesher>
@@ -141,7 +142,9 @@ void run_tangent(benchmark::State& state, const Options& o, Mesher mesher, pkm::
     const auto t0 = std::chrono::steady_clock::now();
     const auto mesh = mesher(o);
     mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    t = pkm::joints::joint_contact_tangent(mesh, type, pkm::joints::ContactTangentOptions{});
+    pkm::joints::ContactTangentOptions to;
+    to.link = state.range(0) == 0 ? pkm::mesh::LinkLoad::compression : pkm::mesh::LinkLoad::tension;
+    t = pkm::joints::joint_contact_tangent(mesh, type, to);
   }
   state.counters["mesh_s"] = mesh_s;
   double tangent_s = 0.0;
@@ -162,8 +165,8 @@ void BM_RevoluteJointContactTangent(benchmark::State& state) {
   run_tangent(state, pkm::casefile::revolute_at_level(spec(), 0), pkm::mesh::mesh_revolute_joint,
               pkm::mesh::JointType::revolute);
 }
-BENCHMARK(BM_SphericalJointContactTangent)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_RevoluteJointContactTangent)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SphericalJointContactTangent)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_RevoluteJointContactTangent)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 
