@@ -59,6 +59,10 @@ echo "== pkmfem compare cases/default.toml with the joints as their bonded solid
 echo "   joint-solid springs, bonded joint solids and consistent_joint_solids steps)"
 ./build/apps/pkmfem compare cases/default.toml --set 'fe.joint_springs="bonded_solids"' \
   --superelement-cache "$out/superelements" --out "$out/joint_solids" | tee "$out/compare_joint_solids.txt"
+echo "== pkmfem compare cases/default.toml with the joints as their contact tangents (250 N, the link in compression:"
+echo "   the chain's contact step, measured from the bonded joint solids)"
+./build/apps/pkmfem compare cases/default.toml --set 'fe.joint_springs="contact_tangent_solids"' \
+  --superelement-cache "$out/superelements" --out "$out/contact_joint_solids" | tee "$out/compare_contact_joint_solids.txt"
 
 echo "== pkmfem batch: a 9 x 17 grid over the sub-workspace of Eq. 44 (Fig. 8), then pkmfem report"
 echo "   (the reduced solid leg drawn as the full solid at poses 0, 76 (the grid centre) and 152)"
