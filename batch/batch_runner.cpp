@@ -44,6 +44,18 @@ json make_study_json(const casefile::CaseFile& c, const std::vector<StudyPose>& 
     list.push_back({{"set", p.set}, {"index", p.index}, {"i1", p.i1}, {"i2", p.i2}, {"key", p.key}});
   std::vector<std::string> models;
   for (const auto m : c.study->models) models.emplace_back(to_string(m));
+  json fe_options = {{"beam_theory", casefile::to_string(c.fe.beam_theory)},
+                     {"elements_per_link", c.fe.elements_per_link},
+                     {"joint_springs", mesh::to_string(c.fe.joint_springs)},
+                     {"poisson_ratio", c.fe.poisson_ratio}};
+  if (c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
+    // The load state the joints' contact tangents belong to (pipeline/joint_solids.hpp).
+    fe_options["joint_contact"] = {{"link_load", mesh::name(c.fe.joint_contact_link_load)},
+                                   {"preload_n", c.joints.contact.preload_n},
+                                   {"clearance_m", c.joints.contact.clearance_m},
+                                   {"penalty_factor", c.joints.contact.penalty_factor},
+                                   {"level", c.joints.contact.level}};
+  }
   return {{"case_hash", hex64(c.study->content_hash)},
           {"case_name", c.name},
           {"case_path", c.path},
@@ -60,11 +72,7 @@ json make_study_json(const casefile::CaseFile& c, const std::vector<StudyPose>& 
             {"homogenisation", analytic::to_string(c.analytic.homogenisation)},
             {"link_section", analytic::to_string(c.analytic.section)},
             {"characteristic_length_m", c.analytic.characteristic_length_m}}},
-          {"fe_options",
-           {{"beam_theory", casefile::to_string(c.fe.beam_theory)},
-            {"elements_per_link", c.fe.elements_per_link},
-            {"joint_springs", mesh::to_string(c.fe.joint_springs)},
-            {"poisson_ratio", c.fe.poisson_ratio}}},
+          {"fe_options", fe_options},
           {"program", "pkmfem"},
 #ifdef PKMFEM_VERSION
           {"version", PKMFEM_VERSION},

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/stopwatch.hpp"
 #include "fem/error.hpp"
@@ -17,6 +19,8 @@ namespace {
 // The length that turns a force increment into a moment increment for the rotational DOFs:
 // the joints' size (only the set's retention depends on it; the response is linear on a set).
 constexpr double kMomentArmM = 0.01;
+// The largest asymmetry of the frozen-set compliance accepted (FrozenSetTangent::asymmetry).
+constexpr double kAsymmetryBar = 1e-6;
 
 core::Vector6 unit_load(int dof, double size) {
   core::Vector6 f = core::Vector6::Zero();
@@ -70,6 +74,19 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec
   const Eigen::VectorXd u0 = reference_displacement(s0);
   t.paired_nodes = s0.nodes.size();
   for (char a : set0) t.active_nodes += a != 0 ? 1 : 0;
+  const std::string where = fmt::format("joint contact tangent at {:g} N along ({:g}, {:g}, {:g})", preload_n,
+                                        t.preload_direction.x(), t.preload_direction.y(), t.preload_direction.z());
+  // The contact, not the stabilising spring, must carry the preload (as joint_contact_curves
+  // requires): the spring's share k d.u of the load along d.
+  double along = 0.0;
+  for (std::size_t i = 0; i < t.dofs.size(); ++i)
+    if (t.dofs[i] < 3) along += t.preload_direction(t.dofs[i]) * u0(static_cast<Eigen::Index>(i));
+  if (t.active_nodes == 0 || !(spring * along < 0.5 * preload_n)) {
+    throw fem::ContactError(fmt::format(
+        "{}: the contact cannot carry the preload: {} of {} paired nodes in contact, the weak stabilising spring "
+        "({:g} N/m) carries {:.4g} N of it",
+        where, t.active_nodes, t.paired_nodes, spring, spring * along));
+  }
 
   const auto n = static_cast<Eigen::Index>(t.dofs.size());
   Eigen::MatrixXd compliance(n, n);
@@ -86,10 +103,9 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec
     if (kept) break;
     if (attempt == 4) {
       throw fem::ContactError(fmt::format(
-          "joint contact tangent at {:g} N along ({:g}, {:g}, {:g}): the active set ({} of {} paired nodes) changes "
-          "under every load increment down to {:g} of the preload: nodes at the edge of contact, no tangent",
-          preload_n, t.preload_direction.x(), t.preload_direction.y(), t.preload_direction.z(), t.active_nodes,
-          t.paired_nodes, fraction));
+          "{}: the active set ({} of {} paired nodes) changes under every load increment down to {:g} of the preload: "
+          "nodes at the edge of contact, no tangent",
+          where, t.active_nodes, t.paired_nodes, fraction));
     }
     fraction /= 10.0;
   }
@@ -97,14 +113,30 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec
   // Columns for the rotational DOFs are per moment kMomentArmM * delta: rescale to per N m.
   for (Eigen::Index i = 0; i < n; ++i)
     if (t.dofs[static_cast<std::size_t>(i)] >= 3) compliance.col(i) /= kMomentArmM;
+  // Maxwell-Betti: on a kept set the compliance is symmetric to the solves' rounding; a set not
+  // truly kept, or a column in the wrong unit, is not. Measured entry by entry against the
+  // diagonal (the blocks are in m/N, 1/N and rad/(N m)).
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index k = 0; k < n; ++k)
+      t.asymmetry = std::max(t.asymmetry, std::abs(compliance(i, k) - compliance(k, i)) /
+                                              std::sqrt(std::abs(compliance(i, i) * compliance(k, k))));
+  if (!(t.asymmetry < kAsymmetryBar))
+    throw fem::FemError(
+        fmt::format("{}: the frozen-set compliance is not symmetric ({:.3g} of its diagonal)", where, t.asymmetry));
   compliance = 0.5 * (compliance + compliance.transpose()).eval();
   const Eigen::LLT<Eigen::MatrixXd> llt(compliance);
   if (llt.info() != Eigen::Success)
-    throw fem::FemError("joint contact tangent: the frozen-set compliance is not positive definite");
+    throw fem::FemError(fmt::format("{}: the frozen-set compliance is not positive definite", where));
   t.stiffness = llt.solve(Eigen::MatrixXd::Identity(n, n));
   for (Eigen::Index i = 0; i < n; ++i)
     t.stiffness(i, i) -= t.dofs[static_cast<std::size_t>(i)] < 3 ? spring : rotational_spring;
   t.stiffness = 0.5 * (t.stiffness + t.stiffness.transpose()).eval();
+  // Without the springs a direction that only they held has no stiffness left.
+  if (Eigen::LLT<Eigen::MatrixXd>(t.stiffness).info() != Eigen::Success)
+    throw fem::FemError(fmt::format(
+        "{}: without the stabilising springs the tangent is not positive definite (a direction the contact does not "
+        "hold)",
+        where));
   t.seconds = core::seconds_since(t0);
   return t;
 }

@@ -26,7 +26,7 @@
 // reference's response to a load increment is exactly linear: each column of the tangent
 // compliance is (u(F d + delta e_i) - u(F d)) / delta on the reference's free DOFs, the
 // increment solved from S and accepted only when the solution's active set is S (else delta is
-// divided by 10, up to four times; a set that changes under every increment has nodes at the
+// divided by 10, up to four times; moments are delta x 10 mm; a set that changes under every increment has nodes at the
 // edge of contact and no tangent: refused). The models' weak stabilising spring (k I on the
 // reference translations, joint_contact.hpp; and k (10 mm)^2 on the free tilts, which a
 // clearance leaves unheld too) is subtracted from the inverted compliance exactly.
@@ -60,11 +60,15 @@ struct FrozenSetTangent {
   fem::Vec3 preload_direction = fem::Vec3::Zero();
   std::size_t active_nodes = 0, paired_nodes = 0;
   double increment_fraction = 0.0;  ///< delta / F of the accepted increments
+  /// max |C_ik - C_ki| / sqrt(C_ii C_kk) of the tangent compliance before it is symmetrised
+  /// (reciprocity on the kept set: the solves' rounding; above 1e-6 refused)
+  double asymmetry = 0.0;
   double seconds = 0.0;
 };
-/// Throws fem::ContactError when the preload cannot be carried or no increment keeps the set,
-/// fem::FemError when the tangent is not positive definite, std::invalid_argument for a bad
-/// preload (not > 0 and finite).
+/// Throws fem::ContactError when the contact does not carry the preload (no node in contact, or
+/// the stabilising spring carrying half of it or more) or no increment keeps the set,
+/// fem::FemError when the compliance is not symmetric or the tangent, without the springs, not
+/// positive definite, std::invalid_argument for a bad preload (not > 0 and finite).
 [[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction,
                                                   double preload_n, fem::DofMask held_reference,
                                                   const JointContactOptions& options);

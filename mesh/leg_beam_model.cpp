@@ -149,7 +149,7 @@ int add_limb_around_link(LegFeModel& leg, const geometry::LimbFrame& f, int limb
     leg.part_names.push_back(name);
     return static_cast<int>(leg.part_names.size()) - 1;
   };
-  // A joint as its matrix (bonded_solids) between `a` and the link's node `b`, in the joint frame
+  // A joint as its matrix (uses_joint_matrices) between `a` and the link's node `b`, in the joint frame
   // at the pose, with the directions it holds rigidly coupled.
   auto joint_matrix = [&](JointType type, fem::NodeId a, fem::NodeId b, const core::Matrix6& k, fem::DofMask rigid) {
     const fem::Mat3 frame = joint_frame_in_leg(type, f.link_axis, f.r_joint_axis);

@@ -57,7 +57,7 @@ struct LegFeProperties {
   fem::DofMask r_joint_rigid = 0;
 };
 void validate(const LegFeProperties& p);
-/// Throws fem::InputError unless the joint matrices bonded_solids needs are symmetric positive
+/// Throws fem::InputError unless the joint matrices (uses_joint_matrices) are symmetric positive
 /// semidefinite, zero exactly at the joints' freedoms and rigid directions, the freedoms not
 /// rigid, and with a positive diagonal elsewhere.
 void validate_joint_matrices(const LegFeProperties& p);

@@ -127,6 +127,19 @@ void append_joint_steps(std::vector<ChainStep>& chain, const casefile::CaseFile&
                    analytic::evaluate_stiffness(fed, state).stiffness.k});
 }
 
+// The consistent model fed the joints' contact tangents, measured from the FE leg with them.
+ChainStep consistent_contact_step(const casefile::CaseFile& c, const geometry::LegState& state) {
+  const auto fed = consistent_with_joint_solids(c, case_contact_tangent_solids(c));
+  return {"consistent_contact_joint_solids",
+          fmt::format("the consistent model fed the contact tangents: Ksp = {:.4g} and Krp = {:.4g} N/m along the "
+                      "link, Kc in series with their compliance across the limb plane (translations {:.4g} m/N, the "
+                      "R joint's tilt clamp {:.4g} rad/(N m); the contact tangent has no force-tilt coupling)",
+                      fed.s_joint_stiffness_n_per_m, fed.r_joint_stiffness_n_per_m,
+                      fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m),
+          {},
+          analytic::evaluate_stiffness(fed, state).stiffness.k};
+}
+
 }  // namespace
 
 std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state) {
@@ -163,7 +176,10 @@ std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geome
   for (std::size_t i = 0; i < legs.size(); ++i) chain.push_back(std::move(fe_chain[i]));
   if (joint_solids)
     append_joint_steps(chain, c, state, paper, all_springs, joints_base, std::move(fe_chain[legs.size()]));
-  if (contact) chain.push_back(std::move(fe_chain.back()));
+  if (contact) {
+    chain.push_back(std::move(fe_chain.back()));
+    chain.push_back(consistent_contact_step(c, state));
+  }
   return chain;
 }
 

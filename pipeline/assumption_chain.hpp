@@ -26,8 +26,8 @@ struct ChainStep {
 /// joint_springs is bonded_solids or contact_tangent_solids, from the Timoshenko beam leg with all springs) the same
 /// with Ksp and Krp the bonded joint solids' along-link values -> FE Timoshenko with the joints as their bonded solids
 /// -> the consistent model fed with the joint solids -> (when joint_springs is contact_tangent_solids, from the bonded
-/// joint solids' leg) the joints as their contact tangents. Uses the case's [physical], [analytic] (reference point,
-/// homogenisation, section) and [fe] (elements, Poisson ratio).
+/// joint solids' leg) the joints as their contact tangents -> the consistent model fed them. Uses the case's
+/// [physical], [analytic] (reference point, homogenisation, section) and [fe] (elements, Poisson ratio).
 [[nodiscard]] std::vector<ChainStep> assumption_chain(const casefile::CaseFile& c, const geometry::LegState& state);
 
 }  // namespace pkm::pipeline

@@ -2,14 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <map>
-#include <mutex>
 #include <string>
-#include <utility>
 
 #include "casefile/case_error.hpp"
+#include "fem/error.hpp"
 #include "joints/contact_tangent.hpp"
 #include "mesh/joint_superelement.hpp"
+#include "pipeline/contact_tangent_cache.hpp"
 #include "pipeline/superelement_store.hpp"
 
 namespace pkm::pipeline {
@@ -29,6 +28,10 @@ core::Matrix6 record_matrix(const casefile::CaseFile& c, mesh::JointType joint) 
   throw casefile::CaseError(fmt::format("{}: the joint stiffness file {} has no [matrices.{}]", c.path,
                                         c.joint_stiffness_file, mesh::name(joint)));
 }
+
+// Raised whenever joints/contact_tangent.cpp or the contact models change what a tangent is, so
+// that a stored tangent of another pkmfem is not reused.
+constexpr int kContactTangentRevision = 1;
 
 }  // namespace
 
@@ -75,20 +78,6 @@ analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& 
   return k;
 }
 
-namespace {
-
-// The contact tangents already computed in this process, by their inputs' text.
-struct TangentCache {
-  std::mutex mutex;
-  std::map<std::string, std::pair<core::Matrix6, core::Matrix6>> matrices;
-};
-TangentCache& tangent_cache() {
-  static TangentCache cache;
-  return cache;
-}
-
-}  // namespace
-
 JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
   const int level = c.joints.contact.level;
   mesh::JointBody s, r;
@@ -102,26 +91,27 @@ JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
   o.contact.clearance_m = c.joints.contact.clearance_m;
   o.contact.penalty_factor = c.joints.contact.penalty_factor;
   const std::string key = fmt::format(
-      "{} | {} | preload {:.17g} N, link in {}, clearance {:.17g} m, penalty factor {:.17g}, tolerance {:.17g} m, "
+      "contact tangent revision {}; {} | {} | preload {:.17g} N, link in {}, clearance {:.17g} m, penalty factor "
+      "{:.17g}, tolerance {:.17g} m, "
       "{} iterations",
-      mesh::identity(s), mesh::identity(r), o.preload_n, mesh::name(o.link), o.contact.clearance_m,
-      o.contact.penalty_factor, o.contact.penetration_tolerance_m, o.contact.max_iterations);
-  TangentCache& cache = tangent_cache();
-  std::pair<core::Matrix6, core::Matrix6> m;
-  {
-    // Held while computing: a batch's threads wait for the one that computes (Gmsh is
-    // process-global, and the joints are computed once).
-    const std::lock_guard<std::mutex> lock(cache.mutex);
-    if (const auto it = cache.matrices.find(key); it != cache.matrices.end()) {
-      m = it->second;
-    } else {
-      m.first = joints::joint_contact_tangent(mesh::mesh_spherical_joint(s.spherical), mesh::JointType::spherical, o)
-                    .stiffness;
-      m.second =
-          joints::joint_contact_tangent(mesh::mesh_revolute_joint(r.revolute), mesh::JointType::revolute, o).stiffness;
-      cache.matrices.emplace(key, m);
+      kContactTangentRevision, mesh::identity(s), mesh::identity(r), o.preload_n, mesh::name(o.link),
+      o.contact.clearance_m, o.contact.penalty_factor, o.contact.penetration_tolerance_m, o.contact.max_iterations);
+  auto tangent = [&](const mesh::JointMesh& joint, mesh::JointType type) {
+    try {
+      return joints::joint_contact_tangent(joint, type, o).stiffness;
+    } catch (const fem::FemError& e) {  // the contact solver's, the tangent's: the inputs named
+      throw casefile::CaseError(fmt::format(
+          "{}: [fe] joint_springs = \"contact_tangent_solids\": the {}'s contact tangent with [joints.contact] "
+          "preload_n = {:g} N, clearance_um = {:g}, penalty_factor = {:g}, level = {} and [fe] "
+          "joint_contact_link_load = \"{}\": {}",
+          c.path, mesh::to_string(type), o.preload_n, o.contact.clearance_m * 1e6, o.contact.penalty_factor, level,
+          mesh::name(o.link), e.what()));
     }
-  }
+  };
+  const JointMatrixPair m = cached_contact_tangents(key, [&] {
+    return JointMatrixPair{tangent(mesh::mesh_spherical_joint(s.spherical), mesh::JointType::spherical),
+                           tangent(mesh::mesh_revolute_joint(r.revolute), mesh::JointType::revolute)};
+  });
   JointSolids j;
   j.s_matrix = m.first;
   j.r_matrix = m.second;

@@ -1,5 +1,6 @@
 #pragma once
-// The case's joint solids for the leg's `bonded_solids` joints: the [joints] S and R solids
+// The case's joint solids for the leg's `bonded_solids` joints (and, below, the contact tangents
+// of `contact_tangent_solids`): the [joints] S and R solids
 // (level 0: the [joints.mesh] sizes) condensed into joint superelements once per process and
 // folder (pipeline/superelement_store.hpp), and their stiffness in the constrained directions
 // (mesh/joint_superelement.hpp); or, with [fe] joint_matrices = "joint_stiffness_file", the
@@ -35,8 +36,10 @@ struct JointSolids {
 /// at the [joints.contact] level, their frictionless contact tangents (joints/contact_tangent.hpp)
 /// at [joints.contact] preload_n along the link in [fe] joint_contact_link_load (the R thrust
 /// face closed at the same load), with [joints.contact] clearance_um and penalty_factor. Computed
-/// once per process for each set of these inputs (a few contact solves per joint at the default
-/// meshes); no superelement. Throws what meshing and the contact solver throw.
+/// once for each set of these inputs (a few contact solves per joint at the default meshes) and
+/// kept in memory and in the superelement folder (pipeline/contact_tangent_cache.hpp); no
+/// superelement. Throws what meshing throws, and casefile::CaseError naming the keys when the
+/// contact does not carry the preload or gives no tangent.
 [[nodiscard]] JointSolids case_contact_tangent_solids(const casefile::CaseFile& c);
 
 /// The case's joints for a representation that uses joint matrices (mesh::uses_joint_matrices):

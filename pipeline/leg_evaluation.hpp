@@ -17,8 +17,8 @@ namespace pkm::pipeline {
 [[nodiscard]] mesh::LegFeProperties fe_properties(const casefile::CaseFile& c);
 
 /// What the leg of `fe` is built from: fe_properties with fe's Poisson ratio and, for
-/// bonded_solids joints, the case's joint matrices (pipeline/joint_solids.hpp: built once per
-/// process, then cached).
+/// joints given as matrices (bonded_solids, contact_tangent_solids), the case's joint matrices
+/// (pipeline/joint_solids.hpp: built once per process, then cached).
 [[nodiscard]] mesh::LegFeProperties leg_properties(const casefile::CaseFile& c, const casefile::FeSpec& fe);
 
 /// The beam leg's options of a case's [fe] (theory, elements, joint springs), the wrench at

@@ -61,3 +61,6 @@ if(PKM_CHROMIUM)
 else()
   message(STATUS "Browser check: not registered (no chromium: apt-get install chromium, scripts/install-deps.sh)")
 endif()
+# slow: compare with the joints as their contact tangents (coarse joints), the tangents' cache
+pkm_add_test(NAME contact_joints_cli_tests SOURCES contact_joints_cli_test.cpp LIBS nlohmann_json::nlohmann_json
+             LABELS slow RUNS_PKMFEM)

@@ -12,8 +12,10 @@
 #include <Eigen/Eigenvalues>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "fem/contact/contact.hpp"
 #include "fem/static_analysis.hpp"
 #include "joints/contact_tangent.hpp"
 
@@ -76,11 +78,11 @@ TEST(ContactTangent, SphericalIsTheCurvesTangentAlongTheLinkAndBelowTheBondedJoi
               t.parts[0].paired_nodes);
   for (int i = 0; i < 3; ++i)
     std::printf("  %.6e %.6e %.6e\n", t.stiffness(i, 0), t.stiffness(i, 1), t.stiffness(i, 2));
-  // The freedoms (rotations) carry nothing; the translations are symmetric positive definite.
-  EXPECT_EQ(t.stiffness.bottomRows<3>().norm(), 0.0);
-  EXPECT_EQ(t.stiffness.rightCols<3>().norm(), 0.0);
+  // Reciprocity on the kept set: the compliance's columns, each from its own increment, form a
+  // symmetric matrix before it is symmetrised.
+  std::printf("asymmetry of the compliance: %.3e\n", t.parts[0].asymmetry);
+  EXPECT_LT(t.parts[0].asymmetry, 1e-8);
   const Eigen::Matrix3d ktt = t.stiffness.topLeftCorner<3, 3>();
-  EXPECT_EQ((ktt - ktt.transpose()).norm(), 0.0);
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(ktt).eigenvalues().minCoeff(), 0.0);
 
   const double from_curve = curve_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, o.contact);
@@ -105,10 +107,12 @@ TEST(ContactTangent, RevoluteRadialAndThrustAreTheCurvesTangentsAndTheRadialPart
     for (int k = 0; k < 6; ++k) std::printf(" %+.4e", t.stiffness(i, k));
     std::printf("\n");
   }
-  // ry (the spin) is the freedom; uy (the thrust model) couples with nothing.
-  EXPECT_EQ(t.stiffness.row(4).norm(), 0.0);
-  EXPECT_EQ(t.stiffness.col(4).norm(), 0.0);
-  EXPECT_EQ(t.stiffness.row(1).norm(), t.stiffness(1, 1));
+  // Reciprocity on the kept sets, the free tilts' columns (moment increments) against the
+  // translations' (force increments) included.
+  for (const auto& part : t.parts) {
+    std::printf("asymmetry of the compliance over %zu DOFs: %.3e\n", part.dofs.size(), part.asymmetry);
+    EXPECT_LT(part.asymmetry, 1e-8);
+  }
   EXPECT_GT(t.stiffness(1, 1), 0.0);
   const std::vector<int> radial{0, 2, 3, 5};
   const Eigen::MatrixXd kr = sub(t.stiffness, radial);
@@ -142,6 +146,22 @@ TEST(ContactTangent, ABadPreloadIsRefused) {
   }
   EXPECT_THROW((void)joint_contact_tangent(j, mesh::JointType::revolute, ContactTangentOptions{}),
                std::invalid_argument);
+}
+
+// A ball pulled out of an open socket (its rim below the centre): no contact carries the
+// preload, whatever holds the ball numerically.
+TEST(ContactTangent, ABallPulledOutOfAnOpenSocketHasNoTangent) {
+  mesh::SphericalJointOptions open = coarse_spherical();
+  open.housing_top_m = -1.0e-3;
+  const mesh::JointMesh j = mesh::mesh_spherical_joint(open);
+  ContactTangentOptions o;
+  o.link = mesh::LinkLoad::tension;
+  try {
+    (void)joint_contact_tangent(j, mesh::JointType::spherical, o);
+    FAIL() << "a tangent for a ball pulled out of its socket";
+  } catch (const fem::ContactError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot carry"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
