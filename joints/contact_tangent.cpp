@@ -160,15 +160,18 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
   t.type = type;
   // Compression pushes the loaded part towards the mount: -z in both joint frames.
   const fem::Vec3 along_link(0.0, 0.0, o.link == mesh::LinkLoad::compression ? -1.0 : 1.0);
+  // The contact models' own held DOFs (joint_contact_layout), except the R bore's tilts: the
+  // bore's contact carries them, so they stay free.
+  auto held = [&](const fem::Vec3& d) { return joint_contact_layout(joint, d).held_reference; };
   if (type == mesh::JointType::spherical) {
-    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, fem::kRotations, o.contact));
+    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact));
     t.preload =
         fmt::format("ball in socket, link in {} at {:g} N; reference rotations held", mesh::name(o.link), o.preload_n);
   } else {
-    constexpr fem::DofMask slide_and_spin = 0b010010;  // uy, ry
-    constexpr fem::DofMask thrust_held = static_cast<fem::DofMask>(fem::kRotations | 0b101);
+    constexpr fem::DofMask tilts = 0b101000;                                           // rx, rz
+    const auto slide_and_spin = static_cast<fem::DofMask>(held(along_link) & ~tilts);  // uy, ry
     t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, slide_and_spin, o.contact));
-    t.parts.push_back(frozen_set_tangent(joint, fem::Vec3::UnitY(), o.preload_n, thrust_held, o.contact));
+    t.parts.push_back(frozen_set_tangent(joint, fem::Vec3::UnitY(), o.preload_n, held(fem::Vec3::UnitY()), o.contact));
     t.preload = fmt::format(
         "pin in eye bore, link in {} at {:g} N, reference uy and ry held (tilts carried by the bore); eye on the "
         "+y lug face at {:g} N along the pin, reference ux, uz and rotations held; uy uncoupled",

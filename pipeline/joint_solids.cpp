@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <string>
+#include <utility>
 
 #include "casefile/case_error.hpp"
 #include "fem/error.hpp"
@@ -33,29 +34,39 @@ core::Matrix6 record_matrix(const casefile::CaseFile& c, mesh::JointType joint) 
 // that a stored tangent of another pkmfem is not reused.
 constexpr int kContactTangentRevision = 1;
 
+// The joints given their matrices (joint frames), with the compliances the analytic variant
+// reads.
+JointSolids with_compliances(const core::Matrix6& s_matrix, const core::Matrix6& r_matrix) {
+  JointSolids j;
+  j.s_matrix = s_matrix;
+  j.r_matrix = r_matrix;
+  j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
+  j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
+  return j;
+}
+
+// The case's [joints] solid of `type` at refinement level `level`.
+mesh::JointBody joint_body(const casefile::CaseFile& c, mesh::JointType type, int level) {
+  mesh::JointBody b;
+  b.type = type;
+  if (type == mesh::JointType::spherical)
+    b.spherical = casefile::spherical_at_level(c.joints, level);
+  else
+    b.revolute = casefile::revolute_at_level(c.joints, level);
+  return b;
+}
+
 }  // namespace
 
 JointSolids case_joint_solids(const casefile::CaseFile& c) {
-  JointSolids j;
-  if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file) {
-    j.s_matrix = record_matrix(c, mesh::JointType::spherical);
-    j.r_matrix = record_matrix(c, mesh::JointType::revolute);
-    j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
-    j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
-    return j;
-  }
-  mesh::JointBody s;
-  s.type = mesh::JointType::spherical;
-  s.spherical = casefile::spherical_at_level(c.joints, 0);
-  mesh::JointBody r;
-  r.type = mesh::JointType::revolute;
-  r.revolute = casefile::revolute_at_level(c.joints, 0);
-  j.s_joint = superelement_cache().joint(s);
-  j.r_joint = superelement_cache().joint(r);
-  j.s_matrix = mesh::joint_stiffness_matrix(*j.s_joint, mesh::JointType::spherical);
-  j.r_matrix = mesh::joint_stiffness_matrix(*j.r_joint, mesh::JointType::revolute);
-  j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
-  j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
+  if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file)
+    return with_compliances(record_matrix(c, mesh::JointType::spherical), record_matrix(c, mesh::JointType::revolute));
+  auto s_joint = superelement_cache().joint(joint_body(c, mesh::JointType::spherical, 0));
+  auto r_joint = superelement_cache().joint(joint_body(c, mesh::JointType::revolute, 0));
+  JointSolids j = with_compliances(mesh::joint_stiffness_matrix(*s_joint, mesh::JointType::spherical),
+                                   mesh::joint_stiffness_matrix(*r_joint, mesh::JointType::revolute));
+  j.s_joint = std::move(s_joint);
+  j.r_joint = std::move(r_joint);
   return j;
 }
 
@@ -80,11 +91,8 @@ analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& 
 
 JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
   const int level = c.joints.contact.level;
-  mesh::JointBody s, r;
-  s.type = mesh::JointType::spherical;
-  s.spherical = casefile::spherical_at_level(c.joints, level);
-  r.type = mesh::JointType::revolute;
-  r.revolute = casefile::revolute_at_level(c.joints, level);
+  const mesh::JointBody s = joint_body(c, mesh::JointType::spherical, level);
+  const mesh::JointBody r = joint_body(c, mesh::JointType::revolute, level);
   joints::ContactTangentOptions o;
   o.preload_n = c.joints.contact.preload_n;
   o.link = c.fe.joint_contact_link_load;
@@ -112,12 +120,7 @@ JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
     return JointMatrixPair{tangent(mesh::mesh_spherical_joint(s.spherical), mesh::JointType::spherical),
                            tangent(mesh::mesh_revolute_joint(r.revolute), mesh::JointType::revolute)};
   });
-  JointSolids j;
-  j.s_matrix = m.first;
-  j.r_matrix = m.second;
-  j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
-  j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
-  return j;
+  return with_compliances(m.first, m.second);
 }
 
 JointSolids case_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation) {
