@@ -4,6 +4,7 @@
 // that [physical] joint_stiffness_file reads, a markdown report beside it with the paper
 // comparison and the change of K10, and VTK of the finest meshes' unit-load fields.
 #include <fmt/core.h>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,8 @@
 namespace pkm::apps {
 
 namespace {
+
+constexpr std::array<const char*, 6> kTangentDofNames{"ux", "uy", "uz", "rx", "ry", "rz"};
 
 struct JointsCliOptions {
   CaseOptions cases;
@@ -52,7 +55,8 @@ void register_joints_command(CLI::App& app) {
       "joint stiffness file to write (TOML; default joint_stiffness.toml); the report goes beside it (.md)");
   sub->add_option("--vtk", opts->vtk,
                   "write spherical_joint.vtu and revolute_joint.vtu (finest level) and the same joints as "
-                  "superelements, spherical_joint_superelement.vtu and revolute_joint_superelement.vtu, here");
+                  "superelements, spherical_joint_superelement.vtu and revolute_joint_superelement.vtu, here; with a "
+                  "contact interface also the contact fields and the contact tangents' unit-load fields");
   sub->add_option("--levels", opts->levels, "refinement levels (default: the case's [joints] levels, 3)")
       ->check(CLI::Range(1, 6));
   sub->callback([opts]() {
@@ -103,6 +107,28 @@ void register_joints_command(CLI::App& app) {
         s.files.push_back(path);
       }
       for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
+        for (const auto& t : j->tangents) {
+          if (!t.ok) continue;
+          for (std::size_t p = 0; p < t.tangent.parts.size(); ++p) {
+            const auto& part = t.tangent.parts[p];
+            std::vector<std::string> names(part.dofs.size());
+            for (std::size_t i = 0; i < names.size(); ++i)
+              names[i] = kTangentDofNames[static_cast<std::size_t>(part.dofs[i])];
+            const std::string model = j->joint == mesh::JointType::spherical ? "" : (p == 0 ? "radial_" : "axial_");
+            const std::string path =
+                (dir / fmt::format("{}_joint_tangent_{}{}.vtu", mesh::name(j->joint), model, mesh::name(t.link)))
+                    .string();
+            postproc::write_joint_tangent_vtu(
+                path, part.fields, names, j->tangent_part_names,
+                fmt::format("contact tangent, link in {} at the preload {:g} N, contact mesh level {}: the response "
+                            "to a unit load increment at the joint centre (1 N along ux, uy, uz; 1 N m about rx, "
+                            "rz) on the preload's active set, per unit load: displacement_m_<dof> m/N (m/(N m)), "
+                            "von_mises_Pa_<dof> and contact_pressure_Pa_<dof> Pa/N (Pa/(N m)); gap_m, "
+                            "contact_active, contact_paired the preload's; {}",
+                            mesh::name(t.link), c.joints.contact.preload_n, j->tangent_level, t.tangent.preload));
+            s.files.push_back(path);
+          }
+        }
         for (std::size_t k = 0; k < j->fields.size(); ++k) {
           const std::string name = j->curves[k].direction_name;
           const std::string path = (dir / fmt::format("{}_joint_contact_{}.vtu", mesh::name(j->joint), name)).string();

@@ -167,6 +167,67 @@ void add_contact(Document& d, const JointsReport& s) {
   }
 }
 
+// The constrained DOFs of a joint's matrices: S ux uy uz; R ux uy uz rx rz.
+std::vector<int> constrained_dofs(mesh::JointType joint) {
+  return joint == mesh::JointType::spherical ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 1, 2, 3, 5};
+}
+
+constexpr const char* kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+
+// The contact tangents (interface = "contact"): per joint, the diagonal of each load state's
+// tangent beside the bonded matrix's, and why a state has none.
+void add_contact_tangents(Document& d, const JointsReport& s) {
+  const auto& cs = s.c->joints.contact;
+  d.heading(2, "Contact tangents (the leg's contact_tangent_solids joints)");
+  d.paragraph({plain(fmt::format(
+      "The joints' frictionless contact tangent stiffness at the preload {:.6g} N along the link, with the link in "
+      "compression and in tension, on the contact mesh of level {} (the leg's), in the joint frame of the bonded "
+      "matrices; written to the joint stiffness file as [contact_tangents.<joint>_<link load>]. Diagonal entries "
+      "in N/m (translations) and N m/rad (tilts); the bonded row is the file's [matrices.<joint>] (finest bonded "
+      "level {}). The S tangent holds the ball's rotations (a frictionless ball has no moment-free radial "
+      "stiffness), so its ux, uy can exceed the bonded matrix's, whose rotations are released.",
+      cs.preload_n, cs.level, s.file->levels - 1))});
+  for (const auto* j : {&s.x->spherical_contact, &s.x->revolute_contact}) {
+    d.heading(3, fmt::format("{} joint", mesh::name(j->joint)));
+    const std::vector<int> dofs = constrained_dofs(j->joint);
+    DocTable t{{{"state", "", false}}, {}, {}};
+    for (int k : dofs) t.columns.push_back({kDofNames[k], "", true});
+    t.columns.push_back({"in contact / paired", "", false});
+    t.columns.push_back({"s", "", true});
+    // Rows of fixed width: the state, the diagonal entries, the contact counts, the seconds.
+    const std::size_t width = dofs.size() + 3;
+    for (const auto& m : s.file->matrices) {
+      if (m.joint != j->joint) continue;
+      std::vector<std::string> row(width);
+      row[0] = "bonded";
+      for (std::size_t k = 0; k < dofs.size(); ++k)
+        row[k + 1] = fmt::format("{:.4e}", m.stiffness[static_cast<std::size_t>(7 * dofs[k])]);
+      t.rows.push_back(std::move(row));
+    }
+    std::vector<Inline> notes;
+    for (const auto& r : j->tangents) {
+      std::vector<std::string> row(width, "—");
+      row[0] = fmt::format("link in {}", mesh::name(r.link));
+      if (!r.ok) {
+        row[width - 2] = "none";
+        notes.push_back({plain(fmt::format("link in {}: no tangent: {}", mesh::name(r.link), r.error))});
+      } else {
+        for (std::size_t k = 0; k < dofs.size(); ++k)
+          row[k + 1] = fmt::format("{:.4e}", r.tangent.stiffness(dofs[k], dofs[k]));
+        std::string counts;
+        for (const auto& part : r.tangent.parts)
+          counts += fmt::format("{}{} / {}", counts.empty() ? "" : "; ", part.active_nodes, part.paired_nodes);
+        row[width - 2] = counts;
+        notes.push_back({plain(fmt::format("link in {}: {}", mesh::name(r.link), r.tangent.preload))});
+      }
+      row[width - 1] = fmt::format("{:.1f}", r.seconds);
+      t.rows.push_back(std::move(row));
+    }
+    d.table(std::move(t));
+    d.bullets(std::move(notes));
+  }
+}
+
 void add_paper(Document& d, const JointsReport& s) {
   const auto& f = *s.file;
   d.heading(2, "Against the paper (Table 2)");
@@ -226,7 +287,10 @@ Document joints_document(const JointsReport& s) {
                                  f.case_fnv1a64, f.pkmfem_version, f.interface_model, f.loading, f.levels,
                                  f.refinement_ratio))});
   add_convergence(d, s);
-  if (s.c->joints.contact.contact()) add_contact(d, s);
+  if (s.c->joints.contact.contact()) {
+    add_contact(d, s);
+    add_contact_tangents(d, s);
+  }
   add_paper(d, s);
   add_k10(d, s);
   d.heading(2, "Files");
@@ -278,7 +342,29 @@ nlohmann::json contact_json(const JointsReport& s) {
                         {"bonded_ge_contact", c.bonded_n_per_m >= k},
                         {"seconds", c.seconds}});
     }
+    json tangents = json::array();
+    for (const auto& r : j->tangents) {
+      json parts = json::array();
+      for (const auto& part : r.tangent.parts) {
+        parts.push_back({{"dofs", part.dofs},
+                         {"active_nodes", part.active_nodes},
+                         {"paired_nodes", part.paired_nodes},
+                         {"increment_fraction", part.increment_fraction},
+                         {"asymmetry", part.asymmetry},
+                         {"seconds", part.seconds}});
+      }
+      tangents.push_back({{"link_load", mesh::name(r.link)},
+                          {"preload_n", cs.preload_n},
+                          {"level", j->tangent_level},
+                          {"ok", r.ok},
+                          {"error", r.ok ? json(nullptr) : json(r.error)},
+                          {"models", r.ok ? json(r.tangent.preload) : json(nullptr)},
+                          {"stiffness", r.ok ? postproc::matrix_json(r.tangent.stiffness) : json(nullptr)},
+                          {"parts", parts},
+                          {"seconds", r.seconds}});
+    }
     joints.push_back({{"joint", mesh::name(j->joint)},
+                      {"contact_tangents", tangents},
                       {"level", j->level},
                       {"element_size_m", j->element_size_m},
                       {"interface_element_size_m", j->interface_element_size_m},

@@ -50,11 +50,19 @@ json make_study_json(const casefile::CaseFile& c, const std::vector<StudyPose>& 
                      {"poisson_ratio", c.fe.poisson_ratio}};
   if (c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
     // The load state the joints' contact tangents belong to (pipeline/joint_solids.hpp).
-    fe_options["joint_contact"] = {{"link_load", mesh::name(c.fe.joint_contact_link_load)},
-                                   {"preload_n", c.joints.contact.preload_n},
-                                   {"clearance_m", c.joints.contact.clearance_m},
-                                   {"penalty_factor", c.joints.contact.penalty_factor},
-                                   {"level", c.joints.contact.level}};
+    // From a joint stiffness file: its tangents, at its preload.
+    if (!c.joint_contact_tangents.empty()) {
+      fe_options["joint_contact"] = {{"link_load", mesh::name(c.fe.joint_contact_link_load)},
+                                     {"preload_n", c.joint_contact_tangents.front().preload_n},
+                                     {"source", c.joint_stiffness_file}};
+    } else {
+      fe_options["joint_contact"] = {{"link_load", mesh::name(c.fe.joint_contact_link_load)},
+                                     {"preload_n", c.joints.contact.preload_n},
+                                     {"clearance_m", c.joints.contact.clearance_m},
+                                     {"penalty_factor", c.joints.contact.penalty_factor},
+                                     {"level", c.joints.contact.level},
+                                     {"source", "[joints]"}};
+    }
   }
   return {{"case_hash", hex64(c.study->content_hash)},
           {"case_name", c.name},

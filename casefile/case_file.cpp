@@ -178,17 +178,11 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (!pose) throw CaseError(fmt::format("{}: missing required table [pose]", origin));
   c.pose = parse_pose(*pose);
   if (auto ws = r.table("workspace")) c.workspace = parse_workspace(*ws, c.pose.configuration);
-  if (auto ph = r.table("physical")) c.physical = parse_physical(*ph, &c.joint_stiffness_file, &c.joint_matrices);
+  if (auto ph = r.table("physical"))
+    c.physical = parse_physical(*ph, &c.joint_stiffness_file, &c.joint_matrices, &c.joint_contact_tangents);
   if (auto an = r.table("analytic")) c.analytic = parse_analytic_options(*an);
   if (auto fe = r.table("fe")) c.fe = parse_fe(*fe);
   if (c.fe.joint_matrices == JointMatrixSource::joint_stiffness_file) {
-    if (c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
-      throw CaseError(
-          fmt::format("{}: [fe] joint_matrices = \"joint_stiffness_file\" gives the bonded joints' matrices, but "
-                      "joint_springs = \"contact_tangent_solids\" takes the contact tangents of the [joints] solids: "
-                      "give joint_matrices = \"joints_section\" or joint_springs = \"bonded_solids\"",
-                      origin));
-    }
     if (c.joint_stiffness_file.empty()) {
       throw CaseError(
           fmt::format("{}: [fe] joint_matrices = \"joint_stiffness_file\" needs [physical] "
@@ -202,6 +196,30 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
                       "and [matrices.revolute] (written from version 4 on: run `pkmfem joints` again)",
                       origin, c.joint_stiffness_file));
     }
+    if (c.fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
+      // The tangents of the case's link load; the others are not used.
+      std::erase_if(c.joint_contact_tangents,
+                    [&](const JointContactTangentRecord& t) { return t.link != c.fe.joint_contact_link_load; });
+      if (c.joint_contact_tangents.size() != 2) {
+        throw CaseError(fmt::format(
+            "{}: [fe] joint_matrices = \"joint_stiffness_file\" with joint_springs = \"contact_tangent_solids\": {} "
+            "has no [contact_tangents] (written from version 5 on, with [joints.contact] interface = \"contact\": run "
+            "`pkmfem joints` with it)",
+            origin, c.joint_stiffness_file));
+      }
+      for (const auto& t : c.joint_contact_tangents) {
+        if (!t.has_tangent()) {
+          throw CaseError(fmt::format(
+              "{}: [fe] joint_matrices = \"joint_stiffness_file\", joint_springs = \"contact_tangent_solids\" and "
+              "joint_contact_link_load = \"{}\": {} [contact_tangents.{}] has no tangent: {}",
+              origin, mesh::name(t.link), c.joint_stiffness_file, contact_tangent_key(t.joint, t.link), t.no_tangent));
+        }
+      }
+    } else {
+      c.joint_contact_tangents.clear();
+    }
+  } else {
+    c.joint_contact_tangents.clear();
   }
   if (auto j = r.table("joints")) c.joints = parse_joints(*j);
   if (auto sens = r.table("sensitivity")) c.uncertainty = parse_sensitivity(*sens);
@@ -214,6 +232,8 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
     std::vector<double> folded{c.physical.s_joint_stiffness_n_per_m, c.physical.r_joint_stiffness_n_per_m};
     if (c.fe.joint_matrices == JointMatrixSource::joint_stiffness_file) {
       for (const auto& m : c.joint_matrices) folded.insert(folded.end(), m.stiffness.begin(), m.stiffness.end());
+      for (const auto& t : c.joint_contact_tangents)
+        folded.insert(folded.end(), t.stiffness.begin(), t.stiffness.end());
     }
     for (const double v : folded) {
       char bytes[sizeof(double)];

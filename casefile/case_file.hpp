@@ -50,10 +50,13 @@ struct CaseFile {
   analytic::PhysicalParameters physical;          ///< [physical] (Table 2); Table 2 when absent
   std::string joint_stiffness_file;               ///< [physical] joint_stiffness_file, resolved; empty: Ksp, Krp inline
   std::vector<JointMatrixRecord> joint_matrices;  ///< that file's [matrices] (version 4), for [fe] joint_matrices
-  analytic::ModelOptions analytic;                ///< [analytic]; analytic::default_options() when absent
-  FeSpec fe;                                      ///< [fe]; FeSpec{} defaults when absent
-  JointsSpec joints;                              ///< [joints] (the solid joint models); defaults when absent
-  std::optional<StudySpec> study;                 ///< [study] (casefile/study_spec.hpp); only batch runs need it
+  /// That file's [contact_tangents] (version 5, a contact interface), for [fe] joint_matrices with
+  /// joint_springs = "contact_tangent_solids".
+  std::vector<JointContactTangentRecord> joint_contact_tangents;
+  analytic::ModelOptions analytic;  ///< [analytic]; analytic::default_options() when absent
+  FeSpec fe;                        ///< [fe]; FeSpec{} defaults when absent
+  JointsSpec joints;                ///< [joints] (the solid joint models); defaults when absent
+  std::optional<StudySpec> study;   ///< [study] (casefile/study_spec.hpp); only batch runs need it
   std::optional<sensitivity::UncertaintySpec> uncertainty;  ///< [sensitivity] (docs/sensitivity.md)
 };
 

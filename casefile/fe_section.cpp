@@ -39,7 +39,8 @@ const char* to_string(JointMatrixSource s) noexcept {
 }
 
 std::string describe(const FeSpec& fe) {
-  const bool from_file = fe.joint_springs == mesh::JointRepresentation::bonded_solids &&
+  const bool from_file = (fe.joint_springs == mesh::JointRepresentation::bonded_solids ||
+                          fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) &&
                          fe.joint_matrices == JointMatrixSource::joint_stiffness_file;
   const std::string contact =
       fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids

@@ -43,9 +43,12 @@ enum class FeDiscretisation { beam, solid, solid_reduced };
 ///   hex_radial_divisions, hex_circumferential_divisions    (2, 16; hex20 sweep)
 ///   hex_axial_element_length_mm                            (2.0; hex20 axial layer length)
 ///   face_coupling = "rigid" | "distributing"               (rigid; tube end faces to joint nodes)
-/// Where the bonded_solids joints' matrices come from: the case's [joints] S and R solids
-/// condensed at level 0 (its [joints.mesh] sizes), or the [matrices] of the case's [physical]
-/// joint_stiffness_file (version 4: the finest level `pkmfem joints` ran).
+/// Where the joints' matrices come from: the case's [joints] S and R solids (bonded_solids:
+/// condensed at level 0, its [joints.mesh] sizes; contact_tangent_solids: their contact tangents
+/// at [joints.contact] level and preload_n), or the case's [physical] joint_stiffness_file
+/// (bonded_solids: its [matrices], version 4 on, the finest level `pkmfem joints` ran;
+/// contact_tangent_solids: its [contact_tangents] of joint_contact_link_load, version 5 on, at
+/// the file's preload and contact level).
 enum class JointMatrixSource { joints_section, joint_stiffness_file };
 [[nodiscard]] const char* to_string(JointMatrixSource s) noexcept;
 

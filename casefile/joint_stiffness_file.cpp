@@ -46,6 +46,20 @@ const char* joint_freedom_names(mesh::JointType joint) noexcept {
   return joint == mesh::JointType::spherical ? "rx ry rz" : "ry";
 }
 
+const std::vector<std::pair<mesh::JointType, mesh::LinkLoad>>& joint_contact_tangent_order() {
+  using J = mesh::JointType;
+  using L = mesh::LinkLoad;
+  static const std::vector<std::pair<J, L>> order{{J::spherical, L::compression},
+                                                  {J::spherical, L::tension},
+                                                  {J::revolute, L::compression},
+                                                  {J::revolute, L::tension}};
+  return order;
+}
+
+std::string contact_tangent_key(mesh::JointType joint, mesh::LinkLoad link) {
+  return fmt::format("{}_{}", mesh::name(joint), mesh::name(link));
+}
+
 std::string fnv1a64_hex(std::string_view bytes) {
   return core::hex64(core::fnv1a64(bytes));
 }
@@ -165,6 +179,23 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
         o << fmt::format("extrapolated = {}\n", k.extrapolated ? "true" : "false");
         o << fmt::format("value_n_per_m = {:.17g}  # {} at load_n, {}\n", k.value_n_per_m, mesh::name(c.stiffness),
                          k.extrapolated ? "Richardson over the contact levels" : "the finest contact level");
+      }
+      for (const auto& t : f.contact_tangents) {
+        o << fmt::format(
+            "\n[contact_tangents.{}]  # the contact tangent stiffness at the preload, freedoms released\n"
+            "link_load = {}\npreload_n = {:.17g}\nlevel = {}  # the contact mesh level\nframe = {}\nfreedoms = {}\n"
+            "models = {}\n",
+            contact_tangent_key(t.joint, t.link), quoted(mesh::name(t.link)), t.preload_n, t.level, quoted(t.frame),
+            quoted(t.freedoms), quoted(t.models));
+        if (!t.has_tangent()) {
+          o << "no_tangent = " << quoted(t.no_tangent) << '\n';
+          continue;
+        }
+        o << "active_nodes = " << int_array(t.active_nodes) << "  # per contact model, at the preload\n";
+        o << "paired_nodes = " << int_array(t.paired_nodes) << '\n';
+        o << "asymmetry = " << array(t.asymmetry) << "  # of each frozen-set compliance, of its diagonal\n";
+        o << "stiffness = " << array(t.stiffness)
+          << "  # 6 x 6 row-major, ux uy uz rx ry rz about the centre: N/m, N/rad, N m/rad\n";
       }
     }
   });

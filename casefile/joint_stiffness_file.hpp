@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fem/contact/load_step.hpp"
@@ -16,10 +17,11 @@
 namespace pkm::casefile {
 
 inline constexpr const char* kJointStiffnessFormat = "pkmfem-joint-stiffness";
-/// Written: 4; read: 1 (bonded only), 2 (adds [contact], without the R axial curve), 3
-/// (adds [contact.revolute_axial], the thrust-face curve, and allows it as a contact Krp) and 4
-/// (adds [matrices.spherical] and [matrices.revolute], the bonded joints' matrices).
-inline constexpr int kJointStiffnessVersion = 4;
+/// Written: 5; read: 1 (bonded only), 2 (adds [contact], without the R axial curve), 3
+/// (adds [contact.revolute_axial], the thrust-face curve, and allows it as a contact Krp), 4
+/// (adds [matrices.spherical] and [matrices.revolute], the bonded joints' matrices) and 5 (adds,
+/// with a contact interface, [contact_tangents.<joint>_<link load>], the contact tangents).
+inline constexpr int kJointStiffnessVersion = 5;
 
 /// [matrices.<joint>] (version 4): the bonded joint's stiffness in its constrained directions at
 /// the finest bonded level, in the joint frame, the joint's freedoms released (zero rows and
@@ -36,6 +38,31 @@ struct JointMatrixRecord {
   /// straight opposite the arm); S 0 (the stud along the housing's axis).
   double relative_angle_deg = 0.0;
   std::vector<double> stiffness;  ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad
+};
+
+/// [contact_tangents.<joint>_<compression|tension>] (version 5, contact interface only): the
+/// joint's frictionless contact tangent stiffness in its constrained directions at the preload,
+/// with the link in compression or in tension (joints/contact_tangent.hpp), in the joint frame of
+/// [matrices.<joint>], zero rows and columns at the freedoms; what the leg's
+/// contact_tangent_solids joints take with [fe] joint_matrices = "joint_stiffness_file". A
+/// load state without a tangent (the contact does not carry the preload, or the active set does
+/// not hold under an increment) keeps the reason instead of the matrix.
+struct JointContactTangentRecord {
+  mesh::JointType joint = mesh::JointType::spherical;
+  mesh::LinkLoad link = mesh::LinkLoad::compression;
+  double preload_n = 0.0;
+  int level = 0;  ///< the contact mesh level ([joints.contact] level, the leg's)
+  std::string frame;
+  std::string freedoms;
+  std::string models;  ///< the contact models and the preload, one line
+  /// With a tangent, per contact model (S: one; R: radial, axial): nodes in contact at the
+  /// preload, paired nodes, and the frozen-set compliance's asymmetry (reciprocity; below 1e-6
+  /// accepted).
+  std::vector<std::int64_t> active_nodes, paired_nodes;
+  std::vector<double> asymmetry;
+  std::string no_tangent;         ///< why there is none; empty when `stiffness` holds the tangent
+  std::vector<double> stiffness;  ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad; or empty
+  [[nodiscard]] bool has_tangent() const { return no_tangent.empty(); }
 };
 
 /// The freedoms' names of a joint ("rx ry rz" for the S joint, "ry" for the R joint).
@@ -131,7 +158,15 @@ struct JointStiffnessFile {
   JointContactSettings contact;                         ///< only when interface_model == "contact"
   std::vector<JointContactCurveRecord> contact_curves;  ///< joint_contact_direction_keys() order
   std::vector<JointMatrixRecord> matrices;              ///< version 4: spherical, revolute; empty before
+  /// Version 5 with a contact interface: spherical compression, tension, revolute compression,
+  /// tension (joint_contact_tangent_order()); empty otherwise.
+  std::vector<JointContactTangentRecord> contact_tangents;
 };
+
+/// The joints and link loads of [contact_tangents.*], in the file's order.
+[[nodiscard]] const std::vector<std::pair<mesh::JointType, mesh::LinkLoad>>& joint_contact_tangent_order();
+/// The table name of a contact tangent: "<joint>_<link load>" ("spherical_compression", ...).
+[[nodiscard]] std::string contact_tangent_key(mesh::JointType joint, mesh::LinkLoad link);
 
 /// The directions of both joints, in the file's [convergence.<joint>_<direction>] order.
 [[nodiscard]] const std::vector<mesh::JointDirection>& joint_direction_keys();

@@ -314,6 +314,56 @@ void read_contact(TableReader& r, JointStiffnessFile& f) {
   check_contact_values(f, r.file());
 }
 
+// [contact_tangents.<joint>_<link load>] (version 5 on, a contact interface only): each one
+// either a tangent (its models' contact counts, asymmetries and the 6 x 6) or the reason for
+// none; the preload is [contact] preload_n's, the level within the contact levels.
+void read_contact_tangents(TableReader& r, JointStiffnessFile& f) {
+  auto tt = required(r, "contact_tangents");
+  for (const auto& [joint, link] : joint_contact_tangent_order()) {
+    const std::string key = contact_tangent_key(joint, link);
+    auto t = tt.table(key);
+    if (!t) throw CaseError(fmt::format("{}: missing required table [contact_tangents.{}]", r.file(), key));
+    JointContactTangentRecord c;
+    c.joint = joint;
+    c.link = link;
+    c.preload_n = t->number("preload_n");
+    if (c.preload_n != f.contact.preload_n) {
+      throw CaseError(fmt::format("{}: value {} N differs from [contact] preload_n = {} N", t->where("preload_n"),
+                                  c.preload_n, f.contact.preload_n));
+    }
+    (void)t->string("link_load", {mesh::name(link)});
+    const int first = f.contact.level - f.contact.levels + 1;  // [joints.contact] level: the leg's
+    c.level = static_cast<int>(t->integer("level", first, first));
+    c.frame = t->string("frame");
+    c.freedoms = t->string("freedoms", {joint_freedom_names(joint)});
+    c.models = t->string("models");
+    if (const auto why = t->optional_string("no_tangent")) {
+      c.no_tangent = *why;
+      if (c.no_tangent.empty())
+        throw CaseError(fmt::format("{}: an empty reason; give the reason or the tangent", t->where("no_tangent")));
+    } else {
+      const std::size_t parts = joint == mesh::JointType::spherical ? 1 : 2;
+      for (double v : t->numbers("active_nodes", parts)) {
+        if (!(v >= 1.0 && v == std::floor(v)))
+          throw CaseError(fmt::format("{}: value {} is not a positive integer", t->where("active_nodes"), v));
+        c.active_nodes.push_back(static_cast<std::int64_t>(v));
+      }
+      c.paired_nodes = positive_counts(*t, "paired_nodes", parts);
+      c.asymmetry = t->numbers("asymmetry", parts);
+      for (double a : c.asymmetry) {
+        if (!(a >= 0.0 && a < 1e-6))
+          throw CaseError(fmt::format("{}: value {} is not in [0, 1e-6): a compliance that breaks reciprocity",
+                                      t->where("asymmetry"), a));
+      }
+      c.stiffness = t->numbers("stiffness", 36);
+      check_joint_matrix(*t, c.stiffness);
+    }
+    t->finish();
+    f.contact_tangents.push_back(std::move(c));
+  }
+  tt.finish();
+}
+
 }  // namespace
 
 JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
@@ -325,6 +375,7 @@ JointStiffnessFile read_joint_stiffness_file(const std::string& path) {
   read_convergence(r, f);
   if (f.version >= 4) read_matrices(r, f);
   if (f.interface_model == "contact") read_contact(r, f);
+  if (f.interface_model == "contact" && f.version >= 5) read_contact_tangents(r, f);
   r.finish();
   return f;
 }

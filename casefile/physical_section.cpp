@@ -11,7 +11,8 @@
 namespace pkm::casefile {
 
 analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file,
-                                            std::vector<JointMatrixRecord>* joint_matrices) {
+                                            std::vector<JointMatrixRecord>* joint_matrices,
+                                            std::vector<JointContactTangentRecord>* contact_tangents) {
   analytic::PhysicalParameters p;
   // Each input within the range of a real leg, checked where it enters (the case file and
   // --set alike), so that no derived quantity (a drive stiffness, a section, K) can overflow,
@@ -52,6 +53,7 @@ analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_st
     p.r_joint_stiffness_n_per_m = f.krp.value_n_per_m;
     if (joint_stiffness_file != nullptr) *joint_stiffness_file = resolved;
     if (joint_matrices != nullptr) *joint_matrices = f.matrices;
+    if (contact_tangents != nullptr) *contact_tangents = f.contact_tangents;
   } else {
     p.s_joint_stiffness_n_per_m = ranged("s_joint_stiffness_n_per_m", 1.0, 1e15, "N/m");
     p.r_joint_stiffness_n_per_m = ranged("r_joint_stiffness_n_per_m", 1.0, 1e15, "N/m");

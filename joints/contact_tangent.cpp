@@ -38,7 +38,7 @@ std::vector<char> active_set(const fem::ContactSolution& s) {
 }  // namespace
 
 FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction, double preload_n,
-                                    fem::DofMask held_reference, const JointContactOptions& options) {
+                                    fem::DofMask held_reference, const JointContactOptions& options, bool with_fields) {
   if (!(preload_n > 0.0) || !std::isfinite(preload_n))
     throw std::invalid_argument(
         fmt::format("joint contact tangent: the preload must be > 0 and finite, got {} N", preload_n));
@@ -90,15 +90,18 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec
 
   const auto n = static_cast<Eigen::Index>(t.dofs.size());
   Eigen::MatrixXd compliance(n, n);
+  std::vector<fem::ContactSolution> increments;  // the accepted columns' solutions, for the fields
   double fraction = 1e-2;
   for (int attempt = 0;; ++attempt) {
     bool kept = true;
+    increments.clear();
     for (Eigen::Index i = 0; i < n && kept; ++i) {
       const double delta = fraction * preload_n;
       const core::Vector6 load = preload + unit_load(t.dofs[static_cast<std::size_t>(i)], delta);
-      const fem::ContactSolution s = problem.solve(fem::LoadCase{"increment", {{ref, load}}}, set0);
+      fem::ContactSolution s = problem.solve(fem::LoadCase{"increment", {{ref, load}}}, set0);
       kept = active_set(s) == set0;
       compliance.col(i) = (reference_displacement(s) - u0) / delta;
+      if (with_fields) increments.push_back(std::move(s));
     }
     if (kept) break;
     if (attempt == 4) {
@@ -110,6 +113,16 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec
     fraction /= 10.0;
   }
   t.increment_fraction = fraction;
+  // The fields per unit load: the increment over its size (delta N, or delta x kMomentArmM N m).
+  for (std::size_t i = 0; i < increments.size(); ++i) {
+    const int dof = t.dofs[i];
+    const double size = fraction * preload_n * (dof < 3 ? 1.0 : kMomentArmM);
+    fem::ContactSolution unit = s0;
+    unit.displacement = (increments[i].displacement - s0.displacement) / size;
+    for (std::size_t k = 0; k < unit.nodes.size(); ++k)
+      unit.nodes[k].pressure_pa = (increments[i].nodes[k].pressure_pa - s0.nodes[k].pressure_pa) / size;
+    t.fields.push_back(contact_solution_fields(model, dofs, unit, 1.0, fem::Vec3::Unit(dof % 3), joint));
+  }
   // Columns for the rotational DOFs are per moment kMomentArmM * delta: rescale to per N m.
   for (Eigen::Index i = 0; i < n; ++i)
     if (t.dofs[static_cast<std::size_t>(i)] >= 3) compliance.col(i) /= kMomentArmM;
@@ -164,14 +177,15 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
   // bore's contact carries them, so they stay free.
   auto held = [&](const fem::Vec3& d) { return joint_contact_layout(joint, d).held_reference; };
   if (type == mesh::JointType::spherical) {
-    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact));
+    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact, o.with_fields));
     t.preload =
         fmt::format("ball in socket, link in {} at {:g} N; reference rotations held", mesh::name(o.link), o.preload_n);
   } else {
     constexpr fem::DofMask tilts = 0b101000;                                           // rx, rz
     const auto slide_and_spin = static_cast<fem::DofMask>(held(along_link) & ~tilts);  // uy, ry
-    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, slide_and_spin, o.contact));
-    t.parts.push_back(frozen_set_tangent(joint, fem::Vec3::UnitY(), o.preload_n, held(fem::Vec3::UnitY()), o.contact));
+    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, slide_and_spin, o.contact, o.with_fields));
+    t.parts.push_back(
+        frozen_set_tangent(joint, fem::Vec3::UnitY(), o.preload_n, held(fem::Vec3::UnitY()), o.contact, o.with_fields));
     t.preload = fmt::format(
         "pin in eye bore, link in {} at {:g} N, reference uy and ry held (tilts carried by the bore); eye on the "
         "+y lug face at {:g} N along the pin, reference ux, uz and rotations held; uy uncoupled",

@@ -49,6 +49,7 @@ struct ContactTangentOptions {
   double preload_n = 250.0;                           ///< F, > 0 and finite
   mesh::LinkLoad link = mesh::LinkLoad::compression;  ///< the link's axial force at the preload
   JointContactOptions contact;
+  bool with_fields = false;  ///< keep each part's unit-load increment fields (FrozenSetTangent::fields)
 };
 
 /// The tangent of one contact model at the preload F d, with the active set frozen, over the
@@ -64,6 +65,11 @@ struct FrozenSetTangent {
   /// (reciprocity on the kept set: the solves' rounding; above 1e-6 refused)
   double asymmetry = 0.0;
   double seconds = 0.0;
+  /// When asked for: per DOF of `dofs`, the solid's response to a unit load increment there (1 N,
+  /// or 1 N m for a rotation) on the frozen set: displacement_m per N, von_mises_pa of the
+  /// incremental stress and contact_pressure_pa of the pressure increment, per unit load; gap_m,
+  /// active and paired those of the preload's state. load_n = 1, direction the DOF's axis.
+  std::vector<JointContactFields> fields;
 };
 /// Throws fem::ContactError when the contact does not carry the preload (no node in contact, or
 /// the stabilising spring carrying half of it or more) or no increment keeps the set,
@@ -71,7 +77,7 @@ struct FrozenSetTangent {
 /// positive definite, std::invalid_argument for a bad preload (not > 0 and finite).
 [[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction,
                                                   double preload_n, fem::DofMask held_reference,
-                                                  const JointContactOptions& options);
+                                                  const JointContactOptions& options, bool with_fields = false);
 
 struct JointContactTangent {
   mesh::JointType type = mesh::JointType::spherical;

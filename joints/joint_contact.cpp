@@ -232,8 +232,11 @@ void check_loads(const std::vector<double>& loads_n) {
   }
 }
 
-JointContactFields fields_of(const JointContactModel& c, const fem::DofMap& dofs, const fem::ContactSolution& s,
-                             double load, const fem::Vec3& d, const mesh::JointMesh& joint) {
+}  // namespace
+
+JointContactFields contact_solution_fields(const JointContactModel& c, const fem::DofMap& dofs,
+                                           const fem::ContactSolution& s, double load, const fem::Vec3& d,
+                                           const mesh::JointMesh& joint) {
   JointContactFields f;
   f.load_n = load;
   f.direction = d;
@@ -263,8 +266,6 @@ JointContactFields fields_of(const JointContactModel& c, const fem::DofMap& dofs
   }
   return f;
 }
-
-}  // namespace
 
 namespace {
 // Each paired node takes the status of the nearest point of `from` (brute force: a few
@@ -429,7 +430,7 @@ std::vector<JointContactCurve> joint_contact_curves(const mesh::JointMesh& joint
                     where, problem_clearance);
       curve.steps.push_back(st);
       if (fields != nullptr && static_cast<int>(i) == fields_step)
-        fields->push_back(fields_of(*model, *dofs, s, f, d, joint));
+        fields->push_back(contact_solution_fields(*model, *dofs, s, f, d, joint));
     }
     curve.seconds = seconds_since(t0);
     if (on_curve) on_curve(curve);

@@ -145,6 +145,13 @@ struct JointContactFields {
   std::vector<std::int32_t> active, paired;
 };
 
+/// The fields of a solution `s` of the contact model `c` (of `joint`, DOFs `dofs`) at the load
+/// `load_n` along `direction`; the pressure, gap and status of its paired nodes as `s` gives
+/// them (a difference of two solutions gives the increments).
+[[nodiscard]] JointContactFields contact_solution_fields(const JointContactModel& c, const fem::DofMap& dofs,
+                                                         const fem::ContactSolution& s, double load_n,
+                                                         const fem::Vec3& direction, const mesh::JointMesh& joint);
+
 /// The contact status of the paired slave nodes after one load step, as points (reference
 /// positions): a solve of the same joint on another mesh can start its active set from it
 /// (each paired node takes the status of the nearest point): a warm start across meshes.

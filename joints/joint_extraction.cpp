@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "core/units.hpp"
+#include "fem/error.hpp"
 #include "fem/richardson.hpp"
 #include "mesh/joint_superelement.hpp"
 
@@ -174,6 +175,35 @@ JointContactResult run_contact(mesh::JointType joint, const casefile::JointsSpec
     }
   }
   for (auto& cv : r.convergence) finish_convergence(cv, spec.refinement_ratio);
+  // The contact tangents on the leg's contact mesh ([joints.contact] level, the first level).
+  r.tangent_level = cs.level;
+  const mesh::JointMesh tangent_mesh = cs.levels == 1 ? mesh::JointMesh{} : mesher(options_at(cs.level));
+  const mesh::JointMesh& tm = cs.levels == 1 ? r.mesh : tangent_mesh;
+  r.tangent_part_names = tm.part_names;
+  for (const auto link : {mesh::LinkLoad::compression, mesh::LinkLoad::tension}) {
+    JointContactTangentResult t;
+    t.link = link;
+    ContactTangentOptions to;
+    to.preload_n = cs.preload_n;
+    to.link = link;
+    to.contact = co;
+    to.with_fields = with_fields;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      t.tangent = joint_contact_tangent(tm, joint, to);
+      t.ok = true;
+    } catch (const fem::FemError& e) {  // no tangent in this load state: recorded, the others go on
+      t.error = e.what();
+    }
+    t.seconds = seconds_since(t0);
+    if (progress) {
+      progress(t.ok ? fmt::format("{} joint, contact tangent at level {}, link in {} at {:g} N: {:.1f} s", name,
+                                  cs.level, mesh::name(link), cs.preload_n, t.seconds)
+                    : fmt::format("{} joint, contact tangent at level {}, link in {} at {:g} N: none ({})", name,
+                                  cs.level, mesh::name(link), cs.preload_n, t.error));
+    }
+    r.tangents.push_back(std::move(t));
+  }
   for (const auto& c : r.curves) {  // one line per distinct layout (the R joint: radial, axial)
     if (r.free_modes.find(c.free_modes) == std::string::npos)
       r.free_modes += (r.free_modes.empty() ? "" : "; ") + c.free_modes;
@@ -246,6 +276,15 @@ const casefile::JointDirectionConvergence& direction(const JointConvergenceResul
 
 namespace {
 
+// The joint frame of the matrices in the file, and how the leg places it.
+const char* joint_frame(mesh::JointType type) {
+  return type == mesh::JointType::spherical
+             ? "centre at the origin, stud axis z, the stud (link side) at +z; in the leg z = -k (back along the "
+               "link), "
+               "x = s2"
+             : "centre at the origin, pin axis y, the eye's arm (link side) along +z; in the leg y = s2, z = k";
+}
+
 // The finest bonded level's compliance C, inverted on the constrained block: the joint
 // superelement's matrix (the same as condensing the mesh onto its two centre nodes).
 std::vector<casefile::JointMatrixRecord> matrix_records(const JointExtraction& x, const casefile::JointsSpec& spec) {
@@ -256,10 +295,7 @@ std::vector<casefile::JointMatrixRecord> matrix_records(const JointExtraction& x
     m.joint = j->joint;
     m.level = static_cast<int>(j->levels.size()) - 1;
     m.dofs = j->levels.back().dofs;
-    m.frame = type == mesh::JointType::spherical
-                  ? "centre at the origin, stud axis z, the stud (link side) at +z; in the leg z = -k (back along "
-                    "the link), x = s2"
-                  : "centre at the origin, pin axis y, the eye's arm (link side) along +z; in the leg y = s2, z = k";
+    m.frame = joint_frame(type);
     m.freedoms = casefile::joint_freedom_names(j->joint);
     m.relative_angle_deg =
         (type == mesh::JointType::revolute ? spec.revolute.clevis_angle_rad : spec.spherical.housing_tilt_rad) /
@@ -348,6 +384,31 @@ void add_contact(casefile::JointStiffnessFile& f, const JointExtraction& x, cons
       cs.levels >= 3 ? "Richardson over the three finest when monotone with p > 0, else the finest"
                      : "the finest level's value");
   f.contact_curves = contact_curve_records(x);
+  for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
+    for (const auto& t : j->tangents) {
+      casefile::JointContactTangentRecord c;
+      c.joint = j->joint;
+      c.link = t.link;
+      c.preload_n = cs.preload_n;
+      c.level = j->tangent_level;
+      c.frame = joint_frame(j->joint);
+      c.freedoms = casefile::joint_freedom_names(j->joint);
+      if (t.ok) {
+        c.models = t.tangent.preload;
+        for (const auto& part : t.tangent.parts) {
+          c.active_nodes.push_back(static_cast<std::int64_t>(part.active_nodes));
+          c.paired_nodes.push_back(static_cast<std::int64_t>(part.paired_nodes));
+          c.asymmetry.push_back(part.asymmetry);
+        }
+        for (int row = 0; row < 6; ++row)
+          for (int col = 0; col < 6; ++col) c.stiffness.push_back(t.tangent.stiffness(row, col));
+      } else {
+        c.models = fmt::format("{}, link in {} at {:g} N", mesh::to_string(j->joint), mesh::name(t.link), cs.preload_n);
+        c.no_tangent = t.error;
+      }
+      f.contact_tangents.push_back(std::move(c));
+    }
+  }
   take_contact_value(f.ksp, spec.ksp_direction, f, cs);
   take_contact_value(f.krp, spec.krp_direction, f, cs);
 }

@@ -12,6 +12,7 @@
 #include "casefile/joint_stiffness_file.hpp"
 #include "casefile/joints_section.hpp"
 #include "joints/bonded_extraction.hpp"
+#include "joints/contact_tangent.hpp"
 #include "joints/joint_contact.hpp"
 #include "mesh/joint_models.hpp"
 
@@ -37,6 +38,19 @@ struct JointConvergenceResult {
   JointStiffness finest;  ///< with fields when asked for
 };
 
+/// One load state's contact tangent of a joint (joints/contact_tangent.hpp): the link in
+/// compression or in tension at [joints.contact] preload_n, on the mesh of [joints.contact]
+/// level (the leg's contact_tangent_solids joints' mesh). A state whose contact does not carry
+/// the preload, or whose active set changes under every increment, has no tangent: `error`
+/// says why, and the extraction goes on.
+struct JointContactTangentResult {
+  mesh::LinkLoad link = mesh::LinkLoad::compression;
+  bool ok = false;
+  JointContactTangent tangent;  ///< when ok (with each part's unit-load fields when fields were asked for)
+  std::string error;            ///< when not ok
+  double seconds = 0.0;
+};
+
 /// One joint's contact extraction ([joints.contact], joints/joint_contact.hpp): the
 /// load-deflection curve of each contact direction on each contact mesh level, the bonded
 /// stiffness with the same boundary conditions beside it; curves, fields, mesh and sizes are
@@ -58,6 +72,9 @@ struct JointContactResult {
   std::vector<casefile::JointDirectionConvergence> convergence;
   std::vector<JointContactFields> fields;  ///< per curve, at load_n, when fields were asked for
   mesh::JointMesh mesh;
+  int tangent_level = 0;                            ///< [joints.contact] level: the tangents' mesh
+  std::vector<JointContactTangentResult> tangents;  ///< the link in compression, then in tension
+  std::vector<std::string> tangent_part_names;      ///< of the tangents' mesh
 };
 
 /// The signed unit load of a direction in the contact run: S axial -z (the stud pressed into
@@ -78,7 +95,8 @@ struct JointExtraction {
 
 /// Runs the levels (and, with interface = "contact", the contact curves; a contact that
 /// cannot carry a load throws fem::ContactError naming the joint, direction, load and
-/// clearance); `progress` (may be empty) gets one line per step. `with_fields` keeps
+/// clearance; and the contact tangents of both link loads, a failed one recorded);
+/// `progress` (may be empty) gets one line per step. `with_fields` keeps
 /// the finest level's unit-load displacement and von Mises fields (for VTK).
 [[nodiscard]] JointExtraction extract_joint_stiffness(const casefile::JointsSpec& spec, int levels, bool with_fields,
                                                       const std::function<void(const std::string&)>& progress);

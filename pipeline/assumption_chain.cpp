@@ -90,11 +90,14 @@ FeStep bonded_joints_step(const casefile::CaseFile& c, casefile::FeSpec spec) {
 
 FeStep contact_joints_step(const casefile::CaseFile& c, casefile::FeSpec spec) {
   spec.joint_springs = mesh::JointRepresentation::contact_tangent_solids;
+  const bool from_file = !c.joint_contact_tangents.empty();
   return {spec, "fe_beam_timoshenko_contact_joint_solids",
-          fmt::format("the joints as their frictionless contact tangents at {:g} N with the link in {} (the pin "
+          fmt::format("the joints as their frictionless contact tangents at {:g} N with the link in {} ({}; the pin "
                       "and the ball carried by the loaded side of their bores only, the R thrust face closed) "
                       "instead of their bonded solids",
-                      c.joints.contact.preload_n, mesh::name(c.fe.joint_contact_link_load)),
+                      from_file ? c.joint_contact_tangents.front().preload_n : c.joints.contact.preload_n,
+                      mesh::name(c.fe.joint_contact_link_load),
+                      from_file ? "the [contact_tangents] of " + c.joint_stiffness_file : std::string("[joints]")),
           "fe_beam_timoshenko_bonded_joint_solids"};
 }
 

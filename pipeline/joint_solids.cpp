@@ -30,6 +30,20 @@ core::Matrix6 record_matrix(const casefile::CaseFile& c, mesh::JointType joint) 
                                         c.joint_stiffness_file, mesh::name(joint)));
 }
 
+// The 6x6 of the case's [contact_tangents.<joint>_<link load>] (the case keeps only its link
+// load's, each with a tangent: casefile checks it, and the matrix as [matrices] are checked).
+core::Matrix6 tangent_record_matrix(const casefile::CaseFile& c, mesh::JointType joint) {
+  for (const auto& t : c.joint_contact_tangents) {
+    if (t.joint != joint || !t.has_tangent()) continue;
+    core::Matrix6 k;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) k(i, j) = t.stiffness[static_cast<std::size_t>(6 * i + j)];
+    return k;
+  }
+  throw casefile::CaseError(fmt::format("{}: the joint stiffness file {} has no contact tangent of the {}", c.path,
+                                        c.joint_stiffness_file, mesh::to_string(joint)));
+}
+
 // Raised whenever joints/contact_tangent.cpp or the contact models change what a tangent is, so
 // that a stored tangent of another pkmfem is not reused.
 constexpr int kContactTangentRevision = 1;
@@ -90,6 +104,9 @@ analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& 
 }
 
 JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
+  if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file)
+    return with_compliances(tangent_record_matrix(c, mesh::JointType::spherical),
+                            tangent_record_matrix(c, mesh::JointType::revolute));
   const int level = c.joints.contact.level;
   const mesh::JointBody s = joint_body(c, mesh::JointType::spherical, level);
   const mesh::JointBody r = joint_body(c, mesh::JointType::revolute, level);

@@ -8,12 +8,15 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <fmt/format.h>
+#include <array>
 #include <stdexcept>
+#include <utility>
 
 #include "postproc/vtk_xml_file.hpp"
 
@@ -94,17 +97,21 @@ void write_joint_vtu(const std::string& path, const mesh::JointMesh& joint, cons
   write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
 }
 
-void write_joint_contact_vtu(const std::string& path, const joints::JointContactFields& f,
-                             const std::vector<std::string>& part_names, const std::string& direction,
-                             const std::string& convention) {
+namespace {
+
+// The contact model's sizes agree: points, the three-component displacement, the point arrays,
+// the cells' parts.
+bool consistent(const joints::JointContactFields& f) {
+  const auto n = static_cast<Eigen::Index>(f.points.size());
+  return f.displacement_m.rows() == 3 && f.displacement_m.cols() == n && f.von_mises_pa.size() == n &&
+         f.contact_pressure_pa.size() == n && f.gap_m.size() == n && f.active.size() == f.points.size() &&
+         f.paired.size() == f.points.size() && f.cell_part.size() == f.cells.size();
+}
+
+// The contact model's mesh: its points, tet10 cells and cell data part_id.
+vtkSmartPointer<vtkUnstructuredGrid> contact_mesh_grid(const joints::JointContactFields& f) {
   const auto n = static_cast<vtkIdType>(f.points.size());
-  if (f.displacement_m.rows() != 3 || f.displacement_m.cols() != n || f.von_mises_pa.size() != n ||
-      f.contact_pressure_pa.size() != n || f.gap_m.size() != n || f.active.size() != f.points.size() ||
-      f.paired.size() != f.points.size() || f.cell_part.size() != f.cells.size()) {
-    throw std::invalid_argument(
-        fmt::format("write_joint_contact_vtu({}): fields of inconsistent sizes for {} points", path, n));
-  }
-  vtkNew<vtkUnstructuredGrid> grid;
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
@@ -123,46 +130,93 @@ void write_joint_contact_vtu(const std::string& path, const joints::JointContact
     part->InsertNextValue(f.cell_part[e]);
   }
   grid->GetCellData()->AddArray(part);
-  vtkNew<vtkDoubleArray> disp;
-  disp->SetName("displacement_m");
-  disp->SetNumberOfComponents(3);
-  disp->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-    disp->SetTuple3(i, f.displacement_m(0, i), f.displacement_m(1, i), f.displacement_m(2, i));
-  grid->GetPointData()->AddArray(disp);
-  for (const auto& [name, v] :
-       {std::pair{"von_mises_Pa", &f.von_mises_pa}, std::pair{"contact_pressure_Pa", &f.contact_pressure_pa},
-        std::pair{"gap_m", &f.gap_m}}) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, (*v)(i));
-    grid->GetPointData()->AddArray(a);
-  }
+  return grid;
+}
+
+void add_point_vectors(vtkUnstructuredGrid& grid, const std::string& name, const Eigen::MatrixXd& v) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name.c_str());
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(v.cols());
+  for (Eigen::Index i = 0; i < v.cols(); ++i) a->SetTuple3(i, v(0, i), v(1, i), v(2, i));
+  grid.GetPointData()->AddArray(a);
+}
+
+void add_point_scalars(vtkUnstructuredGrid& grid, const std::string& name, const Eigen::VectorXd& v) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name.c_str());
+  a->SetNumberOfTuples(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) a->SetValue(i, v(i));
+  grid.GetPointData()->AddArray(a);
+}
+
+void add_point_flags(vtkUnstructuredGrid& grid, const joints::JointContactFields& f) {
   for (const auto& [name, v] : {std::pair{"contact_active", &f.active}, std::pair{"contact_paired", &f.paired}}) {
     vtkNew<vtkIntArray> a;
     a->SetName(name);
-    a->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, (*v)[static_cast<std::size_t>(i)]);
-    grid->GetPointData()->AddArray(a);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(v->size()));
+    for (std::size_t i = 0; i < v->size(); ++i) a->SetValue(static_cast<vtkIdType>(i), (*v)[i]);
+    grid.GetPointData()->AddArray(a);
   }
-  vtkNew<vtkStringArray> parts, dir, conv;
-  parts->SetName("part_names");
-  for (const auto& p : part_names) parts->InsertNextValue(p);
-  dir->SetName("direction");
-  dir->InsertNextValue(direction);
-  conv->SetName("convention");
-  conv->InsertNextValue(convention);
+}
+
+void add_field_strings(vtkUnstructuredGrid& grid, const char* name, const std::vector<std::string>& values) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  for (const auto& v : values) a->InsertNextValue(v);
+  grid.GetFieldData()->AddArray(a);
+}
+
+}  // namespace
+
+void write_joint_contact_vtu(const std::string& path, const joints::JointContactFields& f,
+                             const std::vector<std::string>& part_names, const std::string& direction,
+                             const std::string& convention) {
+  if (!consistent(f)) {
+    throw std::invalid_argument(
+        fmt::format("write_joint_contact_vtu({}): fields of inconsistent sizes for {} points", path, f.points.size()));
+  }
+  const auto grid = contact_mesh_grid(f);
+  add_point_vectors(*grid, "displacement_m", f.displacement_m);
+  add_point_scalars(*grid, "von_mises_Pa", f.von_mises_pa);
+  add_point_scalars(*grid, "contact_pressure_Pa", f.contact_pressure_pa);
+  add_point_scalars(*grid, "gap_m", f.gap_m);
+  add_point_flags(*grid, f);
+  add_field_strings(*grid, "part_names", part_names);
+  add_field_strings(*grid, "direction", {direction});
   vtkNew<vtkDoubleArray> load, ld;
   load->SetName("load_n");
   load->InsertNextValue(f.load_n);
   ld->SetName("load_direction");
   for (int k = 0; k < 3; ++k) ld->InsertNextValue(f.direction(k));
-  grid->GetFieldData()->AddArray(parts);
-  grid->GetFieldData()->AddArray(dir);
   grid->GetFieldData()->AddArray(load);
   grid->GetFieldData()->AddArray(ld);
-  grid->GetFieldData()->AddArray(conv);
+  add_field_strings(*grid, "convention", {convention});
+  write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
+}
+
+void write_joint_tangent_vtu(const std::string& path, const std::vector<joints::JointContactFields>& columns,
+                             const std::vector<std::string>& column_names, const std::vector<std::string>& part_names,
+                             const std::string& convention) {
+  if (columns.empty() || columns.size() != column_names.size())
+    throw std::invalid_argument(
+        fmt::format("write_joint_tangent_vtu({}): {} fields for {} names", path, columns.size(), column_names.size()));
+  for (const auto& c : columns) {
+    if (!consistent(c) || c.points.size() != columns[0].points.size() || c.cells.size() != columns[0].cells.size())
+      throw std::invalid_argument(
+          fmt::format("write_joint_tangent_vtu({}): fields of inconsistent sizes (not one contact model)", path));
+  }
+  const auto grid = contact_mesh_grid(columns[0]);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    add_point_vectors(*grid, "displacement_m_" + column_names[i], columns[i].displacement_m);
+    add_point_scalars(*grid, "von_mises_Pa_" + column_names[i], columns[i].von_mises_pa);
+    add_point_scalars(*grid, "contact_pressure_Pa_" + column_names[i], columns[i].contact_pressure_pa);
+  }
+  add_point_scalars(*grid, "gap_m", columns[0].gap_m);
+  add_point_flags(*grid, columns[0]);
+  add_field_strings(*grid, "part_names", part_names);
+  add_field_strings(*grid, "unit_loads", column_names);
+  add_field_strings(*grid, "convention", {convention});
   write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(path, grid.Get());
 }
 

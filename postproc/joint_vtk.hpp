@@ -31,4 +31,14 @@ void write_joint_contact_vtu(const std::string& path, const joints::JointContact
                              const std::vector<std::string>& part_names, const std::string& direction,
                              const std::string& convention);
 
+/// A joint's contact tangent drawn on its contact model's mesh (points and cells as
+/// write_joint_contact_vtu): per unit load `column_names[i]` (joints::FrozenSetTangent::fields),
+/// point data displacement_m_<name> (3), von_mises_Pa_<name> and contact_pressure_Pa_<name>
+/// (the response per unit load on the frozen active set); gap_m, contact_active and
+/// contact_paired of the preload's state. Field data: part_names, unit_loads, convention.
+/// Throws std::invalid_argument for inconsistent fields or fields of different models.
+void write_joint_tangent_vtu(const std::string& path, const std::vector<joints::JointContactFields>& columns,
+                             const std::vector<std::string>& column_names, const std::vector<std::string>& part_names,
+                             const std::string& convention);
+
 }  // namespace pkm::postproc

@@ -36,8 +36,10 @@ namespace pkm::casefile {
 /// Throws CaseError naming file:line and key for a missing, mistyped, unknown or
 /// non-positive value, and the case key and the stiffness file's own file:line and key for
 /// a missing, foreign, malformed or wrong-version stiffness file.
-[[nodiscard]] analytic::PhysicalParameters parse_physical(TableReader r, std::string* joint_stiffness_file = nullptr,
-                                                          std::vector<JointMatrixRecord>* joint_matrices = nullptr);
+[[nodiscard]] analytic::PhysicalParameters parse_physical(
+    TableReader r, std::string* joint_stiffness_file = nullptr,
+    std::vector<JointMatrixRecord>* joint_matrices = nullptr,
+    std::vector<JointContactTangentRecord>* contact_tangents = nullptr);
 
 /// [analytic]: the model options, every key optional (defaults: analytic::default_options()):
 ///   model, reference_point, homogenisation, characteristic_length_mm (0 = platform side),

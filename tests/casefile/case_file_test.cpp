@@ -129,8 +129,8 @@ TEST(CaseFile, BadOverridesAreErrorsThatSayTheyCameFromSet) {
   EXPECT_NE(error_of(base, {"pose.configuration=IV"}).find("\"IV\" is not one of: I, III"), std::string::npos);
 }
 
-// The contact tangents' preload sign is a name; the contact tangents come from the [joints]
-// solids, so the joint stiffness file's (bonded) matrices cannot be their source.
+// The contact tangents' preload sign is a name; taking the tangents from a joint stiffness file
+// needs the file.
 TEST(CaseFile, TheJointContactTangentsKeysAreCheckedWhereTheyEnter) {
   const std::string base = read(shipped("config1_home.toml"));
   const CaseFile c = parse_case(
@@ -146,7 +146,7 @@ TEST(CaseFile, TheJointContactTangentsKeysAreCheckedWhereTheyEnter) {
       error_of(base, {"fe.joint_springs=\"contact_tangent_solids\"", "fe.joint_matrices=\"joint_stiffness_file\""});
   EXPECT_NE(from_file.find("test.toml: [fe] joint_matrices = \"joint_stiffness_file\""), std::string::npos)
       << from_file;
-  EXPECT_NE(from_file.find("joint_springs = \"contact_tangent_solids\""), std::string::npos) << from_file;
+  EXPECT_NE(from_file.find("needs [physical] joint_stiffness_file"), std::string::npos) << from_file;
 }
 
 TEST(CaseFile, SyntaxErrorGivesTheLine) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -135,6 +136,46 @@ TEST(ContactTangent, RevoluteRadialAndThrustAreTheCurvesTangentsAndTheRadialPart
   const double m = relative_min_eigenvalue_of_difference(bonded, kr);
   std::printf("min eig(bonded - tangent) / max eig(bonded), radial part = %.3e\n", m);
   EXPECT_GT(m, -1e-9);
+}
+
+// The unit-load fields drawn for the tangent: the loaded face, rigidly coupled to the joint
+// centre, moves under unit load i by column i of the compliance (K + the stabilising springs)^-1
+// of the part's DOFs, which the tangent code reduced from the same solves separately (symmetrised,
+// inverted, the springs subtracted). R joint: two models, translations and tilts.
+TEST(ContactTangent, TheDrawnUnitLoadFieldsMoveTheLoadedFaceByTheComplianceColumns) {
+  const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
+  ContactTangentOptions o;
+  o.preload_n = 500.0;
+  o.with_fields = true;
+  const JointContactTangent t = joint_contact_tangent(j, mesh::JointType::revolute, o);
+  const double spring = stabilising_spring(j)(0, 0), rotational_spring = spring * 0.01 * 0.01;
+  ASSERT_EQ(t.parts.size(), 2u);
+  for (const auto& part : t.parts) {
+    ASSERT_EQ(part.fields.size(), part.dofs.size());
+    const auto n = static_cast<Eigen::Index>(part.dofs.size());
+    Eigen::MatrixXd k = part.stiffness;
+    for (Eigen::Index a = 0; a < n; ++a)
+      k(a, a) += part.dofs[static_cast<std::size_t>(a)] < 3 ? spring : rotational_spring;
+    const Eigen::MatrixXd c = k.inverse();
+    for (Eigen::Index col = 0; col < n; ++col) {
+      const auto& f = part.fields[static_cast<std::size_t>(col)];
+      EXPECT_EQ(f.load_n, 1.0);
+      double error = 0.0, size = 0.0;
+      for (const std::int32_t node : j.loaded_nodes) {
+        const fem::Vec3 arm = j.mesh.nodes[static_cast<std::size_t>(node)] - j.centre;
+        fem::Vec3 predicted = fem::Vec3::Zero();
+        for (Eigen::Index a = 0; a < n; ++a) {
+          const int dof = part.dofs[static_cast<std::size_t>(a)];
+          predicted += c(a, col) * (dof < 3 ? fem::Vec3::Unit(dof) : fem::Vec3::Unit(dof - 3).cross(arm).eval());
+        }
+        error = std::max(error, (f.displacement_m.col(node) - predicted).norm());
+        size = std::max(size, predicted.norm());
+      }
+      std::printf("R tangent, %s model, unit load on DOF %d: loaded face vs compliance column %.2e\n",
+                  &part == &t.parts[0] ? "radial" : "axial", part.dofs[static_cast<std::size_t>(col)], error / size);
+      EXPECT_LT(error, 1e-6 * size);
+    }
+  }
 }
 
 TEST(ContactTangent, ABadPreloadIsRefused) {

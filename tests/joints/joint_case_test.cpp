@@ -331,9 +331,9 @@ TEST(JointStiffnessFile, BadFilesAndConflictingKeysAreRefusedWithFileAndKey) {
   e = file_error(replace(good, "format = \"pkmfem-joint-stiffness\"", "format = \"something-else\""));
   EXPECT_NE(e.find("k.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("[file] format"), std::string::npos) << e;
-  e = file_error(replace(good, "version = 4", "version = 5"));
+  e = file_error(replace(good, "version = 5", "version = 6"));
   EXPECT_NE(e.find("[file] version"), std::string::npos) << e;
-  EXPECT_NE(e.find("version 5 is not supported"), std::string::npos) << e;
+  EXPECT_NE(e.find("version 6 is not supported"), std::string::npos) << e;
   // The joint matrices: missing, not symmetric, the wrong freedoms, a level that was not run.
   e = file_error(replace(good, "[matrices.revolute]", "[matrices.prismatic]"));
   EXPECT_NE(e.find("missing required table [matrices.revolute]"), std::string::npos) << e;
@@ -472,7 +472,40 @@ casefile::JointStiffnessFile sample_contact_file() {
            casefile::ValueSource::contact_secant, "S joint, contact"};
   f.krp = {f.contact_curves[2].value_n_per_m, mesh::JointDirection::revolute_radial_along_link,
            casefile::ValueSource::contact_secant, "R joint, contact"};
+  // The contact tangents (version 5): three with a tangent, the R joint in tension without one.
+  for (const auto& [joint, link] : casefile::joint_contact_tangent_order()) {
+    casefile::JointContactTangentRecord t;
+    t.joint = joint;
+    t.link = link;
+    t.preload_n = 250.0;
+    t.level = 0;  // the first of the three contact levels ending at 2
+    t.frame = "joint frame";
+    t.freedoms = casefile::joint_freedom_names(joint);
+    t.models = "contact models";
+    const std::size_t parts = joint == mesh::JointType::spherical ? 1 : 2;
+    if (joint == mesh::JointType::revolute && link == mesh::LinkLoad::tension) {
+      t.no_tangent = "the active set changes under every load increment";
+    } else {
+      t.active_nodes.assign(parts, 120);
+      t.paired_nodes.assign(parts, 400);
+      t.asymmetry.assign(parts, 3e-11);
+      t.stiffness.assign(36, 0.0);
+      const double scale = link == mesh::LinkLoad::compression ? 1.0 : 0.5;
+      for (int i = 0; i < 6; ++i) {
+        const bool freedom = joint == mesh::JointType::spherical ? i >= 3 : i == 4;
+        t.stiffness[static_cast<std::size_t>(7 * i)] = freedom ? 0.0 : scale * (i < 3 ? 3e8 : 4e3);
+      }
+      t.stiffness[1] = t.stiffness[6] = 1.5e5;  // ux-uy
+    }
+    f.contact_tangents.push_back(t);
+  }
   return f;
+}
+
+// The file without its [contact_tangents.*] tables (the content of a version-4 contact file).
+std::string without_tangents(const std::string& v5) {
+  const auto at = v5.find("\n[contact_tangents.");
+  return at == std::string::npos ? v5 : v5.substr(0, at) + "\n";
 }
 
 TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
@@ -522,9 +555,58 @@ TEST(JointStiffnessFile, ContactFileRoundTripKeepsTheCurves) {
   }
   EXPECT_EQ(g.contact.levels, 3);
   EXPECT_EQ(g.contact.level, 2);
+  ASSERT_EQ(g.contact_tangents.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto &a = f.contact_tangents[k], &b = g.contact_tangents[k];
+    EXPECT_EQ(a.joint, b.joint);
+    EXPECT_EQ(a.link, b.link);
+    EXPECT_EQ(a.preload_n, b.preload_n);
+    EXPECT_EQ(a.level, b.level);
+    EXPECT_EQ(a.frame, b.frame);
+    EXPECT_EQ(a.models, b.models);
+    EXPECT_EQ(a.active_nodes, b.active_nodes);
+    EXPECT_EQ(a.paired_nodes, b.paired_nodes);
+    EXPECT_EQ(a.asymmetry, b.asymmetry);
+    EXPECT_EQ(a.stiffness, b.stiffness);
+    EXPECT_EQ(a.no_tangent, b.no_tangent);
+  }
+  EXPECT_FALSE(g.contact_tangents[3].has_tangent());
   // The bonded file has no [contact] table.
   casefile::write_joint_stiffness_file(path, sample_file());
   EXPECT_EQ(read(path).find("[contact"), std::string::npos);
+}
+
+// [fe] joint_matrices = "joint_stiffness_file" with contact_tangent_solids: the case keeps the
+// file's tangents of its link load; a bonded file, or a load state without a tangent, is refused
+// naming the case, the file, the table and the reason.
+TEST(JointStiffnessFile, ACaseTakesTheContactTangentsOfItsLinkLoadFromTheFile) {
+  TempDir dir;
+  const std::string case_path = (dir.path / "case.toml").string();
+  const std::string text =
+      replace(replace(home_case(), "s_joint_stiffness_n_per_m = 2.5e8", "joint_stiffness_file = \"k.toml\""),
+              "r_joint_stiffness_n_per_m = 0.8e8", "") +
+      "\n[fe]\njoint_springs = \"contact_tangent_solids\"\njoint_matrices = \"joint_stiffness_file\"\n";
+  const auto f = sample_contact_file();
+  casefile::write_joint_stiffness_file((dir.path / "k.toml").string(), f);
+  const auto c = casefile::parse_case(text, case_path);
+  ASSERT_EQ(c.joint_contact_tangents.size(), 2u);
+  EXPECT_EQ(c.joint_contact_tangents[0].joint, mesh::JointType::spherical);
+  EXPECT_EQ(c.joint_contact_tangents[1].joint, mesh::JointType::revolute);
+  for (const auto& t : c.joint_contact_tangents) EXPECT_EQ(t.link, mesh::LinkLoad::compression);
+  EXPECT_EQ(c.joint_contact_tangents[0].stiffness, f.contact_tangents[0].stiffness);
+  EXPECT_EQ(c.joint_contact_tangents[1].stiffness, f.contact_tangents[2].stiffness);
+  EXPECT_NE(casefile::describe(c.fe).find("(matrices from the joint stiffness file)"), std::string::npos);
+  // The R joint in tension has no tangent in the file.
+  std::string e = error_of(text + "joint_contact_link_load = \"tension\"\n", case_path);
+  EXPECT_NE(e.find("case.toml: [fe] joint_matrices = \"joint_stiffness_file\""), std::string::npos) << e;
+  EXPECT_NE(e.find("[contact_tangents.revolute_tension] has no tangent: the active set changes under every load "
+                   "increment"),
+            std::string::npos)
+      << e;
+  // A bonded file has none.
+  casefile::write_joint_stiffness_file((dir.path / "k.toml").string(), sample_file());
+  e = error_of(text, case_path);
+  EXPECT_NE(e.find("k.toml has no [contact_tangents]"), std::string::npos) << e;
 }
 
 // A version-4 file without its [matrices.*] tables (the content of a version-3 file).
@@ -548,7 +630,7 @@ std::string as_version_2(const std::string& v4) {
       drop = drop || line.rfind(k, 0) == 0;
     if (!drop) out += line + "\n";
   }
-  return replace(head, "version = 4", "version = 2") + out;
+  return replace(head, "version = 5", "version = 2") + out;
 }
 
 TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
@@ -566,14 +648,14 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   casefile::write_joint_stiffness_file(path, sample_file());
   const std::string bonded = read(path);
   // A version-1 file (bonded; the same tables) is still read, with its values.
-  std::ofstream(path) << replace(without_matrices(bonded), "version = 4", "version = 1");
+  std::ofstream(path) << replace(without_matrices(bonded), "version = 5", "version = 1");
   const auto v1 = casefile::read_joint_stiffness_file(path);
   EXPECT_EQ(v1.version, 1);
   EXPECT_EQ(v1.ksp.value_n_per_m, 3.25e8);
   casefile::write_joint_stiffness_file(path, sample_contact_file());
   const std::string contact = read(path);
   // Version 1 knows no contact interface.
-  std::string e = error(replace(without_matrices(contact), "version = 4", "version = 1"));
+  std::string e = error(replace(without_matrices(without_tangents(contact)), "version = 5", "version = 1"));
   EXPECT_NE(e.find("[model] interface"), std::string::npos) << e;
   // A missing curve table, an unknown key, a curve of the wrong length, a Ksp that is not its curve's value.
   e = error(replace(contact, "[contact.revolute_radial_across_clevis]", "[contact.revolute_sideways]"));
@@ -591,7 +673,7 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   EXPECT_NE(e.find("iterations: value 2.5 is not a count"), std::string::npos) << e;
   // Version 2 (no R axial contact curve) is still read; there a contact Krp from the R axial
   // direction does not exist. From version 3 it does, and must be that curve's value.
-  const std::string v2 = as_version_2(contact);
+  const std::string v2 = as_version_2(without_tangents(contact));
   EXPECT_EQ(error(v2), "");
   EXPECT_EQ(casefile::read_joint_stiffness_file(path).contact_curves.size(), 4u);
   e = error(replace(v2, "direction = \"radial_along_link\"", "direction = \"axial\""));
@@ -602,7 +684,9 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   e = error(replace(contact, "level = 2  # the finest", "level = 1  # the finest"));
   EXPECT_NE(e.find("[contact] levels"), std::string::npos) << e;
   EXPECT_NE(e.find("starts below level 0 (at -1)"), std::string::npos) << e;
-  EXPECT_EQ(error(replace(contact, "level = 2  # the finest", "level = 5  # the finest")), "");
+  EXPECT_EQ(error(replace(without_tangents(replace(contact, "version = 5", "version = 4")), "level = 2  # the finest",
+                          "level = 5  # the finest")),
+            "");
   // A value that is not extrapolated must be the finest contact level's.
   const std::string k2 = "[contact.spherical_axial]";
   const auto at = contact.find(k2);
@@ -614,6 +698,40 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   // A bonded file's value source in a contact file.
   e = error(replace(contact, "value_source = \"contact_secant\"", "value_source = \"finest\""));
   EXPECT_NE(e.find("[ksp] value_source"), std::string::npos) << e;
+  // Version 4 has no contact tangents; from version 5 a contact file must hold all four, each a
+  // symmetric tangent at [contact] preload_n on the first contact level, or the reason for none.
+  EXPECT_EQ(error(replace(without_tangents(contact), "version = 5", "version = 4")), "");
+  EXPECT_TRUE(casefile::read_joint_stiffness_file(path).contact_tangents.empty());
+  e = error(without_tangents(contact));
+  EXPECT_NE(e.find("missing required table [contact_tangents]"), std::string::npos) << e;
+  e = error(replace(contact, "[contact_tangents.spherical_tension]", "[contact_tangents.spherical_sideways]"));
+  EXPECT_NE(e.find("missing required table [contact_tangents.spherical_tension]"), std::string::npos) << e;
+  const std::string first = "[contact_tangents.spherical_compression]";
+  auto in_first = [&](const std::string& from, const std::string& to) {
+    std::string t = contact;
+    const auto where = t.find(from, t.find(first));
+    t.replace(where, from.size(), to);
+    return t;
+  };
+  e = error(in_first("preload_n = 250", "preload_n = 300"));
+  EXPECT_NE(e.find("[contact_tangents.spherical_compression] preload_n: value 300 N differs from [contact] "
+                   "preload_n = 250 N"),
+            std::string::npos)
+      << e;
+  e = error(in_first("level = 0", "level = 2"));
+  EXPECT_NE(e.find("[contact_tangents.spherical_compression] level: value 2 out of range [0, 0]"), std::string::npos)
+      << e;
+  e = error(in_first("link_load = \"compression\"", "link_load = \"tension\""));
+  EXPECT_NE(e.find("link_load"), std::string::npos) << e;
+  e = error(in_first("stiffness = [300000000, 150000", "stiffness = [300000000, 150001"));
+  EXPECT_NE(e.find("not symmetric"), std::string::npos) << e;
+  e = error(in_first("asymmetry = [3e-11]", "asymmetry = [2e-6]"));
+  EXPECT_NE(e.find("a compliance that breaks reciprocity"), std::string::npos) << e;
+  e = error(in_first("active_nodes = [120]", "active_nodes = [0]"));
+  EXPECT_NE(e.find("active_nodes: value 0 is not a positive integer"), std::string::npos) << e;
+  e = error(
+      replace(contact, "no_tangent = \"the active set changes under every load increment\"", "no_tangent = \"\""));
+  EXPECT_NE(e.find("no_tangent: an empty reason"), std::string::npos) << e;
 }
 
 }  // namespace

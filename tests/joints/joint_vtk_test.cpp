@@ -117,7 +117,7 @@ TEST(JointVtk, StiffnessWithoutFieldsIsRefused) {
 // The contact writer: a hand-made contact field on two tets (the second uses a copy of a
 // node of the first, as the master side of an interface does): every array value by value,
 // NaN pressure and gap off the paired nodes.
-TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
+joints::JointContactFields two_cell_contact_fields() {
   const auto j = one_tet();
   joints::JointContactFields f;
   f.load_n = 1000.0;
@@ -146,6 +146,12 @@ TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
   f.contact_pressure_pa(0) = 0.0;  // paired, open
   f.gap_m(0) = 3e-7;
   f.paired[0] = 1;
+  return f;
+}
+
+TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
+  auto f = two_cell_contact_fields();
+  const auto n = static_cast<Eigen::Index>(f.points.size());
   const auto dir = pkm::testing::fresh_temp_path("joint-contact-vtk");
   const std::string path = (dir / "contact.vtu").string();
   write_joint_contact_vtu(path, f, {"stud", "housing"}, "axial", "test convention");
@@ -189,6 +195,50 @@ TEST(JointVtk, ContactFieldsRoundTripThroughVtkXmlReader) {
   std::filesystem::remove_all(dir);
   f.gap_m.resize(3);
   EXPECT_THROW(write_joint_contact_vtu(path, f, {}, "axial", ""), std::invalid_argument);
+}
+
+// The contact tangent's drawing: one named displacement, von Mises and pressure array per unit
+// load, value by value; the preload's gap and status once; the unit loads' names as field data;
+// fields of different models refused.
+TEST(JointVtk, TangentFieldsRoundTripThroughVtkXmlReader) {
+  auto ux = two_cell_contact_fields();
+  auto rx = ux;
+  rx.displacement_m *= -3.0;
+  rx.von_mises_pa *= 2.0;
+  rx.contact_pressure_pa(3) = -4e7;  // a pressure increment may be negative
+  const auto n = static_cast<Eigen::Index>(ux.points.size());
+  const auto dir = pkm::testing::fresh_temp_path("joint-tangent-vtk");
+  const std::string path = (dir / "tangent.vtu").string();
+  write_joint_tangent_vtu(path, {ux, rx}, {"ux", "rx"}, {"stud", "housing"}, "test convention");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), n);
+  ASSERT_EQ(g->GetNumberOfCells(), 2);
+  for (const auto& [name, f] : {std::pair{std::string("ux"), &ux}, std::pair{std::string("rx"), &rx}}) {
+    vtkDataArray* u = g->GetPointData()->GetArray(("displacement_m_" + name).c_str());
+    vtkDataArray* vm = g->GetPointData()->GetArray(("von_mises_Pa_" + name).c_str());
+    vtkDataArray* p = g->GetPointData()->GetArray(("contact_pressure_Pa_" + name).c_str());
+    for (auto* x : {u, vm, p}) ASSERT_NE(x, nullptr) << name;
+    for (vtkIdType i = 0; i < n; ++i) {
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(u->GetComponent(i, c), f->displacement_m(c, i));
+      EXPECT_EQ(vm->GetTuple1(i), f->von_mises_pa(i));
+      if (f->paired[static_cast<std::size_t>(i)] != 0) {
+        EXPECT_EQ(p->GetTuple1(i), f->contact_pressure_pa(i));
+      }
+    }
+  }
+  EXPECT_EQ(g->GetPointData()->GetArray("gap_m")->GetTuple1(3), ux.gap_m(3));
+  EXPECT_EQ(g->GetPointData()->GetArray("contact_active")->GetTuple1(3), 1.0);
+  auto* loads = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("unit_loads"));
+  ASSERT_NE(loads, nullptr);
+  ASSERT_EQ(loads->GetNumberOfValues(), 2);
+  EXPECT_EQ(loads->GetValue(1), "rx");
+  std::filesystem::remove_all(dir);
+  rx.points.pop_back();
+  EXPECT_THROW(write_joint_tangent_vtu(path, {ux, rx}, {"ux", "rx"}, {}, ""), std::invalid_argument);
+  EXPECT_THROW(write_joint_tangent_vtu(path, {ux}, {"ux", "rx"}, {}, ""), std::invalid_argument);
 }
 
 }  // namespace
