@@ -14,6 +14,10 @@ namespace pkm::postproc {
 using detail::entry_name;
 using detail::for_each_upper_entry;
 
+namespace {
+constexpr double kNegligibleCoupling = 1e-3;
+}  // namespace
+
 std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold) {
   std::vector<StepEffect> out;
   auto ascending_eigenvalues = [](const Matrix6& k) {
@@ -37,10 +41,17 @@ std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, doub
     const double big = std::max(prev.cwiseAbs().maxCoeff(), cur.cwiseAbs().maxCoeff());
     StepEffect e{chain[s].label, chain[s].assumption, chain[base].label, base == s - 1, 0.0, {}};
     std::vector<std::pair<double, std::string>> moved;
+    // A coupling is weighed against its two diagonal entries, in its own unit: below
+    // kNegligibleCoupling of sqrt(|K_ii K_jj|) in both steps it is not listed (a near-zero
+    // coupling that a small asymmetry changes by hundreds of percent says nothing).
+    auto negligible_coupling = [](const Matrix6& k, int i, int j) {
+      return std::abs(k(i, j)) < kNegligibleCoupling * std::sqrt(std::abs(k(i, i) * k(j, j)));
+    };
     for (int i = 0; i < 6; ++i) {
       for (int j = i; j < 6; ++j) {
         const double a = prev(i, j), b = cur(i, j);
         if (std::max(std::abs(a), std::abs(b)) < 1e-6 * big) continue;
+        if (i != j && negligible_coupling(prev, i, j) && negligible_coupling(cur, i, j)) continue;
         const double rel = std::abs(a) > 0 ? (b - a) / std::abs(a) : std::numeric_limits<double>::infinity();
         e.max_relative_change = std::max(e.max_relative_change, std::abs(rel));
         if (std::abs(rel) > threshold)

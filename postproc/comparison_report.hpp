@@ -43,7 +43,7 @@ struct ComparisonContext {
 
 /// What each step of the chain changes: the entries whose value moves by more than
 /// `threshold` relative to its base step (the step before unless the entry names another; over
-/// entries above 1e-6 of the largest).
+/// the significant entries, below).
 struct StepEffect {
   std::string label, assumption;
   std::string relative_to;    ///< the base step's label
@@ -55,7 +55,10 @@ struct StepEffect {
   std::array<double, 6> eigenvalues{};
   std::array<double, 6> eigenvalue_change{};
 };
-/// Throws core::Error (internal) when an entry's relative_to names no earlier step.
+/// Entries are weighed where they matter: those below 1e-6 of the largest entry in both steps,
+/// and the couplings below 1e-3 of sqrt(|K_ii K_jj|) in both, are left out of
+/// max_relative_change and moved. Throws core::Error (internal) when an entry's relative_to
+/// names no earlier step.
 [[nodiscard]] std::vector<StepEffect> chain_effects(const std::vector<ChainEntry>& chain, double threshold = 1e-3);
 
 }  // namespace pkm::postproc
