@@ -114,7 +114,7 @@ void register_joints_command(CLI::App& app) {
             std::vector<std::string> names(part.dofs.size());
             for (std::size_t i = 0; i < names.size(); ++i)
               names[i] = kTangentDofNames[static_cast<std::size_t>(part.dofs[i])];
-            const std::string model = j->joint == mesh::JointType::spherical ? "" : (p == 0 ? "radial_" : "axial_");
+            const std::string model = t.tangent.parts.size() == 1 ? "" : fmt::format("part{}_", p + 1);
             const std::string path =
                 (dir / fmt::format("{}_joint_tangent_{}{}.vtu", mesh::name(j->joint), model, mesh::name(t.link)))
                     .string();

@@ -191,7 +191,7 @@ void write_joint_stiffness_file(const std::string& path, const JointStiffnessFil
           o << "no_tangent = " << quoted(t.no_tangent) << '\n';
           continue;
         }
-        o << "active_nodes = " << int_array(t.active_nodes) << "  # per contact model, at the preload\n";
+        o << "active_nodes = " << int_array(t.active_nodes) << "  # of the contact model, at the preload\n";
         o << "paired_nodes = " << int_array(t.paired_nodes) << '\n';
         o << "asymmetry = " << array(t.asymmetry) << "  # of each frozen-set compliance, of its diagonal\n";
         o << "stiffness = " << array(t.stiffness)

@@ -55,9 +55,9 @@ struct JointContactTangentRecord {
   std::string frame;
   std::string freedoms;
   std::string models;  ///< the contact models and the preload, one line
-  /// With a tangent, per contact model (S: one; R: radial, axial): nodes in contact at the
-  /// preload, paired nodes, and the frozen-set compliance's asymmetry (reciprocity; below 1e-6
-  /// accepted).
+  /// With a tangent, of its contact model (one per joint; arrays of one): nodes in contact at
+  /// the preload, paired nodes, and the frozen-set compliance's asymmetry (reciprocity; below
+  /// 1e-6 accepted).
   std::vector<std::int64_t> active_nodes, paired_nodes;
   std::vector<double> asymmetry;
   std::string no_tangent;         ///< why there is none; empty when `stiffness` holds the tangent

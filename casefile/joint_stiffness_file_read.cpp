@@ -342,7 +342,7 @@ void read_contact_tangents(TableReader& r, JointStiffnessFile& f) {
       if (c.no_tangent.empty())
         throw CaseError(fmt::format("{}: an empty reason; give the reason or the tangent", t->where("no_tangent")));
     } else {
-      const std::size_t parts = joint == mesh::JointType::spherical ? 1 : 2;
+      const std::size_t parts = 1;  // one contact model per joint
       for (double v : t->numbers("active_nodes", parts)) {
         if (!(v >= 1.0 && v == std::floor(v)))
           throw CaseError(fmt::format("{}: value {} is not a positive integer", t->where("active_nodes"), v));

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -39,15 +40,22 @@ std::vector<char> active_set(const fem::ContactSolution& s) {
 
 FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction, double preload_n,
                                     fem::DofMask held_reference, const JointContactOptions& options, bool with_fields) {
+  return frozen_set_tangent(joint, make_joint_contact_model(joint, preload_direction.normalized(), &held_reference),
+                            preload_direction, preload_n, options, with_fields);
+}
+
+FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactModel model,
+                                    const fem::Vec3& preload_direction, double preload_n,
+                                    const JointContactOptions& options, bool with_fields) {
   if (!(preload_n > 0.0) || !std::isfinite(preload_n))
     throw std::invalid_argument(
         fmt::format("joint contact tangent: the preload must be > 0 and finite, got {} N", preload_n));
   const auto t0 = std::chrono::steady_clock::now();
   FrozenSetTangent t;
   t.preload_direction = preload_direction.normalized();
+  const fem::DofMask held_reference = model.layout.held_reference;
   for (int i = 0; i < 6; ++i)
     if (((held_reference >> i) & 1U) == 0) t.dofs.push_back(i);
-  JointContactModel model = make_joint_contact_model(joint, t.preload_direction, &held_reference);
   // The model's stabilising spring holds the reference translations inside a clearance; the
   // free tilts need one too: k l^2 on the rotations (l = kMomentArmM), removed like it below.
   const double spring = stabilising_spring(joint)(0, 0);
@@ -58,8 +66,8 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec
   if (!tilt_spring.isZero())
     model.joint.model.add_spring(model.joint.reference, fem::SpringElement::kGround, tilt_spring);
   const fem::DofMap dofs(model.joint.model);
-  fem::ContactProblem problem(model.joint.model, model.slave_faces, model.master_faces,
-                              joint_contact_options(joint, model, options));
+  const std::unique_ptr<fem::ContactProblem> contact = make_joint_contact_problem(joint, model, options);
+  fem::ContactProblem& problem = *contact;
   const fem::NodeId ref = model.joint.reference;
   auto reference_displacement = [&](const fem::ContactSolution& s) {
     Eigen::VectorXd u(static_cast<Eigen::Index>(t.dofs.size()));
@@ -173,22 +181,21 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
   t.type = type;
   // Compression pushes the loaded part towards the mount: -z in both joint frames.
   const fem::Vec3 along_link(0.0, 0.0, o.link == mesh::LinkLoad::compression ? -1.0 : 1.0);
-  // The contact models' own held DOFs (joint_contact_layout), except the R bore's tilts: the
-  // bore's contact carries them, so they stay free.
+  // The S contact model's own held DOFs (joint_contact_layout).
   auto held = [&](const fem::Vec3& d) { return joint_contact_layout(joint, d).held_reference; };
   if (type == mesh::JointType::spherical) {
     t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact, o.with_fields));
     t.preload =
         fmt::format("ball in socket, link in {} at {:g} N; reference rotations held", mesh::name(o.link), o.preload_n);
   } else {
-    constexpr fem::DofMask tilts = 0b101000;                                           // rx, rz
-    const auto slide_and_spin = static_cast<fem::DofMask>(held(along_link) & ~tilts);  // uy, ry
-    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, slide_and_spin, o.contact, o.with_fields));
-    t.parts.push_back(
-        frozen_set_tangent(joint, fem::Vec3::UnitY(), o.preload_n, held(fem::Vec3::UnitY()), o.contact, o.with_fields));
+    // The link's force along z and the same force along +y, which closes the axial play onto
+    // the +y lug face: both interfaces carry load, and contact holds every DOF but the spin.
+    const fem::Vec3 preload = o.preload_n * (along_link + fem::Vec3::UnitY());
+    t.parts.push_back(frozen_set_tangent(joint, make_revolute_bore_and_thrust_model(joint), preload, preload.norm(),
+                                         o.contact, o.with_fields));
     t.preload = fmt::format(
-        "pin in eye bore, link in {} at {:g} N, reference uy and ry held (tilts carried by the bore); eye on the "
-        "+y lug face at {:g} N along the pin, reference ux, uz and rotations held; uy uncoupled",
+        "pin in eye bore and eye on the +y lug face in one model, link in {} at {:g} N and {:g} N along the pin; "
+        "reference ry held",
         mesh::name(o.link), o.preload_n, o.preload_n);
   }
   for (const auto& part : t.parts) place(part, t.stiffness);

@@ -9,17 +9,15 @@
 //            held (the ball's spin), preloaded by F along the link: compression pushes the stud
 //            into its socket (-z in the joint frame, the stud being at +z), tension pulls it
 //            against the socket's rim (+z). Tangent over ux, uy, uz.
-//   R joint: two contact models, one interface each.
-//            Radial: the pin in the eye bore, preloaded by F along the link (compression: the
-//            eye pushed towards the clevis, -z; tension +z), reference uy and ry (the slide
-//            along and the spin about the frictionless pin) held, the tilts rx, rz free: the
-//            bore's contact carries them. Tangent over ux, uz, rx, rz.
-//            Axial: the eye's side face on the lug face, preloaded by F along +y so that the
-//            axial play is closed (either face: the joint is symmetric about y = 0 to the
-//            mesh), reference ux, uz and the rotations held. Tangent over uy.
-//            The uy row of the R matrix therefore has no couplings with ux, uz, rx, rz: the
-//            two contact states are not one model. (ux, uz do not couple with uy in the bonded
-//            matrix either, by the same symmetry; its uy-tilt couplings are what is dropped.)
+//   R joint: one contact model with two interfaces (joint_contact.hpp,
+//            make_revolute_bore_and_thrust_model): the pin in the eye bore, and the eye's side
+//            face on the +y lug face across the axial play (either face: the joint is symmetric
+//            about y = 0 to the mesh). Preloaded by F along the link (compression: the eye
+//            pushed towards the clevis, -z; tension +z) and F along +y, which closes the play;
+//            reference ry (the spin about the frictionless pin) held. The bore carries ux, uz,
+//            the thrust face uy, both the tilts rx, rz: tangent over ux, uy, uz, rx, rz with all
+//            their couplings (the slide along the pin couples with the tilt about x, as in the
+//            bonded matrix).
 //
 // The tangent at the preload with the active set frozen: the contact problem is piecewise
 // linear (penalty, fixed pairing and normals), so on the preload's active set S the
@@ -78,13 +76,18 @@ struct FrozenSetTangent {
 [[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction,
                                                   double preload_n, fem::DofMask held_reference,
                                                   const JointContactOptions& options, bool with_fields = false);
+/// The same for a prepared contact model (its layout's held_reference held), e.g. the R joint's
+/// bore and thrust face together; the preload F d may have any direction the model carries.
+[[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactModel model,
+                                                  const fem::Vec3& preload_direction, double preload_n,
+                                                  const JointContactOptions& options, bool with_fields = false);
 
 struct JointContactTangent {
   mesh::JointType type = mesh::JointType::spherical;
   /// Joint frame (S: stud axis z; R: pin y, link z), zero rows and columns at the freedoms
   /// (S the rotations, R ry).
   core::Matrix6 stiffness = core::Matrix6::Zero();
-  std::vector<FrozenSetTangent> parts;  ///< S: the ball in its socket; R: radial, then axial
+  std::vector<FrozenSetTangent> parts;  ///< S: the ball in its socket; R: the bore and thrust face model
   /// One line: the preload and the models, for reports.
   std::string preload;
 };

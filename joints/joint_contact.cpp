@@ -93,7 +93,8 @@ namespace {
 // master. Planar faces: their tet10 nodes lie on the plane to rounding. `copy`: the eye's
 // own copies of the nodes it shared with the pin.
 void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std::int32_t, fem::NodeId>& copy,
-                      JointContactModel& c) {
+                      JointContactModel& c, std::vector<fem::SurfaceFace>& slave_faces,
+                      std::vector<fem::SurfaceFace>& master_faces) {
   constexpr int kEye = 1, kLugNeg = 2, kLugPos = 3;
   const double inf = std::numeric_limits<double>::infinity();
   std::array<double, 4> y_min{inf, inf, inf, inf}, y_max{-inf, -inf, -inf, -inf};
@@ -122,23 +123,51 @@ void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std
     }
   }
   const std::vector<fem::NodeId> slave(eye_sides.begin(), eye_sides.end()), master(lug_faces.begin(), lug_faces.end());
-  c.slave_faces = fem::boundary_faces(c.joint.model, slave);
-  c.master_faces = fem::boundary_faces(c.joint.model, master);
+  slave_faces = fem::boundary_faces(c.joint.model, slave);
+  master_faces = fem::boundary_faces(c.joint.model, master);
   c.initial_separation_m = std::min(y_min[kLugPos] - y_max[kEye], y_min[kEye] - y_max[kLugNeg]);
-  if (!(c.initial_separation_m > 0.0) || c.slave_faces.empty() || c.master_faces.empty()) {
+  if (!(c.initial_separation_m > 0.0) || slave_faces.empty() || master_faces.empty()) {
     throw std::invalid_argument(fmt::format(
         "R joint thrust faces: {} eye side faces, {} lug faces, axial play {} m (need faces and a play > 0)",
-        c.slave_faces.size(), c.master_faces.size(), c.initial_separation_m));
+        slave_faces.size(), master_faces.size(), c.initial_separation_m));
   }
 }
+
+JointContactModel build_contact_model(const mesh::JointMesh& joint, const JointContactLayout& layout);
 
 }  // namespace
 
 JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction,
                                            const fem::DofMask* held_reference) {
+  JointContactLayout layout = joint_contact_layout(joint, direction);
+  if (held_reference != nullptr) layout.held_reference = *held_reference;
+  return build_contact_model(joint, layout);
+}
+
+JointContactLayout revolute_bore_and_thrust_layout() {
+  JointContactLayout l;
+  l.interface = JointContactInterface::pin_in_bore_and_eye_on_lug_face;
+  l.loaded_part_is_slave = false;  // the start is fem's (the touching nodes), not first_active_set's
+  l.held_reference = static_cast<fem::DofMask>(0b010000);  // ry
+  l.free_modes =
+      "pin press-fitted (bonded) in the clevis lugs, frictionless in the eye bore, and the eye's side face on the "
+      "+y lug face across the axial play (frictionless thrust face), in one model: the eye spins about the pin "
+      "axis, the reference node's rotation ry is held";
+  return l;
+}
+
+JointContactModel make_revolute_bore_and_thrust_model(const mesh::JointMesh& joint) {
+  if (!is_revolute(joint))
+    throw std::invalid_argument(fmt::format("R joint bore and thrust model: expected the parts pin, eye, lugs; got {}",
+                                            fmt::join(joint.part_names, ", ")));
+  return build_contact_model(joint, revolute_bore_and_thrust_layout());
+}
+
+namespace {
+
+JointContactModel build_contact_model(const mesh::JointMesh& joint, const JointContactLayout& layout) {
   JointContactModel c;
-  c.layout = joint_contact_layout(joint, direction);
-  if (held_reference != nullptr) c.layout.held_reference = *held_reference;
+  c.layout = layout;
   const auto master = c.layout.separated_part;
   fem::Model& m = c.joint.model;
   std::vector<std::int32_t> material;
@@ -191,23 +220,34 @@ JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const f
     for (std::int32_t n : c.duplicated_mesh_nodes) originals.push_back(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
     c.slave_faces = fem::boundary_faces(m, originals);
     c.master_faces = fem::boundary_faces(m, c.duplicate_of_interface);
+    if (c.layout.interface == JointContactInterface::pin_in_bore_and_eye_on_lug_face)
+      set_thrust_faces(joint, copy, c, c.thrust_slave_faces, c.thrust_master_faces);
   } else {
-    set_thrust_faces(joint, copy, c);
+    set_thrust_faces(joint, copy, c, c.slave_faces, c.master_faces);
   }
   return c;
 }
+
+}  // namespace
+
+namespace {
+// The shortest corner-to-corner edge of the faces.
+double shortest_edge(const fem::Model& model, const std::vector<fem::SurfaceFace>& faces) {
+  double h = std::numeric_limits<double>::infinity();
+  for (const auto& f : faces) {
+    for (std::size_t a = 0; a < 3; ++a)
+      h = std::min(h, (model.node(f[a]).position - model.node(f[(a + 1) % 3]).position).norm());
+  }
+  return h;
+}
+}  // namespace
 
 fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const JointContactModel& c,
                                           const JointContactOptions& o) {
   const double e_min = smallest_youngs_modulus(joint);
   // The interface size: the shortest corner-to-corner edge of the slave faces (the mesh's
   // interface_element_size is not stored with the mesh).
-  double h = std::numeric_limits<double>::infinity();
-  const auto& model = c.joint.model;
-  for (const auto& f : c.slave_faces) {
-    for (std::size_t a = 0; a < 3; ++a)
-      h = std::min(h, (model.node(f[a]).position - model.node(f[(a + 1) % 3]).position).norm());
-  }
+  const double h = shortest_edge(c.joint.model, c.slave_faces);
   fem::ContactOptions co;
   co.penalty_n_per_m3 = o.penalty_factor * e_min / h;
   const bool thrust = c.layout.interface == JointContactInterface::eye_on_lug_face;
@@ -220,6 +260,30 @@ fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const Jo
   co.penetration_tolerance_m = o.penetration_tolerance_m;
   co.max_iterations = o.max_iterations;
   return co;
+}
+
+std::unique_ptr<fem::ContactProblem> make_joint_contact_problem(const mesh::JointMesh& joint,
+                                                                const JointContactModel& c,
+                                                                const JointContactOptions& o) {
+  const fem::ContactOptions co = joint_contact_options(joint, c, o);
+  if (c.layout.interface != JointContactInterface::pin_in_bore_and_eye_on_lug_face)
+    return std::make_unique<fem::ContactProblem>(c.joint.model, c.slave_faces, c.master_faces, co);
+  // Each interface paired as its own model pairs it: the bore with the clearance, the thrust
+  // face across the play with the edge filter; one penalty, from the shorter of their edges.
+  // The bore's normals are taken normal to the pin axis (the cylinder's own): on the faceted
+  // bore the frictionless eye would otherwise resist sliding along the pin. The play is taken
+  // as taken up (the thrust gaps closed by it): small sliding cannot carry the eye across it
+  // while the bore holds it, so the thrust face starts touching.
+  const double h_bore = shortest_edge(c.joint.model, c.slave_faces);
+  const double h_thrust = shortest_edge(c.joint.model, c.thrust_slave_faces);
+  fem::ContactOptions shared = co;
+  shared.penalty_n_per_m3 = o.penalty_factor * smallest_youngs_modulus(joint) / std::min(h_bore, h_thrust);
+  const std::array<fem::ContactInterface, 2> interfaces{
+      fem::ContactInterface{c.slave_faces, c.master_faces, o.clearance_m, std::max(2.0 * h_bore, 10.0 * o.clearance_m),
+                            std::numeric_limits<double>::infinity(), fem::Vec3::UnitY()},
+      fem::ContactInterface{c.thrust_slave_faces, c.thrust_master_faces, -c.initial_separation_m,
+                            2.0 * h_thrust + c.initial_separation_m, 0.05 * h_thrust}};
+  return std::make_unique<fem::ContactProblem>(c.joint.model, interfaces, shared);
 }
 
 namespace {

@@ -20,6 +20,10 @@
 //            from the pin (its own bore nodes) and guided radially by the held reference
 //            translations ux, uz instead. The secant stiffness (from the unloaded state)
 //            includes the play g; the tangent between load steps on the closed face does not.
+//   R joint, both (the contact tangent's model, contact_tangent.hpp): the pin / eye-bore and
+//            the thrust-face interfaces in one problem, the eye bearing on the +y lug face with
+//            the play taken up (small sliding cannot carry it across while the bore holds it)
+//            and the bore's normals normal to the pin axis; only the spin ry held.
 //   A clearance opens every initial gap of the S ball/socket and R pin/bore interfaces by the
 //   same amount c (a ball, a pin, 2 c smaller in diameter than its bore).
 //
@@ -50,6 +54,7 @@
 // Limits: those of fem/contact/contact.hpp (small sliding, fixed pairing and normals, no friction,
 // penalty).
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,6 +69,9 @@ enum class JointContactInterface {
   ball_in_socket,   ///< S: the ball's cap on the socket
   pin_in_eye_bore,  ///< R radial: the pin in the eye's bore
   eye_on_lug_face,  ///< R axial: the eye's side faces on the lugs' inner faces, across the axial play
+  /// R, both at once (the contact tangent's model): the pin in the eye bore, and the eye's side
+  /// faces on the lugs' inner faces across the axial play, two interfaces of one problem
+  pin_in_bore_and_eye_on_lug_face,
 };
 /// Which parts touch and which reference DOFs the frictionless interface needs held.
 struct JointContactLayout {
@@ -89,6 +97,9 @@ struct JointContactModel {
   std::vector<fem::SurfaceFace> slave_faces;
   std::vector<fem::SurfaceFace> master_faces;
   double initial_separation_m = 0.0;  ///< the geometric gap the pairing bridges (R thrust: the axial play g; else 0)
+  /// pin_in_bore_and_eye_on_lug_face only: the thrust face's interface (slave_faces and
+  /// master_faces are the bore's; initial_separation_m is the play).
+  std::vector<fem::SurfaceFace> thrust_slave_faces, thrust_master_faces;
 };
 /// fem::Model node ids: the mesh nodes 0..n-1 (in mesh order), then the copies, then the
 /// reference node. `held_reference`, when given, replaces the layout's held reference DOFs
@@ -96,6 +107,15 @@ struct JointContactModel {
 /// std::invalid_argument (joint_contact_layout).
 JointContactModel make_joint_contact_model(const mesh::JointMesh& joint, const fem::Vec3& direction,
                                            const fem::DofMask* held_reference = nullptr);
+
+/// The R joint's bore and thrust face in one model (pin_in_bore_and_eye_on_lug_face): the
+/// radial model's parts and copies (the eye separated from the pin), the bore's interface and
+/// the eye's side faces on the lugs' inner faces as a second one; the reference node's ry (the
+/// spin) held, its other DOFs free: the bore carries ux, uz and, with the thrust face, the
+/// tilts; the thrust face carries uy, so the slide along the pin couples with the tilts as in
+/// the joint. Throws std::invalid_argument for a mesh that is not an R joint's.
+[[nodiscard]] JointContactLayout revolute_bore_and_thrust_layout();
+[[nodiscard]] JointContactModel make_revolute_bore_and_thrust_model(const mesh::JointMesh& joint);
 
 /// The contact models' weak spring to ground on the reference node's translations:
 /// kStabilisingSpringFactor x E_min x 1 mm (see make_joint_contact_model). It is in parallel
@@ -128,6 +148,14 @@ struct JointContactOptions {
 /// and on the thrust face the edge filter max_tangential_offset = 0.05 h.
 [[nodiscard]] fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const JointContactModel& model,
                                                         const JointContactOptions& options);
+/// The contact problem of a joint contact model (which must outlive it): one interface with
+/// joint_contact_options; the bore-and-thrust model's two interfaces each with its own model's
+/// pairing options (the bore: the clearance, radius max(2 h, 10 c); the thrust face: no
+/// clearance, radius 2 h plus the play, the edge filter 0.05 h), and one penalty from the
+/// shorter of their slave edges.
+[[nodiscard]] std::unique_ptr<fem::ContactProblem> make_joint_contact_problem(const mesh::JointMesh& joint,
+                                                                              const JointContactModel& model,
+                                                                              const JointContactOptions& options);
 
 /// The contact solution's fields on the contact model's mesh (points: the mesh nodes, then
 /// the master-side copies; cells: tet10 in pkm::fem's = VTK's node order).

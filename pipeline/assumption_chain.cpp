@@ -93,7 +93,8 @@ FeStep contact_joints_step(const casefile::CaseFile& c, casefile::FeSpec spec) {
   const bool from_file = !c.joint_contact_tangents.empty();
   return {spec, "fe_beam_timoshenko_contact_joint_solids",
           fmt::format("the joints as their frictionless contact tangents at {:g} N with the link in {} ({}; the pin "
-                      "and the ball carried by the loaded side of their bores only, the R thrust face closed) "
+                      "and the ball carried by the loaded side of their bores only, the R joint's eye pressed onto a "
+                      "lug face by the same force along the pin) "
                       "instead of their bonded solids",
                       from_file ? c.joint_contact_tangents.front().preload_n : c.joints.contact.preload_n,
                       mesh::name(c.fe.joint_contact_link_load),
@@ -136,9 +137,10 @@ ChainStep consistent_contact_step(const casefile::CaseFile& c, const geometry::L
   return {"consistent_contact_joint_solids",
           fmt::format("the consistent model fed the contact tangents: Ksp = {:.4g} and Krp = {:.4g} N/m along the "
                       "link, Kc in series with their compliance across the limb plane (translations {:.4g} m/N, the "
-                      "R joint's tilt clamp {:.4g} rad/(N m); the contact tangent has no force-tilt coupling)",
+                      "R joint's tilt clamp {:.4g} rad/(N m), its force-tilt coupling {:.4g} 1/N)",
                       fed.s_joint_stiffness_n_per_m, fed.r_joint_stiffness_n_per_m,
-                      fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m),
+                      fed.constraint_joints.translation_m_per_n, fed.constraint_joints.tilt_rad_per_n_m,
+                      fed.constraint_joints.coupling_per_n),
           {},
           analytic::evaluate_stiffness(fed, state).stiffness.k};
 }

@@ -46,7 +46,7 @@ core::Matrix6 tangent_record_matrix(const casefile::CaseFile& c, mesh::JointType
 
 // Raised whenever joints/contact_tangent.cpp or the contact models change what a tangent is, so
 // that a stored tangent of another pkmfem is not reused.
-constexpr int kContactTangentRevision = 1;
+constexpr int kContactTangentRevision = 2;
 
 // The joints given their matrices (joint frames), with the compliances the analytic variant
 // reads.

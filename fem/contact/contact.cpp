@@ -244,67 +244,100 @@ std::int64_t ContactProblem::num_reduced_dofs() const {
 
 ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,
                                std::span<const SurfaceFace> master_faces, const ContactOptions& o)
+    : ContactProblem(model,
+                     std::array<ContactInterface, 1>{ContactInterface{slave_faces, master_faces, o.clearance_m,
+                                                                      o.search_distance_m, o.max_tangential_offset_m}},
+                     o) {}
+
+ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterface> interfaces,
+                               const ContactOptions& options)
     : state_(std::make_unique<State>()) {
-  validate(o);
-  if (slave_faces.empty() || master_faces.empty())
-    throw InputError(fmt::format("solve_contact: {} slave and {} master faces (need >= 1 each)", slave_faces.size(),
-                                 master_faces.size()));
+  if (interfaces.empty()) throw InputError("solve_contact: no contact interface");
   State& s = *state_;
   s.model = &model;
-  s.o = o;
-  auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
-  // Slave nodes and tributary areas.
-  std::map<NodeId, double> area;
-  for (const SurfaceFace& f : slave_faces) {
-    for (const auto& st : kSubTriangles) {
-      const NodeId a = f[static_cast<std::size_t>(st[0])], b = f[static_cast<std::size_t>(st[1])],
-                   c = f[static_cast<std::size_t>(st[2])];
-      const double ar = 0.5 * (pos(b) - pos(a)).cross(pos(c) - pos(a)).norm();
-      for (NodeId n : {a, b, c}) area[n] += ar / 3.0;
-    }
+  s.o = options;
+  s.o.search_distance_m = 0.0;  // the largest of the interfaces' (touching())
+  for (const ContactInterface& in : interfaces) {
+    ContactOptions o = options;
+    o.clearance_m = std::max(in.clearance_m, 0.0);
+    o.search_distance_m = in.search_distance_m;
+    o.max_tangential_offset_m = in.max_tangential_offset_m;
+    validate(o);
+    if (!(in.clearance_m > -in.search_distance_m))
+      throw InputError(
+          fmt::format("solve_contact: an interface's clearance {} m closes more than its search distance {} m",
+                      in.clearance_m, in.search_distance_m));
+    if (in.slave_faces.empty() || in.master_faces.empty())
+      throw InputError(fmt::format("solve_contact: {} slave and {} master faces (need >= 1 each)",
+                                   in.slave_faces.size(), in.master_faces.size()));
+    s.o.search_distance_m = std::max(s.o.search_distance_m, in.search_distance_m);
   }
-  // Master sub-triangles.
-  std::vector<std::array<NodeId, 3>> tris;
-  for (const SurfaceFace& f : master_faces)
-    for (const auto& st : kSubTriangles)
-      tris.push_back(
-          {f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])], f[static_cast<std::size_t>(st[2])]});
-  const TriangleGrid grid(tris, pos, o.search_distance_m);
+  auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
   std::vector<Pairing> pairs;
-  for (const auto& [node, a] : area) {
-    const Vec3& x = pos(node);
-    double best = std::numeric_limits<double>::infinity();
-    Pairing p;
-    for (const int ti : grid.candidates(x)) {
-      const auto& t = tris[static_cast<std::size_t>(ti)];
-      const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
-      const Vec3 xp = w(0) * pos(t[0]) + w(1) * pos(t[1]) + w(2) * pos(t[2]);
-      const double d = (x - xp).norm();
-      if (d < best) {
-        best = d;
-        p.master = t;
-        p.weights = w;
+  std::size_t slave_nodes = 0;
+  for (const ContactInterface& in : interfaces) {
+    // Slave nodes and tributary areas.
+    std::map<NodeId, double> area;
+    for (const SurfaceFace& f : in.slave_faces) {
+      for (const auto& st : kSubTriangles) {
+        const NodeId a = f[static_cast<std::size_t>(st[0])], b = f[static_cast<std::size_t>(st[1])],
+                     c = f[static_cast<std::size_t>(st[2])];
+        const double ar = 0.5 * (pos(b) - pos(a)).cross(pos(c) - pos(a)).norm();
+        for (NodeId n : {a, b, c}) area[n] += ar / 3.0;
       }
     }
-    if (!(best <= o.search_distance_m)) continue;
-    ContactNode cn;
-    cn.node = node;
-    cn.area_m2 = a;
-    const auto& t = p.master;
-    cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
-    cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
-    const Vec3 offset = x - cn.projection;
-    if ((offset - cn.normal.dot(offset) * cn.normal).norm() > o.max_tangential_offset_m) continue;  // beyond the edge
-    cn.initial_gap_m = cn.normal.dot(x - cn.projection) + o.clearance_m;  // a clearance opens the gap
-    p.slave = s.nodes.size();
-    s.nodes.push_back(cn);
-    pairs.push_back(p);
+    slave_nodes += area.size();
+    // Master sub-triangles.
+    std::vector<std::array<NodeId, 3>> tris;
+    for (const SurfaceFace& f : in.master_faces)
+      for (const auto& st : kSubTriangles)
+        tris.push_back({f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])],
+                        f[static_cast<std::size_t>(st[2])]});
+    const TriangleGrid grid(tris, pos, in.search_distance_m);
+    for (const auto& [node, a] : area) {
+      const Vec3& x = pos(node);
+      double best = std::numeric_limits<double>::infinity();
+      Pairing p;
+      for (const int ti : grid.candidates(x)) {
+        const auto& t = tris[static_cast<std::size_t>(ti)];
+        const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
+        const Vec3 xp = w(0) * pos(t[0]) + w(1) * pos(t[1]) + w(2) * pos(t[2]);
+        const double d = (x - xp).norm();
+        if (d < best) {
+          best = d;
+          p.master = t;
+          p.weights = w;
+        }
+      }
+      if (!(best <= in.search_distance_m)) continue;
+      ContactNode cn;
+      cn.node = node;
+      cn.area_m2 = a;
+      const auto& t = p.master;
+      cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
+      if (!in.normal_axis.isZero()) {
+        const Vec3 axis = in.normal_axis.normalized();
+        cn.normal = (cn.normal - cn.normal.dot(axis) * axis).normalized();
+      }
+      cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
+      const Vec3 offset = x - cn.projection;
+      if ((offset - cn.normal.dot(offset) * cn.normal).norm() > in.max_tangential_offset_m)
+        continue;                                                            // beyond the edge
+      cn.initial_gap_m = cn.normal.dot(x - cn.projection) + in.clearance_m;  // a clearance opens the gap
+      p.slave = s.nodes.size();
+      s.nodes.push_back(cn);
+      pairs.push_back(p);
+    }
   }
-  if (pairs.empty())
+  if (pairs.empty()) {
+    const ContactInterface& in = interfaces.front();
     throw ContactError(
         fmt::format("solve_contact: no slave node within the search distance {} m of the master surface and within the "
-                    "tangential offset {} m of its normal projection ({} slave nodes)",
-                    o.search_distance_m, o.max_tangential_offset_m, area.size()));
+                    "tangential offset {} m of its normal projection ({} slave nodes{})",
+                    in.search_distance_m, in.max_tangential_offset_m, slave_nodes,
+                    interfaces.size() > 1 ? fmt::format(", {} interfaces; the first's options", interfaces.size())
+                                          : std::string()));
+  }
 
   s.dofs = std::make_unique<DofMap>(model);
   const DofMap& dofs = *s.dofs;
@@ -333,9 +366,9 @@ ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> 
   for (std::int64_t r = 0; r < t.num_reduced(); ++r)
     groups[static_cast<std::size_t>(r)] = dofs.node_of(t.full_of_reduced(r)).first;
   std::vector<double> springs(s.nodes.size());
-  for (std::size_t i = 0; i < s.nodes.size(); ++i) springs[i] = o.penalty_n_per_m3 * s.nodes[i].area_m2;
-  s.matrix = std::make_unique<ActiveSetMatrix>(std::move(k), std::move(rows), std::move(springs), o.solver,
-                                               std::move(groups), o.low_rank_updates);
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) springs[i] = options.penalty_n_per_m3 * s.nodes[i].area_m2;
+  s.matrix = std::make_unique<ActiveSetMatrix>(std::move(k), std::move(rows), std::move(springs), options.solver,
+                                               std::move(groups), options.low_rank_updates);
 }
 
 ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char> initial_active) {

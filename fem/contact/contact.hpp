@@ -105,6 +105,23 @@ struct ContactSolution {
   std::int64_t num_reduced_dofs = 0;
 };
 
+/// One interface of a contact problem with several (e.g. a pin in its bore and a thrust face):
+/// its faces, and the pairing options that are its own (ContactOptions' clearance_m,
+/// search_distance_m and max_tangential_offset_m, same meaning and ranges, except that a
+/// negative clearance, above -search_distance_m, closes every initial gap by that much: a play
+/// already taken up, which small sliding cannot cross while another interface holds the body).
+/// A slave node pairs only with its own interface's master faces.
+struct ContactInterface {
+  std::span<const SurfaceFace> slave_faces, master_faces;
+  double clearance_m = 0.0;
+  double search_distance_m = 0.0;
+  double max_tangential_offset_m = std::numeric_limits<double>::infinity();
+  /// Non-zero: each pairing's normal loses its component along this axis (renormalised): the
+  /// exact normals of a cylinder about it, where the faceted master's sub-triangle normals
+  /// would make a frictionless pin resist sliding along its axis.
+  Vec3 normal_axis = Vec3::Zero();
+};
+
 /// One contact problem solved for several loads (a load-deflection curve): the pairing, the
 /// gap rows, the stiffness and the solver's ordering and symbolic analysis are built once;
 /// each active-set change is a low-rank update of the last factor or a numeric
@@ -115,6 +132,11 @@ class ContactProblem {
  public:
   ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,
                  std::span<const SurfaceFace> master_faces, const ContactOptions& options);
+  /// Several interfaces: each paired with its own options, the penalty, tolerance, iterations
+  /// and solver `options`' (whose clearance, search distance and tangential offset are not
+  /// used). The paired nodes are in interface order. Throws InputError for an interface with
+  /// no faces or bad options.
+  ContactProblem(const Model& model, std::span<const ContactInterface> interfaces, const ContactOptions& options);
   ~ContactProblem();
   ContactProblem(const ContactProblem&) = delete;
   ContactProblem& operator=(const ContactProblem&) = delete;

@@ -113,8 +113,7 @@ TEST(ContactJointsCli, TheJointsCommandWritesTheTangentsAndTheLegTakesThemFromTh
     const std::vector<std::string> files =
         name == "spherical"
             ? std::vector<std::string>{"spherical_joint_tangent_compression.vtu", "spherical_joint_tangent_tension.vtu"}
-            : std::vector<std::string>{"revolute_joint_tangent_radial_compression.vtu",
-                                       "revolute_joint_tangent_axial_tension.vtu"};
+            : std::vector<std::string>{"revolute_joint_tangent_compression.vtu", "revolute_joint_tangent_tension.vtu"};
     for (const auto& f : files) EXPECT_TRUE(fs::exists(dir / "vtk" / f)) << f;
   }
   const std::string file_text = read_text((dir / "joint_stiffness.toml").string());

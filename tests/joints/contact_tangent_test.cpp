@@ -6,13 +6,16 @@
 //     same held DOFs: the tangent along that direction, 1 / (d^T K^-1 d);
 //   - the bonded joint with the same held DOFs (its condensed 6x6 at the reference, the held
 //     rows and columns dropped): contact relaxes the bonded interface (unilateral, no
-//     tangential tie, finite penalty), so bonded - tangent is positive semi-definite.
+//     tangential tie, finite penalty), so bonded - tangent is positive semi-definite;
+//   - for the R joint's bore-and-thrust model, which no curve has: two direct solves of that
+//     model along its preload.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -97,51 +100,95 @@ TEST(ContactTangent, SphericalIsTheCurvesTangentAlongTheLinkAndBelowTheBondedJoi
   EXPECT_GT(m, -1e-9);
 }
 
-TEST(ContactTangent, RevoluteRadialAndThrustAreTheCurvesTangentsAndTheRadialPartIsBelowTheBondedJoint) {
+// The R tangent's model, the bore and the thrust face together: along its preload the matrix gives
+// the difference quotient of two direct solves of that model (1.00 and 1.01 of the preload, the
+// active set kept), to 1e-6; its compliance is reciprocal; the slide along the pin couples with
+// the tilt about x with the sign of the bonded joint's coupling. The frozen-set machinery on the
+// two one-interface models: along the link and along the pin the curves' difference quotients
+// (the curves hold uy and ry, and ux, uz and the rotations), and the bore's model with its
+// tilts free below the bonded joint with the same held DOFs (contact relaxes the bonded tie).
+TEST(ContactTangent, RevoluteBoreAndThrustIsTheDirectQuotientAlongThePreloadAndItsPartsAreTheCurves) {
   const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
   ContactTangentOptions o;
   o.preload_n = 500.0;
   const JointContactTangent t = joint_contact_tangent(j, mesh::JointType::revolute, o);
-  ASSERT_EQ(t.parts.size(), 2u);
+  ASSERT_EQ(t.parts.size(), 1u);
+  const FrozenSetTangent& part = t.parts[0];
+  ASSERT_EQ(part.dofs, (std::vector<int>{0, 1, 2, 3, 5}));
   std::printf("R tangent: %s\n", t.preload.c_str());
   for (int i = 0; i < 6; ++i) {
     for (int k = 0; k < 6; ++k) std::printf(" %+.4e", t.stiffness(i, k));
     std::printf("\n");
   }
-  // Reciprocity on the kept sets, the free tilts' columns (moment increments) against the
-  // translations' (force increments) included.
-  for (const auto& part : t.parts) {
-    std::printf("asymmetry of the compliance over %zu DOFs: %.3e\n", part.dofs.size(), part.asymmetry);
-    EXPECT_LT(part.asymmetry, 1e-8);
-  }
-  EXPECT_GT(t.stiffness(1, 1), 0.0);
-  const std::vector<int> radial{0, 2, 3, 5};
-  const Eigen::MatrixXd kr = sub(t.stiffness, radial);
-  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(kr).eigenvalues().minCoeff(), 0.0);
+  std::printf("asymmetry of the compliance over %zu DOFs: %.3e\n", part.dofs.size(), part.asymmetry);
+  EXPECT_LT(part.asymmetry, 1e-8);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(part.stiffness).eigenvalues().minCoeff(), 0.0);
+  const core::Matrix6 bonded_full = bonded_condensed(j);
+  constexpr int uy = 1, rx = 3;
+  std::printf("uy-rx coupling: contact %.4e, bonded %.4e N/rad\n", t.stiffness(uy, rx), bonded_full(uy, rx));
+  EXPECT_LT(t.stiffness(uy, rx), 0.0);
+  EXPECT_LT(bonded_full(uy, rx), 0.0);
 
-  // The curves hold the layout's DOFs: radial rotations and uy (so ux, uz here), axial ux, uz
-  // and rotations.
+  // Two direct solves of the same model along the preload (link in compression: -z, and +y).
+  const fem::Vec3 p = o.preload_n * fem::Vec3(0, 1, -1);
+  JointContactModel model = make_revolute_bore_and_thrust_model(j);
+  const auto problem = make_joint_contact_problem(j, model, o.contact);
+  const fem::DofMap dofs(model.joint.model);
+  auto solve = [&](double scale, std::span<const char> start) {
+    core::Vector6 load = core::Vector6::Zero();
+    load.head<3>() = scale * p;
+    return problem->solve(fem::LoadCase{"preload", {{model.joint.reference, load}}}, start);
+  };
+  const fem::ContactSolution s1 = solve(1.0, {});
+  std::vector<char> set1;
+  for (const auto& n : s1.nodes) set1.push_back(n.active ? 1 : 0);
+  const fem::ContactSolution s2 = solve(1.01, set1);
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < s2.nodes.size(); ++i) changed += (s2.nodes[i].active ? 1 : 0) != set1[i] ? 1 : 0;
+  ASSERT_EQ(changed, 0u);
+  const fem::Vec3 d = p.normalized();
+  double moved = 0.0;
+  for (int c = 0; c < 3; ++c)
+    moved += d(c) * (s2.displacement(dofs.dof(model.joint.reference, c)) -
+                     s1.displacement(dofs.dof(model.joint.reference, c)));
+  const double direct = 0.01 * p.norm() / moved;
+  // The matrix with the model's stabilising springs back (the direct solves have them).
+  const double spring = stabilising_spring(j)(0, 0);
+  Eigen::MatrixXd k = part.stiffness;
+  for (Eigen::Index a = 0; a < k.rows(); ++a)
+    k(a, a) += part.dofs[static_cast<std::size_t>(a)] < 3 ? spring : spring * 1e-4;
+  Eigen::VectorXd dd = Eigen::VectorXd::Zero(k.rows());
+  for (Eigen::Index a = 0; a < 3; ++a) dd(a) = d(part.dofs[static_cast<std::size_t>(a)]);
+  const double matrix = 1.0 / dd.dot(k.ldlt().solve(dd));
+  std::printf("along the preload: direct %.9e, matrix %.9e N/m\n", direct, matrix);
+  EXPECT_NEAR(matrix, direct, 1e-6 * direct);
+
+  // The one-interface models: the frozen tangent against the curves.
   const fem::DofMask radial_held = static_cast<fem::DofMask>(fem::kRotations | 0b010);
   const FrozenSetTangent held_tilts = frozen_set_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, radial_held, o.contact);
   ASSERT_EQ(held_tilts.dofs, (std::vector<int>{0, 2}));
   const double radial_curve = curve_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, o.contact);
   std::printf("radial along -z: curve %.9e, matrix %.9e N/m\n", radial_curve, along(held_tilts.stiffness, 1));
   EXPECT_NEAR(along(held_tilts.stiffness, 1), radial_curve, 1e-6 * radial_curve);
+  const FrozenSetTangent thrust = frozen_set_tangent(j, fem::Vec3::UnitY(), o.preload_n,
+                                                     static_cast<fem::DofMask>(fem::kRotations | 0b101), o.contact);
   const double thrust_curve = curve_tangent(j, fem::Vec3(0, 1, 0), o.preload_n, o.contact);
-  std::printf("thrust along +y: curve %.9e, matrix %.9e N/m\n", thrust_curve, t.stiffness(1, 1));
-  EXPECT_NEAR(t.stiffness(1, 1), thrust_curve, 1e-6 * thrust_curve);
-
-  // Radial part: uy and ry held in both.
-  const Eigen::MatrixXd bonded = sub(bonded_condensed(j), radial);
-  const double m = relative_min_eigenvalue_of_difference(bonded, kr);
-  std::printf("min eig(bonded - tangent) / max eig(bonded), radial part = %.3e\n", m);
+  std::printf("thrust along +y: curve %.9e, matrix %.9e N/m\n", thrust_curve, thrust.stiffness(0, 0));
+  EXPECT_NEAR(thrust.stiffness(0, 0), thrust_curve, 1e-6 * thrust_curve);
+  // The bore's model with its tilts free (uy and ry held in both): below the bonded joint.
+  const FrozenSetTangent bore =
+      frozen_set_tangent(j, fem::Vec3(0, 0, -1), o.preload_n, static_cast<fem::DofMask>(0b010010), o.contact);
+  ASSERT_EQ(bore.dofs, (std::vector<int>{0, 2, 3, 5}));
+  EXPECT_LT(bore.asymmetry, 1e-8);
+  const double m = relative_min_eigenvalue_of_difference(sub(bonded_full, bore.dofs), bore.stiffness);
+  std::printf("min eig(bonded - tangent) / max eig(bonded), the bore's model = %.3e\n", m);
   EXPECT_GT(m, -1e-9);
 }
 
 // The unit-load fields drawn for the tangent: the loaded face, rigidly coupled to the joint
 // centre, moves under unit load i by column i of the compliance (K + the stabilising springs)^-1
 // of the part's DOFs, which the tangent code reduced from the same solves separately (symmetrised,
-// inverted, the springs subtracted). R joint: two models, translations and tilts.
+// inverted, the springs subtracted). R joint: translations and tilts.
 TEST(ContactTangent, TheDrawnUnitLoadFieldsMoveTheLoadedFaceByTheComplianceColumns) {
   const mesh::JointMesh j = mesh::mesh_revolute_joint(coarse_revolute());
   ContactTangentOptions o;
@@ -149,7 +196,7 @@ TEST(ContactTangent, TheDrawnUnitLoadFieldsMoveTheLoadedFaceByTheComplianceColum
   o.with_fields = true;
   const JointContactTangent t = joint_contact_tangent(j, mesh::JointType::revolute, o);
   const double spring = stabilising_spring(j)(0, 0), rotational_spring = spring * 0.01 * 0.01;
-  ASSERT_EQ(t.parts.size(), 2u);
+  ASSERT_EQ(t.parts.size(), 1u);
   for (const auto& part : t.parts) {
     ASSERT_EQ(part.fields.size(), part.dofs.size());
     const auto n = static_cast<Eigen::Index>(part.dofs.size());
@@ -171,8 +218,8 @@ TEST(ContactTangent, TheDrawnUnitLoadFieldsMoveTheLoadedFaceByTheComplianceColum
         error = std::max(error, (f.displacement_m.col(node) - predicted).norm());
         size = std::max(size, predicted.norm());
       }
-      std::printf("R tangent, %s model, unit load on DOF %d: loaded face vs compliance column %.2e\n",
-                  &part == &t.parts[0] ? "radial" : "axial", part.dofs[static_cast<std::size_t>(col)], error / size);
+      std::printf("R tangent, unit load on DOF %d: loaded face vs compliance column %.2e\n",
+                  part.dofs[static_cast<std::size_t>(col)], error / size);
       EXPECT_LT(error, 1e-6 * size);
     }
   }

@@ -482,7 +482,7 @@ casefile::JointStiffnessFile sample_contact_file() {
     t.frame = "joint frame";
     t.freedoms = casefile::joint_freedom_names(joint);
     t.models = "contact models";
-    const std::size_t parts = joint == mesh::JointType::spherical ? 1 : 2;
+    const std::size_t parts = 1;
     if (joint == mesh::JointType::revolute && link == mesh::LinkLoad::tension) {
       t.no_tangent = "the active set changes under every load increment";
     } else {
