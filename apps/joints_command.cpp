@@ -4,7 +4,6 @@
 // that [physical] joint_stiffness_file reads, a markdown report beside it with the paper
 // comparison and the change of K10, and VTK of the finest meshes' unit-load fields.
 #include <fmt/core.h>
-#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +17,7 @@
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
 #include "core/stopwatch.hpp"
+#include "fem/model.hpp"
 #include "joints/joint_extraction.hpp"
 #include "mesh/joint_drawing.hpp"
 #include "postproc/joint_vtk.hpp"
@@ -26,8 +26,6 @@
 namespace pkm::apps {
 
 namespace {
-
-constexpr std::array<const char*, 6> kTangentDofNames{"ux", "uy", "uz", "rx", "ry", "rz"};
 
 struct JointsCliOptions {
   CaseOptions cases;
@@ -109,25 +107,20 @@ void register_joints_command(CLI::App& app) {
       for (const auto* j : {&x.spherical_contact, &x.revolute_contact}) {
         for (const auto& t : j->tangents) {
           if (!t.ok) continue;
-          for (std::size_t p = 0; p < t.tangent.parts.size(); ++p) {
-            const auto& part = t.tangent.parts[p];
-            std::vector<std::string> names(part.dofs.size());
-            for (std::size_t i = 0; i < names.size(); ++i)
-              names[i] = kTangentDofNames[static_cast<std::size_t>(part.dofs[i])];
-            const std::string model = t.tangent.parts.size() == 1 ? "" : fmt::format("part{}_", p + 1);
-            const std::string path =
-                (dir / fmt::format("{}_joint_tangent_{}{}.vtu", mesh::name(j->joint), model, mesh::name(t.link)))
-                    .string();
-            postproc::write_joint_tangent_vtu(
-                path, part.fields, names, j->tangent_part_names,
-                fmt::format("contact tangent, link in {} at the preload {:g} N, contact mesh level {}: the response "
-                            "to a unit load increment at the joint centre (1 N along ux, uy, uz; 1 N m about rx, "
-                            "rz) on the preload's active set, per unit load: displacement_m_<dof> m/N (m/(N m)), "
-                            "von_mises_Pa_<dof> and contact_pressure_Pa_<dof> Pa/N (Pa/(N m)); gap_m, "
-                            "contact_active, contact_paired the preload's; {}",
-                            mesh::name(t.link), c.joints.contact.preload_n, j->tangent_level, t.tangent.preload));
-            s.files.push_back(path);
-          }
+          const auto& part = t.tangent.parts.front();  // one contact model per joint
+          std::vector<std::string> names(part.dofs.size());
+          for (std::size_t i = 0; i < names.size(); ++i) names[i] = fem::dof_name(part.dofs[i]);
+          const std::string path =
+              (dir / fmt::format("{}_joint_tangent_{}.vtu", mesh::name(j->joint), mesh::name(t.link))).string();
+          postproc::write_joint_tangent_vtu(
+              path, part.fields, names, j->tangent_part_names,
+              fmt::format("contact tangent, link in {} at the preload {:g} N, contact mesh level {}: the response "
+                          "to a unit load increment at the joint centre (1 N along ux, uy, uz; 1 N m about rx, "
+                          "rz) on the preload's active set, per unit load: displacement_m_<dof> m/N (m/(N m)), "
+                          "von_mises_Pa_<dof> and contact_pressure_Pa_<dof> Pa/N (Pa/(N m)); gap_m, "
+                          "contact_active, contact_paired the preload's; {}",
+                          mesh::name(t.link), c.joints.contact.preload_n, j->tangent_level, t.tangent.preload));
+          s.files.push_back(path);
         }
         for (std::size_t k = 0; k < j->fields.size(); ++k) {
           const std::string name = j->curves[k].direction_name;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "apps/joint_value_json.hpp"
+#include "fem/model.hpp"
 #include "postproc/matrix_json.hpp"
 
 namespace pkm::apps {
@@ -172,8 +173,6 @@ std::vector<int> constrained_dofs(mesh::JointType joint) {
   return joint == mesh::JointType::spherical ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 1, 2, 3, 5};
 }
 
-constexpr const char* kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
-
 // The contact tangents (interface = "contact"): per joint, the diagonal of each load state's
 // tangent beside the bonded matrix's, and why a state has none.
 void add_contact_tangents(Document& d, const JointsReport& s) {
@@ -191,7 +190,7 @@ void add_contact_tangents(Document& d, const JointsReport& s) {
     d.heading(3, fmt::format("{} joint", mesh::name(j->joint)));
     const std::vector<int> dofs = constrained_dofs(j->joint);
     DocTable t{{{"state", "", false}}, {}, {}};
-    for (int k : dofs) t.columns.push_back({kDofNames[k], "", true});
+    for (int k : dofs) t.columns.push_back({fem::dof_name(k), "", true});
     t.columns.push_back({"in contact / paired", "", false});
     t.columns.push_back({"s", "", true});
     // Rows of fixed width: the state, the diagonal entries, the contact counts, the seconds.

@@ -164,8 +164,12 @@ void read_convergence(TableReader& r, JointStiffnessFile& f) {
   conv.finish();
 }
 
-// A 6 x 6 joint stiffness: non-negative diagonal, symmetric to 1e-9 of its largest entry.
+// A 6 x 6 joint stiffness: finite, non-negative diagonal, symmetric to 1e-9 of its largest entry.
 void check_joint_matrix(const TableReader& t, const std::vector<double>& k) {
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    if (!std::isfinite(k[i]))
+      throw CaseError(fmt::format("{}: entry ({}, {}) is {}, not finite", t.where("stiffness"), i / 6, i % 6, k[i]));
+  }
   double big = 0.0;
   for (double v : k) big = std::max(big, std::abs(v));
   for (int i = 0; i < 6; ++i) {
@@ -349,6 +353,11 @@ void read_contact_tangents(TableReader& r, JointStiffnessFile& f) {
         c.active_nodes.push_back(static_cast<std::int64_t>(v));
       }
       c.paired_nodes = positive_counts(*t, "paired_nodes", parts);
+      for (std::size_t i = 0; i < parts; ++i) {
+        if (c.active_nodes[i] > c.paired_nodes[i])
+          throw CaseError(fmt::format("{}: {} nodes in contact of {} paired", t->where("active_nodes"),
+                                      c.active_nodes[i], c.paired_nodes[i]));
+      }
       c.asymmetry = t->numbers("asymmetry", parts);
       for (double a : c.asymmetry) {
         if (!(a >= 0.0 && a < 1e-6))

@@ -90,10 +90,11 @@ namespace {
 
 // The R joint's thrust faces: the eye's (part 1) two side faces y = y_min, y_max of its
 // nodes, slave; the lugs' inner faces (part 2 at its largest y, part 3 at its smallest),
-// master. Planar faces: their tet10 nodes lie on the plane to rounding. `copy`: the eye's
-// own copies of the nodes it shared with the pin.
+// master; with `positive_side_only` the +y pair alone (the eye's y_max face, part 3's), and the
+// separation is that pair's play. Planar faces: their tet10 nodes lie on the plane to rounding.
+// `copy`: the eye's own copies of the nodes it shared with the pin.
 void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std::int32_t, fem::NodeId>& copy,
-                      JointContactModel& c, std::vector<fem::SurfaceFace>& slave_faces,
+                      bool positive_side_only, JointContactModel& c, std::vector<fem::SurfaceFace>& slave_faces,
                       std::vector<fem::SurfaceFace>& master_faces) {
   constexpr int kEye = 1, kLugNeg = 2, kLugPos = 3;
   const double inf = std::numeric_limits<double>::infinity();
@@ -113,11 +114,12 @@ void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std
     for (std::size_t i = 0; i < 10; ++i) {
       const std::int32_t n = joint.mesh.elements[e][i];
       const double y = joint.mesh.nodes[static_cast<std::size_t>(n)].y();
-      if (part == kEye && (std::abs(y - y_min[kEye]) < tol || std::abs(y - y_max[kEye]) < tol)) {
+      const bool eye_neg = !positive_side_only && std::abs(y - y_min[kEye]) < tol;
+      const bool lug_neg = !positive_side_only && part == kLugNeg && std::abs(y - y_max[kLugNeg]) < tol;
+      if (part == kEye && (eye_neg || std::abs(y - y_max[kEye]) < tol)) {
         const auto it = copy.find(n);
         eye_sides.insert(it != copy.end() ? it->second : c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
-      } else if ((part == kLugNeg && std::abs(y - y_max[kLugNeg]) < tol) ||
-                 (part == kLugPos && std::abs(y - y_min[kLugPos]) < tol)) {
+      } else if (lug_neg || (part == kLugPos && std::abs(y - y_min[kLugPos]) < tol)) {
         lug_faces.insert(c.joint.mesh_nodes[static_cast<std::size_t>(n)]);
       }
     }
@@ -125,7 +127,8 @@ void set_thrust_faces(const mesh::JointMesh& joint, const std::unordered_map<std
   const std::vector<fem::NodeId> slave(eye_sides.begin(), eye_sides.end()), master(lug_faces.begin(), lug_faces.end());
   slave_faces = fem::boundary_faces(c.joint.model, slave);
   master_faces = fem::boundary_faces(c.joint.model, master);
-  c.initial_separation_m = std::min(y_min[kLugPos] - y_max[kEye], y_min[kEye] - y_max[kLugNeg]);
+  c.initial_separation_m = positive_side_only ? y_min[kLugPos] - y_max[kEye]
+                                              : std::min(y_min[kLugPos] - y_max[kEye], y_min[kEye] - y_max[kLugNeg]);
   if (!(c.initial_separation_m > 0.0) || slave_faces.empty() || master_faces.empty()) {
     throw std::invalid_argument(fmt::format(
         "R joint thrust faces: {} eye side faces, {} lug faces, axial play {} m (need faces and a play > 0)",
@@ -221,9 +224,9 @@ JointContactModel build_contact_model(const mesh::JointMesh& joint, const JointC
     c.slave_faces = fem::boundary_faces(m, originals);
     c.master_faces = fem::boundary_faces(m, c.duplicate_of_interface);
     if (c.layout.interface == JointContactInterface::pin_in_bore_and_eye_on_lug_face)
-      set_thrust_faces(joint, copy, c, c.thrust_slave_faces, c.thrust_master_faces);
+      set_thrust_faces(joint, copy, true, c, c.thrust_slave_faces, c.thrust_master_faces);
   } else {
-    set_thrust_faces(joint, copy, c, c.slave_faces, c.master_faces);
+    set_thrust_faces(joint, copy, false, c, c.slave_faces, c.master_faces);
   }
   return c;
 }

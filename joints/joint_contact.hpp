@@ -150,9 +150,10 @@ struct JointContactOptions {
                                                         const JointContactOptions& options);
 /// The contact problem of a joint contact model (which must outlive it): one interface with
 /// joint_contact_options; the bore-and-thrust model's two interfaces each with its own model's
-/// pairing options (the bore: the clearance, radius max(2 h, 10 c); the thrust face: no
-/// clearance, radius 2 h plus the play, the edge filter 0.05 h), and one penalty from the
-/// shorter of their slave edges.
+/// pairing options (the bore: the clearance, radius max(2 h, 10 c), normals normal to the pin
+/// axis; the +y thrust face: the play taken up, i.e. a clearance of minus the play, radius 2 h
+/// plus the play, the edge filter 0.05 h), and one penalty from the shorter of their slave
+/// edges.
 [[nodiscard]] std::unique_ptr<fem::ContactProblem> make_joint_contact_problem(const mesh::JointMesh& joint,
                                                                               const JointContactModel& model,
                                                                               const JointContactOptions& options);

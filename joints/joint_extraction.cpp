@@ -192,6 +192,8 @@ JointContactResult run_contact(mesh::JointType joint, const casefile::JointsSpec
     try {
       t.tangent = joint_contact_tangent(tm, joint, to);
       t.ok = true;
+    } catch (const fem::InputError&) {  // bad options are the case's error, not a load state's
+      throw;
     } catch (const fem::FemError& e) {  // no tangent in this load state: recorded, the others go on
       t.error = e.what();
     }

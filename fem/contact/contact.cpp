@@ -242,12 +242,18 @@ std::int64_t ContactProblem::num_reduced_dofs() const {
   return state_->t->num_reduced();
 }
 
+namespace {
+// The one interface of a ContactOptions, its clearance >= 0 as ContactOptions requires.
+std::array<ContactInterface, 1> only_interface(std::span<const SurfaceFace> slave_faces,
+                                               std::span<const SurfaceFace> master_faces, const ContactOptions& o) {
+  validate(o);
+  return {ContactInterface{slave_faces, master_faces, o.clearance_m, o.search_distance_m, o.max_tangential_offset_m}};
+}
+}  // namespace
+
 ContactProblem::ContactProblem(const Model& model, std::span<const SurfaceFace> slave_faces,
                                std::span<const SurfaceFace> master_faces, const ContactOptions& o)
-    : ContactProblem(model,
-                     std::array<ContactInterface, 1>{ContactInterface{slave_faces, master_faces, o.clearance_m,
-                                                                      o.search_distance_m, o.max_tangential_offset_m}},
-                     o) {}
+    : ContactProblem(model, only_interface(slave_faces, master_faces, o), o) {}
 
 ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterface> interfaces,
                                const ContactOptions& options)
@@ -275,7 +281,9 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
   auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
   std::vector<Pairing> pairs;
   std::size_t slave_nodes = 0;
-  for (const ContactInterface& in : interfaces) {
+  for (std::size_t index = 0; index < interfaces.size(); ++index) {
+    const ContactInterface& in = interfaces[index];
+    const std::size_t paired_before = pairs.size();
     // Slave nodes and tributary areas.
     std::map<NodeId, double> area;
     for (const SurfaceFace& f : in.slave_faces) {
@@ -316,8 +324,10 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
       const auto& t = p.master;
       cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
       if (!in.normal_axis.isZero()) {
+        // A facet normal along the axis (an end face) has no cylinder normal: it keeps its own.
         const Vec3 axis = in.normal_axis.normalized();
-        cn.normal = (cn.normal - cn.normal.dot(axis) * axis).normalized();
+        const Vec3 across = cn.normal - cn.normal.dot(axis) * axis;
+        if (across.norm() > 1e-6) cn.normal = across.normalized();
       }
       cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
       const Vec3 offset = x - cn.projection;
@@ -328,15 +338,18 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
       s.nodes.push_back(cn);
       pairs.push_back(p);
     }
+    if (interfaces.size() > 1 && pairs.size() == paired_before) {
+      throw ContactError(fmt::format(
+          "solve_contact: interface {} of {}: no slave node within its search distance {} m of its master surface and "
+          "within its tangential offset {} m ({} slave nodes)",
+          index + 1, interfaces.size(), in.search_distance_m, in.max_tangential_offset_m, area.size()));
+    }
   }
   if (pairs.empty()) {
-    const ContactInterface& in = interfaces.front();
     throw ContactError(
         fmt::format("solve_contact: no slave node within the search distance {} m of the master surface and within the "
-                    "tangential offset {} m of its normal projection ({} slave nodes{})",
-                    in.search_distance_m, in.max_tangential_offset_m, slave_nodes,
-                    interfaces.size() > 1 ? fmt::format(", {} interfaces; the first's options", interfaces.size())
-                                          : std::string()));
+                    "tangential offset {} m of its normal projection ({} slave nodes)",
+                    interfaces.front().search_distance_m, interfaces.front().max_tangential_offset_m, slave_nodes));
   }
 
   s.dofs = std::make_unique<DofMap>(model);

@@ -12,6 +12,9 @@
 // compliance that vanishes with the interface element size (the first test).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -246,6 +249,65 @@ TEST(ContactBlocks, LowRankUpdatesGiveTheRefactorizedSolution) {
   EXPECT_LE(updated.factorizations, refactorized.factorizations);
   EXPECT_GT(updated.update_rows, 0);  // the update path was taken
   EXPECT_EQ(refactorized.update_rows, 0);
+}
+
+// Several interfaces in one problem (fem::ContactInterface). The stack's interface split in two
+// at x = a/2, slave and master halves each an interface of their own with the same options: the
+// solution of the whole to rounding (a seam node pairs in both halves with its two tributary
+// areas, the same springs). And a negative clearance of minus the gap: the play taken up, so the
+// closed stack's field moved by the gap (linear once closed: the same active set), and the
+// refusal of a clearance that closes more than the search distance.
+TEST(ContactBlocks, TwoInterfacesOfTheHalvesAreTheWholeAndANegativeClearanceTakesUpThePlay) {
+  const double a = 0.01, length = 0.01, gap = 1e-4, p = 50e6;
+  const auto s = make_stack(a, a, length, gap, p, {4, 4, 2}, {2, 2, 2});
+  const double h = a / 8;
+  ContactOptions o = options(h);
+  o.search_distance_m = gap + 2.0 * h;
+  auto half = [&](const std::vector<SurfaceFace>& faces, bool low) {
+    std::vector<SurfaceFace> out;
+    for (const SurfaceFace& f : faces) {
+      const double x =
+          (s->model.node(f[0]).position.x() + s->model.node(f[1]).position.x() + s->model.node(f[2]).position.x()) / 3;
+      if ((x < 0.5 * a) == low) out.push_back(f);
+    }
+    return out;
+  };
+  const auto slave_low = half(s->slave, true), slave_high = half(s->slave, false);
+  const auto master_low = half(s->master, true), master_high = half(s->master, false);
+  const ContactSolution whole = solve_contact(s->model, s->load, s->slave, s->master, o);
+  const std::array<ContactInterface, 2> halves{
+      ContactInterface{slave_low, master_low, 0.0, o.search_distance_m, o.max_tangential_offset_m},
+      ContactInterface{slave_high, master_high, 0.0, o.search_distance_m, o.max_tangential_offset_m}};
+  ContactProblem split(s->model, halves, o);
+  const ContactSolution two = split.solve(s->load);
+  const double du = (two.displacement - whole.displacement).norm() / whole.displacement.norm();
+  std::printf("two halves: %zu paired nodes (whole %zu), |du| / |u| = %.3e, normal force %.9e (whole %.9e) N\n",
+              two.nodes.size(), whole.nodes.size(), du, two.normal_force_n, whole.normal_force_n);
+  EXPECT_GT(two.nodes.size(), whole.nodes.size());  // the seam's nodes pair in both halves
+  EXPECT_LT(du, 1e-10);
+  EXPECT_NEAR(two.normal_force_n, whole.normal_force_n, 1e-9 * whole.normal_force_n);
+
+  // The play taken up: every displacement of the upper block less the gap, the lower block's
+  // the same.
+  const std::array<ContactInterface, 1> closed{
+      ContactInterface{s->slave, s->master, -gap, o.search_distance_m, o.max_tangential_offset_m}};
+  ContactProblem taken_up(s->model, closed, o);
+  const ContactSolution t = taken_up.solve(s->load);
+  const DofMap dofs(s->model);
+  double worst = 0.0;
+  for (const Block* b : {&s->lower, &s->upper}) {
+    const double shift = b == &s->upper ? gap : 0.0;
+    for (const auto& [q, id] : b->nodes)
+      for (int c = 0; c < 3; ++c) {
+        const double expected = whole.displacement(dofs.dof(id, c)) + (c == 2 ? shift : 0.0);
+        worst = std::max(worst, std::abs(t.displacement(dofs.dof(id, c)) - expected));
+      }
+  }
+  std::printf("play taken up: largest difference from the closed stack moved by the gap %.3e m\n", worst);
+  EXPECT_LT(worst, 1e-12);
+  const std::array<ContactInterface, 1> too_far{
+      ContactInterface{s->slave, s->master, -o.search_distance_m, o.search_distance_m, o.max_tangential_offset_m}};
+  EXPECT_THROW(ContactProblem(s->model, too_far, o), InputError);
 }
 
 }  // namespace

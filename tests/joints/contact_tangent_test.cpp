@@ -132,6 +132,12 @@ TEST(ContactTangent, RevoluteBoreAndThrustIsTheDirectQuotientAlongThePreloadAndI
   // Two direct solves of the same model along the preload (link in compression: -z, and +y).
   const fem::Vec3 p = o.preload_n * fem::Vec3(0, 1, -1);
   JointContactModel model = make_revolute_bore_and_thrust_model(j);
+  // The tangent's own weak spring on the free tilts, k (10 mm)^2 (the model has k on the
+  // translations), so that both sides solve the same model.
+  const double spring = stabilising_spring(j)(0, 0), rotational_spring = spring * 1e-4;
+  core::Matrix6 tilt_spring = core::Matrix6::Zero();
+  tilt_spring(3, 3) = tilt_spring(5, 5) = rotational_spring;
+  model.joint.model.add_spring(model.joint.reference, fem::SpringElement::kGround, tilt_spring);
   const auto problem = make_joint_contact_problem(j, model, o.contact);
   const fem::DofMap dofs(model.joint.model);
   auto solve = [&](double scale, std::span<const char> start) {
@@ -152,16 +158,20 @@ TEST(ContactTangent, RevoluteBoreAndThrustIsTheDirectQuotientAlongThePreloadAndI
     moved += d(c) * (s2.displacement(dofs.dof(model.joint.reference, c)) -
                      s1.displacement(dofs.dof(model.joint.reference, c)));
   const double direct = 0.01 * p.norm() / moved;
-  // The matrix with the model's stabilising springs back (the direct solves have them).
-  const double spring = stabilising_spring(j)(0, 0);
+  // The matrix with the stabilising springs back (the direct solves have them).
   Eigen::MatrixXd k = part.stiffness;
   for (Eigen::Index a = 0; a < k.rows(); ++a)
-    k(a, a) += part.dofs[static_cast<std::size_t>(a)] < 3 ? spring : spring * 1e-4;
+    k(a, a) += part.dofs[static_cast<std::size_t>(a)] < 3 ? spring : rotational_spring;
   Eigen::VectorXd dd = Eigen::VectorXd::Zero(k.rows());
   for (Eigen::Index a = 0; a < 3; ++a) dd(a) = d(part.dofs[static_cast<std::size_t>(a)]);
   const double matrix = 1.0 / dd.dot(k.ldlt().solve(dd));
   std::printf("along the preload: direct %.9e, matrix %.9e N/m\n", direct, matrix);
-  EXPECT_NEAR(matrix, direct, 1e-6 * direct);
+  EXPECT_NEAR(matrix, direct, 1e-9 * direct);
+  // The eye bears on the +y lug face: the entries odd in y (a mirror y -> -y flips uy, rx, rz)
+  // are the face's; the other face would give them with the other sign.
+  for (const auto& [a, b] : {std::pair{0, 5}, std::pair{2, 3}, std::pair{0, 1}, std::pair{1, 2}})
+    std::printf("odd in y: K(%d, %d) / sqrt(K_aa K_bb) = %+.3e\n", a, b,
+                t.stiffness(a, b) / std::sqrt(t.stiffness(a, a) * t.stiffness(b, b)));
 
   // The one-interface models: the frozen tangent against the curves.
   const fem::DofMask radial_held = static_cast<fem::DofMask>(fem::kRotations | 0b010);

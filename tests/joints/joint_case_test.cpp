@@ -729,6 +729,10 @@ TEST(JointStiffnessFile, VersionOneIsReadAndContactContentIsCheckedStrictly) {
   EXPECT_NE(e.find("a compliance that breaks reciprocity"), std::string::npos) << e;
   e = error(in_first("active_nodes = [120]", "active_nodes = [0]"));
   EXPECT_NE(e.find("active_nodes: value 0 is not a positive integer"), std::string::npos) << e;
+  e = error(in_first("stiffness = [300000000, 150000", "stiffness = [inf, 150000"));
+  EXPECT_NE(e.find("stiffness: entry (0, 0) is inf, not finite"), std::string::npos) << e;
+  e = error(in_first("active_nodes = [120]", "active_nodes = [500]"));
+  EXPECT_NE(e.find("active_nodes: 500 nodes in contact of 400 paired"), std::string::npos) << e;
   e = error(
       replace(contact, "no_tangent = \"the active set changes under every load increment\"", "no_tangent = \"\""));
   EXPECT_NE(e.find("no_tangent: an empty reason"), std::string::npos) << e;
