@@ -11,9 +11,10 @@
 //            against the socket's rim (+z). Tangent over ux, uy, uz.
 //   R joint: one contact model with two interfaces (joint_contact.hpp,
 //            make_revolute_bore_and_thrust_model): the pin in the eye bore, and the eye's side
-//            face on the +y lug face across the axial play (either face: the joint is symmetric
-//            about y = 0 to the mesh). Preloaded by F along the link (compression: the eye
-//            pushed towards the clevis, -z; tension +z) and F along +y, which closes the play;
+//            face on the +y lug face, the axial play taken up (the -y face would give the mirror
+//            image P K P, P = diag(1, -1, 1, -1, 1, -1): the entries odd in y with the other
+//            sign). Preloaded by F along the link (compression: the eye pushed towards the
+//            clevis, -z; tension +z) and F along +y, which presses the eye on that face;
 //            reference ry (the spin about the frictionless pin) held. The bore carries ux, uz,
 //            the thrust face uy, both the tilts rx, rz: tangent over ux, uy, uz, rx, rz with all
 //            their couplings (the slide along the pin couples with the tilt about x, as in the
