@@ -60,6 +60,21 @@ std::string contact_tangent_key(mesh::JointType joint, mesh::LinkLoad link) {
   return fmt::format("{}_{}", mesh::name(joint), mesh::name(link));
 }
 
+core::Matrix6 joint_matrix(const std::vector<double>& row_major) {
+  core::Matrix6 k;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) k(i, j) = row_major.at(static_cast<std::size_t>(6 * i + j));
+  return k;
+}
+
+std::vector<double> joint_matrix_entries(const core::Matrix6& k) {
+  std::vector<double> out;
+  out.reserve(36);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) out.push_back(k(i, j));
+  return out;
+}
+
 std::string fnv1a64_hex(std::string_view bytes) {
   return core::hex64(core::fnv1a64(bytes));
 }

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/matrix6.hpp"
 #include "fem/contact/load_step.hpp"
 #include "mesh/joint_names.hpp"
 
@@ -64,6 +65,12 @@ struct JointContactTangentRecord {
   std::vector<double> stiffness;  ///< 36 entries, row-major, ux uy uz rx ry rz: N/m, N/rad, N m/rad; or empty
   [[nodiscard]] bool has_tangent() const { return no_tangent.empty(); }
 };
+
+/// A stored joint matrix's 36 entries (row-major, ux uy uz rx ry rz, as [matrices] and
+/// [contact_tangents] hold them) as the 6 x 6, and the 6 x 6 as those entries. The entries must
+/// be 36 (the reader checks it).
+[[nodiscard]] core::Matrix6 joint_matrix(const std::vector<double>& row_major);
+[[nodiscard]] std::vector<double> joint_matrix_entries(const core::Matrix6& k);
 
 /// The freedoms' names of a joint ("rx ry rz" for the S joint, "ry" for the R joint).
 [[nodiscard]] const char* joint_freedom_names(mesh::JointType joint) noexcept;

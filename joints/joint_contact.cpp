@@ -243,6 +243,20 @@ double shortest_edge(const fem::Model& model, const std::vector<fem::SurfaceFace
   }
   return h;
 }
+
+// The pairing of one interface whose slave faces' shortest edge is h. The radial clearance c
+// opens the ball/socket and pin/bore gaps, radius max(2 h, 10 c). The thrust face's gap is the
+// geometric axial play g (no clearance): its pairing reaches across the play, radius 2 h + g,
+// and only nodes whose normal projection lands on the lug face (to 5 % of an edge: the faceted
+// edge of a round lug) pair.
+struct InterfacePairing {
+  double clearance_m = 0.0, search_distance_m = 0.0;
+  double max_tangential_offset_m = std::numeric_limits<double>::infinity();
+};
+InterfacePairing interface_pairing(double h, double clearance_m, double play_m, bool thrust) {
+  if (thrust) return {0.0, 2.0 * h + play_m, 0.05 * h};
+  return {clearance_m, std::max(2.0 * h, 10.0 * clearance_m)};
+}
 }  // namespace
 
 fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const JointContactModel& c,
@@ -253,13 +267,11 @@ fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const Jo
   const double h = shortest_edge(c.joint.model, c.slave_faces);
   fem::ContactOptions co;
   co.penalty_n_per_m3 = o.penalty_factor * e_min / h;
-  const bool thrust = c.layout.interface == JointContactInterface::eye_on_lug_face;
-  // The radial clearance opens the ball/socket and pin/bore gaps; the thrust face's gap is the
-  // geometric axial play. Its pairing reaches across the play, and only nodes whose normal
-  // projection lands on the lug face (to 5 % of an edge: the faceted edge of a round lug) pair.
-  co.clearance_m = thrust ? 0.0 : o.clearance_m;
-  co.search_distance_m = std::max(2.0 * h, 10.0 * co.clearance_m) + c.initial_separation_m;
-  if (thrust) co.max_tangential_offset_m = 0.05 * h;
+  const InterfacePairing p = interface_pairing(h, o.clearance_m, c.initial_separation_m,
+                                               c.layout.interface == JointContactInterface::eye_on_lug_face);
+  co.clearance_m = p.clearance_m;
+  co.search_distance_m = p.search_distance_m;
+  co.max_tangential_offset_m = p.max_tangential_offset_m;
   co.penetration_tolerance_m = o.penetration_tolerance_m;
   co.max_iterations = o.max_iterations;
   return co;
@@ -281,11 +293,13 @@ std::unique_ptr<fem::ContactProblem> make_joint_contact_problem(const mesh::Join
   const double h_thrust = shortest_edge(c.joint.model, c.thrust_slave_faces);
   fem::ContactOptions shared = co;
   shared.penalty_n_per_m3 = o.penalty_factor * smallest_youngs_modulus(joint) / std::min(h_bore, h_thrust);
+  const InterfacePairing bore = interface_pairing(h_bore, o.clearance_m, 0.0, false);
+  const InterfacePairing thrust = interface_pairing(h_thrust, o.clearance_m, c.initial_separation_m, true);
   const std::array<fem::ContactInterface, 2> interfaces{
-      fem::ContactInterface{c.slave_faces, c.master_faces, o.clearance_m, std::max(2.0 * h_bore, 10.0 * o.clearance_m),
-                            std::numeric_limits<double>::infinity(), fem::Vec3::UnitY()},
+      fem::ContactInterface{c.slave_faces, c.master_faces, bore.clearance_m, bore.search_distance_m,
+                            bore.max_tangential_offset_m, fem::Vec3::UnitY()},
       fem::ContactInterface{c.thrust_slave_faces, c.thrust_master_faces, -c.initial_separation_m,
-                            2.0 * h_thrust + c.initial_separation_m, 0.05 * h_thrust}};
+                            thrust.search_distance_m, thrust.max_tangential_offset_m}};
   return std::make_unique<fem::ContactProblem>(c.joint.model, interfaces, shared);
 }
 

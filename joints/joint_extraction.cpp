@@ -302,9 +302,7 @@ std::vector<casefile::JointMatrixRecord> matrix_records(const JointExtraction& x
     m.relative_angle_deg =
         (type == mesh::JointType::revolute ? spec.revolute.clevis_angle_rad : spec.spherical.housing_tilt_rad) /
         core::kPi * 180.0;
-    const core::Matrix6 k = mesh::joint_compliance(j->finest.condensation.compliance, type);
-    for (int row = 0; row < 6; ++row)
-      for (int col = 0; col < 6; ++col) m.stiffness.push_back(k(row, col));
+    m.stiffness = casefile::joint_matrix_entries(mesh::joint_compliance(j->finest.condensation.compliance, type));
     out.push_back(std::move(m));
   }
   return out;
@@ -402,8 +400,7 @@ void add_contact(casefile::JointStiffnessFile& f, const JointExtraction& x, cons
           c.paired_nodes.push_back(static_cast<std::int64_t>(part.paired_nodes));
           c.asymmetry.push_back(part.asymmetry);
         }
-        for (int row = 0; row < 6; ++row)
-          for (int col = 0; col < 6; ++col) c.stiffness.push_back(t.tangent.stiffness(row, col));
+        c.stiffness = casefile::joint_matrix_entries(t.tangent.stiffness);
       } else {
         c.models = fmt::format("{}, link in {} at {:g} N", mesh::to_string(j->joint), mesh::name(t.link), cs.preload_n);
         c.no_tangent = t.error;

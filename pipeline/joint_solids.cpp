@@ -19,13 +19,8 @@ namespace {
 // The 6x6 of a [matrices.<joint>] record (checked when the file was read: 36 finite entries,
 // symmetric, the freedoms' rows and columns zero).
 core::Matrix6 record_matrix(const casefile::CaseFile& c, mesh::JointType joint) {
-  for (const auto& m : c.joint_matrices) {
-    if (m.joint != joint) continue;
-    core::Matrix6 k;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) k(i, j) = m.stiffness[static_cast<std::size_t>(6 * i + j)];
-    return k;
-  }
+  for (const auto& m : c.joint_matrices)
+    if (m.joint == joint) return casefile::joint_matrix(m.stiffness);
   throw casefile::CaseError(fmt::format("{}: the joint stiffness file {} has no [matrices.{}]", c.path,
                                         c.joint_stiffness_file, mesh::name(joint)));
 }
@@ -33,13 +28,8 @@ core::Matrix6 record_matrix(const casefile::CaseFile& c, mesh::JointType joint) 
 // The 6x6 of the case's [contact_tangents.<joint>_<link load>] (the case keeps only its link
 // load's, each with a tangent: casefile checks it, and the matrix as [matrices] are checked).
 core::Matrix6 tangent_record_matrix(const casefile::CaseFile& c, mesh::JointType joint) {
-  for (const auto& t : c.joint_contact_tangents) {
-    if (t.joint != joint || !t.has_tangent()) continue;
-    core::Matrix6 k;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) k(i, j) = t.stiffness[static_cast<std::size_t>(6 * i + j)];
-    return k;
-  }
+  for (const auto& t : c.joint_contact_tangents)
+    if (t.joint == joint && t.has_tangent()) return casefile::joint_matrix(t.stiffness);
   throw casefile::CaseError(fmt::format("{}: the joint stiffness file {} has no contact tangent of the {}", c.path,
                                         c.joint_stiffness_file, mesh::to_string(joint)));
 }
