@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "batch/record_values.hpp"
+#include "core/hash.hpp"
 
 namespace pkm::batch {
 
@@ -40,7 +43,66 @@ std::map<std::string, double> number_map(const json& s, const char* field, bool 
   return out;
 }
 
+// 16 lower-case hex digits (core::hex64) as the number, or none.
+std::optional<std::uint64_t> parse_hex64(const std::string& text) {
+  if (text.size() != 16) return std::nullopt;
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v, 16);
+  if (ec != std::errc() || end != text.data() + text.size() || core::hex64(v) != text) return std::nullopt;
+  return v;
+}
+
+// The "monte_carlo" block at `where`.
+MonteCarloRecord monte_carlo_from_json(const json& m, const std::string& where) {
+  if (!m.is_object()) throw record_field_error(fmt::format("{} is {}, not an object", where, brief(m)));
+  MonteCarloRecord r;
+  const auto integer = [&](const char* field, std::int64_t lo, std::int64_t hi) {
+    const json& v = m.contains(field) ? m[field] : json();
+    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi) {
+      throw record_field_error(fmt::format("{}.{} is {}, not an integer in [{}, {}]", where, field, brief(v), lo, hi));
+    }
+    return v.get<std::int64_t>();
+  };
+  r.samples = integer("samples", 1, std::numeric_limits<std::int64_t>::max());
+  r.failed_samples = integer("failed_samples", 0, r.samples);
+  const json& seed = m.contains("seed") ? m["seed"] : json();
+  const auto parsed = seed.is_string() ? parse_hex64(seed.get<std::string>()) : std::nullopt;
+  if (!parsed) throw record_field_error(fmt::format("{}.seed is {}, not 16 hex digits", where, brief(seed)));
+  r.seed = *parsed;
+  if (!m.contains("responses") || !m["responses"].is_object()) {
+    throw record_field_error(fmt::format("{}.responses is not an object", where));
+  }
+  for (const auto& [name, st] : m["responses"].items()) {
+    const std::string at = fmt::format("{}.responses.{}", where, name);
+    MonteCarloStatistics x;
+    for (auto [field, target] :
+         {std::pair{"mean", &x.mean}, std::pair{"sd", &x.sd}, std::pair{"p025", &x.p025}, std::pair{"p975", &x.p975}}) {
+      const json& v = st.is_object() && st.contains(field) ? st[field] : json();
+      if (!finite_number(v))
+        throw record_field_error(fmt::format("{}.{} is {}, not a finite number", at, field, brief(v)));
+      *target = v.get<double>();
+    }
+    if (x.sd < 0.0 || x.p025 > x.p975) {
+      throw record_field_error(fmt::format("{}: sd {} < 0 or p025 {} > p975 {}", at, x.sd, x.p025, x.p975));
+    }
+    r.responses[name] = x;
+  }
+  return r;
+}
+
 }  // namespace
+
+MonteCarloRecord monte_carlo_record(const std::vector<sensitivity::ResponseBand>& bands, std::int64_t samples,
+                                    std::int64_t failed, std::uint64_t seed) {
+  MonteCarloRecord r{samples, failed, seed, {}};
+  for (const auto& b : bands) {
+    if (b.samples > 0 && std::isfinite(b.mc_mean) && std::isfinite(b.mc_sd) && std::isfinite(b.mc_p025) &&
+        std::isfinite(b.mc_p975)) {
+      r.responses[b.name] = {b.mc_mean, b.mc_sd, b.mc_p025, b.mc_p975};
+    }
+  }
+  return r;
+}
 
 SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& responses,
                                      const sensitivity::InputValues& inputs,
@@ -88,6 +150,15 @@ json to_json(const SensitivityRecord& r) {
   if (r.first_order_sd) out["first_order_sd"] = *r.first_order_sd;
   if (r.first_order_centre) out["first_order_centre"] = *r.first_order_centre;
   if (r.spread) out["spread"] = *r.spread;
+  if (r.monte_carlo) {
+    json responses = json::object();
+    for (const auto& [name, x] : r.monte_carlo->responses)
+      responses[name] = {{"mean", x.mean}, {"sd", x.sd}, {"p025", x.p025}, {"p975", x.p975}};
+    out["monte_carlo"] = {{"samples", r.monte_carlo->samples},
+                          {"failed_samples", r.monte_carlo->failed_samples},
+                          {"seed", core::hex64(r.monte_carlo->seed)},
+                          {"responses", responses}};
+  }
   return out;
 }
 
@@ -135,6 +206,7 @@ SensitivityRecord sensitivity_record_from_json(const json& s, const std::string&
       throw record_field_error(fmt::format("{}.spread is {}, not text", where, brief(s["spread"])));
     r.spread = s["spread"].get<std::string>();
   }
+  if (s.contains("monte_carlo")) r.monte_carlo = monte_carlo_from_json(s["monte_carlo"], where + ".monte_carlo");
   return r;
 }
 

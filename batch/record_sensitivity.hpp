@@ -5,6 +5,7 @@
 // trace(K^-1) and the KSI, and with the case's [sensitivity] uncertain inputs the first-order
 // standard deviations about the spread's centres and the responses there, with the spread in
 // words.
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -16,6 +17,22 @@
 
 namespace pkm::batch {
 
+/// One response's Monte Carlo statistics at a pose.
+struct MonteCarloStatistics {
+  double mean = 0.0, sd = 0.0, p025 = 0.0, p975 = 0.0;
+};
+
+/// The Monte Carlo of a model at a pose ([study] monte_carlo_samples): the samples drawn, the
+/// samples at which the model failed (skipped), the seed ([sensitivity] seed: the same draws at
+/// every pose) and
+/// per principal response its statistics over the samples that gave it.
+struct MonteCarloRecord {
+  std::int64_t samples = 0;
+  std::int64_t failed_samples = 0;
+  std::uint64_t seed = 0;
+  std::map<std::string, MonteCarloStatistics> responses;
+};
+
 struct SensitivityRecord {
   std::vector<double> input_values;  ///< SI, one per sensitivity::input_table() entry
   /// Per response name ("K11", "lambda1", "trace_compliance", "ksi"): dR/dp per input, or none
@@ -24,7 +41,13 @@ struct SensitivityRecord {
   /// With a spread: per response, the first-order sd and the response at the spread's centres.
   std::optional<std::map<std::string, double>> first_order_sd, first_order_centre;
   std::optional<std::string> spread;  ///< the spread in words
+  std::optional<MonteCarloRecord> monte_carlo;
 };
+
+/// The Monte Carlo block of the bands `bands` (sensitivity::add_monte_carlo), of the principal
+/// responses that have samples.
+[[nodiscard]] MonteCarloRecord monte_carlo_record(const std::vector<sensitivity::ResponseBand>& bands,
+                                                  std::int64_t samples, std::int64_t failed, std::uint64_t seed);
 
 /// `at_centre`: the responses with their derivatives at the spread's centres (given when the
 /// spread has inputs), from which the first-order sd and the value at the centres are taken.
@@ -39,7 +62,9 @@ struct SensitivityRecord {
 /// naming the field and its value unless: inputs are the known keys in order, input_values and
 /// every derivative array one finite number per input (a derivative array may be all null: no
 /// derivative), first_order_sd (optional) finite numbers >= 0, first_order_centre (optional)
-/// finite numbers, spread (optional) text.
+/// finite numbers, spread (optional) text, monte_carlo (optional): samples an integer > 0,
+/// failed_samples an integer in [0, samples], seed a 16-digit hex text, and per response finite
+/// mean, sd >= 0, p025 <= p975.
 [[nodiscard]] SensitivityRecord sensitivity_record_from_json(const nlohmann::json& s, const std::string& where);
 
 }  // namespace pkm::batch

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sensitivity/inputs.hpp"
@@ -37,12 +38,15 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
     }
     if (first == nullptr) continue;
     json elasticity = json::array(), dominant = json::array(), relative_sd = json::array(), centre = json::array();
-    bool has_sd = false;
+    json mc_relative_sd = json::array(), mc_ratio = json::array(), mc_shift = json::array(), mc_p025 = json::array(),
+         mc_p975 = json::array();
+    bool has_sd = false, has_mc = false;
     for (int d = 0; d < 6; ++d) {
       const std::string name = fmt::format("K{0}{0}", d + 1);
       json e_d = json::array();
       for (std::size_t k = 0; k < table.size(); ++k) e_d.push_back(json::array());
       json dom = json::array(), sd = json::array(), at_centres = json::array();
+      json mc_sd = json::array(), ratio = json::array(), shift = json::array(), lo = json::array(), hi = json::array();
       for (const ModelResult* mr : at) {
         const SensitivityRecord* s =
             mr != nullptr && mr->sensitivity->derivatives.count(name) != 0 ? &*mr->sensitivity : nullptr;
@@ -72,11 +76,35 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
           sd.push_back(nullptr);
           at_centres.push_back(nullptr);
         }
+        // The Monte Carlo's sd on the same scale, its ratio to the first order's and its mean's
+        // shift from K at the centres in first-order sds (1 and 0 where the entry is linear in
+        // the inputs over the spread), and its 2.5 and 97.5 percentiles.
+        const MonteCarloStatistics* mc = nullptr;
+        if (banded && s->monte_carlo) {
+          const auto it = s->monte_carlo->responses.find(name);
+          if (it != s->monte_carlo->responses.end()) mc = &it->second;
+        }
+        if (mc != nullptr) {
+          const double fo = s->first_order_sd->at(name);
+          mc_sd.push_back(mc->sd / std::abs(s->first_order_centre->at(name)));
+          ratio.push_back(fo > 0.0 ? json(mc->sd / fo) : json(nullptr));
+          shift.push_back(fo > 0.0 ? json((mc->mean - s->first_order_centre->at(name)) / fo) : json(nullptr));
+          lo.push_back(mc->p025);
+          hi.push_back(mc->p975);
+          has_mc = true;
+        } else {
+          for (json* a : {&mc_sd, &ratio, &shift, &lo, &hi}) a->push_back(nullptr);
+        }
       }
       elasticity.push_back(e_d);
       dominant.push_back(dom);
       relative_sd.push_back(sd);
       centre.push_back(at_centres);
+      mc_relative_sd.push_back(mc_sd);
+      mc_ratio.push_back(ratio);
+      mc_shift.push_back(shift);
+      mc_p025.push_back(lo);
+      mc_p975.push_back(hi);
     }
     // Per entry, the share of the poses (with a result) where each input dominates.
     json shares = json::array();
@@ -97,6 +125,17 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
       entry["relative_sd"] = relative_sd;
       entry["centre"] = centre;
       entry["spread"] = first->spread.value_or("");
+    }
+    if (has_mc) {
+      std::int64_t samples = 0, failed = 0;
+      for (const ModelResult* mr : at) {
+        if (mr == nullptr || !mr->sensitivity->monte_carlo) continue;
+        samples = std::max(samples, mr->sensitivity->monte_carlo->samples);
+        failed += mr->sensitivity->monte_carlo->failed_samples;
+      }
+      entry["monte_carlo"] = {{"samples", samples},   {"failed_samples", failed}, {"relative_sd", mc_relative_sd},
+                              {"sd_ratio", mc_ratio}, {"mean_shift", mc_shift},   {"p025", mc_p025},
+                              {"p975", mc_p975}};
     }
     out[m] = entry;
   }

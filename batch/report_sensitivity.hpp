@@ -17,7 +17,11 @@ namespace pkm::batch {
 /// {model: {"inputs": [symbols], "elasticity": [6][inputs][poses], "dominant": [6][poses]
 /// (input index or null), "dominant_share": [6]{symbol: share of the poses}, "relative_sd":
 /// [6][poses], "centre": [6][poses] (N/m, in the record's convention) and "spread": text (when
-/// recorded)}} for the
+/// recorded), and with [study] monte_carlo_samples "monte_carlo": {"samples" (per pose),
+/// "failed_samples" (over the set), "relative_sd": [6][poses] (the Monte Carlo sd over |K| at the
+/// centres), "sd_ratio": [6][poses] (Monte Carlo sd / first-order sd), "mean_shift": [6][poses]
+/// ((Monte Carlo mean - K at the centres) / first-order sd), "p025", "p975": [6][poses]
+/// (N/m)}}} for the
 /// models whose records carry a "sensitivity" block; an empty object when none does.
 [[nodiscard]] nlohmann::json sensitivity_map_data(const nlohmann::json& poses,
                                                   const std::map<std::string, PoseRecord>& records,

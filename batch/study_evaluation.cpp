@@ -107,6 +107,8 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   analytic::validate(po);
   const auto co = analytic::consistent_counterpart(c.analytic);
   analytic::validate(co);
+  paper_options_ = po;
+  consistent_options_ = co;
   paper_ = analytic::resolve_constants(c.physical, po, c.mechanism.platform_side_m);
   consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);
   if (c.study->sensitivity && c.uncertainty && !c.uncertainty->inputs.empty()) {
@@ -240,6 +242,35 @@ ModelResult model_result(const core::Matrix6& k, const std::string& model) {
 
 }  // namespace
 
+MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model, const geometry::PoseCoordinates& q,
+                                                      const std::vector<sensitivity::Response>& at_centre) const {
+  const analytic::ModelOptions& options =
+      model == casefile::StudyModel::analytic_paper ? paper_options_ : consistent_options_;
+  sensitivity::UncertaintySpec spec = *case_.uncertainty;
+  spec.monte_carlo_samples = static_cast<int>(case_.study->monte_carlo_samples);
+  std::vector<sensitivity::Response> principal = at_centre;
+  std::erase_if(principal, [](const sensitivity::Response& r) { return !sensitivity::is_principal(r); });
+  auto bands = sensitivity::first_order_bands(principal, spec);
+  std::array<core::Matrix6, sensitivity::kInputCount> no_derivatives;
+  for (auto& d : no_derivatives) d.setZero();
+  const int failed = sensitivity::add_monte_carlo(
+      bands, spec, pipeline::case_inputs(*centre_), [&](const sensitivity::InputValues& v) {
+        try {
+          const auto constants = analytic::resolve_constants(v.physical, options, v.mechanism.platform_side_m);
+          const auto state = geometry::inverse_kinematics(v.mechanism, q);
+          auto r = sensitivity::stiffness_responses(analytic::evaluate_stiffness(constants, state).stiffness,
+                                                    no_derivatives, v);
+          std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
+          return r;
+        } catch (const geometry::PoseError&) {
+          return std::vector<sensitivity::Response>{};
+        } catch (const analytic::StiffnessError&) {
+          return std::vector<sensitivity::Response>{};
+        }
+      });
+  return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
+}
+
 ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,
                                            analytic::StiffnessMatrix& k) const {
   const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
@@ -250,9 +281,11 @@ ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geo
   ModelResult m = model_result(k.k, to_string(model));
   if (d) {
     const auto inputs = pipeline::case_inputs(case_);
-    m.sensitivity = sensitivity_record(
-        sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs, case_.uncertainty,
-        centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});
+    const auto at_centre = centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{};
+    m.sensitivity = sensitivity_record(sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs,
+                                       case_.uncertainty, at_centre);
+    if (centre_ && case_.study->monte_carlo_samples > 0)
+      m.sensitivity->monte_carlo = analytic_monte_carlo(model, state.coordinates, at_centre);
   }
   return m;
 }

@@ -9,6 +9,7 @@
 #include "analytic/component_stiffness.hpp"
 #include "analytic/stiffness_model.hpp"
 #include "batch/pose_record.hpp"
+#include "batch/record_sensitivity.hpp"
 #include "batch/study_poses.hpp"
 #include "casefile/case_file.hpp"
 #include "sensitivity/responses.hpp"
@@ -44,6 +45,13 @@ class StudyEvaluator {
   /// model throws; evaluate() records it against the model.
   [[nodiscard]] ModelResult analytic_block(casefile::StudyModel model, const geometry::LegState& state,
                                            analytic::StiffnessMatrix& k) const;
+  /// [study] monte_carlo_samples draws of the uncertain inputs about their centres, the same at
+  /// every pose ([sensitivity] seed), through the analytic `model` at the pose q solved
+  /// again for each draw (the architecture may be uncertain). A draw at which q is unreachable
+  /// or the model singular is skipped and counted. `at_centre`: the model's responses at the
+  /// centres, whose principal ones are sampled.
+  [[nodiscard]] MonteCarloRecord analytic_monte_carlo(casefile::StudyModel model, const geometry::PoseCoordinates& q,
+                                                      const std::vector<sensitivity::Response>& at_centre) const;
   [[nodiscard]] ModelResult extrapolated_block(const geometry::LegState& state,
                                                const analytic::StiffnessMatrix& convention,
                                                analytic::StiffnessMatrix& k) const;
@@ -52,6 +60,8 @@ class StudyEvaluator {
                                      analytic::StiffnessMatrix& k) const;
 
   casefile::CaseFile case_;
+  analytic::ModelOptions paper_options_;
+  analytic::ModelOptions consistent_options_;
   analytic::ModelConstants paper_;
   analytic::ModelConstants consistent_;
   /// With [study] sensitivity and uncertain inputs: the case with them at their centres.

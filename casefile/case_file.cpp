@@ -224,6 +224,14 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   if (auto j = r.table("joints")) c.joints = parse_joints(*j);
   if (auto sens = r.table("sensitivity")) c.uncertainty = parse_sensitivity(*sens);
   if (r.table("study")) c.study = parse_study(root, origin);
+  if (c.study && c.study->monte_carlo_samples > 0 &&
+      (!c.study->sensitivity || !c.uncertainty || c.uncertainty->inputs.empty())) {
+    throw CaseError(fmt::format(
+        "{}: [study] monte_carlo_samples = {} samples the case's [sensitivity.uncertain] inputs at every pose: it "
+        "needs [study] sensitivity = true (here {}) and at least one uncertain input (here {})",
+        origin, c.study->monte_carlo_samples, c.study->sensitivity,
+        c.uncertainty ? fmt::format("{}", c.uncertainty->inputs.size()) : std::string("no [sensitivity] section")));
+  }
   if (c.study && !c.joint_stiffness_file.empty()) {
     // The hash covers the case text, where a joint stiffness file is only a path: fold in the
     // Ksp and Krp read from it, so that a rewritten file does not reuse the stored records.

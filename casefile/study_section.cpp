@@ -195,6 +195,7 @@ void check_study_keys(const toml::table& st, const std::string& file) {
                                                             "compare_tolerance",
                                                             "check_limits",
                                                             "sensitivity",
+                                                            "monte_carlo_samples",
                                                             "extrapolation_ratio",
                                                             "extrapolation_orders",
                                                             "poses",
@@ -202,7 +203,7 @@ void check_study_keys(const toml::table& st, const std::string& file) {
     if (allowed.find(key.str()) == allowed.end()) {
       throw CaseError(
           fmt::format("{}: unknown key (allowed: models, compare_tolerance, check_limits, sensitivity, "
-                      "extrapolation_ratio, extrapolation_orders, poses, outputs)",
+                      "monte_carlo_samples, extrapolation_ratio, extrapolation_orders, poses, outputs)",
                       where(file, value, key.str())));
     }
   }
@@ -228,7 +229,7 @@ void parse_models(const toml::table& st, const std::string& file, StudySpec& s) 
   }
 }
 
-// compare_tolerance, check_limits, sensitivity.
+// compare_tolerance, check_limits, sensitivity, monte_carlo_samples.
 void parse_checks(const toml::table& st, const std::string& file, StudySpec& s) {
   if (const toml::node* tol = st.get("compare_tolerance")) {
     const auto v = tol->value<double>();
@@ -245,6 +246,16 @@ void parse_checks(const toml::table& st, const std::string& file, StudySpec& s) 
       if (!v) throw CaseError(fmt::format("{}: value {} must be true or false", where(file, *n, key), describe(*n)));
       *target = *v;
     }
+  }
+  if (const toml::node* n = st.get("monte_carlo_samples")) {
+    const auto v = n->value_exact<std::int64_t>();
+    if (!v || *v < 0 || *v > kMaxStudyMonteCarloSamples) {
+      throw CaseError(
+          fmt::format("{}: value {} must be an integer in [0, {}] (the Monte Carlo samples of each "
+                      "analytic model at every pose)",
+                      where(file, *n, "monte_carlo_samples"), describe(*n), kMaxStudyMonteCarloSamples));
+    }
+    s.monte_carlo_samples = *v;
   }
 }
 

@@ -82,6 +82,9 @@ struct StudyOutputs {
   std::int64_t solid_reduced_vtk_stride = 0;
 };
 
+/// The largest [study] monte_carlo_samples: a million samples per pose and model.
+inline constexpr std::int64_t kMaxStudyMonteCarloSamples = 1'000'000;
+
 /// The study. `content_hash` is FNV-1a-64 of the case's canonical TOML without [case],
 /// [pose], [workspace], [study.poses] and [study.outputs]: everything that decides a pose's
 /// result, so that it keys the results store (batch/result_store.hpp).
@@ -97,6 +100,11 @@ struct StudySpec {
   /// the diagonal entries, eigenvalues, trace(K^-1) and KSI with respect to every input, and
   /// with the case's [sensitivity] uncertain inputs their first-order bands (docs/sensitivity.md).
   bool sensitivity = false;
+  /// With sensitivity and the case's [sensitivity] uncertain inputs: the Monte Carlo samples
+  /// of each analytic model at every pose (0: first order only). Every pose draws the same
+  /// samples, from [sensitivity] seed (common random numbers: each sample is one leg of the
+  /// population, and the maps differ from pose to pose by the response, not by the draws).
+  std::int64_t monte_carlo_samples = 0;
   /// fe_solid_reduced_extrapolated: the ratio r between its three element sizes, in [1.1, 3].
   double extrapolation_ratio = 1.5;
   /// fe_solid_reduced_extrapolated: the observed orders accepted as asymptotic. The default is

@@ -18,7 +18,13 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
   <set>_band_<model>          the first-order relative standard deviation sd(K)/K of kx..kw from
                               the case's [sensitivity] spread (with uncertain inputs)
   <set>_band_sections_<model> kx..kw along the grid's middle row and column: the entry at the
-                              spread's centres with its band +/- 2 sd, and at the case's values
+                              spread's centres with its band +/- 2 sd, and at the case's values;
+                              with [study] monte_carlo_samples also the Monte Carlo's 2.5 and 97.5
+                              percentiles
+  <set>_mc_ratio_<model>      the Monte Carlo sd over the first-order sd of kx..kw (row 1) and the
+                              Monte Carlo mean's shift from K at the centres in first-order sds
+                              (row 2): 1 and 0 where the entry is linear in the inputs over their
+                              spread ([study] monte_carlo_samples, analytic models)
   <set>_extrapolation    the Richardson-extrapolated solid leg (fe_solid_reduced_extrapolated): the
                          observed order of each eigenvalue over the grid (row 1), the estimated
                          error of the finest mesh, |lambda_fine - lambda*|/|lambda*| (row 2, where
@@ -182,6 +188,24 @@ def sensitivity_figures(s, out):
             grid_panels(s, f"{model}: first-order band of kx..kw under the case's [sensitivity] spread "
                            f"({sens.get('spread', '')})", f"band_{model}", out, 1, band_panel)
             band_sections_figure(s, model, sens, out)
+        if "monte_carlo" in sens:
+            mc = sens["monte_carlo"]
+
+            mc_rows = [("sd_ratio", "Monte Carlo sd / first-order sd", "ratio"),
+                       ("mean_shift", "(MC mean - K at the centres) / first-order sd", "sd")]
+
+            def ratio_panel(ax, r, d):
+                key, title, unit = mc_rows[r]
+                v = arr(mc[key][d], (n1, n2))
+                pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap="viridis", rasterized=True)
+                lo, hi = (np.nanmin(v), np.nanmax(v)) if np.isfinite(v).any() else (np.nan, np.nan)
+                ax.set_title(f"{ENTRIES[d]}: {title} [{lo:.3g}, {hi:.3g}]", fontsize=8)
+                return pcm, unit
+
+            grid_panels(s, f"{model}: where the first order falls short: Monte Carlo ({mc['samples']} samples per "
+                           f"pose, {mc['failed_samples']} failed over the set) against the first order, kx..kw "
+                           f"(1 and 0 for an entry linear in the inputs over their spread)",
+                        f"mc_ratio_{model}", out, len(mc_rows), ratio_panel)
 
 
 def band_sections_figure(s, model, sens, out):
@@ -207,6 +231,11 @@ def band_sections_figure(s, model, sens, out):
             ax.fill_between(x, c - w, c + w, color="tab:blue", alpha=0.25, linewidth=0, label="centres +/- 2 sd")
             ax.plot(x, c, color="tab:blue", label="at the spread's centres")
             ax.plot(x, cut(case), color="black", linestyle="--", linewidth=1, label="at the case's values")
+            if "monte_carlo" in sens:
+                mc = sens["monte_carlo"]
+                for q, label_q in (("p025", "Monte Carlo 2.5 and 97.5 %"), ("p975", None)):
+                    ax.plot(x, cut(arr(mc[q][d], (n1, n2))), color="tab:orange", linestyle=":", linewidth=1.5,
+                            label=label_q)
             ax.set_title(f"{ENTRIES[d]}", fontsize=9)
             ax.set_xlabel(label, fontsize=8)
             ax.set_ylabel(f"{ENTRIES[d]} (N/m)")

@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <limits>
+#include <utility>
 
 #include "postproc/detail/report_sections.hpp"
 #include "postproc/report_figures.hpp"
@@ -156,6 +159,37 @@ void append_fe_pairs(Document& d, const json& s) {
   }
 }
 
+// The Monte Carlo against the first order: per diagonal entry the range over the set of the
+// Monte Carlo sd over the first-order sd (1 where the entry is linear in the inputs over their
+// spread).
+std::string monte_carlo_words(const json& mc, bool with_figures) {
+  std::vector<std::string> ranges;
+  const auto range = [](const json& values) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& v : values) {
+      if (v.is_number()) lo = std::min(lo, v.get<double>()), hi = std::max(hi, v.get<double>());
+    }
+    return std::pair{lo, hi};
+  };
+  for (std::size_t k = 0; k < 6; ++k) {
+    const auto [lo, hi] = range(mc["sd_ratio"][k]);
+    const auto [shift_lo, shift_hi] = range(mc["mean_shift"][k]);
+    if (lo <= hi) {
+      ranges.push_back(
+          fmt::format("{} {:.4g} to {:.4g} (mean shift {:.3g} to {:.3g} sd)", kEntry[k], lo, hi, shift_lo, shift_hi));
+    }
+  }
+  std::string w = fmt::format(
+      " Monte Carlo, {} seeded samples per pose ({} failed over the set: an unreachable pose or a singular model): "
+      "its sd over the first-order sd, and its mean's shift from the entry at the centres in first-order sds (1 and "
+      "0 for an entry linear in the inputs over their spread), are ",
+      mc["samples"].get<std::int64_t>(), mc["failed_samples"].get<std::int64_t>());
+  for (std::size_t i = 0; i < ranges.size(); ++i) w += (i > 0 ? "; " : "") + ranges[i];
+  w += with_figures ? " (the mc_ratio figure maps it; the band sections draw its 2.5 and 97.5 percentiles)."
+                    : " (report_data.json: monte_carlo).";
+  return w;
+}
+
 // Sensitivity: which input dominates each diagonal entry over the set, and how often.
 void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
   if (!s.contains("sensitivity")) return;
@@ -186,6 +220,7 @@ void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
           "entry at the spread's centres).",
           sens["spread"].get<std::string>());
     }
+    if (sens.contains("monte_carlo")) words += monte_carlo_words(sens["monte_carlo"], with_figures);
     d.paragraph({plain(words)});
   }
 }
@@ -213,8 +248,8 @@ bool is_set_figure(const std::string& file, const std::string& set, const std::v
   const auto drawn_for = [&file](const std::string& name) {
     if (file.rfind(name + "_", 0) != 0) return false;
     const std::string kind = file.substr(name.size() + 1);
-    for (const char* k :
-         {"stiffness.", "reldiff_", "fediff_", "diagonal.", "dominant_", "elasticity_", "band_", "extrapolation."}) {
+    for (const char* k : {"stiffness.", "reldiff_", "fediff_", "diagonal.", "dominant_", "elasticity_", "band_",
+                          "mc_ratio_", "extrapolation."}) {
       if (kind.rfind(k, 0) == 0) return true;
     }
     return false;

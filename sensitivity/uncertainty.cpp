@@ -97,9 +97,10 @@ std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_cent
   return out;
 }
 
-void add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
-                     const std::function<std::vector<Response>(const InputValues&)>& model) {
-  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return;
+int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
+                    const std::function<std::vector<Response>(const InputValues&)>& model) {
+  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return 0;
+  int failed = 0;
   std::mt19937_64 rng(spec.seed);
   std::map<std::string, std::vector<double>> values;
   for (int s = 0; s < spec.monte_carlo_samples; ++s) {
@@ -114,7 +115,9 @@ void add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& sp
       }
       set_value(v, u.input, x);
     }
-    for (const auto& r : model(v)) values[r.name].push_back(r.value);
+    const auto responses = model(v);
+    if (responses.empty()) ++failed;
+    for (const auto& r : responses) values[r.name].push_back(r.value);
   }
   for (auto& b : bands) {
     auto it = values.find(b.name);
@@ -141,6 +144,7 @@ void add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& sp
     b.mc_min = x.front();
     b.mc_max = x.back();
   }
+  return failed;
 }
 
 }  // namespace pkm::sensitivity

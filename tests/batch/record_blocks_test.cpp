@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -86,6 +87,44 @@ TEST(SensitivityRecord, EachDefectIsNamedByItsPath) {
   bad = good;
   bad.erase("derivatives");
   EXPECT_EQ(refusal(sensitivity_record_from_json, bad), "models.m.block has no \"derivatives\" object");
+}
+
+TEST(SensitivityRecord, TheMonteCarloBlockRoundTripsAndEachDefectIsNamedByItsPath) {
+  // The block keeps the responses that have samples and finite statistics.
+  sensitivity::ResponseBand k11, k22, none;
+  k11.name = "K11", k11.samples = 10, k11.mc_mean = 5.0, k11.mc_sd = 0.5, k11.mc_p025 = 4.1, k11.mc_p975 = 5.9;
+  k22.name = "K22", k22.samples = 10, k22.mc_mean = std::nan(""), k22.mc_sd = 0.1;
+  none.name = "K33";
+  const MonteCarloRecord mc = monte_carlo_record({k11, k22, none}, 10, 1, 0x0123456789abcdefULL);
+  ASSERT_EQ(mc.responses.size(), 1U);
+  EXPECT_EQ(mc.responses.at("K11").p975, 5.9);
+  SensitivityRecord r = sensitivity_record({response("K11", 5.0, true)}, {}, std::nullopt, {});
+  r.monte_carlo = mc;
+  const json good = to_json(r);
+  EXPECT_EQ(good["monte_carlo"]["seed"], "0123456789abcdef");
+  EXPECT_EQ(to_json(sensitivity_record_from_json(good, "b")).dump(), good.dump());
+
+  const auto with = [&good](const std::function<void(json&)>& change) {
+    json bad = good;
+    change(bad["monte_carlo"]);
+    return refusal(sensitivity_record_from_json, bad);
+  };
+  EXPECT_EQ(with([](json& m) { m["samples"] = 0; }),
+            "models.m.block.monte_carlo.samples is 0, not an integer in [1, 9223372036854775807]");
+  EXPECT_EQ(with([](json& m) { m["failed_samples"] = 11; }),
+            "models.m.block.monte_carlo.failed_samples is 11, not an integer in [0, 10]");
+  EXPECT_EQ(with([](json& m) { m["seed"] = "0123456789ABCDEF"; }),
+            "models.m.block.monte_carlo.seed is \"0123456789ABCDEF\", not 16 hex digits");
+  EXPECT_EQ(with([](json& m) { m["seed"] = 81985529216486895; }),
+            "models.m.block.monte_carlo.seed is 81985529216486895, not 16 hex digits");
+  EXPECT_EQ(with([](json& m) { m["responses"]["K11"]["mean"] = nullptr; }),
+            "models.m.block.monte_carlo.responses.K11.mean is null, not a finite number");
+  EXPECT_EQ(with([](json& m) { m["responses"]["K11"]["sd"] = -0.5; }),
+            "models.m.block.monte_carlo.responses.K11: sd -0.5 < 0 or p025 4.1 > p975 5.9");
+  EXPECT_EQ(with([](json& m) { m["responses"]["K11"]["p025"] = 6.0; }),
+            "models.m.block.monte_carlo.responses.K11: sd 0.5 < 0 or p025 6 > p975 5.9");
+  EXPECT_EQ(with([](json& m) { m["responses"] = json::array(); }),
+            "models.m.block.monte_carlo.responses is not an object");
 }
 
 json richardson_block() {

@@ -85,6 +85,24 @@ TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
           .study->extrapolation_orders;
   EXPECT_EQ(orders[0], 1.0);
   EXPECT_EQ(orders[1], 5.5);
+  // monte_carlo_samples: an integer in range, and only with the sensitivity and a spread.
+  for (const char* samples : {"-1", "1000001", "2.5", "\"many\""}) {
+    e = error_of(std::string("[study]\nmodels = [\"analytic_paper\"]\nsensitivity = true\nmonte_carlo_samples = ") +
+                 samples + "\n" + kGrid);
+    EXPECT_NE(e.find("study_test.toml:"), std::string::npos) << e;
+    EXPECT_NE(e.find("[study] monte_carlo_samples"), std::string::npos) << e;
+    EXPECT_NE(e.find(samples), std::string::npos) << e;
+    EXPECT_NE(e.find("[0, 1000000]"), std::string::npos) << e;
+  }
+  e = error_of("[study]\nmodels = [\"analytic_paper\"]\nmonte_carlo_samples = 100\n" + kGrid);
+  EXPECT_NE(e.find("monte_carlo_samples = 100"), std::string::npos) << e;
+  EXPECT_NE(e.find("sensitivity = true (here false)"), std::string::npos) << e;
+  e = error_of("[study]\nmodels = [\"analytic_paper\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" + kGrid);
+  EXPECT_NE(e.find("(here no [sensitivity] section)"), std::string::npos) << e;
+  EXPECT_EQ(with_study("[study]\nmodels = [\"analytic_paper\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" +
+                       kGrid + "[sensitivity.uncertain]\nKsp = { interval = [2e8, 3e8] }\n")
+                .study->monte_carlo_samples,
+            100);
   // A case without [study] still loads.
   EXPECT_FALSE(casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml").study.has_value());
 }

@@ -9,4 +9,4 @@ pkm_add_test(NAME sensitivity_fe_tests SOURCES fe_beam_sensitivity_test.cpp
 pkm_add_test(NAME sensitivity_uncertainty_tests SOURCES uncertainty_test.cpp
              LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
 pkm_add_test(NAME sensitivity_batch_tests SOURCES batch_sensitivity_test.cpp
-             LIBS pkm::batch pkm::pipeline pkm::sensitivity pkm::casefile LABELS slow)
+             LIBS pkm::batch pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS slow)

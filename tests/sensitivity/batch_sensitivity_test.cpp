@@ -3,12 +3,19 @@
 // first-order bands of pipeline::case_uncertainty, and the derivatives equal case_sensitivity's.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <string>
+#include <fmt/format.h>
 
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "batch/report_sensitivity.hpp"
 #include "batch/study_evaluation.hpp"
 #include "batch/study_poses.hpp"
 #include "casefile/case_file.hpp"
+#include "core/hash.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -92,6 +99,122 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
     ++checked;
   }
   EXPECT_GT(checked, 10);
+}
+
+// The analytic models of the Eq. 44 map with [study] monte_carlo_samples and the spread `spread`
+// ("sensitivity.uncertain.<input>={...}" overrides) over a coarse grid.
+casefile::CaseFile monte_carlo_case(std::int64_t samples, const std::vector<std::string>& spread,
+                                    const std::string& grid = "[37, 73]") {
+  std::vector<std::string> o{"study.models=[\"analytic_paper\", \"analytic_consistent\"]",
+                             fmt::format("study.monte_carlo_samples={}", samples),
+                             fmt::format("study.poses=[{{name=\"fig8\", kind=\"subworkspace\", configuration=\"I\", "
+                                         "grid={}}}]",
+                                         grid)};
+  if (!spread.empty()) o.emplace_back("sensitivity.uncertain={}");
+  for (const auto& s : spread) o.push_back(s);
+  return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml", o);
+}
+
+TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs) {
+  // The record's Monte Carlo against pipeline::case_uncertainty (the `pkmfem sensitivity`
+  // path: the case rebuilt per sample, each model through its derivatives) with the case's
+  // seed, at two poses: the same draws through another code path, and the same at every pose.
+  const auto c = monte_carlo_case(500, {});
+  const auto poses = batch::study_poses(c);
+  const batch::StudyEvaluator ev(c);
+  auto spec = *c.uncertainty;
+  spec.monte_carlo_samples = 500;
+  int checked = 0;
+  for (const std::size_t at : {poses.size() / 3, poses.size() / 3 + 40}) {
+    const batch::StudyPose& pose = poses[at];
+    auto record = batch::to_json(ev.evaluate(pose));
+    ASSERT_EQ(record["status"], "ok") << record.dump(1);
+    auto rerun = batch::to_json(ev.evaluate(pose));
+    record.erase("timings"), rerun.erase("timings");
+    EXPECT_EQ(rerun, record);  // a rerun draws the same samples
+
+    const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
+    const auto bands = pipeline::case_uncertainty(c, state, {true, true, false}, spec);
+    ASSERT_EQ(bands.size(), 2u);
+    const char* record_names[] = {"analytic_paper", "analytic_consistent"};
+    for (std::size_t m = 0; m < 2; ++m) {
+      const auto& mc = record["models"][record_names[m]]["sensitivity"]["monte_carlo"];
+      ASSERT_TRUE(mc.is_object()) << record_names[m];
+      EXPECT_EQ(mc["samples"], 500);
+      EXPECT_EQ(mc["failed_samples"], 0);
+      EXPECT_EQ(mc["seed"], core::hex64(spec.seed));
+      for (const auto& b : bands[m].bands) {
+        if (!mc["responses"].contains(b.name)) continue;
+        ++checked;
+        const auto& r = mc["responses"][b.name];
+        for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
+                                              std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
+          EXPECT_NEAR(r[field].get<double>(), expected, 1e-10 * std::abs(expected) + 1e-300)
+              << "pose " << at << " " << record_names[m] << " " << b.name << " " << field;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 40);
+}
+
+// The report data of the map over every pose of `c`.
+nlohmann::json map_data(const casefile::CaseFile& c) {
+  const auto poses = batch::study_poses(c);
+  const batch::StudyEvaluator ev(c);
+  std::map<std::string, batch::PoseRecord> records;
+  nlohmann::json set = nlohmann::json::array();
+  for (const auto& p : poses) {
+    records.emplace(p.key, ev.evaluate(p));
+    set.push_back({{"key", p.key}});
+  }
+  return batch::sensitivity_map_data(set, records, {"analytic_paper", "analytic_consistent"});
+}
+
+TEST(BatchSensitivity, TheMapsMonteCarloIsTheFirstOrderForASmallSpreadAndNotForALargeOne) {
+  // N samples per pose: a sample sd's relative standard error is about 1/sqrt(2N) for a normal
+  // response (less for these uniform inputs, whose kurtosis is below 3) and the mean's is
+  // sd/sqrt(N). A small spread (+-0.2 % on Ksp and Krp, +-0.02 mm on l1) leaves every diagonal
+  // entry linear to ~1e-6: ratio 1 and shift 0 within 5 standard errors at every pose. The
+  // paper's Ksp and Krp up to the bonded extraction's: ka = 1/(C' + 1/Ksp + 1/Krp) is concave,
+  // and the mean falls below K at the centres by more than 10 standard errors.
+  const int n = 4000;
+  const auto small = map_data(monte_carlo_case(n,
+                                               {"sensitivity.uncertain.Ksp={interval=[2.495e8, 2.505e8]}",
+                                                "sensitivity.uncertain.Krp={interval=[0.7984e8, 0.8016e8]}",
+                                                "sensitivity.uncertain.l1={interval=[279.98, 280.02]}"},
+                                               "[3, 3]"));
+  const auto large = map_data(monte_carlo_case(n,
+                                               {"sensitivity.uncertain.Ksp={interval=[2.5e8, 5.171e8]}",
+                                                "sensitivity.uncertain.Krp={interval=[0.8e8, 4.769e8]}"},
+                                               "[3, 3]"));
+  for (const char* model : {"analytic_paper", "analytic_consistent"}) {
+    const auto& s = small.at(model).at("monte_carlo");
+    const auto& l = large.at(model).at("monte_carlo");
+    EXPECT_EQ(s["samples"], n);
+    double worst_ratio = 0.0, worst_shift = 0.0, largest_shift = 0.0;
+    int checked = 0;
+    for (std::size_t d = 0; d < 6; ++d) {
+      for (std::size_t p = 0; p < 9; ++p) {
+        ASSERT_TRUE(s["sd_ratio"][d][p].is_number()) << model << " K" << d + 1 << d + 1 << " pose " << p;
+        worst_ratio = std::max(worst_ratio, std::abs(s["sd_ratio"][d][p].get<double>() - 1.0));
+        worst_shift = std::max(worst_shift, std::abs(s["mean_shift"][d][p].get<double>()));
+        if (l["mean_shift"][d][p].is_number())
+          largest_shift = std::max(largest_shift, -l["mean_shift"][d][p].get<double>());
+        ++checked;
+      }
+    }
+    std::cout << fmt::format(
+        "[ figures  ] {}: small spread, largest |MC sd / first-order sd - 1| {:.2e} (bar {:.2e}), |mean shift| "
+        "{:.2e} sd (bar {:.2e}); large spread, largest mean shift below K(centres) {:.3f} sd ({:.1f} standard "
+        "errors)\n",
+        model, worst_ratio, 5.0 / std::sqrt(2.0 * n), worst_shift, 5.0 / std::sqrt(double(n)), largest_shift,
+        largest_shift * std::sqrt(double(n)));
+    EXPECT_EQ(checked, 54);
+    EXPECT_LT(worst_ratio, 5.0 / std::sqrt(2.0 * n)) << model;
+    EXPECT_LT(worst_shift, 5.0 / std::sqrt(double(n))) << model;
+    EXPECT_GT(largest_shift, 10.0 / std::sqrt(double(n))) << model;
+  }
 }
 
 }  // namespace
