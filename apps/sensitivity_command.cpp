@@ -1,8 +1,8 @@
 // `pkmfem sensitivity CASE`: at the case's pose, the derivative and the elasticity of every
 // significant entry of K, each eigenvalue and the paper's indices with respect to every
 // physical input and every length of the architecture, for the paper, consistent and FE beam
-// models; with the case's [sensitivity] uncertain inputs, their first-order and Monte Carlo
-// bands (docs/sensitivity.md).
+// models (and the reduced solid leg's physical inputs); with the case's [sensitivity] uncertain inputs, their
+// first-order and Monte Carlo bands (docs/sensitivity.md).
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "apps/command_line.hpp"
 #include "apps/fe_commands.hpp"
 #include "apps/pose_limits.hpp"
+#include "apps/superelement_option.hpp"
 #include "casefile/case_file.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -27,6 +28,7 @@ struct SensitivityCliOptions {
   std::string out;
   std::string hold = "q";
   bool allow_limit_violations = false;
+  std::string superelement_cache;
 };
 
 // A response that is not finite (an overflow, a singular K) is no answer: never exit 0 with it.
@@ -35,7 +37,7 @@ void require_finite(const std::vector<sensitivity::ModelSensitivity>& models, co
     for (const auto& r : m.responses) {
       bool ok = std::isfinite(r.value);
       for (std::size_t u = 0; ok && r.differentiable && u < r.derivative.size(); ++u) {
-        ok = std::isfinite(r.derivative[u]);
+        ok = !m.differentiated[u] || std::isfinite(r.derivative[u]);
       }
       if (!ok) {
         throw core::Error(core::ErrorKind::numerical,
@@ -53,8 +55,10 @@ void register_sensitivity_command(CLI::App& app) {
   auto opts = std::make_shared<SensitivityCliOptions>();
   auto* sub = app.add_subcommand("sensitivity", std::string(fe_command_description("sensitivity")));
   add_case_options(*sub, opts->cases);
-  sub->add_option("--models", opts->models, "models to differentiate (default: paper consistent fe_beam)")
-      ->check(CLI::IsMember({"paper", "consistent", "fe_beam"}))
+  sub->add_option("--models", opts->models,
+                  "models to differentiate (default: paper consistent fe_beam; also fe_solid_reduced, the solid leg "
+                  "with its links as superelements, for the physical inputs but the tube's diameters)")
+      ->check(CLI::IsMember({"paper", "consistent", "fe_beam", "fe_solid_reduced"}))
       ->take_all();
   sub->add_option("--out", opts->out, "write sensitivity.{json,md,html} (tornado charts) here");
   sub->add_option("--hold", opts->hold,
@@ -62,7 +66,9 @@ void register_sensitivity_command(CLI::App& app) {
                   "(the actuator strokes; the pose moves with the architecture)")
       ->check(CLI::IsMember({"q", "strokes"}));
   add_limit_option(*sub, opts->allow_limit_violations);
+  add_superelement_cache_option(*sub, opts->superelement_cache);
   sub->callback([opts]() {
+    apply_superelement_cache_option(opts->superelement_cache);
     const auto c = casefile::load_case(opts->cases.case_path, opts->cases.overrides);
     const auto state = casefile::resolve_state(c);
     const std::string violation = limit_violation(
@@ -74,6 +80,7 @@ void register_sensitivity_command(CLI::App& app) {
       if (m == "paper") which.paper = true;
       if (m == "consistent") which.consistent = true;
       if (m == "fe_beam") which.fe_beam = true;
+      if (m == "fe_solid_reduced") which.fe_solid_reduced = true;
     }
     postproc::SensitivityReport report;
     report.case_name = c.name;

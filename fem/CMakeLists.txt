@@ -16,6 +16,7 @@ pkm_add_library(fem SOURCES
   static_analysis.cpp
   superelement.cpp
   superelement_file.cpp
+  solid_energy.cpp
   element_results.cpp
   convergence_table.cpp
   richardson.cpp

@@ -14,6 +14,7 @@
 #include "pipeline/pose_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity/fe_beam_geometric_derivative.hpp"
+#include "sensitivity/fe_solid_derivatives.hpp"
 
 namespace pkm::pipeline {
 
@@ -79,6 +80,44 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   return m;
 }
 
+// The reduced solid leg: its links' superelements from the store, the adjoint on the recovered
+// solid fields.
+sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c, const geometry::LegState& state,
+                                                     const sensitivity::InputValues& inputs) {
+  if (c.analytic.units != analytic::UnitReading::si) {
+    throw casefile::CaseError(
+        fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
+                    "only be given in SI",
+                    c.path, analytic::to_string(c.analytic.units)));
+  }
+  sensitivity::ModelSensitivity m;
+  m.model = "fe_solid_reduced";
+  m.convention = c.analytic;
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+  const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
+  const FeEvaluation& ev = *pose.fe.front();
+  std::string skipped;
+  for (const auto& i : sensitivity::input_table()) {
+    m.differentiated[sensitivity::slot(i.input)] = sensitivity::solid_leg_differentiates(i.input);
+    if (!sensitivity::solid_leg_differentiates(i.input))
+      skipped += (skipped.empty() ? "" : ", ") + std::string(i.symbol);
+  }
+  m.method = fmt::format(
+      "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: the springs' exact "
+      "derivatives, and E and nu on the link solids' fields recovered from their superelements' boundaries (the "
+      "Schur complement's derivative is Phi^T dK Phi, Phi its static modes); not differentiated (a shape "
+      "derivative): {}; {}; in the {} model's convention",
+      skipped, casefile::describe(fe), analytic::to_string(c.analytic.model));
+  const auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
+  const analytic::StiffnessMatrix convention = pose.convention();
+  m.stiffness = ev.stiffness;
+  for (std::size_t k = 0; k < m.dk.size(); ++k)
+    m.dk[k] = analytic::homogenise(d.dk[k], convention.homogenisation, convention.characteristic_length_m);
+  m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
+  return m;
+}
+
 }  // namespace
 
 casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v) {
@@ -104,6 +143,7 @@ std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::Case
   if (which.paper) out.push_back(analytic_model(c, state, analytic::ModelKind::paper, inputs, which.hold));
   if (which.consistent) out.push_back(analytic_model(c, state, analytic::ModelKind::consistent, inputs, which.hold));
   if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs, which.hold));
+  if (which.fe_solid_reduced) out.push_back(fe_solid_reduced_model(c, state, inputs));
   return out;
 }
 
@@ -129,6 +169,10 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     sensitivity::ModelUncertainty u;
     u.model = m.model;
     u.bands = sensitivity::first_order_bands(m.responses, spec);
+    if (m.model == "fe_solid_reduced") {
+      out.push_back(std::move(u));  // first order only
+      continue;
+    }
     const SensitivityModels only{m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold};
     int done = 0;
     const int tenth = std::max(1, spec.monte_carlo_samples / 10);

@@ -17,6 +17,9 @@ struct SensitivityModels {
   bool consistent = true;
   bool fe_beam = true;  ///< the case's [fe] beam options (theory, elements), whatever its discretisation
   sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates;
+  /// The reduced solid leg (links as superelements): the physical inputs but the tube's
+  /// diameters, by the adjoint on the recovered solid fields (sensitivity/fe_solid_derivatives.hpp).
+  bool fe_solid_reduced = false;
 };
 
 /// The inputs' values in the case: [physical], [fe] poisson_ratio and [mechanism].
@@ -38,7 +41,8 @@ struct SensitivityModels {
 /// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded), each set of
 /// inputs solving the pose again (the architecture may be uncertain): at q = state.coordinates,
 /// or by the forward kinematics at state's strokes when which.hold is strokes. With `log`,
-/// the Monte Carlo of the FE model reports its progress there.
+/// the Monte Carlo of the FE model reports its progress there. The reduced solid leg has the
+/// first order only: a sample of an uncertain E or nu condenses its links anew.
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
                                                                           const geometry::LegState& state,
                                                                           const SensitivityModels& which,

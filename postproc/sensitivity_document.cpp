@@ -27,6 +27,7 @@ std::string number(double v) {
 std::string elasticity_cell(const Response& r, std::size_t u) {
   if (!r.differentiable) return "n/a";
   const double e = r.elasticity[u];
+  if (std::isnan(e)) return "—";  // an input the model's method does not differentiate
   if (e == 0.0) return "0";
   return fmt::format("{:+.3g}", e);
 }
@@ -38,7 +39,7 @@ std::string dominant_text(const Response& r, int count) {
   const auto order = sensitivity::ranked_inputs(r);
   for (int k = 0; k < count; ++k) {
     const auto u = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-    if (r.elasticity[u] == 0.0) break;
+    if (r.elasticity[u] == 0.0 || std::isnan(r.elasticity[u])) break;
     out += fmt::format("{}{} ({:+.3g})", out.empty() ? "" : ", ", input_table()[u].symbol, r.elasticity[u]);
   }
   return out.empty() ? "none (no input moves it)" : out;
@@ -51,7 +52,7 @@ std::string tornado_svg(const Response& r) {
   double emax = 0.0;
   for (Input i : order) {
     const auto u = static_cast<std::size_t>(i);
-    if (r.elasticity[u] == 0.0) continue;
+    if (r.elasticity[u] == 0.0 || std::isnan(r.elasticity[u])) continue;
     shown.push_back(u);
     emax = std::max(emax, std::abs(r.elasticity[u]));
   }

@@ -51,6 +51,8 @@ std::string sensitivity_conventions_text(sensitivity::PoseHold hold) {
             "            is held at its q)\n";
   return held +
          "n/a:        no derivative (a repeated eigenvalue; det, trace(K^-1) of a singular K)\n"
+         "—:          an input the model's method does not differentiate (null in the JSON): the reduced\n"
+         "            solid leg's tube diameters D, d and architecture, which move its mesh\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"
          "responses:  significant entries of K (|K_ij| >= 1e-6 max|K|, i <= j), eigenvalues of (K + K^T)/2\n"

@@ -1,5 +1,6 @@
 // The cost of all derivatives at one pose against one evaluation of the same model, for the
-// analytic models and the FE beam leg. The bar: all derivatives <= 5x one evaluation.
+// analytic models, the FE beam leg and the reduced solid leg (its physical inputs). The bar: all
+// derivatives <= 5x one evaluation.
 //   evaluation:  inverse kinematics, K and its responses' values (entries, eigenvalues, det,
 //                trace(K^-1), KSI) -- analytic; the FE leg meshed, solved and condensed -- FE
 //   derivatives: the same plus dK/dp for every input and every response's derivatives
@@ -17,7 +18,9 @@
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/superelement_store.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
+#include "sensitivity/fe_solid_derivatives.hpp"
 
 namespace {
 
@@ -85,6 +88,40 @@ int main(int argc, char** argv) {
     });
     fmt::print("  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({})\n", "fe_beam",
                t_eval * 1e3, t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe));
+  }
+  {
+    // The reduced solid leg: its superelements condensed once (in memory) before the timing,
+    // as a batch or a second command finds them in the store.
+    pipeline::use_superelement_folder("");
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+    const auto state = geometry::inverse_kinematics(c.mechanism, pose);
+    const auto k = analytic::resolve_constants(c.physical, c.analytic, c.mechanism.platform_side_m);
+    const analytic::StiffnessMatrix convention = analytic::evaluate_stiffness(k, state).stiffness;
+    (void)pipeline::evaluate_fe(c, fe, state, convention);
+    const int n = 200;
+    const double t_eval = seconds_per_call(n, [&](int) {
+      const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
+      const auto ix = analytic::stiffness_indices(ev->condensation.stiffness);
+      sink += ix.compliance_trace;
+    });
+    const auto derivatives = [&](int) {
+      const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
+      const auto d =
+          sensitivity::fe_solid_reduced_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, inputs);
+      std::array<core::Matrix6, sensitivity::kInputCount> dk;
+      for (std::size_t i = 0; i < dk.size(); ++i)
+        dk[i] = analytic::homogenise(d.dk[i], convention.homogenisation, convention.characteristic_length_m);
+      const auto rs = sensitivity::stiffness_responses(ev->stiffness, dk, inputs);
+      sink += rs.back().derivative[0];
+    };
+    // The bodies' dS/dE and dS/d nu are condensed at the first call, once per superelement.
+    const double t_first = seconds_per_call(1, derivatives);
+    const double t_deriv = seconds_per_call(n, derivatives);
+    fmt::print(
+        "  {:<10} evaluation {:8.3f} ms, the physical inputs' derivatives {:8.3f} ms: ratio {:.2f} ({}; D, d and the "
+        "architecture not differentiated; the first call {:.1f} ms, the bodies' material derivatives condensed)\n",
+        "fe_solid_reduced", t_eval * 1e3, t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe), t_first * 1e3);
   }
   return std::isfinite(sink) ? 0 : 1;
 }

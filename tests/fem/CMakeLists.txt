@@ -8,6 +8,7 @@ pkm_add_test(NAME fem_linear_solver_test SOURCES linear_solver_test.cpp LIBS pkm
 pkm_add_test(NAME fem_static_analysis_test SOURCES static_analysis_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_tet4_test SOURCES tet4_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_tet10_test SOURCES tet10_test.cpp LIBS pkm::fem)
+pkm_add_test(NAME fem_solid_energy_test SOURCES solid_energy_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_hex8_test SOURCES hex8_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_hex20_test SOURCES hex20_test.cpp LIBS pkm::fem)
 pkm_add_test(NAME fem_convergence_table_test SOURCES convergence_table_test.cpp LIBS pkm::fem)

@@ -6,6 +6,8 @@ pkm_add_test(NAME sensitivity_analytic_tests SOURCES analytic_sensitivity_test.c
              LIBS pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
 pkm_add_test(NAME sensitivity_fe_tests SOURCES fe_beam_sensitivity_test.cpp
              LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS slow)
+pkm_add_test(NAME sensitivity_fe_solid_tests SOURCES fe_solid_sensitivity_test.cpp
+             LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS slow)
 pkm_add_test(NAME sensitivity_uncertainty_tests SOURCES uncertainty_test.cpp
              LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
 pkm_add_test(NAME sensitivity_batch_tests SOURCES batch_sensitivity_test.cpp

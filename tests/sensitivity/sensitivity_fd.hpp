@@ -35,6 +35,8 @@ struct FdTolerance {
   bool scale_with_condition = false;
   /// The step h, relative to |p|.
   double relative_step = kRelativeStep;
+  /// The inputs compared (all when empty): a model's method may leave some undifferentiated.
+  std::function<bool(Input)> compared;
 };
 
 /// delta_R: the absolute rounding of response r of `all` (the responses of one K), see above.
@@ -85,6 +87,7 @@ inline Worst expect_matches_central_differences(const std::vector<Response>& exa
   Worst worst;
   for (int k = 0; k < kInputCount; ++k) {
     const auto input = static_cast<Input>(k);
+    if (tol.compared && !tol.compared(input)) continue;
     const double p = value(at, input);
     const double h = tol.relative_step * std::abs(p);
     // Central difference of step `step`, each response by name.

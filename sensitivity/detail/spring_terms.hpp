@@ -1,0 +1,23 @@
+#pragma once
+// The springs' share of the adjoint of a condensed FE leg (docs/sensitivity.md): each spring's
+// K_e is linear in its stiffness, so dK_e/dp = (d ln k/dp) K_e, and its term is
+// (d ln k/dp) U_e^T K_e U_e. The drive's k = 2 Ksm / (mu_c ds p), the S joint's Ksp, the R
+// joint's Krp; with the joints as the joint solids' matrices (bonded_solids,
+// contact_tangent_solids) a joint spring depends on no input.
+#include <Eigen/Core>
+#include <array>
+
+#include "analytic/physical_parameters.hpp"
+#include "core/matrix6.hpp"
+#include "fem/model.hpp"
+#include "mesh/leg_beam_model.hpp"
+#include "sensitivity/inputs.hpp"
+
+namespace pkm::sensitivity::detail {
+
+/// Adds every spring's term of U^T (dK/dp) U to g (one 6 x 6 per input), U the unit-load fields
+/// (full DOFs of `dofs` x 6). Throws core::Error (internal) for a spring of no known part.
+void add_spring_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs, const Eigen::MatrixXd& u,
+                      const analytic::PhysicalParameters& p, std::array<core::Matrix6, kInputCount>& g);
+
+}  // namespace pkm::sensitivity::detail

@@ -1,0 +1,77 @@
+#include "sensitivity/detail/spring_terms.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+#include <string_view>
+
+#include "core/error.hpp"
+#include "fem/spring6.hpp"
+#include "sensitivity/detail/element_rows.hpp"
+
+namespace pkm::sensitivity::detail {
+
+namespace {
+
+using Gradient = std::array<double, kInputCount>;
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// d ln k / dp of a spring of the part `name`: the drive 1/C, Ksp or Krp. With the joints as
+// the joint solids' matrices (bonded_solids, contact_tangent_solids), a joint's spring depends on no input: the solids'
+// dimensions and materials are the [joints] section's, and Ksp and Krp do not enter.
+Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p,
+                             mesh::JointRepresentation joints) {
+  Gradient g{};
+  const bool joint = ends_with(name, "_s_joint") || ends_with(name, "_r_joint");
+  if (joint && mesh::uses_joint_matrices(joints)) return g;
+  if (ends_with(name, "_drive")) {  // k = 2 Ksm / (mu_c ds p)
+    g[slot(Input::screw_friction_coefficient)] = -1.0 / p.screw_friction_coefficient;
+    g[slot(Input::screw_pitch_diameter)] = -1.0 / p.screw_pitch_diameter_m;
+    g[slot(Input::screw_lead)] = -1.0 / p.screw_lead_m;
+    g[slot(Input::servo_torsional_stiffness)] = 1.0 / p.servo_torsional_stiffness_n_m_per_rad;
+  } else if (ends_with(name, "_s_joint")) {
+    g[slot(Input::s_joint_stiffness)] = 1.0 / p.s_joint_stiffness_n_per_m;
+  } else if (ends_with(name, "_r_joint")) {
+    g[slot(Input::r_joint_stiffness)] = 1.0 / p.r_joint_stiffness_n_per_m;
+  } else {
+    throw core::Error(
+        core::ErrorKind::internal,
+        fmt::format("FE sensitivity: a spring of part \"{}\" has no known dependence on the inputs", name));
+  }
+  return g;
+}
+
+}  // namespace
+
+void add_spring_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs, const Eigen::MatrixXd& u,
+                      const analytic::PhysicalParameters& p, std::array<core::Matrix6, kInputCount>& g) {
+  const fem::Model& m = leg.model;
+  for (std::size_t s = 0; s < m.springs().size(); ++s) {
+    const fem::SpringElement& sp = m.springs()[s];
+    const Gradient gl =
+        spring_log_gradient(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), p, leg.joints);
+    core::Matrix6 q;  // U_e^T K_e U_e
+    if (sp.b == fem::SpringElement::kGround) {
+      std::array<std::int64_t, 6> d{};
+      for (int c = 0; c < 6; ++c) d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+      const auto ue = element_rows(u, d);
+      q = ue.transpose() * fem::spring_ground_stiffness(sp.local_stiffness, sp.frame) * ue;
+    } else {
+      std::array<std::int64_t, 12> d{};
+      for (int c = 0; c < 6; ++c) {
+        d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+        d[static_cast<std::size_t>(6 + c)] = dofs.dof(sp.b, c);
+      }
+      const auto ue = element_rows(u, d);
+      q = ue.transpose() * fem::spring_pair_stiffness(sp.local_stiffness, sp.frame) * ue;
+    }
+    for (std::size_t k = 0; k < gl.size(); ++k) {
+      if (gl[k] != 0.0) g[k] += gl[k] * q;
+    }
+  }
+}
+
+}  // namespace pkm::sensitivity::detail
