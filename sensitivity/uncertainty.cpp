@@ -46,6 +46,10 @@ void validate(const UncertaintySpec& spec) {
     const InputInfo& i = info(u.input);
     if (seen[static_cast<std::size_t>(index(u.input))]) refuse_input(u, fmt::format("{} is uncertain twice", i.key));
     seen[static_cast<std::size_t>(index(u.input))] = true;
+    if (!std::isfinite(u.a) || !std::isfinite(u.b)) {
+      refuse_input(u, fmt::format("{} [{:.6g}, {:.6g}]: both numbers must be finite",
+                                  u.distribution == Distribution::interval ? "interval" : "normal", u.a, u.b));
+    }
     if (u.distribution == Distribution::interval) {
       if (!(u.a <= u.b)) refuse_input(u, fmt::format("interval lower {:.6g} > upper {:.6g} (SI)", u.a, u.b));
       if (!in_domain(i, u.a) || !in_domain(i, u.b)) {

@@ -38,7 +38,8 @@ struct UncertaintySpec {
   std::uint64_t seed = 20261220;
 };
 
-/// Throws core::Error (input) naming `where` and the values: an interval with lower > upper,
+/// Throws core::Error (input) naming `where` and the values: a number that is not finite, an
+/// interval with lower > upper,
 /// a negative standard deviation, a value outside the input's domain (a stiffness, length or
 /// modulus that is not positive; nu outside (-1, 0.5)), or a normal distribution whose mass
 /// below the lowest allowed value exceeds 1e-9 (mean - 6 sd at or below it), and an input

@@ -108,6 +108,10 @@ TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
   expect_case_error("[sensitivity.uncertain]\nKsq = { interval = [1e8, 2e8] }\n",
                     {"config1_home+uncertainty", "[sensitivity.uncertain] Ksq", "unknown input", "Ksp"});
   expect_case_error("[sensitivity.uncertain]\nKsp = { interval = [3e8, 2e8] }\n", {"Ksp", "lower 3e+08 > upper 2e+08"});
+  expect_case_error("[sensitivity.uncertain]\nKsp = { interval = [nan, 2e8] }\n",
+                    {"[sensitivity.uncertain] Ksp", "interval [nan, 2e+08]: both numbers must be finite"});
+  expect_case_error("[sensitivity.uncertain]\nE = { normal = [2e11, inf] }\n",
+                    {"[sensitivity.uncertain] E", "normal [2e+11, inf]: both numbers must be finite"});
   expect_case_error("[sensitivity.uncertain]\nKrp = { normal = [0.8e8, 0.3e8] }\n",
                     {"Krp", "normal", "mean 8e+07, sd 3e+07", "1e-9"});
   expect_case_error("[sensitivity.uncertain]\n\"physical.link_inner_diameter_mm\" = { interval = [-1, 7] }\n",
