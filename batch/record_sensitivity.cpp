@@ -140,7 +140,9 @@ json to_json(const SensitivityRecord& r) {
   json derivatives = json::object();
   for (const auto& [name, d] : r.derivatives) {
     if (d) {
-      derivatives[name] = *d;
+      json values = json::array();  // NaN (an input not differentiated) as null, as on disk
+      for (const double v : *d) values.push_back(std::isnan(v) ? json(nullptr) : json(v));
+      derivatives[name] = values;
     } else {
       derivatives[name] = json::array();
       for (std::size_t k = 0; k < keys.size(); ++k) derivatives[name].push_back(nullptr);
@@ -194,9 +196,12 @@ SensitivityRecord sensitivity_record_from_json(const json& s, const std::string&
     if (std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); })) continue;
     out.emplace();
     for (const auto& v : d) {
-      if (!finite_number(v))
-        throw record_field_error(fmt::format("{}.derivatives.{} holds {}, not a finite number", where, name, v.dump()));
-      out->push_back(v.get<double>());
+      // A null among numbers: an input the model's method does not differentiate.
+      if (!finite_number(v) && !v.is_null()) {
+        throw record_field_error(
+            fmt::format("{}.derivatives.{} holds {}, not a finite number or null", where, name, v.dump()));
+      }
+      out->push_back(v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>());
     }
   }
   if (s.contains("first_order_sd")) r.first_order_sd = number_map(s, "first_order_sd", true, where);

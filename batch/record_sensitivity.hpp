@@ -35,8 +35,9 @@ struct MonteCarloRecord {
 
 struct SensitivityRecord {
   std::vector<double> input_values;  ///< SI, one per sensitivity::input_table() entry
-  /// Per response name ("K11", "lambda1", "trace_compliance", "ksi"): dR/dp per input, or none
-  /// where the response has no derivative (a repeated eigenvalue).
+  /// Per response name ("K11", "lambda1", "trace_compliance", "ksi"): dR/dp per input (NaN, null
+  /// in the JSON, for an input the model's method does not differentiate), or none where the
+  /// response has no derivative (a repeated eigenvalue).
   std::map<std::string, std::optional<std::vector<double>>> derivatives;
   /// With a spread: per response, the first-order sd and the response at the spread's centres.
   std::optional<std::map<std::string, double>> first_order_sd, first_order_centre;
@@ -60,8 +61,8 @@ struct SensitivityRecord {
 
 /// Reads the block at `where` (a path in the record, for messages). Throws core::Error of kind io
 /// naming the field and its value unless: inputs are the known keys in order, input_values and
-/// every derivative array one finite number per input (a derivative array may be all null: no
-/// derivative), first_order_sd (optional) finite numbers >= 0, first_order_centre (optional)
+/// every derivative array one finite number or null per input (all null: no derivative; some
+/// null: inputs not differentiated), first_order_sd (optional) finite numbers >= 0, first_order_centre (optional)
 /// finite numbers, spread (optional) text, monte_carlo (optional): samples an integer > 0,
 /// failed_samples an integer in [0, samples], seed a 16-digit hex text, and per response finite
 /// mean, sd >= 0, p025 <= p975.

@@ -5,6 +5,7 @@
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/extrapolated_solid.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/fe_solid_sensitivity.hpp"
 #include "pipeline/joint_solids.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 
@@ -87,6 +88,17 @@ analytic::StiffnessMatrix convention_at(const analytic::ModelConstants& paper,
   }
 }
 
+// The derivatives of an FE model that records them (casefile::records_sensitivity): the
+// reduced solid leg's physical inputs, or the beam leg's.
+pipeline::FeLegDerivatives fe_derivatives(casefile::StudyModel model, const casefile::CaseFile& c,
+                                          const casefile::FeSpec& fe, const geometry::LegState& state,
+                                          const pipeline::FeEvaluation& ev,
+                                          const analytic::StiffnessMatrix& convention) {
+  if (model == casefile::StudyModel::fe_solid_reduced)
+    return pipeline::fe_solid_reduced_case_derivatives(c, ev, convention);
+  return pipeline::fe_beam_case_derivatives(c, fe, state, ev, convention);
+}
+
 // A stiffness that is not finite cannot be stored (JSON has no inf or NaN: it would become a
 // null that the store then refuses): it is the model's numerical error at this pose.
 void require_finite(const core::Matrix6& k, const std::string& model) {
@@ -153,9 +165,10 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
   }
   const analytic::StiffnessMatrix convention = convention_at(paper_centre_, consistent_centre_, state);
   casefile::FeSpec fe = c.fe;
-  fe.discretisation = casefile::FeDiscretisation::beam;
+  fe.discretisation = model == casefile::StudyModel::fe_solid_reduced ? casefile::FeDiscretisation::solid_reduced
+                                                                      : casefile::FeDiscretisation::beam;
   const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
-  const auto d = pipeline::fe_beam_case_derivatives(c, fe, state, *ev, convention);
+  const auto d = fe_derivatives(model, c, fe, state, *ev, convention);
   return sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
 }
 
@@ -326,7 +339,7 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
     k = ev->stiffness;
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
-      const auto d = pipeline::fe_beam_case_derivatives(case_, fe, state, *ev, convention);
+      const auto d = fe_derivatives(model, case_, fe, state, *ev, convention);
       sensitivity = sensitivity_record(
           sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{});

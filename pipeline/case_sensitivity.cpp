@@ -10,6 +10,7 @@
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/fe_solid_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/pose_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
@@ -97,23 +98,13 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   fe.discretisation = casefile::FeDiscretisation::solid_reduced;
   const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
   const FeEvaluation& ev = *pose.fe.front();
-  std::string skipped;
-  for (const auto& i : sensitivity::input_table()) {
+  for (const auto& i : sensitivity::input_table())
     m.differentiated[sensitivity::slot(i.input)] = sensitivity::solid_leg_differentiates(i.input);
-    if (!sensitivity::solid_leg_differentiates(i.input))
-      skipped += (skipped.empty() ? "" : ", ") + std::string(i.symbol);
-  }
-  m.method = fmt::format(
-      "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: the springs' exact "
-      "derivatives, and E and nu on the link solids' fields recovered from their superelements' boundaries (the "
-      "Schur complement's derivative is Phi^T dK Phi, Phi its static modes); not differentiated (a shape "
-      "derivative): {}; {}; in the {} model's convention",
-      skipped, casefile::describe(fe), analytic::to_string(c.analytic.model));
-  const auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
-  const analytic::StiffnessMatrix convention = pose.convention();
-  m.stiffness = ev.stiffness;
-  for (std::size_t k = 0; k < m.dk.size(); ++k)
-    m.dk[k] = analytic::homogenise(d.dk[k], convention.homogenisation, convention.characteristic_length_m);
+  m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(), casefile::describe(fe),
+                         analytic::to_string(c.analytic.model));
+  const auto d = fe_solid_reduced_case_derivatives(c, ev, pose.convention());
+  m.stiffness = d.stiffness;
+  m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
   return m;
 }

@@ -55,9 +55,9 @@ core::Matrix6 homogenisation_derivative(const core::Matrix6& k_homogenised, anal
 
 }  // namespace
 
-FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const casefile::FeSpec& fe,
-                                           const geometry::LegState& state, const FeEvaluation& ev,
-                                           const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
+FeLegDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const casefile::FeSpec& fe,
+                                          const geometry::LegState& state, const FeEvaluation& ev,
+                                          const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold) {
   using sensitivity::Input;
   const sensitivity::InputValues inputs = case_inputs(c);
   auto d = sensitivity::fe_beam_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs);
@@ -97,7 +97,7 @@ FeBeamDerivatives fe_beam_case_derivatives(const casefile::CaseFile& c, const ca
     };
     dk = sensitivity::fe_beam_geometric_derivative(*ev.analysis, ev.unit_loads, ev.condensation.stiffness, p, model_at);
   }
-  FeBeamDerivatives out;
+  FeLegDerivatives out;
   const double a = convention.characteristic_length_m;
   PKM_ASSERT(analytic::same_convention(ev.stiffness, convention), "the FE leg was evaluated in another convention");
   out.stiffness = ev.stiffness;

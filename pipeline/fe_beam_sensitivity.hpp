@@ -12,8 +12,9 @@
 
 namespace pkm::pipeline {
 
-/// The FE beam leg's K in a convention with its derivatives for every input.
-struct FeBeamDerivatives {
+/// An FE leg's K in a convention with its derivatives for every input (NaN: an input its method
+/// does not differentiate).
+struct FeLegDerivatives {
   analytic::StiffnessMatrix stiffness;                     ///< K, homogenised as the convention says
   std::array<core::Matrix6, sensitivity::kInputCount> dk;  ///< dK/dp in the same convention
 };
@@ -23,7 +24,7 @@ struct FeBeamDerivatives {
 /// `convention`; homogenised as `convention` says, with the derivative of the homogenisation's
 /// a where a is the platform side (c.analytic.characteristic_length_m = 0); the architecture's
 /// at fixed q or at fixed strokes (`hold`).
-[[nodiscard]] FeBeamDerivatives fe_beam_case_derivatives(
+[[nodiscard]] FeLegDerivatives fe_beam_case_derivatives(
     const casefile::CaseFile& c, const casefile::FeSpec& fe, const geometry::LegState& state, const FeEvaluation& ev,
     const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates);
 

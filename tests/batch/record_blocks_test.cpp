@@ -80,6 +80,14 @@ TEST(SensitivityRecord, EachDefectIsNamedByItsPath) {
   bad["derivatives"]["K11"][2] = "x";
   EXPECT_NE(refusal(sensitivity_record_from_json, bad).find("models.m.block.derivatives.K11 holds \"x\""),
             std::string::npos);
+  // A null among numbers is an input the model's method does not differentiate: read as NaN,
+  // written as null again.
+  json partial = good;
+  partial["derivatives"]["K11"][8] = nullptr;
+  const SensitivityRecord read = sensitivity_record_from_json(partial, "b");
+  EXPECT_TRUE(std::isnan(read.derivatives.at("K11")->at(8)));
+  EXPECT_EQ(read.derivatives.at("K11")->at(7), good["derivatives"]["K11"][7].get<double>());
+  EXPECT_EQ(to_json(read).dump(), partial.dump());
   bad = good;
   bad["first_order_sd"] = {{"K11", -1.0}};
   EXPECT_EQ(refusal(sensitivity_record_from_json, bad),

@@ -1,6 +1,9 @@
 // The batch's sensitivity block against the sensitivity command's computation: at a pose of the
 // Eq. 44 map, each model's first-order sd and response at the spread's centres equal the
-// first-order bands of pipeline::case_uncertainty, and the derivatives equal case_sensitivity's.
+// first-order bands of pipeline::case_uncertainty, and the derivatives equal case_sensitivity's
+// (the analytic models, the FE beam leg, the reduced solid leg); the Monte Carlo of the analytic
+// models is the command's, and over a map it agrees with the first order for a small spread and
+// not for a large one.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -99,6 +102,48 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
     ++checked;
   }
   EXPECT_GT(checked, 10);
+}
+
+TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferentiatedInputsNull) {
+  // The links as superelements of 4 mm tet10 tubes, kept in memory.
+  pipeline::use_superelement_folder("");
+  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml",
+                                     {"fe.element_size_mm=4", "study.models=[\"fe_solid_reduced\"]"});
+  const auto poses = batch::study_poses(c);
+  const batch::StudyPose& pose = poses[poses.size() / 3];
+  const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
+  ASSERT_EQ(record["status"], "ok") << record.dump(1);
+  const auto& block = record["models"]["fe_solid_reduced"]["sensitivity"];
+  const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
+  const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true};
+  const auto at_case = pipeline::case_sensitivity(c, state, reduced).at(0);
+  int checked = 0;
+  for (const auto& r : at_case.responses) {
+    if (!block["derivatives"].contains(r.name) || !r.differentiable) continue;
+    for (int k = 0; k < kInputCount; ++k) {
+      const auto& recorded = block["derivatives"][r.name][k];
+      if (!at_case.differentiated[static_cast<std::size_t>(k)]) {
+        EXPECT_TRUE(recorded.is_null()) << r.name << " / " << info(static_cast<Input>(k)).symbol;
+        continue;
+      }
+      const double d = r.derivative[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(recorded.get<double>(), d, 1e-9 * std::abs(d) + 1e-300)
+          << "d" << r.name << "/d" << info(static_cast<Input>(k)).symbol;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  // The band at the spread's centres (Ksp and Krp, both differentiated) is the command's.
+  auto spec = *c.uncertainty;
+  spec.monte_carlo_samples = 0;
+  const auto bands = pipeline::case_uncertainty(c, state, reduced, spec).at(0).bands;
+  int banded = 0;
+  for (const auto& b : bands) {
+    if (!block["first_order_sd"].contains(b.name)) continue;
+    EXPECT_NEAR(block["first_order_sd"][b.name].get<double>(), b.first_order_sd, 1e-9 * b.first_order_sd) << b.name;
+    ++banded;
+  }
+  EXPECT_GT(banded, 10);
 }
 
 // The analytic models of the Eq. 44 map with [study] monte_carlo_samples and the spread `spread`
