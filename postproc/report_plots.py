@@ -21,6 +21,9 @@ Reads the report data that pkmfem writes (report_data.json) and writes, as PNG a
                               spread's centres with its band +/- 2 sd, and at the case's values;
                               with [study] monte_carlo_samples also the Monte Carlo's 2.5 and 97.5
                               percentiles
+  <set>_band_surfaces_<model> kx..kw as surfaces over the two angles, as Figs. 8 and 9 draw them:
+                              the entry at the spread's centres with its band +/- 2 sd as two
+                              translucent surfaces (and the Monte Carlo percentiles as wireframes)
   <set>_mc_ratio_<model>      the Monte Carlo sd over the first-order sd of kx..kw (row 1) and the
                               Monte Carlo mean's shift from K at the centres in first-order sds
                               (row 2): 1 and 0 where the entry is linear in the inputs over their
@@ -188,6 +191,7 @@ def sensitivity_figures(s, out):
             grid_panels(s, f"{model}: first-order band of kx..kw under the case's [sensitivity] spread "
                            f"({sens.get('spread', '')})", f"band_{model}", out, 1, band_panel)
             band_sections_figure(s, model, sens, out)
+            band_surfaces_figure(s, model, sens, out)
         if "monte_carlo" in sens:
             mc = sens["monte_carlo"]
 
@@ -243,6 +247,41 @@ def band_sections_figure(s, model, sens, out):
     fig.suptitle(f"{s['name']}: {model}, kx..kw with the first-order band under the case's [sensitivity] spread "
                  f"({sens.get('spread', '')}), along the grid's middle row (top) and column (bottom)")
     save(fig, out, f"{s['name']}_band_sections_{model}")
+
+
+def band_surfaces_figure(s, model, sens, out):
+    """kx..kw over the two pose angles as surfaces, as the paper's Figs. 8 and 9 draw them: the
+    entry at the spread's centres, and the first-order band +/- 2 sd as two translucent surfaces
+    above and below it (with the Monte Carlo, its 2.5 and 97.5 percentiles as wireframes)."""
+    if "centre" not in sens:
+        return
+    n1, n2 = s["grid"]
+    names = s["coordinate_names"]
+    a1, a2 = np.array(s["axis1_deg"], float), np.array(s["axis2_deg"], float)
+    x, y = np.meshgrid(a2, a1)
+    stride = max(1, max(n1, n2) // 24)
+    fig = plt.figure(figsize=(21, 12), layout="constrained")
+    mc = sens.get("monte_carlo")
+    for d in range(6):
+        ax = fig.add_subplot(2, 3, d + 1, projection="3d")
+        centre = arr(sens["centre"][d], (n1, n2))
+        sd = arr(sens["relative_sd"][d], (n1, n2)) * np.abs(centre)
+        ax.plot_surface(x, y, centre, cmap="viridis", rstride=stride, cstride=stride, linewidth=0, alpha=0.9)
+        for sign in (-2.0, 2.0):
+            ax.plot_surface(x, y, centre + sign * sd, color="tab:blue", rstride=stride, cstride=stride, linewidth=0,
+                            alpha=0.25)
+        if mc is not None:
+            for q in ("p025", "p975"):
+                ax.plot_wireframe(x, y, arr(mc[q][d], (n1, n2)), color="tab:orange", rstride=2 * stride,
+                                  cstride=2 * stride, linewidth=0.6)
+        ax.set_title(f"{ENTRIES[d]}: at the centres, +/- 2 sd" + (" (orange: Monte Carlo 2.5, 97.5 %)" if mc else ""),
+                     fontsize=9)
+        ax.set_xlabel(f"{names[1]} (deg)", fontsize=8)
+        ax.set_ylabel(f"{names[0]} (deg)", fontsize=8)
+        ax.set_zlabel(f"{ENTRIES[d]} (N/m)", fontsize=8)
+    fig.suptitle(f"{s['name']}: {model}, kx..kw over the grid with the first-order band under the case's "
+                 f"[sensitivity] spread ({sens.get('spread', '')})")
+    save(fig, out, f"{s['name']}_band_surfaces_{model}")
 
 
 def extrapolation_figure(s, out):

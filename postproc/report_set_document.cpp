@@ -211,8 +211,9 @@ void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
     words += ".";
     if (sens.contains("spread") && with_figures) {
       words += fmt::format(
-          " The band figures give the first-order sd(K)/K under {} over the grid and, along its middle row and column, "
-          "the entry at the spread's centres with its band ± 2 sd beside the entry at the case's values.",
+          " The band figures give the first-order sd(K)/K under {} over the grid, the entry at the spread's centres "
+          "with its band ± 2 sd as surfaces over the two angles (as Figs. 8 and 9 draw the entries) and, along the "
+          "grid's middle row and column, beside the entry at the case's values.",
           sens["spread"].get<std::string>());
     } else if (sens.contains("spread")) {
       words += fmt::format(
