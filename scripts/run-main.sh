@@ -75,12 +75,17 @@ sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' -e 's/^vtk = false/vtk = true/' \
 ./build/apps/pkmfem report "$out/study/store" --joints "$out/joints/joint_stiffness.toml"
 
 echo "== pkmfem sensitivity cases/default.toml  (dK/dp and elasticities for every input, paper, consistent and FE beam"
-echo "   models; the bands of K with Ksp, Krp between pkmfem's contact and bonded extractions)"
-./build/apps/pkmfem sensitivity cases/default.toml --out "$out/sensitivity" | tee "$out/sensitivity.txt"
-echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44, then pkmfem report (dominant-input maps)"
+echo "   models, and the reduced solid leg's physical inputs; the bands of K with Ksp, Krp between pkmfem's contact and"
+echo "   bonded extractions)"
+./build/apps/pkmfem sensitivity cases/default.toml --models paper consistent fe_beam fe_solid_reduced \
+  --superelement-cache "$out/superelements" --out "$out/sensitivity" | tee "$out/sensitivity.txt"
+echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44 (the analytic models with 1000 Monte Carlo samples"
+echo "   per pose, the FE beam and reduced solid legs), then pkmfem report (dominant-input maps, bands)"
 mkdir -p "$out/sensitivity_map"
 sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' cases/config1_sensitivity.toml > "$out/sensitivity_map/fig8_9x17.toml"
-./build/apps/pkmfem batch "$out/sensitivity_map/fig8_9x17.toml" --out "$out/sensitivity_map/store" --jobs "$(nproc)"
+./build/apps/pkmfem batch "$out/sensitivity_map/fig8_9x17.toml" --out "$out/sensitivity_map/store" --jobs "$(nproc)" \
+  --set 'study.models=["analytic_paper", "analytic_consistent", "fe_beam", "fe_solid_reduced"]' \
+  --set study.monte_carlo_samples=1000 --superelement-cache "$out/superelements"
 ./build/apps/pkmfem report "$out/sensitivity_map/store"
 
 echo "main job done: results in $out/ (open $out/leg_load_cases.pvd in ParaView, read $out/comparison.html,"
