@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "batch/record_values.hpp"
+#include "core/error.hpp"
 #include "core/hash.hpp"
 
 namespace pkm::batch {
@@ -107,13 +108,28 @@ MonteCarloRecord monte_carlo_record(const std::vector<sensitivity::ResponseBand>
 SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& responses,
                                      const sensitivity::InputValues& inputs,
                                      const std::optional<sensitivity::UncertaintySpec>& spread,
-                                     const std::vector<sensitivity::Response>& at_centre) {
+                                     const std::vector<sensitivity::Response>& at_centre,
+                                     const std::array<bool, sensitivity::kInputCount>& differentiated) {
   SensitivityRecord out;
   for (const auto& i : sensitivity::input_table()) out.input_values.push_back(sensitivity::value(inputs, i.input));
   for (const auto& r : responses) {
     if (!sensitivity::is_principal(r)) continue;
     auto& d = out.derivatives[r.name];
-    if (r.differentiable) d = std::vector<double>(r.derivative.begin(), r.derivative.end());
+    if (!r.differentiable) continue;
+    d.emplace();
+    for (const auto& i : sensitivity::input_table()) {
+      const std::size_t k = sensitivity::slot(i.input);
+      if (!differentiated[k]) {
+        d->push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      if (!std::isfinite(r.derivative[k])) {
+        throw core::Error(core::ErrorKind::numerical,
+                          fmt::format("the derivative d{}/d{} is {} at this pose (an overflow or a singular model)",
+                                      r.name, i.symbol, r.derivative[k]));
+      }
+      d->push_back(r.derivative[k]);
+    }
   }
   if (spread && !spread->inputs.empty()) {
     std::vector<sensitivity::Response> kept;

@@ -5,6 +5,7 @@
 // trace(K^-1) and the KSI, and with the case's [sensitivity] uncertain inputs the first-order
 // standard deviations about the spread's centres and the responses there, with the spread in
 // words.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sensitivity/model_sensitivity.hpp"
 #include "sensitivity/responses.hpp"
 #include "sensitivity/uncertainty.hpp"
 
@@ -52,10 +54,16 @@ struct SensitivityRecord {
 
 /// `at_centre`: the responses with their derivatives at the spread's centres (given when the
 /// spread has inputs), from which the first-order sd and the value at the centres are taken.
+/// `differentiated`: the inputs the model's method differentiates; the others' derivatives are
+/// recorded as NaN (null). A derivative of a differentiated input that is not finite is the
+/// model's numerical failure at this pose: throws core::Error (numerical) naming the response
+/// and the input, which the batch records against the model.
 [[nodiscard]] SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& responses,
                                                    const sensitivity::InputValues& inputs,
                                                    const std::optional<sensitivity::UncertaintySpec>& spread,
-                                                   const std::vector<sensitivity::Response>& at_centre);
+                                                   const std::vector<sensitivity::Response>& at_centre,
+                                                   const std::array<bool, sensitivity::kInputCount>& differentiated =
+                                                       sensitivity::ModelSensitivity::all_differentiated());
 
 [[nodiscard]] nlohmann::json to_json(const SensitivityRecord& r);
 

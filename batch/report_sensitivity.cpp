@@ -60,7 +60,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
             continue;
           }
           const double e = (**dv)[k] * s->input_values[k] / kdd;
-          e_d[k].push_back(e);
+          e_d[k].push_back(std::isfinite(e) ? json(e) : json(nullptr));  // NaN: not differentiated
           if (std::abs(e) > best) best = std::abs(e), best_k = k;
         }
         dom.push_back(best_k);
@@ -120,7 +120,21 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
       for (const auto& [sym, c] : count) share[sym] = c / n;
       shares.push_back(share);
     }
-    json entry = {{"inputs", symbols}, {"elasticity", elasticity}, {"dominant", dominant}, {"dominant_share", shares}};
+    // The inputs the model's method does not differentiate (null at every pose): the dominant
+    // input is chosen among the others.
+    json not_differentiated = json::array();
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      bool any = false;
+      for (const auto& e_d : elasticity) {
+        for (const auto& v : e_d[k]) any = any || (v.is_number() && std::isfinite(v.get<double>()));
+      }
+      if (!any) not_differentiated.push_back(table[k].symbol);
+    }
+    json entry = {{"inputs", symbols},
+                  {"elasticity", elasticity},
+                  {"dominant", dominant},
+                  {"dominant_share", shares},
+                  {"not_differentiated", not_differentiated}};
     if (has_sd) {
       entry["relative_sd"] = relative_sd;
       entry["centre"] = centre;

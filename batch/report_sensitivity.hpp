@@ -15,7 +15,9 @@ namespace pkm::batch {
 
 /// `poses` the set's poses (each with "key"), `records` the store's records by key. Returns
 /// {model: {"inputs": [symbols], "elasticity": [6][inputs][poses], "dominant": [6][poses]
-/// (input index or null), "dominant_share": [6]{symbol: share of the poses}, "relative_sd":
+/// (input index or null, among the inputs the model differentiates), "dominant_share":
+/// [6]{symbol: share of the poses}, "not_differentiated": [symbols] (null at every pose: the
+/// reduced solid leg's D, d and architecture), "relative_sd":
 /// [6][poses], "centre": [6][poses] (N/m, in the record's convention) and "spread": text (when
 /// recorded), and with [study] monte_carlo_samples "monte_carlo": {"samples" (per pose),
 /// "failed_samples" (over the set), "relative_sd": [6][poses] (the Monte Carlo sd over |K| at the

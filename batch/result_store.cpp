@@ -145,6 +145,12 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
           dir, s.id_.case_name, s.id_.case_path, s.id_.case_hash, fmt::join(s.id_.models, ", "), id->case_name,
           id->case_hash, fmt::join(id->models, ", ")));
     }
+    if (id != nullptr && id->sensitivity_models != s.id_.sensitivity_models) {
+      throw StoreError(fmt::format(
+          "{}: refusing a results store whose records keep the sensitivity of the models [{}]; this pkmfem records "
+          "it for [{}] (it was written by another version); give --out another folder",
+          dir, fmt::join(s.id_.sensitivity_models, ", "), fmt::join(id->sensitivity_models, ", ")));
+    }
     fs::create_directories(root / "records", ec);
   }
   if (lock) {

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -231,6 +232,13 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
         "needs [study] sensitivity = true (here {}) and at least one uncertain input (here {})",
         origin, c.study->monte_carlo_samples, c.study->sensitivity,
         c.uncertainty ? fmt::format("{}", c.uncertainty->inputs.size()) : std::string("no [sensitivity] section")));
+  }
+  if (c.study && c.study->monte_carlo_samples > 0 &&
+      std::none_of(c.study->models.begin(), c.study->models.end(), [](StudyModel m) { return !is_fe(m); })) {
+    throw CaseError(
+        fmt::format("{}: [study] monte_carlo_samples = {} samples the analytic models, and [study] models has none "
+                    "(analytic_paper, analytic_consistent): the FE models give the first-order bands only",
+                    origin, c.study->monte_carlo_samples));
   }
   if (c.study && !c.joint_stiffness_file.empty()) {
     // The hash covers the case text, where a joint stiffness file is only a path: fold in the

@@ -159,7 +159,9 @@ def sensitivity_figures(s, out):
                 v = np.vectorize(lambda x: code.get(int(x), np.nan) if np.isfinite(x) else np.nan)(rows[r][d])
                 pcm = ax.pcolormesh(a2, a1, v, shading="nearest", cmap=cmap, vmin=-0.5, vmax=len(present) - 0.5,
                                     rasterized=True)
-                what = "every input" if r == 0 else "joints and drive"
+                skipped = sens.get("not_differentiated", [])
+                what = ("every input" + (f" but {', '.join(skipped)} (not differentiated)" if skipped else "")
+                        if r == 0 else "joints and drive")
                 ax.set_title(f"{ENTRIES[d]}: dominant of {what}", fontsize=9)
                 return None if d < 5 else (pcm, "input")
 

@@ -2,6 +2,7 @@
 // models hold against FE over the set, in words and in tables of the diagonal's relative
 // differences.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -209,6 +210,13 @@ void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
         model);
     for (std::size_t i = 0; i < parts.size(); ++i) words += (i > 0 ? "; " : "") + parts[i];
     words += ".";
+    if (sens.contains("not_differentiated") && !sens["not_differentiated"].empty()) {
+      std::vector<std::string> skipped;
+      for (const auto& v : sens["not_differentiated"]) skipped.push_back(v.get<std::string>());
+      words += fmt::format(
+          " {} does not differentiate {}: the dominant input is chosen among the others, and these may move K more.",
+          model, fmt::join(skipped, ", "));
+    }
     if (sens.contains("spread") && with_figures) {
       words += fmt::format(
           " The band figures give the first-order sd(K)/K under {} over the grid, the entry at the spread's centres "

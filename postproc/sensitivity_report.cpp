@@ -34,8 +34,10 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
   for (const auto& u : spec.inputs) s += "  " + distribution_text(u) + "\n";
   s += "first order: about the centres (interval midpoints, normal means), sd = sqrt(sum (dR/dp)^2 var p); linear\n"
        "             range R(c) -/+ sum |dR/dp| h (h: interval half-width, 3 sd for a normal)\n";
-  s += fmt::format("Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5\n",
-                   spec.monte_carlo_samples, spec.seed);
+  s += fmt::format(
+      "Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5; the reduced\n"
+      "             solid leg has the first order only (a sample of E or nu would condense its links anew)\n",
+      spec.monte_carlo_samples, spec.seed);
   return s;
 }
 
@@ -50,9 +52,10 @@ std::string sensitivity_conventions_text(sensitivity::PoseHold hold) {
             "            that q (the inverse kinematics differentiated; a pose given by strokes or as the home\n"
             "            is held at its q)\n";
   return held +
-         "n/a:        no derivative (a repeated eigenvalue; det, trace(K^-1) of a singular K)\n"
-         "—:          an input the model's method does not differentiate (null in the JSON): the reduced\n"
-         "            solid leg's tube diameters D, d and architecture, which move its mesh\n"
+         "n/a:        no derivative (a repeated eigenvalue; det, trace(K^-1) of a singular K); in a band, also\n"
+         "            an uncertain input the model does not differentiate\n"
+         "—:          an input the model's method does not differentiate (null in the JSON, not ranked): the\n"
+         "            reduced solid leg's tube diameters D, d and architecture, which move its mesh\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"
          "responses:  significant entries of K (|K_ij| >= 1e-6 max|K|, i <= j), eigenvalues of (K + K^T)/2\n"
@@ -85,7 +88,9 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
         e[key] = resp.differentiable ? nlohmann::json(resp.elasticity[u]) : nlohmann::json(nullptr);
       }
       nlohmann::json ranking = nlohmann::json::array();
-      for (Input i : sensitivity::ranked_inputs(resp)) ranking.push_back(info(i).key);
+      for (Input i : sensitivity::ranked_inputs(resp)) {
+        if (!std::isnan(resp.elasticity[static_cast<std::size_t>(i)])) ranking.push_back(info(i).key);
+      }
       jm["responses"].push_back({{"name", resp.name},
                                  {"unit", resp.unit},
                                  {"value", std::isfinite(resp.value) ? nlohmann::json(resp.value) : nullptr},

@@ -42,19 +42,18 @@ BodyDerivatives condensed_material_derivatives(const fem::Superelement& body) {
   return {d.youngs, d.poisson};
 }
 
-// Once per body: a batch's poses share the superelements of the store.
+// Once per body: a batch's poses share the superelements of the store. The first pose
+// condenses under the lock (a few tenths of a second per body), so that threads that reach the
+// same body at once condense it once.
 std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<const fem::Superelement>& body) {
   static std::mutex mutex;
   static std::map<const fem::Superelement*,
                   std::pair<std::weak_ptr<const fem::Superelement>, std::shared_ptr<const BodyDerivatives>>>
       cache;
-  {
-    const std::lock_guard lock(mutex);
-    const auto it = cache.find(body.get());
-    if (it != cache.end() && it->second.first.lock() == body) return it->second.second;
-  }
-  auto d = std::make_shared<const BodyDerivatives>(condensed_material_derivatives(*body));
   const std::lock_guard lock(mutex);
+  const auto it = cache.find(body.get());
+  if (it != cache.end() && it->second.first.lock() == body) return it->second.second;
+  auto d = std::make_shared<const BodyDerivatives>(condensed_material_derivatives(*body));
   std::erase_if(cache, [](const auto& entry) { return entry.second.first.expired(); });
   cache[body.get()] = {body, d};
   return d;

@@ -120,7 +120,12 @@ int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spe
       set_value(v, u.input, x);
     }
     const auto responses = model(v);
-    if (responses.empty()) ++failed;
+    const bool finite =
+        std::all_of(responses.begin(), responses.end(), [](const Response& r) { return std::isfinite(r.value); });
+    if (responses.empty() || !finite) {
+      ++failed;  // the model failed at this sample, or gave a value that is not finite
+      continue;
+    }
     for (const auto& r : responses) values[r.name].push_back(r.value);
   }
   for (auto& b : bands) {

@@ -74,7 +74,8 @@ struct ModelUncertainty {
 /// seeded samples of the uncertain inputs about `centre`, filled into `bands` by name. A
 /// response missing from a sample (an entry that dropped below significance) is skipped there;
 /// a sample for which `model` returns no response at all (it failed there: an unreachable pose,
-/// a singular model) is skipped and counted. Returns the number of such failed samples.
+/// a singular model) or a value that is not finite is skipped and counted. Returns the number of
+/// such failed samples.
 int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
                     const std::function<std::vector<Response>(const InputValues&)>& model);
 

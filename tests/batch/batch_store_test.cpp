@@ -229,6 +229,33 @@ TEST(BatchStore, ForeignAndCorruptFoldersAreRefused) {
   }
   EXPECT_EQ(test::read_records(dir).size(), 2U);
 
+  // A store whose manifest keeps the sensitivity of other models (another pkmfem version wrote
+  // it): refused, naming both lists, its records untouched.
+  {
+    const std::string manifest = dir + "/pkmfem-store.json";
+    std::ifstream in(manifest);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string m = text.str();
+    const auto at = m.find("\"sensitivity_models\": []");
+    ASSERT_NE(at, std::string::npos) << m;
+    m.replace(at, std::string("\"sensitivity_models\": []").size(), "\"sensitivity_models\": [\"fe_beam\"]");
+    test::write_text(manifest, m);
+    try {
+      (void)batch::run_batch(c, dir, quiet(1));
+      FAIL() << "a store of other sensitivity models was accepted";
+    } catch (const batch::StoreError& e) {
+      EXPECT_NE(
+          std::string(e.what()).find("keep the sensitivity of the models [fe_beam]; this pkmfem records it for []"),
+          std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(test::read_records(dir).size(), 2U);
+    m.replace(m.find("\"sensitivity_models\": [\"fe_beam\"]"),
+              std::string("\"sensitivity_models\": [\"fe_beam\"]").size(), "\"sensitivity_models\": []");
+    test::write_text(manifest, m);
+  }
+
   // A truncated record: refused, naming the file.
   const auto first = fs::directory_iterator(fs::path(dir) / "records")->path();
   std::string path;

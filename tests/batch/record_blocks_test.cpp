@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -88,6 +89,22 @@ TEST(SensitivityRecord, EachDefectIsNamedByItsPath) {
   EXPECT_TRUE(std::isnan(read.derivatives.at("K11")->at(8)));
   EXPECT_EQ(read.derivatives.at("K11")->at(7), good["derivatives"]["K11"][7].get<double>());
   EXPECT_EQ(to_json(read).dump(), partial.dump());
+  // The writer: an input the model does not differentiate is null; a derivative that is not
+  // finite for one it does is the model's numerical failure.
+  auto mask = sensitivity::ModelSensitivity::all_differentiated();
+  mask[8] = false;
+  sensitivity::Response bad_response = response("K11", 5.0, true);
+  bad_response.derivative[8] = std::nan("");
+  EXPECT_TRUE(
+      to_json(sensitivity_record({bad_response}, {}, std::nullopt, {}, mask))["derivatives"]["K11"][8].is_null());
+  bad_response.derivative[3] = std::numeric_limits<double>::infinity();
+  try {
+    (void)sensitivity_record({bad_response}, {}, std::nullopt, {}, mask);
+    ADD_FAILURE() << "a non-finite derivative was recorded";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.kind(), core::ErrorKind::numerical);
+    EXPECT_NE(std::string(e.what()).find("dK11/dmu_c is inf"), std::string::npos) << e.what();
+  }
   bad = good;
   bad["first_order_sd"] = {{"K11", -1.0}};
   EXPECT_EQ(refusal(sensitivity_record_from_json, bad),

@@ -222,7 +222,8 @@ TEST(BatchSensitivity, TheMapsMonteCarloIsTheFirstOrderForASmallSpreadAndNotForA
   // sd/sqrt(N). A small spread (+-0.2 % on Ksp and Krp, +-0.02 mm on l1) leaves every diagonal
   // entry linear to ~1e-6: ratio 1 and shift 0 within 5 standard errors at every pose. The
   // paper's Ksp and Krp up to the bonded extraction's: ka = 1/(C' + 1/Ksp + 1/Krp) is concave,
-  // and the mean falls below K at the centres by more than 10 standard errors.
+  // and the mean of every entry they move falls below K at the centres by more than 10
+  // standard errors at every pose.
   const int n = 4000;
   const auto small = map_data(monte_carlo_case(n,
                                                {"sensitivity.uncertain.Ksp={interval=[2.495e8, 2.505e8]}",
@@ -244,8 +245,13 @@ TEST(BatchSensitivity, TheMapsMonteCarloIsTheFirstOrderForASmallSpreadAndNotForA
         ASSERT_TRUE(s["sd_ratio"][d][p].is_number()) << model << " K" << d + 1 << d + 1 << " pose " << p;
         worst_ratio = std::max(worst_ratio, std::abs(s["sd_ratio"][d][p].get<double>() - 1.0));
         worst_shift = std::max(worst_shift, std::abs(s["mean_shift"][d][p].get<double>()));
-        if (l["mean_shift"][d][p].is_number())
-          largest_shift = std::max(largest_shift, -l["mean_shift"][d][p].get<double>());
+        // kx..kv (kw does not depend on Ksp or Krp): below K at the centres at every pose.
+        if (d < 5) {
+          ASSERT_TRUE(l["mean_shift"][d][p].is_number()) << model << " K" << d + 1 << d + 1 << " pose " << p;
+          const double below = -l["mean_shift"][d][p].get<double>();
+          EXPECT_GT(below, 10.0 / std::sqrt(double(n))) << model << " K" << d + 1 << d + 1 << " pose " << p;
+          largest_shift = std::max(largest_shift, below);
+        }
         ++checked;
       }
     }
@@ -258,7 +264,6 @@ TEST(BatchSensitivity, TheMapsMonteCarloIsTheFirstOrderForASmallSpreadAndNotForA
     EXPECT_EQ(checked, 54);
     EXPECT_LT(worst_ratio, 5.0 / std::sqrt(2.0 * n)) << model;
     EXPECT_LT(worst_shift, 5.0 / std::sqrt(double(n))) << model;
-    EXPECT_GT(largest_shift, 10.0 / std::sqrt(double(n))) << model;
   }
 }
 
