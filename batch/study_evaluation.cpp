@@ -341,11 +341,9 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = fe_derivatives(model, case_, fe, state, *ev, convention);
-      auto differentiated = sensitivity::ModelSensitivity::all_differentiated();
-      if (model == casefile::StudyModel::fe_solid_reduced) {
-        for (const auto& i : sensitivity::input_table())
-          differentiated[sensitivity::slot(i.input)] = sensitivity::solid_leg_differentiates(i.input);
-      }
+      const auto differentiated = model == casefile::StudyModel::fe_solid_reduced
+                                      ? sensitivity::solid_leg_differentiated()
+                                      : sensitivity::ModelSensitivity::all_differentiated();
       sensitivity = sensitivity_record(
           sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{}, differentiated);

@@ -251,6 +251,21 @@ Superelement condense_to_superelement(const Model& model, std::span<const NodeId
   return s;
 }
 
+Eigen::MatrixXd rotate_row_blocks(const Mat3& q, const Eigen::MatrixXd& u) {
+  Eigen::MatrixXd out(u.rows(), u.cols());
+  for (Eigen::Index i = 0; i < u.rows(); i += 3) out.middleRows<3>(i) = q * u.middleRows<3>(i);
+  return out;
+}
+
+Eigen::MatrixXd boundary_motion_in_body_frame(const SuperelementInstance& s, const DofMap& dofs,
+                                              const Eigen::MatrixXd& u) {
+  Eigen::MatrixXd ub(s.body->num_boundary_dofs(), u.cols());
+  Eigen::Index row = 0;
+  for (const NodeId n : s.nodes)
+    for (int c = 0; c < dofs.num_dofs(n); ++c) ub.row(row++) = u.row(dofs.dof(n, c));
+  return rotate_row_blocks(s.rotation.transpose(), ub);
+}
+
 Eigen::MatrixXd recover_interior(const Superelement& s, const Eigen::MatrixXd& ub) {
   if (ub.rows() != s.num_boundary_dofs()) {
     throw InputError(fmt::format("superelement {}: recovery needs {} boundary DOFs, got {}", s.name,

@@ -96,6 +96,15 @@ void check_superelement(const Superelement& s, const SuperelementOptions& option
 /// displacements `u_boundary` (body frame; columns are load cases).
 [[nodiscard]] Eigen::MatrixXd recover_interior(const Superelement& s, const Eigen::MatrixXd& u_boundary);
 
+/// The rows of `u` (full DOFs of `dofs` x load cases) at a placed superelement's boundary
+/// DOFs, in the body's boundary-DOF order and turned into its frame (each 3-block by R^T): the
+/// boundary motions that recover_interior and the body's own matrices take.
+[[nodiscard]] Eigen::MatrixXd boundary_motion_in_body_frame(const SuperelementInstance& s, const DofMap& dofs,
+                                                            const Eigen::MatrixXd& u);
+
+/// Each 3-row block of `u` turned by `q` (a body-frame field into frame O with q = R).
+[[nodiscard]] Eigen::MatrixXd rotate_row_blocks(const Mat3& q, const Eigen::MatrixXd& u);
+
 /// Rigid-body modes (rows: DOFs of the given nodes, node by node; columns: tx ty tz rx ry rz
 /// about `origin`).
 [[nodiscard]] Eigen::MatrixXd rigid_modes(std::span<const Vec3> positions, std::span<const int> num_dofs,

@@ -6,16 +6,6 @@
 #include "fem/superelement.hpp"
 
 namespace pkm::mesh {
-namespace {
-
-/// Rotates every 3-vector block of the rows of `u` by `q`.
-Eigen::MatrixXd rotate_blocks(const fem::Mat3& q, const Eigen::MatrixXd& u) {
-  Eigen::MatrixXd out(u.rows(), u.cols());
-  for (Eigen::Index i = 0; i < u.rows(); i += 3) out.middleRows<3>(i) = q * u.middleRows<3>(i);
-  return out;
-}
-
-}  // namespace
 
 ExpandedLeg expand_reduced_leg(const LegFeModel& reduced, const fem::DofMap& dofs,
                                const Eigen::MatrixXd& displacements) {
@@ -56,12 +46,8 @@ ExpandedLeg expand_reduced_leg(const LegFeModel& reduced, const fem::DofMap& dof
       out.leg.solid_part.push_back(part);
     }
     // Boundary displacements into the body frame, recovered, back into frame O.
-    Eigen::MatrixXd ub(body.num_boundary_dofs(), displacements.cols());
-    Eigen::Index row = 0;
-    for (fem::NodeId n : inst.nodes)
-      for (int c = 0; c < dofs.num_dofs(n); ++c) ub.row(row++) = displacements.row(dofs.dof(n, c));
-    const Eigen::MatrixXd u_body =
-        rotate_blocks(inst.rotation, fem::recover_interior(body, rotate_blocks(inst.rotation.transpose(), ub)));
+    const Eigen::MatrixXd u_body = fem::rotate_row_blocks(
+        inst.rotation, fem::recover_interior(body, fem::boundary_motion_in_body_frame(inst, dofs, displacements)));
     std::vector<Eigen::Index> offset(body.model_num_dofs.size() + 1, 0);
     for (std::size_t n = 0; n < body.model_num_dofs.size(); ++n) offset[n + 1] = offset[n] + body.model_num_dofs[n];
     Eigen::MatrixXd u_added(0, displacements.cols());

@@ -48,14 +48,19 @@ sensitivity::ModelSensitivity analytic_model(const casefile::CaseFile& c, const 
   return m;
 }
 
-sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
-                                            const sensitivity::InputValues& inputs, sensitivity::PoseHold hold) {
+// The FE models' derivatives are given in SI only.
+void require_si(const casefile::CaseFile& c) {
   if (c.analytic.units != analytic::UnitReading::si) {
     throw casefile::CaseError(
         fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
                     "only be given in SI",
                     c.path, analytic::to_string(c.analytic.units)));
   }
+}
+
+sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
+                                            const sensitivity::InputValues& inputs, sensitivity::PoseHold hold) {
+  require_si(c);
   sensitivity::ModelSensitivity m;
   m.model = "fe_beam";
   m.convention = c.analytic;
@@ -81,16 +86,11 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   return m;
 }
 
-// The reduced solid leg: its links' superelements from the store, the adjoint on the recovered
-// solid fields.
+// The reduced solid leg: its links' superelements from the store, the adjoint with each body's
+// material derivatives condensed once.
 sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c, const geometry::LegState& state,
                                                      const sensitivity::InputValues& inputs) {
-  if (c.analytic.units != analytic::UnitReading::si) {
-    throw casefile::CaseError(
-        fmt::format("{}: [analytic] units = \"{}\" is not SI; the FE model's sensitivity can "
-                    "only be given in SI",
-                    c.path, analytic::to_string(c.analytic.units)));
-  }
+  require_si(c);
   sensitivity::ModelSensitivity m;
   m.model = "fe_solid_reduced";
   m.convention = c.analytic;
@@ -98,8 +98,7 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   fe.discretisation = casefile::FeDiscretisation::solid_reduced;
   const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
   const FeEvaluation& ev = *pose.fe.front();
-  for (const auto& i : sensitivity::input_table())
-    m.differentiated[sensitivity::slot(i.input)] = sensitivity::solid_leg_differentiates(i.input);
+  m.differentiated = sensitivity::solid_leg_differentiated();
   m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(), casefile::describe(fe),
                          analytic::to_string(c.analytic.model));
   const auto d = fe_solid_reduced_case_derivatives(c, ev, pose.convention());

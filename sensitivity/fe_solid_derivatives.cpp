@@ -59,17 +59,17 @@ std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<co
   return d;
 }
 
-// The 3-blocks of u turned by q.
-Eigen::MatrixXd rotate_blocks(const fem::Mat3& q, const Eigen::MatrixXd& u) {
-  Eigen::MatrixXd out(u.rows(), u.cols());
-  for (Eigen::Index i = 0; i < u.rows(); i += 3) out.middleRows<3>(i) = q * u.middleRows<3>(i);
-  return out;
-}
-
 }  // namespace
 
 bool solid_leg_differentiates(Input input) noexcept {
   return !is_geometric(input) && input != Input::link_outer_diameter && input != Input::link_inner_diameter;
+}
+
+std::array<bool, kInputCount> solid_leg_differentiated() noexcept {
+  std::array<bool, kInputCount> out{};
+  for (int k = 0; k < kInputCount; ++k)
+    out[static_cast<std::size_t>(k)] = solid_leg_differentiates(static_cast<Input>(k));
+  return out;
 }
 
 FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
@@ -100,11 +100,7 @@ FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeM
   // Superelement links: U_b^T dS U_b, the body's dS condensed once, U_b turned into its frame.
   for (const fem::SuperelementInstance& inst : leg.model.superelements()) {
     for (const auto& mat : inst.body->model_materials) check(mat);
-    Eigen::MatrixXd ub(inst.body->num_boundary_dofs(), u.cols());
-    Eigen::Index row = 0;
-    for (const fem::NodeId n : inst.nodes)
-      for (int c = 0; c < dofs.num_dofs(n); ++c) ub.row(row++) = u.row(dofs.dof(n, c));
-    const Eigen::MatrixXd ub_body = rotate_blocks(inst.rotation.transpose(), ub);
+    const Eigen::MatrixXd ub_body = fem::boundary_motion_in_body_frame(inst, dofs, u);
     const auto d = body_derivatives(inst.body);
     g[slot(Input::youngs_modulus)] += ub_body.transpose() * d->youngs * ub_body;
     g[slot(Input::poisson_ratio)] += ub_body.transpose() * d->poisson * ub_body;

@@ -16,6 +16,8 @@
 //   - A and Iz (printed, not used by an FE leg): exactly zero.
 // Not differentiated (NaN): the tube's D and d and the architecture (a, l1, l, L, b, D0), which
 // move the solid's mesh (a shape derivative, not implemented).
+#include <array>
+
 #include "fem/static_analysis.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
@@ -25,6 +27,8 @@ namespace pkm::sensitivity {
 
 /// Whether the reduced solid leg's adjoint differentiates `input` (see above).
 [[nodiscard]] bool solid_leg_differentiates(Input input) noexcept;
+/// solid_leg_differentiates for every input, in input order.
+[[nodiscard]] std::array<bool, kInputCount> solid_leg_differentiated() noexcept;
 
 /// The derivatives of `condensed` (the stiffness at leg.reference_node, from `unit_loads`, the
 /// six unit wrenches there solved on `leg`, whose links are superelements). Throws core::Error
