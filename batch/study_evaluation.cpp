@@ -96,7 +96,7 @@ pipeline::FeLegDerivatives fe_derivatives(casefile::StudyModel model, const case
                                           const pipeline::FeEvaluation& ev,
                                           const analytic::StiffnessMatrix& convention) {
   if (model == casefile::StudyModel::fe_solid_reduced)
-    return pipeline::fe_solid_reduced_case_derivatives(c, ev, convention);
+    return pipeline::fe_solid_reduced_case_derivatives(c, fe, ev, convention);
   return pipeline::fe_beam_case_derivatives(c, fe, state, ev, convention);
 }
 
@@ -342,7 +342,7 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = fe_derivatives(model, case_, fe, state, *ev, convention);
       const auto differentiated = model == casefile::StudyModel::fe_solid_reduced
-                                      ? sensitivity::solid_leg_differentiated()
+                                      ? sensitivity::solid_leg_differentiated(fe.solid.coupling)
                                       : sensitivity::ModelSensitivity::all_differentiated();
       sensitivity = sensitivity_record(
           sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,

@@ -11,6 +11,18 @@
 // the derivatives for a change of E (or of nu) common to every solid material are the same
 // integrals with (d lambda, d mu) in place of (lambda, mu). Integrated with the element's own
 // quadrature, as its stiffness is (fem/solid_kernel.hpp).
+//
+// The shape derivative: when every node moves by s V (V a nodal field, the "design velocity"),
+// with G = grad V = sum_a V_a (x) grad N_a on an element, the mapping's derivatives are exact:
+//   d(grad N_a)/ds = -G^T grad N_a,   so d(grad u)/ds = -grad u G,
+//   d(det J)/ds = det J tr G,
+// and the energy product's integrand w det J f(grad u_i, grad u_j) has the derivative
+//   w det J (tr G f + lambda (d div u_i div u_j + div u_i d div u_j)
+//                   + 2 mu (d eps_i : eps_j + eps_i : d eps_j)),
+// with d div u = tr(d grad u) and d eps = sym(d grad u): a derivative of the discrete energy
+// along the mesh's motion, not a finite difference.
+#include <span>
+
 #include <Eigen/Core>
 
 #include "fem/model.hpp"
@@ -26,5 +38,14 @@ struct SolidMaterialDerivatives {
 /// Throws InputError for a degenerate element (non-positive Jacobian).
 [[nodiscard]] SolidMaterialDerivatives solid_material_derivatives(const Model& m, const DofMap& dofs,
                                                                   const Eigen::MatrixXd& u);
+
+/// d(U^T K_s U)/ds over every solid element of `m` when node n moves by s velocity[n] (one
+/// entry per model node; nodes without solids are ignored). Throws InputError for a degenerate
+/// element or a velocity of the wrong size.
+[[nodiscard]] Eigen::MatrixXd solid_shape_derivative(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u,
+                                                     std::span<const Vec3> velocity);
+
+/// K_s U: the nodal forces the solids of `m` exert against the fields U (full DOFs x n).
+[[nodiscard]] Eigen::MatrixXd solid_nodal_forces(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u);
 
 }  // namespace pkm::fem

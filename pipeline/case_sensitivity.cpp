@@ -98,10 +98,10 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   fe.discretisation = casefile::FeDiscretisation::solid_reduced;
   const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
   const FeEvaluation& ev = *pose.fe.front();
-  m.differentiated = sensitivity::solid_leg_differentiated();
-  m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(), casefile::describe(fe),
-                         analytic::to_string(c.analytic.model));
-  const auto d = fe_solid_reduced_case_derivatives(c, ev, pose.convention());
+  m.differentiated = sensitivity::solid_leg_differentiated(fe.solid.coupling);
+  m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(fe.solid.coupling),
+                         casefile::describe(fe), analytic::to_string(c.analytic.model));
+  const auto d = fe_solid_reduced_case_derivatives(c, fe, ev, pose.convention());
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);

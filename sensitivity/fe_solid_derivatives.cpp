@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "fem/solid_energy.hpp"
@@ -18,42 +21,93 @@ namespace pkm::sensitivity {
 
 namespace {
 
-// A superelement's dS/dE and dS/d nu in its body frame (boundary DOFs squared):
-// Phi^T (dK/dp) Phi, Phi the body's interior fields of unit boundary motions (recovered).
+// A superelement's derivatives in its body frame (boundary DOFs squared): dS/dE and dS/d nu,
+// Phi^T (dK/dp) Phi, Phi the body's interior fields of unit boundary motions (recovered); and
+// dS/dD, dS/dd for rigid faces (empty otherwise).
 struct BodyDerivatives {
-  Eigen::MatrixXd youngs, poisson;
+  Eigen::MatrixXd youngs, poisson, outer, inner;
 };
 
-BodyDerivatives condensed_material_derivatives(const fem::Superelement& body) {
-  if (body.model_solids.empty()) {
-    throw core::Error(core::ErrorKind::internal,
-                      fmt::format("FE sensitivity: superelement {} carries no interior model", body.name));
-  }
-  fem::Model m;
+[[noreturn]] void not_a_link_body(const fem::Superelement& body, const std::string& what) {
+  throw core::Error(core::ErrorKind::internal, fmt::format("FE sensitivity: superelement {} {}", body.name, what));
+}
+
+// The body's interior model (nodes, materials, solids; no couplings) and its static modes.
+struct BodyFields {
+  fem::Model model;
+  Eigen::MatrixXd phi;
+};
+
+BodyFields body_fields(const fem::Superelement& body) {
+  if (body.model_solids.empty()) not_a_link_body(body, "carries no interior model");
+  BodyFields out;
+  fem::Model& m = out.model;
   for (std::size_t n = 0; n < body.model_positions.size(); ++n)
     (void)m.add_node(body.model_positions[n], body.model_num_dofs[n]);
   for (const auto& mat : body.model_materials) (void)m.add_solid_material(mat);
   for (const fem::SolidElement& e : body.model_solids)
     (void)m.add_solid(e.type, e.material,
                       std::span<const fem::NodeId>(e.nodes.data(), static_cast<std::size_t>(fem::num_nodes(e.type))));
-  const Eigen::MatrixXd phi =
-      fem::recover_interior(body, Eigen::MatrixXd::Identity(body.num_boundary_dofs(), body.num_boundary_dofs()));
-  const auto d = fem::solid_material_derivatives(m, fem::DofMap(m), phi);
-  return {d.youngs, d.poisson};
+  out.phi = fem::recover_interior(body, Eigen::MatrixXd::Identity(body.num_boundary_dofs(), body.num_boundary_dofs()));
+  return out;
+}
+
+// The shape derivative of the body along the velocities v (fe_solid_derivatives.hpp): the
+// solids' K' on the static modes, and the rigid faces' coupling forces against theta x V.
+Eigen::MatrixXd section_derivative(const fem::Superelement& body, const BodyFields& b, const fem::DofMap& dofs,
+                                   const Eigen::MatrixXd& forces, std::span<const fem::Vec3> v) {
+  Eigen::MatrixXd ds = fem::solid_shape_derivative(b.model, dofs, b.phi, v);
+  const double length = (body.boundary_positions[1] - body.boundary_positions[0]).norm();
+  const Eigen::Index cols = b.phi.cols();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(cols, cols);  // c(i, j) = sum_n f_n(i) . (theta_j x V_n)
+  for (std::size_t face = 0; face < 2; ++face) {
+    const double xf = body.boundary_positions[face].x();
+    const fem::NodeId ref = body.boundary_model_nodes[face];
+    const Eigen::MatrixXd theta = b.phi.middleRows(dofs.dof(ref, 3), 3);  // 3 x cols
+    for (std::size_t n = 0; n < b.model.nodes().size(); ++n) {
+      const fem::Node& node = b.model.nodes()[n];
+      if (node.num_dofs != 3 || std::abs(node.position.x() - xf) >= 1e-9 * length) continue;
+      const auto id = static_cast<fem::NodeId>(n);
+      const Eigen::MatrixXd f = forces.middleRows(dofs.dof(id, 0), 3);  // 3 x cols
+      Eigen::MatrixXd txv(3, cols);                                     // theta_j x V_n
+      for (Eigen::Index j = 0; j < cols; ++j) txv.col(j) = fem::Vec3(theta.col(j)).cross(v[n]);
+      c += f.transpose() * txv;
+    }
+  }
+  ds += c + c.transpose();
+  return ds;
+}
+
+BodyDerivatives condensed_body_derivatives(const fem::Superelement& body, double outer_diameter_m,
+                                           double inner_diameter_m, bool rigid_faces) {
+  const BodyFields b = body_fields(body);
+  const fem::DofMap dofs(b.model);
+  const auto d = fem::solid_material_derivatives(b.model, dofs, b.phi);
+  BodyDerivatives out{d.youngs, d.poisson, {}, {}};
+  if (rigid_faces) {
+    auto s = link_body_section_derivatives(body, outer_diameter_m, inner_diameter_m);
+    out.outer = std::move(s.outer);
+    out.inner = std::move(s.inner);
+  }
+  return out;
 }
 
 // Once per body: a batch's poses share the superelements of the store. The first pose
 // condenses under the lock (a few tenths of a second per body), so that threads that reach the
 // same body at once condense it once.
-std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<const fem::Superelement>& body) {
+std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<const fem::Superelement>& body,
+                                                        double outer_diameter_m, double inner_diameter_m,
+                                                        bool rigid_faces) {
   static std::mutex mutex;
   static std::map<const fem::Superelement*,
                   std::pair<std::weak_ptr<const fem::Superelement>, std::shared_ptr<const BodyDerivatives>>>
       cache;
   const std::lock_guard lock(mutex);
   const auto it = cache.find(body.get());
-  if (it != cache.end() && it->second.first.lock() == body) return it->second.second;
-  auto d = std::make_shared<const BodyDerivatives>(condensed_material_derivatives(*body));
+  if (it != cache.end() && it->second.first.lock() == body && (!rigid_faces || it->second.second->outer.size() > 0))
+    return it->second.second;
+  auto d = std::make_shared<const BodyDerivatives>(
+      condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, rigid_faces));
   std::erase_if(cache, [](const auto& entry) { return entry.second.first.expired(); });
   cache[body.get()] = {body, d};
   return d;
@@ -61,21 +115,63 @@ std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<co
 
 }  // namespace
 
-bool solid_leg_differentiates(Input input) noexcept {
-  return !is_geometric(input) && input != Input::link_outer_diameter && input != Input::link_inner_diameter;
+bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept {
+  if (is_geometric(input)) return false;
+  const bool section = input == Input::link_outer_diameter || input == Input::link_inner_diameter;
+  return !section || faces == mesh::FaceCoupling::rigid;
 }
 
-std::array<bool, kInputCount> solid_leg_differentiated() noexcept {
+std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept {
   std::array<bool, kInputCount> out{};
   for (int k = 0; k < kInputCount; ++k)
-    out[static_cast<std::size_t>(k)] = solid_leg_differentiates(static_cast<Input>(k));
+    out[static_cast<std::size_t>(k)] = solid_leg_differentiates(static_cast<Input>(k), faces);
+  return out;
+}
+
+TubeSectionDerivatives link_body_section_derivatives(const fem::Superelement& body, double outer_diameter_m,
+                                                     double inner_diameter_m) {
+  if (body.boundary_positions.size() != 2 || body.boundary_num_dofs != std::vector<int>{6, 6} ||
+      body.boundary_positions[0].norm() != 0.0 || body.boundary_positions[1].tail<2>().norm() != 0.0 ||
+      !(body.boundary_positions[1].x() > 0.0)) {
+    not_a_link_body(body, "is not a link body (two 6-DOF nodes at x = 0 and x = L on the axis)");
+  }
+  const double ro = 0.5 * outer_diameter_m, ri = 0.5 * inner_diameter_m;
+  const BodyFields b = body_fields(body);
+  // The tube's radii are the inputs': its nodes reach ro and no node lies outside it.
+  double r_max = 0.0;
+  for (const fem::Node& n : b.model.nodes())
+    if (n.num_dofs == 3) r_max = std::max(r_max, n.position.tail<2>().norm());
+  if (std::abs(r_max - ro) > 1e-6 * ro) {
+    not_a_link_body(body, fmt::format("reaches r = {} m, not the inputs' outer radius {} m", r_max, ro));
+  }
+  std::vector<fem::Vec3> v_outer(b.model.nodes().size(), fem::Vec3::Zero()), v_inner = v_outer;
+  for (std::size_t n = 0; n < b.model.nodes().size(); ++n) {
+    const fem::Vec3& x = b.model.nodes()[n].position;
+    const double r = x.tail<2>().norm();
+    if (b.model.nodes()[n].num_dofs != 3 || r == 0.0) continue;  // references (on the axis)
+    const fem::Vec3 er(0.0, x.y() / r, x.z() / r);
+    const double xi = (r - ri) / (ro - ri);
+    v_outer[n] = 0.5 * xi * er;
+    v_inner[n] = 0.5 * (1.0 - xi) * er;
+  }
+  const fem::DofMap dofs(b.model);
+  const Eigen::MatrixXd forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
+  TubeSectionDerivatives out;
+  out.outer = section_derivative(body, b, dofs, forces, v_outer);
+  if (ri > 0.0) {
+    out.inner = section_derivative(body, b, dofs, forces, v_inner);
+  } else {
+    // A solid rod: a hole of diameter d removes material at the rate pi d / 2, zero at d = 0
+    // (the beam leg's dA/dd and dI/dd are zero there too); the map above cannot grow it.
+    out.inner = Eigen::MatrixXd::Zero(out.outer.rows(), out.outer.cols());
+  }
   return out;
 }
 
 FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
                                                               const fem::StaticSolution& unit_loads,
                                                               const fem::Condensation& condensed,
-                                                              const InputValues& inputs) {
+                                                              const InputValues& inputs, mesh::FaceCoupling faces) {
   if (!leg.model.beams().empty() || !leg.model.solids().empty()) {
     throw core::Error(core::ErrorKind::internal,
                       "FE sensitivity: the reduced solid leg's adjoint takes a leg whose links are superelements (no "
@@ -101,9 +197,15 @@ FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeM
   for (const fem::SuperelementInstance& inst : leg.model.superelements()) {
     for (const auto& mat : inst.body->model_materials) check(mat);
     const Eigen::MatrixXd ub_body = fem::boundary_motion_in_body_frame(inst, dofs, u);
-    const auto d = body_derivatives(inst.body);
+    const bool rigid = faces == mesh::FaceCoupling::rigid;
+    const auto d = body_derivatives(inst.body, inputs.physical.link_outer_diameter_m,
+                                    inputs.physical.link_inner_diameter_m, rigid);
     g[slot(Input::youngs_modulus)] += ub_body.transpose() * d->youngs * ub_body;
     g[slot(Input::poisson_ratio)] += ub_body.transpose() * d->poisson * ub_body;
+    if (rigid) {
+      g[slot(Input::link_outer_diameter)] += ub_body.transpose() * d->outer * ub_body;
+      g[slot(Input::link_inner_diameter)] += ub_body.transpose() * d->inner * ub_body;
+    }
   }
 
   FeStiffnessDerivatives out;
@@ -111,7 +213,7 @@ FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeM
   for (std::size_t k = 0; k < g.size(); ++k) {
     const core::Matrix6 gs = 0.5 * (g[k] + g[k].transpose());
     out.dk[k] = out.k * gs * out.k;
-    if (!solid_leg_differentiates(static_cast<Input>(k)))
+    if (!solid_leg_differentiates(static_cast<Input>(k), faces))
       out.dk[k].setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return out;

@@ -13,30 +13,58 @@
 //   - E and nu: every link solid's (fem::solid_material_derivatives); the links are made of
 //     the case's E and nu (checked);
 //   - Ksp, Krp and the drive (Ksm, mu_c, ds, p): the springs, as for the beam leg;
+//   - the tube's D and d, with rigid faces: the shape derivative of each body along the radial
+//     map that carries its mesh onto the tube of the new diameters (same topology; below);
 //   - A and Iz (printed, not used by an FE leg): exactly zero.
-// Not differentiated (NaN): the tube's D and d and the architecture (a, l1, l, L, b, D0), which
-// move the solid's mesh (a shape derivative, not implemented).
+// Not differentiated (NaN): the architecture (a, l1, l, L, b, D0), which moves the links and
+// lengthens the bodies, and D and d with distributing faces (whose RBE3 weights move with the
+// face nodes).
+//
+// The tube's shape derivative. The map r' = ri' + xi (ro' - ri'), xi = (r - ri)/(ro - ri), angle
+// and x kept, carries the mesh of the tube (ri, ro) onto one of (ri', ro'): the nodes on a
+// circle stay on it, so it is the mesh a change of diameter gives when the topology is held.
+// Its velocities are V_D = xi/2 e_r and V_d = (1 - xi)/2 e_r. The body's condensed energy
+// min_u 1/2 u^T K u, u_face = u_ref + theta x (x_face - x_ref) (rigid faces), has the derivative
+// (the Lagrangian's, at the solution)
+//   dS_ij = Phi_i^T K' Phi_j + sum_faces f_n(Phi_i) . (theta_j x V_n) + (i <-> j),
+// with K' the solids' shape derivative (fem::solid_shape_derivative, exact), f_n = (K_s Phi)_n
+// the face node's coupling force and theta_j the rotation of column j at the face's reference
+// node (whose own velocity is zero: the references sit on the axis).
 #include <array>
 
 #include "fem/static_analysis.hpp"
 #include "mesh/leg_beam_model.hpp"
+#include "mesh/leg_solid_model.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"
 #include "sensitivity/inputs.hpp"
 
 namespace pkm::sensitivity {
 
-/// Whether the reduced solid leg's adjoint differentiates `input` (see above).
-[[nodiscard]] bool solid_leg_differentiates(Input input) noexcept;
+/// Whether the reduced solid leg's adjoint differentiates `input` for link faces coupled by
+/// `faces` (see above).
+[[nodiscard]] bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept;
 /// solid_leg_differentiates for every input, in input order.
-[[nodiscard]] std::array<bool, kInputCount> solid_leg_differentiated() noexcept;
+[[nodiscard]] std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept;
+
+/// dS/dD and dS/dd of a link body (mesh/link_body.hpp: the tube of diameters D, d along x, its
+/// end faces rigidly coupled to the 6-DOF nodes at x = 0 and x = L), in its frame, over its
+/// 12 boundary DOFs. dS/dd is zero for a solid rod (d = 0: a hole of diameter d removes
+/// material at the rate pi d / 2).
+/// Throws core::Error (internal) for a superelement that is not such a body.
+struct TubeSectionDerivatives {
+  Eigen::MatrixXd outer, inner;
+};
+[[nodiscard]] TubeSectionDerivatives link_body_section_derivatives(const fem::Superelement& body,
+                                                                   double outer_diameter_m, double inner_diameter_m);
 
 /// The derivatives of `condensed` (the stiffness at leg.reference_node, from `unit_loads`, the
-/// six unit wrenches there solved on `leg`, whose links are superelements). Throws core::Error
-/// (internal) for a beam or a solid element, a spring of no known part, or a superelement body
-/// whose material is not the inputs' E and nu.
+/// six unit wrenches there solved on `leg`, whose links are superelements with `faces`
+/// couplings). Throws core::Error (internal) for a beam or a solid element, a spring of no known
+/// part, or a superelement body whose material or tube is not the inputs'.
 [[nodiscard]] FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
                                                                             const fem::StaticSolution& unit_loads,
                                                                             const fem::Condensation& condensed,
-                                                                            const InputValues& inputs);
+                                                                            const InputValues& inputs,
+                                                                            mesh::FaceCoupling faces);
 
 }  // namespace pkm::sensitivity

@@ -1,8 +1,11 @@
-// fem::solid_material_derivatives against central differences of the solids' energy product
-// U^T K_s U assembled from the element stiffnesses (fem::for_each_element, the solid kernel),
-// for random fields on the distorted patch meshes of the four solid families: E and nu.
+// fem::solid_material_derivatives and fem::solid_shape_derivative against central differences
+// of the solids' energy product U^T K_s U assembled from the element stiffnesses
+// (fem::for_each_element, the solid kernel), for random fields on the distorted patch meshes
+// of the four solid families: E, nu, and the nodes moved along a random velocity field; and
+// fem::solid_nodal_forces against the assembled K_s U.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <span>
 
@@ -12,10 +15,15 @@
 namespace pkm::fem {
 namespace {
 
-// U^T K_s U over the solids of `solids` (nodes and elements), all of `material`.
-Eigen::MatrixXd energy_product(const Model& solids, const IsotropicMaterial& material, const Eigen::MatrixXd& u) {
+// U^T K_s U over the solids of `solids` (nodes and elements), all of `material`, node n moved
+// by s * velocity[n] when a velocity is given.
+Eigen::MatrixXd energy_product(const Model& solids, const IsotropicMaterial& material, const Eigen::MatrixXd& u,
+                               std::span<const Vec3> velocity = {}, double s = 0.0) {
   Model m;
-  for (const Node& n : solids.nodes()) (void)m.add_node(n.position, n.num_dofs);
+  for (std::size_t k = 0; k < solids.nodes().size(); ++k) {
+    const Node& n = solids.nodes()[k];
+    (void)m.add_node(velocity.empty() ? n.position : Vec3(n.position + s * velocity[k]), n.num_dofs);
+  }
   const int mat = m.add_solid_material(material);
   for (const SolidElement& e : solids.solids())
     (void)m.add_solid(e.type, mat,
@@ -59,6 +67,44 @@ TEST(SolidEnergy, MaterialDerivativesEqualCentralDifferencesOfTheAssembledEnergy
     const Eigen::MatrixXd energy = energy_product(pm.model, base, u);
     EXPECT_LE((exact.youngs * base.youngs_modulus_pa - energy).cwiseAbs().maxCoeff(),
               1e-12 * energy.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST(SolidEnergy, ShapeDerivativeEqualsCentralDifferencesOfTheEnergyOnMovedNodes) {
+  // A random velocity (every node its own direction, 5 % of the patch's size): the
+  // energy is a rational function of the node positions, so the central difference at step h
+  // has truncation ~ (h |V| / element size)^2 ~ 1e-8 at h = 1e-4 (bar 1e-6 of the largest entry).
+  for (SolidType type : {SolidType::Tet4, SolidType::Tet10, SolidType::Hex8, SolidType::Hex20}) {
+    const test::PatchMesh pm = test::patch_mesh(type);
+    const DofMap dofs(pm.model);
+    std::mt19937 gen(11);
+    std::normal_distribution<double> n01;
+    Eigen::MatrixXd u(dofs.size(), 4);
+    for (Eigen::Index i = 0; i < u.rows(); ++i)
+      for (Eigen::Index j = 0; j < u.cols(); ++j) u(i, j) = 1e-3 * n01(gen);
+    double size = 0.0;
+    for (const Node& n : pm.model.nodes()) size = std::max(size, n.position.norm());
+    std::vector<Vec3> v(pm.model.nodes().size());
+    for (Vec3& x : v) x = 0.05 * size * Vec3(n01(gen), n01(gen), n01(gen));
+    const IsotropicMaterial mat = pm.model.solid_materials().at(0);
+    const Eigen::MatrixXd exact = solid_shape_derivative(pm.model, dofs, u, v);
+    const double h = 1e-4;
+    const Eigen::MatrixXd fd =
+        (energy_product(pm.model, mat, u, v, h) - energy_product(pm.model, mat, u, v, -h)) / (2.0 * h);
+    EXPECT_GT(fd.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_LE((exact - fd).cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff()) << num_nodes(type);
+    // A rigid translation of every node changes nothing; a uniform dilation x -> (1 + s) x
+    // scales a 3D energy product by (1 + s) (gradients by 1/(1 + s), volume by (1 + s)^3).
+    std::vector<Vec3> t(v.size(), Vec3(0.3, -0.2, 0.1));
+    EXPECT_LE(solid_shape_derivative(pm.model, dofs, u, t).cwiseAbs().maxCoeff(), 1e-12 * exact.cwiseAbs().maxCoeff());
+    std::vector<Vec3> dilation;
+    for (const Node& n : pm.model.nodes()) dilation.push_back(n.position);
+    const Eigen::MatrixXd energy = energy_product(pm.model, mat, u);
+    EXPECT_LE((solid_shape_derivative(pm.model, dofs, u, dilation) - energy).cwiseAbs().maxCoeff(),
+              1e-12 * energy.cwiseAbs().maxCoeff());
+    // The nodal forces: K_s U, whose product with U is the energy product.
+    const Eigen::MatrixXd f = solid_nodal_forces(pm.model, dofs, u);
+    EXPECT_LE((u.transpose() * f - energy).cwiseAbs().maxCoeff(), 1e-12 * energy.cwiseAbs().maxCoeff());
   }
 }
 

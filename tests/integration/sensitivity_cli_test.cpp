@@ -86,13 +86,14 @@ TEST(SensitivityCli, OutWritesJsonMarkdownAndHtmlWithTornadoCharts) {
 TEST(SensitivityCli, TheReducedSolidLegGivesItsPhysicalInputsAndMarksTheOthers) {
   // The default 1.5 mm tet10 links condensed into a fresh store. The two FE legs are independent
   // discretisations of the same leg: E and Krp move K11 alike (within 0.005 in elasticity;
-  // docs/measurements/2026-12-sensitivity.md). D and the architecture are not differentiated:
-  // null; with D uncertain, its band has no first-order sd; no Monte Carlo for this model.
+  // docs/measurements/2026-12-sensitivity.md), and so do D and d (the solid's shape derivative,
+  // the beam's section). The architecture is not differentiated: null; with l1 uncertain, the
+  // band has no first-order sd; no Monte Carlo for this model.
   const auto store = pkm::testing::fresh_temp_path("sensitivity-se");
   const auto r =
       run("sensitivity " + shipped("default.toml") + " --json --models fe_beam fe_solid_reduced --superelement-cache " +
               store.string() + " --set sensitivity.monte_carlo_samples=20" +
-              " --set 'sensitivity.uncertain.D={normal=[10, 0.01]}'",
+              " --set 'sensitivity.uncertain.l1={normal=[280, 0.01]}'",
           false);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out)["result"];
@@ -104,10 +105,10 @@ TEST(SensitivityCli, TheReducedSolidLegGivesItsPhysicalInputsAndMarksTheOthers) 
       if (resp["name"] == "K11") k11[m["model"].get<std::string>()] = resp;
   }
   const auto& solid = k11.at("fe_solid_reduced");
-  EXPECT_TRUE(solid["derivative"]["physical.link_outer_diameter_mm"].is_null());
   EXPECT_TRUE(solid["derivative"]["mechanism.link_length_prrs_mm"].is_null());
   EXPECT_TRUE(solid["derivative"]["fe.poisson_ratio"].is_number());
-  for (const char* key : {"physical.youngs_modulus_pa", "physical.r_joint_stiffness_n_per_m"}) {
+  for (const char* key : {"physical.youngs_modulus_pa", "physical.r_joint_stiffness_n_per_m",
+                          "physical.link_outer_diameter_mm", "physical.link_inner_diameter_mm"}) {
     EXPECT_NEAR(solid["elasticity"][key].get<double>(), k11.at("fe_beam")["elasticity"][key].get<double>(), 0.005)
         << key;
   }
@@ -116,7 +117,7 @@ TEST(SensitivityCli, TheReducedSolidLegGivesItsPhysicalInputsAndMarksTheOthers) 
   for (const auto& b : bands["bands"]) {
     EXPECT_EQ(b["samples"], 0) << b["name"];
     if (b["name"] == "K11") {
-      EXPECT_TRUE(b["first_order_sd"].is_null()) << b.dump();  // D: no derivative
+      EXPECT_TRUE(b["first_order_sd"].is_null()) << b.dump();  // l1: no derivative
     }
   }
   std::filesystem::remove_all(store);

@@ -1,15 +1,21 @@
 // The reduced solid leg's adjoint derivatives (links as superelements, E and nu on the fields
 // recovered from their boundaries) against central finite differences of the leg rebuilt at
-// each perturbed input, its superelements condensed anew for E and nu; Euler's theorem; and the
-// inputs it does not differentiate, which the report and the JSON mark.
+// each perturbed input, its superelements condensed anew for E and nu; the tube's section
+// derivatives of a link body against central differences of the body's mesh morphed onto the
+// new tube and condensed again, and against beam theory; Euler's theorem; and the inputs it does
+// not differentiate, which the report and the JSON mark.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "../analytic/random_poses.hpp"
+#include "analytic/physical_parameters.hpp"
 #include "casefile/case_file.hpp"
+#include "fem/superelement.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "mesh/link_body.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
@@ -38,7 +44,12 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
-  tol.compared = solid_leg_differentiates;
+  // D and d: a rebuilt leg would mesh its tubes anew (another topology); they are checked on the
+  // morphed body below.
+  tol.compared = [](Input i) {
+    return solid_leg_differentiates(i, mesh::FaceCoupling::rigid) && i != Input::link_outer_diameter &&
+           i != Input::link_inner_diameter;
+  };
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
@@ -59,10 +70,83 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
   }
 }
 
+// The body's mesh carried onto the tube (D', d') by the radial map r' = d'/2 + (r - d/2)
+// (D' - d') / (D - d), angle and x kept (nodes off the axis only), and condensed again.
+fem::Superelement morphed_body(const mesh::LinkBody& body, double outer, double inner) {
+  mesh::LinkBodyModel m = mesh::build_link_body_model(body);
+  const double ro = 0.5 * body.outer_diameter_m, ri = 0.5 * body.inner_diameter_m;
+  for (fem::NodeId n : m.mesh_nodes) {
+    const fem::Vec3 x = m.model.node(n).position;
+    const double r = std::hypot(x.y(), x.z());
+    const double r_new = 0.5 * inner + (r - ri) * (0.5 * outer - 0.5 * inner) / (ro - ri);
+    m.model.set_node_position(n, fem::Vec3(x.x(), x.y() * r_new / r, x.z() * r_new / r));
+  }
+  const std::array<fem::NodeId, 2> boundary{m.root, m.tip};
+  return fem::condense_to_superelement(m.model, boundary, "morphed link body");
+}
+
+TEST(FeSolidReducedSensitivity, TheTubesSectionDerivativeIsTheMorphedBodysCentralDifferenceAndBeamTheory) {
+  // The 280 mm link body, tet10 2 mm, rigid faces. (1) dS/dD and dS/dd against the five-point
+  // central difference of the body morphed to D +- h, D +- 2h (likewise d), h = 5e-3 D. The
+  // condensed bending entries carry a rounding of ~1e-9 of themselves (measured: a two-point
+  // difference at h = 3e-5 D is off by 3e-5, at 1e-4 D by 7e-6, i.e. 1e-9 / (h / D)); the
+  // stencil's is ~3e-7 at this step and its truncation ~(h / D)^4, so the bar is 1e-6 of
+  // sqrt(S_ii S_jj) / D per entry. (2) The tip block with the root held (axial EA/L, torsion
+  // GJ/L): elasticities in D and d against beam theory's 2 D^2 / (D^2 - d^2), 4 D^4 / (D^4 - d^4)
+  // and their d counterparts, within the element's error (the stiffnesses themselves are within
+  // 4e-4 at 2 mm; bar 3e-3).
+  mesh::LinkBody body;
+  body.element_size_m = 2e-3;
+  const double dd = body.outer_diameter_m, di = body.inner_diameter_m;
+  const fem::Superelement s0 = mesh::condense_link_body(body);
+  const auto exact = link_body_section_derivatives(s0, dd, di);
+  const double h = 5e-3 * dd;
+  const auto five_point = [&](bool outer) {
+    const auto at = [&](double step) {
+      return morphed_body(body, outer ? dd + step : dd, outer ? di : di + step).stiffness;
+    };
+    return Eigen::MatrixXd((-at(2 * h) + 8.0 * at(h) - 8.0 * at(-h) + at(-2 * h)) / (12.0 * h));
+  };
+  const Eigen::MatrixXd fd_outer = five_point(true), fd_inner = five_point(false);
+  double worst = 0.0;
+  for (const auto& [a, b, what] :
+       {std::tuple{&exact.outer, &fd_outer, "D"}, std::tuple{&exact.inner, &fd_inner, "d"}}) {
+    for (Eigen::Index i = 0; i < 12; ++i) {
+      for (Eigen::Index j = 0; j < 12; ++j) {
+        const double scale = std::sqrt(s0.stiffness(i, i) * s0.stiffness(j, j)) / dd;
+        const double e = std::abs((*a)(i, j) - (*b)(i, j)) / scale;
+        worst = std::max(worst, e);
+        EXPECT_LE(e, 1e-6) << "dS(" << i << ", " << j << ")/d" << what << ": " << (*a)(i, j) << " vs " << (*b)(i, j);
+      }
+    }
+  }
+  // Beam theory: the tip block (DOFs 6..11) is the cantilever's stiffness with the root held.
+  const double a2 = dd * dd - di * di, a4 = std::pow(dd, 4) - std::pow(di, 4);
+  const struct {
+    Eigen::Index dof;
+    const char* name;
+    double el_outer, el_inner;
+  } closed[] = {{6, "axial", 2 * dd * dd / a2, -2 * di * di / a2},
+                {9, "torsion", 4 * std::pow(dd, 4) / a4, -4 * std::pow(di, 4) / a4}};
+  for (const auto& c : closed) {
+    const double k = s0.stiffness(c.dof, c.dof);
+    const double el_d = exact.outer(c.dof, c.dof) * dd / k, el_i = exact.inner(c.dof, c.dof) * di / k;
+    EXPECT_NEAR(el_d, c.el_outer, 3e-3 * std::abs(c.el_outer)) << c.name;
+    EXPECT_NEAR(el_i, c.el_inner, 3e-3 * std::abs(c.el_inner)) << c.name;
+    std::cout << fmt::format(
+        "[ figures  ] link body tet10 2 mm, {}: d ln k / d ln D = {:.5f} (beam theory {:.5f}), d ln k / d ln d = "
+        "{:.5f} ({:.5f})\n",
+        c.name, el_d, c.el_outer, el_i, c.el_inner);
+  }
+  std::cout << fmt::format(
+      "[ figures  ] link body: largest |adjoint - central| of dS/dD, dS/dd over sqrt(S_ii S_jj)/D = {:.2e}\n", worst);
+}
+
 TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndTheRestIsMarked) {
   // The link solids are linear in E at fixed nu and the springs in Ksp, Krp and the drive:
-  // the four elasticities of every entry and eigenvalue sum to 1. The tube's diameters and the
-  // architecture move the mesh: not differentiated, NaN in the responses and flagged.
+  // the four elasticities of every entry and eigenvalue sum to 1. The architecture moves and
+  // lengthens the links: not differentiated, NaN in the responses and flagged; so are D and d
+  // with distributing faces.
   pipeline::use_superelement_folder("");
   const auto c = coarse_home(geometry::Configuration::I);
   const auto m = pipeline::case_sensitivity(c, casefile::resolve_state(c), kReduced).at(0);
@@ -71,8 +155,9 @@ TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndT
   for (const auto& r : m.responses) {
     for (int k = 0; k < kInputCount; ++k) {
       const auto input = static_cast<Input>(k);
-      EXPECT_EQ(m.differentiated[static_cast<std::size_t>(k)], solid_leg_differentiates(input));
-      if (!solid_leg_differentiates(input)) {
+      const bool differentiated = solid_leg_differentiates(input, mesh::FaceCoupling::rigid);
+      EXPECT_EQ(m.differentiated[static_cast<std::size_t>(k)], differentiated);
+      if (!differentiated) {
         EXPECT_TRUE(std::isnan(r.derivative[static_cast<std::size_t>(k)])) << r.name << " / " << info(input).symbol;
       }
     }
@@ -88,9 +173,17 @@ TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndT
     ++checked;
   }
   EXPECT_GT(checked, 15);
-  EXPECT_FALSE(solid_leg_differentiates(Input::link_outer_diameter));
-  EXPECT_FALSE(solid_leg_differentiates(Input::platform_side));
-  EXPECT_TRUE(solid_leg_differentiates(Input::poisson_ratio));
+  EXPECT_TRUE(solid_leg_differentiates(Input::link_outer_diameter, mesh::FaceCoupling::rigid));
+  EXPECT_FALSE(solid_leg_differentiates(Input::link_outer_diameter, mesh::FaceCoupling::distributing));
+  EXPECT_FALSE(solid_leg_differentiates(Input::platform_side, mesh::FaceCoupling::rigid));
+  EXPECT_TRUE(solid_leg_differentiates(Input::poisson_ratio, mesh::FaceCoupling::distributing));
+  // Distributing faces: D and d NaN and flagged.
+  const auto cd = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
+                                      {"fe.element_size_mm=4", "fe.face_coupling=\"distributing\""});
+  const auto md = pipeline::case_sensitivity(cd, casefile::resolve_state(cd), kReduced).at(0);
+  EXPECT_FALSE(md.differentiated[slot(Input::link_outer_diameter)]);
+  EXPECT_TRUE(std::isnan(md.responses.at(0).derivative[slot(Input::link_inner_diameter)]));
+  EXPECT_TRUE(std::isfinite(md.responses.at(0).derivative[slot(Input::youngs_modulus)]));
 }
 
 }  // namespace
