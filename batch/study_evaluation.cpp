@@ -96,7 +96,7 @@ pipeline::FeLegDerivatives fe_derivatives(casefile::StudyModel model, const case
                                           const pipeline::FeEvaluation& ev,
                                           const analytic::StiffnessMatrix& convention) {
   if (model == casefile::StudyModel::fe_solid_reduced)
-    return pipeline::fe_solid_reduced_case_derivatives(c, fe, ev, convention);
+    return pipeline::fe_solid_reduced_case_derivatives(c, fe, state, ev, convention);
   return pipeline::fe_beam_case_derivatives(c, fe, state, ev, convention);
 }
 

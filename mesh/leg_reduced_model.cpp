@@ -4,6 +4,12 @@ namespace pkm::mesh {
 
 LegFeModel build_leg_reduced_model(const geometry::LegState& st, const LegFeProperties& props,
                                    const LegSolidOptions& options, SuperelementCache& cache) {
+  return build_leg_reduced_model(st, props, options,
+                                 [&cache](std::size_t, const LinkBody& body) { return cache.link(body); });
+}
+
+LegFeModel build_leg_reduced_model(const geometry::LegState& st, const LegFeProperties& props,
+                                   const LegSolidOptions& options, const LinkBodySource& body_of) {
   validate(props);
   validate(options);
   LegFeModel leg;
@@ -11,7 +17,7 @@ LegFeModel build_leg_reduced_model(const geometry::LegState& st, const LegFeProp
   leg.reference_node = m.add_node(options.reference_point_m);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& f = st.limbs[i];
-    const auto body = cache.link(link_body(f.link_length_m, props, options));
+    const auto body = body_of(i, link_body(f.link_length_m, props, options));
     fem::Mat3 r;
     r.col(0) = f.link_axis;
     r.col(1) = f.r_joint_axis;

@@ -6,9 +6,14 @@
 // the beam and solid models (add_limb_around_link). Static condensation is exact in linear
 // elasticity, so this model has the solid leg's stiffness (same meshes, same couplings) with a
 // few dozen DOFs per pose.
+#include <cstddef>
+#include <functional>
+#include <memory>
+
 #include "fem/model.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "mesh/leg_solid_model.hpp"
+#include "mesh/link_body.hpp"
 #include "mesh/superelement_cache.hpp"
 
 namespace pkm::mesh {
@@ -17,5 +22,12 @@ namespace pkm::mesh {
 /// use, with Gmsh). Throws what validate(), the cache and the model builders throw.
 [[nodiscard]] LegFeModel build_leg_reduced_model(const geometry::LegState& state, const LegFeProperties& properties,
                                                  const LegSolidOptions& options, SuperelementCache& cache);
+
+/// The superelement that limb `limb`'s link takes, for its link body `body`.
+using LinkBodySource = std::function<std::shared_ptr<const fem::Superelement>(std::size_t limb, const LinkBody& body)>;
+
+/// The same, the link bodies from `body_of` (a sensitivity places bodies it derived itself).
+[[nodiscard]] LegFeModel build_leg_reduced_model(const geometry::LegState& state, const LegFeProperties& properties,
+                                                 const LegSolidOptions& options, const LinkBodySource& body_of);
 
 }  // namespace pkm::mesh

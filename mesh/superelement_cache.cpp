@@ -85,7 +85,27 @@ std::string SuperelementCache::file_for(const JointBody& body) const {
 }
 
 std::shared_ptr<const fem::Superelement> SuperelementCache::link(const LinkBody& body) {
+  LinkBuilder builder;
+  const std::string key = identity(body);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const auto it = built_by_builder_.find(key); it != built_by_builder_.end()) return it->second;
+    builder = link_builder_;
+  }
+  if (builder) {
+    if (auto s = builder(body)) {
+      auto built = std::make_shared<const fem::Superelement>(std::move(*s));
+      std::lock_guard<std::mutex> lock(mutex_);
+      return built_by_builder_.emplace(key, std::move(built)).first->second;
+    }
+  }
   return get(body);
+}
+
+void SuperelementCache::set_link_builder(LinkBuilder builder) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  link_builder_ = std::move(builder);
+  built_by_builder_.clear();
 }
 
 std::shared_ptr<const fem::Superelement> SuperelementCache::joint(const JointBody& body) {

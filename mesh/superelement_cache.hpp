@@ -7,10 +7,12 @@
 // replaced atomically. Processes sharing the folder take an advisory lock per body while they
 // look for and build it, so one of them builds and the others read its file. A folder that
 // cannot be created or written is said once on the log and the cache runs in memory only.
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -28,6 +30,13 @@ class SuperelementCache {
 
   /// The body's superelement; throws what building it throws (GmshError, fem errors).
   [[nodiscard]] std::shared_ptr<const fem::Superelement> link(const LinkBody& body);
+  /// A link body built by other means than meshing it (a check that morphs a body's mesh onto
+  /// another length): returns the superelement, or nothing to let the cache build it as usual.
+  using LinkBuilder = std::function<std::optional<fem::Superelement>(const LinkBody& body)>;
+  /// Consults `builder` (empty: none) for every link body not in memory from now on. What it
+  /// builds is kept in memory only, apart from the bodies the cache builds, and forgotten at the
+  /// next call of this function.
+  void set_link_builder(LinkBuilder builder);
   /// The joint's superelement (mesh/joint_superelement.hpp); throws as link() does.
   [[nodiscard]] std::shared_ptr<const fem::Superelement> joint(const JointBody& body);
 
@@ -61,6 +70,8 @@ class SuperelementCache {
   std::string folder_;
   std::ostream* log_;
   std::map<std::string, std::shared_future<std::shared_ptr<const fem::Superelement>>> bodies_;
+  LinkBuilder link_builder_;
+  std::map<std::string, std::shared_ptr<const fem::Superelement>> built_by_builder_;
   Stats stats_;
 };
 

@@ -14,7 +14,7 @@
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/pose_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
-#include "sensitivity/fe_beam_geometric_derivative.hpp"
+#include "sensitivity/fe_leg_geometric_derivative.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
 
 namespace pkm::pipeline {
@@ -87,9 +87,10 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
 }
 
 // The reduced solid leg: its links' superelements from the store, the adjoint with each body's
-// material derivatives condensed once.
+// material and shape derivatives condensed once, the architecture on the leg rebuilt at p -/+ h.
 sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c, const geometry::LegState& state,
-                                                     const sensitivity::InputValues& inputs) {
+                                                     const sensitivity::InputValues& inputs,
+                                                     sensitivity::PoseHold hold) {
   require_si(c);
   sensitivity::ModelSensitivity m;
   m.model = "fe_solid_reduced";
@@ -101,7 +102,12 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   m.differentiated = sensitivity::solid_leg_differentiated(fe.solid.coupling);
   m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(fe.solid.coupling),
                          casefile::describe(fe), analytic::to_string(c.analytic.model));
-  const auto d = fe_solid_reduced_case_derivatives(c, fe, ev, pose.convention());
+  if (mesh::uses_joint_matrices(fe.joint_springs)) {
+    m.method +=
+        "; the joints are the joint solids' matrices, held fixed as the joint frames turn with the pose (the solids' "
+        "dimensions and materials are not inputs, and Ksp and Krp do not enter)";
+  }
+  const auto d = fe_solid_reduced_case_derivatives(c, fe, state, ev, pose.convention(), hold);
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
@@ -133,7 +139,7 @@ std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::Case
   if (which.paper) out.push_back(analytic_model(c, state, analytic::ModelKind::paper, inputs, which.hold));
   if (which.consistent) out.push_back(analytic_model(c, state, analytic::ModelKind::consistent, inputs, which.hold));
   if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs, which.hold));
-  if (which.fe_solid_reduced) out.push_back(fe_solid_reduced_model(c, state, inputs));
+  if (which.fe_solid_reduced) out.push_back(fe_solid_reduced_model(c, state, inputs, which.hold));
   return out;
 }
 

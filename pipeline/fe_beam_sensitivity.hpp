@@ -2,7 +2,7 @@
 // The FE beam leg's derivatives for every input of a case, in the case's convention: the
 // physical inputs by the adjoint of the condensation (sensitivity/fe_beam_derivatives.hpp), the
 // architecture by the adjoint with the constraints' derivative on models rebuilt at p -/+ h on
-// the same mesh topology (sensitivity/fe_beam_geometric_derivative.hpp).
+// the same mesh topology (sensitivity/fe_leg_geometric_derivative.hpp).
 #include <array>
 
 #include "analytic/stiffness_matrix.hpp"

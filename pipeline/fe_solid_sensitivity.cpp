@@ -2,23 +2,66 @@
 
 #include <fmt/format.h>
 
-#include "core/assert.hpp"
+#include <memory>
+#include <vector>
+
+#include "mesh/leg_reduced_model.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/fe_architecture_derivatives.hpp"
+#include "sensitivity/fe_leg_geometric_derivative.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
 
 namespace pkm::pipeline {
 
+namespace {
+
+// The evaluated leg's body for a limb as the moved leg places it: the same matrix in its body
+// frame, its far end where the link's new length puts it. The rest of the change of S with the
+// length is fe_solid_reduced_length_derivative's, so the difference of two such placements is
+// that of the placement alone. Only what placing and assembling need is kept.
+std::shared_ptr<const fem::Superelement> placed_as(const fem::Superelement& body, double length_m) {
+  auto s = std::make_shared<fem::Superelement>();
+  s->name = body.name;
+  s->boundary_positions = {fem::Vec3::Zero(), fem::Vec3(length_m, 0.0, 0.0)};
+  s->boundary_num_dofs = body.boundary_num_dofs;
+  s->stiffness = body.stiffness;
+  s->free = body.free;
+  return s;
+}
+
+}  // namespace
+
 FeLegDerivatives fe_solid_reduced_case_derivatives(const casefile::CaseFile& c, const casefile::FeSpec& fe,
-                                                   const FeEvaluation& ev,
-                                                   const analytic::StiffnessMatrix& convention) {
-  PKM_ASSERT(analytic::same_convention(ev.stiffness, convention), "the FE leg was evaluated in another convention");
-  const auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation,
-                                                                     case_inputs(c), fe.solid.coupling);
-  FeLegDerivatives out;
-  out.stiffness = ev.stiffness;
-  for (std::size_t k = 0; k < out.dk.size(); ++k)
-    out.dk[k] = analytic::homogenise(d.dk[k], convention.homogenisation, convention.characteristic_length_m);
-  return out;
+                                                   const geometry::LegState& state, const FeEvaluation& ev,
+                                                   const analytic::StiffnessMatrix& convention,
+                                                   sensitivity::PoseHold hold) {
+  const sensitivity::InputValues inputs = case_inputs(c);
+  const mesh::FaceCoupling faces = fe.solid.coupling;
+  auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs, faces);
+  const mesh::LegFeProperties props = leg_properties(c, fe);
+  const auto& bodies = ev.leg.model.superelements();
+  differentiate_architecture(
+      inputs, state, convention.reference, hold,
+      [&](const ArchitectureChange& change) {
+        // The leg at p + s with the evaluated bodies (limb i's is superelement i) placed at the
+        // moved joints.
+        const auto model_at = [&](double s) {
+          const auto moved = moved_state(inputs, state, change, s);
+          const auto reference = analytic::reference_point_position(moved, convention.reference);
+          return mesh::build_leg_reduced_model(moved, props, solid_options(fe, reference),
+                                               [&](std::size_t limb, const mesh::LinkBody& body) {
+                                                 return placed_as(*bodies.at(limb).body, body.length_m);
+                                               });
+        };
+        std::vector<double> dlength;
+        for (const auto& limb : change.tangent.limbs) dlength.push_back(limb.link_length_m);
+        return core::Matrix6(sensitivity::fe_leg_geometric_derivative(*ev.analysis, ev.unit_loads,
+                                                                      ev.condensation.stiffness, change.p, model_at) +
+                             sensitivity::fe_solid_reduced_length_derivative(ev.leg, ev.unit_loads, ev.condensation,
+                                                                             inputs, faces, dlength));
+      },
+      d.dk);
+  return in_case_convention(c, ev.stiffness, d.dk, convention);
 }
 
 std::string fe_solid_reduced_method(mesh::FaceCoupling faces) {
@@ -29,15 +72,17 @@ std::string fe_solid_reduced_method(mesh::FaceCoupling faces) {
   }
   return fmt::format(
       "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: the springs' exact "
-      "derivatives, and each superelement's dS/dE and dS/dnu (Phi^T dK Phi on its static modes){}, condensed once per "
-      "body; not differentiated ({}): {}",
+      "derivatives, and each superelement's dS/dE, dS/dnu (Phi^T dK Phi on its static modes){} and dS/dL (the shape "
+      "derivative along the axial map of its mesh), condensed once per body; the architecture with the superelements, "
+      "joints and springs moved on the leg rebuilt at p -/+ h (central differences of the element matrices and the "
+      "constraints){}",
       faces == mesh::FaceCoupling::rigid
-          ? " and dS/dD, dS/dd (the shape derivative along the radial map of its mesh onto the new tube, with the "
+          ? ", dS/dD and dS/dd (the shape derivative along the radial map of its mesh onto the new tube, with the "
             "rigid faces' coupling forces)"
           : "",
-      faces == mesh::FaceCoupling::rigid ? "they move and lengthen the links"
-                                         : "they move the links, or the distributing faces' weights",
-      skipped);
+      skipped.empty()
+          ? std::string()
+          : fmt::format("; not differentiated (the distributing faces' weights move with the section): {}", skipped));
 }
 
 }  // namespace pkm::pipeline

@@ -46,6 +46,13 @@ mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vecto
   return o;
 }
 
+mesh::LegSolidOptions solid_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m) {
+  mesh::LegSolidOptions o = fe.solid;
+  o.joint_springs = fe.joint_springs;
+  o.reference_point_m = reference_point_m;
+  return o;
+}
+
 std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                           const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
                                           std::ostream* log) {
@@ -69,15 +76,10 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
     // one's BLAS calls and thread start-up, which dominate at this size.
     analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
   } else if (fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
-    mesh::LegSolidOptions o = fe.solid;
-    o.joint_springs = fe.joint_springs;
-    o.reference_point_m = reference_point_m;
-    r->leg = mesh::build_leg_reduced_model(state, props, o, superelement_cache());
+    r->leg = mesh::build_leg_reduced_model(state, props, solid_options(fe, reference_point_m), superelement_cache());
     analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
   } else {
-    mesh::LegSolidOptions o = fe.solid;
-    o.joint_springs = fe.joint_springs;
-    o.reference_point_m = reference_point_m;
+    const mesh::LegSolidOptions o = solid_options(fe, reference_point_m);
     say(fmt::format("meshing the solid leg with Gmsh ({}, element size {:.3g} mm)",
                     o.element == fem::SolidType::Tet10 ? "tet10" : "hex20", o.element_size_m * 1e3));
     r->leg = mesh::build_leg_solid_model(state, props, o);

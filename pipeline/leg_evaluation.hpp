@@ -25,6 +25,10 @@ namespace pkm::pipeline {
 /// `reference_point_m`.
 [[nodiscard]] mesh::LegBeamOptions beam_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m);
 
+/// The solid legs' options of a case's [fe] (elements, mesh, face coupling, joint springs), the
+/// wrench at `reference_point_m`.
+[[nodiscard]] mesh::LegSolidOptions solid_options(const casefile::FeSpec& fe, const Eigen::Vector3d& reference_point_m);
+
 /// The FE model and its solution. Heap-held as a whole: `analysis` refers to `leg.model`.
 struct FeEvaluation {
   mesh::LegFeModel leg;

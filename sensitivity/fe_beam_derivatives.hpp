@@ -15,7 +15,7 @@
 // (fem::circular_tube_derivative: A, I, J and Cowper's shear area). Printed A and Iz are not
 // used by the FE model: their derivatives are exactly zero. The architecture (a, l1, l, L, b, D0)
 // moves the nodes and the constraints, which this function leaves to
-// fe_beam_geometric_derivative.hpp: its entries here are NaN.
+// fe_leg_geometric_derivative.hpp: its entries here are NaN.
 #include <array>
 
 #include "core/matrix6.hpp"

@@ -23,9 +23,11 @@ namespace {
 
 // A superelement's derivatives in its body frame (boundary DOFs squared): dS/dE and dS/d nu,
 // Phi^T (dK/dp) Phi, Phi the body's interior fields of unit boundary motions (recovered); and
-// dS/dD, dS/dd for rigid faces (empty otherwise).
+// the shape derivatives dS/dD, dS/dd (rigid faces; NaN otherwise) and dS/dL.
 struct BodyDerivatives {
-  Eigen::MatrixXd youngs, poisson, outer, inner;
+  Eigen::MatrixXd youngs, poisson;
+  LinkBodyShapeDerivatives shape;
+  mesh::FaceCoupling faces;
 };
 
 [[noreturn]] void not_a_link_body(const fem::Superelement& body, const std::string& what) {
@@ -52,25 +54,28 @@ BodyFields body_fields(const fem::Superelement& body) {
   return out;
 }
 
-// The shape derivative of the body along the velocities v (fe_solid_derivatives.hpp): the
-// solids' K' on the static modes, and the rigid faces' coupling forces against theta x V.
-Eigen::MatrixXd section_derivative(const fem::Superelement& body, const BodyFields& b, const fem::DofMap& dofs,
-                                   const Eigen::MatrixXd& forces, std::span<const fem::Vec3> v) {
+// The shape derivative of the body along the nodal velocities v (fe_solid_derivatives.hpp):
+// the solids' K' on the static modes, and the rigid faces' coupling forces against
+// theta x (V_n - V_ref).
+Eigen::MatrixXd shape_derivative(const fem::Superelement& body, const BodyFields& b, const fem::DofMap& dofs,
+                                 const Eigen::MatrixXd& forces, std::span<const fem::Vec3> v) {
   Eigen::MatrixXd ds = fem::solid_shape_derivative(b.model, dofs, b.phi, v);
   const double length = (body.boundary_positions[1] - body.boundary_positions[0]).norm();
   const Eigen::Index cols = b.phi.cols();
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(cols, cols);  // c(i, j) = sum_n f_n(i) . (theta_j x V_n)
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(cols, cols);  // c(i, j) = sum_n f_n(i) . (theta_j x dV_n)
   for (std::size_t face = 0; face < 2; ++face) {
     const double xf = body.boundary_positions[face].x();
     const fem::NodeId ref = body.boundary_model_nodes[face];
+    const fem::Vec3 v_ref = v[static_cast<std::size_t>(ref)];
     const Eigen::MatrixXd theta = b.phi.middleRows(dofs.dof(ref, 3), 3);  // 3 x cols
     for (std::size_t n = 0; n < b.model.nodes().size(); ++n) {
       const fem::Node& node = b.model.nodes()[n];
       if (node.num_dofs != 3 || std::abs(node.position.x() - xf) >= 1e-9 * length) continue;
-      const auto id = static_cast<fem::NodeId>(n);
-      const Eigen::MatrixXd f = forces.middleRows(dofs.dof(id, 0), 3);  // 3 x cols
-      Eigen::MatrixXd txv(3, cols);                                     // theta_j x V_n
-      for (Eigen::Index j = 0; j < cols; ++j) txv.col(j) = fem::Vec3(theta.col(j)).cross(v[n]);
+      const fem::Vec3 dv = v[n] - v_ref;
+      if (dv.isZero(0.0)) continue;
+      const Eigen::MatrixXd f = forces.middleRows(dofs.dof(static_cast<fem::NodeId>(n), 0), 3);  // 3 x cols
+      Eigen::MatrixXd txv(3, cols);                                                              // theta_j x dV_n
+      for (Eigen::Index j = 0; j < cols; ++j) txv.col(j) = fem::Vec3(theta.col(j)).cross(dv);
       c += f.transpose() * txv;
     }
   }
@@ -78,45 +83,105 @@ Eigen::MatrixXd section_derivative(const fem::Superelement& body, const BodyFiel
   return ds;
 }
 
-BodyDerivatives condensed_body_derivatives(const fem::Superelement& body, double outer_diameter_m,
-                                           double inner_diameter_m, bool rigid_faces) {
-  const BodyFields b = body_fields(body);
-  const fem::DofMap dofs(b.model);
-  const auto d = fem::solid_material_derivatives(b.model, dofs, b.phi);
-  BodyDerivatives out{d.youngs, d.poisson, {}, {}};
-  if (rigid_faces) {
-    auto s = link_body_section_derivatives(body, outer_diameter_m, inner_diameter_m);
-    out.outer = std::move(s.outer);
-    out.inner = std::move(s.inner);
+LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, const BodyFields& b,
+                                                double outer_diameter_m, double inner_diameter_m,
+                                                mesh::FaceCoupling faces) {
+  if (body.boundary_positions.size() != 2 || body.boundary_num_dofs != std::vector<int>{6, 6} ||
+      body.boundary_positions[0].norm() != 0.0 || body.boundary_positions[1].tail<2>().norm() != 0.0 ||
+      !(body.boundary_positions[1].x() > 0.0)) {
+    not_a_link_body(body, "is not a link body (two 6-DOF nodes at x = 0 and x = L on the axis)");
   }
+  const double ro = 0.5 * outer_diameter_m, ri = 0.5 * inner_diameter_m;
+  const double length = body.boundary_positions[1].x();
+  // The tube's radii are the inputs': its nodes reach ro and no node lies outside it.
+  double r_max = 0.0;
+  for (const fem::Node& n : b.model.nodes())
+    if (n.num_dofs == 3) r_max = std::max(r_max, n.position.tail<2>().norm());
+  if (std::abs(r_max - ro) > 1e-6 * ro) {
+    not_a_link_body(body, fmt::format("reaches r = {} m, not the inputs' outer radius {} m", r_max, ro));
+  }
+  const std::size_t nodes = b.model.nodes().size();
+  std::vector<fem::Vec3> v_outer(nodes, fem::Vec3::Zero()), v_inner = v_outer, v_length = v_outer;
+  for (std::size_t n = 0; n < nodes; ++n) {
+    const fem::Vec3& x = b.model.nodes()[n].position;
+    v_length[n] = fem::Vec3(x.x() / length, 0.0, 0.0);  // x' = x L'/L: the tip face and node move by dL
+    const double r = x.tail<2>().norm();
+    if (b.model.nodes()[n].num_dofs != 3 || r == 0.0) continue;  // the references (on the axis) stay
+    const fem::Vec3 er(0.0, x.y() / r, x.z() / r);
+    const double xi = (r - ri) / (ro - ri);
+    v_outer[n] = 0.5 * xi * er;
+    v_inner[n] = 0.5 * (1.0 - xi) * er;
+  }
+  const fem::DofMap dofs(b.model);
+  const Eigen::MatrixXd forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
+  LinkBodyShapeDerivatives out;
+  // The lengthening moves each face with its reference (V_n - V_ref = 0): no coupling term, for
+  // either coupling (an RBE3's weights depend on the face's shape about its reference only).
+  out.length = shape_derivative(body, b, dofs, forces, v_length);
+  const Eigen::Index m = out.length.rows();
+  if (faces != mesh::FaceCoupling::rigid) {
+    out.outer = out.inner = Eigen::MatrixXd::Constant(m, m, std::numeric_limits<double>::quiet_NaN());
+    return out;
+  }
+  out.outer = shape_derivative(body, b, dofs, forces, v_outer);
+  // A solid rod: a hole of diameter d removes material at the rate pi d / 2, zero at d = 0
+  // (the beam leg's dA/dd and dI/dd are zero there too); the map above cannot grow it.
+  out.inner = ri > 0.0 ? shape_derivative(body, b, dofs, forces, v_inner) : Eigen::MatrixXd::Zero(m, m);
   return out;
 }
 
+BodyDerivatives condensed_body_derivatives(const fem::Superelement& body, double outer_diameter_m,
+                                           double inner_diameter_m, mesh::FaceCoupling faces) {
+  const BodyFields b = body_fields(body);
+  const fem::DofMap dofs(b.model);
+  const auto d = fem::solid_material_derivatives(b.model, dofs, b.phi);
+  return {d.youngs, d.poisson, body_shape_derivatives(body, b, outer_diameter_m, inner_diameter_m, faces), faces};
+}
+
 // Once per body: a batch's poses share the superelements of the store. The first pose
-// condenses under the lock (a few tenths of a second per body), so that threads that reach the
-// same body at once condense it once.
+// condenses under the lock (about a second per body), so that threads that reach the same body
+// at once condense it once.
 std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<const fem::Superelement>& body,
                                                         double outer_diameter_m, double inner_diameter_m,
-                                                        bool rigid_faces) {
+                                                        mesh::FaceCoupling faces) {
   static std::mutex mutex;
   static std::map<const fem::Superelement*,
                   std::pair<std::weak_ptr<const fem::Superelement>, std::shared_ptr<const BodyDerivatives>>>
       cache;
   const std::lock_guard lock(mutex);
   const auto it = cache.find(body.get());
-  if (it != cache.end() && it->second.first.lock() == body && (!rigid_faces || it->second.second->outer.size() > 0))
+  if (it != cache.end() && it->second.first.lock() == body && it->second.second->faces == faces)
     return it->second.second;
   auto d = std::make_shared<const BodyDerivatives>(
-      condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, rigid_faces));
+      condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, faces));
   std::erase_if(cache, [](const auto& entry) { return entry.second.first.expired(); });
   cache[body.get()] = {body, d};
   return d;
 }
 
+void check_material(const fem::Superelement& body, const InputValues& inputs) {
+  const double e = inputs.physical.youngs_modulus_pa, nu = inputs.poisson_ratio;
+  for (const auto& mat : body.model_materials) {
+    if (std::abs(mat.youngs_modulus_pa - e) > 1e-12 * e || std::abs(mat.poisson_ratio - nu) > 1e-12 * std::abs(nu)) {
+      throw core::Error(core::ErrorKind::internal,
+                        fmt::format("FE sensitivity: a link solid of E = {} Pa, nu = {} in a leg built from E = {} Pa, "
+                                    "nu = {}",
+                                    mat.youngs_modulus_pa, mat.poisson_ratio, e, nu));
+    }
+  }
+}
+
+void require_superelement_leg(const mesh::LegFeModel& leg) {
+  if (!leg.model.beams().empty() || !leg.model.solids().empty()) {
+    throw core::Error(core::ErrorKind::internal,
+                      "FE sensitivity: the reduced solid leg's adjoint takes a leg whose links are superelements (no "
+                      "beams, no solids)");
+  }
+}
+
 }  // namespace
 
 bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept {
-  if (is_geometric(input)) return false;
   const bool section = input == Input::link_outer_diameter || input == Input::link_inner_diameter;
   return !section || faces == mesh::FaceCoupling::rigid;
 }
@@ -128,83 +193,55 @@ std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces)
   return out;
 }
 
-TubeSectionDerivatives link_body_section_derivatives(const fem::Superelement& body, double outer_diameter_m,
-                                                     double inner_diameter_m) {
-  if (body.boundary_positions.size() != 2 || body.boundary_num_dofs != std::vector<int>{6, 6} ||
-      body.boundary_positions[0].norm() != 0.0 || body.boundary_positions[1].tail<2>().norm() != 0.0 ||
-      !(body.boundary_positions[1].x() > 0.0)) {
-    not_a_link_body(body, "is not a link body (two 6-DOF nodes at x = 0 and x = L on the axis)");
+LinkBodyShapeDerivatives link_body_shape_derivatives(const fem::Superelement& body, double outer_diameter_m,
+                                                     double inner_diameter_m, mesh::FaceCoupling faces) {
+  return body_shape_derivatives(body, body_fields(body), outer_diameter_m, inner_diameter_m, faces);
+}
+
+core::Matrix6 fe_solid_reduced_length_derivative(const mesh::LegFeModel& leg, const fem::StaticSolution& unit_loads,
+                                                 const fem::Condensation& condensed, const InputValues& inputs,
+                                                 mesh::FaceCoupling faces, std::span<const double> dlength) {
+  require_superelement_leg(leg);
+  const auto& instances = leg.model.superelements();
+  if (dlength.size() != instances.size()) {
+    throw core::Error(core::ErrorKind::internal, fmt::format("FE sensitivity: {} length rates for {} superelements",
+                                                             dlength.size(), instances.size()));
   }
-  const double ro = 0.5 * outer_diameter_m, ri = 0.5 * inner_diameter_m;
-  const BodyFields b = body_fields(body);
-  // The tube's radii are the inputs': its nodes reach ro and no node lies outside it.
-  double r_max = 0.0;
-  for (const fem::Node& n : b.model.nodes())
-    if (n.num_dofs == 3) r_max = std::max(r_max, n.position.tail<2>().norm());
-  if (std::abs(r_max - ro) > 1e-6 * ro) {
-    not_a_link_body(body, fmt::format("reaches r = {} m, not the inputs' outer radius {} m", r_max, ro));
+  const fem::DofMap dofs(leg.model);
+  core::Matrix6 g = core::Matrix6::Zero();
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    if (dlength[i] == 0.0) continue;
+    check_material(*instances[i].body, inputs);
+    const Eigen::MatrixXd ub = fem::boundary_motion_in_body_frame(instances[i], dofs, unit_loads.displacements);
+    const auto d = body_derivatives(instances[i].body, inputs.physical.link_outer_diameter_m,
+                                    inputs.physical.link_inner_diameter_m, faces);
+    g += dlength[i] * (ub.transpose() * d->shape.length * ub);
   }
-  std::vector<fem::Vec3> v_outer(b.model.nodes().size(), fem::Vec3::Zero()), v_inner = v_outer;
-  for (std::size_t n = 0; n < b.model.nodes().size(); ++n) {
-    const fem::Vec3& x = b.model.nodes()[n].position;
-    const double r = x.tail<2>().norm();
-    if (b.model.nodes()[n].num_dofs != 3 || r == 0.0) continue;  // references (on the axis)
-    const fem::Vec3 er(0.0, x.y() / r, x.z() / r);
-    const double xi = (r - ri) / (ro - ri);
-    v_outer[n] = 0.5 * xi * er;
-    v_inner[n] = 0.5 * (1.0 - xi) * er;
-  }
-  const fem::DofMap dofs(b.model);
-  const Eigen::MatrixXd forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
-  TubeSectionDerivatives out;
-  out.outer = section_derivative(body, b, dofs, forces, v_outer);
-  if (ri > 0.0) {
-    out.inner = section_derivative(body, b, dofs, forces, v_inner);
-  } else {
-    // A solid rod: a hole of diameter d removes material at the rate pi d / 2, zero at d = 0
-    // (the beam leg's dA/dd and dI/dd are zero there too); the map above cannot grow it.
-    out.inner = Eigen::MatrixXd::Zero(out.outer.rows(), out.outer.cols());
-  }
-  return out;
+  const core::Matrix6 gs = 0.5 * (g + g.transpose());
+  return condensed.stiffness * gs * condensed.stiffness;
 }
 
 FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
                                                               const fem::StaticSolution& unit_loads,
                                                               const fem::Condensation& condensed,
                                                               const InputValues& inputs, mesh::FaceCoupling faces) {
-  if (!leg.model.beams().empty() || !leg.model.solids().empty()) {
-    throw core::Error(core::ErrorKind::internal,
-                      "FE sensitivity: the reduced solid leg's adjoint takes a leg whose links are superelements (no "
-                      "beams, no solids)");
-  }
+  require_superelement_leg(leg);
   const fem::DofMap dofs(leg.model);
   std::array<core::Matrix6, kInputCount> g;  // U^T dK/dp U
   for (auto& x : g) x.setZero();
   detail::add_spring_terms(leg, dofs, unit_loads.displacements, inputs.physical, g);
-
-  // The links' materials are the case's.
-  const double e = inputs.physical.youngs_modulus_pa, nu = inputs.poisson_ratio;
-  const auto check = [e, nu](const fem::IsotropicMaterial& mat) {
-    if (std::abs(mat.youngs_modulus_pa - e) > 1e-12 * e || std::abs(mat.poisson_ratio - nu) > 1e-12 * std::abs(nu)) {
-      throw core::Error(core::ErrorKind::internal,
-                        fmt::format("FE sensitivity: a link solid of E = {} Pa, nu = {} in a leg built from E = {} Pa, "
-                                    "nu = {}",
-                                    mat.youngs_modulus_pa, mat.poisson_ratio, e, nu));
-    }
-  };
   const Eigen::MatrixXd& u = unit_loads.displacements;
   // Superelement links: U_b^T dS U_b, the body's dS condensed once, U_b turned into its frame.
   for (const fem::SuperelementInstance& inst : leg.model.superelements()) {
-    for (const auto& mat : inst.body->model_materials) check(mat);
+    check_material(*inst.body, inputs);
     const Eigen::MatrixXd ub_body = fem::boundary_motion_in_body_frame(inst, dofs, u);
-    const bool rigid = faces == mesh::FaceCoupling::rigid;
     const auto d = body_derivatives(inst.body, inputs.physical.link_outer_diameter_m,
-                                    inputs.physical.link_inner_diameter_m, rigid);
+                                    inputs.physical.link_inner_diameter_m, faces);
     g[slot(Input::youngs_modulus)] += ub_body.transpose() * d->youngs * ub_body;
     g[slot(Input::poisson_ratio)] += ub_body.transpose() * d->poisson * ub_body;
-    if (rigid) {
-      g[slot(Input::link_outer_diameter)] += ub_body.transpose() * d->outer * ub_body;
-      g[slot(Input::link_inner_diameter)] += ub_body.transpose() * d->inner * ub_body;
+    if (faces == mesh::FaceCoupling::rigid) {
+      g[slot(Input::link_outer_diameter)] += ub_body.transpose() * d->shape.outer * ub_body;
+      g[slot(Input::link_inner_diameter)] += ub_body.transpose() * d->shape.inner * ub_body;
     }
   }
 
@@ -213,7 +250,8 @@ FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeM
   for (std::size_t k = 0; k < g.size(); ++k) {
     const core::Matrix6 gs = 0.5 * (g[k] + g[k].transpose());
     out.dk[k] = out.k * gs * out.k;
-    if (!solid_leg_differentiates(static_cast<Input>(k), faces))
+    const auto input = static_cast<Input>(k);
+    if (is_geometric(input) || !solid_leg_differentiates(input, faces))
       out.dk[k].setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return out;

@@ -17,6 +17,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/fe_solid_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
@@ -107,22 +108,17 @@ int main(int argc, char** argv) {
     });
     const auto derivatives = [&](int) {
       const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
-      const auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation,
-                                                                         inputs, fe.solid.coupling);
-      std::array<core::Matrix6, sensitivity::kInputCount> dk;
-      for (std::size_t i = 0; i < dk.size(); ++i)
-        dk[i] = analytic::homogenise(d.dk[i], convention.homogenisation, convention.characteristic_length_m);
-      const auto rs = sensitivity::stiffness_responses(ev->stiffness, dk, inputs);
+      const auto d = pipeline::fe_solid_reduced_case_derivatives(c, fe, state, *ev, convention);
+      const auto rs = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
       sink += rs.back().derivative[0];
     };
-    // The bodies' dS/dE, dS/d nu, dS/dD and dS/dd are condensed at the first call, once per
-    // superelement.
+    // The bodies' dS/dE, dS/d nu, dS/dD, dS/dd and dS/dL are condensed at the first call, once
+    // per superelement.
     const double t_first = seconds_per_call(1, derivatives);
     const double t_deriv = seconds_per_call(n, derivatives);
     fmt::print(
-        "  {:<10} evaluation {:8.3f} ms, the physical inputs' derivatives {:8.3f} ms: ratio {:.2f} ({}; the "
-        "architecture not differentiated; the first call {:.1f} ms, the bodies' material and section derivatives "
-        "condensed)\n",
+        "  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({}; the first call {:.1f} ms, the "
+        "bodies' material and shape derivatives condensed)\n",
         "fe_solid_reduced", t_eval * 1e3, t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe), t_first * 1e3);
   }
   return std::isfinite(sink) ? 0 : 1;

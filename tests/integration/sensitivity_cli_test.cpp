@@ -83,41 +83,63 @@ TEST(SensitivityCli, OutWritesJsonMarkdownAndHtmlWithTornadoCharts) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SensitivityCli, TheReducedSolidLegGivesItsPhysicalInputsAndMarksTheOthers) {
+TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputAndMarksWhatDistributingFacesLeaveOut) {
   // The default 1.5 mm tet10 links condensed into a fresh store. The two FE legs are independent
-  // discretisations of the same leg: E and Krp move K11 alike (within 0.005 in elasticity;
-  // docs/measurements/2026-12-sensitivity.md), and so do D and d (the solid's shape derivative,
-  // the beam's section). The architecture is not differentiated: null; with l1 uncertain, the
-  // band has no first-order sd; no Monte Carlo for this model.
+  // discretisations of the same leg: E, Krp, D, d and the architecture move K11 alike (within
+  // 0.005 in elasticity; docs/measurements/2026-12-sensitivity.md), and l1's spread gives both
+  // a first-order band; no Monte Carlo for this model. With distributing faces D and d are not
+  // differentiated: null, and D's spread has no first-order band.
   const auto store = pkm::testing::fresh_temp_path("sensitivity-se");
-  const auto r =
-      run("sensitivity " + shipped("default.toml") + " --json --models fe_beam fe_solid_reduced --superelement-cache " +
-              store.string() + " --set sensitivity.monte_carlo_samples=20" +
-              " --set 'sensitivity.uncertain.l1={normal=[280, 0.01]}'",
-          false);
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const auto j = nlohmann::json::parse(r.out)["result"];
-  ASSERT_EQ(j["models"].size(), 2u);
-  ASSERT_EQ(j["models"][1]["model"], "fe_solid_reduced");
-  std::map<std::string, nlohmann::json> k11;
-  for (const auto& m : j["models"]) {
-    for (const auto& resp : m["responses"])
-      if (resp["name"] == "K11") k11[m["model"].get<std::string>()] = resp;
-  }
+  const auto k11_of = [&](const std::string& extra, nlohmann::json& bands) {
+    const auto r = run("sensitivity " + shipped("default.toml") +
+                           " --json --models fe_beam fe_solid_reduced --superelement-cache " + store.string() +
+                           " --set sensitivity.monte_carlo_samples=20" + extra,
+                       false);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out)["result"];
+    EXPECT_EQ(j["models"].size(), 2u);
+    EXPECT_EQ(j["models"][1]["model"], "fe_solid_reduced");
+    std::map<std::string, nlohmann::json> k11;
+    for (const auto& m : j["models"]) {
+      for (const auto& resp : m["responses"])
+        if (resp["name"] == "K11") k11[m["model"].get<std::string>()] = resp;
+    }
+    bands = j["uncertainty"]["models"];
+    return k11;
+  };
+  nlohmann::json bands;
+  const auto k11 = k11_of(" --set 'sensitivity.uncertain.l1={normal=[280, 0.01]}'", bands);
   const auto& solid = k11.at("fe_solid_reduced");
-  EXPECT_TRUE(solid["derivative"]["mechanism.link_length_prrs_mm"].is_null());
   EXPECT_TRUE(solid["derivative"]["fe.poisson_ratio"].is_number());
-  for (const char* key : {"physical.youngs_modulus_pa", "physical.r_joint_stiffness_n_per_m",
-                          "physical.link_outer_diameter_mm", "physical.link_inner_diameter_mm"}) {
+  for (const char* key :
+       {"physical.youngs_modulus_pa", "physical.r_joint_stiffness_n_per_m", "physical.link_outer_diameter_mm",
+        "physical.link_inner_diameter_mm", "mechanism.platform_side_mm", "mechanism.link_length_prrs_mm",
+        "mechanism.link_length_prps_config1_mm", "mechanism.end_link_mm"}) {
     EXPECT_NEAR(solid["elasticity"][key].get<double>(), k11.at("fe_beam")["elasticity"][key].get<double>(), 0.005)
         << key;
   }
-  const auto& bands = j["uncertainty"]["models"][1];
-  ASSERT_EQ(bands["model"], "fe_solid_reduced");
-  for (const auto& b : bands["bands"]) {
+  ASSERT_EQ(bands[1]["model"], "fe_solid_reduced");
+  for (const auto& b : bands[1]["bands"]) {
     EXPECT_EQ(b["samples"], 0) << b["name"];
     if (b["name"] == "K11") {
-      EXPECT_TRUE(b["first_order_sd"].is_null()) << b.dump();  // l1: no derivative
+      EXPECT_TRUE(b["first_order_sd"].is_number()) << b.dump();
+      const auto& beam = bands[0]["bands"];
+      for (const auto& bb : beam) {
+        if (bb["name"] == "K11") {
+          EXPECT_NEAR(b["first_order_sd"].get<double>(), bb["first_order_sd"].get<double>(),
+                      0.01 * bb["first_order_sd"].get<double>());
+        }
+      }
+    }
+  }
+  const auto k11_distributing =
+      k11_of(" --set 'fe.face_coupling=\"distributing\"' --set 'sensitivity.uncertain.D={normal=[10, 0.01]}'", bands);
+  const auto& distributing = k11_distributing.at("fe_solid_reduced");
+  EXPECT_TRUE(distributing["derivative"]["physical.link_outer_diameter_mm"].is_null());
+  EXPECT_TRUE(distributing["derivative"]["mechanism.link_length_prrs_mm"].is_number());
+  for (const auto& b : bands[1]["bands"]) {
+    if (b["name"] == "K11") {
+      EXPECT_TRUE(b["first_order_sd"].is_null()) << b.dump();  // D: no derivative
     }
   }
   std::filesystem::remove_all(store);

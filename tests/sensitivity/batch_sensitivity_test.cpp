@@ -105,45 +105,52 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
 }
 
 TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferentiatedInputsNull) {
-  // The links as superelements of 4 mm tet10 tubes, kept in memory.
+  // The links as superelements of 4 mm tet10 tubes, kept in memory. Rigid faces: every input
+  // differentiated; distributing faces: D and d null.
   pipeline::use_superelement_folder("");
-  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml",
-                                     {"fe.element_size_mm=4", "study.models=[\"fe_solid_reduced\"]"});
-  const auto poses = batch::study_poses(c);
-  const batch::StudyPose& pose = poses[poses.size() / 3];
-  const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
-  ASSERT_EQ(record["status"], "ok") << record.dump(1);
-  const auto& block = record["models"]["fe_solid_reduced"]["sensitivity"];
-  const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
-  const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true};
-  const auto at_case = pipeline::case_sensitivity(c, state, reduced).at(0);
-  int checked = 0;
-  for (const auto& r : at_case.responses) {
-    if (!block["derivatives"].contains(r.name) || !r.differentiable) continue;
-    for (int k = 0; k < kInputCount; ++k) {
-      const auto& recorded = block["derivatives"][r.name][k];
-      if (!at_case.differentiated[static_cast<std::size_t>(k)]) {
-        EXPECT_TRUE(recorded.is_null()) << r.name << " / " << info(static_cast<Input>(k)).symbol;
-        continue;
+  for (const std::string faces : {"rigid", "distributing"}) {
+    const auto c = casefile::load_case(
+        std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml",
+        {"fe.element_size_mm=4", "study.models=[\"fe_solid_reduced\"]", "fe.face_coupling=\"" + faces + "\""});
+    const auto poses = batch::study_poses(c);
+    const batch::StudyPose& pose = poses[poses.size() / 3];
+    const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
+    ASSERT_EQ(record["status"], "ok") << record.dump(1);
+    const auto& block = record["models"]["fe_solid_reduced"]["sensitivity"];
+    const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
+    const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true};
+    const auto at_case = pipeline::case_sensitivity(c, state, reduced).at(0);
+    int checked = 0, nulls = 0;
+    for (const auto& r : at_case.responses) {
+      if (!block["derivatives"].contains(r.name) || !r.differentiable) continue;
+      for (int k = 0; k < kInputCount; ++k) {
+        const auto& recorded = block["derivatives"][r.name][k];
+        if (!at_case.differentiated[static_cast<std::size_t>(k)]) {
+          EXPECT_TRUE(recorded.is_null()) << r.name << " / " << info(static_cast<Input>(k)).symbol;
+          ++nulls;
+          continue;
+        }
+        const double d = r.derivative[static_cast<std::size_t>(k)];
+        EXPECT_NEAR(recorded.get<double>(), d, 1e-9 * std::abs(d) + 1e-300)
+            << faces << ": d" << r.name << "/d" << info(static_cast<Input>(k)).symbol;
       }
-      const double d = r.derivative[static_cast<std::size_t>(k)];
-      EXPECT_NEAR(recorded.get<double>(), d, 1e-9 * std::abs(d) + 1e-300)
-          << "d" << r.name << "/d" << info(static_cast<Input>(k)).symbol;
+      ++checked;
     }
-    ++checked;
+    EXPECT_GT(checked, 10);
+    EXPECT_EQ(nulls > 0, faces == "distributing") << faces;
+    // The band at the spread's centres (Ksp and Krp, both differentiated) is the command's.
+    auto spec = *c.uncertainty;
+    spec.monte_carlo_samples = 0;
+    const auto bands = pipeline::case_uncertainty(c, state, reduced, spec).at(0).bands;
+    int banded = 0;
+    for (const auto& b : bands) {
+      if (!block["first_order_sd"].contains(b.name)) continue;
+      EXPECT_NEAR(block["first_order_sd"][b.name].get<double>(), b.first_order_sd, 1e-9 * b.first_order_sd)
+          << faces << ": " << b.name;
+      ++banded;
+    }
+    EXPECT_GT(banded, 10);
   }
-  EXPECT_GT(checked, 10);
-  // The band at the spread's centres (Ksp and Krp, both differentiated) is the command's.
-  auto spec = *c.uncertainty;
-  spec.monte_carlo_samples = 0;
-  const auto bands = pipeline::case_uncertainty(c, state, reduced, spec).at(0).bands;
-  int banded = 0;
-  for (const auto& b : bands) {
-    if (!block["first_order_sd"].contains(b.name)) continue;
-    EXPECT_NEAR(block["first_order_sd"][b.name].get<double>(), b.first_order_sd, 1e-9 * b.first_order_sd) << b.name;
-    ++banded;
-  }
-  EXPECT_GT(banded, 10);
 }
 
 // The analytic models of the Eq. 44 map with [study] monte_carlo_samples and the spread `spread`

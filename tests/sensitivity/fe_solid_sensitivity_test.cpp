@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 #include "../analytic/random_poses.hpp"
@@ -37,15 +38,50 @@ std::vector<Response> reduced_responses(const casefile::CaseFile& c, const geome
   return pipeline::case_sensitivity(c, state, kReduced).at(0).responses;
 }
 
+// The body's mesh carried onto the tube (D', d') of length L' by the radial map
+// r' = d'/2 + (r - d/2) (D' - d') / (D - d), angle kept, and the axial map x' = x L'/L (the tip
+// node with it), and condensed again.
+fem::Superelement morphed_body(const mesh::LinkBody& body, double outer, double inner, double length) {
+  mesh::LinkBodyModel m = mesh::build_link_body_model(body);
+  const double ro = 0.5 * body.outer_diameter_m, ri = 0.5 * body.inner_diameter_m;
+  const double stretch = length / body.length_m;
+  for (fem::NodeId n : m.mesh_nodes) {
+    const fem::Vec3 x = m.model.node(n).position;
+    const double r = std::hypot(x.y(), x.z());
+    const double r_new = 0.5 * inner + (r - ri) * (0.5 * outer - 0.5 * inner) / (ro - ri);
+    m.model.set_node_position(n, fem::Vec3(x.x() * stretch, x.y() * r_new / r, x.z() * r_new / r));
+  }
+  m.model.set_node_position(m.tip, fem::Vec3(length, 0.0, 0.0));
+  const std::array<fem::NodeId, 2> boundary{m.root, m.tip};
+  return fem::condense_to_superelement(m.model, boundary, "morphed link body");
+}
+
+// The process's superelement store builds a link body whose length is within 1 % of one of
+// `lengths` (but not equal) by morphing that body's mesh, so that the leg rebuilt at a
+// perturbed link length keeps its tubes' topology.
+void morph_perturbed_links(const std::vector<double>& lengths) {
+  pipeline::superelement_cache().set_link_builder(
+      [lengths](const mesh::LinkBody& body) -> std::optional<fem::Superelement> {
+        for (const double l : lengths) {
+          if (body.length_m == l || std::abs(body.length_m - l) > 0.01 * l) continue;
+          mesh::LinkBody base = body;
+          base.length_m = l;
+          return morphed_body(base, base.outer_diameter_m, base.inner_diameter_m, body.length_m);
+        }
+        return std::nullopt;
+      });
+}
+
 TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRebuiltLeg) {
   // The bar of the FE beam leg: 1e-6 of the derivative plus the difference's rounding
-  // u cond(K) ||K|| / h. E, nu, Ksp, Krp, the drive; A and Iz (not used: exactly zero both ways).
+  // u cond(K) ||K|| / h. E, nu, Ksp, Krp, the drive, the architecture (the link lengths on the
+  // bodies' meshes stretched: morph_perturbed_links); A and Iz (not used: exactly zero both
+  // ways). D and d: the leg rebuilt with a new section would mesh its tubes anew (another
+  // topology); they are checked on the morphed body below.
   pipeline::use_superelement_folder("");
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
-  // D and d: a rebuilt leg would mesh its tubes anew (another topology); they are checked on the
-  // morphed body below.
   tol.compared = [](Input i) {
     return solid_leg_differentiates(i, mesh::FaceCoupling::rigid) && i != Input::link_outer_diameter &&
            i != Input::link_inner_diameter;
@@ -54,6 +90,9 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
     const auto c = coarse_home(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
     states.push_back(analytic::testing::random_states(conf, 1, 23).at(0));
+    std::vector<double> lengths;
+    for (const auto& limb : states.front().limbs) lengths.push_back(limb.link_length_m);
+    morph_perturbed_links(lengths);
     const InputValues v = pipeline::case_inputs(c);
     testing::Worst worst;
     for (std::size_t i = 0; i < states.size(); ++i) {
@@ -63,60 +102,51 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
           [&](const InputValues& x) { return reduced_responses(pipeline::case_with_inputs(c, x), states[i]); },
           fmt::format("fe_solid_reduced, configuration {}, pose {}", geometry::to_string(conf), i), tol));
     }
+    pipeline::superelement_cache().set_link_builder({});
     std::cout << fmt::format(
-        "[ figures  ] fe_solid_reduced, configuration {}: largest |adjoint - central| / |adjoint| = {:.2e} where the "
-        "difference resolves the derivative to 1e-7 (home and one random pose)\n",
-        geometry::to_string(conf), worst.physical);
+        "[ figures  ] fe_solid_reduced, configuration {}: largest |adjoint - central| / |adjoint| = {:.2e} "
+        "(physical inputs), {:.2e} (architecture) where the difference resolves the derivative to 1e-7 (home and one "
+        "random pose)\n",
+        geometry::to_string(conf), worst.physical, worst.geometric);
   }
 }
 
-// The body's mesh carried onto the tube (D', d') by the radial map r' = d'/2 + (r - d/2)
-// (D' - d') / (D - d), angle and x kept (nodes off the axis only), and condensed again.
-fem::Superelement morphed_body(const mesh::LinkBody& body, double outer, double inner) {
-  mesh::LinkBodyModel m = mesh::build_link_body_model(body);
-  const double ro = 0.5 * body.outer_diameter_m, ri = 0.5 * body.inner_diameter_m;
-  for (fem::NodeId n : m.mesh_nodes) {
-    const fem::Vec3 x = m.model.node(n).position;
-    const double r = std::hypot(x.y(), x.z());
-    const double r_new = 0.5 * inner + (r - ri) * (0.5 * outer - 0.5 * inner) / (ro - ri);
-    m.model.set_node_position(n, fem::Vec3(x.x(), x.y() * r_new / r, x.z() * r_new / r));
-  }
-  const std::array<fem::NodeId, 2> boundary{m.root, m.tip};
-  return fem::condense_to_superelement(m.model, boundary, "morphed link body");
-}
-
-TEST(FeSolidReducedSensitivity, TheTubesSectionDerivativeIsTheMorphedBodysCentralDifferenceAndBeamTheory) {
-  // The 280 mm link body, tet10 2 mm, rigid faces. (1) dS/dD and dS/dd against the five-point
-  // central difference of the body morphed to D +- h, D +- 2h (likewise d), h = 5e-3 D. The
-  // condensed bending entries carry a rounding of ~1e-9 of themselves (measured: a two-point
-  // difference at h = 3e-5 D is off by 3e-5, at 1e-4 D by 7e-6, i.e. 1e-9 / (h / D)); the
-  // stencil's is ~3e-7 at this step and its truncation ~(h / D)^4, so the bar is 1e-6 of
-  // sqrt(S_ii S_jj) / D per entry. (2) The tip block with the root held (axial EA/L, torsion
-  // GJ/L): elasticities in D and d against beam theory's 2 D^2 / (D^2 - d^2), 4 D^4 / (D^4 - d^4)
-  // and their d counterparts, within the element's error (the stiffnesses themselves are within
-  // 4e-4 at 2 mm; bar 3e-3).
+TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCentralDifferenceAndBeamTheory) {
+  // The 280 mm link body, tet10 2 mm, rigid faces. (1) dS/dD, dS/dd and dS/dL against the
+  // five-point central difference of the body morphed to D +- h, D +- 2h (likewise d, L),
+  // h = 5e-3 of the value. The condensed bending entries carry a rounding of ~1e-9 of
+  // themselves (measured: a two-point difference at h = 3e-5 D is off by 3e-5, at 1e-4 D by
+  // 7e-6, i.e. 1e-9 / (h / D)); the stencil's is ~3e-7 at this step and its truncation
+  // ~(h / D)^4, so the bar is 1e-6 of sqrt(S_ii S_jj) / p per entry. (2) The tip block with the
+  // root held (axial EA/L, torsion GJ/L): elasticities in D, d and L against beam theory's
+  // 2 D^2 / (D^2 - d^2), 4 D^4 / (D^4 - d^4), their d counterparts and -1, within the element's
+  // error (the stiffnesses themselves are within 4e-4 at 2 mm; bar 3e-3).
   mesh::LinkBody body;
   body.element_size_m = 2e-3;
-  const double dd = body.outer_diameter_m, di = body.inner_diameter_m;
+  const double dd = body.outer_diameter_m, di = body.inner_diameter_m, ll = body.length_m;
   const fem::Superelement s0 = mesh::condense_link_body(body);
-  const auto exact = link_body_section_derivatives(s0, dd, di);
-  const double h = 5e-3 * dd;
-  const auto five_point = [&](bool outer) {
+  const auto exact = link_body_shape_derivatives(s0, dd, di, mesh::FaceCoupling::rigid);
+  const auto five_point = [&](int which, double p) {
+    const double h = 5e-3 * p;
     const auto at = [&](double step) {
-      return morphed_body(body, outer ? dd + step : dd, outer ? di : di + step).stiffness;
+      return morphed_body(body, dd + (which == 0 ? step : 0.0), di + (which == 1 ? step : 0.0),
+                          ll + (which == 2 ? step : 0.0))
+          .stiffness;
     };
     return Eigen::MatrixXd((-at(2 * h) + 8.0 * at(h) - 8.0 * at(-h) + at(-2 * h)) / (12.0 * h));
   };
-  const Eigen::MatrixXd fd_outer = five_point(true), fd_inner = five_point(false);
+  const std::array<std::tuple<const Eigen::MatrixXd*, Eigen::MatrixXd, const char*, double>, 3> checks{
+      {{&exact.outer, five_point(0, dd), "D", dd},
+       {&exact.inner, five_point(1, di), "d", di},
+       {&exact.length, five_point(2, ll), "L", ll}}};
   double worst = 0.0;
-  for (const auto& [a, b, what] :
-       {std::tuple{&exact.outer, &fd_outer, "D"}, std::tuple{&exact.inner, &fd_inner, "d"}}) {
+  for (const auto& [a, b, what, p] : checks) {
     for (Eigen::Index i = 0; i < 12; ++i) {
       for (Eigen::Index j = 0; j < 12; ++j) {
-        const double scale = std::sqrt(s0.stiffness(i, i) * s0.stiffness(j, j)) / dd;
-        const double e = std::abs((*a)(i, j) - (*b)(i, j)) / scale;
+        const double scale = std::sqrt(s0.stiffness(i, i) * s0.stiffness(j, j)) / p;
+        const double e = std::abs((*a)(i, j) - b(i, j)) / scale;
         worst = std::max(worst, e);
-        EXPECT_LE(e, 1e-6) << "dS(" << i << ", " << j << ")/d" << what << ": " << (*a)(i, j) << " vs " << (*b)(i, j);
+        EXPECT_LE(e, 1e-6) << "dS(" << i << ", " << j << ")/d" << what << ": " << (*a)(i, j) << " vs " << b(i, j);
       }
     }
   }
@@ -131,22 +161,25 @@ TEST(FeSolidReducedSensitivity, TheTubesSectionDerivativeIsTheMorphedBodysCentra
   for (const auto& c : closed) {
     const double k = s0.stiffness(c.dof, c.dof);
     const double el_d = exact.outer(c.dof, c.dof) * dd / k, el_i = exact.inner(c.dof, c.dof) * di / k;
+    const double el_l = exact.length(c.dof, c.dof) * ll / k;
     EXPECT_NEAR(el_d, c.el_outer, 3e-3 * std::abs(c.el_outer)) << c.name;
     EXPECT_NEAR(el_i, c.el_inner, 3e-3 * std::abs(c.el_inner)) << c.name;
+    EXPECT_NEAR(el_l, -1.0, 3e-3) << c.name;
     std::cout << fmt::format(
         "[ figures  ] link body tet10 2 mm, {}: d ln k / d ln D = {:.5f} (beam theory {:.5f}), d ln k / d ln d = "
-        "{:.5f} ({:.5f})\n",
-        c.name, el_d, c.el_outer, el_i, c.el_inner);
+        "{:.5f} ({:.5f}), d ln k / d ln L = {:.5f} (-1)\n",
+        c.name, el_d, c.el_outer, el_i, c.el_inner, el_l);
   }
   std::cout << fmt::format(
-      "[ figures  ] link body: largest |adjoint - central| of dS/dD, dS/dd over sqrt(S_ii S_jj)/D = {:.2e}\n", worst);
+      "[ figures  ] link body: largest |adjoint - central| of dS/dD, dS/dd, dS/dL over sqrt(S_ii S_jj)/p = {:.2e}\n",
+      worst);
 }
 
 TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndTheRestIsMarked) {
   // The link solids are linear in E at fixed nu and the springs in Ksp, Krp and the drive:
-  // the four elasticities of every entry and eigenvalue sum to 1. The architecture moves and
-  // lengthens the links: not differentiated, NaN in the responses and flagged; so are D and d
-  // with distributing faces.
+  // the four elasticities of every entry and eigenvalue sum to 1. With rigid faces every input
+  // is differentiated; with distributing faces D and d are not: NaN in the responses and
+  // flagged.
   pipeline::use_superelement_folder("");
   const auto c = coarse_home(geometry::Configuration::I);
   const auto m = pipeline::case_sensitivity(c, casefile::resolve_state(c), kReduced).at(0);
@@ -175,7 +208,7 @@ TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndT
   EXPECT_GT(checked, 15);
   EXPECT_TRUE(solid_leg_differentiates(Input::link_outer_diameter, mesh::FaceCoupling::rigid));
   EXPECT_FALSE(solid_leg_differentiates(Input::link_outer_diameter, mesh::FaceCoupling::distributing));
-  EXPECT_FALSE(solid_leg_differentiates(Input::platform_side, mesh::FaceCoupling::rigid));
+  EXPECT_TRUE(solid_leg_differentiates(Input::platform_side, mesh::FaceCoupling::rigid));
   EXPECT_TRUE(solid_leg_differentiates(Input::poisson_ratio, mesh::FaceCoupling::distributing));
   // Distributing faces: D and d NaN and flagged.
   const auto cd = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
@@ -184,6 +217,7 @@ TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndT
   EXPECT_FALSE(md.differentiated[slot(Input::link_outer_diameter)]);
   EXPECT_TRUE(std::isnan(md.responses.at(0).derivative[slot(Input::link_inner_diameter)]));
   EXPECT_TRUE(std::isfinite(md.responses.at(0).derivative[slot(Input::youngs_modulus)]));
+  EXPECT_TRUE(std::isfinite(md.responses.at(0).derivative[slot(Input::link_length_prrs)]));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "sensitivity/fe_beam_geometric_derivative.hpp"
+#include "sensitivity/fe_leg_geometric_derivative.hpp"
 
 #include <fmt/format.h>
 
@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "fem/beam3d.hpp"
 #include "fem/constraints.hpp"
+#include "fem/element_loop.hpp"
 #include "fem/spring6.hpp"
 #include "sensitivity/detail/element_rows.hpp"
 
@@ -61,6 +62,19 @@ core::Matrix6 element_difference(const fem::Model& plus, const fem::Model& minus
       g.noalias() += ue.transpose() * dk * ue;
     }
   }
+  for (std::size_t e = 0; e < plus.superelements().size(); ++e) {
+    const fem::SuperelementInstance& sp = plus.superelements()[e];
+    const fem::SuperelementInstance& sm = minus.superelements()[e];
+    if (sp.body->stiffness != sm.body->stiffness || sp.nodes != sm.nodes) {
+      refuse(fmt::format("superelement {} differs in its body frame between the models at p -/+ h", sp.body->name));
+    }
+    const Eigen::MatrixXd dk = fem::superelement_global_stiffness(sp) - fem::superelement_global_stiffness(sm);
+    Eigen::MatrixXd ue(dk.rows(), u.cols());
+    Eigen::Index row = 0;
+    for (const fem::NodeId n : sp.nodes)
+      for (int c = 0; c < d.num_dofs(n); ++c) ue.row(row++) = u.row(d.dof(n, c));
+    g.noalias() += ue.transpose() * dk * ue;
+  }
   return g;
 }
 
@@ -82,9 +96,9 @@ Eigen::MatrixXd transformation_difference(const fem::ConstraintTransformation& p
 
 }  // namespace
 
-core::Matrix6 fe_beam_geometric_derivative(const fem::StaticAnalysis& analysis, const fem::StaticSolution& unit_loads,
-                                           const core::Matrix6& stiffness, double p,
-                                           const std::function<mesh::LegFeModel(double)>& model_at) {
+core::Matrix6 fe_leg_geometric_derivative(const fem::StaticAnalysis& analysis, const fem::StaticSolution& unit_loads,
+                                          const core::Matrix6& stiffness, double p,
+                                          const std::function<mesh::LegFeModel(double)>& model_at) {
   const fem::ConstraintTransformation& t = analysis.transformation();
   // The fields of the six unit twists at the reference node, U K_ref (and their constraint
   // forces R K_ref): dK_ref = -K dC K is summed from them directly, so each element's term is
@@ -102,7 +116,8 @@ core::Matrix6 fe_beam_geometric_derivative(const fem::StaticAnalysis& analysis, 
   for (const auto* x : {&tp, &tm}) {
     if (x->num_full() != t.num_full() || !x->same_structure(t) ||
         plus.model.beams().size() != minus.model.beams().size() ||
-        plus.model.springs().size() != minus.model.springs().size()) {
+        plus.model.springs().size() != minus.model.springs().size() ||
+        plus.model.superelements().size() != minus.model.superelements().size()) {
       refuse(fmt::format("a model at p -/+ h has {} DOFs or another constraint structure than at p ({} DOFs)",
                          x->num_full(), t.num_full()));
     }

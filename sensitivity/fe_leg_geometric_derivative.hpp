@@ -1,7 +1,9 @@
 #pragma once
-// The derivative of the FE beam leg's condensed stiffness with respect to the leg's architecture
+// The derivative of an FE leg's condensed stiffness with respect to the leg's architecture
 // (a, l1, l, L, b), by the adjoint of the condensation with the constraints' derivative
-// (docs/sensitivity.md, "FE beam model, the architecture").
+// (docs/sensitivity.md, "FE beam model, the architecture"): the beam leg, and the reduced solid
+// leg with its superelements moved and turned (the lengthening of their bodies is
+// fe_solid_derivatives.hpp's).
 //
 // A change of the architecture moves the nodes, so it changes the element matrices K and the
 // constraint elimination T (the rigid links' arms, the joints' frames along the link), but not
@@ -16,10 +18,10 @@
 // solutions are those already solved: no factorization and no solve. dK and dT are
 // semi-analytic: central differences, element matrix by element matrix and coefficient by
 // coefficient of T, between two models with the architecture at p -/+ h (`model_at`, built
-// without Gmsh on the same topology). Both are smooth in the node positions: the step
-// h = 1e-6 |p| leaves a truncation of order (h/p)^2 and a rounding of order eps |p|/h relative
-// to the derivative (checked against central differences of the whole model, rebuilt and
-// solved, in the tests).
+// without Gmsh on the same topology). A superelement of the two models must have the same
+// matrix in its body frame: its difference is that of its placement, R S R^T. Both are smooth in the node positions:
+// the step h = 1e-6 |p| leaves a truncation of order (h/p)^2 and a rounding of order eps |p|/h relative to the
+// derivative (checked against central differences of the whole model, rebuilt and solved, in the tests).
 #include <functional>
 
 #include "core/matrix6.hpp"
@@ -31,14 +33,14 @@ namespace pkm::sensitivity {
 /// The relative step of the semi-analytic differences.
 inline constexpr double kGeometricRelativeStep = 1e-6;
 
-/// dK_ref/dp (physical, about the reference node, frame O) of the beam leg solved by `analysis`
+/// dK_ref/dp (physical, about the reference node, frame O) of the leg solved by `analysis`
 /// (whose six unit-load solutions at the reference node are `unit_loads`, condensed to
 /// `stiffness`), for an architecture input of value `p`: `model_at(s)` is the leg with that
 /// input at p + s. Throws core::Error (internal) if a perturbed model does not share the
 /// topology or the constraint structure.
-[[nodiscard]] core::Matrix6 fe_beam_geometric_derivative(const fem::StaticAnalysis& analysis,
-                                                         const fem::StaticSolution& unit_loads,
-                                                         const core::Matrix6& stiffness, double p,
-                                                         const std::function<mesh::LegFeModel(double)>& model_at);
+[[nodiscard]] core::Matrix6 fe_leg_geometric_derivative(const fem::StaticAnalysis& analysis,
+                                                        const fem::StaticSolution& unit_loads,
+                                                        const core::Matrix6& stiffness, double p,
+                                                        const std::function<mesh::LegFeModel(double)>& model_at);
 
 }  // namespace pkm::sensitivity
