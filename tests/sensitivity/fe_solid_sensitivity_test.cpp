@@ -18,6 +18,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "mesh/link_body.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
 #include "sensitivity_fd.hpp"
@@ -173,6 +174,63 @@ TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCent
   std::cout << fmt::format(
       "[ figures  ] link body: largest |adjoint - central| of dS/dD, dS/dd, dS/dL over sqrt(S_ii S_jj)/p = {:.2e}\n",
       worst);
+}
+
+TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {
+  // Direct: the pseudo-loads -dK U (each superelement's R dS R^T on its boundary, dS the body's
+  // derivative in its frame) solved on the leg's factorization, K_r dU_r = T^T (-dK U), and
+  // dK_ref = -K_ref dC K_ref from the reference node's dU. Against the adjoint
+  // K_ref (U^T dK U) K_ref for E (dS = S/E, S linear in E at fixed nu), D and d (the bodies'
+  // shape derivatives) at both homes (4 mm tet10, rigid faces).
+  pipeline::use_superelement_folder("");
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto c = coarse_home(conf);
+    const auto state = casefile::resolve_state(c);
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+    const auto ev = pipeline::evaluate_fe(c, fe, state, analytic::StiffnessMatrix{});
+    const InputValues v = pipeline::case_inputs(c);
+    const auto adj =
+        fe_solid_reduced_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, v, mesh::FaceCoupling::rigid);
+    const fem::DofMap dofs(ev->leg.model);
+    const Eigen::MatrixXd& u = ev->unit_loads.displacements;
+    for (Input input : {Input::youngs_modulus, Input::link_outer_diameter, Input::link_inner_diameter}) {
+      Eigen::MatrixXd f = Eigen::MatrixXd::Zero(u.rows(), u.cols());
+      for (const fem::SuperelementInstance& inst : ev->leg.model.superelements()) {
+        Eigen::MatrixXd ds;
+        if (input == Input::youngs_modulus) {
+          ds = inst.body->stiffness / v.physical.youngs_modulus_pa;  // S is linear in E at fixed nu
+        } else {
+          const auto s = link_body_shape_derivatives(*inst.body, v.physical.link_outer_diameter_m,
+                                                     v.physical.link_inner_diameter_m, mesh::FaceCoupling::rigid);
+          ds = input == Input::link_outer_diameter ? s.outer : s.inner;
+        }
+        const Eigen::MatrixXd ub = fem::boundary_motion_in_body_frame(inst, dofs, u);
+        const Eigen::MatrixXd fb = fem::rotate_row_blocks(inst.rotation, Eigen::MatrixXd(-ds * ub));
+        Eigen::Index row = 0;
+        for (const fem::NodeId n : inst.nodes)
+          for (int k = 0; k < dofs.num_dofs(n); ++k) f.row(dofs.dof(n, k)) += fb.row(row++);
+      }
+      std::vector<fem::LoadCase> cases(6);
+      for (int j = 0; j < 6; ++j) {
+        for (fem::NodeId n = 0; n < static_cast<fem::NodeId>(ev->leg.model.nodes().size()); ++n) {
+          fem::Vector6 load = fem::Vector6::Zero();
+          for (int k = 0; k < dofs.num_dofs(n); ++k) load(k) = f(dofs.dof(n, k), j);
+          if (!load.isZero(0.0)) cases[static_cast<std::size_t>(j)].loads.push_back({n, load});
+        }
+      }
+      const auto du = ev->analysis->solve(cases);
+      core::Matrix6 dc;
+      for (int j = 0; j < 6; ++j) dc.col(j) = ev->analysis->displacement(du, ev->leg.reference_node, j);
+      const core::Matrix6 direct = -ev->condensation.stiffness * dc * ev->condensation.stiffness;
+      const core::Matrix6& a = adj.dk[static_cast<std::size_t>(index(input))];
+      const double err = (0.5 * (direct + direct.transpose()) - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
+      std::cout << fmt::format(
+          "[ figures  ] fe_solid_reduced, configuration {}, d/d{}: max |direct - adjoint| / max |adjoint| = {:.2e}\n",
+          geometry::to_string(conf), info(input).symbol, err);
+      EXPECT_LT(err, 1e-9) << info(input).symbol;
+    }
+  }
 }
 
 TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndTheRestIsMarked) {
