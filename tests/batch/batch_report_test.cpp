@@ -193,6 +193,63 @@ TEST(BatchReport, TheSensitivityMapsAreTheRecordsReduced) {
   EXPECT_EQ(checked, 2 * 6 * 9);
 }
 
+TEST(BatchReport, TheMonteCarloMapsAreTheRecordsReduced) {
+  // 3 x 3 grid, 200 samples per pose: the report's MC sd over the first-order sd, the MC mean's
+  // shift from K at the centres in first-order sds and the percentiles are the records'; the
+  // analytic models differentiate every input.
+  std::ifstream file(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string toml = text.str();
+  const std::string from = "grid = [37, 73]";
+  const auto at = toml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  toml.replace(at, from.size(), "grid = [3, 3]");
+  const auto c = casefile::parse_case(
+      toml, "monte_carlo_report_test.toml",
+      {"study.models=[\"analytic_paper\", \"analytic_consistent\"]", "study.monte_carlo_samples=200"});
+  const std::string dir = test::fresh_dir("report_monte_carlo");
+  (void)batch::run_batch(c, dir, {});
+  const auto records = test::read_records(dir);
+  ASSERT_EQ(records.size(), 9U);
+  batch::ReportInput in = test::report_input(dir);
+  const auto data = batch::report_data(in);
+  const auto& maps = data["sets"][0]["sensitivity"];
+  std::vector<std::string> keys;
+  for (const auto& p : in.study["poses"]) keys.push_back(p["key"]);
+  int checked = 0;
+  for (const std::string model : {"analytic_paper", "analytic_consistent"}) {
+    const auto& m = maps[model];
+    EXPECT_EQ(m["not_differentiated"], nlohmann::json::array()) << model;
+    const auto& mc = m["monte_carlo"];
+    EXPECT_EQ(mc["samples"], 200) << model;
+    EXPECT_EQ(mc["failed_samples"], 0) << model;
+    for (int d = 0; d < 6; ++d) {
+      const std::string name = fmt::format("K{0}{0}", d + 1);
+      for (std::size_t p = 0; p < keys.size(); ++p) {
+        const auto& s = records.at(keys[p])["models"][model]["sensitivity"];
+        const auto& r = s["monte_carlo"]["responses"][name];
+        const double fo = s["first_order_sd"][name].get<double>(), centre = s["first_order_centre"][name].get<double>();
+        const double sd = r["sd"].get<double>(), mean = r["mean"].get<double>();
+        if (fo > 0.0) {
+          EXPECT_NEAR(mc["sd_ratio"][d][p].get<double>(), sd / fo, 1e-14 * sd / fo) << model << name;
+          EXPECT_NEAR(mc["mean_shift"][d][p].get<double>(), (mean - centre) / fo, 1e-12 * std::abs(centre) / fo)
+              << model << name;
+        } else {  // an entry the spread does not move (K66: neither Ksp nor Krp)
+          EXPECT_TRUE(mc["sd_ratio"][d][p].is_null()) << model << name;
+          EXPECT_TRUE(mc["mean_shift"][d][p].is_null()) << model << name;
+        }
+        EXPECT_NEAR(mc["relative_sd"][d][p].get<double>(), sd / std::abs(centre), 1e-14 * sd / std::abs(centre))
+            << model << name;
+        EXPECT_EQ(mc["p025"][d][p].get<double>(), r["p025"].get<double>()) << model << name;
+        EXPECT_EQ(mc["p975"][d][p].get<double>(), r["p975"].get<double>()) << model << name;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 2 * 6 * 9);
+}
+
 TEST(BatchReport, ChosenPosesAreValidatedWithTheValue) {
   const auto c = casefile::parse_case(test::config1_with_study(kStudy), "report_test.toml");
   const std::string dir = test::fresh_dir("report_chosen");

@@ -114,9 +114,26 @@ TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferenti
         {"fe.element_size_mm=4", "study.models=[\"fe_solid_reduced\"]", "fe.face_coupling=\"" + faces + "\""});
     const auto poses = batch::study_poses(c);
     const batch::StudyPose& pose = poses[poses.size() / 3];
-    const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
+    const batch::PoseRecord evaluated = batch::StudyEvaluator(c).evaluate(pose);
+    const auto record = batch::to_json(evaluated);
     ASSERT_EQ(record["status"], "ok") << record.dump(1);
     const auto& block = record["models"]["fe_solid_reduced"]["sensitivity"];
+    // The report's maps name the inputs not differentiated and choose the dominant input among
+    // the others.
+    const auto maps = batch::sensitivity_map_data(nlohmann::json::array({{{"key", pose.key}}}), {{pose.key, evaluated}},
+                                                  {"fe_solid_reduced"});
+    const auto& m = maps["fe_solid_reduced"];
+    EXPECT_EQ(m["not_differentiated"],
+              faces == "distributing" ? nlohmann::json::array({"D", "d"}) : nlohmann::json::array())
+        << faces;
+    for (const auto& row : m["dominant"]) {
+      for (const auto& input : row) {
+        if (faces == "distributing" && input.is_number()) {
+          EXPECT_NE(input.get<int>(), index(Input::link_outer_diameter));
+          EXPECT_NE(input.get<int>(), index(Input::link_inner_diameter));
+        }
+      }
+    }
     const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
     const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true};
     const auto at_case = pipeline::case_sensitivity(c, state, reduced).at(0);

@@ -90,7 +90,7 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
-    states.push_back(analytic::testing::random_states(conf, 1, 23).at(0));
+    for (const auto& s : analytic::testing::random_states(conf, 20, 23)) states.push_back(s);
     std::vector<double> lengths;
     for (const auto& limb : states.front().limbs) lengths.push_back(limb.link_length_m);
     morph_perturbed_links(lengths);
@@ -106,8 +106,8 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
     pipeline::superelement_cache().set_link_builder({});
     std::cout << fmt::format(
         "[ figures  ] fe_solid_reduced, configuration {}: largest |adjoint - central| / |adjoint| = {:.2e} "
-        "(physical inputs), {:.2e} (architecture) where the difference resolves the derivative to 1e-7 (home and one "
-        "random pose)\n",
+        "(physical inputs), {:.2e} (architecture) where the difference resolves the derivative to 1e-7 (home and 20 "
+        "random poses)\n",
         geometry::to_string(conf), worst.physical, worst.geometric);
   }
 }
