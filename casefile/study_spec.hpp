@@ -41,7 +41,7 @@ enum class StudyModel {
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
 /// Whether a model records its sensitivity when the study asks for it ([study] sensitivity):
 /// the analytic models, the FE beam leg and the reduced solid leg (the models with exact
-/// derivatives; the reduced solid leg's for the physical inputs but D and d).
+/// derivatives; the reduced solid leg's for every input but, with distributing faces, D and d).
 [[nodiscard]] bool records_sensitivity(StudyModel m) noexcept;
 [[nodiscard]] std::vector<std::string> study_model_names();
 

@@ -33,9 +33,10 @@ class SuperelementCache {
   /// A link body built by other means than meshing it (a check that morphs a body's mesh onto
   /// another length): returns the superelement, or nothing to let the cache build it as usual.
   using LinkBuilder = std::function<std::optional<fem::Superelement>(const LinkBody& body)>;
-  /// Consults `builder` (empty: none) for every link body not in memory from now on. What it
-  /// builds is kept in memory only, apart from the bodies the cache builds, and forgotten at the
-  /// next call of this function.
+  /// Consults `builder` (empty: none) for every link body asked for from now on, unless the
+  /// builder already built it; when it returns nothing the cache serves the body as usual (from
+  /// memory, the folder or Gmsh). What it builds is kept in memory only, apart from the bodies the
+  /// cache builds, and forgotten at the next call of this function.
   void set_link_builder(LinkBuilder builder);
   /// The joint's superelement (mesh/joint_superelement.hpp); throws as link() does.
   [[nodiscard]] std::shared_ptr<const fem::Superelement> joint(const JointBody& body);

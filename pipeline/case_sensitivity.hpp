@@ -17,8 +17,8 @@ struct SensitivityModels {
   bool consistent = true;
   bool fe_beam = true;  ///< the case's [fe] beam options (theory, elements), whatever its discretisation
   sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates;
-  /// The reduced solid leg (links as superelements): the physical inputs but the tube's
-  /// diameters, by the adjoint on the recovered solid fields (sensitivity/fe_solid_derivatives.hpp).
+  /// The reduced solid leg (links as superelements): every input (D and d with rigid faces), by
+  /// the adjoint on the recovered solid fields (sensitivity/fe_solid_derivatives.hpp).
   bool fe_solid_reduced = false;
 };
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/error.hpp"
 #include "mesh/leg_reduced_model.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/fe_architecture_derivatives.hpp"
@@ -40,6 +41,11 @@ FeLegDerivatives fe_solid_reduced_case_derivatives(const casefile::CaseFile& c, 
   auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs, faces);
   const mesh::LegFeProperties props = leg_properties(c, fe);
   const auto& bodies = ev.leg.model.superelements();
+  if (bodies.size() != ev.leg.limbs.size()) {
+    throw core::Error(core::ErrorKind::internal,
+                      fmt::format("FE sensitivity: a reduced solid leg of {} superelements for {} limbs", bodies.size(),
+                                  ev.leg.limbs.size()));
+  }
   differentiate_architecture(
       inputs, state, convention.reference, hold,
       [&](const ArchitectureChange& change) {
@@ -82,7 +88,8 @@ std::string fe_solid_reduced_method(mesh::FaceCoupling faces) {
           : "",
       skipped.empty()
           ? std::string()
-          : fmt::format("; not differentiated (the distributing faces' weights move with the section): {}", skipped));
+          : fmt::format("; not differentiated (the distributing faces' lever arms change with the section): {}",
+                        skipped));
 }
 
 }  // namespace pkm::pipeline

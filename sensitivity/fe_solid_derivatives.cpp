@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <map>
 #include <memory>
@@ -100,6 +101,13 @@ LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, c
   if (std::abs(r_max - ro) > 1e-6 * ro) {
     not_a_link_body(body, fmt::format("reaches r = {} m, not the inputs' outer radius {} m", r_max, ro));
   }
+  // And its bore is the inputs': nodes lie on r = ri (the vertices of the bore's faces).
+  if (ri > 0.0) {
+    bool on_bore = false;
+    for (const fem::Node& n : b.model.nodes())
+      on_bore = on_bore || (n.num_dofs == 3 && std::abs(n.position.tail<2>().norm() - ri) <= 1e-6 * ri);
+    if (!on_bore) not_a_link_body(body, fmt::format("has no node on the inputs' inner radius {} m", ri));
+  }
   const std::size_t nodes = b.model.nodes().size();
   std::vector<fem::Vec3> v_outer(nodes, fem::Vec3::Zero()), v_inner = v_outer, v_length = v_outer;
   for (std::size_t n = 0; n < nodes; ++n) {
@@ -138,25 +146,46 @@ BodyDerivatives condensed_body_derivatives(const fem::Superelement& body, double
   return {d.youngs, d.poisson, body_shape_derivatives(body, b, outer_diameter_m, inner_diameter_m, faces), faces};
 }
 
-// Once per body: a batch's poses share the superelements of the store. The first pose
-// condenses under the lock (about a second per body), so that threads that reach the same body
-// at once condense it once.
+// Once per body: a batch's poses share the superelements of the store. The first pose to reach
+// a body condenses its derivatives (about a second); threads that reach the same body meanwhile
+// wait for that result, threads at other bodies condense theirs at the same time. An entry is
+// reused only for the same tube and couplings.
 std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<const fem::Superelement>& body,
                                                         double outer_diameter_m, double inner_diameter_m,
                                                         mesh::FaceCoupling faces) {
+  struct Entry {
+    std::weak_ptr<const fem::Superelement> body;
+    double outer_diameter_m, inner_diameter_m;
+    mesh::FaceCoupling faces;
+    std::shared_future<std::shared_ptr<const BodyDerivatives>> value;
+  };
   static std::mutex mutex;
-  static std::map<const fem::Superelement*,
-                  std::pair<std::weak_ptr<const fem::Superelement>, std::shared_ptr<const BodyDerivatives>>>
-      cache;
-  const std::lock_guard lock(mutex);
-  const auto it = cache.find(body.get());
-  if (it != cache.end() && it->second.first.lock() == body && it->second.second->faces == faces)
-    return it->second.second;
-  auto d = std::make_shared<const BodyDerivatives>(
-      condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, faces));
-  std::erase_if(cache, [](const auto& entry) { return entry.second.first.expired(); });
-  cache[body.get()] = {body, d};
-  return d;
+  static std::map<const fem::Superelement*, Entry> cache;
+  std::promise<std::shared_ptr<const BodyDerivatives>> promise;
+  std::shared_future<std::shared_ptr<const BodyDerivatives>> known;
+  {
+    const std::lock_guard lock(mutex);
+    const auto it = cache.find(body.get());
+    if (it != cache.end() && it->second.body.lock() == body && it->second.outer_diameter_m == outer_diameter_m &&
+        it->second.inner_diameter_m == inner_diameter_m && it->second.faces == faces) {
+      known = it->second.value;
+    } else {
+      std::erase_if(cache, [](const auto& entry) { return entry.second.body.expired(); });
+      cache[body.get()] = {body, outer_diameter_m, inner_diameter_m, faces, promise.get_future().share()};
+    }
+  }
+  if (known.valid()) return known.get();  // a failed condensation rethrows here, as where it ran
+  try {
+    auto d = std::make_shared<const BodyDerivatives>(
+        condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, faces));
+    promise.set_value(d);
+    return d;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    const std::lock_guard lock(mutex);
+    cache.erase(body.get());  // a later call tries again
+    throw;
+  }
 }
 
 void check_material(const fem::Superelement& body, const InputValues& inputs) {

@@ -19,8 +19,8 @@
 //     springs and the constraints, by fe_leg_geometric_derivative.hpp, and the bodies
 //     lengthened, by fe_solid_reduced_length_derivative (the axial map x' = x L'/L);
 //   - A and Iz (printed, not used by an FE leg): exactly zero.
-// Not differentiated (NaN): D and d with distributing faces (whose RBE3 weights move with the
-// face nodes as the section changes).
+// Not differentiated (NaN): D and d with distributing faces (the RBE3 coupling's lever arms
+// about the face's centroid, and its polar tensor, change with the section: not implemented).
 //
 // The shape derivatives. The map r' = ri' + xi (ro' - ri'), xi = (r - ri)/(ro - ri), angle and x
 // kept, carries the mesh of the tube (ri, ro) onto one of (ri', ro'): the nodes on a circle stay

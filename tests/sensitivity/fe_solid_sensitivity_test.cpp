@@ -57,43 +57,57 @@ fem::Superelement morphed_body(const mesh::LinkBody& body, double outer, double 
   return fem::condense_to_superelement(m.model, boundary, "morphed link body");
 }
 
-// The process's superelement store builds a link body whose length is within 1 % of one of
-// `lengths` (but not equal) by morphing that body's mesh, so that the leg rebuilt at a
-// perturbed link length keeps its tubes' topology.
-void morph_perturbed_links(const std::vector<double>& lengths) {
-  pipeline::superelement_cache().set_link_builder(
-      [lengths](const mesh::LinkBody& body) -> std::optional<fem::Superelement> {
-        for (const double l : lengths) {
-          if (body.length_m == l || std::abs(body.length_m - l) > 0.01 * l) continue;
-          mesh::LinkBody base = body;
-          base.length_m = l;
-          return morphed_body(base, base.outer_diameter_m, base.inner_diameter_m, body.length_m);
-        }
-        return std::nullopt;
-      });
-}
+// While it lives, the process's superelement store builds a link body that differs from one of
+// `bases` (bodies of the case) by less than 1 % in its length or its tube's diameters, and in
+// nothing else, by morphing that body's mesh: the leg rebuilt at a perturbed link length or
+// section keeps its tubes' topology.
+class MorphedLinks {
+ public:
+  explicit MorphedLinks(std::vector<mesh::LinkBody> bases) {
+    pipeline::superelement_cache().set_link_builder(
+        [bases = std::move(bases)](const mesh::LinkBody& body) -> std::optional<fem::Superelement> {
+          const auto near = [](double x, double y) { return std::abs(x - y) <= 0.01 * y; };
+          for (const mesh::LinkBody& base : bases) {
+            if (!near(body.length_m, base.length_m) || !near(body.outer_diameter_m, base.outer_diameter_m) ||
+                !near(body.inner_diameter_m, base.inner_diameter_m))
+              continue;
+            mesh::LinkBody b = body;  // the body's material, mesh options and coupling
+            b.length_m = base.length_m;
+            b.outer_diameter_m = base.outer_diameter_m;
+            b.inner_diameter_m = base.inner_diameter_m;
+            if (mesh::identity(b) == mesh::identity(body)) return std::nullopt;  // the base itself
+            return morphed_body(b, body.outer_diameter_m, body.inner_diameter_m, body.length_m);
+          }
+          return std::nullopt;
+        });
+  }
+  ~MorphedLinks() { pipeline::superelement_cache().set_link_builder({}); }
+  MorphedLinks(const MorphedLinks&) = delete;
+  MorphedLinks& operator=(const MorphedLinks&) = delete;
+};
 
 TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRebuiltLeg) {
   // The bar of the FE beam leg: 1e-6 of the derivative plus the difference's rounding
-  // u cond(K) ||K|| / h. E, nu, Ksp, Krp, the drive, the architecture (the link lengths on the
-  // bodies' meshes stretched: morph_perturbed_links); A and Iz (not used: exactly zero both
-  // ways). D and d: the leg rebuilt with a new section would mesh its tubes anew (another
-  // topology); they are checked on the morphed body below.
+  // u cond(K) ||K|| / h. Every input: E, nu, Ksp, Krp, the drive, D and d and the architecture
+  // (the leg rebuilt on the bodies' meshes morphed to the perturbed section or link length:
+  // MorphedLinks); A and Iz (not used: exactly zero both ways).
   pipeline::use_superelement_folder("");
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
-  tol.compared = [](Input i) {
-    return solid_leg_differentiates(i, mesh::FaceCoupling::rigid) && i != Input::link_outer_diameter &&
-           i != Input::link_inner_diameter;
-  };
+  tol.compared = [](Input i) { return solid_leg_differentiates(i, mesh::FaceCoupling::rigid); };
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
     for (const auto& s : analytic::testing::random_states(conf, 20, 23)) states.push_back(s);
-    std::vector<double> lengths;
-    for (const auto& limb : states.front().limbs) lengths.push_back(limb.link_length_m);
-    morph_perturbed_links(lengths);
+    std::vector<mesh::LinkBody> bases;
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+    for (const auto& limb : states.front().limbs) {
+      bases.push_back(mesh::link_body(limb.link_length_m, pipeline::leg_properties(c, fe),
+                                      pipeline::solid_options(fe, fem::Vec3::Zero())));
+    }
+    const MorphedLinks morphed(bases);
     const InputValues v = pipeline::case_inputs(c);
     testing::Worst worst;
     for (std::size_t i = 0; i < states.size(); ++i) {
@@ -103,7 +117,6 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
           [&](const InputValues& x) { return reduced_responses(pipeline::case_with_inputs(c, x), states[i]); },
           fmt::format("fe_solid_reduced, configuration {}, pose {}", geometry::to_string(conf), i), tol));
     }
-    pipeline::superelement_cache().set_link_builder({});
     std::cout << fmt::format(
         "[ figures  ] fe_solid_reduced, configuration {}: largest |adjoint - central| / |adjoint| = {:.2e} "
         "(physical inputs), {:.2e} (architecture) where the difference resolves the derivative to 1e-7 (home and 20 "
@@ -174,6 +187,28 @@ TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCent
   std::cout << fmt::format(
       "[ figures  ] link body: largest |adjoint - central| of dS/dD, dS/dd, dS/dL over sqrt(S_ii S_jj)/p = {:.2e}\n",
       worst);
+  // Distributing faces (3 mm): dS/dL has no coupling term either (the RBE3 lever arms do not
+  // change as the face translates with its reference); D and d are NaN.
+  mesh::LinkBody spread = body;
+  spread.coupling = mesh::FaceCoupling::distributing;
+  spread.element_size_m = 3e-3;
+  const fem::Superelement s1 = mesh::condense_link_body(spread);
+  const auto exact1 = link_body_shape_derivatives(s1, dd, di, mesh::FaceCoupling::distributing);
+  EXPECT_TRUE(exact1.outer.array().isNaN().all());
+  EXPECT_TRUE(exact1.inner.array().isNaN().all());
+  const double hl = 5e-3 * ll;
+  const auto at = [&](double step) { return morphed_body(spread, dd, di, ll + step).stiffness; };
+  const Eigen::MatrixXd fd_length = (-at(2 * hl) + 8.0 * at(hl) - 8.0 * at(-hl) + at(-2 * hl)) / (12.0 * hl);
+  double worst_distributing = 0.0;
+  for (Eigen::Index i = 0; i < 12; ++i) {
+    for (Eigen::Index j = 0; j < 12; ++j) {
+      const double scale = std::sqrt(s1.stiffness(i, i) * s1.stiffness(j, j)) / ll;
+      const double e = std::abs(exact1.length(i, j) - fd_length(i, j)) / scale;
+      worst_distributing = std::max(worst_distributing, e);
+      EXPECT_LE(e, 1e-6) << "distributing dS(" << i << ", " << j << ")/dL";
+    }
+  }
+  std::cout << fmt::format("[ figures  ] link body, distributing faces (3 mm): dS/dL to {:.2e}\n", worst_distributing);
 }
 
 TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {
