@@ -1,6 +1,5 @@
 #include "pipeline/fe_architecture_derivatives.hpp"
 
-#include "analytic/jacobians.hpp"
 #include "core/assert.hpp"
 #include "geometry/inverse_kinematics.hpp"
 

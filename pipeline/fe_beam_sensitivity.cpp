@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "analytic/jacobians.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/fe_architecture_derivatives.hpp"
 #include "sensitivity/fe_beam_derivatives.hpp"

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "analytic/jacobians.hpp"
 #include "core/error.hpp"
 #include "mesh/leg_reduced_model.hpp"
 #include "pipeline/case_sensitivity.hpp"

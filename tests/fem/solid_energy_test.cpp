@@ -38,6 +38,15 @@ Eigen::MatrixXd energy_product(const Model& solids, const IsotropicMaterial& mat
   return out;
 }
 
+// Four random displacement fields (1 mm scale) on the DOFs of `dofs`.
+Eigen::MatrixXd random_fields(const DofMap& dofs, std::mt19937& gen) {
+  std::normal_distribution<double> n01;
+  Eigen::MatrixXd u(dofs.size(), 4);
+  for (Eigen::Index i = 0; i < u.rows(); ++i)
+    for (Eigen::Index j = 0; j < u.cols(); ++j) u(i, j) = 1e-3 * n01(gen);
+  return u;
+}
+
 TEST(SolidEnergy, MaterialDerivativesEqualCentralDifferencesOfTheAssembledEnergy) {
   // E enters K linearly: the central difference is exact but for rounding (bar 1e-10 of the
   // largest entry). nu enters through lambda ~ 1/(1 - 2 nu): truncation (h/nu)^2 / 6 ~ 2e-8 of
@@ -46,10 +55,7 @@ TEST(SolidEnergy, MaterialDerivativesEqualCentralDifferencesOfTheAssembledEnergy
     const test::PatchMesh pm = test::patch_mesh(type);
     const DofMap dofs(pm.model);
     std::mt19937 gen(7);
-    std::normal_distribution<double> n01;
-    Eigen::MatrixXd u(dofs.size(), 4);
-    for (Eigen::Index i = 0; i < u.rows(); ++i)
-      for (Eigen::Index j = 0; j < u.cols(); ++j) u(i, j) = 1e-3 * n01(gen);
+    const Eigen::MatrixXd u = random_fields(dofs, gen);
     const IsotropicMaterial base = pm.model.solid_materials().at(0);
     const auto exact = solid_material_derivatives(pm.model, dofs, u);
     const auto central = [&](bool young, double relative) {
@@ -71,17 +77,16 @@ TEST(SolidEnergy, MaterialDerivativesEqualCentralDifferencesOfTheAssembledEnergy
 }
 
 TEST(SolidEnergy, ShapeDerivativeEqualsCentralDifferencesOfTheEnergyOnMovedNodes) {
-  // A random velocity (every node its own direction, 5 % of the patch's size): the
-  // energy is a rational function of the node positions, so the central difference at step h
-  // has truncation ~ (h |V| / element size)^2 ~ 1e-8 at h = 1e-4 (bar 1e-6 of the largest entry).
+  // A random velocity (every node its own direction, 5 % of the patch's size): the energy is a
+  // rational function of the node positions, so the central difference at step h = 1e-4 has a
+  // truncation of order h^2 (the bar, 1e-6 of the largest entry, leaves room for a hundredfold
+  // larger constant; a missing term of the derivative is of the order of the derivative).
   for (SolidType type : {SolidType::Tet4, SolidType::Tet10, SolidType::Hex8, SolidType::Hex20}) {
     const test::PatchMesh pm = test::patch_mesh(type);
     const DofMap dofs(pm.model);
     std::mt19937 gen(11);
+    const Eigen::MatrixXd u = random_fields(dofs, gen);
     std::normal_distribution<double> n01;
-    Eigen::MatrixXd u(dofs.size(), 4);
-    for (Eigen::Index i = 0; i < u.rows(); ++i)
-      for (Eigen::Index j = 0; j < u.cols(); ++j) u(i, j) = 1e-3 * n01(gen);
     double size = 0.0;
     for (const Node& n : pm.model.nodes()) size = std::max(size, n.position.norm());
     std::vector<Vec3> v(pm.model.nodes().size());

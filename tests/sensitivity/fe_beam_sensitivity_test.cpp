@@ -9,6 +9,7 @@
 
 #include "../analytic/random_poses.hpp"
 #include "casefile/case_file.hpp"
+#include "direct_differentiation.hpp"
 #include "fem/beam3d.hpp"
 #include "fem/spring6.hpp"
 #include "geometry/forward_kinematics.hpp"
@@ -181,23 +182,11 @@ TEST(FeBeamSensitivity, AdjointEqualsDirectDifferentiation) {
     const auto ev = pipeline::evaluate_fe(c, fe, state, analytic::StiffnessMatrix{});
     const InputValues v = pipeline::case_inputs(c);
     const auto adj = fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, v);
-    const fem::DofMap dofs(ev->leg.model);
     for (Input input : {Input::youngs_modulus, Input::s_joint_stiffness}) {
       const Eigen::MatrixXd f = pseudo_loads(ev->leg, ev->unit_loads.displacements, input, value(v, input));
-      std::vector<fem::LoadCase> cases(6);
-      for (int j = 0; j < 6; ++j) {
-        for (fem::NodeId n = 0; n < static_cast<fem::NodeId>(ev->leg.model.nodes().size()); ++n) {
-          fem::Vector6 load = fem::Vector6::Zero();
-          for (int k = 0; k < dofs.num_dofs(n); ++k) load(k) = f(dofs.dof(n, k), j);
-          if (!load.isZero(0.0)) cases[static_cast<std::size_t>(j)].loads.push_back({n, load});
-        }
-      }
-      const auto du = ev->analysis->solve(cases);  // direct: K_r dU_r = T^T (-dK U)
-      core::Matrix6 dc;
-      for (int j = 0; j < 6; ++j) dc.col(j) = ev->analysis->displacement(du, ev->leg.reference_node, j);
-      const core::Matrix6 direct = -ev->condensation.stiffness * dc * ev->condensation.stiffness;
+      const core::Matrix6 direct = testing::direct_stiffness_derivative(*ev, f);  // K_r dU_r = T^T (-dK U)
       const core::Matrix6& a = adj.dk[static_cast<std::size_t>(index(input))];
-      const double err = (0.5 * (direct + direct.transpose()) - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
+      const double err = (direct - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
       std::cout << fmt::format(
           "[ figures  ] configuration {}, d/d{}: max |direct - adjoint| / max |adjoint| = {:.2e}\n",
           geometry::to_string(conf), info(input).symbol, err);

@@ -14,6 +14,7 @@
 #include "../analytic/random_poses.hpp"
 #include "analytic/physical_parameters.hpp"
 #include "casefile/case_file.hpp"
+#include "direct_differentiation.hpp"
 #include "fem/superelement.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "mesh/link_body.hpp"
@@ -246,20 +247,9 @@ TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {
         for (const fem::NodeId n : inst.nodes)
           for (int k = 0; k < dofs.num_dofs(n); ++k) f.row(dofs.dof(n, k)) += fb.row(row++);
       }
-      std::vector<fem::LoadCase> cases(6);
-      for (int j = 0; j < 6; ++j) {
-        for (fem::NodeId n = 0; n < static_cast<fem::NodeId>(ev->leg.model.nodes().size()); ++n) {
-          fem::Vector6 load = fem::Vector6::Zero();
-          for (int k = 0; k < dofs.num_dofs(n); ++k) load(k) = f(dofs.dof(n, k), j);
-          if (!load.isZero(0.0)) cases[static_cast<std::size_t>(j)].loads.push_back({n, load});
-        }
-      }
-      const auto du = ev->analysis->solve(cases);
-      core::Matrix6 dc;
-      for (int j = 0; j < 6; ++j) dc.col(j) = ev->analysis->displacement(du, ev->leg.reference_node, j);
-      const core::Matrix6 direct = -ev->condensation.stiffness * dc * ev->condensation.stiffness;
+      const core::Matrix6 direct = testing::direct_stiffness_derivative(*ev, f);
       const core::Matrix6& a = adj.dk[static_cast<std::size_t>(index(input))];
-      const double err = (0.5 * (direct + direct.transpose()) - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
+      const double err = (direct - a).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
       std::cout << fmt::format(
           "[ figures  ] fe_solid_reduced, configuration {}, d/d{}: max |direct - adjoint| / max |adjoint| = {:.2e}\n",
           geometry::to_string(conf), info(input).symbol, err);
