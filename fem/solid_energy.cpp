@@ -2,12 +2,21 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <cstdint>
+
 #include "fem/element_loop.hpp"
 #include "fem/solid_kernel.hpp"
 
 namespace pkm::fem {
 
 namespace {
+
+// Lame's lambda = E nu / ((1 + nu) (1 - 2 nu)) (mu is IsotropicMaterial::shear_modulus_pa).
+double lame_lambda(const IsotropicMaterial& mat) {
+  const double nu = mat.poisson_ratio;
+  return mat.youngs_modulus_pa * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+}
 
 // One element's contribution: at each quadrature point the displacement gradients of the n
 // fields, their divergences and symmetric parts, weighted by w det J and the material's
@@ -18,7 +27,7 @@ void add_element(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u, c
   constexpr int n = E::num_nodes;
   const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
   const double young = mat.youngs_modulus_pa, nu = mat.poisson_ratio;
-  const double lambda = young * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  const double lambda = lame_lambda(mat);
   const double mu = mat.shear_modulus_pa();
   const double dlambda_dnu =
       young * (1.0 + 2.0 * nu * nu) / ((1.0 + nu) * (1.0 + nu) * (1.0 - 2.0 * nu) * (1.0 - 2.0 * nu));
@@ -83,8 +92,7 @@ void add_shape_element(const Model& m, const DofMap& dofs, const Eigen::MatrixXd
                        const SolidElement& e, Eigen::MatrixXd& out) {
   constexpr int n = E::num_nodes;
   const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
-  const double nu = mat.poisson_ratio;
-  const double lambda = mat.youngs_modulus_pa * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  const double lambda = lame_lambda(mat);
   const double mu = mat.shear_modulus_pa();
   SolidCoords<n> x, v;
   for (int a = 0; a < n; ++a) {
@@ -148,18 +156,19 @@ Eigen::MatrixXd solid_shape_derivative(const Model& m, const DofMap& dofs, const
 }
 
 Eigen::MatrixXd solid_nodal_forces(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u) {
-  Model solids;  // the solids alone: the element loop visits every element kind
-  for (const Node& n : m.nodes()) (void)solids.add_node(n.position, n.num_dofs);
-  for (const IsotropicMaterial& mat : m.solid_materials()) (void)solids.add_solid_material(mat);
-  for (const SolidElement& e : m.solids())
-    (void)solids.add_solid(e.type, e.material,
-                           std::span<const NodeId>(e.nodes.data(), static_cast<std::size_t>(num_nodes(e.type))));
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(u.rows(), u.cols());
-  for_each_element<true>(solids, dofs, [&](const auto& d, const auto* k) {
-    Eigen::MatrixXd ue(static_cast<Eigen::Index>(d.size()), u.cols());
-    for (std::size_t i = 0; i < d.size(); ++i) ue.row(static_cast<Eigen::Index>(i)) = u.row(d[i]);
-    const Eigen::MatrixXd fe = (*k) * ue;
-    for (std::size_t i = 0; i < d.size(); ++i) out.row(d[i]) += fe.row(static_cast<Eigen::Index>(i));
+  for_each_solid(m, [&]<class E>(const SolidElement& e) {
+    constexpr int n = E::num_nodes;
+    const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
+    SolidMatrix<n> k;
+    solid_stiffness<E>(solid_coordinates<E>(m, e), lame_lambda(mat), mat.shear_modulus_pa(), k);
+    std::array<std::int64_t, 3 * n> d{};
+    for (int a = 0; a < n; ++a)
+      for (int c = 0; c < 3; ++c) d[static_cast<std::size_t>(3 * a + c)] = dofs.dof(e.nodes[a], c);
+    Eigen::MatrixXd ue(3 * n, u.cols());
+    for (int i = 0; i < 3 * n; ++i) ue.row(i) = u.row(d[static_cast<std::size_t>(i)]);
+    const Eigen::MatrixXd fe = k * ue;
+    for (int i = 0; i < 3 * n; ++i) out.row(d[static_cast<std::size_t>(i)]) += fe.row(i);
   });
   return out;
 }

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <memory>
-#include <vector>
 
 #include "analytic/jacobians.hpp"
 #include "core/error.hpp"
@@ -19,8 +18,8 @@ namespace {
 
 // The evaluated leg's body for a limb as the moved leg places it: the same matrix in its body
 // frame, its far end where the link's new length puts it. The rest of the change of S with the
-// length is fe_solid_reduced_length_derivative's, so the difference of two such placements is
-// that of the placement alone. Only what placing and assembling need is kept.
+// length is the lengthening term's (sensitivity::FeSolidReducedDerivatives), so the difference of two such placements
+// is that of the placement alone. Only what placing and assembling need is kept.
 std::shared_ptr<const fem::Superelement> placed_as(const fem::Superelement& body, double length_m) {
   auto s = std::make_shared<fem::Superelement>();
   s->name = body.name;
@@ -42,7 +41,7 @@ FeLegDerivatives fe_solid_reduced_case_derivatives(const casefile::CaseFile& c, 
   auto d = sensitivity::fe_solid_reduced_stiffness_derivatives(ev.leg, ev.unit_loads, ev.condensation, inputs, faces);
   const mesh::LegFeProperties props = leg_properties(c, fe);
   const auto& bodies = ev.leg.model.superelements();
-  if (bodies.size() != ev.leg.limbs.size()) {
+  if (bodies.size() != ev.leg.limbs.size() || d.lengthening.size() != bodies.size()) {
     throw core::Error(core::ErrorKind::internal,
                       fmt::format("FE sensitivity: a reduced solid leg of {} superelements for {} limbs", bodies.size(),
                                   ev.leg.limbs.size()));
@@ -60,12 +59,10 @@ FeLegDerivatives fe_solid_reduced_case_derivatives(const casefile::CaseFile& c, 
                                                  return placed_as(*bodies.at(limb).body, body.length_m);
                                                });
         };
-        std::vector<double> dlength;
-        for (const auto& limb : change.tangent.limbs) dlength.push_back(limb.link_length_m);
-        return core::Matrix6(sensitivity::fe_leg_geometric_derivative(*ev.analysis, ev.unit_loads,
-                                                                      ev.condensation.stiffness, change.p, model_at) +
-                             sensitivity::fe_solid_reduced_length_derivative(ev.leg, ev.unit_loads, ev.condensation,
-                                                                             inputs, faces, dlength));
+        core::Matrix6 dk = sensitivity::fe_leg_geometric_derivative(*ev.analysis, ev.unit_loads,
+                                                                    ev.condensation.stiffness, change.p, model_at);
+        for (std::size_t i = 0; i < bodies.size(); ++i) dk += change.tangent.limbs[i].link_length_m * d.lengthening[i];
+        return dk;
       },
       d.dk);
   return in_case_convention(c, ev.stiffness, d.dk, convention);

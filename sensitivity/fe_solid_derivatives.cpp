@@ -227,39 +227,18 @@ LinkBodyShapeDerivatives link_body_shape_derivatives(const fem::Superelement& bo
   return body_shape_derivatives(body, body_fields(body), outer_diameter_m, inner_diameter_m, faces);
 }
 
-core::Matrix6 fe_solid_reduced_length_derivative(const mesh::LegFeModel& leg, const fem::StaticSolution& unit_loads,
-                                                 const fem::Condensation& condensed, const InputValues& inputs,
-                                                 mesh::FaceCoupling faces, std::span<const double> dlength) {
-  require_superelement_leg(leg);
-  const auto& instances = leg.model.superelements();
-  if (dlength.size() != instances.size()) {
-    throw core::Error(core::ErrorKind::internal, fmt::format("FE sensitivity: {} length rates for {} superelements",
-                                                             dlength.size(), instances.size()));
-  }
-  const fem::DofMap dofs(leg.model);
-  core::Matrix6 g = core::Matrix6::Zero();
-  for (std::size_t i = 0; i < instances.size(); ++i) {
-    if (dlength[i] == 0.0) continue;
-    check_material(*instances[i].body, inputs);
-    const Eigen::MatrixXd ub = fem::boundary_motion_in_body_frame(instances[i], dofs, unit_loads.displacements);
-    const auto d = body_derivatives(instances[i].body, inputs.physical.link_outer_diameter_m,
-                                    inputs.physical.link_inner_diameter_m, faces);
-    g += dlength[i] * (ub.transpose() * d->shape.length * ub);
-  }
-  const core::Matrix6 gs = 0.5 * (g + g.transpose());
-  return condensed.stiffness * gs * condensed.stiffness;
-}
-
-FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
-                                                              const fem::StaticSolution& unit_loads,
-                                                              const fem::Condensation& condensed,
-                                                              const InputValues& inputs, mesh::FaceCoupling faces) {
+FeSolidReducedDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
+                                                                 const fem::StaticSolution& unit_loads,
+                                                                 const fem::Condensation& condensed,
+                                                                 const InputValues& inputs, mesh::FaceCoupling faces) {
   require_superelement_leg(leg);
   const fem::DofMap dofs(leg.model);
   std::array<core::Matrix6, kInputCount> g;  // U^T dK/dp U
   for (auto& x : g) x.setZero();
   detail::add_spring_terms(leg, dofs, unit_loads.displacements, inputs.physical, g);
   const Eigen::MatrixXd& u = unit_loads.displacements;
+  FeSolidReducedDerivatives out;
+  out.k = condensed.stiffness;
   // Superelement links: U_b^T dS U_b, the body's dS condensed once, U_b turned into its frame.
   for (const fem::SuperelementInstance& inst : leg.model.superelements()) {
     check_material(*inst.body, inputs);
@@ -272,10 +251,10 @@ FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeM
       g[slot(Input::link_outer_diameter)] += ub_body.transpose() * d->shape.outer * ub_body;
       g[slot(Input::link_inner_diameter)] += ub_body.transpose() * d->shape.inner * ub_body;
     }
+    const core::Matrix6 lengthening = ub_body.transpose() * d->shape.length * ub_body;
+    out.lengthening.push_back(out.k * (0.5 * (lengthening + lengthening.transpose())) * out.k);
   }
 
-  FeStiffnessDerivatives out;
-  out.k = condensed.stiffness;
   for (std::size_t k = 0; k < g.size(); ++k) {
     const core::Matrix6 gs = 0.5 * (g[k] + g[k].transpose());
     out.dk[k] = out.k * gs * out.k;

@@ -17,7 +17,7 @@
 //     map that carries its mesh onto the tube of the new diameters (same topology; below);
 //   - the architecture (a, l1, l, L, b, D0): the bodies moved and turned with the joints, the
 //     springs and the constraints, by fe_leg_geometric_derivative.hpp, and the bodies
-//     lengthened, by fe_solid_reduced_length_derivative (the axial map x' = x L'/L);
+//     lengthened, by FeSolidReducedDerivatives::lengthening (the axial map x' = x L'/L);
 //   - A and Iz (printed, not used by an FE leg): exactly zero.
 // Not differentiated (NaN): D and d with distributing faces (the RBE3 coupling's lever arms
 // about the face's centroid, and its polar tensor, change with the section: not implemented).
@@ -34,7 +34,7 @@
 // node. The lengthening moves each face with its reference: no coupling term, for either
 // coupling.
 #include <array>
-#include <span>
+#include <vector>
 
 #include "fem/static_analysis.hpp"
 #include "mesh/leg_beam_model.hpp"
@@ -45,7 +45,7 @@
 namespace pkm::sensitivity {
 
 /// Whether the reduced solid leg's derivatives cover `input` for link faces coupled by `faces`
-/// (see above; the architecture's with fe_solid_reduced_length_derivative).
+/// (see above; the architecture's with FeSolidReducedDerivatives::lengthening).
 [[nodiscard]] bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept;
 /// solid_leg_differentiates for every input, in input order.
 [[nodiscard]] std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept;
@@ -62,24 +62,24 @@ struct LinkBodyShapeDerivatives {
                                                                    double outer_diameter_m, double inner_diameter_m,
                                                                    mesh::FaceCoupling faces);
 
+/// The reduced solid leg's derivatives: those of every physical input, and for the
+/// architecture each superelement's share.
+struct FeSolidReducedDerivatives : FeStiffnessDerivatives {
+  /// Per superelement i, K_ref U_b,i^T (dS_i/dL) U_b,i K_ref: the rate of K_ref as body i
+  /// lengthens. An architecture input adds sum_i dL_i/dp times these to what
+  /// fe_leg_geometric_derivative gives for the bodies moved and turned.
+  std::vector<core::Matrix6> lengthening;
+};
+
 /// The derivatives of `condensed` (the stiffness at leg.reference_node, from `unit_loads`, the
 /// six unit wrenches there solved on `leg`, whose links are superelements with `faces`
-/// couplings), but the architecture's (NaN here; see fe_solid_reduced_length_derivative). Throws
-/// core::Error (internal) for a beam or a solid element, a spring of no known part, or a
-/// superelement body whose material or tube is not the inputs'.
-[[nodiscard]] FeStiffnessDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
-                                                                            const fem::StaticSolution& unit_loads,
-                                                                            const fem::Condensation& condensed,
-                                                                            const InputValues& inputs,
-                                                                            mesh::FaceCoupling faces);
-
-/// The part of an architecture input's dK_ref/dp that lengthens the link bodies:
-/// K_ref (sum_i dL_i/dp U_b,i^T dS_i/dL U_b,i) K_ref, with dlength[i] = dL_i/dp for the leg's
-/// superelement i (the rest, the bodies moved and turned, is fe_leg_geometric_derivative's).
-[[nodiscard]] core::Matrix6 fe_solid_reduced_length_derivative(const mesh::LegFeModel& leg,
-                                                               const fem::StaticSolution& unit_loads,
-                                                               const fem::Condensation& condensed,
-                                                               const InputValues& inputs, mesh::FaceCoupling faces,
-                                                               std::span<const double> dlength);
+/// couplings); the architecture's entries of dk are NaN (see `lengthening`). Throws core::Error
+/// (internal) for a beam or a solid element, a spring of no known part, or a superelement body
+/// whose material or tube is not the inputs'.
+[[nodiscard]] FeSolidReducedDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::LegFeModel& leg,
+                                                                               const fem::StaticSolution& unit_loads,
+                                                                               const fem::Condensation& condensed,
+                                                                               const InputValues& inputs,
+                                                                               mesh::FaceCoupling faces);
 
 }  // namespace pkm::sensitivity

@@ -4,13 +4,24 @@
 // factorization, K_r dU_r = T^T F, and dK_ref = -K_ref dC K_ref with dC the reference node's dU
 // (symmetrized).
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
+#include "casefile/case_file.hpp"
 #include "core/matrix6.hpp"
 #include "fem/model.hpp"
 #include "pipeline/leg_evaluation.hpp"
 
 namespace pkm::sensitivity::testing {
+
+/// The case's FE leg with `discretisation`, built and solved at the case's pose; K physical,
+/// about the case's reference point (no homogenisation).
+inline std::unique_ptr<pipeline::FeEvaluation> fe_leg_at_case_pose(const casefile::CaseFile& c,
+                                                                   casefile::FeDiscretisation discretisation) {
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = discretisation;
+  return pipeline::evaluate_fe(c, fe, casefile::resolve_state(c), analytic::StiffnessMatrix{});
+}
 
 /// dK_ref/dp of `ev` from `pseudo_loads` (full DOFs x 6: -dK/dp times the unit-load fields).
 inline core::Matrix6 direct_stiffness_derivative(const pipeline::FeEvaluation& ev,

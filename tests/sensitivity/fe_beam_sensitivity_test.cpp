@@ -176,10 +176,7 @@ Eigen::MatrixXd pseudo_loads(const mesh::LegFeModel& leg, const Eigen::MatrixXd&
 TEST(FeBeamSensitivity, AdjointEqualsDirectDifferentiation) {
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = home_case(conf);
-    const auto state = casefile::resolve_state(c);
-    casefile::FeSpec fe = c.fe;
-    fe.discretisation = casefile::FeDiscretisation::beam;
-    const auto ev = pipeline::evaluate_fe(c, fe, state, analytic::StiffnessMatrix{});
+    const auto ev = testing::fe_leg_at_case_pose(c, casefile::FeDiscretisation::beam);
     const InputValues v = pipeline::case_inputs(c);
     const auto adj = fe_beam_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, v);
     for (Input input : {Input::youngs_modulus, Input::s_joint_stiffness}) {

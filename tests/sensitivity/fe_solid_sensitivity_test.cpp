@@ -221,10 +221,7 @@ TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {
   pipeline::use_superelement_folder("");
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf);
-    const auto state = casefile::resolve_state(c);
-    casefile::FeSpec fe = c.fe;
-    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
-    const auto ev = pipeline::evaluate_fe(c, fe, state, analytic::StiffnessMatrix{});
+    const auto ev = testing::fe_leg_at_case_pose(c, casefile::FeDiscretisation::solid_reduced);
     const InputValues v = pipeline::case_inputs(c);
     const auto adj =
         fe_solid_reduced_stiffness_derivatives(ev->leg, ev->unit_loads, ev->condensation, v, mesh::FaceCoupling::rigid);
