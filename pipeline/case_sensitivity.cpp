@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string>
 
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
@@ -10,6 +11,7 @@
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/fe_joint_sensitivity.hpp"
 #include "pipeline/fe_solid_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/pose_evaluation.hpp"
@@ -58,6 +60,21 @@ void require_si(const casefile::CaseFile& c) {
   }
 }
 
+// What the method says of the joints when they are the joint solids' matrices.
+std::string joint_matrices_method(const casefile::CaseFile& c, const casefile::FeSpec& fe) {
+  if (!mesh::uses_joint_matrices(fe.joint_springs)) return "";
+  std::string s =
+      "; the joints are the joint solids' matrices, turned with the joint frames at the pose (Ksp and Krp do not "
+      "enter)";
+  if (differentiates_joint_solids(c, fe)) {
+    return s +
+           "; the joint solids' own inputs (their parts' E and nu, their dimensions) by the same adjoint on each joint "
+           "superelement's recovered fields, d K_j = Phi^T dK Phi, in the joint-solid table";
+  }
+  return s + "; their solids' dimensions and materials are held fixed (contact tangents or the joint stiffness file's "
+             "matrices are not differentiated)";
+}
+
 sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
                                             const sensitivity::InputValues& inputs, sensitivity::PoseHold hold) {
   require_si(c);
@@ -74,15 +91,12 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
       "derivative, dK U and dT U_r by central differences (h = {:g} p) of the leg rebuilt on the same mesh; {}; in "
       "the {} model's convention",
       sensitivity::kGeometricRelativeStep, casefile::describe(fe), analytic::to_string(c.analytic.model));
-  if (mesh::uses_joint_matrices(fe.joint_springs)) {
-    m.method +=
-        "; the joints are the joint solids' matrices, held fixed as the joint frames turn with the pose (the solids' "
-        "dimensions and materials are not inputs, and Ksp and Krp do not enter)";
-  }
+  m.method += joint_matrices_method(c, fe);
   auto d = fe_beam_case_derivatives(c, fe, state, *ev, pose.convention(), hold);
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
+  m.joint_inputs = fe_joint_input_sensitivities(c, fe, *ev, m.stiffness, m.responses);
   return m;
 }
 
@@ -102,15 +116,12 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   m.differentiated = sensitivity::solid_leg_differentiated(fe.solid.coupling);
   m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(fe.solid.coupling),
                          casefile::describe(fe), analytic::to_string(c.analytic.model));
-  if (mesh::uses_joint_matrices(fe.joint_springs)) {
-    m.method +=
-        "; the joints are the joint solids' matrices, held fixed as the joint frames turn with the pose (the solids' "
-        "dimensions and materials are not inputs, and Ksp and Krp do not enter)";
-  }
+  m.method += joint_matrices_method(c, fe);
   const auto d = fe_solid_reduced_case_derivatives(c, fe, state, ev, pose.convention(), hold);
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
+  m.joint_inputs = fe_joint_input_sensitivities(c, fe, ev, m.stiffness, m.responses);
   return m;
 }
 

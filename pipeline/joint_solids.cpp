@@ -49,8 +49,9 @@ JointSolids with_compliances(const core::Matrix6& s_matrix, const core::Matrix6&
   return j;
 }
 
-// The case's [joints] solid of `type` at refinement level `level`.
-mesh::JointBody joint_body(const casefile::CaseFile& c, mesh::JointType type, int level) {
+}  // namespace
+
+mesh::JointBody case_joint_body(const casefile::CaseFile& c, mesh::JointType type, int level) {
   mesh::JointBody b;
   b.type = type;
   if (type == mesh::JointType::spherical)
@@ -60,13 +61,11 @@ mesh::JointBody joint_body(const casefile::CaseFile& c, mesh::JointType type, in
   return b;
 }
 
-}  // namespace
-
 JointSolids case_joint_solids(const casefile::CaseFile& c) {
   if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file)
     return with_compliances(record_matrix(c, mesh::JointType::spherical), record_matrix(c, mesh::JointType::revolute));
-  auto s_joint = superelement_cache().joint(joint_body(c, mesh::JointType::spherical, 0));
-  auto r_joint = superelement_cache().joint(joint_body(c, mesh::JointType::revolute, 0));
+  auto s_joint = superelement_cache().joint(case_joint_body(c, mesh::JointType::spherical, 0));
+  auto r_joint = superelement_cache().joint(case_joint_body(c, mesh::JointType::revolute, 0));
   JointSolids j = with_compliances(mesh::joint_stiffness_matrix(*s_joint, mesh::JointType::spherical),
                                    mesh::joint_stiffness_matrix(*r_joint, mesh::JointType::revolute));
   j.s_joint = std::move(s_joint);
@@ -98,8 +97,8 @@ JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
     return with_compliances(tangent_record_matrix(c, mesh::JointType::spherical),
                             tangent_record_matrix(c, mesh::JointType::revolute));
   const int level = c.joints.contact.level;
-  const mesh::JointBody s = joint_body(c, mesh::JointType::spherical, level);
-  const mesh::JointBody r = joint_body(c, mesh::JointType::revolute, level);
+  const mesh::JointBody s = case_joint_body(c, mesh::JointType::spherical, level);
+  const mesh::JointBody r = case_joint_body(c, mesh::JointType::revolute, level);
   joints::ContactTangentOptions o;
   o.preload_n = c.joints.contact.preload_n;
   o.link = c.fe.joint_contact_link_load;

@@ -12,6 +12,7 @@
 #include "casefile/case_file.hpp"
 #include "core/matrix6.hpp"
 #include "fem/superelement.hpp"
+#include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
 
 namespace pkm::pipeline {
@@ -27,6 +28,9 @@ struct JointSolids {
   [[nodiscard]] double s_along_link_n_per_m() const { return 1.0 / s_compliance(2, 2); }
   [[nodiscard]] double r_along_link_n_per_m() const { return 1.0 / r_compliance(2, 2); }
 };
+
+/// The case's [joints] solid of `type` at refinement level `level` (0: the [joints.mesh] sizes).
+[[nodiscard]] mesh::JointBody case_joint_body(const casefile::CaseFile& c, mesh::JointType type, int level);
 
 /// Builds (or reads from the cache) the case's two joint superelements. Throws what meshing and
 /// condensing throw.

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/text_escape.hpp"
 #include "postproc/sensitivity_report.hpp"
@@ -45,33 +47,35 @@ std::string dominant_text(const Response& r, int count) {
   return out.empty() ? "none (no input moves it)" : out;
 }
 
-// A horizontal bar chart of one response's non-zero elasticities, largest on top.
-std::string tornado_svg(const Response& r) {
-  const auto order = sensitivity::ranked_inputs(r);
+// A horizontal bar chart of elasticities (labels[k], values[k]) of the response `name`, the
+// largest |value| on top; zeros and NaN left out.
+std::string tornado_svg(const std::string& name, const std::vector<std::string>& labels,
+                        const std::vector<double>& values) {
   std::vector<std::size_t> shown;
   double emax = 0.0;
-  for (Input i : order) {
-    const auto u = static_cast<std::size_t>(i);
-    if (r.elasticity[u] == 0.0 || std::isnan(r.elasticity[u])) continue;
+  for (std::size_t u = 0; u < values.size(); ++u) {
+    if (values[u] == 0.0 || std::isnan(values[u])) continue;
     shown.push_back(u);
-    emax = std::max(emax, std::abs(r.elasticity[u]));
+    emax = std::max(emax, std::abs(values[u]));
   }
-  const int row = 18, label = 60, half = 180, pad = 70;
+  std::stable_sort(shown.begin(), shown.end(),
+                   [&](std::size_t a, std::size_t b) { return std::abs(values[a]) > std::abs(values[b]); });
+  const int row = 18, label = 80, half = 180, pad = 70;
   const int width = label + 2 * half + pad, height = row * static_cast<int>(shown.size()) + 30;
   std::string s = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" role=\"img\" "
       "aria-label=\"elasticities of {}\">\n",
-      width, height, core::html_escape(r.name));
+      width, height, core::html_escape(name));
   const int axis = label + half;
   s += fmt::format("<line x1=\"{0}\" y1=\"4\" x2=\"{0}\" y2=\"{1}\" stroke=\"#444\"/>\n", axis, height - 20);
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const auto u = shown[k];
-    const double e = r.elasticity[u];
+    const double e = values[u];
     const double w = emax > 0.0 ? std::abs(e) / emax * half : 0.0;
     const int y = 6 + row * static_cast<int>(k);
     const double x = e < 0.0 ? axis - w : axis;
     s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"12\" text-anchor=\"end\">{}</text>\n", label - 4, y + 12,
-                     core::html_escape(input_table()[u].symbol));
+                     core::html_escape(labels[u]));
     s += fmt::format("<rect x=\"{:.1f}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"{}\"/>\n", x, y,
                      std::max(w, 0.5), row - 4, e < 0.0 ? "#c0504d" : "#4f81bd");
     s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">{:+.3g}</text>\n", label + 2 * half + 6, y + 12, e);
@@ -81,6 +85,58 @@ std::string tornado_svg(const Response& r) {
       "{:.3g}</text>\n",
       axis, height - 6, emax);
   return s + "</svg>\n";
+}
+
+// The tornado of one response over the case's inputs.
+std::string tornado_svg(const Response& r) {
+  std::vector<std::string> labels;
+  std::vector<double> values;
+  for (const auto& i : input_table()) {
+    labels.emplace_back(i.symbol);
+    values.push_back(r.elasticity[static_cast<std::size_t>(sensitivity::index(i.input))]);
+  }
+  return tornado_svg(r.name, labels, values);
+}
+
+// The joint solids' inputs of an FE leg with bonded joint solids: one row per input, the
+// elasticities of the principal responses; and the tornado of the weakest eigenvalue.
+void add_joint_inputs(Document& d, const sensitivity::ModelSensitivity& m) {
+  if (m.joint_inputs.empty()) return;
+  d.heading(3, "Joint-solid inputs (" + m.model + ")");
+  d.paragraph({plain("The joint solids' own inputs: the parts' E and nu and the dimensions of the [joints] solids, "
+                     "by the adjoint on the joint superelements' recovered fields. Elasticities (p/R) dR/dp; — for a "
+                     "dimension not differentiated (the S ball and neck diameters and the housing top).")});
+  DocTable t{{{"symbol", "", false}, {"case key", "", false}, {"value", "", true}, {"SI unit", "", false}}, {}, {}};
+  std::vector<std::size_t> shown;
+  for (std::size_t r = 0; r < m.responses.size(); ++r) {
+    if (!sensitivity::is_principal(m.responses[r])) continue;
+    shown.push_back(r);
+    t.columns.push_back({m.responses[r].name, "", true});
+  }
+  for (const auto& j : m.joint_inputs) {
+    std::vector<std::string> row{j.input.symbol, j.input.key, fmt::format("{:.6g}", j.input.value_si), j.input.si_unit};
+    for (const std::size_t r : shown) {
+      const double e = r < j.elasticity.size() ? j.elasticity[r] : std::nan("");
+      row.push_back(!m.responses[r].differentiable ? "n/a"
+                    : std::isnan(e)                ? "—"
+                    : e == 0.0                     ? "0"
+                                                   : fmt::format("{:+.3g}", e));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  d.table(std::move(t));
+  for (std::size_t r = 0; r < m.responses.size(); ++r) {
+    if (m.responses[r].name != "lambda1" || !m.responses[r].differentiable) continue;
+    std::vector<std::string> labels;
+    std::vector<double> values;
+    for (const auto& j : m.joint_inputs) {
+      labels.push_back(j.input.symbol);
+      values.push_back(r < j.elasticity.size() ? j.elasticity[r] : std::nan(""));
+    }
+    d.figure(tornado_svg("lambda1", labels, values),
+             fmt::format("{}: lambda1 = {} {}, elasticities to the joint solids' inputs", m.model,
+                         number(m.responses[r].value), m.responses[r].unit));
+  }
 }
 
 void add_inputs(Document& d, const SensitivityReport& r) {
@@ -109,6 +165,7 @@ void add_model(Document& d, const sensitivity::ModelSensitivity& m) {
     if (resp.differentiable && sensitivity::is_principal(resp))
       d.figure(tornado_svg(resp), fmt::format("{} = {} {}", resp.name, number(resp.value), resp.unit));
   }
+  add_joint_inputs(d, m);
 }
 
 void add_bands(Document& d, const sensitivity::ModelUncertainty& m) {

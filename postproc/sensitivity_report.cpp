@@ -100,6 +100,24 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
                                  {"elasticity", e},
                                  {"ranking", ranking}});
     }
+    if (!m.joint_inputs.empty()) {
+      jm["joint_inputs"] = nlohmann::json::array();
+      for (const auto& ji : m.joint_inputs) {
+        nlohmann::json d = nlohmann::json::object(), e = nlohmann::json::object();
+        for (std::size_t k = 0; k < m.responses.size() && k < ji.derivative.size(); ++k) {
+          const bool known = m.responses[k].differentiable && std::isfinite(ji.derivative[k]);
+          d[m.responses[k].name] = known ? nlohmann::json(ji.derivative[k]) : nlohmann::json(nullptr);
+          e[m.responses[k].name] = known ? nlohmann::json(ji.elasticity[k]) : nlohmann::json(nullptr);
+        }
+        jm["joint_inputs"].push_back({{"key", ji.input.key},
+                                      {"symbol", ji.input.symbol},
+                                      {"si_unit", ji.input.si_unit},
+                                      {"value", ji.input.value_si},
+                                      {"differentiated", ji.input.differentiated},
+                                      {"derivative", d},
+                                      {"elasticity", e}});
+      }
+    }
     j["models"].push_back(jm);
   }
   if (!r.bands.empty()) {

@@ -4,11 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,6 +13,8 @@
 #include "core/error.hpp"
 #include "fem/solid_energy.hpp"
 #include "fem/superelement.hpp"
+#include "sensitivity/detail/condensed_body.hpp"
+#include "sensitivity/detail/per_body_cache.hpp"
 #include "sensitivity/detail/spring_terms.hpp"
 
 namespace pkm::sensitivity {
@@ -42,46 +41,26 @@ struct BodyFields {
 };
 
 BodyFields body_fields(const fem::Superelement& body) {
-  if (body.model_solids.empty()) not_a_link_body(body, "carries no interior model");
-  BodyFields out;
-  fem::Model& m = out.model;
-  for (std::size_t n = 0; n < body.model_positions.size(); ++n)
-    (void)m.add_node(body.model_positions[n], body.model_num_dofs[n]);
-  for (const auto& mat : body.model_materials) (void)m.add_solid_material(mat);
-  for (const fem::SolidElement& e : body.model_solids)
-    (void)m.add_solid(e.type, e.material,
-                      std::span<const fem::NodeId>(e.nodes.data(), static_cast<std::size_t>(fem::num_nodes(e.type))));
+  BodyFields out{detail::condensed_body_model(body), {}};
   out.phi = fem::recover_interior(body, Eigen::MatrixXd::Identity(body.num_boundary_dofs(), body.num_boundary_dofs()));
   return out;
 }
 
-// The shape derivative of the body along the nodal velocities v (fe_solid_derivatives.hpp):
-// the solids' K' on the static modes, and the rigid faces' coupling forces against
-// theta x (V_n - V_ref).
-Eigen::MatrixXd shape_derivative(const fem::Superelement& body, const BodyFields& b, const fem::DofMap& dofs,
-                                 const Eigen::MatrixXd& forces, std::span<const fem::Vec3> v) {
-  Eigen::MatrixXd ds = fem::solid_shape_derivative(b.model, dofs, b.phi, v);
+// The link body's two rigid faces: the tube nodes at x = 0 and at x = L, each coupled to the
+// boundary node there (found by position, with the mesher's own rule).
+std::vector<detail::RigidFace> link_faces(const fem::Superelement& body, const fem::Model& m) {
   const double length = (body.boundary_positions[1] - body.boundary_positions[0]).norm();
-  const Eigen::Index cols = b.phi.cols();
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(cols, cols);  // c(i, j) = sum_n f_n(i) . (theta_j x dV_n)
+  std::vector<detail::RigidFace> faces(2);
   for (std::size_t face = 0; face < 2; ++face) {
     const double xf = body.boundary_positions[face].x();
-    const fem::NodeId ref = body.boundary_model_nodes[face];
-    const fem::Vec3 v_ref = v[static_cast<std::size_t>(ref)];
-    const Eigen::MatrixXd theta = b.phi.middleRows(dofs.dof(ref, 3), 3);  // 3 x cols
-    for (std::size_t n = 0; n < b.model.nodes().size(); ++n) {
-      const fem::Node& node = b.model.nodes()[n];
-      if (node.num_dofs != 3 || std::abs(node.position.x() - xf) >= 1e-9 * length) continue;
-      const fem::Vec3 dv = v[n] - v_ref;
-      if (dv.isZero(0.0)) continue;
-      const Eigen::MatrixXd f = forces.middleRows(dofs.dof(static_cast<fem::NodeId>(n), 0), 3);  // 3 x cols
-      Eigen::MatrixXd txv(3, cols);                                                              // theta_j x dV_n
-      for (Eigen::Index j = 0; j < cols; ++j) txv.col(j) = fem::Vec3(theta.col(j)).cross(dv);
-      c += f.transpose() * txv;
+    faces[face].reference = body.boundary_model_nodes[face];
+    for (std::size_t n = 0; n < m.nodes().size(); ++n) {
+      const fem::Node& node = m.nodes()[n];
+      if (node.num_dofs == 3 && std::abs(node.position.x() - xf) < 1e-9 * length)
+        faces[face].nodes.push_back(static_cast<fem::NodeId>(n));
     }
   }
-  ds += c + c.transpose();
-  return ds;
+  return faces;
 }
 
 LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, const BodyFields& b,
@@ -122,19 +101,23 @@ LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, c
   }
   const fem::DofMap dofs(b.model);
   const Eigen::MatrixXd forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
+  const std::vector<detail::RigidFace> faces_of_body = link_faces(body, b.model);
+  const auto shape_derivative = [&](std::span<const fem::Vec3> v) {
+    return detail::condensed_shape_derivative(b.model, dofs, b.phi, forces, faces_of_body, v);
+  };
   LinkBodyShapeDerivatives out;
   // The lengthening moves each face with its reference (V_n - V_ref = 0): no coupling term, for
   // either coupling (an RBE3's weights depend on the face's shape about its reference only).
-  out.length = shape_derivative(body, b, dofs, forces, v_length);
+  out.length = shape_derivative(v_length);
   const Eigen::Index m = out.length.rows();
   if (faces != mesh::FaceCoupling::rigid) {
     out.outer = out.inner = Eigen::MatrixXd::Constant(m, m, std::numeric_limits<double>::quiet_NaN());
     return out;
   }
-  out.outer = shape_derivative(body, b, dofs, forces, v_outer);
+  out.outer = shape_derivative(v_outer);
   // A solid rod: a hole of diameter d removes material at the rate pi d / 2, zero at d = 0
   // (the beam leg's dA/dd and dI/dd are zero there too); the map above cannot grow it.
-  out.inner = ri > 0.0 ? shape_derivative(body, b, dofs, forces, v_inner) : Eigen::MatrixXd::Zero(m, m);
+  out.inner = ri > 0.0 ? shape_derivative(v_inner) : Eigen::MatrixXd::Zero(m, m);
   return out;
 }
 
@@ -146,46 +129,19 @@ BodyDerivatives condensed_body_derivatives(const fem::Superelement& body, double
   return {d.youngs, d.poisson, body_shape_derivatives(body, b, outer_diameter_m, inner_diameter_m, faces), faces};
 }
 
-// Once per body: a batch's poses share the superelements of the store. The first pose to reach
-// a body condenses its derivatives (about a second); threads that reach the same body meanwhile
-// wait for that result, threads at other bodies condense theirs at the same time. An entry is
-// reused only for the same tube and couplings.
+// The body derivatives of each link body, for one tube and coupling.
+struct LinkBodyKey {
+  double outer_diameter_m, inner_diameter_m;
+  mesh::FaceCoupling faces;
+  bool operator==(const LinkBodyKey&) const = default;
+};
+
 std::shared_ptr<const BodyDerivatives> body_derivatives(const std::shared_ptr<const fem::Superelement>& body,
                                                         double outer_diameter_m, double inner_diameter_m,
                                                         mesh::FaceCoupling faces) {
-  struct Entry {
-    std::weak_ptr<const fem::Superelement> body;
-    double outer_diameter_m, inner_diameter_m;
-    mesh::FaceCoupling faces;
-    std::shared_future<std::shared_ptr<const BodyDerivatives>> value;
-  };
-  static std::mutex mutex;
-  static std::map<const fem::Superelement*, Entry> cache;
-  std::promise<std::shared_ptr<const BodyDerivatives>> promise;
-  std::shared_future<std::shared_ptr<const BodyDerivatives>> known;
-  {
-    const std::lock_guard lock(mutex);
-    const auto it = cache.find(body.get());
-    if (it != cache.end() && it->second.body.lock() == body && it->second.outer_diameter_m == outer_diameter_m &&
-        it->second.inner_diameter_m == inner_diameter_m && it->second.faces == faces) {
-      known = it->second.value;
-    } else {
-      std::erase_if(cache, [](const auto& entry) { return entry.second.body.expired(); });
-      cache[body.get()] = {body, outer_diameter_m, inner_diameter_m, faces, promise.get_future().share()};
-    }
-  }
-  if (known.valid()) return known.get();  // a failed condensation rethrows here, as where it ran
-  try {
-    auto d = std::make_shared<const BodyDerivatives>(
-        condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, faces));
-    promise.set_value(d);
-    return d;
-  } catch (...) {
-    promise.set_exception(std::current_exception());
-    const std::lock_guard lock(mutex);
-    cache.erase(body.get());  // a later call tries again
-    throw;
-  }
+  static detail::PerBodyCache<LinkBodyKey, BodyDerivatives> cache;
+  return cache.get(body, {outer_diameter_m, inner_diameter_m, faces},
+                   [&] { return condensed_body_derivatives(*body, outer_diameter_m, inner_diameter_m, faces); });
 }
 
 void check_material(const fem::Superelement& body, const InputValues& inputs) {

@@ -7,9 +7,19 @@
 
 #include "analytic/model_options.hpp"
 #include "analytic/stiffness_matrix.hpp"
+#include "sensitivity/joint_solid_derivatives.hpp"
 #include "sensitivity/responses.hpp"
 
 namespace pkm::sensitivity {
+
+/// One input of a joint solid (sensitivity/joint_solid_derivatives.hpp) in an FE leg whose
+/// joints are the joint solids' matrices.
+struct JointInputSensitivity {
+  JointSolidInput input;
+  core::Matrix6 dk = core::Matrix6::Zero();  ///< dK/dp in K's convention, per SI unit (NaN: not differentiated)
+  std::vector<double> derivative;            ///< of each response, in ModelSensitivity::responses order
+  std::vector<double> elasticity;            ///< (p/R) dR/dp, 0 where R = 0
+};
 
 struct ModelSensitivity {
   std::string model;                            ///< "paper", "consistent", "fe_beam"
@@ -21,6 +31,9 @@ struct ModelSensitivity {
   /// derivatives are NaN there): the solid legs' tube diameters and architecture.
   std::array<bool, kInputCount> differentiated = all_differentiated();
   std::vector<Response> responses;
+  /// The joint solids' inputs, for an FE leg with `bonded_solids` joints condensed from the
+  /// case's [joints] solids (empty otherwise): S joint's, then R joint's.
+  std::vector<JointInputSensitivity> joint_inputs;
 
   [[nodiscard]] static constexpr std::array<bool, kInputCount> all_differentiated() noexcept {
     std::array<bool, kInputCount> a{};

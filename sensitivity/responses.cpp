@@ -92,6 +92,18 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
   return out;
 }
 
+std::vector<double> response_derivatives(const analytic::StiffnessMatrix& stiffness, const core::Matrix6& dk,
+                                         double significance) {
+  // The responses are linear in dk: dk in the first input's place, every other direction zero.
+  std::array<core::Matrix6, kInputCount> along{};
+  for (auto& x : along) x.setZero();
+  along[0] = dk;
+  std::vector<double> out;
+  for (const Response& r : stiffness_responses(stiffness, along, InputValues{}, significance))
+    out.push_back(r.derivative[0]);
+  return out;
+}
+
 bool is_principal(const Response& r) noexcept {
   const std::string& n = r.name;
   const bool diagonal = n.size() == 3 && n[0] == 'K' && n[1] == n[2];

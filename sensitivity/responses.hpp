@@ -37,6 +37,11 @@ struct Response {
                                                         const std::array<core::Matrix6, kInputCount>& dk,
                                                         const InputValues& inputs, double significance = 1e-6);
 
+/// The derivative of every response of stiffness_responses(stiffness, ..., significance) along
+/// one more direction dk (same order): for an input outside Input, e.g. a joint solid's.
+[[nodiscard]] std::vector<double> response_derivatives(const analytic::StiffnessMatrix& stiffness,
+                                                       const core::Matrix6& dk, double significance = 1e-6);
+
 /// A principal response: a diagonal entry, an eigenvalue, trace(K^-1) or the KSI (not an
 /// off-diagonal entry nor det K). These are what a batch record keeps of a model's derivatives
 /// and what the sensitivity report charts.

@@ -44,6 +44,24 @@ Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalPa
   return g;
 }
 
+// U_e^T K_e U_e of spring s with the local stiffness `local` in its place.
+core::Matrix6 spring_term(const fem::SpringElement& sp, const fem::DofMap& dofs, const Eigen::MatrixXd& u,
+                          const core::Matrix6& local) {
+  if (sp.b == fem::SpringElement::kGround) {
+    std::array<std::int64_t, 6> d{};
+    for (int c = 0; c < 6; ++c) d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+    const auto ue = element_rows(u, d);
+    return ue.transpose() * fem::spring_ground_stiffness(local, sp.frame) * ue;
+  }
+  std::array<std::int64_t, 12> d{};
+  for (int c = 0; c < 6; ++c) {
+    d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
+    d[static_cast<std::size_t>(6 + c)] = dofs.dof(sp.b, c);
+  }
+  const auto ue = element_rows(u, d);
+  return ue.transpose() * fem::spring_pair_stiffness(local, sp.frame) * ue;
+}
+
 }  // namespace
 
 void add_spring_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs, const Eigen::MatrixXd& u,
@@ -53,25 +71,26 @@ void add_spring_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs, cons
     const fem::SpringElement& sp = m.springs()[s];
     const Gradient gl =
         spring_log_gradient(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), p, leg.joints);
-    core::Matrix6 q;  // U_e^T K_e U_e
-    if (sp.b == fem::SpringElement::kGround) {
-      std::array<std::int64_t, 6> d{};
-      for (int c = 0; c < 6; ++c) d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
-      const auto ue = element_rows(u, d);
-      q = ue.transpose() * fem::spring_ground_stiffness(sp.local_stiffness, sp.frame) * ue;
-    } else {
-      std::array<std::int64_t, 12> d{};
-      for (int c = 0; c < 6; ++c) {
-        d[static_cast<std::size_t>(c)] = dofs.dof(sp.a, c);
-        d[static_cast<std::size_t>(6 + c)] = dofs.dof(sp.b, c);
-      }
-      const auto ue = element_rows(u, d);
-      q = ue.transpose() * fem::spring_pair_stiffness(sp.local_stiffness, sp.frame) * ue;
-    }
+    const core::Matrix6 q = spring_term(sp, dofs, u, sp.local_stiffness);  // U_e^T K_e U_e
     for (std::size_t k = 0; k < gl.size(); ++k) {
       if (gl[k] != 0.0) g[k] += gl[k] * q;
     }
   }
+}
+
+std::vector<core::Matrix6> joint_matrix_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                                              const Eigen::MatrixXd& u, mesh::JointType type,
+                                              std::span<const core::Matrix6> dkj) {
+  if (!mesh::uses_joint_matrices(leg.joints))
+    throw core::Error(core::ErrorKind::internal, "FE sensitivity: the leg's joints are not the joint solids' matrices");
+  const std::string_view suffix = type == mesh::JointType::spherical ? "_s_joint" : "_r_joint";
+  std::vector<core::Matrix6> g(dkj.size(), core::Matrix6::Zero());
+  const fem::Model& m = leg.model;
+  for (std::size_t s = 0; s < m.springs().size(); ++s) {
+    if (!ends_with(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), suffix)) continue;
+    for (std::size_t k = 0; k < dkj.size(); ++k) g[k] += spring_term(m.springs()[s], dofs, u, dkj[k]);
+  }
+  return g;
 }
 
 }  // namespace pkm::sensitivity::detail

@@ -6,10 +6,13 @@
 // contact_tangent_solids) a joint spring depends on no input.
 #include <Eigen/Core>
 #include <array>
+#include <span>
+#include <vector>
 
 #include "analytic/physical_parameters.hpp"
 #include "core/matrix6.hpp"
 #include "fem/model.hpp"
+#include "mesh/joint_names.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "sensitivity/inputs.hpp"
 
@@ -19,5 +22,13 @@ namespace pkm::sensitivity::detail {
 /// (full DOFs of `dofs` x 6). Throws core::Error (internal) for a spring of no known part.
 void add_spring_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs, const Eigen::MatrixXd& u,
                       const analytic::PhysicalParameters& p, std::array<core::Matrix6, kInputCount>& g);
+
+/// With the joints as the joint solids' matrices: U^T (dK/dp) U of the leg's joints of `type`
+/// (the springs of the parts limbN_s_joint or limbN_r_joint) for each d K_j/dp of `dkj` (joint
+/// frame): each spring's term with its local stiffness replaced by d K_j/dp, which the frame
+/// turns as it turns K_j. Throws core::Error (internal) when the leg's joints are not matrices.
+[[nodiscard]] std::vector<core::Matrix6> joint_matrix_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs,
+                                                            const Eigen::MatrixXd& u, mesh::JointType type,
+                                                            std::span<const core::Matrix6> dkj);
 
 }  // namespace pkm::sensitivity::detail

@@ -12,3 +12,5 @@ pkm_add_test(NAME sensitivity_uncertainty_tests SOURCES uncertainty_test.cpp
              LIBS pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS fast)
 pkm_add_test(NAME sensitivity_batch_tests SOURCES batch_sensitivity_test.cpp
              LIBS pkm::batch pkm::pipeline pkm::sensitivity pkm::casefile fmt::fmt LABELS slow)
+pkm_add_test(NAME sensitivity_joint_solid_tests SOURCES joint_solid_sensitivity_test.cpp
+             LIBS pkm::pipeline pkm::sensitivity pkm::casefile pkm::mesh fmt::fmt LABELS slow)

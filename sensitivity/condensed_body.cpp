@@ -1,0 +1,47 @@
+#include "sensitivity/detail/condensed_body.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "fem/solid_energy.hpp"
+
+namespace pkm::sensitivity::detail {
+
+fem::Model condensed_body_model(const fem::Superelement& body) {
+  if (body.model_solids.empty()) {
+    throw core::Error(core::ErrorKind::internal,
+                      fmt::format("FE sensitivity: superelement {} carries no interior model", body.name));
+  }
+  fem::Model m;
+  for (std::size_t n = 0; n < body.model_positions.size(); ++n)
+    (void)m.add_node(body.model_positions[n], body.model_num_dofs[n]);
+  for (const auto& mat : body.model_materials) (void)m.add_solid_material(mat);
+  for (const fem::SolidElement& e : body.model_solids)
+    (void)m.add_solid(e.type, e.material,
+                      std::span<const fem::NodeId>(e.nodes.data(), static_cast<std::size_t>(fem::num_nodes(e.type))));
+  return m;
+}
+
+Eigen::MatrixXd condensed_shape_derivative(const fem::Model& m, const fem::DofMap& dofs, const Eigen::MatrixXd& phi,
+                                           const Eigen::MatrixXd& forces, std::span<const RigidFace> faces,
+                                           std::span<const fem::Vec3> v) {
+  Eigen::MatrixXd ds = fem::solid_shape_derivative(m, dofs, phi, v);
+  const Eigen::Index cols = phi.cols();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(cols, cols);  // c(i, j) = sum_n f_n(i) . (theta_j x dV_n)
+  for (const RigidFace& face : faces) {
+    const fem::Vec3 v_ref = v[static_cast<std::size_t>(face.reference)];
+    const Eigen::MatrixXd theta = phi.middleRows(dofs.dof(face.reference, 3), 3);  // 3 x cols
+    Eigen::MatrixXd txv(3, cols);
+    for (const fem::NodeId n : face.nodes) {
+      const fem::Vec3 dv = v[static_cast<std::size_t>(n)] - v_ref;
+      if (dv.isZero(0.0)) continue;
+      const Eigen::MatrixXd f = forces.middleRows(dofs.dof(n, 0), 3);  // 3 x cols
+      for (Eigen::Index j = 0; j < cols; ++j) txv.col(j) = fem::Vec3(theta.col(j)).cross(dv);
+      c += f.transpose() * txv;
+    }
+  }
+  ds += c + c.transpose();
+  return ds;
+}
+
+}  // namespace pkm::sensitivity::detail

@@ -1,0 +1,41 @@
+#pragma once
+// What the derivatives of a superelement's condensed stiffness share (docs/sensitivity.md,
+// "Solid legs"): its body's interior model rebuilt from what the superelement keeps, and the
+// shape derivative of the condensed energy along a nodal design velocity.
+//
+// A superelement's stiffness is the minimum of the body's energy over its interior, so along
+// the static modes Phi (interior fields of given boundary motions) dS = Phi^T dK Phi. When the
+// nodes move by s V and a face is rigidly coupled to a reference node (u_n = u_ref +
+// theta x (x_n - x_ref)), the constraint moves too, and the derivative is the Lagrangian's at
+// the solution:
+//   dS_ij = Phi_i^T K' Phi_j + sum_faces sum_n f_n(Phi_i) . (theta_j x (V_n - V_ref)) + (i <-> j),
+// K' the solids' shape derivative (fem::solid_shape_derivative, exact), f_n = (K_s Phi)_n the
+// face node's coupling force, theta_j the rotation of column j at the face's reference.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "fem/model.hpp"
+#include "fem/superelement.hpp"
+
+namespace pkm::sensitivity::detail {
+
+/// The superelement's body as a model: its nodes (body frame), materials and solids, no
+/// couplings or supports; node and DOF numbering as the superelement's recovery. Throws
+/// core::Error (internal) when the superelement keeps no interior model.
+[[nodiscard]] fem::Model condensed_body_model(const fem::Superelement& body);
+
+/// A face rigidly coupled to a 6-DOF reference node of the body model.
+struct RigidFace {
+  fem::NodeId reference = -1;
+  std::vector<fem::NodeId> nodes;
+};
+
+/// dS along the nodal velocity v (one per node of `m`) on the static modes `phi` (full DOFs
+/// of `dofs` x n), with `forces` = fem::solid_nodal_forces(m, dofs, phi): the formula above.
+[[nodiscard]] Eigen::MatrixXd condensed_shape_derivative(const fem::Model& m, const fem::DofMap& dofs,
+                                                         const Eigen::MatrixXd& phi, const Eigen::MatrixXd& forces,
+                                                         std::span<const RigidFace> faces,
+                                                         std::span<const fem::Vec3> v);
+
+}  // namespace pkm::sensitivity::detail

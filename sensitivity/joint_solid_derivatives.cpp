@@ -1,0 +1,360 @@
+#include "sensitivity/joint_solid_derivatives.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "fem/solid_energy.hpp"
+#include "sensitivity/detail/condensed_body.hpp"
+#include "sensitivity/detail/per_body_cache.hpp"
+#include "sensitivity/detail/spring_terms.hpp"
+
+namespace pkm::sensitivity {
+
+namespace {
+
+using mesh::JointType;
+
+[[noreturn]] void internal(const std::string& what) {
+  throw core::Error(core::ErrorKind::internal, "joint solid sensitivity: " + what);
+}
+
+// The dimensions, in the [joints] sections' order.
+enum class Dimension {
+  ball_diameter,
+  neck_diameter,
+  stud_length,
+  housing_diameter,
+  housing_depth,
+  housing_top,
+  pin_diameter,
+  eye_outer_diameter,
+  eye_thickness,
+  arm_length,
+  lug_outer_diameter,
+  lug_thickness,
+  lug_height,
+  axial_gap,
+};
+
+struct DimensionInfo {
+  Dimension dimension;
+  const char* name;  // the case key's name without the section and the _mm
+  const char* symbol;
+  bool differentiated;
+};
+
+constexpr DimensionInfo kSphericalDimensions[] = {
+    {Dimension::ball_diameter, "ball_diameter", "S d_ball", false},
+    {Dimension::neck_diameter, "neck_diameter", "S d_neck", false},
+    {Dimension::stud_length, "stud_length", "S l_stud", true},
+    {Dimension::housing_diameter, "housing_diameter", "S D_hsg", true},
+    {Dimension::housing_depth, "housing_depth", "S h_hsg", true},
+    {Dimension::housing_top, "housing_top", "S top_hsg", false},
+};
+constexpr DimensionInfo kRevoluteDimensions[] = {
+    {Dimension::pin_diameter, "pin_diameter", "R d_pin", true},
+    {Dimension::eye_outer_diameter, "eye_outer_diameter", "R D_eye", true},
+    {Dimension::eye_thickness, "eye_thickness", "R t_eye", true},
+    {Dimension::arm_length, "arm_length", "R l_arm", true},
+    {Dimension::lug_outer_diameter, "lug_outer_diameter", "R D_lug", true},
+    {Dimension::lug_thickness, "lug_thickness", "R t_lug", true},
+    {Dimension::lug_height, "lug_height", "R h_lug", true},
+    {Dimension::axial_gap, "axial_gap", "R gap", true},
+};
+
+double dimension_value(const mesh::JointBody& b, Dimension d) {
+  const auto& s = b.spherical;
+  const auto& r = b.revolute;
+  switch (d) {
+    case Dimension::ball_diameter: return s.ball_diameter_m;
+    case Dimension::neck_diameter: return s.neck_diameter_m;
+    case Dimension::stud_length: return s.stud_length_m;
+    case Dimension::housing_diameter: return s.housing_diameter_m;
+    case Dimension::housing_depth: return s.housing_depth_m;
+    case Dimension::housing_top: return s.housing_top_m;
+    case Dimension::pin_diameter: return r.pin_diameter_m;
+    case Dimension::eye_outer_diameter: return r.eye_outer_diameter_m;
+    case Dimension::eye_thickness: return r.eye_thickness_m;
+    case Dimension::arm_length: return r.arm_length_m;
+    case Dimension::lug_outer_diameter: return r.lug_outer_diameter_m;
+    case Dimension::lug_thickness: return r.lug_thickness_m;
+    case Dimension::lug_height: return r.lug_height_m;
+    case Dimension::axial_gap: return r.axial_gap_m;
+  }
+  return 0.0;
+}
+
+std::span<const DimensionInfo> dimensions(JointType t) {
+  if (t == JointType::spherical) return kSphericalDimensions;
+  return kRevoluteDimensions;
+}
+
+const char* section(JointType t) { return t == JointType::spherical ? "joints.spherical" : "joints.revolute"; }
+
+// A part's material: its parts (bits of the part index, mesh::JointMesh::part_names) and the
+// name its keys begin with.
+struct PartMaterial {
+  const char* name;
+  const char* symbol;
+  std::uint32_t parts;
+  fem::IsotropicMaterial material;
+};
+
+std::vector<PartMaterial> part_materials(const mesh::JointBody& b) {
+  if (b.type == JointType::spherical)
+    return {{"stud", "stud", 1U, b.spherical.stud_material}, {"housing", "hsg", 2U, b.spherical.housing_material}};
+  return {{"pin", "pin", 1U, b.revolute.pin_material},
+          {"eye", "eye", 2U, b.revolute.eye_material},
+          {"clevis", "clv", 4U | 8U, b.revolute.clevis_material}};
+}
+
+double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+// The y map of the revolute joint's thicknesses: V_y at y for the stations a = t_e/2,
+// b = a + g, c = b + t_l (see the header).
+double axial_velocity(Dimension d, const mesh::RevoluteJointOptions& o, double y) {
+  const double a = 0.5 * o.eye_thickness_m, b = a + o.axial_gap_m, c = b + o.lug_thickness_m;
+  const double ay = std::abs(y);
+  switch (d) {
+    case Dimension::eye_thickness: return ay <= a ? 0.5 * y / a : 0.5 * sign(y);
+    case Dimension::axial_gap: return ay <= a ? 0.0 : (ay < b ? sign(y) * (ay - a) / (b - a) : sign(y));
+    case Dimension::lug_thickness: return ay <= b ? 0.0 : (ay < c ? sign(y) * (ay - b) / (c - b) : sign(y));
+    default: return 0.0;
+  }
+}
+
+// The round-and-flat outer face of the eye (z_side = +1: the arm along +z) or of a lug in its own
+// frame (z_side = -1: the post along -z): V for a change of its outer diameter 2 r_out.
+fem::Vec3 outer_face_velocity(const fem::Vec3& x, double r_pin, double r_out, double z_side) {
+  const double rho = std::hypot(x.x(), x.z());
+  const double w = std::clamp((rho - r_pin) / (r_out - r_pin), 0.0, 1.0);
+  if (x.z() * z_side <= 0.0) return 0.5 * w / r_out * fem::Vec3(x.x(), 0.0, x.z());  // the round side
+  return 0.5 * w / r_out * fem::Vec3(x.x(), 0.0, 0.0);                                // the flat sides
+}
+
+fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, const fem::Vec3& x,
+                            std::uint32_t parts) {
+  const double rp = 0.5 * o.pin_diameter_m, re = 0.5 * o.eye_outer_diameter_m, rl = 0.5 * o.lug_outer_diameter_m;
+  constexpr std::uint32_t eye = 2U, lugs = 4U | 8U;
+  // The lugs' own frame: the clevis turned about y by its angle.
+  const Eigen::Matrix3d q = Eigen::AngleAxisd(o.clevis_angle_rad, fem::Vec3::UnitY()).toRotationMatrix();
+  const fem::Vec3 xl = q.transpose() * x;
+  switch (d) {
+    case Dimension::pin_diameter: {
+      const double rho = std::hypot(x.x(), x.z()), rest = std::min(re, rl);
+      if (rho == 0.0 || rho >= rest) return fem::Vec3::Zero();
+      const fem::Vec3 e_rho(x.x() / rho, 0.0, x.z() / rho);
+      return rho <= rp ? fem::Vec3(0.5 * rho / rp * e_rho) : fem::Vec3(0.5 * (rest - rho) / (rest - rp) * e_rho);
+    }
+    case Dimension::eye_thickness:
+    case Dimension::axial_gap:
+    case Dimension::lug_thickness: return {0.0, axial_velocity(d, o, x.y()), 0.0};
+    case Dimension::arm_length:
+      if ((parts & eye) == 0U || x.z() <= re) return fem::Vec3::Zero();
+      return {0.0, 0.0, (x.z() - re) / (o.arm_length_m - re)};
+    case Dimension::lug_height:
+      if ((parts & lugs) == 0U || xl.z() >= -rl) return fem::Vec3::Zero();
+      return q * fem::Vec3(0.0, 0.0, (xl.z() + rl) / (o.lug_height_m - rl));
+    case Dimension::eye_outer_diameter:
+      if ((parts & eye) == 0U) return fem::Vec3::Zero();
+      return outer_face_velocity(x, rp, re, 1.0);
+    case Dimension::lug_outer_diameter:
+      if ((parts & lugs) == 0U) return fem::Vec3::Zero();
+      return q * outer_face_velocity(xl, rp, rl, -1.0);
+    default: internal("no design velocity for this revolute joint dimension");
+  }
+}
+
+fem::Vec3 spherical_velocity(Dimension d, const mesh::SphericalJointOptions& o, const fem::Vec3& x,
+                             std::uint32_t parts) {
+  const double rb = 0.5 * o.ball_diameter_m, rn = 0.5 * o.neck_diameter_m, rh = 0.5 * o.housing_diameter_m;
+  constexpr std::uint32_t stud = 1U, housing = 2U;
+  // The housing's own frame: turned about x by its tilt.
+  const Eigen::Matrix3d q = Eigen::AngleAxisd(o.housing_tilt_rad, fem::Vec3::UnitX()).toRotationMatrix();
+  const fem::Vec3 xh = q.transpose() * x;
+  switch (d) {
+    case Dimension::stud_length: {
+      const double exit = std::sqrt(rb * rb - rn * rn);
+      if ((parts & stud) == 0U || x.z() <= exit) return fem::Vec3::Zero();
+      return {0.0, 0.0, (x.z() - exit) / (o.stud_length_m - exit)};
+    }
+    case Dimension::housing_diameter: {
+      const double rho = std::hypot(xh.x(), xh.y());
+      if ((parts & housing) == 0U || rho <= rb) return fem::Vec3::Zero();
+      return q * fem::Vec3(0.5 * (rho - rb) / (rh - rb) * xh.x() / rho, 0.5 * (rho - rb) / (rh - rb) * xh.y() / rho,
+                           0.0);
+    }
+    case Dimension::housing_depth:
+      if ((parts & housing) == 0U || xh.z() >= -rb) return fem::Vec3::Zero();
+      return q * fem::Vec3(0.0, 0.0, (xh.z() + rb) / (o.housing_depth_m - rb));
+    default: internal("no design velocity for this spherical joint dimension");
+  }
+}
+
+const DimensionInfo* find_dimension(JointType t, std::string_view key) {
+  for (const DimensionInfo& d : dimensions(t)) {
+    if (fmt::format("{}.{}_mm", section(t), d.name) == key) return &d;
+  }
+  return nullptr;
+}
+
+// The static modes: the solid's fields for a unit motion of each constrained direction of the
+// link node, the freedoms at their released values (-K_ff^-1 K_fh), the mount held.
+Eigen::MatrixXd static_modes(const fem::Superelement& joint, JointType type) {
+  const core::Matrix6 k = joint.stiffness.block<6, 6>(6 * mesh::kJointLinkNode, 6 * mesh::kJointLinkNode);
+  const fem::DofMask freedoms = mesh::joint_freedoms(type);
+  std::vector<int> held, free;
+  for (int i = 0; i < 6; ++i) ((freedoms >> i) & 1U ? free : held).push_back(i);
+  const auto nf = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd kff(nf, nf), kfh(nf, 6);
+  for (Eigen::Index a = 0; a < nf; ++a) {
+    for (Eigen::Index b = 0; b < nf; ++b)
+      kff(a, b) = k(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]);
+    for (Eigen::Index b = 0; b < 6; ++b) kfh(a, b) = k(free[static_cast<std::size_t>(a)], b);
+  }
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(6, 6);  // link-node motion of each column
+  const Eigen::MatrixXd released = Eigen::LLT<Eigen::MatrixXd>(kff).solve(kfh);
+  for (const int h : held) {
+    t(h, h) = 1.0;
+    for (Eigen::Index a = 0; a < nf; ++a) t(free[static_cast<std::size_t>(a)], h) = -released(a, h);
+  }
+  Eigen::MatrixXd ub = Eigen::MatrixXd::Zero(joint.num_boundary_dofs(), 6);
+  ub.middleRows(joint.boundary_offset(mesh::kJointLinkNode), 6) = t;
+  return fem::recover_interior(joint, ub);
+}
+
+// Bit i set for a node of a solid of material i (the parts' materials are added in part order).
+std::vector<std::uint32_t> node_parts(const fem::Model& m) {
+  std::vector<std::uint32_t> parts(m.nodes().size(), 0U);
+  for (const fem::SolidElement& e : m.solids())
+    for (int i = 0; i < fem::num_nodes(e.type); ++i)
+      parts[static_cast<std::size_t>(e.nodes[static_cast<std::size_t>(i)])] |= 1U << e.material;
+  return parts;
+}
+
+// The body model with only the solids of `parts`.
+fem::Model part_model(const fem::Model& m, std::uint32_t parts) {
+  fem::Model out;
+  for (const fem::Node& n : m.nodes()) (void)out.add_node(n.position, n.num_dofs);
+  for (const auto& mat : m.solid_materials()) (void)out.add_solid_material(mat);
+  for (const fem::SolidElement& e : m.solids()) {
+    if (((parts >> e.material) & 1U) == 0U) continue;
+    (void)out.add_solid(e.type, e.material,
+                        std::span<const fem::NodeId>(e.nodes.data(), static_cast<std::size_t>(fem::num_nodes(e.type))));
+  }
+  return out;
+}
+
+core::Matrix6 symmetric(const Eigen::MatrixXd& a) { return 0.5 * (a + a.transpose()); }
+
+std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& joint, const mesh::JointBody& b) {
+  const std::vector<PartMaterial> materials = part_materials(b);
+  const std::size_t parts = b.type == JointType::spherical ? 2 : 4;
+  if (joint.boundary_num_dofs != std::vector<int>{6, 6} || joint.model_materials.size() != parts) {
+    internal(fmt::format("{} is not a {} superelement ({} materials)", joint.name, mesh::to_string(b.type),
+                         joint.model_materials.size()));
+  }
+  for (const PartMaterial& pm : materials) {
+    for (std::size_t i = 0; i < parts; ++i) {
+      const auto& mat = joint.model_materials[i];
+      if (((pm.parts >> i) & 1U) != 0U && (mat.youngs_modulus_pa != pm.material.youngs_modulus_pa ||
+                                           mat.poisson_ratio != pm.material.poisson_ratio)) {
+        internal(fmt::format("{}: the {}'s material is E = {} Pa, nu = {}, not the body's", joint.name, pm.name,
+                             mat.youngs_modulus_pa, mat.poisson_ratio));
+      }
+    }
+  }
+  const fem::Model m = detail::condensed_body_model(joint);
+  const fem::DofMap dofs(m);
+  const Eigen::MatrixXd phi = static_modes(joint, b.type);
+  std::vector<core::Matrix6> out;
+  for (const PartMaterial& pm : materials) {
+    const fem::Model part = part_model(m, pm.parts);
+    const auto d = fem::solid_material_derivatives(part, dofs, phi);
+    out.push_back(symmetric(d.youngs));
+    out.push_back(symmetric(d.poisson));
+  }
+  // The loaded face: the solids' nodes on its plane (the stud's end z = stud_length, the arm's
+  // end z = arm_length), rigidly coupled to the link node.
+  const double face_z = b.type == JointType::spherical ? b.spherical.stud_length_m : b.revolute.arm_length_m;
+  detail::RigidFace face{joint.boundary_model_nodes[mesh::kJointLinkNode], {}};
+  for (std::size_t n = 0; n < m.nodes().size(); ++n) {
+    const fem::Node& node = m.nodes()[n];
+    if (node.num_dofs == 3 && std::abs(node.position.z() - face_z) < 1e-9 * face_z)
+      face.nodes.push_back(static_cast<fem::NodeId>(n));
+  }
+  if (face.nodes.empty()) internal(fmt::format("{} has no node on its loaded face z = {} m", joint.name, face_z));
+  const Eigen::MatrixXd forces = fem::solid_nodal_forces(m, dofs, phi);
+  const std::vector<std::uint32_t> parts_of_node = node_parts(m);
+  std::vector<fem::Vec3> positions;
+  positions.reserve(m.nodes().size());
+  for (const fem::Node& n : m.nodes()) positions.push_back(n.position);
+  for (const DimensionInfo& d : dimensions(b.type)) {
+    if (!d.differentiated) {
+      out.push_back(core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
+      continue;
+    }
+    const auto v =
+        joint_design_velocity(b, fmt::format("{}.{}_mm", section(b.type), d.name), positions, parts_of_node);
+    out.push_back(symmetric(detail::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
+  std::vector<JointSolidInput> out;
+  const char* joint = b.type == JointType::spherical ? "S" : "R";
+  for (const PartMaterial& pm : part_materials(b)) {
+    out.push_back({b.type, fmt::format("{}.{}_youngs_modulus_pa", section(b.type), pm.name),
+                   fmt::format("{} E_{}", joint, pm.symbol), "Pa", pm.material.youngs_modulus_pa, true});
+    out.push_back({b.type, fmt::format("{}.{}_poisson_ratio", section(b.type), pm.name),
+                   fmt::format("{} nu_{}", joint, pm.symbol), "1", pm.material.poisson_ratio, true});
+  }
+  for (const DimensionInfo& d : dimensions(b.type)) {
+    out.push_back({b.type, fmt::format("{}.{}_mm", section(b.type), d.name), d.symbol, "m", dimension_value(b, d.dimension),
+                   d.differentiated});
+  }
+  return out;
+}
+
+std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& b, std::string_view key,
+                                             std::span<const fem::Vec3> positions,
+                                             std::span<const std::uint32_t> node_parts) {
+  const DimensionInfo* d = find_dimension(b.type, key);
+  if (d == nullptr || !d->differentiated) internal(fmt::format("no design velocity for \"{}\"", key));
+  if (positions.size() != node_parts.size()) internal("a design velocity needs the part of every node");
+  std::vector<fem::Vec3> v(positions.size(), fem::Vec3::Zero());
+  for (std::size_t n = 0; n < positions.size(); ++n) {
+    if (node_parts[n] == 0U) continue;
+    v[n] = b.type == JointType::spherical ? spherical_velocity(d->dimension, b.spherical, positions[n], node_parts[n])
+                                          : revolute_velocity(d->dimension, b.revolute, positions[n], node_parts[n]);
+  }
+  return v;
+}
+
+std::shared_ptr<const std::vector<core::Matrix6>> joint_matrix_derivatives(
+    const std::shared_ptr<const fem::Superelement>& joint, const mesh::JointBody& body) {
+  static detail::PerBodyCache<std::string, std::vector<core::Matrix6>> cache;
+  return cache.get(joint, mesh::identity(body), [&] { return condensed_joint_derivatives(*joint, body); });
+}
+
+std::vector<core::Matrix6> leg_joint_solid_derivatives(const mesh::LegFeModel& leg,
+                                                       const fem::StaticSolution& unit_loads,
+                                                       const fem::Condensation& condensed, mesh::JointType type,
+                                                       std::span<const core::Matrix6> dkj) {
+  const fem::DofMap dofs(leg.model);
+  std::vector<core::Matrix6> out = detail::joint_matrix_terms(leg, dofs, unit_loads.displacements, type, dkj);
+  const core::Matrix6& k = condensed.stiffness;
+  for (core::Matrix6& g : out) g = k * (0.5 * (g + g.transpose())) * k;
+  return out;
+}
+
+}  // namespace pkm::sensitivity

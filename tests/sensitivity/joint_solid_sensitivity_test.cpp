@@ -1,0 +1,271 @@
+// The joint solids' own inputs (sensitivity/joint_solid_derivatives.hpp): the derivative of the
+// joint matrix against central differences of the joint condensed anew (materials) and on its
+// mesh morphed by the design velocity (dimensions); the design velocities against the exact
+// geometry's part volumes (OCC) at the changed dimension; and the legs' derivatives with bonded
+// joint solids against central differences of the leg rebuilt from the changed case.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "casefile/case_file.hpp"
+#include "fem/solid_shapes.hpp"
+#include "mesh/joint_models.hpp"
+#include "mesh/joint_superelement.hpp"
+#include "pipeline/case_sensitivity.hpp"
+#include "pipeline/superelement_store.hpp"
+#include "sensitivity/joint_solid_derivatives.hpp"
+#include "sensitivity_fd.hpp"
+
+namespace pkm::sensitivity {
+namespace {
+
+using testing::kRelativeStep;  // h = 1e-4 p (sensitivity_fd.hpp)
+
+mesh::JointBody coarse_body(mesh::JointType type) {
+  mesh::JointBody b;
+  b.type = type;
+  for (mesh::JointMeshOptions* m : {&b.spherical.mesh, &b.revolute.mesh}) {
+    m->element_size_m = 3.0e-3;
+    m->interface_element_size_m = 1.5e-3;
+  }
+  return b;
+}
+
+mesh::JointMesh mesh_of(const mesh::JointBody& b) {
+  return b.type == mesh::JointType::spherical ? mesh::mesh_spherical_joint(b.spherical)
+                                              : mesh::mesh_revolute_joint(b.revolute);
+}
+
+core::Matrix6 joint_matrix(const mesh::JointMesh& m, mesh::JointType type) {
+  return mesh::joint_stiffness_matrix(mesh::condense_joint_mesh(m, "joint"), type);
+}
+
+// Rotations times the joint's size (10 mm): every entry in N/m, comparable with the others.
+core::Matrix6 scaled(const core::Matrix6& k) {
+  core::Matrix6 d = core::Matrix6::Identity();
+  for (int i = 3; i < 6; ++i) d(i, i) = 10e-3;
+  return d * k * d;
+}
+
+double relative_difference(const core::Matrix6& a, const core::Matrix6& b) {
+  return (scaled(a) - scaled(b)).cwiseAbs().maxCoeff() / scaled(b).cwiseAbs().maxCoeff();
+}
+
+std::vector<std::uint32_t> node_parts(const mesh::JointMesh& m) {
+  std::vector<std::uint32_t> parts(m.mesh.nodes.size(), 0U);
+  for (std::size_t e = 0; e < m.mesh.elements.size(); ++e)
+    for (std::size_t a = 0; a < 10; ++a)
+      parts[static_cast<std::size_t>(m.mesh.elements[e][a])] |= 1U << m.element_part[e];
+  return parts;
+}
+
+mesh::JointMesh morphed(mesh::JointMesh m, const std::vector<fem::Vec3>& v, double s) {
+  for (std::size_t n = 0; n < m.mesh.nodes.size(); ++n) m.mesh.nodes[n] += s * v[n];
+  return m;
+}
+
+// The volume of each part of the tet10 mesh, by the elements' own quadrature of det J.
+std::vector<double> part_volumes(const mesh::JointMesh& m) {
+  std::vector<double> out(m.part_names.size(), 0.0);
+  for (std::size_t e = 0; e < m.mesh.elements.size(); ++e) {
+    Eigen::Matrix<double, 10, 3> x;
+    for (int a = 0; a < 10; ++a)
+      x.row(a) = m.mesh.nodes[static_cast<std::size_t>(m.mesh.elements[e][static_cast<std::size_t>(a)])].transpose();
+    for (const auto& q : fem::Tet10::quadrature) {
+      const Eigen::Matrix3d j = fem::Tet10::gradients({q.xi, q.eta, q.zeta}).transpose() * x;
+      out[static_cast<std::size_t>(m.element_part[e])] += q.weight * j.determinant();
+    }
+  }
+  return out;
+}
+
+// The body with the dimension `key` (a _mm key of joint_solid_inputs) at `value_m`.
+mesh::JointBody with_dimension(mesh::JointBody b, const std::string& key, double value_m) {
+  auto& s = b.spherical;
+  auto& r = b.revolute;
+  const std::map<std::string, double*> fields{
+      {"joints.spherical.ball_diameter_mm", &s.ball_diameter_m},
+      {"joints.spherical.neck_diameter_mm", &s.neck_diameter_m},
+      {"joints.spherical.stud_length_mm", &s.stud_length_m},
+      {"joints.spherical.housing_diameter_mm", &s.housing_diameter_m},
+      {"joints.spherical.housing_depth_mm", &s.housing_depth_m},
+      {"joints.spherical.housing_top_mm", &s.housing_top_m},
+      {"joints.revolute.pin_diameter_mm", &r.pin_diameter_m},
+      {"joints.revolute.eye_outer_diameter_mm", &r.eye_outer_diameter_m},
+      {"joints.revolute.eye_thickness_mm", &r.eye_thickness_m},
+      {"joints.revolute.arm_length_mm", &r.arm_length_m},
+      {"joints.revolute.lug_outer_diameter_mm", &r.lug_outer_diameter_m},
+      {"joints.revolute.lug_thickness_mm", &r.lug_thickness_m},
+      {"joints.revolute.lug_height_mm", &r.lug_height_m},
+      {"joints.revolute.axial_gap_mm", &r.axial_gap_m},
+  };
+  *fields.at(key) = value_m;
+  return b;
+}
+
+// The parts a material key of joint_solid_inputs belongs to, by the mesh's part names.
+std::vector<std::size_t> parts_of_material(const mesh::JointMesh& m, const std::string& key) {
+  std::vector<std::size_t> out;
+  for (std::size_t p = 0; p < m.part_names.size(); ++p) {
+    const std::string owner = m.part_names[p].rfind("lug", 0) == 0 ? "clevis" : m.part_names[p];
+    if (key.find("." + owner + "_") != std::string::npos) out.push_back(p);
+  }
+  return out;
+}
+
+class JointSolidSensitivity : public ::testing::TestWithParam<mesh::JointType> {};
+
+TEST_P(JointSolidSensitivity, MaterialDerivativesAreCentralDifferencesOfTheJointCondensedAnew) {
+  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointMesh mesh = mesh_of(body);
+  const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
+  const core::Matrix6 k = mesh::joint_stiffness_matrix(*joint, body.type);
+  const auto inputs = joint_solid_inputs(body);
+  const auto dk = joint_matrix_derivatives(joint, body);
+  ASSERT_EQ(dk->size(), inputs.size());
+  core::Matrix6 euler = core::Matrix6::Zero();  // sum over the parts of E_p dK/dE_p
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const bool youngs = inputs[i].key.ends_with("_youngs_modulus_pa");
+    if (!youngs && !inputs[i].key.ends_with("_poisson_ratio")) continue;
+    const auto parts = parts_of_material(mesh, inputs[i].key);
+    ASSERT_FALSE(parts.empty()) << inputs[i].key;
+    const double h = kRelativeStep * inputs[i].value_si;
+    auto at = [&](double s) {
+      mesh::JointMesh m = mesh;
+      for (const std::size_t p : parts) (youngs ? m.part_materials[p].youngs_modulus_pa : m.part_materials[p].poisson_ratio) += s;
+      return joint_matrix(m, body.type);
+    };
+    const core::Matrix6 fd = (at(h) - at(-h)) / (2.0 * h);
+    const double diff = relative_difference(fd, (*dk)[i]);
+    std::printf("%s: |dK_j/dp - central difference| / |dK_j/dp| = %.2e\n", inputs[i].key.c_str(), diff);
+    EXPECT_LT(diff, 1e-6) << inputs[i].key;
+    if (youngs) euler += inputs[i].value_si * (*dk)[i];
+  }
+  // K_j is homogeneous of degree 1 in the parts' moduli together: sum_p E_p dK/dE_p = K_j.
+  EXPECT_LT(relative_difference(euler, k), 1e-10);
+}
+
+TEST_P(JointSolidSensitivity, ShapeDerivativesAreCentralDifferencesOfTheJointCondensedOnItsMorphedMesh) {
+  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointMesh mesh = mesh_of(body);
+  const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
+  const auto inputs = joint_solid_inputs(body);
+  const auto dk = joint_matrix_derivatives(joint, body);
+  const auto parts = node_parts(mesh);
+  int dimensions = 0;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (!inputs[i].key.ends_with("_mm")) continue;
+    if (!inputs[i].differentiated) {
+      EXPECT_TRUE((*dk)[i].array().isNaN().all()) << inputs[i].key;
+      continue;
+    }
+    ++dimensions;
+    const auto v = joint_design_velocity(body, inputs[i].key, mesh.mesh.nodes, parts);
+    const double h = kRelativeStep * inputs[i].value_si;
+    const core::Matrix6 fd =
+        (joint_matrix(morphed(mesh, v, h), body.type) - joint_matrix(morphed(mesh, v, -h), body.type)) / (2.0 * h);
+    const double diff = relative_difference(fd, (*dk)[i]);
+    // p/|K| |dK/dp|: how much the dimension matters at all (an elasticity of the matrix).
+    const double elasticity = inputs[i].value_si * scaled((*dk)[i]).cwiseAbs().maxCoeff() /
+                              scaled(mesh::joint_stiffness_matrix(*joint, body.type)).cwiseAbs().maxCoeff();
+    std::printf("%s: elasticity of max|K_j| %.3g; |dK_j/dp - central difference| / |dK_j/dp| = %.2e\n",
+                inputs[i].key.c_str(), elasticity, diff);
+    EXPECT_LT(diff, 1e-6) << inputs[i].key;
+    EXPECT_GT(elasticity, 1e-3) << inputs[i].key << " moves nothing: is its velocity zero?";
+  }
+  EXPECT_EQ(dimensions, body.type == mesh::JointType::spherical ? 3 : 8);
+}
+
+TEST_P(JointSolidSensitivity, DesignVelocitiesChangeThePartsVolumesAsTheExactGeometryDoes) {
+  // The morphed mesh is the joint of the changed dimension: its parts' volumes change at the
+  // rate of the exact (OCC) geometry's, measured by Gmsh's model at p -/+ 1e-3 p.
+  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointMesh mesh = mesh_of(body);
+  const auto parts = node_parts(mesh);
+  for (const auto& in : joint_solid_inputs(body)) {
+    if (!in.key.ends_with("_mm") || !in.differentiated) continue;
+    const auto v = joint_design_velocity(body, in.key, mesh.mesh.nodes, parts);
+    const double hm = kRelativeStep * in.value_si;
+    const auto plus = part_volumes(morphed(mesh, v, hm)), minus = part_volumes(morphed(mesh, v, -hm));
+    const double hg = 1e-3 * in.value_si;
+    const auto gplus = mesh_of(with_dimension(body, in.key, in.value_si + hg)).part_volumes_m3;
+    const auto gminus = mesh_of(with_dimension(body, in.key, in.value_si - hg)).part_volumes_m3;
+    double scale = 0.0, worst = 0.0;
+    for (std::size_t p = 0; p < plus.size(); ++p) scale = std::max(scale, std::abs(gplus[p] - gminus[p]) / (2 * hg));
+    ASSERT_GT(scale, 0.0) << in.key;
+    for (std::size_t p = 0; p < plus.size(); ++p) {
+      const double rate_mesh = (plus[p] - minus[p]) / (2 * hm), rate_geometry = (gplus[p] - gminus[p]) / (2 * hg);
+      worst = std::max(worst, std::abs(rate_mesh - rate_geometry) / scale);
+      std::printf("%s, %s: dV/dp mesh %.6e, geometry %.6e m^3/m\n", in.key.c_str(), mesh.part_names[p].c_str(),
+                  rate_mesh, rate_geometry);
+    }
+    EXPECT_LT(worst, 2e-3) << in.key;  // the coarse mesh's curved faces: measured <= 7.1e-4 (the stud)
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Joints, JointSolidSensitivity,
+                         ::testing::Values(mesh::JointType::spherical, mesh::JointType::revolute),
+                         [](const auto& p) { return std::string(mesh::name(p.param)); });
+
+// The legs with bonded joint solids: the joint inputs' derivatives of every response against
+// central differences of the leg rebuilt from the case with the input changed (its joint
+// superelements condensed anew), the materials, at both homes.
+TEST(FeJointSolidSensitivity, TheLegsJointMaterialDerivativesEqualCentralDifferencesOfTheRebuiltLeg) {
+  pipeline::use_superelement_folder("");
+  const std::vector<std::string> coarse{"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                        "joints.mesh.interface_element_size_mm=1.5"};
+  pipeline::SensitivityModels which;
+  which.paper = which.consistent = false;
+  for (const char* home : {"config1_home.toml", "config3_home.toml"}) {
+    const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/" + home;
+    const auto c = casefile::load_case(path, coarse);
+    const auto state = casefile::resolve_state(c);
+    const auto m = pipeline::case_sensitivity(c, state, which).front();
+    ASSERT_EQ(m.model, "fe_beam");
+    ASSERT_EQ(m.joint_inputs.size(), 24U);
+    int checked = 0;
+    for (const auto& ji : m.joint_inputs) {
+      if (ji.input.key.ends_with("_mm")) continue;
+      const double h = kRelativeStep * ji.input.value_si;
+      auto responses_at = [&](double s) {
+        auto o = coarse;
+        o.push_back(fmt::format("{}={:.17g}", ji.input.key, ji.input.value_si + s));
+        const auto cs = casefile::load_case(path, o);
+        return pipeline::case_sensitivity(cs, state, which).front().responses;
+      };
+      const auto plus = responses_at(h), minus = responses_at(-h);
+      ASSERT_EQ(plus.size(), m.responses.size());
+      for (std::size_t r = 0; r < m.responses.size(); ++r) {
+        if (!m.responses[r].differentiable || !sensitivity::is_principal(m.responses[r])) continue;
+        const double fd = (plus[r].value - minus[r].value) / (2 * h);
+        // 1e-6 of the derivative plus the central difference's rounding, delta_R / h with
+        // delta_R = eps cond(K) ||K|| (sensitivity_fd.hpp: the FE leg's K is C^-1 of a solve).
+        const double tol = 1e-6 * std::abs(ji.derivative[r]) +
+                           testing::rounding(m.responses, m.responses[r], 1.1e-16, true) / h;
+        EXPECT_NEAR(ji.derivative[r], fd, tol) << home << " " << ji.input.key << " " << m.responses[r].name;
+      }
+      ++checked;
+    }
+    EXPECT_EQ(checked, 10);
+  }
+}
+
+TEST(FeJointSolidSensitivity, LegsWithoutJointSolidsHaveNoJointInputs) {
+  pipeline::SensitivityModels which;
+  which.paper = which.consistent = false;
+  for (const char* joints : {"\"along_link\"", "\"all_coupled\""}) {
+    const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
+                                       {std::string("fe.joint_springs=") + joints});
+    EXPECT_TRUE(pipeline::case_sensitivity(c, casefile::resolve_state(c), which).front().joint_inputs.empty()) << joints;
+  }
+}
+
+}  // namespace
+}  // namespace pkm::sensitivity
