@@ -71,8 +71,9 @@ std::string joint_matrices_method(const casefile::CaseFile& c, const casefile::F
            "; the joint solids' own inputs (their parts' E and nu, their dimensions) by the same adjoint on each joint "
            "superelement's recovered fields, d K_j = Phi^T dK Phi, in the joint-solid table";
   }
-  return s + "; their solids' dimensions and materials are held fixed (contact tangents or the joint stiffness file's "
-             "matrices are not differentiated)";
+  return s +
+         "; their solids' dimensions and materials are held fixed (contact tangents or the joint stiffness file's "
+         "matrices are not differentiated)";
 }
 
 sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,

@@ -16,8 +16,8 @@ std::vector<sensitivity::JointInputSensitivity> fe_joint_input_sensitivities(
   std::vector<sensitivity::JointInputSensitivity> out;
   if (!differentiates_joint_solids(c, fe)) return out;
   const JointSolids joints = case_joint_solids(c);  // the leg's own superelements, from the process's store
-  for (const auto& [type, joint] : {std::pair{mesh::JointType::spherical, joints.s_joint},
-                                    std::pair{mesh::JointType::revolute, joints.r_joint}}) {
+  for (const auto& [type, joint] :
+       {std::pair{mesh::JointType::spherical, joints.s_joint}, std::pair{mesh::JointType::revolute, joints.r_joint}}) {
     const mesh::JointBody body = case_joint_body(c, type, 0);
     const auto inputs = sensitivity::joint_solid_inputs(body);
     const auto dkj = sensitivity::joint_matrix_derivatives(joint, body);

@@ -103,9 +103,10 @@ std::string tornado_svg(const Response& r) {
 void add_joint_inputs(Document& d, const sensitivity::ModelSensitivity& m) {
   if (m.joint_inputs.empty()) return;
   d.heading(3, "Joint-solid inputs (" + m.model + ")");
-  d.paragraph({plain("The joint solids' own inputs: the parts' E and nu and the dimensions of the [joints] solids, "
-                     "by the adjoint on the joint superelements' recovered fields. Elasticities (p/R) dR/dp; — for a "
-                     "dimension not differentiated (the S ball and neck diameters and the housing top).")});
+  d.paragraph(
+      {plain("The joint solids' own inputs: the parts' E and nu and the dimensions of the [joints] solids, "
+             "by the adjoint on the joint superelements' recovered fields. Elasticities (p/R) dR/dp; — for a "
+             "dimension not differentiated (the S ball and neck diameters and the housing top).")});
   DocTable t{{{"symbol", "", false}, {"case key", "", false}, {"value", "", true}, {"SI unit", "", false}}, {}, {}};
   std::vector<std::size_t> shown;
   for (std::size_t r = 0; r < m.responses.size(); ++r) {

@@ -6,7 +6,8 @@
 # joint-stiffness extraction (bonded, and with frictionless contact) and the comparisons with
 # the extracted Ksp and Krp, and a batch over Fig. 8's sub-workspace (analytic, beam and
 # reduced solid legs) with its report; the sensitivity of the stiffness to every physical input at
-# the home (with the bands of the uncertain joint stiffnesses) and over a 9 x 17 grid of Eq. 44.
+# the home (with the bands of the uncertain joint stiffnesses; with the joints as bonded joint solids, to
+# the joint solids' own materials and dimensions) and over a 9 x 17 grid of Eq. 44.
 # Results go to out/default/ (a few minutes after the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -79,6 +80,11 @@ echo "   models, and the reduced solid leg's physical inputs; the bands of K wit
 echo "   bonded extractions)"
 ./build/apps/pkmfem sensitivity cases/default.toml --models paper consistent fe_beam fe_solid_reduced \
   --superelement-cache "$out/superelements" --out "$out/sensitivity" | tee "$out/sensitivity.txt"
+echo "== pkmfem sensitivity cases/default.toml with the joints as bonded joint solids  (the same, and the joint solids'"
+echo "   own inputs: their parts' E and nu and their dimensions)"
+./build/apps/pkmfem sensitivity cases/default.toml --models fe_beam fe_solid_reduced \
+  --set 'fe.joint_springs="bonded_solids"' --superelement-cache "$out/superelements" \
+  --out "$out/sensitivity_joint_solids" | tee "$out/sensitivity_joint_solids.txt"
 echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44 (the analytic models with 1000 Monte Carlo samples"
 echo "   per pose, the FE beam and reduced solid legs), then pkmfem report (dominant-input maps, bands)"
 mkdir -p "$out/sensitivity_map"
@@ -90,4 +96,5 @@ sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' cases/config1_sensitivity.toml > "
 
 echo "main job done: results in $out/ (open $out/leg_load_cases.pvd in ParaView, read $out/comparison.html,"
 echo "  $out/joints/joint_stiffness.md, $out/joints_contact/joint_stiffness.md, $out/study/store/report/report.html,"
-echo "  $out/sensitivity/sensitivity.html and $out/sensitivity_map/store/report/report.html)"
+echo "  $out/sensitivity/sensitivity.html, $out/sensitivity_joint_solids/sensitivity.html and"
+echo "  $out/sensitivity_map/store/report/report.html)"

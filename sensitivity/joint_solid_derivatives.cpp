@@ -72,20 +72,34 @@ double dimension_value(const mesh::JointBody& b, Dimension d) {
   const auto& s = b.spherical;
   const auto& r = b.revolute;
   switch (d) {
-    case Dimension::ball_diameter: return s.ball_diameter_m;
-    case Dimension::neck_diameter: return s.neck_diameter_m;
-    case Dimension::stud_length: return s.stud_length_m;
-    case Dimension::housing_diameter: return s.housing_diameter_m;
-    case Dimension::housing_depth: return s.housing_depth_m;
-    case Dimension::housing_top: return s.housing_top_m;
-    case Dimension::pin_diameter: return r.pin_diameter_m;
-    case Dimension::eye_outer_diameter: return r.eye_outer_diameter_m;
-    case Dimension::eye_thickness: return r.eye_thickness_m;
-    case Dimension::arm_length: return r.arm_length_m;
-    case Dimension::lug_outer_diameter: return r.lug_outer_diameter_m;
-    case Dimension::lug_thickness: return r.lug_thickness_m;
-    case Dimension::lug_height: return r.lug_height_m;
-    case Dimension::axial_gap: return r.axial_gap_m;
+    case Dimension::ball_diameter:
+      return s.ball_diameter_m;
+    case Dimension::neck_diameter:
+      return s.neck_diameter_m;
+    case Dimension::stud_length:
+      return s.stud_length_m;
+    case Dimension::housing_diameter:
+      return s.housing_diameter_m;
+    case Dimension::housing_depth:
+      return s.housing_depth_m;
+    case Dimension::housing_top:
+      return s.housing_top_m;
+    case Dimension::pin_diameter:
+      return r.pin_diameter_m;
+    case Dimension::eye_outer_diameter:
+      return r.eye_outer_diameter_m;
+    case Dimension::eye_thickness:
+      return r.eye_thickness_m;
+    case Dimension::arm_length:
+      return r.arm_length_m;
+    case Dimension::lug_outer_diameter:
+      return r.lug_outer_diameter_m;
+    case Dimension::lug_thickness:
+      return r.lug_thickness_m;
+    case Dimension::lug_height:
+      return r.lug_height_m;
+    case Dimension::axial_gap:
+      return r.axial_gap_m;
   }
   return 0.0;
 }
@@ -95,7 +109,9 @@ std::span<const DimensionInfo> dimensions(JointType t) {
   return kRevoluteDimensions;
 }
 
-const char* section(JointType t) { return t == JointType::spherical ? "joints.spherical" : "joints.revolute"; }
+const char* section(JointType t) {
+  return t == JointType::spherical ? "joints.spherical" : "joints.revolute";
+}
 
 // A part's material: its parts (bits of the part index, mesh::JointMesh::part_names) and the
 // name its keys begin with.
@@ -114,7 +130,9 @@ std::vector<PartMaterial> part_materials(const mesh::JointBody& b) {
           {"clevis", "clv", 4U | 8U, b.revolute.clevis_material}};
 }
 
-double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+double sign(double x) {
+  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
 
 // The y map of the revolute joint's thicknesses: V_y at y for the stations a = t_e/2,
 // b = a + g, c = b + t_l (see the header).
@@ -122,10 +140,14 @@ double axial_velocity(Dimension d, const mesh::RevoluteJointOptions& o, double y
   const double a = 0.5 * o.eye_thickness_m, b = a + o.axial_gap_m, c = b + o.lug_thickness_m;
   const double ay = std::abs(y);
   switch (d) {
-    case Dimension::eye_thickness: return ay <= a ? 0.5 * y / a : 0.5 * sign(y);
-    case Dimension::axial_gap: return ay <= a ? 0.0 : (ay < b ? sign(y) * (ay - a) / (b - a) : sign(y));
-    case Dimension::lug_thickness: return ay <= b ? 0.0 : (ay < c ? sign(y) * (ay - b) / (c - b) : sign(y));
-    default: return 0.0;
+    case Dimension::eye_thickness:
+      return ay <= a ? 0.5 * y / a : 0.5 * sign(y);
+    case Dimension::axial_gap:
+      return ay <= a ? 0.0 : (ay < b ? sign(y) * (ay - a) / (b - a) : sign(y));
+    case Dimension::lug_thickness:
+      return ay <= b ? 0.0 : (ay < c ? sign(y) * (ay - b) / (c - b) : sign(y));
+    default:
+      return 0.0;
   }
 }
 
@@ -135,11 +157,10 @@ fem::Vec3 outer_face_velocity(const fem::Vec3& x, double r_pin, double r_out, do
   const double rho = std::hypot(x.x(), x.z());
   const double w = std::clamp((rho - r_pin) / (r_out - r_pin), 0.0, 1.0);
   if (x.z() * z_side <= 0.0) return 0.5 * w / r_out * fem::Vec3(x.x(), 0.0, x.z());  // the round side
-  return 0.5 * w / r_out * fem::Vec3(x.x(), 0.0, 0.0);                                // the flat sides
+  return 0.5 * w / r_out * fem::Vec3(x.x(), 0.0, 0.0);                               // the flat sides
 }
 
-fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, const fem::Vec3& x,
-                            std::uint32_t parts) {
+fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, const fem::Vec3& x, std::uint32_t parts) {
   const double rp = 0.5 * o.pin_diameter_m, re = 0.5 * o.eye_outer_diameter_m, rl = 0.5 * o.lug_outer_diameter_m;
   constexpr std::uint32_t eye = 2U, lugs = 4U | 8U;
   // The lugs' own frame: the clevis turned about y by its angle.
@@ -154,7 +175,8 @@ fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, co
     }
     case Dimension::eye_thickness:
     case Dimension::axial_gap:
-    case Dimension::lug_thickness: return {0.0, axial_velocity(d, o, x.y()), 0.0};
+    case Dimension::lug_thickness:
+      return {0.0, axial_velocity(d, o, x.y()), 0.0};
     case Dimension::arm_length:
       if ((parts & eye) == 0U || x.z() <= re) return fem::Vec3::Zero();
       return {0.0, 0.0, (x.z() - re) / (o.arm_length_m - re)};
@@ -167,7 +189,8 @@ fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, co
     case Dimension::lug_outer_diameter:
       if ((parts & lugs) == 0U) return fem::Vec3::Zero();
       return q * outer_face_velocity(xl, rp, rl, -1.0);
-    default: internal("no design velocity for this revolute joint dimension");
+    default:
+      internal("no design velocity for this revolute joint dimension");
   }
 }
 
@@ -187,13 +210,14 @@ fem::Vec3 spherical_velocity(Dimension d, const mesh::SphericalJointOptions& o, 
     case Dimension::housing_diameter: {
       const double rho = std::hypot(xh.x(), xh.y());
       if ((parts & housing) == 0U || rho <= rb) return fem::Vec3::Zero();
-      return q * fem::Vec3(0.5 * (rho - rb) / (rh - rb) * xh.x() / rho, 0.5 * (rho - rb) / (rh - rb) * xh.y() / rho,
-                           0.0);
+      return q *
+             fem::Vec3(0.5 * (rho - rb) / (rh - rb) * xh.x() / rho, 0.5 * (rho - rb) / (rh - rb) * xh.y() / rho, 0.0);
     }
     case Dimension::housing_depth:
       if ((parts & housing) == 0U || xh.z() >= -rb) return fem::Vec3::Zero();
       return q * fem::Vec3(0.0, 0.0, (xh.z() + rb) / (o.housing_depth_m - rb));
-    default: internal("no design velocity for this spherical joint dimension");
+    default:
+      internal("no design velocity for this spherical joint dimension");
   }
 }
 
@@ -251,7 +275,9 @@ fem::Model part_model(const fem::Model& m, std::uint32_t parts) {
   return out;
 }
 
-core::Matrix6 symmetric(const Eigen::MatrixXd& a) { return 0.5 * (a + a.transpose()); }
+core::Matrix6 symmetric(const Eigen::MatrixXd& a) {
+  return 0.5 * (a + a.transpose());
+}
 
 std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& joint, const mesh::JointBody& b) {
   const std::vector<PartMaterial> materials = part_materials(b);
@@ -263,8 +289,8 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
   for (const PartMaterial& pm : materials) {
     for (std::size_t i = 0; i < parts; ++i) {
       const auto& mat = joint.model_materials[i];
-      if (((pm.parts >> i) & 1U) != 0U && (mat.youngs_modulus_pa != pm.material.youngs_modulus_pa ||
-                                           mat.poisson_ratio != pm.material.poisson_ratio)) {
+      if (((pm.parts >> i) & 1U) != 0U &&
+          (mat.youngs_modulus_pa != pm.material.youngs_modulus_pa || mat.poisson_ratio != pm.material.poisson_ratio)) {
         internal(fmt::format("{}: the {}'s material is E = {} Pa, nu = {}, not the body's", joint.name, pm.name,
                              mat.youngs_modulus_pa, mat.poisson_ratio));
       }
@@ -300,8 +326,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
       out.push_back(core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
       continue;
     }
-    const auto v =
-        joint_design_velocity(b, fmt::format("{}.{}_mm", section(b.type), d.name), positions, parts_of_node);
+    const auto v = joint_design_velocity(b, fmt::format("{}.{}_mm", section(b.type), d.name), positions, parts_of_node);
     out.push_back(symmetric(detail::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
   }
   return out;
@@ -319,8 +344,8 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
                    fmt::format("{} nu_{}", joint, pm.symbol), "1", pm.material.poisson_ratio, true});
   }
   for (const DimensionInfo& d : dimensions(b.type)) {
-    out.push_back({b.type, fmt::format("{}.{}_mm", section(b.type), d.name), d.symbol, "m", dimension_value(b, d.dimension),
-                   d.differentiated});
+    out.push_back({b.type, fmt::format("{}.{}_mm", section(b.type), d.name), d.symbol, "m",
+                   dimension_value(b, d.dimension), d.differentiated});
   }
   return out;
 }

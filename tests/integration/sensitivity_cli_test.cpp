@@ -145,6 +145,41 @@ TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputAndMarksWhatDistributingFa
   std::filesystem::remove_all(store);
 }
 
+TEST(SensitivityCli, WithBondedJointSolidsTheJointSolidsOwnInputsAreListedAndRanked) {
+  // The FE leg with the joints as bonded joint solids (coarse joint meshes, memory only): the
+  // 24 inputs of the two joint solids in the JSON, the three S dimensions without a design
+  // velocity null, and their table and the weakest eigenvalue's tornado in sensitivity.md.
+  const auto out = pkm::testing::fresh_temp_path("sensitivity-joints");
+  const auto r = run("sensitivity " + shipped("default.toml") +
+                     " --json --models fe_beam --superelement-cache none --out " + out.string() +
+                     " --set 'fe.joint_springs=\"bonded_solids\"' --set joints.mesh.element_size_mm=3"
+                     " --set joints.mesh.interface_element_size_mm=1.5");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out)["result"];
+  const auto& inputs = j["models"][0]["joint_inputs"];
+  ASSERT_EQ(inputs.size(), 24u);
+  int nulls = 0;
+  std::map<std::string, double> lambda1;
+  for (const auto& in : inputs) {
+    const bool known = in["differentiated"].get<bool>();
+    EXPECT_EQ(in["elasticity"]["lambda1"].is_null(), !known) << in["key"];
+    if (!known) ++nulls;
+    if (known) lambda1[in["key"].get<std::string>()] = in["elasticity"]["lambda1"].get<double>();
+  }
+  EXPECT_EQ(nulls, 3);
+  EXPECT_TRUE(inputs[4]["key"] == "joints.spherical.ball_diameter_mm") << inputs[4].dump();
+  // A longer eye arm and a wider gap soften the weakest direction, a thicker pin stiffens it.
+  EXPECT_LT(lambda1.at("joints.revolute.arm_length_mm"), 0.0);
+  EXPECT_LT(lambda1.at("joints.revolute.axial_gap_mm"), 0.0);
+  EXPECT_GT(lambda1.at("joints.revolute.pin_diameter_mm"), 0.0);
+  std::ifstream md(out / "sensitivity.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find("Joint-solid inputs (fe_beam)"), std::string::npos);
+  EXPECT_NE(text.str().find("joints.revolute.eye_thickness_mm"), std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
 TEST(SensitivityCli, BadInputExitsOneOrTwoNamingIt) {
   auto r = run("sensitivity " + shipped("default.toml") + " --models fe_solid", true);
   EXPECT_EQ(r.exit_code, 2) << r.out;

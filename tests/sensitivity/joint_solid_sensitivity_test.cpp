@@ -139,7 +139,8 @@ TEST_P(JointSolidSensitivity, MaterialDerivativesAreCentralDifferencesOfTheJoint
     const double h = kRelativeStep * inputs[i].value_si;
     auto at = [&](double s) {
       mesh::JointMesh m = mesh;
-      for (const std::size_t p : parts) (youngs ? m.part_materials[p].youngs_modulus_pa : m.part_materials[p].poisson_ratio) += s;
+      for (const std::size_t p : parts)
+        (youngs ? m.part_materials[p].youngs_modulus_pa : m.part_materials[p].poisson_ratio) += s;
       return joint_matrix(m, body.type);
     };
     const core::Matrix6 fd = (at(h) - at(-h)) / (2.0 * h);
@@ -247,13 +248,46 @@ TEST(FeJointSolidSensitivity, TheLegsJointMaterialDerivativesEqualCentralDiffere
         const double fd = (plus[r].value - minus[r].value) / (2 * h);
         // 1e-6 of the derivative plus the central difference's rounding, delta_R / h with
         // delta_R = eps cond(K) ||K|| (sensitivity_fd.hpp: the FE leg's K is C^-1 of a solve).
-        const double tol = 1e-6 * std::abs(ji.derivative[r]) +
-                           testing::rounding(m.responses, m.responses[r], 1.1e-16, true) / h;
+        const double tol =
+            1e-6 * std::abs(ji.derivative[r]) + testing::rounding(m.responses, m.responses[r], 1.1e-16, true) / h;
         EXPECT_NEAR(ji.derivative[r], fd, tol) << home << " " << ji.input.key << " " << m.responses[r].name;
       }
       ++checked;
     }
     EXPECT_EQ(checked, 10);
+  }
+}
+
+TEST(FeJointSolidSensitivity, WithBondedJointSolidsBothLegsAreHomogeneousOfDegreeOneInEveryModulus) {
+  // With the joints as the joint solids, K is linear in the links' E, the drive and the joint
+  // parts' E together (Ksp and Krp do not enter): sum_p p dR/dp = R over those inputs, for the
+  // beam leg and the reduced solid leg, to 1e-8 of R plus the FE K's rounding u cond(K) ||K||.
+  pipeline::use_superelement_folder("");
+  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
+                                     {"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                      "joints.mesh.interface_element_size_mm=1.5", "fe.element_size_mm=4"});
+  pipeline::SensitivityModels which;
+  which.paper = which.consistent = false;
+  which.fe_solid_reduced = true;
+  const auto models = pipeline::case_sensitivity(c, casefile::resolve_state(c), which);
+  ASSERT_EQ(models.size(), 2U);
+  for (const auto& m : models) {
+    ASSERT_EQ(m.joint_inputs.size(), 24U) << m.model;
+    int checked = 0;
+    for (std::size_t r = 0; r < m.responses.size(); ++r) {
+      const Response& resp = m.responses[r];
+      if (!resp.differentiable || resp.name == "det" || resp.name == "trace_compliance" || resp.name == "ksi") continue;
+      double sum =
+          (resp.elasticity[slot(Input::servo_torsional_stiffness)] + resp.elasticity[slot(Input::youngs_modulus)]) *
+          resp.value;
+      for (const auto& ji : m.joint_inputs)
+        if (ji.input.key.ends_with("_youngs_modulus_pa")) sum += ji.elasticity[r] * resp.value;
+      EXPECT_NEAR(sum, resp.value, 1e-8 * std::abs(resp.value) + testing::rounding(m.responses, resp, 1.1e-16, true))
+          << m.model << " " << resp.name;
+      EXPECT_EQ(resp.derivative[slot(Input::s_joint_stiffness)], 0.0) << m.model << " " << resp.name;
+      ++checked;
+    }
+    EXPECT_GT(checked, 15) << m.model;
   }
 }
 
@@ -263,7 +297,8 @@ TEST(FeJointSolidSensitivity, LegsWithoutJointSolidsHaveNoJointInputs) {
   for (const char* joints : {"\"along_link\"", "\"all_coupled\""}) {
     const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
                                        {std::string("fe.joint_springs=") + joints});
-    EXPECT_TRUE(pipeline::case_sensitivity(c, casefile::resolve_state(c), which).front().joint_inputs.empty()) << joints;
+    EXPECT_TRUE(pipeline::case_sensitivity(c, casefile::resolve_state(c), which).front().joint_inputs.empty())
+        << joints;
   }
 }
 
