@@ -106,7 +106,8 @@ void add_joint_inputs(Document& d, const sensitivity::ModelSensitivity& m) {
   d.paragraph(
       {plain("The joint solids' own inputs: the parts' E and nu and the dimensions of the [joints] solids, "
              "by the adjoint on the joint superelements' recovered fields. Elasticities (p/R) dR/dp; — for a "
-             "dimension not differentiated (the S ball and neck diameters and the housing top).")});
+             "dimension not differentiated (with the housing tilted: the S ball and neck diameters and the housing "
+             "top).")});
   DocTable t{{{"symbol", "", false}, {"case key", "", false}, {"value", "", true}, {"SI unit", "", false}}, {}, {}};
   std::vector<std::size_t> shown;
   for (std::size_t r = 0; r < m.responses.size(); ++r) {

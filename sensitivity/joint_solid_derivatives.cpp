@@ -46,26 +46,26 @@ struct DimensionInfo {
   Dimension dimension;
   const char* name;  // the case key's name without the section and the _mm
   const char* symbol;
-  bool differentiated;
+  bool untilted_only;  // its velocity is for the housing along the stud (housing_tilt_rad = 0)
 };
 
 constexpr DimensionInfo kSphericalDimensions[] = {
-    {Dimension::ball_diameter, "ball_diameter", "S d_ball", false},
-    {Dimension::neck_diameter, "neck_diameter", "S d_neck", false},
-    {Dimension::stud_length, "stud_length", "S l_stud", true},
-    {Dimension::housing_diameter, "housing_diameter", "S D_hsg", true},
-    {Dimension::housing_depth, "housing_depth", "S h_hsg", true},
-    {Dimension::housing_top, "housing_top", "S top_hsg", false},
+    {Dimension::ball_diameter, "ball_diameter", "S d_ball", true},
+    {Dimension::neck_diameter, "neck_diameter", "S d_neck", true},
+    {Dimension::stud_length, "stud_length", "S l_stud", false},
+    {Dimension::housing_diameter, "housing_diameter", "S D_hsg", false},
+    {Dimension::housing_depth, "housing_depth", "S h_hsg", false},
+    {Dimension::housing_top, "housing_top", "S top_hsg", true},
 };
 constexpr DimensionInfo kRevoluteDimensions[] = {
-    {Dimension::pin_diameter, "pin_diameter", "R d_pin", true},
-    {Dimension::eye_outer_diameter, "eye_outer_diameter", "R D_eye", true},
-    {Dimension::eye_thickness, "eye_thickness", "R t_eye", true},
-    {Dimension::arm_length, "arm_length", "R l_arm", true},
-    {Dimension::lug_outer_diameter, "lug_outer_diameter", "R D_lug", true},
-    {Dimension::lug_thickness, "lug_thickness", "R t_lug", true},
-    {Dimension::lug_height, "lug_height", "R h_lug", true},
-    {Dimension::axial_gap, "axial_gap", "R gap", true},
+    {Dimension::pin_diameter, "pin_diameter", "R d_pin", false},
+    {Dimension::eye_outer_diameter, "eye_outer_diameter", "R D_eye", false},
+    {Dimension::eye_thickness, "eye_thickness", "R t_eye", false},
+    {Dimension::arm_length, "arm_length", "R l_arm", false},
+    {Dimension::lug_outer_diameter, "lug_outer_diameter", "R D_lug", false},
+    {Dimension::lug_thickness, "lug_thickness", "R t_lug", false},
+    {Dimension::lug_height, "lug_height", "R h_lug", false},
+    {Dimension::axial_gap, "axial_gap", "R gap", false},
 };
 
 double dimension_value(const mesh::JointBody& b, Dimension d) {
@@ -107,6 +107,11 @@ double dimension_value(const mesh::JointBody& b, Dimension d) {
 std::span<const DimensionInfo> dimensions(JointType t) {
   if (t == JointType::spherical) return kSphericalDimensions;
   return kRevoluteDimensions;
+}
+
+// Whether the body's dimension has a design velocity (the header's maps).
+bool has_velocity(const DimensionInfo& d, const mesh::JointBody& b) {
+  return !d.untilted_only || b.type != JointType::spherical || b.spherical.housing_tilt_rad == 0.0;
 }
 
 const char* section(JointType t) {
@@ -194,8 +199,94 @@ fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, co
   }
 }
 
+// A velocity in the meridional plane of x about the z axis: v_rho e_rho + v_z e_z.
+fem::Vec3 meridional(const fem::Vec3& x, double v_rho, double v_z) {
+  const double rho = std::hypot(x.x(), x.y());
+  if (rho == 0.0) return {0.0, 0.0, v_z};
+  return {v_rho * x.x() / rho, v_rho * x.y() / rho, v_z};
+}
+
+double ramp(double t) {
+  return std::clamp(t, 0.0, 1.0);
+}
+
+// The untilted S joint's interface and rims, per unit radius (see the header's map; r_b the ball,
+// r_n the neck, z_t the housing top, z_e = sqrt(r_b^2 - r_n^2) where the neck leaves the ball,
+// rho_s(z) = sqrt(r_b^2 - z^2) the sphere's radius at height z).
+//  - Ball radius. The housing, r >= r_b: g(r) [(rho/r)(1 + s z^2/rho^2), (z/r)(1 - s)], with
+//    g = 1 at the socket falling to 0 at min(r_h, housing depth) and s = clamp(z/z_t): on the
+//    socket V.e_r = g, on the top face V_z = 0. The ball, r <= r_b: (r/r_b) times the socket's
+//    field at the point's radial projection (rho_s, z_s) below z_t, and above it
+//    [(1 - s2) r_b/rho_s, s2 r_b/z_s], s2 = clamp((z_s - z_t)/(z_e - z_t)): still V.e_r = 1 on
+//    the free sphere, horizontal at the top face's rim, axial where the neck leaves. The neck,
+//    outside the sphere: V = (r_b / z_s(rho)) (L_s - z)/(L_s - z_s(rho)) e_z, z_s(rho) the
+//    sphere's height under the point: the neck's face slides, its end stays.
+//  - Neck radius. The ball above z_t: g(z) [rho/r_n, -rho^2/(r_n z)], g from 0 at z_t to 1 at
+//    z_e (V.e_r = 0 on the sphere); the neck: [rho/r_n, -rho^2/(r_n z_e) (L_s - z)/(L_s - z_e)].
+//  - Housing top. sigma(z) [e_z - (z/rho) c e_rho], sigma rising from 0 at z = 0 to 1 at z_t and
+//    falling to 0 at z_e (in the ball), c = (rho/rho_s)^2 inside the sphere and
+//    (r_h - rho)/(r_h - rho_s) outside it: V.e_r = 0 on the sphere, V_z = 1 on the top face,
+//    V_rho = 0 on the housing's outer face.
+fem::Vec3 spherical_rim_velocity(Dimension d, const mesh::SphericalJointOptions& o, const fem::Vec3& x,
+                                 std::uint32_t parts) {
+  const double rb = 0.5 * o.ball_diameter_m, rn = 0.5 * o.neck_diameter_m, rh = 0.5 * o.housing_diameter_m;
+  const double zt = o.housing_top_m, ls = o.stud_length_m, ze = std::sqrt(rb * rb - rn * rn);
+  const double rho = std::hypot(x.x(), x.y()), z = x.z(), r = x.norm();
+  constexpr std::uint32_t stud = 1U;
+  const bool in_stud = (parts & stud) != 0U;
+  switch (d) {
+    case Dimension::ball_diameter: {
+      // The socket's field at (rho_s, z_s) on the sphere below the top face (rho_s > 0 where
+      // s > 0), with the blend s.
+      const auto socket = [&](double rho_s, double z_s, double s) {
+        const double v_rho = rho_s / rb + (s > 0.0 ? s * z_s * z_s / (rb * rho_s) : 0.0);
+        return std::pair{v_rho, z_s / rb * (1.0 - s)};
+      };
+      if (!in_stud) {  // the housing: the socket's field at the radial projection, s of the height
+        const double r_out = std::min(rh, o.housing_depth_m);
+        const double g = ramp((r_out - r) / (r_out - rb));
+        if (g == 0.0) return fem::Vec3::Zero();
+        const auto [v_rho, v_z] = socket(rho * rb / r, z * rb / r, ramp(z / zt));
+        return 0.5 * g * meridional(x, v_rho, v_z);
+      }
+      if (r > rb && rho <= rn * (1.0 + 1e-12) && z > ze * (1.0 - 1e-12)) {  // the neck outside the ball
+        const double zs = std::sqrt(std::max(rb * rb - rho * rho, 0.0));
+        return {0.0, 0.0, 0.5 * rb / zs * (ls - z) / (ls - zs)};
+      }
+      if (r == 0.0) return fem::Vec3::Zero();
+      const double rho_s = rho * rb / r, z_s = z * rb / r;
+      if (z_s <= zt) {
+        const auto [v_rho, v_z] = socket(rho_s, z_s, ramp(z_s / zt));
+        return 0.5 * r / rb * meridional(x, v_rho, v_z);
+      }
+      const double s2 = ramp((z_s - zt) / (ze - zt));
+      return 0.5 * r / rb * meridional(x, s2 < 1.0 ? (1.0 - s2) * rb / rho_s : 0.0, s2 * rb / z_s);
+    }
+    case Dimension::neck_diameter: {
+      if (!in_stud || z <= zt) return fem::Vec3::Zero();
+      if (z < ze) {
+        const double g = (z - zt) / (ze - zt);
+        return 0.5 * meridional(x, g * rho / rn, -rho * rho * g / (rn * z));
+      }
+      return 0.5 * meridional(x, rho / rn, -rho * rho / (rn * ze) * (ls - z) / (ls - ze));
+    }
+    case Dimension::housing_top: {
+      const double sigma = z <= 0.0 ? 0.0 : (z <= zt ? z / zt : (z < ze ? (ze - z) / (ze - zt) : 0.0));
+      if (sigma == 0.0) return fem::Vec3::Zero();
+      const double rho_s = std::sqrt(std::max(rb * rb - z * z, 0.0));
+      const double c = rho <= rho_s ? (rho / rho_s) * (rho / rho_s) : (rh - rho) / (rh - rho_s);
+      const double v_rho = rho > 0.0 ? -(z / rho) * c : 0.0;
+      return sigma * meridional(x, rho <= rho_s ? -z * rho / (rho_s * rho_s) : v_rho, 1.0);
+    }
+    default:
+      internal("no design velocity for this spherical joint dimension");
+  }
+}
+
 fem::Vec3 spherical_velocity(Dimension d, const mesh::SphericalJointOptions& o, const fem::Vec3& x,
                              std::uint32_t parts) {
+  if (d == Dimension::ball_diameter || d == Dimension::neck_diameter || d == Dimension::housing_top)
+    return spherical_rim_velocity(d, o, x, parts);
   const double rb = 0.5 * o.ball_diameter_m, rn = 0.5 * o.neck_diameter_m, rh = 0.5 * o.housing_diameter_m;
   constexpr std::uint32_t stud = 1U, housing = 2U;
   // The housing's own frame: turned about x by its tilt.
@@ -322,7 +413,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
   positions.reserve(m.nodes().size());
   for (const fem::Node& n : m.nodes()) positions.push_back(n.position);
   for (const DimensionInfo& d : dimensions(b.type)) {
-    if (!d.differentiated) {
+    if (!has_velocity(d, b)) {
       out.push_back(core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
       continue;
     }
@@ -345,7 +436,7 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
   }
   for (const DimensionInfo& d : dimensions(b.type)) {
     out.push_back({b.type, fmt::format("{}.{}_mm", section(b.type), d.name), d.symbol, "m",
-                   dimension_value(b, d.dimension), d.differentiated});
+                   dimension_value(b, d.dimension), has_velocity(d, b)});
   }
   return out;
 }
@@ -354,7 +445,7 @@ std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& b, std::stri
                                              std::span<const fem::Vec3> positions,
                                              std::span<const std::uint32_t> node_parts) {
   const DimensionInfo* d = find_dimension(b.type, key);
-  if (d == nullptr || !d->differentiated) internal(fmt::format("no design velocity for \"{}\"", key));
+  if (d == nullptr || !has_velocity(*d, b)) internal(fmt::format("no design velocity for \"{}\"", key));
   if (positions.size() != node_parts.size()) internal("a design velocity needs the part of every node");
   std::vector<fem::Vec3> v(positions.size(), fem::Vec3::Zero());
   for (std::size_t n = 0; n < positions.size(); ++n) {

@@ -13,8 +13,8 @@
 //     onto the joint of the changed dimension with the same topology
 //     (detail::condensed_shape_derivative, with the loaded face's rigid coupling to the link
 //     node; the mount is held in Phi, so its face adds no term).
-// The design velocities (joint frame; rho the distance from the axis named, each map piecewise
-// linear and continuous, every surface of the model kept on its moved surface):
+// The design velocities (joint frame; rho the distance from the axis named, each map continuous,
+// every face of the model kept on its moved face):
 //   R pin diameter:        rho about y: the pin scaled radially (V = rho/(2 r_p) e_rho), the
 //                          eye and lugs graded to rest at min(r_e, r_l);
 //   R eye / lug thickness, axial gap: y piecewise linear, the stations +-t_e/2, +-(t_e/2 + g),
@@ -27,11 +27,15 @@
 //                          radially, the flat sides move by 1/2, the bore stays;
 //   S stud length:         the neck beyond the ball (z > sqrt(r_b^2 - r_n^2)) stretched along z;
 //   S housing diameter:    the housing beyond rho = r_b from its axis graded radially;
-//   S housing depth:       the housing below z = -r_b stretched along its axis.
-// Not differentiated (NaN): the S ball and neck diameters and the housing top. Each moves the
-// bonded interface or an edge where two curved faces meet (the neck leaving the ball, the socket
-// meeting the top face), which slides along both at once: no velocity of this simple kind
-// keeps the mesh on both surfaces.
+//   S housing depth:       the housing below z = -r_b stretched along its axis;
+//   S ball diameter, neck diameter, housing top: fields that move the spheres and the neck's
+//                          cylinder normally and slide the rims where two faces meet (the
+//                          socket's at the top face, the neck's where it leaves the ball) along
+//                          both (joint_solid_derivatives.cpp); for the housing along the stud
+//                          only (housing_tilt_rad = 0), else not differentiated (NaN).
+// Checks (tests/sensitivity/joint_solid_sensitivity_test.cpp): each derivative is the central
+// difference of the joint condensed on its mesh morphed by +-h V; each V changes the parts'
+// volumes at the exact geometry's rate; all the dimensions together are Euler's scaling.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -55,7 +59,7 @@ struct JointSolidInput {
   std::string symbol;   ///< "R d_pin"
   std::string si_unit;  ///< of the value and of the derivatives' denominator: "m", "Pa", "1"
   double value_si = 0.0;
-  bool differentiated = true;  ///< false: a dimension with no design velocity (see above)
+  bool differentiated = true;  ///< false: a dimension with no design velocity (the tilted housing's rims)
 };
 
 /// The inputs of the body's joint model, in the [joints] section's order: the parts' E and nu,

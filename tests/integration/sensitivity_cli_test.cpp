@@ -147,8 +147,8 @@ TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputAndMarksWhatDistributingFa
 
 TEST(SensitivityCli, WithBondedJointSolidsTheJointSolidsOwnInputsAreListedAndRanked) {
   // The FE leg with the joints as bonded joint solids (coarse joint meshes, memory only): the
-  // 24 inputs of the two joint solids in the JSON, the three S dimensions without a design
-  // velocity null, and their table and the weakest eigenvalue's tornado in sensitivity.md.
+  // 24 inputs of the two joint solids in the JSON, every one differentiated (the housing along
+  // the stud), and their table and the weakest eigenvalue's tornado in sensitivity.md.
   const auto out = pkm::testing::fresh_temp_path("sensitivity-joints");
   const auto r = run("sensitivity " + shipped("default.toml") +
                      " --json --models fe_beam --superelement-cache none --out " + out.string() +
@@ -166,7 +166,7 @@ TEST(SensitivityCli, WithBondedJointSolidsTheJointSolidsOwnInputsAreListedAndRan
     if (!known) ++nulls;
     if (known) lambda1[in["key"].get<std::string>()] = in["elasticity"]["lambda1"].get<double>();
   }
-  EXPECT_EQ(nulls, 3);
+  EXPECT_EQ(nulls, 0);
   EXPECT_TRUE(inputs[4]["key"] == "joints.spherical.ball_diameter_mm") << inputs[4].dump();
   // A longer eye arm and a wider gap soften the weakest direction, a thicker pin stiffens it.
   EXPECT_LT(lambda1.at("joints.revolute.arm_length_mm"), 0.0);

@@ -181,7 +181,7 @@ TEST_P(JointSolidSensitivity, ShapeDerivativesAreCentralDifferencesOfTheJointCon
     EXPECT_LT(diff, 1e-6) << inputs[i].key;
     EXPECT_GT(elasticity, 1e-3) << inputs[i].key << " moves nothing: is its velocity zero?";
   }
-  EXPECT_EQ(dimensions, body.type == mesh::JointType::spherical ? 3 : 8);
+  EXPECT_EQ(dimensions, body.type == mesh::JointType::spherical ? 6 : 8);
 }
 
 TEST_P(JointSolidSensitivity, DesignVelocitiesChangeThePartsVolumesAsTheExactGeometryDoes) {
@@ -208,6 +208,48 @@ TEST_P(JointSolidSensitivity, DesignVelocitiesChangeThePartsVolumesAsTheExactGeo
                   rate_mesh, rate_geometry);
     }
     EXPECT_LT(worst, 2e-3) << in.key;  // the coarse mesh's curved faces: measured <= 7.1e-4 (the stud)
+  }
+}
+
+TEST_P(JointSolidSensitivity, EveryDimensionTogetherIsTheJointScaled) {
+  // Scaling every length of the joint by t scales its matrix as t (forces on translations),
+  // t^2 (the couplings) and t^3 (moments on rotations), so sum_i L_i dK_j/dL_i = n_ij K_ij with
+  // n = 1 + the number of rotation indices: Euler's identity, which holds only if the
+  // dimensions' design velocities together carry every face as the scaling does. The discrete
+  // derivatives differ from it by what the summed velocities do inside the mesh beyond the
+  // scaling (a motion along the faces): the discretisation's, which the singular corners (the
+  // interface's rims, the neck leaving the ball) keep from vanishing fast. Measured at these
+  // 3 / 1.5 mm meshes: S 1.3e-3, R 1.2e-2; at 1.5 / 0.75 mm: S 3.4e-3, R 5.3e-3.
+  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointMesh mesh = mesh_of(body);
+  const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
+  const core::Matrix6 k = mesh::joint_stiffness_matrix(*joint, body.type);
+  const auto inputs = joint_solid_inputs(body);
+  const auto dk = joint_matrix_derivatives(joint, body);
+  core::Matrix6 sum = core::Matrix6::Zero(), euler = core::Matrix6::Zero();
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    if (inputs[i].key.ends_with("_mm")) sum += inputs[i].value_si * (*dk)[i];
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) euler(a, b) = (1.0 + (a >= 3 ? 1.0 : 0.0) + (b >= 3 ? 1.0 : 0.0)) * k(a, b);
+  const double diff = relative_difference(sum, euler);
+  std::printf("%s joint: |sum_i L_i dK_j/dL_i - n o K_j| / |n o K_j| = %.2e\n", mesh::name(body.type), diff);
+  EXPECT_LT(diff, 0.03);
+}
+
+TEST(JointSolidInputs, WithTheHousingTiltedTheSocketsRimDimensionsAreNotDifferentiated) {
+  // The ball and neck diameters and the housing top have design velocities for the housing
+  // along the stud only; with it tilted they are marked (and NaN), the other inputs stay.
+  mesh::JointBody body = coarse_body(mesh::JointType::spherical);
+  for (const double tilt : {0.0, 0.2}) {
+    body.spherical.housing_tilt_rad = tilt;
+    int marked = 0;
+    for (const auto& in : joint_solid_inputs(body)) {
+      const bool rim = in.key == "joints.spherical.ball_diameter_mm" || in.key == "joints.spherical.neck_diameter_mm" ||
+                       in.key == "joints.spherical.housing_top_mm";
+      EXPECT_EQ(in.differentiated, !(rim && tilt != 0.0)) << in.key << " at tilt " << tilt;
+      marked += in.differentiated ? 0 : 1;
+    }
+    EXPECT_EQ(marked, tilt != 0.0 ? 3 : 0);
   }
 }
 
