@@ -22,11 +22,15 @@ std::vector<sensitivity::JointInputSensitivity> fe_joint_input_sensitivities(
     const auto inputs = sensitivity::joint_solid_inputs(body);
     const auto dkj = sensitivity::joint_matrix_derivatives(joint, body);
     const auto dk = sensitivity::leg_joint_solid_derivatives(ev.leg, ev.unit_loads, ev.condensation, type, *dkj);
+    std::vector<core::Matrix6> homogenised;
+    for (const core::Matrix6& x : dk)
+      homogenised.push_back(analytic::homogenise(x, stiffness.homogenisation, stiffness.characteristic_length_m));
+    const auto derivatives = sensitivity::response_derivatives(stiffness, homogenised);
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       sensitivity::JointInputSensitivity s;
       s.input = inputs[i];
-      s.dk = analytic::homogenise(dk[i], stiffness.homogenisation, stiffness.characteristic_length_m);
-      s.derivative = sensitivity::response_derivatives(stiffness, s.dk);
+      s.dk = homogenised[i];
+      s.derivative = derivatives[i];
       for (std::size_t r = 0; r < responses.size() && r < s.derivative.size(); ++r) {
         const double value = responses[r].value;
         s.elasticity.push_back(value != 0.0 ? s.derivative[r] * s.input.value_si / value : 0.0);

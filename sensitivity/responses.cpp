@@ -92,15 +92,18 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
   return out;
 }
 
-std::vector<double> response_derivatives(const analytic::StiffnessMatrix& stiffness, const core::Matrix6& dk,
-                                         double significance) {
-  // The responses are linear in dk: dk in the first input's place, every other direction zero.
-  std::array<core::Matrix6, kInputCount> along{};
-  for (auto& x : along) x.setZero();
-  along[0] = dk;
-  std::vector<double> out;
-  for (const Response& r : stiffness_responses(stiffness, along, InputValues{}, significance))
-    out.push_back(r.derivative[0]);
+std::vector<std::vector<double>> response_derivatives(const analytic::StiffnessMatrix& stiffness,
+                                                      std::span<const core::Matrix6> dk, double significance) {
+  // The responses are linear in dk: kInputCount directions at a time in the inputs' places.
+  std::vector<std::vector<double>> out(dk.size());
+  for (std::size_t first = 0; first < dk.size(); first += kInputCount) {
+    std::array<core::Matrix6, kInputCount> along{};
+    for (std::size_t u = 0; u < along.size(); ++u)
+      along[u] = first + u < dk.size() ? dk[first + u] : core::Matrix6::Zero();
+    for (const Response& r : stiffness_responses(stiffness, along, InputValues{}, significance)) {
+      for (std::size_t u = 0; u < along.size() && first + u < dk.size(); ++u) out[first + u].push_back(r.derivative[u]);
+    }
+  }
   return out;
 }
 

@@ -11,6 +11,7 @@
 //   ksi:              lambda_min / lambda_max, by the quotient rule
 // Elasticity e = (p / R) dR/dp: the relative change of R per relative change of p, 0 where R = 0.
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,12 @@ struct Response {
                                                         const std::array<core::Matrix6, kInputCount>& dk,
                                                         const InputValues& inputs, double significance = 1e-6);
 
-/// The derivative of every response of stiffness_responses(stiffness, ..., significance) along
-/// one more direction dk (same order): for an input outside Input, e.g. a joint solid's.
-[[nodiscard]] std::vector<double> response_derivatives(const analytic::StiffnessMatrix& stiffness,
-                                                       const core::Matrix6& dk, double significance = 1e-6);
+/// The derivatives of every response of stiffness_responses(stiffness, ..., significance) along
+/// further directions dk (one vector per direction, the responses in the same order): for
+/// inputs outside Input, e.g. a joint solid's.
+[[nodiscard]] std::vector<std::vector<double>> response_derivatives(const analytic::StiffnessMatrix& stiffness,
+                                                                    std::span<const core::Matrix6> dk,
+                                                                    double significance = 1e-6);
 
 /// A principal response: a diagonal entry, an eigenvalue, trace(K^-1) or the KSI (not an
 /// off-diagonal entry nor det K). These are what a batch record keeps of a model's derivatives

@@ -88,7 +88,22 @@ std::vector<core::Matrix6> joint_matrix_terms(const mesh::LegFeModel& leg, const
   const fem::Model& m = leg.model;
   for (std::size_t s = 0; s < m.springs().size(); ++s) {
     if (!ends_with(leg.part_names.at(static_cast<std::size_t>(leg.spring_part.at(s))), suffix)) continue;
-    for (std::size_t k = 0; k < dkj.size(); ++k) g[k] += spring_term(m.springs()[s], dofs, u, dkj[k]);
+    // U_e^T spring_pair_stiffness(k, Q) U_e = delta^T k delta, delta = P^T (U_b - U_a) the
+    // relative motion in the joint frame (P = diag(Q, Q)): formed once for every d K_j/dp.
+    const fem::SpringElement& sp = m.springs()[s];
+    const auto rows = [&](fem::NodeId n) {
+      std::array<std::int64_t, 6> d{};
+      for (int c = 0; c < 6; ++c) d[static_cast<std::size_t>(c)] = dofs.dof(n, c);
+      return Eigen::MatrixXd(element_rows(u, d));
+    };
+    Eigen::MatrixXd relative = rows(sp.a);
+    relative =
+        sp.b == fem::SpringElement::kGround ? Eigen::MatrixXd(-relative) : Eigen::MatrixXd(rows(sp.b) - relative);
+    core::Matrix6 p = core::Matrix6::Zero();
+    p.topLeftCorner<3, 3>() = sp.frame;
+    p.bottomRightCorner<3, 3>() = sp.frame;
+    const core::Matrix6 delta = p.transpose() * relative;
+    for (std::size_t k = 0; k < dkj.size(); ++k) g[k] += delta.transpose() * dkj[k] * delta;
   }
   return g;
 }

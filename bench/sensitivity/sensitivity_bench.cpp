@@ -1,6 +1,7 @@
 // The cost of all derivatives at one pose against one evaluation of the same model, for the
-// analytic models, the FE beam leg and the reduced solid leg (its physical inputs). The bar: all
-// derivatives <= 5x one evaluation.
+// analytic models, the FE beam leg and the reduced solid leg, and the two FE legs with bonded
+// joint solids (with the joint solids' own inputs). The bar: all derivatives <= 5x one
+// evaluation.
 //   evaluation:  inverse kinematics, K and its responses' values (entries, eigenvalues, det,
 //                trace(K^-1), KSI) -- analytic; the FE leg meshed, solved and condensed -- FE
 //   derivatives: the same plus dK/dp for every input and every response's derivatives
@@ -17,6 +18,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/fe_joint_sensitivity.hpp"
 #include "pipeline/fe_solid_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -120,6 +122,41 @@ int main(int argc, char** argv) {
         "  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({}; the first call {:.1f} ms, the "
         "bodies' material and shape derivatives condensed)\n",
         "fe_solid_reduced", t_eval * 1e3, t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe), t_first * 1e3);
+  }
+  {
+    // The legs with the joints as bonded joint solids ([joints] default meshes, condensed once in
+    // memory before the timing): every input of the case and the joint solids' 24 inputs. The
+    // joint matrices' derivatives are condensed at the first call, once per joint superelement.
+    const auto cj = casefile::load_case(path, {"fe.joint_springs=\"bonded_solids\""});
+    const auto state = geometry::inverse_kinematics(cj.mechanism, pose);
+    const auto k = analytic::resolve_constants(cj.physical, cj.analytic, cj.mechanism.platform_side_m);
+    const analytic::StiffnessMatrix convention = analytic::evaluate_stiffness(k, state).stiffness;
+    for (auto discretisation : {casefile::FeDiscretisation::beam, casefile::FeDiscretisation::solid_reduced}) {
+      casefile::FeSpec fe = cj.fe;
+      fe.discretisation = discretisation;
+      (void)pipeline::evaluate_fe(cj, fe, state, convention);
+      const int n = 100;
+      const double t_eval = seconds_per_call(n, [&](int) {
+        const auto ev = pipeline::evaluate_fe(cj, fe, state, convention);
+        sink += analytic::stiffness_indices(ev->condensation.stiffness).compliance_trace;
+      });
+      const auto derivatives = [&](int) {
+        const auto ev = pipeline::evaluate_fe(cj, fe, state, convention);
+        const auto d = discretisation == casefile::FeDiscretisation::beam
+                           ? pipeline::fe_beam_case_derivatives(cj, fe, state, *ev, convention)
+                           : pipeline::fe_solid_reduced_case_derivatives(cj, fe, state, *ev, convention);
+        const auto rs = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
+        const auto joints = pipeline::fe_joint_input_sensitivities(cj, fe, *ev, d.stiffness, rs);
+        sink += rs.back().derivative[0] + joints.back().derivative[0];
+      };
+      const double t_first = seconds_per_call(1, derivatives);
+      const double t_deriv = seconds_per_call(n, derivatives);
+      fmt::print(
+          "  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({}; with the joint solids' 24 "
+          "inputs; the first call {:.1f} ms, the joint matrices' derivatives condensed)\n",
+          discretisation == casefile::FeDiscretisation::beam ? "fe_beam" : "fe_solid_reduced", t_eval * 1e3,
+          t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe), t_first * 1e3);
+    }
   }
   return std::isfinite(sink) ? 0 : 1;
 }
