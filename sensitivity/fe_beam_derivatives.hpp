@@ -10,7 +10,8 @@
 // summed element by element (U_e^T dK_e/dp U_e): no factorization and no solve beyond the six
 // unit loads already solved. The element derivatives are exact: the springs are linear in their
 // stiffness (Ksp at S, Krp at R, the drive 1/C with C = mu_c ds p / (2 Ksm); joints given as the
-// joint solids' matrices, bonded_solids and contact_tangent_solids, depend on no input); the beams through
+// joint solids' matrices, bonded_solids and contact_tangent_solids, depend on none of these inputs; their
+// solids' own inputs: sensitivity/joint_solid_derivatives.hpp); the beams through
 // fem::beam_local_stiffness_derivative with E, G = E / (2 (1 + nu)) and the tube section
 // (fem::circular_tube_derivative: A, I, J and Cowper's shear area). Printed A and Iz are not
 // used by the FE model: their derivatives are exactly zero. The architecture (a, l1, l, L, b, D0)

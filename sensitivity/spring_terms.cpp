@@ -20,8 +20,8 @@ bool ends_with(const std::string& s, std::string_view suffix) {
 }
 
 // d ln k / dp of a spring of the part `name`: the drive 1/C, Ksp or Krp. With the joints as
-// the joint solids' matrices (bonded_solids, contact_tangent_solids), a joint's spring depends on no input: the solids'
-// dimensions and materials are the [joints] section's, and Ksp and Krp do not enter.
+// the joint solids' matrices (bonded_solids, contact_tangent_solids), a joint's spring depends on none of
+// these inputs (Ksp and Krp do not enter): the solids' own dimensions and materials are joint_matrix_terms'.
 Gradient spring_log_gradient(const std::string& name, const analytic::PhysicalParameters& p,
                              mesh::JointRepresentation joints) {
   Gradient g{};

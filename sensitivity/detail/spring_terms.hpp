@@ -3,7 +3,8 @@
 // K_e is linear in its stiffness, so dK_e/dp = (d ln k/dp) K_e, and its term is
 // (d ln k/dp) U_e^T K_e U_e. The drive's k = 2 Ksm / (mu_c ds p), the S joint's Ksp, the R
 // joint's Krp; with the joints as the joint solids' matrices (bonded_solids,
-// contact_tangent_solids) a joint spring depends on no input.
+// contact_tangent_solids) a joint spring depends on none of the case's inputs (Input); the joint
+// solids' own inputs enter through joint_matrix_terms (sensitivity/joint_solid_derivatives.hpp).
 #include <Eigen/Core>
 #include <array>
 #include <span>

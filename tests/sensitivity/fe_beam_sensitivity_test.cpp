@@ -212,7 +212,8 @@ TEST(FeBeamSensitivity, InputsTheFeLegDoesNotUseHaveExactlyZeroDerivatives) {
 TEST(FeBeamSensitivity, WithTheJointSolidsTheDerivativesEqualCentralDifferencesAndKspKrpDoNotEnter) {
   // The joints as the [joints] solids condensed on coarse meshes (3 mm, 1.5 mm at the
   // interfaces), kept in memory: their matrices turn with the joint frames as the architecture
-  // moves the leg, and depend on no input (Ksp and Krp: exactly zero).
+  // moves the leg, and depend on none of the case's inputs (Ksp and Krp: exactly zero; the joint
+  // solids' own inputs: joint_solid_sensitivity_test.cpp).
   pipeline::use_superelement_folder("");
   const testing::FdTolerance tol = fe_tolerance();
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
