@@ -77,7 +77,8 @@ std::string joint_matrices_method(const casefile::CaseFile& c, const casefile::F
 }
 
 sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,
-                                            const sensitivity::InputValues& inputs, sensitivity::PoseHold hold) {
+                                            const sensitivity::InputValues& inputs, sensitivity::PoseHold hold,
+                                            bool joint_inputs) {
   require_si(c);
   sensitivity::ModelSensitivity m;
   m.model = "fe_beam";
@@ -97,15 +98,15 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
-  m.joint_inputs = fe_joint_input_sensitivities(c, fe, *ev, m.stiffness, m.responses);
+  if (joint_inputs) m.joint_inputs = fe_joint_input_sensitivities(c, fe, *ev, m.stiffness, m.responses);
   return m;
 }
 
 // The reduced solid leg: its links' superelements from the store, the adjoint with each body's
 // material and shape derivatives condensed once, the architecture on the leg rebuilt at p -/+ h.
 sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c, const geometry::LegState& state,
-                                                     const sensitivity::InputValues& inputs,
-                                                     sensitivity::PoseHold hold) {
+                                                     const sensitivity::InputValues& inputs, sensitivity::PoseHold hold,
+                                                     bool joint_inputs) {
   require_si(c);
   sensitivity::ModelSensitivity m;
   m.model = "fe_solid_reduced";
@@ -122,7 +123,7 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   m.stiffness = d.stiffness;
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
-  m.joint_inputs = fe_joint_input_sensitivities(c, fe, ev, m.stiffness, m.responses);
+  if (joint_inputs) m.joint_inputs = fe_joint_input_sensitivities(c, fe, ev, m.stiffness, m.responses);
   return m;
 }
 
@@ -150,8 +151,8 @@ std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::Case
   std::vector<sensitivity::ModelSensitivity> out;
   if (which.paper) out.push_back(analytic_model(c, state, analytic::ModelKind::paper, inputs, which.hold));
   if (which.consistent) out.push_back(analytic_model(c, state, analytic::ModelKind::consistent, inputs, which.hold));
-  if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs, which.hold));
-  if (which.fe_solid_reduced) out.push_back(fe_solid_reduced_model(c, state, inputs, which.hold));
+  if (which.fe_beam) out.push_back(fe_beam_model(c, state, inputs, which.hold, which.joint_inputs));
+  if (which.fe_solid_reduced) out.push_back(fe_solid_reduced_model(c, state, inputs, which.hold, which.joint_inputs));
   return out;
 }
 
@@ -181,7 +182,8 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
       out.push_back(std::move(u));  // first order only
       continue;
     }
-    const SensitivityModels only{m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold};
+    const SensitivityModels only{
+        m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold, false, false};
     int done = 0;
     const int tenth = std::max(1, spec.monte_carlo_samples / 10);
     sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {

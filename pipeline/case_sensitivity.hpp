@@ -20,6 +20,10 @@ struct SensitivityModels {
   /// The reduced solid leg (links as superelements): every input (D and d with rigid faces), by
   /// the adjoint on the recovered solid fields (sensitivity/fe_solid_derivatives.hpp).
   bool fe_solid_reduced = false;
+  /// The FE legs with bonded joint solids also differentiate the joint solids' own inputs
+  /// (ModelSensitivity::joint_inputs); off where only the case's inputs matter (a Monte Carlo
+  /// sample).
+  bool joint_inputs = true;
 };
 
 /// The inputs' values in the case: [physical], [fe] poisson_ratio and [mechanism].

@@ -1,5 +1,7 @@
 #include "pipeline/fe_joint_sensitivity.hpp"
 
+#include <utility>
+
 #include "pipeline/joint_solids.hpp"
 #include "sensitivity/joint_solid_derivatives.hpp"
 

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/error.hpp"
+#include "fem/error.hpp"
 #include "fem/solid_energy.hpp"
 #include "sensitivity/detail/condensed_body.hpp"
 #include "sensitivity/detail/per_body_cache.hpp"
@@ -20,7 +22,7 @@ namespace {
 
 using mesh::JointType;
 
-[[noreturn]] void internal(const std::string& what) {
+[[noreturn]] void joint_sensitivity_bug(const std::string& what) {
   throw core::Error(core::ErrorKind::internal, "joint solid sensitivity: " + what);
 }
 
@@ -46,7 +48,7 @@ struct DimensionInfo {
   Dimension dimension;
   const char* name;  // the case key's name without the section and the _mm
   const char* symbol;
-  bool untilted_only;  // its velocity is for the housing along the stud (housing_tilt_rad = 0)
+  bool rim_field;  // one of the S rims' fields (has_velocity)
 };
 
 constexpr DimensionInfo kSphericalDimensions[] = {
@@ -104,17 +106,20 @@ double dimension_value(const mesh::JointBody& b, Dimension d) {
   return 0.0;
 }
 
-std::span<const DimensionInfo> dimensions(JointType t) {
+std::span<const DimensionInfo> joint_dimensions(JointType t) {
   if (t == JointType::spherical) return kSphericalDimensions;
   return kRevoluteDimensions;
 }
 
-// Whether the body's dimension has a design velocity (the header's maps).
+// Whether the body's dimension has a design velocity (the header's maps): the S rims' need the
+// housing along the stud and its top above the ball's centre (the socket wrapping past the
+// equator, as the rims' fields blend from there).
 bool has_velocity(const DimensionInfo& d, const mesh::JointBody& b) {
-  return !d.untilted_only || b.type != JointType::spherical || b.spherical.housing_tilt_rad == 0.0;
+  return !d.rim_field || b.type != JointType::spherical ||
+         (b.spherical.housing_tilt_rad == 0.0 && b.spherical.housing_top_m > 0.0);
 }
 
-const char* section(JointType t) {
+const char* joint_section(JointType t) {
   return t == JointType::spherical ? "joints.spherical" : "joints.revolute";
 }
 
@@ -135,7 +140,7 @@ std::vector<PartMaterial> part_materials(const mesh::JointBody& b) {
           {"clevis", "clv", 4U | 8U, b.revolute.clevis_material}};
 }
 
-double sign(double x) {
+double sign_of(double x) {
   return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
 
@@ -146,11 +151,11 @@ double axial_velocity(Dimension d, const mesh::RevoluteJointOptions& o, double y
   const double ay = std::abs(y);
   switch (d) {
     case Dimension::eye_thickness:
-      return ay <= a ? 0.5 * y / a : 0.5 * sign(y);
+      return ay <= a ? 0.5 * y / a : 0.5 * sign_of(y);
     case Dimension::axial_gap:
-      return ay <= a ? 0.0 : (ay < b ? sign(y) * (ay - a) / (b - a) : sign(y));
+      return ay <= a ? 0.0 : (ay < b ? sign_of(y) * (ay - a) / (b - a) : sign_of(y));
     case Dimension::lug_thickness:
-      return ay <= b ? 0.0 : (ay < c ? sign(y) * (ay - b) / (c - b) : sign(y));
+      return ay <= b ? 0.0 : (ay < c ? sign_of(y) * (ay - b) / (c - b) : sign_of(y));
     default:
       return 0.0;
   }
@@ -195,7 +200,7 @@ fem::Vec3 revolute_velocity(Dimension d, const mesh::RevoluteJointOptions& o, co
       if ((parts & lugs) == 0U) return fem::Vec3::Zero();
       return q * outer_face_velocity(xl, rp, rl, -1.0);
     default:
-      internal("no design velocity for this revolute joint dimension");
+      joint_sensitivity_bug("no design velocity for this revolute joint dimension");
   }
 }
 
@@ -206,7 +211,7 @@ fem::Vec3 meridional(const fem::Vec3& x, double v_rho, double v_z) {
   return {v_rho * x.x() / rho, v_rho * x.y() / rho, v_z};
 }
 
-double ramp(double t) {
+double unit_ramp(double t) {
   return std::clamp(t, 0.0, 1.0);
 }
 
@@ -244,9 +249,9 @@ fem::Vec3 spherical_rim_velocity(Dimension d, const mesh::SphericalJointOptions&
       };
       if (!in_stud) {  // the housing: the socket's field at the radial projection, s of the height
         const double r_out = std::min(rh, o.housing_depth_m);
-        const double g = ramp((r_out - r) / (r_out - rb));
+        const double g = unit_ramp((r_out - r) / (r_out - rb));
         if (g == 0.0) return fem::Vec3::Zero();
-        const auto [v_rho, v_z] = socket(rho * rb / r, z * rb / r, ramp(z / zt));
+        const auto [v_rho, v_z] = socket(rho * rb / r, z * rb / r, unit_ramp(z / zt));
         return 0.5 * g * meridional(x, v_rho, v_z);
       }
       if (r > rb && rho <= rn * (1.0 + 1e-12) && z > ze * (1.0 - 1e-12)) {  // the neck outside the ball
@@ -256,10 +261,10 @@ fem::Vec3 spherical_rim_velocity(Dimension d, const mesh::SphericalJointOptions&
       if (r == 0.0) return fem::Vec3::Zero();
       const double rho_s = rho * rb / r, z_s = z * rb / r;
       if (z_s <= zt) {
-        const auto [v_rho, v_z] = socket(rho_s, z_s, ramp(z_s / zt));
+        const auto [v_rho, v_z] = socket(rho_s, z_s, unit_ramp(z_s / zt));
         return 0.5 * r / rb * meridional(x, v_rho, v_z);
       }
-      const double s2 = ramp((z_s - zt) / (ze - zt));
+      const double s2 = unit_ramp((z_s - zt) / (ze - zt));
       return 0.5 * r / rb * meridional(x, s2 < 1.0 ? (1.0 - s2) * rb / rho_s : 0.0, s2 * rb / z_s);
     }
     case Dimension::neck_diameter: {
@@ -279,7 +284,7 @@ fem::Vec3 spherical_rim_velocity(Dimension d, const mesh::SphericalJointOptions&
       return sigma * meridional(x, rho <= rho_s ? -z * rho / (rho_s * rho_s) : v_rho, 1.0);
     }
     default:
-      internal("no design velocity for this spherical joint dimension");
+      joint_sensitivity_bug("no design velocity for this spherical joint dimension");
   }
 }
 
@@ -308,13 +313,13 @@ fem::Vec3 spherical_velocity(Dimension d, const mesh::SphericalJointOptions& o, 
       if ((parts & housing) == 0U || xh.z() >= -rb) return fem::Vec3::Zero();
       return q * fem::Vec3(0.0, 0.0, (xh.z() + rb) / (o.housing_depth_m - rb));
     default:
-      internal("no design velocity for this spherical joint dimension");
+      joint_sensitivity_bug("no design velocity for this spherical joint dimension");
   }
 }
 
 const DimensionInfo* find_dimension(JointType t, std::string_view key) {
-  for (const DimensionInfo& d : dimensions(t)) {
-    if (fmt::format("{}.{}_mm", section(t), d.name) == key) return &d;
+  for (const DimensionInfo& d : joint_dimensions(t)) {
+    if (fmt::format("{}.{}_mm", joint_section(t), d.name) == key) return &d;
   }
   return nullptr;
 }
@@ -334,7 +339,11 @@ Eigen::MatrixXd static_modes(const fem::Superelement& joint, JointType type) {
     for (Eigen::Index b = 0; b < 6; ++b) kfh(a, b) = k(free[static_cast<std::size_t>(a)], b);
   }
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(6, 6);  // link-node motion of each column
-  const Eigen::MatrixXd released = Eigen::LLT<Eigen::MatrixXd>(kff).solve(kfh);
+  const Eigen::LLT<Eigen::MatrixXd> llt(kff);
+  if (llt.info() != Eigen::Success) {
+    throw fem::FemError(fmt::format("{}: the stiffness of the joint's freedoms is not positive definite", joint.name));
+  }
+  const Eigen::MatrixXd released = llt.solve(kfh);
   for (const int h : held) {
     t(h, h) = 1.0;
     for (Eigen::Index a = 0; a < nf; ++a) t(free[static_cast<std::size_t>(a)], h) = -released(a, h);
@@ -345,7 +354,7 @@ Eigen::MatrixXd static_modes(const fem::Superelement& joint, JointType type) {
 }
 
 // Bit i set for a node of a solid of material i (the parts' materials are added in part order).
-std::vector<std::uint32_t> node_parts(const fem::Model& m) {
+std::vector<std::uint32_t> parts_of_nodes(const fem::Model& m) {
   std::vector<std::uint32_t> parts(m.nodes().size(), 0U);
   for (const fem::SolidElement& e : m.solids())
     for (int i = 0; i < fem::num_nodes(e.type); ++i)
@@ -366,7 +375,7 @@ fem::Model part_model(const fem::Model& m, std::uint32_t parts) {
   return out;
 }
 
-core::Matrix6 symmetric(const Eigen::MatrixXd& a) {
+core::Matrix6 symmetric_part(const Eigen::MatrixXd& a) {
   return 0.5 * (a + a.transpose());
 }
 
@@ -374,16 +383,16 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
   const std::vector<PartMaterial> materials = part_materials(b);
   const std::size_t parts = b.type == JointType::spherical ? 2 : 4;
   if (joint.boundary_num_dofs != std::vector<int>{6, 6} || joint.model_materials.size() != parts) {
-    internal(fmt::format("{} is not a {} superelement ({} materials)", joint.name, mesh::to_string(b.type),
-                         joint.model_materials.size()));
+    joint_sensitivity_bug(fmt::format("{} is not a {} superelement ({} materials)", joint.name, mesh::to_string(b.type),
+                                      joint.model_materials.size()));
   }
   for (const PartMaterial& pm : materials) {
     for (std::size_t i = 0; i < parts; ++i) {
       const auto& mat = joint.model_materials[i];
       if (((pm.parts >> i) & 1U) != 0U &&
           (mat.youngs_modulus_pa != pm.material.youngs_modulus_pa || mat.poisson_ratio != pm.material.poisson_ratio)) {
-        internal(fmt::format("{}: the {}'s material is E = {} Pa, nu = {}, not the body's", joint.name, pm.name,
-                             mat.youngs_modulus_pa, mat.poisson_ratio));
+        joint_sensitivity_bug(fmt::format("{}: the {}'s material is E = {} Pa, nu = {}, not the body's", joint.name,
+                                          pm.name, mat.youngs_modulus_pa, mat.poisson_ratio));
       }
     }
   }
@@ -394,8 +403,8 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
   for (const PartMaterial& pm : materials) {
     const fem::Model part = part_model(m, pm.parts);
     const auto d = fem::solid_material_derivatives(part, dofs, phi);
-    out.push_back(symmetric(d.youngs));
-    out.push_back(symmetric(d.poisson));
+    out.push_back(symmetric_part(d.youngs));
+    out.push_back(symmetric_part(d.poisson));
   }
   // The loaded face: the solids' nodes on its plane (the stud's end z = stud_length, the arm's
   // end z = arm_length), rigidly coupled to the link node.
@@ -406,19 +415,21 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
     if (node.num_dofs == 3 && std::abs(node.position.z() - face_z) < 1e-9 * face_z)
       face.nodes.push_back(static_cast<fem::NodeId>(n));
   }
-  if (face.nodes.empty()) internal(fmt::format("{} has no node on its loaded face z = {} m", joint.name, face_z));
+  if (face.nodes.empty())
+    joint_sensitivity_bug(fmt::format("{} has no node on its loaded face z = {} m", joint.name, face_z));
   const Eigen::MatrixXd forces = fem::solid_nodal_forces(m, dofs, phi);
-  const std::vector<std::uint32_t> parts_of_node = node_parts(m);
+  const std::vector<std::uint32_t> parts_of_node = parts_of_nodes(m);
   std::vector<fem::Vec3> positions;
   positions.reserve(m.nodes().size());
   for (const fem::Node& n : m.nodes()) positions.push_back(n.position);
-  for (const DimensionInfo& d : dimensions(b.type)) {
+  for (const DimensionInfo& d : joint_dimensions(b.type)) {
     if (!has_velocity(d, b)) {
       out.push_back(core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
       continue;
     }
-    const auto v = joint_design_velocity(b, fmt::format("{}.{}_mm", section(b.type), d.name), positions, parts_of_node);
-    out.push_back(symmetric(detail::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
+    const auto v =
+        joint_design_velocity(b, fmt::format("{}.{}_mm", joint_section(b.type), d.name), positions, parts_of_node);
+    out.push_back(symmetric_part(detail::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
   }
   return out;
 }
@@ -429,13 +440,13 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
   std::vector<JointSolidInput> out;
   const char* joint = b.type == JointType::spherical ? "S" : "R";
   for (const PartMaterial& pm : part_materials(b)) {
-    out.push_back({b.type, fmt::format("{}.{}_youngs_modulus_pa", section(b.type), pm.name),
+    out.push_back({b.type, fmt::format("{}.{}_youngs_modulus_pa", joint_section(b.type), pm.name),
                    fmt::format("{} E_{}", joint, pm.symbol), "Pa", pm.material.youngs_modulus_pa, true});
-    out.push_back({b.type, fmt::format("{}.{}_poisson_ratio", section(b.type), pm.name),
+    out.push_back({b.type, fmt::format("{}.{}_poisson_ratio", joint_section(b.type), pm.name),
                    fmt::format("{} nu_{}", joint, pm.symbol), "1", pm.material.poisson_ratio, true});
   }
-  for (const DimensionInfo& d : dimensions(b.type)) {
-    out.push_back({b.type, fmt::format("{}.{}_mm", section(b.type), d.name), d.symbol, "m",
+  for (const DimensionInfo& d : joint_dimensions(b.type)) {
+    out.push_back({b.type, fmt::format("{}.{}_mm", joint_section(b.type), d.name), d.symbol, "m",
                    dimension_value(b, d.dimension), has_velocity(d, b)});
   }
   return out;
@@ -445,8 +456,8 @@ std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& b, std::stri
                                              std::span<const fem::Vec3> positions,
                                              std::span<const std::uint32_t> node_parts) {
   const DimensionInfo* d = find_dimension(b.type, key);
-  if (d == nullptr || !has_velocity(*d, b)) internal(fmt::format("no design velocity for \"{}\"", key));
-  if (positions.size() != node_parts.size()) internal("a design velocity needs the part of every node");
+  if (d == nullptr || !has_velocity(*d, b)) joint_sensitivity_bug(fmt::format("no design velocity for \"{}\"", key));
+  if (positions.size() != node_parts.size()) joint_sensitivity_bug("a design velocity needs the part of every node");
   std::vector<fem::Vec3> v(positions.size(), fem::Vec3::Zero());
   for (std::size_t n = 0; n < positions.size(); ++n) {
     if (node_parts[n] == 0U) continue;

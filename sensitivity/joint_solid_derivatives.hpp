@@ -32,7 +32,8 @@
 //                          cylinder normally and slide the rims where two faces meet (the
 //                          socket's at the top face, the neck's where it leaves the ball) along
 //                          both (joint_solid_derivatives.cpp); for the housing along the stud
-//                          only (housing_tilt_rad = 0), else not differentiated (NaN).
+//                          (housing_tilt_rad = 0) with its top above the ball's centre
+//                          (housing_top_m > 0), else not differentiated (NaN).
 // Checks (tests/sensitivity/joint_solid_sensitivity_test.cpp): each derivative is the central
 // difference of the joint condensed on its mesh morphed by +-h V; each V changes the parts'
 // volumes at the exact geometry's rate; all the dimensions together are Euler's scaling.
@@ -48,19 +49,9 @@
 #include "fem/superelement.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
+#include "sensitivity/joint_solid_input.hpp"
 
 namespace pkm::sensitivity {
-
-/// An input of a joint solid: a part's material constant or one of its dimensions, named by its
-/// [joints] case key.
-struct JointSolidInput {
-  mesh::JointType joint = mesh::JointType::spherical;
-  std::string key;      ///< "joints.revolute.pin_diameter_mm"
-  std::string symbol;   ///< "R d_pin"
-  std::string si_unit;  ///< of the value and of the derivatives' denominator: "m", "Pa", "1"
-  double value_si = 0.0;
-  bool differentiated = true;  ///< false: a dimension with no design velocity (the tilted housing's rims)
-};
 
 /// The inputs of the body's joint model, in the [joints] section's order: the parts' E and nu,
 /// then the dimensions.
@@ -69,8 +60,10 @@ struct JointSolidInput {
 /// d K_j / dp for each input of joint_solid_inputs(body) (joint frame, per SI unit, symmetric;
 /// NaN where not differentiated), K_j = mesh::joint_stiffness_matrix(*joint, body.type), with
 /// `joint` the body's superelement (condense_joint_mesh of its mesh). Condensed once per
-/// superelement and kept while it lives. Throws core::Error (internal) when the superelement is
-/// not the body's (its parts' materials, its loaded face).
+/// superelement and kept while it lives. Throws core::Error (internal) when the superelement's
+/// parts' materials are not the body's or it has no node on the body's loaded face (the checks
+/// of its identity; its geometry is not compared otherwise), fem::FemError when its freedoms'
+/// stiffness is not positive definite.
 [[nodiscard]] std::shared_ptr<const std::vector<core::Matrix6>> joint_matrix_derivatives(
     const std::shared_ptr<const fem::Superelement>& joint, const mesh::JointBody& body);
 

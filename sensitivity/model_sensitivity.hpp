@@ -7,7 +7,7 @@
 
 #include "analytic/model_options.hpp"
 #include "analytic/stiffness_matrix.hpp"
-#include "sensitivity/joint_solid_derivatives.hpp"
+#include "sensitivity/joint_solid_input.hpp"
 #include "sensitivity/responses.hpp"
 
 namespace pkm::sensitivity {

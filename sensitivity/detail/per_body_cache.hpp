@@ -4,6 +4,7 @@
 // computes its value; callers that reach the same body meanwhile wait for that result, callers
 // at other bodies compute theirs at the same time (the work runs outside the lock). An entry is
 // reused only with an equal key (what the value depends on besides the body).
+#include <cstdint>
 #include <exception>
 #include <future>
 #include <map>
@@ -24,6 +25,7 @@ class PerBodyCache {
   std::shared_ptr<const Value> get(const std::shared_ptr<const fem::Superelement>& body, const Key& key, Make&& make) {
     std::promise<std::shared_ptr<const Value>> promise;
     std::shared_future<std::shared_ptr<const Value>> known;
+    std::uint64_t mine = 0;
     {
       const std::lock_guard lock(mutex_);
       const auto it = entries_.find(body.get());
@@ -31,7 +33,8 @@ class PerBodyCache {
         known = it->second.value;
       } else {
         std::erase_if(entries_, [](const auto& entry) { return entry.second.body.expired(); });
-        entries_[body.get()] = Entry{body, key, promise.get_future().share()};
+        mine = ++generation_;
+        entries_[body.get()] = Entry{body, key, promise.get_future().share(), mine};
       }
     }
     if (known.valid()) return known.get();
@@ -42,7 +45,8 @@ class PerBodyCache {
     } catch (...) {
       promise.set_exception(std::current_exception());
       const std::lock_guard lock(mutex_);
-      entries_.erase(body.get());
+      const auto it = entries_.find(body.get());
+      if (it != entries_.end() && it->second.generation == mine) entries_.erase(it);  // not a later call's entry
       throw;
     }
   }
@@ -52,8 +56,10 @@ class PerBodyCache {
     std::weak_ptr<const fem::Superelement> body;
     Key key;
     std::shared_future<std::shared_ptr<const Value>> value;
+    std::uint64_t generation;  // the call that made the entry
   };
   std::mutex mutex_;
+  std::uint64_t generation_ = 0;
   std::map<const fem::Superelement*, Entry> entries_;
 };
 

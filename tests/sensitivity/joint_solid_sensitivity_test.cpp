@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "casefile/case_file.hpp"
@@ -28,9 +30,18 @@ namespace {
 
 using testing::kRelativeStep;  // h = 1e-4 p (sensitivity_fd.hpp)
 
-mesh::JointBody coarse_body(mesh::JointType type) {
+// A joint, its parts turned by `angle_rad` (the R joint's clevis about the pin, the S joint's
+// housing about x), on a coarse mesh.
+struct JointCase {
+  mesh::JointType type;
+  double angle_rad;
+};
+
+mesh::JointBody coarse_body(mesh::JointType type, double angle_rad = 0.0) {
   mesh::JointBody b;
   b.type = type;
+  b.revolute.clevis_angle_rad = type == mesh::JointType::revolute ? angle_rad : 0.0;
+  b.spherical.housing_tilt_rad = type == mesh::JointType::spherical ? angle_rad : 0.0;
   for (mesh::JointMeshOptions* m : {&b.spherical.mesh, &b.revolute.mesh}) {
     m->element_size_m = 3.0e-3;
     m->interface_element_size_m = 1.5e-3;
@@ -120,10 +131,13 @@ std::vector<std::size_t> parts_of_material(const mesh::JointMesh& m, const std::
   return out;
 }
 
-class JointSolidSensitivity : public ::testing::TestWithParam<mesh::JointType> {};
+class JointSolidSensitivity : public ::testing::TestWithParam<JointCase> {
+ protected:
+  [[nodiscard]] mesh::JointBody body() const { return coarse_body(GetParam().type, GetParam().angle_rad); }
+};
 
 TEST_P(JointSolidSensitivity, MaterialDerivativesAreCentralDifferencesOfTheJointCondensedAnew) {
-  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointBody body = this->body();
   const mesh::JointMesh mesh = mesh_of(body);
   const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
   const core::Matrix6 k = mesh::joint_stiffness_matrix(*joint, body.type);
@@ -154,7 +168,7 @@ TEST_P(JointSolidSensitivity, MaterialDerivativesAreCentralDifferencesOfTheJoint
 }
 
 TEST_P(JointSolidSensitivity, ShapeDerivativesAreCentralDifferencesOfTheJointCondensedOnItsMorphedMesh) {
-  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointBody body = this->body();
   const mesh::JointMesh mesh = mesh_of(body);
   const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
   const auto inputs = joint_solid_inputs(body);
@@ -181,13 +195,14 @@ TEST_P(JointSolidSensitivity, ShapeDerivativesAreCentralDifferencesOfTheJointCon
     EXPECT_LT(diff, 1e-6) << inputs[i].key;
     EXPECT_GT(elasticity, 1e-3) << inputs[i].key << " moves nothing: is its velocity zero?";
   }
-  EXPECT_EQ(dimensions, body.type == mesh::JointType::spherical ? 6 : 8);
+  // Every dimension but, with the housing tilted, the S rims'.
+  EXPECT_EQ(dimensions, body.type == mesh::JointType::revolute ? 8 : (GetParam().angle_rad == 0.0 ? 6 : 3));
 }
 
 TEST_P(JointSolidSensitivity, DesignVelocitiesChangeThePartsVolumesAsTheExactGeometryDoes) {
   // The morphed mesh is the joint of the changed dimension: its parts' volumes change at the
   // rate of the exact (OCC) geometry's, measured by Gmsh's model at p -/+ 1e-3 p.
-  const mesh::JointBody body = coarse_body(GetParam());
+  const mesh::JointBody body = this->body();
   const mesh::JointMesh mesh = mesh_of(body);
   const auto parts = node_parts(mesh);
   for (const auto& in : joint_solid_inputs(body)) {
@@ -211,7 +226,7 @@ TEST_P(JointSolidSensitivity, DesignVelocitiesChangeThePartsVolumesAsTheExactGeo
   }
 }
 
-TEST_P(JointSolidSensitivity, EveryDimensionTogetherIsTheJointScaled) {
+TEST(JointSolidEuler, EveryDimensionTogetherIsTheJointScaled) {
   // Scaling every length of the joint by t scales its matrix as t (forces on translations),
   // t^2 (the couplings) and t^3 (moments on rotations), so sum_i L_i dK_j/dL_i = n_ij K_ij with
   // n = 1 + the number of rotation indices: Euler's identity, which holds only if the
@@ -220,42 +235,51 @@ TEST_P(JointSolidSensitivity, EveryDimensionTogetherIsTheJointScaled) {
   // scaling (a motion along the faces): the discretisation's, which the singular corners (the
   // interface's rims, the neck leaving the ball) keep from vanishing fast. Measured at these
   // 3 / 1.5 mm meshes: S 1.3e-3, R 1.2e-2; at 1.5 / 0.75 mm: S 3.4e-3, R 5.3e-3.
-  const mesh::JointBody body = coarse_body(GetParam());
-  const mesh::JointMesh mesh = mesh_of(body);
-  const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
-  const core::Matrix6 k = mesh::joint_stiffness_matrix(*joint, body.type);
-  const auto inputs = joint_solid_inputs(body);
-  const auto dk = joint_matrix_derivatives(joint, body);
-  core::Matrix6 sum = core::Matrix6::Zero(), euler = core::Matrix6::Zero();
-  for (std::size_t i = 0; i < inputs.size(); ++i)
-    if (inputs[i].key.ends_with("_mm")) sum += inputs[i].value_si * (*dk)[i];
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b) euler(a, b) = (1.0 + (a >= 3 ? 1.0 : 0.0) + (b >= 3 ? 1.0 : 0.0)) * k(a, b);
-  const double diff = relative_difference(sum, euler);
-  std::printf("%s joint: |sum_i L_i dK_j/dL_i - n o K_j| / |n o K_j| = %.2e\n", mesh::name(body.type), diff);
-  EXPECT_LT(diff, 0.03);
+  for (const auto type : {mesh::JointType::spherical, mesh::JointType::revolute}) {
+    const mesh::JointBody body = coarse_body(type);
+    const mesh::JointMesh mesh = mesh_of(body);
+    const auto joint = std::make_shared<const fem::Superelement>(mesh::condense_joint_mesh(mesh, "joint"));
+    const core::Matrix6 k = mesh::joint_stiffness_matrix(*joint, body.type);
+    const auto inputs = joint_solid_inputs(body);
+    const auto dk = joint_matrix_derivatives(joint, body);
+    for (const auto& in : inputs) ASSERT_TRUE(in.differentiated) << in.key;
+    core::Matrix6 sum = core::Matrix6::Zero(), euler = core::Matrix6::Zero();
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+      if (inputs[i].key.ends_with("_mm")) sum += inputs[i].value_si * (*dk)[i];
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) euler(a, b) = (1.0 + (a >= 3 ? 1.0 : 0.0) + (b >= 3 ? 1.0 : 0.0)) * k(a, b);
+    const double diff = relative_difference(sum, euler);
+    std::printf("%s joint: |sum_i L_i dK_j/dL_i - n o K_j| / |n o K_j| = %.2e\n", mesh::name(body.type), diff);
+    EXPECT_LT(diff, 0.03);
+  }
 }
 
-TEST(JointSolidInputs, WithTheHousingTiltedTheSocketsRimDimensionsAreNotDifferentiated) {
+TEST(JointSolidInputs, TheSocketsRimDimensionsNeedTheHousingAlongTheStudWithItsTopAboveTheCentre) {
   // The ball and neck diameters and the housing top have design velocities for the housing
-  // along the stud only; with it tilted they are marked (and NaN), the other inputs stay.
-  mesh::JointBody body = coarse_body(mesh::JointType::spherical);
-  for (const double tilt : {0.0, 0.2}) {
-    body.spherical.housing_tilt_rad = tilt;
+  // along the stud with its top above the ball's centre only; otherwise they are marked (and
+  // NaN), the other inputs stay.
+  for (const auto& [tilt, top] :
+       {std::pair{0.0, 2.5e-3}, std::pair{0.2, 2.5e-3}, std::pair{0.0, 0.0}, std::pair{0.0, -1.0e-3}}) {
+    mesh::JointBody body = coarse_body(mesh::JointType::spherical, tilt);
+    body.spherical.housing_top_m = top;
+    const bool rims = tilt == 0.0 && top > 0.0;
     int marked = 0;
     for (const auto& in : joint_solid_inputs(body)) {
       const bool rim = in.key == "joints.spherical.ball_diameter_mm" || in.key == "joints.spherical.neck_diameter_mm" ||
                        in.key == "joints.spherical.housing_top_mm";
-      EXPECT_EQ(in.differentiated, !(rim && tilt != 0.0)) << in.key << " at tilt " << tilt;
+      EXPECT_EQ(in.differentiated, !rim || rims) << in.key << " at tilt " << tilt << ", top " << top;
       marked += in.differentiated ? 0 : 1;
     }
-    EXPECT_EQ(marked, tilt != 0.0 ? 3 : 0);
+    EXPECT_EQ(marked, rims ? 0 : 3);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Joints, JointSolidSensitivity,
-                         ::testing::Values(mesh::JointType::spherical, mesh::JointType::revolute),
-                         [](const auto& p) { return std::string(mesh::name(p.param)); });
+// Straight, and turned: the clevis by 0.5 rad about the pin, the housing by 0.2 rad about x.
+INSTANTIATE_TEST_SUITE_P(
+    Joints, JointSolidSensitivity,
+    ::testing::Values(JointCase{mesh::JointType::spherical, 0.0}, JointCase{mesh::JointType::revolute, 0.0},
+                      JointCase{mesh::JointType::spherical, 0.2}, JointCase{mesh::JointType::revolute, 0.5}),
+    [](const auto& p) { return std::string(mesh::name(p.param.type)) + (p.param.angle_rad == 0.0 ? "" : "_turned"); });
 
 // The legs with bonded joint solids: the joint inputs' derivatives of every response against
 // central differences of the leg rebuilt from the case with the input changed (its joint

@@ -1,0 +1,22 @@
+#pragma once
+// One input of a joint solid (sensitivity/joint_solid_derivatives.hpp), what the sensitivity
+// reports name it by.
+#include <string>
+
+#include "mesh/joint_names.hpp"
+
+namespace pkm::sensitivity {
+
+/// An input of a joint solid: a part's material constant or one of its dimensions, named by its
+/// [joints] case key.
+struct JointSolidInput {
+  mesh::JointType joint = mesh::JointType::spherical;
+  std::string key;      ///< "joints.revolute.pin_diameter_mm"
+  std::string symbol;   ///< "R d_pin"
+  std::string si_unit;  ///< of the value and of the derivatives' denominator: "m", "Pa", "1"
+  double value_si = 0.0;
+  bool differentiated =
+      true;  ///< false: a dimension with no design velocity (the S rims': joint_solid_derivatives.hpp)
+};
+
+}  // namespace pkm::sensitivity
