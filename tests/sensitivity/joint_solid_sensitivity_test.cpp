@@ -222,7 +222,7 @@ TEST_P(JointSolidSensitivity, DesignVelocitiesChangeThePartsVolumesAsTheExactGeo
       std::printf("%s, %s: dV/dp mesh %.6e, geometry %.6e m^3/m\n", in.key.c_str(), mesh.part_names[p].c_str(),
                   rate_mesh, rate_geometry);
     }
-    EXPECT_LT(worst, 2e-3) << in.key;  // the coarse mesh's curved faces: measured <= 7.1e-4 (the stud)
+    EXPECT_LT(worst, 2e-3) << in.key;  // the coarse mesh's curved faces: measured <= 7.5e-4 (the stud)
   }
 }
 
