@@ -178,18 +178,23 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     sensitivity::ModelUncertainty u;
     u.model = m.model;
     u.bands = sensitivity::first_order_bands(m.responses, spec);
-    if (m.model == "fe_solid_reduced") {
-      out.push_back(std::move(u));  // first order only
+    // The reduced solid leg's samples reuse its superelements unless an uncertain input changes
+    // its link bodies: then each sample would condense its links anew, and it has the first
+    // order only.
+    const bool reduced = m.model == "fe_solid_reduced";
+    if (reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(),
+                               [](const auto& in) { return sensitivity::changes_link_bodies(in.input); })) {
+      out.push_back(std::move(u));
       continue;
     }
     const SensitivityModels only{
-        m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold, false, false};
+        m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold, reduced, false};
     int done = 0;
     const int tenth = std::max(1, spec.monte_carlo_samples / 10);
     sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {
       const casefile::CaseFile sample = case_with_inputs(c, v);
       auto r = case_sensitivity(sample, state_of(sample), only).at(0).responses;
-      if (log != nullptr && only.fe_beam && ++done % tenth == 0) {
+      if (log != nullptr && (only.fe_beam || only.fe_solid_reduced) && ++done % tenth == 0) {
         *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples\n", m.model, done,
                             spec.monte_carlo_samples)
              << std::flush;

@@ -45,8 +45,10 @@ struct SensitivityModels {
 /// and Monte Carlo (spec.monte_carlo_samples evaluations of the model, seeded), each set of
 /// inputs solving the pose again (the architecture may be uncertain): at q = state.coordinates,
 /// or by the forward kinematics at state's strokes when which.hold is strokes. With `log`,
-/// the Monte Carlo of the FE model reports its progress there. The reduced solid leg has the
-/// first order only: a sample of an uncertain E or nu condenses its links anew.
+/// the Monte Carlo of the FE models reports its progress there. The reduced solid leg's samples
+/// reuse its superelements; when an uncertain input changes its link bodies
+/// (sensitivity::changes_link_bodies: E, nu, D, d, the link lengths) it has the first order
+/// only, as each sample would condense its links anew.
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
                                                                           const geometry::LegState& state,
                                                                           const SensitivityModels& which,

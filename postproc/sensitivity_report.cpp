@@ -36,7 +36,8 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
        "             range R(c) -/+ sum |dR/dp| h (h: interval half-width, 3 sd for a normal)\n";
   s += fmt::format(
       "Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5; the reduced\n"
-      "             solid leg has the first order only (a sample of E or nu would condense its links anew)\n",
+      "             solid leg has the first order only when an uncertain input changes its link bodies (E, nu, D, d,\n"
+      "             the link lengths: each sample would condense its links anew)\n",
       spec.monte_carlo_samples, spec.seed);
   return s;
 }

@@ -171,6 +171,21 @@ bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept {
   return !section || faces == mesh::FaceCoupling::rigid;
 }
 
+bool changes_link_bodies(Input input) noexcept {
+  switch (input) {
+    case Input::youngs_modulus:
+    case Input::poisson_ratio:
+    case Input::link_outer_diameter:
+    case Input::link_inner_diameter:
+    case Input::link_length_prrs:
+    case Input::link_length_prps_i:
+    case Input::link_length_prps_iii:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept {
   std::array<bool, kInputCount> out{};
   for (int k = 0; k < kInputCount; ++k)

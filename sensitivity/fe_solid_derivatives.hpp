@@ -47,6 +47,10 @@ namespace pkm::sensitivity {
 /// Whether the reduced solid leg's derivatives cover `input` for link faces coupled by `faces`
 /// (see above; the architecture's with FeSolidReducedDerivatives::lengthening).
 [[nodiscard]] bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept;
+/// Whether `input` changes the reduced solid leg's link bodies (their meshes or their material:
+/// E, nu, D, d and the link lengths), so that a leg with it changed condenses its links anew;
+/// the other inputs reuse the bodies (the springs, a, b, D0).
+[[nodiscard]] bool changes_link_bodies(Input input) noexcept;
 /// solid_leg_differentiates for every input, in input order.
 [[nodiscard]] std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept;
 

@@ -87,8 +87,8 @@ TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputAndMarksWhatDistributingFa
   // The default 1.5 mm tet10 links condensed into a fresh store. The two FE legs are independent
   // discretisations of the same leg: E, Krp, D, d and the architecture move K11 alike (within
   // 0.005 in elasticity; docs/measurements/2026-12-sensitivity.md), and l1's spread gives both
-  // a first-order band; no Monte Carlo for this model. With distributing faces D and d are not
-  // differentiated: null, and D's spread has no first-order band.
+  // a first-order band; no Monte Carlo for this model (l1 changes its link bodies). With distributing faces D and d are
+  // not differentiated: null, and D's spread has no first-order band.
   const auto store = pkm::testing::fresh_temp_path("sensitivity-se");
   const auto k11_of = [&](const std::string& extra, nlohmann::json& bands) {
     const auto r = run("sensitivity " + shipped("default.toml") +

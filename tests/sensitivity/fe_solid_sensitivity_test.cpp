@@ -302,3 +302,44 @@ TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndT
 
 }  // namespace
 }  // namespace pkm::sensitivity
+
+namespace pkm::sensitivity {
+namespace {
+
+TEST(FeSolidReducedSensitivity, MonteCarloReusesTheSuperelementsAndEqualsTheFirstOrderForASmallSpread) {
+  // +-0.2 % on Ksp and Krp, uniform: the reduced solid leg's samples reuse its superelements
+  // and the responses are linear over the spread, so the Monte Carlo sd is the first-order sd
+  // to its sampling error (3/sqrt(2N) = 4.7 % at N = 2000) and the mean is the centre's to
+  // 3 sd/sqrt(N). An uncertain E changes the link bodies: the first order only (no samples).
+  pipeline::use_superelement_folder("");
+  auto c = coarse_home(geometry::Configuration::I);
+  UncertaintySpec spec;
+  spec.monte_carlo_samples = 2000;
+  spec.seed = 11;
+  spec.inputs = {{Input::s_joint_stiffness, Distribution::interval, 2.495e8, 2.505e8, "Ksp"},
+                 {Input::r_joint_stiffness, Distribution::interval, 0.7984e8, 0.8016e8, "Krp"}};
+  const auto state = casefile::resolve_state(c);
+  const auto u = pipeline::case_uncertainty(c, state, kReduced, spec).at(0);
+  ASSERT_EQ(u.model, "fe_solid_reduced");
+  const double n = spec.monte_carlo_samples;
+  int checked = 0;
+  for (const auto& b : u.bands) {
+    EXPECT_EQ(b.samples, spec.monte_carlo_samples) << b.name;
+    if (!(b.first_order_sd > 1e-9 * std::abs(b.centre))) continue;  // a response these inputs do not move
+    ++checked;
+    EXPECT_NEAR(b.mc_sd / b.first_order_sd, 1.0, 3.0 / std::sqrt(2.0 * n)) << b.name;
+    EXPECT_NEAR(b.mc_mean, b.centre, 3.0 * b.first_order_sd / std::sqrt(n)) << b.name;
+  }
+  EXPECT_GT(checked, 8);
+  spec.inputs.push_back({Input::youngs_modulus, Distribution::interval, 0.99 * c.physical.youngs_modulus_pa,
+                         1.01 * c.physical.youngs_modulus_pa, "E"});
+  for (const auto& b : pipeline::case_uncertainty(c, state, kReduced, spec).at(0).bands) {
+    EXPECT_EQ(b.samples, 0) << b.name;
+    if (b.name == "K11") {
+      EXPECT_GT(b.first_order_sd, 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pkm::sensitivity
