@@ -317,9 +317,14 @@ fem::Vec3 spherical_velocity(Dimension d, const mesh::SphericalJointOptions& o, 
   }
 }
 
+// The dimension's case key, "joints.revolute.pin_diameter_mm".
+std::string dimension_key(JointType t, const DimensionInfo& d) {
+  return fmt::format("{}.{}_mm", joint_section(t), d.name);
+}
+
 const DimensionInfo* find_dimension(JointType t, std::string_view key) {
   for (const DimensionInfo& d : joint_dimensions(t)) {
-    if (fmt::format("{}.{}_mm", joint_section(t), d.name) == key) return &d;
+    if (dimension_key(t, d) == key) return &d;
   }
   return nullptr;
 }
@@ -427,8 +432,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
       out.push_back(core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
       continue;
     }
-    const auto v =
-        joint_design_velocity(b, fmt::format("{}.{}_mm", joint_section(b.type), d.name), positions, parts_of_node);
+    const auto v = joint_design_velocity(b, dimension_key(b.type, d), positions, parts_of_node);
     out.push_back(symmetric_part(detail::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
   }
   return out;
@@ -446,8 +450,8 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
                    fmt::format("{} nu_{}", joint, pm.symbol), "1", pm.material.poisson_ratio, true});
   }
   for (const DimensionInfo& d : joint_dimensions(b.type)) {
-    out.push_back({b.type, fmt::format("{}.{}_mm", joint_section(b.type), d.name), d.symbol, "m",
-                   dimension_value(b, d.dimension), has_velocity(d, b)});
+    out.push_back(
+        {b.type, dimension_key(b.type, d), d.symbol, "m", dimension_value(b, d.dimension), has_velocity(d, b)});
   }
   return out;
 }
