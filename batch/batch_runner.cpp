@@ -105,6 +105,7 @@ StoreIdentity store_identity(const casefile::CaseFile& c) {
   for (const auto m : c.study->models) {
     id.models.emplace_back(to_string(m));
     if (c.study->sensitivity && casefile::records_sensitivity(m)) id.sensitivity_models.emplace_back(to_string(m));
+    if (records_joint_inputs(c, m)) id.joint_input_models.emplace_back(to_string(m));
   }
   return id;
 }

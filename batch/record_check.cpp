@@ -33,6 +33,11 @@ std::string models_defect(const PoseRecord& r, const RecordExpectation& x) {
     if (listed(x.sensitivity_models, name) && !m.sensitivity) {
       return fmt::format("models.{} has no \"sensitivity\"", name);
     }
+    if (m.sensitivity && listed(x.joint_input_models, name) != m.sensitivity->joint_inputs.has_value()) {
+      return fmt::format("models.{}.sensitivity {} \"joint_inputs\", which the store {}", name,
+                         m.sensitivity->joint_inputs ? "has" : "has no",
+                         m.sensitivity->joint_inputs ? "does not record for it" : "records for it");
+    }
     if (name == extrapolated && !std::holds_alternative<ExtrapolatedFigures>(m.figures)) {
       return fmt::format("models.{} has no \"richardson\"", name);
     }

@@ -18,12 +18,14 @@ struct RecordExpectation {
   std::string case_hash;
   std::vector<std::string> models;
   std::vector<std::string> sensitivity_models;  ///< models whose results must carry "sensitivity"
+  std::vector<std::string> joint_input_models;  ///< of those, the ones whose "sensitivity" has "joint_inputs"
 };
 
 /// The first defect of `record`, as a phrase naming the field and the value ("models.fe_beam.k
 /// row 3 is not 6 entries"); empty when the record is sound. Checks: format and version; every
 /// field as batch::pose_record_from_json reads it (presence, type, range, names); key and case
 /// hash; models of the store only, each with the sensitivity block when the store asks for it
+/// (with its joint-input block exactly when the store lists the model for it)
 /// and the extrapolated model with its richardson block (both read and checked as
 /// record_sensitivity and record_extrapolation say); for every FE x analytic pair of models present, its comparison.
 /// Status consistency: "ok" has every store model and no error; "partial" has at least one

@@ -91,6 +91,89 @@ MonteCarloRecord monte_carlo_from_json(const json& m, const std::string& where) 
   return r;
 }
 
+// Derivatives by response name as JSON: NaN (an input not differentiated) as null, and all
+// null (n of them) where a response has none.
+json derivatives_json(const std::map<std::string, std::optional<std::vector<double>>>& derivatives, std::size_t n) {
+  json out = json::object();
+  for (const auto& [name, d] : derivatives) {
+    json values = json::array();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double v = d && k < d->size() ? (*d)[k] : std::numeric_limits<double>::quiet_NaN();
+      values.push_back(std::isnan(v) ? json(nullptr) : json(v));
+    }
+    out[name] = values;
+  }
+  return out;
+}
+
+// The "derivatives" object of `s` at `where`: per response n finite numbers or nulls.
+std::map<std::string, std::optional<std::vector<double>>> derivatives_from_json(const json& s, std::size_t n,
+                                                                                const std::string& where) {
+  if (!s.contains("derivatives") || !s["derivatives"].is_object() || s["derivatives"].empty()) {
+    throw record_field_error(fmt::format("{} has no \"derivatives\" object", where));
+  }
+  std::map<std::string, std::optional<std::vector<double>>> r;
+  for (const auto& [name, d] : s["derivatives"].items()) {
+    if (!d.is_array() || d.size() != n) {
+      throw record_field_error(fmt::format("{}.derivatives.{} is not {} numbers", where, name, n));
+    }
+    auto& out = r[name];
+    if (std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); })) continue;
+    out.emplace();
+    for (const auto& v : d) {
+      // A null among numbers: an input the model's method does not differentiate.
+      if (!finite_number(v) && !v.is_null()) {
+        throw record_field_error(
+            fmt::format("{}.derivatives.{} holds {}, not a finite number or null", where, name, v.dump()));
+      }
+      out->push_back(v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>());
+    }
+  }
+  return r;
+}
+
+// The "joint_inputs" block at `where`, its responses those of `derivatives` (the main block's).
+JointInputsRecord joint_inputs_from_json(const json& j, const std::string& where,
+                                         const std::map<std::string, std::optional<std::vector<double>>>& derivatives) {
+  if (!j.is_object()) throw record_field_error(fmt::format("{} is {}, not an object", where, brief(j)));
+  const auto keys = sensitivity::joint_solid_input_keys();
+  const json& in = j.contains("inputs") ? j["inputs"] : json();
+  if (!in.is_array() || in.size() != keys.size()) {
+    throw record_field_error(fmt::format("{}.inputs is not the {} joint input keys", where, keys.size()));
+  }
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (in[k] != keys[k])
+      throw record_field_error(fmt::format("{}.inputs[{}] is {}, not \"{}\"", where, k, in[k].dump(), keys[k]));
+  }
+  JointInputsRecord r;
+  const json& symbols = j.contains("symbols") ? j["symbols"] : json();
+  if (!symbols.is_array() || symbols.size() != keys.size() ||
+      !std::all_of(symbols.begin(), symbols.end(), [](const json& v) { return v.is_string(); })) {
+    throw record_field_error(fmt::format("{}.symbols is not {} texts", where, keys.size()));
+  }
+  for (const auto& v : symbols) r.symbols.push_back(v.get<std::string>());
+  const json& values = j.contains("input_values") ? j["input_values"] : json();
+  if (!values.is_array() || values.size() != keys.size()) {
+    throw record_field_error(fmt::format("{}.input_values is not {} numbers", where, keys.size()));
+  }
+  for (const auto& v : values) {
+    if (!finite_number(v))
+      throw record_field_error(fmt::format("{}.input_values holds {}, not a finite number", where, v.dump()));
+    r.values.push_back(v.get<double>());
+  }
+  r.derivatives = derivatives_from_json(j, keys.size(), where);
+  for (const auto& [name, d] : derivatives) {
+    if (r.derivatives.count(name) == 0)
+      throw record_field_error(
+          fmt::format("{}.derivatives has no \"{}\", which the model's derivatives have", where, name));
+  }
+  if (r.derivatives.size() != derivatives.size()) {
+    throw record_field_error(fmt::format("{}.derivatives has {} responses, not the model's {}", where,
+                                         r.derivatives.size(), derivatives.size()));
+  }
+  return r;
+}
+
 }  // namespace
 
 MonteCarloRecord monte_carlo_record(const std::vector<sensitivity::ResponseBand>& bands, std::int64_t samples,
@@ -150,21 +233,37 @@ SensitivityRecord sensitivity_record(const std::vector<sensitivity::Response>& r
   return out;
 }
 
+JointInputsRecord joint_inputs_record(const std::vector<sensitivity::Response>& responses,
+                                      const std::vector<sensitivity::JointInputSensitivity>& joint_inputs) {
+  JointInputsRecord out;
+  for (const auto& ji : joint_inputs) {
+    out.symbols.push_back(ji.input.symbol);
+    out.values.push_back(ji.input.value_si);
+  }
+  for (std::size_t r = 0; r < responses.size(); ++r) {
+    if (!sensitivity::is_principal(responses[r])) continue;
+    auto& d = out.derivatives[responses[r].name];
+    if (!responses[r].differentiable) continue;
+    d.emplace();
+    for (const auto& ji : joint_inputs) {
+      const double v = r < ji.derivative.size() ? ji.derivative[r] : std::numeric_limits<double>::quiet_NaN();
+      if (ji.input.differentiated && !std::isfinite(v)) {
+        throw core::Error(core::ErrorKind::numerical,
+                          fmt::format("the derivative d{}/d({}) is {} at this pose (an overflow or a singular model)",
+                                      responses[r].name, ji.input.symbol, v));
+      }
+      d->push_back(ji.input.differentiated ? v : std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+  return out;
+}
+
 json to_json(const SensitivityRecord& r) {
   json keys = json::array();
   for (const auto& i : sensitivity::input_table()) keys.push_back(i.key);
-  json derivatives = json::object();
-  for (const auto& [name, d] : r.derivatives) {
-    if (d) {
-      json values = json::array();  // NaN (an input not differentiated) as null, as on disk
-      for (const double v : *d) values.push_back(std::isnan(v) ? json(nullptr) : json(v));
-      derivatives[name] = values;
-    } else {
-      derivatives[name] = json::array();
-      for (std::size_t k = 0; k < keys.size(); ++k) derivatives[name].push_back(nullptr);
-    }
-  }
-  json out{{"inputs", keys}, {"input_values", r.input_values}, {"derivatives", derivatives}};
+  json out{{"inputs", keys},
+           {"input_values", r.input_values},
+           {"derivatives", derivatives_json(r.derivatives, keys.size())}};
   if (r.first_order_sd) out["first_order_sd"] = *r.first_order_sd;
   if (r.first_order_centre) out["first_order_centre"] = *r.first_order_centre;
   if (r.spread) out["spread"] = *r.spread;
@@ -176,6 +275,13 @@ json to_json(const SensitivityRecord& r) {
                           {"failed_samples", r.monte_carlo->failed_samples},
                           {"seed", core::hex64(r.monte_carlo->seed)},
                           {"responses", responses}};
+  }
+  if (r.joint_inputs) {
+    const auto joint_keys = sensitivity::joint_solid_input_keys();
+    out["joint_inputs"] = {{"inputs", joint_keys},
+                           {"symbols", r.joint_inputs->symbols},
+                           {"input_values", r.joint_inputs->values},
+                           {"derivatives", derivatives_json(r.joint_inputs->derivatives, joint_keys.size())}};
   }
   return out;
 }
@@ -201,25 +307,7 @@ SensitivityRecord sensitivity_record_from_json(const json& s, const std::string&
       throw record_field_error(fmt::format("{}.input_values holds {}, not a finite number", where, v.dump()));
     r.input_values.push_back(v.get<double>());
   }
-  if (!s.contains("derivatives") || !s["derivatives"].is_object() || s["derivatives"].empty()) {
-    throw record_field_error(fmt::format("{} has no \"derivatives\" object", where));
-  }
-  for (const auto& [name, d] : s["derivatives"].items()) {
-    if (!d.is_array() || d.size() != table.size()) {
-      throw record_field_error(fmt::format("{}.derivatives.{} is not {} numbers", where, name, table.size()));
-    }
-    auto& out = r.derivatives[name];
-    if (std::all_of(d.begin(), d.end(), [](const json& v) { return v.is_null(); })) continue;
-    out.emplace();
-    for (const auto& v : d) {
-      // A null among numbers: an input the model's method does not differentiate.
-      if (!finite_number(v) && !v.is_null()) {
-        throw record_field_error(
-            fmt::format("{}.derivatives.{} holds {}, not a finite number or null", where, name, v.dump()));
-      }
-      out->push_back(v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>());
-    }
-  }
+  r.derivatives = derivatives_from_json(s, table.size(), where);
   if (s.contains("first_order_sd")) r.first_order_sd = number_map(s, "first_order_sd", true, where);
   if (s.contains("first_order_centre")) r.first_order_centre = number_map(s, "first_order_centre", false, where);
   if (s.contains("spread")) {
@@ -228,6 +316,8 @@ SensitivityRecord sensitivity_record_from_json(const json& s, const std::string&
     r.spread = s["spread"].get<std::string>();
   }
   if (s.contains("monte_carlo")) r.monte_carlo = monte_carlo_from_json(s["monte_carlo"], where + ".monte_carlo");
+  if (s.contains("joint_inputs"))
+    r.joint_inputs = joint_inputs_from_json(s["joint_inputs"], where + ".joint_inputs", r.derivatives);
   return r;
 }
 

@@ -4,7 +4,8 @@
 // values (SI), the derivatives (per SI unit) of the diagonal entries, the eigenvalues,
 // trace(K^-1) and the KSI, and with the case's [sensitivity] uncertain inputs the first-order
 // standard deviations about the spread's centres and the responses there, with the spread in
-// words.
+// words; for an FE leg whose joints are bonded joint solids condensed from the case's [joints],
+// the same derivatives with respect to the joint solids' own inputs.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -35,6 +36,17 @@ struct MonteCarloRecord {
   std::map<std::string, MonteCarloStatistics> responses;
 };
 
+/// The derivatives with respect to the joint solids' inputs (their parts' E and nu, their
+/// dimensions; sensitivity::joint_solid_input_keys() order) of an FE leg with bonded joint solids.
+struct JointInputsRecord {
+  std::vector<std::string> symbols;  ///< "R t_e", one per key
+  std::vector<double> values;        ///< SI ("Pa", "1", "m"), one per key
+  /// Per principal response, as SensitivityRecord::derivatives: dR/dp per joint input (NaN, null
+  /// in the JSON, for a dimension without a design velocity), none where the response has no
+  /// derivative.
+  std::map<std::string, std::optional<std::vector<double>>> derivatives;
+};
+
 struct SensitivityRecord {
   std::vector<double> input_values;  ///< SI, one per sensitivity::input_table() entry
   /// Per response name ("K11", "lambda1", "trace_compliance", "ksi"): dR/dp per input (NaN, null
@@ -45,6 +57,7 @@ struct SensitivityRecord {
   std::optional<std::map<std::string, double>> first_order_sd, first_order_centre;
   std::optional<std::string> spread;  ///< the spread in words
   std::optional<MonteCarloRecord> monte_carlo;
+  std::optional<JointInputsRecord> joint_inputs;  ///< with bonded joint solids (pipeline/fe_joint_sensitivity.hpp)
 };
 
 /// The Monte Carlo block of the bands `bands` (sensitivity::add_monte_carlo), of the principal
@@ -65,6 +78,14 @@ struct SensitivityRecord {
                                                    const std::array<bool, sensitivity::kInputCount>& differentiated =
                                                        sensitivity::ModelSensitivity::all_differentiated());
 
+/// The joint-input block of the model whose responses are `responses` (the principal ones are
+/// kept) and whose joint inputs are `joint_inputs` (pipeline::fe_joint_input_sensitivities, in
+/// joint_solid_input_keys() order). A derivative of a differentiated input that is not finite
+/// throws core::Error (numerical), as sensitivity_record does.
+[[nodiscard]] JointInputsRecord joint_inputs_record(
+    const std::vector<sensitivity::Response>& responses,
+    const std::vector<sensitivity::JointInputSensitivity>& joint_inputs);
+
 [[nodiscard]] nlohmann::json to_json(const SensitivityRecord& r);
 
 /// Reads the block at `where` (a path in the record, for messages). Throws core::Error of kind io
@@ -73,7 +94,9 @@ struct SensitivityRecord {
 /// null: inputs not differentiated), first_order_sd (optional) finite numbers >= 0, first_order_centre (optional)
 /// finite numbers, spread (optional) text, monte_carlo (optional): samples an integer > 0,
 /// failed_samples an integer in [0, samples], seed a 16-digit hex text, and per response finite
-/// mean, sd >= 0, p025 <= p975.
+/// mean, sd >= 0, p025 <= p975; joint_inputs (optional): inputs the joint_solid_input_keys() in
+/// order, symbols text and input_values finite numbers one per input, derivatives as above
+/// with one finite number or null per joint input, for the same responses as "derivatives".
 [[nodiscard]] SensitivityRecord sensitivity_record_from_json(const nlohmann::json& s, const std::string& where);
 
 }  // namespace pkm::batch

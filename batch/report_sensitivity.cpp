@@ -23,8 +23,6 @@ const ModelResult* model_of(const PoseRecord& r, const std::string& model) {
 json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRecord>& records,
                           const std::vector<std::string>& models) {
   const auto& table = sensitivity::input_table();
-  json symbols = json::array();
-  for (const auto& i : table) symbols.push_back(i.symbol);
   json out = json::object();
   for (const auto& m : models) {
     // The model's sensitivity at each pose of the set (null where it has none).
@@ -37,6 +35,20 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
       if (first == nullptr && at.back() != nullptr) first = &*mr->sensitivity;
     }
     if (first == nullptr) continue;
+    // The case's inputs, then (for a leg with bonded joint solids) the joint solids' own.
+    const SensitivityRecord* with_joints = nullptr;
+    for (const ModelResult* mr : at) {
+      if (mr != nullptr && mr->sensitivity->joint_inputs) {
+        with_joints = &*mr->sensitivity;
+        break;
+      }
+    }
+    json symbols = json::array();
+    for (const auto& i : table) symbols.push_back(i.symbol);
+    if (with_joints != nullptr) {
+      for (const auto& sym : with_joints->joint_inputs->symbols) symbols.push_back(sym);
+    }
+    const std::size_t n_inputs = symbols.size();
     json elasticity = json::array(), dominant = json::array(), relative_sd = json::array(), centre = json::array();
     json mc_relative_sd = json::array(), mc_ratio = json::array(), mc_shift = json::array(), mc_p025 = json::array(),
          mc_p975 = json::array();
@@ -44,7 +56,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
     for (int d = 0; d < 6; ++d) {
       const std::string name = fmt::format("K{0}{0}", d + 1);
       json e_d = json::array();
-      for (std::size_t k = 0; k < table.size(); ++k) e_d.push_back(json::array());
+      for (std::size_t k = 0; k < n_inputs; ++k) e_d.push_back(json::array());
       json dom = json::array(), sd = json::array(), at_centres = json::array();
       json mc_sd = json::array(), ratio = json::array(), shift = json::array(), lo = json::array(), hi = json::array();
       for (const ModelResult* mr : at) {
@@ -52,14 +64,24 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
             mr != nullptr && mr->sensitivity->derivatives.count(name) != 0 ? &*mr->sensitivity : nullptr;
         const double kdd = s != nullptr ? mr->k(d, d) : 0.0;
         const std::optional<std::vector<double>>* dv = s != nullptr ? &s->derivatives.at(name) : nullptr;
+        const JointInputsRecord* joints = s != nullptr && s->joint_inputs ? &*s->joint_inputs : nullptr;
+        const std::optional<std::vector<double>>* jv = nullptr;
+        if (joints != nullptr) {
+          const auto it = joints->derivatives.find(name);
+          if (it != joints->derivatives.end()) jv = &it->second;
+        }
         double best = 1e-9;  // an elasticity at or below this is rounding: the input does not move K
         json best_k = nullptr;
-        for (std::size_t k = 0; k < table.size(); ++k) {
-          if (dv == nullptr || !dv->has_value() || kdd == 0.0) {
+        for (std::size_t k = 0; k < n_inputs; ++k) {
+          const bool joint = k >= table.size();
+          const std::optional<std::vector<double>>* v = joint ? jv : dv;
+          const std::size_t i = joint ? k - table.size() : k;
+          if (v == nullptr || !v->has_value() || i >= (*v)->size() || kdd == 0.0) {
             e_d[k].push_back(nullptr);
             continue;
           }
-          const double e = (**dv)[k] * s->input_values[k] / kdd;
+          const double p = joint ? joints->values[i] : s->input_values[i];
+          const double e = (**v)[i] * p / kdd;
           e_d[k].push_back(std::isfinite(e) ? json(e) : json(nullptr));  // NaN: not differentiated
           if (std::abs(e) > best) best = std::abs(e), best_k = k;
         }
@@ -113,7 +135,7 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
       double n = 0.0;
       for (const auto& v : dominant[static_cast<std::size_t>(d)]) {
         if (v.is_null()) continue;
-        count[table[v.get<std::size_t>()].symbol] += 1.0;
+        count[symbols[v.get<std::size_t>()].get<std::string>()] += 1.0;
         n += 1.0;
       }
       json share = json::object();
@@ -123,18 +145,19 @@ json sensitivity_map_data(const json& poses, const std::map<std::string, PoseRec
     // The inputs the model's method does not differentiate (null at every pose): the dominant
     // input is chosen among the others.
     json not_differentiated = json::array();
-    for (std::size_t k = 0; k < table.size(); ++k) {
+    for (std::size_t k = 0; k < n_inputs; ++k) {
       bool any = false;
       for (const auto& e_d : elasticity) {
         for (const auto& v : e_d[k]) any = any || (v.is_number() && std::isfinite(v.get<double>()));
       }
-      if (!any) not_differentiated.push_back(table[k].symbol);
+      if (!any) not_differentiated.push_back(symbols[k]);
     }
     json entry = {{"inputs", symbols},
                   {"elasticity", elasticity},
                   {"dominant", dominant},
                   {"dominant_share", shares},
                   {"not_differentiated", not_differentiated}};
+    if (with_joints != nullptr) entry["joint_inputs_from"] = table.size();
     if (has_sd) {
       entry["relative_sd"] = relative_sd;
       entry["centre"] = centre;

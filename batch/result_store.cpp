@@ -7,6 +7,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -49,6 +50,17 @@ json parse_json_file(const std::string& path, const std::string& what, const std
 }
 
 constexpr const char* kRecordRemedy = "; delete the file to recompute that pose";
+
+// A manifest's list of model names `field` (absent: none).
+std::vector<std::string> manifest_names(const json& m, const char* field, const std::string& path) {
+  if (!m.contains(field)) return {};
+  const json& v = m[field];
+  if (!v.is_array() || !std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_string(); })) {
+    throw StoreError(fmt::format("{}: corrupt store manifest: {} is {}, not a list of model names", path, field,
+                                 v.dump().substr(0, 80)));
+  }
+  return v.get<std::vector<std::string>>();
+}
 
 }  // namespace
 
@@ -102,14 +114,16 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     fs::create_directories(root / "records", ec);
     if (ec) throw StoreError(fmt::format("{}: cannot create the results folder: {}", dir, ec.message()));
     s.id_ = *id;
-    const json m = {{"format", kStoreFormat},
-                    {"format_version", kStoreFormatVersion},
-                    {"case_hash", id->case_hash},
-                    {"case_name", id->case_name},
-                    {"case_path", id->case_path},
-                    {"models", id->models},
-                    {"sensitivity_models", id->sensitivity_models},
-                    {"program", "pkmfem"}};
+    json m = {{"format", kStoreFormat},
+              {"format_version", kStoreFormatVersion},
+              {"case_hash", id->case_hash},
+              {"case_name", id->case_name},
+              {"case_path", id->case_path},
+              {"models", id->models},
+              {"sensitivity_models", id->sensitivity_models},
+              {"program", "pkmfem"}};
+    // Written only when some model records them, so a store without joint solids is unchanged.
+    if (!id->joint_input_models.empty()) m["joint_input_models"] = id->joint_input_models;
     core::write_file_atomically(manifest.string(), [&](std::ostream& o) { o << m.dump(2) << '\n'; });
   } else {
     if (!fs::exists(manifest, ec)) {
@@ -133,10 +147,9 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
     s.id_.case_hash = m["case_hash"].get<std::string>();
     s.id_.case_name = m.value("case_name", "");
     s.id_.case_path = m.value("case_path", "");
-    s.id_.models = m["models"].get<std::vector<std::string>>();
-    if (m.contains("sensitivity_models") && m["sensitivity_models"].is_array()) {
-      s.id_.sensitivity_models = m["sensitivity_models"].get<std::vector<std::string>>();
-    }
+    s.id_.models = manifest_names(m, "models", manifest.string());
+    s.id_.sensitivity_models = manifest_names(m, "sensitivity_models", manifest.string());
+    s.id_.joint_input_models = manifest_names(m, "joint_input_models", manifest.string());
     if (id != nullptr && (id->case_hash != s.id_.case_hash || id->models != s.id_.models)) {
       throw StoreError(fmt::format(
           "{}: refusing a foreign results store: it belongs to case \"{}\" ({}) with hash {} and models [{}]; this "
@@ -144,6 +157,12 @@ ResultStore ResultStore::open(const std::string& dir, const StoreIdentity* id, b
           "models); give --out another folder",
           dir, s.id_.case_name, s.id_.case_path, s.id_.case_hash, fmt::join(s.id_.models, ", "), id->case_name,
           id->case_hash, fmt::join(id->models, ", ")));
+    }
+    if (id != nullptr && id->joint_input_models != s.id_.joint_input_models) {
+      throw StoreError(fmt::format(
+          "{}: refusing a results store whose records keep the joint solids' inputs of the models [{}]; this pkmfem "
+          "records them for [{}] (it was written by another version); give --out another folder",
+          dir, fmt::join(s.id_.joint_input_models, ", "), fmt::join(id->joint_input_models, ", ")));
     }
     if (id != nullptr && id->sensitivity_models != s.id_.sensitivity_models) {
       throw StoreError(fmt::format(
@@ -180,7 +199,8 @@ PoseRecord ResultStore::check_record(const std::string& path, const std::string&
   }
   const json r = parse_json_file(path, "record", kRecordRemedy);
   PoseRecord read;
-  const std::string defect = record_defect(r, {key, id_.case_hash, id_.models, id_.sensitivity_models}, &read);
+  const std::string defect =
+      record_defect(r, {key, id_.case_hash, id_.models, id_.sensitivity_models, id_.joint_input_models}, &read);
   if (!defect.empty()) throw StoreError(fmt::format("corrupt record {}: {}{}", path, defect, kRecordRemedy));
   return read;
 }

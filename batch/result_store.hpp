@@ -36,6 +36,8 @@ struct StoreIdentity {
   std::vector<std::string> models;  ///< casefile::StudyModel names, study order
   /// The models whose results carry a "sensitivity" block ([study] sensitivity).
   std::vector<std::string> sensitivity_models;
+  /// Of those, the models whose "sensitivity" also carries "joint_inputs" (bonded joint solids).
+  std::vector<std::string> joint_input_models;
 };
 
 /// What the store keeps of a written record: its key, status and the record's part of the

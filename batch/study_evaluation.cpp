@@ -5,6 +5,7 @@
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/extrapolated_solid.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
+#include "pipeline/fe_joint_sensitivity.hpp"
 #include "pipeline/fe_solid_sensitivity.hpp"
 #include "pipeline/joint_solids.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
@@ -89,14 +90,17 @@ analytic::StiffnessMatrix convention_at(const analytic::ModelConstants& paper,
   }
 }
 
+bool is_reduced(casefile::StudyModel m) noexcept {
+  return m == casefile::StudyModel::fe_solid_reduced || m == casefile::StudyModel::fe_solid_reduced_joint_solids;
+}
+
 // The derivatives of an FE model that records them (casefile::records_sensitivity): the
-// reduced solid leg's physical inputs, or the beam leg's.
+// reduced solid leg's physical inputs, or the beam leg's (each with its joints as `fe` has them).
 pipeline::FeLegDerivatives fe_derivatives(casefile::StudyModel model, const casefile::CaseFile& c,
                                           const casefile::FeSpec& fe, const geometry::LegState& state,
                                           const pipeline::FeEvaluation& ev,
                                           const analytic::StiffnessMatrix& convention) {
-  if (model == casefile::StudyModel::fe_solid_reduced)
-    return pipeline::fe_solid_reduced_case_derivatives(c, fe, state, ev, convention);
+  if (is_reduced(model)) return pipeline::fe_solid_reduced_case_derivatives(c, fe, state, ev, convention);
   return pipeline::fe_beam_case_derivatives(c, fe, state, ev, convention);
 }
 
@@ -148,10 +152,41 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
     joint_solids = joint_solids || m == casefile::StudyModel::fe_beam_joint_solids ||
                    m == casefile::StudyModel::fe_solid_reduced_joint_solids;
   }
+  if (c.study->monte_carlo_samples > 0 && !reduced_monte_carlo_applies(c) &&
+      std::all_of(c.study->models.begin(), c.study->models.end(), [](auto m) { return casefile::is_fe(m); })) {
+    throw casefile::CaseError(fmt::format(
+        "{}: [study] monte_carlo_samples = {} would sample only the reduced solid legs, and the case's "
+        "[sensitivity.uncertain] inputs change their link bodies (E, nu, D, d or a link length: each sample would "
+        "condense the links anew): they give the first-order bands only; drop the key or add an analytic model",
+        c.path, c.study->monte_carlo_samples));
+  }
   // The joint superelements are built (or read) here, once: a joint that cannot be built is the
   // case's error, before any pose, not a failure recorded at every pose.
   if (joint_solids) (void)pipeline::case_joint_solids(c);
   if (contact_tangents) (void)pipeline::case_contact_tangent_solids(c);
+}
+
+casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel m) {
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = m == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
+                      : is_reduced(m)                     ? casefile::FeDiscretisation::solid_reduced
+                                                          : casefile::FeDiscretisation::beam;
+  if (m == casefile::StudyModel::fe_beam_joint_solids || m == casefile::StudyModel::fe_solid_reduced_joint_solids)
+    fe.joint_springs = mesh::JointRepresentation::bonded_solids;
+  return fe;
+}
+
+bool reduced_monte_carlo_applies(const casefile::CaseFile& c) {
+  if (!c.study || !c.study->sensitivity || c.study->monte_carlo_samples <= 0 || !c.uncertainty ||
+      c.uncertainty->inputs.empty())
+    return false;
+  return std::none_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
+                      [](const auto& in) { return sensitivity::changes_link_bodies(in.input); });
+}
+
+bool records_joint_inputs(const casefile::CaseFile& c, casefile::StudyModel m) {
+  return c.study && c.study->sensitivity && casefile::is_fe(m) && casefile::records_sensitivity(m) &&
+         pipeline::differentiates_joint_solids(c, study_fe_spec(c, m));
 }
 
 std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::StudyModel model,
@@ -165,9 +200,7 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
     return sensitivity::stiffness_responses(d.result.stiffness, d.dk, inputs);
   }
   const analytic::StiffnessMatrix convention = convention_at(paper_centre_, consistent_centre_, state);
-  casefile::FeSpec fe = c.fe;
-  fe.discretisation = model == casefile::StudyModel::fe_solid_reduced ? casefile::FeDiscretisation::solid_reduced
-                                                                      : casefile::FeDiscretisation::beam;
+  const casefile::FeSpec fe = study_fe_spec(c, model);
   const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
   const auto d = fe_derivatives(model, c, fe, state, *ev, convention);
   return sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
@@ -285,6 +318,37 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
   return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
 }
 
+MonteCarloRecord StudyEvaluator::reduced_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
+                                                     const std::vector<sensitivity::Response>& at_centre) const {
+  sensitivity::UncertaintySpec spec = *case_.uncertainty;
+  spec.monte_carlo_samples = static_cast<int>(case_.study->monte_carlo_samples);
+  std::vector<sensitivity::Response> principal = at_centre;
+  std::erase_if(principal, [](const sensitivity::Response& r) { return !sensitivity::is_principal(r); });
+  auto bands = sensitivity::first_order_bands(principal, spec);
+  std::array<core::Matrix6, sensitivity::kInputCount> no_derivatives;
+  for (auto& d : no_derivatives) d.setZero();
+  const int failed = sensitivity::add_monte_carlo(
+      bands, spec, pipeline::case_inputs(*centre_), [&](const sensitivity::InputValues& v) {
+        try {
+          const casefile::CaseFile sample = pipeline::case_with_inputs(case_, v);
+          const auto state = geometry::inverse_kinematics(sample.mechanism, q);
+          const auto paper = analytic::resolve_constants(sample.physical, paper_options_, v.mechanism.platform_side_m);
+          const auto consistent =
+              analytic::resolve_constants(sample.physical, consistent_options_, v.mechanism.platform_side_m);
+          const auto ev = pipeline::evaluate_fe(sample, fe, state, convention_at(paper, consistent, state));
+          auto r = sensitivity::stiffness_responses(ev->stiffness, no_derivatives, v);
+          std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
+          return r;
+        } catch (const core::Error& e) {
+          // A sample whose pose is unreachable or whose leg is singular is skipped and counted;
+          // an input or internal error is not the sample's.
+          if (e.kind() != core::ErrorKind::pose && e.kind() != core::ErrorKind::numerical) throw;
+          return std::vector<sensitivity::Response>{};
+        }
+      });
+  return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
+}
+
 ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,
                                            analytic::StiffnessMatrix& k) const {
   const auto& constants = model == casefile::StudyModel::analytic_paper ? paper_ : consistent_;
@@ -321,16 +385,8 @@ ModelResult StudyEvaluator::extrapolated_block(const geometry::LegState& state,
 ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose& pose, const geometry::LegState& state,
                                      const analytic::StiffnessMatrix& convention, const std::string& vtk_path,
                                      analytic::StiffnessMatrix& k) const {
-  casefile::FeSpec fe = case_.fe;
-  const bool reduced =
-      model == casefile::StudyModel::fe_solid_reduced || model == casefile::StudyModel::fe_solid_reduced_joint_solids;
-  fe.discretisation = model == casefile::StudyModel::fe_solid ? casefile::FeDiscretisation::solid
-                      : reduced                               ? casefile::FeDiscretisation::solid_reduced
-                                                              : casefile::FeDiscretisation::beam;
-  if (model == casefile::StudyModel::fe_beam_joint_solids ||
-      model == casefile::StudyModel::fe_solid_reduced_joint_solids) {
-    fe.joint_springs = mesh::JointRepresentation::bonded_solids;
-  }
+  const casefile::FeSpec fe = study_fe_spec(case_, model);
+  const bool reduced = is_reduced(model);
   std::optional<SensitivityRecord> sensitivity;
   FeLegFigures figures;
   {
@@ -341,12 +397,21 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = fe_derivatives(model, case_, fe, state, *ev, convention);
-      const auto differentiated = model == casefile::StudyModel::fe_solid_reduced
-                                      ? sensitivity::solid_leg_differentiated(fe.solid.coupling)
-                                      : sensitivity::ModelSensitivity::all_differentiated();
-      sensitivity = sensitivity_record(
-          sensitivity::stiffness_responses(d.stiffness, d.dk, inputs), inputs, case_.uncertainty,
-          centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{}, differentiated);
+      const auto differentiated = reduced ? sensitivity::solid_leg_differentiated(fe.solid.coupling)
+                                          : sensitivity::ModelSensitivity::all_differentiated();
+      const auto responses = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
+      const auto at_centre =
+          centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{};
+      sensitivity = sensitivity_record(responses, inputs, case_.uncertainty, at_centre, differentiated);
+      // The reduced solid leg's samples reuse its superelements when the spread leaves its link
+      // bodies unchanged; the beam leg has the first order only (a meshed leg per sample).
+      if (centre_ && reduced && reduced_monte_carlo_applies(case_))
+        sensitivity->monte_carlo = reduced_monte_carlo(fe, state.coordinates, at_centre);
+      // The joint solids' own inputs at the case's values (the spread holds them fixed).
+      if (records_joint_inputs(case_, model)) {
+        sensitivity->joint_inputs = joint_inputs_record(
+            responses, pipeline::fe_joint_input_sensitivities(case_, fe, *ev, d.stiffness, responses));
+      }
     }
     figures = {static_cast<std::int64_t>(ev->analysis->dofs().size()),
                ev->condensation.symmetry_error,

@@ -52,6 +52,12 @@ class StudyEvaluator {
   /// centres, whose principal ones are sampled.
   [[nodiscard]] MonteCarloRecord analytic_monte_carlo(casefile::StudyModel model, const geometry::PoseCoordinates& q,
                                                       const std::vector<sensitivity::Response>& at_centre) const;
+  /// The same draws through a reduced solid leg (`fe`: its options), each sample's leg assembled
+  /// from the superelements of the store: only when no uncertain input changes the link bodies
+  /// (reduced_monte_carlo_applies), which would condense the links anew at every sample. K in
+  /// the convention of the paper model of the sample at the pose, as the record's.
+  [[nodiscard]] MonteCarloRecord reduced_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
+                                                     const std::vector<sensitivity::Response>& at_centre) const;
   [[nodiscard]] ModelResult extrapolated_block(const geometry::LegState& state,
                                                const analytic::StiffnessMatrix& convention,
                                                analytic::StiffnessMatrix& k) const;
@@ -69,6 +75,18 @@ class StudyEvaluator {
   analytic::ModelConstants paper_centre_;
   analytic::ModelConstants consistent_centre_;
 };
+
+/// The [fe] options of an FE study model: the case's, with the model's discretisation (beam,
+/// solid, reduced solid) and, for the *_joint_solids models, `bonded_solids` joints.
+[[nodiscard]] casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel m);
+/// Whether the reduced solid legs of a study draw the Monte Carlo samples too ([study]
+/// monte_carlo_samples with uncertain inputs, none of which changes the link bodies:
+/// sensitivity::changes_link_bodies); else they have the first order only.
+[[nodiscard]] bool reduced_monte_carlo_applies(const casefile::CaseFile& c);
+/// Whether a model's sensitivity record carries the joint solids' inputs ([study] sensitivity,
+/// an FE model that records its sensitivity, with `bonded_solids` joints condensed from the
+/// case's [joints]: pipeline::differentiates_joint_solids).
+[[nodiscard]] bool records_joint_inputs(const casefile::CaseFile& c, casefile::StudyModel m);
 
 /// The .vtu of a pose's FE result in a store's vtk/ folder: "<key>.vtu" for the beam leg,
 /// "<key>.solid.vtu" for the solid leg.

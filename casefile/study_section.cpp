@@ -147,7 +147,8 @@ bool is_fe(StudyModel m) noexcept {
 
 bool records_sensitivity(StudyModel m) noexcept {
   return m == StudyModel::analytic_paper || m == StudyModel::analytic_consistent || m == StudyModel::fe_beam ||
-         m == StudyModel::fe_solid_reduced;
+         m == StudyModel::fe_solid_reduced || m == StudyModel::fe_beam_joint_solids ||
+         m == StudyModel::fe_solid_reduced_joint_solids;
 }
 
 std::vector<std::string> study_model_names() {

@@ -40,8 +40,9 @@ enum class StudyModel {
 [[nodiscard]] const char* to_string(StudyModel m) noexcept;
 [[nodiscard]] bool is_fe(StudyModel m) noexcept;
 /// Whether a model records its sensitivity when the study asks for it ([study] sensitivity):
-/// the analytic models, the FE beam leg and the reduced solid leg (the models with exact
-/// derivatives; the reduced solid leg's for every input but, with distributing faces, D and d).
+/// the analytic models, the FE beam leg and the reduced solid leg, each also with its joints as
+/// the joint solids (the models with exact derivatives; the reduced solid leg's for every input
+/// but, with distributing faces, D and d; with joint solids also the joint solids' own inputs).
 [[nodiscard]] bool records_sensitivity(StudyModel m) noexcept;
 [[nodiscard]] std::vector<std::string> study_model_names();
 
@@ -102,7 +103,8 @@ struct StudySpec {
   /// with the case's [sensitivity] uncertain inputs their first-order bands (docs/sensitivity.md).
   bool sensitivity = false;
   /// With sensitivity and the case's [sensitivity] uncertain inputs: the Monte Carlo samples
-  /// of each analytic model at every pose (0: first order only). Every pose draws the same
+  /// of each analytic model at every pose, and of the reduced solid legs when no uncertain input
+  /// changes their link bodies (0: first order only). Every pose draws the same
   /// samples, from [sensitivity] seed (common random numbers: each sample is one leg of the
   /// population, and the maps differ from pose to pose by the response, not by the draws).
   std::int64_t monte_carlo_samples = 0;

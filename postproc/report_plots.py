@@ -136,9 +136,11 @@ def sensitivity_figures(s, out):
     for model, sens in s.get("sensitivity", {}).items():
         inputs = sens["inputs"]
         el = [[arr(sens["elasticity"][d][k], (n1, n2)) for k in range(len(inputs))] for d in range(6)]
-        # The dominant input, a categorical map: over every input (row 1), and over the inputs the
-        # paper takes unmeasured, the joint springs and the drive (row 2).
+        # The dominant input, a categorical map: over every input (row 1), over the inputs the paper
+        # takes unmeasured, the joint springs and the drive (row 2), and for a leg with bonded joint
+        # solids over the joint solids' own inputs (row 3: their parts' E and nu, their dimensions).
         unmeasured = [k for k, sym in enumerate(inputs) if sym in ("Ksp", "Krp", "Ksm", "mu_c", "ds", "p")]
+        joint_solid = list(range(sens.get("joint_inputs_from", len(inputs)), len(inputs)))
 
         def dominant(d, among):
             stack = np.stack([np.abs(el[d][k]) for k in among])
@@ -148,8 +150,14 @@ def sensitivity_figures(s, out):
             return np.vectorize(lambda b: among[int(b)] if np.isfinite(b) else np.nan)(best)
 
         # Over every input the report data has it already (batch/report_sensitivity.cpp).
-        rows = [arr(sens["dominant"][d], (n1, n2)) for d in range(6)]
-        rows = [rows, [dominant(d, unmeasured) for d in range(6)]] if unmeasured else [rows]
+        rows = [[arr(sens["dominant"][d], (n1, n2)) for d in range(6)]]
+        row_titles = ["every input"]
+        if unmeasured:
+            rows.append([dominant(d, unmeasured) for d in range(6)])
+            row_titles.append("joints and drive")
+        if joint_solid:
+            rows.append([dominant(d, joint_solid) for d in range(6)])
+            row_titles.append("the joint solids' inputs")
         present = sorted({int(v) for row in rows for m in row for v in m[np.isfinite(m)].ravel()})
         if present:
             cmap = matplotlib.colormaps["tab20"].resampled(max(len(present), 2))
@@ -161,7 +169,7 @@ def sensitivity_figures(s, out):
                                     rasterized=True)
                 skipped = sens.get("not_differentiated", [])
                 what = ("every input" + (f" but {', '.join(skipped)} (not differentiated)" if skipped else "")
-                        if r == 0 else "joints and drive")
+                        if r == 0 else row_titles[r])
                 ax.set_title(f"{ENTRIES[d]}: dominant of {what}", fontsize=9)
                 return None if d < 5 else (pcm, "input")
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -191,6 +192,36 @@ std::string monte_carlo_words(const json& mc, bool with_figures) {
   return w;
 }
 
+// A leg with bonded joint solids: per diagonal entry, the joint solid's input with the largest
+// |elasticity| over the set and its range.
+std::string joint_input_words(const json& sens) {
+  const std::size_t from = sens["joint_inputs_from"].get<std::size_t>();
+  const json& inputs = sens["inputs"];
+  std::vector<std::string> parts;
+  for (std::size_t d = 0; d < 6; ++d) {
+    const json& e_d = sens["elasticity"][d];
+    std::size_t best = from;
+    double peak = 0.0, lo = 0.0, hi = 0.0;
+    for (std::size_t k = from; k < inputs.size(); ++k) {
+      double p = 0.0, l = std::numeric_limits<double>::infinity(), h = -l;
+      for (const auto& v : e_d[k]) {
+        if (!v.is_number()) continue;
+        p = std::max(p, std::abs(v.get<double>()));
+        l = std::min(l, v.get<double>());
+        h = std::max(h, v.get<double>());
+      }
+      if (p > peak) peak = p, best = k, lo = l, hi = h;
+    }
+    if (peak > 0.0)
+      parts.push_back(fmt::format("{}: {} ({:.3g} to {:.3g})", kEntry[d], inputs[best].get<std::string>(), lo, hi));
+  }
+  std::string w =
+      " Its joints are the joint solids' matrices, so Ksp and Krp do not enter; among the joint solids' own inputs "
+      "(their parts' E and nu, their dimensions) the largest |elasticity| is, per diagonal entry, ";
+  for (std::size_t i = 0; i < parts.size(); ++i) w += (i > 0 ? "; " : "") + parts[i];
+  return w + ". The bands of the case's spread hold the joint solids' inputs at their case values.";
+}
+
 // Sensitivity: which input dominates each diagonal entry over the set, and how often.
 void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
   if (!s.contains("sensitivity")) return;
@@ -217,6 +248,7 @@ void append_sensitivity_notes(Document& d, const json& s, bool with_figures) {
           " {} does not differentiate {}: the dominant input is chosen among the others, and these may move K more.",
           model, fmt::join(skipped, ", "));
     }
+    if (sens.contains("joint_inputs_from")) words += joint_input_words(sens);
     if (sens.contains("spread") && with_figures) {
       words += fmt::format(
           " The band figures give the first-order sd(K)/K under {} over the grid, the entry at the spread's centres "

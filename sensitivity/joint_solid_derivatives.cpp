@@ -456,6 +456,16 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
   return out;
 }
 
+std::vector<std::string> joint_solid_input_keys() {
+  std::vector<std::string> out;
+  for (const JointType t : {JointType::spherical, JointType::revolute}) {
+    mesh::JointBody b;
+    b.type = t;
+    for (const JointSolidInput& in : joint_solid_inputs(b)) out.push_back(in.key);
+  }
+  return out;
+}
+
 std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& b, std::string_view key,
                                              std::span<const fem::Vec3> positions,
                                              std::span<const std::uint32_t> node_parts) {

@@ -2,6 +2,7 @@
 // One input of a joint solid (sensitivity/joint_solid_derivatives.hpp), what the sensitivity
 // reports name it by.
 #include <string>
+#include <vector>
 
 #include "mesh/joint_names.hpp"
 
@@ -18,5 +19,9 @@ struct JointSolidInput {
   bool differentiated =
       true;  ///< false: a dimension with no design velocity (the S rims': joint_solid_derivatives.hpp)
 };
+
+/// The keys of the S joint's inputs, then the R joint's: the order in which the FE legs give
+/// their joint inputs (pipeline::fe_joint_input_sensitivities) and the batch records them.
+[[nodiscard]] std::vector<std::string> joint_solid_input_keys();
 
 }  // namespace pkm::sensitivity

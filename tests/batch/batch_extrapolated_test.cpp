@@ -133,8 +133,11 @@ TEST(BatchExtrapolated, RecordsAreTheRichardsonExtrapolationOfTheReducedLegsAtTh
 
   // A damaged block is refused when the record is read.
   const auto& [key, good] = *records.begin();
-  batch::RecordExpectation expect{
-      key, good["case_hash"].get<std::string>(), {"fe_beam", "fe_solid_reduced", "fe_solid_reduced_extrapolated"}, {}};
+  batch::RecordExpectation expect{key,
+                                  good["case_hash"].get<std::string>(),
+                                  {"fe_beam", "fe_solid_reduced", "fe_solid_reduced_extrapolated"},
+                                  {},
+                                  {}};
   EXPECT_EQ(batch::record_defect(good, expect), "");
   auto bad = good;
   bad["models"]["fe_solid_reduced_extrapolated"]["richardson"]["eigenvalue_orders"][0] = "fast";

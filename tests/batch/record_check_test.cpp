@@ -59,7 +59,7 @@ const Store& store() {
 }
 
 batch::RecordExpectation expectation(const std::string& key) {
-  return {key, batch::store_identity(store().c).case_hash, {"analytic_consistent", "fe_beam"}, {}};
+  return {key, batch::store_identity(store().c).case_hash, {"analytic_consistent", "fe_beam"}, {}, {}};
 }
 
 std::pair<std::string, json> record_with_status(const std::string& status) {

@@ -101,7 +101,9 @@ TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
   EXPECT_NE(e.find("(here no [sensitivity] section)"), std::string::npos) << e;
   e = error_of("[study]\nmodels = [\"fe_beam\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" + kGrid +
                "[sensitivity.uncertain]\nKsp = { interval = [2e8, 3e8] }\n");
-  EXPECT_NE(e.find("samples the analytic models, and [study] models has none"), std::string::npos) << e;
+  EXPECT_NE(e.find("samples the analytic models and the reduced solid legs, and [study] models has none"),
+            std::string::npos)
+      << e;
   EXPECT_EQ(with_study("[study]\nmodels = [\"analytic_paper\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" +
                        kGrid + "[sensitivity.uncertain]\nKsp = { interval = [2e8, 3e8] }\n")
                 .study->monte_carlo_samples,

@@ -1,22 +1,27 @@
 // The batch's sensitivity block against the sensitivity command's computation: at a pose of the
 // Eq. 44 map, each model's first-order sd and response at the spread's centres equal the
 // first-order bands of pipeline::case_uncertainty, and the derivatives equal case_sensitivity's
-// (the analytic models, the FE beam leg, the reduced solid leg); the Monte Carlo of the analytic
-// models is the command's, and over a map it agrees with the first order for a small spread and
-// not for a large one.
+// (the analytic models, the FE beam leg, the reduced solid leg); with the joints as their bonded
+// solids, the joint solids' own inputs against the command's and against central differences of
+// the batch's K; the Monte Carlo of the analytic models is the command's, and over a map it
+// agrees with the first order for a small spread and not for a large one.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "batch/pose_record.hpp"
+#include "batch/record_check.hpp"
 #include "batch/report_sensitivity.hpp"
 #include "batch/study_evaluation.hpp"
 #include "batch/study_poses.hpp"
+#include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "core/hash.hpp"
 #include "geometry/inverse_kinematics.hpp"
@@ -102,6 +107,126 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
     ++checked;
   }
   EXPECT_GT(checked, 10);
+  // The joint solids' own inputs too, the command's derivatives (a rim dimension without a
+  // design velocity null).
+  ASSERT_TRUE(block.contains("joint_inputs"));
+  const auto& joints = block["joint_inputs"];
+  const auto& command = at_case[0].joint_inputs;
+  ASSERT_EQ(joints["inputs"].size(), command.size());
+  int joint_checked = 0;
+  for (std::size_t i = 0; i < command.size(); ++i) {
+    EXPECT_EQ(joints["inputs"][i], command[i].input.key);
+    EXPECT_EQ(joints["input_values"][i].get<double>(), command[i].input.value_si) << command[i].input.key;
+    for (std::size_t r = 0; r < at_case[0].responses.size(); ++r) {
+      const auto& resp = at_case[0].responses[r];
+      if (!joints["derivatives"].contains(resp.name) || !resp.differentiable) continue;
+      const auto& recorded = joints["derivatives"][resp.name][i];
+      const double d = command[i].derivative[r];
+      EXPECT_NEAR(recorded.get<double>(), d, 1e-7 * std::abs(d) + 1e-300) << command[i].input.key << " " << resp.name;
+      ++joint_checked;
+    }
+  }
+  EXPECT_GT(joint_checked, 24 * 10);
+}
+
+// The study's models with the joints as their bonded solids record the joint solids' inputs,
+// checked against central differences of the batch's own K with the case's [joints] key changed
+// (the joint superelements condensed anew): a part's E and nu, for the beam and the reduced solid
+// leg. The record reads back as written, and the store's check refuses one without the block.
+TEST(BatchSensitivity, TheJointSolidModelsRecordTheJointInputsAsCentralDifferencesOfTheBatchsK) {
+  pipeline::use_superelement_folder("");
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml";
+  const std::vector<std::string> options{"joints.mesh.element_size_mm=3", "joints.mesh.interface_element_size_mm=1.5",
+                                         "fe.element_size_mm=4",
+                                         "study.models=[\"fe_beam_joint_solids\", \"fe_solid_reduced_joint_solids\"]"};
+  const auto c = casefile::load_case(path, options);
+  const auto poses = batch::study_poses(c);
+  const batch::StudyPose& pose = poses[poses.size() / 3];
+  const batch::PoseRecord evaluated = batch::StudyEvaluator(c).evaluate(pose);
+  const auto record = batch::to_json(evaluated);
+  ASSERT_EQ(record["status"], "ok") << record.dump(1);
+  const std::vector<std::string> models{"fe_beam_joint_solids", "fe_solid_reduced_joint_solids"};
+
+  // K of each model with `key` at `value` (SI), from a batch of the changed case.
+  const auto k_at = [&](const std::string& key, double value) {
+    auto o = options;
+    o.push_back(fmt::format("{}={:.17g}", key, value));
+    const auto r = batch::StudyEvaluator(casefile::load_case(path, o)).evaluate(pose);
+    std::map<std::string, core::Matrix6> k;
+    for (const auto& m : models) k[m] = r.models.at(m).k;
+    return k;
+  };
+  int checked = 0, moved = 0;
+  double worst = 0.0;  // over the entries that move, |recorded - fd| / |recorded|
+  for (const std::string key : {"joints.revolute.eye_youngs_modulus_pa", "joints.spherical.stud_youngs_modulus_pa",
+                                "joints.revolute.eye_poisson_ratio"}) {
+    const auto& keys = record["models"][models[0]]["sensitivity"]["joint_inputs"]["inputs"];
+    const auto at = std::find(keys.begin(), keys.end(), key);
+    ASSERT_NE(at, keys.end()) << key;
+    const auto i = static_cast<std::size_t>(at - keys.begin());
+    const double p = record["models"][models[0]]["sensitivity"]["joint_inputs"]["input_values"][i].get<double>();
+    const double h = 1e-4 * p;
+    const auto plus = k_at(key, p + h), minus = k_at(key, p - h);
+    for (const auto& m : models) {
+      const auto& model = record["models"][m];
+      const auto& eig = model["indices"]["eigenvalues"];
+      const double kmax = std::abs(eig[5].get<double>()), cond = kmax / std::abs(eig[0].get<double>());
+      for (int d = 0; d < 6; ++d) {
+        const std::string name = fmt::format("K{0}{0}", d + 1);
+        const double recorded = model["sensitivity"]["joint_inputs"]["derivatives"][name][i].get<double>();
+        const double fd = (plus.at(m)(d, d) - minus.at(m)(d, d)) / (2 * h);
+        // 1e-6 of the derivative plus the central difference's rounding: the FE K carries
+        // eps cond(K) ||K|| (sensitivity_fd.hpp), divided by h.
+        const double tol = 1e-6 * std::abs(recorded) + 1.1e-16 * cond * kmax / h;
+        EXPECT_NEAR(recorded, fd, tol) << m << " d" << name << "/d " << key;
+        if (std::abs(recorded) * p / std::abs(model["k"][d][d].get<double>()) > 1e-5) {
+          ++moved;
+          worst = std::max(worst, std::abs(recorded - fd) / std::abs(recorded));
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 36);
+  EXPECT_GE(moved, 30);  // elasticities above 1e-5: the checks are of derivatives that move K
+  std::cout << "joint inputs in the batch record vs central differences of its K: " << moved << " of " << checked
+            << " entries moved (elasticity > 1e-5), worst relative difference " << worst << "\n";
+
+  // The report's maps carry the joint inputs after the case's, with the recorded elasticities.
+  const auto maps =
+      batch::sensitivity_map_data(nlohmann::json::array({{{"key", pose.key}}}), {{pose.key, evaluated}}, models);
+  for (const auto& m : models) {
+    const auto& map = maps.at(m);
+    ASSERT_EQ(map["joint_inputs_from"].get<std::size_t>(), static_cast<std::size_t>(kInputCount)) << m;
+    ASSERT_EQ(map["inputs"].size(), static_cast<std::size_t>(kInputCount) + 24) << m;
+    const auto& joints = record["models"][m]["sensitivity"]["joint_inputs"];
+    for (std::size_t i = 0; i < 24; ++i) {
+      EXPECT_EQ(map["inputs"][kInputCount + i], joints["symbols"][i]) << m;
+      const auto& v = joints["derivatives"]["K66"][i];
+      const double expected =
+          v.get<double>() * joints["input_values"][i].get<double>() / record["models"][m]["k"][5][5].get<double>();
+      EXPECT_DOUBLE_EQ(map["elasticity"][5][kInputCount + i][0].get<double>(), expected) << m << " " << i;
+    }
+  }
+
+  // Read back as written; the store's check wants the block exactly where the store records it.
+  EXPECT_EQ(batch::to_json(batch::pose_record_from_json(record)).dump(), record.dump());
+  const batch::RecordExpectation expected{pose.key, record["case_hash"].get<std::string>(), models, models, models};
+  EXPECT_EQ(batch::record_defect(record, expected), "");
+  auto without = record;
+  without["models"]["fe_beam_joint_solids"]["sensitivity"].erase("joint_inputs");
+  EXPECT_NE(
+      batch::record_defect(without, expected).find("models.fe_beam_joint_solids.sensitivity has no \"joint_inputs\""),
+      std::string::npos)
+      << batch::record_defect(without, expected);
+  auto renamed = record;
+  renamed["models"]["fe_beam_joint_solids"]["sensitivity"]["joint_inputs"]["inputs"][3] = "joints.spherical.x_mm";
+  EXPECT_NE(batch::record_defect(renamed, expected).find("joint_inputs.inputs[3]"), std::string::npos)
+      << batch::record_defect(renamed, expected);
+  auto damaged = record;
+  damaged["models"]["fe_solid_reduced_joint_solids"]["sensitivity"]["joint_inputs"]["derivatives"]["K11"][5] = "x";
+  EXPECT_NE(batch::record_defect(damaged, expected).find("joint_inputs.derivatives.K11 holds \"x\""), std::string::npos)
+      << batch::record_defect(damaged, expected);
 }
 
 TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferentiatedInputsNull) {
@@ -225,6 +350,65 @@ TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs
     }
   }
   EXPECT_GT(checked, 40);
+}
+
+TEST(BatchSensitivity, TheReducedSolidLegsMonteCarloIsTheCommandsWhenTheSpreadLeavesItsLinksAlone) {
+  // Ksp and Krp uncertain: the samples reuse the links' superelements (4 mm tet10, in memory),
+  // and the record's Monte Carlo is pipeline::case_uncertainty's with the same seed (the case
+  // rebuilt per sample through the command's path). With E uncertain each sample would condense
+  // the links anew: the record has the first order only, and a study of reduced legs alone
+  // refuses the key.
+  pipeline::use_superelement_folder("");
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml";
+  const std::vector<std::string> options{"fe.element_size_mm=4", "study.models=[\"fe_solid_reduced\"]",
+                                         "study.monte_carlo_samples=200"};
+  const auto c = casefile::load_case(path, options);
+  EXPECT_TRUE(batch::reduced_monte_carlo_applies(c));
+  const auto poses = batch::study_poses(c);
+  const batch::StudyPose& pose = poses[poses.size() / 3];
+  const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
+  ASSERT_EQ(record["status"], "ok") << record.dump(1);
+  const auto& mc = record["models"]["fe_solid_reduced"]["sensitivity"]["monte_carlo"];
+  ASSERT_TRUE(mc.is_object());
+  EXPECT_EQ(mc["samples"], 200);
+  EXPECT_EQ(mc["failed_samples"], 0);
+  auto spec = *c.uncertainty;
+  spec.monte_carlo_samples = 200;
+  const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
+  const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true, false};
+  const auto bands = pipeline::case_uncertainty(c, state, reduced, spec).at(0).bands;
+  int checked = 0;
+  for (const auto& b : bands) {
+    if (!mc["responses"].contains(b.name)) continue;
+    ASSERT_EQ(b.samples, 200) << b.name;
+    const auto& r = mc["responses"][b.name];
+    // The same legs solved by the same arithmetic: the two paths agree to rounding.
+    for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
+                                          std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
+      EXPECT_NEAR(r[field].get<double>(), expected, 1e-9 * std::abs(expected) + 1e-300) << b.name << " " << field;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+
+  auto o = options;
+  o.emplace_back("sensitivity.uncertain.E={interval=[2.0e11, 2.1e11]}");
+  const auto with_e = casefile::load_case(path, o);
+  EXPECT_FALSE(batch::reduced_monte_carlo_applies(with_e));
+  try {
+    (void)batch::StudyEvaluator(with_e);
+    ADD_FAILURE() << "a study of reduced legs alone sampled a spread that changes their links";
+  } catch (const casefile::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("monte_carlo_samples = 200"), std::string::npos) << e.what();
+  }
+  o.back() = "study.models=[\"analytic_paper\", \"fe_solid_reduced\"]";
+  o.emplace_back("sensitivity.uncertain.E={interval=[2.0e11, 2.1e11]}");
+  const auto mixed = casefile::load_case(path, o);
+  const auto first_order = batch::to_json(batch::StudyEvaluator(mixed).evaluate(pose));
+  ASSERT_EQ(first_order["status"], "ok") << first_order.dump(1);
+  EXPECT_TRUE(first_order["models"]["fe_solid_reduced"]["sensitivity"].contains("first_order_sd"));
+  EXPECT_FALSE(first_order["models"]["fe_solid_reduced"]["sensitivity"].contains("monte_carlo"));
+  EXPECT_TRUE(first_order["models"]["analytic_paper"]["sensitivity"].contains("monte_carlo"));
 }
 
 // The report data of the map over every pose of `c`.
