@@ -139,7 +139,8 @@ JointInputsRecord joint_inputs_from_json(const json& j, const std::string& where
   const auto keys = sensitivity::joint_solid_input_keys();
   const json& in = j.contains("inputs") ? j["inputs"] : json();
   if (!in.is_array() || in.size() != keys.size()) {
-    throw record_field_error(fmt::format("{}.inputs is not the {} joint input keys", where, keys.size()));
+    throw record_field_error(
+        fmt::format("{}.inputs is {}, not the {} joint input keys", where, brief(in), keys.size()));
   }
   for (std::size_t k = 0; k < keys.size(); ++k) {
     if (in[k] != keys[k])
@@ -163,9 +164,16 @@ JointInputsRecord joint_inputs_from_json(const json& j, const std::string& where
   }
   r.derivatives = derivatives_from_json(j, keys.size(), where);
   for (const auto& [name, d] : derivatives) {
-    if (r.derivatives.count(name) == 0)
+    const auto it = r.derivatives.find(name);
+    if (it == r.derivatives.end()) {
       throw record_field_error(
           fmt::format("{}.derivatives has no \"{}\", which the model's derivatives have", where, name));
+    }
+    // A response without a derivative (a repeated eigenvalue) has none in any input.
+    if (!d && it->second) {
+      throw record_field_error(
+          fmt::format("{}.derivatives.{} has numbers where the model's derivatives are all null", where, name));
+    }
   }
   if (r.derivatives.size() != derivatives.size()) {
     throw record_field_error(fmt::format("{}.derivatives has {} responses, not the model's {}", where,

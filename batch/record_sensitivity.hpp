@@ -39,7 +39,7 @@ struct MonteCarloRecord {
 /// The derivatives with respect to the joint solids' inputs (their parts' E and nu, their
 /// dimensions; sensitivity::joint_solid_input_keys() order) of an FE leg with bonded joint solids.
 struct JointInputsRecord {
-  std::vector<std::string> symbols;  ///< "R t_e", one per key
+  std::vector<std::string> symbols;  ///< "R t_eye", one per key
   std::vector<double> values;        ///< SI ("Pa", "1", "m"), one per key
   /// Per principal response, as SensitivityRecord::derivatives: dR/dp per joint input (NaN, null
   /// in the JSON, for a dimension without a design velocity), none where the response has no

@@ -10,10 +10,12 @@
 #include "pipeline/joint_solids.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
+#include "sensitivity/inputs.hpp"
 
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -154,11 +156,14 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   }
   if (c.study->monte_carlo_samples > 0 && !reduced_monte_carlo_applies(c) &&
       std::all_of(c.study->models.begin(), c.study->models.end(), [](auto m) { return casefile::is_fe(m); })) {
+    std::vector<std::string> keys;
+    for (const auto& in : c.uncertainty->inputs)
+      if (sensitivity::changes_link_bodies(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
     throw casefile::CaseError(fmt::format(
         "{}: [study] monte_carlo_samples = {} would sample only the reduced solid legs, and the case's "
-        "[sensitivity.uncertain] inputs change their link bodies (E, nu, D, d or a link length: each sample would "
-        "condense the links anew): they give the first-order bands only; drop the key or add an analytic model",
-        c.path, c.study->monte_carlo_samples));
+        "[sensitivity.uncertain] inputs {} change their link bodies (each sample would condense the links anew): "
+        "they give the first-order bands only; drop the key or add an analytic model",
+        c.path, c.study->monte_carlo_samples, fmt::join(keys, ", ")));
   }
   // The joint superelements are built (or read) here, once: a joint that cannot be built is the
   // case's error, before any pose, not a failure recorded at every pose.

@@ -42,7 +42,8 @@ enum class StudyModel {
 /// Whether a model records its sensitivity when the study asks for it ([study] sensitivity):
 /// the analytic models, the FE beam leg and the reduced solid leg, each also with its joints as
 /// the joint solids (the models with exact derivatives; the reduced solid leg's for every input
-/// but, with distributing faces, D and d; with joint solids also the joint solids' own inputs).
+/// but, with distributing faces, D and d; with joint solids condensed from [joints], not read
+/// from the joint stiffness file, also the joint solids' own inputs).
 [[nodiscard]] bool records_sensitivity(StudyModel m) noexcept;
 [[nodiscard]] std::vector<std::string> study_model_names();
 

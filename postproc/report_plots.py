@@ -154,7 +154,8 @@ def sensitivity_figures(s, out):
         row_titles = ["every input"]
         if unmeasured:
             rows.append([dominant(d, unmeasured) for d in range(6)])
-            row_titles.append("joints and drive")
+            # With bonded joint solids Ksp and Krp do not enter: the row is the drive's.
+            row_titles.append("the drive (Ksp, Krp do not enter)" if joint_solid else "joints and drive")
         if joint_solid:
             rows.append([dominant(d, joint_solid) for d in range(6)])
             row_titles.append("the joint solids' inputs")

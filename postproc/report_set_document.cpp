@@ -215,9 +215,11 @@ std::string joint_input_words(const json& sens) {
     if (peak > 0.0)
       parts.push_back(fmt::format("{}: {} ({:.3g} to {:.3g})", kEntry[d], inputs[best].get<std::string>(), lo, hi));
   }
-  std::string w =
-      " Its joints are the joint solids' matrices, so Ksp and Krp do not enter; among the joint solids' own inputs "
-      "(their parts' E and nu, their dimensions) the largest |elasticity| is, per diagonal entry, ";
+  std::string w = " Its joints are the joint solids' matrices, so Ksp and Krp do not enter";
+  if (parts.empty()) return w + "; no joint solid's input moves its diagonal entries here.";
+  w +=
+      "; among the joint solids' own inputs (their parts' E and nu, their dimensions) the largest |elasticity| is, per "
+      "diagonal entry, ";
   for (std::size_t i = 0; i < parts.size(); ++i) w += (i > 0 ? "; " : "") + parts[i];
   return w + ". The bands of the case's spread hold the joint solids' inputs at their case values.";
 }

@@ -121,9 +121,14 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
       const auto& resp = at_case[0].responses[r];
       if (!joints["derivatives"].contains(resp.name) || !resp.differentiable) continue;
       const auto& recorded = joints["derivatives"][resp.name][i];
+      ++joint_checked;
+      if (!command[i].input.differentiated) {
+        EXPECT_TRUE(recorded.is_null()) << command[i].input.key << " " << resp.name;
+        continue;
+      }
+      ASSERT_TRUE(recorded.is_number()) << command[i].input.key << " " << resp.name;
       const double d = command[i].derivative[r];
       EXPECT_NEAR(recorded.get<double>(), d, 1e-7 * std::abs(d) + 1e-300) << command[i].input.key << " " << resp.name;
-      ++joint_checked;
     }
   }
   EXPECT_GT(joint_checked, 24 * 10);
