@@ -92,6 +92,16 @@ analytic::StiffnessMatrix convention_at(const analytic::ModelConstants& paper,
   }
 }
 
+// Whether some uncertain input enters some response: a derivative that is not exactly zero (an
+// input the model does not use has exactly zero derivatives, docs/sensitivity.md).
+bool moved_by_spread(const std::vector<sensitivity::Response>& responses, const sensitivity::UncertaintySpec& spec) {
+  return std::any_of(responses.begin(), responses.end(), [&spec](const sensitivity::Response& r) {
+    return r.differentiable && std::any_of(spec.inputs.begin(), spec.inputs.end(), [&r](const auto& u) {
+             return r.derivative[sensitivity::slot(u.input)] != 0.0;
+           });
+  });
+}
+
 bool is_reduced(casefile::StudyModel m) noexcept {
   return m == casefile::StudyModel::fe_solid_reduced || m == casefile::StudyModel::fe_solid_reduced_joint_solids;
 }
@@ -154,15 +164,15 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
     joint_solids = joint_solids || m == casefile::StudyModel::fe_beam_joint_solids ||
                    m == casefile::StudyModel::fe_solid_reduced_joint_solids;
   }
-  if (c.study->monte_carlo_samples > 0 && !reduced_monte_carlo_applies(c) &&
-      std::all_of(c.study->models.begin(), c.study->models.end(), [](auto m) { return casefile::is_fe(m); })) {
+  if (c.study->monte_carlo_samples > 0 &&
+      std::none_of(c.study->models.begin(), c.study->models.end(), [&c](auto m) { return draws_monte_carlo(c, m); })) {
     std::vector<std::string> keys;
     for (const auto& in : c.uncertainty->inputs)
       if (sensitivity::changes_link_bodies(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
     throw casefile::CaseError(fmt::format(
         "{}: [study] monte_carlo_samples = {} would sample only the reduced solid legs, and the case's "
         "[sensitivity.uncertain] inputs {} change their link bodies (each sample would condense the links anew): "
-        "they give the first-order bands only; drop the key or add an analytic model",
+        "they give the first-order bands only; drop the key, or add an analytic model or a beam leg",
         c.path, c.study->monte_carlo_samples, fmt::join(keys, ", ")));
   }
   // The joint superelements are built (or read) here, once: a joint that cannot be built is the
@@ -181,12 +191,12 @@ casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel
   return fe;
 }
 
-bool reduced_monte_carlo_applies(const casefile::CaseFile& c) {
+bool draws_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m) {
   if (!c.study || !c.study->sensitivity || c.study->monte_carlo_samples <= 0 || !c.uncertainty ||
-      c.uncertainty->inputs.empty())
+      c.uncertainty->inputs.empty() || !casefile::records_sensitivity(m))
     return false;
-  return std::none_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
-                      [](const auto& in) { return sensitivity::changes_link_bodies(in.input); });
+  return !is_reduced(m) || std::none_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
+                                        [](const auto& in) { return sensitivity::changes_link_bodies(in.input); });
 }
 
 bool records_joint_inputs(const casefile::CaseFile& c, casefile::StudyModel m) {
@@ -323,8 +333,8 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
   return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
 }
 
-MonteCarloRecord StudyEvaluator::reduced_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
-                                                     const std::vector<sensitivity::Response>& at_centre) const {
+MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
+                                                const std::vector<sensitivity::Response>& at_centre) const {
   sensitivity::UncertaintySpec spec = *case_.uncertainty;
   spec.monte_carlo_samples = static_cast<int>(case_.study->monte_carlo_samples);
   std::vector<sensitivity::Response> principal = at_centre;
@@ -408,10 +418,11 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
       const auto at_centre =
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{};
       sensitivity = sensitivity_record(responses, inputs, case_.uncertainty, at_centre, differentiated);
-      // The reduced solid leg's samples reuse its superelements when the spread leaves its link
-      // bodies unchanged; the beam leg has the first order only (a meshed leg per sample).
-      if (centre_ && reduced && reduced_monte_carlo_applies(case_))
-        sensitivity->monte_carlo = reduced_monte_carlo(fe, state.coordinates, at_centre);
+      // The beam leg's samples are meshed and solved anew; the reduced solid leg's reuse its
+      // superelements, when the spread leaves its link bodies unchanged. A leg that no uncertain
+      // input enters (Ksp and Krp with bonded joint solids) would draw the same leg every time.
+      if (centre_ && draws_monte_carlo(case_, model) && moved_by_spread(at_centre, *case_.uncertainty))
+        sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre);
       // The joint solids' own inputs at the case's values (the spread holds them fixed).
       if (records_joint_inputs(case_, model)) {
         sensitivity->joint_inputs = joint_inputs_record(

@@ -52,12 +52,12 @@ class StudyEvaluator {
   /// centres, whose principal ones are sampled.
   [[nodiscard]] MonteCarloRecord analytic_monte_carlo(casefile::StudyModel model, const geometry::PoseCoordinates& q,
                                                       const std::vector<sensitivity::Response>& at_centre) const;
-  /// The same draws through a reduced solid leg (`fe`: its options), each sample's leg assembled
-  /// from the superelements of the store: only when no uncertain input changes the link bodies
-  /// (reduced_monte_carlo_applies), which would condense the links anew at every sample. K in
-  /// the convention of the paper model of the sample at the pose, as the record's.
-  [[nodiscard]] MonteCarloRecord reduced_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
-                                                     const std::vector<sensitivity::Response>& at_centre) const;
+  /// The same draws through an FE leg (`fe`: its options), each sample's leg built and solved:
+  /// a beam leg meshed anew, a reduced solid leg placed from the superelements of the store
+  /// (draws_monte_carlo says when). K in the convention of the sample's paper model at the pose,
+  /// as the record's.
+  [[nodiscard]] MonteCarloRecord fe_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
+                                                const std::vector<sensitivity::Response>& at_centre) const;
   [[nodiscard]] ModelResult extrapolated_block(const geometry::LegState& state,
                                                const analytic::StiffnessMatrix& convention,
                                                analytic::StiffnessMatrix& k) const;
@@ -79,10 +79,12 @@ class StudyEvaluator {
 /// The [fe] options of an FE study model: the case's, with the model's discretisation (beam,
 /// solid, reduced solid) and, for the *_joint_solids models, `bonded_solids` joints.
 [[nodiscard]] casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel m);
-/// Whether the reduced solid legs of a study draw the Monte Carlo samples too ([study]
-/// monte_carlo_samples with uncertain inputs, none of which changes the link bodies:
-/// sensitivity::changes_link_bodies); else they have the first order only.
-[[nodiscard]] bool reduced_monte_carlo_applies(const casefile::CaseFile& c);
+/// Whether model `m` of a study draws the Monte Carlo samples ([study] monte_carlo_samples with
+/// sensitivity and uncertain inputs): the analytic models and the beam legs always; the reduced
+/// solid legs when no uncertain input changes their link bodies (sensitivity::changes_link_bodies:
+/// each sample would condense the links anew), else they have the first order only; the others
+/// record no sensitivity.
+[[nodiscard]] bool draws_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m);
 /// Whether a model's sensitivity record carries the joint solids' inputs ([study] sensitivity,
 /// an FE model that records its sensitivity, with `bonded_solids` joints condensed from the
 /// case's [joints]: pipeline::differentiates_joint_solids).

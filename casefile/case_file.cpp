@@ -233,17 +233,15 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
         origin, c.study->monte_carlo_samples, c.study->sensitivity,
         c.uncertainty ? fmt::format("{}", c.uncertainty->inputs.size()) : std::string("no [sensitivity] section")));
   }
-  // The models that sample: the analytic ones and the reduced solid legs (whose samples reuse
-  // their superelements; batch::reduced_monte_carlo_applies checks the spread for them).
-  const auto samples = [](StudyModel m) {
-    return !is_fe(m) || m == StudyModel::fe_solid_reduced || m == StudyModel::fe_solid_reduced_joint_solids;
-  };
+  // The models that sample: those that record their sensitivity (batch::draws_monte_carlo
+  // checks the spread for the reduced solid legs).
+  const auto samples = [](StudyModel m) { return records_sensitivity(m); };
   if (c.study && c.study->monte_carlo_samples > 0 &&
       std::none_of(c.study->models.begin(), c.study->models.end(), samples)) {
     throw CaseError(fmt::format(
-        "{}: [study] monte_carlo_samples = {} samples the analytic models and the reduced solid legs, and [study] "
-        "models has none (analytic_paper, analytic_consistent, fe_solid_reduced, fe_solid_reduced_joint_solids): the "
-        "other FE models give the first-order bands only",
+        "{}: [study] monte_carlo_samples = {} samples the models that record their sensitivity, and [study] "
+        "models has none (analytic_paper, analytic_consistent, fe_beam, fe_solid_reduced, fe_beam_joint_solids, "
+        "fe_solid_reduced_joint_solids)",
         origin, c.study->monte_carlo_samples));
   }
   if (c.study && !c.joint_stiffness_file.empty()) {

@@ -99,10 +99,9 @@ TEST(StudySection, ErrorsNameFileLineKeyAndValue) {
   EXPECT_NE(e.find("sensitivity = true (here false)"), std::string::npos) << e;
   e = error_of("[study]\nmodels = [\"analytic_paper\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" + kGrid);
   EXPECT_NE(e.find("(here no [sensitivity] section)"), std::string::npos) << e;
-  e = error_of("[study]\nmodels = [\"fe_beam\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" + kGrid +
+  e = error_of("[study]\nmodels = [\"fe_solid\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" + kGrid +
                "[sensitivity.uncertain]\nKsp = { interval = [2e8, 3e8] }\n");
-  EXPECT_NE(e.find("samples the analytic models and the reduced solid legs, and [study] models has none"),
-            std::string::npos)
+  EXPECT_NE(e.find("samples the models that record their sensitivity, and [study] models has none"), std::string::npos)
       << e;
   EXPECT_EQ(with_study("[study]\nmodels = [\"analytic_paper\"]\nsensitivity = true\nmonte_carlo_samples = 100\n" +
                        kGrid + "[sensitivity.uncertain]\nKsp = { interval = [2e8, 3e8] }\n")

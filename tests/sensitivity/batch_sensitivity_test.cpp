@@ -357,63 +357,78 @@ TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs
   EXPECT_GT(checked, 40);
 }
 
-TEST(BatchSensitivity, TheReducedSolidLegsMonteCarloIsTheCommandsWhenTheSpreadLeavesItsLinksAlone) {
-  // Ksp and Krp uncertain: the samples reuse the links' superelements (4 mm tet10, in memory),
-  // and the record's Monte Carlo is pipeline::case_uncertainty's with the same seed (the case
-  // rebuilt per sample through the command's path). With E uncertain each sample would condense
-  // the links anew: the record has the first order only, and a study of reduced legs alone
-  // refuses the key.
+TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhenTheSpreadLeavesItsLinksAlone) {
+  // Ksp and Krp uncertain: the beam leg's samples are meshed and solved anew, the reduced solid
+  // leg's reuse the links' superelements (4 mm tet10, in memory), and each record's Monte Carlo
+  // is pipeline::case_uncertainty's with the same seed (the case rebuilt per sample through the
+  // command's path); the beam leg with bonded joint solids, which they do not enter, draws none.
+  // With E uncertain each reduced sample would condense the links anew: its
+  // record has the first order only while the beam leg still samples, and a study of reduced
+  // legs alone refuses the key.
   pipeline::use_superelement_folder("");
   const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml";
-  const std::vector<std::string> options{"fe.element_size_mm=4", "study.models=[\"fe_solid_reduced\"]",
-                                         "study.monte_carlo_samples=200"};
+  const std::vector<std::string> options{
+      "fe.element_size_mm=4", "joints.mesh.element_size_mm=3", "joints.mesh.interface_element_size_mm=1.5",
+      "study.models=[\"fe_beam\", \"fe_solid_reduced\", \"fe_beam_joint_solids\"]", "study.monte_carlo_samples=200"};
   const auto c = casefile::load_case(path, options);
-  EXPECT_TRUE(batch::reduced_monte_carlo_applies(c));
+  EXPECT_TRUE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_beam));
+  EXPECT_TRUE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_solid_reduced));
+  EXPECT_FALSE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_solid));
   const auto poses = batch::study_poses(c);
   const batch::StudyPose& pose = poses[poses.size() / 3];
   const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
   ASSERT_EQ(record["status"], "ok") << record.dump(1);
-  const auto& mc = record["models"]["fe_solid_reduced"]["sensitivity"]["monte_carlo"];
-  ASSERT_TRUE(mc.is_object());
-  EXPECT_EQ(mc["samples"], 200);
-  EXPECT_EQ(mc["failed_samples"], 0);
   auto spec = *c.uncertainty;
   spec.monte_carlo_samples = 200;
   const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
-  const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true, false};
-  const auto bands = pipeline::case_uncertainty(c, state, reduced, spec).at(0).bands;
-  int checked = 0;
-  for (const auto& b : bands) {
-    if (!mc["responses"].contains(b.name)) continue;
-    ASSERT_EQ(b.samples, 200) << b.name;
-    const auto& r = mc["responses"][b.name];
-    // The same legs solved by the same arithmetic: the two paths agree to rounding.
-    for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
-                                          std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
-      EXPECT_NEAR(r[field].get<double>(), expected, 1e-9 * std::abs(expected) + 1e-300) << b.name << " " << field;
+  const pipeline::SensitivityModels fe_legs{false, false, true, PoseHold::coordinates, true, false};
+  const auto command = pipeline::case_uncertainty(c, state, fe_legs, spec);
+  ASSERT_EQ(command.size(), 2u);
+  const char* record_names[] = {"fe_beam", "fe_solid_reduced"};
+  for (std::size_t m = 0; m < 2; ++m) {
+    const auto& mc = record["models"][record_names[m]]["sensitivity"]["monte_carlo"];
+    ASSERT_TRUE(mc.is_object()) << record_names[m];
+    EXPECT_EQ(mc["samples"], 200);
+    EXPECT_EQ(mc["failed_samples"], 0);
+    int checked = 0;
+    for (const auto& b : command[m].bands) {
+      if (!mc["responses"].contains(b.name)) continue;
+      ASSERT_EQ(b.samples, 200) << record_names[m] << " " << b.name;
+      const auto& r = mc["responses"][b.name];
+      // The same legs solved anew: the two paths agree to the FE legs' rounding.
+      for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
+                                            std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
+        EXPECT_NEAR(r[field].get<double>(), expected, 1e-8 * std::abs(expected) + 1e-300)
+            << record_names[m] << " " << b.name << " " << field;
+      }
+      ++checked;
     }
-    ++checked;
+    EXPECT_GT(checked, 10) << record_names[m];
   }
-  EXPECT_GT(checked, 10);
+  // Ksp and Krp do not enter the leg with bonded joint solids: a zero band, and no samples of
+  // the same leg.
+  const auto& joints = record["models"]["fe_beam_joint_solids"]["sensitivity"];
+  EXPECT_FALSE(joints.contains("monte_carlo"));
+  for (const auto& [name, sd] : joints["first_order_sd"].items()) EXPECT_EQ(sd.get<double>(), 0.0) << name;
 
   auto o = options;
   o.emplace_back("sensitivity.uncertain.E={interval=[2.0e11, 2.1e11]}");
   const auto with_e = casefile::load_case(path, o);
-  EXPECT_FALSE(batch::reduced_monte_carlo_applies(with_e));
-  try {
-    (void)batch::StudyEvaluator(with_e);
-    ADD_FAILURE() << "a study of reduced legs alone sampled a spread that changes their links";
-  } catch (const casefile::CaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("monte_carlo_samples = 200"), std::string::npos) << e.what();
-  }
-  o.back() = "study.models=[\"analytic_paper\", \"fe_solid_reduced\"]";
-  o.emplace_back("sensitivity.uncertain.E={interval=[2.0e11, 2.1e11]}");
-  const auto mixed = casefile::load_case(path, o);
-  const auto first_order = batch::to_json(batch::StudyEvaluator(mixed).evaluate(pose));
+  EXPECT_TRUE(batch::draws_monte_carlo(with_e, casefile::StudyModel::fe_beam));
+  EXPECT_FALSE(batch::draws_monte_carlo(with_e, casefile::StudyModel::fe_solid_reduced));
+  const auto first_order = batch::to_json(batch::StudyEvaluator(with_e).evaluate(pose));
   ASSERT_EQ(first_order["status"], "ok") << first_order.dump(1);
   EXPECT_TRUE(first_order["models"]["fe_solid_reduced"]["sensitivity"].contains("first_order_sd"));
   EXPECT_FALSE(first_order["models"]["fe_solid_reduced"]["sensitivity"].contains("monte_carlo"));
-  EXPECT_TRUE(first_order["models"]["analytic_paper"]["sensitivity"].contains("monte_carlo"));
+  EXPECT_TRUE(first_order["models"]["fe_beam"]["sensitivity"].contains("monte_carlo"));
+  o.emplace_back("study.models=[\"fe_solid_reduced\"]");
+  try {
+    (void)batch::StudyEvaluator(casefile::load_case(path, o));
+    ADD_FAILURE() << "a study of reduced legs alone sampled a spread that changes their links";
+  } catch (const casefile::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("monte_carlo_samples = 200"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("physical.youngs_modulus_pa"), std::string::npos) << e.what();
+  }
 }
 
 // The report data of the map over every pose of `c`.
