@@ -350,7 +350,10 @@ MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, cons
           const auto paper = analytic::resolve_constants(sample.physical, paper_options_, v.mechanism.platform_side_m);
           const auto consistent =
               analytic::resolve_constants(sample.physical, consistent_options_, v.mechanism.platform_side_m);
-          const auto ev = pipeline::evaluate_fe(sample, fe, state, convention_at(paper, consistent, state));
+          // The leg's nu is [fe] poisson_ratio: the sample's, not the case's.
+          casefile::FeSpec sample_fe = fe;
+          sample_fe.poisson_ratio = sample.fe.poisson_ratio;
+          const auto ev = pipeline::evaluate_fe(sample, sample_fe, state, convention_at(paper, consistent, state));
           auto r = sensitivity::stiffness_responses(ev->stiffness, no_derivatives, v);
           std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
           return r;

@@ -85,9 +85,9 @@ echo "   own inputs: their parts' E and nu and their dimensions)"
 ./build/apps/pkmfem sensitivity cases/default.toml --models fe_beam fe_solid_reduced \
   --set 'fe.joint_springs="bonded_solids"' --superelement-cache "$out/superelements" \
   --out "$out/sensitivity_joint_solids" | tee "$out/sensitivity_joint_solids.txt"
-echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44 (the analytic models, the FE beam and reduced solid"
-echo "   legs and the beam leg with bonded joint solids and their own inputs, each with 1000 Monte Carlo samples per"
-echo "   pose), then pkmfem report (dominant-input maps, bands)"
+echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44 (the analytic models and the FE beam and reduced"
+echo "   solid legs with 1000 Monte Carlo samples per pose of the uncertain Ksp, Krp; the beam leg with bonded joint"
+echo "   solids, which Ksp, Krp do not enter, with its joint solids' own inputs), then pkmfem report (maps, bands)"
 mkdir -p "$out/sensitivity_map"
 sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' cases/config1_sensitivity.toml > "$out/sensitivity_map/fig8_9x17.toml"
 ./build/apps/pkmfem batch "$out/sensitivity_map/fig8_9x17.toml" --out "$out/sensitivity_map/store" --jobs "$(nproc)" \

@@ -409,10 +409,15 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
   // the same leg.
   const auto& joints = record["models"]["fe_beam_joint_solids"]["sensitivity"];
   EXPECT_FALSE(joints.contains("monte_carlo"));
+  ASSERT_TRUE(joints["first_order_sd"].contains("K11"));
   for (const auto& [name, sd] : joints["first_order_sd"].items()) EXPECT_EQ(sd.get<double>(), 0.0) << name;
 
+  // E, nu and l1 uncertain too: each beam sample has its own material and geometry, and the
+  // pose solved again; the reduced leg's links would change.
   auto o = options;
   o.emplace_back("sensitivity.uncertain.E={interval=[2.0e11, 2.1e11]}");
+  o.emplace_back("sensitivity.uncertain.nu={interval=[0.26, 0.32]}");
+  o.emplace_back("sensitivity.uncertain.l1={interval=[279.5, 280.5]}");
   const auto with_e = casefile::load_case(path, o);
   EXPECT_TRUE(batch::draws_monte_carlo(with_e, casefile::StudyModel::fe_beam));
   EXPECT_FALSE(batch::draws_monte_carlo(with_e, casefile::StudyModel::fe_solid_reduced));
@@ -420,7 +425,22 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
   ASSERT_EQ(first_order["status"], "ok") << first_order.dump(1);
   EXPECT_TRUE(first_order["models"]["fe_solid_reduced"]["sensitivity"].contains("first_order_sd"));
   EXPECT_FALSE(first_order["models"]["fe_solid_reduced"]["sensitivity"].contains("monte_carlo"));
-  EXPECT_TRUE(first_order["models"]["fe_beam"]["sensitivity"].contains("monte_carlo"));
+  const auto& beam_mc = first_order["models"]["fe_beam"]["sensitivity"]["monte_carlo"];
+  ASSERT_TRUE(beam_mc.is_object());
+  auto spread = *with_e.uncertainty;
+  spread.monte_carlo_samples = 200;
+  const pipeline::SensitivityModels beam_only{false, false, true, PoseHold::coordinates, false, false};
+  int beam_checked = 0;
+  for (const auto& b : pipeline::case_uncertainty(with_e, state, beam_only, spread).at(0).bands) {
+    if (!beam_mc["responses"].contains(b.name)) continue;
+    for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
+                                          std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
+      EXPECT_NEAR(beam_mc["responses"][b.name][field].get<double>(), expected, 1e-8 * std::abs(expected) + 1e-300)
+          << "E, nu, l1: fe_beam " << b.name << " " << field;
+    }
+    ++beam_checked;
+  }
+  EXPECT_GT(beam_checked, 10);
   o.emplace_back("study.models=[\"fe_solid_reduced\"]");
   try {
     (void)batch::StudyEvaluator(casefile::load_case(path, o));
