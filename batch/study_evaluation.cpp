@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <optional>
 
 #include "analytic/errors.hpp"
@@ -304,46 +305,57 @@ ModelResult model_result(const core::Matrix6& k, const std::string& model) {
 
 }  // namespace
 
+namespace {
+
+// The Monte Carlo block of the principal responses of `at_centre` under the case's spread, with
+// [study] monte_carlo_samples draws about `centre`: each sample's K from `stiffness_of`, which
+// gives none for a sample that failed (skipped and counted).
+MonteCarloRecord sampled_monte_carlo(
+    const casefile::CaseFile& c, const sensitivity::InputValues& centre,
+    const std::vector<sensitivity::Response>& at_centre,
+    const std::function<std::optional<analytic::StiffnessMatrix>(const sensitivity::InputValues&)>& stiffness_of) {
+  sensitivity::UncertaintySpec spec = *c.uncertainty;
+  spec.monte_carlo_samples = static_cast<int>(c.study->monte_carlo_samples);
+  std::vector<sensitivity::Response> principal = at_centre;
+  std::erase_if(principal, [](const sensitivity::Response& r) { return !sensitivity::is_principal(r); });
+  auto bands = sensitivity::first_order_bands(principal, spec);
+  std::array<core::Matrix6, sensitivity::kInputCount> no_derivatives;
+  for (auto& d : no_derivatives) d.setZero();
+  const int failed = sensitivity::add_monte_carlo(bands, spec, centre, [&](const sensitivity::InputValues& v) {
+    const auto k = stiffness_of(v);
+    if (!k) return std::vector<sensitivity::Response>{};
+    auto r = sensitivity::stiffness_responses(*k, no_derivatives, v);
+    std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
+    return r;
+  });
+  return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
+}
+
+}  // namespace
+
 MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model, const geometry::PoseCoordinates& q,
                                                       const std::vector<sensitivity::Response>& at_centre) const {
   const analytic::ModelOptions& options =
       model == casefile::StudyModel::analytic_paper ? paper_options_ : consistent_options_;
-  sensitivity::UncertaintySpec spec = *case_.uncertainty;
-  spec.monte_carlo_samples = static_cast<int>(case_.study->monte_carlo_samples);
-  std::vector<sensitivity::Response> principal = at_centre;
-  std::erase_if(principal, [](const sensitivity::Response& r) { return !sensitivity::is_principal(r); });
-  auto bands = sensitivity::first_order_bands(principal, spec);
-  std::array<core::Matrix6, sensitivity::kInputCount> no_derivatives;
-  for (auto& d : no_derivatives) d.setZero();
-  const int failed = sensitivity::add_monte_carlo(
-      bands, spec, pipeline::case_inputs(*centre_), [&](const sensitivity::InputValues& v) {
+  return sampled_monte_carlo(
+      case_, pipeline::case_inputs(*centre_), at_centre,
+      [&](const sensitivity::InputValues& v) -> std::optional<analytic::StiffnessMatrix> {
         try {
           const auto constants = analytic::resolve_constants(v.physical, options, v.mechanism.platform_side_m);
-          const auto state = geometry::inverse_kinematics(v.mechanism, q);
-          auto r = sensitivity::stiffness_responses(analytic::evaluate_stiffness(constants, state).stiffness,
-                                                    no_derivatives, v);
-          std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
-          return r;
+          return analytic::evaluate_stiffness(constants, geometry::inverse_kinematics(v.mechanism, q)).stiffness;
         } catch (const geometry::PoseError&) {
-          return std::vector<sensitivity::Response>{};
+          return std::nullopt;
         } catch (const analytic::StiffnessError&) {
-          return std::vector<sensitivity::Response>{};
+          return std::nullopt;
         }
       });
-  return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
 }
 
 MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
                                                 const std::vector<sensitivity::Response>& at_centre) const {
-  sensitivity::UncertaintySpec spec = *case_.uncertainty;
-  spec.monte_carlo_samples = static_cast<int>(case_.study->monte_carlo_samples);
-  std::vector<sensitivity::Response> principal = at_centre;
-  std::erase_if(principal, [](const sensitivity::Response& r) { return !sensitivity::is_principal(r); });
-  auto bands = sensitivity::first_order_bands(principal, spec);
-  std::array<core::Matrix6, sensitivity::kInputCount> no_derivatives;
-  for (auto& d : no_derivatives) d.setZero();
-  const int failed = sensitivity::add_monte_carlo(
-      bands, spec, pipeline::case_inputs(*centre_), [&](const sensitivity::InputValues& v) {
+  return sampled_monte_carlo(
+      case_, pipeline::case_inputs(*centre_), at_centre,
+      [&](const sensitivity::InputValues& v) -> std::optional<analytic::StiffnessMatrix> {
         try {
           const casefile::CaseFile sample = pipeline::case_with_inputs(case_, v);
           const auto state = geometry::inverse_kinematics(sample.mechanism, q);
@@ -353,18 +365,14 @@ MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, cons
           // The leg's nu is [fe] poisson_ratio: the sample's, not the case's.
           casefile::FeSpec sample_fe = fe;
           sample_fe.poisson_ratio = sample.fe.poisson_ratio;
-          const auto ev = pipeline::evaluate_fe(sample, sample_fe, state, convention_at(paper, consistent, state));
-          auto r = sensitivity::stiffness_responses(ev->stiffness, no_derivatives, v);
-          std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
-          return r;
+          return pipeline::evaluate_fe(sample, sample_fe, state, convention_at(paper, consistent, state))->stiffness;
         } catch (const core::Error& e) {
           // A sample whose pose is unreachable or whose leg is singular is skipped and counted;
           // an input or internal error is not the sample's.
           if (e.kind() != core::ErrorKind::pose && e.kind() != core::ErrorKind::numerical) throw;
-          return std::vector<sensitivity::Response>{};
+          return std::nullopt;
         }
       });
-  return monte_carlo_record(bands, spec.monte_carlo_samples, failed, spec.seed);
 }
 
 ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,

@@ -314,6 +314,17 @@ casefile::CaseFile monte_carlo_case(std::int64_t samples, const std::vector<std:
   return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml", o);
 }
 
+// A record's Monte Carlo statistics of one response against the command's band `b`, each to
+// `relative` of the command's value.
+void expect_monte_carlo_statistics(const nlohmann::json& recorded, const ResponseBand& b, double relative,
+                                   const std::string& what) {
+  for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
+                                        std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
+    EXPECT_NEAR(recorded[field].get<double>(), expected, relative * std::abs(expected) + 1e-300)
+        << what << " " << field;
+  }
+}
+
 TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs) {
   // The record's Monte Carlo against pipeline::case_uncertainty (the `pkmfem sensitivity`
   // path: the case rebuilt per sample, each model through its derivatives) with the case's
@@ -345,12 +356,8 @@ TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs
       for (const auto& b : bands[m].bands) {
         if (!mc["responses"].contains(b.name)) continue;
         ++checked;
-        const auto& r = mc["responses"][b.name];
-        for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
-                                              std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
-          EXPECT_NEAR(r[field].get<double>(), expected, 1e-10 * std::abs(expected) + 1e-300)
-              << "pose " << at << " " << record_names[m] << " " << b.name << " " << field;
-        }
+        expect_monte_carlo_statistics(mc["responses"][b.name], b, 1e-10,
+                                      fmt::format("pose {} {} {}", at, record_names[m], b.name));
       }
     }
   }
@@ -394,13 +401,8 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
     for (const auto& b : command[m].bands) {
       if (!mc["responses"].contains(b.name)) continue;
       ASSERT_EQ(b.samples, 200) << record_names[m] << " " << b.name;
-      const auto& r = mc["responses"][b.name];
       // The same legs solved anew: the two paths agree to the FE legs' rounding.
-      for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
-                                            std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
-        EXPECT_NEAR(r[field].get<double>(), expected, 1e-8 * std::abs(expected) + 1e-300)
-            << record_names[m] << " " << b.name << " " << field;
-      }
+      expect_monte_carlo_statistics(mc["responses"][b.name], b, 1e-8, fmt::format("{} {}", record_names[m], b.name));
       ++checked;
     }
     EXPECT_GT(checked, 10) << record_names[m];
@@ -433,11 +435,7 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
   int beam_checked = 0;
   for (const auto& b : pipeline::case_uncertainty(with_e, state, beam_only, spread).at(0).bands) {
     if (!beam_mc["responses"].contains(b.name)) continue;
-    for (const auto& [field, expected] : {std::pair{"mean", b.mc_mean}, std::pair{"sd", b.mc_sd},
-                                          std::pair{"p025", b.mc_p025}, std::pair{"p975", b.mc_p975}}) {
-      EXPECT_NEAR(beam_mc["responses"][b.name][field].get<double>(), expected, 1e-8 * std::abs(expected) + 1e-300)
-          << "E, nu, l1: fe_beam " << b.name << " " << field;
-    }
+    expect_monte_carlo_statistics(beam_mc["responses"][b.name], b, 1e-8, "E, nu, l1: fe_beam " + b.name);
     ++beam_checked;
   }
   EXPECT_GT(beam_checked, 10);
