@@ -167,14 +167,13 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   }
   if (c.study->monte_carlo_samples > 0 &&
       std::none_of(c.study->models.begin(), c.study->models.end(), [&c](auto m) { return draws_monte_carlo(c, m); })) {
-    std::vector<std::string> keys;
-    for (const auto& in : c.uncertainty->inputs)
-      if (sensitivity::changes_link_bodies(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
-    throw casefile::CaseError(fmt::format(
-        "{}: [study] monte_carlo_samples = {} would sample only the reduced solid legs, and the case's "
-        "[sensitivity.uncertain] inputs {} change their link bodies (each sample would condense the links anew): "
-        "they give the first-order bands only; drop the key, or add an analytic model or a beam leg",
-        c.path, c.study->monte_carlo_samples, fmt::join(keys, ", ")));
+    std::vector<std::string> reasons;
+    for (const auto m : c.study->models)
+      reasons.push_back(fmt::format("{}: {}", to_string(m), why_no_monte_carlo(c, m)));
+    throw casefile::CaseError(
+        fmt::format("{}: [study] monte_carlo_samples = {} would draw no sample ({}); drop the key, or add a model that "
+                    "the spread enters (an analytic model, or a beam leg with its joints as springs)",
+                    c.path, c.study->monte_carlo_samples, fmt::join(reasons, "; ")));
   }
   // The joint superelements are built (or read) here, once: a joint that cannot be built is the
   // case's error, before any pose, not a failure recorded at every pose.
@@ -192,12 +191,45 @@ casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel
   return fe;
 }
 
+std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m) {
+  if (!casefile::records_sensitivity(m)) return "it records no sensitivity";
+  if (!c.uncertainty) return {};
+  const auto& inputs = c.uncertainty->inputs;
+  const auto keys_where = [&inputs](auto pred) {
+    std::vector<std::string> keys;
+    for (const auto& in : inputs)
+      if (pred(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
+    return keys;
+  };
+  if (is_reduced(m)) {
+    const auto keys = keys_where([](sensitivity::Input i) { return sensitivity::changes_link_bodies(i); });
+    if (!keys.empty()) {
+      return fmt::format(
+          "the uncertain inputs {} change its link bodies (each sample would condense the links anew): it gives the "
+          "first-order bands only",
+          fmt::join(keys, ", "));
+    }
+  }
+  const auto joints = study_fe_spec(c, m).joint_springs;
+  const bool joint_solids = casefile::is_fe(m) && (joints == mesh::JointRepresentation::bonded_solids ||
+                                                   joints == mesh::JointRepresentation::contact_tangent_solids);
+  const auto is_joint_spring = [](sensitivity::Input i) {
+    return i == sensitivity::Input::s_joint_stiffness || i == sensitivity::Input::r_joint_stiffness;
+  };
+  if (joint_solids && !inputs.empty() &&
+      std::all_of(inputs.begin(), inputs.end(), [&](const auto& in) { return is_joint_spring(in.input); })) {
+    return fmt::format(
+        "its joints are joint solids, which the uncertain inputs {} do not enter (every sample would be the same leg)",
+        fmt::join(keys_where(is_joint_spring), ", "));
+  }
+  return {};
+}
+
 bool draws_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m) {
   if (!c.study || !c.study->sensitivity || c.study->monte_carlo_samples <= 0 || !c.uncertainty ||
-      c.uncertainty->inputs.empty() || !casefile::records_sensitivity(m))
+      c.uncertainty->inputs.empty())
     return false;
-  return !is_reduced(m) || std::none_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
-                                        [](const auto& in) { return sensitivity::changes_link_bodies(in.input); });
+  return why_no_monte_carlo(c, m).empty();
 }
 
 bool records_joint_inputs(const casefile::CaseFile& c, casefile::StudyModel m) {
@@ -423,15 +455,15 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
     if (case_.study->sensitivity && casefile::records_sensitivity(model)) {
       const auto inputs = pipeline::case_inputs(case_);
       const auto d = fe_derivatives(model, case_, fe, state, *ev, convention);
-      const auto differentiated = reduced ? sensitivity::solid_leg_differentiated(fe.solid.coupling)
-                                          : sensitivity::ModelSensitivity::all_differentiated();
       const auto responses = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
       const auto at_centre =
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{};
-      sensitivity = sensitivity_record(responses, inputs, case_.uncertainty, at_centre, differentiated);
+      sensitivity = sensitivity_record(responses, inputs, case_.uncertainty, at_centre);
       // The beam leg's samples are meshed and solved anew; the reduced solid leg's reuse its
       // superelements, when the spread leaves its link bodies unchanged. A leg that no uncertain
-      // input enters (Ksp and Krp with bonded joint solids) would draw the same leg every time.
+      // input enters would draw the same leg every time: why_no_monte_carlo names the joint
+      // solids' case, moved_by_spread catches any other (the printed A alone, which no FE leg
+      // uses).
       if (centre_ && draws_monte_carlo(case_, model) && moved_by_spread(at_centre, *case_.uncertainty))
         sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre);
       // The joint solids' own inputs at the case's values (the spread holds them fixed).

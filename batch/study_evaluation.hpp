@@ -79,11 +79,16 @@ class StudyEvaluator {
 /// The [fe] options of an FE study model: the case's, with the model's discretisation (beam,
 /// solid, reduced solid) and, for the *_joint_solids models, `bonded_solids` joints.
 [[nodiscard]] casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel m);
-/// Whether model `m` of a study draws the Monte Carlo samples ([study] monte_carlo_samples with
-/// sensitivity and uncertain inputs): the analytic models and the beam legs always; the reduced
-/// solid legs when no uncertain input changes their link bodies (sensitivity::changes_link_bodies:
-/// each sample would condense the links anew), else they have the first order only; the others
-/// record no sensitivity.
+/// Why model `m` of a study with [study] monte_carlo_samples, sensitivity and uncertain inputs
+/// draws no sample, in words naming the keys; empty when it draws. The analytic models and the
+/// beam legs draw; a reduced solid leg draws none when an uncertain input changes its link bodies
+/// (sensitivity::changes_link_bodies: each sample would condense the links anew) and has the
+/// first order only; an FE leg whose joints are joint solids draws none when the only uncertain
+/// inputs are Ksp and Krp, which do not enter it (every sample would be the same leg); a model
+/// that records no sensitivity draws none.
+[[nodiscard]] std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m);
+/// Whether model `m` of a study draws the Monte Carlo samples: [study] monte_carlo_samples with
+/// sensitivity and uncertain inputs, and why_no_monte_carlo empty.
 [[nodiscard]] bool draws_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m);
 /// Whether a model's sensitivity record carries the joint solids' inputs ([study] sensitivity,
 /// an FE model that records its sensitivity, with `bonded_solids` joints condensed from the

@@ -115,7 +115,6 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   fe.discretisation = casefile::FeDiscretisation::solid_reduced;
   const PoseEvaluation pose = evaluate_pose(c, state, {c.analytic, {fe}});
   const FeEvaluation& ev = *pose.fe.front();
-  m.differentiated = sensitivity::solid_leg_differentiated(fe.solid.coupling);
   m.method = fmt::format("{}; {}; in the {} model's convention", fe_solid_reduced_method(fe.solid.coupling),
                          casefile::describe(fe), analytic::to_string(c.analytic.model));
   m.method += joint_matrices_method(c, fe);

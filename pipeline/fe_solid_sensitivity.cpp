@@ -69,25 +69,15 @@ FeLegDerivatives fe_solid_reduced_case_derivatives(const casefile::CaseFile& c, 
 }
 
 std::string fe_solid_reduced_method(mesh::FaceCoupling faces) {
-  std::string skipped;
-  for (const auto& i : sensitivity::input_table()) {
-    if (!sensitivity::solid_leg_differentiates(i.input, faces))
-      skipped += (skipped.empty() ? "" : ", ") + std::string(i.symbol);
-  }
   return fmt::format(
       "the adjoint of the condensation, dK = K (U^T dK_e U) K from the six unit-load solutions: the springs' exact "
-      "derivatives, and each superelement's dS/dE, dS/dnu (Phi^T dK Phi on its static modes){} and dS/dL (the shape "
+      "derivatives, and each superelement's dS/dE, dS/dnu (Phi^T dK Phi on its static modes), dS/dD and dS/dd (the "
+      "shape derivative along the radial map of its mesh onto the new tube, with the {}) and dS/dL (the shape "
       "derivative along the axial map of its mesh), condensed once per body; the architecture with the superelements, "
       "joints and springs moved on the leg rebuilt at p -/+ h (central differences of the element matrices and the "
-      "constraints){}",
-      faces == mesh::FaceCoupling::rigid
-          ? ", dS/dD and dS/dd (the shape derivative along the radial map of its mesh onto the new tube, with the "
-            "rigid faces' coupling forces)"
-          : "",
-      skipped.empty()
-          ? std::string()
-          : fmt::format("; not differentiated (the distributing faces' lever arms change with the section): {}",
-                        skipped));
+      "constraints)",
+      faces == mesh::FaceCoupling::rigid ? "rigid faces' coupling forces"
+                                         : "distributing faces' lever arms and polar tensor moving with the section");
 }
 
 }  // namespace pkm::pipeline

@@ -3,8 +3,7 @@
 // adjoint of its condensation with each superelement's material, section and length derivatives
 // condensed once per body (sensitivity/fe_solid_derivatives.hpp), and for the architecture the
 // superelements moved and turned with the leg rebuilt at p -/+ h
-// (sensitivity/fe_leg_geometric_derivative.hpp). D and d with distributing faces are not
-// differentiated: NaN.
+// (sensitivity/fe_leg_geometric_derivative.hpp).
 #include <string>
 
 #include "analytic/stiffness_matrix.hpp"
@@ -24,7 +23,7 @@ namespace pkm::pipeline {
     const analytic::StiffnessMatrix& convention, sensitivity::PoseHold hold = sensitivity::PoseHold::coordinates);
 
 /// How the reduced solid leg's derivatives are obtained with link faces coupled by `faces`, in
-/// words, naming what they leave out.
+/// words.
 [[nodiscard]] std::string fe_solid_reduced_method(mesh::FaceCoupling faces);
 
 }  // namespace pkm::pipeline

@@ -55,9 +55,9 @@ std::string sensitivity_conventions_text(sensitivity::PoseHold hold) {
   return held +
          "n/a:        no derivative (a repeated eigenvalue; det, trace(K^-1) of a singular K); in a band, also\n"
          "            an uncertain input the model does not differentiate\n"
-         "—:          an input the model's method does not differentiate (null in the JSON, not ranked): the\n"
-         "            reduced solid leg's tube diameters D, d with distributing faces (the coupling's\n"
-         "            lever arms change with the section)\n"
+         "—:          an input the model's method does not differentiate (null in the JSON, not ranked): a\n"
+         "            joint solid's dimension without a design velocity (the S ball and neck diameters and\n"
+         "            the housing top, with the housing tilted or its top below the ball's centre)\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"
          "responses:  significant entries of K (|K_ij| >= 1e-6 max|K|, i <= j), eigenvalues of (K + K^T)/2\n"

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
+
 #include "core/error.hpp"
 #include "fem/solid_energy.hpp"
 
@@ -42,6 +44,48 @@ Eigen::MatrixXd condensed_shape_derivative(const fem::Model& m, const fem::DofMa
   }
   ds += c + c.transpose();
   return ds;
+}
+
+Eigen::MatrixXd distributing_faces_shape_derivative(const fem::Model& m, const fem::DofMap& dofs,
+                                                    const Eigen::MatrixXd& phi, const Eigen::MatrixXd& s,
+                                                    std::span<const DistributingFace> faces,
+                                                    std::span<const fem::Vec3> v) {
+  const Eigen::Index cols = phi.cols();
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(cols, cols);
+  for (const DistributingFace& face : faces) {
+    const auto count = static_cast<double>(face.nodes.size());
+    fem::Vec3 xbar = fem::Vec3::Zero(), vbar = fem::Vec3::Zero();
+    for (const fem::NodeId n : face.nodes) {
+      xbar += m.node(n).position;
+      vbar += v[static_cast<std::size_t>(n)];
+    }
+    xbar /= count;
+    vbar /= count;
+    fem::Mat3 j = fem::Mat3::Zero(), dj = fem::Mat3::Zero();
+    for (const fem::NodeId n : face.nodes) {
+      const fem::Vec3 r = m.node(n).position - xbar, dr = v[static_cast<std::size_t>(n)] - vbar;
+      j += r.squaredNorm() * fem::Mat3::Identity() - r * r.transpose();
+      dj += 2.0 * r.dot(dr) * fem::Mat3::Identity() - dr * r.transpose() - r * dr.transpose();
+    }
+    const Eigen::FullPivLU<fem::Mat3> lu(j);
+    const fem::Vec3 arm = m.node(face.reference).position - xbar;
+    const fem::Vec3 dv_ref = v[static_cast<std::size_t>(face.reference)] - vbar;
+    Eigen::MatrixXd da(6, cols);  // (dA/ds) u_face of each column
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      fem::Vec3 moment = fem::Vec3::Zero(), dmoment = fem::Vec3::Zero();
+      for (const fem::NodeId n : face.nodes) {
+        const fem::Vec3 r = m.node(n).position - xbar, dr = v[static_cast<std::size_t>(n)] - vbar;
+        const fem::Vec3 u = phi.col(c).segment<3>(dofs.dof(n, 0));
+        moment += r.cross(u);
+        dmoment += dr.cross(u);
+      }
+      const fem::Vec3 theta = lu.solve(moment);
+      const fem::Vec3 dtheta = lu.solve(dmoment - dj * theta);
+      da.col(c) << dtheta.cross(arm) + theta.cross(dv_ref), dtheta;
+    }
+    t += s.middleRows(face.boundary_row, 6).transpose() * da;
+  }
+  return -(t + t.transpose());
 }
 
 }  // namespace pkm::sensitivity::detail

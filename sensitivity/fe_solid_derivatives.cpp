@@ -23,7 +23,7 @@ namespace {
 
 // A superelement's derivatives in its body frame (boundary DOFs squared): dS/dE and dS/d nu,
 // Phi^T (dK/dp) Phi, Phi the body's interior fields of unit boundary motions (recovered); and
-// the shape derivatives dS/dD, dS/dd (rigid faces; NaN otherwise) and dS/dL.
+// the shape derivatives dS/dD, dS/dd and dS/dL.
 struct BodyDerivatives {
   Eigen::MatrixXd youngs, poisson;
   LinkBodyShapeDerivatives shape;
@@ -46,7 +46,7 @@ BodyFields body_fields(const fem::Superelement& body) {
   return out;
 }
 
-// The link body's two rigid faces: the tube nodes at x = 0 and at x = L, each coupled to the
+// The link body's two end faces: the tube nodes at x = 0 and at x = L, each coupled to the
 // boundary node there (found by position, with the mesher's own rule).
 std::vector<detail::RigidFace> link_faces(const fem::Superelement& body, const fem::Model& m) {
   const double length = (body.boundary_positions[1] - body.boundary_positions[0]).norm();
@@ -100,24 +100,33 @@ LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, c
     v_inner[n] = 0.5 * (1.0 - xi) * er;
   }
   const fem::DofMap dofs(b.model);
-  const Eigen::MatrixXd forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
   const std::vector<detail::RigidFace> faces_of_body = link_faces(body, b.model);
+  // Rigid faces: the coupling forces' term; distributing faces: the RBE3 map's (its lever arms
+  // about the face's centroid and its polar tensor change with the section).
+  std::vector<detail::DistributingFace> distributing;
+  Eigen::MatrixXd forces;
+  if (faces == mesh::FaceCoupling::rigid) {
+    forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
+  } else {
+    for (std::size_t face = 0; face < faces_of_body.size(); ++face)
+      distributing.push_back(
+          {faces_of_body[face].reference, faces_of_body[face].nodes, static_cast<Eigen::Index>(6 * face)});
+  }
   const auto shape_derivative = [&](std::span<const fem::Vec3> v) {
-    return detail::condensed_shape_derivative(b.model, dofs, b.phi, forces, faces_of_body, v);
+    if (faces == mesh::FaceCoupling::rigid)
+      return detail::condensed_shape_derivative(b.model, dofs, b.phi, forces, faces_of_body, v);
+    return Eigen::MatrixXd(
+        detail::condensed_shape_derivative(b.model, dofs, b.phi, forces, {}, v) +
+        detail::distributing_faces_shape_derivative(b.model, dofs, b.phi, body.stiffness, distributing, v));
   };
   LinkBodyShapeDerivatives out;
-  // The lengthening moves each face with its reference (V_n - V_ref = 0): no coupling term, for
-  // either coupling (an RBE3's weights depend on the face's shape about its reference only).
+  // The lengthening moves each face with its reference (v_n = v_ref on the face): no coupling
+  // term, for either coupling.
   out.length = shape_derivative(v_length);
-  const Eigen::Index m = out.length.rows();
-  if (faces != mesh::FaceCoupling::rigid) {
-    out.outer = out.inner = Eigen::MatrixXd::Constant(m, m, std::numeric_limits<double>::quiet_NaN());
-    return out;
-  }
   out.outer = shape_derivative(v_outer);
   // A solid rod: a hole of diameter d removes material at the rate pi d / 2, zero at d = 0
   // (the beam leg's dA/dd and dI/dd are zero there too); the map above cannot grow it.
-  out.inner = ri > 0.0 ? shape_derivative(v_inner) : Eigen::MatrixXd::Zero(m, m);
+  out.inner = ri > 0.0 ? shape_derivative(v_inner) : Eigen::MatrixXd::Zero(out.length.rows(), out.length.cols());
   return out;
 }
 
@@ -166,11 +175,6 @@ void require_superelement_leg(const mesh::LegFeModel& leg) {
 
 }  // namespace
 
-bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept {
-  const bool section = input == Input::link_outer_diameter || input == Input::link_inner_diameter;
-  return !section || faces == mesh::FaceCoupling::rigid;
-}
-
 bool changes_link_bodies(Input input) noexcept {
   switch (input) {
     case Input::youngs_modulus:
@@ -184,13 +188,6 @@ bool changes_link_bodies(Input input) noexcept {
     default:
       return false;
   }
-}
-
-std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept {
-  std::array<bool, kInputCount> out{};
-  for (int k = 0; k < kInputCount; ++k)
-    out[static_cast<std::size_t>(k)] = solid_leg_differentiates(static_cast<Input>(k), faces);
-  return out;
 }
 
 LinkBodyShapeDerivatives link_body_shape_derivatives(const fem::Superelement& body, double outer_diameter_m,
@@ -218,10 +215,8 @@ FeSolidReducedDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::Leg
                                     inputs.physical.link_inner_diameter_m, faces);
     g[slot(Input::youngs_modulus)] += ub_body.transpose() * d->youngs * ub_body;
     g[slot(Input::poisson_ratio)] += ub_body.transpose() * d->poisson * ub_body;
-    if (faces == mesh::FaceCoupling::rigid) {
-      g[slot(Input::link_outer_diameter)] += ub_body.transpose() * d->shape.outer * ub_body;
-      g[slot(Input::link_inner_diameter)] += ub_body.transpose() * d->shape.inner * ub_body;
-    }
+    g[slot(Input::link_outer_diameter)] += ub_body.transpose() * d->shape.outer * ub_body;
+    g[slot(Input::link_inner_diameter)] += ub_body.transpose() * d->shape.inner * ub_body;
     const core::Matrix6 lengthening = ub_body.transpose() * d->shape.length * ub_body;
     out.lengthening.push_back(out.k * (0.5 * (lengthening + lengthening.transpose())) * out.k);
   }
@@ -229,9 +224,7 @@ FeSolidReducedDerivatives fe_solid_reduced_stiffness_derivatives(const mesh::Leg
   for (std::size_t k = 0; k < g.size(); ++k) {
     const core::Matrix6 gs = 0.5 * (g[k] + g[k].transpose());
     out.dk[k] = out.k * gs * out.k;
-    const auto input = static_cast<Input>(k);
-    if (is_geometric(input) || !solid_leg_differentiates(input, faces))
-      out.dk[k].setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (is_geometric(static_cast<Input>(k))) out.dk[k].setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return out;
 }

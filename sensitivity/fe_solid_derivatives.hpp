@@ -13,15 +13,13 @@
 //   - E and nu: every link solid's (fem::solid_material_derivatives); the links are made of
 //     the case's E and nu (checked);
 //   - Ksp, Krp and the drive (Ksm, mu_c, ds, p): the springs, as for the beam leg;
-//   - the tube's D and d, with rigid faces: the shape derivative of each body along the radial
-//     map that carries its mesh onto the tube of the new diameters (same topology; below);
+//   - the tube's D and d: the shape derivative of each body along the radial map that carries
+//     its mesh onto the tube of the new diameters (same topology; below), with the faces'
+//     coupling term (rigid or distributing);
 //   - the architecture (a, l1, l, L, b, D0): the bodies moved and turned with the joints, the
 //     springs and the constraints, by fe_leg_geometric_derivative.hpp, and the bodies
 //     lengthened, by FeSolidReducedDerivatives::lengthening (the axial map x' = x L'/L);
 //   - A and Iz (printed, not used by an FE leg): exactly zero.
-// Not differentiated (NaN): D and d with distributing faces (the RBE3 coupling's lever arms
-// about the face's centroid, and its polar tensor, change with the section: not implemented).
-//
 // The shape derivatives. The map r' = ri' + xi (ro' - ri'), xi = (r - ri)/(ro - ri), angle and x
 // kept, carries the mesh of the tube (ri, ro) onto one of (ri', ro'): the nodes on a circle stay
 // on it, so it is the mesh a change of diameter gives when the topology is held. Its velocities
@@ -31,8 +29,9 @@
 //   dS_ij = Phi_i^T K' Phi_j + sum_faces f_n(Phi_i) . (theta_j x (V_n - V_ref)) + (i <-> j),
 // with K' the solids' shape derivative (fem::solid_shape_derivative, exact), f_n = (K_s Phi)_n
 // the face node's coupling force and theta_j the rotation of column j at the face's reference
-// node. The lengthening moves each face with its reference: no coupling term, for either
-// coupling.
+// node. With distributing faces the RBE3 map's lever arms and polar tensor move instead
+// (sensitivity/detail/condensed_body.hpp). The lengthening moves each face with its reference:
+// no coupling term, for either coupling.
 #include <array>
 #include <vector>
 
@@ -44,21 +43,15 @@
 
 namespace pkm::sensitivity {
 
-/// Whether the reduced solid leg's derivatives cover `input` for link faces coupled by `faces`
-/// (see above; the architecture's with FeSolidReducedDerivatives::lengthening).
-[[nodiscard]] bool solid_leg_differentiates(Input input, mesh::FaceCoupling faces) noexcept;
 /// Whether `input` changes the reduced solid leg's link bodies (their meshes or their material:
 /// E, nu, D, d and the link lengths), so that a leg with it changed condenses its links anew;
 /// the other inputs reuse the bodies (the springs, a, b, D0).
 [[nodiscard]] bool changes_link_bodies(Input input) noexcept;
-/// solid_leg_differentiates for every input, in input order.
-[[nodiscard]] std::array<bool, kInputCount> solid_leg_differentiated(mesh::FaceCoupling faces) noexcept;
 
 /// dS/dD, dS/dd and dS/dL of a link body (mesh/link_body.hpp: the tube of diameters D, d along
 /// x, its end faces coupled by `faces` to the 6-DOF nodes at x = 0 and x = L), in its frame,
-/// over its 12 boundary DOFs. dS/dD and dS/dd are NaN for distributing faces, and dS/dd is zero
-/// for a solid rod (d = 0: a hole of diameter d removes material at the rate pi d / 2). Throws
-/// core::Error (internal) for a superelement that is not such a body.
+/// over its 12 boundary DOFs. dS/dd is zero for a solid rod (d = 0: a hole of diameter d removes material at the rate
+/// pi d / 2). Throws core::Error (internal) for a superelement that is not such a body.
 struct LinkBodyShapeDerivatives {
   Eigen::MatrixXd outer, inner, length;
 };

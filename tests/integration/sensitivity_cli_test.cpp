@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -83,12 +84,14 @@ TEST(SensitivityCli, OutWritesJsonMarkdownAndHtmlWithTornadoCharts) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputAndMarksWhatDistributingFacesLeaveOut) {
+TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputWithEitherFaceCoupling) {
   // The default 1.5 mm tet10 links condensed into a fresh store. The two FE legs are independent
   // discretisations of the same leg: E, Krp, D, d and the architecture move K11 alike (within
   // 0.005 in elasticity; docs/measurements/2026-12-sensitivity.md), and l1's spread gives both
-  // a first-order band; no Monte Carlo for this model (l1 changes its link bodies). With distributing faces D and d are
-  // not differentiated: null, and D's spread has no first-order band.
+  // a first-order band; no Monte Carlo for this model (l1 changes its link bodies). With
+  // distributing faces D and d are differentiated too, and D's spread alone gives the first-order band
+  // |dK11/dD| sd(D) (the derivative per SI unit); the distributing faces spread the joint loads without stiffening the
+  // tube's ends, and K11's elasticity in D is still the beam leg's within the same 0.005.
   const auto store = pkm::testing::fresh_temp_path("sensitivity-se");
   const auto k11_of = [&](const std::string& extra, nlohmann::json& bands) {
     const auto r = run("sensitivity " + shipped("default.toml") +
@@ -133,15 +136,26 @@ TEST(SensitivityCli, TheReducedSolidLegGivesEveryInputAndMarksWhatDistributingFa
     }
   }
   const auto k11_distributing =
-      k11_of(" --set 'fe.face_coupling=\"distributing\"' --set 'sensitivity.uncertain.D={normal=[10, 0.01]}'", bands);
+      k11_of(" --set 'fe.face_coupling=\"distributing\"' --set 'sensitivity.uncertain={D={normal=[10, 0.01]}}'", bands);
   const auto& distributing = k11_distributing.at("fe_solid_reduced");
-  EXPECT_TRUE(distributing["derivative"]["physical.link_outer_diameter_mm"].is_null());
-  EXPECT_TRUE(distributing["derivative"]["mechanism.link_length_prrs_mm"].is_number());
+  const auto& d_k11_d_outer = distributing["derivative"]["physical.link_outer_diameter_mm"];
+  ASSERT_TRUE(d_k11_d_outer.is_number()) << distributing.dump();
+  EXPECT_TRUE(distributing["derivative"]["physical.link_inner_diameter_mm"].is_number());
+  std::cout << "[ figures  ] K11's elasticity in D: distributing faces "
+            << distributing["elasticity"]["physical.link_outer_diameter_mm"].get<double>() << ", beam leg "
+            << k11_distributing.at("fe_beam")["elasticity"]["physical.link_outer_diameter_mm"].get<double>() << "\n";
+  EXPECT_NEAR(distributing["elasticity"]["physical.link_outer_diameter_mm"].get<double>(),
+              k11_distributing.at("fe_beam")["elasticity"]["physical.link_outer_diameter_mm"].get<double>(), 0.005);
+  int banded = 0;
   for (const auto& b : bands[1]["bands"]) {
     if (b["name"] == "K11") {
-      EXPECT_TRUE(b["first_order_sd"].is_null()) << b.dump();  // D: no derivative
+      ASSERT_TRUE(b["first_order_sd"].is_number()) << b.dump();
+      EXPECT_NEAR(b["first_order_sd"].get<double>(), std::abs(d_k11_d_outer.get<double>()) * 1e-5,  // per m; sd 0.01 mm
+                  1e-9 * b["first_order_sd"].get<double>());
+      ++banded;
     }
   }
+  EXPECT_EQ(banded, 1);
   std::filesystem::remove_all(store);
 }
 

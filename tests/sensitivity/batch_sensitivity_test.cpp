@@ -234,9 +234,9 @@ TEST(BatchSensitivity, TheJointSolidModelsRecordTheJointInputsAsCentralDifferenc
       << batch::record_defect(damaged, expected);
 }
 
-TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferentiatedInputsNull) {
-  // The links as superelements of 4 mm tet10 tubes, kept in memory. Rigid faces: every input
-  // differentiated; distributing faces: D and d null.
+TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithEitherFaceCoupling) {
+  // The links as superelements of 4 mm tet10 tubes, kept in memory. Rigid and distributing
+  // faces: every input differentiated, none null, the record's derivatives the command's.
   pipeline::use_superelement_folder("");
   for (const std::string faces : {"rigid", "distributing"}) {
     const auto c = casefile::load_case(
@@ -248,35 +248,20 @@ TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferenti
     const auto record = batch::to_json(evaluated);
     ASSERT_EQ(record["status"], "ok") << record.dump(1);
     const auto& block = record["models"]["fe_solid_reduced"]["sensitivity"];
-    // The report's maps name the inputs not differentiated and choose the dominant input among
-    // the others.
+    // The report's maps name no input as not differentiated.
     const auto maps = batch::sensitivity_map_data(nlohmann::json::array({{{"key", pose.key}}}), {{pose.key, evaluated}},
                                                   {"fe_solid_reduced"});
     const auto& m = maps["fe_solid_reduced"];
-    EXPECT_EQ(m["not_differentiated"],
-              faces == "distributing" ? nlohmann::json::array({"D", "d"}) : nlohmann::json::array())
-        << faces;
-    for (const auto& row : m["dominant"]) {
-      for (const auto& input : row) {
-        if (faces == "distributing" && input.is_number()) {
-          EXPECT_NE(input.get<int>(), index(Input::link_outer_diameter));
-          EXPECT_NE(input.get<int>(), index(Input::link_inner_diameter));
-        }
-      }
-    }
+    EXPECT_EQ(m["not_differentiated"], nlohmann::json::array()) << faces;
     const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
     const pipeline::SensitivityModels reduced{false, false, false, PoseHold::coordinates, true};
     const auto at_case = pipeline::case_sensitivity(c, state, reduced).at(0);
-    int checked = 0, nulls = 0;
+    int checked = 0;
     for (const auto& r : at_case.responses) {
       if (!block["derivatives"].contains(r.name) || !r.differentiable) continue;
       for (int k = 0; k < kInputCount; ++k) {
         const auto& recorded = block["derivatives"][r.name][k];
-        if (!at_case.differentiated[static_cast<std::size_t>(k)]) {
-          EXPECT_TRUE(recorded.is_null()) << r.name << " / " << info(static_cast<Input>(k)).symbol;
-          ++nulls;
-          continue;
-        }
+        ASSERT_TRUE(recorded.is_number()) << faces << ": " << r.name << " / " << info(static_cast<Input>(k)).symbol;
         const double d = r.derivative[static_cast<std::size_t>(k)];
         EXPECT_NEAR(recorded.get<double>(), d, 1e-9 * std::abs(d) + 1e-300)
             << faces << ": d" << r.name << "/d" << info(static_cast<Input>(k)).symbol;
@@ -284,7 +269,6 @@ TEST(BatchSensitivity, TheReducedSolidLegsRecordIsTheCommandsWithTheUndifferenti
       ++checked;
     }
     EXPECT_GT(checked, 10);
-    EXPECT_EQ(nulls > 0, faces == "distributing") << faces;
     // The band at the spread's centres (Ksp and Krp, both differentiated) is the command's.
     auto spec = *c.uncertainty;
     spec.monte_carlo_samples = 0;
@@ -381,6 +365,24 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
   EXPECT_TRUE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_beam));
   EXPECT_TRUE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_solid_reduced));
   EXPECT_FALSE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_solid));
+  EXPECT_FALSE(batch::draws_monte_carlo(c, casefile::StudyModel::fe_beam_joint_solids));
+  EXPECT_NE(batch::why_no_monte_carlo(c, casefile::StudyModel::fe_beam_joint_solids).find("joint solids"),
+            std::string::npos);
+  // A study of that leg alone would draw nothing: refused, naming the model and the keys.
+  {
+    auto alone = options;
+    alone.emplace_back("study.models=[\"fe_beam_joint_solids\"]");
+    try {
+      (void)batch::StudyEvaluator(casefile::load_case(path, alone));
+      ADD_FAILURE() << "a study of the joint-solid leg alone sampled Ksp and Krp, which do not enter it";
+    } catch (const casefile::CaseError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("monte_carlo_samples = 200 would draw no sample"), std::string::npos) << what;
+      EXPECT_NE(what.find("fe_beam_joint_solids: its joints are joint solids"), std::string::npos) << what;
+      EXPECT_NE(what.find(info(Input::s_joint_stiffness).key), std::string::npos) << what;
+      EXPECT_NE(what.find(info(Input::r_joint_stiffness).key), std::string::npos) << what;
+    }
+  }
   const auto poses = batch::study_poses(c);
   const batch::StudyPose& pose = poses[poses.size() / 3];
   const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
@@ -445,7 +447,9 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
     ADD_FAILURE() << "a study of reduced legs alone sampled a spread that changes their links";
   } catch (const casefile::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("monte_carlo_samples = 200"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("physical.youngs_modulus_pa"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fe_solid_reduced: the uncertain inputs physical.youngs_modulus_pa"),
+              std::string::npos)
+        << e.what();
   }
 }
 

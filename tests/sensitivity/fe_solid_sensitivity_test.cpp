@@ -2,8 +2,8 @@
 // recovered from their boundaries) against central finite differences of the leg rebuilt at
 // each perturbed input, its superelements condensed anew for E and nu; the tube's section
 // derivatives of a link body against central differences of the body's mesh morphed onto the
-// new tube and condensed again, and against beam theory; Euler's theorem; and the inputs it does
-// not differentiate, which the report and the JSON mark.
+// new tube and condensed again, and against beam theory, for rigid and distributing faces; and
+// Euler's theorem.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -28,9 +28,10 @@ namespace pkm::sensitivity {
 namespace {
 
 // The homes with a coarse link mesh (4 mm tet10): the superelements are condensed in memory.
-casefile::CaseFile coarse_home(geometry::Configuration conf) {
+casefile::CaseFile coarse_home(geometry::Configuration conf, const std::string& faces = "rigid") {
   const std::string home = conf == geometry::Configuration::I ? "config1_home.toml" : "config3_home.toml";
-  return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home, {"fe.element_size_mm=4"});
+  return casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/" + home,
+                             {"fe.element_size_mm=4", "fe.face_coupling=\"" + faces + "\""});
 }
 
 const pipeline::SensitivityModels kReduced{false, false, false, PoseHold::coordinates, true};
@@ -96,7 +97,6 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
-  tol.compared = [](Input i) { return solid_leg_differentiates(i, mesh::FaceCoupling::rigid); };
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
@@ -126,21 +126,47 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
   }
 }
 
-TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCentralDifferenceAndBeamTheory) {
-  // The 280 mm link body, tet10 2 mm, rigid faces. (1) dS/dD, dS/dd and dS/dL against the
-  // five-point central difference of the body morphed to D +- h, D +- 2h (likewise d, L),
-  // h = 5e-3 of the value. The condensed bending entries carry a rounding of ~1e-9 of
-  // themselves (measured: a two-point difference at h = 3e-5 D is off by 3e-5, at 1e-4 D by
-  // 7e-6, i.e. 1e-9 / (h / D)); the stencil's is ~3e-7 at this step and its truncation
-  // ~(h / D)^4, so the bar is 1e-6 of sqrt(S_ii S_jj) / p per entry. (2) The tip block with the
-  // root held (axial EA/L, torsion GJ/L): elasticities in D, d and L against beam theory's
-  // 2 D^2 / (D^2 - d^2), 4 D^4 / (D^4 - d^4), their d counterparts and -1, within the element's
-  // error (the stiffnesses themselves are within 4e-4 at 2 mm; bar 3e-3).
-  mesh::LinkBody body;
-  body.element_size_m = 2e-3;
+TEST(FeSolidReducedSensitivity, WithDistributingFacesTheAdjointEqualsCentralDifferencesAtTheHomes) {
+  // The links' end faces tied by the distributing coupling: D and d carry the RBE3 map's term
+  // (sensitivity/detail/condensed_body.hpp). Every input against the leg rebuilt (morphed
+  // bodies) at both homes, with the bar above.
+  pipeline::use_superelement_folder("");
+  testing::FdTolerance tol;
+  tol.eps = 1.1e-16;
+  tol.scale_with_condition = true;
+  for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
+    const auto c = coarse_home(conf, "distributing");
+    const auto state = casefile::resolve_state(c);
+    casefile::FeSpec fe = c.fe;
+    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+    std::vector<mesh::LinkBody> bases;
+    for (const auto& limb : state.limbs) {
+      bases.push_back(mesh::link_body(limb.link_length_m, pipeline::leg_properties(c, fe),
+                                      pipeline::solid_options(fe, fem::Vec3::Zero())));
+    }
+    ASSERT_EQ(bases.front().coupling, mesh::FaceCoupling::distributing);
+    const MorphedLinks morphed(bases);
+    const InputValues v = pipeline::case_inputs(c);
+    const auto exact = reduced_responses(c, state);
+    for (const auto& r : exact) {
+      EXPECT_TRUE(std::isfinite(r.derivative[slot(Input::link_outer_diameter)])) << r.name;
+      EXPECT_TRUE(std::isfinite(r.derivative[slot(Input::link_inner_diameter)])) << r.name;
+    }
+    const auto worst = testing::expect_matches_central_differences(
+        exact, v, [&](const InputValues& x) { return reduced_responses(pipeline::case_with_inputs(c, x), state); },
+        fmt::format("fe_solid_reduced, distributing faces, configuration {} home", geometry::to_string(conf)), tol);
+    std::cout << fmt::format(
+        "[ figures  ] fe_solid_reduced, distributing faces, configuration {} home: largest |adjoint - central| / "
+        "|adjoint| = {:.2e} (physical inputs), {:.2e} (architecture)\n",
+        geometry::to_string(conf), worst.physical, worst.geometric);
+  }
+}
+
+// The largest |dS/dp - five-point central difference| of the body morphed to p +- h, p +- 2h
+// (h = 5e-3 p) over sqrt(S_ii S_jj) / p, for p = D, d and L, each entry checked against `bar`.
+double worst_against_morphed_body(const mesh::LinkBody& body, const fem::Superelement& s,
+                                  const LinkBodyShapeDerivatives& exact, double bar, const std::string& label) {
   const double dd = body.outer_diameter_m, di = body.inner_diameter_m, ll = body.length_m;
-  const fem::Superelement s0 = mesh::condense_link_body(body);
-  const auto exact = link_body_shape_derivatives(s0, dd, di, mesh::FaceCoupling::rigid);
   const auto five_point = [&](int which, double p) {
     const double h = 5e-3 * p;
     const auto at = [&](double step) {
@@ -158,13 +184,35 @@ TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCent
   for (const auto& [a, b, what, p] : checks) {
     for (Eigen::Index i = 0; i < 12; ++i) {
       for (Eigen::Index j = 0; j < 12; ++j) {
-        const double scale = std::sqrt(s0.stiffness(i, i) * s0.stiffness(j, j)) / p;
+        const double scale = std::sqrt(s.stiffness(i, i) * s.stiffness(j, j)) / p;
         const double e = std::abs((*a)(i, j) - b(i, j)) / scale;
         worst = std::max(worst, e);
-        EXPECT_LE(e, 1e-6) << "dS(" << i << ", " << j << ")/d" << what << ": " << (*a)(i, j) << " vs " << b(i, j);
+        EXPECT_LE(e, bar) << label << ": dS(" << i << ", " << j << ")/d" << what << ": " << (*a)(i, j) << " vs "
+                          << b(i, j);
       }
     }
   }
+  return worst;
+}
+
+TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCentralDifferenceAndBeamTheory) {
+  // The 280 mm link body, tet10 2 mm, rigid faces, and tet10 3 mm, distributing faces. (1)
+  // dS/dD, dS/dd and dS/dL against the five-point central difference of the body morphed to
+  // D +- h, D +- 2h (likewise d, L), h = 5e-3 of the value. The condensed bending entries carry
+  // a rounding of ~1e-9 of themselves (measured: a two-point difference at h = 3e-5 D is off by
+  // 3e-5, at 1e-4 D by 7e-6, i.e. 1e-9 / (h / D)); the stencil's is ~3e-7 at this step and its
+  // truncation ~(h / D)^4, so the bar is 1e-6 of sqrt(S_ii S_jj) / p per entry. With
+  // distributing faces the RBE3 map's lever arms and polar tensor move with the section, and
+  // without their term (condensed_body.hpp) dS/dD and dS/dd are off by up to 1.3 of that scale. (2) The tip
+  // block with the root held (axial EA/L, torsion GJ/L): elasticities in D, d and L against beam
+  // theory's 2 D^2 / (D^2 - d^2), 4 D^4 / (D^4 - d^4), their d counterparts and -1, within the
+  // element's error (the stiffnesses themselves are within 4e-4 at 2 mm; bar 3e-3).
+  mesh::LinkBody body;
+  body.element_size_m = 2e-3;
+  const double dd = body.outer_diameter_m, di = body.inner_diameter_m, ll = body.length_m;
+  const fem::Superelement s0 = mesh::condense_link_body(body);
+  const auto exact = link_body_shape_derivatives(s0, dd, di, mesh::FaceCoupling::rigid);
+  const double worst = worst_against_morphed_body(body, s0, exact, 1e-6, "rigid faces");
   // Beam theory: the tip block (DOFs 6..11) is the cantilever's stiffness with the root held.
   const double a2 = dd * dd - di * di, a4 = std::pow(dd, 4) - std::pow(di, 4);
   const struct {
@@ -186,30 +234,19 @@ TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCent
         c.name, el_d, c.el_outer, el_i, c.el_inner, el_l);
   }
   std::cout << fmt::format(
-      "[ figures  ] link body: largest |adjoint - central| of dS/dD, dS/dd, dS/dL over sqrt(S_ii S_jj)/p = {:.2e}\n",
+      "[ figures  ] link body, rigid faces (2 mm): largest |adjoint - central| of dS/dD, dS/dd, dS/dL over "
+      "sqrt(S_ii S_jj)/p = {:.2e}\n",
       worst);
-  // Distributing faces (3 mm): dS/dL has no coupling term either (the RBE3 lever arms do not
-  // change as the face translates with its reference); D and d are NaN.
   mesh::LinkBody spread = body;
   spread.coupling = mesh::FaceCoupling::distributing;
   spread.element_size_m = 3e-3;
   const fem::Superelement s1 = mesh::condense_link_body(spread);
   const auto exact1 = link_body_shape_derivatives(s1, dd, di, mesh::FaceCoupling::distributing);
-  EXPECT_TRUE(exact1.outer.array().isNaN().all());
-  EXPECT_TRUE(exact1.inner.array().isNaN().all());
-  const double hl = 5e-3 * ll;
-  const auto at = [&](double step) { return morphed_body(spread, dd, di, ll + step).stiffness; };
-  const Eigen::MatrixXd fd_length = (-at(2 * hl) + 8.0 * at(hl) - 8.0 * at(-hl) + at(-2 * hl)) / (12.0 * hl);
-  double worst_distributing = 0.0;
-  for (Eigen::Index i = 0; i < 12; ++i) {
-    for (Eigen::Index j = 0; j < 12; ++j) {
-      const double scale = std::sqrt(s1.stiffness(i, i) * s1.stiffness(j, j)) / ll;
-      const double e = std::abs(exact1.length(i, j) - fd_length(i, j)) / scale;
-      worst_distributing = std::max(worst_distributing, e);
-      EXPECT_LE(e, 1e-6) << "distributing dS(" << i << ", " << j << ")/dL";
-    }
-  }
-  std::cout << fmt::format("[ figures  ] link body, distributing faces (3 mm): dS/dL to {:.2e}\n", worst_distributing);
+  const double worst1 = worst_against_morphed_body(spread, s1, exact1, 1e-6, "distributing faces");
+  std::cout << fmt::format(
+      "[ figures  ] link body, distributing faces (3 mm): largest |adjoint - central| of dS/dD, dS/dd, dS/dL over "
+      "sqrt(S_ii S_jj)/p = {:.2e}\n",
+      worst1);
 }
 
 TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {
@@ -255,49 +292,35 @@ TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {
   }
 }
 
-TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliAndTheRestIsMarked) {
+TEST(FeSolidReducedSensitivity, StiffnessIsHomogeneousOfDegreeOneInTheModuliWithEitherFaceCoupling) {
   // The link solids are linear in E at fixed nu and the springs in Ksp, Krp and the drive:
-  // the four elasticities of every entry and eigenvalue sum to 1. With rigid faces every input
-  // is differentiated; with distributing faces D and d are not: NaN in the responses and
-  // flagged.
+  // the four elasticities of every entry and eigenvalue sum to 1, with rigid and with
+  // distributing faces; every input is differentiated (finite), the printed A is not used.
   pipeline::use_superelement_folder("");
-  const auto c = coarse_home(geometry::Configuration::I);
-  const auto m = pipeline::case_sensitivity(c, casefile::resolve_state(c), kReduced).at(0);
-  EXPECT_EQ(m.model, "fe_solid_reduced");
-  int checked = 0;
-  for (const auto& r : m.responses) {
-    for (int k = 0; k < kInputCount; ++k) {
-      const auto input = static_cast<Input>(k);
-      const bool differentiated = solid_leg_differentiates(input, mesh::FaceCoupling::rigid);
-      EXPECT_EQ(m.differentiated[static_cast<std::size_t>(k)], differentiated);
-      if (!differentiated) {
-        EXPECT_TRUE(std::isnan(r.derivative[static_cast<std::size_t>(k)])) << r.name << " / " << info(input).symbol;
-      }
+  for (const std::string faces : {"rigid", "distributing"}) {
+    const auto c = coarse_home(geometry::Configuration::I, faces);
+    const auto m = pipeline::case_sensitivity(c, casefile::resolve_state(c), kReduced).at(0);
+    EXPECT_EQ(m.model, "fe_solid_reduced");
+    EXPECT_EQ(m.differentiated, ModelSensitivity::all_differentiated()) << faces;
+    int checked = 0;
+    for (const auto& r : m.responses) {
+      if (!r.differentiable || r.name == "det" || r.name == "trace_compliance" || r.name == "ksi") continue;
+      for (int k = 0; k < kInputCount; ++k)
+        EXPECT_TRUE(std::isfinite(r.derivative[static_cast<std::size_t>(k)]))
+            << faces << ": " << r.name << " / " << info(static_cast<Input>(k)).symbol;
+      // Euler: sum_p p dR/dp = R, to 1e-8 of R plus the rounding of an FE K's entries and
+      // eigenvalues, u cond(K) ||K|| (sensitivity_fd.hpp), which dominates for a small coupling.
+      double sum = 0.0;
+      for (Input i : {Input::s_joint_stiffness, Input::r_joint_stiffness, Input::servo_torsional_stiffness,
+                      Input::youngs_modulus})
+        sum += r.elasticity[slot(i)] * r.value;
+      EXPECT_NEAR(sum, r.value, 1e-8 * std::abs(r.value) + testing::rounding(m.responses, r, 1.1e-16, true))
+          << faces << ": " << r.name;
+      EXPECT_EQ(r.derivative[slot(Input::link_area)], 0.0) << r.name;  // printed A: not used by an FE leg
+      ++checked;
     }
-    if (!r.differentiable || r.name == "det" || r.name == "trace_compliance" || r.name == "ksi") continue;
-    // Euler: sum_p p dR/dp = R, to 1e-8 of R plus the rounding of an FE K's entries and
-    // eigenvalues, u cond(K) ||K|| (sensitivity_fd.hpp), which dominates for a small coupling.
-    double sum = 0.0;
-    for (Input i :
-         {Input::s_joint_stiffness, Input::r_joint_stiffness, Input::servo_torsional_stiffness, Input::youngs_modulus})
-      sum += r.elasticity[slot(i)] * r.value;
-    EXPECT_NEAR(sum, r.value, 1e-8 * std::abs(r.value) + testing::rounding(m.responses, r, 1.1e-16, true)) << r.name;
-    EXPECT_EQ(r.derivative[slot(Input::link_area)], 0.0) << r.name;  // printed A: not used by an FE leg
-    ++checked;
+    EXPECT_GT(checked, 15) << faces;
   }
-  EXPECT_GT(checked, 15);
-  EXPECT_TRUE(solid_leg_differentiates(Input::link_outer_diameter, mesh::FaceCoupling::rigid));
-  EXPECT_FALSE(solid_leg_differentiates(Input::link_outer_diameter, mesh::FaceCoupling::distributing));
-  EXPECT_TRUE(solid_leg_differentiates(Input::platform_side, mesh::FaceCoupling::rigid));
-  EXPECT_TRUE(solid_leg_differentiates(Input::poisson_ratio, mesh::FaceCoupling::distributing));
-  // Distributing faces: D and d NaN and flagged.
-  const auto cd = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
-                                      {"fe.element_size_mm=4", "fe.face_coupling=\"distributing\""});
-  const auto md = pipeline::case_sensitivity(cd, casefile::resolve_state(cd), kReduced).at(0);
-  EXPECT_FALSE(md.differentiated[slot(Input::link_outer_diameter)]);
-  EXPECT_TRUE(std::isnan(md.responses.at(0).derivative[slot(Input::link_inner_diameter)]));
-  EXPECT_TRUE(std::isfinite(md.responses.at(0).derivative[slot(Input::youngs_modulus)]));
-  EXPECT_TRUE(std::isfinite(md.responses.at(0).derivative[slot(Input::link_length_prrs)]));
 }
 
 }  // namespace
