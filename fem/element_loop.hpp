@@ -88,11 +88,8 @@ void for_each_element(const Model& m, const DofMap& d, F&& f) {
       for (int c = 0; c < 3; ++c) dofs[static_cast<std::size_t>(3 * a + c)] = d.dof(e.nodes[a], c);
     if constexpr (kWithMatrix) {
       const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
-      const double nu = mat.poisson_ratio;
-      const double lambda = mat.youngs_modulus_pa * nu / ((1 + nu) * (1 - 2 * nu));
-      const double mu = mat.shear_modulus_pa();
       SolidMatrix<n> k;
-      solid_stiffness<E>(solid_coordinates<E>(m, e), lambda, mu, k);
+      solid_stiffness<E>(solid_coordinates<E>(m, e), mat.lame_lambda_pa(), mat.shear_modulus_pa(), k);
       f(dofs, &k);
     } else {
       f(dofs, static_cast<const SolidMatrix<n>*>(nullptr));

@@ -9,10 +9,8 @@
 namespace pkm::fem {
 
 Eigen::Matrix<double, 6, 6> IsotropicMaterial::elasticity_matrix() const {
-  const double e = youngs_modulus_pa;
-  const double nu = poisson_ratio;
-  const double lambda = e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
-  const double mu = e / (2.0 * (1.0 + nu));
+  const double lambda = lame_lambda_pa();
+  const double mu = shear_modulus_pa();
   Eigen::Matrix<double, 6, 6> d = Eigen::Matrix<double, 6, 6>::Zero();
   d.topLeftCorner<3, 3>().setConstant(lambda);
   d.topLeftCorner<3, 3>().diagonal().array() += 2.0 * mu;

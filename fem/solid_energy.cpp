@@ -12,12 +12,6 @@ namespace pkm::fem {
 
 namespace {
 
-// Lame's lambda = E nu / ((1 + nu) (1 - 2 nu)) (mu is IsotropicMaterial::shear_modulus_pa).
-double lame_lambda(const IsotropicMaterial& mat) {
-  const double nu = mat.poisson_ratio;
-  return mat.youngs_modulus_pa * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
-}
-
 // One element's contribution: at each quadrature point the displacement gradients of the n
 // fields, their divergences and symmetric parts, weighted by w det J and the material's
 // (d lambda, d mu) for E and for nu.
@@ -27,7 +21,7 @@ void add_element(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u, c
   constexpr int n = E::num_nodes;
   const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
   const double young = mat.youngs_modulus_pa, nu = mat.poisson_ratio;
-  const double lambda = lame_lambda(mat);
+  const double lambda = mat.lame_lambda_pa();
   const double mu = mat.shear_modulus_pa();
   const double dlambda_dnu =
       young * (1.0 + 2.0 * nu * nu) / ((1.0 + nu) * (1.0 + nu) * (1.0 - 2.0 * nu) * (1.0 - 2.0 * nu));
@@ -92,7 +86,7 @@ void add_shape_element(const Model& m, const DofMap& dofs, const Eigen::MatrixXd
                        const SolidElement& e, Eigen::MatrixXd& out) {
   constexpr int n = E::num_nodes;
   const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
-  const double lambda = lame_lambda(mat);
+  const double lambda = mat.lame_lambda_pa();
   const double mu = mat.shear_modulus_pa();
   SolidCoords<n> x, v;
   for (int a = 0; a < n; ++a) {
@@ -161,7 +155,7 @@ Eigen::MatrixXd solid_nodal_forces(const Model& m, const DofMap& dofs, const Eig
     constexpr int n = E::num_nodes;
     const IsotropicMaterial& mat = m.solid_materials()[static_cast<std::size_t>(e.material)];
     SolidMatrix<n> k;
-    solid_stiffness<E>(solid_coordinates<E>(m, e), lame_lambda(mat), mat.shear_modulus_pa(), k);
+    solid_stiffness<E>(solid_coordinates<E>(m, e), mat.lame_lambda_pa(), mat.shear_modulus_pa(), k);
     std::array<std::int64_t, 3 * n> d{};
     for (int a = 0; a < n; ++a)
       for (int c = 0; c < 3; ++c) d[static_cast<std::size_t>(3 * a + c)] = dofs.dof(e.nodes[a], c);

@@ -88,27 +88,38 @@ class MorphedLinks {
   MorphedLinks& operator=(const MorphedLinks&) = delete;
 };
 
-TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRebuiltLeg) {
-  // The bar of the FE beam leg: 1e-6 of the derivative plus the difference's rounding
-  // u cond(K) ||K|| / h. Every input: E, nu, Ksp, Krp, the drive, D and d and the architecture
-  // (the leg rebuilt on the bodies' meshes morphed to the perturbed section or link length:
-  // MorphedLinks); A and Iz (not used: exactly zero both ways).
-  pipeline::use_superelement_folder("");
+// The link bodies of the reduced leg of case `c` at `state`, which MorphedLinks morphs.
+std::vector<mesh::LinkBody> case_link_bodies(const casefile::CaseFile& c, const geometry::LegState& state) {
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+  std::vector<mesh::LinkBody> bodies;
+  for (const auto& limb : state.limbs) {
+    bodies.push_back(mesh::link_body(limb.link_length_m, pipeline::leg_properties(c, fe),
+                                     pipeline::solid_options(fe, fem::Vec3::Zero())));
+  }
+  return bodies;
+}
+
+// The bar of the FE legs against central differences: 1e-6 of the derivative plus the
+// difference's rounding u cond(K) ||K|| / h.
+testing::FdTolerance fe_leg_tolerance() {
   testing::FdTolerance tol;
   tol.eps = 1.1e-16;
   tol.scale_with_condition = true;
+  return tol;
+}
+
+TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRebuiltLeg) {
+  // The bar of the FE beam leg (fe_leg_tolerance). Every input: E, nu, Ksp, Krp, the drive, D and d and the
+  // architecture (the leg rebuilt on the bodies' meshes morphed to the perturbed section or link length: MorphedLinks);
+  // A and Iz (not used: exactly zero both ways).
+  pipeline::use_superelement_folder("");
+  const testing::FdTolerance tol = fe_leg_tolerance();
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf);
     std::vector<geometry::LegState> states{casefile::resolve_state(c)};
     for (const auto& s : analytic::testing::random_states(conf, 20, 23)) states.push_back(s);
-    std::vector<mesh::LinkBody> bases;
-    casefile::FeSpec fe = c.fe;
-    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
-    for (const auto& limb : states.front().limbs) {
-      bases.push_back(mesh::link_body(limb.link_length_m, pipeline::leg_properties(c, fe),
-                                      pipeline::solid_options(fe, fem::Vec3::Zero())));
-    }
-    const MorphedLinks morphed(bases);
+    const MorphedLinks morphed(case_link_bodies(c, states.front()));
     const InputValues v = pipeline::case_inputs(c);
     testing::Worst worst;
     for (std::size_t i = 0; i < states.size(); ++i) {
@@ -131,19 +142,11 @@ TEST(FeSolidReducedSensitivity, WithDistributingFacesTheAdjointEqualsCentralDiff
   // (sensitivity/detail/condensed_body.hpp). Every input against the leg rebuilt (morphed
   // bodies) at both homes, with the bar above.
   pipeline::use_superelement_folder("");
-  testing::FdTolerance tol;
-  tol.eps = 1.1e-16;
-  tol.scale_with_condition = true;
+  const testing::FdTolerance tol = fe_leg_tolerance();
   for (auto conf : {geometry::Configuration::I, geometry::Configuration::III}) {
     const auto c = coarse_home(conf, "distributing");
     const auto state = casefile::resolve_state(c);
-    casefile::FeSpec fe = c.fe;
-    fe.discretisation = casefile::FeDiscretisation::solid_reduced;
-    std::vector<mesh::LinkBody> bases;
-    for (const auto& limb : state.limbs) {
-      bases.push_back(mesh::link_body(limb.link_length_m, pipeline::leg_properties(c, fe),
-                                      pipeline::solid_options(fe, fem::Vec3::Zero())));
-    }
+    const auto bases = case_link_bodies(c, state);
     ASSERT_EQ(bases.front().coupling, mesh::FaceCoupling::distributing);
     const MorphedLinks morphed(bases);
     const InputValues v = pipeline::case_inputs(c);
