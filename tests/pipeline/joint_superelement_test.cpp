@@ -38,6 +38,7 @@
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "tests/support/temp_folder.hpp"
+#include "tests/support/turned_leg.hpp"
 
 namespace pkm::mesh {
 namespace {
@@ -376,31 +377,49 @@ TEST_F(JointSuperelement, TheReducedLegWithJointMatricesIsTheSolidLegWithTheJoin
   EXPECT_TRUE(full.model.superelements().empty());
   add_joint_solids(full, st, of(JointType::revolute).mesh, of(JointType::spherical).mesh);
   const Matrix6 k_full = stiffness_of(full.model, full.reference_node);
-  // Entries of K above 1e-4 of the largest (homogenised by a = 0.28 m) to the 1e-8; the
-  // smaller significant couplings (1e-6 to 1e-4 of it) to the monolithic solve's rounding,
+  // The rounding floor: the same monolithic model of the leg turned rigidly as a whole
+  // (tests/support/turned_leg.hpp), its K turned back.
+  const Eigen::Matrix3d q = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  const geometry::LegState st_turned = pkm::testing::turned_leg_state(st, q);
+  LegSolidOptions o_turned = o;
+  o_turned.reference_point_m = q * o.reference_point_m;
+  LegFeModel full_turned = build_leg_solid_model(st_turned, props, o_turned);
+  add_joint_solids(full_turned, st_turned, of(JointType::revolute).mesh, of(JointType::spherical).mesh);
+  const Matrix6 floor_k =
+      homogenised(pkm::testing::turned_back(stiffness_of(full_turned.model, full_turned.reference_node), q));
+  // Entries of K above 1e-4 of the largest (homogenised by a = 0.28 m) to 1e-8; the smaller
+  // significant couplings (1e-6 to 1e-4 of it) to the monolithic solve's rounding,
   // u cond(K) max|K| (u the unit roundoff), which their relative difference reaches first.
   const Matrix6 a = homogenised(k_reduced), b = homogenised(k_full);
   const double big = b.cwiseAbs().maxCoeff();
   const Eigen::SelfAdjointEigenSolver<Matrix6> es(0.5 * (b + b.transpose()));
   const double rounding = 1.1e-16 * es.eigenvalues()[5] / es.eigenvalues()[0] * big;
-  double worst_large = 0.0, worst_small = 0.0;
+  double worst_large = 0.0, worst_small = 0.0, floor_large = 0.0, floor_small = 0.0;
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       const double v = std::abs(b(i, j)), d = std::abs(a(i, j) - b(i, j));
+      const double f = std::abs(floor_k(i, j) - b(i, j));
       if (v >= 1e-4 * big) {
         worst_large = std::max(worst_large, d / v);
+        floor_large = std::max(floor_large, f / v);
         EXPECT_LT(d, 1e-8 * v) << "K" << i + 1 << j + 1;
       } else if (v >= 1e-6 * big) {
         worst_small = std::max(worst_small, d / v);
+        floor_small = std::max(floor_small, f / v);
         EXPECT_LT(d, rounding) << "K" << i + 1 << j + 1;
       }
     }
   }
+  // The small couplings' difference is of the size the one model differs from itself turned
+  // (within 4 floors, as for the links alone in ReducedLegFloor): 1e-8 on them lies below what
+  // the monolithic model resolves.
+  EXPECT_LE(worst_small, 4.0 * floor_small);
   std::printf(
       "configuration I home: reduced solid leg with joint matrices vs solid links and joint solids in one "
       "model: entries above 1e-4 of the largest %.2e, the couplings from 1e-6 to 1e-4 of it %.2e "
-      "(the rounding bound u cond(K) max|K| is %.1e of the smallest of them)\n",
-      worst_large, worst_small, rounding / (1e-6 * big));
+      "(the rounding bound u cond(K) max|K| is %.1e of the smallest of them); the one model against itself "
+      "turned: %.2e and %.2e\n",
+      worst_large, worst_small, rounding / (1e-6 * big), floor_large, floor_small);
   std::filesystem::remove_all(tmp);
 }
 

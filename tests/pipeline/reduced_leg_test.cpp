@@ -3,11 +3,15 @@
 // (mesh/leg_solid_model.hpp): static condensation is exact, so the two 6x6 stiffnesses agree
 // to the rounding of the monolithic solve (see the bounds below), at the two homes and at
 // random feasible poses of both configurations, for rigid and distributing face couplings;
-// and the link body condensed on its own is the monolithic cantilever of the same body.
-// Slow: 20 monolithic solid solves.
+// and the link body condensed on its own is the monolithic cantilever of the same body; and the
+// rounding floor of that comparison, the monolithic leg against itself turned rigidly.
+// Slow: 38 monolithic solid solves.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -28,6 +32,7 @@
 #include "pipeline/superelement_store.hpp"
 #include "postproc/comparison_report.hpp"
 #include "tests/support/temp_folder.hpp"
+#include "tests/support/turned_leg.hpp"
 
 namespace pkm {
 namespace {
@@ -93,6 +98,16 @@ double condition_number(const Matrix6& k) {
   return es.eigenvalues()[5] / es.eigenvalues()[0];
 }
 
+// The case's solid options at tet10 4 mm with `faces`, the reference point off every symmetry.
+mesh::LegSolidOptions coarse_solid_options(const casefile::CaseFile& c, mesh::FaceCoupling faces) {
+  mesh::LegSolidOptions o = c.fe.solid;
+  o.element = fem::SolidType::Tet10;
+  o.element_size_m = 4e-3;
+  o.coupling = faces;
+  o.reference_point_m = Eigen::Vector3d(0.01, -0.02, 0.03);
+  return o;
+}
+
 class ReducedLeg : public ::testing::TestWithParam<mesh::FaceCoupling> {};
 
 // Static condensation is exact (the link body alone agrees with its monolithic cantilever to
@@ -112,11 +127,7 @@ TEST_P(ReducedLeg, EqualsTheMonolithicSolidLegAtHomesAndRandomPoses) {
   for (const char* name : {"config1_home.toml", "config3_home.toml"}) {
     const auto c = shipped(name);
     const auto props = pipeline::fe_properties(c);
-    mesh::LegSolidOptions o = c.fe.solid;
-    o.element = fem::SolidType::Tet10;
-    o.element_size_m = 4e-3;
-    o.coupling = GetParam();
-    o.reference_point_m = Eigen::Vector3d(0.01, -0.02, 0.03);  // off every symmetry
+    const mesh::LegSolidOptions o = coarse_solid_options(c, GetParam());
     const auto states = poses(c, GetParam() == mesh::FaceCoupling::rigid ? 6 : 2);
     for (std::size_t p = 0; p < states.size(); ++p) {
       Matrix6 mono;
@@ -161,6 +172,55 @@ INSTANTIATE_TEST_SUITE_P(Couplings, ReducedLeg,
                          [](const ::testing::TestParamInfo<mesh::FaceCoupling>& p) {
                            return std::string(mesh::to_string(p.param));
                          });
+
+// The rounding floor of the comparison. The monolithic solid leg and the same leg turned
+// rigidly (tests/support/turned_leg.hpp: every node, axis and frame; K turned back) are one
+// physical problem: in exact arithmetic the two K are equal. In double precision their element
+// matrices, placements and solves round differently, and their difference (the larger over two
+// turns) is what a comparison of two formations of the same leg can resolve. The reduced leg's
+// difference from the monolithic one is of that size: it carries the monolithic leg's rounding
+// and its own, two independent roundings of like size, so it stays within 4 floors (measured
+// at most 2.6 floors with one turn); an error of the condensation or the placement would stand
+// above it. Tet10 4 mm, rigid faces, the homes and two random poses of each configuration.
+TEST(ReducedLegFloor, TheReducedLegDiffersFromTheMonolithicLegAsTheMonolithicLegDiffersFromItselfTurned) {
+  mesh::SuperelementCache cache;
+  const std::array<Eigen::Matrix3d, 2> turns{
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix(),
+      Eigen::AngleAxisd(-1.9, Eigen::Vector3d(-2.0, 0.5, 1.0).normalized()).toRotationMatrix()};
+  double worst_ratio = 0.0, home_floor = 0.0;
+  for (const char* name : {"config1_home.toml", "config3_home.toml"}) {
+    const auto c = shipped(name);
+    const auto props = pipeline::fe_properties(c);
+    const mesh::LegSolidOptions o = coarse_solid_options(c, mesh::FaceCoupling::rigid);
+    const auto states = poses(c, 2);
+    for (std::size_t p = 0; p < states.size(); ++p) {
+      const Matrix6 mono = stiffness(mesh::build_leg_solid_model(states[p], props, o));
+      double floor_k = 0.0, floor_c = 0.0;
+      for (const Eigen::Matrix3d& q : turns) {
+        mesh::LegSolidOptions ot = o;
+        ot.reference_point_m = q * o.reference_point_m;
+        const Matrix6 back = pkm::testing::turned_back(
+            stiffness(mesh::build_leg_solid_model(pkm::testing::turned_leg_state(states[p], q), props, ot)), q);
+        floor_k = std::max(floor_k, max_significant_difference(back, mono));
+        floor_c = std::max(floor_c, max_scaled_compliance_difference(back, mono));
+      }
+      const Matrix6 reduced = stiffness(mesh::build_leg_reduced_model(states[p], props, o, cache));
+      const double dk = max_significant_difference(reduced, mono);
+      const double dc = max_scaled_compliance_difference(reduced, mono);
+      std::cout << name << " pose " << p << ": cond(K) " << condition_number(mono)
+                << "; the monolithic leg against itself turned: K " << floor_k << ", scaled C " << floor_c
+                << "; the reduced leg against the monolithic: K " << dk << ", scaled C " << dc << "\n";
+      EXPECT_GT(floor_k, 0.0) << name << " pose " << p;  // the turned leg does round differently
+      EXPECT_LE(dk, 4.0 * floor_k) << name << " pose " << p;
+      EXPECT_LE(dc, 4.0 * floor_c) << name << " pose " << p;
+      worst_ratio = std::max({worst_ratio, dk / floor_k, dc / floor_c});
+      if (p == 0) home_floor = std::max(home_floor, floor_k);
+    }
+  }
+  // A bar of 1e-9 on the leg would lie below the floor itself, already at the homes.
+  std::cout << "largest (reduced vs monolithic) / (monolithic vs itself turned): " << worst_ratio
+            << "; the floor of the significant K entries at the homes: " << home_floor << "\n";
+}
 
 TEST(ReducedLegRecovery, RecoveredSolidEqualsTheMonolithicSolidLegNodeByNode) {
   // Configuration-I home, tet10 4 mm, rigid faces: the six unit wrenches on both legs; the
