@@ -210,9 +210,9 @@ std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel
           fmt::join(keys, ", "));
     }
   }
-  const auto joints = study_fe_spec(c, m).joint_springs;
-  const bool joint_solids = casefile::is_fe(m) && (joints == mesh::JointRepresentation::bonded_solids ||
-                                                   joints == mesh::JointRepresentation::contact_tangent_solids);
+  // A leg whose joints are joint matrices (bonded or contact-tangent joint solids, whether the
+  // model names them or the case's [fe] joint_springs does): Ksp and Krp do not enter it.
+  const bool joint_solids = casefile::is_fe(m) && mesh::uses_joint_matrices(study_fe_spec(c, m).joint_springs);
   const auto is_joint_spring = [](sensitivity::Input i) {
     return i == sensitivity::Input::s_joint_stiffness || i == sensitivity::Input::r_joint_stiffness;
   };
@@ -462,8 +462,8 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
       // The beam leg's samples are meshed and solved anew; the reduced solid leg's reuse its
       // superelements, when the spread leaves its link bodies unchanged. A leg that no uncertain
       // input enters would draw the same leg every time: why_no_monte_carlo names the joint
-      // solids' case, moved_by_spread catches any other (the printed A alone, which no FE leg
-      // uses).
+      // solids' case, moved_by_spread catches any other (the printed A or Iz alone, which no
+      // FE leg uses).
       if (centre_ && draws_monte_carlo(case_, model) && moved_by_spread(at_centre, *case_.uncertainty))
         sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre);
       // The joint solids' own inputs at the case's values (the spread holds them fixed).

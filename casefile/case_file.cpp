@@ -233,8 +233,8 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
         origin, c.study->monte_carlo_samples, c.study->sensitivity,
         c.uncertainty ? fmt::format("{}", c.uncertainty->inputs.size()) : std::string("no [sensitivity] section")));
   }
-  // The models that sample: those that record their sensitivity (batch::draws_monte_carlo
-  // checks the spread for the reduced solid legs).
+  // The models that sample: those that record their sensitivity (batch::why_no_monte_carlo
+  // checks the spread against each model: the reduced solid legs' links, the joint solids).
   const auto samples = [](StudyModel m) { return records_sensitivity(m); };
   if (c.study && c.study->monte_carlo_samples > 0 &&
       std::none_of(c.study->models.begin(), c.study->models.end(), samples)) {

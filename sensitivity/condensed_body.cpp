@@ -1,4 +1,4 @@
-#include "sensitivity/detail/condensed_body.hpp"
+#include "sensitivity/condensed_body.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "fem/solid_energy.hpp"
 
-namespace pkm::sensitivity::detail {
+namespace pkm::sensitivity {
 
 fem::Model condensed_body_model(const fem::Superelement& body) {
   if (body.model_solids.empty()) {
@@ -88,4 +88,4 @@ Eigen::MatrixXd distributing_faces_shape_derivative(const fem::Model& m, const f
   return -(t + t.transpose());
 }
 
-}  // namespace pkm::sensitivity::detail
+}  // namespace pkm::sensitivity

@@ -13,7 +13,7 @@
 #include "core/error.hpp"
 #include "fem/solid_energy.hpp"
 #include "fem/superelement.hpp"
-#include "sensitivity/detail/condensed_body.hpp"
+#include "sensitivity/condensed_body.hpp"
 #include "sensitivity/detail/per_body_cache.hpp"
 #include "sensitivity/detail/spring_terms.hpp"
 
@@ -41,16 +41,16 @@ struct BodyFields {
 };
 
 BodyFields body_fields(const fem::Superelement& body) {
-  BodyFields out{detail::condensed_body_model(body), {}};
+  BodyFields out{condensed_body_model(body), {}};
   out.phi = fem::recover_interior(body, Eigen::MatrixXd::Identity(body.num_boundary_dofs(), body.num_boundary_dofs()));
   return out;
 }
 
 // The link body's two end faces: the tube nodes at x = 0 and at x = L, each coupled to the
 // boundary node there (found by position, with the mesher's own rule).
-std::vector<detail::RigidFace> link_faces(const fem::Superelement& body, const fem::Model& m) {
+std::vector<RigidFace> link_faces(const fem::Superelement& body, const fem::Model& m) {
   const double length = (body.boundary_positions[1] - body.boundary_positions[0]).norm();
-  std::vector<detail::RigidFace> faces(2);
+  std::vector<RigidFace> faces(2);
   for (std::size_t face = 0; face < 2; ++face) {
     const double xf = body.boundary_positions[face].x();
     faces[face].reference = body.boundary_model_nodes[face];
@@ -100,10 +100,10 @@ LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, c
     v_inner[n] = 0.5 * (1.0 - xi) * er;
   }
   const fem::DofMap dofs(b.model);
-  const std::vector<detail::RigidFace> faces_of_body = link_faces(body, b.model);
+  const std::vector<RigidFace> faces_of_body = link_faces(body, b.model);
   // Rigid faces: the coupling forces' term; distributing faces: the RBE3 map's (its lever arms
   // about the face's centroid and its polar tensor change with the section).
-  std::vector<detail::DistributingFace> distributing;
+  std::vector<DistributingFace> distributing;
   Eigen::MatrixXd forces;
   if (faces == mesh::FaceCoupling::rigid) {
     forces = fem::solid_nodal_forces(b.model, dofs, b.phi);
@@ -114,10 +114,9 @@ LinkBodyShapeDerivatives body_shape_derivatives(const fem::Superelement& body, c
   }
   const auto shape_derivative = [&](std::span<const fem::Vec3> v) {
     if (faces == mesh::FaceCoupling::rigid)
-      return detail::condensed_shape_derivative(b.model, dofs, b.phi, forces, faces_of_body, v);
-    return Eigen::MatrixXd(
-        detail::condensed_shape_derivative(b.model, dofs, b.phi, forces, {}, v) +
-        detail::distributing_faces_shape_derivative(b.model, dofs, b.phi, body.stiffness, distributing, v));
+      return condensed_shape_derivative(b.model, dofs, b.phi, forces, faces_of_body, v);
+    return Eigen::MatrixXd(condensed_shape_derivative(b.model, dofs, b.phi, forces, {}, v) +
+                           distributing_faces_shape_derivative(b.model, dofs, b.phi, body.stiffness, distributing, v));
   };
   LinkBodyShapeDerivatives out;
   // The lengthening moves each face with its reference (v_n = v_ref on the face): no coupling

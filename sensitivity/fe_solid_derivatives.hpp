@@ -30,7 +30,7 @@
 // with K' the solids' shape derivative (fem::solid_shape_derivative, exact), f_n = (K_s Phi)_n
 // the face node's coupling force and theta_j the rotation of column j at the face's reference
 // node. With distributing faces the RBE3 map's lever arms and polar tensor move instead
-// (sensitivity/detail/condensed_body.hpp). The lengthening moves each face with its reference:
+// (sensitivity/condensed_body.hpp). The lengthening moves each face with its reference:
 // no coupling term, for either coupling.
 #include <array>
 #include <vector>

@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "fem/error.hpp"
 #include "fem/solid_energy.hpp"
-#include "sensitivity/detail/condensed_body.hpp"
+#include "sensitivity/condensed_body.hpp"
 #include "sensitivity/detail/per_body_cache.hpp"
 #include "sensitivity/detail/spring_terms.hpp"
 
@@ -401,7 +401,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
       }
     }
   }
-  const fem::Model m = detail::condensed_body_model(joint);
+  const fem::Model m = condensed_body_model(joint);
   const fem::DofMap dofs(m);
   const Eigen::MatrixXd phi = static_modes(joint, b.type);
   std::vector<core::Matrix6> out;
@@ -414,7 +414,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
   // The loaded face: the solids' nodes on its plane (the stud's end z = stud_length, the arm's
   // end z = arm_length), rigidly coupled to the link node.
   const double face_z = b.type == JointType::spherical ? b.spherical.stud_length_m : b.revolute.arm_length_m;
-  detail::RigidFace face{joint.boundary_model_nodes[mesh::kJointLinkNode], {}};
+  RigidFace face{joint.boundary_model_nodes[mesh::kJointLinkNode], {}};
   for (std::size_t n = 0; n < m.nodes().size(); ++n) {
     const fem::Node& node = m.nodes()[n];
     if (node.num_dofs == 3 && std::abs(node.position.z() - face_z) < 1e-9 * face_z)
@@ -433,7 +433,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
       continue;
     }
     const auto v = joint_design_velocity(b, dimension_key(b.type, d), positions, parts_of_node);
-    out.push_back(symmetric_part(detail::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
+    out.push_back(symmetric_part(condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v)));
   }
   return out;
 }

@@ -11,7 +11,7 @@
 //   - a part's E or nu: that part's solids (fem::solid_material_derivatives);
 //   - a dimension: the shape derivative along a design velocity V that carries the joint's mesh
 //     onto the joint of the changed dimension with the same topology
-//     (detail::condensed_shape_derivative, with the loaded face's rigid coupling to the link
+//     (condensed_shape_derivative, with the loaded face's rigid coupling to the link
 //     node; the mount is held in Phi, so its face adds no term).
 // The design velocities (joint frame; rho the distance from the axis named, each map continuous,
 // every face of the model kept on its moved face):

@@ -411,7 +411,7 @@ TEST_F(JointSuperelement, TheReducedLegWithJointMatricesIsTheSolidLegWithTheJoin
     }
   }
   // The small couplings' difference is of the size the one model differs from itself turned
-  // (within 4 floors, as for the links alone in ReducedLegFloor): 1e-8 on them lies below what
+  // (within 4 floors, the bar of ReducedLegFloor; one turn here): 1e-8 on them lies below what
   // the monolithic model resolves.
   EXPECT_LE(worst_small, 4.0 * floor_small);
   std::printf(

@@ -21,6 +21,7 @@
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
+#include "sensitivity/condensed_body.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
 #include "sensitivity_fd.hpp"
 
@@ -139,7 +140,7 @@ TEST(FeSolidReducedSensitivity, AdjointDerivativesEqualCentralDifferencesOfTheRe
 
 TEST(FeSolidReducedSensitivity, WithDistributingFacesTheAdjointEqualsCentralDifferencesAtTheHomes) {
   // The links' end faces tied by the distributing coupling: D and d carry the RBE3 map's term
-  // (sensitivity/detail/condensed_body.hpp). Every input against the leg rebuilt (morphed
+  // (sensitivity/condensed_body.hpp). Every input against the leg rebuilt (morphed
   // bodies) at both homes, with the bar above.
   pipeline::use_superelement_folder("");
   const testing::FdTolerance tol = fe_leg_tolerance();
@@ -250,6 +251,78 @@ TEST(FeSolidReducedSensitivity, TheLinkBodysShapeDerivativeIsTheMorphedBodysCent
       "[ figures  ] link body, distributing faces (3 mm): largest |adjoint - central| of dS/dD, dS/dd, dS/dL over "
       "sqrt(S_ii S_jj)/p = {:.2e}\n",
       worst1);
+}
+
+TEST(FeSolidReducedSensitivity, TheDistributingFacesTermIsTheCentralDifferenceOfABodyWithItsReferencesOffTheFaces) {
+  // In the link bodies the references sit at their faces' centroids and the D, d and L
+  // velocities leave them still, so the RBE3 map's translational rows, d theta x (x_ref - xbar)
+  // + theta x (v_ref - vbar) (sensitivity/condensed_body.hpp), hardly enter. Here a
+  // 40 mm body (tet10 4 mm, distributing faces) has both references moved off their faces (by
+  // 2 to 3 mm across and along the axis), and a smooth velocity field moves every node, the
+  // references too. dS against the five-point central difference of the body on its nodes moved
+  // by +-h v, +-2h v and condensed again. h = 0.01 moves the nodes by about 0.2 % of an element;
+  // the difference converges as h^4 (1.4e-5 of sqrt(S_ii S_jj) at h = 0.1, 9.0e-7 at 0.05,
+  // 2.3e-8 at 0.02, 1.5e-9 at 0.01); bar 1e-6 per entry. Without the translational rows the
+  // difference is 5.4e-2.
+  mesh::LinkBody b;
+  b.length_m = 0.04;
+  b.element_size_m = 4e-3;
+  b.coupling = mesh::FaceCoupling::distributing;
+  const mesh::LinkBodyModel base = mesh::build_link_body_model(b);
+  mesh::LinkBodyModel m = base;
+  m.model.set_node_position(m.root, fem::Vec3(-0.002, 0.003, -0.001));
+  m.model.set_node_position(m.tip, fem::Vec3(0.042, -0.002, 0.0025));
+  const auto velocity = [](const fem::Vec3& x) {
+    return fem::Vec3(0.2 * x.y() + 5.0 * x.x() * x.z(), 0.1 * x.x() - 30.0 * x.y() * x.z(),
+                     0.15 * x.z() + 4.0 * x.x() * x.y());
+  };
+  const std::array<fem::NodeId, 2> boundary{m.root, m.tip};
+  const auto condensed_at = [&](double step) {
+    mesh::LinkBodyModel moved = m;
+    for (std::size_t n = 0; n < m.model.nodes().size(); ++n) {
+      const fem::Vec3& x = m.model.nodes()[n].position;
+      moved.model.set_node_position(static_cast<fem::NodeId>(n), x + step * velocity(x));
+    }
+    return fem::condense_to_superelement(moved.model, boundary, "offset body");
+  };
+  const fem::Superelement s = condensed_at(0.0);
+  const fem::Model body = condensed_body_model(s);
+  const fem::DofMap dofs(body);
+  const Eigen::MatrixXd phi =
+      fem::recover_interior(s, Eigen::MatrixXd::Identity(s.num_boundary_dofs(), s.num_boundary_dofs()));
+  std::vector<fem::Vec3> v;
+  for (const fem::Node& n : body.nodes()) v.push_back(velocity(n.position));
+  std::vector<DistributingFace> faces(2);
+  for (std::size_t face = 0; face < 2; ++face) {
+    faces[face].reference = s.boundary_model_nodes[face];
+    faces[face].boundary_row = static_cast<Eigen::Index>(6 * face);
+    const double xf = face == 0 ? 0.0 : b.length_m;
+    for (std::size_t n = 0; n < body.nodes().size(); ++n) {
+      if (body.nodes()[n].num_dofs == 3 && std::abs(body.nodes()[n].position.x() - xf) < 1e-9 * b.length_m)
+        faces[face].nodes.push_back(static_cast<fem::NodeId>(n));
+    }
+    ASSERT_GT(faces[face].nodes.size(), 10U);
+  }
+  const Eigen::MatrixXd exact = condensed_shape_derivative(body, dofs, phi, Eigen::MatrixXd(), {}, v) +
+                                distributing_faces_shape_derivative(body, dofs, phi, s.stiffness, faces, v);
+  const double h = 0.01;
+  const Eigen::MatrixXd fd = (-condensed_at(2 * h).stiffness + 8.0 * condensed_at(h).stiffness -
+                              8.0 * condensed_at(-h).stiffness + condensed_at(-2 * h).stiffness) /
+                             (12.0 * h);
+  double worst = 0.0, largest = 0.0;
+  for (Eigen::Index i = 0; i < 12; ++i) {
+    for (Eigen::Index j = 0; j < 12; ++j) {
+      const double scale = std::sqrt(s.stiffness(i, i) * s.stiffness(j, j));
+      const double e = std::abs(exact(i, j) - fd(i, j)) / scale;
+      worst = std::max(worst, e);
+      largest = std::max(largest, std::abs(fd(i, j)) / scale);
+      EXPECT_LE(e, 1e-6) << "dS(" << i << ", " << j << "): " << exact(i, j) << " vs " << fd(i, j);
+    }
+  }
+  std::cout << fmt::format(
+      "[ figures  ] a body with its references off the faces, distributing faces, a smooth velocity: largest "
+      "|adjoint - central| / sqrt(S_ii S_jj) = {:.2e} (largest |dS| / sqrt(S_ii S_jj) = {:.2e})\n",
+      worst, largest);
 }
 
 TEST(FeSolidReducedSensitivity, AdjointEqualsDirectDifferentiation) {

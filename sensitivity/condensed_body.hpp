@@ -30,7 +30,7 @@
 #include "fem/model.hpp"
 #include "fem/superelement.hpp"
 
-namespace pkm::sensitivity::detail {
+namespace pkm::sensitivity {
 
 /// The superelement's body as a model: its nodes (body frame), materials and solids, no
 /// couplings or supports; node and DOF numbering as the superelement's recovery. Throws
@@ -66,4 +66,4 @@ struct DistributingFace {
                                                                   std::span<const DistributingFace> faces,
                                                                   std::span<const fem::Vec3> v);
 
-}  // namespace pkm::sensitivity::detail
+}  // namespace pkm::sensitivity
