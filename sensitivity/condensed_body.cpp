@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <vector>
 
 #include "core/error.hpp"
 #include "fem/solid_energy.hpp"
@@ -61,11 +62,17 @@ Eigen::MatrixXd distributing_faces_shape_derivative(const fem::Model& m, const f
     }
     xbar /= count;
     vbar /= count;
+    // The lever arms r_n about the centroid and their rates dr_n, once per face.
+    std::vector<fem::Vec3> r, dr;
+    r.reserve(face.nodes.size());
+    dr.reserve(face.nodes.size());
     fem::Mat3 j = fem::Mat3::Zero(), dj = fem::Mat3::Zero();
     for (const fem::NodeId n : face.nodes) {
-      const fem::Vec3 r = m.node(n).position - xbar, dr = v[static_cast<std::size_t>(n)] - vbar;
-      j += r.squaredNorm() * fem::Mat3::Identity() - r * r.transpose();
-      dj += 2.0 * r.dot(dr) * fem::Mat3::Identity() - dr * r.transpose() - r * dr.transpose();
+      r.push_back(m.node(n).position - xbar);
+      dr.push_back(v[static_cast<std::size_t>(n)] - vbar);
+      j += r.back().squaredNorm() * fem::Mat3::Identity() - r.back() * r.back().transpose();
+      dj += 2.0 * r.back().dot(dr.back()) * fem::Mat3::Identity() - dr.back() * r.back().transpose() -
+            r.back() * dr.back().transpose();
     }
     const Eigen::FullPivLU<fem::Mat3> lu(j);
     const fem::Vec3 arm = m.node(face.reference).position - xbar;
@@ -73,11 +80,10 @@ Eigen::MatrixXd distributing_faces_shape_derivative(const fem::Model& m, const f
     Eigen::MatrixXd da(6, cols);  // (dA/ds) u_face of each column
     for (Eigen::Index c = 0; c < cols; ++c) {
       fem::Vec3 moment = fem::Vec3::Zero(), dmoment = fem::Vec3::Zero();
-      for (const fem::NodeId n : face.nodes) {
-        const fem::Vec3 r = m.node(n).position - xbar, dr = v[static_cast<std::size_t>(n)] - vbar;
-        const fem::Vec3 u = phi.col(c).segment<3>(dofs.dof(n, 0));
-        moment += r.cross(u);
-        dmoment += dr.cross(u);
+      for (std::size_t k = 0; k < face.nodes.size(); ++k) {
+        const fem::Vec3 u = phi.col(c).segment<3>(dofs.dof(face.nodes[k], 0));
+        moment += r[k].cross(u);
+        dmoment += dr[k].cross(u);
       }
       const fem::Vec3 theta = lu.solve(moment);
       const fem::Vec3 dtheta = lu.solve(dmoment - dj * theta);
