@@ -132,9 +132,15 @@ void add_shape_element(const Model& m, const DofMap& dofs, const Eigen::MatrixXd
 
 }  // namespace
 
-SolidMaterialDerivatives solid_material_derivatives(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u) {
+SolidMaterialDerivatives solid_material_derivatives(const Model& m, const DofMap& dofs, const Eigen::MatrixXd& u,
+                                                    std::uint32_t materials) {
   SolidMaterialDerivatives out{Eigen::MatrixXd::Zero(u.cols(), u.cols()), Eigen::MatrixXd::Zero(u.cols(), u.cols())};
-  for_each_solid(m, [&]<class E>(const SolidElement& e) { add_element<E>(m, dofs, u, e, out); });
+  const auto selected = [&](int material) {
+    return materials == kEverySolidMaterial || (material >= 0 && material < 32 && ((materials >> material) & 1U) != 0U);
+  };
+  for_each_solid(m, [&]<class E>(const SolidElement& e) {
+    if (selected(e.material)) add_element<E>(m, dofs, u, e, out);
+  });
   return out;
 }
 

@@ -21,6 +21,7 @@
 //                   + 2 mu (d eps_i : eps_j + eps_i : d eps_j)),
 // with d div u = tr(d grad u) and d eps = sym(d grad u): a derivative of the discrete energy
 // along the mesh's motion, not a finite difference.
+#include <cstdint>
 #include <span>
 
 #include <Eigen/Core>
@@ -34,10 +35,17 @@ struct SolidMaterialDerivatives {
   Eigen::MatrixXd poisson;  ///< d(U^T K_s U)/d nu
 };
 
-/// Over every solid element of `m`, U the fields on the DOFs of `dofs` (full DOFs x n).
-/// Throws InputError for a degenerate element (non-positive Jacobian).
+/// Every solid material of a model: the default of solid_material_derivatives' mask.
+inline constexpr std::uint32_t kEverySolidMaterial = ~0U;
+
+/// Over the solid elements of `m` whose material index i has bit i set in `materials` (every
+/// element by default; with a narrower mask, elements of materials 32 and above are left out):
+/// the derivative for a change of those materials' E (or nu), the others held. U the fields on
+/// the DOFs of `dofs` (full DOFs x n). Throws InputError for a degenerate element (non-positive
+/// Jacobian).
 [[nodiscard]] SolidMaterialDerivatives solid_material_derivatives(const Model& m, const DofMap& dofs,
-                                                                  const Eigen::MatrixXd& u);
+                                                                  const Eigen::MatrixXd& u,
+                                                                  std::uint32_t materials = kEverySolidMaterial);
 
 /// d(U^T K_s U)/ds over every solid element of `m` when node n moves by s velocity[n] (one
 /// entry per model node; nodes without solids are ignored). Throws InputError for a degenerate

@@ -10,8 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "fem/error.hpp"
+#include "fem/solid_energy.hpp"
 
 namespace pkm::joints {
 
@@ -39,14 +41,15 @@ std::vector<char> active_set(const fem::ContactSolution& s) {
 }  // namespace
 
 FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction, double preload_n,
-                                    fem::DofMask held_reference, const JointContactOptions& options, bool with_fields) {
+                                    fem::DofMask held_reference, const JointContactOptions& options,
+                                    FrozenSetOutputs outputs) {
   return frozen_set_tangent(joint, make_joint_contact_model(joint, preload_direction.normalized(), &held_reference),
-                            preload_direction, preload_n, options, with_fields);
+                            preload_direction, preload_n, options, outputs);
 }
 
 FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactModel model,
                                     const fem::Vec3& preload_direction, double preload_n,
-                                    const JointContactOptions& options, bool with_fields) {
+                                    const JointContactOptions& options, FrozenSetOutputs outputs) {
   if (!(preload_n > 0.0) || !std::isfinite(preload_n))
     throw std::invalid_argument(
         fmt::format("joint contact tangent: the preload must be > 0 and finite, got {} N", preload_n));
@@ -109,7 +112,7 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
       fem::ContactSolution s = problem.solve(fem::LoadCase{"increment", {{ref, load}}}, set0);
       kept = active_set(s) == set0;
       compliance.col(i) = (reference_displacement(s) - u0) / delta;
-      if (with_fields) increments.push_back(std::move(s));
+      if (outputs.fields || outputs.material_derivatives) increments.push_back(std::move(s));
     }
     if (kept) break;
     if (attempt == 4) {
@@ -122,11 +125,14 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
   }
   t.increment_fraction = fraction;
   // The fields per unit load: the increment over its size (delta N, or delta x kMomentArmM N m).
+  Eigen::MatrixXd unit_fields(static_cast<Eigen::Index>(dofs.size()), n);
   for (std::size_t i = 0; i < increments.size(); ++i) {
     const int dof = t.dofs[i];
     const double size = fraction * preload_n * (dof < 3 ? 1.0 : kMomentArmM);
     fem::ContactSolution unit = s0;
     unit.displacement = (increments[i].displacement - s0.displacement) / size;
+    unit_fields.col(static_cast<Eigen::Index>(i)) = unit.displacement;
+    if (!outputs.fields) continue;
     for (std::size_t k = 0; k < unit.nodes.size(); ++k)
       unit.nodes[k].pressure_pa = (increments[i].nodes[k].pressure_pa - s0.nodes[k].pressure_pa) / size;
     t.fields.push_back(contact_solution_fields(model, dofs, unit, 1.0, fem::Vec3::Unit(dof % 3), joint));
@@ -149,6 +155,19 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
   if (llt.info() != Eigen::Success)
     throw fem::FemError(fmt::format("{}: the frozen-set compliance is not positive definite", where));
   t.stiffness = llt.solve(Eigen::MatrixXd::Identity(n, n));
+  // d(C^-1) = C^-1 (U^T dK U) C^-1 per solid material (the header comment), before the springs
+  // are removed from C^-1 (they do not depend on the parts' materials here: held).
+  if (outputs.material_derivatives) {
+    const fem::Model& solids = model.joint.model;
+    for (std::size_t i = 0; i < solids.solid_materials().size(); ++i) {
+      const auto d = fem::solid_material_derivatives(solids, dofs, unit_fields, 1U << i);
+      auto through = [&](const Eigen::MatrixXd& a) {
+        const Eigen::MatrixXd x = t.stiffness * (0.5 * (a + a.transpose())) * t.stiffness;
+        return Eigen::MatrixXd(0.5 * (x + x.transpose()));
+      };
+      t.material_derivatives.push_back({through(d.youngs), through(d.poisson)});
+    }
+  }
   for (Eigen::Index i = 0; i < n; ++i)
     t.stiffness(i, i) -= t.dofs[static_cast<std::size_t>(i)] < 3 ? spring : rotational_spring;
   t.stiffness = 0.5 * (t.stiffness + t.stiffness.transpose()).eval();
@@ -164,10 +183,11 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
 
 namespace {
 
-void place(const FrozenSetTangent& part, core::Matrix6& k) {
-  for (std::size_t a = 0; a < part.dofs.size(); ++a)
-    for (std::size_t b = 0; b < part.dofs.size(); ++b)
-      k(part.dofs[a], part.dofs[b]) = part.stiffness(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+// The matrix `m` over the reference DOFs `dofs` into the 6x6 `k`.
+void place(const std::vector<int>& dofs, const Eigen::MatrixXd& m, core::Matrix6& k) {
+  for (std::size_t a = 0; a < dofs.size(); ++a)
+    for (std::size_t b = 0; b < dofs.size(); ++b)
+      k(dofs[a], dofs[b]) = m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
 }
 
 }  // namespace
@@ -183,8 +203,9 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
   const fem::Vec3 along_link(0.0, 0.0, o.link == mesh::LinkLoad::compression ? -1.0 : 1.0);
   // The S contact model's own held DOFs (joint_contact_layout).
   auto held = [&](const fem::Vec3& d) { return joint_contact_layout(joint, d).held_reference; };
+  const FrozenSetOutputs outputs{o.with_fields, o.with_material_derivatives};
   if (type == mesh::JointType::spherical) {
-    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact, o.with_fields));
+    t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact, outputs));
     t.preload =
         fmt::format("ball in socket, link in {} at {:g} N; reference rotations held", mesh::name(o.link), o.preload_n);
   } else {
@@ -192,13 +213,28 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
     // the +y lug face: both interfaces carry load, and contact holds every DOF but the spin.
     const fem::Vec3 preload = o.preload_n * (along_link + fem::Vec3::UnitY());
     t.parts.push_back(frozen_set_tangent(joint, make_revolute_bore_and_thrust_model(joint), preload, preload.norm(),
-                                         o.contact, o.with_fields));
+                                         o.contact, outputs));
     t.preload = fmt::format(
         "pin in eye bore and eye on the +y lug face in one model, link in {} at {:g} N and {:g} N along the pin; "
         "reference ry held",
         mesh::name(o.link), o.preload_n, o.preload_n);
   }
-  for (const auto& part : t.parts) place(part, t.stiffness);
+  for (const auto& part : t.parts) place(part.dofs, part.stiffness, t.stiffness);
+  if (o.with_material_derivatives) {
+    // One contact model per joint, its solid material i the mesh's part i.
+    const FrozenSetTangent& part = t.parts.front();
+    if (part.material_derivatives.size() != joint.part_names.size()) {
+      throw core::Error(core::ErrorKind::internal,
+                        fmt::format("joint contact tangent: {} solid materials in the contact model of {} parts",
+                                    part.material_derivatives.size(), joint.part_names.size()));
+    }
+    for (const MaterialTangentDerivative& d : part.material_derivatives) {
+      std::array<core::Matrix6, 2> placed{core::Matrix6::Zero(), core::Matrix6::Zero()};
+      place(part.dofs, d.youngs, placed[0]);
+      place(part.dofs, d.poisson, placed[1]);
+      t.part_material_derivatives.push_back(placed);
+    }
+  }
   return t;
 }
 

@@ -30,10 +30,22 @@
 // reference translations, joint_contact.hpp; and k (10 mm)^2 on the free tilts, which a
 // clearance leaves unheld too) is subtracted from the inverted compliance exactly.
 //
+// The tangent's derivatives with respect to a part's E or nu (when asked for): on the frozen set
+// the increments solve one linear system K_t u = f, K_t = K_solids(E, nu) + K_penalty + the
+// springs, and the reference's compliance is C = U^T K_t U over the unit-load fields U, so
+//   dC/dp = -U^T (dK_solids/dp) U,   d(C^-1)/dp = C^-1 (U^T dK_solids/dp U) C^-1,
+// exact (fem::solid_material_derivatives over that part's solids), with the penalty eps and the
+// stabilising springs held: they are numerical parameters of the contact model, not the
+// joint's (eps = factor E_min / h follows min(E) of the parts, which has no derivative where
+// the parts' moduli are equal, as the steel defaults are; the springs are removed exactly
+// whatever their value). The springs lie on the kept reference DOFs, so they drop out of
+// d(C^-1) - d(springs) = d(stiffness).
+//
 // Limits: those of the contact models (small sliding, no friction, penalty, one relative
 // angle); the S joint's held rotations guide its loaded face (a moment-free release, as the
 // bonded matrix has, is singular for a frictionless ball); the tangent holds for load
 // increments that keep the active set (small next to the preload).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -49,6 +61,20 @@ struct ContactTangentOptions {
   mesh::LinkLoad link = mesh::LinkLoad::compression;  ///< the link's axial force at the preload
   JointContactOptions contact;
   bool with_fields = false;  ///< keep each part's unit-load increment fields (FrozenSetTangent::fields)
+  /// form the derivatives with respect to the parts' materials (FrozenSetTangent::material_derivatives)
+  bool with_material_derivatives = false;
+};
+
+/// What frozen_set_tangent keeps beside the tangent.
+struct FrozenSetOutputs {
+  bool fields = false;                ///< FrozenSetTangent::fields
+  bool material_derivatives = false;  ///< FrozenSetTangent::material_derivatives
+};
+
+/// d stiffness / dE and d stiffness / d nu of one solid material, over FrozenSetTangent::dofs.
+struct MaterialTangentDerivative {
+  Eigen::MatrixXd youngs;   ///< per Pa
+  Eigen::MatrixXd poisson;  ///< per unit of nu
 };
 
 /// The tangent of one contact model at the preload F d, with the active set frozen, over the
@@ -69,6 +95,10 @@ struct FrozenSetTangent {
   /// incremental stress and contact_pressure_pa of the pressure increment, per unit load; gap_m,
   /// active and paired those of the preload's state. load_n = 1, direction the DOF's axis.
   std::vector<JointContactFields> fields;
+  /// When asked for: per solid material i of the contact model (the joint's part i,
+  /// mesh::JointMesh::part_names), the tangent's derivatives with respect to that part's E and
+  /// nu, the penalty and the springs held (see the header comment).
+  std::vector<MaterialTangentDerivative> material_derivatives;
 };
 /// Throws fem::ContactError when the contact does not carry the preload (no node in contact, or
 /// the stabilising spring carrying half of it or more) or no increment keeps the set,
@@ -76,12 +106,12 @@ struct FrozenSetTangent {
 /// positive definite, std::invalid_argument for a bad preload (not > 0 and finite).
 [[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, const fem::Vec3& preload_direction,
                                                   double preload_n, fem::DofMask held_reference,
-                                                  const JointContactOptions& options, bool with_fields = false);
+                                                  const JointContactOptions& options, FrozenSetOutputs outputs = {});
 /// The same for a prepared contact model (its layout's held_reference held), e.g. the R joint's
 /// bore and thrust face together; the preload F d may have any direction the model carries.
 [[nodiscard]] FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactModel model,
                                                   const fem::Vec3& preload_direction, double preload_n,
-                                                  const JointContactOptions& options, bool with_fields = false);
+                                                  const JointContactOptions& options, FrozenSetOutputs outputs = {});
 
 struct JointContactTangent {
   mesh::JointType type = mesh::JointType::spherical;
@@ -89,6 +119,10 @@ struct JointContactTangent {
   /// (S the rotations, R ry).
   core::Matrix6 stiffness = core::Matrix6::Zero();
   std::vector<FrozenSetTangent> parts;  ///< S: the ball in its socket; R: the bore and thrust face model
+  /// With ContactTangentOptions::with_material_derivatives: per part of the joint's mesh
+  /// (mesh::JointMesh::part_names), d stiffness / dE and d stiffness / d nu of that part alone
+  /// (joint frame, per Pa and per 1, zero at the freedoms; the penalty and the springs held).
+  std::vector<std::array<core::Matrix6, 2>> part_material_derivatives;
   /// One line: the preload and the models, for reports.
   std::string preload;
 };

@@ -66,14 +66,21 @@ std::string joint_matrices_method(const casefile::CaseFile& c, const casefile::F
   std::string s =
       "; the joints are the joint solids' matrices, turned with the joint frames at the pose (Ksp and Krp do not "
       "enter)";
-  if (differentiates_joint_solids(c, fe)) {
+  if (!differentiates_joint_solids(c, fe)) {
     return s +
-           "; the joint solids' own inputs (their parts' E and nu, their dimensions) by the same adjoint on each joint "
-           "superelement's recovered fields, d K_j = Phi^T dK Phi, in the joint-solid table";
+           "; their solids' dimensions and materials are held fixed (the joint stiffness file's matrices are not "
+           "differentiated)";
+  }
+  if (fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
+    return s +
+           "; the joint solids' own inputs: their parts' E and nu by the adjoint of each contact tangent on its "
+           "frozen active set, d(C^-1) = C^-1 (U^T dK U) C^-1 from its unit-load fields, the penalty and the "
+           "stabilising springs held (numerical parameters of the contact model), in the joint-solid table; their "
+           "dimensions not differentiated (the contact's pairing moves with the mesh)";
   }
   return s +
-         "; their solids' dimensions and materials are held fixed (contact tangents or the joint stiffness file's "
-         "matrices are not differentiated)";
+         "; the joint solids' own inputs (their parts' E and nu, their dimensions) by the same adjoint on each joint "
+         "superelement's recovered fields, d K_j = Phi^T dK Phi, in the joint-solid table";
 }
 
 sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const geometry::LegState& state,

@@ -1,7 +1,9 @@
 #pragma once
 // The FE legs' derivatives with respect to the joint solids' own inputs (their parts' materials
-// and their dimensions; sensitivity/joint_solid_derivatives.hpp), when the leg's joints are
-// `bonded_solids` condensed from the case's [joints] solids.
+// and their dimensions), when the leg's joints are the matrices of the case's [joints] solids:
+// `bonded_solids` condensed from them (sensitivity/joint_solid_derivatives.hpp: materials and
+// dimensions), or their `contact_tangent_solids` (joints/contact_tangent_derivatives.hpp: the
+// materials, on the frozen active set with the penalty held; the dimensions not differentiated).
 #include <vector>
 
 #include "analytic/stiffness_matrix.hpp"
@@ -12,8 +14,8 @@
 namespace pkm::pipeline {
 
 /// Whether an FE leg evaluated for `c` with `fe` has joints whose inputs are differentiated:
-/// [fe] joint_springs = "bonded_solids" with the joints condensed from [joints] (not read from
-/// the joint stiffness file). The contact tangents (`contact_tangent_solids`) are not.
+/// [fe] joint_springs = "bonded_solids" or "contact_tangent_solids" with the joints formed from
+/// [joints] (not read from the joint stiffness file).
 [[nodiscard]] bool differentiates_joint_solids(const casefile::CaseFile& c, const casefile::FeSpec& fe) noexcept;
 
 /// For each input of the S joint's solid, then of the R joint's: dK/dp of the leg `ev`

@@ -7,7 +7,6 @@
 
 #include "casefile/case_error.hpp"
 #include "fem/error.hpp"
-#include "joints/contact_tangent.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "pipeline/contact_tangent_cache.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -92,39 +91,52 @@ analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& 
   return k;
 }
 
-JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
-  if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file)
-    return with_compliances(tangent_record_matrix(c, mesh::JointType::spherical),
-                            tangent_record_matrix(c, mesh::JointType::revolute));
+ContactTangentSetup contact_tangent_setup(const casefile::CaseFile& c) {
+  ContactTangentSetup t;
   const int level = c.joints.contact.level;
-  const mesh::JointBody s = case_joint_body(c, mesh::JointType::spherical, level);
-  const mesh::JointBody r = case_joint_body(c, mesh::JointType::revolute, level);
-  joints::ContactTangentOptions o;
+  t.s = case_joint_body(c, mesh::JointType::spherical, level);
+  t.r = case_joint_body(c, mesh::JointType::revolute, level);
+  joints::ContactTangentOptions& o = t.options;
   o.preload_n = c.joints.contact.preload_n;
   o.link = c.fe.joint_contact_link_load;
   o.contact.clearance_m = c.joints.contact.clearance_m;
   o.contact.penalty_factor = c.joints.contact.penalty_factor;
-  const std::string key = fmt::format(
+  t.key = fmt::format(
       "contact tangent revision {}; {} | {} | preload {:.17g} N, link in {}, clearance {:.17g} m, penalty factor "
       "{:.17g}, tolerance {:.17g} m, "
       "{} iterations",
-      kContactTangentRevision, mesh::identity(s), mesh::identity(r), o.preload_n, mesh::name(o.link),
+      kContactTangentRevision, mesh::identity(t.s), mesh::identity(t.r), o.preload_n, mesh::name(o.link),
       o.contact.clearance_m, o.contact.penalty_factor, o.contact.penetration_tolerance_m, o.contact.max_iterations);
-  auto tangent = [&](const mesh::JointMesh& joint, mesh::JointType type) {
-    try {
-      return joints::joint_contact_tangent(joint, type, o).stiffness;
-    } catch (const fem::FemError& e) {  // the contact solver's, the tangent's: the inputs named
-      throw casefile::CaseError(fmt::format(
-          "{}: [fe] joint_springs = \"contact_tangent_solids\": the {}'s contact tangent with [joints.contact] "
-          "preload_n = {:g} N, clearance_um = {:g}, penalty_factor = {:g}, level = {} and [fe] "
-          "joint_contact_link_load = \"{}\": {}",
-          c.path, mesh::to_string(type), o.preload_n, o.contact.clearance_m * 1e6, o.contact.penalty_factor, level,
-          mesh::name(o.link), e.what()));
-    }
-  };
-  const JointMatrixPair m = cached_contact_tangents(key, [&] {
-    return JointMatrixPair{tangent(mesh::mesh_spherical_joint(s.spherical), mesh::JointType::spherical),
-                           tangent(mesh::mesh_revolute_joint(r.revolute), mesh::JointType::revolute)};
+  return t;
+}
+
+joints::JointContactTangent case_contact_tangent(const casefile::CaseFile& c, const ContactTangentSetup& setup,
+                                                 const mesh::JointMesh& joint, mesh::JointType type,
+                                                 const joints::ContactTangentOptions& options) {
+  try {
+    return joints::joint_contact_tangent(joint, type, options);
+  } catch (const fem::FemError& e) {  // the contact solver's, the tangent's: the inputs named
+    const joints::ContactTangentOptions& o = setup.options;
+    throw casefile::CaseError(fmt::format(
+        "{}: [fe] joint_springs = \"contact_tangent_solids\": the {}'s contact tangent with [joints.contact] "
+        "preload_n = {:g} N, clearance_um = {:g}, penalty_factor = {:g}, level = {} and [fe] "
+        "joint_contact_link_load = \"{}\": {}",
+        c.path, mesh::to_string(type), o.preload_n, o.contact.clearance_m * 1e6, o.contact.penalty_factor,
+        c.joints.contact.level, mesh::name(o.link), e.what()));
+  }
+}
+
+JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
+  if (c.fe.joint_matrices == casefile::JointMatrixSource::joint_stiffness_file)
+    return with_compliances(tangent_record_matrix(c, mesh::JointType::spherical),
+                            tangent_record_matrix(c, mesh::JointType::revolute));
+  const ContactTangentSetup t = contact_tangent_setup(c);
+  const JointMatrixPair m = cached_contact_tangents(t.key, [&] {
+    return JointMatrixPair{
+        case_contact_tangent(c, t, mesh::mesh_spherical_joint(t.s.spherical), mesh::JointType::spherical, t.options)
+            .stiffness,
+        case_contact_tangent(c, t, mesh::mesh_revolute_joint(t.r.revolute), mesh::JointType::revolute, t.options)
+            .stiffness};
   });
   return with_compliances(m.first, m.second);
 }

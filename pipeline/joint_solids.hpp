@@ -7,11 +7,13 @@
 // matrices of the case's joint stiffness file (the finest level `pkmfem joints` ran), no
 // superelement built.
 #include <memory>
+#include <string>
 
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_file.hpp"
 #include "core/matrix6.hpp"
 #include "fem/superelement.hpp"
+#include "joints/contact_tangent.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
 
@@ -35,6 +37,24 @@ struct JointSolids {
 /// Builds (or reads from the cache) the case's two joint superelements. Throws what meshing and
 /// condensing throw.
 [[nodiscard]] JointSolids case_joint_solids(const casefile::CaseFile& c);
+
+/// What the case's contact tangents are computed from: the [joints] S and R bodies at the
+/// [joints.contact] level, the tangent's options, and the key that names them all (the
+/// tangents' cache key, pipeline/contact_tangent_cache.hpp).
+struct ContactTangentSetup {
+  mesh::JointBody s, r;
+  joints::ContactTangentOptions options;
+  std::string key;
+};
+[[nodiscard]] ContactTangentSetup contact_tangent_setup(const casefile::CaseFile& c);
+
+/// The contact tangent of the setup's `type` joint on its mesh `joint`, computed with `options`
+/// (the setup's, or with derivatives asked for); a contact that does not carry the preload or
+/// gives no tangent throws casefile::CaseError naming the case's keys and values.
+[[nodiscard]] joints::JointContactTangent case_contact_tangent(const casefile::CaseFile& c,
+                                                               const ContactTangentSetup& setup,
+                                                               const mesh::JointMesh& joint, mesh::JointType type,
+                                                               const joints::ContactTangentOptions& options);
 
 /// The case's joints for the leg's `contact_tangent_solids`: the [joints] S and R solids meshed
 /// at the [joints.contact] level, their frictionless contact tangents (joints/contact_tangent.hpp)

@@ -367,19 +367,6 @@ std::vector<std::uint32_t> parts_of_nodes(const fem::Model& m) {
   return parts;
 }
 
-// The body model with only the solids of `parts`.
-fem::Model part_model(const fem::Model& m, std::uint32_t parts) {
-  fem::Model out;
-  for (const fem::Node& n : m.nodes()) (void)out.add_node(n.position, n.num_dofs);
-  for (const auto& mat : m.solid_materials()) (void)out.add_solid_material(mat);
-  for (const fem::SolidElement& e : m.solids()) {
-    if (((parts >> e.material) & 1U) == 0U) continue;
-    (void)out.add_solid(e.type, e.material,
-                        std::span<const fem::NodeId>(e.nodes.data(), static_cast<std::size_t>(fem::num_nodes(e.type))));
-  }
-  return out;
-}
-
 core::Matrix6 symmetric_part(const Eigen::MatrixXd& a) {
   return 0.5 * (a + a.transpose());
 }
@@ -406,8 +393,7 @@ std::vector<core::Matrix6> condensed_joint_derivatives(const fem::Superelement& 
   const Eigen::MatrixXd phi = static_modes(joint, b.type);
   std::vector<core::Matrix6> out;
   for (const PartMaterial& pm : materials) {
-    const fem::Model part = part_model(m, pm.parts);
-    const auto d = fem::solid_material_derivatives(part, dofs, phi);
+    const auto d = fem::solid_material_derivatives(m, dofs, phi, pm.parts);
     out.push_back(symmetric_part(d.youngs));
     out.push_back(symmetric_part(d.poisson));
   }
@@ -445,13 +431,14 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
   const char* joint = b.type == JointType::spherical ? "S" : "R";
   for (const PartMaterial& pm : part_materials(b)) {
     out.push_back({b.type, fmt::format("{}.{}_youngs_modulus_pa", joint_section(b.type), pm.name),
-                   fmt::format("{} E_{}", joint, pm.symbol), "Pa", pm.material.youngs_modulus_pa, true});
+                   fmt::format("{} E_{}", joint, pm.symbol), "Pa", pm.material.youngs_modulus_pa, pm.parts, false,
+                   true});
     out.push_back({b.type, fmt::format("{}.{}_poisson_ratio", joint_section(b.type), pm.name),
-                   fmt::format("{} nu_{}", joint, pm.symbol), "1", pm.material.poisson_ratio, true});
+                   fmt::format("{} nu_{}", joint, pm.symbol), "1", pm.material.poisson_ratio, pm.parts, true, true});
   }
   for (const DimensionInfo& d : joint_dimensions(b.type)) {
-    out.push_back(
-        {b.type, dimension_key(b.type, d), d.symbol, "m", dimension_value(b, d.dimension), has_velocity(d, b)});
+    out.push_back({b.type, dimension_key(b.type, d), d.symbol, "m", dimension_value(b, d.dimension), 0U, false,
+                   has_velocity(d, b)});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // One input of a joint solid (sensitivity/joint_solid_derivatives.hpp), what the sensitivity
 // reports name it by.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ struct JointSolidInput {
   std::string symbol;   ///< "R d_pin"
   std::string si_unit;  ///< of the value and of the derivatives' denominator: "m", "Pa", "1"
   double value_si = 0.0;
+  /// A material constant: bit i set for part i of mesh::JointMesh::part_names made of that
+  /// material (the R clevis: both lugs); 0 for a dimension.
+  std::uint32_t material_parts = 0U;
+  bool poisson_ratio = false;  ///< a material constant that is nu (else E)
   bool differentiated =
       true;  ///< false: a dimension with no design velocity (the S rims': joint_solid_derivatives.hpp)
 };

@@ -81,8 +81,8 @@ void add_spring_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs, cons
 std::vector<core::Matrix6> joint_matrix_terms(const mesh::LegFeModel& leg, const fem::DofMap& dofs,
                                               const Eigen::MatrixXd& u, mesh::JointType type,
                                               std::span<const core::Matrix6> dkj) {
-  if (leg.joints != mesh::JointRepresentation::bonded_solids)
-    throw core::Error(core::ErrorKind::internal, "FE sensitivity: the leg's joints are not the bonded joint solids");
+  if (!mesh::uses_joint_matrices(leg.joints))
+    throw core::Error(core::ErrorKind::internal, "FE sensitivity: the leg's joints are not the joint solids' matrices");
   const std::string_view suffix = type == mesh::JointType::spherical ? "_s_joint" : "_r_joint";
   std::vector<core::Matrix6> g(dkj.size(), core::Matrix6::Zero());
   const fem::Model& m = leg.model;

@@ -76,6 +76,42 @@ TEST(SolidEnergy, MaterialDerivativesEqualCentralDifferencesOfTheAssembledEnergy
   }
 }
 
+// A material mask selects the elements of those materials: with the patch's elements split
+// between two materials of the same constants, the derivative over material 0 is the energy of
+// its elements alone over E (assembled independently), and the two masks sum to the whole.
+TEST(SolidEnergy, AMaterialMaskTakesTheElementsOfThoseMaterialsOnly) {
+  const test::PatchMesh pm = test::patch_mesh(SolidType::Tet10);
+  const IsotropicMaterial base = pm.model.solid_materials().at(0);
+  Model split, first;
+  for (const Node& n : pm.model.nodes()) {
+    (void)split.add_node(n.position, n.num_dofs);
+    (void)first.add_node(n.position, n.num_dofs);
+  }
+  const int m0 = split.add_solid_material(base), m1 = split.add_solid_material(base);
+  (void)first.add_solid_material(base);
+  int k = 0;
+  for (const SolidElement& e : pm.model.solids()) {
+    const std::span<const NodeId> nodes(e.nodes.data(), static_cast<std::size_t>(num_nodes(e.type)));
+    (void)split.add_solid(e.type, k % 2 == 0 ? m0 : m1, nodes);
+    if (k % 2 == 0) (void)first.add_solid(e.type, 0, nodes);
+    ++k;
+  }
+  ASSERT_GE(k, 2);
+  const DofMap dofs(split);
+  std::mt19937 gen(11);
+  const Eigen::MatrixXd u = random_fields(dofs, gen);
+  const auto all = solid_material_derivatives(split, dofs, u);
+  const auto d0 = solid_material_derivatives(split, dofs, u, 1U);
+  const auto d1 = solid_material_derivatives(split, dofs, u, 2U);
+  const Eigen::MatrixXd energy0 = energy_product(first, base, u);
+  EXPECT_LE((d0.youngs * base.youngs_modulus_pa - energy0).cwiseAbs().maxCoeff(),
+            1e-12 * energy0.cwiseAbs().maxCoeff());
+  EXPECT_LE((d0.youngs + d1.youngs - all.youngs).cwiseAbs().maxCoeff(), 1e-12 * all.youngs.cwiseAbs().maxCoeff());
+  EXPECT_LE((d0.poisson + d1.poisson - all.poisson).cwiseAbs().maxCoeff(), 1e-12 * all.poisson.cwiseAbs().maxCoeff());
+  EXPECT_GT((d0.youngs - d1.youngs).cwiseAbs().maxCoeff(), 1e-3 * all.youngs.cwiseAbs().maxCoeff());
+  EXPECT_TRUE(solid_material_derivatives(split, dofs, u, 4U).youngs.isZero());
+}
+
 TEST(SolidEnergy, ShapeDerivativeEqualsCentralDifferencesOfTheEnergyOnMovedNodes) {
   // A random velocity (every node its own direction, 5 % of the patch's size): the energy is a
   // rational function of the node positions, so the central difference at step h = 1e-4 has a

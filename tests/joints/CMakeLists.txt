@@ -15,3 +15,5 @@ pkm_add_test(NAME joints_vtk_test SOURCES joint_vtk_test.cpp
 pkm_add_test(NAME joints_contact_test SOURCES joint_contact_test.cpp LIBS pkm::joints LABELS slow)
 # slow: the joints' contact tangent matrices on coarse meshes against the curves and the bonded joint
 pkm_add_test(NAME joints_contact_tangent_test SOURCES contact_tangent_test.cpp LIBS pkm::joints LABELS slow)
+# slow: the contact tangent's derivatives in the parts' materials against central differences
+pkm_add_test(NAME joints_contact_tangent_derivatives_test SOURCES contact_tangent_derivatives_test.cpp LIBS pkm::joints LABELS slow)

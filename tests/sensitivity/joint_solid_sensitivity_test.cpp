@@ -324,6 +324,73 @@ TEST(FeJointSolidSensitivity, TheLegsJointMaterialDerivativesEqualCentralDiffere
   }
 }
 
+// The leg with the joints' contact tangents (coarse joints): the joint parts' materials against
+// finite differences of the leg rebuilt from the case with the input changed (its contact
+// tangents computed anew). The derivative holds the contact penalty eps = factor E_min / h; one
+// [joints.contact] penalty_factor serves both joints, so a lower E of one part, the new E_min of
+// its joint alone, could not be compensated in the other. The difference therefore only raises
+// the input (every part is of the same E at the case's values, so E_min and eps stay):
+// one-sided, second order, (-3 R(p) + 4 R(p + h) - R(p + 2 h)) / (2 h), h = 1e-3 p, small
+// enough to keep the contact's active sets. Its truncation, h^2 |d3R/dp3| / 3, is about 1e-6
+// of dR/dp for a response rational in p on the scale p: bar 1e-5 of dR/dp. Its rounding: the
+// leg's solve, and the tangents' own (their contact solves round at 1e-10 to 5e-9 of their
+// entries, joints_contact_tangent_derivatives_test; the joints' moduli together carry at most
+// 0.2 of the leg's K here, so 1e-9 of K), times the stencil's weights, 8 / 2. The dimensions
+// are not differentiated (null, NaN).
+TEST(FeJointSolidSensitivity, WithContactTangentJointsTheMaterialDerivativesAreDifferencesOfTheRebuiltLeg) {
+  pipeline::use_superelement_folder("");
+  const std::vector<std::string> coarse{"fe.joint_springs=\"contact_tangent_solids\"", "joints.mesh.element_size_mm=3",
+                                        "joints.mesh.interface_element_size_mm=1.5", "joints.contact.level=0"};
+  pipeline::SensitivityModels which;
+  which.paper = which.consistent = false;
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
+  const auto c = casefile::load_case(path, coarse);
+  const auto state = casefile::resolve_state(c);
+  const auto m = pipeline::case_sensitivity(c, state, which).front();
+  ASSERT_EQ(m.model, "fe_beam");
+  ASSERT_EQ(m.joint_inputs.size(), 24U);
+  int checked = 0, dimensions = 0;
+  double worst = 0.0;
+  for (const auto& ji : m.joint_inputs) {
+    if (ji.input.material_parts == 0U) {
+      EXPECT_FALSE(ji.input.differentiated) << ji.input.key;
+      for (const double d : ji.derivative) EXPECT_TRUE(std::isnan(d)) << ji.input.key;
+      ++dimensions;
+      continue;
+    }
+    // Every part's E, and the two-part clevis's nu.
+    if (ji.input.poisson_ratio && ji.input.key != "joints.revolute.clevis_poisson_ratio") continue;
+    const double h = 1e-3 * ji.input.value_si;
+    auto responses_at = [&](double s) {
+      auto o = coarse;
+      o.push_back(fmt::format("{}={:.17g}", ji.input.key, ji.input.value_si + s));
+      const auto cs = casefile::load_case(path, o);
+      return pipeline::case_sensitivity(cs, state, which).front().responses;
+    };
+    const auto one = responses_at(h), two = responses_at(2 * h);
+    ASSERT_EQ(one.size(), m.responses.size());
+    for (std::size_t r = 0; r < m.responses.size(); ++r) {
+      if (!m.responses[r].differentiable || !sensitivity::is_principal(m.responses[r])) continue;
+      const double fd = (-3.0 * m.responses[r].value + 4.0 * one[r].value - two[r].value) / (2 * h);
+      const double round = 4.0 *
+                           (testing::rounding(m.responses, m.responses[r], 1.1e-16, true) +
+                            testing::rounding(m.responses, m.responses[r], 1e-9)) /
+                           h;
+      EXPECT_NEAR(ji.derivative[r], fd, 1e-5 * std::abs(ji.derivative[r]) + round)
+          << ji.input.key << " " << m.responses[r].name;
+      if (round < 1e-3 * std::abs(ji.derivative[r]))
+        worst = std::max(worst, std::abs(ji.derivative[r] - fd) / std::abs(ji.derivative[r]));
+    }
+    ++checked;
+  }
+  std::printf(
+      "contact-tangent leg: %d joint materials checked, worst relative error %.2e where the rounding is below 1e-3\n",
+      checked, worst);
+  EXPECT_GT(worst, 0.0) << "no response whose rounding allows a comparison";
+  EXPECT_EQ(checked, 6);
+  EXPECT_EQ(dimensions, 14);
+}
+
 TEST(FeJointSolidSensitivity, WithBondedJointSolidsBothLegsAreHomogeneousOfDegreeOneInEveryModulus) {
   // With the joints as the joint solids, K is linear in the links' E, the drive and the joint
   // parts' E together (Ksp and Krp do not enter): sum_p p dR/dp = R over those inputs, for the

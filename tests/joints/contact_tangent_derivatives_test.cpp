@@ -1,0 +1,124 @@
+// The contact tangent's derivatives with respect to the joint parts' E and nu
+// (joints/contact_tangent_derivatives.hpp) against central differences of the tangent computed
+// again with the part's material changed on the same mesh (slow: two contact tangents per
+// input, coarse S and R joints). The difference holds the penalty as the derivative does:
+// eps = factor E_min / h follows min(E), so the perturbed tangent takes the penalty factor
+// scaled by E_min / E_min' (the stabilising springs are removed exactly whatever their value).
+// Each perturbed tangent must keep the preload's active set: across a change of the set the
+// tangent jumps and no difference is a derivative (at 500 N a node of the coarse R joint leaves
+// contact when the clevis stiffens by 0.2 %; h = 0.1 % keeps the set).
+//
+// Step and bar: h = 1e-3 p. The tangents carry the rounding of their contact solves, about
+// 1e-10 to 5e-9 of sqrt(K_ii K_jj), which each tangent measures itself as the asymmetry of its
+// compliance before it is symmetrised (FrozenSetTangent::asymmetry); the difference divides it
+// by h. The bar is 1e-6 plus that rounding, (a+ + a-) / (2 h/p); the truncation, h^2/6 of a
+// smooth rational function of p, is below 2e-7.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "joints/contact_tangent_derivatives.hpp"
+#include "mesh/joint_models.hpp"
+
+namespace pkm::joints {
+namespace {
+
+mesh::JointBody coarse_body(mesh::JointType type) {
+  mesh::JointBody b;
+  b.type = type;
+  if (type == mesh::JointType::spherical) {
+    b.spherical.mesh.element_size_m = 3.0e-3;
+    b.spherical.mesh.interface_element_size_m = 1.5e-3;
+  } else {
+    b.revolute.mesh.element_size_m = 3.0e-3;
+    b.revolute.mesh.interface_element_size_m = 1.2e-3;
+  }
+  return b;
+}
+
+double min_modulus(const mesh::JointMesh& j) {
+  double e = j.part_materials.front().youngs_modulus_pa;
+  for (const auto& m : j.part_materials) e = std::min(e, m.youngs_modulus_pa);
+  return e;
+}
+
+struct Tangent {
+  core::Matrix6 stiffness;
+  double asymmetry = 0.0;
+};
+
+// The tangent with the input's parts' constant set to `value`, the penalty held.
+Tangent tangent_at(mesh::JointMesh j, mesh::JointType type, const sensitivity::JointSolidInput& in, double value,
+                   ContactTangentOptions o, std::size_t expected_active) {
+  const double e_min = min_modulus(j);
+  for (std::size_t i = 0; i < j.part_materials.size(); ++i) {
+    if (((in.material_parts >> i) & 1U) == 0U) continue;
+    (in.poisson_ratio ? j.part_materials[i].poisson_ratio : j.part_materials[i].youngs_modulus_pa) = value;
+  }
+  o.contact.penalty_factor *= e_min / min_modulus(j);
+  const JointContactTangent t = joint_contact_tangent(j, type, o);
+  EXPECT_EQ(t.parts.front().active_nodes, expected_active) << in.key << " = " << value << ": the active set moved";
+  return {t.stiffness, t.parts.front().asymmetry};
+}
+
+void expect_material_derivatives_are_central_differences(mesh::JointType type) {
+  const mesh::JointBody body = coarse_body(type);
+  const mesh::JointMesh j = type == mesh::JointType::spherical ? mesh::mesh_spherical_joint(body.spherical)
+                                                               : mesh::mesh_revolute_joint(body.revolute);
+  ContactTangentOptions o;
+  o.preload_n = 500.0;
+  ContactTangentOptions with_derivatives = o;
+  with_derivatives.with_material_derivatives = true;
+  const ContactTangentInputDerivatives d =
+      contact_tangent_input_derivatives(body, j, joint_contact_tangent(j, type, with_derivatives));
+  const core::Matrix6& k = d.tangent.stiffness;
+  const std::size_t active = d.tangent.parts.front().active_nodes;
+  ASSERT_EQ(d.inputs.size(), d.dk.size());
+  int materials = 0;
+  for (std::size_t n = 0; n < d.inputs.size(); ++n) {
+    const auto& in = d.inputs[n];
+    if (in.material_parts == 0U) {
+      // A dimension: not differentiated, NaN throughout.
+      EXPECT_FALSE(in.differentiated) << in.key;
+      EXPECT_TRUE(d.dk[n].array().isNaN().all()) << in.key;
+      continue;
+    }
+    ++materials;
+    ASSERT_TRUE(in.differentiated) << in.key;
+    const double p = in.value_si, h = 1e-3 * p;
+    const Tangent up = tangent_at(j, type, in, p + h, o, active), down = tangent_at(j, type, in, p - h, o, active);
+    const core::Matrix6 fd = (up.stiffness - down.stiffness) / (2.0 * h);
+    const double bar = 1e-6 + (up.asymmetry + down.asymmetry) / (2.0 * h / p);
+    double worst = 0.0, size = 0.0;
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) {
+        const double scale = std::sqrt(std::abs(k(a, a) * k(b, b)));
+        if (scale == 0.0) {
+          EXPECT_EQ(d.dk[n](a, b), 0.0) << in.key << " at a freedom";
+          continue;
+        }
+        worst = std::max(worst, p * std::abs(d.dk[n](a, b) - fd(a, b)) / scale);
+        size = std::max(size, p * std::abs(fd(a, b)) / scale);
+      }
+    std::printf(
+        "%s tangent, d/d %-8s: adjoint vs central difference %.2e of sqrt(K_ii K_jj)/p (bar %.2e; largest entry "
+        "%.3f)\n",
+        type == mesh::JointType::spherical ? "S" : "R", in.symbol.c_str(), worst, bar, size);
+    EXPECT_LT(worst, bar) << in.key;
+    EXPECT_GT(size, 1e-6) << in.key << ": the difference does not move";
+  }
+  EXPECT_EQ(materials, type == mesh::JointType::spherical ? 4 : 6);
+}
+
+TEST(ContactTangentDerivatives, TheSphericalTangentsMaterialDerivativesAreCentralDifferences) {
+  expect_material_derivatives_are_central_differences(mesh::JointType::spherical);
+}
+
+TEST(ContactTangentDerivatives, TheRevoluteTangentsMaterialDerivativesAreCentralDifferences) {
+  expect_material_derivatives_are_central_differences(mesh::JointType::revolute);
+}
+
+}  // namespace
+}  // namespace pkm::joints
