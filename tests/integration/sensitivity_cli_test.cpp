@@ -194,6 +194,49 @@ TEST(SensitivityCli, WithBondedJointSolidsTheJointSolidsOwnInputsAreListedAndRan
   std::filesystem::remove_all(out);
 }
 
+TEST(SensitivityCli, WithContactTangentJointsTheJointPartsMaterialsAreDifferentiatedAndTheirDimensionsNot) {
+  // The FE leg with the joints' contact tangents (coarse joints at level 0, memory only): the
+  // 24 joint-solid inputs in the JSON, the ten parts' E and nu differentiated, the fourteen
+  // dimensions null; a stiffer part stiffens every diagonal entry; the method and the report
+  // say how, and that the penalty is held.
+  const auto out = pkm::testing::fresh_temp_path("sensitivity-contact-joints");
+  const auto r = run("sensitivity " + shipped("default.toml") +
+                     " --json --models fe_beam --superelement-cache none --out " + out.string() +
+                     " --set 'fe.joint_springs=\"contact_tangent_solids\"' --set joints.mesh.element_size_mm=3"
+                     " --set joints.mesh.interface_element_size_mm=1.5 --set joints.contact.level=0"
+                     " --set sensitivity.monte_carlo_samples=0");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out)["result"];
+  const auto& model = j["models"][0];
+  EXPECT_NE(model["method"].get<std::string>().find("the penalty and the stabilising springs held"), std::string::npos)
+      << model["method"];
+  const auto& inputs = model["joint_inputs"];
+  ASSERT_EQ(inputs.size(), 24u);
+  int materials = 0, dimensions = 0;
+  for (const auto& in : inputs) {
+    const std::string key = in["key"].get<std::string>();
+    const bool material = key.ends_with("_youngs_modulus_pa") || key.ends_with("_poisson_ratio");
+    EXPECT_EQ(in["differentiated"].get<bool>(), material) << key;
+    if (!material) {
+      EXPECT_TRUE(in["elasticity"]["K11"].is_null()) << key;
+      ++dimensions;
+      continue;
+    }
+    ++materials;
+    if (!key.ends_with("_youngs_modulus_pa")) continue;
+    for (const char* entry : {"K11", "K22", "K33", "K44", "K55", "K66"})
+      EXPECT_GT(in["elasticity"][entry].get<double>(), 0.0) << key << " " << entry;
+  }
+  EXPECT_EQ(materials, 10);
+  EXPECT_EQ(dimensions, 14);
+  std::ifstream md(out / "sensitivity.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find("Joint-solid inputs (fe_beam)"), std::string::npos);
+  EXPECT_NE(text.str().find("with the contact tangents, every dimension"), std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
 TEST(SensitivityCli, BadInputExitsOneOrTwoNamingIt) {
   auto r = run("sensitivity " + shipped("default.toml") + " --models fe_solid", true);
   EXPECT_EQ(r.exit_code, 2) << r.out;

@@ -80,12 +80,16 @@ TEST(BatchSensitivity, TheRecordsBandsAreTheCommandsFirstOrderAtTheSpreadsCentre
   EXPECT_GT(centre / k11, 1.2);
 }
 
-TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKrpDoNotEnter) {
-  // The joints as the [joints] solids on coarse meshes, kept in memory.
+// The joints as the [joints] solids on coarse meshes, kept in memory: bonded, and their contact
+// tangents (whose dimensions are not differentiated: null in the record as in the command).
+class BatchJointSolids : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BatchJointSolids, TheFeBeamRecordIsTheCommandsAndKspKrpDoNotEnter) {
   pipeline::use_superelement_folder("");
-  auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml",
-                               {"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
-                                "joints.mesh.interface_element_size_mm=1.5", "study.models=[\"fe_beam\"]"});
+  auto c = casefile::load_case(
+      std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml",
+      {fmt::format("fe.joint_springs=\"{}\"", GetParam()), "joints.mesh.element_size_mm=3",
+       "joints.mesh.interface_element_size_mm=1.5", "joints.contact.level=0", "study.models=[\"fe_beam\"]"});
   const auto poses = batch::study_poses(c);
   const batch::StudyPose& pose = poses[poses.size() / 3];
   const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
@@ -107,13 +111,13 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
     ++checked;
   }
   EXPECT_GT(checked, 10);
-  // The joint solids' own inputs too, the command's derivatives (a rim dimension without a
-  // design velocity null).
+  // The joint solids' own inputs too, the command's derivatives (an input the model does not
+  // differentiate null: every dimension of the contact tangents).
   ASSERT_TRUE(block.contains("joint_inputs"));
   const auto& joints = block["joint_inputs"];
   const auto& command = at_case[0].joint_inputs;
   ASSERT_EQ(joints["inputs"].size(), command.size());
-  int joint_checked = 0;
+  int joint_checked = 0, nulls = 0;
   for (std::size_t i = 0; i < command.size(); ++i) {
     EXPECT_EQ(joints["inputs"][i], command[i].input.key);
     EXPECT_EQ(joints["input_values"][i].get<double>(), command[i].input.value_si) << command[i].input.key;
@@ -124,6 +128,7 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
       ++joint_checked;
       if (!command[i].input.differentiated) {
         EXPECT_TRUE(recorded.is_null()) << command[i].input.key << " " << resp.name;
+        ++nulls;
         continue;
       }
       ASSERT_TRUE(recorded.is_number()) << command[i].input.key << " " << resp.name;
@@ -132,7 +137,12 @@ TEST(BatchSensitivity, WithBondedJointSolidsTheFeBeamRecordIsTheCommandsAndKspKr
     }
   }
   EXPECT_GT(joint_checked, 24 * 10);
+  const bool contact = std::string(GetParam()) == "contact_tangent_solids";
+  EXPECT_EQ(nulls, contact ? 14 * joint_checked / 24 : 0) << GetParam();
 }
+
+INSTANTIATE_TEST_SUITE_P(Joints, BatchJointSolids, ::testing::Values("bonded_solids", "contact_tangent_solids"),
+                         [](const auto& p) { return std::string(p.param); });
 
 // The study's models with the joints as their bonded solids record the joint solids' inputs,
 // checked against central differences of the batch's own K with the case's [joints] key changed
