@@ -19,6 +19,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Eigenvalues>
+
 #include "joints/contact_tangent_derivatives.hpp"
 #include "mesh/joint_models.hpp"
 
@@ -74,6 +76,25 @@ void expect_material_derivatives_are_central_differences(mesh::JointType type) {
   const ContactTangentInputDerivatives d =
       contact_tangent_input_derivatives(body, j, joint_contact_tangent(j, type, with_derivatives));
   const core::Matrix6& k = d.tangent.stiffness;
+  // Euler: the frozen-set tangent is homogeneous of degree 1 in the parts' E and the penalty
+  // together, so K - sum_parts E dK/dE is the penalty's share eps dK/deps: positive
+  // semi-definite (a stiffer penalty stiffens), and small next to K (the penalty, 100 E / h, is
+  // far stiffer than the parts beside it): each diagonal entry below 1e-2 of K's.
+  core::Matrix6 moduli = core::Matrix6::Zero();
+  for (std::size_t n = 0; n < d.inputs.size(); ++n)
+    if (d.inputs[n].material_parts != 0U && !d.inputs[n].poisson_ratio) moduli += d.inputs[n].value_si * d.dk[n];
+  const core::Matrix6 penalty = k - moduli;
+  const Eigen::SelfAdjointEigenSolver<core::Matrix6> share(0.5 * (penalty + penalty.transpose()));
+  const double k_norm = Eigen::SelfAdjointEigenSolver<core::Matrix6>(k).eigenvalues().cwiseAbs().maxCoeff();
+  EXPECT_GE(share.eigenvalues().minCoeff(), -1e-9 * k_norm);
+  double largest_share = 0.0;
+  for (int a = 0; a < 6; ++a) {
+    if (k(a, a) == 0.0) continue;
+    largest_share = std::max(largest_share, penalty(a, a) / k(a, a));
+  }
+  std::printf("%s tangent: the penalty's share of K_ii, K_ii - sum_parts E dK_ii/dE, at most %.2e of K_ii\n",
+              type == mesh::JointType::spherical ? "S" : "R", largest_share);
+  EXPECT_LT(largest_share, 1e-2);
   const std::size_t active = d.tangent.parts.front().active_nodes;
   ASSERT_EQ(d.inputs.size(), d.dk.size());
   int materials = 0;

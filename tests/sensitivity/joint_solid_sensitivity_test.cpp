@@ -424,6 +424,49 @@ TEST(FeJointSolidSensitivity, WithBondedJointSolidsBothLegsAreHomogeneousOfDegre
   }
 }
 
+TEST(FeJointSolidSensitivity, WithContactTangentJointsTheModuliCarryAllOfKButThePenaltysShare) {
+  // With the joints' contact tangents, K is homogeneous of degree 1 in the links' E, the drive,
+  // the joint parts' E and the contact penalty eps together; the derivatives hold eps, so over
+  // the moduli sum_p (p/R) dR/dp = 1 - s, with s the penalty's share of R: s >= 0 for the
+  // diagonal entries and the eigenvalues, which a stiffer joint does not lower (an off-diagonal
+  // entry's share has either sign). The penalty (100 E_min / h) is far stiffer than the parts
+  // next to it: s is small,
+  // here below 1e-3 (measured at the default meshes: 3.6e-5 to 3.9e-5 at the configuration-I
+  // home). An error in a joint derivative's size shows as an s of another size or sign.
+  pipeline::use_superelement_folder("");
+  const auto c = casefile::load_case(std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml",
+                                     {"fe.joint_springs=\"contact_tangent_solids\"", "joints.mesh.element_size_mm=3",
+                                      "joints.mesh.interface_element_size_mm=1.5", "joints.contact.level=0"});
+  pipeline::SensitivityModels which;
+  which.paper = which.consistent = false;
+  const auto m = pipeline::case_sensitivity(c, casefile::resolve_state(c), which).front();
+  ASSERT_EQ(m.joint_inputs.size(), 24U);
+  int checked = 0;
+  double smallest = 1.0, largest = 0.0;
+  for (std::size_t r = 0; r < m.responses.size(); ++r) {
+    const Response& resp = m.responses[r];
+    const bool diagonal = resp.name.size() == 3 && resp.name[0] == 'K' && resp.name[1] == resp.name[2];
+    if (!resp.differentiable || !(diagonal || resp.name.starts_with("lambda"))) continue;
+    double sum =
+        (resp.elasticity[slot(Input::servo_torsional_stiffness)] + resp.elasticity[slot(Input::youngs_modulus)]) *
+        resp.value;
+    for (const auto& ji : m.joint_inputs)
+      if (ji.input.key.ends_with("_youngs_modulus_pa")) sum += ji.elasticity[r] * resp.value;
+    const double share = (resp.value - sum) / resp.value;
+    const double round =
+        (1e-8 * std::abs(resp.value) + testing::rounding(m.responses, resp, 1.1e-16, true)) / std::abs(resp.value);
+    EXPECT_GE(share, -round) << resp.name;
+    EXPECT_LE(share, 1e-3 + round) << resp.name;
+    if (round < 1e-7) smallest = std::min(smallest, share), largest = std::max(largest, share);
+    ++checked;
+  }
+  std::printf(
+      "contact-tangent leg: the penalty's share of K_ii and the eigenvalues, 1 - the moduli's elasticities: %.2e to "
+      "%.2e\n",
+      smallest, largest);
+  EXPECT_EQ(checked, 12);
+}
+
 TEST(FeJointSolidSensitivity, LegsWithoutJointSolidsHaveNoJointInputs) {
   pipeline::SensitivityModels which;
   which.paper = which.consistent = false;
