@@ -20,10 +20,9 @@ namespace {
 std::string spread_text(const sensitivity::UncertaintySpec& spec) {
   std::string s;
   for (const auto& u : spec.inputs) {
-    const auto& i = sensitivity::info(u.input);
-    s += fmt::format("{}{} {} [{:.4g}, {:.4g}] {}", s.empty() ? "" : "; ", i.symbol,
+    s += fmt::format("{}{} {} [{:.4g}, {:.4g}] {}", s.empty() ? "" : "; ", u.symbol(),
                      u.distribution == sensitivity::Distribution::interval ? "uniform on" : "normal (mean, sd)", u.a,
-                     u.b, i.si_unit);
+                     u.b, u.si_unit());
   }
   return s;
 }

@@ -98,7 +98,8 @@ analytic::StiffnessMatrix convention_at(const analytic::ModelConstants& paper,
 bool moved_by_spread(const std::vector<sensitivity::Response>& responses, const sensitivity::UncertaintySpec& spec) {
   return std::any_of(responses.begin(), responses.end(), [&spec](const sensitivity::Response& r) {
     return r.differentiable && std::any_of(spec.inputs.begin(), spec.inputs.end(), [&r](const auto& u) {
-             return r.derivative[sensitivity::slot(u.input)] != 0.0;
+             if (!u.is_joint()) return r.derivative[sensitivity::slot(u.input)] != 0.0;
+             return !r.joint_derivative.empty() && r.joint_derivative[static_cast<std::size_t>(u.joint)] != 0.0;
            });
   });
 }
@@ -142,7 +143,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   paper_ = analytic::resolve_constants(c.physical, po, c.mechanism.platform_side_m);
   consistent_ = analytic::resolve_constants(c.physical, co, c.mechanism.platform_side_m);
   if (c.study->sensitivity && c.uncertainty && !c.uncertainty->inputs.empty()) {
-    centre_ = pipeline::case_with_inputs(c, sensitivity::centred(pipeline::case_inputs(c), *c.uncertainty));
+    centre_ = pipeline::case_at_centres(c, *c.uncertainty);
     paper_centre_ = analytic::resolve_constants(centre_->physical, po, centre_->mechanism.platform_side_m);
     consistent_centre_ = analytic::resolve_constants(centre_->physical, co, centre_->mechanism.platform_side_m);
   }
@@ -198,9 +199,21 @@ std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel
   const auto keys_where = [&inputs](auto pred) {
     std::vector<std::string> keys;
     for (const auto& in : inputs)
-      if (pred(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
+      if (!in.is_joint() && pred(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
     return keys;
   };
+  // A leg whose joints are the joint solids, differentiated, under a spread of their own inputs.
+  if (records_joint_inputs(c, m)) {
+    std::vector<std::string> joint_keys;
+    for (const auto& in : inputs)
+      if (in.is_joint()) joint_keys.emplace_back(in.key());
+    if (!joint_keys.empty()) {
+      return fmt::format(
+          "the uncertain inputs {} change its joint solids (each sample would form its joints anew): it gives the "
+          "first-order bands only",
+          fmt::join(joint_keys, ", "));
+    }
+  }
   if (is_reduced(m)) {
     const auto keys = keys_where([](sensitivity::Input i) { return sensitivity::changes_link_bodies(i); });
     if (!keys.empty()) {
@@ -216,8 +229,9 @@ std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel
   const auto is_joint_spring = [](sensitivity::Input i) {
     return i == sensitivity::Input::s_joint_stiffness || i == sensitivity::Input::r_joint_stiffness;
   };
-  if (joint_solids && !inputs.empty() &&
-      std::all_of(inputs.begin(), inputs.end(), [&](const auto& in) { return is_joint_spring(in.input); })) {
+  if (joint_solids && !inputs.empty() && std::all_of(inputs.begin(), inputs.end(), [&](const auto& in) {
+        return !in.is_joint() && is_joint_spring(in.input);
+      })) {
     return fmt::format(
         "its joints are joint solids, which the uncertain inputs {} do not enter (every sample would be the same leg)",
         fmt::join(keys_where(is_joint_spring), ", "));
@@ -251,7 +265,15 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
   const casefile::FeSpec fe = study_fe_spec(c, model);
   const auto ev = pipeline::evaluate_fe(c, fe, state, convention);
   const auto d = fe_derivatives(model, c, fe, state, *ev, convention);
-  return sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
+  auto responses = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
+  // A spread of the joint solids' inputs reaches the legs that differentiate them.
+  const bool joint_spread = std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
+                                        [](const auto& in) { return in.is_joint(); });
+  if (joint_spread && records_joint_inputs(c, model)) {
+    sensitivity::attach_joint_derivatives(responses,
+                                          pipeline::fe_joint_input_sensitivities(c, fe, *ev, d.stiffness, responses));
+  }
+  return responses;
 }
 
 std::string vtk_file_name(const std::string& key, std::string_view variant) {

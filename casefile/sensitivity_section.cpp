@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <limits>
+#include <string>
+#include <string_view>
 
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
+#include "sensitivity/joint_solid_input.hpp"
 
 namespace pkm::casefile {
 
@@ -16,27 +19,40 @@ sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
       r.optional_integer("seed", 0, std::numeric_limits<std::int64_t>::max()).value_or(20261220));
   if (auto u = r.table("uncertain")) {
     for (const auto& key : u->keys()) {
-      const auto input = sensitivity::find_input(key);
-      if (!input) {
-        throw CaseError(fmt::format("{}: unknown input \"{}\"; the inputs are (case key or symbol): {}", u->where(key),
-                                    key, sensitivity::input_keys()));
+      sensitivity::UncertainInput in;
+      double case_to_si = 1.0;
+      std::string_view input_key;
+      if (const auto input = sensitivity::find_input(key)) {
+        in.input = *input;
+        case_to_si = sensitivity::info(*input).case_to_si;
+        input_key = sensitivity::info(*input).key;
+      } else if (const auto joint = sensitivity::find_joint_solid_input(key)) {
+        const auto& j = sensitivity::joint_solid_input_table()[*joint];
+        in.joint = static_cast<int>(*joint);
+        case_to_si = j.case_to_si;
+        input_key = j.key;
+      } else {
+        std::string joint_keys;
+        for (const auto& j : sensitivity::joint_solid_input_table())
+          joint_keys += fmt::format("{}{}", joint_keys.empty() ? "" : ", ", j.key);
+        throw CaseError(fmt::format(
+            "{}: unknown input \"{}\"; the inputs are (case key or symbol): {}; and the joint solids' (their case key "
+            "or symbol, first order only, for the FE legs whose joints are the joint solids): {}",
+            u->where(key), key, sensitivity::input_keys(), joint_keys));
       }
-      const auto& info = sensitivity::info(*input);
       auto t = u->table(key);
       if (!t) continue;
-      sensitivity::UncertainInput in;
-      in.input = *input;
       const auto interval = t->optional_numbers("interval", 2);
       const auto normal = t->optional_numbers("normal", 2);
       if (interval.has_value() == normal.has_value()) {
         throw CaseError(fmt::format("{}: give exactly one of interval = [lower, upper] or normal = [mean, sd] (in {})",
-                                    u->where(key), info.key));
+                                    u->where(key), input_key));
       }
       const auto& v = interval ? *interval : *normal;
       in.distribution = interval ? sensitivity::Distribution::interval : sensitivity::Distribution::normal;
       in.where = fmt::format("{} = {{ {} = [{}, {}] }}", u->where(key), interval ? "interval" : "normal", v[0], v[1]);
-      in.a = v[0] * info.case_to_si;
-      in.b = v[1] * info.case_to_si;
+      in.a = v[0] * case_to_si;
+      in.b = v[1] * case_to_si;
       t->finish();
       spec.inputs.push_back(in);
     }

@@ -18,6 +18,7 @@
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity/fe_leg_geometric_derivative.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
+#include "sensitivity/joint_solid_derivatives.hpp"
 
 namespace pkm::pipeline {
 
@@ -106,6 +107,7 @@ sensitivity::ModelSensitivity fe_beam_model(const casefile::CaseFile& c, const g
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
   if (joint_inputs) m.joint_inputs = fe_joint_input_sensitivities(c, fe, *ev, m.stiffness, m.responses);
+  sensitivity::attach_joint_derivatives(m.responses, m.joint_inputs);
   return m;
 }
 
@@ -130,6 +132,7 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   m.dk = d.dk;
   m.responses = sensitivity::stiffness_responses(m.stiffness, m.dk, inputs);
   if (joint_inputs) m.joint_inputs = fe_joint_input_sensitivities(c, fe, ev, m.stiffness, m.responses);
+  sensitivity::attach_joint_derivatives(m.responses, m.joint_inputs);
   return m;
 }
 
@@ -150,6 +153,21 @@ sensitivity::InputValues case_inputs(const casefile::CaseFile& c) {
   return v;
 }
 
+casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivity::UncertaintySpec& spec) {
+  casefile::CaseFile x = case_with_inputs(c, sensitivity::centred(case_inputs(c), spec));
+  for (const auto& u : spec.inputs) {
+    if (!u.is_joint()) continue;
+    mesh::JointBody b;
+    b.type = sensitivity::joint_solid_input_table()[static_cast<std::size_t>(u.joint)].joint;
+    b.spherical = x.joints.spherical;
+    b.revolute = x.joints.revolute;
+    sensitivity::set_joint_solid_input(b, static_cast<std::size_t>(u.joint), u.centre());
+    x.joints.spherical = b.spherical;
+    x.joints.revolute = b.revolute;
+  }
+  return x;
+}
+
 std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::CaseFile& c,
                                                             const geometry::LegState& state,
                                                             const SensitivityModels& which) {
@@ -168,7 +186,9 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
                                                             const sensitivity::UncertaintySpec& spec,
                                                             std::ostream* log) {
   const auto centre = sensitivity::centred(case_inputs(c), spec);
-  const casefile::CaseFile at_centre = case_with_inputs(c, centre);
+  const casefile::CaseFile at_centre = case_at_centres(c, spec);
+  const bool joint_spread =
+      std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) { return in.is_joint(); });
   std::vector<sensitivity::ModelUncertainty> out;
   // The architecture may be uncertain: each set of inputs solves the pose again, at the same q
   // or at the same strokes (forward kinematics from q).
@@ -186,10 +206,16 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     u.bands = sensitivity::first_order_bands(m.responses, spec);
     // The reduced solid leg's samples reuse its superelements unless an uncertain input changes
     // its link bodies: then each sample would condense its links anew, and it has the first
-    // order only.
+    // order only. So has a leg whose joints are the joint solids under a spread of their inputs
+    // (each sample would form its joints anew).
     const bool reduced = m.model == "fe_solid_reduced";
-    if (reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(),
-                               [](const auto& in) { return sensitivity::changes_link_bodies(in.input); })) {
+    if (reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
+          return !in.is_joint() && sensitivity::changes_link_bodies(in.input);
+        })) {
+      out.push_back(std::move(u));
+      continue;
+    }
+    if (joint_spread && !m.joint_inputs.empty()) {
       out.push_back(std::move(u));
       continue;
     }
@@ -198,7 +224,7 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     int done = 0;
     const int tenth = std::max(1, spec.monte_carlo_samples / 10);
     sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {
-      const casefile::CaseFile sample = case_with_inputs(c, v);
+      const casefile::CaseFile sample = case_with_inputs(at_centre, v);
       auto r = case_sensitivity(sample, state_of(sample), only).at(0).responses;
       if (log != nullptr && (only.fe_beam || only.fe_solid_reduced) && ++done % tenth == 0) {
         *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples\n", m.model, done,

@@ -20,7 +20,7 @@ struct SensitivityModels {
   /// The reduced solid leg (links as superelements): every input (D and d with rigid faces), by
   /// the adjoint on the recovered solid fields (sensitivity/fe_solid_derivatives.hpp).
   bool fe_solid_reduced = false;
-  /// The FE legs with bonded joint solids also differentiate the joint solids' own inputs
+  /// The FE legs with joint solids (bonded, contact tangents) also differentiate their own inputs
   /// (ModelSensitivity::joint_inputs); off where only the case's inputs matter (a Monte Carlo
   /// sample).
   bool joint_inputs = true;
@@ -31,6 +31,10 @@ struct SensitivityModels {
 
 /// The case with the inputs' values replaced by `v` ([physical], [fe] poisson_ratio, [mechanism]).
 [[nodiscard]] casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v);
+
+/// The case with every uncertain input of `spec` at its centre: the case's inputs
+/// (sensitivity::centred) and the joint solids' ([joints] keys).
+[[nodiscard]] casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivity::UncertaintySpec& spec);
 
 /// Each chosen model's K, dK/dp and responses at `state` (solved from c.mechanism). The analytic models use the case's
 /// [analytic] options for its own model and the same convention for the other (the consistent

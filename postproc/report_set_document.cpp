@@ -221,7 +221,9 @@ std::string joint_input_words(const json& sens) {
       "; among the joint solids' own inputs (their parts' E and nu, their dimensions) the largest |elasticity| is, per "
       "diagonal entry, ";
   for (std::size_t i = 0; i < parts.size(); ++i) w += (i > 0 ? "; " : "") + parts[i];
-  return w + ". The bands of the case's spread hold the joint solids' inputs at their case values.";
+  return w +
+         ". The bands of the case's spread hold the joint solids' inputs at their case values, but for those the "
+         "spread names (first order only).";
 }
 
 // Sensitivity: which input dominates each diagonal entry over the set, and how often.

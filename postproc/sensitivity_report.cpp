@@ -20,11 +20,10 @@ std::string convention_text(const sensitivity::ModelSensitivity& m) {
 }
 
 std::string distribution_text(const sensitivity::UncertainInput& u) {
-  const auto& i = info(u.input);
   if (u.distribution == sensitivity::Distribution::interval) {
-    return fmt::format("{} uniform on [{:.6g}, {:.6g}] {}", i.symbol, u.a, u.b, i.si_unit);
+    return fmt::format("{} uniform on [{:.6g}, {:.6g}] {}", u.symbol(), u.a, u.b, u.si_unit());
   }
-  return fmt::format("{} normal, mean {:.6g}, sd {:.6g} {}", i.symbol, u.a, u.b, i.si_unit);
+  return fmt::format("{} normal, mean {:.6g}, sd {:.6g} {}", u.symbol(), u.a, u.b, u.si_unit());
 }
 
 }  // namespace
@@ -37,7 +36,8 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
   s += fmt::format(
       "Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5; the reduced\n"
       "             solid leg has the first order only when an uncertain input changes its link bodies (E, nu, D, d,\n"
-      "             the link lengths: each sample would condense its links anew)\n",
+      "             the link lengths: each sample would condense its links anew), and an FE leg whose joints are the\n"
+      "             joint solids when a joint solid's input is uncertain (each sample would form its joints anew)\n",
       spec.monte_carlo_samples, spec.seed);
   return s;
 }
@@ -125,7 +125,7 @@ nlohmann::json sensitivity_json(const SensitivityReport& r) {
   if (!r.bands.empty()) {
     nlohmann::json u = nlohmann::json::array();
     for (const auto& in : r.uncertainty.inputs) {
-      u.push_back({{"key", info(in.input).key},
+      u.push_back({{"key", in.key()},
                    {"distribution", in.distribution == sensitivity::Distribution::interval ? "interval" : "normal"},
                    {"a_si", in.a},
                    {"b_si", in.b}});

@@ -1,16 +1,49 @@
 #pragma once
-// One input of a joint solid (sensitivity/joint_solid_derivatives.hpp), what the sensitivity
-// reports name it by.
+// The inputs of the joint solids (sensitivity/joint_solid_derivatives.hpp): their names, units
+// and kinds, the same for every case (the values are the case's), and one input with its value,
+// what the sensitivity reports name it by.
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mesh/joint_names.hpp"
 
 namespace pkm::sensitivity {
 
+/// What a joint solid's input is.
+enum class JointInputKind {
+  youngs_modulus,  ///< a part's E, Pa (> 0)
+  poisson_ratio,   ///< a part's nu (in (-1, 0.5))
+  length,          ///< a dimension, m (> 0)
+  offset,          ///< a dimension that may be of either sign, m (the S housing's top above the ball's centre)
+};
+
+/// One joint-solid input's name and unit.
+struct JointSolidInputInfo {
+  mesh::JointType joint;
+  std::string_view key;     ///< the [joints] case key, "joints.revolute.pin_diameter_mm"
+  std::string_view symbol;  ///< "R d_pin"
+  std::string_view si_unit;
+  double case_to_si;  ///< the case key's unit to SI (1e-3 for _mm)
+  JointInputKind kind;
+};
+
+/// The 24 inputs: the S joint's (its parts' E and nu, then its six dimensions), then the R
+/// joint's (pin, eye and clevis E and nu, then its eight dimensions), in the [joints] sections'
+/// order: the order of joint_solid_inputs and of the batch's records.
+[[nodiscard]] std::span<const JointSolidInputInfo> joint_solid_input_table() noexcept;
+
+/// The index in joint_solid_input_table() of the input named by its case key or its symbol.
+[[nodiscard]] std::optional<std::size_t> find_joint_solid_input(std::string_view key_or_symbol) noexcept;
+
+/// The table's keys, in its order.
+[[nodiscard]] std::vector<std::string> joint_solid_input_keys();
+
 /// An input of a joint solid: a part's material constant or one of its dimensions, named by its
-/// [joints] case key.
+/// [joints] case key, with the case's value.
 struct JointSolidInput {
   mesh::JointType joint = mesh::JointType::spherical;
   std::string key;      ///< "joints.revolute.pin_diameter_mm"
@@ -24,9 +57,5 @@ struct JointSolidInput {
   bool differentiated =
       true;  ///< false: a dimension with no design velocity (the S rims': joint_solid_derivatives.hpp)
 };
-
-/// The keys of the S joint's inputs, then the R joint's: the order in which the FE legs give
-/// their joint inputs (pipeline::fe_joint_input_sensitivities) and the batch records them.
-[[nodiscard]] std::vector<std::string> joint_solid_input_keys();
 
 }  // namespace pkm::sensitivity

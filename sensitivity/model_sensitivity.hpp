@@ -2,11 +2,13 @@
 // One model's stiffness at a pose with its derivatives and responses: what the sensitivity
 // command, the batch and the reports share.
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "analytic/model_options.hpp"
 #include "analytic/stiffness_matrix.hpp"
+#include "core/error.hpp"
 #include "sensitivity/joint_solid_input.hpp"
 #include "sensitivity/responses.hpp"
 
@@ -41,5 +43,31 @@ struct ModelSensitivity {
     return a;
   }
 };
+
+/// Puts each joint input's derivatives into the responses' joint_derivative (in
+/// joint_solid_input_table() order, which `joint_inputs` follows; NaN where not differentiated),
+/// so that a spread of the joint solids' inputs reaches the responses; nothing when
+/// `joint_inputs` is empty.
+inline void attach_joint_derivatives(std::vector<Response>& responses,
+                                     const std::vector<JointInputSensitivity>& joint_inputs) {
+  if (joint_inputs.empty()) return;
+  const auto table = joint_solid_input_table();
+  if (joint_inputs.size() != table.size()) {
+    throw core::Error(core::ErrorKind::internal, "attach_joint_derivatives: not the joint solids' inputs in order");
+  }
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (joint_inputs[i].input.key != table[i].key) {
+      throw core::Error(core::ErrorKind::internal, "attach_joint_derivatives: not the joint solids' inputs in order");
+    }
+  }
+  for (std::size_t r = 0; r < responses.size(); ++r) {
+    auto& d = responses[r].joint_derivative;
+    d.clear();
+    for (const auto& ji : joint_inputs) {
+      const bool known = ji.input.differentiated && r < ji.derivative.size();
+      d.push_back(known ? ji.derivative[r] : std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+}
 
 }  // namespace pkm::sensitivity

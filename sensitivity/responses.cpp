@@ -68,10 +68,15 @@ std::vector<Response> stiffness_responses(const analytic::StiffnessMatrix& stiff
   const bool invertible = lu.isInvertible();
   const bool positive_definite = invertible && lambda(0) > 0.0;
   const core::Matrix6 kinv = invertible ? core::Matrix6(lu.inverse()) : core::Matrix6::Zero();
-  Response rdet{"det", uniform ? "(N/m)^6" : mixed, det, invertible, {}, {}};
-  Response rtrace{
-      "trace_compliance", uniform ? "m/N" : mixed, positive_definite ? kinv.trace() : kInf, positive_definite, {}, {}};
-  Response rksi{"ksi", "1", lambda(5) != 0.0 ? lambda(0) / lambda(5) : 0.0, true, {}, {}};
+  Response rdet{"det", uniform ? "(N/m)^6" : mixed, det, invertible, {}, {}, {}};
+  Response rtrace{"trace_compliance",
+                  uniform ? "m/N" : mixed,
+                  positive_definite ? kinv.trace() : kInf,
+                  positive_definite,
+                  {},
+                  {},
+                  {}};
+  Response rksi{"ksi", "1", lambda(5) != 0.0 ? lambda(0) / lambda(5) : 0.0, true, {}, {}, {}};
   const core::Matrix6 kinv2 = kinv * kinv;
   const Response& l1 = eigen_responses[0];
   const Response& l6 = eigen_responses[5];

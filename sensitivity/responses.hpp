@@ -30,6 +30,9 @@ struct Response {
   bool differentiable = true;                    ///< false for a repeated eigenvalue
   std::array<double, kInputCount> derivative{};  ///< dR/dp per SI unit of p
   std::array<double, kInputCount> elasticity{};  ///< (p/R) dR/dp
+  /// dR/dp per joint-solid input (joint_solid_input_table() order, NaN: not differentiated) for
+  /// a model whose joints are the joint solids' matrices; empty for a model they do not enter.
+  std::vector<double> joint_derivative;
 };
 
 /// The responses of K (in its own convention, which gives the units) with derivatives dk.

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
 #include "core/error.hpp"
 #include "core/non_finite.hpp"
+#include "sensitivity/joint_solid_input.hpp"
 
 namespace pkm::sensitivity {
 
@@ -20,6 +22,18 @@ double UncertainInput::standard_deviation() const noexcept {
   return distribution == Distribution::interval ? (b - a) / std::sqrt(12.0) : b;
 }
 
+std::string_view UncertainInput::key() const noexcept {
+  return is_joint() ? joint_solid_input_table()[static_cast<std::size_t>(joint)].key : info(input).key;
+}
+
+std::string_view UncertainInput::symbol() const noexcept {
+  return is_joint() ? joint_solid_input_table()[static_cast<std::size_t>(joint)].symbol : info(input).symbol;
+}
+
+std::string_view UncertainInput::si_unit() const noexcept {
+  return is_joint() ? joint_solid_input_table()[static_cast<std::size_t>(joint)].si_unit : info(input).si_unit;
+}
+
 namespace {
 
 using core::kNaN;
@@ -28,12 +42,37 @@ using core::kNaN;
   throw core::Error(core::ErrorKind::input, fmt::format("{}: {}", u.where, why));
 }
 
-std::string domain_text(const InputInfo& i) {
+// Where an input's values may lie: above `lowest` (or at it), below `highest`.
+struct Domain {
+  double lowest, highest;
+  bool lowest_allowed;
+};
+
+Domain domain_of(const UncertainInput& u) {
+  if (!u.is_joint()) {
+    const InputInfo& i = info(u.input);
+    return {i.lowest, i.highest, i.lowest_allowed};
+  }
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  switch (joint_solid_input_table()[static_cast<std::size_t>(u.joint)].kind) {
+    case JointInputKind::poisson_ratio:
+      return {-1.0, 0.5, false};
+    case JointInputKind::offset:
+      return {-inf, inf, false};
+    case JointInputKind::youngs_modulus:
+    case JointInputKind::length:
+      break;
+  }
+  return {0.0, inf, false};
+}
+
+std::string domain_text(const Domain& i) {
+  if (std::isinf(i.lowest) && std::isinf(i.highest)) return "finite";
   if (std::isinf(i.highest)) return fmt::format("{} {} (SI)", i.lowest_allowed ? ">=" : ">", i.lowest);
   return fmt::format("in ({}, {})", i.lowest, i.highest);
 }
 
-bool in_domain(const InputInfo& i, double v) {
+bool in_domain(const Domain& i, double v) {
   const bool above = i.lowest_allowed ? v >= i.lowest : v > i.lowest;
   return std::isfinite(v) && above && v < i.highest;
 }
@@ -41,11 +80,12 @@ bool in_domain(const InputInfo& i, double v) {
 }  // namespace
 
 void validate(const UncertaintySpec& spec) {
-  std::vector<bool> seen(kInputCount, false);
+  std::vector<bool> seen(kInputCount + joint_solid_input_table().size(), false);
   for (const auto& u : spec.inputs) {
-    const InputInfo& i = info(u.input);
-    if (seen[static_cast<std::size_t>(index(u.input))]) refuse_input(u, fmt::format("{} is uncertain twice", i.key));
-    seen[static_cast<std::size_t>(index(u.input))] = true;
+    const Domain i = domain_of(u);
+    const std::size_t slot_of = u.is_joint() ? kInputCount + static_cast<std::size_t>(u.joint) : slot(u.input);
+    if (seen[slot_of]) refuse_input(u, fmt::format("{} is uncertain twice", u.key()));
+    seen[slot_of] = true;
     if (!std::isfinite(u.a) || !std::isfinite(u.b)) {
       refuse_input(u, fmt::format("{} [{:.6g}, {:.6g}]: both numbers must be finite",
                                   u.distribution == Distribution::interval ? "interval" : "normal", u.a, u.b));
@@ -54,7 +94,7 @@ void validate(const UncertaintySpec& spec) {
       if (!(u.a <= u.b)) refuse_input(u, fmt::format("interval lower {:.6g} > upper {:.6g} (SI)", u.a, u.b));
       if (!in_domain(i, u.a) || !in_domain(i, u.b)) {
         refuse_input(u, fmt::format("interval [{:.6g}, {:.6g}] (SI) leaves the domain of {}: it must be {}", u.a, u.b,
-                                    i.symbol, domain_text(i)));
+                                    u.symbol(), domain_text(i)));
       }
     } else {
       if (!(u.b >= 0.0) || !std::isfinite(u.b)) {
@@ -63,7 +103,7 @@ void validate(const UncertaintySpec& spec) {
       if (!in_domain(i, u.a - 6.0 * u.b) || !in_domain(i, u.a + 6.0 * u.b)) {
         refuse_input(u, fmt::format("normal (mean {:.6g}, sd {:.6g}) (SI) puts more than 1e-9 of its mass outside the "
                                     "domain of {} ({}): mean -/+ 6 sd = {:.6g}, {:.6g}; narrow it or give an interval",
-                                    u.a, u.b, i.symbol, domain_text(i), u.a - 6.0 * u.b, u.a + 6.0 * u.b));
+                                    u.a, u.b, u.symbol(), domain_text(i), u.a - 6.0 * u.b, u.a + 6.0 * u.b));
       }
     }
   }
@@ -75,7 +115,8 @@ void validate(const UncertaintySpec& spec) {
 
 InputValues centred(const InputValues& base, const UncertaintySpec& spec) {
   InputValues v = base;
-  for (const auto& u : spec.inputs) set_value(v, u.input, u.centre());
+  for (const auto& u : spec.inputs)
+    if (!u.is_joint()) set_value(v, u.input, u.centre());
   return v;
 }
 
@@ -88,7 +129,10 @@ std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_cent
     b.centre = r.value;
     double var = 0.0, half = 0.0;
     for (const auto& u : spec.inputs) {
-      const double d = r.differentiable ? r.derivative[static_cast<std::size_t>(index(u.input))] : kNaN;
+      double d = kNaN;
+      if (r.differentiable && !u.is_joint()) d = r.derivative[slot(u.input)];
+      if (r.differentiable && u.is_joint())
+        d = r.joint_derivative.empty() ? 0.0 : r.joint_derivative.at(static_cast<std::size_t>(u.joint));
       const double sd = u.standard_deviation();
       var += d * d * sd * sd;
       half += std::abs(d) * (u.distribution == Distribution::interval ? 0.5 * (u.b - u.a) : 3.0 * sd);
@@ -110,6 +154,7 @@ int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spe
   for (int s = 0; s < spec.monte_carlo_samples; ++s) {
     InputValues v = centre;
     for (const auto& u : spec.inputs) {
+      if (u.is_joint()) continue;
       double x = 0.0;
       if (u.distribution == Distribution::interval) {
         x = std::uniform_real_distribution<double>(u.a, u.b)(rng);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sensitivity/inputs.hpp"
@@ -23,13 +24,21 @@ enum class Distribution {
   normal,    ///< mean a, standard deviation b
 };
 
+/// An uncertain input: one of the case's inputs (Input), or, with `joint` >= 0, an input of the
+/// joint solids (joint_solid_input_table()[joint]), which only the FE legs whose joints are the
+/// joint solids' matrices use (first order only: sensitivity/joint_solid_derivatives.hpp).
 struct UncertainInput {
-  Input input;
+  Input input = Input::s_joint_stiffness;  ///< a case input (when joint < 0)
   Distribution distribution = Distribution::interval;
   double a = 0.0, b = 0.0;  ///< SI: [lower, upper] or (mean, standard deviation)
   std::string where;        ///< the case key that gave it, for messages
+  int joint = -1;           ///< >= 0: the joint-solid input of that index instead of `input`
   [[nodiscard]] double centre() const noexcept;
   [[nodiscard]] double standard_deviation() const noexcept;
+  [[nodiscard]] bool is_joint() const noexcept { return joint >= 0; }
+  [[nodiscard]] std::string_view key() const noexcept;  ///< the case key
+  [[nodiscard]] std::string_view symbol() const noexcept;
+  [[nodiscard]] std::string_view si_unit() const noexcept;
 };
 
 struct UncertaintySpec {
@@ -46,7 +55,8 @@ struct UncertaintySpec {
 /// given twice.
 void validate(const UncertaintySpec& spec);
 
-/// `base` with every uncertain input at its centre.
+/// `base` with every uncertain case input at its centre (the joint-solid inputs are the case's
+/// [joints] keys: pipeline::case_at_centres sets them).
 [[nodiscard]] InputValues centred(const InputValues& base, const UncertaintySpec& spec);
 
 struct ResponseBand {
@@ -66,12 +76,15 @@ struct ModelUncertainty {
   std::vector<ResponseBand> bands;
 };
 
-/// The first-order bands of the responses evaluated (with derivatives) at the centres.
+/// The first-order bands of the responses evaluated (with derivatives) at the centres. A
+/// joint-solid input enters through Response::joint_derivative; a response without them (a
+/// model the joint solids do not enter) has a derivative of exactly zero there.
 [[nodiscard]] std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_centre,
                                                           const UncertaintySpec& spec);
 
 /// Monte Carlo: spec.monte_carlo_samples evaluations of `model` (response values by name) at
-/// seeded samples of the uncertain inputs about `centre`, filled into `bands` by name. A
+/// seeded samples of the uncertain case inputs about `centre`, filled into `bands` by name (the
+/// joint-solid inputs are not sampled: a model that uses them has the first order only). A
 /// response missing from a sample (an entry that dropped below significance) is skipped there;
 /// a sample for which `model` returns no response at all (it failed there: an unreachable pose,
 /// a singular model) or a value that is not finite is skipped and counted. Returns the number of

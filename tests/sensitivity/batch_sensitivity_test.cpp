@@ -358,6 +358,59 @@ TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs
   EXPECT_GT(checked, 40);
 }
 
+TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstOrderBandsAsTheCommand) {
+  // The R eye's E and the S stud length uncertain (coarse joints, in memory): the record of
+  // fe_beam_joint_solids holds the first-order sd and the responses at the spread's centres of
+  // pipeline::case_uncertainty at the pose (the case with [joints] at the centres); it draws no
+  // Monte Carlo sample, and a study of that leg alone with monte_carlo_samples is refused naming
+  // the keys. The analytic paper model, which the joint solids do not enter, has no band from
+  // them (sd 0).
+  pipeline::use_superelement_folder("");
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml";
+  const std::vector<std::string> options{"joints.mesh.element_size_mm=3", "joints.mesh.interface_element_size_mm=1.5",
+                                         "study.models=[\"analytic_paper\", \"fe_beam_joint_solids\"]",
+                                         "study.monte_carlo_samples=0",
+                                         "sensitivity.uncertain={\"R E_eye\"={interval=[2.0e11, 2.3e11]}, "
+                                         "\"joints.spherical.stud_length_mm\"={normal=[12.2, 0.05]}}"};
+  const auto c = casefile::load_case(path, options);
+  const auto poses = batch::study_poses(c);
+  const batch::StudyPose& pose = poses[poses.size() / 2];
+  const auto record = batch::to_json(batch::StudyEvaluator(c).evaluate(pose));
+  ASSERT_EQ(record["status"], "ok") << record.dump(1);
+  const auto state = geometry::inverse_kinematics(c.mechanism, pose.pose);
+  auto joint_solids = c;
+  joint_solids.fe.joint_springs = mesh::JointRepresentation::bonded_solids;
+  const auto bands = pipeline::case_uncertainty(joint_solids, state, {false, false, true}, *c.uncertainty);
+  const auto& block = record["models"]["fe_beam_joint_solids"]["sensitivity"];
+  ASSERT_TRUE(block.contains("first_order_sd")) << block.dump();
+  int checked = 0;
+  for (const auto& b : bands.at(0).bands) {
+    if (!block["first_order_sd"].contains(b.name)) continue;
+    EXPECT_NEAR(block["first_order_sd"][b.name].get<double>(), b.first_order_sd, 1e-9 * b.first_order_sd) << b.name;
+    EXPECT_NEAR(block["first_order_centre"][b.name].get<double>(), b.centre, 1e-9 * std::abs(b.centre)) << b.name;
+    EXPECT_GT(b.first_order_sd, 0.0) << b.name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
+  EXPECT_FALSE(block.contains("monte_carlo"));
+  for (const auto& [name, sd] : record["models"]["analytic_paper"]["sensitivity"]["first_order_sd"].items())
+    EXPECT_EQ(sd.get<double>(), 0.0) << name;
+  auto sampled = options;
+  sampled.emplace_back("study.monte_carlo_samples=100");
+  const auto cs = casefile::load_case(path, sampled);
+  EXPECT_NE(batch::why_no_monte_carlo(cs, casefile::StudyModel::fe_beam_joint_solids)
+                .find("joints.revolute.eye_youngs_modulus_pa, joints.spherical.stud_length_mm change its joint solids"),
+            std::string::npos)
+      << batch::why_no_monte_carlo(cs, casefile::StudyModel::fe_beam_joint_solids);
+  sampled.emplace_back("study.models=[\"fe_beam_joint_solids\"]");
+  try {
+    (void)batch::StudyEvaluator(casefile::load_case(path, sampled));
+    ADD_FAILURE() << "a study of the joint-solid leg alone would sample its joints";
+  } catch (const casefile::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("would draw no sample"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhenTheSpreadLeavesItsLinksAlone) {
   // Ksp and Krp uncertain: the beam leg's samples are meshed and solved anew, the reduced solid
   // leg's reuse the links' superelements (4 mm tet10, in memory), and each record's Monte Carlo

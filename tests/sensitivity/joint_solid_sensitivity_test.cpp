@@ -23,6 +23,7 @@
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "sensitivity/joint_solid_derivatives.hpp"
+#include "sensitivity/uncertainty.hpp"
 #include "sensitivity_fd.hpp"
 
 namespace pkm::sensitivity {
@@ -274,6 +275,37 @@ TEST(JointSolidInputs, TheSocketsRimDimensionsNeedTheHousingAlongTheStudWithItsT
   }
 }
 
+TEST(JointSolidInputs, TheTableNamesTheInputsOfEveryJointBodyInTheirOrder) {
+  // The light table (case keys, symbols, units; what [sensitivity.uncertain] and the batch
+  // records read) and the inputs the derivatives are formed for name the same 24 in one order,
+  // and setting an input through the table moves that input's value only.
+  std::size_t k = 0;
+  for (const mesh::JointType t : {mesh::JointType::spherical, mesh::JointType::revolute}) {
+    mesh::JointBody body = coarse_body(t);
+    for (const auto& in : joint_solid_inputs(body)) {
+      ASSERT_LT(k, joint_solid_input_table().size());
+      const auto& row = joint_solid_input_table()[k];
+      EXPECT_EQ(row.joint, t);
+      EXPECT_EQ(row.key, in.key);
+      EXPECT_EQ(row.symbol, in.symbol);
+      EXPECT_EQ(row.si_unit, in.si_unit);
+      mesh::JointBody moved = body;
+      set_joint_solid_input(moved, k, 1.25 * in.value_si);
+      const auto after = joint_solid_inputs(moved);
+      for (const auto& other : after) {
+        const double before =
+            std::find_if(joint_solid_inputs(body).begin(), joint_solid_inputs(body).end(), [&](const auto& x) {
+              return x.key == other.key;
+            })->value_si;
+        EXPECT_EQ(other.value_si, other.key == in.key ? 1.25 * in.value_si : before)
+            << in.key << " moved " << other.key;
+      }
+      ++k;
+    }
+  }
+  EXPECT_EQ(k, joint_solid_input_table().size());
+}
+
 // Straight, and turned: the clevis by 0.5 rad about the pin, the housing by 0.2 rad about x.
 INSTANTIATE_TEST_SUITE_P(
     Joints, JointSolidSensitivity,
@@ -465,6 +497,64 @@ TEST(FeJointSolidSensitivity, WithContactTangentJointsTheModuliCarryAllOfKButThe
       "%.2e\n",
       smallest, largest);
   EXPECT_EQ(checked, 12);
+}
+
+// A spread of a joint solid's own input (the R eye's E, an interval off the case's value) with
+// Ksp's: the FE beam leg with bonded joint solids takes its first-order band about the
+// interval's centre, R(c) that of the leg rebuilt from the case with the key at the centre, and
+// sd = |dR/dE| sd(E) with dR/dE the central difference of that leg, its joints condensed anew
+// (h = 1e-3 E: 1e-5, the difference's truncation; a dimension would remesh the joint, whose
+// noise no difference of this size resolves); Ksp does not enter it, and it draws no Monte
+// Carlo sample (each would condense its joints anew). The paper's model, which the joint solids
+// do not enter, has Ksp's band alone and its Monte Carlo.
+TEST(FeJointSolidSensitivity, ASpreadOfAJointSolidsInputGivesTheFirstOrderBandAboutItsCentre) {
+  pipeline::use_superelement_folder("");
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
+  const std::vector<std::string> coarse{"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                        "joints.mesh.interface_element_size_mm=1.5",
+                                        "sensitivity.monte_carlo_samples=50"};
+  auto with = [&](std::vector<std::string> o, const std::string& extra) {
+    o.push_back(extra);
+    return casefile::load_case(path, o);
+  };
+  const auto c =
+      with(coarse, "sensitivity.uncertain={\"R E_eye\"={interval=[2.0e11, 2.3e11]}, Ksp={interval=[2e8, 3e8]}}");
+  const auto state = casefile::resolve_state(c);
+  pipeline::SensitivityModels which;
+  which.consistent = false;
+  const auto bands = pipeline::case_uncertainty(c, state, which, *c.uncertainty);
+  ASSERT_EQ(bands.size(), 2u);
+  const auto only_ksp = with(coarse, "sensitivity.uncertain={Ksp={interval=[2e8, 3e8]}}");
+  const auto paper_alone = pipeline::case_uncertainty(only_ksp, state, {true, false, false}, *only_ksp.uncertainty);
+  pipeline::SensitivityModels fe_only;
+  fe_only.paper = fe_only.consistent = false;
+  auto responses = [&](double e) {
+    return pipeline::case_sensitivity(with(coarse, fmt::format("joints.revolute.eye_youngs_modulus_pa={:.17g}", e)),
+                                      state, fe_only)
+        .front()
+        .responses;
+  };
+  const double e = 2.15e11, h = 1e-3 * e, sd_t = 0.3e11 / std::sqrt(12.0);
+  const auto centre = responses(e), up = responses(e + h), down = responses(e - h);
+  int checked = 0;
+  for (const auto& b : bands[1].bands) {
+    const auto at = [&](const std::vector<Response>& rs) {
+      return std::find_if(rs.begin(), rs.end(), [&](const Response& r) { return r.name == b.name; });
+    };
+    if (at(centre) == centre.end() || !at(centre)->differentiable || !sensitivity::is_principal(*at(centre))) continue;
+    EXPECT_NEAR(b.centre, at(centre)->value, 1e-12 * std::abs(b.centre)) << b.name;
+    const double fd = (at(up)->value - at(down)->value) / (2 * h);
+    const double round = testing::rounding(centre, *at(centre), 1.1e-16, true) / h;
+    EXPECT_NEAR(b.first_order_sd, std::abs(fd) * sd_t, 1e-5 * b.first_order_sd + round * sd_t) << b.name;
+    EXPECT_EQ(b.samples, 0) << b.name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  ASSERT_EQ(bands[0].model, "paper");
+  for (std::size_t i = 0; i < bands[0].bands.size(); ++i) {
+    EXPECT_EQ(bands[0].bands[i].first_order_sd, paper_alone[0].bands[i].first_order_sd) << bands[0].bands[i].name;
+    EXPECT_EQ(bands[0].bands[i].samples, 50) << bands[0].bands[i].name;
+  }
 }
 
 TEST(FeJointSolidSensitivity, LegsWithoutJointSolidsHaveNoJointInputs) {

@@ -11,6 +11,8 @@
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
 #include "pipeline/case_sensitivity.hpp"
+#include "sensitivity/joint_solid_input.hpp"
+#include "sensitivity/uncertainty.hpp"
 
 namespace pkm::sensitivity {
 namespace {
@@ -123,6 +125,57 @@ TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
       "interval = [1e11, 2e11] }\n",
       {"uncertain twice"});
   expect_case_error("[sensitivity]\nmonte_carlo_samples = -3\n", {"monte_carlo_samples", "-3"});
+  // The joint solids' inputs: their domains, their units (mm in the case), twice by key and symbol.
+  expect_case_error("[sensitivity.uncertain]\nKsq = { interval = [1e8, 2e8] }\n",
+                    {"joints.revolute.eye_thickness_mm", "first order only"});
+  expect_case_error("[sensitivity.uncertain]\n\"joints.revolute.pin_diameter_mm\" = { interval = [-0.1, 5] }\n",
+                    {"joints.revolute.pin_diameter_mm", "[-0.0001, 0.005]", "R d_pin", "> 0"});
+  expect_case_error("[sensitivity.uncertain]\n\"joints.spherical.stud_poisson_ratio\" = { interval = [0.3, 0.6] }\n",
+                    {"joints.spherical.stud_poisson_ratio", "S nu_stud", "in (-1, 0.5)"});
+  expect_case_error(
+      "[sensitivity.uncertain]\n\"joints.revolute.eye_youngs_modulus_pa\" = { normal = [2.1e11, 5e10] }\n",
+      {"joints.revolute.eye_youngs_modulus_pa", "mean 2.1e+11, sd 5e+10", "1e-9"});
+  expect_case_error(
+      "[sensitivity.uncertain]\n\"joints.revolute.eye_thickness_mm\" = { interval = [7.9, 8.1] }\n\"R t_eye\" = { "
+      "interval = [7.9, 8.1] }\n",
+      {"joints.revolute.eye_thickness_mm is uncertain twice"});
+}
+
+TEST(Uncertainty, AJointSolidsInputIsReadInSiAndEntersTheBandsThroughTheJointDerivatives) {
+  // The housing's top may lie below the ball's centre: any finite offset is in its domain.
+  const auto c = with_uncertainty(
+      "[sensitivity.uncertain]\n\"R t_eye\" = { interval = [7.9, 8.3] }\n\"joints.spherical.housing_top_mm\" = { "
+      "normal = [-1, 0.5] }\nKsp = { normal = [2.5e8, 1e7] }\n");
+  ASSERT_TRUE(c.uncertainty);
+  const auto& in = c.uncertainty->inputs;
+  ASSERT_EQ(in.size(), 3u);
+  EXPECT_TRUE(in[0].is_joint());
+  EXPECT_EQ(in[0].key(), "joints.revolute.eye_thickness_mm");
+  EXPECT_EQ(in[0].si_unit(), "m");
+  EXPECT_DOUBLE_EQ(in[0].centre(), 8.1e-3);
+  EXPECT_DOUBLE_EQ(in[1].centre(), -1e-3);
+  EXPECT_FALSE(in[2].is_joint());
+  // A response with joint derivatives, one without (a model the joint solids do not enter) and
+  // one whose derivative in the housing's top is not differentiated.
+  Response with, without, unknown;
+  with.name = "with", without.name = "without", unknown.name = "unknown";
+  with.derivative[slot(Input::s_joint_stiffness)] = without.derivative[slot(Input::s_joint_stiffness)] = 2e-2;
+  unknown.derivative[slot(Input::s_joint_stiffness)] = 2e-2;
+  const auto t_eye = *find_joint_solid_input("R t_eye"), top = *find_joint_solid_input("S top_hsg");
+  with.joint_derivative.assign(joint_solid_input_table().size(), 0.0);
+  with.joint_derivative[t_eye] = 3e6;
+  with.joint_derivative[top] = -1e6;
+  unknown.joint_derivative = with.joint_derivative;
+  unknown.joint_derivative[top] = std::nan("");
+  const auto bands = first_order_bands({with, without, unknown}, *c.uncertainty);
+  const double sd_t = 0.4e-3 / std::sqrt(12.0), sd_top = 0.5e-3, sd_ksp = 1e7;
+  EXPECT_NEAR(bands[0].first_order_sd,
+              std::sqrt(std::pow(3e6 * sd_t, 2) + std::pow(1e6 * sd_top, 2) + std::pow(2e-2 * sd_ksp, 2)),
+              1e-12 * bands[0].first_order_sd);
+  EXPECT_NEAR(bands[0].linear_high - bands[0].linear_low, 2.0 * (3e6 * 0.2e-3 + 1e6 * 1.5e-3 + 2e-2 * 3e7),
+              1e-12 * (bands[0].linear_high - bands[0].linear_low));
+  EXPECT_NEAR(bands[1].first_order_sd, 2e-2 * sd_ksp, 1e-12 * bands[1].first_order_sd);
+  EXPECT_TRUE(std::isnan(bands[2].first_order_sd));
 }
 
 }  // namespace
