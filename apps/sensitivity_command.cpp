@@ -57,9 +57,9 @@ void register_sensitivity_command(CLI::App& app) {
   add_case_options(*sub, opts->cases);
   sub->add_option("--models", opts->models,
                   "models to differentiate (default: paper consistent fe_beam; also fe_solid_reduced, the solid leg "
-                  "with its links as superelements, for every input but, with distributing faces, D and d; with "
+                  "with its links as superelements, for every input; with "
                   "[fe] joint_springs = \"bonded_solids\" the FE legs also give the joint solids' own materials and "
-                  "dimensions)")
+                  "dimensions, with \"contact_tangent_solids\" their materials)")
       ->check(CLI::IsMember({"paper", "consistent", "fe_beam", "fe_solid_reduced"}))
       ->take_all();
   sub->add_option("--out", opts->out, "write sensitivity.{json,md,html} (tornado charts) here");

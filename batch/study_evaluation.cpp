@@ -173,7 +173,8 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
       reasons.push_back(fmt::format("{}: {}", to_string(m), why_no_monte_carlo(c, m)));
     throw casefile::CaseError(
         fmt::format("{}: [study] monte_carlo_samples = {} would draw no sample ({}); drop the key, or add a model that "
-                    "the spread enters (an analytic model, or a beam leg with its joints as springs)",
+                    "the spread enters and can sample (an analytic model, or a beam leg with its joints as springs, "
+                    "for a spread of the case's inputs)",
                     c.path, c.study->monte_carlo_samples, fmt::join(reasons, "; ")));
   }
   // The joint superelements are built (or read) here, once: a joint that cannot be built is the

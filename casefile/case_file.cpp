@@ -224,6 +224,7 @@ CaseFile parse_case(std::string_view text, const std::string& origin, const std:
   }
   if (auto j = r.table("joints")) c.joints = parse_joints(*j);
   if (auto sens = r.table("sensitivity")) c.uncertainty = parse_sensitivity(*sens);
+  if (c.uncertainty) check_joint_spread(*c.uncertainty, c.joints);
   if (r.table("study")) c.study = parse_study(root, origin);
   if (c.study && c.study->monte_carlo_samples > 0 &&
       (!c.study->sensitivity || !c.uncertainty || c.uncertainty->inputs.empty())) {

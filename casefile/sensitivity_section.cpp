@@ -8,6 +8,7 @@
 
 #include "casefile/case_error.hpp"
 #include "core/error.hpp"
+#include "mesh/gmsh_session.hpp"
 #include "sensitivity/joint_solid_input.hpp"
 
 namespace pkm::casefile {
@@ -34,7 +35,7 @@ sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
       } else {
         std::string joint_keys;
         for (const auto& j : sensitivity::joint_solid_input_table())
-          joint_keys += fmt::format("{}{}", joint_keys.empty() ? "" : ", ", j.key);
+          joint_keys += fmt::format("{}{} ({})", joint_keys.empty() ? "" : ", ", j.key, j.symbol);
         throw CaseError(fmt::format(
             "{}: unknown input \"{}\"; the inputs are (case key or symbol): {}; and the joint solids' (their case key "
             "or symbol, first order only, for the FE legs whose joints are the joint solids): {}",
@@ -65,6 +66,28 @@ sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
     throw CaseError(e.what());
   }
   return spec;
+}
+
+void check_joint_spread(const sensitivity::UncertaintySpec& spec, const JointsSpec& joints) {
+  for (const auto& u : spec.inputs) {
+    if (!u.is_joint()) continue;
+    const auto& info = sensitivity::joint_solid_input_table()[static_cast<std::size_t>(u.joint)];
+    const bool interval = u.distribution == sensitivity::Distribution::interval;
+    for (const double v : {interval ? u.a : u.a - 6.0 * u.b, u.centre(), interval ? u.b : u.a + 6.0 * u.b}) {
+      JointsSpec at = joints;
+      sensitivity::set_joint_solid_input(at.spherical, at.revolute, static_cast<std::size_t>(u.joint), v);
+      try {
+        if (info.joint == mesh::JointType::spherical)
+          mesh::validate(at.spherical);
+        else
+          mesh::validate(at.revolute);
+      } catch (const mesh::GmshError& e) {
+        throw CaseError(fmt::format(
+            "{}: with {} = {:.6g} {} (in the spread) the {} is not valid: {}", u.where, info.key, v / info.case_to_si,
+            info.si_unit == "m" ? "mm" : std::string(info.si_unit), mesh::to_string(info.joint), e.what()));
+      }
+    }
+  }
 }
 
 }  // namespace pkm::casefile

@@ -18,7 +18,7 @@
 #include "sensitivity/analytic_derivatives.hpp"
 #include "sensitivity/fe_leg_geometric_derivative.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
-#include "sensitivity/joint_solid_derivatives.hpp"
+#include "sensitivity/joint_solid_input.hpp"
 
 namespace pkm::pipeline {
 
@@ -156,14 +156,9 @@ sensitivity::InputValues case_inputs(const casefile::CaseFile& c) {
 casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivity::UncertaintySpec& spec) {
   casefile::CaseFile x = case_with_inputs(c, sensitivity::centred(case_inputs(c), spec));
   for (const auto& u : spec.inputs) {
-    if (!u.is_joint()) continue;
-    mesh::JointBody b;
-    b.type = sensitivity::joint_solid_input_table()[static_cast<std::size_t>(u.joint)].joint;
-    b.spherical = x.joints.spherical;
-    b.revolute = x.joints.revolute;
-    sensitivity::set_joint_solid_input(b, static_cast<std::size_t>(u.joint), u.centre());
-    x.joints.spherical = b.spherical;
-    x.joints.revolute = b.revolute;
+    if (u.is_joint())
+      sensitivity::set_joint_solid_input(x.joints.spherical, x.joints.revolute, static_cast<std::size_t>(u.joint),
+                                         u.centre());
   }
   return x;
 }

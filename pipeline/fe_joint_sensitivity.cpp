@@ -59,7 +59,9 @@ JointMatrixDerivatives contact_tangent_derivatives(const casefile::CaseFile& c) 
     joints::ContactTangentInputDerivatives x = joints::contact_tangent_input_derivatives(
         body, joint, case_contact_tangent(c, setup, joint, type, with_derivatives));
     const core::Matrix6& used = s ? leg.s_matrix : leg.r_matrix;
-    if ((x.tangent.stiffness - used).norm() > 1e-9 * used.norm()) {
+    // The same inputs give the same tangent to the solves' rounding (~1e-9 of its entries, which
+    // another process's thread count may change): a difference far above it is another setup.
+    if ((x.tangent.stiffness - used).norm() > 1e-6 * used.norm()) {
       throw core::Error(
           core::ErrorKind::internal,
           fmt::format("{}: the {}'s contact tangent formed with its derivatives differs from the leg's by "

@@ -192,8 +192,8 @@ std::string monte_carlo_words(const json& mc, bool with_figures) {
   return w;
 }
 
-// A leg with bonded joint solids: per diagonal entry, the joint solid's input with the largest
-// |elasticity| over the set and its range.
+// A leg whose joints are the joint solids (bonded, or their contact tangents): per diagonal
+// entry, the joint solid's input with the largest |elasticity| over the set and its range.
 std::string joint_input_words(const json& sens) {
   const std::size_t from = sens["joint_inputs_from"].get<std::size_t>();
   const json& inputs = sens["inputs"];
@@ -217,9 +217,9 @@ std::string joint_input_words(const json& sens) {
   }
   std::string w = " Its joints are the joint solids' matrices, so Ksp and Krp do not enter";
   if (parts.empty()) return w + "; no joint solid's input moves its diagonal entries here.";
-  w +=
-      "; among the joint solids' own inputs (their parts' E and nu, their dimensions) the largest |elasticity| is, per "
-      "diagonal entry, ";
+  w += "; among the joint solids' own inputs it differentiates (their parts' E and nu; their dimensions, but for the "
+       "contact tangents) the largest |elasticity| is, per "
+       "diagonal entry, ";
   for (std::size_t i = 0; i < parts.size(); ++i) w += (i > 0 ? "; " : "") + parts[i];
   return w +
          ". The bands of the case's spread hold the joint solids' inputs at their case values, but for those the "

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "postproc/stiffness_report.hpp"
@@ -33,6 +34,11 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
   for (const auto& u : spec.inputs) s += "  " + distribution_text(u) + "\n";
   s += "first order: about the centres (interval midpoints, normal means), sd = sqrt(sum (dR/dp)^2 var p); linear\n"
        "             range R(c) -/+ sum |dR/dp| h (h: interval half-width, 3 sd for a normal)\n";
+  if (std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); })) {
+    s += "joint solids: their inputs enter only the FE legs whose joints are the joint solids ([fe] joint_springs =\n"
+         "             \"bonded_solids\" or \"contact_tangent_solids\"), first order only; every other model's\n"
+         "             derivative in them is exactly 0\n";
+  }
   s += fmt::format(
       "Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5; the reduced\n"
       "             solid leg has the first order only when an uncertain input changes its link bodies (E, nu, D, d,\n"
@@ -57,7 +63,7 @@ std::string sensitivity_conventions_text(sensitivity::PoseHold hold) {
          "            an uncertain input the model does not differentiate\n"
          "—:          an input the model's method does not differentiate (null in the JSON, not ranked): a\n"
          "            joint solid's dimension without a design velocity (the S ball and neck diameters and\n"
-         "            the housing top, with the housing tilted or its top below the ball's centre), and with\n"
+         "            the housing top, with the housing tilted or its top at or below the ball's centre), and with\n"
          "            the contact tangents every joint solid's dimension\n"
          "derivative: dR/dp per SI unit of the input p (the unit column of the inputs table)\n"
          "elasticity: e = (p/R) dR/dp, the relative change of R per relative change of p (0.1 = 1 % per 10 %)\n"

@@ -70,9 +70,9 @@ constexpr DimensionInfo kRevoluteDimensions[] = {
     {Dimension::axial_gap, "axial_gap", "R gap", false},
 };
 
-double& dimension_ref(mesh::JointBody& b, Dimension d) {
-  auto& s = b.spherical;
-  auto& r = b.revolute;
+double dimension_value(const mesh::JointBody& b, Dimension d) {
+  const auto& s = b.spherical;
+  const auto& r = b.revolute;
   switch (d) {
     case Dimension::ball_diameter:
       return s.ball_diameter_m;
@@ -103,11 +103,7 @@ double& dimension_ref(mesh::JointBody& b, Dimension d) {
     case Dimension::axial_gap:
       return r.axial_gap_m;
   }
-  return r.axial_gap_m;  // unreachable: every Dimension is listed
-}
-
-double dimension_value(const mesh::JointBody& b, Dimension d) {
-  return dimension_ref(const_cast<mesh::JointBody&>(b), d);  // read only
+  return 0.0;
 }
 
 std::span<const DimensionInfo> joint_dimensions(JointType t) {
@@ -142,14 +138,6 @@ std::vector<PartMaterial> part_materials(const mesh::JointBody& b) {
   return {{"pin", "pin", 1U, b.revolute.pin_material},
           {"eye", "eye", 2U, b.revolute.eye_material},
           {"clevis", "clv", 4U | 8U, b.revolute.clevis_material}};
-}
-
-fem::IsotropicMaterial& material_ref(mesh::JointBody& b, std::string_view part) {
-  if (part == "stud") return b.spherical.stud_material;
-  if (part == "housing") return b.spherical.housing_material;
-  if (part == "pin") return b.revolute.pin_material;
-  if (part == "eye") return b.revolute.eye_material;
-  return b.revolute.clevis_material;
 }
 
 double sign_of(double x) {
@@ -453,26 +441,6 @@ std::vector<JointSolidInput> joint_solid_inputs(const mesh::JointBody& b) {
                    has_velocity(d, b)});
   }
   return out;
-}
-
-void set_joint_solid_input(mesh::JointBody& b, std::size_t index, double value_si) {
-  const auto table = joint_solid_input_table();
-  if (index >= table.size() || table[index].joint != b.type)
-    joint_sensitivity_bug(fmt::format("no input {} of the {}", index, mesh::to_string(b.type)));
-  const JointSolidInputInfo& in = table[index];
-  if (const DimensionInfo* d = find_dimension(b.type, in.key)) {
-    dimension_ref(b, d->dimension) = value_si;
-    return;
-  }
-  for (PartMaterial& pm : part_materials(b)) {
-    if (in.key != fmt::format("{}.{}_youngs_modulus_pa", joint_section(b.type), pm.name) &&
-        in.key != fmt::format("{}.{}_poisson_ratio", joint_section(b.type), pm.name))
-      continue;
-    fem::IsotropicMaterial& m = material_ref(b, pm.name);
-    (in.kind == JointInputKind::poisson_ratio ? m.poisson_ratio : m.youngs_modulus_pa) = value_si;
-    return;
-  }
-  joint_sensitivity_bug(fmt::format("the input {} is neither a dimension nor a material", in.key));
 }
 
 std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& b, std::string_view key,

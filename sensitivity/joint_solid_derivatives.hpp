@@ -77,11 +77,6 @@ namespace pkm::sensitivity {
                                                                      mesh::JointType type,
                                                                      std::span<const core::Matrix6> dkj);
 
-/// Sets the input `index` of joint_solid_input_table() (one of the body's joint type) to
-/// `value_si` in `b`: a dimension, or a part's E or nu (the R clevis's: both lugs'). Throws
-/// core::Error (internal) for an input of the other joint.
-void set_joint_solid_input(mesh::JointBody& b, std::size_t index, double value_si);
-
 /// The design velocity of the dimension input `key` (a key of joint_solid_inputs(body) that is
 /// a differentiated dimension) at nodes at `positions` (joint frame) belonging to the parts
 /// `node_parts` (bit i: part i of mesh::JointMesh::part_names; 0 for a node of no part, which

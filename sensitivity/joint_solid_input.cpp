@@ -56,4 +56,37 @@ std::vector<std::string> joint_solid_input_keys() {
   return out;
 }
 
+void set_joint_solid_input(mesh::SphericalJointOptions& s, mesh::RevoluteJointOptions& r, std::size_t index,
+                           double value_si) {
+  // In the table's order.
+  double* const fields[] = {
+      &s.stud_material.youngs_modulus_pa,
+      &s.stud_material.poisson_ratio,
+      &s.housing_material.youngs_modulus_pa,
+      &s.housing_material.poisson_ratio,
+      &s.ball_diameter_m,
+      &s.neck_diameter_m,
+      &s.stud_length_m,
+      &s.housing_diameter_m,
+      &s.housing_depth_m,
+      &s.housing_top_m,
+      &r.pin_material.youngs_modulus_pa,
+      &r.pin_material.poisson_ratio,
+      &r.eye_material.youngs_modulus_pa,
+      &r.eye_material.poisson_ratio,
+      &r.clevis_material.youngs_modulus_pa,
+      &r.clevis_material.poisson_ratio,
+      &r.pin_diameter_m,
+      &r.eye_outer_diameter_m,
+      &r.eye_thickness_m,
+      &r.arm_length_m,
+      &r.lug_outer_diameter_m,
+      &r.lug_thickness_m,
+      &r.lug_height_m,
+      &r.axial_gap_m,
+  };
+  static_assert(sizeof(fields) / sizeof(fields[0]) == kTable.size());
+  if (index < kTable.size()) *fields[index] = value_si;
+}
+
 }  // namespace pkm::sensitivity

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mesh/joint_models.hpp"
 #include "mesh/joint_names.hpp"
 
 namespace pkm::sensitivity {
@@ -32,8 +33,8 @@ struct JointSolidInputInfo {
 };
 
 /// The 24 inputs: the S joint's (its parts' E and nu, then its six dimensions), then the R
-/// joint's (pin, eye and clevis E and nu, then its eight dimensions), in the [joints] sections'
-/// order: the order of joint_solid_inputs and of the batch's records.
+/// joint's (pin, eye and clevis E and nu, then its eight dimensions): the order of
+/// joint_solid_inputs and of the batch's records.
 [[nodiscard]] std::span<const JointSolidInputInfo> joint_solid_input_table() noexcept;
 
 /// The index in joint_solid_input_table() of the input named by its case key or its symbol.
@@ -41,6 +42,12 @@ struct JointSolidInputInfo {
 
 /// The table's keys, in its order.
 [[nodiscard]] std::vector<std::string> joint_solid_input_keys();
+
+/// Sets the input `index` of joint_solid_input_table() to `value_si` in the options of its joint
+/// (`s` for the S joint's, `r` for the R joint's): a dimension, or a part's E or nu (the R
+/// clevis's: both lugs'). Nothing is validated (mesh::validate does).
+void set_joint_solid_input(mesh::SphericalJointOptions& s, mesh::RevoluteJointOptions& r, std::size_t index,
+                           double value_si);
 
 /// An input of a joint solid: a part's material constant or one of its dimensions, named by its
 /// [joints] case key, with the case's value.

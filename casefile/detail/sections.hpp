@@ -67,6 +67,10 @@ namespace pkm::casefile {
 /// Values are in the unit of the input's case key (mm for the _mm keys). Errors name the file,
 /// line, key and values.
 [[nodiscard]] sensitivity::UncertaintySpec parse_sensitivity(TableReader r);
+/// Throws CaseError naming the [sensitivity.uncertain] key unless the joint solids stay valid
+/// (mesh::validate) with each uncertain joint-solid input at its centre and at the ends of its
+/// spread (an interval's; a normal's mean -/+ 6 sd, as the inputs' domains are checked).
+void check_joint_spread(const sensitivity::UncertaintySpec& spec, const JointsSpec& joints);
 
 /// Parses root["study"] (which must exist) of the document `root` from `file`, and sets
 /// content_hash. Throws CaseError naming file:line, key and value of the first problem.

@@ -4,9 +4,10 @@
 // input, coarse S and R joints). The difference holds the penalty as the derivative does:
 // eps = factor E_min / h follows min(E), so the perturbed tangent takes the penalty factor
 // scaled by E_min / E_min' (the stabilising springs are removed exactly whatever their value).
-// Each perturbed tangent must keep the preload's active set: across a change of the set the
-// tangent jumps and no difference is a derivative (at 500 N a node of the coarse R joint leaves
-// contact when the clevis stiffens by 0.2 %; h = 0.1 % keeps the set).
+// Each perturbed tangent must keep the preload's number of active nodes, where a change of the
+// active set shows: across such a change the tangent jumps and no difference is a derivative
+// (at 500 N a node of the coarse R joint leaves contact when the clevis stiffens by 0.2 %;
+// h = 0.1 % keeps the set).
 //
 // Step and bar: h = 1e-3 p. The tangents carry the rounding of their contact solves, about
 // 1e-10 to 5e-9 of sqrt(K_ii K_jj), which each tangent measures itself as the asymmetry of its

@@ -281,8 +281,9 @@ TEST(JointSolidInputs, TheTableNamesTheInputsOfEveryJointBodyInTheirOrder) {
   // and setting an input through the table moves that input's value only.
   std::size_t k = 0;
   for (const mesh::JointType t : {mesh::JointType::spherical, mesh::JointType::revolute}) {
-    mesh::JointBody body = coarse_body(t);
-    for (const auto& in : joint_solid_inputs(body)) {
+    const mesh::JointBody body = coarse_body(t);
+    const std::vector<JointSolidInput> inputs = joint_solid_inputs(body);
+    for (const auto& in : inputs) {
       ASSERT_LT(k, joint_solid_input_table().size());
       const auto& row = joint_solid_input_table()[k];
       EXPECT_EQ(row.joint, t);
@@ -290,15 +291,12 @@ TEST(JointSolidInputs, TheTableNamesTheInputsOfEveryJointBodyInTheirOrder) {
       EXPECT_EQ(row.symbol, in.symbol);
       EXPECT_EQ(row.si_unit, in.si_unit);
       mesh::JointBody moved = body;
-      set_joint_solid_input(moved, k, 1.25 * in.value_si);
-      const auto after = joint_solid_inputs(moved);
-      for (const auto& other : after) {
-        const double before =
-            std::find_if(joint_solid_inputs(body).begin(), joint_solid_inputs(body).end(), [&](const auto& x) {
-              return x.key == other.key;
-            })->value_si;
-        EXPECT_EQ(other.value_si, other.key == in.key ? 1.25 * in.value_si : before)
-            << in.key << " moved " << other.key;
+      set_joint_solid_input(moved.spherical, moved.revolute, k, 1.25 * in.value_si);
+      const std::vector<JointSolidInput> after = joint_solid_inputs(moved);
+      ASSERT_EQ(after.size(), inputs.size());
+      for (std::size_t i = 0; i < after.size(); ++i) {
+        EXPECT_EQ(after[i].value_si, after[i].key == in.key ? 1.25 * in.value_si : inputs[i].value_si)
+            << in.key << " moved " << after[i].key;
       }
       ++k;
     }
@@ -381,6 +379,8 @@ TEST(FeJointSolidSensitivity, WithContactTangentJointsTheMaterialDerivativesAreD
   const auto m = pipeline::case_sensitivity(c, state, which).front();
   ASSERT_EQ(m.model, "fe_beam");
   ASSERT_EQ(m.joint_inputs.size(), 24U);
+  pipeline::SensitivityModels rebuilt = which;  // the responses only
+  rebuilt.joint_inputs = false;
   int checked = 0, dimensions = 0;
   double worst = 0.0;
   for (const auto& ji : m.joint_inputs) {
@@ -397,7 +397,7 @@ TEST(FeJointSolidSensitivity, WithContactTangentJointsTheMaterialDerivativesAreD
       auto o = coarse;
       o.push_back(fmt::format("{}={:.17g}", ji.input.key, ji.input.value_si + s));
       const auto cs = casefile::load_case(path, o);
-      return pipeline::case_sensitivity(cs, state, which).front().responses;
+      return pipeline::case_sensitivity(cs, state, rebuilt).front().responses;
     };
     const auto one = responses_at(h), two = responses_at(2 * h);
     ASSERT_EQ(one.size(), m.responses.size());
@@ -528,6 +528,7 @@ TEST(FeJointSolidSensitivity, ASpreadOfAJointSolidsInputGivesTheFirstOrderBandAb
   const auto paper_alone = pipeline::case_uncertainty(only_ksp, state, {true, false, false}, *only_ksp.uncertainty);
   pipeline::SensitivityModels fe_only;
   fe_only.paper = fe_only.consistent = false;
+  fe_only.joint_inputs = false;
   auto responses = [&](double e) {
     return pipeline::case_sensitivity(with(coarse, fmt::format("joints.revolute.eye_youngs_modulus_pa={:.17g}", e)),
                                       state, fe_only)

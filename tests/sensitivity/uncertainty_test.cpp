@@ -139,6 +139,13 @@ TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
       "[sensitivity.uncertain]\n\"joints.revolute.eye_thickness_mm\" = { interval = [7.9, 8.1] }\n\"R t_eye\" = { "
       "interval = [7.9, 8.1] }\n",
       {"joints.revolute.eye_thickness_mm is uncertain twice"});
+  // A spread that leaves the joint's valid geometry (the pin wider than the eye's 12 mm at the
+  // interval's upper end; the housing's top above the neck's exit at mean + 6 sd).
+  expect_case_error(
+      "[sensitivity.uncertain]\n\"joints.revolute.pin_diameter_mm\" = { interval = [4, 13] }\n",
+      {"[sensitivity.uncertain] joints.revolute.pin_diameter_mm", "= 13 mm (in the spread)", "not valid"});
+  expect_case_error("[sensitivity.uncertain]\n\"S top_hsg\" = { normal = [2.5, 0.3] }\n",
+                    {"joints.spherical.housing_top_mm = 4.3 mm (in the spread)", "not valid"});
 }
 
 TEST(Uncertainty, AJointSolidsInputIsReadInSiAndEntersTheBandsThroughTheJointDerivatives) {
