@@ -93,17 +93,6 @@ analytic::StiffnessMatrix convention_at(const analytic::ModelConstants& paper,
   }
 }
 
-// Whether some uncertain input enters some response: a derivative that is not exactly zero (an
-// input the model does not use has exactly zero derivatives, docs/sensitivity.md).
-bool moved_by_spread(const std::vector<sensitivity::Response>& responses, const sensitivity::UncertaintySpec& spec) {
-  return std::any_of(responses.begin(), responses.end(), [&spec](const sensitivity::Response& r) {
-    return r.differentiable && std::any_of(spec.inputs.begin(), spec.inputs.end(), [&r](const auto& u) {
-             if (!u.is_joint()) return r.derivative[sensitivity::slot(u.input)] != 0.0;
-             return !r.joint_derivative.empty() && r.joint_derivative[static_cast<std::size_t>(u.joint)] != 0.0;
-           });
-  });
-}
-
 bool is_reduced(casefile::StudyModel m) noexcept {
   return m == casefile::StudyModel::fe_solid_reduced || m == casefile::StudyModel::fe_solid_reduced_joint_solids;
 }
@@ -203,6 +192,16 @@ std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel
       if (!in.is_joint() && pred(in.input)) keys.emplace_back(sensitivity::info(in.input).key);
     return keys;
   };
+  // A spread of the joint solids' inputs alone does not enter a model without joint solids.
+  if (!inputs.empty() && !records_joint_inputs(c, m) &&
+      std::all_of(inputs.begin(), inputs.end(), [](const auto& in) { return in.is_joint(); })) {
+    std::vector<std::string> joint_keys;
+    for (const auto& in : inputs) joint_keys.emplace_back(in.key());
+    return fmt::format(
+        "the uncertain inputs {} enter only the FE legs whose joints are the joint solids (every sample would be "
+        "the same model)",
+        fmt::join(joint_keys, ", "));
+  }
   // A leg whose joints are the joint solids, differentiated, under a spread of their own inputs.
   if (records_joint_inputs(c, m)) {
     std::vector<std::string> joint_keys;
@@ -443,7 +442,7 @@ ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geo
     const auto at_centre = centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{};
     m.sensitivity = sensitivity_record(sensitivity::stiffness_responses(d->result.stiffness, d->dk, inputs), inputs,
                                        case_.uncertainty, at_centre);
-    if (centre_ && case_.study->monte_carlo_samples > 0)
+    if (centre_ && draws_monte_carlo(case_, model))
       m.sensitivity->monte_carlo = analytic_monte_carlo(model, state.coordinates, at_centre);
   }
   return m;
@@ -485,9 +484,9 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
       // The beam leg's samples are meshed and solved anew; the reduced solid leg's reuse its
       // superelements, when the spread leaves its link bodies unchanged. A leg that no uncertain
       // input enters would draw the same leg every time: why_no_monte_carlo names the joint
-      // solids' case, moved_by_spread catches any other (the printed A or Iz alone, which no
+      // solids' case, sensitivity::spread_moves catches any other (the printed A or Iz alone, which no
       // FE leg uses).
-      if (centre_ && draws_monte_carlo(case_, model) && moved_by_spread(at_centre, *case_.uncertainty))
+      if (centre_ && draws_monte_carlo(case_, model) && sensitivity::spread_moves(at_centre, *case_.uncertainty))
         sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre);
       // The joint solids' own inputs at the case's values (the spread holds them fixed).
       if (records_joint_inputs(case_, model)) {

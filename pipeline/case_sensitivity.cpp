@@ -210,7 +210,8 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
       out.push_back(std::move(u));
       continue;
     }
-    if (joint_spread && !m.joint_inputs.empty()) {
+    // And a model no uncertain input enters would draw the same model at every sample.
+    if ((joint_spread && !m.joint_inputs.empty()) || !sensitivity::spread_moves(m.responses, spec)) {
       out.push_back(std::move(u));
       continue;
     }

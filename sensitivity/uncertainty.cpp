@@ -145,6 +145,15 @@ std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_cent
   return out;
 }
 
+bool spread_moves(const std::vector<Response>& responses, const UncertaintySpec& spec) {
+  return std::any_of(responses.begin(), responses.end(), [&spec](const Response& r) {
+    return r.differentiable && std::any_of(spec.inputs.begin(), spec.inputs.end(), [&r](const UncertainInput& u) {
+             if (!u.is_joint()) return r.derivative[slot(u.input)] != 0.0;
+             return !r.joint_derivative.empty() && r.joint_derivative[static_cast<std::size_t>(u.joint)] != 0.0;
+           });
+  });
+}
+
 int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
                     const std::function<std::vector<Response>(const InputValues&)>& model) {
   if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return 0;

@@ -82,6 +82,11 @@ struct ModelUncertainty {
 [[nodiscard]] std::vector<ResponseBand> first_order_bands(const std::vector<Response>& at_centre,
                                                           const UncertaintySpec& spec);
 
+/// Whether some uncertain input of `spec` enters some differentiable response: a derivative that
+/// is not exactly zero (an input a model does not use has exactly zero derivatives). A model the
+/// spread does not move would draw the same model at every Monte Carlo sample.
+[[nodiscard]] bool spread_moves(const std::vector<Response>& responses, const UncertaintySpec& spec);
+
 /// Monte Carlo: spec.monte_carlo_samples evaluations of `model` (response values by name) at
 /// seeded samples of the uncertain case inputs about `centre`, filled into `bands` by name (the
 /// joint-solid inputs are not sampled: a model that uses them has the first order only). A

@@ -402,6 +402,12 @@ TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstO
                 .find("joints.revolute.eye_youngs_modulus_pa, joints.spherical.stud_length_mm change its joint solids"),
             std::string::npos)
       << batch::why_no_monte_carlo(cs, casefile::StudyModel::fe_beam_joint_solids);
+  // The spread is the joint solids' alone: the analytic model, which they do not enter, draws
+  // none either (every sample would be the same model).
+  EXPECT_NE(batch::why_no_monte_carlo(cs, casefile::StudyModel::analytic_paper)
+                .find("enter only the FE legs whose joints are the joint solids"),
+            std::string::npos)
+      << batch::why_no_monte_carlo(cs, casefile::StudyModel::analytic_paper);
   sampled.emplace_back("study.models=[\"fe_beam_joint_solids\"]");
   try {
     (void)batch::StudyEvaluator(casefile::load_case(path, sampled));

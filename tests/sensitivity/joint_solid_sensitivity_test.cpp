@@ -556,6 +556,14 @@ TEST(FeJointSolidSensitivity, ASpreadOfAJointSolidsInputGivesTheFirstOrderBandAb
     EXPECT_EQ(bands[0].bands[i].first_order_sd, paper_alone[0].bands[i].first_order_sd) << bands[0].bands[i].name;
     EXPECT_EQ(bands[0].bands[i].samples, 50) << bands[0].bands[i].name;
   }
+  // The eye's E alone: the paper model, which it does not enter, has a band of 0 and draws no
+  // sample (each would be the same model).
+  const auto only_eye = with(coarse, "sensitivity.uncertain={\"R E_eye\"={interval=[2.0e11, 2.3e11]}}");
+  for (const auto& b :
+       pipeline::case_uncertainty(only_eye, state, {true, false, false}, *only_eye.uncertainty)[0].bands) {
+    EXPECT_EQ(b.first_order_sd, 0.0) << b.name;
+    EXPECT_EQ(b.samples, 0) << b.name;
+  }
 }
 
 TEST(FeJointSolidSensitivity, LegsWithoutJointSolidsHaveNoJointInputs) {

@@ -183,6 +183,13 @@ TEST(Uncertainty, AJointSolidsInputIsReadInSiAndEntersTheBandsThroughTheJointDer
               1e-12 * (bands[0].linear_high - bands[0].linear_low));
   EXPECT_NEAR(bands[1].first_order_sd, 2e-2 * sd_ksp, 1e-12 * bands[1].first_order_sd);
   EXPECT_TRUE(std::isnan(bands[2].first_order_sd));
+  // Whether the spread moves a model: Ksp does; t_eye alone moves only the one with joint
+  // derivatives.
+  EXPECT_TRUE(spread_moves({without}, *c.uncertainty));
+  UncertaintySpec joint_only = *c.uncertainty;
+  joint_only.inputs.resize(1);
+  EXPECT_FALSE(spread_moves({without}, joint_only));
+  EXPECT_TRUE(spread_moves({with}, joint_only));
 }
 
 }  // namespace
