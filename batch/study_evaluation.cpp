@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <iostream>
 #include <optional>
 
 #include "analytic/errors.hpp"
@@ -170,6 +171,22 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   // case's error, before any pose, not a failure recorded at every pose.
   if (joint_solids) (void)pipeline::case_joint_solids(c);
   if (contact_tangents) (void)pipeline::case_contact_tangent_solids(c);
+  // The joints of the Monte Carlo's samples that form them: formed here, each once for every
+  // pose (a few seconds a sample at the default joint meshes), with a line per sample.
+  for (const auto m : c.study->models) {
+    if (!draws_monte_carlo(c, m) || !forms_joints(c, m)) continue;
+    sensitivity::UncertaintySpec spec = *c.uncertainty;
+    spec.monte_carlo_samples =
+        std::min(static_cast<int>(c.study->monte_carlo_samples), c.uncertainty->joint_monte_carlo_samples);
+    const auto samples = sensitivity::draw_samples(spec, pipeline::case_inputs(*centre_));
+    const mesh::JointRepresentation joints = study_fe_spec(c, m).joint_springs;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      std::cerr << fmt::format("batch: {}: the joints of Monte Carlo sample {} of {}\n", to_string(m), i + 1,
+                               samples.size())
+                << std::flush;
+      (void)pipeline::case_of_sample(c, samples[i], joints);
+    }
+  }
 }
 
 casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel m) {
@@ -202,17 +219,17 @@ std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel
         "the same model)",
         fmt::join(joint_keys, ", "));
   }
-  // A leg whose joints are the joint solids, differentiated, under a spread of their own inputs.
-  if (records_joint_inputs(c, m)) {
+  // A leg whose joints are the joint solids, differentiated, under a spread of their own inputs,
+  // draws the samples it is given.
+  if (forms_joints(c, m) && c.uncertainty->joint_monte_carlo_samples <= 0) {
     std::vector<std::string> joint_keys;
     for (const auto& in : inputs)
       if (in.is_joint()) joint_keys.emplace_back(in.key());
-    if (!joint_keys.empty()) {
-      return fmt::format(
-          "the uncertain inputs {} change its joint solids (each sample would form its joints anew): it gives the "
-          "first-order bands only",
-          fmt::join(joint_keys, ", "));
-    }
+    return fmt::format(
+        "the uncertain inputs {} change its joint solids, and [sensitivity] joint_monte_carlo_samples = 0: it gives "
+        "the first-order bands only (joint_monte_carlo_samples = N draws the first N samples, each forming its "
+        "joints anew)",
+        fmt::join(joint_keys, ", "));
   }
   if (is_reduced(m)) {
     const auto keys = keys_where([](sensitivity::Input i) { return sensitivity::changes_link_bodies(i); });
@@ -249,6 +266,12 @@ bool draws_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m) {
 bool records_joint_inputs(const casefile::CaseFile& c, casefile::StudyModel m) {
   return c.study && c.study->sensitivity && casefile::is_fe(m) && casefile::records_sensitivity(m) &&
          pipeline::differentiates_joint_solids(c, study_fe_spec(c, m));
+}
+
+bool forms_joints(const casefile::CaseFile& c, casefile::StudyModel m) {
+  return c.uncertainty && records_joint_inputs(c, m) &&
+         std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
+                     [](const auto& in) { return in.is_joint(); });
 }
 
 std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::StudyModel model,
@@ -362,23 +385,23 @@ ModelResult model_result(const core::Matrix6& k, const std::string& model) {
 namespace {
 
 // The Monte Carlo block of the principal responses of `at_centre` under the case's spread, with
-// [study] monte_carlo_samples draws about `centre`: each sample's K from `stiffness_of`, which
-// gives none for a sample that failed (skipped and counted).
+// `samples` draws about `centre`: each sample's K from `stiffness_of`, which gives none for a
+// sample that failed (skipped and counted).
 MonteCarloRecord sampled_monte_carlo(
-    const casefile::CaseFile& c, const sensitivity::InputValues& centre,
+    const casefile::CaseFile& c, int samples, const sensitivity::InputValues& centre,
     const std::vector<sensitivity::Response>& at_centre,
-    const std::function<std::optional<analytic::StiffnessMatrix>(const sensitivity::InputValues&)>& stiffness_of) {
+    const std::function<std::optional<analytic::StiffnessMatrix>(const sensitivity::InputSample&)>& stiffness_of) {
   sensitivity::UncertaintySpec spec = *c.uncertainty;
-  spec.monte_carlo_samples = static_cast<int>(c.study->monte_carlo_samples);
+  spec.monte_carlo_samples = samples;
   std::vector<sensitivity::Response> principal = at_centre;
   std::erase_if(principal, [](const sensitivity::Response& r) { return !sensitivity::is_principal(r); });
   auto bands = sensitivity::first_order_bands(principal, spec);
   std::array<core::Matrix6, sensitivity::kInputCount> no_derivatives;
   for (auto& d : no_derivatives) d.setZero();
-  const int failed = sensitivity::add_monte_carlo(bands, spec, centre, [&](const sensitivity::InputValues& v) {
+  const int failed = sensitivity::add_monte_carlo(bands, spec, centre, [&](const sensitivity::InputSample& v) {
     const auto k = stiffness_of(v);
     if (!k) return std::vector<sensitivity::Response>{};
-    auto r = sensitivity::stiffness_responses(*k, no_derivatives, v);
+    auto r = sensitivity::stiffness_responses(*k, no_derivatives, v.inputs);
     std::erase_if(r, [](const sensitivity::Response& x) { return !sensitivity::is_principal(x); });
     return r;
   });
@@ -392,8 +415,9 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
   const analytic::ModelOptions& options =
       model == casefile::StudyModel::analytic_paper ? paper_options_ : consistent_options_;
   return sampled_monte_carlo(
-      case_, pipeline::case_inputs(*centre_), at_centre,
-      [&](const sensitivity::InputValues& v) -> std::optional<analytic::StiffnessMatrix> {
+      case_, static_cast<int>(case_.study->monte_carlo_samples), pipeline::case_inputs(*centre_), at_centre,
+      [&](const sensitivity::InputSample& s) -> std::optional<analytic::StiffnessMatrix> {
+        const sensitivity::InputValues& v = s.inputs;
         try {
           const auto constants = analytic::resolve_constants(v.physical, options, v.mechanism.platform_side_m);
           return analytic::evaluate_stiffness(constants, geometry::inverse_kinematics(v.mechanism, q)).stiffness;
@@ -406,20 +430,27 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
 }
 
 MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
-                                                const std::vector<sensitivity::Response>& at_centre) const {
+                                                const std::vector<sensitivity::Response>& at_centre,
+                                                bool forms_joints) const {
+  const auto samples = static_cast<int>(case_.study->monte_carlo_samples);
+  const std::optional<mesh::JointRepresentation> sampled_joints =
+      forms_joints ? std::optional(fe.joint_springs) : std::nullopt;
   return sampled_monte_carlo(
-      case_, pipeline::case_inputs(*centre_), at_centre,
-      [&](const sensitivity::InputValues& v) -> std::optional<analytic::StiffnessMatrix> {
+      case_, forms_joints ? std::min(samples, case_.uncertainty->joint_monte_carlo_samples) : samples,
+      pipeline::case_inputs(*centre_), at_centre,
+      [&](const sensitivity::InputSample& v) -> std::optional<analytic::StiffnessMatrix> {
         try {
-          const casefile::CaseFile sample = pipeline::case_with_inputs(case_, v);
-          const auto state = geometry::inverse_kinematics(sample.mechanism, q);
-          const auto paper = analytic::resolve_constants(sample.physical, paper_options_, v.mechanism.platform_side_m);
+          const auto sample = pipeline::case_of_sample(case_, v, sampled_joints);
+          if (!sample) return std::nullopt;  // a joint that cannot be meshed at the sample's dimensions
+          const auto state = geometry::inverse_kinematics(sample->mechanism, q);
+          const auto paper =
+              analytic::resolve_constants(sample->physical, paper_options_, sample->mechanism.platform_side_m);
           const auto consistent =
-              analytic::resolve_constants(sample.physical, consistent_options_, v.mechanism.platform_side_m);
+              analytic::resolve_constants(sample->physical, consistent_options_, sample->mechanism.platform_side_m);
           // The leg's nu is [fe] poisson_ratio: the sample's, not the case's.
           casefile::FeSpec sample_fe = fe;
-          sample_fe.poisson_ratio = sample.fe.poisson_ratio;
-          return pipeline::evaluate_fe(sample, sample_fe, state, convention_at(paper, consistent, state))->stiffness;
+          sample_fe.poisson_ratio = sample->fe.poisson_ratio;
+          return pipeline::evaluate_fe(*sample, sample_fe, state, convention_at(paper, consistent, state))->stiffness;
         } catch (const core::Error& e) {
           // A sample whose pose is unreachable or whose leg is singular is skipped and counted;
           // an input or internal error is not the sample's.
@@ -487,7 +518,7 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
       // solids' case, sensitivity::spread_moves catches any other (the printed A or Iz alone, which no
       // FE leg uses).
       if (centre_ && draws_monte_carlo(case_, model) && sensitivity::spread_moves(at_centre, *case_.uncertainty))
-        sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre);
+        sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre, forms_joints(case_, model));
       // The joint solids' own inputs at the case's values (the spread holds them fixed).
       if (records_joint_inputs(case_, model)) {
         sensitivity->joint_inputs = joint_inputs_record(

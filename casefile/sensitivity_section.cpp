@@ -16,6 +16,8 @@ namespace pkm::casefile {
 sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
   sensitivity::UncertaintySpec spec;
   spec.monte_carlo_samples = static_cast<int>(r.optional_integer("monte_carlo_samples", 0, 10'000'000).value_or(1000));
+  spec.joint_monte_carlo_samples =
+      static_cast<int>(r.optional_integer("joint_monte_carlo_samples", 0, 10'000'000).value_or(0));
   spec.seed = static_cast<std::uint64_t>(
       r.optional_integer("seed", 0, std::numeric_limits<std::int64_t>::max()).value_or(20261220));
   if (auto u = r.table("uncertain")) {
@@ -38,7 +40,7 @@ sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
           joint_keys += fmt::format("{}{} ({})", joint_keys.empty() ? "" : ", ", j.key, j.symbol);
         throw CaseError(fmt::format(
             "{}: unknown input \"{}\"; the inputs are (case key or symbol): {}; and the joint solids' (their case key "
-            "or symbol, first order only, for the FE legs whose joints are the joint solids): {}",
+            "or symbol, for the FE legs whose joints are the joint solids): {}",
             u->where(key), key, sensitivity::input_keys(), joint_keys));
       }
       auto t = u->table(key);

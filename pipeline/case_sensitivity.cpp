@@ -8,11 +8,14 @@
 #include "analytic/component_stiffness.hpp"
 #include "casefile/case_error.hpp"
 #include "casefile/case_stiffness.hpp"
+#include "core/error.hpp"
 #include "geometry/forward_kinematics.hpp"
 #include "geometry/inverse_kinematics.hpp"
+#include "mesh/gmsh_session.hpp"
 #include "pipeline/fe_beam_sensitivity.hpp"
 #include "pipeline/fe_joint_sensitivity.hpp"
 #include "pipeline/fe_solid_sensitivity.hpp"
+#include "pipeline/joint_solids.hpp"
 #include "pipeline/leg_evaluation.hpp"
 #include "pipeline/pose_evaluation.hpp"
 #include "sensitivity/analytic_derivatives.hpp"
@@ -163,6 +166,21 @@ casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivit
   return x;
 }
 
+std::optional<casefile::CaseFile> case_of_sample(const casefile::CaseFile& c, const sensitivity::InputSample& v,
+                                                 std::optional<mesh::JointRepresentation> joints) {
+  casefile::CaseFile x = case_with_inputs(c, v.inputs);
+  for (const auto& [index, value] : v.joint_values)
+    sensitivity::set_joint_solid_input(x.joints.spherical, x.joints.revolute, index, value);
+  if (!joints) return x;
+  try {
+    return case_with_joint_matrices(x, *joints, sampled_joint_matrices(x, *joints));
+  } catch (const mesh::GmshError& e) {
+    // A sample's joint that cannot be meshed at its drawn dimensions is the sample's failure.
+    if (e.kind() != core::ErrorKind::input) throw;
+    return std::nullopt;
+  }
+}
+
 std::vector<sensitivity::ModelSensitivity> case_sensitivity(const casefile::CaseFile& c,
                                                             const geometry::LegState& state,
                                                             const SensitivityModels& which) {
@@ -201,8 +219,7 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     u.bands = sensitivity::first_order_bands(m.responses, spec);
     // The reduced solid leg's samples reuse its superelements unless an uncertain input changes
     // its link bodies: then each sample would condense its links anew, and it has the first
-    // order only. So has a leg whose joints are the joint solids under a spread of their inputs
-    // (each sample would form its joints anew).
+    // order only.
     const bool reduced = m.model == "fe_solid_reduced";
     if (reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
           return !in.is_joint() && sensitivity::changes_link_bodies(in.input);
@@ -210,25 +227,38 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
       out.push_back(std::move(u));
       continue;
     }
+    // A leg whose joints are the joint solids, under a spread of their inputs, forms its joints
+    // anew for each sample: it draws the first spec.joint_monte_carlo_samples of the samples.
+    const bool forms_joints = joint_spread && !m.joint_inputs.empty();
+    sensitivity::UncertaintySpec drawn = spec;
+    if (forms_joints) drawn.monte_carlo_samples = std::min(spec.monte_carlo_samples, spec.joint_monte_carlo_samples);
     // And a model no uncertain input enters would draw the same model at every sample.
-    if ((joint_spread && !m.joint_inputs.empty()) || !sensitivity::spread_moves(m.responses, spec)) {
+    if (drawn.monte_carlo_samples <= 0 || !sensitivity::spread_moves(m.responses, spec)) {
       out.push_back(std::move(u));
       continue;
     }
     const SensitivityModels only{
         m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold, reduced, false};
     int done = 0;
-    const int tenth = std::max(1, spec.monte_carlo_samples / 10);
-    sensitivity::add_monte_carlo(u.bands, spec, centre, [&](const sensitivity::InputValues& v) {
-      const casefile::CaseFile sample = case_with_inputs(at_centre, v);
-      auto r = case_sensitivity(sample, state_of(sample), only).at(0).responses;
+    // A sample that forms its joints takes seconds: each is reported.
+    const int tenth = forms_joints ? 1 : std::max(1, drawn.monte_carlo_samples / 10);
+    const std::optional<mesh::JointRepresentation> sampled_joints =
+        forms_joints ? std::optional(c.fe.joint_springs) : std::nullopt;
+    const int failed = sensitivity::add_monte_carlo(u.bands, drawn, centre, [&](const sensitivity::InputSample& v) {
+      const std::optional<casefile::CaseFile> sample = case_of_sample(at_centre, v, sampled_joints);
+      std::vector<sensitivity::Response> r;
+      if (sample) r = case_sensitivity(*sample, state_of(*sample), only).at(0).responses;
       if (log != nullptr && (only.fe_beam || only.fe_solid_reduced) && ++done % tenth == 0) {
-        *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples\n", m.model, done,
-                            spec.monte_carlo_samples)
+        *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples{}\n", m.model, done,
+                            drawn.monte_carlo_samples, forms_joints ? " (each forming its joints anew)" : "")
              << std::flush;
       }
       return r;
     });
+    if (failed > 0 && log != nullptr) {
+      *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples failed and are left out\n", m.model, failed,
+                          drawn.monte_carlo_samples);
+    }
     out.push_back(std::move(u));
   }
   return out;

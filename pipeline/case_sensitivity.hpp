@@ -2,6 +2,7 @@
 // The sensitivity of a case's stiffness at a pose for each model: the analytic models (exact
 // closed-form derivatives) and the FE beam leg (the adjoint of its condensation), all in the
 // convention of the case's [analytic] options (reference point, homogenisation, frame O).
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -36,6 +37,15 @@ struct SensitivityModels {
 /// (sensitivity::centred) and the joint solids' ([joints] keys).
 [[nodiscard]] casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivity::UncertaintySpec& spec);
 
+/// The case of a Monte Carlo sample: `c` with the sample's case inputs and joint-solid inputs
+/// ([joints] keys); with `joints`, a representation that uses joint matrices, its joints formed
+/// for the sample (sampled_joint_matrices) and given as matrices (case_with_joint_matrices).
+/// Nothing when a sample's joint cannot be meshed at its drawn dimensions (a failed sample);
+/// throws what forming the joints throws otherwise.
+[[nodiscard]] std::optional<casefile::CaseFile> case_of_sample(const casefile::CaseFile& c,
+                                                               const sensitivity::InputSample& v,
+                                                               std::optional<mesh::JointRepresentation> joints);
+
 /// Each chosen model's K, dK/dp and responses at `state` (solved from c.mechanism). The analytic models use the case's
 /// [analytic] options for its own model and the same convention for the other (the consistent
 /// counterpart, or the paper's default readings); the FE beam leg is condensed at the case's
@@ -52,7 +62,9 @@ struct SensitivityModels {
 /// the Monte Carlo of the FE models reports its progress there. The reduced solid leg's samples
 /// reuse its superelements; when an uncertain input changes its link bodies
 /// (sensitivity::changes_link_bodies: E, nu, D, d, the link lengths) it has the first order
-/// only, as each sample would condense its links anew.
+/// only, as each sample would condense its links anew. A leg whose joints are the joint solids,
+/// under a spread of their inputs, draws the first spec.joint_monte_carlo_samples samples, each
+/// forming its joints anew (0: the first order only).
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
                                                                           const geometry::LegState& state,
                                                                           const SensitivityModels& which,

@@ -8,7 +8,7 @@
 #include "casefile/case_error.hpp"
 #include "fem/error.hpp"
 #include "mesh/joint_superelement.hpp"
-#include "pipeline/contact_tangent_cache.hpp"
+#include "pipeline/joint_matrix_cache.hpp"
 #include "pipeline/superelement_store.hpp"
 
 namespace pkm::pipeline {
@@ -131,7 +131,7 @@ JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
     return with_compliances(tangent_record_matrix(c, mesh::JointType::spherical),
                             tangent_record_matrix(c, mesh::JointType::revolute));
   const ContactTangentSetup t = contact_tangent_setup(c);
-  const JointMatrixPair m = cached_contact_tangents(t.key, [&] {
+  const JointMatrixPair m = cached_joint_matrices(JointMatrixKind::contact_tangents, t.key, [&] {
     return JointMatrixPair{
         case_contact_tangent(c, t, mesh::mesh_spherical_joint(t.s.spherical), mesh::JointType::spherical, t.options)
             .stiffness,
@@ -144,6 +144,45 @@ JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
 JointSolids case_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation) {
   return representation == mesh::JointRepresentation::contact_tangent_solids ? case_contact_tangent_solids(c)
                                                                              : case_joint_solids(c);
+}
+
+JointMatrixPair sampled_joint_matrices(const casefile::CaseFile& c, mesh::JointRepresentation representation) {
+  if (representation == mesh::JointRepresentation::contact_tangent_solids) {
+    const JointSolids j = case_contact_tangent_solids(c);
+    return {j.s_matrix, j.r_matrix};
+  }
+  const mesh::JointBody s = case_joint_body(c, mesh::JointType::spherical, 0);
+  const mesh::JointBody r = case_joint_body(c, mesh::JointType::revolute, 0);
+  const std::string key = fmt::format("bonded joint matrices; {} | {}", mesh::identity(s), mesh::identity(r));
+  return cached_joint_matrices(JointMatrixKind::bonded_joints, key, [&] {
+    return JointMatrixPair{mesh::joint_stiffness_matrix(mesh::condense_joint_body(s), mesh::JointType::spherical),
+                           mesh::joint_stiffness_matrix(mesh::condense_joint_body(r), mesh::JointType::revolute)};
+  });
+}
+
+casefile::CaseFile case_with_joint_matrices(casefile::CaseFile c, mesh::JointRepresentation representation,
+                                            const JointMatrixPair& m) {
+  c.fe.joint_matrices = casefile::JointMatrixSource::joint_stiffness_file;
+  const bool tangents = representation == mesh::JointRepresentation::contact_tangent_solids;
+  c.joint_matrices.clear();
+  c.joint_contact_tangents.clear();
+  for (const auto& [type, k] :
+       {std::pair{mesh::JointType::spherical, &m.first}, std::pair{mesh::JointType::revolute, &m.second}}) {
+    const std::vector<double> entries = casefile::joint_matrix_entries(*k);
+    if (tangents) {
+      casefile::JointContactTangentRecord t;
+      t.joint = type;
+      t.link = c.fe.joint_contact_link_load;
+      t.stiffness = entries;
+      c.joint_contact_tangents.push_back(std::move(t));
+    } else {
+      casefile::JointMatrixRecord b;
+      b.joint = type;
+      b.stiffness = entries;
+      c.joint_matrices.push_back(std::move(b));
+    }
+  }
+  return c;
 }
 
 void set_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation,

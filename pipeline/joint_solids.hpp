@@ -16,6 +16,7 @@
 #include "joints/contact_tangent.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
+#include "pipeline/joint_matrix_cache.hpp"
 
 namespace pkm::pipeline {
 
@@ -40,7 +41,7 @@ struct JointSolids {
 
 /// What the case's contact tangents are computed from: the [joints] S and R bodies at the
 /// [joints.contact] level, the tangent's options, and the key that names them all (the
-/// tangents' cache key, pipeline/contact_tangent_cache.hpp).
+/// tangents' cache key, pipeline/joint_matrix_cache.hpp).
 struct ContactTangentSetup {
   mesh::JointBody s, r;
   joints::ContactTangentOptions options;
@@ -61,7 +62,7 @@ struct ContactTangentSetup {
 /// at [joints.contact] preload_n along the link in [fe] joint_contact_link_load (the R thrust
 /// face closed at the same load), with [joints.contact] clearance_um and penalty_factor. Computed
 /// once for each set of these inputs (a few contact solves per joint at the default meshes) and
-/// kept in memory and in the superelement folder (pipeline/contact_tangent_cache.hpp); no
+/// kept in memory and in the superelement folder (pipeline/joint_matrix_cache.hpp); no
 /// superelement. Throws what meshing throws, and casefile::CaseError naming the keys when the
 /// contact does not carry the preload or gives no tangent.
 [[nodiscard]] JointSolids case_contact_tangent_solids(const casefile::CaseFile& c);
@@ -78,6 +79,23 @@ struct ContactTangentSetup {
 /// Throws casefile::CaseError when [analytic] units is not si (the joint compliances are SI).
 [[nodiscard]] analytic::ModelConstants consistent_with_joint_solids(const casefile::CaseFile& c,
                                                                     const JointSolids& joints);
+
+/// The joint matrices of `representation` (one that uses joint matrices) from the case's [joints],
+/// what a Monte Carlo sample of the joint solids' inputs needs: the contact tangents as
+/// case_contact_tangent_solids gives them; the bonded joints condensed at level 0 for their 6 x 6
+/// only, their superelements not kept (a sample's would fill the memory and the superelement
+/// folder), the pair kept in memory and the folder (pipeline/joint_matrix_cache.hpp). A sample's
+/// joints are formed once for all the poses that draw it. Throws what meshing and condensing
+/// throw.
+[[nodiscard]] JointMatrixPair sampled_joint_matrices(const casefile::CaseFile& c,
+                                                     mesh::JointRepresentation representation);
+
+/// The case with its joints given as the matrices `m` of `representation`, as a joint stiffness
+/// file's [matrices] or [contact_tangents] give them ([fe] joint_matrices = "joint_stiffness_file"):
+/// the leg takes them as they are, and does not differentiate its joint solids.
+[[nodiscard]] casefile::CaseFile case_with_joint_matrices(casefile::CaseFile c,
+                                                          mesh::JointRepresentation representation,
+                                                          const JointMatrixPair& m);
 
 /// Puts the case's joint matrices of `representation` into `props` (one that uses joint matrices).
 void set_joint_solids(const casefile::CaseFile& c, mesh::JointRepresentation representation,

@@ -223,7 +223,7 @@ std::string joint_input_words(const json& sens) {
   for (std::size_t i = 0; i < parts.size(); ++i) w += (i > 0 ? "; " : "") + parts[i];
   return w +
          ". The bands of the case's spread hold the joint solids' inputs at their case values, but for those the "
-         "spread names (first order only).";
+         "spread names.";
 }
 
 // Sensitivity: which input dominates each diagonal entry over the set, and how often.

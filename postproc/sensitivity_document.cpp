@@ -174,6 +174,10 @@ void add_model(Document& d, const sensitivity::ModelSensitivity& m) {
 
 void add_bands(Document& d, const sensitivity::ModelUncertainty& m) {
   d.heading(3, "Model " + m.model);
+  int samples = 0;
+  for (const auto& b : m.bands) samples = std::max(samples, b.samples);
+  d.paragraph({plain(samples > 0 ? fmt::format("Monte Carlo: {} samples.", samples)
+                                 : std::string("No Monte Carlo: the first order only."))});
   DocTable t{{{"response", "", false},
               {"at centre", "", true},
               {"1st-order sd", "", true},

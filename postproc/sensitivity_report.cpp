@@ -36,15 +36,25 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
        "             range R(c) -/+ sum |dR/dp| h (h: interval half-width, 3 sd for a normal)\n";
   if (std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); })) {
     s += "joint solids: their inputs enter only the FE legs whose joints are the joint solids ([fe] joint_springs =\n"
-         "             \"bonded_solids\" or \"contact_tangent_solids\"), first order only; every other model's\n"
-         "             derivative in them is exactly 0\n";
+         "             \"bonded_solids\" or \"contact_tangent_solids\"); every other model's derivative in them is\n"
+         "             exactly 0\n";
   }
   s += fmt::format(
       "Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5; the reduced\n"
       "             solid leg has the first order only when an uncertain input changes its link bodies (E, nu, D, d,\n"
-      "             the link lengths: each sample would condense its links anew), and an FE leg whose joints are the\n"
-      "             joint solids when a joint solid's input is uncertain (each sample would form its joints anew)\n",
+      "             the link lengths: each sample would condense its links anew)\n",
       spec.monte_carlo_samples, spec.seed);
+  if (std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); })) {
+    const int n = std::min(spec.monte_carlo_samples, spec.joint_monte_carlo_samples);
+    s += n > 0 ? fmt::format(
+                     "             an FE leg whose joints are the joint solids draws the first {} of them\n"
+                     "             ([sensitivity] joint_monte_carlo_samples), each forming its joints anew\n",
+                     n)
+               : std::string(
+                     "             an FE leg whose joints are the joint solids has the first order only\n"
+                     "             ([sensitivity] joint_monte_carlo_samples = N draws the first N, each\n"
+                     "             forming its joints anew)\n");
+  }
   return s;
 }
 

@@ -111,6 +111,10 @@ void validate(const UncertaintySpec& spec) {
     throw core::Error(core::ErrorKind::input,
                       fmt::format("[sensitivity] monte_carlo_samples = {} must be >= 0", spec.monte_carlo_samples));
   }
+  if (spec.joint_monte_carlo_samples < 0) {
+    throw core::Error(core::ErrorKind::input, fmt::format("[sensitivity] joint_monte_carlo_samples = {} must be >= 0",
+                                                          spec.joint_monte_carlo_samples));
+  }
 }
 
 InputValues centred(const InputValues& base, const UncertaintySpec& spec) {
@@ -154,16 +158,14 @@ bool spread_moves(const std::vector<Response>& responses, const UncertaintySpec&
   });
 }
 
-int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
-                    const std::function<std::vector<Response>(const InputValues&)>& model) {
-  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return 0;
-  int failed = 0;
+std::vector<InputSample> draw_samples(const UncertaintySpec& spec, const InputValues& centre) {
+  std::vector<InputSample> out;
+  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return out;
+  out.reserve(static_cast<std::size_t>(spec.monte_carlo_samples));
   std::mt19937_64 rng(spec.seed);
-  std::map<std::string, std::vector<double>> values;
   for (int s = 0; s < spec.monte_carlo_samples; ++s) {
-    InputValues v = centre;
+    InputSample v{centre, {}};
     for (const auto& u : spec.inputs) {
-      if (u.is_joint()) continue;
       double x = 0.0;
       if (u.distribution == Distribution::interval) {
         x = std::uniform_real_distribution<double>(u.a, u.b)(rng);
@@ -171,8 +173,21 @@ int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spe
       } else {
         x = u.b > 0.0 ? std::normal_distribution<double>(u.a, u.b)(rng) : u.a;
       }
-      set_value(v, u.input, x);
+      if (u.is_joint())
+        v.joint_values.emplace_back(static_cast<std::size_t>(u.joint), x);
+      else
+        set_value(v.inputs, u.input, x);
     }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
+                    const std::function<std::vector<Response>(const InputSample&)>& model) {
+  int failed = 0;
+  std::map<std::string, std::vector<double>> values;
+  for (const InputSample& v : draw_samples(spec, centre)) {
     const auto responses = model(v);
     const bool finite =
         std::all_of(responses.begin(), responses.end(), [](const Response& r) { return std::isfinite(r.value); });

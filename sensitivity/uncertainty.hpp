@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sensitivity/inputs.hpp"
@@ -26,7 +27,7 @@ enum class Distribution {
 
 /// An uncertain input: one of the case's inputs (Input), or, with `joint` >= 0, an input of the
 /// joint solids (joint_solid_input_table()[joint]), which only the FE legs whose joints are the
-/// joint solids' matrices use (first order only: sensitivity/joint_solid_derivatives.hpp).
+/// joint solids' matrices use (their derivatives: sensitivity/joint_solid_derivatives.hpp).
 struct UncertainInput {
   Input input = Input::s_joint_stiffness;  ///< a case input (when joint < 0)
   Distribution distribution = Distribution::interval;
@@ -44,6 +45,10 @@ struct UncertainInput {
 struct UncertaintySpec {
   std::vector<UncertainInput> inputs;
   int monte_carlo_samples = 0;  ///< 0: first order only
+  /// The Monte Carlo samples of the legs whose joint solids the spread changes (a joint-solid
+  /// input uncertain): the first min(this, monte_carlo_samples) of the samples every model draws,
+  /// each of which forms its joints anew. 0: those legs have the first order only.
+  int joint_monte_carlo_samples = 0;
   std::uint64_t seed = 20261220;
 };
 
@@ -87,14 +92,25 @@ struct ModelUncertainty {
 /// spread does not move would draw the same model at every Monte Carlo sample.
 [[nodiscard]] bool spread_moves(const std::vector<Response>& responses, const UncertaintySpec& spec);
 
+/// One Monte Carlo sample: the case inputs, and the joint-solid inputs' values (their index in
+/// joint_solid_input_table(), the value in SI) in the order of the spec.
+struct InputSample {
+  InputValues inputs;
+  std::vector<std::pair<std::size_t, double>> joint_values;
+};
+
+/// The spec.monte_carlo_samples seeded samples of the uncertain inputs about `centre` that
+/// add_monte_carlo draws: every uncertain input drawn for every sample, in the spec's order (a
+/// joint-solid input too), so that n samples are the first n of any larger count.
+[[nodiscard]] std::vector<InputSample> draw_samples(const UncertaintySpec& spec, const InputValues& centre);
+
 /// Monte Carlo: spec.monte_carlo_samples evaluations of `model` (response values by name) at
-/// seeded samples of the uncertain case inputs about `centre`, filled into `bands` by name (the
-/// joint-solid inputs are not sampled: a model that uses them has the first order only). A
-/// response missing from a sample (an entry that dropped below significance) is skipped there;
-/// a sample for which `model` returns no response at all (it failed there: an unreachable pose,
-/// a singular model) or a value that is not finite is skipped and counted. Returns the number of
-/// such failed samples.
+/// the samples of draw_samples, filled into `bands` by name: models and counts share their
+/// samples, whether or not a model uses every input. A response missing from a sample (an entry that dropped below
+/// significance) is skipped there; a sample for which `model` returns no response at all (it
+/// failed there: an unreachable pose, a singular model) or a value that is not finite is skipped
+/// and counted. Returns the number of such failed samples.
 int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spec, const InputValues& centre,
-                    const std::function<std::vector<Response>(const InputValues&)>& model);
+                    const std::function<std::vector<Response>(const InputSample&)>& model);
 
 }  // namespace pkm::sensitivity

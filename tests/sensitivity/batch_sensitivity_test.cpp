@@ -362,9 +362,9 @@ TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstO
   // The R eye's E and the S stud length uncertain (coarse joints, in memory): the record of
   // fe_beam_joint_solids holds the first-order sd and the responses at the spread's centres of
   // pipeline::case_uncertainty at the pose (the case with [joints] at the centres); it draws no
-  // Monte Carlo sample, and a study of that leg alone with monte_carlo_samples is refused naming
-  // the keys. The analytic paper model, which the joint solids do not enter, has no band from
-  // them (sd 0).
+  // Monte Carlo sample without [sensitivity] joint_monte_carlo_samples, and a study of that leg
+  // alone with monte_carlo_samples is then refused naming the keys. The analytic paper model, which the joint solids do
+  // not enter, has no band from them (sd 0).
   pipeline::use_superelement_folder("");
   const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml";
   const std::vector<std::string> options{"joints.mesh.element_size_mm=3", "joints.mesh.interface_element_size_mm=1.5",
@@ -415,6 +415,30 @@ TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstO
   } catch (const casefile::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("would draw no sample"), std::string::npos) << e.what();
   }
+  // With [sensitivity] joint_monte_carlo_samples = 3 that study draws the first 3 samples, each
+  // with its joints formed anew (once for every pose), and its record's Monte Carlo is the
+  // command's at the pose: the same samples through the command's path.
+  sampled.emplace_back("sensitivity.joint_monte_carlo_samples=3");
+  const auto cj = casefile::load_case(path, sampled);
+  EXPECT_TRUE(batch::draws_monte_carlo(cj, casefile::StudyModel::fe_beam_joint_solids))
+      << batch::why_no_monte_carlo(cj, casefile::StudyModel::fe_beam_joint_solids);
+  const auto sampled_record = batch::to_json(batch::StudyEvaluator(cj).evaluate(pose));
+  ASSERT_EQ(sampled_record["status"], "ok") << sampled_record.dump(1);
+  const auto& mc = sampled_record["models"]["fe_beam_joint_solids"]["sensitivity"]["monte_carlo"];
+  ASSERT_TRUE(mc.is_object()) << sampled_record.dump(1);
+  EXPECT_EQ(mc["samples"], 3);
+  EXPECT_EQ(mc["failed_samples"], 0);
+  auto cj_joint_solids = cj;
+  cj_joint_solids.fe.joint_springs = mesh::JointRepresentation::bonded_solids;
+  const auto command = pipeline::case_uncertainty(cj_joint_solids, state, {false, false, true}, *cj.uncertainty);
+  int sampled_checked = 0;
+  for (const auto& b : command.at(0).bands) {
+    if (!mc["responses"].contains(b.name)) continue;
+    EXPECT_EQ(b.samples, 3) << b.name;
+    expect_monte_carlo_statistics(mc["responses"][b.name], b, 1e-9, b.name);
+    ++sampled_checked;
+  }
+  EXPECT_GE(sampled_checked, 8);
 }
 
 TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhenTheSpreadLeavesItsLinksAlone) {

@@ -23,6 +23,7 @@
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "sensitivity/joint_solid_derivatives.hpp"
+#include "sensitivity/joint_solid_input.hpp"
 #include "sensitivity/uncertainty.hpp"
 #include "sensitivity_fd.hpp"
 
@@ -564,6 +565,93 @@ TEST(FeJointSolidSensitivity, ASpreadOfAJointSolidsInputGivesTheFirstOrderBandAb
     EXPECT_EQ(b.first_order_sd, 0.0) << b.name;
     EXPECT_EQ(b.samples, 0) << b.name;
   }
+}
+
+// With [sensitivity] joint_monte_carlo_samples = n the beam leg with bonded joint solids draws
+// the first n of the samples that the paper model draws all of, each with its joints formed
+// anew (condensed for their matrices only): its Monte Carlo is the mean, sd, extremes and
+// percentile bounds of the leg rebuilt at each drawn sample through the case's own path (the
+// [joints] keys set on the command line, the joints condensed through the store), to 1e-9.
+// The spread is of materials (the R eye's E, the S stud's nu) and Ksp, which does not enter the
+// leg: the joints' meshes stay, and the samples' mean is the first order's value at the samples'
+// mean inputs to their second order (relative spreads <= 2.4e-2: 1e-4).
+TEST(FeJointSolidSensitivity, WithJointMonteCarloSamplesTheJointSolidLegDrawsTheFirstSamplesItsJointsFormedAnew) {
+  pipeline::use_superelement_folder("");
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
+  const std::vector<std::string> coarse{"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
+                                        "joints.mesh.interface_element_size_mm=1.5"};
+  auto with = [&](std::vector<std::string> o, const std::vector<std::string>& extra) {
+    o.insert(o.end(), extra.begin(), extra.end());
+    return casefile::load_case(path, o);
+  };
+  constexpr int kJointSamples = 4;
+  const auto c = with(coarse, {"sensitivity.monte_carlo_samples=40",
+                               fmt::format("sensitivity.joint_monte_carlo_samples={}", kJointSamples),
+                               "sensitivity.uncertain={\"R E_eye\"={interval=[2.1e11, 2.2e11]}, Ksp={interval=[2e8, "
+                               "3e8]}, \"S nu_stud\"={normal=[0.3, 0.002]}}"});
+  const auto state = casefile::resolve_state(c);
+  pipeline::SensitivityModels which;
+  which.consistent = false;
+  const auto bands = pipeline::case_uncertainty(c, state, which, *c.uncertainty);
+  ASSERT_EQ(bands.size(), 2u);
+  ASSERT_EQ(bands[1].model, "fe_beam");
+  for (const auto& b : bands[0].bands) EXPECT_EQ(b.samples, 40) << "paper " << b.name;
+
+  // The drawn samples' joint values, and the leg rebuilt at each through the case's keys.
+  auto spec = *c.uncertainty;
+  spec.monte_carlo_samples = kJointSamples;
+  const auto samples = sensitivity::draw_samples(spec, pipeline::case_inputs(c));
+  ASSERT_EQ(samples.size(), static_cast<std::size_t>(kJointSamples));
+  pipeline::SensitivityModels fe_only;
+  fe_only.paper = fe_only.consistent = false;
+  const auto eye = *sensitivity::find_joint_solid_input("joints.revolute.eye_youngs_modulus_pa");
+  const auto stud_nu = *sensitivity::find_joint_solid_input("joints.spherical.stud_poisson_ratio");
+  std::map<std::string, std::vector<double>> rebuilt;
+  double mean_eye = 0.0, mean_nu = 0.0;
+  for (const auto& sample : samples) {
+    ASSERT_EQ(sample.joint_values.size(), 2u);
+    double e = 0.0, nu = 0.0;
+    for (const auto& [index, value] : sample.joint_values) (index == eye ? e : nu) = value;
+    EXPECT_GE(e, 2.1e11);
+    EXPECT_LE(e, 2.2e11);
+    mean_eye += e / kJointSamples;
+    mean_nu += nu / kJointSamples;
+    const auto leg =
+        pipeline::case_sensitivity(with(coarse, {fmt::format("joints.revolute.eye_youngs_modulus_pa={:.17g}", e),
+                                                 fmt::format("joints.spherical.stud_poisson_ratio={:.17g}", nu)}),
+                                   state, fe_only);
+    for (const auto& r : leg.front().responses) rebuilt[r.name].push_back(r.value);
+  }
+  // The first order about the centres, with the joint derivatives at the centres.
+  const auto at_centre = pipeline::case_sensitivity(pipeline::case_at_centres(c, *c.uncertainty), state, fe_only);
+  int checked = 0;
+  for (const auto& b : bands[1].bands) {
+    const auto it = rebuilt.find(b.name);
+    if (it == rebuilt.end() || it->second.size() != samples.size()) continue;
+    const auto r = std::find_if(at_centre[0].responses.begin(), at_centre[0].responses.end(),
+                                [&](const Response& x) { return x.name == b.name; });
+    if (r == at_centre[0].responses.end() || !r->differentiable || !sensitivity::is_principal(*r)) continue;
+    std::vector<double> x = it->second;
+    std::sort(x.begin(), x.end());
+    double mean = 0.0;
+    for (const double v : x) mean += v / static_cast<double>(x.size());
+    double ss = 0.0;
+    for (const double v : x) ss += (v - mean) * (v - mean);
+    const double sd = std::sqrt(ss / static_cast<double>(x.size() - 1));
+    const double scale = std::abs(mean);
+    EXPECT_EQ(b.samples, kJointSamples) << b.name;
+    EXPECT_NEAR(b.mc_mean, mean, 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_sd, sd, 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_min, x.front(), 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_max, x.back(), 1e-9 * scale) << b.name;
+    EXPECT_GE(b.mc_p025, x.front() - 1e-9 * scale) << b.name;
+    EXPECT_LE(b.mc_p975, x.back() + 1e-9 * scale) << b.name;
+    const double first_order = r->value + r->joint_derivative.at(eye) * (mean_eye - 2.15e11) +
+                               r->joint_derivative.at(stud_nu) * (mean_nu - 0.3);
+    EXPECT_NEAR(mean, first_order, 1e-4 * scale) << b.name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
 }
 
 TEST(FeJointSolidSensitivity, LegsWithoutJointSolidsHaveNoJointInputs) {

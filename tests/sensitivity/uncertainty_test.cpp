@@ -125,9 +125,10 @@ TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
       "interval = [1e11, 2e11] }\n",
       {"uncertain twice"});
   expect_case_error("[sensitivity]\nmonte_carlo_samples = -3\n", {"monte_carlo_samples", "-3"});
+  expect_case_error("[sensitivity]\njoint_monte_carlo_samples = -2\n", {"joint_monte_carlo_samples", "-2"});
   // The joint solids' inputs: their domains, their units (mm in the case), twice by key and symbol.
   expect_case_error("[sensitivity.uncertain]\nKsq = { interval = [1e8, 2e8] }\n",
-                    {"joints.revolute.eye_thickness_mm", "first order only"});
+                    {"joints.revolute.eye_thickness_mm", "the FE legs whose joints are the joint solids"});
   expect_case_error("[sensitivity.uncertain]\n\"joints.revolute.pin_diameter_mm\" = { interval = [-0.1, 5] }\n",
                     {"joints.revolute.pin_diameter_mm", "[-0.0001, 0.005]", "R d_pin", "> 0"});
   expect_case_error("[sensitivity.uncertain]\n\"joints.spherical.stud_poisson_ratio\" = { interval = [0.3, 0.6] }\n",
@@ -146,6 +147,43 @@ TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
       {"[sensitivity.uncertain] joints.revolute.pin_diameter_mm", "= 13 mm (in the spread)", "not valid"});
   expect_case_error("[sensitivity.uncertain]\n\"S top_hsg\" = { normal = [2.5, 0.3] }\n",
                     {"joints.spherical.housing_top_mm = 4.3 mm (in the spread)", "not valid"});
+}
+
+TEST(Uncertainty, EverySampleDrawsEveryInputInOrderAndFewerSamplesAreTheFirstOfMore) {
+  // A joint solid's input between two case inputs: each sample draws all three, the joint's
+  // value (its table index, in SI) apart from the case inputs, each within its interval; 12
+  // samples are the first 12 of 60 (the joint-solid legs draw the first of the others' samples).
+  const auto c = with_uncertainty(
+      "[sensitivity]\nseed = 11\n[sensitivity.uncertain]\nKsp = { interval = [2e8, 3e8] }\n"
+      "\"R t_eye\" = { interval = [7.9, 8.1] }\nKrp = { normal = [0.8e8, 1e6] }\n");
+  auto spec = *c.uncertainty;
+  const auto centre = pipeline::case_inputs(c);
+  spec.monte_carlo_samples = 60;
+  const auto many = draw_samples(spec, centre);
+  spec.monte_carlo_samples = 12;
+  const auto few = draw_samples(spec, centre);
+  ASSERT_EQ(many.size(), 60u);
+  ASSERT_EQ(few.size(), 12u);
+  const std::size_t eye = *find_joint_solid_input("R t_eye");
+  double krp_mean = 0.0;
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    const auto& s = many[i];
+    ASSERT_EQ(s.joint_values.size(), 1u);
+    EXPECT_EQ(s.joint_values[0].first, eye);
+    EXPECT_GE(s.joint_values[0].second, 7.9e-3);
+    EXPECT_LE(s.joint_values[0].second, 8.1e-3);
+    EXPECT_GE(s.inputs.physical.s_joint_stiffness_n_per_m, 2e8);
+    EXPECT_LE(s.inputs.physical.s_joint_stiffness_n_per_m, 3e8);
+    EXPECT_EQ(s.inputs.physical.youngs_modulus_pa, centre.physical.youngs_modulus_pa);  // not uncertain
+    krp_mean += s.inputs.physical.r_joint_stiffness_n_per_m / 60.0;
+    if (i < few.size()) {
+      EXPECT_EQ(few[i].joint_values, s.joint_values) << i;
+      EXPECT_EQ(few[i].inputs.physical.s_joint_stiffness_n_per_m, s.inputs.physical.s_joint_stiffness_n_per_m) << i;
+      EXPECT_EQ(few[i].inputs.physical.r_joint_stiffness_n_per_m, s.inputs.physical.r_joint_stiffness_n_per_m) << i;
+    }
+  }
+  EXPECT_NEAR(krp_mean, 0.8e8, 4.0 * 1e6 / std::sqrt(60.0));
+  EXPECT_NE(many[0].joint_values, many[1].joint_values);
 }
 
 TEST(Uncertainty, AJointSolidsInputIsReadInSiAndEntersTheBandsThroughTheJointDerivatives) {
