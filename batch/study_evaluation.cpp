@@ -177,7 +177,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
     if (!draws_monte_carlo(c, m) || !forms_joints(c, m)) continue;
     sensitivity::UncertaintySpec spec = *c.uncertainty;
     spec.monte_carlo_samples =
-        std::min(static_cast<int>(c.study->monte_carlo_samples), c.uncertainty->joint_monte_carlo_samples);
+        std::min(static_cast<int>(c.study->monte_carlo_samples), c.uncertainty->solid_monte_carlo_samples);
     const auto samples = sensitivity::draw_samples(spec, pipeline::case_inputs(*centre_));
     const mesh::JointRepresentation joints = study_fe_spec(c, m).joint_springs;
     for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -219,26 +219,21 @@ std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel
         "the same model)",
         fmt::join(joint_keys, ", "));
   }
-  // A leg whose joints are the joint solids, differentiated, under a spread of their own inputs,
-  // draws the samples it is given.
-  if (forms_joints(c, m) && c.uncertainty->joint_monte_carlo_samples <= 0) {
-    std::vector<std::string> joint_keys;
-    for (const auto& in : inputs)
-      if (in.is_joint()) joint_keys.emplace_back(in.key());
-    return fmt::format(
-        "the uncertain inputs {} change its joint solids, and [sensitivity] joint_monte_carlo_samples = 0: it gives "
-        "the first-order bands only (joint_monte_carlo_samples = N draws the first N samples, each forming its "
-        "joints anew)",
-        fmt::join(joint_keys, ", "));
-  }
-  if (is_reduced(m)) {
-    const auto keys = keys_where([](sensitivity::Input i) { return sensitivity::changes_link_bodies(i); });
-    if (!keys.empty()) {
-      return fmt::format(
-          "the uncertain inputs {} change its link bodies (each sample would condense the links anew): it gives the "
-          "first-order bands only",
-          fmt::join(keys, ", "));
+  // A leg that condenses solids for every sample (its joint solids, its link bodies) draws the
+  // samples [sensitivity] solid_monte_carlo_samples gives it.
+  if (condenses_per_sample(c, m) && c.uncertainty->solid_monte_carlo_samples <= 0) {
+    std::vector<std::string> keys;
+    for (const auto& in : inputs) {
+      if (in.is_joint() ? forms_joints(c, m) : is_reduced(m) && sensitivity::changes_link_bodies(in.input))
+        keys.emplace_back(in.key());
     }
+    return fmt::format(
+        "the uncertain inputs {} change its {}, and [sensitivity] solid_monte_carlo_samples = 0: it gives the "
+        "first-order bands only (solid_monte_carlo_samples = N draws the first N samples, each condensing them anew)",
+        fmt::join(keys, ", "),
+        forms_joints(c, m) && forms_link_bodies(c, m) ? "joint solids and link bodies"
+        : forms_joints(c, m)                          ? "joint solids"
+                                                      : "link bodies");
   }
   // A leg whose joints are joint matrices (bonded or contact-tangent joint solids, whether the
   // model names them or the case's [fe] joint_springs does): Ksp and Krp do not enter it.
@@ -272,6 +267,16 @@ bool forms_joints(const casefile::CaseFile& c, casefile::StudyModel m) {
   return c.uncertainty && records_joint_inputs(c, m) &&
          std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
                      [](const auto& in) { return in.is_joint(); });
+}
+
+bool forms_link_bodies(const casefile::CaseFile& c, casefile::StudyModel m) {
+  return c.uncertainty && is_reduced(m) && casefile::records_sensitivity(m) &&
+         std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
+                     [](const auto& in) { return !in.is_joint() && sensitivity::changes_link_bodies(in.input); });
+}
+
+bool condenses_per_sample(const casefile::CaseFile& c, casefile::StudyModel m) {
+  return forms_joints(c, m) || forms_link_bodies(c, m);
 }
 
 std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::StudyModel model,
@@ -429,14 +434,17 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
       });
 }
 
-MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
-                                                const std::vector<sensitivity::Response>& at_centre,
-                                                bool forms_joints) const {
+MonteCarloRecord StudyEvaluator::fe_monte_carlo(casefile::StudyModel model, const casefile::FeSpec& fe,
+                                                const geometry::PoseCoordinates& q,
+                                                const std::vector<sensitivity::Response>& at_centre) const {
   const auto samples = static_cast<int>(case_.study->monte_carlo_samples);
   const std::optional<mesh::JointRepresentation> sampled_joints =
-      forms_joints ? std::optional(fe.joint_springs) : std::nullopt;
+      forms_joints(case_, model) ? std::optional(fe.joint_springs) : std::nullopt;
+  const pipeline::LinkBodies links =
+      forms_link_bodies(case_, model) ? pipeline::LinkBodies::stiffness_only : pipeline::LinkBodies::store;
   return sampled_monte_carlo(
-      case_, forms_joints ? std::min(samples, case_.uncertainty->joint_monte_carlo_samples) : samples,
+      case_,
+      condenses_per_sample(case_, model) ? std::min(samples, case_.uncertainty->solid_monte_carlo_samples) : samples,
       pipeline::case_inputs(*centre_), at_centre,
       [&](const sensitivity::InputSample& v) -> std::optional<analytic::StiffnessMatrix> {
         try {
@@ -450,7 +458,9 @@ MonteCarloRecord StudyEvaluator::fe_monte_carlo(const casefile::FeSpec& fe, cons
           // The leg's nu is [fe] poisson_ratio: the sample's, not the case's.
           casefile::FeSpec sample_fe = fe;
           sample_fe.poisson_ratio = sample->fe.poisson_ratio;
-          return pipeline::evaluate_fe(*sample, sample_fe, state, convention_at(paper, consistent, state))->stiffness;
+          return pipeline::evaluate_fe(*sample, sample_fe, state, convention_at(paper, consistent, state), nullptr,
+                                       links)
+              ->stiffness;
         } catch (const core::Error& e) {
           // A sample whose pose is unreachable or whose leg is singular is skipped and counted;
           // an input or internal error is not the sample's.
@@ -513,12 +523,13 @@ ModelResult StudyEvaluator::fe_block(casefile::StudyModel model, const StudyPose
           centre_ ? centre_responses(model, state.coordinates) : std::vector<sensitivity::Response>{};
       sensitivity = sensitivity_record(responses, inputs, case_.uncertainty, at_centre);
       // The beam leg's samples are meshed and solved anew; the reduced solid leg's reuse its
-      // superelements, when the spread leaves its link bodies unchanged. A leg that no uncertain
+      // superelements when the spread leaves its link bodies unchanged, and take each sample's
+      // bodies condensed for their stiffness when it does not. A leg that no uncertain
       // input enters would draw the same leg every time: why_no_monte_carlo names the joint
       // solids' case, sensitivity::spread_moves catches any other (the printed A or Iz alone, which no
       // FE leg uses).
       if (centre_ && draws_monte_carlo(case_, model) && sensitivity::spread_moves(at_centre, *case_.uncertainty))
-        sensitivity->monte_carlo = fe_monte_carlo(fe, state.coordinates, at_centre, forms_joints(case_, model));
+        sensitivity->monte_carlo = fe_monte_carlo(model, fe, state.coordinates, at_centre);
       // The joint solids' own inputs at the case's values (the spread holds them fixed).
       if (records_joint_inputs(case_, model)) {
         sensitivity->joint_inputs = joint_inputs_record(

@@ -55,12 +55,13 @@ class StudyEvaluator {
   /// The same draws through an FE leg (`fe`: its options), each sample's leg built and solved:
   /// a beam leg meshed anew, a reduced solid leg placed from the superelements of the store
   /// (draws_monte_carlo says when). K in the convention of the sample's paper model at the pose,
-  /// as the record's. With `forms_joints` (a leg whose joint solids the spread changes) it draws
-  /// the first [sensitivity] joint_monte_carlo_samples of them, each sample's joints formed
-  /// once for every pose (pipeline::sampled_joint_matrices).
-  [[nodiscard]] MonteCarloRecord fe_monte_carlo(const casefile::FeSpec& fe, const geometry::PoseCoordinates& q,
-                                                const std::vector<sensitivity::Response>& at_centre,
-                                                bool forms_joints) const;
+  /// as the record's. A leg that condenses solids for every sample (condenses_per_sample) draws
+  /// the first [sensitivity] solid_monte_carlo_samples of them, each sample's joints or link
+  /// bodies condensed once for every pose (pipeline::sampled_joint_matrices,
+  /// pipeline::sampled_link_superelement).
+  [[nodiscard]] MonteCarloRecord fe_monte_carlo(casefile::StudyModel model, const casefile::FeSpec& fe,
+                                                const geometry::PoseCoordinates& q,
+                                                const std::vector<sensitivity::Response>& at_centre) const;
   [[nodiscard]] ModelResult extrapolated_block(const geometry::LegState& state,
                                                const analytic::StiffnessMatrix& convention,
                                                analytic::StiffnessMatrix& k) const;
@@ -84,12 +85,11 @@ class StudyEvaluator {
 [[nodiscard]] casefile::FeSpec study_fe_spec(const casefile::CaseFile& c, casefile::StudyModel m);
 /// Why model `m` of a study with [study] monte_carlo_samples, sensitivity and uncertain inputs
 /// draws no sample, in words naming the keys; empty when it draws. The analytic models and the
-/// beam legs draw; a reduced solid leg draws none when an uncertain input changes its link bodies
-/// (sensitivity::changes_link_bodies: each sample would condense the links anew) and has the
-/// first order only; an FE leg whose joints are joint solids draws none when the only uncertain
-/// inputs are Ksp and Krp, which do not enter it (every sample would be the same leg), and one
-/// whose joint solids the spread changes draws none without [sensitivity]
-/// joint_monte_carlo_samples (forms_joints); a model that records no sensitivity draws none.
+/// beam legs draw; a leg that condenses solids for every sample (condenses_per_sample) draws
+/// none without [sensitivity] solid_monte_carlo_samples and has the first order only; an FE leg
+/// whose joints are joint solids draws none when the only uncertain inputs are Ksp and Krp,
+/// which do not enter it (every sample would be the same leg); a model that records no
+/// sensitivity draws none.
 [[nodiscard]] std::string why_no_monte_carlo(const casefile::CaseFile& c, casefile::StudyModel m);
 /// Whether model `m` of a study draws the Monte Carlo samples: [study] monte_carlo_samples with
 /// sensitivity and uncertain inputs, and why_no_monte_carlo empty.
@@ -101,6 +101,11 @@ class StudyEvaluator {
 /// Whether the spread changes model `m`'s joint solids: it records the joint solids' inputs and
 /// one of them is uncertain. Its Monte Carlo samples each form their joints anew.
 [[nodiscard]] bool forms_joints(const casefile::CaseFile& c, casefile::StudyModel m);
+/// Whether the spread changes model `m`'s link bodies: a reduced solid leg and an uncertain
+/// input that changes them (sensitivity::changes_link_bodies).
+[[nodiscard]] bool forms_link_bodies(const casefile::CaseFile& c, casefile::StudyModel m);
+/// forms_joints or forms_link_bodies: each Monte Carlo sample condenses solids anew.
+[[nodiscard]] bool condenses_per_sample(const casefile::CaseFile& c, casefile::StudyModel m);
 
 /// The .vtu of a pose's FE result in a store's vtk/ folder: "<key>.vtu" for the beam leg,
 /// "<key>.solid.vtu" for the solid leg.

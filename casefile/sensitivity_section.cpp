@@ -16,8 +16,8 @@ namespace pkm::casefile {
 sensitivity::UncertaintySpec parse_sensitivity(TableReader r) {
   sensitivity::UncertaintySpec spec;
   spec.monte_carlo_samples = static_cast<int>(r.optional_integer("monte_carlo_samples", 0, 10'000'000).value_or(1000));
-  spec.joint_monte_carlo_samples =
-      static_cast<int>(r.optional_integer("joint_monte_carlo_samples", 0, 10'000'000).value_or(0));
+  spec.solid_monte_carlo_samples =
+      static_cast<int>(r.optional_integer("solid_monte_carlo_samples", 0, 10'000'000).value_or(0));
   spec.seed = static_cast<std::uint64_t>(
       r.optional_integer("seed", 0, std::numeric_limits<std::int64_t>::max()).value_or(20261220));
   if (auto u = r.table("uncertain")) {

@@ -104,10 +104,10 @@ struct StudySpec {
   /// with the case's [sensitivity] uncertain inputs their first-order bands (docs/sensitivity.md).
   bool sensitivity = false;
   /// With sensitivity and the case's [sensitivity] uncertain inputs: the Monte Carlo samples
-  /// of each analytic model and beam leg at every pose, and of the reduced solid legs when no
-  /// uncertain input changes their link bodies; a leg with joint solids draws none when only
-  /// Ksp and Krp are uncertain, and the first [sensitivity] joint_monte_carlo_samples of them
-  /// when a joint solid's input is (batch::why_no_monte_carlo; 0: first order only). Every pose draws the same
+  /// of each analytic model and beam leg at every pose, and of the reduced solid legs; a leg with
+  /// joint solids draws none when only Ksp and Krp are uncertain; a leg whose solids the spread
+  /// changes (its joint solids, the reduced leg's link bodies) draws the first [sensitivity]
+  /// solid_monte_carlo_samples of them (batch::why_no_monte_carlo; 0: first order only). Every pose draws the same
   /// samples, from [sensitivity] seed (common random numbers: each sample is one leg of the
   /// population, and the maps differ from pose to pose by the response, not by the draws).
   std::int64_t monte_carlo_samples = 0;

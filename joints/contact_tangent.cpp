@@ -124,14 +124,16 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
     fraction /= 10.0;
   }
   t.increment_fraction = fraction;
-  // The fields per unit load: the increment over its size (delta N, or delta x kMomentArmM N m).
-  Eigen::MatrixXd unit_fields(static_cast<Eigen::Index>(dofs.size()), n);
+  // The fields per unit load: the increment over its size (delta N, or delta x kMomentArmM N m),
+  // kept as columns only for the material derivatives.
+  Eigen::MatrixXd unit_fields(outputs.material_derivatives ? static_cast<Eigen::Index>(dofs.size()) : 0,
+                              outputs.material_derivatives ? n : 0);
   for (std::size_t i = 0; i < increments.size(); ++i) {
     const int dof = t.dofs[i];
     const double size = fraction * preload_n * (dof < 3 ? 1.0 : kMomentArmM);
     fem::ContactSolution unit = s0;
     unit.displacement = (increments[i].displacement - s0.displacement) / size;
-    unit_fields.col(static_cast<Eigen::Index>(i)) = unit.displacement;
+    if (outputs.material_derivatives) unit_fields.col(static_cast<Eigen::Index>(i)) = unit.displacement;
     if (!outputs.fields) continue;
     for (std::size_t k = 0; k < unit.nodes.size(); ++k)
       unit.nodes[k].pressure_pa = (increments[i].nodes[k].pressure_pa - s0.nodes[k].pressure_pa) / size;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "analytic/component_stiffness.hpp"
@@ -139,6 +140,20 @@ sensitivity::ModelSensitivity fe_solid_reduced_model(const casefile::CaseFile& c
   return m;
 }
 
+// The reduced solid leg's responses at a sample whose spread changes its link bodies: the leg of
+// the sample's bodies condensed for their stiffness only (pipeline/sampled_link_bodies.hpp), in
+// the convention of the sample's own analytic model, without derivatives.
+std::vector<sensitivity::Response> reduced_sample_responses(const casefile::CaseFile& sample,
+                                                            const geometry::LegState& state) {
+  casefile::FeSpec fe = sample.fe;
+  fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+  const PoseEvaluation pose = evaluate_pose(sample, state, {sample.analytic, {}});
+  const auto ev = evaluate_fe(sample, fe, state, pose.convention(), nullptr, LinkBodies::stiffness_only);
+  std::array<core::Matrix6, sensitivity::kInputCount> none;
+  for (auto& d : none) d.setZero();
+  return sensitivity::stiffness_responses(ev->stiffness, none, case_inputs(sample));
+}
+
 }  // namespace
 
 casefile::CaseFile case_with_inputs(casefile::CaseFile c, const sensitivity::InputValues& v) {
@@ -218,20 +233,17 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     u.model = m.model;
     u.bands = sensitivity::first_order_bands(m.responses, spec);
     // The reduced solid leg's samples reuse its superelements unless an uncertain input changes
-    // its link bodies: then each sample would condense its links anew, and it has the first
-    // order only.
+    // its link bodies; a leg whose joints are the joint solids, under a spread of their inputs,
+    // forms its joints anew for each sample. Such a leg condenses solids for every sample: it
+    // draws the first spec.solid_monte_carlo_samples of the samples.
     const bool reduced = m.model == "fe_solid_reduced";
-    if (reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
-          return !in.is_joint() && sensitivity::changes_link_bodies(in.input);
-        })) {
-      out.push_back(std::move(u));
-      continue;
-    }
-    // A leg whose joints are the joint solids, under a spread of their inputs, forms its joints
-    // anew for each sample: it draws the first spec.joint_monte_carlo_samples of the samples.
+    const bool link_spread = reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
+                               return !in.is_joint() && sensitivity::changes_link_bodies(in.input);
+                             });
     const bool forms_joints = joint_spread && !m.joint_inputs.empty();
+    const bool condenses = link_spread || forms_joints;
     sensitivity::UncertaintySpec drawn = spec;
-    if (forms_joints) drawn.monte_carlo_samples = std::min(spec.monte_carlo_samples, spec.joint_monte_carlo_samples);
+    if (condenses) drawn.monte_carlo_samples = std::min(spec.monte_carlo_samples, spec.solid_monte_carlo_samples);
     // And a model no uncertain input enters would draw the same model at every sample.
     if (drawn.monte_carlo_samples <= 0 || !sensitivity::spread_moves(m.responses, spec)) {
       out.push_back(std::move(u));
@@ -240,17 +252,23 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     const SensitivityModels only{
         m.model == "paper", m.model == "consistent", m.model == "fe_beam", which.hold, reduced, false};
     int done = 0;
-    // A sample that forms its joints takes seconds: each is reported.
-    const int tenth = forms_joints ? 1 : std::max(1, drawn.monte_carlo_samples / 10);
+    // A sample that condenses solids takes seconds: each is reported.
+    const int tenth = condenses ? 1 : std::max(1, drawn.monte_carlo_samples / 10);
     const std::optional<mesh::JointRepresentation> sampled_joints =
         forms_joints ? std::optional(c.fe.joint_springs) : std::nullopt;
     const int failed = sensitivity::add_monte_carlo(u.bands, drawn, centre, [&](const sensitivity::InputSample& v) {
       const std::optional<casefile::CaseFile> sample = case_of_sample(at_centre, v, sampled_joints);
       std::vector<sensitivity::Response> r;
-      if (sample) r = case_sensitivity(*sample, state_of(*sample), only).at(0).responses;
+      if (sample && link_spread)
+        r = reduced_sample_responses(*sample, state_of(*sample));
+      else if (sample)
+        r = case_sensitivity(*sample, state_of(*sample), only).at(0).responses;
       if (log != nullptr && (only.fe_beam || only.fe_solid_reduced) && ++done % tenth == 0) {
         *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples{}\n", m.model, done,
-                            drawn.monte_carlo_samples, forms_joints ? " (each forming its joints anew)" : "")
+                            drawn.monte_carlo_samples,
+                            link_spread    ? " (each condensing its link bodies anew)"
+                            : forms_joints ? " (each forming its joints anew)"
+                                           : "")
              << std::flush;
       }
       return r;

@@ -60,11 +60,11 @@ struct SensitivityModels {
 /// inputs solving the pose again (the architecture may be uncertain): at q = state.coordinates,
 /// or by the forward kinematics at state's strokes when which.hold is strokes. With `log`,
 /// the Monte Carlo of the FE models reports its progress there. The reduced solid leg's samples
-/// reuse its superelements; when an uncertain input changes its link bodies
-/// (sensitivity::changes_link_bodies: E, nu, D, d, the link lengths) it has the first order
-/// only, as each sample would condense its links anew. A leg whose joints are the joint solids,
-/// under a spread of their inputs, draws the first spec.joint_monte_carlo_samples samples, each
-/// forming its joints anew (0: the first order only).
+/// reuse its superelements. A leg that condenses solids for every sample (the reduced solid leg
+/// when an uncertain input changes its link bodies, sensitivity::changes_link_bodies: E, nu, D,
+/// d, the link lengths; a leg whose joints are the joint solids under a spread of their inputs)
+/// draws the first spec.solid_monte_carlo_samples samples, each condensing its bodies anew
+/// (0: the first order only).
 [[nodiscard]] std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::CaseFile& c,
                                                                           const geometry::LegState& state,
                                                                           const SensitivityModels& which,

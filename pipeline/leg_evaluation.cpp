@@ -11,6 +11,7 @@
 #include "mesh/gmsh_session.hpp"
 #include "mesh/leg_reduced_model.hpp"
 #include "pipeline/joint_solids.hpp"
+#include "pipeline/sampled_link_bodies.hpp"
 #include "pipeline/superelement_store.hpp"
 
 namespace pkm::pipeline {
@@ -55,7 +56,7 @@ mesh::LegSolidOptions solid_options(const casefile::FeSpec& fe, const Eigen::Vec
 
 std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                           const geometry::LegState& state, const analytic::StiffnessMatrix& convention,
-                                          std::ostream* log) {
+                                          std::ostream* log, LinkBodies links) {
   const Eigen::Vector3d& reference_point_m = convention.reference_point_m;
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& what) {
@@ -76,7 +77,12 @@ std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const cas
     // one's BLAS calls and thread start-up, which dominate at this size.
     analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
   } else if (fe.discretisation == casefile::FeDiscretisation::solid_reduced) {
-    r->leg = mesh::build_leg_reduced_model(state, props, solid_options(fe, reference_point_m), superelement_cache());
+    const mesh::LegSolidOptions o = solid_options(fe, reference_point_m);
+    r->leg = links == LinkBodies::store
+                 ? mesh::build_leg_reduced_model(state, props, o, superelement_cache())
+                 : mesh::build_leg_reduced_model(state, props, o, [](std::size_t, const mesh::LinkBody& body) {
+                     return sampled_link_superelement(body);
+                   });
     analysis_options.solver.backend = fem::SolverBackend::CholmodSimplicial;
   } else {
     const mesh::LegSolidOptions o = solid_options(fe, reference_point_m);

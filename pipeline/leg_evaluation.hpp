@@ -39,17 +39,25 @@ struct FeEvaluation {
   double seconds = 0.0;                 ///< build + solve + condense
 };
 
+/// Where the reduced solid leg's link superelements come from.
+enum class LinkBodies {
+  store,           ///< the process's superelement store, with their interior recovery (superelement_store.hpp)
+  stiffness_only,  ///< condensed for a Monte Carlo sample, their stiffness only (sampled_link_bodies.hpp)
+};
+
 /// Builds and solves the FE model of `state` as the case's [fe] says, with the wrench
 /// applied at convention.reference_point_m; `stiffness` is K in `convention` (in_convention_of:
 /// an analytic K passed as `convention` gives an FE K to compare it with entry by entry; a
 /// default StiffnessMatrix, the physical K about the origin). `fe` overrides the case's [fe] (the CLI's --fe,
 /// --theory). Throws casefile::CaseError for an FE variant that does not exist yet, fem/mesh errors otherwise. With
 /// `log`, each stage (meshing, assembly and factorization, solves) is announced and timed there as a plain line: the
-/// solid leg takes seconds to minutes.
+/// solid leg takes seconds to minutes. `links` says where a reduced solid leg's link bodies
+/// come from (a leg of stiffness-only bodies recovers no interior field).
 [[nodiscard]] std::unique_ptr<FeEvaluation> evaluate_fe(const casefile::CaseFile& c, const casefile::FeSpec& fe,
                                                         const geometry::LegState& state,
                                                         const analytic::StiffnessMatrix& convention,
-                                                        std::ostream* log = nullptr);
+                                                        std::ostream* log = nullptr,
+                                                        LinkBodies links = LinkBodies::store);
 
 /// evaluate_fe for a command about one case: a numerical failure of the FE model (a singular
 /// or indefinite stiffness) is rethrown as a numerical error that starts with the case file

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "postproc/stiffness_report.hpp"
+#include "sensitivity/inputs.hpp"
 
 namespace pkm::postproc {
 
@@ -39,21 +40,31 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
          "             \"bonded_solids\" or \"contact_tangent_solids\"); every other model's derivative in them is\n"
          "             exactly 0\n";
   }
-  s += fmt::format(
-      "Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5; the reduced\n"
-      "             solid leg has the first order only when an uncertain input changes its link bodies (E, nu, D, d,\n"
-      "             the link lengths: each sample would condense its links anew)\n",
-      spec.monte_carlo_samples, spec.seed);
-  if (std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); })) {
-    const int n = std::min(spec.monte_carlo_samples, spec.joint_monte_carlo_samples);
+  s += fmt::format("Monte Carlo: {} seeded samples (seed {}), the model evaluated at each; percentiles 2.5 and 97.5\n",
+                   spec.monte_carlo_samples, spec.seed);
+  // The legs that condense solids for every sample: the reduced solid leg when the spread
+  // changes its link bodies, a leg whose joints are the joint solids when it changes those.
+  const bool link_bodies = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) {
+    return !u.is_joint() && sensitivity::changes_link_bodies(u.input);
+  });
+  const bool joints = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); });
+  if (link_bodies || joints) {
+    const std::string legs = link_bodies && joints
+                                 ? "the reduced solid leg (its link bodies) and the legs whose joints\n"
+                                   "             are the joint solids"
+                             : link_bodies ? "the reduced solid leg (its link bodies)"
+                                           : "the legs whose joints are the joint solids";
+    const int n = std::min(spec.monte_carlo_samples, spec.solid_monte_carlo_samples);
+    const bool one = link_bodies && !joints;  // the reduced solid leg alone: a singular subject
     s += n > 0 ? fmt::format(
-                     "             an FE leg whose joints are the joint solids draws the first {} of them\n"
-                     "             ([sensitivity] joint_monte_carlo_samples), each forming its joints anew\n",
-                     n)
-               : std::string(
-                     "             an FE leg whose joints are the joint solids has the first order only\n"
-                     "             ([sensitivity] joint_monte_carlo_samples = N draws the first N, each\n"
-                     "             forming its joints anew)\n");
+                     "             {} {} the first {} of them ([sensitivity]\n"
+                     "             solid_monte_carlo_samples), each condensing those solids anew\n",
+                     legs, one ? "draws" : "draw", n)
+               : fmt::format(
+                     "             {} {} the first order only ([sensitivity]\n"
+                     "             solid_monte_carlo_samples = N draws the first N, each condensing those\n"
+                     "             solids anew)\n",
+                     legs, one ? "has" : "have");
   }
   return s;
 }

@@ -174,21 +174,6 @@ void require_superelement_leg(const mesh::LegFeModel& leg) {
 
 }  // namespace
 
-bool changes_link_bodies(Input input) noexcept {
-  switch (input) {
-    case Input::youngs_modulus:
-    case Input::poisson_ratio:
-    case Input::link_outer_diameter:
-    case Input::link_inner_diameter:
-    case Input::link_length_prrs:
-    case Input::link_length_prps_i:
-    case Input::link_length_prps_iii:
-      return true;
-    default:
-      return false;
-  }
-}
-
 LinkBodyShapeDerivatives link_body_shape_derivatives(const fem::Superelement& body, double outer_diameter_m,
                                                      double inner_diameter_m, mesh::FaceCoupling faces) {
   return body_shape_derivatives(body, body_fields(body), outer_diameter_m, inner_diameter_m, faces);

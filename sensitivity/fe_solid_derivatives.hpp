@@ -43,11 +43,6 @@
 
 namespace pkm::sensitivity {
 
-/// Whether `input` changes the reduced solid leg's link bodies (their meshes or their material:
-/// E, nu, D, d and the link lengths), so that a leg with it changed condenses its links anew;
-/// the other inputs reuse the bodies (the springs, a, b, D0).
-[[nodiscard]] bool changes_link_bodies(Input input) noexcept;
-
 /// dS/dD, dS/dd and dS/dL of a link body (mesh/link_body.hpp: the tube of diameters D, d along
 /// x, its end faces coupled by `faces` to the 6-DOF nodes at x = 0 and x = L), in its frame,
 /// over its 12 boundary DOFs. dS/dd is zero for a solid rod (d = 0: a hole of diameter d removes material at the rate

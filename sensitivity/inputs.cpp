@@ -162,4 +162,19 @@ void set_value(InputValues& v, Input input, double value_si) noexcept {
   }
 }
 
+bool changes_link_bodies(Input input) noexcept {
+  switch (input) {
+    case Input::youngs_modulus:
+    case Input::poisson_ratio:
+    case Input::link_outer_diameter:
+    case Input::link_inner_diameter:
+    case Input::link_length_prrs:
+    case Input::link_length_prps_i:
+    case Input::link_length_prps_iii:
+      return true;
+    default:
+      return false;
+  }
+}
+
 }  // namespace pkm::sensitivity

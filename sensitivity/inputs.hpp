@@ -89,4 +89,9 @@ struct InputValues {
 /// Sets the value of an input, SI (no validation: the caller validates the changed parameters).
 void set_value(InputValues& v, Input input, double value_si) noexcept;
 
+/// Whether `input` changes the reduced solid leg's link bodies (their meshes or their material:
+/// E, nu, D, d and the link lengths), so that a leg with it changed condenses its links anew;
+/// the other inputs reuse the bodies (the springs, a, b, D0).
+[[nodiscard]] bool changes_link_bodies(Input input) noexcept;
+
 }  // namespace pkm::sensitivity

@@ -111,9 +111,9 @@ void validate(const UncertaintySpec& spec) {
     throw core::Error(core::ErrorKind::input,
                       fmt::format("[sensitivity] monte_carlo_samples = {} must be >= 0", spec.monte_carlo_samples));
   }
-  if (spec.joint_monte_carlo_samples < 0) {
-    throw core::Error(core::ErrorKind::input, fmt::format("[sensitivity] joint_monte_carlo_samples = {} must be >= 0",
-                                                          spec.joint_monte_carlo_samples));
+  if (spec.solid_monte_carlo_samples < 0) {
+    throw core::Error(core::ErrorKind::input, fmt::format("[sensitivity] solid_monte_carlo_samples = {} must be >= 0",
+                                                          spec.solid_monte_carlo_samples));
   }
 }
 

@@ -45,10 +45,11 @@ struct UncertainInput {
 struct UncertaintySpec {
   std::vector<UncertainInput> inputs;
   int monte_carlo_samples = 0;  ///< 0: first order only
-  /// The Monte Carlo samples of the legs whose joint solids the spread changes (a joint-solid
-  /// input uncertain): the first min(this, monte_carlo_samples) of the samples every model draws,
-  /// each of which forms its joints anew. 0: those legs have the first order only.
-  int joint_monte_carlo_samples = 0;
+  /// The Monte Carlo samples of the legs whose solids the spread changes (a joint-solid input
+  /// uncertain; for the reduced solid leg, an input that changes its link bodies): the first
+  /// min(this, monte_carlo_samples) of the samples every model draws, each of which condenses
+  /// those solids anew. 0: those legs have the first order only.
+  int solid_monte_carlo_samples = 0;
   std::uint64_t seed = 20261220;
 };
 

@@ -60,9 +60,10 @@ namespace pkm::casefile {
 ///
 ///   [sensitivity]
 ///   monte_carlo_samples = 2000        # 0 .. 1e7; 0: first order only (default 1000)
-///   joint_monte_carlo_samples = 20    # 0 .. 1e7: the first N of them for the legs whose joint
-///                                     # solids the spread changes, each forming its joints anew
-///                                     # (default 0: those legs have the first order only)
+///   solid_monte_carlo_samples = 20    # 0 .. 1e7: the first N of them for the legs whose solids
+///                                     # the spread changes (joint solids, the reduced leg's link
+///                                     # bodies), each sample condensing them anew (default 0:
+///                                     # those legs have the first order only)
 ///   seed = 20261220                   # of the Monte Carlo samples (default 20261220)
 ///   [sensitivity.uncertain]           # each key an input: its case key or its symbol
 ///   Ksp = { interval = [4.488e8, 5.171e8] }                  # uniform on [lower, upper]

@@ -362,7 +362,7 @@ TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstO
   // The R eye's E and the S stud length uncertain (coarse joints, in memory): the record of
   // fe_beam_joint_solids holds the first-order sd and the responses at the spread's centres of
   // pipeline::case_uncertainty at the pose (the case with [joints] at the centres); it draws no
-  // Monte Carlo sample without [sensitivity] joint_monte_carlo_samples, and a study of that leg
+  // Monte Carlo sample without [sensitivity] solid_monte_carlo_samples, and a study of that leg
   // alone with monte_carlo_samples is then refused naming the keys. The analytic paper model, which the joint solids do
   // not enter, has no band from them (sd 0).
   pipeline::use_superelement_folder("");
@@ -415,10 +415,10 @@ TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstO
   } catch (const casefile::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("would draw no sample"), std::string::npos) << e.what();
   }
-  // With [sensitivity] joint_monte_carlo_samples = 3 that study draws the first 3 samples, each
+  // With [sensitivity] solid_monte_carlo_samples = 3 that study draws the first 3 samples, each
   // with its joints formed anew (once for every pose), and its record's Monte Carlo is the
   // command's at the pose: the same samples through the command's path.
-  sampled.emplace_back("sensitivity.joint_monte_carlo_samples=3");
+  sampled.emplace_back("sensitivity.solid_monte_carlo_samples=3");
   const auto cj = casefile::load_case(path, sampled);
   EXPECT_TRUE(batch::draws_monte_carlo(cj, casefile::StudyModel::fe_beam_joint_solids))
       << batch::why_no_monte_carlo(cj, casefile::StudyModel::fe_beam_joint_solids);
@@ -446,9 +446,10 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
   // leg's reuse the links' superelements (4 mm tet10, in memory), and each record's Monte Carlo
   // is pipeline::case_uncertainty's with the same seed (the case rebuilt per sample through the
   // command's path); the beam leg with bonded joint solids, which they do not enter, draws none.
-  // With E uncertain each reduced sample would condense the links anew: its
-  // record has the first order only while the beam leg still samples, and a study of reduced
-  // legs alone refuses the key.
+  // With E uncertain each reduced sample would condense the links anew: without [sensitivity]
+  // solid_monte_carlo_samples its record has the first order only while the beam leg still
+  // samples, and a study of reduced legs alone refuses the key; with it, it draws its first
+  // samples as the command does.
   pipeline::use_superelement_folder("");
   const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_sensitivity.toml";
   const std::vector<std::string> options{
@@ -544,6 +545,29 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
               std::string::npos)
         << e.what();
   }
+  // With [sensitivity] solid_monte_carlo_samples = 2 that study draws the first 2 samples, each
+  // with its link bodies condensed anew for their stiffness, and its record's Monte Carlo is the
+  // command's at the pose.
+  o.emplace_back("sensitivity.solid_monte_carlo_samples=2");
+  const auto with_solids = casefile::load_case(path, o);
+  EXPECT_TRUE(batch::draws_monte_carlo(with_solids, casefile::StudyModel::fe_solid_reduced))
+      << batch::why_no_monte_carlo(with_solids, casefile::StudyModel::fe_solid_reduced);
+  const auto sampled = batch::to_json(batch::StudyEvaluator(with_solids).evaluate(pose));
+  ASSERT_EQ(sampled["status"], "ok") << sampled.dump(1);
+  const auto& reduced_mc = sampled["models"]["fe_solid_reduced"]["sensitivity"]["monte_carlo"];
+  ASSERT_TRUE(reduced_mc.is_object()) << sampled.dump(1);
+  EXPECT_EQ(reduced_mc["samples"], 2);
+  EXPECT_EQ(reduced_mc["failed_samples"], 0);
+  const pipeline::SensitivityModels reduced_only{false, false, false, PoseHold::coordinates, true, false};
+  int reduced_checked = 0;
+  for (const auto& b :
+       pipeline::case_uncertainty(with_solids, state, reduced_only, *with_solids.uncertainty).at(0).bands) {
+    if (!reduced_mc["responses"].contains(b.name)) continue;
+    EXPECT_EQ(b.samples, 2) << b.name;
+    expect_monte_carlo_statistics(reduced_mc["responses"][b.name], b, 1e-8, "E, nu, l1: fe_solid_reduced " + b.name);
+    ++reduced_checked;
+  }
+  EXPECT_GT(reduced_checked, 10);
 }
 
 // The report data of the map over every pose of `c`.

@@ -7,7 +7,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <tuple>
 
@@ -20,9 +23,11 @@
 #include "mesh/link_body.hpp"
 #include "pipeline/case_sensitivity.hpp"
 #include "pipeline/leg_evaluation.hpp"
+#include "pipeline/pose_evaluation.hpp"
 #include "pipeline/superelement_store.hpp"
 #include "sensitivity/condensed_body.hpp"
 #include "sensitivity/fe_solid_derivatives.hpp"
+#include "sensitivity/uncertainty.hpp"
 #include "sensitivity_fd.hpp"
 
 namespace pkm::sensitivity {
@@ -438,6 +443,74 @@ TEST(FeSolidReducedSensitivity, MonteCarloReusesTheSuperelementsAndEqualsTheFirs
       EXPECT_GT(b.first_order_sd, 0.0);
     }
   }
+}
+
+// With [sensitivity] solid_monte_carlo_samples = 3 and E and nu uncertain (they change the link
+// bodies), the reduced solid leg draws the first 3 of the samples, each with its link bodies
+// condensed anew for their stiffness only: its Monte Carlo is the mean, sd and extremes of the
+// leg rebuilt at each drawn sample through the case's own path (E and nu set, the bodies from
+// the store with their recovery), to 1e-9. The bodies' meshes stay (materials), so the samples'
+// mean is the first order at the samples' mean inputs to their second order (relative spreads
+// <= 2.4e-2: 1e-4; det, of degree 6 in E, 2e-3).
+TEST(FeSolidReducedSensitivity, WithSolidMonteCarloSamplesEachSampleCondensesItsLinkBodiesAnew) {
+  pipeline::use_superelement_folder("");
+  const auto c = coarse_home(geometry::Configuration::I);
+  const double e = c.physical.youngs_modulus_pa;
+  UncertaintySpec spec;
+  spec.monte_carlo_samples = 30;
+  spec.solid_monte_carlo_samples = 3;
+  spec.seed = 3;
+  spec.inputs = {{Input::youngs_modulus, Distribution::interval, 0.99 * e, 1.01 * e, "E"},
+                 {Input::poisson_ratio, Distribution::normal, 0.3, 0.002, "nu"}};
+  const auto state = casefile::resolve_state(c);
+  const auto u = pipeline::case_uncertainty(c, state, kReduced, spec).at(0);
+  ASSERT_EQ(u.model, "fe_solid_reduced");
+  auto first = spec;
+  first.monte_carlo_samples = 3;
+  const auto samples = draw_samples(first, pipeline::case_inputs(c));
+  ASSERT_EQ(samples.size(), 3u);
+  casefile::FeSpec fe = c.fe;
+  fe.discretisation = casefile::FeDiscretisation::solid_reduced;
+  std::array<core::Matrix6, kInputCount> none;
+  for (auto& d : none) d.setZero();
+  std::map<std::string, std::vector<double>> rebuilt;
+  double mean_e = 0.0, mean_nu = 0.0;
+  for (const auto& sample : samples) {
+    auto x = c;
+    x.physical.youngs_modulus_pa = sample.inputs.physical.youngs_modulus_pa;
+    x.fe.poisson_ratio = sample.inputs.poisson_ratio;
+    fe.poisson_ratio = x.fe.poisson_ratio;
+    mean_e += x.physical.youngs_modulus_pa / 3.0;
+    mean_nu += x.fe.poisson_ratio / 3.0;
+    const auto pose = pipeline::evaluate_pose(x, state, {x.analytic, {fe}});
+    for (const auto& r : stiffness_responses(pose.fe.front()->stiffness, none, pipeline::case_inputs(x)))
+      rebuilt[r.name].push_back(r.value);
+  }
+  const auto at_centre = reduced_responses(c, state);
+  int checked = 0;
+  for (const auto& b : u.bands) {
+    const auto it = rebuilt.find(b.name);
+    const auto r =
+        std::find_if(at_centre.begin(), at_centre.end(), [&](const Response& x) { return x.name == b.name; });
+    if (it == rebuilt.end() || it->second.size() != 3 || r == at_centre.end() || !r->differentiable) continue;
+    std::vector<double> x = it->second;
+    std::sort(x.begin(), x.end());
+    const double mean = (x[0] + x[1] + x[2]) / 3.0;
+    double ss = 0.0;
+    for (const double v : x) ss += (v - mean) * (v - mean);
+    const double scale = std::abs(mean);
+    EXPECT_EQ(b.samples, 3) << b.name;
+    EXPECT_NEAR(b.mc_mean, mean, 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_sd, std::sqrt(ss / 2.0), 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_min, x.front(), 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_max, x.back(), 1e-9 * scale) << b.name;
+    const double first_order = r->value + r->derivative[slot(Input::youngs_modulus)] * (mean_e - e) +
+                               r->derivative[slot(Input::poisson_ratio)] * (mean_nu - 0.3);
+    // det is of degree 6 in E: its second order is 15 (dE/E)^2 <= 1.5e-3.
+    EXPECT_NEAR(mean, first_order, (b.name == "det" ? 2e-3 : 1e-4) * scale) << b.name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 8);
 }
 
 }  // namespace

@@ -424,6 +424,16 @@ TEST(FeJointSolidSensitivity, WithContactTangentJointsTheMaterialDerivativesAreD
   EXPECT_EQ(dimensions, 14);
 }
 
+// Euler's sum over the moduli of response r of model m: sum_p p dR/dp over the links' E, the
+// drive Ksm and every joint part's E (R times the sum of their elasticities).
+double moduli_euler_sum(const ModelSensitivity& m, std::size_t r) {
+  const Response& resp = m.responses[r];
+  double e = resp.elasticity[slot(Input::servo_torsional_stiffness)] + resp.elasticity[slot(Input::youngs_modulus)];
+  for (const auto& ji : m.joint_inputs)
+    if (ji.input.key.ends_with("_youngs_modulus_pa")) e += ji.elasticity[r];
+  return e * resp.value;
+}
+
 TEST(FeJointSolidSensitivity, WithBondedJointSolidsBothLegsAreHomogeneousOfDegreeOneInEveryModulus) {
   // With the joints as the joint solids, K is linear in the links' E, the drive and the joint
   // parts' E together (Ksp and Krp do not enter): sum_p p dR/dp = R over those inputs, for the
@@ -443,11 +453,7 @@ TEST(FeJointSolidSensitivity, WithBondedJointSolidsBothLegsAreHomogeneousOfDegre
     for (std::size_t r = 0; r < m.responses.size(); ++r) {
       const Response& resp = m.responses[r];
       if (!resp.differentiable || resp.name == "det" || resp.name == "trace_compliance" || resp.name == "ksi") continue;
-      double sum =
-          (resp.elasticity[slot(Input::servo_torsional_stiffness)] + resp.elasticity[slot(Input::youngs_modulus)]) *
-          resp.value;
-      for (const auto& ji : m.joint_inputs)
-        if (ji.input.key.ends_with("_youngs_modulus_pa")) sum += ji.elasticity[r] * resp.value;
+      const double sum = moduli_euler_sum(m, r);
       EXPECT_NEAR(sum, resp.value, 1e-8 * std::abs(resp.value) + testing::rounding(m.responses, resp, 1.1e-16, true))
           << m.model << " " << resp.name;
       EXPECT_EQ(resp.derivative[slot(Input::s_joint_stiffness)], 0.0) << m.model << " " << resp.name;
@@ -480,11 +486,7 @@ TEST(FeJointSolidSensitivity, WithContactTangentJointsTheModuliCarryAllOfKButThe
     const Response& resp = m.responses[r];
     const bool diagonal = resp.name.size() == 3 && resp.name[0] == 'K' && resp.name[1] == resp.name[2];
     if (!resp.differentiable || !(diagonal || resp.name.starts_with("lambda"))) continue;
-    double sum =
-        (resp.elasticity[slot(Input::servo_torsional_stiffness)] + resp.elasticity[slot(Input::youngs_modulus)]) *
-        resp.value;
-    for (const auto& ji : m.joint_inputs)
-      if (ji.input.key.ends_with("_youngs_modulus_pa")) sum += ji.elasticity[r] * resp.value;
+    const double sum = moduli_euler_sum(m, r);
     const double share = (resp.value - sum) / resp.value;
     const double round =
         (1e-8 * std::abs(resp.value) + testing::rounding(m.responses, resp, 1.1e-16, true)) / std::abs(resp.value);
@@ -567,7 +569,7 @@ TEST(FeJointSolidSensitivity, ASpreadOfAJointSolidsInputGivesTheFirstOrderBandAb
   }
 }
 
-// With [sensitivity] joint_monte_carlo_samples = n the beam leg with bonded joint solids draws
+// With [sensitivity] solid_monte_carlo_samples = n the beam leg with bonded joint solids draws
 // the first n of the samples that the paper model draws all of, each with its joints formed
 // anew (condensed for their matrices only): its Monte Carlo is the mean, sd, extremes and
 // percentile bounds of the leg rebuilt at each drawn sample through the case's own path (the
@@ -586,7 +588,7 @@ TEST(FeJointSolidSensitivity, WithJointMonteCarloSamplesTheJointSolidLegDrawsThe
   };
   constexpr int kJointSamples = 4;
   const auto c = with(coarse, {"sensitivity.monte_carlo_samples=40",
-                               fmt::format("sensitivity.joint_monte_carlo_samples={}", kJointSamples),
+                               fmt::format("sensitivity.solid_monte_carlo_samples={}", kJointSamples),
                                "sensitivity.uncertain={\"R E_eye\"={interval=[2.1e11, 2.2e11]}, Ksp={interval=[2e8, "
                                "3e8]}, \"S nu_stud\"={normal=[0.3, 0.002]}}"});
   const auto state = casefile::resolve_state(c);

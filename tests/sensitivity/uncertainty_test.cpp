@@ -125,7 +125,7 @@ TEST(Uncertainty, BadInputsAreErrorsThatNameTheKeyAndTheValues) {
       "interval = [1e11, 2e11] }\n",
       {"uncertain twice"});
   expect_case_error("[sensitivity]\nmonte_carlo_samples = -3\n", {"monte_carlo_samples", "-3"});
-  expect_case_error("[sensitivity]\njoint_monte_carlo_samples = -2\n", {"joint_monte_carlo_samples", "-2"});
+  expect_case_error("[sensitivity]\nsolid_monte_carlo_samples = -2\n", {"solid_monte_carlo_samples", "-2"});
   // The joint solids' inputs: their domains, their units (mm in the case), twice by key and symbol.
   expect_case_error("[sensitivity.uncertain]\nKsq = { interval = [1e8, 2e8] }\n",
                     {"joints.revolute.eye_thickness_mm", "the FE legs whose joints are the joint solids"});
