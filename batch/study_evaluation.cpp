@@ -172,20 +172,21 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   if (joint_solids) (void)pipeline::case_joint_solids(c);
   if (contact_tangents) (void)pipeline::case_contact_tangent_solids(c);
   // The joints of the Monte Carlo's samples that form them: formed here, each once for every
-  // pose (a few seconds a sample at the default joint meshes), with a line per sample.
+  // pose (a few seconds a sample at the default joint meshes), with a line per sample. A sample
+  // whose joints cannot be formed is said here and skipped and counted at every pose.
   for (const auto m : c.study->models) {
     if (!draws_monte_carlo(c, m) || !forms_joints(c, m)) continue;
     sensitivity::UncertaintySpec spec = *c.uncertainty;
     spec.monte_carlo_samples =
         std::min(static_cast<int>(c.study->monte_carlo_samples), c.uncertainty->solid_monte_carlo_samples);
-    const auto samples = sensitivity::draw_samples(spec, pipeline::case_inputs(*centre_));
     const mesh::JointRepresentation joints = study_fe_spec(c, m).joint_springs;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      std::cerr << fmt::format("batch: {}: the joints of Monte Carlo sample {} of {}\n", to_string(m), i + 1,
-                               samples.size())
+    int i = 0;
+    sensitivity::for_each_sample(spec, pipeline::case_inputs(*centre_), [&](const sensitivity::InputSample& s) {
+      const bool formed = pipeline::case_of_sample(c, s, joints).has_value();
+      std::cerr << fmt::format("batch: {}: the joints of Monte Carlo sample {} of {}{}\n", to_string(m), ++i,
+                               spec.monte_carlo_samples, formed ? "" : ": cannot be formed, the sample is skipped")
                 << std::flush;
-      (void)pipeline::case_of_sample(c, samples[i], joints);
-    }
+    });
   }
 }
 
@@ -462,9 +463,10 @@ MonteCarloRecord StudyEvaluator::fe_monte_carlo(casefile::StudyModel model, cons
                                        links)
               ->stiffness;
         } catch (const core::Error& e) {
-          // A sample whose pose is unreachable or whose leg is singular is skipped and counted;
-          // an input or internal error is not the sample's.
-          if (e.kind() != core::ErrorKind::pose && e.kind() != core::ErrorKind::numerical) throw;
+          // A sample whose pose is unreachable, whose leg is singular or whose solids cannot be
+          // formed at its drawn values is skipped and counted; another input or internal error
+          // is not the sample's.
+          if (!pipeline::is_sample_failure(e)) throw;
           return std::nullopt;
         }
       });

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "casefile/case_error.hpp"
 #include "casefile/detail/sections.hpp"
@@ -22,20 +25,45 @@ namespace {
 
 using core::kPi;
 
+// The components of a --set key, TOML's dotted key: bare parts, or parts in double or single
+// quotes that may hold dots, spaces and '=' ("sensitivity.uncertain.\"R E_eye\""; no escapes).
+// Returns the components and the key's length in `text` (where its '=' is).
+std::pair<std::vector<std::string>, std::size_t> override_key(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string part;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '"' || ch == '\'') {
+      const auto close = text.find(ch, i + 1);
+      if (close == std::string::npos)
+        throw CaseError(fmt::format("--set \"{}\": the quote at {} of the key is not closed", text, i + 1));
+      part += text.substr(i + 1, close - i - 1);
+      quoted = true;
+      i = close;
+    } else if (ch == '.' || ch == '=') {
+      if (part.empty() && !quoted) {
+        throw CaseError(
+            fmt::format("--set \"{}\": empty component in key \"{}\"", text, text.substr(0, text.find('='))));
+      }
+      parts.push_back(part);
+      part.clear();
+      quoted = false;
+      if (ch == '=') return {parts, i};
+    } else {
+      part += ch;
+    }
+  }
+  throw CaseError(fmt::format("--set \"{}\": expected key=value (for example pose.beta_deg=5)", text));
+}
+
 // Applies one "a.b.c=value" override to the parsed document.
 void apply_override(toml::table& root, const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) {
+  if (text.empty() || text.front() == '=') {
     throw CaseError(fmt::format("--set \"{}\": expected key=value (for example pose.beta_deg=5)", text));
   }
-  const std::string key = text.substr(0, eq);
+  const auto [parts, eq] = override_key(text);
   const std::string value = text.substr(eq + 1);
-  std::vector<std::string> parts;
-  std::stringstream ks(key);
-  for (std::string part; std::getline(ks, part, '.');) {
-    if (part.empty()) throw CaseError(fmt::format("--set \"{}\": empty component in key \"{}\"", text, key));
-    parts.push_back(part);
-  }
   toml::table* t = &root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     toml::node* n = t->get(parts[i]);

@@ -181,6 +181,11 @@ casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivit
   return x;
 }
 
+bool is_sample_failure(const core::Error& e) {
+  if (e.kind() == core::ErrorKind::numerical || e.kind() == core::ErrorKind::pose) return true;
+  return e.kind() == core::ErrorKind::input && dynamic_cast<const mesh::GmshError*>(&e) != nullptr;
+}
+
 std::optional<casefile::CaseFile> case_of_sample(const casefile::CaseFile& c, const sensitivity::InputSample& v,
                                                  std::optional<mesh::JointRepresentation> joints) {
   casefile::CaseFile x = case_with_inputs(c, v.inputs);
@@ -189,9 +194,8 @@ std::optional<casefile::CaseFile> case_of_sample(const casefile::CaseFile& c, co
   if (!joints) return x;
   try {
     return case_with_joint_matrices(x, *joints, sampled_joint_matrices(x, *joints));
-  } catch (const mesh::GmshError& e) {
-    // A sample's joint that cannot be meshed at its drawn dimensions is the sample's failure.
-    if (e.kind() != core::ErrorKind::input) throw;
+  } catch (const core::Error& e) {
+    if (!is_sample_failure(e)) throw;
     return std::nullopt;
   }
 }
@@ -259,10 +263,14 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     const int failed = sensitivity::add_monte_carlo(u.bands, drawn, centre, [&](const sensitivity::InputSample& v) {
       const std::optional<casefile::CaseFile> sample = case_of_sample(at_centre, v, sampled_joints);
       std::vector<sensitivity::Response> r;
-      if (sample && link_spread)
-        r = reduced_sample_responses(*sample, state_of(*sample));
-      else if (sample)
-        r = case_sensitivity(*sample, state_of(*sample), only).at(0).responses;
+      try {
+        if (sample && link_spread)
+          r = reduced_sample_responses(*sample, state_of(*sample));
+        else if (sample)
+          r = case_sensitivity(*sample, state_of(*sample), only).at(0).responses;
+      } catch (const core::Error& e) {
+        if (!condenses || !is_sample_failure(e)) throw;  // a solid of the sample that cannot be formed
+      }
       if (log != nullptr && (only.fe_beam || only.fe_solid_reduced) && ++done % tenth == 0) {
         *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples{}\n", m.model, done,
                             drawn.monte_carlo_samples,
@@ -273,6 +281,8 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
       }
       return r;
     });
+    u.drawn_samples = drawn.monte_carlo_samples;
+    u.failed_samples = failed;
     if (failed > 0 && log != nullptr) {
       *log << fmt::format("sensitivity: Monte Carlo of {}: {} of {} samples failed and are left out\n", m.model, failed,
                           drawn.monte_carlo_samples);

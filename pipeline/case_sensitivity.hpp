@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "casefile/case_file.hpp"
+#include "core/error.hpp"
 #include "sensitivity/model_sensitivity.hpp"
 #include "sensitivity/uncertainty.hpp"
 
@@ -37,11 +38,16 @@ struct SensitivityModels {
 /// (sensitivity::centred) and the joint solids' ([joints] keys).
 [[nodiscard]] casefile::CaseFile case_at_centres(const casefile::CaseFile& c, const sensitivity::UncertaintySpec& spec);
 
+/// Whether `e` is a Monte Carlo sample's own failure, skipped and counted: an unreachable pose, a
+/// model that cannot be solved or a joint without a contact tangent (numerical), a body that
+/// cannot be meshed at the sample's drawn dimensions (mesh::GmshError of kind input).
+[[nodiscard]] bool is_sample_failure(const core::Error& e);
+
 /// The case of a Monte Carlo sample: `c` with the sample's case inputs and joint-solid inputs
 /// ([joints] keys); with `joints`, a representation that uses joint matrices, its joints formed
 /// for the sample (sampled_joint_matrices) and given as matrices (case_with_joint_matrices).
-/// Nothing when a sample's joint cannot be meshed at its drawn dimensions (a failed sample);
-/// throws what forming the joints throws otherwise.
+/// Nothing when the sample's joints cannot be formed (is_sample_failure: a failed sample); throws
+/// what forming them throws otherwise.
 [[nodiscard]] std::optional<casefile::CaseFile> case_of_sample(const casefile::CaseFile& c,
                                                                const sensitivity::InputSample& v,
                                                                std::optional<mesh::JointRepresentation> joints);

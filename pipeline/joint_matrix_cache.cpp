@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -34,6 +35,9 @@ KindText text_of(JointMatrixKind kind) {
 struct Memory {
   std::mutex mutex;
   std::map<std::pair<JointMatrixKind, std::string>, JointMatrixPair> pairs;
+  /// The keys whose computation threw, with what it threw: asked again (a Monte Carlo sample at
+  /// the next pose), they throw the same without computing again.
+  std::map<std::pair<JointMatrixKind, std::string>, std::exception_ptr> failed;
 };
 Memory& memory() {
   static Memory m;
@@ -82,6 +86,7 @@ JointMatrixPair cached_joint_matrices(JointMatrixKind kind, const std::string& k
   const std::lock_guard<std::mutex> lock(mem.mutex);
   const auto slot = std::make_pair(kind, key);
   if (const auto it = mem.pairs.find(slot); it != mem.pairs.end()) return it->second;
+  if (const auto it = mem.failed.find(slot); it != mem.failed.end()) std::rethrow_exception(it->second);
   const std::string folder = superelement_cache().folder();
   const std::string path = folder.empty() ? std::string() : file_for(folder, text, key);
   if (!path.empty()) {
@@ -91,7 +96,13 @@ JointMatrixPair cached_joint_matrices(JointMatrixKind kind, const std::string& k
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const JointMatrixPair computed = compute();
+  JointMatrixPair computed;
+  try {
+    computed = compute();
+  } catch (...) {
+    mem.failed.emplace(slot, std::current_exception());
+    throw;
+  }
   const double seconds = core::seconds_since(t0);
   if (path.empty()) {
     std::cerr << fmt::format("superelements: computed {} ({:.1f} s), kept in memory\n", text.what, seconds);

@@ -25,9 +25,9 @@ enum class JointMatrixKind {
   bonded_joints,     ///< a bonded joint pair condensed for its matrices only
 };
 
-/// The pair of `kind` for `key`: from memory, else from the folder, else `compute()` (its
-/// exceptions pass through and nothing is kept). Thread-safe: one thread computes a key, the
-/// others wait.
+/// The pair of `kind` for `key`: from memory, else from the folder, else `compute()`. Its
+/// exceptions pass through, and a key that threw throws the same again when asked for in this
+/// process (nothing is written). Thread-safe: one thread computes a key, the others wait.
 [[nodiscard]] JointMatrixPair cached_joint_matrices(JointMatrixKind kind, const std::string& key,
                                                     const std::function<JointMatrixPair()>& compute);
 

@@ -36,6 +36,9 @@ core::Matrix6 tangent_record_matrix(const casefile::CaseFile& c, mesh::JointType
 // Raised whenever joints/contact_tangent.cpp or the contact models change what a tangent is, so
 // that a stored tangent of another pkmfem is not reused.
 constexpr int kContactTangentRevision = 2;
+// Raised whenever the bonded joints' condensation or their 6 x 6 (mesh/joint_superelement.hpp)
+// change, so that a stored sample's matrices of another pkmfem are not reused.
+constexpr int kBondedJointMatrixRevision = 1;
 
 // The joints given their matrices (joint frames), with the compliances the analytic variant
 // reads.
@@ -148,12 +151,22 @@ JointSolids case_joint_solids(const casefile::CaseFile& c, mesh::JointRepresenta
 
 JointMatrixPair sampled_joint_matrices(const casefile::CaseFile& c, mesh::JointRepresentation representation) {
   if (representation == mesh::JointRepresentation::contact_tangent_solids) {
-    const JointSolids j = case_contact_tangent_solids(c);
-    return {j.s_matrix, j.r_matrix};
+    // As case_contact_tangent_solids, but a contact that gives no tangent throws the contact's
+    // own error (a numerical one: the sample's, not the case's keys).
+    const ContactTangentSetup t = contact_tangent_setup(c);
+    return cached_joint_matrices(JointMatrixKind::contact_tangents, t.key, [&] {
+      return JointMatrixPair{
+          joints::joint_contact_tangent(mesh::mesh_spherical_joint(t.s.spherical), mesh::JointType::spherical,
+                                        t.options)
+              .stiffness,
+          joints::joint_contact_tangent(mesh::mesh_revolute_joint(t.r.revolute), mesh::JointType::revolute, t.options)
+              .stiffness};
+    });
   }
   const mesh::JointBody s = case_joint_body(c, mesh::JointType::spherical, 0);
   const mesh::JointBody r = case_joint_body(c, mesh::JointType::revolute, 0);
-  const std::string key = fmt::format("bonded joint matrices; {} | {}", mesh::identity(s), mesh::identity(r));
+  const std::string key = fmt::format("bonded joint matrices revision {}; {} | {}", kBondedJointMatrixRevision,
+                                      mesh::identity(s), mesh::identity(r));
   return cached_joint_matrices(JointMatrixKind::bonded_joints, key, [&] {
     return JointMatrixPair{mesh::joint_stiffness_matrix(mesh::condense_joint_body(s), mesh::JointType::spherical),
                            mesh::joint_stiffness_matrix(mesh::condense_joint_body(r), mesh::JointType::revolute)};

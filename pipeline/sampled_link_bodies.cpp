@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <exception>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -13,12 +14,20 @@ namespace pkm::pipeline {
 std::shared_ptr<const fem::Superelement> sampled_link_superelement(const mesh::LinkBody& body) {
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const fem::Superelement>> kept;
+  static std::map<std::string, std::exception_ptr> failed;
   const std::string key = mesh::identity(body);
   // Held while condensing: the other threads wait, and a body is condensed once.
   const std::lock_guard<std::mutex> lock(mutex);
   if (const auto it = kept.find(key); it != kept.end()) return it->second;
+  if (const auto it = failed.find(key); it != failed.end()) std::rethrow_exception(it->second);
   fem::SuperelementReport report;
-  fem::Superelement full = mesh::condense_link_body(body, &report);
+  fem::Superelement full;
+  try {
+    full = mesh::condense_link_body(body, &report);
+  } catch (...) {
+    failed.emplace(key, std::current_exception());
+    throw;
+  }
   auto s = std::make_shared<fem::Superelement>();
   s->name = std::move(full.name);
   s->boundary_positions = std::move(full.boundary_positions);

@@ -14,7 +14,8 @@ namespace pkm::pipeline {
 /// The body condensed (mesh::condense_link_body) without its recovery: the boundary positions,
 /// DOF counts, stiffness, anchor and loaded DOFs of the full superelement, nothing of its
 /// interior. Kept in memory for the process, each body condensed once (threads wait for the
-/// one that condenses it); one line per body on stderr. Throws what condensing throws.
+/// one that condenses it); one line per body on stderr. Throws what condensing throws, and the
+/// same again for that body later in the process.
 [[nodiscard]] std::shared_ptr<const fem::Superelement> sampled_link_superelement(const mesh::LinkBody& body);
 
 }  // namespace pkm::pipeline

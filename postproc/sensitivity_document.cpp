@@ -174,10 +174,13 @@ void add_model(Document& d, const sensitivity::ModelSensitivity& m) {
 
 void add_bands(Document& d, const sensitivity::ModelUncertainty& m) {
   d.heading(3, "Model " + m.model);
-  int samples = 0;
-  for (const auto& b : m.bands) samples = std::max(samples, b.samples);
-  d.paragraph({plain(samples > 0 ? fmt::format("Monte Carlo: {} samples.", samples)
-                                 : std::string("No Monte Carlo: the first order only."))});
+  if (m.drawn_samples == 0)
+    d.paragraph({plain("No Monte Carlo: the first order only.")});
+  else if (m.failed_samples == 0)
+    d.paragraph({plain(fmt::format("Monte Carlo: {} samples.", m.drawn_samples))});
+  else
+    d.paragraph({plain(fmt::format("Monte Carlo: {} samples drawn, {} of them failed and are left out.",
+                                   m.drawn_samples, m.failed_samples))});
   DocTable t{{{"response", "", false},
               {"at centre", "", true},
               {"1st-order sd", "", true},

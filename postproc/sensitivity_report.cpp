@@ -49,22 +49,18 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
   });
   const bool joints = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); });
   if (link_bodies || joints) {
-    const std::string legs = link_bodies && joints
-                                 ? "the reduced solid leg (its link bodies) and the legs whose joints\n"
-                                   "             are the joint solids"
-                             : link_bodies ? "the reduced solid leg (its link bodies)"
-                                           : "the legs whose joints are the joint solids";
+    const char* solids = link_bodies && joints ? "the reduced solid leg's link bodies, the joint solids"
+                         : link_bodies         ? "the reduced solid leg's link bodies"
+                                               : "the joint solids of a leg whose joints they are";
     const int n = std::min(spec.monte_carlo_samples, spec.solid_monte_carlo_samples);
-    const bool one = link_bodies && !joints;  // the reduced solid leg alone: a singular subject
+    s += fmt::format("             a leg whose solids the spread changes ({})\n", solids);
     s += n > 0 ? fmt::format(
-                     "             {} {} the first {} of them ([sensitivity]\n"
-                     "             solid_monte_carlo_samples), each condensing those solids anew\n",
-                     legs, one ? "draws" : "draw", n)
-               : fmt::format(
-                     "             {} {} the first order only ([sensitivity]\n"
-                     "             solid_monte_carlo_samples = N draws the first N, each condensing those\n"
-                     "             solids anew)\n",
-                     legs, one ? "has" : "have");
+                     "             draws the first {} of them ([sensitivity] solid_monte_carlo_samples),\n"
+                     "             each condensing those solids anew\n",
+                     n)
+               : std::string(
+                     "             has the first order only ([sensitivity] solid_monte_carlo_samples = N\n"
+                     "             draws the first N, each condensing those solids anew)\n");
   }
   return s;
 }

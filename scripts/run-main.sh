@@ -7,7 +7,8 @@
 # the extracted Ksp and Krp, and a batch over Fig. 8's sub-workspace (analytic, beam and
 # reduced solid legs) with its report; the sensitivity of the stiffness to every physical input at
 # the home (with the bands of the uncertain joint stiffnesses; with the joints as bonded joint solids, to
-# the joint solids' own materials and dimensions) and over a 9 x 17 grid of Eq. 44.
+# the joint solids' own materials and dimensions, and the Monte Carlo of their moduli' spread) and over a
+# 9 x 17 grid of Eq. 44.
 # Results go to out/default/ (a few minutes after the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -81,9 +82,12 @@ echo "   bonded extractions)"
 ./build/apps/pkmfem sensitivity cases/default.toml --models paper consistent fe_beam fe_solid_reduced \
   --superelement-cache "$out/superelements" --out "$out/sensitivity" | tee "$out/sensitivity.txt"
 echo "== pkmfem sensitivity cases/default.toml with the joints as bonded joint solids  (the same, and the joint solids'"
-echo "   own inputs: their parts' E and nu and their dimensions)"
+echo "   own inputs: their parts' E and nu and their dimensions; the bands of a 2 % spread of the R eye's and the S"
+echo "   stud's E, first order and 10 Monte Carlo samples, each with its joints condensed anew)"
 ./build/apps/pkmfem sensitivity cases/default.toml --models fe_beam fe_solid_reduced \
   --set 'fe.joint_springs="bonded_solids"' --superelement-cache "$out/superelements" \
+  --set 'sensitivity.uncertain."R E_eye"={normal=[2.03e11, 0.04e11]}' \
+  --set 'sensitivity.uncertain."S E_stud"={normal=[2.03e11, 0.04e11]}' --set sensitivity.solid_monte_carlo_samples=10 \
   --out "$out/sensitivity_joint_solids" | tee "$out/sensitivity_joint_solids.txt"
 echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44 (the analytic models and the FE beam and reduced"
 echo "   solid legs with 1000 Monte Carlo samples per pose of the uncertain Ksp, Krp; the beam leg with bonded joint"

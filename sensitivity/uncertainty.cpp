@@ -158,10 +158,9 @@ bool spread_moves(const std::vector<Response>& responses, const UncertaintySpec&
   });
 }
 
-std::vector<InputSample> draw_samples(const UncertaintySpec& spec, const InputValues& centre) {
-  std::vector<InputSample> out;
-  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return out;
-  out.reserve(static_cast<std::size_t>(spec.monte_carlo_samples));
+void for_each_sample(const UncertaintySpec& spec, const InputValues& centre,
+                     const std::function<void(const InputSample&)>& use) {
+  if (spec.monte_carlo_samples <= 0 || spec.inputs.empty()) return;
   std::mt19937_64 rng(spec.seed);
   for (int s = 0; s < spec.monte_carlo_samples; ++s) {
     InputSample v{centre, {}};
@@ -178,8 +177,13 @@ std::vector<InputSample> draw_samples(const UncertaintySpec& spec, const InputVa
       else
         set_value(v.inputs, u.input, x);
     }
-    out.push_back(std::move(v));
+    use(v);
   }
+}
+
+std::vector<InputSample> draw_samples(const UncertaintySpec& spec, const InputValues& centre) {
+  std::vector<InputSample> out;
+  for_each_sample(spec, centre, [&out](const InputSample& v) { out.push_back(v); });
   return out;
 }
 
@@ -187,16 +191,16 @@ int add_monte_carlo(std::vector<ResponseBand>& bands, const UncertaintySpec& spe
                     const std::function<std::vector<Response>(const InputSample&)>& model) {
   int failed = 0;
   std::map<std::string, std::vector<double>> values;
-  for (const InputSample& v : draw_samples(spec, centre)) {
+  for_each_sample(spec, centre, [&](const InputSample& v) {
     const auto responses = model(v);
     const bool finite =
         std::all_of(responses.begin(), responses.end(), [](const Response& r) { return std::isfinite(r.value); });
     if (responses.empty() || !finite) {
       ++failed;  // the model failed at this sample, or gave a value that is not finite
-      continue;
+      return;
     }
     for (const auto& r : responses) values[r.name].push_back(r.value);
-  }
+  });
   for (auto& b : bands) {
     auto it = values.find(b.name);
     if (it == values.end() || it->second.empty()) continue;

@@ -80,6 +80,8 @@ struct ResponseBand {
 struct ModelUncertainty {
   std::string model;
   std::vector<ResponseBand> bands;
+  int drawn_samples = 0;   ///< the Monte Carlo samples drawn for this model (0: first order only)
+  int failed_samples = 0;  ///< of them, those skipped (the model failed there)
 };
 
 /// The first-order bands of the responses evaluated (with derivatives) at the centres. A
@@ -101,12 +103,16 @@ struct InputSample {
 };
 
 /// The spec.monte_carlo_samples seeded samples of the uncertain inputs about `centre` that
-/// add_monte_carlo draws: every uncertain input drawn for every sample, in the spec's order (a
-/// joint-solid input too), so that n samples are the first n of any larger count.
+/// add_monte_carlo draws, given to `use` one at a time: every uncertain input drawn for every
+/// sample, in the spec's order (a joint-solid input too), so that n samples are the first n of
+/// any larger count.
+void for_each_sample(const UncertaintySpec& spec, const InputValues& centre,
+                     const std::function<void(const InputSample&)>& use);
+/// The same samples, all of them at once.
 [[nodiscard]] std::vector<InputSample> draw_samples(const UncertaintySpec& spec, const InputValues& centre);
 
 /// Monte Carlo: spec.monte_carlo_samples evaluations of `model` (response values by name) at
-/// the samples of draw_samples, filled into `bands` by name: models and counts share their
+/// the samples of for_each_sample, filled into `bands` by name: models and counts share their
 /// samples, whether or not a model uses every input. A response missing from a sample (an entry that dropped below
 /// significance) is skipped there; a sample for which `model` returns no response at all (it
 /// failed there: an unreachable pose, a singular model) or a value that is not finite is skipped

@@ -2,9 +2,12 @@
 // naming file, line, key and value; --set overrides work and are validated like the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "casefile/case_error.hpp"
 #include "casefile/case_file.hpp"
@@ -81,6 +84,18 @@ TEST(CaseFile, SetOverridesAnyKeyWithUnitsConverted) {
   EXPECT_EQ(c3.pose.configuration, geometry::Configuration::III);
   EXPECT_DOUBLE_EQ(c3.pose.strokes_m[0], 0.125);
   EXPECT_DOUBLE_EQ(c3.pose.strokes_m[2], 0.140);
+  // A quoted component of the key holds what a bare one cannot: a space, a dot.
+  const auto cj =
+      load_case(shipped("config1_home.toml"),
+                {"sensitivity.uncertain.\"R E_eye\"={normal=[2.03e11, 0.03e11]}",
+                 "sensitivity.uncertain.'joints.spherical.stud_youngs_modulus_pa'={interval=[2.0e11, 2.1e11]}"});
+  ASSERT_TRUE(cj.uncertainty.has_value());
+  ASSERT_EQ(cj.uncertainty->inputs.size(), 2u);
+  std::vector<std::string> keys;
+  for (const auto& in : cj.uncertainty->inputs) keys.emplace_back(in.key());
+  std::sort(keys.begin(), keys.end());
+  EXPECT_EQ(keys, (std::vector<std::string>{"joints.revolute.eye_youngs_modulus_pa",
+                                            "joints.spherical.stud_youngs_modulus_pa"}));
 }
 
 TEST(CaseFile, UnknownKeyNamesFileLineAndKey) {
@@ -124,6 +139,9 @@ TEST(CaseFile, InconsistentMechanismIsRejected) {
 TEST(CaseFile, BadOverridesAreErrorsThatSayTheyCameFromSet) {
   const std::string base = read(shipped("config1_home.toml"));
   EXPECT_NE(error_of(base, {"pose.beta_deg"}).find("expected key=value"), std::string::npos);
+  EXPECT_NE(error_of(base, {"pose..beta_deg=5"}).find("empty component in key \"pose..beta_deg\""), std::string::npos);
+  EXPECT_NE(error_of(base, {"sensitivity.uncertain.\"R E_eye={normal=[2e11, 1e9]}"}).find("is not closed"),
+            std::string::npos);
   const std::string m = error_of(base, {"pose.bta_deg=5"});
   EXPECT_NE(m.find("(--set): [pose] bta_deg"), std::string::npos) << m;
   EXPECT_NE(error_of(base, {"pose.configuration=IV"}).find("\"IV\" is not one of: I, III"), std::string::npos);

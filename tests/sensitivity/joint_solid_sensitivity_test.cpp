@@ -572,12 +572,12 @@ TEST(FeJointSolidSensitivity, ASpreadOfAJointSolidsInputGivesTheFirstOrderBandAb
 // With [sensitivity] solid_monte_carlo_samples = n the beam leg with bonded joint solids draws
 // the first n of the samples that the paper model draws all of, each with its joints formed
 // anew (condensed for their matrices only): its Monte Carlo is the mean, sd, extremes and
-// percentile bounds of the leg rebuilt at each drawn sample through the case's own path (the
+// percentiles of the leg rebuilt at each drawn sample through the case's own path (the
 // [joints] keys set on the command line, the joints condensed through the store), to 1e-9.
 // The spread is of materials (the R eye's E, the S stud's nu) and Ksp, which does not enter the
 // leg: the joints' meshes stay, and the samples' mean is the first order's value at the samples'
 // mean inputs to their second order (relative spreads <= 2.4e-2: 1e-4).
-TEST(FeJointSolidSensitivity, WithJointMonteCarloSamplesTheJointSolidLegDrawsTheFirstSamplesItsJointsFormedAnew) {
+TEST(FeJointSolidSensitivity, WithSolidMonteCarloSamplesTheJointSolidLegDrawsTheFirstSamplesItsJointsFormedAnew) {
   pipeline::use_superelement_folder("");
   const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
   const std::vector<std::string> coarse{"fe.joint_springs=\"bonded_solids\"", "joints.mesh.element_size_mm=3",
@@ -646,11 +646,66 @@ TEST(FeJointSolidSensitivity, WithJointMonteCarloSamplesTheJointSolidLegDrawsThe
     EXPECT_NEAR(b.mc_sd, sd, 1e-9 * scale) << b.name;
     EXPECT_NEAR(b.mc_min, x.front(), 1e-9 * scale) << b.name;
     EXPECT_NEAR(b.mc_max, x.back(), 1e-9 * scale) << b.name;
-    EXPECT_GE(b.mc_p025, x.front() - 1e-9 * scale) << b.name;
-    EXPECT_LE(b.mc_p975, x.back() + 1e-9 * scale) << b.name;
+    // The percentiles: linear interpolation between the order statistics at q (n - 1).
+    const auto quantile = [&x](double q) {
+      const double pos = q * static_cast<double>(x.size() - 1);
+      const auto lo = static_cast<std::size_t>(pos);
+      return x[lo] + (pos - static_cast<double>(lo)) * (x[std::min(lo + 1, x.size() - 1)] - x[lo]);
+    };
+    EXPECT_NEAR(b.mc_p025, quantile(0.025), 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_p975, quantile(0.975), 1e-9 * scale) << b.name;
     const double first_order = r->value + r->joint_derivative.at(eye) * (mean_eye - 2.15e11) +
                                r->joint_derivative.at(stud_nu) * (mean_nu - 0.3);
     EXPECT_NEAR(mean, first_order, 1e-4 * scale) << b.name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+// The same with the joints' contact tangents (coarse joints at 500 N): each of the first 2
+// samples solves its joints' contact again, and the leg's Monte Carlo is the mean, sd and
+// extremes of the leg rebuilt at each drawn sample through the case's own path (the [joints]
+// key set, the tangents of the case), to 1e-9.
+TEST(FeJointSolidSensitivity, WithSolidMonteCarloSamplesTheContactTangentLegSolvesEachSamplesContactAgain) {
+  pipeline::use_superelement_folder("");
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/cases/config1_home.toml";
+  const std::vector<std::string> coarse{"fe.joint_springs=\"contact_tangent_solids\"", "joints.mesh.element_size_mm=3",
+                                        "joints.mesh.interface_element_size_mm=1.5", "joints.contact.level=0"};
+  auto with = [&](std::vector<std::string> o, const std::vector<std::string>& extra) {
+    o.insert(o.end(), extra.begin(), extra.end());
+    return casefile::load_case(path, o);
+  };
+  const auto c = with(coarse, {"sensitivity.monte_carlo_samples=10", "sensitivity.solid_monte_carlo_samples=2",
+                               "sensitivity.uncertain.\"R E_eye\"={interval=[2.0e11, 2.1e11]}"});
+  const auto state = casefile::resolve_state(c);
+  pipeline::SensitivityModels fe_only;
+  fe_only.paper = fe_only.consistent = false;
+  const auto bands = pipeline::case_uncertainty(c, state, fe_only, *c.uncertainty);
+  ASSERT_EQ(bands.size(), 1u);
+  EXPECT_EQ(bands[0].drawn_samples, 2);
+  EXPECT_EQ(bands[0].failed_samples, 0);
+  auto spec = *c.uncertainty;
+  spec.monte_carlo_samples = 2;
+  std::map<std::string, std::vector<double>> rebuilt;
+  for (const auto& sample : sensitivity::draw_samples(spec, pipeline::case_inputs(c))) {
+    ASSERT_EQ(sample.joint_values.size(), 1u);
+    fe_only.joint_inputs = false;
+    const auto leg = pipeline::case_sensitivity(
+        with(coarse, {fmt::format("joints.revolute.eye_youngs_modulus_pa={:.17g}", sample.joint_values[0].second)}),
+        state, fe_only);
+    for (const auto& r : leg.front().responses) rebuilt[r.name].push_back(r.value);
+  }
+  int checked = 0;
+  for (const auto& b : bands[0].bands) {
+    const auto it = rebuilt.find(b.name);
+    if (it == rebuilt.end() || it->second.size() != 2 || b.samples == 0) continue;
+    const auto& x = it->second;
+    const double mean = 0.5 * (x[0] + x[1]), scale = std::abs(mean);
+    EXPECT_EQ(b.samples, 2) << b.name;
+    EXPECT_NEAR(b.mc_mean, mean, 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_sd, std::abs(x[0] - x[1]) / std::sqrt(2.0), 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_min, std::min(x[0], x[1]), 1e-9 * scale) << b.name;
+    EXPECT_NEAR(b.mc_max, std::max(x[0], x[1]), 1e-9 * scale) << b.name;
     ++checked;
   }
   EXPECT_GT(checked, 10);
