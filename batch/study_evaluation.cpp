@@ -118,6 +118,13 @@ void require_finite(const core::Matrix6& k, const std::string& model) {
   }
 }
 
+// The Monte Carlo samples model `m` draws: [study] monte_carlo_samples, the first [sensitivity]
+// solid_monte_carlo_samples of them for a leg that condenses solids for every sample.
+int monte_carlo_count(const casefile::CaseFile& c, casefile::StudyModel m) {
+  const auto samples = static_cast<int>(c.study->monte_carlo_samples);
+  return condenses_per_sample(c, m) ? std::min(samples, c.uncertainty->solid_monte_carlo_samples) : samples;
+}
+
 }  // namespace
 
 StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
@@ -177,8 +184,7 @@ StudyEvaluator::StudyEvaluator(const casefile::CaseFile& c) : case_(c) {
   for (const auto m : c.study->models) {
     if (!draws_monte_carlo(c, m) || !forms_joints(c, m)) continue;
     sensitivity::UncertaintySpec spec = *c.uncertainty;
-    spec.monte_carlo_samples =
-        std::min(static_cast<int>(c.study->monte_carlo_samples), c.uncertainty->solid_monte_carlo_samples);
+    spec.monte_carlo_samples = monte_carlo_count(c, m);
     const mesh::JointRepresentation joints = study_fe_spec(c, m).joint_springs;
     int i = 0;
     sensitivity::for_each_sample(spec, pipeline::case_inputs(*centre_), [&](const sensitivity::InputSample& s) {
@@ -265,15 +271,12 @@ bool records_joint_inputs(const casefile::CaseFile& c, casefile::StudyModel m) {
 }
 
 bool forms_joints(const casefile::CaseFile& c, casefile::StudyModel m) {
-  return c.uncertainty && records_joint_inputs(c, m) &&
-         std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
-                     [](const auto& in) { return in.is_joint(); });
+  return c.uncertainty && records_joint_inputs(c, m) && sensitivity::spreads_joint_solids(*c.uncertainty);
 }
 
 bool forms_link_bodies(const casefile::CaseFile& c, casefile::StudyModel m) {
   return c.uncertainty && is_reduced(m) && casefile::records_sensitivity(m) &&
-         std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
-                     [](const auto& in) { return !in.is_joint() && sensitivity::changes_link_bodies(in.input); });
+         sensitivity::spreads_link_bodies(*c.uncertainty);
 }
 
 bool condenses_per_sample(const casefile::CaseFile& c, casefile::StudyModel m) {
@@ -296,9 +299,7 @@ std::vector<sensitivity::Response> StudyEvaluator::centre_responses(casefile::St
   const auto d = fe_derivatives(model, c, fe, state, *ev, convention);
   auto responses = sensitivity::stiffness_responses(d.stiffness, d.dk, inputs);
   // A spread of the joint solids' inputs reaches the legs that differentiate them.
-  const bool joint_spread = std::any_of(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
-                                        [](const auto& in) { return in.is_joint(); });
-  if (joint_spread && records_joint_inputs(c, model)) {
+  if (forms_joints(c, model)) {
     sensitivity::attach_joint_derivatives(responses,
                                           pipeline::fe_joint_input_sensitivities(c, fe, *ev, d.stiffness, responses));
   }
@@ -421,7 +422,7 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
   const analytic::ModelOptions& options =
       model == casefile::StudyModel::analytic_paper ? paper_options_ : consistent_options_;
   return sampled_monte_carlo(
-      case_, static_cast<int>(case_.study->monte_carlo_samples), pipeline::case_inputs(*centre_), at_centre,
+      case_, monte_carlo_count(case_, model), pipeline::case_inputs(*centre_), at_centre,
       [&](const sensitivity::InputSample& s) -> std::optional<analytic::StiffnessMatrix> {
         const sensitivity::InputValues& v = s.inputs;
         try {
@@ -438,38 +439,35 @@ MonteCarloRecord StudyEvaluator::analytic_monte_carlo(casefile::StudyModel model
 MonteCarloRecord StudyEvaluator::fe_monte_carlo(casefile::StudyModel model, const casefile::FeSpec& fe,
                                                 const geometry::PoseCoordinates& q,
                                                 const std::vector<sensitivity::Response>& at_centre) const {
-  const auto samples = static_cast<int>(case_.study->monte_carlo_samples);
   const std::optional<mesh::JointRepresentation> sampled_joints =
       forms_joints(case_, model) ? std::optional(fe.joint_springs) : std::nullopt;
   const pipeline::LinkBodies links =
       forms_link_bodies(case_, model) ? pipeline::LinkBodies::stiffness_only : pipeline::LinkBodies::store;
-  return sampled_monte_carlo(
-      case_,
-      condenses_per_sample(case_, model) ? std::min(samples, case_.uncertainty->solid_monte_carlo_samples) : samples,
-      pipeline::case_inputs(*centre_), at_centre,
-      [&](const sensitivity::InputSample& v) -> std::optional<analytic::StiffnessMatrix> {
-        try {
-          const auto sample = pipeline::case_of_sample(case_, v, sampled_joints);
-          if (!sample) return std::nullopt;  // a joint that cannot be meshed at the sample's dimensions
-          const auto state = geometry::inverse_kinematics(sample->mechanism, q);
-          const auto paper =
-              analytic::resolve_constants(sample->physical, paper_options_, sample->mechanism.platform_side_m);
-          const auto consistent =
-              analytic::resolve_constants(sample->physical, consistent_options_, sample->mechanism.platform_side_m);
-          // The leg's nu is [fe] poisson_ratio: the sample's, not the case's.
-          casefile::FeSpec sample_fe = fe;
-          sample_fe.poisson_ratio = sample->fe.poisson_ratio;
-          return pipeline::evaluate_fe(*sample, sample_fe, state, convention_at(paper, consistent, state), nullptr,
-                                       links)
-              ->stiffness;
-        } catch (const core::Error& e) {
-          // A sample whose pose is unreachable, whose leg is singular or whose solids cannot be
-          // formed at its drawn values is skipped and counted; another input or internal error
-          // is not the sample's.
-          if (!pipeline::is_sample_failure(e)) throw;
-          return std::nullopt;
-        }
-      });
+  return sampled_monte_carlo(case_, monte_carlo_count(case_, model), pipeline::case_inputs(*centre_), at_centre,
+                             [&](const sensitivity::InputSample& v) -> std::optional<analytic::StiffnessMatrix> {
+                               try {
+                                 const auto sample = pipeline::case_of_sample(case_, v, sampled_joints);
+                                 if (!sample)
+                                   return std::nullopt;  // a joint that cannot be meshed at the sample's dimensions
+                                 const auto state = geometry::inverse_kinematics(sample->mechanism, q);
+                                 const auto paper = analytic::resolve_constants(sample->physical, paper_options_,
+                                                                                sample->mechanism.platform_side_m);
+                                 const auto consistent = analytic::resolve_constants(
+                                     sample->physical, consistent_options_, sample->mechanism.platform_side_m);
+                                 // The leg's nu is [fe] poisson_ratio: the sample's, not the case's.
+                                 casefile::FeSpec sample_fe = fe;
+                                 sample_fe.poisson_ratio = sample->fe.poisson_ratio;
+                                 return pipeline::evaluate_fe(*sample, sample_fe, state,
+                                                              convention_at(paper, consistent, state), nullptr, links)
+                                     ->stiffness;
+                               } catch (const core::Error& e) {
+                                 // A sample whose pose is unreachable, whose leg is singular or whose solids cannot be
+                                 // formed at its drawn values is skipped and counted; another input or internal error
+                                 // is not the sample's.
+                                 if (!pipeline::is_sample_failure(e)) throw;
+                                 return std::nullopt;
+                               }
+                             });
 }
 
 ModelResult StudyEvaluator::analytic_block(casefile::StudyModel model, const geometry::LegState& state,

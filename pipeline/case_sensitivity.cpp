@@ -219,8 +219,7 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
                                                             std::ostream* log) {
   const auto centre = sensitivity::centred(case_inputs(c), spec);
   const casefile::CaseFile at_centre = case_at_centres(c, spec);
-  const bool joint_spread =
-      std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) { return in.is_joint(); });
+  const bool joint_spread = sensitivity::spreads_joint_solids(spec);
   std::vector<sensitivity::ModelUncertainty> out;
   // The architecture may be uncertain: each set of inputs solves the pose again, at the same q
   // or at the same strokes (forward kinematics from q).
@@ -241,9 +240,7 @@ std::vector<sensitivity::ModelUncertainty> case_uncertainty(const casefile::Case
     // forms its joints anew for each sample. Such a leg condenses solids for every sample: it
     // draws the first spec.solid_monte_carlo_samples of the samples.
     const bool reduced = m.model == "fe_solid_reduced";
-    const bool link_spread = reduced && std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& in) {
-                               return !in.is_joint() && sensitivity::changes_link_bodies(in.input);
-                             });
+    const bool link_spread = reduced && sensitivity::spreads_link_bodies(spec);
     const bool forms_joints = joint_spread && !m.joint_inputs.empty();
     const bool condenses = link_spread || forms_joints;
     sensitivity::UncertaintySpec drawn = spec;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -49,6 +50,17 @@ JointSolids with_compliances(const core::Matrix6& s_matrix, const core::Matrix6&
   j.s_compliance = mesh::joint_compliance(j.s_matrix, mesh::JointType::spherical);
   j.r_compliance = mesh::joint_compliance(j.r_matrix, mesh::JointType::revolute);
   return j;
+}
+
+// The setup's S and R contact tangents, from the cache or computed by `tangent_of` (one joint's
+// tangent on its mesh).
+JointMatrixPair cached_contact_tangent_pair(
+    const ContactTangentSetup& t,
+    const std::function<joints::JointContactTangent(const mesh::JointMesh&, mesh::JointType)>& tangent_of) {
+  return cached_joint_matrices(JointMatrixKind::contact_tangents, t.key, [&] {
+    return JointMatrixPair{tangent_of(mesh::mesh_spherical_joint(t.s.spherical), mesh::JointType::spherical).stiffness,
+                           tangent_of(mesh::mesh_revolute_joint(t.r.revolute), mesh::JointType::revolute).stiffness};
+  });
 }
 
 }  // namespace
@@ -134,12 +146,8 @@ JointSolids case_contact_tangent_solids(const casefile::CaseFile& c) {
     return with_compliances(tangent_record_matrix(c, mesh::JointType::spherical),
                             tangent_record_matrix(c, mesh::JointType::revolute));
   const ContactTangentSetup t = contact_tangent_setup(c);
-  const JointMatrixPair m = cached_joint_matrices(JointMatrixKind::contact_tangents, t.key, [&] {
-    return JointMatrixPair{
-        case_contact_tangent(c, t, mesh::mesh_spherical_joint(t.s.spherical), mesh::JointType::spherical, t.options)
-            .stiffness,
-        case_contact_tangent(c, t, mesh::mesh_revolute_joint(t.r.revolute), mesh::JointType::revolute, t.options)
-            .stiffness};
+  const JointMatrixPair m = cached_contact_tangent_pair(t, [&](const mesh::JointMesh& joint, mesh::JointType type) {
+    return case_contact_tangent(c, t, joint, type, t.options);
   });
   return with_compliances(m.first, m.second);
 }
@@ -154,13 +162,8 @@ JointMatrixPair sampled_joint_matrices(const casefile::CaseFile& c, mesh::JointR
     // As case_contact_tangent_solids, but a contact that gives no tangent throws the contact's
     // own error (a numerical one: the sample's, not the case's keys).
     const ContactTangentSetup t = contact_tangent_setup(c);
-    return cached_joint_matrices(JointMatrixKind::contact_tangents, t.key, [&] {
-      return JointMatrixPair{
-          joints::joint_contact_tangent(mesh::mesh_spherical_joint(t.s.spherical), mesh::JointType::spherical,
-                                        t.options)
-              .stiffness,
-          joints::joint_contact_tangent(mesh::mesh_revolute_joint(t.r.revolute), mesh::JointType::revolute, t.options)
-              .stiffness};
+    return cached_contact_tangent_pair(t, [&](const mesh::JointMesh& joint, mesh::JointType type) {
+      return joints::joint_contact_tangent(joint, type, t.options);
     });
   }
   const mesh::JointBody s = case_joint_body(c, mesh::JointType::spherical, 0);

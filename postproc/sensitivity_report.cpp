@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "postproc/stiffness_report.hpp"
-#include "sensitivity/inputs.hpp"
+#include "sensitivity/uncertainty.hpp"
 
 namespace pkm::postproc {
 
@@ -35,7 +35,8 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
   for (const auto& u : spec.inputs) s += "  " + distribution_text(u) + "\n";
   s += "first order: about the centres (interval midpoints, normal means), sd = sqrt(sum (dR/dp)^2 var p); linear\n"
        "             range R(c) -/+ sum |dR/dp| h (h: interval half-width, 3 sd for a normal)\n";
-  if (std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); })) {
+  const bool joints = sensitivity::spreads_joint_solids(spec);
+  if (joints) {
     s += "joint solids: their inputs enter only the FE legs whose joints are the joint solids ([fe] joint_springs =\n"
          "             \"bonded_solids\" or \"contact_tangent_solids\"); every other model's derivative in them is\n"
          "             exactly 0\n";
@@ -44,10 +45,7 @@ std::string uncertainty_conventions_text(const sensitivity::UncertaintySpec& spe
                    spec.monte_carlo_samples, spec.seed);
   // The legs that condense solids for every sample: the reduced solid leg when the spread
   // changes its link bodies, a leg whose joints are the joint solids when it changes those.
-  const bool link_bodies = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) {
-    return !u.is_joint() && sensitivity::changes_link_bodies(u.input);
-  });
-  const bool joints = std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const auto& u) { return u.is_joint(); });
+  const bool link_bodies = sensitivity::spreads_link_bodies(spec);
   if (link_bodies || joints) {
     const char* solids = link_bodies && joints ? "the reduced solid leg's link bodies, the joint solids"
                          : link_bodies         ? "the reduced solid leg's link bodies"

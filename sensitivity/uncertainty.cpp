@@ -34,6 +34,15 @@ std::string_view UncertainInput::si_unit() const noexcept {
   return is_joint() ? joint_solid_input_table()[static_cast<std::size_t>(joint)].si_unit : info(input).si_unit;
 }
 
+bool spreads_joint_solids(const UncertaintySpec& spec) noexcept {
+  return std::any_of(spec.inputs.begin(), spec.inputs.end(), [](const UncertainInput& u) { return u.is_joint(); });
+}
+
+bool spreads_link_bodies(const UncertaintySpec& spec) noexcept {
+  return std::any_of(spec.inputs.begin(), spec.inputs.end(),
+                     [](const UncertainInput& u) { return !u.is_joint() && changes_link_bodies(u.input); });
+}
+
 namespace {
 
 using core::kNaN;

@@ -53,6 +53,12 @@ struct UncertaintySpec {
   std::uint64_t seed = 20261220;
 };
 
+/// Whether some uncertain input of `spec` is a joint solid's (UncertainInput::is_joint).
+[[nodiscard]] bool spreads_joint_solids(const UncertaintySpec& spec) noexcept;
+/// Whether some uncertain case input of `spec` changes the reduced solid leg's link bodies
+/// (changes_link_bodies).
+[[nodiscard]] bool spreads_link_bodies(const UncertaintySpec& spec) noexcept;
+
 /// Throws core::Error (input) naming `where` and the values: a number that is not finite, an
 /// interval with lower > upper,
 /// a negative standard deviation, a value outside the input's domain (a stiffness, length or

@@ -319,6 +319,26 @@ void expect_monte_carlo_statistics(const nlohmann::json& recorded, const Respons
   }
 }
 
+// A record's Monte Carlo block of a leg that drew `samples` samples, none failed, against the
+// command's bands of the same model: each response's statistics to `relative`; returns how many
+// responses were compared.
+int expect_drawn_monte_carlo(const nlohmann::json& record, const std::string& model,
+                             const std::vector<ResponseBand>& command, int samples, double relative) {
+  const auto& mc = record["models"][model]["sensitivity"]["monte_carlo"];
+  EXPECT_TRUE(mc.is_object()) << record.dump(1);
+  if (!mc.is_object()) return 0;
+  EXPECT_EQ(mc["samples"], samples) << model;
+  EXPECT_EQ(mc["failed_samples"], 0) << model;
+  int checked = 0;
+  for (const auto& b : command) {
+    if (!mc["responses"].contains(b.name)) continue;
+    EXPECT_EQ(b.samples, samples) << model << " " << b.name;
+    expect_monte_carlo_statistics(mc["responses"][b.name], b, relative, model + " " + b.name);
+    ++checked;
+  }
+  return checked;
+}
+
 TEST(BatchSensitivity, APosesMonteCarloIsTheCommandsAndEveryPoseDrawsTheSameLegs) {
   // The record's Monte Carlo against pipeline::case_uncertainty (the `pkmfem sensitivity`
   // path: the case rebuilt per sample, each model through its derivatives) with the case's
@@ -424,21 +444,10 @@ TEST(BatchSensitivity, ASpreadOfTheJointSolidsInputsGivesTheJointSolidLegsFirstO
       << batch::why_no_monte_carlo(cj, casefile::StudyModel::fe_beam_joint_solids);
   const auto sampled_record = batch::to_json(batch::StudyEvaluator(cj).evaluate(pose));
   ASSERT_EQ(sampled_record["status"], "ok") << sampled_record.dump(1);
-  const auto& mc = sampled_record["models"]["fe_beam_joint_solids"]["sensitivity"]["monte_carlo"];
-  ASSERT_TRUE(mc.is_object()) << sampled_record.dump(1);
-  EXPECT_EQ(mc["samples"], 3);
-  EXPECT_EQ(mc["failed_samples"], 0);
   auto cj_joint_solids = cj;
   cj_joint_solids.fe.joint_springs = mesh::JointRepresentation::bonded_solids;
   const auto command = pipeline::case_uncertainty(cj_joint_solids, state, {false, false, true}, *cj.uncertainty);
-  int sampled_checked = 0;
-  for (const auto& b : command.at(0).bands) {
-    if (!mc["responses"].contains(b.name)) continue;
-    EXPECT_EQ(b.samples, 3) << b.name;
-    expect_monte_carlo_statistics(mc["responses"][b.name], b, 1e-9, b.name);
-    ++sampled_checked;
-  }
-  EXPECT_GE(sampled_checked, 8);
+  EXPECT_GE(expect_drawn_monte_carlo(sampled_record, "fe_beam_joint_solids", command.at(0).bands, 3, 1e-9), 8);
 }
 
 TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhenTheSpreadLeavesItsLinksAlone) {
@@ -554,20 +563,10 @@ TEST(BatchSensitivity, TheFeLegsMonteCarloIsTheCommandsAndTheReducedLegsOnlyWhen
       << batch::why_no_monte_carlo(with_solids, casefile::StudyModel::fe_solid_reduced);
   const auto sampled = batch::to_json(batch::StudyEvaluator(with_solids).evaluate(pose));
   ASSERT_EQ(sampled["status"], "ok") << sampled.dump(1);
-  const auto& reduced_mc = sampled["models"]["fe_solid_reduced"]["sensitivity"]["monte_carlo"];
-  ASSERT_TRUE(reduced_mc.is_object()) << sampled.dump(1);
-  EXPECT_EQ(reduced_mc["samples"], 2);
-  EXPECT_EQ(reduced_mc["failed_samples"], 0);
   const pipeline::SensitivityModels reduced_only{false, false, false, PoseHold::coordinates, true, false};
-  int reduced_checked = 0;
-  for (const auto& b :
-       pipeline::case_uncertainty(with_solids, state, reduced_only, *with_solids.uncertainty).at(0).bands) {
-    if (!reduced_mc["responses"].contains(b.name)) continue;
-    EXPECT_EQ(b.samples, 2) << b.name;
-    expect_monte_carlo_statistics(reduced_mc["responses"][b.name], b, 1e-8, "E, nu, l1: fe_solid_reduced " + b.name);
-    ++reduced_checked;
-  }
-  EXPECT_GT(reduced_checked, 10);
+  const auto reduced_command =
+      pipeline::case_uncertainty(with_solids, state, reduced_only, *with_solids.uncertainty).at(0).bands;
+  EXPECT_GT(expect_drawn_monte_carlo(sampled, "fe_solid_reduced", reduced_command, 2, 1e-8), 10);
 }
 
 // The report data of the map over every pose of `c`.
