@@ -27,7 +27,8 @@ pkm_add_library(fem SOURCES
   solvers/umfpack_solver.cpp
   solvers/dense_lu.cpp
   contact/contact.cpp
-  contact/active_set_matrix.cpp)
+  contact/active_set_matrix.cpp
+  contact/contact_shape_derivative.cpp)
 # OpenMP only to cap CHOLMOD's own OpenMP threads (see SolverOptions::openmp_threads).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(pkm_fem

@@ -12,8 +12,10 @@
 
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
+#include "fem/contact/contact_shape_derivative.hpp"
 #include "fem/error.hpp"
 #include "fem/solid_energy.hpp"
+#include "sensitivity/condensed_body.hpp"
 
 namespace pkm::joints {
 
@@ -25,9 +27,10 @@ constexpr double kMomentArmM = 0.01;
 // The largest asymmetry of the frozen-set compliance accepted (FrozenSetTangent::asymmetry).
 constexpr double kAsymmetryBar = 1e-6;
 
-core::Vector6 unit_load(int dof, double size) {
+// 1 N along a translation DOF, 1 N m about a rotation.
+core::Vector6 unit_load(int dof) {
   core::Vector6 f = core::Vector6::Zero();
-  f(dof) = dof < 3 ? size : size * kMomentArmM;
+  f(dof) = 1.0;
   return f;
 }
 
@@ -36,6 +39,24 @@ std::vector<char> active_set(const fem::ContactSolution& s) {
   a.reserve(s.nodes.size());
   for (const auto& n : s.nodes) a.push_back(n.active ? 1 : 0);
   return a;
+}
+
+// A design velocity on the joint's mesh nodes onto the contact model's nodes: the mesh nodes
+// (model nodes 0..n-1), each interface copy with its original, the reference node at rest.
+std::vector<fem::Vec3> model_velocity(const JointContactModel& c, const mesh::JointMesh& joint,
+                                      const std::vector<fem::Vec3>& mesh_velocity) {
+  if (mesh_velocity.size() != joint.mesh.nodes.size()) {
+    throw core::Error(core::ErrorKind::internal,
+                      fmt::format("joint contact tangent: a design velocity of {} nodes for a mesh of {}",
+                                  mesh_velocity.size(), joint.mesh.nodes.size()));
+  }
+  std::vector<fem::Vec3> v(c.joint.model.nodes().size(), fem::Vec3::Zero());
+  for (std::size_t n = 0; n < mesh_velocity.size(); ++n)
+    v[static_cast<std::size_t>(c.joint.mesh_nodes[n])] = mesh_velocity[n];
+  for (std::size_t i = 0; i < c.duplicate_of_interface.size(); ++i)
+    v[static_cast<std::size_t>(c.duplicate_of_interface[i])] =
+        mesh_velocity[static_cast<std::size_t>(c.duplicated_mesh_nodes[i])];
+  return v;
 }
 
 }  // namespace
@@ -100,19 +121,25 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
   }
 
   const auto n = static_cast<Eigen::Index>(t.dofs.size());
+  const bool with_unit_fields = outputs.material_derivatives || !outputs.design_velocities.empty();
   Eigen::MatrixXd compliance(n, n);
-  std::vector<fem::ContactSolution> increments;  // the accepted columns' solutions, for the fields
+  // The frozen set's response to a unit load (1 N, or 1 N m) at each free reference DOF, solved
+  // on the preload's factor; the set holds along the increment delta of each when every paired
+  // node's gap g0 + delta dg keeps its sign in the set (the first Newton point of a solve from
+  // the set, which is then its solution).
+  std::vector<fem::ContactSolution> increments;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    increments.push_back(problem.frozen_set_increment(
+        fem::LoadCase{"unit increment", {{ref, unit_load(t.dofs[static_cast<std::size_t>(i)])}}}, set0));
+    compliance.col(i) = reference_displacement(increments.back());
+  }
   double fraction = 1e-2;
   for (int attempt = 0;; ++attempt) {
     bool kept = true;
-    increments.clear();
-    for (Eigen::Index i = 0; i < n && kept; ++i) {
-      const double delta = fraction * preload_n;
-      const core::Vector6 load = preload + unit_load(t.dofs[static_cast<std::size_t>(i)], delta);
-      fem::ContactSolution s = problem.solve(fem::LoadCase{"increment", {{ref, load}}}, set0);
-      kept = active_set(s) == set0;
-      compliance.col(i) = (reference_displacement(s) - u0) / delta;
-      if (outputs.fields || outputs.material_derivatives) increments.push_back(std::move(s));
+    for (std::size_t i = 0; i < increments.size() && kept; ++i) {
+      const double delta = fraction * preload_n * (t.dofs[i] < 3 ? 1.0 : kMomentArmM);
+      for (std::size_t k = 0; k < set0.size() && kept; ++k)
+        kept = (s0.nodes[k].gap_m + delta * increments[i].nodes[k].gap_m < 0.0) == (set0[k] != 0);
     }
     if (kept) break;
     if (attempt == 4) {
@@ -124,24 +151,16 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
     fraction /= 10.0;
   }
   t.increment_fraction = fraction;
-  // The fields per unit load: the increment over its size (delta N, or delta x kMomentArmM N m),
-  // kept as columns only for the material derivatives.
-  Eigen::MatrixXd unit_fields(outputs.material_derivatives ? static_cast<Eigen::Index>(dofs.size()) : 0,
-                              outputs.material_derivatives ? n : 0);
+  // The fields per unit load, kept as columns only for the derivatives.
+  Eigen::MatrixXd unit_fields(with_unit_fields ? static_cast<Eigen::Index>(dofs.size()) : 0, with_unit_fields ? n : 0);
   for (std::size_t i = 0; i < increments.size(); ++i) {
-    const int dof = t.dofs[i];
-    const double size = fraction * preload_n * (dof < 3 ? 1.0 : kMomentArmM);
-    fem::ContactSolution unit = s0;
-    unit.displacement = (increments[i].displacement - s0.displacement) / size;
-    if (outputs.material_derivatives) unit_fields.col(static_cast<Eigen::Index>(i)) = unit.displacement;
+    if (with_unit_fields) unit_fields.col(static_cast<Eigen::Index>(i)) = increments[i].displacement;
     if (!outputs.fields) continue;
-    for (std::size_t k = 0; k < unit.nodes.size(); ++k)
-      unit.nodes[k].pressure_pa = (increments[i].nodes[k].pressure_pa - s0.nodes[k].pressure_pa) / size;
-    t.fields.push_back(contact_solution_fields(model, dofs, unit, 1.0, fem::Vec3::Unit(dof % 3), joint));
+    fem::ContactSolution unit = s0;
+    unit.displacement = increments[i].displacement;
+    for (std::size_t k = 0; k < unit.nodes.size(); ++k) unit.nodes[k].pressure_pa = increments[i].nodes[k].pressure_pa;
+    t.fields.push_back(contact_solution_fields(model, dofs, unit, 1.0, fem::Vec3::Unit(t.dofs[i] % 3), joint));
   }
-  // Columns for the rotational DOFs are per moment kMomentArmM * delta: rescale to per N m.
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (t.dofs[static_cast<std::size_t>(i)] >= 3) compliance.col(i) /= kMomentArmM;
   // Maxwell-Betti: on a kept set the compliance is symmetric to the solves' rounding; a set not
   // truly kept, or a column in the wrong unit, is not. Measured entry by entry against the
   // diagonal (the blocks are in m/N, 1/N and rad/(N m)).
@@ -168,6 +187,24 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
         return Eigen::MatrixXd(0.5 * (x + x.transpose()));
       };
       t.material_derivatives.push_back({through(d.youngs), through(d.poisson)});
+    }
+  }
+  t.penalty_n_per_m3 = problem.penalty_n_per_m3();
+  if (!outputs.design_velocities.empty()) {
+    // The fields of unit reference motions, Phi = U C^-1, and the loaded face's coupling
+    // forces, once for every velocity.
+    const Eigen::MatrixXd phi = unit_fields * t.stiffness;
+    const fem::Model& m = model.joint.model;
+    const Eigen::MatrixXd forces =
+        fem::solid_nodal_forces(m, dofs, phi) + fem::contact_penalty_nodal_forces(problem, dofs, set0, phi);
+    sensitivity::RigidFace face{ref, {}};
+    for (const std::int32_t node : joint.loaded_nodes)
+      face.nodes.push_back(model.joint.mesh_nodes[static_cast<std::size_t>(node)]);
+    for (const std::vector<fem::Vec3>& mesh_velocity : outputs.design_velocities) {
+      const std::vector<fem::Vec3> v = model_velocity(model, joint, mesh_velocity);
+      Eigen::MatrixXd d = sensitivity::condensed_shape_derivative(m, dofs, phi, forces, {&face, 1}, v) +
+                          fem::contact_penalty_shape_derivative(problem, m, dofs, set0, phi, v);
+      t.shape_derivatives.push_back(0.5 * (d + d.transpose()));
     }
   }
   for (Eigen::Index i = 0; i < n; ++i)
@@ -205,7 +242,7 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
   const fem::Vec3 along_link(0.0, 0.0, o.link == mesh::LinkLoad::compression ? -1.0 : 1.0);
   // The S contact model's own held DOFs (joint_contact_layout).
   auto held = [&](const fem::Vec3& d) { return joint_contact_layout(joint, d).held_reference; };
-  const FrozenSetOutputs outputs{o.with_fields, o.with_material_derivatives};
+  const FrozenSetOutputs outputs{o.with_fields, o.with_material_derivatives, o.design_velocities};
   if (type == mesh::JointType::spherical) {
     t.parts.push_back(frozen_set_tangent(joint, along_link, o.preload_n, held(along_link), o.contact, outputs));
     t.preload =
@@ -236,6 +273,11 @@ JointContactTangent joint_contact_tangent(const mesh::JointMesh& joint, mesh::Jo
       place(part.dofs, d.poisson, placed[1]);
       t.part_material_derivatives.push_back(placed);
     }
+  }
+  for (const Eigen::MatrixXd& d : t.parts.front().shape_derivatives) {
+    core::Matrix6 placed = core::Matrix6::Zero();
+    place(t.parts.front().dofs, d, placed);
+    t.shape_derivatives.push_back(placed);
   }
   return t;
 }

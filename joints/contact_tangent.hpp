@@ -23,14 +23,18 @@
 // The tangent at the preload with the active set frozen: the contact problem is piecewise
 // linear (penalty, fixed pairing and normals), so on the preload's active set S the
 // reference's response to a load increment is exactly linear: each column of the tangent
-// compliance is (u(F d + delta e_i) - u(F d)) / delta on the reference's free DOFs, the
-// increment solved from S and accepted only when the solution's active set is S (else delta is
-// divided by 10, up to four times; moments are delta x 10 mm; a set that changes under every increment has nodes at the
-// edge of contact and no tangent: refused). The models' weak stabilising spring (k I on the
-// reference translations, joint_contact.hpp; and k (10 mm)^2 on the free tilts, which a
-// clearance leaves unheld too) is subtracted from the inverted compliance exactly.
+// compliance is the reference's motion under a unit load at one free reference DOF, solved on
+// S with its nodes as bilateral springs (fem::ContactProblem::frozen_set_increment, the
+// preload's factor reused). The tangent holds for increments that keep S: it is accepted when
+// an increment delta = 1e-2 F of each (a moment delta x 10 mm) keeps every paired node's gap
+// on its side, else delta is divided by 10, up to four times; a set that changes under every
+// increment has nodes at the edge of contact and no tangent: refused. The models' weak
+// stabilising spring (k I on the reference translations, joint_contact.hpp; and k (10 mm)^2 on
+// the free tilts, which a clearance leaves unheld too) is subtracted from the inverted
+// compliance exactly.
 //
-// The tangent's derivatives with respect to a part's E or nu (when asked for): on the frozen set
+// The tangent's derivatives with respect to a part's E or nu and along design velocities (when
+// asked for): on the frozen set
 // the increments solve one linear system K_t u = f, K_t = K_solids(E, nu) + K_penalty + the
 // springs, and the reference's compliance is C = U^T K_t U over the unit-load fields U, so
 //   dC/dp = -U^T (dK_solids/dp) U,   d(C^-1)/dp = C^-1 (U^T dK_solids/dp U) C^-1,
@@ -39,13 +43,20 @@
 // joint's (eps = factor E_min / h follows min(E) of the parts, which has no derivative where
 // the parts' moduli are equal, as the steel defaults are; the springs are removed exactly
 // whatever their value). The springs lie on the kept reference DOFs, so they drop out of
-// d(C^-1) - d(springs) = d(stiffness).
+// d(C^-1) - d(springs) = d(stiffness). Along a design velocity V (the mesh's nodes moving by
+// s V), with Phi = U C^-1 the fields of unit reference motions, the derivative of the minimum
+// energy is the Lagrangian's (sensitivity/condensed_body.hpp):
+//   dS = Phi^T (K_solids' + K_penalty') Phi + the loaded face's coupling term,
+// K_solids' the solids' shape derivative, K_penalty' the penalty's with the pairing and eps
+// held (fem/contact/contact_shape_derivative.hpp), the coupling term from the face's nodal
+// forces (K_solids + K_penalty) Phi. The mount is held in Phi and adds no term.
 //
 // Limits: those of the contact models (small sliding, no friction, penalty, one relative
 // angle); the S joint's held rotations guide its loaded face (a moment-free release, as the
 // bonded matrix has, is singular for a frictionless ball); the tangent holds for load
 // increments that keep the active set (small next to the preload).
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,12 +74,17 @@ struct ContactTangentOptions {
   bool with_fields = false;  ///< keep each part's unit-load increment fields (FrozenSetTangent::fields)
   /// form the derivatives with respect to the parts' materials (FrozenSetTangent::material_derivatives)
   bool with_material_derivatives = false;
+  /// Design velocities, each one per node of the joint's mesh (mesh::JointMesh::mesh.nodes): the
+  /// tangent's shape derivative along each (JointContactTangent::shape_derivatives).
+  std::vector<std::vector<fem::Vec3>> design_velocities;
 };
 
 /// What frozen_set_tangent keeps beside the tangent.
 struct FrozenSetOutputs {
   bool fields = false;                ///< FrozenSetTangent::fields
   bool material_derivatives = false;  ///< FrozenSetTangent::material_derivatives
+  /// FrozenSetTangent::shape_derivatives along each (one velocity per node of the joint's mesh)
+  std::span<const std::vector<fem::Vec3>> design_velocities;
 };
 
 /// d stiffness / dE and d stiffness / d nu of one solid material, over FrozenSetTangent::dofs.
@@ -99,6 +115,11 @@ struct FrozenSetTangent {
   /// mesh::JointMesh::part_names), the tangent's derivatives with respect to that part's E and
   /// nu, the penalty and the springs held (see the header comment).
   std::vector<MaterialTangentDerivative> material_derivatives;
+  /// When asked for: per design velocity V, d stiffness / ds when the mesh's nodes move by s V
+  /// (the contact model's interface copies with their originals), the pairing, the penalty and
+  /// the springs held (see the header comment).
+  std::vector<Eigen::MatrixXd> shape_derivatives;
+  double penalty_n_per_m3 = 0.0;  ///< the contact's eps
 };
 /// Throws fem::ContactError when the contact does not carry the preload (no node in contact, or
 /// the stabilising spring carrying half of it or more) or no increment keeps the set,
@@ -123,6 +144,9 @@ struct JointContactTangent {
   /// (mesh::JointMesh::part_names), d stiffness / dE and d stiffness / d nu of that part alone
   /// (joint frame, per Pa and per 1, zero at the freedoms; the penalty and the springs held).
   std::vector<std::array<core::Matrix6, 2>> part_material_derivatives;
+  /// Per ContactTangentOptions::design_velocities: d stiffness / ds along it (joint frame, zero
+  /// at the freedoms; the pairing, the penalty and the springs held).
+  std::vector<core::Matrix6> shape_derivatives;
   /// One line: the preload and the models, for reports.
   std::string preload;
 };

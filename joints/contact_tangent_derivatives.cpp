@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstddef>
 #include <limits>
 #include <utility>
 
@@ -10,24 +11,48 @@
 
 namespace pkm::joints {
 
+namespace {
+
+bool is_dimension(const sensitivity::JointSolidInput& in) {
+  return in.material_parts == 0U;
+}
+
+}  // namespace
+
+ContactTangentOptions with_input_derivatives(const mesh::JointBody& body, const mesh::JointMesh& joint,
+                                             ContactTangentOptions options) {
+  options.with_material_derivatives = true;
+  options.design_velocities.clear();
+  for (const sensitivity::JointSolidInput& in : sensitivity::joint_solid_inputs(body))
+    if (is_dimension(in) && in.differentiated)
+      options.design_velocities.push_back(sensitivity::joint_mesh_design_velocity(body, in.key, joint));
+  return options;
+}
+
 ContactTangentInputDerivatives contact_tangent_input_derivatives(const mesh::JointBody& body,
                                                                  const mesh::JointMesh& joint,
                                                                  JointContactTangent tangent) {
-  if (tangent.type != body.type || tangent.part_material_derivatives.size() != joint.part_names.size()) {
-    throw core::Error(core::ErrorKind::internal,
-                      fmt::format("contact tangent derivatives: a tangent of the {} with {} parts' derivatives for the "
-                                  "{} of {} parts",
-                                  mesh::to_string(tangent.type), tangent.part_material_derivatives.size(),
-                                  mesh::to_string(body.type), joint.part_names.size()));
+  std::vector<sensitivity::JointSolidInput> inputs = sensitivity::joint_solid_inputs(body);
+  std::size_t dimensions = 0;
+  for (const auto& in : inputs) dimensions += is_dimension(in) && in.differentiated ? 1 : 0;
+  if (tangent.type != body.type || tangent.part_material_derivatives.size() != joint.part_names.size() ||
+      tangent.shape_derivatives.size() != dimensions) {
+    throw core::Error(
+        core::ErrorKind::internal,
+        fmt::format("contact tangent derivatives: a tangent of the {} with {} parts' and {} shape "
+                    "derivatives for the {} of {} parts and {} differentiated dimensions",
+                    mesh::to_string(tangent.type), tangent.part_material_derivatives.size(),
+                    tangent.shape_derivatives.size(), mesh::to_string(body.type), joint.part_names.size(), dimensions));
   }
   ContactTangentInputDerivatives out;
   out.tangent = std::move(tangent);
-  out.inputs = sensitivity::joint_solid_inputs(body);
+  out.inputs = std::move(inputs);
   const auto& parts = out.tangent.part_material_derivatives;
-  for (sensitivity::JointSolidInput& in : out.inputs) {
-    if (in.material_parts == 0U) {
-      in.differentiated = false;
-      out.dk.push_back(core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
+  std::size_t next_dimension = 0;
+  for (const sensitivity::JointSolidInput& in : out.inputs) {
+    if (is_dimension(in)) {
+      out.dk.push_back(in.differentiated ? out.tangent.shape_derivatives[next_dimension++]
+                                         : core::Matrix6::Constant(std::numeric_limits<double>::quiet_NaN()));
       continue;
     }
     core::Matrix6 d = core::Matrix6::Zero();

@@ -7,11 +7,15 @@
 //   a part's E or nu: exact on the frozen active set, the penalty and the stabilising springs
 //                     held (FrozenSetTangent::material_derivatives); the R clevis's constants
 //                     are those of both lugs, the sum of the two parts' derivatives;
-//   a dimension:      not differentiated (NaN, JointSolidInput::differentiated false). The
-//                     contact's pairing moves with the mesh: the gaps, the normals and the
-//                     master faces' projection points, and the penalty through h, the shortest
-//                     slave edge (a min(), with no derivative where two edges tie). The shape
-//                     derivative of those terms is not formed.
+//   a dimension:      the shape derivative along the bonded joint's design velocity of that
+//                     dimension (sensitivity::joint_design_velocity; the interface copies move
+//                     with their originals), on the frozen active set with the pairing (each
+//                     slave node's master sub-triangle and the branch of its closest point)
+//                     and the penalty eps held (FrozenSetTangent::shape_derivatives). eps =
+//                     factor E_min / h follows the shortest slave edge h, a min() with no
+//                     derivative where edges tie: like the stabilising springs, a numerical
+//                     parameter of the contact model, held. The dimensions the bonded joint
+//                     does not differentiate (the tilted S housing's rims) stay NaN.
 #include <vector>
 
 #include "core/matrix6.hpp"
@@ -23,14 +27,19 @@ namespace pkm::joints {
 
 struct ContactTangentInputDerivatives {
   JointContactTangent tangent;                       ///< with part_material_derivatives
-  std::vector<sensitivity::JointSolidInput> inputs;  ///< joint_solid_inputs(body); the dimensions not differentiated
+  std::vector<sensitivity::JointSolidInput> inputs;  ///< joint_solid_inputs(body)
   std::vector<core::Matrix6> dk;  ///< d stiffness / dp per input, joint frame, per SI unit (NaN: not differentiated)
 };
 
+/// `options` asking for what contact_tangent_input_derivatives needs: the material derivatives
+/// and the design velocity of each differentiated dimension of `body` on its mesh `joint`.
+[[nodiscard]] ContactTangentOptions with_input_derivatives(const mesh::JointBody& body, const mesh::JointMesh& joint,
+                                                           ContactTangentOptions options);
+
 /// The derivatives of `tangent`, the contact tangent of `body`'s joint meshed as `joint`
 /// (mesh::mesh_spherical_joint or mesh_revolute_joint of the body's options) formed with
-/// ContactTangentOptions::with_material_derivatives. Throws core::Error (internal) when the
-/// tangent has no material derivatives or the mesh's parts are not the body's.
+/// with_input_derivatives(body, joint, ...). Throws core::Error (internal) when the tangent has
+/// not those derivatives or the mesh's parts are not the body's.
 [[nodiscard]] ContactTangentInputDerivatives contact_tangent_input_derivatives(const mesh::JointBody& body,
                                                                                const mesh::JointMesh& joint,
                                                                                JointContactTangent tangent);

@@ -266,7 +266,7 @@ fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const Jo
   // interface_element_size is not stored with the mesh).
   const double h = shortest_edge(c.joint.model, c.slave_faces);
   fem::ContactOptions co;
-  co.penalty_n_per_m3 = o.penalty_factor * e_min / h;
+  co.penalty_n_per_m3 = o.penalty_n_per_m3 > 0.0 ? o.penalty_n_per_m3 : o.penalty_factor * e_min / h;
   const InterfacePairing p = interface_pairing(h, o.clearance_m, c.initial_separation_m,
                                                c.layout.interface == JointContactInterface::eye_on_lug_face);
   co.clearance_m = p.clearance_m;
@@ -292,7 +292,9 @@ std::unique_ptr<fem::ContactProblem> make_joint_contact_problem(const mesh::Join
   const double h_bore = shortest_edge(c.joint.model, c.slave_faces);
   const double h_thrust = shortest_edge(c.joint.model, c.thrust_slave_faces);
   fem::ContactOptions shared = co;
-  shared.penalty_n_per_m3 = o.penalty_factor * smallest_youngs_modulus(joint) / std::min(h_bore, h_thrust);
+  shared.penalty_n_per_m3 = o.penalty_n_per_m3 > 0.0
+                                ? o.penalty_n_per_m3
+                                : o.penalty_factor * smallest_youngs_modulus(joint) / std::min(h_bore, h_thrust);
   const InterfacePairing bore = interface_pairing(h_bore, o.clearance_m, 0.0, false);
   const InterfacePairing thrust = interface_pairing(h_thrust, o.clearance_m, c.initial_separation_m, true);
   const std::array<fem::ContactInterface, 2> interfaces{

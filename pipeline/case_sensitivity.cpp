@@ -78,10 +78,11 @@ std::string joint_matrices_method(const casefile::CaseFile& c, const casefile::F
   }
   if (fe.joint_springs == mesh::JointRepresentation::contact_tangent_solids) {
     return s +
-           "; the joint solids' own inputs: their parts' E and nu by the adjoint of each contact tangent on its "
-           "frozen active set, d(C^-1) = C^-1 (U^T dK U) C^-1 from its unit-load fields, the penalty and the "
-           "stabilising springs held (numerical parameters of the contact model), in the joint-solid table; their "
-           "dimensions not differentiated (the contact's pairing moves with the mesh)";
+           "; the joint solids' own inputs: their parts' E and nu and their dimensions by the adjoint of each "
+           "contact tangent on its frozen active set, d(C^-1) = C^-1 (U^T dK U) C^-1 from its unit-load fields, "
+           "a dimension's dK the shape derivative along the bonded joint's design velocity (the solids', the "
+           "penalty's with the pairing held, the loaded face's coupling), the penalty eps and the stabilising "
+           "springs held (numerical parameters of the contact model), in the joint-solid table";
   }
   return s +
          "; the joint solids' own inputs (their parts' E and nu, their dimensions) by the same adjoint on each joint "

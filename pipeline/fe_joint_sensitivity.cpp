@@ -54,8 +54,7 @@ JointMatrixDerivatives contact_tangent_derivatives(const casefile::CaseFile& c) 
     const mesh::JointBody& body = s ? setup.s : setup.r;
     const mesh::JointMesh joint =
         s ? mesh::mesh_spherical_joint(body.spherical) : mesh::mesh_revolute_joint(body.revolute);
-    joints::ContactTangentOptions with_derivatives = setup.options;
-    with_derivatives.with_material_derivatives = true;
+    const joints::ContactTangentOptions with_derivatives = joints::with_input_derivatives(body, joint, setup.options);
     joints::ContactTangentInputDerivatives x = joints::contact_tangent_input_derivatives(
         body, joint, case_contact_tangent(c, setup, joint, type, with_derivatives));
     const core::Matrix6& used = s ? leg.s_matrix : leg.r_matrix;

@@ -3,7 +3,7 @@
 // and their dimensions), when the leg's joints are the matrices of the case's [joints] solids:
 // `bonded_solids` condensed from them (sensitivity/joint_solid_derivatives.hpp: materials and
 // dimensions), or their `contact_tangent_solids` (joints/contact_tangent_derivatives.hpp: the
-// materials, on the frozen active set with the penalty held; the dimensions not differentiated).
+// materials and the dimensions, on the frozen active set with the pairing and the penalty held).
 #include <vector>
 
 #include "analytic/stiffness_matrix.hpp"

@@ -36,7 +36,7 @@ core::Matrix6 tangent_record_matrix(const casefile::CaseFile& c, mesh::JointType
 
 // Raised whenever joints/contact_tangent.cpp or the contact models change what a tangent is, so
 // that a stored tangent of another pkmfem is not reused.
-constexpr int kContactTangentRevision = 2;
+constexpr int kContactTangentRevision = 3;
 // Raised whenever the bonded joints' condensation or their 6 x 6 (mesh/joint_superelement.hpp)
 // change, so that a stored sample's matrices of another pkmfem are not reused.
 constexpr int kBondedJointMatrixRevision = 1;

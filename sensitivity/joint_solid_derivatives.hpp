@@ -47,6 +47,7 @@
 #include "core/matrix6.hpp"
 #include "fem/static_analysis.hpp"
 #include "fem/superelement.hpp"
+#include "mesh/joint_models.hpp"
 #include "mesh/joint_superelement.hpp"
 #include "mesh/leg_beam_model.hpp"
 #include "sensitivity/joint_solid_input.hpp"
@@ -84,5 +85,10 @@ namespace pkm::sensitivity {
 [[nodiscard]] std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& body, std::string_view key,
                                                            std::span<const fem::Vec3> positions,
                                                            std::span<const std::uint32_t> node_parts);
+
+/// The same at the nodes of the joint's mesh, each node of the parts of the elements it belongs
+/// to (mesh::JointMesh::element_part).
+[[nodiscard]] std::vector<fem::Vec3> joint_mesh_design_velocity(const mesh::JointBody& body, std::string_view key,
+                                                                const mesh::JointMesh& joint);
 
 }  // namespace pkm::sensitivity

@@ -20,7 +20,7 @@ namespace {
 using contact_geometry::closest_on_triangle;
 using contact_geometry::TriangleGrid;
 
-constexpr std::array<std::array<int, 3>, 4> kSubTriangles{{{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}}};
+using contact_geometry::kSubTriangles;
 
 struct Pairing {
   std::size_t slave = 0;  // index into the ContactNode list
@@ -98,6 +98,7 @@ struct ContactProblem::State {
   const Model* model = nullptr;
   ContactOptions o;
   std::vector<ContactNode> nodes;  // paired slave nodes
+  std::vector<PairedInterface> interfaces;
   std::unique_ptr<DofMap> dofs;
   std::unique_ptr<ConstraintTransformation> t;
   std::vector<double> row_offset;
@@ -241,6 +242,12 @@ std::vector<char> ContactProblem::touching() const {
 std::int64_t ContactProblem::num_reduced_dofs() const {
   return state_->t->num_reduced();
 }
+const std::vector<PairedInterface>& ContactProblem::interfaces() const {
+  return state_->interfaces;
+}
+double ContactProblem::penalty_n_per_m3() const {
+  return state_->o.penalty_n_per_m3;
+}
 
 namespace {
 // The one interface of a ContactOptions, its clearance >= 0 as ContactOptions requires.
@@ -284,6 +291,7 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
   for (std::size_t index = 0; index < interfaces.size(); ++index) {
     const ContactInterface& in = interfaces[index];
     const std::size_t paired_before = pairs.size();
+    s.interfaces.push_back({{in.slave_faces.begin(), in.slave_faces.end()}, in.normal_axis});
     // Slave nodes and tributary areas.
     std::map<NodeId, double> area;
     for (const SurfaceFace& f : in.slave_faces) {
@@ -302,6 +310,12 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
         tris.push_back({f[static_cast<std::size_t>(st[0])], f[static_cast<std::size_t>(st[1])],
                         f[static_cast<std::size_t>(st[2])]});
     const TriangleGrid grid(tris, pos, in.search_distance_m);
+    // Closest points within `tie` of the closest are a tie, which the first candidate (the
+    // lowest index) takes: a slave node at a master vertex (a conforming interface's copies) is
+    // at distance zero from every sub-triangle around it, to rounding, and the rounding would
+    // otherwise choose among their normals, so that the pairing, and the tangent with it, would
+    // jump under any motion of the nodes.
+    const double tie = 1e-9 * in.search_distance_m;
     for (const auto& [node, a] : area) {
       const Vec3& x = pos(node);
       double best = std::numeric_limits<double>::infinity();
@@ -311,7 +325,7 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
         const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
         const Vec3 xp = w(0) * pos(t[0]) + w(1) * pos(t[1]) + w(2) * pos(t[2]);
         const double d = (x - xp).norm();
-        if (d < best) {
+        if (d < best - tie) {
           best = d;
           p.master = t;
           p.weights = w;
@@ -334,6 +348,9 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
       if ((offset - cn.normal.dot(offset) * cn.normal).norm() > in.max_tangential_offset_m)
         continue;                                                            // beyond the edge
       cn.initial_gap_m = cn.normal.dot(x - cn.projection) + in.clearance_m;  // a clearance opens the gap
+      cn.master = t;
+      cn.weights = p.weights;
+      cn.interface = static_cast<int>(index);
       p.slave = s.nodes.size();
       s.nodes.push_back(cn);
       pairs.push_back(p);
@@ -474,6 +491,45 @@ ContactSolution ContactProblem::solve(const LoadCase& load, std::span<const char
   if (!settled)
     throw ContactError(fmt::format("solve_contact: the active set did not settle in {} iterations", o.max_iterations));
   s.fill_solution(sol, u_r, g, cost_before);
+  return sol;
+}
+
+ContactSolution ContactProblem::frozen_set_increment(const LoadCase& load, std::span<const char> active) {
+  State& s = *state_;
+  const std::size_t np = s.nodes.size();
+  if (active.size() != np)
+    throw InputError(
+        fmt::format("ContactProblem::frozen_set_increment: {} active flags for {} paired nodes", active.size(), np));
+  const DofMap& dofs = *s.dofs;
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(dofs.size(), 1);
+  for (const NodalLoad& l : load.loads) {
+    s.model->check_node(l.node, "frozen_set_increment load");
+    for (int c = 0; c < dofs.num_dofs(l.node); ++c) f(dofs.dof(l.node, c), 0) += l.load(c);
+  }
+  const std::vector<char> set(active.begin(), active.end());
+  const ActiveSetMatrix::Cost cost_before = s.matrix->cost();
+  s.use_set(set, 0);
+  const Eigen::VectorXd du_r = s.matrix->solve(s.t->restrict(f).col(0));
+  ContactSolution sol;
+  sol.nodes = s.nodes;
+  sol.num_reduced_dofs = s.t->num_reduced();
+  sol.iterations = 1;
+  const ActiveSetMatrix::Cost& cost = s.matrix->cost();
+  sol.factorizations = cost.factorizations - cost_before.factorizations;
+  sol.update_rows = cost.update_rows - cost_before.update_rows;
+  sol.factor_seconds = cost.factor_seconds - cost_before.factor_seconds;
+  sol.update_seconds = cost.update_seconds - cost_before.update_seconds;
+  sol.solve_seconds = cost.solve_seconds - cost_before.solve_seconds;
+  sol.displacement = s.t->expand(du_r, false).col(0);
+  for (std::size_t i = 0; i < np; ++i) {
+    ContactNode& cn = sol.nodes[i];
+    double dg = 0.0;
+    for (const auto& [r, v] : s.rows()[i]) dg += v * du_r(r);
+    cn.gap_m = dg;
+    cn.active = set[i] != 0;
+    cn.pressure_pa = cn.active ? -s.o.penalty_n_per_m3 * dg : 0.0;
+    sol.normal_force_n += cn.pressure_pa * cn.area_m2;
+  }
   return sol;
 }
 

@@ -89,6 +89,11 @@ struct ContactNode {
   double gap_m = 0.0;              ///< at the solution
   double pressure_pa = 0.0;        ///< eps max(0, -g)
   bool active = false;
+  /// The pairing: the master sub-triangle's corners, the closest point's weights on them
+  /// (x_p = sum w_i x_i) and the interface (index into ContactProblem::interfaces()).
+  std::array<NodeId, 3> master{};
+  Vec3 weights = Vec3::Zero();
+  int interface = 0;
 };
 
 struct ContactSolution {
@@ -122,6 +127,13 @@ struct ContactInterface {
   Vec3 normal_axis = Vec3::Zero();
 };
 
+/// What a contact problem keeps of each interface beside its paired nodes: the slave faces (the
+/// tributary areas) and the normal axis (see ContactInterface).
+struct PairedInterface {
+  std::vector<SurfaceFace> slave_faces;
+  Vec3 normal_axis = Vec3::Zero();
+};
+
 /// One contact problem solved for several loads (a load-deflection curve): the pairing, the
 /// gap rows, the stiffness and the solver's ordering and symbolic analysis are built once;
 /// each active-set change is a low-rank update of the last factor or a numeric
@@ -146,12 +158,25 @@ class ContactProblem {
   /// touching ones) starts the active-set iteration: pass the previous load step's set
   /// (warm start). Throws ContactError, SolverError.
   [[nodiscard]] ContactSolution solve(const LoadCase& load, std::span<const char> initial_active = {});
+  /// The response to a load increment on the frozen set `active` (one flag per paired node): the
+  /// linear model in which those nodes are bilateral springs, H_S du = df (their gaps' constant
+  /// parts drop out of an increment), solved on the last factor (a low-rank update or a
+  /// factorization when the set differs). displacement is du, each node's gap_m its gap's
+  /// increment a . du and pressure_pa its pressure's (-eps a . du when active, else 0), active the
+  /// set given; iterations 1. The set is not checked: whether it holds along the increment is
+  /// the caller's question (a state's gaps plus a multiple of these). Throws ContactError when
+  /// H_S is singular, InputError for flags of the wrong size.
+  [[nodiscard]] ContactSolution frozen_set_increment(const LoadCase& load, std::span<const char> active);
   /// The paired slave nodes (gap_m, pressure_pa, active unset), in solve()'s order.
   [[nodiscard]] const std::vector<ContactNode>& paired_nodes() const;
   /// The paired nodes at the smallest initial gap (within 1e-9 of the search distance), in
   /// solve()'s order: solve()'s start when no initial set is given.
   [[nodiscard]] std::vector<char> touching() const;
   [[nodiscard]] std::int64_t num_reduced_dofs() const;
+  /// The interfaces, in the constructor's order (ContactNode::interface indexes them).
+  [[nodiscard]] const std::vector<PairedInterface>& interfaces() const;
+  /// eps, N/m^3.
+  [[nodiscard]] double penalty_n_per_m3() const;
 
  private:
   struct State;

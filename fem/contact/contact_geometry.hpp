@@ -14,6 +14,10 @@
 
 namespace pkm::fem::contact_geometry {
 
+/// A tri6 face's four flat sub-triangles (contact.hpp): corners 0-2, mid-edge nodes 3 (0,1),
+/// 4 (1,2), 5 (2,0).
+inline constexpr std::array<std::array<int, 3>, 4> kSubTriangles{{{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}}};
+
 /// The point of segment [a, b] closest to p; `t` in [0, 1] is its parameter from a. A
 /// degenerate segment (a = b) gives a, t = 0.
 inline Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
@@ -51,6 +55,54 @@ inline Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, con
     }
   }
   return best;
+}
+
+/// The rate of closest_on_triangle's weights when p, a, b, c move at vp, va, vb, vc, on the branch
+/// closest_on_triangle takes at this geometry (the same tests, so the same branch): inside, the
+/// projection's barycentric weights w_a = ((b - p) x (c - p)) . N / N.N, N = (b - a) x (c - a)
+/// (the offset along N drops out), and w_b alike; on an edge, the segment's parameter t, whose
+/// rate is zero where it is clamped to a corner. One-sided where the branch changes (a point on
+/// the boundary of the triangle's prism, or equidistant from two edges).
+inline Vec3 closest_on_triangle_rate(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& vp,
+                                     const Vec3& va, const Vec3& vb, const Vec3& vc) {
+  const Vec3 n = (b - a).cross(c - a);
+  const Vec3 dn = (vb - va).cross(c - a) + (b - a).cross(vc - va);
+  const double n2 = n.squaredNorm();
+  const Vec3 q = p - (p - a).dot(n) / n2 * n;
+  const double wa = (b - q).cross(c - q).dot(n) / n2;
+  const double wb = (c - q).cross(a - q).dot(n) / n2;
+  const double wc = 1.0 - wa - wb;
+  if (wa >= 0.0 && wb >= 0.0 && wc >= 0.0) {
+    const double dn2 = 2.0 * n.dot(dn);
+    // w = F / n2 with F = ((x - p) x (y - p)) . n for the corner opposite x, y.
+    auto rate = [&](const Vec3& x, const Vec3& y, const Vec3& vx, const Vec3& vy, double w) {
+      const double df = ((vx - vp).cross(y - p) + (x - p).cross(vy - vp)).dot(n) + (x - p).cross(y - p).dot(dn);
+      return (df - w * dn2) / n2;
+    };
+    const double da = rate(b, c, vb, vc, wa), db = rate(c, a, vc, va, wb);
+    return {da, db, -da - db};
+  }
+  double t = 0.0;
+  Vec3 best_rate(0, 0, 0);
+  double best_d = std::numeric_limits<double>::infinity();
+  const std::array<std::array<int, 2>, 3> edges{{{0, 1}, {1, 2}, {2, 0}}};
+  const std::array<Vec3, 3> x{a, b, c}, v{va, vb, vc};
+  for (const auto& e : edges) {
+    const auto i = static_cast<std::size_t>(e[0]), j = static_cast<std::size_t>(e[1]);
+    const Vec3 y = closest_on_segment(p, x[i], x[j], t);
+    const double d = (y - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best_rate = Vec3::Zero();
+      const Vec3 ab = x[j] - x[i], dab = v[j] - v[i];
+      const double l2 = ab.squaredNorm();
+      const double dt =
+          t > 0.0 && t < 1.0 ? ((vp - v[i]).dot(ab) + (p - x[i]).dot(dab) - 2.0 * t * ab.dot(dab)) / l2 : 0.0;
+      best_rate(e[0]) = -dt;
+      best_rate(e[1]) = dt;
+    }
+  }
+  return best_rate;
 }
 
 // Master sub-triangles bucketed in a uniform grid (cell size >= the search distance), each in

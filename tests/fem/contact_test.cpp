@@ -16,9 +16,13 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
+#include <random>
 
 #include "fem/contact/contact.hpp"
+#include "fem/contact/contact_geometry.hpp"
+#include "fem/contact/contact_shape_derivative.hpp"
 #include "test_support.hpp"
 
 namespace pkm::fem {
@@ -35,14 +39,18 @@ struct Block {
   std::array<int, 3> n{};
 };
 
-Block add_block(Model& m, int material, std::array<double, 3> lo, std::array<double, 3> hi, std::array<int, 3> n) {
+// `place` (when given) moves each lattice point to its node's position: a morphed block of the same topology.
+using Placement = std::function<Vec3(const Vec3&)>;
+
+Block add_block(Model& m, int material, std::array<double, 3> lo, std::array<double, 3> hi, std::array<int, 3> n,
+                const Placement& place = {}) {
   Block b{{}, lo, hi, n};
   auto node = [&](std::array<int, 3> q) {
     auto it = b.nodes.find(q);
     if (it != b.nodes.end()) return it->second;
-    Vec3 p;
+    Vec3 p = Vec3::Zero();
     for (std::size_t c = 0; c < 3; ++c) p(static_cast<Eigen::Index>(c)) = lo[c] + (hi[c] - lo[c]) * q[c] / (2.0 * n[c]);
-    const NodeId id = m.add_node(p, 3);
+    const NodeId id = m.add_node(place ? place(p) : p, 3);
     b.nodes.emplace(q, id);
     return id;
   };
@@ -93,12 +101,12 @@ struct Stack {
 // Lower block [0, a] x [0, a] x [0, L], upper block [0, w] x [0, a] x [L + g, 2 L + g]
 // (w > a: the upper block overhangs the lower one along x), pressure p on the upper top.
 std::unique_ptr<Stack> make_stack(double a, double w, double length, double gap, double p, std::array<int, 3> nl,
-                                  std::array<int, 3> nu) {
+                                  std::array<int, 3> nu, const Placement& place = {}) {
   auto s = std::make_unique<Stack>();
   Model& m = s->model;
   const int mat = m.add_solid_material(steel());
-  s->lower = add_block(m, mat, {0, 0, 0}, {a, a, length}, nl);
-  s->upper = add_block(m, mat, {0, 0, length + gap}, {w, a, 2 * length + gap}, nu);
+  s->lower = add_block(m, mat, {0, 0, 0}, {a, a, length}, nl, place);
+  s->upper = add_block(m, mat, {0, 0, length + gap}, {w, a, 2 * length + gap}, nu, place);
   std::map<NodeId, DofMask> held;
   for (const Block* b : {&s->lower, &s->upper}) {
     for (NodeId n : face_nodes(*b, 0, false)) held[n] |= 0b001;
@@ -308,6 +316,102 @@ TEST(ContactBlocks, TwoInterfacesOfTheHalvesAreTheWholeAndANegativeClearanceTake
   const std::array<ContactInterface, 1> too_far{
       ContactInterface{s->slave, s->master, -o.search_distance_m, o.search_distance_m, o.max_tangential_offset_m}};
   EXPECT_THROW(ContactProblem(s->model, too_far, o), InputError);
+}
+
+// The rate of the closest point's weights (contact_geometry::closest_on_triangle_rate) against
+// central differences of closest_on_triangle along random velocities, for points whose closest
+// point is inside the triangle, on each edge and at each corner (the corner's rate is zero).
+// h = 1e-6 of the triangle's size: truncation ~1e-12, rounding ~1e-10 of the weights.
+TEST(ContactGeometry, TheClosestPointsWeightRatesAreCentralDifferencesInsideOnTheEdgesAndAtTheCorners) {
+  using contact_geometry::closest_on_triangle;
+  using contact_geometry::closest_on_triangle_rate;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto random_vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  const Vec3 a(0, 0, 0), b(1, 0.1, 0.05), c(0.2, 0.9, -0.1);
+  // Inside (0.3, 0.3), beyond each edge's middle, beyond each corner; each lifted off the plane.
+  const std::array<Vec3, 7> points{Vec3(0.4, 0.35, 0.3), Vec3(0.5, -0.3, 0.2),  Vec3(0.8, 0.7, -0.2),
+                                   Vec3(-0.3, 0.5, 0.1), Vec3(-0.3, -0.3, 0.2), Vec3(1.4, -0.1, 0.1),
+                                   Vec3(0.1, 1.4, -0.3)};
+  const double h = 1e-6;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 vp = random_vec(), va = random_vec(), vb = random_vec(), vc = random_vec();
+    const Vec3& p = points[i];
+    const Vec3 rate = closest_on_triangle_rate(p, a, b, c, vp, va, vb, vc);
+    const Vec3 fd = (closest_on_triangle(p + h * vp, a + h * va, b + h * vb, c + h * vc) -
+                     closest_on_triangle(p - h * vp, a - h * va, b - h * vb, c - h * vc)) /
+                    (2.0 * h);
+    EXPECT_LT((rate - fd).cwiseAbs().maxCoeff(), 1e-8)
+        << "point " << i << ": rate " << rate.transpose() << ", difference " << fd.transpose();
+    if (i >= 4) {
+      EXPECT_TRUE(rate.isZero(0.0)) << "corner " << i;
+    }
+  }
+}
+
+// The penalty's shape derivative (fem/contact/contact_shape_derivative.hpp) against central
+// differences of the penalty energy product Phi^T K_c Phi (= Phi^T contact_penalty_nodal_forces)
+// of the contact problem built again on the stack morphed by +-h V: non-conforming interface
+// meshes (3 x 3 below, 2 x 2 cells above, the upper block shifted off the lower one's lattice
+// by (0.37, 0.23) mm and overhanging it, so that closest points fall inside sub-triangles and,
+// beyond the lower block's edge, on their edges, none on the kink between two branches), a
+// smooth V that moves, tilts and curves the interface, random fields Phi, every paired node
+// active. The pairing (nodes and their sub-triangles) must be the same on the moved stacks.
+// h = 1e-6 (V of order the block's size): truncation ~1e-12, rounding ~1e-10 of
+// max |Phi^T K_c Phi|.
+TEST(ContactBlocks, ThePenaltysShapeDerivativeIsTheCentralDifferenceOnTheMorphedStack) {
+  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4;
+  auto velocity = [&](const Vec3& x) -> Vec3 {
+    const Vec3 r = x / a;
+    return Vec3(0.3 * r.x() * r.y() + 0.1 * r.z(), -0.2 * r.x() + 0.15 * r.y() * r.y(),
+                0.25 * r.x() * r.x() - 0.1 * r.y() * r.z()) *
+           a;
+  };
+  auto stack = [&](double s) {
+    return make_stack(a, w, length, gap, 1e6, {3, 3, 1}, {2, 2, 1}, [&](const Vec3& x) -> Vec3 {
+      const Vec3 shifted = x.z() > length + 0.5 * gap ? Vec3(x + Vec3(0.37e-3, 0.23e-3, 0.0)) : x;
+      return shifted + s * velocity(shifted);
+    });
+  };
+  const auto base = stack(0.0);
+  ContactOptions o = options(a / 6);
+  o.search_distance_m = gap + 2.0 * a / 6;
+  const ContactProblem problem(base->model, base->slave, base->master, o);
+  const std::size_t np = problem.paired_nodes().size();
+  ASSERT_GT(np, 10u);
+  const std::vector<char> active(np, 1);
+  const DofMap dofs(base->model);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd phi(dofs.size(), 3);
+  for (Eigen::Index i = 0; i < phi.rows(); ++i)
+    for (Eigen::Index j = 0; j < phi.cols(); ++j) phi(i, j) = 1e-6 * u(rng);
+  std::vector<Vec3> v;
+  for (const Node& n : base->model.nodes()) v.push_back(velocity(n.position));
+  const Eigen::MatrixXd derivative = contact_penalty_shape_derivative(problem, base->model, dofs, active, phi, v);
+  int edges = 0;
+  for (const ContactNode& n : problem.paired_nodes())
+    edges += n.weights.minCoeff() == 0.0 && n.weights.maxCoeff() < 1.0;
+  const double h = 1e-6;
+  auto energy = [&](const Stack& s) {
+    const ContactProblem p(s.model, s.slave, s.master, o);
+    EXPECT_EQ(p.paired_nodes().size(), np);
+    for (std::size_t i = 0; i < np && i < p.paired_nodes().size(); ++i) {
+      EXPECT_EQ(p.paired_nodes()[i].node, problem.paired_nodes()[i].node);
+      EXPECT_EQ(p.paired_nodes()[i].master, problem.paired_nodes()[i].master) << "paired node " << i;
+    }
+    const DofMap d(s.model);
+    return Eigen::MatrixXd(phi.transpose() * contact_penalty_nodal_forces(p, d, active, phi));
+  };
+  const Eigen::MatrixXd fd = (energy(*stack(h)) - energy(*stack(-h))) / (2.0 * h);
+  const double scale = energy(*base).cwiseAbs().maxCoeff();
+  const double error = (derivative - fd).cwiseAbs().maxCoeff() / scale;
+  std::printf(
+      "penalty shape derivative: %zu paired nodes (%d on a sub-triangle's edge), |d - difference| %.2e of "
+      "max |Phi^T K_c Phi|, |d| %.2e of it\n",
+      np, edges, error, derivative.cwiseAbs().maxCoeff() / scale);
+  EXPECT_LT(error, 1e-7);
+  EXPECT_GT(derivative.cwiseAbs().maxCoeff(), 1e-2 * scale);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -194,11 +195,11 @@ TEST(SensitivityCli, WithBondedJointSolidsTheJointSolidsOwnInputsAreListedAndRan
   std::filesystem::remove_all(out);
 }
 
-TEST(SensitivityCli, WithContactTangentJointsTheJointPartsMaterialsAreDifferentiatedAndTheirDimensionsNot) {
+TEST(SensitivityCli, WithContactTangentJointsEveryJointSolidInputIsDifferentiated) {
   // The FE leg with the joints' contact tangents (coarse joints at level 0, memory only): the
-  // 24 joint-solid inputs in the JSON, the ten parts' E and nu differentiated, the fourteen
-  // dimensions null; a stiffer part stiffens every diagonal entry; the method and the report
-  // say how, and that the penalty is held.
+  // 24 joint-solid inputs in the JSON, the ten parts' E and nu and the fourteen dimensions all
+  // differentiated; a stiffer part stiffens every diagonal entry; each dimension moves some
+  // entry; the method and the report say how, and that the pairing and the penalty are held.
   const auto out = pkm::testing::fresh_temp_path("sensitivity-contact-joints");
   const auto r = run("sensitivity " + shipped("default.toml") +
                      " --json --models fe_beam --superelement-cache none --out " + out.string() +
@@ -208,17 +209,23 @@ TEST(SensitivityCli, WithContactTangentJointsTheJointPartsMaterialsAreDifferenti
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out)["result"];
   const auto& model = j["models"][0];
-  EXPECT_NE(model["method"].get<std::string>().find("the penalty and the stabilising springs held"), std::string::npos)
-      << model["method"];
+  const std::string method = model["method"].get<std::string>();
+  EXPECT_NE(method.find("the penalty eps and the stabilising springs held"), std::string::npos) << method;
+  EXPECT_NE(method.find("the penalty's with the pairing held"), std::string::npos) << method;
   const auto& inputs = model["joint_inputs"];
   ASSERT_EQ(inputs.size(), 24u);
   int materials = 0, dimensions = 0;
   for (const auto& in : inputs) {
     const std::string key = in["key"].get<std::string>();
     const bool material = key.ends_with("_youngs_modulus_pa") || key.ends_with("_poisson_ratio");
-    EXPECT_EQ(in["differentiated"].get<bool>(), material) << key;
+    EXPECT_TRUE(in["differentiated"].get<bool>()) << key;
     if (!material) {
-      EXPECT_TRUE(in["elasticity"]["K11"].is_null()) << key;
+      double largest = 0.0;
+      for (const char* entry : {"K11", "K22", "K33", "K44", "K55", "K66"}) {
+        ASSERT_TRUE(in["elasticity"][entry].is_number()) << key << " " << entry;
+        largest = std::max(largest, std::abs(in["elasticity"][entry].get<double>()));
+      }
+      EXPECT_GT(largest, 1e-4) << key << " moves no diagonal entry";
       ++dimensions;
       continue;
     }
@@ -233,7 +240,7 @@ TEST(SensitivityCli, WithContactTangentJointsTheJointPartsMaterialsAreDifferenti
   std::stringstream text;
   text << md.rdbuf();
   EXPECT_NE(text.str().find("Joint-solid inputs (fe_beam)"), std::string::npos);
-  EXPECT_NE(text.str().find("with the contact tangents, every dimension"), std::string::npos);
+  EXPECT_NE(text.str().find("the penalty's with the pairing held"), std::string::npos);
   std::filesystem::remove_all(out);
 }
 

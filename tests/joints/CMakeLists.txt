@@ -17,3 +17,6 @@ pkm_add_test(NAME joints_contact_test SOURCES joint_contact_test.cpp LIBS pkm::j
 pkm_add_test(NAME joints_contact_tangent_test SOURCES contact_tangent_test.cpp LIBS pkm::joints LABELS slow)
 # slow: the contact tangent's derivatives in the parts' materials against central differences
 pkm_add_test(NAME joints_contact_tangent_derivatives_test SOURCES contact_tangent_derivatives_test.cpp LIBS pkm::joints LABELS slow)
+# slow: the contact tangent's derivatives in the joints' dimensions against central differences on the morphed meshes
+pkm_add_test(NAME joints_contact_tangent_shape_derivatives_test SOURCES contact_tangent_shape_derivatives_test.cpp
+  LIBS pkm::joints LABELS slow)

@@ -6,14 +6,14 @@
 // scaled by E_min / E_min' (the stabilising springs are removed exactly whatever their value).
 // Each perturbed tangent must keep the preload's number of active nodes, where a change of the
 // active set shows: across such a change the tangent jumps and no difference is a derivative
-// (at 500 N a node of the coarse R joint leaves contact when the clevis stiffens by 0.2 %;
-// h = 0.1 % keeps the set).
+// (at 500 N a node of the coarse R joint leaves contact when the eye or the clevis changes its
+// E by 0.1 %; h = 0.01 % keeps the set).
 //
-// Step and bar: h = 1e-3 p. The tangents carry the rounding of their contact solves, about
-// 1e-10 to 5e-9 of sqrt(K_ii K_jj), which each tangent measures itself as the asymmetry of its
+// Step and bar: h = 1e-4 p. The tangents carry the rounding of their frozen-set solves, about
+// 1e-14 of sqrt(K_ii K_jj), which each tangent measures itself as the asymmetry of its
 // compliance before it is symmetrised (FrozenSetTangent::asymmetry); the difference divides it
 // by h. The bar is 1e-6 plus that rounding, (a+ + a-) / (2 h/p); the truncation, h^2/6 of a
-// smooth rational function of p, is below 2e-7.
+// smooth rational function of p, is below 2e-9.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,10 +72,8 @@ void expect_material_derivatives_are_central_differences(mesh::JointType type) {
                                                                : mesh::mesh_revolute_joint(body.revolute);
   ContactTangentOptions o;
   o.preload_n = 500.0;
-  ContactTangentOptions with_derivatives = o;
-  with_derivatives.with_material_derivatives = true;
   const ContactTangentInputDerivatives d =
-      contact_tangent_input_derivatives(body, j, joint_contact_tangent(j, type, with_derivatives));
+      contact_tangent_input_derivatives(body, j, joint_contact_tangent(j, type, with_input_derivatives(body, j, o)));
   const core::Matrix6& k = d.tangent.stiffness;
   // Euler: the frozen-set tangent is homogeneous of degree 1 in the parts' E and the penalty
   // together, so K - sum_parts E dK/dE is the penalty's share eps dK/deps: positive
@@ -101,15 +99,10 @@ void expect_material_derivatives_are_central_differences(mesh::JointType type) {
   int materials = 0;
   for (std::size_t n = 0; n < d.inputs.size(); ++n) {
     const auto& in = d.inputs[n];
-    if (in.material_parts == 0U) {
-      // A dimension: not differentiated, NaN throughout.
-      EXPECT_FALSE(in.differentiated) << in.key;
-      EXPECT_TRUE(d.dk[n].array().isNaN().all()) << in.key;
-      continue;
-    }
+    if (in.material_parts == 0U) continue;  // a dimension: the shape derivatives' test
     ++materials;
     ASSERT_TRUE(in.differentiated) << in.key;
-    const double p = in.value_si, h = 1e-3 * p;
+    const double p = in.value_si, h = 1e-4 * p;
     const Tangent up = tangent_at(j, type, in, p + h, o, active), down = tangent_at(j, type, in, p - h, o, active);
     const core::Matrix6 fd = (up.stiffness - down.stiffness) / (2.0 * h);
     const double bar = 1e-6 + (up.asymmetry + down.asymmetry) / (2.0 * h / p);

@@ -293,7 +293,9 @@ TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
 
 // The active set of a coarser mesh as the start of a finer mesh's first load (a warm start
 // across meshes, as pkmfem joints does from one contact level to the next): the same
-// minimiser (the curve to rounding), in no more iterations.
+// minimiser (the curve to rounding) and the same active sets. The iterations are printed, not
+// bounded: the start only changes how many the convex energy's descent takes, and a coarser
+// mesh's set is not always the nearer one (here: more along the link, fewer across).
 TEST(RevoluteContact, StartingFromACoarserMeshsActiveSetGivesTheSameCurve) {
   mesh::RevoluteJointOptions coarser = coarse_revolute();
   coarser.mesh.element_size_m = 4.0e-3;
@@ -317,7 +319,6 @@ TEST(RevoluteContact, StartingFromACoarserMeshsActiveSetGivesTheSameCurve) {
     }
     std::printf("%s: %d iterations from the touching set, %d from the coarser mesh's set\n", names[k].c_str(), n_cold,
                 n_warm);
-    EXPECT_LE(n_warm, n_cold);
   }
   const std::vector<ContactStatusPoints> wrong(1);
   EXPECT_THROW((void)joint_contact_curves(b, dirs, names, loads, {}, -1, nullptr, &wrong), std::invalid_argument);

@@ -81,7 +81,7 @@ TEST(BatchSensitivity, TheRecordsBandsAreTheCommandsFirstOrderAtTheSpreadsCentre
 }
 
 // The joints as the [joints] solids on coarse meshes, kept in memory: bonded, and their contact
-// tangents (whose dimensions are not differentiated: null in the record as in the command).
+// tangents (every input differentiated in either).
 class BatchJointSolids : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BatchJointSolids, TheFeBeamRecordIsTheCommandsAndKspKrpDoNotEnter) {
@@ -112,7 +112,7 @@ TEST_P(BatchJointSolids, TheFeBeamRecordIsTheCommandsAndKspKrpDoNotEnter) {
   }
   EXPECT_GT(checked, 10);
   // The joint solids' own inputs too, the command's derivatives (an input the model does not
-  // differentiate null: every dimension of the contact tangents).
+  // differentiate would be null: none, with the housing along the stud).
   ASSERT_TRUE(block.contains("joint_inputs"));
   const auto& joints = block["joint_inputs"];
   const auto& command = at_case[0].joint_inputs;
@@ -137,8 +137,7 @@ TEST_P(BatchJointSolids, TheFeBeamRecordIsTheCommandsAndKspKrpDoNotEnter) {
     }
   }
   EXPECT_GT(joint_checked, 24 * 10);
-  const bool contact = std::string(GetParam()) == "contact_tangent_solids";
-  EXPECT_EQ(nulls, contact ? 14 * joint_checked / 24 : 0) << GetParam();
+  EXPECT_EQ(nulls, 0) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Joints, BatchJointSolids, ::testing::Values("bonded_solids", "contact_tangent_solids"),
