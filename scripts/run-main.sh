@@ -7,8 +7,8 @@
 # the extracted Ksp and Krp, and a batch over Fig. 8's sub-workspace (analytic, beam and
 # reduced solid legs) with its report; the sensitivity of the stiffness to every physical input at
 # the home (with the bands of the uncertain joint stiffnesses; with the joints as bonded joint solids, to
-# the joint solids' own materials and dimensions, and the Monte Carlo of their moduli' spread) and over a
-# 9 x 17 grid of Eq. 44.
+# the joint solids' own materials and dimensions, and the Monte Carlo of their moduli' spread; with the joints as
+# their contact tangents, to the same inputs on the contact's frozen active set) and over a 9 x 17 grid of Eq. 44.
 # Results go to out/default/ (a few minutes after the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -89,6 +89,12 @@ echo "   stud's E, first order and 10 Monte Carlo samples, each with its joints 
   --set 'sensitivity.uncertain."R E_eye"={normal=[2.03e11, 0.04e11]}' \
   --set 'sensitivity.uncertain."S E_stud"={normal=[2.03e11, 0.04e11]}' --set sensitivity.solid_monte_carlo_samples=10 \
   --out "$out/sensitivity_joint_solids" | tee "$out/sensitivity_joint_solids.txt"
+echo "== pkmfem sensitivity cases/default.toml with the joints as their contact tangents  (the FE beam leg's"
+echo "   derivatives with respect to the joint solids' 24 inputs on the contact's frozen active set: the parts' E and"
+echo "   nu, and the dimensions by a shape derivative with the pairing and the penalty held)"
+./build/apps/pkmfem sensitivity cases/default.toml --models fe_beam --set 'fe.joint_springs="contact_tangent_solids"' \
+  --superelement-cache "$out/superelements" --out "$out/sensitivity_contact_joint_solids" |
+  tee "$out/sensitivity_contact_joint_solids.txt"
 echo "== pkmfem batch: the sensitivity over a 9 x 17 grid of Eq. 44 (the analytic models and the FE beam and reduced"
 echo "   solid legs with 1000 Monte Carlo samples per pose of the uncertain Ksp, Krp; the beam leg with bonded joint"
 echo "   solids, which Ksp, Krp do not enter, with its joint solids' own inputs), then pkmfem report (maps, bands)"
@@ -101,5 +107,6 @@ sed -e 's/^grid = \[37, 73\]/grid = [9, 17]/' cases/config1_sensitivity.toml > "
 
 echo "main job done: results in $out/ (open $out/leg_load_cases.pvd in ParaView, read $out/comparison.html,"
 echo "  $out/joints/joint_stiffness.md, $out/joints_contact/joint_stiffness.md, $out/study/store/report/report.html,"
-echo "  $out/sensitivity/sensitivity.html, $out/sensitivity_joint_solids/sensitivity.html and"
+echo "  $out/sensitivity/sensitivity.html, $out/sensitivity_joint_solids/sensitivity.html,"
+echo "  $out/sensitivity_contact_joint_solids/sensitivity.html and"
 echo "  $out/sensitivity_map/store/report/report.html)"
