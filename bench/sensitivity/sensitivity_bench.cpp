@@ -123,11 +123,13 @@ int main(int argc, char** argv) {
         "bodies' material and shape derivatives condensed)\n",
         "fe_solid_reduced", t_eval * 1e3, t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe), t_first * 1e3);
   }
-  {
-    // The legs with the joints as bonded joint solids ([joints] default meshes, condensed once in
-    // memory before the timing): every input of the case and the joint solids' 24 inputs. The
-    // joint matrices' derivatives are condensed at the first call, once per joint superelement.
-    const auto cj = casefile::load_case(path, {"fe.joint_springs=\"bonded_solids\""});
+  for (const char* springs : {"bonded_solids", "contact_tangent_solids"}) {
+    // The legs with the joints as bonded joint solids or their contact tangents ([joints]
+    // default meshes, formed once in memory before the timing): every input of the case and the
+    // joint solids' 24 inputs. The joint matrices' derivatives are formed at the first call, once
+    // per process: condensed on each joint superelement, or the contact solved again on each
+    // joint's mesh and differentiated on its frozen active set.
+    const auto cj = casefile::load_case(path, {fmt::format("fe.joint_springs=\"{}\"", springs)});
     const auto state = geometry::inverse_kinematics(cj.mechanism, pose);
     const auto k = analytic::resolve_constants(cj.physical, cj.analytic, cj.mechanism.platform_side_m);
     const analytic::StiffnessMatrix convention = analytic::evaluate_stiffness(k, state).stiffness;
@@ -153,7 +155,7 @@ int main(int argc, char** argv) {
       const double t_deriv = seconds_per_call(n, derivatives);
       fmt::print(
           "  {:<10} evaluation {:8.3f} ms, all derivatives {:8.3f} ms: ratio {:.2f} ({}; with the joint solids' 24 "
-          "inputs; the first call {:.1f} ms, the joint matrices' derivatives condensed)\n",
+          "inputs; the first call {:.1f} ms, the joint matrices' derivatives formed)\n",
           discretisation == casefile::FeDiscretisation::beam ? "fe_beam" : "fe_solid_reduced", t_eval * 1e3,
           t_deriv * 1e3, t_deriv / t_eval, casefile::describe(fe), t_first * 1e3);
     }
