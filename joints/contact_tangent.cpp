@@ -161,8 +161,8 @@ FrozenSetTangent frozen_set_tangent(const mesh::JointMesh& joint, JointContactMo
     for (std::size_t k = 0; k < unit.nodes.size(); ++k) unit.nodes[k].pressure_pa = increments[i].nodes[k].pressure_pa;
     t.fields.push_back(contact_solution_fields(model, dofs, unit, 1.0, fem::Vec3::Unit(t.dofs[i] % 3), joint));
   }
-  // Maxwell-Betti: on a kept set the compliance is symmetric to the solves' rounding; a set not
-  // truly kept, or a column in the wrong unit, is not. Measured entry by entry against the
+  // Maxwell-Betti: on the frozen set the compliance is symmetric to the solves' rounding; a
+  // column in the wrong unit or a solve gone wrong is not. Measured entry by entry against the
   // diagonal (the blocks are in m/N, 1/N and rad/(N m)).
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index k = 0; k < n; ++k)

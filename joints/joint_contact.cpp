@@ -261,6 +261,10 @@ InterfacePairing interface_pairing(double h, double clearance_m, double play_m, 
 
 fem::ContactOptions joint_contact_options(const mesh::JointMesh& joint, const JointContactModel& c,
                                           const JointContactOptions& o) {
+  if (!(o.penalty_n_per_m3 >= 0.0) || !std::isfinite(o.penalty_n_per_m3))
+    throw std::invalid_argument(
+        fmt::format("joint contact: penalty_n_per_m3 must be 0 (the penalty factor's) or > 0 and finite, got {}",
+                    o.penalty_n_per_m3));
   const double e_min = smallest_youngs_modulus(joint);
   // The interface size: the shortest corner-to-corner edge of the slave faces (the mesh's
   // interface_element_size is not stored with the mesh).

@@ -139,7 +139,7 @@ struct JointContactOptions {
   double clearance_m = 0.0;
   double penalty_factor = 100.0;  ///< eps = factor * E_min / h, h the shortest edge of the slave faces
   /// > 0: this eps (N/m^3) instead, e.g. a tangent's own on a moved mesh (a shape derivative's
-  /// difference holds it)
+  /// difference holds it); negative or not finite: std::invalid_argument
   double penalty_n_per_m3 = 0.0;
   double penetration_tolerance_m = 1e-7;
   int max_iterations = 40;

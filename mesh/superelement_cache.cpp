@@ -2,42 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
+#include "core/file_lock.hpp"
 #include "core/hash.hpp"
 #include "fem/superelement_file.hpp"
 
 namespace pkm::mesh {
 namespace {
-
-/// An exclusive advisory lock (flock) on "<file>.lock" for as long as it lives, so that of
-/// several processes asking for one body (MPI ranks, concurrent batches) one builds it and the
-/// others then read its file. No lock (the folder cannot hold one) only costs duplicate builds.
-class BodyLock {
- public:
-  explicit BodyLock(const std::string& file) {
-    if (file.empty()) return;
-    fd_ = ::open((file + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
-      ::close(fd_);
-      fd_ = -1;
-    }
-  }
-  ~BodyLock() {
-    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
-  }
-  BodyLock(const BodyLock&) = delete;
-  BodyLock& operator=(const BodyLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
 
 // The file name's prefix and the condensation of each kind of body.
 const char* file_prefix(const LinkBody&) noexcept {
@@ -155,7 +129,7 @@ std::shared_ptr<const fem::Superelement> SuperelementCache::load_or_build(const 
       path.clear();
     }
   }
-  const BodyLock body_lock(path);
+  const core::FileLock body_lock(path);
   if (!path.empty() && std::filesystem::exists(path)) {
     try {
       auto s = std::make_shared<fem::Superelement>(fem::read_superelement(path, key));

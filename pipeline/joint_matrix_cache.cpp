@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
 #include "core/hash.hpp"
 #include "core/stopwatch.hpp"
 #include "pipeline/superelement_store.hpp"
@@ -89,6 +90,15 @@ JointMatrixPair cached_joint_matrices(JointMatrixKind kind, const std::string& k
   if (const auto it = mem.failed.find(slot); it != mem.failed.end()) std::rethrow_exception(it->second);
   const std::string folder = superelement_cache().folder();
   const std::string path = folder.empty() ? std::string() : file_for(folder, text, key);
+  // Held while reading or computing, across processes: of the MPI ranks or batches that ask for
+  // one key at once, one computes and writes it, the others then read it (core/file_lock.hpp).
+  std::string lock_path = path;
+  try {
+    if (!path.empty()) core::create_folders(folder);
+  } catch (const core::Error&) {
+    lock_path.clear();  // written below or said there
+  }
+  const core::FileLock file_lock(lock_path);
   if (!path.empty()) {
     if (const auto stored = read_pair(path, text, key)) {
       std::cerr << fmt::format("superelements: read {} from {}\n", text.what, path);

@@ -8,7 +8,8 @@
 // the R matrices, 36 entries each, row by row, 17 significant digits. A file whose first line or
 // key differs, or that does not hold 72 finite numbers, is recomputed and replaced; a folder that
 // cannot be written is said on stderr and the matrices stay in memory. Processes that meet a
-// missing file at once each compute it (the same numbers) and replace it atomically.
+// missing file at once wait on its lock ("<file>.lock", core/file_lock.hpp): one computes and
+// writes it, the others read it.
 #include <functional>
 #include <string>
 #include <utility>

@@ -103,13 +103,14 @@ std::string tornado_svg(const Response& r) {
 void add_joint_inputs(Document& d, const sensitivity::ModelSensitivity& m) {
   if (m.joint_inputs.empty()) return;
   d.heading(3, "Joint-solid inputs (" + m.model + ")");
-  d.paragraph(
-      {plain("The joint solids' own inputs: the parts' E and nu and the dimensions of the [joints] solids, "
-             "by the adjoint on the bonded joint superelements' recovered fields, or on the contact tangents' "
-             "unit-load fields on their frozen active sets with the penalty held (the model's method says which). "
-             "Elasticities (p/R) dR/dp; — for a dimension not differentiated (with the housing tilted or its top at or "
-             "below the ball's centre: the S ball and neck diameters and the housing top, which have no design "
-             "velocity).")});
+  d.paragraph({plain(
+      "The joint solids' own inputs: the parts' E and nu and the dimensions of the [joints] solids, "
+      "by the adjoint on the bonded joint superelements' recovered fields, or on the contact tangents' "
+      "unit-load fields on their frozen active sets with the pairing and the penalty held (the model's method says "
+      "which). "
+      "Elasticities (p/R) dR/dp; — for a dimension not differentiated (with the housing tilted or its top at or "
+      "below the ball's centre: the S ball and neck diameters and the housing top, which have no design "
+      "velocity).")});
   DocTable t{{{"symbol", "", false}, {"case key", "", false}, {"value", "", true}, {"SI unit", "", false}}, {}, {}};
   std::vector<std::size_t> shown;
   for (std::size_t r = 0; r < m.responses.size(); ++r) {

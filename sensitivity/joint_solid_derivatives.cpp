@@ -461,9 +461,9 @@ std::vector<fem::Vec3> joint_design_velocity(const mesh::JointBody& b, std::stri
 std::vector<fem::Vec3> joint_mesh_design_velocity(const mesh::JointBody& body, std::string_view key,
                                                   const mesh::JointMesh& joint) {
   std::vector<std::uint32_t> parts(joint.mesh.nodes.size(), 0U);
-  const int corners = fem::num_nodes(joint.mesh.type);
+  const int nodes_per_element = fem::num_nodes(joint.mesh.type);
   for (std::size_t e = 0; e < joint.mesh.elements.size(); ++e)
-    for (int a = 0; a < corners; ++a)
+    for (int a = 0; a < nodes_per_element; ++a)
       parts[static_cast<std::size_t>(joint.mesh.elements[e][static_cast<std::size_t>(a)])] |= 1U
                                                                                               << joint.element_part[e];
   return joint_design_velocity(body, key, joint.mesh.nodes, parts);

@@ -508,7 +508,13 @@ ContactSolution ContactProblem::frozen_set_increment(const LoadCase& load, std::
   }
   const std::vector<char> set(active.begin(), active.end());
   const ActiveSetMatrix::Cost cost_before = s.matrix->cost();
-  s.use_set(set, 0);
+  try {
+    s.matrix->set_active(set);
+  } catch (const SolverError& e) {
+    throw ContactError(fmt::format(
+        "ContactProblem::frozen_set_increment: the frozen set ({} of {} paired nodes) does not hold the model: {}",
+        std::count(set.begin(), set.end(), 1), np, e.what()));
+  }
   const Eigen::VectorXd du_r = s.matrix->solve(s.t->restrict(f).col(0));
   ContactSolution sol;
   sol.nodes = s.nodes;

@@ -5,10 +5,15 @@
 #include <sstream>
 #include <string>
 
+#include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <fcntl.h>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
 #include "core/hash.hpp"
 #include "core/text_escape.hpp"
 #include "core/units.hpp"
@@ -23,6 +28,37 @@ fs::path fresh_folder(const std::string& name) {
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
+}
+
+// Whether another process can take "<file>.lock" at once (a child forked to try, LOCK_NB).
+bool another_process_can_lock(const std::string& file) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int fd = ::open((file + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    ::_exit(fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0 ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// The lock is another process's to wait for while the object lives, and free once it is gone;
+// an empty name takes none.
+TEST(FileLock, AnotherProcessCannotTakeTheLockUntilItIsReleased) {
+  const fs::path dir = fresh_folder("lock");
+  const std::string file = (dir / "stored.txt").string();
+  {
+    const FileLock lock(file);
+    ASSERT_TRUE(lock.held());
+    EXPECT_TRUE(fs::exists(file + ".lock"));
+    EXPECT_FALSE(another_process_can_lock(file));
+  }
+  EXPECT_TRUE(another_process_can_lock(file));
+  const FileLock none("");
+  EXPECT_FALSE(none.held());
+  const FileLock nowhere((dir / "missing-folder" / "stored.txt").string());
+  EXPECT_FALSE(nowhere.held());
+  fs::remove_all(dir);
 }
 
 TEST(ErrorKind, UserErrorsExitOneInternalThree) {

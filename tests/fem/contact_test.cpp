@@ -318,6 +318,52 @@ TEST(ContactBlocks, TwoInterfacesOfTheHalvesAreTheWholeAndANegativeClearanceTake
   EXPECT_THROW(ContactProblem(s->model, too_far, o), InputError);
 }
 
+// The frozen set's increment (ContactProblem::frozen_set_increment) against the difference of
+// two contact solves: the tilting overhang (a set with nodes in and out of contact) at a load and
+// at 1.001 of it, the second solved from the first's set, which it keeps: the increment's
+// displacements and gap increments are the difference's, over 1e-3 of the load. The difference
+// carries both solves' errors (a low-rank update's solve is refined to 1e-9 of the solution, the
+// bar of LowRankUpdatesGiveTheRefactorizedSolution): bar 2e-9 of the largest displacement and
+// gap of the solution, where an increment that kept the gaps' constant parts, or another set,
+// would be off by the order of the increment itself, 1e-3 of them. The flags must be one per
+// paired node.
+TEST(ContactBlocks, TheFrozenSetIncrementIsTheDifferenceOfTwoSolvesThatKeepTheSet) {
+  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
+  const auto s = make_stack(a, w, length, gap, p, {4, 4, 2}, {6, 4, 2});
+  ContactOptions o = options(a / 4 / 2);
+  o.search_distance_m = gap + a / 4;
+  o.max_tangential_offset_m = 1e-6;
+  o.penetration_tolerance_m = 1e-5;
+  ContactProblem problem(s->model, s->slave, s->master, o);
+  const ContactSolution s0 = problem.solve(s->load);
+  std::vector<char> set;
+  for (const auto& n : s0.nodes) set.push_back(n.active ? 1 : 0);
+  const auto active = static_cast<std::size_t>(std::count(set.begin(), set.end(), 1));
+  ASSERT_GT(active, 0u);
+  ASSERT_LT(active, set.size());
+  LoadCase more = s->load, step = s->load;
+  for (auto& l : more.loads) l.load *= 1.001;
+  for (auto& l : step.loads) l.load *= 0.001;
+  const ContactSolution s1 = problem.solve(more, set);
+  for (std::size_t i = 0; i < set.size(); ++i) ASSERT_EQ(s1.nodes[i].active, set[i] != 0) << "node " << i;
+  const ContactSolution inc = problem.frozen_set_increment(step, set);
+  const Eigen::VectorXd difference = s1.displacement - s0.displacement;
+  const double du = (inc.displacement - difference).cwiseAbs().maxCoeff() / s1.displacement.cwiseAbs().maxCoeff();
+  double dg = 0.0, g_scale = 0.0;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    dg = std::max(dg, std::abs(inc.nodes[i].gap_m - (s1.nodes[i].gap_m - s0.nodes[i].gap_m)));
+    g_scale = std::max(g_scale, std::abs(s1.nodes[i].gap_m));
+    EXPECT_EQ(inc.nodes[i].active, set[i] != 0);
+  }
+  std::printf(
+      "frozen-set increment vs two solves: %zu of %zu nodes active; displacements %.2e, gaps %.2e of the solution's "
+      "largest\n",
+      active, set.size(), du, dg / g_scale);
+  EXPECT_LT(du, 2e-9);
+  EXPECT_LT(dg, 2e-9 * g_scale);
+  EXPECT_THROW((void)problem.frozen_set_increment(step, std::vector<char>(set.size() + 1, 1)), InputError);
+}
+
 // The rate of the closest point's weights (contact_geometry::closest_on_triangle_rate) against
 // central differences of closest_on_triangle along random velocities, for points whose closest
 // point is inside the triangle, on each edge and at each corner (the corner's rate is zero).
@@ -412,6 +458,7 @@ TEST(ContactBlocks, ThePenaltysShapeDerivativeIsTheCentralDifferenceOnTheMorphed
       np, edges, error, derivative.cwiseAbs().maxCoeff() / scale);
   EXPECT_LT(error, 1e-7);
   EXPECT_GT(derivative.cwiseAbs().maxCoeff(), 1e-2 * scale);
+  EXPECT_GT(edges, 0) << "no closest point on an edge: the edge branch is not tested";
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ std::vector<fs::path> tangent_files(const std::string& folder) {
   std::vector<fs::path> files;
   if (!fs::exists(folder)) return files;
   for (const auto& e : fs::directory_iterator(folder))
-    if (e.path().filename().string().rfind("contact-tangents-", 0) == 0) files.push_back(e.path());
+    if (e.path().filename().string().rfind("contact-tangents-", 0) == 0 && e.path().extension() == ".txt")
+      files.push_back(e.path());  // not the lock beside it
   return files;
 }
 

@@ -9,10 +9,10 @@
 // (at 500 N a node of the coarse R joint leaves contact when the eye or the clevis changes its
 // E by 0.1 %; h = 0.01 % keeps the set).
 //
-// Step and bar: h = 1e-4 p. The tangents carry the rounding of their frozen-set solves, about
-// 1e-14 of sqrt(K_ii K_jj), which each tangent measures itself as the asymmetry of its
-// compliance before it is symmetrised (FrozenSetTangent::asymmetry); the difference divides it
-// by h. The bar is 1e-6 plus that rounding, (a+ + a-) / (2 h/p); the truncation, h^2/6 of a
+// Step and bar: h = 1e-4 p. The tangents carry the rounding of their frozen-set solves, which
+// each tangent measures as the asymmetry of its compliance before it is symmetrised
+// (FrozenSetTangent::asymmetry, relative to the compliance's diagonal: about 1e-14 here); the
+// difference divides it by h. The bar is 1e-6 plus that rounding, (a+ + a-) / (2 h/p); the truncation, h^2/6 of a
 // smooth rational function of p, is below 2e-9.
 #include <gtest/gtest.h>
 

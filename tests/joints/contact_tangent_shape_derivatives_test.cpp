@@ -9,8 +9,8 @@
 // paired nodes, else no difference is a derivative). Coarse S and R joints, slow: two contact
 // tangents per dimension.
 //
-// Step and bar: h = 1e-4 p. The tangents carry the rounding of their contact solves, which each
-// measures as the asymmetry of its compliance before it is symmetrised
+// Step and bar: h = 1e-4 p. The tangents carry the rounding of their frozen-set solves, which
+// each measures as the asymmetry of its compliance before it is symmetrised
 // (FrozenSetTangent::asymmetry); the difference divides it by 2 h/p. The bar is 1e-6 plus that
 // rounding, (a+ + a-) / (2 h/p), of sqrt(K_ii K_jj)/p; the truncation, (h/p)^2/6 times a smooth
 // function of the mesh's positions, is far below it.

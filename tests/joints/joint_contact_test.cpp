@@ -293,7 +293,7 @@ TEST(RevoluteContact, AnAxialLoadCrossesThePlayOntoTheFacingLugFace) {
 
 // The active set of a coarser mesh as the start of a finer mesh's first load (a warm start
 // across meshes, as pkmfem joints does from one contact level to the next): the same
-// minimiser (the curve to rounding) and the same active sets. The iterations are printed, not
+// minimiser (the curve to rounding) and the same numbers of active nodes. The iterations are printed, not
 // bounded: the start only changes how many the convex energy's descent takes, and a coarser
 // mesh's set is not always the nearer one (here: more along the link, fewer across).
 TEST(RevoluteContact, StartingFromACoarserMeshsActiveSetGivesTheSameCurve) {

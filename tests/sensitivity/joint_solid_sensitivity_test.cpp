@@ -364,10 +364,10 @@ TEST(FeJointSolidSensitivity, TheLegsJointMaterialDerivativesEqualCentralDiffere
 // one-sided, second order, (-3 R(p) + 4 R(p + h) - R(p + 2 h)) / (2 h), h = 1e-3 p, small
 // enough to keep the contact's active sets. Its truncation, h^2 |d3R/dp3| / 3, is about 1e-6
 // of dR/dp for a response rational in p on the scale p: bar 1e-5 of dR/dp. Its rounding: the
-// leg's solve, and the tangents' own (their frozen-set solves round at about 1e-14 of their
-// entries, the asymmetry joints_contact_tangent_shape_derivatives_test prints; taken as 1e-12
-// of K), times the stencil's weights, 8 / 2. The dimensions are differentiated (numbers; their
-// derivatives are checked on the joints' morphed meshes, joints_contact_tangent_shape_derivatives_test:
+// leg's solve, and the tangents' own (their frozen-set solves: a factorization's rounding, or a
+// low-rank update's, refined to a residual of 1e-10; the joints' moduli carry at most 0.2 of
+// the leg's K here, so 1e-9 of K taken), times the stencil's weights, 8 / 2. The dimensions are differentiated
+// (numbers; their derivatives are checked on the joints' morphed meshes, joints_contact_tangent_shape_derivatives_test:
 // a rebuilt leg remeshes its joints).
 TEST(FeJointSolidSensitivity, WithContactTangentJointsTheMaterialDerivativesAreDifferencesOfTheRebuiltLeg) {
   pipeline::use_superelement_folder("");
@@ -408,7 +408,7 @@ TEST(FeJointSolidSensitivity, WithContactTangentJointsTheMaterialDerivativesAreD
       const double fd = (-3.0 * m.responses[r].value + 4.0 * one[r].value - two[r].value) / (2 * h);
       const double round = 4.0 *
                            (testing::rounding(m.responses, m.responses[r], 1.1e-16, true) +
-                            testing::rounding(m.responses, m.responses[r], 1e-12)) /
+                            testing::rounding(m.responses, m.responses[r], 1e-9)) /
                            h;
       EXPECT_NEAR(ji.derivative[r], fd, 1e-5 * std::abs(ji.derivative[r]) + round)
           << ji.input.key << " " << m.responses[r].name;
