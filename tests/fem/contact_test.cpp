@@ -364,6 +364,40 @@ TEST(ContactBlocks, TheFrozenSetIncrementIsTheDifferenceOfTwoSolvesThatKeepTheSe
   EXPECT_THROW((void)problem.frozen_set_increment(step, std::vector<char>(set.size() + 1, 1)), InputError);
 }
 
+// A conforming interface (the blocks' in-plane meshes equal, no gap: every slave node at a master
+// vertex, at distance zero to rounding from each sub-triangle around it) keeps its pairing when
+// the nodes move a little: each node's master sub-triangle is the same on the stack morphed by
+// s V, s = +-1e-9 to 1e-7 of the size, V curving the interface, as the pairing's ties go to the
+// first candidate (contact.hpp). Rounding would otherwise pick a different sub-triangle around
+// the vertex under such motions.
+TEST(ContactBlocks, AConformingInterfaceKeepsItsPairingUnderASmallMotion) {
+  const double a = 0.01, length = 0.01;
+  auto velocity = [&](const Vec3& x) -> Vec3 {
+    const Vec3 r = x / a;
+    return Vec3(0.3 * r.x() * r.y() + 0.1 * r.z(), -0.2 * r.x() + 0.15 * r.y() * r.y(),
+                0.25 * r.x() * r.x() - 0.1 * r.y() * r.z() + 0.2 * r.x() * r.y()) *
+           a;
+  };
+  auto pairing = [&](double s) {
+    const auto st = make_stack(a, a, length, 0.0, 1e6, {3, 3, 1}, {3, 3, 1},
+                               [&](const Vec3& x) -> Vec3 { return x + s * velocity(x); });
+    ContactOptions o = options(a / 6);
+    const ContactProblem p(st->model, st->slave, st->master, o);
+    std::vector<std::pair<NodeId, std::array<NodeId, 3>>> out;
+    for (const ContactNode& n : p.paired_nodes()) out.emplace_back(n.node, n.master);
+    return out;
+  };
+  const auto base = pairing(0.0);
+  ASSERT_EQ(base.size(), 49u);  // the 7 x 7 nodes of the 3 x 3 tet10 face grid
+  for (const double s : {1e-9, -1e-9, 1e-8, 1e-7}) {
+    const auto moved = pairing(s * a);
+    ASSERT_EQ(moved.size(), base.size()) << "s = " << s;
+    int changed = 0;
+    for (std::size_t i = 0; i < base.size(); ++i) changed += moved[i] != base[i] ? 1 : 0;
+    EXPECT_EQ(changed, 0) << "s = " << s << ": nodes paired with another sub-triangle";
+  }
+}
+
 // The rate of the closest point's weights (contact_geometry::closest_on_triangle_rate) against
 // central differences of closest_on_triangle along random velocities, for points whose closest
 // point is inside the triangle, on each edge and at each corner (the corner's rate is zero).
