@@ -22,12 +22,6 @@ using contact_geometry::TriangleGrid;
 
 using contact_geometry::kSubTriangles;
 
-struct Pairing {
-  std::size_t slave = 0;  // index into the ContactNode list
-  std::array<NodeId, 3> master{};
-  Vec3 weights = Vec3::Zero();
-};
-
 // Sparse reduced-space row a_r = T^T a of a full-DOF vector a given as (dof, value).
 std::vector<std::pair<int, double>> reduce(const ConstraintTransformation& t,
                                            const std::vector<std::pair<std::int64_t, double>>& a, double& offset) {
@@ -286,11 +280,10 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
     s.o.search_distance_m = std::max(s.o.search_distance_m, in.search_distance_m);
   }
   auto pos = [&](NodeId n) -> const Vec3& { return model.node(n).position; };
-  std::vector<Pairing> pairs;
   std::size_t slave_nodes = 0;
   for (std::size_t index = 0; index < interfaces.size(); ++index) {
     const ContactInterface& in = interfaces[index];
-    const std::size_t paired_before = pairs.size();
+    const std::size_t paired_before = s.nodes.size();
     s.interfaces.push_back({{in.slave_faces.begin(), in.slave_faces.end()}, in.normal_axis});
     // Slave nodes and tributary areas.
     std::map<NodeId, double> area;
@@ -319,7 +312,7 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
     for (const auto& [node, a] : area) {
       const Vec3& x = pos(node);
       double best = std::numeric_limits<double>::infinity();
-      Pairing p;
+      ContactNode cn;
       for (const int ti : grid.candidates(x)) {
         const auto& t = tris[static_cast<std::size_t>(ti)];
         const Vec3 w = closest_on_triangle(x, pos(t[0]), pos(t[1]), pos(t[2]));
@@ -327,15 +320,14 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
         const double d = (x - xp).norm();
         if (d < best - tie) {
           best = d;
-          p.master = t;
-          p.weights = w;
+          cn.master = t;
+          cn.weights = w;
         }
       }
       if (!(best <= in.search_distance_m)) continue;
-      ContactNode cn;
       cn.node = node;
       cn.area_m2 = a;
-      const auto& t = p.master;
+      const auto& t = cn.master;
       cn.normal = (pos(t[1]) - pos(t[0])).cross(pos(t[2]) - pos(t[0])).normalized();
       if (!in.normal_axis.isZero()) {
         // A facet normal along the axis (an end face) has no cylinder normal: it keeps its own.
@@ -343,26 +335,22 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
         const Vec3 across = cn.normal - cn.normal.dot(axis) * axis;
         if (across.norm() > 1e-6) cn.normal = across.normalized();
       }
-      cn.projection = p.weights(0) * pos(t[0]) + p.weights(1) * pos(t[1]) + p.weights(2) * pos(t[2]);
+      cn.projection = cn.weights(0) * pos(t[0]) + cn.weights(1) * pos(t[1]) + cn.weights(2) * pos(t[2]);
       const Vec3 offset = x - cn.projection;
       if ((offset - cn.normal.dot(offset) * cn.normal).norm() > in.max_tangential_offset_m)
         continue;                                                            // beyond the edge
       cn.initial_gap_m = cn.normal.dot(x - cn.projection) + in.clearance_m;  // a clearance opens the gap
-      cn.master = t;
-      cn.weights = p.weights;
       cn.interface = static_cast<int>(index);
-      p.slave = s.nodes.size();
       s.nodes.push_back(cn);
-      pairs.push_back(p);
     }
-    if (interfaces.size() > 1 && pairs.size() == paired_before) {
+    if (interfaces.size() > 1 && s.nodes.size() == paired_before) {
       throw ContactError(fmt::format(
           "solve_contact: interface {} of {}: no slave node within its search distance {} m of its master surface and "
           "within its tangential offset {} m ({} slave nodes)",
           index + 1, interfaces.size(), in.search_distance_m, in.max_tangential_offset_m, area.size()));
     }
   }
-  if (pairs.empty()) {
+  if (s.nodes.empty()) {
     throw ContactError(
         fmt::format("solve_contact: no slave node within the search distance {} m of the master surface and within the "
                     "tangential offset {} m of its normal projection ({} slave nodes)",
@@ -379,15 +367,15 @@ ContactProblem::ContactProblem(const Model& model, std::span<const ContactInterf
   assemble(model, dofs, t, pattern, k);
 
   // Gap rows: a = n at the slave, -N_i n at the master nodes; reduced once.
-  std::vector<SparseRow> rows(pairs.size());
-  s.row_offset.assign(pairs.size(), 0.0);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const ContactNode& cn = s.nodes[pairs[i].slave];
+  std::vector<SparseRow> rows(s.nodes.size());
+  s.row_offset.assign(s.nodes.size(), 0.0);
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    const ContactNode& cn = s.nodes[i];
     std::vector<std::pair<std::int64_t, double>> a;
     for (int c = 0; c < 3; ++c) a.emplace_back(dofs.dof(cn.node, c), cn.normal(c));
     for (int m = 0; m < 3; ++m)
       for (int c = 0; c < 3; ++c)
-        a.emplace_back(dofs.dof(pairs[i].master[static_cast<std::size_t>(m)], c), -pairs[i].weights(m) * cn.normal(c));
+        a.emplace_back(dofs.dof(cn.master[static_cast<std::size_t>(m)], c), -cn.weights(m) * cn.normal(c));
     rows[i] = reduce(t, a, s.row_offset[i]);
   }
   // One matrix for all iterations and loads: the contact pattern holds every paired node

@@ -224,17 +224,30 @@ TEST(ContactBlocks, TheEdgeFilterPairsOnlyTheNodesOverTheMasterFace) {
   EXPECT_NEAR(sol.normal_force_n, s->force, 1e-9 * s->force);
 }
 
+// The tilting overhang of the low-rank and frozen-set tests: the upper block (6 x 4 x 2 cells)
+// overhangs the lower one (4 x 4 x 2) along x, pressed at 20 MPa, the edge filter on; it tilts
+// about the lower block's edge, so some interface nodes are in contact and some are not.
+struct TiltingOverhang {
+  std::unique_ptr<Stack> stack;
+  ContactOptions options;
+};
+TiltingOverhang tilting_overhang() {
+  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
+  TiltingOverhang t{make_stack(a, w, length, gap, p, {4, 4, 2}, {6, 4, 2}), options(a / 4 / 2)};
+  t.options.search_distance_m = gap + a / 4;
+  t.options.max_tangential_offset_m = 1e-6;
+  t.options.penetration_tolerance_m = 1e-5;
+  return t;
+}
+
 // The same tilting overhang solved with and without low-rank updates of the Newton matrix
 // (fem::ActiveSetMatrix): the same minimiser (displacements and contact status), and the
 // updated solve, which does update (rows solved), never factorizes more. An independent check
 // of the update path, as the refactorizing iteration is the reference algorithm.
 TEST(ContactBlocks, LowRankUpdatesGiveTheRefactorizedSolution) {
-  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
-  const auto s = make_stack(a, w, length, gap, p, {4, 4, 2}, {6, 4, 2});
-  ContactOptions o = options(a / 4 / 2);
-  o.search_distance_m = gap + a / 4;
-  o.max_tangential_offset_m = 1e-6;
-  o.penetration_tolerance_m = 1e-5;
+  const TiltingOverhang overhang = tilting_overhang();
+  const Stack* s = overhang.stack.get();
+  const ContactOptions& o = overhang.options;
   ContactOptions reference = o;
   reference.low_rank_updates = false;
   const ContactSolution updated = solve_contact(s->model, s->load, s->slave, s->master, o);
@@ -328,13 +341,9 @@ TEST(ContactBlocks, TwoInterfacesOfTheHalvesAreTheWholeAndANegativeClearanceTake
 // would be off by the order of the increment itself, 1e-3 of them. The flags must be one per
 // paired node.
 TEST(ContactBlocks, TheFrozenSetIncrementIsTheDifferenceOfTwoSolvesThatKeepTheSet) {
-  const double a = 0.01, w = 0.015, length = 0.01, gap = 1e-4, p = 20e6;
-  const auto s = make_stack(a, w, length, gap, p, {4, 4, 2}, {6, 4, 2});
-  ContactOptions o = options(a / 4 / 2);
-  o.search_distance_m = gap + a / 4;
-  o.max_tangential_offset_m = 1e-6;
-  o.penetration_tolerance_m = 1e-5;
-  ContactProblem problem(s->model, s->slave, s->master, o);
+  const TiltingOverhang overhang = tilting_overhang();
+  const Stack* s = overhang.stack.get();
+  ContactProblem problem(s->model, s->slave, s->master, overhang.options);
   const ContactSolution s0 = problem.solve(s->load);
   std::vector<char> set;
   for (const auto& n : s0.nodes) set.push_back(n.active ? 1 : 0);

@@ -24,22 +24,10 @@
 
 #include "joints/contact_tangent_derivatives.hpp"
 #include "mesh/joint_models.hpp"
+#include "tangent_differences.hpp"
 
 namespace pkm::joints {
 namespace {
-
-mesh::JointBody coarse_body(mesh::JointType type) {
-  mesh::JointBody b;
-  b.type = type;
-  if (type == mesh::JointType::spherical) {
-    b.spherical.mesh.element_size_m = 3.0e-3;
-    b.spherical.mesh.interface_element_size_m = 1.5e-3;
-  } else {
-    b.revolute.mesh.element_size_m = 3.0e-3;
-    b.revolute.mesh.interface_element_size_m = 1.2e-3;
-  }
-  return b;
-}
 
 double min_modulus(const mesh::JointMesh& j) {
   double e = j.part_materials.front().youngs_modulus_pa;
@@ -67,7 +55,7 @@ Tangent tangent_at(mesh::JointMesh j, mesh::JointType type, const sensitivity::J
 }
 
 void expect_material_derivatives_are_central_differences(mesh::JointType type) {
-  const mesh::JointBody body = coarse_body(type);
+  const mesh::JointBody body = test::coarse_contact_body(type);
   const mesh::JointMesh j = type == mesh::JointType::spherical ? mesh::mesh_spherical_joint(body.spherical)
                                                                : mesh::mesh_revolute_joint(body.revolute);
   ContactTangentOptions o;
@@ -106,17 +94,7 @@ void expect_material_derivatives_are_central_differences(mesh::JointType type) {
     const Tangent up = tangent_at(j, type, in, p + h, o, active), down = tangent_at(j, type, in, p - h, o, active);
     const core::Matrix6 fd = (up.stiffness - down.stiffness) / (2.0 * h);
     const double bar = 1e-6 + (up.asymmetry + down.asymmetry) / (2.0 * h / p);
-    double worst = 0.0, size = 0.0;
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b) {
-        const double scale = std::sqrt(std::abs(k(a, a) * k(b, b)));
-        if (scale == 0.0) {
-          EXPECT_EQ(d.dk[n](a, b), 0.0) << in.key << " at a freedom";
-          continue;
-        }
-        worst = std::max(worst, p * std::abs(d.dk[n](a, b) - fd(a, b)) / scale);
-        size = std::max(size, p * std::abs(fd(a, b)) / scale);
-      }
+    const auto [worst, size] = test::compare_with_difference(k, d.dk[n], fd, p, in.key);
     std::printf(
         "%s tangent, d/d %-8s: adjoint vs central difference %.2e of sqrt(K_ii K_jj)/p (bar %.2e; largest entry "
         "%.3f)\n",
