@@ -31,6 +31,19 @@ Eigen::RowVectorXd gap_row(const ContactNode& cn, const DofMap& dofs, const Eige
   return r;
 }
 
+// A triangle's doubled area vector c = (x1 - x0) x (x2 - x0) and its rate dc when its corners
+// move at v: dc = (v1 - v0) x (x2 - x0) + (x1 - x0) x (v2 - v0).
+struct AreaVector {
+  Vec3 c, dc;
+};
+AreaVector area_vector(const Model& model, std::span<const Vec3> v, const std::array<NodeId, 3>& n) {
+  const Vec3& x0 = model.node(n[0]).position;
+  const Vec3 e1 = model.node(n[1]).position - x0, e2 = model.node(n[2]).position - x0;
+  const Vec3 v0 = v[static_cast<std::size_t>(n[0])];
+  return {e1.cross(e2),
+          (v[static_cast<std::size_t>(n[1])] - v0).cross(e2) + e1.cross(v[static_cast<std::size_t>(n[2])] - v0)};
+}
+
 // The rate of the slave nodes' tributary areas, per interface: d A_s = sum_T (1/3) d|T|.
 std::vector<std::map<NodeId, double>> area_rates(const ContactProblem& problem, const Model& model,
                                                  std::span<const Vec3> v) {
@@ -41,12 +54,7 @@ std::vector<std::map<NodeId, double>> area_rates(const ContactProblem& problem, 
       for (const auto& st : kSubTriangles) {
         std::array<NodeId, 3> n{};
         for (std::size_t k = 0; k < 3; ++k) n[k] = f[static_cast<std::size_t>(st[k])];
-        const Vec3& x0 = model.node(n[0]).position;
-        const Vec3 e1 = model.node(n[1]).position - x0, e2 = model.node(n[2]).position - x0;
-        const Vec3 v0 = v[static_cast<std::size_t>(n[0])];
-        const Vec3 c = e1.cross(e2);
-        const Vec3 dc =
-            (v[static_cast<std::size_t>(n[1])] - v0).cross(e2) + e1.cross(v[static_cast<std::size_t>(n[2])] - v0);
+        const auto [c, dc] = area_vector(model, v, n);
         const double d_area = 0.5 * c.normalized().dot(dc);
         for (const NodeId k : n) rate[k] += d_area / 3.0;
       }
@@ -58,12 +66,7 @@ std::vector<std::map<NodeId, double>> area_rates(const ContactProblem& problem, 
 
 // The rate of a paired node's normal (the header's formula, the axis as the pairing applied it).
 Vec3 normal_rate(const ContactNode& cn, const Model& model, std::span<const Vec3> v, const Vec3& normal_axis) {
-  const auto& t = cn.master;
-  const Vec3& x0 = model.node(t[0]).position;
-  const Vec3 e1 = model.node(t[1]).position - x0, e2 = model.node(t[2]).position - x0;
-  const Vec3 v0 = v[static_cast<std::size_t>(t[0])];
-  const Vec3 c = e1.cross(e2);
-  const Vec3 dc = (v[static_cast<std::size_t>(t[1])] - v0).cross(e2) + e1.cross(v[static_cast<std::size_t>(t[2])] - v0);
+  const auto [c, dc] = area_vector(model, v, cn.master);
   const Vec3 nf = c.normalized();
   const Vec3 dnf = (dc - nf * nf.dot(dc)) / c.norm();
   if (normal_axis.isZero()) return dnf;
